@@ -1,0 +1,68 @@
+# Fovea: the commands a new user runs are `make demo` and `make test`.
+# Both install what they need first (`make deps`, Debian packages through apt-get).
+
+BUILD      ?= build
+BUILD_TYPE ?= Release
+JOBS       ?= $(shell nproc)
+CMAKE_ARGS ?=
+PREFIX     ?= /usr/local
+
+# Everything `make demo` and `make test` need, including the real test peers
+# (vcan VM, can-utils, python-can, pymodbus, mbpoll, socat).
+DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
+        libmodbus-dev libglm-dev libtomlplusplus-dev libfmt-dev zlib1g-dev \
+        libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev \
+        qemu-system-x86 linux-image-amd64 busybox-static can-utils kmod cpio \
+        python3-can python3-pymodbus python3-serial-asyncio mbpoll socat
+# Peers that only `make bench` compares against.
+BENCH_DEPS := libopencv-dev libvtk9-dev python3-can python3-pymodbus
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: all build configure deps bench-deps demo test bench install clean format
+
+all: build
+
+$(BUILD)/build.ninja:
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_ARGS)
+
+configure: $(BUILD)/build.ninja
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+define install_missing
+	@missing=$$(for p in $(1); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null \
+	    | grep -q 'install ok installed' || echo $$p; done | sort -u | tr '\n' ' '); \
+	if [ -n "$$missing" ]; then \
+	    echo "make deps: installing $$missing"; \
+	    $(SUDO) apt-get update -qq && \
+	    $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	else echo "make deps: all $(words $(1)) packages present"; fi
+endef
+
+deps:
+	$(call install_missing,$(DEPS))
+
+bench-deps: deps
+	$(call install_missing,$(BENCH_DEPS))
+
+demo: deps build
+	$(BUILD)/bin/fovea
+
+test: deps build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+
+bench: bench-deps build
+	@mkdir -p $(BUILD)/bench && rm -f $(BUILD)/bench/results.tsv
+	cd $(BUILD) && ctest -L bench --output-on-failure -j 1 --timeout 1800 > bench/ctest.log || (cat bench/ctest.log; exit 1)
+	@echo; column -t -s '	' $(BUILD)/bench/results.tsv
+
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+format:
+	git ls-files '*.h' '*.cpp' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD)

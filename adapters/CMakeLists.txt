@@ -1,0 +1,9 @@
+# fovea::adapters — I/O only: read frames or registers, decode, push Samples to a sink.
+add_library(fovea_adapters STATIC
+  source.cpp
+  sim/demo_vehicle.cpp
+  sim/sim_source.cpp
+)
+add_library(fovea::adapters ALIAS fovea_adapters)
+target_link_libraries(fovea_adapters PUBLIC fovea::models Boost::headers Threads::Threads)
+fovea_target_defaults(fovea_adapters)

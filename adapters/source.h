@@ -1,0 +1,40 @@
+#pragma once
+// What every adapter is to the runtime: something that, once started, pushes samples
+// from its own thread into a sink until stopped.
+// Thread contract: start() and stop() from the owning (runtime) thread; status() from
+// any thread.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "models/sample_sink.h"
+
+namespace fovea::adapters {
+
+enum class LinkState : std::uint8_t { Stopped, Connecting, Up, Degraded, Down, Finished };
+std::string_view to_string(LinkState s);
+
+struct SourceStatus {
+    LinkState state = LinkState::Stopped;
+    std::uint64_t frames = 0;    // frames, polls or log lines read
+    std::uint64_t samples = 0;   // samples handed to the sink
+    std::uint64_t dropped = 0;   // samples the sink refused, plus what the source itself lost
+    std::uint64_t errors = 0;    // I/O errors, malformed input
+    std::string last_error;      // empty when none
+};
+
+class Source {
+public:
+    virtual ~Source() = default;
+    virtual std::string_view name() const = 0;
+    // Starts the source's own thread; it pushes into `sink` until stop().
+    virtual void start(models::SampleSink& sink) = 0;
+    // Stops and joins. Once it returns the source no longer touches the sink.
+    virtual void stop() = 0;
+    virtual SourceStatus status() const = 0;
+    // True once a finite source (a log, a scenario of fixed length) has delivered everything.
+    virtual bool finished() const { return false; }
+};
+
+}  // namespace fovea::adapters

@@ -1,0 +1,1 @@
+# fovea::instruments — filled by its issue.

@@ -1,0 +1,1 @@
+# fovea::layouts — filled by its issue.

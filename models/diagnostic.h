@@ -1,0 +1,42 @@
+#pragma once
+// A located message about user input (a project file, a DBC, a log line).
+
+#include <string>
+#include <vector>
+
+namespace fovea::models {
+
+struct Diagnostic {
+    enum class Level { Error, Warning };
+
+    Level level = Level::Error;
+    std::string file;  // empty when the input has no file (command line, stdin)
+    int line = 0;      // 1-based; 0 when unknown
+    int column = 0;    // 1-based; 0 when unknown
+    std::string message;
+
+    // "file:line:col: error: message", the form compilers and editors understand.
+    std::string str() const;
+};
+
+// Every problem found in one input, in the order found. Loaders keep going after an
+// error so that the user sees all of them at once.
+class Diagnostics {
+public:
+    void error(std::string file, int line, int column, std::string message);
+    void warning(std::string file, int line, int column, std::string message);
+    void add(Diagnostic d) { items_.push_back(std::move(d)); }
+    void append(const Diagnostics& other);
+
+    bool has_errors() const;
+    std::size_t error_count() const;
+    const std::vector<Diagnostic>& items() const { return items_; }
+    bool empty() const { return items_.empty(); }
+    // All diagnostics, one per line.
+    std::string str() const;
+
+private:
+    std::vector<Diagnostic> items_;
+};
+
+}  // namespace fovea::models

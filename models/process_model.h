@@ -1,0 +1,58 @@
+#pragma once
+// The process model: every signal's history and its current quality.
+// Thread contract: append() and set_stale() on the engine thread only (the single
+// writer); every const member from any thread.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "models/ring.h"
+#include "models/sample.h"
+#include "models/signal_registry.h"
+
+namespace fovea::models {
+
+// How much history each signal keeps: enough entries for `duration` at the signal's
+// expected period, within [min_capacity, max_capacity]; event-driven signals get
+// `event_capacity`.
+struct HistoryPolicy {
+    std::int64_t duration_ns = 600'000'000'000;  // 10 minutes
+    std::size_t min_capacity = 1024;
+    std::size_t max_capacity = std::size_t{1} << 20;
+    std::size_t event_capacity = std::size_t{1} << 14;
+
+    std::size_t capacity_for(const SignalInfo& info) const;
+};
+
+class ProcessModel {
+public:
+    using History = Ring<Sample>;
+
+    ProcessModel(const SignalRegistry& registry, const HistoryPolicy& policy);
+
+    enum class Append { Ok, UnknownSignal, OutOfOrder };
+    // A sample older than the signal's newest one is refused (history stays sorted, so
+    // windows can be found by binary search); the caller counts refusals.
+    Append append(const Sample& sample);
+    void set_stale(SignalId id, bool stale);
+
+    std::size_t size() const { return histories_.size(); }
+    const SignalRegistry& registry() const { return registry_; }
+    const History& history(SignalId id) const { return *histories_[id]; }
+    std::optional<Sample> latest(SignalId id) const { return histories_[id]->latest(); }
+    bool is_stale(SignalId id) const { return stale_[id].load(std::memory_order_acquire); }
+    // The newest sample's quality, degraded to Uncertain/Stale when the signal is overdue
+    // (a Bad quality stays Bad: staleness never hides a worse reason).
+    Quality current_quality(SignalId id) const;
+
+private:
+    const SignalRegistry& registry_;
+    std::vector<std::unique_ptr<History>> histories_;
+    std::unique_ptr<std::atomic<bool>[]> stale_;
+    std::vector<std::int64_t> newest_t_;  // writer's own
+};
+
+}  // namespace fovea::models

@@ -1,0 +1,187 @@
+#pragma once
+// Ring<T>: the history of one signal. Fixed capacity, one writer, any number of
+// readers, nobody locks. When full, the oldest entry is overwritten and counted.
+//
+// Thread contract: push() from one thread only (the engine thread); every const
+// member from any thread, concurrently with push().
+//
+// How readers stay consistent without locks (a seqlock per ring, after H.-J. Boehm,
+// "Can Seqlocks Get Along with Programming Language Memory Models?", MSPC 2012):
+// slots are words accessed with relaxed atomics, so there is no data race. Before it
+// overwrites a slot the writer announces the index it is about to write (`claimed_`)
+// and issues a release fence; a reader copies slots, issues an acquire fence and
+// re-reads `claimed_`. Any copied index older than claimed_ - capacity may have been
+// overwritten mid-copy and is discarded; the read is retried when that happens.
+
+#include <atomic>
+#include <bit>
+#include <cassert>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <type_traits>
+#include <vector>
+
+namespace fovea::models {
+
+template <class T>
+concept RingEntry = std::is_trivially_copyable_v<T> && std::is_standard_layout_v<T> &&
+                    sizeof(T) % sizeof(std::uint64_t) == 0 && requires(const T& e) {
+                        { e.t_ns } -> std::convertible_to<std::int64_t>;
+                    };
+
+template <RingEntry T>
+class Ring {
+public:
+    // Capacity is rounded up to a power of two, at least 2.
+    explicit Ring(std::size_t min_capacity)
+        : capacity_(std::bit_ceil(min_capacity < 2 ? std::size_t{2} : min_capacity)),
+          mask_(capacity_ - 1),
+          words_(new std::atomic<std::uint64_t>[capacity_ * kWords]) {
+        for (std::size_t i = 0; i < capacity_ * kWords; ++i) words_[i].store(0, std::memory_order_relaxed);
+    }
+    Ring(const Ring&) = delete;
+    Ring& operator=(const Ring&) = delete;
+
+    // Writer thread only.
+    void push(const T& entry) {
+        const std::uint64_t index = next_++;
+        claimed_.store(index + 1, std::memory_order_relaxed);
+        std::atomic_thread_fence(std::memory_order_release);
+        std::uint64_t raw[kWords];
+        std::memcpy(raw, &entry, sizeof(T));
+        std::atomic<std::uint64_t>* slot = &words_[(index & mask_) * kWords];
+        for (std::size_t w = 0; w < kWords; ++w) slot[w].store(raw[w], std::memory_order_relaxed);
+        published_.store(index + 1, std::memory_order_release);
+    }
+
+    std::size_t capacity() const { return capacity_; }
+    // Entries pushed since construction; the index of the next entry.
+    std::uint64_t written() const { return published_.load(std::memory_order_acquire); }
+    // Entries lost to wrap-around.
+    std::uint64_t overwritten() const {
+        const std::uint64_t n = written();
+        return n > capacity_ ? n - capacity_ : 0;
+    }
+
+    std::optional<T> latest() const {
+        for (;;) {
+            const std::uint64_t end = published_.load(std::memory_order_acquire);
+            if (end == 0) return std::nullopt;
+            T entry;
+            load(end - 1, entry);
+            if (still_valid(end - 1)) return entry;
+        }
+    }
+
+    struct Window {
+        std::uint64_t first_index = 0;  // ring index of out[0]
+        // True when part of the requested time range is no longer held: the ring has
+        // wrapped past it (or, rarely, the writer lapped the reader three times).
+        bool truncated = false;
+    };
+
+    // Copies, oldest first, every entry with from_ns <= t_ns <= to_ns into `out`
+    // (cleared first; reuse it to avoid allocating). Entries must have been pushed in
+    // non-decreasing t_ns order.
+    Window read_window(std::int64_t from_ns, std::int64_t to_ns, std::vector<T>& out) const {
+        for (int attempt = 0;; ++attempt) {
+            out.clear();
+            const std::uint64_t end = published_.load(std::memory_order_acquire);
+            const std::uint64_t oldest = end > capacity_ ? end - capacity_ : 0;
+            const std::uint64_t first = lower_bound(oldest, end, from_ns);
+            const std::uint64_t last = upper_bound(first, end, to_ns);
+            copy(first, last, out);
+            std::atomic_thread_fence(std::memory_order_acquire);
+            const std::uint64_t valid_from = oldest_valid();
+            // A slot overwritten during the search only moves the answers down, and only
+            // if it lies at or above `first`; below that, nothing we return was touched.
+            if (valid_from <= first) {
+                const bool wrapped_past_start =
+                    first == oldest && oldest > 0 && (out.empty() || out.front().t_ns > from_ns);
+                return {first, wrapped_past_start};
+            }
+            if (attempt == 3) {
+                // The writer keeps lapping us: return what is certainly valid.
+                const std::uint64_t drop = std::min<std::uint64_t>(valid_from - first, out.size());
+                out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(drop));
+                return {first + drop, true};
+            }
+        }
+    }
+
+    // Copies entries by index, [first, first + count), clipped to what is still held.
+    // Returns the index of out[0].
+    std::uint64_t read(std::uint64_t first, std::size_t count, std::vector<T>& out) const {
+        for (;;) {
+            out.clear();
+            const std::uint64_t end = published_.load(std::memory_order_acquire);
+            const std::uint64_t oldest = end > capacity_ ? end - capacity_ : 0;
+            const std::uint64_t from = std::max(first, oldest);
+            const std::uint64_t to = std::min<std::uint64_t>(end, first + count);
+            if (from >= to) return from;
+            copy(from, to, out);
+            std::atomic_thread_fence(std::memory_order_acquire);
+            if (oldest_valid() <= from) return from;
+        }
+    }
+
+private:
+    static constexpr std::size_t kWords = sizeof(T) / sizeof(std::uint64_t);
+    static constexpr std::size_t kTimeWord = offsetof(T, t_ns) / sizeof(std::uint64_t);
+    static_assert(offsetof(T, t_ns) % sizeof(std::uint64_t) == 0 && sizeof(T::t_ns) == 8);
+
+    // Oldest index that no write in progress can have touched.
+    std::uint64_t oldest_valid() const {
+        const std::uint64_t claimed = claimed_.load(std::memory_order_relaxed);
+        return claimed > capacity_ ? claimed - capacity_ : 0;
+    }
+    bool still_valid(std::uint64_t index) const {
+        std::atomic_thread_fence(std::memory_order_acquire);
+        return oldest_valid() <= index;
+    }
+
+    void load(std::uint64_t index, T& entry) const {
+        std::uint64_t raw[kWords];
+        const std::atomic<std::uint64_t>* slot = &words_[(index & mask_) * kWords];
+        for (std::size_t w = 0; w < kWords; ++w) raw[w] = slot[w].load(std::memory_order_relaxed);
+        std::memcpy(&entry, raw, sizeof(T));
+    }
+    std::int64_t load_time(std::uint64_t index) const {
+        return static_cast<std::int64_t>(
+            words_[(index & mask_) * kWords + kTimeWord].load(std::memory_order_relaxed));
+    }
+    void copy(std::uint64_t from, std::uint64_t to, std::vector<T>& out) const {
+        out.resize(static_cast<std::size_t>(to - from));
+        for (std::uint64_t i = from; i < to; ++i) load(i, out[static_cast<std::size_t>(i - from)]);
+    }
+    // First index in [lo, hi) whose time is >= t. A slot overwritten during the search
+    // holds a newer time, which only moves the answer down; the caller re-checks.
+    std::uint64_t lower_bound(std::uint64_t lo, std::uint64_t hi, std::int64_t t) const {
+        while (lo < hi) {
+            const std::uint64_t mid = lo + (hi - lo) / 2;
+            if (load_time(mid) < t) lo = mid + 1; else hi = mid;
+        }
+        return lo;
+    }
+    // First index in [lo, hi) whose time is > t.
+    std::uint64_t upper_bound(std::uint64_t lo, std::uint64_t hi, std::int64_t t) const {
+        while (lo < hi) {
+            const std::uint64_t mid = lo + (hi - lo) / 2;
+            if (load_time(mid) <= t) lo = mid + 1; else hi = mid;
+        }
+        return lo;
+    }
+
+    const std::size_t capacity_;
+    const std::size_t mask_;
+    const std::unique_ptr<std::atomic<std::uint64_t>[]> words_;
+    alignas(64) std::atomic<std::uint64_t> published_{0};  // entries completely written
+    alignas(64) std::atomic<std::uint64_t> claimed_{0};    // entries whose write has begun
+    std::uint64_t next_ = 0;                               // writer's own copy of claimed_
+};
+
+}  // namespace fovea::models

@@ -1,0 +1,24 @@
+#pragma once
+// One observation of one signal.
+
+#include <cstdint>
+
+#include "models/quality.h"
+
+namespace fovea::models {
+
+// Dense index into the SignalRegistry, assigned in registration order.
+using SignalId = std::uint32_t;
+inline constexpr SignalId kInvalidSignal = 0xFFFFFFFFu;
+
+struct Sample {
+    std::int64_t t_ns = 0;  // data time: capture time from the source, ns since the Unix epoch
+                            // (or since the start of a simulated or replayed session)
+    double value = 0.0;     // physical value (after scale and offset)
+    SignalId signal = kInvalidSignal;
+    Quality quality;
+};
+// Fits in 24 bytes so a ring slot is three machine words.
+static_assert(sizeof(Sample) == 24);
+
+}  // namespace fovea::models

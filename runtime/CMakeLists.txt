@@ -1,0 +1,19 @@
+# fovea::engine — engine thread, ingest queue, clocks, project files, sessions. No Qt.
+add_library(fovea_engine STATIC
+  clock.cpp
+  duration.cpp
+  engine.cpp
+  engine_thread.cpp
+  ingest_queue.cpp
+  project_loader.cpp
+  detail/toml_reader.cpp
+  sample_csv.cpp
+  session.cpp
+)
+add_library(fovea::engine ALIAS fovea_engine)
+target_link_libraries(fovea_engine
+  PUBLIC fovea::models fovea::adapters fmt::fmt
+  PRIVATE tomlplusplus::tomlplusplus)
+fovea_target_defaults(fovea_engine)
+
+add_subdirectory(app)

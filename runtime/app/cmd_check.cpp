@@ -1,0 +1,51 @@
+// fovea check FILE...: validate project files without starting anything.
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "runtime/app/cli.h"
+#include "runtime/project.h"
+#include "runtime/session.h"
+
+namespace fovea::app {
+
+namespace {
+const CommandSpec kCheck{
+    "check", "fovea check FILE...\n  Validates project files; prints every error as file:line:col.", {}, {}};
+}
+
+int cmd_check(std::span<char* const> args) {
+    const auto cl = parse_command_line(args, kCheck);
+    if (!cl) return kUsageError;
+    if (cl->has("help")) {
+        fmt::print("usage: {}\n", kCheck.usage);
+        return kOk;
+    }
+    if (cl->positional.empty()) {
+        print_usage_error(kCheck, "no file given");
+        return kUsageError;
+    }
+    int result = kOk;
+    for (const auto& file : cl->positional) {
+        auto project = runtime::load_project(file);
+        if (!project) {
+            fmt::print(stderr, "{}", project.error().str());
+            result = kInputError;
+            continue;
+        }
+        // Building (not starting) a session checks what only the sources know: every
+        // signal a rule or group names must exist.
+        auto session = runtime::Session::create(*project, {});
+        if (!session) {
+            fmt::print(stderr, "{}", session.error().str());
+            result = kInputError;
+            continue;
+        }
+        fmt::print("{}: ok ({} signals, {} alarms, {} groups)\n", file, (*session)->registry().size(),
+                   project->alarms.size(), project->groups.size());
+    }
+    return result;
+}
+
+}  // namespace fovea::app

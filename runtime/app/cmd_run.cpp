@@ -1,0 +1,200 @@
+// fovea run --headless PROJECT ...: the whole pipeline without a window; and the
+// console form of the demo that `fovea` opens until the window exists.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <functional>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "runtime/app/cli.h"
+#include "runtime/duration.h"
+#include "runtime/project.h"
+#include "runtime/sample_csv.h"
+#include "runtime/session.h"
+
+namespace fovea::app {
+
+namespace {
+
+const CommandSpec kRun{
+    "run",
+    "fovea run --headless PROJECT [--for 10s] [--speed X|max] [--samples out.csv]\n"
+    "  Runs the pipeline without a window. --for stops after that much data time;\n"
+    "  --speed scales simulated buses (max: as fast as possible);\n"
+    "  --samples writes every ingested sample as CSV (time,signal,value,unit,quality).",
+    {"for", "speed", "samples", "alarms", "record"},
+    {"headless"}};
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+struct FileCloser {
+    void operator()(std::FILE* f) const {
+        if (f && f != stdout) std::fclose(f);
+    }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+void print_summary(runtime::Session& session) {
+    const auto stats = session.engine().stats();
+    fmt::print(stderr, "fovea: {} samples in {} signals; queue dropped {}, out of order {}, unknown {}\n",
+               stats.appended, session.registry().size(), stats.ingest.dropped, stats.out_of_order,
+               stats.unknown_signal);
+    for (const auto& source : session.sources()) {
+        const auto s = source->status();
+        fmt::print(stderr, "fovea: source '{}': {}, {} samples, {} dropped, {} errors{}{}\n", source->name(),
+                   adapters::to_string(s.state), s.samples, s.dropped, s.errors,
+                   s.last_error.empty() ? "" : ", last error: ", s.last_error);
+    }
+}
+
+// Runs until the sources finish, `limit_ns` of wall time passes, or Ctrl-C.
+void run_until_done(runtime::Session& session, std::int64_t limit_ns,
+                    const std::function<void()>& every_second = {}) {
+    using namespace std::chrono;
+    g_interrupted.store(false);
+    auto previous = std::signal(SIGINT, on_interrupt);
+    auto previous_term = std::signal(SIGTERM, on_interrupt);
+    const auto start = steady_clock::now();
+    auto next_report = start + seconds(1);
+    session.start();
+    while (!g_interrupted.load() && !session.finished()) {
+        std::this_thread::sleep_for(milliseconds(20));
+        const auto now = steady_clock::now();
+        if (limit_ns > 0 && duration_cast<nanoseconds>(now - start).count() >= limit_ns) break;
+        if (every_second && now >= next_report) {
+            every_second();
+            next_report += seconds(1);
+        }
+    }
+    session.stop();
+    std::signal(SIGINT, previous);
+    std::signal(SIGTERM, previous_term);
+}
+
+}  // namespace
+
+int cmd_run(std::span<char* const> args) {
+    const auto cl = parse_command_line(args, kRun);
+    if (!cl) return kUsageError;
+    if (cl->has("help")) {
+        fmt::print("usage: {}\n", kRun.usage);
+        return kOk;
+    }
+    if (cl->positional.size() != 1) {
+        print_usage_error(kRun, cl->positional.empty() ? "no project given" : "give exactly one project");
+        return kUsageError;
+    }
+    for (const char* later : {"alarms", "record"})
+        if (cl->value(later)) {
+            print_usage_error(kRun, fmt::format("--{} is not available in this build yet", later));
+            return kUsageError;
+        }
+    if (!cl->has("headless"))
+        fmt::print(stderr, "fovea run: this build has no window yet; running headless\n");
+
+    runtime::SessionOptions options;
+    std::int64_t limit_ns = 0;
+    if (auto d = cl->value("for")) {
+        const auto ns = runtime::parse_duration(*d);
+        if (!ns || *ns == 0) {
+            print_usage_error(kRun, fmt::format("--for \"{}\" is not a duration (try 10s, 500ms, 2min)", *d));
+            return kUsageError;
+        }
+        limit_ns = *ns;
+        options.sim_duration_ns = *ns;
+    }
+    if (auto s = cl->value("speed")) {
+        char* end = nullptr;
+        const double speed = *s == "max" ? 0.0 : std::strtod(s->c_str(), &end);
+        if (*s != "max" && (end == s->c_str() || *end != '\0' || speed <= 0 || speed > 1000)) {
+            print_usage_error(kRun, fmt::format("--speed \"{}\" must be a factor in (0, 1000] or max", *s));
+            return kUsageError;
+        }
+        options.sim_speed = speed;
+    }
+
+    auto project = runtime::load_project(cl->positional[0]);
+    if (!project) {
+        fmt::print(stderr, "{}", project.error().str());
+        return kInputError;
+    }
+    auto created = runtime::Session::create(*project, options);
+    if (!created) {
+        fmt::print(stderr, "{}", created.error().str());
+        return kInputError;
+    }
+    runtime::Session& session = **created;
+
+    File samples_file;
+    std::unique_ptr<runtime::SampleCsvWriter> samples;
+    if (auto path = cl->value("samples")) {
+        samples_file.reset(*path == "-" ? stdout : std::fopen(path->c_str(), "wb"));
+        if (!samples_file) {
+            fmt::print(stderr, "fovea run: cannot write '{}': {}\n", *path, std::strerror(errno));
+            return kInputError;
+        }
+        samples = std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
+        session.engine().add_observer(*samples);
+    }
+
+    // A simulator at full speed ends by itself; wall time limits only paced sources.
+    const bool paced = !(options.sim_speed && *options.sim_speed == 0.0);
+    run_until_done(session, paced ? limit_ns : 0);
+    print_summary(session);
+    if (samples && !samples->flush()) {
+        fmt::print(stderr, "fovea run: writing the samples failed: {}\n", std::strerror(errno));
+        return kInputError;
+    }
+    return kOk;
+}
+
+int cmd_demo(const char* argv0) {
+    const std::string path = demo_project_path(argv0);
+    auto project = runtime::load_project(path);
+    if (!project) {
+        fmt::print(stderr, "{}", project.error().str());
+        return kInputError;
+    }
+    auto created = runtime::Session::create(*project, {});
+    if (!created) {
+        fmt::print(stderr, "{}", created.error().str());
+        return kInputError;
+    }
+    runtime::Session& session = **created;
+    const auto& model = session.engine().model();
+    const auto& registry = session.registry();
+    fmt::print("Fovea demo: {} ({} signals). This build has no window yet, so the board is printed here.\n"
+               "Press Ctrl-C to stop.\n\n", project->name, registry.size());
+    auto value = [&](std::string_view name) {
+        const auto id = registry.find(name);
+        const auto s = id ? model.latest(*id) : std::nullopt;
+        return s ? s->value : 0.0;
+    };
+    run_until_done(session, 0, [&] {
+        std::string not_good;
+        for (models::SignalId id = 0; id < registry.size(); ++id) {
+            const auto q = model.current_quality(id);
+            if (!q.is_good() && model.latest(id))
+                not_good += fmt::format(" {}={}", registry.info(id).name, models::format_quality(q));
+        }
+        const double t = static_cast<double>(session.engine().stats().data_time_ns) * 1e-9;
+        fmt::print("t={:6.1f}s  speed {:5.1f} km/h  engine {:4.0f} rpm  coolant {:5.1f} degC  "
+                   "wheels {:5.1f} {:5.1f} {:5.1f} {:5.1f}  tyre RL {:3.0f} kPa{}{}\n",
+                   t, value("vehicle_speed"), value("engine_speed"), value("coolant_temp"),
+                   value("wheel_speed_fl"), value("wheel_speed_fr"), value("wheel_speed_rl"),
+                   value("wheel_speed_rr"), value("tyre_pressure_rl"), not_good.empty() ? "" : "  |",
+                   not_good);
+        std::fflush(stdout);
+    });
+    print_summary(session);
+    return kOk;
+}
+
+}  // namespace fovea::app

@@ -1,0 +1,48 @@
+// fovea: one executable, many commands (see `fovea --help`).
+
+#include <cstdio>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "runtime/app/cli.h"
+
+namespace {
+
+constexpr std::string_view kHelp =
+    "fovea " FOVEA_VERSION " - focus+context process monitor\n"
+    "\n"
+    "usage: fovea [COMMAND] [ARGS...]\n"
+    "\n"
+    "  (no command)            open the bundled demo project\n"
+    "  check FILE...           validate project files\n"
+    "  run --headless PROJECT  run the pipeline without a window\n"
+    "\n"
+    "Reserved for commands that later versions add: open, decode, sim, replay, render, volume.\n"
+    "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace fovea::app;
+    if (argc < 2) return cmd_demo(argv[0]);
+    const std::string_view command = argv[1];
+    const std::span<char* const> rest(argv + 2, static_cast<std::size_t>(argc - 2));
+    if (command == "--help" || command == "-h" || command == "help") {
+        fmt::print("{}", kHelp);
+        return kOk;
+    }
+    if (command == "--version") {
+        fmt::print("fovea {}\n", FOVEA_VERSION);
+        return kOk;
+    }
+    if (command == "check") return cmd_check(rest);
+    if (command == "run") return cmd_run(rest);
+    for (std::string_view later : {"open", "decode", "sim", "replay", "render", "volume"})
+        if (command == later) {
+            fmt::print(stderr, "fovea: '{}' is not available in this build yet\n", command);
+            return kUsageError;
+        }
+    fmt::print(stderr, "fovea: unknown command '{}'\n\n{}", command, kHelp);
+    return kUsageError;
+}

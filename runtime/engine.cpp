@@ -1,0 +1,123 @@
+#include "runtime/engine.h"
+
+#include <cmath>
+#include <limits>
+
+#include "runtime/clock.h"
+
+namespace fovea::runtime {
+
+using models::Sample;
+using models::SignalId;
+
+Engine::Engine(const models::SignalRegistry& registry, const EngineConfig& config)
+    : registry_(registry),
+      config_(config),
+      queue_(config.queue_capacity),
+      model_(registry, config.history),
+      stale_after_ns_(registry.size(), 0),
+      newest_t_(registry.size(), std::numeric_limits<std::int64_t>::min()),
+      stale_(registry.size(), 0) {
+    for (SignalId id = 0; id < registry.size(); ++id) {
+        const std::int64_t period = registry.info(id).expected_period_ns;
+        if (period > 0)
+            stale_after_ns_[id] =
+                static_cast<std::int64_t>(std::llround(config.stale_factor * static_cast<double>(period)));
+    }
+    batch_.reserve(config.queue_capacity);
+}
+
+void Engine::step(std::int64_t now_ns, std::chrono::nanoseconds wait) {
+    if (queue_.drain(batch_, wait)) process(batch_);
+    if (now_ns != kDataDriven && (!time_started_ || now_ns > data_time_)) {
+        advance_to(now_ns);
+        for (auto* o : observers_) o->on_time(data_time_);
+    }
+    published_data_time_.store(data_time_, std::memory_order_relaxed);
+    steps_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void Engine::process(std::span<const Sample> batch) {
+    std::size_t run_begin = 0;  // samples [run_begin, i) are appended but not yet emitted
+    std::uint64_t appended = 0;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+        const Sample& s = batch[i];
+        if (!time_started_ || s.t_ns >= next_tick_ || (s.signal < stale_.size() && stale_[s.signal])) {
+            // Something time-driven may happen before this sample: report what came
+            // before it first, so observers see everything in data order.
+            emit(batch.subspan(run_begin, i - run_begin));
+            run_begin = i;
+            advance_to(s.t_ns);
+            if (s.signal < stale_.size() && stale_[s.signal]) {
+                stale_[s.signal] = 0;
+                model_.set_stale(s.signal, false);
+                for (auto* o : observers_) o->on_staleness(s.signal, s.t_ns, false);
+            }
+        } else if (s.t_ns > data_time_) {
+            data_time_ = s.t_ns;
+        }
+        const auto result = model_.append(s);
+        if (result == models::ProcessModel::Append::Ok) {
+            newest_t_[s.signal] = s.t_ns;
+            ++appended;
+            continue;
+        }
+        // Refused: keep it out of the observers' view.
+        emit(batch.subspan(run_begin, i - run_begin));
+        run_begin = i + 1;
+        if (result == models::ProcessModel::Append::UnknownSignal)
+            unknown_signal_.fetch_add(1, std::memory_order_relaxed);
+        else
+            out_of_order_.fetch_add(1, std::memory_order_relaxed);
+    }
+    emit(batch.subspan(run_begin));
+    appended_.fetch_add(appended, std::memory_order_relaxed);
+}
+
+void Engine::emit(std::span<const Sample> run) {
+    if (run.empty()) return;
+    for (auto* o : observers_) o->on_samples(run);
+}
+
+void Engine::advance_to(std::int64_t t_ns) {
+    if (!time_started_) {
+        time_started_ = true;
+        data_time_ = t_ns;
+        next_tick_ = (t_ns / config_.tick_ns + 1) * config_.tick_ns;
+        return;
+    }
+    if (t_ns <= data_time_) return;
+    // Run the checks at every tick boundary passed, so a late batch gives the same
+    // result as samples that trickled in one by one.
+    while (next_tick_ <= t_ns) {
+        data_time_ = next_tick_;
+        check_staleness(next_tick_);
+        for (auto* o : observers_) o->on_time(next_tick_);
+        next_tick_ += config_.tick_ns;
+    }
+    data_time_ = t_ns;
+}
+
+void Engine::check_staleness(std::int64_t t_ns) {
+    for (SignalId id = 0; id < stale_after_ns_.size(); ++id) {
+        const std::int64_t after = stale_after_ns_[id];
+        if (after == 0 || stale_[id]) continue;
+        const std::int64_t newest = newest_t_[id];
+        if (newest == std::numeric_limits<std::int64_t>::min()) continue;  // never heard from
+        if (t_ns - newest < after) continue;
+        stale_[id] = 1;
+        model_.set_stale(id, true);
+        for (auto* o : observers_) o->on_staleness(id, newest + after, true);
+    }
+}
+
+EngineStats Engine::stats() const {
+    return {queue_.stats(),
+            appended_.load(std::memory_order_relaxed),
+            unknown_signal_.load(std::memory_order_relaxed),
+            out_of_order_.load(std::memory_order_relaxed),
+            steps_.load(std::memory_order_relaxed),
+            published_data_time_.load(std::memory_order_relaxed)};
+}
+
+}  // namespace fovea::runtime

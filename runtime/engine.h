@@ -1,0 +1,103 @@
+#pragma once
+// The engine: the single writer of the process model. It drains the ingest queue in
+// order, appends to the rings, tracks data time and staleness, and tells its observers
+// (alarm engine, recorder, sample writer) about every sample, none skipped.
+// Thread contract: step() and add_observer() on the engine thread only (or before it
+// starts); sink(), model() readers and stats() from any thread.
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "models/process_model.h"
+#include "models/sample.h"
+#include "models/signal_registry.h"
+#include "runtime/ingest_queue.h"
+
+namespace fovea::runtime {
+
+struct EngineConfig {
+    // A periodic signal turns stale when no update came for stale_factor × its period.
+    double stale_factor = 3.0;
+    // Time-driven checks (staleness, later alarm delays) run each time data time
+    // crosses a multiple of this tick; results are stamped with their exact time.
+    std::int64_t tick_ns = 10'000'000;
+    std::size_t queue_capacity = std::size_t{1} << 20;
+    models::HistoryPolicy history;
+};
+
+// Engine-thread callbacks, in data order. A sample's staleness change is reported
+// before the sample itself.
+class EngineObserver {
+public:
+    virtual ~EngineObserver() = default;
+    virtual void on_samples(std::span<const models::Sample> samples) { (void)samples; }
+    // stale: t_ns is when the update was due; fresh again: t_ns is the new sample's time.
+    virtual void on_staleness(models::SignalId signal, std::int64_t t_ns, bool stale) {
+        (void)signal, (void)t_ns, (void)stale;
+    }
+    // Data time reached t_ns (a tick boundary, or `now` of a step).
+    virtual void on_time(std::int64_t t_ns) { (void)t_ns; }
+};
+
+struct EngineStats {
+    IngestStats ingest;
+    std::uint64_t appended = 0;
+    std::uint64_t unknown_signal = 0;  // an adapter bug: the id is not registered
+    std::uint64_t out_of_order = 0;    // older than the signal's newest sample
+    std::uint64_t steps = 0;
+    std::int64_t data_time_ns = 0;
+};
+
+class Engine {
+public:
+    Engine(const models::SignalRegistry& registry, const EngineConfig& config);
+    Engine(const Engine&) = delete;
+    Engine& operator=(const Engine&) = delete;
+
+    models::SampleSink& sink() { return queue_; }
+    IngestQueue& queue() { return queue_; }
+    void add_observer(EngineObserver& observer) { observers_.push_back(&observer); }
+
+    // Processes everything pending (waiting up to `wait` for the first sample), then
+    // advances data time to `now_ns` unless it is kDataDriven. Deterministic: the same
+    // samples and the same `now` values give the same model and the same callbacks,
+    // however the samples were split into batches.
+    void step(std::int64_t now_ns, std::chrono::nanoseconds wait = std::chrono::nanoseconds{0});
+
+    const models::ProcessModel& model() const { return model_; }
+    EngineStats stats() const;
+    // Newest data time seen (engine thread; others read stats().data_time_ns).
+    std::int64_t data_time() const { return data_time_; }
+
+private:
+    void process(std::span<const models::Sample> batch);
+    void advance_to(std::int64_t t_ns);
+    void check_staleness(std::int64_t t_ns);
+    void emit(std::span<const models::Sample> run);
+
+    const models::SignalRegistry& registry_;
+    const EngineConfig config_;
+    IngestQueue queue_;
+    models::ProcessModel model_;
+    std::vector<EngineObserver*> observers_;
+    std::vector<models::Sample> batch_;
+    // Per signal: how long without an update makes it stale (0: never), and the
+    // engine's own copy of the stale flags.
+    std::vector<std::int64_t> stale_after_ns_;
+    std::vector<std::int64_t> newest_t_;
+    std::vector<char> stale_;
+    bool time_started_ = false;
+    std::int64_t data_time_ = 0;
+    std::int64_t next_tick_ = 0;
+
+    std::atomic<std::uint64_t> appended_{0};
+    std::atomic<std::uint64_t> unknown_signal_{0};
+    std::atomic<std::uint64_t> out_of_order_{0};
+    std::atomic<std::uint64_t> steps_{0};
+    std::atomic<std::int64_t> published_data_time_{0};
+};
+
+}  // namespace fovea::runtime

@@ -1,0 +1,141 @@
+#include "runtime/session.h"
+
+#include <fmt/format.h>
+
+#include "adapters/sim/sim_source.h"
+
+namespace fovea::runtime {
+
+using models::Diagnostics;
+
+namespace {
+
+void error_at(Diagnostics& d, const Location& l, std::string message) {
+    d.error(l.file, l.line, l.column, std::move(message));
+}
+
+std::unique_ptr<adapters::Source> make_sim(const BusConfig& bus, const SessionOptions& options,
+                                           models::SignalRegistry& registry, Diagnostics& diagnostics) {
+    adapters::sim::SimConfig config;
+    config.name = bus.name;
+    config.seed = bus.seed;
+    config.speed = options.sim_speed.value_or(bus.speed);
+    config.duration_ns = options.sim_duration_ns;
+    for (const auto& s : adapters::sim::demo_signals()) {
+        auto id = registry.add({std::string(s.name), std::string(s.unit), s.min, s.max, bus.name,
+                                s.period_ns, std::string(s.description)});
+        if (!id) {
+            error_at(diagnostics, bus.where, fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
+            return nullptr;
+        }
+        config.ids.push_back(*id);
+    }
+    return std::make_unique<adapters::sim::SimSource>(std::move(config));
+}
+
+// [[signal]] tables declare signals no source defines, or override what a source says.
+void apply_signal_tables(const Project& p, models::SignalRegistry& registry, Diagnostics& diagnostics) {
+    for (const auto& s : p.signals) {
+        models::SignalInfo* info = nullptr;
+        if (auto id = registry.find(s.name)) {
+            info = &registry.mutable_info(*id);
+        } else {
+            auto added = registry.add({.name = s.name, .source = "project"});
+            if (!added) {
+                error_at(diagnostics, s.where, added.error().message);
+                continue;
+            }
+            info = &registry.mutable_info(*added);
+        }
+        if (s.unit) info->unit = *s.unit;
+        if (s.min) info->min = *s.min;
+        if (s.max) info->max = *s.max;
+        if (s.period_ns) info->expected_period_ns = *s.period_ns;
+        if (s.description) info->description = *s.description;
+    }
+}
+
+void check_references(const Project& p, const models::SignalRegistry& registry, Diagnostics& diagnostics) {
+    auto check = [&](const std::string& signal, const Location& where, const std::string& owner) {
+        if (!registry.find(signal))
+            error_at(diagnostics, where, fmt::format("{} names signal '{}', which no bus, device or "
+                                                     "[[signal]] defines", owner, signal));
+    };
+    for (const auto& a : p.alarms)
+        for (const auto& s : a.signals) check(s, a.where, fmt::format("[[alarm]] '{}'", a.name));
+    for (const auto& g : p.groups)
+        for (const auto& s : g.signals) check(s, g.where, fmt::format("[[group]] '{}'", g.name));
+}
+
+}  // namespace
+
+Session::Session(Project project) : project_(std::move(project)) {}
+
+Session::~Session() { stop(); }
+
+models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Project& project,
+                                                                        const SessionOptions& options) {
+    Diagnostics diagnostics;
+    std::unique_ptr<Session> session(new Session(project));
+    bool any_sim = false, any_live = !project.devices.empty();
+    for (const auto& bus : project.buses) {
+        switch (bus.kind) {
+            case BusConfig::Kind::Sim:
+                any_sim = true;
+                if (auto source = make_sim(bus, options, session->registry_, diagnostics))
+                    session->sources_.push_back(std::move(source));
+                break;
+            case BusConfig::Kind::SocketCan:
+                any_live = true;
+                error_at(diagnostics, bus.where,
+                         fmt::format("[[bus]] '{}': kind \"socketcan\" is not supported by this build yet",
+                                     bus.name));
+                break;
+        }
+    }
+    for (const auto& dev : project.devices)
+        error_at(diagnostics, dev.where,
+                 fmt::format("[[device]] '{}': Modbus devices are not supported by this build yet", dev.name));
+    if (any_sim && any_live)
+        error_at(diagnostics, {project.file.string()},
+                 "a project cannot mix a simulated bus with live buses or devices: the simulator's data "
+                 "time starts at zero, live data time is wall-clock time");
+    apply_signal_tables(project, session->registry_, diagnostics);
+    check_references(project, session->registry_, diagnostics);
+    if (diagnostics.has_errors()) return models::unexpected(std::move(diagnostics));
+
+    // A simulator is its own time base: data time advances with the data it produces.
+    if (any_live) session->clock_ = std::make_unique<LiveClock>();
+    else session->clock_ = std::make_unique<ReplayClock>(0, ReplayClock::kFullSpeed);
+
+    EngineConfig engine_config;
+    engine_config.stale_factor = project.stale_factor;
+    engine_config.queue_capacity = options.queue_capacity;
+    engine_config.history.duration_ns = project.history_ns;
+    session->engine_ = std::make_unique<Engine>(session->registry_, engine_config);
+    session->engine_thread_ = std::make_unique<EngineThread>(*session->engine_, *session->clock_);
+    return session;
+}
+
+void Session::start() {
+    if (started_) return;
+    started_ = true;
+    engine_thread_->start();
+    for (auto& s : sources_) s->start(engine_->sink());
+}
+
+void Session::stop() {
+    if (!started_) return;
+    started_ = false;
+    for (auto& s : sources_) s->stop();
+    engine_thread_->stop();
+}
+
+bool Session::finished() const {
+    if (sources_.empty()) return true;
+    for (const auto& s : sources_)
+        if (!s->finished()) return false;
+    return true;
+}
+
+}  // namespace fovea::runtime

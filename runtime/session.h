@@ -1,0 +1,60 @@
+#pragma once
+// A running project: the signal registry built from its sources and declarations, the
+// sources themselves, the engine and its thread. What `fovea run` and the window share.
+// Thread contract: create/start/stop from one (the owning) thread.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "adapters/source.h"
+#include "models/diagnostic.h"
+#include "models/expected.h"
+#include "models/signal_registry.h"
+#include "runtime/clock.h"
+#include "runtime/engine.h"
+#include "runtime/engine_thread.h"
+#include "runtime/project.h"
+
+namespace fovea::runtime {
+
+struct SessionOptions {
+    std::optional<double> sim_speed;  // overrides every sim bus's speed (0: full speed)
+    std::int64_t sim_duration_ns = 0; // stop simulators after this much data time (0: never)
+    std::size_t queue_capacity = std::size_t{1} << 20;
+};
+
+class Session {
+public:
+    // Builds the registry and the sources and checks every signal the project names.
+    // Nothing is started; a failed create() leaves nothing behind.
+    static models::Expected<std::unique_ptr<Session>, models::Diagnostics> create(
+        const Project& project, const SessionOptions& options);
+    ~Session();
+
+    const Project& project() const { return project_; }
+    const models::SignalRegistry& registry() const { return registry_; }
+    Engine& engine() { return *engine_; }
+    const Clock& clock() const { return *clock_; }
+    const std::vector<std::unique_ptr<adapters::Source>>& sources() const { return sources_; }
+
+    // Observers must be added before start().
+    void start();
+    // Stops the sources, then lets the engine process everything they delivered.
+    void stop();
+    // Every source is finite and has delivered everything.
+    bool finished() const;
+
+private:
+    explicit Session(Project project);
+
+    Project project_;
+    models::SignalRegistry registry_;
+    std::vector<std::unique_ptr<adapters::Source>> sources_;
+    std::unique_ptr<Clock> clock_;
+    std::unique_ptr<Engine> engine_;
+    std::unique_ptr<EngineThread> engine_thread_;
+    bool started_ = false;
+};
+
+}  // namespace fovea::runtime
