@@ -51,7 +51,7 @@ demo: deps build
 	$(BUILD)/bin/fovea
 
 test: deps build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+	cd $(BUILD) && ctest -LE bench --output-on-failure -j $(JOBS) --timeout 900
 
 bench: bench-deps build
 	@mkdir -p $(BUILD)/bench && rm -f $(BUILD)/bench/results.tsv

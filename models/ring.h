@@ -7,11 +7,14 @@
 //
 // How readers stay consistent without locks (a seqlock per ring, after H.-J. Boehm,
 // "Can Seqlocks Get Along with Programming Language Memory Models?", MSPC 2012):
-// slots are words accessed with relaxed atomics, so there is no data race. Before it
-// overwrites a slot the writer announces the index it is about to write (`claimed_`)
-// and issues a release fence; a reader copies slots, issues an acquire fence and
-// re-reads `claimed_`. Any copied index older than claimed_ - capacity may have been
-// overwritten mid-copy and is discarded; the read is retried when that happens.
+// slots are words accessed atomically, so there is no data race. Before it overwrites
+// a slot the writer announces the index it is about to write (`claimed_`), then stores
+// the slot's words with release order; a reader loads words with acquire order and
+// then re-reads `claimed_`. A reader that saw any word of a new write therefore also
+// sees its claim, so every copied index older than claimed_ - capacity (possibly
+// overwritten mid-copy) is detected and the read retried. On x86 release stores and
+// acquire loads are plain moves, so this costs nothing over relaxed accesses; and
+// unlike fences, ThreadSanitizer understands it.
 
 #include <atomic>
 #include <bit>
@@ -50,11 +53,10 @@ public:
     void push(const T& entry) {
         const std::uint64_t index = next_++;
         claimed_.store(index + 1, std::memory_order_relaxed);
-        std::atomic_thread_fence(std::memory_order_release);
         std::uint64_t raw[kWords];
         std::memcpy(raw, &entry, sizeof(T));
         std::atomic<std::uint64_t>* slot = &words_[(index & mask_) * kWords];
-        for (std::size_t w = 0; w < kWords; ++w) slot[w].store(raw[w], std::memory_order_relaxed);
+        for (std::size_t w = 0; w < kWords; ++w) slot[w].store(raw[w], std::memory_order_release);
         published_.store(index + 1, std::memory_order_release);
     }
 
@@ -95,7 +97,6 @@ public:
             const std::uint64_t first = lower_bound(oldest, end, from_ns);
             const std::uint64_t last = upper_bound(first, end, to_ns);
             copy(first, last, out);
-            std::atomic_thread_fence(std::memory_order_acquire);
             const std::uint64_t valid_from = oldest_valid();
             // A slot overwritten during the search only moves the answers down, and only
             // if it lies at or above `first`; below that, nothing we return was touched.
@@ -124,7 +125,6 @@ public:
             const std::uint64_t to = std::min<std::uint64_t>(end, first + count);
             if (from >= to) return from;
             copy(from, to, out);
-            std::atomic_thread_fence(std::memory_order_acquire);
             if (oldest_valid() <= from) return from;
         }
     }
@@ -139,20 +139,17 @@ private:
         const std::uint64_t claimed = claimed_.load(std::memory_order_relaxed);
         return claimed > capacity_ ? claimed - capacity_ : 0;
     }
-    bool still_valid(std::uint64_t index) const {
-        std::atomic_thread_fence(std::memory_order_acquire);
-        return oldest_valid() <= index;
-    }
+    bool still_valid(std::uint64_t index) const { return oldest_valid() <= index; }
 
     void load(std::uint64_t index, T& entry) const {
         std::uint64_t raw[kWords];
         const std::atomic<std::uint64_t>* slot = &words_[(index & mask_) * kWords];
-        for (std::size_t w = 0; w < kWords; ++w) raw[w] = slot[w].load(std::memory_order_relaxed);
+        for (std::size_t w = 0; w < kWords; ++w) raw[w] = slot[w].load(std::memory_order_acquire);
         std::memcpy(&entry, raw, sizeof(T));
     }
     std::int64_t load_time(std::uint64_t index) const {
         return static_cast<std::int64_t>(
-            words_[(index & mask_) * kWords + kTimeWord].load(std::memory_order_relaxed));
+            words_[(index & mask_) * kWords + kTimeWord].load(std::memory_order_acquire));
     }
     void copy(std::uint64_t from, std::uint64_t to, std::vector<T>& out) const {
         out.resize(static_cast<std::size_t>(to - from));

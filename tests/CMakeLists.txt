@@ -1,1 +1,42 @@
+# One test executable per module; `make test` runs every test that is not a benchmark
+# (ctest -LE bench); `make bench` runs the ones labelled bench.
+find_package(GTest REQUIRED)
 
+# fovea_add_test(NAME SOURCES a.cpp ... LIBS fovea::x ... [LABELS l ...] [TIMEOUT s])
+function(fovea_add_test name)
+  cmake_parse_arguments(arg "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gtest_main)
+  fovea_target_defaults(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "FOVEA_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;QT_QPA_PLATFORM=offscreen"
+    TIMEOUT ${arg_TIMEOUT}$<$<NOT:$<BOOL:${arg_TIMEOUT}>>:300>)
+  if(arg_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${arg_LABELS}")
+  endif()
+endfunction()
+
+# A test built with ThreadSanitizer whatever FOVEA_SANITIZE says, so `make test` always
+# checks the lock-free paths for data races. Only for code that is header-only or
+# listed in SOURCES (sanitized and unsanitized objects must not mix).
+function(fovea_add_tsan_test name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_features(${name} PRIVATE cxx_std_20)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror -Wno-missing-field-initializers -fsanitize=thread -g -O1)
+  target_link_options(${name} PRIVATE -fsanitize=thread)
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:exitcode=66" TIMEOUT 300)
+endfunction()
+
+add_subdirectory(models)
+add_subdirectory(runtime)
+add_subdirectory(adapters)
+if(FOVEA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+fovea_add_test(runtime_tests
+  SOURCES engine_test.cpp ingest_queue_test.cpp project_test.cpp sample_csv_test.cpp
+  LIBS fovea::engine)
+
+# The engine's threads and queue under ThreadSanitizer.
+fovea_add_tsan_test(runtime_tsan_tests
+  SOURCES engine_test.cpp ingest_queue_test.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/engine.cpp ${PROJECT_SOURCE_DIR}/runtime/engine_thread.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/ingest_queue.cpp ${PROJECT_SOURCE_DIR}/runtime/clock.cpp
+    ${PROJECT_SOURCE_DIR}/models/process_model.cpp ${PROJECT_SOURCE_DIR}/models/signal_registry.cpp
+    ${PROJECT_SOURCE_DIR}/models/quality.cpp ${PROJECT_SOURCE_DIR}/models/diagnostic.cpp
+  LIBS fmt::fmt)
+
+fovea_add_test(cli_tests SOURCES cli_test.cpp)
+target_compile_definitions(cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_tests fovea)
