@@ -26,7 +26,8 @@ find_package(Boost 1.74 REQUIRED)
 function(fovea_target_defaults target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wshadow -Wnon-virtual-dtor
-    -Wno-missing-field-initializers)  # designated initializers rely on member defaults
+    -Wno-missing-field-initializers  # designated initializers rely on member defaults
+    -Wno-restrict)  # g++ 12 false positive on std::string operator+ at -O3 (GCC bug 105329)
   get_target_property(kind ${target} TYPE)
   if(FOVEA_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=${FOVEA_SANITIZE} -fno-omit-frame-pointer)

@@ -43,9 +43,9 @@ public:
     explicit Ring(std::size_t min_capacity)
         : capacity_(std::bit_ceil(min_capacity < 2 ? std::size_t{2} : min_capacity)),
           mask_(capacity_ - 1),
-          words_(new std::atomic<std::uint64_t>[capacity_ * kWords]) {
-        for (std::size_t i = 0; i < capacity_ * kWords; ++i) words_[i].store(0, std::memory_order_relaxed);
-    }
+          // Left uninitialised on purpose: no slot is read before it is written, and
+          // untouched pages of a long history cost no memory until the ring fills.
+          words_(new std::uint64_t[capacity_ * kWords]) {}
     Ring(const Ring&) = delete;
     Ring& operator=(const Ring&) = delete;
 
@@ -55,8 +55,8 @@ public:
         claimed_.store(index + 1, std::memory_order_relaxed);
         std::uint64_t raw[kWords];
         std::memcpy(raw, &entry, sizeof(T));
-        std::atomic<std::uint64_t>* slot = &words_[(index & mask_) * kWords];
-        for (std::size_t w = 0; w < kWords; ++w) slot[w].store(raw[w], std::memory_order_release);
+        std::uint64_t* slot = &words_[(index & mask_) * kWords];
+        for (std::size_t w = 0; w < kWords; ++w) Word(slot[w]).store(raw[w], std::memory_order_release);
         published_.store(index + 1, std::memory_order_release);
     }
 
@@ -91,7 +91,6 @@ public:
     // non-decreasing t_ns order.
     Window read_window(std::int64_t from_ns, std::int64_t to_ns, std::vector<T>& out) const {
         for (int attempt = 0;; ++attempt) {
-            out.clear();
             const std::uint64_t end = published_.load(std::memory_order_acquire);
             const std::uint64_t oldest = end > capacity_ ? end - capacity_ : 0;
             const std::uint64_t first = lower_bound(oldest, end, from_ns);
@@ -118,12 +117,14 @@ public:
     // Returns the index of out[0].
     std::uint64_t read(std::uint64_t first, std::size_t count, std::vector<T>& out) const {
         for (;;) {
-            out.clear();
             const std::uint64_t end = published_.load(std::memory_order_acquire);
             const std::uint64_t oldest = end > capacity_ ? end - capacity_ : 0;
             const std::uint64_t from = std::max(first, oldest);
             const std::uint64_t to = std::min<std::uint64_t>(end, first + count);
-            if (from >= to) return from;
+            if (from >= to) {
+                out.clear();
+                return from;
+            }
             copy(from, to, out);
             if (oldest_valid() <= from) return from;
         }
@@ -143,17 +144,28 @@ private:
 
     void load(std::uint64_t index, T& entry) const {
         std::uint64_t raw[kWords];
-        const std::atomic<std::uint64_t>* slot = &words_[(index & mask_) * kWords];
-        for (std::size_t w = 0; w < kWords; ++w) raw[w] = slot[w].load(std::memory_order_acquire);
+        std::uint64_t* slot = &words_[(index & mask_) * kWords];
+        for (std::size_t w = 0; w < kWords; ++w) raw[w] = Word(slot[w]).load(std::memory_order_acquire);
         std::memcpy(&entry, raw, sizeof(T));
     }
     std::int64_t load_time(std::uint64_t index) const {
         return static_cast<std::int64_t>(
-            words_[(index & mask_) * kWords + kTimeWord].load(std::memory_order_acquire));
+            Word(words_[(index & mask_) * kWords + kTimeWord]).load(std::memory_order_acquire));
     }
+    // Copies [from, to) as at most two runs of words (the ring may wrap once). `out`
+    // is resized without clearing first, so a reused buffer is not zeroed every read.
     void copy(std::uint64_t from, std::uint64_t to, std::vector<T>& out) const {
         out.resize(static_cast<std::size_t>(to - from));
-        for (std::uint64_t i = from; i < to; ++i) load(i, out[static_cast<std::size_t>(i - from)]);
+        static_assert(alignof(T) <= alignof(std::uint64_t));
+        std::uint64_t* dst = reinterpret_cast<std::uint64_t*>(static_cast<void*>(out.data()));
+        while (from < to) {
+            const std::size_t slot = static_cast<std::size_t>(from & mask_);
+            const std::size_t run = static_cast<std::size_t>(std::min<std::uint64_t>(to - from, capacity_ - slot));
+            std::uint64_t* src = &words_[slot * kWords];
+            for (std::size_t w = 0; w < run * kWords; ++w) dst[w] = Word(src[w]).load(std::memory_order_acquire);
+            dst += run * kWords;
+            from += run;
+        }
     }
     // First index in [lo, hi) whose time is >= t. A slot overwritten during the search
     // holds a newer time, which only moves the answer down; the caller re-checks.
@@ -175,7 +187,8 @@ private:
 
     const std::size_t capacity_;
     const std::size_t mask_;
-    const std::unique_ptr<std::atomic<std::uint64_t>[]> words_;
+    using Word = std::atomic_ref<std::uint64_t>;
+    const std::unique_ptr<std::uint64_t[]> words_;  // accessed only through Word
     alignas(64) std::atomic<std::uint64_t> published_{0};  // entries completely written
     alignas(64) std::atomic<std::uint64_t> claimed_{0};    // entries whose write has begun
     std::uint64_t next_ = 0;                               // writer's own copy of claimed_
