@@ -1,1 +1,1 @@
-# fovea::layouts — filled by its issue.
+# fovea_layouts (alias fovea::layouts) is defined here by the layouts issue: models and GLM only.

@@ -5,7 +5,12 @@ add_library(fovea_engine STATIC
   engine.cpp
   engine_thread.cpp
   ingest_queue.cpp
+  project_alarms.cpp
+  project_buses.cpp
+  project_groups.cpp
   project_loader.cpp
+  project_scene.cpp
+  project_signals.cpp
   detail/toml_reader.cpp
   sample_csv.cpp
   session.cpp

@@ -11,7 +11,7 @@ function(fovea_add_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "FOVEA_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;QT_QPA_PLATFORM=offscreen"
+    ENVIRONMENT "FOVEA_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;QT_QPA_PLATFORM=offscreen"
     TIMEOUT ${arg_TIMEOUT}$<$<NOT:$<BOOL:${arg_TIMEOUT}>>:300>)
   if(arg_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${arg_LABELS}")
@@ -34,9 +34,35 @@ function(fovea_add_tsan_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:exitcode=66" TIMEOUT 300)
 endfunction()
 
-add_subdirectory(models)
-add_subdirectory(runtime)
-add_subdirectory(adapters)
+# Benchmarks: fovea_add_bench(NAME SOURCES ... LIBS ...) builds a Google Benchmark
+# executable linked with fovea_bench_main (tests/bench/bench.h) and registers it as a
+# ctest test labelled "bench", which `make bench` runs and `make test` skips.
+function(fovea_add_bench name)
+  if(NOT FOVEA_BUILD_BENCH)
+    return()
+  endif()
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE fovea_bench_main ${arg_LIBS})
+  fovea_target_defaults(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+  add_test(NAME ${name} COMMAND ${name} --benchmark_min_time=0.2)
+  set_tests_properties(${name} PROPERTIES LABELS bench TIMEOUT 1800
+    ENVIRONMENT "FOVEA_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;QT_QPA_PLATFORM=offscreen")
+endfunction()
 if(FOVEA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# One folder per module under test.
+add_subdirectory(models)
+add_subdirectory(runtime)
+add_subdirectory(adapters)
+add_subdirectory(can)
+add_subdirectory(modbus)
+add_subdirectory(alarms)
+add_subdirectory(instruments)
+add_subdirectory(layouts)
+add_subdirectory(volume)
+add_subdirectory(sdof)
+add_subdirectory(app)

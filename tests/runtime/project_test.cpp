@@ -109,13 +109,13 @@ TEST_F(ProjectFile, MinAboveMaxIsAnError) {
 
 TEST_F(ProjectFile, GroupAnchorMustExist) {
     EXPECT_EQ(error_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nanchor = \"nowhere\"\n"),
-              "1:1: [[group]] 'g' is anchored to 'nowhere', which no [[anchor]] defines");
+              "4:10: [[group]] 'g' is anchored to 'nowhere', which no [[anchor]] defines");
 }
 
 TEST_F(ProjectFile, MissingDbcFileIsReported) {
     const std::string e =
         error_of("[[bus]]\nname = \"b\"\nkind = \"socketcan\"\ninterface = \"vcan0\"\ndbc = \"missing.dbc\"\n");
-    EXPECT_EQ(e, "1:1: [[bus]] 'b': DBC file '" + (dir_ / "missing.dbc").string() + "' does not exist");
+    EXPECT_EQ(e, "5:7: [[bus]] 'b': DBC file '" + (dir_ / "missing.dbc").string() + "' does not exist");
 }
 
 TEST_F(ProjectFile, MissingFileIsReported) {

@@ -1,0 +1,1 @@
+# fovea_sdof: the Qt-free semantic depth of field compositor (SDOF issue).

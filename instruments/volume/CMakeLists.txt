@@ -1,0 +1,1 @@
+# fovea_volume: the Qt-free two-level volume renderer (volume issue).

@@ -1,0 +1,54 @@
+#pragma once
+// The project loader, one function per section of the file, so each part of the
+// schema lives beside the feature it configures. All of them report into the same
+// Diagnostics and keep going after an error.
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "models/diagnostic.h"
+#include "runtime/detail/toml_reader.h"
+#include "runtime/project.h"
+
+namespace fovea::runtime::detail {
+
+struct LoadContext {
+    std::string file;
+    std::filesystem::path dir;
+    models::Diagnostics& diagnostics;
+
+    // Paths in a project are relative to the project file's folder.
+    std::filesystem::path resolve(const std::string& path) const;
+    void error(const Location& at, std::string message) const;
+};
+
+// Names must be unique within their kind; the second one is the error, pointing back
+// at the first.
+class UniqueNames {
+public:
+    UniqueNames(std::string kind, const LoadContext& ctx) : kind_(std::move(kind)), ctx_(ctx) {}
+    void add(const std::string& name, const Location& where);
+
+private:
+    std::string kind_;
+    const LoadContext& ctx_;
+    std::map<std::string, Location> seen_;
+};
+
+// Reads 'name' (required, restricted characters) and renames the reader to
+// "[[kind]] 'name'" so later messages say which table they are about.
+std::string read_name(TomlReader& r, const char* kind);
+
+// `top` is the reader of the file's root table; each function takes its keys from it.
+void read_project(TomlReader& top, Project& p, const LoadContext& ctx);  // [project]
+void read_buses(TomlReader& top, Project& p, const LoadContext& ctx);    // [[bus]]
+void read_devices(TomlReader& top, Project& p, const LoadContext& ctx);  // [[device]]
+void read_signals(TomlReader& top, Project& p, const LoadContext& ctx);  // [[signal]]
+void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx);   // [[alarm]]
+void read_scene(TomlReader& top, Project& p, const LoadContext& ctx);    // [[anchor]]
+void read_groups(TomlReader& top, Project& p, const LoadContext& ctx);   // [[group]]
+
+}  // namespace fovea::runtime::detail

@@ -1,0 +1,1 @@
+# Tests of this module are added by its issue.
