@@ -1,12 +1,23 @@
-# The `fovea` executable: command line now, the Qt window once the application lands.
+# The `fovea` executable: the command line and the Qt window (gui/).
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)
+
 add_executable(fovea
   main.cpp
   cli.cpp
   cmd_check.cpp
+  cmd_open.cpp
   cmd_run.cpp
+  gui/main_window.cpp
+  gui/palette.cpp
+  gui/signal_table.cpp
+  gui/window_app.cpp
 )
-target_link_libraries(fovea PRIVATE fovea::engine)
+set_target_properties(fovea PROPERTIES AUTOMOC ON)
+target_link_libraries(fovea PRIVATE fovea::engine Qt6::Widgets)
+# QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here
+# writes Q_SIGNALS and Q_EMIT.
 target_compile_definitions(fovea PRIVATE
+  QT_NO_KEYWORDS
   FOVEA_VERSION="${PROJECT_VERSION}"
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fovea_target_defaults(fovea)

@@ -42,5 +42,7 @@ std::string demo_project_path(const char* argv0);
 int cmd_check(std::span<char* const> args);
 int cmd_run(std::span<char* const> args);
 int cmd_demo(const char* argv0);
+// fovea open PROJECT: the window (needs a display or QT_QPA_PLATFORM).
+int cmd_open(std::span<char* const> args, int argc, char** argv);
 
 }  // namespace fovea::app

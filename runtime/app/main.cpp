@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "runtime/app/cli.h"
+#include "runtime/app/gui/window_app.h"
 
 namespace {
 
@@ -14,18 +15,22 @@ constexpr std::string_view kHelp =
     "\n"
     "usage: fovea [COMMAND] [ARGS...]\n"
     "\n"
-    "  (no command)            open the bundled demo project\n"
+    "  (no command)            open the bundled demo project (in the console without a display)\n"
+    "  open PROJECT            open a project in the window\n"
     "  check FILE...           validate project files\n"
     "  run --headless PROJECT  run the pipeline without a window\n"
     "\n"
-    "Reserved for commands that later versions add: open, decode, sim, replay, render, volume.\n"
+    "Reserved for commands that later versions add: decode, sim, replay, render, volume.\n"
     "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors.\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace fovea::app;
-    if (argc < 2) return cmd_demo(argv[0]);
+    if (argc < 2) {
+        if (gui::display_available()) return gui::open_window(demo_project_path(argv[0]), argc, argv);
+        return cmd_demo(argv[0]);
+    }
     const std::string_view command = argv[1];
     const std::span<char* const> rest(argv + 2, static_cast<std::size_t>(argc - 2));
     if (command == "--help" || command == "-h" || command == "help") {
@@ -38,7 +43,8 @@ int main(int argc, char** argv) {
     }
     if (command == "check") return cmd_check(rest);
     if (command == "run") return cmd_run(rest);
-    for (std::string_view later : {"open", "decode", "sim", "replay", "render", "volume"})
+    if (command == "open") return cmd_open(rest, argc, argv);
+    for (std::string_view later : {"decode", "sim", "replay", "render", "volume"})
         if (command == later) {
             fmt::print(stderr, "fovea: '{}' is not available in this build yet\n", command);
             return kUsageError;

@@ -1,0 +1,189 @@
+#include "runtime/app/gui/main_window.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextBrowser>
+#include <QTimer>
+
+#include "runtime/app/gui/signal_table.h"
+
+namespace fovea::app::gui {
+
+namespace {
+
+constexpr int kDisplayIntervalMs = 16;  // about 60 Hz
+
+struct Shortcut {
+    const char* keys;
+    const char* what;
+};
+constexpr Shortcut kShortcuts[] = {
+    {"F11", "full-screen control-room mode (no pop-ups over the board)"},
+    {"Ctrl+F", "search signals"},
+    {"Ctrl+Q", "quit"},
+    {"F1", "show or hide this list"},
+};
+
+QString shortcuts_html() {
+    QString html = QStringLiteral("<table cellspacing=6>");
+    for (const auto& s : kShortcuts)
+        html += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>").arg(s.keys, s.what);
+    return html + QStringLiteral("</table>");
+}
+
+}  // namespace
+
+MainWindow::MainWindow(runtime::Session& session, QWidget* parent) : QMainWindow(parent), session_(session) {
+    setObjectName("FoveaMainWindow");
+    const auto& project = session_.project();
+    setWindowTitle(QStringLiteral("Fovea - %1").arg(QString::fromStdString(
+        project.name.empty() ? project.file.filename().string() : project.name)));
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+
+    signals_ = new SignalBrowser(session_.engine().model(), this);
+    signals_dock_ = add_panel(tr("Signals"), signals_, Qt::RightDockWidgetArea);
+
+    auto* shortcuts = new QTextBrowser(this);
+    shortcuts->setHtml(shortcuts_html());
+    shortcuts_dock_ = add_panel(tr("Keyboard shortcuts"), shortcuts, Qt::RightDockWidgetArea);
+    shortcuts_dock_->hide();
+
+    build_menus();
+    build_status_bar();
+    restore_settings();
+
+    display_timer_ = new QTimer(this);
+    display_timer_->setTimerType(Qt::PreciseTimer);
+    connect(display_timer_, &QTimer::timeout, this, &MainWindow::tick);
+    display_timer_->start(kDisplayIntervalMs);
+}
+
+MainWindow::~MainWindow() = default;
+
+QDockWidget* MainWindow::add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(title);  // stable names let saveState()/restoreState() find docks
+    dock->setWidget(panel);
+    addDockWidget(area, dock);
+    return dock;
+}
+
+void MainWindow::build_menus() {
+    auto* file = menuBar()->addMenu(tr("&File"));
+    auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    auto* view = menuBar()->addMenu(tr("&View"));
+    auto* full = view->addAction(tr("Control-room mode"));
+    full->setShortcut(Qt::Key_F11);
+    full->setCheckable(true);
+    connect(full, &QAction::toggled, this, &MainWindow::set_control_room_mode);
+    view->addAction(signals_dock_->toggleViewAction());
+    auto* search = view->addAction(tr("Search signals"));
+    search->setShortcut(QKeySequence::Find);
+    connect(search, &QAction::triggered, this, [this] {
+        signals_dock_->show();
+        signals_->search_field()->setFocus();
+    });
+
+    auto* help = menuBar()->addMenu(tr("&Help"));
+    auto* keys = shortcuts_dock_->toggleViewAction();
+    keys->setText(tr("Keyboard shortcuts"));
+    keys->setShortcut(Qt::Key_F1);
+    help->addAction(keys);
+}
+
+void MainWindow::build_status_bar() {
+    for (const auto& source : session_.sources()) {
+        auto* label = new QLabel(this);
+        label->setToolTip(QString::fromUtf8(source->name().data(), static_cast<int>(source->name().size())));
+        statusBar()->addWidget(label);
+        source_status_.push_back({label});
+    }
+    engine_status_ = new QLabel(this);
+    statusBar()->addPermanentWidget(engine_status_);
+}
+
+void MainWindow::set_control_room_mode(bool on) {
+    if (on == control_room_) return;
+    control_room_ = on;
+    if (on) {
+        state_before_control_room_ = saveState();
+        menuBar()->hide();
+        showFullScreen();
+    } else {
+        showNormal();
+        menuBar()->show();
+        restoreState(state_before_control_room_);
+    }
+}
+
+void MainWindow::tick() {
+    signals_->refresh();
+    update_status();
+}
+
+void MainWindow::update_status() {
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    for (std::size_t i = 0; i < source_status_.size(); ++i) {
+        auto& view = source_status_[i];
+        if (now - view.last_ms < 1000 && view.last_ms != 0) continue;  // rates once a second
+        const auto& source = session_.sources()[i];
+        const auto s = source->status();
+        const double rate = view.last_ms == 0 ? 0.0
+                                              : static_cast<double>(s.samples - view.last_samples) * 1000.0 /
+                                                    static_cast<double>(now - view.last_ms);
+        view.last_samples = s.samples;
+        view.last_ms = now;
+        QString text = QStringLiteral("%1: %2, %3 samples/s, %4 dropped")
+                           .arg(QString::fromUtf8(source->name().data(), static_cast<int>(source->name().size())))
+                           .arg(QString::fromUtf8(adapters::to_string(s.state).data()))
+                           .arg(rate, 0, 'f', 0)
+                           .arg(s.dropped);
+        if (!s.last_error.empty()) text += QStringLiteral(", last error: ") + QString::fromStdString(s.last_error);
+        view.label->setText(text);
+    }
+    const auto stats = session_.engine().stats();
+    engine_status_->setText(QStringLiteral("data time %1 s, queue dropped %2")
+                                .arg(static_cast<double>(stats.data_time_ns) * 1e-9, 0, 'f', 1)
+                                .arg(stats.ingest.dropped));
+}
+
+QString MainWindow::settings_group() const {
+    // One group per project file, keyed by its absolute path.
+    const QByteArray path = QString::fromStdString(std::filesystem::absolute(session_.project().file).string()).toUtf8();
+    return QStringLiteral("projects/") +
+           QString::fromLatin1(QCryptographicHash::hash(path, QCryptographicHash::Sha1).toHex().left(16));
+}
+
+void MainWindow::restore_settings() {
+    QSettings settings;
+    settings.beginGroup(settings_group());
+    if (!restoreGeometry(settings.value("geometry").toByteArray())) resize(1600, 900);
+    restoreState(settings.value("state").toByteArray());
+    settings.endGroup();
+}
+
+void MainWindow::save_settings() {
+    QSettings settings;
+    settings.beginGroup(settings_group());
+    settings.setValue("project", QString::fromStdString(session_.project().file.string()));
+    settings.setValue("geometry", saveGeometry());
+    settings.setValue("state", control_room_ ? state_before_control_room_ : saveState());
+    settings.endGroup();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    save_settings();
+    event->accept();
+}
+
+}  // namespace fovea::app::gui

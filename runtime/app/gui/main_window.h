@@ -1,0 +1,64 @@
+#pragma once
+// The control-room window: the board in the middle, docks for alarms, signals and
+// the volume and SDOF panels, a status bar per bus and device, and a replay
+// timeline when the source is a log. F11 toggles the full-screen control-room mode,
+// in which nothing ever pops up over the board (dialogs become inline dock pages).
+// Thread contract: GUI thread only. The session runs on its own threads; the window
+// reads its model and statistics lock-free at the display tick.
+
+#include <QMainWindow>
+#include <QString>
+#include <vector>
+
+#include "adapters/source.h"
+#include "runtime/session.h"
+
+class QDockWidget;
+class QLabel;
+class QTimer;
+
+namespace fovea::app::gui {
+
+class SignalBrowser;
+
+class MainWindow final : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(runtime::Session& session, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    bool control_room_mode() const { return control_room_; }
+    void set_control_room_mode(bool on);
+    SignalBrowser& signal_browser() { return *signals_; }
+    // Adds a dock (the volume and SDOF panels come from their own modules).
+    QDockWidget* add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void build_menus();
+    void build_status_bar();
+    void tick();
+    void update_status();
+    QString settings_group() const;
+    void restore_settings();
+    void save_settings();
+
+    runtime::Session& session_;
+    QTimer* display_timer_ = nullptr;
+    SignalBrowser* signals_ = nullptr;
+    QDockWidget* signals_dock_ = nullptr;
+    QDockWidget* shortcuts_dock_ = nullptr;
+    struct SourceStatusView {
+        QLabel* label;
+        std::uint64_t last_samples = 0;
+        qint64 last_ms = 0;
+    };
+    std::vector<SourceStatusView> source_status_;
+    QLabel* engine_status_ = nullptr;
+    bool control_room_ = false;
+    QByteArray state_before_control_room_;
+};
+
+}  // namespace fovea::app::gui

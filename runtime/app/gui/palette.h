@@ -1,0 +1,26 @@
+#pragma once
+// The control-room look (ISA-101 high-performance HMI): muted greys for everything
+// normal, saturated colour only for abnormal states, by alarm priority. Every colour
+// cue in the window has a shape or text twin (see docs/architecture.md).
+
+#include <QColor>
+#include <QPalette>
+
+namespace fovea::app::gui {
+
+struct Colours {
+    static QColor background() { return {0x22, 0x24, 0x27}; }
+    static QColor panel() { return {0x2c, 0x2f, 0x33}; }
+    static QColor context() { return {0x8a, 0x8f, 0x96}; }       // normal values, lines
+    static QColor text() { return {0xd6, 0xd8, 0xdb}; }
+    static QColor dim_text() { return {0x8a, 0x8f, 0x96}; }
+    static QColor critical() { return {0xe5, 0x39, 0x35}; }      // critical and high
+    static QColor medium() { return {0xff, 0xa0, 0x00}; }        // amber
+    static QColor low() { return {0xfd, 0xd8, 0x35}; }           // yellow
+    static QColor questionable() { return {0xb3, 0x9d, 0xdb}; }  // bad or stale input, with a symbol
+};
+
+// The dark palette applied to the whole application.
+QPalette control_room_palette();
+
+}  // namespace fovea::app::gui

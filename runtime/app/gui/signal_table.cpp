@@ -1,0 +1,109 @@
+#include "runtime/app/gui/signal_table.h"
+
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "runtime/app/gui/palette.h"
+
+namespace fovea::app::gui {
+
+QString format_value(double value) { return QString::number(value, 'g', 6); }
+
+QString format_quality_cue(models::Quality q) {
+    const QString reason = QString::fromUtf8(models::to_string(q.reason).data());
+    switch (q.severity) {
+        case models::Severity::Good: return QStringLiteral("good");
+        case models::Severity::Uncertain: return QStringLiteral("? ") + reason;
+        case models::Severity::Bad: return QStringLiteral("x bad: ") + reason;
+    }
+    return {};
+}
+
+SignalTableModel::SignalTableModel(const models::ProcessModel& model, QObject* parent)
+    : QAbstractTableModel(parent), model_(model) {}
+
+int SignalTableModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : static_cast<int>(model_.size());
+}
+
+int SignalTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : kColumns; }
+
+QVariant SignalTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    static const char* names[] = {"Pin", "Signal", "Value", "Unit", "Quality", "Source"};
+    return QString::fromLatin1(names[section]);
+}
+
+Qt::ItemFlags SignalTableModel::flags(const QModelIndex& index) const {
+    auto f = QAbstractTableModel::flags(index);
+    if (index.column() == Pin) f |= Qt::ItemIsUserCheckable;
+    return f;
+}
+
+QVariant SignalTableModel::data(const QModelIndex& index, int role) const {
+    if (!index.isValid()) return {};
+    const auto id = static_cast<models::SignalId>(index.row());
+    const auto& info = model_.registry().info(id);
+    if (index.column() == Pin && role == Qt::CheckStateRole) return pins_.contains(id) ? Qt::Checked : Qt::Unchecked;
+    if (role == Qt::ToolTipRole) return QString::fromStdString(info.description);
+    const auto latest = model_.latest(id);
+    const auto quality = model_.current_quality(id);
+    if (role == Qt::ForegroundRole && index.column() == Quality && !quality.is_good())
+        return Colours::questionable();
+    if (role == Qt::TextAlignmentRole && index.column() == Value)
+        return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+    if (role != Qt::DisplayRole) return {};
+    switch (index.column()) {
+        case Name: return QString::fromStdString(info.name);
+        case Value: return latest ? format_value(latest->value) : QStringLiteral("-");
+        case Unit: return QString::fromStdString(info.unit);
+        case Quality: return latest ? format_quality_cue(quality) : QStringLiteral("? never received");
+        case Source: return QString::fromStdString(info.source);
+        default: return {};
+    }
+}
+
+bool SignalTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+    if (index.column() != Pin || role != Qt::CheckStateRole) return false;
+    set_pinned(static_cast<models::SignalId>(index.row()), value.toInt() == Qt::Checked);
+    return true;
+}
+
+void SignalTableModel::set_pinned(models::SignalId id, bool pinned) {
+    const bool changed = pinned ? pins_.insert(id).second : pins_.erase(id) > 0;
+    if (!changed) return;
+    const QModelIndex cell = index(static_cast<int>(id), Pin);
+    Q_EMIT dataChanged(cell, cell, {Qt::CheckStateRole});
+    Q_EMIT pins_changed();
+}
+
+void SignalTableModel::refresh() {
+    if (model_.size() == 0) return;
+    Q_EMIT dataChanged(index(0, Value), index(rowCount() - 1, Quality), {Qt::DisplayRole, Qt::ForegroundRole});
+}
+
+SignalBrowser::SignalBrowser(const models::ProcessModel& model, QWidget* parent)
+    : QWidget(parent), table_(model) {
+    filter_.setSourceModel(&table_);
+    filter_.setFilterCaseSensitivity(Qt::CaseInsensitive);
+    filter_.setFilterKeyColumn(SignalTableModel::Name);
+    search_ = new QLineEdit(this);
+    search_->setPlaceholderText(tr("Search signals (Ctrl+F)"));
+    search_->setClearButtonEnabled(true);
+    connect(search_, &QLineEdit::textChanged, &filter_, &QSortFilterProxyModel::setFilterFixedString);
+    view_ = new QTableView(this);
+    view_->setModel(&filter_);
+    view_->setSortingEnabled(true);
+    view_->sortByColumn(SignalTableModel::Name, Qt::AscendingOrder);
+    view_->verticalHeader()->hide();
+    view_->horizontalHeader()->setStretchLastSection(true);
+    view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(search_);
+    layout->addWidget(view_);
+}
+
+}  // namespace fovea::app::gui

@@ -1,0 +1,16 @@
+#pragma once
+// Opening a project in the window: the Qt application, the session and the main
+// window, run until the window closes.
+
+#include <string>
+
+namespace fovea::app::gui {
+
+// True when a window can be shown ($DISPLAY, $WAYLAND_DISPLAY or an explicit
+// QT_QPA_PLATFORM such as offscreen).
+bool display_available();
+
+// Loads the project, starts its session and shows the window; returns the exit code.
+int open_window(const std::string& project_path, int argc, char** argv);
+
+}  // namespace fovea::app::gui
