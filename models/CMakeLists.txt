@@ -4,6 +4,9 @@ add_library(fovea_models STATIC
   process_model.cpp
   quality.cpp
   signal_registry.cpp
+  scene/camera.cpp
+  scene/mesh.cpp
+  scene/obj_loader.cpp
 )
 add_library(fovea::models ALIAS fovea_models)
 target_include_directories(fovea_models PUBLIC ${PROJECT_SOURCE_DIR})
