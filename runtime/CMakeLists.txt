@@ -7,6 +7,7 @@ add_library(fovea_engine STATIC
   ingest_queue.cpp
   project_alarms.cpp
   project_buses.cpp
+  project_doi.cpp
   project_groups.cpp
   project_loader.cpp
   project_scene.cpp

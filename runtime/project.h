@@ -61,7 +61,16 @@ struct SignalConfig {
     std::optional<std::string> description;
 };
 
-enum class AlarmKind { HiHi, Hi, Lo, LoLo, RateOfChange, Deviation, State, Stale };
+// A condition on a signal, written "vehicle_speed < 3" (suppression by design).
+struct SignalCondition {
+    enum class Op { Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual };
+    Location where;
+    std::string signal;
+    Op op = Op::Less;
+    double value = 0.0;
+};
+
+enum class AlarmKind { HiHi, Hi, Lo, LoLo, RateOfChange, Deviation, State, Stale, BadQuality };
 enum class AlarmPriority { Critical, High, Medium, Low };
 
 struct AlarmConfig {
@@ -76,6 +85,46 @@ struct AlarmConfig {
     std::int64_t realarm_ns = 0;       // 0: no re-alarm
     AlarmPriority priority = AlarmPriority::Medium;
     std::string message;
+    // kind = "state": active while bit N of the (integer) value is set, instead of value == limit.
+    std::optional<int> bit;
+    // kind = "rate": which way counts, and over how long the change is measured.
+    enum class Direction { Either, Rising, Falling };
+    Direction direction = Direction::Either;
+    std::int64_t rate_window_ns = 1'000'000'000;
+    // Suppressed by design while any of these holds (and suppress_hold after).
+    std::vector<SignalCondition> suppress_when;
+    std::int64_t suppress_hold_ns = 0;
+    bool out_of_service = false;  // starts removed from service
+};
+
+// [alarms]: what applies to every alarm (shelving persistence, EEMUA 191 KPI thresholds).
+struct AlarmSettings {
+    std::optional<std::filesystem::path> shelving_file;  // none: shelving is not persisted
+    std::int64_t max_shelve_ns = 8 * 3'600'000'000'000;  // longest timed shelving allowed
+    std::int64_t kpi_window_ns = 600'000'000'000;        // "alarms per 10 minutes"
+    int flood_start = 10;                                // more than this in the window: flood
+    int flood_end = 5;                                   // fewer than this: the flood is over
+    int chatter_count = 3;                               // this many activations ...
+    std::int64_t chatter_window_ns = 60'000'000'000;     // ... within this long: chattering
+    std::int64_t standing_after_ns = 24 * 3'600'000'000'000;  // active this long: long-standing
+};
+
+// [doi]: how alarm state, pointer, focus region and pins become a degree of interest.
+struct DoiSettings {
+    enum class Region { None, Centre, Golden };
+    double unacknowledged = 1.0;  // DOI of an unacknowledged alarm (before priority weighting)
+    double returned_unacknowledged = 0.85;
+    double acknowledged = 0.6;
+    std::int64_t fade_ns = 30'000'000'000;  // after return to normal, fades to 0 over this long
+    double lens_radius_px = 240;            // the pointer's magic lens reaches this far ...
+    double lens_inner_px = 48;              // ... and gives full interest within this
+    Region region = Region::None;           // a fixed focus area on screen
+    double region_radius_px = 200;
+    double region_weight = 0.5;
+    double flood_attenuation = 0.7;         // during a flood, alarms other than first-out
+    std::int64_t rise_ns = 150'000'000;     // smoothing time constants
+    std::int64_t fall_ns = 800'000'000;
+    double max_rate = 2.0;                  // largest DOI change per second
 };
 
 struct AnchorConfig {
@@ -105,6 +154,8 @@ struct Project {
     std::vector<DeviceConfig> devices;
     std::vector<SignalConfig> signals;
     std::vector<AlarmConfig> alarms;
+    AlarmSettings alarm_settings;
+    DoiSettings doi;
     std::vector<AnchorConfig> anchors;
     std::vector<GroupConfig> groups;
 };

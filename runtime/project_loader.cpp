@@ -102,6 +102,7 @@ models::Expected<Project, models::Diagnostics> load_project(const std::filesyste
     detail::read_devices(top, project, ctx);
     detail::read_signals(top, project, ctx);
     detail::read_alarms(top, project, ctx);
+    detail::read_doi(top, project, ctx);
     detail::read_scene(top, project, ctx);
     detail::read_groups(top, project, ctx);
     top.finish();

@@ -47,7 +47,8 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx);  // [pro
 void read_buses(TomlReader& top, Project& p, const LoadContext& ctx);    // [[bus]]
 void read_devices(TomlReader& top, Project& p, const LoadContext& ctx);  // [[device]]
 void read_signals(TomlReader& top, Project& p, const LoadContext& ctx);  // [[signal]]
-void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx);   // [[alarm]]
+void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx);   // [[alarm]], [alarms]
+void read_doi(TomlReader& top, Project& p, const LoadContext& ctx);      // [doi]
 void read_scene(TomlReader& top, Project& p, const LoadContext& ctx);    // [[anchor]]
 void read_groups(TomlReader& top, Project& p, const LoadContext& ctx);   // [[group]]
 
