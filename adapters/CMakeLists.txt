@@ -3,6 +3,11 @@ add_library(fovea_adapters STATIC
   source.cpp
   sim/demo_vehicle.cpp
   sim/sim_source.cpp
+  can/asc.cpp
+  can/candump.cpp
+  can/log_reader.cpp
+  can/frame_csv.cpp
+  can/detail/line_reader.cpp
 )
 add_library(fovea::adapters ALIAS fovea_adapters)
 target_link_libraries(fovea_adapters PUBLIC fovea::models Boost::headers Threads::Threads)
