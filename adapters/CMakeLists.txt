@@ -8,7 +8,12 @@ add_library(fovea_adapters STATIC
   can/log_reader.cpp
   can/frame_csv.cpp
   can/detail/line_reader.cpp
+  can/bus_state.cpp
+  can/recorder.cpp
+  can/socketcan_source.cpp
+  can/detail/can_socket.cpp
 )
 add_library(fovea::adapters ALIAS fovea_adapters)
 target_link_libraries(fovea_adapters PUBLIC fovea::models Boost::headers Threads::Threads)
 fovea_target_defaults(fovea_adapters)
+add_subdirectory(modbus)
