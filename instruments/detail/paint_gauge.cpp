@@ -1,0 +1,219 @@
+// Gauge and multi-gauge (thesis 7.2.1, figure 7.2; 7.2.2, figures 7.3 and 7.4).
+// Gauge: a 270-degree dial; history shown as needle tips only, longer and brighter the
+// newer (the current value is the full needle). Multi-gauge: one scale, one needle per
+// source, each shorter than the one before and drawn on top of it, a bullet on the
+// scale per value, actual-value displays on an inner arc at each value's running
+// average, never overlapping.
+
+#include <cmath>
+#include <numbers>
+
+#include "instruments/detail/painters.h"
+#include "instruments/label_layout.h"
+#include "instruments/scale.h"
+#include "instruments/style.h"
+
+namespace fovea::instruments::detail {
+
+namespace {
+
+struct GaugeGeometry {
+    double k;
+    QPointF c;
+    double r;  // dial radius
+    double scale_r() const { return 0.9 * r; }
+    double tip_r() const { return 0.84 * r; }
+    QPointF at(double angle_deg, double radius) const {
+        const double a = angle_deg * std::numbers::pi / 180.0;
+        return {c.x() + radius * std::cos(a), c.y() - radius * std::sin(a)};
+    }
+    // The gap below the centre, between the ends of the sweep.
+    QRectF gap_row(double from, double height) const {
+        return QRectF(c.x() - 0.75 * r, c.y() + from * r, 1.5 * r, height);
+    }
+};
+
+GaugeGeometry gauge_geometry(QSizeF size, const InstrumentSpec& spec) {
+    GaugeGeometry g;
+    g.k = text_scale(size, preferred_size(spec));
+    g.c = QPointF(size.width() / 2, size.height() * 0.52);
+    g.r = std::max(4.0, std::min(size.width() / 2, size.height() * 0.52) - 3);
+    return g;
+}
+
+QString readout(double v, const InstrumentSpec& spec) {
+    QString s = QString::fromStdString(format_value(v, NumberBase::Decimal, spec.options.decimals));
+    if (!spec.sources.empty() && !spec.sources[0].unit.empty()) s += ' ' + QString::fromStdString(spec.sources[0].unit);
+    return s;
+}
+
+void paint_needle(QPainter& p, const GaugeGeometry& g, double angle, double length, const QColor& c, double width,
+                  Qt::PenStyle style = Qt::SolidLine) {
+    p.setPen(QPen(c, width, style, Qt::RoundCap));
+    p.drawLine(g.at(angle + 180.0, 0.08 * g.r), g.at(angle, length));
+}
+
+void paint_hub(QPainter& p, const GaugeGeometry& g) {
+    p.setPen(Qt::NoPen);
+    p.setBrush(style::kScale);
+    p.drawEllipse(g.c, 4 * g.k, 4 * g.k);
+}
+
+void paint_bullet(QPainter& p, const GaugeGeometry& g, double angle, const QColor& c, double radius) {
+    p.setPen(QPen(style::kPanel, 1));
+    p.setBrush(c);
+    p.drawEllipse(g.at(angle, g.scale_r()), radius, radius);
+}
+
+}  // namespace
+
+void gauge_static(QPainter& p, QSizeF size, const InstrumentSpec& spec, double lo, double hi) {
+    const GaugeGeometry g = gauge_geometry(size, spec);
+    const double k = g.k;
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setPen(Qt::NoPen);
+    p.setBrush(style::kTrack);
+    p.drawEllipse(g.c, g.r, g.r);
+    p.setBrush(style::kPanel);
+    p.drawEllipse(g.c, g.r - 2 * k, g.r - 2 * k);
+    // Scale arc (QPainter angles: 1/16 degree, counter-clockwise from 3 o'clock).
+    p.setPen(QPen(style::kScale, 1.2));
+    p.setBrush(Qt::NoBrush);
+    const double sr = g.scale_r();
+    p.drawArc(QRectF(g.c.x() - sr, g.c.y() - sr, 2 * sr, 2 * sr), static_cast<int>(kGaugeStartDeg * 16),
+              static_cast<int>(-kGaugeSweepDeg * 16));
+    if (spec.options.scale) {
+        const auto ticks = nice_ticks(lo, hi, std::clamp(static_cast<int>(g.r / (11 * k)), 3, 11));
+        const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+        const QFont& f = style::font(px(9, k));
+        for (double t : ticks) {
+            const double a = value_to_angle_deg(t, lo, hi);
+            p.setPen(QPen(style::kScale, 1.2));
+            p.drawLine(g.at(a, sr), g.at(a, sr - 6 * k));
+            const QPointF lp = g.at(a, sr - 15 * k);
+            draw_text(p, QRectF(lp.x() - 16 * k, lp.y() - 7 * k, 32 * k, 14 * k), Qt::AlignCenter,
+                      QString::fromStdString(format_tick(t, step)), f, style::kDimText);
+        }
+    }
+    const QFont& cf = style::font(px(10, k));
+    const QString caption = QString::fromStdString(spec.caption);
+    if (spec.kind == Kind::MultiGauge) {
+        // Caption and a legend of the needles in the gap below the centre.
+        const QRectF row = g.gap_row(0.58, px(10, k) + 4);
+        draw_text(p, row, Qt::AlignCenter, elided(caption, cf, row.width()), cf, style::kText);
+        const QFont& lf = style::font(px(8, k));
+        const double n = static_cast<double>(spec.sources.size());
+        const QRectF legend = g.gap_row(0.58, 1).translated(0, row.height()).adjusted(0, 0, 0, px(8, k) + 4);
+        for (std::size_t i = 0; i < spec.sources.size(); ++i) {
+            const QRectF cell(legend.left() + legend.width() * static_cast<double>(i) / n, legend.top(),
+                              legend.width() / n, legend.height());
+            draw_text(p, cell, Qt::AlignCenter, elided(QString::fromStdString(spec.sources[i].label), lf, cell.width()),
+                      lf, style::source_color(i));
+        }
+    } else {
+        const QRectF row(g.c.x() - 0.6 * g.r, g.c.y() - 0.42 * g.r, 1.2 * g.r, px(10, k) + 4);
+        draw_text(p, row, Qt::AlignCenter, elided(caption, cf, row.width()), cf, style::kText);
+        if (!spec.options.actual_value && !spec.sources.empty())
+            draw_text(p, g.gap_row(0.55, px(10, k) + 4), Qt::AlignCenter, QString::fromStdString(spec.sources[0].unit),
+                      cf, style::kDimText);
+    }
+}
+
+void gauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
+    const GaugeGeometry g = gauge_geometry(size, d.spec);
+    const double v = d.collective.value;
+    const QColor color = style::value_color(d.collective.alarm);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setOpacity(d.collective.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
+    if (!std::isnan(v)) {
+        const Options& o = d.spec.options;
+        if (o.history_ns > 0 && o.history_marks > 1) {
+            const auto hist = history_values(d.sources.size() == 1 ? d.sources[0].history
+                                                                     : std::span<const models::Sample>{},
+                                             v, d.now_ns, o.history_ns, o.history_marks);
+            const double n = static_cast<double>(hist.size());
+            for (std::size_t i = hist.size(); i-- > 1;) {
+                if (std::isnan(hist[i])) continue;
+                const double recency = 1.0 - static_cast<double>(i) / n;
+                QColor c = style::kValue;
+                c.setHsvF(c.hsvHueF(), c.hsvSaturationF(), 0.4 + 0.5 * recency, 0.35 + 0.6 * recency);
+                const double a = value_to_angle_deg(hist[i], d.lo, d.hi);
+                p.setPen(QPen(c, 2.2 * g.k, Qt::SolidLine, Qt::FlatCap));
+                p.drawLine(g.at(a, g.tip_r() - 0.32 * g.r * recency), g.at(a, g.tip_r()));
+            }
+        }
+        const double a = value_to_angle_deg(v, d.lo, d.hi);
+        paint_needle(p, g, a, g.tip_r(), color, 2.4 * g.k);
+        if (d.spec.options.scale) paint_bullet(p, g, a, color, 3.4 * g.k);
+    }
+    paint_hub(p, g);
+    p.setOpacity(1.0);
+    if (d.spec.options.actual_value) {
+        const QFont& f = style::font(px(11, g.k), true);
+        const QRectF row = g.gap_row(0.52, px(11, g.k) + 6);
+        draw_text(p, row, Qt::AlignCenter, elided(readout(v, d.spec), f, row.width()), f, color);
+    }
+}
+
+std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> values, double lo, double hi, QSizeF box) {
+    // Centres on an arc at half the radius. Two axis-aligned boxes whose centres are a
+    // chord of sqrt(2) * max(w, h) apart cannot overlap, so that chord is the extent,
+    // converted to an angle.
+    const GaugeGeometry g{1.0, QPointF(size.width() / 2, size.height() * 0.52),
+                          std::max(4.0, std::min(size.width() / 2, size.height() * 0.52) - 3)};
+    const double radius = 0.5 * g.r;
+    const double chord = std::sqrt(2.0) * std::max(box.width(), box.height()) + 1.0;
+    const double extent = 2.0 * std::asin(std::min(1.0, chord / (2.0 * radius)));
+    std::vector<double> wish(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+        wish[i] = value_to_angle_deg(values[i], lo, hi) * std::numbers::pi / 180.0;
+    const double end = (kGaugeStartDeg - kGaugeSweepDeg) * std::numbers::pi / 180.0;
+    const double start = kGaugeStartDeg * std::numbers::pi / 180.0;
+    const auto angles = place_labels(wish, extent, end - extent / 2, start + extent / 2);
+    std::vector<QRectF> out;
+    for (double a : angles) {
+        const QPointF c = g.at(a * 180.0 / std::numbers::pi, radius);
+        out.emplace_back(c.x() - box.width() / 2, c.y() - box.height() / 2, box.width(), box.height());
+    }
+    return out;
+}
+
+void multigauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
+    const GaugeGeometry g = gauge_geometry(size, d.spec);
+    const std::size_t n = d.sources.size();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    // Longest needle first: every shorter one lies on top of the longer ones.
+    for (std::size_t i = 0; i < n; ++i) {
+        const SourceInput& s = d.sources[i];
+        if (std::isnan(s.value)) continue;
+        const double length = g.tip_r() * (1.0 - 0.55 * static_cast<double>(i) / static_cast<double>(n));
+        const QColor c = s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
+        p.setOpacity(s.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
+        paint_needle(p, g, value_to_angle_deg(s.value, d.lo, d.hi), length, c, 2.2 * g.k,
+                     s.quality.is_bad() ? Qt::DotLine : Qt::SolidLine);
+    }
+    p.setOpacity(1.0);
+    if (d.spec.options.scale)
+        for (std::size_t i = 0; i < n; ++i)
+            if (!std::isnan(d.sources[i].value))
+                paint_bullet(p, g, value_to_angle_deg(d.sources[i].value, d.lo, d.hi), style::source_color(i),
+                             3.0 * g.k);
+    paint_hub(p, g);
+    if (!d.spec.options.actual_value || n == 0) return;
+    const QFont& f = style::font(px(9, g.k), true);
+    const QSizeF box(34 * g.k, px(9, g.k) + 5);
+    const auto rects = gauge_display_rects(size, d.smoothed, d.lo, d.hi, box);
+    for (std::size_t i = 0; i < n; ++i) {
+        const SourceInput& s = d.sources[i];
+        const QColor edge = s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
+        p.setPen(QPen(edge, 1));
+        p.setBrush(style::kPanel);
+        p.drawRect(rects[i].adjusted(0.5, 0.5, -0.5, -0.5));
+        draw_text(p, rects[i], Qt::AlignCenter,
+                  QString::fromStdString(format_value(s.value, NumberBase::Decimal, d.spec.options.decimals)), f,
+                  s.alarm == AlarmPriority::None ? style::kValue : edge);
+        if (d.display_rects) d.display_rects->push_back(rects[i]);
+    }
+}
+
+}  // namespace fovea::instruments::detail

@@ -1,0 +1,50 @@
+#include "instruments/style.h"
+
+#include <algorithm>
+#include <array>
+#include <memory>
+
+namespace fovea::instruments::style {
+
+QColor alarm_color(AlarmPriority p) {
+    switch (p) {
+        case AlarmPriority::Critical:
+        case AlarmPriority::High: return {0xe0, 0x32, 0x2b};
+        case AlarmPriority::Medium: return {0xf0, 0x8c, 0x00};
+        case AlarmPriority::Low: return {0xe6, 0xd2, 0x00};
+        case AlarmPriority::None: break;
+    }
+    return kValue;
+}
+
+QColor value_color(AlarmPriority p) { return p == AlarmPriority::None ? kValue : alarm_color(p); }
+
+QColor source_color(std::size_t index) {
+    static const std::array<QColor, 6> colors{{
+        {0xd6, 0xd9, 0xdc},  // light grey
+        {0x5c, 0xa4, 0xe8},  // blue
+        {0x4c, 0xc8, 0xb8},  // cyan-teal
+        {0xb0, 0x94, 0xea},  // violet
+        {0x8a, 0xb8, 0xf0},  // pale blue
+        {0x7c, 0xd8, 0xe8},  // pale cyan
+    }};
+    return colors[index % colors.size()];
+}
+
+const QFont& font(int pixel_size, bool bold) {
+    // Two small tables of lazily built fonts: QFont construction resolves the family,
+    // which is too slow for every frame.
+    static std::array<std::unique_ptr<QFont>, 64> regular, heavy;
+    const std::size_t i = static_cast<std::size_t>(std::clamp(pixel_size, 4, 63));
+    auto& slot = bold ? heavy[i] : regular[i];
+    if (!slot) {
+        slot = std::make_unique<QFont>(kFontFamily);
+        slot->setPixelSize(static_cast<int>(i));
+        slot->setBold(bold);
+        slot->setStyleStrategy(QFont::StyleStrategy(QFont::NoFontMerging | QFont::NoSubpixelAntialias));
+        slot->setHintingPreference(QFont::PreferFullHinting);
+    }
+    return *slot;
+}
+
+}  // namespace fovea::instruments::style
