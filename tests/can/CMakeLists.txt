@@ -4,3 +4,7 @@ fovea_add_test(can_tests
   SOURCES log_test.cpp
   LIBS fovea::adapters)
 target_include_directories(can_tests PRIVATE ${PROJECT_SOURCE_DIR})
+
+# ---- can-b: SocketCAN source, bus state, recorder (host unit tests in can_tests) and the
+# vcan tests in a throwaway VM (tests/can/vm, label "vm").
+target_sources(can_tests PRIVATE bus_state_test.cpp recorder_test.cpp socketcan_source_test.cpp)
