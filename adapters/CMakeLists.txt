@@ -7,6 +7,9 @@ add_library(fovea_adapters STATIC
   can/candump.cpp
   can/log_reader.cpp
   can/frame_csv.cpp
+  can/dbc_resolve.cpp
+  can/detail/dbc_lexer.cpp
+  can/detail/dbc_parser.cpp
   can/detail/line_reader.cpp
   can/bus_state.cpp
   can/recorder.cpp
@@ -15,5 +18,7 @@ add_library(fovea_adapters STATIC
 )
 add_library(fovea::adapters ALIAS fovea_adapters)
 target_link_libraries(fovea_adapters PUBLIC fovea::models Boost::headers Threads::Threads)
+# fmt: located messages of the DBC parser.
+target_link_libraries(fovea_adapters PRIVATE fmt::fmt)
 fovea_target_defaults(fovea_adapters)
 add_subdirectory(modbus)
