@@ -39,8 +39,8 @@ int px(double base, double scale) { return std::max(7, static_cast<int>(std::lro
 QSizeF preferred_size(const InstrumentSpec& spec) {
     const double n = static_cast<double>(std::max<std::size_t>(spec.sources.size(), 1));
     switch (spec.kind) {
-        case Kind::Led: return {110, 26};
-        case Kind::Numeric: return {104, 48};
+        case Kind::Led: return {130, 26};
+        case Kind::Numeric: return {110, 48};
         case Kind::Bar: return {76, 190};
         case Kind::Gauge: return {150, 150};
         case Kind::Icon: return {64, 84};

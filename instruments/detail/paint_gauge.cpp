@@ -5,6 +5,7 @@
 // scale per value, actual-value displays on an inner arc at each value's running
 // average, never overlapping.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -155,25 +156,68 @@ void gauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     }
 }
 
+namespace {
+
+// Boxes of w x h centred on a circle of radius r at angles a and a + da are apart when
+// max(|dx| / w, |dy| / h) >= 1; locally that is r * da * max(|sin a| / w, |cos a| / h).
+// Integrating it gives a coordinate along the arc in which every box has extent 1, so
+// the one-dimensional placement applies; a table maps it back to angles.
+struct ArcMetric {
+    static constexpr int kSteps = 540;
+    std::vector<double> s;  // s[i] at angle end + i * (sweep / kSteps), increasing
+    double a0, da;
+    ArcMetric(double radius, QSizeF box, double a_end, double a_start)
+        : s(kSteps + 1, 0.0), a0(a_end), da((a_start - a_end) / kSteps) {
+        for (int i = 1; i <= kSteps; ++i) {
+            const double a = a0 + (i - 0.5) * da;
+            s[i] = s[i - 1] + radius * da * std::max(std::abs(std::sin(a)) / box.width(), std::abs(std::cos(a)) / box.height());
+        }
+    }
+    double at(double angle) const {
+        const double x = std::clamp((angle - a0) / da, 0.0, static_cast<double>(kSteps));
+        const int i = std::min(static_cast<int>(x), kSteps - 1);
+        return s[i] + (s[i + 1] - s[i]) * (x - i);
+    }
+    double angle(double coordinate) const {
+        const auto it = std::lower_bound(s.begin(), s.end(), coordinate);
+        if (it == s.begin()) return a0 + (coordinate - s.front()) / std::max(1e-9, s[1] - s[0]) * da;
+        if (it == s.end()) return a0 + kSteps * da + (coordinate - s.back()) / std::max(1e-9, s[kSteps] - s[kSteps - 1]) * da;
+        const int i = static_cast<int>(it - s.begin());
+        return a0 + (i - 1 + (coordinate - s[i - 1]) / std::max(1e-12, s[i] - s[i - 1])) * da;
+    }
+};
+
+bool any_overlap(const std::vector<QRectF>& r) {
+    for (std::size_t i = 0; i < r.size(); ++i)
+        for (std::size_t j = i + 1; j < r.size(); ++j)
+            if (r[i].intersects(r[j])) return true;
+    return false;
+}
+
+}  // namespace
+
 std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> values, double lo, double hi, QSizeF box) {
-    // Centres on an arc at half the radius. Two axis-aligned boxes whose centres are a
-    // chord of sqrt(2) * max(w, h) apart cannot overlap, so that chord is the extent,
-    // converted to an angle.
     const GaugeGeometry g{1.0, QPointF(size.width() / 2, size.height() * 0.52),
                           std::max(4.0, std::min(size.width() / 2, size.height() * 0.52) - 3)};
     const double radius = 0.5 * g.r;
-    const double chord = std::sqrt(2.0) * std::max(box.width(), box.height()) + 1.0;
-    const double extent = 2.0 * std::asin(std::min(1.0, chord / (2.0 * radius)));
-    std::vector<double> wish(values.size());
-    for (std::size_t i = 0; i < values.size(); ++i)
-        wish[i] = value_to_angle_deg(values[i], lo, hi) * std::numbers::pi / 180.0;
     const double end = (kGaugeStartDeg - kGaugeSweepDeg) * std::numbers::pi / 180.0;
     const double start = kGaugeStartDeg * std::numbers::pi / 180.0;
-    const auto angles = place_labels(wish, extent, end - extent / 2, start + extent / 2);
+    const QSizeF padded = box + QSizeF(2, 2);
+    const ArcMetric metric(radius, padded, end, start);
+    std::vector<double> wish(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+        wish[i] = metric.at(value_to_angle_deg(values[i], lo, hi) * std::numbers::pi / 180.0);
     std::vector<QRectF> out;
-    for (double a : angles) {
-        const QPointF c = g.at(a * 180.0 / std::numbers::pi, radius);
-        out.emplace_back(c.x() - box.width() / 2, c.y() - box.height() / 2, box.width(), box.height());
+    // The metric is exact for small separations; chords are shorter than arcs, so widen
+    // the extent until no two boxes touch (two or three rounds at most in practice).
+    for (double extent = 1.0; extent < 4.0; extent *= 1.15) {
+        const auto placed = place_labels(wish, extent, metric.s.front() - extent / 2, metric.s.back() + extent / 2);
+        out.clear();
+        for (double c : placed) {
+            const QPointF p = g.at(metric.angle(c) * 180.0 / std::numbers::pi, radius);
+            out.emplace_back(p.x() - box.width() / 2, p.y() - box.height() / 2, box.width(), box.height());
+        }
+        if (!any_overlap(out)) break;
     }
     return out;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QFontMetricsF>
 #include <QPainterPath>
 
 #include "instruments/detail/painters.h"
@@ -133,14 +134,25 @@ void paint_overlays(QPainter& p, QSizeF size, const Dynamic& d, const std::strin
         p.restore();
     };
     if (size.height() >= 80) {
+        // The message wraps over up to a third of the instrument; only then is it elided.
         const QFont& f = style::font(px(9, k));
-        const double band_h = std::max(s, static_cast<double>(px(9, k))) + 4;
+        const QString message = QString::fromStdString(range_text);
+        const double text_w = size.width() - s - 10;
+        const double line_h = QFontMetricsF(f).lineSpacing();
+        const int lines = std::clamp(static_cast<int>(QFontMetricsF(f).boundingRect(QRectF(0, 0, text_w, 1000),
+                                                                                   Qt::TextWordWrap, message).height() /
+                                                      line_h + 0.5),
+                                     1, std::max(1, static_cast<int>(size.height() / 3 / line_h)));
+        const double band_h = std::max(s, lines * line_h) + 4;
         const QRectF band(1, size.height() - band_h - 1, size.width() - 2, band_h);
         p.fillRect(band, QColor(0x14, 0x15, 0x17, 235));
-        sign(QPointF(band.left() + 2 + s / 2, band.center().y()));
-        const QRectF text = band.adjusted(s + 6, 0, -2, 0);
-        draw_text(p, text, Qt::AlignLeft | Qt::AlignVCenter, elided(QString::fromStdString(range_text), f, text.width()),
-                  f, style::kWarning);
+        sign(QPointF(band.left() + 2 + s / 2, band.top() + 2 + s / 2));
+        const QRectF text = band.adjusted(s + 6, 2, -2, -2);
+        QString shown = message;
+        if (QFontMetricsF(f).boundingRect(QRectF(0, 0, text_w, 1000), Qt::TextWordWrap, message).height() >
+            lines * line_h + 1)
+            shown = QFontMetricsF(f).elidedText(message, Qt::ElideRight, text_w * lines * 0.9);
+        draw_text(p, text, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, shown, f, style::kWarning);
     } else if (led) {
         sign(QPointF(size.width() - 40 * k - s / 2, size.height() / 2));
     } else {
