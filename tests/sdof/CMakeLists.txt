@@ -1,1 +1,4 @@
-# Tests of this module are added by its issue.
+# Semantic depth of field: the model, the box filter, the compositor.
+fovea_add_test(sdof_tests
+  SOURCES box_filter_test.cpp
+  LIBS fovea::sdof)
