@@ -1,0 +1,65 @@
+#pragma once
+// One libmodbus context and what Fovea adds around it: our own TCP connect (poll(), a
+// timeout, and the FD_SETSIZE guard before libmodbus ever calls select() on the socket),
+// replies checked beyond what libmodbus 3.1.6 checks (returned count, stray bytes after
+// the reply), errors classified as Outcomes, and the recovery a timeout needs (a late
+// reply would otherwise be taken for the answer to the next request).
+// Thread contract: one thread only (a libmodbus context is never shared).
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "adapters/modbus/config.h"
+#include "adapters/modbus/health.h"
+
+struct _modbus;  // libmodbus' modbus_t
+
+namespace fovea::adapters::modbus::detail {
+
+class Client {
+public:
+    explicit Client(const LineConfig& line);
+    ~Client();
+    Client(const Client&) = delete;
+    Client& operator=(const Client&) = delete;
+
+    // Opens the connection or the serial port. On failure `error` says why.
+    bool connect(std::string& error);
+    void close();
+    bool connected() const { return connected_; }
+    int fd() const;
+
+    // Selects the device (unit id, timeouts) for the following calls.
+    void select_device(const DeviceConfig& device);
+
+    // Reads `count` registers or bits of `table` from `address` into `words` (FC 3/4) or
+    // `bits` (FC 1/2, one byte per bit); the buffer must hold exactly `count` entries.
+    // The result is Ok only when the reply is well-formed, has the requested count and
+    // nothing follows it.
+    PollResult read(Table table, int address, int count, std::span<std::uint16_t> words,
+                    std::span<std::uint8_t> bits, std::string& error);
+
+    // FC 5 (one coil), FC 6 (one register) or FC 16 (several registers).
+    PollResult write(Table table, int address, std::span<const std::uint16_t> words, std::string& error);
+
+    // After a timeout or a malformed reply: TCP closes the connection (the caller
+    // reconnects: nothing late can arrive on a new one); RTU waits until the line has
+    // been quiet for a response timeout, discarding what arrives, then flushes.
+    void recover();
+    std::uint64_t bytes_discarded() const { return discarded_; }
+
+private:
+    bool connect_tcp(std::string& error);
+    bool connect_rtu(std::string& error);
+    PollResult classify(int rc, int expected, std::string& error);
+    void drain_serial();
+
+    const LineConfig& line_;
+    _modbus* ctx_ = nullptr;
+    bool connected_ = false;
+    std::int64_t response_timeout_ns_ = 500'000'000;
+    std::uint64_t discarded_ = 0;
+};
+
+}  // namespace fovea::adapters::modbus::detail
