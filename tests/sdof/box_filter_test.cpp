@@ -87,7 +87,7 @@ TEST(BoxFilter, ImpulseThroughOnePassIsABox) {
         auto img = vertical_line(64, 4, 32);
         blur_rows(img.view(), BoxKernel::of_size(n), 1);
         const auto want = convolve(impulse(64, 32), reference_box(n));
-        expect_profile(row_profile(img, 2), want, 1.0);
+        expect_profile(row_profile(img, 2), want, 0.75);
         // Flat top: every inner tap gets the same share.
         if (n == 9.0f) {
             for (int x = 28; x <= 36; ++x) EXPECT_EQ(img.at(x, 1)[3], img.at(32, 1)[3]) << x;
@@ -101,9 +101,9 @@ TEST(BoxFilter, ImpulseThroughTwoPassesIsATriangle) {
     const auto box = reference_box(9.0);
     const auto want = convolve(convolve(impulse(64, 32), box), box);
     const auto got = row_profile(img, 0);
-    expect_profile(got, want, 1.5);
+    expect_profile(got, want, 0.75);
     // The triangle (9 - |d|) * 255 / 81: a straight rise to the peak and back.
-    for (int d = -8; d <= 8; ++d) EXPECT_NEAR(got[32 + d], (9 - std::abs(d)) * 255.0 / 81.0, 1.5) << d;
+    for (int d = -8; d <= 8; ++d) EXPECT_NEAR(got[32 + d], (9 - std::abs(d)) * 255.0 / 81.0, 0.75) << d;
     EXPECT_EQ(got[32 - 9], 0.0);
     EXPECT_EQ(got[32 + 9], 0.0);
 }
@@ -114,7 +114,7 @@ TEST(BoxFilter, ImpulseThroughThreePassesIsPiecewiseQuadratic) {
     const auto box = reference_box(9.0);
     const auto want = convolve(convolve(convolve(impulse(80, 40), box), box), box);
     const auto got = row_profile(img, 3);
-    expect_profile(got, want, 2.0);
+    expect_profile(got, want, 0.75);
     // Quadratic pieces: second differences are constant within each of the three pieces
     // (outer pieces +1/729 per step squared, the middle -2/729, times 255).
     const double unit = 255.0 / 729.0;

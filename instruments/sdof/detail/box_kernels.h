@@ -1,8 +1,11 @@
 #pragma once
 // The inner loops of the box filter, shared by box_filter.cpp and the compositor.
-// Fixed point: out = (S * inner + E * edge + 2^15) >> 16, where S is the running sum
-// of the 2k + 1 inner taps and E the sum of the two edge taps. Weights are rounded
-// down so a constant 255 never overflows (at most 0.05 % darker for k < 16).
+// Passes run on 16-bit samples with 8 fractional bits, so rounding happens once per
+// direction rather than once per pass (8-bit intermediates lose the faint tails of
+// wide blurs). Fixed point: out = (S * inner + E * edge + 2^15) >> 16, where S is the
+// running sum of the 2k + 1 inner taps and E the sum of the two edge taps; both
+// weights are rounded down, so a constant 255 never overflows 32 bits or 8 bits (at
+// most 0.05 % darker for k < 16).
 // Any thread; every function works on caller-owned memory only.
 
 #include <cstdint>
@@ -12,10 +15,11 @@
 
 namespace fovea::sdof::detail {
 
-// Columns are filtered in strips of 16 pixels (one 64-byte cache line per row), so
-// the inner loop runs over 64 independent lanes and vectorises.
+// Filtering runs in strips of 16 pixels (64 channel lanes per step), so the inner
+// loop runs over independent lanes and vectorises. Columns are strips directly; rows
+// are transposed into strips, 16 rows at a time.
 inline constexpr int kStripPixels = 16;
-inline constexpr int kStripBytes = 4 * kStripPixels;
+inline constexpr int kStripLanes = 4 * kStripPixels;
 
 struct FixedKernel {
     int radius = 0;
@@ -25,32 +29,29 @@ struct FixedKernel {
 };
 FixedKernel fixed(const BoxKernel& k);
 
-// One pass along `count` pixels 4 bytes apart. `in` must be readable from pixel
-// -(radius + 1) to count + radius, transparent outside [0, count).
-void box_pass_line(const std::uint8_t* in, std::uint8_t* out, int count, const FixedKernel& k);
-// One pass down a strip of `rows` rows kStripBytes apart, same padding rule in rows.
-void box_pass_strip(const std::uint8_t* in, std::uint8_t* out, int rows, const FixedKernel& k);
+// One pass down a strip of `steps` steps of kStripLanes samples. `in` must be
+// readable from step -(radius + 1) to steps + radius, zero outside [0, steps).
+void box_pass_strip(const std::uint16_t* in, std::uint16_t* out, int steps, const FixedKernel& k);
 
-// Per-thread buffers with transparent guards; grow as needed, never shrink.
+// Per-thread buffers with zero guards; grow as needed, never shrink.
 class LineScratch {
 public:
-    // Filters one row of `width` pixels in place with `passes` passes.
-    void blur_row(std::uint8_t* row, int width, const FixedKernel& k, int passes);
-    // Filters `rows` rows (rows <= kStripPixels) starting at `top`, `stride` bytes
-    // apart, along x: the band is transposed into a strip so that the strip loop, which
-    // vectorises, runs along the rows; about twice as fast as blur_row row by row.
-    void blur_band(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width, const FixedKernel& k,
-                   int passes);
     // Filters the columns [0, width) (width <= kStripPixels) of `rows` rows starting at
-    // `top`, `stride` bytes apart, in place.
+    // `top`, `stride` bytes apart, in place, with `passes` passes.
     void blur_strip(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width, const FixedKernel& k,
                     int passes);
+    // Filters `rows` rows (rows <= kStripPixels) of `width` pixels starting at `top`
+    // along x, in place: the band is transposed into a strip.
+    void blur_band(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width, const FixedKernel& k,
+                   int passes);
 
 private:
-    // Two guarded buffers of `count` items of `item_bytes`, guards zeroed.
-    std::uint8_t* prepare(int count, int item_bytes, int guard);
-    std::vector<std::uint8_t> buffer_;
-    std::size_t half_ = 0;  // offset of the second buffer
+    // Two guarded strips of `steps` steps, guards zeroed; returns step 0 of the first.
+    std::uint16_t* prepare(int steps, int guard);
+    // Runs the passes from strip a; returns the strip holding the result.
+    const std::uint16_t* run(std::uint16_t* a, int steps, const FixedKernel& k, int passes);
+    std::vector<std::uint16_t> buffer_;
+    std::size_t half_ = 0;  // offset of the second strip, in samples
 };
 
 }  // namespace fovea::sdof::detail

@@ -30,17 +30,18 @@ BlurSetup blur_setup(float b, int passes, float reduce_above) {
         s.margin = passes * s.kernel.reach();
         return s;
     }
-    // Variance bookkeeping in full-resolution pixels squared: the f x f box of the
-    // downsampling adds (f^2 - 1) / 12, bilinear upsampling adds phi (1 - phi) low
-    // pixels squared at phase phi; the low-resolution passes supply the rest.
+    // Variance bookkeeping in full-resolution pixels squared, for content wider than a
+    // block: box-downsampling by f moves each block's mass to its centre, which takes
+    // away (f^2 - 1) / 12; bilinear upsampling spreads each sample over its two
+    // neighbours, which adds phi (1 - phi) low pixels squared at phase phi. The
+    // low-resolution passes supply the rest.
     const int f = s.factor;
-    double resample = (f * f - 1.0) / 12.0;
     double phases = 0.0;
     for (int p = 0; p < f; ++p) {
         const double phi = upsample_tap(p, f).weight / 256.0;
         phases += phi * (1.0 - phi);
     }
-    resample += f * f * phases / f;
+    const double resample = -(f * f - 1.0) / 12.0 + f * phases;  // f^2 * mean over the f phases
     const double low = std::max(0.0, BoxKernel::of_size(b).variance() - resample) / (f * f);
     s.kernel = pass_kernel_for_variance(low, passes);
     // Two more low pixels: one for the downsampling blocks, one for the upsampling taps.
