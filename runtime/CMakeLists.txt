@@ -5,8 +5,10 @@ add_library(fovea_engine STATIC
   engine.cpp
   engine_thread.cpp
   ingest_queue.cpp
+  modbus_devices.cpp
   project_alarms.cpp
   project_buses.cpp
+  project_devices.cpp
   project_doi.cpp
   project_groups.cpp
   project_loader.cpp

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "adapters/modbus/config.h"
 #include "models/diagnostic.h"
 #include "models/expected.h"
 
@@ -38,6 +39,26 @@ struct BusConfig {
     bool j1939 = false;
 };
 
+// [[device.poll.register]]: one register-map entry (runtime/project_devices.cpp). With
+// count > 1 it stands for `count` consecutive points named signal0, signal1, ...
+struct ModbusRegisterConfig {
+    Location where;
+    adapters::modbus::PointConfig point;  // signal (or the name prefix), table, address, type ...
+    int count = 1;
+    std::string unit;
+    std::string description;
+};
+
+// [[device.poll]]: registers read together every `period` (also their expected period).
+struct ModbusPollConfig {
+    Location where;
+    std::string name;
+    std::int64_t period_ns = 1'000'000'000;
+    std::vector<ModbusRegisterConfig> registers;
+};
+
+// [[device]]: a Modbus device. The Session turns it into the poller's plain configs
+// (adapters/modbus/config.h) in runtime::detail::make_modbus_sources().
 struct DeviceConfig {
     enum class Kind { ModbusTcp, ModbusRtu };
     Location where;

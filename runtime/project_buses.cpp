@@ -1,4 +1,4 @@
-// [[bus]] (CAN buses and simulators) and [[device]] (Modbus devices).
+// [[bus]]: CAN buses and simulators. ([[device]] is read in project_devices.cpp.)
 
 #include <fmt/format.h>
 
@@ -39,31 +39,6 @@ void read_buses(TomlReader& top, Project& p, const LoadContext& ctx) {
         if (!bus.name.empty()) names.add(bus.name, bus.where);
         r.finish();
         p.buses.push_back(std::move(bus));
-    }
-}
-
-void read_devices(TomlReader& top, Project& p, const LoadContext& ctx) {
-    UniqueNames names("device", ctx);
-    for (const toml::table* t : top.tables("device")) {
-        TomlReader r(*t, "[[device]]", ctx.file, ctx.diagnostics);
-        DeviceConfig dev;
-        dev.where = r.where();
-        dev.name = read_name(r, "device");
-        const auto kind = r.choice("kind", {"modbus-tcp", "modbus-rtu"}, true);
-        if (kind == "modbus-tcp") {
-            dev.kind = DeviceConfig::Kind::ModbusTcp;
-            dev.host = r.string("host", true).value_or("");
-            dev.port = static_cast<int>(r.integer("port").value_or(502));
-        } else if (kind == "modbus-rtu") {
-            dev.kind = DeviceConfig::Kind::ModbusRtu;
-            dev.serial = r.string("serial", true).value_or("");
-            dev.baud = static_cast<int>(r.integer("baud").value_or(19200));
-        }
-        dev.unit_id = static_cast<int>(r.integer("unit").value_or(1));
-        if (dev.unit_id < 0 || dev.unit_id > 247) r.error(*t->get("unit"), "'unit' must be 0..247");
-        if (!dev.name.empty()) names.add(dev.name, dev.where);
-        r.finish();
-        p.devices.push_back(std::move(dev));
     }
 }
 

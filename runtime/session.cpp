@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "adapters/sim/sim_source.h"
+#include "runtime/detail/modbus_devices.h"
 
 namespace fovea::runtime {
 
@@ -93,9 +94,8 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
                 break;
         }
     }
-    for (const auto& dev : project.devices)
-        error_at(diagnostics, dev.where,
-                 fmt::format("[[device]] '{}': Modbus devices are not supported by this build yet", dev.name));
+    for (auto& source : detail::make_modbus_sources(project, session->registry_, diagnostics))
+        session->sources_.push_back(std::move(source));
     if (any_sim && any_live)
         error_at(diagnostics, {project.file.string()},
                  "a project cannot mix a simulated bus with live buses or devices: the simulator's data "
