@@ -35,12 +35,18 @@ Expected<LoadedVolume, Diagnostic> parse_vtk_legacy(std::span<const std::uint8_t
     if (!header.next_line(line) || !line.starts_with("# vtk DataFile Version"))
         return fail(1, "not a legacy VTK file: the first line must be \"# vtk DataFile Version x.x\"");
     if (!header.next_line(line)) return fail(2, "the file ends before its title line");
-    if (!header.next_line(line) || (line != "ASCII" && line != "BINARY"))
-        return fail(3, "the third line must be ASCII or BINARY");
+    // Blank lines may separate the header lines (ironProt.vtk has them).
+    auto next_nonblank = [&](std::string_view& l) {
+        while (header.next_line(l))
+            if (!l.empty()) return true;
+        return false;
+    };
+    if (!next_nonblank(line) || (line != "ASCII" && line != "BINARY"))
+        return fail(header.line_number(), "the line after the title must be ASCII or BINARY");
     const bool binary = line == "BINARY";
-    if (!header.next_line(line)) return fail(4, "the file ends before DATASET");
+    if (!next_nonblank(line)) return fail(header.line_number(), "the file ends before DATASET");
     if (line != "DATASET STRUCTURED_POINTS")
-        return fail(4, detail::str("only DATASET STRUCTURED_POINTS is supported, not \"", line, "\""));
+        return fail(header.line_number(), detail::str("only DATASET STRUCTURED_POINTS is supported, not \"", line, "\""));
     LoadedVolume out;
     Volume& v = out.volume;
     v.source = name;

@@ -1,0 +1,86 @@
+#pragma once
+// What one frame of the renderer precomputes from a Scene: each style compiled into
+// lookup tables, the styles per (object, clipped) key, which bricks can contribute,
+// and the clipping planes. Private to instruments/volume; read-only while rays run.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "instruments/volume/render_volume.h"
+#include "instruments/volume/renderer.h"
+#include "instruments/volume/style.h"
+
+namespace fovea::volume::detail {
+
+constexpr int kLutSize = 1024;  // transfer function bins over the normalised value range
+
+struct CompiledStyle {
+    LocalMode mode = LocalMode::Dvr;
+    bool active = false;  // visible with some opacity
+    glm::vec3 colour{0.0f};
+    float opacity = 0.0f;
+    std::vector<float> alpha;             // DVR: opacity per sample, corrected for the step
+    std::vector<std::uint32_t> nonzero;   // DVR: prefix counts of bins with alpha > 0
+    float window_low = 0.0f, window_scale = 1.0f;  // t = (v - low) * scale, clamped
+    float iso = 0.5f;
+    bool label_surface = false;
+    float lmip_threshold = 0.5f;
+    float xray_k = 1.0f;  // t = 1 - exp(-xray_k * integral)
+    ContourVariant contour = ContourVariant::Mip;
+    float gradient_low = 0.0f, gradient_scale = 1.0f;
+    int exponent = 4;
+    float depth_cue = 0.0f;
+    int level_lines = 0, level_axis = 2;
+    glm::vec3 level_colour{0.0f};
+    bool shaded = true;
+    float ambient = 0.25f, diffuse = 0.7f, specular = 0.3f, shininess = 24.0f;
+
+    float window(float v) const {
+        const float t = (v - window_low) * window_scale;
+        return t < 0.0f ? 0.0f : t > 1.0f ? 1.0f : t;
+    }
+    float gradient_window(float g) const {
+        const float t = (g - gradient_low) * gradient_scale;
+        return t < 0.0f ? 0.0f : t > 1.0f ? 1.0f : t;
+    }
+    // Whether voxels with values in [lo, hi] and gradients up to gmax (both quantised
+    // as in RenderVolume::Brick) can change the image.
+    bool contributes(std::uint16_t lo, std::uint16_t hi, std::uint8_t gmax) const;
+};
+
+struct KeyStyles {
+    const CompiledStyle* a = nullptr;
+    const CompiledStyle* b = nullptr;  // non-null while blending towards b
+    float mix = 0.0f;
+    bool active = false;  // a or b active
+};
+
+struct Frame {
+    const RenderVolume* volume = nullptr;
+    View view;
+    GlobalMode global = GlobalMode::Dvr;
+    std::vector<CompiledStyle> styles;
+    std::vector<KeyStyles> keys;  // object * 2 + clipped
+    std::vector<std::uint8_t> brick_active;
+    struct Plane {
+        glm::vec3 normal;  // in index space, scaled so that dot(normal, index) - offset is the test
+        float offset;
+    };
+    std::vector<Plane> planes;
+    std::vector<std::uint32_t> object_planes;  // bit p set: plane p applies to the object
+    float step = 1.0f;                         // world units between samples
+    float diagonal = 1.0f;                     // world length of the box diagonal
+    glm::vec3 light{0, 0, 1}, half{0, 0, 1};   // world directions (towards light, Blinn half vector)
+    glm::vec4 background{0, 0, 0, 1};         // straight RGBA
+    bool value_image = false;
+};
+
+Frame compile_frame(const RenderVolume& volume, const Scene& scene, int width, int height, bool value_image);
+
+// Casts the rays of one tile into `out`; adds to `stats`.
+void render_tile(const Frame& frame, int x0, int y0, int x1, int y1, Image& out, RenderStats& stats);
+
+}  // namespace fovea::volume::detail

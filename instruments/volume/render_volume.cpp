@@ -1,0 +1,225 @@
+#include "instruments/volume/render_volume.h"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <thread>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "models/volume/volume.h"
+
+namespace fovea::volume {
+
+namespace {
+
+// Runs body(z0, z1) over [0, n) split into `threads` contiguous ranges.
+template <class F>
+void parallel_slabs(int n, int threads, F&& body) {
+    const int t = std::clamp(threads, 1, std::max(1, n));
+    if (t == 1) {
+        body(0, n);
+        return;
+    }
+    std::vector<std::thread> pool;
+    for (int i = 0; i < t; ++i) pool.emplace_back([&, i] { body(n * i / t, n * (i + 1) / t); });
+    for (auto& th : pool) th.join();
+}
+
+glm::vec3 hue_colour(std::size_t i) {
+    // Golden-ratio hues: neighbouring labels get clearly different colours.
+    const float h = std::fmod(0.13f + 0.618034f * static_cast<float>(i), 1.0f) * 6.0f;
+    const float x = 1.0f - std::abs(std::fmod(h, 2.0f) - 1.0f);
+    glm::vec3 c = h < 1 ? glm::vec3(1, x, 0) : h < 2 ? glm::vec3(x, 1, 0) : h < 3 ? glm::vec3(0, 1, x)
+                : h < 4 ? glm::vec3(0, x, 1) : h < 5 ? glm::vec3(x, 0, 1) : glm::vec3(1, 0, x);
+    return 0.25f + 0.7f * c;
+}
+
+// The gradient of the normalised intensity at voxel (i, j, k), per mm.
+struct GradientKernel {
+    const std::uint16_t* f;
+    glm::ivec3 n;
+    glm::vec3 inv_spacing;
+    GradientEstimator estimator;
+
+    float at(int i, int j, int k) const {
+        i = std::clamp(i, 0, n.x - 1), j = std::clamp(j, 0, n.y - 1), k = std::clamp(k, 0, n.z - 1);
+        return f[(static_cast<std::size_t>(k) * n.y + j) * n.x + i] * (1.0f / 65535.0f);
+    }
+    glm::vec3 operator()(int i, int j, int k) const {
+        if (estimator == GradientEstimator::CentralDifferences)
+            return glm::vec3(at(i + 1, j, k) - at(i - 1, j, k), at(i, j + 1, k) - at(i, j - 1, k),
+                             at(i, j, k + 1) - at(i, j, k - 1)) * 0.5f * inv_spacing;
+        // Neumann, Csebfalvi et al. (thesis ref. [102]): a weighted least-squares plane
+        // over the 26-neighbourhood; with symmetric weights w = 1/|d| the normal
+        // equations decouple into g_x = sum(w d_x f) / sum(w d_x^2), and likewise y, z.
+        constexpr float w1 = 1.0f, w2 = 0.70710678f, w3 = 0.57735027f;
+        constexpr float norm = 2.0f * (w1 + 4.0f * w2 + 4.0f * w3);
+        glm::vec3 g(0.0f);
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int r2 = dx * dx + dy * dy + dz * dz;
+                    if (r2 == 0) continue;
+                    const float w = r2 == 1 ? w1 : r2 == 2 ? w2 : w3;
+                    g += (w * at(i + dx, j + dy, k + dz)) * glm::vec3(dx, dy, dz);
+                }
+        return g / norm * inv_spacing;
+    }
+};
+
+}  // namespace
+
+models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume::build(
+    const models::Volume& intensity, const models::Volume* labels, const models::LabelTable& table,
+    const BuildOptions& options) {
+    using models::unexpected;
+    const auto& d = intensity.dims;
+    if (d[0] < 2 || d[1] < 2 || d[2] < 2)
+        return unexpected(std::string("volume rendering needs at least 2 voxels along each axis, got ") +
+                          std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]));
+    if (intensity.voxels.size() != intensity.size()) return unexpected(std::string("volume holds no voxels"));
+    if (labels && !labels->same_grid(intensity))
+        return unexpected(std::string("the label map (") + std::to_string(labels->dims[0]) + "x" +
+                          std::to_string(labels->dims[1]) + "x" + std::to_string(labels->dims[2]) +
+                          ") is not on the grid of the volume (" + std::to_string(d[0]) + "x" +
+                          std::to_string(d[1]) + "x" + std::to_string(d[2]) + ")");
+    auto rv = std::make_shared<RenderVolume>();
+    rv->dims_ = {d[0], d[1], d[2]};
+    rv->spacing_ = glm::vec3(intensity.spacing[0], intensity.spacing[1], intensity.spacing[2]);
+    const auto [lo, hi] = intensity.range();
+    rv->vmin_ = lo;
+    rv->vmax_ = hi > lo ? hi : lo + 1.0f;
+    const std::size_t count = intensity.size();
+    rv->intensity_.resize(count);
+    const float scale = 65535.0f / (rv->vmax_ - rv->vmin_);
+    for (std::size_t i = 0; i < count; ++i)
+        rv->intensity_[i] = static_cast<std::uint16_t>(std::lround((intensity.voxels[i] - rv->vmin_) * scale));
+
+    // Objects: the distinct label values, ascending; without a map, background and one object.
+    std::vector<int> values = labels ? models::distinct_labels(*labels) : std::vector<int>{0, 1};
+    if (values.size() > 65535) return unexpected(std::string("more than 65535 distinct labels"));
+    std::unordered_map<int, std::uint16_t> index_of;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        VolumeObject o;
+        o.label = values[i];
+        o.value_min = 1.0f;
+        o.value_max = 0.0f;
+        if (const models::Label* l = table.find(values[i])) {
+            o.name = l->name;
+            o.colour = glm::vec3(l->rgba[0], l->rgba[1], l->rgba[2]) / 255.0f;
+        } else {
+            o.name = values[i] == 0 ? "background" : "label " + std::to_string(values[i]);
+            o.colour = hue_colour(i);
+        }
+        index_of.emplace(values[i], static_cast<std::uint16_t>(i));
+        rv->objects_.push_back(std::move(o));
+    }
+    rv->objects_map_.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint16_t obj =
+            labels ? index_of[static_cast<int>(std::lround(labels->voxels[i]))] : (rv->intensity_[i] > 0 ? 1 : 0);
+        rv->objects_map_[i] = obj;
+        VolumeObject& o = rv->objects_[obj];
+        const float v = rv->intensity_[i] * (1.0f / 65535.0f);
+        ++o.voxels;
+        o.value_min = std::min(o.value_min, v);
+        o.value_max = std::max(o.value_max, v);
+    }
+    rv->compute_gradients(options.gradients, options.threads);
+    rv->compute_bricks(options.threads);
+    return std::shared_ptr<const RenderVolume>(std::move(rv));
+}
+
+void RenderVolume::compute_gradients(GradientEstimator estimator, int threads) {
+    const GradientKernel kernel{intensity_.data(), dims_, 1.0f / spacing_, estimator};
+    // Scale from a 2x-subsampled pass; components beyond it are clamped.
+    std::vector<float> maxima(static_cast<std::size_t>(std::max(threads, 1)), 0.0f);
+    std::atomic<int> slot{0};
+    parallel_slabs(dims_.z, threads, [&](int z0, int z1) {
+        float m = 0.0f;
+        for (int k = z0; k < z1; k += 2)
+            for (int j = 0; j < dims_.y; j += 2)
+                for (int i = 0; i < dims_.x; i += 2) m = std::max(m, glm::length(kernel(i, j, k)));
+        maxima[static_cast<std::size_t>(slot++)] = m;
+    });
+    gradient_max_ = std::max(*std::max_element(maxima.begin(), maxima.end()), 1e-6f);
+    gradients_.resize(intensity_.size() * 4);
+    const float to_q = 127.0f / gradient_max_;
+    parallel_slabs(dims_.z, threads, [&](int z0, int z1) {
+        for (int k = z0; k < z1; ++k)
+            for (int j = 0; j < dims_.y; ++j)
+                for (int i = 0; i < dims_.x; ++i) {
+                    const glm::vec3 g = glm::clamp(kernel(i, j, k) * to_q, -127.0f, 127.0f);
+                    std::int8_t* out = &gradients_[((static_cast<std::size_t>(k) * dims_.y + j) * dims_.x + i) * 4];
+                    out[0] = static_cast<std::int8_t>(std::lround(g.x));
+                    out[1] = static_cast<std::int8_t>(std::lround(g.y));
+                    out[2] = static_cast<std::int8_t>(std::lround(g.z));
+                    const float mag = std::min(glm::length(g) / 127.0f, 1.0f);
+                    out[3] = static_cast<std::int8_t>(static_cast<std::uint8_t>(std::lround(mag * 255.0f)));
+                }
+    });
+}
+
+void RenderVolume::compute_bricks(int threads) {
+    brick_dims_ = (dims_ + kBrick - 1) / kBrick;
+    const std::size_t nb = static_cast<std::size_t>(brick_dims_.x) * brick_dims_.y * brick_dims_.z;
+    bricks_.assign(nb, {});
+    std::vector<std::vector<std::uint16_t>> lists(nb);
+    parallel_slabs(brick_dims_.z, threads, [&](int bz0, int bz1) {
+        std::vector<std::uint32_t> seen(objects_.size(), 0xffffffffu);
+        for (int bz = bz0; bz < bz1; ++bz)
+            for (int by = 0; by < brick_dims_.y; ++by)
+                for (int bx = 0; bx < brick_dims_.x; ++bx) {
+                    const std::size_t b = (static_cast<std::size_t>(bz) * brick_dims_.y + by) * brick_dims_.x + bx;
+                    const glm::ivec3 c0 = glm::ivec3(bx, by, bz) * kBrick;
+                    const glm::ivec3 c1 = glm::min(c0 + kBrick, dims_) - 1;
+                    // Trilinear samples inside the brick read one voxel beyond it.
+                    const glm::ivec3 a0 = glm::max(c0 - 1, glm::ivec3(0)), a1 = glm::min(c1 + 1, dims_ - 1);
+                    std::uint16_t lo = 65535, hi = 0;
+                    std::uint8_t gmax = 0;
+                    for (int k = a0.z; k <= a1.z; ++k)
+                        for (int j = a0.y; j <= a1.y; ++j)
+                            for (int i = a0.x; i <= a1.x; ++i) {
+                                const std::size_t v = (static_cast<std::size_t>(k) * dims_.y + j) * dims_.x + i;
+                                lo = std::min(lo, intensity_[v]);
+                                hi = std::max(hi, intensity_[v]);
+                                gmax = std::max(gmax, static_cast<std::uint8_t>(gradients_[v * 4 + 3]));
+                                const bool core = i >= c0.x && i <= c1.x && j >= c0.y && j <= c1.y && k >= c0.z &&
+                                                  k <= c1.z;
+                                const std::uint16_t obj = objects_map_[v];
+                                if (core && seen[obj] != b) {
+                                    seen[obj] = static_cast<std::uint32_t>(b);
+                                    lists[b].push_back(obj);
+                                }
+                            }
+                    bricks_[b].min = lo;
+                    bricks_[b].max = hi;
+                    bricks_[b].gradient_max = gmax;
+                }
+    });
+    for (std::size_t b = 0; b < nb; ++b) {
+        bricks_[b].first = static_cast<std::uint32_t>(brick_objects_.size());
+        bricks_[b].count = static_cast<std::uint16_t>(lists[b].size());
+        brick_objects_.insert(brick_objects_.end(), lists[b].begin(), lists[b].end());
+    }
+}
+
+int RenderVolume::object_index(int label) const {
+    for (std::size_t i = 0; i < objects_.size(); ++i)
+        if (objects_[i].label == label) return static_cast<int>(i);
+    return -1;
+}
+
+int RenderVolume::find_object(std::string_view label_or_name) const {
+    int label = 0;
+    const auto r = std::from_chars(label_or_name.data(), label_or_name.data() + label_or_name.size(), label);
+    if (r.ec == std::errc() && r.ptr == label_or_name.data() + label_or_name.size()) return object_index(label);
+    for (std::size_t i = 0; i < objects_.size(); ++i)
+        if (objects_[i].name == label_or_name) return static_cast<int>(i);
+    return -1;
+}
+
+}  // namespace fovea::volume

@@ -1,0 +1,88 @@
+#pragma once
+// A volume prepared for two-level rendering: intensities normalised to 16 bits, one
+// object index per voxel (from the label map), gradients precomputed and quantised
+// (thesis section 2.3.4 and 3.4.1: 8-bit components, interpolated when sampled), and
+// 8^3 bricks that record value and gradient ranges and which objects they hold, so
+// that empty space is skipped per object and per style.
+// Thread contract: built once (build() uses `threads` workers), then immutable; any
+// number of renders may read it at the same time.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "instruments/volume/style.h"
+#include "models/expected.h"
+#include "models/volume/volume.h"
+
+namespace fovea::volume {
+
+struct VolumeObject {
+    int label = 0;           // the label value in the map
+    std::string name;        // from the label table, else "label N"
+    glm::vec3 colour{0.8f};  // from the label table, else a distinct hue
+    std::size_t voxels = 0;
+    float value_min = 0, value_max = 0;  // normalised intensity range of its voxels
+};
+
+struct BuildOptions {
+    GradientEstimator gradients = GradientEstimator::Regression;
+    int threads = 2;
+};
+
+class RenderVolume {
+public:
+    static constexpr int kBrick = 8;
+
+    // `labels` may be null (one object, label 1, for every voxel above the minimum;
+    // label 0 for the rest). With a label map, its grid must equal the intensity grid.
+    static models::Expected<std::shared_ptr<const RenderVolume>, std::string> build(
+        const models::Volume& intensity, const models::Volume* labels, const models::LabelTable& table,
+        const BuildOptions& options = {});
+
+    glm::ivec3 dims() const { return dims_; }
+    glm::vec3 spacing() const { return spacing_; }
+    glm::vec3 extent() const { return glm::vec3(dims_) * spacing_; }  // world size of the box
+    float value_min() const { return vmin_; }
+    float value_max() const { return vmax_; }
+    float to_value(float normalised) const { return vmin_ + normalised * (vmax_ - vmin_); }
+    // World length of a gradient unit: |grad| = 1 means a full value range per ...
+    float gradient_max() const { return gradient_max_; }  // in normalised units per mm
+    const std::vector<VolumeObject>& objects() const { return objects_; }
+    int object_index(int label) const;                    // -1 when the label is absent
+    int find_object(std::string_view label_or_name) const;  // "3" or "liver"; -1 if none
+
+    // Raw access for the renderer.
+    const std::uint16_t* intensity() const { return intensity_.data(); }
+    const std::uint16_t* object_ids() const { return objects_map_.data(); }
+    const std::int8_t* gradients() const { return gradients_.data(); }  // gx gy gz |g| per voxel
+    struct Brick {
+        std::uint16_t min = 0, max = 0;  // intensity over the brick and a one-voxel apron
+        std::uint8_t gradient_max = 0;   // quantised magnitude, same region
+        std::uint32_t first = 0;         // objects present: brick_objects()[first, first + count)
+        std::uint16_t count = 0;
+    };
+    glm::ivec3 brick_dims() const { return brick_dims_; }
+    const std::vector<Brick>& bricks() const { return bricks_; }
+    const std::vector<std::uint16_t>& brick_objects() const { return brick_objects_; }
+
+private:
+    glm::ivec3 dims_{0};
+    glm::vec3 spacing_{1.0f};
+    float vmin_ = 0, vmax_ = 1, gradient_max_ = 1;
+    std::vector<std::uint16_t> intensity_;
+    std::vector<std::uint16_t> objects_map_;
+    std::vector<std::int8_t> gradients_;
+    std::vector<VolumeObject> objects_;
+    glm::ivec3 brick_dims_{0};
+    std::vector<Brick> bricks_;
+    std::vector<std::uint16_t> brick_objects_;
+
+    void compute_gradients(GradientEstimator estimator, int threads);
+    void compute_bricks(int threads);
+};
+
+}  // namespace fovea::volume

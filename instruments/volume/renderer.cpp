@@ -1,0 +1,274 @@
+// Frame setup and tiling of the two-level renderer; the rays are in detail/ray_caster.cpp.
+
+#include "instruments/volume/renderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "instruments/volume/detail/frame.h"
+
+namespace fovea::volume {
+
+std::string_view to_string(LocalMode m) {
+    switch (m) {
+        case LocalMode::Dvr: return "dvr";
+        case LocalMode::Mip: return "mip";
+        case LocalMode::LocalMip: return "lmip";
+        case LocalMode::Surface: return "surface";
+        case LocalMode::Xray: return "xray";
+        case LocalMode::Contour: return "contour";
+    }
+    return "?";
+}
+
+std::optional<LocalMode> parse_local_mode(std::string_view s) {
+    for (LocalMode m : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface, LocalMode::Xray,
+                        LocalMode::Contour})
+        if (s == to_string(m)) return m;
+    return std::nullopt;
+}
+
+std::string_view to_string(ContourVariant v) {
+    switch (v) {
+        case ContourVariant::Mip: return "mip";
+        case ContourVariant::LocalMip: return "lmip";
+        case ContourVariant::DepthCued: return "depth";
+        case ContourVariant::AlphaBlended: return "blend";
+    }
+    return "?";
+}
+
+std::optional<ContourVariant> parse_contour_variant(std::string_view s) {
+    for (ContourVariant v : {ContourVariant::Mip, ContourVariant::LocalMip, ContourVariant::DepthCued,
+                             ContourVariant::AlphaBlended})
+        if (s == to_string(v)) return v;
+    return std::nullopt;
+}
+
+std::optional<GlobalMode> parse_global_mode(std::string_view s) {
+    if (s == "dvr") return GlobalMode::Dvr;
+    if (s == "mip") return GlobalMode::MipOfMip;
+    return std::nullopt;
+}
+
+View make_view(const Camera& camera, glm::vec3 extent, int width, int height) {
+    View v;
+    v.width = width;
+    v.height = height;
+    const float yaw = glm::radians(camera.yaw_deg);
+    const float pitch = glm::radians(std::clamp(camera.pitch_deg, -89.9f, 89.9f));
+    const glm::vec3 eye_dir(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    v.forward = -eye_dir;
+    v.right = glm::normalize(glm::cross(v.forward, glm::vec3(0, 0, 1)));
+    v.up = glm::cross(v.right, v.forward);
+    const float view_height = glm::length(extent) / std::max(camera.zoom, 1e-3f);
+    v.pixel_size = view_height / static_cast<float>(std::max(height, 1));
+    v.centre = extent * 0.5f - (v.right * camera.pan.x + v.up * camera.pan.y) * view_height;
+    return v;
+}
+
+namespace detail {
+
+bool CompiledStyle::contributes(std::uint16_t lo, std::uint16_t hi, std::uint8_t gmax) const {
+    if (!active) return false;
+    const float vlo = lo / 65535.0f, vhi = hi / 65535.0f;
+    switch (mode) {
+        case LocalMode::Dvr: {
+            const auto b0 = static_cast<std::size_t>(vlo * (kLutSize - 1));
+            const auto b1 = static_cast<std::size_t>(vhi * (kLutSize - 1)) + 1;
+            return nonzero[std::min<std::size_t>(b1 + 1, kLutSize)] - nonzero[b0] > 0;
+        }
+        case LocalMode::Mip:
+        case LocalMode::LocalMip: return vhi > window_low;
+        case LocalMode::Surface: return label_surface || vhi >= iso;
+        case LocalMode::Xray: return hi > 0;
+        case LocalMode::Contour: return gmax / 255.0f > gradient_low || level_lines > 0;
+    }
+    return true;
+}
+
+namespace {
+
+CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float step_voxels, float diagonal) {
+    CompiledStyle c;
+    c.mode = s.mode;
+    c.active = s.visible && s.opacity > 0.0f;
+    c.colour = glm::clamp(s.colour, 0.0f, 1.0f);
+    c.opacity = std::clamp(s.opacity, 0.0f, 1.0f);
+    c.window_low = s.window_low;
+    c.window_scale = 1.0f / std::max(s.window_high - s.window_low, 1e-4f);
+    if (s.mode == LocalMode::Dvr) {
+        // Opacity is given per voxel length; a sample step of dt voxels composes
+        // 1 - (1 - alpha)^dt (opacity correction).
+        c.alpha.resize(kLutSize);
+        c.nonzero.resize(kLutSize + 1);
+        for (int i = 0; i < kLutSize; ++i) {
+            const float v = static_cast<float>(i) / (kLutSize - 1);
+            const float a = std::clamp(s.dvr_alpha, 0.0f, 1.0f) * c.window(v);
+            c.alpha[static_cast<std::size_t>(i)] = a <= 0.0f ? 0.0f : 1.0f - std::pow(1.0f - std::min(a, 0.999f), step_voxels);
+            c.nonzero[static_cast<std::size_t>(i) + 1] = c.nonzero[static_cast<std::size_t>(i)] + (a > 0.0f ? 1 : 0);
+        }
+    }
+    c.label_surface = s.iso < 0.0f;
+    c.iso = s.iso;
+    c.lmip_threshold = s.lmip_threshold;
+    c.xray_k = s.xray_density / ((vol.value_max() - vol.value_min()) * diagonal);
+    c.contour = s.contour;
+    c.gradient_low = s.gradient_low;
+    c.gradient_scale = 1.0f / std::max(s.gradient_high - s.gradient_low, 1e-4f);
+    c.exponent = std::clamp(s.contour_exponent, 1, 64);
+    c.depth_cue = std::clamp(s.depth_cue, 0.0f, 1.0f);
+    c.level_lines = std::max(s.level_lines, 0);
+    c.level_axis = std::clamp(s.level_axis, 0, 2);
+    c.level_colour = s.level_colour;
+    c.shaded = s.shaded;
+    c.ambient = s.ambient, c.diffuse = s.diffuse, c.specular = s.specular, c.shininess = s.shininess;
+    return c;
+}
+
+}  // namespace
+
+Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int height, bool value_image) {
+    Frame f;
+    f.volume = &vol;
+    f.view = make_view(scene.camera, vol.extent(), width, height);
+    f.global = scene.global;
+    f.value_image = value_image;
+    f.background = glm::clamp(scene.background, 0.0f, 1.0f);
+    const float min_spacing = std::min({vol.spacing().x, vol.spacing().y, vol.spacing().z});
+    const float step_voxels = std::clamp(scene.step, 0.05f, 4.0f);
+    f.step = step_voxels * min_spacing;
+    f.diagonal = glm::length(vol.extent());
+    const std::size_t n_objects = vol.objects().size();
+
+    // Styles: per object a, b, and the same for its clipped part (when a plane has one).
+    f.planes.clear();
+    f.object_planes.assign(n_objects, 0);
+    const std::size_t n_planes = std::min<std::size_t>(scene.clip_planes.size(), 32);
+    for (std::size_t p = 0; p < n_planes; ++p) {
+        const ClipPlane& cp = scene.clip_planes[p];
+        // Plane test on box coordinates u = (index + 0.5) / dims, written on index space.
+        f.planes.push_back({cp.normal / glm::vec3(vol.dims()), cp.offset - glm::dot(cp.normal, 0.5f / glm::vec3(vol.dims()))});
+        if (cp.objects.empty()) {
+            for (auto& bits : f.object_planes) bits |= 1u << p;
+        } else {
+            for (int o : cp.objects)
+                if (o >= 0 && static_cast<std::size_t>(o) < n_objects) f.object_planes[static_cast<std::size_t>(o)] |= 1u << p;
+        }
+    }
+    f.styles.reserve(n_objects * 4);  // no reallocation: keys point into it
+    f.keys.assign(n_objects * 2, {});
+    auto add = [&](const ObjectStyle& s) {
+        f.styles.push_back(compile_style(s, vol, step_voxels, f.diagonal));
+        return &f.styles.back();
+    };
+    for (std::size_t o = 0; o < n_objects && o < scene.looks.size(); ++o) {
+        const ObjectLook& look = scene.looks[o];
+        KeyStyles& k = f.keys[o * 2];
+        k.a = add(look.a);
+        if (look.mix > 0.0f) {
+            k.b = add(look.b);
+            k.mix = std::min(look.mix, 1.0f);
+            if (k.mix >= 1.0f) k.a = k.b, k.b = nullptr, k.mix = 0.0f;
+        }
+        k.active = k.a->active || (k.b && k.b->active);
+        // The clipped part: the style of the first plane that cuts this object and has one.
+        KeyStyles& clipped = f.keys[o * 2 + 1];
+        for (std::size_t p = 0; p < n_planes; ++p)
+            if ((f.object_planes[o] >> p & 1u) && scene.clip_planes[p].clipped_style) {
+                clipped.a = add(*scene.clip_planes[p].clipped_style);
+                clipped.active = clipped.a->active;
+                break;
+            }
+    }
+    // Which bricks can contribute under these styles (empty-space skipping per object).
+    const auto& bricks = vol.bricks();
+    const auto& lists = vol.brick_objects();
+    f.brick_active.assign(bricks.size(), 0);
+    for (std::size_t b = 0; b < bricks.size(); ++b) {
+        const RenderVolume::Brick& br = bricks[b];
+        bool on = false;
+        for (std::uint32_t i = br.first; i < br.first + br.count && !on; ++i)
+            for (int part = 0; part < 2 && !on; ++part) {
+                const KeyStyles& k = f.keys[lists[i] * 2u + static_cast<unsigned>(part)];
+                on = (k.a && k.a->contributes(br.min, br.max, br.gradient_max)) ||
+                     (k.b && k.b->contributes(br.min, br.max, br.gradient_max));
+            }
+        f.brick_active[b] = on ? 1 : 0;
+    }
+    // Lighting in world space from the camera-relative light direction.
+    const View& v = f.view;
+    const glm::vec3 to_viewer = -v.forward;
+    f.light = glm::normalize(scene.light.x * v.right + scene.light.y * v.up + scene.light.z * to_viewer);
+    f.half = glm::normalize(f.light + to_viewer);
+    return f;
+}
+
+}  // namespace detail
+
+RenderStats render(const RenderVolume& volume, const Scene& scene, int width, int height, Image& out,
+                   const RenderOptions& options) {
+    out.width = width;
+    out.height = height;
+    out.rgba.assign(static_cast<std::size_t>(width) * height * 4, 0);
+    if (options.value_image) out.value.assign(static_cast<std::size_t>(width) * height, std::nanf(""));
+    else out.value.clear();
+    if (width <= 0 || height <= 0) return {};
+    detail::Frame frame = detail::compile_frame(volume, scene, width, height, options.value_image);
+    if (!options.skip_empty) std::fill(frame.brick_active.begin(), frame.brick_active.end(), 1);
+    const int tile = std::max(options.tile, 4);
+    const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
+    const int n_tiles = tiles_x * tiles_y;
+    std::atomic<int> next{0};
+    const int n_threads = std::clamp(options.threads, 1, n_tiles);
+    std::vector<RenderStats> stats(static_cast<std::size_t>(n_threads));
+    auto worker = [&](int w) {
+        for (int t = next++; t < n_tiles; t = next++) {
+            const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
+            detail::render_tile(frame, x0, y0, std::min(x0 + tile, width), std::min(y0 + tile, height), out,
+                                stats[static_cast<std::size_t>(w)]);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 1; w < n_threads; ++w) pool.emplace_back(worker, w);
+    worker(0);
+    for (auto& t : pool) t.join();
+    RenderStats total;
+    for (const RenderStats& s : stats) {
+        total.steps += s.steps;
+        total.samples += s.samples;
+        total.bricks_skipped += s.bricks_skipped;
+        total.rays_terminated += s.rays_terminated;
+    }
+    return total;
+}
+
+ObjectStyle default_style(const RenderVolume& volume, int object, LocalMode mode) {
+    ObjectStyle s;
+    s.mode = mode;
+    const VolumeObject& o = volume.objects().at(static_cast<std::size_t>(object));
+    s.colour = o.colour;
+    s.visible = o.label != 0;
+    const float lo = o.value_min, hi = std::max(o.value_max, o.value_min + 1e-3f);
+    s.window_low = lo + 0.1f * (hi - lo);
+    s.window_high = hi;
+    if (mode == LocalMode::Mip || mode == LocalMode::LocalMip || mode == LocalMode::Xray) s.window_low = 0.0f;
+    s.lmip_threshold = 0.5f * (lo + hi);
+    s.iso = -1.0f;  // the label boundary
+    if (mode == LocalMode::Dvr) s.dvr_alpha = 0.25f;
+    return s;
+}
+
+Scene default_scene(const RenderVolume& volume, LocalMode mode) {
+    Scene scene;
+    for (std::size_t o = 0; o < volume.objects().size(); ++o)
+        scene.looks.push_back({default_style(volume, static_cast<int>(o), mode), {}, 0.0f});
+    return scene;
+}
+
+}  // namespace fovea::volume

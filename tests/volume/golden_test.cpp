@@ -1,0 +1,145 @@
+// Golden images of every local mode, both global modes and clipping on the engine
+// phantom (tests/data/volume/golden/*.png, each looked at when it was made).
+// FOVEA_UPDATE_GOLDEN=1 rewrites them instead of comparing.
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "instruments/volume/png.h"
+#include "instruments/volume/renderer.h"
+#include "models/volume/phantom.h"
+
+namespace fs = std::filesystem;
+using namespace fovea;
+using namespace fovea::volume;
+
+namespace {
+
+fs::path golden_dir() {
+    const char* root = std::getenv("FOVEA_TEST_DATA");
+    return fs::path(root ? root : "tests/data") / "volume" / "golden";
+}
+
+const RenderVolume& phantom() {
+    static const std::shared_ptr<const RenderVolume> rv = [] {
+        const models::Phantom ph = models::make_engine_phantom(96);
+        return *RenderVolume::build(ph.intensity, &ph.labels, ph.table, {.threads = 2});
+    }();
+    return *rv;
+}
+
+struct Case {
+    const char* name;
+    std::function<void(Scene&)> setup;
+};
+
+void all(Scene& s, LocalMode m) {
+    for (std::size_t o = 1; o < s.looks.size(); ++o) s.looks[o].a = default_style(phantom(), static_cast<int>(o), m);
+}
+
+const Case kCases[] = {
+    {"dvr", [](Scene& s) { all(s, LocalMode::Dvr); }},
+    {"mip", [](Scene& s) { all(s, LocalMode::Mip); }},
+    {"lmip", [](Scene& s) { all(s, LocalMode::LocalMip); }},
+    {"surface", [](Scene& s) { all(s, LocalMode::Surface); }},
+    {"xray", [](Scene& s) { all(s, LocalMode::Xray); }},
+    {"contour_mip", [](Scene& s) { all(s, LocalMode::Contour); }},
+    {"contour_lmip",
+     [](Scene& s) {
+         all(s, LocalMode::Contour);
+         for (auto& l : s.looks) l.a.contour = ContourVariant::LocalMip, l.a.lmip_threshold = 0.3f;
+     }},
+    {"contour_depth",
+     [](Scene& s) {
+         all(s, LocalMode::Contour);
+         for (auto& l : s.looks) l.a.contour = ContourVariant::DepthCued;
+     }},
+    {"contour_blend",
+     [](Scene& s) {
+         all(s, LocalMode::Contour);
+         for (auto& l : s.looks) l.a.contour = ContourVariant::AlphaBlended;
+     }},
+    {"contour_level_lines",
+     [](Scene& s) {
+         all(s, LocalMode::Contour);
+         for (auto& l : s.looks) l.a.level_lines = 12;
+     }},
+    {"global_mip_of_mip",
+     [](Scene& s) {
+         all(s, LocalMode::Mip);
+         s.global = GlobalMode::MipOfMip;
+     }},
+    {"mixed_focus_context",
+     [](Scene& s) {
+         // Table 2.1: coolant in focus as an opaque surface, the rest as context.
+         const RenderVolume& rv = phantom();
+         s.looks[models::kBlock].a = default_style(rv, models::kBlock, LocalMode::Contour);
+         s.looks[models::kBlock].a.colour = glm::vec3(0.75f);
+         s.looks[models::kCylinderHead].a = default_style(rv, models::kCylinderHead, LocalMode::Mip);
+         s.looks[models::kCylinderHead].a.colour = glm::vec3(0.6f);
+         s.looks[models::kCylinderHead].a.opacity = 0.35f;
+         s.looks[models::kExhaustManifold].a = default_style(rv, models::kExhaustManifold, LocalMode::Dvr);
+         s.looks[models::kCoolantChannels].a = default_style(rv, models::kCoolantChannels, LocalMode::Surface);
+     }},
+    {"clip_block",
+     [](Scene& s) {
+         all(s, LocalMode::Surface);
+         s.clip_planes.push_back({.normal = {0, -1, 0}, .offset = -0.5f, .objects = {models::kBlock, models::kCylinderHead}});
+     }},
+    {"clip_block_as_contour",
+     [](Scene& s) {
+         all(s, LocalMode::Surface);
+         ObjectStyle cut = default_style(phantom(), models::kBlock, LocalMode::Contour);
+         cut.colour = glm::vec3(0.8f);
+         s.clip_planes.push_back({.normal = {0, -1, 0}, .offset = -0.5f, .objects = {models::kBlock, models::kCylinderHead},
+                                  .clipped_style = cut});
+     }},
+};
+
+class Golden : public ::testing::TestWithParam<Case> {};
+
+}  // namespace
+
+TEST_P(Golden, MatchesTheReferenceImage) {
+    const Case& c = GetParam();
+    Scene scene = default_scene(phantom(), LocalMode::Dvr);
+    scene.camera.yaw_deg = -55.0f;
+    scene.camera.pitch_deg = 20.0f;
+    scene.camera.zoom = 1.15f;
+    scene.background = glm::vec4(0.05f, 0.05f, 0.07f, 1.0f);
+    c.setup(scene);
+    Image img;
+    render(phantom(), scene, 160, 160, img, {.threads = 2});
+    const fs::path file = golden_dir() / (std::string(c.name) + ".png");
+    std::string error;
+    if (std::getenv("FOVEA_UPDATE_GOLDEN")) {
+        fs::create_directories(golden_dir());
+        ASSERT_TRUE(write_png(file, img.width, img.height, img.rgba, error)) << error;
+        GTEST_SKIP() << "wrote " << file;
+    }
+    int w = 0, h = 0;
+    std::vector<std::uint8_t> ref;
+    ASSERT_TRUE(read_png(file, w, h, ref, error)) << error;
+    ASSERT_EQ(w, img.width);
+    ASSERT_EQ(h, img.height);
+    // Tolerance for compiler and platform rounding: few pixels may differ noticeably,
+    // and the average difference must stay small.
+    std::size_t far = 0;
+    double total = 0;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+        const int d = std::abs(static_cast<int>(ref[i]) - static_cast<int>(img.rgba[i]));
+        total += d;
+        if (d > 24) ++far;
+    }
+    EXPECT_LE(far, ref.size() / 200) << c.name << ": " << far << " channel values differ by more than 24";
+    EXPECT_LE(total / static_cast<double>(ref.size()), 1.0) << c.name;
+    // A picture that is all background is no test: the phantom must be visible.
+    std::size_t lit = 0;
+    for (std::size_t i = 0; i < ref.size(); i += 4) lit += ref[i] + ref[i + 1] + ref[i + 2] > 60;
+    EXPECT_GT(lit, ref.size() / 4 / 20) << c.name << " shows too little";
+}
+
+INSTANTIATE_TEST_SUITE_P(EnginePhantom, Golden, ::testing::ValuesIn(kCases),
+                         [](const auto& p) { return std::string(p.param.name); });

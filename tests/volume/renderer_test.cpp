@@ -1,0 +1,283 @@
+// Numeric checks of the two-level renderer: axis-aligned rays through known volumes.
+#include "instruments/volume/renderer.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "instruments/volume/render_volume.h"
+#include "models/volume/phantom.h"
+
+using namespace fovea;
+using namespace fovea::volume;
+
+namespace {
+
+models::Volume grid(int nx, int ny, int nz, double spacing = 1.0) {
+    models::Volume v;
+    v.dims = {nx, ny, nz};
+    v.spacing = {spacing, spacing, spacing};
+    v.voxels.assign(v.size(), 0.0f);
+    return v;
+}
+
+std::shared_ptr<const RenderVolume> prepare(const models::Volume& values, const models::Volume* labels,
+                                            GradientEstimator g = GradientEstimator::Regression,
+                                            const models::LabelTable& table = {}) {
+    auto rv = RenderVolume::build(values, labels, table, {.gradients = g, .threads = 2});
+    EXPECT_TRUE(rv.has_value()) << (rv ? "" : rv.error());
+    return *rv;
+}
+
+// A camera looking along -x (yaw 0) or -y (yaw 90) whose pixels are the voxel columns:
+// one pixel per voxel, pixel centres on voxel centres.
+Camera axis_camera(const RenderVolume& rv, float yaw, int image_height) {
+    Camera c;
+    c.yaw_deg = yaw;
+    c.pitch_deg = 0.0f;
+    c.zoom = glm::length(rv.extent()) / (static_cast<float>(image_height) * rv.spacing().z);
+    return c;
+}
+
+Scene one_mode(const RenderVolume& rv, LocalMode mode) {
+    Scene s = default_scene(rv, mode);
+    s.step = 1.0f;
+    s.background = glm::vec4(0.0f);
+    return s;
+}
+
+std::uint32_t hash(std::uint32_t x) {
+    x ^= x >> 16, x *= 0x7feb352du, x ^= x >> 15, x *= 0x846ca68bu, x ^= x >> 16;
+    return x;
+}
+
+}  // namespace
+
+TEST(Renderer, MipEqualsTheMaximumAlongAxisAlignedRays) {
+    const int nx = 32, ny = 24, nz = 20;
+    models::Volume v = grid(nx, ny, nz), labels = grid(nx, ny, nz);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        v.voxels[i] = static_cast<float>(1 + hash(static_cast<std::uint32_t>(i)) % 255);
+        labels.voxels[i] = 1.0f;
+    }
+    const auto rv = prepare(v, &labels);
+    for (float yaw : {0.0f, 90.0f}) {
+        Scene scene = one_mode(*rv, LocalMode::Mip);
+        const int width = yaw == 0.0f ? ny : nx;
+        scene.camera = axis_camera(*rv, yaw, nz);
+        Image img;
+        render(*rv, scene, width, nz, img, {.threads = 2, .value_image = true});
+        for (int py = 0; py < nz; ++py)
+            for (int px = 0; px < width; ++px) {
+                const int k = nz - 1 - py;
+                float expected = 0.0f;
+                if (yaw == 0.0f)
+                    for (int i = 0; i < nx; ++i) expected = std::max(expected, v.at(i, px, k));
+                else
+                    for (int j = 0; j < ny; ++j) expected = std::max(expected, v.at(nx - 1 - px, j, k));
+                ASSERT_NEAR(img.value[static_cast<std::size_t>(py) * width + px], expected, 0.02f)
+                    << "yaw " << yaw << " pixel " << px << "," << py;
+            }
+    }
+}
+
+TEST(Renderer, XrayOfAUniformCubeIsThicknessTimesValue) {
+    for (auto [lo, hi] : {std::pair{10, 29}, std::pair{15, 24}}) {
+        const double spacing = 1.5;
+        const models::Phantom cube = models::make_cube_phantom(40, lo, hi, 100.0f, spacing);
+        const auto rv = prepare(cube.intensity, &cube.labels);
+        Scene scene = one_mode(*rv, LocalMode::Xray);
+        scene.camera = axis_camera(*rv, 0.0f, 40);
+        Image img;
+        render(*rv, scene, 40, 40, img, {.threads = 2, .value_image = true});
+        const double thickness = (hi - lo + 1) * spacing;
+        EXPECT_NEAR(img.value[20 * 40 + 20], thickness * 100.0, 0.5) << "cube " << lo << ".." << hi;
+        EXPECT_NEAR(img.value[(39 - lo) * 40 + lo], thickness * 100.0, 0.5) << "corner column";
+        EXPECT_TRUE(std::isnan(img.value[0])) << "a ray missing the cube has no value";
+        EXPECT_EQ(img.rgba[3], 0) << "and stays transparent";
+        EXPECT_GT(img.rgba[(20 * 40 + 20) * 4 + 3], 0);
+    }
+}
+
+TEST(Renderer, ClippingPlaneCutsTheChosenObjectAndCanDrawTheCutPart) {
+    const models::Phantom cube = models::make_cube_phantom(40, 10, 29, 100.0f);
+    const auto rv = prepare(cube.intensity, &cube.labels);
+    Scene scene = one_mode(*rv, LocalMode::Xray);
+    scene.camera = axis_camera(*rv, 0.0f, 40);
+    // Box coordinate x > 0.5 is voxels 20..39: half of the cube along the ray.
+    scene.clip_planes.push_back({.normal = {1, 0, 0}, .offset = 0.5f, .objects = {1}});
+    Image img;
+    render(*rv, scene, 40, 40, img, {.value_image = true});
+    EXPECT_NEAR(img.value[20 * 40 + 20], 10 * 100.0, 0.5);
+    // Clipping another object leaves the cube whole.
+    scene.clip_planes[0].objects = {0};
+    render(*rv, scene, 40, 40, img, {.value_image = true});
+    EXPECT_NEAR(img.value[20 * 40 + 20], 20 * 100.0, 0.5);
+    // The cut part drawn in MIP: it is the front segment of the ray (view from +x).
+    scene.clip_planes[0].objects = {1};
+    ObjectStyle mip = default_style(*rv, 1, LocalMode::Mip);
+    scene.clip_planes[0].clipped_style = mip;
+    render(*rv, scene, 40, 40, img, {.value_image = true});
+    EXPECT_NEAR(img.value[20 * 40 + 20], 100.0, 0.01) << "front segment is the MIP of the cut part";
+}
+
+TEST(Renderer, RaysSplitIntoSegmentsPerObjectAndMergeByGlobalMode) {
+    // Two cubes one behind the other along x: label 1 (value 100) in front, 2 (200) behind.
+    models::Volume v = grid(40, 8, 8), labels = grid(40, 8, 8);
+    for (int k = 0; k < 8; ++k)
+        for (int j = 0; j < 8; ++j)
+            for (int i = 0; i < 40; ++i) {
+                const int l = i >= 25 && i < 35 ? 1 : i >= 5 && i < 15 ? 2 : 0;
+                labels.voxels[labels.index(i, j, k)] = static_cast<float>(l);
+                v.voxels[v.index(i, j, k)] = l == 1 ? 100.0f : l == 2 ? 200.0f : 0.0f;
+            }
+    const auto rv = prepare(v, &labels);
+    Scene scene = one_mode(*rv, LocalMode::Mip);
+    scene.camera = axis_camera(*rv, 0.0f, 8);
+    for (int o : {1, 2}) {
+        ObjectStyle& s = scene.looks[static_cast<std::size_t>(o)].a;
+        s.window_low = 0.0f, s.window_high = 200.0f / 200.0f;
+        s.colour = o == 1 ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    }
+    Image img;
+    render(*rv, scene, 8, 8, img);
+    const std::uint8_t* p = &img.rgba[(4 * 8 + 4) * 4];
+    // Front segment: red at t = 0.5 (alpha 0.5); behind it green at t = 1.
+    EXPECT_NEAR(p[0], 0.5 * 255, 1.5);
+    EXPECT_NEAR(p[1], 0.5 * 255, 1.5);
+    EXPECT_NEAR(p[3], 255, 1.5);
+    scene.global = GlobalMode::MipOfMip;
+    render(*rv, scene, 8, 8, img);
+    p = &img.rgba[(4 * 8 + 4) * 4];
+    EXPECT_NEAR(p[0], 0, 1.5) << "MIP of MIP: the brighter object wins, in its own colour";
+    EXPECT_NEAR(p[1], 255, 1.5);
+    // Hidden objects do not contribute.
+    scene.looks[2].a.visible = false;
+    render(*rv, scene, 8, 8, img);
+    p = &img.rgba[(4 * 8 + 4) * 4];
+    EXPECT_NEAR(p[0], 0.5 * 255, 1.5);
+    EXPECT_NEAR(p[1], 0, 1.5);
+}
+
+TEST(Renderer, LocalMipTakesTheFirstMaximumAboveTheThreshold) {
+    models::Volume v = grid(40, 4, 4), labels = grid(40, 4, 4);
+    for (std::size_t n = 0; n < v.size(); ++n) labels.voxels[n] = 1.0f;
+    for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < 4; ++j) {
+            v.voxels[v.index(30, j, k)] = 150.0f;  // met first (the view comes from +x)
+            v.voxels[v.index(10, j, k)] = 250.0f;
+            v.voxels[v.index(0, j, k)] = 1.0f;
+        }
+    const auto rv = prepare(v, &labels);
+    Scene scene = one_mode(*rv, LocalMode::LocalMip);
+    scene.camera = axis_camera(*rv, 0.0f, 4);
+    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.lmip_threshold = 100.0f / 250.0f;
+    Image img;
+    render(*rv, scene, 4, 4, img, {.value_image = true});
+    EXPECT_NEAR(img.value[2 * 4 + 2], 150.0f, 0.05f);
+    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.lmip_threshold = 200.0f / 250.0f;  // above the first peak
+    render(*rv, scene, 4, 4, img, {.value_image = true});
+    EXPECT_NEAR(img.value[2 * 4 + 2], 250.0f, 0.05f);
+    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.mode = LocalMode::Mip;
+    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.lmip_threshold = 100.0f / 250.0f;
+    render(*rv, scene, 4, 4, img, {.value_image = true});
+    EXPECT_NEAR(img.value[2 * 4 + 2], 250.0f, 0.05f);
+}
+
+TEST(Renderer, ContoursAreBrightWhereTheGradientIsAcrossTheView) {
+    // A ball: at the centre of the image the gradient points at the viewer (dark, formula
+    // 3.1 gives 0), at the rim it lies in the image plane (bright).
+    const int n = 48;
+    models::Volume v = grid(n, n, n), labels = grid(n, n, n);
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const float r = glm::length(glm::vec3(i, j, k) - glm::vec3((n - 1) / 2.0f));
+                v.voxels[v.index(i, j, k)] = 200.0f * std::clamp(0.5f - (r - 16.0f) / 2.0f, 0.0f, 1.0f);
+                labels.voxels[v.index(i, j, k)] = 1.0f;
+            }
+    const auto rv = prepare(v, &labels);
+    Scene scene = one_mode(*rv, LocalMode::Contour);
+    scene.camera = axis_camera(*rv, 0.0f, n);
+    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.colour = glm::vec3(1.0f);
+    Image img;
+    render(*rv, scene, n, n, img);
+    const int centre = img.rgba[((n / 2) * n + n / 2) * 4];
+    const int rim = img.rgba[((n / 2) * n + n / 2 + 16) * 4];  // 16 voxels out: on the surface
+    EXPECT_LT(centre, 13);
+    EXPECT_GT(rim, 150);
+    // The blended variant keeps the same contrast.
+    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.contour = ContourVariant::AlphaBlended;
+    render(*rv, scene, n, n, img, {.value_image = true});
+    EXPECT_LT(img.rgba[((n / 2) * n + n / 2) * 4], 20);
+    EXPECT_GT(img.rgba[((n / 2) * n + n / 2 + 16) * 4], 100);
+}
+
+TEST(Renderer, RegressionGradientsAreSmootherThanCentralDifferences) {
+    // A noisy ball: the regression estimator (section 3.3) should point closer to the
+    // true radial normal than central differences.
+    const int n = 40;
+    models::Volume v = grid(n, n, n);
+    const glm::vec3 c((n - 1) / 2.0f);
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const float r = glm::length(glm::vec3(i, j, k) - c);
+                const float noise = static_cast<float>(hash(static_cast<std::uint32_t>(v.index(i, j, k))) % 41) - 20.0f;
+                v.voxels[v.index(i, j, k)] = 200.0f * std::clamp(0.5f - (r - 12.0f) / 4.0f, 0.0f, 1.0f) + noise;
+            }
+    auto error = [&](GradientEstimator e) {
+        const auto rv = prepare(v, nullptr, e);
+        double sum = 0;
+        int count = 0;
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    const glm::vec3 d = glm::vec3(i, j, k) - c;
+                    if (std::abs(glm::length(d) - 12.0f) > 1.0f) continue;
+                    const std::int8_t* q = rv->gradients() + v.index(i, j, k) * 4;
+                    const glm::vec3 g(q[0], q[1], q[2]);
+                    sum += std::acos(std::clamp(glm::dot(glm::normalize(-g), glm::normalize(d)), -1.0f, 1.0f));
+                    ++count;
+                }
+        return sum / count;
+    };
+    const double central = error(GradientEstimator::CentralDifferences);
+    const double regression = error(GradientEstimator::Regression);
+    EXPECT_LT(regression, central * 0.8) << "mean angular error: regression " << regression << ", central " << central;
+}
+
+TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
+    const models::Phantom ph = models::make_engine_phantom(64);
+    const auto rv = prepare(ph.intensity, &ph.labels);
+    for (LocalMode mode : {LocalMode::Dvr, LocalMode::Surface, LocalMode::Contour, LocalMode::Mip}) {
+        Scene scene = default_scene(*rv, mode);
+        Image a, b, c;
+        const RenderStats skipped = render(*rv, scene, 96, 96, a, {.threads = 2});
+        const RenderStats full = render(*rv, scene, 96, 96, b, {.threads = 2, .skip_empty = false});
+        render(*rv, scene, 96, 96, c, {.threads = 3, .tile = 7});
+        EXPECT_GT(skipped.bricks_skipped, 0u) << to_string(mode);
+        EXPECT_LT(skipped.steps, full.steps) << to_string(mode);
+        EXPECT_EQ(a.rgba, c.rgba) << to_string(mode);
+        int worst = 0;
+        for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
+        EXPECT_LE(worst, 2) << to_string(mode);
+    }
+    Scene surface = default_scene(*rv, LocalMode::Surface);
+    Image img;
+    EXPECT_GT(render(*rv, surface, 64, 64, img).rays_terminated, 100u) << "opaque surfaces end their rays";
+}
+
+TEST(RenderVolume, ObjectsComeFromTheLabelMapWithNamesAndLookup) {
+    const models::Phantom ph = models::make_engine_phantom(32);
+    const auto rv = prepare(ph.intensity, &ph.labels, GradientEstimator::Regression, ph.table);
+    ASSERT_EQ(rv->objects().size(), 5u);
+    EXPECT_EQ(rv->find_object("exhaust_manifold"), 3);
+    EXPECT_EQ(rv->find_object("3"), 3);
+    EXPECT_EQ(rv->find_object("crankshaft"), -1);
+    EXPECT_EQ(rv->objects()[4].name, "coolant_channels");
+    EXPECT_GT(rv->objects()[1].voxels, rv->objects()[4].voxels);
+    models::Volume wrong = grid(8, 8, 8);
+    EXPECT_FALSE(RenderVolume::build(ph.intensity, &wrong, {}).has_value());
+}
