@@ -260,7 +260,7 @@ ObjectStyle default_style(const RenderVolume& volume, int object, LocalMode mode
     if (mode == LocalMode::Mip || mode == LocalMode::LocalMip || mode == LocalMode::Xray) s.window_low = 0.0f;
     s.lmip_threshold = 0.5f * (lo + hi);
     s.iso = -1.0f;  // the label boundary
-    if (mode == LocalMode::Dvr) s.dvr_alpha = 0.25f;
+    if (mode == LocalMode::Dvr) s.dvr_alpha = 0.5f;
     return s;
 }
 

@@ -107,7 +107,7 @@ TEST_P(Golden, MatchesTheReferenceImage) {
     Scene scene = default_scene(phantom(), LocalMode::Dvr);
     scene.camera.yaw_deg = -55.0f;
     scene.camera.pitch_deg = 20.0f;
-    scene.camera.zoom = 1.15f;
+    scene.camera.zoom = 1.5f;
     scene.background = glm::vec4(0.05f, 0.05f, 0.07f, 1.0f);
     c.setup(scene);
     Image img;

@@ -75,6 +75,7 @@ struct Rgba {
     glm::vec3 rgb{0.0f};  // premultiplied
     float a = 0.0f;
     float value = std::nanf("");
+    float rank = 0.0f;  // what MIP of MIP compares: the data maximum for MIP modes, else alpha
 };
 
 float ipow(float x, int n) {
@@ -300,6 +301,10 @@ Rgba representative(const CompiledStyle& s, const Accumulator& acc, const Render
     }
     r.rgb *= s.opacity;  // object-wide opacity (alpha_global, section 2.3.4)
     r.a *= s.opacity;
+    // MIP of MIP (section 2.3.2) compares the objects' maxima in data values, so that
+    // each object's own window changes its look but not which object wins.
+    r.rank = (s.mode == LocalMode::Mip || s.mode == LocalMode::LocalMip) && acc.best >= 0.0f ? acc.best * (r.a > 0.0f)
+                                                                                            : r.a;
     return r;
 }
 
@@ -334,6 +339,7 @@ struct Segment {
         r.rgb = (1.0f - m) * ra.rgb + m * rb.rgb;
         r.a = (1.0f - m) * ra.a + m * rb.a;
         r.value = m < 0.5f ? ra.value : rb.value;
+        r.rank = (1.0f - m) * ra.rank + m * rb.rank;
         return r;
     }
 };
@@ -387,7 +393,7 @@ void cast(const Frame& f, const Grid& grid, int px, int py, Rgba& out, RenderSta
             }
             out.rgb += (1.0f - out.a) * r.rgb;
             out.a += (1.0f - out.a) * r.a;
-        } else if (r.a > out.a) {
+        } else if (r.rank > out.rank) {
             out = r;  // MIP of MIP: the strongest representative wins, in its object's colour
         }
     };
