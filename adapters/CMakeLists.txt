@@ -8,6 +8,7 @@ add_library(fovea_adapters STATIC
   can/log_reader.cpp
   can/frame_csv.cpp
   can/dbc_resolve.cpp
+  can/decoder.cpp
   can/detail/dbc_lexer.cpp
   can/detail/dbc_parser.cpp
   can/detail/line_reader.cpp

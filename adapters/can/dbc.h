@@ -67,7 +67,7 @@ struct DbcMessage {
     std::string name;
     std::uint32_t size = 0;  // bytes, as BO_ declares it (DLC 0..8, or an FD length up to 64)
     std::string transmitter;
-    std::vector<std::string> senders;  // BO_TX_BU_
+    std::vector<std::string> senders;  // the transmitter and the other BO_TX_BU_ nodes
     std::vector<DbcSignal> signals;    // in file order
     std::string comment;
     std::int64_t cycle_time_ns = 0;    // GenMsgCycleTime; 0: event driven (never stale)

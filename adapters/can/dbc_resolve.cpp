@@ -2,6 +2,7 @@
 // multiplexing (simple "mN" and SG_MUL_VAL_), long names, layout checks; and the
 // public entry points of dbc.h.
 
+#include <algorithm>
 #include <bitset>
 #include <cerrno>
 #include <cstring>
@@ -99,6 +100,10 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
         m.j1939 = format->text == "J1939PG";
     }
     if (m.size > 8) m.fd = true;
+    // Senders: the BO_ transmitter, then the other BO_TX_BU_ nodes (as cantools lists them).
+    if (!m.transmitter.empty() && m.transmitter != "Vector__XXX" &&
+        std::find(m.senders.begin(), m.senders.end(), m.transmitter) == m.senders.end())
+        m.senders.insert(m.senders.begin(), m.transmitter);
     if (auto long_name = attribute("SystemMessageLongSymbol"); long_name && !long_name->text.empty())
         m.name = long_name->text;
 

@@ -25,6 +25,14 @@ bool for_each_bit(const DbcSignal& s, Visit visit) {
     return true;
 }
 
+// The positions for_each_bit visits, collected (for tests and tools).
+inline void for_each_bit_positions(const DbcSignal& s, std::vector<int>& out) {
+    for_each_bit(s, [&](int pos) {
+        out.push_back(pos);
+        return true;
+    });
+}
+
 class DbcParser {
 public:
     DbcParser(std::string_view text, const std::string& file, models::Diagnostics& diagnostics);
