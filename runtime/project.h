@@ -154,6 +154,27 @@ struct AnchorConfig {
     std::array<double, 3> position{};
 };
 
+// [camera]: the view the board opens with (models/scene/camera.h, runtime/project_scene.cpp).
+// Without `distance` or `target` the camera frames the model.
+struct CameraConfig {
+    Location where;
+    double azimuth_deg = 35.0;    // about z, from +x
+    double elevation_deg = 25.0;  // above the x-y plane
+    double fov_deg = 35.0;
+    bool orthographic = false;
+    std::optional<double> distance;
+    std::optional<std::array<double, 3>> target;
+};
+
+// [layout]: the LOD budget and the spring solver (layouts/, runtime/project_scene.cpp).
+struct LayoutConfig {
+    Location where;
+    double fill = 0.4;              // fraction of the board instruments may cover
+    double min_distance_px = 6.0;   // instruments repel below this gap
+    double hysteresis = 0.05;       // bonus per unit DOI for keeping a level
+    bool doi_caps_level = true;     // a group rises only to the level its DOI calls for
+};
+
 struct GroupConfig {
     Location where;
     std::string name;
@@ -178,6 +199,8 @@ struct Project {
     AlarmSettings alarm_settings;
     DoiSettings doi;
     std::vector<AnchorConfig> anchors;
+    CameraConfig camera;
+    LayoutConfig layout;
     std::vector<GroupConfig> groups;
 };
 

@@ -1,1 +1,9 @@
-# Tests of this module are added by its issue.
+# Layouts and the scene model it builds on (models/scene): unit and property tests.
+fovea_add_test(layouts_tests
+  SOURCES
+    camera_test.cpp
+    lod_budget_test.cpp
+    obj_loader_test.cpp
+    spring_solver_test.cpp
+  LIBS fovea::layouts)
+target_compile_definitions(layouts_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
