@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "adapters/modbus/config.h"
+#include "instruments/spec.h"
 #include "models/diagnostic.h"
 #include "models/expected.h"
 
@@ -175,13 +176,25 @@ struct LayoutConfig {
     bool doi_caps_level = true;     // a group rises only to the level its DOI calls for
 };
 
+// One level of a group's level-of-detail tree: its kind and every instrument option,
+// the group's keys overridden by the level's own (instruments/spec.h, Qt-free).
+struct LevelConfig {
+    Location where;
+    instruments::Level level;
+};
+
 struct GroupConfig {
     Location where;
     std::string name;
     std::string caption;
     std::vector<std::string> signals;
     std::string anchor;               // name of an [[anchor]]; empty: unanchored
-    std::vector<std::string> levels;  // level of detail tree, coarse to fine
+    std::vector<std::string> levels;  // level of detail tree, coarse to fine: the kinds' names
+    std::vector<LevelConfig> lod;     // the same levels with their options (the default tree if none given)
+    std::vector<std::string> labels;  // short label per signal for multi-instruments; empty: signal names
+    std::optional<std::string> unit;  // overrides the signals' unit
+    std::optional<double> min, max;   // scale range; default: the signals' ranges
+    instruments::ValidRange valid;    // valid_min, valid_max, valid_message
 };
 
 struct Project {

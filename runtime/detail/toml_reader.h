@@ -38,6 +38,9 @@ public:
     // One of `choices`; the message lists them.
     std::optional<std::string> choice(std::string_view key, std::initializer_list<std::string_view> choices,
                                       bool required = false);
+    // The raw node (marked as used), for values of a shape no getter above reads, such
+    // as arrays mixing strings and inline tables.
+    const toml::node* node(std::string_view key, bool required = false) { return get(key, required); }
     // [[key]]: an array of tables (absent: empty).
     std::vector<const toml::table*> tables(std::string_view key);
     const toml::table* table(std::string_view key);

@@ -7,3 +7,7 @@ fovea_add_test(instruments_tests
 target_compile_definitions(instruments_tests PRIVATE
   FOVEA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FOVEA_GOLDEN_OUT="${PROJECT_BINARY_DIR}/tests/instruments_out")
+
+# make bench: 1,000 mixed instruments at 1080p, ours (static cache + dirty repaint)
+# against the naive repaint-everything loop.
+fovea_add_bench(instruments_bench SOURCES instruments_bench.cpp LIBS fovea::instruments)
