@@ -74,6 +74,25 @@ View make_view(const Camera& camera, glm::vec3 extent, int width, int height) {
 
 namespace detail {
 
+void Frame::active_box_from_bricks(const RenderVolume& vol) {
+    // Rays start and end at this box: whole rows of empty bricks cost nothing.
+    const glm::ivec3 bd = vol.brick_dims();
+    glm::ivec3 lo(bd), hi(-1);
+    for (int z = 0; z < bd.z; ++z)
+        for (int y = 0; y < bd.y; ++y)
+            for (int x = 0; x < bd.x; ++x)
+                if (brick_active[(static_cast<std::size_t>(z) * bd.y + y) * bd.x + x]) {
+                    lo = glm::min(lo, glm::ivec3(x, y, z));
+                    hi = glm::max(hi, glm::ivec3(x, y, z));
+                }
+    if (hi.x < 0) {
+        active_lo = glm::vec3(0.0f), active_hi = glm::vec3(-1.0f);
+        return;
+    }
+    active_lo = glm::vec3(lo * RenderVolume::kBrick) - 0.5f;
+    active_hi = glm::min(glm::vec3((hi + 1) * RenderVolume::kBrick) - 0.5f, glm::vec3(vol.dims()) - 0.5f);
+}
+
 bool CompiledStyle::contributes(std::uint16_t lo, std::uint16_t hi, std::uint8_t gmax) const {
     if (!active) return false;
     const float vlo = lo / 65535.0f, vhi = hi / 65535.0f;
@@ -201,6 +220,7 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
             }
         f.brick_active[b] = on ? 1 : 0;
     }
+    f.active_box_from_bricks(vol);
     // Lighting in world space from the camera-relative light direction.
     const View& v = f.view;
     const glm::vec3 to_viewer = -v.forward;
@@ -220,7 +240,10 @@ RenderStats render(const RenderVolume& volume, const Scene& scene, int width, in
     else out.value.clear();
     if (width <= 0 || height <= 0) return {};
     detail::Frame frame = detail::compile_frame(volume, scene, width, height, options.value_image);
-    if (!options.skip_empty) std::fill(frame.brick_active.begin(), frame.brick_active.end(), 1);
+    if (!options.skip_empty) {
+        std::fill(frame.brick_active.begin(), frame.brick_active.end(), 1);
+        frame.active_box_from_bricks(volume);
+    }
     const int tile = std::max(options.tile, 4);
     const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
     const int n_tiles = tiles_x * tiles_y;

@@ -42,7 +42,7 @@ struct Scene {
     std::vector<ClipPlane> clip_planes;
     Camera camera;
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  // straight RGBA, 0..1
-    float step = 0.5f;  // sample distance in voxels of the smallest spacing
+    float step = 1.0f;  // sample distance in voxels of the smallest spacing (VTK's default too)
     glm::vec3 light{-0.35f, 0.5f, 1.0f};  // towards the light, in (right, up, towards viewer)
 };
 

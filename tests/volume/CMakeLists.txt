@@ -4,3 +4,25 @@ find_package(ZLIB REQUIRED)  # the NRRD tests write gzip data
 fovea_add_test(volume_tests
   SOURCES loaders_test.cpp renderer_test.cpp golden_test.cpp focus_context_test.cpp
   LIBS fovea::volume fovea::models ZLIB::ZLIB)
+
+# Benchmark (make bench): ours per mode against no skipping, and against VTK's CPU ray
+# cast mapper when VTK is installed (Debian libvtk9-dev, a bench-only dependency).
+fovea_add_bench(volume_bench SOURCES volume_bench.cpp LIBS fovea::volume)
+if(TARGET volume_bench)
+  # Debian's VTK 9.1 package config names MPI::MPI_C without finding MPI; an empty
+  # stand-in is enough for the modules used here.
+  find_package(MPI QUIET COMPONENTS C)
+  if(NOT TARGET MPI::MPI_C)
+    add_library(MPI::MPI_C INTERFACE IMPORTED)
+  endif()
+  find_package(VTK 9 QUIET COMPONENTS RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 CommonCore
+               CommonDataModel InteractionStyle)
+  if(VTK_FOUND)
+    target_sources(volume_bench PRIVATE vtk_peer.cpp)
+    target_link_libraries(volume_bench PRIVATE ${VTK_LIBRARIES})
+    target_compile_definitions(volume_bench PRIVATE FOVEA_HAVE_VTK)
+    vtk_module_autoinit(TARGETS volume_bench MODULES ${VTK_LIBRARIES})
+  else()
+    message(STATUS "volume_bench: VTK not found, no side-by-side with vtkFixedPointVolumeRayCastMapper")
+  endif()
+endif()

@@ -65,6 +65,7 @@ struct Frame {
     std::vector<CompiledStyle> styles;
     std::vector<KeyStyles> keys;  // object * 2 + clipped
     std::vector<std::uint8_t> brick_active;
+    glm::vec3 active_lo{0.0f}, active_hi{-1.0f};  // index-space box around the active bricks (empty: none)
     struct Plane {
         glm::vec3 normal;  // in index space, scaled so that dot(normal, index) - offset is the test
         float offset;
@@ -76,6 +77,8 @@ struct Frame {
     glm::vec3 light{0, 0, 1}, half{0, 0, 1};   // world directions (towards light, Blinn half vector)
     glm::vec4 background{0, 0, 0, 1};         // straight RGBA
     bool value_image = false;
+
+    void active_box_from_bricks(const RenderVolume& volume);
 };
 
 Frame compile_frame(const RenderVolume& volume, const Scene& scene, int width, int height, bool value_image);

@@ -344,11 +344,11 @@ struct Segment {
     }
 };
 
-// Ray parameter range inside the box [-0.5, n - 0.5] (index space).
-bool clip_to_box(glm::vec3 o, glm::vec3 d, glm::vec3 n, float& t0, float& t1) {
+// Ray parameter range inside the box [lo, hi] (index space).
+bool clip_to_box(glm::vec3 o, glm::vec3 d, glm::vec3 box_lo, glm::vec3 box_hi, float& t0, float& t1) {
     t0 = -1e30f, t1 = 1e30f;
     for (int a = 0; a < 3; ++a) {
-        const float lo = -0.5f, hi = n[a] - 0.5f;
+        const float lo = box_lo[a], hi = box_hi[a];
         if (std::abs(d[a]) < 1e-12f) {
             if (o[a] < lo || o[a] > hi) return false;
             continue;
@@ -369,8 +369,9 @@ void cast(const Frame& f, const Grid& grid, int px, int py, Rgba& out, RenderSta
     const float y = (0.5f * static_cast<float>(v.height) - static_cast<float>(py) - 0.5f) * v.pixel_size;
     const glm::vec3 start_world = v.centre + x * v.right + y * v.up - v.forward * f.diagonal;
     RayContext ray{f, grid, start_world / spacing - 0.5f, v.forward / spacing, v.forward, 0, 0};
-    float t0, t1;
-    if (!clip_to_box(ray.origin, ray.dir, glm::vec3(vol.dims()), t0, t1)) return;
+    float t0, t1, a0, a1;
+    if (!clip_to_box(ray.origin, ray.dir, glm::vec3(-0.5f), glm::vec3(vol.dims()) - 0.5f, t0, t1)) return;
+    if (!clip_to_box(ray.origin, ray.dir, f.active_lo, f.active_hi, a0, a1)) return;  // nothing can show
     ray.t_front = t0;
     ray.t_back = t1;
     // Per-ray plane functions s(t) = c0 + c1 t; clipped where s > 0.
@@ -398,7 +399,11 @@ void cast(const Frame& f, const Grid& grid, int px, int py, Rgba& out, RenderSta
         }
     };
     const float dt = f.step;
-    for (float t = t0 + 0.5f * dt; t < t1;) {
+    // Samples stay on the lattice t0 + (k + 1/2) dt of the whole box, whatever part of
+    // it the active bricks cover, so skipping never moves a sample.
+    const float first = t0 + (std::max(std::ceil((a0 - t0) / dt - 0.5f), 0.0f) + 0.5f) * dt;
+    const float last = std::min(t1, a1);
+    for (float t = first; t < last;) {
         const glm::vec3 p = ray.origin + t * ray.dir;
         const int ix = std::clamp(static_cast<int>(p.x + 0.5f), 0, grid.nx - 1);
         const int iy = std::clamp(static_cast<int>(p.y + 0.5f), 0, grid.ny - 1);
