@@ -153,15 +153,18 @@ void Client::select_device(const DeviceConfig& device) {
     response_timeout_ns_ = device.response_timeout_ns;
 }
 
+// libmodbus reads as many bytes as the function code and byte count announce; anything
+// more the device sent is still queued. A reply with a tail is not trusted: its framing
+// (and so its values) may be off, and the tail would be taken for the next reply.
+bool Client::stray_bytes(std::string& error) const {
+    int pending = 0;
+    if (::ioctl(fd(), FIONREAD, &pending) != 0 || pending <= 0) return false;
+    error = fmt::format("{} unexpected bytes followed the reply", pending);
+    return true;
+}
+
 PollResult Client::classify(int rc, int expected, std::string& error) {
-    if (rc == expected) {
-        int pending = 0;
-        if (::ioctl(fd(), FIONREAD, &pending) == 0 && pending > 0) {
-            error = fmt::format("{} unexpected bytes followed the reply", pending);
-            return {Outcome::Malformed};
-        }
-        return {Outcome::Ok};
-    }
+    if (rc == expected) return stray_bytes(error) ? PollResult{Outcome::Malformed} : PollResult{Outcome::Ok};
     if (rc >= 0) {
         error = fmt::format("asked for {} values, the reply holds {}", expected, rc);
         return {Outcome::Malformed};
@@ -170,6 +173,7 @@ PollResult Client::classify(int rc, int expected, std::string& error) {
     error = modbus_strerror(e);
     if (e == ETIMEDOUT) return {Outcome::Timeout};
     if (e > MODBUS_ENOBASE && e < MODBUS_ENOBASE + MODBUS_EXCEPTION_MAX) {
+        if (stray_bytes(error)) return {Outcome::Malformed};
         error = fmt::format("exception {}: {}", e - MODBUS_ENOBASE, error);
         return {Outcome::Exception, e - MODBUS_ENOBASE};
     }

@@ -53,6 +53,7 @@ private:
     bool connect_tcp(std::string& error);
     bool connect_rtu(std::string& error);
     PollResult classify(int rc, int expected, std::string& error);
+    bool stray_bytes(std::string& error) const;
     void drain_serial();
 
     const LineConfig& line_;
