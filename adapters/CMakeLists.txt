@@ -9,6 +9,10 @@ add_library(fovea_adapters STATIC
   can/frame_csv.cpp
   can/dbc_resolve.cpp
   can/decoder.cpp
+  can/encoder.cpp
+  can/bus_signals.cpp
+  can/log_source.cpp
+  sim/demo_can.cpp
   can/detail/dbc_lexer.cpp
   can/detail/dbc_parser.cpp
   can/detail/line_reader.cpp
@@ -23,3 +27,15 @@ target_link_libraries(fovea_adapters PUBLIC fovea::models Boost::headers Threads
 target_link_libraries(fovea_adapters PRIVATE fmt::fmt)
 fovea_target_defaults(fovea_adapters)
 add_subdirectory(modbus)
+
+# The demo DBC, built into the library so the simulator needs no file at run time.
+set(FOVEA_DEMO_DBC ${PROJECT_SOURCE_DIR}/models/demo/demo.dbc)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FOVEA_DEMO_DBC})
+file(READ ${FOVEA_DEMO_DBC} FOVEA_DEMO_DBC_TEXT)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/demo_dbc_text.cpp.new
+  "// Generated from models/demo/demo.dbc by adapters/CMakeLists.txt.\n"
+  "#include \"adapters/sim/demo_can.h\"\n"
+  "std::string_view fovea::adapters::sim::demo_dbc_text() {\n"
+  "    return R\"fovea_dbc(${FOVEA_DEMO_DBC_TEXT})fovea_dbc\";\n}\n")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/demo_dbc_text.cpp.new ${CMAKE_CURRENT_BINARY_DIR}/demo_dbc_text.cpp COPYONLY)
+target_sources(fovea_adapters PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/demo_dbc_text.cpp)

@@ -6,6 +6,17 @@
 
 namespace fovea::runtime::detail {
 
+namespace {
+// `dbc`: one path or an array of them, relative to the project file; each must exist.
+void read_dbc_paths(TomlReader& r, const toml::table& t, const LoadContext& ctx, BusConfig& bus) {
+    for (const auto& d : r.one_or_more_strings("dbc").value_or(std::vector<std::string>{})) {
+        bus.dbc.push_back(ctx.resolve(d));
+        if (!std::filesystem::exists(bus.dbc.back()))
+            r.error(*t.get("dbc"), fmt::format("{}: DBC file '{}' does not exist", r.what(), bus.dbc.back().string()));
+    }
+}
+}  // namespace
+
 void read_buses(TomlReader& top, Project& p, const LoadContext& ctx) {
     UniqueNames names("bus", ctx);
     for (const toml::table* t : top.tables("bus")) {
@@ -17,6 +28,8 @@ void read_buses(TomlReader& top, Project& p, const LoadContext& ctx) {
         if (kind == "sim") {
             bus.kind = BusConfig::Kind::Sim;
             if (auto seed = r.integer("seed")) bus.seed = static_cast<std::uint64_t>(*seed);
+            read_dbc_paths(r, *t, ctx, bus);  // default: the bundled demo DBC
+            if (bus.dbc.size() > 1) r.error(*t->get("dbc"), "a simulated bus takes one DBC file");
             if (auto speed = r.number("speed")) {
                 if (*speed < 0 || *speed > 1000)
                     r.error(*t->get("speed"), "'speed' must be between 0 (as fast as possible) and 1000");
@@ -26,12 +39,7 @@ void read_buses(TomlReader& top, Project& p, const LoadContext& ctx) {
         } else if (kind == "socketcan") {
             bus.kind = BusConfig::Kind::SocketCan;
             bus.interface = r.string("interface", true).value_or("");
-            for (const auto& d : r.one_or_more_strings("dbc").value_or(std::vector<std::string>{})) {
-                bus.dbc.push_back(ctx.resolve(d));
-                if (!std::filesystem::exists(bus.dbc.back()))
-                    r.error(*t->get("dbc"),
-                            fmt::format("{}: DBC file '{}' does not exist", r.what(), bus.dbc.back().string()));
-            }
+            read_dbc_paths(r, *t, ctx, bus);
             bus.fd = r.boolean("fd").value_or(false);
             bus.transmit = r.boolean("transmit").value_or(false);
             bus.j1939 = r.boolean("j1939").value_or(false);

@@ -22,6 +22,18 @@ std::unique_ptr<adapters::Source> make_sim(const BusConfig& bus, const SessionOp
     config.seed = bus.seed;
     config.speed = options.sim_speed.value_or(bus.speed);
     config.duration_ns = options.sim_duration_ns;
+    // The vehicle's frames go through CAN: encoded with the bus's DBC (default: the
+    // bundled demo DBC), decoded back by the decoder.
+    Diagnostics dbc_diagnostics;
+    auto dbc = adapters::sim::load_sim_dbc(bus.dbc.empty() ? std::filesystem::path{} : bus.dbc.front(), dbc_diagnostics);
+    diagnostics.append(dbc_diagnostics);
+    if (!dbc) return nullptr;  // unreadable: load_sim_dbc() said why
+    auto link = adapters::sim::DemoCanLink::create(std::move(*dbc));
+    if (!link) {
+        diagnostics.add(link.error());
+        return nullptr;
+    }
+    config.can = std::move(*link);
     for (const auto& s : adapters::sim::demo_signals()) {
         auto id = registry.add({std::string(s.name), std::string(s.unit), s.min, s.max, bus.name,
                                 s.period_ns, std::string(s.description)});

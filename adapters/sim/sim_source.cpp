@@ -26,8 +26,17 @@ bool reached_end(std::int64_t until, const SimConfig& c) {
 }
 }  // namespace
 
+namespace {
+std::vector<models::SignalId> catalog_indices() {
+    std::vector<models::SignalId> ids(demo_signals().size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<models::SignalId>(i);
+    return ids;
+}
+}  // namespace
+
 SimSource::SimSource(SimConfig config)
-    : config_(std::move(config)), vehicle_(config_.ids, config_.seed, config_.start_ns) {
+    : config_(std::move(config)),
+      vehicle_(config_.can ? catalog_indices() : config_.ids, config_.seed, config_.start_ns) {
     assert(config_.ids.size() == demo_signals().size());
 }
 
@@ -56,6 +65,13 @@ void SimSource::stop() {
 
 void SimSource::deliver(models::SampleSink& sink, bool may_block) {
     if (batch_.empty()) return;
+    if (config_.can) {  // the vehicle's frames, decoded with the DBC
+        frames_.clear();
+        config_.can->encode(batch_, frames_);
+        batch_.clear();
+        config_.can->decode(frames_, config_.ids, batch_);
+        frames_sent_.fetch_add(frames_.size(), std::memory_order_relaxed);
+    }
     std::size_t taken = batch_.size();
     if (may_block) {
         if (!sink.push(batch_)) taken = 0;
@@ -109,7 +125,7 @@ void SimSource::run_paced(models::SampleSink& sink) {
 SourceStatus SimSource::status() const {
     SourceStatus s;
     s.state = static_cast<LinkState>(state_.load());
-    s.frames = samples_.load(std::memory_order_relaxed);
+    s.frames = config_.can ? frames_sent_.load(std::memory_order_relaxed) : samples_.load(std::memory_order_relaxed);
     s.samples = s.frames;
     s.dropped = dropped_.load(std::memory_order_relaxed);
     return s;

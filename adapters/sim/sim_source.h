@@ -9,6 +9,8 @@
 #include <thread>
 #include <vector>
 
+#include "adapters/can/frame.h"
+#include "adapters/sim/demo_can.h"
 #include "adapters/sim/demo_vehicle.h"
 #include "adapters/source.h"
 
@@ -21,6 +23,9 @@ struct SimConfig {
     double speed = 1.0;                 // data seconds per wall second; 0 = as fast as possible
     std::int64_t start_ns = 0;          // data time of the first sample
     std::int64_t duration_ns = 0;       // stop after this much data time; 0 = run until stopped
+    // When set, samples go through CAN: encoded into the DBC's frames and decoded back
+    // (the source's thread owns the link from start() on).
+    std::shared_ptr<DemoCanLink> can;
 };
 
 class SimSource final : public Source {
@@ -42,6 +47,8 @@ private:
     const SimConfig config_;
     DemoVehicle vehicle_;
     std::vector<models::Sample> batch_;
+    std::vector<can::CanFrame> frames_;  // the batch as frames, when through CAN
+    std::atomic<std::uint64_t> frames_sent_{0};
     std::thread thread_;
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> finished_{false};

@@ -5,8 +5,10 @@ add_executable(fovea
   main.cpp
   cli.cpp
   cmd_check.cpp
+  cmd_decode.cpp
   cmd_open.cpp
   cmd_run.cpp
+  cmd_sim.cpp
   gui/main_window.cpp
   gui/palette.cpp
   gui/signal_table.cpp

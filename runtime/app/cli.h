@@ -40,6 +40,8 @@ void print_usage_error(const CommandSpec& spec, std::string_view message);
 std::string demo_project_path(const char* argv0);
 
 int cmd_check(std::span<char* const> args);
+int cmd_decode(std::span<char* const> args);  // cmd_decode.cpp
+int cmd_sim(std::span<char* const> args);     // cmd_sim.cpp
 int cmd_run(std::span<char* const> args);
 int cmd_demo(const char* argv0);
 // fovea open PROJECT: the window (needs a display or QT_QPA_PLATFORM).

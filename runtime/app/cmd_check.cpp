@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "adapters/can/dbc.h"
 #include "runtime/app/cli.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
@@ -12,8 +13,23 @@ namespace fovea::app {
 
 namespace {
 const CommandSpec kCheck{
-    "check", "fovea check FILE...\n  Validates project files; prints every error as file:line:col.", {}, {}};
+    "check", "fovea check FILE...\n  Validates project files and DBC files (.dbc); prints every error as file:line:col.", {}, {}};
 }
+
+namespace {
+// Prints the DBC's located errors and warnings; false when it has errors.
+bool check_dbc(const std::string& file) {
+    models::Diagnostics diagnostics;
+    const auto db = adapters::can::load_dbc(file, diagnostics);
+    fmt::print(stderr, "{}", diagnostics.str());
+    if (!db || diagnostics.has_errors()) return false;
+    std::size_t signals = 0;
+    for (const auto& m : db->messages) signals += m.signals.size();
+    fmt::print("{}: ok ({} messages, {} signals, {} warnings)\n", file, db->messages.size(), signals,
+               diagnostics.items().size());
+    return true;
+}
+}  // namespace
 
 int cmd_check(std::span<char* const> args) {
     const auto cl = parse_command_line(args, kCheck);
@@ -28,6 +44,10 @@ int cmd_check(std::span<char* const> args) {
     }
     int result = kOk;
     for (const auto& file : cl->positional) {
+        if (file.ends_with(".dbc") || file.ends_with(".DBC")) {  // a CAN database on its own
+            if (!check_dbc(file)) result = kInputError;
+            continue;
+        }
         auto project = runtime::load_project(file);
         if (!project) {
             fmt::print(stderr, "{}", project.error().str());

@@ -19,8 +19,10 @@ constexpr std::string_view kHelp =
     "  open PROJECT            open a project in the window\n"
     "  check FILE...           validate project files\n"
     "  run --headless PROJECT  run the pipeline without a window\n"
+    "  decode --dbc DBC LOG... decode CAN logs (candump, ASC) to CSV\n"
+    "  sim --out demo.log      write the demo scenario as a candump log\n"
     "\n"
-    "Reserved for commands that later versions add: decode, sim, replay, render, volume.\n"
+    "Reserved for commands that later versions add: replay, render, volume.\n"
     "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors.\n";
 
 }  // namespace
@@ -42,9 +44,11 @@ int main(int argc, char** argv) {
         return kOk;
     }
     if (command == "check") return cmd_check(rest);
+    if (command == "decode") return cmd_decode(rest);
+    if (command == "sim") return cmd_sim(rest);
     if (command == "run") return cmd_run(rest);
     if (command == "open") return cmd_open(rest, argc, argv);
-    for (std::string_view later : {"decode", "sim", "replay", "render", "volume"})
+    for (std::string_view later : {"replay", "render", "volume"})
         if (command == later) {
             fmt::print(stderr, "fovea: '{}' is not available in this build yet\n", command);
             return kUsageError;

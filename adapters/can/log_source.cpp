@@ -1,0 +1,162 @@
+#include "adapters/can/log_source.h"
+
+#include <chrono>
+#include <memory>
+
+#include "adapters/can/log_reader.h"
+
+namespace fovea::adapters::can {
+
+LogSource::LogSource(LogSourceConfig config) : config_(std::move(config)) {}
+
+LogSource::~LogSource() { stop(); }
+
+void LogSource::start(models::SampleSink& sink) {
+    if (thread_.joinable()) return;
+    stop_requested_.store(false);
+    state_.store(static_cast<int>(LinkState::Up));
+    thread_ = std::thread([this, &sink] { run(sink); });
+}
+
+void LogSource::stop() {
+    if (!thread_.joinable()) return;
+    stop_requested_.store(true);
+    thread_.join();
+    if (!finished_.load()) state_.store(static_cast<int>(LinkState::Stopped));
+}
+
+namespace {
+
+struct Input {
+    std::unique_ptr<LogReader> reader;
+    std::vector<CanFrame> frames = std::vector<CanFrame>(512);
+    std::size_t pos = 0, count = 0;
+    bool done = false;
+    std::vector<int> bus_of;  // the log's bus index -> LogBus index, -1 unmapped, -2 not looked up yet
+
+    const CanFrame* head() {
+        if (pos == count && !done) {
+            count = reader->read(frames);
+            pos = 0;
+            done = count == 0;
+        }
+        return pos < count ? &frames[pos] : nullptr;
+    }
+};
+
+int find_bus(const std::vector<LogBus>& buses, const std::string& name) {
+    int any = -1;
+    for (std::size_t i = 0; i < buses.size(); ++i) {
+        if (buses[i].interface == name) return static_cast<int>(i);
+        if (buses[i].interface == "*" && any < 0) any = static_cast<int>(i);
+    }
+    return any;
+}
+
+}  // namespace
+
+void LogSource::run(models::SampleSink& sink) {
+    std::vector<Input> inputs;
+    for (const auto& path : config_.logs) {
+        auto reader = open_log(path);
+        if (!reader) {
+            std::lock_guard lock(mutex_);
+            diagnostics_.add(reader.error());
+            if (last_error_.empty()) last_error_ = reader.error().str();
+            continue;
+        }
+        inputs.push_back({std::move(*reader)});
+    }
+    std::vector<Decoder> decoders;
+    std::size_t max_signals = 0;
+    for (const auto& bus : config_.buses) {
+        decoders.emplace_back(bus.databases, bus.options);
+        max_signals = std::max(max_signals, decoders.back().max_signals());
+    }
+    std::vector<DecodedValue> values(max_signals);
+    std::vector<models::Sample> batch;
+    batch.reserve(4096);
+    auto flush = [&] {
+        if (batch.empty()) return;
+        if (sink.push(batch)) samples_.fetch_add(batch.size(), std::memory_order_relaxed);
+        else dropped_.fetch_add(batch.size(), std::memory_order_relaxed);
+        batch.clear();
+    };
+    using clock = std::chrono::steady_clock;
+    const auto wall_start = clock::now();
+    std::int64_t first_t = 0;
+    bool started = false;
+    while (!stop_requested_.load(std::memory_order_relaxed)) {
+        Input* next = nullptr;  // the log whose next frame is earliest (ties: the earlier log)
+        for (auto& in : inputs)
+            if (const CanFrame* f = in.head(); f && (!next || f->t_ns < next->head()->t_ns)) next = &in;
+        if (!next) break;
+        const CanFrame& f = next->frames[next->pos++];
+        frames_.fetch_add(1, std::memory_order_relaxed);
+        if (config_.speed > 0) {  // pacing: data time runs `speed` times faster than wall time
+            if (!started) first_t = f.t_ns, started = true;
+            const auto due = wall_start + std::chrono::nanoseconds(
+                                              static_cast<std::int64_t>(static_cast<double>(f.t_ns - first_t) / config_.speed));
+            if (due > clock::now() + std::chrono::milliseconds(1)) {
+                flush();
+                while (clock::now() < due && !stop_requested_.load(std::memory_order_relaxed))
+                    std::this_thread::sleep_for(std::min<clock::duration>(due - clock::now(), std::chrono::milliseconds(20)));
+            }
+        }
+        if (next->bus_of.size() <= f.bus) next->bus_of.resize(f.bus + 1u, -2);
+        int& bus = next->bus_of[f.bus];
+        if (bus == -2) bus = find_bus(config_.buses, next->reader->bus_names()[f.bus]);
+        if (bus < 0) {
+            unmapped_.fetch_add(1, std::memory_order_relaxed);
+            continue;
+        }
+        Decoder::Result result{};
+        const std::size_t n = decoders[static_cast<std::size_t>(bus)].decode(f, values, &result);
+        if (result == Decoder::Result::Unknown) unknown_.fetch_add(1, std::memory_order_relaxed);
+        const auto& ids = config_.buses[static_cast<std::size_t>(bus)].ids;
+        for (std::size_t k = 0; k < n; ++k) {
+            const auto s = values[k].signal;
+            if (s < ids.size() && ids[s] != models::kInvalidSignal)
+                batch.push_back({f.t_ns + config_.time_offset_ns, values[k].value, ids[s], models::Quality::good()});
+        }
+        if (batch.size() >= 4096) flush();
+    }
+    flush();
+    const bool complete = !stop_requested_.load();
+    {
+        std::lock_guard lock(mutex_);
+        for (const auto& in : inputs) {
+            diagnostics_.append(in.reader->diagnostics());
+            malformed_.fetch_add(in.reader->stats().malformed, std::memory_order_relaxed);
+            if (!in.reader->io_error().empty() && last_error_.empty()) last_error_ = in.reader->io_error();
+        }
+        if (last_error_.empty() && !diagnostics_.items().empty()) last_error_ = diagnostics_.items().front().str();
+    }
+    if (complete) {
+        finished_.store(true);
+        state_.store(static_cast<int>(LinkState::Finished));
+    }
+}
+
+SourceStatus LogSource::status() const {
+    SourceStatus s;
+    s.state = static_cast<LinkState>(state_.load());
+    s.frames = frames_.load(std::memory_order_relaxed);
+    s.samples = samples_.load(std::memory_order_relaxed);
+    s.dropped = dropped_.load(std::memory_order_relaxed);
+    s.errors = malformed_.load(std::memory_order_relaxed);
+    std::lock_guard lock(mutex_);
+    s.last_error = last_error_;
+    return s;
+}
+
+LogSourceStats LogSource::stats() const {
+    return {frames_.load(), samples_.load(), unknown_.load(), unmapped_.load(), malformed_.load()};
+}
+
+models::Diagnostics LogSource::diagnostics() const {
+    std::lock_guard lock(mutex_);
+    return diagnostics_;
+}
+
+}  // namespace fovea::adapters::can
