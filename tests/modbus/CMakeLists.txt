@@ -7,6 +7,9 @@ fovea_add_test(modbus_tests
     decode_test.cpp
     health_test.cpp
     poller_test.cpp
+    peers_test.cpp
+    project_devices_test.cpp
     fake_server.cpp
   LIBS fovea::engine
   TIMEOUT 600)
+target_compile_definitions(modbus_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -236,13 +236,15 @@ void Client::recover() {
 void Client::drain_serial() {
     const int s = fd();
     if (s < 0) return;
-    // A late reply may still be on its way; wait for one quiet response timeout, at most
-    // four in all, so a chattering line cannot hold the poller forever.
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::nanoseconds(4 * response_timeout_ns_);
+    // RTU frames carry no transaction id: a late reply of the same shape as the next one
+    // would be taken for it. Listen until the line has been quiet for two response
+    // timeouts, discarding what arrives (at most eight in all, so a chattering line cannot
+    // hold the poller forever). A reply later than that is beyond protection.
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::nanoseconds(8 * response_timeout_ns_);
     std::uint8_t sink[256];
     while (std::chrono::steady_clock::now() < give_up) {
         pollfd p{s, POLLIN, 0};
-        const int rc = ::poll(&p, 1, to_ms(response_timeout_ns_));
+        const int rc = ::poll(&p, 1, to_ms(2 * response_timeout_ns_));
         if (rc < 0 && errno == EINTR) continue;
         if (rc <= 0) break;
         const ssize_t n = ::read(s, sink, sizeof sink);

@@ -45,7 +45,7 @@ public:
 
     // After a timeout or a malformed reply: TCP closes the connection (the caller
     // reconnects: nothing late can arrive on a new one); RTU waits until the line has
-    // been quiet for a response timeout, discarding what arrives, then flushes.
+    // been quiet for two response timeouts, discarding what arrives, then flushes.
     void recover();
     std::uint64_t bytes_discarded() const { return discarded_; }
 
