@@ -1,0 +1,42 @@
+#pragma once
+// SDOF on the board: the application paints each instrument into its own layer (a
+// QImage, transparent around it) and lets this draw them over the board, context
+// instruments blurred by their DOI and instruments in focus sharp and on top. The
+// blur of every layer comes either from a DepthOfField (animated, auto-focus) or
+// straight from a blur function (a still render).
+// Thread contract: the thread that owns the compositor and the DepthOfField (the GUI
+// thread); the images must not change during the call.
+
+#include <cstdint>
+#include <span>
+
+#include <QImage>
+#include <QPoint>
+
+#include "instruments/sdof/blur_function.h"
+#include "instruments/sdof/compositor.h"
+#include "instruments/sdof/depth_of_field.h"
+
+namespace fovea::sdof {
+
+struct InstrumentLayer {
+    const QImage* image = nullptr;  // best Format_RGBA8888_Premultiplied (others are converted)
+    QPoint position;                // of the image's top-left pixel on the board
+    float doi = 1.0f;               // relevance r in [0, 1]
+};
+
+// Draws the layers over `board` with blur[i] pixels of blur for layer i (missing
+// entries are sharp). A board in another format is converted and converted back.
+CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers, std::span<const float> blur,
+                                Compositor& compositor);
+
+// The same with each layer's blur taken from its DOI through `dof` at display time
+// `now_ns` (keep calling while dof.animating()).
+CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers, DepthOfField& dof,
+                                std::int64_t now_ns, Compositor& compositor);
+
+// A still picture: b = blur(doi), adapted to the calibration.
+CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers, const BlurFunction& blur,
+                                const Calibration& calibration, Compositor& compositor);
+
+}  // namespace fovea::sdof

@@ -1,0 +1,74 @@
+#include "instruments/sdof/overview.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "instruments/sdof/detail/qimage_view.h"
+#include "instruments/sdof/detail/tile_painter.h"
+
+namespace fovea::sdof {
+
+namespace {
+const QColor kPanelBackground{0x1e, 0x20, 0x22};
+constexpr double kTileAspect = 1.5;  // width / height a sparkline tile reads best at
+}  // namespace
+
+OverviewRenderer::OverviewRenderer(const CompositorConfig& config) : compositor_(config) {}
+
+void OverviewRenderer::layout(std::size_t count, const OverviewOptions& o) {
+    rects_.clear();
+    if (count == 0 || o.width <= 0 || o.height <= 0) return;
+    const int n = static_cast<int>(count);
+    int columns = o.columns;
+    if (columns <= 0)
+        columns = static_cast<int>(std::lround(std::sqrt(n * static_cast<double>(o.width) / (o.height * kTileAspect))));
+    columns = std::clamp(columns, 1, n);
+    const int rows = (n + columns - 1) / columns;
+    const int gap = std::clamp(o.width / columns / 30, 2, 6);
+    for (int i = 0; i < n; ++i) {
+        const int c = i % columns, r = i / columns;
+        // Cells share the panel exactly; the gap leaves a dark seam between tiles.
+        const int x0 = c * o.width / columns, x1 = (c + 1) * o.width / columns;
+        const int y0 = r * o.height / rows, y1 = (r + 1) * o.height / rows;
+        rects_.emplace_back(x0 + gap / 2, y0 + gap / 2, std::max(1, x1 - x0 - gap), std::max(1, y1 - y0 - gap));
+    }
+}
+
+QImage OverviewRenderer::render(std::span<const SignalTile> tiles, std::span<const float> blur,
+                                const OverviewOptions& options) {
+    layout(tiles.size(), options);
+    QImage frame(std::max(1, options.width), std::max(1, options.height), QImage::Format_RGBA8888_Premultiplied);
+    frame.fill(kPanelBackground);
+    tile_images_.resize(tiles.size());
+    std::vector<Layer> layers;
+    layers.reserve(tiles.size());
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        QImage& img = tile_images_[i];
+        const QRect& r = rects_[i];
+        if (img.size() != r.size() || img.format() != QImage::Format_RGBA8888_Premultiplied)
+            img = QImage(r.size(), QImage::Format_RGBA8888_Premultiplied);
+        const float b = i < blur.size() ? blur[i] : 0.0f;
+        detail::paint_tile(img, tiles[i], options, {.relevant = !(b > 1.0f)});
+        layers.push_back({detail::const_view(img), r.x(), r.y(), b});
+    }
+    stats_ = compositor_.composite(layers, detail::view(frame));
+    return frame;
+}
+
+QImage OverviewRenderer::render(std::span<const SignalTile> tiles, const BlurFunction& blur,
+                                const Calibration& calibration, const OverviewOptions& options) {
+    std::vector<float> relevance(tiles.size());
+    for (std::size_t i = 0; i < tiles.size(); ++i) relevance[i] = tiles[i].relevance;
+    const Adapted adapted = adapt(blur, calibration, relevance);
+    blur_.resize(tiles.size());
+    for (std::size_t i = 0; i < tiles.size(); ++i) blur_[i] = adapted.blur(relevance[i]);
+    return render(tiles, blur_, options);
+}
+
+int OverviewRenderer::tile_at(QPoint p) const {
+    for (std::size_t i = 0; i < rects_.size(); ++i)
+        if (rects_[i].contains(p)) return static_cast<int>(i);
+    return -1;
+}
+
+}  // namespace fovea::sdof
