@@ -67,17 +67,6 @@ constexpr std::array<SimSignal, kCount> kSignals{{
     {"seatbelt_fastened", "", 0, 1, ms(500), "Driver seatbelt fastened"},
 }};
 
-// The demo DBC's message (models/demo/demo.dbc, in its order) that carries each signal:
-// signals of one message are sampled together, at the message's phase.
-constexpr std::array<std::uint8_t, kCount> kMessageOf{
-    0, 3, 0, 4, 0, 7, 4, 5, 7, 12,
-    7, 7, 6, 10, 7, 9, 12, 12,
-    1, 1, 1, 1, 2, 3,
-    2, 2, 2, 2, 3,
-    13, 13, 13, 13,
-    8, 8, 14, 14, 11, 8, 11, 11,
-};
-
 // Measurement noise, one standard-ish deviation per signal (0: a discrete signal).
 constexpr std::array<double, kCount> kNoise{
     4, 0.1, 0.2, 0.2, 1.5, 0, 0.4, 0.004, 0.05, 0.1,
@@ -278,10 +267,9 @@ DemoVehicle::DemoVehicle(std::vector<models::SignalId> ids, std::uint64_t seed, 
     : ids_(std::move(ids)), seed_(seed), until_ns_(start_ns) {
     for (std::uint32_t i = 0; i < kCount; ++i) {
         // First sample at the next multiple of the period at or after start, staggered by
-        // a fixed sub-period phase per CAN message so that not every message lands on the
-        // same tick (signals of one message share it: they travel in one frame).
+        // a fixed sub-period phase so that not every message lands on the same tick.
         const std::int64_t period = kSignals[i].period_ns;
-        const std::int64_t phase = (kMessageOf[i] * ms(1)) % period;
+        const std::int64_t phase = (i * ms(1)) % period;
         std::int64_t first = (start_ns - phase + period - 1) / period * period + phase;
         if (first < start_ns) first += period;
         due_.push({first, i});

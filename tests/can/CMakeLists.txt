@@ -13,3 +13,4 @@ target_sources(can_tests PRIVATE bus_state_test.cpp recorder_test.cpp socketcan_
 # per harness: the DBC parser, the candump reader, the ASC reader.
 add_test(NAME can_fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_BINARY_DIR}/can_fuzz 5)
 set_tests_properties(can_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
+fovea_add_bench(can_bench SOURCES can_bench.cpp LIBS fovea::adapters)

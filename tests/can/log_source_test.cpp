@@ -145,7 +145,7 @@ TEST(LogSource, ReportsMissingLogsAndMalformedLines) {
     for (int i = 0; i < 1000 && !source.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     source.stop();
     EXPECT_EQ(source.status().errors, 1u);
-    EXPECT_EQ(sink.got.size(), 3u);  // Engine1's three signals
+    EXPECT_EQ(sink.got.size(), 1u);  // message 0x100 carries engine_speed
     const auto d = source.diagnostics();
     ASSERT_EQ(d.items().size(), 2u);
     EXPECT_NE(d.str().find("/nonexistent/fovea.log: error: cannot open the log"), std::string::npos);

@@ -62,7 +62,7 @@ TEST(DemoCanLink, RoundTripsTheScenarioThroughTheDemoDbc) {
     ASSERT_EQ(decoded.size(), truth.size());
     EXPECT_EQ(link->clamped(), 0u);
     EXPECT_EQ(link->decoder().stats().unknown, 0u);
-    EXPECT_LT(frames.size(), truth.size() / 2);  // signals share frames
+    EXPECT_EQ(frames.size(), truth.size());  // one message per sensor
     // Decoded order within one time may differ (message by message); compare by key.
     std::map<std::pair<std::int64_t, models::SignalId>, double> want;
     for (const auto& s : truth) want[{s.t_ns, s.signal}] = s.value;
@@ -111,7 +111,7 @@ TEST(SimSource, DeliversTheDecodedFramesWhenThroughCan) {
     vehicle.generate(30 * kS, truth);
     EXPECT_EQ(sink.got.size(), truth.size());
     EXPECT_GT(source.status().frames, 0u);
-    EXPECT_LT(source.status().frames, truth.size());
+    EXPECT_EQ(source.status().frames, truth.size());
 }
 
 }  // namespace
