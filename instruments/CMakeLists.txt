@@ -18,6 +18,8 @@ add_library(fovea_instruments STATIC
   detail/paint_overlays.cpp
   detail/paint_simple.cpp
   detail/paint_trace.cpp
+  detail/glyphs.cpp
+  detail/sprites.cpp
 )
 add_library(fovea::instruments ALIAS fovea_instruments)
 target_link_libraries(fovea_instruments PUBLIC fovea::models Qt6::Core Qt6::Gui Qt6::Widgets PRIVATE fmt::fmt)

@@ -9,6 +9,7 @@
 #include <QPainter>
 
 #include "instruments/detail/painters.h"
+#include "instruments/detail/sprites.h"
 #include "instruments/scale.h"
 
 namespace fovea::instruments {
@@ -98,6 +99,7 @@ void Instrument::ensure_static(QSizeF size, qreal dpr) {
     static_.setDevicePixelRatio(dpr);
     static_size_ = pixels;
     static_dpr_ = dpr;
+    composites_.clear();
     QPainter p(&static_);
     render_static(p, QSizeF(pixels.width() / dpr, pixels.height() / dpr));
 }
@@ -118,12 +120,40 @@ void Instrument::render_static(QPainter& p, QSizeF size) {
     p.restore();
 }
 
+namespace {
+
+// Kinds whose picture takes only a few distinct states: the whole instrument is kept
+// per state and blitted.
+bool discrete(Kind k) { return k == Kind::Led || k == Kind::Icon || k == Kind::Text; }
+constexpr std::size_t kCompositesKept = 4;
+
+}  // namespace
+
 void Instrument::paint(QPainter& painter, const QRectF& rect, const FrameInput& in) {
     advance(in);
+    const detail::UncachedSprites naive(!cache_enabled_);
     const qreal dpr = painter.device() ? painter.device()->devicePixelRatioF() : 1.0;
     // Snap to device pixels so the cached layer is blitted, not resampled.
     const QPointF origin(std::round(rect.left() * dpr) / dpr, std::round(rect.top() * dpr) / dpr);
     const QSizeF size(std::max(8.0, std::round(rect.width() * dpr) / dpr), std::max(8.0, std::round(rect.height() * dpr) / dpr));
+    const detail::Collective collective = detail::collect(in.sources, spec_.valid);
+    const std::uint64_t key = visual_key(in, collective);
+    painted_key_ = key;
+    painted_ = true;
+    display_rects_.clear();
+    if (cache_enabled_ && discrete(spec_.kind)) {
+        ensure_static(size, dpr);
+        auto it = std::find_if(composites_.begin(), composites_.end(), [&](const auto& c) { return c.first == key; });
+        if (it == composites_.end()) {
+            if (composites_.size() >= kCompositesKept) composites_.erase(composites_.begin());
+            composites_.emplace_back(key, static_.copy());
+            it = composites_.end() - 1;
+            QPainter p(&it->second);
+            paint_dynamic_layer(p, size, in, collective);
+        }
+        painter.drawImage(origin, it->second);
+        return;
+    }
     painter.save();
     painter.translate(origin);
     if (cache_enabled_) {
@@ -132,10 +162,14 @@ void Instrument::paint(QPainter& painter, const QRectF& rect, const FrameInput& 
     } else {
         render_static(painter, size);
     }
-    const detail::Collective collective = detail::collect(in.sources, spec_.valid);
-    display_rects_.clear();
+    paint_dynamic_layer(painter, size, in, collective);
+    painter.restore();
+}
+
+void Instrument::paint_dynamic_layer(QPainter& painter, QSizeF size, const FrameInput& in,
+                                     const detail::Collective& collective) {
     const detail::Dynamic d{spec_, lo_, hi_, in.sources, collective, smoothed_, in.now_ns, flash_on(in.now_ns),
-                            &display_rects_};
+                            &display_rects_, cache_enabled_ ? &history_layer_ : nullptr};
     painter.setRenderHint(QPainter::TextAntialiasing, true);
     detail::paint_dynamic(painter, size, d);
     std::string range_text;
@@ -144,28 +178,67 @@ void Instrument::paint(QPainter& painter, const QRectF& rect, const FrameInput& 
         range_text = fmt::format("{} ({:.1f} s ago)", out_of_range_text_, ago);
     }
     detail::paint_overlays(painter, size, d, range_text);
-    painter.restore();
-    painted_key_ = frame_key(in);
-    painted_ = true;
 }
 
-std::uint64_t Instrument::frame_key(const FrameInput& in) const {
+// What the picture depends on, hashed: two frames with the same key look the same, so
+// dirty tracking skips them and discrete kinds reuse their composite.
+std::uint64_t Instrument::visual_key(const FrameInput& in, const detail::Collective& c) const {
     Hasher h;
     bool flashing = false;
     for (const SourceInput& s : in.sources) {
-        h.add(s.value);
         h.add(static_cast<std::uint64_t>(s.quality.severity) | static_cast<std::uint64_t>(s.quality.reason) << 8 |
-              static_cast<std::uint64_t>(s.alarm) << 16 | static_cast<std::uint64_t>(s.unacknowledged) << 24);
+              static_cast<std::uint64_t>(s.alarm) << 16 | static_cast<std::uint64_t>(s.unacknowledged) << 24 |
+              static_cast<std::uint64_t>(s.value > spec_.valid.max) << 32 |
+              static_cast<std::uint64_t>(s.value < spec_.valid.min) << 33);
         flashing = flashing || (s.unacknowledged && s.alarm != AlarmPriority::None);
     }
     if (flashing) h.add(static_cast<std::uint64_t>(flash_on(in.now_ns)));
     const Options& o = spec_.options;
-    if (spec_.kind == Kind::Trace) {
-        // The trace scrolls by one pixel per window / width.
-        const double width = std::max(1.0, preferred_size().width() - 40.0);
-        h.add(static_cast<std::uint64_t>(static_cast<double>(in.now_ns) / (static_cast<double>(o.history_ns) / width)));
-    } else if ((spec_.kind == Kind::Bar || spec_.kind == Kind::Gauge) && o.history_ns > 0 && o.history_marks > 1) {
-        h.add(static_cast<std::uint64_t>(detail::history_step_index(in.now_ns, o.history_ns, o.history_marks)));
+    auto add_text = [&](double v, NumberBase base) {
+        const std::string t = format_value(v, base, o.decimals, o.digits);
+        for (char ch : t) h.add(static_cast<std::uint64_t>(static_cast<unsigned char>(ch)));
+    };
+    switch (spec_.kind) {
+        case Kind::Led: {
+            const bool on = o.led == LedMode::Value ? !std::isnan(c.value) && c.value >= o.led_threshold : c.ok();
+            h.add(static_cast<std::uint64_t>(on));
+            break;
+        }
+        case Kind::Icon:
+        case Kind::Text: {
+            std::uint64_t index = o.intervals.size();
+            for (std::size_t i = 0; i < o.intervals.size(); ++i)
+                if (!std::isnan(c.value) && c.value < o.intervals[i].below) {
+                    index = i;
+                    break;
+                }
+            h.add(index);
+            break;
+        }
+        case Kind::Numeric: add_text(c.value, o.base); break;
+        case Kind::Bar:
+        case Kind::Gauge:
+            // A thousandth of the scale is below a pixel on any sensible size.
+            h.add(static_cast<std::uint64_t>(std::lround(value_fraction(c.value, lo_, hi_) * 4096)));
+            h.add(static_cast<std::uint64_t>(std::isnan(c.value)));
+            if (o.actual_value) add_text(c.value, NumberBase::Decimal);
+            if (o.history_ns > 0 && o.history_marks > 1)
+                h.add(static_cast<std::uint64_t>(detail::history_step_index(in.now_ns, o.history_ns, o.history_marks)));
+            break;
+        case Kind::MultiBar:
+        case Kind::MultiGauge:
+            for (const SourceInput& s : in.sources) h.add(s.value);
+            break;
+        case Kind::Trace: {
+            for (const SourceInput& s : in.sources) {
+                h.add(s.value);
+                h.add(static_cast<std::uint64_t>(s.history.empty() ? 0 : s.history.back().t_ns));
+            }
+            // The trace scrolls by one pixel per window / width.
+            const double width = std::max(1.0, preferred_size().width() - 40.0);
+            h.add(static_cast<std::uint64_t>(static_cast<double>(in.now_ns) / (static_cast<double>(o.history_ns) / width)));
+            break;
+        }
     }
     // The warning's "s ago" text changes every tenth of a second.
     if (out_of_range_since_) h.add(static_cast<std::uint64_t>((in.now_ns - *out_of_range_since_) / 100'000'000));
@@ -185,7 +258,7 @@ bool Instrument::needs_repaint(const FrameInput& in) const {
     for (const SourceInput& s : in.sources)
         outside = outside || (!s.quality.is_bad() && !std::isnan(s.value) && !spec_.valid.contains(s.value));
     if (outside != out_of_range_since_.has_value()) return true;
-    return frame_key(in) != painted_key_;
+    return visual_key(in, detail::collect(in.sources, spec_.valid)) != painted_key_;
 }
 
 }  // namespace fovea::instruments

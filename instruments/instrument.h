@@ -11,18 +11,24 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <QImage>
 #include <QRectF>
 #include <QSizeF>
 
+#include "instruments/detail/layer_cache.h"
 #include "instruments/frame.h"
 #include "instruments/spec.h"
 
 class QPainter;
 
 namespace fovea::instruments {
+
+namespace detail {
+struct Collective;
+}
 
 // The value has left the valid range (thesis 7.4): what to tell the operator and since
 // when (data time of the first frame outside).
@@ -66,7 +72,8 @@ private:
     void advance(const FrameInput& in);
     void ensure_static(QSizeF size, qreal dpr);
     void render_static(QPainter& p, QSizeF size);
-    std::uint64_t frame_key(const FrameInput& in) const;
+    void paint_dynamic_layer(QPainter& p, QSizeF size, const FrameInput& in, const detail::Collective& c);
+    std::uint64_t visual_key(const FrameInput& in, const detail::Collective& c) const;
 
     InstrumentSpec spec_;
     double lo_ = 0.0, hi_ = 100.0;  // common scale range
@@ -76,6 +83,8 @@ private:
     QSize static_size_;
     qreal static_dpr_ = 0.0;
     std::size_t static_renders_ = 0;
+    std::vector<std::pair<std::uint64_t, QImage>> composites_;  // led, icon, text: whole pictures per state
+    detail::LayerCache history_layer_;  // bar and gauge history marks
     QImage background_;
     bool background_loaded_ = false;
     std::string background_error_;

@@ -47,4 +47,12 @@ const QFont& font(int pixel_size, bool bold) {
     return *slot;
 }
 
+const QFontMetricsF& metrics(const QFont& f) {
+    static std::array<std::unique_ptr<QFontMetricsF>, 64> regular, heavy;
+    const std::size_t i = static_cast<std::size_t>(std::clamp(f.pixelSize(), 4, 63));
+    auto& slot = f.bold() ? heavy[i] : regular[i];
+    if (!slot) slot = std::make_unique<QFontMetricsF>(font(static_cast<int>(i), f.bold()));
+    return *slot;
+}
+
 }  // namespace fovea::instruments::style

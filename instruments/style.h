@@ -6,6 +6,7 @@
 
 #include <QColor>
 #include <QFont>
+#include <QFontMetricsF>
 
 #include "instruments/frame.h"
 
@@ -36,5 +37,7 @@ QColor source_color(std::size_t index);
 
 // The one font, at a pixel size (crisp at any device pixel ratio). Cached per size.
 const QFont& font(int pixel_size, bool bold = false);
+// Its metrics, cached likewise (building a QFontMetricsF per text is measurable).
+const QFontMetricsF& metrics(const QFont& font);
 
 }  // namespace fovea::instruments::style

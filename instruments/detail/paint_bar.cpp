@@ -7,7 +7,9 @@
 
 #include <cmath>
 
+#include "instruments/detail/glyphs.h"
 #include "instruments/detail/painters.h"
+#include "instruments/detail/sprites.h"
 #include "instruments/label_layout.h"
 #include "instruments/scale.h"
 #include "instruments/style.h"
@@ -107,33 +109,33 @@ void bar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         const auto hist = history_values(d.sources.size() == 1 ? d.sources[0].history : std::span<const models::Sample>{},
                                          v, d.now_ns, d.spec.options.history_ns, d.spec.options.history_marks);
         const double n = static_cast<double>(hist.size());
-        for (std::size_t i = hist.size(); i-- > 0;) {
-            if (std::isnan(hist[i])) continue;
+        // Horizontal lines are rectangles: filled, not stroked (several times cheaper).
+        auto line = [&](QPainter& q, std::size_t i, const QColor& c, double width) {
             const double recency = 1.0 - static_cast<double>(i) / n;  // 1 for the current value
-            const double y = std::round(g.y(hist[i], d.lo, d.hi)) + 0.5;
-            QColor c = i == 0 ? color : style::kValue;
-            if (i > 0) {
-                c.setHsvF(c.hsvHueF(), c.hsvSaturationF(), 0.35 + 0.5 * recency);
-                c.setAlphaF(0.35 + 0.6 * recency);
-            }
-            p.setPen(QPen(c, std::max(1.5, (i == 0 ? 2.5 : 1.6) * g.k), Qt::SolidLine, Qt::FlatCap));
-            p.drawLine(QPointF(g.scale_x - 1 - g.track.width() * recency, y), QPointF(g.scale_x - 1, y));
-        }
+            const double y = g.y(hist[i], d.lo, d.hi);
+            const double len = g.track.width() * recency;
+            q.fillRect(QRectF(g.scale_x - 1 - len, std::round(y - width / 2), len, std::max(1.0, std::round(width))), c);
+        };
+        paint_history_marks(p, size, d.history_layer, hist, [&](QPainter& q) {
+            for (std::size_t i = hist.size(); i-- > 1;)  // oldest first, newer ones on top
+                if (!std::isnan(hist[i])) line(q, i, recency_grey(1.0 - static_cast<double>(i) / n), std::max(1.0, 1.6 * g.k));
+        });
+        line(p, 0, color, std::max(2.0, 2.5 * g.k));
     } else if (!std::isnan(v)) {
         const double y = g.y(v, d.lo, d.hi);
         p.fillRect(QRectF(g.track.left(), y, g.track.width(), g.track.bottom() - y),
                    d.collective.alarm == AlarmPriority::None ? style::kBarFill : color);
     }
     if (d.spec.options.scale && !std::isnan(v)) {
-        p.setPen(QPen(style::kPanel, 1));
-        p.setBrush(color);
-        const double r = 3.4 * g.k;
-        p.drawEllipse(QPointF(g.scale_x, g.y(v, d.lo, d.hi)), r, r);
+        draw_disc(p, QPointF(g.scale_x, g.y(v, d.lo, d.hi)), 3.4 * g.k + 0.5, color, style::kPanel, 1.0);
     }
     p.setOpacity(1.0);
     if (d.spec.options.actual_value) {
         const QFont& f = style::font(px(11, g.k), true);
-        draw_text(p, g.readout, Qt::AlignCenter, elided(value_text(v, d.spec, true), f, g.readout.width()), f, color);
+        // Without the unit when both do not fit: the number is what must stay legible.
+        QString text = value_text(v, d.spec, true);
+        if (readout_width(text, f) > g.readout.width()) text = value_text(v, d.spec, false);
+        draw_readout(p, g.readout, Qt::AlignCenter, text, f, color);
     }
 }
 
@@ -217,10 +219,8 @@ void multibar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     if (d.spec.options.scale) {
         for (std::size_t i = 0; i < n; ++i) {
             if (std::isnan(d.sources[i].value)) continue;
-            p.setPen(QPen(style::kPanel, 1));
-            p.setBrush(style::source_color(i));
-            const double r = 3.0 * g.k;
-            p.drawEllipse(QPointF(g.scale_x, g.y(d.sources[i].value, d.lo, d.hi)), r, r);
+            draw_disc(p, QPointF(g.scale_x, g.y(d.sources[i].value, d.lo, d.hi)), 3.0 * g.k + 0.5,
+                      style::source_color(i), style::kPanel, 1.0);
         }
     }
     if (!d.spec.options.actual_value || n == 0) return;
@@ -238,7 +238,7 @@ void multibar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         p.drawLine(QPointF(box.left() - 4 * g.k, wish[i]), QPointF(box.left(), box.center().y()));
         p.setBrush(style::kPanel);
         p.drawRect(box.adjusted(0.5, 0.5, -0.5, -0.5));
-        draw_text(p, box, Qt::AlignCenter, QString::fromStdString(format_value(s.value, NumberBase::Decimal,
+        draw_readout(p, box, Qt::AlignCenter, QString::fromStdString(format_value(s.value, NumberBase::Decimal,
                                                                               d.spec.options.decimals)),
                   f, s.alarm == AlarmPriority::None ? style::kValue : edge);
         if (d.display_rects) d.display_rects->push_back(box);

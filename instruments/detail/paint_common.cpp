@@ -2,6 +2,7 @@
 // text scaling, the panel, history sampling.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include <QFontMetricsF>
@@ -55,11 +56,39 @@ QSizeF preferred_size(const InstrumentSpec& spec) {
 void draw_text(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font, const QColor& c) {
     p.setFont(font);
     p.setPen(c);
-    p.drawText(box, flags, text);
+    if (flags & Qt::TextWordWrap) {
+        p.drawText(box, flags, text);
+        return;
+    }
+    // One line: place the baseline ourselves and draw at a point, which skips the
+    // general text layout of drawText(rect, flags) (several times slower per call);
+    // text wider than the box is elided.
+    const QFontMetricsF& m = style::metrics(font);
+    QString shown = text;
+    double w = m.horizontalAdvance(text);
+    if (w > box.width() + 0.5) {
+        shown = m.elidedText(text, Qt::ElideRight, box.width());
+        w = m.horizontalAdvance(shown);
+    }
+    double x = box.left();
+    if (flags & Qt::AlignRight) x = box.right() - w;
+    else if (flags & Qt::AlignHCenter) x = box.center().x() - w / 2;
+    double y = box.top() + m.ascent();
+    if (flags & Qt::AlignBottom) y = box.bottom() - m.descent();
+    else if (flags & Qt::AlignVCenter) y = box.center().y() + (m.ascent() - m.descent()) / 2;
+    p.drawText(QPointF(x, y), shown);
 }
 
 QString elided(const QString& text, const QFont& font, double width) {
-    return QFontMetricsF(font).elidedText(text, Qt::ElideRight, width);
+    const QFontMetricsF& m = style::metrics(font);
+    return m.horizontalAdvance(text) <= width + 0.5 ? text : m.elidedText(text, Qt::ElideRight, width);
+}
+
+QColor recency_grey(double recency) {
+    const double r = std::clamp(recency, 0.0, 1.0);
+    const double level = 0x50 + (0xe6 - 0x50) * r;  // from a dark grey to the value's white
+    return QColor(static_cast<int>(level), static_cast<int>(level + 2 * r), static_cast<int>(level + 4 * r),
+                  static_cast<int>(255 * (0.35 + 0.65 * r)));
 }
 
 void paint_panel(QPainter& p, QSizeF size, const QImage& background) {
@@ -107,6 +136,32 @@ void paint_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         case Kind::Trace: trace_dynamic(p, size, d); break;
         case Kind::MultiBar: multibar_dynamic(p, size, d); break;
     }
+}
+
+void paint_history_marks(QPainter& p, QSizeF size, LayerCache* cache, std::span<const double> hist,
+                         const std::function<void(QPainter&)>& draw) {
+    if (!cache || p.transform().type() > QTransform::TxTranslate) {
+        draw(p);
+        return;
+    }
+    const qreal dpr = p.device() ? p.device()->devicePixelRatioF() : 1.0;
+    std::uint64_t key = 1469598103934665603ull;
+    auto add = [&](std::uint64_t v) { key = (key ^ v) * 1099511628211ull; };
+    add(static_cast<std::uint64_t>(std::lround(size.width() * 64)));
+    add(static_cast<std::uint64_t>(std::lround(size.height() * 64)));
+    add(static_cast<std::uint64_t>(std::lround(dpr * 64)));
+    for (std::size_t i = 1; i < hist.size(); ++i) add(std::bit_cast<std::uint64_t>(hist[i]));
+    if (key != cache->key || cache->image.isNull()) {
+        cache->key = key;
+        cache->image = QImage(static_cast<int>(std::ceil(size.width() * dpr)), static_cast<int>(std::ceil(size.height() * dpr)),
+                              QImage::Format_ARGB32_Premultiplied);
+        cache->image.setDevicePixelRatio(dpr);
+        cache->image.fill(Qt::transparent);
+        QPainter ip(&cache->image);
+        ip.setRenderHints(p.renderHints());  // the same pixels as drawing directly
+        draw(ip);
+    }
+    p.drawImage(QPointF(0, 0), cache->image);
 }
 
 std::int64_t history_step_index(std::int64_t now_ns, std::int64_t window_ns, int marks) {

@@ -6,10 +6,13 @@
 // average, never overlapping.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
+#include "instruments/detail/glyphs.h"
 #include "instruments/detail/painters.h"
+#include "instruments/detail/sprites.h"
 #include "instruments/label_layout.h"
 #include "instruments/scale.h"
 #include "instruments/style.h"
@@ -42,28 +45,33 @@ GaugeGeometry gauge_geometry(QSizeF size, const InstrumentSpec& spec) {
     return g;
 }
 
-QString readout(double v, const InstrumentSpec& spec) {
+QString readout(double v, const InstrumentSpec& spec, bool with_unit) {
     QString s = QString::fromStdString(format_value(v, NumberBase::Decimal, spec.options.decimals));
-    if (!spec.sources.empty() && !spec.sources[0].unit.empty()) s += ' ' + QString::fromStdString(spec.sources[0].unit);
+    if (with_unit && !spec.sources.empty() && !spec.sources[0].unit.empty())
+        s += ' ' + QString::fromStdString(spec.sources[0].unit);
     return s;
 }
 
 void paint_needle(QPainter& p, const GaugeGeometry& g, double angle, double length, const QColor& c, double width,
                   Qt::PenStyle style = Qt::SolidLine) {
-    p.setPen(QPen(c, width, style, Qt::RoundCap));
-    p.drawLine(g.at(angle + 180.0, 0.08 * g.r), g.at(angle, length));
+    if (style != Qt::SolidLine) {
+        p.setPen(QPen(c, width, style, Qt::FlatCap));
+        p.drawLine(g.at(angle + 180.0, 0.08 * g.r), g.at(angle, length));
+        return;
+    }
+    // A solid needle is a rotated rectangle: filling it costs half of stroking a wide
+    // antialiased line (QPainter strokes those through its path stroker).
+    p.save();
+    p.translate(g.c);
+    p.rotate(-angle);
+    p.fillRect(QRectF(-0.08 * g.r, -width / 2, length + 0.08 * g.r, width), c);
+    p.restore();
 }
 
-void paint_hub(QPainter& p, const GaugeGeometry& g) {
-    p.setPen(Qt::NoPen);
-    p.setBrush(style::kScale);
-    p.drawEllipse(g.c, 4 * g.k, 4 * g.k);
-}
+void paint_hub(QPainter& p, const GaugeGeometry& g) { draw_disc(p, g.c, 4 * g.k, style::kScale); }
 
 void paint_bullet(QPainter& p, const GaugeGeometry& g, double angle, const QColor& c, double radius) {
-    p.setPen(QPen(style::kPanel, 1));
-    p.setBrush(c);
-    p.drawEllipse(g.at(angle, g.scale_r()), radius, radius);
+    draw_disc(p, g.at(angle, g.scale_r()), radius + 0.5, c, style::kPanel, 1.0);
 }
 
 }  // namespace
@@ -133,15 +141,15 @@ void gauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
                                                                      : std::span<const models::Sample>{},
                                              v, d.now_ns, o.history_ns, o.history_marks);
             const double n = static_cast<double>(hist.size());
-            for (std::size_t i = hist.size(); i-- > 1;) {
-                if (std::isnan(hist[i])) continue;
-                const double recency = 1.0 - static_cast<double>(i) / n;
-                QColor c = style::kValue;
-                c.setHsvF(c.hsvHueF(), c.hsvSaturationF(), 0.4 + 0.5 * recency, 0.35 + 0.6 * recency);
-                const double a = value_to_angle_deg(hist[i], d.lo, d.hi);
-                p.setPen(QPen(c, 2.2 * g.k, Qt::SolidLine, Qt::FlatCap));
-                p.drawLine(g.at(a, g.tip_r() - 0.32 * g.r * recency), g.at(a, g.tip_r()));
-            }
+            paint_history_marks(p, size, d.history_layer, hist, [&](QPainter& q) {
+                for (std::size_t i = hist.size(); i-- > 1;) {
+                    if (std::isnan(hist[i])) continue;
+                    const double recency = 1.0 - static_cast<double>(i) / n;
+                    const double a = value_to_angle_deg(hist[i], d.lo, d.hi);
+                    q.setPen(QPen(recency_grey(recency), 2.2 * g.k, Qt::SolidLine, Qt::FlatCap));
+                    q.drawLine(g.at(a, g.tip_r() - 0.32 * g.r * recency), g.at(a, g.tip_r()));
+                }
+            });
         }
         const double a = value_to_angle_deg(v, d.lo, d.hi);
         paint_needle(p, g, a, g.tip_r(), color, 2.4 * g.k);
@@ -152,7 +160,9 @@ void gauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     if (d.spec.options.actual_value) {
         const QFont& f = style::font(px(11, g.k), true);
         const QRectF row = g.gap_row(0.52, px(11, g.k) + 6);
-        draw_text(p, row, Qt::AlignCenter, elided(readout(v, d.spec), f, row.width()), f, color);
+        QString text = readout(v, d.spec, true);
+        if (readout_width(text, f) > row.width()) text = readout(v, d.spec, false);  // the number matters most
+        draw_readout(p, row, Qt::AlignCenter, text, f, color);
     }
 }
 
@@ -203,7 +213,17 @@ std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> val
     const double end = (kGaugeStartDeg - kGaugeSweepDeg) * std::numbers::pi / 180.0;
     const double start = kGaugeStartDeg * std::numbers::pi / 180.0;
     const QSizeF padded = box + QSizeF(2, 2);
-    const ArcMetric metric(radius, padded, end, start);
+    // The table costs hundreds of sin/cos; it depends only on the radius and the box, so
+    // keep the few a board uses (GUI thread only).
+    static std::vector<std::pair<std::array<double, 3>, ArcMetric>> metrics;
+    const std::array<double, 3> key{radius, padded.width(), padded.height()};
+    auto found = std::find_if(metrics.begin(), metrics.end(), [&](const auto& m) { return m.first == key; });
+    if (found == metrics.end()) {
+        if (metrics.size() >= 16) metrics.erase(metrics.begin());
+        metrics.emplace_back(key, ArcMetric(radius, padded, end, start));
+        found = metrics.end() - 1;
+    }
+    const ArcMetric& metric = found->second;
     std::vector<double> wish(values.size());
     for (std::size_t i = 0; i < values.size(); ++i)
         wish[i] = metric.at(value_to_angle_deg(values[i], lo, hi) * std::numbers::pi / 180.0);
@@ -253,7 +273,7 @@ void multigauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         p.setPen(QPen(edge, 1));
         p.setBrush(style::kPanel);
         p.drawRect(rects[i].adjusted(0.5, 0.5, -0.5, -0.5));
-        draw_text(p, rects[i], Qt::AlignCenter,
+        draw_readout(p, rects[i], Qt::AlignCenter,
                   QString::fromStdString(format_value(s.value, NumberBase::Decimal, d.spec.options.decimals)), f,
                   s.alarm == AlarmPriority::None ? style::kValue : edge);
         if (d.display_rects) d.display_rects->push_back(rects[i]);

@@ -5,7 +5,9 @@
 
 #include <QPainterPath>
 
+#include "instruments/detail/glyphs.h"
 #include "instruments/detail/painters.h"
+#include "instruments/detail/sprites.h"
 #include "instruments/scale.h"
 #include "instruments/style.h"
 
@@ -60,17 +62,14 @@ void led_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     QColor state_color = style::kText;
     if (d.spec.options.led == LedMode::Value) {
         const bool on = !std::isnan(c.value) && c.value >= d.spec.options.led_threshold;
-        p.setPen(QPen(on ? style::value_color(c.alarm) : style::kScale, 1.6 * k));
-        p.setBrush(on ? QBrush(style::value_color(c.alarm)) : QBrush(Qt::NoBrush));
-        p.drawEllipse(disc.adjusted(1, 1, -1, -1));
+        const QColor rim = on ? style::value_color(c.alarm) : style::kScale;
+        draw_disc(p, disc.center(), disc.width() / 2 - 1, on ? rim : style::kPanel, rim, 1.6 * k);
         state = on ? "ON" : "OFF";
     } else {
         const bool ok = c.ok();
         const QColor fill = ok ? style::kTrack : (c.alarm != AlarmPriority::None ? style::alarm_color(c.alarm)
                                                                                  : style::kValue);
-        p.setPen(QPen(ok ? style::kScale : fill, 1.2));
-        p.setBrush(fill);
-        p.drawEllipse(disc.adjusted(1, 1, -1, -1));
+        draw_disc(p, disc.center(), disc.width() / 2 - 1, fill, ok ? style::kScale : fill, 1.2);
         const QRectF m = disc.adjusted(disc.width() * 0.27, disc.height() * 0.27, -disc.width() * 0.27,
                                        -disc.height() * 0.27);
         p.setBrush(Qt::NoBrush);
@@ -117,9 +116,9 @@ void numeric_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     // Long binary read-outs get a smaller font rather than an ellipsis.
     const QString text = QString::fromStdString(format_value(d.collective.value, o.base, o.decimals, o.digits));
     int pixels = px(o.base == NumberBase::Binary ? 12 : 17, k);
-    while (pixels > 7 && QFontMetricsF(style::font(pixels, true)).horizontalAdvance(text) > box.width()) --pixels;
+    while (pixels > 7 && readout_width(text, style::font(pixels, true)) > box.width()) --pixels;
     p.setOpacity(d.collective.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
-    draw_text(p, box, (decimal ? Qt::AlignRight : Qt::AlignHCenter) | Qt::AlignVCenter, text,
+    draw_readout(p, box, (decimal ? Qt::AlignRight : Qt::AlignHCenter) | Qt::AlignVCenter, text,
               style::font(pixels, true), style::value_color(d.collective.alarm));
     p.setOpacity(1.0);
 }
@@ -146,7 +145,7 @@ void icon_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         draw_text(p, area, Qt::AlignCenter, "?", style::font(px(16, k), true), style::kDimText);
     } else if (has_text) {
         draw_text(p, QRectF(2, area.bottom() + 1, size.width() - 4, text_h), Qt::AlignCenter,
-                  elided(QString::fromStdString(in->text), style::font(px(9, k)), size.width() - 4),
+                  QString::fromStdString(in->text),
                   style::font(px(9, k)), style::kText);
     }
     p.setOpacity(1.0);
@@ -159,7 +158,7 @@ void text_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     const QRectF box(4, row.bottom(), size.width() - 8, size.height() - row.bottom() - 2);
     const QFont& f = style::font(px(13, k), true);
     p.setOpacity(d.collective.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
-    draw_text(p, box, Qt::AlignCenter, in ? elided(QString::fromStdString(in->text), f, box.width()) : QString("?"), f,
+    draw_text(p, box, Qt::AlignCenter, in ? QString::fromStdString(in->text) : QString("?"), f,
               style::value_color(d.collective.alarm));
     p.setOpacity(1.0);
 }

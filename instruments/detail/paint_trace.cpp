@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "instruments/detail/glyphs.h"
 #include "instruments/detail/painters.h"
 #include "instruments/scale.h"
 #include "instruments/style.h"
@@ -154,7 +155,7 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
                                                                  d.spec.options.decimals) +
                                                     (s.unit.empty() ? "" : " " + s.unit));
         const QRectF tr = cell.adjusted(17 * g.k, 0, 0, 0);
-        draw_text(p, tr, Qt::AlignLeft | Qt::AlignVCenter, elided(text, f, tr.width()), f, c);
+        draw_readout(p, tr, Qt::AlignLeft | Qt::AlignVCenter, text, f, c);
     }
 }
 

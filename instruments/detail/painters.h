@@ -3,14 +3,18 @@
 // coordinates, (0, 0) to size; static parts go into the cached layer, dynamic parts
 // over it every frame. GUI thread only.
 
+#include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include <QImage>
 #include <QPainter>
 #include <QRectF>
 #include <QSizeF>
 
+#include "instruments/detail/layer_cache.h"
 #include "instruments/frame.h"
 #include "instruments/spec.h"
 
@@ -38,7 +42,12 @@ struct Dynamic {
     std::int64_t now_ns;
     bool flash_on;                        // unacknowledged cues are drawn solid in this phase
     std::vector<QRectF>* display_rects;   // out: actual-value displays drawn (multi-instruments)
+    LayerCache* history_layer;            // null: draw history marks directly (the naive baseline)
 };
+
+// Draws the history marks hist[1..] with `draw` through `cache` (see LayerCache).
+void paint_history_marks(QPainter& p, QSizeF size, LayerCache* cache, std::span<const double> hist,
+                         const std::function<void(QPainter&)>& draw);
 
 // Text scale of an instrument drawn at `size` relative to its preferred size.
 double text_scale(QSizeF size, QSizeF preferred);
@@ -91,6 +100,8 @@ std::int64_t history_step_index(std::int64_t now_ns, std::int64_t window_ns, int
 // Shared drawing helpers.
 void draw_text(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font, const QColor& c);
 QString elided(const QString& text, const QFont& font, double width);
+// History marks: brighter and more opaque the more recent (recency 1: now, 0: oldest).
+QColor recency_grey(double recency);
 // Actual-value displays of the gauge's sources placed along an arc without overlap.
 std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> values, double lo, double hi,
                                         QSizeF box);

@@ -1,7 +1,9 @@
 // A board of 1,000 mixed instruments at 1920 x 1080, one frame per iteration, on one
-// core (QPainter's raster engine). Ours: static layers cached per instrument, and only
-// instruments whose input changed are repainted (dirty rectangles). Baseline: the
-// naive loop, every instrument fully redrawn (static parts included) every frame.
+// core (QPainter's raster engine). Ours: static layers, history marks, discs and glyphs
+// cached per instrument, and only instruments whose picture changes are repainted
+// (dirty rectangles; also measured with every instrument repainted). Baseline: the
+// naive loop, every instrument fully redrawn (static parts included, no cache of any
+// kind) every frame.
 // Both run the same painters on the same inputs, with every value changing per frame
 // and with 10% of the values changing.
 
@@ -119,7 +121,8 @@ struct Board {
     }
 };
 
-void run(benchmark::State& state, bool ours, int percent) {
+// ours: static caches on; only_dirty: skip instruments whose picture would not change.
+void run(benchmark::State& state, bool ours, int percent, bool only_dirty) {
     ensure_app();
     QImage screen(kWidth, kHeight, QImage::Format_RGB32);
     screen.fill(Qt::black);
@@ -134,7 +137,7 @@ void run(benchmark::State& state, bool ours, int percent) {
         board.update(percent);
         state.ResumeTiming();
         QPainter p(&screen);
-        repainted += board.paint(p, ours);
+        repainted += board.paint(p, only_dirty);
         p.end();
         benchmark::DoNotOptimize(screen.constBits());
         ++frames;
@@ -142,19 +145,24 @@ void run(benchmark::State& state, bool ours, int percent) {
     state.counters["repainted_per_frame"] = frames ? static_cast<double>(repainted) / static_cast<double>(frames) : 0.0;
 }
 
-void BM_BoardCachedDirtyAll(benchmark::State& s) { run(s, true, 100); }
-void BM_BoardNaiveAll(benchmark::State& s) { run(s, false, 100); }
-void BM_BoardCachedDirtyTenth(benchmark::State& s) { run(s, true, 10); }
-void BM_BoardNaiveTenth(benchmark::State& s) { run(s, false, 10); }
+void BM_BoardCachedDirtyAll(benchmark::State& s) { run(s, true, 100, true); }
+void BM_BoardCachedEveryInstrument(benchmark::State& s) { run(s, true, 100, false); }
+void BM_BoardNaiveAll(benchmark::State& s) { run(s, false, 100, false); }
+void BM_BoardCachedDirtyTenth(benchmark::State& s) { run(s, true, 10, true); }
+void BM_BoardNaiveTenth(benchmark::State& s) { run(s, false, 10, false); }
 
 BENCHMARK(BM_BoardCachedDirtyAll)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BoardCachedEveryInstrument)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BoardNaiveAll)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BoardCachedDirtyTenth)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BoardNaiveTenth)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-FOVEA_BENCH_TIME("instrument board 1000 @1080p, all values change", "BM_BoardCachedDirtyAll",
-                 "naive repaint-everything", "BM_BoardNaiveAll", "ms/frame", 1e-6);
-FOVEA_BENCH_TIME("instrument board 1000 @1080p, 10% change", "BM_BoardCachedDirtyTenth",
-                 "naive repaint-everything", "BM_BoardNaiveTenth", "ms/frame", 1e-6);
+FOVEA_BENCH_TIME("instrument board 1000 @1080p, all values change", "BM_BoardCachedDirtyAll/real_time",
+                 "naive repaint-everything", "BM_BoardNaiveAll/real_time", "ms/frame", 1e-6);
+// The same frames with the dirty check off: every instrument repainted from its caches.
+FOVEA_BENCH_TIME("instrument board 1000 @1080p, all change, all repainted", "BM_BoardCachedEveryInstrument/real_time",
+                 "naive repaint-everything", "BM_BoardNaiveAll/real_time", "ms/frame", 1e-6);
+FOVEA_BENCH_TIME("instrument board 1000 @1080p, 10% change", "BM_BoardCachedDirtyTenth/real_time",
+                 "naive repaint-everything", "BM_BoardNaiveTenth/real_time", "ms/frame", 1e-6);
 
 }  // namespace
