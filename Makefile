@@ -13,7 +13,9 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
         libmodbus-dev libglm-dev libtomlplusplus-dev libfmt-dev zlib1g-dev \
         libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev \
         qemu-system-x86 linux-image-amd64 busybox-static can-utils kmod cpio \
-        python3-can python3-pymodbus python3-serial-asyncio mbpoll socat
+        python3-can python3-pymodbus python3-serial-asyncio mbpoll socat \
+        fonts-dejavu-core
+# fonts-dejavu-core: the instruments' one font (DejaVu Sans), so golden images match.
 # Peers that only `make bench` compares against.
 BENCH_DEPS := libopencv-dev libvtk9-dev python3-can python3-pymodbus
 
