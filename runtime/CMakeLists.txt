@@ -14,6 +14,7 @@ add_library(fovea_engine STATIC
   project_loader.cpp
   project_scene.cpp
   project_signals.cpp
+  project_volume.cpp
   detail/toml_reader.cpp
   sample_csv.cpp
   session.cpp

@@ -78,6 +78,9 @@ void check_references(const Project& p, const models::SignalRegistry& registry, 
         for (const auto& s : a.signals) check(s, a.where, fmt::format("[[alarm]] '{}'", a.name));
     for (const auto& g : p.groups)
         for (const auto& s : g.signals) check(s, g.where, fmt::format("[[group]] '{}'", g.name));
+    if (p.volume)
+        for (const auto& o : p.volume->objects)
+            for (const auto& s : o.signals) check(s, o.where, fmt::format("[[volume.object]] '{}'", o.object));
 }
 
 }  // namespace

@@ -9,6 +9,8 @@ add_executable(fovea
   cmd_open.cpp
   cmd_run.cpp
   cmd_sim.cpp
+  cmd_volume.cpp
+  volume_project.cpp
   gui/main_window.cpp
   gui/palette.cpp
   gui/signal_table.cpp
@@ -16,6 +18,7 @@ add_executable(fovea
 )
 set_target_properties(fovea PROPERTIES AUTOMOC ON)
 target_link_libraries(fovea PRIVATE fovea::engine Qt6::Widgets)
+target_link_libraries(fovea PRIVATE fovea::volume)  # fovea volume (cmd_volume.cpp)
 # QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here
 # writes Q_SIGNALS and Q_EMIT.
 target_compile_definitions(fovea PRIVATE

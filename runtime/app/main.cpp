@@ -21,8 +21,9 @@ constexpr std::string_view kHelp =
     "  run --headless PROJECT  run the pipeline without a window\n"
     "  decode --dbc DBC LOG... decode CAN logs (candump, ASC) to CSV\n"
     "  sim --out demo.log      write the demo scenario as a candump log\n"
+    "  volume VOLUME --out PNG render a volume headless (two-level volume rendering)\n"
     "\n"
-    "Reserved for commands that later versions add: replay, render, volume.\n"
+    "Reserved for commands that later versions add: replay, render.\n"
     "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors.\n";
 
 }  // namespace
@@ -47,8 +48,9 @@ int main(int argc, char** argv) {
     if (command == "decode") return cmd_decode(rest);
     if (command == "sim") return cmd_sim(rest);
     if (command == "run") return cmd_run(rest);
+    if (command == "volume") return cmd_volume(rest);
     if (command == "open") return cmd_open(rest, argc, argv);
-    for (std::string_view later : {"replay", "render", "volume"})
+    for (std::string_view later : {"replay", "render"})
         if (command == later) {
             fmt::print(stderr, "fovea: '{}' is not available in this build yet\n", command);
             return kUsageError;

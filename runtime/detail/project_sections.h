@@ -51,5 +51,6 @@ void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx);   // [[al
 void read_doi(TomlReader& top, Project& p, const LoadContext& ctx);      // [doi]
 void read_scene(TomlReader& top, Project& p, const LoadContext& ctx);    // [[anchor]]
 void read_groups(TomlReader& top, Project& p, const LoadContext& ctx);   // [[group]]
+void read_volume(TomlReader& top, Project& p, const LoadContext& ctx);   // [volume], project_volume.cpp
 
 }  // namespace fovea::runtime::detail

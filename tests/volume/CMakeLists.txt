@@ -1,9 +1,11 @@
 # Volume model loaders, the two-level renderer (numeric checks and golden images of
 # the engine phantom) and focus+context styles.
 find_package(ZLIB REQUIRED)  # the NRRD tests write gzip data
+find_package(Qt6 REQUIRED COMPONENTS Test)
 fovea_add_test(volume_tests
-  SOURCES loaders_test.cpp renderer_test.cpp golden_test.cpp focus_context_test.cpp
-  LIBS fovea::volume fovea::models ZLIB::ZLIB)
+  SOURCES loaders_test.cpp renderer_test.cpp golden_test.cpp focus_context_test.cpp panel_test.cpp
+  LIBS fovea::volume fovea::volume_panel fovea::models ZLIB::ZLIB Qt6::Test)
+target_compile_definitions(volume_tests PRIVATE QT_NO_KEYWORDS)  # FocusContext::signals()
 
 # Benchmark (make bench): ours per mode against no skipping, and against VTK's CPU ray
 # cast mapper when VTK is installed (Debian libvtk9-dev, a bench-only dependency).

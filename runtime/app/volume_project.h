@@ -1,0 +1,29 @@
+#pragma once
+// Turns a project's [volume] section into what the renderer and the panel use: the
+// prepared volume, a FocusContext with each object's style (linked objects get their
+// focus and context styles) and the global mode. Any thread; no Qt.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "instruments/volume/focus_context.h"
+#include "instruments/volume/render_volume.h"
+#include "models/expected.h"
+#include "runtime/project.h"
+
+namespace fovea::app {
+
+struct VolumeSetup {
+    std::shared_ptr<const volume::RenderVolume> volume;
+    std::unique_ptr<volume::FocusContext> focus_context;
+    volume::GlobalMode global = volume::GlobalMode::Dvr;
+};
+
+// Errors name the file and line of the offending [[volume.object]].
+models::Expected<VolumeSetup, std::string> setup_volume(const runtime::VolumeConfig& config, int threads);
+
+// A style from its project form, starting from the object's defaults.
+volume::ObjectStyle to_style(const volume::RenderVolume& rv, int object, const runtime::VolumeStyleConfig& c);
+
+}  // namespace fovea::app
