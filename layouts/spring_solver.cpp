@@ -12,6 +12,9 @@ namespace {
 constexpr float kTouch = 1e-3f;      // px: rectangles this close count as touching, not overlapping
 constexpr float kMinGain = 1.0f / 256.0f;
 constexpr float kGainRecovery = 1.2f;  // per iteration without a reversal
+// Separation: an instrument pushed this many passes in a row is jammed along the axis
+// of least penetration (typically against a border); its pairs then try the other axis.
+constexpr int kStuckPasses = 6;
 
 }  // namespace
 
@@ -58,8 +61,11 @@ void SpringSolver::update(std::span<const SpringInstrument> instruments) {
         const glm::vec2 target = clamp_centre(instruments[i].target, size);
         if (i >= kept) {
             centres_[i] = target;
-        } else if (size != sizes_[i] || glm::length(target - targets_[i]) > jump) {
-            reheat = true;
+        } else {
+            if (size != sizes_[i] || glm::length(target - targets_[i]) > jump) reheat = true;
+            // Carried along with its anchor: when the model turns, neighbours' anchors
+            // move alike, so the layout moves as a whole and the springs only correct.
+            centres_[i] = clamp_centre(centres_[i] + (target - targets_[i]), size);
         }
         sizes_[i] = size;
         targets_[i] = target;
@@ -68,9 +74,11 @@ void SpringSolver::update(std::span<const SpringInstrument> instruments) {
         stiffness_ = config_.stiffness_start;
         gain_.assign(n, 1.0f);
         last_move_.assign(n, glm::vec2(0.0f));
+        touched_.assign(n, 0);
     }
     temperature_ = 1.0f;
     annealed_iterations_ = 0;
+    pairs_valid_ = false;  // sizes may have changed
     from_scratch_ = false;
     shown_ = centres_;
     status_ = SolveStatus{};
@@ -97,13 +105,41 @@ SolveStatus SpringSolver::solve(int max_iterations) {
 }
 
 float SpringSolver::iterate(float stiffness) {
+    const std::size_t n = centres_.size();
     previous_ = centres_;
-    for (std::size_t i = 0; i < centres_.size(); ++i) centres_[i] += stiffness * (targets_[i] - centres_[i]);
-    repel_all(centres_);
+    // A free instrument may not jump deeper into a neighbour than half the minimum
+    // distance in one iteration either.
+    const float free_pull = std::max(config_.max_pull, 0.5f * config_.min_distance);
+    for (std::size_t i = 0; i < n; ++i) {
+        glm::vec2 pull = stiffness * (targets_[i] - centres_[i]);
+        const float length = glm::length(pull);
+        const float cap = touched_[i] ? config_.max_pull : free_pull;
+        if (length > cap) pull *= cap / length;
+        centres_[i] += pull;
+    }
+    if (!pairs_valid_ || config_.brute_force || moved_from_list(centres_)) collect_pairs(centres_);
+    pairs_valid_ = true;
+    std::fill(touched_.begin(), touched_.end(), 0);
+    // The first pass looks at every listed pair; later passes only at the pairs the
+    // pass before had to push (those are the crowded ones; a contact that a pass
+    // creates elsewhere is found by the next iteration).
+    pushed_pairs_.clear();
+    for (std::uint32_t k = 0; k < pairs_.size(); ++k) {
+        const auto [i, j] = pairs_[k];
+        if (push_apart(centres_, i, j, Push::Axis)) {
+            touched_[i] = touched_[j] = 1;
+            pushed_pairs_.push_back(k);
+        }
+    }
+    for (int pass = 1; pass < config_.repulsion_passes && !pushed_pairs_.empty(); ++pass) {
+        std::size_t kept = 0;
+        for (const std::uint32_t k : pushed_pairs_)
+            if (push_apart(centres_, pairs_[k][0], pairs_[k][1], Push::Centres)) pushed_pairs_[kept++] = k;
+        pushed_pairs_.resize(kept);
+    }
     damp_moves();
     float max_move = 0.0f;
-    for (std::size_t i = 0; i < centres_.size(); ++i)
-        max_move = std::max(max_move, glm::length(centres_[i] - previous_[i]));
+    for (std::size_t i = 0; i < n; ++i) max_move = std::max(max_move, glm::length(centres_[i] - previous_[i]));
     return max_move;
 }
 
@@ -119,31 +155,78 @@ void SpringSolver::damp_moves() {
     }
 }
 
-void SpringSolver::build_grid(const std::vector<glm::vec2>& at, float gap) {
-    if (!config_.brute_force) grid_.build(at, glm::vec2(0.0f), config_.screen, largest_ + glm::vec2(gap));
+bool SpringSolver::moved_from_list(const std::vector<glm::vec2>& at) const {
+    // Half the slack of collect_pairs: two instruments that each moved less cannot have
+    // closed the slack between an unlisted pair.
+    const float half_slack = config_.min_distance;
+    for (std::size_t k = 0; k < at.size(); ++k) {
+        const glm::vec2 moved = glm::abs(at[k] - anchor_of_list_[k]);
+        if (moved.x > half_slack || moved.y > half_slack) return true;
+    }
+    return false;
 }
 
-bool SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, float gap,
-                              bool only_overlaps) const {
+void SpringSolver::collect_pairs(const std::vector<glm::vec2>& at) {
+    // Pairs within the minimum distance plus a slack, so pushes within the passes that
+    // use the list cannot bring an unlisted pair into contact.
+    const std::size_t n = at.size();
+    const float reach_extra = 2.0f * config_.min_distance;
+    pairs_.clear();
+    anchor_of_list_ = at;
+    const auto consider = [&](std::size_t i, std::size_t j) {
+        const glm::vec2 d = glm::abs(at[j] - at[i]);
+        const glm::vec2 reach = (sizes_[i] + sizes_[j]) * 0.5f + reach_extra;
+        if (d.x < reach.x && d.y < reach.y)
+            pairs_.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+    };
+    if (config_.brute_force) {
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = i + 1; j < n; ++j) consider(i, j);
+        return;
+    }
+    grid_.build(at, glm::vec2(0.0f), config_.screen, largest_ + glm::vec2(reach_extra));
+    grid_.for_each_close_pair(consider);
+}
+
+bool SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, Push how) const {
+    const float gap = config_.min_distance;
     const glm::vec2 d = at[j] - at[i];
     const glm::vec2 reach = (sizes_[i] + sizes_[j]) * 0.5f;
+    // Closer than the minimum distance (or overlapping, for display) by more than a
+    // touch: pushing less is noise and would keep a settled layout awake.
+    const bool overlaps_only = how == Push::OverlapsOnly || how == Push::OverlapsOtherAxis;
+    const float limit = overlaps_only ? gap + kTouch : kTouch;
     const float px = reach.x + gap - std::abs(d.x);
-    if (px <= 0.0f) return false;
+    if (px <= limit) return false;
     const float py = reach.y + gap - std::abs(d.y);
-    if (py <= 0.0f) return false;
-    if (only_overlaps && (px <= gap + kTouch || py <= gap + kTouch)) return false;
-    // Apart along the axis of least penetration; i goes the negative way when the
-    // centres coincide on that axis (deterministic).
-    const int axis = px <= py ? 0 : 1;
-    const float depth = axis == 0 ? px : py;
-    const float sign = d[axis] >= 0.0f ? 1.0f : -1.0f;
-    // A partner against the border cannot give way, so the other one moves the whole depth.
-    const float lo = config_.margin + kTouch, hi = config_.screen[axis] - config_.margin - kTouch;
-    const auto pinned = [&](std::size_t k, float towards) {
+    if (py <= limit) return false;
+    if (how == Push::Centres && glm::dot(d, d) > 1e-6f) {
+        // Along the line between the centres, just far enough to clear one axis.
+        const glm::vec2 u = glm::normalize(d);
+        const float depth = std::min(std::abs(u.x) > 1e-6f ? px / std::abs(u.x) : 1e30f,
+                                     std::abs(u.y) > 1e-6f ? py / std::abs(u.y) : 1e30f);
+        at[i] = clamp_centre(at[i] - u * (depth * 0.5f), sizes_[i]);
+        at[j] = clamp_centre(at[j] + u * (depth * 0.5f), sizes_[j]);
+        return true;
+    }
+    // Along one axis: i goes the negative way when the centres coincide (deterministic).
+    // A partner against the border cannot give way, so the other moves the whole depth;
+    // when both are pinned that way, the other axis is tried.
+    const auto pinned = [&](std::size_t k, int axis, float towards) {
         const float half = sizes_[k][axis] * 0.5f;
+        const float lo = config_.margin + kTouch, hi = config_.screen[axis] - config_.margin - kTouch;
         return towards < 0.0f ? at[k][axis] - half <= lo : at[k][axis] + half >= hi;
     };
-    const bool i_blocked = pinned(i, -sign), j_blocked = pinned(j, sign);
+    int axis = (px <= py) != (how == Push::OverlapsOtherAxis) ? 0 : 1;
+    float sign = d[axis] >= 0.0f ? 1.0f : -1.0f;
+    bool i_blocked = pinned(i, axis, -sign), j_blocked = pinned(j, axis, sign);
+    if (i_blocked && j_blocked) {
+        axis = 1 - axis;
+        sign = d[axis] >= 0.0f ? 1.0f : -1.0f;
+        i_blocked = pinned(i, axis, -sign);
+        j_blocked = pinned(j, axis, sign);
+    }
+    const float depth = axis == 0 ? px : py;
     const float share_i = i_blocked == j_blocked ? 0.5f : (i_blocked ? 0.0f : 1.0f);
     at[i][axis] -= sign * depth * share_i;
     at[j][axis] += sign * depth * (1.0f - share_i);
@@ -152,66 +235,41 @@ bool SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::si
     return true;
 }
 
-void SpringSolver::repel_all(std::vector<glm::vec2>& at) {
-    const float gap = config_.min_distance;
-    const std::size_t n = at.size();
-    if (config_.brute_force) {
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = i + 1; j < n; ++j) push_apart(at, i, j, gap, false);
-        return;
-    }
-    build_grid(at, gap);
-    for (std::size_t i = 0; i < n; ++i) {
-        grid_.candidates(i, candidates_);
-        for (std::uint32_t j : candidates_) push_apart(at, i, j, gap, false);
-    }
-}
-
 void SpringSolver::separate() {
     // Springs released, only pairs that overlap as drawn are pushed (to the minimum
-    // distance). The first pass looks at every pair; later ones only at pairs with an
-    // instrument that moved, since nothing else changed. A pass that pushes nothing
-    // ends it: what is shown then has no overlap.
+    // distance). A pass that pushes nothing ends it: nothing listed overlaps, and the
+    // list is rebuilt before anything could have moved far enough to meet an unlisted
+    // neighbour, so what is shown has no overlap.
     const std::size_t n = centres_.size();
-    const float gap = config_.min_distance;
     shown_ = centres_;
-    active_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) active_[i] = static_cast<std::uint32_t>(i);
-    moved_.assign(n, 1);
-    status_.overlaps = 0;
-    while (!active_.empty()) {
-        if (status_.separation_passes == config_.separation_passes) {
-            status_.overlaps = count_overlaps();
-            return;
-        }
-        build_grid(shown_, gap);
-        next_active_.clear();
-        const auto visit = [&](std::size_t i, std::size_t j) {
-            if (!push_apart(shown_, i, j, gap, true)) return;
-            for (std::size_t k : {i, j})
-                if (moved_[k] != 2) {
-                    moved_[k] = 2;
-                    next_active_.push_back(static_cast<std::uint32_t>(k));
-                }
-        };
-        for (std::uint32_t i : active_) {
-            if (config_.brute_force) {
-                for (std::size_t j = 0; j < n; ++j)
-                    if (j != i && !(moved_[j] != 0 && j < i)) visit(std::min<std::size_t>(i, j), std::max<std::size_t>(i, j));
-                continue;
+    if (!pairs_valid_ || config_.brute_force || moved_from_list(shown_)) collect_pairs(shown_);
+    pairs_valid_ = true;
+    stuck_passes_.assign(n, 0);
+    std::vector<std::uint8_t>& pushed = shown_pushed_;
+    pushed.resize(n);
+    bool clean = false;
+    int passes = 0;
+    while (passes < config_.separation_passes) {
+        std::fill(pushed.begin(), pushed.end(), 0);
+        bool any = false;
+        for (const auto& [i, j] : pairs_) {
+            const bool jammed = std::max(stuck_passes_[i], stuck_passes_[j]) / kStuckPasses % 2 == 1;
+            if (push_apart(shown_, i, j, jammed ? Push::OverlapsOtherAxis : Push::OverlapsOnly)) {
+                pushed[i] = pushed[j] = 1;
+                any = true;
             }
-            grid_.neighbours(i, candidates_);
-            // A pair of two active instruments is visited once, from the lower index.
-            for (std::uint32_t j : candidates_)
-                if (!(moved_[j] != 0 && j < i)) visit(std::min<std::size_t>(i, j), std::max<std::size_t>(i, j));
         }
-        if (next_active_.empty()) break;
-        ++status_.separation_passes;
-        for (std::uint32_t i : active_) moved_[i] = 0;
-        for (std::uint32_t i : next_active_) moved_[i] = 1;
-        std::sort(next_active_.begin(), next_active_.end());
-        active_.swap(next_active_);
+        if (!any) {
+            clean = true;
+            break;
+        }
+        ++passes;
+        for (std::size_t k = 0; k < n; ++k)
+            stuck_passes_[k] = pushed[k] ? static_cast<std::uint8_t>(std::min(stuck_passes_[k] + 1, 250)) : 0;
+        if (config_.brute_force || moved_from_list(shown_)) collect_pairs(shown_);
     }
+    status_.separation_passes = passes;
+    status_.overlaps = clean ? 0 : count_overlaps();
 }
 
 std::size_t SpringSolver::count_overlaps() {
@@ -227,7 +285,7 @@ std::size_t SpringSolver::count_overlaps() {
             for (std::size_t j = i + 1; j < n; ++j) overlap(i, j);
         return overlaps;
     }
-    build_grid(shown_, 0.0f);
+    grid_.build(shown_, glm::vec2(0.0f), config_.screen, largest_);
     for (std::size_t i = 0; i < n; ++i) {
         grid_.candidates(i, candidates_);
         for (std::uint32_t j : candidates_) overlap(i, j);

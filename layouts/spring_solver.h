@@ -2,29 +2,45 @@
 // Collision avoidance by a spring model (thesis 7.3.2): a spring pulls each instrument
 // from its current position towards its desired one (the projected anchor); two
 // instruments closer than the minimum distance repel each other, and not at all
-// beyond it. Instruments are rectangles, not circles: they repel along the axis of
-// least penetration. Every instrument stays inside the screen. The springs' stiffness
-// grows from iteration to iteration ("simulates annealing to avoid oscillations
-// between two stable solutions"): weak springs first let crowded instruments spread,
-// stiff springs then pull each as close to its anchor as its neighbours allow.
+// beyond it. Instruments are rectangles, not circles. Every instrument stays inside
+// the screen. The springs' stiffness grows from iteration to iteration ("simulates
+// annealing to avoid oscillations between two stable solutions"): weak springs first
+// let crowded instruments spread, stiff springs then pull each as close to its anchor
+// as its neighbours allow.
 //
-// Integration is position-based, so it needs no time step: each iteration the springs
-// move every instrument stiffness * extension towards its target, then one
-// Gauss-Seidel pass pushes every pair closer than the minimum distance apart by the
-// depth of their penetration (half each, or all of it by the one a border does not
-// pin). Where springs and neighbours balance with a little overlap left, the shown
-// positions push that apart (see centres()).
+// Integration is position-based, so it needs no time step. Each iteration:
+//  1. springs: every instrument moves stiffness * extension towards its target; one
+//     that touched a neighbour last iteration by at most max_pull, so springs cannot
+//     press a crowd together faster than the repulsion takes it apart again;
+//  2. repulsion: Gauss-Seidel passes push every pair closer than the minimum distance
+//     apart by the depth of their penetration (half each, or all of it by the one a
+//     border does not pin). The first pass pushes along the axis of least penetration
+//     (rectangles side by side move sideways); a pair still too close in a later pass
+//     is pushed along the line between its centres, so an instrument squeezed between
+//     two neighbours escapes at an angle instead of being pushed back and forth;
+//  3. damping: an instrument whose move reverses direction has its moves scaled down.
+// Once the springs are annealed and a few more iterations have passed, a temperature
+// scales every move down, so a crowd that keeps shuffling is frozen and solve() ends.
 //
-// Between frames the solver keeps its positions (warm start): instruments glide after
+// What is shown (centres()) is the model with any remaining overlap pushed apart
+// (springs released), so the drawing never overlaps when it can be helped; the model
+// keeps its own positions for the next frame (warm start): instruments glide after
 // their anchors as the model rotates instead of being laid out anew. Changing an
 // instrument's size or moving its target far re-anneals from the weak springs.
 //
+// Neighbours come from a uniform grid (cells as large as the largest instrument plus
+// twice the minimum distance) collected into a list of close pairs, which passes and
+// iterations reuse until some instrument has moved more than the minimum distance
+// since, so an iteration costs O(n). brute_force is the naive solver the benchmarks
+// compare against: it tests all n^2 pairs for every pass (same model, pairs visited in
+// index order rather than cell by cell, so results differ in rounding only).
+//
 // Work budget: solve() runs at most the iterations it is given and can be called
-// again to continue, so a caller with a time budget measures time itself between calls.
-// Deterministic: the same inputs give bit-identical positions, with either neighbour
-// search (the grid returns pairs in the all-pairs order).
+// again to continue, so a caller with a time budget measures time itself between
+// calls. Deterministic: the same inputs give bit-identical positions.
 // Thread contract: one solver per board, used by one thread (the GUI thread).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -51,17 +67,15 @@ struct SpringConfig {
     float stiffness_start = 0.02f;
     float stiffness_max = 0.3f;
     float anneal_rate = 1.08f;
+    float max_pull = 0.5f;        // px per iteration for an instrument in contact
+    int repulsion_passes = 2;     // Gauss-Seidel passes per iteration
     float tolerance = 0.05f;      // px: stable once no instrument moves farther per iteration
     float reheat_distance = 0.0f; // a target jump beyond this re-anneals; 0: the largest instrument size
-    // Against limit cycles (two neighbours trading places forever): an instrument whose
-    // move reverses direction has its moves scaled down by `damping`; and once the
-    // springs are annealed, after cooling_delay more iterations every move is scaled by
-    // a temperature that falls by cooling_rate per iteration, so solve() always ends.
-    float damping = 0.5f;
-    int cooling_delay = 24;
-    float cooling_rate = 0.85f;
-    int separation_passes = 128;  // for pushing apart what overlaps at the springs' balance
-    bool brute_force = false;     // O(n^2) all-pairs neighbour search: the reference for tests and benches
+    float damping = 0.5f;         // move scale after a reversal (recovers by 1.2x per steady iteration)
+    int cooling_delay = 8;        // annealed iterations before the temperature starts to fall
+    float cooling_rate = 0.8f;    // temperature factor per iteration after that
+    int separation_passes = 128;  // for pushing apart what still overlaps, for display
+    bool brute_force = false;     // naive O(n^2) pair search every pass (the benchmarks' baseline)
 };
 
 struct SolveStatus {
@@ -89,41 +103,40 @@ public:
     void reset();
 
     // Iterates the spring model until stable or `max_iterations` are spent, then
-    // derives the shown positions (see centres()).
+    // derives the shown positions.
     SolveStatus solve(int max_iterations);
     const SolveStatus& status() const { return status_; }
 
     std::size_t size() const { return shown_.size(); }
-    // Where to draw each instrument: the spring model's positions with any overlap
-    // left at its balance pushed apart (springs released; at most
-    // SpringConfig::separation_passes passes, each touching only what moved). The
-    // spring model keeps its own positions for the next frame, so a frame never starts
-    // from a pushed-apart state that the springs would first pull back together.
+    // Where to draw each instrument: the model's positions with any overlap left
+    // pushed apart (at most SpringConfig::separation_passes passes).
     std::span<const glm::vec2> centres() const { return shown_; }
     Rect rect(std::size_t i) const { return Rect::centred(shown_[i], sizes_[i]); }
     // The spring model's own positions (what the next frame starts from).
     std::span<const glm::vec2> model_centres() const { return centres_; }
 
-    // Overlapping pairs among the shown rectangles (a full pass; for checks).
+    // Overlapping pairs among the shown rectangles (a full check).
     std::size_t count_overlaps();
 
 private:
+    enum class Push { Axis, Centres, OverlapsOnly, OverlapsOtherAxis };
+
     float iterate(float stiffness);
     void damp_moves();
-    // One Gauss-Seidel pass pushing apart every pair closer than the minimum distance.
-    void repel_all(std::vector<glm::vec2>& at);
     void separate();
-    // Pushes i and j (i < j) apart if closer than `gap`; with only_overlaps, only if
-    // they overlap as drawn. Returns whether it pushed.
-    bool push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, float gap, bool only_overlaps) const;
-    void build_grid(const std::vector<glm::vec2>& at, float gap);
+    // Pairs that may come closer than the minimum distance before the list is rebuilt.
+    void collect_pairs(const std::vector<glm::vec2>& at);
+    bool moved_from_list(const std::vector<glm::vec2>& at) const;
+    // Pushes a pair apart as `how` says; returns whether it moved them.
+    bool push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, Push how) const;
     glm::vec2 clamp_centre(glm::vec2 centre, glm::vec2 size) const;
 
     SpringConfig config_;
     std::vector<glm::vec2> centres_;  // the spring model
     std::vector<glm::vec2> shown_;    // displayed: centres_ separated
-    std::vector<glm::vec2> sizes_, targets_, previous_, last_move_;
+    std::vector<glm::vec2> sizes_, targets_, previous_, last_move_, anchor_of_list_;
     std::vector<float> gain_;         // per instrument, from damping
+    std::vector<std::uint8_t> touched_, shown_pushed_, stuck_passes_;
     glm::vec2 largest_{0.0f};
     float stiffness_ = 0.0f;
     float temperature_ = 1.0f;
@@ -131,8 +144,9 @@ private:
     bool from_scratch_ = true;
     SolveStatus status_;
     detail::NeighbourGrid grid_;
-    std::vector<std::uint32_t> candidates_, active_, next_active_;
-    std::vector<std::uint8_t> moved_;
+    std::vector<std::uint32_t> candidates_, pushed_pairs_;
+    std::vector<std::array<std::uint32_t, 2>> pairs_;
+    bool pairs_valid_ = false;
 };
 
 // Total area of the instruments against the usable screen (inside the margin).

@@ -1,7 +1,10 @@
 # Layouts and the scene model it builds on (models/scene): unit and property tests.
 fovea_add_test(layouts_tests
   SOURCES
+    anchoring_focus_test.cpp
+    board_layout_test.cpp
     camera_test.cpp
+    layout_json_test.cpp
     lod_budget_test.cpp
     obj_loader_test.cpp
     spring_solver_test.cpp

@@ -78,7 +78,7 @@ TEST(SpringSolver, GridAndAllPairsMeetTheSameProperties) {
     EXPECT_TRUE(b.stable);
     EXPECT_EQ(shown_overlaps(grid), 0u);
     EXPECT_EQ(shown_overlaps(all_pairs), 0u);
-    // The same model visited in the same pair order: the layouts barely differ.
+    // The same model, pairs visited in another order: the layouts are alike.
     EXPECT_NEAR(mean_distance(grid, in), mean_distance(all_pairs, in), 0.1f * mean_distance(all_pairs, in));
 }
 
@@ -184,14 +184,21 @@ TEST(SpringSolver, IterationBudgetIsRespected) {
     EXPECT_TRUE(rest.stable);
 }
 
-TEST(SpringSolver, LimitCyclesAreCooledDown) {
-    // With damping and cooling off a crowded layout need not settle; with them it must.
-    const auto in = random_instruments(500, 0.4f, 3, kScreen);
-    SpringSolver solver(config());
-    solver.update(in);
-    const SolveStatus st = solver.solve(1000);
+// Crowded instruments keep trading places for ever if nothing stops them; damping
+// and the falling temperature do, within a bounded number of iterations.
+TEST(SpringSolver, ShufflingCrowdsAreCooledDown) {
+    const auto in = random_instruments(200, 0.4f, 3, kScreen);
+    SpringConfig free_running = config();
+    free_running.damping = 1.0f;
+    free_running.cooling_delay = 1 << 30;
+    SpringSolver without(free_running), with(config());
+    without.update(in);
+    with.update(in);
+    EXPECT_FALSE(without.solve(1000).stable);
+    const SolveStatus st = with.solve(1000);
     EXPECT_TRUE(st.stable);
-    EXPECT_LT(st.iterations, 1000);
+    EXPECT_LT(st.iterations, 100);
+    EXPECT_EQ(shown_overlaps(with), 0u);
 }
 
 TEST(NeighbourGrid, FindsEveryPairWithinACell) {
