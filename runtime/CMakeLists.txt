@@ -1,6 +1,16 @@
 # fovea::engine — engine thread, ingest queue, clocks, project files, sessions. No Qt.
 add_library(fovea_engine STATIC
+  alarms/alarm_engine.cpp
+  alarms/alarm_engine_commands.cpp
+  alarms/alarm_state.cpp
+  alarms/detail/detector.cpp
+  alarms/journal.cpp
+  alarms/kpi.cpp
+  alarms/rule.cpp
+  alarms/shelving_store.cpp
   clock.cpp
+  doi/doi_engine.cpp
+  doi/doi_stage.cpp
   duration.cpp
   engine.cpp
   engine_thread.cpp

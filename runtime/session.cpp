@@ -1,5 +1,7 @@
 #include "runtime/session.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "adapters/sim/sim_source.h"
@@ -98,7 +100,9 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
         switch (bus.kind) {
             case BusConfig::Kind::Sim:
                 any_sim = true;
-                if (auto source = make_sim(bus, options, session->registry_, diagnostics))
+                // A replay keeps the simulator's signal catalog but takes the samples from logs.
+                if (auto source = make_sim(bus, options, session->registry_, diagnostics);
+                    source && !options.sources_from_logs)
                     session->sources_.push_back(std::move(source));
                 break;
             case BusConfig::Kind::SocketCan:
@@ -117,10 +121,17 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
                  "time starts at zero, live data time is wall-clock time");
     apply_signal_tables(project, session->registry_, diagnostics);
     check_references(project, session->registry_, diagnostics);
+    auto alarm_engine = alarms::AlarmEngine::create(project, session->registry_);
+    if (!alarm_engine)  // check_references() already named the unknown signals an alarm watches
+        for (const auto& d : alarm_engine.error().items())
+            if (std::none_of(diagnostics.items().begin(), diagnostics.items().end(),
+                             [&](const models::Diagnostic& seen) { return seen.str() == d.str(); }))
+                diagnostics.add(d);
     if (diagnostics.has_errors()) return models::unexpected(std::move(diagnostics));
 
     // A simulator is its own time base: data time advances with the data it produces.
-    if (any_live) session->clock_ = std::make_unique<LiveClock>();
+    // A replay paces itself by the log's timestamps, so it too is data-driven.
+    if (any_live && !options.sources_from_logs) session->clock_ = std::make_unique<LiveClock>();
     else session->clock_ = std::make_unique<ReplayClock>(0, ReplayClock::kFullSpeed);
 
     EngineConfig engine_config;
@@ -129,7 +140,16 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
     engine_config.history.duration_ns = project.history_ns;
     session->engine_ = std::make_unique<Engine>(session->registry_, engine_config);
     session->engine_thread_ = std::make_unique<EngineThread>(*session->engine_, *session->clock_);
+    // The alarm engine sees every sample first; DOI then steps on the alarms of that tick.
+    session->alarms_ = std::move(*alarm_engine);
+    session->doi_ = std::make_unique<doi::DoiStage>(project, session->registry_, *session->alarms_);
+    session->engine_->add_observer(*session->alarms_);
+    session->engine_->add_observer(*session->doi_);
     return session;
+}
+
+void Session::add_source(std::unique_ptr<adapters::Source> source) {
+    if (!started_) sources_.push_back(std::move(source));
 }
 
 void Session::start() {

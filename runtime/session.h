@@ -11,7 +11,9 @@
 #include "models/diagnostic.h"
 #include "models/expected.h"
 #include "models/signal_registry.h"
+#include "runtime/alarms/alarm_engine.h"
 #include "runtime/clock.h"
+#include "runtime/doi/doi_stage.h"
 #include "runtime/engine.h"
 #include "runtime/engine_thread.h"
 #include "runtime/project.h"
@@ -22,6 +24,9 @@ struct SessionOptions {
     std::optional<double> sim_speed;  // overrides every sim bus's speed (0: full speed)
     std::int64_t sim_duration_ns = 0; // stop simulators after this much data time (0: never)
     std::size_t queue_capacity = std::size_t{1} << 20;
+    // Replay: buses and devices define their signals but produce nothing; the caller
+    // adds the log sources with add_source(). Data time follows the logs.
+    bool sources_from_logs = false;
 };
 
 class Session {
@@ -37,6 +42,11 @@ public:
     Engine& engine() { return *engine_; }
     const Clock& clock() const { return *clock_; }
     const std::vector<std::unique_ptr<adapters::Source>>& sources() const { return sources_; }
+    // The alarm engine and the DOI stage, engine observers from create() on.
+    alarms::AlarmEngine& alarms() { return *alarms_; }
+    doi::DoiStage& doi() { return *doi_; }
+    // Before start() only (a replay's log sources).
+    void add_source(std::unique_ptr<adapters::Source> source);
 
     // Observers must be added before start().
     void start();
@@ -54,6 +64,8 @@ private:
     std::unique_ptr<Clock> clock_;
     std::unique_ptr<Engine> engine_;
     std::unique_ptr<EngineThread> engine_thread_;
+    std::unique_ptr<alarms::AlarmEngine> alarms_;
+    std::unique_ptr<doi::DoiStage> doi_;
     bool started_ = false;
 };
 

@@ -3,13 +3,16 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)
 
 add_executable(fovea
   main.cpp
+  alarm_cli.cpp
   cli.cpp
   cmd_check.cpp
   cmd_decode.cpp
   cmd_open.cpp
+  cmd_replay.cpp
   cmd_run.cpp
   cmd_sim.cpp
   cmd_volume.cpp
+  sample_log_source.cpp
   volume_project.cpp
   gui/main_window.cpp
   gui/palette.cpp

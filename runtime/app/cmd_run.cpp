@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "runtime/app/alarm_cli.h"
 #include "runtime/app/cli.h"
 #include "runtime/duration.h"
 #include "runtime/project.h"
@@ -24,10 +25,11 @@ namespace {
 
 const CommandSpec kRun{
     "run",
-    "fovea run --headless PROJECT [--for 10s] [--speed X|max] [--samples out.csv]\n"
+    "fovea run --headless PROJECT [--for 10s] [--speed X|max] [--samples out.csv] [--alarms out.csv]\n"
     "  Runs the pipeline without a window. --for stops after that much data time;\n"
     "  --speed scales simulated buses (max: as fast as possible);\n"
-    "  --samples writes every ingested sample as CSV (time,signal,value,unit,quality).",
+    "  --samples writes every ingested sample as CSV (time,signal,value,unit,quality);\n"
+    "  --alarms writes the alarm journal (time,signal,rule,from,to,value,quality,priority,event,note).",
     {"for", "speed", "samples", "alarms", "record"},
     {"headless"}};
 
@@ -91,7 +93,7 @@ int cmd_run(std::span<char* const> args) {
         print_usage_error(kRun, cl->positional.empty() ? "no project given" : "give exactly one project");
         return kUsageError;
     }
-    for (const char* later : {"alarms", "record"})
+    for (const char* later : {"record"})
         if (cl->value(later)) {
             print_usage_error(kRun, fmt::format("--{} is not available in this build yet", later));
             return kUsageError;
@@ -143,11 +145,24 @@ int cmd_run(std::span<char* const> args) {
         samples = std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
         session.engine().add_observer(*samples);
     }
+    std::unique_ptr<JournalFile> journal;
+    if (auto path = cl->value("alarms")) {
+        std::string error;
+        if (!(journal = JournalFile::open(session, *path, error))) {
+            fmt::print(stderr, "fovea run: {}\n", error);
+            return kInputError;
+        }
+    }
 
     // A simulator at full speed ends by itself; wall time limits only paced sources.
     const bool paced = !(options.sim_speed && *options.sim_speed == 0.0);
     run_until_done(session, paced ? limit_ns : 0);
     print_summary(session);
+    print_alarm_summary(session);
+    if (journal && !journal->finish()) {
+        fmt::print(stderr, "fovea run: writing the alarm journal failed: {}\n", std::strerror(errno));
+        return kInputError;
+    }
     if (samples && !samples->flush()) {
         fmt::print(stderr, "fovea run: writing the samples failed: {}\n", std::strerror(errno));
         return kInputError;

@@ -1,1 +1,18 @@
-# Tests of this module are added by its issue.
+# The alarm engine, its journal and KPIs, the DOI engine, and the demo scenario's
+# golden journal (tests/alarms/golden/).
+fovea_add_test(alarms_tests
+  SOURCES alarm_state_test.cpp alarm_engine_test.cpp kpi_test.cpp shelving_test.cpp property_test.cpp
+    project_alarms_test.cpp doi_test.cpp demo_test.cpp
+  LIBS fovea::engine)
+target_compile_definitions(alarms_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+fovea_add_bench(alarm_bench SOURCES alarm_bench.cpp LIBS fovea::engine)
+if(TARGET alarm_bench)
+  target_compile_definitions(alarm_bench PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# The command line: `fovea run --alarms` against the golden journal, `fovea replay`.
+fovea_add_test(alarms_cli_tests SOURCES cli_alarms_test.cpp)
+target_compile_definitions(alarms_cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>"
+  FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(alarms_cli_tests fovea)

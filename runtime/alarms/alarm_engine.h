@@ -1,0 +1,164 @@
+#pragma once
+// The alarm engine: evaluates every [[alarm]] rule on every sample of the signals it
+// watches (none skipped), times on/off delays, re-alarm, shelving and suppression hold
+// from data time alone, runs the ISA-18.2 state model per alarm, journals every
+// event, tracks EEMUA 191 KPIs, and publishes an immutable snapshot for the GUI.
+//
+// Determinism: it reads no clock. Every time-driven event (a delay running out, a
+// timed shelving ending, an alarm leaving a KPI window) is stamped with the exact data
+// time it was due and processed before any sample of a later time, so the journal is
+// the same however the engine batched the samples, at any replay speed.
+//
+// Quality: a Bad input (or a value that is not a number) neither raises nor clears a
+// value rule; the alarm keeps its condition and is marked questionable, as it is while
+// any input is Uncertain or overdue.
+//
+// Thread contract:
+//  - EngineObserver callbacks, add_listener(), apply(), views(), kpis() and publish():
+//    the engine thread only (or the owner, before the engine thread starts or after it
+//    has stopped);
+//  - request(), snapshot(), rules() and find(): any thread. request() only appends to
+//    a small queue under its own mutex; the engine drains it at its next tick, so the
+//    GUI never waits for the engine and the engine never waits for the GUI.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <queue>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "models/diagnostic.h"
+#include "models/expected.h"
+#include "models/signal_registry.h"
+#include "runtime/alarms/alarm_state.h"
+#include "runtime/alarms/detail/detector.h"
+#include "runtime/alarms/journal.h"
+#include "runtime/alarms/kpi.h"
+#include "runtime/alarms/rule.h"
+#include "runtime/alarms/shelving_store.h"
+#include "runtime/alarms/snapshot.h"
+#include "runtime/engine.h"
+#include "runtime/project.h"
+
+namespace fovea::alarms {
+
+struct AlarmEngineOptions {
+    // false: evaluate every rule on every sample (the naive baseline the benchmark
+    // compares with; the journal is the same).
+    bool index_by_signal = true;
+};
+
+class AlarmEngine final : public runtime::EngineObserver {
+public:
+    using Options = AlarmEngineOptions;
+
+    // Compiles the project's rules against the registry and loads the shelving file.
+    static models::Expected<std::unique_ptr<AlarmEngine>, models::Diagnostics> create(
+        const runtime::Project& project, const models::SignalRegistry& registry, Options options = {});
+
+    AlarmEngine(std::vector<Rule> rules, const runtime::AlarmSettings& settings, std::size_t signal_count,
+                std::vector<ShelvedRecord> restored, Options options = {});
+    AlarmEngine(const AlarmEngine&) = delete;
+    AlarmEngine& operator=(const AlarmEngine&) = delete;
+
+    // EngineObserver (engine thread).
+    void on_samples(std::span<const models::Sample> samples) override;
+    void on_staleness(models::SignalId signal, std::int64_t t_ns, bool stale) override;
+    void on_time(std::int64_t t_ns) override;
+
+    // Engine thread.
+    void add_listener(JournalListener& listener) { listeners_.push_back(&listener); }
+    struct CommandResult {
+        bool accepted = false;
+        std::string message;  // why not, naming the alarm
+    };
+    // Applies an operator command now, at data time t_ns (which must not be earlier than
+    // the data time already processed). request() ends up here.
+    CommandResult apply(const OperatorCommand& command, std::int64_t t_ns);
+    const std::vector<AlarmView>& views() const { return views_; }
+    const KpiTracker& kpis() const { return kpi_; }
+    std::int64_t data_time() const { return now_; }
+    void publish();
+
+    // Any thread.
+    void request(OperatorCommand command);
+    std::shared_ptr<const AlarmSnapshot> snapshot() const { return snapshot_.load(std::memory_order_acquire); }
+    const std::vector<Rule>& rules() const { return rules_; }
+    std::optional<std::uint32_t> find(std::string_view name) const;
+
+private:
+    enum TimerKind : std::uint8_t { OnDelay, OffDelay, RealarmTimer, ShelveExpiry, SuppressRelease, kTimerKinds };
+    struct Timer {
+        std::int64_t deadline;
+        std::uint32_t rule;
+        TimerKind kind;
+        std::uint32_t generation;
+        bool operator>(const Timer& o) const {
+            if (deadline != o.deadline) return deadline > o.deadline;
+            if (rule != o.rule) return rule > o.rule;
+            return kind > o.kind;
+        }
+    };
+    // Engine-side state of one alarm beyond what AlarmView shows.
+    struct RuleState {
+        AlarmStatus status;
+        std::array<std::uint32_t, kTimerKinds> generation{};
+        std::array<bool, kTimerKinds> armed{};
+        std::optional<detail::RateHistory> rate;
+        bool suppress_condition = false;
+        bool restored_one_shot_active = false;
+        std::int64_t shelved_at_ns = 0;
+        std::string shelve_user, shelve_reason;
+    };
+
+    void start(std::int64_t t_ns);
+    void advance_to(std::int64_t t_ns);
+    void on_timer(const Timer& timer);
+    void sample(const models::Sample& s);
+    void evaluate(std::uint32_t rule, std::int64_t t_ns);
+    void evaluate_suppression(std::uint32_t rule, std::int64_t t_ns);
+    Transition fire(std::uint32_t rule, AlarmEvent event, std::int64_t t_ns, std::string note = {});
+    void after_transition(std::uint32_t rule, const Transition& tr, AlarmEvent event, std::int64_t t_ns);
+    void handle_kpi_events();
+    void schedule(std::uint32_t rule, TimerKind kind, std::int64_t deadline);
+    void cancel(std::uint32_t rule, TimerKind kind);
+    void journal(const JournalEntry& entry);
+    void journal_marker(std::uint32_t rule, JournalEvent event, std::int64_t t_ns, std::string note = {});
+    void drain_requests();
+    void restore_shelving(std::int64_t t_ns);
+    void persist_shelving();
+
+    std::vector<Rule> rules_;
+    runtime::AlarmSettings settings_;
+    Options options_;
+    std::vector<RuleState> states_;
+    std::vector<AlarmView> views_;
+    std::vector<detail::SignalState> signals_;
+    std::vector<std::vector<std::uint32_t>> by_signal_;           // rules that watch the signal
+    std::vector<std::vector<std::uint32_t>> suppress_by_signal_;  // rules it can suppress
+    std::vector<std::uint32_t> suppressible_;                     // rules with suppress_when
+    std::priority_queue<Timer, std::vector<Timer>, std::greater<>> timers_;
+    KpiTracker kpi_;
+    std::vector<KpiEvent> kpi_events_;
+    std::vector<JournalListener*> listeners_;
+    std::vector<ShelvedRecord> restored_;
+    bool started_ = false;
+    std::int64_t now_ = 0;
+    bool dirty_ = true;
+    std::uint64_t sequence_ = 0;
+    std::uint64_t commands_applied_ = 0, commands_rejected_ = 0, shelving_errors_ = 0;
+    std::string last_rejection_, last_shelving_error_;
+
+    mutable std::mutex requests_mutex_;
+    std::vector<OperatorCommand> requests_;  // guarded by requests_mutex_
+    std::vector<OperatorCommand> draining_;  // engine thread's own
+    std::atomic<std::shared_ptr<const AlarmSnapshot>> snapshot_;
+};
+
+}  // namespace fovea::alarms

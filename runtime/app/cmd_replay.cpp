@@ -1,0 +1,149 @@
+// fovea replay PROJECT --log LOG...: a recorded session through the same engine and
+// alarm engine as a live one. Data time comes from the log, so the journal is the same
+// at any speed and on every replay.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "runtime/app/alarm_cli.h"
+#include "runtime/app/cli.h"
+#include "runtime/app/sample_log_source.h"
+#include "runtime/project.h"
+#include "runtime/sample_csv.h"
+#include "runtime/session.h"
+
+namespace fovea::app {
+
+namespace {
+
+const CommandSpec kReplay{
+    "replay",
+    "fovea replay PROJECT --log LOG... [--headless] [--speed X|max] [--alarms out.csv] [--samples out.csv]\n"
+    "  Replays logs through the project's engine and alarms. LOG is a sample log that\n"
+    "  `fovea run --samples` wrote (.csv); --log may be given several times.\n"
+    "  --speed: data seconds per wall second (default 1; max: as fast as possible);\n"
+    "  --alarms writes the alarm journal (time,signal,rule,from,to,value,quality,priority,event,note);\n"
+    "  --samples writes every replayed sample as CSV.",
+    {"log", "speed", "alarms", "samples"},
+    {"headless"}};
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_replay_interrupt(int) { g_stop.store(true); }
+
+struct Closer {
+    void operator()(std::FILE* f) const {
+        if (f && f != stdout) std::fclose(f);
+    }
+};
+
+}  // namespace
+
+int cmd_replay(std::span<char* const> args) {
+    const auto cl = parse_command_line(args, kReplay);
+    if (!cl) return kUsageError;
+    if (cl->has("help")) {
+        fmt::print("usage: {}\n", kReplay.usage);
+        return kOk;
+    }
+    if (cl->positional.empty()) {
+        print_usage_error(kReplay, "no project given");
+        return kUsageError;
+    }
+    std::vector<std::filesystem::path> logs;
+    for (const auto& l : cl->values("log")) logs.emplace_back(l);
+    for (std::size_t i = 1; i < cl->positional.size(); ++i) logs.emplace_back(cl->positional[i]);
+    if (logs.empty()) {
+        print_usage_error(kReplay, "no log given (--log LOG)");
+        return kUsageError;
+    }
+    for (const auto& l : logs)
+        if (l.extension() != ".csv") {
+            print_usage_error(kReplay, fmt::format("'{}': this build replays Fovea sample logs (.csv, written by "
+                                                   "`fovea run --samples`); CAN logs need the CAN log reader",
+                                                   l.string()));
+            return kUsageError;
+        }
+    double speed = 1.0;
+    if (auto s = cl->value("speed")) {
+        char* end = nullptr;
+        speed = *s == "max" ? 0.0 : std::strtod(s->c_str(), &end);
+        if (*s != "max" && (end == s->c_str() || *end != '\0' || speed <= 0 || speed > 1000)) {
+            print_usage_error(kReplay, fmt::format("--speed \"{}\" must be a factor in (0, 1000] or max", *s));
+            return kUsageError;
+        }
+    }
+    if (!cl->has("headless")) fmt::print(stderr, "fovea replay: this build replays without a window; running headless\n");
+
+    auto project = runtime::load_project(cl->positional[0]);
+    if (!project) {
+        fmt::print(stderr, "{}", project.error().str());
+        return kInputError;
+    }
+    runtime::SessionOptions options;
+    options.sources_from_logs = true;
+    auto created = runtime::Session::create(*project, options);
+    if (!created) {
+        fmt::print(stderr, "{}", created.error().str());
+        return kInputError;
+    }
+    runtime::Session& session = **created;
+    auto source = std::make_unique<SampleLogSource>(SampleLogConfig{"replay", logs, speed}, session.registry());
+    const SampleLogSource& log = *source;
+    const auto problems = log.diagnostics();
+    if (!problems.empty()) fmt::print(stderr, "{}", problems.str());
+    session.add_source(std::move(source));
+
+    std::string error;
+    std::unique_ptr<JournalFile> journal;
+    if (auto path = cl->value("alarms")) {
+        journal = JournalFile::open(session, *path, error);
+        if (!journal) {
+            fmt::print(stderr, "fovea replay: {}\n", error);
+            return kInputError;
+        }
+    }
+    std::unique_ptr<std::FILE, Closer> samples_file;
+    std::unique_ptr<runtime::SampleCsvWriter> samples;
+    if (auto path = cl->value("samples")) {
+        samples_file.reset(*path == "-" ? stdout : std::fopen(path->c_str(), "wb"));
+        if (!samples_file) {
+            fmt::print(stderr, "fovea replay: cannot write '{}': {}\n", *path, std::strerror(errno));
+            return kInputError;
+        }
+        samples = std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
+        session.engine().add_observer(*samples);
+    }
+
+    g_stop.store(false);
+    auto previous_int = std::signal(SIGINT, on_replay_interrupt);
+    auto previous_term = std::signal(SIGTERM, on_replay_interrupt);
+    session.start();
+    while (!g_stop.load() && !session.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    session.stop();
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
+
+    const auto st = log.status();
+    const auto stats = session.engine().stats();
+    fmt::print(stderr, "fovea: replayed {} of {} rows ({} errors) in {} signals; engine appended {}, out of order {}\n",
+               st.samples, st.frames, st.errors, session.registry().size(), stats.appended, stats.out_of_order);
+    print_alarm_summary(session);
+    bool ok = st.errors == 0;
+    if (journal && !journal->finish()) {
+        fmt::print(stderr, "fovea replay: writing the alarm journal failed: {}\n", std::strerror(errno));
+        ok = false;
+    }
+    if (samples && !samples->flush()) {
+        fmt::print(stderr, "fovea replay: writing the samples failed: {}\n", std::strerror(errno));
+        ok = false;
+    }
+    return ok ? kOk : kInputError;
+}
+
+}  // namespace fovea::app

@@ -1,0 +1,61 @@
+#pragma once
+// Replays the sample logs Fovea itself writes (`--samples out.csv`: time,signal,value,
+// unit,quality) as a Source, so a recorded session replays into the same alarms. The
+// files are read whole, merged in time order (rows of equal time keep their file
+// order), and pushed with SampleSink::push() (it waits: nothing is dropped), paced at
+// `speed` data seconds per wall second, or as fast as the engine takes them.
+// Rows that are not samples, or name a signal the project does not have, are counted
+// and reported with their file:line:col; reading continues.
+// Thread contract: start()/stop() from the owning thread; status()/diagnostics() any.
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "adapters/source.h"
+#include "models/diagnostic.h"
+#include "models/sample.h"
+#include "models/signal_registry.h"
+
+namespace fovea::app {
+
+struct SampleLogConfig {
+    std::string name = "samples";
+    std::vector<std::filesystem::path> files;
+    double speed = 0.0;  // 0: as fast as the sink takes them
+};
+
+class SampleLogSource final : public adapters::Source {
+public:
+    // Reads and checks every file now (the registry must be complete); problems are in
+    // diagnostics() and counted in status().errors.
+    SampleLogSource(SampleLogConfig config, const models::SignalRegistry& registry);
+    ~SampleLogSource() override;
+
+    std::string_view name() const override { return config_.name; }
+    void start(models::SampleSink& sink) override;
+    void stop() override;
+    adapters::SourceStatus status() const override;
+    bool finished() const override { return finished_.load(); }
+    models::Diagnostics diagnostics() const;
+
+    static constexpr std::size_t kMaxDiagnostics = 100;
+
+private:
+    void read_file(const std::filesystem::path& file, const models::SignalRegistry& registry);
+    void run(models::SampleSink& sink);
+
+    SampleLogConfig config_;
+    std::vector<models::Sample> samples_;
+    std::uint64_t rows_ = 0, errors_ = 0;
+    models::Diagnostics diagnostics_;
+    std::thread thread_;
+    std::atomic<bool> stop_requested_{false};
+    std::atomic<bool> finished_{false};
+    std::atomic<std::uint64_t> pushed_{0}, dropped_{0};
+    std::atomic<int> state_{static_cast<int>(adapters::LinkState::Stopped)};
+};
+
+}  // namespace fovea::app

@@ -1,0 +1,172 @@
+#include "runtime/doi/doi_engine.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fovea::doi {
+
+using alarms::AlarmState;
+using runtime::AlarmPriority;
+
+namespace {
+
+double smoothstep(double edge0, double edge1, double x) {
+    if (edge1 <= edge0) return x < edge0 ? 0.0 : 1.0;
+    const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
+}
+
+double priority_weight(AlarmPriority p) {
+    switch (p) {
+        case AlarmPriority::Critical: return 1.0;
+        case AlarmPriority::High: return 0.9;
+        case AlarmPriority::Medium: return 0.8;
+        case AlarmPriority::Low: return 0.7;
+    }
+    return 0.7;
+}
+
+double state_level(AlarmState s, const runtime::DoiSettings& d) {
+    switch (s) {
+        case AlarmState::Unacknowledged: return d.unacknowledged;
+        case AlarmState::ReturnedUnacknowledged: return d.returned_unacknowledged;
+        case AlarmState::Acknowledged: return d.acknowledged;
+        default: return 0.0;  // normal, and hidden alarms: the operator asked not to be told
+    }
+}
+
+}  // namespace
+
+DoiEngine::DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_count, std::vector<GroupInfo> groups,
+                     const std::vector<alarms::Rule>& rules)
+    : settings_(settings),
+      groups_(std::move(groups)),
+      groups_of_signal_(signal_count),
+      alarm_(signal_count, 0.0f),
+      pin_(signal_count, 0.0f),
+      spatial_(groups_.size(), 0.0f),
+      signal_target_(signal_count, 0.0f),
+      group_target_(groups_.size(), 0.0f),
+      signal_doi_(signal_count, 0.0f),
+      group_doi_(groups_.size(), 0.0f) {
+    for (const auto& r : rules) {
+        rule_signals_.push_back(r.signals);
+        rule_priority_.push_back(r.priority);
+    }
+    for (std::uint32_t g = 0; g < groups_.size(); ++g)
+        for (models::SignalId s : groups_[g].signals)
+            if (s < signal_count) groups_of_signal_[s].push_back(g);
+}
+
+float DoiEngine::alarm_interest(const alarms::AlarmView& v, AlarmPriority priority, std::int64_t t_ns, bool flood,
+                                const runtime::DoiSettings& d) {
+    double level = state_level(v.state, d);
+    if (v.state == AlarmState::Normal && d.fade_ns > 0) {
+        // Fading after return to normal, from the level the alarm had before.
+        const double age = static_cast<double>(t_ns - v.since_ns) / static_cast<double>(d.fade_ns);
+        level = state_level(v.previous_state, d) * std::clamp(1.0 - age, 0.0, 1.0);
+    }
+    if (level <= 0.0) return 0.0f;
+    if (flood) return v.first_out ? 1.0f : static_cast<float>(level * priority_weight(priority) * d.flood_attenuation);
+    return static_cast<float>(level * priority_weight(priority));
+}
+
+float DoiEngine::lens_interest(float distance_px, const runtime::DoiSettings& d) {
+    return static_cast<float>(1.0 - smoothstep(d.lens_inner_px, d.lens_radius_px, distance_px));
+}
+
+float DoiEngine::region_interest(float distance_px, const runtime::DoiSettings& d) {
+    if (d.region == runtime::DoiSettings::Region::None) return 0.0f;
+    return static_cast<float>(d.region_weight * (1.0 - smoothstep(0.0, d.region_radius_px, distance_px)));
+}
+
+float DoiEngine::distance_to(const FocusInput::Rect& r, float x, float y) {
+    const float dx = std::max({r.x - x, 0.0f, x - (r.x + r.width)});
+    const float dy = std::max({r.y - y, 0.0f, y - (r.y + r.height)});
+    return std::sqrt(dx * dx + dy * dy);
+}
+
+void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarms, bool flood,
+                     const FocusInput& focus) {
+    std::fill(alarm_.begin(), alarm_.end(), 0.0f);
+    std::fill(pin_.begin(), pin_.end(), 0.0f);
+    for (std::size_t r = 0; r < alarms.size() && r < rule_signals_.size(); ++r) {
+        const float a = alarm_interest(alarms[r], rule_priority_[r], t_ns, flood, settings_);
+        if (a <= 0.0f) continue;
+        for (models::SignalId s : rule_signals_[r])
+            if (s < alarm_.size()) alarm_[s] = std::max(alarm_[s], a);
+    }
+    for (models::SignalId s : focus.pinned)
+        if (s < pin_.size()) pin_[s] = 1.0f;
+
+    // Spatial interest of each group: the lens around the pointer, the focus region.
+    float region_x = 0, region_y = 0;
+    if (settings_.region == runtime::DoiSettings::Region::Centre) {
+        region_x = focus.viewport_width * 0.5f, region_y = focus.viewport_height * 0.5f;
+    } else if (settings_.region == runtime::DoiSettings::Region::Golden) {
+        // The golden-section point: 1 - 1/phi of the way across and down.
+        constexpr float kGolden = 0.381966f;
+        region_x = focus.viewport_width * kGolden, region_y = focus.viewport_height * kGolden;
+    }
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+        float spatial = 0.0f;
+        if (g < focus.groups.size() && focus.groups[g].visible) {
+            const auto& rect = focus.groups[g];
+            if (focus.pointer_inside)
+                spatial = lens_interest(distance_to(rect, focus.pointer_x, focus.pointer_y), settings_);
+            if (settings_.region != runtime::DoiSettings::Region::None && focus.viewport_width > 0)
+                spatial = std::max(spatial, region_interest(distance_to(rect, region_x, region_y), settings_));
+        }
+        spatial_[g] = spatial;
+    }
+
+    for (std::size_t s = 0; s < signal_target_.size(); ++s) {
+        float target = std::max(alarm_[s], pin_[s]);
+        for (std::uint32_t g : groups_of_signal_[s]) target = std::max(target, spatial_[g]);
+        signal_target_[s] = target;
+    }
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+        float target = spatial_[g];
+        for (models::SignalId s : groups_[g].signals)
+            if (s < alarm_.size()) target = std::max({target, alarm_[s], pin_[s]});
+        group_target_[g] = target;
+    }
+
+    const double dt_s = stepped_ ? static_cast<double>(t_ns - last_t_) * 1e-9 : 0.0;
+    if (!stepped_ || t_ns > last_t_) {
+        smooth(signal_doi_, signal_target_, dt_s);
+        smooth(group_doi_, group_target_, dt_s);
+        stepped_ = true;
+        last_t_ = t_ns;
+    }
+    ++sequence_;
+}
+
+void DoiEngine::smooth(std::vector<float>& value, const std::vector<float>& target, double dt_s) const {
+    if (dt_s <= 0.0) return;
+    const double rise_s = static_cast<double>(settings_.rise_ns) * 1e-9;
+    const double fall_s = static_cast<double>(settings_.fall_ns) * 1e-9;
+    const double rise = rise_s > 0 ? 1.0 - std::exp(-dt_s / rise_s) : 1.0;
+    const double fall = fall_s > 0 ? 1.0 - std::exp(-dt_s / fall_s) : 1.0;
+    const double max_step = settings_.max_rate * dt_s;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+        const double current = value[i], goal = target[i];
+        double step = (goal - current) * (goal > current ? rise : fall);
+        step = std::clamp(step, -max_step, max_step);
+        double next = current + step;
+        // Land exactly instead of approaching forever (1/1000 is below what any display shows).
+        if (std::abs(goal - next) < 1e-3 && std::abs(goal - current) <= max_step) next = goal;
+        value[i] = static_cast<float>(std::clamp(next, 0.0, 1.0));
+    }
+}
+
+std::shared_ptr<const DoiSnapshot> DoiEngine::make_snapshot() const {
+    auto s = std::make_shared<DoiSnapshot>();
+    s->t_ns = last_t_;
+    s->sequence = sequence_;
+    s->signals = signal_doi_;
+    s->groups = group_doi_;
+    return s;
+}
+
+}  // namespace fovea::doi

@@ -1,0 +1,103 @@
+#pragma once
+// Degree of interest (DOI) per signal and per instrument group, in [0, 1], after the
+// thesis' doi() (chapter 1, eq. 1.1) and its process-monitoring use (chapter 7.3.3):
+// interest is raised implicitly by undesired process states (alarms) and explicitly
+// by the operator (a magic lens around the pointer, a fixed focus region such as the
+// screen centre or the golden-section point, pins from the signal list).
+//
+// Sources, each in [0, 1], combined with max (a fuzzy OR, as for composite brushes):
+//  - alarm: by state (unacknowledged > returned-unacknowledged > acknowledged, then a
+//    linear fade over `fade` after return to normal; hidden alarms give nothing)
+//    times a priority weight (critical 1, high 0.9, medium 0.8, low 0.7); during a
+//    flood the first-out alarm gets 1 and every other alarm is attenuated, so the
+//    root cause stands out;
+//  - lens: 1 within lens_inner of the group's screen rectangle, falling smoothly to 0
+//    at lens_radius;
+//  - region: region_weight at the region's centre, falling to 0 at region_radius;
+//  - pin: 1 for a pinned signal (and the groups that show it).
+// A signal takes its own alarm and pin interest and the spatial interest of every
+// group that shows it; a group takes its own spatial interest and the alarm and pin
+// interest of its signals. The result is smoothed in time (exponential approach,
+// `rise` and `fall` time constants) and rate-limited (max_rate per second), so focus
+// moves calmly even in a flood.
+//
+// Pure and deterministic: time, alarm states and pointer are passed in; no clock, no
+// globals. Thread contract: one thread at a time (DoiStage runs it on the engine thread).
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "models/sample.h"
+#include "runtime/alarms/rule.h"
+#include "runtime/alarms/snapshot.h"
+#include "runtime/project.h"
+
+namespace fovea::doi {
+
+struct GroupInfo {
+    std::string name;
+    std::vector<models::SignalId> signals;
+};
+
+// Screen state from the GUI: pixels, origin top left.
+struct FocusInput {
+    struct Rect {
+        float x = 0, y = 0, width = 0, height = 0;
+        bool visible = false;
+    };
+    float viewport_width = 0, viewport_height = 0;
+    bool pointer_inside = false;
+    float pointer_x = 0, pointer_y = 0;
+    std::vector<Rect> groups;  // by group index; missing or invisible: no spatial interest
+    std::vector<models::SignalId> pinned;
+};
+
+struct DoiSnapshot {
+    std::int64_t t_ns = 0;
+    std::uint64_t sequence = 0;
+    std::vector<float> signals;  // by SignalId
+    std::vector<float> groups;   // by group index, in project order
+};
+
+class DoiEngine {
+public:
+    DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_count, std::vector<GroupInfo> groups,
+              const std::vector<alarms::Rule>& rules);
+
+    // Targets from the inputs at data time t, then one smoothing step from the last call.
+    void step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarms, bool flood, const FocusInput& focus);
+
+    std::span<const float> signals() const { return signal_doi_; }
+    std::span<const float> groups() const { return group_doi_; }
+    std::span<const float> signal_targets() const { return signal_target_; }
+    std::span<const float> group_targets() const { return group_target_; }
+    const std::vector<GroupInfo>& group_info() const { return groups_; }
+    std::shared_ptr<const DoiSnapshot> make_snapshot() const;
+
+    // The sources, exposed for tests and for the GUI's legends.
+    static float alarm_interest(const alarms::AlarmView& view, runtime::AlarmPriority priority, std::int64_t t_ns,
+                                bool flood, const runtime::DoiSettings& settings);
+    static float lens_interest(float distance_px, const runtime::DoiSettings& settings);
+    static float region_interest(float distance_px, const runtime::DoiSettings& settings);
+    // Distance from a point to a rectangle (0 inside).
+    static float distance_to(const FocusInput::Rect& r, float x, float y);
+
+private:
+    void smooth(std::vector<float>& value, const std::vector<float>& target, double dt_s) const;
+
+    runtime::DoiSettings settings_;
+    std::vector<GroupInfo> groups_;
+    std::vector<std::vector<models::SignalId>> rule_signals_;
+    std::vector<runtime::AlarmPriority> rule_priority_;
+    std::vector<std::vector<std::uint32_t>> groups_of_signal_;
+    std::vector<float> alarm_, pin_, spatial_;  // scratch: per signal, per signal, per group
+    std::vector<float> signal_target_, group_target_, signal_doi_, group_doi_;
+    bool stepped_ = false;
+    std::int64_t last_t_ = 0;
+    std::uint64_t sequence_ = 0;
+};
+
+}  // namespace fovea::doi

@@ -1,0 +1,49 @@
+#pragma once
+// Runs the DOI engine on the engine thread, every `period` of data time, from the
+// alarm engine's current state and the newest FocusInput the GUI posted, and
+// publishes each result as an immutable snapshot. Add it to the engine after the
+// alarm engine, so each step sees the alarms as of that tick.
+//
+// Because it steps on data time, a replay gives the same DOI curve at any speed; while
+// a replay is paused no ticks arrive and the DOI holds still (a GUI that wants its lens
+// to follow the pointer then can step its own DoiEngine on wall time).
+// Thread contract: on_time() on the engine thread; set_focus() and snapshot() from any
+// thread (atomic shared pointers, no locks held while computing).
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "models/signal_registry.h"
+#include "runtime/alarms/alarm_engine.h"
+#include "runtime/doi/doi_engine.h"
+#include "runtime/engine.h"
+#include "runtime/project.h"
+
+namespace fovea::doi {
+
+class DoiStage final : public runtime::EngineObserver {
+public:
+    // Groups come from the project (their signals resolved by name; unknown names are
+    // skipped, the session reports them); `period_ns` is a multiple of the engine tick.
+    DoiStage(const runtime::Project& project, const models::SignalRegistry& registry,
+             const alarms::AlarmEngine& alarms, std::int64_t period_ns = 20'000'000);
+
+    void on_time(std::int64_t t_ns) override;
+
+    void set_focus(std::shared_ptr<const FocusInput> focus) { focus_.store(std::move(focus), std::memory_order_release); }
+    std::shared_ptr<const DoiSnapshot> snapshot() const { return snapshot_.load(std::memory_order_acquire); }
+    const DoiEngine& engine() const { return engine_; }  // engine thread
+    std::int64_t period_ns() const { return period_ns_; }
+
+private:
+    const alarms::AlarmEngine& alarms_;
+    DoiEngine engine_;
+    const std::int64_t period_ns_;
+    bool started_ = false;
+    std::int64_t next_step_ = 0;
+    std::atomic<std::shared_ptr<const FocusInput>> focus_;
+    std::atomic<std::shared_ptr<const DoiSnapshot>> snapshot_;
+};
+
+}  // namespace fovea::doi

@@ -1,0 +1,101 @@
+// `fovea run --alarms` and `fovea replay` as a user runs them: the demo's journal is
+// the golden one, the same on every run, and a recorded session replayed from its
+// sample log gives the same journal byte for byte.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int exit_code;
+    std::string output;
+};
+
+Result fovea(const std::string& args) {
+    const std::string cmd = std::string(FOVEA_BIN) + " " + args + " 2>&1";
+    std::FILE* p = popen(cmd.c_str(), "r");
+    Result r{-1, {}};
+    std::array<char, 4096> buf;
+    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
+    const int status = pclose(p);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+const std::string kDemo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.toml";
+const fs::path kGolden = fs::path(FOVEA_SOURCE_DIR) / "tests/alarms/golden/demo_journal.csv";
+
+class AlarmCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("fovea_alarm_cli_" + std::to_string(::getpid()) + "_" +
+                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    fs::path dir;
+};
+
+TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
+    const std::string run = "run --headless " + kDemo + " --speed max --for 240s --alarms ";
+    const auto a = fovea(run + (dir / "a.csv").string());
+    ASSERT_EQ(a.exit_code, 0) << a.output;
+    const auto b = fovea(run + (dir / "b.csv").string());
+    ASSERT_EQ(b.exit_code, 0) << b.output;
+    const std::string first = slurp(dir / "a.csv");
+    EXPECT_EQ(first, slurp(dir / "b.csv"));
+    EXPECT_EQ(first, slurp(kGolden)) << "fovea run and the in-process replay disagree";
+    EXPECT_NE(a.output.find("fovea: alarm 'CoolantHigh' (high): rtn_unack"), std::string::npos) << a.output;
+    EXPECT_NE(a.output.find("0 flood(s)"), std::string::npos) << a.output;
+}
+
+TEST_F(AlarmCli, AReplayOfTheRecordedSamplesGivesTheSameJournal) {
+    const auto live = fovea("run --headless " + kDemo + " --speed max --for 240s --samples " +
+                            (dir / "samples.csv").string() + " --alarms " + (dir / "live.csv").string());
+    ASSERT_EQ(live.exit_code, 0) << live.output;
+    for (const char* name : {"replay1.csv", "replay2.csv"}) {
+        const auto r = fovea("replay " + kDemo + " --headless --speed max --log " + (dir / "samples.csv").string() +
+                             " --alarms " + (dir / name).string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_NE(r.output.find("errors) in 41 signals"), std::string::npos) << r.output;
+        EXPECT_EQ(slurp(dir / name), slurp(dir / "live.csv")) << name;
+    }
+}
+
+TEST_F(AlarmCli, ReplayReportsBadLogLinesWithTheirPlaceAndFailsTheRun) {
+    std::ofstream(dir / "bad.csv") << "time,signal,value,unit,quality\n"
+                                      "0.000000,coolant_temp,90,degC,good\n"
+                                      "0.100000,warp_core,1,,good\n"
+                                      "0.200000,coolant_temp,hot,degC,good\n";
+    const auto r = fovea("replay " + kDemo + " --headless --speed max --log " + (dir / "bad.csv").string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("bad.csv:3:10: error: signal 'warp_core' is not in the project"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("bad.csv:4:23: error: \"hot\" is not a number"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("replayed 1 of 3 rows (2 errors)"), std::string::npos) << r.output;
+}
+
+TEST_F(AlarmCli, ReplayUsageErrors) {
+    EXPECT_EQ(fovea("replay " + kDemo).exit_code, 2) << "no log";
+    EXPECT_EQ(fovea("replay --log x.csv").exit_code, 2) << "no project";
+    EXPECT_EQ(fovea("replay " + kDemo + " --log x.csv --speed fast").exit_code, 2);
+    EXPECT_EQ(fovea("replay --help").exit_code, 0);
+}
+
+}  // namespace

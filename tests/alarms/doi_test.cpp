@@ -1,0 +1,184 @@
+// The DOI engine: each source, their max combination, smoothing and rate limit.
+
+#include "runtime/doi/doi_engine.h"
+
+#include <gtest/gtest.h>
+
+namespace fovea::doi {
+namespace {
+
+using alarms::AlarmState;
+using alarms::AlarmView;
+using runtime::AlarmPriority;
+constexpr std::int64_t kS = 1'000'000'000;
+constexpr std::int64_t kMs = 1'000'000;
+
+AlarmView in_state(AlarmState s, AlarmState previous = AlarmState::Normal, std::int64_t since = 0) {
+    AlarmView v;
+    v.state = s;
+    v.previous_state = previous;
+    v.since_ns = since;
+    return v;
+}
+
+TEST(DoiAlarm, UnacknowledgedAboveReturnedAboveAcknowledgedAndHiddenIsNothing) {
+    const runtime::DoiSettings d;
+    auto doi = [&](AlarmState s) { return DoiEngine::alarm_interest(in_state(s), AlarmPriority::Critical, 0, false, d); };
+    EXPECT_FLOAT_EQ(doi(AlarmState::Unacknowledged), 1.0f);
+    EXPECT_FLOAT_EQ(doi(AlarmState::ReturnedUnacknowledged), 0.85f);
+    EXPECT_FLOAT_EQ(doi(AlarmState::Acknowledged), 0.6f);
+    EXPECT_EQ(doi(AlarmState::Normal), 0.0f);
+    EXPECT_EQ(doi(AlarmState::Shelved), 0.0f);
+    EXPECT_EQ(doi(AlarmState::SuppressedByDesign), 0.0f);
+    EXPECT_EQ(doi(AlarmState::OutOfService), 0.0f);
+    const AlarmView unack = in_state(AlarmState::Unacknowledged);
+    EXPECT_GT(DoiEngine::alarm_interest(unack, AlarmPriority::High, 0, false, d),
+              DoiEngine::alarm_interest(unack, AlarmPriority::Medium, 0, false, d));
+    EXPECT_GT(DoiEngine::alarm_interest(unack, AlarmPriority::Medium, 0, false, d),
+              DoiEngine::alarm_interest(unack, AlarmPriority::Low, 0, false, d));
+}
+
+TEST(DoiAlarm, FadesLinearlyAfterReturnToNormal) {
+    runtime::DoiSettings d;
+    d.fade_ns = 10 * kS;
+    const AlarmView v = in_state(AlarmState::Normal, AlarmState::Acknowledged, 100 * kS);
+    auto at = [&](std::int64_t t) { return DoiEngine::alarm_interest(v, AlarmPriority::Critical, t, false, d); };
+    EXPECT_FLOAT_EQ(at(100 * kS), 0.6f);
+    EXPECT_FLOAT_EQ(at(105 * kS), 0.3f);
+    EXPECT_EQ(at(110 * kS), 0.0f);
+    EXPECT_EQ(at(200 * kS), 0.0f);
+}
+
+TEST(DoiAlarm, DuringAFloodTheFirstOutStandsOut) {
+    const runtime::DoiSettings d;
+    AlarmView first = in_state(AlarmState::Acknowledged);
+    first.first_out = true;
+    const AlarmView other = in_state(AlarmState::Unacknowledged);
+    EXPECT_EQ(DoiEngine::alarm_interest(first, AlarmPriority::Low, 0, true, d), 1.0f);
+    EXPECT_FLOAT_EQ(DoiEngine::alarm_interest(other, AlarmPriority::Critical, 0, true, d), 0.7f);
+}
+
+TEST(DoiLens, FullInsideTheInnerRadiusNothingBeyondTheOuterSmoothBetween) {
+    const runtime::DoiSettings d;  // inner 48 px, radius 240 px
+    EXPECT_EQ(DoiEngine::lens_interest(0, d), 1.0f);
+    EXPECT_EQ(DoiEngine::lens_interest(48, d), 1.0f);
+    EXPECT_EQ(DoiEngine::lens_interest(240, d), 0.0f);
+    EXPECT_NEAR(DoiEngine::lens_interest(144, d), 0.5f, 1e-6);
+    float previous = 1.0f;
+    for (float r = 48; r <= 240; r += 4) {
+        EXPECT_LE(DoiEngine::lens_interest(r, d), previous) << r;
+        previous = DoiEngine::lens_interest(r, d);
+    }
+    FocusInput::Rect rect{100, 100, 50, 20, true};
+    EXPECT_EQ(DoiEngine::distance_to(rect, 120, 110), 0.0f);
+    EXPECT_FLOAT_EQ(DoiEngine::distance_to(rect, 153, 124), 5.0f);  // 3 right, 4 below
+}
+
+// Two groups sharing a signal ("gear"), one alarm rule on "coolant".
+struct Board {
+    Board() {
+        alarms::Rule r;
+        r.name = "CoolantHigh";
+        r.signals = {0};
+        r.priority = AlarmPriority::High;
+        rules.push_back(r);
+        groups = {{"engine", {0, 1}}, {"drive", {2, 3}}, {"gearbox", {3}}};
+    }
+    DoiEngine engine(const runtime::DoiSettings& d = {}) const { return DoiEngine(d, 4, groups, rules); }
+    std::vector<alarms::Rule> rules;
+    std::vector<GroupInfo> groups;
+};
+
+FocusInput screen() {
+    FocusInput f;
+    f.viewport_width = 1000, f.viewport_height = 600;
+    f.groups = {{100, 100, 80, 40, true}, {600, 400, 80, 40, true}, {850, 100, 80, 40, true}};
+    return f;
+}
+
+TEST(DoiEngine, SourcesCombineWithMaxPerSignalAndPerGroup) {
+    const Board board;
+    runtime::DoiSettings d;
+    d.rise_ns = 0;  // no smoothing: the targets themselves
+    d.max_rate = 1e9;
+    DoiEngine e = board.engine(d);
+    std::vector<AlarmView> alarms{in_state(AlarmState::Acknowledged)};
+    FocusInput f = screen();
+    f.pointer_inside = true;
+    f.pointer_x = 640, f.pointer_y = 420;  // on the "drive" group
+    f.pinned = {1};
+    e.step(0, alarms, false, f);
+    e.step(10 * kMs, alarms, false, f);
+    const auto s = e.signals();
+    const auto g = e.groups();
+    EXPECT_FLOAT_EQ(s[0], 0.6f * 0.9f) << "coolant: acknowledged, high priority";
+    EXPECT_EQ(s[1], 1.0f) << "pinned";
+    EXPECT_EQ(s[2], 1.0f) << "under the lens, in 'drive'";
+    EXPECT_EQ(s[3], 1.0f) << "gear is shown by 'drive' too";
+    EXPECT_EQ(g[0], 1.0f) << "engine: max of its coolant alarm and the pinned signal";
+    EXPECT_EQ(g[1], 1.0f) << "drive: under the lens";
+    EXPECT_EQ(g[2], 0.0f) << "gearbox shares a signal with 'drive' but is far from the pointer";
+}
+
+TEST(DoiEngine, TheFocusRegionFavoursGroupsNearTheGoldenSectionPoint) {
+    const Board board;
+    runtime::DoiSettings d;
+    d.region = runtime::DoiSettings::Region::Golden;  // (382, 229) on 1000 x 600
+    d.region_radius_px = 400;
+    d.rise_ns = 0;
+    d.max_rate = 1e9;
+    DoiEngine e = board.engine(d);
+    e.step(0, {}, false, screen());
+    e.step(1, {}, false, screen());
+    const auto g = e.groups();
+    EXPECT_GT(g[0], g[1]) << "engine (at 100,100) is nearer to the golden point than drive (600,400)";
+    EXPECT_GT(g[1], g[2]);
+    EXPECT_LE(g[0], static_cast<float>(d.region_weight));
+}
+
+TEST(DoiEngine, SmoothedAndRateLimitedSoFocusDoesNotJump) {
+    const Board board;
+    DoiEngine e = board.engine();  // rise 150 ms, fall 800 ms, at most 2 per second
+    const std::vector<AlarmView> on{in_state(AlarmState::Unacknowledged)};
+    e.step(0, {}, false, {});
+    e.step(100 * kMs, on, false, {});
+    EXPECT_LE(e.signals()[0], 0.2f + 1e-6f) << "at most max_rate x dt";
+    EXPECT_GT(e.signals()[0], 0.0f);
+    float previous = e.signals()[0];
+    for (int k = 2; k < 30; ++k) {
+        e.step(k * 100 * kMs, on, false, {});
+        EXPECT_GE(e.signals()[0], previous);
+        EXPECT_LE(e.signals()[0] - previous, 0.2f + 1e-6f);
+        previous = e.signals()[0];
+    }
+    EXPECT_EQ(e.signals()[0], 0.9f) << "lands exactly on the target";
+    e.step(3 * kS, {}, false, {});
+    EXPECT_LT(e.signals()[0], 0.9f);
+    EXPECT_GT(e.signals()[0], 0.7f) << "falls more slowly than it rises";
+}
+
+TEST(DoiEngine, DeterministicForTheSameInputs) {
+    const Board board;
+    DoiEngine a = board.engine(), b = board.engine();
+    FocusInput f = screen();
+    f.pointer_inside = true;
+    for (int k = 0; k < 200; ++k) {
+        f.pointer_x = static_cast<float>(100 + 5 * k), f.pointer_y = 300;
+        const std::vector<AlarmView> alarms{in_state(k % 50 < 25 ? AlarmState::Unacknowledged : AlarmState::Normal,
+                                                     AlarmState::Acknowledged, k * 20 * kMs)};
+        a.step(k * 20 * kMs, alarms, false, f);
+        b.step(k * 20 * kMs, alarms, false, f);
+        ASSERT_EQ(std::vector<float>(a.groups().begin(), a.groups().end()),
+                  std::vector<float>(b.groups().begin(), b.groups().end()));
+        for (float v : a.groups()) {
+            ASSERT_GE(v, 0.0f);
+            ASSERT_LE(v, 1.0f);
+        }
+    }
+    const auto snap = a.make_snapshot();
+    EXPECT_EQ(snap->groups.size(), 3u);
+    EXPECT_EQ(snap->t_ns, 199 * 20 * kMs);
+}
+
+}  // namespace
+}  // namespace fovea::doi
