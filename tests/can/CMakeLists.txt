@@ -14,3 +14,7 @@ target_sources(can_tests PRIVATE bus_state_test.cpp recorder_test.cpp socketcan_
 add_test(NAME can_fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_BINARY_DIR}/can_fuzz 5)
 set_tests_properties(can_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
 fovea_add_bench(can_bench SOURCES can_bench.cpp LIBS fovea::adapters)
+# `fovea decode`, `fovea sim`, `fovea check FILE.dbc` through the executable.
+fovea_add_test(can_cli_tests SOURCES cli_can_test.cpp)
+target_compile_definitions(can_cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(can_cli_tests fovea)
