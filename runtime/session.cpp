@@ -114,7 +114,7 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
         }
     }
     for (auto& source : detail::make_modbus_sources(project, session->registry_, diagnostics))
-        session->sources_.push_back(std::move(source));
+        if (!options.sources_from_logs) session->sources_.push_back(std::move(source));
     if (any_sim && any_live)
         error_at(diagnostics, {project.file.string()},
                  "a project cannot mix a simulated bus with live buses or devices: the simulator's data "

@@ -65,6 +65,27 @@ TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
     EXPECT_NE(a.output.find("0 flood(s)"), std::string::npos) << a.output;
 }
 
+// The "done when": the demo scenario as a CAN log (fovea sim), replayed through
+// the demo DBC, gives the expected alarms at the expected times - at full speed and
+// paced, twice identically.
+TEST_F(AlarmCli, ReplayOfTheDemoCanLogGivesTheGoldenJournalAtAnySpeed) {
+    const auto sim = fovea("sim --out " + (dir / "demo.log").string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    const std::string replay = "replay " + kDemo + " --headless --log " + (dir / "demo.log").string();
+    const auto fast = fovea(replay + " --speed max --alarms " + (dir / "max.csv").string());
+    ASSERT_EQ(fast.exit_code, 0) << fast.output;
+    EXPECT_NE(fast.output.find("0 unknown frames, 0 on unmapped buses, 0 malformed lines"), std::string::npos)
+        << fast.output;
+    const auto again = fovea(replay + " --speed max --alarms " + (dir / "again.csv").string());
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    const auto paced = fovea(replay + " --speed 120 --alarms " + (dir / "paced.csv").string());
+    ASSERT_EQ(paced.exit_code, 0) << paced.output;
+    const std::string golden = slurp(kGolden);
+    EXPECT_EQ(slurp(dir / "max.csv"), golden);
+    EXPECT_EQ(slurp(dir / "again.csv"), golden);
+    EXPECT_EQ(slurp(dir / "paced.csv"), golden) << "2 s of wall time instead of 0.2 s, same journal";
+}
+
 TEST_F(AlarmCli, AReplayOfTheRecordedSamplesGivesTheSameJournal) {
     const auto live = fovea("run --headless " + kDemo + " --speed max --for 240s --samples " +
                             (dir / "samples.csv").string() + " --alarms " + (dir / "live.csv").string());
