@@ -17,7 +17,8 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
         fonts-dejavu-core
 # fonts-dejavu-core: the instruments' one font (DejaVu Sans), so golden images match.
 # Peers that only `make bench` compares against.
-BENCH_DEPS := libopencv-dev libvtk9-dev python3-can python3-pymodbus
+# xvfb: VTK's render window needs an X server even off screen (the volume bench starts one).
+BENCH_DEPS := libopencv-dev libvtk9-dev xvfb python3-can python3-pymodbus
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
