@@ -110,7 +110,16 @@ void CompositorImpl::rows_pass(const Unit& u, WorkerScratch& s) {
             downsample_row(s.rows.data(), full_stride, full_width, b.factor, top + r * b.stride());
         }
     }
-    s.lines.blur_band(top, b.stride(), rows, b.width, b.kernel, config.passes);
+    // Rows no member reaches (the margins above and below) are transparent: nothing
+    // to filter along them.
+    const int fy0 = b.area.y0 + u.start * b.factor, fy1 = std::min(b.area.y1, fy0 + rows * b.factor);
+    for (std::uint32_t m = 0; m < b.member_count; ++m) {
+        const Layer& l = layers[plan.members[b.first_member + m]];
+        if (l.y < fy1 && l.y + l.pixels.height > fy0) {
+            s.lines.blur_band(top, b.stride(), rows, b.width, b.kernel, config.passes);
+            return;
+        }
+    }
 }
 
 void CompositorImpl::columns_pass(const Unit& u, WorkerScratch& s) {
@@ -122,8 +131,10 @@ void CompositorImpl::columns_pass(const Unit& u, WorkerScratch& s) {
     // Vertical half of the bilinear upsampling, for this strip.
     std::uint8_t* up = arena.data() + b.upsampled_offset + 4 * u.start;
     const int full_height = b.area.y1 - b.area.y0;
+    UpsampleTap taps[8];
+    for (int p = 0; p < b.factor; ++p) taps[p] = upsample_tap(p, b.factor);
     for (int y = 0; y < full_height; ++y) {
-        const UpsampleTap t = upsample_tap(y % b.factor, b.factor);
+        const UpsampleTap t = taps[y % b.factor];
         const int v = y / b.factor + t.offset;
         const int va = std::clamp(v, 0, b.height - 1), vb = std::clamp(v + 1, 0, b.height - 1);
         lerp_row(top + va * b.stride(), top + vb * b.stride(), t.weight, 4 * width, up + y * b.stride());

@@ -10,3 +10,15 @@ target_compile_definitions(sdof_tests PRIVATE
   QT_NO_KEYWORDS
   FOVEA_SDOF_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FOVEA_SDOF_OUT="${PROJECT_BINARY_DIR}/tests/sdof_out")
+
+# make bench: the compositor against OpenCV's GaussianBlur and boxFilter (Debian
+# libopencv-dev, in the Makefile's BENCH_DEPS); built only where OpenCV is found.
+find_package(OpenCV QUIET COMPONENTS core imgproc)
+if(OpenCV_FOUND)
+  fovea_add_bench(sdof_bench SOURCES sdof_bench.cpp LIBS fovea::sdof ${OpenCV_LIBS})
+  if(TARGET sdof_bench)
+    target_include_directories(sdof_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  endif()
+else()
+  message(STATUS "sdof_bench: OpenCV not found (apt-get install libopencv-dev), not built")
+endif()

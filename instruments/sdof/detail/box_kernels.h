@@ -1,11 +1,16 @@
 #pragma once
 // The inner loops of the box filter, shared by box_filter.cpp and the compositor.
-// Passes run on 16-bit samples with 8 fractional bits, so rounding happens once per
+// Passes run on 16-bit samples with fractional bits, so rounding happens once per
 // direction rather than once per pass (8-bit intermediates lose the faint tails of
-// wide blurs). Fixed point: out = (S * inner + E * edge + 2^15) >> 16, where S is the
-// running sum of the 2k + 1 inner taps and E the sum of the two edge taps; both
-// weights are rounded down, so a constant 255 never overflows 32 bits or 8 bits (at
-// most 0.05 % darker for k < 16).
+// wide blurs). Two formats:
+//  - narrow kernels (at most 15 inner taps, every blur the compositor does at full
+//    resolution up to b = 26): samples 8.4, the running sum fits 16 bits, and
+//    out = hi16(S * inner) + hi16(E * edge) + 1, all in 16-bit lanes (the +1, left
+//    out where S and E are 0, makes up for the two truncations on average);
+//  - wide kernels: samples 8.8, a 32-bit running sum and
+//    out = (S * inner + E * edge + 2^15) >> 16.
+// S is the running sum of the 2k + 1 inner taps, E the sum of the two edge taps; both
+// weights are rounded down, so a constant 255 never overflows.
 // Any thread; every function works on caller-owned memory only.
 
 #include <cstdint>
@@ -26,7 +31,15 @@ struct FixedKernel {
     std::uint32_t inner = 65536;  // 2^16 / n, rounded down
     std::uint32_t edge = 0;       // 2^16 * a / n, rounded down
     bool identity = true;
+    bool narrow = true;  // radius <= kNarrowRadius: 8.4 samples, 16-bit sums
+    // The same weights as 16-bit values (n > 1, so they fit); kept as such because GCC
+    // turns a 16 x 16 multiply-high into one vector instruction only when it sees
+    // 16-bit operands.
+    std::uint16_t inner16 = 0;
+    std::uint16_t edge16 = 0;
+    int shift() const { return narrow ? 4 : 8; }  // fractional bits of the samples
 };
+inline constexpr int kNarrowRadius = 7;
 FixedKernel fixed(const BoxKernel& k);
 
 // One pass down a strip of `steps` steps of kStripLanes samples. `in` must be
@@ -52,6 +65,8 @@ private:
     const std::uint16_t* run(std::uint16_t* a, int steps, const FixedKernel& k, int passes);
     std::vector<std::uint16_t> buffer_;
     std::size_t half_ = 0;  // offset of the second strip, in samples
+    std::vector<std::uint8_t> zero_row_;  // stands in for rows past a short band
+    std::vector<std::uint8_t> bytes_;     // a band transposed, 8 bits per channel
 };
 
 }  // namespace fovea::sdof::detail
