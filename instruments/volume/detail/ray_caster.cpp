@@ -405,9 +405,10 @@ void cast(const Frame& f, const Grid& grid, int px, int py, Rgba& out, RenderSta
     const float last = std::min(t1, a1);
     for (float t = first; t < last;) {
         const glm::vec3 p = ray.origin + t * ray.dir;
-        const int ix = std::clamp(static_cast<int>(p.x + 0.5f), 0, grid.nx - 1);
-        const int iy = std::clamp(static_cast<int>(p.y + 0.5f), 0, grid.ny - 1);
-        const int iz = std::clamp(static_cast<int>(p.z + 0.5f), 0, grid.nz - 1);
+        // p lies in the box, so p + 0.5 is in [0, n]: truncation needs only the upper bound.
+        const int ix = std::min(static_cast<int>(p.x + 0.5f), grid.nx - 1);
+        const int iy = std::min(static_cast<int>(p.y + 0.5f), grid.ny - 1);
+        const int iz = std::min(static_cast<int>(p.z + 0.5f), grid.nz - 1);
         const int brick = ((iz >> 3) * bdims.y + (iy >> 3)) * bdims.x + (ix >> 3);
         if (brick != last_brick) {
             last_brick = brick;
