@@ -23,6 +23,7 @@ add_library(fovea_engine STATIC
   project_groups.cpp
   project_loader.cpp
   project_scene.cpp
+  project_sdof.cpp
   project_signals.cpp
   project_volume.cpp
   detail/toml_reader.cpp

@@ -236,6 +236,25 @@ struct VolumeConfig {
     std::vector<VolumeObjectConfig> objects;
 };
 
+// [sdof]: semantic depth of field (instruments/sdof, thesis chapter 6). Blurs are in
+// pixels; relevance is the signal's DOI. The display calibration is not here: it is
+// the user's setting (QSettings), because it depends on the screen, not the plant.
+struct SdofConfig {
+    Location where;
+    bool present = false;    // the file has an [sdof] table
+    bool enabled = true;     // blur the overview panel by relevance
+    bool board = false;      // also blur the board's context instruments by their DOI
+    double threshold = 0.5;  // t: relevance at or above it is sharp
+    double step = 2.0;       // h: the blur just below t
+    double max_blur = 8.0;   // b_max: the blur at relevance 0
+    std::int64_t transition_ns = 400'000'000;  // blur changes are animated this long
+    bool auto_focus = true;                     // all sharp after an idle time
+    std::int64_t auto_focus_after_ns = 10'000'000'000;
+    std::int64_t window_ns = 60'000'000'000;    // what an overview sparkline spans
+    int passes = 3;            // box passes: 1 box, 2 triangle, 3 close to a Gaussian
+    double reduce_above = 10.0;  // blurs above this (px) are filtered at reduced resolution; 0: never
+};
+
 struct Project {
     std::filesystem::path file;
     std::filesystem::path dir;
@@ -255,6 +274,7 @@ struct Project {
     LayoutConfig layout;
     std::vector<GroupConfig> groups;
     std::optional<VolumeConfig> volume;  // [volume]
+    SdofConfig sdof;                     // [sdof]
 };
 
 // Parses and checks one project file on its own (syntax, keys, types, values, names

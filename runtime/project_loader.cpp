@@ -106,6 +106,7 @@ models::Expected<Project, models::Diagnostics> load_project(const std::filesyste
     detail::read_scene(top, project, ctx);
     detail::read_groups(top, project, ctx);
     detail::read_volume(top, project, ctx);
+    detail::read_sdof(top, project, ctx);
     top.finish();
     if (diagnostics.has_errors()) return models::unexpected(std::move(diagnostics));
     return project;

@@ -52,5 +52,6 @@ void read_doi(TomlReader& top, Project& p, const LoadContext& ctx);      // [doi
 void read_scene(TomlReader& top, Project& p, const LoadContext& ctx);    // [[anchor]]
 void read_groups(TomlReader& top, Project& p, const LoadContext& ctx);   // [[group]]
 void read_volume(TomlReader& top, Project& p, const LoadContext& ctx);   // [volume], project_volume.cpp
+void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx);     // [sdof], project_sdof.cpp
 
 }  // namespace fovea::runtime::detail
