@@ -128,6 +128,7 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
         o.value_min = std::min(o.value_min, v);
         o.value_max = std::max(o.value_max, v);
     }
+    rv->compute_sample_maxima();
     rv->compute_gradients(options.gradients, options.threads);
     rv->compute_bricks(options.threads);
     return std::shared_ptr<const RenderVolume>(std::move(rv));
@@ -204,6 +205,34 @@ void RenderVolume::compute_bricks(int threads) {
         bricks_[b].first = static_cast<std::uint32_t>(brick_objects_.size());
         bricks_[b].count = static_cast<std::uint16_t>(lists[b].size());
         brick_objects_.insert(brick_objects_.end(), lists[b].begin(), lists[b].end());
+    }
+}
+
+void RenderVolume::compute_sample_maxima() {
+    // A sample whose nearest voxel belongs to object o interpolates voxels within one
+    // step of it, so a separable 3^3 max filter bounds every sample of o. MIP segments
+    // that reach this bound cannot grow and stop sampling.
+    std::vector<std::uint16_t> a(intensity_), b(intensity_.size());
+    const std::size_t sy = static_cast<std::size_t>(dims_.x), sz = sy * static_cast<std::size_t>(dims_.y);
+    const std::size_t strides[3] = {1, sy, sz};
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::size_t st = strides[axis];
+        for (int k = 0; k < dims_.z; ++k)
+            for (int j = 0; j < dims_.y; ++j)
+                for (int i = 0; i < dims_.x; ++i) {
+                    const std::size_t v = i + j * sy + k * sz;
+                    const int c = axis == 0 ? i : axis == 1 ? j : k, n = dims_[axis];
+                    std::uint16_t m = a[v];
+                    if (c > 0) m = std::max(m, a[v - st]);
+                    if (c + 1 < n) m = std::max(m, a[v + st]);
+                    b[v] = m;
+                }
+        std::swap(a, b);
+    }
+    for (auto& o : objects_) o.sample_max = 0.0f;
+    for (std::size_t v = 0; v < a.size(); ++v) {
+        VolumeObject& o = objects_[objects_map_[v]];
+        o.sample_max = std::max(o.sample_max, a[v] * (1.0f / 65535.0f));
     }
 }
 

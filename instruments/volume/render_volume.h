@@ -26,6 +26,7 @@ struct VolumeObject {
     glm::vec3 colour{0.8f};  // from the label table, else a distinct hue
     std::size_t voxels = 0;
     float value_min = 0, value_max = 0;  // normalised intensity range of its voxels
+    float sample_max = 0;  // largest value a trilinear sample inside it can take (3^3 neighbourhood)
 };
 
 struct BuildOptions {
@@ -82,6 +83,7 @@ private:
     std::vector<std::uint16_t> brick_objects_;
 
     void compute_gradients(GradientEstimator estimator, int threads);
+    void compute_sample_maxima();
     void compute_bricks(int threads);
 };
 

@@ -113,8 +113,10 @@ bool CompiledStyle::contributes(std::uint16_t lo, std::uint16_t hi, std::uint8_t
 
 namespace {
 
-CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float step_voxels, float diagonal) {
+CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float step_voxels, float diagonal,
+                            int object) {
     CompiledStyle c;
+    c.saturation = vol.objects()[static_cast<std::size_t>(object)].sample_max;
     c.mode = s.mode;
     c.active = s.visible && s.opacity > 0.0f;
     c.colour = glm::clamp(s.colour, 0.0f, 1.0f);
@@ -182,16 +184,16 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
     }
     f.styles.reserve(n_objects * 4);  // no reallocation: keys point into it
     f.keys.assign(n_objects * 2, {});
-    auto add = [&](const ObjectStyle& s) {
-        f.styles.push_back(compile_style(s, vol, step_voxels, f.diagonal));
+    auto add = [&](const ObjectStyle& s, std::size_t object) {
+        f.styles.push_back(compile_style(s, vol, step_voxels, f.diagonal, static_cast<int>(object)));
         return &f.styles.back();
     };
     for (std::size_t o = 0; o < n_objects && o < scene.looks.size(); ++o) {
         const ObjectLook& look = scene.looks[o];
         KeyStyles& k = f.keys[o * 2];
-        k.a = add(look.a);
+        k.a = add(look.a, o);
         if (look.mix > 0.0f) {
-            k.b = add(look.b);
+            k.b = add(look.b, o);
             k.mix = std::min(look.mix, 1.0f);
             if (k.mix >= 1.0f) k.a = k.b, k.b = nullptr, k.mix = 0.0f;
         }
@@ -200,7 +202,7 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
         KeyStyles& clipped = f.keys[o * 2 + 1];
         for (std::size_t p = 0; p < n_planes; ++p)
             if ((f.object_planes[o] >> p & 1u) && scene.clip_planes[p].clipped_style) {
-                clipped.a = add(*scene.clip_planes[p].clipped_style);
+                clipped.a = add(*scene.clip_planes[p].clipped_style, o);
                 clipped.active = clipped.a->active;
                 break;
             }

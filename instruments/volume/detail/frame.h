@@ -28,6 +28,7 @@ struct CompiledStyle {
     float iso = 0.5f;
     bool label_surface = false;
     float lmip_threshold = 0.5f;
+    float saturation = 2.0f;  // MIP: a segment at this value cannot grow (the object's sample maximum)
     float xray_k = 1.0f;  // t = 1 - exp(-xray_k * integral)
     ContourVariant contour = ContourVariant::Mip;
     float gradient_low = 0.0f, gradient_scale = 1.0f;

@@ -161,6 +161,7 @@ void accumulate(const CompiledStyle& s, Accumulator& acc, Sample& smp, const Ray
         case LocalMode::Mip: {
             const float v = smp.value();
             if (v > acc.best) acc.best = v;
+            if (acc.best >= s.saturation) acc.done = true;  // nothing in this object is larger
             return;
         }
         case LocalMode::LocalMip: {
