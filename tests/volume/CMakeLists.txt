@@ -28,3 +28,15 @@ if(TARGET volume_bench)
     message(STATUS "volume_bench: VTK not found, no side-by-side with vtkFixedPointVolumeRayCastMapper")
   endif()
 endif()
+
+# `fovea volume` end to end: a render that must succeed, usage and input errors that
+# must fail with their exit codes (2: usage, 1: input).
+if(TARGET fovea)
+  add_test(NAME volume_cli_renders
+    COMMAND fovea volume phantom:32 --style *=surface --style coolant_channels=contour --global dvr
+            --size 64x48 --clip x>0.6 --clip-style mip --out ${CMAKE_CURRENT_BINARY_DIR}/volume_cli.png)
+  add_test(NAME volume_cli_unknown_object COMMAND fovea volume phantom:32 --style pistons=mip --out x.png)
+  set_tests_properties(volume_cli_unknown_object PROPERTIES PASS_REGULAR_EXPRESSION "no object 'pistons'")
+  add_test(NAME volume_cli_bad_file COMMAND fovea volume ${PROJECT_SOURCE_DIR}/tests/data/volume/PROVENANCE.md --out x.png)
+  set_tests_properties(volume_cli_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "unknown volume format")
+endif()
