@@ -37,7 +37,8 @@ struct Layer {
     ConstRgbaView pixels;  // premultiplied RGBA, the item drawn sharp
     int x = 0;             // frame position of the layer's top-left pixel
     int y = 0;
-    float blur = 0.0f;     // b, blur diameter in frame pixels; b <= 1 (or NaN) is sharp
+    float blur = 0.0f;     // b, blur diameter in frame pixels; b <= 1 (or NaN) is sharp,
+                           // more than 256 is taken as 256
 };
 
 struct CompositeStats {

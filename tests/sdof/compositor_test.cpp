@@ -232,6 +232,18 @@ TEST(CompositePlan, ChoosesResolutionByBlurAndKeepsTheSpread) {
     EXPECT_EQ(detail::quantise_blur(std::nanf("")), 0.0f);
     EXPECT_EQ(detail::quantise_blur(5.01f), 5.0f);
     EXPECT_EQ(detail::quantise_blur(5.04f), 5.0625f);
+    EXPECT_EQ(detail::quantise_blur(1e9f), 256.0f);
+}
+
+TEST(Compositor, HugeBlursAreCappedNotAllocatedWithoutBound) {
+    const RgbaImage t = tile(20, 20, 8);
+    const std::vector<Layer> layers{{t.view(), 40, 40, 1e9f}, {t.view(), 10, 10, 256.0f}};
+    RgbaImage frame(100, 100);
+    const auto stats = Compositor().composite(layers, frame.view());
+    EXPECT_EQ(stats.buffers, 1u);  // both at 256: one plane
+    EXPECT_EQ(stats.reduced, 1u);
+    EXPECT_LT(stats.pixels_filtered, 40'000u);
+    EXPECT_GT(frame.at(50, 50)[3], 0);  // faint, but there
 }
 
 }  // namespace

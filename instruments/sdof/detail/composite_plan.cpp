@@ -18,7 +18,7 @@ Rect Rect::unite(const Rect& o) const {
 
 float quantise_blur(float b) {
     if (!(b > 1.0f) || !std::isfinite(b)) return 0.0f;
-    const float q = std::round(b * 16.0f) / 16.0f;
+    const float q = std::round(std::min(b, kMaxBlur) * 16.0f) / 16.0f;
     return q > 1.0f ? q : 0.0f;
 }
 

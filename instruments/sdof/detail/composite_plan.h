@@ -82,7 +82,10 @@ BlurSetup blur_setup(float b, int passes, float reduce_above);
 void make_plan(std::span<const Layer> layers, int frame_width, int frame_height, const CompositorConfig& config,
                Plan& plan);
 
-// b rounded to the 1/16 pixel that decides which layers share a buffer; 0 when sharp.
+// b rounded to the 1/16 pixel that decides which layers share a buffer, at most
+// kMaxBlur (a larger blur would only cost memory: nothing is recognisable at 256 px);
+// 0 when sharp.
+inline constexpr float kMaxBlur = 256.0f;
 float quantise_blur(float b);
 
 }  // namespace fovea::sdof::detail
