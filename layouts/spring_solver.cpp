@@ -56,6 +56,8 @@ void SpringSolver::update(std::span<const SpringInstrument> instruments) {
     centres_.resize(n);
     sizes_.resize(n);
     targets_.resize(n);
+    lo_.resize(n);
+    hi_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         const glm::vec2 size = glm::max(instruments[i].size, glm::vec2(0.0f));
         const glm::vec2 target = clamp_centre(instruments[i].target, size);
@@ -69,6 +71,9 @@ void SpringSolver::update(std::span<const SpringInstrument> instruments) {
         }
         sizes_[i] = size;
         targets_[i] = target;
+        // Where the centre may go: lo == hi (the middle) on an axis the instrument cannot fit.
+        lo_[i] = clamp_centre(glm::vec2(-1e30f), size);
+        hi_[i] = clamp_centre(glm::vec2(1e30f), size);
     }
     if (reheat) {
         stiffness_ = config_.stiffness_start;
@@ -124,17 +129,15 @@ float SpringSolver::iterate(float stiffness) {
     // pass before had to push (those are the crowded ones; a contact that a pass
     // creates elsewhere is found by the next iteration).
     pushed_pairs_.clear();
-    for (std::uint32_t k = 0; k < pairs_.size(); ++k) {
-        const auto [i, j] = pairs_[k];
-        if (push_apart(centres_, i, j, Push::Axis)) {
-            touched_[i] = touched_[j] = 1;
+    for (std::uint32_t k = 0; k < pairs_.size(); ++k)
+        if (try_push(centres_, pairs_[k][0], pairs_[k][1], Push::Axis)) {
+            touched_[pairs_[k][0]] = touched_[pairs_[k][1]] = 1;
             pushed_pairs_.push_back(k);
         }
-    }
     for (int pass = 1; pass < config_.repulsion_passes && !pushed_pairs_.empty(); ++pass) {
         std::size_t kept = 0;
         for (const std::uint32_t k : pushed_pairs_)
-            if (push_apart(centres_, pairs_[k][0], pairs_[k][1], Push::Centres)) pushed_pairs_[kept++] = k;
+            if (try_push(centres_, pairs_[k][0], pairs_[k][1], Push::Centres)) pushed_pairs_[kept++] = k;
         pushed_pairs_.resize(kept);
     }
     damp_moves();
@@ -158,7 +161,7 @@ void SpringSolver::damp_moves() {
 bool SpringSolver::moved_from_list(const std::vector<glm::vec2>& at) const {
     // Half the slack of collect_pairs: two instruments that each moved less cannot have
     // closed the slack between an unlisted pair.
-    const float half_slack = config_.min_distance;
+    const float half_slack = 1.5f * config_.min_distance;
     for (std::size_t k = 0; k < at.size(); ++k) {
         const glm::vec2 moved = glm::abs(at[k] - anchor_of_list_[k]);
         if (moved.x > half_slack || moved.y > half_slack) return true;
@@ -170,7 +173,7 @@ void SpringSolver::collect_pairs(const std::vector<glm::vec2>& at) {
     // Pairs within the minimum distance plus a slack, so pushes within the passes that
     // use the list cannot bring an unlisted pair into contact.
     const std::size_t n = at.size();
-    const float reach_extra = 2.0f * config_.min_distance;
+    const float reach_extra = 3.0f * config_.min_distance;
     pairs_.clear();
     anchor_of_list_ = at;
     const auto consider = [&](std::size_t i, std::size_t j) {
@@ -188,34 +191,22 @@ void SpringSolver::collect_pairs(const std::vector<glm::vec2>& at) {
     grid_.for_each_close_pair(consider);
 }
 
-bool SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, Push how) const {
-    const float gap = config_.min_distance;
-    const glm::vec2 d = at[j] - at[i];
-    const glm::vec2 reach = (sizes_[i] + sizes_[j]) * 0.5f;
-    // Closer than the minimum distance (or overlapping, for display) by more than a
-    // touch: pushing less is noise and would keep a settled layout awake.
-    const bool overlaps_only = how == Push::OverlapsOnly || how == Push::OverlapsOtherAxis;
-    const float limit = overlaps_only ? gap + kTouch : kTouch;
-    const float px = reach.x + gap - std::abs(d.x);
-    if (px <= limit) return false;
-    const float py = reach.y + gap - std::abs(d.y);
-    if (py <= limit) return false;
+void SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, glm::vec2 d, float px,
+                              float py, Push how) const {
     if (how == Push::Centres && glm::dot(d, d) > 1e-6f) {
         // Along the line between the centres, just far enough to clear one axis.
         const glm::vec2 u = glm::normalize(d);
         const float depth = std::min(std::abs(u.x) > 1e-6f ? px / std::abs(u.x) : 1e30f,
                                      std::abs(u.y) > 1e-6f ? py / std::abs(u.y) : 1e30f);
-        at[i] = clamp_centre(at[i] - u * (depth * 0.5f), sizes_[i]);
-        at[j] = clamp_centre(at[j] + u * (depth * 0.5f), sizes_[j]);
-        return true;
+        at[i] = glm::clamp(at[i] - u * (depth * 0.5f), lo_[i], hi_[i]);
+        at[j] = glm::clamp(at[j] + u * (depth * 0.5f), lo_[j], hi_[j]);
+        return;
     }
     // Along one axis: i goes the negative way when the centres coincide (deterministic).
     // A partner against the border cannot give way, so the other moves the whole depth;
     // when both are pinned that way, the other axis is tried.
     const auto pinned = [&](std::size_t k, int axis, float towards) {
-        const float half = sizes_[k][axis] * 0.5f;
-        const float lo = config_.margin + kTouch, hi = config_.screen[axis] - config_.margin - kTouch;
-        return towards < 0.0f ? at[k][axis] - half <= lo : at[k][axis] + half >= hi;
+        return towards < 0.0f ? at[k][axis] <= lo_[k][axis] + kTouch : at[k][axis] >= hi_[k][axis] - kTouch;
     };
     int axis = (px <= py) != (how == Push::OverlapsOtherAxis) ? 0 : 1;
     float sign = d[axis] >= 0.0f ? 1.0f : -1.0f;
@@ -228,11 +219,8 @@ bool SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::si
     }
     const float depth = axis == 0 ? px : py;
     const float share_i = i_blocked == j_blocked ? 0.5f : (i_blocked ? 0.0f : 1.0f);
-    at[i][axis] -= sign * depth * share_i;
-    at[j][axis] += sign * depth * (1.0f - share_i);
-    at[i] = clamp_centre(at[i], sizes_[i]);
-    at[j] = clamp_centre(at[j], sizes_[j]);
-    return true;
+    at[i][axis] = std::clamp(at[i][axis] - sign * depth * share_i, lo_[i][axis], hi_[i][axis]);
+    at[j][axis] = std::clamp(at[j][axis] + sign * depth * (1.0f - share_i), lo_[j][axis], hi_[j][axis]);
 }
 
 void SpringSolver::separate() {
@@ -254,7 +242,7 @@ void SpringSolver::separate() {
         bool any = false;
         for (const auto& [i, j] : pairs_) {
             const bool jammed = std::max(stuck_passes_[i], stuck_passes_[j]) / kStuckPasses % 2 == 1;
-            if (push_apart(shown_, i, j, jammed ? Push::OverlapsOtherAxis : Push::OverlapsOnly)) {
+            if (try_push(shown_, i, j, jammed ? Push::OverlapsOtherAxis : Push::OverlapsOnly)) {
                 pushed[i] = pushed[j] = 1;
                 any = true;
             }

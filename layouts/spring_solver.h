@@ -29,8 +29,8 @@
 // instrument's size or moving its target far re-anneals from the weak springs.
 //
 // Neighbours come from a uniform grid (cells as large as the largest instrument plus
-// twice the minimum distance) collected into a list of close pairs, which passes and
-// iterations reuse until some instrument has moved more than the minimum distance
+// three times the minimum distance) collected into a list of close pairs, which passes and
+// iterations reuse until some instrument has moved 1.5 minimum distances
 // since, so an iteration costs O(n). brute_force is the naive solver the benchmarks
 // compare against: it tests all n^2 pairs for every pass (same model, pairs visited in
 // index order rather than cell by cell, so results differ in rounding only).
@@ -127,14 +127,29 @@ private:
     // Pairs that may come closer than the minimum distance before the list is rebuilt.
     void collect_pairs(const std::vector<glm::vec2>& at);
     bool moved_from_list(const std::vector<glm::vec2>& at) const;
-    // Pushes a pair apart as `how` says; returns whether it moved them.
-    bool push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, Push how) const;
+    // Pushes i and j apart as `how` says if they are closer than the minimum distance
+    // (or, for display, overlap) by more than a touch; returns whether it did. Pushing
+    // less would be noise that keeps a settled layout awake.
+    bool try_push(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, Push how) const {
+        const float gap = config_.min_distance;
+        const float limit = how == Push::OverlapsOnly || how == Push::OverlapsOtherAxis ? gap + 1e-3f : 1e-3f;
+        const glm::vec2 d = at[j] - at[i];
+        const float px = (sizes_[i].x + sizes_[j].x) * 0.5f + gap - (d.x < 0.0f ? -d.x : d.x);
+        if (px <= limit) return false;
+        const float py = (sizes_[i].y + sizes_[j].y) * 0.5f + gap - (d.y < 0.0f ? -d.y : d.y);
+        if (py <= limit) return false;
+        push_apart(at, i, j, d, px, py, how);
+        return true;
+    }
+    void push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, glm::vec2 d, float px, float py,
+                    Push how) const;
     glm::vec2 clamp_centre(glm::vec2 centre, glm::vec2 size) const;
 
     SpringConfig config_;
     std::vector<glm::vec2> centres_;  // the spring model
     std::vector<glm::vec2> shown_;    // displayed: centres_ separated
     std::vector<glm::vec2> sizes_, targets_, previous_, last_move_, anchor_of_list_;
+    std::vector<glm::vec2> lo_, hi_;  // where each centre may go, inside the screen's margin
     std::vector<float> gain_;         // per instrument, from damping
     std::vector<std::uint8_t> touched_, shown_pushed_, stuck_passes_;
     glm::vec2 largest_{0.0f};

@@ -10,3 +10,9 @@ fovea_add_test(layouts_tests
     spring_solver_test.cpp
   LIBS fovea::layouts)
 target_compile_definitions(layouts_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The scene part of the project file (runtime/project_scene.cpp) needs the engine's loader.
+fovea_add_test(scene_project_tests SOURCES project_scene_test.cpp LIBS fovea::engine)
+target_compile_definitions(scene_project_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+fovea_add_bench(layouts_bench SOURCES layouts_bench.cpp LIBS fovea::layouts)

@@ -1,0 +1,93 @@
+// The scene part of a project file (runtime/project_scene.cpp): [camera], [layout]
+// and the check of the [project] model.
+
+#include "runtime/project.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fovea::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneProject : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("fovea_scene_test_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    fs::path write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name) << text;
+        return dir_ / name;
+    }
+    // The single error, as "file-name:line:col: message".
+    std::string error_of(const std::string& toml) {
+        const auto r = load_project(write("p.toml", toml));
+        if (r) return "no error";
+        EXPECT_EQ(r.error().items().size(), 1u) << r.error().str();
+        const auto& d = r.error().items().front();
+        return fs::path(d.file).filename().string() + ":" + std::to_string(d.line) + ":" + std::to_string(d.column) +
+               ": " + d.message;
+    }
+    fs::path dir_;
+};
+
+TEST_F(SceneProject, CameraAndLayoutTablesAreRead) {
+    const auto r = load_project(write("p.toml",
+                                      "[camera]\nazimuth = 120\nelevation = -10\nfov = 50\n"
+                                      "projection = \"orthographic\"\ndistance = 7.5\ntarget = [0, 0.5, 1]\n"
+                                      "[layout]\nfill = 0.3\nmin_distance = 10\nhysteresis = 0.1\ndoi_caps_level = false\n"));
+    ASSERT_TRUE(r) << r.error().str();
+    EXPECT_DOUBLE_EQ(r->camera.azimuth_deg, 120.0);
+    EXPECT_DOUBLE_EQ(r->camera.elevation_deg, -10.0);
+    EXPECT_DOUBLE_EQ(r->camera.fov_deg, 50.0);
+    EXPECT_TRUE(r->camera.orthographic);
+    EXPECT_EQ(r->camera.distance, 7.5);
+    ASSERT_TRUE(r->camera.target.has_value());
+    EXPECT_DOUBLE_EQ((*r->camera.target)[2], 1.0);
+    EXPECT_DOUBLE_EQ(r->layout.fill, 0.3);
+    EXPECT_DOUBLE_EQ(r->layout.min_distance_px, 10.0);
+    EXPECT_DOUBLE_EQ(r->layout.hysteresis, 0.1);
+    EXPECT_FALSE(r->layout.doi_caps_level);
+}
+
+TEST_F(SceneProject, DefaultsWithoutTheTables) {
+    const auto r = load_project(write("p.toml", "[project]\nname = \"x\"\n"));
+    ASSERT_TRUE(r) << r.error().str();
+    EXPECT_DOUBLE_EQ(r->camera.azimuth_deg, 35.0);
+    EXPECT_FALSE(r->camera.orthographic);
+    EXPECT_FALSE(r->camera.distance.has_value());
+    EXPECT_DOUBLE_EQ(r->layout.fill, 0.4);
+}
+
+TEST_F(SceneProject, BadValuesNameTheirPlace) {
+    EXPECT_EQ(error_of("[camera]\nelevation = 95\n"), "p.toml:2:13: 'elevation' in [camera] must be between -89 and 89, not 95");
+    EXPECT_EQ(error_of("[camera]\nprojection = \"fisheye\"\n"),
+              "p.toml:2:14: 'projection' in [camera] must be one of perspective, orthographic, not \"fisheye\"");
+    EXPECT_EQ(error_of("[camera]\ndistance = 0\n"), "p.toml:2:12: 'distance' in [camera] must be greater than zero");
+    EXPECT_EQ(error_of("[layout]\nfill = 2\n"), "p.toml:2:8: 'fill' in [layout] must be between 0.01 and 1, not 2");
+    EXPECT_TRUE(error_of("[camera]\nzoom = 2\n").starts_with("p.toml:1:1: ")) << error_of("[camera]\nzoom = 2\n");
+}
+
+TEST_F(SceneProject, BrokenModelIsReportedWithItsOwnPosition) {
+    write("car.obj", "v 0 0 0\nv 1 0 0\nl 1 9\n");
+    EXPECT_EQ(error_of("[project]\nmodel = \"car.obj\"\n"),
+              "car.obj:3:5: vertex index 9 is out of range (the file defines 2 vertices)");
+}
+
+TEST_F(SceneProject, BundledDemoHasTheCarAndACamera) {
+    const auto r = load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+    ASSERT_TRUE(r) << r.error().str();
+    ASSERT_TRUE(r->model.has_value());
+    EXPECT_EQ(r->model->filename(), "car.obj");
+    EXPECT_FALSE(r->anchors.empty());
+    EXPECT_DOUBLE_EQ(r->camera.azimuth_deg, 35.0);
+}
+
+}  // namespace
+}  // namespace fovea::runtime
