@@ -71,7 +71,9 @@ TEST_F(SceneProject, BadValuesNameTheirPlace) {
               "p.toml:2:14: 'projection' in [camera] must be one of perspective, orthographic, not \"fisheye\"");
     EXPECT_EQ(error_of("[camera]\ndistance = 0\n"), "p.toml:2:12: 'distance' in [camera] must be greater than zero");
     EXPECT_EQ(error_of("[layout]\nfill = 2\n"), "p.toml:2:8: 'fill' in [layout] must be between 0.01 and 1, not 2");
-    EXPECT_TRUE(error_of("[camera]\nzoom = 2\n").starts_with("p.toml:1:1: ")) << error_of("[camera]\nzoom = 2\n");
+    EXPECT_EQ(error_of("[camera]\nzoom = 2\n"),
+              "p.toml:2:1: unknown key 'zoom' in [camera] (known keys: azimuth, distance, elevation, fov, projection, "
+              "target)");
 }
 
 TEST_F(SceneProject, BrokenModelIsReportedWithItsOwnPosition) {
