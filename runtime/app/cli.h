@@ -48,5 +48,7 @@ int cmd_volume(std::span<char* const> args);
 int cmd_demo(const char* argv0);
 // fovea open PROJECT: the window (needs a display or QT_QPA_PLATFORM).
 int cmd_open(std::span<char* const> args, int argc, char** argv);
+// fovea render PROJECT --out board.png: the board at a data time, headless.
+int cmd_render(std::span<char* const> args, char** argv);
 
 }  // namespace fovea::app

@@ -22,9 +22,10 @@ constexpr std::string_view kHelp =
     "  decode --dbc DBC LOG... decode CAN logs (candump, ASC) to CSV\n"
     "  sim --out demo.log      write the demo scenario as a candump log\n"
     "  volume VOLUME --out PNG render a volume headless (two-level volume rendering)\n"
+    "\n"
+    "  render PROJECT --out PNG render the board at a data time, headless\n"
     "  replay PROJECT --log LOG replay a recorded session (alarms journal with --alarms)\n"
     "\n"
-    "Reserved for commands that later versions add: render.\n"
     "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors.\n";
 
 }  // namespace
@@ -51,12 +52,8 @@ int main(int argc, char** argv) {
     if (command == "run") return cmd_run(rest);
     if (command == "volume") return cmd_volume(rest);
     if (command == "open") return cmd_open(rest, argc, argv);
+    if (command == "render") return cmd_render(rest, argv);
     if (command == "replay") return cmd_replay(rest);
-    for (std::string_view later : {"render"})
-        if (command == later) {
-            fmt::print(stderr, "fovea: '{}' is not available in this build yet\n", command);
-            return kUsageError;
-        }
     fmt::print(stderr, "fovea: unknown command '{}'\n\n{}", command, kHelp);
     return kUsageError;
 }

@@ -13,6 +13,7 @@
 #include <QTextBrowser>
 #include <QTimer>
 
+#include "runtime/app/board/board_view.h"
 #include "runtime/app/gui/signal_table.h"
 
 namespace fovea::app::gui {
@@ -27,6 +28,11 @@ struct Shortcut {
 };
 constexpr Shortcut kShortcuts[] = {
     {"F11", "full-screen control-room mode (no pop-ups over the board)"},
+    {"drag, arrow keys", "rotate the model"},
+    {"wheel, + / -", "zoom"},
+    {"P", "perspective / orthographic view"},
+    {"Home", "reset the view"},
+    {"click an instrument", "pin it (or unpin): pinned signals stay in focus"},
     {"Ctrl+F", "search signals"},
     {"Ctrl+Q", "quit"},
     {"F1", "show or hide this list"},
@@ -41,15 +47,24 @@ QString shortcuts_html() {
 
 }  // namespace
 
-MainWindow::MainWindow(runtime::Session& session, QWidget* parent) : QMainWindow(parent), session_(session) {
+MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidget* parent)
+    : QMainWindow(parent), session_(session), board_(board) {
     setObjectName("FoveaMainWindow");
     const auto& project = session_.project();
     setWindowTitle(QStringLiteral("Fovea - %1").arg(QString::fromStdString(
         project.name.empty() ? project.file.filename().string() : project.name)));
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
+    setCentralWidget(board_);
     signals_ = new SignalBrowser(session_.engine().model(), this);
     signals_dock_ = add_panel(tr("Signals"), signals_, Qt::RightDockWidgetArea);
+    // Pins go both ways: clicking an instrument pins its signals in the browser, and the
+    // browser's pins raise the interest of every group that shows them.
+    connect(board_, &board::BoardView::pin_requested, this, [this](std::size_t group, bool pin) {
+        for (auto id : board_->content().groups[group].signals) signals_->table().set_pinned(id, pin);
+    });
+    connect(&signals_->table(), &SignalTableModel::pins_changed, this,
+            [this] { board_->set_pinned_signals(signals_->table().pins()); });
 
     auto* shortcuts = new QTextBrowser(this);
     shortcuts->setHtml(shortcuts_html());
@@ -127,6 +142,7 @@ void MainWindow::set_control_room_mode(bool on) {
 }
 
 void MainWindow::tick() {
+    board_->tick(session_.engine().stats().data_time_ns);
     signals_->refresh();
     update_status();
 }
@@ -169,7 +185,29 @@ void MainWindow::restore_settings() {
     settings.beginGroup(settings_group());
     if (!restoreGeometry(settings.value("geometry").toByteArray())) resize(1600, 900);
     restoreState(settings.value("state").toByteArray());
+    restore_camera(settings);
     settings.endGroup();
+}
+
+void MainWindow::save_camera(QSettings& settings) const {
+    const auto& c = board_->camera();
+    settings.setValue("camera/azimuth", c.azimuth_deg);
+    settings.setValue("camera/elevation", c.elevation_deg);
+    settings.setValue("camera/distance", c.distance);
+    settings.setValue("camera/target", QList<QVariant>{c.target.x, c.target.y, c.target.z});
+    settings.setValue("camera/orthographic", c.projection == models::scene::Projection::Orthographic);
+}
+
+void MainWindow::restore_camera(const QSettings& settings) {
+    if (!settings.contains("camera/distance")) return;
+    auto& c = board_->camera();
+    c.azimuth_deg = settings.value("camera/azimuth").toFloat();
+    c.elevation_deg = settings.value("camera/elevation").toFloat();
+    c.distance = settings.value("camera/distance").toFloat();
+    const auto target = settings.value("camera/target").toList();
+    if (target.size() == 3) c.target = glm::vec3(target[0].toFloat(), target[1].toFloat(), target[2].toFloat());
+    c.projection = settings.value("camera/orthographic").toBool() ? models::scene::Projection::Orthographic
+                                                                  : models::scene::Projection::Perspective;
 }
 
 void MainWindow::save_settings() {
@@ -178,6 +216,7 @@ void MainWindow::save_settings() {
     settings.setValue("project", QString::fromStdString(session_.project().file.string()));
     settings.setValue("geometry", saveGeometry());
     settings.setValue("state", control_room_ ? state_before_control_room_ : saveState());
+    save_camera(settings);
     settings.endGroup();
 }
 

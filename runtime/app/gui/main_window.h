@@ -15,21 +15,31 @@
 
 class QDockWidget;
 class QLabel;
+class QSettings;
 class QTimer;
 
 namespace fovea::app::gui {
 
 class SignalBrowser;
+}  // namespace fovea::app::gui
+
+namespace fovea::app::board {
+class BoardView;
+}
+
+namespace fovea::app::gui {
 
 class MainWindow final : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(runtime::Session& session, QWidget* parent = nullptr);
+    // `board` is the central widget (owned by the window from here on).
+    MainWindow(runtime::Session& session, board::BoardView* board, QWidget* parent = nullptr);
     ~MainWindow() override;
 
     bool control_room_mode() const { return control_room_; }
     void set_control_room_mode(bool on);
     SignalBrowser& signal_browser() { return *signals_; }
+    board::BoardView& board() { return *board_; }
     // Adds a dock (the volume and SDOF panels come from their own modules).
     QDockWidget* add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
 
@@ -45,7 +55,11 @@ private:
     void restore_settings();
     void save_settings();
 
+    void save_camera(QSettings& settings) const;
+    void restore_camera(const QSettings& settings);
+
     runtime::Session& session_;
+    board::BoardView* board_ = nullptr;
     QTimer* display_timer_ = nullptr;
     SignalBrowser* signals_ = nullptr;
     QDockWidget* signals_dock_ = nullptr;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "runtime/app/board/board_view.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/palette.h"
@@ -39,7 +40,14 @@ int open_window(const std::string& project_path, int argc, char** argv) {
     app.setPalette(control_room_palette());
     app.setFont(QFont("DejaVu Sans", 10));
 
-    MainWindow window(session);
+    auto content = board::build_board_content(session.project(), session.registry());
+    if (!content) {
+        fmt::print(stderr, "{}", content.error().str());
+        return kInputError;
+    }
+    auto* view = new board::BoardView(session.project(), std::move(*content),
+                                      {&session.engine().model(), &session.alarms(), &session.doi()});
+    MainWindow window(session, view);
     window.show();
     session.start();
     const int code = app.exec();

@@ -1,0 +1,76 @@
+#include "runtime/app/board/board_content.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "models/scene/obj_loader.h"
+
+namespace fovea::app::board {
+
+namespace {
+
+// A usable scale range: the declared one when it is finite and not empty, else 0..100
+// (a DBC often says 0..0 for "unspecified").
+std::pair<double, double> scale_range(double min, double max) {
+    if (std::isfinite(min) && std::isfinite(max) && max > min) return {min, max};
+    return {0.0, 100.0};
+}
+
+}  // namespace
+
+instruments::GroupSpec group_spec(const runtime::GroupConfig& group, const models::SignalRegistry& registry) {
+    instruments::GroupSpec spec;
+    spec.caption = group.caption.empty() ? group.name : group.caption;
+    spec.valid = group.valid;
+    for (std::size_t i = 0; i < group.signals.size(); ++i) {
+        instruments::SourceSpec source;
+        const auto id = registry.find(group.signals[i]);
+        const models::SignalInfo* info = id ? &registry.info(*id) : nullptr;
+        source.label = i < group.labels.size() ? group.labels[i] : group.signals[i];
+        source.unit = group.unit.value_or(info ? info->unit : std::string());
+        const auto [lo, hi] = scale_range(group.min.value_or(info ? info->min : 0.0),
+                                          group.max.value_or(info ? info->max : 100.0));
+        source.min = lo;
+        source.max = hi;
+        spec.sources.push_back(std::move(source));
+    }
+    for (const auto& level : group.lod) spec.levels.push_back(level.level);
+    if (spec.levels.empty()) spec.levels = instruments::default_levels(spec.sources.size());
+    return spec;
+}
+
+models::Expected<BoardContent, models::Diagnostics> build_board_content(const runtime::Project& project,
+                                                                        const models::SignalRegistry& registry) {
+    models::Diagnostics diagnostics;
+    BoardContent content;
+    if (project.model) {
+        auto obj = models::scene::load_obj(*project.model);
+        if (obj) content.mesh = std::move(obj->mesh);
+        else diagnostics.append(obj.error());
+    }
+    for (const auto& g : project.groups) {
+        GroupContent group;
+        group.name = g.name;
+        for (const auto& name : g.signals) {
+            if (auto id = registry.find(name)) group.signals.push_back(*id);
+            else diagnostics.error(g.where.file, g.where.line, g.where.column,
+                                   fmt::format("[[group]] '{}' names signal '{}', which does not exist", g.name, name));
+        }
+        for (const auto& a : project.anchors)
+            if (a.name == g.anchor)
+                group.anchor = glm::vec3(static_cast<float>(a.position[0]), static_cast<float>(a.position[1]),
+                                         static_cast<float>(a.position[2]));
+        auto spec = group_spec(g, registry);
+        for (const auto& level : spec.levels) group.history_ns = std::max(group.history_ns, level.options.history_ns);
+        group.tree = std::make_unique<instruments::LodTree>(std::move(spec));
+        for (const auto& size : group.tree->preferred_sizes())
+            group.level_sizes.emplace_back(static_cast<float>(size.width()), static_cast<float>(size.height()));
+        content.groups.push_back(std::move(group));
+    }
+    if (diagnostics.has_errors()) return models::unexpected(std::move(diagnostics));
+    return content;
+}
+
+}  // namespace fovea::app::board

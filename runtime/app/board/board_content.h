@@ -1,0 +1,48 @@
+#pragma once
+// What the board shows, built once from a project: the 3D model and, per [[group]],
+// its signals, its anchor and its level-of-detail tree with the size of each level.
+// Thread contract: built and then used on the GUI thread (LodTree caches images).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "instruments/lod_tree.h"
+#include "instruments/spec.h"
+#include "models/diagnostic.h"
+#include "models/expected.h"
+#include "models/scene/mesh.h"
+#include "models/signal_registry.h"
+#include "runtime/project.h"
+
+namespace fovea::app::board {
+
+struct GroupContent {
+    std::string name;
+    std::vector<models::SignalId> signals;  // in the group's order
+    std::optional<glm::vec3> anchor;        // model coordinates
+    std::unique_ptr<instruments::LodTree> tree;
+    std::vector<glm::vec2> level_sizes;     // logical px, coarse to fine
+    std::int64_t history_ns = 0;            // the longest history any level draws
+};
+
+struct BoardContent {
+    std::vector<GroupContent> groups;
+    models::scene::Mesh mesh;  // empty without [project] model
+};
+
+// The instrument description of a group: its keys, with the signal registry's unit
+// and range where the group names none.
+instruments::GroupSpec group_spec(const runtime::GroupConfig& group, const models::SignalRegistry& registry);
+
+// Fails with located errors when the 3D model cannot be read or a group names an
+// unknown signal (which Session::create has normally reported already).
+models::Expected<BoardContent, models::Diagnostics> build_board_content(const runtime::Project& project,
+                                                                        const models::SignalRegistry& registry);
+
+}  // namespace fovea::app::board

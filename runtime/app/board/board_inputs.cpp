@@ -1,0 +1,80 @@
+#include "runtime/app/board/board_inputs.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace fovea::app::board {
+
+instruments::AlarmPriority to_instrument_priority(runtime::AlarmPriority p) {
+    switch (p) {
+        case runtime::AlarmPriority::Critical: return instruments::AlarmPriority::Critical;
+        case runtime::AlarmPriority::High: return instruments::AlarmPriority::High;
+        case runtime::AlarmPriority::Medium: return instruments::AlarmPriority::Medium;
+        case runtime::AlarmPriority::Low: return instruments::AlarmPriority::Low;
+    }
+    return instruments::AlarmPriority::None;
+}
+
+BoardInputs::BoardInputs(const BoardContent& content) : content_(content) {
+    sources_.resize(content.groups.size());
+    histories_.resize(content.groups.size());
+    for (std::size_t g = 0; g < content.groups.size(); ++g) {
+        sources_[g].resize(content.groups[g].signals.size());
+        histories_[g].resize(content.groups[g].signals.size());
+    }
+}
+
+void BoardInputs::gather(const models::ProcessModel& model, const alarms::AlarmSnapshot* alarms,
+                         std::span<const alarms::Rule> rules, std::int64_t now_ns) {
+    now_ns_ = now_ns;
+    alarm_by_signal_.assign(model.size(), instruments::AlarmPriority::None);
+    unacknowledged_by_signal_.assign(model.size(), 0);
+    if (alarms) {
+        const std::size_t n = std::min(alarms->alarms.size(), rules.size());
+        for (std::size_t a = 0; a < n; ++a) {
+            const auto state = alarms->alarms[a].state;
+            const bool shown = state == alarms::AlarmState::Unacknowledged ||
+                               state == alarms::AlarmState::Acknowledged ||
+                               state == alarms::AlarmState::ReturnedUnacknowledged;
+            if (!shown) continue;
+            const auto priority = to_instrument_priority(rules[a].priority);
+            const bool unack = state != alarms::AlarmState::Acknowledged;
+            // A deviation alarm is about the one sensor that left the others: mark that one.
+            const models::SignalId deciding = alarms->alarms[a].signal;
+            const bool only_deciding = rules[a].kind == runtime::AlarmKind::Deviation && deciding < model.size();
+            const std::span<const models::SignalId> marked =
+                only_deciding ? std::span<const models::SignalId>(&deciding, 1) : std::span(rules[a].signals);
+            for (models::SignalId s : marked) {
+                if (s >= model.size()) continue;
+                alarm_by_signal_[s] = std::max(alarm_by_signal_[s], priority);
+                if (unack) unacknowledged_by_signal_[s] = 1;
+            }
+        }
+    }
+    for (std::size_t g = 0; g < content_.groups.size(); ++g) {
+        const auto& group = content_.groups[g];
+        for (std::size_t i = 0; i < group.signals.size(); ++i) {
+            const models::SignalId id = group.signals[i];
+            auto& in = sources_[g][i];
+            auto& history = histories_[g][i];
+            const auto latest = model.latest(id);
+            in.value = latest ? latest->value : std::numeric_limits<double>::quiet_NaN();
+            in.quality = model.current_quality(id);
+            in.alarm = alarm_by_signal_[id];
+            in.unacknowledged = unacknowledged_by_signal_[id] != 0;
+            if (group.history_ns > 0) model.history(id).read_window(now_ns - group.history_ns, now_ns, history);
+            else history.clear();
+            in.history = history;
+        }
+    }
+}
+
+instruments::FrameInput BoardInputs::frame(std::size_t group) const { return {now_ns_, sources_[group]}; }
+
+instruments::AlarmPriority BoardInputs::group_alarm(std::size_t group) const {
+    auto worst = instruments::AlarmPriority::None;
+    for (const auto& s : sources_[group]) worst = std::max(worst, s.alarm);
+    return worst;
+}
+
+}  // namespace fovea::app::board

@@ -1,0 +1,44 @@
+#pragma once
+// The board's per-frame input: what each instrument group draws at one data time,
+// copied out of the process model (lock-free ring reads) and the alarm snapshot.
+// Thread contract: GUI thread; buffers are reused from frame to frame.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "instruments/frame.h"
+#include "models/process_model.h"
+#include "runtime/alarms/rule.h"
+#include "runtime/alarms/snapshot.h"
+#include "runtime/app/board/board_content.h"
+
+namespace fovea::app::board {
+
+class BoardInputs {
+public:
+    explicit BoardInputs(const BoardContent& content);
+
+    // Each source's newest value, current quality and history window, and the most
+    // severe shown (unacknowledged, acknowledged or returned-unacknowledged) alarm on
+    // each signal. `alarms` may be null (a project without alarm rules).
+    void gather(const models::ProcessModel& model, const alarms::AlarmSnapshot* alarms,
+                std::span<const alarms::Rule> rules, std::int64_t now_ns);
+
+    instruments::FrameInput frame(std::size_t group) const;
+    std::int64_t now_ns() const { return now_ns_; }
+    // The most severe alarm shown on any signal of the group (for the board's cues).
+    instruments::AlarmPriority group_alarm(std::size_t group) const;
+
+private:
+    const BoardContent& content_;
+    std::int64_t now_ns_ = 0;
+    std::vector<std::vector<instruments::SourceInput>> sources_;       // per group, per source
+    std::vector<std::vector<std::vector<models::Sample>>> histories_;  // per group, per source
+    std::vector<instruments::AlarmPriority> alarm_by_signal_;
+    std::vector<char> unacknowledged_by_signal_;
+};
+
+instruments::AlarmPriority to_instrument_priority(runtime::AlarmPriority p);
+
+}  // namespace fovea::app::board

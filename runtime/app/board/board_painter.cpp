@@ -1,0 +1,138 @@
+#include "runtime/app/board/board_painter.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include <QPainterPath>
+
+#include "runtime/app/gui/palette.h"
+
+namespace fovea::app::board {
+
+namespace {
+
+using gui::Colours;
+
+QColor alarm_colour(instruments::AlarmPriority p) {
+    switch (p) {
+        case instruments::AlarmPriority::Critical:
+        case instruments::AlarmPriority::High: return Colours::critical();
+        case instruments::AlarmPriority::Medium: return Colours::medium();
+        case instruments::AlarmPriority::Low: return Colours::low();
+        case instruments::AlarmPriority::None: break;
+    }
+    return Colours::context();
+}
+
+void paint_wireframe(QPainter& p, QSizeF size, const models::scene::Mesh& mesh,
+                     const models::scene::OrbitCamera& camera) {
+    if (mesh.edges.empty()) return;
+    const glm::vec2 screen(static_cast<float>(size.width()), static_cast<float>(size.height()));
+    const models::scene::Projector projector(camera, screen);
+    std::vector<models::scene::ScreenPoint> points(mesh.vertices.size());
+    std::transform(mesh.vertices.begin(), mesh.vertices.end(), points.begin(),
+                   [&](const glm::vec3& v) { return projector.project(v); });
+    // Context, not focus: a thin, muted line, fainter with depth.
+    const float near = camera.distance - mesh.bounds().radius();
+    const float span = std::max(2.0f * mesh.bounds().radius(), 1e-3f);
+    QPen pen(Colours::context());
+    pen.setWidthF(1.0);
+    pen.setCosmetic(true);
+    for (const auto& e : mesh.edges) {
+        const auto& a = points[e[0]];
+        const auto& b = points[e[1]];
+        if (!a.in_front || !b.in_front) continue;
+        const float depth = (a.depth + b.depth) * 0.5f;
+        const float fade = std::clamp((depth - near) / span, 0.0f, 1.0f);
+        QColor c = Colours::context();
+        c.setAlphaF(0.55f - 0.35f * fade);
+        pen.setColor(c);
+        p.setPen(pen);
+        p.drawLine(QPointF(a.pixel.x, a.pixel.y), QPointF(b.pixel.x, b.pixel.y));
+    }
+}
+
+// The anchor dot: a circle, or a diamond when the group is in alarm (shape twin of
+// the colour), and the leader line to the instrument.
+void paint_anchor(QPainter& p, const layouts::PlacedInstrument& placed, instruments::AlarmPriority alarm) {
+    if (!placed.anchored || !placed.anchor.on_screen) return;
+    const QColor colour = alarm == instruments::AlarmPriority::None ? Colours::context() : alarm_colour(alarm);
+    if (placed.leader.drawn) {
+        QPen pen(colour, alarm == instruments::AlarmPriority::None ? 1.0 : 1.6);
+        pen.setCosmetic(true);
+        p.setPen(pen);
+        p.drawLine(QPointF(placed.leader.from.x, placed.leader.from.y), QPointF(placed.leader.to.x, placed.leader.to.y));
+    }
+    const QPointF c(placed.anchor.pixel.x, placed.anchor.pixel.y);
+    p.setPen(Qt::NoPen);
+    p.setBrush(colour);
+    if (alarm == instruments::AlarmPriority::None) {
+        p.drawEllipse(c, 3.0, 3.0);
+    } else {
+        QPainterPath diamond;
+        diamond.moveTo(c + QPointF(0, -5));
+        diamond.lineTo(c + QPointF(5, 0));
+        diamond.lineTo(c + QPointF(0, 5));
+        diamond.lineTo(c + QPointF(-5, 0));
+        diamond.closeSubpath();
+        p.drawPath(diamond);
+    }
+}
+
+// A pin: a small filled circle on a stem at the instrument's top-right corner.
+void paint_pin(QPainter& p, const QRectF& r) {
+    const QPointF head = r.topRight() + QPointF(-7, 7);
+    p.setPen(QPen(Colours::text(), 1.2));
+    p.drawLine(head, head + QPointF(-5, 5));
+    p.setBrush(Colours::text());
+    p.drawEllipse(head, 3.0, 3.0);
+}
+
+void paint_lens(QPainter& p, const layouts::MagicLens& lens) {
+    QPen pen(Colours::dim_text(), 1.0, Qt::DashLine);
+    pen.setCosmetic(true);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    p.drawEllipse(QPointF(lens.centre.x, lens.centre.y), lens.outer_radius, lens.outer_radius);
+}
+
+void paint_fit_warning(QPainter& p, QSizeF size) {
+    const QString text = QStringLiteral("Not every instrument fits: showing lower levels of detail");
+    p.setPen(Colours::low());
+    p.drawText(QRectF(0, size.height() - 24, size.width(), 20), Qt::AlignCenter, QStringLiteral("! ") + text);
+}
+
+}  // namespace
+
+void paint_board(QPainter& p, QSizeF size, const BoardPaintInput& in) {
+    p.fillRect(QRectF(QPointF(0, 0), size), Colours::background());
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setRenderHint(QPainter::TextAntialiasing, true);
+    paint_wireframe(p, size, in.content.mesh, in.camera);
+
+    const std::size_t n = std::min(in.content.groups.size(), in.frame.instruments.size());
+    for (std::size_t g = 0; g < n; ++g) paint_anchor(p, in.frame.instruments[g], in.inputs.group_alarm(g));
+
+    // Low interest first, so the focus is drawn on top wherever two still touch.
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return in.frame.instruments[a].doi < in.frame.instruments[b].doi; });
+    for (std::size_t g : order) {
+        const auto& placed = in.frame.instruments[g];
+        const QRectF rect(placed.rect.x, placed.rect.y, placed.rect.w, placed.rect.h);
+        auto& tree = *in.content.groups[g].tree;
+        const auto frame = in.inputs.frame(g);
+        const auto level = static_cast<std::size_t>(std::max(0, placed.level));
+        const LevelTransition tr = g < in.transitions.size() ? in.transitions[g] : LevelTransition{};
+        if (tr.from >= 0 && tr.t < 1.0 && static_cast<std::size_t>(tr.from) != level)
+            tree.paint_transition(p, rect, frame, static_cast<std::size_t>(tr.from), level, tr.t);
+        else
+            tree.paint(p, rect, frame, level);
+        if (g < in.pinned.size() && in.pinned[g]) paint_pin(p, rect);
+    }
+    if (in.lens) paint_lens(p, *in.lens);
+    if (!in.frame.fits || in.frame.fallbacks > 0 || in.frame.budget_scale < 1.0f) paint_fit_warning(p, size);
+}
+
+}  // namespace fovea::app::board

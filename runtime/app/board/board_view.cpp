@@ -1,0 +1,239 @@
+#include "runtime/app/board/board_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+namespace fovea::app::board {
+
+namespace {
+
+layouts::BoardConfig board_config(const runtime::LayoutConfig& c) {
+    layouts::BoardConfig config;
+    config.lod.fill = static_cast<float>(c.fill);
+    config.lod.hysteresis = static_cast<float>(c.hysteresis);
+    config.lod.cap_by_doi = c.doi_caps_level;
+    config.spring.min_distance = static_cast<float>(c.min_distance_px);
+    return config;
+}
+
+glm::vec2 to_vec(QSizeF s) { return {static_cast<float>(s.width()), static_cast<float>(s.height())}; }
+
+constexpr float kOrbitDegPerPixel = 0.3f;
+constexpr float kOrbitStepDeg = 5.0f;
+constexpr float kZoomStep = 0.9f;
+
+}  // namespace
+
+BoardView::BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds, QWidget* parent)
+    : QWidget(parent),
+      project_(project),
+      content_(std::move(content)),
+      feeds_(feeds),
+      inputs_(content_),
+      layout_(board_config(project.layout)) {
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setMinimumSize(320, 240);
+    const std::size_t n = content_.groups.size();
+    for (const auto& g : content_.groups) groups_.push_back({g.name, 0.0f, g.level_sizes, g.anchor});
+    doi_.assign(n, 0.0f);
+    pinned_groups_.assign(n, 0);
+    shown_level_.assign(n, -1);
+    transitions_.assign(n, {});
+    transition_start_ms_.assign(n, 0);
+    clock_.start();
+    reset_camera();
+}
+
+void BoardView::reset_camera() {
+    const auto& c = project_.camera;
+    camera_ = {};
+    camera_.azimuth_deg = static_cast<float>(c.azimuth_deg);
+    camera_.elevation_deg = static_cast<float>(c.elevation_deg);
+    camera_.fov_y_deg = static_cast<float>(c.fov_deg);
+    camera_.projection = c.orthographic ? models::scene::Projection::Orthographic : models::scene::Projection::Perspective;
+    models::scene::Bounds bounds = content_.mesh.bounds();
+    for (const auto& g : content_.groups)
+        if (g.anchor) bounds.add(*g.anchor);
+    const float aspect = height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 16.0f / 9.0f;
+    if (!bounds.empty()) camera_.frame(bounds, aspect, 0.95f);
+    if (c.target) camera_.target = glm::vec3((*c.target)[0], (*c.target)[1], (*c.target)[2]);
+    if (c.distance) camera_.distance = static_cast<float>(*c.distance);
+}
+
+void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
+    pinned_signals_ = pinned;
+    for (std::size_t g = 0; g < content_.groups.size(); ++g) {
+        const auto& s = content_.groups[g].signals;
+        pinned_groups_[g] = std::any_of(s.begin(), s.end(), [&](auto id) { return pinned.contains(id); });
+    }
+}
+
+std::optional<layouts::MagicLens> BoardView::lens(glm::vec2 screen) const {
+    (void)screen;
+    if (!pointer_) return std::nullopt;
+    const auto& s = project_.doi;
+    return layouts::MagicLens{{static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
+                              static_cast<float>(s.lens_inner_px), static_cast<float>(s.lens_radius_px)};
+}
+
+void BoardView::compute_doi(glm::vec2 screen) {
+    const auto stage = feeds_.doi ? feeds_.doi->snapshot() : nullptr;
+    const auto& previous = layout_.frame();
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+        float d = stage && g < stage->groups.size() ? stage->groups[g] : 0.0f;
+        if (pinned_groups_[g]) d = 1.0f;
+        // The lens measured here too, against last frame's rectangle, so hovering
+        // raises interest at once even when the data (and so the DOI stage) stands still.
+        if (pointer_ && g < previous.instruments.size()) {
+            const auto& r = previous.instruments[g].rect;
+            const doi::FocusInput::Rect rect{r.x, r.y, r.w, r.h, true};
+            const float dist = doi::DoiEngine::distance_to(rect, static_cast<float>(pointer_->x()),
+                                                           static_cast<float>(pointer_->y()));
+            d = std::max(d, doi::DoiEngine::lens_interest(dist, project_.doi));
+        }
+        doi_[g] = std::clamp(d, 0.0f, 1.0f);
+        groups_[g].doi = doi_[g];
+    }
+    (void)screen;
+}
+
+void BoardView::post_focus(glm::vec2 screen) {
+    if (!feeds_.doi) return;
+    auto focus = std::make_shared<doi::FocusInput>();
+    focus->viewport_width = screen.x;
+    focus->viewport_height = screen.y;
+    focus->pointer_inside = pointer_.has_value();
+    if (pointer_) {
+        focus->pointer_x = static_cast<float>(pointer_->x());
+        focus->pointer_y = static_cast<float>(pointer_->y());
+    }
+    for (const auto& placed : layout_.frame().instruments)
+        focus->groups.push_back({placed.rect.x, placed.rect.y, placed.rect.w, placed.rect.h, true});
+    focus->pinned.assign(pinned_signals_.begin(), pinned_signals_.end());
+    feeds_.doi->set_focus(std::move(focus));
+}
+
+void BoardView::update_transitions() {
+    const qint64 now = clock_.elapsed();
+    const auto& placed = layout_.frame().instruments;
+    for (std::size_t g = 0; g < placed.size() && g < shown_level_.size(); ++g) {
+        if (placed[g].level != shown_level_[g]) {
+            transitions_[g] = {shown_level_[g], 0.0};
+            transition_start_ms_[g] = now;
+            shown_level_[g] = placed[g].level;
+        }
+        if (transitions_[g].from >= 0)
+            transitions_[g].t = std::min(1.0, static_cast<double>(now - transition_start_ms_[g]) / kTransitionMs);
+    }
+}
+
+void BoardView::tick(std::int64_t now_ns) {
+    const glm::vec2 screen = to_vec(size());
+    if (feeds_.model) {
+        const auto alarms = feeds_.alarms ? feeds_.alarms->snapshot() : nullptr;
+        const std::span<const alarms::Rule> rules =
+            feeds_.alarms ? std::span<const alarms::Rule>(feeds_.alarms->rules()) : std::span<const alarms::Rule>();
+        inputs_.gather(*feeds_.model, alarms.get(), rules, now_ns);
+    }
+    compute_doi(screen);
+    layout_.update(groups_, camera_, screen);
+    update_transitions();
+    post_focus(screen);
+    update();
+}
+
+QImage BoardView::render_still(QSize size, qreal device_pixel_ratio, std::int64_t now_ns, int max_frames) {
+    resize(size);
+    reset_camera();
+    layout_.reset();
+    for (int i = 0; i < max_frames; ++i) {
+        tick(now_ns);
+        if (layout_.frame().solve.stable) break;
+    }
+    for (auto& t : transitions_) t = {};  // a still shows every level settled
+    QImage image(size * device_pixel_ratio, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(device_pixel_ratio);
+    QPainter painter(&image);
+    paint_board(painter, QSizeF(size), {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_, {}});
+    return image;
+}
+
+std::optional<std::size_t> BoardView::group_at(QPointF pos) const {
+    const auto& placed = layout_.frame().instruments;
+    std::optional<std::size_t> best;
+    for (std::size_t g = 0; g < placed.size(); ++g) {
+        const auto& r = placed[g].rect;
+        if (!r.contains({static_cast<float>(pos.x()), static_cast<float>(pos.y())})) continue;
+        if (!best || placed[g].doi >= placed[*best].doi) best = g;  // the one drawn on top
+    }
+    return best;
+}
+
+void BoardView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    paint_board(painter, QSizeF(size()),
+                {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_, lens(to_vec(size()))});
+}
+
+void BoardView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) {
+        drag_from_ = event->position();
+        dragged_ = false;
+    }
+}
+
+void BoardView::mouseMoveEvent(QMouseEvent* event) {
+    pointer_ = event->position();
+    if (drag_from_ && (event->buttons() & Qt::LeftButton)) {
+        const QPointF d = event->position() - *drag_from_;
+        if (dragged_ || std::hypot(d.x(), d.y()) > 3.0) {
+            dragged_ = true;
+            camera_.orbit(static_cast<float>(-d.x()) * kOrbitDegPerPixel, static_cast<float>(d.y()) * kOrbitDegPerPixel);
+            drag_from_ = event->position();
+        }
+    }
+}
+
+void BoardView::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton) return;
+    if (!dragged_) {
+        if (auto g = group_at(event->position())) Q_EMIT pin_requested(*g, !pinned_groups_[*g]);
+    }
+    drag_from_.reset();
+    dragged_ = false;
+}
+
+void BoardView::wheelEvent(QWheelEvent* event) {
+    const double steps = event->angleDelta().y() / 120.0;
+    camera_.zoom(static_cast<float>(std::pow(kZoomStep, steps)));
+}
+
+void BoardView::keyPressEvent(QKeyEvent* event) {
+    switch (event->key()) {
+        case Qt::Key_Left: camera_.orbit(kOrbitStepDeg, 0); break;
+        case Qt::Key_Right: camera_.orbit(-kOrbitStepDeg, 0); break;
+        case Qt::Key_Up: camera_.orbit(0, kOrbitStepDeg); break;
+        case Qt::Key_Down: camera_.orbit(0, -kOrbitStepDeg); break;
+        case Qt::Key_Plus:
+        case Qt::Key_Equal: camera_.zoom(kZoomStep); break;
+        case Qt::Key_Minus: camera_.zoom(1.0f / kZoomStep); break;
+        case Qt::Key_Home: reset_camera(); break;
+        case Qt::Key_P:
+            camera_.projection = camera_.projection == models::scene::Projection::Perspective
+                                     ? models::scene::Projection::Orthographic
+                                     : models::scene::Projection::Perspective;
+            break;
+        default: QWidget::keyPressEvent(event); return;
+    }
+}
+
+void BoardView::leaveEvent(QEvent*) { pointer_.reset(); }
+
+}  // namespace fovea::app::board

@@ -1,0 +1,103 @@
+#pragma once
+// The board: the 3D model with its instruments placed by the focus+context layout.
+// Each display tick gathers the newest values, takes the degree of interest (alarms
+// from the DOI stage, combined with max with the pointer's magic lens and pins seen
+// here, so hovering works even while a replay is paused), lets BoardLayout choose
+// levels and positions, starts level transitions (300 ms), and schedules a repaint;
+// paintEvent only draws what tick() prepared.
+// Interaction: drag to orbit, wheel or +/- to zoom, arrow keys to orbit, P to switch
+// perspective/orthographic, Home to reset the view, click an instrument to pin it.
+// Thread contract: GUI thread only.
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QWidget>
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "layouts/board_layout.h"
+#include "layouts/focus.h"
+#include "models/process_model.h"
+#include "models/scene/camera.h"
+#include "runtime/alarms/alarm_engine.h"
+#include "runtime/app/board/board_content.h"
+#include "runtime/app/board/board_inputs.h"
+#include "runtime/app/board/board_painter.h"
+#include "runtime/doi/doi_stage.h"
+#include "runtime/project.h"
+
+namespace fovea::app::board {
+
+// Where the board reads from. The alarm engine and DOI stage may be absent.
+struct BoardFeeds {
+    const models::ProcessModel* model = nullptr;
+    const alarms::AlarmEngine* alarms = nullptr;
+    doi::DoiStage* doi = nullptr;
+};
+
+class BoardView final : public QWidget {
+    Q_OBJECT
+public:
+    static constexpr int kTransitionMs = 300;
+
+    BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds, QWidget* parent = nullptr);
+
+    // The display tick: inputs at data time `now_ns`, interest, layout, transitions.
+    void tick(std::int64_t now_ns);
+    // Lays out from scratch at `size` until the solver is stable (or `max_frames`
+    // frames), then paints into an image: the headless render, same code as the window.
+    QImage render_still(QSize size, qreal device_pixel_ratio, std::int64_t now_ns, int max_frames = 60);
+
+    void set_pinned_signals(const std::set<models::SignalId>& pinned);
+    models::scene::OrbitCamera& camera() { return camera_; }
+    void reset_camera();
+    const layouts::BoardFrame& frame() const { return layout_.frame(); }
+    const BoardContent& content() const { return content_; }
+    // The groups as the layout saw them in the last tick (names, DOI, sizes, anchors).
+    std::span<const layouts::BoardGroup> layout_groups() const { return groups_; }
+    float group_doi(std::size_t group) const { return group < doi_.size() ? doi_[group] : 0.0f; }
+    bool group_pinned(std::size_t group) const { return group < pinned_groups_.size() && pinned_groups_[group]; }
+    // The group whose instrument is under `pos` (topmost), if any.
+    std::optional<std::size_t> group_at(QPointF pos) const;
+
+Q_SIGNALS:
+    // The operator clicked an instrument: pin (or unpin) the group's signals.
+    void pin_requested(std::size_t group, bool pin);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    void compute_doi(glm::vec2 screen);
+    void post_focus(glm::vec2 screen);
+    void update_transitions();
+    std::optional<layouts::MagicLens> lens(glm::vec2 screen) const;
+
+    const runtime::Project& project_;
+    BoardContent content_;
+    BoardFeeds feeds_;
+    BoardInputs inputs_;
+    models::scene::OrbitCamera camera_;
+    layouts::BoardLayout layout_;
+    std::vector<layouts::BoardGroup> groups_;
+    std::vector<float> doi_;
+    std::vector<char> pinned_groups_;
+    std::set<models::SignalId> pinned_signals_;
+    std::vector<int> shown_level_;
+    std::vector<LevelTransition> transitions_;
+    std::vector<qint64> transition_start_ms_;
+    QElapsedTimer clock_;  // presentation time for animations only, never data time
+    std::optional<QPointF> pointer_;
+    std::optional<QPointF> drag_from_;
+    bool dragged_ = false;
+};
+
+}  // namespace fovea::app::board
