@@ -156,6 +156,8 @@ void Instrument::paint(QPainter& painter, const QRectF& rect, const FrameInput& 
     }
     painter.save();
     painter.translate(origin);
+    // Nothing leaks onto a neighbour, whatever the size (symbols have a minimum size).
+    painter.setClipRect(QRectF(QPointF(0, 0), size), Qt::IntersectClip);
     if (cache_enabled_) {
         ensure_static(size, dpr);
         painter.drawImage(QPointF(0, 0), static_);

@@ -188,3 +188,54 @@ TEST(Bar, TheFillReachesTheValue) {
 
 }  // namespace
 }  // namespace fovea::instruments::test
+
+namespace fovea::instruments::test {
+namespace {
+
+// Every kind, at sizes from tiny to large and device pixel ratios 1 and 2, with inputs
+// a live board produces (no value yet, NaN, infinities, values far outside the scale,
+// bad and stale sources, empty histories): each paints without crashing and leaves
+// nothing but the panel's own pixels outside its rectangle.
+TEST(Robustness, EveryKindPaintsAnyInputAtAnySize) {
+    const Kind kinds[] = {Kind::Led, Kind::Numeric, Kind::Bar, Kind::Gauge, Kind::Icon,
+                          Kind::Text, Kind::Trace, Kind::MultiBar, Kind::MultiGauge};
+    const double values[] = {NAN, -1e300, 1e300, INFINITY, -INFINITY, 0.0, 50.0, -7.5};
+    const QSizeF sizes[] = {{8, 8}, {30, 20}, {300, 240}};
+    std::size_t painted = 0;
+    for (Kind kind : kinds) {
+        Options o;
+        o.intervals = {{10, "low", Icon::TrafficGreen}, {INFINITY, "high", Icon::TrafficRed}};
+        InstrumentSpec s = spec(kind, "A caption far too long for any of these rectangles",
+                                {source("a", "unit", -10, 10), source("b", "unit", 0, 1000)}, o);
+        s.valid = {-5, 5, ""};
+        Instrument inst(s);
+        for (double v : values)
+            for (const QSizeF& size : sizes)
+                for (double dpr : {1.0, 2.0}) {
+                    Inputs in;
+                    in.add(v, Quality::bad(QualityReason::DeviceFailure), AlarmPriority::Critical, true)
+                        .add(v, Quality::uncertain(QualityReason::Stale))
+                        .with_history(history_of([v](double ago) { return v * ago; }));
+                    const QImage img = draw(inst, in, dpr, size);
+                    // The 4 px margin around the instrument stays the board's colour.
+                    EXPECT_EQ(img.pixel(QPoint(1, 1)), QColor(0x1e, 0x1f, 0x21).rgb());
+                    EXPECT_EQ(img.pixel(QPoint(img.width() - 2, img.height() - 2)), QColor(0x1e, 0x1f, 0x21).rgb());
+                    ++painted;
+                }
+        // No sources at all: a configuration error is shown, not a crash.
+        Instrument empty(spec(kind, "empty", {}));
+        Inputs none;
+        (void)draw(empty, none);
+    }
+    EXPECT_EQ(painted, 9u * 8u * 3u * 2u);
+}
+
+TEST(Robustness, AnEmptyGroupGetsAnLedThatSaysFault) {
+    Instrument led(spec(Kind::Led, "nothing", {}));
+    Inputs none;
+    const QImage img = draw(led, none);
+    EXPECT_GT(differing_fraction(img, draw(led, none.add(1))), 0.01);
+}
+
+}  // namespace
+}  // namespace fovea::instruments::test
