@@ -73,7 +73,7 @@ struct SpringConfig {
     float reheat_distance = 0.0f; // a target jump beyond this re-anneals; 0: the largest instrument size
     float damping = 0.5f;         // move scale after a reversal (recovers by 1.2x per steady iteration)
     int cooling_delay = 8;        // annealed iterations before the temperature starts to fall
-    float cooling_rate = 0.8f;    // temperature factor per iteration after that
+    float cooling_rate = 0.7f;    // temperature factor per iteration after that
     int separation_passes = 128;  // for pushing apart what still overlaps, for display
     bool brute_force = false;     // naive O(n^2) pair search every pass (the benchmarks' baseline)
 };
