@@ -8,6 +8,7 @@ add_library(fovea_engine STATIC
   alarms/kpi.cpp
   alarms/rule.cpp
   alarms/shelving_store.cpp
+  can_buses.cpp
   clock.cpp
   doi/doi_engine.cpp
   doi/doi_stage.cpp
@@ -22,6 +23,7 @@ add_library(fovea_engine STATIC
   project_doi.cpp
   project_groups.cpp
   project_loader.cpp
+  project_record.cpp
   project_scene.cpp
   project_sdof.cpp
   project_signals.cpp

@@ -38,6 +38,18 @@ struct BusConfig {
     bool fd = false;
     bool transmit = false;  // listen-only unless the project says so
     bool j1939 = false;
+    bool record = true;     // recorded whenever recording is on ([record], --record)
+};
+
+// [record]: recording of live CAN buses as candump logs (adapters/can/recorder.h). On
+// when `dir` is set or `fovea run --record DIR` asks (the command line wins).
+struct RecordConfig {
+    Location where;
+    std::optional<std::filesystem::path> dir;
+    std::int64_t flush_ns = 1'000'000'000;  // at most this much data at risk on a crash
+    std::uint64_t rotate_bytes = 0;         // start a new file beyond this size (0: never)
+    std::int64_t rotate_ns = 0;             // ... or after this long (0: never)
+    bool sync = false;                      // fdatasync every flush (power-loss safety)
 };
 
 // [[device.poll.register]]: one register-map entry (runtime/project_devices.cpp). With
@@ -273,6 +285,7 @@ struct Project {
     CameraConfig camera;
     LayoutConfig layout;
     std::vector<GroupConfig> groups;
+    RecordConfig record;
     std::optional<VolumeConfig> volume;  // [volume]
     SdofConfig sdof;                     // [sdof]
 };

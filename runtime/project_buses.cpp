@@ -43,6 +43,7 @@ void read_buses(TomlReader& top, Project& p, const LoadContext& ctx) {
             bus.fd = r.boolean("fd").value_or(false);
             bus.transmit = r.boolean("transmit").value_or(false);
             bus.j1939 = r.boolean("j1939").value_or(false);
+            bus.record = r.boolean("record").value_or(true);
         }
         if (!bus.name.empty()) names.add(bus.name, bus.where);
         r.finish();

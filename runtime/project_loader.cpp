@@ -99,6 +99,7 @@ models::Expected<Project, models::Diagnostics> load_project(const std::filesyste
     detail::TomlReader top(root, "the project file", shown, diagnostics);
     detail::read_project(top, project, ctx);
     detail::read_buses(top, project, ctx);
+    detail::read_record(top, project, ctx);
     detail::read_devices(top, project, ctx);
     detail::read_signals(top, project, ctx);
     detail::read_alarms(top, project, ctx);

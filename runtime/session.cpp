@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "adapters/sim/sim_source.h"
+#include "runtime/detail/can_buses.h"
 #include "runtime/detail/modbus_devices.h"
 
 namespace fovea::runtime {
@@ -96,6 +97,7 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
     Diagnostics diagnostics;
     std::unique_ptr<Session> session(new Session(project));
     bool any_sim = false, any_live = !project.devices.empty();
+    std::uint16_t can_bus_index = 0;  // CanFrame::bus of each live CAN bus
     for (const auto& bus : project.buses) {
         switch (bus.kind) {
             case BusConfig::Kind::Sim:
@@ -105,12 +107,15 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
                     source && !options.sources_from_logs)
                     session->sources_.push_back(std::move(source));
                 break;
-            case BusConfig::Kind::SocketCan:
+            case BusConfig::Kind::SocketCan: {
                 any_live = true;
-                error_at(diagnostics, bus.where,
-                         fmt::format("[[bus]] '{}': kind \"socketcan\" is not supported by this build yet",
-                                     bus.name));
+                const auto record_dir = options.record_dir ? options.record_dir : project.record.dir;
+                if (auto source = detail::make_socketcan_source(bus, can_bus_index++, project, record_dir,
+                                                                session->registry_, diagnostics);
+                    source && !options.sources_from_logs)  // a replay: the bus's signals, no socket
+                    session->sources_.push_back(std::move(source));
                 break;
+            }
         }
     }
     for (auto& source : detail::make_modbus_sources(project, session->registry_, diagnostics))

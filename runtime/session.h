@@ -24,6 +24,8 @@ struct SessionOptions {
     std::optional<double> sim_speed;  // overrides every sim bus's speed (0: full speed)
     std::int64_t sim_duration_ns = 0; // stop simulators after this much data time (0: never)
     std::size_t queue_capacity = std::size_t{1} << 20;
+    // Record live CAN buses into this folder (fovea run --record); overrides [record] dir.
+    std::optional<std::filesystem::path> record_dir;
     // Replay: buses and devices define their signals but produce nothing; the caller
     // adds the log sources with add_source(). Data time follows the logs.
     bool sources_from_logs = false;

@@ -188,28 +188,37 @@ private:
         CanFrame f = r.frame;
         if (!r.has_time) f.t_ns = wall_now();
         f.bus = cfg_.bus_index;
-        if (r.has_drop_count) {
-            // The counter a frame carries counts what was lost before it was queued.
-            if (const std::uint64_t lost = drops_.update(r.drop_count)) {
-                owner_.kernel_drops_.store(drops_.total(), std::memory_order_relaxed);
-                owner_.dropped_.fetch_add(lost, std::memory_order_relaxed);
-                if (recorder_)
-                    recorder_->note(f.t_ns, "dropped " + std::to_string(lost) +
-                                                " frames (kernel receive queue full; " +
-                                                std::to_string(drops_.total()) + " in total)");
-                push(cfg_.health.frames_dropped, f.t_ns, static_cast<double>(drops_.total()), Quality::good());
-            }
+        if (!up_.load(std::memory_order_relaxed)) link_up(std::max(f.t_ns, newest_t_));  // frames flow again
+        if (r.has_drop_count) count_drops(r.drop_count, f.t_ns);
+        if (recorder_) recorder_->frame(f);  // with the kernel's own time, as candump has it
+        // The kernel stamps a frame when it is queued to a CPU's backlog; when the sender
+        // moved between CPUs, frames can arrive some microseconds out of time order.
+        // Their samples take the newest time seen: the process model keeps each signal's
+        // history in time order and would refuse them.
+        if (f.t_ns < newest_t_) {
+            f.t_ns = newest_t_;
+            owner_.frames_reordered_.fetch_add(1, std::memory_order_relaxed);
         }
-        if (!up_.load(std::memory_order_relaxed)) link_up(f.t_ns);
-        if (recorder_) recorder_->frame(f);
+        newest_t_ = f.t_ns;
         owner_.frames_.fetch_add(1, std::memory_order_relaxed);
-        newest_t_ = std::max(newest_t_, f.t_ns);
         if (f.error()) {
             owner_.error_frames_.fetch_add(1, std::memory_order_relaxed);
             if (auto changed = tracker_.on_error_frame(f)) bus_health_changed(f.t_ns, *changed);
         } else if (cfg_.decode) {
             cfg_.decode(f, batch_);
         }
+    }
+
+    // SO_RXQ_OVFL: the counter a frame carries counts what was lost before it was queued.
+    void count_drops(std::uint32_t kernel_count, std::int64_t t) {
+        const std::uint64_t lost = drops_.update(kernel_count);
+        if (!lost) return;
+        owner_.kernel_drops_.store(drops_.total(), std::memory_order_relaxed);
+        owner_.dropped_.fetch_add(lost, std::memory_order_relaxed);
+        if (recorder_)
+            recorder_->note(t, "dropped " + std::to_string(lost) + " frames (kernel receive queue full; " +
+                                   std::to_string(drops_.total()) + " in total)");
+        push(cfg_.health.frames_dropped, std::max(t, newest_t_), static_cast<double>(drops_.total()), Quality::good());
     }
 
     void bus_health_changed(std::int64_t t, const BusHealth& h) {

@@ -81,6 +81,9 @@ public:
     BusHealth health() const;
     std::uint64_t kernel_drops() const { return kernel_drops_.load(std::memory_order_relaxed); }
     std::uint64_t error_frames() const { return error_frames_.load(std::memory_order_relaxed); }
+    // Frames the kernel delivered with a time older than an earlier frame's (their
+    // samples carry the newer time; the recording keeps the kernel's).
+    std::uint64_t frames_reordered() const { return frames_reordered_.load(std::memory_order_relaxed); }
     // Times the link was lost since start().
     std::uint64_t link_losses() const { return link_losses_.load(std::memory_order_relaxed); }
     // The recorder's counters and files, valid after stop().
@@ -102,7 +105,7 @@ private:
     friend class Worker;
     std::atomic<int> state_{static_cast<int>(LinkState::Stopped)};
     std::atomic<std::uint64_t> frames_{0}, samples_{0}, dropped_{0}, errors_{0};
-    std::atomic<std::uint64_t> kernel_drops_{0}, error_frames_{0}, link_losses_{0};
+    std::atomic<std::uint64_t> kernel_drops_{0}, error_frames_{0}, link_losses_{0}, frames_reordered_{0};
     std::atomic<std::uint32_t> health_word_{0};  // BusHealth packed: state, known, tx, rx
     mutable std::mutex mutex_;                   // guards the strings below
     std::string last_error_;

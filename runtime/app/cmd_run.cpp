@@ -1,17 +1,20 @@
 // fovea run --headless PROJECT ...: the whole pipeline without a window; and the
 // console form of the demo that `fovea` opens until the window exists.
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstring>
 #include <functional>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <thread>
 
 #include <fmt/format.h>
 
+#include "adapters/can/socketcan_source.h"
 #include "runtime/app/alarm_cli.h"
 #include "runtime/app/cli.h"
 #include "runtime/duration.h"
@@ -25,11 +28,12 @@ namespace {
 
 const CommandSpec kRun{
     "run",
-    "fovea run --headless PROJECT [--for 10s] [--speed X|max] [--samples out.csv] [--alarms out.csv]\n"
+    "fovea run --headless PROJECT [--for 10s] [--speed X|max] [--samples out.csv] [--alarms out.csv] [--record DIR]\n"
     "  Runs the pipeline without a window. --for stops after that much data time;\n"
     "  --speed scales simulated buses (max: as fast as possible);\n"
     "  --samples writes every ingested sample as CSV (time,signal,value,unit,quality);\n"
-    "  --alarms writes the alarm journal (time,signal,rule,from,to,value,quality,priority,event,note).",
+    "  --alarms writes the alarm journal (time,signal,rule,from,to,value,quality,priority,event,note);\n"
+    "  --record DIR appends every frame of the live CAN buses to candump logs in DIR.",
     {"for", "speed", "samples", "alarms", "record"},
     {"headless"}};
 
@@ -80,6 +84,25 @@ void run_until_done(runtime::Session& session, std::int64_t limit_ns,
     std::signal(SIGTERM, previous_term);
 }
 
+// What each live CAN bus saw and recorded.
+void print_can_summary(const runtime::Session& session) {
+    for (const auto& source : session.sources()) {
+        const auto* can = dynamic_cast<const adapters::can::SocketCanSource*>(source.get());
+        if (!can) continue;
+        const auto h = can->health();
+        fmt::print(stderr, "fovea: bus '{}': {} frames, {} error frames, bus state {}, kernel dropped {}, "
+                   "link lost {} times, {} frames out of time order\n", can->name(), can->status().frames,
+                   can->error_frames(), adapters::can::to_string(h.state), can->kernel_drops(), can->link_losses(),
+                   can->frames_reordered());
+        if (const auto rec = can->recorder_stats()) {
+            fmt::print(stderr, "fovea: bus '{}': recorded {} frames in {} file(s){}{}\n", can->name(), rec->frames,
+                       rec->files, rec->lost_lines ? fmt::format(", {} lines LOST", rec->lost_lines) : "",
+                       rec->last_error.empty() ? "" : ", " + rec->last_error);
+            for (const auto& file : can->recorder_files()) fmt::print(stderr, "fovea:   {}\n", file);
+        }
+    }
+}
+
 }  // namespace
 
 int cmd_run(std::span<char* const> args) {
@@ -93,11 +116,6 @@ int cmd_run(std::span<char* const> args) {
         print_usage_error(kRun, cl->positional.empty() ? "no project given" : "give exactly one project");
         return kUsageError;
     }
-    for (const char* later : {"record"})
-        if (cl->value(later)) {
-            print_usage_error(kRun, fmt::format("--{} is not available in this build yet", later));
-            return kUsageError;
-        }
     if (!cl->has("headless"))
         fmt::print(stderr, "fovea run: this build has no window yet; running headless\n");
 
@@ -122,11 +140,26 @@ int cmd_run(std::span<char* const> args) {
         options.sim_speed = speed;
     }
 
+    if (auto dir = cl->value("record")) {
+        std::error_code ec;
+        std::filesystem::create_directories(*dir, ec);
+        if (ec || !std::filesystem::is_directory(*dir)) {
+            fmt::print(stderr, "fovea run: --record: cannot create the folder '{}': {}\n", *dir,
+                       ec ? ec.message() : "a file of that name exists");
+            return kInputError;
+        }
+        options.record_dir = *dir;
+    }
+
     auto project = runtime::load_project(cl->positional[0]);
     if (!project) {
         fmt::print(stderr, "{}", project.error().str());
         return kInputError;
     }
+    if (options.record_dir &&
+        std::none_of(project->buses.begin(), project->buses.end(),
+                     [](const auto& b) { return b.kind == runtime::BusConfig::Kind::SocketCan && b.record; }))
+        fmt::print(stderr, "fovea run: --record: '{}' has no live CAN bus to record\n", cl->positional[0]);
     auto created = runtime::Session::create(*project, options);
     if (!created) {
         fmt::print(stderr, "{}", created.error().str());
@@ -158,6 +191,7 @@ int cmd_run(std::span<char* const> args) {
     const bool paced = !(options.sim_speed && *options.sim_speed == 0.0);
     run_until_done(session, paced ? limit_ns : 0);
     print_summary(session);
+    print_can_summary(session);
     print_alarm_summary(session);
     if (journal && !journal->finish()) {
         fmt::print(stderr, "fovea run: writing the alarm journal failed: {}\n", std::strerror(errno));

@@ -45,6 +45,7 @@ std::string read_name(TomlReader& r, const char* kind);
 // `top` is the reader of the file's root table; each function takes its keys from it.
 void read_project(TomlReader& top, Project& p, const LoadContext& ctx);  // [project]
 void read_buses(TomlReader& top, Project& p, const LoadContext& ctx);    // [[bus]]
+void read_record(TomlReader& top, Project& p, const LoadContext& ctx);   // [record]
 void read_devices(TomlReader& top, Project& p, const LoadContext& ctx);  // [[device]]
 void read_signals(TomlReader& top, Project& p, const LoadContext& ctx);  // [[signal]]
 void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx);   // [[alarm]], [alarms]

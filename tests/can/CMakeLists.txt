@@ -9,6 +9,25 @@ target_include_directories(can_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # vcan tests in a throwaway VM (tests/can/vm, label "vm").
 target_sources(can_tests PRIVATE bus_state_test.cpp recorder_test.cpp socketcan_source_test.cpp)
 
+# The vcan tests run inside a throwaway qemu VM booting Debian's kernel (the host's has no
+# CAN): run_vm_tests.sh packs fovea, the driver below and can-utils into an initramfs,
+# boots it once, runs every test in that boot and reads the result from the console.
+add_executable(can_vm_tests vm/vcan_test.cpp vm/vm_util.cpp)
+target_link_libraries(can_vm_tests PRIVATE fovea::adapters GTest::gtest GTest::gtest_main)
+target_include_directories(can_vm_tests PRIVATE ${PROJECT_SOURCE_DIR})
+fovea_target_defaults(can_vm_tests)
+set_target_properties(can_vm_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_test(NAME can_vm_tests
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vm/run_vm_tests.sh --work ${CMAKE_CURRENT_BINARY_DIR}/vm
+    --bin $<TARGET_FILE:fovea> --bin $<TARGET_FILE:can_vm_tests>
+    --data ${PROJECT_SOURCE_DIR}/docs/examples/vcan.toml=docs/examples/vcan.toml
+    --data ${PROJECT_SOURCE_DIR}/models/demo/demo.dbc=models/demo/demo.dbc
+    --data ${PROJECT_SOURCE_DIR}/tests/data/can/dbc/canboat__canboat.dbc
+    --data ${PROJECT_SOURCE_DIR}/tests/data/can/logs/canboat__candumpSample3.txt
+    --data ${PROJECT_SOURCE_DIR}/tests/data/can/dbc/cantools__foobar.dbc
+    -- /fovea/bin/can_vm_tests --gtest_color=no)
+set_tests_properties(can_vm_tests PROPERTIES LABELS vm TIMEOUT 900)
+
 # ---- can-a: libFuzzer (clang, a separate build in the build folder) for a few seconds
 # per harness: the DBC parser, the candump reader, the ASC reader.
 add_test(NAME can_fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_BINARY_DIR}/can_fuzz 5)
