@@ -48,7 +48,7 @@ std::size_t NeighbourGrid::cell_of(glm::vec2 p) const {
     return axis(p.y, origin_.y, inverse_cell_.y, cells_y_) * cells_x_ + axis(p.x, origin_.x, inverse_cell_.x, cells_x_);
 }
 
-void NeighbourGrid::collect(std::size_t i, bool only_greater, std::vector<std::uint32_t>& out) const {
+void NeighbourGrid::candidates(std::size_t i, std::vector<std::uint32_t>& out) const {
     out.clear();
     const std::size_t c = cell_[i];
     const std::size_t cx = c % cells_x_, cy = c / cells_x_;
@@ -58,7 +58,7 @@ void NeighbourGrid::collect(std::size_t i, bool only_greater, std::vector<std::u
         for (std::size_t x = x0; x <= x1; ++x) {
             const std::size_t cell = y * cells_x_ + x;
             for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k)
-                if (items_[k] > i || (!only_greater && items_[k] != i)) out.push_back(items_[k]);
+                if (items_[k] > i) out.push_back(items_[k]);
         }
     // Few candidates: insertion sort beats std::sort here.
     for (std::size_t a = 1; a < out.size(); ++a) {

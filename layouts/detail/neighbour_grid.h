@@ -22,9 +22,7 @@ public:
     void build(std::span<const glm::vec2> centres, glm::vec2 origin, glm::vec2 extent, glm::vec2 cell);
 
     // Every j > i whose cell touches i's cell, ascending.
-    void candidates(std::size_t i, std::vector<std::uint32_t>& out) const { collect(i, true, out); }
-    // Every j != i whose cell touches i's cell, ascending.
-    void neighbours(std::size_t i, std::vector<std::uint32_t>& out) const { collect(i, false, out); }
+    void candidates(std::size_t i, std::vector<std::uint32_t>& out) const;
 
     std::size_t cell_count() const { return cells_x_ * cells_y_; }
 
@@ -60,7 +58,6 @@ private:
         for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k) visit_ordered(i, items_[k], visit);
     }
     std::size_t cell_of(glm::vec2 p) const;
-    void collect(std::size_t i, bool only_greater, std::vector<std::uint32_t>& out) const;
 
     glm::vec2 origin_{0.0f};
     glm::vec2 inverse_cell_{1.0f};

@@ -40,16 +40,16 @@ float mean_distance(const SpringSolver& solver, const std::vector<SpringInstrume
 }
 
 // The properties the issue asks for, with random anchors anywhere on the screen and
-// instruments covering up to 40% of it: after convergence nothing overlaps (checked
+// instruments covering up to 55% of it: after convergence nothing overlaps (checked
 // pair by pair, independently of the solver), everything is inside the screen, and
 // instruments stay close to their anchors: on average nearer than half their own
 // diagonal (most still touch the point they belong to) when they are small against
-// the screen; within one diagonal when ten of them fill 40% of it (each up to half
+// the screen; within one diagonal when ten of them fill 40-55% of it (each up to half
 // the screen's height, so crowds must give way by whole instruments).
 TEST(SpringSolver, RandomAnchorsConvergeWithoutOverlapOnScreenNearAnchors) {
     const Rect screen{4.0f, 4.0f, kScreen.x - 8.0f, kScreen.y - 8.0f};  // inside the margin
     for (std::size_t n : {10u, 60u, 200u, 500u}) {
-        for (float fill : {0.15f, 0.4f}) {
+        for (float fill : {0.15f, 0.4f, 0.55f}) {
             for (std::uint32_t seed : {1u, 2u, 3u}) {
                 const auto in = random_instruments(n, fill, seed, kScreen);
                 SpringSolver solver(config());
