@@ -13,7 +13,8 @@ const QColor kPanelBackground{0x1e, 0x20, 0x22};
 constexpr double kTileAspect = 1.5;  // width / height a sparkline tile reads best at
 }  // namespace
 
-OverviewRenderer::OverviewRenderer(const CompositorConfig& config) : compositor_(config) {}
+OverviewRenderer::OverviewRenderer(const CompositorConfig& config)
+    : compositor_(config), painters_(std::max(1, config.threads)) {}
 
 void OverviewRenderer::layout(std::size_t count, const OverviewOptions& o) {
     rects_.clear();
@@ -34,25 +35,62 @@ void OverviewRenderer::layout(std::size_t count, const OverviewOptions& o) {
     }
 }
 
+OverviewRenderer::TileKey OverviewRenderer::key_of(const SignalTile& t, const OverviewOptions& o, bool relevant) {
+    TileKey k;
+    // The name's bytes identify the signal as long as the caller keeps its strings, as
+    // the registry does; a changed text at the same address only costs a stale name
+    // until the next data change.
+    k.name = t.name.data();
+    k.unit = t.unit.data();
+    k.min = t.min;
+    k.max = t.max;
+    k.samples = t.history.size();
+    if (!t.history.empty()) {
+        k.first_ns = t.history.front().t_ns;
+        k.last_ns = t.history.back().t_ns;
+        k.last_value = t.history.back().value;
+    }
+    k.quality = t.quality;
+    k.relevant = relevant;
+    k.now_ns = o.now_ns;
+    k.window_ns = o.window_ns;
+    return k;
+}
+
 QImage OverviewRenderer::render(std::span<const SignalTile> tiles, std::span<const float> blur,
                                 const OverviewOptions& options) {
     layout(tiles.size(), options);
-    QImage frame(std::max(1, options.width), std::max(1, options.height), QImage::Format_RGBA8888_Premultiplied);
-    frame.fill(kPanelBackground);
+    const QSize size(std::max(1, options.width), std::max(1, options.height));
+    if (frame_.size() != size) frame_ = QImage(size, QImage::Format_RGBA8888_Premultiplied);
+    frame_.fill(kPanelBackground);  // detaches if the caller still holds the last picture
     tile_images_.resize(tiles.size());
-    std::vector<Layer> layers;
-    layers.reserve(tiles.size());
+    tile_keys_.resize(tiles.size());
+    to_paint_.clear();
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         QImage& img = tile_images_[i];
         const QRect& r = rects_[i];
-        if (img.size() != r.size() || img.format() != QImage::Format_RGBA8888_Premultiplied)
-            img = QImage(r.size(), QImage::Format_RGBA8888_Premultiplied);
         const float b = i < blur.size() ? blur[i] : 0.0f;
-        detail::paint_tile(img, tiles[i], options, {.relevant = !(b > 1.0f)});
-        layers.push_back({detail::const_view(img), r.x(), r.y(), b});
+        const TileKey key = key_of(tiles[i], options, !(b > 1.0f));
+        if (img.size() != r.size() || img.format() != QImage::Format_RGBA8888_Premultiplied) {
+            img = QImage(r.size(), QImage::Format_RGBA8888_Premultiplied);
+            to_paint_.push_back(i);
+        } else if (!(key == tile_keys_[i])) {
+            to_paint_.push_back(i);
+        }
+        tile_keys_[i] = key;
     }
-    stats_ = compositor_.composite(layers, detail::view(frame));
-    return frame;
+    painters_.run(to_paint_.size(), [&](std::size_t u, int) {
+        const std::size_t i = to_paint_[u];
+        detail::paint_tile(tile_images_[i], tiles[i], options, {.relevant = tile_keys_[i].relevant});
+    });
+    painted_ = to_paint_.size();
+    std::vector<Layer> layers;
+    layers.reserve(tiles.size());
+    for (std::size_t i = 0; i < tiles.size(); ++i)
+        layers.push_back({detail::const_view(tile_images_[i]), rects_[i].x(), rects_[i].y(),
+                          i < blur.size() ? blur[i] : 0.0f});
+    stats_ = compositor_.composite(layers, detail::view(frame_));
+    return frame_;
 }
 
 QImage OverviewRenderer::render(std::span<const SignalTile> tiles, const BlurFunction& blur,

@@ -5,8 +5,9 @@
 // Inputs are plain data the application copies out of the process model (it cannot
 // be included from here); the result is a QImage (Format_RGBA8888_Premultiplied).
 // Thread contract: an OverviewRenderer belongs to one thread (the GUI thread, or the
-// thread of a headless render); QImage painting needs no QApplication, only a
-// QGuiApplication for fonts.
+// thread of a headless render), which must have created a QGuiApplication (fonts).
+// Tiles are painted on the renderer's own threads too (QPainter on separate QImages,
+// which Qt allows off the GUI thread).
 
 #include <cstdint>
 #include <limits>
@@ -19,6 +20,7 @@
 
 #include "instruments/sdof/blur_function.h"
 #include "instruments/sdof/compositor.h"
+#include "instruments/sdof/detail/worker_pool.h"
 #include "models/quality.h"
 #include "models/sample.h"
 
@@ -59,15 +61,38 @@ public:
     int tile_at(QPoint p) const;
     const std::vector<QRect>& tile_rects() const { return rects_; }
     const CompositeStats& last_stats() const { return stats_; }
+    // Tiles painted by the last render; the others had not changed and were reused.
+    std::size_t tiles_painted() const { return painted_; }
 
 private:
     void layout(std::size_t count, const OverviewOptions& options);
 
+    // What a tile's picture depends on; a tile whose key is unchanged is not painted
+    // again (an animation of blur alone costs only the compositing).
+    struct TileKey {
+        const void* name = nullptr;
+        const void* unit = nullptr;
+        double min = 0.0, max = 0.0;
+        std::size_t samples = 0;
+        std::int64_t first_ns = 0, last_ns = 0;
+        double last_value = 0.0;
+        models::Quality quality;
+        bool relevant = false;
+        std::int64_t now_ns = 0, window_ns = 0;
+        bool operator==(const TileKey&) const = default;
+    };
+    static TileKey key_of(const SignalTile& tile, const OverviewOptions& options, bool relevant);
+
     Compositor compositor_;
+    detail::WorkerPool painters_;  // tiles are painted in parallel, each into its own image
     std::vector<QRect> rects_;
     std::vector<QImage> tile_images_;  // reused between frames of the same layout
+    std::vector<TileKey> tile_keys_;
     std::vector<float> blur_;
+    std::vector<std::size_t> to_paint_;
+    QImage frame_;  // reused when the caller no longer holds the last picture
     CompositeStats stats_;
+    std::size_t painted_ = 0;
 };
 
 }  // namespace fovea::sdof

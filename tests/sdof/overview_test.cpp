@@ -146,6 +146,27 @@ TEST(Overview, HundredsOfSignalsAtOnce) {
     EXPECT_SDOF_GOLDEN("fleet_overview", img);
 }
 
+TEST(Overview, UnchangedTilesAreNotPaintedAgain) {
+    const Fleet fleet(1, 70 * kS);
+    auto tiles = fleet.tiles();
+    const OverviewOptions options{.width = 800, .height = 450, .now_ns = fleet.now()};
+    OverviewRenderer renderer;
+    const QImage first = renderer.render(tiles, kBlur, {}, options);
+    EXPECT_EQ(renderer.tiles_painted(), tiles.size());
+    const QImage second = renderer.render(tiles, kBlur, {}, options);
+    EXPECT_EQ(renderer.tiles_painted(), 0u);
+    EXPECT_EQ(first, second);
+    // One signal gets a new sample, another turns relevant: just those two are painted.
+    std::vector<models::Sample> longer(tiles[3].history.begin(), tiles[3].history.end());
+    longer.push_back({fleet.now(), longer.back().value + 1.0, longer.back().signal, {}});
+    tiles[3].history = longer;
+    tiles[7].relevance = 1.0f;
+    const QImage third = renderer.render(tiles, kBlur, {}, options);
+    EXPECT_EQ(renderer.tiles_painted(), 2u);
+    OverviewRenderer fresh;
+    EXPECT_EQ(third, fresh.render(tiles, kBlur, {}, options));  // the same as painting everything
+}
+
 // An instrument-like layer: a gauge face on transparency.
 QImage gauge(int size, QColor ink) {
     QImage img(size, size, QImage::Format_RGBA8888_Premultiplied);
