@@ -135,6 +135,9 @@ TEST(Overview, HundredsOfSignalsAtOnce) {
     const QImage img = renderer.render(tiles, kBlur, {}, {.width = 1920, .height = 1080, .now_ns = fleet.now()});
     EXPECT_EQ(renderer.tile_rects().size(), tiles.size());
     EXPECT_EQ(renderer.last_stats().sharp, 21u);
+    // Context tiles of equal relevance (most of them) lie next to each other: they
+    // share image planes, filtered once.
+    EXPECT_LT(renderer.last_stats().buffers * 4, renderer.last_stats().blurred) << renderer.last_stats().buffers;
     // Tiles do not overlap and are about 1.5 times wider than high.
     const auto& rects = renderer.tile_rects();
     for (std::size_t i = 1; i < rects.size(); ++i) EXPECT_FALSE(rects[i].intersects(rects[i - 1])) << i;
