@@ -6,6 +6,7 @@ add_library(fovea_engine STATIC
   alarms/detail/detector.cpp
   alarms/journal.cpp
   alarms/kpi.cpp
+  alarms/names.cpp
   alarms/rule.cpp
   alarms/shelving_store.cpp
   can_buses.cpp

@@ -306,10 +306,9 @@ void AlarmEngine::after_transition(std::uint32_t r, const Transition& tr, AlarmE
 }
 
 void AlarmEngine::handle_kpi_events() {
-    // Take the events out first: journaling may not add more, but keep it obviously safe.
-    std::vector<KpiEvent> events;
-    events.swap(kpi_events_);
-    for (const KpiEvent& e : events) {
+    // By index: journaling (listeners only write) never adds KPI events, but stay safe.
+    for (std::size_t i = 0; i < kpi_events_.size(); ++i) {
+        const KpiEvent e = kpi_events_[i];
         switch (e.kind) {
             case KpiEvent::Kind::FloodStart:
             case KpiEvent::Kind::FloodEnd: {
@@ -323,8 +322,8 @@ void AlarmEngine::handle_kpi_events() {
                                : fmt::format("fewer than {} alarms in {}", settings_.flood_end,
                                              runtime::format_duration(settings_.kpi_window_ns));
                 journal(row);
-                if (e.kind == KpiEvent::Kind::FloodEnd && kpi_.view(e.t_ns).first_out_rule != kNoRule)
-                    views_[kpi_.view(e.t_ns).first_out_rule].first_out = false;
+                const std::uint32_t first_out = kpi_.view(e.t_ns).first_out_rule;
+                if (e.kind == KpiEvent::Kind::FloodEnd && first_out != kNoRule) views_[first_out].first_out = false;
                 break;
             }
             case KpiEvent::Kind::FirstOut:
@@ -337,7 +336,7 @@ void AlarmEngine::handle_kpi_events() {
         }
         dirty_ = true;
     }
-    if (kpi_events_.empty()) kpi_events_.swap(events), kpi_events_.clear();
+    kpi_events_.clear();
 }
 
 void AlarmEngine::journal_marker(std::uint32_t r, JournalEvent event, std::int64_t t_ns, std::string note) {

@@ -22,7 +22,6 @@
 //    GUI never waits for the engine and the engine never waits for the GUI.
 
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -38,6 +37,7 @@
 #include "models/signal_registry.h"
 #include "runtime/alarms/alarm_state.h"
 #include "runtime/alarms/detail/detector.h"
+#include "runtime/alarms/detail/snapshot_slot.h"
 #include "runtime/alarms/journal.h"
 #include "runtime/alarms/kpi.h"
 #include "runtime/alarms/rule.h"
@@ -88,7 +88,7 @@ public:
 
     // Any thread.
     void request(OperatorCommand command);
-    std::shared_ptr<const AlarmSnapshot> snapshot() const { return snapshot_.load(std::memory_order_acquire); }
+    std::shared_ptr<const AlarmSnapshot> snapshot() const { return snapshot_.load(); }
     const std::vector<Rule>& rules() const { return rules_; }
     std::optional<std::uint32_t> find(std::string_view name) const;
 
@@ -158,7 +158,7 @@ private:
     mutable std::mutex requests_mutex_;
     std::vector<OperatorCommand> requests_;  // guarded by requests_mutex_
     std::vector<OperatorCommand> draining_;  // engine thread's own
-    std::atomic<std::shared_ptr<const AlarmSnapshot>> snapshot_;
+    detail::SnapshotSlot<AlarmSnapshot> snapshot_;
 };
 
 }  // namespace fovea::alarms

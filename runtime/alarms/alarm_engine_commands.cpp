@@ -167,7 +167,7 @@ void AlarmEngine::publish() {
     s->last_rejection = last_rejection_;
     s->shelving_write_errors = shelving_errors_;
     s->last_shelving_error = last_shelving_error_;
-    snapshot_.store(std::move(s), std::memory_order_release);
+    snapshot_.store(std::move(s));
     dirty_ = false;
 }
 

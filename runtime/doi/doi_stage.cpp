@@ -29,9 +29,9 @@ void DoiStage::on_time(std::int64_t t_ns) {
     if (started_ && t_ns < next_step_) return;
     started_ = true;
     next_step_ = (t_ns / period_ns_ + 1) * period_ns_;
-    const auto focus = focus_.load(std::memory_order_acquire);
+    const auto focus = focus_.load();
     engine_.step(t_ns, alarms_.views(), alarms_.kpis().flood(), *focus);
-    snapshot_.store(engine_.make_snapshot(), std::memory_order_release);
+    snapshot_.store(engine_.make_snapshot());
 }
 
 }  // namespace fovea::doi

@@ -8,14 +8,14 @@
 // a replay is paused no ticks arrive and the DOI holds still (a GUI that wants its lens
 // to follow the pointer then can step its own DoiEngine on wall time).
 // Thread contract: on_time() on the engine thread; set_focus() and snapshot() from any
-// thread (atomic shared pointers, no locks held while computing).
+// thread (a pointer swap under a short lock; nothing is computed while it is held).
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 
 #include "models/signal_registry.h"
 #include "runtime/alarms/alarm_engine.h"
+#include "runtime/alarms/detail/snapshot_slot.h"
 #include "runtime/doi/doi_engine.h"
 #include "runtime/engine.h"
 #include "runtime/project.h"
@@ -31,8 +31,8 @@ public:
 
     void on_time(std::int64_t t_ns) override;
 
-    void set_focus(std::shared_ptr<const FocusInput> focus) { focus_.store(std::move(focus), std::memory_order_release); }
-    std::shared_ptr<const DoiSnapshot> snapshot() const { return snapshot_.load(std::memory_order_acquire); }
+    void set_focus(std::shared_ptr<const FocusInput> focus) { focus_.store(std::move(focus)); }
+    std::shared_ptr<const DoiSnapshot> snapshot() const { return snapshot_.load(); }
     const DoiEngine& engine() const { return engine_; }  // engine thread
     std::int64_t period_ns() const { return period_ns_; }
 
@@ -42,8 +42,8 @@ private:
     const std::int64_t period_ns_;
     bool started_ = false;
     std::int64_t next_step_ = 0;
-    std::atomic<std::shared_ptr<const FocusInput>> focus_;
-    std::atomic<std::shared_ptr<const DoiSnapshot>> snapshot_;
+    alarms::detail::SnapshotSlot<FocusInput> focus_;
+    alarms::detail::SnapshotSlot<DoiSnapshot> snapshot_;
 };
 
 }  // namespace fovea::doi

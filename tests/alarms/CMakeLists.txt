@@ -16,3 +16,15 @@ fovea_add_test(alarms_cli_tests SOURCES cli_alarms_test.cpp)
 target_compile_definitions(alarms_cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>"
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(alarms_cli_tests fovea)
+
+# The alarm engine's and the DOI stage's cross-thread paths under ThreadSanitizer.
+set(_alarm_sources alarm_engine.cpp alarm_engine_commands.cpp alarm_state.cpp detail/detector.cpp journal.cpp
+  kpi.cpp names.cpp rule.cpp shelving_store.cpp)
+list(TRANSFORM _alarm_sources PREPEND ${PROJECT_SOURCE_DIR}/runtime/alarms/)
+fovea_add_tsan_test(alarms_tsan_tests
+  SOURCES threads_test.cpp ${_alarm_sources}
+    ${PROJECT_SOURCE_DIR}/runtime/doi/doi_engine.cpp ${PROJECT_SOURCE_DIR}/runtime/doi/doi_stage.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/duration.cpp ${PROJECT_SOURCE_DIR}/runtime/sample_csv.cpp
+    ${PROJECT_SOURCE_DIR}/models/quality.cpp ${PROJECT_SOURCE_DIR}/models/diagnostic.cpp
+    ${PROJECT_SOURCE_DIR}/models/signal_registry.cpp
+  LIBS fmt::fmt)

@@ -1,0 +1,64 @@
+// The thread contract under ThreadSanitizer: the GUI thread requests commands, reads
+// alarm snapshots and posts focus input while the engine thread evaluates.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "runtime/alarms/alarm_engine.h"
+#include "runtime/doi/doi_stage.h"
+
+namespace fovea::alarms {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+
+TEST(AlarmThreads, GuiRequestsAndSnapshotsRaceFreeWithTheEngineThread) {
+    models::SignalRegistry registry;
+    (void)registry.add({.name = "temp"});
+    runtime::Project project;
+    runtime::AlarmConfig hi;
+    hi.name = "High";
+    hi.kind = runtime::AlarmKind::Hi;
+    hi.signals = {"temp"};
+    hi.limit = 100;
+    project.alarms.push_back(hi);
+    project.groups.push_back({{}, "engine", "Engine", {"temp"}, "", {}});
+    auto created = AlarmEngine::create(project, registry);
+    ASSERT_TRUE(created);
+    AlarmEngine& engine = **created;
+    doi::DoiStage doi(project, registry, engine);
+
+    std::atomic<bool> done{false};
+    std::thread engine_thread([&] {
+        for (std::int64_t k = 0; k < 20000; ++k) {
+            const models::Sample s{k * 10 * kMs, (k / 50) % 2 ? 150.0 : 50.0, 0, {}};
+            engine.on_samples(std::span(&s, 1));
+            engine.on_time(k * 10 * kMs + 5 * kMs);
+            doi.on_time(k * 10 * kMs + 5 * kMs);
+        }
+        done.store(true);
+    });
+    std::uint64_t seen = 0, last_sequence = 0;
+    while (!done.load()) {
+        OperatorCommand c;
+        c.alarm = "High";
+        engine.request(c);
+        const auto snap = engine.snapshot();
+        EXPECT_GE(snap->sequence, last_sequence);
+        last_sequence = snap->sequence;
+        seen += snap->alarms.size();
+        auto focus = std::make_shared<doi::FocusInput>();
+        focus->pinned = {0};
+        doi.set_focus(std::move(focus));
+        EXPECT_LE(doi.snapshot()->groups.at(0), 1.0f);
+        std::this_thread::yield();
+    }
+    engine_thread.join();
+    EXPECT_GT(seen, 0u);
+    EXPECT_GT(engine.snapshot()->commands_applied + engine.snapshot()->commands_rejected, 0u);
+}
+
+}  // namespace
+}  // namespace fovea::alarms
