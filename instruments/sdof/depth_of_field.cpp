@@ -8,8 +8,13 @@ namespace fovea::sdof {
 namespace {
 // Slow in, slow out: the eye follows a change that starts and ends gently.
 float smoothstep(float x) { return x * x * (3.0f - 2.0f * x); }
-// Targets closer than this are the same target (a DOI that is still settling).
-constexpr float kSameTarget = 1.0f / 64.0f;
+// A change of target smaller than this is taken over at once instead of starting a
+// new transition: too small to see as a jump, and a DOI that drifts (the DOI engine
+// smooths in time) would otherwise restart the slow start of the easing every frame
+// and lag far behind. Half the calibrated least visible difference, else 1/4 pixel.
+float invisible_jump(const Calibration& c) {
+    return c.min_blur_difference > 0.0f ? 0.5f * c.min_blur_difference : 0.25f;
+}
 }  // namespace
 
 DepthOfField::DepthOfField(const DepthOfFieldConfig& config) : config_(config) {}
@@ -51,13 +56,19 @@ std::span<const float> DepthOfField::update(std::span<const float> relevance, st
 
     motions_.resize(n);
     current_.resize(n);
+    const float jump = invisible_jump(config_.calibration);
     animating_ = false;
     for (std::size_t i = 0; i < n; ++i) {
         Motion& m = motions_[i];
         if (i >= old) {
             m = {targets_[i], targets_[i], now_ns};
-        } else if (std::abs(targets_[i] - m.to) > kSameTarget) {
+        } else if (std::abs(targets_[i] - m.to) > jump) {
             m = {position(m, now_ns), targets_[i], now_ns};
+        } else {
+            // Shift the whole motion: a running transition goes on, offset by the change.
+            const float change = targets_[i] - m.to;
+            m.from += change;
+            m.to = targets_[i];
         }
         current_[i] = position(m, now_ns);
         if (current_[i] != m.to) animating_ = true;

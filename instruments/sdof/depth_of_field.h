@@ -2,7 +2,8 @@
 // The time-dependent part of SDOF (thesis section 6.5.2): each item's blur follows
 // blur(r) of its relevance, adapted to the calibration and to the relevance levels
 // present (section 6.5.1); changes are animated by interpolating b, not r, because the
-// blur function has a step at t and interpolating r would make items jump; and, if
+// blur function has a step at t and interpolating r would make items jump (changes too
+// small to see as a jump, as from a DOI that drifts, are taken over at once); and, if
 // switched on, auto-focus turns every item sharp after the operator has been idle for
 // a while, until the next activity or the next change of which items are relevant.
 //

@@ -127,6 +127,19 @@ TEST(DepthOfField, ARetargetStartsFromWhereTheItemIs) {
     EXPECT_EQ(dof.update(std::vector<float>{0.9f}, 1600 * kMs)[0], 0.0f);
 }
 
+TEST(DepthOfField, FollowsADriftingRelevanceWithoutLagging) {
+    // The DOI engine eases relevance in over time: the target blur moves a little each
+    // frame. The blur keeps up (small changes are taken over at once).
+    DepthOfField dof(config());
+    dof.update(std::vector<float>{0.45f}, 0);
+    float r = 0.45f;
+    for (int frame = 1; frame <= 60; ++frame) {  // 16 ms frames, relevance falling
+        r -= 0.005f;
+        const float b = dof.update(std::vector<float>{r}, frame * 16 * kMs)[0];
+        EXPECT_NEAR(b, config().blur(r), 0.25f) << "frame " << frame;
+    }
+}
+
 TEST(DepthOfField, NewItemsStartAtTheirTarget) {
     DepthOfField dof(config());
     dof.update(std::vector<float>{0.9f}, 0);
