@@ -92,7 +92,7 @@ class SpringSolver {
 public:
     explicit SpringSolver(const SpringConfig& config = {});
 
-    // A new screen size or tuning; keeps positions (clamped at the next iteration).
+    // A new screen size or tuning; keeps positions. Takes effect with the next update().
     void set_config(const SpringConfig& config);
     const SpringConfig& config() const { return config_; }
 
