@@ -1,6 +1,6 @@
 # adapters/modbus: the libmodbus poller and register maps, part of fovea::adapters.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBMODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1.6)
+pkg_check_modules(LIBMODBUS REQUIRED IMPORTED_TARGET GLOBAL libmodbus>=3.1.6)  # GLOBAL: the bench links it too
 
 target_sources(fovea_adapters PRIVATE
   config.cpp

@@ -77,6 +77,13 @@ double decode_raw(const PointConfig& p, std::span<const std::uint16_t> words) {
     return 0.0;
 }
 
+double to_physical(const PointConfig& p, double raw) {
+    const double inverse = 1.0 / p.scale;
+    const double n = std::nearbyint(inverse);
+    if (n >= 2 && std::abs(inverse - n) < 1e-9 * n) return raw / n + p.offset;
+    return raw * p.scale + p.offset;
+}
+
 const std::string* label_of(const PointConfig& p, std::int64_t raw) {
     for (const auto& l : p.labels)
         if (l.value == raw) return &l.label;

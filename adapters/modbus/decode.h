@@ -18,8 +18,10 @@ namespace fovea::adapters::modbus {
 // MODBUS Application Protocol §4.2). 64-bit integers beyond 2^53 lose precision.
 double decode_raw(const PointConfig& p, std::span<const std::uint16_t> words);
 
-// raw * scale + offset.
-inline double to_physical(const PointConfig& p, double raw) { return raw * p.scale + p.offset; }
+// raw * scale + offset. A scale of 0.1, 0.01 ... divides by 10, 100 instead: the
+// quotient is correctly rounded, so -1234 at scale 0.1 is exactly the double nearest
+// -123.4 (multiplying by the inexact 0.1 gives -123.40000000000001).
+double to_physical(const PointConfig& p, double raw);
 
 // A decoded value's quality on its own: a non-finite float is a failed sensor (many
 // devices report NaN for one); an enumeration value outside its table is out of range.

@@ -137,8 +137,12 @@ void ModbusSource::note_error(std::string message) {
 
 bool ModbusSource::wait_until(std::int64_t steady_deadline_ns) {
     std::unique_lock lock(mutex_);
-    const auto deadline = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(steady_deadline_ns));
-    wake_.wait_until(lock, deadline, [&] { return stop_requested_ || !pending_writes_.empty(); });
+    // Only a deadline still ahead is waited for: a timed wait costs the timer slack
+    // (about 50 us) even when it is already due.
+    if (steady_ns() < steady_deadline_ns) {
+        const auto deadline = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(steady_deadline_ns));
+        wake_.wait_until(lock, deadline, [&] { return stop_requested_ || !pending_writes_.empty(); });
+    }
     return !stop_requested_;
 }
 

@@ -62,6 +62,16 @@ TEST(ModbusDecode, ScaleAndOffsetGivePhysicalValues) {
     EXPECT_DOUBLE_EQ(to_physical(p, decode_raw(p, Words{0x00FA})), -15.0);  // 250 * 0.1 - 40
 }
 
+TEST(ModbusDecode, DecimalScalesGiveTheNearestDouble) {
+    PointConfig p = point(DataType::Int16);
+    p.scale = 0.1;
+    EXPECT_EQ(to_physical(p, -1234), -123.4);  // not -123.40000000000001
+    p.scale = 0.01;
+    EXPECT_EQ(to_physical(p, 2999), 29.99);
+    p.scale = 2.5;
+    EXPECT_EQ(to_physical(p, 3), 7.5);
+}
+
 TEST(ModbusDecode, EnumValuesOutsideTheirTableAreUncertain) {
     PointConfig p = point(DataType::UInt16);
     p.labels = {{0, "stopped"}, {1, "running"}};

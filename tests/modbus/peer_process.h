@@ -32,13 +32,19 @@ inline std::string read_text(const std::filesystem::path& p) {
     return s.str();
 }
 
+// This process's folder for logs, ready files and CSVs; removed when the tests exit.
 inline std::filesystem::path scratch_dir() {
-    static const std::filesystem::path dir = [] {
-        auto d = std::filesystem::temp_directory_path() / ("fovea_modbus_" + std::to_string(getpid()));
-        std::filesystem::create_directories(d);
-        return d;
-    }();
-    return dir;
+    struct Dir {
+        std::filesystem::path path =
+            std::filesystem::temp_directory_path() / ("fovea_modbus_" + std::to_string(getpid()));
+        Dir() { std::filesystem::create_directories(path); }
+        ~Dir() {
+            std::error_code ignored;
+            std::filesystem::remove_all(path, ignored);
+        }
+    };
+    static const Dir dir;
+    return dir.path;
 }
 
 class Process {

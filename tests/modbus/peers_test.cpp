@@ -6,7 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <poll.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "tests/modbus/peer_process.h"
 #include "tests/modbus/test_support.h"
@@ -204,6 +210,87 @@ TEST(ModbusPeers, RtuSlowServerTimesOutAndTheLateReplyIsDrainedNotDecoded) {
         EXPECT_FALSE(s.signal >= 2 && s.quality.is_good()) << "a reply later than the timeout is never used";
     }
     EXPECT_TRUE(testing::has_quality(sink.samples(), 2, Quality::uncertain(QualityReason::LastUsable)));
+}
+
+// Modbus over serial line V1.02 §6.2.2: CRC-16, polynomial 0xA001 reflected, low byte first.
+std::vector<std::uint8_t> with_crc(std::vector<std::uint8_t> frame) {
+    std::uint16_t crc = 0xFFFF;
+    for (std::uint8_t b : frame) {
+        crc ^= b;
+        for (int i = 0; i < 8; ++i) crc = (crc & 1) ? static_cast<std::uint16_t>((crc >> 1) ^ 0xA001) : crc >> 1;
+    }
+    frame.push_back(static_cast<std::uint8_t>(crc & 0xFF));
+    frame.push_back(static_cast<std::uint8_t>(crc >> 8));
+    return frame;
+}
+
+// A reply to "read 2 holding registers from `address`" holding address+5000, address+5001
+// for the slow block at 100 and 100, 111 for the block at 0.
+std::vector<std::uint8_t> rtu_reply(int address) {
+    const int v0 = address == 100 ? 5000 : 100, v1 = address == 100 ? 5001 : 111;
+    return with_crc({1, 3, 4, static_cast<std::uint8_t>(v0 >> 8), static_cast<std::uint8_t>(v0 & 0xFF),
+                     static_cast<std::uint8_t>(v1 >> 8), static_cast<std::uint8_t>(v1 & 0xFF)});
+}
+
+// The late reply arrives after the drain, just before the real one: it has the shape of
+// the expected reply and a valid CRC, so only the second reply that follows betrays it.
+TEST(ModbusPeers, RtuLateReplyAfterTheDrainIsBetrayedByTheRealOne) {
+    testing::PtyPair pty;
+    ASSERT_TRUE(pty.ok());
+    const int fd = ::open(pty.a().c_str(), O_RDWR | O_NOCTTY);
+    ASSERT_GE(fd, 0);
+    std::atomic<bool> stop{false};
+    std::thread device([&] {
+        int late_sent = 0, silent = 0;
+        std::vector<std::uint8_t> in;
+        while (!stop) {
+            pollfd p{fd, POLLIN, 0};
+            if (::poll(&p, 1, 20) <= 0) continue;
+            std::uint8_t buf[64];
+            const ssize_t n = ::read(fd, buf, sizeof buf);
+            if (n <= 0) continue;
+            in.insert(in.end(), buf, buf + n);
+            while (in.size() >= 8) {  // FC 3 requests are 8 bytes
+                const int address = (in[2] << 8) | in[3];
+                in.erase(in.begin(), in.begin() + 8);
+                if (address == 100 && silent == 0) {
+                    ++silent;  // the slow block's first request: answered only later
+                    continue;
+                }
+                if (address == 0 && silent == 1 && late_sent == 0) {
+                    ++late_sent;
+                    const auto late = rtu_reply(100);
+                    ::write(fd, late.data(), late.size());
+                    std::this_thread::sleep_for(20ms);  // the real answer follows, separately
+                }
+                const auto reply = rtu_reply(address);
+                ::write(fd, reply.data(), reply.size());
+            }
+        }
+    });
+    LineConfig line = rtu_line(pty.b(), {point("a0", 0, Table::Holding, 0), point("a1", 1, Table::Holding, 1),
+                                         point("s0", 2, Table::Holding, 100), point("s1", 3, Table::Holding, 101)},
+                               50'000'000);
+    line.devices[0].response_timeout_ns = 100'000'000;
+    ModbusSource source(line);
+    CollectingSink sink;
+    source.start(sink);
+    const bool done = sink.wait_for([](const auto& s) {
+        return testing::count_good(s, 0) >= 5 && testing::count_good(s, 2) >= 5;
+    }, 20s);
+    source.stop();
+    stop = true;
+    device.join();
+    ::close(fd);
+    ASSERT_TRUE(done);
+    const ModbusStats st = source.stats();
+    EXPECT_EQ(st.timeouts, 1u);
+    EXPECT_EQ(st.malformed, 1u) << "the late reply was caught";
+    for (const auto& s : sink.samples()) {
+        if (!s.quality.is_good()) continue;
+        const double expected[] = {100, 111, 5000, 5001};
+        EXPECT_EQ(s.value, expected[s.signal]) << "signal " << s.signal;
+    }
 }
 
 }  // namespace

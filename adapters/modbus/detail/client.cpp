@@ -163,8 +163,26 @@ bool Client::stray_bytes(std::string& error) const {
     return true;
 }
 
+// The first reply after a recovery on a serial line might itself be a late answer (one
+// later than the drain waited for) of the same shape as the one expected. If so, the real
+// answer follows it: wait one response timeout for a second reply before trusting it.
+bool Client::second_reply(std::string& error) {
+    if (!suspect_) return false;
+    pollfd p{fd(), POLLIN, 0};
+    int rc;
+    do rc = ::poll(&p, 1, to_ms(response_timeout_ns_));
+    while (rc < 0 && errno == EINTR);
+    if (rc <= 0) {
+        suspect_ = false;
+        return false;
+    }
+    error = "a second reply followed the first after a timeout: the first was a late answer to an earlier request";
+    return true;
+}
+
 PollResult Client::classify(int rc, int expected, std::string& error) {
-    if (rc == expected) return stray_bytes(error) ? PollResult{Outcome::Malformed} : PollResult{Outcome::Ok};
+    if (rc == expected)
+        return stray_bytes(error) || second_reply(error) ? PollResult{Outcome::Malformed} : PollResult{Outcome::Ok};
     if (rc >= 0) {
         error = fmt::format("asked for {} values, the reply holds {}", expected, rc);
         return {Outcome::Malformed};
@@ -231,6 +249,7 @@ void Client::recover() {
         return;
     }
     drain_serial();
+    suspect_ = true;
 }
 
 void Client::drain_serial() {

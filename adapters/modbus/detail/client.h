@@ -45,7 +45,8 @@ public:
 
     // After a timeout or a malformed reply: TCP closes the connection (the caller
     // reconnects: nothing late can arrive on a new one); RTU waits until the line has
-    // been quiet for two response timeouts, discarding what arrives, then flushes.
+    // been quiet for two response timeouts, discarding what arrives, then flushes, and
+    // the next reply counts only if no second one follows it within a response timeout.
     void recover();
     std::uint64_t bytes_discarded() const { return discarded_; }
 
@@ -54,6 +55,7 @@ private:
     bool connect_rtu(std::string& error);
     PollResult classify(int rc, int expected, std::string& error);
     bool stray_bytes(std::string& error) const;
+    bool second_reply(std::string& error);
     void drain_serial();
 
     const LineConfig& line_;
@@ -61,6 +63,7 @@ private:
     bool connected_ = false;
     std::int64_t response_timeout_ns_ = 500'000'000;
     std::uint64_t discarded_ = 0;
+    bool suspect_ = false;  // RTU: the line was recovered; the next reply is checked twice
 };
 
 }  // namespace fovea::adapters::modbus::detail
