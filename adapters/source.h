@@ -5,6 +5,7 @@
 // any thread.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -35,6 +36,10 @@ public:
     virtual SourceStatus status() const = 0;
     // True once a finite source (a log, a scenario of fixed length) has delivered everything.
     virtual bool finished() const { return false; }
+    // The data time this source would stamp on a sample taken now (live buses: wall
+    // time; a paced simulator or replay: its scaled clock), so the display can measure
+    // its latency; nullopt when data time does not follow the wall (full speed).
+    virtual std::optional<std::int64_t> data_time_now() const { return std::nullopt; }
 };
 
 }  // namespace fovea::adapters

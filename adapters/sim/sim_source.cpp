@@ -98,8 +98,17 @@ void SimSource::run_full_speed(models::SampleSink& sink) {
     }
 }
 
+std::optional<std::int64_t> SimSource::data_time_now() const {
+    const std::int64_t since = paced_since_ns_.load();
+    if (since == 0 || finished_.load()) return std::nullopt;
+    const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                         std::chrono::steady_clock::now().time_since_epoch()).count();
+    return config_.start_ns + static_cast<std::int64_t>(static_cast<double>(now - since) * config_.speed);
+}
+
 void SimSource::run_paced(models::SampleSink& sink) {
     const auto wall_start = std::chrono::steady_clock::now();
+    paced_since_ns_.store(std::chrono::duration_cast<std::chrono::nanoseconds>(wall_start.time_since_epoch()).count());
     std::function<void()> tick = [&] {
         const auto elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(
             std::chrono::steady_clock::now() - wall_start);

@@ -38,6 +38,7 @@ public:
     void stop() override;
     SourceStatus status() const override;
     bool finished() const override { return finished_.load(); }
+    std::optional<std::int64_t> data_time_now() const override;
 
 private:
     void run_paced(models::SampleSink& sink);
@@ -55,6 +56,7 @@ private:
     std::atomic<std::uint64_t> samples_{0};
     std::atomic<std::uint64_t> dropped_{0};
     std::atomic<int> state_{static_cast<int>(LinkState::Stopped)};
+    std::atomic<std::int64_t> paced_since_ns_{0};  // steady-clock start of a paced run; 0: not pacing
     struct Timer;
     std::unique_ptr<Timer> timer_;
 };

@@ -1,8 +1,8 @@
-# The `fovea` executable: the command line and the Qt window (gui/).
+# The application: everything of `fovea` except main() lives in the fovea_app library,
+# so the GUI and command tests link the same code the executable runs.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)
 
-add_executable(fovea
-  main.cpp
+add_library(fovea_app STATIC
   alarm_cli.cpp
   cli.cpp
   cmd_check.cpp
@@ -24,14 +24,19 @@ add_executable(fovea
   gui/signal_table.cpp
   gui/window_app.cpp
 )
-set_target_properties(fovea PROPERTIES AUTOMOC ON)
-target_link_libraries(fovea PRIVATE fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
-target_link_libraries(fovea PRIVATE fovea::volume)  # fovea volume (cmd_volume.cpp)
+set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
+target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fovea_app PUBLIC fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
+target_link_libraries(fovea_app PUBLIC fovea::volume)  # fovea volume (cmd_volume.cpp)
 # QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here
 # writes Q_SIGNALS and Q_EMIT.
-target_compile_definitions(fovea PRIVATE
-  QT_NO_KEYWORDS
+target_compile_definitions(fovea_app PUBLIC QT_NO_KEYWORDS PRIVATE
   FOVEA_VERSION="${PROJECT_VERSION}"
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+fovea_target_defaults(fovea_app)
+
+add_executable(fovea main.cpp)
+target_link_libraries(fovea PRIVATE fovea_app)
+target_compile_definitions(fovea PRIVATE FOVEA_VERSION="${PROJECT_VERSION}")
 fovea_target_defaults(fovea)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/demo/ DESTINATION share/fovea/demo)

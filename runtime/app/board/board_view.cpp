@@ -134,7 +134,17 @@ void BoardView::update_transitions() {
     }
 }
 
+namespace {
+// Exponential moving average, about 30 frames long.
+void average(double& into, double sample) { into = into == 0.0 ? sample : into + (sample - into) / 30.0; }
+}  // namespace
+
 void BoardView::tick(std::int64_t now_ns) {
+    QElapsedTimer timer;
+    timer.start();
+    const qint64 now_ms = clock_.elapsed();
+    if (last_tick_ms_ >= 0 && now_ms > last_tick_ms_) average(timing_.fps, 1000.0 / static_cast<double>(now_ms - last_tick_ms_));
+    last_tick_ms_ = now_ms;
     const glm::vec2 screen = to_vec(size());
     if (feeds_.model) {
         const auto alarms = feeds_.alarms ? feeds_.alarms->snapshot() : nullptr;
@@ -146,7 +156,25 @@ void BoardView::tick(std::int64_t now_ns) {
     layout_.update(groups_, camera_, screen);
     update_transitions();
     post_focus(screen);
+    average(timing_.tick_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     update();
+}
+
+void BoardView::paint_debug_overlay(QPainter& p) const {
+    const QString latency = timing_.latency_ms < 0 ? QStringLiteral("n/a")
+                                                   : QStringLiteral("%1 ms").arg(timing_.latency_ms, 0, 'f', 1);
+    const QString text = QStringLiteral("frame %1 ms (tick %2 + paint %3)  %4 fps  latency %5")
+                             .arg(timing_.tick_ms + timing_.paint_ms, 0, 'f', 2)
+                             .arg(timing_.tick_ms, 0, 'f', 2)
+                             .arg(timing_.paint_ms, 0, 'f', 2)
+                             .arg(timing_.fps, 0, 'f', 0)
+                             .arg(latency);
+    const QRectF box(8, 8, p.fontMetrics().horizontalAdvance(text) + 16, p.fontMetrics().height() + 8);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(0, 0, 0, 160));
+    p.drawRect(box);
+    p.setPen(QColor(0xd6, 0xd8, 0xdb));
+    p.drawText(box, Qt::AlignCenter, text);
 }
 
 QImage BoardView::render_still(QSize size, qreal device_pixel_ratio, std::int64_t now_ns, int max_frames) {
@@ -177,9 +205,13 @@ std::optional<std::size_t> BoardView::group_at(QPointF pos) const {
 }
 
 void BoardView::paintEvent(QPaintEvent*) {
+    QElapsedTimer timer;
+    timer.start();
     QPainter painter(this);
     paint_board(painter, QSizeF(size()),
                 {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_, lens(to_vec(size()))});
+    average(timing_.paint_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
+    if (debug_overlay_) paint_debug_overlay(painter);
 }
 
 void BoardView::mousePressEvent(QMouseEvent* event) {

@@ -59,6 +59,20 @@ public:
     std::span<const layouts::BoardGroup> layout_groups() const { return groups_; }
     float group_doi(std::size_t group) const { return group < doi_.size() ? doi_[group] : 0.0f; }
     bool group_pinned(std::size_t group) const { return group < pinned_groups_.size() && pinned_groups_[group]; }
+    // Frame time and latency, as the debug overlay (F12) shows them: moving averages
+    // of tick() and paint in ms, frames per second, and the latency from a sample's
+    // data time to its paint (set by the window, which knows the sources' clocks).
+    struct Timing {
+        double tick_ms = 0.0;
+        double paint_ms = 0.0;
+        double fps = 0.0;
+        double latency_ms = -1.0;  // < 0: unknown (full-speed replay)
+    };
+    const Timing& timing() const { return timing_; }
+    void set_latency_ms(double ms) { timing_.latency_ms = ms; }
+    void set_debug_overlay(bool on) { debug_overlay_ = on; }
+    bool debug_overlay() const { return debug_overlay_; }
+
     // The group whose instrument is under `pos` (topmost), if any.
     std::optional<std::size_t> group_at(QPointF pos) const;
 
@@ -95,6 +109,11 @@ private:
     std::vector<LevelTransition> transitions_;
     std::vector<qint64> transition_start_ms_;
     QElapsedTimer clock_;  // presentation time for animations only, never data time
+    void paint_debug_overlay(QPainter& painter) const;
+
+    Timing timing_;
+    bool debug_overlay_ = false;
+    qint64 last_tick_ms_ = -1;
     std::optional<QPointF> pointer_;
     std::optional<QPointF> drag_from_;
     bool dragged_ = false;

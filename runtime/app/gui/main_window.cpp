@@ -36,6 +36,7 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+F", "search signals"},
     {"Ctrl+Q", "quit"},
     {"F1", "show or hide this list"},
+    {"F12", "debug overlay: frame time and latency"},
 };
 
 QString shortcuts_html() {
@@ -56,6 +57,8 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
     setCentralWidget(board_);
+    for (const auto& bus : project.buses)
+        if (bus.kind == runtime::BusConfig::Kind::Sim && bus.speed > 0) set_data_speed(bus.speed);
     signals_ = new SignalBrowser(session_.engine().model(), this);
     signals_dock_ = add_panel(tr("Signals"), signals_, Qt::RightDockWidgetArea);
     // Pins go both ways: clicking an instrument pins its signals in the browser, and the
@@ -102,6 +105,10 @@ void MainWindow::build_menus() {
     full->setCheckable(true);
     connect(full, &QAction::toggled, this, &MainWindow::set_control_room_mode);
     view->addAction(signals_dock_->toggleViewAction());
+    auto* overlay = view->addAction(tr("Debug overlay"));
+    overlay->setShortcut(Qt::Key_F12);
+    overlay->setCheckable(true);
+    connect(overlay, &QAction::toggled, this, [this](bool on) { board_->set_debug_overlay(on); });
     auto* search = view->addAction(tr("Search signals"));
     search->setShortcut(QKeySequence::Find);
     connect(search, &QAction::triggered, this, [this] {
@@ -142,9 +149,24 @@ void MainWindow::set_control_room_mode(bool on) {
 }
 
 void MainWindow::tick() {
-    board_->tick(session_.engine().stats().data_time_ns);
+    const std::int64_t data_time = session_.engine().stats().data_time_ns;
+    board_->tick(data_time);
+    board_->set_latency_ms(display_latency_ms(data_time));
     signals_->refresh();
     update_status();
+}
+
+double MainWindow::display_latency_ms(std::int64_t shown_data_time) const {
+    // How far the newest data on screen lags what the sources are stamping now, in wall
+    // time (a simulator at 10x stamps ten data seconds per second).
+    double latency = -1.0;
+    for (const auto& source : session_.sources()) {
+        const auto now = source->data_time_now();
+        if (!now) continue;
+        const double lag_ms = static_cast<double>(*now - shown_data_time) * 1e-6;
+        latency = std::max(latency, lag_ms / session_speed_);
+    }
+    return latency;
 }
 
 void MainWindow::update_status() {

@@ -42,6 +42,9 @@ public:
     board::BoardView& board() { return *board_; }
     // Adds a dock (the volume and SDOF panels come from their own modules).
     QDockWidget* add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
+    // Data seconds per wall second of paced sources (a simulator at 10x: 10), for the
+    // latency the debug overlay shows. Defaults to the project's simulator speed.
+    void set_data_speed(double speed) { session_speed_ = speed > 0 ? speed : 1.0; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -51,6 +54,7 @@ private:
     void build_status_bar();
     void tick();
     void update_status();
+    double display_latency_ms(std::int64_t shown_data_time) const;
     QString settings_group() const;
     void restore_settings();
     void save_settings();
@@ -72,6 +76,7 @@ private:
     std::vector<SourceStatusView> source_status_;
     QLabel* engine_status_ = nullptr;
     bool control_room_ = false;
+    double session_speed_ = 1.0;  // data seconds per wall second of the paced sources
     QByteArray state_before_control_room_;
 };
 

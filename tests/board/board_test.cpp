@@ -1,0 +1,222 @@
+// The board as the operator sees it: the demo scenario at full speed up to a data time,
+// then the board laid out and painted through the same code as the window.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QImage>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTest>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include "runtime/app/board/board_view.h"
+#include "runtime/app/gui/main_window.h"
+#include "runtime/app/gui/palette.h"
+#include "runtime/app/gui/signal_table.h"
+#include "runtime/project.h"
+#include "runtime/session.h"
+
+namespace fovea::app::board {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::int64_t kS = 1'000'000'000;
+const QSize kSize(1280, 720);
+
+QApplication& application() {
+    static int argc = 1;
+    static char name[] = "board_tests";
+    static char* argv[] = {name, nullptr};
+    static QApplication* app = [] {
+        auto* a = new QApplication(argc, argv);
+        a->setPalette(gui::control_room_palette());
+        a->setFont(QFont("DejaVu Sans", 10));
+        return a;
+    }();
+    return *app;
+}
+
+const runtime::Project& demo_project() {
+    static const runtime::Project project = [] {
+        auto p = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+        if (!p) throw std::runtime_error(p.error().str());
+        return std::move(*p);
+    }();
+    return project;
+}
+
+// The demo vehicle at full speed until data time `at`; everything processed.
+std::unique_ptr<runtime::Session> demo_at(std::int64_t at) {
+    runtime::SessionOptions options;
+    options.sim_speed = 0.0;
+    options.sim_duration_ns = at;
+    auto session = runtime::Session::create(demo_project(), options);
+    if (!session) throw std::runtime_error(session.error().str());
+    (*session)->start();
+    while (!(*session)->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    (*session)->stop();
+    return std::move(*session);
+}
+
+std::unique_ptr<BoardView> board_for(runtime::Session& s) {
+    application();
+    auto content = build_board_content(s.project(), s.registry());
+    if (!content) throw std::runtime_error(content.error().str());
+    return std::make_unique<BoardView>(s.project(), std::move(*content),
+                                       BoardFeeds{&s.engine().model(), &s.alarms(), &s.doi()});
+}
+
+std::size_t group_index(const BoardView& view, std::string_view name) {
+    const auto& groups = view.content().groups;
+    for (std::size_t g = 0; g < groups.size(); ++g)
+        if (groups[g].name == name) return g;
+    ADD_FAILURE() << "no group " << name;
+    return 0;
+}
+
+// Pixels whose channels differ by more than 48 levels, as a fraction of the image.
+double different_fraction(const QImage& a, const QImage& b) {
+    if (a.size() != b.size()) return 1.0;
+    const QImage x = a.convertToFormat(QImage::Format_ARGB32), y = b.convertToFormat(QImage::Format_ARGB32);
+    std::size_t differ = 0;
+    for (int row = 0; row < x.height(); ++row) {
+        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
+        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
+        for (int col = 0; col < x.width(); ++col) {
+            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])), std::abs(qGreen(p[col]) - qGreen(q[col])),
+                                    std::abs(qBlue(p[col]) - qBlue(q[col]))});
+            if (d > 48) ++differ;
+        }
+    }
+    return static_cast<double>(differ) / static_cast<double>(x.width() * x.height());
+}
+
+void expect_matches_golden(const QImage& image, const std::string& name) {
+    const fs::path golden = fs::path(FOVEA_SOURCE_DIR) / "tests/board/golden" / (name + ".png");
+    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/board_out" / (name + ".png");
+    fs::create_directories(out.parent_path());
+    image.save(QString::fromStdString(out.string()));  // for looking at
+    if (std::getenv("FOVEA_UPDATE_GOLDEN")) {
+        ASSERT_TRUE(image.save(QString::fromStdString(golden.string())));
+        return;
+    }
+    const QImage expected(QString::fromStdString(golden.string()));
+    ASSERT_FALSE(expected.isNull()) << "missing golden " << golden << " (FOVEA_UPDATE_GOLDEN=1 makes it)";
+    EXPECT_LT(different_fraction(image, expected), 0.005) << name << ": compare " << out << " with " << golden;
+}
+
+void expect_sane_layout(const BoardView& view) {
+    const auto& placed = view.frame().instruments;
+    const layouts::Rect screen{0, 0, static_cast<float>(kSize.width()), static_cast<float>(kSize.height())};
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+        EXPECT_TRUE(placed[i].rect.inside(screen, 0.5f)) << view.content().groups[i].name;
+        for (std::size_t j = i + 1; j < placed.size(); ++j)
+            EXPECT_EQ(layouts::overlap_area(placed[i].rect, placed[j].rect), 0.0f)
+                << view.content().groups[i].name << " overlaps " << view.content().groups[j].name;
+    }
+}
+
+class BoardAt : public ::testing::TestWithParam<int> {};
+
+TEST_P(BoardAt, ScenarioTimeMatchesItsGoldenAndLaysOutCleanly) {
+    const int seconds = GetParam();
+    auto session = demo_at(seconds * kS);
+    auto view = board_for(*session);
+    const QImage image = view->render_still(kSize, 1.0, session->engine().data_time());
+    expect_sane_layout(*view);
+    expect_matches_golden(image, "board_" + std::to_string(seconds) + "s");
+}
+INSTANTIATE_TEST_SUITE_P(Demo, BoardAt, ::testing::Values(30, 100, 130));
+
+TEST(Board, AnAlarmRaisesItsGroupsLevelOfDetailWithinTheFirstMinute) {
+    auto before = demo_at(40 * kS);
+    auto view_before = board_for(*before);
+    view_before->render_still(kSize, 1.0, before->engine().data_time());
+    const std::size_t tyres = group_index(*view_before, "tyres");
+    const int level_before = view_before->frame().instruments[tyres].level;
+
+    auto after = demo_at(60 * kS);
+    auto view_after = board_for(*after);
+    view_after->render_still(kSize, 1.0, after->engine().data_time());
+    const int level_after = view_after->frame().instruments[tyres].level;
+    EXPECT_EQ(level_before, 0);
+    EXPECT_GE(level_after, 2);  // the multi-bar or more: the low tyre stands out
+    EXPECT_GT(view_after->group_doi(tyres), 0.5f);
+    EXPECT_LT(view_before->group_doi(tyres), 0.05f);
+}
+
+TEST(Board, HoveringAnInstrumentRaisesItsInterestAndDetail) {
+    auto session = demo_at(30 * kS);
+    auto view = board_for(*session);
+    view->render_still(kSize, 1.0, session->engine().data_time());
+    const std::size_t electrical = group_index(*view, "electrical");
+    const int level_before = view->frame().instruments[electrical].level;
+    ASSERT_LT(view->group_doi(electrical), 0.05f);
+    const auto centre = view->frame().instruments[electrical].rect.centre();
+    const QPointF at(centre.x, centre.y);
+    QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view.get(), &move);
+    for (int i = 0; i < 30; ++i) view->tick(session->engine().data_time());
+    EXPECT_GT(view->group_doi(electrical), 0.9f);
+    EXPECT_GT(view->frame().instruments[electrical].level, level_before);
+}
+
+TEST(Board, ClickingAnInstrumentAsksToPinIt) {
+    auto session = demo_at(30 * kS);
+    auto view = board_for(*session);
+    view->render_still(kSize, 1.0, session->engine().data_time());
+    const std::size_t wheels = group_index(*view, "wheels");
+    QSignalSpy spy(view.get(), &BoardView::pin_requested);
+    const auto c = view->frame().instruments[wheels].rect.centre();
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(static_cast<int>(c.x), static_cast<int>(c.y)));
+    ASSERT_EQ(spy.count(), 1);
+    EXPECT_EQ(spy.at(0).at(0).value<std::size_t>(), wheels);
+    EXPECT_TRUE(spy.at(0).at(1).toBool());
+}
+
+TEST(Board, PinnedSignalsKeepTheirGroupInFocus) {
+    auto session = demo_at(30 * kS);
+    auto view = board_for(*session);
+    const std::size_t electrical = group_index(*view, "electrical");
+    view->set_pinned_signals({*session->registry().find("battery_voltage")});
+    view->render_still(kSize, 1.0, session->engine().data_time());
+    EXPECT_TRUE(view->group_pinned(electrical));
+    EXPECT_FLOAT_EQ(view->group_doi(electrical), 1.0f);
+    EXPECT_EQ(view->frame().instruments[electrical].level,
+              static_cast<int>(view->content().groups[electrical].level_sizes.size()) - 1);
+}
+
+TEST(MainWindow, PinningOnTheBoardPinsInTheSignalBrowserAndBack) {
+    auto session = demo_at(30 * kS);
+    auto* view = board_for(*session).release();
+    gui::MainWindow window(*session, view);
+    window.resize(1600, 900);
+    view->render_still(kSize, 1.0, session->engine().data_time());
+    const std::size_t wheels = group_index(*view, "wheels");
+    Q_EMIT view->pin_requested(wheels, true);
+    EXPECT_EQ(window.signal_browser().table().pins().size(), 4u);
+    EXPECT_TRUE(view->group_pinned(wheels));
+    window.signal_browser().table().set_pinned(*session->registry().find("wheel_speed_fl"), false);
+    window.signal_browser().table().set_pinned(*session->registry().find("wheel_speed_fr"), false);
+    window.signal_browser().table().set_pinned(*session->registry().find("wheel_speed_rl"), false);
+    window.signal_browser().table().set_pinned(*session->registry().find("wheel_speed_rr"), false);
+    EXPECT_FALSE(view->group_pinned(wheels));
+    EXPECT_EQ(window.signal_browser().table().rowCount(), 41);
+}
+
+TEST(MainWindow, ControlRoomModeHidesTheMenuAndComesBack) {
+    auto session = demo_at(1 * kS);
+    auto* view = board_for(*session).release();
+    gui::MainWindow window(*session, view);
+    window.set_control_room_mode(true);
+    EXPECT_TRUE(window.control_room_mode());
+    window.set_control_room_mode(false);
+    EXPECT_FALSE(window.control_room_mode());
+}
+
+}  // namespace
+}  // namespace fovea::app::board
