@@ -273,8 +273,13 @@ Transition AlarmEngine::fire(std::uint32_t r, AlarmEvent event, std::int64_t t_n
     } else if (event == AlarmEvent::Clear) {
         view.cleared_ns = t_ns;
     }
-    if (event == AlarmEvent::Activate && st.status.hidden())
-        note = note.empty() ? fmt::format("not annunciated: {}", to_string(tr.to)) : note;
+    // An activation carries the rule's message, and says when the operator was not told.
+    if (event == AlarmEvent::Activate && note.empty()) {
+        const std::string& message = rules_[r].message;
+        note = !st.status.hidden() ? message
+               : message.empty()   ? fmt::format("not annunciated: {}", to_string(tr.to))
+                                   : fmt::format("not annunciated: {}: {}", to_string(tr.to), message);
+    }
     journal({t_ns, r, view.signal, tr.from, tr.to, journal_event(event), view.value, view.quality,
              rules_[r].priority, std::move(note)});
     after_transition(r, tr, event, t_ns);

@@ -306,7 +306,7 @@ TEST(Commands, RejectionsSayWhyAndChangeNothing) {
 TEST(Shelving, TimedShelvingExpiresExactlyAndAnActiveAlarmComesBackUnacknowledged) {
     Harness h;
     const auto t = h.signal("temp");
-    h.rule("High", AlarmKind::Hi, {"temp"}, 100.0);
+    h.rule("High", AlarmKind::Hi, {"temp"}, 100.0).message = "Too hot";
     h.build();
     h.feed(t, 0, 50);
     ASSERT_TRUE(h.command(Action::ShelveTimed, "High", 10 * kS, 5 * kS, "sensor being replaced").accepted);
@@ -320,13 +320,13 @@ TEST(Shelving, TimedShelvingExpiresExactlyAndAnActiveAlarmComesBackUnacknowledge
                                                     "12.000 High shelved->shelved activate",
                                                     "15.000 High shelved->unack shelve_expired"}));
     EXPECT_EQ(h.journal.rows[0].note, "tester for 5s: sensor being replaced");
-    EXPECT_EQ(h.journal.rows[1].note, "not annunciated: shelved");
+    EXPECT_EQ(h.journal.rows[1].note, "not annunciated: shelved: Too hot");
 }
 
 TEST(Shelving, OneShotShelvingEndsWhenTheAlarmReturnsToNormal) {
     Harness h;
     const auto t = h.signal("temp");
-    h.rule("High", AlarmKind::Hi, {"temp"}, 100.0);
+    h.rule("High", AlarmKind::Hi, {"temp"}, 100.0).message = "Too hot";
     h.build();
     h.feed(t, 0, 120);
     ASSERT_TRUE(h.command(Action::ShelveOneShot, "High", 1 * kS, 0, "known, fixing").accepted);
@@ -336,6 +336,7 @@ TEST(Shelving, OneShotShelvingEndsWhenTheAlarmReturnsToNormal) {
                                                     "1.000 High unack->shelved shelve_one_shot",
                                                     "2.000 High shelved->normal clear",
                                                     "3.000 High normal->unack activate"}));
+    EXPECT_EQ(h.journal.rows[0].note, "Too hot") << "an annunciated activation carries the message";
 }
 
 TEST(Suppression, ADesignConditionOnAnotherSignalHidesTheAlarmWithAHoldTime) {
