@@ -39,7 +39,7 @@ struct LodGroup {
 
 struct LodConfig {
     float available_area = 0.0f;  // px^2, usually the board's width * height
-    float fill = 0.5f;            // fraction of it instruments may cover (room to move apart)
+    float fill = 0.4f;            // fraction of it instruments may cover (room to move apart)
     float hysteresis = 0.05f;     // bonus per unit DOI for keeping last frame's level
     bool cap_by_doi = true;
     float cap_hysteresis = 0.05f;  // DOI below the raising threshold at which a level is kept
