@@ -124,17 +124,28 @@ void read_link(TomlReader& r, const toml::table& t, DeviceConfig& dev) {
     }
 }
 
+// A duration that must be longer than zero, reported at its value.
+std::optional<std::int64_t> positive(TomlReader& r, const toml::table& t, std::string_view key) {
+    auto d = r.duration(key);
+    if (d && *d <= 0) {
+        r.error(*t.get(key), fmt::format("'{}' in {} must be longer than zero", key, r.what()));
+        return std::nullopt;
+    }
+    return d;
+}
+
 void read_settings(TomlReader& r, const toml::table& t, const LoadContext& ctx, modbus::DeviceConfig& s) {
     if (auto u = bounded(r, t, "unit", 0, 255)) s.unit_id = static_cast<int>(*u);
-    if (auto d = r.duration("response_timeout")) s.response_timeout_ns = *d;
-    if (auto d = r.duration("byte_timeout")) s.byte_timeout_ns = *d;
+    if (auto d = positive(r, t, "response_timeout")) s.response_timeout_ns = *d;
+    if (auto d = positive(r, t, "byte_timeout")) s.byte_timeout_ns = *d;
     if (auto n = bounded(r, t, "uncertain_after", 1, 1'000'000)) s.uncertain_after = static_cast<int>(*n);
     if (auto n = bounded(r, t, "bad_after", 1, 1'000'000)) s.bad_after = static_cast<int>(*n);
-    if (auto d = r.duration("backoff_min")) s.backoff_min_ns = *d;
-    if (auto d = r.duration("backoff_max")) s.backoff_max_ns = *d;
-    if (auto n = r.integer("max_registers")) s.max_registers = static_cast<int>(*n);
-    if (auto n = r.integer("max_bits")) s.max_bits = static_cast<int>(*n);
-    if (auto n = r.integer("max_gap")) s.max_gap = static_cast<int>(*n);
+    if (auto d = positive(r, t, "backoff_min")) s.backoff_min_ns = *d;
+    if (auto d = positive(r, t, "backoff_max")) s.backoff_max_ns = *d;
+    // MODBUS Application Protocol §6.1-6.4: at most 2000 bits or 125 registers per read.
+    if (auto n = bounded(r, t, "max_registers", 1, 125)) s.max_registers = static_cast<int>(*n);
+    if (auto n = bounded(r, t, "max_bits", 1, 2000)) s.max_bits = static_cast<int>(*n);
+    if (auto n = bounded(r, t, "max_gap", 0, 124)) s.max_gap = static_cast<int>(*n);
     if (auto path = r.string("write_log")) s.write_log = ctx.resolve(*path);
 }
 

@@ -181,7 +181,7 @@ TEST_F(DeviceSection, ProtocolLimitsAreLocatedErrors) {
     std::string device(kDevice);
     device.insert(device.find("\n[[device.poll]]"), "max_registers = 126\n");
     EXPECT_EQ(errors_of(device + "\n[[device.poll.register]]\nsignal = \"x\"\naddress = 0\n"),
-              "1:1: [[device]] 'plc': 'max_registers' must be 1..125 (the protocol's limit per read), not 126\n");
+              "6:17: 'max_registers' in [[device]] 'plc' must be 1..125, not 126\n");
 }
 
 TEST_F(DeviceSection, MistakesInARegisterEntryAreLocated) {
