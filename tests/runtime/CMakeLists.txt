@@ -14,3 +14,6 @@ fovea_add_tsan_test(runtime_tsan_tests
 fovea_add_test(cli_tests SOURCES cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests fovea)
+
+# can-b: [record] and SocketCAN buses in a session.
+target_sources(runtime_tests PRIVATE project_record_test.cpp)
