@@ -55,7 +55,8 @@ std::optional<SignalCondition> parse_condition(std::string_view text) {
     return std::nullopt;
 }
 
-void read_suppression(TomlReader& r, const toml::table& t, const std::string& file, AlarmConfig& a) {
+void read_suppression(TomlReader& r, const toml::table& t, const std::string& file,
+                      AlarmConfig& a) {
     const auto conditions = r.one_or_more_strings("suppress_when");
     if (!conditions) return;
     const toml::node& node = *t.get("suppress_when");
@@ -63,9 +64,10 @@ void read_suppression(TomlReader& r, const toml::table& t, const std::string& fi
         const toml::node& item = node.is_array() ? *node.as_array()->get(i) : node;
         auto c = parse_condition((*conditions)[i]);
         if (!c) {
-            r.error(item, fmt::format("'suppress_when' in {}: \"{}\" is not a condition; write it like "
-                                      "\"vehicle_speed < 3\" (a signal, one of < <= > >= == !=, a number)",
-                                      r.what(), (*conditions)[i]));
+            r.error(item, fmt::format(
+                              "'suppress_when' in {}: \"{}\" is not a condition; write it like "
+                              "\"vehicle_speed < 3\" (a signal, one of < <= > >= == !=, a number)",
+                              r.what(), (*conditions)[i]));
             continue;
         }
         c->where = location_of(item.source(), file);
@@ -81,10 +83,14 @@ void reject_for_kind(TomlReader& r, const toml::table& t, AlarmKind kind,
         const toml::node* node = t.get(key);
         if (!node) continue;
         // Read it with the getter of its own type, so finish() does not call it unknown too.
-        if (node->is_string()) (void)r.string(key);
-        else if (node->is_boolean()) (void)r.boolean(key);
-        else (void)r.number(key);
-        r.error(*node, fmt::format("'{}' has no meaning for a \"{}\" alarm ({})", key, to_string(kind), r.what()));
+        if (node->is_string())
+            (void)r.string(key);
+        else if (node->is_boolean())
+            (void)r.boolean(key);
+        else
+            (void)r.number(key);
+        r.error(*node, fmt::format("'{}' has no meaning for a \"{}\" alarm ({})", key,
+                                   to_string(kind), r.what()));
     }
 }
 
@@ -95,13 +101,17 @@ void read_kind_specific(TomlReader& r, const toml::table& t, AlarmConfig& a) {
         a.limit = r.number("limit", true).value_or(0.0);
         a.deadband = r.number("deadband").value_or(0.0);
         if (a.deadband < 0) r.error(*t.get("deadband"), "'deadband' must not be negative");
-        if ((a.kind == AlarmKind::RateOfChange || a.kind == AlarmKind::Deviation) && t.get("limit")) {
+        if ((a.kind == AlarmKind::RateOfChange || a.kind == AlarmKind::Deviation) &&
+            t.get("limit")) {
             if (a.limit <= 0)
-                r.error(*t.get("limit"), fmt::format("'limit' of a \"{}\" alarm must be above zero, got {}",
-                                                     to_string(a.kind), a.limit));
+                r.error(*t.get("limit"),
+                        fmt::format("'limit' of a \"{}\" alarm must be above zero, got {}",
+                                    to_string(a.kind), a.limit));
             else if (a.deadband >= a.limit)
-                r.error(*t.get("deadband"), fmt::format("'deadband' ({}) must be smaller than 'limit' ({}), or "
-                                                        "the alarm could never clear", a.deadband, a.limit));
+                r.error(*t.get("deadband"),
+                        fmt::format("'deadband' ({}) must be smaller than 'limit' ({}), or "
+                                    "the alarm could never clear",
+                                    a.deadband, a.limit));
         }
     } else {
         reject_for_kind(r, t, a.kind, {"deadband"});
@@ -112,8 +122,10 @@ void read_kind_specific(TomlReader& r, const toml::table& t, AlarmConfig& a) {
                           : *d == "falling" ? AlarmConfig::Direction::Falling
                                             : AlarmConfig::Direction::Either;
         if (auto w = r.duration("window")) {
-            if (*w <= 0) r.error(*t.get("window"), "'window' of a rate alarm must be longer than zero");
-            else a.rate_window_ns = *w;
+            if (*w <= 0)
+                r.error(*t.get("window"), "'window' of a rate alarm must be longer than zero");
+            else
+                a.rate_window_ns = *w;
         }
     } else {
         reject_for_kind(r, t, a.kind, {"direction", "window"});
@@ -121,14 +133,17 @@ void read_kind_specific(TomlReader& r, const toml::table& t, AlarmConfig& a) {
     if (a.kind == AlarmKind::State) {
         const bool has_value = t.get("limit") != nullptr, has_bit = t.get("bit") != nullptr;
         if (has_value == has_bit)
-            r.error_here(fmt::format("{}: a \"state\" alarm needs exactly one of 'limit' (the value that is "
-                                     "abnormal) or 'bit' (the bit that is abnormal when set)", r.what()));
+            r.error_here(
+                fmt::format("{}: a \"state\" alarm needs exactly one of 'limit' (the value that is "
+                            "abnormal) or 'bit' (the bit that is abnormal when set)",
+                            r.what()));
         if (has_value) a.limit = r.number("limit").value_or(0.0);
         if (has_bit) {
             const auto bit = r.integer("bit");
             if (bit && (*bit < 0 || *bit > 63))
                 r.error(*t.get("bit"), fmt::format("'bit' must be 0 to 63, got {}", *bit));
-            else if (bit) a.bit = static_cast<int>(*bit);
+            else if (bit)
+                a.bit = static_cast<int>(*bit);
         }
     } else {
         reject_for_kind(r, t, a.kind, {"bit"});
@@ -144,14 +159,19 @@ void read_settings(TomlReader& top, Project& p, const LoadContext& ctx) {
     if (auto f = r.string("shelving_file")) s.shelving_file = ctx.resolve(*f);
     auto positive_duration = [&](std::string_view key, std::int64_t& out) {
         if (auto d = r.duration(key)) {
-            if (*d <= 0) r.error(*t->get(key), fmt::format("'{}' in [alarms] must be longer than zero", key));
-            else out = *d;
+            if (*d <= 0)
+                r.error(*t->get(key),
+                        fmt::format("'{}' in [alarms] must be longer than zero", key));
+            else
+                out = *d;
         }
     };
     auto count = [&](std::string_view key, int& out) {
         if (auto n = r.integer(key)) {
-            if (*n < 1 || *n > 1'000'000) r.error(*t->get(key), fmt::format("'{}' in [alarms] must be 1 to 1000000", key));
-            else out = static_cast<int>(*n);
+            if (*n < 1 || *n > 1'000'000)
+                r.error(*t->get(key), fmt::format("'{}' in [alarms] must be 1 to 1000000", key));
+            else
+                out = static_cast<int>(*n);
         }
     };
     positive_duration("max_shelve", s.max_shelve_ns);
@@ -159,9 +179,10 @@ void read_settings(TomlReader& top, Project& p, const LoadContext& ctx) {
     count("flood_start", s.flood_start);
     count("flood_end", s.flood_end);
     if (s.flood_end > s.flood_start + 1 && t->get("flood_end"))
-        r.error(*t->get("flood_end"), fmt::format("'flood_end' ({}) must not exceed 'flood_start' + 1 ({}): a "
-                                                   "flood could end the moment it began", s.flood_end,
-                                                   s.flood_start + 1));
+        r.error(*t->get("flood_end"),
+                fmt::format("'flood_end' ({}) must not exceed 'flood_start' + 1 ({}): a "
+                            "flood could end the moment it began",
+                            s.flood_end, s.flood_start + 1));
     count("chatter_count", s.chatter_count);
     positive_duration("chatter_window", s.chatter_window_ns);
     positive_duration("standing_after", s.standing_after_ns);
@@ -172,14 +193,20 @@ void read_settings(TomlReader& top, Project& p, const LoadContext& ctx) {
 
 void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx) {
     static const std::map<std::string, AlarmKind, std::less<>> kKinds{
-        {"hihi", AlarmKind::HiHi},         {"hi", AlarmKind::Hi},
-        {"lo", AlarmKind::Lo},             {"lolo", AlarmKind::LoLo},
-        {"rate", AlarmKind::RateOfChange}, {"deviation", AlarmKind::Deviation},
-        {"state", AlarmKind::State},       {"stale", AlarmKind::Stale},
+        {"hihi", AlarmKind::HiHi},
+        {"hi", AlarmKind::Hi},
+        {"lo", AlarmKind::Lo},
+        {"lolo", AlarmKind::LoLo},
+        {"rate", AlarmKind::RateOfChange},
+        {"deviation", AlarmKind::Deviation},
+        {"state", AlarmKind::State},
+        {"stale", AlarmKind::Stale},
         {"bad", AlarmKind::BadQuality}};
     static const std::map<std::string, AlarmPriority, std::less<>> kPriorities{
-        {"critical", AlarmPriority::Critical}, {"high", AlarmPriority::High},
-        {"medium", AlarmPriority::Medium},     {"low", AlarmPriority::Low}};
+        {"critical", AlarmPriority::Critical},
+        {"high", AlarmPriority::High},
+        {"medium", AlarmPriority::Medium},
+        {"low", AlarmPriority::Low}};
 
     read_settings(top, p, ctx);
     UniqueNames names("alarm", ctx);
@@ -188,21 +215,24 @@ void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx) {
         AlarmConfig a;
         a.where = r.where();
         a.name = read_name(r, "alarm");
-        const auto kind = r.choice("kind", {"hihi", "hi", "lo", "lolo", "rate", "deviation", "state", "stale", "bad"},
-                                   true);
+        const auto kind = r.choice(
+            "kind", {"hihi", "hi", "lo", "lolo", "rate", "deviation", "state", "stale", "bad"},
+            true);
         if (kind) a.kind = kKinds.at(*kind);
         a.signals = r.one_or_more_strings("signal", true).value_or(std::vector<std::string>{});
         if (a.kind == AlarmKind::Deviation && !a.signals.empty() && a.signals.size() < 3)
-            r.error_here(fmt::format("{}: a deviation alarm needs at least three redundant signals, got {}",
-                                     r.what(), a.signals.size()));
+            r.error_here(
+                fmt::format("{}: a deviation alarm needs at least three redundant signals, got {}",
+                            r.what(), a.signals.size()));
         if (a.kind != AlarmKind::Deviation && a.signals.size() > 1)
-            r.error_here(fmt::format("{}: kind \"{}\" watches one signal, got {}", r.what(), to_string(a.kind),
-                                     a.signals.size()));
+            r.error_here(fmt::format("{}: kind \"{}\" watches one signal, got {}", r.what(),
+                                     to_string(a.kind), a.signals.size()));
         if (kind) read_kind_specific(r, *t, a);
         a.on_delay_ns = r.duration("on_delay").value_or(0);
         a.off_delay_ns = r.duration("off_delay").value_or(0);
         a.realarm_ns = r.duration("realarm").value_or(0);
-        if (auto pr = r.choice("priority", {"critical", "high", "medium", "low"})) a.priority = kPriorities.at(*pr);
+        if (auto pr = r.choice("priority", {"critical", "high", "medium", "low"}))
+            a.priority = kPriorities.at(*pr);
         a.message = r.string("message").value_or("");
         read_suppression(r, *t, ctx.file, a);
         a.out_of_service = r.boolean("out_of_service").value_or(false);

@@ -14,15 +14,19 @@ void read_doi(TomlReader& top, Project& p, const LoadContext& ctx) {
     DoiSettings& d = p.doi;
     auto fraction = [&](std::string_view key, double& out) {
         if (auto v = r.number(key)) {
-            if (*v < 0 || *v > 1) r.error(*t->get(key), fmt::format("'{}' in [doi] must be 0 to 1, got {}", key, *v));
-            else out = *v;
+            if (*v < 0 || *v > 1)
+                r.error(*t->get(key), fmt::format("'{}' in [doi] must be 0 to 1, got {}", key, *v));
+            else
+                out = *v;
         }
     };
     auto pixels = [&](std::string_view key, double& out) {
         if (auto v = r.number(key)) {
             if (*v < 0 || *v > 100000)
-                r.error(*t->get(key), fmt::format("'{}' in [doi] must be 0 to 100000 pixels, got {}", key, *v));
-            else out = *v;
+                r.error(*t->get(key),
+                        fmt::format("'{}' in [doi] must be 0 to 100000 pixels, got {}", key, *v));
+            else
+                out = *v;
         }
     };
     auto duration = [&](std::string_view key, std::int64_t& out) {
@@ -35,8 +39,9 @@ void read_doi(TomlReader& top, Project& p, const LoadContext& ctx) {
     pixels("lens_radius", d.lens_radius_px);
     pixels("lens_inner", d.lens_inner_px);
     if (d.lens_inner_px > d.lens_radius_px && t->get("lens_inner"))
-        r.error(*t->get("lens_inner"), fmt::format("'lens_inner' ({}) must not exceed 'lens_radius' ({})",
-                                                    d.lens_inner_px, d.lens_radius_px));
+        r.error(*t->get("lens_inner"),
+                fmt::format("'lens_inner' ({}) must not exceed 'lens_radius' ({})", d.lens_inner_px,
+                            d.lens_radius_px));
     if (auto region = r.choice("focus_region", {"none", "centre", "golden"}))
         d.region = *region == "centre"   ? DoiSettings::Region::Centre
                    : *region == "golden" ? DoiSettings::Region::Golden
@@ -47,8 +52,11 @@ void read_doi(TomlReader& top, Project& p, const LoadContext& ctx) {
     duration("rise", d.rise_ns);
     duration("fall", d.fall_ns);
     if (auto v = r.number("max_rate")) {
-        if (*v <= 0) r.error(*t->get("max_rate"), fmt::format("'max_rate' in [doi] must be above zero, got {}", *v));
-        else d.max_rate = *v;
+        if (*v <= 0)
+            r.error(*t->get("max_rate"),
+                    fmt::format("'max_rate' in [doi] must be above zero, got {}", *v));
+        else
+            d.max_rate = *v;
     }
     r.finish();
 }

@@ -26,21 +26,33 @@ models::Expected<std::unique_ptr<AlarmEngine>, models::Diagnostics> AlarmEngine:
         if (!loaded) return models::unexpected(std::move(loaded).error());
         models::Diagnostics unknown;
         for (auto& r : *loaded) {
-            const bool known = std::any_of(rules->begin(), rules->end(), [&](const Rule& x) { return x.name == r.alarm; });
-            if (known) restored.push_back(std::move(r));
+            const bool known = std::any_of(rules->begin(), rules->end(),
+                                           [&](const Rule& x) { return x.name == r.alarm; });
+            if (known)
+                restored.push_back(std::move(r));
             else
-                unknown.error(project.alarm_settings.shelving_file->string(), 0, 0,
-                              fmt::format("shelved alarm '{}' is not in the project any more; remove its line "
-                                          "or the file", r.alarm));
+                unknown.error(
+                    project.alarm_settings.shelving_file->string(), 0, 0,
+                    fmt::format(
+                        "shelved alarm '{}' is not in the project any more; remove its line "
+                        "or the file",
+                        r.alarm));
         }
         if (unknown.has_errors()) return models::unexpected(std::move(unknown));
     }
+    // A stale alarm also covers a signal that never arrives at all.
+    for (auto& rule : *rules)
+        if (rule.kind == AlarmKind::Stale && !rule.signals.empty())
+            if (const auto period = registry.info(rule.signals.front()).expected_period_ns; period > 0)
+                rule.silent_after_ns =
+                    static_cast<std::int64_t>(std::llround(project.stale_factor * static_cast<double>(period)));
     return std::make_unique<AlarmEngine>(std::move(*rules), project.alarm_settings, registry.size(),
                                          std::move(restored), options);
 }
 
-AlarmEngine::AlarmEngine(std::vector<Rule> rules, const runtime::AlarmSettings& settings, std::size_t signal_count,
-                         std::vector<ShelvedRecord> restored, Options options)
+AlarmEngine::AlarmEngine(std::vector<Rule> rules, const runtime::AlarmSettings& settings,
+                         std::size_t signal_count, std::vector<ShelvedRecord> restored,
+                         Options options)
     : rules_(std::move(rules)),
       settings_(settings),
       options_(options),
@@ -89,10 +101,12 @@ void AlarmEngine::sample(const Sample& s) {
     in.quality = s.quality;
     in.t_ns = s.t_ns;
     in.seen = true;
+    in.never_heard = false;
     const bool usable = !s.quality.is_bad() && !std::isnan(s.value);
     auto visit = [&](std::uint32_t r) {
         RuleState& st = states_[r];
-        if (st.rate && usable && rules_[r].signals.front() == s.signal) st.rate->push(s.t_ns, s.value);
+        if (st.rate && usable && rules_[r].signals.front() == s.signal)
+            st.rate->push(s.t_ns, s.value);
         evaluate(r, s.t_ns);
     };
     if (options_.index_by_signal) {
@@ -127,6 +141,8 @@ void AlarmEngine::start(std::int64_t t_ns) {
         if (rules_[r].starts_out_of_service)
             fire(r, AlarmEvent::RemoveFromService, t_ns, "out_of_service in the project file");
     restore_shelving(t_ns);
+    for (std::uint32_t r = 0; r < rules_.size(); ++r)
+        if (rules_[r].silent_after_ns > 0) schedule(r, NeverHeard, t_ns + rules_[r].silent_after_ns);
 }
 
 // ---- time -----------------------------------------------------------------------
@@ -146,7 +162,8 @@ void AlarmEngine::advance_to(std::int64_t t_ns) {
         const Timer timer = timers_.top();
         timers_.pop();
         RuleState& st = states_[timer.rule];
-        if (!st.armed[timer.kind] || st.generation[timer.kind] != timer.generation) continue;  // cancelled
+        if (!st.armed[timer.kind] || st.generation[timer.kind] != timer.generation)
+            continue;  // cancelled
         st.armed[timer.kind] = false;
         on_timer(timer);
     }
@@ -171,22 +188,36 @@ void AlarmEngine::on_timer(const Timer& timer) {
     const std::uint32_t r = timer.rule;
     RuleState& st = states_[r];
     switch (timer.kind) {
-        case OnDelay: fire(r, AlarmEvent::Activate, timer.deadline); break;
-        case OffDelay: fire(r, AlarmEvent::Clear, timer.deadline); break;
+        case OnDelay:
+            fire(r, AlarmEvent::Activate, timer.deadline);
+            break;
+        case OffDelay:
+            fire(r, AlarmEvent::Clear, timer.deadline);
+            break;
         case RealarmTimer:
             if (st.status.state() == AlarmState::Acknowledged)
                 fire(r, AlarmEvent::Realarm, timer.deadline,
-                     fmt::format("still active {} after acknowledgement", runtime::format_duration(rules_[r].realarm_ns)));
+                     fmt::format("still active {} after acknowledgement",
+                                 runtime::format_duration(rules_[r].realarm_ns)));
             break;
         case ShelveExpiry:
-            if (st.status.shelve == ShelveKind::Timed) fire(r, AlarmEvent::ShelveExpired, timer.deadline, "shelving time over");
+            if (st.status.shelve == ShelveKind::Timed)
+                fire(r, AlarmEvent::ShelveExpired, timer.deadline, "shelving time over");
+            break;
+        case NeverHeard:
+            if (auto& in = signals_[rules_[r].signals.front()]; !in.seen) {
+                in.never_heard = true;
+                evaluate(r, timer.deadline);
+            }
             break;
         case SuppressRelease:
             if (st.status.suppressed && !st.suppress_condition)
                 fire(r, AlarmEvent::Unsuppress, timer.deadline,
-                     fmt::format("design condition ended {} ago", runtime::format_duration(rules_[r].suppress_hold_ns)));
+                     fmt::format("design condition ended {} ago",
+                                 runtime::format_duration(rules_[r].suppress_hold_ns)));
             break;
-        default: break;
+        default:
+            break;
     }
 }
 
@@ -196,7 +227,8 @@ void AlarmEngine::evaluate(std::uint32_t r, std::int64_t t_ns) {
     const Rule& rule = rules_[r];
     RuleState& st = states_[r];
     AlarmView& view = views_[r];
-    const detail::Detection d = detail::detect(rule, st.status.active, signals_, st.rate ? &*st.rate : nullptr);
+    const detail::Detection d =
+        detail::detect(rule, st.status.active, signals_, st.rate ? &*st.rate : nullptr);
     view.value = d.value;
     view.quality = d.quality;
     view.signal = d.signal;
@@ -204,7 +236,8 @@ void AlarmEngine::evaluate(std::uint32_t r, std::int64_t t_ns) {
         view.questionable = d.questionable;
         dirty_ = true;
         if (st.status.active || st.status.state() != AlarmState::Normal)
-            journal_marker(r, d.questionable ? JournalEvent::Questionable : JournalEvent::QualityGood, t_ns);
+            journal_marker(
+                r, d.questionable ? JournalEvent::Questionable : JournalEvent::QualityGood, t_ns);
     }
     if (d.verdict == detail::Verdict::Hold) {
         // Nothing usable: neither raise nor clear, and restart any delay afresh later.
@@ -216,7 +249,8 @@ void AlarmEngine::evaluate(std::uint32_t r, std::int64_t t_ns) {
     if (st.restored_one_shot_active) {
         st.restored_one_shot_active = false;
         if (!want && st.status.shelve == ShelveKind::OneShot)
-            fire(r, AlarmEvent::ShelveExpired, t_ns, "returned to normal while fovea was not running");
+            fire(r, AlarmEvent::ShelveExpired, t_ns,
+                 "returned to normal while fovea was not running");
     }
     if (want == st.status.active) {
         cancel(r, want ? OffDelay : OnDelay);
@@ -224,8 +258,10 @@ void AlarmEngine::evaluate(std::uint32_t r, std::int64_t t_ns) {
     }
     const TimerKind delay = want ? OnDelay : OffDelay;
     const std::int64_t delay_ns = want ? rule.on_delay_ns : rule.off_delay_ns;
-    if (delay_ns == 0) fire(r, want ? AlarmEvent::Activate : AlarmEvent::Clear, t_ns);
-    else if (!st.armed[delay]) schedule(r, delay, t_ns + delay_ns);
+    if (delay_ns == 0)
+        fire(r, want ? AlarmEvent::Activate : AlarmEvent::Clear, t_ns);
+    else if (!st.armed[delay])
+        schedule(r, delay, t_ns + delay_ns);
 }
 
 void AlarmEngine::evaluate_suppression(std::uint32_t r, std::int64_t t_ns) {
@@ -246,13 +282,16 @@ void AlarmEngine::evaluate_suppression(std::uint32_t r, std::int64_t t_ns) {
         return;
     }
     if (!st.status.suppressed || st.armed[SuppressRelease]) return;
-    if (rule.suppress_hold_ns == 0) fire(r, AlarmEvent::Unsuppress, t_ns);
-    else schedule(r, SuppressRelease, t_ns + rule.suppress_hold_ns);
+    if (rule.suppress_hold_ns == 0)
+        fire(r, AlarmEvent::Unsuppress, t_ns);
+    else
+        schedule(r, SuppressRelease, t_ns + rule.suppress_hold_ns);
 }
 
 // ---- transitions ----------------------------------------------------------------
 
-Transition AlarmEngine::fire(std::uint32_t r, AlarmEvent event, std::int64_t t_ns, std::string note) {
+Transition AlarmEngine::fire(std::uint32_t r, AlarmEvent event, std::int64_t t_ns,
+                             std::string note) {
     RuleState& st = states_[r];
     const ShelveKind shelve_before = st.status.shelve;
     const Transition tr = alarms::apply(st.status, event);
@@ -277,8 +316,9 @@ Transition AlarmEngine::fire(std::uint32_t r, AlarmEvent event, std::int64_t t_n
     if (event == AlarmEvent::Activate && note.empty()) {
         const std::string& message = rules_[r].message;
         note = !st.status.hidden() ? message
-               : message.empty()   ? fmt::format("not annunciated: {}", to_string(tr.to))
-                                   : fmt::format("not annunciated: {}: {}", to_string(tr.to), message);
+               : message.empty()
+                   ? fmt::format("not annunciated: {}", to_string(tr.to))
+                   : fmt::format("not annunciated: {}: {}", to_string(tr.to), message);
     }
     journal({t_ns, r, view.signal, tr.from, tr.to, journal_event(event), view.value, view.quality,
              rules_[r].priority, std::move(note)});
@@ -295,10 +335,12 @@ Transition AlarmEngine::fire(std::uint32_t r, AlarmEvent event, std::int64_t t_n
     return tr;
 }
 
-void AlarmEngine::after_transition(std::uint32_t r, const Transition& tr, AlarmEvent event, std::int64_t t_ns) {
+void AlarmEngine::after_transition(std::uint32_t r, const Transition& tr, AlarmEvent event,
+                                   std::int64_t t_ns) {
     (void)event;
     const Rule& rule = rules_[r];
-    if (tr.to == AlarmState::Acknowledged && tr.from != AlarmState::Acknowledged && rule.realarm_ns > 0)
+    if (tr.to == AlarmState::Acknowledged && tr.from != AlarmState::Acknowledged &&
+        rule.realarm_ns > 0)
         schedule(r, RealarmTimer, t_ns + rule.realarm_ns);
     else if (tr.to != AlarmState::Acknowledged)
         cancel(r, RealarmTimer);
@@ -319,7 +361,8 @@ void AlarmEngine::handle_kpi_events() {
             case KpiEvent::Kind::FloodEnd: {
                 JournalEntry row;
                 row.t_ns = e.t_ns;
-                row.event = e.kind == KpiEvent::Kind::FloodStart ? JournalEvent::FloodStart : JournalEvent::FloodEnd;
+                row.event = e.kind == KpiEvent::Kind::FloodStart ? JournalEvent::FloodStart
+                                                                 : JournalEvent::FloodEnd;
                 row.value = e.count;
                 row.note = e.kind == KpiEvent::Kind::FloodStart
                                ? fmt::format("more than {} alarms in {}", settings_.flood_start,
@@ -328,7 +371,8 @@ void AlarmEngine::handle_kpi_events() {
                                              runtime::format_duration(settings_.kpi_window_ns));
                 journal(row);
                 const std::uint32_t first_out = kpi_.view(e.t_ns).first_out_rule;
-                if (e.kind == KpiEvent::Kind::FloodEnd && first_out != kNoRule) views_[first_out].first_out = false;
+                if (e.kind == KpiEvent::Kind::FloodEnd && first_out != kNoRule)
+                    views_[first_out].first_out = false;
                 break;
             }
             case KpiEvent::Kind::FirstOut:
@@ -336,17 +380,23 @@ void AlarmEngine::handle_kpi_events() {
                 journal_marker(e.rule, JournalEvent::FirstOut, e.t_ns,
                                fmt::format("first alarm of the flood ({} in the window)", e.count));
                 break;
-            case KpiEvent::Kind::ChatterStart: views_[e.rule].chattering = true; break;
-            case KpiEvent::Kind::ChatterEnd: views_[e.rule].chattering = false; break;
+            case KpiEvent::Kind::ChatterStart:
+                views_[e.rule].chattering = true;
+                break;
+            case KpiEvent::Kind::ChatterEnd:
+                views_[e.rule].chattering = false;
+                break;
         }
         dirty_ = true;
     }
     kpi_events_.clear();
 }
 
-void AlarmEngine::journal_marker(std::uint32_t r, JournalEvent event, std::int64_t t_ns, std::string note) {
+void AlarmEngine::journal_marker(std::uint32_t r, JournalEvent event, std::int64_t t_ns,
+                                 std::string note) {
     const AlarmView& v = views_[r];
-    journal({t_ns, r, v.signal, v.state, v.state, event, v.value, v.quality, rules_[r].priority, std::move(note)});
+    journal({t_ns, r, v.signal, v.state, v.state, event, v.value, v.quality, rules_[r].priority,
+             std::move(note)});
 }
 
 void AlarmEngine::journal(const JournalEntry& entry) {

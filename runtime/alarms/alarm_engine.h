@@ -55,15 +55,17 @@ struct AlarmEngineOptions {
 };
 
 class AlarmEngine final : public runtime::EngineObserver {
-public:
+  public:
     using Options = AlarmEngineOptions;
 
     // Compiles the project's rules against the registry and loads the shelving file.
     static models::Expected<std::unique_ptr<AlarmEngine>, models::Diagnostics> create(
-        const runtime::Project& project, const models::SignalRegistry& registry, Options options = {});
+        const runtime::Project& project, const models::SignalRegistry& registry,
+        Options options = {});
 
-    AlarmEngine(std::vector<Rule> rules, const runtime::AlarmSettings& settings, std::size_t signal_count,
-                std::vector<ShelvedRecord> restored, Options options = {});
+    AlarmEngine(std::vector<Rule> rules, const runtime::AlarmSettings& settings,
+                std::size_t signal_count, std::vector<ShelvedRecord> restored,
+                Options options = {});
     AlarmEngine(const AlarmEngine&) = delete;
     AlarmEngine& operator=(const AlarmEngine&) = delete;
 
@@ -92,8 +94,16 @@ public:
     const std::vector<Rule>& rules() const { return rules_; }
     std::optional<std::uint32_t> find(std::string_view name) const;
 
-private:
-    enum TimerKind : std::uint8_t { OnDelay, OffDelay, RealarmTimer, ShelveExpiry, SuppressRelease, kTimerKinds };
+  private:
+    enum TimerKind : std::uint8_t {
+        OnDelay,
+        OffDelay,
+        RealarmTimer,
+        ShelveExpiry,
+        SuppressRelease,
+        NeverHeard,
+        kTimerKinds
+    };
     struct Timer {
         std::int64_t deadline;
         std::uint32_t rule;
@@ -124,12 +134,14 @@ private:
     void evaluate(std::uint32_t rule, std::int64_t t_ns);
     void evaluate_suppression(std::uint32_t rule, std::int64_t t_ns);
     Transition fire(std::uint32_t rule, AlarmEvent event, std::int64_t t_ns, std::string note = {});
-    void after_transition(std::uint32_t rule, const Transition& tr, AlarmEvent event, std::int64_t t_ns);
+    void after_transition(std::uint32_t rule, const Transition& tr, AlarmEvent event,
+                          std::int64_t t_ns);
     void handle_kpi_events();
     void schedule(std::uint32_t rule, TimerKind kind, std::int64_t deadline);
     void cancel(std::uint32_t rule, TimerKind kind);
     void journal(const JournalEntry& entry);
-    void journal_marker(std::uint32_t rule, JournalEvent event, std::int64_t t_ns, std::string note = {});
+    void journal_marker(std::uint32_t rule, JournalEvent event, std::int64_t t_ns,
+                        std::string note = {});
     void drain_requests();
     void restore_shelving(std::int64_t t_ns);
     void persist_shelving();

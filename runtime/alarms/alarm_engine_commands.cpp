@@ -14,24 +14,36 @@ namespace {
 
 std::string_view verb(OperatorCommand::Action a) {
     switch (a) {
-        case OperatorCommand::Action::Acknowledge: return "acknowledge";
-        case OperatorCommand::Action::ShelveOneShot: return "shelve (one-shot)";
-        case OperatorCommand::Action::ShelveTimed: return "shelve";
-        case OperatorCommand::Action::Unshelve: return "unshelve";
-        case OperatorCommand::Action::RemoveFromService: return "remove from service";
-        case OperatorCommand::Action::ReturnToService: return "return to service";
+        case OperatorCommand::Action::Acknowledge:
+            return "acknowledge";
+        case OperatorCommand::Action::ShelveOneShot:
+            return "shelve (one-shot)";
+        case OperatorCommand::Action::ShelveTimed:
+            return "shelve";
+        case OperatorCommand::Action::Unshelve:
+            return "unshelve";
+        case OperatorCommand::Action::RemoveFromService:
+            return "remove from service";
+        case OperatorCommand::Action::ReturnToService:
+            return "return to service";
     }
     return "?";
 }
 
 AlarmEvent event_of(OperatorCommand::Action a) {
     switch (a) {
-        case OperatorCommand::Action::Acknowledge: return AlarmEvent::Acknowledge;
-        case OperatorCommand::Action::ShelveOneShot: return AlarmEvent::ShelveOneShot;
-        case OperatorCommand::Action::ShelveTimed: return AlarmEvent::ShelveTimed;
-        case OperatorCommand::Action::Unshelve: return AlarmEvent::Unshelve;
-        case OperatorCommand::Action::RemoveFromService: return AlarmEvent::RemoveFromService;
-        case OperatorCommand::Action::ReturnToService: return AlarmEvent::ReturnToService;
+        case OperatorCommand::Action::Acknowledge:
+            return AlarmEvent::Acknowledge;
+        case OperatorCommand::Action::ShelveOneShot:
+            return AlarmEvent::ShelveOneShot;
+        case OperatorCommand::Action::ShelveTimed:
+            return AlarmEvent::ShelveTimed;
+        case OperatorCommand::Action::Unshelve:
+            return AlarmEvent::Unshelve;
+        case OperatorCommand::Action::RemoveFromService:
+            return AlarmEvent::RemoveFromService;
+        case OperatorCommand::Action::ReturnToService:
+            return AlarmEvent::ReturnToService;
     }
     return AlarmEvent::Acknowledge;
 }
@@ -80,25 +92,31 @@ AlarmEngine::CommandResult AlarmEngine::apply(const OperatorCommand& c, std::int
     if (needs_reason && c.reason.empty()) return reject("give a reason");
     if (c.action == OperatorCommand::Action::ShelveTimed &&
         (c.duration_ns <= 0 || c.duration_ns > settings_.max_shelve_ns))
-        return reject(fmt::format("the shelving time must be above zero and at most {} ([alarms] max_shelve)",
-                                  runtime::format_duration(settings_.max_shelve_ns)));
+        return reject(
+            fmt::format("the shelving time must be above zero and at most {} ([alarms] max_shelve)",
+                        runtime::format_duration(settings_.max_shelve_ns)));
     RuleState& st = states_[*r];
     const bool shelving = c.action == OperatorCommand::Action::ShelveOneShot ||
                           c.action == OperatorCommand::Action::ShelveTimed;
-    const auto kept = std::make_tuple(st.shelved_at_ns, st.shelve_user, st.shelve_reason, views_[*r].shelved_until_ns);
+    const auto kept = std::make_tuple(st.shelved_at_ns, st.shelve_user, st.shelve_reason,
+                                      views_[*r].shelved_until_ns);
     if (shelving) {
         // Set before the transition, so the record persisted with it is complete.
         st.shelved_at_ns = now_;
         st.shelve_user = c.user;
         st.shelve_reason = c.reason;
-        views_[*r].shelved_until_ns = c.action == OperatorCommand::Action::ShelveTimed ? now_ + c.duration_ns : 0;
+        views_[*r].shelved_until_ns =
+            c.action == OperatorCommand::Action::ShelveTimed ? now_ + c.duration_ns : 0;
     }
     const Transition tr = fire(*r, event_of(c.action), now_, note_of(c));
     if (!tr.accepted) {
-        if (shelving) std::tie(st.shelved_at_ns, st.shelve_user, st.shelve_reason, views_[*r].shelved_until_ns) = kept;
+        if (shelving)
+            std::tie(st.shelved_at_ns, st.shelve_user, st.shelve_reason,
+                     views_[*r].shelved_until_ns) = kept;
         return reject(std::string(tr.rejection));
     }
-    if (c.action == OperatorCommand::Action::ShelveTimed) schedule(*r, ShelveExpiry, now_ + c.duration_ns);
+    if (c.action == OperatorCommand::Action::ShelveTimed)
+        schedule(*r, ShelveExpiry, now_ + c.duration_ns);
     if (needs_reason) views_[*r].operator_note = note_of(c);
     ++commands_applied_;
     return {true, {}};
@@ -109,7 +127,8 @@ AlarmEngine::CommandResult AlarmEngine::apply(const OperatorCommand& c, std::int
 void AlarmEngine::restore_shelving(std::int64_t t_ns) {
     std::vector<ShelvedRecord> restored;
     restored.swap(restored_);
-    const std::string from = settings_.shelving_file ? settings_.shelving_file->filename().string() : "";
+    const std::string from =
+        settings_.shelving_file ? settings_.shelving_file->filename().string() : "";
     for (const auto& rec : restored) {
         const auto r = find(rec.alarm);
         if (!r) continue;  // create() refused files naming unknown alarms
@@ -117,8 +136,9 @@ void AlarmEngine::restore_shelving(std::int64_t t_ns) {
         st.shelved_at_ns = rec.shelved_at_ns;
         st.shelve_user = rec.user;
         st.shelve_reason = rec.reason;
-        const std::string note = fmt::format("restored from {}: {}{}", from, rec.user.empty() ? "operator" : rec.user,
-                                             rec.reason.empty() ? "" : ": " + rec.reason);
+        const std::string note =
+            fmt::format("restored from {}: {}{}", from, rec.user.empty() ? "operator" : rec.user,
+                        rec.reason.empty() ? "" : ": " + rec.reason);
         views_[*r].operator_note = note;
         if (rec.kind == ShelveKind::OneShot) {
             fire(*r, AlarmEvent::ShelveOneShot, t_ns, note);
@@ -127,8 +147,11 @@ void AlarmEngine::restore_shelving(std::int64_t t_ns) {
         }
         views_[*r].shelved_until_ns = rec.until_ns;
         fire(*r, AlarmEvent::ShelveTimed, t_ns, note);
-        if (rec.until_ns <= t_ns) fire(*r, AlarmEvent::ShelveExpired, t_ns, "the shelving time ran out while fovea was not running");
-        else schedule(*r, ShelveExpiry, rec.until_ns);
+        if (rec.until_ns <= t_ns)
+            fire(*r, AlarmEvent::ShelveExpired, t_ns,
+                 "the shelving time ran out while fovea was not running");
+        else
+            schedule(*r, ShelveExpiry, rec.until_ns);
     }
 }
 
@@ -138,8 +161,8 @@ void AlarmEngine::persist_shelving() {
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
         const RuleState& st = states_[r];
         if (st.status.shelve == ShelveKind::None) continue;
-        records.push_back({rules_[r].name, st.status.shelve, views_[r].shelved_until_ns, st.status.active,
-                           st.shelved_at_ns, st.shelve_user, st.shelve_reason});
+        records.push_back({rules_[r].name, st.status.shelve, views_[r].shelved_until_ns,
+                           st.status.active, st.shelved_at_ns, st.shelve_user, st.shelve_reason});
     }
     auto error = save_shelving(*settings_.shelving_file, records);
     if (!error.empty()) {
@@ -160,7 +183,8 @@ void AlarmEngine::publish() {
     for (const auto& v : views_) {
         if (v.state != AlarmState::Unacknowledged && v.state != AlarmState::Acknowledged) continue;
         ++s->standing;
-        if (v.activated_ns >= 0 && now_ - v.activated_ns >= settings_.standing_after_ns) ++s->long_standing;
+        if (v.activated_ns >= 0 && now_ - v.activated_ns >= settings_.standing_after_ns)
+            ++s->long_standing;
     }
     s->commands_applied = commands_applied_;
     s->commands_rejected = commands_rejected_;

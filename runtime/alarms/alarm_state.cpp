@@ -4,40 +4,62 @@ namespace fovea::alarms {
 
 std::string_view to_string(AlarmState s) {
     switch (s) {
-        case AlarmState::Normal: return "normal";
-        case AlarmState::Unacknowledged: return "unack";
-        case AlarmState::Acknowledged: return "ack";
-        case AlarmState::ReturnedUnacknowledged: return "rtn_unack";
-        case AlarmState::Shelved: return "shelved";
-        case AlarmState::SuppressedByDesign: return "suppressed";
-        case AlarmState::OutOfService: return "out_of_service";
+        case AlarmState::Normal:
+            return "normal";
+        case AlarmState::Unacknowledged:
+            return "unack";
+        case AlarmState::Acknowledged:
+            return "ack";
+        case AlarmState::ReturnedUnacknowledged:
+            return "rtn_unack";
+        case AlarmState::Shelved:
+            return "shelved";
+        case AlarmState::SuppressedByDesign:
+            return "suppressed";
+        case AlarmState::OutOfService:
+            return "out_of_service";
     }
     return "invalid";
 }
 
 std::string_view to_string(AlarmEvent e) {
     switch (e) {
-        case AlarmEvent::Activate: return "activate";
-        case AlarmEvent::Clear: return "clear";
-        case AlarmEvent::Acknowledge: return "acknowledge";
-        case AlarmEvent::Realarm: return "realarm";
-        case AlarmEvent::ShelveOneShot: return "shelve_one_shot";
-        case AlarmEvent::ShelveTimed: return "shelve_timed";
-        case AlarmEvent::Unshelve: return "unshelve";
-        case AlarmEvent::ShelveExpired: return "shelve_expired";
-        case AlarmEvent::Suppress: return "suppress";
-        case AlarmEvent::Unsuppress: return "unsuppress";
-        case AlarmEvent::RemoveFromService: return "out_of_service";
-        case AlarmEvent::ReturnToService: return "return_to_service";
+        case AlarmEvent::Activate:
+            return "activate";
+        case AlarmEvent::Clear:
+            return "clear";
+        case AlarmEvent::Acknowledge:
+            return "acknowledge";
+        case AlarmEvent::Realarm:
+            return "realarm";
+        case AlarmEvent::ShelveOneShot:
+            return "shelve_one_shot";
+        case AlarmEvent::ShelveTimed:
+            return "shelve_timed";
+        case AlarmEvent::Unshelve:
+            return "unshelve";
+        case AlarmEvent::ShelveExpired:
+            return "shelve_expired";
+        case AlarmEvent::Suppress:
+            return "suppress";
+        case AlarmEvent::Unsuppress:
+            return "unsuppress";
+        case AlarmEvent::RemoveFromService:
+            return "out_of_service";
+        case AlarmEvent::ReturnToService:
+            return "return_to_service";
     }
     return "invalid";
 }
 
 std::string_view to_string(ShelveKind k) {
     switch (k) {
-        case ShelveKind::None: return "none";
-        case ShelveKind::OneShot: return "one_shot";
-        case ShelveKind::Timed: return "timed";
+        case ShelveKind::None:
+            return "none";
+        case ShelveKind::OneShot:
+            return "one_shot";
+        case ShelveKind::Timed:
+            return "timed";
     }
     return "invalid";
 }
@@ -70,8 +92,9 @@ std::string_view change(AlarmStatus& s, AlarmEvent e) {
             if (!s.active) return "the condition is not active";
             s.active = false;
             // B -> D, C -> A in the ISA-18.2 state diagram.
-            s.acknowledgement = s.acknowledgement == AlarmState::Acknowledged ? AlarmState::Normal
-                                                                               : AlarmState::ReturnedUnacknowledged;
+            s.acknowledgement = s.acknowledgement == AlarmState::Acknowledged
+                                    ? AlarmState::Normal
+                                    : AlarmState::ReturnedUnacknowledged;
             // One-shot shelving ends when the alarm returns to inactive (OPC UA Part 9, 5.8.17).
             if (s.shelve == ShelveKind::OneShot) s.shelve = ShelveKind::None;
             return {};
@@ -83,12 +106,14 @@ std::string_view change(AlarmStatus& s, AlarmEvent e) {
                 shown == AlarmState::Unacknowledged ? AlarmState::Acknowledged : AlarmState::Normal;
             return {};
         case AlarmEvent::Realarm:
-            if (shown != AlarmState::Acknowledged) return "only an acknowledged active alarm re-alarms";
+            if (shown != AlarmState::Acknowledged)
+                return "only an acknowledged active alarm re-alarms";
             s.acknowledgement = AlarmState::Unacknowledged;
             return {};
         case AlarmEvent::ShelveOneShot:
         case AlarmEvent::ShelveTimed:
-            if (s.shelve != ShelveKind::None) return "the alarm is already shelved; unshelve it first";
+            if (s.shelve != ShelveKind::None)
+                return "the alarm is already shelved; unshelve it first";
             if (s.hidden()) return hidden_reason(s);
             s.shelve = e == AlarmEvent::ShelveOneShot ? ShelveKind::OneShot : ShelveKind::Timed;
             return {};

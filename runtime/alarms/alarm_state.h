@@ -53,7 +53,7 @@ std::string_view to_string(AlarmEvent e);
 std::string_view to_string(ShelveKind k);
 
 struct AlarmStatus {
-    bool active = false;                           // the condition, after on/off delays
+    bool active = false;                              // the condition, after on/off delays
     AlarmState acknowledgement = AlarmState::Normal;  // A-D; meaningful while not hidden
     ShelveKind shelve = ShelveKind::None;
     bool suppressed = false;

@@ -28,8 +28,18 @@ namespace fovea::alarms {
 
 enum class JournalEvent : std::uint8_t {
     // The AlarmEvent values first, in the same order.
-    Activate, Clear, Acknowledge, Realarm, ShelveOneShot, ShelveTimed, Unshelve, ShelveExpired,
-    Suppress, Unsuppress, RemoveFromService, ReturnToService,
+    Activate,
+    Clear,
+    Acknowledge,
+    Realarm,
+    ShelveOneShot,
+    ShelveTimed,
+    Unshelve,
+    ShelveExpired,
+    Suppress,
+    Unsuppress,
+    RemoveFromService,
+    ReturnToService,
     Questionable,  // an input of a non-normal alarm lost Good quality
     QualityGood,   // ... and got it back
     FirstOut,      // this alarm was the first of a flood (EEMUA 191)
@@ -37,8 +47,9 @@ enum class JournalEvent : std::uint8_t {
     FloodEnd,      // rule = kNoRule
 };
 std::string_view to_string(JournalEvent e);
-inline JournalEvent journal_event(AlarmEvent e) { return static_cast<JournalEvent>(e); }
-
+inline JournalEvent journal_event(AlarmEvent e) {
+    return static_cast<JournalEvent>(e);
+}
 
 struct JournalEntry {
     std::int64_t t_ns = 0;
@@ -54,26 +65,28 @@ struct JournalEntry {
 };
 
 class JournalListener {
-public:
+  public:
     virtual ~JournalListener() = default;
     virtual void on_journal(const JournalEntry& entry) = 0;
 };
 
 // Writes the journal as CSV. Rows are buffered; flush() writes them out.
 class JournalCsvWriter final : public JournalListener {
-public:
-    JournalCsvWriter(const std::vector<Rule>& rules, const models::SignalRegistry& registry, std::FILE* out);
+  public:
+    JournalCsvWriter(const std::vector<Rule>& rules, const models::SignalRegistry& registry,
+                     std::FILE* out);
     ~JournalCsvWriter() override;
     void on_journal(const JournalEntry& entry) override;
     bool flush();  // false after any write error
     std::uint64_t rows() const { return rows_; }
 
-    static constexpr std::string_view kHeader = "time,signal,rule,from,to,value,quality,priority,event,note\n";
+    static constexpr std::string_view kHeader =
+        "time,signal,rule,from,to,value,quality,priority,event,note\n";
     // One row without its line break, for tests and logs.
-    static void format_row(fmt::memory_buffer& out, const JournalEntry& e, const std::vector<Rule>& rules,
-                           const models::SignalRegistry& registry);
+    static void format_row(fmt::memory_buffer& out, const JournalEntry& e,
+                           const std::vector<Rule>& rules, const models::SignalRegistry& registry);
 
-private:
+  private:
     const std::vector<Rule>& rules_;
     const models::SignalRegistry& registry_;
     std::FILE* out_;

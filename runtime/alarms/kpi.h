@@ -32,22 +32,22 @@ struct KpiEvent {
 };
 
 struct KpiView {
-    std::uint64_t annunciated = 0;       // since start
-    std::uint32_t in_window = 0;         // in the last kpi window
+    std::uint64_t annunciated = 0;  // since start
+    std::uint32_t in_window = 0;    // in the last kpi window
     std::uint32_t peak_in_window = 0;
-    double average_per_window = 0.0;     // annunciated / (observed time / window)
-    std::int64_t observed_ns = 0;        // data time since the first callback
+    double average_per_window = 0.0;  // annunciated / (observed time / window)
+    std::int64_t observed_ns = 0;     // data time since the first callback
     bool flood = false;
     std::int64_t flood_since_ns = 0;
     std::uint32_t first_out_rule = kNoRule;  // of the current or last flood
     std::uint32_t floods = 0;
-    std::int64_t time_in_flood_ns = 0;   // closed floods plus the current one
-    std::uint32_t chattering_now = 0;    // alarms chattering now
-    std::uint32_t chattered = 0;         // alarms that chattered at some time
+    std::int64_t time_in_flood_ns = 0;  // closed floods plus the current one
+    std::uint32_t chattering_now = 0;   // alarms chattering now
+    std::uint32_t chattered = 0;        // alarms that chattered at some time
 };
 
 class KpiTracker {
-public:
+  public:
     KpiTracker(const runtime::AlarmSettings& settings, std::size_t rules);
 
     static constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
@@ -65,7 +65,7 @@ public:
     std::uint64_t annunciations(std::uint32_t rule) const { return per_rule_[rule]; }
     KpiView view(std::int64_t now_ns) const;
 
-private:
+  private:
     struct Entry {
         std::int64_t t_ns;
         std::uint32_t rule;

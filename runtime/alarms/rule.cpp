@@ -7,12 +7,18 @@ namespace fovea::alarms {
 bool SuppressCondition::holds(double v) const {
     using Op = runtime::SignalCondition::Op;
     switch (op) {
-        case Op::Less: return v < value;
-        case Op::LessEqual: return v <= value;
-        case Op::Greater: return v > value;
-        case Op::GreaterEqual: return v >= value;
-        case Op::Equal: return v == value;
-        case Op::NotEqual: return v != value;
+        case Op::Less:
+            return v < value;
+        case Op::LessEqual:
+            return v <= value;
+        case Op::Greater:
+            return v > value;
+        case Op::GreaterEqual:
+            return v >= value;
+        case Op::Equal:
+            return v == value;
+        case Op::NotEqual:
+            return v != value;
     }
     return false;
 }
@@ -27,18 +33,23 @@ models::Expected<std::vector<Rule>, models::Diagnostics> compile_rules(
         r.name = a.name;
         r.kind = a.kind;
         for (const auto& name : a.signals) {
-            if (auto id = registry.find(name)) r.signals.push_back(*id);
+            if (auto id = registry.find(name))
+                r.signals.push_back(*id);
             else
-                diagnostics.error(a.where.file, a.where.line, a.where.column,
-                                  fmt::format("[[alarm]] '{}' names signal '{}', which no bus, device or "
-                                              "[[signal]] defines", a.name, name));
+                diagnostics.error(
+                    a.where.file, a.where.line, a.where.column,
+                    fmt::format("[[alarm]] '{}' names signal '{}', which no bus, device or "
+                                "[[signal]] defines",
+                                a.name, name));
         }
         for (const auto& c : a.suppress_when) {
             const auto id = registry.find(c.signal);
             if (!id) {
-                diagnostics.error(c.where.file, c.where.line, c.where.column,
-                                  fmt::format("[[alarm]] '{}' is suppressed by signal '{}', which no bus, "
-                                              "device or [[signal]] defines", a.name, c.signal));
+                diagnostics.error(
+                    c.where.file, c.where.line, c.where.column,
+                    fmt::format("[[alarm]] '{}' is suppressed by signal '{}', which no bus, "
+                                "device or [[signal]] defines",
+                                a.name, c.signal));
                 continue;
             }
             r.suppress_when.push_back({*id, c.op, c.value});

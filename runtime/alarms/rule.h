@@ -45,6 +45,10 @@ struct Rule {
     std::vector<SuppressCondition> suppress_when;
     std::int64_t suppress_hold_ns = 0;
     bool starts_out_of_service = false;
+    // kind = stale: raise when the signal has not been heard from at all this long after
+    // the first data (the engine reports staleness only for signals it has heard); 0: never.
+    // AlarmEngine::create() sets it to [project] stale_factor x the signal's period.
+    std::int64_t silent_after_ns = 0;
 };
 
 // Resolves every signal an alarm names (watched and in suppress_when); errors point

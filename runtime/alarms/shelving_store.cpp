@@ -14,18 +14,28 @@ namespace fovea::alarms {
 namespace {
 
 constexpr std::string_view kHeader =
-    "# fovea shelved alarms: alarm, kind, until_ns, active, shelved_at_ns, user, reason (tab-separated)\n";
+    "# fovea shelved alarms: alarm, kind, until_ns, active, shelved_at_ns, user, reason "
+    "(tab-separated)\n";
 
 // Operators type reasons; tabs and line breaks would break the format.
 std::string escape(std::string_view s) {
     std::string out;
     for (char c : s) {
         switch (c) {
-            case '\\': out += "\\\\"; break;
-            case '\t': out += "\\t"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            default: out += c;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            default:
+                out += c;
         }
     }
     return out;
@@ -62,7 +72,8 @@ bool parse_int(std::string_view s, std::int64_t& out) {
 
 }  // namespace
 
-models::Expected<std::vector<ShelvedRecord>, models::Diagnostics> load_shelving(const std::filesystem::path& file) {
+models::Expected<std::vector<ShelvedRecord>, models::Diagnostics> load_shelving(
+    const std::filesystem::path& file) {
     std::vector<ShelvedRecord> records;
     models::Diagnostics diagnostics;
     std::ifstream in(file, std::ios::binary);
@@ -77,23 +88,29 @@ models::Expected<std::vector<ShelvedRecord>, models::Diagnostics> load_shelving(
         ++number;
         if (line.empty() || line[0] == '#') continue;
         const auto fields = split_tabs(line);
-        auto fail = [&](std::string message) { diagnostics.error(file.string(), number, 1, std::move(message)); };
+        auto fail = [&](std::string message) {
+            diagnostics.error(file.string(), number, 1, std::move(message));
+        };
         if (fields.size() != 7) {
-            fail(fmt::format("expected 7 tab-separated fields (alarm, kind, until_ns, active, shelved_at_ns, "
-                             "user, reason), got {}", fields.size()));
+            fail(fmt::format(
+                "expected 7 tab-separated fields (alarm, kind, until_ns, active, shelved_at_ns, "
+                "user, reason), got {}",
+                fields.size()));
             continue;
         }
         ShelvedRecord r;
         r.alarm = std::string(fields[0]);
-        if (fields[1] == "timed") r.kind = ShelveKind::Timed;
-        else if (fields[1] == "one_shot") r.kind = ShelveKind::OneShot;
+        if (fields[1] == "timed")
+            r.kind = ShelveKind::Timed;
+        else if (fields[1] == "one_shot")
+            r.kind = ShelveKind::OneShot;
         else {
             fail(fmt::format("kind must be timed or one_shot, not \"{}\"", fields[1]));
             continue;
         }
         std::int64_t active = 0;
-        if (!parse_int(fields[2], r.until_ns) || !parse_int(fields[3], active) || (active != 0 && active != 1) ||
-            !parse_int(fields[4], r.shelved_at_ns)) {
+        if (!parse_int(fields[2], r.until_ns) || !parse_int(fields[3], active) ||
+            (active != 0 && active != 1) || !parse_int(fields[4], r.shelved_at_ns)) {
             fail("until_ns and shelved_at_ns must be integers and active 0 or 1");
             continue;
         }
@@ -106,18 +123,20 @@ models::Expected<std::vector<ShelvedRecord>, models::Diagnostics> load_shelving(
     return records;
 }
 
-std::string save_shelving(const std::filesystem::path& file, const std::vector<ShelvedRecord>& records) {
+std::string save_shelving(const std::filesystem::path& file,
+                          const std::vector<ShelvedRecord>& records) {
     std::string text(kHeader);
     for (const auto& r : records)
-        text += fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\n", r.alarm, to_string(r.kind), r.until_ns, r.active ? 1 : 0,
-                            r.shelved_at_ns, escape(r.user), escape(r.reason));
+        text += fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\n", r.alarm, to_string(r.kind), r.until_ns,
+                            r.active ? 1 : 0, r.shelved_at_ns, escape(r.user), escape(r.reason));
     std::filesystem::path temporary = file;
     temporary += ".tmp";
     std::FILE* out = std::fopen(temporary.c_str(), "wb");
     if (!out) return fmt::format("cannot write '{}': {}", temporary.string(), std::strerror(errno));
     const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size();
     const bool closed = std::fclose(out) == 0;
-    if (!written || !closed) return fmt::format("writing '{}' failed: {}", temporary.string(), std::strerror(errno));
+    if (!written || !closed)
+        return fmt::format("writing '{}' failed: {}", temporary.string(), std::strerror(errno));
     std::error_code ec;
     std::filesystem::rename(temporary, file, ec);
     if (ec) return fmt::format("cannot replace '{}': {}", file.string(), ec.message());

@@ -28,9 +28,11 @@ struct ShelvedRecord {
 
 // A missing file is no shelving. Malformed lines are errors "file:line:col: ...";
 // an error-free file gives its records in file order.
-models::Expected<std::vector<ShelvedRecord>, models::Diagnostics> load_shelving(const std::filesystem::path& file);
+models::Expected<std::vector<ShelvedRecord>, models::Diagnostics> load_shelving(
+    const std::filesystem::path& file);
 
 // Replaces the file with `records`. Returns an empty string, or what went wrong.
-std::string save_shelving(const std::filesystem::path& file, const std::vector<ShelvedRecord>& records);
+std::string save_shelving(const std::filesystem::path& file,
+                          const std::vector<ShelvedRecord>& records);
 
 }  // namespace fovea::alarms

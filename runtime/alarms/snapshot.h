@@ -38,7 +38,7 @@ struct AlarmView {
 };
 
 struct AlarmSnapshot {
-    std::int64_t t_ns = 0;     // data time it describes
+    std::int64_t t_ns = 0;       // data time it describes
     std::uint64_t sequence = 0;  // increases with every published change
     std::vector<AlarmView> alarms;
     KpiView kpis;
@@ -46,14 +46,20 @@ struct AlarmSnapshot {
     std::uint32_t long_standing = 0;  // ... for longer than [alarms] standing_after
     std::uint64_t commands_applied = 0;
     std::uint64_t commands_rejected = 0;
-    std::string last_rejection;  // "CoolantHigh: cannot acknowledge: there is nothing to acknowledge"
+    std::string
+        last_rejection;  // "CoolantHigh: cannot acknowledge: there is nothing to acknowledge"
     std::uint64_t shelving_write_errors = 0;
     std::string last_shelving_error;
 };
 
 struct OperatorCommand {
     enum class Action : std::uint8_t {
-        Acknowledge, ShelveOneShot, ShelveTimed, Unshelve, RemoveFromService, ReturnToService
+        Acknowledge,
+        ShelveOneShot,
+        ShelveTimed,
+        Unshelve,
+        RemoveFromService,
+        ReturnToService
     };
     Action action = Action::Acknowledge;
     std::string alarm;             // rule name

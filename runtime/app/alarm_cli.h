@@ -13,15 +13,16 @@ namespace fovea::app {
 
 // The journal CSV attached to the session's alarm engine. Open before start().
 class JournalFile {
-public:
+  public:
     // "-" writes to stdout. Returns nullptr and sets `error` when the file cannot be opened.
-    static std::unique_ptr<JournalFile> open(runtime::Session& session, const std::string& path, std::string& error);
+    static std::unique_ptr<JournalFile> open(runtime::Session& session, const std::string& path,
+                                             std::string& error);
     ~JournalFile();
     // Writes the rest; false after any write error.
     bool finish();
     std::uint64_t rows() const { return writer_->rows(); }
 
-private:
+  private:
     JournalFile() = default;
     std::FILE* file_ = nullptr;
     std::unique_ptr<alarms::JournalCsvWriter> writer_;

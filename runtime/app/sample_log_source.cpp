@@ -44,7 +44,8 @@ bool split_csv(std::string_view line, std::vector<std::string>& fields, std::vec
             if (i < line.size() && line[i] != ',') return false;
         } else {
             const auto comma = line.find(',', i);
-            field = std::string(line.substr(i, comma == std::string_view::npos ? std::string_view::npos : comma - i));
+            field = std::string(line.substr(
+                i, comma == std::string_view::npos ? std::string_view::npos : comma - i));
             i = comma == std::string_view::npos ? line.size() : comma;
         }
         fields.push_back(std::move(field));
@@ -59,7 +60,8 @@ bool parse_seconds(std::string_view s, std::int64_t& ns) {
     if (negative) s.remove_prefix(1);
     const auto dot = s.find('.');
     const std::string_view whole = s.substr(0, dot);
-    const std::string_view frac = dot == std::string_view::npos ? std::string_view{} : s.substr(dot + 1);
+    const std::string_view frac =
+        dot == std::string_view::npos ? std::string_view{} : s.substr(dot + 1);
     if (whole.empty() || frac.size() > 9) return false;
     std::int64_t seconds = 0, fraction = 0;
     auto [end, ec] = std::from_chars(whole.data(), whole.data() + whole.size(), seconds);
@@ -78,7 +80,8 @@ bool parse_seconds(std::string_view s, std::int64_t& ns) {
 bool parse_quality(std::string_view s, Quality& q) {
     const auto slash = s.find('/');
     const std::string_view severity = s.substr(0, slash);
-    const std::string_view reason = slash == std::string_view::npos ? std::string_view{} : s.substr(slash + 1);
+    const std::string_view reason =
+        slash == std::string_view::npos ? std::string_view{} : s.substr(slash + 1);
     bool found = false;
     for (Severity v : {Severity::Good, Severity::Uncertain, Severity::Bad})
         if (models::to_string(v) == severity) q.severity = v, found = true;
@@ -98,17 +101,22 @@ bool parse_quality(std::string_view s, Quality& q) {
 SampleLogSource::SampleLogSource(SampleLogConfig config, const models::SignalRegistry& registry)
     : config_(std::move(config)) {
     for (const auto& f : config_.files) read_file(f, registry);
-    std::stable_sort(samples_.begin(), samples_.end(),
-                     [](const models::Sample& a, const models::Sample& b) { return a.t_ns < b.t_ns; });
+    std::stable_sort(
+        samples_.begin(), samples_.end(),
+        [](const models::Sample& a, const models::Sample& b) { return a.t_ns < b.t_ns; });
 }
 
-SampleLogSource::~SampleLogSource() { stop(); }
+SampleLogSource::~SampleLogSource() {
+    stop();
+}
 
-void SampleLogSource::read_file(const std::filesystem::path& file, const models::SignalRegistry& registry) {
+void SampleLogSource::read_file(const std::filesystem::path& file,
+                                const models::SignalRegistry& registry) {
     const std::string shown = file.string();
     auto error = [&](int line, int column, std::string message) {
         ++errors_;
-        if (diagnostics_.items().size() < kMaxDiagnostics) diagnostics_.error(shown, line, column, std::move(message));
+        if (diagnostics_.items().size() < kMaxDiagnostics)
+            diagnostics_.error(shown, line, column, std::move(message));
     };
     std::ifstream in(file, std::ios::binary);
     if (!in) {
@@ -124,7 +132,9 @@ void SampleLogSource::read_file(const std::filesystem::path& file, const models:
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (number == 1) {
             if (line != kHeader) {
-                error(1, 1, fmt::format("not a Fovea sample log: the first line must be \"{}\"", kHeader));
+                error(
+                    1, 1,
+                    fmt::format("not a Fovea sample log: the first line must be \"{}\"", kHeader));
                 return;
             }
             continue;
@@ -153,7 +163,9 @@ void SampleLogSource::read_file(const std::filesystem::path& file, const models:
             continue;
         }
         if (!parse_quality(fields[4], s.quality)) {
-            error(number, columns[4], fmt::format("\"{}\" is not a quality (good, uncertain/stale, bad/...)", fields[4]));
+            error(
+                number, columns[4],
+                fmt::format("\"{}\" is not a quality (good, uncertain/stale, bad/...)", fields[4]));
             continue;
         }
         samples_.push_back(s);
@@ -182,8 +194,11 @@ void SampleLogSource::run(models::SampleSink& sink) {
         std::size_t end = std::min(samples_.size(), i + kBatch);
         if (config_.speed > 0) {
             // Paced: hand over what is due by now, then wait a little.
-            const auto elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - wall_start).count();
-            const auto due = data_start + static_cast<std::int64_t>(static_cast<double>(elapsed) * config_.speed);
+            const auto elapsed =
+                std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - wall_start)
+                    .count();
+            const auto due = data_start + static_cast<std::int64_t>(static_cast<double>(elapsed) *
+                                                                    config_.speed);
             end = i;
             while (end < samples_.size() && end - i < kBatch && samples_[end].t_ns <= due) ++end;
             if (end == i) {
@@ -214,6 +229,8 @@ adapters::SourceStatus SampleLogSource::status() const {
     return s;
 }
 
-models::Diagnostics SampleLogSource::diagnostics() const { return diagnostics_; }
+models::Diagnostics SampleLogSource::diagnostics() const {
+    return diagnostics_;
+}
 
 }  // namespace fovea::app

@@ -28,7 +28,7 @@ struct SampleLogConfig {
 };
 
 class SampleLogSource final : public adapters::Source {
-public:
+  public:
     // Reads and checks every file now (the registry must be complete); problems are in
     // diagnostics() and counted in status().errors.
     SampleLogSource(SampleLogConfig config, const models::SignalRegistry& registry);
@@ -43,7 +43,7 @@ public:
 
     static constexpr std::size_t kMaxDiagnostics = 100;
 
-private:
+  private:
     void read_file(const std::filesystem::path& file, const models::SignalRegistry& registry);
     void run(models::SampleSink& sink);
 

@@ -18,27 +18,35 @@ double smoothstep(double edge0, double edge1, double x) {
 
 double priority_weight(AlarmPriority p) {
     switch (p) {
-        case AlarmPriority::Critical: return 1.0;
-        case AlarmPriority::High: return 0.9;
-        case AlarmPriority::Medium: return 0.8;
-        case AlarmPriority::Low: return 0.7;
+        case AlarmPriority::Critical:
+            return 1.0;
+        case AlarmPriority::High:
+            return 0.9;
+        case AlarmPriority::Medium:
+            return 0.8;
+        case AlarmPriority::Low:
+            return 0.7;
     }
     return 0.7;
 }
 
 double state_level(AlarmState s, const runtime::DoiSettings& d) {
     switch (s) {
-        case AlarmState::Unacknowledged: return d.unacknowledged;
-        case AlarmState::ReturnedUnacknowledged: return d.returned_unacknowledged;
-        case AlarmState::Acknowledged: return d.acknowledged;
-        default: return 0.0;  // normal, and hidden alarms: the operator asked not to be told
+        case AlarmState::Unacknowledged:
+            return d.unacknowledged;
+        case AlarmState::ReturnedUnacknowledged:
+            return d.returned_unacknowledged;
+        case AlarmState::Acknowledged:
+            return d.acknowledged;
+        default:
+            return 0.0;  // normal, and hidden alarms: the operator asked not to be told
     }
 }
 
 }  // namespace
 
-DoiEngine::DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_count, std::vector<GroupInfo> groups,
-                     const std::vector<alarms::Rule>& rules)
+DoiEngine::DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_count,
+                     std::vector<GroupInfo> groups, const std::vector<alarms::Rule>& rules)
     : settings_(settings),
       groups_(std::move(groups)),
       groups_of_signal_(signal_count),
@@ -58,8 +66,8 @@ DoiEngine::DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_co
             if (s < signal_count) groups_of_signal_[s].push_back(g);
 }
 
-float DoiEngine::alarm_interest(const alarms::AlarmView& v, AlarmPriority priority, std::int64_t t_ns, bool flood,
-                                const runtime::DoiSettings& d) {
+float DoiEngine::alarm_interest(const alarms::AlarmView& v, AlarmPriority priority,
+                                std::int64_t t_ns, bool flood, const runtime::DoiSettings& d) {
     double level = state_level(v.state, d);
     if (v.state == AlarmState::Normal && d.fade_ns > 0) {
         // Fading after return to normal, from the level the alarm had before.
@@ -67,7 +75,10 @@ float DoiEngine::alarm_interest(const alarms::AlarmView& v, AlarmPriority priori
         level = state_level(v.previous_state, d) * std::clamp(1.0 - age, 0.0, 1.0);
     }
     if (level <= 0.0) return 0.0f;
-    if (flood) return v.first_out ? 1.0f : static_cast<float>(level * priority_weight(priority) * d.flood_attenuation);
+    if (flood)
+        return v.first_out
+                   ? 1.0f
+                   : static_cast<float>(level * priority_weight(priority) * d.flood_attenuation);
     return static_cast<float>(level * priority_weight(priority));
 }
 
@@ -77,7 +88,8 @@ float DoiEngine::lens_interest(float distance_px, const runtime::DoiSettings& d)
 
 float DoiEngine::region_interest(float distance_px, const runtime::DoiSettings& d) {
     if (d.region == runtime::DoiSettings::Region::None) return 0.0f;
-    return static_cast<float>(d.region_weight * (1.0 - smoothstep(0.0, d.region_radius_px, distance_px)));
+    return static_cast<float>(d.region_weight *
+                              (1.0 - smoothstep(0.0, d.region_radius_px, distance_px)));
 }
 
 float DoiEngine::distance_to(const FocusInput::Rect& r, float x, float y) {
@@ -113,9 +125,11 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
         if (g < focus.groups.size() && focus.groups[g].visible) {
             const auto& rect = focus.groups[g];
             if (focus.pointer_inside)
-                spatial = lens_interest(distance_to(rect, focus.pointer_x, focus.pointer_y), settings_);
+                spatial =
+                    lens_interest(distance_to(rect, focus.pointer_x, focus.pointer_y), settings_);
             if (settings_.region != runtime::DoiSettings::Region::None && focus.viewport_width > 0)
-                spatial = std::max(spatial, region_interest(distance_to(rect, region_x, region_y), settings_));
+                spatial = std::max(
+                    spatial, region_interest(distance_to(rect, region_x, region_y), settings_));
         }
         spatial_[g] = spatial;
     }
@@ -142,7 +156,8 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
     ++sequence_;
 }
 
-void DoiEngine::smooth(std::vector<float>& value, const std::vector<float>& target, double dt_s) const {
+void DoiEngine::smooth(std::vector<float>& value, const std::vector<float>& target,
+                       double dt_s) const {
     if (dt_s <= 0.0) return;
     const double rise_s = static_cast<double>(settings_.rise_ns) * 1e-9;
     const double fall_s = static_cast<double>(settings_.fall_ns) * 1e-9;

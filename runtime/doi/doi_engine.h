@@ -63,12 +63,13 @@ struct DoiSnapshot {
 };
 
 class DoiEngine {
-public:
-    DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_count, std::vector<GroupInfo> groups,
-              const std::vector<alarms::Rule>& rules);
+  public:
+    DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_count,
+              std::vector<GroupInfo> groups, const std::vector<alarms::Rule>& rules);
 
     // Targets from the inputs at data time t, then one smoothing step from the last call.
-    void step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarms, bool flood, const FocusInput& focus);
+    void step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarms, bool flood,
+              const FocusInput& focus);
 
     std::span<const float> signals() const { return signal_doi_; }
     std::span<const float> groups() const { return group_doi_; }
@@ -78,14 +79,15 @@ public:
     std::shared_ptr<const DoiSnapshot> make_snapshot() const;
 
     // The sources, exposed for tests and for the GUI's legends.
-    static float alarm_interest(const alarms::AlarmView& view, runtime::AlarmPriority priority, std::int64_t t_ns,
-                                bool flood, const runtime::DoiSettings& settings);
+    static float alarm_interest(const alarms::AlarmView& view, runtime::AlarmPriority priority,
+                                std::int64_t t_ns, bool flood,
+                                const runtime::DoiSettings& settings);
     static float lens_interest(float distance_px, const runtime::DoiSettings& settings);
     static float region_interest(float distance_px, const runtime::DoiSettings& settings);
     // Distance from a point to a rectangle (0 inside).
     static float distance_to(const FocusInput::Rect& r, float x, float y);
 
-private:
+  private:
     void smooth(std::vector<float>& value, const std::vector<float>& target, double dt_s) const;
 
     runtime::DoiSettings settings_;

@@ -4,7 +4,8 @@ namespace fovea::doi {
 
 namespace {
 
-std::vector<GroupInfo> groups_of(const runtime::Project& project, const models::SignalRegistry& registry) {
+std::vector<GroupInfo> groups_of(const runtime::Project& project,
+                                 const models::SignalRegistry& registry) {
     std::vector<GroupInfo> groups;
     for (const auto& g : project.groups) {
         GroupInfo info{g.name, {}};

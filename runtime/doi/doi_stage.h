@@ -23,7 +23,7 @@
 namespace fovea::doi {
 
 class DoiStage final : public runtime::EngineObserver {
-public:
+  public:
     // Groups come from the project (their signals resolved by name; unknown names are
     // skipped, the session reports them); `period_ns` is a multiple of the engine tick.
     DoiStage(const runtime::Project& project, const models::SignalRegistry& registry,
@@ -36,7 +36,7 @@ public:
     const DoiEngine& engine() const { return engine_; }  // engine thread
     std::int64_t period_ns() const { return period_ns_; }
 
-private:
+  private:
     const alarms::AlarmEngine& alarms_;
     DoiEngine engine_;
     const std::int64_t period_ns_;

@@ -29,12 +29,14 @@ struct Demo {
 const Demo& demo() {
     static const Demo d = [] {
         Demo out;
-        auto p = runtime::load_project(std::filesystem::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+        auto p = runtime::load_project(std::filesystem::path(FOVEA_SOURCE_DIR) /
+                                       "models/demo/demo.toml");
         if (!p) std::abort();
         out.project = std::move(*p);
         std::vector<models::SignalId> ids;
         for (const auto& s : adapters::sim::demo_signals())
-            ids.push_back(*out.registry.add({std::string(s.name), std::string(s.unit), s.min, s.max, "vehicle", s.period_ns}));
+            ids.push_back(*out.registry.add(
+                {std::string(s.name), std::string(s.unit), s.min, s.max, "vehicle", s.period_ns}));
         adapters::sim::DemoVehicle vehicle(ids, 1);
         vehicle.generate(240'000'000'000, out.samples);
         return out;
@@ -53,7 +55,8 @@ std::vector<runtime::AlarmConfig> rules_for(bool scaled) {
             a.kind = kind;
             a.signals = {info.name};
             const double span = std::isfinite(info.max - info.min) ? info.max - info.min : 100.0;
-            a.limit = kind == runtime::AlarmKind::Hi ? info.max - 0.05 * span : info.min + 0.05 * span;
+            a.limit =
+                kind == runtime::AlarmKind::Hi ? info.max - 0.05 * span : info.min + 0.05 * span;
             a.deadband = 0.01 * span;
             a.on_delay_ns = 500'000'000;
             rules.push_back(std::move(a));
@@ -93,24 +96,34 @@ void run_benchmark(benchmark::State& state, bool scaled, bool indexed) {
     const std::uint64_t expected = run_once(configs, true);
     std::uint64_t rows = 0;
     for (auto _ : state) rows = run_once(configs, indexed);
-    if (rows != expected) state.SkipWithError("the naive and the indexed engine journal differently");
+    if (rows != expected)
+        state.SkipWithError("the naive and the indexed engine journal differently");
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(demo().samples.size()));
     state.counters["rules"] = static_cast<double>(configs.size());
     state.counters["journal_rows"] = static_cast<double>(rows);
 }
 
-void BM_AlarmIndexed(benchmark::State& s) { run_benchmark(s, false, true); }
-void BM_AlarmNaive(benchmark::State& s) { run_benchmark(s, false, false); }
-void BM_AlarmIndexedManyRules(benchmark::State& s) { run_benchmark(s, true, true); }
-void BM_AlarmNaiveManyRules(benchmark::State& s) { run_benchmark(s, true, false); }
+void BM_AlarmIndexed(benchmark::State& s) {
+    run_benchmark(s, false, true);
+}
+void BM_AlarmNaive(benchmark::State& s) {
+    run_benchmark(s, false, false);
+}
+void BM_AlarmIndexedManyRules(benchmark::State& s) {
+    run_benchmark(s, true, true);
+}
+void BM_AlarmNaiveManyRules(benchmark::State& s) {
+    run_benchmark(s, true, false);
+}
 BENCHMARK(BM_AlarmIndexed)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AlarmNaive)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AlarmIndexedManyRules)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AlarmNaiveManyRules)->UseRealTime()->Unit(benchmark::kMillisecond);
 
-FOVEA_BENCH_RATE("alarm evaluation, demo rules", "BM_AlarmIndexed/real_time", "every rule on every sample",
-                 "BM_AlarmNaive/real_time", "Msamples/s", 1e-6);
-FOVEA_BENCH_RATE("alarm evaluation, demo + hi/lo on every signal", "BM_AlarmIndexedManyRules/real_time", "every rule on every sample",
+FOVEA_BENCH_RATE("alarm evaluation, demo rules", "BM_AlarmIndexed/real_time",
+                 "every rule on every sample", "BM_AlarmNaive/real_time", "Msamples/s", 1e-6);
+FOVEA_BENCH_RATE("alarm evaluation, demo + hi/lo on every signal",
+                 "BM_AlarmIndexedManyRules/real_time", "every rule on every sample",
                  "BM_AlarmNaiveManyRules/real_time", "Msamples/s", 1e-6);
 
 }  // namespace

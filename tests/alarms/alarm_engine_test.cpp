@@ -21,7 +21,7 @@ using Action = OperatorCommand::Action;
 // ---- delays ---------------------------------------------------------------------
 
 class Delays : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         temp = h.signal("temp");
         auto& a = h.rule("High", AlarmKind::Hi, {"temp"}, 100.0);
@@ -101,7 +101,8 @@ std::size_t activations_with_deadband(double deadband) {
     h.build();
     std::uint64_t x = 12345;
     for (int i = 0; i < 2000; ++i) {
-        x = x * 6364136223846793005ull + 1442695040888963407ull;  // a fixed LCG: the same noise every run
+        x = x * 6364136223846793005ull +
+            1442695040888963407ull;  // a fixed LCG: the same noise every run
         const double noise = static_cast<double>(x >> 11) * 0x1.0p-53 * 2.0 - 1.0;
         h.feed(id, i * 50 * kMs, 80.2 + noise);
     }
@@ -124,10 +125,11 @@ TEST(Limits, LowAlarmsClearOnlyAboveLimitPlusDeadband) {
     h.feed(p, 2 * kS, 202.9);  // inside the deadband: still low
     h.feed(p, 3 * kS, 149);
     h.feed(p, 4 * kS, 203.1);
-    EXPECT_EQ(h.events(), (std::vector<std::string>{"1.000 PressureLow normal->unack activate",
-                                                    "3.000 PressureLowLow normal->unack activate",
-                                                    "4.000 PressureLow unack->rtn_unack clear",
-                                                    "4.000 PressureLowLow unack->rtn_unack clear"}));
+    EXPECT_EQ(h.events(),
+              (std::vector<std::string>{"1.000 PressureLow normal->unack activate",
+                                        "3.000 PressureLowLow normal->unack activate",
+                                        "4.000 PressureLow unack->rtn_unack clear",
+                                        "4.000 PressureLowLow unack->rtn_unack clear"}));
 }
 
 // ---- other kinds ----------------------------------------------------------------
@@ -165,7 +167,7 @@ TEST(Deviation, NamesTheSensorThatDriftsFromTheMedian) {
         h.feed(3, t, rr);
     };
     all(0, 100);
-    all(1 * kS, 106);  // 5.85 from the median 100.15
+    all(1 * kS, 106);    // 5.85 from the median 100.15
     all(2 * kS, 104.5);  // 4.35: inside the deadband, still active
     all(3 * kS, 103);
     ASSERT_EQ(h.journal.rows.size(), 2u);
@@ -188,10 +190,11 @@ TEST(State, EqualsAValueOrTestsABit) {
     h.feed(flags, 1 * kS, 0b0111);
     h.feed(flags, 2 * kS, 0b1011);
     h.feed(mode, 3 * kS, 2);
-    EXPECT_EQ(h.events(), (std::vector<std::string>{"1.000 LimpHome normal->unack activate",
-                                                    "1.000 OverTemperatureFlag normal->unack activate",
-                                                    "2.000 OverTemperatureFlag unack->rtn_unack clear",
-                                                    "3.000 LimpHome unack->rtn_unack clear"}));
+    EXPECT_EQ(h.events(),
+              (std::vector<std::string>{"1.000 LimpHome normal->unack activate",
+                                        "1.000 OverTemperatureFlag normal->unack activate",
+                                        "2.000 OverTemperatureFlag unack->rtn_unack clear",
+                                        "3.000 LimpHome unack->rtn_unack clear"}));
 }
 
 TEST(Stale, RaisesOnStalenessAndOnLostCommunicationAndClearsOnFreshData) {
@@ -207,12 +210,40 @@ TEST(Stale, RaisesOnStalenessAndOnLostCommunicationAndClearsOnFreshData) {
     h.feed(oil, 3 * kS, 0, Quality::bad(QualityReason::NoCommunication));
     h.feed(oil, 4 * kS, 0, Quality::bad(QualityReason::SensorFailure));
     h.feed(oil, 5 * kS, 300);
-    EXPECT_EQ(h.events(), (std::vector<std::string>{"0.150 OilStale normal->unack activate",
-                                                    "2.000 OilStale unack->rtn_unack clear",
-                                                    "3.000 OilStale rtn_unack->unack activate",
-                                                    "3.000 OilBad normal->unack activate",
-                                                    "4.000 OilStale unack->rtn_unack clear",
-                                                    "5.000 OilBad unack->rtn_unack clear"}));
+    EXPECT_EQ(h.events(),
+              (std::vector<std::string>{
+                  "0.150 OilStale normal->unack activate", "2.000 OilStale unack->rtn_unack clear",
+                  "3.000 OilStale rtn_unack->unack activate", "3.000 OilBad normal->unack activate",
+                  "4.000 OilStale unack->rtn_unack clear", "5.000 OilBad unack->rtn_unack clear"}));
+}
+
+TEST(Stale, ASignalThatNeverArrivesIsLostCommunicationAfterTheStaleTime) {
+    models::SignalRegistry registry;
+    (void)registry.add({.name = "clock", .expected_period_ns = 10 * kMs});
+    (void)registry.add({.name = "oil", .expected_period_ns = 50 * kMs});
+    runtime::Project project;  // stale_factor 3
+    runtime::AlarmConfig a;
+    a.name = "OilSilent";
+    a.kind = AlarmKind::Stale;
+    a.signals = {"oil"};
+    project.alarms.push_back(a);
+    auto created = AlarmEngine::create(project, registry);
+    ASSERT_TRUE(created);
+    AlarmEngine& engine = **created;
+    Rows rows;
+    engine.add_listener(rows);
+    auto feed = [&](models::SignalId id, std::int64_t t) {
+        const models::Sample s{t, 1.0, id, {}};
+        engine.on_samples(std::span(&s, 1));
+    };
+    for (std::int64_t t = 0; t < 1000 * kMs; t += 10 * kMs) feed(0, t);  // only the other signal talks
+    ASSERT_EQ(rows.rows.size(), 1u);
+    EXPECT_EQ(rows.rows[0].t_ns, 150 * kMs) << "3 x 50 ms after the first data";
+    EXPECT_EQ(rows.rows[0].event, JournalEvent::Activate);
+    EXPECT_EQ(rows.rows[0].quality, Quality::bad(QualityReason::NoCommunication));
+    feed(1, 1000 * kMs);  // the sender wakes up
+    ASSERT_EQ(rows.rows.size(), 2u);
+    EXPECT_EQ(rows.rows[1].event, JournalEvent::Clear);
 }
 
 // ---- quality propagation --------------------------------------------------------
@@ -230,10 +261,10 @@ TEST(Quality, ABadInputNeverClearsAnAlarmItMarksItQuestionable) {
     h.feed(t, 3 * kS, 20);  // a good reading: now it may clear
     EXPECT_FALSE(h.view("High").active);
     EXPECT_FALSE(h.view("High").questionable);
-    EXPECT_EQ(h.events(), (std::vector<std::string>{"0.000 High normal->unack activate",
-                                                    "1.000 High unack->unack questionable",
-                                                    "3.000 High unack->unack quality_good",
-                                                    "3.000 High unack->rtn_unack clear"}));
+    EXPECT_EQ(h.events(),
+              (std::vector<std::string>{
+                  "0.000 High normal->unack activate", "1.000 High unack->unack questionable",
+                  "3.000 High unack->unack quality_good", "3.000 High unack->rtn_unack clear"}));
     EXPECT_EQ(h.journal.rows[1].quality, Quality::bad(QualityReason::SensorFailure));
 }
 
@@ -242,9 +273,9 @@ TEST(Quality, ABadInputDoesNotRaiseEither) {
     const auto t = h.signal("temp");
     h.rule("High", AlarmKind::Hi, {"temp"}, 100.0).on_delay_ns = 1 * kS;
     h.build();
-    h.feed(t, 0, 120);  // on-delay starts
+    h.feed(t, 0, 120);                                                      // on-delay starts
     h.feed(t, 500 * kMs, 120, Quality::bad(QualityReason::DeviceFailure));  // the delay is void
-    h.feed(t, 1'200 * kMs, 120);  // starts again
+    h.feed(t, 1'200 * kMs, 120);                                            // starts again
     h.tick(2 * kS);
     EXPECT_FALSE(h.view("High").active);
     h.tick(2'200 * kMs);
@@ -309,7 +340,8 @@ TEST(Shelving, TimedShelvingExpiresExactlyAndAnActiveAlarmComesBackUnacknowledge
     h.rule("High", AlarmKind::Hi, {"temp"}, 100.0).message = "Too hot";
     h.build();
     h.feed(t, 0, 50);
-    ASSERT_TRUE(h.command(Action::ShelveTimed, "High", 10 * kS, 5 * kS, "sensor being replaced").accepted);
+    ASSERT_TRUE(
+        h.command(Action::ShelveTimed, "High", 10 * kS, 5 * kS, "sensor being replaced").accepted);
     h.feed(t, 12 * kS, 120);  // activates while shelved: recorded, not annunciated
     EXPECT_EQ(h.state("High"), AlarmState::Shelved);
     h.tick(15 * kS - 1);
@@ -332,10 +364,10 @@ TEST(Shelving, OneShotShelvingEndsWhenTheAlarmReturnsToNormal) {
     ASSERT_TRUE(h.command(Action::ShelveOneShot, "High", 1 * kS, 0, "known, fixing").accepted);
     h.feed(t, 2 * kS, 50);
     h.feed(t, 3 * kS, 120);  // a new activation is annunciated again
-    EXPECT_EQ(h.events(), (std::vector<std::string>{"0.000 High normal->unack activate",
-                                                    "1.000 High unack->shelved shelve_one_shot",
-                                                    "2.000 High shelved->normal clear",
-                                                    "3.000 High normal->unack activate"}));
+    EXPECT_EQ(h.events(),
+              (std::vector<std::string>{
+                  "0.000 High normal->unack activate", "1.000 High unack->shelved shelve_one_shot",
+                  "2.000 High shelved->normal clear", "3.000 High normal->unack activate"}));
     EXPECT_EQ(h.journal.rows[0].note, "Too hot") << "an annunciated activation carries the message";
 }
 
@@ -347,8 +379,8 @@ TEST(Suppression, ADesignConditionOnAnotherSignalHidesTheAlarmWithAHoldTime) {
     a.suppress_when.push_back(when("engine_speed", runtime::SignalCondition::Op::Less, 400));
     a.suppress_hold_ns = 3 * kS;
     h.build();
-    h.feed(rpm, 0, 0);      // engine off: suppressed
-    h.feed(oil, 0, 0);      // no oil pressure, as expected with the engine off
+    h.feed(rpm, 0, 0);         // engine off: suppressed
+    h.feed(oil, 0, 0);         // no oil pressure, as expected with the engine off
     h.feed(rpm, 5 * kS, 800);  // started; pressure builds within the hold time
     h.feed(oil, 6 * kS, 250);
     h.tick(8 * kS);

@@ -19,39 +19,58 @@ using E = AlarmEvent;
 AlarmStatus status_in(S s) {
     AlarmStatus st;
     switch (s) {
-        case S::Normal: break;
-        case S::Unacknowledged: st.active = true, st.acknowledgement = S::Unacknowledged; break;
-        case S::Acknowledged: st.active = true, st.acknowledgement = S::Acknowledged; break;
-        case S::ReturnedUnacknowledged: st.acknowledgement = S::ReturnedUnacknowledged; break;
-        case S::Shelved: st.shelve = ShelveKind::Timed; break;
-        case S::SuppressedByDesign: st.suppressed = true; break;
-        case S::OutOfService: st.out_of_service = true; break;
+        case S::Normal:
+            break;
+        case S::Unacknowledged:
+            st.active = true, st.acknowledgement = S::Unacknowledged;
+            break;
+        case S::Acknowledged:
+            st.active = true, st.acknowledgement = S::Acknowledged;
+            break;
+        case S::ReturnedUnacknowledged:
+            st.acknowledgement = S::ReturnedUnacknowledged;
+            break;
+        case S::Shelved:
+            st.shelve = ShelveKind::Timed;
+            break;
+        case S::SuppressedByDesign:
+            st.suppressed = true;
+            break;
+        case S::OutOfService:
+            st.out_of_service = true;
+            break;
     }
     return st;
 }
 
-constexpr std::array<S, kStateCount> kStates{S::Normal,  S::Unacknowledged,     S::Acknowledged, S::ReturnedUnacknowledged,
-                                             S::Shelved, S::SuppressedByDesign, S::OutOfService};
-constexpr std::array<E, kEventCount> kEvents{E::Activate,      E::Clear,       E::Acknowledge,       E::Realarm,
-                                             E::ShelveOneShot, E::ShelveTimed, E::Unshelve,          E::ShelveExpired,
-                                             E::Suppress,      E::Unsuppress,  E::RemoveFromService, E::ReturnToService};
+constexpr std::array<S, kStateCount> kStates{
+    S::Normal,  S::Unacknowledged,     S::Acknowledged, S::ReturnedUnacknowledged,
+    S::Shelved, S::SuppressedByDesign, S::OutOfService};
+constexpr std::array<E, kEventCount> kEvents{
+    E::Activate,      E::Clear,       E::Acknowledge,       E::Realarm,
+    E::ShelveOneShot, E::ShelveTimed, E::Unshelve,          E::ShelveExpired,
+    E::Suppress,      E::Unsuppress,  E::RemoveFromService, E::ReturnToService};
 
 constexpr std::optional<S> R = std::nullopt;  // rejected
+// The ISA-18.2 letters: A normal, B unack, C ack, D rtn_unack, E shelved, F suppressed,
+// G out of service.
+constexpr std::optional<S> A = S::Normal, B = S::Unacknowledged, C = S::Acknowledged,
+                           D = S::ReturnedUnacknowledged, E_ = S::Shelved,
+                           F = S::SuppressedByDesign, G = S::OutOfService;
 
-// kTable[state][event]: the state after the event, or R. Columns in kEvents order:
-//   activate, clear, ack, realarm, shelve1, shelveT, unshelve, expired, suppress, unsuppress, remove, return
+// kTable[state][event]: the state after the event, or R.
+// clang-format off
 const std::array<std::array<std::optional<S>, kEventCount>, kStateCount> kTable{{
-    /* normal    */ {S::Unacknowledged, R, R, R, S::Shelved, S::Shelved, R, R, S::SuppressedByDesign, R, S::OutOfService, R},
-    /* unack     */ {R, S::ReturnedUnacknowledged, S::Acknowledged, R, S::Shelved, S::Shelved, R, R, S::SuppressedByDesign, R,
-                     S::OutOfService, R},
-    /* ack       */ {R, S::Normal, R, S::Unacknowledged, S::Shelved, S::Shelved, R, R, S::SuppressedByDesign, R,
-                     S::OutOfService, R},
-    /* rtn_unack */ {S::Unacknowledged, R, S::Normal, R, S::Shelved, S::Shelved, R, R, S::SuppressedByDesign, R,
-                     S::OutOfService, R},
-    /* shelved   */ {S::Shelved, R, R, R, R, R, S::Normal, S::Normal, S::SuppressedByDesign, R, S::OutOfService, R},
-    /* suppressed*/ {S::SuppressedByDesign, R, R, R, R, R, R, R, R, S::Normal, S::OutOfService, R},
-    /* oos       */ {S::OutOfService, R, R, R, R, R, R, R, S::OutOfService, R, R, S::Normal},
+    //    activate clear ack realarm shelve1 shelveT unshelve expired suppress unsuppress remove return
+    /*A*/ {B,      R,    R,  R,      E_,     E_,     R,       R,      F,       R,         G,     R},
+    /*B*/ {R,      D,    C,  R,      E_,     E_,     R,       R,      F,       R,         G,     R},
+    /*C*/ {R,      A,    R,  B,      E_,     E_,     R,       R,      F,       R,         G,     R},
+    /*D*/ {B,      R,    A,  R,      E_,     E_,     R,       R,      F,       R,         G,     R},
+    /*E*/ {E_,     R,    R,  R,      R,      R,      A,       A,      F,       R,         G,     R},
+    /*F*/ {F,      R,    R,  R,      R,      R,      R,       R,      R,       A,         G,     R},
+    /*G*/ {G,      R,    R,  R,      R,      R,      R,       R,      G,       R,         R,     A},
 }};
+// clang-format on
 
 TEST(AlarmStateTable, EveryStateEventPairIsAcceptedOrRejectedAsTheTableSays) {
     int checked = 0;
@@ -62,13 +81,15 @@ TEST(AlarmStateTable, EveryStateEventPairIsAcceptedOrRejectedAsTheTableSays) {
             const AlarmStatus before = st;
             const Transition t = apply(st, kEvents[ei]);
             const auto expected = kTable[si][ei];
-            const std::string where = fmt::format("{} + {}", to_string(kStates[si]), to_string(kEvents[ei]));
+            const std::string where =
+                fmt::format("{} + {}", to_string(kStates[si]), to_string(kEvents[ei]));
             EXPECT_EQ(t.from, kStates[si]) << where;
             if (!expected) {
                 EXPECT_FALSE(t.accepted) << where << " should be rejected";
                 EXPECT_FALSE(t.rejection.empty()) << where << ": a rejection says why";
                 EXPECT_EQ(st.state(), kStates[si]) << where;
-                EXPECT_EQ(st.active, before.active) << where << ": a rejected event changes nothing";
+                EXPECT_EQ(st.active, before.active)
+                    << where << ": a rejected event changes nothing";
                 EXPECT_EQ(st.shelve, before.shelve) << where;
             } else {
                 EXPECT_TRUE(t.accepted) << where << " rejected: " << t.rejection;
@@ -92,8 +113,8 @@ TEST(AlarmStateTable, AnActiveAlarmComesBackUnacknowledgedFromEveryHiddenState) 
     shelved.shelve = ShelveKind::Timed;
     suppressed.suppressed = true;
     oos.out_of_service = true;
-    for (auto [st, back] : {Case{shelved, E::Unshelve}, Case{shelved, E::ShelveExpired}, Case{suppressed, E::Unsuppress},
-                            Case{oos, E::ReturnToService}}) {
+    for (auto [st, back] : {Case{shelved, E::Unshelve}, Case{shelved, E::ShelveExpired},
+                            Case{suppressed, E::Unsuppress}, Case{oos, E::ReturnToService}}) {
         const Transition t = apply(st, back);
         EXPECT_TRUE(t.accepted) << to_string(back);
         EXPECT_EQ(t.to, S::Unacknowledged) << to_string(back);

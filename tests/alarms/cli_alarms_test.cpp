@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace {
 
@@ -42,10 +42,11 @@ const std::string kDemo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.tom
 const fs::path kGolden = fs::path(FOVEA_SOURCE_DIR) / "tests/alarms/golden/demo_journal.csv";
 
 class AlarmCli : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("fovea_alarm_cli_" + std::to_string(::getpid()) + "_" +
-                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir = fs::temp_directory_path() /
+              ("fovea_alarm_cli_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir);
     }
     void TearDown() override { fs::remove_all(dir); }
@@ -61,7 +62,8 @@ TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
     const std::string first = slurp(dir / "a.csv");
     EXPECT_EQ(first, slurp(dir / "b.csv"));
     EXPECT_EQ(first, slurp(kGolden)) << "fovea run and the in-process replay disagree";
-    EXPECT_NE(a.output.find("fovea: alarm 'CoolantHigh' (high): rtn_unack"), std::string::npos) << a.output;
+    EXPECT_NE(a.output.find("fovea: alarm 'CoolantHigh' (high): rtn_unack"), std::string::npos)
+        << a.output;
     EXPECT_NE(a.output.find("0 flood(s)"), std::string::npos) << a.output;
 }
 
@@ -71,10 +73,12 @@ TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
 TEST_F(AlarmCli, ReplayOfTheDemoCanLogGivesTheGoldenJournalAtAnySpeed) {
     const auto sim = fovea("sim --out " + (dir / "demo.log").string());
     ASSERT_EQ(sim.exit_code, 0) << sim.output;
-    const std::string replay = "replay " + kDemo + " --headless --log " + (dir / "demo.log").string();
+    const std::string replay =
+        "replay " + kDemo + " --headless --log " + (dir / "demo.log").string();
     const auto fast = fovea(replay + " --speed max --alarms " + (dir / "max.csv").string());
     ASSERT_EQ(fast.exit_code, 0) << fast.output;
-    EXPECT_NE(fast.output.find("0 unknown frames, 0 on unmapped buses, 0 malformed lines"), std::string::npos)
+    EXPECT_NE(fast.output.find("0 unknown frames, 0 on unmapped buses, 0 malformed lines"),
+              std::string::npos)
         << fast.output;
     const auto again = fovea(replay + " --speed max --alarms " + (dir / "again.csv").string());
     ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -83,16 +87,18 @@ TEST_F(AlarmCli, ReplayOfTheDemoCanLogGivesTheGoldenJournalAtAnySpeed) {
     const std::string golden = slurp(kGolden);
     EXPECT_EQ(slurp(dir / "max.csv"), golden);
     EXPECT_EQ(slurp(dir / "again.csv"), golden);
-    EXPECT_EQ(slurp(dir / "paced.csv"), golden) << "2 s of wall time instead of 0.2 s, same journal";
+    EXPECT_EQ(slurp(dir / "paced.csv"), golden)
+        << "2 s of wall time instead of 0.2 s, same journal";
 }
 
 TEST_F(AlarmCli, AReplayOfTheRecordedSamplesGivesTheSameJournal) {
-    const auto live = fovea("run --headless " + kDemo + " --speed max --for 240s --samples " +
-                            (dir / "samples.csv").string() + " --alarms " + (dir / "live.csv").string());
+    const auto live =
+        fovea("run --headless " + kDemo + " --speed max --for 240s --samples " +
+              (dir / "samples.csv").string() + " --alarms " + (dir / "live.csv").string());
     ASSERT_EQ(live.exit_code, 0) << live.output;
     for (const char* name : {"replay1.csv", "replay2.csv"}) {
-        const auto r = fovea("replay " + kDemo + " --headless --speed max --log " + (dir / "samples.csv").string() +
-                             " --alarms " + (dir / name).string());
+        const auto r = fovea("replay " + kDemo + " --headless --speed max --log " +
+                             (dir / "samples.csv").string() + " --alarms " + (dir / name).string());
         ASSERT_EQ(r.exit_code, 0) << r.output;
         EXPECT_NE(r.output.find("errors) in 41 signals"), std::string::npos) << r.output;
         EXPECT_EQ(slurp(dir / name), slurp(dir / "live.csv")) << name;
@@ -104,11 +110,14 @@ TEST_F(AlarmCli, ReplayReportsBadLogLinesWithTheirPlaceAndFailsTheRun) {
                                       "0.000000,coolant_temp,90,degC,good\n"
                                       "0.100000,warp_core,1,,good\n"
                                       "0.200000,coolant_temp,hot,degC,good\n";
-    const auto r = fovea("replay " + kDemo + " --headless --speed max --log " + (dir / "bad.csv").string());
+    const auto r =
+        fovea("replay " + kDemo + " --headless --speed max --log " + (dir / "bad.csv").string());
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_NE(r.output.find("bad.csv:3:10: error: signal 'warp_core' is not in the project"), std::string::npos)
+    EXPECT_NE(r.output.find("bad.csv:3:10: error: signal 'warp_core' is not in the project"),
+              std::string::npos)
         << r.output;
-    EXPECT_NE(r.output.find("bad.csv:4:23: error: \"hot\" is not a number"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("bad.csv:4:23: error: \"hot\" is not a number"), std::string::npos)
+        << r.output;
     EXPECT_NE(r.output.find("replayed 1 of 3 rows (2 errors)"), std::string::npos) << r.output;
 }
 

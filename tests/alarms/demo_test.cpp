@@ -33,7 +33,8 @@ const fs::path kDemo = fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml";
 const fs::path kGolden = fs::path(FOVEA_SOURCE_DIR) / "tests/alarms/golden/demo_journal.csv";
 
 struct TextJournal final : JournalListener {
-    TextJournal(const std::vector<Rule>& r, const models::SignalRegistry& g) : rules(r), registry(g) {
+    TextJournal(const std::vector<Rule>& r, const models::SignalRegistry& g)
+        : rules(r), registry(g) {
         buffer.append(JournalCsvWriter::kHeader);
     }
     void on_journal(const JournalEntry& e) override {
@@ -52,7 +53,8 @@ struct DoiTrace final : runtime::EngineObserver {
     DoiTrace(const doi::DoiStage& s, std::size_t g) : stage(s), group(g) {}
     void on_time(std::int64_t) override {
         const auto snap = stage.snapshot();
-        if (trace.empty() || trace.back().first != snap->t_ns) trace.emplace_back(snap->t_ns, snap->groups[group]);
+        if (trace.empty() || trace.back().first != snap->t_ns)
+            trace.emplace_back(snap->t_ns, snap->groups[group]);
     }
     const doi::DoiStage& stage;
     std::size_t group;
@@ -75,7 +77,8 @@ DemoRun run_demo(std::int64_t batch_ns, AlarmEngineOptions options = {}, const A
     models::SignalRegistry registry;
     std::vector<models::SignalId> ids;
     for (const auto& s : adapters::sim::demo_signals())
-        ids.push_back(*registry.add({std::string(s.name), std::string(s.unit), s.min, s.max, "vehicle", s.period_ns}));
+        ids.push_back(*registry.add(
+            {std::string(s.name), std::string(s.unit), s.min, s.max, "vehicle", s.period_ns}));
     auto created = AlarmEngine::create(*project, registry, options);
     EXPECT_TRUE(created) << created.error().str();
     AlarmEngine& alarms = **created;
@@ -163,8 +166,11 @@ TEST(Demo, AlarmsComeWhenTheScenarioSaysAndClearWhenItRecovers) {
     const DemoRun run = run_demo(100'000'000);
     std::map<std::string, std::vector<std::pair<JournalEvent, double>>> by_rule;
     for (const auto& e : run.rows)
-        if (e.rule != kNoRule) by_rule[run.rule_names[e.rule]].emplace_back(e.event, static_cast<double>(e.t_ns) * 1e-9);
-    auto expect_once = [&](const std::string& name, double on_from, double on_to, double off_from, double off_to) {
+        if (e.rule != kNoRule)
+            by_rule[run.rule_names[e.rule]].emplace_back(e.event,
+                                                         static_cast<double>(e.t_ns) * 1e-9);
+    auto expect_once = [&](const std::string& name, double on_from, double on_to, double off_from,
+                           double off_to) {
         const auto& ev = by_rule[name];
         ASSERT_EQ(ev.size(), 2u) << name << " should activate and clear exactly once";
         EXPECT_EQ(ev[0].first, JournalEvent::Activate) << name;
@@ -174,11 +180,13 @@ TEST(Demo, AlarmsComeWhenTheScenarioSaysAndClearWhenItRecovers) {
         EXPECT_GE(ev[1].second, off_from) << name;
         EXPECT_LE(ev[1].second, off_to) << name;
     };
-    expect_once("TyrePressureLowRL", 45, 60, 176, 184);     // slow puncture 20-70 s, re-inflated 176-184 s
-    expect_once("CoolantRisingFast", 65, 80, 85, 100);      // the overheat builds 60-100 s
-    expect_once("CoolantHigh", 75, 90, 130, 175);           // recovers 130-175 s
-    expect_once("CoolantOverheat", 85, 100, 130, 160);      // peaks near 118 degC
-    expect_once("WheelSpeedDeviation", 90, 105, 150, 158);  // the drift 90-105 s, recovery 150-158 s
+    expect_once("TyrePressureLowRL", 45, 60, 176,
+                184);  // slow puncture 20-70 s, re-inflated 176-184 s
+    expect_once("CoolantRisingFast", 65, 80, 85, 100);  // the overheat builds 60-100 s
+    expect_once("CoolantHigh", 75, 90, 130, 175);       // recovers 130-175 s
+    expect_once("CoolantOverheat", 85, 100, 130, 160);  // peaks near 118 degC
+    expect_once("WheelSpeedDeviation", 90, 105, 150,
+                158);  // the drift 90-105 s, recovery 150-158 s
     expect_once("OilPressureStale", 120, 120.5, 150, 150.1);  // silent 120-150 s
     EXPECT_TRUE(by_rule["OilPressureLow"].empty());
     EXPECT_TRUE(by_rule["BatteryLow"].empty());
@@ -187,14 +195,16 @@ TEST(Demo, AlarmsComeWhenTheScenarioSaysAndClearWhenItRecovers) {
     for (const auto& e : run.rows)
         if (e.rule != kNoRule && run.rule_names[e.rule] == "DoorOpenWhileDriving") {
             EXPECT_NE(e.to, AlarmState::Unacknowledged);
-            door_activated_hidden |= e.event == JournalEvent::Activate && e.to == AlarmState::SuppressedByDesign;
+            door_activated_hidden |=
+                e.event == JournalEvent::Activate && e.to == AlarmState::SuppressedByDesign;
         }
     EXPECT_TRUE(door_activated_hidden);
 }
 
 TEST(Demo, TheCoolantGroupsDoiRisesAndFallsWithItsAlarm) {
     // The operator acknowledges the coolant alarms at 160 s, after they have cleared.
-    const Acks acks{{160 * kS, "CoolantRisingFast"}, {160 * kS, "CoolantHigh"}, {160 * kS, "CoolantOverheat"}};
+    const Acks acks{
+        {160 * kS, "CoolantRisingFast"}, {160 * kS, "CoolantHigh"}, {160 * kS, "CoolantOverheat"}};
     const DemoRun run = run_demo(100'000'000, {}, acks);
     auto doi_at = [&](double t_s) {
         const auto t = static_cast<std::int64_t>(t_s * 1e9);
@@ -206,14 +216,16 @@ TEST(Demo, TheCoolantGroupsDoiRisesAndFallsWithItsAlarm) {
     double first_activation = 0;
     for (const auto& e : run.rows)
         if (e.rule != kNoRule && e.event == JournalEvent::Activate &&
-            (run.rule_names[e.rule] == "CoolantRisingFast" || run.rule_names[e.rule] == "CoolantHigh")) {
+            (run.rule_names[e.rule] == "CoolantRisingFast" ||
+             run.rule_names[e.rule] == "CoolantHigh")) {
             first_activation = static_cast<double>(e.t_ns) * 1e-9;
             break;
         }
     ASSERT_GT(first_activation, 60.0);
     EXPECT_EQ(doi_at(first_activation - 0.1), 0.0f) << "context before the alarm";
     EXPECT_GT(doi_at(first_activation + 1.0), 0.5f) << "rises within a second";
-    EXPECT_GT(doi_at(first_activation + 0.2), doi_at(first_activation + 0.02)) << "smoothly, not in one jump";
+    EXPECT_GT(doi_at(first_activation + 0.2), doi_at(first_activation + 0.02))
+        << "smoothly, not in one jump";
     EXPECT_NEAR(doi_at(110), 1.0f, 1e-6) << "CoolantOverheat (critical, unacknowledged)";
     EXPECT_NEAR(doi_at(158), 0.85f, 1e-3) << "returned to normal, not yet acknowledged";
     // Acknowledged at 160 s: fades over [doi] fade (30 s) to nothing.

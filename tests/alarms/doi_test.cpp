@@ -23,7 +23,9 @@ AlarmView in_state(AlarmState s, AlarmState previous = AlarmState::Normal, std::
 
 TEST(DoiAlarm, UnacknowledgedAboveReturnedAboveAcknowledgedAndHiddenIsNothing) {
     const runtime::DoiSettings d;
-    auto doi = [&](AlarmState s) { return DoiEngine::alarm_interest(in_state(s), AlarmPriority::Critical, 0, false, d); };
+    auto doi = [&](AlarmState s) {
+        return DoiEngine::alarm_interest(in_state(s), AlarmPriority::Critical, 0, false, d);
+    };
     EXPECT_FLOAT_EQ(doi(AlarmState::Unacknowledged), 1.0f);
     EXPECT_FLOAT_EQ(doi(AlarmState::ReturnedUnacknowledged), 0.85f);
     EXPECT_FLOAT_EQ(doi(AlarmState::Acknowledged), 0.6f);
@@ -42,7 +44,9 @@ TEST(DoiAlarm, FadesLinearlyAfterReturnToNormal) {
     runtime::DoiSettings d;
     d.fade_ns = 10 * kS;
     const AlarmView v = in_state(AlarmState::Normal, AlarmState::Acknowledged, 100 * kS);
-    auto at = [&](std::int64_t t) { return DoiEngine::alarm_interest(v, AlarmPriority::Critical, t, false, d); };
+    auto at = [&](std::int64_t t) {
+        return DoiEngine::alarm_interest(v, AlarmPriority::Critical, t, false, d);
+    };
     EXPECT_FLOAT_EQ(at(100 * kS), 0.6f);
     EXPECT_FLOAT_EQ(at(105 * kS), 0.3f);
     EXPECT_EQ(at(110 * kS), 0.0f);
@@ -84,7 +88,9 @@ struct Board {
         rules.push_back(r);
         groups = {{"engine", {0, 1}}, {"drive", {2, 3}}, {"gearbox", {3}}};
     }
-    DoiEngine engine(const runtime::DoiSettings& d = {}) const { return DoiEngine(d, 4, groups, rules); }
+    DoiEngine engine(const runtime::DoiSettings& d = {}) const {
+        return DoiEngine(d, 4, groups, rules);
+    }
     std::vector<alarms::Rule> rules;
     std::vector<GroupInfo> groups;
 };
@@ -131,7 +137,8 @@ TEST(DoiEngine, TheFocusRegionFavoursGroupsNearTheGoldenSectionPoint) {
     e.step(0, {}, false, screen());
     e.step(1, {}, false, screen());
     const auto g = e.groups();
-    EXPECT_GT(g[0], g[1]) << "engine (at 100,100) is nearer to the golden point than drive (600,400)";
+    EXPECT_GT(g[0], g[1])
+        << "engine (at 100,100) is nearer to the golden point than drive (600,400)";
     EXPECT_GT(g[1], g[2]);
     EXPECT_LE(g[0], static_cast<float>(d.region_weight));
 }
@@ -164,8 +171,9 @@ TEST(DoiEngine, DeterministicForTheSameInputs) {
     f.pointer_inside = true;
     for (int k = 0; k < 200; ++k) {
         f.pointer_x = static_cast<float>(100 + 5 * k), f.pointer_y = 300;
-        const std::vector<AlarmView> alarms{in_state(k % 50 < 25 ? AlarmState::Unacknowledged : AlarmState::Normal,
-                                                     AlarmState::Acknowledged, k * 20 * kMs)};
+        const std::vector<AlarmView> alarms{
+            in_state(k % 50 < 25 ? AlarmState::Unacknowledged : AlarmState::Normal,
+                     AlarmState::Acknowledged, k * 20 * kMs)};
         a.step(k * 20 * kMs, alarms, false, f);
         b.step(k * 20 * kMs, alarms, false, f);
         ASSERT_EQ(std::vector<float>(a.groups().begin(), a.groups().end()),

@@ -19,7 +19,8 @@ constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;
 
 // "signal op value", as [[alarm]] suppress_when writes it.
-inline runtime::SignalCondition when(std::string signal, runtime::SignalCondition::Op op, double value) {
+inline runtime::SignalCondition when(std::string signal, runtime::SignalCondition::Op op,
+                                     double value) {
     runtime::SignalCondition c;
     c.signal = std::move(signal);
     c.op = op;
@@ -33,12 +34,12 @@ struct Rows final : JournalListener {
 };
 
 class Harness {
-public:
+  public:
     models::SignalId signal(const std::string& name, std::int64_t period_ns = 0) {
         return *registry.add({.name = name, .expected_period_ns = period_ns});
     }
-    runtime::AlarmConfig& rule(const std::string& name, runtime::AlarmKind kind, std::vector<std::string> signals,
-                               double limit = 0.0) {
+    runtime::AlarmConfig& rule(const std::string& name, runtime::AlarmKind kind,
+                               std::vector<std::string> signals, double limit = 0.0) {
         runtime::AlarmConfig a;
         a.name = name;
         a.kind = kind;
@@ -47,12 +48,12 @@ public:
         configs.push_back(std::move(a));
         return configs.back();
     }
-    void build(const runtime::AlarmSettings& settings = {}, std::vector<ShelvedRecord> restored = {},
-               AlarmEngineOptions options = {}) {
+    void build(const runtime::AlarmSettings& settings = {},
+               std::vector<ShelvedRecord> restored = {}, AlarmEngineOptions options = {}) {
         auto rules = compile_rules(configs, registry);
         ASSERT_TRUE(rules) << rules.error().str();
-        engine = std::make_unique<AlarmEngine>(std::move(*rules), settings, registry.size(), std::move(restored),
-                                               options);
+        engine = std::make_unique<AlarmEngine>(std::move(*rules), settings, registry.size(),
+                                               std::move(restored), options);
         engine->add_listener(journal);
     }
     void feed(models::SignalId id, std::int64_t t_ns, double value,
@@ -61,8 +62,9 @@ public:
         engine->on_samples(std::span(&s, 1));
     }
     void tick(std::int64_t t_ns) { engine->on_time(t_ns); }
-    AlarmEngine::CommandResult command(OperatorCommand::Action action, const std::string& alarm, std::int64_t t_ns,
-                                       std::int64_t duration_ns = 0, std::string reason = "test") {
+    AlarmEngine::CommandResult command(OperatorCommand::Action action, const std::string& alarm,
+                                       std::int64_t t_ns, std::int64_t duration_ns = 0,
+                                       std::string reason = "test") {
         OperatorCommand c;
         c.action = action;
         c.alarm = alarm;
@@ -71,7 +73,9 @@ public:
         c.reason = std::move(reason);
         return engine->apply(c, t_ns);
     }
-    const AlarmView& view(const std::string& name) const { return engine->views()[*engine->find(name)]; }
+    const AlarmView& view(const std::string& name) const {
+        return engine->views()[*engine->find(name)];
+    }
     AlarmState state(const std::string& name) const { return view(name).state; }
 
     // "3.000000 CoolantHigh normal->unack activate" per row (flood rows: "(flood)").
@@ -88,8 +92,8 @@ public:
         std::vector<std::string> out;
         for (const auto& e : journal.rows)
             out.push_back(fmt::format("{:.3f} {} {}->{} {}", static_cast<double>(e.t_ns) * 1e-9,
-                                      e.rule == kNoRule ? "(flood)" : engine->rules()[e.rule].name, to_string(e.from),
-                                      to_string(e.to), to_string(e.event)));
+                                      e.rule == kNoRule ? "(flood)" : engine->rules()[e.rule].name,
+                                      to_string(e.from), to_string(e.to), to_string(e.event)));
         return out;
     }
     std::size_t count(JournalEvent event) const {

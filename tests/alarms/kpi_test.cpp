@@ -18,10 +18,12 @@ TEST(Kpi, AFloodBeginsAboveTenInTenMinutesEndsBelowFiveAndMarksTheFirstOut) {
         h.rule(fmt::format("A{}", i), runtime::AlarmKind::Hi, {fmt::format("s{}", i)}, 1.0);
     }
     h.build();
-    for (int i = 0; i < 12; ++i) h.feed(static_cast<models::SignalId>(i), i * kS, 2.0);  // A0 .. A11, 1 s apart
+    for (int i = 0; i < 12; ++i)
+        h.feed(static_cast<models::SignalId>(i), i * kS, 2.0);  // A0 .. A11, 1 s apart
     // The 11th alarm (A10 at 10 s) makes more than 10 in the window.
     const auto& rows = h.journal.rows;
-    auto flood_start = std::find_if(rows.begin(), rows.end(), [](auto& e) { return e.event == JournalEvent::FloodStart; });
+    auto flood_start = std::find_if(rows.begin(), rows.end(),
+                                    [](auto& e) { return e.event == JournalEvent::FloodStart; });
     ASSERT_NE(flood_start, rows.end());
     EXPECT_EQ(flood_start->t_ns, 10 * kS);
     EXPECT_EQ(flood_start->value, 11);
@@ -97,7 +99,7 @@ TEST(Kpi, TheAverageRateIsPerWindowOfObservedTime) {
     const KpiView v = k.view(1800 * kS);
     EXPECT_EQ(v.annunciated, 6u);
     EXPECT_DOUBLE_EQ(v.average_per_window, 2.0);  // 6 in 30 minutes: 2 per 10 minutes
-    EXPECT_EQ(v.in_window, 1u);  // (1200 s, 1800 s]: only the one at 1500 s
+    EXPECT_EQ(v.in_window, 1u);                   // (1200 s, 1800 s]: only the one at 1500 s
     EXPECT_TRUE(events.empty());
 }
 

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <unistd.h>
+#include <fstream>
 
 #include "runtime/session.h"
 
@@ -16,10 +16,11 @@ namespace {
 namespace fs = std::filesystem;
 
 class AlarmKeys : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("fovea_alarm_keys_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() /
+               ("fovea_alarm_keys_" + std::to_string(::getpid()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir_);
     }
     void TearDown() override { fs::remove_all(dir_); }
@@ -34,7 +35,8 @@ protected:
         std::vector<std::string> out;
         if (r) return out;
         for (const auto& d : r.error().items())
-            out.push_back(std::to_string(d.line - kBusLines) + ":" + std::to_string(d.column) + ": " + d.message);
+            out.push_back(std::to_string(d.line - kBusLines) + ":" + std::to_string(d.column) +
+                          ": " + d.message);
         return out;
     }
     static constexpr const char* kBus = "[[bus]]\nname = \"car\"\nkind = \"sim\"\n";
@@ -111,25 +113,34 @@ signal = "oil_pressure"
 
 TEST_F(AlarmKeys, KindSpecificMistakesSayWhatIsWrongAndWhere) {
     EXPECT_EQ(errors_of("[[alarm]]\nname = \"A\"\nkind = \"state\"\nsignal = \"gear\"\n"),
-              std::vector<std::string>{"1:1: [[alarm]] 'A': a \"state\" alarm needs exactly one of 'limit' (the value "
-                                       "that is abnormal) or 'bit' (the bit that is abnormal when set)"});
+              std::vector<std::string>{
+                  "1:1: [[alarm]] 'A': a \"state\" alarm needs exactly one of 'limit' (the value "
+                  "that is abnormal) or 'bit' (the bit that is abnormal when set)"});
     EXPECT_EQ(errors_of("[[alarm]]\nname = \"A\"\nkind = \"state\"\nsignal = \"gear\"\nbit = 64\n"),
               std::vector<std::string>{"5:7: 'bit' must be 0 to 63, got 64"});
-    EXPECT_EQ(errors_of("[[alarm]]\nname = \"A\"\nkind = \"stale\"\nsignal = \"gear\"\ndeadband = 1\n"),
-              std::vector<std::string>{"5:12: 'deadband' has no meaning for a \"stale\" alarm ([[alarm]] 'A')"});
-    EXPECT_EQ(errors_of("[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"gear\"\nlimit = 1\nwindow = \"1s\"\n"),
-              std::vector<std::string>{"6:10: 'window' has no meaning for a \"hi\" alarm ([[alarm]] 'A')"});
-    EXPECT_EQ(errors_of("[[alarm]]\nname = \"A\"\nkind = \"deviation\"\nsignal = [\"a\", \"b\", \"c\"]\nlimit = 2\n"
+    EXPECT_EQ(
+        errors_of("[[alarm]]\nname = \"A\"\nkind = \"stale\"\nsignal = \"gear\"\ndeadband = 1\n"),
+        std::vector<std::string>{
+            "5:12: 'deadband' has no meaning for a \"stale\" alarm ([[alarm]] 'A')"});
+    EXPECT_EQ(errors_of("[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"gear\"\nlimit = "
+                        "1\nwindow = \"1s\"\n"),
+              std::vector<std::string>{
+                  "6:10: 'window' has no meaning for a \"hi\" alarm ([[alarm]] 'A')"});
+    EXPECT_EQ(errors_of("[[alarm]]\nname = \"A\"\nkind = \"deviation\"\nsignal = [\"a\", \"b\", "
+                        "\"c\"]\nlimit = 2\n"
                         "deadband = 2\n"),
-              std::vector<std::string>{"6:12: 'deadband' (2) must be smaller than 'limit' (2), or the alarm could "
-                                       "never clear"});
-    EXPECT_EQ(errors_of("[[alarm]]\nname = \"A\"\nkind = \"rate\"\nsignal = \"gear\"\nlimit = -1\n"),
-              std::vector<std::string>{"5:9: 'limit' of a \"rate\" alarm must be above zero, got -1"});
+              std::vector<std::string>{
+                  "6:12: 'deadband' (2) must be smaller than 'limit' (2), or the alarm could "
+                  "never clear"});
+    EXPECT_EQ(
+        errors_of("[[alarm]]\nname = \"A\"\nkind = \"rate\"\nsignal = \"gear\"\nlimit = -1\n"),
+        std::vector<std::string>{"5:9: 'limit' of a \"rate\" alarm must be above zero, got -1"});
 }
 
 TEST_F(AlarmKeys, ASuppressionConditionMustReadLikeOne) {
-    const auto e = errors_of("[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"gear\"\nlimit = 1\n"
-                             "suppress_when = [\"speed < 3\", \"speed is slow\"]\n");
+    const auto e = errors_of(
+        "[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"gear\"\nlimit = 1\n"
+        "suppress_when = [\"speed < 3\", \"speed is slow\"]\n");
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e[0].substr(0, 6), "6:31: ");
     EXPECT_NE(e[0].find("\"speed is slow\" is not a condition"), std::string::npos) << e[0];
@@ -137,18 +148,23 @@ TEST_F(AlarmKeys, ASuppressionConditionMustReadLikeOne) {
 
 TEST_F(AlarmKeys, SettingsAreChecked) {
     EXPECT_EQ(errors_of("[alarms]\nflood_start = 10\nflood_end = 12\n"),
-              std::vector<std::string>{"3:13: 'flood_end' (12) must not exceed 'flood_start' + 1 (11): a flood could "
-                                       "end the moment it began"});
-    EXPECT_EQ(errors_of("[doi]\nfocus_region = \"left\"\n"),
-              std::vector<std::string>{"2:16: 'focus_region' in [doi] must be one of none, centre, golden, not \"left\""});
-    EXPECT_EQ(errors_of("[doi]\nlens_inner = 500\n"),
-              std::vector<std::string>{"2:14: 'lens_inner' (500) must not exceed 'lens_radius' (240)"});
+              std::vector<std::string>{
+                  "3:13: 'flood_end' (12) must not exceed 'flood_start' + 1 (11): a flood could "
+                  "end the moment it began"});
+    EXPECT_EQ(
+        errors_of("[doi]\nfocus_region = \"left\"\n"),
+        std::vector<std::string>{
+            "2:16: 'focus_region' in [doi] must be one of none, centre, golden, not \"left\""});
+    EXPECT_EQ(
+        errors_of("[doi]\nlens_inner = 500\n"),
+        std::vector<std::string>{"2:14: 'lens_inner' (500) must not exceed 'lens_radius' (240)"});
     EXPECT_EQ(errors_of("[alarms]\ncolour = 1\n").size(), 1u);
 }
 
 TEST_F(AlarmKeys, AnUnknownSuppressionSignalIsReportedWhereTheConditionIs) {
-    const auto p = load_project(write("[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"gear\"\nlimit = 1\n"
-                                      "suppress_when = \"warp_factor > 9\"\n"));
+    const auto p =
+        load_project(write("[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"gear\"\nlimit = 1\n"
+                           "suppress_when = \"warp_factor > 9\"\n"));
     ASSERT_TRUE(p) << p.error().str();
     const auto s = Session::create(*p, {});
     ASSERT_FALSE(s);
@@ -156,11 +172,14 @@ TEST_F(AlarmKeys, AnUnknownSuppressionSignalIsReportedWhereTheConditionIs) {
     const auto& d = s.error().items()[0];
     EXPECT_EQ(d.line, 6 + kBusLines);
     EXPECT_EQ(d.column, 17);
-    EXPECT_EQ(d.message, "[[alarm]] 'A' is suppressed by signal 'warp_factor', which no bus, device or [[signal]] defines");
+    EXPECT_EQ(d.message,
+              "[[alarm]] 'A' is suppressed by signal 'warp_factor', which no bus, device or "
+              "[[signal]] defines");
 }
 
 TEST_F(AlarmKeys, AnUnknownWatchedSignalIsReportedOnce) {
-    const auto p = load_project(write("[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"nope\"\nlimit = 1\n"));
+    const auto p = load_project(
+        write("[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"nope\"\nlimit = 1\n"));
     ASSERT_TRUE(p);
     const auto s = Session::create(*p, {});
     ASSERT_FALSE(s);

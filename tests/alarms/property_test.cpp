@@ -16,7 +16,8 @@ using models::Quality;
 using Action = OperatorCommand::Action;
 
 bool hidden(AlarmState s) {
-    return s == AlarmState::Shelved || s == AlarmState::SuppressedByDesign || s == AlarmState::OutOfService;
+    return s == AlarmState::Shelved || s == AlarmState::SuppressedByDesign ||
+           s == AlarmState::OutOfService;
 }
 
 TEST(NoActivationLost, EvenWhileShelvedSuppressedOrOutOfService) {
@@ -39,7 +40,8 @@ TEST(NoActivationLost, EvenWhileShelvedSuppressedOrOutOfService) {
             if (pick < 0.55) {
                 const double v = unit(rng);
                 const bool bad = unit(rng) < 0.1;
-                h.feed(x, t, v, bad ? Quality::bad(models::QualityReason::SensorFailure) : Quality::good());
+                h.feed(x, t, v,
+                       bad ? Quality::bad(models::QualityReason::SensorFailure) : Quality::good());
                 if (!bad) {
                     expected += !above && v > 0.5;
                     above = v > 0.5;
@@ -47,9 +49,9 @@ TEST(NoActivationLost, EvenWhileShelvedSuppressedOrOutOfService) {
             } else if (pick < 0.7) {
                 h.feed(gate, t, unit(rng));
             } else if (pick < 0.9) {
-                static constexpr Action kActions[] = {Action::Acknowledge, Action::ShelveOneShot, Action::ShelveTimed,
-                                                      Action::Unshelve, Action::RemoveFromService,
-                                                      Action::ReturnToService};
+                static constexpr Action kActions[] = {
+                    Action::Acknowledge, Action::ShelveOneShot,     Action::ShelveTimed,
+                    Action::Unshelve,    Action::RemoveFromService, Action::ReturnToService};
                 const Action a = kActions[rng() % 6];
                 h.command(a, "X", t, static_cast<std::int64_t>(unit(rng) * 2e9) + 1);
             } else {
@@ -58,7 +60,9 @@ TEST(NoActivationLost, EvenWhileShelvedSuppressedOrOutOfService) {
             const AlarmView& v = h.view("X");
             ASSERT_EQ(v.active, above) << "seed " << seed << " step " << step;
             if (!hidden(v.state)) {
-                ASSERT_EQ(v.state == AlarmState::Unacknowledged || v.state == AlarmState::Acknowledged, v.active)
+                ASSERT_EQ(
+                    v.state == AlarmState::Unacknowledged || v.state == AlarmState::Acknowledged,
+                    v.active)
                     << "seed " << seed << " step " << step << " state " << to_string(v.state);
             }
         }
@@ -67,7 +71,8 @@ TEST(NoActivationLost, EvenWhileShelvedSuppressedOrOutOfService) {
         // Every time the alarm came back into view while active, it came back unacknowledged.
         for (const auto& e : h.journal.rows) {
             if (hidden(e.from) && !hidden(e.to) && e.event != JournalEvent::Clear) {
-                EXPECT_TRUE(e.to == AlarmState::Unacknowledged || e.to == AlarmState::Normal) << to_string(e.to);
+                EXPECT_TRUE(e.to == AlarmState::Unacknowledged || e.to == AlarmState::Normal)
+                    << to_string(e.to);
             }
         }
     }

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "tests/alarms/harness.h"
 
@@ -18,10 +18,11 @@ namespace fs = std::filesystem;
 using Action = OperatorCommand::Action;
 
 class ShelvingFile : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("fovea_shelving_" + std::to_string(::getpid()) + "_" +
-                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir = fs::temp_directory_path() /
+              ("fovea_shelving_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir);
         file = dir / "shelved.tsv";
     }
@@ -45,7 +46,8 @@ protected:
 
 TEST_F(ShelvingFile, RoundTripsEveryFieldIncludingAwkwardReasons) {
     const std::vector<ShelvedRecord> records{
-        {"High", ShelveKind::Timed, 5'000'000'000, false, 1'000'000'000, "anna", "tab\there\nand a line\\break"},
+        {"High", ShelveKind::Timed, 5'000'000'000, false, 1'000'000'000, "anna",
+         "tab\there\nand a line\\break"},
         {"Low", ShelveKind::OneShot, 0, true, 2'000'000'000, "", ""}};
     ASSERT_EQ(save_shelving(file, records), "");
     const auto loaded = load_shelving(file);
@@ -55,14 +57,16 @@ TEST_F(ShelvingFile, RoundTripsEveryFieldIncludingAwkwardReasons) {
     EXPECT_EQ((*loaded)[0].until_ns, 5'000'000'000);
     EXPECT_EQ((*loaded)[1].kind, ShelveKind::OneShot);
     EXPECT_TRUE((*loaded)[1].active);
-    EXPECT_FALSE(fs::exists(dir / "shelved.tsv.tmp")) << "the temporary file was renamed into place";
+    EXPECT_FALSE(fs::exists(dir / "shelved.tsv.tmp"))
+        << "the temporary file was renamed into place";
 }
 
 TEST_F(ShelvingFile, AMissingFileIsNoShelvingAndABadLineIsALocatedError) {
     auto none = load_shelving(file);
     ASSERT_TRUE(none);
     EXPECT_TRUE(none->empty());
-    std::ofstream(file) << "# comment\nHigh\ttimed\t5\t0\t1\tanna\tok\nHigh\tforever\t5\t0\t1\tanna\tok\n";
+    std::ofstream(file)
+        << "# comment\nHigh\ttimed\t5\t0\t1\tanna\tok\nHigh\tforever\t5\t0\t1\tanna\tok\n";
     const auto bad = load_shelving(file);
     ASSERT_FALSE(bad);
     EXPECT_EQ(bad.error().items().front().str(),
@@ -74,15 +78,20 @@ TEST_F(ShelvingFile, ATimedShelvingIsRestoredAfterARestartAndStillExpiresOnTime)
         Harness first;
         build(first);
         first.feed(0, 0, 50);
-        ASSERT_TRUE(first.command(Action::ShelveTimed, "High", 10 * kS, 60 * kS, "bypass for repair").accepted);
-        EXPECT_NE(text().find("High\ttimed\t70000000000\t0\t10000000000\ttester\tbypass for repair"), std::string::npos)
+        ASSERT_TRUE(
+            first.command(Action::ShelveTimed, "High", 10 * kS, 60 * kS, "bypass for repair")
+                .accepted);
+        EXPECT_NE(
+            text().find("High\ttimed\t70000000000\t0\t10000000000\ttester\tbypass for repair"),
+            std::string::npos)
             << text();
     }
     Harness second;  // fovea restarted
     build(second);
     second.feed(0, 20 * kS, 120);
     EXPECT_EQ(second.state("High"), AlarmState::Shelved);
-    EXPECT_EQ(second.journal.rows.front().note, "restored from shelved.tsv: tester: bypass for repair");
+    EXPECT_EQ(second.journal.rows.front().note,
+              "restored from shelved.tsv: tester: bypass for repair");
     second.tick(70 * kS);
     EXPECT_EQ(second.state("High"), AlarmState::Unacknowledged);
     EXPECT_EQ(second.events().back(), "70.000 High shelved->unack shelve_expired");
@@ -90,7 +99,8 @@ TEST_F(ShelvingFile, ATimedShelvingIsRestoredAfterARestartAndStillExpiresOnTime)
 }
 
 TEST_F(ShelvingFile, ATimedShelvingThatRanOutWhileStoppedEndsAtStart) {
-    ASSERT_EQ(save_shelving(file, {{"High", ShelveKind::Timed, 5 * kS, false, 0, "anna", "x"}}), "");
+    ASSERT_EQ(save_shelving(file, {{"High", ShelveKind::Timed, 5 * kS, false, 0, "anna", "x"}}),
+              "");
     Harness h;
     build(h);
     h.feed(0, 10 * kS, 120);
@@ -100,7 +110,8 @@ TEST_F(ShelvingFile, ATimedShelvingThatRanOutWhileStoppedEndsAtStart) {
 }
 
 TEST_F(ShelvingFile, AOneShotShelvingOfAnActiveAlarmEndsIfItReturnedToNormalMeanwhile) {
-    ASSERT_EQ(save_shelving(file, {{"High", ShelveKind::OneShot, 0, true, 0, "anna", "known"}}), "");
+    ASSERT_EQ(save_shelving(file, {{"High", ShelveKind::OneShot, 0, true, 0, "anna", "known"}}),
+              "");
     Harness h;
     build(h);
     h.feed(0, 1 * kS, 50);  // no longer high
@@ -109,13 +120,15 @@ TEST_F(ShelvingFile, AOneShotShelvingOfAnActiveAlarmEndsIfItReturnedToNormalMean
 }
 
 TEST_F(ShelvingFile, AFileNamingAnAlarmTheProjectNoLongerHasIsAnError) {
-    ASSERT_EQ(save_shelving(file, {{"Gone", ShelveKind::Timed, 5 * kS, false, 0, "anna", "x"}}), "");
+    ASSERT_EQ(save_shelving(file, {{"Gone", ShelveKind::Timed, 5 * kS, false, 0, "anna", "x"}}),
+              "");
     runtime::Project p;
     p.alarm_settings.shelving_file = file;
     models::SignalRegistry registry;
     const auto created = AlarmEngine::create(p, registry);
     ASSERT_FALSE(created);
-    EXPECT_NE(created.error().str().find("shelved alarm 'Gone' is not in the project any more"), std::string::npos);
+    EXPECT_NE(created.error().str().find("shelved alarm 'Gone' is not in the project any more"),
+              std::string::npos);
 }
 
 }  // namespace

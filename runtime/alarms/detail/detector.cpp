@@ -31,7 +31,9 @@ std::optional<double> RateHistory::rate() const {
 
 namespace {
 
-Quality worse(Quality a, Quality b) { return b.severity > a.severity ? b : a; }
+Quality worse(Quality a, Quality b) {
+    return b.severity > a.severity ? b : a;
+}
 
 // Hysteresis: the limit to cross depends on whether the condition is active now.
 bool above(double v, double limit, double deadband, bool active) {
@@ -51,7 +53,9 @@ Detection from_input(const SignalState& in, models::SignalId id) {
 }
 
 // Bad quality, no data yet or not a number: a value rule can neither raise nor clear.
-bool unusable(const SignalState& in) { return !in.seen || in.quality.is_bad() || std::isnan(in.value); }
+bool unusable(const SignalState& in) {
+    return !in.seen || in.quality.is_bad() || std::isnan(in.value);
+}
 
 Detection detect_deviation(const Rule& rule, bool active, const std::vector<SignalState>& signals) {
     Detection d;
@@ -97,13 +101,15 @@ Detection detect_deviation(const Rule& rule, bool active, const std::vector<Sign
         }
     }
     d.value = worst;
-    d.verdict = above(worst, rule.limit, rule.deadband, active) ? Verdict::Active : Verdict::Inactive;
+    d.verdict =
+        above(worst, rule.limit, rule.deadband, active) ? Verdict::Active : Verdict::Inactive;
     return d;
 }
 
 }  // namespace
 
-Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& signals, const RateHistory* rate) {
+Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& signals,
+                 const RateHistory* rate) {
     if (rule.kind == AlarmKind::Deviation) return detect_deviation(rule, active, signals);
     const models::SignalId id = rule.signals.front();
     const SignalState& in = signals[id];
@@ -113,14 +119,21 @@ Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& 
         case AlarmKind::Stale:
             // Overdue, or the source says it lost the link: about quality, so never questionable.
             d.questionable = false;
-            d.verdict = verdict(in.seen && (in.stale || (in.quality.is_bad() &&
-                                                         in.quality.reason == QualityReason::NoCommunication)));
+            if (!in.seen && in.never_heard) {  // silent from the start: no communication at all
+                d.quality = Quality::bad(QualityReason::NoCommunication);
+                d.verdict = Verdict::Active;
+                return d;
+            }
+            d.verdict = verdict(
+                in.seen && (in.stale || (in.quality.is_bad() &&
+                                         in.quality.reason == QualityReason::NoCommunication)));
             return d;
         case AlarmKind::BadQuality:
             d.questionable = false;
             d.verdict = verdict(in.seen && in.quality.is_bad());
             return d;
-        default: break;
+        default:
+            break;
     }
     if (unusable(in)) {
         d.verdict = Verdict::Hold;
@@ -130,15 +143,21 @@ Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& 
     const double v = in.value;
     switch (rule.kind) {
         case AlarmKind::HiHi:
-        case AlarmKind::Hi: d.verdict = verdict(above(v, rule.limit, rule.deadband, active)); break;
+        case AlarmKind::Hi:
+            d.verdict = verdict(above(v, rule.limit, rule.deadband, active));
+            break;
         case AlarmKind::Lo:
-        case AlarmKind::LoLo: d.verdict = verdict(below(v, rule.limit, rule.deadband, active)); break;
+        case AlarmKind::LoLo:
+            d.verdict = verdict(below(v, rule.limit, rule.deadband, active));
+            break;
         case AlarmKind::State:
             if (rule.bit >= 0) {
-                const auto bits = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::llround(v)));
+                const auto bits =
+                    static_cast<std::uint64_t>(static_cast<std::int64_t>(std::llround(v)));
                 d.verdict = verdict(((bits >> rule.bit) & 1u) != 0);
             } else {
-                d.verdict = verdict(std::abs(v - rule.limit) <= 1e-9 * std::max(1.0, std::abs(rule.limit)));
+                d.verdict =
+                    verdict(std::abs(v - rule.limit) <= 1e-9 * std::max(1.0, std::abs(rule.limit)));
             }
             break;
         case AlarmKind::RateOfChange: {
@@ -148,13 +167,15 @@ Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& 
                 break;
             }
             d.value = *r;
-            const double signed_rate = rule.direction == runtime::AlarmConfig::Direction::Rising    ? *r
-                                       : rule.direction == runtime::AlarmConfig::Direction::Falling ? -*r
-                                                                                                    : std::abs(*r);
+            const double signed_rate =
+                rule.direction == runtime::AlarmConfig::Direction::Rising    ? *r
+                : rule.direction == runtime::AlarmConfig::Direction::Falling ? -*r
+                                                                             : std::abs(*r);
             d.verdict = verdict(above(signed_rate, rule.limit, rule.deadband, active));
             break;
         }
-        default: break;
+        default:
+            break;
     }
     return d;
 }

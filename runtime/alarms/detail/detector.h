@@ -22,6 +22,7 @@ struct SignalState {
     std::int64_t t_ns = 0;
     bool seen = false;
     bool stale = false;
+    bool never_heard = false;  // no sample at all within the stale time after the start
 
     // Stale degrades Good to Uncertain/stale; Bad stays Bad (staleness never hides worse).
     models::Quality current() const;
@@ -30,31 +31,33 @@ struct SignalState {
 enum class Verdict : std::uint8_t {
     Inactive,
     Active,
-    Hold,  // the inputs say nothing usable (Bad, no data, not a number): keep the condition as it is
+    Hold,  // the inputs say nothing usable (Bad, no data, not a number): keep the condition as it
+           // is
 };
 
 struct Detection {
     Verdict verdict = Verdict::Inactive;
-    double value = 0.0;  // what the rule compared: the value, the rate, the largest deviation
+    double value = 0.0;       // what the rule compared: the value, the rate, the largest deviation
     models::Quality quality;  // the worst quality among the inputs
     models::SignalId signal = models::kInvalidSignal;  // the deciding input
-    bool questionable = false;  // some input is not Good, or overdue
+    bool questionable = false;                         // some input is not Good, or overdue
 };
 
 // The newest good samples of one signal, long enough to measure a rate over a window.
 class RateHistory {
-public:
+  public:
     explicit RateHistory(std::int64_t window_ns) : window_ns_(window_ns) {}
     void push(std::int64_t t_ns, double value);
     // Change per second between the newest sample and the newest one at least a window
     // older; nullopt until the history spans a window.
     std::optional<double> rate() const;
 
-private:
+  private:
     std::int64_t window_ns_;
     std::deque<std::pair<std::int64_t, double>> samples_;
 };
 
-Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& signals, const RateHistory* rate);
+Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& signals,
+                 const RateHistory* rate);
 
 }  // namespace fovea::alarms::detail

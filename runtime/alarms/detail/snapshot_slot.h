@@ -14,7 +14,7 @@ namespace fovea::alarms::detail {
 
 template <class T>
 class SnapshotSlot {
-public:
+  public:
     explicit SnapshotSlot(std::shared_ptr<const T> value = {}) : value_(std::move(value)) {}
 
     void store(std::shared_ptr<const T> value) {
@@ -29,7 +29,7 @@ public:
         return value_;
     }
 
-private:
+  private:
     mutable std::mutex mutex_;
     std::shared_ptr<const T> value_;
 };
