@@ -17,6 +17,8 @@ namespace detail {
 // never changes a pixel.
 inline constexpr int kBandRows = kStripPixels;  // rows pass: one transposed band
 inline constexpr int kFrameBandRows = 16;       // drawing
+inline constexpr std::int64_t kWholeBufferPixels = 65536;  // filtered by one unit
+inline constexpr int kWhole = -1;                          // Unit::start of such a unit
 
 class CompositorImpl {
 public:
@@ -175,14 +177,28 @@ CompositeStats CompositorImpl::composite(std::span<const Layer> all, RgbaView ta
     make_plan(layers, frame.width, frame.height, config, plan);
     if (arena.size() < plan.arena_bytes) arena.resize(plan.arena_bytes);
 
+    // A small buffer (a tile) is filtered whole by one unit, rows then columns, while it
+    // is in cache; a large one (a merged plane, a board layer) is split into row bands
+    // and, after a barrier, column strips. Fewer barriers also matter on a busy machine,
+    // where each one can wait for a descheduled thread.
     row_units.clear();
     column_units.clear();
     for (std::uint32_t i = 0; i < plan.buffers.size(); ++i) {
         const BlurBuffer& b = plan.buffers[i];
+        if (std::int64_t{b.width} * b.height <= kWholeBufferPixels) {
+            row_units.push_back({i, kWhole});
+            continue;
+        }
         for (int y = 0; y < b.height; y += kBandRows) row_units.push_back({i, y});
         for (int x = 0; x < b.width; x += kStripPixels) column_units.push_back({i, x});
     }
-    pool.run(row_units.size(), [&](std::size_t u, int w) { rows_pass(row_units[u], scratch[w]); });
+    pool.run(row_units.size(), [&](std::size_t u, int w) {
+        const Unit& unit = row_units[u];
+        if (unit.start != kWhole) return rows_pass(unit, scratch[w]);
+        const BlurBuffer& b = plan.buffers[unit.buffer];
+        for (int y = 0; y < b.height; y += kBandRows) rows_pass({unit.buffer, y}, scratch[w]);
+        for (int x = 0; x < b.width; x += kStripPixels) columns_pass({unit.buffer, x}, scratch[w]);
+    });
     pool.run(column_units.size(), [&](std::size_t u, int w) { columns_pass(column_units[u], scratch[w]); });
     const int bands = (frame.height + kFrameBandRows - 1) / kFrameBandRows;
     pool.run(static_cast<std::size_t>(bands), [&](std::size_t u, int w) { draw_band(static_cast<int>(u), scratch[w]); });
