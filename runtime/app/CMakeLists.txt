@@ -27,7 +27,7 @@ add_library(fovea_app STATIC
 set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_app PUBLIC fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
-target_link_libraries(fovea_app PUBLIC fovea::volume)  # fovea volume (cmd_volume.cpp)
+target_link_libraries(fovea_app PUBLIC fovea::volume fovea::volume_panel)  # fovea volume, the volume dock
 # QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here
 # writes Q_SIGNALS and Q_EMIT.
 target_compile_definitions(fovea_app PUBLIC QT_NO_KEYWORDS PRIVATE

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QImage>
 #include <QMouseEvent>
 #include <QSignalSpy>
@@ -17,6 +18,7 @@
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/palette.h"
 #include "runtime/app/gui/signal_table.h"
+#include "runtime/app/gui/window_app.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
 
@@ -206,6 +208,27 @@ TEST(MainWindow, PinningOnTheBoardPinsInTheSignalBrowserAndBack) {
     window.signal_browser().table().set_pinned(*session->registry().find("wheel_speed_rr"), false);
     EXPECT_FALSE(view->group_pinned(wheels));
     EXPECT_EQ(window.signal_browser().table().rowCount(), 41);
+}
+
+TEST(MainWindow, TheWholeWindowAtOneHundredSeconds) {
+    auto session = demo_at(100 * kS);
+    application();
+    auto window = gui::make_main_window(*session);
+    ASSERT_TRUE(window);
+    window->resize(1600, 900);
+    window->show();
+    // Let the board settle and the volume panel's worker deliver its full-size frame.
+    for (int i = 0; i < 200; ++i) {
+        window->board().tick(session->engine().data_time());
+        QApplication::processEvents();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    const QImage shot = window->grab().toImage();
+    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/board_out/window_100s.png";
+    fs::create_directories(out.parent_path());
+    shot.save(QString::fromStdString(out.string()));
+    EXPECT_EQ(window->board().frame().instruments.size(), 7u);
+    EXPECT_FALSE(window->findChildren<QDockWidget*>().isEmpty());
 }
 
 TEST(MainWindow, ControlRoomModeHidesTheMenuAndComesBack) {

@@ -76,7 +76,7 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
 
     build_menus();
     build_status_bar();
-    restore_settings();
+    resize(1600, 900);  // settings are restored when first shown, once every dock exists
 
     display_timer_ = new QTimer(this);
     display_timer_->setTimerType(Qt::PreciseTimer);
@@ -152,6 +152,7 @@ void MainWindow::tick() {
     const std::int64_t data_time = session_.engine().stats().data_time_ns;
     board_->tick(data_time);
     board_->set_latency_ms(display_latency_ms(data_time));
+    for (const auto& callback : tick_callbacks_) callback(data_time);
     signals_->refresh();
     update_status();
 }
@@ -205,8 +206,15 @@ QString MainWindow::settings_group() const {
 void MainWindow::restore_settings() {
     QSettings settings;
     settings.beginGroup(settings_group());
-    if (!restoreGeometry(settings.value("geometry").toByteArray())) resize(1600, 900);
-    restoreState(settings.value("state").toByteArray());
+    restoreGeometry(settings.value("geometry").toByteArray());
+    if (!restoreState(settings.value("state").toByteArray())) {
+        // First open: the board gets most of the width.
+        QList<QDockWidget*> docks;
+        QList<int> widths;
+        for (auto* d : findChildren<QDockWidget*>())
+            if (!d->isHidden()) docks.append(d), widths.append(440);
+        resizeDocks(docks, widths, Qt::Horizontal);
+    }
     restore_camera(settings);
     settings.endGroup();
 }
@@ -240,6 +248,14 @@ void MainWindow::save_settings() {
     settings.setValue("state", control_room_ ? state_before_control_room_ : saveState());
     save_camera(settings);
     settings.endGroup();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    if (!settings_restored_) {
+        settings_restored_ = true;
+        restore_settings();
+    }
+    QMainWindow::showEvent(event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

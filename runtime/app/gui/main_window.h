@@ -8,6 +8,7 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <functional>
 #include <vector>
 
 #include "adapters/source.h"
@@ -42,12 +43,16 @@ public:
     board::BoardView& board() { return *board_; }
     // Adds a dock (the volume and SDOF panels come from their own modules).
     QDockWidget* add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
+    // Called at every display tick with the data time shown, after the board (panels
+    // that follow the process, e.g. the volume's linked objects).
+    void on_tick(std::function<void(std::int64_t)> callback) { tick_callbacks_.push_back(std::move(callback)); }
     // Data seconds per wall second of paced sources (a simulator at 10x: 10), for the
     // latency the debug overlay shows. Defaults to the project's simulator speed.
     void set_data_speed(double speed) { session_speed_ = speed > 0 ? speed : 1.0; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     void build_menus();
@@ -75,7 +80,9 @@ private:
     };
     std::vector<SourceStatusView> source_status_;
     QLabel* engine_status_ = nullptr;
+    std::vector<std::function<void(std::int64_t)>> tick_callbacks_;
     bool control_room_ = false;
+    bool settings_restored_ = false;
     double session_speed_ = 1.0;  // data seconds per wall second of the paced sources
     QByteArray state_before_control_room_;
 };

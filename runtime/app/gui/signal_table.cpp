@@ -98,7 +98,15 @@ SignalBrowser::SignalBrowser(const models::ProcessModel& model, QWidget* parent)
     view_->setSortingEnabled(true);
     view_->sortByColumn(SignalTableModel::Name, Qt::AscendingOrder);
     view_->verticalHeader()->hide();
-    view_->horizontalHeader()->setStretchLastSection(true);
+    auto* header = view_->horizontalHeader();
+    header->setStretchLastSection(true);
+    header->setSectionResizeMode(SignalTableModel::Pin, QHeaderView::Fixed);
+    header->resizeSection(SignalTableModel::Pin, 34);
+    header->resizeSection(SignalTableModel::Name, 170);
+    header->resizeSection(SignalTableModel::Value, 80);
+    header->resizeSection(SignalTableModel::Unit, 56);
+    header->resizeSection(SignalTableModel::Quality, 120);
+    view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 6);
     view_->setSelectionBehavior(QAbstractItemView::SelectRows);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);

@@ -10,14 +10,61 @@
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/main_window.h"
+#include "instruments/volume/panel/volume_panel.h"
 #include "runtime/app/gui/palette.h"
+#include "runtime/app/volume_project.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
 
 namespace fovea::app::gui {
 
+namespace {
+
+// The project's [volume] as a dock whose linked objects follow their signals' DOI
+// (at most 10 times a second: a style change re-renders the volume).
+bool add_volume_panel(MainWindow& window, runtime::Session& session) {
+    const auto& config = session.project().volume;
+    if (!config) return true;
+    auto setup = setup_volume(*config, 2);
+    if (!setup) {
+        fmt::print(stderr, "{}\n", setup.error());
+        return false;
+    }
+    auto* panel = new volume::VolumePanel(setup->volume, std::move(setup->focus_context), setup->global);
+    window.add_panel(QObject::tr("Volume"), panel, Qt::LeftDockWidgetArea);
+    std::vector<std::pair<std::string, models::SignalId>> linked;
+    for (const auto& object : config->objects)
+        for (const auto& name : object.signals)
+            if (auto id = session.registry().find(name)) linked.emplace_back(name, *id);
+    auto last = std::make_shared<std::int64_t>(0);
+    window.on_tick([panel, linked, last, &session](std::int64_t data_time) {
+        if (data_time - *last < 100'000'000 && data_time >= *last) return;
+        *last = data_time;
+        const auto doi = session.doi().snapshot();
+        if (!doi) return;
+        for (const auto& [name, id] : linked)
+            if (id < doi->signals.size()) panel->set_signal_doi(name, doi->signals[id]);
+    });
+    return true;
+}
+
+}  // namespace
+
 bool display_available() {
     return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::getenv("QT_QPA_PLATFORM");
+}
+
+std::unique_ptr<MainWindow> make_main_window(runtime::Session& session) {
+    auto content = board::build_board_content(session.project(), session.registry());
+    if (!content) {
+        fmt::print(stderr, "{}", content.error().str());
+        return nullptr;
+    }
+    auto* view = new board::BoardView(session.project(), std::move(*content),
+                                      {&session.engine().model(), &session.alarms(), &session.doi()});
+    auto window = std::make_unique<MainWindow>(session, view);
+    if (!add_volume_panel(*window, session)) return nullptr;
+    return window;
 }
 
 int open_window(const std::string& project_path, int argc, char** argv) {
@@ -40,15 +87,9 @@ int open_window(const std::string& project_path, int argc, char** argv) {
     app.setPalette(control_room_palette());
     app.setFont(QFont("DejaVu Sans", 10));
 
-    auto content = board::build_board_content(session.project(), session.registry());
-    if (!content) {
-        fmt::print(stderr, "{}", content.error().str());
-        return kInputError;
-    }
-    auto* view = new board::BoardView(session.project(), std::move(*content),
-                                      {&session.engine().model(), &session.alarms(), &session.doi()});
-    MainWindow window(session, view);
-    window.show();
+    auto window = make_main_window(session);
+    if (!window) return kInputError;
+    window->show();
     session.start();
     const int code = app.exec();
     session.stop();

@@ -2,13 +2,25 @@
 // Opening a project in the window: the Qt application, the session and the main
 // window, run until the window closes.
 
+#include <memory>
 #include <string>
+
+namespace fovea::runtime {
+class Session;
+}
 
 namespace fovea::app::gui {
 
 // True when a window can be shown ($DISPLAY, $WAYLAND_DISPLAY or an explicit
 // QT_QPA_PLATFORM such as offscreen).
 bool display_available();
+
+class MainWindow;
+
+// The complete window for a session (board, docks, panels), not shown yet; nullptr
+// after printing the errors when the project's model or volume cannot be read. Needs
+// a QApplication.
+std::unique_ptr<MainWindow> make_main_window(runtime::Session& session);
 
 // Loads the project, starts its session and shows the window; returns the exit code.
 int open_window(const std::string& project_path, int argc, char** argv);
