@@ -15,25 +15,33 @@ void error_at(models::Diagnostics& d, const Location& l, std::string message) {
 }
 
 // The bus's own signals: event driven (they change when the bus says so), never stale.
-bool add_health_signals(const BusConfig& bus, models::SignalRegistry& registry, models::Diagnostics& diagnostics,
-                        adapters::can::BusHealthSignals& out) {
+bool add_health_signals(const BusConfig& bus, models::SignalRegistry& registry,
+                        models::Diagnostics& diagnostics, adapters::can::BusHealthSignals& out) {
     struct Entry {
         const char* suffix;
         double min, max;
         const char* description;
         models::SignalId* id;
     } entries[] = {
-        {"bus_state", 0, 3, "CAN fault confinement: 0 error-active, 1 warning, 2 error-passive, 3 bus-off",
+        {"bus_state", 0, 3,
+         "CAN fault confinement: 0 error-active, 1 warning, 2 error-passive, 3 bus-off",
          &out.bus_state},
-        {"tx_errors", 0, 255, "transmit error counter, as the controller reports it", &out.tx_errors},
-        {"rx_errors", 0, 255, "receive error counter, as the controller reports it", &out.rx_errors},
-        {"frames_dropped", 0, 1e18, "frames the kernel dropped for Fovea (receive queue full)", &out.frames_dropped},
+        {"tx_errors", 0, 255, "transmit error counter, as the controller reports it",
+         &out.tx_errors},
+        {"rx_errors", 0, 255, "receive error counter, as the controller reports it",
+         &out.rx_errors},
+        {"frames_dropped", 0, 1e18, "frames the kernel dropped for Fovea (receive queue full)",
+         &out.frames_dropped},
     };
     for (auto& e : entries) {
-        auto id = registry.add({.name = bus.name + "." + e.suffix, .min = e.min, .max = e.max, .source = bus.name,
+        auto id = registry.add({.name = bus.name + "." + e.suffix,
+                                .min = e.min,
+                                .max = e.max,
+                                .source = bus.name,
                                 .description = e.description});
         if (!id) {
-            error_at(diagnostics, bus.where, fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
+            error_at(diagnostics, bus.where,
+                     fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
             return false;
         }
         *e.id = *id;
@@ -43,23 +51,25 @@ bool add_health_signals(const BusConfig& bus, models::SignalRegistry& registry, 
 
 // The bus's DBC databases, decoded on the bus's thread into samples stamped with the
 // frame's kernel capture time. Signals are named as in a replay (bus_signals.h).
-bool add_decoder(const BusConfig& bus, models::SignalRegistry& registry, models::Diagnostics& diagnostics,
-                 adapters::can::SocketCanConfig& config) {
+bool add_decoder(const BusConfig& bus, models::SignalRegistry& registry,
+                 models::Diagnostics& diagnostics, adapters::can::SocketCanConfig& config) {
     namespace can = adapters::can;
     std::vector<can::Database> databases;
     models::Diagnostics dbc_problems;
     for (const auto& path : bus.dbc)
         if (auto db = can::load_dbc(path, dbc_problems)) databases.push_back(std::move(*db));
-    auto decoder = std::make_shared<can::Decoder>(std::move(databases), can::DecoderOptions{.j1939 = bus.j1939},
-                                                  &dbc_problems);
+    auto decoder = std::make_shared<can::Decoder>(
+        std::move(databases), can::DecoderOptions{.j1939 = bus.j1939}, &dbc_problems);
     diagnostics.append(dbc_problems);
     if (dbc_problems.has_errors() || decoder->databases().size() != bus.dbc.size()) {
-        error_at(diagnostics, bus.where, fmt::format("[[bus]] '{}': its DBC files have errors (above)", bus.name));
+        error_at(diagnostics, bus.where,
+                 fmt::format("[[bus]] '{}': its DBC files have errors (above)", bus.name));
         return false;
     }
     auto ids = can::register_bus_signals(*decoder, bus.name, registry);
     if (!ids) {
-        error_at(diagnostics, bus.where, fmt::format("[[bus]] '{}': {}", bus.name, ids.error().message));
+        error_at(diagnostics, bus.where,
+                 fmt::format("[[bus]] '{}': {}", bus.name, ids.error().message));
         return false;
     }
     config.signals = *ids;
@@ -83,11 +93,10 @@ bool add_decoder(const BusConfig& bus, models::SignalRegistry& registry, models:
 
 }  // namespace
 
-std::unique_ptr<adapters::Source> make_socketcan_source(const BusConfig& bus, std::uint16_t bus_index,
-                                                        const Project& project,
-                                                        const std::optional<std::filesystem::path>& record_dir,
-                                                        models::SignalRegistry& registry,
-                                                        models::Diagnostics& diagnostics) {
+std::unique_ptr<adapters::Source> make_socketcan_source(
+    const BusConfig& bus, std::uint16_t bus_index, const Project& project,
+    const std::optional<std::filesystem::path>& record_dir, models::SignalRegistry& registry,
+    models::Diagnostics& diagnostics) {
     adapters::can::SocketCanConfig config;
     config.name = bus.name;
     config.interface = bus.interface;

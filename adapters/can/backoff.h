@@ -9,9 +9,10 @@
 namespace fovea::adapters::can {
 
 class Backoff {
-public:
+  public:
     using Duration = std::chrono::nanoseconds;
-    Backoff(Duration initial, Duration maximum) : initial_(initial), maximum_(std::max(initial, maximum)) {}
+    Backoff(Duration initial, Duration maximum)
+        : initial_(initial), maximum_(std::max(initial, maximum)) {}
 
     // The delay before the next attempt; each call doubles the following one.
     Duration next() {
@@ -27,7 +28,7 @@ public:
     // Attempts since the last reset().
     unsigned attempts() const { return attempts_; }
 
-private:
+  private:
     Duration initial_, maximum_;
     Duration current_{0};
     unsigned attempts_ = 0;

@@ -6,10 +6,14 @@ namespace fovea::adapters::can {
 
 std::string_view to_string(BusState s) {
     switch (s) {
-        case BusState::ErrorActive: return "error-active";
-        case BusState::ErrorWarning: return "error-warning";
-        case BusState::ErrorPassive: return "error-passive";
-        case BusState::BusOff: return "bus-off";
+        case BusState::ErrorActive:
+            return "error-active";
+        case BusState::ErrorWarning:
+            return "error-warning";
+        case BusState::ErrorPassive:
+            return "error-passive";
+        case BusState::BusOff:
+            return "bus-off";
     }
     return "invalid";
 }
@@ -24,9 +28,12 @@ ErrorFrameInfo decode_error_frame(const CanFrame& frame) {
 
     if (classes & CAN_ERR_CRTL) {
         const std::uint8_t status = byte(1);
-        if (status & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) info.state = BusState::ErrorPassive;
-        else if (status & (CAN_ERR_CRTL_RX_WARNING | CAN_ERR_CRTL_TX_WARNING)) info.state = BusState::ErrorWarning;
-        else if (status & CAN_ERR_CRTL_ACTIVE) info.state = BusState::ErrorActive;
+        if (status & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE))
+            info.state = BusState::ErrorPassive;
+        else if (status & (CAN_ERR_CRTL_RX_WARNING | CAN_ERR_CRTL_TX_WARNING))
+            info.state = BusState::ErrorWarning;
+        else if (status & CAN_ERR_CRTL_ACTIVE)
+            info.state = BusState::ErrorActive;
         info.controller_overflow = status & (CAN_ERR_CRTL_RX_OVERFLOW | CAN_ERR_CRTL_TX_OVERFLOW);
     }
     if (classes & CAN_ERR_RESTARTED) {

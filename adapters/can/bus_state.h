@@ -14,7 +14,12 @@
 namespace fovea::adapters::can {
 
 // Ordered by severity, so max() picks the worse.
-enum class BusState : std::uint8_t { ErrorActive = 0, ErrorWarning = 1, ErrorPassive = 2, BusOff = 3 };
+enum class BusState : std::uint8_t {
+    ErrorActive = 0,
+    ErrorWarning = 1,
+    ErrorPassive = 2,
+    BusOff = 3
+};
 // "error-active", "error-warning", "error-passive", "bus-off": the text recordings use.
 std::string_view to_string(BusState s);
 
@@ -28,8 +33,8 @@ struct BusHealth {
 
 // What one error frame says. `id` of an error frame holds CAN_ERR_* class bits.
 struct ErrorFrameInfo {
-    std::optional<BusState> state;  // set when the frame states or implies a state
-    bool restarted = false;         // CAN_ERR_RESTARTED: the controller left bus-off
+    std::optional<BusState> state;     // set when the frame states or implies a state
+    bool restarted = false;            // CAN_ERR_RESTARTED: the controller left bus-off
     bool controller_overflow = false;  // CAN_ERR_CRTL_RX/TX_OVERFLOW: frames lost in the controller
     std::optional<std::uint8_t> tx_errors, rx_errors;
 };
@@ -38,7 +43,7 @@ struct ErrorFrameInfo {
 ErrorFrameInfo decode_error_frame(const CanFrame& frame);
 
 class BusStateTracker {
-public:
+  public:
     // Folds in one error frame; returns the new health when it changed.
     std::optional<BusHealth> on_error_frame(const CanFrame& frame);
     // The interface came (back) up: a controller starts error-active with zero counters.
@@ -48,7 +53,7 @@ public:
     std::uint64_t error_frames() const { return error_frames_; }
     std::uint64_t controller_overflows() const { return controller_overflows_; }
 
-private:
+  private:
     BusHealth health_;
     std::uint64_t error_frames_ = 0;
     std::uint64_t controller_overflows_ = 0;

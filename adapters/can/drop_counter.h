@@ -9,7 +9,7 @@
 namespace fovea::adapters::can {
 
 class DropCounter {
-public:
+  public:
     // Folds in the counter value a frame carried; returns how many frames were lost since
     // the previous value (modulo 2^32, so a wrap from 0xFFFFFFFF to 3 counts 4).
     std::uint64_t update(std::uint32_t kernel_count) {
@@ -22,7 +22,7 @@ public:
     void new_socket() { last_ = 0; }
     std::uint64_t total() const { return total_; }
 
-private:
+  private:
     std::uint32_t last_ = 0;
     std::uint64_t total_ = 0;
 };

@@ -48,7 +48,9 @@ Recorder::Recorder(RecorderConfig config) : config_(std::move(config)) {
     buffer_.reserve(config_.flush_bytes + kMaxCandumpLine);
 }
 
-Recorder::~Recorder() { close(last_t_ns_); }
+Recorder::~Recorder() {
+    close(last_t_ns_);
+}
 
 void Recorder::frame(const CanFrame& f) {
     char line[kMaxCandumpLine];
@@ -85,7 +87,8 @@ void Recorder::before_line(std::int64_t t_ns, std::size_t line_bytes) {
     last_t_ns_ = t_ns;
     if (fd_ >= 0) {
         const std::uint64_t size = file_bytes_ + buffer_.size();
-        const bool too_big = config_.rotate_bytes > 0 && size > 0 && size + line_bytes > config_.rotate_bytes;
+        const bool too_big =
+            config_.rotate_bytes > 0 && size > 0 && size + line_bytes > config_.rotate_bytes;
         const bool too_old = config_.rotate_ns > 0 && t_ns - file_start_ns_ >= config_.rotate_ns;
         if (too_big || too_old) close_file(t_ns, true);
     }
@@ -161,8 +164,9 @@ bool Recorder::open_file(std::int64_t t_ns) {
     files_.push_back(path);
     // The header is a comment too, so the file is a candump log from its first byte.
     if (buffer_.empty()) oldest_buffered_ns_ = t_ns;
-    buffer_ += "# fovea recording of bus '" + config_.bus + "' on " + config_.interface + ", file " +
-               std::to_string(stats_.files) + ", started " + utc_time(t_ns, false) + "\n";
+    buffer_ += "# fovea recording of bus '" + config_.bus + "' on " + config_.interface +
+               ", file " + std::to_string(stats_.files) + ", started " + utc_time(t_ns, false) +
+               "\n";
     ++buffered_lines_;
     ++buffered_notes_;
     return true;

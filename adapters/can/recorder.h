@@ -30,29 +30,29 @@
 namespace fovea::adapters::can {
 
 struct RecorderConfig {
-    std::filesystem::path dir;               // created if missing
-    std::string bus = "can";                 // file name prefix
-    std::string interface = "can0";          // written on every line: what canplayer maps
-    std::int64_t flush_ns = 1'000'000'000;   // at most this much data at risk
-    std::size_t flush_bytes = 256 * 1024;    // write out earlier when this much is buffered
-    std::uint64_t rotate_bytes = 0;          // start a new file beyond this size (0: never)
-    std::int64_t rotate_ns = 0;              // ... or after this much data time (0: never)
-    bool sync = false;                       // fdatasync after every flush
+    std::filesystem::path dir;              // created if missing
+    std::string bus = "can";                // file name prefix
+    std::string interface = "can0";         // written on every line: what canplayer maps
+    std::int64_t flush_ns = 1'000'000'000;  // at most this much data at risk
+    std::size_t flush_bytes = 256 * 1024;   // write out earlier when this much is buffered
+    std::uint64_t rotate_bytes = 0;         // start a new file beyond this size (0: never)
+    std::int64_t rotate_ns = 0;             // ... or after this much data time (0: never)
+    bool sync = false;                      // fdatasync after every flush
 };
 
 struct RecorderStats {
-    std::uint64_t frames = 0;         // frame lines written to a file
-    std::uint64_t notes = 0;          // comment lines written
-    std::uint64_t bytes = 0;          // bytes written, all files
+    std::uint64_t frames = 0;  // frame lines written to a file
+    std::uint64_t notes = 0;   // comment lines written
+    std::uint64_t bytes = 0;   // bytes written, all files
     std::uint64_t flushes = 0;
-    std::uint64_t files = 0;          // files opened
-    std::uint64_t lost_lines = 0;     // lines a failed write or open could not keep
+    std::uint64_t files = 0;       // files opened
+    std::uint64_t lost_lines = 0;  // lines a failed write or open could not keep
     std::uint64_t write_errors = 0;
-    std::string last_error;           // empty when none
+    std::string last_error;  // empty when none
 };
 
 class Recorder {
-public:
+  public:
     explicit Recorder(RecorderConfig config);
     ~Recorder();  // close()
     Recorder(const Recorder&) = delete;
@@ -77,7 +77,7 @@ public:
     const std::vector<std::filesystem::path>& files() const { return files_; }
     const RecorderConfig& config() const { return config_; }
 
-private:
+  private:
     void before_line(std::int64_t t_ns, std::size_t line_bytes);
     bool open_file(std::int64_t t_ns);
     void close_file(std::int64_t t_ns, bool write_trailer);
@@ -86,16 +86,16 @@ private:
     const RecorderConfig config_;
     RecorderStats stats_;
     std::vector<std::filesystem::path> files_;
-    std::string buffer_;                // complete lines not yet written
+    std::string buffer_;  // complete lines not yet written
     std::uint64_t buffered_lines_ = 0;
     std::uint64_t buffered_frames_ = 0;
     std::uint64_t buffered_notes_ = 0;
     std::int64_t oldest_buffered_ns_ = 0;
     int fd_ = -1;
-    std::uint64_t file_bytes_ = 0;      // written to the current file
+    std::uint64_t file_bytes_ = 0;  // written to the current file
     std::int64_t file_start_ns_ = 0;
     std::uint64_t file_frames_ = 0;
-    std::int64_t last_t_ns_ = 0;        // newest line's time, for the closing comment
+    std::int64_t last_t_ns_ = 0;  // newest line's time, for the closing comment
     bool open_failed_ = false;
     std::int64_t open_failed_at_ns_ = 0;
 };

@@ -5,8 +5,8 @@
 
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
-#include <boost/asio/post.hpp>
 #include <boost/asio/posix/stream_descriptor.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <cerrno>
 #include <cstring>
@@ -36,12 +36,13 @@ std::int64_t wall_now() {
 
 std::uint32_t pack(const BusHealth& h) {
     return static_cast<std::uint32_t>(h.state) | (h.counters_known ? 1u << 8 : 0u) |
-           static_cast<std::uint32_t>(h.tx_errors) << 16 | static_cast<std::uint32_t>(h.rx_errors) << 24;
+           static_cast<std::uint32_t>(h.tx_errors) << 16 |
+           static_cast<std::uint32_t>(h.rx_errors) << 24;
 }
 
 BusHealth unpack(std::uint32_t w) {
-    return {static_cast<BusState>(w & 0xFF), ((w >> 8) & 1) != 0, static_cast<std::uint8_t>(w >> 16),
-            static_cast<std::uint8_t>(w >> 24)};
+    return {static_cast<BusState>(w & 0xFF), ((w >> 8) & 1) != 0,
+            static_cast<std::uint8_t>(w >> 16), static_cast<std::uint8_t>(w >> 24)};
 }
 
 bool would_block(const std::error_code& ec) {
@@ -49,7 +50,9 @@ bool would_block(const std::error_code& ec) {
 }
 
 // Errors after which the socket itself is useless and a new one must be bound.
-bool needs_new_socket(const std::error_code& ec) { return ec.value() != ENETDOWN; }
+bool needs_new_socket(const std::error_code& ec) {
+    return ec.value() != ENETDOWN;
+}
 
 constexpr int kMaxBatchesPerWakeup = 16;  // then let timers run
 
@@ -57,9 +60,12 @@ constexpr int kMaxBatchesPerWakeup = 16;  // then let timers run
 
 // Everything that lives on the bus's thread.
 class SocketCanSource::Worker {
-public:
+  public:
     Worker(SocketCanSource& owner, models::SampleSink& sink)
-        : owner_(owner), cfg_(owner.config_), sink_(sink), receiver_(cfg_.batch_frames),
+        : owner_(owner),
+          cfg_(owner.config_),
+          sink_(sink),
+          receiver_(cfg_.batch_frames),
           backoff_(cfg_.retry_initial, cfg_.retry_max) {
         if (cfg_.record) recorder_.emplace(*cfg_.record);
         batch_.reserve(cfg_.batch_frames * 8);
@@ -78,7 +84,8 @@ public:
             owner_.recorder_stats_ = recorder_->stats();
             owner_.recorder_files_.clear();
             for (const auto& f : recorder_->files()) owner_.recorder_files_.push_back(f.string());
-            if (!recorder_->stats().last_error.empty()) owner_.last_error_ = recorder_->stats().last_error;
+            if (!recorder_->stats().last_error.empty())
+                owner_.last_error_ = recorder_->stats().last_error;
         }
         boost::system::error_code ignored;
         socket_.close(ignored);
@@ -94,14 +101,15 @@ public:
 
     bool up() const { return up_.load(); }
 
-private:
+  private:
     void connect() {
         boost::system::error_code ignored;
         socket_.close(ignored);
         detail::OpenedSocket opened;
         std::string what;
         const std::error_code ec = detail::open_can_socket(
-            cfg_.interface, {.fd = cfg_.fd, .receive_buffer_bytes = cfg_.receive_buffer_bytes}, opened, what);
+            cfg_.interface, {.fd = cfg_.fd, .receive_buffer_bytes = cfg_.receive_buffer_bytes},
+            opened, what);
         if (ec) {
             link_lost(ec, what);
             retry_after_backoff([this] { connect(); });
@@ -116,7 +124,8 @@ private:
     // While the socket is bound but the link down: ask the interface until it is up.
     void check_link() {
         bool is_up = false;
-        const std::error_code ec = detail::interface_up(socket_.native_handle(), cfg_.interface, is_up);
+        const std::error_code ec =
+            detail::interface_up(socket_.native_handle(), cfg_.interface, is_up);
         if (ec) {
             link_lost(ec, "interface " + cfg_.interface);
             retry_after_backoff([this] { connect(); });
@@ -188,7 +197,8 @@ private:
         CanFrame f = r.frame;
         if (!r.has_time) f.t_ns = wall_now();
         f.bus = cfg_.bus_index;
-        if (!up_.load(std::memory_order_relaxed)) link_up(std::max(f.t_ns, newest_t_));  // frames flow again
+        if (!up_.load(std::memory_order_relaxed))
+            link_up(std::max(f.t_ns, newest_t_));  // frames flow again
         if (r.has_drop_count) count_drops(r.drop_count, f.t_ns);
         if (recorder_) recorder_->frame(f);  // with the kernel's own time, as candump has it
         // The kernel stamps a frame when it is queued to a CPU's backlog; when the sender
@@ -216,9 +226,11 @@ private:
         owner_.kernel_drops_.store(drops_.total(), std::memory_order_relaxed);
         owner_.dropped_.fetch_add(lost, std::memory_order_relaxed);
         if (recorder_)
-            recorder_->note(t, "dropped " + std::to_string(lost) + " frames (kernel receive queue full; " +
+            recorder_->note(t, "dropped " + std::to_string(lost) +
+                                   " frames (kernel receive queue full; " +
                                    std::to_string(drops_.total()) + " in total)");
-        push(cfg_.health.frames_dropped, std::max(t, newest_t_), static_cast<double>(drops_.total()), Quality::good());
+        push(cfg_.health.frames_dropped, std::max(t, newest_t_),
+             static_cast<double>(drops_.total()), Quality::good());
     }
 
     void bus_health_changed(std::int64_t t, const BusHealth& h) {
@@ -228,7 +240,8 @@ private:
         if (recorder_) {
             std::string text = "bus-state " + std::string(to_string(h.state));
             if (h.counters_known)
-                text += " tx-errors " + std::to_string(h.tx_errors) + " rx-errors " + std::to_string(h.rx_errors);
+                text += " tx-errors " + std::to_string(h.tx_errors) + " rx-errors " +
+                        std::to_string(h.rx_errors);
             recorder_->note(t, text);
         }
     }
@@ -278,7 +291,8 @@ private:
         push(cfg_.health.bus_state, t, bad ? nan : static_cast<double>(h.state), q);
         push(cfg_.health.tx_errors, t, bad ? nan : h.tx_errors, q);
         push(cfg_.health.rx_errors, t, bad ? nan : h.rx_errors, q);
-        if (with_drops) push(cfg_.health.frames_dropped, t, bad ? nan : static_cast<double>(drops_.total()), q);
+        if (with_drops)
+            push(cfg_.health.frames_dropped, t, bad ? nan : static_cast<double>(drops_.total()), q);
     }
 
     void push(models::SignalId id, std::int64_t t, double value, Quality q) {
@@ -303,7 +317,8 @@ private:
     }
 
     void schedule_flush() {
-        flush_timer_.expires_after(std::chrono::nanoseconds(std::max<std::int64_t>(recorder_->poll_interval_ns(), 1'000'000)));
+        flush_timer_.expires_after(std::chrono::nanoseconds(
+            std::max<std::int64_t>(recorder_->poll_interval_ns(), 1'000'000)));
         flush_timer_.async_wait([this](const boost::system::error_code& ec) {
             if (ec) return;
             recorder_->poll(wall_now());
@@ -319,9 +334,11 @@ private:
         if (f.flags & CanFrame::kBrs) raw.flags |= CANFD_BRS;
         std::memcpy(raw.data, f.data.data(), std::min<std::size_t>(f.len, sizeof raw.data));
         const std::size_t size = f.fd() ? CANFD_MTU : CAN_MTU;
-        if (!socket_.is_open() || ::write(socket_.native_handle(), &raw, size) != static_cast<ssize_t>(size)) {
+        if (!socket_.is_open() ||
+            ::write(socket_.native_handle(), &raw, size) != static_cast<ssize_t>(size)) {
             owner_.errors_.fetch_add(1, std::memory_order_relaxed);
-            set_error("sending on " + cfg_.interface + ": " + std::strerror(socket_.is_open() ? errno : ENOTCONN));
+            set_error("sending on " + cfg_.interface + ": " +
+                      std::strerror(socket_.is_open() ? errno : ENOTCONN));
         }
     }
 
@@ -334,10 +351,10 @@ private:
     const SocketCanConfig& cfg_;
     models::SampleSink& sink_;
 
-public:
+  public:
     asio::io_context io_;
 
-private:
+  private:
     asio::posix::stream_descriptor socket_{io_};
     asio::steady_timer retry_{io_};
     asio::steady_timer flush_timer_{io_};
@@ -354,7 +371,9 @@ private:
 
 SocketCanSource::SocketCanSource(SocketCanConfig config) : config_(std::move(config)) {}
 
-SocketCanSource::~SocketCanSource() { stop(); }
+SocketCanSource::~SocketCanSource() {
+    stop();
+}
 
 void SocketCanSource::start(models::SampleSink& sink) {
     if (thread_.joinable()) return;
@@ -387,7 +406,9 @@ SourceStatus SocketCanSource::status() const {
     return s;
 }
 
-BusHealth SocketCanSource::health() const { return unpack(health_word_.load()); }
+BusHealth SocketCanSource::health() const {
+    return unpack(health_word_.load());
+}
 
 std::optional<RecorderStats> SocketCanSource::recorder_stats() const {
     std::lock_guard lock(mutex_);

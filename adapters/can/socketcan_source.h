@@ -50,13 +50,13 @@ struct BusHealthSignals {
 };
 
 struct SocketCanConfig {
-    std::string name = "can";          // the bus's name in the project
+    std::string name = "can";  // the bus's name in the project
     std::string interface = "can0";
-    std::uint16_t bus_index = 0;       // CanFrame::bus of every frame
-    bool fd = false;                   // receive CAN FD frames too
-    bool transmit = false;             // allow send(); never otherwise
+    std::uint16_t bus_index = 0;  // CanFrame::bus of every frame
+    bool fd = false;              // receive CAN FD frames too
+    bool transmit = false;        // allow send(); never otherwise
     int receive_buffer_bytes = 8 << 20;
-    std::size_t batch_frames = 64;     // frames per recvmmsg call
+    std::size_t batch_frames = 64;  // frames per recvmmsg call
     std::chrono::nanoseconds retry_initial = std::chrono::milliseconds(50);
     std::chrono::nanoseconds retry_max = std::chrono::seconds(2);
     // Appends the samples one data frame decodes to (error frames never reach it).
@@ -69,7 +69,7 @@ struct SocketCanConfig {
 };
 
 class SocketCanSource final : public Source {
-public:
+  public:
     explicit SocketCanSource(SocketCanConfig config);
     ~SocketCanSource() override;
 
@@ -83,7 +83,9 @@ public:
     std::uint64_t error_frames() const { return error_frames_.load(std::memory_order_relaxed); }
     // Frames the kernel delivered with a time older than an earlier frame's (their
     // samples carry the newer time; the recording keeps the kernel's).
-    std::uint64_t frames_reordered() const { return frames_reordered_.load(std::memory_order_relaxed); }
+    std::uint64_t frames_reordered() const {
+        return frames_reordered_.load(std::memory_order_relaxed);
+    }
     // Times the link was lost since start().
     std::uint64_t link_losses() const { return link_losses_.load(std::memory_order_relaxed); }
     // The recorder's counters and files, valid after stop().
@@ -95,7 +97,7 @@ public:
     // not_connected while the link is down.
     std::error_code send(const CanFrame& frame);
 
-private:
+  private:
     class Worker;
     const SocketCanConfig config_;
     std::unique_ptr<Worker> worker_;
@@ -105,7 +107,8 @@ private:
     friend class Worker;
     std::atomic<int> state_{static_cast<int>(LinkState::Stopped)};
     std::atomic<std::uint64_t> frames_{0}, samples_{0}, dropped_{0}, errors_{0};
-    std::atomic<std::uint64_t> kernel_drops_{0}, error_frames_{0}, link_losses_{0}, frames_reordered_{0};
+    std::atomic<std::uint64_t> kernel_drops_{0}, error_frames_{0}, link_losses_{0},
+        frames_reordered_{0};
     std::atomic<std::uint32_t> health_word_{0};  // BusHealth packed: state, known, tx, rx
     mutable std::mutex mutex_;                   // guards the strings below
     std::string last_error_;

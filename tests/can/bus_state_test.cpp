@@ -13,7 +13,8 @@ namespace {
 
 // An error frame as the kernel builds it (drivers/net/can/dev: can_change_state(),
 // can_bus_off()): class bits in the id, details in data[1], counters in data[6..7].
-CanFrame error_frame(std::uint32_t classes, std::uint8_t crtl = 0, std::uint8_t tx = 0, std::uint8_t rx = 0) {
+CanFrame error_frame(std::uint32_t classes, std::uint8_t crtl = 0, std::uint8_t tx = 0,
+                     std::uint8_t rx = 0) {
     CanFrame f;
     f.flags = CanFrame::kError;
     f.id = classes;
@@ -25,17 +26,24 @@ CanFrame error_frame(std::uint32_t classes, std::uint8_t crtl = 0, std::uint8_t 
 }
 
 TEST(BusState, ControllerWarningPassiveAndActiveFromCrtlByte) {
-    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING)).state, BusState::ErrorWarning);
-    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_WARNING)).state, BusState::ErrorWarning);
-    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_PASSIVE)).state, BusState::ErrorPassive);
-    // Both directions at once: the worse one counts.
-    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE | CAN_ERR_CRTL_RX_WARNING)).state,
+    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING)).state,
+              BusState::ErrorWarning);
+    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_WARNING)).state,
+              BusState::ErrorWarning);
+    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_PASSIVE)).state,
               BusState::ErrorPassive);
-    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_ACTIVE)).state, BusState::ErrorActive);
+    // Both directions at once: the worse one counts.
+    EXPECT_EQ(decode_error_frame(
+                  error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE | CAN_ERR_CRTL_RX_WARNING))
+                  .state,
+              BusState::ErrorPassive);
+    EXPECT_EQ(decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_ACTIVE)).state,
+              BusState::ErrorActive);
 }
 
 TEST(BusState, BusOffWinsAndRestartReturnsToErrorActive) {
-    const auto off = decode_error_frame(error_frame(CAN_ERR_BUSOFF | CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE));
+    const auto off =
+        decode_error_frame(error_frame(CAN_ERR_BUSOFF | CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE));
     EXPECT_EQ(off.state, BusState::BusOff);
     const auto restarted = decode_error_frame(error_frame(CAN_ERR_RESTARTED));
     EXPECT_TRUE(restarted.restarted);
@@ -43,16 +51,19 @@ TEST(BusState, BusOffWinsAndRestartReturnsToErrorActive) {
 }
 
 TEST(BusState, CountersOnlyWhenCntFlagSaysSo) {
-    const auto with = decode_error_frame(error_frame(CAN_ERR_CRTL | CAN_ERR_CNT, CAN_ERR_CRTL_TX_PASSIVE, 130, 7));
+    const auto with = decode_error_frame(
+        error_frame(CAN_ERR_CRTL | CAN_ERR_CNT, CAN_ERR_CRTL_TX_PASSIVE, 130, 7));
     ASSERT_TRUE(with.tx_errors && with.rx_errors);
     EXPECT_EQ(*with.tx_errors, 130);
     EXPECT_EQ(*with.rx_errors, 7);
-    const auto without = decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE, 130, 7));
+    const auto without =
+        decode_error_frame(error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE, 130, 7));
     EXPECT_FALSE(without.tx_errors);
 }
 
 TEST(BusState, ProtocolAndAckErrorsChangeNoState) {
-    const auto prot = decode_error_frame(error_frame(CAN_ERR_PROT | CAN_ERR_ACK | CAN_ERR_BUSERROR));
+    const auto prot =
+        decode_error_frame(error_frame(CAN_ERR_PROT | CAN_ERR_ACK | CAN_ERR_BUSERROR));
     EXPECT_FALSE(prot.state);
     CanFrame data_frame;
     data_frame.id = CAN_ERR_BUSOFF;  // an ordinary frame with that id is not an error frame
@@ -71,13 +82,15 @@ TEST(BusState, ShortErrorFrameReadsMissingBytesAsUnspecified) {
 TEST(BusStateTracker, ReportsOnlyChangesAndCountsEveryErrorFrame) {
     BusStateTracker t;
     EXPECT_EQ(t.health().state, BusState::ErrorActive);
-    auto c = t.on_error_frame(error_frame(CAN_ERR_CRTL | CAN_ERR_CNT, CAN_ERR_CRTL_TX_WARNING, 96, 0));
+    auto c =
+        t.on_error_frame(error_frame(CAN_ERR_CRTL | CAN_ERR_CNT, CAN_ERR_CRTL_TX_WARNING, 96, 0));
     ASSERT_TRUE(c);
     EXPECT_EQ(c->state, BusState::ErrorWarning);
     EXPECT_TRUE(c->counters_known);
     EXPECT_EQ(c->tx_errors, 96);
     // The same state and counters again: no change to report.
-    EXPECT_FALSE(t.on_error_frame(error_frame(CAN_ERR_CRTL | CAN_ERR_CNT, CAN_ERR_CRTL_TX_WARNING, 96, 0)));
+    EXPECT_FALSE(
+        t.on_error_frame(error_frame(CAN_ERR_CRTL | CAN_ERR_CNT, CAN_ERR_CRTL_TX_WARNING, 96, 0)));
     // A protocol error keeps the state; new counters are a change.
     c = t.on_error_frame(error_frame(CAN_ERR_PROT | CAN_ERR_CNT, 0, 100, 2));
     ASSERT_TRUE(c);

@@ -40,11 +40,30 @@ CanFrame test_frame(int n, std::int64_t t_ns) {
     CanFrame f;
     f.t_ns = t_ns;
     switch (n % 5) {
-        case 0: f.id = 0x100 + n % 0x600; f.len = static_cast<std::uint8_t>(n % 9); break;
-        case 1: f.id = 0x18FEF100u + n % 256; f.flags = CanFrame::kExtended; f.len = 8; break;
-        case 2: f.id = 0x7E0; f.flags = CanFrame::kFd | CanFrame::kBrs; f.len = 64; break;
-        case 3: f.id = 0x321; f.flags = CanFrame::kRemote; f.len = 4; break;
-        case 4: f.id = 0x4; f.flags = CanFrame::kError; f.len = 8; break;
+        case 0:
+            f.id = 0x100 + n % 0x600;
+            f.len = static_cast<std::uint8_t>(n % 9);
+            break;
+        case 1:
+            f.id = 0x18FEF100u + n % 256;
+            f.flags = CanFrame::kExtended;
+            f.len = 8;
+            break;
+        case 2:
+            f.id = 0x7E0;
+            f.flags = CanFrame::kFd | CanFrame::kBrs;
+            f.len = 64;
+            break;
+        case 3:
+            f.id = 0x321;
+            f.flags = CanFrame::kRemote;
+            f.len = 4;
+            break;
+        case 4:
+            f.id = 0x4;
+            f.flags = CanFrame::kError;
+            f.len = 8;
+            break;
     }
     if (!f.remote())
         for (int i = 0; i < f.len; ++i) f.data[i] = static_cast<std::uint8_t>(n * 7 + i);
@@ -57,7 +76,8 @@ std::vector<CanFrame> read_frames(const fs::path& file, LogStats* stats = nullpt
     std::vector<CanFrame> frames;
     if (!reader) return frames;
     std::vector<CanFrame> batch(64);
-    while (std::size_t n = (*reader)->read(batch)) frames.insert(frames.end(), batch.begin(), batch.begin() + n);
+    while (std::size_t n = (*reader)->read(batch))
+        frames.insert(frames.end(), batch.begin(), batch.begin() + n);
     if (stats) *stats = (*reader)->stats();
     return frames;
 }
@@ -76,7 +96,8 @@ void expect_same_frame(const CanFrame& got, const CanFrame& want, int n) {
     EXPECT_EQ(got.flags, want.flags) << "frame " << n;
     EXPECT_EQ(got.len, want.len) << "frame " << n;
     if (!want.remote()) {
-        EXPECT_TRUE(std::equal(want.data.begin(), want.data.begin() + want.len, got.data.begin())) << "frame " << n;
+        EXPECT_TRUE(std::equal(want.data.begin(), want.data.begin() + want.len, got.data.begin()))
+            << "frame " << n;
     }
 }
 
@@ -96,7 +117,9 @@ TEST(Recorder, WritesEveryFrameAsACandumpLineWithNotesAsComments) {
         for (int n = 0; n < 50; ++n) {
             sent.push_back(test_frame(n, kT0 + n * kMs + 123));
             r.frame(sent.back());
-            if (n == 20) r.note(sent.back().t_ns, "dropped 3 frames (kernel receive queue full; 3 in total)");
+            if (n == 20)
+                r.note(sent.back().t_ns,
+                       "dropped 3 frames (kernel receive queue full; 3 in total)");
         }
         r.close(kT0 + 60 * kMs);
         EXPECT_EQ(r.stats().frames, 50u);
@@ -110,7 +133,8 @@ TEST(Recorder, WritesEveryFrameAsACandumpLineWithNotesAsComments) {
     LogStats stats;
     const auto got = read_frames(files[0], &stats);
     ASSERT_EQ(got.size(), sent.size());
-    for (std::size_t i = 0; i < sent.size(); ++i) expect_same_frame(got[i], sent[i], static_cast<int>(i));
+    for (std::size_t i = 0; i < sent.size(); ++i)
+        expect_same_frame(got[i], sent[i], static_cast<int>(i));
     EXPECT_EQ(stats.malformed, 0u);
     EXPECT_EQ(stats.skipped, 3u);
     // canplayer (can-utils) replays only lines that start with '(' and skips the rest.
@@ -119,7 +143,8 @@ TEST(Recorder, WritesEveryFrameAsACandumpLineWithNotesAsComments) {
     int frames = 0, comments = 0;
     while (std::getline(lines, line)) {
         ASSERT_FALSE(line.empty());
-        if (line[0] == '(') ++frames;
+        if (line[0] == '(')
+            ++frames;
         else {
             EXPECT_EQ(line[0], '#') << line;
             EXPECT_LT(line.size(), 200u) << "canplayer's buffer holds about 200 bytes of comment";
@@ -128,7 +153,8 @@ TEST(Recorder, WritesEveryFrameAsACandumpLineWithNotesAsComments) {
     }
     EXPECT_EQ(frames, 50);
     EXPECT_EQ(comments, 3);
-    EXPECT_NE(read_text(files[0]).find("# (1714557600.020000) vcan0 dropped 3 frames"), std::string::npos);
+    EXPECT_NE(read_text(files[0]).find("# (1714557600.020000) vcan0 dropped 3 frames"),
+              std::string::npos);
 }
 
 TEST(Recorder, HoldsLinesUntilHalfTheFlushPeriodHasPassed) {
@@ -163,7 +189,11 @@ TEST(Recorder, WritesEarlierWhenTheBufferIsFull) {
 
 TEST(Recorder, RotatesBySizeWithoutSplittingLinesOrLosingFrames) {
     TempDir dir;
-    Recorder r({.dir = dir.path, .bus = "b", .interface = "can0", .flush_bytes = 1000, .rotate_bytes = 8192});
+    Recorder r({.dir = dir.path,
+                .bus = "b",
+                .interface = "can0",
+                .flush_bytes = 1000,
+                .rotate_bytes = 8192});
     std::vector<CanFrame> sent;
     for (int n = 0; n < 1000; ++n) {
         sent.push_back(test_frame(n, kT0 + n * kMs));
@@ -183,7 +213,8 @@ TEST(Recorder, RotatesBySizeWithoutSplittingLinesOrLosingFrames) {
         got.insert(got.end(), part.begin(), part.end());
     }
     ASSERT_EQ(got.size(), sent.size());
-    for (std::size_t i = 0; i < sent.size(); ++i) expect_same_frame(got[i], sent[i], static_cast<int>(i));
+    for (std::size_t i = 0; i < sent.size(); ++i)
+        expect_same_frame(got[i], sent[i], static_cast<int>(i));
 }
 
 TEST(Recorder, RotatesByDataTimeAndNamesFilesByTheirStart) {
@@ -223,8 +254,10 @@ TEST(Recorder, CountsWhatItCannotWriteAndSaysWhy) {
     EXPECT_EQ(r.stats().lost_lines, 10u);
     EXPECT_EQ(r.stats().frames, 0u);
     EXPECT_GE(r.stats().write_errors, 1u);
-    EXPECT_NE(r.stats().last_error.find("recorder: creating"), std::string::npos) << r.stats().last_error;
-    EXPECT_NE(r.stats().last_error.find("Not a directory"), std::string::npos) << r.stats().last_error;
+    EXPECT_NE(r.stats().last_error.find("recorder: creating"), std::string::npos)
+        << r.stats().last_error;
+    EXPECT_NE(r.stats().last_error.find("Not a directory"), std::string::npos)
+        << r.stats().last_error;
 }
 
 // A recorder process killed with SIGKILL while recording: the file holds, in order and
@@ -237,7 +270,11 @@ TEST(Recorder, FileReadsCleanlyAfterKill9UpToTheLastFlushedLine) {
     ASSERT_GE(child, 0);
     if (child == 0) {
         ::close(report[0]);
-        Recorder r({.dir = dir.path, .bus = "b", .interface = "can0", .flush_ns = 20 * kMs, .flush_bytes = 1 << 20});
+        Recorder r({.dir = dir.path,
+                    .bus = "b",
+                    .interface = "can0",
+                    .flush_ns = 20 * kMs,
+                    .flush_bytes = 1 << 20});
         std::uint64_t reported = 0;
         for (int n = 0;; ++n) {
             const std::int64_t t = kT0 + std::int64_t{n} * 100'000;  // 10 frames per ms of data
@@ -253,7 +290,8 @@ TEST(Recorder, FileReadsCleanlyAfterKill9UpToTheLastFlushedLine) {
     }
     ::close(report[1]);
     std::uint64_t flushed = 0, value = 0;
-    for (int reports = 0; reports < 40 && ::read(report[0], &value, sizeof value) == sizeof value; ++reports)
+    for (int reports = 0; reports < 40 && ::read(report[0], &value, sizeof value) == sizeof value;
+         ++reports)
         flushed = value;
     ASSERT_EQ(::kill(child, SIGKILL), 0);
     int status = 0;
@@ -274,10 +312,12 @@ TEST(Recorder, FileReadsCleanlyAfterKill9UpToTheLastFlushedLine) {
     const auto got = read_frames(files[0], &stats);
     EXPECT_EQ(stats.malformed, 0u);
     EXPECT_GE(got.size(), flushed);
-    EXPECT_EQ(text.find("end of file"), std::string::npos) << "a killed recorder writes no closing line";
+    EXPECT_EQ(text.find("end of file"), std::string::npos)
+        << "a killed recorder writes no closing line";
     for (std::size_t i = 0; i < got.size(); ++i) {
-        expect_same_frame(got[i], test_frame(static_cast<int>(i), kT0 + static_cast<std::int64_t>(i) * 100'000),
-                          static_cast<int>(i));
+        expect_same_frame(
+            got[i], test_frame(static_cast<int>(i), kT0 + static_cast<std::int64_t>(i) * 100'000),
+            static_cast<int>(i));
         if (::testing::Test::HasFailure()) break;
     }
 }

@@ -21,7 +21,8 @@ TEST(SocketCanFrame, ClassicFrameWithExtendedId) {
     can_frame raw{};
     raw.can_id = 0x18FEF100u | CAN_EFF_FLAG;
     raw.len = 3;
-    raw.data[0] = 0xDE, raw.data[1] = 0xAD, raw.data[2] = 0xBE, raw.data[3] = 0xEF;  // [3] beyond len
+    raw.data[0] = 0xDE, raw.data[1] = 0xAD, raw.data[2] = 0xBE,
+    raw.data[3] = 0xEF;  // [3] beyond len
     CanFrame f;
     f.data.fill(0x55);
     ASSERT_TRUE(detail::to_can_frame(&raw, CAN_MTU, f));
@@ -74,7 +75,7 @@ TEST(SocketCanFrame, RefusesUnknownSizesAndClampsLengths) {
 
 // Collects what a source offers, from its thread.
 class CollectingSink final : public models::SampleSink {
-public:
+  public:
     std::size_t offer(std::span<const Sample> batch) override {
         std::lock_guard lock(mutex_);
         samples_.insert(samples_.end(), batch.begin(), batch.end());
@@ -89,7 +90,7 @@ public:
         return samples_;
     }
 
-private:
+  private:
     mutable std::mutex mutex_;
     std::vector<Sample> samples_;
 };
@@ -117,7 +118,8 @@ TEST(SocketCanSource, MissingBusTurnsEverySignalBadOnceAndKeepsRetrying) {
     SocketCanSource source(config);
     CollectingSink sink;
     source.start(sink);
-    for (int i = 0; i < 2000 && source.status().errors == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    for (int i = 0; i < 2000 && source.status().errors == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // room for several retries
     const SourceStatus running = source.status();
     source.stop();

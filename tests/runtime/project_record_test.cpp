@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class RecordSection : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("fovea_record_test_" + std::to_string(::getpid()) + "_" +
@@ -43,7 +43,8 @@ protected:
     fs::path dir_;
 };
 
-constexpr const char* kBus = "[[bus]]\nname = \"body\"\nkind = \"socketcan\"\ninterface = \"vcan0\"\n";
+constexpr const char* kBus =
+    "[[bus]]\nname = \"body\"\nkind = \"socketcan\"\ninterface = \"vcan0\"\n";
 
 TEST_F(RecordSection, DefaultsWhenAbsent) {
     const auto p = load_project(write(kBus));
@@ -58,10 +59,11 @@ TEST_F(RecordSection, DefaultsWhenAbsent) {
 }
 
 TEST_F(RecordSection, ReadsEveryKeyWithUnitsAndResolvesTheFolder) {
-    const auto p = load_project(write(std::string(kBus) + "record = false\n"
-                                                          "[record]\ndir = \"rec\"\nflush = \"250ms\"\n"
-                                                          "rotate_size = \"1.5MiB\"\nrotate_every = \"10min\"\n"
-                                                          "sync = true\n"));
+    const auto p = load_project(write(std::string(kBus) +
+                                      "record = false\n"
+                                      "[record]\ndir = \"rec\"\nflush = \"250ms\"\n"
+                                      "rotate_size = \"1.5MiB\"\nrotate_every = \"10min\"\n"
+                                      "sync = true\n"));
     ASSERT_TRUE(p) << p.error().str();
     ASSERT_TRUE(p->record.dir);
     EXPECT_EQ(*p->record.dir, dir_ / "rec");
@@ -83,37 +85,48 @@ TEST_F(RecordSection, SizeAsBytesOrDecimalUnits) {
 
 TEST_F(RecordSection, BadValuesAreLocatedErrors) {
     std::string e = errors_of(std::string(kBus) + "[record]\nrotate_size = \"big\"\n");
-    EXPECT_NE(e.find("p.toml:6:15: error: 'rotate_size' \"big\" is not a size"), std::string::npos) << e;
+    EXPECT_NE(e.find("p.toml:6:15: error: 'rotate_size' \"big\" is not a size"), std::string::npos)
+        << e;
     e = errors_of(std::string(kBus) + "[record]\nrotate_size = 100\n");
-    EXPECT_NE(e.find("p.toml:6:15: error: 'rotate_size' in [record] must be at least 4096 bytes"), std::string::npos)
+    EXPECT_NE(e.find("p.toml:6:15: error: 'rotate_size' in [record] must be at least 4096 bytes"),
+              std::string::npos)
         << e;
     e = errors_of(std::string(kBus) + "[record]\nflush = \"0s\"\n");
-    EXPECT_NE(e.find("p.toml:6:9: error: 'flush' in [record] must be longer than zero"), std::string::npos) << e;
+    EXPECT_NE(e.find("p.toml:6:9: error: 'flush' in [record] must be longer than zero"),
+              std::string::npos)
+        << e;
     e = errors_of(std::string(kBus) + "[record]\nrotate_every = \"10ms\"\n");
-    EXPECT_NE(e.find("p.toml:6:16: error: 'rotate_every' in [record] must be at least 1s"), std::string::npos) << e;
+    EXPECT_NE(e.find("p.toml:6:16: error: 'rotate_every' in [record] must be at least 1s"),
+              std::string::npos)
+        << e;
     e = errors_of(std::string(kBus) + "[record]\nfolder = \"x\"\n");
-    EXPECT_NE(e.find("p.toml:6:1: error: unknown key 'folder' in [record]"), std::string::npos) << e;
+    EXPECT_NE(e.find("p.toml:6:1: error: unknown key 'folder' in [record]"), std::string::npos)
+        << e;
 }
 
 TEST_F(RecordSection, SessionGivesEachSocketCanBusHealthAndDbcSignals) {
-    const auto p = load_project(write(std::string(kBus) + "dbc = \"" + test_dbc("cantools__motohawk.dbc") + "\"\n" +
-                                      "[[bus]]\nname = \"chassis\"\nkind = \"socketcan\"\ninterface = \"vcan1\"\n"));
+    const auto p = load_project(
+        write(std::string(kBus) + "dbc = \"" + test_dbc("cantools__motohawk.dbc") + "\"\n" +
+              "[[bus]]\nname = \"chassis\"\nkind = \"socketcan\"\ninterface = \"vcan1\"\n"));
     ASSERT_TRUE(p) << p.error().str();
     auto session = Session::create(*p, {});
     ASSERT_TRUE(session) << session.error().str();
     const auto& registry = (*session)->registry();
-    for (const char* name : {"body.bus_state", "body.tx_errors", "body.rx_errors", "body.frames_dropped",
-                             "chassis.bus_state", "Enable", "AverageRadius", "Temperature"})
+    for (const char* name :
+         {"body.bus_state", "body.tx_errors", "body.rx_errors", "body.frames_dropped",
+          "chassis.bus_state", "Enable", "AverageRadius", "Temperature"})
         EXPECT_TRUE(registry.find(name)) << name;
     EXPECT_EQ(registry.info(*registry.find("body.bus_state")).source, "body");
     ASSERT_EQ((*session)->sources().size(), 2u);
-    const auto* body = dynamic_cast<const adapters::can::SocketCanSource*>((*session)->sources()[0].get());
+    const auto* body =
+        dynamic_cast<const adapters::can::SocketCanSource*>((*session)->sources()[0].get());
     ASSERT_NE(body, nullptr);
     EXPECT_EQ(body->name(), "body");
 }
 
 TEST_F(RecordSection, SessionReportsADbcWithErrorsAgainstTheBus) {
-    const auto p = load_project(write(std::string(kBus) + "dbc = \"" + test_dbc("cantools__issue_199.dbc") + "\"\n"));
+    const auto p = load_project(
+        write(std::string(kBus) + "dbc = \"" + test_dbc("cantools__issue_199.dbc") + "\"\n"));
     ASSERT_TRUE(p) << p.error().str();
     // issue_199 has an 11-bit ID that needs more bits: a warning (that message is left
     // out), so the session builds; a DBC that cannot be read does not.
@@ -126,7 +139,8 @@ TEST_F(RecordSection, SessionReportsADbcWithErrorsAgainstTheBus) {
     fs::remove(dir_ / "gone.dbc");
     auto failed = Session::create(*q, {});
     ASSERT_FALSE(failed);
-    EXPECT_NE(failed.error().str().find("[[bus]] 'body': its DBC files have errors"), std::string::npos)
+    EXPECT_NE(failed.error().str().find("[[bus]] 'body': its DBC files have errors"),
+              std::string::npos)
         << failed.error().str();
 }
 

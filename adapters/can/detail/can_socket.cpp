@@ -16,7 +16,9 @@ namespace fovea::adapters::can::detail {
 
 namespace {
 
-std::error_code last_error() { return {errno, std::system_category()}; }
+std::error_code last_error() {
+    return {errno, std::system_category()};
+}
 
 std::error_code fail(int fd, std::string& what, std::string step) {
     const std::error_code ec = last_error();
@@ -114,7 +116,8 @@ bool to_can_frame(const void* data, std::size_t bytes, CanFrame& out) {
 
 struct BatchReceiver::Buffers {
     // Room for both control messages each frame can carry.
-    static constexpr std::size_t kControl = CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t));
+    static constexpr std::size_t kControl =
+        CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t));
     explicit Buffers(std::size_t n) : messages(n), iov(n), frames(n), control(n * kControl) {}
     std::vector<mmsghdr> messages;
     std::vector<iovec> iov;
@@ -123,7 +126,8 @@ struct BatchReceiver::Buffers {
 };
 
 BatchReceiver::BatchReceiver(std::size_t batch)
-    : buffers_(std::make_unique<Buffers>(batch == 0 ? 1 : batch)), frames_(batch == 0 ? 1 : batch) {}
+    : buffers_(std::make_unique<Buffers>(batch == 0 ? 1 : batch)),
+      frames_(batch == 0 ? 1 : batch) {}
 
 BatchReceiver::~BatchReceiver() = default;
 
@@ -140,14 +144,16 @@ std::error_code BatchReceiver::receive(int fd, std::span<const ReceivedFrame>& f
         h.msg_controllen = Buffers::kControl;
     }
     frames = {};
-    const int got = ::recvmmsg(fd, b.messages.data(), static_cast<unsigned>(n), MSG_DONTWAIT, nullptr);
+    const int got =
+        ::recvmmsg(fd, b.messages.data(), static_cast<unsigned>(n), MSG_DONTWAIT, nullptr);
     if (got < 0) return last_error();
     for (int i = 0; i < got; ++i) {
         ReceivedFrame& r = frames_[static_cast<std::size_t>(i)];
         const mmsghdr& m = b.messages[static_cast<std::size_t>(i)];
         r = {};
         r.malformed = !to_can_frame(&b.frames[static_cast<std::size_t>(i)], m.msg_len, r.frame);
-        for (cmsghdr* c = CMSG_FIRSTHDR(&m.msg_hdr); c; c = CMSG_NXTHDR(const_cast<msghdr*>(&m.msg_hdr), c)) {
+        for (cmsghdr* c = CMSG_FIRSTHDR(&m.msg_hdr); c;
+             c = CMSG_NXTHDR(const_cast<msghdr*>(&m.msg_hdr), c)) {
             if (c->cmsg_level != SOL_SOCKET) continue;
             if (c->cmsg_type == SCM_TIMESTAMPNS) {
                 timespec ts;

@@ -16,8 +16,8 @@
 namespace fovea::adapters::can::detail {
 
 struct CanSocketOptions {
-    bool fd = false;                       // CAN_RAW_FD_FRAMES
-    int receive_buffer_bytes = 8 << 20;    // SO_RCVBUF(FORCE); the kernel doubles it
+    bool fd = false;                     // CAN_RAW_FD_FRAMES
+    int receive_buffer_bytes = 8 << 20;  // SO_RCVBUF(FORCE); the kernel doubles it
 };
 
 struct OpenedSocket {
@@ -40,14 +40,14 @@ bool to_can_frame(const void* data, std::size_t bytes, CanFrame& out);
 
 struct ReceivedFrame {
     CanFrame frame;
-    bool has_time = false;          // SCM_TIMESTAMPNS was attached
-    bool has_drop_count = false;    // SO_RXQ_OVFL was attached
-    std::uint32_t drop_count = 0;   // the socket's cumulative drop counter
-    bool malformed = false;         // a size to_can_frame() does not know
+    bool has_time = false;         // SCM_TIMESTAMPNS was attached
+    bool has_drop_count = false;   // SO_RXQ_OVFL was attached
+    std::uint32_t drop_count = 0;  // the socket's cumulative drop counter
+    bool malformed = false;        // a size to_can_frame() does not know
 };
 
 class BatchReceiver {
-public:
+  public:
     explicit BatchReceiver(std::size_t batch);
     ~BatchReceiver();
     BatchReceiver(const BatchReceiver&) = delete;
@@ -57,7 +57,7 @@ public:
     // nothing was waiting: error would_block), or the error the socket reported.
     std::error_code receive(int fd, std::span<const ReceivedFrame>& frames);
 
-private:
+  private:
     struct Buffers;
     std::unique_ptr<Buffers> buffers_;
     std::vector<ReceivedFrame> frames_;

@@ -30,26 +30,29 @@ std::string fovea_bin() {
     return env ? env : "/fovea/bin/fovea";
 }
 
-std::string bus_toml(const std::string& name, const std::string& interface, bool fd, const std::string& extra = "") {
-    return "[[bus]]\nname = \"" + name + "\"\nkind = \"socketcan\"\ninterface = \"" + interface + "\"\nfd = " +
-           (fd ? "true" : "false") + "\n" + extra + "\n";
+std::string bus_toml(const std::string& name, const std::string& interface, bool fd,
+                     const std::string& extra = "") {
+    return "[[bus]]\nname = \"" + name + "\"\nkind = \"socketcan\"\ninterface = \"" + interface +
+           "\"\nfd = " + (fd ? "true" : "false") + "\n" + extra + "\n";
 }
 
 // One `fovea run --headless` with --record and --samples in a folder of its own.
 class FoveaRun {
-public:
+  public:
     // `project_toml` is the text of the project, or "@/path/to/project.toml".
-    FoveaRun(const std::string& test, const std::string& project_toml, std::vector<std::string> interfaces,
-             std::vector<std::string> extra_args = {})
+    FoveaRun(const std::string& test, const std::string& project_toml,
+             std::vector<std::string> interfaces, std::vector<std::string> extra_args = {})
         : dir_("/tmp/" + test), interfaces_(std::move(interfaces)) {
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         project_ = dir_ + "/project.toml";
-        if (project_toml.rfind('@', 0) == 0) project_ = project_toml.substr(1);
-        else write_text(project_, project_toml);
+        if (project_toml.rfind('@', 0) == 0)
+            project_ = project_toml.substr(1);
+        else
+            write_text(project_, project_toml);
         for (const auto& i : interfaces_) baseline_[i] = error_receivers(i);
-        std::vector<std::string> argv = {fovea_bin(), "run", "--headless", project(), "--record", record_dir(),
-                                         "--samples", samples()};
+        std::vector<std::string> argv = {fovea_bin(), "run",        "--headless", project(),
+                                         "--record",  record_dir(), "--samples",  samples()};
         argv.insert(argv.end(), extra_args.begin(), extra_args.end());
         process_ = std::make_unique<Process>(argv, dir_ + "/fovea.out", dir_ + "/fovea.err");
     }
@@ -61,7 +64,9 @@ public:
     ::testing::AssertionResult wait_ready() {
         for (const auto& i : interfaces_)
             if (!wait_for_error_receivers(i, baseline_[i] + 1))
-                return ::testing::AssertionFailure() << "fovea did not bind " << i << "; its stderr:\n" << err();
+                return ::testing::AssertionFailure()
+                       << "fovea did not bind " << i << "; its stderr:\n"
+                       << err();
         return ::testing::AssertionSuccess();
     }
     // Waits until the recording holds `n` frames, or nothing new arrived for `quiet_s`.
@@ -105,7 +110,7 @@ public:
         return out;
     }
 
-private:
+  private:
     std::string dir_;
     std::string project_;
     std::vector<std::string> interfaces_;
@@ -114,8 +119,10 @@ private:
 };
 
 // A peer process (can-utils) with its output in `dir`.
-std::unique_ptr<Process> peer(const std::string& dir, const std::string& name, std::vector<std::string> argv) {
-    return std::make_unique<Process>(std::move(argv), dir + "/" + name + ".out", dir + "/" + name + ".err");
+std::unique_ptr<Process> peer(const std::string& dir, const std::string& name,
+                              std::vector<std::string> argv) {
+    return std::make_unique<Process>(std::move(argv), dir + "/" + name + ".out",
+                                     dir + "/" + name + ".err");
 }
 
 // candump -L of everything on `interface`, error frames included, beside fovea.
@@ -126,9 +133,9 @@ struct Candump {
 Candump candump(const std::string& dir, const std::string& interface) {
     // candump -L writes the log to stdout; a filter with an error mask adds error frames.
     const std::string log = dir + "/candump-" + interface + ".log";
-    return {std::make_unique<Process>(
-                std::vector<std::string>{"candump", "-L", "-r", "16000000", interface + ",0:0,#FFFFFFFF"}, log,
-                dir + "/candump-" + interface + ".err"),
+    return {std::make_unique<Process>(std::vector<std::string>{"candump", "-L", "-r", "16000000",
+                                                               interface + ",0:0,#FFFFFFFF"},
+                                      log, dir + "/candump-" + interface + ".err"),
             log};
 }
 
@@ -177,8 +184,10 @@ void expect_same_frames(const Log& fovea, const Log& reference, std::uint64_t dr
             ++j;
         if (j >= reference.frames.size() || !same_frame(fovea.frames[i], reference.frames[j])) {
             if (++mismatches <= 5)
-                ADD_FAILURE() << "fovea frame " << i << " " << describe(fovea.frames[i]) << " is not candump's "
-                              << (j < reference.frames.size() ? describe(reference.frames[j]) : "(end)");
+                ADD_FAILURE() << "fovea frame " << i << " " << describe(fovea.frames[i])
+                              << " is not candump's "
+                              << (j < reference.frames.size() ? describe(reference.frames[j])
+                                                              : "(end)");
         }
     }
     EXPECT_EQ(mismatches, 0u);
@@ -189,12 +198,14 @@ void expect_same_frames(const Log& fovea, const Log& reference, std::uint64_t dr
 // same order with the same kernel timestamps, and any frame it lost is counted.
 TEST(Vcan, FloodIsRecordedFrameForFrameLikeCandump) {
     const int n = 20000;
-    FoveaRun fovea("flood", "[project]\nname = \"flood\"\n" + bus_toml("flood", "vcan0", false), {"vcan0"});
+    FoveaRun fovea("flood", "[project]\nname = \"flood\"\n" + bus_toml("flood", "vcan0", false),
+                   {"vcan0"});
     ASSERT_TRUE(fovea.wait_ready());
     auto reference = candump(fovea.dir(), "vcan0");
     ASSERT_TRUE(wait_for_error_receivers("vcan0", 2));
     auto gen = peer(fovea.dir(), "cangen",
-                    {"cangen", "vcan0", "-g", "0", "-p", "10", "-n", std::to_string(n), "-I", "r", "-L", "r", "-D", "r"});
+                    {"cangen", "vcan0", "-g", "0", "-p", "10", "-n", std::to_string(n), "-I", "r",
+                     "-L", "r", "-D", "r"});
     ASSERT_EQ(gen->wait(240), 0) << read_text(fovea.dir() + "/cangen.err");
     const std::size_t recorded = fovea.wait_recorded(n);
     stop_candump(reference);
@@ -203,10 +214,12 @@ TEST(Vcan, FloodIsRecordedFrameForFrameLikeCandump) {
 
     const Log ref = read_candump({fovea.dir() + "/candump-vcan0.log"});
     const Log rec = read_candump(fovea.recording("flood"));
-    ASSERT_EQ(ref.frames.size(), static_cast<std::size_t>(n)) << "candump itself lost frames: no reference";
+    ASSERT_EQ(ref.frames.size(), static_cast<std::size_t>(n))
+        << "candump itself lost frames: no reference";
     EXPECT_EQ(rec.stats.malformed, 0u);
     const std::uint64_t dropped = sum_of(rec.comments, "dropped");
-    EXPECT_EQ(static_cast<long long>(dropped), summary_number(fovea.err(), "flood", "kernel dropped"))
+    EXPECT_EQ(static_cast<long long>(dropped),
+              summary_number(fovea.err(), "flood", "kernel dropped"))
         << "the recording and the summary disagree on drops";
     expect_same_frames(rec, ref, dropped);
     std::fprintf(stderr, "vm: flood: %llu frames dropped by the kernel for fovea\n",
@@ -222,8 +235,8 @@ TEST(Vcan, FdFramesOf64BytesArriveWhole) {
     auto reference = candump(fovea.dir(), "vcan0");
     ASSERT_TRUE(wait_for_error_receivers("vcan0", 2));
     auto gen = peer(fovea.dir(), "cangen",
-                    {"cangen", "vcan0", "-f", "-b", "-g", "0", "-p", "10", "-n", std::to_string(n), "-L", "64",
-                     "-I", "i", "-D", "r"});
+                    {"cangen", "vcan0", "-f", "-b", "-g", "0", "-p", "10", "-n", std::to_string(n),
+                     "-L", "64", "-I", "i", "-D", "r"});
     ASSERT_EQ(gen->wait(240), 0) << read_text(fovea.dir() + "/cangen.err");
     fovea.wait_recorded(n);
     stop_candump(reference);
@@ -247,17 +260,22 @@ std::vector<std::string> csv_fields(const std::string& line) {
     bool quoted = false;
     for (std::size_t i = 0; i < line.size(); ++i) {
         const char c = line[i];
-        if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-        else if (c == '"') quoted = !quoted;
-        else if (c == ',' && !quoted) out.emplace_back();
-        else out.back() += c;
+        if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+            out.back() += '"', ++i;
+        else if (c == '"')
+            quoted = !quoted;
+        else if (c == ',' && !quoted)
+            out.emplace_back();
+        else
+            out.back() += c;
     }
     return out;
 }
 
 // `fovea decode` of a log: every (message, signal)'s values in log order.
 using DecodedValues = std::map<std::pair<std::string, std::string>, std::vector<double>>;
-DecodedValues fovea_decode(const std::string& dir, std::vector<std::string> args, std::size_t* rows) {
+DecodedValues fovea_decode(const std::string& dir, std::vector<std::string> args,
+                           std::size_t* rows) {
     std::vector<std::string> argv = {fovea_bin(), "decode"};
     argv.insert(argv.end(), args.begin(), args.end());
     Process p(argv, dir + "/decode.csv", dir + "/decode.err");
@@ -284,8 +302,8 @@ void expect_live_equals_decoded(const std::vector<CsvSample>& samples, const std
     std::map<std::string, std::vector<double>> live;
     std::size_t live_rows = 0;
     for (const auto& s : samples) {
-        if (s.signal == bus + ".bus_state" || s.signal == bus + ".tx_errors" || s.signal == bus + ".rx_errors" ||
-            s.signal == bus + ".frames_dropped")
+        if (s.signal == bus + ".bus_state" || s.signal == bus + ".tx_errors" ||
+            s.signal == bus + ".rx_errors" || s.signal == bus + ".frames_dropped")
             continue;  // the bus's own health signals
         EXPECT_EQ(s.quality, "good") << s.signal;
         live[s.signal].push_back(s.value);
@@ -296,20 +314,23 @@ void expect_live_equals_decoded(const std::vector<CsvSample>& samples, const std
     for (const auto& [key, values] : decoded) {
         const auto& [message, signal] = key;
         const std::vector<double>* got = nullptr;
-        for (const auto& name : {signal, message + "." + signal, bus + "." + message + "." + signal})
+        for (const auto& name :
+             {signal, message + "." + signal, bus + "." + message + "." + signal})
             if (auto it = live.find(name); it != live.end()) {
                 got = &it->second;
                 break;
             }
         if (!got) {
-            ADD_FAILURE() << "fovea decoded " << message << "." << signal << " from the log but not live";
+            ADD_FAILURE() << "fovea decoded " << message << "." << signal
+                          << " from the log but not live";
             continue;
         }
         ++matched;
         EXPECT_EQ(*got, values) << message << "." << signal;
     }
     EXPECT_EQ(matched, live.size()) << "signals decoded live that the log's decode does not have";
-    std::fprintf(stderr, "vm: %zu signals, %zu values decoded live and from the log\n", matched, live_rows);
+    std::fprintf(stderr, "vm: %zu signals, %zu values decoded live and from the log\n", matched,
+                 live_rows);
 }
 
 // A copy of a candump log with its time gaps divided by `factor` (canplayer replays at
@@ -343,7 +364,8 @@ void expect_same_payloads(const Log& got, const Log& played) {
         CanFrame a = got.frames[i], b = played.frames[i];
         a.t_ns = b.t_ns = 0;
         a.bus = b.bus = 0;
-        ASSERT_TRUE(same_frame(a, b)) << "frame " << i << ": " << describe(a) << " vs " << describe(b);
+        ASSERT_TRUE(same_frame(a, b))
+            << "frame " << i << ": " << describe(a) << " vs " << describe(b);
     }
 }
 
@@ -351,10 +373,12 @@ void expect_same_payloads(const Log& got, const Log& played) {
 // with canboat's DBC, matching by J1939 PGN; the values equal `fovea decode` of the log.
 TEST(Vcan, CanplayerLogDecodedLiveEqualsFoveaDecode) {
     FoveaRun fovea("replay",
-                   bus_toml("nmea", "vcan0", false, "dbc = \"/fovea/data/canboat__canboat.dbc\"\nj1939 = true"),
+                   bus_toml("nmea", "vcan0", false,
+                            "dbc = \"/fovea/data/canboat__canboat.dbc\"\nj1939 = true"),
                    {"vcan0"});
     const std::string played = fovea.dir() + "/played.log";
-    compress_log_time("/fovea/data/canboat__candumpSample3.txt", played, 8);  // 17 s of traffic in 2 s
+    compress_log_time("/fovea/data/canboat__candumpSample3.txt", played,
+                      8);  // 17 s of traffic in 2 s
     ASSERT_TRUE(fovea.wait_ready());
     auto player = peer(fovea.dir(), "canplayer", {"canplayer", "-I", played, "vcan0=slcan0"});
     ASSERT_EQ(player->wait(120), 0) << read_text(fovea.dir() + "/canplayer.err");
@@ -364,8 +388,8 @@ TEST(Vcan, CanplayerLogDecodedLiveEqualsFoveaDecode) {
 
     expect_same_payloads(read_candump(fovea.recording("nmea")), log);
     std::size_t rows = 0;
-    const auto decoded =
-        fovea_decode(fovea.dir(), {"--dbc", "/fovea/data/canboat__canboat.dbc", "--j1939", played}, &rows);
+    const auto decoded = fovea_decode(
+        fovea.dir(), {"--dbc", "/fovea/data/canboat__canboat.dbc", "--j1939", played}, &rows);
     ASSERT_GT(rows, 9000u);
     expect_live_equals_decoded(read_samples_csv(fovea.samples()), "nmea", decoded, rows);
 }
@@ -374,13 +398,14 @@ TEST(Vcan, CanplayerLogDecodedLiveEqualsFoveaDecode) {
 // message CanFd, extended id 0x12333): decoded live as `fovea decode` decodes them.
 TEST(Vcan, FdFramesOf64BytesDecodeLikeFoveaDecode) {
     FoveaRun fovea("fd-decode",
-                   bus_toml("fdbus", "vcan0", true, "dbc = \"/fovea/data/cantools__foobar.dbc\""), {"vcan0"});
+                   bus_toml("fdbus", "vcan0", true, "dbc = \"/fovea/data/cantools__foobar.dbc\""),
+                   {"vcan0"});
     ASSERT_TRUE(fovea.wait_ready());
     auto reference = candump(fovea.dir(), "vcan0");
     ASSERT_TRUE(wait_for_error_receivers("vcan0", 2));
     auto gen = peer(fovea.dir(), "cangen",
-                    {"cangen", "vcan0", "-f", "-e", "-I", "12333", "-L", "64", "-D", "r", "-g", "1", "-p", "10",
-                     "-n", "500"});
+                    {"cangen", "vcan0", "-f", "-e", "-I", "12333", "-L", "64", "-D", "r", "-g", "1",
+                     "-p", "10", "-n", "500"});
     ASSERT_EQ(gen->wait(120), 0) << read_text(fovea.dir() + "/cangen.err");
     fovea.wait_recorded(500);
     stop_candump(reference);
@@ -388,9 +413,11 @@ TEST(Vcan, FdFramesOf64BytesDecodeLikeFoveaDecode) {
 
     const Log ref = read_candump({reference.log});
     ASSERT_EQ(ref.frames.size(), 500u);
-    EXPECT_TRUE(ref.frames[0].fd() && ref.frames[0].extended() && ref.frames[0].len == 64) << describe(ref.frames[0]);
+    EXPECT_TRUE(ref.frames[0].fd() && ref.frames[0].extended() && ref.frames[0].len == 64)
+        << describe(ref.frames[0]);
     std::size_t rows = 0;
-    const auto decoded = fovea_decode(fovea.dir(), {"--dbc", "/fovea/data/cantools__foobar.dbc", reference.log}, &rows);
+    const auto decoded = fovea_decode(
+        fovea.dir(), {"--dbc", "/fovea/data/cantools__foobar.dbc", reference.log}, &rows);
     EXPECT_EQ(rows, 1000u);  // Fie and Fas of every frame
     expect_live_equals_decoded(read_samples_csv(fovea.samples()), "fdbus", decoded, rows);
 }
@@ -412,10 +439,12 @@ TEST(Vcan, ExampleProjectRecordsAndDecodesTheDemoVehicle) {
     EXPECT_EQ(rec.stats.malformed, 0u);
     expect_same_payloads(rec, log);
     std::size_t rows = 0;
-    const auto decoded = fovea_decode(fovea.dir(), {"--dbc", "/fovea/data/models/demo/demo.dbc", demo}, &rows);
+    const auto decoded =
+        fovea_decode(fovea.dir(), {"--dbc", "/fovea/data/models/demo/demo.dbc", demo}, &rows);
     ASSERT_GT(rows, 4000u);
     expect_live_equals_decoded(read_samples_csv(fovea.samples()), "vcan", decoded, rows);
-    EXPECT_NE(fovea.err().find("recorded " + std::to_string(log.frames.size()) + " frames"), std::string::npos);
+    EXPECT_NE(fovea.err().find("recorded " + std::to_string(log.frames.size()) + " frames"),
+              std::string::npos);
 }
 
 // The quality sequence of one signal in the samples CSV: "good", "bad/no_communication" ...
@@ -452,7 +481,9 @@ TEST(Vcan, LinkDownAndUpTurnsSignalsBadThenGoodWithoutRestart) {
     // Removed and made again: fovea needs a new socket, and binds it when the name returns.
     ASSERT_EQ(sh("ip link del vcan1"), 0);
     sleep_s(1.0);
-    ASSERT_EQ(sh("ip link add dev vcan1 type vcan && ip link set vcan1 mtu 72 && ip link set up vcan1"), 0);
+    ASSERT_EQ(
+        sh("ip link add dev vcan1 type vcan && ip link set vcan1 mtu 72 && ip link set up vcan1"),
+        0);
     ASSERT_TRUE(wait_for_error_receivers("vcan1", 1, 30)) << "fovea did not bind the new vcan1";
     send_frames("vcan1", frame(0x103));
     EXPECT_EQ(fovea.wait_recorded(3), 3u);
@@ -461,7 +492,8 @@ TEST(Vcan, LinkDownAndUpTurnsSignalsBadThenGoodWithoutRestart) {
 
     const auto samples = read_samples_csv(fovea.samples());
     const auto state = samples_of(samples, "link.bus_state");
-    const std::vector<std::string> expected = {"good", "bad/no_communication", "good", "bad/no_communication", "good"};
+    const std::vector<std::string> expected = {"good", "bad/no_communication", "good",
+                                               "bad/no_communication", "good"};
     EXPECT_EQ(qualities(state), expected);
     for (const auto& s : state) {
         if (s.quality == "good") {
@@ -522,7 +554,8 @@ TEST(Vcan, ErrorFramesChangeTheBusState) {
     for (const auto& s : samples_of(samples, "errs.tx_errors")) tx.push_back(s.value);
     EXPECT_EQ(states, (std::vector<double>{0, 1, 2, 3, 0}));
     EXPECT_EQ(tx, (std::vector<double>{0, 96, 128, 128, 0}));
-    EXPECT_NE(fovea.err().find("bus 'errs': 5 frames, 5 error frames, bus state error-active"), std::string::npos);
+    EXPECT_NE(fovea.err().find("bus 'errs': 5 frames, 5 error frames, bus state error-active"),
+              std::string::npos);
 
     const Log rec = read_candump(fovea.recording("errs"));
     ASSERT_EQ(rec.frames.size(), errors.size());
@@ -551,10 +584,13 @@ TEST(Vcan, FoveaTransmitsNothingOnAnyBus) {
     ASSERT_TRUE(wait_for_error_receivers("vcan0", 2));
     ASSERT_TRUE(wait_for_error_receivers("vcan1", 2));
     const long long before = can_frames_transmitted();
-    auto gen0 = peer(fovea.dir(), "cangen0", {"cangen", "vcan0", "-e", "-g", "0", "-p", "10", "-n", "2000"});
-    auto gen1 = peer(fovea.dir(), "cangen1", {"cangen", "vcan1", "-f", "-g", "1", "-p", "10", "-n", "500"});
+    auto gen0 = peer(fovea.dir(), "cangen0",
+                     {"cangen", "vcan0", "-e", "-g", "0", "-p", "10", "-n", "2000"});
+    auto gen1 =
+        peer(fovea.dir(), "cangen1", {"cangen", "vcan1", "-f", "-g", "1", "-p", "10", "-n", "500"});
     send_frames("vcan0", {error_frame(CAN_ERR_CRTL | CAN_ERR_CNT, CAN_ERR_CRTL_RX_WARNING, 0, 97),
-                          error_frame(CAN_ERR_PROT, 0, 0, 0), error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_ACTIVE, 0, 0)});
+                          error_frame(CAN_ERR_PROT, 0, 0, 0),
+                          error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_ACTIVE, 0, 0)});
     ASSERT_EQ(gen0->wait(240), 0);
     ASSERT_EQ(gen1->wait(240), 0);
     ASSERT_EQ(sh("ip link set vcan1 down && ip link set vcan1 up"), 0);
@@ -565,7 +601,8 @@ TEST(Vcan, FoveaTransmitsNothingOnAnyBus) {
     ASSERT_EQ(fovea.stop(), 0);
     const long long after = can_frames_transmitted();
 
-    EXPECT_EQ(after - before, 2503) << "CAN frames transmitted while fovea listened (peers sent 2503)";
+    EXPECT_EQ(after - before, 2503)
+        << "CAN frames transmitted while fovea listened (peers sent 2503)";
     const Log seen0 = read_candump({fovea.dir() + "/candump-vcan0.log"});
     const Log seen1 = read_candump({fovea.dir() + "/candump-vcan1.log"});
     EXPECT_EQ(seen0.frames.size(), 2003u);

@@ -26,7 +26,8 @@ namespace fovea::vmtest {
 namespace fs = std::filesystem;
 using adapters::can::CanFrame;
 
-Process::Process(std::vector<std::string> argv, const std::string& out_file, const std::string& err_file)
+Process::Process(std::vector<std::string> argv, const std::string& out_file,
+                 const std::string& err_file)
     : argv0_(argv.at(0)) {
     std::fprintf(stderr, "vm: spawn");
     for (const auto& a : argv) std::fprintf(stderr, " %s", a.c_str());
@@ -97,7 +98,9 @@ void write_text(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
 }
 
-void sleep_s(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
+void sleep_s(double seconds) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+}
 
 int error_receivers(const std::string& interface) {
     // Lines look like "  vcan0  0000  00000000  ffffffff  ...", one per receiver.
@@ -117,8 +120,9 @@ bool wait_for_error_receivers(const std::string& interface, int n, double timeou
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     while (error_receivers(interface) < n) {
         if (std::chrono::steady_clock::now() > end) {
-            std::fprintf(stderr, "vm: %s has %d error receivers, waited for %d:\n%s\n", interface.c_str(),
-                         error_receivers(interface), n, read_text("/proc/net/can/rcvlist_err").c_str());
+            std::fprintf(stderr, "vm: %s has %d error receivers, waited for %d:\n%s\n",
+                         interface.c_str(), error_receivers(interface), n,
+                         read_text("/proc/net/can/rcvlist_err").c_str());
             return false;
         }
         sleep_s(0.02);
@@ -131,7 +135,8 @@ long long can_frames_transmitted() {
     std::istringstream in(read_text("/proc/net/can/stats"));
     std::string line;
     while (std::getline(in, line))
-        if (line.find("transmitted frames (TXF)") != std::string::npos) return std::atoll(line.c_str());
+        if (line.find("transmitted frames (TXF)") != std::string::npos)
+            return std::atoll(line.c_str());
     return -1;
 }
 
@@ -146,7 +151,8 @@ void send_frames(const std::string& interface, const std::vector<CanFrame>& fram
     sockaddr_can addr{};
     addr.can_family = AF_CAN;
     addr.can_ifindex = ifr.ifr_ifindex;
-    if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) throw std::runtime_error("bind failed");
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0)
+        throw std::runtime_error("bind failed");
     for (const CanFrame& f : frames) {
         canfd_frame raw{};
         raw.can_id = f.id | (f.extended() ? CAN_EFF_FLAG : 0u) | (f.error() ? CAN_ERR_FLAG : 0u) |
@@ -156,7 +162,8 @@ void send_frames(const std::string& interface, const std::vector<CanFrame>& fram
         std::memcpy(raw.data, f.data.data(), f.len);
         const std::size_t size = f.fd() ? CANFD_MTU : CAN_MTU;
         if (::write(fd, &raw, size) != static_cast<ssize_t>(size))
-            throw std::runtime_error(std::string("write to ") + interface + ": " + std::strerror(errno));
+            throw std::runtime_error(std::string("write to ") + interface + ": " +
+                                     std::strerror(errno));
     }
     ::close(fd);
 }
@@ -173,7 +180,8 @@ std::vector<CsvSample> read_samples_csv(const std::string& path) {
         std::string field;
         while (std::getline(s, field, ',')) fields.push_back(field);
         if (fields.size() < 5) continue;
-        out.push_back({std::atof(fields[0].c_str()), fields[1], std::strtod(fields[2].c_str(), nullptr), fields[4]});
+        out.push_back({std::atof(fields[0].c_str()), fields[1],
+                       std::strtod(fields[2].c_str(), nullptr), fields[4]});
     }
     return out;
 }
@@ -192,13 +200,16 @@ Log read_candump(const std::vector<std::string>& files) {
         if (!reader) throw std::runtime_error(reader.error().str());
         std::vector<CanFrame> batch(256);
         while (std::size_t n = (*reader)->read(batch))
-            log.frames.insert(log.frames.end(), batch.begin(), batch.begin() + static_cast<std::ptrdiff_t>(n));
+            log.frames.insert(log.frames.end(), batch.begin(),
+                              batch.begin() + static_cast<std::ptrdiff_t>(n));
         const auto& s = (*reader)->stats();
         log.stats.lines += s.lines;
         log.stats.frames += s.frames;
         log.stats.skipped += s.skipped;
         log.stats.malformed += s.malformed;
-        if (s.malformed) std::fprintf(stderr, "vm: %s:\n%s", file.c_str(), (*reader)->diagnostics().str().c_str());
+        if (s.malformed)
+            std::fprintf(stderr, "vm: %s:\n%s", file.c_str(),
+                         (*reader)->diagnostics().str().c_str());
         std::istringstream in(read_text(file));
         std::string line;
         while (std::getline(in, line))
@@ -229,7 +240,8 @@ std::size_t recorded_frames(const std::string& dir) {
 
 std::string describe(const CanFrame& f) {
     char text[64];
-    std::snprintf(text, sizeof text, "t=%lld.%06lld id=%X flags=%u len=%u data=", static_cast<long long>(f.t_ns / 1000000000),
+    std::snprintf(text, sizeof text, "t=%lld.%06lld id=%X flags=%u len=%u data=",
+                  static_cast<long long>(f.t_ns / 1000000000),
                   static_cast<long long>(f.t_ns % 1000000000 / 1000), f.id, f.flags, f.len);
     std::string out = text;
     for (int i = 0; i < f.len; ++i) {

@@ -13,8 +13,9 @@ namespace fovea::vmtest {
 
 // A child process with stdout and stderr sent to files.
 class Process {
-public:
-    Process(std::vector<std::string> argv, const std::string& out_file, const std::string& err_file);
+  public:
+    Process(std::vector<std::string> argv, const std::string& out_file,
+            const std::string& err_file);
     ~Process();  // kills it if still running
     Process(const Process&) = delete;
     Process& operator=(const Process&) = delete;
@@ -26,7 +27,7 @@ public:
     int wait(double timeout_s = 60);
     const std::string& name() const { return argv0_; }
 
-private:
+  private:
     int pid_ = -1;
     int status_ = -1;
     std::string argv0_;
