@@ -27,6 +27,8 @@ add_test(NAME can_vm_tests
     --data ${PROJECT_SOURCE_DIR}/tests/data/can/dbc/cantools__foobar.dbc
     -- /fovea/bin/can_vm_tests --gtest_color=no)
 set_tests_properties(can_vm_tests PROPERTIES LABELS vm TIMEOUT 900)
+# The recorder against candump's own way of logging (make bench).
+fovea_add_bench(recorder_bench SOURCES recorder_bench.cpp LIBS fovea::adapters)
 
 # ---- can-a: libFuzzer (clang, a separate build in the build folder) for a few seconds
 # per harness: the DBC parser, the candump reader, the ASC reader.
