@@ -3,3 +3,6 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 fovea_add_test(board_tests SOURCES board_test.cpp LIBS fovea_app Qt6::Test TIMEOUT 600)
 target_compile_definitions(board_tests PRIVATE
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+fovea_add_bench(board_bench SOURCES board_bench.cpp LIBS fovea_app)
+target_compile_definitions(board_bench PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,112 @@
+// The board at display rate while the demo runs live at 10x: frame time (tick + paint
+// at 1920x1080) against the same board with every instrument's static cache off (the
+// naive repaint-everything baseline), and the latency from a sample's data time to the
+// frame that shows it, against the 60 Hz frame budget.
+
+#include <benchmark/benchmark.h>
+
+#include <QApplication>
+#include <QImage>
+#include <filesystem>
+#include <algorithm>
+#include <thread>
+
+#include "runtime/app/board/board_view.h"
+#include "runtime/app/gui/palette.h"
+#include "runtime/project.h"
+#include "runtime/session.h"
+#include "tests/bench/bench.h"
+
+namespace {
+
+using namespace fovea;
+namespace fs = std::filesystem;
+constexpr double kSpeed = 10.0;
+const QSize kSize(1920, 1080);
+
+QApplication& application() {
+    static int argc = 1;
+    static char name[] = "board_bench";
+    static char* argv[] = {name, nullptr};
+    static QApplication app(argc, argv);
+    app.setPalette(app::gui::control_room_palette());
+    app.setFont(QFont("DejaVu Sans", 10));
+    return app;
+}
+
+struct LiveDemo {
+    std::unique_ptr<runtime::Session> session;
+    std::unique_ptr<app::board::BoardView> view;
+
+    explicit LiveDemo(bool static_cache) {
+        application();
+        static const auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml").value();
+        runtime::SessionOptions options;
+        options.sim_speed = kSpeed;
+        session = runtime::Session::create(project, options).value();
+        auto content = app::board::build_board_content(session->project(), session->registry()).value();
+        for (auto& g : content.groups)
+            for (std::size_t level = 0; level < g.tree->level_count(); ++level)
+                for (auto& instrument : g.tree->instruments(level)) instrument.set_static_cache(static_cache);
+        view = std::make_unique<app::board::BoardView>(
+            session->project(), std::move(content),
+            app::board::BoardFeeds{&session->engine().model(), &session->alarms(), &session->doi()});
+        view->resize(kSize);
+        session->start();
+        // Into the scenario, so alarms put groups at their finer levels.
+        while (session->engine().stats().data_time_ns < 60'000'000'000LL)
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ~LiveDemo() { session->stop(); }
+
+};
+
+void run_frames(benchmark::State& state, bool static_cache) {
+    LiveDemo demo(static_cache);
+    QImage image(kSize, QImage::Format_ARGB32_Premultiplied);
+    for (auto _ : state) {
+        demo.view->tick(demo.session->engine().stats().data_time_ns);
+        demo.view->render(&image);
+        benchmark::DoNotOptimize(image.constBits());
+    }
+}
+
+void BM_BoardFrame(benchmark::State& state) { run_frames(state, true); }
+void BM_BoardFrameNaive(benchmark::State& state) { run_frames(state, false); }
+BENCHMARK(BM_BoardFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_BoardFrameNaive)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// 300 frames at 60 Hz: how old the newest data on screen is when the frame is done.
+void BM_DisplayLatency(benchmark::State& state) {
+    LiveDemo demo(true);
+    QImage image(kSize, QImage::Format_ARGB32_Premultiplied);
+    std::vector<double> latencies;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        const std::int64_t shown = demo.session->engine().stats().data_time_ns;
+        demo.view->tick(shown);
+        demo.view->render(&image);
+        const auto now = demo.session->sources().front()->data_time_now();
+        if (now) latencies.push_back(static_cast<double>(*now - shown) * 1e-6 / kSpeed);
+        std::this_thread::sleep_until(start + std::chrono::microseconds(16'667));
+    }
+    std::sort(latencies.begin(), latencies.end());
+    if (latencies.empty()) {
+        state.SkipWithError("no latency measured");
+        return;
+    }
+    const double median = latencies[latencies.size() / 2];
+    const double p95 = latencies[latencies.size() * 95 / 100];
+    state.counters["latency_median_ms"] = median;
+    state.counters["latency_p95_ms"] = p95;
+    fovea::bench::report("display latency at 10x, median (data time to paint)", median, "60 Hz frame budget",
+                         1000.0 / 60.0, "ms", fovea::bench::Better::Lower);
+    fovea::bench::report("display latency at 10x, 95th percentile", p95, "60 Hz frame budget", 1000.0 / 60.0, "ms",
+                         fovea::bench::Better::Lower);
+}
+BENCHMARK(BM_DisplayLatency)->Iterations(300)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+FOVEA_BENCH_TIME("board frame at 1920x1080, demo at 10x (tick + paint)", "BM_BoardFrame/min_time:2.000/real_time",
+                 "board without static caches", "BM_BoardFrameNaive/min_time:2.000/real_time", "ms", 1e-6);
+
+}  // namespace
