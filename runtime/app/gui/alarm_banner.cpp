@@ -31,8 +31,8 @@ QFont banner_font(int pixel_size, bool bold = false) {
 
 // Draws `text` at the left of `room` (vertically centred), elided if it does not fit,
 // and moves room's left edge past it. Returns false once the room is used up.
-bool draw_segment(QPainter& p, QRectF& room, const QString& text, const QFont& font, const QColor& colour,
-                  double gap = 12) {
+bool draw_segment(QPainter& p, QRectF& room, const QString& text, const QFont& font,
+                  const QColor& colour, double gap = 12) {
     if (room.width() < 12 || text.isEmpty()) return room.width() >= 12;
     const QFontMetricsF m(font);
     const QString shown = m.elidedText(text, Qt::ElideRight, room.width());
@@ -51,7 +51,8 @@ QString rate_text(const alarms::KpiView& k, const runtime::AlarmSettings& settin
 
 }  // namespace
 
-BannerContent banner_content(const alarms::AlarmSnapshot& snapshot, const std::vector<alarms::Rule>& rules) {
+BannerContent banner_content(const alarms::AlarmSnapshot& snapshot,
+                             const std::vector<alarms::Rule>& rules) {
     BannerContent c;
     // Sort key of a candidate: unacknowledged before acknowledged, then priority, then
     // active before returned-to-normal, then the oldest activation, then project order.
@@ -69,7 +70,8 @@ BannerContent banner_content(const alarms::AlarmSnapshot& snapshot, const std::v
         ++count.shown;
         const bool unack = needs_acknowledgement(v.state);
         if (unack) ++count.unacknowledged;
-        const Key key{unack ? 0 : 1, rank, v.state == AlarmState::ReturnedUnacknowledged ? 1 : 0, v.activated_ns, r};
+        const Key key{unack ? 0 : 1, rank, v.state == AlarmState::ReturnedUnacknowledged ? 1 : 0,
+                      v.activated_ns, r};
         if (!best || key < *best) {
             best = key;
             c.alarm = r;
@@ -101,10 +103,16 @@ AlarmBanner::AlarmBanner(AlarmFeed& feed, QWidget* parent) : QWidget(parent), fe
     refresh_at(0);
 }
 
-QSize AlarmBanner::sizeHint() const { return {800, kHeight}; }
-QSize AlarmBanner::minimumSizeHint() const { return {200, kHeight}; }
+QSize AlarmBanner::sizeHint() const {
+    return {800, kHeight};
+}
+QSize AlarmBanner::minimumSizeHint() const {
+    return {200, kHeight};
+}
 
-void AlarmBanner::refresh() { refresh_at(clock_.elapsed()); }
+void AlarmBanner::refresh() {
+    refresh_at(clock_.elapsed());
+}
 
 void AlarmBanner::refresh_at(qint64 display_ms) {
     content_ = banner_content(feed_.snapshot(), feed_.rules());
@@ -132,10 +140,11 @@ QString AlarmBanner::summary() const {
         const auto r = *content_.alarm;
         const auto& rule = feed_.rules()[r];
         const auto& v = feed_.snapshot().alarms[r];
-        parts << priority_text(rule.priority) << state_text(v.state) << QString::fromStdString(rule.name)
-              << QString::fromStdString(rule.message)
+        parts << priority_text(rule.priority) << state_text(v.state)
+              << QString::fromStdString(rule.name) << QString::fromStdString(rule.message)
               << format_alarm_value(v, alarm_unit(rule, feed_.registry()));
-        if (v.activated_ns >= 0) parts << format_age(feed_.now_ns() - v.activated_ns) + QStringLiteral(" ago");
+        if (v.activated_ns >= 0)
+            parts << format_age(feed_.now_ns() - v.activated_ns) + QStringLiteral(" ago");
         const QString pending = feed_.pending(r);
         if (!pending.isEmpty()) parts << pending;
     } else {
@@ -143,14 +152,17 @@ QString AlarmBanner::summary() const {
     }
     static const char* names[] = {"critical", "high", "medium", "low"};
     for (std::size_t i = 0; i < content_.counts.size(); ++i)
-        parts << QStringLiteral("%1 %2/%3").arg(QLatin1String(names[i])).arg(content_.counts[i].unacknowledged)
+        parts << QStringLiteral("%1 %2/%3")
+                     .arg(QLatin1String(names[i]))
+                     .arg(content_.counts[i].unacknowledged)
                      .arg(content_.counts[i].shown);
     if (content_.hidden) parts << QStringLiteral("%1 hidden").arg(content_.hidden);
     const auto& k = feed_.snapshot().kpis;
     if (k.flood) parts << QStringLiteral("FLOOD");
     parts << rate_text(k, feed_.settings());
     if (k.flood && k.first_out_rule < feed_.rules().size())
-        parts << QStringLiteral("first out: ") + QString::fromStdString(feed_.rules()[k.first_out_rule].name);
+        parts << QStringLiteral("first out: ") +
+                     QString::fromStdString(feed_.rules()[k.first_out_rule].name);
     return parts.join(QStringLiteral(" | "));
 }
 
@@ -179,17 +191,21 @@ void AlarmBanner::paint_alarm(QPainter& p, const QRectF& area) const {
     // The flashing cue: the accent bar and the shape are solid in the on phase and
     // empty in the off phase; an acknowledged alarm stays solid.
     if (solid) p.fillRect(QRectF(0, 0, kAccentWidth, height() - 1), colour);
-    paint_priority_shape(p, QPointF(kAccentWidth + 6 + kShapeSize / 2, height() / 2.0), kShapeSize, rule.priority,
-                         solid);
+    paint_priority_shape(p, QPointF(kAccentWidth + 6 + kShapeSize / 2, height() / 2.0), kShapeSize,
+                         rule.priority, solid);
     room.setLeft(kAccentWidth + 12 + kShapeSize + 10);
-    draw_segment(p, room, state_text(v.state), banner_font(13, true), colour)
-        && draw_segment(p, room, QString::fromStdString(rule.name), banner_font(14, true), Colours::text())
-        && draw_segment(p, room, QString::fromStdString(rule.message), banner_font(14), Colours::text())
-        && draw_segment(p, room, format_alarm_value(v, alarm_unit(rule, feed_.registry())), banner_font(14, true),
-                        v.questionable ? Colours::questionable() : colour)
-        && draw_segment(p, room, v.activated_ns >= 0 ? format_age(feed_.now_ns() - v.activated_ns) + tr(" ago") : "",
-                        banner_font(13), Colours::dim_text())
-        && draw_segment(p, room, feed_.pending(r), banner_font(13), Colours::dim_text());
+    draw_segment(p, room, state_text(v.state), banner_font(13, true), colour) &&
+        draw_segment(p, room, QString::fromStdString(rule.name), banner_font(14, true),
+                     Colours::text()) &&
+        draw_segment(p, room, QString::fromStdString(rule.message), banner_font(14),
+                     Colours::text()) &&
+        draw_segment(p, room, format_alarm_value(v, alarm_unit(rule, feed_.registry())),
+                     banner_font(14, true), v.questionable ? Colours::questionable() : colour) &&
+        draw_segment(
+            p, room,
+            v.activated_ns >= 0 ? format_age(feed_.now_ns() - v.activated_ns) + tr(" ago") : "",
+            banner_font(13), Colours::dim_text()) &&
+        draw_segment(p, room, feed_.pending(r), banner_font(13), Colours::dim_text());
 }
 
 void AlarmBanner::paint_counts(QPainter& p, QRectF& room) const {
@@ -201,11 +217,13 @@ void AlarmBanner::paint_counts(QPainter& p, QRectF& room) const {
     const auto& k = feed_.snapshot().kpis;
     QString rate = rate_text(k, feed_.settings());
     if (k.flood && k.first_out_rule < feed_.rules().size())
-        rate += QStringLiteral(", first out ") + QString::fromStdString(feed_.rules()[k.first_out_rule].name);
+        rate += QStringLiteral(", first out ") +
+                QString::fromStdString(feed_.rules()[k.first_out_rule].name);
     const double rate_w = m.horizontalAdvance(rate);
     p.setFont(font);
     p.setPen(k.flood ? Colours::text() : Colours::dim_text());
-    p.drawText(QRectF(right - rate_w, 0, rate_w, height()), Qt::AlignVCenter | Qt::AlignRight, rate);
+    p.drawText(QRectF(right - rate_w, 0, rate_w, height()), Qt::AlignVCenter | Qt::AlignRight,
+               rate);
     right -= rate_w + 6;
     if (k.flood) {  // a filled box with the word, so a flood never depends on colour
         const QString word = tr("FLOOD");
@@ -226,8 +244,9 @@ void AlarmBanner::paint_counts(QPainter& p, QRectF& room) const {
         p.drawText(QRectF(right - w, 0, w, height()), Qt::AlignVCenter | Qt::AlignRight, hidden);
         right -= w + 14;
     }
-    static constexpr alarms::AlarmPriority kOrder[] = {alarms::AlarmPriority::Low, alarms::AlarmPriority::Medium,
-                                                       alarms::AlarmPriority::High, alarms::AlarmPriority::Critical};
+    static constexpr alarms::AlarmPriority kOrder[] = {
+        alarms::AlarmPriority::Low, alarms::AlarmPriority::Medium, alarms::AlarmPriority::High,
+        alarms::AlarmPriority::Critical};
     for (auto priority : kOrder) {
         const auto& count = content_.counts[static_cast<std::size_t>(priority_rank(priority))];
         const QString text = QStringLiteral("%1/%2").arg(count.unacknowledged).arg(count.shown);
@@ -236,8 +255,10 @@ void AlarmBanner::paint_counts(QPainter& p, QRectF& room) const {
         p.setPen(count.shown ? Colours::text() : Colours::dim_text());
         p.drawText(QRectF(right - w, 0, w, height()), Qt::AlignVCenter | Qt::AlignRight, text);
         right -= w + 4;
-        p.setOpacity(count.shown ? 1.0 : 0.35);  // none of this priority: the shape in the background
-        paint_priority_shape(p, QPointF(right - 8, cy), 16, priority, count.unacknowledged == 0 || flash_on());
+        p.setOpacity(count.shown ? 1.0
+                                 : 0.35);  // none of this priority: the shape in the background
+        paint_priority_shape(p, QPointF(right - 8, cy), 16, priority,
+                             count.unacknowledged == 0 || flash_on());
         p.setOpacity(1.0);
         right -= 16 + 12;
     }

@@ -32,16 +32,17 @@ struct PriorityCount {
 
 // What the banner shows, from one snapshot. Pure.
 struct BannerContent {
-    std::optional<std::uint32_t> alarm;  // the rule shown
-    bool unacknowledged = false;         // the alarm shown needs acknowledgement (flashes)
-    std::array<PriorityCount, 4> counts; // by priority rank: critical, high, medium, low
-    std::uint32_t hidden = 0;            // shelved, suppressed by design, out of service
+    std::optional<std::uint32_t> alarm;   // the rule shown
+    bool unacknowledged = false;          // the alarm shown needs acknowledgement (flashes)
+    std::array<PriorityCount, 4> counts;  // by priority rank: critical, high, medium, low
+    std::uint32_t hidden = 0;             // shelved, suppressed by design, out of service
 };
-BannerContent banner_content(const alarms::AlarmSnapshot& snapshot, const std::vector<alarms::Rule>& rules);
+BannerContent banner_content(const alarms::AlarmSnapshot& snapshot,
+                             const std::vector<alarms::Rule>& rules);
 
 class AlarmBanner final : public QWidget {
     Q_OBJECT
-public:
+  public:
     static constexpr int kFlashPeriodMs = 1000;  // ISA-101: slow flashing, about 1 Hz
 
     explicit AlarmBanner(AlarmFeed& feed, QWidget* parent = nullptr);
@@ -62,10 +63,10 @@ public:
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
-protected:
+  protected:
     void paintEvent(QPaintEvent* event) override;
 
-private:
+  private:
     void acknowledge_shown();
     void paint_counts(QPainter& p, QRectF& room) const;
     void paint_alarm(QPainter& p, const QRectF& room) const;

@@ -8,7 +8,9 @@ using Action = alarms::OperatorCommand::Action;
 
 namespace {
 
-std::uint64_t processed(const alarms::AlarmSnapshot& s) { return s.commands_applied + s.commands_rejected; }
+std::uint64_t processed(const alarms::AlarmSnapshot& s) {
+    return s.commands_applied + s.commands_rejected;
+}
 
 }  // namespace
 
@@ -32,7 +34,8 @@ void AlarmFeed::update(std::int64_t data_time_ns) {
     changed_ = latest && latest != snapshot_;
     if (changed_) snapshot_ = std::move(latest);
     now_ns_ = std::max(data_time_ns, snapshot_->t_ns);
-    const std::uint64_t done = processed(*snapshot_) - std::min(processed(*snapshot_), processed_at_start_);
+    const std::uint64_t done =
+        processed(*snapshot_) - std::min(processed(*snapshot_), processed_at_start_);
     for (auto it = pending_.begin(); it != pending_.end();) {
         if (it->second.ticket <= done) {
             it = pending_.erase(it);
@@ -48,8 +51,8 @@ QString AlarmFeed::pending(std::uint32_t rule) const {
     return it == pending_.end() ? QString() : it->second.text;
 }
 
-QString AlarmFeed::send(std::uint32_t rule, Action action, const QString& reason, std::int64_t duration_ns,
-                        const char* pending_text) {
+QString AlarmFeed::send(std::uint32_t rule, Action action, const QString& reason,
+                        std::int64_t duration_ns, const char* pending_text) {
     alarms::OperatorCommand c;
     c.action = action;
     c.alarm = rules()[rule].name;
@@ -70,11 +73,13 @@ QString AlarmFeed::acknowledge(std::uint32_t rule) {
     return send(rule, Action::Acknowledge, {}, 0, "ack requested");
 }
 
-QString AlarmFeed::shelve(std::uint32_t rule, std::optional<std::int64_t> duration_ns, const QString& reason) {
+QString AlarmFeed::shelve(std::uint32_t rule, std::optional<std::int64_t> duration_ns,
+                          const QString& reason) {
     const QString name = QString::fromStdString(rules().at(rule).name);
     // ISA-18.2 records why an alarm was shelved; the engine refuses without a reason too.
     if (reason.trimmed().isEmpty()) return name + QStringLiteral(": give a reason to shelve it");
-    if (duration_ns && *duration_ns <= 0) return name + QStringLiteral(": the shelving time must be above zero");
+    if (duration_ns && *duration_ns <= 0)
+        return name + QStringLiteral(": the shelving time must be above zero");
     return duration_ns ? send(rule, Action::ShelveTimed, reason, *duration_ns, "shelve requested")
                        : send(rule, Action::ShelveOneShot, reason, 0, "shelve requested");
 }
@@ -87,8 +92,10 @@ QString AlarmFeed::unshelve(std::uint32_t rule) {
 
 QString AlarmFeed::remove_from_service(std::uint32_t rule, const QString& reason) {
     const QString name = QString::fromStdString(rules().at(rule).name);
-    if (reason.trimmed().isEmpty()) return name + QStringLiteral(": give a reason to remove it from service");
-    if (snapshot_->alarms[rule].out_of_service) return name + QStringLiteral(": is out of service already");
+    if (reason.trimmed().isEmpty())
+        return name + QStringLiteral(": give a reason to remove it from service");
+    if (snapshot_->alarms[rule].out_of_service)
+        return name + QStringLiteral(": is out of service already");
     return send(rule, Action::RemoveFromService, reason, 0, "removal requested");
 }
 

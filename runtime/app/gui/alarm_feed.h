@@ -28,7 +28,7 @@ namespace fovea::app::gui {
 
 class AlarmFeed final : public QObject {
     Q_OBJECT
-public:
+  public:
     AlarmFeed(alarms::AlarmEngine& engine, const models::SignalRegistry& registry,
               const runtime::AlarmSettings& settings, QObject* parent = nullptr);
 
@@ -52,7 +52,8 @@ public:
     // operator, naming the alarm). Nothing is sent when the check fails.
     QString acknowledge(std::uint32_t rule);
     // duration: nullopt shelves one-shot (until the condition next returns to normal).
-    QString shelve(std::uint32_t rule, std::optional<std::int64_t> duration_ns, const QString& reason);
+    QString shelve(std::uint32_t rule, std::optional<std::int64_t> duration_ns,
+                   const QString& reason);
     QString unshelve(std::uint32_t rule);
     QString remove_from_service(std::uint32_t rule, const QString& reason);
     QString return_to_service(std::uint32_t rule);
@@ -61,10 +62,10 @@ public:
     QString pending(std::uint32_t rule) const;
     std::uint64_t commands_sent() const { return sent_; }
 
-Q_SIGNALS:
+  Q_SIGNALS:
     void command_sent();
 
-private:
+  private:
     QString send(std::uint32_t rule, alarms::OperatorCommand::Action action, const QString& reason,
                  std::int64_t duration_ns, const char* pending_text);
 

@@ -26,7 +26,8 @@ namespace {
 
 const QString kOneShot = QStringLiteral("one-shot: until it returns to normal");
 
-QAction* key_action(QWidget* owner, const QString& text, const QKeySequence& keys, Qt::ShortcutContext context) {
+QAction* key_action(QWidget* owner, const QString& text, const QKeySequence& keys,
+                    Qt::ShortcutContext context) {
     auto* a = new QAction(text, owner);
     a->setShortcut(keys);
     a->setShortcutContext(context);
@@ -59,21 +60,25 @@ AlarmList::AlarmList(AlarmFeed& feed, QWidget* parent)
     view_->verticalHeader()->hide();
     view_->verticalHeader()->setDefaultSectionSize(22);
     view_->horizontalHeader()->setStretchLastSection(true);
-    static constexpr int kWidths[] = {108, 120, 190, 220, 120, 190, 150, 150};
-    for (int c = 0; c < static_cast<int>(std::size(kWidths)); ++c) view_->setColumnWidth(c, kWidths[c]);
+    static constexpr int kWidths[] = {108, 110, 180, 200, 120, 160, 150, 140};
+    for (int c = 0; c < static_cast<int>(std::size(kWidths)); ++c)
+        view_->setColumnWidth(c, kWidths[c]);
 
     // Keys on the table: A acknowledges the selection, Shift+A every listed alarm, S shelves.
-    connect(key_action(view_, tr("Acknowledge selected"), Qt::Key_A, Qt::WidgetShortcut), &QAction::triggered, this,
-            &AlarmList::acknowledge_selected);
-    connect(key_action(view_, tr("Acknowledge listed"), QKeySequence(Qt::SHIFT | Qt::Key_A), Qt::WidgetShortcut),
+    connect(key_action(view_, tr("Acknowledge selected"), Qt::Key_A, Qt::WidgetShortcut),
+            &QAction::triggered, this, &AlarmList::acknowledge_selected);
+    connect(key_action(view_, tr("Acknowledge listed"), QKeySequence(Qt::SHIFT | Qt::Key_A),
+                       Qt::WidgetShortcut),
             &QAction::triggered, this, &AlarmList::acknowledge_listed);
-    connect(key_action(view_, tr("Shelve selected"), Qt::Key_S, Qt::WidgetShortcut), &QAction::triggered, this,
-            &AlarmList::begin_shelve);
-    connect(view_->selectionModel(), &QItemSelectionModel::selectionChanged, this, &AlarmList::update_actions);
+    connect(key_action(view_, tr("Shelve selected"), Qt::Key_S, Qt::WidgetShortcut),
+            &QAction::triggered, this, &AlarmList::begin_shelve);
+    connect(view_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &AlarmList::update_actions);
     // Rows come and go with the filter and with new states: keep buttons and counts true.
     for (auto signal : {&QAbstractItemModel::rowsInserted, &QAbstractItemModel::rowsRemoved})
         connect(&filter_, signal, this, [this] { update_actions(), update_status(); });
-    connect(&filter_, &QAbstractItemModel::modelReset, this, [this] { update_actions(), update_status(); });
+    connect(&filter_, &QAbstractItemModel::modelReset, this,
+            [this] { update_actions(), update_status(); });
 
     message_ = new QLabel(this);
     message_->setWordWrap(true);
@@ -106,9 +111,9 @@ QWidget* AlarmList::build_filters() {
     search_->setClearButtonEnabled(true);
     connect(search_, &QLineEdit::textChanged, &filter_, &AlarmFilter::set_text);
     h->addWidget(search_, 1);
-    static constexpr alarms::AlarmPriority kPriorities[] = {alarms::AlarmPriority::Critical,
-                                                            alarms::AlarmPriority::High, alarms::AlarmPriority::Medium,
-                                                            alarms::AlarmPriority::Low};
+    static constexpr alarms::AlarmPriority kPriorities[] = {
+        alarms::AlarmPriority::Critical, alarms::AlarmPriority::High, alarms::AlarmPriority::Medium,
+        alarms::AlarmPriority::Low};
     for (auto p : kPriorities) {
         auto* b = new QToolButton(row);
         QIcon icon;
@@ -121,7 +126,8 @@ QWidget* AlarmList::build_filters() {
         b->setChecked(true);
         b->setToolTip(tr("List %1 alarms").arg(priority_text(p)));
         const int rank = priority_rank(p);
-        connect(b, &QToolButton::toggled, this, [this, rank](bool on) { filter_.set_priority_shown(rank, on); });
+        connect(b, &QToolButton::toggled, this,
+                [this, rank](bool on) { filter_.set_priority_shown(rank, on); });
         h->addWidget(b);
         priority_buttons_.push_back(b);
     }
@@ -139,10 +145,14 @@ QWidget* AlarmList::build_actions() {
     auto* h = new QHBoxLayout(row);
     h->setContentsMargins(0, 0, 0, 0);
     ack_ = button(tr("Ack (A)"), tr("Acknowledge the selected alarms"), row);
-    ack_listed_ = button(tr("Ack all listed (Shift+A)"), tr("Acknowledge every alarm the list shows"), row);
-    shelve_ = button(tr("Shelve... (S)"), tr("Shelve the selected alarms, with a reason, for a time or one-shot"), row);
-    unshelve_ = button(tr("Unshelve"), tr("Return the selected shelved alarms to the operator"), row);
-    remove_ = button(tr("Out of service..."), tr("Remove the selected alarms from service, with a reason"), row);
+    ack_listed_ =
+        button(tr("Ack all listed (Shift+A)"), tr("Acknowledge every alarm the list shows"), row);
+    shelve_ = button(tr("Shelve... (S)"),
+                     tr("Shelve the selected alarms, with a reason, for a time or one-shot"), row);
+    unshelve_ =
+        button(tr("Unshelve"), tr("Return the selected shelved alarms to the operator"), row);
+    remove_ = button(tr("Out of service..."),
+                     tr("Remove the selected alarms from service, with a reason"), row);
     return_ = button(tr("Return to service"), tr("Return the selected alarms to service"), row);
     connect(ack_, &QPushButton::clicked, this, &AlarmList::acknowledge_selected);
     connect(ack_listed_, &QPushButton::clicked, this, &AlarmList::acknowledge_listed);
@@ -166,8 +176,8 @@ QWidget* AlarmList::build_form() {
     duration_label_ = new QLabel(tr("for"), form_);
     duration_ = new QComboBox(form_);
     duration_->setEditable(true);  // any duration: "30min", "2h", "90s"
-    duration_->addItems({kOneShot, QStringLiteral("15min"), QStringLiteral("1h"), QStringLiteral("4h"),
-                         QStringLiteral("8h")});
+    duration_->addItems({kOneShot, QStringLiteral("15min"), QStringLiteral("1h"),
+                         QStringLiteral("4h"), QStringLiteral("8h")});
     duration_->setCurrentIndex(2);
     duration_->setMinimumContentsLength(12);
     confirm_ = button(tr("Shelve"), {}, form_);
@@ -175,8 +185,8 @@ QWidget* AlarmList::build_form() {
     connect(confirm_, &QPushButton::clicked, this, &AlarmList::confirm_form);
     connect(cancel_, &QPushButton::clicked, this, &AlarmList::cancel_form);
     connect(reason_, &QLineEdit::returnPressed, this, &AlarmList::confirm_form);
-    connect(key_action(form_, tr("Cancel"), Qt::Key_Escape, Qt::WidgetWithChildrenShortcut), &QAction::triggered,
-            this, &AlarmList::cancel_form);
+    connect(key_action(form_, tr("Cancel"), Qt::Key_Escape, Qt::WidgetWithChildrenShortcut),
+            &QAction::triggered, this, &AlarmList::cancel_form);
     h->addWidget(form_title_);
     h->addWidget(reason_, 1);
     h->addWidget(duration_label_);
@@ -195,7 +205,8 @@ void AlarmList::refresh() {
 
 std::vector<std::uint32_t> AlarmList::selected_rules() const {
     std::vector<std::uint32_t> rules;
-    for (const QModelIndex& i : view_->selectionModel()->selectedRows()) rules.push_back(filter_.rule_at(i.row()));
+    for (const QModelIndex& i : view_->selectionModel()->selectedRows())
+        rules.push_back(filter_.rule_at(i.row()));
     std::sort(rules.begin(), rules.end(), [this](std::uint32_t a, std::uint32_t b) {
         return filter_.mapFromSource(table_.index(static_cast<int>(a), 0)).row() <
                filter_.mapFromSource(table_.index(static_cast<int>(b), 0)).row();
@@ -212,12 +223,14 @@ std::vector<std::uint32_t> AlarmList::listed_rules() const {
 void AlarmList::select_rule(std::uint32_t rule) {
     const QModelIndex i = filter_.mapFromSource(table_.index(static_cast<int>(rule), 0));
     if (!i.isValid()) return;
-    view_->selectionModel()->select(i, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    view_->selectionModel()->select(
+        i, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     view_->selectionModel()->setCurrentIndex(i, QItemSelectionModel::NoUpdate);
 }
 
 void AlarmList::report(const QStringList& problems) {
-    message_->setText(problems.isEmpty() ? QString() : QStringLiteral("\u2716 ") + problems.join("; "));
+    message_->setText(problems.isEmpty() ? QString()
+                                         : QStringLiteral("\u2716 ") + problems.join("; "));
     message_->setVisible(!problems.isEmpty());
 }
 
@@ -254,8 +267,12 @@ void AlarmList::return_selected_to_service() {
     refresh();
 }
 
-void AlarmList::begin_shelve() { open_form(FormMode::Shelve); }
-void AlarmList::begin_remove_from_service() { open_form(FormMode::RemoveFromService); }
+void AlarmList::begin_shelve() {
+    open_form(FormMode::Shelve);
+}
+void AlarmList::begin_remove_from_service() {
+    open_form(FormMode::RemoveFromService);
+}
 
 void AlarmList::open_form(FormMode mode) {
     form_rules_ = selected_rules();
@@ -267,8 +284,9 @@ void AlarmList::open_form(FormMode mode) {
     form_mode_ = mode;
     QStringList names;
     for (auto r : form_rules_) names << QString::fromStdString(feed_.rules()[r].name);
-    form_title_->setText((mode == FormMode::Shelve ? tr("Shelve %1:") : tr("Remove %1 from service:"))
-                             .arg(names.join(", ")));
+    form_title_->setText(
+        (mode == FormMode::Shelve ? tr("Shelve %1:") : tr("Remove %1 from service:"))
+            .arg(names.join(", ")));
     duration_label_->setVisible(mode == FormMode::Shelve);
     duration_->setVisible(mode == FormMode::Shelve);
     confirm_->setText(mode == FormMode::Shelve ? tr("Shelve") : tr("Remove from service"));
@@ -282,8 +300,9 @@ void AlarmList::confirm_form() {
     if (!form_->isVisible()) return;
     QStringList problems;
     if (reason_->text().trimmed().isEmpty()) {
-        report({form_mode_ == FormMode::Shelve ? tr("give a reason: a shelved alarm is recorded with why")
-                                               : tr("give a reason: a removal from service is recorded with why")});
+        report({form_mode_ == FormMode::Shelve
+                    ? tr("give a reason: a shelved alarm is recorded with why")
+                    : tr("give a reason: a removal from service is recorded with why")});
         reason_->setFocus();
         return;
     }
@@ -297,8 +316,9 @@ void AlarmList::confirm_form() {
         }
     }
     for (auto r : form_rules_) {
-        const QString why = form_mode_ == FormMode::Shelve ? feed_.shelve(r, duration, reason_->text())
-                                                           : feed_.remove_from_service(r, reason_->text());
+        const QString why = form_mode_ == FormMode::Shelve
+                                ? feed_.shelve(r, duration, reason_->text())
+                                : feed_.remove_from_service(r, reason_->text());
         if (!why.isEmpty()) problems << why;
     }
     report(problems);
@@ -350,9 +370,10 @@ void AlarmList::update_status() {
                        .arg(s.commands_rejected)
                        .arg(QString::fromStdString(s.last_rejection));
     if (s.shelving_write_errors > 0)
-        rejected += (rejected.isEmpty() ? "" : "\n") + tr("\u26A0 Shelving not saved (%1 time(s)): %2")
-                                                           .arg(s.shelving_write_errors)
-                                                           .arg(QString::fromStdString(s.last_shelving_error));
+        rejected += (rejected.isEmpty() ? "" : "\n") +
+                    tr("\u26A0 Shelving not saved (%1 time(s)): %2")
+                        .arg(s.shelving_write_errors)
+                        .arg(QString::fromStdString(s.last_shelving_error));
     rejection_->setText(rejected);
     rejection_->setVisible(!rejected.isEmpty());
 }

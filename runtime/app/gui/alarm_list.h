@@ -31,7 +31,7 @@ class AlarmFeed;
 
 class AlarmList final : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit AlarmList(AlarmFeed& feed, QWidget* parent = nullptr);
 
     // The display tick, after AlarmFeed::update().
@@ -56,7 +56,9 @@ public:
     AlarmTableModel& table() { return table_; }
     AlarmFilter& filter() { return filter_; }
     QLineEdit* search_field() const { return search_; }
-    QToolButton* priority_button(int rank) const { return priority_buttons_.at(static_cast<std::size_t>(rank)); }
+    QToolButton* priority_button(int rank) const {
+        return priority_buttons_.at(static_cast<std::size_t>(rank));
+    }
     QComboBox* state_box() const { return state_box_; }
     QPushButton* ack_button() const { return ack_; }
     QPushButton* ack_listed_button() const { return ack_listed_; }
@@ -72,7 +74,7 @@ public:
     QLabel* rejection_label() const { return rejection_; }
     QLabel* status_label() const { return status_; }
 
-private:
+  private:
     enum class FormMode { Shelve, RemoveFromService };
     QWidget* build_filters();
     QWidget* build_actions();
@@ -99,7 +101,7 @@ private:
     QPushButton *confirm_ = nullptr, *cancel_ = nullptr;
     FormMode form_mode_ = FormMode::Shelve;
     std::vector<std::uint32_t> form_rules_;  // the selection when the form was opened
-    QLabel* message_ = nullptr;    // what the GUI refused, and why
+    QLabel* message_ = nullptr;              // what the GUI refused, and why
     QLabel* rejection_ = nullptr;  // what the engine refused (AlarmSnapshot::last_rejection)
     QLabel* status_ = nullptr;
 };

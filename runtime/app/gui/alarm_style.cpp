@@ -17,26 +17,36 @@ using alarms::AlarmState;
 QColor priority_colour(AlarmPriority p) {
     switch (p) {
         case AlarmPriority::Critical:
-        case AlarmPriority::High: return Colours::critical();
-        case AlarmPriority::Medium: return Colours::medium();
-        case AlarmPriority::Low: return Colours::low();
+        case AlarmPriority::High:
+            return Colours::critical();
+        case AlarmPriority::Medium:
+            return Colours::medium();
+        case AlarmPriority::Low:
+            return Colours::low();
     }
     return Colours::context();
 }
 
-int priority_rank(AlarmPriority p) { return static_cast<int>(p); }  // Critical = 0 ... Low = 3
+int priority_rank(AlarmPriority p) {
+    return static_cast<int>(p);
+}  // Critical = 0 ... Low = 3
 
 QString priority_text(AlarmPriority p) {
     switch (p) {
-        case AlarmPriority::Critical: return QStringLiteral("1 Critical");
-        case AlarmPriority::High: return QStringLiteral("2 High");
-        case AlarmPriority::Medium: return QStringLiteral("3 Medium");
-        case AlarmPriority::Low: return QStringLiteral("4 Low");
+        case AlarmPriority::Critical:
+            return QStringLiteral("1 Critical");
+        case AlarmPriority::High:
+            return QStringLiteral("2 High");
+        case AlarmPriority::Medium:
+            return QStringLiteral("3 Medium");
+        case AlarmPriority::Low:
+            return QStringLiteral("4 Low");
     }
     return {};
 }
 
-void paint_priority_shape(QPainter& p, const QPointF& c, double size, AlarmPriority priority, bool solid) {
+void paint_priority_shape(QPainter& p, const QPointF& c, double size, AlarmPriority priority,
+                          bool solid) {
     // The instruments' shapes (instruments/detail/paint_overlays.cpp), so an operator
     // learns one code for the board, the banner and the list.
     const double h = size / 2;
@@ -100,13 +110,20 @@ QPixmap priority_pixmap(AlarmPriority p, bool solid, int size) {
 
 QString state_text(AlarmState s) {
     switch (s) {
-        case AlarmState::Normal: return QStringLiteral("NORMAL");
-        case AlarmState::Unacknowledged: return QStringLiteral("UNACK");
-        case AlarmState::Acknowledged: return QStringLiteral("ACK");
-        case AlarmState::ReturnedUnacknowledged: return QStringLiteral("RTN UNACK");
-        case AlarmState::Shelved: return QStringLiteral("SHELVED");
-        case AlarmState::SuppressedByDesign: return QStringLiteral("SUPPRESSED");
-        case AlarmState::OutOfService: return QStringLiteral("OUT OF SERVICE");
+        case AlarmState::Normal:
+            return QStringLiteral("NORMAL");
+        case AlarmState::Unacknowledged:
+            return QStringLiteral("UNACK");
+        case AlarmState::Acknowledged:
+            return QStringLiteral("ACK");
+        case AlarmState::ReturnedUnacknowledged:
+            return QStringLiteral("RTN UNACK");
+        case AlarmState::Shelved:
+            return QStringLiteral("SHELVED");
+        case AlarmState::SuppressedByDesign:
+            return QStringLiteral("SUPPRESSED");
+        case AlarmState::OutOfService:
+            return QStringLiteral("OUT OF SERVICE");
     }
     return {};
 }
@@ -123,14 +140,16 @@ bool needs_acknowledgement(AlarmState s) {
 }
 
 bool hidden_state(AlarmState s) {
-    return s == AlarmState::Shelved || s == AlarmState::SuppressedByDesign || s == AlarmState::OutOfService;
+    return s == AlarmState::Shelved || s == AlarmState::SuppressedByDesign ||
+           s == AlarmState::OutOfService;
 }
 
 QString format_data_time(std::int64_t t_ns) {
     // Live data is stamped with Unix time; anything before 2001 is a run that starts at 0.
     constexpr std::int64_t kLiveAfterNs = 1'000'000'000'000'000'000;
     if (t_ns >= kLiveAfterNs)
-        return QDateTime::fromMSecsSinceEpoch(t_ns / 1'000'000).toString(QStringLiteral("HH:mm:ss"));
+        return QDateTime::fromMSecsSinceEpoch(t_ns / 1'000'000)
+            .toString(QStringLiteral("HH:mm:ss"));
     return QStringLiteral("%1 s").arg(static_cast<double>(t_ns) * 1e-9, 0, 'f', 1);
 }
 
@@ -146,13 +165,15 @@ QString alarm_unit(const alarms::Rule& rule, const models::SignalRegistry& regis
     if (rule.signals.empty() || rule.signals.front() >= registry.size()) return {};
     if (rule.kind == alarms::AlarmKind::State) return {};
     const QString unit = QString::fromStdString(registry.info(rule.signals.front()).unit);
-    if (rule.kind == alarms::AlarmKind::RateOfChange) return unit.isEmpty() ? QStringLiteral("/s") : unit + "/s";
+    if (rule.kind == alarms::AlarmKind::RateOfChange)
+        return unit.isEmpty() ? QStringLiteral("/s") : unit + "/s";
     return unit;
 }
 
 QString format_alarm_value(const alarms::AlarmView& v, const QString& unit) {
     if (v.signal == models::kInvalidSignal) return QStringLiteral("-");  // not evaluated yet
-    QString text = std::isfinite(v.value) ? QString::number(v.value, 'g', 5) : QStringLiteral("not a number");
+    QString text =
+        std::isfinite(v.value) ? QString::number(v.value, 'g', 5) : QStringLiteral("not a number");
     if (!unit.isEmpty()) text += ' ' + unit;
     return v.questionable ? QStringLiteral("? ") + text : text;
 }
@@ -162,7 +183,8 @@ QString format_alarm_quality(const alarms::AlarmView& v) {
     if (!v.questionable) return v.quality.is_good() ? q : QStringLiteral("? ") + q;
     // Questionable with a Good quality: the input is overdue but not flagged stale yet.
     QString why = QStringLiteral("input overdue");
-    if (v.quality.severity == models::Severity::Uncertain) why = QString::fromUtf8(models::to_string(v.quality.reason).data());
+    if (v.quality.severity == models::Severity::Uncertain)
+        why = QString::fromUtf8(models::to_string(v.quality.reason).data());
     if (v.quality.is_bad()) why = q;
     return QStringLiteral("? questionable: ") + why;
 }

@@ -27,8 +27,8 @@ int priority_rank(alarms::AlarmPriority p);
 QString priority_text(alarms::AlarmPriority p);
 // The priority's shape centred at `centre`, `size` pixels across, with its number;
 // filled when `solid`, outlined when not (the off phase of the flashing cue).
-void paint_priority_shape(QPainter& painter, const QPointF& centre, double size, alarms::AlarmPriority p,
-                          bool solid);
+void paint_priority_shape(QPainter& painter, const QPointF& centre, double size,
+                          alarms::AlarmPriority p, bool solid);
 // The same as a small cached pixmap (table cells, buttons).
 QPixmap priority_pixmap(alarms::AlarmPriority p, bool solid, int size = 14);
 

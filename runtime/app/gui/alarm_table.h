@@ -18,8 +18,19 @@ class AlarmFeed;
 
 class AlarmTableModel final : public QAbstractTableModel {
     Q_OBJECT
-public:
-    enum Column { Priority, State, Alarm, Message, Value, Quality, Since, ShelvedUntil, Note, kColumns };
+  public:
+    enum Column {
+        Priority,
+        State,
+        Alarm,
+        Message,
+        Value,
+        Quality,
+        Since,
+        ShelvedUntil,
+        Note,
+        kColumns
+    };
     static constexpr int kSortRole = Qt::UserRole + 1;  // what the column sorts by
     static constexpr int kRuleRole = Qt::UserRole + 2;  // the row's rule index (uint)
 
@@ -34,7 +45,7 @@ public:
     // pending command changed, else only the columns that show ages.
     void refresh();
 
-private:
+  private:
     QVariant display(std::uint32_t rule, int column) const;
     QVariant sort_key(std::uint32_t rule, int column) const;
 
@@ -44,18 +55,18 @@ private:
 
 class AlarmFilter final : public QSortFilterProxyModel {
     Q_OBJECT
-public:
+  public:
     // Which alarms are listed. Shelved, suppressed and out-of-service alarms are apart
     // from the ones that need the operator (ISA-18.2 keeps them visible on request).
     enum class StateGroup {
-        NeedsAttention,   // shown and not normal: unack, ack, returned-unack
-        Unacknowledged,   // unack and returned-unack
+        NeedsAttention,  // shown and not normal: unack, ack, returned-unack
+        Unacknowledged,  // unack and returned-unack
         Acknowledged,
-        Hidden,           // shelved, suppressed by design, out of service
+        Hidden,  // shelved, suppressed by design, out of service
         Shelved,
         Suppressed,
         OutOfService,
-        All,              // every rule, normal ones too
+        All,  // every rule, normal ones too
     };
     static constexpr int kStateGroups = 8;
     static QString group_name(StateGroup g);
@@ -70,11 +81,11 @@ public:
     // The row's rule index.
     std::uint32_t rule_at(int proxy_row) const;
 
-protected:
+  protected:
     bool filterAcceptsRow(int source_row, const QModelIndex& source_parent) const override;
     bool lessThan(const QModelIndex& left, const QModelIndex& right) const override;
 
-private:
+  private:
     const AlarmFeed& feed_;
     QString text_;
     std::array<bool, 4> priorities_{true, true, true, true};
