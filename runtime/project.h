@@ -79,9 +79,15 @@ struct DeviceConfig {
     Kind kind = Kind::ModbusTcp;
     std::string host;             // modbus-tcp
     int port = 502;
+    std::int64_t connect_timeout_ns = 2'000'000'000;
     std::string serial;           // modbus-rtu: /dev/ttyUSB0
     int baud = 19200;
-    int unit_id = 1;
+    char parity = 'E';
+    int data_bits = 8;
+    int stop_bits = 1;
+    // Unit id, timeouts, quality thresholds, backoff, request limits, write log; `polls` unused here.
+    adapters::modbus::DeviceConfig settings;
+    std::vector<ModbusPollConfig> polls;
 };
 
 // Declares a signal or overrides what its source says about it.

@@ -146,6 +146,11 @@ bool ModbusSource::wait_until(std::int64_t steady_deadline_ns) {
     return !stop_requested_;
 }
 
+bool ModbusSource::stopping() const {
+    std::lock_guard lock(mutex_);
+    return stop_requested_;
+}
+
 void ModbusSource::run(models::SampleSink& sink) {
     detail::Client client(config_);
     PollSchedule schedule;
@@ -217,6 +222,7 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g, std::vector
     client.select_device(*g.config);
     bool all_ok = true;
     for (RequestState& r : g.requests) {
+        if (stopping()) return;
         if (!client.connected()) {
             // A timeout or a lie closed the TCP connection: a fresh one cannot carry a late
             // reply, so carry on with the next request on it.

@@ -10,8 +10,10 @@
 //
 // Thread contract: start(), stop() from the owning thread; status(), stats(), writes()
 // and request_write() from any thread. The libmodbus context lives and dies on the
-// poller thread. stop() returns within one response (or connect) timeout.
+// poller thread. stop() returns once the request in flight ends: within a response or
+// connect timeout, or the few response timeouts a serial line's drain may take.
 
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -71,7 +73,8 @@ public:
     // Asks for `value` (physical units) to be written to the register that feeds `signal`.
     // Refused (and journalled as refused) unless that register is marked writable and the
     // value fits its type. An accepted write is carried out by the poller thread before its
-    // next poll and journalled with its outcome. Returns the journal's record number.
+    // next poll and journalled with its outcome. Returns the number of the accepted write
+    // (1, 2, ...); a refusal returns why.
     models::Expected<std::uint64_t, std::string> request_write(std::string_view signal, double value,
                                                                std::string origin);
     std::vector<WriteRecord> writes() const;
@@ -93,6 +96,7 @@ private:
     void run_writes(detail::Client& client);
     void deliver(models::SampleSink& sink, std::vector<models::Sample>& batch);
     bool wait_until(std::int64_t steady_ns);  // false: stop requested
+    bool stopping() const;
     void note_error(std::string message);
     const PointConfig& point(const PointRef& r) const;
 
