@@ -19,6 +19,11 @@ add_library(fovea_app STATIC
   board/board_inputs.cpp
   board/board_painter.cpp
   board/board_view.cpp
+  gui/alarm_banner.cpp
+  gui/alarm_feed.cpp
+  gui/alarm_list.cpp
+  gui/alarm_style.cpp
+  gui/alarm_table.cpp
   gui/main_window.cpp
   gui/palette.cpp
   gui/signal_table.cpp

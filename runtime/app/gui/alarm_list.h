@@ -73,6 +73,7 @@ class AlarmList final : public QWidget {
     QLabel* message_label() const { return message_; }
     QLabel* rejection_label() const { return rejection_; }
     QLabel* status_label() const { return status_; }
+    QSize sizeHint() const override { return {900, 240}; }  // a bottom dock: wide, a few rows
 
   private:
     enum class FormMode { Shelve, RemoveFromService };

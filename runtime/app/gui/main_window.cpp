@@ -11,9 +11,14 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTextBrowser>
+#include <QTableView>
 #include <QTimer>
+#include <QVBoxLayout>
 
 #include "runtime/app/board/board_view.h"
+#include "runtime/app/gui/alarm_banner.h"
+#include "runtime/app/gui/alarm_feed.h"
+#include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/signal_table.h"
 
 namespace fovea::app::gui {
@@ -34,6 +39,11 @@ constexpr Shortcut kShortcuts[] = {
     {"Home", "reset the view"},
     {"click an instrument", "pin it (or unpin): pinned signals stay in focus"},
     {"Ctrl+F", "search signals"},
+    {"Ctrl+Return", "acknowledge the alarm in the banner (or click Ack)"},
+    {"Ctrl+L", "show the alarm list and put the keyboard there"},
+    {"A (alarm list)", "acknowledge the selected alarms"},
+    {"Shift+A (alarm list)", "acknowledge every alarm listed"},
+    {"S (alarm list)", "shelve the selected alarms: reason and duration in the dock"},
     {"Ctrl+Q", "quit"},
     {"F1", "show or hide this list"},
     {"F12", "debug overlay: frame time and latency"},
@@ -56,11 +66,22 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
         project.name.empty() ? project.file.filename().string() : project.name)));
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
-    setCentralWidget(board_);
+    // The alarm banner above the board; both alarm widgets read one snapshot per tick.
+    alarm_feed_ = new AlarmFeed(session_.alarms(), session_.registry(), project.alarm_settings, this);
+    alarm_banner_ = new AlarmBanner(*alarm_feed_, this);
+    auto* centre = new QWidget(this);
+    auto* column = new QVBoxLayout(centre);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(0);
+    column->addWidget(alarm_banner_);
+    column->addWidget(board_, 1);
+    setCentralWidget(centre);
     for (const auto& bus : project.buses)
         if (bus.kind == runtime::BusConfig::Kind::Sim && bus.speed > 0) set_data_speed(bus.speed);
     signals_ = new SignalBrowser(session_.engine().model(), this);
     signals_dock_ = add_panel(tr("Signals"), signals_, Qt::RightDockWidgetArea);
+    alarm_list_ = new AlarmList(*alarm_feed_, this);
+    alarms_dock_ = add_panel(tr("Alarms"), alarm_list_, Qt::BottomDockWidgetArea);
     // Pins go both ways: clicking an instrument pins its signals in the browser, and the
     // browser's pins raise the interest of every group that shows them.
     connect(board_, &board::BoardView::pin_requested, this, [this](std::size_t group, bool pin) {
@@ -105,6 +126,13 @@ void MainWindow::build_menus() {
     full->setCheckable(true);
     connect(full, &QAction::toggled, this, &MainWindow::set_control_room_mode);
     view->addAction(signals_dock_->toggleViewAction());
+    view->addAction(alarms_dock_->toggleViewAction());
+    auto* alarm_keys = view->addAction(tr("Go to the alarm list"));
+    alarm_keys->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    connect(alarm_keys, &QAction::triggered, this, [this] {
+        alarms_dock_->show();
+        alarm_list_->view()->setFocus();
+    });
     auto* overlay = view->addAction(tr("Debug overlay"));
     overlay->setShortcut(Qt::Key_F12);
     overlay->setCheckable(true);
@@ -152,6 +180,9 @@ void MainWindow::tick() {
     const std::int64_t data_time = session_.engine().stats().data_time_ns;
     board_->tick(data_time);
     board_->set_latency_ms(display_latency_ms(data_time));
+    alarm_feed_->update(data_time);
+    alarm_banner_->refresh();
+    alarm_list_->refresh();
     for (const auto& callback : tick_callbacks_) callback(data_time);
     signals_->refresh();
     update_status();

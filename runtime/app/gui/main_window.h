@@ -22,6 +22,9 @@ class QTimer;
 namespace fovea::app::gui {
 
 class SignalBrowser;
+class AlarmFeed;
+class AlarmBanner;
+class AlarmList;
 }  // namespace fovea::app::gui
 
 namespace fovea::app::board {
@@ -41,6 +44,9 @@ public:
     void set_control_room_mode(bool on);
     SignalBrowser& signal_browser() { return *signals_; }
     board::BoardView& board() { return *board_; }
+    // The alarm banner above the board and the alarm list dock (alarm_banner.h, alarm_list.h).
+    AlarmBanner& alarm_banner() { return *alarm_banner_; }
+    AlarmList& alarm_list() { return *alarm_list_; }
     // Adds a dock (the volume and SDOF panels come from their own modules).
     QDockWidget* add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
     // Called at every display tick with the data time shown, after the board (panels
@@ -73,6 +79,10 @@ private:
     SignalBrowser* signals_ = nullptr;
     QDockWidget* signals_dock_ = nullptr;
     QDockWidget* shortcuts_dock_ = nullptr;
+    AlarmFeed* alarm_feed_ = nullptr;
+    AlarmBanner* alarm_banner_ = nullptr;
+    AlarmList* alarm_list_ = nullptr;
+    QDockWidget* alarms_dock_ = nullptr;
     struct SourceStatusView {
         QLabel* label;
         std::uint64_t last_samples = 0;
