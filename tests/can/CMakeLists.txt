@@ -12,7 +12,7 @@ target_sources(can_tests PRIVATE bus_state_test.cpp recorder_test.cpp socketcan_
 # The vcan tests run inside a throwaway qemu VM booting Debian's kernel (the host's has no
 # CAN): run_vm_tests.sh packs fovea, the driver below and can-utils into an initramfs,
 # boots it once, runs every test in that boot and reads the result from the console.
-add_executable(can_vm_tests vm/vcan_test.cpp vm/vm_util.cpp)
+add_executable(can_vm_tests vm/vcan_frames_test.cpp vm/vcan_bus_test.cpp vm/vcan_decode_test.cpp vm/vm_util.cpp)
 target_link_libraries(can_vm_tests PRIVATE fovea::adapters GTest::gtest GTest::gtest_main)
 target_include_directories(can_vm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 fovea_target_defaults(can_vm_tests)
