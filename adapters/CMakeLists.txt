@@ -12,6 +12,7 @@ add_library(fovea_adapters STATIC
   can/encoder.cpp
   can/bus_signals.cpp
   can/log_source.cpp
+  replay/pacer.cpp
   sim/demo_can.cpp
   can/detail/dbc_lexer.cpp
   can/detail/dbc_parser.cpp

@@ -7,7 +7,10 @@
 
 namespace fovea::adapters::can {
 
-LogSource::LogSource(LogSourceConfig config) : config_(std::move(config)) {}
+LogSource::LogSource(LogSourceConfig config)
+    : config_(std::move(config)),
+      pacer_(config_.pacer ? config_.pacer
+                           : config_.speed > 0 ? std::make_shared<replay::ReplayPacer>(config_.speed) : nullptr) {}
 
 LogSource::~LogSource() { stop(); }
 
@@ -82,27 +85,18 @@ void LogSource::run(models::SampleSink& sink) {
         else dropped_.fetch_add(batch.size(), std::memory_order_relaxed);
         batch.clear();
     };
-    using clock = std::chrono::steady_clock;
-    const auto wall_start = clock::now();
-    std::int64_t first_t = 0;
-    bool started = false;
     while (!stop_requested_.load(std::memory_order_relaxed)) {
         Input* next = nullptr;  // the log whose next frame is earliest (ties: the earlier log)
         for (auto& in : inputs)
             if (const CanFrame* f = in.head(); f && (!next || f->t_ns < next->head()->t_ns)) next = &in;
         if (!next) break;
-        const CanFrame& f = next->frames[next->pos++];
-        frames_.fetch_add(1, std::memory_order_relaxed);
-        if (config_.speed > 0) {  // pacing: data time runs `speed` times faster than wall time
-            if (!started) first_t = f.t_ns, started = true;
-            const auto due = wall_start + std::chrono::nanoseconds(
-                                              static_cast<std::int64_t>(static_cast<double>(f.t_ns - first_t) / config_.speed));
-            if (due > clock::now() + std::chrono::milliseconds(1)) {
-                flush();
-                while (clock::now() < due && !stop_requested_.load(std::memory_order_relaxed))
-                    std::this_thread::sleep_for(std::min<clock::duration>(due - clock::now(), std::chrono::milliseconds(20)));
-            }
+        const CanFrame& f = next->frames[next->pos];
+        if (pacer_ && !pacer_->due(f.t_ns)) {
+            flush();  // what is due goes out before we wait
+            if (!pacer_->wait_until_due(f.t_ns, stop_requested_)) break;
         }
+        ++next->pos;
+        frames_.fetch_add(1, std::memory_order_relaxed);
         if (next->bus_of.size() <= f.bus) next->bus_of.resize(f.bus + 1u, -2);
         int& bus = next->bus_of[f.bus];
         if (bus == -2) bus = find_bus(config_.buses, next->reader->bus_names()[f.bus]);
@@ -136,6 +130,13 @@ void LogSource::run(models::SampleSink& sink) {
         finished_.store(true);
         state_.store(static_cast<int>(LinkState::Finished));
     }
+}
+
+std::optional<std::int64_t> LogSource::data_time_now() const {
+    if (!pacer_ || finished_.load()) return std::nullopt;
+    const auto t = pacer_->data_time_now();
+    if (!t) return std::nullopt;
+    return *t + config_.time_offset_ns;
 }
 
 SourceStatus LogSource::status() const {

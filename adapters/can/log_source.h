@@ -24,6 +24,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -31,6 +32,7 @@
 
 #include "adapters/can/dbc.h"
 #include "adapters/can/decoder.h"
+#include "adapters/replay/pacer.h"
 #include "adapters/source.h"
 
 namespace fovea::adapters::can {
@@ -48,6 +50,9 @@ struct LogSourceConfig {
     std::vector<LogBus> buses;
     double speed = 0.0;              // data seconds per wall second; 0: as fast as the sink takes it
     std::int64_t time_offset_ns = 0;
+    // A pace the caller controls while the replay runs (the window's timeline: pause,
+    // speed, seek ahead); when set, it replaces `speed`.
+    std::shared_ptr<replay::ReplayPacer> pacer;
 };
 
 struct LogSourceStats {
@@ -68,6 +73,7 @@ public:
     void stop() override;
     SourceStatus status() const override;
     bool finished() const override { return finished_.load(); }
+    std::optional<std::int64_t> data_time_now() const override;
     LogSourceStats stats() const;
     // The located problems of the logs (malformed lines), once finished.
     models::Diagnostics diagnostics() const;
@@ -76,6 +82,7 @@ private:
     void run(models::SampleSink& sink);
 
     LogSourceConfig config_;
+    std::shared_ptr<replay::ReplayPacer> pacer_;  // null: full speed
     std::thread thread_;
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> finished_{false};

@@ -1,0 +1,104 @@
+#include "adapters/replay/pacer.h"
+
+#include <algorithm>
+
+namespace fovea::adapters::replay {
+
+ReplayPacer::ReplayPacer(double speed) : speed_(speed) {}
+
+std::int64_t ReplayPacer::data_at(clock::time_point wall) const {
+    if (!anchored_) return 0;
+    if (paused_ || speed_ == kFullSpeed) return std::max(anchor_data_, last_due_);
+    const double elapsed = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(wall - anchor_wall_).count());
+    return anchor_data_ + static_cast<std::int64_t>(elapsed * speed_);
+}
+
+void ReplayPacer::reanchor(std::int64_t data_ns) {
+    anchor_data_ = data_ns;
+    anchor_wall_ = clock::now();
+}
+
+void ReplayPacer::set_speed(double speed) {
+    {
+        std::lock_guard lock(mutex_);
+        if (anchored_) reanchor(std::max(data_at(clock::now()), last_due_));
+        speed_ = speed;
+    }
+    changed_.notify_all();
+}
+
+void ReplayPacer::set_paused(bool paused) {
+    {
+        std::lock_guard lock(mutex_);
+        if (paused == paused_) return;
+        if (anchored_) reanchor(std::max(data_at(clock::now()), last_due_));
+        paused_ = paused;
+    }
+    changed_.notify_all();
+}
+
+void ReplayPacer::fast_forward_to(std::int64_t data_ns) {
+    {
+        std::lock_guard lock(mutex_);
+        fast_until_ = data_ns;
+    }
+    changed_.notify_all();
+}
+
+void ReplayPacer::interrupt() { changed_.notify_all(); }
+
+double ReplayPacer::speed() const {
+    std::lock_guard lock(mutex_);
+    return speed_;
+}
+
+bool ReplayPacer::paused() const {
+    std::lock_guard lock(mutex_);
+    return paused_;
+}
+
+std::optional<std::int64_t> ReplayPacer::data_time_now() const {
+    std::lock_guard lock(mutex_);
+    if (!anchored_ || speed_ == kFullSpeed) return std::nullopt;
+    return data_at(clock::now());
+}
+
+bool ReplayPacer::due(std::int64_t t_ns) {
+    std::lock_guard lock(mutex_);
+    if (!anchored_) {
+        anchored_ = true;
+        reanchor(t_ns);
+    }
+    if (t_ns < fast_until_) {
+        last_due_ = std::max(last_due_, t_ns);
+        return true;
+    }
+    if (fast_until_ != std::numeric_limits<std::int64_t>::min()) {
+        // The seek target is reached: the pace starts again from here.
+        fast_until_ = std::numeric_limits<std::int64_t>::min();
+        reanchor(t_ns);
+    }
+    if (paused_) return false;
+    if (speed_ == kFullSpeed || t_ns <= data_at(clock::now())) {
+        last_due_ = std::max(last_due_, t_ns);
+        return true;
+    }
+    return false;
+}
+
+bool ReplayPacer::wait_until_due(std::int64_t t_ns, const std::atomic<bool>& stop) {
+    while (!stop.load(std::memory_order_relaxed)) {
+        if (due(t_ns)) return true;
+        std::unique_lock lock(mutex_);
+        std::chrono::nanoseconds wait{std::chrono::milliseconds(20)};
+        if (!paused_ && speed_ > 0) {
+            const auto gap = static_cast<double>(t_ns - data_at(clock::now())) / speed_;
+            wait = std::clamp(std::chrono::nanoseconds(static_cast<std::int64_t>(gap)), std::chrono::nanoseconds(0),
+                              std::chrono::nanoseconds(std::chrono::milliseconds(20)));
+        }
+        changed_.wait_for(lock, wait);
+    }
+    return false;
+}
+
+}  // namespace fovea::adapters::replay

@@ -1,0 +1,60 @@
+#pragma once
+// The pace of a replay: data time runs `speed` times faster than wall time from an
+// anchor, or as fast as the sink takes it (speed 0). The timeline controls it while
+// the replay runs: pause, speed changes and fast-forward (a seek ahead). Every change
+// re-anchors at the data time reached, so the replay never jumps or rushes to catch up.
+// Thread contract: the controls and data_time_now() from any thread; wait_until_due()
+// from the replaying source's thread only.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <optional>
+
+namespace fovea::adapters::replay {
+
+class ReplayPacer {
+public:
+    static constexpr double kFullSpeed = 0.0;
+
+    explicit ReplayPacer(double speed = 1.0);
+
+    void set_speed(double speed);  // kFullSpeed: as fast as possible
+    void set_paused(bool paused);
+    // Deliver as fast as possible until data time reaches `data_ns`, then resume the pace.
+    void fast_forward_to(std::int64_t data_ns);
+    // Wakes a waiting source so it can see its stop flag.
+    void interrupt();
+
+    double speed() const;
+    bool paused() const;
+    // The data time the replay is at now (the scaled clock), nullopt before the first
+    // sample or at full speed.
+    std::optional<std::int64_t> data_time_now() const;
+
+    // Source thread: whether the sample at data time `t_ns` may go out now; if not, how
+    // long to wait at most (the caller flushes what it holds, then calls wait_until_due).
+    bool due(std::int64_t t_ns);
+    // Blocks until `t_ns` is due, the pace changes, or `stop` is set. Returns !stop.
+    bool wait_until_due(std::int64_t t_ns, const std::atomic<bool>& stop);
+
+private:
+    using clock = std::chrono::steady_clock;
+    std::int64_t data_at(clock::time_point wall) const;  // mutex held
+    void reanchor(std::int64_t data_ns);                  // mutex held
+
+    mutable std::mutex mutex_;
+    std::condition_variable changed_;
+    double speed_;
+    bool paused_ = false;
+    bool anchored_ = false;
+    std::int64_t anchor_data_ = 0;
+    clock::time_point anchor_wall_{};
+    std::int64_t fast_until_ = std::numeric_limits<std::int64_t>::min();
+    std::int64_t last_due_ = 0;  // data time of the last sample let through
+};
+
+}  // namespace fovea::adapters::replay
