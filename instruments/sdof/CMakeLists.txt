@@ -7,6 +7,7 @@ add_library(fovea_sdof STATIC
   camera.cpp
   compositor.cpp
   depth_of_field.cpp
+  settings.cpp
   detail/box_kernels.cpp
   detail/composite_plan.cpp
   detail/pixel_ops.cpp
@@ -25,7 +26,9 @@ add_library(fovea_sdof_panel STATIC
   board_blur.cpp
   calibration.cpp
   overview.cpp
+  overview_dock.cpp
   overview_panel.cpp
+  signal_overview.cpp
   detail/tile_painter.cpp
 )
 add_library(fovea::sdof_panel ALIAS fovea_sdof_panel)

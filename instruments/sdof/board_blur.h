@@ -8,6 +8,7 @@
 // thread); the images must not change during the call.
 
 #include <cstdint>
+#include <memory>
 #include <span>
 
 #include <QImage>
@@ -16,6 +17,7 @@
 #include "instruments/sdof/blur_function.h"
 #include "instruments/sdof/compositor.h"
 #include "instruments/sdof/depth_of_field.h"
+#include "instruments/sdof/settings.h"
 
 namespace fovea::sdof {
 
@@ -27,16 +29,44 @@ struct InstrumentLayer {
 
 // Draws the layers over `board` with blur[i] pixels of blur for layer i (missing
 // entries are sharp). A board in another format is converted and converted back.
-CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers, std::span<const float> blur,
-                                Compositor& compositor);
+CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers,
+                                std::span<const float> blur, Compositor& compositor);
 
 // The same with each layer's blur taken from its DOI through `dof` at display time
 // `now_ns` (keep calling while dof.animating()).
-CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers, DepthOfField& dof,
-                                std::int64_t now_ns, Compositor& compositor);
+CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers,
+                                DepthOfField& dof, std::int64_t now_ns, Compositor& compositor);
 
 // A still picture: b = blur(doi), adapted to the calibration.
-CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers, const BlurFunction& blur,
-                                const Calibration& calibration, Compositor& compositor);
+CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> layers,
+                                const BlurFunction& blur, const Calibration& calibration,
+                                Compositor& compositor);
+
+// The board's SDOF as one object for the application: the compositor and the blur
+// animation, configured by the project's [sdof] (settings.board switches it: off, every
+// layer is drawn sharp, as the board would draw it without SDOF).
+class BoardBlur {
+  public:
+    explicit BoardBlur(const SdofSettings& settings, const Calibration& calibration = {});
+
+    void set_settings(const SdofSettings& settings);
+    void set_calibration(const Calibration& calibration);
+    const SdofSettings& settings() const { return settings_; }
+    void note_activity(std::int64_t display_now_ns) { dof_.note_activity(display_now_ns); }
+
+    // One display tick: each layer blurred by its DOI, animated at `display_now_ns`.
+    CompositeStats draw(QImage& board, std::span<const InstrumentLayer> layers,
+                        std::int64_t display_now_ns);
+    // A still picture (`fovea render`): no animation, no auto-focus.
+    CompositeStats draw_still(QImage& board, std::span<const InstrumentLayer> layers);
+    // True while a layer's blur is moving: keep redrawing.
+    bool animating() const { return settings_.board && dof_.animating(); }
+
+  private:
+    SdofSettings settings_;
+    Calibration calibration_;
+    DepthOfField dof_;
+    std::unique_ptr<Compositor> compositor_;  // remade when threads or passes change
+};
 
 }  // namespace fovea::sdof

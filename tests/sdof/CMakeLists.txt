@@ -5,7 +5,7 @@
 find_package(Qt6 REQUIRED COMPONENTS Test)
 fovea_add_test(sdof_tests
   SOURCES blur_model_test.cpp box_filter_test.cpp compositor_test.cpp golden.cpp overview_test.cpp panel_test.cpp
-    project_sdof_test.cpp
+    project_sdof_test.cpp signal_overview_test.cpp
   LIBS fovea::sdof_panel fovea::engine Qt6::Test)
 target_compile_definitions(sdof_tests PRIVATE
   QT_NO_KEYWORDS
