@@ -9,7 +9,8 @@ ReplayPacer::ReplayPacer(double speed) : speed_(speed) {}
 std::int64_t ReplayPacer::data_at(clock::time_point wall) const {
     if (!anchored_) return 0;
     if (paused_ || speed_ == kFullSpeed) return std::max(anchor_data_, last_due_);
-    const double elapsed = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(wall - anchor_wall_).count());
+    const double elapsed = static_cast<double>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(wall - anchor_wall_).count());
     return anchor_data_ + static_cast<std::int64_t>(elapsed * speed_);
 }
 
@@ -45,7 +46,34 @@ void ReplayPacer::fast_forward_to(std::int64_t data_ns) {
     changed_.notify_all();
 }
 
-void ReplayPacer::interrupt() { changed_.notify_all(); }
+void ReplayPacer::pause_at(std::int64_t data_ns) {
+    {
+        std::lock_guard lock(mutex_);
+        pause_after_ = data_ns;
+    }
+    changed_.notify_all();
+}
+
+void ReplayPacer::pause_at_offset(std::int64_t offset_ns) {
+    {
+        std::lock_guard lock(mutex_);
+        if (anchored_)
+            pause_after_ = start_ + offset_ns;
+        else
+            pause_offset_ = offset_ns;
+    }
+    changed_.notify_all();
+}
+
+std::optional<std::int64_t> ReplayPacer::start() const {
+    std::lock_guard lock(mutex_);
+    if (!anchored_) return std::nullopt;
+    return start_;
+}
+
+void ReplayPacer::interrupt() {
+    changed_.notify_all();
+}
 
 double ReplayPacer::speed() const {
     std::lock_guard lock(mutex_);
@@ -59,7 +87,7 @@ bool ReplayPacer::paused() const {
 
 std::optional<std::int64_t> ReplayPacer::data_time_now() const {
     std::lock_guard lock(mutex_);
-    if (!anchored_ || speed_ == kFullSpeed) return std::nullopt;
+    if (!anchored_ || (speed_ == kFullSpeed && !paused_)) return std::nullopt;
     return data_at(clock::now());
 }
 
@@ -67,16 +95,24 @@ bool ReplayPacer::due(std::int64_t t_ns) {
     std::lock_guard lock(mutex_);
     if (!anchored_) {
         anchored_ = true;
+        start_ = t_ns;
         reanchor(t_ns);
+        if (pause_offset_) pause_after_ = t_ns + *pause_offset_;
     }
     if (t_ns < fast_until_) {
         last_due_ = std::max(last_due_, t_ns);
         return true;
     }
-    if (fast_until_ != std::numeric_limits<std::int64_t>::min()) {
-        // The seek target is reached: the pace starts again from here.
-        fast_until_ = std::numeric_limits<std::int64_t>::min();
-        reanchor(t_ns);
+    if (fast_until_ != kNever) {
+        // The seek target is reached: the pace starts again from the target itself, so
+        // a gap in the log after it passes at the pace, as it would have without a seek.
+        reanchor(std::max(fast_until_, last_due_));
+        fast_until_ = kNever;
+    }
+    if (t_ns > pause_after_) {
+        reanchor(std::max(pause_after_, last_due_));
+        pause_after_ = std::numeric_limits<std::int64_t>::max();
+        paused_ = true;
     }
     if (paused_) return false;
     if (speed_ == kFullSpeed || t_ns <= data_at(clock::now())) {
@@ -93,7 +129,8 @@ bool ReplayPacer::wait_until_due(std::int64_t t_ns, const std::atomic<bool>& sto
         std::chrono::nanoseconds wait{std::chrono::milliseconds(20)};
         if (!paused_ && speed_ > 0) {
             const auto gap = static_cast<double>(t_ns - data_at(clock::now())) / speed_;
-            wait = std::clamp(std::chrono::nanoseconds(static_cast<std::int64_t>(gap)), std::chrono::nanoseconds(0),
+            wait = std::clamp(std::chrono::nanoseconds(static_cast<std::int64_t>(gap)),
+                              std::chrono::nanoseconds(0),
                               std::chrono::nanoseconds(std::chrono::milliseconds(20)));
         }
         changed_.wait_for(lock, wait);

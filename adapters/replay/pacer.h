@@ -17,22 +17,30 @@
 namespace fovea::adapters::replay {
 
 class ReplayPacer {
-public:
+  public:
     static constexpr double kFullSpeed = 0.0;
 
     explicit ReplayPacer(double speed = 1.0);
 
     void set_speed(double speed);  // kFullSpeed: as fast as possible
     void set_paused(bool paused);
-    // Deliver as fast as possible until data time reaches `data_ns`, then resume the pace.
+    // Deliver as fast as possible until data time reaches `data_ns`, then resume the pace
+    // from there (paused stays paused).
     void fast_forward_to(std::int64_t data_ns);
+    // Deliver up to and including `data_ns`, then pause (a headless render at a data time,
+    // a replay that stops at the end of a range).
+    void pause_at(std::int64_t data_ns);
+    // The same, `offset_ns` after the first sample's data time ("75 s into the log").
+    void pause_at_offset(std::int64_t offset_ns);
+    // The data time of the first sample, once it was seen.
+    std::optional<std::int64_t> start() const;
     // Wakes a waiting source so it can see its stop flag.
     void interrupt();
 
     double speed() const;
     bool paused() const;
-    // The data time the replay is at now (the scaled clock), nullopt before the first
-    // sample or at full speed.
+    // The data time the replay is at now (the scaled clock; while paused, where it
+    // stopped), nullopt before the first sample or at full speed.
     std::optional<std::int64_t> data_time_now() const;
 
     // Source thread: whether the sample at data time `t_ns` may go out now; if not, how
@@ -41,10 +49,10 @@ public:
     // Blocks until `t_ns` is due, the pace changes, or `stop` is set. Returns !stop.
     bool wait_until_due(std::int64_t t_ns, const std::atomic<bool>& stop);
 
-private:
+  private:
     using clock = std::chrono::steady_clock;
     std::int64_t data_at(clock::time_point wall) const;  // mutex held
-    void reanchor(std::int64_t data_ns);                  // mutex held
+    void reanchor(std::int64_t data_ns);                 // mutex held
 
     mutable std::mutex mutex_;
     std::condition_variable changed_;
@@ -53,7 +61,11 @@ private:
     bool anchored_ = false;
     std::int64_t anchor_data_ = 0;
     clock::time_point anchor_wall_{};
-    std::int64_t fast_until_ = std::numeric_limits<std::int64_t>::min();
+    static constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::min();
+    std::int64_t fast_until_ = kNever;
+    std::int64_t pause_after_ = std::numeric_limits<std::int64_t>::max();
+    std::optional<std::int64_t> pause_offset_;  // pause_at_offset() before the first sample
+    std::int64_t start_ = 0;
     std::int64_t last_due_ = 0;  // data time of the last sample let through
 };
 

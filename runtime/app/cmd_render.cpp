@@ -13,6 +13,7 @@
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/palette.h"
+#include "runtime/app/replay_setup.h"
 #include "runtime/duration.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
@@ -23,18 +24,20 @@ namespace {
 
 const CommandSpec kRender{
     "render",
-    "fovea render PROJECT [--at 75s] [--panel board] [--size 1920x1080] [--dpr 1] --out board.png\n"
-    "                     [--layout board.json]\n"
-    "  Runs the project's simulated buses at full speed up to data time --at, then renders the\n"
-    "  panel as the window would show it. --layout also writes every instrument's rectangle,\n"
-    "  level, DOI and anchor as JSON.",
+    "fovea render PROJECT [--log LOG...] [--at 75s] [--panel board] [--size 1920x1080] [--dpr 1]\n"
+    "                     --out board.png [--layout board.json]\n"
+    "  Runs the project's simulated buses at full speed up to data time --at (or replays the\n"
+    "  logs, as `fovea replay` would, up to --at after their start; to their end without --at),\n"
+    "  then renders the panel as the window would show it. --layout also writes every\n"
+    "  instrument's rectangle, level, DOI and anchor as JSON.",
     {"at", "panel", "size", "dpr", "out", "layout", "log"},
     {}};
 
 std::optional<QSize> parse_size(const std::string& text) {
     int w = 0, h = 0;
     char x = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X')) return std::nullopt;
+    if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X'))
+        return std::nullopt;
     if (w < 64 || h < 64 || w > 16384 || h > 16384) return std::nullopt;
     return QSize(w, h);
 }
@@ -49,7 +52,8 @@ int cmd_render(std::span<char* const> args, char** argv) {
         return kOk;
     }
     if (cl->positional.size() != 1) {
-        print_usage_error(kRender, cl->positional.empty() ? "no project given" : "give exactly one project");
+        print_usage_error(kRender,
+                          cl->positional.empty() ? "no project given" : "give exactly one project");
         return kUsageError;
     }
     const auto out = cl->value("out");
@@ -59,11 +63,15 @@ int cmd_render(std::span<char* const> args, char** argv) {
     }
     const std::string panel = cl->value("panel").value_or("board");
     if (panel != "board") {
-        print_usage_error(kRender, fmt::format("--panel {} is not available in this build (board is)", panel));
+        print_usage_error(
+            kRender, fmt::format("--panel {} is not available in this build (board is)", panel));
         return kUsageError;
     }
-    if (cl->value("log")) {
-        print_usage_error(kRender, "--log is not available in this build yet; render a simulated project");
+    std::vector<std::filesystem::path> logs;
+    for (const auto& l : cl->values("log")) logs.emplace_back(l);
+    const auto sorted = sort_logs(logs);
+    if (!sorted) {
+        print_usage_error(kRender, sorted.error());
         return kUsageError;
     }
     const auto size = parse_size(cl->value("size").value_or("1920x1080"));
@@ -91,23 +99,55 @@ int cmd_render(std::span<char* const> args, char** argv) {
         fmt::print(stderr, "{}", project.error().str());
         return kInputError;
     }
-    runtime::SessionOptions options;
-    options.sim_speed = 0.0;
-    options.sim_duration_ns = at_ns;
-    auto created = runtime::Session::create(*project, options);
-    if (!created) {
-        fmt::print(stderr, "{}", created.error().str());
-        return kInputError;
+    std::unique_ptr<runtime::Session> owned;
+    std::optional<Replay> replay;
+    bool log_clean = true;
+    if (logs.empty()) {
+        runtime::SessionOptions options;
+        options.sim_speed = 0.0;
+        options.sim_duration_ns = at_ns;
+        auto created = runtime::Session::create(*project, options);
+        if (!created) {
+            fmt::print(stderr, "{}", created.error().str());
+            return kInputError;
+        }
+        owned = std::move(*created);
+        if (at_ns > 0) {
+            owned->start();
+            while (!owned->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            owned->stop();  // the engine processes everything delivered before it returns
+        }
+    } else {
+        // The logs at full speed up to --at after their start, where the pacer holds them.
+        auto pacer = std::make_shared<adapters::replay::ReplayPacer>(
+            adapters::replay::ReplayPacer::kFullSpeed);
+        if (at_ns > 0) pacer->pause_at_offset(at_ns);
+        auto made = make_replay(*project, *sorted, pacer);
+        if (!made) {
+            fmt::print(stderr, "{}", made.error().str());
+            return kInputError;
+        }
+        replay = std::move(*made);
+        fmt::print(stderr, "{}", replay->warnings.str());
+        replay->session->start();
+        while (!replay->session->finished() && !pacer->paused())
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        replay->session->stop();
+        const std::string summary =
+            replay_summary(*replay, log_clean);  // the logs' located errors first
+        if (!log_clean || !pacer->start()) fmt::print(stderr, "{}", summary);
+        if (!pacer->start()) {
+            fmt::print(stderr, "fovea render: the logs hold no frame to render\n");
+            return kInputError;
+        }
+        if (at_ns > 0 && !pacer->paused())
+            fmt::print(stderr, "fovea render: the logs end before --at; rendering their end\n");
     }
-    runtime::Session& session = **created;
-    if (at_ns > 0) {
-        session.start();
-        while (!session.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        session.stop();  // the engine processes everything delivered before it returns
-    }
+    runtime::Session& session = replay ? *replay->session : *owned;
 
     // Widgets need an application; without a display, render offscreen.
-    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
+        !std::getenv("QT_QPA_PLATFORM"))
         setenv("QT_QPA_PLATFORM", "offscreen", 1);
     int qt_argc = 1;
     QApplication app(qt_argc, argv);
@@ -137,7 +177,7 @@ int cmd_render(std::span<char* const> args, char** argv) {
     fmt::print(stderr, "fovea render: {} at {:.3f} s, {} instruments{}\n", *out,
                static_cast<double>(session.engine().data_time()) * 1e-9, frame.instruments.size(),
                frame.fits ? "" : " (they do not all fit: lower levels shown)");
-    return kOk;
+    return log_clean ? kOk : kInputError;
 }
 
 }  // namespace fovea::app

@@ -12,11 +12,9 @@
 
 #include <fmt/format.h>
 
-#include "adapters/can/log_source.h"
-#include "adapters/sim/demo_can.h"
 #include "runtime/app/alarm_cli.h"
 #include "runtime/app/cli.h"
-#include "runtime/app/sample_log_source.h"
+#include "runtime/app/replay_setup.h"
 #include "runtime/project.h"
 #include "runtime/sample_csv.h"
 #include "runtime/session.h"
@@ -38,55 +36,6 @@ const CommandSpec kReplay{
     "  --samples writes every replayed sample as CSV.",
     {"log", "speed", "alarms", "samples"},
     {"headless"}};
-
-// The project's buses as the log reader sees them: a simulated bus decodes every
-// interface of the log with its DBC (the bundled demo DBC by default); a SocketCAN bus
-// decodes the frames of its interface with its DBCs. Signals are the ones the session
-// registered for the bus, found by name.
-std::optional<adapters::can::LogSourceConfig> can_replay(const runtime::Project& project,
-                                                         const models::SignalRegistry& registry,
-                                                         std::vector<std::filesystem::path> logs,
-                                                         double speed,
-                                                         models::Diagnostics& diagnostics) {
-    namespace can = adapters::can;
-    can::LogSourceConfig config;
-    config.logs = std::move(logs);
-    config.speed = speed;
-    for (const auto& bus : project.buses) {
-        can::LogBus log_bus;
-        log_bus.options.j1939 = bus.j1939;
-        if (bus.kind == runtime::BusConfig::Kind::Sim) {
-            log_bus.interface = "*";
-            auto db = adapters::sim::load_sim_dbc(
-                bus.dbc.empty() ? std::filesystem::path{} : bus.dbc.front(), diagnostics);
-            if (!db) return std::nullopt;
-            log_bus.databases.push_back(std::move(*db));
-        } else {
-            log_bus.interface = bus.interface;
-            for (const auto& path : bus.dbc) {
-                auto db = can::load_dbc(path, diagnostics);
-                if (!db) return std::nullopt;
-                log_bus.databases.push_back(std::move(*db));
-            }
-        }
-        const can::Decoder decoder(log_bus.databases, log_bus.options);
-        for (std::uint32_t i = 0; i < decoder.signal_count(); ++i) {
-            const auto& sig = *decoder.signal(i).def;
-            const auto& msg = *decoder.signal(i).message;
-            // The names register_bus_signals() gives, most specific first.
-            std::optional<models::SignalId> id;
-            for (const std::string& name :
-                 {bus.name + "." + msg.name + "." + sig.name, msg.name + "." + sig.name, sig.name})
-                if (!id)
-                    if (auto found = registry.find(name);
-                        found && registry.info(*found).source == bus.name)
-                        id = found;
-            log_bus.ids.push_back(id.value_or(models::kInvalidSignal));
-        }
-        config.buses.push_back(std::move(log_bus));
-    }
-    return config;
-}
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_replay_interrupt(int) {
@@ -119,12 +68,9 @@ int cmd_replay(std::span<char* const> args) {
         print_usage_error(kReplay, "no log given (--log LOG)");
         return kUsageError;
     }
-    std::vector<std::filesystem::path> sample_logs, can_logs;
-    for (const auto& l : logs) (l.extension() == ".csv" ? sample_logs : can_logs).push_back(l);
-    if (!sample_logs.empty() && !can_logs.empty()) {
-        print_usage_error(
-            kReplay,
-            "give either CAN logs or sample logs (.csv), not both: their times would not agree");
+    const auto sorted = sort_logs(logs);
+    if (!sorted) {
+        print_usage_error(kReplay, sorted.error());
         return kUsageError;
     }
     double speed = 1.0;
@@ -145,32 +91,16 @@ int cmd_replay(std::span<char* const> args) {
         fmt::print(stderr, "{}", project.error().str());
         return kInputError;
     }
-    runtime::SessionOptions options;
-    options.sources_from_logs = true;
-    auto created = runtime::Session::create(*project, options);
-    if (!created) {
-        fmt::print(stderr, "{}", created.error().str());
+    auto made =
+        make_replay(*project, *sorted,
+                    speed > 0 ? std::make_shared<adapters::replay::ReplayPacer>(speed) : nullptr);
+    if (!made) {
+        fmt::print(stderr, "{}", made.error().str());
         return kInputError;
     }
-    runtime::Session& session = **created;
-    const SampleLogSource* sample_log = nullptr;
-    const adapters::can::LogSource* can_log = nullptr;
-    if (!sample_logs.empty()) {
-        auto source = std::make_unique<SampleLogSource>(
-            SampleLogConfig{"replay", sample_logs, speed}, session.registry());
-        sample_log = source.get();
-        if (const auto problems = source->diagnostics(); !problems.empty())
-            fmt::print(stderr, "{}", problems.str());
-        session.add_source(std::move(source));
-    } else {
-        models::Diagnostics problems;
-        auto config = can_replay(*project, session.registry(), can_logs, speed, problems);
-        fmt::print(stderr, "{}", problems.str());
-        if (!config || problems.has_errors()) return kInputError;
-        auto source = std::make_unique<adapters::can::LogSource>(std::move(*config));
-        can_log = source.get();
-        session.add_source(std::move(source));
-    }
+    Replay& replay = *made;
+    fmt::print(stderr, "{}", replay.warnings.str());
+    runtime::Session& session = *replay.session;
 
     std::string error;
     std::unique_ptr<JournalFile> journal;
@@ -205,28 +135,8 @@ int cmd_replay(std::span<char* const> args) {
     std::signal(SIGINT, previous_int);
     std::signal(SIGTERM, previous_term);
 
-    const auto stats = session.engine().stats();
     bool ok = true;
-    if (sample_log) {
-        const auto st = sample_log->status();
-        fmt::print(stderr,
-                   "fovea: replayed {} of {} rows ({} errors) in {} signals; engine appended {}, "
-                   "out of order {}\n",
-                   st.samples, st.frames, st.errors, session.registry().size(), stats.appended,
-                   stats.out_of_order);
-        ok = st.errors == 0;
-    } else {
-        const auto st = can_log->stats();
-        if (const auto problems = can_log->diagnostics(); !problems.empty())
-            fmt::print(stderr, "{}", problems.str());
-        fmt::print(stderr,
-                   "fovea: replayed {} frames into {} samples ({} unknown frames, {} on unmapped "
-                   "buses, {} "
-                   "malformed lines); engine appended {}, out of order {}\n",
-                   st.frames, st.samples, st.unknown_frames, st.unmapped_frames, st.malformed_lines,
-                   stats.appended, stats.out_of_order);
-        ok = st.malformed_lines == 0;
-    }
+    fmt::print(stderr, "{}", replay_summary(replay, ok));
     print_alarm_summary(session);
     if (journal && !journal->finish()) {
         fmt::print(stderr, "fovea replay: writing the alarm journal failed: {}\n",

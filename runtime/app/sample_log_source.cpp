@@ -99,7 +99,10 @@ bool parse_quality(std::string_view s, Quality& q) {
 }  // namespace
 
 SampleLogSource::SampleLogSource(SampleLogConfig config, const models::SignalRegistry& registry)
-    : config_(std::move(config)) {
+    : config_(std::move(config)),
+      pacer_(config_.pacer       ? config_.pacer
+             : config_.speed > 0 ? std::make_shared<adapters::replay::ReplayPacer>(config_.speed)
+                                 : nullptr) {
     for (const auto& f : config_.files) read_file(f, registry);
     std::stable_sort(
         samples_.begin(), samples_.end(),
@@ -185,27 +188,17 @@ void SampleLogSource::stop() {
 }
 
 void SampleLogSource::run(models::SampleSink& sink) {
-    using clock = std::chrono::steady_clock;
     constexpr std::size_t kBatch = 4096;
-    const auto wall_start = clock::now();
-    const std::int64_t data_start = samples_.empty() ? 0 : samples_.front().t_ns;
     std::size_t i = 0;
     while (i < samples_.size() && !stop_requested_.load()) {
-        std::size_t end = std::min(samples_.size(), i + kBatch);
-        if (config_.speed > 0) {
-            // Paced: hand over what is due by now, then wait a little.
-            const auto elapsed =
-                std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - wall_start)
-                    .count();
-            const auto due = data_start + static_cast<std::int64_t>(static_cast<double>(elapsed) *
-                                                                    config_.speed);
-            end = i;
-            while (end < samples_.size() && end - i < kBatch && samples_[end].t_ns <= due) ++end;
-            if (end == i) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));
-                continue;
-            }
-        }
+        if (pacer_ && !pacer_->due(samples_[i].t_ns) &&
+            !pacer_->wait_until_due(samples_[i].t_ns, stop_requested_))
+            break;
+        // What is due goes out in one batch.
+        std::size_t end = i + 1;
+        while (end < samples_.size() && end - i < kBatch &&
+               (!pacer_ || pacer_->due(samples_[end].t_ns)))
+            ++end;
         const std::span<const models::Sample> batch(samples_.data() + i, end - i);
         if (!sink.push(batch)) {
             dropped_.fetch_add(samples_.size() - i);
@@ -216,6 +209,11 @@ void SampleLogSource::run(models::SampleSink& sink) {
     }
     state_.store(static_cast<int>(adapters::LinkState::Finished));
     finished_.store(true);
+}
+
+std::optional<std::int64_t> SampleLogSource::data_time_now() const {
+    if (!pacer_ || finished_.load()) return std::nullopt;
+    return pacer_->data_time_now();
 }
 
 adapters::SourceStatus SampleLogSource::status() const {

@@ -3,17 +3,20 @@
 // unit,quality) as a Source, so a recorded session replays into the same alarms. The
 // files are read whole, merged in time order (rows of equal time keep their file
 // order), and pushed with SampleSink::push() (it waits: nothing is dropped), paced at
-// `speed` data seconds per wall second, or as fast as the engine takes them.
+// `speed` data seconds per wall second (or by a pacer the timeline controls), or as fast
+// as the engine takes them.
 // Rows that are not samples, or name a signal the project does not have, are counted
 // and reported with their file:line:col; reading continues.
 // Thread contract: start()/stop() from the owning thread; status()/diagnostics() any.
 
 #include <atomic>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#include "adapters/replay/pacer.h"
 #include "adapters/source.h"
 #include "models/diagnostic.h"
 #include "models/sample.h"
@@ -24,7 +27,8 @@ namespace fovea::app {
 struct SampleLogConfig {
     std::string name = "samples";
     std::vector<std::filesystem::path> files;
-    double speed = 0.0;  // 0: as fast as the sink takes them
+    double speed = 0.0;                                    // 0: as fast as the sink takes them
+    std::shared_ptr<adapters::replay::ReplayPacer> pacer;  // when set, it replaces `speed`
 };
 
 class SampleLogSource final : public adapters::Source {
@@ -39,6 +43,7 @@ class SampleLogSource final : public adapters::Source {
     void stop() override;
     adapters::SourceStatus status() const override;
     bool finished() const override { return finished_.load(); }
+    std::optional<std::int64_t> data_time_now() const override;
     models::Diagnostics diagnostics() const;
 
     static constexpr std::size_t kMaxDiagnostics = 100;
@@ -48,6 +53,7 @@ class SampleLogSource final : public adapters::Source {
     void run(models::SampleSink& sink);
 
     SampleLogConfig config_;
+    std::shared_ptr<adapters::replay::ReplayPacer> pacer_;  // null: full speed
     std::vector<models::Sample> samples_;
     std::uint64_t rows_ = 0, errors_ = 0;
     models::Diagnostics diagnostics_;

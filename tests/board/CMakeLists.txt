@@ -1,8 +1,15 @@
 # The board and the main window (offscreen Qt), on the demo scenario.
-find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(Qt6 REQUIRED COMPONENTS Gui Test)
 fovea_add_test(board_tests SOURCES board_test.cpp LIBS fovea_app Qt6::Test TIMEOUT 600)
 target_compile_definitions(board_tests PRIVATE
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 fovea_add_bench(board_bench SOURCES board_bench.cpp LIBS fovea_app)
 target_compile_definitions(board_bench PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `fovea render` end to end (the executable, a log written by `fovea sim`).
+fovea_add_test(render_cli_tests SOURCES render_cli_test.cpp LIBS Qt6::Gui TIMEOUT 300)
+target_include_directories(render_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(render_cli_tests PRIVATE
+  FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
+add_dependencies(render_cli_tests fovea)

@@ -1,0 +1,128 @@
+#include "runtime/app/replay_setup.h"
+
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "adapters/can/log_source.h"
+#include "adapters/sim/demo_can.h"
+#include "runtime/app/sample_log_source.h"
+
+namespace fovea::app {
+
+namespace {
+
+// The project's buses as the log reader sees them: a simulated bus decodes every
+// interface of the log with its DBC (the bundled demo DBC by default); a SocketCAN bus
+// decodes the frames of its interface with its DBCs. Signals are the ones the session
+// registered for the bus, found by name.
+std::optional<adapters::can::LogSourceConfig> can_replay(const runtime::Project& project,
+                                                         const models::SignalRegistry& registry,
+                                                         std::vector<std::filesystem::path> logs,
+                                                         models::Diagnostics& diagnostics) {
+    namespace can = adapters::can;
+    can::LogSourceConfig config;
+    config.logs = std::move(logs);
+    for (const auto& bus : project.buses) {
+        can::LogBus log_bus;
+        log_bus.options.j1939 = bus.j1939;
+        if (bus.kind == runtime::BusConfig::Kind::Sim) {
+            log_bus.interface = "*";
+            auto db = adapters::sim::load_sim_dbc(
+                bus.dbc.empty() ? std::filesystem::path{} : bus.dbc.front(), diagnostics);
+            if (!db) return std::nullopt;
+            log_bus.databases.push_back(std::move(*db));
+        } else {
+            log_bus.interface = bus.interface;
+            for (const auto& path : bus.dbc) {
+                auto db = can::load_dbc(path, diagnostics);
+                if (!db) return std::nullopt;
+                log_bus.databases.push_back(std::move(*db));
+            }
+        }
+        const can::Decoder decoder(log_bus.databases, log_bus.options);
+        for (std::uint32_t i = 0; i < decoder.signal_count(); ++i) {
+            const auto& sig = *decoder.signal(i).def;
+            const auto& msg = *decoder.signal(i).message;
+            // The names register_bus_signals() gives, most specific first.
+            std::optional<models::SignalId> id;
+            for (const std::string& name :
+                 {bus.name + "." + msg.name + "." + sig.name, msg.name + "." + sig.name, sig.name})
+                if (!id)
+                    if (auto found = registry.find(name);
+                        found && registry.info(*found).source == bus.name)
+                        id = found;
+            log_bus.ids.push_back(id.value_or(models::kInvalidSignal));
+        }
+        config.buses.push_back(std::move(log_bus));
+    }
+    return config;
+}
+
+}  // namespace
+
+models::Expected<ReplayLogs, std::string> sort_logs(
+    const std::vector<std::filesystem::path>& logs) {
+    ReplayLogs sorted;
+    for (const auto& l : logs)
+        (l.extension() == ".csv" ? sorted.sample_logs : sorted.can_logs).push_back(l);
+    if (!sorted.sample_logs.empty() && !sorted.can_logs.empty())
+        return models::unexpected(std::string(
+            "give either CAN logs or sample logs (.csv), not both: their times would not agree"));
+    return sorted;
+}
+
+models::Expected<Replay, models::Diagnostics> make_replay(
+    const runtime::Project& project, const ReplayLogs& logs,
+    std::shared_ptr<adapters::replay::ReplayPacer> pacer) {
+    runtime::SessionOptions options;
+    options.sources_from_logs = true;
+    auto created = runtime::Session::create(project, options);
+    if (!created) return models::unexpected(std::move(created.error()));
+    Replay replay;
+    replay.session = std::move(*created);
+    runtime::Session& session = *replay.session;
+    if (!logs.sample_logs.empty()) {
+        auto source = std::make_unique<SampleLogSource>(
+            SampleLogConfig{"replay", logs.sample_logs, 0.0, pacer}, session.registry());
+        replay.samples = source.get();
+        replay.warnings = source->diagnostics();
+        session.add_source(std::move(source));
+        return replay;
+    }
+    models::Diagnostics problems;
+    auto config = can_replay(project, session.registry(), logs.can_logs, problems);
+    if (!config || problems.has_errors()) return models::unexpected(std::move(problems));
+    config->pacer = std::move(pacer);
+    auto source = std::make_unique<adapters::can::LogSource>(std::move(*config));
+    replay.can = source.get();
+    replay.warnings = std::move(problems);
+    session.add_source(std::move(source));
+    return replay;
+}
+
+std::string replay_summary(const Replay& replay, bool& clean) {
+    const auto stats = replay.session->engine().stats();
+    if (replay.samples) {
+        const auto st = replay.samples->status();
+        clean = st.errors == 0;
+        return fmt::format(
+            "fovea: replayed {} of {} rows ({} errors) in {} signals; engine appended {}, out of "
+            "order {}\n",
+            st.samples, st.frames, st.errors, replay.session->registry().size(), stats.appended,
+            stats.out_of_order);
+    }
+    const auto st = replay.can->stats();
+    const models::Diagnostics problems = replay.can->diagnostics();  // unreadable logs too
+    clean = st.malformed_lines == 0 && !problems.has_errors();
+    std::string text = problems.str();
+    text += fmt::format(
+        "fovea: replayed {} frames into {} samples ({} unknown frames, {} on unmapped buses, {} "
+        "malformed "
+        "lines); engine appended {}, out of order {}\n",
+        st.frames, st.samples, st.unknown_frames, st.unmapped_frames, st.malformed_lines,
+        stats.appended, stats.out_of_order);
+    return text;
+}
+
+}  // namespace fovea::app

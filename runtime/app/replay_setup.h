@@ -1,0 +1,51 @@
+#pragma once
+// What every replay shares (`fovea replay`, `fovea render --log`, the window's replay
+// timeline): the logs sorted by kind, and a session whose only source is those logs,
+// decoded as the project's buses would decode them live.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "adapters/replay/pacer.h"
+#include "models/diagnostic.h"
+#include "models/expected.h"
+#include "runtime/project.h"
+#include "runtime/session.h"
+
+namespace fovea::adapters::can {
+class LogSource;
+}
+
+namespace fovea::app {
+
+class SampleLogSource;
+
+struct ReplayLogs {
+    std::vector<std::filesystem::path> can_logs;     // candump or Vector ASC
+    std::vector<std::filesystem::path> sample_logs;  // .csv from `fovea run --samples`
+};
+
+// Sorts logs by kind; an error when both kinds are given (their times would not agree).
+models::Expected<ReplayLogs, std::string> sort_logs(const std::vector<std::filesystem::path>& logs);
+
+struct Replay {
+    std::unique_ptr<runtime::Session> session;  // not started
+    // Exactly one of these is the session's source.
+    const SampleLogSource* samples = nullptr;
+    const adapters::can::LogSource* can = nullptr;
+    models::Diagnostics warnings;  // the logs' malformed lines, the DBCs' warnings
+};
+
+// A session of `project` replaying `logs`, paced by `pacer` (null: as fast as the
+// engine takes the samples). Errors: the project's signals or DBCs cannot be set up.
+models::Expected<Replay, models::Diagnostics> make_replay(
+    const runtime::Project& project, const ReplayLogs& logs,
+    std::shared_ptr<adapters::replay::ReplayPacer> pacer);
+
+// After the replay: the source's counts as one line ("replayed ..."), and whether it
+// read every line cleanly.
+std::string replay_summary(const Replay& replay, bool& clean);
+
+}  // namespace fovea::app

@@ -1,0 +1,110 @@
+// `fovea render` as a user runs it: the board of the simulated demo, and of a log of the
+// same scenario replayed up to the same data time, lay out the same instruments at the
+// same levels; bad arguments and bad logs are clear errors.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <QImage>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "tests/support/command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fovea::testing::run_command;
+
+const std::string kFovea = FOVEA_BIN;
+const std::string kDemo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.toml";
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// "group": name, "level": n for every instrument of a --layout file, in file order.
+std::vector<std::pair<std::string, int>> levels(const std::string& json) {
+    std::vector<std::pair<std::string, int>> out;
+    const std::regex entry(R"re("group":\s*"([^"]+)",\s*"level":\s*(\d+))re");
+    for (auto it = std::sregex_iterator(json.begin(), json.end(), entry);
+         it != std::sregex_iterator(); ++it)
+        out.emplace_back((*it)[1].str(), std::stoi((*it)[2].str()));
+    return out;
+}
+
+class RenderCli : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = fs::temp_directory_path() / ("fovea_render_cli_" + std::to_string(::getpid()));
+        fs::create_directories(dir_);
+        const auto sim = run_command(kFovea + " sim --out " + (dir_ / "demo.log").string());
+        ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    }
+    static void TearDownTestSuite() { fs::remove_all(dir_); }
+    static fs::path dir_;
+};
+fs::path RenderCli::dir_;
+
+TEST_F(RenderCli, ALogReplayedToADataTimeLaysOutLikeTheSimulatorAtThatTime) {
+    const auto sim =
+        run_command(kFovea + " render " + kDemo + " --at 100s --size 1280x720 --out " +
+                    (dir_ / "sim.png").string() + " --layout " + (dir_ / "sim.json").string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    const auto log =
+        run_command(kFovea + " render " + kDemo + " --log " + (dir_ / "demo.log").string() +
+                    " --at 100s --size 1280x720 --out " + (dir_ / "log.png").string() +
+                    " --layout " + (dir_ / "log.json").string());
+    ASSERT_EQ(log.exit_code, 0) << log.output;
+    EXPECT_NE(log.output.find("at 100.000 s"), std::string::npos) << log.output;
+    const auto from_sim = levels(slurp(dir_ / "sim.json"));
+    ASSERT_GE(from_sim.size(), 5u);
+    EXPECT_EQ(levels(slurp(dir_ / "log.json")), from_sim)
+        << "the alarms, so the DOI, so the levels agree";
+    const QImage image(QString::fromStdString((dir_ / "log.png").string()));
+    EXPECT_EQ(image.size(), QSize(1280, 720));
+}
+
+TEST_F(RenderCli, WithoutAtTheLogIsRenderedAtItsEnd) {
+    const auto r =
+        run_command(kFovea + " render " + kDemo + " --log " + (dir_ / "demo.log").string() +
+                    " --size 640x360 --out " + (dir_ / "end.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("at 239.999 s"), std::string::npos) << r.output;
+}
+
+TEST_F(RenderCli, AnAtBeyondTheLogSaysSoAndRendersItsEnd) {
+    const auto r =
+        run_command(kFovea + " render " + kDemo + " --log " + (dir_ / "demo.log").string() +
+                    " --at 1h --size 640x360 --out " + (dir_ / "late.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("the logs end before --at"), std::string::npos) << r.output;
+}
+
+TEST_F(RenderCli, BadArgumentsAndLogsAreClearErrors) {
+    const std::string out = " --out " + (dir_ / "x.png").string();
+    auto r = run_command(kFovea + " render " + kDemo + " --log a.log --log b.csv" + out);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("not both"), std::string::npos) << r.output;
+    r = run_command(kFovea + " render " + kDemo + " --log " + (dir_ / "missing.log").string() +
+                    out);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("missing.log"), std::string::npos) << r.output;
+    r = run_command(kFovea + " render " + kDemo + " --at soon" + out);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    r = run_command(kFovea + " render " + kDemo + " --panel nowhere" + out);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    std::ofstream(dir_ / "bad.log") << "(0.0) vcan0 100#740C\nthis is not a candump line\n";
+    r = run_command(kFovea + " render " + kDemo + " --log " + (dir_ / "bad.log").string() + out);
+    EXPECT_NE(r.output.find("bad.log:2"), std::string::npos) << "located: " << r.output;
+    EXPECT_EQ(r.exit_code, 1) << "the image is written, but a bad line fails the run like a replay";
+    EXPECT_TRUE(fs::exists(dir_ / "x.png"));
+}
+
+}  // namespace
