@@ -22,7 +22,8 @@ void OverviewRenderer::layout(std::size_t count, const OverviewOptions& o) {
     const int n = static_cast<int>(count);
     int columns = o.columns;
     if (columns <= 0)
-        columns = static_cast<int>(std::lround(std::sqrt(n * static_cast<double>(o.width) / (o.height * kTileAspect))));
+        columns = static_cast<int>(
+            std::lround(std::sqrt(n * static_cast<double>(o.width) / (o.height * kTileAspect))));
     columns = std::clamp(columns, 1, n);
     const int rows = (n + columns - 1) / columns;
     const int gap = std::clamp(o.width / columns / 30, 2, 6);
@@ -31,11 +32,13 @@ void OverviewRenderer::layout(std::size_t count, const OverviewOptions& o) {
         // Cells share the panel exactly; the gap leaves a dark seam between tiles.
         const int x0 = c * o.width / columns, x1 = (c + 1) * o.width / columns;
         const int y0 = r * o.height / rows, y1 = (r + 1) * o.height / rows;
-        rects_.emplace_back(x0 + gap / 2, y0 + gap / 2, std::max(1, x1 - x0 - gap), std::max(1, y1 - y0 - gap));
+        rects_.emplace_back(x0 + gap / 2, y0 + gap / 2, std::max(1, x1 - x0 - gap),
+                            std::max(1, y1 - y0 - gap));
     }
 }
 
-OverviewRenderer::TileKey OverviewRenderer::key_of(const SignalTile& t, const OverviewOptions& o, bool relevant) {
+OverviewRenderer::TileKey OverviewRenderer::key_of(const SignalTile& t, const OverviewOptions& o,
+                                                   bool relevant) {
     TileKey k;
     // The name's bytes identify the signal as long as the caller keeps its strings, as
     // the registry does; a changed text at the same address only costs a stale name
@@ -59,37 +62,69 @@ OverviewRenderer::TileKey OverviewRenderer::key_of(const SignalTile& t, const Ov
 
 QImage OverviewRenderer::render(std::span<const SignalTile> tiles, std::span<const float> blur,
                                 const OverviewOptions& options) {
+    ++renders_;
     layout(tiles.size(), options);
     const QSize size(std::max(1, options.width), std::max(1, options.height));
-    if (frame_.size() != size) frame_ = QImage(size, QImage::Format_RGBA8888_Premultiplied);
-    frame_.fill(kPanelBackground);  // detaches if the caller still holds the last picture
-    tile_images_.resize(tiles.size());
-    tile_keys_.resize(tiles.size());
+    const std::size_t n = tiles.size();
+    const bool new_frame = frame_.size() != size;
+    if (new_frame) frame_ = QImage(size, QImage::Format_RGBA8888_Premultiplied);
+    tile_images_.resize(n);
+    tile_keys_.resize(n);
+    wanted_keys_.resize(n);
+    painted_at_.resize(n, 0);
     to_paint_.clear();
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
+    std::size_t must = 0;  // to_paint_[0, must): images without a picture yet
+    std::vector<std::size_t> changed;
+    for (std::size_t i = 0; i < n; ++i) {
         QImage& img = tile_images_[i];
         const QRect& r = rects_[i];
         const float b = i < blur.size() ? blur[i] : 0.0f;
-        const TileKey key = key_of(tiles[i], options, !(b > 1.0f));
+        wanted_keys_[i] = key_of(tiles[i], options, !(b > 1.0f));
         if (img.size() != r.size() || img.format() != QImage::Format_RGBA8888_Premultiplied) {
             img = QImage(r.size(), QImage::Format_RGBA8888_Premultiplied);
             to_paint_.push_back(i);
-        } else if (!(key == tile_keys_[i])) {
-            to_paint_.push_back(i);
+            ++must;
+        } else if (!(wanted_keys_[i] == tile_keys_[i])) {
+            changed.push_back(i);
         }
-        tile_keys_[i] = key;
+    }
+    std::size_t take = changed.size();
+    if (options.repaint_budget > 0) {
+        take = std::min(take, options.repaint_budget > must ? options.repaint_budget - must : 0);
+        // Focus first (it is what the operator reads), then the longest waiting.
+        std::stable_sort(changed.begin(), changed.end(), [&](std::size_t a, std::size_t b) {
+            if (wanted_keys_[a].relevant != wanted_keys_[b].relevant)
+                return wanted_keys_[a].relevant;
+            return painted_at_[a] < painted_at_[b];
+        });
+    }
+    to_paint_.insert(to_paint_.end(), changed.begin(),
+                     changed.begin() + static_cast<std::ptrdiff_t>(take));
+    deferred_ = changed.size() - take;
+    for (std::size_t i : to_paint_) {
+        tile_keys_[i] = wanted_keys_[i];
+        painted_at_[i] = renders_;
     }
     painters_.run(to_paint_.size(), [&](std::size_t u, int) {
         const std::size_t i = to_paint_[u];
-        detail::paint_tile(tile_images_[i], tiles[i], options, {.relevant = tile_keys_[i].relevant});
+        detail::paint_tile(tile_images_[i], tiles[i], options,
+                           {.relevant = tile_keys_[i].relevant});
     });
     painted_ = to_paint_.size();
+
+    std::vector<float> b(n);
+    for (std::size_t i = 0; i < n; ++i) b[i] = i < blur.size() ? blur[i] : 0.0f;
+    reused_ =
+        !new_frame && to_paint_.empty() && b == composited_blur_ && rects_ == composited_rects_;
+    if (reused_) return frame_;
+    frame_.fill(kPanelBackground);  // detaches if the caller still holds the last picture
     std::vector<Layer> layers;
-    layers.reserve(tiles.size());
-    for (std::size_t i = 0; i < tiles.size(); ++i)
-        layers.push_back({detail::const_view(tile_images_[i]), rects_[i].x(), rects_[i].y(),
-                          i < blur.size() ? blur[i] : 0.0f});
+    layers.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+        layers.push_back({detail::const_view(tile_images_[i]), rects_[i].x(), rects_[i].y(), b[i]});
     stats_ = compositor_.composite(layers, detail::view(frame_));
+    composited_blur_ = std::move(b);
+    composited_rects_ = rects_;
     return frame_;
 }
 

@@ -31,31 +31,37 @@ struct SignalTile {
     std::string_view unit;
     double min = -std::numeric_limits<double>::infinity();  // declared range; when not
     double max = std::numeric_limits<double>::infinity();   // finite, the data's range
-    std::span<const models::Sample> history;  // oldest first (Ring::read_window)
-    models::Quality quality;                  // current quality, staleness included
-    float relevance = 1.0f;                   // r in [0, 1]: the signal's DOI
+    std::span<const models::Sample> history;                // oldest first (Ring::read_window)
+    models::Quality quality;                                // current quality, staleness included
+    float relevance = 1.0f;                                 // r in [0, 1]: the signal's DOI
 };
 
 struct OverviewOptions {
     int width = 1920;  // of the panel, pixels
     int height = 1080;
-    std::int64_t now_ns = 0;                 // data time at the sparklines' right edge
+    std::int64_t now_ns = 0;                  // data time at the sparklines' right edge
     std::int64_t window_ns = 60'000'000'000;  // data time a sparkline spans
     int columns = 0;  // 0: chosen so that tiles come out about 1.5 times wider than high
+    // At most this many changed tiles are painted per render (0: all), so that a live
+    // tick costs the same with 30 or 300 signals arriving: tiles never painted and tiles
+    // in focus first, then those that have waited longest; the rest keep their last
+    // picture until a later render. A still picture leaves it at 0.
+    std::size_t repaint_budget = 0;
 };
 
 class OverviewRenderer {
-public:
+  public:
     explicit OverviewRenderer(const CompositorConfig& config = {});
 
     // Draws every tile sharp and then lets the compositor blur tile i by blur[i]
     // (pixels; from a DepthOfField when animated). blur may be shorter than tiles
     // (the rest are sharp).
-    QImage render(std::span<const SignalTile> tiles, std::span<const float> blur, const OverviewOptions& options);
+    QImage render(std::span<const SignalTile> tiles, std::span<const float> blur,
+                  const OverviewOptions& options);
     // A still picture (the headless `fovea render --panel sdof`): b = blur(r), adapted
     // to the calibration, no animation.
-    QImage render(std::span<const SignalTile> tiles, const BlurFunction& blur, const Calibration& calibration,
-                  const OverviewOptions& options);
+    QImage render(std::span<const SignalTile> tiles, const BlurFunction& blur,
+                  const Calibration& calibration, const OverviewOptions& options);
 
     // Geometry of the last render: the tile under a point (-1: none) and tile rects.
     int tile_at(QPoint p) const;
@@ -63,8 +69,13 @@ public:
     const CompositeStats& last_stats() const { return stats_; }
     // Tiles painted by the last render; the others had not changed and were reused.
     std::size_t tiles_painted() const { return painted_; }
+    // Changed tiles the budget left for a later render.
+    std::size_t tiles_deferred() const { return deferred_; }
+    // True when the last render changed nothing (no tile painted, the same blurs and
+    // layout) and returned the previous picture without compositing.
+    bool reused_frame() const { return reused_; }
 
-private:
+  private:
     void layout(std::size_t count, const OverviewOptions& options);
 
     // What a tile's picture depends on; a tile whose key is unchanged is not painted
@@ -86,13 +97,20 @@ private:
     Compositor compositor_;
     detail::WorkerPool painters_;  // tiles are painted in parallel, each into its own image
     std::vector<QRect> rects_;
-    std::vector<QImage> tile_images_;  // reused between frames of the same layout
-    std::vector<TileKey> tile_keys_;
+    std::vector<QImage> tile_images_;        // reused between frames of the same layout
+    std::vector<TileKey> tile_keys_;         // what each tile image shows
+    std::vector<TileKey> wanted_keys_;       // what this render asks for
+    std::vector<std::uint64_t> painted_at_;  // render count when each tile was painted
+    std::uint64_t renders_ = 0;
     std::vector<float> blur_;
+    std::vector<float> composited_blur_;  // of the last composite (to skip an unchanged frame)
+    std::vector<QRect> composited_rects_;
     std::vector<std::size_t> to_paint_;
     QImage frame_;  // reused when the caller no longer holds the last picture
     CompositeStats stats_;
     std::size_t painted_ = 0;
+    std::size_t deferred_ = 0;
+    bool reused_ = false;
 };
 
 }  // namespace fovea::sdof

@@ -8,6 +8,7 @@
 // it comes from the user's settings (calibration.h).
 // Plain values: any thread.
 
+#include <cstddef>
 #include <cstdint>
 
 #include "instruments/sdof/blur_function.h"
@@ -26,7 +27,11 @@ struct SdofSettings {
     std::int64_t window_ns = 60'000'000'000;  // what a sparkline spans, in data time
     int passes = 3;
     float reduce_above = 10.0f;
+    // Not from the project file:
     int threads = 2;  // compositor and tile painters, the calling thread included
+    // Changed tiles painted per live tick at most (OverviewOptions::repaint_budget);
+    // focus first, context catches up over the next ticks. 0: all, every tick.
+    std::size_t repaint_per_tick = 32;
 };
 
 DepthOfFieldConfig depth_of_field_config(const SdofSettings& settings,

@@ -112,7 +112,9 @@ QImage SignalOverview::update(std::span<const float> doi, std::int64_t data_now_
         blur_.assign(tiles_.size(), 0.0f);
     }
     if (size.isEmpty()) return {};
-    return renderer_->render(tiles_, blur_, options(data_now_ns, size));
+    OverviewOptions o = options(data_now_ns, size);
+    o.repaint_budget = settings_.repaint_per_tick;
+    return renderer_->render(tiles_, blur_, o);
 }
 
 QImage SignalOverview::render_still(std::span<const float> doi, std::int64_t data_now_ns,

@@ -63,6 +63,8 @@ class SignalOverview {
     std::span<const float> blur() const { return blur_; }
     const CompositeStats& last_stats() const { return renderer_->last_stats(); }
     std::size_t tiles_painted() const { return renderer_->tiles_painted(); }
+    std::size_t tiles_deferred() const { return renderer_->tiles_deferred(); }
+    bool reused_frame() const { return renderer_->reused_frame(); }
 
   private:
     struct Window {

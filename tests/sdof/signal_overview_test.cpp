@@ -245,6 +245,36 @@ TEST(SignalOverview, TicksAnimateBlurAndAutoFocusSharpensAfterIdleTime) {
     EXPECT_FALSE(overview.auto_focused());
 }
 
+TEST(SignalOverview, ALiveTickPaintsAtMostItsBudgetFocusFirstAndCatchesUp) {
+    Plant plant;
+    plant.run_until(60 * kS);
+    auto d = doi(plant.size());
+    SdofSettings s = settings();
+    s.repaint_per_tick = 6;
+    d.back() = 0.95f;  // in focus and last in id order: painted first all the same
+    SignalOverview overview(plant.model(), s);
+    overview.update(d, 60 * kS, 0, kSize);
+    EXPECT_EQ(overview.tiles_painted(), plant.size());  // tiles without a picture: all
+    // Every tile changes (a second of new data); focus is painted first.
+    plant.run_until(61 * kS);
+    const QImage first = overview.update(d, 61 * kS, 16 * kMs, kSize).copy();
+    EXPECT_EQ(overview.tiles_painted(), 6u);
+    EXPECT_EQ(overview.tiles_deferred(), plant.size() - 6);
+    const QRect focus = overview.tile_rects().back();
+    // Nothing new: the deferred context catches up, six a tick, then the frame is reused.
+    QImage last;
+    std::size_t ticks = 0;
+    for (; ticks < 20 && !overview.reused_frame(); ++ticks)
+        last = overview.update(d, 61 * kS, (2 + ticks) * 16 * kMs, kSize);
+    EXPECT_EQ(ticks, 1 + (plant.size() - 6 + 5) / 6);
+    SignalOverview fresh(plant.model(), s);
+    const QImage all = fresh.update(d, 61 * kS, 0, kSize);
+    EXPECT_EQ(last, all);
+    EXPECT_EQ(first.copy(focus), all.copy(focus));  // focus was up to date at once
+    EXPECT_NE(first, all);
+    EXPECT_EQ(overview.update(d, 61 * kS, 40 * 16 * kMs, kSize).cacheKey(), last.cacheKey());
+}
+
 TEST(OverviewDock, ShowsTheModelAtThePanelsSizeAndReportsSignals) {
     Plant plant;
     plant.run_until(70 * kS);
