@@ -20,38 +20,58 @@ void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx) {
     s.enabled = r.boolean("enabled").value_or(s.enabled);
     s.board = r.boolean("board").value_or(s.board);
     if (auto v = r.number("threshold")) {
-        if (*v < 0.0 || *v > 1.0) r.error(*t->get("threshold"), "'threshold' in [sdof] is a relevance, from 0 to 1");
-        else s.threshold = *v;
+        if (*v < 0.0 || *v > 1.0)
+            r.error(*t->get("threshold"), "'threshold' in [sdof] is a relevance, from 0 to 1");
+        else
+            s.threshold = *v;
     }
     if (auto v = r.number("step")) {
-        if (*v < 0.0 || *v > 64.0) r.error(*t->get("step"), "'step' in [sdof] must be a blur of 0 to 64 pixels");
-        else s.step = *v;
+        if (*v < 0.0 || *v > 64.0)
+            r.error(*t->get("step"), "'step' in [sdof] must be a blur of 0 to 64 pixels");
+        else
+            s.step = *v;
     }
     if (auto v = r.number("max_blur")) {
-        if (*v <= 0.0 || *v > 256.0) r.error(*t->get("max_blur"), "'max_blur' in [sdof] must be a blur of more than 0 and at most 256 pixels");
-        else s.max_blur = *v;
+        if (*v <= 0.0 || *v > 256.0)
+            r.error(*t->get("max_blur"),
+                    "'max_blur' in [sdof] must be a blur of more than 0 and at most 256 pixels");
+        else
+            s.max_blur = *v;
     }
     if (s.max_blur < s.step) {
         const toml::node* at = t->get("max_blur") ? t->get("max_blur") : t->get("step");
-        r.error(at ? *at : *t, fmt::format("'max_blur' in [sdof] ({} px) must be at least 'step' ({} px)", s.max_blur, s.step));
+        r.error(at ? *at : *t,
+                fmt::format("'max_blur' in [sdof] ({} px) must be at least 'step' ({} px)",
+                            s.max_blur, s.step));
     }
     if (auto d = r.duration("transition")) s.transition_ns = *d;
     s.auto_focus = r.boolean("auto_focus").value_or(s.auto_focus);
     if (auto d = r.duration("auto_focus_after")) {
-        if (*d <= 0) r.error(*t->get("auto_focus_after"), "'auto_focus_after' in [sdof] must be longer than zero");
-        else s.auto_focus_after_ns = *d;
+        if (*d <= 0)
+            r.error(*t->get("auto_focus_after"),
+                    "'auto_focus_after' in [sdof] must be longer than zero");
+        else
+            s.auto_focus_after_ns = *d;
     }
     if (auto d = r.duration("window")) {
-        if (*d <= 0) r.error(*t->get("window"), "'window' in [sdof] must be longer than zero");
-        else s.window_ns = *d;
+        if (*d <= 0)
+            r.error(*t->get("window"), "'window' in [sdof] must be longer than zero");
+        else
+            s.window_ns = *d;
     }
     if (auto n = r.integer("passes")) {
-        if (*n < 1 || *n > 3) r.error(*t->get("passes"), "'passes' in [sdof] must be 1 (box), 2 (triangle) or 3 (close to a Gaussian)");
-        else s.passes = static_cast<int>(*n);
+        if (*n < 1 || *n > 3)
+            r.error(*t->get("passes"),
+                    "'passes' in [sdof] must be 1 (box), 2 (triangle) or 3 (close to a Gaussian)");
+        else
+            s.passes = static_cast<int>(*n);
     }
     if (auto v = r.number("reduce_above")) {
-        if (*v < 0.0) r.error(*t->get("reduce_above"), "'reduce_above' in [sdof] must be 0 (never) or a blur in pixels");
-        else s.reduce_above = *v;
+        if (*v < 0.0)
+            r.error(*t->get("reduce_above"),
+                    "'reduce_above' in [sdof] must be 0 (never) or a blur in pixels");
+        else
+            s.reduce_above = *v;
     }
     r.finish();
 }

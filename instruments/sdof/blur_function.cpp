@@ -57,10 +57,12 @@ Adapted adapt(const BlurFunction& f, const Calibration& c, std::span<const float
 const char* validate(const BlurFunction& f) {
     if (!std::isfinite(f.threshold) || f.threshold < 0.0f || f.threshold > 1.0f)
         return "the threshold t must lie in [0, 1]";
-    if (!std::isfinite(f.step) || f.step < 0.0f) return "the step height h must be zero or more pixels";
+    if (!std::isfinite(f.step) || f.step < 0.0f)
+        return "the step height h must be zero or more pixels";
     if (!std::isfinite(f.max_blur) || f.max_blur < f.step)
         return "the maximum blur b_max must be at least the step height h";
-    if (!std::isfinite(f.slope) || f.slope < 0.0f) return "the gradient g must be zero (derived) or positive";
+    if (!std::isfinite(f.slope) || f.slope < 0.0f)
+        return "the gradient g must be zero (derived) or positive";
     return nullptr;
 }
 

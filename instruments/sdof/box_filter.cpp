@@ -9,7 +9,9 @@ namespace fovea::sdof {
 
 namespace {
 // Sum of i^2 over the inner taps -k..k.
-double inner_moment(int k) { return k * (k + 1.0) * (2.0 * k + 1.0) / 3.0; }
+double inner_moment(int k) {
+    return k * (k + 1.0) * (2.0 * k + 1.0) / 3.0;
+}
 }  // namespace
 
 BoxKernel BoxKernel::of_size(float n) {
@@ -54,8 +56,8 @@ void blur_rows(RgbaView image, const BoxKernel& kernel, int passes) {
     const detail::FixedKernel k = detail::fixed(kernel);
     detail::LineScratch scratch;
     for (int y = 0; y < image.height; y += detail::kStripPixels)
-        scratch.blur_band(image.row(y), image.stride, std::min(detail::kStripPixels, image.height - y),
-                          image.width, k, passes);
+        scratch.blur_band(image.row(y), image.stride,
+                          std::min(detail::kStripPixels, image.height - y), image.width, k, passes);
 }
 
 void blur_columns(RgbaView image, const BoxKernel& kernel, int passes) {

@@ -27,8 +27,10 @@ float read(QSettings& settings, const char* key, QString* problem) {
     const float v = settings.value(key).toFloat(&ok);
     if (ok && std::isfinite(v) && v >= 0.0f && v <= kMaxCalibration) return v;
     if (problem)
-        *problem += QStringLiteral("%1: %2 = '%3' is not a blur of 0 to 64 pixels; using 0 (not calibrated)\n")
-                        .arg(settings.fileName(), QString::fromLatin1(key), settings.value(key).toString());
+        *problem +=
+            QStringLiteral(
+                "%1: %2 = '%3' is not a blur of 0 to 64 pixels; using 0 (not calibrated)\n")
+                .arg(settings.fileName(), QString::fromLatin1(key), settings.value(key).toString());
     return 0.0f;
 }
 }  // namespace
@@ -47,10 +49,13 @@ CalibrationDialog::CalibrationDialog(const Calibration& start, QWidget* parent) 
     // A made-up signal tile, the kind of thing the overview blurs.
     std::vector<models::Sample> wave;
     for (int i = 0; i <= 120; ++i)
-        wave.push_back({static_cast<std::int64_t>(i) * 500'000'000, 60.0 + 25.0 * std::sin(i * 0.21) + 8.0 * std::sin(i * 1.3)});
-    const SignalTile tile{.name = "coolant_temp", .unit = "degC", .min = 0.0, .max = 130.0, .history = wave};
+        wave.push_back({static_cast<std::int64_t>(i) * 500'000'000,
+                        60.0 + 25.0 * std::sin(i * 0.21) + 8.0 * std::sin(i * 1.3)});
+    const SignalTile tile{
+        .name = "coolant_temp", .unit = "degC", .min = 0.0, .max = 130.0, .history = wave};
     QImage img(180, 110, QImage::Format_RGBA8888_Premultiplied);
-    detail::paint_tile(img, tile, OverviewOptions{.now_ns = wave.back().t_ns, .window_ns = wave.back().t_ns}, {});
+    detail::paint_tile(
+        img, tile, OverviewOptions{.now_ns = wave.back().t_ns, .window_ns = wave.back().t_ns}, {});
     sharp_sample_ = img;
 
     auto* grid = new QGridLayout(this);
@@ -62,7 +67,9 @@ CalibrationDialog::CalibrationDialog(const Calibration& start, QWidget* parent) 
         connect(s, &QSlider::valueChanged, this, &CalibrationDialog::refresh);
         return s;
     };
-    grid->addWidget(new QLabel(tr("Move the slider to the least blur you can clearly tell from sharp:"), this), 0, 0, 1, 2);
+    grid->addWidget(
+        new QLabel(tr("Move the slider to the least blur you can clearly tell from sharp:"), this),
+        0, 0, 1, 2);
     for (auto*& p : previews_) p = new QLabel(this);
     grid->addWidget(previews_[0], 1, 0);
     grid->addWidget(previews_[1], 1, 1);
@@ -70,7 +77,9 @@ CalibrationDialog::CalibrationDialog(const Calibration& start, QWidget* parent) 
     visible_text_ = new QLabel(this);
     grid->addWidget(visible_, 2, 0);
     grid->addWidget(visible_text_, 2, 1);
-    grid->addWidget(new QLabel(tr("Move the slider to the least difference in blur you can see:"), this), 3, 0, 1, 2);
+    grid->addWidget(
+        new QLabel(tr("Move the slider to the least difference in blur you can see:"), this), 3, 0,
+        1, 2);
     grid->addWidget(previews_[2], 4, 0);
     grid->addWidget(previews_[3], 4, 1);
     difference_ = slider("min_blur_difference", start.min_blur_difference);
@@ -85,7 +94,8 @@ CalibrationDialog::CalibrationDialog(const Calibration& start, QWidget* parent) 
 }
 
 Calibration CalibrationDialog::calibration() const {
-    return {static_cast<float>(visible_->value()) / kQuarters, static_cast<float>(difference_->value()) / kQuarters};
+    return {static_cast<float>(visible_->value()) / kQuarters,
+            static_cast<float>(difference_->value()) / kQuarters};
 }
 
 QImage CalibrationDialog::sample(float blur) const {
@@ -107,7 +117,8 @@ void CalibrationDialog::refresh() {
     previews_[2]->setPixmap(QPixmap::fromImage(sample(reference)));
     previews_[3]->setPixmap(QPixmap::fromImage(sample(reference + c.min_blur_difference)));
     visible_text_->setText(tr("%1 px").arg(static_cast<double>(c.min_visible_blur), 0, 'f', 2));
-    difference_text_->setText(tr("%1 px").arg(static_cast<double>(c.min_blur_difference), 0, 'f', 2));
+    difference_text_->setText(
+        tr("%1 px").arg(static_cast<double>(c.min_blur_difference), 0, 'f', 2));
 }
 
 }  // namespace fovea::sdof

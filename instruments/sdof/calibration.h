@@ -24,12 +24,12 @@ void save_calibration(QSettings& settings, const Calibration& calibration);
 
 class CalibrationDialog : public QDialog {
     Q_OBJECT
-public:
+  public:
     explicit CalibrationDialog(const Calibration& start, QWidget* parent = nullptr);
 
     Calibration calibration() const;
 
-private:
+  private:
     void refresh();
     QImage sample(float blur) const;
 

@@ -15,21 +15,23 @@ namespace detail {
 
 // Each phase is a parallel loop over units of a fixed size, so which thread does what
 // never changes a pixel.
-inline constexpr int kBandRows = kStripPixels;  // rows pass: one transposed band
-inline constexpr int kFrameBandRows = 16;       // drawing
+inline constexpr int kBandRows = kStripPixels;             // rows pass: one transposed band
+inline constexpr int kFrameBandRows = 16;                  // drawing
 inline constexpr std::int64_t kWholeBufferPixels = 65536;  // filtered by one unit
 inline constexpr int kWhole = -1;                          // Unit::start of such a unit
 
 class CompositorImpl {
-public:
+  public:
     explicit CompositorImpl(const CompositorConfig& c)
-        : config(sanitised(c)), pool(config.threads), scratch(static_cast<std::size_t>(config.threads)) {}
+        : config(sanitised(c)),
+          pool(config.threads),
+          scratch(static_cast<std::size_t>(config.threads)) {}
 
     CompositeStats composite(std::span<const Layer> layers, RgbaView frame);
 
     const CompositorConfig config;
 
-private:
+  private:
     struct Unit {
         std::uint32_t buffer;
         int start;  // first row (rows pass) or column (columns pass), buffer resolution
@@ -89,7 +91,8 @@ void CompositorImpl::fill_row(const BlurBuffer& b, int y, std::uint8_t* out) con
         }
         over_row(out + 4 * x0, src, x1 - x0);
     }
-    if (covered < width) std::memset(out + 4 * covered, 0, static_cast<std::size_t>(width - covered) * 4);
+    if (covered < width)
+        std::memset(out + 4 * covered, 0, static_cast<std::size_t>(width - covered) * 4);
 }
 
 void CompositorImpl::rows_pass(const Unit& u, WorkerScratch& s) {
@@ -106,15 +109,18 @@ void CompositorImpl::rows_pass(const Unit& u, WorkerScratch& s) {
             const int y0 = (u.start + r) * b.factor;
             for (int dy = 0; dy < b.factor; ++dy) {
                 std::uint8_t* row = s.rows.data() + dy * full_stride;
-                if (y0 + dy < full_height) fill_row(b, y0 + dy, row);
-                else std::memset(row, 0, static_cast<std::size_t>(full_stride));
+                if (y0 + dy < full_height)
+                    fill_row(b, y0 + dy, row);
+                else
+                    std::memset(row, 0, static_cast<std::size_t>(full_stride));
             }
             downsample_row(s.rows.data(), full_stride, full_width, b.factor, top + r * b.stride());
         }
     }
     // Rows no member reaches (the margins above and below) are transparent: nothing
     // to filter along them.
-    const int fy0 = b.area.y0 + u.start * b.factor, fy1 = std::min(b.area.y1, fy0 + rows * b.factor);
+    const int fy0 = b.area.y0 + u.start * b.factor,
+              fy1 = std::min(b.area.y1, fy0 + rows * b.factor);
     for (std::uint32_t m = 0; m < b.member_count; ++m) {
         const Layer& l = layers[plan.members[b.first_member + m]];
         if (l.y < fy1 && l.y + l.pixels.height > fy0) {
@@ -139,19 +145,22 @@ void CompositorImpl::columns_pass(const Unit& u, WorkerScratch& s) {
         const UpsampleTap t = taps[y % b.factor];
         const int v = y / b.factor + t.offset;
         const int va = std::clamp(v, 0, b.height - 1), vb = std::clamp(v + 1, 0, b.height - 1);
-        lerp_row(top + va * b.stride(), top + vb * b.stride(), t.weight, 4 * width, up + y * b.stride());
+        lerp_row(top + va * b.stride(), top + vb * b.stride(), t.weight, 4 * width,
+                 up + y * b.stride());
     }
 }
 
 void CompositorImpl::draw_band(int band, WorkerScratch& s) {
-    const int y_begin = band * kFrameBandRows, y_end = std::min(frame.height, y_begin + kFrameBandRows);
+    const int y_begin = band * kFrameBandRows,
+              y_end = std::min(frame.height, y_begin + kFrameBandRows);
     for (const DrawItem& item : plan.order) {
         if (item.buffer) {
             const BlurBuffer& b = plan.buffers[item.index];
             const int x0 = std::max(0, b.area.x0), x1 = std::min(frame.width, b.area.x1);
             const int y0 = std::max(y_begin, b.area.y0), y1 = std::min(y_end, b.area.y1);
             if (x1 <= x0 || y1 <= y0) continue;
-            const std::uint8_t* base = b.factor == 1 ? pixels(b) : arena.data() + b.upsampled_offset;
+            const std::uint8_t* base =
+                b.factor == 1 ? pixels(b) : arena.data() + b.upsampled_offset;
             if (b.factor > 1) s.rows.resize(static_cast<std::size_t>(x1 - x0) * 4);
             for (int y = y0; y < y1; ++y) {
                 const std::uint8_t* row = base + (y - b.area.y0) * b.stride();
@@ -166,7 +175,8 @@ void CompositorImpl::draw_band(int band, WorkerScratch& s) {
             const Layer& l = layers[item.index];
             const int x0 = std::max(0, l.x), x1 = std::min(frame.width, l.x + l.pixels.width);
             const int y0 = std::max(y_begin, l.y), y1 = std::min(y_end, l.y + l.pixels.height);
-            for (int y = y0; y < y1 && x1 > x0; ++y) over_row(frame.at(x0, y), l.pixels.at(x0 - l.x, y - l.y), x1 - x0);
+            for (int y = y0; y < y1 && x1 > x0; ++y)
+                over_row(frame.at(x0, y), l.pixels.at(x0 - l.x, y - l.y), x1 - x0);
         }
     }
 }
@@ -199,22 +209,27 @@ CompositeStats CompositorImpl::composite(std::span<const Layer> all, RgbaView ta
         for (int y = 0; y < b.height; y += kBandRows) rows_pass({unit.buffer, y}, scratch[w]);
         for (int x = 0; x < b.width; x += kStripPixels) columns_pass({unit.buffer, x}, scratch[w]);
     });
-    pool.run(column_units.size(), [&](std::size_t u, int w) { columns_pass(column_units[u], scratch[w]); });
+    pool.run(column_units.size(),
+             [&](std::size_t u, int w) { columns_pass(column_units[u], scratch[w]); });
     const int bands = (frame.height + kFrameBandRows - 1) / kFrameBandRows;
-    pool.run(static_cast<std::size_t>(bands), [&](std::size_t u, int w) { draw_band(static_cast<int>(u), scratch[w]); });
+    pool.run(static_cast<std::size_t>(bands),
+             [&](std::size_t u, int w) { draw_band(static_cast<int>(u), scratch[w]); });
     layers = {};
     return plan.stats;
 }
 
 }  // namespace detail
 
-Compositor::Compositor(const CompositorConfig& config) : impl_(std::make_unique<detail::CompositorImpl>(config)) {}
+Compositor::Compositor(const CompositorConfig& config)
+    : impl_(std::make_unique<detail::CompositorImpl>(config)) {}
 Compositor::~Compositor() = default;
 
 CompositeStats Compositor::composite(std::span<const Layer> layers, RgbaView frame) {
     return impl_->composite(layers, frame);
 }
 
-const CompositorConfig& Compositor::config() const { return impl_->config; }
+const CompositorConfig& Compositor::config() const {
+    return impl_->config;
+}
 
 }  // namespace fovea::sdof

@@ -37,17 +37,17 @@ struct Layer {
     ConstRgbaView pixels;  // premultiplied RGBA, the item drawn sharp
     int x = 0;             // frame position of the layer's top-left pixel
     int y = 0;
-    float blur = 0.0f;     // b, blur diameter in frame pixels; b <= 1 (or NaN) is sharp,
-                           // more than 256 is taken as 256
+    float blur = 0.0f;  // b, blur diameter in frame pixels; b <= 1 (or NaN) is sharp,
+                        // more than 256 is taken as 256
 };
 
 struct CompositeStats {
-    std::uint32_t sharp = 0;    // layers drawn unfiltered
-    std::uint32_t blurred = 0;  // layers drawn blurred
-    std::uint32_t buffers = 0;  // buffers filtered: fewer than `blurred` when layers share
-    std::uint32_t reduced = 0;  // buffers filtered at reduced resolution
-    std::uint32_t outside = 0;  // layers that cannot touch the frame (not drawn)
-    std::uint32_t empty = 0;    // layers without pixels
+    std::uint32_t sharp = 0;            // layers drawn unfiltered
+    std::uint32_t blurred = 0;          // layers drawn blurred
+    std::uint32_t buffers = 0;          // buffers filtered: fewer than `blurred` when layers share
+    std::uint32_t reduced = 0;          // buffers filtered at reduced resolution
+    std::uint32_t outside = 0;          // layers that cannot touch the frame (not drawn)
+    std::uint32_t empty = 0;            // layers without pixels
     std::uint64_t pixels_filtered = 0;  // buffer pixels that went through the filter
 };
 
@@ -56,7 +56,7 @@ class CompositorImpl;
 }
 
 class Compositor {
-public:
+  public:
     explicit Compositor(const CompositorConfig& config = {});
     ~Compositor();
     Compositor(const Compositor&) = delete;
@@ -68,7 +68,7 @@ public:
 
     const CompositorConfig& config() const;
 
-private:
+  private:
     std::unique_ptr<detail::CompositorImpl> impl_;
 };
 

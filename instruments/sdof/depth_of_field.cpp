@@ -7,7 +7,9 @@ namespace fovea::sdof {
 
 namespace {
 // Slow in, slow out: the eye follows a change that starts and ends gently.
-float smoothstep(float x) { return x * x * (3.0f - 2.0f * x); }
+float smoothstep(float x) {
+    return x * x * (3.0f - 2.0f * x);
+}
 // A change of target smaller than this is taken over at once instead of starting a
 // new transition: too small to see as a jump, and a DOI that drifts (the DOI engine
 // smooths in time) would otherwise restart the slow start of the easing every frame
@@ -19,13 +21,18 @@ float invisible_jump(const Calibration& c) {
 
 DepthOfField::DepthOfField(const DepthOfFieldConfig& config) : config_(config) {}
 
-void DepthOfField::set_config(const DepthOfFieldConfig& config) { config_ = config; }
+void DepthOfField::set_config(const DepthOfFieldConfig& config) {
+    config_ = config;
+}
 
-void DepthOfField::note_activity(std::int64_t now_ns) { last_activity_ns_ = std::max(last_activity_ns_, now_ns); }
+void DepthOfField::note_activity(std::int64_t now_ns) {
+    last_activity_ns_ = std::max(last_activity_ns_, now_ns);
+}
 
 float DepthOfField::position(const Motion& m, std::int64_t now_ns) const {
     if (config_.transition_ns <= 0 || now_ns < m.start_ns) return m.to;
-    const double progress = static_cast<double>(now_ns - m.start_ns) / static_cast<double>(config_.transition_ns);
+    const double progress =
+        static_cast<double>(now_ns - m.start_ns) / static_cast<double>(config_.transition_ns);
     if (progress >= 1.0) return m.to;
     return m.from + (m.to - m.from) * smoothstep(static_cast<float>(progress));
 }
@@ -42,7 +49,8 @@ std::span<const float> DepthOfField::update(std::span<const float> relevance, st
     relevant_.resize(n, 0);
     bool focus_changed = false;
     for (std::size_t i = 0; i < n; ++i) {
-        const char now_relevant = !(relevance[i] < config_.blur.threshold);  // NaN counts as relevant
+        const char now_relevant =
+            !(relevance[i] < config_.blur.threshold);  // NaN counts as relevant
         if (i < old && now_relevant != relevant_[i]) focus_changed = true;
         relevant_[i] = now_relevant;
     }
@@ -52,7 +60,8 @@ std::span<const float> DepthOfField::update(std::span<const float> relevance, st
     const Adapted adapted = adapt(config_.blur, config_.calibration, relevance);
     differences_visible_ = adapted.differences_visible;
     targets_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) targets_[i] = auto_focused_ ? 0.0f : adapted.blur(relevance[i]);
+    for (std::size_t i = 0; i < n; ++i)
+        targets_[i] = auto_focused_ ? 0.0f : adapted.blur(relevance[i]);
 
     motions_.resize(n);
     current_.resize(n);

@@ -29,7 +29,7 @@ struct DepthOfFieldConfig {
 };
 
 class DepthOfField {
-public:
+  public:
     explicit DepthOfField(const DepthOfFieldConfig& config = {});
 
     // Takes effect at the next update(), animated like any other change.
@@ -53,7 +53,7 @@ public:
     // of the last update (see adapt()).
     bool differences_visible() const { return differences_visible_; }
 
-private:
+  private:
     struct Motion {
         float from = 0.0f;
         float to = 0.0f;

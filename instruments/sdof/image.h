@@ -30,8 +30,10 @@ struct ConstRgbaView {
     std::ptrdiff_t stride = 0;
 
     ConstRgbaView() = default;
-    ConstRgbaView(const std::uint8_t* p, int w, int h, std::ptrdiff_t s) : pixels(p), width(w), height(h), stride(s) {}
-    ConstRgbaView(const RgbaView& v) : pixels(v.pixels), width(v.width), height(v.height), stride(v.stride) {}
+    ConstRgbaView(const std::uint8_t* p, int w, int h, std::ptrdiff_t s)
+        : pixels(p), width(w), height(h), stride(s) {}
+    ConstRgbaView(const RgbaView& v)
+        : pixels(v.pixels), width(v.width), height(v.height), stride(v.stride) {}
 
     const std::uint8_t* row(int y) const { return pixels + y * stride; }
     const std::uint8_t* at(int x, int y) const { return row(y) + 4 * x; }
@@ -39,7 +41,7 @@ struct ConstRgbaView {
 
 // An owning, tightly packed image, initially transparent black.
 class RgbaImage {
-public:
+  public:
     RgbaImage() = default;
     RgbaImage(int width, int height)
         : width_(width), height_(height), bytes_(static_cast<std::size_t>(width) * height * 4, 0) {
@@ -49,14 +51,18 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     RgbaView view() { return {bytes_.data(), width_, height_, std::ptrdiff_t{4} * width_}; }
-    ConstRgbaView view() const { return {bytes_.data(), width_, height_, std::ptrdiff_t{4} * width_}; }
-    std::uint8_t* at(int x, int y) { return bytes_.data() + (static_cast<std::size_t>(y) * width_ + x) * 4; }
+    ConstRgbaView view() const {
+        return {bytes_.data(), width_, height_, std::ptrdiff_t{4} * width_};
+    }
+    std::uint8_t* at(int x, int y) {
+        return bytes_.data() + (static_cast<std::size_t>(y) * width_ + x) * 4;
+    }
     const std::uint8_t* at(int x, int y) const {
         return bytes_.data() + (static_cast<std::size_t>(y) * width_ + x) * 4;
     }
     const std::vector<std::uint8_t>& bytes() const { return bytes_; }
 
-private:
+  private:
     int width_ = 0;
     int height_ = 0;
     std::vector<std::uint8_t> bytes_;

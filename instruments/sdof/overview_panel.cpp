@@ -17,7 +17,9 @@ void OverviewPanel::set_image(QImage image, std::vector<QRect> tiles) {
     update();
 }
 
-QSize OverviewPanel::sizeHint() const { return image_.isNull() ? QSize(960, 540) : image_.size(); }
+QSize OverviewPanel::sizeHint() const {
+    return image_.isNull() ? QSize(960, 540) : image_.size();
+}
 
 // The image is drawn at its own size in the top-left corner (the application renders
 // it at the widget's size), the rest cleared.

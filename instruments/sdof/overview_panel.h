@@ -15,7 +15,7 @@ namespace fovea::sdof {
 
 class OverviewPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit OverviewPanel(QWidget* parent = nullptr);
 
     // The rendered panel and its tile rectangles (OverviewRenderer::tile_rects()).
@@ -24,19 +24,19 @@ public:
     int hovered() const { return hovered_; }
     QSize sizeHint() const override;
 
-Q_SIGNALS:
+  Q_SIGNALS:
     void tileHovered(int index);  // -1 when the pointer leaves every tile
     void tileClicked(int index);
     void activity();  // the operator moved, clicked or scrolled: not idle
 
-protected:
+  protected:
     void paintEvent(QPaintEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void leaveEvent(QEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
-private:
+  private:
     int tile_at(QPoint widget_pos) const;
 
     QImage image_;

@@ -63,7 +63,8 @@ TEST(BlurFunction, CalibrationSteepensTheGradientSoPresentLevelsStayApart) {
     EXPECT_FLOAT_EQ(tight.blur(0.0f), 12.0f);
     // A gentle enough default gradient is kept.
     const std::vector<float> spread{0.1f, 0.3f};
-    EXPECT_FLOAT_EQ(adapt(f, Calibration{.min_blur_difference = 1.0f}, spread).blur.gradient(), 20.0f);
+    EXPECT_FLOAT_EQ(adapt(f, Calibration{.min_blur_difference = 1.0f}, spread).blur.gradient(),
+                    20.0f);
 }
 
 TEST(Camera, PhotoRealisticCameraPlacesItemsAtTheDepthOfTheirBlur) {
@@ -122,7 +123,7 @@ TEST(DepthOfField, ARetargetStartsFromWhereTheItemIs) {
     dof.update(std::vector<float>{0.0f}, 1000 * kMs);
     const float mid = dof.update(std::vector<float>{0.0f}, 1200 * kMs)[0];
     const float after = dof.update(std::vector<float>{0.9f}, 1200 * kMs)[0];  // back to sharp
-    EXPECT_EQ(after, mid);  // no jump
+    EXPECT_EQ(after, mid);                                                    // no jump
     EXPECT_LT(dof.update(std::vector<float>{0.9f}, 1300 * kMs)[0], mid);
     EXPECT_EQ(dof.update(std::vector<float>{0.9f}, 1600 * kMs)[0], 0.0f);
 }

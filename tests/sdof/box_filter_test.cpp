@@ -27,7 +27,8 @@ std::vector<double> convolve(const std::vector<double>& signal, const std::vecto
     for (std::size_t x = 0; x < signal.size(); ++x)
         for (std::size_t i = 0; i < kernel.size(); ++i) {
             const long src = static_cast<long>(x) + static_cast<long>(i) - half;
-            if (src >= 0 && src < static_cast<long>(signal.size())) out[x] += signal[src] * kernel[i];
+            if (src >= 0 && src < static_cast<long>(signal.size()))
+                out[x] += signal[src] * kernel[i];
         }
     return out;
 }
@@ -61,9 +62,11 @@ double variance_of(const std::vector<double>& p) {
     return var;
 }
 
-void expect_profile(const std::vector<double>& got, const std::vector<double>& want, double tolerance) {
+void expect_profile(const std::vector<double>& got, const std::vector<double>& want,
+                    double tolerance) {
     ASSERT_EQ(got.size(), want.size());
-    for (std::size_t x = 0; x < got.size(); ++x) EXPECT_NEAR(got[x], want[x], tolerance) << "at x = " << x;
+    for (std::size_t x = 0; x < got.size(); ++x)
+        EXPECT_NEAR(got[x], want[x], tolerance) << "at x = " << x;
 }
 
 TEST(BoxKernel, SizesSplitIntoInnerTapsAndFractionalEdges) {
@@ -103,7 +106,8 @@ TEST(BoxFilter, ImpulseThroughTwoPassesIsATriangle) {
     const auto got = row_profile(img, 0);
     expect_profile(got, want, 0.75);
     // The triangle (9 - |d|) * 255 / 81: a straight rise to the peak and back.
-    for (int d = -8; d <= 8; ++d) EXPECT_NEAR(got[32 + d], (9 - std::abs(d)) * 255.0 / 81.0, 0.75) << d;
+    for (int d = -8; d <= 8; ++d)
+        EXPECT_NEAR(got[32 + d], (9 - std::abs(d)) * 255.0 / 81.0, 0.75) << d;
     EXPECT_EQ(got[32 - 9], 0.0);
     EXPECT_EQ(got[32 + 9], 0.0);
 }
@@ -118,8 +122,10 @@ TEST(BoxFilter, ImpulseThroughThreePassesIsPiecewiseQuadratic) {
     // Quadratic pieces: second differences are constant within each of the three pieces
     // (outer pieces +1/729 per step squared, the middle -2/729, times 255).
     const double unit = 255.0 / 729.0;
-    for (int x = 40 - 12; x <= 40 - 6; ++x) EXPECT_NEAR(want[x + 1] - 2 * want[x] + want[x - 1], unit, 1e-9);
-    for (int x = 40 - 3; x <= 40 + 3; ++x) EXPECT_NEAR(want[x + 1] - 2 * want[x] + want[x - 1], -2 * unit, 1e-9);
+    for (int x = 40 - 12; x <= 40 - 6; ++x)
+        EXPECT_NEAR(want[x + 1] - 2 * want[x] + want[x - 1], unit, 1e-9);
+    for (int x = 40 - 3; x <= 40 + 3; ++x)
+        EXPECT_NEAR(want[x + 1] - 2 * want[x] + want[x - 1], -2 * unit, 1e-9);
     EXPECT_EQ(got[40 - 13], 0.0);  // support 3 * 9 - 2 = 25 pixels
     EXPECT_EQ(got[40 + 13], 0.0);
     EXPECT_GT(got[40 - 10], 0.0);
@@ -185,7 +191,8 @@ TEST(BoxFilter, SizeOneOrLessLeavesTheImageUntouched) {
         for (int x = 0; x < 37; ++x) {
             const auto a = static_cast<std::uint8_t>(rng());
             img.at(x, y)[3] = a;
-            for (int c = 0; c < 3; ++c) img.at(x, y)[c] = static_cast<std::uint8_t>(rng() % (a + 1));
+            for (int c = 0; c < 3; ++c)
+                img.at(x, y)[c] = static_cast<std::uint8_t>(rng() % (a + 1));
         }
     const auto before = img.bytes();
     blur(img.view(), 1.0f, 3);
@@ -201,12 +208,14 @@ TEST(BoxFilter, KeepsPremultipliedColourWithinAlphaAndFlatAreasFlat) {
             std::uint8_t* p = img.at(x, y);
             const bool inside = x >= 20 && x < 70 && y >= 20 && y < 50;
             p[3] = inside ? 255 : static_cast<std::uint8_t>(rng());
-            for (int c = 0; c < 3; ++c) p[c] = inside ? 200 : static_cast<std::uint8_t>(rng() % (p[3] + 1));
+            for (int c = 0; c < 3; ++c)
+                p[c] = inside ? 200 : static_cast<std::uint8_t>(rng() % (p[3] + 1));
         }
     blur(img.view(), 5.0f, 3);
     for (int y = 0; y < 70; ++y)
         for (int x = 0; x < 90; ++x)
-            for (int c = 0; c < 3; ++c) ASSERT_LE(img.at(x, y)[c], img.at(x, y)[3]) << x << "," << y;
+            for (int c = 0; c < 3; ++c)
+                ASSERT_LE(img.at(x, y)[c], img.at(x, y)[3]) << x << "," << y;
     // Deep inside the flat block (farther than the reach of 3 passes) nothing changes.
     for (int y = 30; y < 40; ++y)
         for (int x = 30; x < 60; ++x) {

@@ -20,7 +20,8 @@ RgbaImage tile(int w, int h, int seed) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             std::uint8_t* p = t.at(x, y);
-            const bool ink = x == 0 || y == 0 || x == w - 1 || y == h - 1 || (x * 7 + y * (3 + seed)) % 11 == 0;
+            const bool ink =
+                x == 0 || y == 0 || x == w - 1 || y == h - 1 || (x * 7 + y * (3 + seed)) % 11 == 0;
             const auto v = static_cast<std::uint8_t>(ink ? 40 + seed % 50 : 210);
             p[0] = v, p[1] = v, p[2] = static_cast<std::uint8_t>(v + 10), p[3] = 255;
         }
@@ -30,19 +31,22 @@ RgbaImage tile(int w, int h, int seed) {
 RgbaImage background(int w, int h) {
     RgbaImage f(w, h);
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) f.at(x, y)[0] = f.at(x, y)[1] = f.at(x, y)[2] = f.at(x, y)[3] = 128;
+        for (int x = 0; x < w; ++x)
+            f.at(x, y)[0] = f.at(x, y)[1] = f.at(x, y)[2] = f.at(x, y)[3] = 128;
     return f;
 }
 
 bool same_rect(const RgbaImage& a, const RgbaImage& b, int x0, int y0, int w, int h) {
     for (int y = y0; y < y0 + h; ++y)
-        if (std::memcmp(a.at(x0, y), b.at(x0, y), static_cast<std::size_t>(w) * 4) != 0) return false;
+        if (std::memcmp(a.at(x0, y), b.at(x0, y), static_cast<std::size_t>(w) * 4) != 0)
+            return false;
     return true;
 }
 
 bool rect_equals_image(const RgbaImage& frame, const RgbaImage& img, int x0, int y0) {
     for (int y = 0; y < img.height(); ++y)
-        if (std::memcmp(frame.at(x0, y0 + y), img.at(0, y), static_cast<std::size_t>(img.width()) * 4) != 0)
+        if (std::memcmp(frame.at(x0, y0 + y), img.at(0, y),
+                        static_cast<std::size_t>(img.width()) * 4) != 0)
             return false;
     return true;
 }
@@ -58,7 +62,8 @@ Grid grid(int cols, int rows, const std::vector<float>& blurs) {
     g.tiles.reserve(static_cast<std::size_t>(cols * rows));
     for (int i = 0; i < cols * rows; ++i) g.tiles.push_back(tile(40, 30, i));
     for (int i = 0; i < cols * rows; ++i)
-        g.layers.push_back({g.tiles[i].view(), 4 + (i % cols) * 48, 4 + (i / cols) * 38, blurs[i % blurs.size()]});
+        g.layers.push_back(
+            {g.tiles[i].view(), 4 + (i % cols) * 48, 4 + (i / cols) * 38, blurs[i % blurs.size()]});
     return g;
 }
 
@@ -145,7 +150,8 @@ TEST(Compositor, SharpItemsAreDrawnOverBlurredOnesAndMoreBlurFurtherBack) {
     const RgbaImage big = tile(60, 60, 4), small = tile(20, 20, 5), mid = tile(30, 30, 6);
     // The sharp one comes first in the list and the most blurred one last: the
     // order of drawing is by blur, not by the list.
-    const std::vector<Layer> layers{{small.view(), 40, 40, 0.0f}, {mid.view(), 30, 30, 3.0f}, {big.view(), 20, 20, 9.0f}};
+    const std::vector<Layer> layers{
+        {small.view(), 40, 40, 0.0f}, {mid.view(), 30, 30, 3.0f}, {big.view(), 20, 20, 9.0f}};
     RgbaImage frame = background(120, 120);
     Compositor c;
     c.composite(layers, frame.view());
@@ -160,12 +166,15 @@ TEST(Compositor, SharpItemsAreDrawnOverBlurredOnesAndMoreBlurFurtherBack) {
 TEST(Compositor, ReducedResolutionStaysCloseToTheFullResolutionBlur) {
     RgbaImage bar(12, 60);
     for (int y = 0; y < 60; ++y)
-        for (int x = 0; x < 12; ++x) bar.at(x, y)[0] = bar.at(x, y)[1] = bar.at(x, y)[2] = bar.at(x, y)[3] = 255;
+        for (int x = 0; x < 12; ++x)
+            bar.at(x, y)[0] = bar.at(x, y)[1] = bar.at(x, y)[2] = bar.at(x, y)[3] = 255;
     for (float b : {12.0f, 24.0f, 40.0f}) {
         const Layer layer{bar.view(), 94, 40, b};
         RgbaImage full(200, 140), reduced(200, 140);
-        const auto full_stats = Compositor({.reduce_above = 0.0f}).composite(std::span(&layer, 1), full.view());
-        const auto reduced_stats = Compositor({.reduce_above = 10.0f}).composite(std::span(&layer, 1), reduced.view());
+        const auto full_stats =
+            Compositor({.reduce_above = 0.0f}).composite(std::span(&layer, 1), full.view());
+        const auto reduced_stats =
+            Compositor({.reduce_above = 10.0f}).composite(std::span(&layer, 1), reduced.view());
         EXPECT_EQ(full_stats.reduced, 0u);
         ASSERT_EQ(reduced_stats.reduced, 1u);
         // A quarter of the pixels or fewer, plus a wider margin.
@@ -187,9 +196,9 @@ TEST(Compositor, ReducedResolutionStaysCloseToTheFullResolutionBlur) {
 TEST(Compositor, BlurReachesIntoTheFrameFromLayersJustOutside) {
     const RgbaImage t = tile(10, 10, 7);
     const std::vector<Layer> layers{
-        {t.view(), -12, 20, 12.0f},  // outside, but its blur reaches in
-        {t.view(), -500, 20, 12.0f},  // far outside
-        {t.view(), 60, 20, 0.0f},     // sharp and outside below
+        {t.view(), -12, 20, 12.0f},     // outside, but its blur reaches in
+        {t.view(), -500, 20, 12.0f},    // far outside
+        {t.view(), 60, 20, 0.0f},       // sharp and outside below
         {ConstRgbaView{}, 5, 5, 3.0f},  // nothing to draw
     };
     RgbaImage frame(50, 50);

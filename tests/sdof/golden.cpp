@@ -22,7 +22,7 @@ bool updating() {
 // Widgets and fonts need an application object; the offscreen platform comes from
 // the test's environment (fovea_add_test).
 class QtEnvironment : public ::testing::Environment {
-public:
+  public:
     void SetUp() override {
         static int argc = 1;
         static char name[] = "sdof_tests";
@@ -31,7 +31,7 @@ public:
     }
     void TearDown() override { app_.reset(); }
 
-private:
+  private:
     std::unique_ptr<QApplication> app_;
 };
 const auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new QtEnvironment);
@@ -39,7 +39,8 @@ const auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new QtEnvir
 
 double differing_fraction(const QImage& a, const QImage& b, int by) {
     if (a.size() != b.size()) return 1.0;
-    const QImage x = a.convertToFormat(QImage::Format_RGBA8888), y = b.convertToFormat(QImage::Format_RGBA8888);
+    const QImage x = a.convertToFormat(QImage::Format_RGBA8888),
+                 y = b.convertToFormat(QImage::Format_RGBA8888);
     std::size_t differ = 0;
     for (int row = 0; row < x.height(); ++row) {
         const uchar* p = x.constScanLine(row);
@@ -58,16 +59,18 @@ GoldenResult compare_golden(const std::string& name, const QImage& image) {
     image.save(QString::fromStdString((fs::path(FOVEA_SDOF_OUT) / (name + ".png")).string()));
     const fs::path golden = fs::path(FOVEA_SDOF_GOLDEN) / (name + ".png");
     if (updating()) {
-        if (!image.save(QString::fromStdString(golden.string()))) return {false, "cannot write " + golden.string()};
+        if (!image.save(QString::fromStdString(golden.string())))
+            return {false, "cannot write " + golden.string()};
         return {true, {}};
     }
     const QImage expected(QString::fromStdString(golden.string()));
     if (expected.isNull())
-        return {false, "no golden image " + golden.string() + " (run with FOVEA_UPDATE_GOLDEN=1, then look at it)"};
+        return {false, "no golden image " + golden.string() +
+                           " (run with FOVEA_UPDATE_GOLDEN=1, then look at it)"};
     const double diff = differing_fraction(image, expected);
     if (image.size() == expected.size() && diff <= 0.003) return {true, {}};
-    return {false, name + ": " + std::to_string(diff * 100) + "% of the pixels differ from " + golden.string() +
-                       " (see " + FOVEA_SDOF_OUT + "/" + name + ".png)"};
+    return {false, name + ": " + std::to_string(diff * 100) + "% of the pixels differ from " +
+                       golden.string() + " (see " + FOVEA_SDOF_OUT + "/" + name + ".png)"};
 }
 
 }  // namespace fovea::sdof::test

@@ -24,15 +24,20 @@ constexpr std::int64_t kWindow = 60 * kS;  // what a sparkline shows (OverviewOp
 // A fleet of demo vehicles run through the real engine up to a data time, and the
 // overview inputs read back from its rings, as the application will do.
 class Fleet {
-public:
+  public:
     Fleet(int cars, std::int64_t until_ns) {
         const auto catalog = adapters::sim::demo_signals();
         std::vector<std::vector<models::SignalId>> ids(cars);
         for (int car = 0; car < cars; ++car)
             for (const auto& s : catalog) {
-                const std::string name = cars == 1 ? std::string(s.name) : "car" + std::to_string(car + 1) + "." + std::string(s.name);
-                ids[car].push_back(*registry_.add({.name = name, .unit = std::string(s.unit), .min = s.min,
-                                                   .max = s.max, .expected_period_ns = s.period_ns}));
+                const std::string name =
+                    cars == 1 ? std::string(s.name)
+                              : "car" + std::to_string(car + 1) + "." + std::string(s.name);
+                ids[car].push_back(*registry_.add({.name = name,
+                                                   .unit = std::string(s.unit),
+                                                   .min = s.min,
+                                                   .max = s.max,
+                                                   .expected_period_ns = s.period_ns}));
             }
         engine_ = std::make_unique<runtime::Engine>(registry_, runtime::EngineConfig{});
         std::vector<adapters::sim::DemoVehicle> vehicles;
@@ -64,18 +69,25 @@ public:
             const double v = h.empty() ? 0.0 : h.back().value;
             const std::string_view n = info.name;
             float r = 0.05f;
-            if (n.find("coolant") != n.npos || n.find("tyre") != n.npos || n.find("wheel") != n.npos) r = 0.35f;
-            if ((n.ends_with("coolant_temp") && v > 105.0) || (n.ends_with("tyre_pressure_rl") && v < 200.0) ||
-                n.ends_with("wheel_speed_rr"))
+            if (n.find("coolant") != n.npos || n.find("tyre") != n.npos ||
+                n.find("wheel") != n.npos)
+                r = 0.35f;
+            if ((n.ends_with("coolant_temp") && v > 105.0) ||
+                (n.ends_with("tyre_pressure_rl") && v < 200.0) || n.ends_with("wheel_speed_rr"))
                 r = 0.9f;
-            out.push_back({.name = info.name, .unit = info.unit, .min = info.min, .max = info.max, .history = h,
-                           .quality = engine_->model().current_quality(id), .relevance = r});
+            out.push_back({.name = info.name,
+                           .unit = info.unit,
+                           .min = info.min,
+                           .max = info.max,
+                           .history = h,
+                           .quality = engine_->model().current_quality(id),
+                           .relevance = r});
         }
         return out;
     }
     std::int64_t now() const { return now_; }
 
-private:
+  private:
     models::SignalRegistry registry_;
     std::unique_ptr<runtime::Engine> engine_;
     std::vector<std::vector<models::Sample>> histories_;
@@ -88,13 +100,16 @@ const BlurFunction kBlur{.threshold = 0.5f, .step = 2.5f, .max_blur = 6.0f};
 bool identical_under(const QImage& a, const QImage& b, const QImage& layer, QPoint at) {
     for (int y = 0; y < layer.height(); ++y)
         for (int x = 0; x < layer.width(); ++x)
-            if (qAlpha(layer.pixel(x, y)) == 255 && a.pixel(at + QPoint(x, y)) != b.pixel(at + QPoint(x, y))) return false;
+            if (qAlpha(layer.pixel(x, y)) == 255 &&
+                a.pixel(at + QPoint(x, y)) != b.pixel(at + QPoint(x, y)))
+                return false;
     return true;
 }
 
 bool rect_identical(const QImage& a, const QImage& b, const QRect& r) {
     for (int y = r.top(); y <= r.bottom(); ++y)
-        if (std::memcmp(a.constScanLine(y) + 4 * r.left(), b.constScanLine(y) + 4 * r.left(), 4 * r.width()) != 0)
+        if (std::memcmp(a.constScanLine(y) + 4 * r.left(), b.constScanLine(y) + 4 * r.left(),
+                        4 * r.width()) != 0)
             return false;
     return true;
 }
@@ -132,15 +147,18 @@ TEST(Overview, HundredsOfSignalsAtOnce) {
     const auto tiles = fleet.tiles();
     ASSERT_EQ(tiles.size(), 7 * adapters::sim::demo_signals().size());
     OverviewRenderer renderer({.threads = 2});
-    const QImage img = renderer.render(tiles, kBlur, {}, {.width = 1920, .height = 1080, .now_ns = fleet.now()});
+    const QImage img =
+        renderer.render(tiles, kBlur, {}, {.width = 1920, .height = 1080, .now_ns = fleet.now()});
     EXPECT_EQ(renderer.tile_rects().size(), tiles.size());
     EXPECT_EQ(renderer.last_stats().sharp, 21u);
     // Context tiles of equal relevance (most of them) lie next to each other: they
     // share image planes, filtered once.
-    EXPECT_LT(renderer.last_stats().buffers * 4, renderer.last_stats().blurred) << renderer.last_stats().buffers;
+    EXPECT_LT(renderer.last_stats().buffers * 4, renderer.last_stats().blurred)
+        << renderer.last_stats().buffers;
     // Tiles do not overlap and are about 1.5 times wider than high.
     const auto& rects = renderer.tile_rects();
-    for (std::size_t i = 1; i < rects.size(); ++i) EXPECT_FALSE(rects[i].intersects(rects[i - 1])) << i;
+    for (std::size_t i = 1; i < rects.size(); ++i)
+        EXPECT_FALSE(rects[i].intersects(rects[i - 1])) << i;
     const double aspect = static_cast<double>(rects[0].width()) / rects[0].height();
     EXPECT_GT(aspect, 1.1);
     EXPECT_LT(aspect, 2.2);
@@ -195,8 +213,10 @@ TEST(BoardBlur, ContextInstrumentsBlurredByTheirDoiFocusSharpOnTop) {
     const QImage a = gauge(120, QColor(0xe6, 0xe8, 0xea)), b = gauge(120, QColor(0xf0, 0x30, 0x30)),
                  c = gauge(90, QColor(0xe6, 0xe8, 0xea)), d = gauge(90, QColor(0xe6, 0xe8, 0xea));
     // b is in focus (an alarm) and overlaps a, which is context.
-    const std::vector<InstrumentLayer> layers{
-        {&a, QPoint(20, 30), 0.2f}, {&b, QPoint(110, 40), 1.0f}, {&c, QPoint(260, 20), 0.0f}, {&d, QPoint(260, 120), 0.45f}};
+    const std::vector<InstrumentLayer> layers{{&a, QPoint(20, 30), 0.2f},
+                                              {&b, QPoint(110, 40), 1.0f},
+                                              {&c, QPoint(260, 20), 0.0f},
+                                              {&d, QPoint(260, 120), 0.45f}};
     QImage board(400, 240, QImage::Format_RGB32);  // another format: converted and back
     board.fill(QColor(0x1e, 0x20, 0x22));
     QImage sharp_board = board;
@@ -206,9 +226,12 @@ TEST(BoardBlur, ContextInstrumentsBlurredByTheirDoiFocusSharpOnTop) {
     EXPECT_EQ(board.format(), QImage::Format_RGB32);
     EXPECT_EQ(stats.sharp, 1u);
     EXPECT_EQ(stats.blurred, 3u);
-    const QImage x = board.convertToFormat(QImage::Format_RGBA8888), y = sharp_board.convertToFormat(QImage::Format_RGBA8888);
-    EXPECT_TRUE(identical_under(board, sharp_board, b, QPoint(110, 40)));  // in focus: drawn last, untouched
-    EXPECT_FALSE(rect_identical(x, y, QRect(110, 40, 120, 120)));  // but a's blur shows in its corners
+    const QImage x = board.convertToFormat(QImage::Format_RGBA8888),
+                 y = sharp_board.convertToFormat(QImage::Format_RGBA8888);
+    EXPECT_TRUE(identical_under(board, sharp_board, b,
+                                QPoint(110, 40)));  // in focus: drawn last, untouched
+    EXPECT_FALSE(
+        rect_identical(x, y, QRect(110, 40, 120, 120)));  // but a's blur shows in its corners
     EXPECT_FALSE(rect_identical(x, y, QRect(20, 30, 80, 120)));
     EXPECT_FALSE(rect_identical(x, y, QRect(260, 20, 90, 90)));
     EXPECT_SDOF_GOLDEN("board_deemphasis", board);

@@ -50,7 +50,7 @@ TEST(CalibrationDialog, ReturnsWhatTheSlidersWereSetTo) {
     auto* difference = dialog.findChild<QSlider*>("min_blur_difference");
     ASSERT_NE(visible, nullptr);
     ASSERT_NE(difference, nullptr);
-    visible->setValue(11);     // quarter pixels
+    visible->setValue(11);  // quarter pixels
     difference->setValue(6);
     EXPECT_FLOAT_EQ(dialog.calibration().min_visible_blur, 2.75f);
     EXPECT_FLOAT_EQ(dialog.calibration().min_blur_difference, 1.5f);

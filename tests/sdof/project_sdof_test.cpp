@@ -69,11 +69,22 @@ colour = "blue"
 )"));
     ASSERT_FALSE(p);
     const std::string all = p.error().str();
-    EXPECT_NE(all.find("bad.toml:2:13: error: 'threshold' in [sdof] is a relevance, from 0 to 1"), std::string::npos) << all;
-    EXPECT_NE(all.find("bad.toml:4:12: error: 'max_blur' in [sdof] (4 px) must be at least 'step' (9 px)"), std::string::npos) << all;
-    EXPECT_NE(all.find("bad.toml:5:10: error: 'passes' in [sdof] must be 1"), std::string::npos) << all;
-    EXPECT_NE(all.find("bad.toml:6:20: error: 'auto_focus_after' in [sdof] must be longer than zero"), std::string::npos) << all;
-    EXPECT_NE(all.find("bad.toml:7:1: error: unknown key 'colour' in [sdof]"), std::string::npos) << all;
+    EXPECT_NE(all.find("bad.toml:2:13: error: 'threshold' in [sdof] is a relevance, from 0 to 1"),
+              std::string::npos)
+        << all;
+    EXPECT_NE(
+        all.find(
+            "bad.toml:4:12: error: 'max_blur' in [sdof] (4 px) must be at least 'step' (9 px)"),
+        std::string::npos)
+        << all;
+    EXPECT_NE(all.find("bad.toml:5:10: error: 'passes' in [sdof] must be 1"), std::string::npos)
+        << all;
+    EXPECT_NE(
+        all.find("bad.toml:6:20: error: 'auto_focus_after' in [sdof] must be longer than zero"),
+        std::string::npos)
+        << all;
+    EXPECT_NE(all.find("bad.toml:7:1: error: unknown key 'colour' in [sdof]"), std::string::npos)
+        << all;
     EXPECT_EQ(p.error().error_count(), 5u) << all;
 }
 

@@ -32,7 +32,10 @@ struct Scene {
             for (int y = 0; y < t.height(); ++y)
                 for (int x = 0; x < t.width(); ++x) {
                     std::uint8_t* p = t.at(x, y);
-                    const bool ink = y < 14 ? (x * 5 + y * 3 + i) % 7 < 3 : std::abs(y - 40 - static_cast<int>(12 * std::sin(x * 0.1 + i))) < 2;
+                    const bool ink =
+                        y < 14
+                            ? (x * 5 + y * 3 + i) % 7 < 3
+                            : std::abs(y - 40 - static_cast<int>(12 * std::sin(x * 0.1 + i))) < 2;
                     p[0] = p[1] = p[2] = ink ? 220 : 44;
                     p[3] = 255;
                 }
@@ -41,7 +44,8 @@ struct Scene {
         for (int i = 0; i < kColumns * kRows; ++i) {
             // A fixed mix: every fourth tile sharp, the others spread over [2, 16].
             const float b = i % 4 == 0 ? 0.0f : 2.0f + static_cast<float>((i * 37) % 57) * 0.25f;
-            layers.push_back({tiles[i].view(), (i % kColumns) * cell_w + 2, (i / kColumns) * cell_h + 2, b});
+            layers.push_back(
+                {tiles[i].view(), (i % kColumns) * cell_w + 2, (i / kColumns) * cell_h + 2, b});
         }
     }
 };
@@ -92,16 +96,19 @@ void per_tile(benchmark::State& state, Filter filter) {
     const cv::Rect whole(0, 0, kWidth, kHeight);
     for (auto _ : state) {
         for (const Layer& l : s.layers) {
-            const cv::Mat tile(l.pixels.height, l.pixels.width, CV_8UC4, const_cast<std::uint8_t*>(l.pixels.pixels));
+            const cv::Mat tile(l.pixels.height, l.pixels.width, CV_8UC4,
+                               const_cast<std::uint8_t*>(l.pixels.pixels));
             if (l.blur <= 1.0f) {
                 tile.copyTo(out(cv::Rect(l.x, l.y, l.pixels.width, l.pixels.height)));
                 continue;
             }
-            const int m = static_cast<int>(std::ceil(0.9 * l.blur)) + 1;  // what a blur of b reaches
+            const int m =
+                static_cast<int>(std::ceil(0.9 * l.blur)) + 1;  // what a blur of b reaches
             cv::copyMakeBorder(tile, padded, m, m, m, m, cv::BORDER_CONSTANT, cv::Scalar::all(0));
             filter(padded, blurred, l.blur);
             const cv::Rect dst = cv::Rect(l.x - m, l.y - m, padded.cols, padded.rows) & whole;
-            blurred(cv::Rect(dst.x - (l.x - m), dst.y - (l.y - m), dst.width, dst.height)).copyTo(out(dst));
+            blurred(cv::Rect(dst.x - (l.x - m), dst.y - (l.y - m), dst.width, dst.height))
+                .copyTo(out(dst));
         }
         benchmark::DoNotOptimize(frame.at(0, 0));
     }
@@ -130,7 +137,8 @@ BENCHMARK(BM_OpenCvBoxFilterPerTile)->Unit(benchmark::kMillisecond)->UseRealTime
 void BM_SdofBox21FullFrame(benchmark::State& state) {
     RgbaImage src(kWidth, kHeight), frame(kWidth, kHeight);
     for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x) src.at(x, y)[0] = src.at(x, y)[3] = static_cast<std::uint8_t>(x ^ y);
+        for (int x = 0; x < kWidth; ++x)
+            src.at(x, y)[0] = src.at(x, y)[3] = static_cast<std::uint8_t>(x ^ y);
     Compositor compositor({.threads = 2, .passes = 1, .reduce_above = 0.0f});
     const Layer layer{src.view(), 0, 0, 21.0f};
     for (auto _ : state) {
@@ -144,7 +152,8 @@ void BM_OpenCvBox21FullFrame(benchmark::State& state) {
     cv::setNumThreads(2);
     RgbaImage src(kWidth, kHeight), frame(kWidth, kHeight);
     for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x) src.at(x, y)[0] = src.at(x, y)[3] = static_cast<std::uint8_t>(x ^ y);
+        for (int x = 0; x < kWidth; ++x)
+            src.at(x, y)[0] = src.at(x, y)[3] = static_cast<std::uint8_t>(x ^ y);
     cv::Mat in = as_mat(src), out = as_mat(frame);
     for (auto _ : state) {
         cv::boxFilter(in, out, -1, cv::Size(21, 21), cv::Point(-1, -1), true, cv::BORDER_CONSTANT);
@@ -169,14 +178,18 @@ BENCHMARK(BM_SdofFullFrameBlur)->Arg(3)->Arg(31)->Unit(benchmark::kMillisecond)-
 }  // namespace fovea::sdof
 
 FOVEA_BENCH_TIME("sdof overview 1080p, 300 tiles, 2 threads", "BM_SdofOverview/2/real_time",
-                 "OpenCV GaussianBlur per tile", "BM_OpenCvGaussianBlurPerTile/real_time", "ms/frame", 1e-6);
+                 "OpenCV GaussianBlur per tile", "BM_OpenCvGaussianBlurPerTile/real_time",
+                 "ms/frame", 1e-6);
 FOVEA_BENCH_TIME("sdof overview 1080p, 300 tiles, 2 threads", "BM_SdofOverview/2/real_time",
-                 "OpenCV boxFilter per tile", "BM_OpenCvBoxFilterPerTile/real_time", "ms/frame", 1e-6);
-FOVEA_BENCH_TIME("sdof overview 1080p, 300 tiles, reduced-resolution path", "BM_SdofOverview/2/real_time",
-                 "ours at full resolution only", "BM_SdofOverviewFullResolution/real_time", "ms/frame", 1e-6);
+                 "OpenCV boxFilter per tile", "BM_OpenCvBoxFilterPerTile/real_time", "ms/frame",
+                 1e-6);
+FOVEA_BENCH_TIME("sdof overview 1080p, 300 tiles, reduced-resolution path",
+                 "BM_SdofOverview/2/real_time", "ours at full resolution only",
+                 "BM_SdofOverviewFullResolution/real_time", "ms/frame", 1e-6);
 FOVEA_BENCH_TIME("sdof overview 1080p, 300 tiles, 2 threads vs 1", "BM_SdofOverview/2/real_time",
                  "ours on 1 thread", "BM_SdofOverview/1/real_time", "ms/frame", 1e-6);
 FOVEA_BENCH_TIME("21-pixel box over 1080p RGBA, 2 threads", "BM_SdofBox21FullFrame/real_time",
                  "OpenCV boxFilter", "BM_OpenCvBox21FullFrame/real_time", "ms/frame", 1e-6);
-FOVEA_BENCH_TIME("3-pass blur of 1080p, 1 thread, b = 31 (constant cost)", "BM_SdofFullFrameBlur/31/real_time",
-                 "ours at b = 3", "BM_SdofFullFrameBlur/3/real_time", "ms/frame", 1e-6);
+FOVEA_BENCH_TIME("3-pass blur of 1080p, 1 thread, b = 31 (constant cost)",
+                 "BM_SdofFullFrameBlur/31/real_time", "ours at b = 3",
+                 "BM_SdofFullFrameBlur/3/real_time", "ms/frame", 1e-6);

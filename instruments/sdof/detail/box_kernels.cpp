@@ -27,12 +27,14 @@ namespace {
 // 8.4 samples: at most 15 taps of 4080 sum to 61,200, and 2^16 / n fits 16 bits for
 // n > 1, so everything stays in 16-bit lanes (twice as many per vector).
 FOVEA_SDOF_CLONES
-void pass_narrow(const std::uint16_t* __restrict in, std::uint16_t* __restrict out, int steps, const FixedKernel& k) {
+void pass_narrow(const std::uint16_t* __restrict in, std::uint16_t* __restrict out, int steps,
+                 const FixedKernel& k) {
     const int r = k.radius;
     const std::uint16_t inner = k.inner16, edge = k.edge16;
     std::uint16_t s[kStripLanes] = {};
     for (int i = -r; i <= r; ++i)
-        for (int j = 0; j < kStripLanes; ++j) s[j] = static_cast<std::uint16_t>(s[j] + in[i * kStripLanes + j]);
+        for (int j = 0; j < kStripLanes; ++j)
+            s[j] = static_cast<std::uint16_t>(s[j] + in[i * kStripLanes + j]);
     const std::uint16_t* lead = in + (r + 1) * kStripLanes;    // enters the window after this step
     const std::uint16_t* trail = in - r * kStripLanes;         // leaves it
     const std::uint16_t* behind = in - (r + 1) * kStripLanes;  // the edge tap on the other side
@@ -53,7 +55,8 @@ void pass_narrow(const std::uint16_t* __restrict in, std::uint16_t* __restrict o
 
 // 8.8 samples: a 32-bit sum; the largest product sum is 65,280 * 2^16 < 2^32.
 FOVEA_SDOF_CLONES
-void pass_wide(const std::uint16_t* __restrict in, std::uint16_t* __restrict out, int steps, const FixedKernel& k) {
+void pass_wide(const std::uint16_t* __restrict in, std::uint16_t* __restrict out, int steps,
+               const FixedKernel& k) {
     const int r = k.radius;
     const std::uint32_t inner = k.inner, edge = k.edge;
     std::uint32_t s[kStripLanes] = {};
@@ -75,8 +78,10 @@ void pass_wide(const std::uint16_t* __restrict in, std::uint16_t* __restrict out
 }  // namespace
 
 void box_pass_strip(const std::uint16_t* in, std::uint16_t* out, int steps, const FixedKernel& k) {
-    if (k.narrow) pass_narrow(in, out, steps, k);
-    else pass_wide(in, out, steps, k);
+    if (k.narrow)
+        pass_narrow(in, out, steps, k);
+    else
+        pass_wide(in, out, steps, k);
 }
 
 namespace {
@@ -85,20 +90,27 @@ namespace {
 // 8-bit channels to 8.4 or 8.8 samples and back (rounded), over whole strips at once:
 // long runs, so the dispatched, vectorised variants pay off.
 template <int Shift>
-FOVEA_SDOF_CLONES void widen_as(const std::uint8_t* __restrict src, std::uint16_t* __restrict dst, std::size_t n) {
+FOVEA_SDOF_CLONES void widen_as(const std::uint8_t* __restrict src, std::uint16_t* __restrict dst,
+                                std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<std::uint16_t>(src[i] << Shift);
 }
 template <int Shift>
-FOVEA_SDOF_CLONES void narrow_as(const std::uint16_t* __restrict src, std::uint8_t* __restrict dst, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<std::uint8_t>((src[i] + (1u << (Shift - 1))) >> Shift);
+FOVEA_SDOF_CLONES void narrow_as(const std::uint16_t* __restrict src, std::uint8_t* __restrict dst,
+                                 std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+        dst[i] = static_cast<std::uint8_t>((src[i] + (1u << (Shift - 1))) >> Shift);
 }
 void widen(const std::uint8_t* src, std::uint16_t* dst, std::size_t n, int shift) {
-    if (shift == 4) widen_as<4>(src, dst, n);
-    else widen_as<8>(src, dst, n);
+    if (shift == 4)
+        widen_as<4>(src, dst, n);
+    else
+        widen_as<8>(src, dst, n);
 }
 void narrow(const std::uint16_t* src, std::uint8_t* dst, std::size_t n, int shift) {
-    if (shift == 4) narrow_as<4>(src, dst, n);
-    else narrow_as<8>(src, dst, n);
+    if (shift == 4)
+        narrow_as<4>(src, dst, n);
+    else
+        narrow_as<8>(src, dst, n);
 }
 }  // namespace
 
@@ -115,7 +127,8 @@ std::uint16_t* LineScratch::prepare(int steps, int guard) {
     return a + guard_samples;
 }
 
-const std::uint16_t* LineScratch::run(std::uint16_t* a, int steps, const FixedKernel& k, int passes) {
+const std::uint16_t* LineScratch::run(std::uint16_t* a, int steps, const FixedKernel& k,
+                                      int passes) {
     std::uint16_t* b = a + half_;
     std::uint16_t* src = a;
     for (int p = 0; p < passes; ++p) {
@@ -126,8 +139,8 @@ const std::uint16_t* LineScratch::run(std::uint16_t* a, int steps, const FixedKe
     return src;
 }
 
-void LineScratch::blur_strip(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width, const FixedKernel& k,
-                             int passes) {
+void LineScratch::blur_strip(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width,
+                             const FixedKernel& k, int passes) {
     if (k.identity || passes <= 0 || rows <= 0 || width <= 0) return;
     std::uint16_t* a = prepare(rows, k.radius + 1);
     const std::size_t lanes = static_cast<std::size_t>(rows) * kStripLanes;
@@ -141,7 +154,8 @@ void LineScratch::blur_strip(std::uint8_t* top, std::ptrdiff_t stride, int rows,
     widen(bytes_.data(), a, lanes, k.shift());
     const std::uint16_t* result = run(a, rows, k, passes);
     narrow(result, bytes_.data(), lanes, k.shift());
-    for (int y = 0; y < rows; ++y) std::memcpy(top + y * stride, bytes_.data() + y * kStripLanes, used);
+    for (int y = 0; y < rows; ++y)
+        std::memcpy(top + y * stride, bytes_.data() + y * kStripLanes, used);
 }
 
 namespace {
@@ -153,12 +167,16 @@ inline Quad load_quad(const std::uint8_t* p) {
     std::memcpy(&q, p, sizeof q);
     return q;
 }
-inline void store_quad(std::uint8_t* p, Quad q) { std::memcpy(p, &q, sizeof q); }
+inline void store_quad(std::uint8_t* p, Quad q) {
+    std::memcpy(p, &q, sizeof q);
+}
 
 // 4 x 4 pixels: rows in, columns out (its own inverse).
 inline void transpose(Quad& a, Quad& b, Quad& c, Quad& d) {
-    const Quad ab_lo = __builtin_shufflevector(a, b, 0, 4, 1, 5), ab_hi = __builtin_shufflevector(a, b, 2, 6, 3, 7);
-    const Quad cd_lo = __builtin_shufflevector(c, d, 0, 4, 1, 5), cd_hi = __builtin_shufflevector(c, d, 2, 6, 3, 7);
+    const Quad ab_lo = __builtin_shufflevector(a, b, 0, 4, 1, 5),
+               ab_hi = __builtin_shufflevector(a, b, 2, 6, 3, 7);
+    const Quad cd_lo = __builtin_shufflevector(c, d, 0, 4, 1, 5),
+               cd_hi = __builtin_shufflevector(c, d, 2, 6, 3, 7);
     a = __builtin_shufflevector(ab_lo, cd_lo, 0, 1, 4, 5);
     b = __builtin_shufflevector(ab_lo, cd_lo, 2, 3, 6, 7);
     c = __builtin_shufflevector(ab_hi, cd_hi, 0, 1, 4, 5);
@@ -179,7 +197,8 @@ void gather(const std::uint8_t* const* row, int width, std::uint8_t* strip) {
             store_quad(at + 2 * kStripLanes, q2), store_quad(at + 3 * kStripLanes, q3);
         }
     for (; x < width; ++x)
-        for (int r = 0; r < kStripPixels; ++r) std::memcpy(strip + x * kStripLanes + 4 * r, row[r] + 4 * x, 4);
+        for (int r = 0; r < kStripPixels; ++r)
+            std::memcpy(strip + x * kStripLanes + 4 * r, row[r] + 4 * x, 4);
 }
 
 void scatter(const std::uint8_t* strip, int width, std::uint8_t* const* row, int rows) {
@@ -195,13 +214,14 @@ void scatter(const std::uint8_t* strip, int width, std::uint8_t* const* row, int
             store_quad(row[g + 2] + 4 * x, q2), store_quad(row[g + 3] + 4 * x, q3);
         }
     for (int r = 0; r < rows; ++r)
-        for (int xx = r < whole ? x : 0; xx < width; ++xx) std::memcpy(row[r] + 4 * xx, strip + xx * kStripLanes + 4 * r, 4);
+        for (int xx = r < whole ? x : 0; xx < width; ++xx)
+            std::memcpy(row[r] + 4 * xx, strip + xx * kStripLanes + 4 * r, 4);
 }
 
 }  // namespace
 
-void LineScratch::blur_band(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width, const FixedKernel& k,
-                            int passes) {
+void LineScratch::blur_band(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width,
+                            const FixedKernel& k, int passes) {
     if (k.identity || passes <= 0 || rows <= 0 || width <= 0) return;
     std::uint16_t* a = prepare(width, k.radius + 1);
     const std::size_t lanes = static_cast<std::size_t>(width) * kStripLanes;

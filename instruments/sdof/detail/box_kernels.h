@@ -48,23 +48,23 @@ void box_pass_strip(const std::uint16_t* in, std::uint16_t* out, int steps, cons
 
 // Per-thread buffers with zero guards; grow as needed, never shrink.
 class LineScratch {
-public:
+  public:
     // Filters the columns [0, width) (width <= kStripPixels) of `rows` rows starting at
     // `top`, `stride` bytes apart, in place, with `passes` passes.
-    void blur_strip(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width, const FixedKernel& k,
-                    int passes);
+    void blur_strip(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width,
+                    const FixedKernel& k, int passes);
     // Filters `rows` rows (rows <= kStripPixels) of `width` pixels starting at `top`
     // along x, in place: the band is transposed into a strip.
-    void blur_band(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width, const FixedKernel& k,
-                   int passes);
+    void blur_band(std::uint8_t* top, std::ptrdiff_t stride, int rows, int width,
+                   const FixedKernel& k, int passes);
 
-private:
+  private:
     // Two guarded strips of `steps` steps, guards zeroed; returns step 0 of the first.
     std::uint16_t* prepare(int steps, int guard);
     // Runs the passes from strip a; returns the strip holding the result.
     const std::uint16_t* run(std::uint16_t* a, int steps, const FixedKernel& k, int passes);
     std::vector<std::uint16_t> buffer_;
-    std::size_t half_ = 0;  // offset of the second strip, in samples
+    std::size_t half_ = 0;                // offset of the second strip, in samples
     std::vector<std::uint8_t> zero_row_;  // stands in for rows past a short band
     std::vector<std::uint8_t> bytes_;     // a band transposed, 8 bits per channel
 };

@@ -24,7 +24,8 @@ float quantise_blur(float b) {
 
 BlurSetup blur_setup(float b, int passes, float reduce_above) {
     BlurSetup s;
-    while (reduce_above > 0.0f && b > reduce_above * static_cast<float>(s.factor) && s.factor < 8) s.factor *= 2;
+    while (reduce_above > 0.0f && b > reduce_above * static_cast<float>(s.factor) && s.factor < 8)
+        s.factor *= 2;
     if (s.factor == 1) {
         s.kernel = pass_kernel(b, passes);
         s.margin = passes * s.kernel.reach();
@@ -57,8 +58,8 @@ std::uint32_t root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
     return i;
 }
 
-void add_buffer(const BlurSetup& setup, float blur, const Rect& area, std::span<const std::uint32_t> layers,
-                Plan& plan) {
+void add_buffer(const BlurSetup& setup, float blur, const Rect& area,
+                std::span<const std::uint32_t> layers, Plan& plan) {
     BlurBuffer b;
     b.blur = blur;
     b.factor = setup.factor;
@@ -84,15 +85,18 @@ void group_level(std::span<Candidate> level, const BlurSetup& setup, float blur,
     parent.resize(level.size());
     std::iota(parent.begin(), parent.end(), 0u);
     for (std::size_t i = 0; i < level.size(); ++i)
-        for (std::size_t j = i + 1; j < level.size() && level[j].padded.x0 < level[i].padded.x1; ++j)
+        for (std::size_t j = i + 1; j < level.size() && level[j].padded.x0 < level[i].padded.x1;
+             ++j)
             if (!level[i].padded.intersect(level[j].padded).empty())
-                parent[root(parent, static_cast<std::uint32_t>(j))] = root(parent, static_cast<std::uint32_t>(i));
+                parent[root(parent, static_cast<std::uint32_t>(j))] =
+                    root(parent, static_cast<std::uint32_t>(i));
 
     // Clusters in order of their first layer, members in input order.
     by_cluster.clear();
     for (std::uint32_t i = 0; i < level.size(); ++i) by_cluster.emplace_back(root(parent, i), i);
     std::sort(by_cluster.begin(), by_cluster.end(), [&](const auto& a, const auto& b) {
-        return a.first != b.first ? a.first < b.first : level[a.second].layer < level[b.second].layer;
+        return a.first != b.first ? a.first < b.first
+                                  : level[a.second].layer < level[b.second].layer;
     });
     for (std::size_t start = 0; start < by_cluster.size();) {
         std::size_t end = start;
@@ -119,8 +123,8 @@ void group_level(std::span<Candidate> level, const BlurSetup& setup, float blur,
 
 }  // namespace
 
-void make_plan(std::span<const Layer> layers, int frame_width, int frame_height, const CompositorConfig& config,
-               Plan& plan) {
+void make_plan(std::span<const Layer> layers, int frame_width, int frame_height,
+               const CompositorConfig& config, Plan& plan) {
     plan.buffers.clear();
     plan.members.clear();
     plan.order.clear();
@@ -140,8 +144,10 @@ void make_plan(std::span<const Layer> layers, int frame_width, int frame_height,
         const Rect rect{l.x, l.y, l.x + l.pixels.width, l.y + l.pixels.height};
         const float b = quantise_blur(l.blur);
         if (b == 0.0f) {
-            if (rect.intersect(frame).empty()) ++plan.stats.outside;
-            else sharp.push_back(i);
+            if (rect.intersect(frame).empty())
+                ++plan.stats.outside;
+            else
+                sharp.push_back(i);
             continue;
         }
         const int m = blur_setup(b, config.passes, config.reduce_above).margin;

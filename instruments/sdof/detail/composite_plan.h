@@ -23,15 +23,17 @@ struct Rect {
     std::int64_t area() const { return empty() ? 0 : std::int64_t{x1 - x0} * (y1 - y0); }
     Rect intersect(const Rect& o) const;
     Rect unite(const Rect& o) const;
-    bool touches(const Rect& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+    bool touches(const Rect& o) const {
+        return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1;
+    }
 };
 
 struct BlurBuffer {
     float blur = 0.0f;
-    int factor = 1;       // 1: full resolution; 2, 4, 8: reduced
-    FixedKernel kernel;   // each pass, at the buffer's resolution
-    Rect area;            // what the buffer covers, full-resolution frame coordinates
-    int width = 0;        // at the buffer's resolution
+    int factor = 1;      // 1: full resolution; 2, 4, 8: reduced
+    FixedKernel kernel;  // each pass, at the buffer's resolution
+    Rect area;           // what the buffer covers, full-resolution frame coordinates
+    int width = 0;       // at the buffer's resolution
     int height = 0;
     std::size_t offset = 0;            // of the filtered pixels in the arena
     std::size_t upsampled_offset = 0;  // reduced: width x area height, rows upsampled
@@ -64,7 +66,8 @@ struct Plan {
     struct Scratch {
         std::vector<Candidate> candidates;
         std::vector<std::uint32_t> sharp, parent, layers;
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> by_cluster;  // (root, position in level)
+        std::vector<std::pair<std::uint32_t, std::uint32_t>>
+            by_cluster;  // (root, position in level)
     } scratch;
 };
 
@@ -79,8 +82,8 @@ struct BlurSetup {
 BlurSetup blur_setup(float b, int passes, float reduce_above);
 
 // Rebuilds `plan` (its vectors are reused).
-void make_plan(std::span<const Layer> layers, int frame_width, int frame_height, const CompositorConfig& config,
-               Plan& plan);
+void make_plan(std::span<const Layer> layers, int frame_width, int frame_height,
+               const CompositorConfig& config, Plan& plan);
 
 // b rounded to the 1/16 pixel that decides which layers share a buffer, at most
 // kMaxBlur (a larger blur would only cost memory: nothing is recognisable at 256 px);

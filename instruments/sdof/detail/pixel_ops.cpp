@@ -12,7 +12,8 @@
 // fit in a half, so one multiply serves two channels and the loops vectorise.
 namespace fovea::sdof::detail {
 
-static_assert(std::endian::native == std::endian::little, "pixel words assume R, G, B, A from the low byte");
+static_assert(std::endian::native == std::endian::little,
+              "pixel words assume R, G, B, A from the low byte");
 
 namespace {
 constexpr std::uint32_t kLow = 0x00FF00FFu;
@@ -22,7 +23,9 @@ inline std::uint32_t load(const std::uint8_t* p) {
     std::memcpy(&v, p, 4);
     return v;
 }
-inline void store(std::uint8_t* p, std::uint32_t v) { std::memcpy(p, &v, 4); }
+inline void store(std::uint8_t* p, std::uint32_t v) {
+    std::memcpy(p, &v, 4);
+}
 
 // Both halves of x divided by 255, rounded to nearest (exact for halves <= 255 * 255).
 inline std::uint32_t div255_pairs(std::uint32_t x) {
@@ -45,18 +48,21 @@ void over_row(std::uint8_t* dst, const std::uint8_t* src, int count) {
 namespace {
 // The common case, written so that it vectorises: 2 x 2 blocks, no partial block.
 FOVEA_SDOF_CLONES
-void downsample_pairs(const std::uint8_t* r0, const std::uint8_t* r1, int low_width, std::uint8_t* out) {
+void downsample_pairs(const std::uint8_t* r0, const std::uint8_t* r1, int low_width,
+                      std::uint8_t* out) {
     for (int u = 0; u < low_width; ++u) {
         const std::uint32_t a = load(r0 + 8 * u), b = load(r0 + 8 * u + 4);
         const std::uint32_t c = load(r1 + 8 * u), d = load(r1 + 8 * u + 4);
         const std::uint32_t rb = (a & kLow) + (b & kLow) + (c & kLow) + (d & kLow) + 0x00020002u;
-        const std::uint32_t ga = ((a >> 8) & kLow) + ((b >> 8) & kLow) + ((c >> 8) & kLow) + ((d >> 8) & kLow) + 0x00020002u;
+        const std::uint32_t ga = ((a >> 8) & kLow) + ((b >> 8) & kLow) + ((c >> 8) & kLow) +
+                                 ((d >> 8) & kLow) + 0x00020002u;
         store(out + 4 * u, ((rb >> 2) & kLow) | (((ga >> 2) & kLow) << 8));
     }
 }
 }  // namespace
 
-void downsample_row(const std::uint8_t* rows, std::ptrdiff_t stride, int width, int factor, std::uint8_t* out) {
+void downsample_row(const std::uint8_t* rows, std::ptrdiff_t stride, int width, int factor,
+                    std::uint8_t* out) {
     int u = 0;
     if (factor == 2) {
         u = width / 2;
@@ -77,7 +83,8 @@ void downsample_row(const std::uint8_t* rows, std::ptrdiff_t stride, int width, 
                 ga += (p >> 8) & kLow;
             }
         }
-        store(out + 4 * u, (((rb + half) >> shift) & kLow) | ((((ga + half) >> shift) & kLow) << 8));
+        store(out + 4 * u,
+              (((rb + half) >> shift) & kLow) | ((((ga + half) >> shift) & kLow) << 8));
     }
 }
 
@@ -88,16 +95,19 @@ UpsampleTap upsample_tap(int phase, int factor) {
 }
 
 FOVEA_SDOF_CLONES
-void lerp_row(const std::uint8_t* a, const std::uint8_t* b, int weight, int bytes, std::uint8_t* out) {
+void lerp_row(const std::uint8_t* a, const std::uint8_t* b, int weight, int bytes,
+              std::uint8_t* out) {
     const std::uint32_t wb = static_cast<std::uint32_t>(weight), wa = 256u - wb;
-    for (int i = 0; i < bytes; ++i) out[i] = static_cast<std::uint8_t>((a[i] * wa + b[i] * wb + 128u) >> 8);
+    for (int i = 0; i < bytes; ++i)
+        out[i] = static_cast<std::uint8_t>((a[i] * wa + b[i] * wb + 128u) >> 8);
 }
 
 namespace {
 inline std::uint32_t lerp_pixel(std::uint32_t a, std::uint32_t b, std::uint32_t wb) {
     const std::uint32_t wa = 256u - wb;
     const std::uint32_t rb = (((a & kLow) * wa + (b & kLow) * wb + 0x00800080u) >> 8) & kLow;
-    const std::uint32_t ga = ((((a >> 8) & kLow) * wa + ((b >> 8) & kLow) * wb + 0x00800080u) >> 8) & kLow;
+    const std::uint32_t ga =
+        ((((a >> 8) & kLow) * wa + ((b >> 8) & kLow) * wb + 0x00800080u) >> 8) & kLow;
     return rb | (ga << 8);
 }
 }  // namespace
@@ -108,14 +118,16 @@ namespace {
 FOVEA_SDOF_CLONES
 void upsample_pairs(const std::uint8_t* low, int q_begin, int q_end, std::uint8_t* out) {
     for (int q = q_begin; q < q_end; ++q) {
-        const std::uint32_t before = load(low + 4 * (q - 1)), here = load(low + 4 * q), after = load(low + 4 * (q + 1));
+        const std::uint32_t before = load(low + 4 * (q - 1)), here = load(low + 4 * q),
+                            after = load(low + 4 * (q + 1));
         store(out + 8 * (q - q_begin), lerp_pixel(before, here, 192));
         store(out + 8 * (q - q_begin) + 4, lerp_pixel(here, after, 64));
     }
 }
 }  // namespace
 
-void upsample_row(const std::uint8_t* low, int low_width, int factor, int x0, int count, std::uint8_t* out) {
+void upsample_row(const std::uint8_t* low, int low_width, int factor, int x0, int count,
+                  std::uint8_t* out) {
     UpsampleTap taps[8];
     for (int p = 0; p < factor; ++p) taps[p] = upsample_tap(p, factor);
     const int last = low_width - 1;

@@ -13,7 +13,8 @@ void over_row(std::uint8_t* dst, const std::uint8_t* src, int count);
 // One row of a box-downsampled image: pixel u is the mean of the factor x factor block
 // at (u * factor, 0) of `rows` (rows 0..factor-1 of the source, `stride` apart, each
 // `width` pixels; pixels past `width` count as transparent). Writes ceil(width/factor).
-void downsample_row(const std::uint8_t* rows, std::ptrdiff_t stride, int width, int factor, std::uint8_t* out);
+void downsample_row(const std::uint8_t* rows, std::ptrdiff_t stride, int width, int factor,
+                    std::uint8_t* out);
 
 // Bilinear upsampling by `factor` with pixel centres aligned (a full-resolution pixel
 // at x samples the low-resolution row at (x + 0.5) / factor - 0.5). The weight of the
@@ -25,9 +26,11 @@ struct UpsampleTap {
 };
 UpsampleTap upsample_tap(int phase, int factor);
 // Vertical step for a strip: out = low row a * (256 - w) + row b * w, rounded.
-void lerp_row(const std::uint8_t* a, const std::uint8_t* b, int weight, int bytes, std::uint8_t* out);
+void lerp_row(const std::uint8_t* a, const std::uint8_t* b, int weight, int bytes,
+              std::uint8_t* out);
 // Horizontal step: `count` full-resolution pixels starting at full-resolution x0 from
 // the low-resolution row `low` of `low_width` pixels (clamped at its ends).
-void upsample_row(const std::uint8_t* low, int low_width, int factor, int x0, int count, std::uint8_t* out);
+void upsample_row(const std::uint8_t* low, int low_width, int factor, int x0, int count,
+                  std::uint8_t* out);
 
 }  // namespace fovea::sdof::detail

@@ -5,8 +5,8 @@
 // x86-64 and uses what the CPU has. Elsewhere (and under ThreadSanitizer, which does
 // not support ifuncs) only the baseline is built.
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__) && \
-    !defined(__SANITIZE_ADDRESS__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
 #define FOVEA_SDOF_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define FOVEA_SDOF_CLONES

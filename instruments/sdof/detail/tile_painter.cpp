@@ -65,7 +65,8 @@ Range value_range(const SignalTile& tile, std::span<const models::Sample> window
 void add_sparkline(QPainterPath& path, std::span<const models::Sample> window, const QRectF& plot,
                    std::int64_t from_ns, std::int64_t span_ns, Range r) {
     const auto x_of = [&](std::int64_t t) {
-        return plot.left() + plot.width() * static_cast<double>(t - from_ns) / static_cast<double>(span_ns);
+        return plot.left() +
+               plot.width() * static_cast<double>(t - from_ns) / static_cast<double>(span_ns);
     };
     const auto y_of = [&](double v) {
         const double f = std::clamp((v - r.lo) / (r.hi - r.lo), -0.05, 1.05);
@@ -77,7 +78,9 @@ void add_sparkline(QPainterPath& path, std::span<const models::Sample> window, c
         const int column = static_cast<int>(std::floor(x_of(window[i].t_ns)));
         std::size_t end = i, lo = i, hi = i;
         bool broken = false;
-        for (; end < window.size() && static_cast<int>(std::floor(x_of(window[end].t_ns))) == column; ++end) {
+        for (;
+             end < window.size() && static_cast<int>(std::floor(x_of(window[end].t_ns))) == column;
+             ++end) {
             if (window[end].quality.is_bad() || !std::isfinite(window[end].value)) {
                 broken = true;
                 continue;
@@ -93,8 +96,10 @@ void add_sparkline(QPainterPath& path, std::span<const models::Sample> window, c
         std::size_t order[4] = {i, std::min(lo, hi), std::max(lo, hi), end - 1};
         for (std::size_t k : order) {
             const QPointF p(x_of(window[k].t_ns), y_of(window[k].value));
-            if (pen_down) path.lineTo(p);
-            else path.moveTo(p), pen_down = true;
+            if (pen_down)
+                path.lineTo(p);
+            else
+                path.moveTo(p), pen_down = true;
         }
         i = end;
     }
@@ -123,8 +128,12 @@ void paint_quality(QPainter& p, const QRectF& corner, models::Quality q) {
 void paint_out_of_range(QPainter& p, QPointF c, double size, bool above) {
     const double h = size / 2;
     QPolygonF tri;
-    if (above) tri << QPointF(c.x(), c.y() - h) << QPointF(c.x() + h, c.y() + h) << QPointF(c.x() - h, c.y() + h);
-    else tri << QPointF(c.x(), c.y() + h) << QPointF(c.x() + h, c.y() - h) << QPointF(c.x() - h, c.y() - h);
+    if (above)
+        tri << QPointF(c.x(), c.y() - h) << QPointF(c.x() + h, c.y() + h)
+            << QPointF(c.x() - h, c.y() + h);
+    else
+        tri << QPointF(c.x(), c.y() + h) << QPointF(c.x() + h, c.y() - h)
+            << QPointF(c.x() - h, c.y() - h);
     p.setPen(Qt::NoPen);
     p.setBrush(kAmber);
     p.drawPolygon(tri);
@@ -137,7 +146,8 @@ struct Header {
 // Two rows: the name (the most important text: it gets the full width), then the
 // value with its unit, an out-of-range triangle before it and the quality symbol
 // at the right end.
-Header paint_header(QPainter& p, const SignalTile& tile, int w, int h, double last, bool above, bool below) {
+Header paint_header(QPainter& p, const SignalTile& tile, int w, int h, double last, bool above,
+                    bool below) {
     const int text_px = std::clamp(h / 7, 8, 13);
     const int pad = std::max(2, text_px / 3);
     const QFont name_font = tile_font(text_px, false), value_font = tile_font(text_px, true);
@@ -148,26 +158,31 @@ Header paint_header(QPainter& p, const SignalTile& tile, int w, int h, double la
     const QString name = QString::fromUtf8(tile.name.data(), static_cast<int>(tile.name.size()));
     p.setFont(name_font);
     p.setPen(kText);
-    p.drawText(name_rect, Qt::AlignLeft | Qt::AlignVCenter, name_metrics.elidedText(name, Qt::ElideMiddle, name_rect.width()));
+    p.drawText(name_rect, Qt::AlignLeft | Qt::AlignVCenter,
+               name_metrics.elidedText(name, Qt::ElideMiddle, name_rect.width()));
 
     QRect value_rect(pad, pad + line, w - 2 * pad - line, line);
     if (above || below) {
-        paint_out_of_range(p, QPointF(pad + line * 0.3, value_rect.center().y() + 0.5), line * 0.5, above);
+        paint_out_of_range(p, QPointF(pad + line * 0.3, value_rect.center().y() + 0.5), line * 0.5,
+                           above);
         value_rect.setLeft(pad + static_cast<int>(line * 0.7));
     }
     QString value = value_text(last);
     if (!tile.unit.empty())
-        value += QLatin1Char(' ') + QString::fromUtf8(tile.unit.data(), static_cast<int>(tile.unit.size()));
+        value += QLatin1Char(' ') +
+                 QString::fromUtf8(tile.unit.data(), static_cast<int>(tile.unit.size()));
     p.setFont(value_font);
     p.setPen(above || below ? kAmber : tile.quality.is_good() ? kValue : kDimText);
-    p.drawText(value_rect, Qt::AlignLeft | Qt::AlignVCenter, value_metrics.elidedText(value, Qt::ElideRight, value_rect.width()));
+    p.drawText(value_rect, Qt::AlignLeft | Qt::AlignVCenter,
+               value_metrics.elidedText(value, Qt::ElideRight, value_rect.width()));
     const double q = line * 0.75;
-    paint_quality(p, QRectF(w - pad - q, value_rect.center().y() - q / 2 + 0.5, q, q), tile.quality);
+    paint_quality(p, QRectF(w - pad - q, value_rect.center().y() - q / 2 + 0.5, q, q),
+                  tile.quality);
     return {pad + 2 * line + pad / 2};
 }
 
-void paint_plot(QPainter& p, const SignalTile& tile, const OverviewOptions& options, const QRectF& plot, double last,
-                bool abnormal) {
+void paint_plot(QPainter& p, const SignalTile& tile, const OverviewOptions& options,
+                const QRectF& plot, double last, bool abnormal) {
     p.setPen(Qt::NoPen);
     p.setBrush(kTrack);
     p.drawRect(plot);
@@ -180,12 +195,14 @@ void paint_plot(QPainter& p, const SignalTile& tile, const OverviewOptions& opti
     QPainterPath line;
     add_sparkline(line, visible, plot, from, span, range);
     p.setBrush(Qt::NoBrush);
-    p.setPen(QPen(kLine, std::max(1.0, plot.height() / 40.0), Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.setPen(QPen(kLine, std::max(1.0, plot.height() / 40.0), Qt::SolidLine, Qt::RoundCap,
+                  Qt::RoundJoin));
     p.drawPath(line);
     if (visible.empty() || !std::isfinite(last) || visible.back().quality.is_bad()) return;
     // The newest sample as a dot, amber when out of range.
     const double f = std::clamp((last - range.lo) / (range.hi - range.lo), -0.05, 1.05);
-    const double x = plot.left() + plot.width() * static_cast<double>(visible.back().t_ns - from) / static_cast<double>(span);
+    const double x = plot.left() + plot.width() * static_cast<double>(visible.back().t_ns - from) /
+                                       static_cast<double>(span);
     p.setPen(Qt::NoPen);
     p.setBrush(abnormal ? kAmber : kValue);
     p.drawEllipse(QPointF(x, plot.bottom() - f * plot.height()), 2.0, 2.0);
@@ -193,7 +210,8 @@ void paint_plot(QPainter& p, const SignalTile& tile, const OverviewOptions& opti
 
 }  // namespace
 
-void paint_tile(QImage& image, const SignalTile& tile, const OverviewOptions& options, const TileStyle& style) {
+void paint_tile(QImage& image, const SignalTile& tile, const OverviewOptions& options,
+                const TileStyle& style) {
     image.fill(kBackground);
     QPainter p(&image);
     p.setRenderHint(QPainter::Antialiasing, true);
@@ -209,7 +227,8 @@ void paint_tile(QImage& image, const SignalTile& tile, const OverviewOptions& op
     const Header header = paint_header(p, tile, w, h, last, above, below);
     const double pad = std::max(2, std::clamp(h / 7, 8, 13) / 3);
     const QRectF plot(pad, header.bottom, w - 2 * pad, h - header.bottom - pad);
-    if (plot.height() >= 4 && plot.width() >= 8) paint_plot(p, tile, options, plot, last, above || below);
+    if (plot.height() >= 4 && plot.width() >= 8)
+        paint_plot(p, tile, options, plot, last, above || below);
 }
 
 }  // namespace fovea::sdof::detail

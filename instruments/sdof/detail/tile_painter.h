@@ -15,6 +15,7 @@ struct TileStyle {
 };
 
 // `image` is Format_RGBA8888_Premultiplied; it is filled completely (opaque).
-void paint_tile(QImage& image, const SignalTile& tile, const OverviewOptions& options, const TileStyle& style);
+void paint_tile(QImage& image, const SignalTile& tile, const OverviewOptions& options,
+                const TileStyle& style);
 
 }  // namespace fovea::sdof::detail

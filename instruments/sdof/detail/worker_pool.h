@@ -18,7 +18,7 @@
 namespace fovea::sdof::detail {
 
 class WorkerPool {
-public:
+  public:
     explicit WorkerPool(int threads);
     ~WorkerPool();
     WorkerPool(const WorkerPool&) = delete;
@@ -27,7 +27,7 @@ public:
     int threads() const { return static_cast<int>(workers_.size()) + 1; }
     void run(std::size_t count, const std::function<void(std::size_t unit, int worker)>& fn);
 
-private:
+  private:
     void work(int worker);
     void drain(int worker);
 
