@@ -27,6 +27,8 @@ add_library(fovea_app STATIC
   gui/alarm_table.cpp
   gui/main_window.cpp
   gui/palette.cpp
+  gui/replay_timeline.cpp
+  gui/replay_window.cpp
   gui/signal_table.cpp
   gui/window_app.cpp
 )

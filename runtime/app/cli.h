@@ -43,7 +43,7 @@ int cmd_check(std::span<char* const> args);
 int cmd_decode(std::span<char* const> args);  // cmd_decode.cpp
 int cmd_sim(std::span<char* const> args);     // cmd_sim.cpp
 int cmd_run(std::span<char* const> args);
-int cmd_replay(std::span<char* const> args);  // cmd_replay.cpp
+int cmd_replay(std::span<char* const> args, char** argv);  // cmd_replay.cpp
 int cmd_volume(std::span<char* const> args);
 int cmd_demo(const char* argv0);
 // fovea open PROJECT: the window (needs a display or QT_QPA_PLATFORM).

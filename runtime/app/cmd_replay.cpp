@@ -14,6 +14,8 @@
 
 #include "runtime/app/alarm_cli.h"
 #include "runtime/app/cli.h"
+#include "runtime/app/gui/replay_window.h"
+#include "runtime/app/gui/window_app.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/project.h"
 #include "runtime/sample_csv.h"
@@ -33,7 +35,9 @@ const CommandSpec kReplay{
     "  --speed: data seconds per wall second (default 1; max: as fast as possible);\n"
     "  --alarms writes the alarm journal "
     "(time,signal,rule,from,to,value,quality,priority,event,note);\n"
-    "  --samples writes every replayed sample as CSV.",
+    "  --samples writes every replayed sample as CSV. Without --headless (and without\n"
+    "  --alarms or --samples) the replay opens in the window, with a timeline to play, pause,\n"
+    "  seek, change speed and jump from alarm to alarm.",
     {"log", "speed", "alarms", "samples"},
     {"headless"}};
 
@@ -50,7 +54,7 @@ struct Closer {
 
 }  // namespace
 
-int cmd_replay(std::span<char* const> args) {
+int cmd_replay(std::span<char* const> args, char** argv) {
     const auto cl = parse_command_line(args, kReplay);
     if (!cl) return kUsageError;
     if (cl->has("help")) {
@@ -83,13 +87,20 @@ int cmd_replay(std::span<char* const> args) {
             return kUsageError;
         }
     }
-    if (!cl->has("headless"))
-        fmt::print(stderr, "fovea replay: this build replays without a window; running headless\n");
+    const bool headless = cl->has("headless") || cl->value("alarms") || cl->value("samples");
+    if (!headless && !gui::display_available()) {
+        fmt::print(stderr, "fovea replay: no display (set DISPLAY or use --headless)\n");
+        return kUsageError;
+    }
 
     auto project = runtime::load_project(cl->positional[0]);
     if (!project) {
         fmt::print(stderr, "{}", project.error().str());
         return kInputError;
+    }
+    if (!headless) {
+        int qt_argc = 1;
+        return gui::open_replay_window(std::move(*project), *sorted, speed, qt_argc, argv);
     }
     auto made =
         make_replay(*project, *sorted,

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     if (command == "volume") return cmd_volume(rest);
     if (command == "open") return cmd_open(rest, argc, argv);
     if (command == "render") return cmd_render(rest, argv);
-    if (command == "replay") return cmd_replay(rest);
+    if (command == "replay") return cmd_replay(rest, argv);
     fmt::print(stderr, "fovea: unknown command '{}'\n\n{}", command, kHelp);
     return kUsageError;
 }

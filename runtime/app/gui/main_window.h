@@ -35,7 +35,7 @@ namespace fovea::app::gui {
 
 class MainWindow final : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     // `board` is the central widget (owned by the window from here on).
     MainWindow(runtime::Session& session, board::BoardView* board, QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -51,16 +51,21 @@ public:
     QDockWidget* add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
     // Called at every display tick with the data time shown, after the board (panels
     // that follow the process, e.g. the volume's linked objects).
-    void on_tick(std::function<void(std::int64_t)> callback) { tick_callbacks_.push_back(std::move(callback)); }
+    void on_tick(std::function<void(std::int64_t)> callback) {
+        tick_callbacks_.push_back(std::move(callback));
+    }
     // Data seconds per wall second of paced sources (a simulator at 10x: 10), for the
     // latency the debug overlay shows. Defaults to the project's simulator speed.
     void set_data_speed(double speed) { session_speed_ = speed > 0 ? speed : 1.0; }
+    // Saves geometry, docks and camera for this project (done on close; a replay's new
+    // window after a seek back takes them over this way).
+    void save_settings();
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
     void showEvent(QShowEvent* event) override;
 
-private:
+  private:
     void build_menus();
     void build_status_bar();
     void tick();
@@ -68,7 +73,6 @@ private:
     double display_latency_ms(std::int64_t shown_data_time) const;
     QString settings_group() const;
     void restore_settings();
-    void save_settings();
 
     void save_camera(QSettings& settings) const;
     void restore_camera(const QSettings& settings);

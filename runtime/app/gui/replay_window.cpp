@@ -1,0 +1,241 @@
+#include "runtime/app/gui/replay_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFont>
+#include <QTimer>
+#include <QToolBar>
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "runtime/alarms/journal.h"
+#include "runtime/app/cli.h"
+#include "runtime/app/gui/main_window.h"
+#include "runtime/app/gui/palette.h"
+#include "runtime/app/gui/replay_timeline.h"
+#include "runtime/app/gui/window_app.h"
+#include "runtime/session.h"
+
+namespace fovea::app::gui {
+
+namespace {
+
+using adapters::replay::ReplayPacer;
+
+// Collects the data time of every annunciated activation.
+class ActivationTimes final : public alarms::JournalListener {
+  public:
+    void on_journal(const alarms::JournalEntry& entry) override {
+        if (entry.event == alarms::JournalEvent::Activate &&
+            entry.to == alarms::AlarmState::Unacknowledged)
+            times.push_back(entry.t_ns);
+    }
+    std::vector<std::int64_t> times;
+};
+
+constexpr std::int64_t kSecond = 1'000'000'000;
+// A jump to an alarm stops this far past its activation: the alarm engine evaluates a
+// data time once a later sample arrived, so a paused replay exactly at the activation
+// would not show it yet.
+constexpr std::int64_t kPastMark = kSecond / 10;
+
+}  // namespace
+
+ReplayController::ReplayController(runtime::Project project, ReplayLogs logs, double speed)
+    : project_(std::move(project)), logs_(std::move(logs)), speed_(speed) {}
+
+std::unique_ptr<ReplayController> ReplayController::create(runtime::Project project,
+                                                           ReplayLogs logs, double speed) {
+    std::unique_ptr<ReplayController> c(
+        new ReplayController(std::move(project), std::move(logs), speed));
+    if (!c->start_replay(std::nullopt)) return nullptr;
+    c->window_ = make_main_window(*c->replay_.session);
+    if (!c->window_) return nullptr;
+    c->window_->set_data_speed(speed);
+
+    c->bar_ = new QToolBar(QObject::tr("Replay"), c->window_.get());
+    c->bar_->setObjectName(QStringLiteral("replay timeline"));
+    c->bar_->setMovable(false);
+    c->timeline_ = new ReplayTimeline(c->bar_);
+    c->bar_->addWidget(c->timeline_);
+    c->window_->addToolBar(Qt::BottomToolBarArea, c->bar_);
+    c->timeline_->set_speed(speed);
+    ReplayController* self = c.get();
+    connect(c->timeline_, &ReplayTimeline::play_toggled, self, &ReplayController::set_playing);
+    connect(c->timeline_, &ReplayTimeline::speed_changed, self, &ReplayController::set_speed);
+    connect(c->timeline_, &ReplayTimeline::seek_requested, self, &ReplayController::seek);
+    connect(c->timeline_, &ReplayTimeline::next_alarm_requested, self,
+            &ReplayController::next_alarm);
+    connect(c->timeline_, &ReplayTimeline::previous_alarm_requested, self,
+            &ReplayController::previous_alarm);
+    // The keys live on the bar, so they move with it to every new window.
+    auto key = [self](const QKeySequence& keys, auto slot) {
+        auto* action = new QAction(self->bar_);
+        action->setShortcut(keys);
+        action->setShortcutContext(Qt::WindowShortcut);
+        connect(action, &QAction::triggered, self, slot);
+        self->bar_->addAction(action);
+    };
+    key(QKeySequence(Qt::Key_Space), [self] { self->set_playing(!self->playing_); });
+    key(QKeySequence(Qt::CTRL | Qt::Key_Right), [self] { self->next_alarm(); });
+    key(QKeySequence(Qt::CTRL | Qt::Key_Left), [self] { self->previous_alarm(); });
+
+    auto* timer = new QTimer(self);
+    connect(timer, &QTimer::timeout, self, &ReplayController::poll);
+    timer->start(100);
+    c->replay_.session->start();
+    c->start_scan();
+    return c;
+}
+
+ReplayController::~ReplayController() {
+    scan_stop_ = true;
+    if (scan_.joinable()) scan_.join();
+    window_.reset();  // before its session
+    if (replay_.session) replay_.session->stop();
+}
+
+bool ReplayController::start_replay(std::optional<std::int64_t> fast_forward_to) {
+    pacer_ = std::make_shared<ReplayPacer>(speed_);
+    pacer_->set_paused(!playing_);
+    if (fast_forward_to) pacer_->fast_forward_to(*fast_forward_to);
+    auto made = make_replay(project_, logs_, pacer_);
+    if (!made) {
+        fmt::print(stderr, "{}", made.error().str());
+        return false;
+    }
+    replay_ = std::move(*made);
+    if (!replay_.warnings.empty()) fmt::print(stderr, "{}", replay_.warnings.str());
+    return true;
+}
+
+// The whole log at full speed through the same engine and alarms, on a thread of its
+// own: the span and the activations are then exactly what the replay will show.
+void ReplayController::start_scan() {
+    scan_ = std::thread([this] {
+        auto pacer = std::make_shared<ReplayPacer>(ReplayPacer::kFullSpeed);
+        auto made = make_replay(project_, logs_, pacer);
+        if (!made) return;
+        ActivationTimes activations;
+        made->session->alarms().add_listener(activations);
+        made->session->start();
+        while (!made->session->finished() && !scan_stop_)
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        made->session->stop();
+        if (scan_stop_) return;
+        const std::int64_t start = pacer->start().value_or(0);
+        const std::int64_t end = std::max(start, made->session->engine().data_time());
+        QMetaObject::invokeMethod(
+            this,
+            [this, start, end, times = std::move(activations.times)]() mutable {
+                start_ = start;
+                end_ = end;
+                marks_ = std::move(times);
+                scan_done_ = true;
+                timeline_->set_range(start_, end_);
+                timeline_->set_alarm_marks(marks_);
+                Q_EMIT scan_finished();
+            },
+            Qt::QueuedConnection);
+    });
+}
+
+std::int64_t ReplayController::position() {
+    return replay_.session->engine().data_time();
+}
+
+void ReplayController::poll() {
+    if (replacing_) return;
+    timeline_->set_position(position());
+    if (replay_.session->finished() && timeline_->looping() && scan_done_) seek(start_);
+}
+
+void ReplayController::set_playing(bool playing) {
+    playing_ = playing;
+    pacer_->set_paused(!playing);
+    timeline_->set_playing(playing);
+}
+
+void ReplayController::set_speed(double speed) {
+    speed_ = speed;
+    pacer_->set_speed(speed);
+    window_->set_data_speed(speed);
+    timeline_->set_speed(speed);
+}
+
+void ReplayController::seek(std::int64_t data_ns) {
+    if (scan_done_) data_ns = std::clamp(data_ns, start_, end_);
+    if (data_ns > position() && !replay_.session->finished()) {
+        pacer_->fast_forward_to(data_ns);  // ahead: the running replay rushes there
+        return;
+    }
+    // Back (or after the end): the replay restarts from the start of the log and rushes
+    // to the target, outside the event that asked (its widget moves to the new window).
+    if (replacing_) return;
+    replacing_ = true;
+    QTimer::singleShot(0, this, [this, data_ns] { replace_window(data_ns); });
+}
+
+void ReplayController::replace_window(std::int64_t data_ns) {
+    auto previous_pacer = pacer_;
+    Replay previous = std::move(replay_);
+    if (!start_replay(data_ns)) {
+        replay_ = std::move(previous);
+        pacer_ = std::move(previous_pacer);
+        replacing_ = false;
+        return;
+    }
+    auto next = make_main_window(*replay_.session);
+    if (!next) {  // cannot happen: the first window was made from the same project
+        replay_ = std::move(previous);
+        pacer_ = std::move(previous_pacer);
+        replacing_ = false;
+        return;
+    }
+    next->set_data_speed(speed_);
+    next->addToolBar(Qt::BottomToolBarArea, bar_);  // the timeline moves over
+    const bool control_room = window_->control_room_mode();
+    window_->save_settings();  // the new window restores this arrangement when shown
+    replay_.session->start();
+    next->show();
+    if (control_room) next->set_control_room_mode(true);
+    window_->hide();
+    window_ = std::move(next);  // the previous window goes before its session
+    previous.session->stop();
+    previous.session.reset();
+    replacing_ = false;
+    timeline_->set_position(data_ns);
+    Q_EMIT window_replaced();
+}
+
+void ReplayController::next_alarm() {
+    const std::int64_t now = position();
+    const auto it = std::upper_bound(marks_.begin(), marks_.end(), now + kSecond / 2);
+    if (it != marks_.end()) seek(*it + kPastMark);
+}
+
+void ReplayController::previous_alarm() {
+    // One second of grace, so a second press goes to the one before.
+    const std::int64_t now = position();
+    const auto it = std::lower_bound(marks_.begin(), marks_.end(), now - kSecond);
+    if (it != marks_.begin()) seek(*std::prev(it) + kPastMark);
+}
+
+int open_replay_window(runtime::Project project, ReplayLogs logs, double speed, int argc,
+                       char** argv) {
+    QApplication::setApplicationName("fovea");
+    QApplication::setOrganizationName("Fovea");
+    QApplication app(argc, argv);
+    app.setStyle("Fusion");
+    app.setPalette(control_room_palette());
+    app.setFont(QFont("DejaVu Sans", 10));
+    auto controller = ReplayController::create(std::move(project), std::move(logs), speed);
+    if (!controller) return kInputError;
+    controller->window().show();
+    const int code = app.exec();
+    controller.reset();
+    return code;
+}
+
+}  // namespace fovea::app::gui

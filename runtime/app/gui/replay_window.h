@@ -1,0 +1,91 @@
+#pragma once
+// `fovea replay PROJECT --log LOG` with a window: the main window of a replay session
+// with the timeline under the board. Playing, pausing and speed go to the replay's
+// pacer. Seeking ahead fast-forwards the running replay; seeking back starts a fresh
+// replay (a new session, so alarms, their states and the history are exactly what they
+// were at that time, as in a replay from the start) fast-forwarded to the target, in a
+// new main window that takes over the old one's place, docks, camera and mode. A
+// second replay of the whole log at full speed, in the background, finds the log's
+// span and every alarm activation for the marks and the jumps.
+// Thread contract: GUI thread only (the background scan posts its result to it).
+
+#include <QObject>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "adapters/replay/pacer.h"
+#include "runtime/app/replay_setup.h"
+#include "runtime/project.h"
+
+class QToolBar;
+
+namespace fovea::app::gui {
+
+class MainWindow;
+class ReplayTimeline;
+
+class ReplayController final : public QObject {
+    Q_OBJECT
+  public:
+    // Builds the first replay and its window (not shown); nullptr after printing why.
+    static std::unique_ptr<ReplayController> create(runtime::Project project, ReplayLogs logs,
+                                                    double speed);
+    ~ReplayController() override;
+
+    MainWindow& window() { return *window_; }
+    ReplayTimeline& timeline() { return *timeline_; }
+    runtime::Session& session() { return *replay_.session; }
+
+    void set_playing(bool playing);
+    void set_speed(double speed);  // ReplayPacer::kFullSpeed: as fast as possible
+    // Data time (absolute, as the log stamps it).
+    void seek(std::int64_t data_ns);
+    void next_alarm();
+    void previous_alarm();
+
+    // What the background scan found, once it finished.
+    bool scanned() const { return scan_done_; }
+    const std::vector<std::int64_t>& alarm_marks() const { return marks_; }
+    std::int64_t log_start() const { return start_; }
+    std::int64_t log_end() const { return end_; }
+    // The data time shown (the engine's).
+    std::int64_t position();
+
+  Q_SIGNALS:
+    void scan_finished();
+    void window_replaced();  // after a backward seek or a loop
+
+  private:
+    ReplayController(runtime::Project project, ReplayLogs logs, double speed);
+    bool start_replay(std::optional<std::int64_t> fast_forward_to);
+    void replace_window(std::int64_t data_ns);
+    void start_scan();
+    void poll();
+
+    runtime::Project project_;
+    ReplayLogs logs_;
+    double speed_;
+    bool playing_ = true;
+    std::shared_ptr<adapters::replay::ReplayPacer> pacer_;
+    Replay replay_;
+    std::unique_ptr<MainWindow> window_;
+    QToolBar* bar_ = nullptr;  // holds the timeline; moves to each new window
+    ReplayTimeline* timeline_ = nullptr;
+
+    std::thread scan_;
+    std::atomic<bool> scan_stop_{false};
+    bool scan_done_ = false;
+    std::vector<std::int64_t> marks_;
+    std::int64_t start_ = 0, end_ = 0;
+    bool replacing_ = false;
+};
+
+// Loads nothing itself: shows the controller's window and runs Qt until it closes.
+int open_replay_window(runtime::Project project, ReplayLogs logs, double speed, int argc,
+                       char** argv);
+
+}  // namespace fovea::app::gui

@@ -1,0 +1,176 @@
+// The replay window on a log of the demo scenario (`fovea sim --out`): the timeline's
+// span and alarm marks are the golden journal's; pause holds data time; the next-alarm
+// jump shows that alarm; a seek back starts over in a new window whose alarms are those
+// of the earlier time; a looping replay starts over at its end.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QSignalSpy>
+#include <QTest>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "runtime/app/gui/main_window.h"
+#include "runtime/app/gui/palette.h"
+#include "runtime/app/gui/replay_timeline.h"
+#include "runtime/app/gui/replay_window.h"
+#include "runtime/project.h"
+#include "runtime/session.h"
+#include "tests/support/command.h"
+
+namespace fovea::app::gui {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::int64_t kS = 1'000'000'000;
+
+QApplication& application() {
+    static int argc = 1;
+    static char name[] = "replay_window_tests";
+    static char* argv[] = {name, nullptr};
+    static QApplication* app = [] {
+        auto* a = new QApplication(argc, argv);
+        a->setPalette(control_room_palette());
+        return a;
+    }();
+    return *app;
+}
+
+// The activation times (state to unack) of the golden journal of the demo scenario.
+std::vector<std::int64_t> golden_activations() {
+    std::ifstream in(fs::path(FOVEA_SOURCE_DIR) / "tests/alarms/golden/demo_journal.csv");
+    std::vector<std::int64_t> out;
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+        std::stringstream row(line);
+        std::string time, signal, rule, from, to;
+        std::getline(row, time, ',');
+        std::getline(row, signal, ',');
+        std::getline(row, rule, ',');
+        std::getline(row, from, ',');
+        std::getline(row, to, ',');
+        if (to == "unack" && line.find(",activate,") != std::string::npos)
+            out.push_back(std::llround(std::stod(time) * 1e9));
+    }
+    return out;
+}
+
+class ReplayWindow : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = fs::temp_directory_path() / ("fovea_replay_window_" + std::to_string(::getpid()));
+        fs::create_directories(dir_);
+        const auto sim = testing::run_command(std::string(FOVEA_BIN) + " sim --out " +
+                                              (dir_ / "demo.log").string());
+        ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    }
+    static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+    void SetUp() override {
+        application();
+        auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+        ASSERT_TRUE(project) << project.error().str();
+        controller =
+            ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+        ASSERT_TRUE(controller);
+        controller->window().resize(1280, 720);
+        controller->window().show();
+        if (!controller->scanned()) {
+            QSignalSpy scanned(controller.get(), &ReplayController::scan_finished);
+            ASSERT_TRUE(scanned.wait(30'000)) << "the background scan did not finish";
+        }
+    }
+    void TearDown() override { controller.reset(); }
+
+    // Processes events until `done` or the timeout; returns done().
+    template <class F>
+    bool wait_until(F done, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+        const auto end = std::chrono::steady_clock::now() + timeout;
+        while (!done() && std::chrono::steady_clock::now() < end) QTest::qWait(20);
+        return done();
+    }
+
+    alarms::AlarmState state_of(const char* rule) {
+        auto& alarms = controller->session().alarms();
+        const auto index = alarms.find(rule);
+        EXPECT_TRUE(index) << rule;
+        const auto snapshot = alarms.snapshot();
+        return index && snapshot ? snapshot->alarms[*index].state : alarms::AlarmState::Normal;
+    }
+
+    static fs::path dir_;
+    std::unique_ptr<ReplayController> controller;
+};
+fs::path ReplayWindow::dir_;
+
+TEST_F(ReplayWindow, TheTimelineSpansTheLogAndMarksEveryAlarmOfTheJournal) {
+    EXPECT_EQ(controller->log_start(), 0);
+    EXPECT_EQ(controller->log_end(), 239'999'000'000);
+    EXPECT_EQ(controller->alarm_marks(), golden_activations());
+    EXPECT_EQ(controller->alarm_marks().size(), 6u);
+}
+
+TEST_F(ReplayWindow, PauseHoldsDataTimeAndPlayGoesOn) {
+    controller->set_playing(false);
+    QTest::qWait(200);  // what was due is processed
+    const std::int64_t held = controller->position();
+    QTest::qWait(400);
+    EXPECT_EQ(controller->position(), held);
+    controller->set_speed(20.0);
+    controller->set_playing(true);
+    EXPECT_TRUE(wait_until([&] { return controller->position() > held + 2 * kS; }));
+}
+
+TEST_F(ReplayWindow, NextAlarmJumpsToItAndShowsIt) {
+    controller->set_playing(false);
+    controller->next_alarm();
+    const std::int64_t first = golden_activations().front();  // the tyre, at 54.031 s
+    ASSERT_TRUE(wait_until([&] { return controller->position() >= first; }));
+    EXPECT_TRUE(wait_until(
+        [&] { return state_of("TyrePressureLowRL") == alarms::AlarmState::Unacknowledged; },
+        std::chrono::seconds(3)))
+        << "paused at " << controller->position();
+    EXPECT_LT(controller->position(), first + kS) << "paused just past the activation";
+    EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Normal);
+    QTest::qWait(150);  // a timeline tick
+    EXPECT_GE(controller->timeline().track().position(), first);
+}
+
+TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
+    controller->set_playing(false);
+    controller->seek(100 * kS);
+    ASSERT_TRUE(wait_until([&] { return controller->position() >= 100 * kS - kS / 10; }));
+    EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Unacknowledged);
+    const MainWindow* before = &controller->window();
+    QSignalSpy replaced(controller.get(), &ReplayController::window_replaced);
+    controller->seek(60 * kS);
+    ASSERT_TRUE(replaced.wait(10'000));
+    EXPECT_NE(&controller->window(), before);
+    EXPECT_TRUE(controller->window().isVisible());
+    ASSERT_TRUE(wait_until([&] { return controller->position() >= 60 * kS - kS / 10; }));
+    EXPECT_LT(controller->position(), 61 * kS);
+    EXPECT_EQ(state_of("TyrePressureLowRL"), alarms::AlarmState::Unacknowledged)
+        << "raised at 54 s";
+    EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Normal) << "not raised until 83.6 s";
+    EXPECT_TRUE(controller->timeline().isVisible()) << "the timeline moved to the new window";
+}
+
+TEST_F(ReplayWindow, ALoopingReplayStartsOverAtItsEnd) {
+    controller->timeline().findChild<QCheckBox*>()->setChecked(true);
+    QSignalSpy replaced(controller.get(), &ReplayController::window_replaced);
+    controller->set_speed(10.0);
+    controller->seek(controller->log_end() - kS);  // a tenth of a second from the end
+    ASSERT_TRUE(replaced.wait(20'000)) << "no restart at the end";
+    QTest::qWait(300);
+    EXPECT_LT(controller->position(), 60 * kS) << "the new replay plays from the start at 10x";
+}
+
+}  // namespace
+}  // namespace fovea::app::gui
