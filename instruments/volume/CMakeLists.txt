@@ -8,6 +8,7 @@ add_library(fovea_volume STATIC
   png.cpp
   render_volume.cpp
   renderer.cpp
+  detail/local_modes.cpp
   detail/ray_caster.cpp
 )
 add_library(fovea::volume ALIAS fovea_volume)

@@ -32,8 +32,12 @@ glm::vec3 hue_colour(std::size_t i) {
     // Golden-ratio hues: neighbouring labels get clearly different colours.
     const float h = std::fmod(0.13f + 0.618034f * static_cast<float>(i), 1.0f) * 6.0f;
     const float x = 1.0f - std::abs(std::fmod(h, 2.0f) - 1.0f);
-    glm::vec3 c = h < 1 ? glm::vec3(1, x, 0) : h < 2 ? glm::vec3(x, 1, 0) : h < 3 ? glm::vec3(0, 1, x)
-                : h < 4 ? glm::vec3(0, x, 1) : h < 5 ? glm::vec3(x, 0, 1) : glm::vec3(1, 0, x);
+    glm::vec3 c = h < 1   ? glm::vec3(1, x, 0)
+                  : h < 2 ? glm::vec3(x, 1, 0)
+                  : h < 3 ? glm::vec3(0, 1, x)
+                  : h < 4 ? glm::vec3(0, x, 1)
+                  : h < 5 ? glm::vec3(x, 0, 1)
+                          : glm::vec3(1, 0, x);
     return 0.25f + 0.7f * c;
 }
 
@@ -51,7 +55,8 @@ struct GradientKernel {
     glm::vec3 operator()(int i, int j, int k) const {
         if (estimator == GradientEstimator::CentralDifferences)
             return glm::vec3(at(i + 1, j, k) - at(i - 1, j, k), at(i, j + 1, k) - at(i, j - 1, k),
-                             at(i, j, k + 1) - at(i, j, k - 1)) * 0.5f * inv_spacing;
+                             at(i, j, k + 1) - at(i, j, k - 1)) *
+                   0.5f * inv_spacing;
         // Neumann, Csebfalvi et al. (thesis ref. [102]): a weighted least-squares plane
         // over the 26-neighbourhood; with symmetric weights w = 1/|d| the normal
         // equations decouple into g_x = sum(w d_x f) / sum(w d_x^2), and likewise y, z.
@@ -78,9 +83,11 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
     using models::unexpected;
     const auto& d = intensity.dims;
     if (d[0] < 2 || d[1] < 2 || d[2] < 2)
-        return unexpected(std::string("volume rendering needs at least 2 voxels along each axis, got ") +
-                          std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]));
-    if (intensity.voxels.size() != intensity.size()) return unexpected(std::string("volume holds no voxels"));
+        return unexpected(
+            std::string("volume rendering needs at least 2 voxels along each axis, got ") +
+            std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]));
+    if (intensity.voxels.size() != intensity.size())
+        return unexpected(std::string("volume holds no voxels"));
     if (labels && !labels->same_grid(intensity))
         return unexpected(std::string("the label map (") + std::to_string(labels->dims[0]) + "x" +
                           std::to_string(labels->dims[1]) + "x" + std::to_string(labels->dims[2]) +
@@ -96,7 +103,8 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
     rv->intensity_.resize(count);
     const float scale = 65535.0f / (rv->vmax_ - rv->vmin_);
     for (std::size_t i = 0; i < count; ++i)
-        rv->intensity_[i] = static_cast<std::uint16_t>(std::lround((intensity.voxels[i] - rv->vmin_) * scale));
+        rv->intensity_[i] =
+            static_cast<std::uint16_t>(std::lround((intensity.voxels[i] - rv->vmin_) * scale));
 
     // Objects: the distinct label values, ascending; without a map, background and one object.
     std::vector<int> values = labels ? models::distinct_labels(*labels) : std::vector<int>{0, 1};
@@ -119,8 +127,9 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
     }
     rv->objects_map_.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
-        const std::uint16_t obj =
-            labels ? index_of[static_cast<int>(std::lround(labels->voxels[i]))] : (rv->intensity_[i] > 0 ? 1 : 0);
+        const std::uint16_t obj = labels
+                                      ? index_of[static_cast<int>(std::lround(labels->voxels[i]))]
+                                      : (rv->intensity_[i] > 0 ? 1 : 0);
         rv->objects_map_[i] = obj;
         VolumeObject& o = rv->objects_[obj];
         const float v = rv->intensity_[i] * (1.0f / 65535.0f);
@@ -131,6 +140,7 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
     rv->compute_sample_maxima();
     rv->compute_gradients(options.gradients, options.threads);
     rv->compute_bricks(options.threads);
+    rv->add_borders();
     return std::shared_ptr<const RenderVolume>(std::move(rv));
 }
 
@@ -154,12 +164,15 @@ void RenderVolume::compute_gradients(GradientEstimator estimator, int threads) {
             for (int j = 0; j < dims_.y; ++j)
                 for (int i = 0; i < dims_.x; ++i) {
                     const glm::vec3 g = glm::clamp(kernel(i, j, k) * to_q, -127.0f, 127.0f);
-                    std::int8_t* out = &gradients_[((static_cast<std::size_t>(k) * dims_.y + j) * dims_.x + i) * 4];
+                    std::int8_t* out =
+                        &gradients_[((static_cast<std::size_t>(k) * dims_.y + j) * dims_.x + i) *
+                                    4];
                     out[0] = static_cast<std::int8_t>(std::lround(g.x));
                     out[1] = static_cast<std::int8_t>(std::lround(g.y));
                     out[2] = static_cast<std::int8_t>(std::lround(g.z));
                     const float mag = std::min(glm::length(g) / 127.0f, 1.0f);
-                    out[3] = static_cast<std::int8_t>(static_cast<std::uint8_t>(std::lround(mag * 255.0f)));
+                    out[3] = static_cast<std::int8_t>(
+                        static_cast<std::uint8_t>(std::lround(mag * 255.0f)));
                 }
     });
 }
@@ -174,22 +187,26 @@ void RenderVolume::compute_bricks(int threads) {
         for (int bz = bz0; bz < bz1; ++bz)
             for (int by = 0; by < brick_dims_.y; ++by)
                 for (int bx = 0; bx < brick_dims_.x; ++bx) {
-                    const std::size_t b = (static_cast<std::size_t>(bz) * brick_dims_.y + by) * brick_dims_.x + bx;
+                    const std::size_t b =
+                        (static_cast<std::size_t>(bz) * brick_dims_.y + by) * brick_dims_.x + bx;
                     const glm::ivec3 c0 = glm::ivec3(bx, by, bz) * kBrick;
                     const glm::ivec3 c1 = glm::min(c0 + kBrick, dims_) - 1;
                     // Trilinear samples inside the brick read one voxel beyond it.
-                    const glm::ivec3 a0 = glm::max(c0 - 1, glm::ivec3(0)), a1 = glm::min(c1 + 1, dims_ - 1);
+                    const glm::ivec3 a0 = glm::max(c0 - 1, glm::ivec3(0)),
+                                     a1 = glm::min(c1 + 1, dims_ - 1);
                     std::uint16_t lo = 65535, hi = 0;
                     std::uint8_t gmax = 0;
                     for (int k = a0.z; k <= a1.z; ++k)
                         for (int j = a0.y; j <= a1.y; ++j)
                             for (int i = a0.x; i <= a1.x; ++i) {
-                                const std::size_t v = (static_cast<std::size_t>(k) * dims_.y + j) * dims_.x + i;
+                                const std::size_t v =
+                                    (static_cast<std::size_t>(k) * dims_.y + j) * dims_.x + i;
                                 lo = std::min(lo, intensity_[v]);
                                 hi = std::max(hi, intensity_[v]);
-                                gmax = std::max(gmax, static_cast<std::uint8_t>(gradients_[v * 4 + 3]));
-                                const bool core = i >= c0.x && i <= c1.x && j >= c0.y && j <= c1.y && k >= c0.z &&
-                                                  k <= c1.z;
+                                gmax = std::max(gmax,
+                                                static_cast<std::uint8_t>(gradients_[v * 4 + 3]));
+                                const bool core = i >= c0.x && i <= c1.x && j >= c0.y &&
+                                                  j <= c1.y && k >= c0.z && k <= c1.z;
                                 const std::uint16_t obj = objects_map_[v];
                                 if (core && seen[obj] != b) {
                                     seen[obj] = static_cast<std::uint32_t>(b);
@@ -208,12 +225,47 @@ void RenderVolume::compute_bricks(int threads) {
     }
 }
 
+namespace {
+
+// `grid` (dims n, `components` values per voxel) with a one-voxel border copying its
+// faces, edges and corners: the clamp-to-edge a trilinear read would otherwise do.
+template <class T>
+std::vector<T> with_border(const std::vector<T>& grid, glm::ivec3 n, int components) {
+    const std::size_t c = static_cast<std::size_t>(components);
+    const std::size_t sy = static_cast<std::size_t>(n.x) + 2,
+                      sz = sy * (static_cast<std::size_t>(n.y) + 2);
+    std::vector<T> out(sz * (static_cast<std::size_t>(n.z) + 2) * c);
+    for (int k = -1; k <= n.z; ++k)
+        for (int j = -1; j <= n.y; ++j) {
+            const int jc = std::clamp(j, 0, n.y - 1), kc = std::clamp(k, 0, n.z - 1);
+            const T* src = &grid[(static_cast<std::size_t>(kc) * n.y + jc) * n.x * c];
+            T* dst =
+                &out[(static_cast<std::size_t>(j + 1) * sy + static_cast<std::size_t>(k + 1) * sz) *
+                     c];
+            std::copy(src, src + c, dst);
+            std::copy(src, src + static_cast<std::size_t>(n.x) * c, dst + c);
+            std::copy(src + (static_cast<std::size_t>(n.x) - 1) * c,
+                      src + static_cast<std::size_t>(n.x) * c,
+                      dst + (static_cast<std::size_t>(n.x) + 1) * c);
+        }
+    return out;
+}
+
+}  // namespace
+
+void RenderVolume::add_borders() {
+    intensity_ = with_border(intensity_, dims_, 1);
+    objects_map_ = with_border(objects_map_, dims_, 1);
+    gradients_ = with_border(gradients_, dims_, 4);
+}
+
 void RenderVolume::compute_sample_maxima() {
     // A sample whose nearest voxel belongs to object o interpolates voxels within one
     // step of it, so a separable 3^3 max filter bounds every sample of o. MIP segments
     // that reach this bound cannot grow and stop sampling.
-    std::vector<std::uint16_t> a(intensity_), b(intensity_.size());
-    const std::size_t sy = static_cast<std::size_t>(dims_.x), sz = sy * static_cast<std::size_t>(dims_.y);
+    std::vector<std::uint16_t> a(intensity_.begin(), intensity_.end()), b(intensity_.size());
+    const std::size_t sy = static_cast<std::size_t>(dims_.x),
+                      sz = sy * static_cast<std::size_t>(dims_.y);
     const std::size_t strides[3] = {1, sy, sz};
     for (int axis = 0; axis < 3; ++axis) {
         const std::size_t st = strides[axis];
@@ -244,8 +296,10 @@ int RenderVolume::object_index(int label) const {
 
 int RenderVolume::find_object(std::string_view label_or_name) const {
     int label = 0;
-    const auto r = std::from_chars(label_or_name.data(), label_or_name.data() + label_or_name.size(), label);
-    if (r.ec == std::errc() && r.ptr == label_or_name.data() + label_or_name.size()) return object_index(label);
+    const auto r =
+        std::from_chars(label_or_name.data(), label_or_name.data() + label_or_name.size(), label);
+    if (r.ec == std::errc() && r.ptr == label_or_name.data() + label_or_name.size())
+        return object_index(label);
     for (std::size_t i = 0; i < objects_.size(); ++i)
         if (objects_[i].name == label_or_name) return static_cast<int>(i);
     return -1;

@@ -26,7 +26,8 @@ struct VolumeObject {
     glm::vec3 colour{0.8f};  // from the label table, else a distinct hue
     std::size_t voxels = 0;
     float value_min = 0, value_max = 0;  // normalised intensity range of its voxels
-    float sample_max = 0;  // largest value a trilinear sample inside it can take (3^3 neighbourhood)
+    float sample_max =
+        0;  // largest value a trilinear sample inside it can take (3^3 neighbourhood)
 };
 
 struct BuildOptions {
@@ -35,14 +36,14 @@ struct BuildOptions {
 };
 
 class RenderVolume {
-public:
+  public:
     static constexpr int kBrick = 8;
 
     // `labels` may be null (one object, label 1, for every voxel above the minimum;
     // label 0 for the rest). With a label map, its grid must equal the intensity grid.
     static models::Expected<std::shared_ptr<const RenderVolume>, std::string> build(
-        const models::Volume& intensity, const models::Volume* labels, const models::LabelTable& table,
-        const BuildOptions& options = {});
+        const models::Volume& intensity, const models::Volume* labels,
+        const models::LabelTable& table, const BuildOptions& options = {});
 
     glm::ivec3 dims() const { return dims_; }
     glm::vec3 spacing() const { return spacing_; }
@@ -53,13 +54,22 @@ public:
     // World length of a gradient unit: |grad| = 1 means a full value range per ...
     float gradient_max() const { return gradient_max_; }  // in normalised units per mm
     const std::vector<VolumeObject>& objects() const { return objects_; }
-    int object_index(int label) const;                    // -1 when the label is absent
+    int object_index(int label) const;                      // -1 when the label is absent
     int find_object(std::string_view label_or_name) const;  // "3" or "liver"; -1 if none
 
-    // Raw access for the renderer.
+    // Raw access for the renderer. The three grids carry a one-voxel border that copies
+    // their faces, so a trilinear read anywhere in the box [-0.5, n - 0.5]^3 needs no
+    // clamping and gives what clamping would; voxel(i, j, k) is the index of a voxel
+    // (-1 and n address the border), stride_y() and stride_z() the steps in j and k.
     const std::uint16_t* intensity() const { return intensity_.data(); }
     const std::uint16_t* object_ids() const { return objects_map_.data(); }
     const std::int8_t* gradients() const { return gradients_.data(); }  // gx gy gz |g| per voxel
+    std::size_t stride_y() const { return static_cast<std::size_t>(dims_.x) + 2; }
+    std::size_t stride_z() const { return stride_y() * (static_cast<std::size_t>(dims_.y) + 2); }
+    std::size_t voxel(int i, int j, int k) const {
+        return static_cast<std::size_t>(i + 1) + static_cast<std::size_t>(j + 1) * stride_y() +
+               static_cast<std::size_t>(k + 1) * stride_z();
+    }
     struct Brick {
         std::uint16_t min = 0, max = 0;  // intensity over the brick and a one-voxel apron
         std::uint8_t gradient_max = 0;   // quantised magnitude, same region
@@ -70,7 +80,7 @@ public:
     const std::vector<Brick>& bricks() const { return bricks_; }
     const std::vector<std::uint16_t>& brick_objects() const { return brick_objects_; }
 
-private:
+  private:
     glm::ivec3 dims_{0};
     glm::vec3 spacing_{1.0f};
     float vmin_ = 0, vmax_ = 1, gradient_max_ = 1;
@@ -85,6 +95,7 @@ private:
     void compute_gradients(GradientEstimator estimator, int threads);
     void compute_sample_maxima();
     void compute_bricks(int threads);
+    void add_borders();
 };
 
 }  // namespace fovea::volume

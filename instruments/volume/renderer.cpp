@@ -16,36 +16,46 @@ namespace fovea::volume {
 
 std::string_view to_string(LocalMode m) {
     switch (m) {
-        case LocalMode::Dvr: return "dvr";
-        case LocalMode::Mip: return "mip";
-        case LocalMode::LocalMip: return "lmip";
-        case LocalMode::Surface: return "surface";
-        case LocalMode::Xray: return "xray";
-        case LocalMode::Contour: return "contour";
+        case LocalMode::Dvr:
+            return "dvr";
+        case LocalMode::Mip:
+            return "mip";
+        case LocalMode::LocalMip:
+            return "lmip";
+        case LocalMode::Surface:
+            return "surface";
+        case LocalMode::Xray:
+            return "xray";
+        case LocalMode::Contour:
+            return "contour";
     }
     return "?";
 }
 
 std::optional<LocalMode> parse_local_mode(std::string_view s) {
-    for (LocalMode m : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface, LocalMode::Xray,
-                        LocalMode::Contour})
+    for (LocalMode m : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface,
+                        LocalMode::Xray, LocalMode::Contour})
         if (s == to_string(m)) return m;
     return std::nullopt;
 }
 
 std::string_view to_string(ContourVariant v) {
     switch (v) {
-        case ContourVariant::Mip: return "mip";
-        case ContourVariant::LocalMip: return "lmip";
-        case ContourVariant::DepthCued: return "depth";
-        case ContourVariant::AlphaBlended: return "blend";
+        case ContourVariant::Mip:
+            return "mip";
+        case ContourVariant::LocalMip:
+            return "lmip";
+        case ContourVariant::DepthCued:
+            return "depth";
+        case ContourVariant::AlphaBlended:
+            return "blend";
     }
     return "?";
 }
 
 std::optional<ContourVariant> parse_contour_variant(std::string_view s) {
-    for (ContourVariant v : {ContourVariant::Mip, ContourVariant::LocalMip, ContourVariant::DepthCued,
-                             ContourVariant::AlphaBlended})
+    for (ContourVariant v : {ContourVariant::Mip, ContourVariant::LocalMip,
+                             ContourVariant::DepthCued, ContourVariant::AlphaBlended})
         if (s == to_string(v)) return v;
     return std::nullopt;
 }
@@ -62,7 +72,8 @@ View make_view(const Camera& camera, glm::vec3 extent, int width, int height) {
     v.height = height;
     const float yaw = glm::radians(camera.yaw_deg);
     const float pitch = glm::radians(std::clamp(camera.pitch_deg, -89.9f, 89.9f));
-    const glm::vec3 eye_dir(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    const glm::vec3 eye_dir(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                            std::sin(pitch));
     v.forward = -eye_dir;
     v.right = glm::normalize(glm::cross(v.forward, glm::vec3(0, 0, 1)));
     v.up = glm::cross(v.right, v.forward);
@@ -90,7 +101,50 @@ void Frame::active_box_from_bricks(const RenderVolume& vol) {
         return;
     }
     active_lo = glm::vec3(lo * RenderVolume::kBrick) - 0.5f;
-    active_hi = glm::min(glm::vec3((hi + 1) * RenderVolume::kBrick) - 0.5f, glm::vec3(vol.dims()) - 0.5f);
+    active_hi =
+        glm::min(glm::vec3((hi + 1) * RenderVolume::kBrick) - 0.5f, glm::vec3(vol.dims()) - 0.5f);
+}
+
+void Frame::classify_bricks(const RenderVolume& vol) {
+    const glm::ivec3 bd = vol.brick_dims(), n = vol.dims();
+    const auto& bricks = vol.bricks();
+    const auto& lists = vol.brick_objects();
+    brick_key.assign(bricks.size(), kBrickMixed);
+    for (int z = 0; z < bd.z; ++z)
+        for (int y = 0; y < bd.y; ++y)
+            for (int x = 0; x < bd.x; ++x) {
+                const std::size_t b = (static_cast<std::size_t>(z) * bd.y + y) * bd.x + x;
+                if (!brick_active[b]) {
+                    brick_key[b] = kBrickInactive;
+                    continue;
+                }
+                if (bricks[b].count != 1) continue;
+                const std::uint16_t object = lists[bricks[b].first];
+                // Samples whose nearest voxel is in the brick lie in [8b - 0.5, 8b + 7.5];
+                // a plane decides the clipped side for all of them only if every corner of
+                // that box is on one side (with a margin for rounding).
+                const glm::vec3 lo = glm::vec3(x, y, z) * float(RenderVolume::kBrick) - 0.5f;
+                const glm::vec3 hi =
+                    glm::min(lo + float(RenderVolume::kBrick), glm::vec3(n) - 0.5f);
+                int clipped = 0;
+                bool uniform = true;
+                for (std::size_t p = 0; p < planes.size() && uniform; ++p) {
+                    if (!(object_planes[object] >> p & 1u)) continue;
+                    float s_min = 1e30f, s_max = -1e30f;
+                    for (int c = 0; c < 8; ++c) {
+                        const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y,
+                                               c & 4 ? hi.z : lo.z);
+                        const float s = glm::dot(planes[p].normal, corner) - planes[p].offset;
+                        s_min = std::min(s_min, s), s_max = std::max(s_max, s);
+                    }
+                    constexpr float kMargin = 1e-4f;
+                    if (s_min > kMargin)
+                        clipped = 1;
+                    else if (s_max >= -kMargin)
+                        uniform = false;
+                }
+                if (uniform || clipped) brick_key[b] = object * 2 + clipped;
+            }
 }
 
 bool CompiledStyle::contributes(std::uint16_t lo, std::uint16_t hi, std::uint8_t gmax) const {
@@ -103,18 +157,22 @@ bool CompiledStyle::contributes(std::uint16_t lo, std::uint16_t hi, std::uint8_t
             return nonzero[std::min<std::size_t>(b1 + 1, kLutSize)] - nonzero[b0] > 0;
         }
         case LocalMode::Mip:
-        case LocalMode::LocalMip: return vhi > window_low;
-        case LocalMode::Surface: return label_surface || vhi >= iso;
-        case LocalMode::Xray: return hi > 0;
-        case LocalMode::Contour: return gmax / 255.0f > gradient_low || level_lines > 0;
+        case LocalMode::LocalMip:
+            return vhi > window_low;
+        case LocalMode::Surface:
+            return label_surface || vhi >= iso;
+        case LocalMode::Xray:
+            return hi > 0;
+        case LocalMode::Contour:
+            return gmax / 255.0f > gradient_low || level_lines > 0;
     }
     return true;
 }
 
 namespace {
 
-CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float step_voxels, float diagonal,
-                            int object) {
+CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float step_voxels,
+                            float diagonal, int object) {
     CompiledStyle c;
     c.saturation = vol.objects()[static_cast<std::size_t>(object)].sample_max;
     c.mode = s.mode;
@@ -131,8 +189,10 @@ CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float
         for (int i = 0; i < kLutSize; ++i) {
             const float v = static_cast<float>(i) / (kLutSize - 1);
             const float a = std::clamp(s.dvr_alpha, 0.0f, 1.0f) * c.window(v);
-            c.alpha[static_cast<std::size_t>(i)] = a <= 0.0f ? 0.0f : 1.0f - std::pow(1.0f - std::min(a, 0.999f), step_voxels);
-            c.nonzero[static_cast<std::size_t>(i) + 1] = c.nonzero[static_cast<std::size_t>(i)] + (a > 0.0f ? 1 : 0);
+            c.alpha[static_cast<std::size_t>(i)] =
+                a <= 0.0f ? 0.0f : 1.0f - std::pow(1.0f - std::min(a, 0.999f), step_voxels);
+            c.nonzero[static_cast<std::size_t>(i) + 1] =
+                c.nonzero[static_cast<std::size_t>(i)] + (a > 0.0f ? 1 : 0);
         }
     }
     c.label_surface = s.iso < 0.0f;
@@ -148,13 +208,21 @@ CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float
     c.level_axis = std::clamp(s.level_axis, 0, 2);
     c.level_colour = s.level_colour;
     c.shaded = s.shaded;
-    c.ambient = s.ambient, c.diffuse = s.diffuse, c.specular = s.specular, c.shininess = s.shininess;
+    c.ambient = s.ambient, c.diffuse = s.diffuse, c.specular = s.specular,
+    c.shininess = s.shininess;
+    if (c.specular > 0.0f) {
+        c.specular_power.resize(kSpecularLutSize + 1);
+        for (int i = 0; i <= kSpecularLutSize; ++i)
+            c.specular_power[static_cast<std::size_t>(i)] =
+                std::pow(static_cast<float>(i) / kSpecularLutSize, c.shininess);
+    }
     return c;
 }
 
 }  // namespace
 
-Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int height, bool value_image) {
+Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int height,
+                    bool value_image) {
     Frame f;
     f.volume = &vol;
     f.view = make_view(scene.camera, vol.extent(), width, height);
@@ -174,18 +242,21 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
     for (std::size_t p = 0; p < n_planes; ++p) {
         const ClipPlane& cp = scene.clip_planes[p];
         // Plane test on box coordinates u = (index + 0.5) / dims, written on index space.
-        f.planes.push_back({cp.normal / glm::vec3(vol.dims()), cp.offset - glm::dot(cp.normal, 0.5f / glm::vec3(vol.dims()))});
+        f.planes.push_back({cp.normal / glm::vec3(vol.dims()),
+                            cp.offset - glm::dot(cp.normal, 0.5f / glm::vec3(vol.dims()))});
         if (cp.objects.empty()) {
             for (auto& bits : f.object_planes) bits |= 1u << p;
         } else {
             for (int o : cp.objects)
-                if (o >= 0 && static_cast<std::size_t>(o) < n_objects) f.object_planes[static_cast<std::size_t>(o)] |= 1u << p;
+                if (o >= 0 && static_cast<std::size_t>(o) < n_objects)
+                    f.object_planes[static_cast<std::size_t>(o)] |= 1u << p;
         }
     }
     f.styles.reserve(n_objects * 4);  // no reallocation: keys point into it
     f.keys.assign(n_objects * 2, {});
     auto add = [&](const ObjectStyle& s, std::size_t object) {
-        f.styles.push_back(compile_style(s, vol, step_voxels, f.diagonal, static_cast<int>(object)));
+        f.styles.push_back(
+            compile_style(s, vol, step_voxels, f.diagonal, static_cast<int>(object)));
         return &f.styles.back();
     };
     for (std::size_t o = 0; o < n_objects && o < scene.looks.size(); ++o) {
@@ -223,28 +294,33 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
         f.brick_active[b] = on ? 1 : 0;
     }
     f.active_box_from_bricks(vol);
+    f.classify_bricks(vol);
     // Lighting in world space from the camera-relative light direction.
     const View& v = f.view;
     const glm::vec3 to_viewer = -v.forward;
-    f.light = glm::normalize(scene.light.x * v.right + scene.light.y * v.up + scene.light.z * to_viewer);
+    f.light =
+        glm::normalize(scene.light.x * v.right + scene.light.y * v.up + scene.light.z * to_viewer);
     f.half = glm::normalize(f.light + to_viewer);
     return f;
 }
 
 }  // namespace detail
 
-RenderStats render(const RenderVolume& volume, const Scene& scene, int width, int height, Image& out,
-                   const RenderOptions& options) {
+RenderStats render(const RenderVolume& volume, const Scene& scene, int width, int height,
+                   Image& out, const RenderOptions& options) {
     out.width = width;
     out.height = height;
     out.rgba.assign(static_cast<std::size_t>(width) * height * 4, 0);
-    if (options.value_image) out.value.assign(static_cast<std::size_t>(width) * height, std::nanf(""));
-    else out.value.clear();
+    if (options.value_image)
+        out.value.assign(static_cast<std::size_t>(width) * height, std::nanf(""));
+    else
+        out.value.clear();
     if (width <= 0 || height <= 0) return {};
     detail::Frame frame = detail::compile_frame(volume, scene, width, height, options.value_image);
     if (!options.skip_empty) {
         std::fill(frame.brick_active.begin(), frame.brick_active.end(), 1);
         frame.active_box_from_bricks(volume);
+        frame.classify_bricks(volume);
     }
     const int tile = std::max(options.tile, 4);
     const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
@@ -255,7 +331,8 @@ RenderStats render(const RenderVolume& volume, const Scene& scene, int width, in
     auto worker = [&](int w) {
         for (int t = next++; t < n_tiles; t = next++) {
             const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-            detail::render_tile(frame, x0, y0, std::min(x0 + tile, width), std::min(y0 + tile, height), out,
+            detail::render_tile(frame, x0, y0, std::min(x0 + tile, width),
+                                std::min(y0 + tile, height), out,
                                 stats[static_cast<std::size_t>(w)]);
         }
     };
@@ -282,7 +359,8 @@ ObjectStyle default_style(const RenderVolume& volume, int object, LocalMode mode
     const float lo = o.value_min, hi = std::max(o.value_max, o.value_min + 1e-3f);
     s.window_low = lo + 0.1f * (hi - lo);
     s.window_high = hi;
-    if (mode == LocalMode::Mip || mode == LocalMode::LocalMip || mode == LocalMode::Xray) s.window_low = 0.0f;
+    if (mode == LocalMode::Mip || mode == LocalMode::LocalMip || mode == LocalMode::Xray)
+        s.window_low = 0.0f;
     s.lmip_threshold = 0.5f * (lo + hi);
     s.iso = -1.0f;  // the label boundary
     if (mode == LocalMode::Dvr) s.dvr_alpha = 0.5f;

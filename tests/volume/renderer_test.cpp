@@ -236,7 +236,7 @@ TEST(Renderer, RegressionGradientsAreSmootherThanCentralDifferences) {
                 for (int i = 0; i < n; ++i) {
                     const glm::vec3 d = glm::vec3(i, j, k) - c;
                     if (std::abs(glm::length(d) - 12.0f) > 1.0f) continue;
-                    const std::int8_t* q = rv->gradients() + v.index(i, j, k) * 4;
+                    const std::int8_t* q = rv->gradients() + rv->voxel(i, j, k) * 4;
                     const glm::vec3 g(q[0], q[1], q[2]);
                     sum += std::acos(std::clamp(glm::dot(glm::normalize(-g), glm::normalize(d)), -1.0f, 1.0f));
                     ++count;

@@ -3,6 +3,7 @@
 // lookup tables, the styles per (object, clipped) key, which bricks can contribute,
 // and the clipping planes. Private to instruments/volume; read-only while rays run.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -15,20 +16,22 @@
 
 namespace fovea::volume::detail {
 
-constexpr int kLutSize = 1024;  // transfer function bins over the normalised value range
+constexpr int kLutSize = 1024;          // transfer function bins over the normalised value range
+constexpr int kSpecularLutSize = 1024;  // intervals of the specular power table over cos 0..1
 
 struct CompiledStyle {
     LocalMode mode = LocalMode::Dvr;
     bool active = false;  // visible with some opacity
     glm::vec3 colour{0.0f};
     float opacity = 0.0f;
-    std::vector<float> alpha;             // DVR: opacity per sample, corrected for the step
-    std::vector<std::uint32_t> nonzero;   // DVR: prefix counts of bins with alpha > 0
+    std::vector<float> alpha;            // DVR: opacity per sample, corrected for the step
+    std::vector<std::uint32_t> nonzero;  // DVR: prefix counts of bins with alpha > 0
     float window_low = 0.0f, window_scale = 1.0f;  // t = (v - low) * scale, clamped
     float iso = 0.5f;
     bool label_surface = false;
     float lmip_threshold = 0.5f;
-    float saturation = 2.0f;  // MIP: a segment at this value cannot grow (the object's sample maximum)
+    float saturation =
+        2.0f;             // MIP: a segment at this value cannot grow (the object's sample maximum)
     float xray_k = 1.0f;  // t = 1 - exp(-xray_k * integral)
     ContourVariant contour = ContourVariant::Mip;
     float gradient_low = 0.0f, gradient_scale = 1.0f;
@@ -38,6 +41,17 @@ struct CompiledStyle {
     glm::vec3 level_colour{0.0f};
     bool shaded = true;
     float ambient = 0.25f, diffuse = 0.7f, specular = 0.3f, shininess = 24.0f;
+    std::vector<float>
+        specular_power;  // cos^shininess at kSpecularLutSize + 1 points, when specular > 0
+
+    // cos^shininess for cos in [0, 1], linear between table points (error below 1e-4
+    // for shininess up to about 40: far under one 8-bit level once scaled by specular).
+    float specular_of(float cos) const {
+        const float x = cos * kSpecularLutSize;
+        const int i = std::min(static_cast<int>(x), kSpecularLutSize - 1);
+        const float* p = &specular_power[static_cast<std::size_t>(i)];
+        return p[0] + (p[1] - p[0]) * (x - static_cast<float>(i));
+    }
 
     float window(float v) const {
         const float t = (v - window_low) * window_scale;
@@ -66,7 +80,13 @@ struct Frame {
     std::vector<CompiledStyle> styles;
     std::vector<KeyStyles> keys;  // object * 2 + clipped
     std::vector<std::uint8_t> brick_active;
-    glm::vec3 active_lo{0.0f}, active_hi{-1.0f};  // index-space box around the active bricks (empty: none)
+    // Per brick: kBrickInactive (nothing in it can show), kBrickMixed (labels or clipping
+    // differ inside: look them up per sample) or the one key (object * 2 + clipped) of
+    // every sample whose nearest voxel lies in it.
+    static constexpr std::int32_t kBrickInactive = -2, kBrickMixed = -1;
+    std::vector<std::int32_t> brick_key;
+    glm::vec3 active_lo{0.0f},
+        active_hi{-1.0f};  // index-space box around the active bricks (empty: none)
     struct Plane {
         glm::vec3 normal;  // in index space, scaled so that dot(normal, index) - offset is the test
         float offset;
@@ -75,16 +95,19 @@ struct Frame {
     std::vector<std::uint32_t> object_planes;  // bit p set: plane p applies to the object
     float step = 1.0f;                         // world units between samples
     float diagonal = 1.0f;                     // world length of the box diagonal
-    glm::vec3 light{0, 0, 1}, half{0, 0, 1};   // world directions (towards light, Blinn half vector)
+    glm::vec3 light{0, 0, 1}, half{0, 0, 1};  // world directions (towards light, Blinn half vector)
     glm::vec4 background{0, 0, 0, 1};         // straight RGBA
     bool value_image = false;
 
     void active_box_from_bricks(const RenderVolume& volume);
+    void classify_bricks(const RenderVolume& volume);  // brick_key from brick_active and the planes
 };
 
-Frame compile_frame(const RenderVolume& volume, const Scene& scene, int width, int height, bool value_image);
+Frame compile_frame(const RenderVolume& volume, const Scene& scene, int width, int height,
+                    bool value_image);
 
 // Casts the rays of one tile into `out`; adds to `stats`.
-void render_tile(const Frame& frame, int x0, int y0, int x1, int y1, Image& out, RenderStats& stats);
+void render_tile(const Frame& frame, int x0, int y0, int x1, int y1, Image& out,
+                 RenderStats& stats);
 
 }  // namespace fovea::volume::detail

@@ -1,0 +1,104 @@
+#pragma once
+// Reading the bordered grids of a RenderVolume at points of index space: trilinear in
+// value and gradient, nearest-neighbour in label (an object map has no in-between
+// values). Private to instruments/volume; any thread.
+
+#include <algorithm>
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "instruments/volume/render_volume.h"
+
+namespace fovea::volume::detail {
+
+struct Grid {
+    const std::uint16_t* value;
+    const std::uint16_t* label;
+    const std::int8_t* grad;
+    glm::ivec3 n;
+    std::size_t sy, sz;  // strides of j and k in the bordered grids
+
+    explicit Grid(const RenderVolume& vol)
+        : value(vol.intensity()),
+          label(vol.object_ids()),
+          grad(vol.gradients()),
+          n(vol.dims()),
+          sy(vol.stride_y()),
+          sz(vol.stride_z()) {}
+
+    // The lower corner of the cell around p (a bordered index) and the weights.
+    struct Cell {
+        std::size_t base;
+        float fx, fy, fz;
+    };
+    // p in the box [-0.5, n - 0.5]^3, or a rounding error beyond it: the border holds
+    // the faces, so p + 1 has a cell in the bordered grid and needs no clamping.
+    Cell cell(glm::vec3 p) const {
+        const float x = p.x + 1.0f, y = p.y + 1.0f, z = p.z + 1.0f;
+        const int i = static_cast<int>(x), j = static_cast<int>(y), k = static_cast<int>(z);
+        return {static_cast<std::size_t>(i) + static_cast<std::size_t>(j) * sy +
+                    static_cast<std::size_t>(k) * sz,
+                x - static_cast<float>(i), y - static_cast<float>(j), z - static_cast<float>(k)};
+    }
+    // Any p: clamped onto the grid first (label surfaces probe a voxel beyond a hit).
+    Cell clamped_cell(glm::vec3 p) const {
+        const glm::vec3 q = glm::clamp(p + 1.0f, glm::vec3(0.0f), glm::vec3(n + 1));
+        const int i = std::min(static_cast<int>(q.x), n.x),
+                  j = std::min(static_cast<int>(q.y), n.y),
+                  k = std::min(static_cast<int>(q.z), n.z);
+        return {static_cast<std::size_t>(i) + static_cast<std::size_t>(j) * sy +
+                    static_cast<std::size_t>(k) * sz,
+                q.x - static_cast<float>(i), q.y - static_cast<float>(j),
+                q.z - static_cast<float>(k)};
+    }
+    // Bordered index of the voxel nearest to p (p in the box).
+    std::size_t nearest(glm::vec3 p) const {
+        return static_cast<std::size_t>(p.x + 1.5f) + static_cast<std::size_t>(p.y + 1.5f) * sy +
+               static_cast<std::size_t>(p.z + 1.5f) * sz;
+    }
+
+    // Normalised value (0..1).
+    float value_at(const Cell& c) const {
+        const std::uint16_t* v = value + c.base;
+        const float c00 = v[0] + (v[1] - v[0]) * c.fx, c10 = v[sy] + (v[sy + 1] - v[sy]) * c.fx;
+        const float c01 = v[sz] + (v[sz + 1] - v[sz]) * c.fx;
+        const float c11 = v[sz + sy] + (v[sz + sy + 1] - v[sz + sy]) * c.fx;
+        const float c0 = c00 + (c10 - c00) * c.fy, c1 = c01 + (c11 - c01) * c.fy;
+        return (c0 + (c1 - c0) * c.fz) * (1.0f / 65535.0f);
+    }
+    // Interpolated quantised gradient, in fractions of the largest gradient.
+    glm::vec3 gradient_at(const Cell& c) const {
+        const std::int8_t* q = grad + c.base * 4;
+        const std::size_t y = sy * 4, z = sz * 4;
+        auto lerp_x = [&](const std::int8_t* a, int axis) {
+            return static_cast<float>(a[axis]) + static_cast<float>(a[axis + 4] - a[axis]) * c.fx;
+        };
+        glm::vec3 g;
+        for (int axis = 0; axis < 3; ++axis) {
+            const float c00 = lerp_x(q, axis), c10 = lerp_x(q + y, axis);
+            const float c01 = lerp_x(q + z, axis), c11 = lerp_x(q + z + y, axis);
+            const float c0 = c00 + (c10 - c00) * c.fy, c1 = c01 + (c11 - c01) * c.fy;
+            g[axis] = c0 + (c1 - c0) * c.fz;
+        }
+        return g * (1.0f / 127.0f);
+    }
+    // Trilinear indicator of `object` (1 inside its voxels), for label surfaces.
+    float mask_at(glm::vec3 p, std::uint16_t object) const {
+        const Cell c = clamped_cell(p);
+        const std::size_t offs[8] = {0, 1, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1};
+        const float wx[2] = {1 - c.fx, c.fx}, wy[2] = {1 - c.fy, c.fy}, wz[2] = {1 - c.fz, c.fz};
+        float m = 0.0f;
+        for (int i = 0; i < 8; ++i)
+            if (label[c.base + offs[i]] == object) m += wx[i & 1] * wy[(i >> 1) & 1] * wz[i >> 2];
+        return m;
+    }
+    glm::vec3 mask_gradient(glm::vec3 p, std::uint16_t object) const {
+        return glm::vec3(
+            mask_at(p + glm::vec3(1, 0, 0), object) - mask_at(p - glm::vec3(1, 0, 0), object),
+            mask_at(p + glm::vec3(0, 1, 0), object) - mask_at(p - glm::vec3(0, 1, 0), object),
+            mask_at(p + glm::vec3(0, 0, 1), object) - mask_at(p - glm::vec3(0, 0, 1), object));
+    }
+};
+
+}  // namespace fovea::volume::detail
