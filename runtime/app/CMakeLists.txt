@@ -36,6 +36,7 @@ set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_app PUBLIC fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
 target_link_libraries(fovea_app PUBLIC fovea::volume fovea::volume_panel)  # fovea volume, the volume dock
+target_link_libraries(fovea_app PUBLIC fovea::sdof_panel)  # the signal overview dock, render --panel sdof
 # QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here
 # writes Q_SIGNALS and Q_EMIT.
 target_compile_definitions(fovea_app PUBLIC QT_NO_KEYWORDS PRIVATE

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "instruments/sdof/settings.h"
+#include "instruments/sdof/signal_overview.h"
 #include "layouts/layout_json.h"
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/cli.h"
@@ -24,7 +26,8 @@ namespace {
 
 const CommandSpec kRender{
     "render",
-    "fovea render PROJECT [--log LOG...] [--at 75s] [--panel board] [--size 1920x1080] [--dpr 1]\n"
+    "fovea render PROJECT [--log LOG...] [--at 75s] [--panel board|sdof] [--size 1920x1080] [--dpr "
+    "1]\n"
     "                     --out board.png [--layout board.json]\n"
     "  Runs the project's simulated buses at full speed up to data time --at (or replays the\n"
     "  logs, as `fovea replay` would, up to --at after their start; to their end without --at),\n"
@@ -62,9 +65,10 @@ int cmd_render(std::span<char* const> args, char** argv) {
         return kUsageError;
     }
     const std::string panel = cl->value("panel").value_or("board");
-    if (panel != "board") {
-        print_usage_error(
-            kRender, fmt::format("--panel {} is not available in this build (board is)", panel));
+    if (panel != "board" && panel != "sdof") {
+        print_usage_error(kRender, fmt::format("--panel {}: this build renders board and sdof (the "
+                                               "signal overview); volume: see fovea volume",
+                                               panel));
         return kUsageError;
     }
     std::vector<std::filesystem::path> logs;
@@ -153,6 +157,24 @@ int cmd_render(std::span<char* const> args, char** argv) {
     QApplication app(qt_argc, argv);
     app.setPalette(gui::control_room_palette());
     app.setFont(QFont("DejaVu Sans", 10));
+    if (panel == "sdof") {
+        // The signal overview at this data time, every tile at its settled blur.
+        const auto doi = session.doi().snapshot();
+        const std::span<const float> relevance =
+            doi ? std::span<const float>(doi->signals) : std::span<const float>();
+        QImage image =
+            sdof::render_overview(session.engine().model(), relevance, session.engine().data_time(),
+                                  *size * dpr, sdof::settings_from_project(session.project().sdof));
+        image.setDevicePixelRatio(dpr);
+        if (!image.save(QString::fromStdString(*out), "PNG")) {
+            fmt::print(stderr, "fovea render: cannot write '{}'\n", *out);
+            return kInputError;
+        }
+        fmt::print(stderr, "fovea render: {} at {:.3f} s, the overview of {} signals\n", *out,
+                   static_cast<double>(session.engine().data_time()) * 1e-9,
+                   session.registry().size());
+        return log_clean ? kOk : kInputError;
+    }
     auto content = board::build_board_content(session.project(), session.registry());
     if (!content) {
         fmt::print(stderr, "{}", content.error().str());

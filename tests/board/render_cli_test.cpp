@@ -87,6 +87,18 @@ TEST_F(RenderCli, AnAtBeyondTheLogSaysSoAndRendersItsEnd) {
     EXPECT_NE(r.output.find("the logs end before --at"), std::string::npos) << r.output;
 }
 
+TEST_F(RenderCli, TheSignalOverviewPanelRendersFromALog) {
+    const fs::path png = dir_ / "sdof.png";
+    const auto r =
+        run_command(kFovea + " render " + kDemo + " --log " + (dir_ / "demo.log").string() +
+                    " --at 100s --panel sdof --size 1280x720 --out " + png.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("the overview of 41 signals"), std::string::npos) << r.output;
+    const QImage image(QString::fromStdString(png.string()));
+    ASSERT_EQ(image.size(), QSize(1280, 720));
+    EXPECT_NE(image.pixel(10, 10), image.pixel(640, 400)) << "tiles were drawn";
+}
+
 TEST_F(RenderCli, BadArgumentsAndLogsAreClearErrors) {
     const std::string out = " --out " + (dir_ / "x.png").string();
     auto r = run_command(kFovea + " render " + kDemo + " --log a.log --log b.csv" + out);

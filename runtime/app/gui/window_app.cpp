@@ -1,16 +1,21 @@
 #include "runtime/app/gui/window_app.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QFont>
+#include <QSettings>
 #include <cstdio>
 #include <cstdlib>
 
 #include <fmt/format.h>
 
+#include "instruments/sdof/calibration.h"
+#include "instruments/sdof/overview_dock.h"
+#include "instruments/sdof/settings.h"
+#include "instruments/volume/panel/volume_panel.h"
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/main_window.h"
-#include "instruments/volume/panel/volume_panel.h"
 #include "runtime/app/gui/palette.h"
 #include "runtime/app/volume_project.h"
 #include "runtime/project.h"
@@ -30,7 +35,8 @@ bool add_volume_panel(MainWindow& window, runtime::Session& session) {
         fmt::print(stderr, "{}\n", setup.error());
         return false;
     }
-    auto* panel = new volume::VolumePanel(setup->volume, std::move(setup->focus_context), setup->global);
+    auto* panel =
+        new volume::VolumePanel(setup->volume, std::move(setup->focus_context), setup->global);
     window.add_panel(QObject::tr("Volume"), panel, Qt::LeftDockWidgetArea);
     std::vector<std::pair<std::string, models::SignalId>> linked;
     for (const auto& object : config->objects)
@@ -48,10 +54,37 @@ bool add_volume_panel(MainWindow& window, runtime::Session& session) {
     return true;
 }
 
+// The signal overview: every signal as a sparkline tile, blurred by its DOI (semantic
+// depth of field), with the user's blur calibration from the settings.
+void add_signal_overview(MainWindow& window, runtime::Session& session) {
+    QSettings settings;
+    QString problem;
+    const sdof::Calibration calibration = sdof::load_calibration(settings, &problem);
+    if (!problem.isEmpty())
+        fmt::print(stderr, "fovea: blur calibration in {}: {}\n", settings.fileName().toStdString(),
+                   problem.toStdString());
+    auto* dock = new sdof::OverviewDock(
+        session.engine().model(), sdof::settings_from_project(session.project().sdof), calibration);
+    window.add_panel(QObject::tr("Signal overview"), dock, Qt::RightDockWidgetArea);
+    QObject::connect(dock, &sdof::OverviewDock::calibrationChanged, dock, [dock] {
+        QSettings store;
+        sdof::save_calibration(store, dock->calibration());
+    });
+    auto clock = std::make_shared<QElapsedTimer>();
+    clock->start();
+    window.on_tick([dock, clock, &session](std::int64_t data_time) {
+        const auto doi = session.doi().snapshot();
+        const std::span<const float> signals =
+            doi ? std::span<const float>(doi->signals) : std::span<const float>();
+        dock->tick(signals, data_time, clock->nsecsElapsed());
+    });
+}
+
 }  // namespace
 
 bool display_available() {
-    return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::getenv("QT_QPA_PLATFORM");
+    return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") ||
+           std::getenv("QT_QPA_PLATFORM");
 }
 
 std::unique_ptr<MainWindow> make_main_window(runtime::Session& session) {
@@ -60,10 +93,12 @@ std::unique_ptr<MainWindow> make_main_window(runtime::Session& session) {
         fmt::print(stderr, "{}", content.error().str());
         return nullptr;
     }
-    auto* view = new board::BoardView(session.project(), std::move(*content),
-                                      {&session.engine().model(), &session.alarms(), &session.doi()});
+    auto* view =
+        new board::BoardView(session.project(), std::move(*content),
+                             {&session.engine().model(), &session.alarms(), &session.doi()});
     auto window = std::make_unique<MainWindow>(session, view);
     if (!add_volume_panel(*window, session)) return nullptr;
+    add_signal_overview(*window, session);
     return window;
 }
 
