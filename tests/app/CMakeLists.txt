@@ -15,6 +15,6 @@ target_compile_definitions(alarm_ui_tests PRIVATE QT_NO_KEYWORDS
 # The replay window and its timeline on a log of the demo scenario (offscreen).
 fovea_add_test(replay_window_tests SOURCES replay_window_test.cpp LIBS fovea_app Qt6::Test TIMEOUT 300)
 target_include_directories(replay_window_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(replay_window_tests PRIVATE
-  FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
+target_compile_definitions(replay_window_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
 add_dependencies(replay_window_tests fovea)

@@ -141,6 +141,10 @@ TEST_F(ReplayWindow, NextAlarmJumpsToItAndShowsIt) {
     EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Normal);
     QTest::qWait(150);  // a timeline tick
     EXPECT_GE(controller->timeline().track().position(), first);
+    // For a person to look at (and the user guide): the window paused at the first alarm.
+    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/replay_out";
+    fs::create_directories(out);
+    EXPECT_TRUE(controller->window().grab().save(QString::fromStdString((out / "replay_window.png").string())));
 }
 
 TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
