@@ -83,13 +83,15 @@ std::size_t group_index(const BoardView& view, std::string_view name) {
 // Pixels whose channels differ by more than 48 levels, as a fraction of the image.
 double different_fraction(const QImage& a, const QImage& b) {
     if (a.size() != b.size()) return 1.0;
-    const QImage x = a.convertToFormat(QImage::Format_ARGB32), y = b.convertToFormat(QImage::Format_ARGB32);
+    const QImage x = a.convertToFormat(QImage::Format_ARGB32),
+                 y = b.convertToFormat(QImage::Format_ARGB32);
     std::size_t differ = 0;
     for (int row = 0; row < x.height(); ++row) {
         const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
         const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
         for (int col = 0; col < x.width(); ++col) {
-            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])), std::abs(qGreen(p[col]) - qGreen(q[col])),
+            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])),
+                                    std::abs(qGreen(p[col]) - qGreen(q[col])),
                                     std::abs(qBlue(p[col]) - qBlue(q[col]))});
             if (d > 48) ++differ;
         }
@@ -107,19 +109,67 @@ void expect_matches_golden(const QImage& image, const std::string& name) {
         return;
     }
     const QImage expected(QString::fromStdString(golden.string()));
-    ASSERT_FALSE(expected.isNull()) << "missing golden " << golden << " (FOVEA_UPDATE_GOLDEN=1 makes it)";
-    EXPECT_LT(different_fraction(image, expected), 0.005) << name << ": compare " << out << " with " << golden;
+    ASSERT_FALSE(expected.isNull())
+        << "missing golden " << golden << " (FOVEA_UPDATE_GOLDEN=1 makes it)";
+    EXPECT_LT(different_fraction(image, expected), 0.005)
+        << name << ": compare " << out << " with " << golden;
 }
 
 void expect_sane_layout(const BoardView& view) {
     const auto& placed = view.frame().instruments;
-    const layouts::Rect screen{0, 0, static_cast<float>(kSize.width()), static_cast<float>(kSize.height())};
+    const layouts::Rect screen{0, 0, static_cast<float>(kSize.width()),
+                               static_cast<float>(kSize.height())};
     for (std::size_t i = 0; i < placed.size(); ++i) {
         EXPECT_TRUE(placed[i].rect.inside(screen, 0.5f)) << view.content().groups[i].name;
         for (std::size_t j = i + 1; j < placed.size(); ++j)
             EXPECT_EQ(layouts::overlap_area(placed[i].rect, placed[j].rect), 0.0f)
                 << view.content().groups[i].name << " overlaps " << view.content().groups[j].name;
     }
+}
+
+// The largest channel difference between two images inside `rect`.
+int max_difference(const QImage& a, const QImage& b, QRect rect) {
+    const QImage x = a.convertToFormat(QImage::Format_ARGB32),
+                 y = b.convertToFormat(QImage::Format_ARGB32);
+    int worst = 0;
+    rect &= x.rect();
+    for (int row = rect.top(); row <= rect.bottom(); ++row)
+        for (int col = rect.left(); col <= rect.right(); ++col) {
+            const QRgb p = x.pixel(col, row), q = y.pixel(col, row);
+            worst = std::max({worst, std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
+                              std::abs(qBlue(p) - qBlue(q))});
+        }
+    return worst;
+}
+
+// Semantic depth of field on the board: the instruments in focus are drawn as they are
+// without it, the context ones are blurred.
+TEST(Board, ContextBlurBlursTheContextAndLeavesTheFocusSharp) {
+    auto session = demo_at(100 * kS);
+    auto view = board_for(*session);
+    EXPECT_FALSE(view->context_blur()) << "off unless the project's [sdof] board says so";
+    const QImage sharp = view->render_still(kSize, 1.0, session->engine().data_time());
+    view->set_context_blur(true);
+    const QImage blurred = view->render_still(kSize, 1.0, session->engine().data_time());
+    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/board_out/board_100s_context_blur.png";
+    blurred.save(QString::fromStdString(out.string()));  // for looking at
+    const auto& placed = view->frame().instruments;
+    std::size_t focus = 0, context = 0;
+    for (std::size_t g = 0; g < placed.size(); ++g) {
+        const auto& r = placed[g].rect;
+        const QRect rect(static_cast<int>(r.x) + 1, static_cast<int>(r.y) + 1,
+                         static_cast<int>(r.w) - 2, static_cast<int>(r.h) - 2);
+        const std::string name = view->content().groups[g].name;
+        if (placed[g].doi >= 0.9f) {
+            EXPECT_LE(max_difference(sharp, blurred, rect), 3) << name << " is in focus";
+            ++focus;
+        } else if (placed[g].doi < 0.3f) {
+            EXPECT_GT(max_difference(sharp, blurred, rect), 40) << name << " is context";
+            ++context;
+        }
+    }
+    EXPECT_GE(focus, 1u);
+    EXPECT_GE(context, 1u);
 }
 
 class BoardAt : public ::testing::TestWithParam<int> {};
@@ -160,7 +210,8 @@ TEST(Board, HoveringAnInstrumentRaisesItsInterestAndDetail) {
     ASSERT_LT(view->group_doi(electrical), 0.05f);
     const auto centre = view->frame().instruments[electrical].rect.centre();
     const QPointF at(centre.x, centre.y);
-    QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton, Qt::NoButton,
+                     Qt::NoModifier);
     QApplication::sendEvent(view.get(), &move);
     for (int i = 0; i < 30; ++i) view->tick(session->engine().data_time());
     EXPECT_GT(view->group_doi(electrical), 0.9f);
@@ -174,7 +225,8 @@ TEST(Board, ClickingAnInstrumentAsksToPinIt) {
     const std::size_t wheels = group_index(*view, "wheels");
     QSignalSpy spy(view.get(), &BoardView::pin_requested);
     const auto c = view->frame().instruments[wheels].rect.centre();
-    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(static_cast<int>(c.x), static_cast<int>(c.y)));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {},
+                      QPoint(static_cast<int>(c.x), static_cast<int>(c.y)));
     ASSERT_EQ(spy.count(), 1);
     EXPECT_EQ(spy.at(0).at(0).value<std::size_t>(), wheels);
     EXPECT_TRUE(spy.at(0).at(1).toBool());

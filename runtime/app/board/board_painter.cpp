@@ -1,5 +1,9 @@
 #include "runtime/app/board/board_painter.h"
 
+#include <cmath>
+
+#include "instruments/sdof/board_blur.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -16,10 +20,14 @@ using gui::Colours;
 QColor alarm_colour(instruments::AlarmPriority p) {
     switch (p) {
         case instruments::AlarmPriority::Critical:
-        case instruments::AlarmPriority::High: return Colours::critical();
-        case instruments::AlarmPriority::Medium: return Colours::medium();
-        case instruments::AlarmPriority::Low: return Colours::low();
-        case instruments::AlarmPriority::None: break;
+        case instruments::AlarmPriority::High:
+            return Colours::critical();
+        case instruments::AlarmPriority::Medium:
+            return Colours::medium();
+        case instruments::AlarmPriority::Low:
+            return Colours::low();
+        case instruments::AlarmPriority::None:
+            break;
     }
     return Colours::context();
 }
@@ -54,14 +62,17 @@ void paint_wireframe(QPainter& p, QSizeF size, const models::scene::Mesh& mesh,
 
 // The anchor dot: a circle, or a diamond when the group is in alarm (shape twin of
 // the colour), and the leader line to the instrument.
-void paint_anchor(QPainter& p, const layouts::PlacedInstrument& placed, instruments::AlarmPriority alarm) {
+void paint_anchor(QPainter& p, const layouts::PlacedInstrument& placed,
+                  instruments::AlarmPriority alarm) {
     if (!placed.anchored || !placed.anchor.on_screen) return;
-    const QColor colour = alarm == instruments::AlarmPriority::None ? Colours::context() : alarm_colour(alarm);
+    const QColor colour =
+        alarm == instruments::AlarmPriority::None ? Colours::context() : alarm_colour(alarm);
     if (placed.leader.drawn) {
         QPen pen(colour, alarm == instruments::AlarmPriority::None ? 1.0 : 1.6);
         pen.setCosmetic(true);
         p.setPen(pen);
-        p.drawLine(QPointF(placed.leader.from.x, placed.leader.from.y), QPointF(placed.leader.to.x, placed.leader.to.y));
+        p.drawLine(QPointF(placed.leader.from.x, placed.leader.from.y),
+                   QPointF(placed.leader.to.x, placed.leader.to.y));
     }
     const QPointF c(placed.anchor.pixel.x, placed.anchor.pixel.y);
     p.setPen(Qt::NoPen);
@@ -97,42 +108,112 @@ void paint_lens(QPainter& p, const layouts::MagicLens& lens) {
 }
 
 void paint_fit_warning(QPainter& p, QSizeF size) {
-    const QString text = QStringLiteral("Not every instrument fits: showing lower levels of detail");
+    const QString text =
+        QStringLiteral("Not every instrument fits: showing lower levels of detail");
     p.setPen(Colours::low());
-    p.drawText(QRectF(0, size.height() - 24, size.width(), 20), Qt::AlignCenter, QStringLiteral("! ") + text);
+    p.drawText(QRectF(0, size.height() - 24, size.width(), 20), Qt::AlignCenter,
+               QStringLiteral("! ") + text);
+}
+
+}  // namespace
+
+namespace {
+
+void paint_scene(QPainter& p, QSizeF size, const BoardPaintInput& in) {
+    p.fillRect(QRectF(QPointF(0, 0), size), Colours::background());
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setRenderHint(QPainter::TextAntialiasing, true);
+    paint_wireframe(p, size, in.content.mesh, in.camera);
+    const std::size_t n = std::min(in.content.groups.size(), in.frame.instruments.size());
+    for (std::size_t g = 0; g < n; ++g)
+        paint_anchor(p, in.frame.instruments[g], in.inputs.group_alarm(g));
+}
+
+// Low interest first, so the focus is drawn on top wherever two still touch.
+std::vector<std::size_t> paint_order(const BoardPaintInput& in) {
+    std::vector<std::size_t> order(std::min(in.content.groups.size(), in.frame.instruments.size()));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return in.frame.instruments[a].doi < in.frame.instruments[b].doi;
+    });
+    return order;
+}
+
+QRectF instrument_rect(const BoardPaintInput& in, std::size_t g) {
+    const auto& r = in.frame.instruments[g].rect;
+    return {r.x, r.y, r.w, r.h};
+}
+
+void paint_instrument(QPainter& p, const BoardPaintInput& in, std::size_t g, const QRectF& rect) {
+    auto& tree = *in.content.groups[g].tree;
+    const auto frame = in.inputs.frame(g);
+    const auto level = static_cast<std::size_t>(std::max(0, in.frame.instruments[g].level));
+    const LevelTransition tr = g < in.transitions.size() ? in.transitions[g] : LevelTransition{};
+    if (tr.from >= 0 && tr.t < 1.0 && static_cast<std::size_t>(tr.from) != level)
+        tree.paint_transition(p, rect, frame, static_cast<std::size_t>(tr.from), level, tr.t);
+    else
+        tree.paint(p, rect, frame, level);
+}
+
+void paint_overlays(QPainter& p, QSizeF size, const BoardPaintInput& in) {
+    for (std::size_t g = 0; g < std::min(in.pinned.size(), in.frame.instruments.size()); ++g)
+        if (in.pinned[g]) paint_pin(p, instrument_rect(in, g));
+    if (in.lens) paint_lens(p, *in.lens);
+    if (!in.frame.fits || in.frame.fallbacks > 0 || in.frame.budget_scale < 1.0f)
+        paint_fit_warning(p, size);
 }
 
 }  // namespace
 
 void paint_board(QPainter& p, QSizeF size, const BoardPaintInput& in) {
-    p.fillRect(QRectF(QPointF(0, 0), size), Colours::background());
-    p.setRenderHint(QPainter::Antialiasing, true);
-    p.setRenderHint(QPainter::TextAntialiasing, true);
-    paint_wireframe(p, size, in.content.mesh, in.camera);
+    paint_scene(p, size, in);
+    for (std::size_t g : paint_order(in)) paint_instrument(p, in, g, instrument_rect(in, g));
+    paint_overlays(p, size, in);
+}
 
-    const std::size_t n = std::min(in.content.groups.size(), in.frame.instruments.size());
-    for (std::size_t g = 0; g < n; ++g) paint_anchor(p, in.frame.instruments[g], in.inputs.group_alarm(g));
-
-    // Low interest first, so the focus is drawn on top wherever two still touch.
-    std::vector<std::size_t> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return in.frame.instruments[a].doi < in.frame.instruments[b].doi; });
-    for (std::size_t g : order) {
-        const auto& placed = in.frame.instruments[g];
-        const QRectF rect(placed.rect.x, placed.rect.y, placed.rect.w, placed.rect.h);
-        auto& tree = *in.content.groups[g].tree;
-        const auto frame = in.inputs.frame(g);
-        const auto level = static_cast<std::size_t>(std::max(0, placed.level));
-        const LevelTransition tr = g < in.transitions.size() ? in.transitions[g] : LevelTransition{};
-        if (tr.from >= 0 && tr.t < 1.0 && static_cast<std::size_t>(tr.from) != level)
-            tree.paint_transition(p, rect, frame, static_cast<std::size_t>(tr.from), level, tr.t);
-        else
-            tree.paint(p, rect, frame, level);
-        if (g < in.pinned.size() && in.pinned[g]) paint_pin(p, rect);
+void paint_board(QImage& image, QSizeF size, const BoardPaintInput& in) {
+    if (!in.blur || !in.blur->settings().board) {
+        QPainter p(&image);
+        paint_board(p, size, in);
+        return;
     }
-    if (in.lens) paint_lens(p, *in.lens);
-    if (!in.frame.fits || in.frame.fallbacks > 0 || in.frame.budget_scale < 1.0f) paint_fit_warning(p, size);
+    {
+        QPainter p(&image);
+        paint_scene(p, size, in);
+    }
+    // Each instrument in a layer of its own with a margin its blur can spread into; the
+    // compositor draws the blurred ones first and the sharp ones over them.
+    const qreal dpr = image.devicePixelRatio();
+    const int margin = static_cast<int>(std::ceil(in.blur->settings().blur.max_blur * 3.0f));
+    const std::vector<std::size_t> order = paint_order(in);
+    std::vector<QImage> images;
+    images.reserve(order.size());
+    std::vector<sdof::InstrumentLayer> layers;
+    for (std::size_t g : order) {
+        const QRectF rect = instrument_rect(in, g);
+        const QPoint origin(static_cast<int>(std::floor(rect.x() * dpr)) - margin,
+                            static_cast<int>(std::floor(rect.y() * dpr)) - margin);
+        const QSize pixels(static_cast<int>(std::ceil(rect.width() * dpr)) + 2 * margin + 1,
+                           static_cast<int>(std::ceil(rect.height() * dpr)) + 2 * margin + 1);
+        QImage& layer = images.emplace_back(pixels, QImage::Format_RGBA8888_Premultiplied);
+        layer.fill(Qt::transparent);
+        layer.setDevicePixelRatio(dpr);
+        {
+            QPainter p(&layer);
+            p.setRenderHint(QPainter::Antialiasing, true);
+            p.setRenderHint(QPainter::TextAntialiasing, true);
+            p.translate(-QPointF(origin) / dpr);
+            paint_instrument(p, in, g, rect);
+        }
+        layers.push_back({&layer, origin, in.frame.instruments[g].doi});
+    }
+    if (in.display_now_ns)
+        in.blur->draw(image, layers, *in.display_now_ns);
+    else
+        in.blur->draw_still(image, layers);
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    paint_overlays(p, size, in);
 }
 
 }  // namespace fovea::app::board

@@ -17,6 +17,12 @@
 #include "runtime/app/board/board_content.h"
 #include "runtime/app/board/board_inputs.h"
 
+class QImage;
+
+namespace fovea::sdof {
+class BoardBlur;
+}
+
 namespace fovea::app::board {
 
 // A group's level change in progress: from `from` to the frame's level, t in [0, 1].
@@ -33,8 +39,15 @@ struct BoardPaintInput {
     const std::vector<LevelTransition>& transitions;  // per group (may be empty)
     const std::vector<char>& pinned;                  // per group (may be empty)
     std::optional<layouts::MagicLens> lens;
+    // Semantic depth of field on the board: context instruments blurred by their DOI.
+    // Null (or switched off in its settings): every instrument sharp.
+    sdof::BoardBlur* blur = nullptr;
+    std::optional<std::int64_t> display_now_ns;  // the blur's animation clock; none: a still
 };
 
 void paint_board(QPainter& painter, QSizeF size, const BoardPaintInput& in);
+// The same into an image (its device pixel ratio respected), where the instruments can
+// be blurred: each is painted into a layer of its own and composited by `in.blur`.
+void paint_board(QImage& image, QSizeF size, const BoardPaintInput& in);
 
 }  // namespace fovea::app::board

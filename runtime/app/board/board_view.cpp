@@ -8,6 +8,9 @@
 #include <QPainter>
 #include <QWheelEvent>
 
+#include "instruments/sdof/board_blur.h"
+#include "instruments/sdof/settings.h"
+
 namespace fovea::app::board {
 
 namespace {
@@ -21,7 +24,9 @@ layouts::BoardConfig board_config(const runtime::LayoutConfig& c) {
     return config;
 }
 
-glm::vec2 to_vec(QSizeF s) { return {static_cast<float>(s.width()), static_cast<float>(s.height())}; }
+glm::vec2 to_vec(QSizeF s) {
+    return {static_cast<float>(s.width()), static_cast<float>(s.height())};
+}
 
 constexpr float kOrbitDegPerPixel = 0.3f;
 constexpr float kOrbitStepDeg = 5.0f;
@@ -29,7 +34,8 @@ constexpr float kZoomStep = 0.9f;
 
 }  // namespace
 
-BoardView::BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds, QWidget* parent)
+BoardView::BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds,
+                     QWidget* parent)
     : QWidget(parent),
       project_(project),
       content_(std::move(content)),
@@ -41,14 +47,29 @@ BoardView::BoardView(const runtime::Project& project, BoardContent content, Boar
     setAttribute(Qt::WA_OpaquePaintEvent);
     setMinimumSize(320, 240);
     const std::size_t n = content_.groups.size();
-    for (const auto& g : content_.groups) groups_.push_back({g.name, 0.0f, g.level_sizes, g.anchor});
+    for (const auto& g : content_.groups)
+        groups_.push_back({g.name, 0.0f, g.level_sizes, g.anchor});
     doi_.assign(n, 0.0f);
     pinned_groups_.assign(n, 0);
     shown_level_.assign(n, -1);
     transitions_.assign(n, {});
     transition_start_ms_.assign(n, 0);
     clock_.start();
+    blur_ = std::make_unique<sdof::BoardBlur>(sdof::settings_from_project(project.sdof));
     reset_camera();
+}
+
+BoardView::~BoardView() = default;
+
+void BoardView::set_context_blur(bool on) {
+    auto settings = blur_->settings();
+    settings.board = on;
+    blur_->set_settings(settings);
+    update();
+}
+
+bool BoardView::context_blur() const {
+    return blur_->settings().board;
 }
 
 void BoardView::reset_camera() {
@@ -57,11 +78,13 @@ void BoardView::reset_camera() {
     camera_.azimuth_deg = static_cast<float>(c.azimuth_deg);
     camera_.elevation_deg = static_cast<float>(c.elevation_deg);
     camera_.fov_y_deg = static_cast<float>(c.fov_deg);
-    camera_.projection = c.orthographic ? models::scene::Projection::Orthographic : models::scene::Projection::Perspective;
+    camera_.projection = c.orthographic ? models::scene::Projection::Orthographic
+                                        : models::scene::Projection::Perspective;
     models::scene::Bounds bounds = content_.mesh.bounds();
     for (const auto& g : content_.groups)
         if (g.anchor) bounds.add(*g.anchor);
-    const float aspect = height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 16.0f / 9.0f;
+    const float aspect =
+        height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 16.0f / 9.0f;
     if (!bounds.empty()) camera_.frame(bounds, aspect, 0.95f);
     if (c.target) camera_.target = glm::vec3((*c.target)[0], (*c.target)[1], (*c.target)[2]);
     if (c.distance) camera_.distance = static_cast<float>(*c.distance);
@@ -71,7 +94,8 @@ void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
     pinned_signals_ = pinned;
     for (std::size_t g = 0; g < content_.groups.size(); ++g) {
         const auto& s = content_.groups[g].signals;
-        pinned_groups_[g] = std::any_of(s.begin(), s.end(), [&](auto id) { return pinned.contains(id); });
+        pinned_groups_[g] =
+            std::any_of(s.begin(), s.end(), [&](auto id) { return pinned.contains(id); });
     }
 }
 
@@ -79,8 +103,10 @@ std::optional<layouts::MagicLens> BoardView::lens(glm::vec2 screen) const {
     (void)screen;
     if (!pointer_) return std::nullopt;
     const auto& s = project_.doi;
-    return layouts::MagicLens{{static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
-                              static_cast<float>(s.lens_inner_px), static_cast<float>(s.lens_radius_px)};
+    return layouts::MagicLens{
+        {static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
+        static_cast<float>(s.lens_inner_px),
+        static_cast<float>(s.lens_radius_px)};
 }
 
 void BoardView::compute_doi(glm::vec2 screen) {
@@ -130,26 +156,31 @@ void BoardView::update_transitions() {
             shown_level_[g] = placed[g].level;
         }
         if (transitions_[g].from >= 0)
-            transitions_[g].t = std::min(1.0, static_cast<double>(now - transition_start_ms_[g]) / kTransitionMs);
+            transitions_[g].t =
+                std::min(1.0, static_cast<double>(now - transition_start_ms_[g]) / kTransitionMs);
     }
 }
 
 namespace {
 // Exponential moving average, about 30 frames long.
-void average(double& into, double sample) { into = into == 0.0 ? sample : into + (sample - into) / 30.0; }
+void average(double& into, double sample) {
+    into = into == 0.0 ? sample : into + (sample - into) / 30.0;
+}
 }  // namespace
 
 void BoardView::tick(std::int64_t now_ns) {
     QElapsedTimer timer;
     timer.start();
     const qint64 now_ms = clock_.elapsed();
-    if (last_tick_ms_ >= 0 && now_ms > last_tick_ms_) average(timing_.fps, 1000.0 / static_cast<double>(now_ms - last_tick_ms_));
+    if (last_tick_ms_ >= 0 && now_ms > last_tick_ms_)
+        average(timing_.fps, 1000.0 / static_cast<double>(now_ms - last_tick_ms_));
     last_tick_ms_ = now_ms;
     const glm::vec2 screen = to_vec(size());
     if (feeds_.model) {
         const auto alarms = feeds_.alarms ? feeds_.alarms->snapshot() : nullptr;
         const std::span<const alarms::Rule> rules =
-            feeds_.alarms ? std::span<const alarms::Rule>(feeds_.alarms->rules()) : std::span<const alarms::Rule>();
+            feeds_.alarms ? std::span<const alarms::Rule>(feeds_.alarms->rules())
+                          : std::span<const alarms::Rule>();
         inputs_.gather(*feeds_.model, alarms.get(), rules, now_ns);
     }
     compute_doi(screen);
@@ -161,15 +192,17 @@ void BoardView::tick(std::int64_t now_ns) {
 }
 
 void BoardView::paint_debug_overlay(QPainter& p) const {
-    const QString latency = timing_.latency_ms < 0 ? QStringLiteral("n/a")
-                                                   : QStringLiteral("%1 ms").arg(timing_.latency_ms, 0, 'f', 1);
+    const QString latency = timing_.latency_ms < 0
+                                ? QStringLiteral("n/a")
+                                : QStringLiteral("%1 ms").arg(timing_.latency_ms, 0, 'f', 1);
     const QString text = QStringLiteral("frame %1 ms (tick %2 + paint %3)  %4 fps  latency %5")
                              .arg(timing_.tick_ms + timing_.paint_ms, 0, 'f', 2)
                              .arg(timing_.tick_ms, 0, 'f', 2)
                              .arg(timing_.paint_ms, 0, 'f', 2)
                              .arg(timing_.fps, 0, 'f', 0)
                              .arg(latency);
-    const QRectF box(8, 8, p.fontMetrics().horizontalAdvance(text) + 16, p.fontMetrics().height() + 8);
+    const QRectF box(8, 8, p.fontMetrics().horizontalAdvance(text) + 16,
+                     p.fontMetrics().height() + 8);
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(0, 0, 0, 160));
     p.drawRect(box);
@@ -177,7 +210,8 @@ void BoardView::paint_debug_overlay(QPainter& p) const {
     p.drawText(box, Qt::AlignCenter, text);
 }
 
-QImage BoardView::render_still(QSize size, qreal device_pixel_ratio, std::int64_t now_ns, int max_frames) {
+QImage BoardView::render_still(QSize size, qreal device_pixel_ratio, std::int64_t now_ns,
+                               int max_frames) {
     resize(size);
     reset_camera();
     layout_.reset();
@@ -188,8 +222,16 @@ QImage BoardView::render_still(QSize size, qreal device_pixel_ratio, std::int64_
     for (auto& t : transitions_) t = {};  // a still shows every level settled
     QImage image(size * device_pixel_ratio, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(device_pixel_ratio);
-    QPainter painter(&image);
-    paint_board(painter, QSizeF(size), {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_, {}});
+    paint_board(image, QSizeF(size),
+                {content_,
+                 inputs_,
+                 layout_.frame(),
+                 camera_,
+                 transitions_,
+                 pinned_groups_,
+                 {},
+                 blur_.get(),
+                 {}});
     return image;
 }
 
@@ -208,8 +250,21 @@ void BoardView::paintEvent(QPaintEvent*) {
     QElapsedTimer timer;
     timer.start();
     QPainter painter(this);
-    paint_board(painter, QSizeF(size()),
-                {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_, lens(to_vec(size()))});
+    if (blur_->settings().board) {
+        // Blurred layers are composited in an image, then shown.
+        const QSize pixels = size() * devicePixelRatioF();
+        if (frame_image_.size() != pixels)
+            frame_image_ = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
+        frame_image_.setDevicePixelRatio(devicePixelRatioF());
+        paint_board(frame_image_, QSizeF(size()),
+                    {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_,
+                     lens(to_vec(size())), blur_.get(), clock_.nsecsElapsed()});
+        painter.drawImage(QPointF(0, 0), frame_image_);  // tick() repaints every frame
+    } else {
+        paint_board(painter, QSizeF(size()),
+                    {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_,
+                     lens(to_vec(size()))});
+    }
     average(timing_.paint_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     if (debug_overlay_) paint_debug_overlay(painter);
 }
@@ -227,7 +282,8 @@ void BoardView::mouseMoveEvent(QMouseEvent* event) {
         const QPointF d = event->position() - *drag_from_;
         if (dragged_ || std::hypot(d.x(), d.y()) > 3.0) {
             dragged_ = true;
-            camera_.orbit(static_cast<float>(-d.x()) * kOrbitDegPerPixel, static_cast<float>(d.y()) * kOrbitDegPerPixel);
+            camera_.orbit(static_cast<float>(-d.x()) * kOrbitDegPerPixel,
+                          static_cast<float>(d.y()) * kOrbitDegPerPixel);
             drag_from_ = event->position();
         }
     }
@@ -249,23 +305,41 @@ void BoardView::wheelEvent(QWheelEvent* event) {
 
 void BoardView::keyPressEvent(QKeyEvent* event) {
     switch (event->key()) {
-        case Qt::Key_Left: camera_.orbit(kOrbitStepDeg, 0); break;
-        case Qt::Key_Right: camera_.orbit(-kOrbitStepDeg, 0); break;
-        case Qt::Key_Up: camera_.orbit(0, kOrbitStepDeg); break;
-        case Qt::Key_Down: camera_.orbit(0, -kOrbitStepDeg); break;
+        case Qt::Key_Left:
+            camera_.orbit(kOrbitStepDeg, 0);
+            break;
+        case Qt::Key_Right:
+            camera_.orbit(-kOrbitStepDeg, 0);
+            break;
+        case Qt::Key_Up:
+            camera_.orbit(0, kOrbitStepDeg);
+            break;
+        case Qt::Key_Down:
+            camera_.orbit(0, -kOrbitStepDeg);
+            break;
         case Qt::Key_Plus:
-        case Qt::Key_Equal: camera_.zoom(kZoomStep); break;
-        case Qt::Key_Minus: camera_.zoom(1.0f / kZoomStep); break;
-        case Qt::Key_Home: reset_camera(); break;
+        case Qt::Key_Equal:
+            camera_.zoom(kZoomStep);
+            break;
+        case Qt::Key_Minus:
+            camera_.zoom(1.0f / kZoomStep);
+            break;
+        case Qt::Key_Home:
+            reset_camera();
+            break;
         case Qt::Key_P:
             camera_.projection = camera_.projection == models::scene::Projection::Perspective
                                      ? models::scene::Projection::Orthographic
                                      : models::scene::Projection::Perspective;
             break;
-        default: QWidget::keyPressEvent(event); return;
+        default:
+            QWidget::keyPressEvent(event);
+            return;
     }
 }
 
-void BoardView::leaveEvent(QEvent*) { pointer_.reset(); }
+void BoardView::leaveEvent(QEvent*) {
+    pointer_.reset();
+}
 
 }  // namespace fovea::app::board

@@ -13,6 +13,7 @@
 #include <QImage>
 #include <QWidget>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
 #include <vector>
@@ -28,6 +29,10 @@
 #include "runtime/doi/doi_stage.h"
 #include "runtime/project.h"
 
+namespace fovea::sdof {
+class BoardBlur;
+}
+
 namespace fovea::app::board {
 
 // Where the board reads from. The alarm engine and DOI stage may be absent.
@@ -39,16 +44,19 @@ struct BoardFeeds {
 
 class BoardView final : public QWidget {
     Q_OBJECT
-public:
+  public:
     static constexpr int kTransitionMs = 300;
 
-    BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds, QWidget* parent = nullptr);
+    BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds,
+              QWidget* parent = nullptr);
+    ~BoardView() override;
 
     // The display tick: inputs at data time `now_ns`, interest, layout, transitions.
     void tick(std::int64_t now_ns);
     // Lays out from scratch at `size` until the solver is stable (or `max_frames`
     // frames), then paints into an image: the headless render, same code as the window.
-    QImage render_still(QSize size, qreal device_pixel_ratio, std::int64_t now_ns, int max_frames = 60);
+    QImage render_still(QSize size, qreal device_pixel_ratio, std::int64_t now_ns,
+                        int max_frames = 60);
 
     void set_pinned_signals(const std::set<models::SignalId>& pinned);
     models::scene::OrbitCamera& camera() { return camera_; }
@@ -58,7 +66,9 @@ public:
     // The groups as the layout saw them in the last tick (names, DOI, sizes, anchors).
     std::span<const layouts::BoardGroup> layout_groups() const { return groups_; }
     float group_doi(std::size_t group) const { return group < doi_.size() ? doi_[group] : 0.0f; }
-    bool group_pinned(std::size_t group) const { return group < pinned_groups_.size() && pinned_groups_[group]; }
+    bool group_pinned(std::size_t group) const {
+        return group < pinned_groups_.size() && pinned_groups_[group];
+    }
     // Frame time and latency, as the debug overlay (F12) shows them: moving averages
     // of tick() and paint in ms, frames per second, and the latency from a sample's
     // data time to its paint (set by the window, which knows the sources' clocks).
@@ -73,14 +83,19 @@ public:
     void set_debug_overlay(bool on) { debug_overlay_ = on; }
     bool debug_overlay() const { return debug_overlay_; }
 
+    // Semantic depth of field on the board: context instruments blurred by their DOI
+    // (the project's [sdof] board key sets the default).
+    void set_context_blur(bool on);
+    bool context_blur() const;
+
     // The group whose instrument is under `pos` (topmost), if any.
     std::optional<std::size_t> group_at(QPointF pos) const;
 
-Q_SIGNALS:
+  Q_SIGNALS:
     // The operator clicked an instrument: pin (or unpin) the group's signals.
     void pin_requested(std::size_t group, bool pin);
 
-protected:
+  protected:
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
@@ -89,7 +104,7 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
 
-private:
+  private:
     void compute_doi(glm::vec2 screen);
     void post_focus(glm::vec2 screen);
     void update_transitions();
@@ -109,6 +124,8 @@ private:
     std::vector<LevelTransition> transitions_;
     std::vector<qint64> transition_start_ms_;
     QElapsedTimer clock_;  // presentation time for animations only, never data time
+    std::unique_ptr<sdof::BoardBlur> blur_;
+    QImage frame_image_;  // the frame, when instruments are blurred (composited in an image)
     void paint_debug_overlay(QPainter& painter) const;
 
     Timing timing_;

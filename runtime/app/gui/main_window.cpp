@@ -10,8 +10,8 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QStatusBar>
-#include <QTextBrowser>
 #include <QTableView>
+#include <QTextBrowser>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -46,6 +46,7 @@ constexpr Shortcut kShortcuts[] = {
     {"S (alarm list)", "shelve the selected alarms: reason and duration in the dock"},
     {"Ctrl+Q", "quit"},
     {"F1", "show or hide this list"},
+    {"F9", "blur the context instruments (semantic depth of field)"},
     {"F12", "debug overlay: frame time and latency"},
 };
 
@@ -62,12 +63,15 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
     : QMainWindow(parent), session_(session), board_(board) {
     setObjectName("FoveaMainWindow");
     const auto& project = session_.project();
-    setWindowTitle(QStringLiteral("Fovea - %1").arg(QString::fromStdString(
-        project.name.empty() ? project.file.filename().string() : project.name)));
+    setWindowTitle(
+        QStringLiteral("Fovea - %1")
+            .arg(QString::fromStdString(project.name.empty() ? project.file.filename().string()
+                                                             : project.name)));
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
     // The alarm banner above the board; both alarm widgets read one snapshot per tick.
-    alarm_feed_ = new AlarmFeed(session_.alarms(), session_.registry(), project.alarm_settings, this);
+    alarm_feed_ =
+        new AlarmFeed(session_.alarms(), session_.registry(), project.alarm_settings, this);
     alarm_banner_ = new AlarmBanner(*alarm_feed_, this);
     auto* centre = new QWidget(this);
     auto* column = new QVBoxLayout(centre);
@@ -85,7 +89,8 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
     // Pins go both ways: clicking an instrument pins its signals in the browser, and the
     // browser's pins raise the interest of every group that shows them.
     connect(board_, &board::BoardView::pin_requested, this, [this](std::size_t group, bool pin) {
-        for (auto id : board_->content().groups[group].signals) signals_->table().set_pinned(id, pin);
+        for (auto id : board_->content().groups[group].signals)
+            signals_->table().set_pinned(id, pin);
     });
     connect(&signals_->table(), &SignalTableModel::pins_changed, this,
             [this] { board_->set_pinned_signals(signals_->table().pins()); });
@@ -133,6 +138,11 @@ void MainWindow::build_menus() {
         alarms_dock_->show();
         alarm_list_->view()->setFocus();
     });
+    auto* blur = view->addAction(tr("Blur context instruments"));
+    blur->setCheckable(true);
+    blur->setChecked(board_->context_blur());
+    blur->setShortcut(Qt::Key_F9);
+    connect(blur, &QAction::toggled, board_, &board::BoardView::set_context_blur);
     auto* overlay = view->addAction(tr("Debug overlay"));
     overlay->setShortcut(Qt::Key_F12);
     overlay->setCheckable(true);
@@ -154,7 +164,8 @@ void MainWindow::build_menus() {
 void MainWindow::build_status_bar() {
     for (const auto& source : session_.sources()) {
         auto* label = new QLabel(this);
-        label->setToolTip(QString::fromUtf8(source->name().data(), static_cast<int>(source->name().size())));
+        label->setToolTip(
+            QString::fromUtf8(source->name().data(), static_cast<int>(source->name().size())));
         statusBar()->addWidget(label);
         source_status_.push_back({label});
     }
@@ -208,17 +219,20 @@ void MainWindow::update_status() {
         if (now - view.last_ms < 1000 && view.last_ms != 0) continue;  // rates once a second
         const auto& source = session_.sources()[i];
         const auto s = source->status();
-        const double rate = view.last_ms == 0 ? 0.0
-                                              : static_cast<double>(s.samples - view.last_samples) * 1000.0 /
-                                                    static_cast<double>(now - view.last_ms);
+        const double rate = view.last_ms == 0
+                                ? 0.0
+                                : static_cast<double>(s.samples - view.last_samples) * 1000.0 /
+                                      static_cast<double>(now - view.last_ms);
         view.last_samples = s.samples;
         view.last_ms = now;
         QString text = QStringLiteral("%1: %2, %3 samples/s, %4 dropped")
-                           .arg(QString::fromUtf8(source->name().data(), static_cast<int>(source->name().size())))
+                           .arg(QString::fromUtf8(source->name().data(),
+                                                  static_cast<int>(source->name().size())))
                            .arg(QString::fromUtf8(adapters::to_string(s.state).data()))
                            .arg(rate, 0, 'f', 0)
                            .arg(s.dropped);
-        if (!s.last_error.empty()) text += QStringLiteral(", last error: ") + QString::fromStdString(s.last_error);
+        if (!s.last_error.empty())
+            text += QStringLiteral(", last error: ") + QString::fromStdString(s.last_error);
         view.label->setText(text);
     }
     const auto stats = session_.engine().stats();
@@ -229,9 +243,12 @@ void MainWindow::update_status() {
 
 QString MainWindow::settings_group() const {
     // One group per project file, keyed by its absolute path.
-    const QByteArray path = QString::fromStdString(std::filesystem::absolute(session_.project().file).string()).toUtf8();
+    const QByteArray path =
+        QString::fromStdString(std::filesystem::absolute(session_.project().file).string())
+            .toUtf8();
     return QStringLiteral("projects/") +
-           QString::fromLatin1(QCryptographicHash::hash(path, QCryptographicHash::Sha1).toHex().left(16));
+           QString::fromLatin1(
+               QCryptographicHash::hash(path, QCryptographicHash::Sha1).toHex().left(16));
 }
 
 void MainWindow::restore_settings() {
@@ -256,7 +273,8 @@ void MainWindow::save_camera(QSettings& settings) const {
     settings.setValue("camera/elevation", c.elevation_deg);
     settings.setValue("camera/distance", c.distance);
     settings.setValue("camera/target", QList<QVariant>{c.target.x, c.target.y, c.target.z});
-    settings.setValue("camera/orthographic", c.projection == models::scene::Projection::Orthographic);
+    settings.setValue("camera/orthographic",
+                      c.projection == models::scene::Projection::Orthographic);
 }
 
 void MainWindow::restore_camera(const QSettings& settings) {
@@ -266,9 +284,11 @@ void MainWindow::restore_camera(const QSettings& settings) {
     c.elevation_deg = settings.value("camera/elevation").toFloat();
     c.distance = settings.value("camera/distance").toFloat();
     const auto target = settings.value("camera/target").toList();
-    if (target.size() == 3) c.target = glm::vec3(target[0].toFloat(), target[1].toFloat(), target[2].toFloat());
-    c.projection = settings.value("camera/orthographic").toBool() ? models::scene::Projection::Orthographic
-                                                                  : models::scene::Projection::Perspective;
+    if (target.size() == 3)
+        c.target = glm::vec3(target[0].toFloat(), target[1].toFloat(), target[2].toFloat());
+    c.projection = settings.value("camera/orthographic").toBool()
+                       ? models::scene::Projection::Orthographic
+                       : models::scene::Projection::Perspective;
 }
 
 void MainWindow::save_settings() {
