@@ -11,11 +11,14 @@
 
 #include "instruments/sdof/settings.h"
 #include "instruments/sdof/signal_overview.h"
+#include "instruments/volume/png.h"
+#include "instruments/volume/renderer.h"
 #include "layouts/layout_json.h"
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/palette.h"
 #include "runtime/app/replay_setup.h"
+#include "runtime/app/volume_project.h"
 #include "runtime/duration.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
@@ -26,7 +29,8 @@ namespace {
 
 const CommandSpec kRender{
     "render",
-    "fovea render PROJECT [--log LOG...] [--at 75s] [--panel board|sdof] [--size 1920x1080] [--dpr "
+    "fovea render PROJECT [--log LOG...] [--at 75s] [--panel board|sdof|volume] [--size 1920x1080] "
+    "[--dpr "
     "1]\n"
     "                     --out board.png [--layout board.json]\n"
     "  Runs the project's simulated buses at full speed up to data time --at (or replays the\n"
@@ -43,6 +47,46 @@ std::optional<QSize> parse_size(const std::string& text) {
         return std::nullopt;
     if (w < 64 || h < 64 || w > 16384 || h > 16384) return std::nullopt;
     return QSize(w, h);
+}
+
+// The project's [volume] as its dock shows it at this data time: each linked object in
+// its focus or context style by its signals' DOI, transitions settled.
+int render_volume_panel(runtime::Session& session, QSize size, const std::string& out,
+                        bool log_clean) {
+    const auto& config = session.project().volume;
+    if (!config) {
+        fmt::print(stderr, "{}: error: --panel volume: the project has no [volume] section\n",
+                   session.project().file.string());
+        return kInputError;
+    }
+    auto setup = setup_volume(*config, 2);
+    if (!setup) {
+        fmt::print(stderr, "{}\n", setup.error());
+        return kInputError;
+    }
+    volume::FocusContext& styles = *setup->focus_context;
+    if (const auto doi = session.doi().snapshot())
+        for (std::size_t o = 0; o < styles.size(); ++o)
+            for (const std::string& name : styles.signals(static_cast<int>(o)))
+                if (auto id = session.registry().find(name); id && *id < doi->signals.size())
+                    styles.set_doi(static_cast<int>(o),
+                                   std::max(styles.doi(static_cast<int>(o)), doi->signals[*id]));
+    styles.step(0);
+    styles.step(10'000'000'000);
+    volume::Scene scene;
+    scene.looks = styles.looks();
+    scene.global = setup->global;
+    volume::Image image;
+    volume::render(*setup->volume, scene, size.width(), size.height(), image, {.threads = 2});
+    std::string error;
+    if (!volume::write_png(out, image.width, image.height, image.rgba, error)) {
+        fmt::print(stderr, "fovea render: {}\n", error);
+        return kInputError;
+    }
+    fmt::print(stderr, "fovea render: {} at {:.3f} s, the volume of {} objects\n", out,
+               static_cast<double>(session.engine().data_time()) * 1e-9,
+               setup->volume->objects().size());
+    return log_clean ? kOk : kInputError;
 }
 
 }  // namespace
@@ -65,10 +109,10 @@ int cmd_render(std::span<char* const> args, char** argv) {
         return kUsageError;
     }
     const std::string panel = cl->value("panel").value_or("board");
-    if (panel != "board" && panel != "sdof") {
-        print_usage_error(kRender, fmt::format("--panel {}: this build renders board and sdof (the "
-                                               "signal overview); volume: see fovea volume",
-                                               panel));
+    if (panel != "board" && panel != "sdof" && panel != "volume") {
+        print_usage_error(
+            kRender,
+            fmt::format("--panel {}: choose board, sdof (the signal overview) or volume", panel));
         return kUsageError;
     }
     std::vector<std::filesystem::path> logs;
@@ -157,6 +201,7 @@ int cmd_render(std::span<char* const> args, char** argv) {
     QApplication app(qt_argc, argv);
     app.setPalette(gui::control_room_palette());
     app.setFont(QFont("DejaVu Sans", 10));
+    if (panel == "volume") return render_volume_panel(session, *size, *out, log_clean);
     if (panel == "sdof") {
         // The signal overview at this data time, every tile at its settled blur.
         const auto doi = session.doi().snapshot();

@@ -99,6 +99,33 @@ TEST_F(RenderCli, TheSignalOverviewPanelRendersFromALog) {
     EXPECT_NE(image.pixel(10, 10), image.pixel(640, 400)) << "tiles were drawn";
 }
 
+// Pixels of colour (the focus style), as against the grey of context contours.
+int coloured_pixels(const QImage& image) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            n += qBlue(p) > qRed(p) + 60;
+        }
+    return n;
+}
+
+TEST_F(RenderCli, TheVolumePanelShowsTheCoolantChannelsInFocusDuringTheCoolantAlarm) {
+    const fs::path hot = dir_ / "volume_100s.png", cold = dir_ / "volume_30s.png";
+    auto r = run_command(kFovea + " render " + kDemo + " --log " + (dir_ / "demo.log").string() +
+                         " --at 100s --panel volume --size 320x240 --out " + hot.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    r = run_command(kFovea + " render " + kDemo + " --at 30s --panel volume --size 320x240 --out " +
+                    cold.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const QImage at_100(QString::fromStdString(hot.string())),
+        at_30(QString::fromStdString(cold.string()));
+    ASSERT_EQ(at_100.size(), QSize(320, 240));
+    EXPECT_GT(coloured_pixels(at_100), 500)
+        << "coolant alarm at 100 s: the channels are an opaque cyan surface";
+    EXPECT_EQ(coloured_pixels(at_30), 0) << "no alarm at 30 s: everything is grey context";
+}
+
 TEST_F(RenderCli, BadArgumentsAndLogsAreClearErrors) {
     const std::string out = " --out " + (dir_ / "x.png").string();
     auto r = run_command(kFovea + " render " + kDemo + " --log a.log --log b.csv" + out);
