@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <QAbstractItemModel>
 #include <QApplication>
 #include <QDockWidget>
 #include <QImage>
 #include <QMouseEvent>
 #include <QSignalSpy>
+#include <QTableView>
 #include <QTest>
 #include <chrono>
 #include <cstdlib>
@@ -15,6 +17,7 @@
 #include <thread>
 
 #include "runtime/app/board/board_view.h"
+#include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/palette.h"
 #include "runtime/app/gui/signal_table.h"
@@ -281,6 +284,17 @@ TEST(MainWindow, TheWholeWindowAtOneHundredSeconds) {
     shot.save(QString::fromStdString(out.string()));
     EXPECT_EQ(window->board().frame().instruments.size(), 7u);
     EXPECT_FALSE(window->findChildren<QDockWidget*>().isEmpty());
+    // The coolant alarm is in the list, and its group is shown in more detail than the
+    // coarsest level, as are the groups without alarms.
+    const QAbstractItemModel* alarms = window->alarm_list().view()->model();
+    bool listed = false;
+    for (int row = 0; row < alarms->rowCount(); ++row)
+        for (int col = 0; col < alarms->columnCount(); ++col)
+            listed = listed || alarms->index(row, col).data().toString() == "CoolantOverheat";
+    EXPECT_TRUE(listed) << "CoolantOverheat in the alarm list";
+    const auto& placed = window->board().frame().instruments;
+    EXPECT_GT(placed[group_index(window->board(), "coolant")].level, 0);
+    EXPECT_EQ(placed[group_index(window->board(), "electrical")].level, 0);
 }
 
 TEST(MainWindow, ControlRoomModeHidesTheMenuAndComesBack) {
