@@ -11,24 +11,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/command.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int exit_code;
-    std::string output;
-};
+using Result = fovea::testing::CommandResult;
 
 Result fovea(const std::string& args) {
-    const std::string cmd = std::string(FOVEA_BIN) + " " + args + " 2>&1";
-    std::FILE* p = popen(cmd.c_str(), "r");
-    Result r{-1, {}};
-    std::array<char, 4096> buf;
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return fovea::testing::run_command(std::string(FOVEA_BIN) + " " + args);
 }
 
 std::string slurp(const fs::path& p) {

@@ -8,24 +8,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/command.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int exit_code;
-    std::string output;  // stdout and stderr together
-};
+using Result = fovea::testing::CommandResult;
 
 Result fovea(const std::string& args) {
-    const std::string cmd = std::string(FOVEA_BIN) + " " + args + " 2>&1";
-    std::FILE* p = popen(cmd.c_str(), "r");
-    Result r{-1, {}};
-    std::array<char, 4096> buf;
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return fovea::testing::run_command(std::string(FOVEA_BIN) + " " + args);
 }
 
 std::string slurp(const fs::path& p) {
@@ -61,14 +53,18 @@ TEST(Cli, CheckAcceptsTheDemoProject) {
 }
 
 TEST(Cli, CheckNamesLineAndColumnOfEveryError) {
-    const fs::path file = fs::temp_directory_path() / ("fovea_cli_" + std::to_string(getpid()) + ".toml");
-    std::ofstream(file) << "[project]\nname = \"x\"\nspeling = 1\n\n[[bus]]\nname = \"b\"\nkind = \"sim\"\nseed = \"one\"\n";
+    const fs::path file =
+        fs::temp_directory_path() / ("fovea_cli_" + std::to_string(getpid()) + ".toml");
+    std::ofstream(file) << "[project]\nname = \"x\"\nspeling = 1\n\n[[bus]]\nname = \"b\"\nkind = "
+                           "\"sim\"\nseed = \"one\"\n";
     const auto r = fovea("check " + file.string());
     fs::remove(file);
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.output.find(file.string() + ":3:1: error: unknown key 'speling' in [project]"), std::string::npos)
+    EXPECT_NE(r.output.find(file.string() + ":3:1: error: unknown key 'speling' in [project]"),
+              std::string::npos)
         << r.output;
-    EXPECT_NE(r.output.find(file.string() + ":8:8: error: 'seed' in [[bus]] 'b' must be an integer, not a string"),
+    EXPECT_NE(r.output.find(file.string() +
+                            ":8:8: error: 'seed' in [[bus]] 'b' must be an integer, not a string"),
               std::string::npos)
         << r.output;
 }
@@ -82,13 +78,16 @@ TEST(Cli, CheckOfAMissingFileExitsOne) {
 TEST(Cli, RunWritesTheSameSamplesTwice) {
     const fs::path a = fs::temp_directory_path() / ("fovea_a_" + std::to_string(getpid()) + ".csv");
     const fs::path b = fs::temp_directory_path() / ("fovea_b_" + std::to_string(getpid()) + ".csv");
-    const auto ra = fovea("run --headless " + kDemo + " --speed max --for 30s --samples " + a.string());
-    const auto rb = fovea("run --headless " + kDemo + " --speed max --for 30s --samples " + b.string());
+    const auto ra =
+        fovea("run --headless " + kDemo + " --speed max --for 30s --samples " + a.string());
+    const auto rb =
+        fovea("run --headless " + kDemo + " --speed max --for 30s --samples " + b.string());
     ASSERT_EQ(ra.exit_code, 0) << ra.output;
     ASSERT_EQ(rb.exit_code, 0) << rb.output;
     const std::string text = slurp(a);
     EXPECT_EQ(text, slurp(b));
-    EXPECT_TRUE(text.starts_with("time,signal,value,unit,quality\n0.000000,engine_speed,")) << text.substr(0, 200);
+    EXPECT_TRUE(text.starts_with("time,signal,value,unit,quality\n0.000000,engine_speed,"))
+        << text.substr(0, 200);
     // 30 s of 41 signals at their cycle times.
     EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 45000);
     EXPECT_NE(ra.output.find("queue dropped 0"), std::string::npos) << ra.output;
