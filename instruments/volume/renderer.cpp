@@ -202,6 +202,14 @@ CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float
     c.contour = s.contour;
     c.gradient_low = s.gradient_low;
     c.gradient_scale = 1.0f / std::max(s.gradient_high - s.gradient_low, 1e-4f);
+    // A stored component is the scaled gradient rounded (|error| <= sqrt(3) / 2 of 127
+    // per vector) and the magnitude byte is |scaled gradient| / 127 * 255 rounded, so an
+    // interpolated gradient is at most (max byte + 0.5) / 255 + 0.866 / 127 long.
+    for (int q = 255; q >= 0; --q)
+        if ((static_cast<float>(q) + 0.5f) / 255.0f + 0.8661f / 127.0f + 1e-5f <= s.gradient_low) {
+            c.gradient_skip_q = q;
+            break;
+        }
     c.exponent = std::clamp(s.contour_exponent, 1, 64);
     c.depth_cue = std::clamp(s.depth_cue, 0.0f, 1.0f);
     c.level_lines = std::max(s.level_lines, 0);

@@ -35,6 +35,9 @@ struct CompiledStyle {
     float xray_k = 1.0f;  // t = 1 - exp(-xray_k * integral)
     ContourVariant contour = ContourVariant::Mip;
     float gradient_low = 0.0f, gradient_scale = 1.0f;
+    // Contours: a sample whose eight corners all store a magnitude byte of at most this
+    // has |grad| <= gradient_low, so g() = 0 there (-1: no such bound).
+    int gradient_skip_q = -1;
     int exponent = 4;
     float depth_cue = 0.0f;
     int level_lines = 0, level_axis = 2;

@@ -5,6 +5,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <glm/vec3.hpp>
 
@@ -16,14 +21,19 @@ struct Grid {
     const std::uint16_t* value;
     const std::uint16_t* label;
     const std::int8_t* grad;
+    const std::uint8_t* grad_bound;
     glm::ivec3 n;
-    std::size_t sy, sz;  // strides of j and k in the bordered grids
+    std::size_t bound_y, bound_z;  // strides of the gradient bound groups
+    std::size_t sy, sz;            // strides of j and k in the bordered grids
 
     explicit Grid(const RenderVolume& vol)
         : value(vol.intensity()),
           label(vol.object_ids()),
           grad(vol.gradients()),
+          grad_bound(vol.gradient_bound()),
           n(vol.dims()),
+          bound_y(static_cast<std::size_t>(vol.gradient_bound_dims().x)),
+          bound_z(bound_y * static_cast<std::size_t>(vol.gradient_bound_dims().y)),
           sy(vol.stride_y()),
           sz(vol.stride_z()) {}
 
@@ -31,6 +41,7 @@ struct Grid {
     struct Cell {
         std::size_t base;
         float fx, fy, fz;
+        int i, j, k;  // bordered coordinates of the lower corner
     };
     // p in the box [-0.5, n - 0.5]^3, or a rounding error beyond it: the border holds
     // the faces, so p + 1 has a cell in the bordered grid and needs no clamping.
@@ -39,7 +50,12 @@ struct Grid {
         const int i = static_cast<int>(x), j = static_cast<int>(y), k = static_cast<int>(z);
         return {static_cast<std::size_t>(i) + static_cast<std::size_t>(j) * sy +
                     static_cast<std::size_t>(k) * sz,
-                x - static_cast<float>(i), y - static_cast<float>(j), z - static_cast<float>(k)};
+                x - static_cast<float>(i),
+                y - static_cast<float>(j),
+                z - static_cast<float>(k),
+                i,
+                j,
+                k};
     }
     // Any p: clamped onto the grid first (label surfaces probe a voxel beyond a hit).
     Cell clamped_cell(glm::vec3 p) const {
@@ -49,8 +65,12 @@ struct Grid {
                   k = std::min(static_cast<int>(q.z), n.z);
         return {static_cast<std::size_t>(i) + static_cast<std::size_t>(j) * sy +
                     static_cast<std::size_t>(k) * sz,
-                q.x - static_cast<float>(i), q.y - static_cast<float>(j),
-                q.z - static_cast<float>(k)};
+                q.x - static_cast<float>(i),
+                q.y - static_cast<float>(j),
+                q.z - static_cast<float>(k),
+                i,
+                j,
+                k};
     }
     // Bordered index of the voxel nearest to p (p in the box).
     std::size_t nearest(glm::vec3 p) const {
@@ -71,6 +91,30 @@ struct Grid {
     glm::vec3 gradient_at(const Cell& c) const {
         const std::int8_t* q = grad + c.base * 4;
         const std::size_t y = sy * 4, z = sz * 4;
+#if defined(__SSE2__)
+        // One voxel's (gx, gy, gz, |g|) bytes in four lanes; the fourth is not used.
+        auto corner = [](const std::int8_t* v) {
+            std::int32_t word;
+            std::memcpy(&word, v, 4);
+            __m128i x = _mm_cvtsi32_si128(word);
+            x = _mm_unpacklo_epi8(x, x);
+            x = _mm_unpacklo_epi16(x, x);
+            return _mm_cvtepi32_ps(_mm_srai_epi32(x, 24));  // sign-extended bytes
+        };
+        auto lerp = [](__m128 a, __m128 b, __m128 w) {
+            return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), w));
+        };
+        const __m128 fx = _mm_set1_ps(c.fx), fy = _mm_set1_ps(c.fy), fz = _mm_set1_ps(c.fz);
+        const __m128 c00 = lerp(corner(q), corner(q + 4), fx),
+                     c10 = lerp(corner(q + y), corner(q + y + 4), fx);
+        const __m128 c01 = lerp(corner(q + z), corner(q + z + 4), fx);
+        const __m128 c11 = lerp(corner(q + z + y), corner(q + z + y + 4), fx);
+        const __m128 g = _mm_mul_ps(lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz),
+                                    _mm_set1_ps(1.0f / 127.0f));
+        alignas(16) float out[4];
+        _mm_store_ps(out, g);
+        return {out[0], out[1], out[2]};
+#else
         auto lerp_x = [&](const std::int8_t* a, int axis) {
             return static_cast<float>(a[axis]) + static_cast<float>(a[axis + 4] - a[axis]) * c.fx;
         };
@@ -82,6 +126,13 @@ struct Grid {
             g[axis] = c0 + (c1 - c0) * c.fz;
         }
         return g * (1.0f / 127.0f);
+#endif
+    }
+    // At least the largest stored magnitude byte of the cell's eight voxels.
+    int magnitude_bound(const Cell& c) const {
+        return grad_bound[static_cast<std::size_t>(c.i >> 1) +
+                          static_cast<std::size_t>(c.j >> 1) * bound_y +
+                          static_cast<std::size_t>(c.k >> 1) * bound_z];
     }
     // Trilinear indicator of `object` (1 inside its voxels), for label surfaces.
     float mask_at(glm::vec3 p, std::uint16_t object) const {

@@ -143,6 +143,12 @@ inline void accumulate(const CompiledStyle& s, Accumulator& acc, Sample& smp, co
         }
         surface_hit(s, acc, smp, ray, object);
     } else {
+        if (s.gradient_skip_q >= 0 && smp.grid.magnitude_bound(smp.cell) <= s.gradient_skip_q) {
+            // g() = 0 here (no contour, no level line): the gw <= 0 case below.
+            if (s.contour == ContourVariant::LocalMip && acc.best >= s.lmip_threshold)
+                acc.done = true;
+            return;
+        }
         const glm::vec3& g = smp.gradient();
         const float mag = glm::length(g);
         const float gw = s.gradient_window(mag);

@@ -115,7 +115,6 @@ class Caster {
         : f_(f), vol_(*f.volume), ray_(ray), out_(out), stats_(stats) {}
 
     void cast(float a0, float a1) {
-        const RenderVolume::Brick* bricks = vol_.bricks().data();
         const glm::ivec3 n = vol_.dims(), bdims = vol_.brick_dims();
         const float dt = f_.step;
         // Per-ray plane functions s(t) = c0 + c1 t; clipped where s > 0.
@@ -123,66 +122,49 @@ class Caster {
             pc0_[p] = glm::dot(f_.planes[p].normal, ray_.origin) - f_.planes[p].offset;
             pc1_[p] = glm::dot(f_.planes[p].normal, ray_.dir);
         }
-        glm::vec3 inv_dir, face_step;  // brick faces ahead: (b + face_step) * 8 - 0.5
-        for (int a = 0; a < 3; ++a) {
-            inv_dir[a] = std::abs(ray_.dir[a]) < 1e-12f ? 0.0f : 1.0f / ray_.dir[a];
-            face_step[a] = ray_.dir[a] > 0.0f ? 1.0f : 0.0f;
-        }
         // The samples t_k < min(t_back, a1) from the first at or after a0.
         int k = std::max(ceil_int(a0 / dt - 0.5f), 0);
         const float last = std::min(ray_.t_back, a1);
         int k_end = std::max(floor_int(last / dt - 0.5f), k);
         while (k_end > k && !(ray_.t_of(k_end - 1) < last)) --k_end;
         while (ray_.t_of(k_end) < last) ++k_end;
-        while (k < k_end) {
-            const glm::vec3 p = ray_.origin + ray_.t_of(k) * ray_.dir;
+        if (k >= k_end) return;
+        // A 3D DDA over the brick faces (Amanatides and Woo), from the brick of the
+        // first sample's nearest voxel; a brick owns the samples between its faces.
+        const glm::vec3 p = ray_.origin + ray_.t_of(k) * ray_.dir;
+        const int stride[3] = {1, bdims.x, bdims.x * bdims.y};
+        glm::ivec3 b, step;
+        glm::vec3 t_next, t_delta;
+        for (int a = 0; a < 3; ++a) {
             // p lies in the box, so p + 0.5 is in [0, n]: truncation needs only the upper bound.
-            const glm::ivec3 b(std::min(static_cast<int>(p.x + 0.5f), n.x - 1) >> 3,
-                               std::min(static_cast<int>(p.y + 0.5f), n.y - 1) >> 3,
-                               std::min(static_cast<int>(p.z + 0.5f), n.z - 1) >> 3);
-            const int brick = (b.z * bdims.y + b.y) * bdims.x + b.x;
-            // The samples of this brick: up to the first one beyond its exit.
-            float exit = ray_.t_back;
-            for (int a = 0; a < 3; ++a)
-                if (inv_dir[a] != 0.0f)
-                    exit = std::min(exit, ((static_cast<float>(b[a]) + face_step[a]) * 8.0f - 0.5f -
-                                           ray_.origin[a]) *
-                                              inv_dir[a]);
-            const int k_exit = std::min(std::max(k + 1, floor_int(exit / dt - 0.5f) + 1), k_end);
-            const std::int32_t brick_key = f_.brick_key[static_cast<std::size_t>(brick)];
-            if (brick_key == Frame::kBrickInactive) {
-                // Nothing here can show. The segment goes on only if the brick holds
-                // nothing but its object (MIP, x-ray and local MIP must not be split);
-                // otherwise the ray may have left the object.
-                const RenderVolume::Brick& br = bricks[brick];
-                if (key_ >= 0 && !(br.count == 1 && vol_.brick_objects()[br.first] == seg_.object))
-                    end_segment();
-                ++stats_.bricks_skipped;
-                k = k_exit;
+            b[a] = std::min(static_cast<int>(p[a] + 0.5f), n[a] - 1) / RenderVolume::kBrick;
+            const float d = ray_.dir[a];
+            constexpr float kBrick = RenderVolume::kBrick;
+            if (std::abs(d) < 1e-12f) {
+                step[a] = 0, t_next[a] = 1e30f, t_delta[a] = 0.0f;
                 continue;
             }
-            if (brick_key >= 0) {
-                // One object, one side of every plane: a run of the segment's mode.
-                stats_.steps += static_cast<std::uint64_t>(k_exit - k);
-                if (brick_key != key_) begin(brick_key, static_cast<std::uint16_t>(brick_key >> 1));
-                if (!seg_.done() && sample(k, k_exit)) return;
-                k = k_exit;
-                continue;
-            }
-            for (; k < k_exit; ++k) {
-                ++stats_.steps;
-                const float t = ray_.t_of(k);
-                const std::uint16_t obj =
-                    ray_.grid.label[ray_.grid.nearest(ray_.origin + t * ray_.dir)];
-                int clipped = 0;
-                if (const std::uint32_t bits = f_.object_planes[obj]) {
-                    for (std::size_t pl = 0; pl < f_.planes.size(); ++pl)
-                        if ((bits >> pl & 1u) && pc0_[pl] + pc1_[pl] * t > 0.0f) clipped = 1;
-                }
-                const int key = obj * 2 + clipped;
-                if (key != key_) begin(key, obj);
-                if (!seg_.done() && sample(k, k + 1)) return;
-            }
+            step[a] = d > 0.0f ? 1 : -1;
+            const float face =
+                (static_cast<float>(b[a]) + (d > 0.0f ? 1.0f : 0.0f)) * kBrick - 0.5f;
+            t_next[a] = (face - ray_.origin[a]) / d;
+            t_delta[a] = kBrick / std::abs(d);
+        }
+        int brick = (b.z * bdims.y + b.y) * bdims.x + b.x;
+        const float inv_dt = 1.0f / dt;
+        for (;;) {
+            const int axis = t_next.x <= t_next.y ? (t_next.x <= t_next.z ? 0 : 2)
+                                                  : (t_next.y <= t_next.z ? 1 : 2);
+            // The first sample at or beyond the exit face belongs to the next brick.
+            const float exit_k = std::min(t_next[axis] * inv_dt - 0.5f, static_cast<float>(k_end));
+            const int k_exit = std::max(ceil_int(exit_k), k);
+            if (k_exit > k && march_brick(brick, k, k_exit)) return;
+            k = k_exit;
+            if (k >= k_end) break;
+            b[axis] += step[axis];
+            if (b[axis] < 0 || b[axis] >= bdims[axis]) break;  // a rounding error from the box end
+            brick += step[axis] * stride[axis];
+            t_next[axis] += t_delta[axis];
         }
         end_segment();
     }
@@ -198,6 +180,48 @@ class Caster {
     bool have_value_ = false;
     float pc0_[32], pc1_[32];
 
+    // Samples [k, k_exit) of `brick`; true when the ray ends there.
+    bool march_brick(int brick, int k, int k_exit) {
+        const std::int32_t brick_key = f_.brick_key[static_cast<std::size_t>(brick)];
+        if (brick_key == Frame::kBrickInactive) {
+            // Nothing here can show. The segment goes on only if the brick holds nothing
+            // but its object (MIP, x-ray and local MIP must not be split); otherwise the
+            // ray may have left the object.
+            const RenderVolume::Brick& br = vol_.bricks()[static_cast<std::size_t>(brick)];
+            if (key_ >= 0 && !(br.count == 1 && vol_.brick_objects()[br.first] == seg_.object))
+                end_segment();
+            ++stats_.bricks_skipped;
+            return false;
+        }
+        stats_.steps += static_cast<std::uint64_t>(k_exit - k);
+        if (brick_key >= 0) {
+            // One object, one side of every plane: a run of the segment's mode.
+            if (brick_key != key_) begin(brick_key, static_cast<std::uint16_t>(brick_key >> 1));
+            return !seg_.done() && sample(k, k_exit);
+        }
+        // Labels differ inside: the runs of one key, each sampled as a whole.
+        int key = key_at(k);
+        while (k < k_exit) {
+            int k_run = k + 1, next = -1;
+            while (k_run < k_exit && (next = key_at(k_run)) == key) ++k_run;
+            if (key != key_) begin(key, static_cast<std::uint16_t>(key >> 1));
+            if (!seg_.done() && sample(k, k_run)) return true;
+            k = k_run;
+            key = next;
+        }
+        return false;
+    }
+    // The key (object * 2 + clipped) of sample k, from its nearest voxel.
+    int key_at(int k) const {
+        const float t = ray_.t_of(k);
+        const std::uint16_t obj = ray_.grid.label[ray_.grid.nearest(ray_.origin + t * ray_.dir)];
+        int clipped = 0;
+        if (const std::uint32_t bits = f_.object_planes[obj]) {
+            for (std::size_t pl = 0; pl < f_.planes.size(); ++pl)
+                if ((bits >> pl & 1u) && pc0_[pl] + pc1_[pl] * t > 0.0f) clipped = 1;
+        }
+        return obj * 2 + clipped;
+    }
     void merge(const Rgba& r) {
         if (f_.global == GlobalMode::Dvr) {
             if (f_.value_image && !have_value_ && r.a > 0.004f) {
