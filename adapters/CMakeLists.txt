@@ -16,6 +16,7 @@ add_library(fovea_adapters STATIC
   sim/demo_can.cpp
   can/detail/dbc_lexer.cpp
   can/detail/dbc_parser.cpp
+  can/detail/dbc_statements.cpp
   can/detail/line_reader.cpp
   can/bus_state.cpp
   can/recorder.cpp

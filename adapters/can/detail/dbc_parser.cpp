@@ -4,22 +4,51 @@
 
 #include "adapters/can/detail/dbc_parser.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <fmt/format.h>
 
 namespace fovea::adapters::can::detail {
 
 using Kind = DbcToken::Kind;
 
 namespace {
-constexpr std::array<std::string_view, 35> kKeywords{
-    "VERSION", "NS_", "BS_", "BU_", "BO_", "SG_", "CM_", "BA_DEF_", "BA_DEF_DEF_", "BA_",
-    "BA_DEF_REL_", "BA_REL_", "BA_DEF_DEF_REL_", "VAL_", "VAL_TABLE_", "SIG_VALTYPE_",
-    "SG_MUL_VAL_", "EV_", "ENVVAR_DATA_", "BO_TX_BU_", "SIG_GROUP_", "SGTYPE_", "SGTYPE_VAL_",
-    "SIG_TYPE_REF_", "CAT_DEF_", "CAT_", "FILTER", "BA_SGTYPE_", "BA_DEF_SGTYPE_", "BU_SG_REL_",
-    "BU_EV_REL_", "BU_BO_REL_", "SIGTYPE_VALTYPE_", "NS_DESC_", "EV_DATA_"};
+constexpr std::array<std::string_view, 35> kKeywords{"VERSION",
+                                                     "NS_",
+                                                     "BS_",
+                                                     "BU_",
+                                                     "BO_",
+                                                     "SG_",
+                                                     "CM_",
+                                                     "BA_DEF_",
+                                                     "BA_DEF_DEF_",
+                                                     "BA_",
+                                                     "BA_DEF_REL_",
+                                                     "BA_REL_",
+                                                     "BA_DEF_DEF_REL_",
+                                                     "VAL_",
+                                                     "VAL_TABLE_",
+                                                     "SIG_VALTYPE_",
+                                                     "SG_MUL_VAL_",
+                                                     "EV_",
+                                                     "ENVVAR_DATA_",
+                                                     "BO_TX_BU_",
+                                                     "SIG_GROUP_",
+                                                     "SGTYPE_",
+                                                     "SGTYPE_VAL_",
+                                                     "SIG_TYPE_REF_",
+                                                     "CAT_DEF_",
+                                                     "CAT_",
+                                                     "FILTER",
+                                                     "BA_SGTYPE_",
+                                                     "BA_DEF_SGTYPE_",
+                                                     "BU_SG_REL_",
+                                                     "BU_EV_REL_",
+                                                     "BU_BO_REL_",
+                                                     "SIGTYPE_VALTYPE_",
+                                                     "NS_DESC_",
+                                                     "EV_DATA_"};
 
 bool parse_double(std::string_view s, double& out) {
     if (!s.empty() && s[0] == '+') s.remove_prefix(1);
@@ -28,7 +57,8 @@ bool parse_double(std::string_view s, double& out) {
 }
 }  // namespace
 
-DbcParser::DbcParser(std::string_view text, const std::string& file, models::Diagnostics& diagnostics)
+DbcParser::DbcParser(std::string_view text, const std::string& file,
+                     models::Diagnostics& diagnostics)
     : lexer_(text), file_(file), diagnostics_(diagnostics) {
     db_.file = file;
 }
@@ -44,7 +74,8 @@ void DbcParser::warning_at(int line, int column, std::string message) {
 }
 
 bool DbcParser::is_keyword(const Token& t) const {
-    return t.kind == Kind::Identifier && std::find(kKeywords.begin(), kKeywords.end(), t.text) != kKeywords.end();
+    return t.kind == Kind::Identifier &&
+           std::find(kKeywords.begin(), kKeywords.end(), t.text) != kKeywords.end();
 }
 
 // Error recovery: up to and including the next ';', or to the next keyword that
@@ -63,8 +94,9 @@ bool DbcParser::expect(char punct, const char* what) {
         return true;
     }
     const Token& t = lexer_.peek();
-    error(t, fmt::format("expected '{}' {}, found {}", punct, what,
-                         t.kind == Kind::End ? "the end of the file" : fmt::format("'{}'", t.text)));
+    error(t,
+          fmt::format("expected '{}' {}, found {}", punct, what,
+                      t.kind == Kind::End ? "the end of the file" : fmt::format("'{}'", t.text)));
     return false;
 }
 
@@ -151,9 +183,11 @@ bool DbcParser::end_statement() {
 }
 
 int DbcParser::message_by_raw_id(const Token& at, std::uint64_t raw, bool warn) {
-    const auto it = raw <= 0xFFFFFFFFu ? by_raw_id_.find(static_cast<std::uint32_t>(raw)) : by_raw_id_.end();
+    const auto it =
+        raw <= 0xFFFFFFFFu ? by_raw_id_.find(static_cast<std::uint32_t>(raw)) : by_raw_id_.end();
     if (it != by_raw_id_.end()) return it->second;
-    if (warn && raw != independent_raw_id_) warning(at, fmt::format("no message with ID {} (BO_ {}) in this file", raw, raw));
+    if (warn && raw != independent_raw_id_)
+        warning(at, fmt::format("no message with ID {} (BO_ {}) in this file", raw, raw));
     return -1;
 }
 
@@ -173,7 +207,8 @@ Database DbcParser::run() {
             skip_statement();
         }
     }
-    if (lexer_.unterminated_string()) error(lexer_.peek(), "a string is not closed before the end of the file");
+    if (lexer_.unterminated_string())
+        error(lexer_.peek(), "a string is not closed before the end of the file");
     finish();
     return std::move(db_);
 }
@@ -183,7 +218,8 @@ void DbcParser::statement(const Token& k) {
         if (auto v = string("the version")) db_.version = *v;
     } else if (k.text == "NS_") {  // 8: new symbols, one per line
         if (lexer_.peek().punct(':')) lexer_.next();
-        while (lexer_.peek().kind != Kind::End && !(lexer_.peek().first_on_line && lexer_.peek().column == 1) &&
+        while (lexer_.peek().kind != Kind::End &&
+               !(lexer_.peek().first_on_line && lexer_.peek().column == 1) &&
                !lexer_.peek().is("BS_"))
             lexer_.next();
     } else if (k.text == "BS_") {  // 7: bit timing, obsolete
@@ -241,32 +277,43 @@ void DbcParser::message(const Token& k) {
     const auto size = unsigned_number("the message size in bytes");
     if (!size) return skip_statement();
     std::string transmitter;
-    if (lexer_.peek().kind == Kind::Identifier && !lexer_.peek().first_on_line) transmitter = lexer_.next().text;
+    if (lexer_.peek().kind == Kind::Identifier && !lexer_.peek().first_on_line)
+        transmitter = lexer_.next().text;
     if (*name == "VECTOR__INDEPENDENT_SIG_MSG") {  // holds signals that are on no message
         independent_raw_id_ = *raw;
         return;
     }
-    if (*raw > 0xFFFFFFFFu) return error(id_token, fmt::format("message ID {} does not fit in 32 bits", *raw));
+    if (*raw > 0xFFFFFFFFu)
+        return error(id_token, fmt::format("message ID {} does not fit in 32 bits", *raw));
     const bool extended = *raw & 0x80000000u;
     const auto id = static_cast<std::uint32_t>(*raw & 0x7FFFFFFFu);
     // An ID too long for its format cannot match any frame: the message is left out.
     if (extended && id > 0x1FFFFFFF)
-        return warning(id_token, fmt::format("extended message ID 0x{:X} of '{}' is longer than 29 bits; the "
-                                             "message is left out", id, *name));
+        return warning(id_token,
+                       fmt::format("extended message ID 0x{:X} of '{}' is longer than 29 bits; the "
+                                   "message is left out",
+                                   id, *name));
     if (!extended && id > 0x7FF)
-        return warning(id_token, fmt::format("standard message ID 0x{:X} of '{}' is longer than 11 bits (an "
-                                             "extended ID is written with 0x80000000 added: {}); the message is "
-                                             "left out", id, *name, static_cast<std::uint64_t>(id) | 0x80000000u));
+        return warning(
+            id_token,
+            fmt::format("standard message ID 0x{:X} of '{}' is longer than 11 bits (an "
+                        "extended ID is written with 0x80000000 added: {}); the message is "
+                        "left out",
+                        id, *name, static_cast<std::uint64_t>(id) | 0x80000000u));
     if (auto it = by_raw_id_.find(static_cast<std::uint32_t>(*raw)); it != by_raw_id_.end()) {
         const auto& first = db_.messages[static_cast<std::size_t>(it->second)];
-        return warning(id_token, fmt::format("message '{}' has the ID of '{}' (line {}); it is ignored", *name,
-                                             first.name, first.line));
+        return warning(
+            id_token, fmt::format("message '{}' has the ID of '{}' (line {}); it is ignored", *name,
+                                  first.name, first.line));
     }
-    static constexpr std::array<std::uint32_t, 16> kLegal{0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
+    static constexpr std::array<std::uint32_t, 16> kLegal{0, 1,  2,  3,  4,  5,  6,  7,
+                                                          8, 12, 16, 20, 24, 32, 48, 64};
     std::uint32_t bytes = static_cast<std::uint32_t>(std::min<std::uint64_t>(*size, 64));
     if (std::find(kLegal.begin(), kLegal.end(), *size) == kLegal.end())
-        warning(size_token, fmt::format("message '{}' has size {}, which is not a CAN or CAN FD length "
-                                        "(0..8, 12, 16, 20, 24, 32, 48, 64)", *name, *size));
+        warning(size_token,
+                fmt::format("message '{}' has size {}, which is not a CAN or CAN FD length "
+                            "(0..8, 12, 16, 20, 24, 32, 48, 64)",
+                            *name, *size));
     DbcMessage m;
     m.id = id;
     m.extended = extended;
@@ -308,12 +355,17 @@ void DbcParser::signal(const Token& k) {
             if (digits.back() == 'M') s.multiplexor = true, digits.remove_suffix(1);
             unsigned v = 0;
             const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-            ok = ec == std::errc{} && end == digits.data() + digits.size() && !digits.empty() && v <= 0x7FFFFFFF;
+            ok = ec == std::errc{} && end == digits.data() + digits.size() && !digits.empty() &&
+                 v <= 0x7FFFFFFF;
             mux_value = static_cast<int>(v);
         }
         if (m == "m") {
-            warning(mux, fmt::format("signal '{}' has the multiplexer indicator 'm' without a value; it is decoded "
-                                     "as always present", s.name));
+            warning(
+                mux,
+                fmt::format(
+                    "signal '{}' has the multiplexer indicator 'm' without a value; it is decoded "
+                    "as always present",
+                    s.name));
         } else if (!ok) {
             error(mux, fmt::format("'{}' is not a multiplexer indicator (M, m<N> or m<N>M)", m));
             return skip_statement();
@@ -340,7 +392,8 @@ void DbcParser::signal(const Token& k) {
     const auto factor = number("the factor");
     if (!factor || !expect(',', "between factor and offset")) return skip_statement();
     const auto offset = number("the offset");
-    if (!offset || !expect(')', "after the offset") || !expect('[', "before the minimum")) return skip_statement();
+    if (!offset || !expect(')', "after the offset") || !expect('[', "before the minimum"))
+        return skip_statement();
     const auto min = number("the minimum");
     if (!min || !expect('|', "between minimum and maximum")) return skip_statement();
     const auto max = number("the maximum");
@@ -356,19 +409,22 @@ void DbcParser::signal(const Token& k) {
         if (after_comma) lexer_.next();
     }
     if (*length < 1 || *length > 64) {
-        error(length_token, fmt::format("signal '{}' is {} bits long; Fovea decodes 1 to 64", s.name, *length));
+        error(length_token,
+              fmt::format("signal '{}' is {} bits long; Fovea decodes 1 to 64", s.name, *length));
         return;
     }
     if (*start >= 512) {
-        error(start_token, fmt::format("signal '{}' starts at bit {}, beyond the 64 bytes of a CAN FD frame",
-                                       s.name, *start));
+        error(start_token,
+              fmt::format("signal '{}' starts at bit {}, beyond the 64 bytes of a CAN FD frame",
+                          s.name, *start));
         return;
     }
     s.start_bit = static_cast<std::uint32_t>(*start);
     s.length = static_cast<std::uint32_t>(*length);
     s.order = order.text == "1" ? ByteOrder::LittleEndian : ByteOrder::BigEndian;
     if (!for_each_bit(s, [](int pos) { return pos < 512; })) {
-        error(start_token, fmt::format("signal '{}' runs past the 64 bytes of a CAN FD frame", s.name));
+        error(start_token,
+              fmt::format("signal '{}' runs past the 64 bytes of a CAN FD frame", s.name));
         return;
     }
     s.is_signed = sign.punct('-');
@@ -379,7 +435,8 @@ void DbcParser::signal(const Token& k) {
     s.unit = *unit;
     auto& m = db_.messages[static_cast<std::size_t>(current_message_)];
     if (signal_index(m, s.name) >= 0) {
-        error(k, fmt::format("message '{}' already has a signal '{}'; this one is ignored", m.name, s.name));
+        error(k, fmt::format("message '{}' already has a signal '{}'; this one is ignored", m.name,
+                             s.name));
         return;
     }
     m.signals.push_back(std::move(s));
@@ -400,14 +457,16 @@ void DbcParser::comment() {
         const int index = message_by_raw_id(at, *raw, true);
         if (index >= 0) m = &db_.messages[static_cast<std::size_t>(index)];
         if (object.is("SG_") && lexer_.peek().kind == Kind::String) {
-            warning(lexer_.peek(), "CM_ SG_ without a signal name; the comment is kept for the message");
+            warning(lexer_.peek(),
+                    "CM_ SG_ without a signal name; the comment is kept for the message");
             if (m) target = &m->comment;
         } else if (object.is("SG_")) {
             const Token sig_at = lexer_.peek();
             const auto name = identifier("the signal name");
             if (!name) return skip_statement();
             const int si = m ? signal_index(*m, *name) : -1;
-            if (m && si < 0) warning(sig_at, fmt::format("message '{}' has no signal '{}'", m->name, *name));
+            if (m && si < 0)
+                warning(sig_at, fmt::format("message '{}' has no signal '{}'", m->name, *name));
             if (si >= 0) target = &m->signals[static_cast<std::size_t>(si)].comment;
         } else if (m) {
             target = &m->comment;
@@ -420,231 +479,6 @@ void DbcParser::comment() {
     if (!text) return skip_statement();
     (target ? *target : sink) = *text;
     end_statement();
-}
-
-// 12.1: BA_DEF_ [BU_|BO_|SG_|EV_] "<name>" INT|HEX|FLOAT <min> <max> | STRING | ENUM "<v>",...;
-void DbcParser::attribute_definition(bool relation) {
-    AttributeDef def;
-    const Token object = lexer_.peek();
-    if (object.kind == Kind::Identifier) def.object = lexer_.next().text;
-    const auto name = string("the attribute name");
-    if (!name) return skip_statement();
-    const auto type = identifier("the attribute type (INT, HEX, FLOAT, STRING or ENUM)");
-    if (!type) return skip_statement();
-    def.type = *type;
-    if (def.type == "ENUM") {
-        while (lexer_.peek().kind == Kind::String) {
-            def.enum_values.push_back(DbcLexer::string_value(lexer_.next()));
-            if (lexer_.peek().punct(',')) lexer_.next();
-        }
-    } else if (def.type == "INT" || def.type == "HEX" || def.type == "FLOAT") {
-        if (!number("the minimum") || !number("the maximum")) return skip_statement();
-    } else if (def.type != "STRING") {
-        error(object, fmt::format("unknown attribute type '{}'", def.type));
-        return skip_statement();
-    }
-    if (!relation) attribute_defs_[*name] = std::move(def);
-    end_statement();
-}
-
-// 12.1: BA_DEF_DEF_ "<name>" <value>;
-void DbcParser::attribute_default() {
-    const Token at = lexer_.peek();
-    const auto name = string("the attribute name");
-    if (!name) return skip_statement();
-    auto value = attribute_literal();
-    if (!value) return skip_statement();
-    auto it = attribute_defs_.find(*name);
-    if (it == attribute_defs_.end()) {
-        warning(at, fmt::format("default for attribute '{}', which no BA_DEF_ defines", *name));
-    } else {
-        it->second.default_value = std::move(*value);
-    }
-    end_statement();
-}
-
-// 12.2: BA_ "<name>" [BU_ <node> | BO_ <id> | SG_ <id> <signal> | EV_ <name>] <value>;
-void DbcParser::attribute_value() {
-    const Token at = lexer_.peek();
-    const auto name = string("the attribute name");
-    if (!name) return skip_statement();
-    const Token object = lexer_.peek();
-    int message = -1;
-    std::string signal_name, node_name;
-    bool on_database = true;
-    if (object.is("BO_") || object.is("SG_")) {
-        on_database = false;
-        lexer_.next();
-        const Token id_at = lexer_.peek();
-        const auto raw = unsigned_number("the message ID");
-        if (!raw) return skip_statement();
-        message = message_by_raw_id(id_at, *raw, false);
-        if (object.is("SG_")) {
-            auto s = identifier("the signal name");
-            if (!s) return skip_statement();
-            signal_name = *s;
-        }
-    } else if (object.is("BU_") || object.is("EV_")) {
-        on_database = false;
-        lexer_.next();
-        auto n = identifier("the name");
-        if (!n) return skip_statement();
-        if (object.is("BU_")) node_name = *n;
-    }
-    auto value = attribute_literal();
-    if (!value) return skip_statement();
-    const auto def = attribute_defs_.find(*name);
-    if (def == attribute_defs_.end()) {
-        warning(at, fmt::format("attribute '{}' is not defined by a BA_DEF_", *name));
-    } else if (def->second.type == "ENUM" && value->number) {
-        const auto i = static_cast<std::size_t>(*value->number);
-        if (*value->number >= 0 && i < def->second.enum_values.size()) value->text = def->second.enum_values[i];
-    }
-    if (on_database) {
-        db_.attributes[*name] = std::move(*value);
-    } else if (message >= 0 && signal_name.empty()) {
-        extra_[static_cast<std::size_t>(message)].attributes[*name] = std::move(*value);
-    } else if (message >= 0 && *name == "SystemSignalLongSymbol" && !value->text.empty()) {
-        extra_[static_cast<std::size_t>(message)].signal_long_names[signal_name] = value->text;
-    } else if (!node_name.empty() && *name == "SystemNodeLongSymbol" && !value->text.empty()) {
-        node_long_names_[node_name] = value->text;
-    }
-    end_statement();
-}
-
-// 11: VAL_TABLE_ <name> {<value> "<label>"};
-void DbcParser::value_table() {
-    const auto name = identifier("the value table name");
-    if (!name) return skip_statement();
-    std::vector<ValueLabel> labels;
-    while (lexer_.peek().kind == Kind::Number) {
-        const auto v = integer("the raw value");
-        const auto label = string("the value's label");
-        if (!v || !label) return skip_statement();
-        labels.push_back({*v, *label});
-    }
-    std::sort(labels.begin(), labels.end(), [](auto& a, auto& b) { return a.value < b.value; });
-    db_.value_tables[*name] = std::move(labels);
-    end_statement();
-}
-
-// 11: VAL_ <id> <signal> {<value> "<label>"}; (or VAL_ <env var> ... for environment variables)
-void DbcParser::value_labels(const Token& k) {
-    (void)k;
-    if (lexer_.peek().kind == Kind::Identifier) return skip_statement();  // environment variable
-    const Token at = lexer_.peek();
-    const auto raw = unsigned_number("the message ID");
-    if (!raw) return skip_statement();
-    const Token sig_at = lexer_.peek();
-    const auto name = identifier("the signal name");
-    if (!name) return skip_statement();
-    std::vector<ValueLabel> labels;
-    while (lexer_.peek().kind == Kind::Number) {
-        const auto v = integer("the raw value");
-        const auto label = string("the value's label");
-        if (!v || !label) return skip_statement();
-        labels.push_back({*v, *label});
-    }
-    if (lexer_.peek().kind == Kind::Identifier && !is_keyword(lexer_.peek())) {  // a VAL_TABLE_ reference
-        const Token table = lexer_.next();
-        if (auto it = db_.value_tables.find(table.text); it != db_.value_tables.end()) labels = it->second;
-        else warning(table, fmt::format("no value table '{}'", table.text));
-    }
-    end_statement();
-    const int index = message_by_raw_id(at, *raw, true);
-    if (index < 0) return;
-    auto& m = db_.messages[static_cast<std::size_t>(index)];
-    const int si = signal_index(m, *name);
-    if (si < 0) return warning(sig_at, fmt::format("message '{}' has no signal '{}'", m.name, *name));
-    std::sort(labels.begin(), labels.end(), [](auto& a, auto& b) { return a.value < b.value; });
-    m.signals[static_cast<std::size_t>(si)].labels = std::move(labels);
-}
-
-// 8.3: SIG_VALTYPE_ <id> <signal> : 0|1|2|3;  (1 = IEEE float, 2 = IEEE double)
-void DbcParser::signal_value_type() {
-    const Token at = lexer_.peek();
-    const auto raw = unsigned_number("the message ID");
-    if (!raw) return skip_statement();
-    const Token sig_at = lexer_.peek();
-    const auto name = identifier("the signal name");
-    if (!name) return skip_statement();
-    if (lexer_.peek().punct(':')) lexer_.next();
-    const Token type_at = lexer_.peek();
-    const auto type = unsigned_number("the value type (0 integer, 1 float, 2 double)");
-    if (!type || !end_statement()) return;
-    const int index = message_by_raw_id(at, *raw, true);
-    if (index < 0) return;
-    auto& m = db_.messages[static_cast<std::size_t>(index)];
-    const int si = signal_index(m, *name);
-    if (si < 0) return warning(sig_at, fmt::format("message '{}' has no signal '{}'", m.name, *name));
-    auto& s = m.signals[static_cast<std::size_t>(si)];
-    if (*type == 1 || *type == 2) {
-        const std::uint32_t bits = *type == 1 ? 32 : 64;
-        if (s.length != bits)
-            return error(type_at, fmt::format("signal '{}' is {} bits long, but a {} needs {}", s.name, s.length,
-                                              *type == 1 ? "float" : "double", bits));
-        s.type = *type == 1 ? ValueType::Float32 : ValueType::Float64;
-    } else if (*type != 0) {
-        warning(type_at, fmt::format("unknown signal value type {}; the signal stays an integer", *type));
-    }
-}
-
-// SG_MUL_VAL_ <id> <signal> <multiplexor> <from>-<to>{, <from>-<to>};  (extended multiplexing)
-void DbcParser::extended_multiplexing(const Token& k) {
-    const Token at = lexer_.peek();
-    const auto raw = unsigned_number("the message ID");
-    if (!raw) return skip_statement();
-    MuxRef ref;
-    ref.where = k;
-    auto signal_name = identifier("the multiplexed signal");
-    auto switch_name = signal_name ? identifier("the multiplexor signal") : std::nullopt;
-    if (!switch_name) return skip_statement();
-    ref.signal = *signal_name;
-    ref.multiplexor = *switch_name;
-    for (;;) {
-        const auto from = unsigned_number("the start of a multiplexor range");
-        if (!from || !expect('-', "between the ends of a range")) return skip_statement();
-        const auto to = unsigned_number("the end of a multiplexor range");
-        if (!to) return skip_statement();
-        ref.ranges.emplace_back(std::min(*from, *to), std::max(*from, *to));
-        if (!lexer_.peek().punct(',')) break;
-        lexer_.next();
-    }
-    if (!end_statement()) return;
-    ref.message = message_by_raw_id(at, *raw, true);
-    if (ref.message >= 0) mux_refs_.push_back(std::move(ref));
-}
-
-// 8.4: BO_TX_BU_ <id> : <node>{,<node>};
-void DbcParser::message_senders() {
-    const Token at = lexer_.peek();
-    const auto raw = unsigned_number("the message ID");
-    if (!raw || !expect(':', "after the message ID")) return skip_statement();
-    std::vector<std::string> nodes;
-    while (lexer_.peek().kind == Kind::Identifier) {
-        nodes.emplace_back(lexer_.next().text);
-        if (lexer_.peek().punct(',')) lexer_.next();
-    }
-    if (!end_statement()) return;
-    const int index = message_by_raw_id(at, *raw, true);
-    if (index >= 0) db_.messages[static_cast<std::size_t>(index)].senders = std::move(nodes);
-}
-
-// SIG_GROUP_ <id> <name> <repetitions> : <signal> {<signal>};  (accepted; names kept)
-void DbcParser::signal_group() {
-    if (!unsigned_number("the message ID")) return skip_statement();
-    const auto name = identifier("the signal group name");
-    if (!name) return skip_statement();
-    db_.signal_groups.push_back(*name);
-    skip_statement();
-}
-
-// 9: EV_ <name> : <type> [<min>|<max>] "<unit>" <initial> <id> <access> <nodes>;  (accepted)
-void DbcParser::environment_variable() {
-    const auto name = identifier("the environment variable name");
-    if (!name) return skip_statement();
-    db_.environment_variables.push_back(*name);
-    skip_statement();
 }
 
 }  // namespace fovea::adapters::can::detail

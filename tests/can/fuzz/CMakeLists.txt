@@ -16,6 +16,7 @@ add_library(fuzz_can STATIC
   ${FOVEA_ROOT}/adapters/can/decoder.cpp
   ${FOVEA_ROOT}/adapters/can/detail/dbc_lexer.cpp
   ${FOVEA_ROOT}/adapters/can/detail/dbc_parser.cpp
+  ${FOVEA_ROOT}/adapters/can/detail/dbc_statements.cpp
   ${FOVEA_ROOT}/adapters/can/detail/line_reader.cpp
   ${FOVEA_ROOT}/models/diagnostic.cpp)
 target_include_directories(fuzz_can PUBLIC ${FOVEA_ROOT})
