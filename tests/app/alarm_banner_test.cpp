@@ -190,6 +190,24 @@ TEST(AlarmBanner, AckClickAcknowledgesTheShownAlarmAndFlashingStopsOnceAllAreAck
     expect_matches_golden(a, "banner_acknowledged");
 }
 
+// A narrow banner (a window with its docks open on a small screen) keeps the alarm's
+// state and name; the counts give way, least important first.
+TEST(AlarmBanner, NarrowKeepsTheAlarmAndDropsTheLeastImportantCounts) {
+    DemoAlarms demo(100 * kS);
+    AlarmBanner wide(demo.feed()), narrow(demo.feed());
+    wide.resize(1280, 40);
+    narrow.resize(460, 40);
+    for (AlarmBanner* b : {&wide, &narrow}) {
+        b->show();
+        b->refresh_at(0);
+    }
+    const QImage w = wide.grab().toImage(), n = narrow.grab().toImage();
+    save_for_looking(n, "banner_100s_narrow");
+    // The left part (cue, state, name) is painted the same at both widths.
+    const QRect left(0, 0, 260, 40);
+    EXPECT_EQ(w.copy(left), n.copy(left)) << "the alarm's state and name lost their room";
+}
+
 TEST(AlarmBanner, ShowsAFloodWithItsFirstOutAlarm) {
     auto project = demo_project();
     project.alarm_settings.flood_start = 3;  // the demo's five annunciations by 100 s make a flood

@@ -5,7 +5,9 @@
 #include <QHBoxLayout>
 #include <QPainter>
 #include <QPushButton>
+#include <functional>
 #include <tuple>
+#include <vector>
 
 #include "runtime/app/gui/alarm_feed.h"
 #include "runtime/app/gui/alarm_style.h"
@@ -208,59 +210,99 @@ void AlarmBanner::paint_alarm(QPainter& p, const QRectF& area) const {
         draw_segment(p, room, feed_.pending(r), banner_font(13), Colours::dim_text());
 }
 
+// What the alarm's segments need at least: the cue, its state and its name.
+double AlarmBanner::alarm_min_width() const {
+    if (!content_.alarm)
+        return kAccentWidth + 10 +
+               QFontMetricsF(banner_font(14)).horizontalAdvance(tr("No alarms"));
+    const auto r = *content_.alarm;
+    return kAccentWidth + 12 + kShapeSize + 10 +
+           QFontMetricsF(banner_font(13, true))
+               .horizontalAdvance(state_text(feed_.snapshot().alarms[r].state)) +
+           QFontMetricsF(banner_font(14, true))
+               .horizontalAdvance(QString::fromStdString(feed_.rules()[r].name)) +
+           24;
+}
+
 void AlarmBanner::paint_counts(QPainter& p, QRectF& room) const {
-    // Right to left: rate or flood, hidden, then the four priorities.
+    // Right to left: rate or flood, hidden, then the four priorities. When the banner is
+    // narrow the alarm's state and name keep their room and the least important pieces
+    // go first: the rate, the hidden count, then the counts from low to critical.
     const QFont font = banner_font(12), bold = banner_font(12, true);
     const QFontMetricsF m(font), mb(bold);
     const double cy = height() / 2.0;
-    double right = room.right() - 4;
+    struct Piece {
+        double width;  // with the gap on its left
+        int importance;
+        std::function<void(double right)> draw;
+    };
+    std::vector<Piece> pieces;
     const auto& k = feed_.snapshot().kpis;
     QString rate = rate_text(k, feed_.settings());
     if (k.flood && k.first_out_rule < feed_.rules().size())
         rate += QStringLiteral(", first out ") +
                 QString::fromStdString(feed_.rules()[k.first_out_rule].name);
     const double rate_w = m.horizontalAdvance(rate);
-    p.setFont(font);
-    p.setPen(k.flood ? Colours::text() : Colours::dim_text());
-    p.drawText(QRectF(right - rate_w, 0, rate_w, height()), Qt::AlignVCenter | Qt::AlignRight,
-               rate);
-    right -= rate_w + 6;
+    pieces.push_back({rate_w + 6 + (k.flood ? 0 : 10), 0, [&, rate, rate_w](double right) {
+                          p.setFont(font);
+                          p.setPen(k.flood ? Colours::text() : Colours::dim_text());
+                          p.drawText(QRectF(right - rate_w, 0, rate_w, height()),
+                                     Qt::AlignVCenter | Qt::AlignRight, rate);
+                      }});
     if (k.flood) {  // a filled box with the word, so a flood never depends on colour
         const QString word = tr("FLOOD");
         const double w = mb.horizontalAdvance(word) + 12;
-        const QRectF box(right - w, cy - 10, w, 20);
-        p.fillRect(box, Colours::critical());
-        p.setFont(bold);
-        p.setPen(QColor(0x10, 0x10, 0x10));
-        p.drawText(box, Qt::AlignCenter, word);
-        right -= w + 6;
+        pieces.push_back({w + 16, 6, [&, word, w](double right) {
+                              const QRectF box(right - w, cy - 10, w, 20);
+                              p.fillRect(box, Colours::critical());
+                              p.setFont(bold);
+                              p.setPen(QColor(0x10, 0x10, 0x10));
+                              p.drawText(box, Qt::AlignCenter, word);
+                          }});
     }
-    right -= 10;
     if (content_.hidden) {
         const QString hidden = tr("%1 hidden").arg(content_.hidden);
         const double w = m.horizontalAdvance(hidden);
-        p.setFont(font);
-        p.setPen(Colours::dim_text());
-        p.drawText(QRectF(right - w, 0, w, height()), Qt::AlignVCenter | Qt::AlignRight, hidden);
-        right -= w + 14;
+        pieces.push_back({w + 14, 1, [&, hidden, w](double right) {
+                              p.setFont(font);
+                              p.setPen(Colours::dim_text());
+                              p.drawText(QRectF(right - w, 0, w, height()),
+                                         Qt::AlignVCenter | Qt::AlignRight, hidden);
+                          }});
     }
     static constexpr alarms::AlarmPriority kOrder[] = {
         alarms::AlarmPriority::Low, alarms::AlarmPriority::Medium, alarms::AlarmPriority::High,
         alarms::AlarmPriority::Critical};
+    int importance = 2;
     for (auto priority : kOrder) {
         const auto& count = content_.counts[static_cast<std::size_t>(priority_rank(priority))];
         const QString text = QStringLiteral("%1/%2").arg(count.unacknowledged).arg(count.shown);
         const double w = mb.horizontalAdvance(text);
-        p.setFont(count.shown ? bold : font);
-        p.setPen(count.shown ? Colours::text() : Colours::dim_text());
-        p.drawText(QRectF(right - w, 0, w, height()), Qt::AlignVCenter | Qt::AlignRight, text);
-        right -= w + 4;
-        p.setOpacity(count.shown ? 1.0
-                                 : 0.35);  // none of this priority: the shape in the background
-        paint_priority_shape(p, QPointF(right - 8, cy), 16, priority,
-                             count.unacknowledged == 0 || flash_on());
-        p.setOpacity(1.0);
-        right -= 16 + 12;
+        pieces.push_back(
+            {w + 4 + 16 + 12, importance++, [&, count, text, w, priority](double right) {
+                 p.setFont(count.shown ? bold : font);
+                 p.setPen(count.shown ? Colours::text() : Colours::dim_text());
+                 p.drawText(QRectF(right - w, 0, w, height()), Qt::AlignVCenter | Qt::AlignRight,
+                            text);
+                 // None of this priority: the shape in the background.
+                 p.setOpacity(count.shown ? 1.0 : 0.35);
+                 paint_priority_shape(p, QPointF(right - w - 4 - 8, cy), 16, priority,
+                                      count.unacknowledged == 0 || flash_on());
+                 p.setOpacity(1.0);
+             }});
+    }
+    const double budget = room.width() - alarm_min_width() - 14;
+    std::vector<char> kept(pieces.size(), 1);
+    double total = 0;
+    for (const auto& piece : pieces) total += piece.width;
+    for (int least = 0; total > budget && least <= 6; ++least)
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+            if (kept[i] && pieces[i].importance == least) kept[i] = 0, total -= pieces[i].width;
+    double right = room.right() - 4;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        if (!kept[i]) continue;
+        pieces[i].draw(right);
+        right -= pieces[i].width;
     }
     room.setRight(std::max(room.left(), right - 8));
 }

@@ -69,6 +69,7 @@ class AlarmBanner final : public QWidget {
   private:
     void acknowledge_shown();
     void paint_counts(QPainter& p, QRectF& room) const;
+    double alarm_min_width() const;
     void paint_alarm(QPainter& p, const QRectF& room) const;
 
     AlarmFeed& feed_;
