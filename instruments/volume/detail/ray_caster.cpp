@@ -41,8 +41,9 @@ struct Segment {
         static const KeyStyles kNone{&kHidden, nullptr, 0.0f, false};
         styles = k->a ? k : &kNone;  // objects without a look are hidden
         object = obj;
+        if (!styles->active) return;  // done from the start, its representative is empty
         a = Accumulator{};
-        b = Accumulator{};
+        if (styles->b) b = Accumulator{};
     }
     // Samples [k, k_stop) until the segment is done; the number taken.
     int run(const RayContext& ray, int k, int k_stop) {
@@ -235,7 +236,8 @@ class Caster {
         }
     }
     void end_segment() {
-        if (key_ >= 0) merge(seg_.finish(vol_));
+        // A hidden segment's empty representative would change nothing.
+        if (key_ >= 0 && seg_.styles->active) merge(seg_.finish(vol_));
         key_ = -1;
     }
     void begin(int key, std::uint16_t object) {
