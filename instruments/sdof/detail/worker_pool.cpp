@@ -1,6 +1,26 @@
 #include "instruments/sdof/detail/worker_pool.h"
 
+#include <chrono>
+
 namespace fovea::sdof::detail {
+
+namespace {
+// How long a waiting thread spins before it sleeps: longer than a frame's gaps between
+// loops, far shorter than the gaps between frames.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+template <class Done>
+bool spin_until(Done done) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (int i = 0;; ++i) {
+        if (done()) return true;
+        if ((i & 63) == 63 && std::chrono::steady_clock::now() > until) return false;
+#if defined(__x86_64__)
+        __builtin_ia32_pause();
+#endif
+    }
+}
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) {
     for (int w = 1; w < threads; ++w) workers_.emplace_back([this, w] { work(w); });
@@ -31,6 +51,7 @@ void WorkerPool::run(std::size_t count, const std::function<void(std::size_t, in
     }
     wake_.notify_all();
     drain(0);
+    spin_until([&] { return finished_.load(std::memory_order_acquire) == count; });
     std::unique_lock lock(mutex_);
     done_.wait(lock, [&] { return finished_ == count_; });
     job_ = nullptr;
@@ -39,6 +60,7 @@ void WorkerPool::run(std::size_t count, const std::function<void(std::size_t, in
 void WorkerPool::work(int worker) {
     std::uint64_t seen = 0;
     for (;;) {
+        spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; });
         {
             std::unique_lock lock(mutex_);
             wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
