@@ -61,11 +61,14 @@ void warm(benchmark::State& state, bool naive) {
     SpringSolver solver(config(naive));
     solver.update(in);
     solver.solve(1000);
-    int iterations = 0;
+    int iterations = 0, frame = 0;
     std::size_t overlaps = 0;
     for (auto _ : state) {
+        // Back and forth over 10 degrees, so the scene is the same however many frames
+        // the timer asks for (turning on and on carries anchors off the screen's corners
+        // and crowds its edges, and the result would depend on the run's length).
         state.PauseTiming();
-        turn(in, 0.5f);
+        turn(in, (frame++ / 20) % 2 == 0 ? 0.5f : -0.5f);
         state.ResumeTiming();
         solver.update(in);
         const SolveStatus st = solver.solve(1000);
