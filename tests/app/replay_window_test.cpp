@@ -144,7 +144,8 @@ TEST_F(ReplayWindow, NextAlarmJumpsToItAndShowsIt) {
     // For a person to look at (and the user guide): the window paused at the first alarm.
     const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/replay_out";
     fs::create_directories(out);
-    EXPECT_TRUE(controller->window().grab().save(QString::fromStdString((out / "replay_window.png").string())));
+    EXPECT_TRUE(controller->window().grab().save(
+        QString::fromStdString((out / "replay_window.png").string())));
 }
 
 TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
@@ -164,6 +165,25 @@ TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
         << "raised at 54 s";
     EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Normal) << "not raised until 83.6 s";
     EXPECT_TRUE(controller->timeline().isVisible()) << "the timeline moved to the new window";
+}
+
+TEST_F(ReplayWindow, ANewWindowAfterASeekBackKeepsPinsBlurAndTheOverlay) {
+    controller->set_playing(false);
+    controller->seek(100 * kS);
+    ASSERT_TRUE(wait_until([&] { return controller->position() >= 100 * kS - kS / 10; }));
+    MainWindow::OperatorState set;
+    set.pins = {models::SignalId{2}, models::SignalId{5}};
+    set.context_blur = true;
+    set.debug_overlay = true;
+    controller->window().take_over(set);
+    QSignalSpy replaced(controller.get(), &ReplayController::window_replaced);
+    controller->seek(60 * kS);
+    ASSERT_TRUE(replaced.wait(10'000));
+    const MainWindow::OperatorState kept = controller->window().operator_state();
+    EXPECT_EQ(kept.pins, set.pins);
+    EXPECT_TRUE(kept.context_blur);
+    EXPECT_TRUE(kept.debug_overlay);
+    EXPECT_FALSE(kept.control_room);
 }
 
 TEST_F(ReplayWindow, ALoopingReplayStartsOverAtItsEnd) {

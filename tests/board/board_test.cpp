@@ -307,5 +307,19 @@ TEST(MainWindow, ControlRoomModeHidesTheMenuAndComesBack) {
     EXPECT_FALSE(window.control_room_mode());
 }
 
+// F11 by key, both ways: the menu bar (and its actions) is hidden in the mode, and the
+// key that leaves it must still work.
+TEST(MainWindow, F11EntersAndLeavesTheControlRoomMode) {
+    auto session = demo_at(1 * kS);
+    auto* view = board_for(*session).release();
+    gui::MainWindow window(*session, view);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    QTest::keyClick(&window, Qt::Key_F11);
+    EXPECT_TRUE(window.control_room_mode());
+    QTest::keyClick(&window, Qt::Key_F11);
+    EXPECT_FALSE(window.control_room_mode()) << "F11 leaves the mode with the menu bar hidden";
+}
+
 }  // namespace
 }  // namespace fovea::app::board

@@ -7,8 +7,10 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTextBrowser>
@@ -126,10 +128,10 @@ void MainWindow::build_menus() {
     quit->setShortcut(QKeySequence::Quit);
 
     auto* view = menuBar()->addMenu(tr("&View"));
-    auto* full = view->addAction(tr("Control-room mode"));
-    full->setShortcut(Qt::Key_F11);
-    full->setCheckable(true);
-    connect(full, &QAction::toggled, this, &MainWindow::set_control_room_mode);
+    control_room_action_ = view->addAction(tr("Control-room mode"));
+    control_room_action_->setShortcut(Qt::Key_F11);
+    control_room_action_->setCheckable(true);
+    connect(control_room_action_, &QAction::toggled, this, &MainWindow::set_control_room_mode);
     view->addAction(signals_dock_->toggleViewAction());
     view->addAction(alarms_dock_->toggleViewAction());
     auto* alarm_keys = view->addAction(tr("Go to the alarm list"));
@@ -138,15 +140,16 @@ void MainWindow::build_menus() {
         alarms_dock_->show();
         alarm_list_->view()->setFocus();
     });
-    auto* blur = view->addAction(tr("Blur context instruments"));
-    blur->setCheckable(true);
-    blur->setChecked(board_->context_blur());
-    blur->setShortcut(Qt::Key_F9);
-    connect(blur, &QAction::toggled, board_, &board::BoardView::set_context_blur);
-    auto* overlay = view->addAction(tr("Debug overlay"));
-    overlay->setShortcut(Qt::Key_F12);
-    overlay->setCheckable(true);
-    connect(overlay, &QAction::toggled, this, [this](bool on) { board_->set_debug_overlay(on); });
+    context_blur_action_ = view->addAction(tr("Blur context instruments"));
+    context_blur_action_->setCheckable(true);
+    context_blur_action_->setChecked(board_->context_blur());
+    context_blur_action_->setShortcut(Qt::Key_F9);
+    connect(context_blur_action_, &QAction::toggled, board_, &board::BoardView::set_context_blur);
+    debug_overlay_action_ = view->addAction(tr("Debug overlay"));
+    debug_overlay_action_->setShortcut(Qt::Key_F12);
+    debug_overlay_action_->setCheckable(true);
+    connect(debug_overlay_action_, &QAction::toggled, this,
+            [this](bool on) { board_->set_debug_overlay(on); });
     auto* search = view->addAction(tr("Search signals"));
     search->setShortcut(QKeySequence::Find);
     connect(search, &QAction::triggered, this, [this] {
@@ -159,6 +162,10 @@ void MainWindow::build_menus() {
     keys->setText(tr("Keyboard shortcuts"));
     keys->setShortcut(Qt::Key_F1);
     help->addAction(keys);
+
+    // The control-room mode hides the menu bar, and with it its actions' shortcuts:
+    // the window holds them too, so F11 still leaves the mode and the other keys work.
+    for (QMenu* menu : menuBar()->findChildren<QMenu*>()) addActions(menu->actions());
 }
 
 void MainWindow::build_status_bar() {
@@ -176,6 +183,10 @@ void MainWindow::build_status_bar() {
 void MainWindow::set_control_room_mode(bool on) {
     if (on == control_room_) return;
     control_room_ = on;
+    {
+        const QSignalBlocker quiet(control_room_action_);  // called from code as well as F11
+        control_room_action_->setChecked(on);
+    }
     if (on) {
         state_before_control_room_ = saveState();
         menuBar()->hide();
@@ -185,6 +196,18 @@ void MainWindow::set_control_room_mode(bool on) {
         menuBar()->show();
         restoreState(state_before_control_room_);
     }
+}
+
+MainWindow::OperatorState MainWindow::operator_state() const {
+    return {signals_->table().pins(), control_room_, board_->context_blur(),
+            board_->debug_overlay()};
+}
+
+void MainWindow::take_over(const OperatorState& state) {
+    for (const models::SignalId id : state.pins) signals_->table().set_pinned(id, true);
+    context_blur_action_->setChecked(state.context_blur);
+    debug_overlay_action_->setChecked(state.debug_overlay);
+    set_control_room_mode(state.control_room);
 }
 
 void MainWindow::tick() {

@@ -9,11 +9,13 @@
 #include <QMainWindow>
 #include <QString>
 #include <functional>
+#include <set>
 #include <vector>
 
 #include "adapters/source.h"
 #include "runtime/session.h"
 
+class QAction;
 class QDockWidget;
 class QLabel;
 class QSettings;
@@ -60,6 +62,18 @@ class MainWindow final : public QMainWindow {
     // Saves geometry, docks and camera for this project (done on close; a replay's new
     // window after a seek back takes them over this way).
     void save_settings();
+    // What the operator set in this window that the settings do not keep: pins, the
+    // control-room mode, context blur and the debug overlay. A replay's new window after
+    // a seek back takes it over (both sessions come from one project, so a signal keeps
+    // its id).
+    struct OperatorState {
+        std::set<models::SignalId> pins;
+        bool control_room = false;
+        bool context_blur = false;
+        bool debug_overlay = false;
+    };
+    OperatorState operator_state() const;
+    void take_over(const OperatorState& state);
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -87,6 +101,9 @@ class MainWindow final : public QMainWindow {
     AlarmBanner* alarm_banner_ = nullptr;
     AlarmList* alarm_list_ = nullptr;
     QDockWidget* alarms_dock_ = nullptr;
+    QAction* control_room_action_ = nullptr;
+    QAction* context_blur_action_ = nullptr;
+    QAction* debug_overlay_action_ = nullptr;
     struct SourceStatusView {
         QLabel* label;
         std::uint64_t last_samples = 0;

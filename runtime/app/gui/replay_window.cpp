@@ -195,11 +195,11 @@ void ReplayController::replace_window(std::int64_t data_ns) {
     }
     next->set_data_speed(speed_);
     next->addToolBar(Qt::BottomToolBarArea, bar_);  // the timeline moves over
-    const bool control_room = window_->control_room_mode();
+    const MainWindow::OperatorState operator_state = window_->operator_state();
     window_->save_settings();  // the new window restores this arrangement when shown
     replay_.session->start();
     next->show();
-    if (control_room) next->set_control_room_mode(true);
+    next->take_over(operator_state);
     window_->hide();
     window_ = std::move(next);  // the previous window goes before its session
     previous.session->stop();
