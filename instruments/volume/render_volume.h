@@ -7,6 +7,7 @@
 // Thread contract: built once (build() uses `threads` workers), then immutable; any
 // number of renders may read it at the same time.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -81,7 +82,15 @@ class RenderVolume {
         std::uint8_t gradient_max = 0;   // quantised magnitude, same region
         std::uint32_t first = 0;         // objects present: brick_objects()[first, first + count)
         std::uint16_t count = 0;
+        std::uint32_t labels = kNoLabelMask;  // with two objects: its label_masks() entry
     };
+    // Which voxel of a two-object brick holds which object: one bit per voxel of the
+    // brick (bit i + kBrick (j + kBrick k) for voxel (i, j, k) from the brick's corner),
+    // set where it holds the second of the brick's objects. A brick's labels in one
+    // cache line, where the label grid would take a line per voxel row a ray crosses.
+    static constexpr std::uint32_t kNoLabelMask = 0xffffffffu;
+    using LabelMask = std::array<std::uint64_t, kBrick * kBrick * kBrick / 64>;
+    const std::vector<LabelMask>& label_masks() const { return label_masks_; }
     glm::ivec3 brick_dims() const { return brick_dims_; }
     const std::vector<Brick>& bricks() const { return bricks_; }
     const std::vector<std::uint16_t>& brick_objects() const { return brick_objects_; }
@@ -98,6 +107,7 @@ class RenderVolume {
     glm::ivec3 brick_dims_{0};
     std::vector<Brick> bricks_;
     std::vector<std::uint16_t> brick_objects_;
+    std::vector<LabelMask> label_masks_;
 
     void compute_gradients(GradientEstimator estimator, int threads);
     void compute_sample_maxima();

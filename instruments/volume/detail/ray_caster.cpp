@@ -164,7 +164,7 @@ class Caster {
             // The first sample at or beyond the exit face belongs to the next brick.
             const float exit_k = std::min(t_next[axis] * inv_dt - 0.5f, static_cast<float>(k_end));
             const int k_exit = std::max(ceil_int(exit_k), k);
-            if (k_exit > k && march_brick(brick, k, k_exit)) return;
+            if (k_exit > k && march_brick(brick, b, k, k_exit)) return;
             k = k_exit;
             if (k >= k_end) break;
             b[axis] += step[axis];
@@ -187,7 +187,7 @@ class Caster {
     float pc0_[32], pc1_[32];
 
     // Samples [k, k_exit) of `brick`; true when the ray ends there.
-    bool march_brick(int brick, int k, int k_exit) {
+    bool march_brick(int brick, glm::ivec3 at, int k, int k_exit) {
         const std::int32_t brick_key = f_.brick_key[static_cast<std::size_t>(brick)];
         if (brick_key == Frame::kBrickInactive) {
             // Nothing here can show. The segment goes on only if the brick holds nothing
@@ -214,10 +214,11 @@ class Caster {
             return !seg_.done() && sample(k, k_exit);
         }
         // Labels differ inside: the runs of one key, each sampled as a whole.
-        int key = key_at(k);
+        const BrickLabels labels = brick_labels(brick, at);
+        int key = key_at(k, labels);
         while (k < k_exit) {
             int k_run = k + 1, next = -1;
-            while (k_run < k_exit && (next = key_at(k_run)) == key) ++k_run;
+            while (k_run < k_exit && (next = key_at(k_run, labels)) == key) ++k_run;
             if (key != key_) begin(key, static_cast<std::uint16_t>(key >> 1));
             if (!seg_.done() && sample(k, k_run)) return true;
             k = k_run;
@@ -225,10 +226,38 @@ class Caster {
         }
         return false;
     }
+    // A mixed brick's labels: from its two-object mask if it has one, else the grid.
+    struct BrickLabels {
+        const RenderVolume::LabelMask* mask = nullptr;
+        std::uint16_t objects[2] = {0, 0};
+        glm::ivec3 corner{0};  // voxel index of the brick's first voxel
+    };
+    BrickLabels brick_labels(int brick, glm::ivec3 at) const {
+        const RenderVolume::Brick& br = vol_.bricks()[static_cast<std::size_t>(brick)];
+        if (br.labels == RenderVolume::kNoLabelMask) return {};
+        const std::uint16_t* objects = &vol_.brick_objects()[br.first];
+        return {
+            &vol_.label_masks()[br.labels], {objects[0], objects[1]}, at * RenderVolume::kBrick};
+    }
+    // The object of the voxel nearest to p (in the box), as the label grid has it.
+    std::uint16_t object_at(glm::vec3 p, const BrickLabels& labels) const {
+        if (labels.mask) {
+            // floor(p + 0.5): p + 0.5 >= 0 in the box, and a rounding error below it
+            // means voxel 0, as the grid's border would.
+            const glm::ivec3 v = glm::ivec3(p + 0.5f) - labels.corner;
+            constexpr unsigned kB = RenderVolume::kBrick;
+            if (static_cast<unsigned>(v.x) < kB && static_cast<unsigned>(v.y) < kB &&
+                static_cast<unsigned>(v.z) < kB) {
+                const unsigned bit = static_cast<unsigned>(v.x) + kB * (v.y + kB * v.z);
+                return labels.objects[((*labels.mask)[bit >> 6] >> (bit & 63)) & 1u];
+            }
+        }
+        return ray_.grid.label[ray_.grid.nearest(p)];
+    }
     // The key (object * 2 + clipped) of sample k, from its nearest voxel.
-    int key_at(int k) const {
+    int key_at(int k, const BrickLabels& labels) const {
         const float t = ray_.t_of(k);
-        const std::uint16_t obj = ray_.grid.label[ray_.grid.nearest(ray_.origin + t * ray_.dir)];
+        const std::uint16_t obj = object_at(ray_.origin + t * ray_.dir, labels);
         int clipped = 0;
         if (const std::uint32_t bits = f_.object_planes[obj]) {
             for (std::size_t pl = 0; pl < f_.planes.size(); ++pl)
