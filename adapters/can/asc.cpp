@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "adapters/can/detail/read_lines.h"
+
 namespace fovea::adapters::can {
 
 using detail::Cursor;
@@ -59,7 +61,8 @@ AscReader::Parsed AscReader::parse_header(std::string_view first, Cursor& c) {
     if (first.starts_with("//")) return Parsed::Skip;
     if (first == "base") {
         const std::string_view base = c.token();
-        if (base != "hex" && base != "dec") return fail(base.data(), "expected 'base hex' or 'base dec'");
+        if (base != "hex" && base != "dec")
+            return fail(base.data(), "expected 'base hex' or 'base dec'");
         decimal_ = base == "dec";
         if (c.token() == "timestamps") {
             const std::string_view form = c.token();
@@ -81,30 +84,35 @@ AscReader::Parsed AscReader::parse_classic(Cursor& c, std::string_view channel, 
     const std::string_view what = c.token();
     if (what == "ErrorFrame") {
         f.flags |= CanFrame::kError;
-        return set_bus(channel, f) ? Parsed::Frame : fail(channel.data(), "too many channels (at most 256)");
+        return set_bus(channel, f) ? Parsed::Frame
+                                   : fail(channel.data(), "too many channels (at most 256)");
     }
     if (!parse_id(what, f)) return Parsed::Skip;  // a non-frame event: Statistic:, J1939TP, ...
     if (!set_bus(channel, f)) return fail(channel.data(), "too many channels (at most 256)");
     const std::string_view direction = c.token();
-    if (direction != "Rx" && direction != "Tx") return fail(direction.data(), "expected Rx or Tx after the identifier");
+    if (direction != "Rx" && direction != "Tx")
+        return fail(direction.data(), "expected Rx or Tx after the identifier");
     const std::string_view kind = c.token();
     std::uint32_t dlc = 0;
     if (kind == "r") {
         f.flags |= CanFrame::kRemote;
         const std::string_view dlc_text = c.peek_token();
-        if (parse_number(dlc_text, dlc) && dlc <= 15) f.len = static_cast<std::uint8_t>(dlc > 8 ? 8 : dlc);
+        if (parse_number(dlc_text, dlc) && dlc <= 15)
+            f.len = static_cast<std::uint8_t>(dlc > 8 ? 8 : dlc);
         return Parsed::Frame;
     }
     if (kind != "d") return fail(kind.data(), "expected 'd' (data) or 'r' (remote)");
     const std::string_view dlc_text = c.token();
-    if (!parse_number(dlc_text, dlc) || dlc > 64) return fail(dlc_text.data(), "expected the DLC (0..F) or a length up to 64");
+    if (!parse_number(dlc_text, dlc) || dlc > 64)
+        return fail(dlc_text.data(), "expected the DLC (0..F) or a length up to 64");
     // DLC 9..15 on classic CAN still means 8 bytes (ISO 11898-1); above 15 it is a length.
     const std::uint32_t len = dlc <= 8 ? dlc : (dlc <= 15 ? 8 : dlc);
     if (len > 8) f.flags |= CanFrame::kFd;
     for (std::uint32_t i = 0; i < len; ++i) {
         const std::string_view byte = c.token();
         std::uint32_t v = 0;
-        if (!parse_number(byte, v) || v > 255) return fail(byte.empty() ? c.p : byte.data(), "fewer data bytes than the DLC says");
+        if (!parse_number(byte, v) || v > 255)
+            return fail(byte.empty() ? c.p : byte.data(), "fewer data bytes than the DLC says");
         f.data[i] = static_cast<std::uint8_t>(v);
     }
     f.len = static_cast<std::uint8_t>(len);
@@ -113,10 +121,14 @@ AscReader::Parsed AscReader::parse_classic(Cursor& c, std::string_view channel, 
 
 AscReader::Parsed AscReader::parse_fd(Cursor& c, CanFrame& f) {
     const std::string_view channel = c.token();
-    if (!all_digits(channel)) return fail(channel.empty() ? c.p : channel.data(), "expected the channel number after CANFD");
+    if (!all_digits(channel))
+        return fail(channel.empty() ? c.p : channel.data(),
+                    "expected the channel number after CANFD");
     if (!set_bus(channel, f)) return fail(channel.data(), "too many channels (at most 256)");
     const std::string_view direction = c.token();
-    if (direction != "Rx" && direction != "Tx") return fail(direction.empty() ? c.p : direction.data(), "expected Rx or Tx after the channel");
+    if (direction != "Rx" && direction != "Tx")
+        return fail(direction.empty() ? c.p : direction.data(),
+                    "expected Rx or Tx after the channel");
     const std::string_view id = c.token();
     if (id == "ErrorFrame") {
         f.flags |= CanFrame::kError | CanFrame::kFd;
@@ -132,12 +144,16 @@ AscReader::Parsed AscReader::parse_fd(Cursor& c, CanFrame& f) {
     const std::string_view len_text = c.token();
     std::uint32_t dlc = 0;
     std::uint64_t len = 0;
-    if (!detail::parse_hex_u32(dlc_text, dlc) || dlc > 15) return fail(dlc_text.empty() ? c.p : dlc_text.data(), "expected the DLC (hex 0..F)");
-    if (!detail::parse_dec_u64(len_text, len) || len > 64) return fail(len_text.empty() ? c.p : len_text.data(), "expected the data length (0..64)");
+    if (!detail::parse_hex_u32(dlc_text, dlc) || dlc > 15)
+        return fail(dlc_text.empty() ? c.p : dlc_text.data(), "expected the DLC (hex 0..F)");
+    if (!detail::parse_dec_u64(len_text, len) || len > 64)
+        return fail(len_text.empty() ? c.p : len_text.data(), "expected the data length (0..64)");
     for (std::uint64_t i = 0; i < len; ++i) {
         const std::string_view byte = c.token();
         std::uint32_t v = 0;
-        if (!parse_number(byte, v) || v > 255) return fail(byte.empty() ? c.p : byte.data(), "fewer data bytes than the data length says");
+        if (!parse_number(byte, v) || v > 255)
+            return fail(byte.empty() ? c.p : byte.data(),
+                        "fewer data bytes than the data length says");
         f.data[i] = static_cast<std::uint8_t>(v);
     }
     f.len = static_cast<std::uint8_t>(len);
@@ -154,7 +170,8 @@ AscReader::Parsed AscReader::parse_fd(Cursor& c, CanFrame& f) {
         f.len = static_cast<std::uint8_t>(dlc > 8 ? 8 : dlc);
         return Parsed::Frame;
     }
-    const bool fd = !has_flags || (flags & kAscFdf) || len > 8 || (f.flags & (CanFrame::kBrs | CanFrame::kEsi));
+    const bool fd =
+        !has_flags || (flags & kAscFdf) || len > 8 || (f.flags & (CanFrame::kBrs | CanFrame::kEsi));
     if (fd) f.flags |= CanFrame::kFd;
     return Parsed::Frame;
 }
@@ -166,7 +183,8 @@ AscReader::Parsed AscReader::parse_line(std::string_view line, CanFrame& f) {
     if (first.empty()) return Parsed::Skip;
     if (!is_digit(first[0])) return parse_header(first, c);
     std::int64_t t = 0;
-    if (!detail::parse_seconds_ns(first, t)) return fail(first.data(), "the timestamp must be seconds.fraction");
+    if (!detail::parse_seconds_ns(first, t))
+        return fail(first.data(), "the timestamp must be seconds.fraction");
     if (relative_) t += previous_ns_;
     previous_ns_ = t;
     f.t_ns = t;
@@ -182,27 +200,8 @@ AscReader::Parsed AscReader::parse_line(std::string_view line, CanFrame& f) {
 }
 
 std::size_t AscReader::read(std::span<CanFrame> out, std::span<std::uint64_t> lines) {
-    std::size_t n = 0;
-    std::string_view line;
-    while (n < out.size() && lines_->next(line)) {
-        ++stats_.lines;
-        const std::uint64_t number = lines_->line_number();
-        if (lines_->truncated()) {
-            malformed(number, 1, "line longer than 65536 characters");
-            continue;
-        }
-        switch (parse_line(line, out[n])) {
-            case Parsed::Frame:
-                if (!lines.empty()) lines[n] = number;
-                ++n;
-                break;
-            case Parsed::Skip: ++stats_.skipped; break;
-            case Parsed::Malformed: malformed(number, error_column_, error_message_); break;
-        }
-    }
-    stats_.frames += n;
-    stats_.bytes = lines_->bytes();
-    return n;
+    return read_lines(*lines_, out, lines,
+                      [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });
 }
 
 }  // namespace fovea::adapters::can

@@ -27,13 +27,12 @@
 namespace fovea::adapters::can {
 
 class AscReader final : public LogReader {
-public:
+  public:
     AscReader(std::unique_ptr<detail::LineReader> lines, std::string file);
     std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> lines = {}) override;
     std::string io_error() const override { return lines_->io_error(); }
 
-private:
-    enum class Parsed { Frame, Skip, Malformed };
+  private:
     Parsed parse_line(std::string_view line, CanFrame& f);
     Parsed parse_header(std::string_view first, detail::Cursor& c);
     Parsed parse_classic(detail::Cursor& c, std::string_view channel, CanFrame& f);
@@ -45,8 +44,6 @@ private:
 
     std::unique_ptr<detail::LineReader> lines_;
     const char* line_begin_ = nullptr;
-    int error_column_ = 0;
-    const char* error_message_ = "";
     bool decimal_ = false;   // "base dec"
     bool relative_ = false;  // "timestamps relative"
     std::int64_t previous_ns_ = 0;

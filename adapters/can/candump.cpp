@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "adapters/can/detail/read_lines.h"
+
 namespace fovea::adapters::can {
 
 using detail::Cursor;
@@ -59,7 +61,8 @@ CandumpReader::Parsed CandumpReader::parse_compact(std::string_view token, CanFr
     const std::string_view id_text = token.substr(0, hash);
     std::uint32_t id = 0;
     if ((id_text.size() != 3 && id_text.size() != 8) || !detail::parse_hex_u32(id_text, id)) {
-        error_message_ = "the identifier must be 3 (standard) or 8 (extended) hex digits before '#'";
+        error_message_ =
+            "the identifier must be 3 (standard) or 8 (extended) hex digits before '#'";
         error_column_ = static_cast<int>(token.data() - lines_begin_) + 1;
         return Parsed::Malformed;
     }
@@ -97,7 +100,8 @@ CandumpReader::Parsed CandumpReader::parse_compact(std::string_view token, CanFr
     }
     if (p < end && *p == '#') {
         f.flags |= CanFrame::kFd;
-        if (++p >= end || hex_value(*p) < 0) return fail(p, "a CAN FD frame needs a flags digit after '##'");
+        if (++p >= end || hex_value(*p) < 0)
+            return fail(p, "a CAN FD frame needs a flags digit after '##'");
         const int fd_flags = hex_value(*p++);
         if (fd_flags & 1) f.flags |= CanFrame::kBrs;  // CANFD_BRS
         if (fd_flags & 2) f.flags |= CanFrame::kEsi;  // CANFD_ESI
@@ -127,7 +131,8 @@ CandumpReader::Parsed CandumpReader::parse_compact(std::string_view token, CanFr
     return Parsed::Frame;
 }
 
-CandumpReader::Parsed CandumpReader::parse_default_form(Cursor& c, std::string_view id_text, CanFrame& f) {
+CandumpReader::Parsed CandumpReader::parse_default_form(Cursor& c, std::string_view id_text,
+                                                        CanFrame& f) {
     auto fail = [&](const char* where, const char* message) {
         error_message_ = message;
         error_column_ = static_cast<int>(where - lines_begin_) + 1;
@@ -151,7 +156,8 @@ CandumpReader::Parsed CandumpReader::parse_default_form(Cursor& c, std::string_v
     f.id = id;
     const std::string_view len_text = c.token();
     // "[8]" classic, "[08]" or "[64]" CAN FD (candump prints FD lengths with two digits).
-    if (len_text.size() < 3 || len_text.size() > 4 || len_text.front() != '[' || len_text.back() != ']')
+    if (len_text.size() < 3 || len_text.size() > 4 || len_text.front() != '[' ||
+        len_text.back() != ']')
         return fail(len_text.data(), "expected the length in brackets, like [8]");
     std::uint64_t len = 0;
     if (!detail::parse_dec_u64(len_text.substr(1, len_text.size() - 2), len))
@@ -195,7 +201,8 @@ CandumpReader::Parsed CandumpReader::parse_line(std::string_view line, CanFrame&
         return Parsed::Malformed;
     };
     if (*c.p == '(') {
-        const char* close = static_cast<const char*>(std::memchr(c.p, ')', static_cast<std::size_t>(c.end - c.p)));
+        const char* close =
+            static_cast<const char*>(std::memchr(c.p, ')', static_cast<std::size_t>(c.end - c.p)));
         if (!close) return fail(c.p, "the timestamp has no closing ')'");
         const std::string_view ts(c.p + 1, static_cast<std::size_t>(close - c.p - 1));
         const bool ok = ts.size() > 4 && ts[4] == '-' ? parse_calendar_time(ts, f.t_ns)
@@ -215,27 +222,8 @@ CandumpReader::Parsed CandumpReader::parse_line(std::string_view line, CanFrame&
 }
 
 std::size_t CandumpReader::read(std::span<CanFrame> out, std::span<std::uint64_t> lines) {
-    std::size_t n = 0;
-    std::string_view line;
-    while (n < out.size() && lines_->next(line)) {
-        ++stats_.lines;
-        const std::uint64_t number = lines_->line_number();
-        if (lines_->truncated()) {
-            malformed(number, 1, "line longer than 65536 characters");
-            continue;
-        }
-        switch (parse_line(line, out[n])) {
-            case Parsed::Frame:
-                if (!lines.empty()) lines[n] = number;
-                ++n;
-                break;
-            case Parsed::Skip: ++stats_.skipped; break;
-            case Parsed::Malformed: malformed(number, error_column_, error_message_); break;
-        }
-    }
-    stats_.frames += n;
-    stats_.bytes = lines_->bytes();
-    return n;
+    return read_lines(*lines_, out, lines,
+                      [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });
 }
 
 // ---- writing -------------------------------------------------------------------------
@@ -274,9 +262,12 @@ std::size_t format_candump_line(const CanFrame& f, std::string_view interface, c
     std::memcpy(p, interface.data(), interface.size());
     p += interface.size();
     *p++ = ' ';
-    if (f.error()) p = put_hex(p, 0x20000000u | (f.id & 0x1FFFFFFFu), 8);
-    else if (f.extended()) p = put_hex(p, f.id & 0x1FFFFFFFu, 8);
-    else p = put_hex(p, f.id & 0x7FFu, 3);
+    if (f.error())
+        p = put_hex(p, 0x20000000u | (f.id & 0x1FFFFFFFu), 8);
+    else if (f.extended())
+        p = put_hex(p, f.id & 0x1FFFFFFFu, 8);
+    else
+        p = put_hex(p, f.id & 0x7FFu, 3);
     *p++ = '#';
     if (f.remote() && !f.fd()) {
         *p++ = 'R';
@@ -285,7 +276,8 @@ std::size_t format_candump_line(const CanFrame& f, std::string_view interface, c
         std::size_t len = f.len;
         if (f.fd()) {
             *p++ = '#';
-            *p++ = kHexUpper[((f.flags & CanFrame::kBrs) ? 1 : 0) | ((f.flags & CanFrame::kEsi) ? 2 : 0)];
+            *p++ = kHexUpper[((f.flags & CanFrame::kBrs) ? 1 : 0) |
+                             ((f.flags & CanFrame::kEsi) ? 2 : 0)];
             len = len > 64 ? 64 : len;
         } else {
             len = len > 8 ? 8 : len;
@@ -317,11 +309,14 @@ bool CandumpWriter::write(const CanFrame& f, std::string_view interface) {
 
 bool CandumpWriter::comment(std::string_view text) {
     std::string line = "# ";
-    for (char ch : text) line += ch == '\n' || ch == '\r' ? ' ' : ch;  // one line, whatever it holds
+    for (char ch : text)
+        line += ch == '\n' || ch == '\r' ? ' ' : ch;  // one line, whatever it holds
     line += '\n';
     return std::fwrite(line.data(), 1, line.size(), file_) == line.size();
 }
 
-bool CandumpWriter::flush() { return std::fflush(file_) == 0; }
+bool CandumpWriter::flush() {
+    return std::fflush(file_) == 0;
+}
 
 }  // namespace fovea::adapters::can

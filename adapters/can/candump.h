@@ -28,21 +28,18 @@
 namespace fovea::adapters::can {
 
 class CandumpReader final : public LogReader {
-public:
+  public:
     CandumpReader(std::unique_ptr<detail::LineReader> lines, std::string file);
     std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> lines = {}) override;
     std::string io_error() const override { return lines_->io_error(); }
 
-private:
-    enum class Parsed { Frame, Skip, Malformed };
+  private:
     Parsed parse_line(std::string_view line, CanFrame& f);
     Parsed parse_compact(std::string_view token, CanFrame& f);
     Parsed parse_default_form(detail::Cursor& c, std::string_view id, CanFrame& f);
 
     std::unique_ptr<detail::LineReader> lines_;
     const char* lines_begin_ = nullptr;  // the line being parsed, for columns
-    int error_column_ = 0;
-    const char* error_message_ = "";
 };
 
 // The longest line format_candump_line() writes (for an interface name of at most
@@ -58,7 +55,7 @@ void append_candump_line(std::string& out, const CanFrame& f, std::string_view i
 
 // Appends frames to a FILE* (owned by the caller) in candump -l form.
 class CandumpWriter {
-public:
+  public:
     explicit CandumpWriter(std::FILE* file) : file_(file) {}
     // False when the write failed (errno says why); the frame is then counted as failed.
     bool write(const CanFrame& f, std::string_view interface);
@@ -68,7 +65,7 @@ public:
     std::uint64_t frames_written() const { return written_; }
     std::uint64_t frames_failed() const { return failed_; }
 
-private:
+  private:
     std::FILE* file_;
     std::uint64_t written_ = 0;
     std::uint64_t failed_ = 0;

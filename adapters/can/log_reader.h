@@ -31,6 +31,10 @@
 
 namespace fovea::adapters::can {
 
+namespace detail {
+class LineReader;
+}
+
 struct LogStats {
     std::uint64_t lines = 0;      // lines read
     std::uint64_t frames = 0;     // frames delivered
@@ -42,7 +46,7 @@ struct LogStats {
 enum class LogFormat { Candump, Asc };
 
 class LogReader {
-public:
+  public:
     virtual ~LogReader() = default;
 
     // Fills `out` from the front with the next frames; returns how many (0: the end).
@@ -60,8 +64,18 @@ public:
     static constexpr std::size_t kMaxDiagnostics = 1000;
     static constexpr std::size_t kMaxBuses = 256;
 
-protected:
+  protected:
     explicit LogReader(std::string file) : file_(std::move(file)) {}
+
+    // What a format's line parser makes of a line; a Malformed one leaves its column
+    // and message in error_column_ and error_message_.
+    enum class Parsed { Frame, Skip, Malformed };
+    // The read() of every line-based format: lines of `lines` through `parse_line`
+    // into `out`, counted, skipped or reported (detail/read_lines.h defines it).
+    template <class ParseLine>
+    std::size_t read_lines(detail::LineReader& lines, std::span<CanFrame> out,
+                           std::span<std::uint64_t> numbers, ParseLine parse_line);
+
     void malformed(std::uint64_t line, int column, std::string_view message);
     void warning(std::uint64_t line, int column, std::string_view message);
     // Index of the bus called `name`, added on first sight; -1 when there are too many.
@@ -72,13 +86,17 @@ protected:
     models::Diagnostics diagnostics_;
     std::vector<std::string> buses_;
     int last_bus_ = -1;
+    int error_column_ = 0;
+    const char* error_message_ = "";
 };
 
 // Opens `path` ("-" = standard input) with the reader its format needs: ASC for
 // ".asc" files or content that starts like ASC ("date", "base"), candump otherwise.
 models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path);
-models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path, LogFormat format);
+models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path,
+                                                      LogFormat format);
 // Reads a log held in memory (which must outlive the reader); `name` labels messages.
-std::unique_ptr<LogReader> read_log_memory(std::string_view text, LogFormat format, std::string name = "<memory>");
+std::unique_ptr<LogReader> read_log_memory(std::string_view text, LogFormat format,
+                                           std::string name = "<memory>");
 
 }  // namespace fovea::adapters::can

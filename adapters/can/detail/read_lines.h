@@ -1,0 +1,44 @@
+#pragma once
+// LogReader::read_lines(): the read loop of the line-based log formats (candump, ASC),
+// a template so that each format's line parser is inlined into it. Included by the
+// readers' sources only.
+
+#include <span>
+#include <string_view>
+
+#include "adapters/can/detail/line_reader.h"
+#include "adapters/can/log_reader.h"
+
+namespace fovea::adapters::can {
+
+template <class ParseLine>
+std::size_t LogReader::read_lines(detail::LineReader& lines, std::span<CanFrame> out,
+                                  std::span<std::uint64_t> numbers, ParseLine parse_line) {
+    std::size_t n = 0;
+    std::string_view line;
+    while (n < out.size() && lines.next(line)) {
+        ++stats_.lines;
+        const std::uint64_t number = lines.line_number();
+        if (lines.truncated()) {
+            malformed(number, 1, "line longer than 65536 characters");
+            continue;
+        }
+        switch (parse_line(line, out[n])) {
+            case Parsed::Frame:
+                if (!numbers.empty()) numbers[n] = number;
+                ++n;
+                break;
+            case Parsed::Skip:
+                ++stats_.skipped;
+                break;
+            case Parsed::Malformed:
+                malformed(number, error_column_, error_message_);
+                break;
+        }
+    }
+    stats_.frames += n;
+    stats_.bytes = lines.bytes();
+    return n;
+}
+
+}  // namespace fovea::adapters::can
