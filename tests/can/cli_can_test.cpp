@@ -2,33 +2,27 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
+
+#include "tests/support/command.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int exit_code;
-    std::string output;
-};
+using Result = fovea::testing::CommandResult;
 
 // Runs fovea; `output` is standard output, or both streams when `merge` is set.
 Result fovea(const std::string& args, bool merge = false) {
-    const std::string cmd = std::string(FOVEA_BIN) + " " + args + (merge ? " 2>&1" : " 2>/dev/null");
-    std::FILE* p = popen(cmd.c_str(), "r");
-    Result r{-1, {}};
-    std::array<char, 4096> buf;
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    using fovea::testing::Stderr;
+    return fovea::testing::run_command(std::string(FOVEA_BIN) + " " + args,
+                                       merge ? Stderr::Merged : Stderr::Dropped);
 }
 
 std::string slurp(const fs::path& p) {
@@ -41,10 +35,13 @@ std::string slurp(const fs::path& p) {
 const std::string kData = std::string(FOVEA_SOURCE_DIR) + "/tests/data/can/";
 const std::string kDemoDbc = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.dbc";
 
-std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+std::size_t lines(const std::string& s) {
+    return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
 
 TEST(CliDecode, FramesAreWhatPythonCanReads) {
-    for (const std::string log : {"prettyj1939__candump.log", "pythoncan__logfile.asc", "canboat__candumpSample3.txt"}) {
+    for (const std::string log :
+         {"prettyj1939__candump.log", "pythoncan__logfile.asc", "canboat__candumpSample3.txt"}) {
         const auto r = fovea("decode --frames " + kData + "logs/" + log);
         EXPECT_EQ(r.exit_code, 0) << log;
         EXPECT_EQ(r.output, slurp(kData + "expected/" + log + ".frames.csv")) << log;
@@ -52,7 +49,8 @@ TEST(CliDecode, FramesAreWhatPythonCanReads) {
 }
 
 TEST(CliDecode, DecodesJ1939ByPgnAndReportsUnknownIdsWithLines) {
-    const std::string args = "decode --dbc " + kData + "dbc/csselectronics__CSS-Electronics-SAE-J1939-DEMO.dbc " + kData +
+    const std::string args = "decode --dbc " + kData +
+                             "dbc/csselectronics__CSS-Electronics-SAE-J1939-DEMO.dbc " + kData +
                              "logs/prettyj1939__candump.log";
     const auto r = fovea(args);
     EXPECT_EQ(r.exit_code, 0);
@@ -60,30 +58,38 @@ TEST(CliDecode, DecodesJ1939ByPgnAndReportsUnknownIdsWithLines) {
               "time,bus,id,message,signal,value,unit,label\n"
               "1543509533.001145,can0,0CF00400,EEC1,EngineSpeed,649,rpm,\n");
     const auto all = fovea(args, true);
-    EXPECT_NE(all.output.find("prettyj1939__candump.log:1: warning: extended ID 0x10FDA300 matches no message in the "
-                              "DBC files (1 frame)"),
+    EXPECT_NE(
+        all.output.find(
+            "prettyj1939__candump.log:1: warning: extended ID 0x10FDA300 matches no message in the "
+            "DBC files (1 frame)"),
+        std::string::npos)
+        << all.output;
+    EXPECT_NE(all.output.find("3 frames, 1 decoded into 1 values, 2 with unknown IDs"),
               std::string::npos)
         << all.output;
-    EXPECT_NE(all.output.find("3 frames, 1 decoded into 1 values, 2 with unknown IDs"), std::string::npos) << all.output;
 }
 
 TEST(CliDecode, LabelsAndRepeatableDbcs) {
-    const std::string log = fs::temp_directory_path() / ("fovea_labels_" + std::to_string(getpid()) + ".log");
-    std::ofstream(log) << "(1.000000) can0 064#0100000000000000\n(1.500000) can0 1F0#C006E00000000000\n";
+    const std::string log =
+        fs::temp_directory_path() / ("fovea_labels_" + std::to_string(getpid()) + ".log");
+    std::ofstream(log)
+        << "(1.000000) can0 064#0100000000000000\n(1.500000) can0 1F0#C006E00000000000\n";
     const auto r = fovea("decode --dbc " + kData + "dbc/cantools__socialledge.dbc --dbc " + kData +
                          "dbc/cantools__motohawk.dbc " + log);
     EXPECT_EQ(r.exit_code, 0);
-    EXPECT_EQ(r.output,
-              "time,bus,id,message,signal,value,unit,label\n"
-              "1.000000,can0,064,DRIVER_HEARTBEAT,DRIVER_HEARTBEAT_cmd,1,,DRIVER_HEARTBEAT_cmd_SYNC\n"
-              "1.500000,can0,1F0,ExampleMessage,Temperature,250.55,degK,\n"
-              "1.500000,can0,1F0,ExampleMessage,AverageRadius,3.2,m,\n"
-              "1.500000,can0,1F0,ExampleMessage,Enable,1,-,Enabled\n");
+    EXPECT_EQ(
+        r.output,
+        "time,bus,id,message,signal,value,unit,label\n"
+        "1.000000,can0,064,DRIVER_HEARTBEAT,DRIVER_HEARTBEAT_cmd,1,,DRIVER_HEARTBEAT_cmd_SYNC\n"
+        "1.500000,can0,1F0,ExampleMessage,Temperature,250.55,degK,\n"
+        "1.500000,can0,1F0,ExampleMessage,AverageRadius,3.2,m,\n"
+        "1.500000,can0,1F0,ExampleMessage,Enable,1,-,Enabled\n");
     fs::remove(log);
 }
 
 TEST(CliSim, WritesALogThatDecodesBackWithTheDemoDbc) {
-    const std::string log = fs::temp_directory_path() / ("fovea_sim_" + std::to_string(getpid()) + ".log");
+    const std::string log =
+        fs::temp_directory_path() / ("fovea_sim_" + std::to_string(getpid()) + ".log");
     const auto sim = fovea("sim --for 10s --out " + log, true);
     ASSERT_EQ(sim.exit_code, 0) << sim.output;
     const std::string text = slurp(log);
@@ -93,9 +99,11 @@ TEST(CliSim, WritesALogThatDecodesBackWithTheDemoDbc) {
     const auto decoded = fovea("decode --dbc " + kDemoDbc + " " + log);
     EXPECT_EQ(decoded.exit_code, 0);
     EXPECT_EQ(lines(decoded.output), frames + 1);  // one signal per frame, plus the header
-    EXPECT_NE(decoded.output.find("\n0.000000,vcan0,100,EngineSpeed,engine_speed,"), std::string::npos);
+    EXPECT_NE(decoded.output.find("\n0.000000,vcan0,100,EngineSpeed,engine_speed,"),
+              std::string::npos);
     const auto summary = fovea("decode --dbc " + kDemoDbc + " " + log, true);
-    EXPECT_NE(summary.output.find(" 0 with unknown IDs, 0 shorter and 0 longer"), std::string::npos) << summary.output;
+    EXPECT_NE(summary.output.find(" 0 with unknown IDs, 0 shorter and 0 longer"), std::string::npos)
+        << summary.output;
     EXPECT_EQ(sim.exit_code, fovea("sim --for 10s --out " + log + ".2").exit_code);
     EXPECT_EQ(text, slurp(log + ".2"));  // deterministic
     fs::remove(log);
@@ -105,15 +113,21 @@ TEST(CliSim, WritesALogThatDecodesBackWithTheDemoDbc) {
 TEST(CliCheck, ValidatesDbcFiles) {
     const auto demo = fovea("check " + kDemoDbc);
     EXPECT_EQ(demo.exit_code, 0);
-    EXPECT_NE(demo.output.find("demo.dbc: ok (41 messages, 41 signals, 0 warnings)"), std::string::npos) << demo.output;
+    EXPECT_NE(demo.output.find("demo.dbc: ok (41 messages, 41 signals, 0 warnings)"),
+              std::string::npos)
+        << demo.output;
     const auto lenient = fovea("check " + kData + "dbc/cantools__bad_message_length.dbc", true);
     EXPECT_EQ(lenient.exit_code, 0);
-    EXPECT_NE(lenient.output.find("cantools__bad_message_length.dbc:40:2: warning: signal 'Signal1'"), std::string::npos);
-    const std::string bad = fs::temp_directory_path() / ("fovea_bad_" + std::to_string(getpid()) + ".dbc");
+    EXPECT_NE(
+        lenient.output.find("cantools__bad_message_length.dbc:40:2: warning: signal 'Signal1'"),
+        std::string::npos);
+    const std::string bad =
+        fs::temp_directory_path() / ("fovea_bad_" + std::to_string(getpid()) + ".dbc");
     std::ofstream(bad) << "BO_ 1 M: 8 N\n SG_ S : 0|8@1+ (1,0 [0|0] \"\" N\n";
     const auto broken = fovea("check " + bad, true);
     EXPECT_EQ(broken.exit_code, 1);
-    EXPECT_NE(broken.output.find(":2:22: error: expected ')' after the offset"), std::string::npos) << broken.output;
+    EXPECT_NE(broken.output.find(":2:22: error: expected ')' after the offset"), std::string::npos)
+        << broken.output;
     fs::remove(bad);
 }
 

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "tests/modbus/peer_process.h"
+#include "tests/support/command.h"
 
 namespace fovea {
 namespace {
@@ -73,14 +74,10 @@ TEST(ModbusExample, RunHeadlessRecordsWhatAPymodbusServerServes) {
     }
     ASSERT_TRUE(server) << "python3-pymodbus server did not start";
     const fs::path csv = testing::scratch_dir() / "out.csv";
-    const std::string cmd = std::string(FOVEA_BIN) + " run --headless " + project.string() +
-                            " --for 3s --samples " + csv.string() + " 2>&1";
-    std::FILE* p = popen(cmd.c_str(), "r");
-    std::string output;
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) output += buf;
-    const int status = pclose(p);
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+    const auto [exit_code, output] =
+        fovea::testing::run_command(std::string(FOVEA_BIN) + " run --headless " + project.string() +
+                                    " --for 3s --samples " + csv.string());
+    ASSERT_EQ(exit_code, 0) << output;
     EXPECT_NE(output.find("source 'loopback': "), std::string::npos) << output;
 
     std::string header;

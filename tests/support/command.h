@@ -1,6 +1,7 @@
 #pragma once
 // Runs a command line as a user would (through the shell) and collects its exit code
-// and everything it printed, stdout and stderr merged. For tests of the `fovea` CLI.
+// and everything it printed (stdout, and stderr unless dropped). For tests of the
+// `fovea` CLI.
 
 #include <sys/wait.h>
 
@@ -15,9 +16,14 @@ struct CommandResult {
     std::string output;
 };
 
-inline CommandResult run_command(const std::string& command) {
+// What becomes of the command's standard error: merged into `output`, or dropped (for
+// tests that parse standard output).
+enum class Stderr { Merged, Dropped };
+
+inline CommandResult run_command(const std::string& command, Stderr stderr_ = Stderr::Merged) {
     CommandResult r;
-    std::FILE* p = popen((command + " 2>&1").c_str(), "r");
+    std::FILE* p =
+        popen((command + (stderr_ == Stderr::Merged ? " 2>&1" : " 2>/dev/null")).c_str(), "r");
     if (!p) return r;
     std::array<char, 4096> buf;
     while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
