@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <QImage>
@@ -77,6 +79,16 @@ TEST_F(RenderCli, WithoutAtTheLogIsRenderedAtItsEnd) {
                     " --size 640x360 --out " + (dir_ / "end.png").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("at 239.999 s"), std::string::npos) << r.output;
+}
+
+// A headless machine without a login session has no XDG_RUNTIME_DIR: the render says
+// what it rendered and nothing else (no Qt warning about it).
+TEST_F(RenderCli, AHeadlessRenderPrintsOnlyWhatItRendered) {
+    const auto r = run_command("env -u XDG_RUNTIME_DIR " + kFovea + " render " + kDemo +
+                               " --at 30s --size 320x180 --out " + (dir_ / "quiet.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("QStandardPaths"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
 TEST_F(RenderCli, AnAtBeyondTheLogSaysSoAndRendersItsEnd) {
