@@ -35,7 +35,10 @@ const Interval* interval_of(const std::vector<Interval>& intervals, double v) {
 // ---- LED ------------------------------------------------------------------------------
 // Two states, each with a shape twin: Ok mode shows a check (ok) or an exclamation mark
 // on a lit disc (not ok); Value mode a filled disc (on) or an empty ring (off); the
-// state is also written out ("OK"/"FAULT", "ON"/"OFF").
+// state is also written out ("OK"/"FAULT", "ON"/"OFF"). With no usable value at all
+// (nothing received yet, or every source Bad) and no alarm, the LED knows neither
+// state: an empty ring and "--", the quality symbol saying why. An alarm on the group
+// (a stale or communication alarm among them) still reads FAULT in its colour.
 
 namespace {
 QRectF led_disc(QSizeF size) {
@@ -65,6 +68,10 @@ void led_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         const QColor rim = on ? style::value_color(c.alarm) : style::kScale;
         draw_disc(p, disc.center(), disc.width() / 2 - 1, on ? rim : style::kPanel, rim, 1.6 * k);
         state = on ? "ON" : "OFF";
+    } else if (std::isnan(c.value) && c.alarm == AlarmPriority::None) {
+        draw_disc(p, disc.center(), disc.width() / 2 - 1, style::kPanel, style::kScale, 1.2);
+        state = "--";
+        state_color = style::kDimText;
     } else {
         const bool ok = c.ok();
         const QColor fill = ok ? style::kTrack : (c.alarm != AlarmPriority::None ? style::alarm_color(c.alarm)
