@@ -1,12 +1,8 @@
 // fovea render PROJECT ...: the board (or another panel) at a data time, headless,
 // through the same code the window paints with.
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <QApplication>
 #include <QImage>
-#include <cerrno>
 #include <cstdlib>
 #include <fstream>
 #include <thread>
@@ -20,7 +16,7 @@
 #include "layouts/layout_json.h"
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/cli.h"
-#include "runtime/app/gui/palette.h"
+#include "runtime/app/gui/window_app.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/app/volume_project.h"
 #include "runtime/duration.h"
@@ -30,19 +26,6 @@
 namespace fovea::app {
 
 namespace {
-
-// Headless machines (CI, a build server) often have no XDG_RUNTIME_DIR, and Qt then
-// warns on every render. A private directory of our own, as Qt would fall back to,
-// keeps a render's output to what the render has to say.
-void ensure_runtime_dir() {
-    if (std::getenv("XDG_RUNTIME_DIR")) return;
-    const std::string dir = "/tmp/fovea-runtime-" + std::to_string(::getuid());
-    if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) return;
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0 || st.st_uid != ::getuid() || (st.st_mode & 0777) != 0700)
-        return;  // not ours: leave it to Qt
-    setenv("XDG_RUNTIME_DIR", dir.c_str(), 1);
-}
 
 const CommandSpec kRender{
     "render",
@@ -214,11 +197,8 @@ int cmd_render(std::span<char* const> args, char** argv) {
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
         !std::getenv("QT_QPA_PLATFORM"))
         setenv("QT_QPA_PLATFORM", "offscreen", 1);
-    ensure_runtime_dir();
     int qt_argc = 1;
-    QApplication app(qt_argc, argv);
-    app.setPalette(gui::control_room_palette());
-    app.setFont(QFont("DejaVu Sans", 10));
+    const auto app = gui::make_application(qt_argc, argv);
     if (panel == "volume") return render_volume_panel(session, *size, *out, log_clean);
     if (panel == "sdof") {
         // The signal overview at this data time, every tile at its settled blur.

@@ -2,7 +2,6 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QFont>
 #include <QTimer>
 #include <QToolBar>
 #include <algorithm>
@@ -12,7 +11,6 @@
 #include "runtime/alarms/journal.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/main_window.h"
-#include "runtime/app/gui/palette.h"
 #include "runtime/app/gui/replay_timeline.h"
 #include "runtime/app/gui/window_app.h"
 #include "runtime/session.h"
@@ -224,16 +222,11 @@ void ReplayController::previous_alarm() {
 
 int open_replay_window(runtime::Project project, ReplayLogs logs, double speed, int argc,
                        char** argv) {
-    QApplication::setApplicationName("fovea");
-    QApplication::setOrganizationName("Fovea");
-    QApplication app(argc, argv);
-    app.setStyle("Fusion");
-    app.setPalette(control_room_palette());
-    app.setFont(QFont("DejaVu Sans", 10));
+    const auto app = make_application(argc, argv);
     auto controller = ReplayController::create(std::move(project), std::move(logs), speed);
     if (!controller) return kInputError;
     controller->window().show();
-    const int code = app.exec();
+    const int code = app->exec();
     controller.reset();
     return code;
 }

@@ -1,9 +1,13 @@
 #include "runtime/app/gui/window_app.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFont>
 #include <QSettings>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 
@@ -80,7 +84,28 @@ void add_signal_overview(MainWindow& window, runtime::Session& session) {
     });
 }
 
+void ensure_runtime_dir() {
+    if (std::getenv("XDG_RUNTIME_DIR")) return;
+    const std::string dir = "/tmp/fovea-runtime-" + std::to_string(::getuid());
+    if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) return;
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0 || st.st_uid != ::getuid() || (st.st_mode & 0777) != 0700)
+        return;  // not ours: leave it to Qt
+    setenv("XDG_RUNTIME_DIR", dir.c_str(), 1);
+}
+
 }  // namespace
+
+std::unique_ptr<QApplication> make_application(int& argc, char** argv) {
+    ensure_runtime_dir();
+    QApplication::setApplicationName("fovea");
+    QApplication::setOrganizationName("Fovea");
+    auto app = std::make_unique<QApplication>(argc, argv);
+    app->setStyle("Fusion");
+    app->setPalette(control_room_palette());
+    app->setFont(QFont("DejaVu Sans", 10));
+    return app;
+}
 
 bool display_available() {
     return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") ||
@@ -115,18 +140,12 @@ int open_window(const std::string& project_path, int argc, char** argv) {
     }
     runtime::Session& session = **created;
 
-    QApplication::setApplicationName("fovea");
-    QApplication::setOrganizationName("Fovea");
-    QApplication app(argc, argv);
-    app.setStyle("Fusion");
-    app.setPalette(control_room_palette());
-    app.setFont(QFont("DejaVu Sans", 10));
-
+    const auto app = make_application(argc, argv);
     auto window = make_main_window(session);
     if (!window) return kInputError;
     window->show();
     session.start();
-    const int code = app.exec();
+    const int code = app->exec();
     session.stop();
     return code;
 }

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+class QApplication;
+
 namespace fovea::runtime {
 class Session;
 }
@@ -16,6 +18,13 @@ namespace fovea::app::gui {
 bool display_available();
 
 class MainWindow;
+
+// The Qt application Fovea's windows and headless renders run in: its names (where
+// the settings live), Fusion style, the control-room palette and font. On a machine
+// without XDG_RUNTIME_DIR (CI, a server) it first makes a private runtime directory,
+// as Qt would fall back to, so that Qt does not warn at every start. `argc` must
+// outlive the application.
+std::unique_ptr<QApplication> make_application(int& argc, char** argv);
 
 // The complete window for a session (board, docks, panels), not shown yet; nullptr
 // after printing the errors when the project's model or volume cannot be read. Needs
