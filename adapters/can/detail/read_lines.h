@@ -14,6 +14,7 @@ namespace fovea::adapters::can {
 template <class ParseLine>
 std::size_t LogReader::read_lines(detail::LineReader& lines, std::span<CanFrame> out,
                                   std::span<std::uint64_t> numbers, ParseLine parse_line) {
+    static_assert(detail::LineReader::kMaxLine == 65536, "the message below names the limit");
     std::size_t n = 0;
     std::string_view line;
     while (n < out.size() && lines.next(line)) {

@@ -45,10 +45,12 @@ struct Segment {
         a = Accumulator{};
         if (styles->b) b = Accumulator{};
     }
-    // A MIP segment whose maximum is already `bound` or more gains nothing from samples
-    // that cannot exceed it (ties do not move the maximum either).
-    bool cannot_grow(float bound) const {
-        return !styles->b && styles->a->mode == LocalMode::Mip && a.best >= bound;
+    // A MIP segment whose maximum is already the brick's or more gains nothing from its
+    // samples: each interpolates voxels of the brick and its apron, so none exceeds the
+    // brick's maximum (and ties do not move the maximum either).
+    bool cannot_grow(const RenderVolume::Brick& br) const {
+        return !styles->b && styles->a->mode == LocalMode::Mip &&
+               a.best >= br.max * (1.0f / 65535.0f);
     }
     // Samples [k, k_stop) until the segment is done; the number taken.
     int run(const RayContext& ray, int k, int k_stop) {
@@ -203,11 +205,7 @@ class Caster {
         if (brick_key >= 0) {
             // One object, one side of every plane: a run of the segment's mode.
             if (brick_key != key_) begin(brick_key, static_cast<std::uint16_t>(brick_key >> 1));
-            // Every sample owned by the brick interpolates voxels of the brick and its
-            // apron, so none exceeds the brick's maximum.
-            const float brick_max =
-                vol_.bricks()[static_cast<std::size_t>(brick)].max * (1.0f / 65535.0f);
-            if (seg_.cannot_grow(brick_max)) {
+            if (seg_.cannot_grow(vol_.bricks()[static_cast<std::size_t>(brick)])) {
                 ++stats_.bricks_skipped;
                 return false;
             }
