@@ -115,7 +115,8 @@ void Frame::classify_bricks(const RenderVolume& vol) {
             for (int x = 0; x < bd.x; ++x) {
                 const std::size_t b = (static_cast<std::size_t>(z) * bd.y + y) * bd.x + x;
                 if (!brick_active[b]) {
-                    brick_key[b] = kBrickInactive;
+                    brick_key[b] =
+                        bricks[b].count == 1 ? inactive_of(lists[bricks[b].first]) : kBrickInactive;
                     continue;
                 }
                 if (bricks[b].count != 1) continue;

@@ -83,10 +83,13 @@ struct Frame {
     std::vector<CompiledStyle> styles;
     std::vector<KeyStyles> keys;  // object * 2 + clipped
     std::vector<std::uint8_t> brick_active;
-    // Per brick: kBrickInactive (nothing in it can show), kBrickMixed (labels or clipping
-    // differ inside: look them up per sample) or the one key (object * 2 + clipped) of
-    // every sample whose nearest voxel lies in it.
-    static constexpr std::int32_t kBrickInactive = -2, kBrickMixed = -1;
+    // Per brick: the one key (object * 2 + clipped) of every sample whose nearest voxel
+    // lies in it, kBrickMixed (labels or clipping differ inside: look them up per
+    // sample), or, when nothing in it can show, inactive_of(object) if it holds only
+    // that object (a segment of it goes on through the brick) and kBrickInactive if not.
+    static constexpr std::int32_t kBrickMixed = -1, kBrickInactive = -2;
+    static constexpr std::int32_t inactive_of(std::uint16_t object) { return -3 - object; }
+    static constexpr bool inactive(std::int32_t key) { return key <= kBrickInactive; }
     std::vector<std::int32_t> brick_key;
     glm::vec3 active_lo{0.0f},
         active_hi{-1.0f};  // index-space box around the active bricks (empty: none)

@@ -7,6 +7,7 @@
 // sample.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -98,38 +99,62 @@ struct Segment {
     }
 };
 
-// Ray parameter range inside the box [lo, hi] (index space).
-inline bool clip_to_box(glm::vec3 o, glm::vec3 d, glm::vec3 box_lo, glm::vec3 box_hi, float& t0,
-                        float& t1) {
-    t0 = -1e30f, t1 = 1e30f;
-    for (int a = 0; a < 3; ++a) {
-        const float lo = box_lo[a], hi = box_hi[a];
-        if (std::abs(d[a]) < 1e-12f) {
-            if (o[a] < lo || o[a] > hi) return false;
-            continue;
+// What the rays of a frame share: the projection is orthographic, so every ray has
+// one direction, and with it the brick steps of the DDA, the distance between two
+// brick faces and the slope of each clipping plane's function along the ray.
+struct ParallelRays {
+    glm::vec3 dir;      // index space, per world unit
+    glm::vec3 inv_dir;  // 1 / dir; 0 on an axis the rays are parallel to
+    bool parallel[3];
+    int step[3];       // brick index step per axis (0 when parallel)
+    int stride[3];     // brick array step per axis
+    float t_delta[3];  // world distance between two brick faces (1e30 when parallel)
+    float plane_slope[32];
+
+    ParallelRays(const Frame& f, glm::vec3 index_dir) : dir(index_dir) {
+        const glm::ivec3 bdims = f.volume->brick_dims();
+        const int strides[3] = {1, bdims.x, bdims.x * bdims.y};
+        for (int a = 0; a < 3; ++a) {
+            parallel[a] = std::abs(dir[a]) < 1e-12f;
+            inv_dir[a] = parallel[a] ? 0.0f : 1.0f / dir[a];
+            step[a] = parallel[a] ? 0 : dir[a] > 0.0f ? 1 : -1;
+            stride[a] = step[a] * strides[a];
+            t_delta[a] = parallel[a] ? 1e30f : RenderVolume::kBrick * std::abs(inv_dir[a]);
         }
-        float ta = (lo - o[a]) / d[a], tb = (hi - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
+        for (std::size_t p = 0; p < f.planes.size(); ++p)
+            plane_slope[p] = glm::dot(f.planes[p].normal, dir);
     }
-    return t1 > t0;
-}
+
+    // The ray parameter range from `o` inside the box [lo, hi] (index space).
+    bool clip_to_box(glm::vec3 o, glm::vec3 lo, glm::vec3 hi, float& t0, float& t1) const {
+        t0 = -1e30f, t1 = 1e30f;
+        for (int a = 0; a < 3; ++a) {
+            if (parallel[a]) {
+                if (o[a] < lo[a] || o[a] > hi[a]) return false;
+                continue;
+            }
+            float ta = (lo[a] - o[a]) * inv_dir[a], tb = (hi[a] - o[a]) * inv_dir[a];
+            if (ta > tb) std::swap(ta, tb);
+            t0 = std::max(t0, ta);
+            t1 = std::min(t1, tb);
+        }
+        return t1 > t0;
+    }
+};
 
 // One pixel's ray: its segments merged by the global mode.
 class Caster {
   public:
-    Caster(const Frame& f, const RayContext& ray, Rgba& out, RenderStats& stats)
-        : f_(f), vol_(*f.volume), ray_(ray), out_(out), stats_(stats) {}
+    Caster(const Frame& f, const ParallelRays& rays, const RayContext& ray, Rgba& out,
+           RenderStats& stats)
+        : f_(f), vol_(*f.volume), rays_(rays), ray_(ray), out_(out), stats_(stats) {}
 
     void cast(float a0, float a1) {
         const glm::ivec3 n = vol_.dims(), bdims = vol_.brick_dims();
         const float dt = f_.step;
         // Per-ray plane functions s(t) = c0 + c1 t; clipped where s > 0.
-        for (std::size_t p = 0; p < f_.planes.size(); ++p) {
-            pc0_[p] = glm::dot(f_.planes[p].normal, ray_.origin) - f_.planes[p].offset;
-            pc1_[p] = glm::dot(f_.planes[p].normal, ray_.dir);
-        }
+        for (std::size_t p = 0; p < f_.planes.size(); ++p)
+            plane_at0_[p] = glm::dot(f_.planes[p].normal, ray_.origin) - f_.planes[p].offset;
         // The samples t_k < min(t_back, a1) from the first at or after a0.
         int k = std::max(ceil_int(a0 / dt - 0.5f), 0);
         const float last = std::min(ray_.t_back, a1);
@@ -140,39 +165,42 @@ class Caster {
         // A 3D DDA over the brick faces (Amanatides and Woo), from the brick of the
         // first sample's nearest voxel; a brick owns the samples between its faces.
         const glm::vec3 p = ray_.origin + ray_.t_of(k) * ray_.dir;
-        const int stride[3] = {1, bdims.x, bdims.x * bdims.y};
-        glm::ivec3 b, step;
-        glm::vec3 t_next, t_delta;
+        int b[3];
+        float t_next[3];
         for (int a = 0; a < 3; ++a) {
             // p lies in the box, so p + 0.5 is in [0, n]: truncation needs only the upper bound.
             b[a] = std::min(static_cast<int>(p[a] + 0.5f), n[a] - 1) / RenderVolume::kBrick;
-            const float d = ray_.dir[a];
-            constexpr float kBrick = RenderVolume::kBrick;
-            if (std::abs(d) < 1e-12f) {
-                step[a] = 0, t_next[a] = 1e30f, t_delta[a] = 0.0f;
-                continue;
-            }
-            step[a] = d > 0.0f ? 1 : -1;
             const float face =
-                (static_cast<float>(b[a]) + (d > 0.0f ? 1.0f : 0.0f)) * kBrick - 0.5f;
-            t_next[a] = (face - ray_.origin[a]) / d;
-            t_delta[a] = kBrick / std::abs(d);
+                static_cast<float>((b[a] + (rays_.step[a] > 0)) * RenderVolume::kBrick) - 0.5f;
+            t_next[a] = rays_.parallel[a] ? 1e30f : (face - ray_.origin[a]) * rays_.inv_dir[a];
         }
-        int brick = (b.z * bdims.y + b.y) * bdims.x + b.x;
+        int brick = (b[2] * bdims.y + b[1]) * bdims.x + b[0];
         const float inv_dt = 1.0f / dt;
         for (;;) {
-            const int axis = t_next.x <= t_next.y ? (t_next.x <= t_next.z ? 0 : 2)
-                                                  : (t_next.y <= t_next.z ? 1 : 2);
+            // The nearest face, chosen without branches: which axis it is does not follow
+            // a pattern a branch predictor could learn.
+            const bool cross_x = t_next[0] <= t_next[1] && t_next[0] <= t_next[2];
+            const bool cross_y = !cross_x && t_next[1] <= t_next[2];
+            const bool cross_z = !cross_x && !cross_y;
+            const float t_exit = std::min(t_next[0], std::min(t_next[1], t_next[2]));
             // The first sample at or beyond the exit face belongs to the next brick.
-            const float exit_k = std::min(t_next[axis] * inv_dt - 0.5f, static_cast<float>(k_end));
+            const float exit_k = std::min(t_exit * inv_dt - 0.5f, static_cast<float>(k_end));
             const int k_exit = std::max(ceil_int(exit_k), k);
             if (k_exit > k && march_brick(brick, b, k, k_exit)) return;
             k = k_exit;
             if (k >= k_end) break;
-            b[axis] += step[axis];
-            if (b[axis] < 0 || b[axis] >= bdims[axis]) break;  // a rounding error from the box end
-            brick += step[axis] * stride[axis];
-            t_next[axis] += t_delta[axis];
+            b[0] += cross_x ? rays_.step[0] : 0;
+            b[1] += cross_y ? rays_.step[1] : 0;
+            b[2] += cross_z ? rays_.step[2] : 0;
+            // Leaving the grid is a rounding error at the end of the box.
+            if (static_cast<unsigned>(b[0]) >= static_cast<unsigned>(bdims.x) ||
+                static_cast<unsigned>(b[1]) >= static_cast<unsigned>(bdims.y) ||
+                static_cast<unsigned>(b[2]) >= static_cast<unsigned>(bdims.z))
+                break;
+            brick += cross_x ? rays_.stride[0] : cross_y ? rays_.stride[1] : rays_.stride[2];
+            t_next[0] += cross_x ? rays_.t_delta[0] : 0.0f;
+            t_next[1] += cross_y ? rays_.t_delta[1] : 0.0f;
+            t_next[2] += cross_z ? rays_.t_delta[2] : 0.0f;
         }
         end_segment();
     }
@@ -180,24 +208,29 @@ class Caster {
   private:
     const Frame& f_;
     const RenderVolume& vol_;
+    const ParallelRays& rays_;
     const RayContext& ray_;
     Rgba& out_;
     RenderStats& stats_;
     Segment seg_;
     int key_ = -1;
     bool have_value_ = false;
-    float pc0_[32], pc1_[32];
+    float plane_at0_[32];
+
+    struct BrickLabels {
+        const RenderVolume::LabelMask* mask = nullptr;
+        std::uint16_t objects[2] = {0, 0};
+        glm::ivec3 corner{0};  // voxel index of the brick's first voxel
+    };
 
     // Samples [k, k_exit) of `brick`; true when the ray ends there.
-    bool march_brick(int brick, glm::ivec3 at, int k, int k_exit) {
+    bool march_brick(int brick, const int (&at)[3], int k, int k_exit) {
         const std::int32_t brick_key = f_.brick_key[static_cast<std::size_t>(brick)];
-        if (brick_key == Frame::kBrickInactive) {
+        if (Frame::inactive(brick_key)) {
             // Nothing here can show. The segment goes on only if the brick holds nothing
             // but its object (MIP, x-ray and local MIP must not be split); otherwise the
             // ray may have left the object.
-            const RenderVolume::Brick& br = vol_.bricks()[static_cast<std::size_t>(brick)];
-            if (key_ >= 0 && !(br.count == 1 && vol_.brick_objects()[br.first] == seg_.object))
-                end_segment();
+            if (key_ >= 0 && brick_key != Frame::inactive_of(seg_.object)) end_segment();
             ++stats_.bricks_skipped;
             return false;
         }
@@ -213,10 +246,69 @@ class Caster {
         }
         // Labels differ inside: the runs of one key, each sampled as a whole.
         const BrickLabels labels = brick_labels(brick, at);
+        if (labels.mask) {
+            for (; k < k_exit; k += 64)
+                if (march_two_objects(labels, k, std::min(k_exit, k + 64))) return true;
+            return false;
+        }
+        return march_by_sample(labels, k, k_exit);
+    }
+    // Samples [k, k_stop) (at most 64) of a two-object brick: the object and the
+    // clipped side of every sample as bit masks first, without a branch per sample, then
+    // the runs between their changes. False (nothing taken) when a sample's nearest
+    // voxel lies outside the brick (a rounding error at a face): the caller looks up
+    // labels one by one.
+    bool march_two_objects(const BrickLabels& labels, int k, int k_stop) {
+        const int n = k_stop - k;
+        std::uint64_t second = 0;  // bit i: sample k + i holds the brick's second object
+        unsigned outside = 0;
+        constexpr unsigned kB = RenderVolume::kBrick;
+        for (int i = 0; i < n; ++i) {
+            const glm::vec3 p = ray_.origin + ray_.t_of(k + i) * ray_.dir;
+            const glm::ivec3 v = glm::ivec3(p + 0.5f) - labels.corner;
+            const unsigned x = static_cast<unsigned>(v.x), y = static_cast<unsigned>(v.y),
+                           z = static_cast<unsigned>(v.z);
+            outside |= (x | y | z) & ~(kB - 1);
+            const unsigned bit = (x + kB * (y + kB * z)) & (kB * kB * kB - 1);
+            second |= ((*labels.mask)[bit >> 6] >> (bit & 63) & 1u) << i;
+        }
+        if (outside) return march_by_sample(labels, k, k_stop);
+        std::uint64_t clipped = 0;  // bit i: sample k + i is on the clipped side
+        const std::uint32_t planes0 = f_.object_planes[labels.objects[0]],
+                            planes1 = f_.object_planes[labels.objects[1]];
+        if (planes0 | planes1) {
+            std::uint64_t clipped0 = 0, clipped1 = 0;
+            for (std::size_t pl = 0; pl < f_.planes.size(); ++pl) {
+                if (!((planes0 | planes1) >> pl & 1u)) continue;
+                std::uint64_t side = 0;
+                for (int i = 0; i < n; ++i)
+                    side |= static_cast<std::uint64_t>(
+                                plane_at0_[pl] + rays_.plane_slope[pl] * ray_.t_of(k + i) > 0.0f)
+                            << i;
+                if (planes0 >> pl & 1u) clipped0 |= side;
+                if (planes1 >> pl & 1u) clipped1 |= side;
+            }
+            clipped = (second & clipped1) | (~second & clipped0);
+        }
+        // Bit i: sample k + i + 1 has another key than sample k + i.
+        const std::uint64_t change = (second ^ (second >> 1)) | (clipped ^ (clipped >> 1));
+        for (int i = 0; i < n;) {
+            const std::uint64_t rest = change >> i;
+            const int len = std::min(rest ? std::countr_zero(rest) + 1 : n - i, n - i);
+            const int key =
+                labels.objects[second >> i & 1u] * 2 + static_cast<int>(clipped >> i & 1u);
+            if (key != key_) begin(key, static_cast<std::uint16_t>(key >> 1));
+            if (!seg_.done() && sample(k + i, k + i + len)) return true;
+            i += len;
+        }
+        return false;
+    }
+    // Samples [k, k_stop) with each one's key looked up on its own.
+    bool march_by_sample(const BrickLabels& labels, int k, int k_stop) {
         int key = key_at(k, labels);
-        while (k < k_exit) {
+        while (k < k_stop) {
             int k_run = k + 1, next = -1;
-            while (k_run < k_exit && (next = key_at(k_run, labels)) == key) ++k_run;
+            while (k_run < k_stop && (next = key_at(k_run, labels)) == key) ++k_run;
             if (key != key_) begin(key, static_cast<std::uint16_t>(key >> 1));
             if (!seg_.done() && sample(k, k_run)) return true;
             k = k_run;
@@ -225,17 +317,13 @@ class Caster {
         return false;
     }
     // A mixed brick's labels: from its two-object mask if it has one, else the grid.
-    struct BrickLabels {
-        const RenderVolume::LabelMask* mask = nullptr;
-        std::uint16_t objects[2] = {0, 0};
-        glm::ivec3 corner{0};  // voxel index of the brick's first voxel
-    };
-    BrickLabels brick_labels(int brick, glm::ivec3 at) const {
+    BrickLabels brick_labels(int brick, const int (&at)[3]) const {
         const RenderVolume::Brick& br = vol_.bricks()[static_cast<std::size_t>(brick)];
         if (br.labels == RenderVolume::kNoLabelMask) return {};
         const std::uint16_t* objects = &vol_.brick_objects()[br.first];
-        return {
-            &vol_.label_masks()[br.labels], {objects[0], objects[1]}, at * RenderVolume::kBrick};
+        return {&vol_.label_masks()[br.labels],
+                {objects[0], objects[1]},
+                glm::ivec3(at[0], at[1], at[2]) * RenderVolume::kBrick};
     }
     // The object of the voxel nearest to p (in the box), as the label grid has it.
     std::uint16_t object_at(glm::vec3 p, const BrickLabels& labels) const {
@@ -259,7 +347,8 @@ class Caster {
         int clipped = 0;
         if (const std::uint32_t bits = f_.object_planes[obj]) {
             for (std::size_t pl = 0; pl < f_.planes.size(); ++pl)
-                if ((bits >> pl & 1u) && pc0_[pl] + pc1_[pl] * t > 0.0f) clipped = 1;
+                if ((bits >> pl & 1u) && plane_at0_[pl] + rays_.plane_slope[pl] * t > 0.0f)
+                    clipped = 1;
         }
         return obj * 2 + clipped;
     }
@@ -305,8 +394,9 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
     const RenderVolume& vol = *f.volume;
     const Grid grid(vol);
     const View& v = f.view;
-    const glm::vec3 spacing = vol.spacing();
+    const glm::vec3 inv_spacing = 1.0f / vol.spacing();
     const glm::vec3 box_hi = glm::vec3(vol.dims()) - 0.5f;
+    const ParallelRays rays(f, v.forward * inv_spacing);
     RenderStats tile_stats;
     for (int py = y0; py < y1; ++py)
         for (int px = x0; px < x1; ++px) {
@@ -317,19 +407,14 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
                             v.pixel_size;
             const glm::vec3 start_world =
                 v.centre + x * v.right + y * v.up - v.forward * f.diagonal;
-            const glm::vec3 start = start_world / spacing - 0.5f, dir = v.forward / spacing;
+            const glm::vec3 start = start_world * inv_spacing - 0.5f;
             float t0, t1, a0, a1;
             // Rays start at the volume box and sample only where the active bricks are.
-            if (clip_to_box(start, dir, glm::vec3(-0.5f), box_hi, t0, t1) &&
-                clip_to_box(start, dir, f.active_lo, f.active_hi, a0, a1)) {
-                const RayContext ray{f,
-                                     grid,
-                                     start + t0 * dir,
-                                     dir,
-                                     v.forward,
-                                     t1 - t0,
-                                     1.0f / std::max(t1 - t0, 1e-6f)};
-                Caster(f, ray, r, tile_stats).cast(a0 - t0, a1 - t0);
+            if (rays.clip_to_box(start, glm::vec3(-0.5f), box_hi, t0, t1) &&
+                rays.clip_to_box(start, f.active_lo, f.active_hi, a0, a1)) {
+                const RayContext ray{f,         grid,    start + t0 * rays.dir,          rays.dir,
+                                     v.forward, t1 - t0, 1.0f / std::max(t1 - t0, 1e-6f)};
+                Caster(f, rays, ray, r, tile_stats).cast(a0 - t0, a1 - t0);
             }
             const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
             if (f.value_image) out.value[at] = r.value;
