@@ -81,11 +81,38 @@ struct Grid {
     // Normalised value (0..1).
     float value_at(const Cell& c) const {
         const std::uint16_t* v = value + c.base;
+#if defined(__SSE2__)
+        // The cell's four x-pairs (rows j and j + 1 of slices k and k + 1) side by side:
+        // the x step in one vector operation instead of four. Integer-valued floats, so
+        // the differences are exact and the result equals the scalar code's.
+        auto pair = [](const std::uint16_t* at) {
+            std::int32_t word;
+            std::memcpy(&word, at, 4);
+            return _mm_cvtsi32_si128(word);
+        };
+        const __m128i rows =
+            _mm_unpacklo_epi64(_mm_unpacklo_epi32(pair(v), pair(v + sy)),
+                               _mm_unpacklo_epi32(pair(v + sz), pair(v + sz + sy)));
+        const __m128i zero = _mm_setzero_si128();
+        const __m128 lo =
+            _mm_cvtepi32_ps(_mm_unpacklo_epi16(rows, zero));  // row j, k; row j + 1, k
+        const __m128 hi = _mm_cvtepi32_ps(_mm_unpackhi_epi16(rows, zero));  // the same at k + 1
+        const __m128 x0 = _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0));
+        const __m128 x1 = _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 1, 3, 1));
+        // c00 c10 c01 c11, as below
+        const __m128 cx = _mm_add_ps(x0, _mm_mul_ps(_mm_sub_ps(x1, x0), _mm_set1_ps(c.fx)));
+        const __m128 y0 = _mm_shuffle_ps(cx, cx, _MM_SHUFFLE(2, 0, 2, 0));  // c00 c01
+        const __m128 y1 = _mm_shuffle_ps(cx, cx, _MM_SHUFFLE(3, 1, 3, 1));  // c10 c11
+        const __m128 cy = _mm_add_ps(y0, _mm_mul_ps(_mm_sub_ps(y1, y0), _mm_set1_ps(c.fy)));
+        const float c0 = _mm_cvtss_f32(cy), c1 = _mm_cvtss_f32(_mm_shuffle_ps(cy, cy, 1));
+        return (c0 + (c1 - c0) * c.fz) * (1.0f / 65535.0f);
+#else
         const float c00 = v[0] + (v[1] - v[0]) * c.fx, c10 = v[sy] + (v[sy + 1] - v[sy]) * c.fx;
         const float c01 = v[sz] + (v[sz + 1] - v[sz]) * c.fx;
         const float c11 = v[sz + sy] + (v[sz + sy + 1] - v[sz + sy]) * c.fx;
         const float c0 = c00 + (c10 - c00) * c.fy, c1 = c01 + (c11 - c01) * c.fy;
         return (c0 + (c1 - c0) * c.fz) * (1.0f / 65535.0f);
+#endif
     }
     // Interpolated quantised gradient, in fractions of the largest gradient.
     glm::vec3 gradient_at(const Cell& c) const {
