@@ -77,7 +77,12 @@ View make_view(const Camera& camera, glm::vec3 extent, int width, int height) {
     v.forward = -eye_dir;
     v.right = glm::normalize(glm::cross(v.forward, glm::vec3(0, 0, 1)));
     v.up = glm::cross(v.right, v.forward);
-    const float view_height = glm::length(extent) / std::max(camera.zoom, 1e-3f);
+    // The diagonal fits the shorter side: a docked panel is often taller than wide, and
+    // fitting the height alone cut the volume off at its sides.
+    const float fit = glm::length(extent) / std::max(camera.zoom, 1e-3f);
+    const float aspect =
+        static_cast<float>(std::max(width, 1)) / static_cast<float>(std::max(height, 1));
+    const float view_height = aspect < 1.0f ? fit / aspect : fit;
     v.pixel_size = view_height / static_cast<float>(std::max(height, 1));
     v.centre = extent * 0.5f - (v.right * camera.pan.x + v.up * camera.pan.y) * view_height;
     return v;

@@ -24,7 +24,7 @@ namespace fovea::volume {
 struct Camera {
     float yaw_deg = 35.0f;    // around the volume's k (z) axis
     float pitch_deg = 25.0f;  // elevation, clamped to +-89.9
-    float zoom = 1.0f;        // 1: the box diagonal fills the image height
+    float zoom = 1.0f;        // 1: the box diagonal fills the image's shorter side
     glm::vec2 pan{0.0f};      // in fractions of the view height
 };
 
@@ -60,7 +60,7 @@ struct Image {
 struct RenderOptions {
     int threads = 2;
     bool value_image = false;
-    int tile = 16;  // pixels per tile side
+    int tile = 16;           // pixels per tile side
     bool skip_empty = true;  // off only to check that skipping changes nothing
 };
 
@@ -71,8 +71,8 @@ struct RenderStats {
     std::uint64_t rays_terminated = 0;  // rays stopped early because they were opaque
 };
 
-RenderStats render(const RenderVolume& volume, const Scene& scene, int width, int height, Image& out,
-                   const RenderOptions& options = {});
+RenderStats render(const RenderVolume& volume, const Scene& scene, int width, int height,
+                   Image& out, const RenderOptions& options = {});
 
 // A sensible style for `object` in `mode`: its colour, a window over its own values.
 ObjectStyle default_style(const RenderVolume& volume, int object, LocalMode mode);

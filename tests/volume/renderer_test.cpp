@@ -248,6 +248,26 @@ TEST(Renderer, RegressionGradientsAreSmootherThanCentralDifferences) {
     EXPECT_LT(regression, central * 0.8) << "mean angular error: regression " << regression << ", central " << central;
 }
 
+TEST(Renderer, AtZoomOneTheWholeBoxIsInTheImageWhateverItsShape) {
+    const glm::vec3 extent(120.0f, 80.0f, 60.0f);
+    for (const auto& [width, height] : {std::pair{300, 100}, std::pair{100, 300}, std::pair{200, 200}})
+        for (float yaw : {0.0f, 35.0f, 90.0f, 200.0f}) {
+            Camera camera;
+            camera.yaw_deg = yaw;
+            const View v = make_view(camera, extent, width, height);
+            float reach_x = 0.0f, reach_y = 0.0f;  // furthest box corner from the centre, in pixels
+            for (int c = 0; c < 8; ++c) {
+                const glm::vec3 corner(c & 1 ? extent.x : 0.0f, c & 2 ? extent.y : 0.0f, c & 4 ? extent.z : 0.0f);
+                reach_x = std::max(reach_x, std::abs(glm::dot(corner - v.centre, v.right)) / v.pixel_size);
+                reach_y = std::max(reach_y, std::abs(glm::dot(corner - v.centre, v.up)) / v.pixel_size);
+            }
+            EXPECT_LE(reach_x, 0.5f * width + 1e-3f) << width << "x" << height << " yaw " << yaw;
+            EXPECT_LE(reach_y, 0.5f * height + 1e-3f) << width << "x" << height << " yaw " << yaw;
+            // And it fills the shorter side: the diagonal is that side's length.
+            EXPECT_NEAR(glm::length(extent) / v.pixel_size, std::min(width, height), 0.01f);
+        }
+}
+
 TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
     const models::Phantom ph = models::make_engine_phantom(64);
     const auto rv = prepare(ph.intensity, &ph.labels);
