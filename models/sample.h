@@ -10,6 +10,11 @@ namespace fovea::models {
 // Dense index into the SignalRegistry, assigned in registration order.
 using SignalId = std::uint32_t;
 inline constexpr SignalId kInvalidSignal = 0xFFFFFFFFu;
+// Not a signal: a sample with this id is a source's promise that nothing at or before
+// its t_ns follows (a replay paused, or waiting out a gap in its log). The engine moves
+// data time there, so what is due by then (alarm delays, staleness) shows while the
+// replay stands still; nothing is stored.
+inline constexpr SignalId kDataTimeMark = 0xFFFFFFFEu;
 
 struct Sample {
     std::int64_t t_ns = 0;  // data time: capture time from the source, ns since the Unix epoch

@@ -1,6 +1,7 @@
 #pragma once
 // Where adapters put what they decode. The engine implements it; adapters see only
-// this interface, so they never include the engine.
+// this interface, so they never include the engine. A paced replay source also pushes
+// data-time marks (signal kDataTimeMark, models/sample.h), which are not samples.
 // Thread contract: any thread, concurrently (several adapters push at once).
 
 #include <cstddef>

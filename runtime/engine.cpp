@@ -29,10 +29,10 @@ Engine::Engine(const models::SignalRegistry& registry, const EngineConfig& confi
 
 void Engine::step(std::int64_t now_ns, std::chrono::nanoseconds wait) {
     if (queue_.drain(batch_, wait)) process(batch_);
-    if (now_ns != kDataDriven && (!time_started_ || now_ns > data_time_)) {
-        advance_to(now_ns);
-        for (auto* o : observers_) o->on_time(data_time_);
-    }
+    // A clock that has caught up with the data (a replay paused at a sample's time) is
+    // reported too: otherwise what that sample raised stays unpublished until data time
+    // moves on, and a paused replay never shows the alarm it paused at.
+    if (now_ns != kDataDriven && (!time_started_ || now_ns >= data_time_)) reach(now_ns);
     published_data_time_.store(data_time_, std::memory_order_relaxed);
     steps_.fetch_add(1, std::memory_order_relaxed);
 }
@@ -42,6 +42,12 @@ void Engine::process(std::span<const Sample> batch) {
     std::uint64_t appended = 0;
     for (std::size_t i = 0; i < batch.size(); ++i) {
         const Sample& s = batch[i];
+        if (s.signal == models::kDataTimeMark) {
+            emit(batch.subspan(run_begin, i - run_begin));
+            run_begin = i + 1;
+            if (!time_started_ || s.t_ns >= data_time_) reach(s.t_ns);
+            continue;
+        }
         if (!time_started_ || s.t_ns >= next_tick_ || (s.signal < stale_.size() && stale_[s.signal])) {
             // Something time-driven may happen before this sample: report what came
             // before it first, so observers see everything in data order.
@@ -72,6 +78,15 @@ void Engine::process(std::span<const Sample> batch) {
     }
     emit(batch.subspan(run_begin));
     appended_.fetch_add(appended, std::memory_order_relaxed);
+}
+
+void Engine::reach(std::int64_t t_ns) {
+    advance_to(t_ns);
+    // Once per data time: a paused replay's clock (or its marks) says the same time
+    // again at every step.
+    if (data_time_ == reported_time_) return;
+    for (auto* o : observers_) o->on_time(data_time_);
+    reported_time_ = data_time_;
 }
 
 void Engine::emit(std::span<const Sample> run) {

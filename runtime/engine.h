@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -75,6 +76,9 @@ public:
 private:
     void process(std::span<const models::Sample> batch);
     void advance_to(std::int64_t t_ns);
+    // Data time is t_ns (a clock at or past the data, or a source's kDataTimeMark):
+    // advance to it and tell the observers, once per time.
+    void reach(std::int64_t t_ns);
     void check_staleness(std::int64_t t_ns);
     void emit(std::span<const models::Sample> run);
 
@@ -92,6 +96,8 @@ private:
     bool time_started_ = false;
     std::int64_t data_time_ = 0;
     std::int64_t next_tick_ = 0;
+    // The data time step() last told the observers about (none yet: the lowest).
+    std::int64_t reported_time_ = std::numeric_limits<std::int64_t>::min();
 
     std::atomic<std::uint64_t> appended_{0};
     std::atomic<std::uint64_t> unknown_signal_{0};

@@ -93,7 +93,11 @@ void LogSource::run(models::SampleSink& sink) {
         const CanFrame& f = next->frames[next->pos];
         if (pacer_ && !pacer_->due(f.t_ns)) {
             flush();  // what is due goes out before we wait
-            if (!pacer_->wait_until_due(f.t_ns, stop_requested_)) break;
+            const auto reached = [&](std::int64_t t) {
+                const models::Sample mark{t + config_.time_offset_ns, 0.0, models::kDataTimeMark, {}};
+                (void)sink.push(std::span(&mark, 1));
+            };
+            if (!pacer_->wait_until_due(f.t_ns, stop_requested_, reached)) break;
         }
         ++next->pos;
         frames_.fetch_add(1, std::memory_order_relaxed);

@@ -99,7 +99,7 @@ bool ReplayPacer::due(std::int64_t t_ns) {
         reanchor(t_ns);
         if (pause_offset_) pause_after_ = t_ns + *pause_offset_;
     }
-    if (t_ns < fast_until_) {
+    if (t_ns <= fast_until_) {
         last_due_ = std::max(last_due_, t_ns);
         return true;
     }
@@ -122,10 +122,21 @@ bool ReplayPacer::due(std::int64_t t_ns) {
     return false;
 }
 
-bool ReplayPacer::wait_until_due(std::int64_t t_ns, const std::atomic<bool>& stop) {
+bool ReplayPacer::wait_until_due(std::int64_t t_ns, const std::atomic<bool>& stop,
+                                 const std::function<void(std::int64_t)>& reached) {
+    std::int64_t told = kNever;
     while (!stop.load(std::memory_order_relaxed)) {
         if (due(t_ns)) return true;
         std::unique_lock lock(mutex_);
+        if (reached && anchored_) {
+            const std::int64_t at = std::min(data_at(clock::now()), t_ns - 1);
+            if (at > told) {
+                told = at;
+                lock.unlock();  // the callback pushes into the engine's queue
+                reached(at);
+                lock.lock();
+            }
+        }
         std::chrono::nanoseconds wait{std::chrono::milliseconds(20)};
         if (!paused_ && speed_ > 0) {
             const auto gap = static_cast<double>(t_ns - data_at(clock::now())) / speed_;

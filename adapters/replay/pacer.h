@@ -10,6 +10,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -24,8 +25,8 @@ class ReplayPacer {
 
     void set_speed(double speed);  // kFullSpeed: as fast as possible
     void set_paused(bool paused);
-    // Deliver as fast as possible until data time reaches `data_ns`, then resume the pace
-    // from there (paused stays paused).
+    // Deliver as fast as possible up to and including `data_ns`, then resume the pace
+    // from there (paused stays paused): a replay at a time has shown what happened then.
     void fast_forward_to(std::int64_t data_ns);
     // Deliver up to and including `data_ns`, then pause (a headless render at a data time,
     // a replay that stops at the end of a range).
@@ -47,7 +48,11 @@ class ReplayPacer {
     // long to wait at most (the caller flushes what it holds, then calls wait_until_due).
     bool due(std::int64_t t_ns);
     // Blocks until `t_ns` is due, the pace changes, or `stop` is set. Returns !stop.
-    bool wait_until_due(std::int64_t t_ns, const std::atomic<bool>& stop);
+    // While it waits, `reached(t)` (when given) hears how far the replay has got, below
+    // t_ns and rising, so the source can tell the engine that nothing earlier follows
+    // (models::kDataTimeMark): a paused replay then shows what is due at its time.
+    bool wait_until_due(std::int64_t t_ns, const std::atomic<bool>& stop,
+                        const std::function<void(std::int64_t)>& reached = {});
 
   private:
     using clock = std::chrono::steady_clock;

@@ -191,8 +191,12 @@ void SampleLogSource::run(models::SampleSink& sink) {
     constexpr std::size_t kBatch = 4096;
     std::size_t i = 0;
     while (i < samples_.size() && !stop_requested_.load()) {
+        const auto reached = [&](std::int64_t t) {
+            const models::Sample mark{t, 0.0, models::kDataTimeMark, {}};
+            (void)sink.push(std::span(&mark, 1));
+        };
         if (pacer_ && !pacer_->due(samples_[i].t_ns) &&
-            !pacer_->wait_until_due(samples_[i].t_ns, stop_requested_))
+            !pacer_->wait_until_due(samples_[i].t_ns, stop_requested_, reached))
             break;
         // What is due goes out in one batch.
         std::size_t end = i + 1;

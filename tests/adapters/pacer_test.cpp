@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <thread>
+#include <vector>
 
 namespace fovea::adapters::replay {
 namespace {
@@ -76,7 +77,8 @@ TEST(ReplayPacer, FastForwardWhilePausedStaysPausedAtTheTarget) {
     pacer.set_paused(true);
     pacer.fast_forward_to(10 * kSecond);
     EXPECT_TRUE(pacer.due(9 * kSecond));
-    EXPECT_FALSE(pacer.due(10 * kSecond));
+    EXPECT_TRUE(pacer.due(10 * kSecond)) << "the target itself is part of the jump";
+    EXPECT_FALSE(pacer.due(10 * kSecond + 1));
     EXPECT_TRUE(pacer.paused());
     EXPECT_EQ(pacer.data_time_now(), 10 * kSecond);
 }
@@ -90,6 +92,37 @@ TEST(ReplayPacer, PauseAtDeliversUpToTheTimeThenPauses) {
     EXPECT_EQ(pacer.data_time_now(), 5 * kSecond) << "paused at full speed: data time is known";
     pacer.set_paused(false);
     EXPECT_TRUE(pacer.due(6 * kSecond)) << "resumed at full speed";
+}
+
+TEST(ReplayPacer, AWaitWhilePausedTellsHowFarTheReplayGotOnce) {
+    // Paused at 5 s with the next sample at 8 s: the source hears 5 s (nothing up to it
+    // follows), once however long it waits; with the next sample at 5 s + 1 ns only up to
+    // 5 s again, never the next sample's own time.
+    ReplayPacer pacer(ReplayPacer::kFullSpeed);
+    pacer.pause_at(5 * kSecond);
+    ASSERT_TRUE(pacer.due(5 * kSecond));
+    ASSERT_FALSE(pacer.due(8 * kSecond));
+    std::atomic<bool> stop{false};
+    std::vector<std::int64_t> heard;
+    std::thread waiter([&] {
+        pacer.wait_until_due(8 * kSecond, stop, [&](std::int64_t t) { heard.push_back(t); });
+    });
+    std::this_thread::sleep_for(70ms);  // several of the wait's 20 ms rounds
+    stop = true;
+    pacer.interrupt();
+    waiter.join();
+    EXPECT_EQ(heard, std::vector<std::int64_t>{5 * kSecond});
+    heard.clear();
+    stop = false;
+    EXPECT_FALSE(pacer.due(5 * kSecond + 1));
+    std::thread again([&] {
+        pacer.wait_until_due(5 * kSecond + 1, stop, [&](std::int64_t t) { heard.push_back(t); });
+    });
+    std::this_thread::sleep_for(30ms);
+    stop = true;
+    pacer.interrupt();
+    again.join();
+    EXPECT_EQ(heard, std::vector<std::int64_t>{5 * kSecond});
 }
 
 TEST(ReplayPacer, PauseAtAnOffsetCountsFromTheFirstSample) {

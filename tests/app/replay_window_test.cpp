@@ -137,7 +137,9 @@ TEST_F(ReplayWindow, NextAlarmJumpsToItAndShowsIt) {
         [&] { return state_of("TyrePressureLowRL") == alarms::AlarmState::Unacknowledged; },
         std::chrono::seconds(3)))
         << "paused at " << controller->position();
-    EXPECT_LT(controller->position(), first + kS) << "paused just past the activation";
+    // Paused at the activation itself: the log sources tell the engine that data time
+    // has reached it, so the alarm shows without a later sample.
+    EXPECT_EQ(controller->position(), first);
     EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Normal);
     QTest::qWait(150);  // a timeline tick
     EXPECT_GE(controller->timeline().track().position(), first);

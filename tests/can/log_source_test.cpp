@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <thread>
 
 #include "adapters/can/bus_signals.h"
@@ -16,10 +17,21 @@ namespace {
 
 constexpr std::int64_t kS = 1'000'000'000;
 
+// Keeps the samples; a paced source's data-time marks (not samples) apart.
 struct CountingSink : models::SampleSink {
     std::vector<models::Sample> got;
+    std::vector<std::int64_t> marks;
+    std::int64_t newest = std::numeric_limits<std::int64_t>::min();  // samples and marks
+    bool out_of_order = false;
     std::size_t offer(std::span<const models::Sample> b) override {
-        got.insert(got.end(), b.begin(), b.end());
+        for (const auto& s : b) {
+            out_of_order |= s.t_ns < newest;
+            newest = std::max(newest, s.t_ns);
+            if (s.signal == models::kDataTimeMark)
+                marks.push_back(s.t_ns);
+            else
+                got.push_back(s);
+        }
         return b.size();
     }
     bool push(std::span<const models::Sample> b) override {
@@ -122,7 +134,8 @@ TEST(LogSource, MergesLogsInTimeOrderAndCountsUnmappedBuses) {
     for (int i = 0; i < 2000 && !source.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     source.stop();
     ASSERT_TRUE(source.finished());
-    for (std::size_t i = 1; i < sink.got.size(); ++i) ASSERT_LE(sink.got[i - 1].t_ns, sink.got[i].t_ns) << i;
+    EXPECT_FALSE(sink.out_of_order) << "samples and marks in time order";
+    EXPECT_FALSE(sink.marks.empty()) << "waiting for the pace, the source says how far it got";
     EXPECT_EQ(source.stats().frames, 2 * frames.size());
     EXPECT_EQ(source.stats().unmapped_frames, frames.size());
     EXPECT_EQ(source.stats().unknown_frames, 0u);

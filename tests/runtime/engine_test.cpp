@@ -128,6 +128,43 @@ TEST(Engine, LiveTimeAdvancesWithoutData) {
     EXPECT_EQ(engine.model().current_quality(0), Quality::uncertain(models::QualityReason::Stale));
 }
 
+TEST(Engine, AClockThatCaughtUpWithTheDataIsReportedOnce) {
+    // A replay paused exactly at a sample: the observers must hear that time has reached
+    // it (the alarm engine publishes then), but only once however often the clock asks.
+    auto registry = two_signals();
+    Engine engine(registry, EngineConfig{});
+    Recorder rec;
+    engine.add_observer(rec);
+    engine.sink().offer(std::vector<Sample>{{5 * kMs, 1, 0, {}}});
+    engine.step(5 * kMs);
+    engine.step(5 * kMs);
+    engine.sink().offer(std::vector<Sample>{{7 * kMs, 2, 0, {}}});
+    engine.step(7 * kMs);
+    engine.step(7 * kMs);
+    EXPECT_EQ(rec.events, (std::vector<std::string>{"s 0 @5000000 = 1", "time 5000000", "s 0 @7000000 = 2", "time 7000000"}));
+}
+
+TEST(Engine, ADataTimeMarkMovesTimeOnWithoutBeingStored) {
+    // A replay source paused at 45 ms promises that nothing up to it follows: the engine
+    // runs what is due by then (staleness of `fast` at 30 ms, the 40 ms tick) and says
+    // that time has reached 45 ms, once. An older mark changes nothing.
+    auto registry = two_signals();
+    Engine engine(registry, EngineConfig{});
+    Recorder rec;
+    engine.add_observer(rec);
+    const std::vector<Sample> input{{0, 1, 0, {}}, {45 * kMs, 0, models::kDataTimeMark, {}},
+                                    {45 * kMs, 0, models::kDataTimeMark, {}},
+                                    {20 * kMs, 0, models::kDataTimeMark, {}}};
+    engine.sink().offer(input);
+    engine.step(kDataDriven);
+    EXPECT_EQ(rec.events, (std::vector<std::string>{"s 0 @0 = 1", "time 10000000", "time 20000000", "stale 0 @30000000",
+                                                    "time 30000000", "time 40000000", "time 45000000"}));
+    EXPECT_EQ(engine.data_time(), 45 * kMs);
+    EXPECT_EQ(engine.model().latest(0)->t_ns, 0) << "the mark is not a sample";
+    EXPECT_EQ(engine.stats().appended, 1u);
+    EXPECT_EQ(engine.stats().unknown_signal, 0u);
+}
+
 TEST(EngineThread, ShutdownLosesNothingThatWasAccepted) {
     models::SignalRegistry registry;
     for (int i = 0; i < 4; ++i) (void)registry.add({.name = fmt::format("p{}", i)});

@@ -33,10 +33,6 @@ class ActivationTimes final : public alarms::JournalListener {
 };
 
 constexpr std::int64_t kSecond = 1'000'000'000;
-// A jump to an alarm stops this far past its activation: the alarm engine evaluates a
-// data time once a later sample arrived, so a paused replay exactly at the activation
-// would not show it yet.
-constexpr std::int64_t kPastMark = kSecond / 10;
 
 }  // namespace
 
@@ -210,14 +206,14 @@ void ReplayController::replace_window(std::int64_t data_ns) {
 void ReplayController::next_alarm() {
     const std::int64_t now = position();
     const auto it = std::upper_bound(marks_.begin(), marks_.end(), now + kSecond / 2);
-    if (it != marks_.end()) seek(*it + kPastMark);
+    if (it != marks_.end()) seek(*it);
 }
 
 void ReplayController::previous_alarm() {
     // One second of grace, so a second press goes to the one before.
     const std::int64_t now = position();
     const auto it = std::lower_bound(marks_.begin(), marks_.end(), now - kSecond);
-    if (it != marks_.begin()) seek(*std::prev(it) + kPastMark);
+    if (it != marks_.begin()) seek(*std::prev(it));
 }
 
 int open_replay_window(runtime::Project project, ReplayLogs logs, double speed, int argc,
