@@ -108,9 +108,11 @@ void surface_hit(const CompiledStyle& s, Accumulator& acc, Sample& smp, const Ra
 
 // Gradients are stored per index step with 1 / spacing applied at build time, so they
 // are world gradients.
+// Always inlined: GCC keeps the contour case out of line for its size, and the call
+// per sample then costs as much as a tenth of what the sample does.
 template <LocalMode M>
-inline void accumulate(const CompiledStyle& s, Accumulator& acc, Sample& smp, const RayContext& ray,
-                       std::uint16_t object) {
+[[gnu::always_inline]] inline void accumulate(const CompiledStyle& s, Accumulator& acc, Sample& smp,
+                                              const RayContext& ray, std::uint16_t object) {
     if constexpr (M == LocalMode::Dvr) {
         const float v = smp.value();
         const float a = s.alpha[static_cast<std::size_t>(v * (kLutSize - 1) + 0.5f)];
