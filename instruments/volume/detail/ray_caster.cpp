@@ -263,6 +263,42 @@ class Caster {
         std::uint64_t second = 0;  // bit i: sample k + i holds the brick's second object
         unsigned outside = 0;
         constexpr unsigned kB = RenderVolume::kBrick;
+#if defined(__SSE2__)
+        // Four samples at a time: their positions and nearest voxels in SSE2 (the same
+        // operations as t_of() and the scalar loop, so the same voxels), then four bit
+        // look-ups. Lanes past the run are computed and dropped.
+        const __m128 step = _mm_set1_ps(f_.step), half = _mm_set1_ps(0.5f);
+        const __m128 ox = _mm_set1_ps(ray_.origin.x), oy = _mm_set1_ps(ray_.origin.y),
+                     oz = _mm_set1_ps(ray_.origin.z);
+        const __m128 dx = _mm_set1_ps(ray_.dir.x), dy = _mm_set1_ps(ray_.dir.y),
+                     dz = _mm_set1_ps(ray_.dir.z);
+        const __m128i cx = _mm_set1_epi32(labels.corner.x), cy = _mm_set1_epi32(labels.corner.y),
+                      cz = _mm_set1_epi32(labels.corner.z);
+        const __m128i lane = _mm_set_epi32(3, 2, 1, 0), end = _mm_set1_epi32(k_stop);
+        __m128i out = _mm_setzero_si128();
+        for (int i = 0; i < n; i += 4) {
+            const __m128i index = _mm_add_epi32(_mm_set1_epi32(k + i), lane);
+            const __m128 t = _mm_mul_ps(_mm_add_ps(_mm_cvtepi32_ps(index), half), step);
+            auto voxel = [&](__m128 o, __m128 d, __m128i c) {
+                const __m128 p = _mm_add_ps(o, _mm_mul_ps(t, d));
+                return _mm_sub_epi32(_mm_cvttps_epi32(_mm_add_ps(p, half)), c);
+            };
+            const __m128i x = voxel(ox, dx, cx), y = voxel(oy, dy, cy), z = voxel(oz, dz, cz);
+            const __m128i in_run = _mm_cmplt_epi32(index, end);
+            out = _mm_or_si128(out, _mm_and_si128(_mm_or_si128(_mm_or_si128(x, y), z), in_run));
+            const __m128i bit = _mm_and_si128(
+                _mm_add_epi32(_mm_add_epi32(x, _mm_slli_epi32(y, 3)), _mm_slli_epi32(z, 6)),
+                _mm_set1_epi32(kB * kB * kB - 1));
+            alignas(16) std::uint32_t bits[4];
+            _mm_store_si128(reinterpret_cast<__m128i*>(bits), bit);
+            for (int j = 0; j < 4; ++j)
+                second |= ((*labels.mask)[bits[j] >> 6] >> (bits[j] & 63) & 1u) << ((i + j) & 63);
+        }
+        alignas(16) std::uint32_t lanes[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(lanes), out);
+        outside = (lanes[0] | lanes[1] | lanes[2] | lanes[3]) & ~(kB - 1);
+        if (n < 64) second &= (std::uint64_t{1} << n) - 1;
+#else
         for (int i = 0; i < n; ++i) {
             const glm::vec3 p = ray_.origin + ray_.t_of(k + i) * ray_.dir;
             const glm::ivec3 v = glm::ivec3(p + 0.5f) - labels.corner;
@@ -272,6 +308,7 @@ class Caster {
             const unsigned bit = (x + kB * (y + kB * z)) & (kB * kB * kB - 1);
             second |= ((*labels.mask)[bit >> 6] >> (bit & 63) & 1u) << i;
         }
+#endif
         if (outside) return march_by_sample(labels, k, k_stop);
         std::uint64_t clipped = 0;  // bit i: sample k + i is on the clipped side
         const std::uint32_t planes0 = f_.object_planes[labels.objects[0]],
