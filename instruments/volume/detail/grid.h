@@ -119,23 +119,20 @@ struct Grid {
         const std::int8_t* q = grad + c.base * 4;
         const std::size_t y = sy * 4, z = sz * 4;
 #if defined(__SSE2__)
-        // One voxel's (gx, gy, gz, |g|) bytes in four lanes; the fourth is not used.
-        auto corner = [](const std::int8_t* v) {
-            std::int32_t word;
-            std::memcpy(&word, v, 4);
-            __m128i x = _mm_cvtsi32_si128(word);
-            x = _mm_unpacklo_epi8(x, x);
-            x = _mm_unpacklo_epi16(x, x);
-            return _mm_cvtepi32_ps(_mm_srai_epi32(x, 24));  // sign-extended bytes
-        };
+        // A cell row's two voxels, (gx, gy, gz, |g|) bytes each (eight adjacent bytes),
+        // sign-extended into four float lanes per voxel; the fourth lane is not used.
         auto lerp = [](__m128 a, __m128 b, __m128 w) {
             return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), w));
         };
         const __m128 fx = _mm_set1_ps(c.fx), fy = _mm_set1_ps(c.fy), fz = _mm_set1_ps(c.fz);
-        const __m128 c00 = lerp(corner(q), corner(q + 4), fx),
-                     c10 = lerp(corner(q + y), corner(q + y + 4), fx);
-        const __m128 c01 = lerp(corner(q + z), corner(q + z + 4), fx);
-        const __m128 c11 = lerp(corner(q + z + y), corner(q + z + y + 4), fx);
+        auto row = [&](const std::int8_t* v) {
+            const __m128i bytes = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(v));
+            const __m128i words = _mm_unpacklo_epi8(bytes, bytes);
+            const __m128 a = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(words, words), 24));
+            const __m128 b = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpackhi_epi16(words, words), 24));
+            return lerp(a, b, fx);
+        };
+        const __m128 c00 = row(q), c10 = row(q + y), c01 = row(q + z), c11 = row(q + z + y);
         const __m128 g = _mm_mul_ps(lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz),
                                     _mm_set1_ps(1.0f / 127.0f));
         alignas(16) float out[4];
