@@ -177,8 +177,9 @@ class Caster {
         int brick = (b[2] * bdims.y + b[1]) * bdims.x + b[0];
         const float inv_dt = 1.0f / dt;
         for (;;) {
-            // The nearest face, chosen without branches: which axis it is does not follow
-            // a pattern a branch predictor could learn.
+            // The nearest face (ties: x, then y, then z). A flag per axis keeps b and
+            // t_next in registers; indexing them with the crossed axis made every step
+            // slower (measured), and so did choosing the axis by arithmetic.
             const bool cross_x = t_next[0] <= t_next[1] && t_next[0] <= t_next[2];
             const bool cross_y = !cross_x && t_next[1] <= t_next[2];
             const bool cross_z = !cross_x && !cross_y;
