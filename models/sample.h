@@ -26,4 +26,9 @@ struct Sample {
 // Fits in 24 bytes so a ring slot is three machine words.
 static_assert(sizeof(Sample) == 24);
 
+// A kDataTimeMark at t_ns (see above).
+inline Sample data_time_mark(std::int64_t t_ns) {
+    return {t_ns, 0.0, kDataTimeMark, {}};
+}
+
 }  // namespace fovea::models

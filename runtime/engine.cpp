@@ -32,7 +32,7 @@ void Engine::step(std::int64_t now_ns, std::chrono::nanoseconds wait) {
     // A clock that has caught up with the data (a replay paused at a sample's time) is
     // reported too: otherwise what that sample raised stays unpublished until data time
     // moves on, and a paused replay never shows the alarm it paused at.
-    if (now_ns != kDataDriven && (!time_started_ || now_ns >= data_time_)) reach(now_ns);
+    if (now_ns != kDataDriven) reach(now_ns);
     published_data_time_.store(data_time_, std::memory_order_relaxed);
     steps_.fetch_add(1, std::memory_order_relaxed);
 }
@@ -45,7 +45,7 @@ void Engine::process(std::span<const Sample> batch) {
         if (s.signal == models::kDataTimeMark) {
             emit(batch.subspan(run_begin, i - run_begin));
             run_begin = i + 1;
-            if (!time_started_ || s.t_ns >= data_time_) reach(s.t_ns);
+            reach(s.t_ns);
             continue;
         }
         if (!time_started_ || s.t_ns >= next_tick_ || (s.signal < stale_.size() && stale_[s.signal])) {
@@ -81,6 +81,7 @@ void Engine::process(std::span<const Sample> batch) {
 }
 
 void Engine::reach(std::int64_t t_ns) {
+    if (time_started_ && t_ns < data_time_) return;  // behind the data: nothing new
     advance_to(t_ns);
     // Once per data time: a paused replay's clock (or its marks) says the same time
     // again at every step.

@@ -76,7 +76,7 @@ public:
 private:
     void process(std::span<const models::Sample> batch);
     void advance_to(std::int64_t t_ns);
-    // Data time is t_ns (a clock at or past the data, or a source's kDataTimeMark):
+    // Data time is t_ns (the clock, or a source's kDataTimeMark; a time behind the data is ignored):
     // advance to it and tell the observers, once per time.
     void reach(std::int64_t t_ns);
     void check_staleness(std::int64_t t_ns);

@@ -94,7 +94,7 @@ void LogSource::run(models::SampleSink& sink) {
         if (pacer_ && !pacer_->due(f.t_ns)) {
             flush();  // what is due goes out before we wait
             const auto reached = [&](std::int64_t t) {
-                const models::Sample mark{t + config_.time_offset_ns, 0.0, models::kDataTimeMark, {}};
+                const models::Sample mark = models::data_time_mark(t + config_.time_offset_ns);
                 (void)sink.push(std::span(&mark, 1));
             };
             if (!pacer_->wait_until_due(f.t_ns, stop_requested_, reached)) break;

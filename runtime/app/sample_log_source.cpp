@@ -190,11 +190,11 @@ void SampleLogSource::stop() {
 void SampleLogSource::run(models::SampleSink& sink) {
     constexpr std::size_t kBatch = 4096;
     std::size_t i = 0;
+    const auto reached = [&](std::int64_t t) {
+        const models::Sample mark = models::data_time_mark(t);
+        (void)sink.push(std::span(&mark, 1));
+    };
     while (i < samples_.size() && !stop_requested_.load()) {
-        const auto reached = [&](std::int64_t t) {
-            const models::Sample mark{t, 0.0, models::kDataTimeMark, {}};
-            (void)sink.push(std::span(&mark, 1));
-        };
         if (pacer_ && !pacer_->due(samples_[i].t_ns) &&
             !pacer_->wait_until_due(samples_[i].t_ns, stop_requested_, reached))
             break;

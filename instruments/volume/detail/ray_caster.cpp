@@ -252,7 +252,7 @@ class Caster {
                 if (march_two_objects(labels, k, std::min(k_exit, k + 64))) return true;
             return false;
         }
-        return march_by_sample(labels, k, k_exit);
+        return march_by_sample(k, k_exit);
     }
     // Samples [k, k_stop) (at most 64) of a two-object brick: the object and the
     // clipped side of every sample as bit masks first, without a branch per sample, then
@@ -310,7 +310,7 @@ class Caster {
             second |= ((*labels.mask)[bit >> 6] >> (bit & 63) & 1u) << i;
         }
 #endif
-        if (outside) return march_by_sample(labels, k, k_stop);
+        if (outside) return march_by_sample(k, k_stop);
         std::uint64_t clipped = 0;  // bit i: sample k + i is on the clipped side
         const std::uint32_t planes0 = f_.object_planes[labels.objects[0]],
                             planes1 = f_.object_planes[labels.objects[1]];
@@ -341,12 +341,14 @@ class Caster {
         }
         return false;
     }
-    // Samples [k, k_stop) with each one's key looked up on its own.
-    bool march_by_sample(const BrickLabels& labels, int k, int k_stop) {
-        int key = key_at(k, labels);
+    // Samples [k, k_stop) with each one's key looked up in the label grid on its own
+    // (bricks of three or more objects, and the rare two-object run that reaches past
+    // its brick by a rounding error at a face).
+    bool march_by_sample(int k, int k_stop) {
+        int key = key_at(k);
         while (k < k_stop) {
             int k_run = k + 1, next = -1;
-            while (k_run < k_stop && (next = key_at(k_run, labels)) == key) ++k_run;
+            while (k_run < k_stop && (next = key_at(k_run)) == key) ++k_run;
             if (key != key_) begin(key, static_cast<std::uint16_t>(key >> 1));
             if (!seg_.done() && sample(k, k_run)) return true;
             k = k_run;
@@ -354,7 +356,7 @@ class Caster {
         }
         return false;
     }
-    // A mixed brick's labels: from its two-object mask if it has one, else the grid.
+    // A mixed brick's two-object mask, if it has one.
     BrickLabels brick_labels(int brick, const int (&at)[3]) const {
         const RenderVolume::Brick& br = vol_.bricks()[static_cast<std::size_t>(brick)];
         if (br.labels == RenderVolume::kNoLabelMask) return {};
@@ -363,25 +365,10 @@ class Caster {
                 {objects[0], objects[1]},
                 glm::ivec3(at[0], at[1], at[2]) * RenderVolume::kBrick};
     }
-    // The object of the voxel nearest to p (in the box), as the label grid has it.
-    std::uint16_t object_at(glm::vec3 p, const BrickLabels& labels) const {
-        if (labels.mask) {
-            // floor(p + 0.5): p + 0.5 >= 0 in the box, and a rounding error below it
-            // means voxel 0, as the grid's border would.
-            const glm::ivec3 v = glm::ivec3(p + 0.5f) - labels.corner;
-            constexpr unsigned kB = RenderVolume::kBrick;
-            if (static_cast<unsigned>(v.x) < kB && static_cast<unsigned>(v.y) < kB &&
-                static_cast<unsigned>(v.z) < kB) {
-                const unsigned bit = static_cast<unsigned>(v.x) + kB * (v.y + kB * v.z);
-                return labels.objects[((*labels.mask)[bit >> 6] >> (bit & 63)) & 1u];
-            }
-        }
-        return ray_.grid.label[ray_.grid.nearest(p)];
-    }
-    // The key (object * 2 + clipped) of sample k, from its nearest voxel.
-    int key_at(int k, const BrickLabels& labels) const {
+    // The key (object * 2 + clipped) of sample k, from its nearest voxel in the grid.
+    int key_at(int k) const {
         const float t = ray_.t_of(k);
-        const std::uint16_t obj = object_at(ray_.origin + t * ray_.dir, labels);
+        const std::uint16_t obj = ray_.grid.label[ray_.grid.nearest(ray_.origin + t * ray_.dir)];
         int clipped = 0;
         if (const std::uint32_t bits = f_.object_planes[obj]) {
             for (std::size_t pl = 0; pl < f_.planes.size(); ++pl)
