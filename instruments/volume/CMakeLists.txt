@@ -10,6 +10,7 @@ add_library(fovea_volume STATIC
   renderer.cpp
   detail/local_modes.cpp
   detail/ray_caster.cpp
+  detail/ray_spans.cpp
 )
 add_library(fovea::volume ALIAS fovea_volume)
 target_include_directories(fovea_volume PUBLIC ${PROJECT_SOURCE_DIR})

@@ -289,6 +289,38 @@ TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
     EXPECT_GT(render(*rv, surface, 64, 64, img).rays_terminated, 100u) << "opaque surfaces end their rays";
 }
 
+// Rays start and stop at the splatted bounding spheres of the active bricks: whatever
+// the camera (zoomed in so that most bricks lie off the image, panned, looking straight
+// down, a single small object visible), the image is the one without any skipping, and
+// a ray that meets no active brick shows the background.
+TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
+    const models::Phantom ph = models::make_engine_phantom(64);
+    const auto rv = prepare(ph.intensity, &ph.labels);
+    Scene one = default_scene(*rv, LocalMode::Surface);
+    for (std::size_t o = 0; o < one.looks.size(); ++o) one.looks[o].a.visible = o == models::kCoolantChannels;
+    struct Case {
+        Scene scene;
+        Camera camera;
+    };
+    std::vector<Case> views;
+    for (const Scene& s : {default_scene(*rv, LocalMode::Dvr), default_scene(*rv, LocalMode::Mip), one}) {
+        views.push_back({s, Camera{.yaw_deg = 20.0f, .pitch_deg = 10.0f, .zoom = 4.0f, .pan = {0.3f, -0.2f}}});
+        views.push_back({s, Camera{.yaw_deg = -80.0f, .pitch_deg = 89.0f, .zoom = 1.0f}});
+        views.push_back({s, Camera{.yaw_deg = 135.0f, .pitch_deg = -40.0f, .zoom = 0.7f}});
+    }
+    for (Case& v : views) {
+        v.scene.camera = v.camera;
+        Image spans, full;
+        const RenderStats skipped = render(*rv, v.scene, 80, 60, spans, {.threads = 2});
+        const RenderStats all = render(*rv, v.scene, 80, 60, full, {.threads = 2, .skip_empty = false});
+        EXPECT_LT(skipped.steps, all.steps);
+        int worst = 0;
+        for (std::size_t i = 0; i < spans.rgba.size(); ++i)
+            worst = std::max(worst, std::abs(spans.rgba[i] - full.rgba[i]));
+        EXPECT_LE(worst, 2) << "yaw " << v.camera.yaw_deg << " zoom " << v.camera.zoom;
+    }
+}
+
 TEST(RenderVolume, ObjectsComeFromTheLabelMapWithNamesAndLookup) {
     const models::Phantom ph = models::make_engine_phantom(32);
     const auto rv = prepare(ph.intensity, &ph.labels, GradientEstimator::Regression, ph.table);

@@ -10,11 +10,22 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "instruments/volume/detail/ray_spans.h"
 #include "instruments/volume/render_volume.h"
 #include "instruments/volume/renderer.h"
 #include "instruments/volume/style.h"
 
 namespace fovea::volume::detail {
+
+// Rounding to int by truncation, for floats well inside the int range: std::floor and
+// std::ceil take a dozen instructions each without SSE4.1.
+inline int floor_int(float x) {
+    const int i = static_cast<int>(x);
+    return i - (x < static_cast<float>(i));
+}
+inline int ceil_int(float x) {
+    return -floor_int(-x);
+}
 
 constexpr int kLutSize = 1024;          // transfer function bins over the normalised value range
 constexpr int kSpecularLutSize = 1024;  // intervals of the specular power table over cos 0..1
@@ -93,6 +104,11 @@ struct Frame {
     std::vector<std::int32_t> brick_key;
     glm::vec3 active_lo{0.0f},
         active_hi{-1.0f};  // index-space box around the active bricks (empty: none)
+    // With empty-space skipping: the active bricks' footprints, and from them each
+    // pixel's span (filled before the rays run). Without: rays clip to the active box.
+    std::vector<BrickFootprint> footprints;
+    RaySpans spans;
+    bool use_spans = false;
     struct Plane {
         glm::vec3 normal;  // in index space, scaled so that dot(normal, index) - offset is the test
         float offset;

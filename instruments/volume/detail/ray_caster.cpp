@@ -1,7 +1,8 @@
 // The rays of the two-level renderer (thesis section 2.3.2): front to back, each ray is
 // cut into segments where the object label (or the clipped side of a plane) changes;
 // a segment accumulates its local mode, and when it ends its representative is merged
-// into the pixel by the global mode. A ray walks brick by brick: inactive bricks are
+// into the pixel by the global mode. A ray runs only between the first and last active
+// brick it can meet (detail/ray_spans.h) and walks brick by brick: inactive bricks are
 // jumped over, bricks of one object and one side of every plane are sampled in one run
 // of the segment's mode (no label look-ups), and only the others look labels up per
 // sample.
@@ -19,14 +20,6 @@
 namespace fovea::volume::detail {
 
 namespace {
-
-int floor_int(float x) {
-    const int i = static_cast<int>(x);
-    return i - (x < static_cast<float>(i));
-}
-int ceil_int(float x) {
-    return -floor_int(-x);
-}
 
 struct Segment {
     const KeyStyles* styles = nullptr;
@@ -288,7 +281,8 @@ class Caster {
             const __m128i in_run = _mm_cmplt_epi32(index, end);
             out = _mm_or_si128(out, _mm_and_si128(_mm_or_si128(_mm_or_si128(x, y), z), in_run));
             const __m128i bit = _mm_and_si128(
-                _mm_add_epi32(_mm_add_epi32(x, _mm_slli_epi32(y, 3)), _mm_slli_epi32(z, 6)),
+                _mm_add_epi32(_mm_add_epi32(x, _mm_slli_epi32(y, std::countr_zero(kB))),
+                              _mm_slli_epi32(z, 2 * std::countr_zero(kB))),
                 _mm_set1_epi32(kB * kB * kB - 1));
             alignas(16) std::uint32_t bits[4];
             _mm_store_si128(reinterpret_cast<__m128i*>(bits), bit);
@@ -433,15 +427,17 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
             const glm::vec3 start_world =
                 v.centre + x * v.right + y * v.up - v.forward * f.diagonal;
             const glm::vec3 start = start_world * inv_spacing - 0.5f;
+            const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
             float t0, t1, a0, a1;
             // Rays start at the volume box and sample only where the active bricks are.
-            if (rays.clip_to_box(start, glm::vec3(-0.5f), box_hi, t0, t1) &&
-                rays.clip_to_box(start, f.active_lo, f.active_hi, a0, a1)) {
+            const bool meets_active =
+                f.use_spans ? (a0 = f.spans.enter[at]) < (a1 = f.spans.exit[at])
+                            : rays.clip_to_box(start, f.active_lo, f.active_hi, a0, a1);
+            if (meets_active && rays.clip_to_box(start, glm::vec3(-0.5f), box_hi, t0, t1)) {
                 const RayContext ray{f,         grid,    start + t0 * rays.dir,          rays.dir,
                                      v.forward, t1 - t0, 1.0f / std::max(t1 - t0, 1e-6f)};
                 Caster(f, rays, ray, r, tile_stats).cast(a0 - t0, a1 - t0);
             }
-            const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
             if (f.value_image) out.value[at] = r.value;
             // Over the background (straight RGBA in the scene, premultiplied out).
             std::uint8_t* dst = &out.rgba[at * 4];
