@@ -315,6 +315,11 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
     f.light =
         glm::normalize(scene.light.x * v.right + scene.light.y * v.up + scene.light.z * to_viewer);
     f.half = glm::normalize(f.light + to_viewer);
+    for (int a = 0; a < 3; ++a) {
+        f.shading_rows[a][0] = f.light[a];
+        f.shading_rows[a][1] = f.half[a];
+        f.shading_rows[a][2] = v.forward[a];
+    }
     return f;
 }
 

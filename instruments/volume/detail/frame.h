@@ -118,7 +118,10 @@ struct Frame {
     float step = 1.0f;                         // world units between samples
     float diagonal = 1.0f;                     // world length of the box diagonal
     glm::vec3 light{0, 0, 1}, half{0, 0, 1};  // world directions (towards light, Blinn half vector)
-    glm::vec4 background{0, 0, 0, 1};         // straight RGBA
+    // Column a holds axis a of (light, half, view forward, 0): a gradient g gives the three
+    // dot products shading needs as g.x * row 0 + g.y * row 1 + g.z * row 2.
+    alignas(16) float shading_rows[3][4] = {};
+    glm::vec4 background{0, 0, 0, 1};  // straight RGBA
     bool value_image = false;
 
     void active_box_from_bricks(const RenderVolume& volume);

@@ -114,11 +114,12 @@ struct Grid {
         return (c0 + (c1 - c0) * c.fz) * (1.0f / 65535.0f);
 #endif
     }
-    // Interpolated quantised gradient, in fractions of the largest gradient.
-    glm::vec3 gradient_at(const Cell& c) const {
+#if defined(__SSE2__)
+    // Interpolated quantised gradient (x, y, z lanes; the fourth is not used), in
+    // fractions of the largest gradient.
+    __m128 gradient_vector(const Cell& c) const {
         const std::int8_t* q = grad + c.base * 4;
         const std::size_t y = sy * 4, z = sz * 4;
-#if defined(__SSE2__)
         // A cell row's two voxels, (gx, gy, gz, |g|) bytes each (eight adjacent bytes),
         // sign-extended into four float lanes per voxel; the fourth lane is not used.
         auto lerp = [](__m128 a, __m128 b, __m128 w) {
@@ -133,12 +134,19 @@ struct Grid {
             return lerp(a, b, fx);
         };
         const __m128 c00 = row(q), c10 = row(q + y), c01 = row(q + z), c11 = row(q + z + y);
-        const __m128 g = _mm_mul_ps(lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz),
-                                    _mm_set1_ps(1.0f / 127.0f));
+        return _mm_mul_ps(lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz),
+                          _mm_set1_ps(1.0f / 127.0f));
+    }
+#endif
+    // Interpolated quantised gradient, in fractions of the largest gradient.
+    glm::vec3 gradient_at(const Cell& c) const {
+#if defined(__SSE2__)
         alignas(16) float out[4];
-        _mm_store_ps(out, g);
+        _mm_store_ps(out, gradient_vector(c));
         return {out[0], out[1], out[2]};
 #else
+        const std::int8_t* q = grad + c.base * 4;
+        const std::size_t y = sy * 4, z = sz * 4;
         auto lerp_x = [&](const std::int8_t* a, int axis) {
             return static_cast<float>(a[axis]) + static_cast<float>(a[axis + 4] - a[axis]) * c.fx;
         };

@@ -37,7 +37,7 @@ void surface_hit(const CompiledStyle& s, Accumulator& acc, Sample& smp, const Ra
         normal = -grid.gradient_at(grid.clamped_cell(hit_p));
         hit_v = s.iso;
     }
-    acc.hit_rgb = shade(s, ray.f, normal, s.colour);
+    acc.hit_rgb = shade(s, shading_dots(ray.f, normal), s.colour);
     acc.hit_value = hit_v;
     acc.hit = true;
     acc.done = true;

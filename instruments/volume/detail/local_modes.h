@@ -88,15 +88,40 @@ struct Accumulator {
     float hit_value = 0.0f;
 };
 
-inline glm::vec3 shade(const CompiledStyle& s, const Frame& f, glm::vec3 normal_world,
-                       glm::vec3 base) {
-    const float len2 = glm::dot(normal_world, normal_world);
-    if (len2 < 1e-12f) return base * (s.ambient + s.diffuse);
-    glm::vec3 n = normal_world * (1.0f / std::sqrt(len2));
-    if (glm::dot(n, -f.view.forward) < 0.0f) n = -n;  // face the viewer (two-sided)
-    const float diff = std::max(glm::dot(n, f.light), 0.0f);
+// What Blinn-Phong needs of a gradient g: g . light, g . half, g . forward and |g|^2
+// (the normal is g / |g|, turned towards the viewer).
+struct ShadingDots {
+    float light, half, forward, length2;
+};
+inline ShadingDots shading_dots(const Frame& f, glm::vec3 g) {
+    return {glm::dot(g, f.light), glm::dot(g, f.half), glm::dot(g, f.view.forward), glm::dot(g, g)};
+}
+#if defined(__SSE2__)
+// The same from a gradient vector (Grid::gradient_vector): the three dot products as
+// one matrix product with Frame::shading_rows.
+inline ShadingDots shading_dots(const Frame& f, __m128 g) {
+    const __m128 gx = _mm_shuffle_ps(g, g, _MM_SHUFFLE(0, 0, 0, 0)),
+                 gy = _mm_shuffle_ps(g, g, _MM_SHUFFLE(1, 1, 1, 1)),
+                 gz = _mm_shuffle_ps(g, g, _MM_SHUFFLE(2, 2, 2, 2));
+    const __m128 dots = _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, _mm_load_ps(f.shading_rows[0])),
+                                              _mm_mul_ps(gy, _mm_load_ps(f.shading_rows[1]))),
+                                   _mm_mul_ps(gz, _mm_load_ps(f.shading_rows[2])));
+    const __m128 sq = _mm_mul_ps(g, g);  // x^2 + y^2 + z^2 in lane 0, without lane 3
+    const __m128 xz = _mm_add_ss(sq, _mm_movehl_ps(sq, sq));
+    alignas(16) float d[4];
+    _mm_store_ps(d, dots);
+    return {d[0], d[1], d[2], _mm_cvtss_f32(_mm_add_ss(xz, _mm_shuffle_ps(sq, sq, 1)))};
+}
+#endif
+
+inline glm::vec3 shade(const CompiledStyle& s, const ShadingDots& g, glm::vec3 base) {
+    if (g.length2 < 1e-12f) return base * (s.ambient + s.diffuse);
+    // Dividing the dot products by |g| normalises the normal; the sign turns it towards
+    // the viewer (two-sided lighting).
+    const float inv = (g.forward > 0.0f ? -1.0f : 1.0f) / std::sqrt(g.length2);
+    const float diff = std::max(g.light * inv, 0.0f);
     const float spec =
-        s.specular > 0.0f ? s.specular_of(std::clamp(glm::dot(n, f.half), 0.0f, 1.0f)) : 0.0f;
+        s.specular > 0.0f ? s.specular_of(std::clamp(g.half * inv, 0.0f, 1.0f)) : 0.0f;
     return glm::min(base * (s.ambient + s.diffuse * diff) + glm::vec3(s.specular * spec),
                     glm::vec3(1.0f));
 }
@@ -117,7 +142,15 @@ template <LocalMode M>
         const float v = smp.value();
         const float a = s.alpha[static_cast<std::size_t>(v * (kLutSize - 1) + 0.5f)];
         if (a <= 0.0f) return;
-        const glm::vec3 c = s.shaded ? shade(s, ray.f, smp.gradient(), s.colour) : s.colour;
+#if defined(__SSE2__)
+        // The gradient straight into the dot products, never stored as a vec3.
+        const glm::vec3 c =
+            s.shaded ? shade(s, shading_dots(ray.f, smp.grid.gradient_vector(smp.cell)), s.colour)
+                     : s.colour;
+#else
+        const glm::vec3 c =
+            s.shaded ? shade(s, shading_dots(ray.f, smp.gradient()), s.colour) : s.colour;
+#endif
         const float w = (1.0f - acc.sum.a) * a;
         acc.sum.rgb += w * c;
         acc.sum.a += w;
