@@ -345,34 +345,23 @@ RenderStats render(const RenderVolume& volume, const Scene& scene, int width, in
     const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
     const int n_tiles = tiles_x * tiles_y;
     const int n_threads = std::clamp(options.threads, 1, n_tiles);
-    auto on_threads = [n_threads](const auto& work) {
-        std::vector<std::thread> pool;
-        for (int w = 1; w < n_threads; ++w) pool.emplace_back(work, w);
-        work(0);
-        for (auto& t : pool) t.join();
-    };
     // Without skipping every brick is active, and the spans would only cost time.
     frame.use_spans = options.skip_empty;
-    if (frame.use_spans) {
-        frame.footprints = detail::active_brick_footprints(frame);
-        frame.spans.width = width;
-        frame.spans.enter.resize(static_cast<std::size_t>(width) * height);
-        frame.spans.exit.resize(frame.spans.enter.size());
-        on_threads([&](int w) {
-            detail::splat_footprints(frame, height * w / n_threads, height * (w + 1) / n_threads,
-                                     frame.spans);
-        });
-    }
+    if (frame.use_spans) frame.ray_spans = detail::active_ray_spans(frame);
     std::atomic<int> next{0};
     std::vector<RenderStats> stats(static_cast<std::size_t>(n_threads));
-    on_threads([&](int w) {
+    auto worker = [&](int w) {
         for (int t = next++; t < n_tiles; t = next++) {
             const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
             detail::render_tile(frame, x0, y0, std::min(x0 + tile, width),
                                 std::min(y0 + tile, height), out,
                                 stats[static_cast<std::size_t>(w)]);
         }
-    });
+    };
+    std::vector<std::thread> pool;
+    for (int w = 1; w < n_threads; ++w) pool.emplace_back(worker, w);
+    worker(0);
+    for (auto& t : pool) t.join();
     RenderStats total;
     for (const RenderStats& s : stats) {
         total.steps += s.steps;

@@ -104,10 +104,8 @@ struct Frame {
     std::vector<std::int32_t> brick_key;
     glm::vec3 active_lo{0.0f},
         active_hi{-1.0f};  // index-space box around the active bricks (empty: none)
-    // With empty-space skipping: the active bricks' footprints, and from them each
-    // pixel's span (filled before the rays run). Without: rays clip to the active box.
-    std::vector<BrickFootprint> footprints;
-    RaySpans spans;
+    // With empty-space skipping, where rays can meet an active brick.
+    RaySpans ray_spans;
     bool use_spans = false;
     struct Plane {
         glm::vec3 normal;  // in index space, scaled so that dot(normal, index) - offset is the test

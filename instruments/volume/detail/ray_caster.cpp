@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -417,6 +418,7 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
     const glm::vec3 box_hi = glm::vec3(vol.dims()) - 0.5f;
     const ParallelRays rays(f, v.forward * inv_spacing);
     RenderStats tile_stats;
+    const float none = std::numeric_limits<float>::infinity();
     for (int py = y0; py < y1; ++py)
         for (int px = x0; px < x1; ++px) {
             Rgba r;
@@ -430,9 +432,12 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
             const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
             float t0, t1, a0, a1;
             // Rays start at the volume box and sample only where the active bricks are.
+            const RaySpans::Span span =
+                f.use_spans ? f.ray_spans.at(px, py) : RaySpans::Span{-none, none};
             const bool meets_active =
-                f.use_spans ? (a0 = f.spans.enter[at]) < (a1 = f.spans.exit[at])
-                            : rays.clip_to_box(start, f.active_lo, f.active_hi, a0, a1);
+                span.enter < span.exit &&
+                rays.clip_to_box(start, f.active_lo, f.active_hi, a0, a1) &&
+                (a0 = std::max(a0, span.enter)) < (a1 = std::min(a1, span.exit));
             if (meets_active && rays.clip_to_box(start, glm::vec3(-0.5f), box_hi, t0, t1)) {
                 const RayContext ray{f,         grid,    start + t0 * rays.dir,          rays.dir,
                                      v.forward, t1 - t0, 1.0f / std::max(t1 - t0, 1e-6f)};

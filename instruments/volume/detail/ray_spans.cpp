@@ -10,14 +10,20 @@
 
 namespace fovea::volume::detail {
 
-std::vector<BrickFootprint> active_brick_footprints(const Frame& f) {
+RaySpans active_ray_spans(const Frame& f) {
     const RenderVolume& vol = *f.volume;
     const View& v = f.view;
+    constexpr int tile = RaySpans::kBlock;
+    RaySpans out;
+    out.blocks_x = (v.width + tile - 1) / tile;
+    const int blocks_y = (v.height + tile - 1) / tile;
+    const float none = std::numeric_limits<float>::infinity();
+    out.spans.assign(static_cast<std::size_t>(out.blocks_x) * blocks_y, {none, -none});
     const glm::ivec3 bd = vol.brick_dims();
     const glm::vec3 box_hi = glm::vec3(vol.dims()) - 0.5f, spacing = vol.spacing();
     // Rounding: a sample the ray walk puts in a brick may lie a hair outside its box.
     const float margin = 1e-3f * std::max({spacing.x, spacing.y, spacing.z});
-    std::vector<BrickFootprint> out;
+    const float ps = v.pixel_size;
     for (int z = 0; z < bd.z; ++z)
         for (int y = 0; y < bd.y; ++y)
             for (int x = 0; x < bd.x; ++x) {
@@ -29,48 +35,39 @@ std::vector<BrickFootprint> active_brick_footprints(const Frame& f) {
                 const glm::vec3 lo_w = (lo + 0.5f) * spacing, hi_w = (hi + 0.5f) * spacing;
                 const glm::vec3 d = 0.5f * (lo_w + hi_w) - v.centre;
                 const float r = 0.5f * glm::length(hi_w - lo_w) + margin;
-                const BrickFootprint fp{glm::dot(d, v.right) / v.pixel_size + 0.5f * v.width - 0.5f,
-                                        0.5f * v.height - 0.5f - glm::dot(d, v.up) / v.pixel_size,
-                                        glm::dot(d, v.forward) + f.diagonal, r, r / v.pixel_size};
-                // Off the image (zoomed in): nothing to splat, and its pixel coordinates
+                // The centre in pixel coordinates (pixel (px, py) has its centre there),
+                // its depth along the rays, and the radius in pixels.
+                const float cx = glm::dot(d, v.right) / ps + 0.5f * v.width - 0.5f;
+                const float cy = 0.5f * v.height - 0.5f - glm::dot(d, v.up) / ps;
+                const float t = glm::dot(d, v.forward) + f.diagonal, r_px = r / ps;
+                // Off the image (zoomed in): nothing to do, and its pixel coordinates
                 // could be beyond what an int holds.
-                if (fp.px + fp.radius_px < 0.0f || fp.px - fp.radius_px > v.width - 1.0f ||
-                    fp.py + fp.radius_px < 0.0f || fp.py - fp.radius_px > v.height - 1.0f)
+                if (cx + r_px < 0.0f || cx - r_px > v.width - 1.0f || cy + r_px < 0.0f ||
+                    cy - r_px > v.height - 1.0f)
                     continue;
-                out.push_back(fp);
+                const int tx0 = std::max(0, floor_int((cx - r_px) / tile)),
+                          tx1 = std::min(out.blocks_x - 1, floor_int((cx + r_px) / tile)),
+                          ty0 = std::max(0, floor_int((cy - r_px) / tile)),
+                          ty1 = std::min(blocks_y - 1, floor_int((cy + r_px) / tile));
+                for (int ty = ty0; ty <= ty1; ++ty)
+                    for (int tx = tx0; tx <= tx1; ++tx) {
+                        // The block's pixel centre nearest to the sphere's: the sphere is
+                        // at most sqrt(r^2 - dist^2) deep there, and no deeper elsewhere.
+                        const float nx = std::clamp(cx, float(tx * tile),
+                                                    float(std::min(tx * tile + tile, v.width) - 1));
+                        const float ny = std::clamp(
+                            cy, float(ty * tile), float(std::min(ty * tile + tile, v.height) - 1));
+                        const float h2 =
+                            r_px * r_px - (nx - cx) * (nx - cx) - (ny - cy) * (ny - cy);
+                        if (h2 < 0.0f) continue;
+                        const float h = std::sqrt(h2) * ps;
+                        RaySpans::Span& s =
+                            out.spans[static_cast<std::size_t>(ty) * out.blocks_x + tx];
+                        s.enter = std::min(s.enter, t - h);
+                        s.exit = std::max(s.exit, t + h);
+                    }
             }
     return out;
-}
-
-void splat_footprints(const Frame& f, int y0, int y1, RaySpans& spans) {
-    const int w = spans.width;
-    const auto first = static_cast<std::size_t>(y0) * w, last = static_cast<std::size_t>(y1) * w;
-    std::fill(spans.enter.begin() + first, spans.enter.begin() + last,
-              std::numeric_limits<float>::infinity());
-    std::fill(spans.exit.begin() + first, spans.exit.begin() + last,
-              -std::numeric_limits<float>::infinity());
-    const float pixel_size = f.view.pixel_size;
-    for (const BrickFootprint& fp : f.footprints) {
-        const int r0 = std::max(y0, ceil_int(fp.py - fp.radius_px));
-        const int r1 = std::min(y1 - 1, floor_int(fp.py + fp.radius_px));
-        for (int py = r0; py <= r1; ++py) {
-            // The sphere's chord on this row, and the depth it spans at the row's centre
-            // line (the most at any pixel of the row).
-            const float dy = static_cast<float>(py) - fp.py;
-            const float h2 = fp.radius_px * fp.radius_px - dy * dy;
-            if (h2 < 0.0f) continue;
-            const float h = std::sqrt(h2);
-            const int c0 = std::max(0, ceil_int(fp.px - h));
-            const int c1 = std::min(w - 1, floor_int(fp.px + h));
-            const float enter = fp.t - h * pixel_size, exit = fp.t + h * pixel_size;
-            float* e = &spans.enter[static_cast<std::size_t>(py) * w];
-            float* x = &spans.exit[static_cast<std::size_t>(py) * w];
-            for (int px = c0; px <= c1; ++px) {
-                e[px] = std::min(e[px], enter);
-                x[px] = std::max(x[px], exit);
-            }
-        }
-    }
 }
 
 }  // namespace fovea::volume::detail

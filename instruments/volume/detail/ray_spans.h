@@ -1,12 +1,13 @@
 #pragma once
-// Where each pixel's ray can meet an active brick: every active brick's bounding sphere
-// splatted onto the image. A ray outside all spheres is not cast, and the others start
-// at the first sphere they enter and stop after the last they leave, instead of walking
-// the inactive bricks in front of and behind the visible parts brick by brick (in the
-// shaded DVR bench they were half of all brick visits). Nothing is lost: a sample
-// outside every sphere lies in an inactive brick, which never opens a segment, and a
-// segment open at the end of the span would be ended there all the same. Private to
-// instruments/volume.
+// Where the rays of each 8x8 pixel block can meet an active brick: every active brick's
+// bounding sphere is projected onto the blocks it reaches, and a block's rays sample
+// only between the nearest entry and the farthest exit of those spheres (and not at all
+// in a block no sphere reaches), instead of walking the inactive bricks in front of and
+// behind the visible parts brick by brick. Nothing is lost: a sample outside every
+// sphere lies in an inactive brick, which never opens a segment, and a segment open
+// where the span ends would be ended there all the same. Per block rather than per
+// pixel: splatting every sphere onto its pixels cost more time than it saved
+// (measured); 8x8 blocks saved a little more than 16x16. Private to instruments/volume.
 
 #include <vector>
 
@@ -14,22 +15,19 @@ namespace fovea::volume::detail {
 
 struct Frame;
 
-// One active brick as seen from the camera: its centre on the image (pixel
-// coordinates, pixel (px, py) has its centre at (px, py)), its depth along the rays
-// and its bounding radius (world units).
-struct BrickFootprint {
-    float px, py, t, radius_world, radius_px;
-};
-std::vector<BrickFootprint> active_brick_footprints(const Frame& f);
-
-// Per pixel, the world distances from the ray's start (see render_tile) between which
-// its ray may meet an active brick; enter >= exit: it meets none.
 struct RaySpans {
-    int width = 0;
-    std::vector<float> enter, exit;
+    static constexpr int kBlock = 8;  // pixels per block side
+    struct Span {
+        float enter,
+            exit;  // world distance from a ray's start (see render_tile); enter >= exit: none
+    };
+    int blocks_x = 0;  // blocks per row; numbered row by row
+    std::vector<Span> spans;
+    const Span& at(int px, int py) const {
+        return spans[static_cast<std::size_t>(py / kBlock) * blocks_x +
+                     static_cast<std::size_t>(px / kBlock)];
+    }
 };
-// Fills rows [y0, y1) of `spans` (already sized) from the frame's footprints; calls on
-// disjoint rows may run at once.
-void splat_footprints(const Frame& f, int y0, int y1, RaySpans& spans);
+RaySpans active_ray_spans(const Frame& f);
 
 }  // namespace fovea::volume::detail
