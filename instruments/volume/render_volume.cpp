@@ -222,22 +222,29 @@ void RenderVolume::compute_bricks(int threads) {
         bricks_[b].first = static_cast<std::uint32_t>(brick_objects_.size());
         bricks_[b].count = static_cast<std::uint16_t>(lists[b].size());
         brick_objects_.insert(brick_objects_.end(), lists[b].begin(), lists[b].end());
-        if (lists[b].size() != 2) continue;
+        const std::size_t count = lists[b].size();
+        if (count < 2 || count > kMaxMaskedObjects) continue;
         const glm::ivec3 at(static_cast<int>(b % brick_dims_.x),
                             static_cast<int>(b / brick_dims_.x % brick_dims_.y),
                             static_cast<int>(b / brick_dims_.x / brick_dims_.y));
         const glm::ivec3 c0 = at * kBrick, c1 = glm::min(c0 + kBrick, dims_);
-        LabelMask mask{};
+        LabelMask planes[2] = {};
         for (int k = c0.z; k < c1.z; ++k)
             for (int j = c0.y; j < c1.y; ++j)
                 for (int i = c0.x; i < c1.x; ++i) {
                     const std::size_t v = (static_cast<std::size_t>(k) * dims_.y + j) * dims_.x + i;
-                    if (objects_map_[v] != lists[b][1]) continue;
+                    const auto place = static_cast<unsigned>(
+                        std::find(lists[b].begin(), lists[b].end(), objects_map_[v]) -
+                        lists[b].begin());
                     const int bit = (i - c0.x) + kBrick * ((j - c0.y) + kBrick * (k - c0.z));
-                    mask[static_cast<std::size_t>(bit >> 6)] |= std::uint64_t{1} << (bit & 63);
+                    for (unsigned p = 0; p < 2; ++p)
+                        if (place >> p & 1u)
+                            planes[p][static_cast<std::size_t>(bit >> 6)] |= std::uint64_t{1}
+                                                                             << (bit & 63);
                 }
         bricks_[b].labels = static_cast<std::uint32_t>(label_masks_.size());
-        label_masks_.push_back(mask);
+        label_masks_.push_back(planes[0]);
+        if (count > 2) label_masks_.push_back(planes[1]);
     }
 }
 

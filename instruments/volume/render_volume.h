@@ -82,12 +82,16 @@ class RenderVolume {
         std::uint8_t gradient_max = 0;   // quantised magnitude, same region
         std::uint32_t first = 0;         // objects present: brick_objects()[first, first + count)
         std::uint16_t count = 0;
-        std::uint32_t labels = kNoLabelMask;  // with two objects: its label_masks() entry
+        std::uint32_t labels =
+            kNoLabelMask;  // with two to four objects: its first label_masks() entry
     };
-    // Which voxel of a two-object brick holds which object: one bit per voxel of the
-    // brick (bit i + kBrick (j + kBrick k) for voxel (i, j, k) from the brick's corner),
-    // set where it holds the second of the brick's objects. A brick's labels in one
-    // cache line, where the label grid would take a line per voxel row a ray crosses.
+    // Which voxel of a brick of two to four objects holds which: the object's place in
+    // the brick's list as bit planes, one bit per voxel (bit i + kBrick (j + kBrick k) for
+    // voxel (i, j, k) from the brick's corner). Two objects have one plane (set: the
+    // second object), three or four have two (place = plane 0 + 2 plane 1), in
+    // consecutive entries. A brick's labels in a cache line or two, where the label grid
+    // would take a line per voxel row a ray crosses.
+    static constexpr int kMaxMaskedObjects = 4;
     static constexpr std::uint32_t kNoLabelMask = 0xffffffffu;
     using LabelMask = std::array<std::uint64_t, kBrick * kBrick * kBrick / 64>;
     const std::vector<LabelMask>& label_masks() const { return label_masks_; }

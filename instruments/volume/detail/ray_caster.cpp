@@ -213,8 +213,9 @@ class Caster {
     float plane_at0_[32];
 
     struct BrickLabels {
-        const RenderVolume::LabelMask* mask = nullptr;
-        std::uint16_t objects[2] = {0, 0};
+        const RenderVolume::LabelMask* planes = nullptr;  // one, or two with three or four objects
+        int count = 0;
+        std::uint16_t objects[RenderVolume::kMaxMaskedObjects] = {};
         glm::ivec3 corner{0};  // voxel index of the brick's first voxel
     };
 
@@ -241,23 +242,32 @@ class Caster {
         }
         // Labels differ inside: the runs of one key, each sampled as a whole.
         const BrickLabels labels = brick_labels(brick, at);
-        if (labels.mask) {
-            for (; k < k_exit; k += 64)
-                if (march_two_objects(labels, k, std::min(k_exit, k + 64))) return true;
+        if (labels.planes) {
+            for (; k < k_exit; k += 64) {
+                const int k_stop = std::min(k_exit, k + 64);
+                if (labels.count == 2 ? march_masked<1>(labels, k, k_stop)
+                                      : march_masked<2>(labels, k, k_stop))
+                    return true;
+            }
             return false;
         }
         return march_by_sample(k, k_exit);
     }
-    // Samples [k, k_stop) (at most 64) of a two-object brick: the object and the
-    // clipped side of every sample as bit masks first, without a branch per sample, then
-    // the runs between their changes. False (nothing taken) when a sample's nearest
-    // voxel lies outside the brick (a rounding error at a face): the caller looks up
-    // labels one by one.
-    bool march_two_objects(const BrickLabels& labels, int k, int k_stop) {
+    // Samples [k, k_stop) (at most 64) of a brick of two to four objects: the object
+    // place and the clipped side of every sample as bit masks first, without a branch
+    // per sample, then the runs between their changes. False (nothing taken) when a
+    // sample's nearest voxel lies outside the brick (a rounding error at a face): the
+    // caller looks up labels one by one.
+    template <int kPlanes>
+    bool march_masked(const BrickLabels& labels, int k, int k_stop) {
         const int n = k_stop - k;
-        std::uint64_t second = 0;  // bit i: sample k + i holds the brick's second object
+        std::uint64_t place[2] = {0, 0};  // bit i of plane p: bit p of sample k + i's place
         unsigned outside = 0;
         constexpr unsigned kB = RenderVolume::kBrick;
+        auto look_up = [&](unsigned bit, int i) {
+            for (int p = 0; p < kPlanes; ++p)
+                place[p] |= (labels.planes[p][bit >> 6] >> (bit & 63) & 1u) << (i & 63);
+        };
 #if defined(__SSE2__)
         // Four samples at a time: their positions and nearest voxels in SSE2 (the same
         // operations as t_of() and the scalar loop, so the same voxels), then four bit
@@ -281,19 +291,20 @@ class Caster {
             const __m128i x = voxel(ox, dx, cx), y = voxel(oy, dy, cy), z = voxel(oz, dz, cz);
             const __m128i in_run = _mm_cmplt_epi32(index, end);
             out = _mm_or_si128(out, _mm_and_si128(_mm_or_si128(_mm_or_si128(x, y), z), in_run));
-            const __m128i bit = _mm_and_si128(
-                _mm_add_epi32(_mm_add_epi32(x, _mm_slli_epi32(y, std::countr_zero(kB))),
-                              _mm_slli_epi32(z, 2 * std::countr_zero(kB))),
-                _mm_set1_epi32(kB * kB * kB - 1));
+            constexpr int kShift = std::countr_zero(kB);
+            const __m128i bit =
+                _mm_and_si128(_mm_add_epi32(_mm_add_epi32(x, _mm_slli_epi32(y, kShift)),
+                                            _mm_slli_epi32(z, 2 * kShift)),
+                              _mm_set1_epi32(kB * kB * kB - 1));
             alignas(16) std::uint32_t bits[4];
             _mm_store_si128(reinterpret_cast<__m128i*>(bits), bit);
-            for (int j = 0; j < 4; ++j)
-                second |= ((*labels.mask)[bits[j] >> 6] >> (bits[j] & 63) & 1u) << ((i + j) & 63);
+            for (int j = 0; j < 4; ++j) look_up(bits[j], i + j);
         }
         alignas(16) std::uint32_t lanes[4];
         _mm_store_si128(reinterpret_cast<__m128i*>(lanes), out);
         outside = (lanes[0] | lanes[1] | lanes[2] | lanes[3]) & ~(kB - 1);
-        if (n < 64) second &= (std::uint64_t{1} << n) - 1;
+        if (n < 64)
+            for (std::uint64_t& p : place) p &= (std::uint64_t{1} << n) - 1;
 #else
         for (int i = 0; i < n; ++i) {
             const glm::vec3 p = ray_.origin + ray_.t_of(k + i) * ray_.dir;
@@ -301,35 +312,41 @@ class Caster {
             const unsigned x = static_cast<unsigned>(v.x), y = static_cast<unsigned>(v.y),
                            z = static_cast<unsigned>(v.z);
             outside |= (x | y | z) & ~(kB - 1);
-            const unsigned bit = (x + kB * (y + kB * z)) & (kB * kB * kB - 1);
-            second |= ((*labels.mask)[bit >> 6] >> (bit & 63) & 1u) << i;
+            look_up((x + kB * (y + kB * z)) & (kB * kB * kB - 1), i);
         }
 #endif
         if (outside) return march_by_sample(k, k_stop);
-        std::uint64_t clipped = 0;  // bit i: sample k + i is on the clipped side
-        const std::uint32_t planes0 = f_.object_planes[labels.objects[0]],
-                            planes1 = f_.object_planes[labels.objects[1]];
-        if (planes0 | planes1) {
-            std::uint64_t clipped0 = 0, clipped1 = 0;
+        // Bit i: sample k + i is on the clipped side of a plane that applies to its object.
+        std::uint64_t clipped = 0;
+        std::uint32_t any_planes = 0;
+        for (int o = 0; o < labels.count; ++o) any_planes |= f_.object_planes[labels.objects[o]];
+        if (any_planes) {
+            std::uint64_t clipped_as[RenderVolume::kMaxMaskedObjects] = {};
             for (std::size_t pl = 0; pl < f_.planes.size(); ++pl) {
-                if (!((planes0 | planes1) >> pl & 1u)) continue;
+                if (!(any_planes >> pl & 1u)) continue;
                 std::uint64_t side = 0;
                 for (int i = 0; i < n; ++i)
                     side |= static_cast<std::uint64_t>(
                                 plane_at0_[pl] + rays_.plane_slope[pl] * ray_.t_of(k + i) > 0.0f)
                             << i;
-                if (planes0 >> pl & 1u) clipped0 |= side;
-                if (planes1 >> pl & 1u) clipped1 |= side;
+                for (int o = 0; o < labels.count; ++o)
+                    if (f_.object_planes[labels.objects[o]] >> pl & 1u) clipped_as[o] |= side;
             }
-            clipped = (second & clipped1) | (~second & clipped0);
+            for (int o = 0; o < labels.count; ++o) {
+                const std::uint64_t is_o =
+                    (o & 1 ? place[0] : ~place[0]) & (o & 2 ? place[1] : ~place[1]);
+                clipped |= is_o & clipped_as[o];
+            }
         }
         // Bit i: sample k + i + 1 has another key than sample k + i.
-        const std::uint64_t change = (second ^ (second >> 1)) | (clipped ^ (clipped >> 1));
+        std::uint64_t change = clipped ^ (clipped >> 1);
+        for (int p = 0; p < kPlanes; ++p) change |= place[p] ^ (place[p] >> 1);
         for (int i = 0; i < n;) {
             const std::uint64_t rest = change >> i;
             const int len = std::min(rest ? std::countr_zero(rest) + 1 : n - i, n - i);
-            const int key =
-                labels.objects[second >> i & 1u] * 2 + static_cast<int>(clipped >> i & 1u);
+            unsigned at = 0;
+            for (int p = 0; p < kPlanes; ++p) at |= static_cast<unsigned>(place[p] >> i & 1u) << p;
+            const int key = labels.objects[at] * 2 + static_cast<int>(clipped >> i & 1u);
             if (key != key_) begin(key, static_cast<std::uint16_t>(key >> 1));
             if (!seg_.done() && sample(k + i, k + i + len)) return true;
             i += len;
@@ -337,8 +354,8 @@ class Caster {
         return false;
     }
     // Samples [k, k_stop) with each one's key looked up in the label grid on its own
-    // (bricks of three or more objects, and the rare two-object run that reaches past
-    // its brick by a rounding error at a face).
+    // (bricks of more than four objects, and the rare masked run that reaches past its
+    // brick by a rounding error at a face).
     bool march_by_sample(int k, int k_stop) {
         int key = key_at(k);
         while (k < k_stop) {
@@ -351,14 +368,16 @@ class Caster {
         }
         return false;
     }
-    // A mixed brick's two-object mask, if it has one.
+    // A mixed brick's label planes, if it has them.
     BrickLabels brick_labels(int brick, const int (&at)[3]) const {
         const RenderVolume::Brick& br = vol_.bricks()[static_cast<std::size_t>(brick)];
         if (br.labels == RenderVolume::kNoLabelMask) return {};
-        const std::uint16_t* objects = &vol_.brick_objects()[br.first];
-        return {&vol_.label_masks()[br.labels],
-                {objects[0], objects[1]},
-                glm::ivec3(at[0], at[1], at[2]) * RenderVolume::kBrick};
+        BrickLabels labels{&vol_.label_masks()[br.labels],
+                           br.count,
+                           {},
+                           glm::ivec3(at[0], at[1], at[2]) * RenderVolume::kBrick};
+        std::copy_n(&vol_.brick_objects()[br.first], br.count, labels.objects);
+        return labels;
     }
     // The key (object * 2 + clipped) of sample k, from its nearest voxel in the grid.
     int key_at(int k) const {
