@@ -69,11 +69,11 @@ struct CompiledStyle {
 
     float window(float v) const {
         const float t = (v - window_low) * window_scale;
-        return t < 0.0f ? 0.0f : t > 1.0f ? 1.0f : t;
+        return std::min(std::max(t, 0.0f), 1.0f);  // minss and maxss: no branch to mispredict
     }
     float gradient_window(float g) const {
         const float t = (g - gradient_low) * gradient_scale;
-        return t < 0.0f ? 0.0f : t > 1.0f ? 1.0f : t;
+        return std::min(std::max(t, 0.0f), 1.0f);  // minss and maxss: no branch to mispredict
     }
     // Whether voxels with values in [lo, hi] and gradients up to gmax (both quantised
     // as in RenderVolume::Brick) can change the image.

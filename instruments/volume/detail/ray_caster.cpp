@@ -343,7 +343,8 @@ class Caster {
         for (int p = 0; p < kPlanes; ++p) change |= place[p] ^ (place[p] >> 1);
         for (int i = 0; i < n;) {
             const std::uint64_t rest = change >> i;
-            const int len = std::min(rest ? std::countr_zero(rest) + 1 : n - i, n - i);
+            // (The top bit stands in for "no change left": then the rest of the chunk.)
+            const int len = std::min(std::countr_zero(rest | std::uint64_t{1} << 63) + 1, n - i);
             unsigned at = 0;
             for (int p = 0; p < kPlanes; ++p) at |= static_cast<unsigned>(place[p] >> i & 1u) << p;
             const int key = labels.objects[at] * 2 + static_cast<int>(clipped >> i & 1u);
