@@ -321,6 +321,54 @@ TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
     }
 }
 
+// Bricks of two to four objects carry label planes that give every voxel's object;
+// with five objects a brick has none (its rays read the label grid). Brick 0 holds
+// four objects (quadrants), brick 1 three (slabs), brick 2 two, brick 3 five.
+TEST(RenderVolume, LabelPlanesGiveEveryVoxelsObjectInBricksOfUpToFourObjects) {
+    constexpr int kB = RenderVolume::kBrick;
+    models::Volume values = grid(4 * kB, kB, kB), labels = grid(4 * kB, kB, kB);
+    for (int k = 0; k < kB; ++k)
+        for (int j = 0; j < kB; ++j)
+            for (int i = 0; i < 4 * kB; ++i) {
+                const int x = i % kB;
+                int label = 0;
+                switch (i / kB) {
+                    case 0: label = 1 + (x >= kB / 2) + 2 * (j >= kB / 2); break;
+                    case 1: label = 1 + x * 3 / kB; break;
+                    case 2: label = x + j + k < kB ? 2 : 4; break;
+                    case 3: label = x < 4 ? x + 1 : (j + k) % 2 == 0 ? 5 : 1; break;
+                }
+                const std::size_t v = (static_cast<std::size_t>(k) * kB + j) * 4 * kB + i;
+                labels.voxels[v] = label;
+                values.voxels[v] = 10.0 * label;
+            }
+    const auto rv = prepare(values, &labels);
+    ASSERT_EQ(rv->brick_dims(), glm::ivec3(4, 1, 1));
+    const int expected_count[4] = {4, 3, 2, 5};
+    for (int b = 0; b < 4; ++b) {
+        const RenderVolume::Brick& br = rv->bricks()[static_cast<std::size_t>(b)];
+        ASSERT_EQ(br.count, expected_count[b]) << "brick " << b;
+        if (br.count > RenderVolume::kMaxMaskedObjects) {
+            EXPECT_EQ(br.labels, RenderVolume::kNoLabelMask);
+            continue;
+        }
+        ASSERT_NE(br.labels, RenderVolume::kNoLabelMask) << "brick " << b;
+        const RenderVolume::LabelMask* planes = &rv->label_masks()[br.labels];
+        int wrong = 0;
+        for (int k = 0; k < kB; ++k)
+            for (int j = 0; j < kB; ++j)
+                for (int x = 0; x < kB; ++x) {
+                    const int bit = x + kB * (j + kB * k);
+                    unsigned place = planes[0][bit >> 6] >> (bit & 63) & 1u;
+                    if (br.count > 2) place |= (planes[1][bit >> 6] >> (bit & 63) & 1u) << 1;
+                    ASSERT_LT(place, br.count);
+                    const std::uint16_t object = rv->brick_objects()[br.first + place];
+                    wrong += object != rv->object_ids()[rv->voxel(b * kB + x, j, k)];
+                }
+        EXPECT_EQ(wrong, 0) << "brick " << b;
+    }
+}
+
 TEST(RenderVolume, ObjectsComeFromTheLabelMapWithNamesAndLookup) {
     const models::Phantom ph = models::make_engine_phantom(32);
     const auto rv = prepare(ph.intensity, &ph.labels, GradientEstimator::Regression, ph.table);
