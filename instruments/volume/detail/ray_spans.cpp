@@ -13,10 +13,10 @@ namespace fovea::volume::detail {
 RaySpans active_ray_spans(const Frame& f) {
     const RenderVolume& vol = *f.volume;
     const View& v = f.view;
-    constexpr int tile = RaySpans::kBlock;
+    constexpr int block = RaySpans::kBlock;
     RaySpans out;
-    out.blocks_x = (v.width + tile - 1) / tile;
-    const int blocks_y = (v.height + tile - 1) / tile;
+    out.blocks_x = (v.width + block - 1) / block;
+    const int blocks_y = (v.height + block - 1) / block;
     const float none = std::numeric_limits<float>::infinity();
     out.spans.assign(static_cast<std::size_t>(out.blocks_x) * blocks_y, {none, -none});
     const glm::ivec3 bd = vol.brick_dims();
@@ -45,24 +45,26 @@ RaySpans active_ray_spans(const Frame& f) {
                 if (cx + r_px < 0.0f || cx - r_px > v.width - 1.0f || cy + r_px < 0.0f ||
                     cy - r_px > v.height - 1.0f)
                     continue;
-                const int tx0 = std::max(0, floor_int((cx - r_px) / tile)),
-                          tx1 = std::min(out.blocks_x - 1, floor_int((cx + r_px) / tile)),
-                          ty0 = std::max(0, floor_int((cy - r_px) / tile)),
-                          ty1 = std::min(blocks_y - 1, floor_int((cy + r_px) / tile));
-                for (int ty = ty0; ty <= ty1; ++ty)
-                    for (int tx = tx0; tx <= tx1; ++tx) {
+                const int bx0 = std::max(0, floor_int((cx - r_px) / block)),
+                          bx1 = std::min(out.blocks_x - 1, floor_int((cx + r_px) / block)),
+                          by0 = std::max(0, floor_int((cy - r_px) / block)),
+                          by1 = std::min(blocks_y - 1, floor_int((cy + r_px) / block));
+                for (int by = by0; by <= by1; ++by)
+                    for (int bx = bx0; bx <= bx1; ++bx) {
                         // The block's pixel centre nearest to the sphere's: the sphere is
                         // at most sqrt(r^2 - dist^2) deep there, and no deeper elsewhere.
-                        const float nx = std::clamp(cx, float(tx * tile),
-                                                    float(std::min(tx * tile + tile, v.width) - 1));
-                        const float ny = std::clamp(
-                            cy, float(ty * tile), float(std::min(ty * tile + tile, v.height) - 1));
+                        const float nx =
+                            std::clamp(cx, float(bx * block),
+                                       float(std::min(bx * block + block, v.width) - 1));
+                        const float ny =
+                            std::clamp(cy, float(by * block),
+                                       float(std::min(by * block + block, v.height) - 1));
                         const float h2 =
                             r_px * r_px - (nx - cx) * (nx - cx) - (ny - cy) * (ny - cy);
                         if (h2 < 0.0f) continue;
                         const float h = std::sqrt(h2) * ps;
                         RaySpans::Span& s =
-                            out.spans[static_cast<std::size_t>(ty) * out.blocks_x + tx];
+                            out.spans[static_cast<std::size_t>(by) * out.blocks_x + bx];
                         s.enter = std::min(s.enter, t - h);
                         s.exit = std::max(s.exit, t + h);
                     }

@@ -17,9 +17,9 @@ struct Frame;
 
 struct RaySpans {
     static constexpr int kBlock = 8;  // pixels per block side
+    // World distances from a ray's start (see render_tile); enter >= exit: no span.
     struct Span {
-        float enter,
-            exit;  // world distance from a ray's start (see render_tile); enter >= exit: none
+        float enter, exit;
     };
     int blocks_x = 0;  // blocks per row; numbered row by row
     std::vector<Span> spans;
