@@ -170,7 +170,9 @@ bool CompiledStyle::contributes(std::uint16_t lo, std::uint16_t hi, std::uint8_t
         case LocalMode::Xray:
             return hi > 0;
         case LocalMode::Contour:
-            return gmax / 255.0f > gradient_low || level_lines > 0;
+            // The same bound as the per-sample skip (gradient_skip_q): a brick whose
+            // samples can only read gradients up to the window's start draws nothing.
+            return longest_gradient(gmax) > gradient_low || level_lines > 0;
     }
     return true;
 }
@@ -208,11 +210,8 @@ CompiledStyle compile_style(const ObjectStyle& s, const RenderVolume& vol, float
     c.contour = s.contour;
     c.gradient_low = s.gradient_low;
     c.gradient_scale = 1.0f / std::max(s.gradient_high - s.gradient_low, 1e-4f);
-    // A stored component is the scaled gradient rounded (|error| <= sqrt(3) / 2 of 127
-    // per vector) and the magnitude byte is |scaled gradient| / 127 * 255 rounded, so an
-    // interpolated gradient is at most (max byte + 0.5) / 255 + 0.866 / 127 long.
     for (int q = 255; q >= 0; --q)
-        if ((static_cast<float>(q) + 0.5f) / 255.0f + 0.8661f / 127.0f + 1e-5f <= s.gradient_low) {
+        if (longest_gradient(q) <= s.gradient_low) {
             c.gradient_skip_q = q;
             break;
         }

@@ -30,6 +30,14 @@ inline int ceil_int(float x) {
 constexpr int kLutSize = 1024;          // transfer function bins over the normalised value range
 constexpr int kSpecularLutSize = 1024;  // intervals of the specular power table over cos 0..1
 
+// The longest gradient (in fractions of the largest) that a trilinear read can give
+// where no voxel stores a magnitude byte above q: a stored component is the scaled
+// gradient rounded (|error| <= sqrt(3) / 2 of 127 per vector) and the magnitude byte is
+// |scaled gradient| / 127 * 255 rounded.
+inline float longest_gradient(int q) {
+    return (static_cast<float>(q) + 0.5f) / 255.0f + 0.8661f / 127.0f + 1e-5f;
+}
+
 struct CompiledStyle {
     LocalMode mode = LocalMode::Dvr;
     bool active = false;  // visible with some opacity
