@@ -82,8 +82,8 @@ class RenderVolume {
         std::uint8_t gradient_max = 0;   // quantised magnitude, same region
         std::uint32_t first = 0;         // objects present: brick_objects()[first, first + count)
         std::uint16_t count = 0;
-        std::uint32_t labels =
-            kNoLabelMask;  // with two to four objects: its first label_masks() entry
+        // With two to four objects: its first label_masks() entry.
+        std::uint32_t labels = kNoLabelMask;
     };
     // Which voxel of a brick of two to four objects holds which: the object's place in
     // the brick's list as bit planes, one bit per voxel (bit i + kBrick (j + kBrick k) for

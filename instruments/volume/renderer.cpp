@@ -126,12 +126,9 @@ void Frame::classify_bricks(const RenderVolume& vol) {
                 }
                 if (bricks[b].count != 1) continue;
                 const std::uint16_t object = lists[bricks[b].first];
-                // Samples whose nearest voxel is in the brick lie in [8b - 0.5, 8b + 7.5];
-                // a plane decides the clipped side for all of them only if every corner of
-                // that box is on one side (with a margin for rounding).
-                const glm::vec3 lo = glm::vec3(x, y, z) * float(RenderVolume::kBrick) - 0.5f;
-                const glm::vec3 hi =
-                    glm::min(lo + float(RenderVolume::kBrick), glm::vec3(n) - 0.5f);
+                // A plane decides the clipped side for all the brick's samples only if
+                // every corner of their box is on one side (with a margin for rounding).
+                const auto [lo, hi] = brick_sample_box({x, y, z}, n);
                 int clipped = 0;
                 bool uniform = true;
                 for (std::size_t p = 0; p < planes.size() && uniform; ++p) {

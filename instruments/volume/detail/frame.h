@@ -27,6 +27,16 @@ inline int ceil_int(float x) {
     return -floor_int(-x);
 }
 
+// The index-space box of the samples whose nearest voxel lies in brick b (bricks on
+// the far faces are cut to the volume box).
+struct BrickBox {
+    glm::vec3 lo, hi;
+};
+inline BrickBox brick_sample_box(glm::ivec3 b, glm::ivec3 dims) {
+    const glm::vec3 lo = glm::vec3(b) * float(RenderVolume::kBrick) - 0.5f;
+    return {lo, glm::min(lo + float(RenderVolume::kBrick), glm::vec3(dims) - 0.5f)};
+}
+
 constexpr int kLutSize = 1024;          // transfer function bins over the normalised value range
 constexpr int kSpecularLutSize = 1024;  // intervals of the specular power table over cos 0..1
 

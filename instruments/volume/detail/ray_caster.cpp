@@ -449,7 +449,6 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
             const glm::vec3 start_world =
                 v.centre + x * v.right + y * v.up - v.forward * f.diagonal;
             const glm::vec3 start = start_world * inv_spacing - 0.5f;
-            const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
             float t0, t1, a0, a1;
             // Rays start at the volume box and sample only where the active bricks are.
             const RaySpans::Span span =
@@ -463,6 +462,7 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
                                      v.forward, t1 - t0, 1.0f / std::max(t1 - t0, 1e-6f)};
                 Caster(f, rays, ray, r, tile_stats).cast(a0 - t0, a1 - t0);
             }
+            const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
             if (f.value_image) out.value[at] = r.value;
             // Over the background (straight RGBA in the scene, premultiplied out).
             std::uint8_t* dst = &out.rgba[at * 4];

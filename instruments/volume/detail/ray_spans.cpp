@@ -20,7 +20,7 @@ RaySpans active_ray_spans(const Frame& f) {
     const float none = std::numeric_limits<float>::infinity();
     out.spans.assign(static_cast<std::size_t>(out.blocks_x) * blocks_y, {none, -none});
     const glm::ivec3 bd = vol.brick_dims();
-    const glm::vec3 box_hi = glm::vec3(vol.dims()) - 0.5f, spacing = vol.spacing();
+    const glm::vec3 spacing = vol.spacing();
     // Rounding: a sample the ray walk puts in a brick may lie a hair outside its box.
     const float margin = 1e-3f * std::max({spacing.x, spacing.y, spacing.z});
     const float ps = v.pixel_size;
@@ -29,9 +29,8 @@ RaySpans active_ray_spans(const Frame& f) {
             for (int x = 0; x < bd.x; ++x) {
                 const std::size_t b = (static_cast<std::size_t>(z) * bd.y + y) * bd.x + x;
                 if (Frame::inactive(f.brick_key[b])) continue;
-                // The samples whose nearest voxel lies in the brick, in world units.
-                const glm::vec3 lo = glm::vec3(x, y, z) * float(RenderVolume::kBrick) - 0.5f;
-                const glm::vec3 hi = glm::min(lo + float(RenderVolume::kBrick), box_hi);
+                // The brick's samples, in world units.
+                const auto [lo, hi] = brick_sample_box({x, y, z}, vol.dims());
                 const glm::vec3 lo_w = (lo + 0.5f) * spacing, hi_w = (hi + 0.5f) * spacing;
                 const glm::vec3 d = 0.5f * (lo_w + hi_w) - v.centre;
                 const float r = 0.5f * glm::length(hi_w - lo_w) + margin;
