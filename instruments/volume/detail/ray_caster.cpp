@@ -428,6 +428,18 @@ class Caster {
     }
 };
 
+// A pixel's bytes: its straight RGBA over the background (straight in the scene,
+// premultiplied out).
+void store_pixel(const Frame& f, const Rgba& r, std::uint8_t* dst) {
+    for (int c = 0; c < 3; ++c) {
+        const float bg = f.background[c] * f.background.a;
+        dst[c] = static_cast<std::uint8_t>(
+            std::clamp(r.rgb[c] + (1.0f - r.a) * bg, 0.0f, 1.0f) * 255.0f + 0.5f);
+    }
+    const float a = r.a + (1.0f - r.a) * f.background.a;
+    dst[3] = static_cast<std::uint8_t>(std::clamp(a, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
 }  // namespace
 
 void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, RenderStats& stats) {
@@ -439,40 +451,46 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
     const ParallelRays rays(f, v.forward * inv_spacing);
     RenderStats tile_stats;
     const float none = std::numeric_limits<float>::infinity();
+    std::uint8_t background[4];  // a pixel whose ray meets nothing
+    store_pixel(f, Rgba{}, background);
     for (int py = y0; py < y1; ++py)
-        for (int px = x0; px < x1; ++px) {
-            Rgba r;
-            const float x =
-                (static_cast<float>(px) + 0.5f - 0.5f * static_cast<float>(v.width)) * v.pixel_size;
-            const float y = (0.5f * static_cast<float>(v.height) - static_cast<float>(py) - 0.5f) *
-                            v.pixel_size;
-            const glm::vec3 start_world =
-                v.centre + x * v.right + y * v.up - v.forward * f.diagonal;
-            const glm::vec3 start = start_world * inv_spacing - 0.5f;
-            float t0, t1, a0, a1;
+        for (int px = x0; px < x1;) {
             // Rays start at the volume box and sample only where the active bricks are.
+            const int block_end = std::min(x1, (px / RaySpans::kBlock + 1) * RaySpans::kBlock);
             const RaySpans::Span span =
                 f.use_spans ? f.ray_spans.at(px, py) : RaySpans::Span{-none, none};
-            const bool meets_active =
-                span.enter < span.exit &&
-                rays.clip_to_box(start, f.active_lo, f.active_hi, a0, a1) &&
-                (a0 = std::max(a0, span.enter)) < (a1 = std::min(a1, span.exit));
-            if (meets_active && rays.clip_to_box(start, glm::vec3(-0.5f), box_hi, t0, t1)) {
-                const RayContext ray{f,         grid,    start + t0 * rays.dir,          rays.dir,
-                                     v.forward, t1 - t0, 1.0f / std::max(t1 - t0, 1e-6f)};
-                Caster(f, rays, ray, r, tile_stats).cast(a0 - t0, a1 - t0);
+            if (!(span.enter < span.exit)) {
+                // No ray of the block can meet an active brick (the value image stays NaN).
+                for (; px < block_end; ++px)
+                    std::copy_n(background, 4,
+                                &out.rgba[(static_cast<std::size_t>(py) * out.width + px) * 4]);
+                continue;
             }
-            const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
-            if (f.value_image) out.value[at] = r.value;
-            // Over the background (straight RGBA in the scene, premultiplied out).
-            std::uint8_t* dst = &out.rgba[at * 4];
-            for (int c = 0; c < 3; ++c) {
-                const float bg = f.background[c] * f.background.a;
-                dst[c] = static_cast<std::uint8_t>(
-                    std::clamp(r.rgb[c] + (1.0f - r.a) * bg, 0.0f, 1.0f) * 255.0f + 0.5f);
+            for (; px < block_end; ++px) {
+                Rgba r;
+                const float x =
+                    (static_cast<float>(px) + 0.5f - 0.5f * static_cast<float>(v.width)) *
+                    v.pixel_size;
+                const float y =
+                    (0.5f * static_cast<float>(v.height) - static_cast<float>(py) - 0.5f) *
+                    v.pixel_size;
+                const glm::vec3 start_world =
+                    v.centre + x * v.right + y * v.up - v.forward * f.diagonal;
+                const glm::vec3 start = start_world * inv_spacing - 0.5f;
+                float t0, t1, a0, a1;
+                const bool meets_active =
+                    rays.clip_to_box(start, f.active_lo, f.active_hi, a0, a1) &&
+                    (a0 = std::max(a0, span.enter)) < (a1 = std::min(a1, span.exit));
+                if (meets_active && rays.clip_to_box(start, glm::vec3(-0.5f), box_hi, t0, t1)) {
+                    const RayContext ray{
+                        f,         grid,    start + t0 * rays.dir,          rays.dir,
+                        v.forward, t1 - t0, 1.0f / std::max(t1 - t0, 1e-6f)};
+                    Caster(f, rays, ray, r, tile_stats).cast(a0 - t0, a1 - t0);
+                }
+                const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
+                if (f.value_image) out.value[at] = r.value;
+                store_pixel(f, r, &out.rgba[at * 4]);
             }
-            const float a = r.a + (1.0f - r.a) * f.background.a;
-            dst[3] = static_cast<std::uint8_t>(std::clamp(a, 0.0f, 1.0f) * 255.0f + 0.5f);
         }
     stats.steps += tile_stats.steps;
     stats.samples += tile_stats.samples;
