@@ -215,8 +215,8 @@ class Caster {
     struct BrickLabels {
         const RenderVolume::LabelMask* planes = nullptr;  // one, or two with three or four objects
         int count = 0;
-        std::uint16_t objects[RenderVolume::kMaxMaskedObjects] = {};
-        glm::ivec3 corner{0};  // voxel index of the brick's first voxel
+        const std::uint16_t* objects = nullptr;  // count of them, in label plane order
+        glm::ivec3 corner{0};                    // voxel index of the brick's first voxel
     };
 
     // Samples [k, k_exit) of `brick`; true when the ray ends there.
@@ -373,12 +373,8 @@ class Caster {
     BrickLabels brick_labels(int brick, const int (&at)[3]) const {
         const RenderVolume::Brick& br = vol_.bricks()[static_cast<std::size_t>(brick)];
         if (br.labels == RenderVolume::kNoLabelMask) return {};
-        BrickLabels labels{&vol_.label_masks()[br.labels],
-                           br.count,
-                           {},
-                           glm::ivec3(at[0], at[1], at[2]) * RenderVolume::kBrick};
-        std::copy_n(&vol_.brick_objects()[br.first], br.count, labels.objects);
-        return labels;
+        return {&vol_.label_masks()[br.labels], br.count, &vol_.brick_objects()[br.first],
+                glm::ivec3(at[0], at[1], at[2]) * RenderVolume::kBrick};
     }
     // The key (object * 2 + clipped) of sample k, from its nearest voxel in the grid.
     int key_at(int k) const {
