@@ -141,7 +141,12 @@ class Caster {
   public:
     Caster(const Frame& f, const ParallelRays& rays, const RayContext& ray, Rgba& out,
            RenderStats& stats)
-        : f_(f), vol_(*f.volume), rays_(rays), ray_(ray), out_(out), stats_(stats) {}
+        : f_(f), vol_(*f.volume), rays_(rays), ray_(ray), out_(out), stats_(stats) {
+#if defined(__SSE2__)
+        lanes_ = {_mm_set1_ps(ray.origin.x), _mm_set1_ps(ray.origin.y), _mm_set1_ps(ray.origin.z),
+                  _mm_set1_ps(ray.dir.x),    _mm_set1_ps(ray.dir.y),    _mm_set1_ps(ray.dir.z)};
+#endif
+    }
 
     void cast(float a0, float a1) {
         const glm::ivec3 n = vol_.dims(), bdims = vol_.brick_dims();
@@ -211,6 +216,13 @@ class Caster {
     int key_ = -1;
     bool have_value_ = false;
     float plane_at0_[32];
+#if defined(__SSE2__)
+    // The ray's origin and direction in every lane, once per ray rather than once per
+    // masked brick.
+    struct Lanes {
+        __m128 ox, oy, oz, dx, dy, dz;
+    } lanes_;
+#endif
 
     struct BrickLabels {
         const RenderVolume::LabelMask* planes = nullptr;  // one, or two with three or four objects
@@ -273,10 +285,7 @@ class Caster {
         // operations as t_of() and the scalar loop, so the same voxels), then four bit
         // look-ups. Lanes past the run are computed and dropped.
         const __m128 step = _mm_set1_ps(f_.step), half = _mm_set1_ps(0.5f);
-        const __m128 ox = _mm_set1_ps(ray_.origin.x), oy = _mm_set1_ps(ray_.origin.y),
-                     oz = _mm_set1_ps(ray_.origin.z);
-        const __m128 dx = _mm_set1_ps(ray_.dir.x), dy = _mm_set1_ps(ray_.dir.y),
-                     dz = _mm_set1_ps(ray_.dir.z);
+        const auto [ox, oy, oz, dx, dy, dz] = lanes_;
         const __m128i cx = _mm_set1_epi32(labels.corner.x), cy = _mm_set1_epi32(labels.corner.y),
                       cz = _mm_set1_epi32(labels.corner.z);
         const __m128i lane = _mm_set_epi32(3, 2, 1, 0), end = _mm_set1_epi32(k_stop);
@@ -319,7 +328,9 @@ class Caster {
         // Bit i: sample k + i is on the clipped side of a plane that applies to its object.
         std::uint64_t clipped = 0;
         std::uint32_t any_planes = 0;
-        for (int o = 0; o < labels.count; ++o) any_planes |= f_.object_planes[labels.objects[o]];
+        if (!f_.planes.empty())
+            for (int o = 0; o < labels.count; ++o)
+                any_planes |= f_.object_planes[labels.objects[o]];
         if (any_planes) {
             std::uint64_t clipped_as[RenderVolume::kMaxMaskedObjects] = {};
             for (std::size_t pl = 0; pl < f_.planes.size(); ++pl) {
