@@ -82,6 +82,36 @@ TEST(Renderer, MipEqualsTheMaximumAlongAxisAlignedRays) {
     }
 }
 
+// Object 2 is a sheet across every brick, so each ray's object 1 segments run through
+// bricks of two objects; values are low with sparse high spikes, so a segment that met a
+// spike stops sampling bricks that cannot beat it, and must still see a higher spike
+// further on. With MIP of MIP the pixel is the maximum along the whole ray.
+TEST(Renderer, MipSegmentsThroughBricksOfTwoObjectsMissNoMaximum) {
+    const int nx = 48, ny = 24, nz = 20;
+    models::Volume v = grid(nx, ny, nz), labels = grid(nx, ny, nz);
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+                const std::uint32_t h = hash(static_cast<std::uint32_t>(v.index(i, j, k)));
+                v.voxels[v.index(i, j, k)] = static_cast<float>(h % 97 < 3 ? 150 + h % 100 : 1 + h % 100);
+                labels.voxels[v.index(i, j, k)] = i % 8 == 5 ? 2.0f : 1.0f;
+            }
+    const auto rv = prepare(v, &labels);
+    Scene scene = one_mode(*rv, LocalMode::Mip);
+    scene.global = GlobalMode::MipOfMip;
+    for (ObjectLook& look : scene.looks) look.a.visible = true;
+    scene.camera = axis_camera(*rv, 0.0f, nz);
+    Image img;
+    render(*rv, scene, ny, nz, img, {.threads = 2, .value_image = true});
+    for (int py = 0; py < nz; ++py)
+        for (int px = 0; px < ny; ++px) {
+            float expected = 0.0f;
+            for (int i = 0; i < nx; ++i) expected = std::max(expected, v.at(i, px, nz - 1 - py));
+            ASSERT_NEAR(img.value[static_cast<std::size_t>(py) * ny + px], expected, 0.02f)
+                << "pixel " << px << "," << py;
+        }
+}
+
 TEST(Renderer, XrayOfAUniformCubeIsThicknessTimesValue) {
     for (auto [lo, hi] : {std::pair{10, 29}, std::pair{15, 24}}) {
         const double spacing = 1.5;

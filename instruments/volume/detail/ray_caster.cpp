@@ -227,8 +227,9 @@ class Caster {
     struct BrickLabels {
         const RenderVolume::LabelMask* planes = nullptr;  // one, or two with three or four objects
         int count = 0;
-        const std::uint16_t* objects = nullptr;  // count of them, in label plane order
-        glm::ivec3 corner{0};                    // voxel index of the brick's first voxel
+        const std::uint16_t* objects = nullptr;      // count of them, in label plane order
+        glm::ivec3 corner{0};                        // voxel index of the brick's first voxel
+        const RenderVolume::Brick* brick = nullptr;  // its value range
     };
 
     // Samples [k, k_exit) of `brick`; true when the ray ends there.
@@ -360,7 +361,9 @@ class Caster {
             for (int p = 0; p < kPlanes; ++p) at |= static_cast<unsigned>(place[p] >> i & 1u) << p;
             const int key = labels.objects[at] * 2 + static_cast<int>(clipped >> i & 1u);
             if (key != key_) begin(key, static_cast<std::uint16_t>(key >> 1));
-            if (!seg_.done() && sample(k + i, k + i + len)) return true;
+            // Every sample here is the brick's, so a MIP segment at its maximum gains nothing.
+            if (!seg_.done() && !seg_.cannot_grow(*labels.brick) && sample(k + i, k + i + len))
+                return true;
             i += len;
         }
         return false;
@@ -385,7 +388,7 @@ class Caster {
         const RenderVolume::Brick& br = vol_.bricks()[static_cast<std::size_t>(brick)];
         if (br.labels == RenderVolume::kNoLabelMask) return {};
         return {&vol_.label_masks()[br.labels], br.count, &vol_.brick_objects()[br.first],
-                glm::ivec3(at[0], at[1], at[2]) * RenderVolume::kBrick};
+                glm::ivec3(at[0], at[1], at[2]) * RenderVolume::kBrick, &br};
     }
     // The key (object * 2 + clipped) of sample k, from its nearest voxel in the grid.
     int key_at(int k) const {
