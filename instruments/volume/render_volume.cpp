@@ -280,23 +280,17 @@ void RenderVolume::add_borders() {
     intensity_ = with_border(intensity_, dims_, 1);
     objects_map_ = with_border(objects_map_, dims_, 1);
     gradients_ = with_border(gradients_, dims_, 4);
-    const glm::ivec3 bd = gradient_bound_dims(), padded = dims_ + 2;
-    gradient_bound_.assign(static_cast<std::size_t>(bd.x) * bd.y * bd.z, 0);
+    // The cell bound, separably: the larger of two neighbours along x, then y, then z
+    // (the cells of the last bordered row, column and slice are never read).
     const auto* magnitude = reinterpret_cast<const std::uint8_t*>(gradients_.data()) + 3;
-    for (int ck = 0; ck < bd.z; ++ck)
-        for (int cj = 0; cj < bd.y; ++cj)
-            for (int ci = 0; ci < bd.x; ++ci) {
-                std::uint8_t m = 0;
-                for (int k = 2 * ck; k <= std::min(2 * ck + 2, padded.z - 1); ++k)
-                    for (int j = 2 * cj; j <= std::min(2 * cj + 2, padded.y - 1); ++j)
-                        for (int i = 2 * ci; i <= std::min(2 * ci + 2, padded.x - 1); ++i)
-                            m = std::max(
-                                m,
-                                magnitude[((static_cast<std::size_t>(k) * padded.y + j) * padded.x +
-                                           i) *
-                                          4]);
-                gradient_bound_[(static_cast<std::size_t>(ck) * bd.y + cj) * bd.x + ci] = m;
-            }
+    const std::size_t count = intensity_.size(), sy = stride_y(), sz = stride_z();
+    gradient_bound_.resize(count);
+    for (std::size_t v = 0; v + 1 < count; ++v)
+        gradient_bound_[v] = std::max(magnitude[v * 4], magnitude[(v + 1) * 4]);
+    for (std::size_t v = 0; v + sy < count; ++v)
+        gradient_bound_[v] = std::max(gradient_bound_[v], gradient_bound_[v + sy]);
+    for (std::size_t v = 0; v + sz < count; ++v)
+        gradient_bound_[v] = std::max(gradient_bound_[v], gradient_bound_[v + sz]);
 }
 
 void RenderVolume::compute_sample_maxima() {

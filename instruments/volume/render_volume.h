@@ -65,12 +65,11 @@ class RenderVolume {
     const std::uint16_t* intensity() const { return intensity_.data(); }
     const std::uint16_t* object_ids() const { return objects_map_.data(); }
     const std::int8_t* gradients() const { return gradients_.data(); }  // gx gy gz |g| per voxel
-    // The largest |g| byte that a trilinear read can meet, per 2^3 group of cells: entry
-    // (i / 2, j / 2, k / 2) for the cell whose lower corner is the bordered voxel (i, j, k),
-    // the maximum over bordered voxels [2 (i / 2), 2 (i / 2) + 2] (likewise j, k). One byte
-    // read instead of eight where contours only need to know that the gradient is small.
+    // The largest |g| byte that a trilinear read can meet, per cell: entry v for the cell
+    // whose lower corner is the bordered voxel v, the maximum over its eight corners. One
+    // byte read instead of eight where contours only need to know that the gradient is
+    // small.
     const std::uint8_t* gradient_bound() const { return gradient_bound_.data(); }
-    glm::ivec3 gradient_bound_dims() const { return dims_ / 2 + 1; }
     std::size_t stride_y() const { return static_cast<std::size_t>(dims_.x) + 2; }
     std::size_t stride_z() const { return stride_y() * (static_cast<std::size_t>(dims_.y) + 2); }
     std::size_t voxel(int i, int j, int k) const {

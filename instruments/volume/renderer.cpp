@@ -336,6 +336,8 @@ RenderStats render(const RenderVolume& volume, const Scene& scene, int width, in
         std::fill(frame.brick_active.begin(), frame.brick_active.end(), 1);
         frame.active_box_from_bricks(volume);
         frame.classify_bricks(volume);
+        for (detail::CompiledStyle& s : frame.styles)
+            s.gradient_skip_q = -1;  // every contour sample interpolated
     }
     const int tile = std::max(options.tile, 4);
     const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;

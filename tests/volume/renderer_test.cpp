@@ -319,6 +319,31 @@ TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
     EXPECT_GT(render(*rv, surface, 64, 64, img).rays_terminated, 100u) << "opaque surfaces end their rays";
 }
 
+// Contour samples whose cell stores no gradient byte that can reach the window are
+// skipped without interpolating: g() is 0 there. Without any skipping (every sample
+// interpolated) the image is the same, for windows that start low, in the middle and
+// high, and with level lines.
+TEST(Renderer, ContourSamplesSkippedByTheGradientBoundChangeNothing) {
+    const models::Phantom ph = models::make_engine_phantom(64);
+    const auto rv = prepare(ph.intensity, &ph.labels);
+    for (float low : {0.02f, 0.1f, 0.3f})
+        for (int lines : {0, 4}) {
+            Scene scene = default_scene(*rv, LocalMode::Contour);
+            for (ObjectLook& look : scene.looks) {
+                look.a.gradient_low = low;
+                look.a.gradient_high = low + 0.2f;
+                look.a.level_lines = lines;
+            }
+            Image skipped, full;
+            render(*rv, scene, 96, 96, skipped, {.threads = 2});
+            render(*rv, scene, 96, 96, full, {.threads = 2, .skip_empty = false});
+            int worst = 0;
+            for (std::size_t i = 0; i < skipped.rgba.size(); ++i)
+                worst = std::max(worst, std::abs(skipped.rgba[i] - full.rgba[i]));
+            EXPECT_EQ(worst, 0) << "window from " << low << ", level lines " << lines;
+        }
+}
+
 // Rays start and stop at the splatted bounding spheres of the active bricks: whatever
 // the camera (zoomed in so that most bricks lie off the image, panned, looking straight
 // down, a single small object visible), the image is the one without any skipping, and

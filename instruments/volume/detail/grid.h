@@ -23,8 +23,7 @@ struct Grid {
     const std::int8_t* grad;
     const std::uint8_t* grad_bound;
     glm::ivec3 n;
-    std::size_t bound_y, bound_z;  // strides of the gradient bound groups
-    std::size_t sy, sz;            // strides of j and k in the bordered grids
+    std::size_t sy, sz;  // strides of j and k in the bordered grids
 
     explicit Grid(const RenderVolume& vol)
         : value(vol.intensity()),
@@ -32,8 +31,6 @@ struct Grid {
           grad(vol.gradients()),
           grad_bound(vol.gradient_bound()),
           n(vol.dims()),
-          bound_y(static_cast<std::size_t>(vol.gradient_bound_dims().x)),
-          bound_z(bound_y * static_cast<std::size_t>(vol.gradient_bound_dims().y)),
           sy(vol.stride_y()),
           sz(vol.stride_z()) {}
 
@@ -162,9 +159,7 @@ struct Grid {
     }
     // At least the largest stored magnitude byte of the cell's eight voxels.
     int magnitude_bound(const Cell& c) const {
-        return grad_bound[static_cast<std::size_t>(c.i >> 1) +
-                          static_cast<std::size_t>(c.j >> 1) * bound_y +
-                          static_cast<std::size_t>(c.k >> 1) * bound_z];
+        return grad_bound[c.base];
     }
     // Trilinear indicator of `object` (1 inside its voxels), for label surfaces.
     float mask_at(glm::vec3 p, std::uint16_t object) const {
