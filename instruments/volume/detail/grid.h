@@ -38,7 +38,6 @@ struct Grid {
     struct Cell {
         std::size_t base;
         float fx, fy, fz;
-        int i, j, k;  // bordered coordinates of the lower corner
     };
     // p in the box [-0.5, n - 0.5]^3, or a rounding error beyond it: the border holds
     // the faces, so p + 1 has a cell in the bordered grid and needs no clamping.
@@ -47,12 +46,7 @@ struct Grid {
         const int i = static_cast<int>(x), j = static_cast<int>(y), k = static_cast<int>(z);
         return {static_cast<std::size_t>(i) + static_cast<std::size_t>(j) * sy +
                     static_cast<std::size_t>(k) * sz,
-                x - static_cast<float>(i),
-                y - static_cast<float>(j),
-                z - static_cast<float>(k),
-                i,
-                j,
-                k};
+                x - static_cast<float>(i), y - static_cast<float>(j), z - static_cast<float>(k)};
     }
     // Any p: clamped onto the grid first (label surfaces probe a voxel beyond a hit).
     Cell clamped_cell(glm::vec3 p) const {
@@ -62,12 +56,8 @@ struct Grid {
                   k = std::min(static_cast<int>(q.z), n.z);
         return {static_cast<std::size_t>(i) + static_cast<std::size_t>(j) * sy +
                     static_cast<std::size_t>(k) * sz,
-                q.x - static_cast<float>(i),
-                q.y - static_cast<float>(j),
-                q.z - static_cast<float>(k),
-                i,
-                j,
-                k};
+                q.x - static_cast<float>(i), q.y - static_cast<float>(j),
+                q.z - static_cast<float>(k)};
     }
     // Bordered index of the voxel nearest to p (p in the box).
     std::size_t nearest(glm::vec3 p) const {
