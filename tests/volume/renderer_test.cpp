@@ -1,6 +1,7 @@
 // Numeric checks of the two-level renderer: axis-aligned rays through known volumes.
 #include "instruments/volume/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -45,6 +46,15 @@ Scene one_mode(const RenderVolume& rv, LocalMode mode) {
     s.step = 1.0f;
     s.background = glm::vec4(0.0f);
     return s;
+}
+
+// The largest difference of one channel value between two images of one size.
+int max_difference(const Image& a, const Image& b) {
+    EXPECT_EQ(a.rgba.size(), b.rgba.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
+        worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
+    return worst;
 }
 
 std::uint32_t hash(std::uint32_t x) {
@@ -310,9 +320,7 @@ TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
         EXPECT_GT(skipped.bricks_skipped, 0u) << to_string(mode);
         EXPECT_LT(skipped.steps, full.steps) << to_string(mode);
         EXPECT_EQ(a.rgba, c.rgba) << to_string(mode);
-        int worst = 0;
-        for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
-        EXPECT_LE(worst, 2) << to_string(mode);
+        EXPECT_LE(max_difference(a, b), 2) << to_string(mode);
     }
     Scene surface = default_scene(*rv, LocalMode::Surface);
     Image img;
@@ -337,10 +345,7 @@ TEST(Renderer, ContourSamplesSkippedByTheGradientBoundChangeNothing) {
             Image skipped, full;
             render(*rv, scene, 96, 96, skipped, {.threads = 2});
             render(*rv, scene, 96, 96, full, {.threads = 2, .skip_empty = false});
-            int worst = 0;
-            for (std::size_t i = 0; i < skipped.rgba.size(); ++i)
-                worst = std::max(worst, std::abs(skipped.rgba[i] - full.rgba[i]));
-            EXPECT_EQ(worst, 0) << "window from " << low << ", level lines " << lines;
+            EXPECT_EQ(max_difference(skipped, full), 0) << "window from " << low << ", level lines " << lines;
         }
 }
 
@@ -369,10 +374,7 @@ TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
         const RenderStats skipped = render(*rv, v.scene, 80, 60, spans, {.threads = 2});
         const RenderStats all = render(*rv, v.scene, 80, 60, full, {.threads = 2, .skip_empty = false});
         EXPECT_LT(skipped.steps, all.steps);
-        int worst = 0;
-        for (std::size_t i = 0; i < spans.rgba.size(); ++i)
-            worst = std::max(worst, std::abs(spans.rgba[i] - full.rgba[i]));
-        EXPECT_LE(worst, 2) << "yaw " << v.camera.yaw_deg << " zoom " << v.camera.zoom;
+        EXPECT_LE(max_difference(spans, full), 2) << "yaw " << v.camera.yaw_deg << " zoom " << v.camera.zoom;
     }
 }
 

@@ -147,7 +147,7 @@ struct Grid {
         return g * (1.0f / 127.0f);
 #endif
     }
-    // At least the largest stored magnitude byte of the cell's eight voxels.
+    // The largest stored magnitude byte of the cell's eight voxels (one read).
     int magnitude_bound(const Cell& c) const {
         return grad_bound[c.base];
     }
