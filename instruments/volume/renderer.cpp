@@ -262,8 +262,9 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
                     f.object_planes[static_cast<std::size_t>(o)] |= 1u << p;
         }
     }
-    f.styles.reserve(n_objects * 4);  // no reallocation: keys point into it
-    f.keys.assign(n_objects * 2, {});
+    f.styles.reserve(n_objects * 4 + 1);  // no reallocation: keys point into it
+    f.styles.emplace_back();              // hidden: for objects and clipped parts without a look
+    f.keys.assign(n_objects * 2, {&f.styles.front(), nullptr, 0.0f, false});
     auto add = [&](const ObjectStyle& s, std::size_t object) {
         f.styles.push_back(
             compile_style(s, vol, step_voxels, f.diagonal, static_cast<int>(object)));
@@ -298,7 +299,7 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
         for (std::uint32_t i = br.first; i < br.first + br.count && !on; ++i)
             for (int part = 0; part < 2 && !on; ++part) {
                 const KeyStyles& k = f.keys[lists[i] * 2u + static_cast<unsigned>(part)];
-                on = (k.a && k.a->contributes(br.min, br.max, br.gradient_max)) ||
+                on = k.a->contributes(br.min, br.max, br.gradient_max) ||
                      (k.b && k.b->contributes(br.min, br.max, br.gradient_max));
             }
         f.brick_active[b] = on ? 1 : 0;
@@ -319,7 +320,42 @@ Frame compile_frame(const RenderVolume& vol, const Scene& scene, int width, int 
     return f;
 }
 
+#if defined(FOVEA_VOLUME_HAVE_X86_64_V3)
+namespace x86_64_v3 {
+// The same as baseline::render_tile, compiled for AVX2 and FMA (detail/isa.h).
+void render_tile(const Frame& frame, int x0, int y0, int x1, int y1, Image& out,
+                 RenderStats& stats);
+}  // namespace x86_64_v3
+#endif
+
 }  // namespace detail
+
+namespace {
+
+using TileRenderer = void (*)(const detail::Frame&, int, int, int, int, Image&, RenderStats&);
+
+bool use_x86_64_v3(const RenderOptions& options) {
+#if defined(FOVEA_VOLUME_HAVE_X86_64_V3)
+    static const bool cpu_has_it = __builtin_cpu_supports("x86-64-v3");
+    return options.x86_64_v3 && cpu_has_it;
+#else
+    (void)options;
+    return false;
+#endif
+}
+
+TileRenderer tile_renderer(const RenderOptions& options) {
+#if defined(FOVEA_VOLUME_HAVE_X86_64_V3)
+    if (use_x86_64_v3(options)) return detail::x86_64_v3::render_tile;
+#endif
+    return detail::baseline::render_tile;
+}
+
+}  // namespace
+
+const char* ray_caster_isa(const RenderOptions& options) {
+    return use_x86_64_v3(options) ? "x86-64-v3" : "baseline";
+}
 
 RenderStats render(const RenderVolume& volume, const Scene& scene, int width, int height,
                    Image& out, const RenderOptions& options) {
@@ -331,6 +367,7 @@ RenderStats render(const RenderVolume& volume, const Scene& scene, int width, in
     else
         out.value.clear();
     if (width <= 0 || height <= 0) return {};
+    const TileRenderer render_tile = tile_renderer(options);
     detail::Frame frame = detail::compile_frame(volume, scene, width, height, options.value_image);
     if (!options.skip_empty) {
         std::fill(frame.brick_active.begin(), frame.brick_active.end(), 1);
@@ -351,9 +388,8 @@ RenderStats render(const RenderVolume& volume, const Scene& scene, int width, in
     auto worker = [&](int w) {
         for (int t = next++; t < n_tiles; t = next++) {
             const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-            detail::render_tile(frame, x0, y0, std::min(x0 + tile, width),
-                                std::min(y0 + tile, height), out,
-                                stats[static_cast<std::size_t>(w)]);
+            render_tile(frame, x0, y0, std::min(x0 + tile, width), std::min(y0 + tile, height), out,
+                        stats[static_cast<std::size_t>(w)]);
         }
     };
     std::vector<std::thread> pool;

@@ -62,6 +62,9 @@ struct RenderOptions {
     bool value_image = false;
     int tile = 16;           // pixels per tile side
     bool skip_empty = true;  // off only to check that skipping changes nothing
+    // The ray caster for AVX2 and FMA (x86-64-v3) where the build and the CPU have it;
+    // off: the baseline one, to compare the two.
+    bool x86_64_v3 = true;
 };
 
 struct RenderStats {
@@ -73,6 +76,9 @@ struct RenderStats {
 
 RenderStats render(const RenderVolume& volume, const Scene& scene, int width, int height,
                    Image& out, const RenderOptions& options = {});
+// The instruction set of the ray caster render() runs with these options: "x86-64-v3"
+// or "baseline".
+const char* ray_caster_isa(const RenderOptions& options = {});
 
 // A sensible style for `object` in `mode`: its colour, a window over its own values.
 ObjectStyle default_style(const RenderVolume& volume, int object, LocalMode mode);

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -376,6 +379,45 @@ TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
         EXPECT_LT(skipped.steps, all.steps);
         EXPECT_LE(max_difference(spans, full), 2) << "yaw " << v.camera.yaw_deg << " zoom " << v.camera.zoom;
     }
+}
+
+// Where the CPU has AVX2 and FMA, render() runs a second build of the ray caster
+// (x86-64-v3, with the label bits of masked bricks gathered eight at a time). It draws
+// what the baseline draws, up to fused multiply-add rounding, in every local mode, both
+// global modes, with clipping, with styles on the way between two, and from a view
+// where rays cross many bricks of two to four objects.
+TEST(Renderer, TheX86_64V3RayCasterDrawsWhatTheBaselineDraws) {
+    if (std::string(ray_caster_isa()) != "x86-64-v3") GTEST_SKIP() << "this build or CPU has no x86-64-v3 ray caster";
+    EXPECT_STREQ(ray_caster_isa({.x86_64_v3 = false}), "baseline");
+    const models::Phantom ph = models::make_engine_phantom(64);
+    const auto rv = prepare(ph.intensity, &ph.labels);
+    std::vector<std::pair<std::string, Scene>> scenes;
+    for (LocalMode mode : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface, LocalMode::Xray,
+                           LocalMode::Contour}) {
+        scenes.emplace_back(std::string(to_string(mode)), default_scene(*rv, mode));
+        Scene global_mip = default_scene(*rv, mode);
+        global_mip.global = GlobalMode::MipOfMip;
+        scenes.emplace_back(std::string(to_string(mode)) + ", global MIP", global_mip);
+    }
+    Scene mixed = default_scene(*rv, LocalMode::Dvr);
+    mixed.looks[models::kBlock].a = default_style(*rv, models::kBlock, LocalMode::Contour);
+    mixed.looks[models::kCylinderHead].a = default_style(*rv, models::kCylinderHead, LocalMode::Mip);
+    mixed.looks[models::kCoolantChannels].a = default_style(*rv, models::kCoolantChannels, LocalMode::Surface);
+    mixed.looks[models::kExhaustManifold].b = default_style(*rv, models::kExhaustManifold, LocalMode::Xray);
+    mixed.looks[models::kExhaustManifold].mix = 0.4f;
+    mixed.clip_planes.push_back({.normal = {0, 1, 0}, .offset = 0.45f, .objects = {models::kBlock},
+                                 .clipped_style = default_style(*rv, models::kBlock, LocalMode::Surface)});
+    scenes.emplace_back("mixed, blended and clipped", mixed);
+    for (auto& [name, scene] : scenes)
+        for (const Camera& camera : {Camera{}, Camera{.yaw_deg = -55.0f, .pitch_deg = 20.0f, .zoom = 1.3f}}) {
+            scene.camera = camera;
+            Image wide, baseline;
+            const RenderStats w = render(*rv, scene, 96, 96, wide, {.threads = 2});
+            const RenderStats b = render(*rv, scene, 96, 96, baseline, {.threads = 2, .x86_64_v3 = false});
+            EXPECT_LE(max_difference(wide, baseline), 2) << name << ", yaw " << camera.yaw_deg;
+            EXPECT_NEAR(static_cast<double>(w.samples), static_cast<double>(b.samples), 1e-3 * b.samples)
+                << name << ", yaw " << camera.yaw_deg;
+        }
 }
 
 // Bricks of two to four objects carry label planes that give every voxel's object;

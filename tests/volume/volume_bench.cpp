@@ -3,7 +3,8 @@
 // renderer without empty-space skipping (the naive baseline), and, when VTK is found,
 // DVR (shaded, unshaded) and MIP side by side with VTK's CPU ray cast mapper
 // (vtkFixedPointVolumeRayCastMapper) on the same volume, view, sample distance and
-// image size (vtk_peer.cpp).
+// image size (vtk_peer.cpp). Mixed and shaded DVR also run on the baseline (SSE2) ray
+// caster, to show what the x86-64-v3 one gains on this CPU.
 
 #include <benchmark/benchmark.h>
 
@@ -85,11 +86,13 @@ Scene mixed_scene() {
     return s;
 }
 
-void run(benchmark::State& state, const RenderVolume& rv, const Scene& scene, bool skip) {
+void run(benchmark::State& state, const RenderVolume& rv, const Scene& scene, bool skip, bool x86_64_v3 = true) {
     Image img;
     RenderStats stats;
+    const RenderOptions options{.threads = kThreads, .skip_empty = skip, .x86_64_v3 = x86_64_v3};
+    state.SetLabel(ray_caster_isa(options));
     for (auto _ : state) {
-        stats = render(rv, scene, kImage, kImage, img, {.threads = kThreads, .skip_empty = skip});
+        stats = render(rv, scene, kImage, kImage, img, options);
         benchmark::DoNotOptimize(img.rgba.data());
     }
     state.counters["Msamples"] = static_cast<double>(stats.samples) * 1e-6;
@@ -99,9 +102,11 @@ void run(benchmark::State& state, const RenderVolume& rv, const Scene& scene, bo
 }
 
 void BM_Ours(benchmark::State& state, LocalMode mode, bool skip) { run(state, *fixture().labelled, labelled_scene(mode), skip); }
-void BM_OursMixed(benchmark::State& state, bool skip) { run(state, *fixture().labelled, mixed_scene(), skip); }
-void BM_OursPlain(benchmark::State& state, LocalMode mode, bool shaded) {
-    run(state, *fixture().plain, plain_scene(mode, shaded), true);
+void BM_OursMixed(benchmark::State& state, bool skip, bool x86_64_v3) {
+    run(state, *fixture().labelled, mixed_scene(), skip, x86_64_v3);
+}
+void BM_OursPlain(benchmark::State& state, LocalMode mode, bool shaded, bool x86_64_v3) {
+    run(state, *fixture().plain, plain_scene(mode, shaded), true, x86_64_v3);
 }
 
 #define FOVEA_VOLUME_MODE(name, mode)                                                               \
@@ -117,14 +122,22 @@ FOVEA_VOLUME_MODE(surface, LocalMode::Surface);
 FOVEA_VOLUME_MODE(xray, LocalMode::Xray);
 FOVEA_VOLUME_MODE(contour, LocalMode::Contour);
 
-BENCHMARK_CAPTURE(BM_OursMixed, mixed, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_OursMixed, mixed_noskip, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursMixed, mixed, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursMixed, mixed_noskip, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursMixed, mixed_baseline, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 FOVEA_BENCH_TIME("volume mixed 3-object style 256^3->512^2", "BM_OursMixed/mixed/real_time",
                  "ours without empty-space skipping", "BM_OursMixed/mixed_noskip/real_time", "ms", 1e-6);
+FOVEA_BENCH_TIME("volume mixed 3-object style, ray caster for the CPU", "BM_OursMixed/mixed/real_time",
+                 "ours, baseline (SSE2) ray caster", "BM_OursMixed/mixed_baseline/real_time", "ms", 1e-6);
 
-BENCHMARK_CAPTURE(BM_OursPlain, dvr_shaded, LocalMode::Dvr, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_OursPlain, dvr_unshaded, LocalMode::Dvr, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_OursPlain, mip, LocalMode::Mip, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursPlain, dvr_shaded, LocalMode::Dvr, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursPlain, dvr_unshaded, LocalMode::Dvr, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursPlain, mip, LocalMode::Mip, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursPlain, dvr_shaded_baseline, LocalMode::Dvr, true, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+FOVEA_BENCH_TIME("volume shaded DVR, ray caster for the CPU", "BM_OursPlain/dvr_shaded/real_time",
+                 "ours, baseline (SSE2) ray caster", "BM_OursPlain/dvr_shaded_baseline/real_time", "ms", 1e-6);
 
 #ifdef FOVEA_HAVE_VTK
 void BM_Vtk(benchmark::State& state, LocalMode mode, bool shaded) {

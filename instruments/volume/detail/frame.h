@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "instruments/volume/detail/isa.h"
 #include "instruments/volume/detail/ray_spans.h"
 #include "instruments/volume/render_volume.h"
 #include "instruments/volume/renderer.h"
@@ -99,7 +100,7 @@ struct CompiledStyle {
 };
 
 struct KeyStyles {
-    const CompiledStyle* a = nullptr;
+    const CompiledStyle* a = nullptr;  // in a Frame never null: a hidden style if no look
     const CompiledStyle* b = nullptr;  // non-null while blending towards b
     float mix = 0.0f;
     bool active = false;  // a or b active
@@ -147,8 +148,11 @@ struct Frame {
 Frame compile_frame(const RenderVolume& volume, const Scene& scene, int width, int height,
                     bool value_image);
 
-// Casts the rays of one tile into `out`; adds to `stats`.
+// Casts the rays of one tile into `out`; adds to `stats` (ray_caster.cpp, compiled
+// once per instruction set: detail/isa.h).
+inline namespace FOVEA_VOLUME_ISA {
 void render_tile(const Frame& frame, int x0, int y0, int x1, int y1, Image& out,
                  RenderStats& stats);
+}
 
 }  // namespace fovea::volume::detail

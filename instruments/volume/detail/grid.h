@@ -13,9 +13,11 @@
 
 #include <glm/vec3.hpp>
 
+#include "instruments/volume/detail/isa.h"
 #include "instruments/volume/render_volume.h"
 
 namespace fovea::volume::detail {
+inline namespace FOVEA_VOLUME_ISA {
 
 struct Grid {
     const std::uint16_t* value;
@@ -169,4 +171,5 @@ struct Grid {
     }
 };
 
+}  // namespace FOVEA_VOLUME_ISA
 }  // namespace fovea::volume::detail

@@ -1,6 +1,7 @@
 #include "instruments/volume/detail/local_modes.h"
 
 namespace fovea::volume::detail {
+inline namespace FOVEA_VOLUME_ISA {
 
 void surface_hit(const CompiledStyle& s, Accumulator& acc, Sample& smp, const RayContext& ray,
                  std::uint16_t object) {
@@ -98,4 +99,5 @@ Rgba representative(const CompiledStyle& s, const Accumulator& acc, const Render
     return r;
 }
 
+}  // namespace FOVEA_VOLUME_ISA
 }  // namespace fovea::volume::detail

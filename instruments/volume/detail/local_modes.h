@@ -12,8 +12,10 @@
 
 #include "instruments/volume/detail/frame.h"
 #include "instruments/volume/detail/grid.h"
+#include "instruments/volume/detail/isa.h"
 
 namespace fovea::volume::detail {
+inline namespace FOVEA_VOLUME_ISA {
 
 struct Rgba {
     glm::vec3 rgb{0.0f};  // premultiplied
@@ -267,4 +269,5 @@ inline void accumulate_any(const CompiledStyle& s, Accumulator& acc, Sample& smp
 
 Rgba representative(const CompiledStyle& s, const Accumulator& acc, const RenderVolume& vol);
 
+}  // namespace FOVEA_VOLUME_ISA
 }  // namespace fovea::volume::detail

@@ -12,6 +12,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include <glm/geometric.hpp>
 
 #include "instruments/volume/detail/frame.h"
@@ -19,6 +23,7 @@
 #include "instruments/volume/detail/local_modes.h"
 
 namespace fovea::volume::detail {
+inline namespace FOVEA_VOLUME_ISA {
 
 namespace {
 
@@ -32,9 +37,7 @@ struct Segment {
         return styles->b ? da && (b.done || !styles->b->active) : da;
     }
     void start(const KeyStyles* k, std::uint16_t obj) {
-        static const CompiledStyle kHidden{};
-        static const KeyStyles kNone{&kHidden, nullptr, 0.0f, false};
-        styles = k->a ? k : &kNone;  // objects without a look are hidden
+        styles = k;
         object = obj;
         if (!styles->active) return;  // done from the start, its representative is empty
         a = Accumulator{};
@@ -142,7 +145,11 @@ class Caster {
     Caster(const Frame& f, const ParallelRays& rays, const RayContext& ray, Rgba& out,
            RenderStats& stats)
         : f_(f), vol_(*f.volume), rays_(rays), ray_(ray), out_(out), stats_(stats) {
-#if defined(__SSE2__)
+#if defined(__AVX2__)
+        lanes_ = {_mm256_set1_ps(ray.origin.x), _mm256_set1_ps(ray.origin.y),
+                  _mm256_set1_ps(ray.origin.z), _mm256_set1_ps(ray.dir.x),
+                  _mm256_set1_ps(ray.dir.y),    _mm256_set1_ps(ray.dir.z)};
+#elif defined(__SSE2__)
         lanes_ = {_mm_set1_ps(ray.origin.x), _mm_set1_ps(ray.origin.y), _mm_set1_ps(ray.origin.z),
                   _mm_set1_ps(ray.dir.x),    _mm_set1_ps(ray.dir.y),    _mm_set1_ps(ray.dir.z)};
 #endif
@@ -216,9 +223,13 @@ class Caster {
     int key_ = -1;
     bool have_value_ = false;
     float plane_at0_[32];
-#if defined(__SSE2__)
     // The ray's origin and direction in every lane, once per ray rather than once per
     // masked brick.
+#if defined(__AVX2__)
+    struct Lanes {
+        __m256 ox, oy, oz, dx, dy, dz;
+    } lanes_;
+#elif defined(__SSE2__)
     struct Lanes {
         __m128 ox, oy, oz, dx, dy, dz;
     } lanes_;
@@ -277,6 +288,53 @@ class Caster {
         std::uint64_t place[2] = {0, 0};  // bit i of plane p: bit p of sample k + i's place
         unsigned outside = 0;
         constexpr unsigned kB = RenderVolume::kBrick;
+#if defined(__AVX2__)
+        // Eight samples at a time: positions and nearest voxels as in the SSE2 loop
+        // below, then each plane's eight label bits in one gather of 32-bit words and
+        // one variable shift.
+        const __m256 step = _mm256_set1_ps(f_.step), half = _mm256_set1_ps(0.5f);
+        const auto [ox, oy, oz, dx, dy, dz] = lanes_;
+        const __m256i cx = _mm256_set1_epi32(labels.corner.x),
+                      cy = _mm256_set1_epi32(labels.corner.y),
+                      cz = _mm256_set1_epi32(labels.corner.z);
+        const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0),
+                      end = _mm256_set1_epi32(k_stop);
+        __m256i out = _mm256_setzero_si256();
+        constexpr int kShift = std::countr_zero(kB);
+        for (int i = 0; i < n; i += 8) {
+            const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(k + i), lane);
+            const __m256 t = _mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(index), half), step);
+            auto voxel = [&](__m256 o, __m256 d, __m256i c) {
+                const __m256 q = _mm256_add_ps(o, _mm256_mul_ps(t, d));
+                return _mm256_sub_epi32(_mm256_cvttps_epi32(_mm256_add_ps(q, half)), c);
+            };
+            const __m256i x = voxel(ox, dx, cx), y = voxel(oy, dy, cy), z = voxel(oz, dz, cz);
+            const __m256i in_run = _mm256_cmpgt_epi32(end, index);
+            out = _mm256_or_si256(
+                out, _mm256_and_si256(_mm256_or_si256(_mm256_or_si256(x, y), z), in_run));
+            const __m256i bit =
+                _mm256_and_si256(_mm256_add_epi32(_mm256_add_epi32(x, _mm256_slli_epi32(y, kShift)),
+                                                  _mm256_slli_epi32(z, 2 * kShift)),
+                                 _mm256_set1_epi32(kB * kB * kB - 1));
+            const __m256i word = _mm256_srli_epi32(bit, 5),
+                          shift = _mm256_and_si256(bit, _mm256_set1_epi32(31));
+            for (int p = 0; p < kPlanes; ++p) {
+                const __m256i w = _mm256_i32gather_epi32(
+                    reinterpret_cast<const int*>(labels.planes[p].data()), word, 4);
+                const __m256i b = _mm256_slli_epi32(_mm256_srlv_epi32(w, shift), 31);
+                place[p] |= static_cast<std::uint64_t>(
+                                static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(b))))
+                            << i;
+            }
+        }
+        const __m128i out4 =
+            _mm_or_si128(_mm256_castsi256_si128(out), _mm256_extracti128_si256(out, 1));
+        alignas(16) std::uint32_t lanes[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(lanes), out4);
+        outside = (lanes[0] | lanes[1] | lanes[2] | lanes[3]) & ~(kB - 1);
+        if (n < 64)
+            for (std::uint64_t& p : place) p &= (std::uint64_t{1} << n) - 1;
+#else
         auto look_up = [&](unsigned bit, int i) {
             for (int p = 0; p < kPlanes; ++p)
                 place[p] |= (labels.planes[p][bit >> 6] >> (bit & 63) & 1u) << (i & 63);
@@ -324,6 +382,7 @@ class Caster {
             outside |= (x | y | z) & ~(kB - 1);
             look_up((x + kB * (y + kB * z)) & (kB * kB * kB - 1), i);
         }
+#endif
 #endif
         if (outside) return march_by_sample(k, k_stop);
         // Bit i: sample k + i is on the clipped side of a plane that applies to its object.
@@ -508,4 +567,5 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
     stats.rays_terminated += tile_stats.rays_terminated;
 }
 
+}  // namespace FOVEA_VOLUME_ISA
 }  // namespace fovea::volume::detail

@@ -1,0 +1,25 @@
+# Fails when an x86-64-v3 object of the ray caster defines an external symbol outside
+# its own namespace (detail/isa.h): such a symbol, say an inline function of a header
+# that GCC chose not to inline, is shared at link time with the baseline objects, and the
+# linker may keep the AVX2 copy for code that must run on any x86-64.
+# cmake -DNM=nm -DOBJECTS=a.o;b.o -DNAMESPACE=ns:: -DSTAMP=file -P check_isa_symbols.cmake
+foreach(object IN LISTS OBJECTS)
+  execute_process(COMMAND ${NM} --extern-only --defined-only --demangle ${object}
+    OUTPUT_VARIABLE listing RESULT_VARIABLE failed)
+  if(failed)
+    message(FATAL_ERROR "${NM} could not read ${object}")
+  endif()
+  string(REPLACE "\n" ";" lines "${listing}")
+  foreach(line IN LISTS lines)
+    # "<address> <type> <name>"
+    if(line MATCHES "^[0-9a-f]+ [A-Za-z] (.*)$")
+      string(FIND "${CMAKE_MATCH_1}" "${NAMESPACE}" at)
+      if(NOT at EQUAL 0)
+        message(FATAL_ERROR "${object} defines `${CMAKE_MATCH_1}` outside ${NAMESPACE}: "
+          "an x86-64-v3 copy that baseline code could link to. Inline it, or move it into "
+          "the namespace of detail/isa.h.")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+file(TOUCH ${STAMP})
