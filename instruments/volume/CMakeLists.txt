@@ -20,8 +20,10 @@ fovea_target_defaults(fovea_volume)
 # On x86-64 the ray caster is compiled a second time for x86-64-v3 (AVX2, FMA, BMI2) in
 # its own namespace, and render() takes it where the CPU has those (detail/isa.h). The
 # objects must define nothing outside that namespace, or the linker could hand baseline
-# code an AVX2 copy of an inline function: checked at every build.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+# code an AVX2 copy of an inline function: checked at every build. GCC 12 or later, whose
+# __builtin_cpu_supports knows the ISA levels.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
   add_library(fovea_volume_x86_64_v3 OBJECT detail/ray_caster.cpp detail/local_modes.cpp)
   target_link_libraries(fovea_volume_x86_64_v3 PRIVATE fovea::models glm::glm)
   target_include_directories(fovea_volume_x86_64_v3 PRIVATE ${PROJECT_SOURCE_DIR})

@@ -12,13 +12,17 @@ foreach(object IN LISTS OBJECTS)
   string(REPLACE "\n" ";" lines "${listing}")
   foreach(line IN LISTS lines)
     # "<address> <type> <name>"
-    if(line MATCHES "^[0-9a-f]+ [A-Za-z] (.*)$")
-      string(FIND "${CMAKE_MATCH_1}" "${NAMESPACE}" at)
-      if(NOT at EQUAL 0)
-        message(FATAL_ERROR "${object} defines `${CMAKE_MATCH_1}` outside ${NAMESPACE}: "
-          "an x86-64-v3 copy that baseline code could link to. Inline it, or move it into "
-          "the namespace of detail/isa.h.")
-      endif()
+    if(NOT line MATCHES "^[0-9a-f]+ [A-Za-z] (.*)$")
+      continue()
+    endif()
+    set(name "${CMAKE_MATCH_1}")
+    # DW.ref.__gxx_personality_v0 is data (a pointer to the exception personality
+    # routine) that sanitizer builds emit in every object, whatever its ISA.
+    string(FIND "${name}" "${NAMESPACE}" at)
+    if(NOT at EQUAL 0 AND NOT name MATCHES "^DW\\.ref\\.")
+      message(FATAL_ERROR "${object} defines `${name}` outside ${NAMESPACE}: "
+        "an x86-64-v3 copy that baseline code could link to. Inline it, or move it into "
+        "the namespace of detail/isa.h.")
     endif()
   endforeach()
 endforeach()

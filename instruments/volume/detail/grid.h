@@ -7,7 +7,9 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__SSE2__)
+#if defined(__AVX2__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -103,7 +105,28 @@ struct Grid {
         return (c0 + (c1 - c0) * c.fz) * (1.0f / 65535.0f);
 #endif
     }
-#if defined(__SSE2__)
+#if defined(__AVX2__) && defined(__FMA__)
+    // Interpolated quantised gradient (x, y, z lanes; the fourth is not used), in
+    // fractions of the largest gradient. A cell row's two voxels, (gx, gy, gz, |g|) bytes
+    // each (eight adjacent bytes), become eight float lanes in two instructions; the y
+    // and z steps then run on both voxels at once and the x step between the halves.
+    __m128 gradient_vector(const Cell& c) const {
+        const std::int8_t* q = grad + c.base * 4;
+        const std::size_t y = sy * 4, z = sz * 4;
+        auto row = [](const std::int8_t* v) {
+            return _mm256_cvtepi32_ps(
+                _mm256_cvtepi8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(v))));
+        };
+        auto lerp = [](__m256 a, __m256 b, float w) {
+            return _mm256_fmadd_ps(_mm256_sub_ps(b, a), _mm256_set1_ps(w), a);
+        };
+        const __m256 yz =
+            lerp(lerp(row(q), row(q + y), c.fy), lerp(row(q + z), row(q + z + y), c.fy), c.fz);
+        const __m128 a = _mm256_castps256_ps128(yz), b = _mm256_extractf128_ps(yz, 1);
+        return _mm_mul_ps(_mm_fmadd_ps(_mm_sub_ps(b, a), _mm_set1_ps(c.fx), a),
+                          _mm_set1_ps(1.0f / 127.0f));
+    }
+#elif defined(__SSE2__)
     // Interpolated quantised gradient (x, y, z lanes; the fourth is not used), in
     // fractions of the largest gradient.
     __m128 gradient_vector(const Cell& c) const {

@@ -186,8 +186,14 @@ template <LocalMode M>
                 acc.done = true;
             return;
         }
+#if defined(__SSE2__)
+        // The gradient straight into |g|^2 and g . forward, never stored as a vec3.
+        const ShadingDots d = shading_dots(ray.f, smp.grid.gradient_vector(smp.cell));
+        const float mag = std::sqrt(d.length2), along_view = d.forward;
+#else
         const glm::vec3& g = smp.gradient();
-        const float mag = glm::length(g);
+        const float mag = glm::length(g), along_view = glm::dot(g, ray.forward);
+#endif
         const float gw = s.gradient_window(mag);
         if (s.level_lines > 0) {
             const int idx = static_cast<int>(smp.p[s.level_axis] + 0.5f);
@@ -199,7 +205,7 @@ template <LocalMode M>
             return;
         }
         // Formula 3.2: I = g(|grad|) * (1 - |n . V|)^n.
-        const float cosv = std::abs(glm::dot(g, ray.forward)) / mag;
+        const float cosv = std::abs(along_view) / mag;
         float intensity = gw * ipow(1.0f - std::min(cosv, 1.0f), s.exponent);
         switch (s.contour) {
             case ContourVariant::Mip:
