@@ -60,7 +60,10 @@ struct Image {
 struct RenderOptions {
     int threads = 2;
     bool value_image = false;
-    int tile = 16;           // pixels per tile side
+    // Pixels per tile side. Large tiles keep a thread's rays on neighbouring voxels: 64
+    // was 4-7% faster than 16 for MIP, shaded DVR and the mixed style (256^3 into
+    // 512^2); at 128 two threads end unevenly.
+    int tile = 64;
     bool skip_empty = true;  // off only to check that skipping changes nothing
     // The ray caster for AVX2 and FMA (x86-64-v3) where the build and the CPU have it;
     // off: the baseline one, to compare the two.
