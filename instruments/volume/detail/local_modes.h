@@ -40,14 +40,14 @@ struct RayContext {
     const Frame& f;
     const Grid& grid;
     glm::vec3 origin, dir;  // index space, origin at the box entry; dir per world unit
-    glm::vec3 forward;      // world
     float t_back;           // where the ray leaves the box
     float inv_depth;        // 1 / t_back
 
     float t_of(int k) const { return (static_cast<float>(k) + 0.5f) * f.step; }
 };
 
-// Everything a sample offers, computed lazily and shared by the styles of a segment.
+// Everything a sample offers, its value computed lazily and shared by the styles of a
+// segment.
 struct Sample {
     const Grid& grid;
     glm::vec3 p;  // index space
@@ -55,8 +55,6 @@ struct Sample {
     float depth;  // 0 at the front of the box, 1 at the back
     Grid::Cell cell;
     float v = -1.0f;
-    bool has_gradient = false;
-    glm::vec3 g{0.0f};  // world gradient, in fractions of the largest one
 
     Sample(const RayContext& ray, int k)
         : grid(ray.grid),
@@ -67,13 +65,6 @@ struct Sample {
     float value() {
         if (v < 0.0f) v = grid.value_at(cell);
         return v;
-    }
-    const glm::vec3& gradient() {
-        if (!has_gradient) {
-            g = grid.gradient_at(cell);
-            has_gradient = true;
-        }
-        return g;
     }
 };
 
@@ -115,6 +106,15 @@ inline ShadingDots shading_dots(const Frame& f, __m128 g) {
     return {d[0], d[1], d[2], _mm_cvtss_f32(_mm_add_ss(xz, _mm_shuffle_ps(sq, sq, 1)))};
 }
 #endif
+// The dot products of the sample's interpolated gradient (a world gradient, in fractions
+// of the largest one), which is never stored as a vec3 where SSE2 is there.
+inline ShadingDots gradient_dots(const Frame& f, const Sample& smp) {
+#if defined(__SSE2__)
+    return shading_dots(f, smp.grid.gradient_vector(smp.cell));
+#else
+    return shading_dots(f, smp.grid.gradient_at(smp.cell));
+#endif
+}
 
 inline glm::vec3 shade(const CompiledStyle& s, const ShadingDots& g, glm::vec3 base) {
     if (g.length2 < 1e-12f) return base * (s.ambient + s.diffuse);
@@ -144,15 +144,7 @@ template <LocalMode M>
         const float v = smp.value();
         const float a = s.alpha[static_cast<std::size_t>(v * (kLutSize - 1) + 0.5f)];
         if (a <= 0.0f) return;
-#if defined(__SSE2__)
-        // The gradient straight into the dot products, never stored as a vec3.
-        const glm::vec3 c =
-            s.shaded ? shade(s, shading_dots(ray.f, smp.grid.gradient_vector(smp.cell)), s.colour)
-                     : s.colour;
-#else
-        const glm::vec3 c =
-            s.shaded ? shade(s, shading_dots(ray.f, smp.gradient()), s.colour) : s.colour;
-#endif
+        const glm::vec3 c = s.shaded ? shade(s, gradient_dots(ray.f, smp), s.colour) : s.colour;
         const float w = (1.0f - acc.sum.a) * a;
         acc.sum.rgb += w * c;
         acc.sum.a += w;
@@ -186,14 +178,8 @@ template <LocalMode M>
                 acc.done = true;
             return;
         }
-#if defined(__SSE2__)
-        // The gradient straight into |g|^2 and g . forward, never stored as a vec3.
-        const ShadingDots d = shading_dots(ray.f, smp.grid.gradient_vector(smp.cell));
-        const float mag = std::sqrt(d.length2), along_view = d.forward;
-#else
-        const glm::vec3& g = smp.gradient();
-        const float mag = glm::length(g), along_view = glm::dot(g, ray.forward);
-#endif
+        const ShadingDots d = gradient_dots(ray.f, smp);
+        const float mag = std::sqrt(d.length2);
         const float gw = s.gradient_window(mag);
         if (s.level_lines > 0) {
             const int idx = static_cast<int>(smp.p[s.level_axis] + 0.5f);
@@ -205,7 +191,7 @@ template <LocalMode M>
             return;
         }
         // Formula 3.2: I = g(|grad|) * (1 - |n . V|)^n.
-        const float cosv = std::abs(along_view) / mag;
+        const float cosv = std::abs(d.forward) / mag;
         float intensity = gw * ipow(1.0f - std::min(cosv, 1.0f), s.exponent);
         switch (s.contour) {
             case ContourVariant::Mip:

@@ -551,9 +551,8 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
                     rays.clip_to_box(start, f.active_lo, f.active_hi, a0, a1) &&
                     (a0 = std::max(a0, span.enter)) < (a1 = std::min(a1, span.exit));
                 if (meets_active && rays.clip_to_box(start, glm::vec3(-0.5f), box_hi, t0, t1)) {
-                    const RayContext ray{
-                        f,         grid,    start + t0 * rays.dir,          rays.dir,
-                        v.forward, t1 - t0, 1.0f / std::max(t1 - t0, 1e-6f)};
+                    const RayContext ray{f,        grid,    start + t0 * rays.dir,
+                                         rays.dir, t1 - t0, 1.0f / std::max(t1 - t0, 1e-6f)};
                     Caster(f, rays, ray, r, tile_stats).cast(a0 - t0, a1 - t0);
                 }
                 const std::size_t at = static_cast<std::size_t>(py) * out.width + px;
