@@ -18,10 +18,9 @@ target_link_libraries(fovea_volume PUBLIC fovea::models glm::glm Threads::Thread
 fovea_target_defaults(fovea_volume)
 # The ray caster reads neither errno nor floating-point exception flags, so GCC may keep
 # std::sqrt to one instruction and turn more float branches into selects (2% faster;
-# the images are byte-identical).
-set(ray_caster_options -fno-math-errno -fno-trapping-math)
+# the images are byte-identical). Source properties: both builds below get them.
 set_source_files_properties(detail/ray_caster.cpp detail/local_modes.cpp
-  PROPERTIES COMPILE_OPTIONS "${ray_caster_options}")
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 # On x86-64 the ray caster is compiled a second time for x86-64-v3 (AVX2, FMA, BMI2) in
 # its own namespace, and render() takes it where the CPU has those (detail/isa.h). The
@@ -33,7 +32,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND CMAKE_CXX_COMPILER_ID S
   add_library(fovea_volume_x86_64_v3 OBJECT detail/ray_caster.cpp detail/local_modes.cpp)
   target_link_libraries(fovea_volume_x86_64_v3 PRIVATE fovea::models glm::glm)
   target_include_directories(fovea_volume_x86_64_v3 PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_options(fovea_volume_x86_64_v3 PRIVATE -march=x86-64-v3 ${ray_caster_options})
+  target_compile_options(fovea_volume_x86_64_v3 PRIVATE -march=x86-64-v3)
   target_compile_definitions(fovea_volume_x86_64_v3 PRIVATE FOVEA_VOLUME_X86_64_V3)
   fovea_target_defaults(fovea_volume_x86_64_v3)
   set(checked ${CMAKE_CURRENT_BINARY_DIR}/x86_64_v3_symbols.checked)
