@@ -400,7 +400,7 @@ RenderStats render(const RenderVolume& volume, const Scene& scene, int width, in
     for (const RenderStats& s : stats) {
         total.steps += s.steps;
         total.samples += s.samples;
-        total.bricks_skipped += s.bricks_skipped;
+        total.positions_skipped += s.positions_skipped;
         total.rays_terminated += s.rays_terminated;
     }
     return total;

@@ -71,10 +71,11 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-    std::uint64_t steps = 0;            // positions visited along rays (label looked up)
-    std::uint64_t samples = 0;          // samples taken (interpolated)
-    std::uint64_t bricks_skipped = 0;   // brick crossings skipped as empty for these styles
-    std::uint64_t rays_terminated = 0;  // rays stopped early because they were opaque
+    std::uint64_t steps = 0;              // positions along rays where something can show
+    std::uint64_t samples = 0;            // samples taken (interpolated)
+    std::uint64_t positions_skipped = 0;  // passed over unsampled: nothing there could show,
+                                          // or a MIP segment could not grow there
+    std::uint64_t rays_terminated = 0;    // rays stopped early because they were opaque
 };
 
 RenderStats render(const RenderVolume& volume, const Scene& scene, int width, int height,

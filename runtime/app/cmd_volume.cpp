@@ -160,8 +160,8 @@ int write_image(const volume::RenderVolume& rv, const volume::Scene& scene, int 
         fmt::print(stderr, "fovea volume: {}\n", error);
         return kInputError;
     }
-    fmt::print("{}: {}x{}x{} voxels, {} objects -> {} ({}x{}, {} samples, {} bricks skipped)\n", what, rv.dims().x,
-               rv.dims().y, rv.dims().z, rv.objects().size(), out, width, height, stats.samples, stats.bricks_skipped);
+    fmt::print("{}: {}x{}x{} voxels, {} objects -> {} ({}x{}, {} samples, {} positions skipped)\n", what, rv.dims().x,
+               rv.dims().y, rv.dims().z, rv.objects().size(), out, width, height, stats.samples, stats.positions_skipped);
     return kOk;
 }
 

@@ -320,7 +320,7 @@ TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
         const RenderStats skipped = render(*rv, scene, 96, 96, a, {.threads = 2});
         const RenderStats full = render(*rv, scene, 96, 96, b, {.threads = 2, .skip_empty = false});
         render(*rv, scene, 96, 96, c, {.threads = 3, .tile = 7});
-        EXPECT_GT(skipped.bricks_skipped, 0u) << to_string(mode);
+        EXPECT_GT(skipped.positions_skipped, 0u) << to_string(mode);
         EXPECT_LT(skipped.steps, full.steps) << to_string(mode);
         EXPECT_EQ(a.rgba, c.rgba) << to_string(mode);
         EXPECT_LE(max_difference(a, b), 2) << to_string(mode);

@@ -97,7 +97,7 @@ void run(benchmark::State& state, const RenderVolume& rv, const Scene& scene, bo
     }
     state.counters["Msamples"] = static_cast<double>(stats.samples) * 1e-6;
     state.counters["Msteps"] = static_cast<double>(stats.steps) * 1e-6;
-    state.counters["Mskipped"] = static_cast<double>(stats.bricks_skipped) * 1e-6;
+    state.counters["Mskipped"] = static_cast<double>(stats.positions_skipped) * 1e-6;
     state.counters["Mterm"] = static_cast<double>(stats.rays_terminated) * 1e-6;
 }
 

@@ -2,10 +2,18 @@
 // cut into segments where the object label (or the clipped side of a plane) changes;
 // a segment accumulates its local mode, and when it ends its representative is merged
 // into the pixel by the global mode. A ray runs only between the first and last active
-// brick it can meet (detail/ray_spans.h) and walks brick by brick: inactive bricks are
-// jumped over, bricks of one object and one side of every plane are sampled in one run
-// of the segment's mode (no label look-ups), and only the others look labels up per
-// sample.
+// brick it can meet (detail/ray_spans.h). Positions where nothing can show are jumped
+// over, runs of one object and one side of every plane are sampled in one run of the
+// segment's mode. How a ray finds those runs depends on the instruction set:
+// - with AVX2 it classifies 64 positions at a time by the brick of each one's nearest
+//   voxel (and in mixed bricks by its label), eight per gather, and samples the runs
+//   between the changes, whatever bricks they cross;
+// - without, it walks brick by brick (a DDA): a brick of one key is one run, and only
+//   bricks of several objects look labels up, in bit masks or per sample.
+// Bricks hold few samples where rays cross them near a corner; the classifier's cost is
+// per position, the walk's per brick, and gathers make the first the cheaper one for
+// scenes of many objects (in-process A/B on the bench's mixed scene: -5 to -13%; for
+// one object, shaded DVR, MIP and unshaded DVR took 2-10% longer).
 
 #include <algorithm>
 #include <bit>
@@ -46,9 +54,9 @@ struct Segment {
     // A MIP segment whose maximum is already the brick's or more gains nothing from its
     // samples: each interpolates voxels of the brick and its apron, so none exceeds the
     // brick's maximum (and ties do not move the maximum either).
+    bool mip_alone() const { return !styles->b && styles->a->mode == LocalMode::Mip; }
     bool cannot_grow(const RenderVolume::Brick& br) const {
-        return !styles->b && styles->a->mode == LocalMode::Mip &&
-               a.best >= br.max * (1.0f / 65535.0f);
+        return mip_alone() && a.best >= br.max * (1.0f / 65535.0f);
     }
     // Samples [k, k_stop) until the segment is done; the number taken.
     int run(const RayContext& ray, int k, int k_stop) {
@@ -139,6 +147,23 @@ struct ParallelRays {
     }
 };
 
+#if defined(__AVX2__)
+// Up to kChunk positions of a ray, classified: each one's key (object * 2 + clipped, or
+// one of Frame's inactive codes) and brick, and where they change.
+constexpr int kChunk = 64;
+struct Chunk {
+    alignas(32) std::int32_t key[kChunk];
+    alignas(32) std::int32_t brick[kChunk];
+    std::uint64_t key_change = 0, brick_change = 0;  // bit i: position i + 1 differs from i
+};
+
+// The length of the run of positions from i (before `end`) up to the next change.
+inline int run_length(std::uint64_t change, int i, int end) {
+    // (The top bit stands in for "no change left": then the rest.)
+    return std::min(std::countr_zero(change >> i | std::uint64_t{1} << 63) + 1, end - i);
+}
+#endif
+
 // One pixel's ray: its segments merged by the global mode.
 class Caster {
   public:
@@ -156,7 +181,6 @@ class Caster {
     }
 
     void cast(float a0, float a1) {
-        const glm::ivec3 n = vol_.dims(), bdims = vol_.brick_dims();
         const float dt = f_.step;
         // Per-ray plane functions s(t) = c0 + c1 t; clipped where s > 0.
         for (std::size_t p = 0; p < f_.planes.size(); ++p)
@@ -167,9 +191,190 @@ class Caster {
         int k_end = std::max(floor_int(last / dt - 0.5f), k);
         while (k_end > k && !(ray_.t_of(k_end - 1) < last)) --k_end;
         while (ray_.t_of(k_end) < last) ++k_end;
-        if (k >= k_end) return;
+#if defined(__AVX2__)
+        Chunk chunk;
+        for (; k < k_end; k += kChunk) {
+            const int n = std::min(kChunk, k_end - k);
+            classify(k, n, chunk);
+            if (march(chunk, k, n)) return;
+        }
+#else
+        if (k < k_end && walk_bricks(k, k_end)) return;
+#endif
+        end_segment();
+    }
+
+  private:
+    const Frame& f_;
+    const RenderVolume& vol_;
+    const ParallelRays& rays_;
+    const RayContext& ray_;
+    Rgba& out_;
+    RenderStats& stats_;
+    Segment seg_;
+    int key_ = -1;
+    bool have_value_ = false;
+    float plane_at0_[32];
+    // The ray's origin and direction in every lane, once per ray rather than once per
+    // chunk (AVX2) or masked brick.
+#if defined(__AVX2__)
+    struct Lanes {
+        __m256 ox, oy, oz, dx, dy, dz;
+    } lanes_;
+#elif defined(__SSE2__)
+    struct Lanes {
+        __m128 ox, oy, oz, dx, dy, dz;
+    } lanes_;
+#endif
+
+    // Whether position t of the ray is on the clipped side of a plane that applies to
+    // `object` (1) or not (0).
+    int clipped(std::uint16_t object, float t) const {
+        if (const std::uint32_t bits = f_.object_planes[object])
+            for (std::size_t pl = 0; pl < f_.planes.size(); ++pl)
+                if ((bits >> pl & 1u) && plane_at0_[pl] + rays_.plane_slope[pl] * t > 0.0f)
+                    return 1;
+        return 0;
+    }
+#if defined(__AVX2__)
+    // Positions [k, k + n) (n <= kChunk) by the brick of each one's nearest voxel, and
+    // in mixed bricks by that voxel's label and the clipped side of the object's planes.
+    // A brick owns the positions nearest to its voxels, so no position is classified by
+    // a neighbouring brick, however the ray meets the faces. Lanes past n classify
+    // positions beyond the run; their bits are never read.
+    void classify(int k, int n, Chunk& c) const {
+        const glm::ivec3 dims = vol_.dims(), bdims = vol_.brick_dims();
+        constexpr int kShift = std::countr_zero(static_cast<unsigned>(RenderVolume::kBrick));
+        c.key_change = c.brick_change = 0;
+        // Bit j of a group's `differs`: position i + j has another key (brick) than
+        // position i + j - 1, so it goes to bit i + j - 1 of the change masks (the first
+        // position's bit drops out).
+        auto add_changes = [&c](int i, unsigned key_differs, unsigned brick_differs) {
+            c.key_change |= (static_cast<std::uint64_t>(key_differs) << i) >> 1;
+            c.brick_change |= (static_cast<std::uint64_t>(brick_differs) << i) >> 1;
+        };
+        // Eight positions at a time: t and p as t_of() and Sample compute them, the brick
+        // keys in one gather, and where a brick is mixed the labels in another (32-bit
+        // words at 2-byte steps: the low half is the voxel's label).
+        const __m256 step = _mm256_set1_ps(f_.step), half = _mm256_set1_ps(0.5f);
+        const auto [ox, oy, oz, dx, dy, dz] = lanes_;
+        const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0),
+                      zero = _mm256_setzero_si256();
+        const __m256i one = _mm256_set1_epi32(1), mixed = _mm256_set1_epi32(Frame::kBrickMixed);
+        const __m256i brick_y = _mm256_set1_epi32(bdims.x),
+                      brick_z = _mm256_set1_epi32(bdims.x * bdims.y);
+        const __m256i grid_y = _mm256_set1_epi32(static_cast<int>(ray_.grid.sy)),
+                      grid_z = _mm256_set1_epi32(static_cast<int>(ray_.grid.sz));
+        const int* keys = f_.brick_key.data();
+        const int* labels = reinterpret_cast<const int*>(ray_.grid.label);
+        // Each lane's predecessor: the lane before it, and for lane 0 the last of the
+        // previous group.
+        const __m256i rotate = _mm256_set_epi32(6, 5, 4, 3, 2, 1, 0, 7);
+        auto differs = [rotate](__m256i now, __m256i before) {
+            const __m256i prior =
+                _mm256_blend_epi32(_mm256_permutevar8x32_epi32(now, rotate),
+                                   _mm256_permutevar8x32_epi32(before, rotate), 1);
+            return ~static_cast<unsigned>(
+                       _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(now, prior)))) &
+                   0xffu;
+        };
+        __m256i key_before = zero, brick_before = zero;
+        for (int i = 0; i < n; i += 8) {
+            const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(k + i), lane);
+            const __m256 t = _mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(index), half), step);
+            // The nearest voxel, clamped onto the grid (a rounding error at the box's faces).
+            auto voxel = [&](__m256 o, __m256 d, int size) {
+                const __m256 q = _mm256_add_ps(o, _mm256_mul_ps(t, d));
+                const __m256i v = _mm256_cvttps_epi32(_mm256_add_ps(q, half));
+                return _mm256_min_epi32(_mm256_max_epi32(v, zero), _mm256_set1_epi32(size - 1));
+            };
+            const __m256i x = voxel(ox, dx, dims.x), y = voxel(oy, dy, dims.y),
+                          z = voxel(oz, dz, dims.z);
+            const __m256i brick = _mm256_add_epi32(
+                _mm256_add_epi32(_mm256_srli_epi32(x, kShift),
+                                 _mm256_mullo_epi32(_mm256_srli_epi32(y, kShift), brick_y)),
+                _mm256_mullo_epi32(_mm256_srli_epi32(z, kShift), brick_z));
+            __m256i key = _mm256_i32gather_epi32(keys, brick, 4);
+            const __m256i is_mixed = _mm256_cmpeq_epi32(key, mixed);
+            if (!_mm256_testz_si256(is_mixed, is_mixed)) {
+                const __m256i at = _mm256_add_epi32(
+                    _mm256_add_epi32(_mm256_add_epi32(x, one),
+                                     _mm256_mullo_epi32(_mm256_add_epi32(y, one), grid_y)),
+                    _mm256_mullo_epi32(_mm256_add_epi32(z, one), grid_z));
+                const __m256i word = _mm256_mask_i32gather_epi32(zero, labels, at, is_mixed, 2);
+                const __m256i object_key =
+                    _mm256_slli_epi32(_mm256_and_si256(word, _mm256_set1_epi32(0xffff)), 1);
+                key = _mm256_blendv_epi8(key, object_key, is_mixed);
+                if (!f_.planes.empty()) {
+                    alignas(32) std::int32_t lanes[8];
+                    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), key);
+                    for (unsigned m = static_cast<unsigned>(
+                             _mm256_movemask_ps(_mm256_castsi256_ps(is_mixed)));
+                         m; m &= m - 1) {
+                        const int j = std::countr_zero(m);
+                        lanes[j] |= clipped(static_cast<std::uint16_t>(lanes[j] >> 1),
+                                            ray_.t_of(k + i + j));
+                    }
+                    key = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes));
+                }
+            }
+            _mm256_store_si256(reinterpret_cast<__m256i*>(c.key + i), key);
+            _mm256_store_si256(reinterpret_cast<__m256i*>(c.brick + i), brick);
+            add_changes(i, differs(key, key_before), differs(brick, brick_before));
+            key_before = key;
+            brick_before = brick;
+        }
+    }
+    // The runs of one key in the classified positions [k, k + n): inactive ones jumped
+    // over (the segment goes on only through its own object: MIP, x-ray and local MIP
+    // must not be split), the others sampled as a whole; true when the ray ends.
+    bool march(const Chunk& c, int k, int n) {
+        for (int i = 0; i < n;) {
+            const int len = run_length(c.key_change, i, n);
+            const std::int32_t key = c.key[i];
+            if (Frame::inactive(key)) {
+                if (key_ >= 0 && key != Frame::inactive_of(seg_.object)) end_segment();
+                stats_.positions_skipped += static_cast<std::uint64_t>(len);
+            } else {
+                stats_.steps += static_cast<std::uint64_t>(len);
+                if (key != key_) begin(key, static_cast<std::uint16_t>(key >> 1));
+                if (seg_.mip_alone() ? march_mip(c, k, i, i + len)
+                                     : !seg_.done() && sample(k + i, k + i + len))
+                    return true;
+            }
+            i += len;
+        }
+        return false;
+    }
+    // A MIP segment's run [i, end) brick by brick: a brick whose maximum the segment
+    // has reached cannot raise it (each sample interpolates voxels of the brick and its
+    // apron, so none exceeds the brick's maximum, and ties do not move it either).
+    bool march_mip(const Chunk& c, int k, int i, int end) {
+        while (i < end && !seg_.done()) {
+            const int len = run_length(c.brick_change, i, end);
+            if (seg_.cannot_grow(vol_.bricks()[static_cast<std::size_t>(c.brick[i])]))
+                stats_.positions_skipped += static_cast<std::uint64_t>(len);
+            else if (sample(k + i, k + i + len))
+                return true;
+            i += len;
+        }
+        return false;
+    }
+#else
+    struct BrickLabels {
+        const RenderVolume::LabelMask* planes = nullptr;  // one, or two with three or four objects
+        int count = 0;
+        const std::uint16_t* objects = nullptr;      // count of them, in label plane order
+        glm::ivec3 corner{0};                        // voxel index of the brick's first voxel
+        const RenderVolume::Brick* brick = nullptr;  // its value range
+    };
+
+    // Samples [k, k_end) brick by brick; true when the ray ends there.
+    bool walk_bricks(int k, int k_end) {
         // A 3D DDA over the brick faces (Amanatides and Woo), from the brick of the
         // first sample's nearest voxel; a brick owns the samples between its faces.
+        const glm::ivec3 n = vol_.dims(), bdims = vol_.brick_dims();
+        const float dt = f_.step;
         const glm::vec3 p = ray_.origin + ray_.t_of(k) * ray_.dir;
         int b[3];
         float t_next[3];
@@ -193,7 +398,7 @@ class Caster {
             // The first sample at or beyond the exit face belongs to the next brick.
             const float exit_k = std::min(t_exit * inv_dt - 0.5f, static_cast<float>(k_end));
             const int k_exit = std::max(ceil_int(exit_k), k);
-            if (k_exit > k && march_brick(brick, b, k, k_exit)) return;
+            if (k_exit > k && march_brick(brick, b, k, k_exit)) return true;
             k = k_exit;
             if (k >= k_end) break;
             b[0] += cross_x ? rays_.step[0] : 0;
@@ -209,40 +414,8 @@ class Caster {
             t_next[1] += cross_y ? rays_.t_delta[1] : 0.0f;
             t_next[2] += cross_z ? rays_.t_delta[2] : 0.0f;
         }
-        end_segment();
+        return false;
     }
-
-  private:
-    const Frame& f_;
-    const RenderVolume& vol_;
-    const ParallelRays& rays_;
-    const RayContext& ray_;
-    Rgba& out_;
-    RenderStats& stats_;
-    Segment seg_;
-    int key_ = -1;
-    bool have_value_ = false;
-    float plane_at0_[32];
-    // The ray's origin and direction in every lane, once per ray rather than once per
-    // masked brick.
-#if defined(__AVX2__)
-    struct Lanes {
-        __m256 ox, oy, oz, dx, dy, dz;
-    } lanes_;
-#elif defined(__SSE2__)
-    struct Lanes {
-        __m128 ox, oy, oz, dx, dy, dz;
-    } lanes_;
-#endif
-
-    struct BrickLabels {
-        const RenderVolume::LabelMask* planes = nullptr;  // one, or two with three or four objects
-        int count = 0;
-        const std::uint16_t* objects = nullptr;      // count of them, in label plane order
-        glm::ivec3 corner{0};                        // voxel index of the brick's first voxel
-        const RenderVolume::Brick* brick = nullptr;  // its value range
-    };
-
     // Samples [k, k_exit) of `brick`; true when the ray ends there.
     bool march_brick(int brick, const int (&at)[3], int k, int k_exit) {
         const std::int32_t brick_key = f_.brick_key[static_cast<std::size_t>(brick)];
@@ -251,7 +424,7 @@ class Caster {
             // but its object (MIP, x-ray and local MIP must not be split); otherwise the
             // ray may have left the object.
             if (key_ >= 0 && brick_key != Frame::inactive_of(seg_.object)) end_segment();
-            ++stats_.bricks_skipped;
+            stats_.positions_skipped += static_cast<std::uint64_t>(k_exit - k);
             return false;
         }
         stats_.steps += static_cast<std::uint64_t>(k_exit - k);
@@ -259,7 +432,7 @@ class Caster {
             // One object, one side of every plane: a run of the segment's mode.
             if (brick_key != key_) begin(brick_key, static_cast<std::uint16_t>(brick_key >> 1));
             if (seg_.cannot_grow(vol_.bricks()[static_cast<std::size_t>(brick)])) {
-                ++stats_.bricks_skipped;
+                stats_.positions_skipped += static_cast<std::uint64_t>(k_exit - k);
                 return false;
             }
             return !seg_.done() && sample(k, k_exit);
@@ -288,53 +461,6 @@ class Caster {
         std::uint64_t place[2] = {0, 0};  // bit i of plane p: bit p of sample k + i's place
         unsigned outside = 0;
         constexpr unsigned kB = RenderVolume::kBrick;
-#if defined(__AVX2__)
-        // Eight samples at a time: positions and nearest voxels as in the SSE2 loop
-        // below, then each plane's eight label bits in one gather of 32-bit words and
-        // one variable shift.
-        const __m256 step = _mm256_set1_ps(f_.step), half = _mm256_set1_ps(0.5f);
-        const auto [ox, oy, oz, dx, dy, dz] = lanes_;
-        const __m256i cx = _mm256_set1_epi32(labels.corner.x),
-                      cy = _mm256_set1_epi32(labels.corner.y),
-                      cz = _mm256_set1_epi32(labels.corner.z);
-        const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0),
-                      end = _mm256_set1_epi32(k_stop);
-        __m256i out = _mm256_setzero_si256();
-        constexpr int kShift = std::countr_zero(kB);
-        for (int i = 0; i < n; i += 8) {
-            const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(k + i), lane);
-            const __m256 t = _mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(index), half), step);
-            auto voxel = [&](__m256 o, __m256 d, __m256i c) {
-                const __m256 q = _mm256_add_ps(o, _mm256_mul_ps(t, d));
-                return _mm256_sub_epi32(_mm256_cvttps_epi32(_mm256_add_ps(q, half)), c);
-            };
-            const __m256i x = voxel(ox, dx, cx), y = voxel(oy, dy, cy), z = voxel(oz, dz, cz);
-            const __m256i in_run = _mm256_cmpgt_epi32(end, index);
-            out = _mm256_or_si256(
-                out, _mm256_and_si256(_mm256_or_si256(_mm256_or_si256(x, y), z), in_run));
-            const __m256i bit =
-                _mm256_and_si256(_mm256_add_epi32(_mm256_add_epi32(x, _mm256_slli_epi32(y, kShift)),
-                                                  _mm256_slli_epi32(z, 2 * kShift)),
-                                 _mm256_set1_epi32(kB * kB * kB - 1));
-            const __m256i word = _mm256_srli_epi32(bit, 5),
-                          shift = _mm256_and_si256(bit, _mm256_set1_epi32(31));
-            for (int p = 0; p < kPlanes; ++p) {
-                const __m256i w = _mm256_i32gather_epi32(
-                    reinterpret_cast<const int*>(labels.planes[p].data()), word, 4);
-                const __m256i b = _mm256_slli_epi32(_mm256_srlv_epi32(w, shift), 31);
-                place[p] |= static_cast<std::uint64_t>(
-                                static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(b))))
-                            << i;
-            }
-        }
-        const __m128i out4 =
-            _mm_or_si128(_mm256_castsi256_si128(out), _mm256_extracti128_si256(out, 1));
-        alignas(16) std::uint32_t lanes[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(lanes), out4);
-        outside = (lanes[0] | lanes[1] | lanes[2] | lanes[3]) & ~(kB - 1);
-        if (n < 64)
-            for (std::uint64_t& p : place) p &= (std::uint64_t{1} << n) - 1;
-#else
         auto look_up = [&](unsigned bit, int i) {
             for (int p = 0; p < kPlanes; ++p)
                 place[p] |= (labels.planes[p][bit >> 6] >> (bit & 63) & 1u) << (i & 63);
@@ -382,7 +508,6 @@ class Caster {
             outside |= (x | y | z) & ~(kB - 1);
             look_up((x + kB * (y + kB * z)) & (kB * kB * kB - 1), i);
         }
-#endif
 #endif
         if (outside) return march_by_sample(k, k_stop);
         // Bit i: sample k + i is on the clipped side of a plane that applies to its object.
@@ -453,14 +578,9 @@ class Caster {
     int key_at(int k) const {
         const float t = ray_.t_of(k);
         const std::uint16_t obj = ray_.grid.label[ray_.grid.nearest(ray_.origin + t * ray_.dir)];
-        int clipped = 0;
-        if (const std::uint32_t bits = f_.object_planes[obj]) {
-            for (std::size_t pl = 0; pl < f_.planes.size(); ++pl)
-                if ((bits >> pl & 1u) && plane_at0_[pl] + rays_.plane_slope[pl] * t > 0.0f)
-                    clipped = 1;
-        }
-        return obj * 2 + clipped;
+        return obj * 2 + clipped(obj, t);
     }
+#endif
     void merge(const Rgba& r) {
         if (f_.global == GlobalMode::Dvr) {
             if (f_.value_image && !have_value_ && r.a > 0.004f) {
@@ -562,7 +682,7 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
         }
     stats.steps += tile_stats.steps;
     stats.samples += tile_stats.samples;
-    stats.bricks_skipped += tile_stats.bricks_skipped;
+    stats.positions_skipped += tile_stats.positions_skipped;
     stats.rays_terminated += tile_stats.rays_terminated;
 }
 
