@@ -29,6 +29,7 @@
 #include "instruments/volume/detail/frame.h"
 #include "instruments/volume/detail/grid.h"
 #include "instruments/volume/detail/local_modes.h"
+#include "instruments/volume/detail/ray_positions.h"
 
 namespace fovea::volume::detail {
 inline namespace FOVEA_VOLUME_ISA {
@@ -147,23 +148,6 @@ struct ParallelRays {
     }
 };
 
-#if defined(__AVX2__)
-// Up to kChunk positions of a ray, classified: each one's key (object * 2 + clipped, or
-// one of Frame's inactive codes) and brick, and where they change.
-constexpr int kChunk = 64;
-struct Chunk {
-    alignas(32) std::int32_t key[kChunk];
-    alignas(32) std::int32_t brick[kChunk];
-    std::uint64_t key_change = 0, brick_change = 0;  // bit i: position i + 1 differs from i
-};
-
-// The length of the run of positions from i (before `end`) up to the next change.
-inline int run_length(std::uint64_t change, int i, int end) {
-    // (The top bit stands in for "no change left": then the rest.)
-    return std::min(std::countr_zero(change >> i | std::uint64_t{1} << 63) + 1, end - i);
-}
-#endif
-
 // One pixel's ray: its segments merged by the global mode.
 class Caster {
   public:
@@ -171,9 +155,7 @@ class Caster {
            RenderStats& stats)
         : f_(f), vol_(*f.volume), rays_(rays), ray_(ray), out_(out), stats_(stats) {
 #if defined(__AVX2__)
-        lanes_ = {_mm256_set1_ps(ray.origin.x), _mm256_set1_ps(ray.origin.y),
-                  _mm256_set1_ps(ray.origin.z), _mm256_set1_ps(ray.dir.x),
-                  _mm256_set1_ps(ray.dir.y),    _mm256_set1_ps(ray.dir.z)};
+        lanes_ = RayLanes(ray);
 #elif defined(__SSE2__)
         lanes_ = {_mm_set1_ps(ray.origin.x), _mm_set1_ps(ray.origin.y), _mm_set1_ps(ray.origin.z),
                   _mm_set1_ps(ray.dir.x),    _mm_set1_ps(ray.dir.y),    _mm_set1_ps(ray.dir.z)};
@@ -195,7 +177,7 @@ class Caster {
         Chunk chunk;
         for (; k < k_end; k += kChunk) {
             const int n = std::min(kChunk, k_end - k);
-            classify(k, n, chunk);
+            classify_positions(f_, ray_, lanes_, plane_at0_, rays_.plane_slope, k, n, chunk);
             if (march(chunk, k, n)) return;
         }
 #else
@@ -218,9 +200,7 @@ class Caster {
     // The ray's origin and direction in every lane, once per ray rather than once per
     // chunk (AVX2) or masked brick.
 #if defined(__AVX2__)
-    struct Lanes {
-        __m256 ox, oy, oz, dx, dy, dz;
-    } lanes_;
+    RayLanes lanes_;
 #elif defined(__SSE2__)
     struct Lanes {
         __m128 ox, oy, oz, dx, dy, dz;
@@ -230,101 +210,9 @@ class Caster {
     // Whether position t of the ray is on the clipped side of a plane that applies to
     // `object` (1) or not (0).
     int clipped(std::uint16_t object, float t) const {
-        if (const std::uint32_t bits = f_.object_planes[object])
-            for (std::size_t pl = 0; pl < f_.planes.size(); ++pl)
-                if ((bits >> pl & 1u) && plane_at0_[pl] + rays_.plane_slope[pl] * t > 0.0f)
-                    return 1;
-        return 0;
+        return clipped_side(f_, plane_at0_, rays_.plane_slope, object, t);
     }
 #if defined(__AVX2__)
-    // Positions [k, k + n) (n <= kChunk) by the brick of each one's nearest voxel, and
-    // in mixed bricks by that voxel's label and the clipped side of the object's planes.
-    // A brick owns the positions nearest to its voxels, so no position is classified by
-    // a neighbouring brick, however the ray meets the faces. Lanes past n classify
-    // positions beyond the run; their bits are never read.
-    void classify(int k, int n, Chunk& c) const {
-        const glm::ivec3 dims = vol_.dims(), bdims = vol_.brick_dims();
-        constexpr int kShift = std::countr_zero(static_cast<unsigned>(RenderVolume::kBrick));
-        c.key_change = c.brick_change = 0;
-        // Bit j of a group's `differs`: position i + j has another key (brick) than
-        // position i + j - 1, so it goes to bit i + j - 1 of the change masks (the first
-        // position's bit drops out).
-        auto add_changes = [&c](int i, unsigned key_differs, unsigned brick_differs) {
-            c.key_change |= (static_cast<std::uint64_t>(key_differs) << i) >> 1;
-            c.brick_change |= (static_cast<std::uint64_t>(brick_differs) << i) >> 1;
-        };
-        // Eight positions at a time: t and p as t_of() and Sample compute them, the brick
-        // keys in one gather, and where a brick is mixed the labels in another (32-bit
-        // words at 2-byte steps: the low half is the voxel's label).
-        const __m256 step = _mm256_set1_ps(f_.step), half = _mm256_set1_ps(0.5f);
-        const auto [ox, oy, oz, dx, dy, dz] = lanes_;
-        const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0),
-                      zero = _mm256_setzero_si256();
-        const __m256i one = _mm256_set1_epi32(1), mixed = _mm256_set1_epi32(Frame::kBrickMixed);
-        const __m256i brick_y = _mm256_set1_epi32(bdims.x),
-                      brick_z = _mm256_set1_epi32(bdims.x * bdims.y);
-        const __m256i grid_y = _mm256_set1_epi32(static_cast<int>(ray_.grid.sy)),
-                      grid_z = _mm256_set1_epi32(static_cast<int>(ray_.grid.sz));
-        const int* keys = f_.brick_key.data();
-        const int* labels = reinterpret_cast<const int*>(ray_.grid.label);
-        // Each lane's predecessor: the lane before it, and for lane 0 the last of the
-        // previous group.
-        const __m256i rotate = _mm256_set_epi32(6, 5, 4, 3, 2, 1, 0, 7);
-        auto differs = [rotate](__m256i now, __m256i before) {
-            const __m256i prior =
-                _mm256_blend_epi32(_mm256_permutevar8x32_epi32(now, rotate),
-                                   _mm256_permutevar8x32_epi32(before, rotate), 1);
-            return ~static_cast<unsigned>(
-                       _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(now, prior)))) &
-                   0xffu;
-        };
-        __m256i key_before = zero, brick_before = zero;
-        for (int i = 0; i < n; i += 8) {
-            const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(k + i), lane);
-            const __m256 t = _mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(index), half), step);
-            // The nearest voxel, clamped onto the grid (a rounding error at the box's faces).
-            auto voxel = [&](__m256 o, __m256 d, int size) {
-                const __m256 q = _mm256_add_ps(o, _mm256_mul_ps(t, d));
-                const __m256i v = _mm256_cvttps_epi32(_mm256_add_ps(q, half));
-                return _mm256_min_epi32(_mm256_max_epi32(v, zero), _mm256_set1_epi32(size - 1));
-            };
-            const __m256i x = voxel(ox, dx, dims.x), y = voxel(oy, dy, dims.y),
-                          z = voxel(oz, dz, dims.z);
-            const __m256i brick = _mm256_add_epi32(
-                _mm256_add_epi32(_mm256_srli_epi32(x, kShift),
-                                 _mm256_mullo_epi32(_mm256_srli_epi32(y, kShift), brick_y)),
-                _mm256_mullo_epi32(_mm256_srli_epi32(z, kShift), brick_z));
-            __m256i key = _mm256_i32gather_epi32(keys, brick, 4);
-            const __m256i is_mixed = _mm256_cmpeq_epi32(key, mixed);
-            if (!_mm256_testz_si256(is_mixed, is_mixed)) {
-                const __m256i at = _mm256_add_epi32(
-                    _mm256_add_epi32(_mm256_add_epi32(x, one),
-                                     _mm256_mullo_epi32(_mm256_add_epi32(y, one), grid_y)),
-                    _mm256_mullo_epi32(_mm256_add_epi32(z, one), grid_z));
-                const __m256i word = _mm256_mask_i32gather_epi32(zero, labels, at, is_mixed, 2);
-                const __m256i object_key =
-                    _mm256_slli_epi32(_mm256_and_si256(word, _mm256_set1_epi32(0xffff)), 1);
-                key = _mm256_blendv_epi8(key, object_key, is_mixed);
-                if (!f_.planes.empty()) {
-                    alignas(32) std::int32_t lanes[8];
-                    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), key);
-                    for (unsigned m = static_cast<unsigned>(
-                             _mm256_movemask_ps(_mm256_castsi256_ps(is_mixed)));
-                         m; m &= m - 1) {
-                        const int j = std::countr_zero(m);
-                        lanes[j] |= clipped(static_cast<std::uint16_t>(lanes[j] >> 1),
-                                            ray_.t_of(k + i + j));
-                    }
-                    key = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes));
-                }
-            }
-            _mm256_store_si256(reinterpret_cast<__m256i*>(c.key + i), key);
-            _mm256_store_si256(reinterpret_cast<__m256i*>(c.brick + i), brick);
-            add_changes(i, differs(key, key_before), differs(brick, brick_before));
-            key_before = key;
-            brick_before = brick;
-        }
-    }
     // The runs of one key in the classified positions [k, k + n): inactive ones jumped
     // over (the segment goes on only through its own object: MIP, x-ray and local MIP
     // must not be split), the others sampled as a whole; true when the ray ends.
