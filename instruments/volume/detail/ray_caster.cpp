@@ -234,9 +234,8 @@ class Caster {
         }
         return false;
     }
-    // A MIP segment's run [i, end) brick by brick: a brick whose maximum the segment
-    // has reached cannot raise it (each sample interpolates voxels of the brick and its
-    // apron, so none exceeds the brick's maximum, and ties do not move it either).
+    // A MIP segment's run [i, end) brick by brick, skipping the bricks that cannot
+    // raise its maximum (Segment::cannot_grow).
     bool march_mip(const Chunk& c, int k, int i, int end) {
         while (i < end && !seg_.done()) {
             const int len = run_length(c.brick_change, i, end);
