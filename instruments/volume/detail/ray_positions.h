@@ -80,7 +80,8 @@ inline void classify_positions(const Frame& f, const RayContext& ray, const RayL
     };
     // Eight positions at a time: t and p as t_of() and Sample compute them, the brick
     // keys in one gather, and where a brick is mixed the labels in another (32-bit
-    // words at 2-byte steps: the low half is the voxel's label).
+    // words at 2-byte steps: the low half is the voxel's label, and the grid's border
+    // keeps the high half inside it).
     const __m256 step = _mm256_set1_ps(f.step), half = _mm256_set1_ps(0.5f);
     const auto [ox, oy, oz, dx, dy, dz] = lanes;
     const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0), zero = _mm256_setzero_si256();
