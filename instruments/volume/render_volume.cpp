@@ -141,6 +141,7 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
     rv->compute_gradients(options.gradients, options.threads);
     rv->compute_bricks(options.threads);
     rv->add_borders();
+    rv->store_objects_by_brick();
     return std::shared_ptr<const RenderVolume>(std::move(rv));
 }
 
@@ -278,7 +279,6 @@ std::vector<T> with_border(const std::vector<T>& grid, glm::ivec3 n, int compone
 
 void RenderVolume::add_borders() {
     intensity_ = with_border(intensity_, dims_, 1);
-    objects_map_ = with_border(objects_map_, dims_, 1);
     gradients_ = with_border(gradients_, dims_, 4);
     // The cell bound, separably: the larger of two neighbours along x, then y, then z
     // (the cells of the last bordered row, column and slice are never read).
@@ -291,6 +291,16 @@ void RenderVolume::add_borders() {
         gradient_bound_[v] = std::max(gradient_bound_[v], gradient_bound_[v + sy]);
     for (std::size_t v = 0; v + sz < count; ++v)
         gradient_bound_[v] = std::max(gradient_bound_[v], gradient_bound_[v + sz]);
+}
+
+void RenderVolume::store_objects_by_brick() {
+    const std::size_t bricks = bricks_.size();
+    std::vector<std::uint16_t> by_brick(bricks * kBrickVoxels + 1, 0);
+    std::size_t v = 0;
+    for (int k = 0; k < dims_.z; ++k)
+        for (int j = 0; j < dims_.y; ++j)
+            for (int i = 0; i < dims_.x; ++i) by_brick[object_slot(i, j, k)] = objects_map_[v++];
+    objects_map_ = std::move(by_brick);
 }
 
 void RenderVolume::compute_sample_maxima() {

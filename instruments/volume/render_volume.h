@@ -8,6 +8,7 @@
 // number of renders may read it at the same time.
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -58,12 +59,12 @@ class RenderVolume {
     int object_index(int label) const;                      // -1 when the label is absent
     int find_object(std::string_view label_or_name) const;  // "3" or "liver"; -1 if none
 
-    // Raw access for the renderer. The three grids carry a one-voxel border that copies
-    // their faces, so a trilinear read anywhere in the box [-0.5, n - 0.5]^3 needs no
-    // clamping and gives what clamping would; voxel(i, j, k) is the index of a voxel
-    // (-1 and n address the border), stride_y() and stride_z() the steps in j and k.
+    // Raw access for the renderer. The intensity and gradient grids carry a one-voxel
+    // border that copies their faces, so a trilinear read anywhere in the box
+    // [-0.5, n - 0.5]^3 needs no clamping and gives what clamping would; voxel(i, j, k)
+    // is the index of a voxel (-1 and n address the border), stride_y() and stride_z()
+    // the steps in j and k.
     const std::uint16_t* intensity() const { return intensity_.data(); }
-    const std::uint16_t* object_ids() const { return objects_map_.data(); }
     const std::int8_t* gradients() const { return gradients_.data(); }  // gx gy gz |g| per voxel
     // The largest |g| byte that a trilinear read can meet, per cell: entry v for the cell
     // whose lower corner is the bordered voxel v, the maximum over its eight corners. One
@@ -88,13 +89,32 @@ class RenderVolume {
     // the brick's list as bit planes, one bit per voxel (bit i + kBrick (j + kBrick k) for
     // voxel (i, j, k) from the brick's corner). Two objects have one plane (set: the
     // second object), three or four have two (place = plane 0 + 2 plane 1), in
-    // consecutive entries. A brick's labels in a cache line or two, where the label grid
-    // would take a line per voxel row a ray crosses.
+    // consecutive entries. A brick's labels in a cache line or two, where the object map
+    // takes up to 16.
     static constexpr int kMaxMaskedObjects = 4;
     static constexpr std::uint32_t kNoLabelMask = 0xffffffffu;
     using LabelMask = std::array<std::uint64_t, kBrick * kBrick * kBrick / 64>;
     const std::vector<LabelMask>& label_masks() const { return label_masks_; }
     glm::ivec3 brick_dims() const { return brick_dims_; }
+    // The object index of every voxel, stored brick by brick: kBrickVoxels entries per
+    // brick (i fastest; the far faces' partial bricks padded), so that the labels a ray
+    // reads inside a brick lie in its kilobyte, where the rows of a linear grid would
+    // take a cache line each. One spare entry at the end keeps a 32-bit read of the
+    // last one inside. object_slot(i, j, k) is the entry of voxel (i, j, k) of the box.
+    static constexpr int kBrickVoxels = kBrick * kBrick * kBrick;
+    const std::uint16_t* objects_by_brick() const { return objects_map_.data(); }
+    std::size_t object_slot(int i, int j, int k) const {
+        return object_slot(i, j, k, brick_dims_.x, brick_dims_.x * brick_dims_.y);
+    }
+    static std::size_t object_slot(int i, int j, int k, int bricks_x, int bricks_xy) {
+        constexpr int kLow = kBrick - 1, kShift = std::countr_zero(unsigned{kBrick});
+        const int brick = (i >> kShift) + bricks_x * (j >> kShift) + bricks_xy * (k >> kShift);
+        const int local = (i & kLow) + kBrick * ((j & kLow) + kBrick * (k & kLow));
+        return static_cast<std::size_t>(brick) * kBrickVoxels + static_cast<std::size_t>(local);
+    }
+    std::uint16_t object_at(int i, int j, int k) const {
+        return objects_map_[object_slot(i, j, k)];
+    }
     const std::vector<Brick>& bricks() const { return bricks_; }
     const std::vector<std::uint16_t>& brick_objects() const { return brick_objects_; }
 
@@ -116,6 +136,7 @@ class RenderVolume {
     void compute_sample_maxima();
     void compute_bricks(int threads);
     void add_borders();
+    void store_objects_by_brick();
 };
 
 }  // namespace fovea::volume

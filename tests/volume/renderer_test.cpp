@@ -421,7 +421,7 @@ TEST(Renderer, TheX86_64V3RayCasterDrawsWhatTheBaselineDraws) {
 }
 
 // Bricks of two to four objects carry label planes that give every voxel's object;
-// with five objects a brick has none (its rays read the label grid). Brick 0 holds
+// with five objects a brick has none (its rays read the object map). Brick 0 holds
 // four objects (quadrants), brick 1 three (slabs), brick 2 two, brick 3 five.
 TEST(RenderVolume, LabelPlanesGiveEveryVoxelsObjectInBricksOfUpToFourObjects) {
     constexpr int kB = RenderVolume::kBrick;
@@ -462,10 +462,35 @@ TEST(RenderVolume, LabelPlanesGiveEveryVoxelsObjectInBricksOfUpToFourObjects) {
                     if (br.count > 2) place |= (planes[1][bit >> 6] >> (bit & 63) & 1u) << 1;
                     ASSERT_LT(place, br.count);
                     const std::uint16_t object = rv->brick_objects()[br.first + place];
-                    wrong += object != rv->object_ids()[rv->voxel(b * kB + x, j, k)];
+                    wrong += object != rv->object_at(b * kB + x, j, k);
                 }
         EXPECT_EQ(wrong, 0) << "brick " << b;
     }
+}
+
+// The object map is stored brick by brick; on a grid whose sides are not multiples of
+// the brick the far bricks are partial, and every voxel must still read its own label.
+TEST(RenderVolume, TheObjectMapGivesEveryVoxelItsLabelInPartialBricksToo) {
+    models::Volume values = grid(13, 10, 9), labels = grid(13, 10, 9);
+    for (std::size_t v = 0; v < labels.voxels.size(); ++v) {
+        labels.voxels[v] = static_cast<float>(hash(static_cast<std::uint32_t>(v)) % 7);
+        values.voxels[v] = static_cast<float>(v % 50);
+    }
+    const auto rv = prepare(values, &labels);
+    ASSERT_EQ(rv->brick_dims(), glm::ivec3(2, 2, 2));
+    int wrong = 0;
+    std::vector<bool> taken(8 * RenderVolume::kBrickVoxels, false);
+    for (int k = 0; k < 9; ++k)
+        for (int j = 0; j < 10; ++j)
+            for (int i = 0; i < 13; ++i) {
+                const float label = labels.voxels[(static_cast<std::size_t>(k) * 10 + j) * 13 + i];
+                wrong += rv->objects()[rv->object_at(i, j, k)].label != static_cast<int>(label);
+                const std::size_t slot = rv->object_slot(i, j, k);
+                ASSERT_LT(slot, taken.size()) << i << "," << j << "," << k;
+                EXPECT_FALSE(taken[slot]) << "two voxels share entry " << slot;
+                taken[slot] = true;
+            }
+    EXPECT_EQ(wrong, 0);
 }
 
 TEST(RenderVolume, ObjectsComeFromTheLabelMapWithNamesAndLookup) {

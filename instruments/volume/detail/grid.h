@@ -1,7 +1,7 @@
 #pragma once
-// Reading the bordered grids of a RenderVolume at points of index space: trilinear in
-// value and gradient, nearest-neighbour in label (an object map has no in-between
-// values). Private to instruments/volume; any thread.
+// Reading the grids of a RenderVolume at points of index space: trilinear in value and
+// gradient (bordered grids), nearest-neighbour in label (the brick-by-brick object map:
+// labels have no in-between values). Private to instruments/volume; any thread.
 
 #include <algorithm>
 #include <cstdint>
@@ -23,20 +23,35 @@ inline namespace FOVEA_VOLUME_ISA {
 
 struct Grid {
     const std::uint16_t* value;
-    const std::uint16_t* label;
+    const std::uint16_t* labels;  // brick by brick: RenderVolume::objects_by_brick()
     const std::int8_t* grad;
     const std::uint8_t* grad_bound;
     glm::ivec3 n;
     std::size_t sy, sz;  // strides of j and k in the bordered grids
+    int bricks_x, bricks_xy;
 
     explicit Grid(const RenderVolume& vol)
         : value(vol.intensity()),
-          label(vol.object_ids()),
+          labels(vol.objects_by_brick()),
           grad(vol.gradients()),
           grad_bound(vol.gradient_bound()),
           n(vol.dims()),
           sy(vol.stride_y()),
-          sz(vol.stride_z()) {}
+          sz(vol.stride_z()),
+          bricks_x(vol.brick_dims().x),
+          bricks_xy(vol.brick_dims().x * vol.brick_dims().y) {}
+
+    // The object of voxel (i, j, k) of the box.
+    std::uint16_t label_of(int i, int j, int k) const {
+        return labels[RenderVolume::object_slot(i, j, k, bricks_x, bricks_xy)];
+    }
+    // The object of the voxel nearest to p (p in the box, or a rounding error beyond it).
+    std::uint16_t nearest_label(glm::vec3 p) const {
+        auto at = [](float x, int size) {
+            return std::clamp(static_cast<int>(x + 0.5f), 0, size - 1);
+        };
+        return label_of(at(p.x, n.x), at(p.y, n.y), at(p.z, n.z));
+    }
 
     // The lower corner of the cell around p (a bordered index) and the weights.
     struct Cell {
@@ -62,11 +77,6 @@ struct Grid {
                     static_cast<std::size_t>(k) * sz,
                 q.x - static_cast<float>(i), q.y - static_cast<float>(j),
                 q.z - static_cast<float>(k)};
-    }
-    // Bordered index of the voxel nearest to p (p in the box).
-    std::size_t nearest(glm::vec3 p) const {
-        return static_cast<std::size_t>(p.x + 1.5f) + static_cast<std::size_t>(p.y + 1.5f) * sy +
-               static_cast<std::size_t>(p.z + 1.5f) * sz;
     }
 
     // Normalised value (0..1).
@@ -178,12 +188,20 @@ struct Grid {
     }
     // Trilinear indicator of `object` (1 inside its voxels), for label surfaces.
     float mask_at(glm::vec3 p, std::uint16_t object) const {
-        const Cell c = clamped_cell(p);
-        const std::size_t offs[8] = {0, 1, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1};
-        const float wx[2] = {1 - c.fx, c.fx}, wy[2] = {1 - c.fy, c.fy}, wz[2] = {1 - c.fz, c.fz};
+        // The cell as clamped_cell() finds it in the bordered grids: corner c of axis a
+        // at bordered index i + c, which is voxel clamp(i + c - 1) of the box.
+        const glm::vec3 q = glm::clamp(p + 1.0f, glm::vec3(0.0f), glm::vec3(n + 1));
+        int at[3][2];
+        float w[3][2];
+        for (int a = 0; a < 3; ++a) {
+            const int i = std::min(static_cast<int>(q[a]), n[a]);
+            at[a][0] = std::max(i - 1, 0), at[a][1] = std::min(i, n[a] - 1);
+            w[a][1] = q[a] - static_cast<float>(i), w[a][0] = 1.0f - w[a][1];
+        }
         float m = 0.0f;
-        for (int i = 0; i < 8; ++i)
-            if (label[c.base + offs[i]] == object) m += wx[i & 1] * wy[(i >> 1) & 1] * wz[i >> 2];
+        for (int c = 0; c < 8; ++c)
+            if (label_of(at[0][c & 1], at[1][c >> 1 & 1], at[2][c >> 2]) == object)
+                m += w[0][c & 1] * w[1][c >> 1 & 1] * w[2][c >> 2];
         return m;
     }
     glm::vec3 mask_gradient(glm::vec3 p, std::uint16_t object) const {

@@ -439,7 +439,7 @@ class Caster {
         }
         return false;
     }
-    // Samples [k, k_stop) with each one's key looked up in the label grid on its own
+    // Samples [k, k_stop) with each one's key looked up in the object map on its own
     // (bricks of more than four objects, and the rare masked run that reaches past its
     // brick by a rounding error at a face).
     bool march_by_sample(int k, int k_stop) {
@@ -464,7 +464,7 @@ class Caster {
     // The key (object * 2 + clipped) of sample k, from its nearest voxel in the grid.
     int key_at(int k) const {
         const float t = ray_.t_of(k);
-        const std::uint16_t obj = ray_.grid.label[ray_.grid.nearest(ray_.origin + t * ray_.dir)];
+        const std::uint16_t obj = ray_.grid.nearest_label(ray_.origin + t * ray_.dir);
         return obj * 2 + clipped(obj, t);
     }
 #endif

@@ -80,18 +80,16 @@ inline void classify_positions(const Frame& f, const RayContext& ray, const RayL
     };
     // Eight positions at a time: t and p as t_of() and Sample compute them, the brick
     // keys in one gather, and where a brick is mixed the labels in another (32-bit
-    // words at 2-byte steps: the low half is the voxel's label, and the grid's border
-    // keeps the high half inside it).
+    // words at 2-byte steps: the low half is the voxel's label, and the map's spare
+    // entry keeps the high half inside it).
     const __m256 step = _mm256_set1_ps(f.step), half = _mm256_set1_ps(0.5f);
     const auto [ox, oy, oz, dx, dy, dz] = lanes;
     const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0), zero = _mm256_setzero_si256();
-    const __m256i one = _mm256_set1_epi32(1), mixed = _mm256_set1_epi32(Frame::kBrickMixed);
+    const __m256i mixed = _mm256_set1_epi32(Frame::kBrickMixed);
     const __m256i brick_y = _mm256_set1_epi32(bdims.x),
                   brick_z = _mm256_set1_epi32(bdims.x * bdims.y);
-    const __m256i grid_y = _mm256_set1_epi32(static_cast<int>(ray.grid.sy)),
-                  grid_z = _mm256_set1_epi32(static_cast<int>(ray.grid.sz));
     const int* keys = f.brick_key.data();
-    const int* labels = reinterpret_cast<const int*>(ray.grid.label);
+    const int* labels = reinterpret_cast<const int*>(ray.grid.labels);
     // Each lane's predecessor: the lane before it, and for lane 0 the last of the
     // previous group.
     const __m256i rotate = _mm256_set_epi32(6, 5, 4, 3, 2, 1, 0, 7);
@@ -121,10 +119,13 @@ inline void classify_positions(const Frame& f, const RayContext& ray, const RayL
         __m256i key = _mm256_i32gather_epi32(keys, brick, 4);
         const __m256i is_mixed = _mm256_cmpeq_epi32(key, mixed);
         if (!_mm256_testz_si256(is_mixed, is_mixed)) {
-            const __m256i at = _mm256_add_epi32(
-                _mm256_add_epi32(_mm256_add_epi32(x, one),
-                                 _mm256_mullo_epi32(_mm256_add_epi32(y, one), grid_y)),
-                _mm256_mullo_epi32(_mm256_add_epi32(z, one), grid_z));
+            // The voxel's entry in the brick-by-brick object map.
+            const __m256i low = _mm256_set1_epi32(RenderVolume::kBrick - 1);
+            const __m256i local = _mm256_or_si256(
+                _mm256_or_si256(_mm256_and_si256(x, low),
+                                _mm256_slli_epi32(_mm256_and_si256(y, low), kShift)),
+                _mm256_slli_epi32(_mm256_and_si256(z, low), 2 * kShift));
+            const __m256i at = _mm256_or_si256(_mm256_slli_epi32(brick, 3 * kShift), local);
             const __m256i word = _mm256_mask_i32gather_epi32(zero, labels, at, is_mixed, 2);
             const __m256i object_key =
                 _mm256_slli_epi32(_mm256_and_si256(word, _mm256_set1_epi32(0xffff)), 1);
