@@ -29,6 +29,7 @@
 #include "runtime/app/gui/palette.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
+#include "tests/support/qt_application.h"
 
 // gtest prints QStrings as text.
 inline void PrintTo(const QString& s, std::ostream* os) {
@@ -42,11 +43,8 @@ inline constexpr std::int64_t kMs = 1'000'000;
 inline constexpr std::int64_t kS = 1'000'000'000;
 
 inline QApplication& application() {
-    static int argc = 1;
-    static char name[] = "alarm_ui_tests";
-    static char* argv[] = {name, nullptr};
     static QApplication* app = [] {
-        auto* a = new QApplication(argc, argv);
+        QApplication* a = &fovea::testing::qt_application("alarm_ui_tests");
         a->setStyle("Fusion");
         a->setPalette(control_room_palette());
         a->setFont(QFont("DejaVu Sans", 10));

@@ -23,6 +23,7 @@
 #include "runtime/project.h"
 #include "runtime/session.h"
 #include "tests/support/command.h"
+#include "tests/support/qt_application.h"
 
 namespace fovea::app::gui {
 namespace {
@@ -31,11 +32,8 @@ namespace fs = std::filesystem;
 constexpr std::int64_t kS = 1'000'000'000;
 
 QApplication& application() {
-    static int argc = 1;
-    static char name[] = "replay_window_tests";
-    static char* argv[] = {name, nullptr};
     static QApplication* app = [] {
-        auto* a = new QApplication(argc, argv);
+        QApplication* a = &fovea::testing::qt_application("replay_window_tests");
         a->setPalette(control_room_palette());
         return a;
     }();

@@ -6,6 +6,7 @@
 #include <QAbstractItemModel>
 #include <QApplication>
 #include <QDockWidget>
+#include <QHeaderView>
 #include <QImage>
 #include <QMouseEvent>
 #include <QSignalSpy>
@@ -24,6 +25,7 @@
 #include "runtime/app/gui/window_app.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
+#include "tests/support/qt_application.h"
 
 namespace fovea::app::board {
 namespace {
@@ -33,11 +35,8 @@ constexpr std::int64_t kS = 1'000'000'000;
 const QSize kSize(1280, 720);
 
 QApplication& application() {
-    static int argc = 1;
-    static char name[] = "board_tests";
-    static char* argv[] = {name, nullptr};
     static QApplication* app = [] {
-        auto* a = new QApplication(argc, argv);
+        QApplication* a = &fovea::testing::qt_application("board_tests");
         a->setPalette(gui::control_room_palette());
         a->setFont(QFont("DejaVu Sans", 10));
         return a;
@@ -284,6 +283,10 @@ TEST(MainWindow, TheWholeWindowAtOneHundredSeconds) {
     shot.save(QString::fromStdString(out.string()));
     EXPECT_EQ(window->board().frame().instruments.size(), 7u);
     EXPECT_FALSE(window->findChildren<QDockWidget*>().isEmpty());
+    // The signal browser shares the right side with the overview and still lists a
+    // ten rows or more (four, when Qt shared the height by the overview's size hint).
+    const QTableView* signal_rows = window->signal_browser().view();
+    EXPECT_GE(signal_rows->viewport()->height() / signal_rows->verticalHeader()->defaultSectionSize(), 10);
     // The coolant alarm is in the list, and its group is shown in more detail than the
     // coarsest level, as are the groups without alarms.
     const QAbstractItemModel* alarms = window->alarm_list().view()->model();

@@ -279,12 +279,23 @@ void MainWindow::restore_settings() {
     settings.beginGroup(settings_group());
     restoreGeometry(settings.value("geometry").toByteArray());
     if (!restoreState(settings.value("state").toByteArray())) {
-        // First open: the board gets most of the width.
-        QList<QDockWidget*> docks;
-        QList<int> widths;
-        for (auto* d : findChildren<QDockWidget*>())
-            if (!d->isHidden()) docks.append(d), widths.append(440);
+        // First open: the board gets most of the width. On the right the signal browser
+        // gets three fifths of the height: Qt would share it by size hints, and the
+        // overview's large one left the browser four rows of 41 signals at 1600x900.
+        QList<QDockWidget*> docks, right;
+        QList<int> widths, heights;
+        for (auto* d : findChildren<QDockWidget*>()) {
+            if (d->isHidden()) continue;
+            docks.append(d), widths.append(440);
+            if (dockWidgetArea(d) == Qt::RightDockWidgetArea) right.append(d);
+        }
         resizeDocks(docks, widths, Qt::Horizontal);
+        if (right.size() > 1 && right.contains(signals_dock_)) {
+            const int others = static_cast<int>(right.size()) - 1;
+            for (auto* d : right)
+                heights.append(d == signals_dock_ ? height() * 3 / 5 : height() * 2 / 5 / others);
+            resizeDocks(right, heights, Qt::Vertical);
+        }
     }
     restore_camera(settings);
     settings.endGroup();

@@ -50,6 +50,7 @@ public:
     SignalTableModel& table() { return table_; }
     void refresh() { table_.refresh(); }
     QLineEdit* search_field() const { return search_; }
+    QTableView* view() const { return view_; }
 
 private:
     SignalTableModel table_;
