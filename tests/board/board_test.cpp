@@ -283,7 +283,7 @@ TEST(MainWindow, TheWholeWindowAtOneHundredSeconds) {
     shot.save(QString::fromStdString(out.string()));
     EXPECT_EQ(window->board().frame().instruments.size(), 7u);
     EXPECT_FALSE(window->findChildren<QDockWidget*>().isEmpty());
-    // The signal browser shares the right side with the overview and still lists a
+    // The signal browser shares the right side with the overview and still shows
     // ten rows or more (four, when Qt shared the height by the overview's size hint).
     const QTableView* signal_rows = window->signal_browser().view();
     EXPECT_GE(signal_rows->viewport()->height() / signal_rows->verticalHeader()->defaultSectionSize(), 10);
