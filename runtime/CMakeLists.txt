@@ -35,7 +35,7 @@ add_library(fovea_engine STATIC
 )
 add_library(fovea::engine ALIAS fovea_engine)
 target_link_libraries(fovea_engine
-  PUBLIC fovea::models fovea::adapters fmt::fmt
+  PUBLIC fovea::models fovea::adapters fovea::layouts fmt::fmt
   PRIVATE tomlplusplus::tomlplusplus)
 fovea_target_defaults(fovea_engine)
 

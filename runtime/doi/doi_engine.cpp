@@ -5,16 +5,15 @@
 
 namespace fovea::doi {
 
+layouts::FocusArea magic_lens(glm::vec2 pointer, const runtime::DoiSettings& settings) {
+    return {pointer, static_cast<float>(settings.lens_inner_px),
+            static_cast<float>(settings.lens_radius_px)};
+}
+
 using alarms::AlarmState;
 using runtime::AlarmPriority;
 
 namespace {
-
-double smoothstep(double edge0, double edge1, double x) {
-    if (edge1 <= edge0) return x < edge0 ? 0.0 : 1.0;
-    const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
-    return t * t * (3.0 - 2.0 * t);
-}
 
 double priority_weight(AlarmPriority p) {
     switch (p) {
@@ -82,22 +81,6 @@ float DoiEngine::alarm_interest(const alarms::AlarmView& v, AlarmPriority priori
     return static_cast<float>(level * priority_weight(priority));
 }
 
-float DoiEngine::lens_interest(float distance_px, const runtime::DoiSettings& d) {
-    return static_cast<float>(1.0 - smoothstep(d.lens_inner_px, d.lens_radius_px, distance_px));
-}
-
-float DoiEngine::region_interest(float distance_px, const runtime::DoiSettings& d) {
-    if (d.region == runtime::DoiSettings::Region::None) return 0.0f;
-    return static_cast<float>(d.region_weight *
-                              (1.0 - smoothstep(0.0, d.region_radius_px, distance_px)));
-}
-
-float DoiEngine::distance_to(const FocusInput::Rect& r, float x, float y) {
-    const float dx = std::max({r.x - x, 0.0f, x - (r.x + r.width)});
-    const float dy = std::max({r.y - y, 0.0f, y - (r.y + r.height)});
-    return std::sqrt(dx * dx + dy * dy);
-}
-
 void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarms, bool flood,
                      const FocusInput& focus) {
     std::fill(alarm_.begin(), alarm_.end(), 0.0f);
@@ -111,25 +94,26 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
     for (models::SignalId s : focus.pinned)
         if (s < pin_.size()) pin_[s] = 1.0f;
 
-    // Spatial interest of each group: the lens around the pointer, the focus region.
-    float region_x = 0, region_y = 0;
-    if (settings_.region == runtime::DoiSettings::Region::Centre) {
-        region_x = focus.viewport_width * 0.5f, region_y = focus.viewport_height * 0.5f;
-    } else if (settings_.region == runtime::DoiSettings::Region::Golden) {
-        // The golden-section point: 1 - 1/phi of the way across and down.
-        constexpr float kGolden = 0.381966f;
-        region_x = focus.viewport_width * kGolden, region_y = focus.viewport_height * kGolden;
-    }
+    // Spatial interest of each group: the lens around the pointer, the focus region
+    // (region_weight at its centre).
+    const layouts::FocusArea lens = magic_lens({focus.pointer_x, focus.pointer_y}, settings_);
+    const bool has_region =
+        settings_.region != runtime::DoiSettings::Region::None && focus.viewport_width > 0;
+    const layouts::FocusArea region{
+        layouts::focus_point(settings_.region == runtime::DoiSettings::Region::Centre
+                                 ? layouts::FocusPlace::Centre
+                                 : layouts::FocusPlace::GoldenCut,
+                             {focus.viewport_width, focus.viewport_height}),
+        0.0f, static_cast<float>(settings_.region_radius_px)};
     for (std::size_t g = 0; g < groups_.size(); ++g) {
         float spatial = 0.0f;
         if (g < focus.groups.size() && focus.groups[g].visible) {
-            const auto& rect = focus.groups[g];
-            if (focus.pointer_inside)
-                spatial =
-                    lens_interest(distance_to(rect, focus.pointer_x, focus.pointer_y), settings_);
-            if (settings_.region != runtime::DoiSettings::Region::None && focus.viewport_width > 0)
-                spatial = std::max(
-                    spatial, region_interest(distance_to(rect, region_x, region_y), settings_));
+            const auto& r = focus.groups[g];
+            const layouts::Rect rect{r.x, r.y, r.width, r.height};
+            if (focus.pointer_inside) spatial = layouts::interest(lens, rect);
+            if (has_region)
+                spatial = std::max(spatial, static_cast<float>(settings_.region_weight) *
+                                                layouts::interest(region, rect));
         }
         spatial_[g] = spatial;
     }

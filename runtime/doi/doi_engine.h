@@ -12,8 +12,9 @@
 //    flood the first-out alarm gets 1 and every other alarm is attenuated, so the
 //    root cause stands out;
 //  - lens: 1 within lens_inner of the group's screen rectangle, falling smoothly to 0
-//    at lens_radius;
-//  - region: region_weight at the region's centre, falling to 0 at region_radius;
+//    at lens_radius (layouts/focus.h);
+//  - region: region_weight at the region's centre, falling smoothly to 0 at
+//    region_radius;
 //  - pin: 1 for a pinned signal (and the groups that show it).
 // A signal takes its own alarm and pin interest and the spatial interest of every
 // group that shows it; a group takes its own spatial interest and the alarm and pin
@@ -30,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "layouts/focus.h"
 #include "models/sample.h"
 #include "runtime/alarms/rule.h"
 #include "runtime/alarms/snapshot.h"
@@ -54,6 +56,9 @@ struct FocusInput {
     std::vector<Rect> groups;  // by group index; missing or invisible: no spatial interest
     std::vector<models::SignalId> pinned;
 };
+
+// The project's magic lens ([doi] lens_inner, lens_radius) around a pointer position.
+layouts::FocusArea magic_lens(glm::vec2 pointer, const runtime::DoiSettings& settings);
 
 struct DoiSnapshot {
     std::int64_t t_ns = 0;
@@ -82,10 +87,6 @@ class DoiEngine {
     static float alarm_interest(const alarms::AlarmView& view, runtime::AlarmPriority priority,
                                 std::int64_t t_ns, bool flood,
                                 const runtime::DoiSettings& settings);
-    static float lens_interest(float distance_px, const runtime::DoiSettings& settings);
-    static float region_interest(float distance_px, const runtime::DoiSettings& settings);
-    // Distance from a point to a rectangle (0 inside).
-    static float distance_to(const FocusInput::Rect& r, float x, float y);
 
   private:
     void smooth(std::vector<float>& value, const std::vector<float>& target, double dt_s) const;

@@ -26,5 +26,5 @@ fovea_add_tsan_test(alarms_tsan_tests
     ${PROJECT_SOURCE_DIR}/runtime/doi/doi_engine.cpp ${PROJECT_SOURCE_DIR}/runtime/doi/doi_stage.cpp
     ${PROJECT_SOURCE_DIR}/runtime/duration.cpp ${PROJECT_SOURCE_DIR}/runtime/sample_csv.cpp
     ${PROJECT_SOURCE_DIR}/models/quality.cpp ${PROJECT_SOURCE_DIR}/models/diagnostic.cpp
-    ${PROJECT_SOURCE_DIR}/models/signal_registry.cpp
-  LIBS fmt::fmt)
+    ${PROJECT_SOURCE_DIR}/models/signal_registry.cpp ${PROJECT_SOURCE_DIR}/layouts/focus.cpp
+  LIBS fmt::fmt glm::glm)

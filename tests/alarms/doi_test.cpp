@@ -64,18 +64,17 @@ TEST(DoiAlarm, DuringAFloodTheFirstOutStandsOut) {
 
 TEST(DoiLens, FullInsideTheInnerRadiusNothingBeyondTheOuterSmoothBetween) {
     const runtime::DoiSettings d;  // inner 48 px, radius 240 px
-    EXPECT_EQ(DoiEngine::lens_interest(0, d), 1.0f);
-    EXPECT_EQ(DoiEngine::lens_interest(48, d), 1.0f);
-    EXPECT_EQ(DoiEngine::lens_interest(240, d), 0.0f);
-    EXPECT_NEAR(DoiEngine::lens_interest(144, d), 0.5f, 1e-6);
+    const layouts::FocusArea lens = magic_lens({1000, 500}, d);
+    auto at = [&](float distance) { return layouts::interest(lens, glm::vec2(1000 + distance, 500)); };
+    EXPECT_EQ(at(0), 1.0f);
+    EXPECT_EQ(at(48), 1.0f);
+    EXPECT_EQ(at(240), 0.0f);
+    EXPECT_NEAR(at(144), 0.5f, 1e-6);
     float previous = 1.0f;
     for (float r = 48; r <= 240; r += 4) {
-        EXPECT_LE(DoiEngine::lens_interest(r, d), previous) << r;
-        previous = DoiEngine::lens_interest(r, d);
+        EXPECT_LE(at(r), previous) << r;
+        previous = at(r);
     }
-    FocusInput::Rect rect{100, 100, 50, 20, true};
-    EXPECT_EQ(DoiEngine::distance_to(rect, 120, 110), 0.0f);
-    EXPECT_FLOAT_EQ(DoiEngine::distance_to(rect, 153, 124), 5.0f);  // 3 right, 4 below
 }
 
 // Two groups sharing a signal ("gear"), one alarm rule on "coolant".

@@ -46,13 +46,11 @@ TEST(Anchoring, ProjectsEveryAnchorLikeTheCamera) {
     for (std::size_t i = 0; i < anchors.size(); ++i) EXPECT_EQ(out[i].pixel, camera.project(anchors[i], {800, 600}).pixel);
 }
 
-TEST(MagicLens, FullInterestUnderThePointerNoneFarAway) {
-    const glm::vec2 screen(1000, 600);
-    const MagicLens lens = magic_lens({500, 300}, screen);
-    EXPECT_FLOAT_EQ(lens.inner_radius, 0.12f * 600);
-    EXPECT_FLOAT_EQ(lens.outer_radius, 0.32f * 600);
+TEST(FocusArea, FullInterestInsideTheInnerRadiusNoneBeyondTheOuter) {
+    const FocusArea lens{{500, 300}, 72, 192};
     EXPECT_FLOAT_EQ(interest(lens, glm::vec2(500, 300)), 1.0f);
     EXPECT_FLOAT_EQ(interest(lens, glm::vec2(560, 300)), 1.0f);
+    EXPECT_FLOAT_EQ(interest(lens, glm::vec2(500 + 132, 300)), 0.5f);  // halfway: smoothstep
     EXPECT_FLOAT_EQ(interest(lens, glm::vec2(900, 300)), 0.0f);
     // Falls monotonically in between.
     float last = 1.0f;
@@ -64,32 +62,27 @@ TEST(MagicLens, FullInterestUnderThePointerNoneFarAway) {
     }
     EXPECT_GT(interest(lens, glm::vec2(620, 300)), 0.0f);
     EXPECT_LT(interest(lens, glm::vec2(620, 300)), 1.0f);
+    // A region with no inner radius: full interest at its centre only.
+    const FocusArea region{{0, 0}, 0, 100};
+    EXPECT_FLOAT_EQ(interest(region, glm::vec2(0, 0)), 1.0f);
+    EXPECT_LT(interest(region, glm::vec2(1, 0)), 1.0f);
 }
 
-TEST(MagicLens, AnInstrumentCountsAtItsNearestPoint) {
-    const MagicLens lens = magic_lens({500, 300}, {1000, 600});
+TEST(FocusArea, AnInstrumentCountsAtItsNearestPoint) {
+    const FocusArea lens{{500, 300}, 72, 192};
     EXPECT_FLOAT_EQ(interest(lens, Rect{450, 250, 200, 100}), 1.0f);  // under the pointer
     const Rect far{800, 280, 60, 40};                                  // 300 px to the right
     EXPECT_FLOAT_EQ(interest(lens, far), interest(lens, glm::vec2(800, 300)));
     EXPECT_LT(interest(lens, far), interest(lens, Rect{600, 280, 60, 40}));
+    EXPECT_FLOAT_EQ(interest(lens, Rect{640, 260, 50, 20}), interest(lens, glm::vec2(640, 280)));
 }
 
-TEST(FocusRegion, CentreAndGoldenCut) {
+TEST(FocusPlace, CentreAndGoldenCut) {
     const glm::vec2 screen(1618, 1000);
-    EXPECT_EQ(focus_region(FocusPlace::Centre, screen).centre, glm::vec2(809, 500));
-    const FocusRegion golden = focus_region(FocusPlace::GoldenCut, screen);
-    EXPECT_NEAR(golden.centre.x, 1000.0f, 0.1f);
-    EXPECT_NEAR(golden.centre.y, 1000.0f - 1000.0f / 1.6180339887f, 0.1f);
-    EXPECT_FLOAT_EQ(interest(golden, golden.centre), 1.0f);
-}
-
-TEST(FocusRegion, EllipseFollowsTheScreensShape) {
-    const FocusRegion r = focus_region(FocusPlace::Centre, {2000, 1000});  // radii 300 x 150
-    EXPECT_FLOAT_EQ(interest(r, glm::vec2(1000 + 290, 500)), 1.0f);
-    EXPECT_FLOAT_EQ(interest(r, glm::vec2(1000, 500 + 145)), 1.0f);
-    EXPECT_LT(interest(r, glm::vec2(1000, 500 + 290)), 1.0f);  // the same distance is outside vertically
-    EXPECT_FLOAT_EQ(interest(r, glm::vec2(1000 + 300 * 2.6f, 500)), 0.0f);
-    EXPECT_FLOAT_EQ(interest(r, Rect{0, 0, 2000, 1000}), 1.0f);
+    EXPECT_EQ(focus_point(FocusPlace::Centre, screen), glm::vec2(809, 500));
+    const glm::vec2 golden = focus_point(FocusPlace::GoldenCut, screen);
+    EXPECT_NEAR(golden.x, 1618.0f - 1618.0f / 1.6180339887f, 0.1f);
+    EXPECT_NEAR(golden.y, 1000.0f - 1000.0f / 1.6180339887f, 0.1f);
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ void paint_pin(QPainter& p, const QRectF& r) {
     p.drawEllipse(head, 3.0, 3.0);
 }
 
-void paint_lens(QPainter& p, const layouts::MagicLens& lens) {
+void paint_lens(QPainter& p, const layouts::FocusArea& lens) {
     QPen pen(Colours::dim_text(), 1.0, Qt::DashLine);
     pen.setCosmetic(true);
     p.setPen(pen);

@@ -38,7 +38,7 @@ struct BoardPaintInput {
     const models::scene::OrbitCamera& camera;
     const std::vector<LevelTransition>& transitions;  // per group (may be empty)
     const std::vector<char>& pinned;                  // per group (may be empty)
-    std::optional<layouts::MagicLens> lens;
+    std::optional<layouts::FocusArea> lens;
     // Semantic depth of field on the board: context instruments blurred by their DOI.
     // Null (or switched off in its settings): every instrument sharp.
     sdof::BoardBlur* blur = nullptr;

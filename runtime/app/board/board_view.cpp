@@ -99,35 +99,26 @@ void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
     }
 }
 
-std::optional<layouts::MagicLens> BoardView::lens(glm::vec2 screen) const {
-    (void)screen;
+std::optional<layouts::FocusArea> BoardView::lens() const {
     if (!pointer_) return std::nullopt;
-    const auto& s = project_.doi;
-    return layouts::MagicLens{
-        {static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
-        static_cast<float>(s.lens_inner_px),
-        static_cast<float>(s.lens_radius_px)};
+    return doi::magic_lens({static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
+                           project_.doi);
 }
 
-void BoardView::compute_doi(glm::vec2 screen) {
+void BoardView::compute_doi() {
     const auto stage = feeds_.doi ? feeds_.doi->snapshot() : nullptr;
     const auto& previous = layout_.frame();
+    const auto area = lens();
     for (std::size_t g = 0; g < groups_.size(); ++g) {
         float d = stage && g < stage->groups.size() ? stage->groups[g] : 0.0f;
         if (pinned_groups_[g]) d = 1.0f;
         // The lens measured here too, against last frame's rectangle, so hovering
         // raises interest at once even when the data (and so the DOI stage) stands still.
-        if (pointer_ && g < previous.instruments.size()) {
-            const auto& r = previous.instruments[g].rect;
-            const doi::FocusInput::Rect rect{r.x, r.y, r.w, r.h, true};
-            const float dist = doi::DoiEngine::distance_to(rect, static_cast<float>(pointer_->x()),
-                                                           static_cast<float>(pointer_->y()));
-            d = std::max(d, doi::DoiEngine::lens_interest(dist, project_.doi));
-        }
+        if (area && g < previous.instruments.size())
+            d = std::max(d, layouts::interest(*area, previous.instruments[g].rect));
         doi_[g] = std::clamp(d, 0.0f, 1.0f);
         groups_[g].doi = doi_[g];
     }
-    (void)screen;
 }
 
 void BoardView::post_focus(glm::vec2 screen) {
@@ -183,7 +174,7 @@ void BoardView::tick(std::int64_t now_ns) {
                           : std::span<const alarms::Rule>();
         inputs_.gather(*feeds_.model, alarms.get(), rules, now_ns);
     }
-    compute_doi(screen);
+    compute_doi();
     layout_.update(groups_, camera_, screen);
     update_transitions();
     post_focus(screen);
@@ -258,12 +249,12 @@ void BoardView::paintEvent(QPaintEvent*) {
         frame_image_.setDevicePixelRatio(devicePixelRatioF());
         paint_board(frame_image_, QSizeF(size()),
                     {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_,
-                     lens(to_vec(size())), blur_.get(), clock_.nsecsElapsed()});
+                     lens(), blur_.get(), clock_.nsecsElapsed()});
         painter.drawImage(QPointF(0, 0), frame_image_);  // tick() repaints every frame
     } else {
         paint_board(painter, QSizeF(size()),
                     {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_,
-                     lens(to_vec(size()))});
+                     lens()});
     }
     average(timing_.paint_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     if (debug_overlay_) paint_debug_overlay(painter);

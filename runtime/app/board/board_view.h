@@ -105,10 +105,10 @@ class BoardView final : public QWidget {
     void leaveEvent(QEvent* event) override;
 
   private:
-    void compute_doi(glm::vec2 screen);
+    void compute_doi();
     void post_focus(glm::vec2 screen);
     void update_transitions();
-    std::optional<layouts::MagicLens> lens(glm::vec2 screen) const;
+    std::optional<layouts::FocusArea> lens() const;  // the pointer's, when it is over the board
 
     const runtime::Project& project_;
     BoardContent content_;
