@@ -2,6 +2,22 @@
 # so the GUI and command tests link the same code the executable runs.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)
 
+# The alarm banner and list need only the engine, Qt Widgets and the palette: a library
+# of their own, so that their tests (tests/app) link them without waiting for the rest.
+add_library(fovea_alarm_ui STATIC
+  gui/alarm_banner.cpp
+  gui/alarm_feed.cpp
+  gui/alarm_list.cpp
+  gui/alarm_style.cpp
+  gui/alarm_table.cpp
+  gui/palette.cpp
+)
+set_target_properties(fovea_alarm_ui PROPERTIES AUTOMOC ON)
+target_include_directories(fovea_alarm_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fovea_alarm_ui PUBLIC fovea::engine Qt6::Widgets)
+target_compile_definitions(fovea_alarm_ui PUBLIC QT_NO_KEYWORDS)
+fovea_target_defaults(fovea_alarm_ui)
+
 add_library(fovea_app STATIC
   alarm_cli.cpp
   cli.cpp
@@ -20,13 +36,7 @@ add_library(fovea_app STATIC
   board/board_inputs.cpp
   board/board_painter.cpp
   board/board_view.cpp
-  gui/alarm_banner.cpp
-  gui/alarm_feed.cpp
-  gui/alarm_list.cpp
-  gui/alarm_style.cpp
-  gui/alarm_table.cpp
   gui/main_window.cpp
-  gui/palette.cpp
   gui/replay_timeline.cpp
   gui/replay_window.cpp
   gui/signal_table.cpp
@@ -34,7 +44,7 @@ add_library(fovea_app STATIC
 )
 set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fovea_app PUBLIC fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
+target_link_libraries(fovea_app PUBLIC fovea_alarm_ui fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
 target_link_libraries(fovea_app PUBLIC fovea::volume fovea::volume_panel)  # fovea volume, the volume dock
 target_link_libraries(fovea_app PUBLIC fovea::sdof_panel)  # the signal overview dock, render --panel sdof
 # QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here
