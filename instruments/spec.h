@@ -27,8 +27,9 @@ enum class Icon : std::uint8_t {
     None, TrafficOff, TrafficGreen, TrafficAmber, TrafficRed, Check, Cross, ArrowUp, ArrowDown, Circle
 };
 
-// LED: Ok is the collective state of every source (good quality, no alarm, inside the
-// valid range); Value is a two-state signal, on when value >= led_threshold.
+// LED: Ok is the collective state of every source (no alarm, inside the valid range, no
+// Bad quality; an uncertain or stale value keeps its state, marked by the quality
+// symbol); Value is a two-state signal, on when value >= led_threshold.
 enum class LedMode : std::uint8_t { Ok, Value };
 
 // One interval of an icon or text instrument: values below `below` (and at or above

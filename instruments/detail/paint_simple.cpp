@@ -37,8 +37,9 @@ const Interval* interval_of(const std::vector<Interval>& intervals, double v) {
 // on a lit disc (not ok); Value mode a filled disc (on) or an empty ring (off); the
 // state is also written out ("OK"/"FAULT", "ON"/"OFF"). With no usable value at all
 // (nothing received yet, or every source Bad) and no alarm, the LED knows neither
-// state: an empty ring and "--", the quality symbol saying why. An alarm on the group
-// (a stale or communication alarm among them) still reads FAULT in its colour.
+// state: an empty ring and "--", the quality symbol saying why. A stale or uncertain
+// value keeps its state (Collective::ok). An alarm on the group (a stale or
+// communication alarm among them) still reads FAULT in its colour.
 
 namespace {
 QRectF led_disc(QSizeF size) {

@@ -28,7 +28,10 @@ struct Collective {
     AlarmPriority alarm = AlarmPriority::None;  // the highest
     bool unacknowledged = false;
     bool in_valid_range = true;  // every usable value inside
-    bool ok() const { return quality.is_good() && alarm == AlarmPriority::None && in_valid_range; }
+    // No alarm, every usable value inside, and no source Bad. An uncertain or stale value
+    // keeps the state it shows (the quality symbol marks it): a data problem is not a
+    // process fault, and a stale but normal reading must not read FAULT.
+    bool ok() const { return !quality.is_bad() && alarm == AlarmPriority::None && in_valid_range; }
 };
 Collective collect(std::span<const SourceInput> sources, const ValidRange& valid);
 

@@ -190,6 +190,8 @@ TEST(QualityOverlay, StaleUncertainAndBadEachHaveTheirSymbol) {
     good_in.add(64);
     Instrument good_numeric(spec(Kind::Numeric, "Oil pressure", {source("oil", "kPa", 0, 600)}));
     const QImage good = draw(good_numeric, good_in);
+    Instrument good_led_instrument(spec(Kind::Led, "Oil pressure", {source("oil", "kPa", 0, 600)}));
+    const QImage good_led = draw(good_led_instrument, good_in);
     for (const auto& [name, q] : cases) {
         Instrument numeric(spec(Kind::Numeric, "Oil pressure", {source("oil", "kPa", 0, 600)}));
         Instrument bar(spec(Kind::Bar, "Oil pressure", {source("oil", "kPa", 0, 600)}, no_history()));
@@ -201,7 +203,15 @@ TEST(QualityOverlay, StaleUncertainAndBadEachHaveTheirSymbol) {
         EXPECT_GOLDEN(std::string("quality_numeric_") + name, n);
         EXPECT_GOLDEN(std::string("quality_bar_") + name, draw(bar, in));
         EXPECT_GOLDEN(std::string("quality_gauge_") + name, draw(gauge, in));
-        EXPECT_GOLDEN(std::string("quality_led_") + name, draw(led, in));
+        const QImage led_image = draw(led, in);
+        EXPECT_GOLDEN(std::string("quality_led_") + name, led_image);
+        // A stale or uncertain reading keeps the LED's state (OK here): a data problem is
+        // not a process fault. With no usable value the state is unknown instead.
+        const QRect state(led_image.width() - 44, 0, 44, led_image.height());
+        if (q.is_bad())
+            EXPECT_GT(differing_fraction(led_image.copy(state), good_led.copy(state)), 0.01) << name;
+        else
+            EXPECT_EQ(differing_fraction(led_image.copy(state), good_led.copy(state)), 0.0) << name;
         // The symbol sits in the top-left corner; no colour is used for it.
         const QRect corner(4, 4, 14, 14);
         EXPECT_GT(differing_fraction(n.copy(corner), good.copy(corner)), 0.1) << name;
