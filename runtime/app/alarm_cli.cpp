@@ -1,6 +1,9 @@
 #include "runtime/app/alarm_cli.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -17,19 +20,154 @@ std::unique_ptr<JournalFile> JournalFile::open(runtime::Session& session, const 
         error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
         return nullptr;
     }
-    j->writer_ = std::make_unique<alarms::JournalCsvWriter>(session.alarms().rules(),
-                                                            session.registry(), j->file_);
-    session.alarms().add_listener(*j->writer_);
+    j->attach(session);
     return j;
+}
+
+std::unique_ptr<JournalFile> JournalFile::in_memory(runtime::Session& session) {
+    std::unique_ptr<JournalFile> j(new JournalFile);
+    j->file_ = open_memstream(&j->memory_, &j->memory_size_);
+    if (!j->file_) return nullptr;
+    j->attach(session);
+    return j;
+}
+
+void JournalFile::attach(runtime::Session& session) {
+    writer_ = std::make_unique<alarms::JournalCsvWriter>(session.alarms().rules(),
+                                                         session.registry(), file_);
+    session.alarms().add_listener(*writer_);
 }
 
 JournalFile::~JournalFile() {
     if (writer_) writer_->flush();
     if (file_ && file_ != stdout) std::fclose(file_);
+    std::free(memory_);
 }
 
 bool JournalFile::finish() {
-    return writer_->flush();
+    return writer_->flush() && std::fflush(file_) == 0;
+}
+
+std::string JournalFile::text() const {
+    return memory_ ? std::string(memory_, memory_size_) : std::string();
+}
+
+namespace {
+
+std::vector<std::string> split_lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t begin = 0;
+    while (begin < text.size()) {
+        std::size_t end = text.find('\n', begin);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(begin, end - begin);
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        lines.push_back(std::move(line));
+        begin = end + 1;
+    }
+    return lines;
+}
+
+}  // namespace
+
+std::optional<ExpectedJournal> ExpectedJournal::read(const std::filesystem::path& path,
+                                                     std::string& error) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) {
+        error = fmt::format("cannot read the expected journal '{}': {}", path.string(),
+                            std::strerror(errno));
+        return std::nullopt;
+    }
+    std::string text;
+    char buffer[65536];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
+    const bool failed = std::ferror(f);
+    std::fclose(f);
+    if (failed) {
+        error = fmt::format("cannot read the expected journal '{}'", path.string());
+        return std::nullopt;
+    }
+    ExpectedJournal e{path, split_lines(text)};
+    const std::string_view header = alarms::JournalCsvWriter::kHeader;
+    if (e.lines.empty() || e.lines[0] != header.substr(0, header.size() - 1)) {
+        error = fmt::format("{}:1: not an alarm journal: the first line must be '{}'",
+                            path.string(), header.substr(0, header.size() - 1));
+        return std::nullopt;
+    }
+    return e;
+}
+
+std::string ExpectedJournal::differences(const std::string& journal) const {
+    const std::vector<std::string> got = split_lines(journal);
+    // Lines in both, aligned as a diff does (longest common subsequence), so one missing
+    // event shows as one line, not as every line after it. Common ends are trimmed
+    // first; a middle too large for the table is compared line by line.
+    std::size_t head = 0, tail = 0;
+    while (head < lines.size() && head < got.size() && lines[head] == got[head]) ++head;
+    while (tail < lines.size() - head && tail < got.size() - head &&
+           lines[lines.size() - 1 - tail] == got[got.size() - 1 - tail])
+        ++tail;
+    const std::size_t n = lines.size() - head - tail, m = got.size() - head - tail;
+    enum class Op { Same, Expected, Given };
+    std::vector<Op> ops;  // the middle, in order
+    constexpr std::size_t kMaxCells = 4'000'000;
+    if ((n + 1) * (m + 1) <= kMaxCells) {
+        std::vector<std::uint16_t> lcs((n + 1) * (m + 1), 0);  // lcs[i][j]: of suffixes i, j
+        auto at = [&](std::size_t i, std::size_t j) -> std::uint16_t& {
+            return lcs[i * (m + 1) + j];
+        };
+        for (std::size_t i = n; i-- > 0;)
+            for (std::size_t j = m; j-- > 0;)
+                at(i, j) = lines[head + i] == got[head + j]
+                               ? static_cast<std::uint16_t>(at(i + 1, j + 1) + 1)
+                               : std::max(at(i + 1, j), at(i, j + 1));
+        std::size_t i = 0, j = 0;
+        while (i < n || j < m) {
+            if (i < n && j < m && lines[head + i] == got[head + j])
+                ops.push_back(Op::Same), ++i, ++j;
+            else if (i < n && (j == m || at(i + 1, j) >= at(i, j + 1)))
+                ops.push_back(Op::Expected), ++i;  // of a changed line, the expected one first
+            else
+                ops.push_back(Op::Given), ++j;
+        }
+    } else {
+        for (std::size_t k = 0; k < std::max(n, m); ++k) {
+            if (k < n && k < m && lines[head + k] == got[head + k]) {
+                ops.push_back(Op::Same);
+                continue;
+            }
+            if (k < n) ops.push_back(Op::Expected);
+            if (k < m) ops.push_back(Op::Given);
+        }
+    }
+    std::string out;
+    // 0-based positions; a run's lines are placed at the first expected line of their
+    // change, so a changed line shows as "expected" and "this run" at one line number.
+    std::size_t differing = 0, line = head, given = head, change = head;
+    bool in_change = false;
+    constexpr std::size_t kShown = 20;  // lines printed, then a count
+    for (Op op : ops) {
+        if (op == Op::Same) {
+            ++line, ++given;
+            in_change = false;
+            continue;
+        }
+        if (!in_change) change = line, in_change = true;
+        if (++differing <= kShown)
+            out +=
+                op == Op::Expected
+                    ? fmt::format("{}:{}: expected: {}\n", path.string(), line + 1, lines[line])
+                    : fmt::format("{}:{}: this run: {}\n", path.string(), change + 1, got[given]);
+        if (op == Op::Expected)
+            ++line;
+        else
+            ++given;
+    }
+    if (differing > kShown) out += fmt::format("... and {} more\n", differing - kShown);
+    if (differing)
+        out += fmt::format("{} lines differ; {} events expected, {} given\n", differing,
+                           lines.size() - 1, got.empty() ? 0 : got.size() - 1);
+    return out;
 }
 
 void print_alarm_summary(runtime::Session& session) {

@@ -11,7 +11,9 @@
 
 namespace fovea::app {
 
-enum Exit : int { kOk = 0, kInputError = 1, kUsageError = 2 };
+// kCheckFailed: the run itself went well, but its alarms are not the expected ones
+// (--expect-alarms), so a regression check can tell that from broken input.
+enum Exit : int { kOk = 0, kInputError = 1, kUsageError = 2, kCheckFailed = 3 };
 
 struct CommandLine {
     std::vector<std::string> positional;

@@ -27,18 +27,20 @@ namespace {
 
 const CommandSpec kReplay{
     "replay",
-    "fovea replay PROJECT --log LOG... [--headless] [--speed X|max] [--alarms out.csv] [--samples "
-    "out.csv]\n"
+    "fovea replay PROJECT --log LOG... [--headless] [--speed X|max] [--alarms out.csv]\n"
+    "             [--expect-alarms expected.csv] [--samples out.csv]\n"
     "  Replays logs through the project's engine and alarms. LOG is a CAN log (candump or\n"
     "  Vector ASC, e.g. from `fovea sim` or `candump -l`), decoded with each bus's DBC, or a\n"
     "  sample log that `fovea run --samples` wrote (.csv); give --log several times for more.\n"
     "  --speed: data seconds per wall second (default 1; max: as fast as possible);\n"
     "  --alarms writes the alarm journal "
     "(time,signal,rule,from,to,value,quality,priority,event,note);\n"
+    "  --expect-alarms compares the journal with one that --alarms wrote before (a regression\n"
+    "  check): it prints the lines that differ and exits with 3 when any do;\n"
     "  --samples writes every replayed sample as CSV. Without --headless (and without\n"
-    "  --alarms or --samples) the replay opens in the window, with a timeline to play, pause,\n"
-    "  seek, change speed and jump from alarm to alarm.",
-    {"log", "speed", "alarms", "samples"},
+    "  --alarms, --expect-alarms or --samples) the replay opens in the window, with a timeline\n"
+    "  to play, pause, seek, change speed and jump from alarm to alarm.",
+    {"log", "speed", "alarms", "expect-alarms", "samples"},
     {"headless"}};
 
 std::atomic<bool> g_stop{false};
@@ -87,7 +89,8 @@ int cmd_replay(std::span<char* const> args, char** argv) {
             return kUsageError;
         }
     }
-    const bool headless = cl->has("headless") || cl->value("alarms") || cl->value("samples");
+    const bool headless = cl->has("headless") || cl->value("alarms") ||
+                          cl->value("expect-alarms") || cl->value("samples");
     if (!headless && !gui::display_available()) {
         fmt::print(stderr, "fovea replay: no display (set DISPLAY or use --headless)\n");
         return kUsageError;
@@ -97,6 +100,15 @@ int cmd_replay(std::span<char* const> args, char** argv) {
     if (!project) {
         fmt::print(stderr, "{}", project.error().str());
         return kInputError;
+    }
+    std::string error;
+    std::optional<ExpectedJournal> expected;
+    if (auto path = cl->value("expect-alarms")) {
+        expected = ExpectedJournal::read(*path, error);
+        if (!expected) {
+            fmt::print(stderr, "fovea replay: {}\n", error);
+            return kInputError;
+        }
     }
     if (!headless) {
         int qt_argc = 1;
@@ -113,14 +125,17 @@ int cmd_replay(std::span<char* const> args, char** argv) {
     fmt::print(stderr, "{}", replay.warnings.str());
     runtime::Session& session = *replay.session;
 
-    std::string error;
-    std::unique_ptr<JournalFile> journal;
+    std::unique_ptr<JournalFile> journal, checked;
     if (auto path = cl->value("alarms")) {
         journal = JournalFile::open(session, *path, error);
         if (!journal) {
             fmt::print(stderr, "fovea replay: {}\n", error);
             return kInputError;
         }
+    }
+    if (expected && !(checked = JournalFile::in_memory(session))) {
+        fmt::print(stderr, "fovea replay: no memory for the journal to check\n");
+        return kInputError;
     }
     std::unique_ptr<std::FILE, Closer> samples_file;
     std::unique_ptr<runtime::SampleCsvWriter> samples;
@@ -158,7 +173,18 @@ int cmd_replay(std::span<char* const> args, char** argv) {
         fmt::print(stderr, "fovea replay: writing the samples failed: {}\n", std::strerror(errno));
         ok = false;
     }
-    return ok ? kOk : kInputError;
+    if (!ok) return kInputError;
+    if (checked) {
+        checked->finish();
+        if (const std::string diff = expected->differences(checked->text()); !diff.empty()) {
+            fmt::print(stderr, "fovea replay: the alarms differ from the expected journal\n{}",
+                       diff);
+            return kCheckFailed;
+        }
+        fmt::print(stderr, "fovea replay: the alarms match {} ({} events)\n",
+                   expected->path.string(), expected->lines.size() - 1);
+    }
+    return kOk;
 }
 
 }  // namespace fovea::app

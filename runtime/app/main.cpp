@@ -26,7 +26,8 @@ constexpr std::string_view kHelp =
     "  render PROJECT --out PNG render the board at a data time, headless\n"
     "  replay PROJECT --log LOG replay a recorded session (alarms journal with --alarms)\n"
     "\n"
-    "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors.\n";
+    "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors,\n"
+    "3 a replay whose alarms differ from --expect-alarms.\n";
 
 }  // namespace
 

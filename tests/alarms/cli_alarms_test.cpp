@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "tests/support/command.h"
 
@@ -111,6 +113,49 @@ TEST_F(AlarmCli, ReplayReportsBadLogLinesWithTheirPlaceAndFailsTheRun) {
     EXPECT_NE(r.output.find("bad.csv:4:23: error: \"hot\" is not a number"), std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find("replayed 1 of 3 rows (2 errors)"), std::string::npos) << r.output;
+}
+
+// A regression check: --expect-alarms passes on the golden journal, and against a
+// journal with one event changed and one missing it exits with 3 and names each line
+// as a diff does (the missing event does not shift every later line into a difference).
+TEST_F(AlarmCli, ExpectAlarmsPassesOnTheGoldenJournalAndNamesEachDifference) {
+    const auto sim = fovea("sim --out " + (dir / "demo.log").string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    const std::string replay =
+        "replay " + kDemo + " --speed max --log " + (dir / "demo.log").string() + " --expect-alarms ";
+    const auto same = fovea(replay + kGolden.string());
+    EXPECT_EQ(same.exit_code, 0) << same.output;
+    EXPECT_NE(same.output.find("the alarms match"), std::string::npos) << same.output;
+
+    std::istringstream golden(slurp(kGolden));
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(golden, line);) rows.push_back(line);
+    ASSERT_GT(rows.size(), 8u);
+    const std::string changed = rows[2], missing = rows[5];
+    rows[2].replace(rows[2].find(",high,"), 6, ",low,");
+    rows.erase(rows.begin() + 5);
+    {
+        std::ofstream out(dir / "expected.csv");
+        for (const auto& r : rows) out << r << "\r\n";  // written on Windows: CRLF is fine
+    }
+    const auto differs = fovea(replay + (dir / "expected.csv").string());
+    EXPECT_EQ(differs.exit_code, 3) << differs.output;
+    const std::string at = (dir / "expected.csv").string();
+    EXPECT_NE(differs.output.find(at + ":3: expected: " + rows[2] + "\n"), std::string::npos) << differs.output;
+    EXPECT_NE(differs.output.find(at + ":3: this run: " + changed + "\n"), std::string::npos) << differs.output;
+    EXPECT_NE(differs.output.find(at + ":6: this run: " + missing + "\n"), std::string::npos) << differs.output;
+    EXPECT_NE(differs.output.find("3 lines differ; " + std::to_string(rows.size() - 1) + " events expected, " +
+                                  std::to_string(rows.size()) + " given"),
+              std::string::npos)
+        << differs.output;
+
+    const auto absent = fovea(replay + (dir / "absent.csv").string());
+    EXPECT_EQ(absent.exit_code, 1) << absent.output;
+    EXPECT_NE(absent.output.find("cannot read the expected journal"), std::string::npos) << absent.output;
+    const auto not_a_journal = fovea(replay + (dir / "demo.log").string());
+    EXPECT_EQ(not_a_journal.exit_code, 1) << not_a_journal.output;
+    EXPECT_NE(not_a_journal.output.find("demo.log:1: not an alarm journal"), std::string::npos)
+        << not_a_journal.output;
 }
 
 TEST_F(AlarmCli, ReplayUsageErrors) {
