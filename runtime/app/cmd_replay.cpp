@@ -175,7 +175,10 @@ int cmd_replay(std::span<char* const> args, char** argv) {
     }
     if (!ok) return kInputError;
     if (checked) {
-        checked->finish();
+        if (!checked->finish()) {
+            fmt::print(stderr, "fovea replay: no memory for the journal to check\n");
+            return kInputError;
+        }
         if (const std::string diff = expected->differences(checked->text()); !diff.empty()) {
             fmt::print(stderr, "fovea replay: the alarms differ from the expected journal\n{}",
                        diff);
