@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "runtime/app/cli.h"
 #include "runtime/duration.h"
 
 namespace fovea::app {
@@ -165,9 +166,24 @@ std::string ExpectedJournal::differences(const std::string& journal) const {
     }
     if (differing > kShown) out += fmt::format("... and {} more\n", differing - kShown);
     if (differing)
-        out += fmt::format("{} lines differ; {} events expected, {} given\n", differing,
-                           lines.size() - 1, got.empty() ? 0 : got.size() - 1);
+        out += fmt::format("{} {}; {} events expected, {} given\n", differing,
+                           differing == 1 ? "line differs" : "lines differ", lines.size() - 1,
+                           got.empty() ? 0 : got.size() - 1);
     return out;
+}
+
+int check_journal(std::string_view command, const ExpectedJournal& expected, JournalFile& checked) {
+    if (!checked.finish()) {
+        fmt::print(stderr, "{}: no memory for the journal to check\n", command);
+        return kInputError;
+    }
+    if (const std::string diff = expected.differences(checked.text()); !diff.empty()) {
+        fmt::print(stderr, "{}: the alarms differ from the expected journal\n{}", command, diff);
+        return kCheckFailed;
+    }
+    fmt::print(stderr, "{}: the alarms match {} ({} events)\n", command, expected.path.string(),
+               expected.lines.size() - 1);
+    return kOk;
 }
 
 void print_alarm_summary(runtime::Session& session) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/alarms/journal.h"
@@ -51,6 +52,11 @@ struct ExpectedJournal {
     // the expected file's line numbers, for the user.
     std::string differences(const std::string& journal) const;
 };
+
+// After the session stopped: whether `checked` (an in-memory journal) has the expected
+// lines. Prints that they match, or what differs; returns kOk, kCheckFailed, or
+// kInputError when the journal could not be kept. `command` starts the messages.
+int check_journal(std::string_view command, const ExpectedJournal& expected, JournalFile& checked);
 
 // After the session stopped: every alarm that is not normal, and the KPIs.
 void print_alarm_summary(runtime::Session& session);

@@ -174,20 +174,7 @@ int cmd_replay(std::span<char* const> args, char** argv) {
         ok = false;
     }
     if (!ok) return kInputError;
-    if (checked) {
-        if (!checked->finish()) {
-            fmt::print(stderr, "fovea replay: no memory for the journal to check\n");
-            return kInputError;
-        }
-        if (const std::string diff = expected->differences(checked->text()); !diff.empty()) {
-            fmt::print(stderr, "fovea replay: the alarms differ from the expected journal\n{}",
-                       diff);
-            return kCheckFailed;
-        }
-        fmt::print(stderr, "fovea replay: the alarms match {} ({} events)\n",
-                   expected->path.string(), expected->lines.size() - 1);
-    }
-    return kOk;
+    return checked ? check_journal("fovea replay", *expected, *checked) : kOk;
 }
 
 }  // namespace fovea::app

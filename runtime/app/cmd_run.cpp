@@ -5,11 +5,12 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cstring>
-#include <functional>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -28,13 +29,17 @@ namespace {
 
 const CommandSpec kRun{
     "run",
-    "fovea run --headless PROJECT [--for 10s] [--speed X|max] [--samples out.csv] [--alarms out.csv] [--record DIR]\n"
+    "fovea run --headless PROJECT [--for 10s] [--speed X|max] [--samples out.csv]\n"
+    "          [--alarms out.csv] [--expect-alarms expected.csv] [--record DIR]\n"
     "  Runs the pipeline without a window. --for stops after that much data time;\n"
     "  --speed scales simulated buses (max: as fast as possible);\n"
     "  --samples writes every ingested sample as CSV (time,signal,value,unit,quality);\n"
-    "  --alarms writes the alarm journal (time,signal,rule,from,to,value,quality,priority,event,note);\n"
+    "  --alarms writes the alarm journal "
+    "(time,signal,rule,from,to,value,quality,priority,event,note);\n"
+    "  --expect-alarms compares it with one --alarms wrote before (a regression check of a\n"
+    "  simulated run): it prints the lines that differ and exits with 3 when any do;\n"
     "  --record DIR appends every frame of the live CAN buses to candump logs in DIR.",
-    {"for", "speed", "samples", "alarms", "record"},
+    {"for", "speed", "samples", "alarms", "expect-alarms", "record"},
     {"headless"}};
 
 std::atomic<bool> g_interrupted{false};
@@ -151,6 +156,15 @@ int cmd_run(std::span<char* const> args) {
         options.record_dir = *dir;
     }
 
+    std::optional<ExpectedJournal> expected;
+    if (auto path = cl->value("expect-alarms")) {
+        std::string error;
+        if (!(expected = ExpectedJournal::read(*path, error))) {
+            fmt::print(stderr, "fovea run: {}\n", error);
+            return kInputError;
+        }
+    }
+
     auto project = runtime::load_project(cl->positional[0]);
     if (!project) {
         fmt::print(stderr, "{}", project.error().str());
@@ -186,6 +200,11 @@ int cmd_run(std::span<char* const> args) {
             return kInputError;
         }
     }
+    std::unique_ptr<JournalFile> checked;
+    if (expected && !(checked = JournalFile::in_memory(session))) {
+        fmt::print(stderr, "fovea run: no memory for the journal to check\n");
+        return kInputError;
+    }
 
     // A simulator at full speed ends by itself; wall time limits only paced sources.
     const bool paced = !(options.sim_speed && *options.sim_speed == 0.0);
@@ -201,7 +220,7 @@ int cmd_run(std::span<char* const> args) {
         fmt::print(stderr, "fovea run: writing the samples failed: {}\n", std::strerror(errno));
         return kInputError;
     }
-    return kOk;
+    return checked ? check_journal("fovea run", *expected, *checked) : kOk;
 }
 
 int cmd_demo(const char* argv0) {

@@ -27,7 +27,7 @@ constexpr std::string_view kHelp =
     "  replay PROJECT --log LOG replay a recorded session (alarms journal with --alarms)\n"
     "\n"
     "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors,\n"
-    "3 a replay whose alarms differ from --expect-alarms.\n";
+    "3 a run or replay whose alarms differ from --expect-alarms.\n";
 
 }  // namespace
 

@@ -59,6 +59,19 @@ TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
     EXPECT_NE(a.output.find("fovea: alarm 'CoolantHigh' (high): rtn_unack"), std::string::npos)
         << a.output;
     EXPECT_NE(a.output.find("0 flood(s)"), std::string::npos) << a.output;
+    // The same run as a regression check: it matches the golden journal, and fails
+    // (exit 3) against a journal with one event fewer.
+    const auto checked = fovea("run --headless " + kDemo + " --speed max --for 240s --expect-alarms " +
+                               kGolden.string());
+    EXPECT_EQ(checked.exit_code, 0) << checked.output;
+    EXPECT_NE(checked.output.find("fovea run: the alarms match"), std::string::npos) << checked.output;
+    std::string shorter = slurp(kGolden);
+    shorter.erase(shorter.rfind('\n', shorter.size() - 2) + 1);  // the last event
+    std::ofstream(dir / "shorter.csv") << shorter;
+    const auto failed = fovea("run --headless " + kDemo + " --speed max --for 240s --expect-alarms " +
+                              (dir / "shorter.csv").string());
+    EXPECT_EQ(failed.exit_code, 3) << failed.output;
+    EXPECT_NE(failed.output.find("1 line differs"), std::string::npos) << failed.output;
 }
 
 // The "done when": the demo scenario as a CAN log (fovea sim), replayed through
