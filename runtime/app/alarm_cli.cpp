@@ -142,7 +142,7 @@ std::string ExpectedJournal::differences(const std::string& journal) const {
         }
     }
     std::string out;
-    // 0-based positions; a run's lines are placed at the first expected line of their
+    // 0-based positions. What this run gave is placed at the first expected line of its
     // change, so a changed line shows as "expected" and "this run" at one line number.
     std::size_t differing = 0, line = head, given = head, change = head;
     bool in_change = false;
