@@ -75,6 +75,11 @@ TEST(DoiLens, FullInsideTheInnerRadiusNothingBeyondTheOuterSmoothBetween) {
         EXPECT_LE(at(r), previous) << r;
         previous = at(r);
     }
+    // A group's rectangle counts at its point nearest the pointer: 0 inside, and 5 px
+    // from a pointer 3 px right of it and 4 px below (halfway through a 0..10 px lens).
+    const layouts::Rect rect{100, 100, 50, 20};
+    EXPECT_EQ(layouts::interest(layouts::FocusArea{{120, 110}, 0, 10}, rect), 1.0f);
+    EXPECT_FLOAT_EQ(layouts::interest(layouts::FocusArea{{153, 124}, 0, 10}, rect), 0.5f);
 }
 
 // Two groups sharing a signal ("gear"), one alarm rule on "coolant".
