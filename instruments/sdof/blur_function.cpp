@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 float BlurFunction::gradient() const {
     if (slope > 0.0f) return slope;
@@ -66,4 +66,4 @@ const char* validate(const BlurFunction& f) {
     return nullptr;
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

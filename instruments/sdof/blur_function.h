@@ -9,7 +9,7 @@
 
 #include <span>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 // The defaults are those of a project's [sdof] section (runtime::SdofConfig).
 struct BlurFunction {
@@ -48,4 +48,4 @@ Adapted adapt(const BlurFunction& f, const Calibration& c, std::span<const float
 // Checks a function a user wrote; returns nullptr when it is usable, or what is wrong.
 const char* validate(const BlurFunction& f);
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -4,7 +4,7 @@
 
 #include "instruments/sdof/detail/qimage_view.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 namespace {
 constexpr auto kFormat = QImage::Format_RGBA8888_Premultiplied;
@@ -90,4 +90,4 @@ CompositeStats BoardBlur::draw_still(QImage& board, std::span<const InstrumentLa
     return draw_instruments(board, layers, settings_.blur, calibration_, *compositor_);
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -19,7 +19,7 @@
 #include "instruments/sdof/depth_of_field.h"
 #include "instruments/sdof/settings.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 struct InstrumentLayer {
     const QImage* image = nullptr;  // best Format_RGBA8888_Premultiplied (others are converted)
@@ -69,4 +69,4 @@ class BoardBlur {
     std::unique_ptr<Compositor> compositor_;  // remade when threads or passes change
 };
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -5,7 +5,7 @@
 
 #include "instruments/sdof/detail/box_kernels.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 namespace {
 // Sum of i^2 over the inner taps -k..k.
@@ -74,4 +74,4 @@ void blur(RgbaView image, float b, int passes) {
     blur_columns(image, k, passes);
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -12,7 +12,7 @@
 
 #include "instruments/sdof/image.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 struct BoxKernel {
     int radius = 0;     // k: taps -k..k weigh 1
@@ -43,4 +43,4 @@ void blur_columns(RgbaView image, const BoxKernel& kernel, int passes);
 // large images use the Compositor.
 void blur(RgbaView image, float b, int passes = 3);
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -12,7 +12,7 @@
 #include "instruments/sdof/detail/qimage_view.h"
 #include "instruments/sdof/detail/tile_painter.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 namespace {
 constexpr const char* kVisibleKey = "sdof/min_visible_blur";
@@ -121,4 +121,4 @@ void CalibrationDialog::refresh() {
         tr("%1 px").arg(static_cast<double>(c.min_blur_difference), 0, 'f', 2));
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -15,7 +15,7 @@
 class QLabel;
 class QSlider;
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 // Missing keys give 0 (not calibrated). A stored value that is not a number of pixels
 // in [0, 64] is ignored (0) and described in *problem, if given.
@@ -41,4 +41,4 @@ class CalibrationDialog : public QDialog {
     QLabel* previews_[4] = {};
 };
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

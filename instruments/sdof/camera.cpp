@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 double blur_at_depth(const ThinLens& lens, double z, double z_focus) {
     const double D = lens.diameter, f = lens.focal_length;
@@ -23,4 +23,4 @@ double focus_for_blur(const ThinLens& lens, double b, double z) {
     return D / denominator;
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -8,7 +8,7 @@
 // translate between depth and blur. Pure functions, any thread; lengths in one unit
 // (blur diameters come out in that unit on the image plane).
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 struct ThinLens {
     double diameter = 1.0;      // D
@@ -28,4 +28,4 @@ double depth_for_blur(const ThinLens& lens, double b, double z_focus);
 // when no finite focus distance gives that much blur.
 double focus_for_blur(const ThinLens& lens, double b, double z);
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -9,7 +9,7 @@
 #include "instruments/sdof/detail/pixel_ops.h"
 #include "instruments/sdof/detail/worker_pool.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 namespace detail {
 
@@ -232,4 +232,4 @@ const CompositorConfig& Compositor::config() const {
     return impl_->config;
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

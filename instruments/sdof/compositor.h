@@ -25,7 +25,7 @@
 
 #include "instruments/sdof/image.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 struct CompositorConfig {
     int threads = 2;             // including the calling thread; at least 1
@@ -72,4 +72,4 @@ class Compositor {
     std::unique_ptr<detail::CompositorImpl> impl_;
 };
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

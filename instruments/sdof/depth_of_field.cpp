@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 namespace {
 // Slow in, slow out: the eye follows a change that starts and ends gently.
@@ -85,4 +85,4 @@ std::span<const float> DepthOfField::update(std::span<const float> relevance, st
     return current_;
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

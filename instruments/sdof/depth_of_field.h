@@ -18,7 +18,7 @@
 
 #include "instruments/sdof/blur_function.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 struct DepthOfFieldConfig {
     BlurFunction blur;
@@ -73,4 +73,4 @@ class DepthOfField {
     bool differences_visible_ = true;
 };
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

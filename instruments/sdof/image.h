@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 struct RgbaView {
     std::uint8_t* pixels = nullptr;
@@ -68,4 +68,4 @@ class RgbaImage {
     std::vector<std::uint8_t> bytes_;
 };
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -6,7 +6,7 @@
 #include "instruments/sdof/detail/qimage_view.h"
 #include "instruments/sdof/detail/tile_painter.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 namespace {
 const QColor kPanelBackground{0x1e, 0x20, 0x22};
@@ -144,4 +144,4 @@ int OverviewRenderer::tile_at(QPoint p) const {
     return -1;
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

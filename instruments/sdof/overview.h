@@ -24,7 +24,7 @@
 #include "models/quality.h"
 #include "models/sample.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 struct SignalTile {
     std::string_view name;
@@ -113,4 +113,4 @@ class OverviewRenderer {
     bool reused_ = false;
 };
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

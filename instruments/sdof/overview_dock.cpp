@@ -7,7 +7,7 @@
 #include "instruments/sdof/calibration.h"
 #include "instruments/sdof/overview_panel.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 OverviewDock::OverviewDock(const models::ProcessModel& model, const SdofSettings& settings,
                            const Calibration& calibration, QWidget* parent)
@@ -47,4 +47,4 @@ void OverviewDock::contextMenuEvent(QContextMenuEvent* event) {
     menu.exec(event->globalPos());
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

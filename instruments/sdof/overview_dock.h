@@ -15,7 +15,7 @@
 
 #include "instruments/sdof/signal_overview.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 class OverviewPanel;
 
@@ -56,4 +56,4 @@ class OverviewDock : public QWidget {
     bool activity_ = false;  // noted at the next tick, which brings the display time
 };
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -4,7 +4,7 @@
 #include <QPainter>
 #include <QWheelEvent>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 OverviewPanel::OverviewPanel(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
@@ -62,4 +62,4 @@ void OverviewPanel::wheelEvent(QWheelEvent* event) {
     event->ignore();
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

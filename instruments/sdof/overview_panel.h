@@ -11,7 +11,7 @@
 #include <QRect>
 #include <QWidget>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 class OverviewPanel : public QWidget {
     Q_OBJECT
@@ -44,4 +44,4 @@ class OverviewPanel : public QWidget {
     int hovered_ = -1;
 };
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 DepthOfFieldConfig depth_of_field_config(const SdofSettings& s, const Calibration& calibration) {
     return {.blur = s.blur,
@@ -18,4 +18,4 @@ CompositorConfig compositor_config(const SdofSettings& s) {
             .reduce_above = std::max(0.0f, s.reduce_above)};
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

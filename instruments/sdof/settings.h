@@ -15,7 +15,7 @@
 #include "instruments/sdof/compositor.h"
 #include "instruments/sdof/depth_of_field.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 struct SdofSettings {
     bool enabled = true;  // false: the overview is drawn sharp (relevance still frames tiles)
@@ -57,4 +57,4 @@ SdofSettings settings_from_project(const ProjectSdof& project) {
     return s;
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 namespace {
 // A window's dead front is dropped once it is this long and more than half the buffer,
@@ -143,4 +143,4 @@ QImage render_overview(const models::ProcessModel& model, std::span<const float>
     return overview.render_still(doi, data_now_ns, size);
 }
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -30,7 +30,7 @@
 #include "instruments/sdof/settings.h"
 #include "models/process_model.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 
 class SignalOverview {
   public:
@@ -96,4 +96,4 @@ QImage render_overview(const models::ProcessModel& model, std::span<const float>
                        std::int64_t data_now_ns, QSize size, const SdofSettings& settings,
                        const Calibration& calibration = {});
 
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -38,7 +38,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND CMAKE_CXX_COMPILER_ID S
   set(checked ${CMAKE_CURRENT_BINARY_DIR}/x86_64_v3_symbols.checked)
   add_custom_command(OUTPUT ${checked}
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:fovea_volume_x86_64_v3>"
-      -DNAMESPACE=fovea::volume::detail::x86_64_v3 -DSTAMP=${checked}
+      -DNAMESPACE=fovea::instruments::volume::detail::x86_64_v3 -DSTAMP=${checked}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.cmake
     DEPENDS $<TARGET_OBJECTS:fovea_volume_x86_64_v3> check_isa_symbols.cmake
     VERBATIM)

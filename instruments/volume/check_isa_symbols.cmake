@@ -2,7 +2,7 @@
 # its own namespace (detail/isa.h): such a symbol, say an inline function of a header
 # that GCC chose not to inline, is shared at link time with the baseline objects, and the
 # linker may keep the AVX2 copy for code that must run on any x86-64.
-# cmake -DNM=nm -DOBJECTS=a.o;b.o -DNAMESPACE=fovea::volume::detail::x86_64_v3
+# cmake -DNM=nm -DOBJECTS=a.o;b.o -DNAMESPACE=fovea::instruments::volume::detail::x86_64_v3
 #       -DSTAMP=file -P check_isa_symbols.cmake
 
 # Mangled names are matched, not demangled ones (which lead with the return type of a

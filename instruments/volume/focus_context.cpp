@@ -5,7 +5,7 @@
 
 #include <glm/common.hpp>
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 FocusContext::FocusContext(std::vector<ObjectStyle> base, FocusContextSettings settings) : settings_(settings) {
     objects_.resize(base.size());
@@ -99,4 +99,4 @@ ObjectStyle highlighted(ObjectStyle s, float h) {
     return s;
 }
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

@@ -13,7 +13,7 @@
 
 #include "instruments/volume/style.h"
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 struct FocusContextSettings {
     std::int64_t transition_ns = 400'000'000;  // context <-> focus cross-fade
@@ -66,4 +66,4 @@ private:
 // The selection highlight applied to a style, h in [0, 1].
 ObjectStyle highlighted(ObjectStyle s, float h);
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

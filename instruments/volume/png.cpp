@@ -5,7 +5,7 @@
 
 #include <zlib.h>
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 namespace {
 
@@ -135,4 +135,4 @@ bool read_png(const std::filesystem::path& file, int& width, int& height, std::v
     return true;
 }
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 // `rgba` is premultiplied (as the renderer writes it); the file stores straight alpha.
 bool write_png(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgba,
@@ -18,4 +18,4 @@ bool write_png(const std::filesystem::path& file, int width, int height, const s
 bool read_png(const std::filesystem::path& file, int& width, int& height, std::vector<std::uint8_t>& rgba,
               std::string& error);
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

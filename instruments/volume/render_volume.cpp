@@ -11,7 +11,7 @@
 
 #include "models/volume/volume.h"
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 namespace {
 
@@ -78,7 +78,7 @@ struct GradientKernel {
 }  // namespace
 
 models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume::build(
-    const models::Volume& intensity, const models::Volume* labels, const models::LabelTable& table,
+    const models::volume::Volume& intensity, const models::volume::Volume* labels, const models::volume::LabelTable& table,
     const BuildOptions& options) {
     using models::unexpected;
     const auto& d = intensity.dims;
@@ -107,7 +107,7 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
             static_cast<std::uint16_t>(std::lround((intensity.voxels[i] - rv->vmin_) * scale));
 
     // Objects: the distinct label values, ascending; without a map, background and one object.
-    std::vector<int> values = labels ? models::distinct_labels(*labels) : std::vector<int>{0, 1};
+    std::vector<int> values = labels ? models::volume::distinct_labels(*labels) : std::vector<int>{0, 1};
     if (values.size() > 65535) return unexpected(std::string("more than 65535 distinct labels"));
     std::unordered_map<int, std::uint16_t> index_of;
     for (std::size_t i = 0; i < values.size(); ++i) {
@@ -115,7 +115,7 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
         o.label = values[i];
         o.value_min = 1.0f;
         o.value_max = 0.0f;
-        if (const models::Label* l = table.find(values[i])) {
+        if (const models::volume::Label* l = table.find(values[i])) {
             o.name = l->name;
             o.colour = glm::vec3(l->rgba[0], l->rgba[1], l->rgba[2]) / 255.0f;
         } else {
@@ -349,4 +349,4 @@ int RenderVolume::find_object(std::string_view label_or_name) const {
     return -1;
 }
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

@@ -20,7 +20,7 @@
 #include "models/expected.h"
 #include "models/volume/volume.h"
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 struct VolumeObject {
     int label = 0;           // the label value in the map
@@ -44,8 +44,8 @@ class RenderVolume {
     // `labels` may be null (one object, label 1, for every voxel above the minimum;
     // label 0 for the rest). With a label map, its grid must equal the intensity grid.
     static models::Expected<std::shared_ptr<const RenderVolume>, std::string> build(
-        const models::Volume& intensity, const models::Volume* labels,
-        const models::LabelTable& table, const BuildOptions& options = {});
+        const models::volume::Volume& intensity, const models::volume::Volume* labels,
+        const models::volume::LabelTable& table, const BuildOptions& options = {});
 
     glm::ivec3 dims() const { return dims_; }
     glm::vec3 spacing() const { return spacing_; }
@@ -139,4 +139,4 @@ class RenderVolume {
     void store_objects_by_brick();
 };
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

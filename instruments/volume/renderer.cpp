@@ -12,7 +12,7 @@
 
 #include "instruments/volume/detail/frame.h"
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 std::string_view to_string(LocalMode m) {
     switch (m) {
@@ -430,4 +430,4 @@ Scene default_scene(const RenderVolume& volume, LocalMode mode) {
     return scene;
 }
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

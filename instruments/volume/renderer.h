@@ -18,7 +18,7 @@
 #include "instruments/volume/render_volume.h"
 #include "instruments/volume/style.h"
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 // An orbit camera around the centre of the volume box.
 struct Camera {
@@ -89,4 +89,4 @@ ObjectStyle default_style(const RenderVolume& volume, int object, LocalMode mode
 // Every object but the background (label 0) in `mode`.
 Scene default_scene(const RenderVolume& volume, LocalMode mode);
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 enum class LocalMode {
     Dvr,       // alpha compositing with the object's transfer function
@@ -90,4 +90,4 @@ struct ClipPlane {
     std::optional<ObjectStyle> clipped_style;
 };
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

@@ -5,12 +5,12 @@
 #include "models/volume/phantom.h"
 #include "models/volume/volume_io.h"
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(const VolumeSource& source) {
     using models::unexpected;
-    models::Volume intensity, labels;
-    models::LabelTable table;
+    models::volume::Volume intensity, labels;
+    models::volume::LabelTable table;
     bool have_labels = false;
     if (source.volume == "phantom" || source.volume.starts_with("phantom:")) {
         int size = 128;
@@ -20,34 +20,34 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(c
             if (r.ec != std::errc() || r.ptr != source.volume.data() + source.volume.size() || size < 16 || size > 1024)
                 return unexpected("phantom size must be a number from 16 to 1024, as in phantom:128");
         }
-        models::Phantom ph = models::make_engine_phantom(size, source.build.threads);
+        models::volume::Phantom ph = models::volume::make_engine_phantom(size, source.build.threads);
         intensity = std::move(ph.intensity);
         labels = std::move(ph.labels);
         table = std::move(ph.table);
         have_labels = true;
     } else {
-        auto loaded = models::load_volume(source.volume);
+        auto loaded = models::volume::load_volume(source.volume);
         if (!loaded) return unexpected(loaded.error().str());
         intensity = std::move(loaded->volume);
         table = std::move(loaded->labels);
     }
     if (!source.labels.empty()) {
-        auto map = models::load_volume(source.labels);
+        auto map = models::volume::load_volume(source.labels);
         if (!map) return unexpected(map.error().str());
         labels = std::move(map->volume);
         have_labels = true;
         if (!map->labels.empty()) table = std::move(map->labels);
-        else if (auto beside = models::label_table_beside(source.labels); beside && source.label_table.empty()) {
-            auto t = models::load_label_table(*beside);
+        else if (auto beside = models::volume::label_table_beside(source.labels); beside && source.label_table.empty()) {
+            auto t = models::volume::load_label_table(*beside);
             if (!t) return unexpected(t.error().str());
             table = std::move(*t);
         }
     } else if (!source.thresholds.empty()) {
-        labels = models::threshold_segmentation(intensity, source.thresholds);
+        labels = models::volume::threshold_segmentation(intensity, source.thresholds);
         have_labels = true;
     }
     if (!source.label_table.empty()) {
-        auto t = models::load_label_table(source.label_table);
+        auto t = models::volume::load_label_table(source.label_table);
         if (!t) return unexpected(t.error().str());
         table = std::move(*t);
     }
@@ -56,4 +56,4 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(c
     return std::move(*built);
 }
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

@@ -12,7 +12,7 @@
 #include "instruments/volume/render_volume.h"
 #include "models/expected.h"
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 struct VolumeSource {
     std::string volume;       // a path, or "phantom" / "phantom:SIZE" (engine phantom, default 128)
@@ -25,4 +25,4 @@ struct VolumeSource {
 // Errors are complete messages ("ct.nii.gz: error: byte 70 (datatype): ...").
 models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(const VolumeSource& source);
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

@@ -12,7 +12,7 @@
 #include "models/volume/detail/raw_io.h"
 #include "models/volume/volume_io.h"
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 namespace {
 
@@ -271,4 +271,4 @@ Expected<LoadedVolume, Diagnostic> load_volume(const std::filesystem::path& file
         name, 0, "unknown volume format: expected .nii, .nii.gz, .nrrd, .nhdr, .mhd, .mha or .vtk"));
 }
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

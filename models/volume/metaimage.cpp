@@ -11,7 +11,7 @@
 #include "models/volume/detail/text_header.h"
 #include "models/volume/volume_io.h"
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 namespace {
 
@@ -152,4 +152,4 @@ Expected<LoadedVolume, Diagnostic> parse_metaimage(std::span<const std::uint8_t>
     return out;
 }
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

@@ -8,7 +8,7 @@
 #include "models/volume/detail/raw_io.h"
 #include "models/volume/volume_io.h"
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 namespace {
 
@@ -181,4 +181,4 @@ Expected<LoadedVolume, Diagnostic> parse_nifti(std::span<const std::uint8_t> byt
     return out;
 }
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

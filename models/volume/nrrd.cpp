@@ -12,7 +12,7 @@
 #include "models/volume/detail/text_header.h"
 #include "models/volume/volume_io.h"
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 namespace {
 
@@ -246,4 +246,4 @@ Expected<LoadedVolume, Diagnostic> parse_nrrd(std::span<const std::uint8_t> byte
     return out;
 }
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

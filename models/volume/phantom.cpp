@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 namespace {
 
@@ -174,4 +174,4 @@ Phantom make_cube_phantom(int size, int lo, int hi, float value, double spacing)
     return ph;
 }
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

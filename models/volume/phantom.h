@@ -7,7 +7,7 @@
 
 #include "models/volume/volume.h"
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 struct Phantom {
     Volume intensity;  // uint8 range: air 0, block 200, head 170, manifold 240, coolant 90
@@ -24,4 +24,4 @@ Phantom make_engine_phantom(int size, int threads = 2);
 // axis) of `value` in air, labelled 1; for numeric checks of the renderer.
 Phantom make_cube_phantom(int size, int lo, int hi, float value, double spacing = 1.0);
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 std::string_view to_string(VoxelType t) {
     switch (t) {
@@ -95,4 +95,4 @@ Volume threshold_segmentation(const Volume& intensity, const std::vector<float>&
     return out;
 }
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

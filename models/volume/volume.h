@@ -12,7 +12,7 @@
 
 #include <glm/mat4x4.hpp>
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 // The voxel type as stored in the file; values are held as float after loading
 // (exact for every integer type up to 24 bits, which covers all label maps seen).
@@ -78,4 +78,4 @@ std::vector<int> distinct_labels(const Volume& labels);
 // voxels in [thresholds[n-1], thresholds[n]) label n. `thresholds` must be ascending.
 Volume threshold_segmentation(const Volume& intensity, const std::vector<float>& thresholds);
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

@@ -16,7 +16,7 @@
 #include "models/expected.h"
 #include "models/volume/volume.h"
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 struct LoadedVolume {
     Volume volume;
@@ -45,4 +45,4 @@ Expected<LabelTable, Diagnostic> parse_caret_labels(std::string_view xml, const 
 // "atlas.nii.gz" -> "atlas.json" when that file exists.
 std::optional<std::filesystem::path> label_table_beside(const std::filesystem::path& volume);
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

@@ -11,7 +11,7 @@
 #include "models/volume/detail/text_header.h"
 #include "models/volume/volume_io.h"
 
-namespace fovea::models {
+namespace fovea::models::volume {
 
 namespace {
 
@@ -119,4 +119,4 @@ Expected<LoadedVolume, Diagnostic> parse_vtk_legacy(std::span<const std::uint8_t
     return out;
 }
 
-}  // namespace fovea::models
+}  // namespace fovea::models::volume

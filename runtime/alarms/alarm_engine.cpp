@@ -11,7 +11,7 @@
 
 #include "runtime/duration.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 using models::Sample;
 using models::SignalId;
@@ -403,4 +403,4 @@ void AlarmEngine::journal(const JournalEntry& entry) {
     for (auto* l : listeners_) l->on_journal(entry);
 }
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

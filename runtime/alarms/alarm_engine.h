@@ -46,7 +46,7 @@
 #include "runtime/engine.h"
 #include "runtime/project.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 struct AlarmEngineOptions {
     // false: evaluate every rule on every sample (the naive baseline the benchmark
@@ -173,4 +173,4 @@ class AlarmEngine final : public runtime::EngineObserver {
     detail::SnapshotSlot<AlarmSnapshot> snapshot_;
 };
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

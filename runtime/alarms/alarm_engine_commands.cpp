@@ -8,7 +8,7 @@
 #include "runtime/alarms/alarm_engine.h"
 #include "runtime/duration.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 namespace {
 
@@ -195,4 +195,4 @@ void AlarmEngine::publish() {
     dirty_ = false;
 }
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -1,6 +1,6 @@
 #include "runtime/alarms/alarm_state.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 std::string_view to_string(AlarmState s) {
     switch (s) {
@@ -162,4 +162,4 @@ Transition apply(AlarmStatus& status, AlarmEvent event) {
     return t;
 }
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

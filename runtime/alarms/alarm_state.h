@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 enum class AlarmState : std::uint8_t {
     Normal,                  // A: condition inactive, nothing to acknowledge
@@ -74,4 +74,4 @@ struct Transition {
 // may leave the shown state unchanged (an activation while shelved is still recorded).
 Transition apply(AlarmStatus& status, AlarmEvent event);
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

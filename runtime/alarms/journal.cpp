@@ -2,7 +2,7 @@
 
 #include "runtime/sample_csv.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 std::string_view to_string(JournalEvent e) {
     if (e <= JournalEvent::ReturnToService) return to_string(static_cast<AlarmEvent>(e));
@@ -74,4 +74,4 @@ bool JournalCsvWriter::flush() {
     return !failed_;
 }
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -24,7 +24,7 @@
 #include "runtime/alarms/alarm_state.h"
 #include "runtime/alarms/rule.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 enum class JournalEvent : std::uint8_t {
     // The AlarmEvent values first, in the same order.
@@ -95,4 +95,4 @@ class JournalCsvWriter final : public JournalListener {
     bool failed_ = false;
 };
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 KpiTracker::KpiTracker(const runtime::AlarmSettings& settings, std::size_t rules)
     : settings_(settings),
@@ -106,4 +106,4 @@ KpiView KpiTracker::view(std::int64_t now_ns) const {
     return v;
 }
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -21,7 +21,7 @@
 #include "runtime/alarms/rule.h"
 #include "runtime/project.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 struct KpiEvent {
     enum class Kind : std::uint8_t { FloodStart, FloodEnd, FirstOut, ChatterStart, ChatterEnd };
@@ -91,4 +91,4 @@ class KpiTracker {
     std::int64_t last_t_ = 0;
 };
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 bool SuppressCondition::holds(double v) const {
     using Op = runtime::SignalCondition::Op;
@@ -72,4 +72,4 @@ models::Expected<std::vector<Rule>, models::Diagnostics> compile_rules(
     return rules;
 }
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

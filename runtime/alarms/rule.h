@@ -12,7 +12,7 @@
 #include "models/signal_registry.h"
 #include "runtime/project.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 using runtime::AlarmKind;
 using runtime::AlarmPriority;
@@ -56,4 +56,4 @@ struct Rule {
 models::Expected<std::vector<Rule>, models::Diagnostics> compile_rules(
     const std::vector<runtime::AlarmConfig>& alarms, const models::SignalRegistry& registry);
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 namespace {
 
@@ -143,4 +143,4 @@ std::string save_shelving(const std::filesystem::path& file,
     return {};
 }
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -14,7 +14,7 @@
 #include "models/expected.h"
 #include "runtime/alarms/alarm_state.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 struct ShelvedRecord {
     std::string alarm;
@@ -35,4 +35,4 @@ models::Expected<std::vector<ShelvedRecord>, models::Diagnostics> load_shelving(
 std::string save_shelving(const std::filesystem::path& file,
                           const std::vector<ShelvedRecord>& records);
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -11,7 +11,7 @@
 #include "runtime/alarms/alarm_state.h"
 #include "runtime/alarms/kpi.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 
 // The live state of one alarm. Static facts (name, message, priority, signals) are in
 // AlarmEngine::rules(), in the same order.
@@ -68,4 +68,4 @@ struct OperatorCommand {
     std::string reason;  // required to shelve and to remove from service
 };
 
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

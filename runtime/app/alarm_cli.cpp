@@ -11,7 +11,7 @@
 #include "runtime/app/cli.h"
 #include "runtime/duration.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 std::unique_ptr<JournalFile> JournalFile::open(runtime::Session& session, const std::string& path,
                                                std::string& error) {
@@ -219,4 +219,4 @@ void print_alarm_summary(runtime::Session& session) {
                    s->shelving_write_errors, s->last_shelving_error);
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

@@ -14,7 +14,7 @@
 #include "runtime/alarms/journal.h"
 #include "runtime/session.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 // The journal CSV attached to the session's alarm engine. Open before start().
 class JournalFile {
@@ -61,4 +61,4 @@ int check_journal(std::string_view command, const ExpectedJournal& expected, Jou
 // After the session stopped: every alarm that is not normal, and the KPIs.
 void print_alarm_summary(runtime::Session& session);
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 std::optional<std::string> CommandLine::value(std::string_view option) const {
     const auto it = options.find(option);
@@ -73,4 +73,4 @@ std::string demo_project_path(const char* argv0) {
     return FOVEA_SOURCE_DIR "/models/demo/demo.toml";
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

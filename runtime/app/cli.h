@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 // kCheckFailed: the run itself went well, but its alarms are not the expected ones
 // (--expect-alarms), so a regression check can tell that from broken input.
@@ -53,4 +53,4 @@ int cmd_open(std::span<char* const> args, int argc, char** argv);
 // fovea render PROJECT --out board.png: the board at a data time, headless.
 int cmd_render(std::span<char* const> args, char** argv);
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

@@ -9,7 +9,7 @@
 #include "runtime/project.h"
 #include "runtime/session.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace {
 const CommandSpec kCheck{
@@ -68,4 +68,4 @@ int cmd_check(std::span<char* const> args) {
     return result;
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

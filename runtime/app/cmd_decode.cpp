@@ -14,7 +14,7 @@
 #include "adapters/can/log_reader.h"
 #include "runtime/app/cli.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace can = adapters::can;
 
@@ -206,4 +206,4 @@ int cmd_decode(std::span<char* const> args) {
     return ok ? kOk : kInputError;
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

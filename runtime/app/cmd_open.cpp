@@ -5,7 +5,7 @@
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/window_app.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace {
 const CommandSpec kOpen{"open",
@@ -36,4 +36,4 @@ int cmd_open(std::span<char* const> args, int argc, char** argv) {
     return gui::open_window(cl->positional[0], 1, argv);
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

@@ -23,7 +23,7 @@
 #include "runtime/project.h"
 #include "runtime/session.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace {
 
@@ -64,7 +64,7 @@ int render_volume_panel(runtime::Session& session, QSize size, const std::string
         fmt::print(stderr, "{}\n", setup.error());
         return kInputError;
     }
-    volume::FocusContext& styles = *setup->focus_context;
+    instruments::volume::FocusContext& styles = *setup->focus_context;
     if (const auto doi = session.doi().snapshot())
         for (std::size_t o = 0; o < styles.size(); ++o)
             for (const std::string& name : styles.signals(static_cast<int>(o)))
@@ -73,13 +73,13 @@ int render_volume_panel(runtime::Session& session, QSize size, const std::string
                                    std::max(styles.doi(static_cast<int>(o)), doi->signals[*id]));
     styles.step(0);
     styles.step(10'000'000'000);
-    volume::Scene scene;
+    instruments::volume::Scene scene;
     scene.looks = styles.looks();
     scene.global = setup->global;
-    volume::Image image;
-    volume::render(*setup->volume, scene, size.width(), size.height(), image, {.threads = 2});
+    instruments::volume::Image image;
+    instruments::volume::render(*setup->volume, scene, size.width(), size.height(), image, {.threads = 2});
     std::string error;
-    if (!volume::write_png(out, image.width, image.height, image.rgba, error)) {
+    if (!instruments::volume::write_png(out, image.width, image.height, image.rgba, error)) {
         fmt::print(stderr, "fovea render: {}\n", error);
         return kInputError;
     }
@@ -206,8 +206,8 @@ int cmd_render(std::span<char* const> args, char** argv) {
         const std::span<const float> relevance =
             doi ? std::span<const float>(doi->signals) : std::span<const float>();
         QImage image =
-            sdof::render_overview(session.engine().model(), relevance, session.engine().data_time(),
-                                  *size * dpr, sdof::settings_from_project(session.project().sdof));
+            instruments::sdof::render_overview(session.engine().model(), relevance, session.engine().data_time(),
+                                  *size * dpr, instruments::sdof::settings_from_project(session.project().sdof));
         image.setDevicePixelRatio(dpr);
         if (!image.save(QString::fromStdString(*out), "PNG")) {
             fmt::print(stderr, "fovea render: cannot write '{}'\n", *out);
@@ -245,4 +245,4 @@ int cmd_render(std::span<char* const> args, char** argv) {
     return log_clean ? kOk : kInputError;
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

@@ -21,7 +21,7 @@
 #include "runtime/sample_csv.h"
 #include "runtime/session.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace {
 
@@ -177,4 +177,4 @@ int cmd_replay(std::span<char* const> args, char** argv) {
     return checked ? check_journal("fovea replay", *expected, *checked) : kOk;
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

@@ -23,7 +23,7 @@
 #include "runtime/sample_csv.h"
 #include "runtime/session.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace {
 
@@ -265,4 +265,4 @@ int cmd_demo(const char* argv0) {
     return kOk;
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

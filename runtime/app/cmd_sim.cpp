@@ -13,7 +13,7 @@
 #include "runtime/app/cli.h"
 #include "runtime/duration.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace sim = adapters::sim;
 
@@ -114,4 +114,4 @@ int cmd_sim(std::span<char* const> args) {
     return kOk;
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

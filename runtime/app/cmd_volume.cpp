@@ -14,7 +14,7 @@
 #include "runtime/app/volume_project.h"
 #include "runtime/project.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace {
 
@@ -53,7 +53,7 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
 }
 
 // Applies one --style OBJECT=MODE[:OPACITY]; returns an error message or "".
-std::string apply_style(const volume::RenderVolume& vol, volume::Scene& scene, std::string_view spec) {
+std::string apply_style(const instruments::volume::RenderVolume& vol, instruments::volume::Scene& scene, std::string_view spec) {
     const auto eq = spec.rfind('=');
     if (eq == std::string_view::npos) return fmt::format("--style {}: expected OBJECT=MODE", spec);
     const std::string_view object = spec.substr(0, eq);
@@ -62,7 +62,7 @@ std::string apply_style(const volume::RenderVolume& vol, volume::Scene& scene, s
     float opacity = -1.0f;
     if (parts.size() > 2 || (parts.size() == 2 && (!parse_number(parts[1], opacity) || opacity < 0 || opacity > 1)))
         return fmt::format("--style {}: OPACITY after ':' must be a number from 0 to 1", spec);
-    const auto mode = volume::parse_local_mode(mode_name);
+    const auto mode = instruments::volume::parse_local_mode(mode_name);
     if (!mode && mode_name != "hide")
         return fmt::format("--style {}: unknown mode '{}' (dvr, mip, lmip, surface, xray, contour, hide)", spec,
                            mode_name);
@@ -82,7 +82,7 @@ std::string apply_style(const volume::RenderVolume& vol, volume::Scene& scene, s
         targets.push_back(o);
     }
     for (int o : targets) {
-        volume::ObjectStyle s = volume::default_style(vol, o, mode.value_or(volume::LocalMode::Dvr));
+        instruments::volume::ObjectStyle s = instruments::volume::default_style(vol, o, mode.value_or(instruments::volume::LocalMode::Dvr));
         s.visible = mode.has_value();
         if (opacity >= 0) s.opacity = opacity;
         scene.looks[static_cast<std::size_t>(o)].a = s;
@@ -90,7 +90,7 @@ std::string apply_style(const volume::RenderVolume& vol, volume::Scene& scene, s
     return {};
 }
 
-std::string apply_clip(const volume::RenderVolume& vol, volume::Scene& scene, const CommandLine& cl) {
+std::string apply_clip(const instruments::volume::RenderVolume& vol, instruments::volume::Scene& scene, const CommandLine& cl) {
     const auto clip = cl.value("clip");
     if (!clip) return {};
     const std::string_view c = *clip;
@@ -98,7 +98,7 @@ std::string apply_clip(const volume::RenderVolume& vol, volume::Scene& scene, co
         return fmt::format("--clip {}: expected AXIS>FRACTION or AXIS<FRACTION, as in x>0.5", c);
     float fraction = 0;
     if (!parse_number(c.substr(2), fraction)) return fmt::format("--clip {}: FRACTION must be a number", c);
-    volume::ClipPlane plane;
+    instruments::volume::ClipPlane plane;
     plane.normal = glm::vec3(0.0f);
     plane.normal[c[0] - 'x'] = c[1] == '>' ? 1.0f : -1.0f;
     plane.offset = c[1] == '>' ? fraction : -fraction;
@@ -109,10 +109,10 @@ std::string apply_clip(const volume::RenderVolume& vol, volume::Scene& scene, co
             plane.objects.push_back(o);
         }
     if (auto style = cl.value("clip-style")) {
-        const auto mode = volume::parse_local_mode(*style);
+        const auto mode = instruments::volume::parse_local_mode(*style);
         if (!mode) return fmt::format("--clip-style {}: unknown mode", *style);
         // The cut part in the other mode, in a neutral grey so it reads as context.
-        volume::ObjectStyle s = volume::default_style(vol, plane.objects.empty() ? 1 % static_cast<int>(vol.objects().size())
+        instruments::volume::ObjectStyle s = instruments::volume::default_style(vol, plane.objects.empty() ? 1 % static_cast<int>(vol.objects().size())
                                                                                  : plane.objects[0], *mode);
         s.colour = glm::vec3(0.7f);
         s.opacity = 0.6f;
@@ -122,7 +122,7 @@ std::string apply_clip(const volume::RenderVolume& vol, volume::Scene& scene, co
     return {};
 }
 
-bool parse_view(const CommandLine& cl, volume::Scene& scene, int& width, int& height, int& threads) {
+bool parse_view(const CommandLine& cl, instruments::volume::Scene& scene, int& width, int& height, int& threads) {
     if (auto t = cl.value("threads"); t && (!parse_number(std::string_view(*t), threads) || threads < 1 || threads > 256)) {
         print_usage_error(kVolume, "--threads must be a number from 1 to 256");
         return false;
@@ -151,12 +151,12 @@ bool parse_view(const CommandLine& cl, volume::Scene& scene, int& width, int& he
     return true;
 }
 
-int write_image(const volume::RenderVolume& rv, const volume::Scene& scene, int width, int height, int threads,
+int write_image(const instruments::volume::RenderVolume& rv, const instruments::volume::Scene& scene, int width, int height, int threads,
                 const std::string& out, const std::string& what) {
-    volume::Image image;
-    const volume::RenderStats stats = volume::render(rv, scene, width, height, image, {.threads = threads});
+    instruments::volume::Image image;
+    const instruments::volume::RenderStats stats = instruments::volume::render(rv, scene, width, height, image, {.threads = threads});
     std::string error;
-    if (!volume::write_png(out, image.width, image.height, image.rgba, error)) {
+    if (!instruments::volume::write_png(out, image.width, image.height, image.rgba, error)) {
         fmt::print(stderr, "fovea volume: {}\n", error);
         return kInputError;
     }
@@ -172,7 +172,7 @@ int render_project(const CommandLine& cl) {
         print_usage_error(kVolume, "--out IMG.png is required");
         return kUsageError;
     }
-    volume::Scene scene;
+    instruments::volume::Scene scene;
     int width = 512, height = 512, threads = 2;
     if (!parse_view(cl, scene, width, height, threads)) return kUsageError;
     const std::string file = *cl.value("project");
@@ -190,8 +190,8 @@ int render_project(const CommandLine& cl) {
         fmt::print(stderr, "{}\n", setup.error());
         return kInputError;
     }
-    const volume::RenderVolume& rv = *setup->volume;
-    volume::FocusContext& fc = *setup->focus_context;
+    const instruments::volume::RenderVolume& rv = *setup->volume;
+    instruments::volume::FocusContext& fc = *setup->focus_context;
     for (const std::string& spec : cl.values("doi")) {
         const auto eq = spec.rfind('=');
         float doi = 0;
@@ -244,7 +244,7 @@ int cmd_volume(std::span<char* const> args) {
         print_usage_error(kVolume, message);
         return kUsageError;
     };
-    volume::VolumeSource source;
+    instruments::volume::VolumeSource source;
     source.volume = cl->positional[0];
     source.labels = cl->value("labels").value_or("");
     source.label_table = cl->value("label-table").value_or("");
@@ -257,26 +257,26 @@ int cmd_volume(std::span<char* const> args) {
             source.thresholds.push_back(x);
         }
     if (auto g = cl->value("gradients")) {
-        if (*g == "central") source.build.gradients = volume::GradientEstimator::CentralDifferences;
+        if (*g == "central") source.build.gradients = instruments::volume::GradientEstimator::CentralDifferences;
         else if (*g != "regression") return usage("--gradients must be regression or central");
     }
     int threads = 2, width = 512, height = 512;
-    volume::Scene scene;
+    instruments::volume::Scene scene;
     if (!parse_view(*cl, scene, width, height, threads)) return kUsageError;
     source.build.threads = threads;
     if (auto g = cl->value("global")) {
-        const auto mode = volume::parse_global_mode(*g);
+        const auto mode = instruments::volume::parse_global_mode(*g);
         if (!mode) return usage("--global must be dvr or mip");
         scene.global = *mode;
     }
 
-    auto vol = volume::open_volume(source);
+    auto vol = instruments::volume::open_volume(source);
     if (!vol) {
         fmt::print(stderr, "{}\n", vol.error());
         return kInputError;
     }
-    const volume::RenderVolume& rv = **vol;
-    const volume::Scene defaults = volume::default_scene(rv, volume::LocalMode::Dvr);
+    const instruments::volume::RenderVolume& rv = **vol;
+    const instruments::volume::Scene defaults = instruments::volume::default_scene(rv, instruments::volume::LocalMode::Dvr);
     scene.looks = defaults.looks;
     for (const std::string& spec : cl->values("style"))
         if (std::string e = apply_style(rv, scene, spec); !e.empty()) return usage(e);
@@ -285,4 +285,4 @@ int cmd_volume(std::span<char* const> args) {
     return write_image(rv, scene, width, height, threads, *out, source.volume);
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

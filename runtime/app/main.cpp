@@ -32,7 +32,7 @@ constexpr std::string_view kHelp =
 }  // namespace
 
 int main(int argc, char** argv) {
-    using namespace fovea::app;
+    using namespace fovea::runtime::app;
     if (argc < 2) {
         if (gui::display_available()) return gui::open_window(demo_project_path(argv[0]), argc, argv);
         return cmd_demo(argv[0]);

@@ -8,7 +8,7 @@
 #include "adapters/sim/demo_can.h"
 #include "runtime/app/sample_log_source.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace {
 
@@ -125,4 +125,4 @@ std::string replay_summary(const Replay& replay, bool& clean) {
     return text;
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

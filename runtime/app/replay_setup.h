@@ -18,7 +18,7 @@ namespace fovea::adapters::can {
 class LogSource;
 }
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 class SampleLogSource;
 
@@ -48,4 +48,4 @@ models::Expected<Replay, models::Diagnostics> make_replay(
 // read every line cleanly.
 std::string replay_summary(const Replay& replay, bool& clean);
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 namespace {
 
@@ -235,4 +235,4 @@ models::Diagnostics SampleLogSource::diagnostics() const {
     return diagnostics_;
 }
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

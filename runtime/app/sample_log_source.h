@@ -22,7 +22,7 @@
 #include "models/sample.h"
 #include "models/signal_registry.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 struct SampleLogConfig {
     std::string name = "samples";
@@ -64,4 +64,4 @@ class SampleLogSource final : public adapters::Source {
     std::atomic<int> state_{static_cast<int>(adapters::LinkState::Stopped)};
 };
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

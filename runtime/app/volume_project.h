@@ -12,18 +12,18 @@
 #include "models/expected.h"
 #include "runtime/project.h"
 
-namespace fovea::app {
+namespace fovea::runtime::app {
 
 struct VolumeSetup {
-    std::shared_ptr<const volume::RenderVolume> volume;
-    std::unique_ptr<volume::FocusContext> focus_context;
-    volume::GlobalMode global = volume::GlobalMode::Dvr;
+    std::shared_ptr<const instruments::volume::RenderVolume> volume;
+    std::unique_ptr<instruments::volume::FocusContext> focus_context;
+    instruments::volume::GlobalMode global = instruments::volume::GlobalMode::Dvr;
 };
 
 // Errors name the file and line of the offending [[volume.object]].
 models::Expected<VolumeSetup, std::string> setup_volume(const runtime::VolumeConfig& config, int threads);
 
 // A style from its project form, starting from the object's defaults.
-volume::ObjectStyle to_style(const volume::RenderVolume& rv, int object, const runtime::VolumeStyleConfig& c);
+instruments::volume::ObjectStyle to_style(const instruments::volume::RenderVolume& rv, int object, const runtime::VolumeStyleConfig& c);
 
-}  // namespace fovea::app
+}  // namespace fovea::runtime::app

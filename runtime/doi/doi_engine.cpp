@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace fovea::doi {
+namespace fovea::runtime::doi {
 
 layouts::FocusArea magic_lens(glm::vec2 pointer, const runtime::DoiSettings& settings) {
     return {pointer, static_cast<float>(settings.lens_inner_px),
@@ -168,4 +168,4 @@ std::shared_ptr<const DoiSnapshot> DoiEngine::make_snapshot() const {
     return s;
 }
 
-}  // namespace fovea::doi
+}  // namespace fovea::runtime::doi

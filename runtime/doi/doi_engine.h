@@ -37,7 +37,7 @@
 #include "runtime/alarms/snapshot.h"
 #include "runtime/project.h"
 
-namespace fovea::doi {
+namespace fovea::runtime::doi {
 
 struct GroupInfo {
     std::string name;
@@ -103,4 +103,4 @@ class DoiEngine {
     std::uint64_t sequence_ = 0;
 };
 
-}  // namespace fovea::doi
+}  // namespace fovea::runtime::doi

@@ -1,6 +1,6 @@
 #include "runtime/doi/doi_stage.h"
 
-namespace fovea::doi {
+namespace fovea::runtime::doi {
 
 namespace {
 
@@ -35,4 +35,4 @@ void DoiStage::on_time(std::int64_t t_ns) {
     snapshot_.store(engine_.make_snapshot());
 }
 
-}  // namespace fovea::doi
+}  // namespace fovea::runtime::doi

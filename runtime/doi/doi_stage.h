@@ -20,7 +20,7 @@
 #include "runtime/engine.h"
 #include "runtime/project.h"
 
-namespace fovea::doi {
+namespace fovea::runtime::doi {
 
 class DoiStage final : public runtime::EngineObserver {
   public:
@@ -46,4 +46,4 @@ class DoiStage final : public runtime::EngineObserver {
     alarms::detail::SnapshotSlot<DoiSnapshot> snapshot_;
 };
 
-}  // namespace fovea::doi
+}  // namespace fovea::runtime::doi

@@ -65,16 +65,16 @@ std::vector<runtime::AlarmConfig> rules_for(bool scaled) {
     return rules;
 }
 
-struct Count final : alarms::JournalListener {
+struct Count final : runtime::alarms::JournalListener {
     std::uint64_t rows = 0;
-    void on_journal(const alarms::JournalEntry&) override { ++rows; }
+    void on_journal(const runtime::alarms::JournalEntry&) override { ++rows; }
 };
 
 // Feeds the cycle as the engine would: batches of samples, a time callback per tick.
 std::uint64_t run_once(const std::vector<runtime::AlarmConfig>& configs, bool indexed) {
     const Demo& d = demo();
-    auto rules = alarms::compile_rules(configs, d.registry);
-    alarms::AlarmEngine engine(std::move(*rules), d.project.alarm_settings, d.registry.size(), {},
+    auto rules = runtime::alarms::compile_rules(configs, d.registry);
+    runtime::alarms::AlarmEngine engine(std::move(*rules), d.project.alarm_settings, d.registry.size(), {},
                                {.index_by_signal = indexed});
     Count count;
     engine.add_listener(count);

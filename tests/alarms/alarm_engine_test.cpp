@@ -9,10 +9,10 @@
 
 #include "tests/alarms/harness.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 namespace {
 
-using namespace fovea::alarms::testing;
+using namespace fovea::runtime::alarms::testing;
 using models::Quality;
 using models::QualityReason;
 using runtime::AlarmKind;
@@ -428,4 +428,4 @@ TEST(Requests, FromAnotherThreadAreAppliedAtTheNextTickAndPublished) {
 }
 
 }  // namespace
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 namespace {
 
 using S = AlarmState;
@@ -166,4 +166,4 @@ TEST(AlarmStateTable, NamesAreStable) {
 }
 
 }  // namespace
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

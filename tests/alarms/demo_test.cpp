@@ -22,7 +22,7 @@
 #include "runtime/engine.h"
 #include "runtime/project.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 namespace {
 
 namespace fs = std::filesystem;
@@ -50,13 +50,13 @@ struct TextJournal final : JournalListener {
 
 // The coolant group's DOI at every DOI step.
 struct DoiTrace final : runtime::EngineObserver {
-    DoiTrace(const doi::DoiStage& s, std::size_t g) : stage(s), group(g) {}
+    DoiTrace(const runtime::doi::DoiStage& s, std::size_t g) : stage(s), group(g) {}
     void on_time(std::int64_t) override {
         const auto snap = stage.snapshot();
         if (trace.empty() || trace.back().first != snap->t_ns)
             trace.emplace_back(snap->t_ns, snap->groups[group]);
     }
-    const doi::DoiStage& stage;
+    const runtime::doi::DoiStage& stage;
     std::size_t group;
     std::vector<std::pair<std::int64_t, float>> trace;
 };
@@ -82,7 +82,7 @@ DemoRun run_demo(std::int64_t batch_ns, AlarmEngineOptions options = {}, const A
     auto created = AlarmEngine::create(*project, registry, options);
     EXPECT_TRUE(created) << created.error().str();
     AlarmEngine& alarms = **created;
-    doi::DoiStage doi(*project, registry, alarms);
+    runtime::doi::DoiStage doi(*project, registry, alarms);
     std::size_t coolant = 0;
     while (project->groups[coolant].name != "coolant") ++coolant;
     DoiTrace trace(doi, coolant);
@@ -244,4 +244,4 @@ TEST(Demo, TheCoolantGroupsDoiRisesAndFallsWithItsAlarm) {
 }
 
 }  // namespace
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
-namespace fovea::doi {
+namespace fovea::runtime::doi {
 namespace {
 
-using alarms::AlarmState;
-using alarms::AlarmView;
+using runtime::alarms::AlarmState;
+using runtime::alarms::AlarmView;
 using runtime::AlarmPriority;
 constexpr std::int64_t kS = 1'000'000'000;
 constexpr std::int64_t kMs = 1'000'000;
@@ -85,7 +85,7 @@ TEST(DoiLens, FullInsideTheInnerRadiusNothingBeyondTheOuterSmoothBetween) {
 // Two groups sharing a signal ("gear"), one alarm rule on "coolant".
 struct Board {
     Board() {
-        alarms::Rule r;
+        runtime::alarms::Rule r;
         r.name = "CoolantHigh";
         r.signals = {0};
         r.priority = AlarmPriority::High;
@@ -95,7 +95,7 @@ struct Board {
     DoiEngine engine(const runtime::DoiSettings& d = {}) const {
         return DoiEngine(d, 4, groups, rules);
     }
-    std::vector<alarms::Rule> rules;
+    std::vector<runtime::alarms::Rule> rules;
     std::vector<GroupInfo> groups;
 };
 
@@ -193,4 +193,4 @@ TEST(DoiEngine, DeterministicForTheSameInputs) {
 }
 
 }  // namespace
-}  // namespace fovea::doi
+}  // namespace fovea::runtime::doi

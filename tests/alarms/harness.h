@@ -13,7 +13,7 @@
 #include "runtime/alarms/alarm_engine.h"
 #include "runtime/alarms/journal.h"
 
-namespace fovea::alarms::testing {
+namespace fovea::runtime::alarms::testing {
 
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;
@@ -108,4 +108,4 @@ class Harness {
     Rows journal;
 };
 
-}  // namespace fovea::alarms::testing
+}  // namespace fovea::runtime::alarms::testing

@@ -6,10 +6,10 @@
 
 #include "tests/alarms/harness.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 namespace {
 
-using namespace fovea::alarms::testing;
+using namespace fovea::runtime::alarms::testing;
 
 TEST(Kpi, AFloodBeginsAboveTenInTenMinutesEndsBelowFiveAndMarksTheFirstOut) {
     Harness h;
@@ -104,4 +104,4 @@ TEST(Kpi, TheAverageRateIsPerWindowOfObservedTime) {
 }
 
 }  // namespace
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

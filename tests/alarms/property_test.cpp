@@ -8,10 +8,10 @@
 
 #include "tests/alarms/harness.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 namespace {
 
-using namespace fovea::alarms::testing;
+using namespace fovea::runtime::alarms::testing;
 using models::Quality;
 using Action = OperatorCommand::Action;
 
@@ -79,4 +79,4 @@ TEST(NoActivationLost, EvenWhileShelvedSuppressedOrOutOfService) {
 }
 
 }  // namespace
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

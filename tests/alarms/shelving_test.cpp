@@ -10,10 +10,10 @@
 
 #include "tests/alarms/harness.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 namespace {
 
-using namespace fovea::alarms::testing;
+using namespace fovea::runtime::alarms::testing;
 namespace fs = std::filesystem;
 using Action = OperatorCommand::Action;
 
@@ -132,4 +132,4 @@ TEST_F(ShelvingFile, AFileNamingAnAlarmTheProjectNoLongerHasIsAnError) {
 }
 
 }  // namespace
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -9,7 +9,7 @@
 #include "runtime/alarms/alarm_engine.h"
 #include "runtime/doi/doi_stage.h"
 
-namespace fovea::alarms {
+namespace fovea::runtime::alarms {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
@@ -28,7 +28,7 @@ TEST(AlarmThreads, GuiRequestsAndSnapshotsRaceFreeWithTheEngineThread) {
     auto created = AlarmEngine::create(project, registry);
     ASSERT_TRUE(created);
     AlarmEngine& engine = **created;
-    doi::DoiStage doi(project, registry, engine);
+    runtime::doi::DoiStage doi(project, registry, engine);
 
     std::atomic<bool> done{false};
     std::thread engine_thread([&] {
@@ -49,7 +49,7 @@ TEST(AlarmThreads, GuiRequestsAndSnapshotsRaceFreeWithTheEngineThread) {
         EXPECT_GE(snap->sequence, last_sequence);
         last_sequence = snap->sequence;
         seen += snap->alarms.size();
-        auto focus = std::make_shared<doi::FocusInput>();
+        auto focus = std::make_shared<runtime::doi::FocusInput>();
         focus->pinned = {0};
         doi.set_focus(std::move(focus));
         EXPECT_LE(doi.snapshot()->groups.at(0), 1.0f);
@@ -61,4 +61,4 @@ TEST(AlarmThreads, GuiRequestsAndSnapshotsRaceFreeWithTheEngineThread) {
 }
 
 }  // namespace
-}  // namespace fovea::alarms
+}  // namespace fovea::runtime::alarms

@@ -13,22 +13,22 @@
 #include "runtime/app/gui/alarm_style.h"
 #include "tests/app/alarm_ui_fixture.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 namespace {
 
-using alarms::AlarmPriority;
-using alarms::AlarmState;
+using runtime::alarms::AlarmPriority;
+using runtime::alarms::AlarmState;
 using namespace testing;
 
-alarms::Rule rule(std::string name, AlarmPriority p) {
-    alarms::Rule r;
+runtime::alarms::Rule rule(std::string name, AlarmPriority p) {
+    runtime::alarms::Rule r;
     r.name = std::move(name);
     r.priority = p;
     return r;
 }
 
-alarms::AlarmView view(AlarmState s, std::int64_t activated_s) {
-    alarms::AlarmView v;
+runtime::alarms::AlarmView view(AlarmState s, std::int64_t activated_s) {
+    runtime::alarms::AlarmView v;
     v.state = s;
     v.active = s == AlarmState::Unacknowledged || s == AlarmState::Acknowledged;
     v.activated_ns = activated_s * kS;
@@ -37,14 +37,14 @@ alarms::AlarmView view(AlarmState s, std::int64_t activated_s) {
 }
 
 TEST(BannerContent, PriorityFirstThenActiveBeforeReturnedThenOldest) {
-    const std::vector<alarms::Rule> rules{rule("LowOld", AlarmPriority::Low),
+    const std::vector<runtime::alarms::Rule> rules{rule("LowOld", AlarmPriority::Low),
                                           rule("HighReturned", AlarmPriority::High),
                                           rule("HighLate", AlarmPriority::High),
                                           rule("HighEarly", AlarmPriority::High),
                                           rule("CriticalAcked", AlarmPriority::Critical),
                                           rule("CriticalShelved", AlarmPriority::Critical),
                                           rule("MediumNormal", AlarmPriority::Medium)};
-    alarms::AlarmSnapshot s;
+    runtime::alarms::AlarmSnapshot s;
     s.alarms = {view(AlarmState::Unacknowledged, 1), view(AlarmState::ReturnedUnacknowledged, 5),
                 view(AlarmState::Unacknowledged, 9), view(AlarmState::Unacknowledged, 7),
                 view(AlarmState::Acknowledged, 0),   view(AlarmState::Shelved, 0),
@@ -230,4 +230,4 @@ TEST(AlarmBanner, ShowsAFloodWithItsFirstOutAlarm) {
 }
 
 }  // namespace
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -21,10 +21,10 @@
 #include "runtime/app/gui/alarm_style.h"
 #include "tests/app/alarm_ui_fixture.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 namespace {
 
-using alarms::AlarmState;
+using runtime::alarms::AlarmState;
 using Group = AlarmFilter::StateGroup;
 using namespace testing;
 
@@ -194,7 +194,7 @@ TEST_F(AlarmListTest, ShelvingNeedsAReasonThenHidesTheAlarmAndRecordsTheNote) {
     apply();
     const auto& v = demo.view("TyrePressureLowRL");
     EXPECT_EQ(v.state, AlarmState::Shelved);
-    EXPECT_EQ(v.shelve, alarms::ShelveKind::Timed);
+    EXPECT_EQ(v.shelve, runtime::alarms::ShelveKind::Timed);
     EXPECT_GE(v.shelved_until_ns, sent_at + 3600 * kS);
     EXPECT_LE(v.shelved_until_ns, demo.data_time() + 3600 * kS);
     EXPECT_EQ(v.operator_note, "tester for 1h: sensor replaced on Monday");
@@ -231,7 +231,7 @@ TEST_F(AlarmListTest, OneShotShelvingLastsUntilTheAlarmReturnsToNormal) {
     QTest::keyClicks(list->reason_field(), "known: uphill test");
     QTest::mouseClick(list->confirm_button(), Qt::LeftButton);
     apply();
-    EXPECT_EQ(demo.view("CoolantHigh").shelve, alarms::ShelveKind::OneShot);
+    EXPECT_EQ(demo.view("CoolantHigh").shelve, runtime::alarms::ShelveKind::OneShot);
     show_group(Group::Shelved);
     EXPECT_EQ(cell("CoolantHigh", AlarmTableModel::ShelvedUntil), "until it returns to normal");
     EXPECT_EQ(cell("CoolantHigh", AlarmTableModel::Note), "tester: known: uphill test");
@@ -398,4 +398,4 @@ TEST_F(AlarmListFloodTest, FirstOutIsMarkedDuringAFlood) {
 }
 
 }  // namespace
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

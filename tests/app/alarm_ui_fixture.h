@@ -36,7 +36,7 @@ inline void PrintTo(const QString& s, std::ostream* os) {
     *os << '"' << s.toStdString() << '"';
 }
 
-namespace fovea::app::gui::testing {
+namespace fovea::runtime::app::gui::testing {
 
 namespace fs = std::filesystem;
 inline constexpr std::int64_t kMs = 1'000'000;
@@ -82,7 +82,7 @@ class DemoAlarms {
     runtime::Session& session() { return *session_; }
     AlarmFeed& feed() { return *feed_; }
     std::int64_t data_time() { return session_->engine().stats().data_time_ns; }
-    const alarms::AlarmView& view(const std::string& alarm) {
+    const runtime::alarms::AlarmView& view(const std::string& alarm) {
         return feed_->snapshot().alarms.at(rule(alarm));
     }
     std::uint32_t rule(const std::string& alarm) {
@@ -103,11 +103,11 @@ class DemoAlarms {
 };
 
 // Each alarm's state at data time `t` by the golden journal (normal when it has no row).
-inline std::map<std::string, alarms::AlarmState> journal_states_at(std::int64_t t) {
+inline std::map<std::string, runtime::alarms::AlarmState> journal_states_at(std::int64_t t) {
     const fs::path path = fs::path(FOVEA_SOURCE_DIR) / "tests/alarms/golden/demo_journal.csv";
     std::ifstream in(path);
     if (!in) throw std::runtime_error("cannot read " + path.string());
-    std::map<std::string, alarms::AlarmState> states;
+    std::map<std::string, runtime::alarms::AlarmState> states;
     std::string line;
     std::getline(in, line);  // header: time,signal,rule,from,to,...
     while (std::getline(in, line)) {
@@ -116,9 +116,9 @@ inline std::map<std::string, alarms::AlarmState> journal_states_at(std::int64_t 
         for (std::string f; fields.size() < 5 && std::getline(row, f, ',');) fields.push_back(f);
         if (fields.size() < 5 || fields[2].empty()) continue;  // flood rows name no rule
         if (std::llround(std::stod(fields[0]) * 1e9) > t) break;
-        for (std::size_t s = 0; s < alarms::kStateCount; ++s) {
-            const auto state = static_cast<alarms::AlarmState>(s);
-            if (alarms::to_string(state) == fields[4]) states[fields[2]] = state;
+        for (std::size_t s = 0; s < runtime::alarms::kStateCount; ++s) {
+            const auto state = static_cast<runtime::alarms::AlarmState>(s);
+            if (runtime::alarms::to_string(state) == fields[4]) states[fields[2]] = state;
         }
     }
     return states;
@@ -176,4 +176,4 @@ inline void expect_matches_golden(const QImage& image, const std::string& name) 
         << name << ": compare " << out << " with " << golden;
 }
 
-}  // namespace fovea::app::gui::testing
+}  // namespace fovea::runtime::app::gui::testing

@@ -25,7 +25,7 @@
 #include "tests/support/command.h"
 #include "tests/support/qt_application.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 namespace {
 
 namespace fs = std::filesystem;
@@ -95,12 +95,12 @@ class ReplayWindow : public ::testing::Test {
         return done();
     }
 
-    alarms::AlarmState state_of(const char* rule) {
+    runtime::alarms::AlarmState state_of(const char* rule) {
         auto& alarms = controller->session().alarms();
         const auto index = alarms.find(rule);
         EXPECT_TRUE(index) << rule;
         const auto snapshot = alarms.snapshot();
-        return index && snapshot ? snapshot->alarms[*index].state : alarms::AlarmState::Normal;
+        return index && snapshot ? snapshot->alarms[*index].state : runtime::alarms::AlarmState::Normal;
     }
 
     static fs::path dir_;
@@ -132,13 +132,13 @@ TEST_F(ReplayWindow, NextAlarmJumpsToItAndShowsIt) {
     const std::int64_t first = golden_activations().front();  // the tyre, at 54.031 s
     ASSERT_TRUE(wait_until([&] { return controller->position() >= first; }));
     EXPECT_TRUE(wait_until(
-        [&] { return state_of("TyrePressureLowRL") == alarms::AlarmState::Unacknowledged; },
+        [&] { return state_of("TyrePressureLowRL") == runtime::alarms::AlarmState::Unacknowledged; },
         std::chrono::seconds(3)))
         << "paused at " << controller->position();
     // Paused at the activation itself: the log sources tell the engine that data time
     // has reached it, so the alarm shows without a later sample.
     EXPECT_EQ(controller->position(), first);
-    EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Normal);
+    EXPECT_EQ(state_of("CoolantHigh"), runtime::alarms::AlarmState::Normal);
     QTest::qWait(150);  // a timeline tick
     EXPECT_GE(controller->timeline().track().position(), first);
     // For a person to look at (and the user guide): the window paused at the first alarm.
@@ -152,7 +152,7 @@ TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
     controller->set_playing(false);
     controller->seek(100 * kS);
     ASSERT_TRUE(wait_until([&] { return controller->position() >= 100 * kS - kS / 10; }));
-    EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Unacknowledged);
+    EXPECT_EQ(state_of("CoolantHigh"), runtime::alarms::AlarmState::Unacknowledged);
     const MainWindow* before = &controller->window();
     QSignalSpy replaced(controller.get(), &ReplayController::window_replaced);
     controller->seek(60 * kS);
@@ -161,9 +161,9 @@ TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
     EXPECT_TRUE(controller->window().isVisible());
     ASSERT_TRUE(wait_until([&] { return controller->position() >= 60 * kS - kS / 10; }));
     EXPECT_LT(controller->position(), 61 * kS);
-    EXPECT_EQ(state_of("TyrePressureLowRL"), alarms::AlarmState::Unacknowledged)
+    EXPECT_EQ(state_of("TyrePressureLowRL"), runtime::alarms::AlarmState::Unacknowledged)
         << "raised at 54 s";
-    EXPECT_EQ(state_of("CoolantHigh"), alarms::AlarmState::Normal) << "not raised until 83.6 s";
+    EXPECT_EQ(state_of("CoolantHigh"), runtime::alarms::AlarmState::Normal) << "not raised until 83.6 s";
     EXPECT_TRUE(controller->timeline().isVisible()) << "the timeline moved to the new window";
 }
 
@@ -197,4 +197,4 @@ TEST_F(ReplayWindow, ALoopingReplayStartsOverAtItsEnd) {
 }
 
 }  // namespace
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

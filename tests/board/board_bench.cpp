@@ -29,14 +29,14 @@ QApplication& application() {
     static char name[] = "board_bench";
     static char* argv[] = {name, nullptr};
     static QApplication app(argc, argv);
-    app.setPalette(app::gui::control_room_palette());
+    app.setPalette(runtime::app::gui::control_room_palette());
     app.setFont(QFont("DejaVu Sans", 10));
     return app;
 }
 
 struct LiveDemo {
     std::unique_ptr<runtime::Session> session;
-    std::unique_ptr<app::board::BoardView> view;
+    std::unique_ptr<runtime::app::board::BoardView> view;
 
     explicit LiveDemo(bool static_cache) {
         application();
@@ -44,13 +44,13 @@ struct LiveDemo {
         runtime::SessionOptions options;
         options.sim_speed = kSpeed;
         session = runtime::Session::create(project, options).value();
-        auto content = app::board::build_board_content(session->project(), session->registry()).value();
+        auto content = runtime::app::board::build_board_content(session->project(), session->registry()).value();
         for (auto& g : content.groups)
             for (std::size_t level = 0; level < g.tree->level_count(); ++level)
                 for (auto& instrument : g.tree->instruments(level)) instrument.set_static_cache(static_cache);
-        view = std::make_unique<app::board::BoardView>(
+        view = std::make_unique<runtime::app::board::BoardView>(
             session->project(), std::move(content),
-            app::board::BoardFeeds{&session->engine().model(), &session->alarms(), &session->doi()});
+            runtime::app::board::BoardFeeds{&session->engine().model(), &session->alarms(), &session->doi()});
         view->resize(kSize);
         session->start();
         // Into the scenario, so alarms put groups at their finer levels.

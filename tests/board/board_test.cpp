@@ -27,7 +27,7 @@
 #include "runtime/session.h"
 #include "tests/support/qt_application.h"
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 namespace {
 
 namespace fs = std::filesystem;
@@ -325,4 +325,4 @@ TEST(MainWindow, F11EntersAndLeavesTheControlRoomMode) {
 }
 
 }  // namespace
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

@@ -8,7 +8,7 @@
 #include "instruments/sdof/camera.h"
 #include "instruments/sdof/depth_of_field.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
@@ -199,4 +199,4 @@ TEST(DepthOfField, AClockGoingBackwardsEndsAnimations) {
 }
 
 }  // namespace
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

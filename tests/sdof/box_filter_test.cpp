@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 namespace {
 
 // The generalised box of thesis Fig. 6.6 (right), written from its definition, not
@@ -237,4 +237,4 @@ TEST(BoxFilter, WideStripsAndOddSizesAreFilteredEverywhere) {
 }
 
 }  // namespace
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -10,7 +10,7 @@
 #include "instruments/sdof/box_filter.h"
 #include "instruments/sdof/detail/composite_plan.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 namespace {
 
 // An opaque tile with a light background, a dark frame and some texture, like a
@@ -256,4 +256,4 @@ TEST(Compositor, HugeBlursAreCappedNotAllocatedWithoutBound) {
 }
 
 }  // namespace
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

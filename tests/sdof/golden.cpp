@@ -9,7 +9,7 @@
 
 #include <QApplication>
 
-namespace fovea::sdof::test {
+namespace fovea::instruments::sdof::test {
 
 namespace {
 namespace fs = std::filesystem;
@@ -73,4 +73,4 @@ GoldenResult compare_golden(const std::string& name, const QImage& image) {
                        golden.string() + " (see " + FOVEA_SDOF_OUT + "/" + name + ".png)"};
 }
 
-}  // namespace fovea::sdof::test
+}  // namespace fovea::instruments::sdof::test

@@ -8,7 +8,7 @@
 
 #include <QImage>
 
-namespace fovea::sdof::test {
+namespace fovea::instruments::sdof::test {
 
 struct GoldenResult {
     bool ok = false;
@@ -19,10 +19,10 @@ GoldenResult compare_golden(const std::string& name, const QImage& image);
 // Fraction of pixels of a and b (same size) whose channels differ by more than `by`.
 double differing_fraction(const QImage& a, const QImage& b, int by = 32);
 
-}  // namespace fovea::sdof::test
+}  // namespace fovea::instruments::sdof::test
 
 #define EXPECT_SDOF_GOLDEN(name, image)                                               \
     do {                                                                              \
-        const auto golden_result_ = ::fovea::sdof::test::compare_golden(name, image); \
+        const auto golden_result_ = ::fovea::instruments::sdof::test::compare_golden(name, image); \
         EXPECT_TRUE(golden_result_.ok) << golden_result_.message;                     \
     } while (0)

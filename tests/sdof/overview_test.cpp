@@ -15,7 +15,7 @@
 #include "runtime/engine.h"
 #include "tests/sdof/golden.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 namespace {
 
 constexpr std::int64_t kS = 1'000'000'000;
@@ -246,4 +246,4 @@ TEST(BoardBlur, ContextInstrumentsBlurredByTheirDoiFocusSharpOnTop) {
 }
 
 }  // namespace
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

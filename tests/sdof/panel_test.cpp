@@ -10,7 +10,7 @@
 
 #include "instruments/sdof/calibration.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 namespace {
 
 TEST(Calibration, RoundTripsThroughSettings) {
@@ -87,4 +87,4 @@ TEST(OverviewPanel, ReportsTheTileUnderThePointerAndActivity) {
 }
 
 }  // namespace
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -17,7 +17,7 @@
 #include "instruments/sdof/compositor.h"
 #include "tests/bench/bench.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 namespace {
 
 constexpr int kWidth = 1920, kHeight = 1080, kColumns = 20, kRows = 15;
@@ -175,7 +175,7 @@ void BM_SdofFullFrameBlur(benchmark::State& state) {
 BENCHMARK(BM_SdofFullFrameBlur)->Arg(3)->Arg(31)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof
 
 FOVEA_BENCH_TIME("sdof overview 1080p, 300 tiles, 2 threads", "BM_SdofOverview/2/real_time",
                  "OpenCV GaussianBlur per tile", "BM_OpenCvGaussianBlurPerTile/real_time",

@@ -22,7 +22,7 @@
 #include "runtime/project.h"
 #include "tests/sdof/golden.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 namespace {
 
 constexpr std::int64_t kS = 1'000'000'000;
@@ -359,4 +359,4 @@ TEST(BoardBlur, SwitchedByTheBoardSettingAndAnimatedLikeTheOverview) {
 }
 
 }  // namespace
-}  // namespace fovea::sdof
+}  // namespace fovea::instruments::sdof

@@ -9,7 +9,7 @@
 #include "models/volume/phantom.h"
 
 using namespace fovea;
-using namespace fovea::volume;
+using namespace fovea::instruments::volume;
 
 namespace {
 
@@ -73,7 +73,7 @@ TEST(FocusContext, SelectionIsHighlightedForAboutASecond) {
 }
 
 TEST(FocusContext, RenderedTransitionBlendsTheTwoRepresentatives) {
-    const models::Phantom cube = models::make_cube_phantom(24, 6, 17, 100.0f);
+    const models::volume::Phantom cube = models::volume::make_cube_phantom(24, 6, 17, 100.0f);
     const auto rv = *RenderVolume::build(cube.intensity, &cube.labels, cube.table, {});
     std::vector<ObjectStyle> base(rv->objects().size());
     base[0].visible = false;

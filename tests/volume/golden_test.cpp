@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 using namespace fovea;
-using namespace fovea::volume;
+using namespace fovea::instruments::volume;
 
 namespace {
 
@@ -24,7 +24,7 @@ fs::path golden_dir() {
 
 const RenderVolume& phantom() {
     static const std::shared_ptr<const RenderVolume> rv = [] {
-        const models::Phantom ph = models::make_engine_phantom(96);
+        const models::volume::Phantom ph = models::volume::make_engine_phantom(96);
         return *RenderVolume::build(ph.intensity, &ph.labels, ph.table, {.threads = 2});
     }();
     return *rv;
@@ -75,25 +75,25 @@ const Case kCases[] = {
      [](Scene& s) {
          // Table 2.1: coolant in focus as an opaque surface, the rest as context.
          const RenderVolume& rv = phantom();
-         s.looks[models::kBlock].a = default_style(rv, models::kBlock, LocalMode::Contour);
-         s.looks[models::kBlock].a.colour = glm::vec3(0.75f);
-         s.looks[models::kCylinderHead].a = default_style(rv, models::kCylinderHead, LocalMode::Mip);
-         s.looks[models::kCylinderHead].a.colour = glm::vec3(0.6f);
-         s.looks[models::kCylinderHead].a.opacity = 0.35f;
-         s.looks[models::kExhaustManifold].a = default_style(rv, models::kExhaustManifold, LocalMode::Dvr);
-         s.looks[models::kCoolantChannels].a = default_style(rv, models::kCoolantChannels, LocalMode::Surface);
+         s.looks[models::volume::kBlock].a = default_style(rv, models::volume::kBlock, LocalMode::Contour);
+         s.looks[models::volume::kBlock].a.colour = glm::vec3(0.75f);
+         s.looks[models::volume::kCylinderHead].a = default_style(rv, models::volume::kCylinderHead, LocalMode::Mip);
+         s.looks[models::volume::kCylinderHead].a.colour = glm::vec3(0.6f);
+         s.looks[models::volume::kCylinderHead].a.opacity = 0.35f;
+         s.looks[models::volume::kExhaustManifold].a = default_style(rv, models::volume::kExhaustManifold, LocalMode::Dvr);
+         s.looks[models::volume::kCoolantChannels].a = default_style(rv, models::volume::kCoolantChannels, LocalMode::Surface);
      }},
     {"clip_block",
      [](Scene& s) {
          all(s, LocalMode::Surface);
-         s.clip_planes.push_back({.normal = {0, -1, 0}, .offset = -0.5f, .objects = {models::kBlock, models::kCylinderHead}});
+         s.clip_planes.push_back({.normal = {0, -1, 0}, .offset = -0.5f, .objects = {models::volume::kBlock, models::volume::kCylinderHead}});
      }},
     {"clip_block_as_contour",
      [](Scene& s) {
          all(s, LocalMode::Surface);
-         ObjectStyle cut = default_style(phantom(), models::kBlock, LocalMode::Contour);
+         ObjectStyle cut = default_style(phantom(), models::volume::kBlock, LocalMode::Contour);
          cut.colour = glm::vec3(0.8f);
-         s.clip_planes.push_back({.normal = {0, -1, 0}, .offset = -0.5f, .objects = {models::kBlock, models::kCylinderHead},
+         s.clip_planes.push_back({.normal = {0, -1, 0}, .offset = -0.5f, .objects = {models::volume::kBlock, models::volume::kCylinderHead},
                                   .clipped_style = cut});
      }},
 };

@@ -15,6 +15,7 @@
 
 namespace fs = std::filesystem;
 using namespace fovea::models;
+using namespace fovea::models::volume;
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include "models/volume/phantom.h"
 
 using namespace fovea;
-using namespace fovea::volume;
+using namespace fovea::instruments::volume;
 
 namespace {
 
@@ -29,13 +29,13 @@ QApplication& app() {
 
 std::unique_ptr<VolumePanel> make_panel() {
     app();
-    const models::Phantom ph = models::make_engine_phantom(48);
+    const models::volume::Phantom ph = models::volume::make_engine_phantom(48);
     auto rv = *RenderVolume::build(ph.intensity, &ph.labels, ph.table, {});
     std::vector<ObjectStyle> base;
     for (std::size_t o = 0; o < rv->objects().size(); ++o) base.push_back(default_style(*rv, static_cast<int>(o), LocalMode::Dvr));
     auto fc = std::make_unique<FocusContext>(base);
-    fc->link(models::kCoolantChannels, default_style(*rv, models::kCoolantChannels, LocalMode::Surface),
-             default_style(*rv, models::kCoolantChannels, LocalMode::Contour), {"coolant_temp"});
+    fc->link(models::volume::kCoolantChannels, default_style(*rv, models::volume::kCoolantChannels, LocalMode::Surface),
+             default_style(*rv, models::volume::kCoolantChannels, LocalMode::Contour), {"coolant_temp"});
     auto panel = std::make_unique<VolumePanel>(rv, std::move(fc));
     panel->resize(640, 400);
     panel->show();
@@ -90,20 +90,20 @@ TEST(VolumePanel, StyleEditorChangesTheSelectedObject) {
     auto* mode = panel->findChild<QComboBox*>("volume_mode");
     auto* visible = panel->findChild<QCheckBox*>("volume_visible");
     ASSERT_TRUE(list && mode && visible);
-    list->setCurrentRow(models::kExhaustManifold);
+    list->setCurrentRow(models::volume::kExhaustManifold);
     mode->setCurrentIndex(static_cast<int>(LocalMode::Surface));
-    EXPECT_EQ(panel->styles().base_style(models::kExhaustManifold).mode, LocalMode::Surface);
+    EXPECT_EQ(panel->styles().base_style(models::volume::kExhaustManifold).mode, LocalMode::Surface);
     visible->setChecked(false);
-    EXPECT_FALSE(panel->styles().base_style(models::kExhaustManifold).visible);
+    EXPECT_FALSE(panel->styles().base_style(models::volume::kExhaustManifold).visible);
     EXPECT_TRUE(panel->styles().animating()) << "selecting the object highlights it";
 }
 
 TEST(VolumePanel, SignalDoiReachesTheLinkedObject) {
     auto panel = make_panel();
     panel->set_signal_doi("coolant_temp", 0.9f);
-    EXPECT_FLOAT_EQ(panel->styles().doi(models::kCoolantChannels), 0.9f);
-    EXPECT_FLOAT_EQ(panel->styles().doi(models::kBlock), 0.0f);
+    EXPECT_FLOAT_EQ(panel->styles().doi(models::volume::kCoolantChannels), 0.9f);
+    EXPECT_FLOAT_EQ(panel->styles().doi(models::volume::kBlock), 0.0f);
     EXPECT_TRUE(panel->styles().animating()) << "the transition to focus runs";
     panel->set_signal_doi("oil_temp", 1.0f);  // linked to nothing: no change
-    EXPECT_FLOAT_EQ(panel->styles().doi(models::kBlock), 0.0f);
+    EXPECT_FLOAT_EQ(panel->styles().doi(models::volume::kBlock), 0.0f);
 }

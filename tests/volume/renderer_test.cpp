@@ -14,21 +14,21 @@
 #include "models/volume/phantom.h"
 
 using namespace fovea;
-using namespace fovea::volume;
+using namespace fovea::instruments::volume;
 
 namespace {
 
-models::Volume grid(int nx, int ny, int nz, double spacing = 1.0) {
-    models::Volume v;
+models::volume::Volume grid(int nx, int ny, int nz, double spacing = 1.0) {
+    models::volume::Volume v;
     v.dims = {nx, ny, nz};
     v.spacing = {spacing, spacing, spacing};
     v.voxels.assign(v.size(), 0.0f);
     return v;
 }
 
-std::shared_ptr<const RenderVolume> prepare(const models::Volume& values, const models::Volume* labels,
+std::shared_ptr<const RenderVolume> prepare(const models::volume::Volume& values, const models::volume::Volume* labels,
                                             GradientEstimator g = GradientEstimator::Regression,
-                                            const models::LabelTable& table = {}) {
+                                            const models::volume::LabelTable& table = {}) {
     auto rv = RenderVolume::build(values, labels, table, {.gradients = g, .threads = 2});
     EXPECT_TRUE(rv.has_value()) << (rv ? "" : rv.error());
     return *rv;
@@ -69,7 +69,7 @@ std::uint32_t hash(std::uint32_t x) {
 
 TEST(Renderer, MipEqualsTheMaximumAlongAxisAlignedRays) {
     const int nx = 32, ny = 24, nz = 20;
-    models::Volume v = grid(nx, ny, nz), labels = grid(nx, ny, nz);
+    models::volume::Volume v = grid(nx, ny, nz), labels = grid(nx, ny, nz);
     for (std::size_t i = 0; i < v.size(); ++i) {
         v.voxels[i] = static_cast<float>(1 + hash(static_cast<std::uint32_t>(i)) % 255);
         labels.voxels[i] = 1.0f;
@@ -101,7 +101,7 @@ TEST(Renderer, MipEqualsTheMaximumAlongAxisAlignedRays) {
 // further on. With MIP of MIP the pixel is the maximum along the whole ray.
 TEST(Renderer, MipSegmentsThroughBricksOfTwoObjectsMissNoMaximum) {
     const int nx = 48, ny = 24, nz = 20;
-    models::Volume v = grid(nx, ny, nz), labels = grid(nx, ny, nz);
+    models::volume::Volume v = grid(nx, ny, nz), labels = grid(nx, ny, nz);
     for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)
             for (int i = 0; i < nx; ++i) {
@@ -128,7 +128,7 @@ TEST(Renderer, MipSegmentsThroughBricksOfTwoObjectsMissNoMaximum) {
 TEST(Renderer, XrayOfAUniformCubeIsThicknessTimesValue) {
     for (auto [lo, hi] : {std::pair{10, 29}, std::pair{15, 24}}) {
         const double spacing = 1.5;
-        const models::Phantom cube = models::make_cube_phantom(40, lo, hi, 100.0f, spacing);
+        const models::volume::Phantom cube = models::volume::make_cube_phantom(40, lo, hi, 100.0f, spacing);
         const auto rv = prepare(cube.intensity, &cube.labels);
         Scene scene = one_mode(*rv, LocalMode::Xray);
         scene.camera = axis_camera(*rv, 0.0f, 40);
@@ -144,7 +144,7 @@ TEST(Renderer, XrayOfAUniformCubeIsThicknessTimesValue) {
 }
 
 TEST(Renderer, ClippingPlaneCutsTheChosenObjectAndCanDrawTheCutPart) {
-    const models::Phantom cube = models::make_cube_phantom(40, 10, 29, 100.0f);
+    const models::volume::Phantom cube = models::volume::make_cube_phantom(40, 10, 29, 100.0f);
     const auto rv = prepare(cube.intensity, &cube.labels);
     Scene scene = one_mode(*rv, LocalMode::Xray);
     scene.camera = axis_camera(*rv, 0.0f, 40);
@@ -167,7 +167,7 @@ TEST(Renderer, ClippingPlaneCutsTheChosenObjectAndCanDrawTheCutPart) {
 
 TEST(Renderer, RaysSplitIntoSegmentsPerObjectAndMergeByGlobalMode) {
     // Two cubes one behind the other along x: label 1 (value 100) in front, 2 (200) behind.
-    models::Volume v = grid(40, 8, 8), labels = grid(40, 8, 8);
+    models::volume::Volume v = grid(40, 8, 8), labels = grid(40, 8, 8);
     for (int k = 0; k < 8; ++k)
         for (int j = 0; j < 8; ++j)
             for (int i = 0; i < 40; ++i) {
@@ -204,7 +204,7 @@ TEST(Renderer, RaysSplitIntoSegmentsPerObjectAndMergeByGlobalMode) {
 }
 
 TEST(Renderer, LocalMipTakesTheFirstMaximumAboveTheThreshold) {
-    models::Volume v = grid(40, 4, 4), labels = grid(40, 4, 4);
+    models::volume::Volume v = grid(40, 4, 4), labels = grid(40, 4, 4);
     for (std::size_t n = 0; n < v.size(); ++n) labels.voxels[n] = 1.0f;
     for (int k = 0; k < 4; ++k)
         for (int j = 0; j < 4; ++j) {
@@ -232,7 +232,7 @@ TEST(Renderer, ContoursAreBrightWhereTheGradientIsAcrossTheView) {
     // A ball: at the centre of the image the gradient points at the viewer (dark, formula
     // 3.1 gives 0), at the rim it lies in the image plane (bright).
     const int n = 48;
-    models::Volume v = grid(n, n, n), labels = grid(n, n, n);
+    models::volume::Volume v = grid(n, n, n), labels = grid(n, n, n);
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
@@ -261,7 +261,7 @@ TEST(Renderer, RegressionGradientsAreSmootherThanCentralDifferences) {
     // A noisy ball: the regression estimator (section 3.3) should point closer to the
     // true radial normal than central differences.
     const int n = 40;
-    models::Volume v = grid(n, n, n);
+    models::volume::Volume v = grid(n, n, n);
     const glm::vec3 c((n - 1) / 2.0f);
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
@@ -312,7 +312,7 @@ TEST(Renderer, AtZoomOneTheWholeBoxIsInTheImageWhateverItsShape) {
 }
 
 TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
-    const models::Phantom ph = models::make_engine_phantom(64);
+    const models::volume::Phantom ph = models::volume::make_engine_phantom(64);
     const auto rv = prepare(ph.intensity, &ph.labels);
     for (LocalMode mode : {LocalMode::Dvr, LocalMode::Surface, LocalMode::Contour, LocalMode::Mip}) {
         Scene scene = default_scene(*rv, mode);
@@ -335,7 +335,7 @@ TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
 // interpolated) the image is the same, for windows that start low, in the middle and
 // high, and with level lines.
 TEST(Renderer, ContourSamplesSkippedByTheGradientBoundChangeNothing) {
-    const models::Phantom ph = models::make_engine_phantom(64);
+    const models::volume::Phantom ph = models::volume::make_engine_phantom(64);
     const auto rv = prepare(ph.intensity, &ph.labels);
     for (float low : {0.02f, 0.1f, 0.3f})
         for (int lines : {0, 4}) {
@@ -357,10 +357,10 @@ TEST(Renderer, ContourSamplesSkippedByTheGradientBoundChangeNothing) {
 // down, a single small object visible), the image is the one without any skipping, and
 // a ray that meets no active brick shows the background.
 TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
-    const models::Phantom ph = models::make_engine_phantom(64);
+    const models::volume::Phantom ph = models::volume::make_engine_phantom(64);
     const auto rv = prepare(ph.intensity, &ph.labels);
     Scene one = default_scene(*rv, LocalMode::Surface);
-    for (std::size_t o = 0; o < one.looks.size(); ++o) one.looks[o].a.visible = o == models::kCoolantChannels;
+    for (std::size_t o = 0; o < one.looks.size(); ++o) one.looks[o].a.visible = o == models::volume::kCoolantChannels;
     struct Case {
         Scene scene;
         Camera camera;
@@ -389,7 +389,7 @@ TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
 TEST(Renderer, TheX86_64V3RayCasterDrawsWhatTheBaselineDraws) {
     if (std::string(ray_caster_isa()) != "x86-64-v3") GTEST_SKIP() << "this build or CPU has no x86-64-v3 ray caster";
     EXPECT_STREQ(ray_caster_isa({.x86_64_v3 = false}), "baseline");
-    const models::Phantom ph = models::make_engine_phantom(64);
+    const models::volume::Phantom ph = models::volume::make_engine_phantom(64);
     const auto rv = prepare(ph.intensity, &ph.labels);
     std::vector<std::pair<std::string, Scene>> scenes;
     for (LocalMode mode : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface, LocalMode::Xray,
@@ -400,13 +400,13 @@ TEST(Renderer, TheX86_64V3RayCasterDrawsWhatTheBaselineDraws) {
         scenes.emplace_back(std::string(to_string(mode)) + ", global MIP", global_mip);
     }
     Scene mixed = default_scene(*rv, LocalMode::Dvr);
-    mixed.looks[models::kBlock].a = default_style(*rv, models::kBlock, LocalMode::Contour);
-    mixed.looks[models::kCylinderHead].a = default_style(*rv, models::kCylinderHead, LocalMode::Mip);
-    mixed.looks[models::kCoolantChannels].a = default_style(*rv, models::kCoolantChannels, LocalMode::Surface);
-    mixed.looks[models::kExhaustManifold].b = default_style(*rv, models::kExhaustManifold, LocalMode::Xray);
-    mixed.looks[models::kExhaustManifold].mix = 0.4f;
-    mixed.clip_planes.push_back({.normal = {0, 1, 0}, .offset = 0.45f, .objects = {models::kBlock},
-                                 .clipped_style = default_style(*rv, models::kBlock, LocalMode::Surface)});
+    mixed.looks[models::volume::kBlock].a = default_style(*rv, models::volume::kBlock, LocalMode::Contour);
+    mixed.looks[models::volume::kCylinderHead].a = default_style(*rv, models::volume::kCylinderHead, LocalMode::Mip);
+    mixed.looks[models::volume::kCoolantChannels].a = default_style(*rv, models::volume::kCoolantChannels, LocalMode::Surface);
+    mixed.looks[models::volume::kExhaustManifold].b = default_style(*rv, models::volume::kExhaustManifold, LocalMode::Xray);
+    mixed.looks[models::volume::kExhaustManifold].mix = 0.4f;
+    mixed.clip_planes.push_back({.normal = {0, 1, 0}, .offset = 0.45f, .objects = {models::volume::kBlock},
+                                 .clipped_style = default_style(*rv, models::volume::kBlock, LocalMode::Surface)});
     scenes.emplace_back("mixed, blended and clipped", mixed);
     for (auto& [name, scene] : scenes)
         for (const Camera& camera : {Camera{}, Camera{.yaw_deg = -55.0f, .pitch_deg = 20.0f, .zoom = 1.3f}}) {
@@ -425,7 +425,7 @@ TEST(Renderer, TheX86_64V3RayCasterDrawsWhatTheBaselineDraws) {
 // four objects (quadrants), brick 1 three (slabs), brick 2 two, brick 3 five.
 TEST(RenderVolume, LabelPlanesGiveEveryVoxelsObjectInBricksOfUpToFourObjects) {
     constexpr int kB = RenderVolume::kBrick;
-    models::Volume values = grid(4 * kB, kB, kB), labels = grid(4 * kB, kB, kB);
+    models::volume::Volume values = grid(4 * kB, kB, kB), labels = grid(4 * kB, kB, kB);
     for (int k = 0; k < kB; ++k)
         for (int j = 0; j < kB; ++j)
             for (int i = 0; i < 4 * kB; ++i) {
@@ -471,7 +471,7 @@ TEST(RenderVolume, LabelPlanesGiveEveryVoxelsObjectInBricksOfUpToFourObjects) {
 // The object map is stored brick by brick; on a grid whose sides are not multiples of
 // the brick the far bricks are partial, and every voxel must still read its own label.
 TEST(RenderVolume, TheObjectMapGivesEveryVoxelItsLabelInPartialBricksToo) {
-    models::Volume values = grid(13, 10, 9), labels = grid(13, 10, 9);
+    models::volume::Volume values = grid(13, 10, 9), labels = grid(13, 10, 9);
     for (std::size_t v = 0; v < labels.voxels.size(); ++v) {
         labels.voxels[v] = static_cast<float>(hash(static_cast<std::uint32_t>(v)) % 7);
         values.voxels[v] = static_cast<float>(v % 50);
@@ -494,7 +494,7 @@ TEST(RenderVolume, TheObjectMapGivesEveryVoxelItsLabelInPartialBricksToo) {
 }
 
 TEST(RenderVolume, ObjectsComeFromTheLabelMapWithNamesAndLookup) {
-    const models::Phantom ph = models::make_engine_phantom(32);
+    const models::volume::Phantom ph = models::volume::make_engine_phantom(32);
     const auto rv = prepare(ph.intensity, &ph.labels, GradientEstimator::Regression, ph.table);
     ASSERT_EQ(rv->objects().size(), 5u);
     EXPECT_EQ(rv->find_object("exhaust_manifold"), 3);
@@ -502,6 +502,6 @@ TEST(RenderVolume, ObjectsComeFromTheLabelMapWithNamesAndLookup) {
     EXPECT_EQ(rv->find_object("crankshaft"), -1);
     EXPECT_EQ(rv->objects()[4].name, "coolant_channels");
     EXPECT_GT(rv->objects()[1].voxels, rv->objects()[4].voxels);
-    models::Volume wrong = grid(8, 8, 8);
+    models::volume::Volume wrong = grid(8, 8, 8);
     EXPECT_FALSE(RenderVolume::build(ph.intensity, &wrong, {}).has_value());
 }

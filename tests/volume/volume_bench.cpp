@@ -18,14 +18,14 @@
 #endif
 
 using namespace fovea;
-using namespace fovea::volume;
+using namespace fovea::instruments::volume;
 
 namespace {
 
 constexpr int kSize = 256, kImage = 512, kThreads = 2;
 
 struct Fixture {
-    models::Phantom phantom = models::make_engine_phantom(kSize, kThreads);
+    models::volume::Phantom phantom = models::volume::make_engine_phantom(kSize, kThreads);
     std::shared_ptr<const RenderVolume> labelled =
         *RenderVolume::build(phantom.intensity, &phantom.labels, phantom.table, {.threads = kThreads});
     // The same voxels as one object, as VTK sees them (no label map).
@@ -77,11 +77,11 @@ Scene labelled_scene(LocalMode mode) {
 Scene mixed_scene() {
     const RenderVolume& rv = *fixture().labelled;
     Scene s = default_scene(rv, LocalMode::Dvr);
-    s.looks[models::kBlock].a = default_style(rv, models::kBlock, LocalMode::Contour);
-    s.looks[models::kCylinderHead].a = default_style(rv, models::kCylinderHead, LocalMode::Mip);
-    s.looks[models::kCylinderHead].a.opacity = 0.4f;
-    s.looks[models::kExhaustManifold].a.visible = false;
-    s.looks[models::kCoolantChannels].a = default_style(rv, models::kCoolantChannels, LocalMode::Surface);
+    s.looks[models::volume::kBlock].a = default_style(rv, models::volume::kBlock, LocalMode::Contour);
+    s.looks[models::volume::kCylinderHead].a = default_style(rv, models::volume::kCylinderHead, LocalMode::Mip);
+    s.looks[models::volume::kCylinderHead].a.opacity = 0.4f;
+    s.looks[models::volume::kExhaustManifold].a.visible = false;
+    s.looks[models::volume::kCoolantChannels].a = default_style(rv, models::volume::kCoolantChannels, LocalMode::Surface);
     s.camera = bench_camera();
     return s;
 }

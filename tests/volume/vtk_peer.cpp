@@ -71,7 +71,7 @@ struct VtkPeer::Impl {
     float vmin = 0, vmax = 1;
 };
 
-VtkPeer::VtkPeer(const models::Volume& v, int threads) : impl_(std::make_unique<Impl>()) {
+VtkPeer::VtkPeer(const models::volume::Volume& v, int threads) : impl_(std::make_unique<Impl>()) {
     if (!xvfb().start()) {
         error_ = "no DISPLAY and Xvfb could not be started (install xvfb: make bench-deps)";
         return;
@@ -105,7 +105,7 @@ VtkPeer::VtkPeer(const models::Volume& v, int threads) : impl_(std::make_unique<
 VtkPeer::~VtkPeer() = default;
 
 void VtkPeer::configure(bool mip, bool shaded, float window_low, float window_high, float alpha,
-                        const volume::View& view, int width, int height) {
+                        const instruments::volume::View& view, int width, int height) {
     Impl& m = *impl_;
     const float range = m.vmax - m.vmin;
     m.opacity->RemoveAllPoints();

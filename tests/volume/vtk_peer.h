@@ -14,14 +14,14 @@ namespace fovea::bench {
 
 class VtkPeer {
 public:
-    VtkPeer(const models::Volume& volume, int threads);
+    VtkPeer(const models::volume::Volume& volume, int threads);
     ~VtkPeer();
     bool ready() const { return error_.empty(); }
     const std::string& error() const { return error_; }
     // Opacity ramps from 0 at window_low to alpha at window_high (fractions of the
     // value range, per voxel length); grey colour; Phong as our default material.
     void configure(bool mip, bool shaded, float window_low, float window_high, float alpha,
-                   const volume::View& view, int width, int height);
+                   const instruments::volume::View& view, int width, int height);
     void render();
 
 private:

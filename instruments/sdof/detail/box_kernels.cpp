@@ -6,7 +6,7 @@
 
 #include "instruments/sdof/detail/simd.h"
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 FixedKernel fixed(const BoxKernel& k) {
     FixedKernel f;
@@ -238,4 +238,4 @@ void LineScratch::blur_band(std::uint8_t* top, std::ptrdiff_t stride, int rows, 
     scatter(bytes_.data(), width, row, rows);
 }
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

@@ -18,7 +18,7 @@
 
 #include "instruments/sdof/box_filter.h"
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 // Filtering runs in strips of 16 pixels (64 channel lanes per step), so the inner
 // loop runs over independent lanes and vectorises. Columns are strips directly; rows
@@ -69,4 +69,4 @@ class LineScratch {
     std::vector<std::uint8_t> bytes_;     // a band transposed, 8 bits per channel
 };
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

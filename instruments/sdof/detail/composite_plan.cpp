@@ -6,7 +6,7 @@
 
 #include "instruments/sdof/detail/pixel_ops.h"
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 Rect Rect::intersect(const Rect& o) const {
     return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
@@ -194,4 +194,4 @@ void make_plan(std::span<const Layer> layers, int frame_width, int frame_height,
     for (std::uint32_t i : sharp) plan.order.push_back({false, i});
 }
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

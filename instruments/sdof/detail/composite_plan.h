@@ -13,7 +13,7 @@
 #include "instruments/sdof/compositor.h"
 #include "instruments/sdof/detail/box_kernels.h"
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 // Half-open, frame coordinates.
 struct Rect {
@@ -91,4 +91,4 @@ void make_plan(std::span<const Layer> layers, int frame_width, int frame_height,
 inline constexpr float kMaxBlur = 256.0f;
 float quantise_blur(float b);
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

@@ -10,7 +10,7 @@
 // Pixels are handled as 32-bit words, two channels at a time in 16-bit halves
 // (red and blue, green and alpha): products of an 8-bit channel and an 8-bit weight
 // fit in a half, so one multiply serves two channels and the loops vectorise.
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 static_assert(std::endian::native == std::endian::little,
               "pixel words assume R, G, B, A from the low byte");
@@ -153,4 +153,4 @@ void upsample_row(const std::uint8_t* low, int low_width, int factor, int x0, in
     }
 }
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

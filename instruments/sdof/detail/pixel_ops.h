@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 // dst = src + dst * (1 - src alpha), exactly rounded; an opaque source pixel replaces
 // the destination bit for bit, a transparent one leaves it untouched.
@@ -33,4 +33,4 @@ void lerp_row(const std::uint8_t* a, const std::uint8_t* b, int weight, int byte
 void upsample_row(const std::uint8_t* low, int low_width, int factor, int x0, int count,
                   std::uint8_t* out);
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

@@ -8,7 +8,7 @@
 
 #include "instruments/sdof/image.h"
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 inline RgbaView view(QImage& image) {
     assert(image.format() == QImage::Format_RGBA8888_Premultiplied);
@@ -20,4 +20,4 @@ inline ConstRgbaView const_view(const QImage& image) {
     return {image.constBits(), image.width(), image.height(), image.bytesPerLine()};
 }
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

@@ -10,7 +10,7 @@
 #include <QPainterPath>
 #include <QPolygonF>
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 namespace {
 
@@ -231,4 +231,4 @@ void paint_tile(QImage& image, const SignalTile& tile, const OverviewOptions& op
         paint_plot(p, tile, options, plot, last, above || below);
 }
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

@@ -8,7 +8,7 @@
 
 #include "instruments/sdof/overview.h"
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 struct TileStyle {
     bool relevant = false;  // r >= t: a lighter frame (focus is also shown by sharpness)
@@ -18,4 +18,4 @@ struct TileStyle {
 void paint_tile(QImage& image, const SignalTile& tile, const OverviewOptions& options,
                 const TileStyle& style);
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 namespace {
 // How long a waiting thread spins before it sleeps: longer than a frame's gaps between
@@ -83,4 +83,4 @@ void WorkerPool::drain(int worker) {
     }
 }
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-namespace fovea::sdof::detail {
+namespace fovea::instruments::sdof::detail {
 
 class WorkerPool {
   public:
@@ -46,4 +46,4 @@ class WorkerPool {
     bool stopping_ = false;
 };
 
-}  // namespace fovea::sdof::detail
+}  // namespace fovea::instruments::sdof::detail

@@ -16,7 +16,7 @@
 #include "instruments/volume/renderer.h"
 #include "instruments/volume/style.h"
 
-namespace fovea::volume::detail {
+namespace fovea::instruments::volume::detail {
 
 // Rounding to int by truncation, for floats well inside the int range: std::floor and
 // std::ceil take a dozen instructions each without SSE4.1.
@@ -155,4 +155,4 @@ void render_tile(const Frame& frame, int x0, int y0, int x1, int y1, Image& out,
                  RenderStats& stats);
 }
 
-}  // namespace fovea::volume::detail
+}  // namespace fovea::instruments::volume::detail

@@ -18,7 +18,7 @@
 #include "instruments/volume/detail/isa.h"
 #include "instruments/volume/render_volume.h"
 
-namespace fovea::volume::detail {
+namespace fovea::instruments::volume::detail {
 inline namespace FOVEA_VOLUME_ISA {
 
 struct Grid {
@@ -213,4 +213,4 @@ struct Grid {
 };
 
 }  // namespace FOVEA_VOLUME_ISA
-}  // namespace fovea::volume::detail
+}  // namespace fovea::instruments::volume::detail

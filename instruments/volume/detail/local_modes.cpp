@@ -1,6 +1,6 @@
 #include "instruments/volume/detail/local_modes.h"
 
-namespace fovea::volume::detail {
+namespace fovea::instruments::volume::detail {
 inline namespace FOVEA_VOLUME_ISA {
 
 void surface_hit(const CompiledStyle& s, Accumulator& acc, Sample& smp, const RayContext& ray,
@@ -100,4 +100,4 @@ Rgba representative(const CompiledStyle& s, const Accumulator& acc, const Render
 }
 
 }  // namespace FOVEA_VOLUME_ISA
-}  // namespace fovea::volume::detail
+}  // namespace fovea::instruments::volume::detail

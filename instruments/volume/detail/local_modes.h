@@ -14,7 +14,7 @@
 #include "instruments/volume/detail/grid.h"
 #include "instruments/volume/detail/isa.h"
 
-namespace fovea::volume::detail {
+namespace fovea::instruments::volume::detail {
 inline namespace FOVEA_VOLUME_ISA {
 
 struct Rgba {
@@ -262,4 +262,4 @@ inline void accumulate_any(const CompiledStyle& s, Accumulator& acc, Sample& smp
 Rgba representative(const CompiledStyle& s, const Accumulator& acc, const RenderVolume& vol);
 
 }  // namespace FOVEA_VOLUME_ISA
-}  // namespace fovea::volume::detail
+}  // namespace fovea::instruments::volume::detail

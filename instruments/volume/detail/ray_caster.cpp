@@ -31,7 +31,7 @@
 #include "instruments/volume/detail/local_modes.h"
 #include "instruments/volume/detail/ray_positions.h"
 
-namespace fovea::volume::detail {
+namespace fovea::instruments::volume::detail {
 inline namespace FOVEA_VOLUME_ISA {
 
 namespace {
@@ -574,4 +574,4 @@ void render_tile(const Frame& f, int x0, int y0, int x1, int y1, Image& out, Ren
 }
 
 }  // namespace FOVEA_VOLUME_ISA
-}  // namespace fovea::volume::detail
+}  // namespace fovea::instruments::volume::detail

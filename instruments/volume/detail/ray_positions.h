@@ -17,7 +17,7 @@
 #include "instruments/volume/detail/isa.h"
 #include "instruments/volume/detail/local_modes.h"
 
-namespace fovea::volume::detail {
+namespace fovea::instruments::volume::detail {
 inline namespace FOVEA_VOLUME_ISA {
 
 // Whether position t of a ray is on the clipped side of a plane that applies to
@@ -154,4 +154,4 @@ inline void classify_positions(const Frame& f, const RayContext& ray, const RayL
 #endif
 
 }  // namespace FOVEA_VOLUME_ISA
-}  // namespace fovea::volume::detail
+}  // namespace fovea::instruments::volume::detail

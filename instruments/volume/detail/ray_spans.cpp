@@ -8,7 +8,7 @@
 
 #include "instruments/volume/detail/frame.h"
 
-namespace fovea::volume::detail {
+namespace fovea::instruments::volume::detail {
 
 RaySpans active_ray_spans(const Frame& f) {
     const RenderVolume& vol = *f.volume;
@@ -71,4 +71,4 @@ RaySpans active_ray_spans(const Frame& f) {
     return out;
 }
 
-}  // namespace fovea::volume::detail
+}  // namespace fovea::instruments::volume::detail

@@ -11,7 +11,7 @@
 
 #include <vector>
 
-namespace fovea::volume::detail {
+namespace fovea::instruments::volume::detail {
 
 struct Frame;
 
@@ -30,4 +30,4 @@ struct RaySpans {
 };
 RaySpans active_ray_spans(const Frame& f);
 
-}  // namespace fovea::volume::detail
+}  // namespace fovea::instruments::volume::detail

@@ -17,7 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 // The image area: blits the last frame, turns drags into orbit and wheel into zoom.
 class VolumeView : public QWidget {
@@ -265,4 +265,4 @@ VolumeDock::VolumeDock(VolumePanel* panel, QWidget* parent) : QDockWidget(tr("Vo
     setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
 }
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

@@ -31,7 +31,7 @@ class QPushButton;
 class QSlider;
 class QTimer;
 
-namespace fovea::volume {
+namespace fovea::instruments::volume {
 
 class VolumeView;
 
@@ -120,4 +120,4 @@ private:
     VolumePanel* panel_;
 };
 
-}  // namespace fovea::volume
+}  // namespace fovea::instruments::volume

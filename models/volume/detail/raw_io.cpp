@@ -5,7 +5,7 @@
 
 #include <zlib.h>
 
-namespace fovea::models::detail {
+namespace fovea::models::volume::detail {
 
 bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out, std::string& why) {
     std::ifstream in(file, std::ios::binary | std::ios::ate);
@@ -100,4 +100,4 @@ void decode_voxels(const std::uint8_t* in, std::size_t count, VoxelType t, bool 
     }
 }
 
-}  // namespace fovea::models::detail
+}  // namespace fovea::models::volume::detail

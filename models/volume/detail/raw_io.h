@@ -11,7 +11,7 @@
 #include "models/diagnostic.h"
 #include "models/volume/volume.h"
 
-namespace fovea::models::detail {
+namespace fovea::models::volume::detail {
 
 // The whole file; false with `why` set when it cannot be read.
 bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out, std::string& why);
@@ -37,4 +37,4 @@ inline bool host_is_big_endian() {
     return *reinterpret_cast<const std::uint8_t*>(&one) == 0;
 }
 
-}  // namespace fovea::models::detail
+}  // namespace fovea::models::volume::detail

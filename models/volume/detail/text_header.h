@@ -7,7 +7,7 @@
 #include <span>
 #include <string_view>
 
-namespace fovea::models::detail {
+namespace fovea::models::volume::detail {
 
 inline std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
@@ -39,4 +39,4 @@ private:
     int line_ = 0;
 };
 
-}  // namespace fovea::models::detail
+}  // namespace fovea::models::volume::detail

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-namespace fovea::alarms::detail {
+namespace fovea::runtime::alarms::detail {
 
 using models::Quality;
 using models::QualityReason;
@@ -180,4 +180,4 @@ Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& 
     return d;
 }
 
-}  // namespace fovea::alarms::detail
+}  // namespace fovea::runtime::alarms::detail

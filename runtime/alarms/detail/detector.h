@@ -13,7 +13,7 @@
 #include "models/sample.h"
 #include "runtime/alarms/rule.h"
 
-namespace fovea::alarms::detail {
+namespace fovea::runtime::alarms::detail {
 
 // What the alarm engine knows of one signal: its newest sample and whether it is overdue.
 struct SignalState {
@@ -60,4 +60,4 @@ class RateHistory {
 Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& signals,
                  const RateHistory* rate);
 
-}  // namespace fovea::alarms::detail
+}  // namespace fovea::runtime::alarms::detail

@@ -10,7 +10,7 @@
 #include <mutex>
 #include <utility>
 
-namespace fovea::alarms::detail {
+namespace fovea::runtime::alarms::detail {
 
 template <class T>
 class SnapshotSlot {
@@ -34,4 +34,4 @@ class SnapshotSlot {
     std::shared_ptr<const T> value_;
 };
 
-}  // namespace fovea::alarms::detail
+}  // namespace fovea::runtime::alarms::detail

@@ -7,7 +7,7 @@
 
 #include "models/scene/obj_loader.h"
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 
 namespace {
 
@@ -73,4 +73,4 @@ models::Expected<BoardContent, models::Diagnostics> build_board_content(const ru
     return content;
 }
 
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

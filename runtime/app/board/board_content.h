@@ -20,7 +20,7 @@
 #include "models/signal_registry.h"
 #include "runtime/project.h"
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 
 struct GroupContent {
     std::string name;
@@ -45,4 +45,4 @@ instruments::GroupSpec group_spec(const runtime::GroupConfig& group, const model
 models::Expected<BoardContent, models::Diagnostics> build_board_content(const runtime::Project& project,
                                                                         const models::SignalRegistry& registry);
 
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 
 instruments::AlarmPriority to_instrument_priority(runtime::AlarmPriority p) {
     switch (p) {
@@ -77,4 +77,4 @@ instruments::AlarmPriority BoardInputs::group_alarm(std::size_t group) const {
     return worst;
 }
 
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

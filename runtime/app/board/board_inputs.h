@@ -13,7 +13,7 @@
 #include "runtime/alarms/snapshot.h"
 #include "runtime/app/board/board_content.h"
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 
 class BoardInputs {
 public:
@@ -41,4 +41,4 @@ private:
 
 instruments::AlarmPriority to_instrument_priority(runtime::AlarmPriority p);
 
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

@@ -11,7 +11,7 @@
 
 #include "runtime/app/gui/palette.h"
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 
 namespace {
 
@@ -188,7 +188,7 @@ void paint_board(QImage& image, QSizeF size, const BoardPaintInput& in) {
     const std::vector<std::size_t> order = paint_order(in);
     std::vector<QImage> images;
     images.reserve(order.size());
-    std::vector<sdof::InstrumentLayer> layers;
+    std::vector<instruments::sdof::InstrumentLayer> layers;
     for (std::size_t g : order) {
         const QRectF rect = instrument_rect(in, g);
         const QPoint origin(static_cast<int>(std::floor(rect.x() * dpr)) - margin,
@@ -216,4 +216,4 @@ void paint_board(QImage& image, QSizeF size, const BoardPaintInput& in) {
     paint_overlays(p, size, in);
 }
 
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

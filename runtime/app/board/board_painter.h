@@ -19,11 +19,11 @@
 
 class QImage;
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 class BoardBlur;
 }
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 
 // A group's level change in progress: from `from` to the frame's level, t in [0, 1].
 struct LevelTransition {
@@ -41,7 +41,7 @@ struct BoardPaintInput {
     std::optional<layouts::FocusArea> lens;
     // Semantic depth of field on the board: context instruments blurred by their DOI.
     // Null (or switched off in its settings): every instrument sharp.
-    sdof::BoardBlur* blur = nullptr;
+    instruments::sdof::BoardBlur* blur = nullptr;
     std::optional<std::int64_t> display_now_ns;  // the blur's animation clock; none: a still
 };
 
@@ -50,4 +50,4 @@ void paint_board(QPainter& painter, QSizeF size, const BoardPaintInput& in);
 // be blurred: each is painted into a layer of its own and composited by `in.blur`.
 void paint_board(QImage& image, QSizeF size, const BoardPaintInput& in);
 
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

@@ -11,7 +11,7 @@
 #include "instruments/sdof/board_blur.h"
 #include "instruments/sdof/settings.h"
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 
 namespace {
 
@@ -55,7 +55,7 @@ BoardView::BoardView(const runtime::Project& project, BoardContent content, Boar
     transitions_.assign(n, {});
     transition_start_ms_.assign(n, 0);
     clock_.start();
-    blur_ = std::make_unique<sdof::BoardBlur>(sdof::settings_from_project(project.sdof));
+    blur_ = std::make_unique<instruments::sdof::BoardBlur>(instruments::sdof::settings_from_project(project.sdof));
     reset_camera();
 }
 
@@ -333,4 +333,4 @@ void BoardView::leaveEvent(QEvent*) {
     pointer_.reset();
 }
 
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

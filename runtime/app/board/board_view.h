@@ -29,11 +29,11 @@
 #include "runtime/doi/doi_stage.h"
 #include "runtime/project.h"
 
-namespace fovea::sdof {
+namespace fovea::instruments::sdof {
 class BoardBlur;
 }
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 
 // Where the board reads from. The alarm engine and DOI stage may be absent.
 struct BoardFeeds {
@@ -124,7 +124,7 @@ class BoardView final : public QWidget {
     std::vector<LevelTransition> transitions_;
     std::vector<qint64> transition_start_ms_;
     QElapsedTimer clock_;  // presentation time for animations only, never data time
-    std::unique_ptr<sdof::BoardBlur> blur_;
+    std::unique_ptr<instruments::sdof::BoardBlur> blur_;
     QImage frame_image_;  // the frame, when instruments are blurred (composited in an image)
     void paint_debug_overlay(QPainter& painter) const;
 
@@ -136,4 +136,4 @@ class BoardView final : public QWidget {
     bool dragged_ = false;
 };
 
-}  // namespace fovea::app::board
+}  // namespace fovea::runtime::app::board

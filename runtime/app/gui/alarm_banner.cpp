@@ -14,7 +14,7 @@
 #include "runtime/app/gui/palette.h"
 #include "runtime/duration.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 using alarms::AlarmState;
 
@@ -307,4 +307,4 @@ void AlarmBanner::paint_counts(QPainter& p, QRectF& room) const {
     room.setRight(std::max(room.left(), right - 8));
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

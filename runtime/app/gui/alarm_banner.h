@@ -21,7 +21,7 @@
 
 class QPushButton;
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 class AlarmFeed;
 
@@ -80,4 +80,4 @@ class AlarmBanner final : public QWidget {
     QString last_summary_;
 };
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -2,7 +2,7 @@
 
 #include "runtime/app/gui/alarm_style.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 using Action = alarms::OperatorCommand::Action;
 
@@ -105,4 +105,4 @@ QString AlarmFeed::return_to_service(std::uint32_t rule) {
     return send(rule, Action::ReturnToService, {}, 0, "return requested");
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

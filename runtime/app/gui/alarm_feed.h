@@ -24,7 +24,7 @@
 #include "models/signal_registry.h"
 #include "runtime/alarms/alarm_engine.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 class AlarmFeed final : public QObject {
     Q_OBJECT
@@ -87,4 +87,4 @@ class AlarmFeed final : public QObject {
     std::map<std::uint32_t, Pending> pending_;
 };
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -18,7 +18,7 @@
 #include "runtime/app/gui/palette.h"
 #include "runtime/duration.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 using alarms::AlarmState;
 
@@ -378,4 +378,4 @@ void AlarmList::update_status() {
     rejection_->setVisible(!rejected.isEmpty());
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -25,7 +25,7 @@ class QPushButton;
 class QTableView;
 class QToolButton;
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 class AlarmFeed;
 
@@ -107,4 +107,4 @@ class AlarmList final : public QWidget {
     QLabel* status_ = nullptr;
 };
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

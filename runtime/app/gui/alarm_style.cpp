@@ -9,7 +9,7 @@
 
 #include "runtime/app/gui/palette.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 using alarms::AlarmPriority;
 using alarms::AlarmState;
@@ -189,4 +189,4 @@ QString format_alarm_quality(const alarms::AlarmView& v) {
     return QStringLiteral("? questionable: ") + why;
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -18,7 +18,7 @@
 class QPainter;
 class QPointF;
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 QColor priority_colour(alarms::AlarmPriority p);
 // 0 for critical ... 3 for low: the sort order, most important first.
@@ -54,4 +54,4 @@ QString format_alarm_value(const alarms::AlarmView& view, const QString& unit);
 // "? questionable: stale" or "? questionable: bad/no_communication".
 QString format_alarm_quality(const alarms::AlarmView& view);
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

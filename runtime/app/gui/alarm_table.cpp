@@ -8,7 +8,7 @@
 #include "runtime/app/gui/alarm_style.h"
 #include "runtime/app/gui/palette.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 using alarms::AlarmState;
 
@@ -306,4 +306,4 @@ bool AlarmFilter::lessThan(const QModelIndex& left, const QModelIndex& right) co
     return key(left) < key(right);
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

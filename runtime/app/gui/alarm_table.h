@@ -12,7 +12,7 @@
 #include <array>
 #include <cstdint>
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 class AlarmFeed;
 
@@ -92,4 +92,4 @@ class AlarmFilter final : public QSortFilterProxyModel {
     StateGroup group_ = StateGroup::NeedsAttention;
 };
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

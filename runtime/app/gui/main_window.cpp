@@ -23,7 +23,7 @@
 #include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/signal_table.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 namespace {
 
@@ -348,4 +348,4 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->accept();
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -21,19 +21,19 @@ class QLabel;
 class QSettings;
 class QTimer;
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 class SignalBrowser;
 class AlarmFeed;
 class AlarmBanner;
 class AlarmList;
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui
 
-namespace fovea::app::board {
+namespace fovea::runtime::app::board {
 class BoardView;
 }
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 class MainWindow final : public QMainWindow {
     Q_OBJECT
@@ -118,4 +118,4 @@ class MainWindow final : public QMainWindow {
     QByteArray state_before_control_room_;
 };
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

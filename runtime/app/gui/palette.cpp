@@ -1,6 +1,6 @@
 #include "runtime/app/gui/palette.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 QPalette control_room_palette() {
     QPalette p;
@@ -21,4 +21,4 @@ QPalette control_room_palette() {
     return p;
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -6,7 +6,7 @@
 #include <QColor>
 #include <QPalette>
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 struct Colours {
     static QColor background() { return {0x22, 0x24, 0x27}; }
@@ -23,4 +23,4 @@ struct Colours {
 // The dark palette applied to the whole application.
 QPalette control_room_palette();
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -11,7 +11,7 @@
 
 #include "runtime/app/gui/palette.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 namespace {
 QString seconds_text(std::int64_t ns) {
@@ -159,4 +159,4 @@ bool ReplayTimeline::looping() const {
     return loop_->isChecked();
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

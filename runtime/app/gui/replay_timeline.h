@@ -13,7 +13,7 @@ class QComboBox;
 class QLabel;
 class QToolButton;
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 // The track: the replay's span with a tick per alarm activation and the position;
 // dragging it seeks (on release), clicking jumps.
@@ -81,4 +81,4 @@ class ReplayTimeline final : public QWidget {
     bool playing_ = true;
 };
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

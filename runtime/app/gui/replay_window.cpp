@@ -15,7 +15,7 @@
 #include "runtime/app/gui/window_app.h"
 #include "runtime/session.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 namespace {
 
@@ -227,4 +227,4 @@ int open_replay_window(runtime::Project project, ReplayLogs logs, double speed, 
     return code;
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

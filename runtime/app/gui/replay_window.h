@@ -23,7 +23,7 @@
 
 class QToolBar;
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 class MainWindow;
 class ReplayTimeline;
@@ -88,4 +88,4 @@ class ReplayController final : public QObject {
 int open_replay_window(runtime::Project project, ReplayLogs logs, double speed, int argc,
                        char** argv);
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

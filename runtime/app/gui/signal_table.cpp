@@ -7,7 +7,7 @@
 
 #include "runtime/app/gui/palette.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 QString format_value(double value) { return QString::number(value, 'g', 6); }
 
@@ -114,4 +114,4 @@ SignalBrowser::SignalBrowser(const models::ProcessModel& model, QWidget* parent)
     layout->addWidget(view_);
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -14,7 +14,7 @@
 class QLineEdit;
 class QTableView;
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 class SignalTableModel final : public QAbstractTableModel {
     Q_OBJECT
@@ -66,4 +66,4 @@ QString format_value(double value);
 // depends on colour alone.
 QString format_quality_cue(models::Quality q);
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

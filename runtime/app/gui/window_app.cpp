@@ -25,7 +25,7 @@
 #include "runtime/project.h"
 #include "runtime/session.h"
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 namespace {
 
@@ -40,7 +40,7 @@ bool add_volume_panel(MainWindow& window, runtime::Session& session) {
         return false;
     }
     auto* panel =
-        new volume::VolumePanel(setup->volume, std::move(setup->focus_context), setup->global);
+        new instruments::volume::VolumePanel(setup->volume, std::move(setup->focus_context), setup->global);
     window.add_panel(QObject::tr("Volume"), panel, Qt::LeftDockWidgetArea);
     std::vector<std::pair<std::string, models::SignalId>> linked;
     for (const auto& object : config->objects)
@@ -63,16 +63,16 @@ bool add_volume_panel(MainWindow& window, runtime::Session& session) {
 void add_signal_overview(MainWindow& window, runtime::Session& session) {
     QSettings settings;
     QString problem;
-    const sdof::Calibration calibration = sdof::load_calibration(settings, &problem);
+    const instruments::sdof::Calibration calibration = instruments::sdof::load_calibration(settings, &problem);
     if (!problem.isEmpty())
         fmt::print(stderr, "fovea: blur calibration in {}: {}\n", settings.fileName().toStdString(),
                    problem.toStdString());
-    auto* dock = new sdof::OverviewDock(
-        session.engine().model(), sdof::settings_from_project(session.project().sdof), calibration);
+    auto* dock = new instruments::sdof::OverviewDock(
+        session.engine().model(), instruments::sdof::settings_from_project(session.project().sdof), calibration);
     window.add_panel(QObject::tr("Signal overview"), dock, Qt::RightDockWidgetArea);
-    QObject::connect(dock, &sdof::OverviewDock::calibrationChanged, dock, [dock] {
+    QObject::connect(dock, &instruments::sdof::OverviewDock::calibrationChanged, dock, [dock] {
         QSettings store;
-        sdof::save_calibration(store, dock->calibration());
+        instruments::sdof::save_calibration(store, dock->calibration());
     });
     auto clock = std::make_shared<QElapsedTimer>();
     clock->start();
@@ -150,4 +150,4 @@ int open_window(const std::string& project_path, int argc, char** argv) {
     return code;
 }
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui

@@ -11,7 +11,7 @@ namespace fovea::runtime {
 class Session;
 }
 
-namespace fovea::app::gui {
+namespace fovea::runtime::app::gui {
 
 // True when a window can be shown ($DISPLAY, $WAYLAND_DISPLAY or an explicit
 // QT_QPA_PLATFORM such as offscreen).
@@ -34,4 +34,4 @@ std::unique_ptr<MainWindow> make_main_window(runtime::Session& session);
 // Loads the project, starts its session and shows the window; returns the exit code.
 int open_window(const std::string& project_path, int argc, char** argv);
 
-}  // namespace fovea::app::gui
+}  // namespace fovea::runtime::app::gui
