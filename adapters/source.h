@@ -18,15 +18,15 @@ std::string_view to_string(LinkState s);
 
 struct SourceStatus {
     LinkState state = LinkState::Stopped;
-    std::uint64_t frames = 0;    // frames, polls or log lines read
-    std::uint64_t samples = 0;   // samples handed to the sink
-    std::uint64_t dropped = 0;   // samples the sink refused, plus what the source itself lost
-    std::uint64_t errors = 0;    // I/O errors, malformed input
-    std::string last_error;      // empty when none
+    std::uint64_t frames = 0;   // frames, polls or log lines read
+    std::uint64_t samples = 0;  // samples handed to the sink
+    std::uint64_t dropped = 0;  // samples the sink refused, plus what the source itself lost
+    std::uint64_t errors = 0;   // I/O errors, malformed input
+    std::string last_error;     // empty when none
 };
 
 class Source {
-public:
+  public:
     virtual ~Source() = default;
     virtual std::string_view name() const = 0;
     // Starts the source's own thread; it pushes into `sink` until stop().

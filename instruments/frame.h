@@ -27,7 +27,7 @@ struct SourceInput {
 };
 
 struct FrameInput {
-    std::int64_t now_ns = 0;  // data time of this frame (same clock as the samples)
+    std::int64_t now_ns = 0;               // data time of this frame (same clock as the samples)
     std::span<const SourceInput> sources;  // in the order of the spec's sources
 };
 

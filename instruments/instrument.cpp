@@ -22,7 +22,9 @@ constexpr double kSmoothingSeconds = 0.4;
 // Unacknowledged alarm cues flash at 1 Hz (ISA-101 / ISA-18.2 practice).
 constexpr std::int64_t kFlashHalfPeriodNs = 500'000'000;
 
-bool flash_on(std::int64_t now_ns) { return ((now_ns / kFlashHalfPeriodNs) & 1) == 0; }
+bool flash_on(std::int64_t now_ns) {
+    return ((now_ns / kFlashHalfPeriodNs) & 1) == 0;
+}
 
 struct Hasher {
     std::uint64_t h = 1469598103934665603ull;
@@ -38,8 +40,10 @@ struct Hasher {
 std::string range_message(const ValidRange& valid, double value, const Options& o) {
     if (!valid.message.empty()) return valid.message;
     if (value > valid.max)
-        return fmt::format("above valid range (max {})", format_value(valid.max, NumberBase::Decimal, o.decimals));
-    return fmt::format("below valid range (min {})", format_value(valid.min, NumberBase::Decimal, o.decimals));
+        return fmt::format("above valid range (max {})",
+                           format_value(valid.max, NumberBase::Decimal, o.decimals));
+    return fmt::format("below valid range (min {})",
+                       format_value(valid.min, NumberBase::Decimal, o.decimals));
 }
 
 }  // namespace
@@ -48,7 +52,8 @@ Instrument::Instrument(InstrumentSpec spec) : spec_(std::move(spec)) {
     if (!spec_.sources.empty()) {
         lo_ = spec_.sources[0].min;
         hi_ = spec_.sources[0].max;
-        for (const SourceSpec& s : spec_.sources) {  // one scale over every source (multi-instruments)
+        for (const SourceSpec& s :
+             spec_.sources) {  // one scale over every source (multi-instruments)
             lo_ = std::min(lo_, s.min);
             hi_ = std::max(hi_, s.max);
         }
@@ -57,7 +62,9 @@ Instrument::Instrument(InstrumentSpec spec) : spec_(std::move(spec)) {
     smoothed_.assign(spec_.sources.size(), std::numeric_limits<double>::quiet_NaN());
 }
 
-QSizeF Instrument::preferred_size() const { return detail::preferred_size(spec_); }
+QSizeF Instrument::preferred_size() const {
+    return detail::preferred_size(spec_);
+}
 
 void Instrument::advance(const FrameInput& in) {
     const double dt = started_ ? static_cast<double>(in.now_ns - last_now_ns_) * 1e-9 : 0.0;
@@ -65,8 +72,10 @@ void Instrument::advance(const FrameInput& in) {
     smoothed_.resize(in.sources.size(), std::numeric_limits<double>::quiet_NaN());
     for (std::size_t i = 0; i < in.sources.size(); ++i) {
         const double v = in.sources[i].value;
-        if (std::isnan(smoothed_[i]) || std::isnan(v)) smoothed_[i] = v;
-        else smoothed_[i] += a * (v - smoothed_[i]);
+        if (std::isnan(smoothed_[i]) || std::isnan(v))
+            smoothed_[i] = v;
+        else
+            smoothed_[i] += a * (v - smoothed_[i]);
     }
     last_now_ns_ = in.now_ns;
     started_ = true;
@@ -92,7 +101,8 @@ std::optional<RangeWarning> Instrument::range_warning() const {
 }
 
 void Instrument::ensure_static(QSizeF size, qreal dpr) {
-    const QSize pixels(static_cast<int>(std::ceil(size.width() * dpr)), static_cast<int>(std::ceil(size.height() * dpr)));
+    const QSize pixels(static_cast<int>(std::ceil(size.width() * dpr)),
+                       static_cast<int>(std::ceil(size.height() * dpr)));
     if (!static_.isNull() && pixels == static_size_ && dpr == static_dpr_) return;
     // Opaque (the panel covers every pixel), so RGB32: blitting it is a plain copy.
     static_ = QImage(pixels, QImage::Format_RGB32);
@@ -124,7 +134,9 @@ namespace {
 
 // Kinds whose picture takes only a few distinct states: the whole instrument is kept
 // per state and blitted.
-bool discrete(Kind k) { return k == Kind::Led || k == Kind::Icon || k == Kind::Text; }
+bool discrete(Kind k) {
+    return k == Kind::Led || k == Kind::Icon || k == Kind::Text;
+}
 constexpr std::size_t kCompositesKept = 4;
 
 }  // namespace
@@ -135,7 +147,8 @@ void Instrument::paint(QPainter& painter, const QRectF& rect, const FrameInput& 
     const qreal dpr = painter.device() ? painter.device()->devicePixelRatioF() : 1.0;
     // Snap to device pixels so the cached layer is blitted, not resampled.
     const QPointF origin(std::round(rect.left() * dpr) / dpr, std::round(rect.top() * dpr) / dpr);
-    const QSizeF size(std::max(8.0, std::round(rect.width() * dpr) / dpr), std::max(8.0, std::round(rect.height() * dpr) / dpr));
+    const QSizeF size(std::max(8.0, std::round(rect.width() * dpr) / dpr),
+                      std::max(8.0, std::round(rect.height() * dpr) / dpr));
     const detail::Collective collective = detail::collect(in.sources, spec_.valid);
     const std::uint64_t key = visual_key(in, collective);
     painted_key_ = key;
@@ -143,7 +156,8 @@ void Instrument::paint(QPainter& painter, const QRectF& rect, const FrameInput& 
     display_rects_.clear();
     if (cache_enabled_ && discrete(spec_.kind)) {
         ensure_static(size, dpr);
-        auto it = std::find_if(composites_.begin(), composites_.end(), [&](const auto& c) { return c.first == key; });
+        auto it = std::find_if(composites_.begin(), composites_.end(),
+                               [&](const auto& c) { return c.first == key; });
         if (it == composites_.end()) {
             if (composites_.size() >= kCompositesKept) composites_.erase(composites_.begin());
             composites_.emplace_back(key, static_.copy());
@@ -170,8 +184,16 @@ void Instrument::paint(QPainter& painter, const QRectF& rect, const FrameInput& 
 
 void Instrument::paint_dynamic_layer(QPainter& painter, QSizeF size, const FrameInput& in,
                                      const detail::Collective& collective) {
-    const detail::Dynamic d{spec_, lo_, hi_, in.sources, collective, smoothed_, in.now_ns, flash_on(in.now_ns),
-                            &display_rects_, cache_enabled_ ? &history_layer_ : nullptr};
+    const detail::Dynamic d{spec_,
+                            lo_,
+                            hi_,
+                            in.sources,
+                            collective,
+                            smoothed_,
+                            in.now_ns,
+                            flash_on(in.now_ns),
+                            &display_rects_,
+                            cache_enabled_ ? &history_layer_ : nullptr};
     painter.setRenderHint(QPainter::TextAntialiasing, true);
     detail::paint_dynamic(painter, size, d);
     std::string range_text;
@@ -188,8 +210,10 @@ std::uint64_t Instrument::visual_key(const FrameInput& in, const detail::Collect
     Hasher h;
     bool flashing = false;
     for (const SourceInput& s : in.sources) {
-        h.add(static_cast<std::uint64_t>(s.quality.severity) | static_cast<std::uint64_t>(s.quality.reason) << 8 |
-              static_cast<std::uint64_t>(s.alarm) << 16 | static_cast<std::uint64_t>(s.unacknowledged) << 24 |
+        h.add(static_cast<std::uint64_t>(s.quality.severity) |
+              static_cast<std::uint64_t>(s.quality.reason) << 8 |
+              static_cast<std::uint64_t>(s.alarm) << 16 |
+              static_cast<std::uint64_t>(s.unacknowledged) << 24 |
               static_cast<std::uint64_t>(s.value > spec_.valid.max) << 32 |
               static_cast<std::uint64_t>(s.value < spec_.valid.min) << 33);
         flashing = flashing || (s.unacknowledged && s.alarm != AlarmPriority::None);
@@ -202,7 +226,9 @@ std::uint64_t Instrument::visual_key(const FrameInput& in, const detail::Collect
     };
     switch (spec_.kind) {
         case Kind::Led: {
-            const bool on = o.led == LedMode::Value ? !std::isnan(c.value) && c.value >= o.led_threshold : c.ok();
+            const bool on = o.led == LedMode::Value
+                                ? !std::isnan(c.value) && c.value >= o.led_threshold
+                                : c.ok();
             h.add(static_cast<std::uint64_t>(on));
             break;
         }
@@ -217,15 +243,19 @@ std::uint64_t Instrument::visual_key(const FrameInput& in, const detail::Collect
             h.add(index);
             break;
         }
-        case Kind::Numeric: add_text(c.value, o.base); break;
+        case Kind::Numeric:
+            add_text(c.value, o.base);
+            break;
         case Kind::Bar:
         case Kind::Gauge:
             // A thousandth of the scale is below a pixel on any sensible size.
-            h.add(static_cast<std::uint64_t>(std::lround(value_fraction(c.value, lo_, hi_) * 4096)));
+            h.add(
+                static_cast<std::uint64_t>(std::lround(value_fraction(c.value, lo_, hi_) * 4096)));
             h.add(static_cast<std::uint64_t>(std::isnan(c.value)));
             if (o.actual_value) add_text(c.value, NumberBase::Decimal);
             if (o.history_ns > 0 && o.history_marks > 1)
-                h.add(static_cast<std::uint64_t>(detail::history_step_index(in.now_ns, o.history_ns, o.history_marks)));
+                h.add(static_cast<std::uint64_t>(
+                    detail::history_step_index(in.now_ns, o.history_ns, o.history_marks)));
             break;
         case Kind::MultiBar:
         case Kind::MultiGauge:
@@ -238,12 +268,14 @@ std::uint64_t Instrument::visual_key(const FrameInput& in, const detail::Collect
             }
             // The trace scrolls by one pixel per window / width.
             const double width = std::max(1.0, preferred_size().width() - 40.0);
-            h.add(static_cast<std::uint64_t>(static_cast<double>(in.now_ns) / (static_cast<double>(o.history_ns) / width)));
+            h.add(static_cast<std::uint64_t>(static_cast<double>(in.now_ns) /
+                                             (static_cast<double>(o.history_ns) / width)));
             break;
         }
     }
     // The warning's "s ago" text changes every tenth of a second.
-    if (out_of_range_since_) h.add(static_cast<std::uint64_t>((in.now_ns - *out_of_range_since_) / 100'000'000));
+    if (out_of_range_since_)
+        h.add(static_cast<std::uint64_t>((in.now_ns - *out_of_range_since_) / 100'000'000));
     return h.h;
 }
 
@@ -258,7 +290,8 @@ bool Instrument::needs_repaint(const FrameInput& in) const {
     // Entering or leaving the valid range changes the warning.
     bool outside = false;
     for (const SourceInput& s : in.sources)
-        outside = outside || (!s.quality.is_bad() && !std::isnan(s.value) && !spec_.valid.contains(s.value));
+        outside = outside ||
+                  (!s.quality.is_bad() && !std::isnan(s.value) && !spec_.valid.contains(s.value));
     if (outside != out_of_range_since_.has_value()) return true;
     return visual_key(in, detail::collect(in.sources, spec_.valid)) != painted_key_;
 }

@@ -38,7 +38,7 @@ struct RangeWarning {
 };
 
 class Instrument {
-public:
+  public:
     explicit Instrument(InstrumentSpec spec);
 
     const InstrumentSpec& spec() const { return spec_; }
@@ -68,11 +68,12 @@ public:
     // coordinates), for tests of overlap avoidance.
     const std::vector<QRectF>& value_display_rects() const { return display_rects_; }
 
-private:
+  private:
     void advance(const FrameInput& in);
     void ensure_static(QSizeF size, qreal dpr);
     void render_static(QPainter& p, QSizeF size);
-    void paint_dynamic_layer(QPainter& p, QSizeF size, const FrameInput& in, const detail::Collective& c);
+    void paint_dynamic_layer(QPainter& p, QSizeF size, const FrameInput& in,
+                             const detail::Collective& c);
     std::uint64_t visual_key(const FrameInput& in, const detail::Collective& c) const;
 
     InstrumentSpec spec_;
@@ -83,7 +84,8 @@ private:
     QSize static_size_;
     qreal static_dpr_ = 0.0;
     std::size_t static_renders_ = 0;
-    std::vector<std::pair<std::uint64_t, QImage>> composites_;  // led, icon, text: whole pictures per state
+    std::vector<std::pair<std::uint64_t, QImage>>
+        composites_;                    // led, icon, text: whole pictures per state
     detail::LayerCache history_layer_;  // bar and gauge history marks
     QImage background_;
     bool background_loaded_ = false;

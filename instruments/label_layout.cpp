@@ -5,13 +5,15 @@
 
 namespace fovea::instruments {
 
-std::vector<double> place_labels(std::span<const double> desired, double extent, double lo, double hi) {
+std::vector<double> place_labels(std::span<const double> desired, double extent, double lo,
+                                 double hi) {
     const std::size_t n = desired.size();
     std::vector<double> out(n);
     if (n == 0) return out;
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return desired[a] < desired[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return desired[a] < desired[b]; });
 
     // A cluster holds consecutive labels (in sorted order) packed `extent` apart; its
     // start minimises the squared displacement: mean of (wish_i - i * extent).
@@ -35,17 +37,20 @@ std::vector<double> place_labels(std::span<const double> desired, double extent,
         while (clusters.size() > 1) {
             Cluster& cur = clusters.back();
             Cluster& prev = clusters[clusters.size() - 2];
-            const double prev_end = clamped_start(prev) + extent * static_cast<double>(prev.count - 1);
+            const double prev_end =
+                clamped_start(prev) + extent * static_cast<double>(prev.count - 1);
             if (prev_end + extent <= clamped_start(cur) + 1e-9) break;
             // Shift cur's wishes by prev.count slots, then fold into prev.
-            prev.sum = (prev.sum + cur.sum - extent * static_cast<double>(prev.count) * static_cast<double>(cur.count));
+            prev.sum = (prev.sum + cur.sum -
+                        extent * static_cast<double>(prev.count) * static_cast<double>(cur.count));
             prev.count += cur.count;
             clusters.pop_back();
         }
     }
     for (const Cluster& c : clusters) {
         const double s = clamped_start(c);
-        for (std::size_t i = 0; i < c.count; ++i) out[order[c.first + i]] = s + extent * static_cast<double>(i);
+        for (std::size_t i = 0; i < c.count; ++i)
+            out[order[c.first + i]] = s + extent * static_cast<double>(i);
     }
     return out;
 }

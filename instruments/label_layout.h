@@ -13,6 +13,7 @@ namespace fovea::instruments {
 // [lo + extent/2, hi - extent/2] when that fits. Labels that collide form a cluster
 // centred on the mean of their wishes (least squares), clusters merge until none
 // overlap, then clusters are pushed inside the bounds.
-std::vector<double> place_labels(std::span<const double> desired, double extent, double lo, double hi);
+std::vector<double> place_labels(std::span<const double> desired, double extent, double lo,
+                                 double hi);
 
 }  // namespace fovea::instruments

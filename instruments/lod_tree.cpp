@@ -7,14 +7,17 @@
 namespace fovea::instruments {
 
 LodTree::LodTree(GroupSpec spec) : spec_(std::move(spec)) {
-    std::vector<Level> levels = spec_.levels.empty() ? default_levels(spec_.sources.size()) : spec_.levels;
+    std::vector<Level> levels =
+        spec_.levels.empty() ? default_levels(spec_.sources.size()) : spec_.levels;
     for (const Level& l : levels) {
         LevelInstruments li{l, {}};
         auto spec_of = [&](std::string caption, std::vector<SourceSpec> sources) {
-            return InstrumentSpec{l.kind, std::move(caption), std::move(sources), spec_.valid, l.options};
+            return InstrumentSpec{l.kind, std::move(caption), std::move(sources), spec_.valid,
+                                  l.options};
         };
         if (l.per_source) {
-            for (const SourceSpec& s : spec_.sources) li.instruments.emplace_back(spec_of(s.label, {s}));
+            for (const SourceSpec& s : spec_.sources)
+                li.instruments.emplace_back(spec_of(s.label, {s}));
         } else {
             li.instruments.emplace_back(spec_of(spec_.caption, spec_.sources));
         }
@@ -30,7 +33,8 @@ QSizeF LodTree::preferred_size(std::size_t level) const {
         total.setWidth(total.width() + s.width());
         total.setHeight(std::max(total.height(), s.height()));
     }
-    if (inst.size() > 1) total.setWidth(total.width() + kGap * static_cast<double>(inst.size() - 1));
+    if (inst.size() > 1)
+        total.setWidth(total.width() + kGap * static_cast<double>(inst.size() - 1));
     return total;
 }
 
@@ -45,7 +49,8 @@ std::vector<QSizeF> LodTree::preferred_sizes() const {
     return out;
 }
 
-void LodTree::paint(QPainter& painter, const QRectF& rect, const FrameInput& in, std::size_t level) {
+void LodTree::paint(QPainter& painter, const QRectF& rect, const FrameInput& in,
+                    std::size_t level) {
     auto& li = levels_.at(level);
     if (!li.level.per_source) {
         li.instruments.front().paint(painter, rect, in);
@@ -59,7 +64,8 @@ void LodTree::paint(QPainter& painter, const QRectF& rect, const FrameInput& in,
     double x = rect.left();
     for (std::size_t i = 0; i < n; ++i) {
         const double w = li.instruments[i].preferred_size().width() * scale;
-        const FrameInput one{in.now_ns, i < in.sources.size() ? in.sources.subspan(i, 1) : std::span<const SourceInput>{}};
+        const FrameInput one{in.now_ns, i < in.sources.size() ? in.sources.subspan(i, 1)
+                                                              : std::span<const SourceInput>{}};
         li.instruments[i].paint(painter, QRectF(x, rect.top(), w, rect.height()), one);
         x += w + kGap;
     }
@@ -68,11 +74,12 @@ void LodTree::paint(QPainter& painter, const QRectF& rect, const FrameInput& in,
 QSizeF LodTree::transition_size(QSizeF from, QSizeF to, double t) {
     const double s = std::clamp(t, 0.0, 1.0);
     const double e = s * s * (3 - 2 * s);
-    return {from.width() + (to.width() - from.width()) * e, from.height() + (to.height() - from.height()) * e};
+    return {from.width() + (to.width() - from.width()) * e,
+            from.height() + (to.height() - from.height()) * e};
 }
 
-void LodTree::paint_transition(QPainter& painter, const QRectF& rect, const FrameInput& in, std::size_t from,
-                               std::size_t to, double t) {
+void LodTree::paint_transition(QPainter& painter, const QRectF& rect, const FrameInput& in,
+                               std::size_t from, std::size_t to, double t) {
     const double s = std::clamp(t, 0.0, 1.0);
     const double e = s * s * (3 - 2 * s);
     auto draw = [&](std::size_t level, double opacity) {
@@ -81,7 +88,8 @@ void LodTree::paint_transition(QPainter& painter, const QRectF& rect, const Fram
         const double k = std::min(rect.width() / want.width(), rect.height() / want.height());
         painter.save();
         painter.setOpacity(painter.opacity() * opacity);
-        painter.translate(rect.center().x() - want.width() * k / 2, rect.center().y() - want.height() * k / 2);
+        painter.translate(rect.center().x() - want.width() * k / 2,
+                          rect.center().y() - want.height() * k / 2);
         painter.scale(k, k);
         paint(painter, QRectF(QPointF(0, 0), want), in, level);
         painter.restore();
@@ -94,7 +102,8 @@ bool LodTree::needs_repaint(const FrameInput& in, std::size_t level) const {
     const auto& li = levels_.at(level);
     if (!li.level.per_source) return li.instruments.front().needs_repaint(in);
     for (std::size_t i = 0; i < li.instruments.size(); ++i) {
-        const FrameInput one{in.now_ns, i < in.sources.size() ? in.sources.subspan(i, 1) : std::span<const SourceInput>{}};
+        const FrameInput one{in.now_ns, i < in.sources.size() ? in.sources.subspan(i, 1)
+                                                              : std::span<const SourceInput>{}};
         if (li.instruments[i].needs_repaint(one)) return true;
     }
     return false;

@@ -22,7 +22,7 @@ class QPainter;
 namespace fovea::instruments {
 
 class LodTree {
-public:
+  public:
     // An empty `levels` list gets default_levels(spec.sources.size()).
     explicit LodTree(GroupSpec spec);
 
@@ -41,8 +41,8 @@ public:
     // preferred size, fitted into rect (aspect kept, centred), `from` fading out as
     // `to` fades in (smoothstep in t). The application runs t from 0 to 1 in at most
     // 300 ms and grows rect with transition_size().
-    void paint_transition(QPainter& painter, const QRectF& rect, const FrameInput& in, std::size_t from,
-                          std::size_t to, double t);
+    void paint_transition(QPainter& painter, const QRectF& rect, const FrameInput& in,
+                          std::size_t from, std::size_t to, double t);
     static QSizeF transition_size(QSizeF from, QSizeF to, double t);
 
     bool needs_repaint(const FrameInput& in, std::size_t level) const;
@@ -52,7 +52,7 @@ public:
     // The instruments of one level (one, or one per source for "bars", "gauges", ...).
     std::vector<Instrument>& instruments(std::size_t level) { return levels_[level].instruments; }
 
-private:
+  private:
     struct LevelInstruments {
         Level level;
         std::vector<Instrument> instruments;

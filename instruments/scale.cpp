@@ -43,8 +43,8 @@ std::string integer_in_base(double value, int bits_per_digit, int digits, const 
     const double rounded = std::round(value);
     const bool negative = rounded < 0;
     // Beyond 2^63 a double has no integer meaning worth showing digit by digit.
-    const std::uint64_t magnitude = std::abs(rounded) >= 9.2e18 ? UINT64_MAX
-                                                                : static_cast<std::uint64_t>(std::abs(rounded));
+    const std::uint64_t magnitude =
+        std::abs(rounded) >= 9.2e18 ? UINT64_MAX : static_cast<std::uint64_t>(std::abs(rounded));
     std::string d;
     for (std::uint64_t m = magnitude; m != 0; m >>= bits_per_digit)
         d.insert(d.begin(), "0123456789ABCDEF"[m & ((1u << bits_per_digit) - 1)]);
@@ -66,20 +66,25 @@ std::string format_value(double value, NumberBase base, int decimals, int digits
     if (std::isnan(value)) return "--";
     if (std::isinf(value)) return value > 0 ? "+inf" : "-inf";
     switch (base) {
-        case NumberBase::Hexadecimal: return integer_in_base(value, 4, digits, "0x");
-        case NumberBase::Binary: return integer_in_base(value, 1, digits, "0b");
-        case NumberBase::Decimal: break;
+        case NumberBase::Hexadecimal:
+            return integer_in_base(value, 4, digits, "0x");
+        case NumberBase::Binary:
+            return integer_in_base(value, 1, digits, "0b");
+        case NumberBase::Decimal:
+            break;
     }
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 9), value);
     std::string s = buf;
-    if (s.starts_with("-") && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);  // no "-0.0"
+    if (s.starts_with("-") && s.find_first_not_of("-0.") == std::string::npos)
+        s.erase(0, 1);  // no "-0.0"
     return s;
 }
 
 std::string format_tick(double value, double step) {
     int decimals = 0;
-    for (double s = step; decimals < 6 && std::abs(s - std::round(s)) > 1e-6 * std::max(1.0, s); s *= 10)
+    for (double s = step; decimals < 6 && std::abs(s - std::round(s)) > 1e-6 * std::max(1.0, s);
+         s *= 10)
         ++decimals;
     return format_value(value, NumberBase::Decimal, decimals);
 }

@@ -17,14 +17,33 @@ namespace fovea::instruments {
 
 // The instrument kinds of thesis section 7.4 (TTPView: bar, gauge, trace, led,
 // numerical, icon, text) plus the multi-instruments of section 7.2.2.
-enum class Kind : std::uint8_t { Led, Numeric, Bar, Gauge, Icon, Text, Trace, MultiBar, MultiGauge };
+enum class Kind : std::uint8_t {
+    Led,
+    Numeric,
+    Bar,
+    Gauge,
+    Icon,
+    Text,
+    Trace,
+    MultiBar,
+    MultiGauge
+};
 
 enum class NumberBase : std::uint8_t { Decimal, Hexadecimal, Binary };
 
 // Icons drawn with QPainter (no SVG in Debian 12's Qt): a traffic light with one lamp
 // lit (the lamp's position is the shape twin of its colour), and plain symbols.
 enum class Icon : std::uint8_t {
-    None, TrafficOff, TrafficGreen, TrafficAmber, TrafficRed, Check, Cross, ArrowUp, ArrowDown, Circle
+    None,
+    TrafficOff,
+    TrafficGreen,
+    TrafficAmber,
+    TrafficRed,
+    Check,
+    Cross,
+    ArrowUp,
+    ArrowDown,
+    Circle
 };
 
 // LED: Ok is the collective state of every source (no alarm, inside the valid range, no
@@ -48,11 +67,11 @@ struct Options {
     bool actual_value = true;  // the numeric read-out of bar, gauge, trace and multi-instruments
     std::string background;    // path of an image drawn behind the instrument; empty: none
     NumberBase base = NumberBase::Decimal;  // numeric instruments
-    int decimals = 1;          // decimal read-outs
-    int digits = 0;            // minimum digits of hexadecimal and binary read-outs (zero-padded)
+    int decimals = 1;                       // decimal read-outs
+    int digits = 0;  // minimum digits of hexadecimal and binary read-outs (zero-padded)
     // History encoding (bar, gauge) and the time span of a trace; 0 turns history off.
     std::int64_t history_ns = 10'000'000'000;
-    int history_marks = 10;    // bar history lines / gauge needle tips, the current one included
+    int history_marks = 10;  // bar history lines / gauge needle tips, the current one included
     std::vector<Interval> intervals;  // icon and text instruments
     LedMode led = LedMode::Ok;
     double led_threshold = 0.5;
@@ -66,8 +85,10 @@ struct ValidRange {
     std::string message;
 
     bool contains(double v) const { return v >= min && v <= max; }
-    bool bounded() const { return min > -std::numeric_limits<double>::infinity() ||
-                                  max < std::numeric_limits<double>::infinity(); }
+    bool bounded() const {
+        return min > -std::numeric_limits<double>::infinity() ||
+               max < std::numeric_limits<double>::infinity();
+    }
 };
 
 // One level of a group's tree. `per_source` levels ("bars", "gauges", ...) show one
@@ -84,7 +105,7 @@ struct Level {
 struct SourceSpec {
     std::string label;  // short name in multi-instruments and traces
     std::string unit;
-    double min = 0.0;   // scale range
+    double min = 0.0;  // scale range
     double max = 100.0;
 };
 
@@ -117,13 +138,20 @@ struct LevelName {
     bool per_source;
 };
 inline constexpr std::array<LevelName, 15> kLevelNames{{
-    {"led", Kind::Led, false},           {"numeric", Kind::Numeric, false},
-    {"bar", Kind::Bar, false},           {"gauge", Kind::Gauge, false},
-    {"icon", Kind::Icon, false},         {"text", Kind::Text, false},
-    {"trace", Kind::Trace, false},       {"multibar", Kind::MultiBar, false},
-    {"multigauge", Kind::MultiGauge, false}, {"leds", Kind::Led, true},
-    {"numerics", Kind::Numeric, true},   {"bars", Kind::Bar, true},
-    {"gauges", Kind::Gauge, true},       {"icons", Kind::Icon, true},
+    {"led", Kind::Led, false},
+    {"numeric", Kind::Numeric, false},
+    {"bar", Kind::Bar, false},
+    {"gauge", Kind::Gauge, false},
+    {"icon", Kind::Icon, false},
+    {"text", Kind::Text, false},
+    {"trace", Kind::Trace, false},
+    {"multibar", Kind::MultiBar, false},
+    {"multigauge", Kind::MultiGauge, false},
+    {"leds", Kind::Led, true},
+    {"numerics", Kind::Numeric, true},
+    {"bars", Kind::Bar, true},
+    {"gauges", Kind::Gauge, true},
+    {"icons", Kind::Icon, true},
     {"texts", Kind::Text, true},
 }};
 
@@ -144,9 +172,15 @@ struct IconName {
     Icon icon;
 };
 inline constexpr std::array<IconName, 10> kIconNames{{
-    {"none", Icon::None},            {"traffic-off", Icon::TrafficOff}, {"traffic-green", Icon::TrafficGreen},
-    {"traffic-amber", Icon::TrafficAmber}, {"traffic-red", Icon::TrafficRed}, {"check", Icon::Check},
-    {"cross", Icon::Cross},          {"arrow-up", Icon::ArrowUp},       {"arrow-down", Icon::ArrowDown},
+    {"none", Icon::None},
+    {"traffic-off", Icon::TrafficOff},
+    {"traffic-green", Icon::TrafficGreen},
+    {"traffic-amber", Icon::TrafficAmber},
+    {"traffic-red", Icon::TrafficRed},
+    {"check", Icon::Check},
+    {"cross", Icon::Cross},
+    {"arrow-up", Icon::ArrowUp},
+    {"arrow-down", Icon::ArrowDown},
     {"circle", Icon::Circle},
 }};
 

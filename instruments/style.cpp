@@ -9,15 +9,21 @@ namespace fovea::instruments::style {
 QColor alarm_color(AlarmPriority p) {
     switch (p) {
         case AlarmPriority::Critical:
-        case AlarmPriority::High: return {0xe0, 0x32, 0x2b};
-        case AlarmPriority::Medium: return {0xf0, 0x8c, 0x00};
-        case AlarmPriority::Low: return {0xe6, 0xd2, 0x00};
-        case AlarmPriority::None: break;
+        case AlarmPriority::High:
+            return {0xe0, 0x32, 0x2b};
+        case AlarmPriority::Medium:
+            return {0xf0, 0x8c, 0x00};
+        case AlarmPriority::Low:
+            return {0xe6, 0xd2, 0x00};
+        case AlarmPriority::None:
+            break;
     }
     return kValue;
 }
 
-QColor value_color(AlarmPriority p) { return p == AlarmPriority::None ? kValue : alarm_color(p); }
+QColor value_color(AlarmPriority p) {
+    return p == AlarmPriority::None ? kValue : alarm_color(p);
+}
 
 QColor source_color(std::size_t index) {
     static const std::array<QColor, 6> colors{{
@@ -41,7 +47,8 @@ const QFont& font(int pixel_size, bool bold) {
         slot = std::make_unique<QFont>(kFontFamily);
         slot->setPixelSize(static_cast<int>(i));
         slot->setBold(bold);
-        slot->setStyleStrategy(QFont::StyleStrategy(QFont::NoFontMerging | QFont::NoSubpixelAntialias));
+        slot->setStyleStrategy(
+            QFont::StyleStrategy(QFont::NoFontMerging | QFont::NoSubpixelAntialias));
         slot->setHintingPreference(QFont::PreferFullHinting);
     }
     return *slot;

@@ -15,20 +15,20 @@ namespace fovea::instruments::style {
 inline constexpr const char* kFontFamily = "DejaVu Sans";
 
 // Context (normal operation) greys.
-inline const QColor kPanel{0x2a, 0x2c, 0x2f};       // instrument background
-inline const QColor kFrame{0x4a, 0x4d, 0x52};       // instrument border
-inline const QColor kTrack{0x36, 0x39, 0x3d};       // empty bar track, gauge face ring
-inline const QColor kScale{0x8c, 0x90, 0x96};       // ticks and scale line
-inline const QColor kText{0xc4, 0xc7, 0xcb};        // captions and labels
-inline const QColor kDimText{0x86, 0x8a, 0x90};     // units, secondary text
-inline const QColor kValue{0xe6, 0xe8, 0xea};       // current value: bar fill, needle, read-out
-inline const QColor kBarFill{0x9a, 0x9e, 0xa4};     // normal bar fill
+inline const QColor kPanel{0x2a, 0x2c, 0x2f};    // instrument background
+inline const QColor kFrame{0x4a, 0x4d, 0x52};    // instrument border
+inline const QColor kTrack{0x36, 0x39, 0x3d};    // empty bar track, gauge face ring
+inline const QColor kScale{0x8c, 0x90, 0x96};    // ticks and scale line
+inline const QColor kText{0xc4, 0xc7, 0xcb};     // captions and labels
+inline const QColor kDimText{0x86, 0x8a, 0x90};  // units, secondary text
+inline const QColor kValue{0xe6, 0xe8, 0xea};    // current value: bar fill, needle, read-out
+inline const QColor kBarFill{0x9a, 0x9e, 0xa4};  // normal bar fill
 
 // Abnormal, by alarm priority (ISA-101: critical and high red, medium amber, low yellow).
 QColor alarm_color(AlarmPriority p);
 // The current value's colour: kValue when normal, the alarm colour otherwise.
 QColor value_color(AlarmPriority p);
-inline const QColor kWarning{0xe6, 0xd2, 0x00};     // valid-range warning sign (yellow)
+inline const QColor kWarning{0xe6, 0xd2, 0x00};  // valid-range warning sign (yellow)
 
 // Distinct, non-alarm colours for the sources of multi-instruments and traces (blue,
 // cyan and violet hues; never red, amber or yellow). Twinned by needle length, bar

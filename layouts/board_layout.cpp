@@ -8,7 +8,8 @@ namespace {
 
 glm::vec2 size_at(const BoardGroup& g, int level) {
     if (g.level_sizes.empty()) return glm::vec2(0.0f);
-    const auto l = static_cast<std::size_t>(std::clamp(level, 0, static_cast<int>(g.level_sizes.size()) - 1));
+    const auto l =
+        static_cast<std::size_t>(std::clamp(level, 0, static_cast<int>(g.level_sizes.size()) - 1));
     return glm::max(g.level_sizes[l], glm::vec2(0.0f));
 }
 
@@ -35,7 +36,8 @@ void BoardLayout::choose_levels(std::span<const BoardGroup> groups, glm::vec2 sc
     std::size_t offset = 0;
     for (std::size_t g = 0; g < groups.size(); ++g) {
         const std::size_t levels = groups[g].level_sizes.size();
-        lod_groups_[g] = {groups[g].doi, std::span<const float>(areas_).subspan(offset, levels), previous_levels_[g]};
+        lod_groups_[g] = {groups[g].doi, std::span<const float>(areas_).subspan(offset, levels),
+                          previous_levels_[g]};
         offset += levels;
     }
     LodConfig lod = config_.lod;
@@ -44,10 +46,12 @@ void BoardLayout::choose_levels(std::span<const BoardGroup> groups, glm::vec2 sc
     lod_.assign(lod_groups_, lod, frame_.lod);
 }
 
-glm::vec2 BoardLayout::parked_target(std::size_t nth, std::size_t count, glm::vec2 size, glm::vec2 screen) const {
+glm::vec2 BoardLayout::parked_target(std::size_t nth, std::size_t count, glm::vec2 size,
+                                     glm::vec2 screen) const {
     // Unanchored groups queue up along the right edge, in their order.
     const float x = screen.x - config_.spring.margin - size.x * 0.5f;
-    const float y = screen.y * (static_cast<float>(nth) + 0.5f) / static_cast<float>(std::max<std::size_t>(count, 1));
+    const float y = screen.y * (static_cast<float>(nth) + 0.5f) /
+                    static_cast<float>(std::max<std::size_t>(count, 1));
     return {x, y};
 }
 
@@ -58,16 +62,16 @@ void BoardLayout::place(std::span<const BoardGroup> groups) {
     std::size_t nth = 0, anchored = 0;
     for (std::size_t g = 0; g < groups.size(); ++g) {
         const glm::vec2 size = size_at(groups[g], frame_.lod.levels[g]);
-        const glm::vec2 target =
-            groups[g].anchor ? projected_[anchored++].pixel : parked_target(nth++, parked, size, screen_);
+        const glm::vec2 target = groups[g].anchor ? projected_[anchored++].pixel
+                                                  : parked_target(nth++, parked, size, screen_);
         springs_[g] = {size, target};
     }
     solver_.update(springs_);
     frame_.solve = solver_.solve(config_.iterations);
 }
 
-const BoardFrame& BoardLayout::update(std::span<const BoardGroup> groups, const models::scene::OrbitCamera& camera,
-                                      glm::vec2 screen) {
+const BoardFrame& BoardLayout::update(std::span<const BoardGroup> groups,
+                                      const models::scene::OrbitCamera& camera, glm::vec2 screen) {
     if (screen != screen_ || groups.size() != previous_levels_.size()) {
         reset();
         previous_levels_.assign(groups.size(), -1);

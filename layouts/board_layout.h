@@ -40,9 +40,9 @@ struct BoardGroup {
 };
 
 struct BoardConfig {
-    LodConfig lod;        // available_area is taken from the screen each frame
-    SpringConfig spring;  // screen is taken from update()
-    int iterations = 200; // spring iterations per frame (the solver stops earlier when stable)
+    LodConfig lod;         // available_area is taken from the screen each frame
+    SpringConfig spring;   // screen is taken from update()
+    int iterations = 200;  // spring iterations per frame (the solver stops earlier when stable)
     int max_fallbacks = 4;
     float fallback_factor = 0.75f;
     int recover_frames = 120;
@@ -68,19 +68,20 @@ struct BoardFrame {
 };
 
 class BoardLayout {
-public:
+  public:
     explicit BoardLayout(const BoardConfig& config = {});
 
-    const BoardFrame& update(std::span<const BoardGroup> groups, const models::scene::OrbitCamera& camera,
-                             glm::vec2 screen);
+    const BoardFrame& update(std::span<const BoardGroup> groups,
+                             const models::scene::OrbitCamera& camera, glm::vec2 screen);
     const BoardFrame& frame() const { return frame_; }
     // Forget last frame: the next update lays out from scratch.
     void reset();
 
-private:
+  private:
     void choose_levels(std::span<const BoardGroup> groups, glm::vec2 screen);
     void place(std::span<const BoardGroup> groups);
-    glm::vec2 parked_target(std::size_t nth, std::size_t count, glm::vec2 size, glm::vec2 screen) const;
+    glm::vec2 parked_target(std::size_t nth, std::size_t count, glm::vec2 size,
+                            glm::vec2 screen) const;
 
     BoardConfig config_;
     LodBudget lod_;

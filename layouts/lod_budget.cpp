@@ -11,9 +11,13 @@ namespace {
 constexpr double kEps = 1e-12;
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
-float clean_doi(float doi) { return std::isfinite(doi) ? std::clamp(doi, 0.0f, 1.0f) : 0.0f; }
+float clean_doi(float doi) {
+    return std::isfinite(doi) ? std::clamp(doi, 0.0f, 1.0f) : 0.0f;
+}
 
-double detail(int level, int levels) { return levels > 1 ? static_cast<double>(level) / (levels - 1) : 0.0; }
+double detail(int level, int levels) {
+    return levels > 1 ? static_cast<double>(level) / (levels - 1) : 0.0;
+}
 
 }  // namespace
 
@@ -24,13 +28,15 @@ int doi_level_cap(float doi, int levels, int current, float cap_hysteresis) {
     const int raised = static_cast<int>(std::floor(x + 0.5));
     int cap = std::min(raised, levels - 1);
     if (current > cap && current < levels) {
-        const int kept = static_cast<int>(std::floor(x + 0.5 + static_cast<double>(cap_hysteresis) * (levels - 1)));
+        const int kept = static_cast<int>(
+            std::floor(x + 0.5 + static_cast<double>(cap_hysteresis) * (levels - 1)));
         cap = std::max(cap, std::min(current, kept));
     }
     return cap;
 }
 
-void LodBudget::build_options(std::span<const LodGroup> groups, const LodConfig& config, LodResult& out) {
+void LodBudget::build_options(std::span<const LodGroup> groups, const LodConfig& config,
+                              LodResult& out) {
     const std::size_t n = groups.size();
     options_.clear();
     first_option_.assign(1, 0);
@@ -42,12 +48,15 @@ void LodBudget::build_options(std::span<const LodGroup> groups, const LodConfig&
         const int levels = static_cast<int>(group.areas.size());
         const double doi = clean_doi(group.doi);
         const int cap = levels == 0 ? 0
-                        : config.cap_by_doi ? doi_level_cap(group.doi, levels, group.current, config.cap_hysteresis)
-                                            : levels - 1;
+                        : config.cap_by_doi
+                            ? doi_level_cap(group.doi, levels, group.current, config.cap_hysteresis)
+                            : levels - 1;
         const std::size_t first = options_.size();
         for (int l = 0; l <= cap; ++l) {
-            const double area = levels == 0 ? 0.0 : std::max(0.0, static_cast<double>(group.areas[l]));
-            const double bonus = l == group.current ? static_cast<double>(config.hysteresis) * doi : 0.0;
+            const double area =
+                levels == 0 ? 0.0 : std::max(0.0, static_cast<double>(group.areas[l]));
+            const double bonus =
+                l == group.current ? static_cast<double>(config.hysteresis) * doi : 0.0;
             options_.push_back({area, doi * detail(l, levels) + bonus, l});
         }
         // The base is the smallest level (ties: more value, then the lower level).
@@ -99,7 +108,8 @@ void LodBudget::build_hulls() {
             while (hull.size() >= 2) {
                 const Point& a = hull[hull.size() - 2];
                 const Point& b = hull.back();
-                const double cross = (b.area - a.area) * (c.value - a.value) - (b.value - a.value) * (c.area - a.area);
+                const double cross = (b.area - a.area) * (c.value - a.value) -
+                                     (b.value - a.value) * (c.area - a.area);
                 if (cross < 0.0) break;  // b lies above the chord a-c: keep it
                 hull.pop_back();
             }
@@ -111,8 +121,9 @@ void LodBudget::build_hulls() {
             upgrades_.push_back({da, dv, dv / da, g, hull[k].level});
         }
     }
-    std::stable_sort(upgrades_.begin(), upgrades_.end(),
-                     [](const Upgrade& a, const Upgrade& b) { return a.efficiency > b.efficiency; });
+    std::stable_sort(upgrades_.begin(), upgrades_.end(), [](const Upgrade& a, const Upgrade& b) {
+        return a.efficiency > b.efficiency;
+    });
 }
 
 // Takes hull steps by efficiency while they fit; after the first that does not (the
@@ -176,8 +187,8 @@ void LodBudget::search(std::size_t depth, double capacity, double value) {
     }
 }
 
-void LodBudget::solve_core(double capacity_after_lp, double split_efficiency, const LodConfig& config,
-                           LodResult& out) {
+void LodBudget::solve_core(double capacity_after_lp, double split_efficiency,
+                           const LodConfig& config, LodResult& out) {
     const std::size_t n = base_level_.size();
     // The core: groups with a hull step closest in efficiency to the split.
     std::vector<double> distance(n, std::numeric_limits<double>::infinity());
@@ -266,7 +277,8 @@ void LodBudget::assign(std::span<const LodGroup> groups, const LodConfig& config
         const int levels = static_cast<int>(groups[g].areas.size());
         const int l = out.levels[g];
         out.value += clean_doi(groups[g].doi) * detail(l, levels);
-        out.area += levels == 0 ? 0.0 : std::max(0.0f, groups[g].areas[static_cast<std::size_t>(l)]);
+        out.area +=
+            levels == 0 ? 0.0 : std::max(0.0f, groups[g].areas[static_cast<std::size_t>(l)]);
     }
 }
 

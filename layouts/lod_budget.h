@@ -61,7 +61,7 @@ struct LodResult {
 int doi_level_cap(float doi, int levels, int current, float cap_hysteresis);
 
 class LodBudget {
-public:
+  public:
     // `out` is reused across frames to avoid allocation.
     void assign(std::span<const LodGroup> groups, const LodConfig& config, LodResult& out);
     LodResult assign(std::span<const LodGroup> groups, const LodConfig& config) {
@@ -70,7 +70,7 @@ public:
         return r;
     }
 
-private:
+  private:
     struct Option {          // one allowed level of one group
         double area = 0.0;   // above the group's base level
         double value = 0.0;  // objective, bonus included, above the base level
@@ -99,10 +99,10 @@ private:
     std::vector<Upgrade> upgrades_;  // all hull steps, best efficiency first
     std::vector<int> lp_level_;      // greedy levels (LP part only, before the fill-in)
     // Branch and bound over the core.
-    std::vector<std::size_t> core_;             // group indices
-    std::vector<Upgrade> core_upgrades_;        // hull steps of core groups, by efficiency
-    std::vector<std::size_t> core_position_;    // group -> depth in core_, or npos
-    std::vector<int> chosen_, best_choice_;     // per core depth
+    std::vector<std::size_t> core_;           // group indices
+    std::vector<Upgrade> core_upgrades_;      // hull steps of core groups, by efficiency
+    std::vector<std::size_t> core_position_;  // group -> depth in core_, or npos
+    std::vector<int> chosen_, best_choice_;   // per core depth
     double best_value_ = 0.0;
     std::size_t nodes_ = 0, max_nodes_ = 0;
     bool exhausted_ = false;

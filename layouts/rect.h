@@ -22,7 +22,9 @@ struct Rect {
     float right() const { return x + w; }
     float bottom() const { return y + h; }
     float area() const { return w * h; }
-    bool contains(glm::vec2 p) const { return p.x >= x && p.x <= right() && p.y >= y && p.y <= bottom(); }
+    bool contains(glm::vec2 p) const {
+        return p.x >= x && p.x <= right() && p.y >= y && p.y <= bottom();
+    }
     // Inside `outer`, edges included, with `slack` pixels of tolerance.
     bool inside(const Rect& outer, float slack = 0.0f) const {
         return x >= outer.x - slack && y >= outer.y - slack && right() <= outer.right() + slack &&

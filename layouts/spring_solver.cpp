@@ -9,7 +9,7 @@ namespace fovea::layouts {
 
 namespace {
 
-constexpr float kTouch = 1e-3f;      // px: rectangles this close count as touching, not overlapping
+constexpr float kTouch = 1e-3f;  // px: rectangles this close count as touching, not overlapping
 constexpr float kMinGain = 1.0f / 256.0f;
 constexpr float kGainRecovery = 1.2f;  // per iteration without a reversal
 // Separation: an instrument pushed this many passes in a row is jammed along the axis
@@ -31,15 +31,20 @@ bool instruments_fit(std::span<const SpringInstrument> instruments, const Spring
 
 SpringSolver::SpringSolver(const SpringConfig& config) : config_(config) {}
 
-void SpringSolver::set_config(const SpringConfig& config) { config_ = config; }
+void SpringSolver::set_config(const SpringConfig& config) {
+    config_ = config;
+}
 
-void SpringSolver::reset() { from_scratch_ = true; }
+void SpringSolver::reset() {
+    from_scratch_ = true;
+}
 
 glm::vec2 SpringSolver::clamp_centre(glm::vec2 centre, glm::vec2 size) const {
     const auto axis = [&](float c, float extent, float s) {
         const float lo = config_.margin + s * 0.5f;
         const float hi = extent - config_.margin - s * 0.5f;
-        if (lo > hi) return extent * 0.5f;  // larger than the screen: centred (and reported by fits)
+        if (lo > hi)
+            return extent * 0.5f;  // larger than the screen: centred (and reported by fits)
         return std::clamp(std::isfinite(c) ? c : extent * 0.5f, lo, hi);
     };
     return {axis(centre.x, config_.screen.x, size.x), axis(centre.y, config_.screen.y, size.y)};
@@ -137,12 +142,14 @@ float SpringSolver::iterate(float stiffness) {
     for (int pass = 1; pass < config_.repulsion_passes && !pushed_pairs_.empty(); ++pass) {
         std::size_t kept = 0;
         for (const std::uint32_t k : pushed_pairs_)
-            if (try_push(centres_, pairs_[k][0], pairs_[k][1], Push::Centres)) pushed_pairs_[kept++] = k;
+            if (try_push(centres_, pairs_[k][0], pairs_[k][1], Push::Centres))
+                pushed_pairs_[kept++] = k;
         pushed_pairs_.resize(kept);
     }
     damp_moves();
     float max_move = 0.0f;
-    for (std::size_t i = 0; i < n; ++i) max_move = std::max(max_move, glm::length(centres_[i] - previous_[i]));
+    for (std::size_t i = 0; i < n; ++i)
+        max_move = std::max(max_move, glm::length(centres_[i] - previous_[i]));
     return max_move;
 }
 
@@ -151,8 +158,10 @@ void SpringSolver::damp_moves() {
     // instrument's moves down until it stops; they recover while it moves steadily.
     for (std::size_t i = 0; i < centres_.size(); ++i) {
         const glm::vec2 move = centres_[i] - previous_[i];
-        if (glm::dot(move, last_move_[i]) < 0.0f) gain_[i] = std::max(gain_[i] * config_.damping, kMinGain);
-        else gain_[i] = std::min(1.0f, gain_[i] * kGainRecovery);
+        if (glm::dot(move, last_move_[i]) < 0.0f)
+            gain_[i] = std::max(gain_[i] * config_.damping, kMinGain);
+        else
+            gain_[i] = std::min(1.0f, gain_[i] * kGainRecovery);
         last_move_[i] = move * (gain_[i] * temperature_);
         centres_[i] = previous_[i] + last_move_[i];
     }
@@ -191,8 +200,8 @@ void SpringSolver::collect_pairs(const std::vector<glm::vec2>& at) {
     grid_.for_each_close_pair(consider);
 }
 
-void SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, glm::vec2 d, float px,
-                              float py, Push how) const {
+void SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, glm::vec2 d,
+                              float px, float py, Push how) const {
     if (how == Push::Centres && glm::dot(d, d) > 1e-6f) {
         // Along the line between the centres, just far enough to clear one axis.
         const glm::vec2 u = glm::normalize(d);
@@ -206,7 +215,8 @@ void SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::si
     // A partner against the border cannot give way, so the other moves the whole depth;
     // when both are pinned that way, the other axis is tried.
     const auto pinned = [&](std::size_t k, int axis, float towards) {
-        return towards < 0.0f ? at[k][axis] <= lo_[k][axis] + kTouch : at[k][axis] >= hi_[k][axis] - kTouch;
+        return towards < 0.0f ? at[k][axis] <= lo_[k][axis] + kTouch
+                              : at[k][axis] >= hi_[k][axis] - kTouch;
     };
     int axis = (px <= py) != (how == Push::OverlapsOtherAxis) ? 0 : 1;
     float sign = d[axis] >= 0.0f ? 1.0f : -1.0f;
@@ -220,7 +230,8 @@ void SpringSolver::push_apart(std::vector<glm::vec2>& at, std::size_t i, std::si
     const float depth = axis == 0 ? px : py;
     const float share_i = i_blocked == j_blocked ? 0.5f : (i_blocked ? 0.0f : 1.0f);
     at[i][axis] = std::clamp(at[i][axis] - sign * depth * share_i, lo_[i][axis], hi_[i][axis]);
-    at[j][axis] = std::clamp(at[j][axis] + sign * depth * (1.0f - share_i), lo_[j][axis], hi_[j][axis]);
+    at[j][axis] =
+        std::clamp(at[j][axis] + sign * depth * (1.0f - share_i), lo_[j][axis], hi_[j][axis]);
 }
 
 void SpringSolver::separate() {
@@ -241,7 +252,8 @@ void SpringSolver::separate() {
         std::fill(pushed.begin(), pushed.end(), 0);
         bool any = false;
         for (const auto& [i, j] : pairs_) {
-            const bool jammed = std::max(stuck_passes_[i], stuck_passes_[j]) / kStuckPasses % 2 == 1;
+            const bool jammed =
+                std::max(stuck_passes_[i], stuck_passes_[j]) / kStuckPasses % 2 == 1;
             if (try_push(shown_, i, j, jammed ? Push::OverlapsOtherAxis : Push::OverlapsOnly)) {
                 pushed[i] = pushed[j] = 1;
                 any = true;
@@ -253,7 +265,8 @@ void SpringSolver::separate() {
         }
         ++passes;
         for (std::size_t k = 0; k < n; ++k)
-            stuck_passes_[k] = pushed[k] ? static_cast<std::uint8_t>(std::min(stuck_passes_[k] + 1, 250)) : 0;
+            stuck_passes_[k] =
+                pushed[k] ? static_cast<std::uint8_t>(std::min(stuck_passes_[k] + 1, 250)) : 0;
         if (config_.brute_force || moved_from_list(shown_)) collect_pairs(shown_);
     }
     status_.separation_passes = passes;

@@ -59,20 +59,21 @@ struct SpringInstrument {
 };
 
 struct SpringConfig {
-    glm::vec2 screen{0.0f};       // board size, px
-    float margin = 4.0f;          // keep instruments this far inside the border
-    float min_distance = 6.0f;    // repulsion acts while two edges are closer than this
+    glm::vec2 screen{0.0f};     // board size, px
+    float margin = 4.0f;        // keep instruments this far inside the border
+    float min_distance = 6.0f;  // repulsion acts while two edges are closer than this
     // Stiffness: the fraction of its spring's extension a free instrument closes in one
     // iteration. Annealed from start to max by anneal_rate per iteration.
     float stiffness_start = 0.02f;
     float stiffness_max = 0.3f;
     float anneal_rate = 1.08f;
-    float max_pull = 0.5f;        // px per iteration for an instrument in contact
-    int repulsion_passes = 2;     // Gauss-Seidel passes per iteration
-    float tolerance = 0.05f;      // px: stable once no instrument moves farther per iteration
-    float reheat_distance = 0.0f; // a target jump beyond this re-anneals; 0: the largest instrument size
-    float damping = 0.5f;         // move scale after a reversal (recovers by 1.2x per steady iteration)
-    int cooling_delay = 8;        // annealed iterations before the temperature starts to fall
+    float max_pull = 0.5f;     // px per iteration for an instrument in contact
+    int repulsion_passes = 2;  // Gauss-Seidel passes per iteration
+    float tolerance = 0.05f;   // px: stable once no instrument moves farther per iteration
+    float reheat_distance =
+        0.0f;               // a target jump beyond this re-anneals; 0: the largest instrument size
+    float damping = 0.5f;   // move scale after a reversal (recovers by 1.2x per steady iteration)
+    int cooling_delay = 8;  // annealed iterations before the temperature starts to fall
     float cooling_rate = 0.7f;    // temperature factor per iteration after that
     int separation_passes = 128;  // for pushing apart what still overlaps, for display
     bool brute_force = false;     // naive O(n^2) pair search every pass (the benchmarks' baseline)
@@ -82,14 +83,15 @@ struct SolveStatus {
     int iterations = 0;         // spring iterations in the last solve() call
     int separation_passes = 0;  // passes that pushed overlaps apart for display
     bool stable = false;        // annealed, nothing moves beyond tolerance, nothing shown overlaps
-    std::size_t overlaps = 0;   // pairs of shown rectangles that overlap (without the minimum distance)
-    bool fits = true;           // total area fits the usable screen and each instrument fits on its own
-    float max_move = 0.0f;      // largest move in the last iteration, px
-    float stiffness = 0.0f;     // current spring stiffness
+    std::size_t overlaps =
+        0;                  // pairs of shown rectangles that overlap (without the minimum distance)
+    bool fits = true;       // total area fits the usable screen and each instrument fits on its own
+    float max_move = 0.0f;  // largest move in the last iteration, px
+    float stiffness = 0.0f;  // current spring stiffness
 };
 
 class SpringSolver {
-public:
+  public:
     explicit SpringSolver(const SpringConfig& config = {});
 
     // A new screen size or tuning; keeps positions. Takes effect with the next update().
@@ -118,7 +120,7 @@ public:
     // Overlapping pairs among the shown rectangles (a full check).
     std::size_t count_overlaps();
 
-private:
+  private:
     enum class Push { Axis, Centres, OverlapsOnly, OverlapsOtherAxis };
 
     float iterate(float stiffness);
@@ -132,7 +134,8 @@ private:
     // less would be noise that keeps a settled layout awake.
     bool try_push(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, Push how) const {
         const float gap = config_.min_distance;
-        const float limit = how == Push::OverlapsOnly || how == Push::OverlapsOtherAxis ? gap + 1e-3f : 1e-3f;
+        const float limit =
+            how == Push::OverlapsOnly || how == Push::OverlapsOtherAxis ? gap + 1e-3f : 1e-3f;
         const glm::vec2 d = at[j] - at[i];
         const float px = (sizes_[i].x + sizes_[j].x) * 0.5f + gap - (d.x < 0.0f ? -d.x : d.x);
         if (px <= limit) return false;
@@ -141,8 +144,8 @@ private:
         push_apart(at, i, j, d, px, py, how);
         return true;
     }
-    void push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, glm::vec2 d, float px, float py,
-                    Push how) const;
+    void push_apart(std::vector<glm::vec2>& at, std::size_t i, std::size_t j, glm::vec2 d, float px,
+                    float py, Push how) const;
     glm::vec2 clamp_centre(glm::vec2 centre, glm::vec2 size) const;
 
     SpringConfig config_;

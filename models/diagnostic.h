@@ -22,7 +22,7 @@ struct Diagnostic {
 // Every problem found in one input, in the order found. Loaders keep going after an
 // error so that the user sees all of them at once.
 class Diagnostics {
-public:
+  public:
     void error(std::string file, int line, int column, std::string message);
     void warning(std::string file, int line, int column, std::string message);
     void add(Diagnostic d) { items_.push_back(std::move(d)); }
@@ -35,7 +35,7 @@ public:
     // All diagnostics, one per line.
     std::string str() const;
 
-private:
+  private:
     std::vector<Diagnostic> items_;
 };
 

@@ -21,7 +21,7 @@ Unexpected<std::decay_t<E>> unexpected(E&& e) {
 
 template <class T, class E = Diagnostic>
 class Expected {
-public:
+  public:
     Expected(T value) : state_(std::in_place_index<0>, std::move(value)) {}
     template <class G>
     Expected(Unexpected<G> u) : state_(std::in_place_index<1>, std::move(u.error)) {}
@@ -55,7 +55,7 @@ public:
         return std::get<1>(std::move(state_));
     }
 
-private:
+  private:
     std::variant<T, E> state_;
 };
 

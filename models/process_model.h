@@ -28,7 +28,7 @@ struct HistoryPolicy {
 };
 
 class ProcessModel {
-public:
+  public:
     using History = Ring<Sample>;
 
     ProcessModel(const SignalRegistry& registry, const HistoryPolicy& policy);
@@ -48,7 +48,7 @@ public:
     // (a Bad quality stays Bad: staleness never hides a worse reason).
     Quality current_quality(SignalId id) const;
 
-private:
+  private:
     const SignalRegistry& registry_;
     std::vector<std::unique_ptr<History>> histories_;
     std::unique_ptr<std::atomic<bool>[]> stale_;

@@ -11,14 +11,15 @@ enum class Severity : std::uint8_t { Good = 0, Uncertain = 1, Bad = 2 };
 
 enum class QualityReason : std::uint8_t {
     None = 0,
-    Stale,               // Uncertain: no update within the expected period (OPC UA Uncertain_LastUsableValue's cause)
-    LastUsable,          // Uncertain: the source repeats its last usable value
+    Stale,  // Uncertain: no update within the expected period (OPC UA Uncertain_LastUsableValue's
+            // cause)
+    LastUsable,                // Uncertain: the source repeats its last usable value
     EngineeringUnitsExceeded,  // Uncertain: outside the signal's declared range
-    Transient,           // Uncertain: the device said it is busy; try again
-    NoCommunication,     // Bad: link lost, device not answering
-    SensorFailure,       // Bad: the source reports a failed sensor
-    ConfigurationError,  // Bad: the map or database does not match the device
-    DeviceFailure,       // Bad: the device answered with garbage or an internal error
+    Transient,                 // Uncertain: the device said it is busy; try again
+    NoCommunication,           // Bad: link lost, device not answering
+    SensorFailure,             // Bad: the source reports a failed sensor
+    ConfigurationError,        // Bad: the map or database does not match the device
+    DeviceFailure,             // Bad: the device answered with garbage or an internal error
 };
 
 struct Quality {

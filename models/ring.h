@@ -31,14 +31,16 @@
 namespace fovea::models {
 
 template <class T>
-concept RingEntry = std::is_trivially_copyable_v<T> && std::is_standard_layout_v<T> &&
-                    sizeof(T) % sizeof(std::uint64_t) == 0 && requires(const T& e) {
-                        { e.t_ns } -> std::convertible_to<std::int64_t>;
-                    };
+concept RingEntry = std::is_trivially_copyable_v<T> && std::is_standard_layout_v<T> && sizeof(T) %
+                            sizeof(std::uint64_t) ==
+                        0 &&
+                    requires(const T& e) {
+    { e.t_ns } -> std::convertible_to<std::int64_t>;
+};
 
 template <RingEntry T>
 class Ring {
-public:
+  public:
     // Capacity is rounded up to a power of two, at least 2.
     explicit Ring(std::size_t min_capacity)
         : capacity_(std::bit_ceil(min_capacity < 2 ? std::size_t{2} : min_capacity)),
@@ -56,7 +58,8 @@ public:
         std::uint64_t raw[kWords];
         std::memcpy(raw, &entry, sizeof(T));
         std::uint64_t* slot = &words_[(index & mask_) * kWords];
-        for (std::size_t w = 0; w < kWords; ++w) Word(slot[w]).store(raw[w], std::memory_order_release);
+        for (std::size_t w = 0; w < kWords; ++w)
+            Word(slot[w]).store(raw[w], std::memory_order_release);
         published_.store(index + 1, std::memory_order_release);
     }
 
@@ -130,7 +133,7 @@ public:
         }
     }
 
-private:
+  private:
     static constexpr std::size_t kWords = sizeof(T) / sizeof(std::uint64_t);
     static constexpr std::size_t kTimeWord = offsetof(T, t_ns) / sizeof(std::uint64_t);
     static_assert(offsetof(T, t_ns) % sizeof(std::uint64_t) == 0 && sizeof(T::t_ns) == 8);
@@ -145,7 +148,8 @@ private:
     void load(std::uint64_t index, T& entry) const {
         std::uint64_t raw[kWords];
         std::uint64_t* slot = &words_[(index & mask_) * kWords];
-        for (std::size_t w = 0; w < kWords; ++w) raw[w] = Word(slot[w]).load(std::memory_order_acquire);
+        for (std::size_t w = 0; w < kWords; ++w)
+            raw[w] = Word(slot[w]).load(std::memory_order_acquire);
         std::memcpy(&entry, raw, sizeof(T));
     }
     std::int64_t load_time(std::uint64_t index) const {
@@ -160,9 +164,11 @@ private:
         std::uint64_t* dst = reinterpret_cast<std::uint64_t*>(static_cast<void*>(out.data()));
         while (from < to) {
             const std::size_t slot = static_cast<std::size_t>(from & mask_);
-            const std::size_t run = static_cast<std::size_t>(std::min<std::uint64_t>(to - from, capacity_ - slot));
+            const std::size_t run =
+                static_cast<std::size_t>(std::min<std::uint64_t>(to - from, capacity_ - slot));
             std::uint64_t* src = &words_[slot * kWords];
-            for (std::size_t w = 0; w < run * kWords; ++w) dst[w] = Word(src[w]).load(std::memory_order_acquire);
+            for (std::size_t w = 0; w < run * kWords; ++w)
+                dst[w] = Word(src[w]).load(std::memory_order_acquire);
             dst += run * kWords;
             from += run;
         }
@@ -172,7 +178,10 @@ private:
     std::uint64_t lower_bound(std::uint64_t lo, std::uint64_t hi, std::int64_t t) const {
         while (lo < hi) {
             const std::uint64_t mid = lo + (hi - lo) / 2;
-            if (load_time(mid) < t) lo = mid + 1; else hi = mid;
+            if (load_time(mid) < t)
+                lo = mid + 1;
+            else
+                hi = mid;
         }
         return lo;
     }
@@ -180,7 +189,10 @@ private:
     std::uint64_t upper_bound(std::uint64_t lo, std::uint64_t hi, std::int64_t t) const {
         while (lo < hi) {
             const std::uint64_t mid = lo + (hi - lo) / 2;
-            if (load_time(mid) <= t) lo = mid + 1; else hi = mid;
+            if (load_time(mid) <= t)
+                lo = mid + 1;
+            else
+                hi = mid;
         }
         return lo;
     }
@@ -188,7 +200,7 @@ private:
     const std::size_t capacity_;
     const std::size_t mask_;
     using Word = std::atomic_ref<std::uint64_t>;
-    const std::unique_ptr<std::uint64_t[]> words_;  // accessed only through Word
+    const std::unique_ptr<std::uint64_t[]> words_;         // accessed only through Word
     alignas(64) std::atomic<std::uint64_t> published_{0};  // entries completely written
     alignas(64) std::atomic<std::uint64_t> claimed_{0};    // entries whose write has begun
     std::uint64_t next_ = 0;                               // writer's own copy of claimed_

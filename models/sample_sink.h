@@ -12,7 +12,7 @@
 namespace fovea::models {
 
 class SampleSink {
-public:
+  public:
     virtual ~SampleSink() = default;
 
     // Live sources: never blocks. Returns how many samples were accepted, from the

@@ -22,13 +22,13 @@ struct SignalInfo {
     std::string unit;  // e.g. "degC"; empty for dimensionless
     double min = -std::numeric_limits<double>::infinity();  // declared range
     double max = std::numeric_limits<double>::infinity();
-    std::string source;                  // bus or device that produces it
+    std::string source;                   // bus or device that produces it
     std::int64_t expected_period_ns = 0;  // cycle time; 0 = event driven, never stale
     std::string description;
 };
 
 class SignalRegistry {
-public:
+  public:
     // Fails when the name is empty or already taken; the message names the signal.
     Expected<SignalId> add(SignalInfo info);
 
@@ -38,10 +38,12 @@ public:
     std::size_t size() const { return signals_.size(); }
     std::span<const SignalInfo> all() const { return signals_; }
 
-private:
+  private:
     struct NameHash {
         using is_transparent = void;
-        std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+        std::size_t operator()(std::string_view s) const {
+            return std::hash<std::string_view>{}(s);
+        }
     };
     std::vector<SignalInfo> signals_;
     std::unordered_map<std::string, SignalId, NameHash, std::equal_to<>> by_name_;

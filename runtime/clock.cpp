@@ -20,12 +20,16 @@ std::int64_t LiveClock::now_ns() const {
 
 SessionClock::SessionClock() : origin_ns_(steady_ns()) {}
 
-std::int64_t SessionClock::now_ns() const { return steady_ns() - origin_ns_; }
+std::int64_t SessionClock::now_ns() const {
+    return steady_ns() - origin_ns_;
+}
 
 ReplayClock::ReplayClock(std::int64_t start_data_ns, double speed)
     : anchor_data_ns_(start_data_ns), anchor_wall_ns_(wall_now()), speed_(speed) {}
 
-std::int64_t ReplayClock::wall_now() { return steady_ns(); }
+std::int64_t ReplayClock::wall_now() {
+    return steady_ns();
+}
 
 std::int64_t ReplayClock::data_at_wall(std::int64_t wall_ns) const {
     const double elapsed = static_cast<double>(wall_ns - anchor_wall_ns_.load());

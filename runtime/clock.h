@@ -13,7 +13,7 @@ namespace fovea::runtime {
 inline constexpr std::int64_t kDataDriven = std::numeric_limits<std::int64_t>::min();
 
 class Clock {
-public:
+  public:
     virtual ~Clock() = default;
     // Data time now, in ns on the same scale as Sample::t_ns; kDataDriven when time
     // should advance only with the data itself (replay at full speed).
@@ -23,25 +23,25 @@ public:
 // Live sources stamp samples with the system clock (SocketCAN's SO_TIMESTAMPNS, Modbus
 // poll time), so live data time is wall time since the Unix epoch.
 class LiveClock final : public Clock {
-public:
+  public:
     std::int64_t now_ns() const override;
 };
 
 // A monotonic clock whose zero is the moment it was made: the data time of a simulated
 // vehicle running in real time (its scenario starts at t = 0).
 class SessionClock final : public Clock {
-public:
+  public:
     SessionClock();
     std::int64_t now_ns() const override;
 
-private:
+  private:
     std::int64_t origin_ns_;
 };
 
 // Replay: data time runs at `speed` times wall time from an anchor, or follows the data
 // alone at full speed. Pausing freezes it; seek() moves the anchor.
 class ReplayClock final : public Clock {
-public:
+  public:
     static constexpr double kFullSpeed = 0.0;
 
     ReplayClock(std::int64_t start_data_ns, double speed);
@@ -53,7 +53,7 @@ public:
     double speed() const { return speed_.load(); }
     bool paused() const { return paused_.load(); }
 
-private:
+  private:
     std::int64_t data_at_wall(std::int64_t wall_ns) const;
     static std::int64_t wall_now();
 

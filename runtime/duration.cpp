@@ -17,8 +17,8 @@ std::optional<std::int64_t> parse_duration(std::string_view text) {
     std::string_view unit(end, static_cast<std::size_t>(text.data() + text.size() - end));
     while (!unit.empty() && unit.front() == ' ') unit.remove_prefix(1);
     constexpr std::pair<std::string_view, double> kUnits[] = {
-        {"", 1e9},     {"s", 1e9},       {"ns", 1.0},     {"us", 1e3},
-        {"ms", 1e6},   {"min", 60e9},    {"h", 3600e9},   {"d", 86400e9},
+        {"", 1e9},   {"s", 1e9},    {"ns", 1.0},   {"us", 1e3},
+        {"ms", 1e6}, {"min", 60e9}, {"h", 3600e9}, {"d", 86400e9},
     };
     for (const auto& [name, scale] : kUnits) {
         if (unit != name) continue;

@@ -21,8 +21,8 @@ Engine::Engine(const models::SignalRegistry& registry, const EngineConfig& confi
     for (SignalId id = 0; id < registry.size(); ++id) {
         const std::int64_t period = registry.info(id).expected_period_ns;
         if (period > 0)
-            stale_after_ns_[id] =
-                static_cast<std::int64_t>(std::llround(config.stale_factor * static_cast<double>(period)));
+            stale_after_ns_[id] = static_cast<std::int64_t>(
+                std::llround(config.stale_factor * static_cast<double>(period)));
     }
     batch_.reserve(config.queue_capacity);
 }
@@ -48,7 +48,8 @@ void Engine::process(std::span<const Sample> batch) {
             reach(s.t_ns);
             continue;
         }
-        if (!time_started_ || s.t_ns >= next_tick_ || (s.signal < stale_.size() && stale_[s.signal])) {
+        if (!time_started_ || s.t_ns >= next_tick_ ||
+            (s.signal < stale_.size() && stale_[s.signal])) {
             // Something time-driven may happen before this sample: report what came
             // before it first, so observers see everything in data order.
             emit(batch.subspan(run_begin, i - run_begin));

@@ -32,7 +32,7 @@ struct EngineConfig {
 // Engine-thread callbacks, in data order. A sample's staleness change is reported
 // before the sample itself.
 class EngineObserver {
-public:
+  public:
     virtual ~EngineObserver() = default;
     virtual void on_samples(std::span<const models::Sample> samples) { (void)samples; }
     // stale: t_ns is when the update was due; fresh again: t_ns is the new sample's time.
@@ -53,7 +53,7 @@ struct EngineStats {
 };
 
 class Engine {
-public:
+  public:
     Engine(const models::SignalRegistry& registry, const EngineConfig& config);
     Engine(const Engine&) = delete;
     Engine& operator=(const Engine&) = delete;
@@ -73,11 +73,11 @@ public:
     // Newest data time seen (engine thread; others read stats().data_time_ns).
     std::int64_t data_time() const { return data_time_; }
 
-private:
+  private:
     void process(std::span<const models::Sample> batch);
     void advance_to(std::int64_t t_ns);
-    // Data time is t_ns (the clock, or a source's kDataTimeMark; a time behind the data is ignored):
-    // advance to it and tell the observers, once per time.
+    // Data time is t_ns (the clock, or a source's kDataTimeMark; a time behind the data is
+    // ignored): advance to it and tell the observers, once per time.
     void reach(std::int64_t t_ns);
     void check_staleness(std::int64_t t_ns);
     void emit(std::span<const models::Sample> run);

@@ -5,7 +5,9 @@ namespace fovea::runtime {
 EngineThread::EngineThread(Engine& engine, const Clock& clock, std::chrono::milliseconds tick)
     : engine_(engine), clock_(clock), tick_(tick) {}
 
-EngineThread::~EngineThread() { stop(); }
+EngineThread::~EngineThread() {
+    stop();
+}
 
 void EngineThread::start() {
     if (thread_.joinable()) return;

@@ -12,7 +12,7 @@
 namespace fovea::runtime {
 
 class EngineThread {
-public:
+  public:
     EngineThread(Engine& engine, const Clock& clock,
                  std::chrono::milliseconds tick = std::chrono::milliseconds{10});
     ~EngineThread();
@@ -25,7 +25,7 @@ public:
     void stop();
     bool running() const { return thread_.joinable(); }
 
-private:
+  private:
     void run();
 
     Engine& engine_;

@@ -18,13 +18,13 @@
 namespace fovea::runtime {
 
 struct IngestStats {
-    std::uint64_t accepted = 0;   // samples that entered the queue
-    std::uint64_t dropped = 0;    // samples refused because the queue was full or closed
-    std::size_t high_water = 0;   // largest number pending at once
+    std::uint64_t accepted = 0;  // samples that entered the queue
+    std::uint64_t dropped = 0;   // samples refused because the queue was full or closed
+    std::size_t high_water = 0;  // largest number pending at once
 };
 
 class IngestQueue final : public models::SampleSink {
-public:
+  public:
     explicit IngestQueue(std::size_t capacity);
 
     std::size_t offer(std::span<const models::Sample> batch) override;
@@ -41,7 +41,7 @@ public:
     IngestStats stats() const;
     std::size_t capacity() const { return capacity_; }
 
-private:
+  private:
     const std::size_t capacity_;
     mutable std::mutex mutex_;
     std::condition_variable space_;  // producers wait here in push()

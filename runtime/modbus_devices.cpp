@@ -11,7 +11,8 @@ namespace fovea::runtime::detail {
 namespace modbus = adapters::modbus;
 
 adapters::modbus::Transport transport_of(const DeviceConfig& dev) {
-    return dev.kind == DeviceConfig::Kind::ModbusRtu ? modbus::Transport::Rtu : modbus::Transport::Tcp;
+    return dev.kind == DeviceConfig::Kind::ModbusRtu ? modbus::Transport::Rtu
+                                                     : modbus::Transport::Tcp;
 }
 
 ModbusMap expand_device(const DeviceConfig& dev) {
@@ -34,7 +35,8 @@ ModbusMap expand_device(const DeviceConfig& dev) {
                     p.address = reg.point.address + bit / 16;
                     p.bit = static_cast<std::uint8_t>(bit % 16);
                 } else {
-                    p.address = reg.point.address + k * width;  // past 65535: check_device() says so
+                    p.address =
+                        reg.point.address + k * width;  // past 65535: check_device() says so
                 }
                 group.points.push_back(std::move(p));
                 origin.push_back(&reg);
@@ -73,7 +75,8 @@ void register_signals(const DeviceConfig& dev, ModbusMap& map, models::SignalReg
                                     .source = dev.name,
                                     .expected_period_ns = group.period_ns,
                                     .description = origin.description};
-            if (p.type == modbus::DataType::Bool || p.type == modbus::DataType::Bit) info.min = 0, info.max = 1;
+            if (p.type == modbus::DataType::Bool || p.type == modbus::DataType::Bit)
+                info.min = 0, info.max = 1;
             auto id = registry.add(std::move(info));
             if (!id) {
                 diagnostics.error(origin.where.file, origin.where.line, origin.where.column,
@@ -87,9 +90,8 @@ void register_signals(const DeviceConfig& dev, ModbusMap& map, models::SignalReg
 
 }  // namespace
 
-std::vector<std::unique_ptr<adapters::Source>> make_modbus_sources(const Project& project,
-                                                                   models::SignalRegistry& registry,
-                                                                   models::Diagnostics& diagnostics) {
+std::vector<std::unique_ptr<adapters::Source>> make_modbus_sources(
+    const Project& project, models::SignalRegistry& registry, models::Diagnostics& diagnostics) {
     std::vector<modbus::LineConfig> lines;
     std::map<std::string, std::size_t> by_port;  // serial port -> line
     for (const DeviceConfig& dev : project.devices) {
@@ -110,7 +112,8 @@ std::vector<std::unique_ptr<adapters::Source>> make_modbus_sources(const Project
     }
     std::vector<std::unique_ptr<adapters::Source>> sources;
     if (diagnostics.has_errors()) return sources;
-    for (auto& line : lines) sources.push_back(std::make_unique<modbus::ModbusSource>(std::move(line)));
+    for (auto& line : lines)
+        sources.push_back(std::make_unique<modbus::ModbusSource>(std::move(line)));
     return sources;
 }
 

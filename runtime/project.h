@@ -38,7 +38,7 @@ struct BusConfig {
     bool fd = false;
     bool transmit = false;  // listen-only unless the project says so
     bool j1939 = false;
-    bool record = true;     // recorded whenever recording is on ([record], --record)
+    bool record = true;  // recorded whenever recording is on ([record], --record)
 };
 
 // [record]: recording of live CAN buses as candump logs (adapters/can/recorder.h). On
@@ -77,15 +77,16 @@ struct DeviceConfig {
     Location where;
     std::string name;
     Kind kind = Kind::ModbusTcp;
-    std::string host;             // modbus-tcp
+    std::string host;  // modbus-tcp
     int port = 502;
     std::int64_t connect_timeout_ns = 2'000'000'000;
-    std::string serial;           // modbus-rtu: /dev/ttyUSB0
+    std::string serial;  // modbus-rtu: /dev/ttyUSB0
     int baud = 19200;
     char parity = 'E';
     int data_bits = 8;
     int stop_bits = 1;
-    // Unit id, timeouts, quality thresholds, backoff, request limits, write log; `polls` unused here.
+    // Unit id, timeouts, quality thresholds, backoff, request limits, write log; `polls` unused
+    // here.
     adapters::modbus::DeviceConfig settings;
     std::vector<ModbusPollConfig> polls;
 };
@@ -122,7 +123,7 @@ struct AlarmConfig {
     double deadband = 0.0;
     std::int64_t on_delay_ns = 0;
     std::int64_t off_delay_ns = 0;
-    std::int64_t realarm_ns = 0;       // 0: no re-alarm
+    std::int64_t realarm_ns = 0;  // 0: no re-alarm
     AlarmPriority priority = AlarmPriority::Medium;
     std::string message;
     // kind = "state": active while bit N of the (integer) value is set, instead of value == limit.
@@ -139,13 +140,13 @@ struct AlarmConfig {
 
 // [alarms]: what applies to every alarm (shelving persistence, EEMUA 191 KPI thresholds).
 struct AlarmSettings {
-    std::optional<std::filesystem::path> shelving_file;  // none: shelving is not persisted
-    std::int64_t max_shelve_ns = 8 * 3'600'000'000'000;  // longest timed shelving allowed
-    std::int64_t kpi_window_ns = 600'000'000'000;        // "alarms per 10 minutes"
-    int flood_start = 10;                                // more than this in the window: flood
-    int flood_end = 5;                                   // fewer than this: the flood is over
-    int chatter_count = 3;                               // this many activations ...
-    std::int64_t chatter_window_ns = 60'000'000'000;     // ... within this long: chattering
+    std::optional<std::filesystem::path> shelving_file;       // none: shelving is not persisted
+    std::int64_t max_shelve_ns = 8 * 3'600'000'000'000;       // longest timed shelving allowed
+    std::int64_t kpi_window_ns = 600'000'000'000;             // "alarms per 10 minutes"
+    int flood_start = 10;                                     // more than this in the window: flood
+    int flood_end = 5;                                        // fewer than this: the flood is over
+    int chatter_count = 3;                                    // this many activations ...
+    std::int64_t chatter_window_ns = 60'000'000'000;          // ... within this long: chattering
     std::int64_t standing_after_ns = 24 * 3'600'000'000'000;  // active this long: long-standing
 };
 
@@ -161,10 +162,10 @@ struct DoiSettings {
     Region region = Region::None;           // a fixed focus area on screen
     double region_radius_px = 200;
     double region_weight = 0.5;
-    double flood_attenuation = 0.7;         // during a flood, alarms other than first-out
-    std::int64_t rise_ns = 150'000'000;     // smoothing time constants
+    double flood_attenuation = 0.7;      // during a flood, alarms other than first-out
+    std::int64_t rise_ns = 150'000'000;  // smoothing time constants
     std::int64_t fall_ns = 800'000'000;
-    double max_rate = 2.0;                  // largest DOI change per second
+    double max_rate = 2.0;  // largest DOI change per second
 };
 
 struct AnchorConfig {
@@ -188,10 +189,10 @@ struct CameraConfig {
 // [layout]: the LOD budget and the spring solver (layouts/, runtime/project_scene.cpp).
 struct LayoutConfig {
     Location where;
-    double fill = 0.4;              // fraction of the board instruments may cover
-    double min_distance_px = 6.0;   // instruments repel below this gap
-    double hysteresis = 0.05;       // bonus per unit DOI for keeping a level
-    bool doi_caps_level = true;     // a group rises only to the level its DOI calls for
+    double fill = 0.4;             // fraction of the board instruments may cover
+    double min_distance_px = 6.0;  // instruments repel below this gap
+    double hysteresis = 0.05;      // bonus per unit DOI for keeping a level
+    bool doi_caps_level = true;    // a group rises only to the level its DOI calls for
 };
 
 // One level of a group's level-of-detail tree: its kind and every instrument option,
@@ -208,8 +209,10 @@ struct GroupConfig {
     std::vector<std::string> signals;
     std::string anchor;               // name of an [[anchor]]; empty: unanchored
     std::vector<std::string> levels;  // level of detail tree, coarse to fine: the kinds' names
-    std::vector<LevelConfig> lod;     // the same levels with their options (the default tree if none given)
-    std::vector<std::string> labels;  // short label per signal for multi-instruments; empty: signal names
+    std::vector<LevelConfig>
+        lod;  // the same levels with their options (the default tree if none given)
+    std::vector<std::string>
+        labels;  // short label per signal for multi-instruments; empty: signal names
     std::optional<std::string> unit;  // overrides the signals' unit
     std::optional<double> min, max;   // scale range; default: the signals' ranges
     instruments::ValidRange valid;    // valid_min, valid_max, valid_message
@@ -220,7 +223,7 @@ struct GroupConfig {
 // largest gradient (gradient_window); see docs/project-file.md.
 struct VolumeStyleConfig {
     Location where;
-    std::string mode;  // dvr, mip, lmip, surface, xray, contour, hide
+    std::string mode;                             // dvr, mip, lmip, surface, xray, contour, hide
     std::optional<std::array<double, 3>> colour;  // 0..1, from "#rrggbb"
     std::optional<double> opacity;
     std::optional<std::array<double, 2>> window;  // DVR ramp / MIP and x-ray window
@@ -235,10 +238,10 @@ struct VolumeStyleConfig {
 
 struct VolumeObjectConfig {
     Location where;
-    std::string object;                 // label value ("4") or name ("coolant_channels")
-    std::vector<std::string> signals;   // linked signals: their DOI picks focus or context
-    std::optional<VolumeStyleConfig> style;    // unlinked objects
-    std::optional<VolumeStyleConfig> focus;    // linked objects
+    std::string object;                      // label value ("4") or name ("coolant_channels")
+    std::vector<std::string> signals;        // linked signals: their DOI picks focus or context
+    std::optional<VolumeStyleConfig> style;  // unlinked objects
+    std::optional<VolumeStyleConfig> focus;  // linked objects
     std::optional<VolumeStyleConfig> context;
 };
 
@@ -249,7 +252,7 @@ struct VolumeConfig {
     std::optional<std::filesystem::path> labels;
     std::optional<std::filesystem::path> label_table;
     std::vector<double> thresholds;
-    std::string global = "dvr";         // or "mip" (MIP of MIP)
+    std::string global = "dvr";            // or "mip" (MIP of MIP)
     std::string gradients = "regression";  // or "central"
     std::vector<VolumeObjectConfig> objects;
 };
@@ -266,11 +269,12 @@ struct SdofConfig {
     double step = 2.0;       // h: the blur just below t
     double max_blur = 8.0;   // b_max: the blur at relevance 0
     std::int64_t transition_ns = 400'000'000;  // blur changes are animated this long
-    bool auto_focus = true;                     // all sharp after an idle time
+    bool auto_focus = true;                    // all sharp after an idle time
     std::int64_t auto_focus_after_ns = 10'000'000'000;
-    std::int64_t window_ns = 60'000'000'000;    // what an overview sparkline spans
-    int passes = 3;            // box passes: 1 box, 2 triangle, 3 close to a Gaussian
-    double reduce_above = 10.0;  // blurs above this (px) are filtered at reduced resolution; 0: never
+    std::int64_t window_ns = 60'000'000'000;  // what an overview sparkline spans
+    int passes = 3;  // box passes: 1 box, 2 triangle, 3 close to a Gaussian
+    double reduce_above =
+        10.0;  // blurs above this (px) are filtered at reduced resolution; 0: never
 };
 
 struct Project {

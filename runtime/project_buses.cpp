@@ -12,7 +12,8 @@ void read_dbc_paths(TomlReader& r, const toml::table& t, const LoadContext& ctx,
     for (const auto& d : r.one_or_more_strings("dbc").value_or(std::vector<std::string>{})) {
         bus.dbc.push_back(ctx.resolve(d));
         if (!std::filesystem::exists(bus.dbc.back()))
-            r.error(*t.get("dbc"), fmt::format("{}: DBC file '{}' does not exist", r.what(), bus.dbc.back().string()));
+            r.error(*t.get("dbc"), fmt::format("{}: DBC file '{}' does not exist", r.what(),
+                                               bus.dbc.back().string()));
     }
 }
 }  // namespace
@@ -32,7 +33,8 @@ void read_buses(TomlReader& top, Project& p, const LoadContext& ctx) {
             if (bus.dbc.size() > 1) r.error(*t->get("dbc"), "a simulated bus takes one DBC file");
             if (auto speed = r.number("speed")) {
                 if (*speed < 0 || *speed > 1000)
-                    r.error(*t->get("speed"), "'speed' must be between 0 (as fast as possible) and 1000");
+                    r.error(*t->get("speed"),
+                            "'speed' must be between 0 (as fast as possible) and 1000");
                 else
                     bus.speed = *speed;
             }

@@ -19,16 +19,18 @@ namespace {
 bool valid_signal_name(const std::string& name) {
     if (name.empty()) return false;
     for (char c : name)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) return false;
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-'))
+            return false;
     return true;
 }
 
 // An integer key in [lo, hi]; nullopt (and an error at the value) outside.
-std::optional<std::int64_t> bounded(TomlReader& r, const toml::table& t, std::string_view key, std::int64_t lo,
-                                    std::int64_t hi, bool required = false) {
+std::optional<std::int64_t> bounded(TomlReader& r, const toml::table& t, std::string_view key,
+                                    std::int64_t lo, std::int64_t hi, bool required = false) {
     auto v = r.integer(key, required);
     if (v && (*v < lo || *v > hi)) {
-        r.error(*t.get(key), fmt::format("'{}' in {} must be {}..{}, not {}", key, r.what(), lo, hi, *v));
+        r.error(*t.get(key),
+                fmt::format("'{}' in {} must be {}..{}, not {}", key, r.what(), lo, hi, *v));
         return std::nullopt;
     }
     return v;
@@ -42,38 +44,47 @@ void read_enum(TomlReader& r, const toml::table& t, modbus::PointConfig& point) 
         std::int64_t value = 0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
         if (ec != std::errc() || end != text.data() + text.size()) {
-            r.error(node, fmt::format("'enum' in {} maps integers to labels; '{}' is not an integer", r.what(), text));
+            r.error(node,
+                    fmt::format("'enum' in {} maps integers to labels; '{}' is not an integer",
+                                r.what(), text));
             continue;
         }
         const auto* label = node.as_string();
         if (!label) {
-            r.error(node, fmt::format("'enum' in {}: the label of {} must be a string", r.what(), value));
+            r.error(node,
+                    fmt::format("'enum' in {}: the label of {} must be a string", r.what(), value));
             continue;
         }
         point.labels.push_back({value, label->get()});
     }
-    if (point.labels.empty()) r.error(*t.get("enum"), fmt::format("'enum' in {} is empty", r.what()));
+    if (point.labels.empty())
+        r.error(*t.get("enum"), fmt::format("'enum' in {} is empty", r.what()));
 }
 
 void read_order(TomlReader& r, std::string_view key, modbus::Order& order) {
-    if (auto o = r.choice(key, {"big", "little"})) order = *o == "big" ? modbus::Order::Big : modbus::Order::Little;
+    if (auto o = r.choice(key, {"big", "little"}))
+        order = *o == "big" ? modbus::Order::Big : modbus::Order::Little;
 }
 
-ModbusRegisterConfig read_register(const toml::table& t, const std::string& device, const LoadContext& ctx) {
-    TomlReader r(t, fmt::format("[[device.poll.register]] of '{}'", device), ctx.file, ctx.diagnostics);
+ModbusRegisterConfig read_register(const toml::table& t, const std::string& device,
+                                   const LoadContext& ctx) {
+    TomlReader r(t, fmt::format("[[device.poll.register]] of '{}'", device), ctx.file,
+                 ctx.diagnostics);
     ModbusRegisterConfig reg;
     reg.where = r.where();
     modbus::PointConfig& p = reg.point;
     p.signal = r.string("signal", true).value_or("");
     if (!p.signal.empty()) {
         if (!valid_signal_name(p.signal))
-            r.error_here(fmt::format("signal name \"{}\" may use only letters, digits, '_', '.' and '-'", p.signal));
+            r.error_here(fmt::format(
+                "signal name \"{}\" may use only letters, digits, '_', '.' and '-'", p.signal));
         r.rename(fmt::format("[[device.poll.register]] '{}'", p.signal));
     }
-    if (auto table = r.choice("table", {"coil", "discrete", "holding", "input"})) p.table = *modbus::parse_table(*table);
+    if (auto table = r.choice("table", {"coil", "discrete", "holding", "input"}))
+        p.table = *modbus::parse_table(*table);
     p.type = modbus::is_bit_table(p.table) ? modbus::DataType::Bool : modbus::DataType::UInt16;
-    if (auto type = r.choice("type", {"bool", "bit", "int16", "uint16", "int32", "uint32", "int64", "uint64",
-                                      "float32", "float64"}))
+    if (auto type = r.choice("type", {"bool", "bit", "int16", "uint16", "int32", "uint32", "int64",
+                                      "uint64", "float32", "float64"}))
         p.type = *modbus::parse_data_type(*type);
     if (auto a = bounded(r, t, "address", 0, 65535, true)) p.address = static_cast<int>(*a);
     if (auto b = bounded(r, t, "bit", 0, 15)) {
@@ -94,14 +105,17 @@ ModbusRegisterConfig read_register(const toml::table& t, const std::string& devi
     return reg;
 }
 
-ModbusPollConfig read_poll(const toml::table& t, const std::string& device, const LoadContext& ctx) {
+ModbusPollConfig read_poll(const toml::table& t, const std::string& device,
+                           const LoadContext& ctx) {
     TomlReader r(t, fmt::format("[[device.poll]] of '{}'", device), ctx.file, ctx.diagnostics);
     ModbusPollConfig poll;
     poll.where = r.where();
     poll.name = r.string("name").value_or("");
-    if (!poll.name.empty()) r.rename(fmt::format("[[device.poll]] '{}' of '{}'", poll.name, device));
+    if (!poll.name.empty())
+        r.rename(fmt::format("[[device.poll]] '{}' of '{}'", poll.name, device));
     if (auto period = r.duration("period", true)) poll.period_ns = *period;
-    for (const toml::table* reg : r.tables("register")) poll.registers.push_back(read_register(*reg, device, ctx));
+    for (const toml::table* reg : r.tables("register"))
+        poll.registers.push_back(read_register(*reg, device, ctx));
     r.finish();
     return poll;
 }
@@ -134,11 +148,13 @@ std::optional<std::int64_t> positive(TomlReader& r, const toml::table& t, std::s
     return d;
 }
 
-void read_settings(TomlReader& r, const toml::table& t, const LoadContext& ctx, modbus::DeviceConfig& s) {
+void read_settings(TomlReader& r, const toml::table& t, const LoadContext& ctx,
+                   modbus::DeviceConfig& s) {
     if (auto u = bounded(r, t, "unit", 0, 255)) s.unit_id = static_cast<int>(*u);
     if (auto d = positive(r, t, "response_timeout")) s.response_timeout_ns = *d;
     if (auto d = positive(r, t, "byte_timeout")) s.byte_timeout_ns = *d;
-    if (auto n = bounded(r, t, "uncertain_after", 1, 1'000'000)) s.uncertain_after = static_cast<int>(*n);
+    if (auto n = bounded(r, t, "uncertain_after", 1, 1'000'000))
+        s.uncertain_after = static_cast<int>(*n);
     if (auto n = bounded(r, t, "bad_after", 1, 1'000'000)) s.bad_after = static_cast<int>(*n);
     if (auto d = positive(r, t, "backoff_min")) s.backoff_min_ns = *d;
     if (auto d = positive(r, t, "backoff_max")) s.backoff_max_ns = *d;
@@ -168,13 +184,19 @@ void check_shared_ports(const Project& p, const LoadContext& ctx) {
         const auto [it, inserted] = first.emplace(dev.serial, &dev);
         const DeviceConfig& a = *it->second;
         if (inserted) continue;
-        if (a.baud != dev.baud || a.parity != dev.parity || a.data_bits != dev.data_bits || a.stop_bits != dev.stop_bits)
-            ctx.error(dev.where, fmt::format("[[device]] '{}' shares serial port {} with '{}' (line {}) but not its "
-                                             "line settings: baud, parity, data_bits and stop_bits must agree",
-                                             dev.name, dev.serial, a.name, a.where.line));
+        if (a.baud != dev.baud || a.parity != dev.parity || a.data_bits != dev.data_bits ||
+            a.stop_bits != dev.stop_bits)
+            ctx.error(
+                dev.where,
+                fmt::format("[[device]] '{}' shares serial port {} with '{}' (line {}) but not its "
+                            "line settings: baud, parity, data_bits and stop_bits must agree",
+                            dev.name, dev.serial, a.name, a.where.line));
         if (a.settings.unit_id == dev.settings.unit_id)
-            ctx.error(dev.where, fmt::format("[[device]] '{}' has the same unit {} as '{}' (line {}) on serial port {}",
-                                             dev.name, dev.settings.unit_id, a.name, a.where.line, dev.serial));
+            ctx.error(
+                dev.where,
+                fmt::format(
+                    "[[device]] '{}' has the same unit {} as '{}' (line {}) on serial port {}",
+                    dev.name, dev.settings.unit_id, a.name, a.where.line, dev.serial));
     }
 }
 
@@ -191,7 +213,8 @@ void read_devices(TomlReader& top, Project& p, const LoadContext& ctx) {
         dev.settings.name = dev.name;
         read_link(r, *t, dev);
         read_settings(r, *t, ctx, dev.settings);
-        for (const toml::table* poll : r.tables("poll")) dev.polls.push_back(read_poll(*poll, dev.name, ctx));
+        for (const toml::table* poll : r.tables("poll"))
+            dev.polls.push_back(read_poll(*poll, dev.name, ctx));
         if (!dev.name.empty()) names.add(dev.name, dev.where);
         r.finish();
         // A map that did not even parse would only repeat its errors as overlaps.

@@ -25,14 +25,16 @@ void LoadContext::error(const Location& at, std::string message) const {
 void UniqueNames::add(const std::string& name, const Location& where) {
     const auto [it, inserted] = seen_.emplace(name, where);
     if (!inserted)
-        ctx_.error(where, fmt::format("{} '{}' is defined twice (first at line {})", kind_, name, it->second.line));
+        ctx_.error(where, fmt::format("{} '{}' is defined twice (first at line {})", kind_, name,
+                                      it->second.line));
 }
 
 namespace {
 bool valid_name(const std::string& name) {
     if (name.empty()) return false;
     for (char c : name)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) return false;
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-'))
+            return false;
     return true;
 }
 }  // namespace
@@ -41,7 +43,8 @@ std::string read_name(TomlReader& r, const char* kind) {
     auto name = r.string("name", true);
     if (!name) return {};
     if (!valid_name(*name))
-        r.error_here(fmt::format("{} name \"{}\" may use only letters, digits, '_', '.' and '-'", kind, *name));
+        r.error_here(fmt::format("{} name \"{}\" may use only letters, digits, '_', '.' and '-'",
+                                 kind, *name));
     r.rename(fmt::format("[[{}]] '{}'", kind, *name));
     return *name;
 }
@@ -53,17 +56,22 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
     p.name = r.string("name").value_or("");
     p.description = r.string("description").value_or("");
     if (auto h = r.duration("history")) {
-        if (*h <= 0) r.error(*t->get("history"), "'history' in [project] must be longer than zero");
-        else p.history_ns = *h;
+        if (*h <= 0)
+            r.error(*t->get("history"), "'history' in [project] must be longer than zero");
+        else
+            p.history_ns = *h;
     }
     if (auto f = r.number("stale_factor")) {
-        if (*f < 1.0) r.error(*t->get("stale_factor"), "'stale_factor' in [project] must be at least 1");
-        else p.stale_factor = *f;
+        if (*f < 1.0)
+            r.error(*t->get("stale_factor"), "'stale_factor' in [project] must be at least 1");
+        else
+            p.stale_factor = *f;
     }
     if (auto m = r.string("model")) {
         p.model = ctx.resolve(*m);
         if (!std::filesystem::exists(*p.model))
-            r.error(*t->get("model"), fmt::format("the 3D model '{}' does not exist", p.model->string()));
+            r.error(*t->get("model"),
+                    fmt::format("the 3D model '{}' does not exist", p.model->string()));
     }
     r.finish();
 }
@@ -75,7 +83,8 @@ models::Expected<Project, models::Diagnostics> load_project(const std::filesyste
     const std::string shown = file.string();
     std::ifstream in(file, std::ios::binary);
     if (!in) {
-        diagnostics.error(shown, 0, 0, std::filesystem::exists(file) ? "cannot read the file" : "no such file");
+        diagnostics.error(shown, 0, 0,
+                          std::filesystem::exists(file) ? "cannot read the file" : "no such file");
         return models::unexpected(std::move(diagnostics));
     }
     std::stringstream content;

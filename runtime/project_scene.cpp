@@ -29,11 +29,13 @@ void read_anchors(TomlReader& top, Project& p, const LoadContext& ctx) {
 }
 
 // A number that must lie in [lo, hi]; reports and keeps the default otherwise.
-void read_bounded(TomlReader& r, const toml::table& t, std::string_view key, double lo, double hi, double& out) {
+void read_bounded(TomlReader& r, const toml::table& t, std::string_view key, double lo, double hi,
+                  double& out) {
     const auto v = r.number(key);
     if (!v) return;
     if (*v < lo || *v > hi)
-        r.error(*t.get(key), fmt::format("'{}' in {} must be between {} and {}, not {}", key, r.what(), lo, hi, *v));
+        r.error(*t.get(key), fmt::format("'{}' in {} must be between {} and {}, not {}", key,
+                                         r.what(), lo, hi, *v));
     else
         out = *v;
 }
@@ -47,12 +49,16 @@ void read_camera(TomlReader& top, Project& p, const LoadContext& ctx) {
     if (auto a = r.number("azimuth")) c.azimuth_deg = *a;
     read_bounded(r, *t, "elevation", -89.0, 89.0, c.elevation_deg);
     read_bounded(r, *t, "fov", 1.0, 170.0, c.fov_deg);
-    if (auto kind = r.choice("projection", {"perspective", "orthographic"})) c.orthographic = *kind == "orthographic";
+    if (auto kind = r.choice("projection", {"perspective", "orthographic"}))
+        c.orthographic = *kind == "orthographic";
     if (auto d = r.number("distance")) {
-        if (*d <= 0.0) r.error(*t->get("distance"), "'distance' in [camera] must be greater than zero");
-        else c.distance = *d;
+        if (*d <= 0.0)
+            r.error(*t->get("distance"), "'distance' in [camera] must be greater than zero");
+        else
+            c.distance = *d;
     }
-    if (auto xyz = r.numbers("target", 3)) c.target = std::array<double, 3>{(*xyz)[0], (*xyz)[1], (*xyz)[2]};
+    if (auto xyz = r.numbers("target", 3))
+        c.target = std::array<double, 3>{(*xyz)[0], (*xyz)[1], (*xyz)[2]};
     r.finish();
 }
 

@@ -19,7 +19,8 @@ void read_signals(TomlReader& top, Project& p, const LoadContext& ctx) {
         s.period_ns = r.duration("period");
         s.description = r.string("description");
         if (s.min && s.max && *s.min > *s.max)
-            r.error_here(fmt::format("{}: 'min' ({}) is above 'max' ({})", r.what(), *s.min, *s.max));
+            r.error_here(
+                fmt::format("{}: 'min' ({}) is above 'max' ({})", r.what(), *s.min, *s.max));
         if (!s.name.empty()) names.add(s.name, s.where);
         r.finish();
         p.signals.push_back(std::move(s));

@@ -5,7 +5,8 @@ namespace fovea::runtime {
 void append_seconds(fmt::memory_buffer& out, std::int64_t t_ns) {
     // Round to the microsecond, then split, so negative times print as "-0.000001".
     const std::int64_t us = (t_ns >= 0 ? t_ns + 500 : t_ns - 500) / 1000;
-    const std::uint64_t magnitude = us < 0 ? static_cast<std::uint64_t>(-(us + 1)) + 1 : static_cast<std::uint64_t>(us);
+    const std::uint64_t magnitude =
+        us < 0 ? static_cast<std::uint64_t>(-(us + 1)) + 1 : static_cast<std::uint64_t>(us);
     fmt::format_to(std::back_inserter(out), "{}{}.{:06}", us < 0 ? "-" : "", magnitude / 1'000'000,
                    magnitude % 1'000'000);
 }
@@ -28,7 +29,9 @@ SampleCsvWriter::SampleCsvWriter(const models::SignalRegistry& registry, std::FI
     fmt::format_to(std::back_inserter(buffer_), "time,signal,value,unit,quality\n");
 }
 
-SampleCsvWriter::~SampleCsvWriter() { flush(); }
+SampleCsvWriter::~SampleCsvWriter() {
+    flush();
+}
 
 void SampleCsvWriter::on_samples(std::span<const models::Sample> samples) {
     for (const auto& s : samples) {
@@ -47,7 +50,8 @@ void SampleCsvWriter::on_samples(std::span<const models::Sample> samples) {
 }
 
 bool SampleCsvWriter::flush() {
-    if (buffer_.size() > 0 && std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size())
+    if (buffer_.size() > 0 &&
+        std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size())
         failed_ = true;
     buffer_.clear();
     if (std::fflush(out_) != 0) failed_ = true;

@@ -21,7 +21,7 @@ void append_seconds(fmt::memory_buffer& out, std::int64_t t_ns);
 void append_csv_field(fmt::memory_buffer& out, std::string_view field);
 
 class SampleCsvWriter final : public EngineObserver {
-public:
+  public:
     SampleCsvWriter(const models::SignalRegistry& registry, std::FILE* out);
     ~SampleCsvWriter() override;
     void on_samples(std::span<const models::Sample> samples) override;
@@ -29,7 +29,7 @@ public:
     bool flush();
     std::uint64_t rows() const { return rows_; }
 
-private:
+  private:
     const models::SignalRegistry& registry_;
     std::FILE* out_;
     fmt::memory_buffer buffer_;

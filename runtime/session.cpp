@@ -19,7 +19,8 @@ void error_at(Diagnostics& d, const Location& l, std::string message) {
 }
 
 std::unique_ptr<adapters::Source> make_sim(const BusConfig& bus, const SessionOptions& options,
-                                           models::SignalRegistry& registry, Diagnostics& diagnostics) {
+                                           models::SignalRegistry& registry,
+                                           Diagnostics& diagnostics) {
     adapters::sim::SimConfig config;
     config.name = bus.name;
     config.seed = bus.seed;
@@ -28,7 +29,8 @@ std::unique_ptr<adapters::Source> make_sim(const BusConfig& bus, const SessionOp
     // The vehicle's frames go through CAN: encoded with the bus's DBC (default: the
     // bundled demo DBC), decoded back by the decoder.
     Diagnostics dbc_diagnostics;
-    auto dbc = adapters::sim::load_sim_dbc(bus.dbc.empty() ? std::filesystem::path{} : bus.dbc.front(), dbc_diagnostics);
+    auto dbc = adapters::sim::load_sim_dbc(
+        bus.dbc.empty() ? std::filesystem::path{} : bus.dbc.front(), dbc_diagnostics);
     diagnostics.append(dbc_diagnostics);
     if (!dbc) return nullptr;  // unreadable: load_sim_dbc() said why
     auto link = adapters::sim::DemoCanLink::create(std::move(*dbc));
@@ -41,7 +43,8 @@ std::unique_ptr<adapters::Source> make_sim(const BusConfig& bus, const SessionOp
         auto id = registry.add({std::string(s.name), std::string(s.unit), s.min, s.max, bus.name,
                                 s.period_ns, std::string(s.description)});
         if (!id) {
-            error_at(diagnostics, bus.where, fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
+            error_at(diagnostics, bus.where,
+                     fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
             return nullptr;
         }
         config.ids.push_back(*id);
@@ -50,7 +53,8 @@ std::unique_ptr<adapters::Source> make_sim(const BusConfig& bus, const SessionOp
 }
 
 // [[signal]] tables declare signals no source defines, or override what a source says.
-void apply_signal_tables(const Project& p, models::SignalRegistry& registry, Diagnostics& diagnostics) {
+void apply_signal_tables(const Project& p, models::SignalRegistry& registry,
+                         Diagnostics& diagnostics) {
     for (const auto& s : p.signals) {
         models::SignalInfo* info = nullptr;
         if (auto id = registry.find(s.name)) {
@@ -71,11 +75,14 @@ void apply_signal_tables(const Project& p, models::SignalRegistry& registry, Dia
     }
 }
 
-void check_references(const Project& p, const models::SignalRegistry& registry, Diagnostics& diagnostics) {
+void check_references(const Project& p, const models::SignalRegistry& registry,
+                      Diagnostics& diagnostics) {
     auto check = [&](const std::string& signal, const Location& where, const std::string& owner) {
         if (!registry.find(signal))
-            error_at(diagnostics, where, fmt::format("{} names signal '{}', which no bus, device or "
-                                                     "[[signal]] defines", owner, signal));
+            error_at(diagnostics, where,
+                     fmt::format("{} names signal '{}', which no bus, device or "
+                                 "[[signal]] defines",
+                                 owner, signal));
     };
     for (const auto& a : p.alarms)
         for (const auto& s : a.signals) check(s, a.where, fmt::format("[[alarm]] '{}'", a.name));
@@ -83,17 +90,20 @@ void check_references(const Project& p, const models::SignalRegistry& registry, 
         for (const auto& s : g.signals) check(s, g.where, fmt::format("[[group]] '{}'", g.name));
     if (p.volume)
         for (const auto& o : p.volume->objects)
-            for (const auto& s : o.signals) check(s, o.where, fmt::format("[[volume.object]] '{}'", o.object));
+            for (const auto& s : o.signals)
+                check(s, o.where, fmt::format("[[volume.object]] '{}'", o.object));
 }
 
 }  // namespace
 
 Session::Session(Project project) : project_(std::move(project)) {}
 
-Session::~Session() { stop(); }
+Session::~Session() {
+    stop();
+}
 
-models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Project& project,
-                                                                        const SessionOptions& options) {
+models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
+    const Project& project, const SessionOptions& options) {
     Diagnostics diagnostics;
     std::unique_ptr<Session> session(new Session(project));
     bool any_sim = false, any_live = !project.devices.empty();
@@ -109,9 +119,10 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
                 break;
             case BusConfig::Kind::SocketCan: {
                 any_live = true;
-                const auto record_dir = options.record_dir ? options.record_dir : project.record.dir;
-                if (auto source = detail::make_socketcan_source(bus, can_bus_index++, project, record_dir,
-                                                                session->registry_, diagnostics);
+                const auto record_dir =
+                    options.record_dir ? options.record_dir : project.record.dir;
+                if (auto source = detail::make_socketcan_source(
+                        bus, can_bus_index++, project, record_dir, session->registry_, diagnostics);
                     source && !options.sources_from_logs)  // a replay: the bus's signals, no socket
                     session->sources_.push_back(std::move(source));
                 break;
@@ -121,9 +132,10 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
     for (auto& source : detail::make_modbus_sources(project, session->registry_, diagnostics))
         if (!options.sources_from_logs) session->sources_.push_back(std::move(source));
     if (any_sim && any_live)
-        error_at(diagnostics, {project.file.string()},
-                 "a project cannot mix a simulated bus with live buses or devices: the simulator's data "
-                 "time starts at zero, live data time is wall-clock time");
+        error_at(
+            diagnostics, {project.file.string()},
+            "a project cannot mix a simulated bus with live buses or devices: the simulator's data "
+            "time starts at zero, live data time is wall-clock time");
     apply_signal_tables(project, session->registry_, diagnostics);
     check_references(project, session->registry_, diagnostics);
     auto alarm_engine = alarms::AlarmEngine::create(project, session->registry_);
@@ -136,8 +148,10 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(const Pr
 
     // A simulator is its own time base: data time advances with the data it produces.
     // A replay paces itself by the log's timestamps, so it too is data-driven.
-    if (any_live && !options.sources_from_logs) session->clock_ = std::make_unique<LiveClock>();
-    else session->clock_ = std::make_unique<ReplayClock>(0, ReplayClock::kFullSpeed);
+    if (any_live && !options.sources_from_logs)
+        session->clock_ = std::make_unique<LiveClock>();
+    else
+        session->clock_ = std::make_unique<ReplayClock>(0, ReplayClock::kFullSpeed);
 
     EngineConfig engine_config;
     engine_config.stale_factor = project.stale_factor;

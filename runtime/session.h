@@ -21,8 +21,8 @@
 namespace fovea::runtime {
 
 struct SessionOptions {
-    std::optional<double> sim_speed;  // overrides every sim bus's speed (0: full speed)
-    std::int64_t sim_duration_ns = 0; // stop simulators after this much data time (0: never)
+    std::optional<double> sim_speed;   // overrides every sim bus's speed (0: full speed)
+    std::int64_t sim_duration_ns = 0;  // stop simulators after this much data time (0: never)
     std::size_t queue_capacity = std::size_t{1} << 20;
     // Record live CAN buses into this folder (fovea run --record); overrides [record] dir.
     std::optional<std::filesystem::path> record_dir;
@@ -32,7 +32,7 @@ struct SessionOptions {
 };
 
 class Session {
-public:
+  public:
     // Builds the registry and the sources and checks every signal the project names.
     // Nothing is started; a failed create() leaves nothing behind.
     static models::Expected<std::unique_ptr<Session>, models::Diagnostics> create(
@@ -57,7 +57,7 @@ public:
     // Every source is finite and has delivered everything.
     bool finished() const;
 
-private:
+  private:
     explicit Session(Project project);
 
     Project project_;

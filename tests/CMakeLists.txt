@@ -55,6 +55,9 @@ if(FOVEA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# The tree is formatted with the repository's .clang-format (make format fixes it).
+add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tests/format_check.sh)
+
 # One folder per module under test.
 add_subdirectory(models)
 add_subdirectory(runtime)

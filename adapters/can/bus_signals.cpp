@@ -5,8 +5,8 @@
 
 namespace fovea::adapters::can {
 
-models::Expected<std::vector<models::SignalId>> register_bus_signals(const Decoder& decoder, std::string_view bus,
-                                                                     models::SignalRegistry& registry) {
+models::Expected<std::vector<models::SignalId>> register_bus_signals(
+    const Decoder& decoder, std::string_view bus, models::SignalRegistry& registry) {
     std::map<std::string_view, int> uses;
     for (std::uint32_t i = 0; i < decoder.signal_count(); ++i) ++uses[decoder.signal(i).def->name];
     std::vector<models::SignalId> ids;

@@ -19,7 +19,7 @@
 namespace fovea::adapters::can {
 
 // ids[i] is the SignalId of decoder.signal(i).
-models::Expected<std::vector<models::SignalId>> register_bus_signals(const Decoder& decoder, std::string_view bus,
-                                                                     models::SignalRegistry& registry);
+models::Expected<std::vector<models::SignalId>> register_bus_signals(
+    const Decoder& decoder, std::string_view bus, models::SignalRegistry& registry);
 
 }  // namespace fovea::adapters::can

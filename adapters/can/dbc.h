@@ -70,9 +70,9 @@ struct DbcMessage {
     std::vector<std::string> senders;  // the transmitter and the other BO_TX_BU_ nodes
     std::vector<DbcSignal> signals;    // in file order
     std::string comment;
-    std::int64_t cycle_time_ns = 0;    // GenMsgCycleTime; 0: event driven (never stale)
-    bool fd = false;                   // VFrameFormat StandardCAN_FD / ExtendedCAN_FD, or size > 8
-    bool j1939 = false;                // VFrameFormat J1939PG
+    std::int64_t cycle_time_ns = 0;  // GenMsgCycleTime; 0: event driven (never stale)
+    bool fd = false;                 // VFrameFormat StandardCAN_FD / ExtendedCAN_FD, or size > 8
+    bool j1939 = false;              // VFrameFormat J1939PG
     int line = 0;
     int column = 0;
 };
@@ -89,7 +89,8 @@ struct Database {
     std::vector<std::string> nodes;
     std::vector<DbcMessage> messages;  // in file order
     std::map<std::string, std::vector<ValueLabel>, std::less<>> value_tables;
-    std::map<std::string, DbcAttributeValue, std::less<>> attributes;  // database-level BA_ and defaults
+    std::map<std::string, DbcAttributeValue, std::less<>>
+        attributes;  // database-level BA_ and defaults
     std::vector<std::string> environment_variables;
     std::vector<std::string> signal_groups;
     bool j1939 = false;  // ProtocolType "J1939"
@@ -99,9 +100,11 @@ struct Database {
 
 // Parses DBC text. Appends problems to `diagnostics`; returns the database (possibly
 // missing the parts that had errors). `file` labels the messages.
-Database parse_dbc(std::string_view text, const std::string& file, models::Diagnostics& diagnostics);
+Database parse_dbc(std::string_view text, const std::string& file,
+                   models::Diagnostics& diagnostics);
 // Reads and parses a file; nullopt (with an error) only when it cannot be read.
-std::optional<Database> load_dbc(const std::filesystem::path& path, models::Diagnostics& diagnostics);
+std::optional<Database> load_dbc(const std::filesystem::path& path,
+                                 models::Diagnostics& diagnostics);
 
 // J1939 parameter group number of a 29-bit identifier (SAE J1939-21 5.1.2): PDU1
 // (PF < 240) drops the destination address.

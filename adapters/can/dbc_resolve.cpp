@@ -22,14 +22,17 @@ const DbcMessage* Database::find_message(std::string_view name) const {
     return nullptr;
 }
 
-Database parse_dbc(std::string_view text, const std::string& file, models::Diagnostics& diagnostics) {
+Database parse_dbc(std::string_view text, const std::string& file,
+                   models::Diagnostics& diagnostics) {
     return detail::DbcParser(text, file, diagnostics).run();
 }
 
-std::optional<Database> load_dbc(const std::filesystem::path& path, models::Diagnostics& diagnostics) {
+std::optional<Database> load_dbc(const std::filesystem::path& path,
+                                 models::Diagnostics& diagnostics) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        diagnostics.error(path.string(), 0, 0, fmt::format("cannot read the DBC file: {}", std::strerror(errno)));
+        diagnostics.error(path.string(), 0, 0,
+                          fmt::format("cannot read the DBC file: {}", std::strerror(errno)));
         return std::nullopt;
     }
     std::ostringstream content;
@@ -52,8 +55,9 @@ void DbcParser::finish() {
             continue;
         }
         if (!m.signals[static_cast<std::size_t>(sw)].multiplexor) {
-            warning(ref.where, fmt::format("SG_MUL_VAL_: '{}' is not a multiplexor (M) in message '{}'",
-                                           ref.multiplexor, m.name));
+            warning(ref.where,
+                    fmt::format("SG_MUL_VAL_: '{}' is not a multiplexor (M) in message '{}'",
+                                ref.multiplexor, m.name));
             continue;
         }
         auto& s = m.signals[static_cast<std::size_t>(si)];
@@ -61,12 +65,15 @@ void DbcParser::finish() {
         s.mux_switch = sw;
         s.mux_ranges.insert(s.mux_ranges.end(), ref.ranges.begin(), ref.ranges.end());
     }
-    for (std::size_t i = 0; i < db_.messages.size(); ++i) finish_message(db_.messages[i], extra_[i], static_cast<int>(i));
+    for (std::size_t i = 0; i < db_.messages.size(); ++i)
+        finish_message(db_.messages[i], extra_[i], static_cast<int>(i));
 
     auto protocol = db_.attributes.find("ProtocolType");
     std::string protocol_text;
-    if (protocol != db_.attributes.end()) protocol_text = protocol->second.text;
-    else if (auto d = attribute_defs_.find("ProtocolType"); d != attribute_defs_.end() && d->second.default_value)
+    if (protocol != db_.attributes.end())
+        protocol_text = protocol->second.text;
+    else if (auto d = attribute_defs_.find("ProtocolType");
+             d != attribute_defs_.end() && d->second.default_value)
         protocol_text = d->second.default_value->text;
     db_.j1939 = protocol_text == "J1939";
     for (const auto& [name, def] : attribute_defs_)
@@ -90,7 +97,8 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
     (void)index;
     auto attribute = [&](std::string_view name) -> std::optional<DbcAttributeValue> {
         if (auto it = extra.attributes.find(name); it != extra.attributes.end()) return it->second;
-        if (auto d = attribute_defs_.find(name); d != attribute_defs_.end()) return d->second.default_value;
+        if (auto d = attribute_defs_.find(name); d != attribute_defs_.end())
+            return d->second.default_value;
         return std::nullopt;
     };
     if (auto cycle = attribute("GenMsgCycleTime"); cycle && cycle->number && *cycle->number > 0)
@@ -104,7 +112,8 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
     if (!m.transmitter.empty() && m.transmitter != "Vector__XXX" &&
         std::find(m.senders.begin(), m.senders.end(), m.transmitter) == m.senders.end())
         m.senders.insert(m.senders.begin(), m.transmitter);
-    if (auto long_name = attribute("SystemMessageLongSymbol"); long_name && !long_name->text.empty())
+    if (auto long_name = attribute("SystemMessageLongSymbol");
+        long_name && !long_name->text.empty())
         m.name = long_name->text;
 
     // Simple multiplexing: "mN" signals hang off the message's top-level "M".
@@ -119,9 +128,11 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
         const int value = extra.mux_value[i];
         if (value < 0 || s.mux_switch >= 0) continue;
         if (top < 0 || top == static_cast<int>(i)) {
-            warning_at(s.line, s.column, fmt::format("signal '{}' of '{}' is multiplexed (m{}) but the message has no "
-                                                     "multiplexor (M); it is decoded as always present",
-                                                     s.name, m.name, value));
+            warning_at(
+                s.line, s.column,
+                fmt::format("signal '{}' of '{}' is multiplexed (m{}) but the message has no "
+                            "multiplexor (M); it is decoded as always present",
+                            s.name, m.name, value));
             continue;
         }
         s.mux_switch = top;
@@ -131,16 +142,20 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
     for (auto& s : m.signals) {
         int at = s.mux_switch;
         std::size_t steps = 0;
-        while (at >= 0 && steps <= m.signals.size()) at = m.signals[static_cast<std::size_t>(at)].mux_switch, ++steps;
+        while (at >= 0 && steps <= m.signals.size())
+            at = m.signals[static_cast<std::size_t>(at)].mux_switch, ++steps;
         if (at >= 0) {
-            warning_at(s.line, s.column, fmt::format("the multiplexors of '{}' in '{}' form a loop; it is decoded as "
-                                                     "always present", s.name, m.name));
+            warning_at(s.line, s.column,
+                       fmt::format("the multiplexors of '{}' in '{}' form a loop; it is decoded as "
+                                   "always present",
+                                   s.name, m.name));
             s.mux_switch = -1;
             s.mux_ranges.clear();
         }
     }
     for (auto& s : m.signals)
-        if (auto it = extra.signal_long_names.find(s.name); it != extra.signal_long_names.end()) s.name = it->second;
+        if (auto it = extra.signal_long_names.find(s.name); it != extra.signal_long_names.end())
+            s.name = it->second;
     check_layout(m);
 }
 
@@ -155,9 +170,10 @@ void DbcParser::check_layout(const DbcMessage& m) {
             return true;
         });
         if (outside >= 0)
-            warning_at(s.line, s.column, fmt::format("signal '{}' (bit {}) does not fit in the {}-byte message '{}'; "
-                                                     "frames decode it only when they are long enough",
-                                                     s.name, outside, m.size, m.name));
+            warning_at(s.line, s.column,
+                       fmt::format("signal '{}' (bit {}) does not fit in the {}-byte message '{}'; "
+                                   "frames decode it only when they are long enough",
+                                   s.name, outside, m.size, m.name));
     }
     // Two signals never coexist when, at some switch both hang off (directly or through
     // other switches), they need disjoint values of it.
@@ -193,13 +209,15 @@ void DbcParser::check_layout(const DbcMessage& m) {
             if (overlaps++ == 0) {
                 std::size_t bit = 0;
                 while (!common.test(bit)) ++bit;
-                first = fmt::format("signals '{}' and '{}' of message '{}' overlap (bit {})", m.signals[i].name,
-                                    m.signals[j].name, m.name, bit);
+                first = fmt::format("signals '{}' and '{}' of message '{}' overlap (bit {})",
+                                    m.signals[i].name, m.signals[j].name, m.name, bit);
                 line = m.signals[j].line, column = m.signals[j].column;
             }
         }
     if (overlaps == 1) warning_at(line, column, first);
-    if (overlaps > 1) warning_at(line, column, fmt::format("{}, and {} more overlapping pairs", first, overlaps - 1));
+    if (overlaps > 1)
+        warning_at(line, column,
+                   fmt::format("{}, and {} more overlapping pairs", first, overlaps - 1));
 }
 
 }  // namespace fovea::adapters::can::detail

@@ -9,7 +9,8 @@
 
 namespace fovea::adapters::can {
 
-static_assert(std::endian::native == std::endian::little, "the extraction below assumes a little-endian host");
+static_assert(std::endian::native == std::endian::little,
+              "the extraction below assumes a little-endian host");
 
 namespace {
 
@@ -22,7 +23,7 @@ struct Extractor {
     std::uint8_t shift;   // Intel: right shift; Motorola: right shift of the byte-swapped word
     std::uint8_t length;
     std::uint8_t kind;
-    std::uint8_t need;    // payload bytes the signal needs
+    std::uint8_t need;  // payload bytes the signal needs
 };
 
 Extractor compile_extractor(const DbcSignal& s) {
@@ -51,7 +52,8 @@ Extractor compile_extractor(const DbcSignal& s) {
             x.shift = static_cast<std::uint8_t>(64 - first - s.length);
         } else {
             x.kind |= kWide;
-            x.shift = static_cast<std::uint8_t>(72 - first - s.length);  // right shift of the 9th byte
+            x.shift =
+                static_cast<std::uint8_t>(72 - first - s.length);  // right shift of the 9th byte
         }
         x.need = static_cast<std::uint8_t>((msb + s.length - 1) / 8 + 1);
     }
@@ -76,7 +78,8 @@ inline std::uint64_t extract(const std::uint8_t* data, const Extractor& x) {
     return v & x.mask;
 }
 
-inline double physical(std::uint64_t raw, const Extractor& x, double factor, double offset, std::int64_t& as_int) {
+inline double physical(std::uint64_t raw, const Extractor& x, double factor, double offset,
+                       std::int64_t& as_int) {
     if (x.kind & (kFloat32 | kFloat64)) {
         as_int = static_cast<std::int64_t>(raw);
         if (x.kind & kFloat32) {
@@ -111,7 +114,8 @@ struct Decoder::Compiled {
     // group (a run of `members`). Small switches get a dense value -> segment table.
     struct Mux {
         std::uint32_t switch_slot;
-        std::vector<std::uint32_t> dense;  // value -> segment + 1 (0: none), when the switch is at most 10 bits
+        std::vector<std::uint32_t>
+            dense;  // value -> segment + 1 (0: none), when the switch is at most 10 bits
         struct Segment {
             std::uint64_t lo, hi;
             std::uint32_t begin, end;  // into members
@@ -122,14 +126,15 @@ struct Decoder::Compiled {
     const DbcMessage* def = nullptr;
     std::uint32_t size = 0;
     std::uint16_t database = 0;
-    std::vector<Signal> signals;         // local, in file order
-    std::vector<std::uint16_t> always;   // signals that are not multiplexed
-    std::vector<Mux> muxes;              // a switch's own mux comes before the muxes it gates
+    std::vector<Signal> signals;        // local, in file order
+    std::vector<std::uint16_t> always;  // signals that are not multiplexed
+    std::vector<Mux> muxes;             // a switch's own mux comes before the muxes it gates
 };
 
 namespace {
 
-void build_mux(const DbcMessage& m, int switch_index, std::uint32_t slot, Decoder::Compiled::Mux& mux) {
+void build_mux(const DbcMessage& m, int switch_index, std::uint32_t slot,
+               Decoder::Compiled::Mux& mux) {
     mux.switch_slot = slot;
     std::vector<std::uint64_t> cuts;  // segment boundaries
     std::vector<std::uint16_t> gated;
@@ -147,7 +152,8 @@ void build_mux(const DbcMessage& m, int switch_index, std::uint32_t slot, Decode
     for (std::size_t c = 0; c < cuts.size(); ++c) {
         const std::uint64_t lo = cuts[c];
         const std::uint64_t hi = c + 1 < cuts.size() ? cuts[c + 1] - 1 : ~std::uint64_t{0};
-        Decoder::Compiled::Mux::Segment seg{lo, hi, static_cast<std::uint32_t>(mux.members.size()), 0};
+        Decoder::Compiled::Mux::Segment seg{lo, hi, static_cast<std::uint32_t>(mux.members.size()),
+                                            0};
         for (auto i : gated)
             for (const auto& [rlo, rhi] : m.signals[i].mux_ranges)
                 if (rlo <= lo && hi <= rhi) {
@@ -161,16 +167,20 @@ void build_mux(const DbcMessage& m, int switch_index, std::uint32_t slot, Decode
     if (bits <= 10) {
         mux.dense.assign(std::size_t{1} << bits, 0);
         for (std::size_t g = 0; g < mux.segments.size(); ++g)
-            for (std::uint64_t v = mux.segments[g].lo; v <= mux.segments[g].hi && v < mux.dense.size(); ++v)
+            for (std::uint64_t v = mux.segments[g].lo;
+                 v <= mux.segments[g].hi && v < mux.dense.size(); ++v)
                 mux.dense[v] = static_cast<std::uint32_t>(g + 1);
     }
 }
 
-std::uint64_t hash_key(std::uint32_t key) { return (key * 0x9E3779B97F4A7C15ull) >> 32; }
+std::uint64_t hash_key(std::uint32_t key) {
+    return (key * 0x9E3779B97F4A7C15ull) >> 32;
+}
 
 }  // namespace
 
-Decoder::Decoder(std::vector<Database> databases, DecoderOptions options, models::Diagnostics* diagnostics)
+Decoder::Decoder(std::vector<Database> databases, DecoderOptions options,
+                 models::Diagnostics* diagnostics)
     : databases_(std::move(databases)), standard_(2048, -1) {
     struct Key {
         std::uint32_t key;
@@ -185,15 +195,18 @@ Decoder::Decoder(std::vector<Database> databases, DecoderOptions options, models
             const auto index = static_cast<std::uint32_t>(messages_.size());
             const bool by_pgn = m.extended && (options.j1939 || db.j1939 || m.j1939);
             // Keys: standard IDs as they are, extended with bit 31, PGNs with bit 30.
-            const std::uint32_t key = !m.extended ? m.id : by_pgn ? (j1939_pgn(m.id) | 0x40000000u) : (m.id | 0x80000000u);
+            const std::uint32_t key = !m.extended ? m.id
+                                      : by_pgn    ? (j1939_pgn(m.id) | 0x40000000u)
+                                                  : (m.id | 0x80000000u);
             if (auto [it, fresh] = taken.emplace(key, index); !fresh) {
                 if (diagnostics) {
                     const auto& first = message(it->second);
-                    diagnostics->warning(db.file, m.line, m.column,
-                                         fmt::format("message '{}' has the same {} as '{}' ({}:{}); '{}' is used",
-                                                     m.name, by_pgn ? "J1939 PGN" : "ID", first.name,
-                                                     databases_[messages_[it->second].database].file, first.line,
-                                                     first.name));
+                    diagnostics->warning(
+                        db.file, m.line, m.column,
+                        fmt::format("message '{}' has the same {} as '{}' ({}:{}); '{}' is used",
+                                    m.name, by_pgn ? "J1939 PGN" : "ID", first.name,
+                                    databases_[messages_[it->second].database].file, first.line,
+                                    first.name));
                 }
                 continue;
             }
@@ -212,8 +225,10 @@ Decoder::Decoder(std::vector<Database> databases, DecoderOptions options, models
                 const auto id = static_cast<std::uint32_t>(signals_.size());
                 signals_.push_back({&s, &m, index, static_cast<std::uint16_t>(d)});
                 const auto slot = slot_of.find(static_cast<int>(i));
-                c.signals.push_back({compile_extractor(s), s.factor, s.offset, id,
-                                     static_cast<std::int16_t>(slot == slot_of.end() ? -1 : static_cast<int>(slot->second))});
+                c.signals.push_back(
+                    {compile_extractor(s), s.factor, s.offset, id,
+                     static_cast<std::int16_t>(
+                         slot == slot_of.end() ? -1 : static_cast<int>(slot->second))});
                 if (s.mux_switch < 0) c.always.push_back(static_cast<std::uint16_t>(i));
             }
             // Order the muxes so that a switch is decoded before the signals it gates:
@@ -233,8 +248,10 @@ Decoder::Decoder(std::vector<Database> databases, DecoderOptions options, models
             }
             max_signals_ = std::max(max_signals_, m.signals.size());
             messages_.push_back(std::move(c));
-            if (!m.extended) standard_[m.id] = static_cast<std::int32_t>(index);
-            else extended_keys.push_back({key, index});
+            if (!m.extended)
+                standard_[m.id] = static_cast<std::int32_t>(index);
+            else
+                extended_keys.push_back({key, index});
         }
     }
     std::size_t capacity = 16;
@@ -254,8 +271,12 @@ Decoder::~Decoder() = default;
 Decoder::Decoder(Decoder&&) noexcept = default;
 Decoder& Decoder::operator=(Decoder&&) noexcept = default;
 
-const DbcMessage& Decoder::message(std::uint32_t i) const { return *messages_[i].def; }
-std::size_t Decoder::message_count() const { return messages_.size(); }
+const DbcMessage& Decoder::message(std::uint32_t i) const {
+    return *messages_[i].def;
+}
+std::size_t Decoder::message_count() const {
+    return messages_.size();
+}
 
 int Decoder::find(const CanFrame& f) const {
     if (!f.extended()) return f.id < 2048 ? standard_[f.id] : -1;
@@ -263,7 +284,8 @@ int Decoder::find(const CanFrame& f) const {
         for (auto at = hash_key(key) & extended_mask_;; at = (at + 1) & extended_mask_) {
             const std::uint64_t e = extended_[at];
             if (e == 0) return -1;
-            if (static_cast<std::uint32_t>(e >> 32) == key) return static_cast<int>(static_cast<std::uint32_t>(e) - 1);
+            if (static_cast<std::uint32_t>(e >> 32) == key)
+                return static_cast<int>(static_cast<std::uint32_t>(e) - 1);
         }
     };
     const int exact = lookup((f.id & 0x1FFFFFFFu) | 0x80000000u);
@@ -288,8 +310,10 @@ std::size_t Decoder::decode(const CanFrame& f, std::span<DecodedValue> out, Resu
     ++stats_.decoded;
     const Compiled& m = messages_[static_cast<std::size_t>(index)];
     const std::uint8_t len = f.len;
-    if (len < m.size) ++stats_.short_frames;
-    else if (len > m.size) ++stats_.long_frames;
+    if (len < m.size)
+        ++stats_.short_frames;
+    else if (len > m.size)
+        ++stats_.long_frames;
     const std::uint8_t* data = f.data.data();
     std::size_t n = 0;
     std::uint64_t missing = 0;

@@ -51,23 +51,24 @@ struct DecoderOptions {
 };
 
 struct DecodeStats {
-    std::uint64_t frames = 0;          // frames given to decode()
-    std::uint64_t decoded = 0;         // frames that matched a message
-    std::uint64_t unknown = 0;         // no message has the frame's ID
-    std::uint64_t ignored = 0;         // remote and error frames (no signals)
-    std::uint64_t short_frames = 0;    // shorter than the message says (signals that fit decoded)
-    std::uint64_t long_frames = 0;     // longer than the message says
-    std::uint64_t signals = 0;         // values produced
-    std::uint64_t signals_missing = 0; // signals that did not fit in a short frame
+    std::uint64_t frames = 0;           // frames given to decode()
+    std::uint64_t decoded = 0;          // frames that matched a message
+    std::uint64_t unknown = 0;          // no message has the frame's ID
+    std::uint64_t ignored = 0;          // remote and error frames (no signals)
+    std::uint64_t short_frames = 0;     // shorter than the message says (signals that fit decoded)
+    std::uint64_t long_frames = 0;      // longer than the message says
+    std::uint64_t signals = 0;          // values produced
+    std::uint64_t signals_missing = 0;  // signals that did not fit in a short frame
 };
 
 class Decoder {
-public:
+  public:
     enum class Result : std::uint8_t { Decoded, Unknown, Ignored };
 
     // Conflicts (two messages with the same ID or PGN across the databases: the first
     // wins) are reported to `diagnostics` as warnings.
-    Decoder(std::vector<Database> databases, DecoderOptions options, models::Diagnostics* diagnostics = nullptr);
+    Decoder(std::vector<Database> databases, DecoderOptions options,
+            models::Diagnostics* diagnostics = nullptr);
     ~Decoder();
     Decoder(Decoder&&) noexcept;
     Decoder& operator=(Decoder&&) noexcept;
@@ -90,12 +91,12 @@ public:
 
     struct Compiled;  // detail, in decoder.cpp
 
-private:
+  private:
     std::vector<Database> databases_;
     std::vector<DecoderSignal> signals_;
     std::vector<Compiled> messages_;
-    std::vector<std::int32_t> standard_;  // 2048 entries: message index or -1
-    std::vector<std::uint64_t> extended_; // open addressing: key << 32 | (index + 1); 0 = empty
+    std::vector<std::int32_t> standard_;   // 2048 entries: message index or -1
+    std::vector<std::uint64_t> extended_;  // open addressing: key << 32 | (index + 1); 0 = empty
     std::uint32_t extended_mask_ = 0;
     bool any_pgn_ = false;
     std::size_t max_signals_ = 0;

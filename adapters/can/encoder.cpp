@@ -35,8 +35,10 @@ bool encode_signal(const DbcSignal& s, double physical, std::span<std::uint8_t, 
         const std::uint32_t bit = s.order == ByteOrder::LittleEndian ? k : s.length - 1 - k;
         const auto byte = static_cast<std::size_t>(pos / 8);
         const auto mask = static_cast<std::uint8_t>(1u << (pos % 8));
-        if ((raw >> bit) & 1) data[byte] |= mask;
-        else data[byte] &= static_cast<std::uint8_t>(~mask);
+        if ((raw >> bit) & 1)
+            data[byte] |= mask;
+        else
+            data[byte] &= static_cast<std::uint8_t>(~mask);
         ++k;
         return true;
     });

@@ -17,11 +17,11 @@ struct CanFrame {
         kError = 1 << 5,     // SocketCAN error frame: `id` holds the CAN_ERR_* class bits
     };
 
-    std::int64_t t_ns = 0;    // capture time, ns since the Unix epoch (or log start)
-    std::uint32_t id = 0;     // identifier without flag bits
-    std::uint8_t len = 0;     // payload bytes: 0..8 classic, 0..64 FD
+    std::int64_t t_ns = 0;  // capture time, ns since the Unix epoch (or log start)
+    std::uint32_t id = 0;   // identifier without flag bits
+    std::uint8_t len = 0;   // payload bytes: 0..8 classic, 0..64 FD
     std::uint8_t flags = 0;
-    std::uint16_t bus = 0;    // index of the bus within its session or log
+    std::uint16_t bus = 0;  // index of the bus within its session or log
     std::array<std::uint8_t, 64> data{};
 
     bool extended() const { return flags & kExtended; }

@@ -8,11 +8,13 @@ namespace fovea::adapters::can {
 void append_time(std::string& out, std::int64_t t_ns) {
     char buf[40];
     const bool negative = t_ns < 0;
-    const std::uint64_t magnitude = negative ? 0 - static_cast<std::uint64_t>(t_ns) : static_cast<std::uint64_t>(t_ns);
+    const std::uint64_t magnitude =
+        negative ? 0 - static_cast<std::uint64_t>(t_ns) : static_cast<std::uint64_t>(t_ns);
     const std::uint64_t sec = magnitude / 1'000'000'000, ns = magnitude % 1'000'000'000;
-    const int n = ns % 1000 == 0
-                      ? std::snprintf(buf, sizeof buf, "%s%" PRIu64 ".%06" PRIu64, negative ? "-" : "", sec, ns / 1000)
-                      : std::snprintf(buf, sizeof buf, "%s%" PRIu64 ".%09" PRIu64, negative ? "-" : "", sec, ns);
+    const int n = ns % 1000 == 0 ? std::snprintf(buf, sizeof buf, "%s%" PRIu64 ".%06" PRIu64,
+                                                 negative ? "-" : "", sec, ns / 1000)
+                                 : std::snprintf(buf, sizeof buf, "%s%" PRIu64 ".%09" PRIu64,
+                                                 negative ? "-" : "", sec, ns);
     out.append(buf, static_cast<std::size_t>(n));
 }
 
@@ -30,8 +32,8 @@ void append_frame_csv(std::string& out, const CanFrame& f, std::string_view bus)
     out += bus;
     out += ',';
     append_id(out, f);
-    for (auto flag : {CanFrame::kExtended, CanFrame::kFd, CanFrame::kBrs, CanFrame::kEsi, CanFrame::kRemote,
-                      CanFrame::kError}) {
+    for (auto flag : {CanFrame::kExtended, CanFrame::kFd, CanFrame::kBrs, CanFrame::kEsi,
+                      CanFrame::kRemote, CanFrame::kError}) {
         out += ',';
         out += (f.flags & flag) ? '1' : '0';
     }

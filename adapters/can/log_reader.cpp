@@ -1,9 +1,9 @@
 #include "adapters/can/log_reader.h"
 
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
 
 #include "adapters/can/asc.h"
 #include "adapters/can/candump.h"
@@ -34,7 +34,8 @@ namespace {
 
 std::unique_ptr<LogReader> make_reader(std::unique_ptr<detail::LineReader> lines, LogFormat format,
                                        std::string name) {
-    if (format == LogFormat::Asc) return std::make_unique<AscReader>(std::move(lines), std::move(name));
+    if (format == LogFormat::Asc)
+        return std::make_unique<AscReader>(std::move(lines), std::move(name));
     return std::make_unique<CandumpReader>(std::move(lines), std::move(name));
 }
 
@@ -44,18 +45,21 @@ bool looks_like_asc(int fd) {
     const ssize_t n = ::pread(fd, head, sizeof head, 0);
     if (n <= 0) return false;
     std::string_view s(head, static_cast<std::size_t>(n));
-    while (!s.empty() && (s[0] == ' ' || s[0] == '\t' || s[0] == '\r' || s[0] == '\n')) s.remove_prefix(1);
+    while (!s.empty() && (s[0] == ' ' || s[0] == '\t' || s[0] == '\r' || s[0] == '\n'))
+        s.remove_prefix(1);
     return s.starts_with("date ") || s.starts_with("base ");
 }
 
 }  // namespace
 
-models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path, LogFormat format) {
+models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path,
+                                                      LogFormat format) {
     const std::string name = path.string();
     int fd = name == "-" ? ::dup(STDIN_FILENO) : ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
-        return models::unexpected(models::Diagnostic{models::Diagnostic::Level::Error, name, 0, 0,
-                                                     std::string("cannot open the log: ") + std::strerror(errno)});
+        return models::unexpected(
+            models::Diagnostic{models::Diagnostic::Level::Error, name, 0, 0,
+                               std::string("cannot open the log: ") + std::strerror(errno)});
     return make_reader(std::make_unique<detail::LineReader>(fd), format, name);
 }
 
@@ -74,7 +78,8 @@ models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::pat
     return open_log(path, LogFormat::Candump);
 }
 
-std::unique_ptr<LogReader> read_log_memory(std::string_view text, LogFormat format, std::string name) {
+std::unique_ptr<LogReader> read_log_memory(std::string_view text, LogFormat format,
+                                           std::string name) {
     return make_reader(std::make_unique<detail::LineReader>(text), format, std::move(name));
 }
 

@@ -9,10 +9,13 @@ namespace fovea::adapters::can {
 
 LogSource::LogSource(LogSourceConfig config)
     : config_(std::move(config)),
-      pacer_(config_.pacer ? config_.pacer
-                           : config_.speed > 0 ? std::make_shared<replay::ReplayPacer>(config_.speed) : nullptr) {}
+      pacer_(config_.pacer       ? config_.pacer
+             : config_.speed > 0 ? std::make_shared<replay::ReplayPacer>(config_.speed)
+                                 : nullptr) {}
 
-LogSource::~LogSource() { stop(); }
+LogSource::~LogSource() {
+    stop();
+}
 
 void LogSource::start(models::SampleSink& sink) {
     if (thread_.joinable()) return;
@@ -35,7 +38,8 @@ struct Input {
     std::vector<CanFrame> frames = std::vector<CanFrame>(512);
     std::size_t pos = 0, count = 0;
     bool done = false;
-    std::vector<int> bus_of;  // the log's bus index -> LogBus index, -1 unmapped, -2 not looked up yet
+    std::vector<int>
+        bus_of;  // the log's bus index -> LogBus index, -1 unmapped, -2 not looked up yet
 
     const CanFrame* head() {
         if (pos == count && !done) {
@@ -81,14 +85,17 @@ void LogSource::run(models::SampleSink& sink) {
     batch.reserve(4096);
     auto flush = [&] {
         if (batch.empty()) return;
-        if (sink.push(batch)) samples_.fetch_add(batch.size(), std::memory_order_relaxed);
-        else dropped_.fetch_add(batch.size(), std::memory_order_relaxed);
+        if (sink.push(batch))
+            samples_.fetch_add(batch.size(), std::memory_order_relaxed);
+        else
+            dropped_.fetch_add(batch.size(), std::memory_order_relaxed);
         batch.clear();
     };
     while (!stop_requested_.load(std::memory_order_relaxed)) {
         Input* next = nullptr;  // the log whose next frame is earliest (ties: the earlier log)
         for (auto& in : inputs)
-            if (const CanFrame* f = in.head(); f && (!next || f->t_ns < next->head()->t_ns)) next = &in;
+            if (const CanFrame* f = in.head(); f && (!next || f->t_ns < next->head()->t_ns))
+                next = &in;
         if (!next) break;
         const CanFrame& f = next->frames[next->pos];
         if (pacer_ && !pacer_->due(f.t_ns)) {
@@ -115,7 +122,8 @@ void LogSource::run(models::SampleSink& sink) {
         for (std::size_t k = 0; k < n; ++k) {
             const auto s = values[k].signal;
             if (s < ids.size() && ids[s] != models::kInvalidSignal)
-                batch.push_back({f.t_ns + config_.time_offset_ns, values[k].value, ids[s], models::Quality::good()});
+                batch.push_back({f.t_ns + config_.time_offset_ns, values[k].value, ids[s],
+                                 models::Quality::good()});
         }
         if (batch.size() >= 4096) flush();
     }
@@ -126,9 +134,11 @@ void LogSource::run(models::SampleSink& sink) {
         for (const auto& in : inputs) {
             diagnostics_.append(in.reader->diagnostics());
             malformed_.fetch_add(in.reader->stats().malformed, std::memory_order_relaxed);
-            if (!in.reader->io_error().empty() && last_error_.empty()) last_error_ = in.reader->io_error();
+            if (!in.reader->io_error().empty() && last_error_.empty())
+                last_error_ = in.reader->io_error();
         }
-        if (last_error_.empty() && !diagnostics_.items().empty()) last_error_ = diagnostics_.items().front().str();
+        if (last_error_.empty() && !diagnostics_.items().empty())
+            last_error_ = diagnostics_.items().front().str();
     }
     if (complete) {
         finished_.store(true);

@@ -38,17 +38,18 @@
 namespace fovea::adapters::can {
 
 struct LogBus {
-    std::string interface = "*";      // candump interface or ASC channel number; "*": every bus
+    std::string interface = "*";  // candump interface or ASC channel number; "*": every bus
     std::vector<Database> databases;
     DecoderOptions options;
-    std::vector<models::SignalId> ids;  // per Decoder(databases, options) signal; kInvalidSignal: skip
+    std::vector<models::SignalId>
+        ids;  // per Decoder(databases, options) signal; kInvalidSignal: skip
 };
 
 struct LogSourceConfig {
     std::string name = "replay";
     std::vector<std::filesystem::path> logs;
     std::vector<LogBus> buses;
-    double speed = 0.0;              // data seconds per wall second; 0: as fast as the sink takes it
+    double speed = 0.0;  // data seconds per wall second; 0: as fast as the sink takes it
     std::int64_t time_offset_ns = 0;
     // A pace the caller controls while the replay runs (the window's timeline: pause,
     // speed, seek ahead); when set, it replaces `speed`.
@@ -58,13 +59,13 @@ struct LogSourceConfig {
 struct LogSourceStats {
     std::uint64_t frames = 0;
     std::uint64_t samples = 0;
-    std::uint64_t unknown_frames = 0;  // no DBC of the bus has the ID
-    std::uint64_t unmapped_frames = 0; // on a bus no LogBus names
+    std::uint64_t unknown_frames = 0;   // no DBC of the bus has the ID
+    std::uint64_t unmapped_frames = 0;  // on a bus no LogBus names
     std::uint64_t malformed_lines = 0;
 };
 
 class LogSource final : public Source {
-public:
+  public:
     explicit LogSource(LogSourceConfig config);
     ~LogSource() override;
 
@@ -78,7 +79,7 @@ public:
     // The located problems of the logs (malformed lines), once finished.
     models::Diagnostics diagnostics() const;
 
-private:
+  private:
     void run(models::SampleSink& sink);
 
     LogSourceConfig config_;
@@ -87,7 +88,8 @@ private:
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> finished_{false};
     std::atomic<int> state_{static_cast<int>(LinkState::Stopped)};
-    std::atomic<std::uint64_t> frames_{0}, samples_{0}, dropped_{0}, unknown_{0}, unmapped_{0}, malformed_{0};
+    std::atomic<std::uint64_t> frames_{0}, samples_{0}, dropped_{0}, unknown_{0}, unmapped_{0},
+        malformed_{0};
     mutable std::mutex mutex_;  // guards the two below
     models::Diagnostics diagnostics_;
     std::string last_error_;

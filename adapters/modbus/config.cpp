@@ -58,17 +58,22 @@ int width_of(DataType t) {
         case DataType::Bool:
         case DataType::Bit:
         case DataType::Int16:
-        case DataType::UInt16: return 1;
+        case DataType::UInt16:
+            return 1;
         case DataType::Int32:
         case DataType::UInt32:
-        case DataType::Float32: return 2;
+        case DataType::Float32:
+            return 2;
         case DataType::Int64:
         case DataType::UInt64:
-        case DataType::Float64: return 4;
+        case DataType::Float64:
+            return 4;
     }
     return 1;
 }
 
-bool is_bit_table(Table t) { return t == Table::Coil || t == Table::DiscreteInput; }
+bool is_bit_table(Table t) {
+    return t == Table::Coil || t == Table::DiscreteInput;
+}
 
 }  // namespace fovea::adapters::modbus

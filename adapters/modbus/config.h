@@ -21,9 +21,16 @@ namespace fovea::adapters::modbus {
 enum class Table : std::uint8_t { Coil, DiscreteInput, Holding, Input };
 
 enum class DataType : std::uint8_t {
-    Bool,     // one coil or discrete input
-    Bit,      // one bit of a holding or input register
-    Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64,
+    Bool,  // one coil or discrete input
+    Bit,   // one bit of a holding or input register
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Int64,
+    UInt64,
+    Float32,
+    Float64,
 };
 
 // Word order: which register holds the most significant word of a 32/64-bit value
@@ -73,11 +80,11 @@ struct DeviceConfig {
     std::int64_t byte_timeout_ns = 100'000'000;      // between bytes of one reply
     int uncertain_after = 3;  // consecutive missed polls before Uncertain/last_usable
     int bad_after = 10;       // consecutive missed polls before Bad/no_communication
-    std::int64_t backoff_min_ns = 100'000'000;   // first wait before reconnecting
+    std::int64_t backoff_min_ns = 100'000'000;  // first wait before reconnecting
     std::int64_t backoff_max_ns = 10'000'000'000;
-    int max_registers = 125;  // per request, FC 3/4 (§6.3: 1..125)
-    int max_bits = 2000;      // per request, FC 1/2 (§6.1: 1..2000)
-    int max_gap = 0;          // unused registers a request may span to join two blocks
+    int max_registers = 125;          // per request, FC 3/4 (§6.3: 1..125)
+    int max_bits = 2000;              // per request, FC 1/2 (§6.1: 1..2000)
+    int max_gap = 0;                  // unused registers a request may span to join two blocks
     std::filesystem::path write_log;  // where writes are journalled; empty: stderr
     std::vector<PollGroupConfig> polls;
 };

@@ -11,7 +11,9 @@ namespace fovea::adapters::modbus {
 
 namespace {
 
-std::uint16_t swap_bytes(std::uint16_t w) { return static_cast<std::uint16_t>((w << 8) | (w >> 8)); }
+std::uint16_t swap_bytes(std::uint16_t w) {
+    return static_cast<std::uint16_t>((w << 8) | (w >> 8));
+}
 
 // The value's bits, most significant word first, whatever order the device uses.
 std::uint64_t assemble(const PointConfig& p, std::span<const std::uint16_t> words) {
@@ -44,16 +46,25 @@ struct Range {
 Range range_of(DataType t) {
     switch (t) {
         case DataType::Bool:
-        case DataType::Bit: return {0, 1};
-        case DataType::Int16: return {-32768.0, 32767.0};
-        case DataType::UInt16: return {0, 65535.0};
-        case DataType::Int32: return {-2147483648.0, 2147483647.0};
-        case DataType::UInt32: return {0, 4294967295.0};
+        case DataType::Bit:
+            return {0, 1};
+        case DataType::Int16:
+            return {-32768.0, 32767.0};
+        case DataType::UInt16:
+            return {0, 65535.0};
+        case DataType::Int32:
+            return {-2147483648.0, 2147483647.0};
+        case DataType::UInt32:
+            return {0, 4294967295.0};
         // 2^63 and 2^64 themselves are out of range; the doubles just below them are in.
-        case DataType::Int64: return {-9223372036854775808.0, std::nextafter(9223372036854775808.0, 0.0)};
-        case DataType::UInt64: return {0, std::nextafter(18446744073709551616.0, 0.0)};
-        case DataType::Float32: return {-std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
-        case DataType::Float64: return {-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+        case DataType::Int64:
+            return {-9223372036854775808.0, std::nextafter(9223372036854775808.0, 0.0)};
+        case DataType::UInt64:
+            return {0, std::nextafter(18446744073709551616.0, 0.0)};
+        case DataType::Float32:
+            return {-std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
+        case DataType::Float64:
+            return {-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
     }
     return {0, 0};
 }
@@ -63,16 +74,26 @@ Range range_of(DataType t) {
 double decode_raw(const PointConfig& p, std::span<const std::uint16_t> words) {
     const std::uint64_t v = assemble(p, words);
     switch (p.type) {
-        case DataType::Bool: return v != 0 ? 1.0 : 0.0;
-        case DataType::Bit: return static_cast<double>((v >> p.bit) & 1u);
-        case DataType::Int16: return static_cast<std::int16_t>(v);
-        case DataType::UInt16: return static_cast<std::uint16_t>(v);
-        case DataType::Int32: return static_cast<std::int32_t>(v);
-        case DataType::UInt32: return static_cast<std::uint32_t>(v);
-        case DataType::Int64: return static_cast<double>(static_cast<std::int64_t>(v));
-        case DataType::UInt64: return static_cast<double>(v);
-        case DataType::Float32: return std::bit_cast<float>(static_cast<std::uint32_t>(v));
-        case DataType::Float64: return std::bit_cast<double>(v);
+        case DataType::Bool:
+            return v != 0 ? 1.0 : 0.0;
+        case DataType::Bit:
+            return static_cast<double>((v >> p.bit) & 1u);
+        case DataType::Int16:
+            return static_cast<std::int16_t>(v);
+        case DataType::UInt16:
+            return static_cast<std::uint16_t>(v);
+        case DataType::Int32:
+            return static_cast<std::int32_t>(v);
+        case DataType::UInt32:
+            return static_cast<std::uint32_t>(v);
+        case DataType::Int64:
+            return static_cast<double>(static_cast<std::int64_t>(v));
+        case DataType::UInt64:
+            return static_cast<double>(v);
+        case DataType::Float32:
+            return std::bit_cast<float>(static_cast<std::uint32_t>(v));
+        case DataType::Float64:
+            return std::bit_cast<double>(v);
     }
     return 0.0;
 }
@@ -99,7 +120,8 @@ models::Quality value_quality(const PointConfig& p, double raw) {
     return Quality::good();
 }
 
-std::optional<std::vector<std::uint16_t>> encode(const PointConfig& p, double physical, std::string* why) {
+std::optional<std::vector<std::uint16_t>> encode(const PointConfig& p, double physical,
+                                                 std::string* why) {
     auto fail = [&](std::string m) -> std::optional<std::vector<std::uint16_t>> {
         if (why) *why = std::move(m);
         return std::nullopt;
@@ -110,20 +132,30 @@ std::optional<std::vector<std::uint16_t>> encode(const PointConfig& p, double ph
     if (integer) raw = std::nearbyint(raw);
     const Range r = range_of(p.type);
     if (!(raw >= r.min && raw <= r.max))
-        return fail(fmt::format("{} (raw {}) does not fit {} ({} .. {})", physical, raw, to_string(p.type), r.min,
-                                r.max));
+        return fail(fmt::format("{} (raw {}) does not fit {} ({} .. {})", physical, raw,
+                                to_string(p.type), r.min, r.max));
     std::uint64_t bits = 0;
     switch (p.type) {
         case DataType::Bool:
-        case DataType::Bit: bits = raw != 0 ? 1 : 0; break;
+        case DataType::Bit:
+            bits = raw != 0 ? 1 : 0;
+            break;
         case DataType::Int16:
         case DataType::Int32:
-        case DataType::Int64: bits = static_cast<std::uint64_t>(static_cast<std::int64_t>(raw)); break;
+        case DataType::Int64:
+            bits = static_cast<std::uint64_t>(static_cast<std::int64_t>(raw));
+            break;
         case DataType::UInt16:
         case DataType::UInt32:
-        case DataType::UInt64: bits = static_cast<std::uint64_t>(raw); break;
-        case DataType::Float32: bits = std::bit_cast<std::uint32_t>(static_cast<float>(raw)); break;
-        case DataType::Float64: bits = std::bit_cast<std::uint64_t>(raw); break;
+        case DataType::UInt64:
+            bits = static_cast<std::uint64_t>(raw);
+            break;
+        case DataType::Float32:
+            bits = std::bit_cast<std::uint32_t>(static_cast<float>(raw));
+            break;
+        case DataType::Float64:
+            bits = std::bit_cast<std::uint64_t>(raw);
+            break;
     }
     std::vector<std::uint16_t> out;
     disassemble(p, bits, out);

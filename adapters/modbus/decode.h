@@ -33,6 +33,7 @@ const std::string* label_of(const PointConfig& p, std::int64_t raw);
 // For writes: the registers that hold `physical` (inverse of to_physical and
 // decode_raw), or nullopt with the reason in `why` when the value does not fit the
 // type. Bool points give one word, 0 or 1.
-std::optional<std::vector<std::uint16_t>> encode(const PointConfig& p, double physical, std::string* why);
+std::optional<std::vector<std::uint16_t>> encode(const PointConfig& p, double physical,
+                                                 std::string* why);
 
 }  // namespace fovea::adapters::modbus

@@ -9,11 +9,16 @@ using models::QualityReason;
 
 std::string_view to_string(Outcome o) {
     switch (o) {
-        case Outcome::Ok: return "ok";
-        case Outcome::Timeout: return "timeout";
-        case Outcome::Exception: return "exception";
-        case Outcome::Malformed: return "malformed reply";
-        case Outcome::LinkLost: return "link lost";
+        case Outcome::Ok:
+            return "ok";
+        case Outcome::Timeout:
+            return "timeout";
+        case Outcome::Exception:
+            return "exception";
+        case Outcome::Malformed:
+            return "malformed reply";
+        case Outcome::LinkLost:
+            return "link lost";
     }
     return "invalid";
 }
@@ -44,8 +49,10 @@ std::optional<Quality> RequestHealth::on_result(PollResult result, const DeviceC
             return published_;
         case Outcome::Timeout:
             ++missed_;
-            if (missed_ >= device.bad_after) q = Quality::bad(QualityReason::NoCommunication);
-            else if (missed_ >= device.uncertain_after) q = Quality::uncertain(QualityReason::LastUsable);
+            if (missed_ >= device.bad_after)
+                q = Quality::bad(QualityReason::NoCommunication);
+            else if (missed_ >= device.uncertain_after)
+                q = Quality::uncertain(QualityReason::LastUsable);
             break;
         case Outcome::Exception:
             missed_ = 0;  // it answered
@@ -55,7 +62,9 @@ std::optional<Quality> RequestHealth::on_result(PollResult result, const DeviceC
             missed_ = 0;
             q = Quality::bad(QualityReason::DeviceFailure);
             break;
-        case Outcome::LinkLost: q = Quality::bad(QualityReason::NoCommunication); break;
+        case Outcome::LinkLost:
+            q = Quality::bad(QualityReason::NoCommunication);
+            break;
     }
     if (q == published_) return std::nullopt;
     published_ = q;
@@ -88,6 +97,8 @@ std::int64_t PollSchedule::completed(int entry, std::int64_t now_ns) {
     return late;
 }
 
-void PollSchedule::defer(int entry, std::int64_t until_ns) { entries_[entry].due = std::max(entries_[entry].due, until_ns); }
+void PollSchedule::defer(int entry, std::int64_t until_ns) {
+    entries_[entry].due = std::max(entries_[entry].due, until_ns);
+}
 
 }  // namespace fovea::adapters::modbus

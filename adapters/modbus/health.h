@@ -42,33 +42,33 @@ models::Quality quality_for_exception(int code);
 //   exceptions: quality_for_exception(); a malformed reply: Bad/device_failure;
 //   a lost link: Bad/no_communication.
 class RequestHealth {
-public:
+  public:
     std::optional<models::Quality> on_result(PollResult result, const DeviceConfig& device);
     int missed() const { return missed_; }
     // The quality the points last got (Good before anything happened).
     models::Quality quality() const { return published_; }
 
-private:
+  private:
     int missed_ = 0;
     models::Quality published_ = models::Quality::good();
 };
 
 // Exponential backoff: min, 2·min, 4·min ... capped at max.
 class Backoff {
-public:
+  public:
     Backoff(std::int64_t min_ns, std::int64_t max_ns) : min_(min_ns), max_(max_ns), next_(min_ns) {}
     // The wait to use now; doubles the next one.
     std::int64_t next();
     void reset() { next_ = min_; }
 
-private:
+  private:
     std::int64_t min_, max_, next_;
 };
 
 // When each poll group is due. A group that could not run in time (a slow line) skips
 // the cycles it missed instead of bursting to catch up; those are counted.
 class PollSchedule {
-public:
+  public:
     // Returns the entry's index; the first run is due at `first_due_ns`.
     int add(std::int64_t period_ns, std::int64_t first_due_ns);
     std::size_t size() const { return entries_.size(); }
@@ -82,7 +82,7 @@ public:
     void defer(int entry, std::int64_t until_ns);
     std::int64_t skipped() const { return skipped_; }
 
-private:
+  private:
     struct Entry {
         std::int64_t period, due;
     };

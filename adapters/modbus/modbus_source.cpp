@@ -71,21 +71,27 @@ ModbusSource::ModbusSource(LineConfig config) : config_(std::move(config)) {
             state.offline_backoff = Backoff(device.backoff_min_ns, device.backoff_max_ns);
             for (Request& r : plan_group(poll, device)) {
                 RequestState rs;
-                if (is_bit_table(r.table)) rs.bits.resize(r.count);
-                else rs.words.resize(r.count);
+                if (is_bit_table(r.table))
+                    rs.bits.resize(r.count);
+                else
+                    rs.words.resize(r.count);
                 rs.request = std::move(r);
                 state.requests.push_back(std::move(rs));
             }
-            for (int i = 0; i < static_cast<int>(poll.points.size()); ++i) by_signal_[poll.points[i].signal] = {d, g, i};
+            for (int i = 0; i < static_cast<int>(poll.points.size()); ++i)
+                by_signal_[poll.points[i].signal] = {d, g, i};
             groups_.push_back(std::move(state));
         }
     }
     // Serial devices share their port; its reopening backs off like the most patient one.
-    link_backoff_ = std::make_unique<Backoff>(config_.devices.empty() ? 100'000'000 : backoff_min,
-                                              config_.devices.empty() ? 10'000'000'000 : backoff_max);
+    link_backoff_ =
+        std::make_unique<Backoff>(config_.devices.empty() ? 100'000'000 : backoff_min,
+                                  config_.devices.empty() ? 10'000'000'000 : backoff_max);
 }
 
-ModbusSource::~ModbusSource() { stop(); }
+ModbusSource::~ModbusSource() {
+    stop();
+}
 
 const PointConfig& ModbusSource::point(const PointRef& r) const {
     return config_.devices[r.device].polls[r.group].points[r.point];
@@ -120,7 +126,8 @@ SourceStatus ModbusSource::status() const {
     s.frames = stats_.polls;
     s.samples = stats_.samples;
     s.dropped = stats_.dropped;
-    s.errors = stats_.timeouts + stats_.exceptions + stats_.malformed + stats_.link_losses + stats_.connect_failures;
+    s.errors = stats_.timeouts + stats_.exceptions + stats_.malformed + stats_.link_losses +
+               stats_.connect_failures;
     s.last_error = last_error_;
     return s;
 }
@@ -140,8 +147,10 @@ bool ModbusSource::wait_until(std::int64_t steady_deadline_ns) {
     // Only a deadline still ahead is waited for: a timed wait costs the timer slack
     // (about 50 us) even when it is already due.
     if (steady_ns() < steady_deadline_ns) {
-        const auto deadline = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(steady_deadline_ns));
-        wake_.wait_until(lock, deadline, [&] { return stop_requested_ || !pending_writes_.empty(); });
+        const auto deadline =
+            std::chrono::steady_clock::time_point(std::chrono::nanoseconds(steady_deadline_ns));
+        wake_.wait_until(lock, deadline,
+                         [&] { return stop_requested_ || !pending_writes_.empty(); });
     }
     return !stop_requested_;
 }
@@ -155,7 +164,8 @@ void ModbusSource::run(models::SampleSink& sink) {
     detail::Client client(config_);
     PollSchedule schedule;
     const std::int64_t start = steady_ns();
-    for (auto& g : groups_) g.entry = schedule.add(config_.devices[g.device].polls[g.group].period_ns, start);
+    for (auto& g : groups_)
+        g.entry = schedule.add(config_.devices[g.device].polls[g.group].period_ns, start);
     std::vector<models::Sample> batch;
     reconnect_at_ = start;
     while (wait_until(0)) {
@@ -180,9 +190,12 @@ void ModbusSource::run(models::SampleSink& sink) {
         const std::int64_t now = steady_ns();
         const std::int64_t skipped = schedule.completed(entry, now);
         bool offline = true;
-        for (const auto& r : g.requests) offline = offline && r.health.missed() >= g.config->bad_after;
-        if (offline) schedule.defer(entry, now + g.offline_backoff.next());
-        else g.offline_backoff.reset();
+        for (const auto& r : g.requests)
+            offline = offline && r.health.missed() >= g.config->bad_after;
+        if (offline)
+            schedule.defer(entry, now + g.offline_backoff.next());
+        else
+            g.offline_backoff.reset();
         std::lock_guard lock(mutex_);
         stats_.skipped_cycles += static_cast<std::uint64_t>(skipped);
         stats_.bytes_discarded = client.bytes_discarded();
@@ -207,7 +220,8 @@ bool ModbusSource::reconnect(detail::Client& client, std::vector<models::Sample>
     return false;
 }
 
-void ModbusSource::link_lost(detail::Client& client, const std::string& why, std::vector<models::Sample>& batch) {
+void ModbusSource::link_lost(detail::Client& client, const std::string& why,
+                             std::vector<models::Sample>& batch) {
     client.close();
     const std::int64_t t = wall_ns();
     for (auto& g : groups_)
@@ -218,7 +232,8 @@ void ModbusSource::link_lost(detail::Client& client, const std::string& why, std
     state_ = LinkState::Down;
 }
 
-void ModbusSource::poll_group(detail::Client& client, GroupState& g, std::vector<models::Sample>& batch) {
+void ModbusSource::poll_group(detail::Client& client, GroupState& g,
+                              std::vector<models::Sample>& batch) {
     client.select_device(*g.config);
     bool all_ok = true;
     for (RequestState& r : g.requests) {
@@ -230,21 +245,29 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g, std::vector
             client.select_device(*g.config);
         }
         std::string error;
-        const PollResult result =
-            client.read(r.request.table, r.request.address, r.request.count, r.words, r.bits, error);
+        const PollResult result = client.read(r.request.table, r.request.address, r.request.count,
+                                              r.words, r.bits, error);
         const std::int64_t t = wall_ns();
         {
             std::lock_guard lock(mutex_);
             ++stats_.polls;
             switch (result.outcome) {
-                case Outcome::Ok: ++stats_.ok; break;
-                case Outcome::Timeout: ++stats_.timeouts; break;
+                case Outcome::Ok:
+                    ++stats_.ok;
+                    break;
+                case Outcome::Timeout:
+                    ++stats_.timeouts;
+                    break;
                 case Outcome::Exception:
                     ++stats_.exceptions;
                     ++stats_.exception_codes[result.exception < 16 ? result.exception : 0];
                     break;
-                case Outcome::Malformed: ++stats_.malformed; break;
-                case Outcome::LinkLost: ++stats_.link_losses; break;
+                case Outcome::Malformed:
+                    ++stats_.malformed;
+                    break;
+                case Outcome::LinkLost:
+                    ++stats_.link_losses;
+                    break;
             }
         }
         if (result.outcome == Outcome::LinkLost) {
@@ -255,8 +278,10 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g, std::vector
         if (result.outcome == Outcome::Ok) continue;
         all_ok = false;
         note_error(fmt::format("{}: {} {} {}+{}: {}", g.config->name, to_string(result.outcome),
-                               to_string(r.request.table), r.request.address, r.request.count, error));
-        if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed) client.recover();
+                               to_string(r.request.table), r.request.address, r.request.count,
+                               error));
+        if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed)
+            client.recover();
     }
     std::lock_guard lock(mutex_);
     state_ = all_ok ? LinkState::Up : LinkState::Degraded;
@@ -309,7 +334,8 @@ void ModbusSource::deliver(models::SampleSink& sink, std::vector<models::Sample>
     batch.clear();
 }
 
-models::Expected<std::uint64_t, std::string> ModbusSource::request_write(std::string_view signal, double value,
+models::Expected<std::uint64_t, std::string> ModbusSource::request_write(std::string_view signal,
+                                                                         double value,
                                                                          std::string origin) {
     WriteRecord record;
     record.t_ns = wall_ns();
@@ -367,13 +393,16 @@ void ModbusSource::run_writes(detail::Client& client) {
         if (client.connected()) {
             client.select_device(device);
             result = client.write(w.record.table, w.record.address, w.record.raw, error);
-            if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed) client.recover();
+            if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed)
+                client.recover();
         } else {
             error = "not connected";
         }
         w.record.t_ns = wall_ns();
-        w.record.result = result.outcome == Outcome::Ok ? WriteRecord::Result::Written : WriteRecord::Result::Failed;
-        if (result.outcome != Outcome::Ok) w.record.detail = fmt::format("{}: {}", to_string(result.outcome), error);
+        w.record.result = result.outcome == Outcome::Ok ? WriteRecord::Result::Written
+                                                        : WriteRecord::Result::Failed;
+        if (result.outcome != Outcome::Ok)
+            w.record.detail = fmt::format("{}: {}", to_string(result.outcome), error);
         if (result.outcome != Outcome::Ok) {
             std::lock_guard lock(mutex_);
             ++stats_.writes_failed;

@@ -39,26 +39,26 @@ class Client;
 }
 
 struct ModbusStats {
-    std::uint64_t polls = 0;          // requests sent
-    std::uint64_t ok = 0;             // well-formed replies with the requested count
+    std::uint64_t polls = 0;  // requests sent
+    std::uint64_t ok = 0;     // well-formed replies with the requested count
     std::uint64_t timeouts = 0;
-    std::uint64_t exceptions = 0;     // exception replies (counted per code below)
-    std::uint64_t malformed = 0;      // lies: wrong echo, wrong count, CRC, stray bytes
-    std::uint64_t link_losses = 0;    // connection reset, refused, port gone
-    std::uint64_t connects = 0;       // successful (re)connections
+    std::uint64_t exceptions = 0;   // exception replies (counted per code below)
+    std::uint64_t malformed = 0;    // lies: wrong echo, wrong count, CRC, stray bytes
+    std::uint64_t link_losses = 0;  // connection reset, refused, port gone
+    std::uint64_t connects = 0;     // successful (re)connections
     std::uint64_t connect_failures = 0;
-    std::uint64_t skipped_cycles = 0; // poll cycles missed because the line was too slow
+    std::uint64_t skipped_cycles = 0;   // poll cycles missed because the line was too slow
     std::uint64_t bytes_discarded = 0;  // serial bytes drained after a timeout
     std::uint64_t samples = 0;
-    std::uint64_t dropped = 0;        // samples the sink refused
-    std::uint64_t out_of_range = 0;   // enumeration values outside their table
+    std::uint64_t dropped = 0;          // samples the sink refused
+    std::uint64_t out_of_range = 0;     // enumeration values outside their table
     std::uint64_t sensor_failures = 0;  // non-finite floats
     std::uint64_t writes = 0, writes_refused = 0, writes_failed = 0;
     std::array<std::uint64_t, 16> exception_codes{};  // by code (index 0: codes above 15)
 };
 
 class ModbusSource final : public Source {
-public:
+  public:
     // `config` must have passed check_device() for every device, and every point an id.
     explicit ModbusSource(LineConfig config);
     ~ModbusSource() override;
@@ -75,11 +75,11 @@ public:
     // value fits its type. An accepted write is carried out by the poller thread before its
     // next poll and journalled with its outcome. Returns the number of the accepted write
     // (1, 2, ...); a refusal returns why.
-    models::Expected<std::uint64_t, std::string> request_write(std::string_view signal, double value,
-                                                               std::string origin);
+    models::Expected<std::uint64_t, std::string> request_write(std::string_view signal,
+                                                               double value, std::string origin);
     std::vector<WriteRecord> writes() const;
 
-private:
+  private:
     struct RequestState;
     struct GroupState;
     struct PendingWrite;
@@ -92,7 +92,8 @@ private:
     void poll_group(detail::Client& client, GroupState& g, std::vector<models::Sample>& batch);
     void publish(GroupState& g, RequestState& r, PollResult result, std::int64_t t_ns,
                  std::vector<models::Sample>& batch);
-    void link_lost(detail::Client& client, const std::string& why, std::vector<models::Sample>& batch);
+    void link_lost(detail::Client& client, const std::string& why,
+                   std::vector<models::Sample>& batch);
     void run_writes(detail::Client& client);
     void deliver(models::SampleSink& sink, std::vector<models::Sample>& batch);
     bool wait_until(std::int64_t steady_ns);  // false: stop requested

@@ -16,12 +16,15 @@ namespace {
 constexpr int kMaxReadRegisters = 125;
 constexpr int kMaxReadBits = 2000;
 
-bool is_integer_type(DataType t) { return t != DataType::Float32 && t != DataType::Float64; }
+bool is_integer_type(DataType t) {
+    return t != DataType::Float32 && t != DataType::Float64;
+}
 
 std::string describe(const PointConfig& p) {
     const int last = p.address + width_of(p.type) - 1;
-    std::string where = last > p.address ? fmt::format("{} {}..{}", to_string(p.table), p.address, last)
-                                         : fmt::format("{} {}", to_string(p.table), p.address);
+    std::string where = last > p.address
+                            ? fmt::format("{} {}..{}", to_string(p.table), p.address, last)
+                            : fmt::format("{} {}", to_string(p.table), p.address);
     if (p.type == DataType::Bit) where += fmt::format(" bit {}", p.bit);
     return fmt::format("'{}' ({} {})", p.signal, to_string(p.type), where);
 }
@@ -32,58 +35,73 @@ void check_device_limits(const DeviceConfig& d, Transport transport, std::vector
     // TCP §4.4 of the Messaging Implementation Guide: the unit id is only routed by gateways,
     // and 255 is the usual "this device" value.
     if (transport == Transport::Rtu && (d.unit_id < 1 || d.unit_id > 247))
-        problem(fmt::format("'unit' of a serial device must be 1..247 (0 is broadcast, which never "
-                            "answers), not {}", d.unit_id));
+        problem(
+            fmt::format("'unit' of a serial device must be 1..247 (0 is broadcast, which never "
+                        "answers), not {}",
+                        d.unit_id));
     if (transport == Transport::Tcp && (d.unit_id < 0 || (d.unit_id > 247 && d.unit_id != 255)))
         problem(fmt::format("'unit' of a TCP device must be 0..247 or 255, not {}", d.unit_id));
     if (d.max_registers < 1 || d.max_registers > kMaxReadRegisters)
         problem(fmt::format("'max_registers' must be 1..{} (the protocol's limit per read), not {}",
                             kMaxReadRegisters, d.max_registers));
     if (d.max_bits < 1 || d.max_bits > kMaxReadBits)
-        problem(fmt::format("'max_bits' must be 1..{} (the protocol's limit per read), not {}", kMaxReadBits,
-                            d.max_bits));
+        problem(fmt::format("'max_bits' must be 1..{} (the protocol's limit per read), not {}",
+                            kMaxReadBits, d.max_bits));
     if (d.max_gap < 0 || d.max_gap >= kMaxReadRegisters)
         problem(fmt::format("'max_gap' must be 0..{}, not {}", kMaxReadRegisters - 1, d.max_gap));
-    if (d.uncertain_after < 1) problem(fmt::format("'uncertain_after' must be at least 1, not {}", d.uncertain_after));
+    if (d.uncertain_after < 1)
+        problem(fmt::format("'uncertain_after' must be at least 1, not {}", d.uncertain_after));
     if (d.bad_after < d.uncertain_after)
-        problem(fmt::format("'bad_after' ({}) must not be below 'uncertain_after' ({})", d.bad_after,
-                            d.uncertain_after));
+        problem(fmt::format("'bad_after' ({}) must not be below 'uncertain_after' ({})",
+                            d.bad_after, d.uncertain_after));
     if (d.response_timeout_ns <= 0) problem("'response_timeout' must be longer than zero");
     if (d.byte_timeout_ns <= 0) problem("'byte_timeout' must be longer than zero");
     if (d.backoff_min_ns <= 0) problem("'backoff_min' must be longer than zero");
-    if (d.backoff_max_ns < d.backoff_min_ns) problem("'backoff_max' must not be shorter than 'backoff_min'");
-    if (d.polls.empty()) problem("the device has no [[device.poll]] group, so nothing would be read");
+    if (d.backoff_max_ns < d.backoff_min_ns)
+        problem("'backoff_max' must not be shorter than 'backoff_min'");
+    if (d.polls.empty())
+        problem("the device has no [[device.poll]] group, so nothing would be read");
 }
 
-void check_point(const DeviceConfig& d, const PointConfig& p, int poll, int point, std::vector<MapProblem>& out) {
+void check_point(const DeviceConfig& d, const PointConfig& p, int poll, int point,
+                 std::vector<MapProblem>& out) {
     auto problem = [&](std::string m) { out.push_back({poll, point, std::move(m)}); };
     const int width = width_of(p.type);
     if (is_bit_table(p.table) != (p.type == DataType::Bool)) {
-        problem(is_bit_table(p.table)
-                    ? fmt::format("{} is a one-bit table: its points have type \"bool\", not \"{}\"",
-                                  to_string(p.table), to_string(p.type))
-                    : fmt::format("type \"bool\" is for coils and discrete inputs; a bit of a {} register is "
-                                  "type \"bit\" with 'bit' = 0..15", to_string(p.table)));
+        problem(
+            is_bit_table(p.table)
+                ? fmt::format("{} is a one-bit table: its points have type \"bool\", not \"{}\"",
+                              to_string(p.table), to_string(p.type))
+                : fmt::format(
+                      "type \"bool\" is for coils and discrete inputs; a bit of a {} register is "
+                      "type \"bit\" with 'bit' = 0..15",
+                      to_string(p.table)));
         return;
     }
-    if (p.type == DataType::Bit && p.bit > 15) problem(fmt::format("'bit' must be 0..15, not {}", p.bit));
+    if (p.type == DataType::Bit && p.bit > 15)
+        problem(fmt::format("'bit' must be 0..15, not {}", p.bit));
     if (p.address < 0 || p.address + width - 1 > 0xFFFF)
         problem(fmt::format("{} runs past the last address 65535", describe(p)));
     const int limit = is_bit_table(p.table) ? d.max_bits : d.max_registers;
     if (width > limit)
-        problem(fmt::format("{} needs {} registers but the device reads at most {} per request", describe(p), width,
-                            limit));
-    if (!std::isfinite(p.scale) || p.scale == 0.0) problem("'scale' must be a finite number other than zero");
+        problem(fmt::format("{} needs {} registers but the device reads at most {} per request",
+                            describe(p), width, limit));
+    if (!std::isfinite(p.scale) || p.scale == 0.0)
+        problem("'scale' must be a finite number other than zero");
     if (!std::isfinite(p.offset)) problem("'offset' must be a finite number");
     if (!p.labels.empty() && !is_integer_type(p.type))
-        problem(fmt::format("an 'enum' table needs an integer type, not \"{}\"", to_string(p.type)));
+        problem(
+            fmt::format("an 'enum' table needs an integer type, not \"{}\"", to_string(p.type)));
     if (p.writable) {
         if (p.table == Table::DiscreteInput || p.table == Table::Input)
-            problem(fmt::format("{} registers are read-only in the protocol; 'writable' needs a coil or a "
-                                "holding register", to_string(p.table)));
+            problem(fmt::format(
+                "{} registers are read-only in the protocol; 'writable' needs a coil or a "
+                "holding register",
+                to_string(p.table)));
         else if (p.type == DataType::Bit)
-            problem("a single bit of a register cannot be written without a read-modify-write race; "
-                    "'writable' is not supported for type \"bit\"");
+            problem(
+                "a single bit of a register cannot be written without a read-modify-write race; "
+                "'writable' is not supported for type \"bit\"");
     }
     if (p.signal.empty()) problem("a register needs a 'signal' name");
 }
@@ -104,16 +122,22 @@ void check_overlaps(const DeviceConfig& d, std::vector<MapProblem>& out) {
             for (int a = p.address; a < p.address + width && a <= 0xFFFF; ++a) {
                 Owner& o = owners[{p.table, a}];
                 std::optional<std::pair<int, int>> clash;
-                if (o.poll >= 0) clash = {o.poll, o.point};
-                else if (p.type == DataType::Bit && o.bits.contains(p.bit)) clash = o.bits[p.bit];
-                else if (p.type != DataType::Bit && !o.bits.empty()) clash = o.bits.begin()->second;
+                if (o.poll >= 0)
+                    clash = {o.poll, o.point};
+                else if (p.type == DataType::Bit && o.bits.contains(p.bit))
+                    clash = o.bits[p.bit];
+                else if (p.type != DataType::Bit && !o.bits.empty())
+                    clash = o.bits.begin()->second;
                 if (clash) {
-                    out.push_back({g, i, fmt::format("{} overlaps {}: a register belongs to one signal", describe(p),
-                                                     name_of(clash->first, clash->second))});
+                    out.push_back({g, i,
+                                   fmt::format("{} overlaps {}: a register belongs to one signal",
+                                               describe(p), name_of(clash->first, clash->second))});
                     break;
                 }
-                if (p.type == DataType::Bit) o.bits[p.bit] = {g, i};
-                else o.poll = g, o.point = i;
+                if (p.type == DataType::Bit)
+                    o.bits[p.bit] = {g, i};
+                else
+                    o.poll = g, o.point = i;
             }
         }
     }
@@ -128,13 +152,16 @@ std::vector<MapProblem> check_device(const DeviceConfig& device, Transport trans
     for (int g = 0; g < static_cast<int>(device.polls.size()); ++g) {
         const PollGroupConfig& group = device.polls[g];
         if (group.period_ns <= 0) out.push_back({g, -1, "'period' must be longer than zero"});
-        if (group.points.empty()) out.push_back({g, -1, "the poll group has no [[device.poll.register]]"});
+        if (group.points.empty())
+            out.push_back({g, -1, "the poll group has no [[device.poll.register]]"});
         for (int i = 0; i < static_cast<int>(group.points.size()); ++i) {
             const PointConfig& p = group.points[i];
             check_point(device, p, g, i, out);
             if (p.signal.empty()) continue;
             const auto [it, inserted] = names.emplace(p.signal, std::pair{g, i});
-            if (!inserted) out.push_back({g, i, fmt::format("signal '{}' is read twice by this device", p.signal)});
+            if (!inserted)
+                out.push_back(
+                    {g, i, fmt::format("signal '{}' is read twice by this device", p.signal)});
         }
     }
     check_overlaps(device, out);
@@ -156,7 +183,8 @@ std::vector<Request> plan_group(const PollGroupConfig& group, const DeviceConfig
         const PointConfig& p = group.points[i];
         const int last = p.address + width_of(p.type) - 1;
         const int limit = is_bit_table(p.table) ? device.max_bits : device.max_registers;
-        const bool joins = !out.empty() && out.back().table == p.table && p.address <= end + 1 + device.max_gap &&
+        const bool joins = !out.empty() && out.back().table == p.table &&
+                           p.address <= end + 1 + device.max_gap &&
                            std::max(end, last) - out.back().address + 1 <= limit;
         if (!joins) {
             out.push_back({p.table, static_cast<std::uint16_t>(p.address), 0, {}});

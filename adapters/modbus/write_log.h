@@ -26,7 +26,7 @@ struct WriteRecord {
     std::vector<std::uint16_t> raw;  // the registers sent (empty when refused before encoding)
     std::string origin;              // who asked: "cli", "operator:alice", a test name
     Result result = Result::Refused;
-    std::string detail;              // why it was refused or failed
+    std::string detail;  // why it was refused or failed
 };
 
 std::string_view to_string(WriteRecord::Result r);
@@ -35,7 +35,7 @@ std::string_view to_string(WriteRecord::Result r);
 std::string format_write(const WriteRecord& r);
 
 class WriteLog {
-public:
+  public:
     // Appends to `path`, or to stderr when it is empty. The file is opened by the first
     // record, so a session that never writes (or is only checked) creates nothing.
     explicit WriteLog(std::filesystem::path path) : path_(std::move(path)) {}
@@ -48,7 +48,7 @@ public:
     // Empty while the journal is writable; otherwise why not (records then go to stderr).
     std::string error() const;
 
-private:
+  private:
     const std::filesystem::path path_;
     mutable std::mutex mutex_;
     std::FILE* file_ = nullptr;

@@ -7,14 +7,18 @@
 
 namespace fovea::adapters::sim {
 
-std::optional<can::Database> load_sim_dbc(const std::filesystem::path& path, models::Diagnostics& diagnostics) {
+std::optional<can::Database> load_sim_dbc(const std::filesystem::path& path,
+                                          models::Diagnostics& diagnostics) {
     if (path.empty()) return can::parse_dbc(demo_dbc_text(), "demo.dbc (built in)", diagnostics);
     return can::load_dbc(path, diagnostics);
 }
 
-DemoCanLink::DemoCanLink(can::Decoder decoder, std::vector<std::pair<std::uint32_t, std::uint32_t>> where,
+DemoCanLink::DemoCanLink(can::Decoder decoder,
+                         std::vector<std::pair<std::uint32_t, std::uint32_t>> where,
                          std::vector<std::uint32_t> catalog_of_signal)
-    : decoder_(std::move(decoder)), where_(std::move(where)), catalog_of_signal_(std::move(catalog_of_signal)),
+    : decoder_(std::move(decoder)),
+      where_(std::move(where)),
+      catalog_of_signal_(std::move(catalog_of_signal)),
       values_(decoder_.max_signals()) {}
 
 models::Expected<std::unique_ptr<DemoCanLink>> DemoCanLink::create(can::Database db) {
@@ -26,18 +30,22 @@ models::Expected<std::unique_ptr<DemoCanLink>> DemoCanLink::create(can::Database
             for (std::size_t s = 0; s < db.messages[m].signals.size(); ++s)
                 if (db.messages[m].signals[s].name == catalog[i].name)
                     where[i] = {static_cast<std::uint32_t>(m), static_cast<std::uint32_t>(s)};
-        if (where[i].first == ~0u) missing += (missing.empty() ? "" : ", ") + std::string(catalog[i].name);
+        if (where[i].first == ~0u)
+            missing += (missing.empty() ? "" : ", ") + std::string(catalog[i].name);
     }
     if (!missing.empty())
-        return models::unexpected(models::Diagnostic{models::Diagnostic::Level::Error, db.file, 0, 0,
-                                                     "the simulator's DBC lacks the signals " + missing});
+        return models::unexpected(
+            models::Diagnostic{models::Diagnostic::Level::Error, db.file, 0, 0,
+                               "the simulator's DBC lacks the signals " + missing});
     const std::string file = db.file;
     can::Decoder decoder({std::move(db)}, {});
     std::vector<std::uint32_t> catalog_of(decoder.signal_count(), ~0u);
     for (std::uint32_t k = 0; k < decoder.signal_count(); ++k)
         for (std::size_t i = 0; i < catalog.size(); ++i)
-            if (decoder.signal(k).def->name == catalog[i].name) catalog_of[k] = static_cast<std::uint32_t>(i);
-    return std::unique_ptr<DemoCanLink>(new DemoCanLink(std::move(decoder), std::move(where), std::move(catalog_of)));
+            if (decoder.signal(k).def->name == catalog[i].name)
+                catalog_of[k] = static_cast<std::uint32_t>(i);
+    return std::unique_ptr<DemoCanLink>(
+        new DemoCanLink(std::move(decoder), std::move(where), std::move(catalog_of)));
 }
 
 void DemoCanLink::encode(std::span<const models::Sample> samples, std::vector<can::CanFrame>& out) {
@@ -60,13 +68,14 @@ void DemoCanLink::encode(std::span<const models::Sample> samples, std::vector<ca
             open.emplace_back(m, out.size() - 1);
             it = open.end() - 1;
         }
-        if (!can::encode_signal(db.messages[m].signals[sig], s.value, std::span<std::uint8_t, 64>(out[it->second].data)))
+        if (!can::encode_signal(db.messages[m].signals[sig], s.value,
+                                std::span<std::uint8_t, 64>(out[it->second].data)))
             ++clamped_;
     }
 }
 
-void DemoCanLink::decode(std::span<const can::CanFrame> frames, std::span<const models::SignalId> ids,
-                         std::vector<models::Sample>& out) {
+void DemoCanLink::decode(std::span<const can::CanFrame> frames,
+                         std::span<const models::SignalId> ids, std::vector<models::Sample>& out) {
     for (const auto& f : frames) {
         const std::size_t n = decoder_.decode(f, values_);
         for (std::size_t k = 0; k < n; ++k) {

@@ -24,10 +24,11 @@ namespace fovea::adapters::sim {
 std::string_view demo_dbc_text();
 // The DBC a simulated bus runs on: the file at `path`, or the bundled demo DBC when
 // `path` is empty. Problems go to `diagnostics`; nullopt when the file cannot be read.
-std::optional<can::Database> load_sim_dbc(const std::filesystem::path& path, models::Diagnostics& diagnostics);
+std::optional<can::Database> load_sim_dbc(const std::filesystem::path& path,
+                                          models::Diagnostics& diagnostics);
 
 class DemoCanLink {
-public:
+  public:
     // Checks that `db` has every catalog signal (by name); the failure names the missing ones.
     static models::Expected<std::unique_ptr<DemoCanLink>> create(can::Database db);
 
@@ -41,13 +42,14 @@ public:
     can::Decoder& decoder() { return decoder_; }
     std::uint64_t clamped() const { return clamped_; }  // values outside what the DBC can carry
 
-private:
+  private:
     DemoCanLink(can::Decoder decoder, std::vector<std::pair<std::uint32_t, std::uint32_t>> where,
                 std::vector<std::uint32_t> catalog_of_signal);
 
     can::Decoder decoder_;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> where_;  // catalog index -> (message, signal)
-    std::vector<std::uint32_t> catalog_of_signal_;               // decoder signal -> catalog index
+    std::vector<std::pair<std::uint32_t, std::uint32_t>>
+        where_;                                     // catalog index -> (message, signal)
+    std::vector<std::uint32_t> catalog_of_signal_;  // decoder signal -> catalog index
     std::vector<can::DecodedValue> values_;
     std::uint64_t clamped_ = 0;
 };

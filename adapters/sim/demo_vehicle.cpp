@@ -8,17 +8,52 @@ namespace fovea::adapters::sim {
 
 namespace {
 
-constexpr std::int64_t ms(std::int64_t n) { return n * 1'000'000; }
+constexpr std::int64_t ms(std::int64_t n) {
+    return n * 1'000'000;
+}
 
 // Catalog order; the enum names index into kSignals.
 enum Index : std::uint32_t {
-    EngineSpeed, VehicleSpeed, ThrottlePosition, AcceleratorPedal, EngineTorque, Gear,
-    BoostPressure, Lambda, FuelRate, IntakeAirTemp,
-    CoolantTemp, OilTemp, OilPressure, TransmissionTemp, ExhaustTemp, FanDuty, AmbientTemp, CabinTemp,
-    WheelSpeedFL, WheelSpeedFR, WheelSpeedRL, WheelSpeedRR, BrakePressure, BrakeSwitch,
-    SteeringAngle, YawRate, LateralAccel, LongitudinalAccel, AbsActive,
-    TyrePressureFL, TyrePressureFR, TyrePressureRL, TyrePressureRR,
-    BatteryVoltage, AlternatorCurrent, FuelLevel, Odometer, Headlights, TurnSignal, DoorOpen,
+    EngineSpeed,
+    VehicleSpeed,
+    ThrottlePosition,
+    AcceleratorPedal,
+    EngineTorque,
+    Gear,
+    BoostPressure,
+    Lambda,
+    FuelRate,
+    IntakeAirTemp,
+    CoolantTemp,
+    OilTemp,
+    OilPressure,
+    TransmissionTemp,
+    ExhaustTemp,
+    FanDuty,
+    AmbientTemp,
+    CabinTemp,
+    WheelSpeedFL,
+    WheelSpeedFR,
+    WheelSpeedRL,
+    WheelSpeedRR,
+    BrakePressure,
+    BrakeSwitch,
+    SteeringAngle,
+    YawRate,
+    LateralAccel,
+    LongitudinalAccel,
+    AbsActive,
+    TyrePressureFL,
+    TyrePressureFR,
+    TyrePressureRL,
+    TyrePressureRR,
+    BatteryVoltage,
+    AlternatorCurrent,
+    FuelLevel,
+    Odometer,
+    Headlights,
+    TurnSignal,
+    DoorOpen,
     SeatbeltFastened,
     kCount
 };
@@ -69,12 +104,9 @@ constexpr std::array<SimSignal, kCount> kSignals{{
 
 // Measurement noise, one standard-ish deviation per signal (0: a discrete signal).
 constexpr std::array<double, kCount> kNoise{
-    4, 0.1, 0.2, 0.2, 1.5, 0, 0.4, 0.004, 0.05, 0.1,
-    0.08, 0.08, 3, 0.05, 1.5, 0, 0.05, 0.05,
-    0.15, 0.15, 0.15, 0.15, 0.1, 0,
-    0.3, 0.05, 0.03, 0.03, 0,
-    0.3, 0.3, 0.3, 0.3,
-    0.02, 0.4, 0.02, 0, 0, 0, 0, 0,
+    4,   0.1, 0.2,  0.2,  1.5,  0,    0.4,  0.004, 0.05, 0.1, 0.08, 0.08, 3,    0.05,
+    1.5, 0,   0.05, 0.05, 0.15, 0.15, 0.15, 0.15,  0.1,  0,   0.3,  0.05, 0.03, 0.03,
+    0,   0.3, 0.3,  0.3,  0.3,  0.02, 0.4,  0.02,  0,    0,   0,    0,    0,
 };
 
 double smoothstep(double edge0, double edge1, double x) {
@@ -88,8 +120,20 @@ double plateau(double a, double b, double c, double d, double x) {
 
 // Drive cycle: speed keyframes (s, km/h), smoothly interpolated.
 constexpr std::array<std::array<double, 2>, 14> kCycle{{
-    {0, 0}, {8, 0}, {28, 80}, {60, 82}, {75, 115}, {130, 112}, {150, 50},
-    {168, 48}, {176, 0}, {184, 0}, {196, 45}, {210, 40}, {225, 0}, {240, 0},
+    {0, 0},
+    {8, 0},
+    {28, 80},
+    {60, 82},
+    {75, 115},
+    {130, 112},
+    {150, 50},
+    {168, 48},
+    {176, 0},
+    {184, 0},
+    {196, 45},
+    {210, 40},
+    {225, 0},
+    {240, 0},
 }};
 
 double cycle_time(double t_s) {
@@ -113,7 +157,9 @@ double accel_ms2(double t_s) {
     return (speed_kmh(t_s + h) - speed_kmh(t_s - h)) / (2 * h) / 3.6;
 }
 
-double grade(double t_s) { return 0.06 * plateau(60, 70, 125, 135, cycle_time(t_s)); }
+double grade(double t_s) {
+    return 0.06 * plateau(60, 70, 125, 135, cycle_time(t_s));
+}
 double overheat(double t_s) {
     const double c = cycle_time(t_s);
     return 28.0 * smoothstep(60, 100, c) * (1.0 - smoothstep(130, 175, c));
@@ -145,9 +191,13 @@ double torque_nm(double t_s) {
     return std::clamp(25.0 + power / omega, -80.0, 420.0);
 }
 
-double throttle_pct(double t_s) { return std::clamp((torque_nm(t_s) - 20.0) / 4.0, 0.0, 100.0); }
+double throttle_pct(double t_s) {
+    return std::clamp((torque_nm(t_s) - 20.0) / 4.0, 0.0, 100.0);
+}
 
-double coolant_degc(double t_s) { return 90.0 + 0.6 * std::sin(t_s / 17.0) + overheat(t_s); }
+double coolant_degc(double t_s) {
+    return 90.0 + 0.6 * std::sin(t_s / 17.0) + overheat(t_s);
+}
 
 double brake_bar(double t_s) {
     const double a = accel_ms2(t_s);
@@ -156,8 +206,10 @@ double brake_bar(double t_s) {
 
 double steering_deg(double t_s) {
     const double c = cycle_time(t_s);
-    const double city = 85.0 * plateau(186, 190, 200, 204, c) * std::sin((c - 186) / 18.0 * 2 * M_PI);
-    const double lane_change = 25.0 * plateau(58, 60, 70, 73, c) * std::sin((c - 58) / 15.0 * 2 * M_PI);
+    const double city =
+        85.0 * plateau(186, 190, 200, 204, c) * std::sin((c - 186) / 18.0 * 2 * M_PI);
+    const double lane_change =
+        25.0 * plateau(58, 60, 70, 73, c) * std::sin((c - 58) / 15.0 * 2 * M_PI);
     return 4.0 * std::sin(t_s / 7.3) + city + lane_change;
 }
 
@@ -208,62 +260,106 @@ double noise(std::uint64_t key) {
 
 }  // namespace
 
-std::span<const SimSignal> demo_signals() { return kSignals; }
+std::span<const SimSignal> demo_signals() {
+    return kSignals;
+}
 
 double DemoVehicle::clean_value(std::size_t index, double t) {
     const double c = cycle_time(t);
     const double v = speed_kmh(t);
     switch (static_cast<Index>(index)) {
-        case EngineSpeed: return engine_rpm(t);
-        case VehicleSpeed: return v;
-        case ThrottlePosition: return throttle_pct(t);
-        case AcceleratorPedal: return std::min(100.0, throttle_pct(t) * 0.95 + 2.0);
-        case EngineTorque: return torque_nm(t);
-        case Gear: return gear_for(v);
-        case BoostPressure: return 100.0 + 1.4 * throttle_pct(t);
-        case Lambda: return throttle_pct(t) > 85 ? 0.86 : 1.0;
+        case EngineSpeed:
+            return engine_rpm(t);
+        case VehicleSpeed:
+            return v;
+        case ThrottlePosition:
+            return throttle_pct(t);
+        case AcceleratorPedal:
+            return std::min(100.0, throttle_pct(t) * 0.95 + 2.0);
+        case EngineTorque:
+            return torque_nm(t);
+        case Gear:
+            return gear_for(v);
+        case BoostPressure:
+            return 100.0 + 1.4 * throttle_pct(t);
+        case Lambda:
+            return throttle_pct(t) > 85 ? 0.86 : 1.0;
         case FuelRate:
-            return 0.8 + std::max(0.0, torque_nm(t)) * engine_rpm(t) * 2 * M_PI / 60.0 / 1000.0 * 0.25;
-        case IntakeAirTemp: return 24.0 + 0.08 * throttle_pct(t);
-        case CoolantTemp: return coolant_degc(t);
-        case OilTemp: return 96.0 + 0.75 * overheat(t - 15.0) + 0.4 * std::sin(t / 23.0);
-        case OilPressure: return 120.0 + engine_rpm(t) * 0.075 - 1.5 * overheat(t);
-        case TransmissionTemp: return 80.0 + 0.4 * overheat(t - 25.0);
-        case ExhaustTemp: return 320.0 + 1.1 * std::max(0.0, torque_nm(t)) + engine_rpm(t) * 0.02;
-        case FanDuty: return std::clamp((coolant_degc(t) - 92.0) * 7.0, 0.0, 100.0);
-        case AmbientTemp: return 14.0 + 0.5 * std::sin(t / 300.0);
-        case CabinTemp: return 21.0 + 0.3 * std::sin(t / 90.0);
-        case WheelSpeedFL: return v * (1.0 + 0.004 * std::sin(t / 3.1));
-        case WheelSpeedFR: return v * (1.0 - 0.004 * std::sin(t / 3.1));
-        case WheelSpeedRL: return v;
-        case WheelSpeedRR: return v * (1.0 + 0.18 * plateau(90, 105, 150, 158, c));
-        case BrakePressure: return brake_bar(t);
-        case BrakeSwitch: return brake_bar(t) > 2.0 ? 1.0 : 0.0;
-        case SteeringAngle: return steering_deg(t);
-        case YawRate: return yaw_rate_dps(t);
-        case LateralAccel: return v / 3.6 * yaw_rate_dps(t) * M_PI / 180.0;
-        case LongitudinalAccel: return accel_ms2(t) - 9.81 * grade(t) * 0.1;
-        case AbsActive: return 0.0;
-        case TyrePressureFL: return 236.0;
-        case TyrePressureFR: return 234.0;
-        case TyrePressureRL: return tyre_rl_kpa(t);
-        case TyrePressureRR: return 233.0;
-        case BatteryVoltage: return v < 1 ? 13.9 : 14.2;
+            return 0.8 +
+                   std::max(0.0, torque_nm(t)) * engine_rpm(t) * 2 * M_PI / 60.0 / 1000.0 * 0.25;
+        case IntakeAirTemp:
+            return 24.0 + 0.08 * throttle_pct(t);
+        case CoolantTemp:
+            return coolant_degc(t);
+        case OilTemp:
+            return 96.0 + 0.75 * overheat(t - 15.0) + 0.4 * std::sin(t / 23.0);
+        case OilPressure:
+            return 120.0 + engine_rpm(t) * 0.075 - 1.5 * overheat(t);
+        case TransmissionTemp:
+            return 80.0 + 0.4 * overheat(t - 25.0);
+        case ExhaustTemp:
+            return 320.0 + 1.1 * std::max(0.0, torque_nm(t)) + engine_rpm(t) * 0.02;
+        case FanDuty:
+            return std::clamp((coolant_degc(t) - 92.0) * 7.0, 0.0, 100.0);
+        case AmbientTemp:
+            return 14.0 + 0.5 * std::sin(t / 300.0);
+        case CabinTemp:
+            return 21.0 + 0.3 * std::sin(t / 90.0);
+        case WheelSpeedFL:
+            return v * (1.0 + 0.004 * std::sin(t / 3.1));
+        case WheelSpeedFR:
+            return v * (1.0 - 0.004 * std::sin(t / 3.1));
+        case WheelSpeedRL:
+            return v;
+        case WheelSpeedRR:
+            return v * (1.0 + 0.18 * plateau(90, 105, 150, 158, c));
+        case BrakePressure:
+            return brake_bar(t);
+        case BrakeSwitch:
+            return brake_bar(t) > 2.0 ? 1.0 : 0.0;
+        case SteeringAngle:
+            return steering_deg(t);
+        case YawRate:
+            return yaw_rate_dps(t);
+        case LateralAccel:
+            return v / 3.6 * yaw_rate_dps(t) * M_PI / 180.0;
+        case LongitudinalAccel:
+            return accel_ms2(t) - 9.81 * grade(t) * 0.1;
+        case AbsActive:
+            return 0.0;
+        case TyrePressureFL:
+            return 236.0;
+        case TyrePressureFR:
+            return 234.0;
+        case TyrePressureRL:
+            return tyre_rl_kpa(t);
+        case TyrePressureRR:
+            return 233.0;
+        case BatteryVoltage:
+            return v < 1 ? 13.9 : 14.2;
         case AlternatorCurrent:
             return 32.0 + 0.35 * std::clamp((coolant_degc(t) - 92.0) * 7.0, 0.0, 100.0) +
                    (c >= 100 && c < 200 ? 9.0 : 0.0);
-        case FuelLevel: return 64.0 - 0.004 * t;
-        case Odometer: return 48213.0 + distance_km(t);
-        case Headlights: return c >= 100 && c < 200 ? 1.0 : 0.0;
-        case TurnSignal: return c >= 57 && c < 61 ? 1.0 : (c >= 71 && c < 74 ? 2.0 : 0.0);
-        case DoorOpen: return c >= 178 && c < 182 ? 1.0 : 0.0;
-        case SeatbeltFastened: return c >= 177 && c < 183 ? 0.0 : 1.0;
-        case kCount: break;
+        case FuelLevel:
+            return 64.0 - 0.004 * t;
+        case Odometer:
+            return 48213.0 + distance_km(t);
+        case Headlights:
+            return c >= 100 && c < 200 ? 1.0 : 0.0;
+        case TurnSignal:
+            return c >= 57 && c < 61 ? 1.0 : (c >= 71 && c < 74 ? 2.0 : 0.0);
+        case DoorOpen:
+            return c >= 178 && c < 182 ? 1.0 : 0.0;
+        case SeatbeltFastened:
+            return c >= 177 && c < 183 ? 0.0 : 1.0;
+        case kCount:
+            break;
     }
     return 0.0;
 }
 
-DemoVehicle::DemoVehicle(std::vector<models::SignalId> ids, std::uint64_t seed, std::int64_t start_ns)
+DemoVehicle::DemoVehicle(std::vector<models::SignalId> ids, std::uint64_t seed,
+                         std::int64_t start_ns)
     : ids_(std::move(ids)), seed_(seed), until_ns_(start_ns) {
     for (std::uint32_t i = 0; i < kCount; ++i) {
         // First sample at the next multiple of the period at or after start, staggered by
@@ -279,7 +375,8 @@ DemoVehicle::DemoVehicle(std::vector<models::SignalId> ids, std::uint64_t seed, 
 double DemoVehicle::noisy_value(std::size_t index, std::int64_t t_ns) const {
     const double t = static_cast<double>(t_ns) * 1e-9;
     double value = clean_value(index, t);
-    if (kNoise[index] > 0) value += kNoise[index] * noise(seed_ ^ mix(index) ^ static_cast<std::uint64_t>(t_ns));
+    if (kNoise[index] > 0)
+        value += kNoise[index] * noise(seed_ ^ mix(index) ^ static_cast<std::uint64_t>(t_ns));
     return std::clamp(value, kSignals[index].min, kSignals[index].max);
 }
 
@@ -290,7 +387,8 @@ void DemoVehicle::generate(std::int64_t until_ns, std::vector<models::Sample>& o
         due_.push({d.t_ns + kSignals[d.index].period_ns, d.index});
         const double c = cycle_time(static_cast<double>(d.t_ns) * 1e-9);
         if (d.index == OilPressure && c >= 120.0 && c < 150.0) continue;  // the sender is silent
-        out.push_back({d.t_ns, noisy_value(d.index, d.t_ns), ids_[d.index], models::Quality::good()});
+        out.push_back(
+            {d.t_ns, noisy_value(d.index, d.t_ns), ids_[d.index], models::Quality::good()});
     }
     until_ns_ = std::max(until_ns_, until_ns);
 }

@@ -35,7 +35,7 @@ std::span<const SimSignal> demo_signals();
 inline constexpr double kCycleSeconds = 240.0;
 
 class DemoVehicle {
-public:
+  public:
     // ids[i] is the SignalId to stamp on samples of demo_signals()[i].
     DemoVehicle(std::vector<models::SignalId> ids, std::uint64_t seed, std::int64_t start_ns = 0);
 
@@ -48,11 +48,13 @@ public:
 
     std::int64_t generated_until() const { return until_ns_; }
 
-private:
+  private:
     struct Due {
         std::int64_t t_ns;
         std::uint32_t index;
-        bool operator>(const Due& o) const { return t_ns != o.t_ns ? t_ns > o.t_ns : index > o.index; }
+        bool operator>(const Due& o) const {
+            return t_ns != o.t_ns ? t_ns > o.t_ns : index > o.index;
+        }
     };
     double noisy_value(std::size_t index, std::int64_t t_ns) const;
 

@@ -40,7 +40,9 @@ SimSource::SimSource(SimConfig config)
     assert(config_.ids.size() == demo_signals().size());
 }
 
-SimSource::~SimSource() { stop(); }
+SimSource::~SimSource() {
+    stop();
+}
 
 void SimSource::start(models::SampleSink& sink) {
     if (thread_.joinable()) return;
@@ -87,7 +89,8 @@ void SimSource::run_full_speed(models::SampleSink& sink) {
     std::int64_t until = config_.start_ns;
     while (!stop_requested_.load(std::memory_order_relaxed)) {
         until += kFullSpeedChunkNs;
-        if (config_.duration_ns > 0) until = std::min(until, config_.start_ns + config_.duration_ns);
+        if (config_.duration_ns > 0)
+            until = std::min(until, config_.start_ns + config_.duration_ns);
         vehicle_.generate(until, batch_);
         deliver(sink, /*may_block=*/true);
         if (reached_end(until, config_)) {
@@ -102,19 +105,25 @@ std::optional<std::int64_t> SimSource::data_time_now() const {
     const std::int64_t since = paced_since_ns_.load();
     if (since == 0 || finished_.load()) return std::nullopt;
     const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                         std::chrono::steady_clock::now().time_since_epoch()).count();
-    return config_.start_ns + static_cast<std::int64_t>(static_cast<double>(now - since) * config_.speed);
+                         std::chrono::steady_clock::now().time_since_epoch())
+                         .count();
+    return config_.start_ns +
+           static_cast<std::int64_t>(static_cast<double>(now - since) * config_.speed);
 }
 
 void SimSource::run_paced(models::SampleSink& sink) {
     const auto wall_start = std::chrono::steady_clock::now();
-    paced_since_ns_.store(std::chrono::duration_cast<std::chrono::nanoseconds>(wall_start.time_since_epoch()).count());
+    paced_since_ns_.store(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(wall_start.time_since_epoch())
+            .count());
     std::function<void()> tick = [&] {
         const auto elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(
             std::chrono::steady_clock::now() - wall_start);
         std::int64_t until =
-            config_.start_ns + static_cast<std::int64_t>(static_cast<double>(elapsed.count()) * config_.speed);
-        if (config_.duration_ns > 0) until = std::min(until, config_.start_ns + config_.duration_ns);
+            config_.start_ns +
+            static_cast<std::int64_t>(static_cast<double>(elapsed.count()) * config_.speed);
+        if (config_.duration_ns > 0)
+            until = std::min(until, config_.start_ns + config_.duration_ns);
         vehicle_.generate(until, batch_);
         deliver(sink, /*may_block=*/false);
         if (reached_end(until, config_)) {
@@ -134,7 +143,8 @@ void SimSource::run_paced(models::SampleSink& sink) {
 SourceStatus SimSource::status() const {
     SourceStatus s;
     s.state = static_cast<LinkState>(state_.load());
-    s.frames = config_.can ? frames_sent_.load(std::memory_order_relaxed) : samples_.load(std::memory_order_relaxed);
+    s.frames = config_.can ? frames_sent_.load(std::memory_order_relaxed)
+                           : samples_.load(std::memory_order_relaxed);
     s.samples = s.frames;
     s.dropped = dropped_.load(std::memory_order_relaxed);
     return s;

@@ -29,7 +29,7 @@ struct SimConfig {
 };
 
 class SimSource final : public Source {
-public:
+  public:
     explicit SimSource(SimConfig config);
     ~SimSource() override;
 
@@ -40,7 +40,7 @@ public:
     bool finished() const override { return finished_.load(); }
     std::optional<std::int64_t> data_time_now() const override;
 
-private:
+  private:
     void run_paced(models::SampleSink& sink);
     void run_full_speed(models::SampleSink& sink);
     void deliver(models::SampleSink& sink, bool may_block);
@@ -56,7 +56,8 @@ private:
     std::atomic<std::uint64_t> samples_{0};
     std::atomic<std::uint64_t> dropped_{0};
     std::atomic<int> state_{static_cast<int>(LinkState::Stopped)};
-    std::atomic<std::int64_t> paced_since_ns_{0};  // steady-clock start of a paced run; 0: not pacing
+    std::atomic<std::int64_t> paced_since_ns_{
+        0};  // steady-clock start of a paced run; 0: not pacing
     struct Timer;
     std::unique_ptr<Timer> timer_;
 };

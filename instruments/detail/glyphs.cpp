@@ -31,8 +31,8 @@ struct Atlas {
         auto it = glyphs.find(ch);
         if (it != glyphs.end()) return it->second;
         const double advance = style::metrics(font).horizontalAdvance(QChar(ch));
-        QImage img(static_cast<int>(std::ceil((advance + 2 * kPad) * dpr)), static_cast<int>(std::ceil(height * dpr)),
-                   QImage::Format_ARGB32_Premultiplied);
+        QImage img(static_cast<int>(std::ceil((advance + 2 * kPad) * dpr)),
+                   static_cast<int>(std::ceil(height * dpr)), QImage::Format_ARGB32_Premultiplied);
         img.setDevicePixelRatio(dpr);
         img.fill(Qt::transparent);
         QPainter p(&img);
@@ -47,7 +47,8 @@ struct Atlas {
 
 Atlas& atlas_for(const QFont& font, const QColor& c, qreal dpr) {
     static std::unordered_map<std::uint64_t, std::unique_ptr<Atlas>> atlases;
-    const std::uint64_t key = static_cast<std::uint64_t>(font.pixelSize()) | static_cast<std::uint64_t>(font.bold()) << 8 |
+    const std::uint64_t key = static_cast<std::uint64_t>(font.pixelSize()) |
+                              static_cast<std::uint64_t>(font.bold()) << 8 |
                               static_cast<std::uint64_t>(std::lround(dpr * 8)) << 9 |
                               static_cast<std::uint64_t>(c.rgba()) << 24;
     auto& slot = atlases[key];
@@ -78,7 +79,8 @@ double readout_width(const QString& text, const QFont& font) {
     return w;
 }
 
-void draw_readout(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font, const QColor& c) {
+void draw_readout(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font,
+                  const QColor& c) {
     const qreal dpr = p.device() ? p.device()->devicePixelRatioF() : 1.0;
     if (sprites_uncached() || p.transform().type() > QTransform::TxTranslate || !latin1(text)) {
         draw_text(p, box, flags, text, font, c);
@@ -106,11 +108,15 @@ void draw_readout(QPainter& p, const QRectF& box, int flags, const QString& text
     }
     const QFontMetricsF& m = style::metrics(font);
     double x = box.left();
-    if (flags & Qt::AlignRight) x = box.right() - w;
-    else if (flags & Qt::AlignHCenter) x = box.center().x() - w / 2;
+    if (flags & Qt::AlignRight)
+        x = box.right() - w;
+    else if (flags & Qt::AlignHCenter)
+        x = box.center().x() - w / 2;
     double baseline = box.top() + m.ascent();
-    if (flags & Qt::AlignBottom) baseline = box.bottom() - m.descent();
-    else if (flags & Qt::AlignVCenter) baseline = box.center().y() + (m.ascent() - m.descent()) / 2;
+    if (flags & Qt::AlignBottom)
+        baseline = box.bottom() - m.descent();
+    else if (flags & Qt::AlignVCenter)
+        baseline = box.center().y() + (m.ascent() - m.descent()) / 2;
     // Glyphs on whole device pixels, as hinted text is.
     const double top = std::round((baseline - a.ascent - kPad / 2) * dpr) / dpr;
     auto put = [&](char16_t ch) {

@@ -15,7 +15,8 @@ namespace fovea::instruments::detail {
 
 // Like draw_text() for one line (alignment flags, elided with "…" when too wide); falls
 // back to draw_text() for characters beyond Latin-1 or a scaled painter.
-void draw_readout(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font, const QColor& c);
+void draw_readout(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font,
+                  const QColor& c);
 
 // The width draw_readout() gives `text`.
 double readout_width(const QString& text, const QFont& font);

@@ -19,12 +19,12 @@ namespace fovea::instruments::detail {
 namespace {
 
 struct BarGeometry {
-    double k;           // text scale
+    double k;  // text scale
     QRectF caption;
-    QRectF track;       // bar or history lines
-    QRectF readout;     // bottom row: value and unit
-    double scale_x;     // scale line
-    double label_x;     // tick labels start
+    QRectF track;    // bar or history lines
+    QRectF readout;  // bottom row: value and unit
+    double scale_x;  // scale line
+    double label_x;  // tick labels start
     double y(double v, double lo, double hi) const {
         return track.bottom() - value_fraction(v, lo, hi) * track.height();
     }
@@ -49,8 +49,8 @@ BarGeometry bar_geometry(QSizeF size, const InstrumentSpec& spec) {
     return g;
 }
 
-void paint_scale_vertical(QPainter& p, double x, double label_x, double right, const QRectF& track, double lo,
-                          double hi, double k, bool labels_left = false) {
+void paint_scale_vertical(QPainter& p, double x, double label_x, double right, const QRectF& track,
+                          double lo, double hi, double k, bool labels_left = false) {
     p.setPen(QPen(style::kScale, 1));
     p.drawLine(QPointF(x, track.top()), QPointF(x, track.bottom()));
     const auto ticks = nice_ticks(lo, hi, std::max(2, static_cast<int>(track.height() / (18 * k))));
@@ -63,17 +63,18 @@ void paint_scale_vertical(QPainter& p, double x, double label_x, double right, c
         p.drawLine(QPointF(x, y), QPointF(x + dx, y));
         const QString text = QString::fromStdString(format_tick(t, step));
         if (labels_left)
-            draw_text(p, QRectF(0, y - 8 * k, label_x, 16 * k), Qt::AlignRight | Qt::AlignVCenter, text, f,
-                      style::kDimText);
-        else
-            draw_text(p, QRectF(label_x, y - 8 * k, right - label_x, 16 * k), Qt::AlignLeft | Qt::AlignVCenter,
+            draw_text(p, QRectF(0, y - 8 * k, label_x, 16 * k), Qt::AlignRight | Qt::AlignVCenter,
                       text, f, style::kDimText);
+        else
+            draw_text(p, QRectF(label_x, y - 8 * k, right - label_x, 16 * k),
+                      Qt::AlignLeft | Qt::AlignVCenter, text, f, style::kDimText);
     }
 }
 
 void paint_caption(QPainter& p, const QRectF& box, const std::string& caption, double k) {
     const QFont& f = style::font(px(11, k));
-    draw_text(p, box, Qt::AlignCenter, elided(QString::fromStdString(caption), f, box.width()), f, style::kText);
+    draw_text(p, box, Qt::AlignCenter, elided(QString::fromStdString(caption), f, box.width()), f,
+              style::kText);
 }
 
 QString value_text(double v, const InstrumentSpec& spec, bool with_unit) {
@@ -83,7 +84,9 @@ QString value_text(double v, const InstrumentSpec& spec, bool with_unit) {
     return s;
 }
 
-bool history_on(const Options& o) { return o.history_ns > 0 && o.history_marks > 1; }
+bool history_on(const Options& o) {
+    return o.history_ns > 0 && o.history_marks > 1;
+}
 
 }  // namespace
 
@@ -91,10 +94,12 @@ void bar_static(QPainter& p, QSizeF size, const InstrumentSpec& spec, double lo,
     const BarGeometry g = bar_geometry(size, spec);
     paint_caption(p, g.caption, spec.caption, g.k);
     p.fillRect(g.track, style::kTrack);
-    if (spec.options.scale) paint_scale_vertical(p, g.scale_x, g.label_x, size.width() - 2, g.track, lo, hi, g.k);
+    if (spec.options.scale)
+        paint_scale_vertical(p, g.scale_x, g.label_x, size.width() - 2, g.track, lo, hi, g.k);
     if (!spec.options.actual_value && !spec.sources.empty()) {
         const QFont& f = style::font(px(10, g.k));
-        draw_text(p, g.readout, Qt::AlignCenter, QString::fromStdString(spec.sources[0].unit), f, style::kDimText);
+        draw_text(p, g.readout, Qt::AlignCenter, QString::fromStdString(spec.sources[0].unit), f,
+                  style::kDimText);
     }
 }
 
@@ -106,19 +111,24 @@ void bar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     p.setOpacity(dim ? 0.5 : 1.0);
     if (history_on(d.spec.options) && !std::isnan(v)) {
         // History lines, oldest first so newer ones lie on top.
-        const auto hist = history_values(d.sources.size() == 1 ? d.sources[0].history : std::span<const models::Sample>{},
-                                         v, d.now_ns, d.spec.options.history_ns, d.spec.options.history_marks);
+        const auto hist = history_values(
+            d.sources.size() == 1 ? d.sources[0].history : std::span<const models::Sample>{}, v,
+            d.now_ns, d.spec.options.history_ns, d.spec.options.history_marks);
         const double n = static_cast<double>(hist.size());
         // Horizontal lines are rectangles: filled, not stroked (several times cheaper).
         auto line = [&](QPainter& q, std::size_t i, const QColor& c, double width) {
             const double recency = 1.0 - static_cast<double>(i) / n;  // 1 for the current value
             const double y = g.y(hist[i], d.lo, d.hi);
             const double len = g.track.width() * recency;
-            q.fillRect(QRectF(g.scale_x - 1 - len, std::round(y - width / 2), len, std::max(1.0, std::round(width))), c);
+            q.fillRect(QRectF(g.scale_x - 1 - len, std::round(y - width / 2), len,
+                              std::max(1.0, std::round(width))),
+                       c);
         };
         paint_history_marks(p, size, d.history_layer, hist, [&](QPainter& q) {
             for (std::size_t i = hist.size(); i-- > 1;)  // oldest first, newer ones on top
-                if (!std::isnan(hist[i])) line(q, i, recency_grey(1.0 - static_cast<double>(i) / n), std::max(1.0, 1.6 * g.k));
+                if (!std::isnan(hist[i]))
+                    line(q, i, recency_grey(1.0 - static_cast<double>(i) / n),
+                         std::max(1.0, 1.6 * g.k));
         });
         line(p, 0, color, std::max(2.0, 2.5 * g.k));
     } else if (!std::isnan(v)) {
@@ -127,7 +137,8 @@ void bar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
                    d.collective.alarm == AlarmPriority::None ? style::kBarFill : color);
     }
     if (d.spec.options.scale && !std::isnan(v)) {
-        draw_disc(p, QPointF(g.scale_x, g.y(v, d.lo, d.hi)), 3.4 * g.k + 0.5, color, style::kPanel, 1.0);
+        draw_disc(p, QPointF(g.scale_x, g.y(v, d.lo, d.hi)), 3.4 * g.k + 0.5, color, style::kPanel,
+                  1.0);
     }
     p.setOpacity(1.0);
     if (d.spec.options.actual_value) {
@@ -146,15 +157,19 @@ namespace {
 struct MultiBarGeometry {
     double k;
     QRectF caption;
-    QRectF body;        // vertical extent of the scale and bars
+    QRectF body;  // vertical extent of the scale and bars
     double scale_x;
     double bars_left;
-    double pitch;       // bar width + gap
+    double pitch;  // bar width + gap
     double bar_w;
-    QRectF displays;    // column of actual-value displays
-    QRectF names;       // source labels under the bars
-    double y(double v, double lo, double hi) const { return body.bottom() - value_fraction(v, lo, hi) * body.height(); }
-    QRectF bar(std::size_t i) const { return QRectF(bars_left + pitch * static_cast<double>(i), body.top(), bar_w, body.height()); }
+    QRectF displays;  // column of actual-value displays
+    QRectF names;     // source labels under the bars
+    double y(double v, double lo, double hi) const {
+        return body.bottom() - value_fraction(v, lo, hi) * body.height();
+    }
+    QRectF bar(std::size_t i) const {
+        return QRectF(bars_left + pitch * static_cast<double>(i), body.top(), bar_w, body.height());
+    }
 };
 
 MultiBarGeometry multibar_geometry(QSizeF size, const InstrumentSpec& spec) {
@@ -183,8 +198,11 @@ MultiBarGeometry multibar_geometry(QSizeF size, const InstrumentSpec& spec) {
 
 void multibar_static(QPainter& p, QSizeF size, const InstrumentSpec& spec, double lo, double hi) {
     const MultiBarGeometry g = multibar_geometry(size, spec);
-    paint_caption(p, g.caption, spec.caption + (spec.sources.empty() || spec.sources[0].unit.empty()
-                                                    ? "" : " [" + spec.sources[0].unit + "]"), g.k);
+    paint_caption(p, g.caption,
+                  spec.caption + (spec.sources.empty() || spec.sources[0].unit.empty()
+                                      ? ""
+                                      : " [" + spec.sources[0].unit + "]"),
+                  g.k);
     if (spec.options.scale) {
         const QRectF track(0, g.body.top(), 1, g.body.height());
         paint_scale_vertical(p, g.scale_x, g.scale_x - 6 * g.k, 0, track, lo, hi, g.k, true);
@@ -194,7 +212,8 @@ void multibar_static(QPainter& p, QSizeF size, const InstrumentSpec& spec, doubl
         const QRectF b = g.bar(i);
         p.fillRect(b, style::kTrack);
         const QRectF name(b.center().x() - g.pitch / 2, g.names.top(), g.pitch, g.names.height());
-        draw_text(p, name, Qt::AlignCenter, elided(QString::fromStdString(spec.sources[i].label), f, g.pitch), f,
+        draw_text(p, name, Qt::AlignCenter,
+                  elided(QString::fromStdString(spec.sources[i].label), f, g.pitch), f,
                   style::source_color(i));
     }
 }
@@ -208,8 +227,9 @@ void multibar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         const QRectF b = g.bar(i);
         const double y = g.y(s.value, d.lo, d.hi);
         p.setOpacity(s.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
-        p.fillRect(QRectF(b.left(), y, b.width(), b.bottom() - y),
-                   s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm));
+        p.fillRect(
+            QRectF(b.left(), y, b.width(), b.bottom() - y),
+            s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm));
         p.setOpacity(1.0);
         if (s.quality.is_bad()) paint_bad_hatch(p, b, 4 * g.k);
         if (s.alarm != AlarmPriority::None)
@@ -229,18 +249,21 @@ void multibar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     const double box_h = px(9, g.k) + 5;
     std::vector<double> wish(n);
     for (std::size_t i = 0; i < n; ++i) wish[i] = g.y(d.smoothed[i], d.lo, d.hi);
-    const auto centres = place_labels(wish, box_h + 1, g.displays.top() - box_h / 2, g.displays.bottom() + box_h / 2);
+    const auto centres = place_labels(wish, box_h + 1, g.displays.top() - box_h / 2,
+                                      g.displays.bottom() + box_h / 2);
     for (std::size_t i = 0; i < n; ++i) {
         const SourceInput& s = d.sources[i];
         const QRectF box(g.displays.left(), centres[i] - box_h / 2, g.displays.width(), box_h);
-        const QColor edge = s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
+        const QColor edge =
+            s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
         p.setPen(QPen(edge, 1));
         p.drawLine(QPointF(box.left() - 4 * g.k, wish[i]), QPointF(box.left(), box.center().y()));
         p.setBrush(style::kPanel);
         p.drawRect(box.adjusted(0.5, 0.5, -0.5, -0.5));
-        draw_readout(p, box, Qt::AlignCenter, QString::fromStdString(format_value(s.value, NumberBase::Decimal,
-                                                                              d.spec.options.decimals)),
-                  f, s.alarm == AlarmPriority::None ? style::kValue : edge);
+        draw_readout(p, box, Qt::AlignCenter,
+                     QString::fromStdString(
+                         format_value(s.value, NumberBase::Decimal, d.spec.options.decimals)),
+                     f, s.alarm == AlarmPriority::None ? style::kValue : edge);
         if (d.display_rects) d.display_rects->push_back(box);
     }
 }

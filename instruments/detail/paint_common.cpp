@@ -17,7 +17,8 @@ Collective collect(std::span<const SourceInput> sources, const ValidRange& valid
     double sum = 0.0;
     int usable = 0;
     for (const SourceInput& s : sources) {
-        if (static_cast<int>(s.quality.severity) > static_cast<int>(c.quality.severity)) c.quality = s.quality;
+        if (static_cast<int>(s.quality.severity) > static_cast<int>(c.quality.severity))
+            c.quality = s.quality;
         if (static_cast<int>(s.alarm) > static_cast<int>(c.alarm)) c.alarm = s.alarm;
         c.unacknowledged = c.unacknowledged || (s.unacknowledged && s.alarm != AlarmPriority::None);
         if (s.quality.is_bad() || std::isnan(s.value)) continue;
@@ -26,7 +27,8 @@ Collective collect(std::span<const SourceInput> sources, const ValidRange& valid
         if (!valid.contains(s.value)) c.in_valid_range = false;
     }
     c.value = usable > 0 ? sum / usable : std::numeric_limits<double>::quiet_NaN();
-    if (sources.empty()) c.quality = models::Quality::bad(models::QualityReason::ConfigurationError);
+    if (sources.empty())
+        c.quality = models::Quality::bad(models::QualityReason::ConfigurationError);
     return c;
 }
 
@@ -35,25 +37,37 @@ double text_scale(QSizeF size, QSizeF preferred) {
     return std::clamp(k, 0.55, 3.0);
 }
 
-int px(double base, double scale) { return std::max(7, static_cast<int>(std::lround(base * scale))); }
+int px(double base, double scale) {
+    return std::max(7, static_cast<int>(std::lround(base * scale)));
+}
 
 QSizeF preferred_size(const InstrumentSpec& spec) {
     const double n = static_cast<double>(std::max<std::size_t>(spec.sources.size(), 1));
     switch (spec.kind) {
-        case Kind::Led: return {130, 26};
-        case Kind::Numeric: return {110, 48};
-        case Kind::Bar: return {76, 190};
-        case Kind::Gauge: return {150, 150};
-        case Kind::Icon: return {64, 84};
-        case Kind::Text: return {110, 44};
-        case Kind::Trace: return {180 + 36 * n, 140};
-        case Kind::MultiBar: return {88 + 18 * n, 190};
-        case Kind::MultiGauge: return {180, 180};
+        case Kind::Led:
+            return {130, 26};
+        case Kind::Numeric:
+            return {110, 48};
+        case Kind::Bar:
+            return {76, 190};
+        case Kind::Gauge:
+            return {150, 150};
+        case Kind::Icon:
+            return {64, 84};
+        case Kind::Text:
+            return {110, 44};
+        case Kind::Trace:
+            return {180 + 36 * n, 140};
+        case Kind::MultiBar:
+            return {88 + 18 * n, 190};
+        case Kind::MultiGauge:
+            return {180, 180};
     }
     return {100, 50};
 }
 
-void draw_text(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font, const QColor& c) {
+void draw_text(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font,
+               const QColor& c) {
     p.setFont(font);
     p.setPen(c);
     if (flags & Qt::TextWordWrap) {
@@ -71,24 +85,29 @@ void draw_text(QPainter& p, const QRectF& box, int flags, const QString& text, c
         w = m.horizontalAdvance(shown);
     }
     double x = box.left();
-    if (flags & Qt::AlignRight) x = box.right() - w;
-    else if (flags & Qt::AlignHCenter) x = box.center().x() - w / 2;
+    if (flags & Qt::AlignRight)
+        x = box.right() - w;
+    else if (flags & Qt::AlignHCenter)
+        x = box.center().x() - w / 2;
     double y = box.top() + m.ascent();
-    if (flags & Qt::AlignBottom) y = box.bottom() - m.descent();
-    else if (flags & Qt::AlignVCenter) y = box.center().y() + (m.ascent() - m.descent()) / 2;
+    if (flags & Qt::AlignBottom)
+        y = box.bottom() - m.descent();
+    else if (flags & Qt::AlignVCenter)
+        y = box.center().y() + (m.ascent() - m.descent()) / 2;
     p.drawText(QPointF(x, y), shown);
 }
 
 QString elided(const QString& text, const QFont& font, double width) {
     const QFontMetricsF& m = style::metrics(font);
-    return m.horizontalAdvance(text) <= width + 0.5 ? text : m.elidedText(text, Qt::ElideRight, width);
+    return m.horizontalAdvance(text) <= width + 0.5 ? text
+                                                    : m.elidedText(text, Qt::ElideRight, width);
 }
 
 QColor recency_grey(double recency) {
     const double r = std::clamp(recency, 0.0, 1.0);
     const double level = 0x50 + (0xe6 - 0x50) * r;  // from a dark grey to the value's white
-    return QColor(static_cast<int>(level), static_cast<int>(level + 2 * r), static_cast<int>(level + 4 * r),
-                  static_cast<int>(255 * (0.35 + 0.65 * r)));
+    return QColor(static_cast<int>(level), static_cast<int>(level + 2 * r),
+                  static_cast<int>(level + 4 * r), static_cast<int>(255 * (0.35 + 0.65 * r)));
 }
 
 void paint_panel(QPainter& p, QSizeF size, const QImage& background) {
@@ -99,7 +118,8 @@ void paint_panel(QPainter& p, QSizeF size, const QImage& background) {
         // figure 7.10: a thermometer behind a bar, a dial behind a gauge).
         QSizeF s = background.size();
         s.scale(r.size() - QSizeF(4, 4), Qt::KeepAspectRatio);
-        const QRectF target(QPointF(r.center().x() - s.width() / 2, r.center().y() - s.height() / 2), s);
+        const QRectF target(
+            QPointF(r.center().x() - s.width() / 2, r.center().y() - s.height() / 2), s);
         p.save();
         p.setOpacity(0.55);
         p.drawImage(target, background);
@@ -112,29 +132,61 @@ void paint_panel(QPainter& p, QSizeF size, const QImage& background) {
 
 void paint_static(QPainter& p, QSizeF size, const InstrumentSpec& spec, double lo, double hi) {
     switch (spec.kind) {
-        case Kind::Led: led_static(p, size, spec); break;
-        case Kind::Numeric: numeric_static(p, size, spec); break;
-        case Kind::Bar: bar_static(p, size, spec, lo, hi); break;
+        case Kind::Led:
+            led_static(p, size, spec);
+            break;
+        case Kind::Numeric:
+            numeric_static(p, size, spec);
+            break;
+        case Kind::Bar:
+            bar_static(p, size, spec, lo, hi);
+            break;
         case Kind::Gauge:
-        case Kind::MultiGauge: gauge_static(p, size, spec, lo, hi); break;
+        case Kind::MultiGauge:
+            gauge_static(p, size, spec, lo, hi);
+            break;
         case Kind::Icon:
-        case Kind::Text: interval_static(p, size, spec); break;
-        case Kind::Trace: trace_static(p, size, spec); break;
-        case Kind::MultiBar: multibar_static(p, size, spec, lo, hi); break;
+        case Kind::Text:
+            interval_static(p, size, spec);
+            break;
+        case Kind::Trace:
+            trace_static(p, size, spec);
+            break;
+        case Kind::MultiBar:
+            multibar_static(p, size, spec, lo, hi);
+            break;
     }
 }
 
 void paint_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     switch (d.spec.kind) {
-        case Kind::Led: led_dynamic(p, size, d); break;
-        case Kind::Numeric: numeric_dynamic(p, size, d); break;
-        case Kind::Bar: bar_dynamic(p, size, d); break;
-        case Kind::Gauge: gauge_dynamic(p, size, d); break;
-        case Kind::MultiGauge: multigauge_dynamic(p, size, d); break;
-        case Kind::Icon: icon_dynamic(p, size, d); break;
-        case Kind::Text: text_dynamic(p, size, d); break;
-        case Kind::Trace: trace_dynamic(p, size, d); break;
-        case Kind::MultiBar: multibar_dynamic(p, size, d); break;
+        case Kind::Led:
+            led_dynamic(p, size, d);
+            break;
+        case Kind::Numeric:
+            numeric_dynamic(p, size, d);
+            break;
+        case Kind::Bar:
+            bar_dynamic(p, size, d);
+            break;
+        case Kind::Gauge:
+            gauge_dynamic(p, size, d);
+            break;
+        case Kind::MultiGauge:
+            multigauge_dynamic(p, size, d);
+            break;
+        case Kind::Icon:
+            icon_dynamic(p, size, d);
+            break;
+        case Kind::Text:
+            text_dynamic(p, size, d);
+            break;
+        case Kind::Trace:
+            trace_dynamic(p, size, d);
+            break;
+        case Kind::MultiBar:
+            multibar_dynamic(p, size, d);
+            break;
     }
 }
 
@@ -153,7 +205,8 @@ void paint_history_marks(QPainter& p, QSizeF size, LayerCache* cache, std::span<
     for (std::size_t i = 1; i < hist.size(); ++i) add(std::bit_cast<std::uint64_t>(hist[i]));
     if (key != cache->key || cache->image.isNull()) {
         cache->key = key;
-        cache->image = QImage(static_cast<int>(std::ceil(size.width() * dpr)), static_cast<int>(std::ceil(size.height() * dpr)),
+        cache->image = QImage(static_cast<int>(std::ceil(size.width() * dpr)),
+                              static_cast<int>(std::ceil(size.height() * dpr)),
                               QImage::Format_ARGB32_Premultiplied);
         cache->image.setDevicePixelRatio(dpr);
         cache->image.fill(Qt::transparent);
@@ -169,17 +222,19 @@ std::int64_t history_step_index(std::int64_t now_ns, std::int64_t window_ns, int
     return now_ns >= 0 ? now_ns / step : (now_ns - step + 1) / step;
 }
 
-std::vector<double> history_values(std::span<const models::Sample> history, double current, std::int64_t now_ns,
-                                   std::int64_t window_ns, int marks) {
-    std::vector<double> out(static_cast<std::size_t>(std::max(marks, 1)), std::numeric_limits<double>::quiet_NaN());
+std::vector<double> history_values(std::span<const models::Sample> history, double current,
+                                   std::int64_t now_ns, std::int64_t window_ns, int marks) {
+    std::vector<double> out(static_cast<std::size_t>(std::max(marks, 1)),
+                            std::numeric_limits<double>::quiet_NaN());
     out[0] = current;
     const std::int64_t step = std::max<std::int64_t>(1, window_ns / std::max(marks, 1));
     const std::int64_t grid = history_step_index(now_ns, window_ns, marks) * step;
     for (std::size_t k = 1; k < out.size(); ++k) {
         const std::int64_t t = grid - static_cast<std::int64_t>(k - 1) * step;
         // The last sample at or before t (history is oldest first).
-        auto it = std::upper_bound(history.begin(), history.end(), t,
-                                   [](std::int64_t time, const models::Sample& s) { return time < s.t_ns; });
+        auto it = std::upper_bound(
+            history.begin(), history.end(), t,
+            [](std::int64_t time, const models::Sample& s) { return time < s.t_ns; });
         if (it == history.begin()) break;  // older than the history: leave NaN
         const models::Sample& s = *(it - 1);
         if (!s.quality.is_bad()) out[k] = s.value;

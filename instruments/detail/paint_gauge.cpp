@@ -52,8 +52,8 @@ QString readout(double v, const InstrumentSpec& spec, bool with_unit) {
     return s;
 }
 
-void paint_needle(QPainter& p, const GaugeGeometry& g, double angle, double length, const QColor& c, double width,
-                  Qt::PenStyle style = Qt::SolidLine) {
+void paint_needle(QPainter& p, const GaugeGeometry& g, double angle, double length, const QColor& c,
+                  double width, Qt::PenStyle style = Qt::SolidLine) {
     if (style != Qt::SolidLine) {
         p.setPen(QPen(c, width, style, Qt::FlatCap));
         p.drawLine(g.at(angle + 180.0, 0.08 * g.r), g.at(angle, length));
@@ -68,9 +68,12 @@ void paint_needle(QPainter& p, const GaugeGeometry& g, double angle, double leng
     p.restore();
 }
 
-void paint_hub(QPainter& p, const GaugeGeometry& g) { draw_disc(p, g.c, 4 * g.k, style::kScale); }
+void paint_hub(QPainter& p, const GaugeGeometry& g) {
+    draw_disc(p, g.c, 4 * g.k, style::kScale);
+}
 
-void paint_bullet(QPainter& p, const GaugeGeometry& g, double angle, const QColor& c, double radius) {
+void paint_bullet(QPainter& p, const GaugeGeometry& g, double angle, const QColor& c,
+                  double radius) {
     draw_disc(p, g.at(angle, g.scale_r()), radius + 0.5, c, style::kPanel, 1.0);
 }
 
@@ -89,8 +92,8 @@ void gauge_static(QPainter& p, QSizeF size, const InstrumentSpec& spec, double l
     p.setPen(QPen(style::kScale, 1.2));
     p.setBrush(Qt::NoBrush);
     const double sr = g.scale_r();
-    p.drawArc(QRectF(g.c.x() - sr, g.c.y() - sr, 2 * sr, 2 * sr), static_cast<int>(kGaugeStartDeg * 16),
-              static_cast<int>(-kGaugeSweepDeg * 16));
+    p.drawArc(QRectF(g.c.x() - sr, g.c.y() - sr, 2 * sr, 2 * sr),
+              static_cast<int>(kGaugeStartDeg * 16), static_cast<int>(-kGaugeSweepDeg * 16));
     if (spec.options.scale) {
         const auto ticks = nice_ticks(lo, hi, std::clamp(static_cast<int>(g.r / (11 * k)), 3, 11));
         const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
@@ -112,19 +115,21 @@ void gauge_static(QPainter& p, QSizeF size, const InstrumentSpec& spec, double l
         draw_text(p, row, Qt::AlignCenter, elided(caption, cf, row.width()), cf, style::kText);
         const QFont& lf = style::font(px(8, k));
         const double n = static_cast<double>(spec.sources.size());
-        const QRectF legend = g.gap_row(0.58, 1).translated(0, row.height()).adjusted(0, 0, 0, px(8, k) + 4);
+        const QRectF legend =
+            g.gap_row(0.58, 1).translated(0, row.height()).adjusted(0, 0, 0, px(8, k) + 4);
         for (std::size_t i = 0; i < spec.sources.size(); ++i) {
-            const QRectF cell(legend.left() + legend.width() * static_cast<double>(i) / n, legend.top(),
-                              legend.width() / n, legend.height());
-            draw_text(p, cell, Qt::AlignCenter, elided(QString::fromStdString(spec.sources[i].label), lf, cell.width()),
-                      lf, style::source_color(i));
+            const QRectF cell(legend.left() + legend.width() * static_cast<double>(i) / n,
+                              legend.top(), legend.width() / n, legend.height());
+            draw_text(p, cell, Qt::AlignCenter,
+                      elided(QString::fromStdString(spec.sources[i].label), lf, cell.width()), lf,
+                      style::source_color(i));
         }
     } else {
         const QRectF row(g.c.x() - 0.6 * g.r, g.c.y() - 0.42 * g.r, 1.2 * g.r, px(10, k) + 4);
         draw_text(p, row, Qt::AlignCenter, elided(caption, cf, row.width()), cf, style::kText);
         if (!spec.options.actual_value && !spec.sources.empty())
-            draw_text(p, g.gap_row(0.55, px(10, k) + 4), Qt::AlignCenter, QString::fromStdString(spec.sources[0].unit),
-                      cf, style::kDimText);
+            draw_text(p, g.gap_row(0.55, px(10, k) + 4), Qt::AlignCenter,
+                      QString::fromStdString(spec.sources[0].unit), cf, style::kDimText);
     }
 }
 
@@ -137,9 +142,9 @@ void gauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     if (!std::isnan(v)) {
         const Options& o = d.spec.options;
         if (o.history_ns > 0 && o.history_marks > 1) {
-            const auto hist = history_values(d.sources.size() == 1 ? d.sources[0].history
-                                                                     : std::span<const models::Sample>{},
-                                             v, d.now_ns, o.history_ns, o.history_marks);
+            const auto hist = history_values(
+                d.sources.size() == 1 ? d.sources[0].history : std::span<const models::Sample>{}, v,
+                d.now_ns, o.history_ns, o.history_marks);
             const double n = static_cast<double>(hist.size());
             paint_history_marks(p, size, d.history_layer, hist, [&](QPainter& q) {
                 for (std::size_t i = hist.size(); i-- > 1;) {
@@ -161,7 +166,8 @@ void gauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         const QFont& f = style::font(px(11, g.k), true);
         const QRectF row = g.gap_row(0.52, px(11, g.k) + 6);
         QString text = readout(v, d.spec, true);
-        if (readout_width(text, f) > row.width()) text = readout(v, d.spec, false);  // the number matters most
+        if (readout_width(text, f) > row.width())
+            text = readout(v, d.spec, false);  // the number matters most
         draw_readout(p, row, Qt::AlignCenter, text, f, color);
     }
 }
@@ -180,7 +186,9 @@ struct ArcMetric {
         : s(kSteps + 1, 0.0), a0(a_end), da((a_start - a_end) / kSteps) {
         for (int i = 1; i <= kSteps; ++i) {
             const double a = a0 + (i - 0.5) * da;
-            s[i] = s[i - 1] + radius * da * std::max(std::abs(std::sin(a)) / box.width(), std::abs(std::cos(a)) / box.height());
+            s[i] = s[i - 1] + radius * da *
+                                  std::max(std::abs(std::sin(a)) / box.width(),
+                                           std::abs(std::cos(a)) / box.height());
         }
     }
     double at(double angle) const {
@@ -190,8 +198,11 @@ struct ArcMetric {
     }
     double angle(double coordinate) const {
         const auto it = std::lower_bound(s.begin(), s.end(), coordinate);
-        if (it == s.begin()) return a0 + (coordinate - s.front()) / std::max(1e-9, s[1] - s[0]) * da;
-        if (it == s.end()) return a0 + kSteps * da + (coordinate - s.back()) / std::max(1e-9, s[kSteps] - s[kSteps - 1]) * da;
+        if (it == s.begin())
+            return a0 + (coordinate - s.front()) / std::max(1e-9, s[1] - s[0]) * da;
+        if (it == s.end())
+            return a0 + kSteps * da +
+                   (coordinate - s.back()) / std::max(1e-9, s[kSteps] - s[kSteps - 1]) * da;
         const int i = static_cast<int>(it - s.begin());
         return a0 + (i - 1 + (coordinate - s[i - 1]) / std::max(1e-12, s[i] - s[i - 1])) * da;
     }
@@ -206,7 +217,8 @@ bool any_overlap(const std::vector<QRectF>& r) {
 
 }  // namespace
 
-std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> values, double lo, double hi, QSizeF box) {
+std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> values, double lo,
+                                        double hi, QSizeF box) {
     const GaugeGeometry g{1.0, QPointF(size.width() / 2, size.height() * 0.52),
                           std::max(4.0, std::min(size.width() / 2, size.height() * 0.52) - 3)};
     const double radius = 0.5 * g.r;
@@ -217,7 +229,8 @@ std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> val
     // keep the few a board uses (GUI thread only).
     static std::vector<std::pair<std::array<double, 3>, ArcMetric>> metrics;
     const std::array<double, 3> key{radius, padded.width(), padded.height()};
-    auto found = std::find_if(metrics.begin(), metrics.end(), [&](const auto& m) { return m.first == key; });
+    auto found =
+        std::find_if(metrics.begin(), metrics.end(), [&](const auto& m) { return m.first == key; });
     if (found == metrics.end()) {
         if (metrics.size() >= 16) metrics.erase(metrics.begin());
         metrics.emplace_back(key, ArcMetric(radius, padded, end, start));
@@ -231,11 +244,13 @@ std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> val
     // The metric is exact for small separations; chords are shorter than arcs, so widen
     // the extent until no two boxes touch (two or three rounds at most in practice).
     for (double extent = 1.0; extent < 4.0; extent *= 1.15) {
-        const auto placed = place_labels(wish, extent, metric.s.front() - extent / 2, metric.s.back() + extent / 2);
+        const auto placed =
+            place_labels(wish, extent, metric.s.front() - extent / 2, metric.s.back() + extent / 2);
         out.clear();
         for (double c : placed) {
             const QPointF p = g.at(metric.angle(c) * 180.0 / std::numbers::pi, radius);
-            out.emplace_back(p.x() - box.width() / 2, p.y() - box.height() / 2, box.width(), box.height());
+            out.emplace_back(p.x() - box.width() / 2, p.y() - box.height() / 2, box.width(),
+                             box.height());
         }
         if (!any_overlap(out)) break;
     }
@@ -250,8 +265,10 @@ void multigauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     for (std::size_t i = 0; i < n; ++i) {
         const SourceInput& s = d.sources[i];
         if (std::isnan(s.value)) continue;
-        const double length = g.tip_r() * (1.0 - 0.55 * static_cast<double>(i) / static_cast<double>(n));
-        const QColor c = s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
+        const double length =
+            g.tip_r() * (1.0 - 0.55 * static_cast<double>(i) / static_cast<double>(n));
+        const QColor c =
+            s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
         p.setOpacity(s.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
         paint_needle(p, g, value_to_angle_deg(s.value, d.lo, d.hi), length, c, 2.2 * g.k,
                      s.quality.is_bad() ? Qt::DotLine : Qt::SolidLine);
@@ -260,8 +277,8 @@ void multigauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     if (d.spec.options.scale)
         for (std::size_t i = 0; i < n; ++i)
             if (!std::isnan(d.sources[i].value))
-                paint_bullet(p, g, value_to_angle_deg(d.sources[i].value, d.lo, d.hi), style::source_color(i),
-                             3.0 * g.k);
+                paint_bullet(p, g, value_to_angle_deg(d.sources[i].value, d.lo, d.hi),
+                             style::source_color(i), 3.0 * g.k);
     paint_hub(p, g);
     if (!d.spec.options.actual_value || n == 0) return;
     const QFont& f = style::font(px(9, g.k), true);
@@ -269,13 +286,15 @@ void multigauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     const auto rects = gauge_display_rects(size, d.smoothed, d.lo, d.hi, box);
     for (std::size_t i = 0; i < n; ++i) {
         const SourceInput& s = d.sources[i];
-        const QColor edge = s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
+        const QColor edge =
+            s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
         p.setPen(QPen(edge, 1));
         p.setBrush(style::kPanel);
         p.drawRect(rects[i].adjusted(0.5, 0.5, -0.5, -0.5));
         draw_readout(p, rects[i], Qt::AlignCenter,
-                  QString::fromStdString(format_value(s.value, NumberBase::Decimal, d.spec.options.decimals)), f,
-                  s.alarm == AlarmPriority::None ? style::kValue : edge);
+                     QString::fromStdString(
+                         format_value(s.value, NumberBase::Decimal, d.spec.options.decimals)),
+                     f, s.alarm == AlarmPriority::None ? style::kValue : edge);
         if (d.display_rects) d.display_rects->push_back(rects[i]);
     }
 }

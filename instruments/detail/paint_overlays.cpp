@@ -13,7 +13,8 @@
 
 namespace fovea::instruments::detail {
 
-void paint_alarm_indicator(QPainter& p, QPointF c, double size, AlarmPriority priority, bool solid) {
+void paint_alarm_indicator(QPainter& p, QPointF c, double size, AlarmPriority priority,
+                           bool solid) {
     if (priority == AlarmPriority::None) return;
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
@@ -44,7 +45,8 @@ void paint_alarm_indicator(QPainter& p, QPointF c, double size, AlarmPriority pr
             shape.addEllipse(c, h * 0.9, h * 0.9);
             number = "4";
             break;
-        case AlarmPriority::None: break;
+        case AlarmPriority::None:
+            break;
     }
     const QColor color = style::alarm_color(priority);
     p.setPen(QPen(solid ? QColor(0x10, 0x10, 0x10) : color, 1.2));
@@ -111,7 +113,8 @@ void paint_overlays(QPainter& p, QSizeF size, const Dynamic& d, const std::strin
     if (single_value && c.quality.is_bad() && std::isnan(c.value))
         paint_bad_hatch(p, QRectF(QPointF(1, 1), size - QSizeF(2, 2)), 5 * k);
     const bool led = d.spec.kind == Kind::Led;
-    const QPointF quality_at = led ? QPointF(5 + (size.height() - 8) / 2, size.height() / 2) : QPointF(2 + s / 2, 2 + s / 2);
+    const QPointF quality_at = led ? QPointF(5 + (size.height() - 8) / 2, size.height() / 2)
+                                   : QPointF(2 + s / 2, 2 + s / 2);
     paint_quality_symbol(p, quality_at, led ? std::min(s, size.height() - 8) : s, c.quality);
     if (!led)
         paint_alarm_indicator(p, QPointF(size.width() - 2 - s / 2, 2 + s / 2), s, c.alarm,
@@ -130,7 +133,8 @@ void paint_overlays(QPainter& p, QSizeF size, const Dynamic& d, const std::strin
         p.setBrush(style::kWarning);
         p.drawPath(t);
         draw_text(p, QRectF(at.x() - s / 2, at.y() - s / 2 + s * 0.12, s, s), Qt::AlignCenter, "!",
-                  style::font(std::max(7, static_cast<int>(s * 0.7)), true), QColor(0x10, 0x10, 0x10));
+                  style::font(std::max(7, static_cast<int>(s * 0.7)), true),
+                  QColor(0x10, 0x10, 0x10));
         p.restore();
     };
     if (size.height() >= 80) {
@@ -139,20 +143,26 @@ void paint_overlays(QPainter& p, QSizeF size, const Dynamic& d, const std::strin
         const QString message = QString::fromStdString(range_text);
         const double text_w = size.width() - s - 10;
         const double line_h = QFontMetricsF(f).lineSpacing();
-        const int lines = std::clamp(static_cast<int>(QFontMetricsF(f).boundingRect(QRectF(0, 0, text_w, 1000),
-                                                                                   Qt::TextWordWrap, message).height() /
-                                                      line_h + 0.5),
-                                     1, std::max(1, static_cast<int>(size.height() / 3 / line_h)));
+        const int lines =
+            std::clamp(static_cast<int>(QFontMetricsF(f)
+                                                .boundingRect(QRectF(0, 0, text_w, 1000),
+                                                              Qt::TextWordWrap, message)
+                                                .height() /
+                                            line_h +
+                                        0.5),
+                       1, std::max(1, static_cast<int>(size.height() / 3 / line_h)));
         const double band_h = std::max(s, lines * line_h) + 4;
         const QRectF band(1, size.height() - band_h - 1, size.width() - 2, band_h);
         p.fillRect(band, QColor(0x14, 0x15, 0x17, 235));
         sign(QPointF(band.left() + 2 + s / 2, band.top() + 2 + s / 2));
         const QRectF text = band.adjusted(s + 6, 2, -2, -2);
         QString shown = message;
-        if (QFontMetricsF(f).boundingRect(QRectF(0, 0, text_w, 1000), Qt::TextWordWrap, message).height() >
-            lines * line_h + 1)
+        if (QFontMetricsF(f)
+                .boundingRect(QRectF(0, 0, text_w, 1000), Qt::TextWordWrap, message)
+                .height() > lines * line_h + 1)
             shown = QFontMetricsF(f).elidedText(message, Qt::ElideRight, text_w * lines * 0.9);
-        draw_text(p, text, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, shown, f, style::kWarning);
+        draw_text(p, text, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, shown, f,
+                  style::kWarning);
     } else if (led) {
         sign(QPointF(size.width() - 40 * k - s / 2, size.height() / 2));
     } else {

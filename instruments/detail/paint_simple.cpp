@@ -15,13 +15,19 @@ namespace fovea::instruments::detail {
 
 namespace {
 
-double k_of(QSizeF size, const InstrumentSpec& spec) { return text_scale(size, preferred_size(spec)); }
+double k_of(QSizeF size, const InstrumentSpec& spec) {
+    return text_scale(size, preferred_size(spec));
+}
 
-std::string unit_of(const InstrumentSpec& spec) { return spec.sources.empty() ? "" : spec.sources[0].unit; }
+std::string unit_of(const InstrumentSpec& spec) {
+    return spec.sources.empty() ? "" : spec.sources[0].unit;
+}
 
 // Caption row at the top of numeric, icon and text instruments, leaving the corners to
 // the quality symbol and the alarm indicator.
-QRectF caption_row(QSizeF size, double k) { return QRectF(14 * k, 1, size.width() - 28 * k, px(10, k) + 5); }
+QRectF caption_row(QSizeF size, double k) {
+    return QRectF(14 * k, 1, size.width() - 28 * k, px(10, k) + 5);
+}
 
 const Interval* interval_of(const std::vector<Interval>& intervals, double v) {
     if (std::isnan(v)) return nullptr;
@@ -53,8 +59,8 @@ void led_static(QPainter& p, QSizeF size, const InstrumentSpec& spec) {
     const QRectF disc = led_disc(size);
     const QFont& f = style::font(px(10, k));
     const QRectF text(disc.right() + 5, 0, size.width() - disc.right() - 5 - 38 * k, size.height());
-    draw_text(p, text, Qt::AlignLeft | Qt::AlignVCenter, elided(QString::fromStdString(spec.caption), f, text.width()),
-              f, style::kText);
+    draw_text(p, text, Qt::AlignLeft | Qt::AlignVCenter,
+              elided(QString::fromStdString(spec.caption), f, text.width()), f, style::kText);
 }
 
 void led_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
@@ -75,29 +81,32 @@ void led_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         state_color = style::kDimText;
     } else {
         const bool ok = c.ok();
-        const QColor fill = ok ? style::kTrack : (c.alarm != AlarmPriority::None ? style::alarm_color(c.alarm)
-                                                                                 : style::kValue);
+        const QColor fill =
+            ok ? style::kTrack
+               : (c.alarm != AlarmPriority::None ? style::alarm_color(c.alarm) : style::kValue);
         draw_disc(p, disc.center(), disc.width() / 2 - 1, fill, ok ? style::kScale : fill, 1.2);
-        const QRectF m = disc.adjusted(disc.width() * 0.27, disc.height() * 0.27, -disc.width() * 0.27,
-                                       -disc.height() * 0.27);
+        const QRectF m = disc.adjusted(disc.width() * 0.27, disc.height() * 0.27,
+                                       -disc.width() * 0.27, -disc.height() * 0.27);
         p.setBrush(Qt::NoBrush);
         if (ok) {
             p.setPen(QPen(style::kText, 1.6 * k, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-            const QPointF pts[3] = {{m.left(), m.center().y()}, {m.center().x() - m.width() * 0.1, m.bottom()},
+            const QPointF pts[3] = {{m.left(), m.center().y()},
+                                    {m.center().x() - m.width() * 0.1, m.bottom()},
                                     {m.right(), m.top()}};
             p.drawPolyline(pts, 3);
             state = "OK";
         } else {
             p.setPen(QPen(style::kPanel, 2.0 * k, Qt::SolidLine, Qt::RoundCap));
-            p.drawLine(QPointF(m.center().x(), m.top()), QPointF(m.center().x(), m.bottom() - m.height() * 0.3));
+            p.drawLine(QPointF(m.center().x(), m.top()),
+                       QPointF(m.center().x(), m.bottom() - m.height() * 0.3));
             p.drawPoint(QPointF(m.center().x(), m.bottom()));
             state = "FAULT";
             state_color = fill;
         }
     }
     const QFont& f = style::font(px(9, k), true);
-    draw_text(p, QRectF(size.width() - 38 * k - 2, 0, 36 * k, size.height()), Qt::AlignRight | Qt::AlignVCenter,
-              state, f, state_color);
+    draw_text(p, QRectF(size.width() - 38 * k - 2, 0, 36 * k, size.height()),
+              Qt::AlignRight | Qt::AlignVCenter, state, f, state_color);
 }
 
 // ---- numeric --------------------------------------------------------------------------
@@ -106,12 +115,15 @@ void numeric_static(QPainter& p, QSizeF size, const InstrumentSpec& spec) {
     const double k = k_of(size, spec);
     const QFont& f = style::font(px(10, k));
     const QRectF row = caption_row(size, k);
-    draw_text(p, row, Qt::AlignCenter, elided(QString::fromStdString(spec.caption), f, row.width()), f, style::kText);
+    draw_text(p, row, Qt::AlignCenter, elided(QString::fromStdString(spec.caption), f, row.width()),
+              f, style::kText);
     if (spec.options.base == NumberBase::Decimal) {
         const QFont& uf = style::font(px(9, k));
-        draw_text(p, QRectF(size.width() - 30 * k - 3, row.bottom(), 30 * k, size.height() - row.bottom() - 2),
-                  Qt::AlignLeft | Qt::AlignVCenter, elided(QString::fromStdString(unit_of(spec)), uf, 30 * k), uf,
-                  style::kDimText);
+        draw_text(p,
+                  QRectF(size.width() - 30 * k - 3, row.bottom(), 30 * k,
+                         size.height() - row.bottom() - 2),
+                  Qt::AlignLeft | Qt::AlignVCenter,
+                  elided(QString::fromStdString(unit_of(spec)), uf, 30 * k), uf, style::kDimText);
     }
 }
 
@@ -120,14 +132,16 @@ void numeric_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     const Options& o = d.spec.options;
     const QRectF row = caption_row(size, k);
     const bool decimal = o.base == NumberBase::Decimal;
-    const QRectF box(4, row.bottom(), size.width() - 8 - (decimal ? 31 * k : 0), size.height() - row.bottom() - 2);
+    const QRectF box(4, row.bottom(), size.width() - 8 - (decimal ? 31 * k : 0),
+                     size.height() - row.bottom() - 2);
     // Long binary read-outs get a smaller font rather than an ellipsis.
-    const QString text = QString::fromStdString(format_value(d.collective.value, o.base, o.decimals, o.digits));
+    const QString text =
+        QString::fromStdString(format_value(d.collective.value, o.base, o.decimals, o.digits));
     int pixels = px(o.base == NumberBase::Binary ? 12 : 17, k);
     while (pixels > 7 && readout_width(text, style::font(pixels, true)) > box.width()) --pixels;
     p.setOpacity(d.collective.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
     draw_readout(p, box, (decimal ? Qt::AlignRight : Qt::AlignHCenter) | Qt::AlignVCenter, text,
-              style::font(pixels, true), style::value_color(d.collective.alarm));
+                 style::font(pixels, true), style::value_color(d.collective.alarm));
     p.setOpacity(1.0);
 }
 
@@ -137,7 +151,8 @@ void interval_static(QPainter& p, QSizeF size, const InstrumentSpec& spec) {
     const double k = k_of(size, spec);
     const QFont& f = style::font(px(10, k));
     const QRectF row = caption_row(size, k);
-    draw_text(p, row, Qt::AlignCenter, elided(QString::fromStdString(spec.caption), f, row.width()), f, style::kText);
+    draw_text(p, row, Qt::AlignCenter, elided(QString::fromStdString(spec.caption), f, row.width()),
+              f, style::kText);
 }
 
 void icon_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
@@ -146,15 +161,15 @@ void icon_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     const Interval* in = interval_of(d.spec.options.intervals, d.collective.value);
     const bool has_text = in && !in->text.empty();
     const double text_h = has_text ? px(9, k) + 4 : 0;
-    const QRectF area(3, row.bottom() + 1, size.width() - 6, size.height() - row.bottom() - 4 - text_h);
+    const QRectF area(3, row.bottom() + 1, size.width() - 6,
+                      size.height() - row.bottom() - 4 - text_h);
     p.setOpacity(d.collective.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
     paint_icon(p, area, in ? in->icon : Icon::None);
     if (!in) {  // a value no interval covers: say so instead of guessing an icon
         draw_text(p, area, Qt::AlignCenter, "?", style::font(px(16, k), true), style::kDimText);
     } else if (has_text) {
         draw_text(p, QRectF(2, area.bottom() + 1, size.width() - 4, text_h), Qt::AlignCenter,
-                  QString::fromStdString(in->text),
-                  style::font(px(9, k)), style::kText);
+                  QString::fromStdString(in->text), style::font(px(9, k)), style::kText);
     }
     p.setOpacity(1.0);
 }
@@ -180,7 +195,8 @@ void paint_icon(QPainter& p, const QRectF& box, Icon icon) {
     const QPointF c = box.center();
     const QRectF sq(c.x() - s / 2, c.y() - s / 2, s, s);
     switch (icon) {
-        case Icon::None: break;
+        case Icon::None:
+            break;
         case Icon::TrafficOff:
         case Icon::TrafficGreen:
         case Icon::TrafficAmber:
@@ -193,9 +209,13 @@ void paint_icon(QPainter& p, const QRectF& box, Icon icon) {
             p.setBrush(QColor(0x1c, 0x1d, 0x1f));
             p.drawRoundedRect(housing, w * 0.25, w * 0.25);
             const double r = w * 0.33;
-            const QColor lit[3] = {style::alarm_color(AlarmPriority::High), style::alarm_color(AlarmPriority::Medium),
+            const QColor lit[3] = {style::alarm_color(AlarmPriority::High),
+                                   style::alarm_color(AlarmPriority::Medium),
                                    QColor(0x4c, 0xb8, 0x6c)};
-            const int on = icon == Icon::TrafficRed ? 0 : icon == Icon::TrafficAmber ? 1 : icon == Icon::TrafficGreen ? 2 : -1;
+            const int on = icon == Icon::TrafficRed     ? 0
+                           : icon == Icon::TrafficAmber ? 1
+                           : icon == Icon::TrafficGreen ? 2
+                                                        : -1;
             for (int i = 0; i < 3; ++i) {
                 const QPointF lc(c.x(), housing.top() + h * (0.19 + 0.31 * i));
                 p.setPen(QPen(style::kTrack, 1));
@@ -206,7 +226,8 @@ void paint_icon(QPainter& p, const QRectF& box, Icon icon) {
         }
         case Icon::Check: {
             p.setPen(QPen(style::kValue, s * 0.1, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-            const QPointF pts[3] = {{sq.left() + s * 0.18, c.y()}, {c.x() - s * 0.08, sq.bottom() - s * 0.22},
+            const QPointF pts[3] = {{sq.left() + s * 0.18, c.y()},
+                                    {c.x() - s * 0.08, sq.bottom() - s * 0.22},
                                     {sq.right() - s * 0.15, sq.top() + s * 0.2}};
             p.drawPolyline(pts, 3);
             break;

@@ -38,8 +38,8 @@ TraceGeometry trace_geometry(QSizeF size, const InstrumentSpec& spec) {
 }
 
 Qt::PenStyle line_style(std::size_t i) {
-    static constexpr Qt::PenStyle styles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
-                                              Qt::DashDotDotLine};
+    static constexpr Qt::PenStyle styles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine,
+                                              Qt::DashDotLine, Qt::DashDotDotLine};
     return styles[i % std::size(styles)];
 }
 
@@ -53,7 +53,8 @@ void trace_static(QPainter& p, QSizeF size, const InstrumentSpec& spec) {
     const TraceGeometry g = trace_geometry(size, spec);
     const double k = g.k;
     const QFont& cf = style::font(px(10, k));
-    draw_text(p, g.caption, Qt::AlignCenter, elided(QString::fromStdString(spec.caption), cf, g.caption.width()), cf,
+    draw_text(p, g.caption, Qt::AlignCenter,
+              elided(QString::fromStdString(spec.caption), cf, g.caption.width()), cf,
               style::kText);
     p.fillRect(g.plot, QColor(0x24, 0x26, 0x29));
     // Faint time grid: one line per fifth of the window.
@@ -70,13 +71,15 @@ void trace_static(QPainter& p, QSizeF size, const InstrumentSpec& spec) {
         const QColor c = style::source_color(i);
         p.setPen(QPen(c, 1));
         p.drawLine(QPointF(x, g.plot.top()), QPointF(x, g.plot.bottom()));
-        const auto ticks = nice_ticks(s.min, s.max, std::max(2, static_cast<int>(g.plot.height() / (16 * k))));
+        const auto ticks =
+            nice_ticks(s.min, s.max, std::max(2, static_cast<int>(g.plot.height() / (16 * k))));
         const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
         for (double t : ticks) {
             const double y = y_of(g, t, s);
             p.setPen(QPen(c, 1));
             p.drawLine(QPointF(x - 3 * k, y), QPointF(x, y));
-            draw_text(p, QRectF(x - g.axis_w, y - 6 * k, g.axis_w - 4 * k, 12 * k), Qt::AlignRight | Qt::AlignVCenter,
+            draw_text(p, QRectF(x - g.axis_w, y - 6 * k, g.axis_w - 4 * k, 12 * k),
+                      Qt::AlignRight | Qt::AlignVCenter,
                       QString::fromStdString(format_tick(t, step)), f, c);
         }
     }
@@ -93,8 +96,9 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     for (std::size_t i = 0; i < d.sources.size() && i < d.spec.sources.size(); ++i) {
         const SourceInput& in = d.sources[i];
         const SourceSpec& s = d.spec.sources[i];
-        auto first = std::lower_bound(in.history.begin(), in.history.end(), t0,
-                                      [](const models::Sample& a, std::int64_t t) { return a.t_ns < t; });
+        auto first =
+            std::lower_bound(in.history.begin(), in.history.end(), t0,
+                             [](const models::Sample& a, std::int64_t t) { return a.t_ns < t; });
         if (first != in.history.begin()) --first;  // start the line at the left edge
         // One segment per run of usable samples; dense runs keep the minimum and the
         // maximum of each pixel column, so spikes survive decimation.
@@ -103,7 +107,8 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
             if (line.size() > 1) p.drawPolyline(line);
             line.clear();
         };
-        const QColor c = in.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(in.alarm);
+        const QColor c =
+            in.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(in.alarm);
         p.setPen(QPen(c, 1.4 * g.k, line_style(i), Qt::FlatCap, Qt::RoundJoin));
         struct Column {
             long index = -1;
@@ -113,7 +118,9 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         auto emit_column = [&] {
             if (col.count == 0) return;
             line << QPointF(col.x, col.first);
-            if (col.count > 1) line << QPointF(col.x, col.lo) << QPointF(col.x, col.hi) << QPointF(col.x, col.last);
+            if (col.count > 1)
+                line << QPointF(col.x, col.lo) << QPointF(col.x, col.hi)
+                     << QPointF(col.x, col.last);
             col.count = 0;
         };
         for (auto it = first; it != in.history.end() && it->t_ns <= d.now_ns; ++it) {
@@ -145,15 +152,17 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     for (std::size_t i = 0; i < d.sources.size() && i < d.spec.sources.size(); ++i) {
         const QRectF cell(g.legend.left() + cell_w * static_cast<double>(i % 2),
                           g.legend.top() + row_h * static_cast<double>(i / 2), cell_w, row_h);
-        const QColor c = d.sources[i].alarm == AlarmPriority::None ? style::source_color(i)
-                                                                   : style::alarm_color(d.sources[i].alarm);
+        const QColor c = d.sources[i].alarm == AlarmPriority::None
+                             ? style::source_color(i)
+                             : style::alarm_color(d.sources[i].alarm);
         p.setPen(QPen(c, 1.4 * g.k, line_style(i), Qt::FlatCap));
-        p.drawLine(QPointF(cell.left() + 1, cell.center().y()), QPointF(cell.left() + 14 * g.k, cell.center().y()));
+        p.drawLine(QPointF(cell.left() + 1, cell.center().y()),
+                   QPointF(cell.left() + 14 * g.k, cell.center().y()));
         const SourceSpec& s = d.spec.sources[i];
-        const QString text = QString::fromStdString(s.label + " " +
-                                                    format_value(d.sources[i].value, NumberBase::Decimal,
-                                                                 d.spec.options.decimals) +
-                                                    (s.unit.empty() ? "" : " " + s.unit));
+        const QString text = QString::fromStdString(
+            s.label + " " +
+            format_value(d.sources[i].value, NumberBase::Decimal, d.spec.options.decimals) +
+            (s.unit.empty() ? "" : " " + s.unit));
         const QRectF tr = cell.adjusted(17 * g.k, 0, 0, 0);
         draw_readout(p, tr, Qt::AlignLeft | Qt::AlignVCenter, text, f, c);
     }

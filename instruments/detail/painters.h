@@ -23,7 +23,7 @@ namespace fovea::instruments::detail {
 // The collective value of a frame's sources (thesis 7.2.3: the numeric level shows the
 // mean of redundant sensors, the LED their collective state).
 struct Collective {
-    double value = 0.0;  // mean of the usable (not Bad) values; NaN when none
+    double value = 0.0;       // mean of the usable (not Bad) values; NaN when none
     models::Quality quality;  // the worst
     AlarmPriority alarm = AlarmPriority::None;  // the highest
     bool unacknowledged = false;
@@ -38,14 +38,14 @@ Collective collect(std::span<const SourceInput> sources, const ValidRange& valid
 // What the dynamic painters read.
 struct Dynamic {
     const InstrumentSpec& spec;
-    double lo, hi;                        // common scale range
+    double lo, hi;  // common scale range
     std::span<const SourceInput> sources;
     const Collective& collective;
-    std::span<const double> smoothed;     // running average per source
+    std::span<const double> smoothed;  // running average per source
     std::int64_t now_ns;
-    bool flash_on;                        // unacknowledged cues are drawn solid in this phase
-    std::vector<QRectF>* display_rects;   // out: actual-value displays drawn (multi-instruments)
-    LayerCache* history_layer;            // null: draw history marks directly (the naive baseline)
+    bool flash_on;                       // unacknowledged cues are drawn solid in this phase
+    std::vector<QRectF>* display_rects;  // out: actual-value displays drawn (multi-instruments)
+    LayerCache* history_layer;           // null: draw history marks directly (the naive baseline)
 };
 
 // Draws the history marks hist[1..] with `draw` through `cache` (see LayerCache).
@@ -86,7 +86,8 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d);
 // priority with its number, flashing while unacknowledged), quality symbol (clock for
 // stale, "?" for other uncertain, a crossed box and hatching for bad), valid-range
 // warning sign with its message.
-void paint_alarm_indicator(QPainter& p, QPointF centre, double size, AlarmPriority priority, bool solid);
+void paint_alarm_indicator(QPainter& p, QPointF centre, double size, AlarmPriority priority,
+                           bool solid);
 void paint_quality_symbol(QPainter& p, QPointF centre, double size, models::Quality q);
 void paint_bad_hatch(QPainter& p, const QRectF& area, double spacing);
 void paint_icon(QPainter& p, const QRectF& box, Icon icon);
@@ -96,17 +97,18 @@ void paint_overlays(QPainter& p, QSizeF size, const Dynamic& d, const std::strin
 // (k = 0 is the current value, k = marks - 1 the oldest), sampled as the last sample at
 // or before each time, NaN where the history has none. Grid times are multiples of
 // window / marks, so the marks move only when a step boundary passes.
-std::vector<double> history_values(std::span<const models::Sample> history, double current, std::int64_t now_ns,
-                                   std::int64_t window_ns, int marks);
+std::vector<double> history_values(std::span<const models::Sample> history, double current,
+                                   std::int64_t now_ns, std::int64_t window_ns, int marks);
 std::int64_t history_step_index(std::int64_t now_ns, std::int64_t window_ns, int marks);
 
 // Shared drawing helpers.
-void draw_text(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font, const QColor& c);
+void draw_text(QPainter& p, const QRectF& box, int flags, const QString& text, const QFont& font,
+               const QColor& c);
 QString elided(const QString& text, const QFont& font, double width);
 // History marks: brighter and more opaque the more recent (recency 1: now, 0: oldest).
 QColor recency_grey(double recency);
 // Actual-value displays of the gauge's sources placed along an arc without overlap.
-std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> values, double lo, double hi,
-                                        QSizeF box);
+std::vector<QRectF> gauge_display_rects(QSizeF size, std::span<const double> values, double lo,
+                                        double hi, QSizeF box);
 
 }  // namespace fovea::instruments::detail

@@ -11,21 +11,31 @@ namespace fovea::instruments::detail {
 
 namespace {
 
-std::uint64_t quantise(double v, double steps) { return static_cast<std::uint64_t>(std::lround(v * steps)) & 0xffff; }
+std::uint64_t quantise(double v, double steps) {
+    return static_cast<std::uint64_t>(std::lround(v * steps)) & 0xffff;
+}
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return (h ^ v) * 0x100000001b3ull + (h >> 29); }
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+    return (h ^ v) * 0x100000001b3ull + (h >> 29);
+}
 
 thread_local bool uncached = false;
 
 }  // namespace
 
-bool sprites_uncached() { return uncached; }
+bool sprites_uncached() {
+    return uncached;
+}
 
-UncachedSprites::UncachedSprites(bool active) : previous_(uncached) { uncached = uncached || active; }
-UncachedSprites::~UncachedSprites() { uncached = previous_; }
+UncachedSprites::UncachedSprites(bool active) : previous_(uncached) {
+    uncached = uncached || active;
+}
+UncachedSprites::~UncachedSprites() {
+    uncached = previous_;
+}
 
-void draw_disc(QPainter& p, QPointF centre, double radius, const QColor& fill, const QColor& outline,
-               double outline_width) {
+void draw_disc(QPainter& p, QPointF centre, double radius, const QColor& fill,
+               const QColor& outline, double outline_width) {
     if (radius <= 0) return;
     const qreal dpr = p.device() ? p.device()->devicePixelRatioF() : 1.0;
     // A transformed painter (a level transition scales) gets the exact ellipse instead,
@@ -65,7 +75,8 @@ void draw_disc(QPainter& p, QPointF centre, double radius, const QColor& fill, c
     const QImage& img = it->second;
     const double half = img.width() / dpr / 2;
     // Whole device pixels: an unscaled blit instead of a resampled one.
-    const QPointF at(std::round((centre.x() - half) * dpr) / dpr, std::round((centre.y() - half) * dpr) / dpr);
+    const QPointF at(std::round((centre.x() - half) * dpr) / dpr,
+                     std::round((centre.y() - half) * dpr) / dpr);
     p.drawImage(at, img);
 }
 

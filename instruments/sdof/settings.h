@@ -20,7 +20,7 @@ namespace fovea::instruments::sdof {
 struct SdofSettings {
     bool enabled = true;  // false: the overview is drawn sharp (relevance still frames tiles)
     bool board = false;   // blur the board's context instruments too (BoardBlur)
-    BlurFunction blur;  // t, h and b_max; its defaults are the [sdof] ones
+    BlurFunction blur;    // t, h and b_max; its defaults are the [sdof] ones
     std::int64_t transition_ns = 400'000'000;
     bool auto_focus = true;
     std::int64_t auto_focus_after_ns = 10'000'000'000;

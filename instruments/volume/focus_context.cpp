@@ -7,12 +7,14 @@
 
 namespace fovea::instruments::volume {
 
-FocusContext::FocusContext(std::vector<ObjectStyle> base, FocusContextSettings settings) : settings_(settings) {
+FocusContext::FocusContext(std::vector<ObjectStyle> base, FocusContextSettings settings)
+    : settings_(settings) {
     objects_.resize(base.size());
     for (std::size_t i = 0; i < base.size(); ++i) objects_[i].base = std::move(base[i]);
 }
 
-void FocusContext::link(int object, ObjectStyle focus, ObjectStyle context, std::vector<std::string> signals) {
+void FocusContext::link(int object, ObjectStyle focus, ObjectStyle context,
+                        std::vector<std::string> signals) {
     Entry& e = objects_.at(static_cast<std::size_t>(object));
     e.focus = std::move(focus);
     e.context = std::move(context);
@@ -20,7 +22,9 @@ void FocusContext::link(int object, ObjectStyle focus, ObjectStyle context, std:
     e.signals = std::move(signals);
 }
 
-bool FocusContext::linked(int object) const { return objects_.at(static_cast<std::size_t>(object)).is_linked; }
+bool FocusContext::linked(int object) const {
+    return objects_.at(static_cast<std::size_t>(object)).is_linked;
+}
 
 const std::vector<std::string>& FocusContext::signals(int object) const {
     return objects_.at(static_cast<std::size_t>(object)).signals;
@@ -34,8 +38,10 @@ void FocusContext::set_doi(int object, float doi) {
     Entry& e = objects_.at(static_cast<std::size_t>(object));
     e.doi = std::clamp(doi, 0.0f, 1.0f);
     // Hysteresis: a DOI hovering at the threshold does not make the style flicker.
-    if (e.doi >= settings_.focus_on) e.in_focus = true;
-    else if (e.doi <= settings_.focus_off) e.in_focus = false;
+    if (e.doi >= settings_.focus_on)
+        e.in_focus = true;
+    else if (e.doi <= settings_.focus_off)
+        e.in_focus = false;
 }
 
 void FocusContext::select(int object, std::int64_t now_ns) {
@@ -54,7 +60,8 @@ void FocusContext::step(std::int64_t now_ns) {
                             : 1.0f;
     for (Entry& e : objects_) {
         const float target = e.in_focus ? 1.0f : 0.0f;
-        e.weight = e.weight < target ? std::min(target, e.weight + delta) : std::max(target, e.weight - delta);
+        e.weight = e.weight < target ? std::min(target, e.weight + delta)
+                                     : std::max(target, e.weight - delta);
     }
 }
 
@@ -72,8 +79,10 @@ std::vector<ObjectLook> FocusContext::looks() const {
         } else {
             look.a = e.base;
         }
-        if (e.selected_at >= 0 && now_ >= e.selected_at && now_ - e.selected_at < settings_.highlight_ns) {
-            const float h = 1.0f - static_cast<float>(now_ - e.selected_at) / static_cast<float>(settings_.highlight_ns);
+        if (e.selected_at >= 0 && now_ >= e.selected_at &&
+            now_ - e.selected_at < settings_.highlight_ns) {
+            const float h = 1.0f - static_cast<float>(now_ - e.selected_at) /
+                                       static_cast<float>(settings_.highlight_ns);
             look.a = highlighted(look.a, h);
             if (look.mix > 0.0f) look.b = highlighted(look.b, h);
         }

@@ -16,23 +16,26 @@
 namespace fovea::instruments::volume {
 
 struct FocusContextSettings {
-    std::int64_t transition_ns = 400'000'000;  // context <-> focus cross-fade
+    std::int64_t transition_ns = 400'000'000;   // context <-> focus cross-fade
     std::int64_t highlight_ns = 1'000'000'000;  // selection highlight
-    float focus_on = 0.5f;   // DOI at or above: focus
-    float focus_off = 0.4f;  // DOI at or below: context (hysteresis in between)
+    float focus_on = 0.5f;                      // DOI at or above: focus
+    float focus_off = 0.4f;                     // DOI at or below: context (hysteresis in between)
 };
 
 class FocusContext {
-public:
+  public:
     // `base`: one style per object, used by objects that are not linked.
     explicit FocusContext(std::vector<ObjectStyle> base, FocusContextSettings settings = {});
 
     // Object `object` switches between these two styles by its DOI (starts in context).
-    void link(int object, ObjectStyle focus, ObjectStyle context, std::vector<std::string> signals = {});
+    void link(int object, ObjectStyle focus, ObjectStyle context,
+              std::vector<std::string> signals = {});
     bool linked(int object) const;
     const std::vector<std::string>& signals(int object) const;
     void set_style(int object, ObjectStyle style);  // the base style of an unlinked object
-    const ObjectStyle& base_style(int object) const { return objects_.at(static_cast<std::size_t>(object)).base; }
+    const ObjectStyle& base_style(int object) const {
+        return objects_.at(static_cast<std::size_t>(object)).base;
+    }
 
     void set_doi(int object, float doi);
     float doi(int object) const { return objects_.at(static_cast<std::size_t>(object)).doi; }
@@ -44,10 +47,12 @@ public:
     std::vector<ObjectLook> looks() const;
     // Whether a transition or highlight is still running (keep rendering).
     bool animating() const;
-    float focus_weight(int object) const { return objects_.at(static_cast<std::size_t>(object)).weight; }
+    float focus_weight(int object) const {
+        return objects_.at(static_cast<std::size_t>(object)).weight;
+    }
     std::size_t size() const { return objects_.size(); }
 
-private:
+  private:
     struct Entry {
         ObjectStyle base, focus, context;
         bool is_linked = false;

@@ -19,12 +19,14 @@ std::uint32_t get32(const std::uint8_t* p) {
            static_cast<std::uint32_t>(p[2]) << 8 | p[3];
 }
 
-void chunk(std::vector<std::uint8_t>& out, const char type[4], const std::vector<std::uint8_t>& data) {
+void chunk(std::vector<std::uint8_t>& out, const char type[4],
+           const std::vector<std::uint8_t>& data) {
     put32(out, static_cast<std::uint32_t>(data.size()));
     const std::size_t start = out.size();
     out.insert(out.end(), type, type + 4);
     out.insert(out.end(), data.begin(), data.end());
-    put32(out, static_cast<std::uint32_t>(crc32(0, out.data() + start, static_cast<uInt>(out.size() - start))));
+    put32(out, static_cast<std::uint32_t>(
+                   crc32(0, out.data() + start, static_cast<uInt>(out.size() - start))));
 }
 
 int paeth(int a, int b, int c) {
@@ -34,8 +36,8 @@ int paeth(int a, int b, int c) {
 
 }  // namespace
 
-bool write_png(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgba,
-               std::string& error) {
+bool write_png(const std::filesystem::path& file, int width, int height,
+               const std::vector<std::uint8_t>& rgba, std::string& error) {
     if (width <= 0 || height <= 0 || rgba.size() != static_cast<std::size_t>(width) * height * 4) {
         error = "image size does not match its pixels";
         return false;
@@ -49,13 +51,17 @@ bool write_png(const std::filesystem::path& file, int width, int height, const s
             const std::uint8_t* p = &rgba[(static_cast<std::size_t>(y) * width + x) * 4];
             const int a = p[3];
             for (int c = 0; c < 3; ++c)
-                raw.push_back(a == 0 ? 0 : a == 255 ? p[c] : static_cast<std::uint8_t>(std::min(255, (p[c] * 255 + a / 2) / a)));
+                raw.push_back(a == 0     ? 0
+                              : a == 255 ? p[c]
+                                         : static_cast<std::uint8_t>(
+                                               std::min(255, (p[c] * 255 + a / 2) / a)));
             raw.push_back(p[3]);
         }
     }
     uLongf packed_size = compressBound(static_cast<uLong>(raw.size()));
     std::vector<std::uint8_t> packed(packed_size);
-    if (compress2(packed.data(), &packed_size, raw.data(), static_cast<uLong>(raw.size()), 6) != Z_OK) {
+    if (compress2(packed.data(), &packed_size, raw.data(), static_cast<uLong>(raw.size()), 6) !=
+        Z_OK) {
         error = "zlib compression failed";
         return false;
     }
@@ -63,22 +69,25 @@ bool write_png(const std::filesystem::path& file, int width, int height, const s
     std::vector<std::uint8_t> out(kSignature, kSignature + 8), ihdr;
     put32(ihdr, static_cast<std::uint32_t>(width));
     put32(ihdr, static_cast<std::uint32_t>(height));
-    ihdr.insert(ihdr.end(), {8, 6, 0, 0, 0});  // 8 bits, RGBA, deflate, adaptive filters, no interlace
+    ihdr.insert(ihdr.end(),
+                {8, 6, 0, 0, 0});  // 8 bits, RGBA, deflate, adaptive filters, no interlace
     chunk(out, "IHDR", ihdr);
     chunk(out, "IDAT", packed);
     chunk(out, "IEND", {});
     std::ofstream f(file, std::ios::binary);
-    if (!f || !f.write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()))) {
+    if (!f || !f.write(reinterpret_cast<const char*>(out.data()),
+                       static_cast<std::streamsize>(out.size()))) {
         error = "cannot write " + file.string();
         return false;
     }
     return true;
 }
 
-bool read_png(const std::filesystem::path& file, int& width, int& height, std::vector<std::uint8_t>& rgba,
-              std::string& error) {
+bool read_png(const std::filesystem::path& file, int& width, int& height,
+              std::vector<std::uint8_t>& rgba, std::string& error) {
     std::ifstream f(file, std::ios::binary);
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
+                                          std::istreambuf_iterator<char>());
     if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) {
         error = file.string() + ": not a PNG file";
         return false;
@@ -123,13 +132,19 @@ bool read_png(const std::filesystem::path& file, int& width, int& height, std::v
         const std::uint8_t* row = &raw[y * (stride + 1)];
         const int filter = row[0];
         for (std::size_t i = 0; i < stride; ++i) {
-            const int a = i >= static_cast<std::size_t>(channels) ? cur[i - channels] : 0, b = prev[i],
+            const int a = i >= static_cast<std::size_t>(channels) ? cur[i - channels] : 0,
+                      b = prev[i],
                       c = i >= static_cast<std::size_t>(channels) ? prev[i - channels] : 0;
-            const int pred = filter == 1 ? a : filter == 2 ? b : filter == 3 ? (a + b) / 2 : filter == 4 ? paeth(a, b, c) : 0;
+            const int pred = filter == 1   ? a
+                             : filter == 2 ? b
+                             : filter == 3 ? (a + b) / 2
+                             : filter == 4 ? paeth(a, b, c)
+                                           : 0;
             cur[i] = static_cast<std::uint8_t>(row[1 + i] + pred);
         }
         for (int x = 0; x < width; ++x)
-            for (int c = 0; c < channels; ++c) rgba[(static_cast<std::size_t>(y) * width + x) * 4 + c] = cur[x * channels + c];
+            for (int c = 0; c < channels; ++c)
+                rgba[(static_cast<std::size_t>(y) * width + x) * 4 + c] = cur[x * channels + c];
         std::swap(prev, cur);
     }
     return true;

@@ -12,10 +12,10 @@
 namespace fovea::instruments::volume {
 
 // `rgba` is premultiplied (as the renderer writes it); the file stores straight alpha.
-bool write_png(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgba,
-               std::string& error);
+bool write_png(const std::filesystem::path& file, int width, int height,
+               const std::vector<std::uint8_t>& rgba, std::string& error);
 // Fills straight-alpha RGBA.
-bool read_png(const std::filesystem::path& file, int& width, int& height, std::vector<std::uint8_t>& rgba,
-              std::string& error);
+bool read_png(const std::filesystem::path& file, int& width, int& height,
+              std::vector<std::uint8_t>& rgba, std::string& error);
 
 }  // namespace fovea::instruments::volume

@@ -78,8 +78,8 @@ struct GradientKernel {
 }  // namespace
 
 models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume::build(
-    const models::volume::Volume& intensity, const models::volume::Volume* labels, const models::volume::LabelTable& table,
-    const BuildOptions& options) {
+    const models::volume::Volume& intensity, const models::volume::Volume* labels,
+    const models::volume::LabelTable& table, const BuildOptions& options) {
     using models::unexpected;
     const auto& d = intensity.dims;
     if (d[0] < 2 || d[1] < 2 || d[2] < 2)
@@ -107,7 +107,8 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> RenderVolume:
             static_cast<std::uint16_t>(std::lround((intensity.voxels[i] - rv->vmin_) * scale));
 
     // Objects: the distinct label values, ascending; without a map, background and one object.
-    std::vector<int> values = labels ? models::volume::distinct_labels(*labels) : std::vector<int>{0, 1};
+    std::vector<int> values =
+        labels ? models::volume::distinct_labels(*labels) : std::vector<int>{0, 1};
     if (values.size() > 65535) return unexpected(std::string("more than 65535 distinct labels"));
     std::unordered_map<int, std::uint16_t> index_of;
     for (std::size_t i = 0; i < values.size(); ++i) {

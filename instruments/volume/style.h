@@ -53,7 +53,7 @@ struct ObjectStyle {
     float dvr_alpha = 0.2f;
     bool shaded = true;  // Phong shading of DVR samples
 
-    float iso = -1.0f;           // surface: isovalue; below 0: the object's label boundary
+    float iso = -1.0f;            // surface: isovalue; below 0: the object's label boundary
     float lmip_threshold = 0.5f;  // local MIP (of values or of contour intensities)
     float xray_density = 4.0f;    // x-ray: 1 - exp(-density * integral / diagonal)
 
@@ -61,10 +61,10 @@ struct ObjectStyle {
     ContourVariant contour = ContourVariant::Mip;
     float gradient_low = 0.05f;
     float gradient_high = 0.3f;
-    int contour_exponent = 4;     // n of formula 3.1 (section 3.4.4: about 4 is sharp enough)
-    float depth_cue = 0.7f;       // depth-cued variant: weight falls to 1 - depth_cue at the back
-    int level_lines = 0;          // every n-th slice drawn as a level line (0: off), Fig. 3.2e
-    int level_axis = 2;           // slices perpendicular to index axis 0, 1 or 2
+    int contour_exponent = 4;  // n of formula 3.1 (section 3.4.4: about 4 is sharp enough)
+    float depth_cue = 0.7f;    // depth-cued variant: weight falls to 1 - depth_cue at the back
+    int level_lines = 0;       // every n-th slice drawn as a level line (0: off), Fig. 3.2e
+    int level_axis = 2;        // slices perpendicular to index axis 0, 1 or 2
     glm::vec3 level_colour{1.0f, 0.75f, 0.2f};
 
     // Phong material.

@@ -7,7 +7,8 @@
 
 namespace fovea::instruments::volume {
 
-models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(const VolumeSource& source) {
+models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(
+    const VolumeSource& source) {
     using models::unexpected;
     models::volume::Volume intensity, labels;
     models::volume::LabelTable table;
@@ -17,10 +18,13 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(c
         if (source.volume.size() > 8) {
             const char* b = source.volume.data() + 8;
             const auto r = std::from_chars(b, source.volume.data() + source.volume.size(), size);
-            if (r.ec != std::errc() || r.ptr != source.volume.data() + source.volume.size() || size < 16 || size > 1024)
-                return unexpected("phantom size must be a number from 16 to 1024, as in phantom:128");
+            if (r.ec != std::errc() || r.ptr != source.volume.data() + source.volume.size() ||
+                size < 16 || size > 1024)
+                return unexpected(
+                    "phantom size must be a number from 16 to 1024, as in phantom:128");
         }
-        models::volume::Phantom ph = models::volume::make_engine_phantom(size, source.build.threads);
+        models::volume::Phantom ph =
+            models::volume::make_engine_phantom(size, source.build.threads);
         intensity = std::move(ph.intensity);
         labels = std::move(ph.labels);
         table = std::move(ph.table);
@@ -36,8 +40,10 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(c
         if (!map) return unexpected(map.error().str());
         labels = std::move(map->volume);
         have_labels = true;
-        if (!map->labels.empty()) table = std::move(map->labels);
-        else if (auto beside = models::volume::label_table_beside(source.labels); beside && source.label_table.empty()) {
+        if (!map->labels.empty())
+            table = std::move(map->labels);
+        else if (auto beside = models::volume::label_table_beside(source.labels);
+                 beside && source.label_table.empty()) {
             auto t = models::volume::load_label_table(*beside);
             if (!t) return unexpected(t.error().str());
             table = std::move(*t);
@@ -51,7 +57,8 @@ models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(c
         if (!t) return unexpected(t.error().str());
         table = std::move(*t);
     }
-    auto built = RenderVolume::build(intensity, have_labels ? &labels : nullptr, table, source.build);
+    auto built =
+        RenderVolume::build(intensity, have_labels ? &labels : nullptr, table, source.build);
     if (!built) return unexpected(intensity.source + ": error: " + built.error());
     return std::move(*built);
 }

@@ -23,6 +23,7 @@ struct VolumeSource {
 };
 
 // Errors are complete messages ("ct.nii.gz: error: byte 70 (datatype): ...").
-models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(const VolumeSource& source);
+models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(
+    const VolumeSource& source);
 
 }  // namespace fovea::instruments::volume

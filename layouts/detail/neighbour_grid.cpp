@@ -45,7 +45,8 @@ std::size_t NeighbourGrid::cell_of(glm::vec2 p) const {
         if (!(f > 0.0f)) return std::size_t{0};  // also NaN
         return std::min(static_cast<std::size_t>(f), cells - 1);
     };
-    return axis(p.y, origin_.y, inverse_cell_.y, cells_y_) * cells_x_ + axis(p.x, origin_.x, inverse_cell_.x, cells_x_);
+    return axis(p.y, origin_.y, inverse_cell_.y, cells_y_) * cells_x_ +
+           axis(p.x, origin_.x, inverse_cell_.x, cells_x_);
 }
 
 void NeighbourGrid::candidates(std::size_t i, std::vector<std::uint32_t>& out) const {

@@ -16,10 +16,11 @@
 namespace fovea::layouts::detail {
 
 class NeighbourGrid {
-public:
+  public:
     // Buckets `centres` (counting sort). Points outside [origin, origin + extent] go
     // to the border cells, which keeps queries correct, only slower.
-    void build(std::span<const glm::vec2> centres, glm::vec2 origin, glm::vec2 extent, glm::vec2 cell);
+    void build(std::span<const glm::vec2> centres, glm::vec2 origin, glm::vec2 extent,
+               glm::vec2 cell);
 
     // Every j > i whose cell touches i's cell, ascending.
     void candidates(std::size_t i, std::vector<std::uint32_t>& out) const;
@@ -35,7 +36,8 @@ public:
                 const std::size_t c = cy * cells_x_ + cx;
                 for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
                     const std::uint32_t i = items_[a];
-                    for (std::uint32_t b = a + 1; b < start_[c + 1]; ++b) visit_ordered(i, items_[b], visit);
+                    for (std::uint32_t b = a + 1; b < start_[c + 1]; ++b)
+                        visit_ordered(i, items_[b], visit);
                     // Half the neighbourhood, so each pair of cells is visited once.
                     if (cx + 1 < cells_x_) visit_cell(i, c + 1, visit);
                     if (cy + 1 < cells_y_) {
@@ -47,15 +49,18 @@ public:
             }
     }
 
-private:
+  private:
     template <class F>
     static void visit_ordered(std::uint32_t a, std::uint32_t b, F& visit) {
-        if (a < b) visit(a, b);
-        else visit(b, a);
+        if (a < b)
+            visit(a, b);
+        else
+            visit(b, a);
     }
     template <class F>
     void visit_cell(std::uint32_t i, std::size_t cell, F& visit) const {
-        for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k) visit_ordered(i, items_[k], visit);
+        for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k)
+            visit_ordered(i, items_[k], visit);
     }
     std::size_t cell_of(glm::vec2 p) const;
 

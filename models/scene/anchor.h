@@ -19,7 +19,8 @@ struct Anchor {
 };
 
 // Linear search: projects have tens of anchors, looked up once when groups are bound.
-inline std::optional<glm::vec3> find_anchor(std::span<const Anchor> anchors, std::string_view name) {
+inline std::optional<glm::vec3> find_anchor(std::span<const Anchor> anchors,
+                                            std::string_view name) {
     for (const Anchor& a : anchors)
         if (a.name == name) return a.position;
     return std::nullopt;

@@ -15,20 +15,29 @@ constexpr float kFarFactor = 20.0f;     // far plane at 20x the eye distance
 constexpr float kMinDistance = 1e-3f;
 constexpr float kMaxDistance = 1e6f;
 
-float near_plane(float distance) { return distance * kNearFraction; }
-float far_plane(float distance) { return distance * kFarFactor; }
+float near_plane(float distance) {
+    return distance * kNearFraction;
+}
+float far_plane(float distance) {
+    return distance * kFarFactor;
+}
 
 }  // namespace
 
 glm::vec3 OrbitCamera::eye() const {
     const float az = glm::radians(azimuth_deg);
     const float el = glm::radians(std::clamp(elevation_deg, -kMaxElevationDeg, kMaxElevationDeg));
-    return target + distance * glm::vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    return target + distance * glm::vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                         std::sin(el));
 }
 
-glm::vec3 OrbitCamera::forward() const { return glm::normalize(target - eye()); }
+glm::vec3 OrbitCamera::forward() const {
+    return glm::normalize(target - eye());
+}
 
-glm::mat4 OrbitCamera::view() const { return glm::lookAt(eye(), target, glm::vec3(0.0f, 0.0f, 1.0f)); }
+glm::mat4 OrbitCamera::view() const {
+    return glm::lookAt(eye(), target, glm::vec3(0.0f, 0.0f, 1.0f));
+}
 
 glm::mat4 OrbitCamera::projection_matrix(float aspect) const {
     const float fov = glm::radians(std::clamp(fov_y_deg, 1.0f, 170.0f));
@@ -48,7 +57,8 @@ glm::mat4 OrbitCamera::view_projection(glm::vec2 screen_size) const {
 void OrbitCamera::orbit(float d_azimuth_deg, float d_elevation_deg) {
     azimuth_deg = std::fmod(azimuth_deg + d_azimuth_deg, 360.0f);
     if (azimuth_deg < 0.0f) azimuth_deg += 360.0f;
-    elevation_deg = std::clamp(elevation_deg + d_elevation_deg, -kMaxElevationDeg, kMaxElevationDeg);
+    elevation_deg =
+        std::clamp(elevation_deg + d_elevation_deg, -kMaxElevationDeg, kMaxElevationDeg);
 }
 
 void OrbitCamera::zoom(float factor) {
@@ -74,7 +84,8 @@ ScreenPoint OrbitCamera::project(const glm::vec3& world, glm::vec2 screen_size) 
 
 Projector::Projector(const OrbitCamera& camera, glm::vec2 screen_size)
     : view_(camera.view()),
-      projection_(camera.projection_matrix(screen_size.y > 0.0f ? screen_size.x / screen_size.y : 1.0f)),
+      projection_(
+          camera.projection_matrix(screen_size.y > 0.0f ? screen_size.x / screen_size.y : 1.0f)),
       screen_size_(screen_size),
       near_(near_plane(camera.distance)),
       far_(far_plane(camera.distance)) {}
@@ -90,8 +101,8 @@ ScreenPoint Projector::project(const glm::vec3& world) const {
     const float w = std::abs(clip.w) > 1e-12f ? std::abs(clip.w) : 1e-12f;
     const glm::vec2 ndc(clip.x / w, clip.y / w);
     p.pixel = {(ndc.x * 0.5f + 0.5f) * screen_size_.x, (0.5f - ndc.y * 0.5f) * screen_size_.y};
-    p.on_screen = p.in_front && p.pixel.x >= 0.0f && p.pixel.x <= screen_size_.x && p.pixel.y >= 0.0f &&
-                  p.pixel.y <= screen_size_.y;
+    p.on_screen = p.in_front && p.pixel.x >= 0.0f && p.pixel.x <= screen_size_.x &&
+                  p.pixel.y >= 0.0f && p.pixel.y <= screen_size_.y;
     return p;
 }
 

@@ -18,21 +18,21 @@ enum class Projection { Perspective, Orthographic };
 
 // A world point as the camera sees it.
 struct ScreenPoint {
-    glm::vec2 pixel{0.0f};  // top-left origin, y down
-    float depth = 0.0f;     // distance along the view direction (world units); < 0 behind the eye
-    bool in_front = false;  // between the near and far planes
-    bool on_screen = false; // in_front and inside the viewport
+    glm::vec2 pixel{0.0f};   // top-left origin, y down
+    float depth = 0.0f;      // distance along the view direction (world units); < 0 behind the eye
+    bool in_front = false;   // between the near and far planes
+    bool on_screen = false;  // in_front and inside the viewport
 };
 
 class OrbitCamera {
-public:
+  public:
     static constexpr float kMaxElevationDeg = 89.0f;  // lookAt degenerates at the poles
 
     glm::vec3 target{0.0f};
-    float distance = 8.0f;        // eye to target, world units
+    float distance = 8.0f;  // eye to target, world units
     float azimuth_deg = 35.0f;
     float elevation_deg = 25.0f;
-    float fov_y_deg = 35.0f;      // perspective; also sets the orthographic scale (below)
+    float fov_y_deg = 35.0f;  // perspective; also sets the orthographic scale (below)
     Projection projection = Projection::Perspective;
 
     glm::vec3 eye() const;
@@ -58,11 +58,11 @@ public:
 
 // The camera's matrices computed once, for projecting many points in one frame.
 class Projector {
-public:
+  public:
     Projector(const OrbitCamera& camera, glm::vec2 screen_size);
     ScreenPoint project(const glm::vec3& world) const;
 
-private:
+  private:
     glm::mat4 view_;
     glm::mat4 projection_;
     glm::vec2 screen_size_;

@@ -16,7 +16,9 @@ void Bounds::add(const glm::vec3& p) {
     max = glm::max(max, p);
 }
 
-float Bounds::radius() const { return valid ? 0.5f * glm::length(max - min) : 0.0f; }
+float Bounds::radius() const {
+    return valid ? 0.5f * glm::length(max - min) : 0.0f;
+}
 
 Bounds Mesh::bounds() const {
     Bounds b;

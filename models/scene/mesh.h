@@ -34,13 +34,13 @@ struct Mesh {
 // Adds edges and keeps Mesh::edges canonical (deduplicated, sorted) once finish() runs.
 // Degenerate edges (a vertex to itself) are counted and dropped.
 class EdgeBuilder {
-public:
+  public:
     void add(std::uint32_t a, std::uint32_t b);
     // Moves the deduplicated edges into `mesh` and returns how many duplicates were merged.
     std::size_t finish(Mesh& mesh);
     std::size_t degenerate() const { return degenerate_; }
 
-private:
+  private:
     std::vector<std::array<std::uint32_t, 2>> edges_;
     std::size_t degenerate_ = 0;
 };

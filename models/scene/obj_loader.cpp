@@ -23,7 +23,7 @@ struct Token {
 // at an unescaped newline; `\` before a newline continues it; `#` starts a comment.
 // Positions are kept per token so a continued statement still points at the right line.
 class Tokenizer {
-public:
+  public:
     explicit Tokenizer(std::string_view text) : text_(text) {}
 
     // Fills `out` with the next non-empty statement; false at the end of the input.
@@ -50,7 +50,7 @@ public:
         return !out.empty();
     }
 
-private:
+  private:
     bool continues_line() const {
         std::size_t p = pos_ + 1;
         if (p < text_.size() && text_[p] == '\r') ++p;
@@ -61,8 +61,8 @@ private:
         const std::size_t start = pos_;
         while (pos_ < text_.size()) {
             const char c = text_[pos_];
-            if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v' || c == '#' ||
-                (c == '\\' && continues_line()))
+            if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v' ||
+                c == '#' || (c == '\\' && continues_line()))
                 break;
             advance();
         }
@@ -89,17 +89,17 @@ bool is_ignored_statement(std::string_view keyword) {
     // Valid OBJ that a wireframe has no use for (texture/normal/parameter vertices,
     // grouping, display attributes, free-form curves and surfaces).
     static constexpr std::array<std::string_view, 31> kIgnored = {
-        "vt",   "vn",       "vp",     "g",      "o",     "s",       "mg",    "usemtl",
-        "mtllib", "maplib", "usemap", "bevel",  "c_interp", "d_interp", "lod", "shadow_obj",
-        "trace_obj", "ctech", "stech", "cstype", "deg",   "bmat",    "step",  "curv",
-        "curv2", "surf",    "parm",   "trim",   "hole",  "scrv",    "sp"};
+        "vt",        "vn",     "vp",     "g",      "o",        "s",        "mg",   "usemtl",
+        "mtllib",    "maplib", "usemap", "bevel",  "c_interp", "d_interp", "lod",  "shadow_obj",
+        "trace_obj", "ctech",  "stech",  "cstype", "deg",      "bmat",     "step", "curv",
+        "curv2",     "surf",   "parm",   "trim",   "hole",     "scrv",     "sp"};
     for (std::string_view k : kIgnored)
         if (keyword == k) return true;
     return keyword == "end" || keyword == "con";
 }
 
 class ObjParser {
-public:
+  public:
     ObjParser(std::string_view text, const std::string& file) : tokens_(text), file_(file) {}
 
     Expected<ObjModel, Diagnostics> run() {
@@ -115,33 +115,41 @@ public:
         return std::move(model_);
     }
 
-private:
+  private:
     void error(const Token& at, std::string message) {
-        if (++errors_ <= kMaxObjErrors) diagnostics_.error(file_, at.line, at.column, std::move(message));
+        if (++errors_ <= kMaxObjErrors)
+            diagnostics_.error(file_, at.line, at.column, std::move(message));
     }
 
     void parse_statement(const std::vector<Token>& s) {
         const std::string_view keyword = s.front().text;
-        if (keyword == "v") parse_vertex(s);
-        else if (keyword == "f") parse_element(s, 3, true);
-        else if (keyword == "l") parse_element(s, 2, false);
-        else if (keyword == "p") ++model_.stats.points;
-        else if (is_ignored_statement(keyword)) ++model_.stats.ignored_statements;
-        else error(s.front(), "unknown OBJ statement '" + std::string(keyword) + "'");
+        if (keyword == "v")
+            parse_vertex(s);
+        else if (keyword == "f")
+            parse_element(s, 3, true);
+        else if (keyword == "l")
+            parse_element(s, 2, false);
+        else if (keyword == "p")
+            ++model_.stats.points;
+        else if (is_ignored_statement(keyword))
+            ++model_.stats.ignored_statements;
+        else
+            error(s.front(), "unknown OBJ statement '" + std::string(keyword) + "'");
     }
 
     // v x y z [w]: w is a rational-curve weight, not a divisor, so it is checked and ignored.
     void parse_vertex(const std::vector<Token>& s) {
         if (s.size() < 4 || s.size() > 5) {
-            error(s.front(), "a vertex needs 3 coordinates (v x y z [w]), got " + std::to_string(s.size() - 1));
+            error(s.front(), "a vertex needs 3 coordinates (v x y z [w]), got " +
+                                 std::to_string(s.size() - 1));
             return;
         }
         static constexpr const char* kAxis[] = {"x", "y", "z", "w"};
         std::array<float, 4> xyzw{0, 0, 0, 1};
         for (std::size_t i = 1; i < s.size(); ++i) {
             if (!parse_float(s[i].text, xyzw[i - 1])) {
-                error(s[i], std::string("expected a number for the ") + kAxis[i - 1] + " coordinate, got '" +
-                                std::string(s[i].text) + "'");
+                error(s[i], std::string("expected a number for the ") + kAxis[i - 1] +
+                                " coordinate, got '" + std::string(s[i].text) + "'");
                 return;
             }
         }
@@ -190,13 +198,15 @@ private:
         }
         const auto defined = static_cast<std::int64_t>(model_.mesh.vertices.size());
         if (index == 0) {
-            error(t, "vertex index 0 is invalid (OBJ indices start at 1; negative ones count back)");
+            error(t,
+                  "vertex index 0 is invalid (OBJ indices start at 1; negative ones count back)");
             return false;
         }
         if (index < 0) {
             if (-index > defined) {
-                error(t, "relative vertex index " + std::to_string(index) + " reaches before the first vertex (" +
-                             std::to_string(defined) + " defined so far)");
+                error(t, "relative vertex index " + std::to_string(index) +
+                             " reaches before the first vertex (" + std::to_string(defined) +
+                             " defined so far)");
                 return false;
             }
             out = static_cast<std::uint32_t>(defined + index);
@@ -219,8 +229,10 @@ private:
             const std::string_view part = tail.substr(0, tail.find('/'));
             if (!part.empty()) {
                 std::int64_t ignored = 0;
-                const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), ignored);
-                if (ec != std::errc() || end != part.data() + part.size() || ignored == 0) return false;
+                const auto [end, ec] =
+                    std::from_chars(part.data(), part.data() + part.size(), ignored);
+                if (ec != std::errc() || end != part.data() + part.size() || ignored == 0)
+                    return false;
             }
             tail.remove_prefix(part.size());
         }
@@ -231,14 +243,16 @@ private:
         const auto defined = static_cast<std::int64_t>(model_.mesh.vertices.size());
         for (const auto& [token, index] : pending_)
             if (index > defined)
-                error(token, "vertex index " + std::to_string(index) + " is out of range (the file defines " +
-                                 std::to_string(defined) + " vertices)");
+                error(token, "vertex index " + std::to_string(index) +
+                                 " is out of range (the file defines " + std::to_string(defined) +
+                                 " vertices)");
     }
 
     static bool parse_float(std::string_view text, float& out) {
         if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars refuses '+'
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-        return !text.empty() && ec == std::errc() && end == text.data() + text.size() && std::isfinite(out);
+        return !text.empty() && ec == std::errc() && end == text.data() + text.size() &&
+               std::isfinite(out);
     }
 
     struct Pending {
@@ -266,7 +280,8 @@ Expected<ObjModel, Diagnostics> load_obj(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         Diagnostics d;
-        d.error(path.string(), 0, 0, std::filesystem::exists(path) ? "cannot read the 3D model" : "no such file");
+        d.error(path.string(), 0, 0,
+                std::filesystem::exists(path) ? "cannot read the 3D model" : "no such file");
         return unexpected(std::move(d));
     }
     const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

@@ -19,7 +19,7 @@ namespace {
 // Just enough JSON (RFC 8259) for a label table: the top-level object's arrays of
 // numbers or strings; other values are parsed and ignored. Errors give line:column.
 class JsonArrays {
-public:
+  public:
     JsonArrays(std::string_view text, std::string name) : s_(text), name_(std::move(name)) {}
 
     std::optional<Diagnostic> parse() {
@@ -50,9 +50,11 @@ public:
         const auto it = arrays_.find(key);
         return it == arrays_.end() ? nullptr : &it->second;
     }
-    Diagnostic error_at_start(std::string message) const { return {Diagnostic::Level::Error, name_, 1, 1, message}; }
+    Diagnostic error_at_start(std::string message) const {
+        return {Diagnostic::Level::Error, name_, 1, 1, message};
+    }
 
-private:
+  private:
     char peek() const { return pos_ < s_.size() ? s_[pos_] : '\0'; }
     bool eat(char c) {
         if (peek() != c) return false;
@@ -65,8 +67,10 @@ private:
     Diagnostic error(std::string message) const {
         int line = 1, col = 1;
         for (std::size_t i = 0; i < pos_ && i < s_.size(); ++i) {
-            if (s_[i] == '\n') ++line, col = 1;
-            else ++col;
+            if (s_[i] == '\n')
+                ++line, col = 1;
+            else
+                ++col;
         }
         return {Diagnostic::Level::Error, name_, line, col, std::move(message)};
     }
@@ -75,7 +79,9 @@ private:
         while (pos_ < s_.size() && s_[pos_] != '"') {
             if (s_[pos_] == '\\' && pos_ + 1 < s_.size()) {
                 const char e = s_[++pos_];
-                out += e == 'n' ? '\n' : e == 't' ? '\t' : e;  // \uXXXX kept verbatim: names are ASCII
+                out += e == 'n'   ? '\n'
+                       : e == 't' ? '\t'
+                                  : e;  // \uXXXX kept verbatim: names are ASCII
             } else {
                 out += s_[pos_];
             }
@@ -132,8 +138,10 @@ private:
             for (; pos_ < s_.size(); ++pos_) {
                 const char c = s_[pos_];
                 if (in_string) {
-                    if (c == '\\') ++pos_;
-                    else if (c == '"') in_string = false;
+                    if (c == '\\')
+                        ++pos_;
+                    else if (c == '"')
+                        in_string = false;
                 } else if (c == '"') {
                     in_string = true;
                 } else if (c == '{') {
@@ -155,7 +163,9 @@ private:
     std::map<std::string, std::vector<Item>> arrays_;
 };
 
-std::uint8_t channel(double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); }
+std::uint8_t channel(double v) {
+    return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+}
 
 std::optional<double> xml_attribute(std::string_view tag, std::string_view attr) {
     const std::string key = std::string(" ") + std::string(attr) + "=\"";
@@ -176,23 +186,28 @@ Expected<LabelTable, Diagnostic> parse_label_json(std::string_view text, const s
     const auto* values = json.get("I");
     const auto* names = json.get("labels");
     if (!values || !names)
-        return unexpected(json.error_at_start("a label table needs the arrays \"I\" (label values) and \"labels\""));
+        return unexpected(json.error_at_start(
+            "a label table needs the arrays \"I\" (label values) and \"labels\""));
     if (values->size() != names->size())
-        return unexpected(json.error_at_start(detail::str("\"I\" has ", values->size(), " entries but \"labels\" has ",
-                                                          names->size())));
-    const std::vector<JsonArrays::Item>* rgba[4] = {json.get("R"), json.get("G"), json.get("B"), json.get("A")};
+        return unexpected(json.error_at_start(detail::str(
+            "\"I\" has ", values->size(), " entries but \"labels\" has ", names->size())));
+    const std::vector<JsonArrays::Item>* rgba[4] = {json.get("R"), json.get("G"), json.get("B"),
+                                                    json.get("A")};
     LabelTable table;
     for (std::size_t i = 0; i < values->size(); ++i) {
         const auto* v = std::get_if<double>(&(*values)[i]);
         const auto* n = std::get_if<std::string>(&(*names)[i]);
-        if (!v || !n) return unexpected(json.error_at_start(detail::str("entry ", i, " of \"I\"/\"labels\" must be a "
-                                                                        "number and a string")));
+        if (!v || !n)
+            return unexpected(json.error_at_start(detail::str("entry ", i,
+                                                              " of \"I\"/\"labels\" must be a "
+                                                              "number and a string")));
         Label l;
         l.value = static_cast<int>(std::lround(*v));
         l.name = *n;
         for (int c = 0; c < 4; ++c)
             if (rgba[c] && i < rgba[c]->size())
-                if (const auto* x = std::get_if<double>(&(*rgba[c])[i])) l.rgba[static_cast<std::size_t>(c)] = channel(*x);
+                if (const auto* x = std::get_if<double>(&(*rgba[c])[i]))
+                    l.rgba[static_cast<std::size_t>(c)] = channel(*x);
         table.add(std::move(l));
     }
     return table;
@@ -205,21 +220,26 @@ Expected<LabelTable, Diagnostic> parse_caret_labels(std::string_view xml, const 
         const auto tag_end = xml.find('>', at);
         const auto close = xml.find("</Label>", at);
         if (tag_end == std::string_view::npos || close == std::string_view::npos || close < tag_end)
-            return unexpected(detail::located(name, 0, detail::str("Caret label table: <Label> at character ", at,
-                                                                   " of the extension is not closed")));
+            return unexpected(
+                detail::located(name, 0,
+                                detail::str("Caret label table: <Label> at character ", at,
+                                            " of the extension is not closed")));
         const std::string_view tag = xml.substr(at, tag_end - at);
         std::string_view text = xml.substr(tag_end + 1, close - tag_end - 1);
-        if (text.starts_with("<![CDATA[") && text.ends_with("]]>")) text = text.substr(9, text.size() - 12);
+        if (text.starts_with("<![CDATA[") && text.ends_with("]]>"))
+            text = text.substr(9, text.size() - 12);
         const auto key = xml_attribute(tag, "Key");
         if (!key)
-            return unexpected(detail::located(name, 0, detail::str("Caret label table: <Label> at character ", at,
-                                                                   " has no Key")));
+            return unexpected(detail::located(
+                name, 0,
+                detail::str("Caret label table: <Label> at character ", at, " has no Key")));
         Label l;
         l.value = static_cast<int>(std::lround(*key));
         l.name = std::string(text);
         const char* attrs[4] = {"Red", "Green", "Blue", "Alpha"};
         for (int c = 0; c < 4; ++c)
-            if (auto x = xml_attribute(tag, attrs[c])) l.rgba[static_cast<std::size_t>(c)] = channel(*x * 255.0);
+            if (auto x = xml_attribute(tag, attrs[c]))
+                l.rgba[static_cast<std::size_t>(c)] = channel(*x * 255.0);
         table.add(std::move(l));
         at = close;
     }
@@ -229,9 +249,11 @@ Expected<LabelTable, Diagnostic> parse_caret_labels(std::string_view xml, const 
 Expected<LabelTable, Diagnostic> load_label_table(const std::filesystem::path& file) {
     std::vector<std::uint8_t> bytes;
     std::string why;
-    if (!detail::read_file(file, bytes, why)) return unexpected(detail::located(file.string(), 0, why));
+    if (!detail::read_file(file, bytes, why))
+        return unexpected(detail::located(file.string(), 0, why));
     const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    if (text.find("<LabelTable") != std::string_view::npos) return parse_caret_labels(text, file.string());
+    if (text.find("<LabelTable") != std::string_view::npos)
+        return parse_caret_labels(text, file.string());
     return parse_label_json(text, file.string());
 }
 
@@ -253,7 +275,8 @@ Expected<LoadedVolume, Diagnostic> load_volume(const std::filesystem::path& file
     std::string why;
     if (!detail::read_file(file, bytes, why)) return unexpected(detail::located(name, 0, why));
     std::string lower = file.filename().string();
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
     if (lower.ends_with(".nii") || lower.ends_with(".nii.gz")) {
         if (detail::is_gzip(bytes)) {
@@ -265,10 +288,12 @@ Expected<LoadedVolume, Diagnostic> load_volume(const std::filesystem::path& file
         return parse_nifti(bytes, name);
     }
     if (lower.ends_with(".nrrd") || lower.ends_with(".nhdr")) return parse_nrrd(bytes, name, dir);
-    if (lower.ends_with(".mhd") || lower.ends_with(".mha")) return parse_metaimage(bytes, name, dir);
+    if (lower.ends_with(".mhd") || lower.ends_with(".mha"))
+        return parse_metaimage(bytes, name, dir);
     if (lower.ends_with(".vtk")) return parse_vtk_legacy(bytes, name);
     return unexpected(detail::located(
-        name, 0, "unknown volume format: expected .nii, .nii.gz, .nrrd, .nhdr, .mhd, .mha or .vtk"));
+        name, 0,
+        "unknown volume format: expected .nii, .nii.gz, .nrrd, .nhdr, .mhd, .mha or .vtk"));
 }
 
 }  // namespace fovea::models::volume

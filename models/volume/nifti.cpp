@@ -15,14 +15,15 @@ namespace {
 constexpr std::size_t kHeaderSize = 348;
 
 class HeaderView {
-public:
+  public:
     HeaderView(std::span<const std::uint8_t> b, bool swap) : b_(b), swap_(swap) {}
     template <class T>
     T get(std::size_t offset) const {
         std::uint8_t raw[sizeof(T)];
         std::memcpy(raw, b_.data() + offset, sizeof(T));
         if (swap_)
-            for (std::size_t k = 0; k < sizeof(T) / 2; ++k) std::swap(raw[k], raw[sizeof(T) - 1 - k]);
+            for (std::size_t k = 0; k < sizeof(T) / 2; ++k)
+                std::swap(raw[k], raw[sizeof(T) - 1 - k]);
         T v;
         std::memcpy(&v, raw, sizeof(T));
         return v;
@@ -31,22 +32,31 @@ public:
     std::int32_t i32(std::size_t o) const { return get<std::int32_t>(o); }
     float f32(std::size_t o) const { return get<float>(o); }
 
-private:
+  private:
     std::span<const std::uint8_t> b_;
     bool swap_;
 };
 
 std::optional<VoxelType> nifti_type(int datatype) {
     switch (datatype) {  // nifti1.h DT_* codes
-        case 2: return VoxelType::UInt8;
-        case 4: return VoxelType::Int16;
-        case 8: return VoxelType::Int32;
-        case 16: return VoxelType::Float32;
-        case 64: return VoxelType::Float64;
-        case 256: return VoxelType::Int8;
-        case 512: return VoxelType::UInt16;
-        case 768: return VoxelType::UInt32;
-        default: return std::nullopt;
+        case 2:
+            return VoxelType::UInt8;
+        case 4:
+            return VoxelType::Int16;
+        case 8:
+            return VoxelType::Int32;
+        case 16:
+            return VoxelType::Float32;
+        case 64:
+            return VoxelType::Float64;
+        case 256:
+            return VoxelType::Int8;
+        case 512:
+            return VoxelType::UInt16;
+        case 768:
+            return VoxelType::UInt32;
+        default:
+            return std::nullopt;
     }
 }
 
@@ -75,7 +85,8 @@ glm::dmat4 qform_matrix(const HeaderView& h) {
 glm::dmat4 sform_matrix(const HeaderView& h) {
     glm::dmat4 m(1.0);
     for (int row = 0; row < 3; ++row)
-        for (int col = 0; col < 4; ++col) m[col][row] = h.f32(280 + static_cast<std::size_t>(row * 16 + col * 4));
+        for (int col = 0; col < 4; ++col)
+            m[col][row] = h.f32(280 + static_cast<std::size_t>(row * 16 + col * 4));
     return m;
 }
 
@@ -89,7 +100,10 @@ std::optional<Diagnostic> read_extensions(std::span<const std::uint8_t> bytes, c
     while (at + 8 <= vox_offset) {
         const std::int32_t esize = h.i32(at), ecode = h.i32(at + 4);
         if (esize < 8 || esize % 16 != 0 || at + static_cast<std::size_t>(esize) > vox_offset)
-            return detail::located(name, 0, detail::str("byte ", at, " (extension esize): extension size ", esize, " is not a multiple of 16 that fits before vox_offset ", vox_offset));
+            return detail::located(
+                name, 0,
+                detail::str("byte ", at, " (extension esize): extension size ", esize,
+                            " is not a multiple of 16 that fits before vox_offset ", vox_offset));
         const std::string_view data(reinterpret_cast<const char*>(bytes.data() + at + 8),
                                     static_cast<std::size_t>(esize) - 8);
         // ecode 0 is "unknown private format"; Caret (ecode 30) and tools such as
@@ -106,56 +120,77 @@ std::optional<Diagnostic> read_extensions(std::span<const std::uint8_t> bytes, c
 
 }  // namespace
 
-Expected<LoadedVolume, Diagnostic> parse_nifti(std::span<const std::uint8_t> bytes, const std::string& name) {
+Expected<LoadedVolume, Diagnostic> parse_nifti(std::span<const std::uint8_t> bytes,
+                                               const std::string& name) {
     auto fail = [&](std::string message) -> Expected<LoadedVolume, Diagnostic> {
         return unexpected(detail::located(name, 0, std::move(message)));
     };
     if (bytes.size() < kHeaderSize)
-        return fail(detail::str("file too short for a NIfTI-1 header: expected at least ", kHeaderSize, " bytes but got ", bytes.size()));
+        return fail(detail::str("file too short for a NIfTI-1 header: expected at least ",
+                                kHeaderSize, " bytes but got ", bytes.size()));
     // sizeof_hdr must read 348; read the other way round it tells the byte order.
     bool swap = false;
     {
         const HeaderView native(bytes, false), swapped(bytes, true);
-        if (native.i32(0) == 348) swap = false;
-        else if (swapped.i32(0) == 348) swap = true;
-        else return fail(detail::str("byte 0 (sizeof_hdr): expected 348 in either byte order but got ", native.i32(0)));
+        if (native.i32(0) == 348)
+            swap = false;
+        else if (swapped.i32(0) == 348)
+            swap = true;
+        else
+            return fail(detail::str(
+                "byte 0 (sizeof_hdr): expected 348 in either byte order but got ", native.i32(0)));
     }
     const HeaderView h(bytes, swap);
-    if (std::memcmp(bytes.data() + 344, "n+1", 4) != 0 && std::memcmp(bytes.data() + 344, "ni1", 4) != 0)
-        return fail("byte 344 (magic): expected \"n+1\" (single file) or \"ni1\" (header/image pair)");
+    if (std::memcmp(bytes.data() + 344, "n+1", 4) != 0 &&
+        std::memcmp(bytes.data() + 344, "ni1", 4) != 0)
+        return fail(
+            "byte 344 (magic): expected \"n+1\" (single file) or \"ni1\" (header/image pair)");
     if (std::memcmp(bytes.data() + 344, "ni1", 4) == 0)
-        return fail("byte 344 (magic): \"ni1\" is a separate .hdr/.img pair; only single-file .nii is supported");
+        return fail(
+            "byte 344 (magic): \"ni1\" is a separate .hdr/.img pair; only single-file .nii is "
+            "supported");
     const int ndim = h.i16(40);
-    if (ndim < 1 || ndim > 7) return fail(detail::str("byte 40 (dim[0]): ", ndim, " dimensions, expected 1 to 7"));
+    if (ndim < 1 || ndim > 7)
+        return fail(detail::str("byte 40 (dim[0]): ", ndim, " dimensions, expected 1 to 7"));
     LoadedVolume out;
     Volume& v = out.volume;
     v.source = name;
     for (int d = 0; d < 3; ++d) {
         const int n = d < ndim ? h.i16(42 + static_cast<std::size_t>(2 * d)) : 1;
-        if (n < 1) return fail(detail::str("byte ", 42 + 2 * d, " (dim[", d + 1, "]): size ", n, " must be at least 1"));
+        if (n < 1)
+            return fail(detail::str("byte ", 42 + 2 * d, " (dim[", d + 1, "]): size ", n,
+                                    " must be at least 1"));
         v.dims[static_cast<std::size_t>(d)] = n;
     }
     for (int d = 3; d < ndim; ++d)
         if (h.i16(42 + static_cast<std::size_t>(2 * d)) > 1)
-            return fail(detail::str("byte ", 42 + 2 * d, " (dim[", d + 1, "]): ", h.i16(42 + static_cast<std::size_t>(2 * d)), " volumes in a time series; only one 3D volume is supported"));
+            return fail(detail::str("byte ", 42 + 2 * d, " (dim[", d + 1,
+                                    "]): ", h.i16(42 + static_cast<std::size_t>(2 * d)),
+                                    " volumes in a time series; only one 3D volume is supported"));
     const int datatype = h.i16(70);
     const auto type = nifti_type(datatype);
-    if (!type) return fail(detail::str("byte 70 (datatype): unsupported NIfTI datatype ", datatype));
+    if (!type)
+        return fail(detail::str("byte 70 (datatype): unsupported NIfTI datatype ", datatype));
     v.stored_type = *type;
     if (h.i16(72) != static_cast<int>(voxel_bytes(*type) * 8))
-        return fail(detail::str("byte 72 (bitpix): ", h.i16(72), " bits does not match datatype ", datatype, " (", voxel_bytes(*type) * 8, " bits)"));
+        return fail(detail::str("byte 72 (bitpix): ", h.i16(72), " bits does not match datatype ",
+                                datatype, " (", voxel_bytes(*type) * 8, " bits)"));
     for (int d = 0; d < 3; ++d) {
         const double s = std::abs(h.f32(80 + static_cast<std::size_t>(4 * d)));
         v.spacing[static_cast<std::size_t>(d)] = s > 0 && std::isfinite(s) ? s : 1.0;
     }
     const float vox_offset_f = h.f32(108);
     if (!(vox_offset_f >= static_cast<float>(kHeaderSize)))
-        return fail(detail::str("byte 108 (vox_offset): ", vox_offset_f, " is before the end of the 348-byte header"));
+        return fail(detail::str("byte 108 (vox_offset): ", vox_offset_f,
+                                " is before the end of the 348-byte header"));
     const auto vox_offset = static_cast<std::size_t>(vox_offset_f);
     const std::size_t need = vox_offset + v.size() * voxel_bytes(*type);
     if (bytes.size() < need)
-        return fail(detail::str("file too short: ", v.dims[0], "x", v.dims[1], "x", v.dims[2], " ", to_string(*type), " voxels from byte ", vox_offset, " need ", need, " bytes but the file has ", bytes.size()));
-    if (auto e = read_extensions(bytes, h, vox_offset, name, out.labels)) return unexpected(std::move(*e));
+        return fail(detail::str("file too short: ", v.dims[0], "x", v.dims[1], "x", v.dims[2], " ",
+                                to_string(*type), " voxels from byte ", vox_offset, " need ", need,
+                                " bytes but the file has ", bytes.size()));
+    if (auto e = read_extensions(bytes, h, vox_offset, name, out.labels))
+        return unexpected(std::move(*e));
 
     // nifti1.h: sform (method 3) when sform_code > 0, else qform (method 2) when
     // qform_code > 0, else the pixdim scaling of method 1.
@@ -172,11 +207,12 @@ Expected<LoadedVolume, Diagnostic> parse_nifti(std::span<const std::uint8_t> byt
         v.geometry = Geometry::Spacing;
     }
     v.voxels.resize(v.size());
-    detail::decode_voxels(bytes.data() + vox_offset, v.size(), *type, swap != detail::host_is_big_endian(),
-                          v.voxels.data());
+    detail::decode_voxels(bytes.data() + vox_offset, v.size(), *type,
+                          swap != detail::host_is_big_endian(), v.voxels.data());
     // scl_slope 0 means "no scaling" (nifti1.h).
     const float slope = h.f32(112), inter = h.f32(116);
-    if (slope != 0.0f && std::isfinite(slope) && std::isfinite(inter) && (slope != 1.0f || inter != 0.0f))
+    if (slope != 0.0f && std::isfinite(slope) && std::isfinite(inter) &&
+        (slope != 1.0f || inter != 0.0f))
         for (float& x : v.voxels) x = x * slope + inter;
     return out;
 }

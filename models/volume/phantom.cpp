@@ -52,7 +52,8 @@ constexpr float kBoreX[4] = {-0.45f, -0.15f, 0.15f, 0.45f};
 std::vector<Segment> manifold_path() {
     std::vector<Segment> s;
     for (float x : kBoreX) {
-        const vec3 port(x, -0.40f, 0.29f), bend(x, -0.62f, 0.22f), join(x * 0.6f + 0.1f, -0.64f, 0.04f);
+        const vec3 port(x, -0.40f, 0.29f), bend(x, -0.62f, 0.22f),
+            join(x * 0.6f + 0.1f, -0.64f, 0.04f);
         s.push_back({port, bend});
         s.push_back({bend, join});
     }
@@ -65,7 +66,8 @@ std::vector<Segment> coolant_path() {
     std::vector<Segment> s;
     for (float y : {-0.29f, 0.29f}) {
         s.push_back({{-0.66f, y, -0.12f}, {0.66f, y, -0.12f}});  // galleries along the block
-        for (float x : {-0.6f, -0.3f, 0.0f, 0.3f, 0.6f}) s.push_back({{x, y, -0.12f}, {x, y, 0.33f}});  // risers
+        for (float x : {-0.6f, -0.3f, 0.0f, 0.3f, 0.6f})
+            s.push_back({{x, y, -0.12f}, {x, y, 0.33f}});    // risers
         s.push_back({{-0.6f, y, 0.33f}, {0.6f, y, 0.33f}});  // head gallery
     }
     s.push_back({{-0.66f, 0.29f, -0.12f}, {-0.92f, 0.29f, -0.12f}});  // hose to the radiator
@@ -98,7 +100,8 @@ Phantom make_engine_phantom(int size, int threads) {
         switch (label) {
             case kBlock: {
                 float d = box(p, {-0.7f, -0.4f, -0.7f}, {0.7f, 0.4f, 0.15f});
-                for (float x : kBoreX) d = std::max(d, -cylinder_z(p, x, 0.0f, 0.13f, -0.25f, 0.3f));
+                for (float x : kBoreX)
+                    d = std::max(d, -cylinder_z(p, x, 0.0f, 0.13f, -0.25f, 0.3f));
                 // a crankcase tunnel along x
                 const float tunnel = std::hypot(p.y, p.z + 0.62f) - 0.2f;
                 return std::max(d, -tunnel);
@@ -107,28 +110,35 @@ Phantom make_engine_phantom(int size, int threads) {
                 const float head = box(p, {-0.72f, -0.42f, 0.15f}, {0.72f, 0.42f, 0.40f});
                 const float cover = box(p, {-0.6f, -0.25f, 0.40f}, {0.6f, 0.25f, 0.46f});
                 float d = std::min(head, cover);
-                for (float x : kBoreX) d = std::max(d, -cylinder_z(p, x, 0.0f, 0.1f, 0.1f, 0.2f));  // combustion chambers
+                for (float x : kBoreX)
+                    d = std::max(d,
+                                 -cylinder_z(p, x, 0.0f, 0.1f, 0.1f, 0.2f));  // combustion chambers
                 return d;
             }
             case kExhaustManifold: {
                 const float r = polyline_distance(p, manifold);
                 return std::max(r - 0.075f, 0.045f - r);  // a hollow tube
             }
-            default: return polyline_distance(p, coolant) - 0.045f;
+            default:
+                return polyline_distance(p, coolant) - 0.045f;
         }
     };
     auto work = [&](int k0, int k1) {
         for (int k = k0; k < k1; ++k)
             for (int j = 0; j < size; ++j)
                 for (int i = 0; i < size; ++i) {
-                    const vec3 p((static_cast<float>(i) + 0.5f) * voxel - 1.0f, (static_cast<float>(j) + 0.5f) * voxel - 1.0f,
+                    const vec3 p((static_cast<float>(i) + 0.5f) * voxel - 1.0f,
+                                 (static_cast<float>(j) + 0.5f) * voxel - 1.0f,
                                  (static_cast<float>(k) + 0.5f) * voxel - 1.0f);
                     float value = 0.0f;
                     int label = kAir;
                     for (const Part& part : parts) {
-                        if (glm::any(glm::lessThan(p, part.lo)) || glm::any(glm::greaterThan(p, part.hi))) continue;
+                        if (glm::any(glm::lessThan(p, part.lo)) ||
+                            glm::any(glm::greaterThan(p, part.hi)))
+                            continue;
                         // coverage of the voxel: 1 inside, 0 outside, linear over one voxel
-                        const float cover = std::clamp(0.5f - distance(part.label, p) / voxel, 0.0f, 1.0f);
+                        const float cover =
+                            std::clamp(0.5f - distance(part.label, p) / voxel, 0.0f, 1.0f);
                         if (cover <= 0.0f) continue;
                         value = value * (1.0f - cover) + part.value * cover;
                         if (cover >= 0.5f) label = part.label;

@@ -15,7 +15,13 @@ struct Phantom {
     LabelTable table;  // names and colours of the parts
 };
 
-enum PhantomPart : int { kAir = 0, kBlock = 1, kCylinderHead = 2, kExhaustManifold = 3, kCoolantChannels = 4 };
+enum PhantomPart : int {
+    kAir = 0,
+    kBlock = 1,
+    kCylinderHead = 2,
+    kExhaustManifold = 3,
+    kCoolantChannels = 4
+};
 
 // `size` voxels along each axis (at least 16); spacing 1 mm; `threads` >= 1.
 Phantom make_engine_phantom(int size, int threads = 2);

@@ -9,14 +9,22 @@ namespace fovea::models::volume {
 
 std::string_view to_string(VoxelType t) {
     switch (t) {
-        case VoxelType::UInt8: return "uint8";
-        case VoxelType::Int8: return "int8";
-        case VoxelType::UInt16: return "uint16";
-        case VoxelType::Int16: return "int16";
-        case VoxelType::UInt32: return "uint32";
-        case VoxelType::Int32: return "int32";
-        case VoxelType::Float32: return "float";
-        case VoxelType::Float64: return "double";
+        case VoxelType::UInt8:
+            return "uint8";
+        case VoxelType::Int8:
+            return "int8";
+        case VoxelType::UInt16:
+            return "uint16";
+        case VoxelType::Int16:
+            return "int16";
+        case VoxelType::UInt32:
+            return "uint32";
+        case VoxelType::Int32:
+            return "int32";
+        case VoxelType::Float32:
+            return "float";
+        case VoxelType::Float64:
+            return "double";
     }
     return "?";
 }
@@ -24,13 +32,17 @@ std::string_view to_string(VoxelType t) {
 std::size_t voxel_bytes(VoxelType t) {
     switch (t) {
         case VoxelType::UInt8:
-        case VoxelType::Int8: return 1;
+        case VoxelType::Int8:
+            return 1;
         case VoxelType::UInt16:
-        case VoxelType::Int16: return 2;
+        case VoxelType::Int16:
+            return 2;
         case VoxelType::UInt32:
         case VoxelType::Int32:
-        case VoxelType::Float32: return 4;
-        case VoxelType::Float64: return 8;
+        case VoxelType::Float32:
+            return 4;
+        case VoxelType::Float64:
+            return 8;
     }
     return 0;
 }
@@ -44,8 +56,10 @@ std::pair<float, float> Volume::range() const {
 void LabelTable::add(Label label) {
     const auto it = std::lower_bound(labels_.begin(), labels_.end(), label.value,
                                      [](const Label& l, int v) { return l.value < v; });
-    if (it != labels_.end() && it->value == label.value) *it = std::move(label);
-    else labels_.insert(it, std::move(label));
+    if (it != labels_.end() && it->value == label.value)
+        *it = std::move(label);
+    else
+        labels_.insert(it, std::move(label));
 }
 
 const Label* LabelTable::find(int value) const {

@@ -28,13 +28,13 @@ enum class Geometry {
 };
 
 struct Volume {
-    std::array<int, 3> dims{};                 // voxels along i, j, k (i fastest in memory)
-    std::array<double, 3> spacing{1, 1, 1};    // voxel size along i, j, k (mm for scans)
-    glm::dmat4 index_to_world{1.0};            // (i, j, k, 1) -> world position (column-major)
+    std::array<int, 3> dims{};               // voxels along i, j, k (i fastest in memory)
+    std::array<double, 3> spacing{1, 1, 1};  // voxel size along i, j, k (mm for scans)
+    glm::dmat4 index_to_world{1.0};          // (i, j, k, 1) -> world position (column-major)
     Geometry geometry = Geometry::Spacing;
     VoxelType stored_type = VoxelType::Float32;
-    std::vector<float> voxels;                 // scaled values (NIfTI scl_slope applied)
-    std::string source;                        // the file it came from, for messages
+    std::vector<float> voxels;  // scaled values (NIfTI scl_slope applied)
+    std::string source;         // the file it came from, for messages
 
     std::size_t size() const {
         return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
@@ -42,7 +42,8 @@ struct Volume {
     }
     std::size_t index(int i, int j, int k) const {
         return (static_cast<std::size_t>(k) * static_cast<std::size_t>(dims[1]) +
-                static_cast<std::size_t>(j)) * static_cast<std::size_t>(dims[0]) +
+                static_cast<std::size_t>(j)) *
+                   static_cast<std::size_t>(dims[0]) +
                static_cast<std::size_t>(i);
     }
     float at(int i, int j, int k) const { return voxels[index(i, j, k)]; }
@@ -59,7 +60,7 @@ struct Label {
 
 // Names and colours of label values. Sparse values are fine (an atlas uses 0..1606).
 class LabelTable {
-public:
+  public:
     void add(Label label);
     const Label* find(int value) const;
     const Label* find(std::string_view name) const;
@@ -67,7 +68,7 @@ public:
     bool empty() const { return labels_.empty(); }
     std::size_t size() const { return labels_.size(); }
 
-private:
+  private:
     std::vector<Label> labels_;  // sorted by value
 };
 

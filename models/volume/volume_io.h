@@ -28,12 +28,16 @@ Expected<LoadedVolume, Diagnostic> load_volume(const std::filesystem::path& file
 
 // The readers on bytes already in memory; `name` is used in messages and `dir` to find
 // detached data files (NRRD "data file", MetaImage ElementDataFile).
-Expected<LoadedVolume, Diagnostic> parse_nifti(std::span<const std::uint8_t> bytes, const std::string& name);
-Expected<LoadedVolume, Diagnostic> parse_nrrd(std::span<const std::uint8_t> bytes, const std::string& name,
+Expected<LoadedVolume, Diagnostic> parse_nifti(std::span<const std::uint8_t> bytes,
+                                               const std::string& name);
+Expected<LoadedVolume, Diagnostic> parse_nrrd(std::span<const std::uint8_t> bytes,
+                                              const std::string& name,
                                               const std::filesystem::path& dir);
-Expected<LoadedVolume, Diagnostic> parse_metaimage(std::span<const std::uint8_t> bytes, const std::string& name,
+Expected<LoadedVolume, Diagnostic> parse_metaimage(std::span<const std::uint8_t> bytes,
+                                                   const std::string& name,
                                                    const std::filesystem::path& dir);
-Expected<LoadedVolume, Diagnostic> parse_vtk_legacy(std::span<const std::uint8_t> bytes, const std::string& name);
+Expected<LoadedVolume, Diagnostic> parse_vtk_legacy(std::span<const std::uint8_t> bytes,
+                                                    const std::string& name);
 
 // A label table file: the niivue JSON form (parallel arrays "I", "labels", "R", "G",
 // "B", "A") or a Caret XML <LabelTable>.

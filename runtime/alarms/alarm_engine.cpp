@@ -43,9 +43,10 @@ models::Expected<std::unique_ptr<AlarmEngine>, models::Diagnostics> AlarmEngine:
     // A stale alarm also covers a signal that never arrives at all.
     for (auto& rule : *rules)
         if (rule.kind == AlarmKind::Stale && !rule.signals.empty())
-            if (const auto period = registry.info(rule.signals.front()).expected_period_ns; period > 0)
-                rule.silent_after_ns =
-                    static_cast<std::int64_t>(std::llround(project.stale_factor * static_cast<double>(period)));
+            if (const auto period = registry.info(rule.signals.front()).expected_period_ns;
+                period > 0)
+                rule.silent_after_ns = static_cast<std::int64_t>(
+                    std::llround(project.stale_factor * static_cast<double>(period)));
     return std::make_unique<AlarmEngine>(std::move(*rules), project.alarm_settings, registry.size(),
                                          std::move(restored), options);
 }
@@ -142,7 +143,8 @@ void AlarmEngine::start(std::int64_t t_ns) {
             fire(r, AlarmEvent::RemoveFromService, t_ns, "out_of_service in the project file");
     restore_shelving(t_ns);
     for (std::uint32_t r = 0; r < rules_.size(); ++r)
-        if (rules_[r].silent_after_ns > 0) schedule(r, NeverHeard, t_ns + rules_[r].silent_after_ns);
+        if (rules_[r].silent_after_ns > 0)
+            schedule(r, NeverHeard, t_ns + rules_[r].silent_after_ns);
 }
 
 // ---- time -----------------------------------------------------------------------

@@ -24,7 +24,8 @@ void print_usage_error(const CommandSpec& spec, std::string_view message) {
     fmt::print(stderr, "fovea {}: {}\nusage: {}\n", spec.name, message, spec.usage);
 }
 
-std::optional<CommandLine> parse_command_line(std::span<char* const> args, const CommandSpec& spec) {
+std::optional<CommandLine> parse_command_line(std::span<char* const> args,
+                                              const CommandSpec& spec) {
     CommandLine cl;
     auto contains = [](const std::vector<std::string_view>& v, std::string_view s) {
         return std::find(v.begin(), v.end(), s) != v.end();

@@ -17,8 +17,9 @@ enum Exit : int { kOk = 0, kInputError = 1, kUsageError = 2, kCheckFailed = 3 };
 
 struct CommandLine {
     std::vector<std::string> positional;
-    std::map<std::string, std::vector<std::string>, std::less<>> options;  // --key value (repeatable)
-    std::set<std::string, std::less<>> flags;                              // --flag
+    std::map<std::string, std::vector<std::string>, std::less<>>
+        options;                               // --key value (repeatable)
+    std::set<std::string, std::less<>> flags;  // --flag
 
     bool has(std::string_view flag) const { return flags.contains(flag); }
     std::optional<std::string> value(std::string_view option) const;

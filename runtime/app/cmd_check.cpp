@@ -12,8 +12,11 @@
 namespace fovea::runtime::app {
 
 namespace {
-const CommandSpec kCheck{
-    "check", "fovea check FILE...\n  Validates project files and DBC files (.dbc); prints every error as file:line:col.", {}, {}};
+const CommandSpec kCheck{"check",
+                         "fovea check FILE...\n  Validates project files and DBC files (.dbc); "
+                         "prints every error as file:line:col.",
+                         {},
+                         {}};
 }
 
 namespace {
@@ -25,8 +28,8 @@ bool check_dbc(const std::string& file) {
     if (!db || diagnostics.has_errors()) return false;
     std::size_t signals = 0;
     for (const auto& m : db->messages) signals += m.signals.size();
-    fmt::print("{}: ok ({} messages, {} signals, {} warnings)\n", file, db->messages.size(), signals,
-               diagnostics.items().size());
+    fmt::print("{}: ok ({} messages, {} signals, {} warnings)\n", file, db->messages.size(),
+               signals, diagnostics.items().size());
     return true;
 }
 }  // namespace
@@ -62,8 +65,8 @@ int cmd_check(std::span<char* const> args) {
             result = kInputError;
             continue;
         }
-        fmt::print("{}: ok ({} signals, {} alarms, {} groups)\n", file, (*session)->registry().size(),
-                   project->alarms.size(), project->groups.size());
+        fmt::print("{}: ok ({} signals, {} alarms, {} groups)\n", file,
+                   (*session)->registry().size(), project->alarms.size(), project->groups.size());
     }
     return result;
 }

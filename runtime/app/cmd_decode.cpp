@@ -34,7 +34,7 @@ const CommandSpec kDecode{
 
 // Output through one large buffer: the CSV of a big log is written in blocks.
 class Output {
-public:
+  public:
     ~Output() { flush(); }
     std::string& text() { return buffer_; }
     void maybe_flush() {
@@ -46,7 +46,7 @@ public:
         return ok_ && std::fflush(stdout) == 0;
     }
 
-private:
+  private:
     std::string buffer_;
     bool ok_ = true;
 };
@@ -73,16 +73,21 @@ struct Seen {
 };
 
 void report_log_problems(const std::string& log, const std::map<std::uint32_t, Seen>& unknown,
-                         const std::map<std::pair<int, std::uint32_t>, Seen>& mismatched, const can::Decoder& decoder) {
+                         const std::map<std::pair<int, std::uint32_t>, Seen>& mismatched,
+                         const can::Decoder& decoder) {
     for (const auto& [key, seen] : unknown)
-        fmt::print(stderr, "{}:{}: warning: {} ID 0x{:X} matches no message in the DBC files ({} frame{})\n", log,
-                   seen.first_line, key & 0x80000000u ? "extended" : "standard", key & 0x1FFFFFFFu, seen.count,
-                   seen.count == 1 ? "" : "s");
+        fmt::print(
+            stderr,
+            "{}:{}: warning: {} ID 0x{:X} matches no message in the DBC files ({} frame{})\n", log,
+            seen.first_line, key & 0x80000000u ? "extended" : "standard", key & 0x1FFFFFFFu,
+            seen.count, seen.count == 1 ? "" : "s");
     for (const auto& [key, seen] : mismatched) {
         const auto& m = decoder.message(static_cast<std::uint32_t>(key.first));
-        fmt::print(stderr, "{}:{}: warning: frames of '{}' carry {} bytes, the DBC says {} ({} frame{}{})\n", log,
-                   seen.first_line, m.name, seen.length, m.size, seen.count, seen.count == 1 ? "" : "s",
-                   seen.length < m.size ? "; signals that do not fit are not decoded" : "");
+        fmt::print(
+            stderr,
+            "{}:{}: warning: frames of '{}' carry {} bytes, the DBC says {} ({} frame{}{})\n", log,
+            seen.first_line, m.name, seen.length, m.size, seen.count, seen.count == 1 ? "" : "s",
+            seen.length < m.size ? "; signals that do not fit are not decoded" : "");
     }
 }
 
@@ -92,7 +97,8 @@ bool report_reader(const can::LogReader& reader) {
     if (s.malformed > reader.diagnostics().items().size())
         fmt::print(stderr, "fovea decode: ... and {} more malformed lines\n",
                    s.malformed - reader.diagnostics().items().size());
-    if (!reader.io_error().empty()) fmt::print(stderr, "fovea decode: reading failed: {}\n", reader.io_error());
+    if (!reader.io_error().empty())
+        fmt::print(stderr, "fovea decode: reading failed: {}\n", reader.io_error());
     return s.malformed == 0 && reader.io_error().empty();
 }
 
@@ -183,14 +189,17 @@ int cmd_decode(std::span<char* const> args) {
         std::vector<can::Database> databases;
         for (const auto& path : dbcs)
             if (auto db = can::load_dbc(path, diagnostics)) databases.push_back(std::move(*db));
-        decoder = std::make_unique<can::Decoder>(std::move(databases), can::DecoderOptions{cl->has("j1939")},
-                                                 &diagnostics);
+        decoder = std::make_unique<can::Decoder>(
+            std::move(databases), can::DecoderOptions{cl->has("j1939")}, &diagnostics);
         fmt::print(stderr, "{}", diagnostics.str());
-        if (diagnostics.has_errors() || decoder->databases().size() != dbcs.size()) return kInputError;
+        if (diagnostics.has_errors() || decoder->databases().size() != dbcs.size())
+            return kInputError;
     }
     Output out;
-    if (decoder) out.text() += "time,bus,id,message,signal,value,unit,label\n";
-    else out.text() += std::string(can::kFrameCsvHeader) + '\n';
+    if (decoder)
+        out.text() += "time,bus,id,message,signal,value,unit,label\n";
+    else
+        out.text() += std::string(can::kFrameCsvHeader) + '\n';
     for (const auto& log : cl->positional) ok = decode_log(log, decoder.get(), out) && ok;
     if (!out.flush()) {
         fmt::print(stderr, "fovea decode: writing the output failed: {}\n", std::strerror(errno));
@@ -198,10 +207,13 @@ int cmd_decode(std::span<char* const> args) {
     }
     if (decoder) {
         const auto& s = decoder->stats();
-        fmt::print(stderr, "fovea decode: {} frames, {} decoded into {} values, {} with unknown IDs, {} shorter and {} "
-                           "longer than their message ({} signals did not fit), {} remote or error frames\n",
-                   s.frames, s.decoded, s.signals, s.unknown, s.short_frames, s.long_frames, s.signals_missing,
-                   s.ignored);
+        fmt::print(
+            stderr,
+            "fovea decode: {} frames, {} decoded into {} values, {} with unknown IDs, {} shorter "
+            "and {} "
+            "longer than their message ({} signals did not fit), {} remote or error frames\n",
+            s.frames, s.decoded, s.signals, s.unknown, s.short_frames, s.long_frames,
+            s.signals_missing, s.ignored);
     }
     return ok ? kOk : kInputError;
 }

@@ -23,12 +23,14 @@ int cmd_open(std::span<char* const> args, int argc, char** argv) {
         return kOk;
     }
     if (cl->positional.size() != 1) {
-        print_usage_error(kOpen, cl->positional.empty() ? "no project given" : "give exactly one project");
+        print_usage_error(kOpen,
+                          cl->positional.empty() ? "no project given" : "give exactly one project");
         return kUsageError;
     }
     if (!gui::display_available()) {
-        fmt::print(stderr, "fovea open: no display (set DISPLAY, or QT_QPA_PLATFORM=offscreen for a window "
-                           "nobody sees; `fovea run --headless` needs none)\n");
+        fmt::print(stderr,
+                   "fovea open: no display (set DISPLAY, or QT_QPA_PLATFORM=offscreen for a window "
+                   "nobody sees; `fovea run --headless` needs none)\n");
         return kUsageError;
     }
     // Qt wants argv; give it only the program name so it does not parse our arguments.

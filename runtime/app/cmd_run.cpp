@@ -43,7 +43,9 @@ const CommandSpec kRun{
     {"headless"}};
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+extern "C" void on_interrupt(int) {
+    g_interrupted.store(true);
+}
 
 struct FileCloser {
     void operator()(std::FILE* f) const {
@@ -54,13 +56,14 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 
 void print_summary(runtime::Session& session) {
     const auto stats = session.engine().stats();
-    fmt::print(stderr, "fovea: {} samples in {} signals; queue dropped {}, out of order {}, unknown {}\n",
+    fmt::print(stderr,
+               "fovea: {} samples in {} signals; queue dropped {}, out of order {}, unknown {}\n",
                stats.appended, session.registry().size(), stats.ingest.dropped, stats.out_of_order,
                stats.unknown_signal);
     for (const auto& source : session.sources()) {
         const auto s = source->status();
-        fmt::print(stderr, "fovea: source '{}': {}, {} samples, {} dropped, {} errors{}{}\n", source->name(),
-                   adapters::to_string(s.state), s.samples, s.dropped, s.errors,
+        fmt::print(stderr, "fovea: source '{}': {}, {} samples, {} dropped, {} errors{}{}\n",
+                   source->name(), adapters::to_string(s.state), s.samples, s.dropped, s.errors,
                    s.last_error.empty() ? "" : ", last error: ", s.last_error);
     }
 }
@@ -95,15 +98,19 @@ void print_can_summary(const runtime::Session& session) {
         const auto* can = dynamic_cast<const adapters::can::SocketCanSource*>(source.get());
         if (!can) continue;
         const auto h = can->health();
-        fmt::print(stderr, "fovea: bus '{}': {} frames, {} error frames, bus state {}, kernel dropped {}, "
-                   "link lost {} times, {} frames out of time order\n", can->name(), can->status().frames,
-                   can->error_frames(), adapters::can::to_string(h.state), can->kernel_drops(), can->link_losses(),
+        fmt::print(stderr,
+                   "fovea: bus '{}': {} frames, {} error frames, bus state {}, kernel dropped {}, "
+                   "link lost {} times, {} frames out of time order\n",
+                   can->name(), can->status().frames, can->error_frames(),
+                   adapters::can::to_string(h.state), can->kernel_drops(), can->link_losses(),
                    can->frames_reordered());
         if (const auto rec = can->recorder_stats()) {
-            fmt::print(stderr, "fovea: bus '{}': recorded {} frames in {} file(s){}{}\n", can->name(), rec->frames,
-                       rec->files, rec->lost_lines ? fmt::format(", {} lines LOST", rec->lost_lines) : "",
+            fmt::print(stderr, "fovea: bus '{}': recorded {} frames in {} file(s){}{}\n",
+                       can->name(), rec->frames, rec->files,
+                       rec->lost_lines ? fmt::format(", {} lines LOST", rec->lost_lines) : "",
                        rec->last_error.empty() ? "" : ", " + rec->last_error);
-            for (const auto& file : can->recorder_files()) fmt::print(stderr, "fovea:   {}\n", file);
+            for (const auto& file : can->recorder_files())
+                fmt::print(stderr, "fovea:   {}\n", file);
         }
     }
 }
@@ -118,7 +125,8 @@ int cmd_run(std::span<char* const> args) {
         return kOk;
     }
     if (cl->positional.size() != 1) {
-        print_usage_error(kRun, cl->positional.empty() ? "no project given" : "give exactly one project");
+        print_usage_error(kRun,
+                          cl->positional.empty() ? "no project given" : "give exactly one project");
         return kUsageError;
     }
     if (!cl->has("headless"))
@@ -129,7 +137,8 @@ int cmd_run(std::span<char* const> args) {
     if (auto d = cl->value("for")) {
         const auto ns = runtime::parse_duration(*d);
         if (!ns || *ns == 0) {
-            print_usage_error(kRun, fmt::format("--for \"{}\" is not a duration (try 10s, 500ms, 2min)", *d));
+            print_usage_error(
+                kRun, fmt::format("--for \"{}\" is not a duration (try 10s, 500ms, 2min)", *d));
             return kUsageError;
         }
         limit_ns = *ns;
@@ -139,7 +148,8 @@ int cmd_run(std::span<char* const> args) {
         char* end = nullptr;
         const double speed = *s == "max" ? 0.0 : std::strtod(s->c_str(), &end);
         if (*s != "max" && (end == s->c_str() || *end != '\0' || speed <= 0 || speed > 1000)) {
-            print_usage_error(kRun, fmt::format("--speed \"{}\" must be a factor in (0, 1000] or max", *s));
+            print_usage_error(
+                kRun, fmt::format("--speed \"{}\" must be a factor in (0, 1000] or max", *s));
             return kUsageError;
         }
         options.sim_speed = speed;
@@ -171,9 +181,11 @@ int cmd_run(std::span<char* const> args) {
         return kInputError;
     }
     if (options.record_dir &&
-        std::none_of(project->buses.begin(), project->buses.end(),
-                     [](const auto& b) { return b.kind == runtime::BusConfig::Kind::SocketCan && b.record; }))
-        fmt::print(stderr, "fovea run: --record: '{}' has no live CAN bus to record\n", cl->positional[0]);
+        std::none_of(project->buses.begin(), project->buses.end(), [](const auto& b) {
+            return b.kind == runtime::BusConfig::Kind::SocketCan && b.record;
+        }))
+        fmt::print(stderr, "fovea run: --record: '{}' has no live CAN bus to record\n",
+                   cl->positional[0]);
     auto created = runtime::Session::create(*project, options);
     if (!created) {
         fmt::print(stderr, "{}", created.error().str());
@@ -189,7 +201,8 @@ int cmd_run(std::span<char* const> args) {
             fmt::print(stderr, "fovea run: cannot write '{}': {}\n", *path, std::strerror(errno));
             return kInputError;
         }
-        samples = std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
+        samples =
+            std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
         session.engine().add_observer(*samples);
     }
     std::unique_ptr<JournalFile> journal;
@@ -213,7 +226,8 @@ int cmd_run(std::span<char* const> args) {
     print_can_summary(session);
     print_alarm_summary(session);
     if (journal && !journal->finish()) {
-        fmt::print(stderr, "fovea run: writing the alarm journal failed: {}\n", std::strerror(errno));
+        fmt::print(stderr, "fovea run: writing the alarm journal failed: {}\n",
+                   std::strerror(errno));
         return kInputError;
     }
     if (samples && !samples->flush()) {
@@ -238,8 +252,10 @@ int cmd_demo(const char* argv0) {
     runtime::Session& session = **created;
     const auto& model = session.engine().model();
     const auto& registry = session.registry();
-    fmt::print("Fovea demo: {} ({} signals). This build has no window yet, so the board is printed here.\n"
-               "Press Ctrl-C to stop.\n\n", project->name, registry.size());
+    fmt::print(
+        "Fovea demo: {} ({} signals). This build has no window yet, so the board is printed here.\n"
+        "Press Ctrl-C to stop.\n\n",
+        project->name, registry.size());
     auto value = [&](std::string_view name) {
         const auto id = registry.find(name);
         const auto s = id ? model.latest(*id) : std::nullopt;
@@ -250,15 +266,17 @@ int cmd_demo(const char* argv0) {
         for (models::SignalId id = 0; id < registry.size(); ++id) {
             const auto q = model.current_quality(id);
             if (!q.is_good() && model.latest(id))
-                not_good += fmt::format(" {}={}", registry.info(id).name, models::format_quality(q));
+                not_good +=
+                    fmt::format(" {}={}", registry.info(id).name, models::format_quality(q));
         }
         const double t = static_cast<double>(session.engine().stats().data_time_ns) * 1e-9;
-        fmt::print("t={:6.1f}s  speed {:5.1f} km/h  engine {:4.0f} rpm  coolant {:5.1f} degC  "
-                   "wheels {:5.1f} {:5.1f} {:5.1f} {:5.1f}  tyre RL {:3.0f} kPa{}{}\n",
-                   t, value("vehicle_speed"), value("engine_speed"), value("coolant_temp"),
-                   value("wheel_speed_fl"), value("wheel_speed_fr"), value("wheel_speed_rl"),
-                   value("wheel_speed_rr"), value("tyre_pressure_rl"), not_good.empty() ? "" : "  |",
-                   not_good);
+        fmt::print(
+            "t={:6.1f}s  speed {:5.1f} km/h  engine {:4.0f} rpm  coolant {:5.1f} degC  "
+            "wheels {:5.1f} {:5.1f} {:5.1f} {:5.1f}  tyre RL {:3.0f} kPa{}{}\n",
+            t, value("vehicle_speed"), value("engine_speed"), value("coolant_temp"),
+            value("wheel_speed_fl"), value("wheel_speed_fr"), value("wheel_speed_rl"),
+            value("wheel_speed_rr"), value("tyre_pressure_rl"), not_good.empty() ? "" : "  |",
+            not_good);
         std::fflush(stdout);
     });
     print_summary(session);

@@ -52,7 +52,8 @@ int cmd_sim(std::span<char* const> args) {
     if (auto d = cl->value("for")) {
         const auto ns = runtime::parse_duration(*d);
         if (!ns || *ns <= 0) {
-            print_usage_error(kSim, fmt::format("--for \"{}\" is not a duration (try 180s, 10min)", *d));
+            print_usage_error(kSim,
+                              fmt::format("--for \"{}\" is not a duration (try 180s, 10min)", *d));
             return kUsageError;
         }
         duration_ns = *ns;
@@ -77,7 +78,8 @@ int cmd_sim(std::span<char* const> args) {
         fmt::print(stderr, "{}\n", link.error().str());
         return kInputError;
     }
-    std::unique_ptr<std::FILE, FileCloser> file(*out_path == "-" ? stdout : std::fopen(out_path->c_str(), "wb"));
+    std::unique_ptr<std::FILE, FileCloser> file(
+        *out_path == "-" ? stdout : std::fopen(out_path->c_str(), "wb"));
     if (!file) {
         fmt::print(stderr, "fovea sim: cannot write '{}': {}\n", *out_path, std::strerror(errno));
         return kInputError;
@@ -98,7 +100,8 @@ int cmd_sim(std::span<char* const> args) {
         (*link)->encode(samples, frames);
         for (const auto& f : frames)
             if (!writer.write(f, interface)) {
-                fmt::print(stderr, "fovea sim: writing '{}' failed: {}\n", *out_path, std::strerror(errno));
+                fmt::print(stderr, "fovea sim: writing '{}' failed: {}\n", *out_path,
+                           std::strerror(errno));
                 return kInputError;
             }
     }
@@ -106,11 +109,14 @@ int cmd_sim(std::span<char* const> args) {
         fmt::print(stderr, "fovea sim: writing '{}' failed: {}\n", *out_path, std::strerror(errno));
         return kInputError;
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     fmt::print(stderr, "fovea sim: {:.1f} s of data, {} frames in {:.2f} s ({:.0f}x real time){}\n",
                static_cast<double>(duration_ns) * 1e-9, writer.frames_written(), wall,
                wall > 0 ? static_cast<double>(duration_ns) * 1e-9 / wall : 0.0,
-               (*link)->clamped() ? fmt::format(", {} values clamped to the DBC's range", (*link)->clamped()) : "");
+               (*link)->clamped()
+                   ? fmt::format(", {} values clamped to the DBC's range", (*link)->clamped())
+                   : "");
     return kOk;
 }
 

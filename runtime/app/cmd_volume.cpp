@@ -20,20 +20,31 @@ namespace {
 
 const CommandSpec kVolume{
     "volume",
-    "fovea volume VOLUME [--labels MAP] [--label-table T] [--threshold V,...] [--style OBJECT=MODE[:OPACITY] ...]\n"
+    "fovea volume VOLUME [--labels MAP] [--label-table T] [--threshold V,...] [--style "
+    "OBJECT=MODE[:OPACITY] ...]\n"
     "                    [--global dvr|mip] [--size WxH] [--yaw DEG] [--pitch DEG] [--zoom Z]\n"
-    "                    [--clip AXIS>FRACTION|AXIS<FRACTION] [--clip-objects A,B] [--clip-style MODE]\n"
-    "                    [--gradients regression|central] [--step VOXELS] [--threads N] --out IMG.png\n"
-    "       fovea volume --project PROJECT [--doi NAME=DOI ...] [view and size options] --out IMG.png\n"
-    "  Renders VOLUME (.nii, .nii.gz, .nrrd, .nhdr, .mhd, .mha, .vtk, or 'phantom[:SIZE]' for the engine\n"
-    "  phantom) with two-level volume rendering into a PNG. OBJECT is a label value or name ('*' for all);\n"
-    "  MODE is dvr, mip, lmip, surface, xray, contour or hide. Objects without --style are drawn in dvr;\n"
-    "  the background (label 0) is hidden unless styled. --clip cuts away the part beyond the plane\n"
-    "  (x, y or z; FRACTION of the box) from --clip-objects (default all), drawn in --clip-style if given.\n"
-    "  With --project, the project's [volume] is drawn with its styles; --doi sets the degree of interest\n"
-    "  (0..1) of an object or of a signal (all objects linked to it), which picks focus or context.",
-    {"labels", "label-table", "threshold", "style", "global", "size", "yaw", "pitch", "zoom", "clip", "clip-objects",
-     "clip-style", "gradients", "step", "threads", "out", "project", "doi"},
+    "                    [--clip AXIS>FRACTION|AXIS<FRACTION] [--clip-objects A,B] [--clip-style "
+    "MODE]\n"
+    "                    [--gradients regression|central] [--step VOXELS] [--threads N] --out "
+    "IMG.png\n"
+    "       fovea volume --project PROJECT [--doi NAME=DOI ...] [view and size options] --out "
+    "IMG.png\n"
+    "  Renders VOLUME (.nii, .nii.gz, .nrrd, .nhdr, .mhd, .mha, .vtk, or 'phantom[:SIZE]' for the "
+    "engine\n"
+    "  phantom) with two-level volume rendering into a PNG. OBJECT is a label value or name ('*' "
+    "for all);\n"
+    "  MODE is dvr, mip, lmip, surface, xray, contour or hide. Objects without --style are drawn "
+    "in dvr;\n"
+    "  the background (label 0) is hidden unless styled. --clip cuts away the part beyond the "
+    "plane\n"
+    "  (x, y or z; FRACTION of the box) from --clip-objects (default all), drawn in --clip-style "
+    "if given.\n"
+    "  With --project, the project's [volume] is drawn with its styles; --doi sets the degree of "
+    "interest\n"
+    "  (0..1) of an object or of a signal (all objects linked to it), which picks focus or "
+    "context.",
+    {"labels", "label-table", "threshold", "style", "global", "size", "yaw", "pitch", "zoom",
+     "clip", "clip-objects", "clip-style", "gradients", "step", "threads", "out", "project", "doi"},
     {}};
 
 template <class T>
@@ -46,26 +57,30 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
     std::vector<std::string_view> out;
     for (std::size_t start = 0;;) {
         const auto at = s.find(sep, start);
-        out.push_back(s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
+        out.push_back(
+            s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
         if (at == std::string_view::npos) return out;
         start = at + 1;
     }
 }
 
 // Applies one --style OBJECT=MODE[:OPACITY]; returns an error message or "".
-std::string apply_style(const instruments::volume::RenderVolume& vol, instruments::volume::Scene& scene, std::string_view spec) {
+std::string apply_style(const instruments::volume::RenderVolume& vol,
+                        instruments::volume::Scene& scene, std::string_view spec) {
     const auto eq = spec.rfind('=');
     if (eq == std::string_view::npos) return fmt::format("--style {}: expected OBJECT=MODE", spec);
     const std::string_view object = spec.substr(0, eq);
     const auto parts = split(spec.substr(eq + 1), ':');
     const std::string_view mode_name = parts[0];
     float opacity = -1.0f;
-    if (parts.size() > 2 || (parts.size() == 2 && (!parse_number(parts[1], opacity) || opacity < 0 || opacity > 1)))
+    if (parts.size() > 2 ||
+        (parts.size() == 2 && (!parse_number(parts[1], opacity) || opacity < 0 || opacity > 1)))
         return fmt::format("--style {}: OPACITY after ':' must be a number from 0 to 1", spec);
     const auto mode = instruments::volume::parse_local_mode(mode_name);
     if (!mode && mode_name != "hide")
-        return fmt::format("--style {}: unknown mode '{}' (dvr, mip, lmip, surface, xray, contour, hide)", spec,
-                           mode_name);
+        return fmt::format(
+            "--style {}: unknown mode '{}' (dvr, mip, lmip, surface, xray, contour, hide)", spec,
+            mode_name);
     std::vector<int> targets;
     if (object == "*") {
         for (std::size_t o = 0; o < vol.objects().size(); ++o)
@@ -75,14 +90,17 @@ std::string apply_style(const instruments::volume::RenderVolume& vol, instrument
         if (o < 0) {
             std::string known;
             for (const auto& obj : vol.objects())
-                if (known.size() < 300) known += fmt::format("{}{} ({})", known.empty() ? "" : ", ", obj.label, obj.name);
-            return fmt::format("--style {}: no object '{}' in the volume (objects: {}{})", spec, object, known,
-                               known.size() >= 300 ? ", ..." : "");
+                if (known.size() < 300)
+                    known +=
+                        fmt::format("{}{} ({})", known.empty() ? "" : ", ", obj.label, obj.name);
+            return fmt::format("--style {}: no object '{}' in the volume (objects: {}{})", spec,
+                               object, known, known.size() >= 300 ? ", ..." : "");
         }
         targets.push_back(o);
     }
     for (int o : targets) {
-        instruments::volume::ObjectStyle s = instruments::volume::default_style(vol, o, mode.value_or(instruments::volume::LocalMode::Dvr));
+        instruments::volume::ObjectStyle s = instruments::volume::default_style(
+            vol, o, mode.value_or(instruments::volume::LocalMode::Dvr));
         s.visible = mode.has_value();
         if (opacity >= 0) s.opacity = opacity;
         scene.looks[static_cast<std::size_t>(o)].a = s;
@@ -90,14 +108,16 @@ std::string apply_style(const instruments::volume::RenderVolume& vol, instrument
     return {};
 }
 
-std::string apply_clip(const instruments::volume::RenderVolume& vol, instruments::volume::Scene& scene, const CommandLine& cl) {
+std::string apply_clip(const instruments::volume::RenderVolume& vol,
+                       instruments::volume::Scene& scene, const CommandLine& cl) {
     const auto clip = cl.value("clip");
     if (!clip) return {};
     const std::string_view c = *clip;
     if (c.size() < 3 || (c[0] != 'x' && c[0] != 'y' && c[0] != 'z') || (c[1] != '>' && c[1] != '<'))
         return fmt::format("--clip {}: expected AXIS>FRACTION or AXIS<FRACTION, as in x>0.5", c);
     float fraction = 0;
-    if (!parse_number(c.substr(2), fraction)) return fmt::format("--clip {}: FRACTION must be a number", c);
+    if (!parse_number(c.substr(2), fraction))
+        return fmt::format("--clip {}: FRACTION must be a number", c);
     instruments::volume::ClipPlane plane;
     plane.normal = glm::vec3(0.0f);
     plane.normal[c[0] - 'x'] = c[1] == '>' ? 1.0f : -1.0f;
@@ -112,8 +132,10 @@ std::string apply_clip(const instruments::volume::RenderVolume& vol, instruments
         const auto mode = instruments::volume::parse_local_mode(*style);
         if (!mode) return fmt::format("--clip-style {}: unknown mode", *style);
         // The cut part in the other mode, in a neutral grey so it reads as context.
-        instruments::volume::ObjectStyle s = instruments::volume::default_style(vol, plane.objects.empty() ? 1 % static_cast<int>(vol.objects().size())
-                                                                                 : plane.objects[0], *mode);
+        instruments::volume::ObjectStyle s = instruments::volume::default_style(
+            vol,
+            plane.objects.empty() ? 1 % static_cast<int>(vol.objects().size()) : plane.objects[0],
+            *mode);
         s.colour = glm::vec3(0.7f);
         s.opacity = 0.6f;
         plane.clipped_style = s;
@@ -122,28 +144,34 @@ std::string apply_clip(const instruments::volume::RenderVolume& vol, instruments
     return {};
 }
 
-bool parse_view(const CommandLine& cl, instruments::volume::Scene& scene, int& width, int& height, int& threads) {
-    if (auto t = cl.value("threads"); t && (!parse_number(std::string_view(*t), threads) || threads < 1 || threads > 256)) {
+bool parse_view(const CommandLine& cl, instruments::volume::Scene& scene, int& width, int& height,
+                int& threads) {
+    if (auto t = cl.value("threads");
+        t && (!parse_number(std::string_view(*t), threads) || threads < 1 || threads > 256)) {
         print_usage_error(kVolume, "--threads must be a number from 1 to 256");
         return false;
     }
     if (auto s = cl.value("size")) {
         const auto wh = split(*s, 'x');
-        if (wh.size() != 2 || !parse_number(wh[0], width) || !parse_number(wh[1], height) || width < 1 ||
-            height < 1 || width > 16384 || height > 16384) {
+        if (wh.size() != 2 || !parse_number(wh[0], width) || !parse_number(wh[1], height) ||
+            width < 1 || height < 1 || width > 16384 || height > 16384) {
             print_usage_error(kVolume, "--size must be WIDTHxHEIGHT, as in 512x512");
             return false;
         }
     }
     float number = 0;
-    for (auto [key, target] : {std::pair{"yaw", &scene.camera.yaw_deg}, std::pair{"pitch", &scene.camera.pitch_deg},
-                               std::pair{"zoom", &scene.camera.zoom}, std::pair{"step", &scene.step}})
+    for (auto [key, target] :
+         {std::pair{"yaw", &scene.camera.yaw_deg}, std::pair{"pitch", &scene.camera.pitch_deg},
+          std::pair{"zoom", &scene.camera.zoom}, std::pair{"step", &scene.step}})
         if (auto v = cl.value(key)) {
             if (!parse_number(std::string_view(*v), number) || !std::isfinite(number) ||
-                (number <= 0 && (key == std::string_view("zoom") || key == std::string_view("step")))) {
+                (number <= 0 &&
+                 (key == std::string_view("zoom") || key == std::string_view("step")))) {
                 print_usage_error(kVolume, fmt::format("--{} must be a number{}", key,
-                                                       key == std::string_view("zoom") || key == std::string_view("step")
-                                                           ? " above 0" : ""));
+                                                       key == std::string_view("zoom") ||
+                                                               key == std::string_view("step")
+                                                           ? " above 0"
+                                                           : ""));
                 return false;
             }
             *target = number;
@@ -151,17 +179,20 @@ bool parse_view(const CommandLine& cl, instruments::volume::Scene& scene, int& w
     return true;
 }
 
-int write_image(const instruments::volume::RenderVolume& rv, const instruments::volume::Scene& scene, int width, int height, int threads,
+int write_image(const instruments::volume::RenderVolume& rv,
+                const instruments::volume::Scene& scene, int width, int height, int threads,
                 const std::string& out, const std::string& what) {
     instruments::volume::Image image;
-    const instruments::volume::RenderStats stats = instruments::volume::render(rv, scene, width, height, image, {.threads = threads});
+    const instruments::volume::RenderStats stats =
+        instruments::volume::render(rv, scene, width, height, image, {.threads = threads});
     std::string error;
     if (!instruments::volume::write_png(out, image.width, image.height, image.rgba, error)) {
         fmt::print(stderr, "fovea volume: {}\n", error);
         return kInputError;
     }
-    fmt::print("{}: {}x{}x{} voxels, {} objects -> {} ({}x{}, {} samples, {} positions skipped)\n", what, rv.dims().x,
-               rv.dims().y, rv.dims().z, rv.objects().size(), out, width, height, stats.samples, stats.positions_skipped);
+    fmt::print("{}: {}x{}x{} voxels, {} objects -> {} ({}x{}, {} samples, {} positions skipped)\n",
+               what, rv.dims().x, rv.dims().y, rv.dims().z, rv.objects().size(), out, width, height,
+               stats.samples, stats.positions_skipped);
     return kOk;
 }
 
@@ -195,21 +226,27 @@ int render_project(const CommandLine& cl) {
     for (const std::string& spec : cl.values("doi")) {
         const auto eq = spec.rfind('=');
         float doi = 0;
-        if (eq == std::string::npos || !parse_number(std::string_view(spec).substr(eq + 1), doi) || doi < 0 || doi > 1) {
-            print_usage_error(kVolume, fmt::format("--doi {}: expected NAME=DOI with DOI from 0 to 1", spec));
+        if (eq == std::string::npos || !parse_number(std::string_view(spec).substr(eq + 1), doi) ||
+            doi < 0 || doi > 1) {
+            print_usage_error(
+                kVolume, fmt::format("--doi {}: expected NAME=DOI with DOI from 0 to 1", spec));
             return kUsageError;
         }
         const std::string name = spec.substr(0, eq);
         bool matched = false;
         for (std::size_t o = 0; o < fc.size(); ++o) {
             const auto& sig = fc.signals(static_cast<int>(o));
-            if (rv.find_object(name) == static_cast<int>(o) || std::find(sig.begin(), sig.end(), name) != sig.end()) {
-                fc.set_doi(static_cast<int>(o), std::max(doi, fc.doi(static_cast<int>(o))));  // fuzzy OR of signals
+            if (rv.find_object(name) == static_cast<int>(o) ||
+                std::find(sig.begin(), sig.end(), name) != sig.end()) {
+                fc.set_doi(static_cast<int>(o),
+                           std::max(doi, fc.doi(static_cast<int>(o))));  // fuzzy OR of signals
                 matched = true;
             }
         }
         if (!matched) {
-            print_usage_error(kVolume, fmt::format("--doi {}: '{}' is neither an object nor a linked signal", spec, name));
+            print_usage_error(
+                kVolume,
+                fmt::format("--doi {}: '{}' is neither an object nor a linked signal", spec, name));
             return kUsageError;
         }
     }
@@ -232,7 +269,8 @@ int cmd_volume(std::span<char* const> args) {
     }
     if (cl->value("project")) return render_project(*cl);
     if (cl->positional.size() != 1) {
-        print_usage_error(kVolume, cl->positional.empty() ? "no volume given" : "give exactly one volume");
+        print_usage_error(kVolume,
+                          cl->positional.empty() ? "no volume given" : "give exactly one volume");
         return kUsageError;
     }
     const auto out = cl->value("out");
@@ -251,14 +289,17 @@ int cmd_volume(std::span<char* const> args) {
     if (auto t = cl->value("threshold"))
         for (std::string_view v : split(*t, ',')) {
             float x = 0;
-            if (!parse_number(v, x)) return usage(fmt::format("--threshold: '{}' is not a number", v));
+            if (!parse_number(v, x))
+                return usage(fmt::format("--threshold: '{}' is not a number", v));
             if (!source.thresholds.empty() && x <= source.thresholds.back())
                 return usage("--threshold: values must be ascending");
             source.thresholds.push_back(x);
         }
     if (auto g = cl->value("gradients")) {
-        if (*g == "central") source.build.gradients = instruments::volume::GradientEstimator::CentralDifferences;
-        else if (*g != "regression") return usage("--gradients must be regression or central");
+        if (*g == "central")
+            source.build.gradients = instruments::volume::GradientEstimator::CentralDifferences;
+        else if (*g != "regression")
+            return usage("--gradients must be regression or central");
     }
     int threads = 2, width = 512, height = 512;
     instruments::volume::Scene scene;
@@ -276,7 +317,8 @@ int cmd_volume(std::span<char* const> args) {
         return kInputError;
     }
     const instruments::volume::RenderVolume& rv = **vol;
-    const instruments::volume::Scene defaults = instruments::volume::default_scene(rv, instruments::volume::LocalMode::Dvr);
+    const instruments::volume::Scene defaults =
+        instruments::volume::default_scene(rv, instruments::volume::LocalMode::Dvr);
     scene.looks = defaults.looks;
     for (const std::string& spec : cl->values("style"))
         if (std::string e = apply_style(rv, scene, spec); !e.empty()) return usage(e);

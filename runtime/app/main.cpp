@@ -11,7 +11,8 @@
 namespace {
 
 constexpr std::string_view kHelp =
-    "fovea " FOVEA_VERSION " - focus+context process monitor\n"
+    "fovea " FOVEA_VERSION
+    " - focus+context process monitor\n"
     "\n"
     "usage: fovea [COMMAND] [ARGS...]\n"
     "\n"
@@ -26,7 +27,8 @@ constexpr std::string_view kHelp =
     "  render PROJECT --out PNG render the board at a data time, headless\n"
     "  replay PROJECT --log LOG replay a recorded session (alarms journal with --alarms)\n"
     "\n"
-    "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage errors,\n"
+    "`fovea COMMAND --help` describes a command. Exit codes: 0 success, 1 input errors, 2 usage "
+    "errors,\n"
     "3 a run or replay whose alarms differ from --expect-alarms.\n";
 
 }  // namespace
@@ -34,7 +36,8 @@ constexpr std::string_view kHelp =
 int main(int argc, char** argv) {
     using namespace fovea::runtime::app;
     if (argc < 2) {
-        if (gui::display_available()) return gui::open_window(demo_project_path(argv[0]), argc, argv);
+        if (gui::display_available())
+            return gui::open_window(demo_project_path(argv[0]), argc, argv);
         return cmd_demo(argv[0]);
     }
     const std::string_view command = argv[1];

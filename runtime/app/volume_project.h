@@ -21,9 +21,11 @@ struct VolumeSetup {
 };
 
 // Errors name the file and line of the offending [[volume.object]].
-models::Expected<VolumeSetup, std::string> setup_volume(const runtime::VolumeConfig& config, int threads);
+models::Expected<VolumeSetup, std::string> setup_volume(const runtime::VolumeConfig& config,
+                                                        int threads);
 
 // A style from its project form, starting from the object's defaults.
-instruments::volume::ObjectStyle to_style(const instruments::volume::RenderVolume& rv, int object, const runtime::VolumeStyleConfig& c);
+instruments::volume::ObjectStyle to_style(const instruments::volume::RenderVolume& rv, int object,
+                                          const runtime::VolumeStyleConfig& c);
 
 }  // namespace fovea::runtime::app

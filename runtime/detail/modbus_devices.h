@@ -27,8 +27,7 @@ adapters::modbus::Transport transport_of(const DeviceConfig& dev);
 
 // Registers every signal of every device (source = the device, expected period = the poll
 // period) and makes one poller per line. Errors (a signal name taken) go to `diagnostics`.
-std::vector<std::unique_ptr<adapters::Source>> make_modbus_sources(const Project& project,
-                                                                   models::SignalRegistry& registry,
-                                                                   models::Diagnostics& diagnostics);
+std::vector<std::unique_ptr<adapters::Source>> make_modbus_sources(
+    const Project& project, models::SignalRegistry& registry, models::Diagnostics& diagnostics);
 
 }  // namespace fovea::runtime::detail

@@ -28,11 +28,11 @@ struct LoadContext {
 // Names must be unique within their kind; the second one is the error, pointing back
 // at the first.
 class UniqueNames {
-public:
+  public:
     UniqueNames(std::string kind, const LoadContext& ctx) : kind_(std::move(kind)), ctx_(ctx) {}
     void add(const std::string& name, const Location& where);
 
-private:
+  private:
     std::string kind_;
     const LoadContext& ctx_;
     std::map<std::string, Location> seen_;
@@ -52,7 +52,8 @@ void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx);   // [[al
 void read_doi(TomlReader& top, Project& p, const LoadContext& ctx);      // [doi]
 void read_scene(TomlReader& top, Project& p, const LoadContext& ctx);    // [[anchor]]
 void read_groups(TomlReader& top, Project& p, const LoadContext& ctx);   // [[group]]
-void read_volume(TomlReader& top, Project& p, const LoadContext& ctx);   // [volume], project_volume.cpp
-void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx);     // [sdof], project_sdof.cpp
+void read_volume(TomlReader& top, Project& p,
+                 const LoadContext& ctx);  // [volume], project_volume.cpp
+void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx);  // [sdof], project_sdof.cpp
 
 }  // namespace fovea::runtime::detail

@@ -10,16 +10,26 @@ namespace {
 
 std::string_view type_name(const toml::node& node) {
     switch (node.type()) {
-        case toml::node_type::string: return "a string";
-        case toml::node_type::integer: return "an integer";
-        case toml::node_type::floating_point: return "a floating-point number";
-        case toml::node_type::boolean: return "a boolean";
-        case toml::node_type::array: return "an array";
-        case toml::node_type::table: return "a table";
-        case toml::node_type::date: return "a date";
-        case toml::node_type::time: return "a time";
-        case toml::node_type::date_time: return "a date-time";
-        case toml::node_type::none: break;
+        case toml::node_type::string:
+            return "a string";
+        case toml::node_type::integer:
+            return "an integer";
+        case toml::node_type::floating_point:
+            return "a floating-point number";
+        case toml::node_type::boolean:
+            return "a boolean";
+        case toml::node_type::array:
+            return "an array";
+        case toml::node_type::table:
+            return "a table";
+        case toml::node_type::date:
+            return "a date";
+        case toml::node_type::time:
+            return "a time";
+        case toml::node_type::date_time:
+            return "a date-time";
+        case toml::node_type::none:
+            break;
     }
     return "nothing";
 }
@@ -51,8 +61,10 @@ const toml::node* TomlReader::get(std::string_view key, bool required) {
     return node;
 }
 
-void TomlReader::type_error(std::string_view key, const toml::node& node, std::string_view expected) {
-    error(node, fmt::format("'{}' in {} must be {}, not {}", key, what_, expected, type_name(node)));
+void TomlReader::type_error(std::string_view key, const toml::node& node,
+                            std::string_view expected) {
+    error(node,
+          fmt::format("'{}' in {} must be {}, not {}", key, what_, expected, type_name(node)));
 }
 
 std::optional<std::string> TomlReader::string(std::string_view key, bool required) {
@@ -101,8 +113,10 @@ std::optional<std::int64_t> TomlReader::duration(std::string_view key, bool requ
         type_error(key, *node, "a duration such as \"100ms\" or a number of seconds");
         return std::nullopt;
     }
-    if (!ns) error(*node, fmt::format("'{}' in {} is not a duration; write it like \"250ms\", \"1.5s\", "
-                                      "\"2min\" or a number of seconds", key, what_));
+    if (!ns)
+        error(*node, fmt::format("'{}' in {} is not a duration; write it like \"250ms\", \"1.5s\", "
+                                 "\"2min\" or a number of seconds",
+                                 key, what_));
     return ns;
 }
 
@@ -120,7 +134,8 @@ std::optional<std::vector<std::string>> TomlReader::strings(std::string_view key
         if (const auto* s = item.as_string()) {
             out.push_back(s->get());
         } else {
-            error(item, fmt::format("'{}' in {} must hold only strings, not {}", key, what_, type_name(item)));
+            error(item, fmt::format("'{}' in {} must hold only strings, not {}", key, what_,
+                                    type_name(item)));
             ok = false;
         }
     }
@@ -129,7 +144,7 @@ std::optional<std::vector<std::string>> TomlReader::strings(std::string_view key
 }
 
 std::optional<std::vector<std::string>> TomlReader::one_or_more_strings(std::string_view key,
-                                                                         bool required) {
+                                                                        bool required) {
     const toml::node* node = table_.get(key);
     if (node && node->is_string()) return std::vector<std::string>{*string(key)};
     return strings(key, required);
@@ -146,7 +161,8 @@ std::optional<std::vector<double>> TomlReader::numbers(std::string_view key, std
     std::vector<double> out;
     for (const toml::node& item : *array) {
         if (!item.is_number()) {
-            error(item, fmt::format("'{}' in {} must hold only numbers, not {}", key, what_, type_name(item)));
+            error(item, fmt::format("'{}' in {} must hold only numbers, not {}", key, what_,
+                                    type_name(item)));
             return std::nullopt;
         }
         out.push_back(item.value<double>().value_or(0.0));

@@ -20,7 +20,7 @@ namespace fovea::runtime::detail {
 Location location_of(const toml::source_region& region, const std::string& file);
 
 class TomlReader {
-public:
+  public:
     // `what` names the table in messages: "[project]", "[[bus]] 'powertrain'".
     TomlReader(const toml::table& table, std::string what, const std::string& file,
                models::Diagnostics& diagnostics);
@@ -33,14 +33,18 @@ public:
     std::optional<std::int64_t> duration(std::string_view key, bool required = false);
     std::optional<std::vector<std::string>> strings(std::string_view key, bool required = false);
     // A string or an array of strings.
-    std::optional<std::vector<std::string>> one_or_more_strings(std::string_view key, bool required = false);
+    std::optional<std::vector<std::string>> one_or_more_strings(std::string_view key,
+                                                                bool required = false);
     std::optional<std::vector<double>> numbers(std::string_view key, std::size_t count);
     // One of `choices`; the message lists them.
-    std::optional<std::string> choice(std::string_view key, std::initializer_list<std::string_view> choices,
+    std::optional<std::string> choice(std::string_view key,
+                                      std::initializer_list<std::string_view> choices,
                                       bool required = false);
     // The raw node (marked as used), for values of a shape no getter above reads, such
     // as arrays mixing strings and inline tables.
-    const toml::node* node(std::string_view key, bool required = false) { return get(key, required); }
+    const toml::node* node(std::string_view key, bool required = false) {
+        return get(key, required);
+    }
     // [[key]]: an array of tables (absent: empty).
     std::vector<const toml::table*> tables(std::string_view key);
     const toml::table* table(std::string_view key);
@@ -54,7 +58,7 @@ public:
     const std::string& what() const { return what_; }
     void rename(std::string what) { what_ = std::move(what); }
 
-private:
+  private:
     const toml::node* get(std::string_view key, bool required);
     void type_error(std::string_view key, const toml::node& node, std::string_view expected);
 

@@ -132,7 +132,8 @@ TEST(SimSource, FullSpeedDeliversTheWholeScenarioAndFinishes) {
     SimSource source(c);
     CountingSink sink;
     source.start(sink);
-    for (int i = 0; i < 500 && !source.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 500 && !source.finished(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     source.stop();
     EXPECT_TRUE(source.finished());
     EXPECT_EQ(sink.got.size(), run(30 * kS, kS).size());

@@ -74,8 +74,8 @@ struct Count final : runtime::alarms::JournalListener {
 std::uint64_t run_once(const std::vector<runtime::AlarmConfig>& configs, bool indexed) {
     const Demo& d = demo();
     auto rules = runtime::alarms::compile_rules(configs, d.registry);
-    runtime::alarms::AlarmEngine engine(std::move(*rules), d.project.alarm_settings, d.registry.size(), {},
-                               {.index_by_signal = indexed});
+    runtime::alarms::AlarmEngine engine(std::move(*rules), d.project.alarm_settings,
+                                        d.registry.size(), {}, {.index_by_signal = indexed});
     Count count;
     engine.add_listener(count);
     std::size_t i = 0;

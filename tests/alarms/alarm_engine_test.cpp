@@ -236,7 +236,8 @@ TEST(Stale, ASignalThatNeverArrivesIsLostCommunicationAfterTheStaleTime) {
         const models::Sample s{t, 1.0, id, {}};
         engine.on_samples(std::span(&s, 1));
     };
-    for (std::int64_t t = 0; t < 1000 * kMs; t += 10 * kMs) feed(0, t);  // only the other signal talks
+    for (std::int64_t t = 0; t < 1000 * kMs; t += 10 * kMs)
+        feed(0, t);  // only the other signal talks
     ASSERT_EQ(rows.rows.size(), 1u);
     EXPECT_EQ(rows.rows[0].t_ns, 150 * kMs) << "3 x 50 ms after the first data";
     EXPECT_EQ(rows.rows[0].event, JournalEvent::Activate);

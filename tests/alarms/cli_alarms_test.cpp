@@ -61,15 +61,17 @@ TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
     EXPECT_NE(a.output.find("0 flood(s)"), std::string::npos) << a.output;
     // The same run as a regression check: it matches the golden journal, and fails
     // (exit 3) against a journal with one event fewer.
-    const auto checked = fovea("run --headless " + kDemo + " --speed max --for 240s --expect-alarms " +
-                               kGolden.string());
+    const auto checked = fovea("run --headless " + kDemo +
+                               " --speed max --for 240s --expect-alarms " + kGolden.string());
     EXPECT_EQ(checked.exit_code, 0) << checked.output;
-    EXPECT_NE(checked.output.find("fovea run: the alarms match"), std::string::npos) << checked.output;
+    EXPECT_NE(checked.output.find("fovea run: the alarms match"), std::string::npos)
+        << checked.output;
     std::string shorter = slurp(kGolden);
     shorter.erase(shorter.rfind('\n', shorter.size() - 2) + 1);  // the last event
     std::ofstream(dir / "shorter.csv") << shorter;
-    const auto failed = fovea("run --headless " + kDemo + " --speed max --for 240s --expect-alarms " +
-                              (dir / "shorter.csv").string());
+    const auto failed =
+        fovea("run --headless " + kDemo + " --speed max --for 240s --expect-alarms " +
+              (dir / "shorter.csv").string());
     EXPECT_EQ(failed.exit_code, 3) << failed.output;
     EXPECT_NE(failed.output.find("1 line differs"), std::string::npos) << failed.output;
 }
@@ -134,8 +136,8 @@ TEST_F(AlarmCli, ReplayReportsBadLogLinesWithTheirPlaceAndFailsTheRun) {
 TEST_F(AlarmCli, ExpectAlarmsPassesOnTheGoldenJournalAndNamesEachDifference) {
     const auto sim = fovea("sim --out " + (dir / "demo.log").string());
     ASSERT_EQ(sim.exit_code, 0) << sim.output;
-    const std::string replay =
-        "replay " + kDemo + " --speed max --log " + (dir / "demo.log").string() + " --expect-alarms ";
+    const std::string replay = "replay " + kDemo + " --speed max --log " +
+                               (dir / "demo.log").string() + " --expect-alarms ";
     const auto same = fovea(replay + kGolden.string());
     EXPECT_EQ(same.exit_code, 0) << same.output;
     EXPECT_NE(same.output.find("the alarms match"), std::string::npos) << same.output;
@@ -154,17 +156,21 @@ TEST_F(AlarmCli, ExpectAlarmsPassesOnTheGoldenJournalAndNamesEachDifference) {
     const auto differs = fovea(replay + (dir / "expected.csv").string());
     EXPECT_EQ(differs.exit_code, 3) << differs.output;
     const std::string at = (dir / "expected.csv").string();
-    EXPECT_NE(differs.output.find(at + ":3: expected: " + rows[2] + "\n"), std::string::npos) << differs.output;
-    EXPECT_NE(differs.output.find(at + ":3: this run: " + changed + "\n"), std::string::npos) << differs.output;
-    EXPECT_NE(differs.output.find(at + ":6: this run: " + missing + "\n"), std::string::npos) << differs.output;
-    EXPECT_NE(differs.output.find("3 lines differ; " + std::to_string(rows.size() - 1) + " events expected, " +
-                                  std::to_string(rows.size()) + " given"),
+    EXPECT_NE(differs.output.find(at + ":3: expected: " + rows[2] + "\n"), std::string::npos)
+        << differs.output;
+    EXPECT_NE(differs.output.find(at + ":3: this run: " + changed + "\n"), std::string::npos)
+        << differs.output;
+    EXPECT_NE(differs.output.find(at + ":6: this run: " + missing + "\n"), std::string::npos)
+        << differs.output;
+    EXPECT_NE(differs.output.find("3 lines differ; " + std::to_string(rows.size() - 1) +
+                                  " events expected, " + std::to_string(rows.size()) + " given"),
               std::string::npos)
         << differs.output;
 
     const auto absent = fovea(replay + (dir / "absent.csv").string());
     EXPECT_EQ(absent.exit_code, 1) << absent.output;
-    EXPECT_NE(absent.output.find("cannot read the expected journal"), std::string::npos) << absent.output;
+    EXPECT_NE(absent.output.find("cannot read the expected journal"), std::string::npos)
+        << absent.output;
     const auto not_a_journal = fovea(replay + (dir / "demo.log").string());
     EXPECT_EQ(not_a_journal.exit_code, 1) << not_a_journal.output;
     EXPECT_NE(not_a_journal.output.find("demo.log:1: not an alarm journal"), std::string::npos)

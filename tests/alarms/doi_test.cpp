@@ -7,9 +7,9 @@
 namespace fovea::runtime::doi {
 namespace {
 
+using runtime::AlarmPriority;
 using runtime::alarms::AlarmState;
 using runtime::alarms::AlarmView;
-using runtime::AlarmPriority;
 constexpr std::int64_t kS = 1'000'000'000;
 constexpr std::int64_t kMs = 1'000'000;
 
@@ -65,7 +65,9 @@ TEST(DoiAlarm, DuringAFloodTheFirstOutStandsOut) {
 TEST(DoiLens, FullInsideTheInnerRadiusNothingBeyondTheOuterSmoothBetween) {
     const runtime::DoiSettings d;  // inner 48 px, radius 240 px
     const layouts::FocusArea lens = magic_lens({1000, 500}, d);
-    auto at = [&](float distance) { return layouts::interest(lens, glm::vec2(1000 + distance, 500)); };
+    auto at = [&](float distance) {
+        return layouts::interest(lens, glm::vec2(1000 + distance, 500));
+    };
     EXPECT_EQ(at(0), 1.0f);
     EXPECT_EQ(at(48), 1.0f);
     EXPECT_EQ(at(240), 0.0f);

@@ -38,12 +38,12 @@ runtime::alarms::AlarmView view(AlarmState s, std::int64_t activated_s) {
 
 TEST(BannerContent, PriorityFirstThenActiveBeforeReturnedThenOldest) {
     const std::vector<runtime::alarms::Rule> rules{rule("LowOld", AlarmPriority::Low),
-                                          rule("HighReturned", AlarmPriority::High),
-                                          rule("HighLate", AlarmPriority::High),
-                                          rule("HighEarly", AlarmPriority::High),
-                                          rule("CriticalAcked", AlarmPriority::Critical),
-                                          rule("CriticalShelved", AlarmPriority::Critical),
-                                          rule("MediumNormal", AlarmPriority::Medium)};
+                                                   rule("HighReturned", AlarmPriority::High),
+                                                   rule("HighLate", AlarmPriority::High),
+                                                   rule("HighEarly", AlarmPriority::High),
+                                                   rule("CriticalAcked", AlarmPriority::Critical),
+                                                   rule("CriticalShelved", AlarmPriority::Critical),
+                                                   rule("MediumNormal", AlarmPriority::Medium)};
     runtime::alarms::AlarmSnapshot s;
     s.alarms = {view(AlarmState::Unacknowledged, 1), view(AlarmState::ReturnedUnacknowledged, 5),
                 view(AlarmState::Unacknowledged, 9), view(AlarmState::Unacknowledged, 7),

@@ -100,7 +100,8 @@ class ReplayWindow : public ::testing::Test {
         const auto index = alarms.find(rule);
         EXPECT_TRUE(index) << rule;
         const auto snapshot = alarms.snapshot();
-        return index && snapshot ? snapshot->alarms[*index].state : runtime::alarms::AlarmState::Normal;
+        return index && snapshot ? snapshot->alarms[*index].state
+                                 : runtime::alarms::AlarmState::Normal;
     }
 
     static fs::path dir_;
@@ -132,7 +133,9 @@ TEST_F(ReplayWindow, NextAlarmJumpsToItAndShowsIt) {
     const std::int64_t first = golden_activations().front();  // the tyre, at 54.031 s
     ASSERT_TRUE(wait_until([&] { return controller->position() >= first; }));
     EXPECT_TRUE(wait_until(
-        [&] { return state_of("TyrePressureLowRL") == runtime::alarms::AlarmState::Unacknowledged; },
+        [&] {
+            return state_of("TyrePressureLowRL") == runtime::alarms::AlarmState::Unacknowledged;
+        },
         std::chrono::seconds(3)))
         << "paused at " << controller->position();
     // Paused at the activation itself: the log sources tell the engine that data time
@@ -163,7 +166,8 @@ TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
     EXPECT_LT(controller->position(), 61 * kS);
     EXPECT_EQ(state_of("TyrePressureLowRL"), runtime::alarms::AlarmState::Unacknowledged)
         << "raised at 54 s";
-    EXPECT_EQ(state_of("CoolantHigh"), runtime::alarms::AlarmState::Normal) << "not raised until 83.6 s";
+    EXPECT_EQ(state_of("CoolantHigh"), runtime::alarms::AlarmState::Normal)
+        << "not raised until 83.6 s";
     EXPECT_TRUE(controller->timeline().isVisible()) << "the timeline moved to the new window";
 }
 

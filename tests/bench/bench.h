@@ -32,9 +32,11 @@ bool register_comparison(Comparison c);
 
 #define FOVEA_BENCH_CONCAT2(a, b) a##b
 #define FOVEA_BENCH_CONCAT(a, b) FOVEA_BENCH_CONCAT2(a, b)
-#define FOVEA_BENCH_RATE(metric, ours, peer, peer_bm, unit, scale)                                     \
-    static const bool FOVEA_BENCH_CONCAT(fovea_bench_cmp_, __LINE__) = ::fovea::bench::register_comparison( \
-        {metric, ours, peer, peer_bm, unit, ::fovea::bench::Comparison::Kind::Rate, scale})
-#define FOVEA_BENCH_TIME(metric, ours, peer, peer_bm, unit, scale)                                     \
-    static const bool FOVEA_BENCH_CONCAT(fovea_bench_cmp_, __LINE__) = ::fovea::bench::register_comparison( \
-        {metric, ours, peer, peer_bm, unit, ::fovea::bench::Comparison::Kind::Time, scale})
+#define FOVEA_BENCH_RATE(metric, ours, peer, peer_bm, unit, scale)     \
+    static const bool FOVEA_BENCH_CONCAT(fovea_bench_cmp_, __LINE__) = \
+        ::fovea::bench::register_comparison(                           \
+            {metric, ours, peer, peer_bm, unit, ::fovea::bench::Comparison::Kind::Rate, scale})
+#define FOVEA_BENCH_TIME(metric, ours, peer, peer_bm, unit, scale)     \
+    static const bool FOVEA_BENCH_CONCAT(fovea_bench_cmp_, __LINE__) = \
+        ::fovea::bench::register_comparison(                           \
+            {metric, ours, peer, peer_bm, unit, ::fovea::bench::Comparison::Kind::Time, scale})

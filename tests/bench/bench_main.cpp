@@ -31,7 +31,7 @@ struct Measured {
 
 // Shows the usual console table and keeps each run's figures for the comparisons.
 class CollectingReporter : public benchmark::ConsoleReporter {
-public:
+  public:
     std::map<std::string, Measured> runs;
     void ReportRuns(const std::vector<Run>& reports) override {
         ConsoleReporter::ReportRuns(reports);
@@ -39,18 +39,23 @@ public:
             if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
             Measured m;
             m.ns_per_iteration = r.GetAdjustedRealTime() * multiplier(r.time_unit);
-            if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) m.items_per_second = it->second;
+            if (auto it = r.counters.find("items_per_second"); it != r.counters.end())
+                m.items_per_second = it->second;
             runs[r.benchmark_name()] = m;
         }
     }
 
-private:
+  private:
     static double multiplier(benchmark::TimeUnit unit) {
         switch (unit) {
-            case benchmark::kNanosecond: return 1.0;
-            case benchmark::kMicrosecond: return 1e3;
-            case benchmark::kMillisecond: return 1e6;
-            case benchmark::kSecond: return 1e9;
+            case benchmark::kNanosecond:
+                return 1.0;
+            case benchmark::kMicrosecond:
+                return 1e3;
+            case benchmark::kMillisecond:
+                return 1e6;
+            case benchmark::kSecond:
+                return 1e9;
         }
         return 1.0;
     }
@@ -75,7 +80,8 @@ void report(std::string_view metric, double ours, std::string_view peer, double 
     }
     if (fresh) fmt::print(f, "metric\tours\tpeer\tpeer_value\tunit\tratio\n");
     const double ratio = better == Better::Higher ? ours / peer_value : peer_value / ours;
-    fmt::print(f, "{}\t{:.4g}\t{}\t{:.4g}\t{}\t{:.3g}\n", metric, ours, peer, peer_value, unit, ratio);
+    fmt::print(f, "{}\t{:.4g}\t{}\t{:.4g}\t{}\t{:.3g}\n", metric, ours, peer, peer_value, unit,
+               ratio);
     std::fclose(f);
 }
 
@@ -92,7 +98,8 @@ int main(int argc, char** argv) {
         const auto ours = reporter.runs.find(c.ours_benchmark);
         const auto peer = reporter.runs.find(c.peer_benchmark);
         if (ours == reporter.runs.end() || peer == reporter.runs.end()) {
-            fmt::print(stderr, "bench: no result for '{}' or '{}'\n", c.ours_benchmark, c.peer_benchmark);
+            fmt::print(stderr, "bench: no result for '{}' or '{}'\n", c.ours_benchmark,
+                       c.peer_benchmark);
             ++missing;
             continue;
         }

@@ -31,14 +31,18 @@ fovea::models::HistoryPolicy small_history() {
 
 fovea::models::SignalRegistry registry_of(SignalId n) {
     fovea::models::SignalRegistry r;
-    for (SignalId i = 0; i < n; ++i) (void)r.add({.name = "s" + std::to_string(i), .expected_period_ns = 1'000'000});
+    for (SignalId i = 0; i < n; ++i)
+        (void)r.add({.name = "s" + std::to_string(i), .expected_period_ns = 1'000'000});
     return r;
 }
 
 std::vector<Sample> batch_from(std::int64_t t0) {
     std::vector<Sample> b(kBatch);
     for (std::size_t k = 0; k < kBatch; ++k)
-        b[k] = {t0 + static_cast<std::int64_t>(k / kSignals), 1.0, static_cast<SignalId>(k % kSignals), {}};
+        b[k] = {t0 + static_cast<std::int64_t>(k / kSignals),
+                1.0,
+                static_cast<SignalId>(k % kSignals),
+                {}};
     return b;
 }
 
@@ -60,7 +64,8 @@ void BM_EngineAppend(benchmark::State& state) {
         engine.step(runtime::kDataDriven);
         total += 64 * kBatch;
     }
-    if (engine.stats().appended != static_cast<std::uint64_t>(total)) state.SkipWithError("samples lost");
+    if (engine.stats().appended != static_cast<std::uint64_t>(total))
+        state.SkipWithError("samples lost");
     state.SetItemsProcessed(total);
 }
 BENCHMARK(BM_EngineAppend)->UseRealTime();
@@ -113,7 +118,8 @@ void BM_IngestEndToEnd(benchmark::State& state) {
         for (auto& th : producers) th.join();
         done.store(true);
         engine_thread.join();
-        if (engine.stats().appended != 2u * kBatchesPerProducer * kBatch) state.SkipWithError("samples lost");
+        if (engine.stats().appended != 2u * kBatchesPerProducer * kBatch)
+            state.SkipWithError("samples lost");
     }
     state.SetItemsProcessed(state.iterations() * 2 * 256 * static_cast<std::int64_t>(kBatch));
 }
@@ -152,9 +158,11 @@ void BM_LockfreeEndToEnd(benchmark::State& state) {
 }
 BENCHMARK(BM_LockfreeEndToEnd)->UseRealTime()->Unit(benchmark::kMillisecond);
 
-FOVEA_BENCH_RATE("engine thread append", "BM_EngineAppend/real_time", "boost::lockfree::queue per sample",
-                 "BM_LockfreeQueueAppend/real_time", "Msamples/s", 1e-6);
+FOVEA_BENCH_RATE("engine thread append", "BM_EngineAppend/real_time",
+                 "boost::lockfree::queue per sample", "BM_LockfreeQueueAppend/real_time",
+                 "Msamples/s", 1e-6);
 FOVEA_BENCH_RATE("ingest end to end (2 producers)", "BM_IngestEndToEnd/real_time",
-                 "boost::lockfree::queue per sample", "BM_LockfreeEndToEnd/real_time", "Msamples/s", 1e-6);
+                 "boost::lockfree::queue per sample", "BM_LockfreeEndToEnd/real_time", "Msamples/s",
+                 1e-6);
 
 }  // namespace

@@ -20,7 +20,9 @@ using fovea::models::Sample;
 constexpr std::size_t kCapacity = std::size_t{1} << 16;
 constexpr std::int64_t kWindow = 10'000;
 
-Sample nth(std::int64_t i) { return {i * 10, static_cast<double>(i), 0, {}}; }
+Sample nth(std::int64_t i) {
+    return {i * 10, static_cast<double>(i), 0, {}};
+}
 
 struct LockedHistory {
     std::shared_mutex mutex;
@@ -33,9 +35,8 @@ struct LockedHistory {
         std::shared_lock lock(mutex);
         auto by_time = [](const Sample& s, std::int64_t t) { return s.t_ns < t; };
         const auto first = std::lower_bound(buffer.begin(), buffer.end(), from, by_time);
-        const auto last = std::upper_bound(first, buffer.end(), to, [](std::int64_t t, const Sample& s) {
-            return t < s.t_ns;
-        });
+        const auto last = std::upper_bound(
+            first, buffer.end(), to, [](std::int64_t t, const Sample& s) { return t < s.t_ns; });
         out.assign(first, last);
     }
 };
@@ -92,7 +93,7 @@ BENCHMARK(BM_LockedWindow10k);
 
 FOVEA_BENCH_RATE("ring append", "BM_RingPush", "circular_buffer+shared_mutex", "BM_LockedPush",
                  "Msamples/s", 1e-6);
-FOVEA_BENCH_TIME("ring window read (10,000 samples)", "BM_RingWindow10k", "circular_buffer+shared_mutex",
-                 "BM_LockedWindow10k", "us", 1e-3);
+FOVEA_BENCH_TIME("ring window read (10,000 samples)", "BM_RingWindow10k",
+                 "circular_buffer+shared_mutex", "BM_LockedWindow10k", "us", 1e-3);
 
 }  // namespace

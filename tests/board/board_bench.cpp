@@ -7,8 +7,8 @@
 
 #include <QApplication>
 #include <QImage>
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
 #include <thread>
 
 #include "runtime/app/board/board_view.h"
@@ -40,17 +40,22 @@ struct LiveDemo {
 
     explicit LiveDemo(bool static_cache) {
         application();
-        static const auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml").value();
+        static const auto project =
+            runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml").value();
         runtime::SessionOptions options;
         options.sim_speed = kSpeed;
         session = runtime::Session::create(project, options).value();
-        auto content = runtime::app::board::build_board_content(session->project(), session->registry()).value();
+        auto content =
+            runtime::app::board::build_board_content(session->project(), session->registry())
+                .value();
         for (auto& g : content.groups)
             for (std::size_t level = 0; level < g.tree->level_count(); ++level)
-                for (auto& instrument : g.tree->instruments(level)) instrument.set_static_cache(static_cache);
+                for (auto& instrument : g.tree->instruments(level))
+                    instrument.set_static_cache(static_cache);
         view = std::make_unique<runtime::app::board::BoardView>(
             session->project(), std::move(content),
-            runtime::app::board::BoardFeeds{&session->engine().model(), &session->alarms(), &session->doi()});
+            runtime::app::board::BoardFeeds{&session->engine().model(), &session->alarms(),
+                                            &session->doi()});
         view->resize(kSize);
         session->start();
         // Into the scenario, so alarms put groups at their finer levels.
@@ -58,7 +63,6 @@ struct LiveDemo {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     ~LiveDemo() { session->stop(); }
-
 };
 
 void run_frames(benchmark::State& state, bool static_cache) {
@@ -71,8 +75,12 @@ void run_frames(benchmark::State& state, bool static_cache) {
     }
 }
 
-void BM_BoardFrame(benchmark::State& state) { run_frames(state, true); }
-void BM_BoardFrameNaive(benchmark::State& state) { run_frames(state, false); }
+void BM_BoardFrame(benchmark::State& state) {
+    run_frames(state, true);
+}
+void BM_BoardFrameNaive(benchmark::State& state) {
+    run_frames(state, false);
+}
 BENCHMARK(BM_BoardFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_BoardFrameNaive)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
@@ -99,14 +107,15 @@ void BM_DisplayLatency(benchmark::State& state) {
     const double p95 = latencies[latencies.size() * 95 / 100];
     state.counters["latency_median_ms"] = median;
     state.counters["latency_p95_ms"] = p95;
-    fovea::bench::report("display latency at 10x, median (data time to paint)", median, "60 Hz frame budget",
+    fovea::bench::report("display latency at 10x, median (data time to paint)", median,
+                         "60 Hz frame budget", 1000.0 / 60.0, "ms", fovea::bench::Better::Lower);
+    fovea::bench::report("display latency at 10x, 95th percentile", p95, "60 Hz frame budget",
                          1000.0 / 60.0, "ms", fovea::bench::Better::Lower);
-    fovea::bench::report("display latency at 10x, 95th percentile", p95, "60 Hz frame budget", 1000.0 / 60.0, "ms",
-                         fovea::bench::Better::Lower);
 }
 BENCHMARK(BM_DisplayLatency)->Iterations(300)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-FOVEA_BENCH_TIME("board frame at 1920x1080, demo at 10x (tick + paint)", "BM_BoardFrame/min_time:2.000/real_time",
-                 "board without static caches", "BM_BoardFrameNaive/min_time:2.000/real_time", "ms", 1e-6);
+FOVEA_BENCH_TIME("board frame at 1920x1080, demo at 10x (tick + paint)",
+                 "BM_BoardFrame/min_time:2.000/real_time", "board without static caches",
+                 "BM_BoardFrameNaive/min_time:2.000/real_time", "ms", 1e-6);
 
 }  // namespace

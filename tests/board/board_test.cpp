@@ -286,7 +286,9 @@ TEST(MainWindow, TheWholeWindowAtOneHundredSeconds) {
     // The signal browser shares the right side with the overview and still shows
     // ten rows or more (four, when Qt shared the height by the overview's size hint).
     const QTableView* signal_rows = window->signal_browser().view();
-    EXPECT_GE(signal_rows->viewport()->height() / signal_rows->verticalHeader()->defaultSectionSize(), 10);
+    EXPECT_GE(
+        signal_rows->viewport()->height() / signal_rows->verticalHeader()->defaultSectionSize(),
+        10);
     // The coolant alarm is in the list, and its group is shown in more detail than the
     // coarsest level, as are the groups without alarms.
     const QAbstractItemModel* alarms = window->alarm_list().view()->model();

@@ -47,7 +47,8 @@ std::vector<can::CanFrame> frames_for(const std::vector<can::Database>& dbs) {
             if (m.signals.empty()) continue;
             can::CanFrame f;
             f.id = m.id;
-            f.flags = (m.extended ? can::CanFrame::kExtended : 0) | (m.size > 8 ? can::CanFrame::kFd : 0);
+            f.flags =
+                (m.extended ? can::CanFrame::kExtended : 0) | (m.size > 8 ? can::CanFrame::kFd : 0);
             f.len = static_cast<std::uint8_t>(m.size);
             for (auto& b : f.data) b = static_cast<std::uint8_t>(rng());
             frames.push_back(f);
@@ -74,7 +75,8 @@ void BM_DecodeRealDbcs(benchmark::State& state) {
         count += frames.size();
     }
     state.SetItemsProcessed(static_cast<std::int64_t>(signals));
-    state.counters["frames/s"] = benchmark::Counter(static_cast<double>(count), benchmark::Counter::kIsRate);
+    state.counters["frames/s"] =
+        benchmark::Counter(static_cast<double>(count), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DecodeRealDbcs);
 
@@ -96,18 +98,22 @@ void BM_DecodeRealDbcsBitByBit(benchmark::State& state) {
     for (auto _ : state) {
         for (const auto& f : frames) {
             const int m = lookup.find(f);
-            for (std::uint32_t i = range[static_cast<std::size_t>(m)].first; i < range[static_cast<std::size_t>(m)].second; ++i) {
+            for (std::uint32_t i = range[static_cast<std::size_t>(m)].first;
+                 i < range[static_cast<std::size_t>(m)].second; ++i) {
                 const auto& s = *lookup.signal(i).def;
                 std::uint64_t v = 0;
                 if (s.order == can::ByteOrder::LittleEndian) {
                     for (std::size_t k = 0; k < bits[i].size(); ++k)
-                        v |= static_cast<std::uint64_t>((f.data[bits[i][k] / 8] >> (bits[i][k] % 8)) & 1) << k;
+                        v |= static_cast<std::uint64_t>(
+                                 (f.data[bits[i][k] / 8] >> (bits[i][k] % 8)) & 1)
+                             << k;
                 } else {
                     for (int pos : bits[i]) v = v << 1 | ((f.data[pos / 8] >> (pos % 8)) & 1);
                 }
                 double x = static_cast<double>(v);
                 if (s.is_signed && s.length < 64 && (v >> (s.length - 1)) & 1)
-                    x = static_cast<double>(static_cast<std::int64_t>(v | (~std::uint64_t{0} << s.length)));
+                    x = static_cast<double>(
+                        static_cast<std::int64_t>(v | (~std::uint64_t{0} << s.length)));
                 benchmark::DoNotOptimize(x * s.factor + s.offset);
                 ++signals;
             }
@@ -117,8 +123,8 @@ void BM_DecodeRealDbcsBitByBit(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeRealDbcsBitByBit);
 
-FOVEA_BENCH_RATE("CAN decode, real DBCs (toyota+hyundai)", "BM_DecodeRealDbcs", "bit-by-bit decoder",
-                 "BM_DecodeRealDbcsBitByBit", "Msignals/s", 1e-6);
+FOVEA_BENCH_RATE("CAN decode, real DBCs (toyota+hyundai)", "BM_DecodeRealDbcs",
+                 "bit-by-bit decoder", "BM_DecodeRealDbcsBitByBit", "Msignals/s", 1e-6);
 
 // ---- logs ---------------------------------------------------------------------------
 
@@ -137,7 +143,8 @@ const Logs& logs() {
         fovea::models::Diagnostics d;
         auto link = sim::DemoCanLink::create(*sim::load_sim_dbc({}, d));
         std::vector<fovea::models::SignalId> ids(sim::demo_signals().size());
-        for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<fovea::models::SignalId>(i);
+        for (std::size_t i = 0; i < ids.size(); ++i)
+            ids[i] = static_cast<fovea::models::SignalId>(i);
         sim::DemoVehicle vehicle(ids, 1, 1'700'000'000'000'000'000);
         std::FILE* f = std::fopen(out.candump.c_str(), "wb");
         can::CandumpWriter writer(f);
@@ -152,8 +159,10 @@ const Logs& logs() {
         }
         out.frames = writer.frames_written();
         std::fclose(f);
-        const std::string cmd = "log2asc -I " + out.candump + " -O " + out.asc + " vcan0 2>/dev/null";
-        if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "can_bench: log2asc failed; ASC rows skipped\n");
+        const std::string cmd =
+            "log2asc -I " + out.candump + " -O " + out.asc + " vcan0 2>/dev/null";
+        if (std::system(cmd.c_str()) != 0)
+            std::fprintf(stderr, "can_bench: log2asc failed; ASC rows skipped\n");
         return out;
     }();
     return l;
@@ -165,7 +174,8 @@ can::Decoder demo_decoder() {
 }
 
 // One pass over a log: read every frame and decode it. Returns frames per second.
-double parse_and_decode_once(can::Decoder& decoder, const std::string& path, std::uint64_t* bytes = nullptr) {
+double parse_and_decode_once(can::Decoder& decoder, const std::string& path,
+                             std::uint64_t* bytes = nullptr) {
     std::vector<can::CanFrame> batch(1024);
     std::vector<can::DecodedValue> values(decoder.max_signals());
     const auto start = std::chrono::steady_clock::now();
@@ -176,7 +186,8 @@ double parse_and_decode_once(can::Decoder& decoder, const std::string& path, std
             decoder.decode(batch[i], values);
             benchmark::DoNotOptimize(values.data());
         }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (bytes) *bytes = (*reader)->stats().bytes;
     return static_cast<double>((*reader)->stats().frames) / s;
 }
@@ -192,16 +203,21 @@ void parse_and_decode(benchmark::State& state, const std::string& path) {
     state.SetBytesProcessed(static_cast<std::int64_t>(total_bytes));
 }
 
-void BM_CandumpParseDecode(benchmark::State& state) { parse_and_decode(state, logs().candump); }
+void BM_CandumpParseDecode(benchmark::State& state) {
+    parse_and_decode(state, logs().candump);
+}
 BENCHMARK(BM_CandumpParseDecode)->Unit(benchmark::kMillisecond);
-void BM_AscParseDecode(benchmark::State& state) { parse_and_decode(state, logs().asc); }
+void BM_AscParseDecode(benchmark::State& state) {
+    parse_and_decode(state, logs().asc);
+}
 BENCHMARK(BM_AscParseDecode)->Unit(benchmark::kMillisecond);
 
 // python-can reading the same file, timed inside Python (interpreter start excluded).
 double python_can_frames_per_second(const std::string& path, bool asc) {
-    const std::string script = std::string("import can,time,sys;p=sys.argv[1];t=time.perf_counter();") +
-                               "n=sum(1 for _ in can." + (asc ? "ASCReader" : "CanutilsLogReader") +
-                               "(p));print(n/(time.perf_counter()-t))";
+    const std::string script =
+        std::string("import can,time,sys;p=sys.argv[1];t=time.perf_counter();") +
+        "n=sum(1 for _ in can." + (asc ? "ASCReader" : "CanutilsLogReader") +
+        "(p));print(n/(time.perf_counter()-t))";
     const std::string cmd = "/usr/bin/python3 -c '" + script + "' " + path;
     std::FILE* p = popen(cmd.c_str(), "r");
     if (!p) return 0;
@@ -219,10 +235,14 @@ void BM_CompareWithPythonCan(benchmark::State& state) {
             const std::string& path = asc ? logs().asc : logs().candump;
             if (!std::filesystem::exists(path)) continue;
             double ours = 0;
-            for (int round = 0; round < 5; ++round) ours = std::max(ours, parse_and_decode_once(decoder, path));
+            for (int round = 0; round < 5; ++round)
+                ours = std::max(ours, parse_and_decode_once(decoder, path));
             const double peer = python_can_frames_per_second(path, asc);
-            fovea::bench::report(asc ? "ASC parse+decode (log2asc of the demo log)" : "candump parse+decode (demo bus, 10 min)",
-                                 ours * 1e-6, asc ? "python-can ASCReader (parse only)" : "python-can CanutilsLogReader (parse only)",
+            fovea::bench::report(asc ? "ASC parse+decode (log2asc of the demo log)"
+                                     : "candump parse+decode (demo bus, 10 min)",
+                                 ours * 1e-6,
+                                 asc ? "python-can ASCReader (parse only)"
+                                     : "python-can CanutilsLogReader (parse only)",
                                  peer * 1e-6, "Mframes/s", fovea::bench::Better::Higher);
             state.counters[asc ? "asc_ratio" : "candump_ratio"] = peer > 0 ? ours / peer : 0;
         }

@@ -11,7 +11,9 @@ namespace {
 
 using test::data_path;
 
-Database parse(std::string_view text, models::Diagnostics& d) { return parse_dbc(text, "t.dbc", d); }
+Database parse(std::string_view text, models::Diagnostics& d) {
+    return parse_dbc(text, "t.dbc", d);
+}
 
 const DbcSignal* find_signal(const DbcMessage& m, std::string_view name) {
     for (const auto& s : m.signals)
@@ -90,10 +92,11 @@ TEST(Dbc, UsesGenMsgCycleTimeAndVFrameFormat) {
 TEST(Dbc, J1939FromProtocolType) {
     models::Diagnostics d;
     EXPECT_TRUE(load_dbc(data_path("dbc/cantools__j1939.dbc"), d)->j1939);
-    EXPECT_TRUE(load_dbc(data_path("dbc/csselectronics__CSS-Electronics-SAE-J1939-DEMO.dbc"), d)->j1939);
+    EXPECT_TRUE(
+        load_dbc(data_path("dbc/csselectronics__CSS-Electronics-SAE-J1939-DEMO.dbc"), d)->j1939);
     EXPECT_FALSE(load_dbc(data_path("dbc/cantools__motohawk.dbc"), d)->j1939);
-    EXPECT_EQ(j1939_pgn(0x0CF00400), 0xF004u);   // PDU2: the group extension stays
-    EXPECT_EQ(j1939_pgn(0x18EAFF00), 0xEA00u);   // PDU1: the destination address goes
+    EXPECT_EQ(j1939_pgn(0x0CF00400), 0xF004u);  // PDU2: the group extension stays
+    EXPECT_EQ(j1939_pgn(0x18EAFF00), 0xEA00u);  // PDU1: the destination address goes
 }
 
 TEST(Dbc, LongNamesReplaceTheShortenedOnes) {
@@ -114,11 +117,15 @@ TEST(Dbc, LongNamesReplaceTheShortenedOnes) {
 }
 
 TEST(Dbc, Cp1252CommentsBecomeUtf8) {
-    const std::string text = "BU_: N\nCM_ BU_ N \"caf\xE9 \x80 \x93\";\nBO_ 1 M: 8 N\n SG_ T : 0|8@1+ (1,0) [0|0] \"\xB0" "C\" N\n";
+    const std::string text =
+        "BU_: N\nCM_ BU_ N \"caf\xE9 \x80 \x93\";\nBO_ 1 M: 8 N\n SG_ T : 0|8@1+ (1,0) [0|0] \"\xB0"
+        "C\" N\n";
     models::Diagnostics d;
     const auto db = parse(text, d);
     EXPECT_FALSE(d.has_errors()) << d.str();
-    EXPECT_EQ(db.messages.at(0).signals.at(0).unit, "\xC2\xB0" "C");  // degree sign
+    EXPECT_EQ(db.messages.at(0).signals.at(0).unit,
+              "\xC2\xB0"
+              "C");  // degree sign
     models::Diagnostics d2;
     const auto real = load_dbc(data_path("dbc/cantools__cp1252.dbc"), d2);
     ASSERT_TRUE(real);
@@ -138,8 +145,10 @@ TEST(Dbc, MultiplexingSimpleExtendedAndCascaded) {
     EXPECT_EQ(m->signals.at(static_cast<std::size_t>(s4.mux_switch)).name, "S1");
     const auto* shared = db->find_message("Shared");
     const auto& ranged = *find_signal(*shared, "S1");
-    EXPECT_EQ(ranged.mux_ranges, (std::vector<std::pair<std::uint64_t, std::uint64_t>>{{1, 1}, {3, 3}}));
-    EXPECT_EQ(find_signal(*shared, "S2")->mux_ranges, (std::vector<std::pair<std::uint64_t, std::uint64_t>>{{2, 5}}));
+    EXPECT_EQ(ranged.mux_ranges,
+              (std::vector<std::pair<std::uint64_t, std::uint64_t>>{{1, 1}, {3, 3}}));
+    EXPECT_EQ(find_signal(*shared, "S2")->mux_ranges,
+              (std::vector<std::pair<std::uint64_t, std::uint64_t>>{{2, 5}}));
     EXPECT_EQ(find_signal(*db->find_message("ExtendedTypes"), "S10")->type, ValueType::Float32);
     EXPECT_TRUE(d.items().empty()) << d.str();  // nested muxes that never coexist do not "overlap"
 }
@@ -157,17 +166,19 @@ TEST(Dbc, ReportsLayoutProblemsWithLocations) {
     models::Diagnostics d;
     const auto db = load_dbc(data_path("dbc/cantools__bad_message_length.dbc"), d);
     ASSERT_EQ(d.items().size(), 1u);
-    EXPECT_NE(d.items()[0].str().find("cantools__bad_message_length.dbc:40:2: warning: signal 'Signal1' (bit 8) "
-                                      "does not fit in the 1-byte message 'Message1'"),
+    EXPECT_NE(d.items()[0].str().find(
+                  "cantools__bad_message_length.dbc:40:2: warning: signal 'Signal1' (bit 8) "
+                  "does not fit in the 1-byte message 'Message1'"),
               std::string::npos);
     models::Diagnostics d199;
     const auto broken = load_dbc(data_path("dbc/cantools__issue_199.dbc"), d199);
     ASSERT_TRUE(broken);
     EXPECT_TRUE(broken->messages.empty());  // every message has a standard ID above 0x7FF
     ASSERT_FALSE(d199.items().empty());
-    EXPECT_NE(d199.items()[0].str().find("issue_199.dbc:45:5: warning: standard message ID 0x10630000 of "
-                                         "'DriverDoorStatus' is longer than 11 bits"),
-              std::string::npos);
+    EXPECT_NE(
+        d199.items()[0].str().find("issue_199.dbc:45:5: warning: standard message ID 0x10630000 of "
+                                   "'DriverDoorStatus' is longer than 11 bits"),
+        std::string::npos);
 }
 
 TEST(Dbc, SyntaxErrorsAreLocatedAndParsingGoesOn) {
@@ -178,8 +189,8 @@ TEST(Dbc, SyntaxErrorsAreLocatedAndParsingGoesOn) {
         " SG_ Y : 8|8@1+ (1,0 [0|0] \"\" N\n"     // missing ')'
         " SG_ Z : 16|70@1+ (1,0) [0|0] \"\" N\n"  // 70 bits
         " SG_ W : 0|8@1+ (1,0) [0|0] \"\" N\n"
-        " SG_ V : 4|8@1+ (1,0) [0|0] \"\" N\n"    // overlaps W
-        "BO_ 4000 B: 9 N\n"                       // standard ID too long, DLC 9 not legal
+        " SG_ V : 4|8@1+ (1,0) [0|0] \"\" N\n"  // overlaps W
+        "BO_ 4000 B: 9 N\n"                     // standard ID too long, DLC 9 not legal
         "BO_ 11 C: 9 N\n"
         "VAL_ 99 Q 1 \"x\";\n";
     models::Diagnostics d;
@@ -187,11 +198,17 @@ TEST(Dbc, SyntaxErrorsAreLocatedAndParsingGoesOn) {
     std::vector<std::string> got;
     for (const auto& i : d.items()) got.push_back(i.str());
     ASSERT_EQ(got.size(), 7u) << d.str();
-    EXPECT_EQ(got[0], "t.dbc:3:14: error: the byte order must be 1 (Intel, little endian) or 0 (Motorola, big endian)");
+    EXPECT_EQ(got[0],
+              "t.dbc:3:14: error: the byte order must be 1 (Intel, little endian) or 0 (Motorola, "
+              "big endian)");
     EXPECT_EQ(got[1], "t.dbc:4:22: error: expected ')' after the offset, found '['");
     EXPECT_EQ(got[2], "t.dbc:5:13: error: signal 'Z' is 70 bits long; Fovea decodes 1 to 64");
-    EXPECT_NE(got[3].find("t.dbc:8:5: warning: standard message ID 0xFA0 of 'B' is longer than 11 bits"), std::string::npos);
-    EXPECT_EQ(got[4], "t.dbc:9:11: warning: message 'C' has size 9, which is not a CAN or CAN FD length (0..8, 12, 16, 20, 24, 32, 48, 64)");
+    EXPECT_NE(
+        got[3].find("t.dbc:8:5: warning: standard message ID 0xFA0 of 'B' is longer than 11 bits"),
+        std::string::npos);
+    EXPECT_EQ(got[4],
+              "t.dbc:9:11: warning: message 'C' has size 9, which is not a CAN or CAN FD length "
+              "(0..8, 12, 16, 20, 24, 32, 48, 64)");
     EXPECT_EQ(got[5], "t.dbc:10:6: warning: no message with ID 99 (BO_ 99) in this file");
     EXPECT_EQ(got[6], "t.dbc:7:2: warning: signals 'W' and 'V' of message 'A' overlap (bit 4)");
     ASSERT_EQ(db.messages.size(), 2u);

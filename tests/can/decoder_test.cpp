@@ -28,7 +28,9 @@ CanFrame frame(std::uint32_t id, bool extended, std::string_view hex) {
     f.flags = extended ? CanFrame::kExtended : 0;
     f.len = static_cast<std::uint8_t>(hex.size() / 2);
     if (f.len > 8) f.flags |= CanFrame::kFd;
-    for (std::size_t i = 0; i < f.len; ++i) f.data[i] = static_cast<std::uint8_t>(std::stoul(std::string(hex.substr(2 * i, 2)), nullptr, 16));
+    for (std::size_t i = 0; i < f.len; ++i)
+        f.data[i] =
+            static_cast<std::uint8_t>(std::stoul(std::string(hex.substr(2 * i, 2)), nullptr, 16));
     return f;
 }
 
@@ -59,14 +61,17 @@ TEST(Decoder, DecodesWhatTheDbcAuthorsAssert) {
         std::map<std::string, std::pair<double, std::string>> got;
         for (std::size_t i = 0; i < n; ++i) {
             const std::string* label = decoder.label(values[i]);
-            got[decoder.signal(values[i].signal).def->name] = {values[i].value, label ? *label : ""};
+            got[decoder.signal(values[i].signal).def->name] = {values[i].value,
+                                                               label ? *label : ""};
         }
         std::map<std::string, std::pair<double, std::string>> want;
         if (cols[4] != "-")
             for (const auto& item : split(cols[4], ';')) {
                 const auto eq = item.find('='), colon = item.find(':');
-                const std::string value = item.substr(eq + 1, colon == std::string::npos ? std::string::npos : colon - eq - 1);
-                want[item.substr(0, eq)] = {std::stod(value), colon == std::string::npos ? "" : item.substr(colon + 1)};
+                const std::string value = item.substr(
+                    eq + 1, colon == std::string::npos ? std::string::npos : colon - eq - 1);
+                want[item.substr(0, eq)] = {
+                    std::stod(value), colon == std::string::npos ? "" : item.substr(colon + 1)};
             }
         ASSERT_EQ(got.size(), want.size());
         for (const auto& [name, v] : want) {
@@ -107,7 +112,8 @@ TEST(Decoder, CountsUnknownRemoteAndErrorFrames) {
     Decoder::Result r{};
     EXPECT_EQ(decoder.decode(frame(0x1F1, false, "00"), v, &r), 0u);
     EXPECT_EQ(r, Decoder::Result::Unknown);
-    EXPECT_EQ(decoder.decode(frame(0x1F0, true, "00"), v, &r), 0u);  // same number, extended: another ID
+    EXPECT_EQ(decoder.decode(frame(0x1F0, true, "00"), v, &r),
+              0u);  // same number, extended: another ID
     EXPECT_EQ(r, Decoder::Result::Unknown);
     auto remote = frame(0x1F0, false, "");
     remote.flags |= CanFrame::kRemote;
@@ -183,7 +189,8 @@ TEST(Decoder, MatchesABitByBitReferenceAtEveryPositionAndLength) {
                 for (std::size_t i = 0; i < n; ++i) {
                     const auto& s = *decoder.signal(values[i].signal).def;
                     std::uint64_t want = reference_raw(s, f.data);
-                    if (s.is_signed && length < 64 && (want >> (length - 1)) & 1) want |= ~std::uint64_t{0} << length;
+                    if (s.is_signed && length < 64 && (want >> (length - 1)) & 1)
+                        want |= ~std::uint64_t{0} << length;
                     ASSERT_EQ(static_cast<std::uint64_t>(values[i].raw), want)
                         << s.name << " length " << length << (order ? " Motorola" : " Intel");
                 }

@@ -59,8 +59,8 @@ std::vector<CanFrame> demo_frames(std::int64_t until) {
     return frames;
 }
 
-std::string write(const std::vector<CanFrame>& frames, const std::string& name, std::string_view iface,
-                  int parity = -1) {
+std::string write(const std::vector<CanFrame>& frames, const std::string& name,
+                  std::string_view iface, int parity = -1) {
     const std::string path = ::testing::TempDir() + "/" + name;
     std::FILE* f = std::fopen(path.c_str(), "wb");
     CandumpWriter w(f);
@@ -74,7 +74,8 @@ std::vector<models::Sample> run(LogSourceConfig config) {
     LogSource source(std::move(config));
     CountingSink sink;
     source.start(sink);
-    for (int i = 0; i < 2000 && !source.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    for (int i = 0; i < 2000 && !source.finished(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
     source.stop();
     EXPECT_TRUE(source.finished());
     EXPECT_EQ(source.status().state, LinkState::Finished);
@@ -100,7 +101,8 @@ TEST(LogSource, ReplaysADemoLogIntoTheSinkWithNothingLost) {
     c.logs = {path};
     c.buses.push_back(demo_bus("vcan0", registry));
     ASSERT_TRUE(registry.find("engine_speed"));  // unique names stay plain
-    EXPECT_EQ(registry.info(*registry.find("engine_speed")).expected_period_ns, 10'000'000);  // GenMsgCycleTime
+    EXPECT_EQ(registry.info(*registry.find("engine_speed")).expected_period_ns,
+              10'000'000);  // GenMsgCycleTime
     const auto got = run(c);
     Decoder reference({demo_db()}, {});
     std::vector<DecodedValue> v(reference.max_signals());
@@ -131,7 +133,8 @@ TEST(LogSource, MergesLogsInTimeOrderAndCountsUnmappedBuses) {
     LogSource source(c);
     CountingSink sink;
     source.start(sink);
-    for (int i = 0; i < 2000 && !source.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    for (int i = 0; i < 2000 && !source.finished(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
     source.stop();
     ASSERT_TRUE(source.finished());
     EXPECT_FALSE(sink.out_of_order) << "samples and marks in time order";
@@ -155,13 +158,15 @@ TEST(LogSource, ReportsMissingLogsAndMalformedLines) {
     LogSource source(c);
     CountingSink sink;
     source.start(sink);
-    for (int i = 0; i < 1000 && !source.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    for (int i = 0; i < 1000 && !source.finished(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
     source.stop();
     EXPECT_EQ(source.status().errors, 1u);
     EXPECT_EQ(sink.got.size(), 1u);  // message 0x100 carries engine_speed
     const auto d = source.diagnostics();
     ASSERT_EQ(d.items().size(), 2u);
-    EXPECT_NE(d.str().find("/nonexistent/fovea.log: error: cannot open the log"), std::string::npos);
+    EXPECT_NE(d.str().find("/nonexistent/fovea.log: error: cannot open the log"),
+              std::string::npos);
     EXPECT_NE(d.str().find("fovea_bad.log:2:18: error:"), std::string::npos);
     std::filesystem::remove(path);
 }

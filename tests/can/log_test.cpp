@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
 #include "adapters/can/asc.h"
 #include "adapters/can/candump.h"
@@ -33,16 +33,19 @@ TEST_P(RealLog, ReadsTheFramesPythonCanReads) {
     auto reader = open_or_fail(data_path("logs/" + name));
     ASSERT_TRUE(reader);
     const auto frames = read_all(*reader);
-    EXPECT_EQ(frames_csv(*reader, frames), read_text(data_path("expected/" + name + ".frames.csv")));
+    EXPECT_EQ(frames_csv(*reader, frames),
+              read_text(data_path("expected/" + name + ".frames.csv")));
     EXPECT_EQ(reader->stats().malformed, 0u) << reader->diagnostics().str();
     EXPECT_EQ(reader->stats().frames, frames.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Logs, RealLog,
-                         ::testing::Values("canboat__candumpSample3.txt", "canboat__candump-fast.txt",
-                                           "prettyj1939__candump.log", "prettyj1939__test_dm1.log",
-                                           "pythoncan__logfile.asc", "pythoncan__test_CanFdMessage.asc",
-                                           "pythoncan__test_CanRemoteMessage.asc", "pythoncan__issue_1299.asc",
+                         ::testing::Values("canboat__candumpSample3.txt",
+                                           "canboat__candump-fast.txt", "prettyj1939__candump.log",
+                                           "prettyj1939__test_dm1.log", "pythoncan__logfile.asc",
+                                           "pythoncan__test_CanFdMessage.asc",
+                                           "pythoncan__test_CanRemoteMessage.asc",
+                                           "pythoncan__issue_1299.asc",
                                            "pythoncan__single_frame.asc"));
 
 TEST(CandumpReader, SkipsCommentsAndBlankLinesAndCountsThem) {
@@ -58,13 +61,13 @@ TEST(CandumpReader, SkipsCommentsAndBlankLinesAndCountsThem) {
 TEST(CandumpReader, ReportsMalformedLinesWithLineAndColumnAndContinues) {
     const std::string text =
         "(1.000000) can0 123#11\n"
-        "(1.000001) can0 12#11\n"            // 2-digit ID
-        "(1.000002) can0 123#1\n"            // odd number of hex digits
+        "(1.000001) can0 12#11\n"                   // 2-digit ID
+        "(1.000002) can0 123#1\n"                   // odd number of hex digits
         "(1.000003) can0 123#112233445566778899\n"  // 9 bytes
-        "(1.00000x) can0 123#11\n"           // bad timestamp
-        "(1.000004) can0\n"                  // no frame
-        "(1.000005) can0 800#11\n"           // standard ID above 7FF
-        "(1.000006) can0 123##\n"            // FD without flags
+        "(1.00000x) can0 123#11\n"                  // bad timestamp
+        "(1.000004) can0\n"                         // no frame
+        "(1.000005) can0 800#11\n"                  // standard ID above 7FF
+        "(1.000006) can0 123##\n"                   // FD without flags
         "(1.000007) can1 456#22\n";
     auto reader = read_log_memory(text, LogFormat::Candump, "t.log");
     std::vector<std::uint64_t> lines;
@@ -76,7 +79,9 @@ TEST(CandumpReader, ReportsMalformedLinesWithLineAndColumnAndContinues) {
     EXPECT_EQ(reader->stats().malformed, 7u);
     const auto& d = reader->diagnostics().items();
     ASSERT_EQ(d.size(), 7u);
-    EXPECT_EQ(d[0].str(), "t.log:2:17: error: the identifier must be 3 (standard) or 8 (extended) hex digits before '#'");
+    EXPECT_EQ(d[0].str(),
+              "t.log:2:17: error: the identifier must be 3 (standard) or 8 (extended) hex digits "
+              "before '#'");
     EXPECT_EQ(d[1].str(), "t.log:3:21: error: data must be pairs of hex digits");
     EXPECT_EQ(d[2].line, 4);
     EXPECT_EQ(d[2].message, "a classic CAN frame has at most 8 data bytes");
@@ -88,11 +93,13 @@ TEST(CandumpReader, ReportsMalformedLinesWithLineAndColumnAndContinues) {
 
 TEST(CandumpReader, ReadsFdRemoteErrorAndLen8DlcFrames) {
     const std::string text =
-        "(1700000000.123456) vcan0 12345678##3" "000102030405060708090A0B0C0D0E0F\n"
+        "(1700000000.123456) vcan0 12345678##3"
+        "000102030405060708090A0B0C0D0E0F\n"
         "(1700000000.123457) vcan0 1F334455#R4\n"
         "(1700000000.123458) vcan0 20000080#0000000000000000\n"
         "(1700000000.123459) vcan0 123#11.22.33\n"
-        "(1700000000.123460) vcan0 123#1122334455667788_E R\n";  // trailing direction flag of newer candump
+        "(1700000000.123460) vcan0 123#1122334455667788_E R\n";  // trailing direction flag of newer
+                                                                 // candump
     auto reader = read_log_memory(text, LogFormat::Candump);
     const auto f = read_all(*reader);
     ASSERT_EQ(f.size(), 5u) << reader->diagnostics().str();
@@ -166,14 +173,34 @@ std::vector<CanFrame> varied_frames(std::size_t n) {
         f.t_ns = 1'700'000'000'000'000'000 + static_cast<std::int64_t>(i) * 1000;
         f.bus = static_cast<std::uint16_t>(i % 2);
         switch (i % 5) {
-            case 0: f.id = static_cast<std::uint32_t>(i % 0x800); f.len = static_cast<std::uint8_t>(i % 9); break;
-            case 1: f.id = static_cast<std::uint32_t>(i * 7919 % 0x20000000); f.flags = CanFrame::kExtended; f.len = 8; break;
-            case 2: f.id = 0x123; f.flags = CanFrame::kFd | (i % 3 ? CanFrame::kBrs : 0); f.len = 64; break;
-            case 3: f.id = 0x321; f.flags = CanFrame::kRemote; f.len = static_cast<std::uint8_t>(i % 9); break;
-            case 4: f.id = 0x4; f.flags = CanFrame::kError; f.len = 8; break;
+            case 0:
+                f.id = static_cast<std::uint32_t>(i % 0x800);
+                f.len = static_cast<std::uint8_t>(i % 9);
+                break;
+            case 1:
+                f.id = static_cast<std::uint32_t>(i * 7919 % 0x20000000);
+                f.flags = CanFrame::kExtended;
+                f.len = 8;
+                break;
+            case 2:
+                f.id = 0x123;
+                f.flags = CanFrame::kFd | (i % 3 ? CanFrame::kBrs : 0);
+                f.len = 64;
+                break;
+            case 3:
+                f.id = 0x321;
+                f.flags = CanFrame::kRemote;
+                f.len = static_cast<std::uint8_t>(i % 9);
+                break;
+            case 4:
+                f.id = 0x4;
+                f.flags = CanFrame::kError;
+                f.len = 8;
+                break;
         }
         if (!f.remote())
-            for (std::size_t b = 0; b < f.len; ++b) f.data[b] = static_cast<std::uint8_t>(i * 31 + b);
+            for (std::size_t b = 0; b < f.len; ++b)
+                f.data[b] = static_cast<std::uint8_t>(i * 31 + b);
         frames.push_back(f);
     }
     return frames;
@@ -242,7 +269,8 @@ TEST(CandumpWriter, OutputIsReadByCanUtilsLog2asc) {
     const std::string log = write_log(frames, "fovea_for_log2asc.log");
     const std::string asc = ::testing::TempDir() + "/fovea_from_log2asc.asc";
     const std::string command = "log2asc -I " + log + " -O " + asc + " can0 2>/dev/null";
-    ASSERT_EQ(std::system(command.c_str()), 0) << "log2asc (Debian can-utils) must be installed: make deps";
+    ASSERT_EQ(std::system(command.c_str()), 0)
+        << "log2asc (Debian can-utils) must be installed: make deps";
     auto reader = open_or_fail(asc);
     auto back = read_all(*reader);
     EXPECT_EQ(reader->stats().malformed, 0u) << reader->diagnostics().str();
@@ -268,7 +296,8 @@ TEST(AscReader, ReadsDecimalBaseAndRelativeTimestamps) {
         "   0.250000 2  1000x           Tx   d 1 16\n"
         "   0.250000 1  Statistic: D 0 R 0 XD 0 XR 0 E 0 O 0 B 0.00%\n"
         "   0.100000 1  291             Rx   d 3 1 2\n"  // one byte short
-        "   0.100000 CANFD   1 Rx        291  Name   0 0 9 12 1 2 3 4 5 6 7 8 9 10 11 12 0 0 1000 0\n"
+        "   0.100000 CANFD   1 Rx        291  Name   0 0 9 12 1 2 3 4 5 6 7 8 9 10 11 12 0 0 1000 "
+        "0\n"
         "garbage here\n";
     auto reader = read_log_memory(text, LogFormat::Asc, "t.asc");
     const auto f = read_all(*reader);
@@ -286,14 +315,16 @@ TEST(AscReader, ReadsDecimalBaseAndRelativeTimestamps) {
     EXPECT_EQ(f[2].data[11], 12);
     EXPECT_EQ(reader->stats().skipped, 4u);
     EXPECT_EQ(reader->stats().malformed, 2u);
-    EXPECT_EQ(reader->diagnostics().items().at(0).str(), "t.asc:7:44: error: fewer data bytes than the DLC says");
+    EXPECT_EQ(reader->diagnostics().items().at(0).str(),
+              "t.asc:7:44: error: fewer data bytes than the DLC says");
     EXPECT_EQ(reader->diagnostics().items().at(1).line, 9);
 }
 
 TEST(OpenLog, ReportsAMissingFile) {
     auto r = open_log("/nonexistent/fovea.log");
     ASSERT_FALSE(r);
-    EXPECT_NE(r.error().str().find("/nonexistent/fovea.log: error: cannot open the log"), std::string::npos);
+    EXPECT_NE(r.error().str().find("/nonexistent/fovea.log: error: cannot open the log"),
+              std::string::npos);
 }
 
 }  // namespace

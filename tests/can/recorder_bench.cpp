@@ -35,7 +35,8 @@ std::vector<CanFrame> frames() {
 }
 
 fs::path bench_dir() {
-    const fs::path d = fs::temp_directory_path() / ("fovea-recorder-bench-" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("fovea-recorder-bench-" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
 }
@@ -68,8 +69,9 @@ void BM_CandumpStyleFprintf(benchmark::State& state) {
         const CanFrame& f = input[n++ & (input.size() - 1)];
         int len = std::snprintf(frame_text, sizeof frame_text, "%03X#", f.id);
         for (int i = 0; i < f.len; ++i)
-            len += std::snprintf(frame_text + len, sizeof frame_text - static_cast<std::size_t>(len), "%02X",
-                                 f.data[i]);
+            len +=
+                std::snprintf(frame_text + len, sizeof frame_text - static_cast<std::size_t>(len),
+                              "%02X", f.data[i]);
         std::fprintf(out, "(%010" PRId64 ".%06" PRId64 ") %s %s\n", f.t_ns / 1'000'000'000,
                      f.t_ns % 1'000'000'000 / 1000, "can0", frame_text);
     }
@@ -79,7 +81,7 @@ void BM_CandumpStyleFprintf(benchmark::State& state) {
 }
 BENCHMARK(BM_CandumpStyleFprintf);
 
-FOVEA_BENCH_RATE("recorder: candump lines to a file", "BM_Recorder", "candump-style fprintf per line",
-                 "BM_CandumpStyleFprintf", "Mframes/s", 1e-6);
+FOVEA_BENCH_RATE("recorder: candump lines to a file", "BM_Recorder",
+                 "candump-style fprintf per line", "BM_CandumpStyleFprintf", "Mframes/s", 1e-6);
 
 }  // namespace

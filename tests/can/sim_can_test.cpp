@@ -78,7 +78,8 @@ TEST(DemoCanLink, RoundTripsTheScenarioThroughTheDemoDbc) {
         const auto it = want.find({s.t_ns, s.signal});
         ASSERT_NE(it, want.end());
         const auto name = demo_signals()[s.signal].name;
-        EXPECT_LE(std::abs(s.value - it->second), step[name] / 2 + 1e-9) << name << " at " << s.t_ns;
+        EXPECT_LE(std::abs(s.value - it->second), step[name] / 2 + 1e-9)
+            << name << " at " << s.t_ns;
     }
 }
 
@@ -103,7 +104,8 @@ TEST(SimSource, DeliversTheDecodedFramesWhenThroughCan) {
     SimSource source(c);
     CountingSink sink;
     source.start(sink);
-    for (int i = 0; i < 1000 && !source.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 1000 && !source.finished(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     source.stop();
     ASSERT_TRUE(source.finished());
     DemoVehicle vehicle(catalog_ids(), 1);

@@ -28,13 +28,16 @@ inline std::string read_text(const std::string& path) {
     return s.str();
 }
 
-inline std::vector<CanFrame> read_all(LogReader& reader, std::vector<std::uint64_t>* lines = nullptr) {
+inline std::vector<CanFrame> read_all(LogReader& reader,
+                                      std::vector<std::uint64_t>* lines = nullptr) {
     std::vector<CanFrame> frames;
     std::vector<CanFrame> batch(7);  // a small batch crosses batch boundaries often
     std::vector<std::uint64_t> batch_lines(batch.size());
     while (std::size_t n = reader.read(batch, batch_lines)) {
         frames.insert(frames.end(), batch.begin(), batch.begin() + static_cast<std::ptrdiff_t>(n));
-        if (lines) lines->insert(lines->end(), batch_lines.begin(), batch_lines.begin() + static_cast<std::ptrdiff_t>(n));
+        if (lines)
+            lines->insert(lines->end(), batch_lines.begin(),
+                          batch_lines.begin() + static_cast<std::ptrdiff_t>(n));
     }
     return frames;
 }

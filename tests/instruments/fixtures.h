@@ -16,11 +16,13 @@ namespace fovea::instruments::test {
 inline constexpr std::int64_t kNow = 100'000'000'000;  // 100 s of data time
 inline constexpr std::int64_t kSecond = 1'000'000'000;
 
-inline SourceSpec source(std::string label, std::string unit = "°C", double min = 0, double max = 100) {
+inline SourceSpec source(std::string label, std::string unit = "°C", double min = 0,
+                         double max = 100) {
     return {std::move(label), std::move(unit), min, max};
 }
 
-inline InstrumentSpec spec(Kind kind, std::string caption, std::vector<SourceSpec> sources, Options options = {}) {
+inline InstrumentSpec spec(Kind kind, std::string caption, std::vector<SourceSpec> sources,
+                           Options options = {}) {
     InstrumentSpec s;
     s.kind = kind;
     s.caption = std::move(caption);
@@ -36,7 +38,8 @@ inline Options no_history() {
 }
 
 // Samples every 100 ms over the 12 s before `now`, value f(seconds before now).
-inline std::vector<models::Sample> history_of(const std::function<double(double)>& f, std::int64_t now = kNow) {
+inline std::vector<models::Sample> history_of(const std::function<double(double)>& f,
+                                              std::int64_t now = kNow) {
     std::vector<models::Sample> out;
     for (int j = 120; j >= 0; --j) {
         const double ago = j * 0.1;

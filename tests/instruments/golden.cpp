@@ -69,16 +69,17 @@ void write_sheets() {
             const QSize s = img.size() / img.devicePixelRatio();
             p.drawImage(QRect(pl.x, pl.y, s.width(), s.height()), img);
             p.setPen(Qt::white);
-            p.drawText(QRect(pl.x, pl.y + s.height() + 2, std::max(s.width(), 90) + 10, 16), Qt::AlignLeft,
-                       QString::fromStdString(all[pl.index].name));
+            p.drawText(QRect(pl.x, pl.y + s.height() + 2, std::max(s.width(), 90) + 10, 16),
+                       Qt::AlignLeft, QString::fromStdString(all[pl.index].name));
         }
         p.end();
-        out.save(QString::fromStdString((fs::path(FOVEA_GOLDEN_OUT) / ("sheet-" + std::to_string(sheet) + ".png")).string()));
+        out.save(QString::fromStdString(
+            (fs::path(FOVEA_GOLDEN_OUT) / ("sheet-" + std::to_string(sheet) + ".png")).string()));
     }
 }
 
 class QtEnvironment : public ::testing::Environment {
-public:
+  public:
     void SetUp() override {
         static int argc = 1;
         static char name[] = "instruments_tests";
@@ -90,11 +91,12 @@ public:
         app_.reset();
     }
 
-private:
+  private:
     std::unique_ptr<QGuiApplication> app_;
 };
 
-[[maybe_unused]] ::testing::Environment* const kQt = ::testing::AddGlobalTestEnvironment(new QtEnvironment);
+[[maybe_unused]] ::testing::Environment* const kQt =
+    ::testing::AddGlobalTestEnvironment(new QtEnvironment);
 
 }  // namespace
 
@@ -110,13 +112,15 @@ QImage render(int w, int h, double dpr, const std::function<void(QPainter&)>& dr
 
 double differing_fraction(const QImage& a, const QImage& b) {
     if (a.size() != b.size()) return 1.0;
-    const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
+    const QImage x = a.convertToFormat(QImage::Format_RGB32),
+                 y = b.convertToFormat(QImage::Format_RGB32);
     std::size_t differing = 0;
     for (int row = 0; row < x.height(); ++row) {
         const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
         const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
         for (int col = 0; col < x.width(); ++col) {
-            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])), std::abs(qGreen(p[col]) - qGreen(q[col])),
+            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])),
+                                    std::abs(qGreen(p[col]) - qGreen(q[col])),
                                     std::abs(qBlue(p[col]) - qBlue(q[col]))});
             if (d > 40) ++differing;
         }
@@ -151,16 +155,18 @@ GoldenResult compare_golden(const std::string& name, const QImage& image) {
     }
     const QImage expected(QString::fromStdString(golden.string()));
     if (expected.isNull())
-        return {false, "no golden image " + golden.string() + " (run the test with FOVEA_UPDATE_GOLDEN=1, then look at it)"};
+        return {false, "no golden image " + golden.string() +
+                           " (run the test with FOVEA_UPDATE_GOLDEN=1, then look at it)"};
     const double diff = differing_fraction(stored, expected);
     if (expected.size() == stored.size() && diff <= 0.005) return {true, ""};
     fs::create_directories(FOVEA_GOLDEN_OUT);
     const fs::path actual = fs::path(FOVEA_GOLDEN_OUT) / (name + ".actual.png");
     stored.save(QString::fromStdString(actual.string()));
-    return {false, name + ": " + std::to_string(diff * 100) + "% of the pixels differ from the golden (size " +
-                       std::to_string(expected.width()) + "x" + std::to_string(expected.height()) + " vs " +
-                       std::to_string(stored.width()) + "x" + std::to_string(stored.height()) + "); actual image in " +
-                       actual.string()};
+    return {false, name + ": " + std::to_string(diff * 100) +
+                       "% of the pixels differ from the golden (size " +
+                       std::to_string(expected.width()) + "x" + std::to_string(expected.height()) +
+                       " vs " + std::to_string(stored.width()) + "x" +
+                       std::to_string(stored.height()) + "); actual image in " + actual.string()};
 }
 
 }  // namespace fovea::instruments::test

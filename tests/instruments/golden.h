@@ -31,8 +31,8 @@ double saturated_fraction(const QImage& image);
 
 }  // namespace fovea::instruments::test
 
-#define EXPECT_GOLDEN(name, image)                                                   \
-    do {                                                                             \
+#define EXPECT_GOLDEN(name, image)                                                           \
+    do {                                                                                     \
         const auto golden_result_ = ::fovea::instruments::test::compare_golden(name, image); \
-        EXPECT_TRUE(golden_result_.ok) << golden_result_.message;                    \
+        EXPECT_TRUE(golden_result_.ok) << golden_result_.message;                            \
     } while (0)

@@ -28,15 +28,18 @@ TEST(InstrumentFont, TheFontIsDejaVuSansAndNotAFallback) {
 
 TEST(InstrumentKinds, BarGaugeLedNumericTraceIconTextMatchTheirGoldens) {
     {
-        Instrument bar(spec(Kind::Bar, "Coolant", {source("coolant", "°C", 40, 130)}, no_history()));
+        Instrument bar(
+            spec(Kind::Bar, "Coolant", {source("coolant", "°C", 40, 130)}, no_history()));
         Inputs in;
         in.add(92.0);
         const QImage img = draw(bar, in);
         EXPECT_GOLDEN("kind_bar", img);
-        EXPECT_LT(saturated_fraction(img), 0.001) << "a normal value must not be coloured (ISA-101)";
+        EXPECT_LT(saturated_fraction(img), 0.001)
+            << "a normal value must not be coloured (ISA-101)";
     }
     {
-        Instrument gauge(spec(Kind::Gauge, "Engine", {source("rpm", "rpm", 0, 6000)}, no_history()));
+        Instrument gauge(
+            spec(Kind::Gauge, "Engine", {source("rpm", "rpm", 0, 6000)}, no_history()));
         Inputs in;
         in.add(3200);
         const QImage img = draw(gauge, in);
@@ -44,7 +47,8 @@ TEST(InstrumentKinds, BarGaugeLedNumericTraceIconTextMatchTheirGoldens) {
         EXPECT_LT(saturated_fraction(img), 0.001);
     }
     for (const auto& [name, base, value] :
-         {std::tuple{"kind_numeric_dec", NumberBase::Decimal, 87.25}, std::tuple{"kind_numeric_hex", NumberBase::Hexadecimal, 3054.0},
+         {std::tuple{"kind_numeric_dec", NumberBase::Decimal, 87.25},
+          std::tuple{"kind_numeric_hex", NumberBase::Hexadecimal, 3054.0},
           std::tuple{"kind_numeric_bin", NumberBase::Binary, 165.0}}) {
         Options o;
         o.base = base;
@@ -57,7 +61,9 @@ TEST(InstrumentKinds, BarGaugeLedNumericTraceIconTextMatchTheirGoldens) {
     }
     {
         Options o;
-        o.intervals = {{60, "cold", Icon::TrafficGreen}, {100, "warm", Icon::TrafficAmber}, {INFINITY, "hot", Icon::TrafficRed}};
+        o.intervals = {{60, "cold", Icon::TrafficGreen},
+                       {100, "warm", Icon::TrafficAmber},
+                       {INFINITY, "hot", Icon::TrafficRed}};
         Instrument icon(spec(Kind::Icon, "Oil", {source("oil")}, o));
         Instrument text(spec(Kind::Text, "Oil state", {source("oil")}, o));
         Inputs warm;
@@ -109,12 +115,15 @@ TEST(InstrumentKinds, LedHasTwoStatesThatDifferInShapeAndText) {
 TEST(InstrumentKinds, TraceHasAScalePerSourceAndMatchesItsGolden) {
     Options o;
     o.history_ns = 10 * kSecond;
-    Instrument trace(spec(Kind::Trace, "Drive", {source("speed", "km/h", 0, 200), source("rpm", "rpm", 0, 6000),
-                                                 source("coolant", "°C", 40, 120)}, o));
+    Instrument trace(spec(Kind::Trace, "Drive",
+                          {source("speed", "km/h", 0, 200), source("rpm", "rpm", 0, 6000),
+                           source("coolant", "°C", 40, 120)},
+                          o));
     Inputs in;
     in.add(120).with_history(history_of([](double ago) { return 120 - 8 * ago; }));
     in.add(2500).with_history(history_of([](double ago) { return 2500 + 1200 * std::sin(ago); }));
-    in.add(90).with_history(history_of([](double ago) { return ago > 4 && ago < 6 ? NAN : 90 - ago; }));
+    in.add(90).with_history(
+        history_of([](double ago) { return ago > 4 && ago < 6 ? NAN : 90 - ago; }));
     // A gap: bad samples between 4 s and 6 s ago must break the line, not bridge it.
     for (auto& s : in.histories[2])
         if (std::isnan(s.value)) s.quality = Quality::bad(QualityReason::NoCommunication);
@@ -148,7 +157,8 @@ TEST(HistoryEncoding, IncreasingDecreasingTwoStateAndConstantBarsLookDifferent) 
     }
     for (std::size_t a = 0; a < images.size(); ++a)
         for (std::size_t b = a + 1; b < images.size(); ++b)
-            EXPECT_GT(differing_fraction(images[a], images[b]), 0.01) << shapes()[a].name << " vs " << shapes()[b].name;
+            EXPECT_GT(differing_fraction(images[a], images[b]), 0.01)
+                << shapes()[a].name << " vs " << shapes()[b].name;
 }
 
 TEST(HistoryEncoding, IncreasingDecreasingTwoStateAndConstantGaugesLookDifferent) {
@@ -162,14 +172,16 @@ TEST(HistoryEncoding, IncreasingDecreasingTwoStateAndConstantGaugesLookDifferent
     }
     for (std::size_t a = 0; a < images.size(); ++a)
         for (std::size_t b = a + 1; b < images.size(); ++b)
-            EXPECT_GT(differing_fraction(images[a], images[b]), 0.005) << shapes()[a].name << " vs " << shapes()[b].name;
+            EXPECT_GT(differing_fraction(images[a], images[b]), 0.005)
+                << shapes()[a].name << " vs " << shapes()[b].name;
 }
 
 // ---- multi-instruments ----------------------------------------------------------------------
 
 TEST(MultiInstruments, MultiBarAndMultiGaugeShowADeviatingSensor) {
     const std::vector<SourceSpec> wheels{source("FL", "km/h", 0, 160), source("FR", "km/h", 0, 160),
-                                         source("RL", "km/h", 0, 160), source("RR", "km/h", 0, 160)};
+                                         source("RL", "km/h", 0, 160),
+                                         source("RR", "km/h", 0, 160)};
     Inputs in;
     in.add(82).add(83).add(58, {}, AlarmPriority::Medium).add(82.5);
     Instrument multibar(spec(Kind::MultiBar, "Wheel speeds", wheels));
@@ -194,8 +206,10 @@ TEST(QualityOverlay, StaleUncertainAndBadEachHaveTheirSymbol) {
     const QImage good_led = draw(good_led_instrument, good_in);
     for (const auto& [name, q] : cases) {
         Instrument numeric(spec(Kind::Numeric, "Oil pressure", {source("oil", "kPa", 0, 600)}));
-        Instrument bar(spec(Kind::Bar, "Oil pressure", {source("oil", "kPa", 0, 600)}, no_history()));
-        Instrument gauge(spec(Kind::Gauge, "Oil pressure", {source("oil", "kPa", 0, 600)}, no_history()));
+        Instrument bar(
+            spec(Kind::Bar, "Oil pressure", {source("oil", "kPa", 0, 600)}, no_history()));
+        Instrument gauge(
+            spec(Kind::Gauge, "Oil pressure", {source("oil", "kPa", 0, 600)}, no_history()));
         Instrument led(spec(Kind::Led, "Oil pressure", {source("oil", "kPa", 0, 600)}));
         Inputs in;
         in.add(q.is_bad() ? NAN : 64, q);
@@ -209,27 +223,33 @@ TEST(QualityOverlay, StaleUncertainAndBadEachHaveTheirSymbol) {
         // not a process fault. With no usable value the state is unknown instead.
         const QRect state(led_image.width() - 44, 0, 44, led_image.height());
         if (q.is_bad())
-            EXPECT_GT(differing_fraction(led_image.copy(state), good_led.copy(state)), 0.01) << name;
+            EXPECT_GT(differing_fraction(led_image.copy(state), good_led.copy(state)), 0.01)
+                << name;
         else
             EXPECT_EQ(differing_fraction(led_image.copy(state), good_led.copy(state)), 0.0) << name;
         // The symbol sits in the top-left corner; no colour is used for it.
         const QRect corner(4, 4, 14, 14);
         EXPECT_GT(differing_fraction(n.copy(corner), good.copy(corner)), 0.1) << name;
-        EXPECT_LT(saturated_fraction(n), 0.001) << name << ": quality is shown by a symbol, not by colour";
+        EXPECT_LT(saturated_fraction(n), 0.001)
+            << name << ": quality is shown by a symbol, not by colour";
     }
 }
 
 TEST(QualityOverlay, OneBadSourceOfAMultiBarIsHatchedAlone) {
-    Instrument multibar(spec(Kind::MultiBar, "Tyres", {source("FL", "kPa", 0, 300), source("FR", "kPa", 0, 300),
-                                                        source("RL", "kPa", 0, 300)}));
+    Instrument multibar(spec(
+        Kind::MultiBar, "Tyres",
+        {source("FL", "kPa", 0, 300), source("FR", "kPa", 0, 300), source("RL", "kPa", 0, 300)}));
     Inputs in;
-    in.add(230).add(228, Quality::bad(QualityReason::SensorFailure)).add(231, Quality::uncertain(QualityReason::Stale));
+    in.add(230)
+        .add(228, Quality::bad(QualityReason::SensorFailure))
+        .add(231, Quality::uncertain(QualityReason::Stale));
     EXPECT_GOLDEN("quality_multibar_bad_and_stale", draw(multibar, in));
 }
 
 TEST(AlarmCue, EachPriorityHasItsColourAndShapeAndFlashesUntilAcknowledged) {
-    for (const auto& [name, priority] : {std::pair{"critical", AlarmPriority::Critical}, std::pair{"high", AlarmPriority::High},
-                                         std::pair{"medium", AlarmPriority::Medium}, std::pair{"low", AlarmPriority::Low}}) {
+    for (const auto& [name, priority] :
+         {std::pair{"critical", AlarmPriority::Critical}, std::pair{"high", AlarmPriority::High},
+          std::pair{"medium", AlarmPriority::Medium}, std::pair{"low", AlarmPriority::Low}}) {
         Instrument numeric(spec(Kind::Numeric, "Coolant", {source("c", "°C", 40, 130)}));
         Inputs in;
         in.add(118, {}, priority);
@@ -322,7 +342,8 @@ TEST(InstrumentOptions, BackgroundImageIsDrawnBehindTheInstrument) {
     o.background = "/nonexistent/thermometer.png";
     Instrument missing(spec(Kind::Bar, "Coolant", {source("c", "°C", 40, 130)}, o));
     (void)draw(missing, in);
-    EXPECT_EQ(missing.background_error(), "cannot read background image '/nonexistent/thermometer.png'");
+    EXPECT_EQ(missing.background_error(),
+              "cannot read background image '/nonexistent/thermometer.png'");
 }
 
 TEST(HighDpi, InstrumentsRenderCrispAtDevicePixelRatioTwo) {

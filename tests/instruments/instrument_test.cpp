@@ -74,7 +74,8 @@ TEST(DirtyTracking, AnUnacknowledgedAlarmRepaintsAtEachFlashPhase) {
 }
 
 TEST(DirtyTracking, HistoryMarksMoveOnlyAtTheirStepBoundaries) {
-    Instrument bar(spec(Kind::Bar, "Level", {source("l", "%", 0, 100)}));  // 10 s, 10 marks: 1 s steps
+    Instrument bar(
+        spec(Kind::Bar, "Level", {source("l", "%", 0, 100)}));  // 10 s, 10 marks: 1 s steps
     Inputs in;
     in.add(50).with_history(history_of([](double) { return 50.0; }));
     in.now = kNow + 100'000'000;
@@ -103,11 +104,13 @@ TEST(DirtyTracking, MultiBarDisplaysGlideToTheirValueThenRest) {
 }
 
 TEST(HistorySampling, MarksAreTheLastSampleAtOrBeforeEachGridTime) {
-    const auto h = history_of([](double ago) { return 100 - 10 * ago; });  // 100 now, 90 a second ago ...
+    const auto h =
+        history_of([](double ago) { return 100 - 10 * ago; });  // 100 now, 90 a second ago ...
     const auto v = detail::history_values(h, 100.0, kNow, 10 * kSecond, 10);
     ASSERT_EQ(v.size(), 10u);
     EXPECT_DOUBLE_EQ(v[0], 100.0);  // the current value
-    for (std::size_t k = 1; k < v.size(); ++k) EXPECT_NEAR(v[k], 100 - 10 * static_cast<double>(k - 1), 1e-9) << k;
+    for (std::size_t k = 1; k < v.size(); ++k)
+        EXPECT_NEAR(v[k], 100 - 10 * static_cast<double>(k - 1), 1e-9) << k;
     // A history shorter than the window leaves the older marks empty.
     const std::vector<models::Sample> shortened(h.end() - 25, h.end());  // the last 2.4 s
     const auto s = detail::history_values(shortened, 100.0, kNow, 10 * kSecond, 10);
@@ -124,8 +127,10 @@ TEST(HistorySampling, BadSamplesLeaveAHole) {
 
 TEST(Collective, MeanOfUsableSourcesWorstQualityHighestAlarm) {
     Inputs in;
-    in.add(10).add(20, Quality::uncertain(QualityReason::Stale), AlarmPriority::Low)
-        .add(999, Quality::bad(QualityReason::SensorFailure)).add(30, {}, AlarmPriority::High, true);
+    in.add(10)
+        .add(20, Quality::uncertain(QualityReason::Stale), AlarmPriority::Low)
+        .add(999, Quality::bad(QualityReason::SensorFailure))
+        .add(30, {}, AlarmPriority::High, true);
     const auto c = detail::collect(in.frame().sources, ValidRange{0, 25, ""});
     EXPECT_DOUBLE_EQ(c.value, 20.0);  // the bad 999 is left out
     EXPECT_TRUE(c.quality.is_bad());
@@ -136,25 +141,29 @@ TEST(Collective, MeanOfUsableSourcesWorstQualityHighestAlarm) {
 }
 
 TEST(ValueDisplays, MultiGaugeDisplaysNeverOverlapEvenForEqualValues) {
-    Instrument multigauge(spec(Kind::MultiGauge, "W", {source("a"), source("b"), source("c"), source("d")}));
+    Instrument multigauge(
+        spec(Kind::MultiGauge, "W", {source("a"), source("b"), source("c"), source("d")}));
     Inputs in;
     in.add(50).add(50).add(51).add(50);
     (void)draw(multigauge, in);
     const auto& r = multigauge.value_display_rects();
     ASSERT_EQ(r.size(), 4u);
     for (std::size_t i = 0; i < r.size(); ++i)
-        for (std::size_t j = i + 1; j < r.size(); ++j) EXPECT_FALSE(r[i].intersects(r[j])) << i << " and " << j;
+        for (std::size_t j = i + 1; j < r.size(); ++j)
+            EXPECT_FALSE(r[i].intersects(r[j])) << i << " and " << j;
 }
 
 TEST(ValueDisplays, MultiBarDisplaysNeverOverlapAndFollowTheirValue) {
-    Instrument multibar(spec(Kind::MultiBar, "W", {source("a"), source("b"), source("c"), source("d")}));
+    Instrument multibar(
+        spec(Kind::MultiBar, "W", {source("a"), source("b"), source("c"), source("d")}));
     Inputs in;
     in.add(50).add(50).add(50.5).add(90);
     (void)draw(multibar, in);
     const auto& r = multibar.value_display_rects();
     ASSERT_EQ(r.size(), 4u);
     for (std::size_t i = 0; i < r.size(); ++i)
-        for (std::size_t j = i + 1; j < r.size(); ++j) EXPECT_FALSE(r[i].intersects(r[j])) << i << " and " << j;
+        for (std::size_t j = i + 1; j < r.size(); ++j)
+            EXPECT_FALSE(r[i].intersects(r[j])) << i << " and " << j;
     EXPECT_LT(r[3].center().y(), r[0].center().y());  // 90 is drawn above 50
 }
 
@@ -197,8 +206,8 @@ namespace {
 // bad and stale sources, empty histories): each paints without crashing and leaves
 // nothing but the panel's own pixels outside its rectangle.
 TEST(Robustness, EveryKindPaintsAnyInputAtAnySize) {
-    const Kind kinds[] = {Kind::Led, Kind::Numeric, Kind::Bar, Kind::Gauge, Kind::Icon,
-                          Kind::Text, Kind::Trace, Kind::MultiBar, Kind::MultiGauge};
+    const Kind kinds[] = {Kind::Led,  Kind::Numeric, Kind::Bar,      Kind::Gauge,     Kind::Icon,
+                          Kind::Text, Kind::Trace,   Kind::MultiBar, Kind::MultiGauge};
     const double values[] = {NAN, -1e300, 1e300, INFINITY, -INFINITY, 0.0, 50.0, -7.5};
     const QSizeF sizes[] = {{8, 8}, {30, 20}, {300, 240}};
     std::size_t painted = 0;
@@ -213,13 +222,15 @@ TEST(Robustness, EveryKindPaintsAnyInputAtAnySize) {
             for (const QSizeF& size : sizes)
                 for (double dpr : {1.0, 2.0}) {
                     Inputs in;
-                    in.add(v, Quality::bad(QualityReason::DeviceFailure), AlarmPriority::Critical, true)
+                    in.add(v, Quality::bad(QualityReason::DeviceFailure), AlarmPriority::Critical,
+                           true)
                         .add(v, Quality::uncertain(QualityReason::Stale))
                         .with_history(history_of([v](double ago) { return v * ago; }));
                     const QImage img = draw(inst, in, dpr, size);
                     // The 4 px margin around the instrument stays the board's colour.
                     EXPECT_EQ(img.pixel(QPoint(1, 1)), QColor(0x1e, 0x1f, 0x21).rgb());
-                    EXPECT_EQ(img.pixel(QPoint(img.width() - 2, img.height() - 2)), QColor(0x1e, 0x1f, 0x21).rgb());
+                    EXPECT_EQ(img.pixel(QPoint(img.width() - 2, img.height() - 2)),
+                              QColor(0x1e, 0x1f, 0x21).rgb());
                     ++painted;
                 }
         // No sources at all: a configuration error is shown, not a crash.

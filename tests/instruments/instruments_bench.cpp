@@ -26,7 +26,7 @@ namespace in = fovea::instruments;
 using fovea::models::Sample;
 
 constexpr int kWidth = 1920, kHeight = 1080, kColumns = 40, kRows = 25;  // 1,000 cells of 48 x 43
-constexpr std::int64_t kFrameNs = 16'666'667;                           // 60 Hz
+constexpr std::int64_t kFrameNs = 16'666'667;                            // 60 Hz
 constexpr std::size_t kHistory = 600;                                    // 10 s of samples at 60 Hz
 
 void ensure_app() {
@@ -62,7 +62,8 @@ struct Board {
     std::int64_t now = 1'000'000'000'000;
 
     explicit Board(bool cached) {
-        const double cw = static_cast<double>(kWidth) / kColumns, ch = static_cast<double>(kHeight) / kRows;
+        const double cw = static_cast<double>(kWidth) / kColumns,
+                     ch = static_cast<double>(kHeight) / kRows;
         for (int i = 0; i < kColumns * kRows; ++i) {
             instruments.emplace_back(make_spec(i));
             instruments.back().set_static_cache(cached);
@@ -87,14 +88,30 @@ struct Board {
         s.valid = {2, 98, ""};
         const int m = i % 20;
         s.options.history_ns = (m % 2 == 0) ? 10'000'000'000 : 0;
-        if (m < 5) s.kind = in::Kind::Numeric;
-        else if (m < 9) s.kind = in::Kind::Bar;
-        else if (m < 13) s.kind = in::Kind::Gauge;
-        else if (m < 16) s.kind = in::Kind::Led;
-        else if (m == 16) { s.kind = in::Kind::Text; s.options.intervals = {{50, "low", {}}, {INFINITY, "high", {}}}; }
-        else if (m == 17) { s.kind = in::Kind::Icon; s.options.intervals = {{33, "", in::Icon::TrafficGreen}, {66, "", in::Icon::TrafficAmber}, {INFINITY, "", in::Icon::TrafficRed}}; }
-        else if (m == 18) { s.kind = i % 40 == 18 ? in::Kind::MultiBar : in::Kind::MultiGauge; s.sources.assign(4, s.sources[0]); }
-        else { s.kind = in::Kind::Trace; s.options.history_ns = 10'000'000'000; s.sources.push_back({"b", "rpm", 0, 100}); }
+        if (m < 5)
+            s.kind = in::Kind::Numeric;
+        else if (m < 9)
+            s.kind = in::Kind::Bar;
+        else if (m < 13)
+            s.kind = in::Kind::Gauge;
+        else if (m < 16)
+            s.kind = in::Kind::Led;
+        else if (m == 16) {
+            s.kind = in::Kind::Text;
+            s.options.intervals = {{50, "low", {}}, {INFINITY, "high", {}}};
+        } else if (m == 17) {
+            s.kind = in::Kind::Icon;
+            s.options.intervals = {{33, "", in::Icon::TrafficGreen},
+                                   {66, "", in::Icon::TrafficAmber},
+                                   {INFINITY, "", in::Icon::TrafficRed}};
+        } else if (m == 18) {
+            s.kind = i % 40 == 18 ? in::Kind::MultiBar : in::Kind::MultiGauge;
+            s.sources.assign(4, s.sources[0]);
+        } else {
+            s.kind = in::Kind::Trace;
+            s.options.history_ns = 10'000'000'000;
+            s.sources.push_back({"b", "rpm", 0, 100});
+        }
         return s;
     }
 
@@ -142,14 +159,25 @@ void run(benchmark::State& state, bool ours, int percent, bool only_dirty) {
         benchmark::DoNotOptimize(screen.constBits());
         ++frames;
     }
-    state.counters["repainted_per_frame"] = frames ? static_cast<double>(repainted) / static_cast<double>(frames) : 0.0;
+    state.counters["repainted_per_frame"] =
+        frames ? static_cast<double>(repainted) / static_cast<double>(frames) : 0.0;
 }
 
-void BM_BoardCachedDirtyAll(benchmark::State& s) { run(s, true, 100, true); }
-void BM_BoardCachedEveryInstrument(benchmark::State& s) { run(s, true, 100, false); }
-void BM_BoardNaiveAll(benchmark::State& s) { run(s, false, 100, false); }
-void BM_BoardCachedDirtyTenth(benchmark::State& s) { run(s, true, 10, true); }
-void BM_BoardNaiveTenth(benchmark::State& s) { run(s, false, 10, false); }
+void BM_BoardCachedDirtyAll(benchmark::State& s) {
+    run(s, true, 100, true);
+}
+void BM_BoardCachedEveryInstrument(benchmark::State& s) {
+    run(s, true, 100, false);
+}
+void BM_BoardNaiveAll(benchmark::State& s) {
+    run(s, false, 100, false);
+}
+void BM_BoardCachedDirtyTenth(benchmark::State& s) {
+    run(s, true, 10, true);
+}
+void BM_BoardNaiveTenth(benchmark::State& s) {
+    run(s, false, 10, false);
+}
 
 BENCHMARK(BM_BoardCachedDirtyAll)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BoardCachedEveryInstrument)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -157,11 +185,13 @@ BENCHMARK(BM_BoardNaiveAll)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BoardCachedDirtyTenth)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BoardNaiveTenth)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-FOVEA_BENCH_TIME("instrument board 1000 @1080p, all values change", "BM_BoardCachedDirtyAll/real_time",
-                 "naive repaint-everything", "BM_BoardNaiveAll/real_time", "ms/frame", 1e-6);
+FOVEA_BENCH_TIME("instrument board 1000 @1080p, all values change",
+                 "BM_BoardCachedDirtyAll/real_time", "naive repaint-everything",
+                 "BM_BoardNaiveAll/real_time", "ms/frame", 1e-6);
 // The same frames with the dirty check off: every instrument repainted from its caches.
-FOVEA_BENCH_TIME("instrument board 1000 @1080p, all change, all repainted", "BM_BoardCachedEveryInstrument/real_time",
-                 "naive repaint-everything", "BM_BoardNaiveAll/real_time", "ms/frame", 1e-6);
+FOVEA_BENCH_TIME("instrument board 1000 @1080p, all change, all repainted",
+                 "BM_BoardCachedEveryInstrument/real_time", "naive repaint-everything",
+                 "BM_BoardNaiveAll/real_time", "ms/frame", 1e-6);
 FOVEA_BENCH_TIME("instrument board 1000 @1080p, 10% change", "BM_BoardCachedDirtyTenth/real_time",
                  "naive repaint-everything", "BM_BoardNaiveTenth/real_time", "ms/frame", 1e-6);
 

@@ -14,8 +14,8 @@ namespace {
 GroupSpec wheel_group(std::vector<Level> levels = {}) {
     GroupSpec g;
     g.caption = "Wheel speeds";
-    g.sources = {source("FL", "km/h", 0, 160), source("FR", "km/h", 0, 160), source("RL", "km/h", 0, 160),
-                 source("RR", "km/h", 0, 160)};
+    g.sources = {source("FL", "km/h", 0, 160), source("FR", "km/h", 0, 160),
+                 source("RL", "km/h", 0, 160), source("RR", "km/h", 0, 160)};
     g.valid = {0, 150, ""};
     g.levels = std::move(levels);
     return g;
@@ -47,7 +47,8 @@ TEST(LodTree, TheDefaultTreeOfFourSensorsIsLedNumericMultiBarBars) {
 
 TEST(LodTree, EachFinerLevelTakesMoreArea) {
     LodTree tree(wheel_group());
-    for (std::size_t i = 1; i < tree.level_count(); ++i) EXPECT_GT(tree.area(i), 1.5 * tree.area(i - 1)) << i;
+    for (std::size_t i = 1; i < tree.level_count(); ++i)
+        EXPECT_GT(tree.area(i), 1.5 * tree.area(i - 1)) << i;
     // Four single bars side by side with gaps between them.
     const QSizeF bar = tree.instruments(3)[0].preferred_size();
     EXPECT_DOUBLE_EQ(tree.preferred_size(3).width(), 4 * bar.width() + 3 * 6.0);
@@ -71,7 +72,8 @@ TEST(LodTree, TheNumericLevelShowsTheMeanAndTheLedTheCollectiveState) {
     // LED: no colour when all four are fine, the alarm colour when one is not.
     EXPECT_LT(saturated_fraction(draw_level(tree, 0, healthy)), 0.001);
     EXPECT_GT(saturated_fraction(draw_level(tree, 0, deviating)), 0.03);
-    // The numeric mean of 82, 83, 82 and 82.5 reads 82.4; drawing the mean by hand gives the same picture.
+    // The numeric mean of 82, 83, 82 and 82.5 reads 82.4; drawing the mean by hand gives the same
+    // picture.
     GroupSpec mean_only = wheel_group({{Kind::Numeric, false, {}}});
     mean_only.sources = {source("mean", "km/h", 0, 160)};
     LodTree single(mean_only);
@@ -88,8 +90,10 @@ TEST(LodTree, PerSourceLevelsPassEachInstrumentItsOwnSource) {
     EXPECT_FALSE(tree.needs_repaint(in.frame(), 0));
     in.sources[3].value = 120;  // only the fourth gauge changes
     EXPECT_TRUE(tree.needs_repaint(in.frame(), 0));
-    EXPECT_TRUE(tree.instruments(0)[3].needs_repaint(FrameInput{in.now, std::span(in.sources).subspan(3, 1)}));
-    EXPECT_FALSE(tree.instruments(0)[0].needs_repaint(FrameInput{in.now, std::span(in.sources).subspan(0, 1)}));
+    EXPECT_TRUE(tree.instruments(0)[3].needs_repaint(
+        FrameInput{in.now, std::span(in.sources).subspan(3, 1)}));
+    EXPECT_FALSE(tree.instruments(0)[0].needs_repaint(
+        FrameInput{in.now, std::span(in.sources).subspan(0, 1)}));
 }
 
 TEST(LodTree, ATransitionCrossFadesFromOneLevelToTheNext) {
@@ -103,8 +107,9 @@ TEST(LodTree, ATransitionCrossFadesFromOneLevelToTheNext) {
     auto frame_at = [&](double t) {
         const QSizeF s = LodTree::transition_size(from, to, t);
         const FrameInput f = in.frame();
-        return render(static_cast<int>(to.width()) + 8, static_cast<int>(to.height()) + 8, 1.0,
-                      [&](QPainter& p) { tree.paint_transition(p, QRectF(QPointF(4, 4), s), f, 1, 2, t); });
+        return render(
+            static_cast<int>(to.width()) + 8, static_cast<int>(to.height()) + 8, 1.0,
+            [&](QPainter& p) { tree.paint_transition(p, QRectF(QPointF(4, 4), s), f, 1, 2, t); });
     };
     const QImage mid = frame_at(0.5);
     EXPECT_GOLDEN("lod_transition_numeric_to_multibar_half", mid);

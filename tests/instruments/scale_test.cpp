@@ -57,12 +57,15 @@ TEST(FormatTick, UsesAsFewDecimalsAsTheStepNeeds) {
 
 // ---- label placement ------------------------------------------------------------------
 
-void expect_no_overlap(const std::vector<double>& desired, const std::vector<double>& placed, double extent) {
+void expect_no_overlap(const std::vector<double>& desired, const std::vector<double>& placed,
+                       double extent) {
     std::vector<std::size_t> order(desired.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return desired[a] < desired[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](auto a, auto b) { return desired[a] < desired[b]; });
     for (std::size_t i = 1; i < order.size(); ++i)
-        EXPECT_GE(placed[order[i]] - placed[order[i - 1]], extent - 1e-9) << "labels " << order[i - 1] << " and " << order[i];
+        EXPECT_GE(placed[order[i]] - placed[order[i - 1]], extent - 1e-9)
+            << "labels " << order[i - 1] << " and " << order[i];
 }
 
 TEST(PlaceLabels, LabelsFarApartStayWhereTheyWant) {
@@ -74,7 +77,8 @@ TEST(PlaceLabels, EqualValuesArePackedAroundTheirCommonPosition) {
     const std::vector<double> want{50, 50, 50, 50};
     const auto got = place_labels(want, 10, 0, 100);
     expect_no_overlap(want, got, 10);
-    EXPECT_DOUBLE_EQ((got[0] + got[1] + got[2] + got[3]) / 4, 50.0);  // centred on the wish (least squares)
+    EXPECT_DOUBLE_EQ((got[0] + got[1] + got[2] + got[3]) / 4,
+                     50.0);          // centred on the wish (least squares)
     EXPECT_DOUBLE_EQ(got[0], 35.0);  // stable order among equals
     EXPECT_DOUBLE_EQ(got[3], 65.0);
 }

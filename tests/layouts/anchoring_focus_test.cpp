@@ -43,7 +43,8 @@ TEST(Anchoring, ProjectsEveryAnchorLikeTheCamera) {
     std::vector<ScreenPoint> out;
     project_anchors(camera, anchors, {800, 600}, out);
     ASSERT_EQ(out.size(), 3u);
-    for (std::size_t i = 0; i < anchors.size(); ++i) EXPECT_EQ(out[i].pixel, camera.project(anchors[i], {800, 600}).pixel);
+    for (std::size_t i = 0; i < anchors.size(); ++i)
+        EXPECT_EQ(out[i].pixel, camera.project(anchors[i], {800, 600}).pixel);
 }
 
 TEST(FocusArea, FullInterestInsideTheInnerRadiusNoneBeyondTheOuter) {
@@ -71,7 +72,7 @@ TEST(FocusArea, FullInterestInsideTheInnerRadiusNoneBeyondTheOuter) {
 TEST(FocusArea, AnInstrumentCountsAtItsNearestPoint) {
     const FocusArea lens{{500, 300}, 72, 192};
     EXPECT_FLOAT_EQ(interest(lens, Rect{450, 250, 200, 100}), 1.0f);  // under the pointer
-    const Rect far{800, 280, 60, 40};                                  // 300 px to the right
+    const Rect far{800, 280, 60, 40};                                 // 300 px to the right
     EXPECT_FLOAT_EQ(interest(lens, far), interest(lens, glm::vec2(800, 300)));
     EXPECT_LT(interest(lens, far), interest(lens, Rect{600, 280, 60, 40}));
     EXPECT_FLOAT_EQ(interest(lens, Rect{640, 260, 50, 20}), interest(lens, glm::vec2(640, 280)));

@@ -61,12 +61,14 @@ TEST(BoardLayout, DemoBoardFocusesTheAlarmingGroup) {
     const BoardFrame& f = board.update(groups, car_camera(), kScreen);
     expect_sound(f, "demo");
     EXPECT_EQ(f.instruments[0].level, 3);  // full detail for the overheating engine
-    for (std::size_t g = 1; g < groups.size(); ++g) EXPECT_LE(f.instruments[g].level, 1) << groups[g].name;
+    for (std::size_t g = 1; g < groups.size(); ++g)
+        EXPECT_LE(f.instruments[g].level, 1) << groups[g].name;
     EXPECT_LE(f.lod.area, f.lod.budget);
     // The two instruments on the engine anchor both sit close to it, with leader lines.
     for (std::size_t g : {0u, 1u}) {
         EXPECT_TRUE(f.instruments[g].anchor.on_screen);
-        EXPECT_LT(glm::length(f.instruments[g].rect.centre() - f.instruments[g].anchor.pixel), 300.0f);
+        EXPECT_LT(glm::length(f.instruments[g].rect.centre() - f.instruments[g].anchor.pixel),
+                  300.0f);
     }
 }
 
@@ -82,9 +84,11 @@ TEST(BoardLayout, OrbitingKeepsLevelsAndMovesInstrumentsSmoothly) {
         expect_sound(f, "frame " + std::to_string(frame));
         for (std::size_t g = 0; g < groups.size(); ++g) {
             level_changes += f.instruments[g].level != last[g].level;
-            const float anchor_move = glm::length(f.instruments[g].anchor.pixel - last[g].anchor.pixel);
+            const float anchor_move =
+                glm::length(f.instruments[g].anchor.pixel - last[g].anchor.pixel);
             const float move = glm::length(f.instruments[g].rect.centre() - last[g].rect.centre());
-            EXPECT_LT(move, 3.0f * anchor_move + 12.0f) << "frame " << frame << " " << groups[g].name;
+            EXPECT_LT(move, 3.0f * anchor_move + 12.0f)
+                << "frame " << frame << " " << groups[g].name;
         }
         last = f.instruments;
     }
@@ -96,11 +100,13 @@ TEST(BoardLayout, OrbitingKeepsLevelsAndMovesInstrumentsSmoothly) {
 // in kind, not jump.
 TEST(BoardLayout, SmallCameraChangeGivesSmallMovements) {
     std::mt19937 rng(2);
-    std::uniform_real_distribution<float> x(-2.2f, 2.2f), y(-0.9f, 0.9f), z(0.0f, 1.45f), unit(0.0f, 1.0f);
+    std::uniform_real_distribution<float> x(-2.2f, 2.2f), y(-0.9f, 0.9f), z(0.0f, 1.45f),
+        unit(0.0f, 1.0f);
     std::vector<std::vector<glm::vec2>> sizes(60);
     std::vector<BoardGroup> groups(60);
     for (std::size_t g = 0; g < groups.size(); ++g) {
-        const float w = 50.0f + 70.0f * unit(rng), h = 30.0f + 40.0f * unit(rng);  // ~20% of the screen in all
+        const float w = 50.0f + 70.0f * unit(rng),
+                    h = 30.0f + 40.0f * unit(rng);  // ~20% of the screen in all
         sizes[g] = {{w, h}};
         groups[g] = {"g", 1.0f, sizes[g], glm::vec3(x(rng), y(rng), z(rng))};
     }
@@ -115,14 +121,19 @@ TEST(BoardLayout, SmallCameraChangeGivesSmallMovements) {
         std::vector<float> moves, anchor_moves;
         for (std::size_t g = 0; g < groups.size(); ++g) {
             moves.push_back(glm::length(f.instruments[g].rect.centre() - last[g].rect.centre()));
-            anchor_moves.push_back(glm::length(f.instruments[g].anchor.pixel - last[g].anchor.pixel));
+            anchor_moves.push_back(
+                glm::length(f.instruments[g].anchor.pixel - last[g].anchor.pixel));
         }
         last = f.instruments;
         std::sort(moves.begin(), moves.end());
         std::sort(anchor_moves.begin(), anchor_moves.end());
-        const auto at = [](const std::vector<float>& v, float q) { return v[static_cast<std::size_t>(q * (v.size() - 1))]; };
-        EXPECT_LE(at(moves, 0.5f), 2.0f * at(anchor_moves, 0.5f) + 1.0f) << "median, frame " << frame;
-        EXPECT_LE(at(moves, 0.95f), 2.0f * at(anchor_moves, 0.95f) + 3.0f) << "95th percentile, frame " << frame;
+        const auto at = [](const std::vector<float>& v, float q) {
+            return v[static_cast<std::size_t>(q * (v.size() - 1))];
+        };
+        EXPECT_LE(at(moves, 0.5f), 2.0f * at(anchor_moves, 0.5f) + 1.0f)
+            << "median, frame " << frame;
+        EXPECT_LE(at(moves, 0.95f), 2.0f * at(anchor_moves, 0.95f) + 3.0f)
+            << "95th percentile, frame " << frame;
         EXPECT_LE(moves.back(), 5.0f * anchor_moves.back() + 15.0f) << "largest, frame " << frame;
     }
 }

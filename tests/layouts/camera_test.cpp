@@ -91,7 +91,8 @@ TEST(OrbitCamera, FrameKeepsTheWholeBoxOnScreen) {
             c.frame(b, kScreen.x / kScreen.y);
             EXPECT_EQ(c.target, b.centre());
             for (int corner = 0; corner < 8; ++corner) {
-                const glm::vec3 v((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,
+                const glm::vec3 v((corner & 1) ? b.max.x : b.min.x,
+                                  (corner & 2) ? b.max.y : b.min.y,
                                   (corner & 4) ? b.max.z : b.min.z);
                 EXPECT_TRUE(c.project(v, kScreen).on_screen) << azimuth << " corner " << corner;
             }

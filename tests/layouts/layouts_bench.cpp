@@ -41,7 +41,8 @@ void turn(std::vector<SpringInstrument>& in, float degrees) {
 }
 
 void scratch(benchmark::State& state, bool naive) {
-    const auto in = testing::random_instruments(static_cast<std::size_t>(state.range(0)), kFill, 1, kScreen);
+    const auto in =
+        testing::random_instruments(static_cast<std::size_t>(state.range(0)), kFill, 1, kScreen);
     SpringSolver solver(config(naive));
     int iterations = 0;
     std::size_t overlaps = 0;
@@ -52,12 +53,14 @@ void scratch(benchmark::State& state, bool naive) {
         iterations += st.iterations;
         overlaps += st.overlaps;
     }
-    state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+    state.counters["iterations"] =
+        benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
     if (overlaps) state.SkipWithError("overlaps left");
 }
 
 void warm(benchmark::State& state, bool naive) {
-    auto in = testing::random_instruments(static_cast<std::size_t>(state.range(0)), kFill, 1, kScreen);
+    auto in =
+        testing::random_instruments(static_cast<std::size_t>(state.range(0)), kFill, 1, kScreen);
     SpringSolver solver(config(naive));
     solver.update(in);
     solver.solve(1000);
@@ -75,14 +78,23 @@ void warm(benchmark::State& state, bool naive) {
         iterations += st.iterations;
         overlaps += st.overlaps;
     }
-    state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+    state.counters["iterations"] =
+        benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
     if (overlaps) state.SkipWithError("overlaps left");
 }
 
-void BM_SpringScratch(benchmark::State& s) { scratch(s, false); }
-void BM_SpringScratchNaive(benchmark::State& s) { scratch(s, true); }
-void BM_SpringWarm(benchmark::State& s) { warm(s, false); }
-void BM_SpringWarmNaive(benchmark::State& s) { warm(s, true); }
+void BM_SpringScratch(benchmark::State& s) {
+    scratch(s, false);
+}
+void BM_SpringScratchNaive(benchmark::State& s) {
+    scratch(s, true);
+}
+void BM_SpringWarm(benchmark::State& s) {
+    warm(s, false);
+}
+void BM_SpringWarmNaive(benchmark::State& s) {
+    warm(s, true);
+}
 BENCHMARK(BM_SpringScratch)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SpringScratchNaive)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SpringWarm)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
@@ -105,7 +117,8 @@ Groups lod_groups(std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
         // LED, numeric, multi, singles: about 1 : 5 : 20 : 60 (thesis figure 7.5's spread).
         const float led = 400.0f + 400.0f * unit(rng);
-        g.areas[i] = {led, led * (4.0f + 2.0f * unit(rng)), led * (16.0f + 8.0f * unit(rng)), led * (50.0f + 20.0f * unit(rng))};
+        g.areas[i] = {led, led * (4.0f + 2.0f * unit(rng)), led * (16.0f + 8.0f * unit(rng)),
+                      led * (50.0f + 20.0f * unit(rng))};
         coarse += g.areas[i].front();
         fine += g.areas[i].back();
         g.groups.push_back({unit(rng), g.areas[i], -1});
@@ -143,9 +156,11 @@ void BM_LodDynamicProgramme500(benchmark::State& state) {
             std::fill(next.begin(), next.end(), -1e300);
             const int levels = static_cast<int>(group.areas.size());
             for (int l = 0; l < levels; ++l) {
-                const auto cost = static_cast<std::size_t>(std::ceil(group.areas[static_cast<std::size_t>(l)] / step));
+                const auto cost = static_cast<std::size_t>(
+                    std::ceil(group.areas[static_cast<std::size_t>(l)] / step));
                 const double v = group.doi * l / (levels - 1);
-                for (std::size_t c = cost; c <= kSteps; ++c) next[c] = std::max(next[c], best[c - cost] + v);
+                for (std::size_t c = cost; c <= kSteps; ++c)
+                    next[c] = std::max(next[c], best[c - cost] + v);
             }
             best.swap(next);
         }
@@ -154,22 +169,23 @@ void BM_LodDynamicProgramme500(benchmark::State& state) {
     }
     // Ours must be at least as good as the rounded-up programme (it is exact on the
     // hull and within one upgrade beyond it).
-    if (LodBudget().assign(g.groups, g.config).value + 1.0 < value) state.SkipWithError("LOD budget lost value");
+    if (LodBudget().assign(g.groups, g.config).value + 1.0 < value)
+        state.SkipWithError("LOD budget lost value");
 }
 BENCHMARK(BM_LodDynamicProgramme500)->Unit(benchmark::kMillisecond);
 
-FOVEA_BENCH_TIME("spring solver from scratch, 100 instruments", "BM_SpringScratch/100", "naive O(n^2) pairs",
-                 "BM_SpringScratchNaive/100", "ms", 1e-6);
-FOVEA_BENCH_TIME("spring solver from scratch, 500 instruments", "BM_SpringScratch/500", "naive O(n^2) pairs",
-                 "BM_SpringScratchNaive/500", "ms", 1e-6);
-FOVEA_BENCH_TIME("spring solver from scratch, 1000 instruments", "BM_SpringScratch/1000", "naive O(n^2) pairs",
-                 "BM_SpringScratchNaive/1000", "ms", 1e-6);
-FOVEA_BENCH_TIME("spring solver warm frame, 100 instruments", "BM_SpringWarm/100", "naive O(n^2) pairs",
-                 "BM_SpringWarmNaive/100", "ms", 1e-6);
-FOVEA_BENCH_TIME("spring solver warm frame, 500 instruments", "BM_SpringWarm/500", "naive O(n^2) pairs",
-                 "BM_SpringWarmNaive/500", "ms", 1e-6);
-FOVEA_BENCH_TIME("spring solver warm frame, 1000 instruments", "BM_SpringWarm/1000", "naive O(n^2) pairs",
-                 "BM_SpringWarmNaive/1000", "ms", 1e-6);
+FOVEA_BENCH_TIME("spring solver from scratch, 100 instruments", "BM_SpringScratch/100",
+                 "naive O(n^2) pairs", "BM_SpringScratchNaive/100", "ms", 1e-6);
+FOVEA_BENCH_TIME("spring solver from scratch, 500 instruments", "BM_SpringScratch/500",
+                 "naive O(n^2) pairs", "BM_SpringScratchNaive/500", "ms", 1e-6);
+FOVEA_BENCH_TIME("spring solver from scratch, 1000 instruments", "BM_SpringScratch/1000",
+                 "naive O(n^2) pairs", "BM_SpringScratchNaive/1000", "ms", 1e-6);
+FOVEA_BENCH_TIME("spring solver warm frame, 100 instruments", "BM_SpringWarm/100",
+                 "naive O(n^2) pairs", "BM_SpringWarmNaive/100", "ms", 1e-6);
+FOVEA_BENCH_TIME("spring solver warm frame, 500 instruments", "BM_SpringWarm/500",
+                 "naive O(n^2) pairs", "BM_SpringWarmNaive/500", "ms", 1e-6);
+FOVEA_BENCH_TIME("spring solver warm frame, 1000 instruments", "BM_SpringWarm/1000",
+                 "naive O(n^2) pairs", "BM_SpringWarmNaive/1000", "ms", 1e-6);
 FOVEA_BENCH_TIME("LOD budget, 500 groups", "BM_LodBudget500", "DP over 4096 area steps",
                  "BM_LodDynamicProgramme500", "ms", 1e-6);
 

@@ -33,7 +33,8 @@ double objective(const Case& c, const LodConfig& cfg, std::span<const int> level
 
 double area(const Case& c, std::span<const int> levels) {
     double a = 0.0;
-    for (std::size_t i = 0; i < levels.size(); ++i) a += c.areas[i][static_cast<std::size_t>(levels[i])];
+    for (std::size_t i = 0; i < levels.size(); ++i)
+        a += c.areas[i][static_cast<std::size_t>(levels[i])];
     return a;
 }
 
@@ -59,7 +60,8 @@ double brute_force(const Case& c, const LodConfig& cfg) {
 
 Case random_case(std::mt19937& rng, std::size_t groups, int max_levels) {
     std::uniform_int_distribution<int> levels(1, max_levels);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f), base(100.0f, 600.0f), growth(1.3f, 4.0f);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f), base(100.0f, 600.0f),
+        growth(1.3f, 4.0f);
     Case c;
     for (std::size_t i = 0; i < groups; ++i) {
         const int n = levels(rng);
@@ -82,7 +84,8 @@ LodConfig budget_between(const Case& c, std::mt19937& rng) {
     }
     LodConfig cfg;
     cfg.fill = 0.5f;
-    cfg.available_area = static_cast<float>(std::uniform_real_distribution<double>(lo, hi * 1.05)(rng) / cfg.fill);
+    cfg.available_area =
+        static_cast<float>(std::uniform_real_distribution<double>(lo, hi * 1.05)(rng) / cfg.fill);
     return cfg;
 }
 
@@ -106,7 +109,8 @@ TEST(LodBudget, OptimalOnSmallCasesAgainstBruteForce) {
         EXPECT_TRUE(r.fits) << trial;
         EXPECT_TRUE(r.proven_optimal) << trial;
         EXPECT_LE(r.area, r.budget + 1e-3) << trial;
-        for (std::size_t i = 0; i < c.areas.size(); ++i) EXPECT_LE(r.levels[i], cap(c, cfg, i)) << trial;
+        for (std::size_t i = 0; i < c.areas.size(); ++i)
+            EXPECT_LE(r.levels[i], cap(c, cfg, i)) << trial;
         EXPECT_NEAR(objective(c, cfg, r.levels), best, 1e-9) << "trial " << trial;
     }
     EXPECT_GT(checked, 500);
@@ -216,7 +220,8 @@ int flips(float hysteresis, float cap_hysteresis) {
     int changes = 0;
     for (int frame = 0; frame < 200; ++frame) {
         const float wobble = 0.01f * std::sin(frame * 0.7f);
-        const std::vector<LodGroup> groups{{0.8f + wobble, areas, levels[0]}, {0.8f - wobble, areas, levels[1]}};
+        const std::vector<LodGroup> groups{{0.8f + wobble, areas, levels[0]},
+                                           {0.8f - wobble, areas, levels[1]}};
         const LodResult r = lod.assign(groups, cfg);
         if (frame > 0 && r.levels != levels) ++changes;
         levels = r.levels;

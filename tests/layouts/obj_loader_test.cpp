@@ -80,7 +80,8 @@ TEST(ObjLoader, ReferenceFormsAndNegativeIndices) {
 }
 
 TEST(ObjLoader, ContinuationCommentsCrLfAndSigns) {
-    const ObjModel m = parse_ok("v +1.5 -2 3e-1 # a comment\r\nv 0 0 0\r\nv 1 \\\n 1 1\r\nf 1 2 \\\r\n 3\r\n");
+    const ObjModel m =
+        parse_ok("v +1.5 -2 3e-1 # a comment\r\nv 0 0 0\r\nv 1 \\\n 1 1\r\nf 1 2 \\\r\n 3\r\n");
     ASSERT_EQ(m.mesh.vertices.size(), 3u);
     EXPECT_FLOAT_EQ(m.mesh.vertices[0].x, 1.5f);
     EXPECT_FLOAT_EQ(m.mesh.vertices[0].z, 0.3f);
@@ -101,13 +102,15 @@ TEST(ObjLoader, DegenerateEdgesAreCountedAndDropped) {
 }
 
 TEST(ObjLoader, BadCoordinateNamesLineAndColumn) {
-    EXPECT_EQ(error_of("v 0 0 0\nv 1 abc 0\n"), "2:5: expected a number for the y coordinate, got 'abc'");
+    EXPECT_EQ(error_of("v 0 0 0\nv 1 abc 0\n"),
+              "2:5: expected a number for the y coordinate, got 'abc'");
     EXPECT_EQ(error_of("v 0 0 nan\n"), "1:7: expected a number for the z coordinate, got 'nan'");
 }
 
 TEST(ObjLoader, WrongCountsAreErrors) {
     EXPECT_EQ(error_of("v 1 2\n"), "1:1: a vertex needs 3 coordinates (v x y z [w]), got 2");
-    EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\n  f 1 2\n"), "3:3: a face needs at least 3 vertices, got 2");
+    EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\n  f 1 2\n"),
+              "3:3: a face needs at least 3 vertices, got 2");
     EXPECT_EQ(error_of("v 0 0 0\nl 1\n"), "2:1: a line needs at least 2 vertices, got 1");
 }
 
@@ -116,7 +119,8 @@ TEST(ObjLoader, BadIndicesPointAtTheReference) {
               "3:5: vertex index 0 is invalid (OBJ indices start at 1; negative ones count back)");
     EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nl 1 -3\n"),
               "3:5: relative vertex index -3 reaches before the first vertex (2 defined so far)");
-    EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nl 1\\\n 7\n"), "4:2: vertex index 7 is out of range (the file defines 2 vertices)");
+    EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nl 1\\\n 7\n"),
+              "4:2: vertex index 7 is out of range (the file defines 2 vertices)");
     EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3/1/1/1\n"),
               "4:7: malformed vertex reference '3/1/1/1' (expected v, v/vt, v/vt/vn or v//vn)");
     EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nl 1 2/1/1\n"),
@@ -147,7 +151,8 @@ TEST(ObjLoader, MissingFileIsReported) {
 }
 
 TEST(ObjLoader, LoadsFromDisk) {
-    const auto path = std::filesystem::temp_directory_path() / ("fovea_obj_" + std::to_string(::getpid()) + ".obj");
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("fovea_obj_" + std::to_string(::getpid()) + ".obj");
     std::ofstream(path) << kCube;
     auto r = load_obj(path);
     std::filesystem::remove(path);
@@ -160,7 +165,7 @@ TEST(ObjLoader, BundledCarMatchesTheDemoAnchors) {
     auto r = load_obj(std::filesystem::path(FOVEA_SOURCE_DIR) / "models/demo/car.obj");
     ASSERT_TRUE(r) << r.error().str();
     const Bounds b = r->mesh.bounds();
-    EXPECT_NEAR(b.min.z, 0.0f, 1e-3f);  // standing on the ground
+    EXPECT_NEAR(b.min.z, 0.0f, 1e-3f);   // standing on the ground
     EXPECT_GT(b.max.x - b.min.x, 4.0f);  // a car's length, x forward
     EXPECT_LT(b.max.y - b.min.y, 2.0f);  // narrower than long
     EXPECT_GT(b.max.z, 1.3f);            // with a cabin
@@ -170,7 +175,9 @@ TEST(ObjLoader, BundledCarMatchesTheDemoAnchors) {
         int on_rim = 0;
         for (const glm::vec3& v : r->mesh.vertices) {
             const glm::vec2 d(v.x - hub.x, v.z - hub.z);
-            if (std::abs(std::abs(v.y - hub.y) - 0.1f) < 1e-3f && std::abs(glm::length(d) - 0.32f) < 1e-3f) ++on_rim;
+            if (std::abs(std::abs(v.y - hub.y) - 0.1f) < 1e-3f &&
+                std::abs(glm::length(d) - 0.32f) < 1e-3f)
+                ++on_rim;
         }
         EXPECT_EQ(on_rim, 40) << hub.x << "," << hub.y;  // two rims of 20
     }

@@ -14,10 +14,11 @@ namespace {
 namespace fs = std::filesystem;
 
 class SceneProject : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("fovea_scene_test_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() /
+               ("fovea_scene_test_" + std::to_string(::getpid()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir_);
     }
     void TearDown() override { fs::remove_all(dir_); }
@@ -31,17 +32,18 @@ protected:
         if (r) return "no error";
         EXPECT_EQ(r.error().items().size(), 1u) << r.error().str();
         const auto& d = r.error().items().front();
-        return fs::path(d.file).filename().string() + ":" + std::to_string(d.line) + ":" + std::to_string(d.column) +
-               ": " + d.message;
+        return fs::path(d.file).filename().string() + ":" + std::to_string(d.line) + ":" +
+               std::to_string(d.column) + ": " + d.message;
     }
     fs::path dir_;
 };
 
 TEST_F(SceneProject, CameraAndLayoutTablesAreRead) {
-    const auto r = load_project(write("p.toml",
-                                      "[camera]\nazimuth = 120\nelevation = -10\nfov = 50\n"
-                                      "projection = \"orthographic\"\ndistance = 7.5\ntarget = [0, 0.5, 1]\n"
-                                      "[layout]\nfill = 0.3\nmin_distance = 10\nhysteresis = 0.1\ndoi_caps_level = false\n"));
+    const auto r = load_project(write(
+        "p.toml",
+        "[camera]\nazimuth = 120\nelevation = -10\nfov = 50\n"
+        "projection = \"orthographic\"\ndistance = 7.5\ntarget = [0, 0.5, 1]\n"
+        "[layout]\nfill = 0.3\nmin_distance = 10\nhysteresis = 0.1\ndoi_caps_level = false\n"));
     ASSERT_TRUE(r) << r.error().str();
     EXPECT_DOUBLE_EQ(r->camera.azimuth_deg, 120.0);
     EXPECT_DOUBLE_EQ(r->camera.elevation_deg, -10.0);
@@ -66,13 +68,18 @@ TEST_F(SceneProject, DefaultsWithoutTheTables) {
 }
 
 TEST_F(SceneProject, BadValuesNameTheirPlace) {
-    EXPECT_EQ(error_of("[camera]\nelevation = 95\n"), "p.toml:2:13: 'elevation' in [camera] must be between -89 and 89, not 95");
+    EXPECT_EQ(error_of("[camera]\nelevation = 95\n"),
+              "p.toml:2:13: 'elevation' in [camera] must be between -89 and 89, not 95");
     EXPECT_EQ(error_of("[camera]\nprojection = \"fisheye\"\n"),
-              "p.toml:2:14: 'projection' in [camera] must be one of perspective, orthographic, not \"fisheye\"");
-    EXPECT_EQ(error_of("[camera]\ndistance = 0\n"), "p.toml:2:12: 'distance' in [camera] must be greater than zero");
-    EXPECT_EQ(error_of("[layout]\nfill = 2\n"), "p.toml:2:8: 'fill' in [layout] must be between 0.01 and 1, not 2");
+              "p.toml:2:14: 'projection' in [camera] must be one of perspective, orthographic, not "
+              "\"fisheye\"");
+    EXPECT_EQ(error_of("[camera]\ndistance = 0\n"),
+              "p.toml:2:12: 'distance' in [camera] must be greater than zero");
+    EXPECT_EQ(error_of("[layout]\nfill = 2\n"),
+              "p.toml:2:8: 'fill' in [layout] must be between 0.01 and 1, not 2");
     EXPECT_EQ(error_of("[camera]\nzoom = 2\n"),
-              "p.toml:2:1: unknown key 'zoom' in [camera] (known keys: azimuth, distance, elevation, fov, projection, "
+              "p.toml:2:1: unknown key 'zoom' in [camera] (known keys: azimuth, distance, "
+              "elevation, fov, projection, "
               "target)");
 }
 

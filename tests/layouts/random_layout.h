@@ -15,8 +15,8 @@ namespace fovea::layouts::testing {
 // `n` instruments whose areas add up to `fill` of the screen: aspect ratios 1:2 to
 // 2:1, sizes within +-40% of the mean, one in ten three times the mean area (a focused
 // instrument among context), anchors uniform over the screen.
-inline std::vector<SpringInstrument> random_instruments(std::size_t n, float fill, std::uint32_t seed,
-                                                        glm::vec2 screen) {
+inline std::vector<SpringInstrument> random_instruments(std::size_t n, float fill,
+                                                        std::uint32_t seed, glm::vec2 screen) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> aspect(0.5f, 2.0f), unit(0.0f, 1.0f), scale(0.6f, 1.4f);
     std::vector<SpringInstrument> out(n);

@@ -35,7 +35,8 @@ float mean_half_diagonal(const std::vector<SpringInstrument>& in) {
 
 float mean_distance(const SpringSolver& solver, const std::vector<SpringInstrument>& in) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < in.size(); ++i) sum += glm::length(solver.centres()[i] - in[i].target);
+    for (std::size_t i = 0; i < in.size(); ++i)
+        sum += glm::length(solver.centres()[i] - in[i].target);
     return static_cast<float>(sum / in.size());
 }
 
@@ -55,14 +56,17 @@ TEST(SpringSolver, RandomAnchorsConvergeWithoutOverlapOnScreenNearAnchors) {
                 SpringSolver solver(config());
                 solver.update(in);
                 const SolveStatus st = solver.solve(1000);
-                const std::string what = "n " + std::to_string(n) + " fill " + std::to_string(fill) + " seed " +
-                                         std::to_string(seed);
+                const std::string what = "n " + std::to_string(n) + " fill " +
+                                         std::to_string(fill) + " seed " + std::to_string(seed);
                 EXPECT_TRUE(st.stable) << what;
                 EXPECT_TRUE(st.fits) << what;
                 EXPECT_EQ(st.overlaps, 0u) << what;
                 EXPECT_EQ(shown_overlaps(solver), 0u) << what;
-                for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(solver.rect(i).inside(screen, 1e-3f)) << what;
-                EXPECT_LT(mean_distance(solver, in), mean_half_diagonal(in) * (n >= 60 ? 1.0f : 2.0f)) << what;
+                for (std::size_t i = 0; i < n; ++i)
+                    ASSERT_TRUE(solver.rect(i).inside(screen, 1e-3f)) << what;
+                EXPECT_LT(mean_distance(solver, in),
+                          mean_half_diagonal(in) * (n >= 60 ? 1.0f : 2.0f))
+                    << what;
             }
         }
     }
@@ -79,7 +83,8 @@ TEST(SpringSolver, GridAndAllPairsMeetTheSameProperties) {
     EXPECT_EQ(shown_overlaps(grid), 0u);
     EXPECT_EQ(shown_overlaps(all_pairs), 0u);
     // The same model, pairs visited in another order: the layouts are alike.
-    EXPECT_NEAR(mean_distance(grid, in), mean_distance(all_pairs, in), 0.1f * mean_distance(all_pairs, in));
+    EXPECT_NEAR(mean_distance(grid, in), mean_distance(all_pairs, in),
+                0.1f * mean_distance(all_pairs, in));
 }
 
 TEST(SpringSolver, SameInputGivesBitIdenticalLayouts) {
@@ -112,11 +117,13 @@ TEST(SpringSolver, InstrumentsOnOneAnchorSpreadAroundIt) {
     EXPECT_TRUE(solver.solve(1000).stable);
     EXPECT_EQ(shown_overlaps(solver), 0u);
     // Six 90x50 instruments packed round one point: none more than three heights away.
-    for (std::size_t i = 0; i < same.size(); ++i) EXPECT_LT(glm::length(solver.centres()[i] - same[i].target), 160.0f);
+    for (std::size_t i = 0; i < same.size(); ++i)
+        EXPECT_LT(glm::length(solver.centres()[i] - same[i].target), 160.0f);
 }
 
 TEST(SpringSolver, AnchorsOffScreenAreHeldInside) {
-    const std::vector<SpringInstrument> in{{{100, 60}, {-300, 5000}}, {{100, 60}, {2500, -40}}, {{100, 60}, {-300, 5000}}};
+    const std::vector<SpringInstrument> in{
+        {{100, 60}, {-300, 5000}}, {{100, 60}, {2500, -40}}, {{100, 60}, {-300, 5000}}};
     SpringSolver solver(config());
     solver.update(in);
     EXPECT_TRUE(solver.solve(1000).stable);

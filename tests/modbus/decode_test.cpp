@@ -24,8 +24,12 @@ PointConfig point(DataType type, Order words = Order::Big, Order bytes = Order::
 TEST(ModbusDecode, Float32InAllFourWordAndByteOrders) {
     EXPECT_EQ(decode_raw(point(DataType::Float32), Words{0x4148, 0x0000}), 12.5);
     EXPECT_EQ(decode_raw(point(DataType::Float32, Order::Little), Words{0x0000, 0x4148}), 12.5);
-    EXPECT_EQ(decode_raw(point(DataType::Float32, Order::Big, Order::Little), Words{0x4841, 0x0000}), 12.5);
-    EXPECT_EQ(decode_raw(point(DataType::Float32, Order::Little, Order::Little), Words{0x0000, 0x4841}), 12.5);
+    EXPECT_EQ(
+        decode_raw(point(DataType::Float32, Order::Big, Order::Little), Words{0x4841, 0x0000}),
+        12.5);
+    EXPECT_EQ(
+        decode_raw(point(DataType::Float32, Order::Little, Order::Little), Words{0x0000, 0x4841}),
+        12.5);
 }
 
 TEST(ModbusDecode, SignedAndUnsignedIntegersOfEveryWidth) {
@@ -35,14 +39,17 @@ TEST(ModbusDecode, SignedAndUnsignedIntegersOfEveryWidth) {
     EXPECT_EQ(decode_raw(point(DataType::UInt32), Words{0xFFFF, 0xFFFE}), 4294967294.0);
     EXPECT_EQ(decode_raw(point(DataType::Int32, Order::Little), Words{0x5678, 0x1234}), 0x12345678);
     EXPECT_EQ(decode_raw(point(DataType::Int64), Words{0xFFFF, 0xFFFF, 0xFFFF, 0xFF85}), -123);
-    EXPECT_EQ(decode_raw(point(DataType::UInt64), Words{0x0000, 0x0001, 0x0000, 0x0000}), 4294967296.0);
-    EXPECT_EQ(decode_raw(point(DataType::Int64, Order::Little), Words{0x0003, 0x0002, 0x0001, 0x0000}),
-              static_cast<double>(0x0000000100020003LL));
+    EXPECT_EQ(decode_raw(point(DataType::UInt64), Words{0x0000, 0x0001, 0x0000, 0x0000}),
+              4294967296.0);
+    EXPECT_EQ(
+        decode_raw(point(DataType::Int64, Order::Little), Words{0x0003, 0x0002, 0x0001, 0x0000}),
+        static_cast<double>(0x0000000100020003LL));
 }
 
 TEST(ModbusDecode, Float64BigEndianIsPi) {
     // 0x400921FB54442D18 is the double nearest pi.
-    EXPECT_EQ(decode_raw(point(DataType::Float64), Words{0x4009, 0x21FB, 0x5444, 0x2D18}), 3.141592653589793);
+    EXPECT_EQ(decode_raw(point(DataType::Float64), Words{0x4009, 0x21FB, 0x5444, 0x2D18}),
+              3.141592653589793);
 }
 
 TEST(ModbusDecode, BitInRegisterCountsFromTheLeastSignificantBit) {
@@ -78,7 +85,8 @@ TEST(ModbusDecode, EnumValuesOutsideTheirTableAreUncertain) {
     EXPECT_EQ(value_quality(p, 1), models::Quality::good());
     ASSERT_NE(label_of(p, 1), nullptr);
     EXPECT_EQ(*label_of(p, 1), "running");
-    EXPECT_EQ(value_quality(p, 7), models::Quality::uncertain(models::QualityReason::EngineeringUnitsExceeded));
+    EXPECT_EQ(value_quality(p, 7),
+              models::Quality::uncertain(models::QualityReason::EngineeringUnitsExceeded));
     EXPECT_EQ(label_of(p, 7), nullptr);
 }
 
@@ -95,9 +103,15 @@ TEST(ModbusDecode, EncodeIsTheInverseOfDecodeForEveryTypeAndOrder) {
     const struct {
         DataType type;
         double value;
-    } cases[] = {{DataType::Int16, -1234}, {DataType::UInt16, 54321},     {DataType::Int32, -123456789},
-                 {DataType::UInt32, 3e9},  {DataType::Int64, -9.0e15},    {DataType::UInt64, 1.8e19},
-                 {DataType::Float32, 0.15625}, {DataType::Float64, -2.718281828459045}, {DataType::Bool, 1}};
+    } cases[] = {{DataType::Int16, -1234},
+                 {DataType::UInt16, 54321},
+                 {DataType::Int32, -123456789},
+                 {DataType::UInt32, 3e9},
+                 {DataType::Int64, -9.0e15},
+                 {DataType::UInt64, 1.8e19},
+                 {DataType::Float32, 0.15625},
+                 {DataType::Float64, -2.718281828459045},
+                 {DataType::Bool, 1}};
     for (const auto& c : cases) {
         for (Order words : {Order::Big, Order::Little}) {
             for (Order bytes : {Order::Big, Order::Little}) {

@@ -14,7 +14,9 @@ namespace fovea::testing {
 
 namespace {
 
-std::uint16_t be16(const std::uint8_t* p) { return static_cast<std::uint16_t>((p[0] << 8) | p[1]); }
+std::uint16_t be16(const std::uint8_t* p) {
+    return static_cast<std::uint16_t>((p[0] << 8) | p[1]);
+}
 void put16(std::vector<std::uint8_t>& out, std::uint16_t v) {
     out.push_back(static_cast<std::uint8_t>(v >> 8));
     out.push_back(static_cast<std::uint8_t>(v & 0xFF));
@@ -25,7 +27,11 @@ constexpr int kTableSize = 10000;
 }  // namespace
 
 FakeServer::FakeServer(int port)
-    : port_(port), holding_(kTableSize), input_(kTableSize), coils_(kTableSize), discrete_(kTableSize) {
+    : port_(port),
+      holding_(kTableSize),
+      input_(kTableSize),
+      coils_(kTableSize),
+      discrete_(kTableSize) {
     for (int i = 0; i < kTableSize; ++i) {
         holding_[i] = holding_value(i);
         input_[i] = input_value(i);
@@ -35,7 +41,9 @@ FakeServer::FakeServer(int port)
     if (!start()) throw std::runtime_error("FakeServer: cannot listen");
 }
 
-FakeServer::~FakeServer() { stop(); }
+FakeServer::~FakeServer() {
+    stop();
+}
 
 bool FakeServer::start() {
     if (thread_.joinable()) return true;
@@ -46,7 +54,8 @@ bool FakeServer::start() {
     addr.sin_family = AF_INET;
     addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     addr.sin_port = htons(static_cast<std::uint16_t>(port_));
-    if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(listen_fd_, 8) != 0) {
+    if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
+        ::listen(listen_fd_, 8) != 0) {
         ::close(listen_fd_);
         listen_fd_ = -1;
         return false;
@@ -101,7 +110,8 @@ void FakeServer::run() {
 }
 
 // Reads exactly n bytes, giving up when the peer hangs up or the server stops.
-static bool read_exactly(int fd, std::uint8_t* out, std::size_t n, const std::atomic<bool>& stopping) {
+static bool read_exactly(int fd, std::uint8_t* out, std::size_t n,
+                         const std::atomic<bool>& stopping) {
     std::size_t got = 0;
     while (got < n) {
         if (stopping.load()) return false;
@@ -134,7 +144,8 @@ void FakeServer::serve(int fd) {
             if (stopping_.load()) return;
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
-        if (!reply.silent && ::send(fd, reply.bytes.data(), reply.bytes.size(), MSG_NOSIGNAL) < 0) return;
+        if (!reply.silent && ::send(fd, reply.bytes.data(), reply.bytes.size(), MSG_NOSIGNAL) < 0)
+            return;
         if (reply.close) return;
     }
 }
@@ -147,7 +158,9 @@ FakeReply FakeServer::answer(const std::vector<std::uint8_t>& adu, FakeRequest& 
     const std::uint8_t* data = adu.data() + 8;
     const std::size_t data_len = adu.size() - 8;
     std::vector<std::uint8_t> pdu{request.function};
-    auto exception = [&](std::uint8_t code) { pdu = {static_cast<std::uint8_t>(request.function | 0x80), code}; };
+    auto exception = [&](std::uint8_t code) {
+        pdu = {static_cast<std::uint8_t>(request.function | 0x80), code};
+    };
     std::lock_guard lock(mutex_);
     if (data_len < 4) {
         exception(3);
@@ -159,19 +172,26 @@ FakeReply FakeServer::answer(const std::vector<std::uint8_t>& adu, FakeRequest& 
         switch (request.function) {
             case 1:
             case 2: {
-                if (!in_range || n < 1 || n > 2000) { exception(n < 1 || n > 2000 ? 3 : 2); break; }
+                if (!in_range || n < 1 || n > 2000) {
+                    exception(n < 1 || n > 2000 ? 3 : 2);
+                    break;
+                }
                 const auto& table = request.function == 1 ? coils_ : discrete_;
                 pdu.push_back(static_cast<std::uint8_t>((n + 7) / 8));
                 for (int i = 0; i < n; i += 8) {
                     std::uint8_t byte = 0;
-                    for (int b = 0; b < 8 && i + b < n; ++b) byte |= static_cast<std::uint8_t>(table[a + i + b] << b);
+                    for (int b = 0; b < 8 && i + b < n; ++b)
+                        byte |= static_cast<std::uint8_t>(table[a + i + b] << b);
                     pdu.push_back(byte);
                 }
                 break;
             }
             case 3:
             case 4: {
-                if (!in_range || n < 1 || n > 125) { exception(n < 1 || n > 125 ? 3 : 2); break; }
+                if (!in_range || n < 1 || n > 125) {
+                    exception(n < 1 || n > 125 ? 3 : 2);
+                    break;
+                }
                 const auto& table = request.function == 3 ? holding_ : input_;
                 pdu.push_back(static_cast<std::uint8_t>(2 * n));
                 for (int i = 0; i < n; ++i) put16(pdu, table[a + i]);
@@ -191,11 +211,13 @@ FakeReply FakeServer::answer(const std::vector<std::uint8_t>& adu, FakeRequest& 
                 break;
             case 16:  // write multiple registers
                 ++writes_;
-                for (int i = 0; i < n && a + i < kTableSize && 5 + 2 * i + 1 < static_cast<int>(data_len); ++i)
+                for (int i = 0;
+                     i < n && a + i < kTableSize && 5 + 2 * i + 1 < static_cast<int>(data_len); ++i)
                     holding_[a + i] = be16(data + 5 + 2 * i);
                 pdu.insert(pdu.end(), data, data + 4);
                 break;
-            default: exception(1);
+            default:
+                exception(1);
         }
     }
     FakeReply reply;

@@ -34,7 +34,7 @@ struct FakeReply {
 using Responder = std::function<FakeReply(const FakeRequest&, FakeReply correct)>;
 
 class FakeServer {
-public:
+  public:
     // Holding register i holds holding_value(i); input register i input_value(i); coil i is
     // (i % 3 == 0); discrete input i is (i % 2 == 0). Tables span 0..9999.
     static std::uint16_t holding_value(int i) { return static_cast<std::uint16_t>(1000 + 7 * i); }
@@ -61,7 +61,7 @@ public:
     // Sets a reply's byte count and the MBAP length to match its (changed) PDU.
     static void fix_lengths(std::vector<std::uint8_t>& adu);
 
-private:
+  private:
     void run();
     void serve(int fd);
     FakeReply answer(const std::vector<std::uint8_t>& adu, FakeRequest& request);

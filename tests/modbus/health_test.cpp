@@ -30,11 +30,13 @@ TEST(ModbusHealth, TimeoutsGoUncertainThenBadAndOneReplyRestoresGood) {
 }
 
 TEST(ModbusHealth, ExceptionCodesMapToQualityReasons) {
-    EXPECT_EQ(quality_for_exception(2), Quality::bad(QualityReason::ConfigurationError));  // illegal address
+    EXPECT_EQ(quality_for_exception(2),
+              Quality::bad(QualityReason::ConfigurationError));  // illegal address
     EXPECT_EQ(quality_for_exception(1), Quality::bad(QualityReason::ConfigurationError));
-    EXPECT_EQ(quality_for_exception(6), Quality::uncertain(QualityReason::Transient));     // busy
+    EXPECT_EQ(quality_for_exception(6), Quality::uncertain(QualityReason::Transient));  // busy
     EXPECT_EQ(quality_for_exception(5), Quality::uncertain(QualityReason::Transient));
-    EXPECT_EQ(quality_for_exception(0x0A), Quality::bad(QualityReason::NoCommunication));  // gateway
+    EXPECT_EQ(quality_for_exception(0x0A),
+              Quality::bad(QualityReason::NoCommunication));  // gateway
     EXPECT_EQ(quality_for_exception(0x0B), Quality::bad(QualityReason::NoCommunication));
     EXPECT_EQ(quality_for_exception(4), Quality::bad(QualityReason::DeviceFailure));
     EXPECT_EQ(quality_for_exception(0x42), Quality::bad(QualityReason::DeviceFailure));
@@ -44,9 +46,11 @@ TEST(ModbusHealth, AnAnswerResetsTheMissedCountAndLiesAreBad) {
     const DeviceConfig d = thresholds(2, 3);
     RequestHealth h;
     h.on_result({Outcome::Timeout}, d);
-    EXPECT_EQ(h.on_result({Outcome::Exception, 6}, d), Quality::uncertain(QualityReason::Transient));
+    EXPECT_EQ(h.on_result({Outcome::Exception, 6}, d),
+              Quality::uncertain(QualityReason::Transient));
     EXPECT_EQ(h.missed(), 0);
-    EXPECT_EQ(h.on_result({Outcome::Timeout}, d), std::nullopt);  // 1 < uncertain_after: keep transient
+    EXPECT_EQ(h.on_result({Outcome::Timeout}, d),
+              std::nullopt);  // 1 < uncertain_after: keep transient
     EXPECT_EQ(h.on_result({Outcome::Malformed}, d), Quality::bad(QualityReason::DeviceFailure));
     EXPECT_EQ(h.on_result({Outcome::LinkLost}, d), Quality::bad(QualityReason::NoCommunication));
     EXPECT_EQ(h.on_result({Outcome::LinkLost}, d), std::nullopt);

@@ -6,9 +6,9 @@
 //   latency: the median time of one request (ours: one read plus decoding every register).
 
 #include <modbus/modbus.h>
+#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
-#include <netinet/in.h>
 #include <unistd.h>
 
 #include <benchmark/benchmark.h>
@@ -34,11 +34,12 @@ constexpr double kSeconds = 1.0;
 
 // A libmodbus TCP server on 127.0.0.1 (a port the kernel picks), one connection at a time.
 class BenchServer {
-public:
+  public:
     BenchServer() {
         ctx_ = modbus_new_tcp("127.0.0.1", 0);
         mapping_ = modbus_mapping_new(0, 0, 200, 0);
-        for (int i = 0; i < 200; ++i) mapping_->tab_registers[i] = static_cast<std::uint16_t>(i * 3);
+        for (int i = 0; i < 200; ++i)
+            mapping_->tab_registers[i] = static_cast<std::uint16_t>(i * 3);
         listen_ = modbus_tcp_listen(ctx_, 4);
         sockaddr_in addr{};
         socklen_t len = sizeof addr;
@@ -56,7 +57,7 @@ public:
     }
     int port() const { return port_; }
 
-private:
+  private:
     void run() {
         std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
         while (!stop_) {
@@ -66,8 +67,10 @@ private:
             if (modbus_tcp_accept(ctx_, &s) < 0) continue;
             while (!stop_) {
                 const int rc = modbus_receive(ctx_, query);
-                if (rc > 0) modbus_reply(ctx_, query, rc, mapping_);
-                else if (rc < 0 && errno != ETIMEDOUT) break;
+                if (rc > 0)
+                    modbus_reply(ctx_, query, rc, mapping_);
+                else if (rc < 0 && errno != ETIMEDOUT)
+                    break;
             }
             modbus_close(ctx_);
         }
@@ -80,12 +83,14 @@ private:
 };
 
 class CountingSink final : public fovea::models::SampleSink {
-public:
+  public:
     std::size_t offer(std::span<const fovea::models::Sample> batch) override {
         samples += batch.size();
         return batch.size();
     }
-    bool push(std::span<const fovea::models::Sample> batch) override { return offer(batch) == batch.size(); }
+    bool push(std::span<const fovea::models::Sample> batch) override {
+        return offer(batch) == batch.size();
+    }
     std::atomic<std::uint64_t> samples{0};
 };
 
@@ -135,7 +140,8 @@ double our_median_us(int port, int count) {
     const auto end = Clock::now() + std::chrono::duration<double>(kSeconds);
     while (Clock::now() < end) {
         const auto t0 = Clock::now();
-        if (client.read(Table::Holding, 0, count, words, bits, error).outcome != Outcome::Ok) return 0;
+        if (client.read(Table::Holding, 0, count, words, bits, error).outcome != Outcome::Ok)
+            return 0;
         for (const auto& p : line.devices[0].polls[0].points)
             checksum += to_physical(p, decode_raw(p, std::span(words).subspan(p.address, 1)));
         latencies.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
@@ -150,13 +156,17 @@ struct PeerResult {
 };
 
 PeerResult pymodbus(int port, int count) {
-    const std::string cmd = fmt::format("/usr/bin/python3 {}/tests/modbus/peers/pymodbus_client_bench.py {} {} {}",
-                                        FOVEA_SOURCE_DIR, port, count, kSeconds);
+    const std::string cmd =
+        fmt::format("/usr/bin/python3 {}/tests/modbus/peers/pymodbus_client_bench.py {} {} {}",
+                    FOVEA_SOURCE_DIR, port, count, kSeconds);
     std::FILE* p = popen(cmd.c_str(), "r");
     PeerResult r;
     long polls = 0;
     double seconds = 0;
-    if (p && std::fscanf(p, "polls %ld seconds %lf median_us %lf", &polls, &seconds, &r.median_us) == 3 && seconds > 0)
+    if (p &&
+        std::fscanf(p, "polls %ld seconds %lf median_us %lf", &polls, &seconds, &r.median_us) ==
+            3 &&
+        seconds > 0)
         r.rate = static_cast<double>(polls) / seconds;
     if (p) pclose(p);
     return r;
@@ -180,10 +190,16 @@ void BM_ModbusTcpPoll(benchmark::State& state) {
         using fovea::bench::Better;
         fovea::bench::report(fmt::format("modbus tcp poll rate, {} registers", count), rate,
                              "pymodbus 3.0 sync client", peer.rate, "polls/s", Better::Higher);
-        fovea::bench::report(fmt::format("modbus tcp poll latency (median), {} registers", count), median,
-                             "pymodbus 3.0 sync client", peer.median_us, "us", Better::Lower);
+        fovea::bench::report(fmt::format("modbus tcp poll latency (median), {} registers", count),
+                             median, "pymodbus 3.0 sync client", peer.median_us, "us",
+                             Better::Lower);
     }
 }
-BENCHMARK(BM_ModbusTcpPoll)->Arg(1)->Arg(10)->Arg(125)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ModbusTcpPoll)
+    ->Arg(1)
+    ->Arg(10)
+    ->Arg(125)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -48,12 +48,13 @@ inline std::filesystem::path scratch_dir() {
 }
 
 class Process {
-public:
+  public:
     // Runs `argv` with stdout and stderr appended to `log`.
     Process(std::vector<std::string> argv, const std::filesystem::path& log) {
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND,
+                                         0644);
         posix_spawn_file_actions_adddup2(&actions, 1, 2);
         std::vector<char*> args;
         for (auto& a : argv) args.push_back(a.data());
@@ -73,11 +74,12 @@ public:
         pid_ = -1;
     }
 
-private:
+  private:
     pid_t pid_ = -1;
 };
 
-inline bool wait_for_file(const std::filesystem::path& p, std::chrono::seconds limit = std::chrono::seconds(20)) {
+inline bool wait_for_file(const std::filesystem::path& p,
+                          std::chrono::seconds limit = std::chrono::seconds(20)) {
     const auto give_up = std::chrono::steady_clock::now() + limit;
     while (!std::filesystem::exists(p)) {
         if (std::chrono::steady_clock::now() > give_up) return false;
@@ -88,14 +90,15 @@ inline bool wait_for_file(const std::filesystem::path& p, std::chrono::seconds l
 
 // python3-pymodbus serving tests/modbus/peers/pymodbus_server.py's registers.
 class PymodbusServer {
-public:
+  public:
     // TCP on 127.0.0.1:port (0: a free port the kernel picks).
     static std::unique_ptr<PymodbusServer> tcp(int port, std::vector<std::string> extra = {}) {
         std::vector<std::string> args{"--tcp", std::to_string(port)};
         args.insert(args.end(), extra.begin(), extra.end());
         return start(args);
     }
-    static std::unique_ptr<PymodbusServer> rtu(const std::string& pty, std::vector<std::string> extra = {}) {
+    static std::unique_ptr<PymodbusServer> rtu(const std::string& pty,
+                                               std::vector<std::string> extra = {}) {
         std::vector<std::string> args{"--rtu", pty};
         args.insert(args.end(), extra.begin(), extra.end());
         return start(args);
@@ -104,14 +107,15 @@ public:
     void kill() { process_->kill(); }
     const std::filesystem::path& log() const { return log_; }
 
-private:
+  private:
     static std::unique_ptr<PymodbusServer> start(const std::vector<std::string>& args) {
         static int serial = 0;
         auto s = std::unique_ptr<PymodbusServer>(new PymodbusServer);
         const auto base = scratch_dir() / ("pymodbus_" + std::to_string(++serial));
         s->log_ = base.string() + ".log";
         const auto ready = base.string() + ".ready";
-        std::vector<std::string> argv{"/usr/bin/python3", FOVEA_SOURCE_DIR "/tests/modbus/peers/pymodbus_server.py",
+        std::vector<std::string> argv{"/usr/bin/python3",
+                                      FOVEA_SOURCE_DIR "/tests/modbus/peers/pymodbus_server.py",
                                       "--ready", ready};
         argv.insert(argv.end(), args.begin(), args.end());
         s->process_ = std::make_unique<Process>(argv, s->log_);
@@ -129,12 +133,13 @@ private:
 
 // A pair of connected ptys: what one end writes the other reads (a null-modem cable).
 class PtyPair {
-public:
+  public:
     PtyPair() {
         static int serial = 0;
         log_ = scratch_dir() / ("socat_" + std::to_string(++serial) + ".log");
         process_ = std::make_unique<Process>(
-            std::vector<std::string>{"socat", "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0"}, log_);
+            std::vector<std::string>{"socat", "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0"},
+            log_);
         const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
         while (std::chrono::steady_clock::now() < give_up) {
             const std::string text = read_text(log_);
@@ -155,7 +160,7 @@ public:
     const std::string& a() const { return a_; }
     const std::string& b() const { return b_; }
 
-private:
+  private:
     std::unique_ptr<Process> process_;
     std::filesystem::path log_;
     std::string a_, b_;

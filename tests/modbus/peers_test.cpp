@@ -34,9 +34,13 @@ std::vector<PointConfig> server_map() {
     p.push_back(point("hi32", 11, Table::Holding, 12, DataType::Int32));
     p.push_back(point("ir0", 12, Table::Input, 0, DataType::Int16));
     p.back().scale = 0.1;
-    for (int i = 1; i < 4; ++i) p.push_back(point("ir" + std::to_string(i), 12 + i, Table::Input, i));
-    for (int i = 0; i < 4; ++i) p.push_back(point("coil" + std::to_string(i), 16 + i, Table::Coil, i, DataType::Bool));
-    for (int i = 0; i < 4; ++i) p.push_back(point("di" + std::to_string(i), 20 + i, Table::DiscreteInput, i, DataType::Bool));
+    for (int i = 1; i < 4; ++i)
+        p.push_back(point("ir" + std::to_string(i), 12 + i, Table::Input, i));
+    for (int i = 0; i < 4; ++i)
+        p.push_back(point("coil" + std::to_string(i), 16 + i, Table::Coil, i, DataType::Bool));
+    for (int i = 0; i < 4; ++i)
+        p.push_back(
+            point("di" + std::to_string(i), 20 + i, Table::DiscreteInput, i, DataType::Bool));
     return p;
 }
 constexpr std::size_t kMapSize = 24;
@@ -63,8 +67,10 @@ std::vector<double> mbpoll_view(const std::string& target) {
     const auto hr = testing::mbpoll(target + " -t 4 -r 0 -c 10");
     for (int i = 0; i < 10; ++i)
         if (hr.contains(i)) v[i] = hr.at(i);
-    if (auto f = testing::mbpoll(target + " -t 4:float -B -r 10 -c 1"); f.contains(10)) v[10] = f.at(10);
-    if (auto n = testing::mbpoll(target + " -t 4:int -B -r 12 -c 1"); n.contains(12)) v[11] = n.at(12);
+    if (auto f = testing::mbpoll(target + " -t 4:float -B -r 10 -c 1"); f.contains(10))
+        v[10] = f.at(10);
+    if (auto n = testing::mbpoll(target + " -t 4:int -B -r 12 -c 1"); n.contains(12))
+        v[11] = n.at(12);
     const auto ir = testing::mbpoll(target + " -t 3 -r 0 -c 4", /*use_signed=*/true);
     if (ir.contains(0)) v[12] = ir.at(0) * 0.1;
     for (int i = 1; i < 4; ++i)
@@ -105,7 +111,8 @@ TEST(ModbusPeers, TcpValuesAgreeWithMbpollAgainstPymodbus) {
     ASSERT_TRUE(sink.wait_for([](const auto& s) { return all_good(s, kMapSize); }, 20s));
     source.stop();
     EXPECT_EQ(source.stats().ok, source.stats().polls);
-    expect_same(latest_good(sink, kMapSize), mbpoll_view("-m tcp -p " + std::to_string(server->port()) + " 127.0.0.1"),
+    expect_same(latest_good(sink, kMapSize),
+                mbpoll_view("-m tcp -p " + std::to_string(server->port()) + " 127.0.0.1"),
                 server_map());
 }
 
@@ -120,8 +127,9 @@ TEST(ModbusPeers, TcpServerKilledAndRestartedGoesBadThenGood) {
     source.start(sink);
     ASSERT_TRUE(sink.wait_for([](const auto& s) { return testing::count_good(s, 0) >= 3; }, 20s));
     server->kill();
-    ASSERT_TRUE(sink.wait_for(
-        [](const auto& s) { return testing::has_quality(s, 0, Quality::bad(QualityReason::NoCommunication)); }));
+    ASSERT_TRUE(sink.wait_for([](const auto& s) {
+        return testing::has_quality(s, 0, Quality::bad(QualityReason::NoCommunication));
+    }));
     server = testing::PymodbusServer::tcp(port);  // same port: the device came back
     ASSERT_TRUE(server);
     const std::size_t bad_seen = sink.samples().size();
@@ -138,13 +146,15 @@ TEST(ModbusPeers, TcpServerKilledAndRestartedGoesBadThenGood) {
     }
     EXPECT_EQ(bad, 1u);
     ASSERT_GE(first_bad, 3u);
-    for (std::size_t i = first_bad + 1; i < samples.size(); ++i) EXPECT_TRUE(samples[i].quality.is_good());
+    for (std::size_t i = first_bad + 1; i < samples.size(); ++i)
+        EXPECT_TRUE(samples[i].quality.is_good());
     EXPECT_LT(samples[first_bad + 1].value, samples[first_bad - 1].value + 1000);
     EXPECT_GE(source.stats().connects, 2u);
     EXPECT_GE(source.stats().link_losses + source.stats().connect_failures, 1u);
 }
 
-LineConfig rtu_line(const std::string& pty, std::vector<PointConfig> points, std::int64_t period_ns) {
+LineConfig rtu_line(const std::string& pty, std::vector<PointConfig> points,
+                    std::int64_t period_ns) {
     LineConfig line;
     line.name = "rtu";
     line.transport = Transport::Rtu;
@@ -176,7 +186,8 @@ TEST(ModbusPeers, RtuOverAPtyPairAgreesWithMbpoll) {
     ASSERT_TRUE(sink.wait_for([](const auto& s) { return all_good(s, kMapSize); }, 20s));
     source.stop();  // the pty is free again for mbpoll
     EXPECT_EQ(source.stats().ok, source.stats().polls);
-    expect_same(latest_good(sink, kMapSize), mbpoll_view("-m rtu -b 19200 -P none " + pty.b()), server_map());
+    expect_same(latest_good(sink, kMapSize), mbpoll_view("-m rtu -b 19200 -P none " + pty.b()),
+                server_map());
 }
 
 // The serial case a late reply really desynchronises: RTU has no transaction id, and the
@@ -188,18 +199,23 @@ TEST(ModbusPeers, RtuSlowServerTimesOutAndTheLateReplyIsDrainedNotDecoded) {
     ASSERT_TRUE(pty.ok());
     auto server = testing::PymodbusServer::rtu(pty.a(), {"--slow", "0.4"});
     ASSERT_TRUE(server);
-    LineConfig line = rtu_line(pty.b(), {point("a0", 0, Table::Holding, 0), point("a1", 1, Table::Holding, 1)},
-                               100'000'000);
+    LineConfig line =
+        rtu_line(pty.b(), {point("a0", 0, Table::Holding, 0), point("a1", 1, Table::Holding, 1)},
+                 100'000'000);
     line.devices[0].response_timeout_ns = 150'000'000;
-    line.devices[0].polls.push_back({"slow", 300'000'000,
-                                     {point("s0", 2, Table::Holding, 100), point("s1", 3, Table::Holding, 101)}});
+    line.devices[0].polls.push_back(
+        {"slow",
+         300'000'000,
+         {point("s0", 2, Table::Holding, 100), point("s1", 3, Table::Holding, 101)}});
     ModbusSource source(line);
     CollectingSink sink;
     source.start(sink);
-    ASSERT_TRUE(sink.wait_for([&](const auto& s) {
-        return source.stats().timeouts >= 3 && testing::count_good(s, 0) >= 10 &&
-               testing::has_quality(s, 2, Quality::bad(QualityReason::NoCommunication));
-    }, 30s));
+    ASSERT_TRUE(sink.wait_for(
+        [&](const auto& s) {
+            return source.stats().timeouts >= 3 && testing::count_good(s, 0) >= 10 &&
+                   testing::has_quality(s, 2, Quality::bad(QualityReason::NoCommunication));
+        },
+        30s));
     source.stop();
     const ModbusStats st = source.stats();
     EXPECT_GT(st.bytes_discarded, 0u) << "the late replies were read off the line and dropped";
@@ -207,9 +223,11 @@ TEST(ModbusPeers, RtuSlowServerTimesOutAndTheLateReplyIsDrainedNotDecoded) {
         if (s.quality.is_good() && s.signal < 2) {
             EXPECT_EQ(s.value, s.signal == 0 ? 100 : 111);
         }
-        EXPECT_FALSE(s.signal >= 2 && s.quality.is_good()) << "a reply later than the timeout is never used";
+        EXPECT_FALSE(s.signal >= 2 && s.quality.is_good())
+            << "a reply later than the timeout is never used";
     }
-    EXPECT_TRUE(testing::has_quality(sink.samples(), 2, Quality::uncertain(QualityReason::LastUsable)));
+    EXPECT_TRUE(
+        testing::has_quality(sink.samples(), 2, Quality::uncertain(QualityReason::LastUsable)));
 }
 
 // Modbus over serial line V1.02 §6.2.2: CRC-16, polynomial 0xA001 reflected, low byte first.
@@ -217,7 +235,8 @@ std::vector<std::uint8_t> with_crc(std::vector<std::uint8_t> frame) {
     std::uint16_t crc = 0xFFFF;
     for (std::uint8_t b : frame) {
         crc ^= b;
-        for (int i = 0; i < 8; ++i) crc = (crc & 1) ? static_cast<std::uint16_t>((crc >> 1) ^ 0xA001) : crc >> 1;
+        for (int i = 0; i < 8; ++i)
+            crc = (crc & 1) ? static_cast<std::uint16_t>((crc >> 1) ^ 0xA001) : crc >> 1;
     }
     frame.push_back(static_cast<std::uint8_t>(crc & 0xFF));
     frame.push_back(static_cast<std::uint8_t>(crc >> 8));
@@ -228,8 +247,9 @@ std::vector<std::uint8_t> with_crc(std::vector<std::uint8_t> frame) {
 // for the slow block at 100 and 100, 111 for the block at 0.
 std::vector<std::uint8_t> rtu_reply(int address) {
     const int v0 = address == 100 ? 5000 : 100, v1 = address == 100 ? 5001 : 111;
-    return with_crc({1, 3, 4, static_cast<std::uint8_t>(v0 >> 8), static_cast<std::uint8_t>(v0 & 0xFF),
-                     static_cast<std::uint8_t>(v1 >> 8), static_cast<std::uint8_t>(v1 & 0xFF)});
+    return with_crc({1, 3, 4, static_cast<std::uint8_t>(v0 >> 8),
+                     static_cast<std::uint8_t>(v0 & 0xFF), static_cast<std::uint8_t>(v1 >> 8),
+                     static_cast<std::uint8_t>(v1 & 0xFF)});
 }
 
 // The late reply arrives after the drain, just before the real one: it has the shape of
@@ -268,16 +288,20 @@ TEST(ModbusPeers, RtuLateReplyAfterTheDrainIsBetrayedByTheRealOne) {
             }
         }
     });
-    LineConfig line = rtu_line(pty.b(), {point("a0", 0, Table::Holding, 0), point("a1", 1, Table::Holding, 1),
-                                         point("s0", 2, Table::Holding, 100), point("s1", 3, Table::Holding, 101)},
-                               50'000'000);
+    LineConfig line =
+        rtu_line(pty.b(),
+                 {point("a0", 0, Table::Holding, 0), point("a1", 1, Table::Holding, 1),
+                  point("s0", 2, Table::Holding, 100), point("s1", 3, Table::Holding, 101)},
+                 50'000'000);
     line.devices[0].response_timeout_ns = 100'000'000;
     ModbusSource source(line);
     CollectingSink sink;
     source.start(sink);
-    const bool done = sink.wait_for([](const auto& s) {
-        return testing::count_good(s, 0) >= 5 && testing::count_good(s, 2) >= 5;
-    }, 20s);
+    const bool done = sink.wait_for(
+        [](const auto& s) {
+            return testing::count_good(s, 0) >= 5 && testing::count_good(s, 2) >= 5;
+        },
+        20s);
     source.stop();
     stop = true;
     device.join();

@@ -57,7 +57,8 @@ TEST(ModbusPoller, ReadsEveryTableAndTypeWithCoalescedRequests) {
     source.start(sink);
     ASSERT_TRUE(sink.wait_for([](const auto& s) { return testing::count_good(s, 8) >= 3; }));
     source.stop();
-    const double expected[] = {1000, -2, 12.5, 2000.5, 1, 0, 0, 1, double((FakeServer::holding_value(10) >> 1) & 1)};
+    const double expected[] = {
+        1000, -2, 12.5, 2000.5, 1, 0, 0, 1, double((FakeServer::holding_value(10) >> 1) & 1)};
     for (models::SignalId id = 0; id < 9; ++id) {
         const auto samples = sink.of(id);
         ASSERT_GE(samples.size(), 3u) << points[id].signal;
@@ -81,12 +82,36 @@ struct Lie {
 
 const Lie kLies[] = {
     {"WrongFunctionEcho", [](auto& adu) { adu[7] = 0x04; }},
-    {"ByteCountTooLong", [](auto& adu) { adu[8] += 2; adu.push_back(0); adu.push_back(0); FakeServer::fix_lengths(adu); }},
-    {"ByteCountTooShort", [](auto& adu) { adu[8] -= 2; adu.resize(adu.size() - 2); FakeServer::fix_lengths(adu); }},
-    {"ProtocolIdNotZero", [](auto& adu) { adu[2] = 0x12; adu[3] = 0x34; }},
+    {"ByteCountTooLong",
+     [](auto& adu) {
+         adu[8] += 2;
+         adu.push_back(0);
+         adu.push_back(0);
+         FakeServer::fix_lengths(adu);
+     }},
+    {"ByteCountTooShort",
+     [](auto& adu) {
+         adu[8] -= 2;
+         adu.resize(adu.size() - 2);
+         FakeServer::fix_lengths(adu);
+     }},
+    {"ProtocolIdNotZero",
+     [](auto& adu) {
+         adu[2] = 0x12;
+         adu[3] = 0x34;
+     }},
     {"WrongTransactionId", [](auto& adu) { adu[1] ^= 0x55; }},
-    {"StrayBytesAfterTheReply", [](auto& adu) { adu.insert(adu.end(), {0xDE, 0xAD, 0xBE, 0xEF}); }},
-    {"ExceptionWithStrayBytes", [](auto& adu) { adu.resize(10); adu[7] |= 0x80; adu[8] = 2; FakeServer::fix_lengths(adu); }},
+    {"StrayBytesAfterTheReply",
+     [](auto& adu) {
+         adu.insert(adu.end(), {0xDE, 0xAD, 0xBE, 0xEF});
+     }},
+    {"ExceptionWithStrayBytes",
+     [](auto& adu) {
+         adu.resize(10);
+         adu[7] |= 0x80;
+         adu[8] = 2;
+         FakeServer::fix_lengths(adu);
+     }},
 };
 
 class ModbusLyingDevice : public ::testing::TestWithParam<Lie> {};
@@ -98,7 +123,8 @@ TEST_P(ModbusLyingDevice, IsCountedAndMarkedBadNeverDecoded) {
         lie.mutate(r.bytes);
         return r;
     });
-    ModbusSource source(tcp_line(server.port(), {point("a", kA, Table::Holding, 0), point("b", kB, Table::Holding, 1)}));
+    ModbusSource source(tcp_line(
+        server.port(), {point("a", kA, Table::Holding, 0), point("b", kB, Table::Holding, 1)}));
     CollectingSink sink;
     source.start(sink);
     ASSERT_TRUE(testing::eventually([&] { return source.stats().polls >= 4; }));
@@ -110,8 +136,10 @@ TEST_P(ModbusLyingDevice, IsCountedAndMarkedBadNeverDecoded) {
     const ModbusStats st = source.stats();
     EXPECT_GE(st.malformed + st.timeouts, 3u) << lie.name;
     EXPECT_GE(st.malformed, 1u) << lie.name;
-    EXPECT_TRUE(testing::has_quality(lied, kA, Quality::bad(QualityReason::DeviceFailure))) << lie.name;
-    for (const auto& s : lied) EXPECT_FALSE(s.quality.is_good()) << lie.name << ": decoded " << s.value;
+    EXPECT_TRUE(testing::has_quality(lied, kA, Quality::bad(QualityReason::DeviceFailure)))
+        << lie.name;
+    for (const auto& s : lied)
+        EXPECT_FALSE(s.quality.is_good()) << lie.name << ": decoded " << s.value;
     for (const auto& s : sink.samples()) {
         if (s.quality.is_good()) {
             EXPECT_EQ(s.value, FakeServer::holding_value(s.signal == kA ? 0 : 1)) << lie.name;
@@ -142,15 +170,18 @@ TEST_P(ModbusExceptionReply, MapsToItsQualityAndKeepsTheLastValueWhenUncertain) 
     FakeServer server;
     std::atomic<bool> refuse{false};
     const ExceptionCase c = GetParam();
-    server.set_responder([&](const FakeRequest&, FakeReply r) { return refuse ? exception_reply(r, c.code) : r; });
+    server.set_responder(
+        [&](const FakeRequest&, FakeReply r) { return refuse ? exception_reply(r, c.code) : r; });
     ModbusSource source(tcp_line(server.port(), {point("a", kA, Table::Holding, 0)}));
     CollectingSink sink;
     source.start(sink);
     ASSERT_TRUE(sink.wait_for([](const auto& s) { return testing::count_good(s, kA) >= 1; }));
     refuse = true;
-    ASSERT_TRUE(sink.wait_for([&](const auto& s) { return testing::has_quality(s, kA, c.quality); }));
+    ASSERT_TRUE(
+        sink.wait_for([&](const auto& s) { return testing::has_quality(s, kA, c.quality); }));
     refuse = false;
-    ASSERT_TRUE(sink.wait_for([](const auto& s) { return !s.empty() && s.back().quality.is_good(); }));
+    ASSERT_TRUE(
+        sink.wait_for([](const auto& s) { return !s.empty() && s.back().quality.is_good(); }));
     source.stop();
     const auto samples = sink.of(kA);
     std::size_t published = 0;
@@ -168,12 +199,13 @@ TEST_P(ModbusExceptionReply, MapsToItsQualityAndKeepsTheLastValueWhenUncertain) 
     EXPECT_GE(source.stats().exception_codes[c.code], 1u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Codes, ModbusExceptionReply,
-                         ::testing::Values(ExceptionCase{2, Quality::bad(QualityReason::ConfigurationError)},
-                                           ExceptionCase{6, Quality::uncertain(QualityReason::Transient)},
-                                           ExceptionCase{0x0B, Quality::bad(QualityReason::NoCommunication)},
-                                           ExceptionCase{4, Quality::bad(QualityReason::DeviceFailure)}),
-                         [](const auto& test) { return "Code" + std::to_string(test.param.code); });
+INSTANTIATE_TEST_SUITE_P(
+    Codes, ModbusExceptionReply,
+    ::testing::Values(ExceptionCase{2, Quality::bad(QualityReason::ConfigurationError)},
+                      ExceptionCase{6, Quality::uncertain(QualityReason::Transient)},
+                      ExceptionCase{0x0B, Quality::bad(QualityReason::NoCommunication)},
+                      ExceptionCase{4, Quality::bad(QualityReason::DeviceFailure)}),
+    [](const auto& test) { return "Code" + std::to_string(test.param.code); });
 
 TEST(ModbusPoller, ASlowServerTimesOutAndNoValueIsEverDesynchronised) {
     FakeServer server;
@@ -184,12 +216,16 @@ TEST(ModbusPoller, ASlowServerTimesOutAndNoValueIsEverDesynchronised) {
         return r;
     });
     // Registers 0 and 50 are two requests (a gap); their values differ.
-    ModbusSource source(tcp_line(server.port(), {point("a", kA, Table::Holding, 0), point("b", kB, Table::Holding, 50)}));
+    ModbusSource source(tcp_line(
+        server.port(), {point("a", kA, Table::Holding, 0), point("b", kB, Table::Holding, 50)}));
     CollectingSink sink;
     source.start(sink);
-    ASSERT_TRUE(sink.wait_for([&](const auto& s) {
-        return server.requests() > 30 && testing::count_good(s, kA) > 5 && testing::count_good(s, kB) > 5;
-    }, 30s));
+    ASSERT_TRUE(sink.wait_for(
+        [&](const auto& s) {
+            return server.requests() > 30 && testing::count_good(s, kA) > 5 &&
+                   testing::count_good(s, kB) > 5;
+        },
+        30s));
     source.stop();
     const ModbusStats st = source.stats();
     EXPECT_GE(st.timeouts, 2u);
@@ -216,21 +252,38 @@ TEST(ModbusPoller, FuzzedRepliesAreCountedAndNeverDecodedWrong) {
         std::lock_guard lock(rng_mutex);
         auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
         switch (pick(9)) {
-            case 0: case 1: case 2: break;  // the truth
-            case 3: r.bytes[pick(9)] ^= static_cast<std::uint8_t>(1u << pick(8)); break;
-            case 4: r.bytes.resize(static_cast<std::size_t>(pick(static_cast<int>(r.bytes.size())))); break;
-            case 5: for (int i = pick(20); i >= 0; --i) r.bytes.push_back(static_cast<std::uint8_t>(rng())); break;
+            case 0:
+            case 1:
+            case 2:
+                break;  // the truth
+            case 3:
+                r.bytes[pick(9)] ^= static_cast<std::uint8_t>(1u << pick(8));
+                break;
+            case 4:
+                r.bytes.resize(static_cast<std::size_t>(pick(static_cast<int>(r.bytes.size()))));
+                break;
+            case 5:
+                for (int i = pick(20); i >= 0; --i)
+                    r.bytes.push_back(static_cast<std::uint8_t>(rng()));
+                break;
             case 6: {
                 r.bytes.resize(static_cast<std::size_t>(1 + pick(300)));
                 for (auto& b : r.bytes) b = static_cast<std::uint8_t>(rng());
                 break;
             }
-            case 7: r.delay_ms = pick(150); break;
-            case 8: r.close = pick(2) == 0; r.silent = !r.close; break;
+            case 7:
+                r.delay_ms = pick(150);
+                break;
+            case 8:
+                r.close = pick(2) == 0;
+                r.silent = !r.close;
+                break;
         }
         return r;
     });
-    auto line = tcp_line(server.port(), {point("a", kA, Table::Holding, 0), point("b", kB, Table::Holding, 1)}, 5'000'000);
+    auto line =
+        tcp_line(server.port(),
+                 {point("a", kA, Table::Holding, 0), point("b", kB, Table::Holding, 1)}, 5'000'000);
     line.devices[0].response_timeout_ns = 100'000'000;
     line.devices[0].byte_timeout_ns = 50'000'000;
     ModbusSource source(line);
@@ -239,7 +292,8 @@ TEST(ModbusPoller, FuzzedRepliesAreCountedAndNeverDecodedWrong) {
     ASSERT_TRUE(testing::eventually([&] { return server.requests() >= 300; }, 120s));
     source.stop();
     const ModbusStats st = source.stats();
-    EXPECT_EQ(st.polls, st.ok + st.timeouts + st.exceptions + st.malformed + st.link_losses) << "every poll counted";
+    EXPECT_EQ(st.polls, st.ok + st.timeouts + st.exceptions + st.malformed + st.link_losses)
+        << "every poll counted";
     EXPECT_GT(st.ok, 50u);
     EXPECT_GT(st.malformed, 10u);
     EXPECT_GT(st.timeouts, 5u);
@@ -263,12 +317,14 @@ TEST(ModbusPoller, AKilledServerGoesBadAndValuesResumeWhenItIsBack) {
     source.start(sink);
     ASSERT_TRUE(sink.wait_for([](const auto& s) { return testing::count_good(s, kA) >= 2; }));
     server.stop();
-    ASSERT_TRUE(sink.wait_for(
-        [](const auto& s) { return testing::has_quality(s, kA, Quality::bad(QualityReason::NoCommunication)); }));
+    ASSERT_TRUE(sink.wait_for([](const auto& s) {
+        return testing::has_quality(s, kA, Quality::bad(QualityReason::NoCommunication));
+    }));
     EXPECT_EQ(source.status().state, LinkState::Down);
     const std::size_t before = sink.samples().size();
     ASSERT_TRUE(server.start());
-    ASSERT_TRUE(sink.wait_for([&](const auto& s) { return s.size() > before + 2 && s.back().quality.is_good(); }));
+    ASSERT_TRUE(sink.wait_for(
+        [&](const auto& s) { return s.size() > before + 2 && s.back().quality.is_good(); }));
     source.stop();
     const auto samples = sink.of(kA);
     // Good, then one Bad/no_communication, then Good again with the same value.
@@ -288,7 +344,8 @@ TEST(ModbusPoller, ARefusedConnectionBacksOffExponentially) {
         FakeServer gone;
         port = gone.port();
     }
-    ModbusSource source(tcp_line(port, {point("a", kA, Table::Holding, 0)}));  // backoff 20 ms .. 200 ms
+    ModbusSource source(
+        tcp_line(port, {point("a", kA, Table::Holding, 0)}));  // backoff 20 ms .. 200 ms
     CollectingSink sink;
     source.start(sink);
     std::this_thread::sleep_for(1500ms);
@@ -300,7 +357,8 @@ TEST(ModbusPoller, ARefusedConnectionBacksOffExponentially) {
     const auto samples = sink.of(kA);
     ASSERT_EQ(samples.size(), 1u) << "Bad is published once, not once per attempt";
     EXPECT_EQ(samples[0].quality, Quality::bad(QualityReason::NoCommunication));
-    EXPECT_NE(source.status().last_error.find("Connection refused"), std::string::npos) << source.status().last_error;
+    EXPECT_NE(source.status().last_error.find("Connection refused"), std::string::npos)
+        << source.status().last_error;
 }
 
 TEST(ModbusPoller, RefusesSocketsAtOrAboveFdSetSize) {
@@ -322,8 +380,9 @@ TEST(ModbusPoller, RefusesSocketsAtOrAboveFdSetSize) {
     ModbusSource source(tcp_line(server.port(), {point("a", kA, Table::Holding, 0)}));
     CollectingSink sink;
     source.start(sink);
-    const bool refused = sink.wait_for(
-        [](const auto& s) { return testing::has_quality(s, kA, Quality::bad(QualityReason::NoCommunication)); });
+    const bool refused = sink.wait_for([](const auto& s) {
+        return testing::has_quality(s, kA, Quality::bad(QualityReason::NoCommunication));
+    });
     const std::string error = source.status().last_error;
     const std::uint64_t connections = server.connections();
     for (int fd : fillers) ::close(fd);
@@ -345,7 +404,8 @@ std::string slurp(const std::filesystem::path& p) {
 TEST(ModbusPoller, IsReadOnlyByDefaultAndJournalsRefusedWrites) {
     FakeServer server;
     auto line = tcp_line(server.port(), {point("a", kA, Table::Holding, 0)});
-    const auto log = std::filesystem::temp_directory_path() / ("fovea_writes_ro_" + std::to_string(getpid()) + ".log");
+    const auto log = std::filesystem::temp_directory_path() /
+                     ("fovea_writes_ro_" + std::to_string(getpid()) + ".log");
     std::filesystem::remove(log);
     line.devices[0].write_log = log;
     ModbusSource source(line);
@@ -364,7 +424,8 @@ TEST(ModbusPoller, IsReadOnlyByDefaultAndJournalsRefusedWrites) {
     ASSERT_EQ(records.size(), 2u);
     EXPECT_EQ(records[0].result, WriteRecord::Result::Refused);
     const std::string text = slurp(log);
-    EXPECT_NE(text.find("signal=a value=5 holding 0 raw=- origin=\"test:readonly\" result=refused"), std::string::npos)
+    EXPECT_NE(text.find("signal=a value=5 holding 0 raw=- origin=\"test:readonly\" result=refused"),
+              std::string::npos)
         << text;
     EXPECT_NE(text.find("signal=nosuch"), std::string::npos) << text;
     std::filesystem::remove(log);
@@ -377,7 +438,8 @@ TEST(ModbusPoller, WritesAWritableRegisterOnlyWhenAskedAndJournalsIt) {
     auto valve = point("valve", kB, Table::Coil, 1, DataType::Bool);
     valve.writable = true;
     auto line = tcp_line(server.port(), {sp, valve});
-    const auto log = std::filesystem::temp_directory_path() / ("fovea_writes_" + std::to_string(getpid()) + ".log");
+    const auto log = std::filesystem::temp_directory_path() /
+                     ("fovea_writes_" + std::to_string(getpid()) + ".log");
     std::filesystem::remove(log);
     line.devices[0].write_log = log;
     ModbusSource source(line);
@@ -391,7 +453,8 @@ TEST(ModbusPoller, WritesAWritableRegisterOnlyWhenAskedAndJournalsIt) {
         bool sp_written = false, valve_written = false;
         for (const auto& x : s) {
             sp_written = sp_written || (x.signal == kA && x.quality.is_good() && x.value == 12.5);
-            valve_written = valve_written || (x.signal == kB && x.quality.is_good() && x.value == 1);
+            valve_written =
+                valve_written || (x.signal == kB && x.quality.is_good() && x.value == 1);
         }
         return sp_written && valve_written;
     }));
@@ -404,8 +467,12 @@ TEST(ModbusPoller, WritesAWritableRegisterOnlyWhenAskedAndJournalsIt) {
     EXPECT_EQ(records[0].result, WriteRecord::Result::Written);
     EXPECT_GT(records[0].t_ns, 0);
     const std::string text = slurp(log);
-    EXPECT_NE(text.find("device=plc signal=sp value=12.5 holding 20 raw=0x4148,0x0000 origin=\"test:operator\" "
-                        "result=written"), std::string::npos) << text;
+    EXPECT_NE(
+        text.find(
+            "device=plc signal=sp value=12.5 holding 20 raw=0x4148,0x0000 origin=\"test:operator\" "
+            "result=written"),
+        std::string::npos)
+        << text;
     EXPECT_NE(text.find("signal=valve value=1 coil 1 raw=0x0001"), std::string::npos) << text;
     std::filesystem::remove(log);
 }

@@ -17,10 +17,11 @@ namespace fs = std::filesystem;
 namespace modbus = adapters::modbus;
 
 class DeviceSection : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("fovea_devices_test_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() /
+               ("fovea_devices_test_" + std::to_string(::getpid()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir_);
     }
     void TearDown() override { fs::remove_all(dir_); }
@@ -37,7 +38,8 @@ protected:
         std::string out;
         for (const auto& d : r.error().items()) {
             EXPECT_EQ(d.file, (dir_ / "p.toml").string());
-            out += std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message + "\n";
+            out +=
+                std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message + "\n";
         }
         return out;
     }
@@ -152,9 +154,12 @@ bit = 12
 }
 
 TEST_F(DeviceSection, AnUnknownTypeIsALocatedError) {
-    EXPECT_EQ(errors_of(std::string(kDevice) + "\n[[device.poll.register]]\nsignal = \"x\"\naddress = 0\ntype = \"float\"\n"),
-              "14:8: 'type' in [[device.poll.register]] 'x' must be one of bool, bit, int16, uint16, int32, uint32, "
-              "int64, uint64, float32, float64, not \"float\"\n");
+    EXPECT_EQ(
+        errors_of(std::string(kDevice) +
+                  "\n[[device.poll.register]]\nsignal = \"x\"\naddress = 0\ntype = \"float\"\n"),
+        "14:8: 'type' in [[device.poll.register]] 'x' must be one of bool, bit, int16, uint16, "
+        "int32, uint32, "
+        "int64, uint64, float32, float64, not \"float\"\n");
 }
 
 TEST_F(DeviceSection, OverlappingRegistersAreALocatedError) {
@@ -168,16 +173,20 @@ type = "float32"
 signal = "hr11"
 address = 11
 )"),
-              "16:1: [[device]] 'plc': 'hr11' (uint16 holding 11) overlaps 'hf' (float32 holding 10..11): a register "
+              "16:1: [[device]] 'plc': 'hr11' (uint16 holding 11) overlaps 'hf' (float32 holding "
+              "10..11): a register "
               "belongs to one signal\n");
 }
 
 TEST_F(DeviceSection, ProtocolLimitsAreLocatedErrors) {
-    EXPECT_EQ(errors_of(std::string(kDevice) + "\n[[device.poll.register]]\nsignal = \"x\"\naddress = 70000\n"),
+    EXPECT_EQ(errors_of(std::string(kDevice) +
+                        "\n[[device.poll.register]]\nsignal = \"x\"\naddress = 70000\n"),
               "13:11: 'address' in [[device.poll.register]] 'x' must be 0..65535, not 70000\n");
     // The seventh of seven consecutive registers from 65530 would be 65536.
-    EXPECT_EQ(errors_of(std::string(kDevice) + "\n[[device.poll.register]]\nsignal = \"x\"\naddress = 65530\ncount = 7\n"),
-              "11:1: [[device]] 'plc': 'x6' (uint16 holding 65536) runs past the last address 65535\n");
+    EXPECT_EQ(
+        errors_of(std::string(kDevice) +
+                  "\n[[device.poll.register]]\nsignal = \"x\"\naddress = 65530\ncount = 7\n"),
+        "11:1: [[device]] 'plc': 'x6' (uint16 holding 65536) runs past the last address 65535\n");
     std::string device(kDevice);
     device.insert(device.find("\n[[device.poll]]"), "max_registers = 126\n");
     EXPECT_EQ(errors_of(device + "\n[[device.poll.register]]\nsignal = \"x\"\naddress = 0\n"),
@@ -193,14 +202,25 @@ bit = 4
 enum = { one = "on" }
 table = "coils"
 )");
-    EXPECT_NE(errors.find("11:1: [[device.poll.register]] 'x' needs 'address'"), std::string::npos) << errors;
-    EXPECT_NE(errors.find("13:1: unknown key 'adress' in [[device.poll.register]] 'x'"), std::string::npos) << errors;
-    EXPECT_NE(errors.find("14:7: 'bit' in [[device.poll.register]] 'x' needs type = \"bit\""), std::string::npos)
+    EXPECT_NE(errors.find("11:1: [[device.poll.register]] 'x' needs 'address'"), std::string::npos)
         << errors;
-    EXPECT_NE(errors.find("15:16: 'enum' in [[device.poll.register]] 'x' maps integers to labels; 'one' is not an "
-                          "integer"), std::string::npos) << errors;
-    EXPECT_NE(errors.find("16:9: 'table' in [[device.poll.register]] 'x' must be one of coil, discrete, holding, "
-                          "input, not \"coils\""), std::string::npos) << errors;
+    EXPECT_NE(errors.find("13:1: unknown key 'adress' in [[device.poll.register]] 'x'"),
+              std::string::npos)
+        << errors;
+    EXPECT_NE(errors.find("14:7: 'bit' in [[device.poll.register]] 'x' needs type = \"bit\""),
+              std::string::npos)
+        << errors;
+    EXPECT_NE(errors.find("15:16: 'enum' in [[device.poll.register]] 'x' maps integers to labels; "
+                          "'one' is not an "
+                          "integer"),
+              std::string::npos)
+        << errors;
+    EXPECT_NE(
+        errors.find(
+            "16:9: 'table' in [[device.poll.register]] 'x' must be one of coil, discrete, holding, "
+            "input, not \"coils\""),
+        std::string::npos)
+        << errors;
 }
 
 TEST_F(DeviceSection, TypesThatDoNotFitTheTableAndPollsWithoutPeriodAreErrors) {
@@ -218,7 +238,8 @@ table = "coil"
 address = 0
 type = "uint16"
 )");
-    EXPECT_NE(errors.find("6:1: [[device.poll]] 'slow' of 'plc' needs 'period'"), std::string::npos) << errors;
+    EXPECT_NE(errors.find("6:1: [[device.poll]] 'slow' of 'plc' needs 'period'"), std::string::npos)
+        << errors;
     // The map is checked only once it parses, so the type mismatch waits for the period.
     EXPECT_EQ(errors_of(R"([[device]]
 name = "plc"
@@ -234,7 +255,8 @@ table = "coil"
 address = 0
 type = "uint16"
 )"),
-              "9:1: [[device]] 'plc': coil is a one-bit table: its points have type \"bool\", not \"uint16\"\n");
+              "9:1: [[device]] 'plc': coil is a one-bit table: its points have type \"bool\", not "
+              "\"uint16\"\n");
 }
 
 TEST_F(DeviceSection, SerialDevicesSharingAPortMustAgreeOnTheLine) {
@@ -261,10 +283,16 @@ period = "1s"
 signal = "b0"
 address = 0
 )");
-    EXPECT_NE(errors.find("13:1: [[device]] 'b' shares serial port /dev/ttyUSB0 with 'a' (line 1) but not its line "
-                          "settings"), std::string::npos) << errors;
-    EXPECT_NE(errors.find("13:1: [[device]] 'b' has the same unit 1 as 'a' (line 1) on serial port /dev/ttyUSB0"),
-              std::string::npos) << errors;
+    EXPECT_NE(errors.find("13:1: [[device]] 'b' shares serial port /dev/ttyUSB0 with 'a' (line 1) "
+                          "but not its line "
+                          "settings"),
+              std::string::npos)
+        << errors;
+    EXPECT_NE(
+        errors.find(
+            "13:1: [[device]] 'b' has the same unit 1 as 'a' (line 1) on serial port /dev/ttyUSB0"),
+        std::string::npos)
+        << errors;
 }
 
 TEST_F(DeviceSection, SessionRegistersTheExampleAndMakesOnePollerPerLine) {
@@ -277,7 +305,8 @@ TEST_F(DeviceSection, SessionRegistersTheExampleAndMakesOnePollerPerLine) {
         const auto id = registry.find(name);
         ASSERT_TRUE(id) << name;
         EXPECT_EQ(registry.info(*id).source, "loopback");
-        EXPECT_EQ(registry.info(*id).expected_period_ns, 100'000'000) << "the poll period is the expected period";
+        EXPECT_EQ(registry.info(*id).expected_period_ns, 100'000'000)
+            << "the poll period is the expected period";
     }
     EXPECT_EQ(registry.size(), 13u);
     EXPECT_EQ(registry.info(*registry.find("coil0")).max, 1);

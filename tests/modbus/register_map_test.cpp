@@ -7,7 +7,8 @@
 namespace fovea::adapters::modbus {
 namespace {
 
-PointConfig reg(std::string signal, int address, DataType type = DataType::UInt16, Table table = Table::Holding) {
+PointConfig reg(std::string signal, int address, DataType type = DataType::UInt16,
+                Table table = Table::Holding) {
     PointConfig p;
     p.signal = std::move(signal);
     p.address = address;
@@ -36,9 +37,10 @@ std::string messages(const std::vector<MapProblem>& problems) {
 }
 
 TEST(ModbusRegisterMap, AdjacentRegistersOfMixedWidthsBecomeOneRequest) {
-    const DeviceConfig d = device({reg("a", 0), reg("f", 1, DataType::Float32), reg("d", 3, DataType::Float64),
-                                   reg("b", 7, DataType::Int16)});
-    ASSERT_TRUE(check_device(d, Transport::Tcp).empty()) << messages(check_device(d, Transport::Tcp));
+    const DeviceConfig d = device({reg("a", 0), reg("f", 1, DataType::Float32),
+                                   reg("d", 3, DataType::Float64), reg("b", 7, DataType::Int16)});
+    ASSERT_TRUE(check_device(d, Transport::Tcp).empty())
+        << messages(check_device(d, Transport::Tcp));
     const auto plan = plan_group(d.polls[0], d);
     ASSERT_EQ(plan.size(), 1u);
     EXPECT_EQ(plan[0].address, 0);
@@ -63,7 +65,8 @@ TEST(ModbusRegisterMap, AGapSplitsTheRequestUnlessMaxGapAllowsIt) {
 TEST(ModbusRegisterMap, RequestsStopAt125RegistersAnd2000Bits) {
     std::vector<PointConfig> points;
     for (int i = 0; i < 300; ++i) points.push_back(reg("r" + std::to_string(i), i));
-    for (int i = 0; i < 4500; ++i) points.push_back(reg("c" + std::to_string(i), i, DataType::Bool, Table::Coil));
+    for (int i = 0; i < 4500; ++i)
+        points.push_back(reg("c" + std::to_string(i), i, DataType::Bool, Table::Coil));
     const DeviceConfig d = device(points);
     ASSERT_TRUE(check_device(d, Transport::Tcp).empty());
     const auto plan = plan_group(d.polls[0], d);
@@ -81,8 +84,10 @@ TEST(ModbusRegisterMap, RequestsStopAt125RegistersAnd2000Bits) {
 
 TEST(ModbusRegisterMap, AValueNeverStraddlesTwoRequests) {
     std::vector<PointConfig> points;
-    for (int i = 0; i < 62; ++i) points.push_back(reg("f" + std::to_string(i), 2 * i, DataType::Float32));
-    points.push_back(reg("g", 124, DataType::Float32));  // registers 124..125: the 126th does not fit
+    for (int i = 0; i < 62; ++i)
+        points.push_back(reg("f" + std::to_string(i), 2 * i, DataType::Float32));
+    points.push_back(
+        reg("g", 124, DataType::Float32));  // registers 124..125: the 126th does not fit
     const DeviceConfig d = device(points);
     const auto plan = plan_group(d.polls[0], d);
     ASSERT_EQ(plan.size(), 2u);
@@ -107,7 +112,8 @@ TEST(ModbusRegisterMap, TablesAreNeverMixedInOneRequest) {
 
 TEST(ModbusRegisterMap, BitsOfOneRegisterShareItAndItsRead) {
     const DeviceConfig d = device({bit("run", 5, 0), bit("fault", 5, 15), reg("next", 6)});
-    ASSERT_TRUE(check_device(d, Transport::Tcp).empty()) << messages(check_device(d, Transport::Tcp));
+    ASSERT_TRUE(check_device(d, Transport::Tcp).empty())
+        << messages(check_device(d, Transport::Tcp));
     const auto plan = plan_group(d.polls[0], d);
     ASSERT_EQ(plan.size(), 1u);
     EXPECT_EQ(plan[0].count, 2);
@@ -121,16 +127,19 @@ TEST(ModbusRegisterMap, OverlappingRegistersAreErrorsNamingBothSignals) {
     EXPECT_EQ(problems[0].poll, 0);
     EXPECT_EQ(problems[0].point, 1);
     EXPECT_EQ(problems[0].message,
-              "'hr11' (uint16 holding 11) overlaps 'hf' (float32 holding 10..11): a register belongs to one signal");
+              "'hr11' (uint16 holding 11) overlaps 'hf' (float32 holding 10..11): a register "
+              "belongs to one signal");
 }
 
 TEST(ModbusRegisterMap, OverlapsAcrossPollGroupsAndSameBitTwiceAreErrors) {
     DeviceConfig d = device({bit("a", 3, 4)});
-    d.polls.push_back({"slow", 1'000'000'000, {bit("b", 3, 4), reg("c", 3, DataType::UInt16, Table::Input)}});
+    d.polls.push_back(
+        {"slow", 1'000'000'000, {bit("b", 3, 4), reg("c", 3, DataType::UInt16, Table::Input)}});
     d.polls.push_back({"slower", 5'000'000'000, {reg("w", 2, DataType::Int32)}});
     const auto problems = check_device(d, Transport::Tcp);
     ASSERT_EQ(problems.size(), 2u) << messages(problems);
-    EXPECT_NE(problems[0].message.find("'b' (bit holding 3 bit 4) overlaps 'a'"), std::string::npos);
+    EXPECT_NE(problems[0].message.find("'b' (bit holding 3 bit 4) overlaps 'a'"),
+              std::string::npos);
     EXPECT_NE(problems[1].message.find("'w' (int32 holding 2..3) overlaps 'a'"), std::string::npos);
     // The input register 3 is another table: no clash.
 }
@@ -142,10 +151,12 @@ TEST(ModbusRegisterMap, ProtocolLimitsAreErrors) {
     d.unit_id = 248;
     const auto problems = check_device(d, Transport::Tcp);
     const std::string all = messages(problems);
-    EXPECT_NE(all.find("'unit' of a TCP device must be 0..247 or 255, not 248"), std::string::npos) << all;
+    EXPECT_NE(all.find("'unit' of a TCP device must be 0..247 or 255, not 248"), std::string::npos)
+        << all;
     EXPECT_NE(all.find("'max_registers' must be 1..125"), std::string::npos) << all;
     EXPECT_NE(all.find("'max_bits' must be 1..2000"), std::string::npos) << all;
-    EXPECT_NE(all.find("'end' (float32 holding 65535..65536) runs past the last address 65535"), std::string::npos)
+    EXPECT_NE(all.find("'end' (float32 holding 65535..65536) runs past the last address 65535"),
+              std::string::npos)
         << all;
     EXPECT_EQ(problems.size(), 4u) << all;
 }
@@ -160,11 +171,14 @@ TEST(ModbusRegisterMap, SerialUnitZeroIsBroadcastAndCannotBePolled) {
 }
 
 TEST(ModbusRegisterMap, TypesMustFitTheirTable) {
-    const DeviceConfig d = device({reg("c", 0, DataType::UInt16, Table::Coil), reg("h", 0, DataType::Bool)});
+    const DeviceConfig d =
+        device({reg("c", 0, DataType::UInt16, Table::Coil), reg("h", 0, DataType::Bool)});
     const auto problems = check_device(d, Transport::Tcp);
     ASSERT_EQ(problems.size(), 2u) << messages(problems);
-    EXPECT_EQ(problems[0].message, "coil is a one-bit table: its points have type \"bool\", not \"uint16\"");
-    EXPECT_NE(problems[1].message.find("type \"bool\" is for coils and discrete inputs"), std::string::npos);
+    EXPECT_EQ(problems[0].message,
+              "coil is a one-bit table: its points have type \"bool\", not \"uint16\"");
+    EXPECT_NE(problems[1].message.find("type \"bool\" is for coils and discrete inputs"),
+              std::string::npos);
 }
 
 TEST(ModbusRegisterMap, WritesMustBePossibleInTheProtocol) {

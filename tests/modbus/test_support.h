@@ -16,7 +16,7 @@
 namespace fovea::testing {
 
 class CollectingSink final : public models::SampleSink {
-public:
+  public:
     std::size_t offer(std::span<const models::Sample> batch) override {
         {
             std::lock_guard lock(mutex_);
@@ -48,7 +48,7 @@ public:
         return out;
     }
 
-private:
+  private:
     mutable std::mutex mutex_;
     std::condition_variable changed_;
     std::vector<models::Sample> samples_;
@@ -66,9 +66,9 @@ inline bool eventually(const std::function<bool()>& done,
     return true;
 }
 
-inline adapters::modbus::PointConfig point(std::string signal, models::SignalId id, adapters::modbus::Table table,
-                                           int address,
-                                           adapters::modbus::DataType type = adapters::modbus::DataType::UInt16) {
+inline adapters::modbus::PointConfig point(
+    std::string signal, models::SignalId id, adapters::modbus::Table table, int address,
+    adapters::modbus::DataType type = adapters::modbus::DataType::UInt16) {
     adapters::modbus::PointConfig p;
     p.signal = std::move(signal);
     p.id = id;
@@ -79,7 +79,8 @@ inline adapters::modbus::PointConfig point(std::string signal, models::SignalId 
 }
 
 // A TCP line to 127.0.0.1:port with one device and one poll group, short timeouts.
-inline adapters::modbus::LineConfig tcp_line(int port, std::vector<adapters::modbus::PointConfig> points,
+inline adapters::modbus::LineConfig tcp_line(int port,
+                                             std::vector<adapters::modbus::PointConfig> points,
                                              std::int64_t period_ns = 20'000'000) {
     adapters::modbus::LineConfig line;
     line.name = "test";
@@ -101,7 +102,8 @@ inline adapters::modbus::LineConfig tcp_line(int port, std::vector<adapters::mod
     return line;
 }
 
-inline bool has_quality(const std::vector<models::Sample>& s, models::SignalId id, models::Quality q) {
+inline bool has_quality(const std::vector<models::Sample>& s, models::SignalId id,
+                        models::Quality q) {
     for (const auto& x : s)
         if (x.signal == id && x.quality == q) return true;
     return false;

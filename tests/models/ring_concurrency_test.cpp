@@ -19,8 +19,8 @@ namespace {
 
 constexpr std::int64_t kStep = 10;
 Sample nth(std::uint64_t i) {
-    return {static_cast<std::int64_t>(i) * kStep, static_cast<double>(i), static_cast<SignalId>(i % 7),
-            Quality::good()};
+    return {static_cast<std::int64_t>(i) * kStep, static_cast<double>(i),
+            static_cast<SignalId>(i % 7), Quality::good()};
 }
 
 bool is_nth(const Sample& s, std::uint64_t i) {
@@ -41,7 +41,8 @@ TEST(RingConcurrency, OneWriterThreeReadersSeeConsistentWindows) {
             const std::uint64_t end = ring.written();
             const std::uint64_t span = 1 + rng() % 300;
             const std::uint64_t first = end > span ? end - span : 0;
-            const auto from = static_cast<std::int64_t>(first) * kStep + static_cast<std::int64_t>(rng() % kStep);
+            const auto from =
+                static_cast<std::int64_t>(first) * kStep + static_cast<std::int64_t>(rng() % kStep);
             const auto to = from + static_cast<std::int64_t>(span) * kStep;
             const auto w = ring.read_window(from, to, out);
             windows.fetch_add(1, std::memory_order_relaxed);
@@ -53,7 +54,8 @@ TEST(RingConcurrency, OneWriterThreeReadersSeeConsistentWindows) {
                 }
             }
             if (!w.truncated && !out.empty() && out.front().t_ns >= from + kStep) bad.fetch_add(1);
-            if (auto last = ring.latest(); last && !is_nth(*last, static_cast<std::uint64_t>(last->value)))
+            if (auto last = ring.latest();
+                last && !is_nth(*last, static_cast<std::uint64_t>(last->value)))
                 bad.fetch_add(1);
             std::vector<Sample> by_index;
             const std::uint64_t at = ring.read(first, 64, by_index);
@@ -65,12 +67,14 @@ TEST(RingConcurrency, OneWriterThreeReadersSeeConsistentWindows) {
         }
     };
 
-    std::thread readers[] = {std::thread(reader, 1u), std::thread(reader, 2u), std::thread(reader, 3u)};
+    std::thread readers[] = {std::thread(reader, 1u), std::thread(reader, 2u),
+                             std::thread(reader, 3u)};
     // Keep writing until the readers have done enough reads against a moving ring
     // (on a fast machine 400k pushes can finish before a reader thread starts).
     std::uint64_t pushed = 0;
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (pushed < kPushes || (windows.load() < 3000 && std::chrono::steady_clock::now() < give_up))
+    while (pushed < kPushes ||
+           (windows.load() < 3000 && std::chrono::steady_clock::now() < give_up))
         ring.push(nth(pushed++));
     done.store(true, std::memory_order_release);
     for (auto& t : readers) t.join();

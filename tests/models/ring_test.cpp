@@ -7,7 +7,9 @@
 namespace fovea::models {
 namespace {
 
-Sample at(std::int64_t t, double v = 0) { return {t, v, 0, Quality::good()}; }
+Sample at(std::int64_t t, double v = 0) {
+    return {t, v, 0, Quality::good()};
+}
 
 TEST(Ring, CapacityRoundsUpToPowerOfTwo) {
     EXPECT_EQ(Ring<Sample>(1000).capacity(), 1024u);
@@ -45,7 +47,8 @@ TEST(Ring, WrapsAfterCapacityAndCountsOverwritten) {
     const auto first = ring.read(0, 100, out);
     EXPECT_EQ(first, 13u);  // the oldest entry still held
     ASSERT_EQ(out.size(), 8u);
-    for (std::size_t k = 0; k < out.size(); ++k) EXPECT_EQ(out[k].t_ns, static_cast<std::int64_t>(13 + k));
+    for (std::size_t k = 0; k < out.size(); ++k)
+        EXPECT_EQ(out[k].t_ns, static_cast<std::int64_t>(13 + k));
 }
 
 TEST(Ring, WindowBoundariesAreInclusive) {

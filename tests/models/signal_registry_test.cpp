@@ -35,7 +35,7 @@ TEST(Quality, FormatsSeverityAndReason) {
 
 TEST(ProcessModel, CapacityFollowsExpectedPeriod) {
     HistoryPolicy p;
-    p.duration_ns = 10'000'000'000;  // 10 s
+    p.duration_ns = 10'000'000'000;                                          // 10 s
     EXPECT_EQ(p.capacity_for({.expected_period_ns = 10'000'000}), 1024u);    // 1001 -> min
     EXPECT_EQ(p.capacity_for({.expected_period_ns = 1'000'000}), 10001u);    // 1 kHz for 10 s
     EXPECT_EQ(p.capacity_for({.expected_period_ns = 0}), p.event_capacity);  // event driven
@@ -46,7 +46,8 @@ TEST(ProcessModel, RefusesOutOfOrderAndUnknownSignals) {
     ASSERT_TRUE(r.add({.name = "x", .expected_period_ns = 1'000'000}));
     ProcessModel m(r, HistoryPolicy{});
     EXPECT_EQ(m.append({100, 1.0, 0, Quality::good()}), ProcessModel::Append::Ok);
-    EXPECT_EQ(m.append({100, 2.0, 0, Quality::good()}), ProcessModel::Append::Ok);  // equal time is fine
+    EXPECT_EQ(m.append({100, 2.0, 0, Quality::good()}),
+              ProcessModel::Append::Ok);  // equal time is fine
     EXPECT_EQ(m.append({99, 3.0, 0, Quality::good()}), ProcessModel::Append::OutOfOrder);
     EXPECT_EQ(m.append({200, 4.0, 5, Quality::good()}), ProcessModel::Append::UnknownSignal);
     EXPECT_EQ(m.history(0).written(), 2u);

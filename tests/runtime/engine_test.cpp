@@ -29,7 +29,9 @@ struct Recorder : EngineObserver {
         events.push_back(fmt::format("{} {} @{}", stale ? "stale" : "fresh", id, t));
     }
     void on_time(std::int64_t t) override { events.push_back(fmt::format("time {}", t)); }
-    static std::string fmt_sample(const Sample& s) { return fmt::format("s {} @{} = {}", s.signal, s.t_ns, s.value); }
+    static std::string fmt_sample(const Sample& s) {
+        return fmt::format("s {} @{} = {}", s.signal, s.t_ns, s.value);
+    }
 };
 
 models::SignalRegistry two_signals() {
@@ -81,7 +83,9 @@ TEST(Engine, StaleIsStampedWhenTheUpdateWasDueAndClearsOnTheNextSample) {
     EXPECT_LT(stale, fresh);
     // The fresh event comes right before the sample that ended the gap.
     EXPECT_EQ(*(fresh + 1), Recorder::fmt_sample({800 * kMs, -800.0, 1, Quality::good()}));
-    EXPECT_EQ(std::count_if(events.begin(), events.end(), [](auto& e) { return e.starts_with("stale"); }), 1);
+    EXPECT_EQ(
+        std::count_if(events.begin(), events.end(), [](auto& e) { return e.starts_with("stale"); }),
+        1);
 }
 
 TEST(Engine, ModelHoldsEveryAcceptedSampleInOrder) {
@@ -112,7 +116,9 @@ TEST(Engine, OutOfOrderAndUnknownSamplesAreCountedAndNotObserved) {
     EXPECT_EQ(s.appended, 2u);
     EXPECT_EQ(s.out_of_order, 1u);
     EXPECT_EQ(s.unknown_signal, 1u);
-    EXPECT_EQ(std::count_if(rec.events.begin(), rec.events.end(), [](auto& e) { return e.starts_with("s "); }), 2);
+    EXPECT_EQ(std::count_if(rec.events.begin(), rec.events.end(),
+                            [](auto& e) { return e.starts_with("s "); }),
+              2);
 }
 
 TEST(Engine, LiveTimeAdvancesWithoutData) {
@@ -124,7 +130,8 @@ TEST(Engine, LiveTimeAdvancesWithoutData) {
     engine.step(0);
     engine.step(100 * kMs);  // no data: `fast` (10 ms period) is overdue after 30 ms
     EXPECT_TRUE(engine.model().is_stale(0));
-    EXPECT_NE(std::find(rec.events.begin(), rec.events.end(), "stale 0 @30000000"), rec.events.end());
+    EXPECT_NE(std::find(rec.events.begin(), rec.events.end(), "stale 0 @30000000"),
+              rec.events.end());
     EXPECT_EQ(engine.model().current_quality(0), Quality::uncertain(models::QualityReason::Stale));
 }
 
@@ -141,7 +148,8 @@ TEST(Engine, AClockThatCaughtUpWithTheDataIsReportedOnce) {
     engine.sink().offer(std::vector<Sample>{{7 * kMs, 2, 0, {}}});
     engine.step(7 * kMs);
     engine.step(7 * kMs);
-    EXPECT_EQ(rec.events, (std::vector<std::string>{"s 0 @5000000 = 1", "time 5000000", "s 0 @7000000 = 2", "time 7000000"}));
+    EXPECT_EQ(rec.events, (std::vector<std::string>{"s 0 @5000000 = 1", "time 5000000",
+                                                    "s 0 @7000000 = 2", "time 7000000"}));
 }
 
 TEST(Engine, ADataTimeMarkMovesTimeOnWithoutBeingStored) {
@@ -152,13 +160,15 @@ TEST(Engine, ADataTimeMarkMovesTimeOnWithoutBeingStored) {
     Engine engine(registry, EngineConfig{});
     Recorder rec;
     engine.add_observer(rec);
-    const std::vector<Sample> input{{0, 1, 0, {}}, {45 * kMs, 0, models::kDataTimeMark, {}},
+    const std::vector<Sample> input{{0, 1, 0, {}},
+                                    {45 * kMs, 0, models::kDataTimeMark, {}},
                                     {45 * kMs, 0, models::kDataTimeMark, {}},
                                     {20 * kMs, 0, models::kDataTimeMark, {}}};
     engine.sink().offer(input);
     engine.step(kDataDriven);
-    EXPECT_EQ(rec.events, (std::vector<std::string>{"s 0 @0 = 1", "time 10000000", "time 20000000", "stale 0 @30000000",
-                                                    "time 30000000", "time 40000000", "time 45000000"}));
+    EXPECT_EQ(rec.events, (std::vector<std::string>{"s 0 @0 = 1", "time 10000000", "time 20000000",
+                                                    "stale 0 @30000000", "time 30000000",
+                                                    "time 40000000", "time 45000000"}));
     EXPECT_EQ(engine.data_time(), 45 * kMs);
     EXPECT_EQ(engine.model().latest(0)->t_ns, 0) << "the mark is not a sample";
     EXPECT_EQ(engine.stats().appended, 1u);

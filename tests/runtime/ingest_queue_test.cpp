@@ -12,7 +12,8 @@ using namespace std::chrono_literals;
 
 std::vector<Sample> samples(std::size_t n, std::int64_t t0 = 0) {
     std::vector<Sample> v;
-    for (std::size_t i = 0; i < n; ++i) v.push_back({t0 + static_cast<std::int64_t>(i), 0.0, 0, {}});
+    for (std::size_t i = 0; i < n; ++i)
+        v.push_back({t0 + static_cast<std::int64_t>(i), 0.0, 0, {}});
     return v;
 }
 
@@ -38,7 +39,8 @@ TEST(IngestQueue, PushWaitsForSpaceAndLosesNothing) {
         if (q.drain(out, 10ms)) all.insert(all.end(), out.begin(), out.end());
     producer.join();
     ASSERT_EQ(all.size(), 1000u);
-    for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].t_ns, static_cast<std::int64_t>(i));
+    for (std::size_t i = 0; i < all.size(); ++i)
+        EXPECT_EQ(all[i].t_ns, static_cast<std::int64_t>(i));
     EXPECT_EQ(q.stats().dropped, 0u);
 }
 

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 namespace in = fovea::instruments;
 
 class GroupKeys : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("fovea_groups_test_" + std::to_string(::getpid()) + "_" +
@@ -35,7 +35,8 @@ protected:
         if (r) return "no error";
         std::string out;
         for (const auto& d : r.error().items())
-            out += std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message + "\n";
+            out +=
+                std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message + "\n";
         return out;
     }
 
@@ -61,8 +62,8 @@ levels = ["led", { kind = "numeric", base = "hex", digits = 4, scale = true }, "
     EXPECT_EQ(g.lod[1].level.kind, in::Kind::Numeric);
     EXPECT_EQ(g.lod[1].level.options.base, in::NumberBase::Hexadecimal);
     EXPECT_EQ(g.lod[1].level.options.digits, 4);
-    EXPECT_TRUE(g.lod[1].level.options.scale);       // the level's own key wins
-    EXPECT_FALSE(g.lod[2].level.options.scale);      // the group's key elsewhere
+    EXPECT_TRUE(g.lod[1].level.options.scale);   // the level's own key wins
+    EXPECT_FALSE(g.lod[2].level.options.scale);  // the group's key elsewhere
     EXPECT_EQ(g.lod[2].level.options.decimals, 2);
     EXPECT_EQ(g.lod[1].level.options.decimals, 2);
     EXPECT_TRUE(g.lod[3].level.per_source);
@@ -74,10 +75,12 @@ levels = ["led", { kind = "numeric", base = "hex", digits = 4, scale = true }, "
 }
 
 TEST_F(GroupKeys, WithoutLevelsAGroupGetsTheDefaultTree) {
-    const auto r = load("[[group]]\nname = \"w\"\nsignals = [\"a\", \"b\"]\nhistory = \"30s\"\n"
-                        "[[group]]\nname = \"one\"\nsignals = \"a\"\n");
+    const auto r = load(
+        "[[group]]\nname = \"w\"\nsignals = [\"a\", \"b\"]\nhistory = \"30s\"\n"
+        "[[group]]\nname = \"one\"\nsignals = \"a\"\n");
     ASSERT_TRUE(r) << r.error().str();
-    EXPECT_EQ(r->groups[0].levels, (std::vector<std::string>{"led", "numeric", "multibar", "bars"}));
+    EXPECT_EQ(r->groups[0].levels,
+              (std::vector<std::string>{"led", "numeric", "multibar", "bars"}));
     EXPECT_EQ(r->groups[0].lod[2].level.options.history_ns, 30'000'000'000);
     EXPECT_EQ(r->groups[1].levels, (std::vector<std::string>{"led", "numeric", "bar"}));
 }
@@ -99,13 +102,17 @@ levels = ["icon", "text"]
 }
 
 TEST_F(GroupKeys, UnknownLevelKindIsAnErrorAtTheItem) {
-    EXPECT_EQ(errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [\"led\", \"dial\"]\n"),
-              "4:18: level 2 of [[group]] 'g': unknown kind \"dial\" (known: led, numeric, bar, gauge, icon, text, "
-              "trace, multibar, multigauge, leds, numerics, bars, gauges, icons, texts)\n");
+    EXPECT_EQ(
+        errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [\"led\", \"dial\"]\n"),
+        "4:18: level 2 of [[group]] 'g': unknown kind \"dial\" (known: led, numeric, bar, gauge, "
+        "icon, text, "
+        "trace, multibar, multigauge, leds, numerics, bars, gauges, icons, texts)\n");
 }
 
 TEST_F(GroupKeys, UnknownKeyInALevelTableNamesTheLevel) {
-    const std::string e = errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [{ kind = \"bar\", colour = \"red\" }]\n");
+    const std::string e = errors_of(
+        "[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [{ kind = \"bar\", colour = \"red\" "
+        "}]\n");
     EXPECT_TRUE(e.starts_with("4:27: unknown key 'colour' in level 1 of [[group]] 'g'")) << e;
 }
 
@@ -114,24 +121,31 @@ TEST_F(GroupKeys, BadOptionValuesAreLocatedErrors) {
               "4:8: 'base' in [[group]] 'g' must be one of dec, hex, bin, not \"oct\"\n");
     EXPECT_EQ(errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\ndecimals = 12\n"),
               "4:12: 'decimals' in [[group]] 'g' must be 0 to 9\n");
-    EXPECT_EQ(errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nvalid_min = 5\nvalid_max = 1\n"),
-              "5:13: [[group]] 'g': 'valid_max' must not be below 'valid_min'\n");
+    EXPECT_EQ(
+        errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nvalid_min = 5\nvalid_max = 1\n"),
+        "5:13: [[group]] 'g': 'valid_max' must not be below 'valid_min'\n");
     EXPECT_EQ(errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\", \"b\"]\nlabels = [\"A\"]\n"),
               "4:10: [[group]] 'g' has 2 signals but 1 labels\n");
 }
 
 TEST_F(GroupKeys, IconLevelsNeedIntervalsInAscendingOrder) {
-    EXPECT_EQ(errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [\"icon\"]\n"),
-              "4:11: level 1 of [[group]] 'g' (icon) needs 'intervals', on the level or the group\n");
+    EXPECT_EQ(
+        errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [\"icon\"]\n"),
+        "4:11: level 1 of [[group]] 'g' (icon) needs 'intervals', on the level or the group\n");
     EXPECT_EQ(errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [\"text\"]\n"
-                        "intervals = [{ below = 5, text = \"a\" }, { below = 3, text = \"b\" }, { text = \"c\" }]\n"),
-              "5:41: interval 2 of [[group]] 'g': 'below' must be greater than the previous interval's (5)\n");
+                        "intervals = [{ below = 5, text = \"a\" }, { below = 3, text = \"b\" }, { "
+                        "text = \"c\" }]\n"),
+              "5:41: interval 2 of [[group]] 'g': 'below' must be greater than the previous "
+              "interval's (5)\n");
     EXPECT_EQ(errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [\"text\"]\n"
                         "intervals = [{ text = \"a\" }, { text = \"b\" }]\n"),
-              "5:14: interval 1 of [[group]] 'g' needs 'below' (only the last interval may leave it out)\n");
-    const std::string e = errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [\"icon\"]\n"
-                                    "intervals = [{ icon = \"smiley\" }]\n");
-    EXPECT_TRUE(e.starts_with("5:23: interval 1 of [[group]] 'g': unknown icon \"smiley\" (known: none, traffic-off"))
+              "5:14: interval 1 of [[group]] 'g' needs 'below' (only the last interval may leave "
+              "it out)\n");
+    const std::string e = errors_of(
+        "[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [\"icon\"]\n"
+        "intervals = [{ icon = \"smiley\" }]\n");
+    EXPECT_TRUE(e.starts_with(
+        "5:23: interval 1 of [[group]] 'g': unknown icon \"smiley\" (known: none, traffic-off"))
         << e;
 }
 
@@ -140,7 +154,9 @@ TEST_F(GroupKeys, BackgroundImagesAreRelativeToTheProjectAndMustExist) {
     const auto r = load("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nbackground = \"dial.png\"\n");
     ASSERT_TRUE(r) << r.error().str();
     EXPECT_EQ(r->groups[0].lod[0].level.options.background, (dir_ / "dial.png").string());
-    const std::string e = errors_of("[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [{ kind = \"gauge\", background = \"x.png\" }]\n");
+    const std::string e = errors_of(
+        "[[group]]\nname = \"g\"\nsignals = [\"a\"]\nlevels = [{ kind = \"gauge\", background = "
+        "\"x.png\" }]\n");
     EXPECT_TRUE(e.starts_with("4:42: level 1 of [[group]] 'g': background image '")) << e;
     EXPECT_NE(e.find("x.png' does not exist"), std::string::npos) << e;
 }

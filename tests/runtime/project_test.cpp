@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class ProjectFile : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("fovea_project_test_" + std::to_string(::getpid()) + "_" +
@@ -44,7 +44,8 @@ protected:
 constexpr const char* kSimBus = "[[bus]]\nname = \"car\"\nkind = \"sim\"\n";
 
 TEST_F(ProjectFile, LoadsAMinimalProject) {
-    const auto r = load_project(write(std::string("[project]\nname = \"x\"\nhistory = \"1min\"\n") + kSimBus));
+    const auto r =
+        load_project(write(std::string("[project]\nname = \"x\"\nhistory = \"1min\"\n") + kSimBus));
     ASSERT_TRUE(r) << r.error().str();
     EXPECT_EQ(r->name, "x");
     EXPECT_EQ(r->history_ns, 60'000'000'000);
@@ -59,9 +60,10 @@ TEST_F(ProjectFile, SyntaxErrorNamesLineAndColumn) {
 }
 
 TEST_F(ProjectFile, UnknownKeyIsAnErrorAtTheKey) {
-    EXPECT_EQ(error_of("[project]\nname = \"x\"\n  colour = \"red\"\n"),
-              "3:3: unknown key 'colour' in [project] (known keys: description, history, model, name, "
-              "stale_factor)");
+    EXPECT_EQ(
+        error_of("[project]\nname = \"x\"\n  colour = \"red\"\n"),
+        "3:3: unknown key 'colour' in [project] (known keys: description, history, model, name, "
+        "stale_factor)");
 }
 
 TEST_F(ProjectFile, UnknownTopLevelTableIsAnError) {
@@ -70,7 +72,8 @@ TEST_F(ProjectFile, UnknownTopLevelTableIsAnError) {
 }
 
 TEST_F(ProjectFile, WrongTypeIsAnErrorAtTheValue) {
-    EXPECT_EQ(error_of("[project]\nname = 42\n"), "2:8: 'name' in [project] must be a string, not an integer");
+    EXPECT_EQ(error_of("[project]\nname = 42\n"),
+              "2:8: 'name' in [project] must be a string, not an integer");
     EXPECT_EQ(error_of("[project]\nstale_factor = \"3\"\n"),
               "2:16: 'stale_factor' in [project] must be a number, not a string");
 }
@@ -86,16 +89,19 @@ TEST_F(ProjectFile, BadChoiceListsTheChoices) {
 
 TEST_F(ProjectFile, BadDurationExplainsTheForm) {
     EXPECT_EQ(error_of("[project]\nhistory = \"ten minutes\"\n"),
-              "2:11: 'history' in [project] is not a duration; write it like \"250ms\", \"1.5s\", \"2min\" or "
+              "2:11: 'history' in [project] is not a duration; write it like \"250ms\", \"1.5s\", "
+              "\"2min\" or "
               "a number of seconds");
 }
 
 TEST_F(ProjectFile, DuplicateNamesPointBackToTheFirst) {
-    EXPECT_EQ(error_of(std::string(kSimBus) + kSimBus), "4:1: bus 'car' is defined twice (first at line 1)");
+    EXPECT_EQ(error_of(std::string(kSimBus) + kSimBus),
+              "4:1: bus 'car' is defined twice (first at line 1)");
 }
 
 TEST_F(ProjectFile, SingleTableWhereAnArrayIsExpected) {
-    EXPECT_EQ(error_of("[bus]\nname = \"b\"\n"), "1:1: 'bus' must be written as one or more [[bus]] tables");
+    EXPECT_EQ(error_of("[bus]\nname = \"b\"\n"),
+              "1:1: 'bus' must be written as one or more [[bus]] tables");
 }
 
 TEST_F(ProjectFile, KeysOfAnotherKindAreUnknown) {
@@ -104,7 +110,8 @@ TEST_F(ProjectFile, KeysOfAnotherKindAreUnknown) {
 }
 
 TEST_F(ProjectFile, MinAboveMaxIsAnError) {
-    EXPECT_EQ(error_of("[[signal]]\nname = \"s\"\nmin = 5\nmax = 1\n"), "1:1: [[signal]] 's': 'min' (5) is above 'max' (1)");
+    EXPECT_EQ(error_of("[[signal]]\nname = \"s\"\nmin = 5\nmax = 1\n"),
+              "1:1: [[signal]] 's': 'min' (5) is above 'max' (1)");
 }
 
 TEST_F(ProjectFile, GroupAnchorMustExist) {
@@ -113,9 +120,11 @@ TEST_F(ProjectFile, GroupAnchorMustExist) {
 }
 
 TEST_F(ProjectFile, MissingDbcFileIsReported) {
-    const std::string e =
-        error_of("[[bus]]\nname = \"b\"\nkind = \"socketcan\"\ninterface = \"vcan0\"\ndbc = \"missing.dbc\"\n");
-    EXPECT_EQ(e, "5:7: [[bus]] 'b': DBC file '" + (dir_ / "missing.dbc").string() + "' does not exist");
+    const std::string e = error_of(
+        "[[bus]]\nname = \"b\"\nkind = \"socketcan\"\ninterface = \"vcan0\"\ndbc = "
+        "\"missing.dbc\"\n");
+    EXPECT_EQ(
+        e, "5:7: [[bus]] 'b': DBC file '" + (dir_ / "missing.dbc").string() + "' does not exist");
 }
 
 TEST_F(ProjectFile, MissingFileIsReported) {
@@ -131,20 +140,24 @@ TEST_F(ProjectFile, ReportsEveryErrorNotJustTheFirst) {
 }
 
 TEST_F(ProjectFile, SessionChecksThatNamedSignalsExist) {
-    const auto p = load_project(write(std::string(kSimBus) +
-                                      "[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"coolant_tmp\"\nlimit = 1\n"));
+    const auto p = load_project(
+        write(std::string(kSimBus) +
+              "[[alarm]]\nname = \"A\"\nkind = \"hi\"\nsignal = \"coolant_tmp\"\nlimit = 1\n"));
     ASSERT_TRUE(p) << p.error().str();
     const auto s = Session::create(*p, {});
     ASSERT_FALSE(s);
     ASSERT_EQ(s.error().items().size(), 1u);
     const auto& d = s.error().items()[0];
     EXPECT_EQ(d.line, 4);
-    EXPECT_EQ(d.message, "[[alarm]] 'A' names signal 'coolant_tmp', which no bus, device or [[signal]] defines");
+    EXPECT_EQ(
+        d.message,
+        "[[alarm]] 'A' names signal 'coolant_tmp', which no bus, device or [[signal]] defines");
 }
 
 TEST_F(ProjectFile, SignalTablesOverrideWhatTheSourceSays) {
-    const auto p = load_project(write(std::string(kSimBus) + "[[signal]]\nname = \"coolant_temp\"\nunit = \"K\"\n"
-                                                             "[[signal]]\nname = \"extra\"\nperiod = \"1s\"\n"));
+    const auto p = load_project(write(std::string(kSimBus) +
+                                      "[[signal]]\nname = \"coolant_temp\"\nunit = \"K\"\n"
+                                      "[[signal]]\nname = \"extra\"\nperiod = \"1s\"\n"));
     ASSERT_TRUE(p) << p.error().str();
     const auto s = Session::create(*p, {});
     ASSERT_TRUE(s) << s.error().str();

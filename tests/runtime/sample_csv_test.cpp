@@ -28,8 +28,9 @@ TEST(SampleCsv, WritesRowsWithShortestRoundTripValues) {
     std::FILE* f = open_memstream(&text, &size);
     {
         SampleCsvWriter w(reg, f);
-        const std::vector<models::Sample> s{{1'000'000, 0.1, 0, {}},
-                                            {2'000'000, 1e300, 1, models::Quality::bad(models::QualityReason::SensorFailure)}};
+        const std::vector<models::Sample> s{
+            {1'000'000, 0.1, 0, {}},
+            {2'000'000, 1e300, 1, models::Quality::bad(models::QualityReason::SensorFailure)}};
         w.on_samples(s);
         EXPECT_TRUE(w.flush());
         EXPECT_EQ(w.rows(), 2u);

@@ -21,8 +21,8 @@ double differing_fraction(const QImage& a, const QImage& b, int by = 32);
 
 }  // namespace fovea::instruments::sdof::test
 
-#define EXPECT_SDOF_GOLDEN(name, image)                                               \
-    do {                                                                              \
+#define EXPECT_SDOF_GOLDEN(name, image)                                                            \
+    do {                                                                                           \
         const auto golden_result_ = ::fovea::instruments::sdof::test::compare_golden(name, image); \
-        EXPECT_TRUE(golden_result_.ok) << golden_result_.message;                     \
+        EXPECT_TRUE(golden_result_.ok) << golden_result_.message;                                  \
     } while (0)

@@ -25,7 +25,8 @@ inline QApplication& qt_application(const char* program) {
                 std::error_code ignored;
                 fs::remove_all(dir, ignored);
             }
-        } settings{fs::temp_directory_path() / ("fovea_test_settings_" + std::to_string(::getpid()))};
+        } settings{fs::temp_directory_path() /
+                   ("fovea_test_settings_" + std::to_string(::getpid()))};
         fs::create_directories(settings.dir);
         const QString dir = QString::fromStdString(settings.dir.string());
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir);

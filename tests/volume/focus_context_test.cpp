@@ -2,8 +2,8 @@
 // time, a selection is highlighted for about a second.
 #include "instruments/volume/focus_context.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "instruments/volume/renderer.h"
 #include "models/volume/phantom.h"
@@ -27,8 +27,8 @@ ObjectStyle style(LocalMode m, glm::vec3 colour, float opacity) {
 
 TEST(FocusContext, DoiPicksFocusWithASmoothTransition) {
     FocusContext fc({ObjectStyle{}, ObjectStyle{}});
-    fc.link(1, style(LocalMode::Surface, {1, 0, 0}, 1.0f), style(LocalMode::Contour, {0.5f, 0.5f, 0.5f}, 0.3f),
-            {"coolant_temp"});
+    fc.link(1, style(LocalMode::Surface, {1, 0, 0}, 1.0f),
+            style(LocalMode::Contour, {0.5f, 0.5f, 0.5f}, 0.3f), {"coolant_temp"});
     fc.step(0);
     EXPECT_EQ(fc.looks()[1].mix, 0.0f);
     EXPECT_EQ(fc.looks()[1].a.mode, LocalMode::Contour) << "context first";

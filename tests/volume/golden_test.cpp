@@ -36,7 +36,8 @@ struct Case {
 };
 
 void all(Scene& s, LocalMode m) {
-    for (std::size_t o = 1; o < s.looks.size(); ++o) s.looks[o].a = default_style(phantom(), static_cast<int>(o), m);
+    for (std::size_t o = 1; o < s.looks.size(); ++o)
+        s.looks[o].a = default_style(phantom(), static_cast<int>(o), m);
 }
 
 const Case kCases[] = {
@@ -75,26 +76,36 @@ const Case kCases[] = {
      [](Scene& s) {
          // Table 2.1: coolant in focus as an opaque surface, the rest as context.
          const RenderVolume& rv = phantom();
-         s.looks[models::volume::kBlock].a = default_style(rv, models::volume::kBlock, LocalMode::Contour);
+         s.looks[models::volume::kBlock].a =
+             default_style(rv, models::volume::kBlock, LocalMode::Contour);
          s.looks[models::volume::kBlock].a.colour = glm::vec3(0.75f);
-         s.looks[models::volume::kCylinderHead].a = default_style(rv, models::volume::kCylinderHead, LocalMode::Mip);
+         s.looks[models::volume::kCylinderHead].a =
+             default_style(rv, models::volume::kCylinderHead, LocalMode::Mip);
          s.looks[models::volume::kCylinderHead].a.colour = glm::vec3(0.6f);
          s.looks[models::volume::kCylinderHead].a.opacity = 0.35f;
-         s.looks[models::volume::kExhaustManifold].a = default_style(rv, models::volume::kExhaustManifold, LocalMode::Dvr);
-         s.looks[models::volume::kCoolantChannels].a = default_style(rv, models::volume::kCoolantChannels, LocalMode::Surface);
+         s.looks[models::volume::kExhaustManifold].a =
+             default_style(rv, models::volume::kExhaustManifold, LocalMode::Dvr);
+         s.looks[models::volume::kCoolantChannels].a =
+             default_style(rv, models::volume::kCoolantChannels, LocalMode::Surface);
      }},
     {"clip_block",
      [](Scene& s) {
          all(s, LocalMode::Surface);
-         s.clip_planes.push_back({.normal = {0, -1, 0}, .offset = -0.5f, .objects = {models::volume::kBlock, models::volume::kCylinderHead}});
+         s.clip_planes.push_back(
+             {.normal = {0, -1, 0},
+              .offset = -0.5f,
+              .objects = {models::volume::kBlock, models::volume::kCylinderHead}});
      }},
     {"clip_block_as_contour",
      [](Scene& s) {
          all(s, LocalMode::Surface);
          ObjectStyle cut = default_style(phantom(), models::volume::kBlock, LocalMode::Contour);
          cut.colour = glm::vec3(0.8f);
-         s.clip_planes.push_back({.normal = {0, -1, 0}, .offset = -0.5f, .objects = {models::volume::kBlock, models::volume::kCylinderHead},
-                                  .clipped_style = cut});
+         s.clip_planes.push_back(
+             {.normal = {0, -1, 0},
+              .offset = -0.5f,
+              .objects = {models::volume::kBlock, models::volume::kCylinderHead},
+              .clipped_style = cut});
      }},
 };
 
@@ -133,7 +144,8 @@ TEST_P(Golden, MatchesTheReferenceImage) {
         total += d;
         if (d > 24) ++far;
     }
-    EXPECT_LE(far, ref.size() / 200) << c.name << ": " << far << " channel values differ by more than 24";
+    EXPECT_LE(far, ref.size() / 200)
+        << c.name << ": " << far << " channel values differ by more than 24";
     EXPECT_LE(total / static_cast<double>(ref.size()), 1.0) << c.name;
     // A picture that is all background is no test: the phantom must be visible.
     std::size_t lit = 0;

@@ -30,10 +30,13 @@ LoadedVolume load_ok(const fs::path& p) {
     return v ? std::move(*v) : LoadedVolume{};
 }
 
-double sum(const Volume& v) { return std::accumulate(v.voxels.begin(), v.voxels.end(), 0.0); }
+double sum(const Volume& v) {
+    return std::accumulate(v.voxels.begin(), v.voxels.end(), 0.0);
+}
 
 fs::path temp_dir() {
-    const fs::path d = fs::temp_directory_path() / ("fovea_volume_test_" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("fovea_volume_test_" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
 }
@@ -41,7 +44,8 @@ fs::path temp_dir() {
 void write(const fs::path& p, const std::string& header, const std::vector<std::uint8_t>& payload) {
     std::ofstream f(p, std::ios::binary);
     f << header;
-    f.write(reinterpret_cast<const char*>(payload.data()), static_cast<std::streamsize>(payload.size()));
+    f.write(reinterpret_cast<const char*>(payload.data()),
+            static_cast<std::streamsize>(payload.size()));
 }
 
 std::vector<std::uint8_t> read_bytes(const fs::path& p) {
@@ -89,7 +93,8 @@ TEST(NiftiLoader, QformOnlyLabelLandsOnTheSformGridOfItsImage) {
     EXPECT_DOUBLE_EQ(sum(label.volume), 330.0);
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 3; ++r)
-            EXPECT_NEAR(label.volume.index_to_world[c][r], image.volume.index_to_world[c][r], 1e-5) << c << "," << r;
+            EXPECT_NEAR(label.volume.index_to_world[c][r], image.volume.index_to_world[c][r], 1e-5)
+                << c << "," << r;
 }
 
 TEST(NiftiLoader, CaretExtensionGivesLabelNamesAndColours) {
@@ -158,13 +163,16 @@ TEST(MetaImageLoader, DetachedRawBesideTheHeader) {
 // encodings and byte orders the loader must read and compare with the MetaImage load.
 TEST(NrrdLoader, RawGzipAsciiDetachedAndBigEndianAgreeWithMetaImage) {
     const LoadedVolume ref = load_ok(data("vtkdata__HeadMRVolume/HeadMRVolume.mhd"));
-    const std::vector<std::uint8_t> raw = read_bytes(data("vtkdata__HeadMRVolume/HeadMRVolume.raw"));
+    const std::vector<std::uint8_t> raw =
+        read_bytes(data("vtkdata__HeadMRVolume/HeadMRVolume.raw"));
     const fs::path dir = temp_dir();
-    const std::string common = "type: unsigned char\ndimension: 3\nsizes: 48 62 42\nspacings: 4 4 4\n";
+    const std::string common =
+        "type: unsigned char\ndimension: 3\nsizes: 48 62 42\nspacings: 4 4 4\n";
     write(dir / "raw.nrrd", "NRRD0004\n# a comment\n" + common + "encoding: raw\n\n", raw);
     write(dir / "gz.nrrd", "NRRD0004\n" + common + "encoding: gzip\n\n", gzip(raw));
     write(dir / "head.raw", "", raw);
-    write(dir / "detached.nhdr", "NRRD0004\n" + common + "encoding: raw\ndata file: head.raw\n", {});
+    write(dir / "detached.nhdr", "NRRD0004\n" + common + "encoding: raw\ndata file: head.raw\n",
+          {});
     std::string text;
     for (std::uint8_t b : raw) text += std::to_string(b) + ' ';
     write(dir / "ascii.nrrd", "NRRD0004\n" + common + "encoding: ascii\n\n" + text, {});
@@ -176,14 +184,17 @@ TEST(NrrdLoader, RawGzipAsciiDetachedAndBigEndianAgreeWithMetaImage) {
     }
     // uint16 big-endian with space directions and origin.
     std::vector<std::uint8_t> be;
-    for (std::uint8_t b : raw) be.insert(be.end(), {static_cast<std::uint8_t>(b >> 1), static_cast<std::uint8_t>(b * 3)});
+    for (std::uint8_t b : raw)
+        be.insert(be.end(), {static_cast<std::uint8_t>(b >> 1), static_cast<std::uint8_t>(b * 3)});
     write(dir / "be.nrrd",
           "NRRD0005\ntype: uint16\ndimension: 3\nspace: left-posterior-superior\nsizes: 48 62 42\n"
-          "space directions: (0,4,0) (-4,0,0) (0,0,4)\nspace origin: (10,-20,30.5)\nendian: big\nencoding: gz\n\n",
+          "space directions: (0,4,0) (-4,0,0) (0,0,4)\nspace origin: (10,-20,30.5)\nendian: "
+          "big\nencoding: gz\n\n",
           gzip(be));
     const LoadedVolume l = load_ok(dir / "be.nrrd");
     EXPECT_EQ(l.volume.stored_type, VoxelType::UInt16);
-    EXPECT_EQ(l.volume.at(10, 20, 12), static_cast<float>((59 >> 1) * 256 + static_cast<std::uint8_t>(59 * 3)));
+    EXPECT_EQ(l.volume.at(10, 20, 12),
+              static_cast<float>((59 >> 1) * 256 + static_cast<std::uint8_t>(59 * 3)));
     EXPECT_EQ(l.volume.geometry, Geometry::Sform);
     EXPECT_DOUBLE_EQ(l.volume.index_to_world[0][1], 4.0);
     EXPECT_DOUBLE_EQ(l.volume.index_to_world[1][0], -4.0);
@@ -197,14 +208,17 @@ TEST(VolumeLoaderErrors, NamesTheLineFieldOrByte) {
     auto e = load_volume(dir / "bad_type.nrrd");
     ASSERT_FALSE(e.has_value());
     EXPECT_EQ(e.error().line, 2);
-    EXPECT_NE(e.error().str().find("unsupported voxel type \"complex\""), std::string::npos) << e.error().str();
+    EXPECT_NE(e.error().str().find("unsupported voxel type \"complex\""), std::string::npos)
+        << e.error().str();
 
-    write(dir / "short.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n", {1, 2, 3});
+    write(dir / "short.nrrd",
+          "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n", {1, 2, 3});
     e = load_volume(dir / "short.nrrd");
     ASSERT_FALSE(e.has_value());
     EXPECT_NE(e.error().str().find("need 64 bytes"), std::string::npos) << e.error().str();
 
-    write(dir / "corrupt.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: gzip\n\n",
+    write(dir / "corrupt.nrrd",
+          "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: gzip\n\n",
           {0x1f, 0x8b, 8, 0, 0, 0, 0, 0, 0, 3, 1, 2, 3});
     e = load_volume(dir / "corrupt.nrrd");
     ASSERT_FALSE(e.has_value());
@@ -218,21 +232,25 @@ TEST(VolumeLoaderErrors, NamesTheLineFieldOrByte) {
     write(dir / "rgb.nii", "", patched);
     e = load_volume(dir / "rgb.nii");
     ASSERT_FALSE(e.has_value());
-    EXPECT_NE(e.error().str().find("byte 70 (datatype): unsupported NIfTI datatype 128"), std::string::npos)
+    EXPECT_NE(e.error().str().find("byte 70 (datatype): unsupported NIfTI datatype 128"),
+              std::string::npos)
         << e.error().str();
     nii.resize(5000);
     write(dir / "cut.nii", "", nii);
     e = load_volume(dir / "cut.nii");
     ASSERT_FALSE(e.has_value());
     EXPECT_NE(e.error().str().find("file too short"), std::string::npos) << e.error().str();
-    EXPECT_EQ(e.error().str().rfind((dir / "cut.nii").string(), 0), 0u) << "message starts with the file";
+    EXPECT_EQ(e.error().str().rfind((dir / "cut.nii").string(), 0), 0u)
+        << "message starts with the file";
 
-    write(dir / "bad.mhd", "NDims = 3\nDimSize = 4 4\nElementType = MET_UCHAR\nElementDataFile = x.raw\n", {});
+    write(dir / "bad.mhd",
+          "NDims = 3\nDimSize = 4 4\nElementType = MET_UCHAR\nElementDataFile = x.raw\n", {});
     e = load_volume(dir / "bad.mhd");
     ASSERT_FALSE(e.has_value());
     EXPECT_EQ(e.error().line, 2);
 
-    write(dir / "missing.mhd", "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nElementDataFile = x.raw\n", {});
+    write(dir / "missing.mhd",
+          "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nElementDataFile = x.raw\n", {});
     e = load_volume(dir / "missing.mhd");
     ASSERT_FALSE(e.has_value());
     EXPECT_EQ(e.error().line, 4);
@@ -243,7 +261,8 @@ TEST(VolumeLoaderErrors, NamesTheLineFieldOrByte) {
     write(dir / "cut.vtk", "", vtk);
     e = load_volume(dir / "cut.vtk");
     ASSERT_FALSE(e.has_value());
-    EXPECT_NE(e.error().str().find("binary data from byte 209 need 314432 bytes"), std::string::npos)
+    EXPECT_NE(e.error().str().find("binary data from byte 209 need 314432 bytes"),
+              std::string::npos)
         << e.error().str();
     fs::remove_all(dir);
 }

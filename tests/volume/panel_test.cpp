@@ -32,10 +32,13 @@ std::unique_ptr<VolumePanel> make_panel() {
     const models::volume::Phantom ph = models::volume::make_engine_phantom(48);
     auto rv = *RenderVolume::build(ph.intensity, &ph.labels, ph.table, {});
     std::vector<ObjectStyle> base;
-    for (std::size_t o = 0; o < rv->objects().size(); ++o) base.push_back(default_style(*rv, static_cast<int>(o), LocalMode::Dvr));
+    for (std::size_t o = 0; o < rv->objects().size(); ++o)
+        base.push_back(default_style(*rv, static_cast<int>(o), LocalMode::Dvr));
     auto fc = std::make_unique<FocusContext>(base);
-    fc->link(models::volume::kCoolantChannels, default_style(*rv, models::volume::kCoolantChannels, LocalMode::Surface),
-             default_style(*rv, models::volume::kCoolantChannels, LocalMode::Contour), {"coolant_temp"});
+    fc->link(models::volume::kCoolantChannels,
+             default_style(*rv, models::volume::kCoolantChannels, LocalMode::Surface),
+             default_style(*rv, models::volume::kCoolantChannels, LocalMode::Contour),
+             {"coolant_temp"});
     auto panel = std::make_unique<VolumePanel>(rv, std::move(fc));
     panel->resize(640, 400);
     panel->show();
@@ -92,7 +95,8 @@ TEST(VolumePanel, StyleEditorChangesTheSelectedObject) {
     ASSERT_TRUE(list && mode && visible);
     list->setCurrentRow(models::volume::kExhaustManifold);
     mode->setCurrentIndex(static_cast<int>(LocalMode::Surface));
-    EXPECT_EQ(panel->styles().base_style(models::volume::kExhaustManifold).mode, LocalMode::Surface);
+    EXPECT_EQ(panel->styles().base_style(models::volume::kExhaustManifold).mode,
+              LocalMode::Surface);
     visible->setChecked(false);
     EXPECT_FALSE(panel->styles().base_style(models::volume::kExhaustManifold).visible);
     EXPECT_TRUE(panel->styles().animating()) << "selecting the object highlights it";

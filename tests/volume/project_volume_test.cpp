@@ -10,8 +10,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fovea::models::Expected<fovea::runtime::Project, fovea::models::Diagnostics> load(const std::string& text) {
-    const fs::path p = fs::temp_directory_path() / ("fovea_volume_project_" + std::to_string(::getpid()) + ".toml");
+fovea::models::Expected<fovea::runtime::Project, fovea::models::Diagnostics> load(
+    const std::string& text) {
+    const fs::path p = fs::temp_directory_path() /
+                       ("fovea_volume_project_" + std::to_string(::getpid()) + ".toml");
     std::ofstream(p) << text;
     auto project = fovea::runtime::load_project(p);
     fs::remove(p);
@@ -53,22 +55,28 @@ style = { mode = "hide" }
 }
 
 TEST(ProjectVolume, ErrorsNameTheLine) {
-    auto p = load("[volume]\nphantom = 64\n\n[[volume.object]]\nobject = 4\nsignals = \"coolant_temp\"\n"
-                  "focus = { mode = \"surface\" }\n");
+    auto p = load(
+        "[volume]\nphantom = 64\n\n[[volume.object]]\nobject = 4\nsignals = \"coolant_temp\"\n"
+        "focus = { mode = \"surface\" }\n");
     ASSERT_FALSE(p.has_value());
-    EXPECT_NE(p.error().str().find(":4:1: error: [[volume.object]] '4' is linked to signals, so it needs both"),
+    EXPECT_NE(p.error().str().find(
+                  ":4:1: error: [[volume.object]] '4' is linked to signals, so it needs both"),
               std::string::npos)
         << p.error().str();
-    p = load("[volume]\nphantom = 64\n[[volume.object]]\nobject = 2\nstyle = { mode = \"glow\" }\n");
+    p = load(
+        "[volume]\nphantom = 64\n[[volume.object]]\nobject = 2\nstyle = { mode = \"glow\" }\n");
     ASSERT_FALSE(p.has_value());
     EXPECT_NE(p.error().str().find(":5:"), std::string::npos) << p.error().str();
-    EXPECT_NE(p.error().str().find("must be one of dvr, mip, lmip, surface, xray, contour, hide"), std::string::npos)
+    EXPECT_NE(p.error().str().find("must be one of dvr, mip, lmip, surface, xray, contour, hide"),
+              std::string::npos)
         << p.error().str();
     p = load("[volume]\nfile = \"missing.nii.gz\"\ncolor = 1\n");
     ASSERT_FALSE(p.has_value());
     EXPECT_NE(p.error().str().find(":2:"), std::string::npos) << p.error().str();
     EXPECT_NE(p.error().str().find("does not exist"), std::string::npos);
-    EXPECT_NE(p.error().str().find(":3:1: error: unknown key 'color' in [volume]"), std::string::npos) << p.error().str();
+    EXPECT_NE(p.error().str().find(":3:1: error: unknown key 'color' in [volume]"),
+              std::string::npos)
+        << p.error().str();
     p = load("[volume]\nphantom = 64\nthresholds = [100, 50]\n");
     ASSERT_FALSE(p.has_value());
     EXPECT_NE(p.error().str().find("must be ascending"), std::string::npos) << p.error().str();

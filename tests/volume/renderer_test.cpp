@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "instruments/volume/render_volume.h"
 #include "models/volume/phantom.h"
@@ -26,7 +26,8 @@ models::volume::Volume grid(int nx, int ny, int nz, double spacing = 1.0) {
     return v;
 }
 
-std::shared_ptr<const RenderVolume> prepare(const models::volume::Volume& values, const models::volume::Volume* labels,
+std::shared_ptr<const RenderVolume> prepare(const models::volume::Volume& values,
+                                            const models::volume::Volume* labels,
                                             GradientEstimator g = GradientEstimator::Regression,
                                             const models::volume::LabelTable& table = {}) {
     auto rv = RenderVolume::build(values, labels, table, {.gradients = g, .threads = 2});
@@ -88,7 +89,8 @@ TEST(Renderer, MipEqualsTheMaximumAlongAxisAlignedRays) {
                 if (yaw == 0.0f)
                     for (int i = 0; i < nx; ++i) expected = std::max(expected, v.at(i, px, k));
                 else
-                    for (int j = 0; j < ny; ++j) expected = std::max(expected, v.at(nx - 1 - px, j, k));
+                    for (int j = 0; j < ny; ++j)
+                        expected = std::max(expected, v.at(nx - 1 - px, j, k));
                 ASSERT_NEAR(img.value[static_cast<std::size_t>(py) * width + px], expected, 0.02f)
                     << "yaw " << yaw << " pixel " << px << "," << py;
             }
@@ -106,7 +108,8 @@ TEST(Renderer, MipSegmentsThroughBricksOfTwoObjectsMissNoMaximum) {
         for (int j = 0; j < ny; ++j)
             for (int i = 0; i < nx; ++i) {
                 const std::uint32_t h = hash(static_cast<std::uint32_t>(v.index(i, j, k)));
-                v.voxels[v.index(i, j, k)] = static_cast<float>(h % 97 < 3 ? 150 + h % 100 : 1 + h % 100);
+                v.voxels[v.index(i, j, k)] =
+                    static_cast<float>(h % 97 < 3 ? 150 + h % 100 : 1 + h % 100);
                 labels.voxels[v.index(i, j, k)] = i % 8 == 5 ? 2.0f : 1.0f;
             }
     const auto rv = prepare(v, &labels);
@@ -128,7 +131,8 @@ TEST(Renderer, MipSegmentsThroughBricksOfTwoObjectsMissNoMaximum) {
 TEST(Renderer, XrayOfAUniformCubeIsThicknessTimesValue) {
     for (auto [lo, hi] : {std::pair{10, 29}, std::pair{15, 24}}) {
         const double spacing = 1.5;
-        const models::volume::Phantom cube = models::volume::make_cube_phantom(40, lo, hi, 100.0f, spacing);
+        const models::volume::Phantom cube =
+            models::volume::make_cube_phantom(40, lo, hi, 100.0f, spacing);
         const auto rv = prepare(cube.intensity, &cube.labels);
         Scene scene = one_mode(*rv, LocalMode::Xray);
         scene.camera = axis_camera(*rv, 0.0f, 40);
@@ -219,7 +223,8 @@ TEST(Renderer, LocalMipTakesTheFirstMaximumAboveTheThreshold) {
     Image img;
     render(*rv, scene, 4, 4, img, {.value_image = true});
     EXPECT_NEAR(img.value[2 * 4 + 2], 150.0f, 0.05f);
-    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.lmip_threshold = 200.0f / 250.0f;  // above the first peak
+    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.lmip_threshold =
+        200.0f / 250.0f;  // above the first peak
     render(*rv, scene, 4, 4, img, {.value_image = true});
     EXPECT_NEAR(img.value[2 * 4 + 2], 250.0f, 0.05f);
     scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.mode = LocalMode::Mip;
@@ -237,7 +242,8 @@ TEST(Renderer, ContoursAreBrightWhereTheGradientIsAcrossTheView) {
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
                 const float r = glm::length(glm::vec3(i, j, k) - glm::vec3((n - 1) / 2.0f));
-                v.voxels[v.index(i, j, k)] = 200.0f * std::clamp(0.5f - (r - 16.0f) / 2.0f, 0.0f, 1.0f);
+                v.voxels[v.index(i, j, k)] =
+                    200.0f * std::clamp(0.5f - (r - 16.0f) / 2.0f, 0.0f, 1.0f);
                 labels.voxels[v.index(i, j, k)] = 1.0f;
             }
     const auto rv = prepare(v, &labels);
@@ -251,7 +257,8 @@ TEST(Renderer, ContoursAreBrightWhereTheGradientIsAcrossTheView) {
     EXPECT_LT(centre, 13);
     EXPECT_GT(rim, 150);
     // The blended variant keeps the same contrast.
-    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.contour = ContourVariant::AlphaBlended;
+    scene.looks[static_cast<std::size_t>(rv->object_index(1))].a.contour =
+        ContourVariant::AlphaBlended;
     render(*rv, scene, n, n, img, {.value_image = true});
     EXPECT_LT(img.rgba[((n / 2) * n + n / 2) * 4], 20);
     EXPECT_GT(img.rgba[((n / 2) * n + n / 2 + 16) * 4], 100);
@@ -267,8 +274,11 @@ TEST(Renderer, RegressionGradientsAreSmootherThanCentralDifferences) {
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
                 const float r = glm::length(glm::vec3(i, j, k) - c);
-                const float noise = static_cast<float>(hash(static_cast<std::uint32_t>(v.index(i, j, k))) % 41) - 20.0f;
-                v.voxels[v.index(i, j, k)] = 200.0f * std::clamp(0.5f - (r - 12.0f) / 4.0f, 0.0f, 1.0f) + noise;
+                const float noise =
+                    static_cast<float>(hash(static_cast<std::uint32_t>(v.index(i, j, k))) % 41) -
+                    20.0f;
+                v.voxels[v.index(i, j, k)] =
+                    200.0f * std::clamp(0.5f - (r - 12.0f) / 4.0f, 0.0f, 1.0f) + noise;
             }
     auto error = [&](GradientEstimator e) {
         const auto rv = prepare(v, nullptr, e);
@@ -281,28 +291,34 @@ TEST(Renderer, RegressionGradientsAreSmootherThanCentralDifferences) {
                     if (std::abs(glm::length(d) - 12.0f) > 1.0f) continue;
                     const std::int8_t* q = rv->gradients() + rv->voxel(i, j, k) * 4;
                     const glm::vec3 g(q[0], q[1], q[2]);
-                    sum += std::acos(std::clamp(glm::dot(glm::normalize(-g), glm::normalize(d)), -1.0f, 1.0f));
+                    sum += std::acos(
+                        std::clamp(glm::dot(glm::normalize(-g), glm::normalize(d)), -1.0f, 1.0f));
                     ++count;
                 }
         return sum / count;
     };
     const double central = error(GradientEstimator::CentralDifferences);
     const double regression = error(GradientEstimator::Regression);
-    EXPECT_LT(regression, central * 0.8) << "mean angular error: regression " << regression << ", central " << central;
+    EXPECT_LT(regression, central * 0.8)
+        << "mean angular error: regression " << regression << ", central " << central;
 }
 
 TEST(Renderer, AtZoomOneTheWholeBoxIsInTheImageWhateverItsShape) {
     const glm::vec3 extent(120.0f, 80.0f, 60.0f);
-    for (const auto& [width, height] : {std::pair{300, 100}, std::pair{100, 300}, std::pair{200, 200}})
+    for (const auto& [width, height] :
+         {std::pair{300, 100}, std::pair{100, 300}, std::pair{200, 200}})
         for (float yaw : {0.0f, 35.0f, 90.0f, 200.0f}) {
             Camera camera;
             camera.yaw_deg = yaw;
             const View v = make_view(camera, extent, width, height);
             float reach_x = 0.0f, reach_y = 0.0f;  // furthest box corner from the centre, in pixels
             for (int c = 0; c < 8; ++c) {
-                const glm::vec3 corner(c & 1 ? extent.x : 0.0f, c & 2 ? extent.y : 0.0f, c & 4 ? extent.z : 0.0f);
-                reach_x = std::max(reach_x, std::abs(glm::dot(corner - v.centre, v.right)) / v.pixel_size);
-                reach_y = std::max(reach_y, std::abs(glm::dot(corner - v.centre, v.up)) / v.pixel_size);
+                const glm::vec3 corner(c & 1 ? extent.x : 0.0f, c & 2 ? extent.y : 0.0f,
+                                       c & 4 ? extent.z : 0.0f);
+                reach_x = std::max(reach_x,
+                                   std::abs(glm::dot(corner - v.centre, v.right)) / v.pixel_size);
+                reach_y =
+                    std::max(reach_y, std::abs(glm::dot(corner - v.centre, v.up)) / v.pixel_size);
             }
             EXPECT_LE(reach_x, 0.5f * width + 1e-3f) << width << "x" << height << " yaw " << yaw;
             EXPECT_LE(reach_y, 0.5f * height + 1e-3f) << width << "x" << height << " yaw " << yaw;
@@ -314,7 +330,8 @@ TEST(Renderer, AtZoomOneTheWholeBoxIsInTheImageWhateverItsShape) {
 TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
     const models::volume::Phantom ph = models::volume::make_engine_phantom(64);
     const auto rv = prepare(ph.intensity, &ph.labels);
-    for (LocalMode mode : {LocalMode::Dvr, LocalMode::Surface, LocalMode::Contour, LocalMode::Mip}) {
+    for (LocalMode mode :
+         {LocalMode::Dvr, LocalMode::Surface, LocalMode::Contour, LocalMode::Mip}) {
         Scene scene = default_scene(*rv, mode);
         Image a, b, c;
         const RenderStats skipped = render(*rv, scene, 96, 96, a, {.threads = 2});
@@ -327,7 +344,8 @@ TEST(Renderer, SkippingEmptyBricksAndThreadCountDoNotChangeTheImage) {
     }
     Scene surface = default_scene(*rv, LocalMode::Surface);
     Image img;
-    EXPECT_GT(render(*rv, surface, 64, 64, img).rays_terminated, 100u) << "opaque surfaces end their rays";
+    EXPECT_GT(render(*rv, surface, 64, 64, img).rays_terminated, 100u)
+        << "opaque surfaces end their rays";
 }
 
 // Contour samples whose cell stores no gradient byte that can reach the window are
@@ -348,7 +366,8 @@ TEST(Renderer, ContourSamplesSkippedByTheGradientBoundChangeNothing) {
             Image skipped, full;
             render(*rv, scene, 96, 96, skipped, {.threads = 2});
             render(*rv, scene, 96, 96, full, {.threads = 2, .skip_empty = false});
-            EXPECT_EQ(max_difference(skipped, full), 0) << "window from " << low << ", level lines " << lines;
+            EXPECT_EQ(max_difference(skipped, full), 0)
+                << "window from " << low << ", level lines " << lines;
         }
 }
 
@@ -360,14 +379,17 @@ TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
     const models::volume::Phantom ph = models::volume::make_engine_phantom(64);
     const auto rv = prepare(ph.intensity, &ph.labels);
     Scene one = default_scene(*rv, LocalMode::Surface);
-    for (std::size_t o = 0; o < one.looks.size(); ++o) one.looks[o].a.visible = o == models::volume::kCoolantChannels;
+    for (std::size_t o = 0; o < one.looks.size(); ++o)
+        one.looks[o].a.visible = o == models::volume::kCoolantChannels;
     struct Case {
         Scene scene;
         Camera camera;
     };
     std::vector<Case> views;
-    for (const Scene& s : {default_scene(*rv, LocalMode::Dvr), default_scene(*rv, LocalMode::Mip), one}) {
-        views.push_back({s, Camera{.yaw_deg = 20.0f, .pitch_deg = 10.0f, .zoom = 4.0f, .pan = {0.3f, -0.2f}}});
+    for (const Scene& s :
+         {default_scene(*rv, LocalMode::Dvr), default_scene(*rv, LocalMode::Mip), one}) {
+        views.push_back(
+            {s, Camera{.yaw_deg = 20.0f, .pitch_deg = 10.0f, .zoom = 4.0f, .pan = {0.3f, -0.2f}}});
         views.push_back({s, Camera{.yaw_deg = -80.0f, .pitch_deg = 89.0f, .zoom = 1.0f}});
         views.push_back({s, Camera{.yaw_deg = 135.0f, .pitch_deg = -40.0f, .zoom = 0.7f}});
     }
@@ -375,9 +397,11 @@ TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
         v.scene.camera = v.camera;
         Image spans, full;
         const RenderStats skipped = render(*rv, v.scene, 80, 60, spans, {.threads = 2});
-        const RenderStats all = render(*rv, v.scene, 80, 60, full, {.threads = 2, .skip_empty = false});
+        const RenderStats all =
+            render(*rv, v.scene, 80, 60, full, {.threads = 2, .skip_empty = false});
         EXPECT_LT(skipped.steps, all.steps);
-        EXPECT_LE(max_difference(spans, full), 2) << "yaw " << v.camera.yaw_deg << " zoom " << v.camera.zoom;
+        EXPECT_LE(max_difference(spans, full), 2)
+            << "yaw " << v.camera.yaw_deg << " zoom " << v.camera.zoom;
     }
 }
 
@@ -387,35 +411,46 @@ TEST(Renderer, RaySpansFromActiveBricksChangeNothingFromAnyView) {
 // global modes, with clipping, with styles on the way between two, and from a view
 // where rays cross many bricks of two to four objects.
 TEST(Renderer, TheX86_64V3RayCasterDrawsWhatTheBaselineDraws) {
-    if (std::string(ray_caster_isa()) != "x86-64-v3") GTEST_SKIP() << "this build or CPU has no x86-64-v3 ray caster";
+    if (std::string(ray_caster_isa()) != "x86-64-v3")
+        GTEST_SKIP() << "this build or CPU has no x86-64-v3 ray caster";
     EXPECT_STREQ(ray_caster_isa({.x86_64_v3 = false}), "baseline");
     const models::volume::Phantom ph = models::volume::make_engine_phantom(64);
     const auto rv = prepare(ph.intensity, &ph.labels);
     std::vector<std::pair<std::string, Scene>> scenes;
-    for (LocalMode mode : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface, LocalMode::Xray,
-                           LocalMode::Contour}) {
+    for (LocalMode mode : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface,
+                           LocalMode::Xray, LocalMode::Contour}) {
         scenes.emplace_back(std::string(to_string(mode)), default_scene(*rv, mode));
         Scene global_mip = default_scene(*rv, mode);
         global_mip.global = GlobalMode::MipOfMip;
         scenes.emplace_back(std::string(to_string(mode)) + ", global MIP", global_mip);
     }
     Scene mixed = default_scene(*rv, LocalMode::Dvr);
-    mixed.looks[models::volume::kBlock].a = default_style(*rv, models::volume::kBlock, LocalMode::Contour);
-    mixed.looks[models::volume::kCylinderHead].a = default_style(*rv, models::volume::kCylinderHead, LocalMode::Mip);
-    mixed.looks[models::volume::kCoolantChannels].a = default_style(*rv, models::volume::kCoolantChannels, LocalMode::Surface);
-    mixed.looks[models::volume::kExhaustManifold].b = default_style(*rv, models::volume::kExhaustManifold, LocalMode::Xray);
+    mixed.looks[models::volume::kBlock].a =
+        default_style(*rv, models::volume::kBlock, LocalMode::Contour);
+    mixed.looks[models::volume::kCylinderHead].a =
+        default_style(*rv, models::volume::kCylinderHead, LocalMode::Mip);
+    mixed.looks[models::volume::kCoolantChannels].a =
+        default_style(*rv, models::volume::kCoolantChannels, LocalMode::Surface);
+    mixed.looks[models::volume::kExhaustManifold].b =
+        default_style(*rv, models::volume::kExhaustManifold, LocalMode::Xray);
     mixed.looks[models::volume::kExhaustManifold].mix = 0.4f;
-    mixed.clip_planes.push_back({.normal = {0, 1, 0}, .offset = 0.45f, .objects = {models::volume::kBlock},
-                                 .clipped_style = default_style(*rv, models::volume::kBlock, LocalMode::Surface)});
+    mixed.clip_planes.push_back(
+        {.normal = {0, 1, 0},
+         .offset = 0.45f,
+         .objects = {models::volume::kBlock},
+         .clipped_style = default_style(*rv, models::volume::kBlock, LocalMode::Surface)});
     scenes.emplace_back("mixed, blended and clipped", mixed);
     for (auto& [name, scene] : scenes)
-        for (const Camera& camera : {Camera{}, Camera{.yaw_deg = -55.0f, .pitch_deg = 20.0f, .zoom = 1.3f}}) {
+        for (const Camera& camera :
+             {Camera{}, Camera{.yaw_deg = -55.0f, .pitch_deg = 20.0f, .zoom = 1.3f}}) {
             scene.camera = camera;
             Image wide, baseline;
             const RenderStats w = render(*rv, scene, 96, 96, wide, {.threads = 2});
-            const RenderStats b = render(*rv, scene, 96, 96, baseline, {.threads = 2, .x86_64_v3 = false});
+            const RenderStats b =
+                render(*rv, scene, 96, 96, baseline, {.threads = 2, .x86_64_v3 = false});
             EXPECT_LE(max_difference(wide, baseline), 2) << name << ", yaw " << camera.yaw_deg;
-            EXPECT_NEAR(static_cast<double>(w.samples), static_cast<double>(b.samples), 1e-3 * b.samples)
+            EXPECT_NEAR(static_cast<double>(w.samples), static_cast<double>(b.samples),
+                        1e-3 * b.samples)
                 << name << ", yaw " << camera.yaw_deg;
         }
 }
@@ -432,10 +467,18 @@ TEST(RenderVolume, LabelPlanesGiveEveryVoxelsObjectInBricksOfUpToFourObjects) {
                 const int x = i % kB;
                 int label = 0;
                 switch (i / kB) {
-                    case 0: label = 1 + (x >= kB / 2) + 2 * (j >= kB / 2); break;
-                    case 1: label = 1 + x * 3 / kB; break;
-                    case 2: label = x + j + k < kB ? 2 : 4; break;
-                    case 3: label = x < 4 ? x + 1 : (j + k) % 2 == 0 ? 5 : 1; break;
+                    case 0:
+                        label = 1 + (x >= kB / 2) + 2 * (j >= kB / 2);
+                        break;
+                    case 1:
+                        label = 1 + x * 3 / kB;
+                        break;
+                    case 2:
+                        label = x + j + k < kB ? 2 : 4;
+                        break;
+                    case 3:
+                        label = x < 4 ? x + 1 : (j + k) % 2 == 0 ? 5 : 1;
+                        break;
                 }
                 const std::size_t v = (static_cast<std::size_t>(k) * kB + j) * 4 * kB + i;
                 labels.voxels[v] = label;

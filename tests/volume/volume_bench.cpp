@@ -26,10 +26,11 @@ constexpr int kSize = 256, kImage = 512, kThreads = 2;
 
 struct Fixture {
     models::volume::Phantom phantom = models::volume::make_engine_phantom(kSize, kThreads);
-    std::shared_ptr<const RenderVolume> labelled =
-        *RenderVolume::build(phantom.intensity, &phantom.labels, phantom.table, {.threads = kThreads});
+    std::shared_ptr<const RenderVolume> labelled = *RenderVolume::build(
+        phantom.intensity, &phantom.labels, phantom.table, {.threads = kThreads});
     // The same voxels as one object, as VTK sees them (no label map).
-    std::shared_ptr<const RenderVolume> plain = *RenderVolume::build(phantom.intensity, nullptr, {}, {.threads = kThreads});
+    std::shared_ptr<const RenderVolume> plain =
+        *RenderVolume::build(phantom.intensity, nullptr, {}, {.threads = kThreads});
 };
 
 Fixture& fixture() {
@@ -77,16 +78,20 @@ Scene labelled_scene(LocalMode mode) {
 Scene mixed_scene() {
     const RenderVolume& rv = *fixture().labelled;
     Scene s = default_scene(rv, LocalMode::Dvr);
-    s.looks[models::volume::kBlock].a = default_style(rv, models::volume::kBlock, LocalMode::Contour);
-    s.looks[models::volume::kCylinderHead].a = default_style(rv, models::volume::kCylinderHead, LocalMode::Mip);
+    s.looks[models::volume::kBlock].a =
+        default_style(rv, models::volume::kBlock, LocalMode::Contour);
+    s.looks[models::volume::kCylinderHead].a =
+        default_style(rv, models::volume::kCylinderHead, LocalMode::Mip);
     s.looks[models::volume::kCylinderHead].a.opacity = 0.4f;
     s.looks[models::volume::kExhaustManifold].a.visible = false;
-    s.looks[models::volume::kCoolantChannels].a = default_style(rv, models::volume::kCoolantChannels, LocalMode::Surface);
+    s.looks[models::volume::kCoolantChannels].a =
+        default_style(rv, models::volume::kCoolantChannels, LocalMode::Surface);
     s.camera = bench_camera();
     return s;
 }
 
-void run(benchmark::State& state, const RenderVolume& rv, const Scene& scene, bool skip, bool x86_64_v3 = true) {
+void run(benchmark::State& state, const RenderVolume& rv, const Scene& scene, bool skip,
+         bool x86_64_v3 = true) {
     Image img;
     RenderStats stats;
     const RenderOptions options{.threads = kThreads, .skip_empty = skip, .x86_64_v3 = x86_64_v3};
@@ -101,7 +106,9 @@ void run(benchmark::State& state, const RenderVolume& rv, const Scene& scene, bo
     state.counters["Mterm"] = static_cast<double>(stats.rays_terminated) * 1e-6;
 }
 
-void BM_Ours(benchmark::State& state, LocalMode mode, bool skip) { run(state, *fixture().labelled, labelled_scene(mode), skip); }
+void BM_Ours(benchmark::State& state, LocalMode mode, bool skip) {
+    run(state, *fixture().labelled, labelled_scene(mode), skip);
+}
 void BM_OursMixed(benchmark::State& state, bool skip, bool x86_64_v3) {
     run(state, *fixture().labelled, mixed_scene(), skip, x86_64_v3);
 }
@@ -109,11 +116,14 @@ void BM_OursPlain(benchmark::State& state, LocalMode mode, bool shaded, bool x86
     run(state, *fixture().plain, plain_scene(mode, shaded), true, x86_64_v3);
 }
 
-#define FOVEA_VOLUME_MODE(name, mode)                                                               \
-    BENCHMARK_CAPTURE(BM_Ours, name, mode, true)->Unit(benchmark::kMillisecond)->UseRealTime();     \
-    BENCHMARK_CAPTURE(BM_Ours, name##_noskip, mode, false)->Unit(benchmark::kMillisecond)->UseRealTime(); \
-    FOVEA_BENCH_TIME("volume " #name " 256^3->512^2 (4 objects)", "BM_Ours/" #name "/real_time",            \
-                     "ours without empty-space skipping", "BM_Ours/" #name "_noskip/real_time", "ms", 1e-6)
+#define FOVEA_VOLUME_MODE(name, mode)                                                            \
+    BENCHMARK_CAPTURE(BM_Ours, name, mode, true)->Unit(benchmark::kMillisecond)->UseRealTime();  \
+    BENCHMARK_CAPTURE(BM_Ours, name##_noskip, mode, false)                                       \
+        ->Unit(benchmark::kMillisecond)                                                          \
+        ->UseRealTime();                                                                         \
+    FOVEA_BENCH_TIME("volume " #name " 256^3->512^2 (4 objects)", "BM_Ours/" #name "/real_time", \
+                     "ours without empty-space skipping", "BM_Ours/" #name "_noskip/real_time",  \
+                     "ms", 1e-6)
 
 FOVEA_VOLUME_MODE(dvr, LocalMode::Dvr);
 FOVEA_VOLUME_MODE(mip, LocalMode::Mip);
@@ -123,21 +133,34 @@ FOVEA_VOLUME_MODE(xray, LocalMode::Xray);
 FOVEA_VOLUME_MODE(contour, LocalMode::Contour);
 
 BENCHMARK_CAPTURE(BM_OursMixed, mixed, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_OursMixed, mixed_noskip, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_OursMixed, mixed_baseline, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursMixed, mixed_noskip, false, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursMixed, mixed_baseline, true, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 FOVEA_BENCH_TIME("volume mixed 3-object style 256^3->512^2", "BM_OursMixed/mixed/real_time",
-                 "ours without empty-space skipping", "BM_OursMixed/mixed_noskip/real_time", "ms", 1e-6);
-FOVEA_BENCH_TIME("volume mixed 3-object style, ray caster for the CPU", "BM_OursMixed/mixed/real_time",
-                 "ours, baseline (SSE2) ray caster", "BM_OursMixed/mixed_baseline/real_time", "ms", 1e-6);
+                 "ours without empty-space skipping", "BM_OursMixed/mixed_noskip/real_time", "ms",
+                 1e-6);
+FOVEA_BENCH_TIME("volume mixed 3-object style, ray caster for the CPU",
+                 "BM_OursMixed/mixed/real_time", "ours, baseline (SSE2) ray caster",
+                 "BM_OursMixed/mixed_baseline/real_time", "ms", 1e-6);
 
-BENCHMARK_CAPTURE(BM_OursPlain, dvr_shaded, LocalMode::Dvr, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_OursPlain, dvr_unshaded, LocalMode::Dvr, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_OursPlain, mip, LocalMode::Mip, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursPlain, dvr_shaded, LocalMode::Dvr, true, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursPlain, dvr_unshaded, LocalMode::Dvr, false, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_OursPlain, mip, LocalMode::Mip, false, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_OursPlain, dvr_shaded_baseline, LocalMode::Dvr, true, false)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 FOVEA_BENCH_TIME("volume shaded DVR, ray caster for the CPU", "BM_OursPlain/dvr_shaded/real_time",
-                 "ours, baseline (SSE2) ray caster", "BM_OursPlain/dvr_shaded_baseline/real_time", "ms", 1e-6);
+                 "ours, baseline (SSE2) ray caster", "BM_OursPlain/dvr_shaded_baseline/real_time",
+                 "ms", 1e-6);
 
 #ifdef FOVEA_HAVE_VTK
 void BM_Vtk(benchmark::State& state, LocalMode mode, bool shaded) {
@@ -149,19 +172,25 @@ void BM_Vtk(benchmark::State& state, LocalMode mode, bool shaded) {
         return;
     }
     const ObjectStyle dvr = shared_dvr(shaded);
-    peer.configure(mode == LocalMode::Mip, shaded, dvr.window_low, dvr.window_high, dvr.dvr_alpha, view, kImage,
-                   kImage);
+    peer.configure(mode == LocalMode::Mip, shaded, dvr.window_low, dvr.window_high, dvr.dvr_alpha,
+                   view, kImage, kImage);
     for (auto _ : state) peer.render();
 }
-BENCHMARK_CAPTURE(BM_Vtk, dvr_shaded, LocalMode::Dvr, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Vtk, dvr_unshaded, LocalMode::Dvr, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Vtk, dvr_shaded, LocalMode::Dvr, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Vtk, dvr_unshaded, LocalMode::Dvr, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Vtk, mip, LocalMode::Mip, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 FOVEA_BENCH_TIME("volume shaded DVR 256^3->512^2", "BM_OursPlain/dvr_shaded/real_time",
-                 "VTK 9.1 vtkFixedPointVolumeRayCastMapper", "BM_Vtk/dvr_shaded/real_time", "ms", 1e-6);
+                 "VTK 9.1 vtkFixedPointVolumeRayCastMapper", "BM_Vtk/dvr_shaded/real_time", "ms",
+                 1e-6);
 FOVEA_BENCH_TIME("volume unshaded DVR 256^3->512^2", "BM_OursPlain/dvr_unshaded/real_time",
-                 "VTK 9.1 vtkFixedPointVolumeRayCastMapper", "BM_Vtk/dvr_unshaded/real_time", "ms", 1e-6);
-FOVEA_BENCH_TIME("volume MIP 256^3->512^2", "BM_OursPlain/mip/real_time", "VTK 9.1 vtkFixedPointVolumeRayCastMapper",
-                 "BM_Vtk/mip/real_time", "ms", 1e-6);
+                 "VTK 9.1 vtkFixedPointVolumeRayCastMapper", "BM_Vtk/dvr_unshaded/real_time", "ms",
+                 1e-6);
+FOVEA_BENCH_TIME("volume MIP 256^3->512^2", "BM_OursPlain/mip/real_time",
+                 "VTK 9.1 vtkFixedPointVolumeRayCastMapper", "BM_Vtk/mip/real_time", "ms", 1e-6);
 #endif
 
 }  // namespace

@@ -83,13 +83,15 @@ VtkPeer::VtkPeer(const models::volume::Volume& v, int threads) : impl_(std::make
     m.image->SetOrigin(0.5 * v.spacing[0], 0.5 * v.spacing[1], 0.5 * v.spacing[2]);
     m.image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
     auto* dst = static_cast<unsigned char*>(m.image->GetScalarPointer());
-    for (std::size_t i = 0; i < v.voxels.size(); ++i) dst[i] = static_cast<unsigned char>(v.voxels[i]);
+    for (std::size_t i = 0; i < v.voxels.size(); ++i)
+        dst[i] = static_cast<unsigned char>(v.voxels[i]);
     const auto [lo, hi] = v.range();
     m.vmin = lo, m.vmax = hi;
     m.mapper->SetInputData(m.image);
     m.mapper->SetNumberOfThreads(threads);
     m.mapper->SetAutoAdjustSampleDistances(0);
-    m.mapper->SetSampleDistance(static_cast<float>(std::min({v.spacing[0], v.spacing[1], v.spacing[2]})));
+    m.mapper->SetSampleDistance(
+        static_cast<float>(std::min({v.spacing[0], v.spacing[1], v.spacing[2]})));
     m.mapper->SetImageSampleDistance(1.0f);
     m.property->SetScalarOpacity(m.opacity);
     m.property->SetColor(m.colour);

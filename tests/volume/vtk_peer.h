@@ -13,7 +13,7 @@
 namespace fovea::bench {
 
 class VtkPeer {
-public:
+  public:
     VtkPeer(const models::volume::Volume& volume, int threads);
     ~VtkPeer();
     bool ready() const { return error_.empty(); }
@@ -24,7 +24,7 @@ public:
                    const instruments::volume::View& view, int width, int height);
     void render();
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::string error_;

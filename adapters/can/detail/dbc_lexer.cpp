@@ -6,18 +6,29 @@
 namespace fovea::adapters::can::detail {
 
 namespace {
-bool ident_start(unsigned char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
-bool ident_char(unsigned char c) { return ident_start(c) || (c >= '0' && c <= '9'); }
-bool digit(unsigned char c) { return c >= '0' && c <= '9'; }
+bool ident_start(unsigned char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+}
+bool ident_char(unsigned char c) {
+    return ident_start(c) || (c >= '0' && c <= '9');
+}
+bool digit(unsigned char c) {
+    return c >= '0' && c <= '9';
+}
 
 bool valid_utf8(std::string_view s) {
     std::size_t i = 0;
     while (i < s.size()) {
         const auto c = static_cast<unsigned char>(s[i]);
-        const int n = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
+        const int n = c < 0x80         ? 0
+                      : (c >> 5) == 6  ? 1
+                      : (c >> 4) == 14 ? 2
+                      : (c >> 3) == 30 ? 3
+                                       : -1;
         if (n < 0 || i + static_cast<std::size_t>(n) >= s.size()) return false;
         for (int k = 1; k <= n; ++k)
-            if ((static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) >> 6) != 2) return false;
+            if ((static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) >> 6) != 2)
+                return false;
         i += static_cast<std::size_t>(n) + 1;
     }
     return true;
@@ -93,12 +104,16 @@ DbcToken DbcLexer::scan() {
     if (pos_ >= text_.size()) return t;
     const std::size_t start = pos_;
     const auto c = static_cast<unsigned char>(text_[pos_]);
-    const auto at = [&](std::size_t i) { return i < text_.size() ? static_cast<unsigned char>(text_[i]) : 0; };
+    const auto at = [&](std::size_t i) {
+        return i < text_.size() ? static_cast<unsigned char>(text_[i]) : 0;
+    };
     const bool after_word = start > 0 && (ident_char(at(start - 1)) || at(start - 1) == '.');
     if (ident_start(c)) {
         while (pos_ < text_.size() && ident_char(at(pos_))) ++pos_;
         t.kind = DbcToken::Kind::Identifier;
-    } else if (digit(c) || ((c == '-' || c == '+') && !after_word && (digit(at(pos_ + 1)) || at(pos_ + 1) == '.')) ||
+    } else if (digit(c) ||
+               ((c == '-' || c == '+') && !after_word &&
+                (digit(at(pos_ + 1)) || at(pos_ + 1) == '.')) ||
                (c == '.' && digit(at(pos_ + 1)))) {
         ++pos_;
         while (pos_ < text_.size()) {
@@ -133,8 +148,10 @@ DbcToken DbcLexer::scan() {
         }
         t.kind = DbcToken::Kind::String;
         t.text = text_.substr(body, pos_ - body);
-        if (pos_ >= text_.size()) unterminated_ = true;
-        else ++pos_;
+        if (pos_ >= text_.size())
+            unterminated_ = true;
+        else
+            ++pos_;
         last_line_ = line_;
         return t;
     } else {
@@ -149,7 +166,9 @@ std::string DbcLexer::string_value(const DbcToken& t) {
     std::string raw;
     raw.reserve(t.text.size());
     for (std::size_t i = 0; i < t.text.size(); ++i) {
-        if (t.text[i] == '\\' && i + 1 < t.text.size() && (t.text[i + 1] == '"' || t.text[i + 1] == '\\')) ++i;
+        if (t.text[i] == '\\' && i + 1 < t.text.size() &&
+            (t.text[i + 1] == '"' || t.text[i + 1] == '\\'))
+            ++i;
         raw += t.text[i];
     }
     return to_utf8(raw);

@@ -18,12 +18,14 @@ struct DbcToken {
     int column = 0;
     bool first_on_line = false;
 
-    bool is(std::string_view s) const { return (kind == Kind::Identifier || kind == Kind::Punct) && text == s; }
+    bool is(std::string_view s) const {
+        return (kind == Kind::Identifier || kind == Kind::Punct) && text == s;
+    }
     bool punct(char c) const { return kind == Kind::Punct && text.size() == 1 && text[0] == c; }
 };
 
 class DbcLexer {
-public:
+  public:
     explicit DbcLexer(std::string_view text);
     const DbcToken& peek() const { return current_; }
     DbcToken next();
@@ -32,7 +34,7 @@ public:
     // Set when a string ran to the end of the file.
     bool unterminated_string() const { return unterminated_; }
 
-private:
+  private:
     DbcToken scan();
     std::string_view text_;
     std::size_t pos_ = 0;

@@ -19,8 +19,10 @@ bool for_each_bit(const DbcSignal& s, Visit visit) {
     int pos = static_cast<int>(s.start_bit);
     for (std::uint32_t k = 0; k < s.length; ++k) {
         if (!visit(pos)) return false;
-        if (s.order == ByteOrder::LittleEndian) ++pos;
-        else pos = pos % 8 == 0 ? pos + 15 : pos - 1;  // Motorola: down the byte, then into the next
+        if (s.order == ByteOrder::LittleEndian)
+            ++pos;
+        else
+            pos = pos % 8 == 0 ? pos + 15 : pos - 1;  // Motorola: down the byte, then into the next
     }
     return true;
 }
@@ -34,11 +36,11 @@ inline void for_each_bit_positions(const DbcSignal& s, std::vector<int>& out) {
 }
 
 class DbcParser {
-public:
+  public:
     DbcParser(std::string_view text, const std::string& file, models::Diagnostics& diagnostics);
     Database run();
 
-private:
+  private:
     using Token = DbcToken;
     struct AttributeDef {
         std::string object;  // "", "BU_", "BO_", "SG_", "EV_"

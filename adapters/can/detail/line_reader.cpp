@@ -1,13 +1,16 @@
 #include "adapters/can/detail/line_reader.h"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstring>
-#include <unistd.h>
 
 namespace fovea::adapters::can::detail {
 
 LineReader::LineReader(std::string_view memory)
-    : begin_(memory.data()), end_(memory.data() + memory.size()), eof_(true), bytes_(memory.size()) {}
+    : begin_(memory.data()),
+      end_(memory.data() + memory.size()),
+      eof_(true),
+      bytes_(memory.size()) {}
 
 LineReader::LineReader(int fd) : fd_(fd), buffer_(kBlock + kMaxLine) {
     begin_ = end_ = buffer_.data();
@@ -45,7 +48,8 @@ bool LineReader::next(std::string_view& line) {
     truncated_ = false;
     for (;;) {
         const auto available = static_cast<std::size_t>(end_ - begin_);
-        const char* nl = available ? static_cast<const char*>(std::memchr(begin_, '\n', available)) : nullptr;
+        const char* nl =
+            available ? static_cast<const char*>(std::memchr(begin_, '\n', available)) : nullptr;
         if (nl) {
             const char* start = begin_;
             begin_ = nl + 1;

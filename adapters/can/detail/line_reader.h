@@ -12,7 +12,7 @@
 namespace fovea::adapters::can::detail {
 
 class LineReader {
-public:
+  public:
     // Reads an in-memory buffer; it must outlive the reader.
     explicit LineReader(std::string_view memory);
     // Reads an open file descriptor (taking ownership: it is closed on destruction).
@@ -34,7 +34,7 @@ public:
     static constexpr std::size_t kBlock = 1 << 20;
     static constexpr std::size_t kMaxLine = 1 << 16;
 
-private:
+  private:
     bool refill();
 
     int fd_ = -1;
@@ -43,7 +43,7 @@ private:
     const char* end_ = nullptr;
     bool eof_ = false;
     bool truncated_ = false;
-    bool skipping_rest_ = false;   // inside the tail of an over-long line
+    bool skipping_rest_ = false;  // inside the tail of an over-long line
     std::uint64_t line_number_ = 0;
     std::uint64_t bytes_ = 0;
     std::string io_error_;

@@ -20,9 +20,15 @@ inline constexpr std::array<std::int8_t, 256> kHexValue = [] {
     return t;
 }();
 
-inline int hex_value(char c) { return kHexValue[static_cast<unsigned char>(c)]; }
-inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
-inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+inline int hex_value(char c) {
+    return kHexValue[static_cast<unsigned char>(c)];
+}
+inline bool is_digit(char c) {
+    return c >= '0' && c <= '9';
+}
+inline bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 // A cursor over one line: the readers walk it token by token.
 struct Cursor {
@@ -30,7 +36,8 @@ struct Cursor {
     const char* p;
     const char* end;
 
-    explicit Cursor(std::string_view line) : begin(line.data()), p(line.data()), end(line.data() + line.size()) {}
+    explicit Cursor(std::string_view line)
+        : begin(line.data()), p(line.data()), end(line.data() + line.size()) {}
     bool done() const { return p >= end; }
     int column() const { return static_cast<int>(p - begin) + 1; }
     void skip_spaces() {
@@ -101,6 +108,7 @@ inline bool parse_seconds_ns(std::string_view s, std::int64_t& out) {
 }
 
 // CAN FD DLC code (0..15) to payload length (ISO 11898-1:2015, table 5).
-inline constexpr std::array<std::uint8_t, 16> kDlcToLength{0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
+inline constexpr std::array<std::uint8_t, 16> kDlcToLength{0, 1,  2,  3,  4,  5,  6,  7,
+                                                           8, 12, 16, 20, 24, 32, 48, 64};
 
 }  // namespace fovea::adapters::can::detail

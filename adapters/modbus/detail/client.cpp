@@ -22,7 +22,9 @@ namespace fovea::adapters::modbus::detail {
 
 namespace {
 
-int to_ms(std::int64_t ns) { return static_cast<int>(std::clamp<std::int64_t>(ns / 1'000'000, 1, 600'000)); }
+int to_ms(std::int64_t ns) {
+    return static_cast<int>(std::clamp<std::int64_t>(ns / 1'000'000, 1, 600'000));
+}
 
 void set_timeout(modbus_t* ctx, std::int64_t ns, int (*setter)(modbus_t*, uint32_t, uint32_t)) {
     const auto us = std::max<std::int64_t>(ns / 1000, 1);
@@ -33,9 +35,10 @@ void set_timeout(modbus_t* ctx, std::int64_t ns, int (*setter)(modbus_t*, uint32
 // FD_SETSIZE only; FD_SET on a larger one writes past the set (glibc aborts with
 // _FORTIFY_SOURCE, or corrupts the stack without it).
 std::string fd_guard_message(int fd) {
-    return fmt::format("file descriptor {} is at or above FD_SETSIZE ({}), which libmodbus cannot wait on "
-                       "with select(); refusing the connection (close other files, or lower their number)",
-                       fd, FD_SETSIZE);
+    return fmt::format(
+        "file descriptor {} is at or above FD_SETSIZE ({}), which libmodbus cannot wait on "
+        "with select(); refusing the connection (close other files, or lower their number)",
+        fd, FD_SETSIZE);
 }
 
 // Waits for a non-blocking connect() to finish.
@@ -64,7 +67,8 @@ Client::Client(const LineConfig& line) : line_(line) {
     if (line.transport == Transport::Tcp) {
         ctx_ = modbus_new_tcp_pi(line.host.c_str(), std::to_string(line.port).c_str());
     } else {
-        ctx_ = modbus_new_rtu(line.serial.c_str(), line.baud, line.parity, line.data_bits, line.stop_bits);
+        ctx_ = modbus_new_rtu(line.serial.c_str(), line.baud, line.parity, line.data_bits,
+                              line.stop_bits);
     }
     if (ctx_) modbus_set_error_recovery(ctx_, MODBUS_ERROR_RECOVERY_NONE);  // we recover ourselves
 }
@@ -74,12 +78,15 @@ Client::~Client() {
     if (ctx_) modbus_free(ctx_);
 }
 
-int Client::fd() const { return ctx_ ? modbus_get_socket(ctx_) : -1; }
+int Client::fd() const {
+    return ctx_ ? modbus_get_socket(ctx_) : -1;
+}
 
 bool Client::connect(std::string& error) {
     if (connected_) return true;
     if (!ctx_) {
-        error = fmt::format("libmodbus cannot make a context for this line: {}", std::strerror(errno));
+        error =
+            fmt::format("libmodbus cannot make a context for this line: {}", std::strerror(errno));
         return false;
     }
     connected_ = line_.transport == Transport::Tcp ? connect_tcp(error) : connect_rtu(error);
@@ -100,7 +107,8 @@ bool Client::connect_tcp(std::string& error) {
     error = fmt::format("{}:{}: no address", line_.host, line_.port);
     bool ok = false;
     for (addrinfo* a = found; a && !ok; a = a->ai_next) {
-        const int s = ::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol);
+        const int s =
+            ::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol);
         if (s < 0) {
             error = fmt::format("{}:{}: socket: {}", line_.host, line_.port, std::strerror(errno));
             continue;
@@ -114,11 +122,13 @@ bool Client::connect_tcp(std::string& error) {
         if (::connect(s, a->ai_addr, a->ai_addrlen) == 0 ||
             (errno == EINPROGRESS && finish_connect(s, line_.connect_timeout_ns, why))) {
             const int one = 1;
-            ::setsockopt(s, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);  // one request, one segment
+            ::setsockopt(s, IPPROTO_TCP, TCP_NODELAY, &one,
+                         sizeof one);  // one request, one segment
             modbus_set_socket(ctx_, s);
             ok = true;
         } else {
-            error = fmt::format("connect to {}:{}: {}", line_.host, line_.port, why.empty() ? std::strerror(errno) : why);
+            error = fmt::format("connect to {}:{}: {}", line_.host, line_.port,
+                                why.empty() ? std::strerror(errno) : why);
             ::close(s);
         }
     }
@@ -176,13 +186,16 @@ bool Client::second_reply(std::string& error) {
         suspect_ = false;
         return false;
     }
-    error = "a second reply followed the first after a timeout: the first was a late answer to an earlier request";
+    error =
+        "a second reply followed the first after a timeout: the first was a late answer to an "
+        "earlier request";
     return true;
 }
 
 PollResult Client::classify(int rc, int expected, std::string& error) {
     if (rc == expected)
-        return stray_bytes(error) || second_reply(error) ? PollResult{Outcome::Malformed} : PollResult{Outcome::Ok};
+        return stray_bytes(error) || second_reply(error) ? PollResult{Outcome::Malformed}
+                                                         : PollResult{Outcome::Ok};
     if (rc >= 0) {
         error = fmt::format("asked for {} values, the reply holds {}", expected, rc);
         return {Outcome::Malformed};
@@ -201,8 +214,10 @@ PollResult Client::classify(int rc, int expected, std::string& error) {
         case EMBBADEXC:
         case EMBUNKEXC:
         case EMBMDATA:
-        case EMBBADSLAVE: return {Outcome::Malformed};
-        default: return {Outcome::LinkLost};
+        case EMBBADSLAVE:
+            return {Outcome::Malformed};
+        default:
+            return {Outcome::LinkLost};
     }
 }
 
@@ -230,7 +245,8 @@ PollResult Client::read(Table table, int address, int count, std::span<std::uint
     return classify(rc, count, error);
 }
 
-PollResult Client::write(Table table, int address, std::span<const std::uint16_t> words, std::string& error) {
+PollResult Client::write(Table table, int address, std::span<const std::uint16_t> words,
+                         std::string& error) {
     int rc = -1, expected = 1;
     if (table == Table::Coil) {
         rc = modbus_write_bit(ctx_, address, words[0] != 0 ? 1 : 0);
@@ -259,7 +275,8 @@ void Client::drain_serial() {
     // would be taken for it. Listen until the line has been quiet for two response
     // timeouts, discarding what arrives (at most eight in all, so a chattering line cannot
     // hold the poller forever). A reply later than that is beyond protection.
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::nanoseconds(8 * response_timeout_ns_);
+    const auto give_up =
+        std::chrono::steady_clock::now() + std::chrono::nanoseconds(8 * response_timeout_ns_);
     std::uint8_t sink[256];
     while (std::chrono::steady_clock::now() < give_up) {
         pollfd p{s, POLLIN, 0};

@@ -18,7 +18,7 @@ struct _modbus;  // libmodbus' modbus_t
 namespace fovea::adapters::modbus::detail {
 
 class Client {
-public:
+  public:
     explicit Client(const LineConfig& line);
     ~Client();
     Client(const Client&) = delete;
@@ -41,7 +41,8 @@ public:
                     std::span<std::uint8_t> bits, std::string& error);
 
     // FC 5 (one coil), FC 6 (one register) or FC 16 (several registers).
-    PollResult write(Table table, int address, std::span<const std::uint16_t> words, std::string& error);
+    PollResult write(Table table, int address, std::span<const std::uint16_t> words,
+                     std::string& error);
 
     // After a timeout or a malformed reply: TCP closes the connection (the caller
     // reconnects: nothing late can arrive on a new one); RTU waits until the line has
@@ -50,7 +51,7 @@ public:
     void recover();
     std::uint64_t bytes_discarded() const { return discarded_; }
 
-private:
+  private:
     bool connect_tcp(std::string& error);
     bool connect_rtu(std::string& error);
     PollResult classify(int rc, int expected, std::string& error);

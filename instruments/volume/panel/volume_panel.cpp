@@ -21,7 +21,7 @@ namespace fovea::instruments::volume {
 
 // The image area: blits the last frame, turns drags into orbit and wheel into zoom.
 class VolumeView : public QWidget {
-public:
+  public:
     explicit VolumeView(VolumePanel* panel) : QWidget(panel), panel_(panel) {
         setMinimumSize(160, 160);
         setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
@@ -29,7 +29,7 @@ public:
         setObjectName("volume_view");
     }
 
-protected:
+  protected:
     void paintEvent(QPaintEvent*) override {
         QPainter p(this);
         p.fillRect(rect(), QColor(13, 13, 18));
@@ -57,17 +57,19 @@ protected:
     }
     void wheelEvent(QWheelEvent* e) override {
         Camera& c = panel_->scene_.camera;
-        c.zoom = std::clamp(c.zoom * std::pow(1.0015f, static_cast<float>(e->angleDelta().y())), 0.2f, 20.0f);
+        c.zoom = std::clamp(c.zoom * std::pow(1.0015f, static_cast<float>(e->angleDelta().y())),
+                            0.2f, 20.0f);
         panel_->request_frame(false);
     }
 
-private:
+  private:
     VolumePanel* panel_;
     QPointF last_;
 };
 
-VolumePanel::VolumePanel(std::shared_ptr<const RenderVolume> volume, std::unique_ptr<FocusContext> styles,
-                         GlobalMode global, PanelSettings settings, QWidget* parent)
+VolumePanel::VolumePanel(std::shared_ptr<const RenderVolume> volume,
+                         std::unique_ptr<FocusContext> styles, GlobalMode global,
+                         PanelSettings settings, QWidget* parent)
     : QWidget(parent), volume_(std::move(volume)), styles_(std::move(styles)), settings_(settings) {
     scene_.global = global;
     scene_.background = glm::vec4(0.05f, 0.05f, 0.07f, 1.0f);
@@ -97,18 +99,22 @@ void VolumePanel::build_editor() {
     objects_->setObjectName("volume_objects");
     for (std::size_t o = 0; o < volume_->objects().size(); ++o) {
         const VolumeObject& obj = volume_->objects()[o];
-        auto* item = new QListWidgetItem(QString("%1  %2%3").arg(obj.label).arg(QString::fromStdString(obj.name),
-                                                                               styles_->linked(static_cast<int>(o)) ? "  (linked)" : ""),
-                                         objects_);
+        auto* item =
+            new QListWidgetItem(QString("%1  %2%3")
+                                    .arg(obj.label)
+                                    .arg(QString::fromStdString(obj.name),
+                                         styles_->linked(static_cast<int>(o)) ? "  (linked)" : ""),
+                                objects_);
         item->setData(Qt::UserRole, static_cast<int>(o));
     }
     which_ = new QComboBox(this);
     which_->addItems({"style", "focus style", "context style"});
     mode_ = new QComboBox(this);
     mode_->setObjectName("volume_mode");
-    for (LocalMode m : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface, LocalMode::Xray,
-                        LocalMode::Contour})
-        mode_->addItem(QString::fromLatin1(to_string(m).data(), static_cast<int>(to_string(m).size())));
+    for (LocalMode m : {LocalMode::Dvr, LocalMode::Mip, LocalMode::LocalMip, LocalMode::Surface,
+                        LocalMode::Xray, LocalMode::Contour})
+        mode_->addItem(
+            QString::fromLatin1(to_string(m).data(), static_cast<int>(to_string(m).size())));
     opacity_ = new QSlider(Qt::Horizontal, this);
     opacity_->setRange(0, 100);
     colour_ = new QPushButton(tr("Colour..."), this);
@@ -151,8 +157,11 @@ void VolumePanel::build_editor() {
 ObjectStyle& VolumePanel::edited_style() {
     const int which = which_->currentIndex();
     const std::vector<ObjectLook> looks = styles_->looks();
-    if (!styles_->linked(current_) || which == 0) scratch_ = styles_->base_style(current_);
-    else scratch_ = which == 1 ? looks[static_cast<std::size_t>(current_)].b : looks[static_cast<std::size_t>(current_)].a;
+    if (!styles_->linked(current_) || which == 0)
+        scratch_ = styles_->base_style(current_);
+    else
+        scratch_ = which == 1 ? looks[static_cast<std::size_t>(current_)].b
+                              : looks[static_cast<std::size_t>(current_)].a;
     return scratch_;
 }
 
@@ -195,7 +204,8 @@ void VolumePanel::set_object_doi(int object, float doi) {
 void VolumePanel::set_signal_doi(const std::string& signal, float doi) {
     for (std::size_t o = 0; o < styles_->size(); ++o) {
         const auto& sig = styles_->signals(static_cast<int>(o));
-        if (std::find(sig.begin(), sig.end(), signal) != sig.end()) styles_->set_doi(static_cast<int>(o), doi);
+        if (std::find(sig.begin(), sig.end(), signal) != sig.end())
+            styles_->set_doi(static_cast<int>(o), doi);
     }
     tick();
 }
@@ -210,13 +220,16 @@ void VolumePanel::tick() {
     scene_.looks = styles_->looks();
     request_frame(dragging_);
     // Keep rendering while a transition or a highlight runs.
-    if (styles_->animating() && !animation_->isActive()) animation_->start();
-    else if (!styles_->animating()) animation_->stop();
+    if (styles_->animating() && !animation_->isActive())
+        animation_->start();
+    else if (!styles_->animating())
+        animation_->stop();
 }
 
 void VolumePanel::request_frame(bool preview) {
     const qreal dpr = devicePixelRatioF();
-    int w = std::max(1, static_cast<int>(view_->width() * dpr)), h = std::max(1, static_cast<int>(view_->height() * dpr));
+    int w = std::max(1, static_cast<int>(view_->width() * dpr)),
+        h = std::max(1, static_cast<int>(view_->height() * dpr));
     Scene scene = scene_;
     if (preview) {
         w = std::max(1, w / settings_.preview_divisor);
@@ -244,10 +257,14 @@ void VolumePanel::worker_loop() {
         volume::render(*volume_, r.scene, r.width, r.height, img, {.threads = settings_.threads});
         QImage q(img.width, img.height, QImage::Format_RGBA8888_Premultiplied);
         for (int y = 0; y < img.height; ++y)
-            std::copy_n(&img.rgba[static_cast<std::size_t>(y) * img.width * 4], img.width * 4, q.scanLine(y));
-        QMetaObject::invokeMethod(this, [this, q = std::move(q), p = r.preview, g = r.generation]() mutable {
-            deliver(std::move(q), p, g);
-        }, Qt::QueuedConnection);
+            std::copy_n(&img.rgba[static_cast<std::size_t>(y) * img.width * 4], img.width * 4,
+                        q.scanLine(y));
+        QMetaObject::invokeMethod(
+            this,
+            [this, q = std::move(q), p = r.preview, g = r.generation]() mutable {
+                deliver(std::move(q), p, g);
+            },
+            Qt::QueuedConnection);
     }
 }
 
@@ -259,10 +276,12 @@ void VolumePanel::deliver(QImage image, bool preview, unsigned generation) {
     Q_EMIT frame_ready(frame_.size(), preview);
 }
 
-VolumeDock::VolumeDock(VolumePanel* panel, QWidget* parent) : QDockWidget(tr("Volume"), parent), panel_(panel) {
+VolumeDock::VolumeDock(VolumePanel* panel, QWidget* parent)
+    : QDockWidget(tr("Volume"), parent), panel_(panel) {
     setObjectName("volume_dock");
     setWidget(panel);
-    setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+    setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                QDockWidget::DockWidgetClosable);
 }
 
 }  // namespace fovea::instruments::volume

@@ -36,16 +36,17 @@ namespace fovea::instruments::volume {
 class VolumeView;
 
 struct PanelSettings {
-    int preview_divisor = 3;   // preview frames at 1/3 of the widget size
+    int preview_divisor = 3;    // preview frames at 1/3 of the widget size
     float preview_step = 2.0f;  // and with samples two voxels apart
     int threads = 2;
 };
 
 class VolumePanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     VolumePanel(std::shared_ptr<const RenderVolume> volume, std::unique_ptr<FocusContext> styles,
-                GlobalMode global = GlobalMode::Dvr, PanelSettings settings = {}, QWidget* parent = nullptr);
+                GlobalMode global = GlobalMode::Dvr, PanelSettings settings = {},
+                QWidget* parent = nullptr);
     ~VolumePanel() override;
 
     void set_object_doi(int object, float doi);
@@ -60,10 +61,10 @@ public:
     bool frame_is_preview() const { return frame_preview_; }
     void request_frame(bool preview);  // renders the current state (coalesced)
 
-Q_SIGNALS:
+  Q_SIGNALS:
     void frame_ready(QSize size, bool preview);
 
-private:
+  private:
     friend class VolumeView;
     void build_editor();
     void show_object(int object);
@@ -112,11 +113,11 @@ private:
 // The panel in a dock widget, for the main window.
 class VolumeDock : public QDockWidget {
     Q_OBJECT
-public:
+  public:
     VolumeDock(VolumePanel* panel, QWidget* parent = nullptr);
     VolumePanel* panel() const { return panel_; }
 
-private:
+  private:
     VolumePanel* panel_;
 };
 

@@ -7,7 +7,8 @@
 
 namespace fovea::models::volume::detail {
 
-bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out, std::string& why) {
+bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out,
+               std::string& why) {
     std::ifstream in(file, std::ios::binary | std::ios::ate);
     if (!in) {
         why = std::filesystem::exists(file) ? "cannot read the file" : "no such file";
@@ -16,7 +17,8 @@ bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out
     const auto size = static_cast<std::size_t>(in.tellg());
     out.resize(size);
     in.seekg(0);
-    if (size > 0 && !in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(size))) {
+    if (size > 0 &&
+        !in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(size))) {
         why = "read error";
         return false;
     }
@@ -27,7 +29,8 @@ bool is_gzip(std::span<const std::uint8_t> bytes) {
     return bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b;
 }
 
-bool inflate_all(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out, std::string& why) {
+bool inflate_all(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out,
+                 std::string& why) {
     z_stream zs{};
     // 15 + 32: zlib or gzip, detected from the header (zlib manual, inflateInit2).
     if (inflateInit2(&zs, 15 + 32) != Z_OK) {
@@ -61,7 +64,8 @@ bool inflate_all(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& ou
             return false;
         }
         if (rc != Z_OK && rc != Z_BUF_ERROR) {
-            why = std::string("compressed data is corrupt (") + (zs.msg ? zs.msg : "zlib error") + ")";
+            why = std::string("compressed data is corrupt (") + (zs.msg ? zs.msg : "zlib error") +
+                  ")";
             inflateEnd(&zs);
             return false;
         }
@@ -86,17 +90,34 @@ void decode_as(const std::uint8_t* in, std::size_t count, bool swap, float* out)
 }
 }  // namespace
 
-void decode_voxels(const std::uint8_t* in, std::size_t count, VoxelType t, bool big_endian, float* out) {
+void decode_voxels(const std::uint8_t* in, std::size_t count, VoxelType t, bool big_endian,
+                   float* out) {
     const bool swap = big_endian != host_is_big_endian();
     switch (t) {
-        case VoxelType::UInt8: decode_as<std::uint8_t>(in, count, false, out); break;
-        case VoxelType::Int8: decode_as<std::int8_t>(in, count, false, out); break;
-        case VoxelType::UInt16: decode_as<std::uint16_t>(in, count, swap, out); break;
-        case VoxelType::Int16: decode_as<std::int16_t>(in, count, swap, out); break;
-        case VoxelType::UInt32: decode_as<std::uint32_t>(in, count, swap, out); break;
-        case VoxelType::Int32: decode_as<std::int32_t>(in, count, swap, out); break;
-        case VoxelType::Float32: decode_as<float>(in, count, swap, out); break;
-        case VoxelType::Float64: decode_as<double>(in, count, swap, out); break;
+        case VoxelType::UInt8:
+            decode_as<std::uint8_t>(in, count, false, out);
+            break;
+        case VoxelType::Int8:
+            decode_as<std::int8_t>(in, count, false, out);
+            break;
+        case VoxelType::UInt16:
+            decode_as<std::uint16_t>(in, count, swap, out);
+            break;
+        case VoxelType::Int16:
+            decode_as<std::int16_t>(in, count, swap, out);
+            break;
+        case VoxelType::UInt32:
+            decode_as<std::uint32_t>(in, count, swap, out);
+            break;
+        case VoxelType::Int32:
+            decode_as<std::int32_t>(in, count, swap, out);
+            break;
+        case VoxelType::Float32:
+            decode_as<float>(in, count, swap, out);
+            break;
+        case VoxelType::Float64:
+            decode_as<double>(in, count, swap, out);
+            break;
     }
 }
 

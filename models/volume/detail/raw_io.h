@@ -17,9 +17,11 @@ namespace fovea::models::volume::detail {
 bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out, std::string& why);
 bool is_gzip(std::span<const std::uint8_t> bytes);
 // Inflates gzip (all members) or zlib data; false with `why` on corrupt or truncated input.
-bool inflate_all(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out, std::string& why);
+bool inflate_all(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out,
+                 std::string& why);
 // `count` voxels of type `t` from `in` (which must hold count * voxel_bytes(t) bytes).
-void decode_voxels(const std::uint8_t* in, std::size_t count, VoxelType t, bool big_endian, float* out);
+void decode_voxels(const std::uint8_t* in, std::size_t count, VoxelType t, bool big_endian,
+                   float* out);
 
 // Message text from pieces (models do not use fmt).
 template <class... A>

@@ -10,13 +10,15 @@
 namespace fovea::models::volume::detail {
 
 inline std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+        s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+        s.remove_suffix(1);
     return s;
 }
 
 class TextHeader {
-public:
+  public:
     explicit TextHeader(std::span<const std::uint8_t> bytes)
         : text_(reinterpret_cast<const char*>(bytes.data()), bytes.size()) {}
 
@@ -30,10 +32,10 @@ public:
         ++line_;
         return true;
     }
-    int line_number() const { return line_; }  // of the line last returned (1-based)
+    int line_number() const { return line_; }       // of the line last returned (1-based)
     std::size_t offset() const { return offset_; }  // first byte after that line
 
-private:
+  private:
     std::string_view text_;
     std::size_t offset_ = 0;
     int line_ = 0;

@@ -20,7 +20,8 @@ std::pair<double, double> scale_range(double min, double max) {
 
 }  // namespace
 
-instruments::GroupSpec group_spec(const runtime::GroupConfig& group, const models::SignalRegistry& registry) {
+instruments::GroupSpec group_spec(const runtime::GroupConfig& group,
+                                  const models::SignalRegistry& registry) {
     instruments::GroupSpec spec;
     spec.caption = group.caption.empty() ? group.name : group.caption;
     spec.valid = group.valid;
@@ -41,32 +42,41 @@ instruments::GroupSpec group_spec(const runtime::GroupConfig& group, const model
     return spec;
 }
 
-models::Expected<BoardContent, models::Diagnostics> build_board_content(const runtime::Project& project,
-                                                                        const models::SignalRegistry& registry) {
+models::Expected<BoardContent, models::Diagnostics> build_board_content(
+    const runtime::Project& project, const models::SignalRegistry& registry) {
     models::Diagnostics diagnostics;
     BoardContent content;
     if (project.model) {
         auto obj = models::scene::load_obj(*project.model);
-        if (obj) content.mesh = std::move(obj->mesh);
-        else diagnostics.append(obj.error());
+        if (obj)
+            content.mesh = std::move(obj->mesh);
+        else
+            diagnostics.append(obj.error());
     }
     for (const auto& g : project.groups) {
         GroupContent group;
         group.name = g.name;
         for (const auto& name : g.signals) {
-            if (auto id = registry.find(name)) group.signals.push_back(*id);
-            else diagnostics.error(g.where.file, g.where.line, g.where.column,
-                                   fmt::format("[[group]] '{}' names signal '{}', which does not exist", g.name, name));
+            if (auto id = registry.find(name))
+                group.signals.push_back(*id);
+            else
+                diagnostics.error(
+                    g.where.file, g.where.line, g.where.column,
+                    fmt::format("[[group]] '{}' names signal '{}', which does not exist", g.name,
+                                name));
         }
         for (const auto& a : project.anchors)
             if (a.name == g.anchor)
-                group.anchor = glm::vec3(static_cast<float>(a.position[0]), static_cast<float>(a.position[1]),
-                                         static_cast<float>(a.position[2]));
+                group.anchor =
+                    glm::vec3(static_cast<float>(a.position[0]), static_cast<float>(a.position[1]),
+                              static_cast<float>(a.position[2]));
         auto spec = group_spec(g, registry);
-        for (const auto& level : spec.levels) group.history_ns = std::max(group.history_ns, level.options.history_ns);
+        for (const auto& level : spec.levels)
+            group.history_ns = std::max(group.history_ns, level.options.history_ns);
         group.tree = std::make_unique<instruments::LodTree>(std::move(spec));
         for (const auto& size : group.tree->preferred_sizes())
-            group.level_sizes.emplace_back(static_cast<float>(size.width()), static_cast<float>(size.height()));
+            group.level_sizes.emplace_back(static_cast<float>(size.width()),
+                                           static_cast<float>(size.height()));
         content.groups.push_back(std::move(group));
     }
     if (diagnostics.has_errors()) return models::unexpected(std::move(diagnostics));

@@ -27,8 +27,8 @@ struct GroupContent {
     std::vector<models::SignalId> signals;  // in the group's order
     std::optional<glm::vec3> anchor;        // model coordinates
     std::unique_ptr<instruments::LodTree> tree;
-    std::vector<glm::vec2> level_sizes;     // logical px, coarse to fine
-    std::int64_t history_ns = 0;            // the longest history any level draws
+    std::vector<glm::vec2> level_sizes;  // logical px, coarse to fine
+    std::int64_t history_ns = 0;         // the longest history any level draws
 };
 
 struct BoardContent {
@@ -38,11 +38,12 @@ struct BoardContent {
 
 // The instrument description of a group: its keys, with the signal registry's unit
 // and range where the group names none.
-instruments::GroupSpec group_spec(const runtime::GroupConfig& group, const models::SignalRegistry& registry);
+instruments::GroupSpec group_spec(const runtime::GroupConfig& group,
+                                  const models::SignalRegistry& registry);
 
 // Fails with located errors when the 3D model cannot be read or a group names an
 // unknown signal (which Session::create has normally reported already).
-models::Expected<BoardContent, models::Diagnostics> build_board_content(const runtime::Project& project,
-                                                                        const models::SignalRegistry& registry);
+models::Expected<BoardContent, models::Diagnostics> build_board_content(
+    const runtime::Project& project, const models::SignalRegistry& registry);
 
 }  // namespace fovea::runtime::app::board

@@ -7,10 +7,14 @@ namespace fovea::runtime::app::board {
 
 instruments::AlarmPriority to_instrument_priority(runtime::AlarmPriority p) {
     switch (p) {
-        case runtime::AlarmPriority::Critical: return instruments::AlarmPriority::Critical;
-        case runtime::AlarmPriority::High: return instruments::AlarmPriority::High;
-        case runtime::AlarmPriority::Medium: return instruments::AlarmPriority::Medium;
-        case runtime::AlarmPriority::Low: return instruments::AlarmPriority::Low;
+        case runtime::AlarmPriority::Critical:
+            return instruments::AlarmPriority::Critical;
+        case runtime::AlarmPriority::High:
+            return instruments::AlarmPriority::High;
+        case runtime::AlarmPriority::Medium:
+            return instruments::AlarmPriority::Medium;
+        case runtime::AlarmPriority::Low:
+            return instruments::AlarmPriority::Low;
     }
     return instruments::AlarmPriority::None;
 }
@@ -41,9 +45,11 @@ void BoardInputs::gather(const models::ProcessModel& model, const alarms::AlarmS
             const bool unack = state != alarms::AlarmState::Acknowledged;
             // A deviation alarm is about the one sensor that left the others: mark that one.
             const models::SignalId deciding = alarms->alarms[a].signal;
-            const bool only_deciding = rules[a].kind == runtime::AlarmKind::Deviation && deciding < model.size();
+            const bool only_deciding =
+                rules[a].kind == runtime::AlarmKind::Deviation && deciding < model.size();
             const std::span<const models::SignalId> marked =
-                only_deciding ? std::span<const models::SignalId>(&deciding, 1) : std::span(rules[a].signals);
+                only_deciding ? std::span<const models::SignalId>(&deciding, 1)
+                              : std::span(rules[a].signals);
             for (models::SignalId s : marked) {
                 if (s >= model.size()) continue;
                 alarm_by_signal_[s] = std::max(alarm_by_signal_[s], priority);
@@ -62,14 +68,18 @@ void BoardInputs::gather(const models::ProcessModel& model, const alarms::AlarmS
             in.quality = model.current_quality(id);
             in.alarm = alarm_by_signal_[id];
             in.unacknowledged = unacknowledged_by_signal_[id] != 0;
-            if (group.history_ns > 0) model.history(id).read_window(now_ns - group.history_ns, now_ns, history);
-            else history.clear();
+            if (group.history_ns > 0)
+                model.history(id).read_window(now_ns - group.history_ns, now_ns, history);
+            else
+                history.clear();
             in.history = history;
         }
     }
 }
 
-instruments::FrameInput BoardInputs::frame(std::size_t group) const { return {now_ns_, sources_[group]}; }
+instruments::FrameInput BoardInputs::frame(std::size_t group) const {
+    return {now_ns_, sources_[group]};
+}
 
 instruments::AlarmPriority BoardInputs::group_alarm(std::size_t group) const {
     auto worst = instruments::AlarmPriority::None;

@@ -16,7 +16,7 @@
 namespace fovea::runtime::app::board {
 
 class BoardInputs {
-public:
+  public:
     explicit BoardInputs(const BoardContent& content);
 
     // Each source's newest value, current quality and history window, and the most
@@ -30,7 +30,7 @@ public:
     // The most severe alarm shown on any signal of the group (for the board's cues).
     instruments::AlarmPriority group_alarm(std::size_t group) const;
 
-private:
+  private:
     const BoardContent& content_;
     std::int64_t now_ns_ = 0;
     std::vector<std::vector<instruments::SourceInput>> sources_;       // per group, per source

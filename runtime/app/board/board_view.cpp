@@ -55,7 +55,8 @@ BoardView::BoardView(const runtime::Project& project, BoardContent content, Boar
     transitions_.assign(n, {});
     transition_start_ms_.assign(n, 0);
     clock_.start();
-    blur_ = std::make_unique<instruments::sdof::BoardBlur>(instruments::sdof::settings_from_project(project.sdof));
+    blur_ = std::make_unique<instruments::sdof::BoardBlur>(
+        instruments::sdof::settings_from_project(project.sdof));
     reset_camera();
 }
 
@@ -252,9 +253,9 @@ void BoardView::paintEvent(QPaintEvent*) {
                      lens(), blur_.get(), clock_.nsecsElapsed()});
         painter.drawImage(QPointF(0, 0), frame_image_);  // tick() repaints every frame
     } else {
-        paint_board(painter, QSizeF(size()),
-                    {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_,
-                     lens()});
+        paint_board(
+            painter, QSizeF(size()),
+            {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_, lens()});
     }
     average(timing_.paint_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     if (debug_overlay_) paint_debug_overlay(painter);

@@ -13,7 +13,8 @@ QPalette control_room_palette() {
     p.setColor(QPalette::ButtonText, Colours::text());
     p.setColor(QPalette::ToolTipBase, Colours::panel());
     p.setColor(QPalette::ToolTipText, Colours::text());
-    p.setColor(QPalette::Highlight, QColor(0x4a, 0x55, 0x62));  // selection stays grey: not an alarm
+    p.setColor(QPalette::Highlight,
+               QColor(0x4a, 0x55, 0x62));  // selection stays grey: not an alarm
     p.setColor(QPalette::HighlightedText, Colours::text());
     p.setColor(QPalette::PlaceholderText, Colours::dim_text());
     p.setColor(QPalette::Disabled, QPalette::Text, Colours::dim_text());

@@ -11,13 +11,15 @@ namespace fovea::runtime::app::gui {
 struct Colours {
     static QColor background() { return {0x22, 0x24, 0x27}; }
     static QColor panel() { return {0x2c, 0x2f, 0x33}; }
-    static QColor context() { return {0x8a, 0x8f, 0x96}; }       // normal values, lines
+    static QColor context() { return {0x8a, 0x8f, 0x96}; }  // normal values, lines
     static QColor text() { return {0xd6, 0xd8, 0xdb}; }
     static QColor dim_text() { return {0x8a, 0x8f, 0x96}; }
-    static QColor critical() { return {0xe5, 0x39, 0x35}; }      // critical and high
-    static QColor medium() { return {0xff, 0xa0, 0x00}; }        // amber
-    static QColor low() { return {0xfd, 0xd8, 0x35}; }           // yellow
-    static QColor questionable() { return {0xb3, 0x9d, 0xdb}; }  // bad or stale input, with a symbol
+    static QColor critical() { return {0xe5, 0x39, 0x35}; }  // critical and high
+    static QColor medium() { return {0xff, 0xa0, 0x00}; }    // amber
+    static QColor low() { return {0xfd, 0xd8, 0x35}; }       // yellow
+    static QColor questionable() {
+        return {0xb3, 0x9d, 0xdb};
+    }  // bad or stale input, with a symbol
 };
 
 // The dark palette applied to the whole application.

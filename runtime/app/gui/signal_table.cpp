@@ -9,14 +9,19 @@
 
 namespace fovea::runtime::app::gui {
 
-QString format_value(double value) { return QString::number(value, 'g', 6); }
+QString format_value(double value) {
+    return QString::number(value, 'g', 6);
+}
 
 QString format_quality_cue(models::Quality q) {
     const QString reason = QString::fromUtf8(models::to_string(q.reason).data());
     switch (q.severity) {
-        case models::Severity::Good: return QStringLiteral("good");
-        case models::Severity::Uncertain: return QStringLiteral("? ") + reason;
-        case models::Severity::Bad: return QStringLiteral("x bad: ") + reason;
+        case models::Severity::Good:
+            return QStringLiteral("good");
+        case models::Severity::Uncertain:
+            return QStringLiteral("? ") + reason;
+        case models::Severity::Bad:
+            return QStringLiteral("x bad: ") + reason;
     }
     return {};
 }
@@ -28,7 +33,9 @@ int SignalTableModel::rowCount(const QModelIndex& parent) const {
     return parent.isValid() ? 0 : static_cast<int>(model_.size());
 }
 
-int SignalTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : kColumns; }
+int SignalTableModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : kColumns;
+}
 
 QVariant SignalTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
@@ -46,7 +53,8 @@ QVariant SignalTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid()) return {};
     const auto id = static_cast<models::SignalId>(index.row());
     const auto& info = model_.registry().info(id);
-    if (index.column() == Pin && role == Qt::CheckStateRole) return pins_.contains(id) ? Qt::Checked : Qt::Unchecked;
+    if (index.column() == Pin && role == Qt::CheckStateRole)
+        return pins_.contains(id) ? Qt::Checked : Qt::Unchecked;
     if (role == Qt::ToolTipRole) return QString::fromStdString(info.description);
     const auto latest = model_.latest(id);
     const auto quality = model_.current_quality(id);
@@ -56,12 +64,18 @@ QVariant SignalTableModel::data(const QModelIndex& index, int role) const {
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role != Qt::DisplayRole) return {};
     switch (index.column()) {
-        case Name: return QString::fromStdString(info.name);
-        case Value: return latest ? format_value(latest->value) : QStringLiteral("-");
-        case Unit: return QString::fromStdString(info.unit);
-        case Quality: return latest ? format_quality_cue(quality) : QStringLiteral("? never received");
-        case Source: return QString::fromStdString(info.source);
-        default: return {};
+        case Name:
+            return QString::fromStdString(info.name);
+        case Value:
+            return latest ? format_value(latest->value) : QStringLiteral("-");
+        case Unit:
+            return QString::fromStdString(info.unit);
+        case Quality:
+            return latest ? format_quality_cue(quality) : QStringLiteral("? never received");
+        case Source:
+            return QString::fromStdString(info.source);
+        default:
+            return {};
     }
 }
 
@@ -81,7 +95,8 @@ void SignalTableModel::set_pinned(models::SignalId id, bool pinned) {
 
 void SignalTableModel::refresh() {
     if (model_.size() == 0) return;
-    Q_EMIT dataChanged(index(0, Value), index(rowCount() - 1, Quality), {Qt::DisplayRole, Qt::ForegroundRole});
+    Q_EMIT dataChanged(index(0, Value), index(rowCount() - 1, Quality),
+                       {Qt::DisplayRole, Qt::ForegroundRole});
 }
 
 SignalBrowser::SignalBrowser(const models::ProcessModel& model, QWidget* parent)
@@ -92,7 +107,8 @@ SignalBrowser::SignalBrowser(const models::ProcessModel& model, QWidget* parent)
     search_ = new QLineEdit(this);
     search_->setPlaceholderText(tr("Search signals (Ctrl+F)"));
     search_->setClearButtonEnabled(true);
-    connect(search_, &QLineEdit::textChanged, &filter_, &QSortFilterProxyModel::setFilterFixedString);
+    connect(search_, &QLineEdit::textChanged, &filter_,
+            &QSortFilterProxyModel::setFilterFixedString);
     view_ = new QTableView(this);
     view_->setModel(&filter_);
     view_->setSortingEnabled(true);

@@ -18,7 +18,7 @@ namespace fovea::runtime::app::gui {
 
 class SignalTableModel final : public QAbstractTableModel {
     Q_OBJECT
-public:
+  public:
     enum Column { Pin, Name, Value, Unit, Quality, Source, kColumns };
 
     explicit SignalTableModel(const models::ProcessModel& model, QObject* parent = nullptr);
@@ -35,24 +35,24 @@ public:
     const std::set<models::SignalId>& pins() const { return pins_; }
     void set_pinned(models::SignalId id, bool pinned);
 
-Q_SIGNALS:
+  Q_SIGNALS:
     void pins_changed();
 
-private:
+  private:
     const models::ProcessModel& model_;
     std::set<models::SignalId> pins_;
 };
 
 class SignalBrowser final : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit SignalBrowser(const models::ProcessModel& model, QWidget* parent = nullptr);
     SignalTableModel& table() { return table_; }
     void refresh() { table_.refresh(); }
     QLineEdit* search_field() const { return search_; }
     QTableView* view() const { return view_; }
 
-private:
+  private:
     SignalTableModel table_;
     QSortFilterProxyModel filter_;
     QLineEdit* search_ = nullptr;

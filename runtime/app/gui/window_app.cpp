@@ -39,8 +39,8 @@ bool add_volume_panel(MainWindow& window, runtime::Session& session) {
         fmt::print(stderr, "{}\n", setup.error());
         return false;
     }
-    auto* panel =
-        new instruments::volume::VolumePanel(setup->volume, std::move(setup->focus_context), setup->global);
+    auto* panel = new instruments::volume::VolumePanel(
+        setup->volume, std::move(setup->focus_context), setup->global);
     window.add_panel(QObject::tr("Volume"), panel, Qt::LeftDockWidgetArea);
     std::vector<std::pair<std::string, models::SignalId>> linked;
     for (const auto& object : config->objects)
@@ -63,12 +63,14 @@ bool add_volume_panel(MainWindow& window, runtime::Session& session) {
 void add_signal_overview(MainWindow& window, runtime::Session& session) {
     QSettings settings;
     QString problem;
-    const instruments::sdof::Calibration calibration = instruments::sdof::load_calibration(settings, &problem);
+    const instruments::sdof::Calibration calibration =
+        instruments::sdof::load_calibration(settings, &problem);
     if (!problem.isEmpty())
         fmt::print(stderr, "fovea: blur calibration in {}: {}\n", settings.fileName().toStdString(),
                    problem.toStdString());
     auto* dock = new instruments::sdof::OverviewDock(
-        session.engine().model(), instruments::sdof::settings_from_project(session.project().sdof), calibration);
+        session.engine().model(), instruments::sdof::settings_from_project(session.project().sdof),
+        calibration);
     window.add_panel(QObject::tr("Signal overview"), dock, Qt::RightDockWidgetArea);
     QObject::connect(dock, &instruments::sdof::OverviewDock::calibrationChanged, dock, [dock] {
         QSettings store;

@@ -10,11 +10,13 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace fovea::adapters::can;
     fovea::models::Diagnostics d;
-    Database db = parse_dbc(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.dbc", d);
+    Database db =
+        parse_dbc(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.dbc", d);
     Decoder decoder({std::move(db)}, {.j1939 = size % 2 == 0}, &d);
     std::vector<DecodedValue> values(decoder.max_signals());
     CanFrame f;
-    for (std::size_t i = 0; i < f.data.size(); ++i) f.data[i] = data[size ? i % size : 0] ^ static_cast<std::uint8_t>(i);
+    for (std::size_t i = 0; i < f.data.size(); ++i)
+        f.data[i] = data[size ? i % size : 0] ^ static_cast<std::uint8_t>(i);
     for (std::uint32_t m = 0; m < decoder.message_count(); ++m) {
         const auto& message = decoder.message(m);
         f.id = message.id;
