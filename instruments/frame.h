@@ -7,19 +7,16 @@
 #include <limits>
 #include <span>
 
+#include "models/alarm_priority.h"
 #include "models/quality.h"
 #include "models/sample.h"
 
 namespace fovea::instruments {
 
-// Alarm priority of a source's most severe active alarm (ISA-18.2 / ISA-101 colours:
-// critical and high red, medium amber, low yellow; each with its own shape).
-enum class AlarmPriority : std::uint8_t { None, Low, Medium, High, Critical };
-
 struct SourceInput {
     double value = std::numeric_limits<double>::quiet_NaN();  // current value; NaN: none yet
     models::Quality quality;
-    AlarmPriority alarm = AlarmPriority::None;
+    models::AlarmPriority alarm = models::AlarmPriority::None;  // the most severe active alarm
     bool unacknowledged = false;  // the alarm cue flashes until acknowledged
     // Recent samples of this source, oldest first (a Ring::read_window over the
     // instrument's history window is enough; older samples are ignored).

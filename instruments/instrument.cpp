@@ -216,7 +216,7 @@ std::uint64_t Instrument::visual_key(const FrameInput& in, const detail::Collect
               static_cast<std::uint64_t>(s.unacknowledged) << 24 |
               static_cast<std::uint64_t>(s.value > spec_.valid.max) << 32 |
               static_cast<std::uint64_t>(s.value < spec_.valid.min) << 33);
-        flashing = flashing || (s.unacknowledged && s.alarm != AlarmPriority::None);
+        flashing = flashing || (s.unacknowledged && s.alarm != models::AlarmPriority::None);
     }
     if (flashing) h.add(static_cast<std::uint64_t>(flash_on(in.now_ns)));
     const Options& o = spec_.options;

@@ -8,7 +8,7 @@ namespace fovea::instruments {
 
 LodTree::LodTree(GroupSpec spec) : spec_(std::move(spec)) {
     std::vector<Level> levels =
-        spec_.levels.empty() ? default_levels(spec_.sources.size()) : spec_.levels;
+        spec_.levels.empty() ? models::display::default_levels(spec_.sources.size()) : spec_.levels;
     for (const Level& l : levels) {
         LevelInstruments li{l, {}};
         auto spec_of = [&](std::string caption, std::vector<SourceSpec> sources) {

@@ -6,23 +6,23 @@
 
 namespace fovea::instruments::style {
 
-QColor alarm_color(AlarmPriority p) {
+QColor alarm_color(models::AlarmPriority p) {
     switch (p) {
-        case AlarmPriority::Critical:
-        case AlarmPriority::High:
+        case models::AlarmPriority::Critical:
+        case models::AlarmPriority::High:
             return {0xe0, 0x32, 0x2b};
-        case AlarmPriority::Medium:
+        case models::AlarmPriority::Medium:
             return {0xf0, 0x8c, 0x00};
-        case AlarmPriority::Low:
+        case models::AlarmPriority::Low:
             return {0xe6, 0xd2, 0x00};
-        case AlarmPriority::None:
+        case models::AlarmPriority::None:
             break;
     }
     return kValue;
 }
 
-QColor value_color(AlarmPriority p) {
-    return p == AlarmPriority::None ? kValue : alarm_color(p);
+QColor value_color(models::AlarmPriority p) {
+    return p == models::AlarmPriority::None ? kValue : alarm_color(p);
 }
 
 QColor source_color(std::size_t index) {

@@ -7,6 +7,7 @@
 #include <QColor>
 #include <QFont>
 #include <QFontMetricsF>
+#include <QPainter>
 
 #include "instruments/frame.h"
 
@@ -25,9 +26,14 @@ inline const QColor kValue{0xe6, 0xe8, 0xea};    // current value: bar fill, nee
 inline const QColor kBarFill{0x9a, 0x9e, 0xa4};  // normal bar fill
 
 // Abnormal, by alarm priority (ISA-101: critical and high red, medium amber, low yellow).
-QColor alarm_color(AlarmPriority p);
+QColor alarm_color(models::AlarmPriority p);
 // The current value's colour: kValue when normal, the alarm colour otherwise.
-QColor value_color(AlarmPriority p);
+QColor value_color(models::AlarmPriority p);
+// The priority's symbol, so colour is never alone: diamond "1" critical, square "2" high,
+// triangle "3" medium, circle "4" low; filled (solid) while unacknowledged. The one
+// code of the board, the alarm banner and the alarm list.
+void paint_alarm_symbol(QPainter& p, QPointF centre, double size, models::AlarmPriority priority,
+                        bool solid);
 inline const QColor kWarning{0xe6, 0xd2, 0x00};  // valid-range warning sign (yellow)
 
 // Distinct, non-alarm colours for the sources of multi-instruments and traces (blue,

@@ -46,6 +46,8 @@ struct BoardConfig {
     int max_fallbacks = 4;
     float fallback_factor = 0.75f;
     int recover_frames = 120;
+
+    bool operator==(const BoardConfig&) const = default;
 };
 
 struct PlacedInstrument {

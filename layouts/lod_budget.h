@@ -45,6 +45,8 @@ struct LodConfig {
     float cap_hysteresis = 0.05f;  // DOI below the raising threshold at which a level is kept
     std::size_t core_size = 12;    // groups solved exactly around the greedy's split
     std::size_t max_nodes = 4096;  // branch-and-bound work limit
+
+    bool operator==(const LodConfig&) const = default;
 };
 
 struct LodResult {

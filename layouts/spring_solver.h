@@ -77,6 +77,8 @@ struct SpringConfig {
     float cooling_rate = 0.7f;    // temperature factor per iteration after that
     int separation_passes = 128;  // for pushing apart what still overlaps, for display
     bool brute_force = false;     // naive O(n^2) pair search every pass (the benchmarks' baseline)
+
+    bool operator==(const SpringConfig&) const = default;
 };
 
 struct SolveStatus {

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "models/location.h"
+
 namespace fovea::models {
 
 struct Diagnostic {
@@ -25,6 +27,12 @@ class Diagnostics {
   public:
     void error(std::string file, int line, int column, std::string message);
     void warning(std::string file, int line, int column, std::string message);
+    void error(const Location& at, std::string message) {
+        error(at.file, at.line, at.column, std::move(message));
+    }
+    void warning(const Location& at, std::string message) {
+        warning(at.file, at.line, at.column, std::move(message));
+    }
     void add(Diagnostic d) { items_.push_back(std::move(d)); }
     void append(const Diagnostics& other);
 

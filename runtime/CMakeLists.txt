@@ -29,7 +29,11 @@ add_library(fovea_engine STATIC
   project_sdof.cpp
   project_signals.cpp
   project_volume.cpp
+  project_writer.cpp
+  project_writer_board.cpp
+  project_writer_devices.cpp
   detail/toml_reader.cpp
+  detail/toml_writer.cpp
   sample_csv.cpp
   session.cpp
 )

@@ -10,12 +10,8 @@ namespace fovea::runtime::detail {
 
 namespace {
 
-void error_at(models::Diagnostics& d, const Location& l, std::string message) {
-    d.error(l.file, l.line, l.column, std::move(message));
-}
-
 // The bus's own signals: event driven (they change when the bus says so), never stale.
-bool add_health_signals(const BusConfig& bus, models::SignalRegistry& registry,
+bool add_health_signals(const adapters::can::BusConfig& bus, models::SignalRegistry& registry,
                         models::Diagnostics& diagnostics, adapters::can::BusHealthSignals& out) {
     struct Entry {
         const char* suffix;
@@ -40,8 +36,8 @@ bool add_health_signals(const BusConfig& bus, models::SignalRegistry& registry,
                                 .source = bus.name,
                                 .description = e.description});
         if (!id) {
-            error_at(diagnostics, bus.where,
-                     fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
+            diagnostics.error(bus.where,
+                              fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
             return false;
         }
         *e.id = *id;
@@ -51,7 +47,7 @@ bool add_health_signals(const BusConfig& bus, models::SignalRegistry& registry,
 
 // The bus's DBC databases, decoded on the bus's thread into samples stamped with the
 // frame's kernel capture time. Signals are named as in a replay (bus_signals.h).
-bool add_decoder(const BusConfig& bus, models::SignalRegistry& registry,
+bool add_decoder(const adapters::can::BusConfig& bus, models::SignalRegistry& registry,
                  models::Diagnostics& diagnostics, adapters::can::SocketCanConfig& config) {
     namespace can = adapters::can;
     std::vector<can::Database> databases;
@@ -62,14 +58,14 @@ bool add_decoder(const BusConfig& bus, models::SignalRegistry& registry,
         std::move(databases), can::DecoderOptions{.j1939 = bus.j1939}, &dbc_problems);
     diagnostics.append(dbc_problems);
     if (dbc_problems.has_errors() || decoder->databases().size() != bus.dbc.size()) {
-        error_at(diagnostics, bus.where,
-                 fmt::format("[[bus]] '{}': its DBC files have errors (above)", bus.name));
+        diagnostics.error(bus.where,
+                          fmt::format("[[bus]] '{}': its DBC files have errors (above)", bus.name));
         return false;
     }
     auto ids = can::register_bus_signals(*decoder, bus.name, registry);
     if (!ids) {
-        error_at(diagnostics, bus.where,
-                 fmt::format("[[bus]] '{}': {}", bus.name, ids.error().message));
+        diagnostics.error(bus.where,
+                          fmt::format("[[bus]] '{}': {}", bus.name, ids.error().message));
         return false;
     }
     config.signals = *ids;
@@ -94,7 +90,7 @@ bool add_decoder(const BusConfig& bus, models::SignalRegistry& registry,
 }  // namespace
 
 std::unique_ptr<adapters::Source> make_socketcan_source(
-    const BusConfig& bus, std::uint16_t bus_index, const Project& project,
+    const adapters::can::BusConfig& bus, std::uint16_t bus_index, const Project& project,
     const std::optional<std::filesystem::path>& record_dir, models::SignalRegistry& registry,
     models::Diagnostics& diagnostics) {
     adapters::can::SocketCanConfig config;
@@ -106,14 +102,10 @@ std::unique_ptr<adapters::Source> make_socketcan_source(
     if (!add_health_signals(bus, registry, diagnostics, config.health)) return nullptr;
     if (!bus.dbc.empty() && !add_decoder(bus, registry, diagnostics, config)) return nullptr;
     if (record_dir && bus.record) {
-        adapters::can::RecorderConfig rec;
+        adapters::can::RecorderConfig rec = project.record.recorder;
         rec.dir = *record_dir;
         rec.bus = bus.name;
         rec.interface = bus.interface;
-        rec.flush_ns = project.record.flush_ns;
-        rec.rotate_bytes = project.record.rotate_bytes;
-        rec.rotate_ns = project.record.rotate_ns;
-        rec.sync = project.record.sync;
         config.record = std::move(rec);
     }
     return std::make_unique<adapters::can::SocketCanSource>(std::move(config));

@@ -12,8 +12,6 @@
 
 namespace fovea::runtime {
 
-// to_string(AlarmKind), to_string(AlarmPriority): runtime/alarms/names.cpp.
-
 namespace detail {
 
 namespace {
@@ -192,22 +190,6 @@ void read_settings(TomlReader& top, Project& p, const LoadContext& ctx) {
 }  // namespace
 
 void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx) {
-    static const std::map<std::string, AlarmKind, std::less<>> kKinds{
-        {"hihi", AlarmKind::HiHi},
-        {"hi", AlarmKind::Hi},
-        {"lo", AlarmKind::Lo},
-        {"lolo", AlarmKind::LoLo},
-        {"rate", AlarmKind::RateOfChange},
-        {"deviation", AlarmKind::Deviation},
-        {"state", AlarmKind::State},
-        {"stale", AlarmKind::Stale},
-        {"bad", AlarmKind::BadQuality}};
-    static const std::map<std::string, AlarmPriority, std::less<>> kPriorities{
-        {"critical", AlarmPriority::Critical},
-        {"high", AlarmPriority::High},
-        {"medium", AlarmPriority::Medium},
-        {"low", AlarmPriority::Low}};
-
     read_settings(top, p, ctx);
     UniqueNames names("alarm", ctx);
     for (const toml::table* t : top.tables("alarm")) {
@@ -218,7 +200,7 @@ void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx) {
         const auto kind = r.choice(
             "kind", {"hihi", "hi", "lo", "lolo", "rate", "deviation", "state", "stale", "bad"},
             true);
-        if (kind) a.kind = kKinds.at(*kind);
+        if (kind) a.kind = *alarms::parse_alarm_kind(*kind);
         a.signals = r.one_or_more_strings("signal", true).value_or(std::vector<std::string>{});
         if (a.kind == AlarmKind::Deviation && !a.signals.empty() && a.signals.size() < 3)
             r.error_here(
@@ -232,7 +214,7 @@ void read_alarms(TomlReader& top, Project& p, const LoadContext& ctx) {
         a.off_delay_ns = r.duration("off_delay").value_or(0);
         a.realarm_ns = r.duration("realarm").value_or(0);
         if (auto pr = r.choice("priority", {"critical", "high", "medium", "low"}))
-            a.priority = kPriorities.at(*pr);
+            a.priority = *models::parse_rule_priority(*pr);
         a.message = r.string("message").value_or("");
         read_suppression(r, *t, ctx.file, a);
         a.out_of_service = r.boolean("out_of_service").value_or(false);

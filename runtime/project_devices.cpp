@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include "adapters/modbus/register_map.h"
-#include "runtime/detail/modbus_devices.h"
 #include "runtime/detail/project_sections.h"
 
 namespace fovea::runtime::detail {
@@ -66,11 +65,11 @@ void read_order(TomlReader& r, std::string_view key, modbus::Order& order) {
         order = *o == "big" ? modbus::Order::Big : modbus::Order::Little;
 }
 
-ModbusRegisterConfig read_register(const toml::table& t, const std::string& device,
-                                   const LoadContext& ctx) {
+RegisterEntry read_register(const toml::table& t, const std::string& device,
+                            const LoadContext& ctx) {
     TomlReader r(t, fmt::format("[[device.poll.register]] of '{}'", device), ctx.file,
                  ctx.diagnostics);
-    ModbusRegisterConfig reg;
+    RegisterEntry reg;
     reg.where = r.where();
     modbus::PointConfig& p = reg.point;
     p.signal = r.string("signal", true).value_or("");
@@ -105,10 +104,9 @@ ModbusRegisterConfig read_register(const toml::table& t, const std::string& devi
     return reg;
 }
 
-ModbusPollConfig read_poll(const toml::table& t, const std::string& device,
-                           const LoadContext& ctx) {
+PollEntry read_poll(const toml::table& t, const std::string& device, const LoadContext& ctx) {
     TomlReader r(t, fmt::format("[[device.poll]] of '{}'", device), ctx.file, ctx.diagnostics);
-    ModbusPollConfig poll;
+    PollEntry poll;
     poll.where = r.where();
     poll.name = r.string("name").value_or("");
     if (!poll.name.empty())
@@ -120,21 +118,21 @@ ModbusPollConfig read_poll(const toml::table& t, const std::string& device,
     return poll;
 }
 
-void read_link(TomlReader& r, const toml::table& t, DeviceConfig& dev) {
+void read_link(TomlReader& r, const toml::table& t, modbus::LinkConfig& link) {
     const auto kind = r.choice("kind", {"modbus-tcp", "modbus-rtu"}, true);
     if (kind == "modbus-tcp") {
-        dev.kind = DeviceConfig::Kind::ModbusTcp;
-        dev.host = r.string("host", true).value_or("");
-        if (auto port = bounded(r, t, "port", 1, 65535)) dev.port = static_cast<int>(*port);
-        if (auto c = r.duration("connect_timeout")) dev.connect_timeout_ns = *c;
+        link.transport = modbus::Transport::Tcp;
+        link.host = r.string("host", true).value_or("");
+        if (auto port = bounded(r, t, "port", 1, 65535)) link.port = static_cast<int>(*port);
+        if (auto c = r.duration("connect_timeout")) link.connect_timeout_ns = *c;
     } else if (kind == "modbus-rtu") {
-        dev.kind = DeviceConfig::Kind::ModbusRtu;
-        dev.serial = r.string("serial", true).value_or("");
-        if (auto baud = bounded(r, t, "baud", 50, 4'000'000)) dev.baud = static_cast<int>(*baud);
+        link.transport = modbus::Transport::Rtu;
+        link.serial = r.string("serial", true).value_or("");
+        if (auto baud = bounded(r, t, "baud", 50, 4'000'000)) link.baud = static_cast<int>(*baud);
         if (auto parity = r.choice("parity", {"none", "even", "odd"}))
-            dev.parity = *parity == "none" ? 'N' : *parity == "even" ? 'E' : 'O';
-        if (auto bits = bounded(r, t, "data_bits", 7, 8)) dev.data_bits = static_cast<int>(*bits);
-        if (auto bits = bounded(r, t, "stop_bits", 1, 2)) dev.stop_bits = static_cast<int>(*bits);
+            link.parity = *parity == "none" ? 'N' : *parity == "even" ? 'E' : 'O';
+        if (auto bits = bounded(r, t, "data_bits", 7, 8)) link.data_bits = static_cast<int>(*bits);
+        if (auto bits = bounded(r, t, "stop_bits", 1, 2)) link.stop_bits = static_cast<int>(*bits);
     }
 }
 
@@ -166,37 +164,38 @@ void read_settings(TomlReader& r, const toml::table& t, const LoadContext& ctx,
 }
 
 // The register map's own rules (adapters/modbus/register_map.h), located.
-void check_map(const DeviceConfig& dev, const LoadContext& ctx) {
-    const ModbusMap map = expand_device(dev);
-    for (const modbus::MapProblem& problem : modbus::check_device(map.device, transport_of(dev))) {
+void check_map(const DeviceEntry& dev, const LoadContext& ctx) {
+    const modbus::ExpandedDevice map = modbus::expand_device(dev);
+    for (const modbus::MapProblem& problem : modbus::check_device(map.device, dev.link.transport)) {
         const Location& at = problem.point >= 0  ? map.origin[problem.poll][problem.point]->where
                              : problem.poll >= 0 ? dev.polls[problem.poll].where
                                                  : dev.where;
-        ctx.error(at, fmt::format("[[device]] '{}': {}", dev.name, problem.message));
+        ctx.error(at, fmt::format("[[device]] '{}': {}", dev.device.name, problem.message));
     }
 }
 
 // Devices on one serial port share its line settings (one thread, one libmodbus context).
 void check_shared_ports(const Project& p, const LoadContext& ctx) {
-    std::map<std::string, const DeviceConfig*> first;
-    for (const DeviceConfig& dev : p.devices) {
-        if (dev.kind != DeviceConfig::Kind::ModbusRtu || dev.serial.empty()) continue;
-        const auto [it, inserted] = first.emplace(dev.serial, &dev);
-        const DeviceConfig& a = *it->second;
+    std::map<std::string, const DeviceEntry*> first;
+    for (const DeviceEntry& dev : p.devices) {
+        if (dev.link.transport != modbus::Transport::Rtu || dev.link.serial.empty()) continue;
+        const auto [it, inserted] = first.emplace(dev.link.serial, &dev);
+        const DeviceEntry& a = *it->second;
         if (inserted) continue;
-        if (a.baud != dev.baud || a.parity != dev.parity || a.data_bits != dev.data_bits ||
-            a.stop_bits != dev.stop_bits)
+        if (a.link.baud != dev.link.baud || a.link.parity != dev.link.parity ||
+            a.link.data_bits != dev.link.data_bits || a.link.stop_bits != dev.link.stop_bits)
             ctx.error(
                 dev.where,
                 fmt::format("[[device]] '{}' shares serial port {} with '{}' (line {}) but not its "
                             "line settings: baud, parity, data_bits and stop_bits must agree",
-                            dev.name, dev.serial, a.name, a.where.line));
-        if (a.settings.unit_id == dev.settings.unit_id)
+                            dev.device.name, dev.link.serial, a.device.name, a.where.line));
+        if (a.device.unit_id == dev.device.unit_id)
             ctx.error(
                 dev.where,
                 fmt::format(
                     "[[device]] '{}' has the same unit {} as '{}' (line {}) on serial port {}",
-                    dev.name, dev.settings.unit_id, a.name, a.where.line, dev.serial));
+                    dev.device.name, dev.device.unit_id, a.device.name, a.where.line,
+                    dev.link.serial));
     }
 }
 
@@ -207,15 +206,14 @@ void read_devices(TomlReader& top, Project& p, const LoadContext& ctx) {
     for (const toml::table* t : top.tables("device")) {
         TomlReader r(*t, "[[device]]", ctx.file, ctx.diagnostics);
         const std::size_t errors_before = ctx.diagnostics.error_count();
-        DeviceConfig dev;
+        DeviceEntry dev;
         dev.where = r.where();
-        dev.name = read_name(r, "device");
-        dev.settings.name = dev.name;
-        read_link(r, *t, dev);
-        read_settings(r, *t, ctx, dev.settings);
+        dev.device.name = read_name(r, "device");
+        read_link(r, *t, dev.link);
+        read_settings(r, *t, ctx, dev.device);
         for (const toml::table* poll : r.tables("poll"))
-            dev.polls.push_back(read_poll(*poll, dev.name, ctx));
-        if (!dev.name.empty()) names.add(dev.name, dev.where);
+            dev.polls.push_back(read_poll(*poll, dev.device.name, ctx));
+        if (!dev.device.name.empty()) names.add(dev.device.name, dev.where);
         r.finish();
         // A map that did not even parse would only repeat its errors as overlaps.
         if (ctx.diagnostics.error_count() == errors_before) check_map(dev, ctx);

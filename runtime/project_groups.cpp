@@ -16,7 +16,7 @@ namespace fovea::runtime::detail {
 
 namespace {
 
-namespace in = fovea::instruments;
+namespace in = models::display;
 
 std::string level_names_list() {
     std::vector<std::string_view> names;
@@ -194,7 +194,7 @@ void read_groups(TomlReader& top, Project& p, const LoadContext& ctx) {
             r.error(*t->get("valid_max"),
                     fmt::format("{}: 'valid_max' must not be below 'valid_min'", r.what()));
         g.valid.message = r.string("valid_message").value_or("");
-        in::Options defaults;
+        in::Options& defaults = g.options;
         read_options(r, *t, defaults, ctx);
         // levels: names or inline tables, coarse to fine; absent: the default tree.
         const toml::node* levels = r.node("levels");

@@ -1,5 +1,6 @@
 // load_project(): the file as a whole, and what its sections share.
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +9,7 @@
 
 #include "runtime/detail/project_sections.h"
 #include "runtime/project.h"
+#include "runtime/project_writer.h"
 
 namespace fovea::runtime {
 
@@ -16,10 +18,6 @@ namespace detail {
 std::filesystem::path LoadContext::resolve(const std::string& path) const {
     std::filesystem::path p(path);
     return p.is_absolute() ? p : (dir / p).lexically_normal();
-}
-
-void LoadContext::error(const Location& at, std::string message) const {
-    diagnostics.error(at.file, at.line, at.column, std::move(message));
 }
 
 void UniqueNames::add(const std::string& name, const Location& where) {
@@ -78,6 +76,57 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
 
 }  // namespace detail
 
+namespace {
+
+Project parse_project(const toml::table& root, const std::filesystem::path& file,
+                      models::Diagnostics& diagnostics) {
+    const std::string shown = file.string();
+    Project project;
+    project.file = file;
+    project.dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    const detail::LoadContext ctx{shown, project.dir, diagnostics};
+    detail::TomlReader top(root, "the project file", shown, diagnostics);
+    detail::read_project(top, project, ctx);
+    detail::read_buses(top, project, ctx);
+    detail::read_record(top, project, ctx);
+    detail::read_devices(top, project, ctx);
+    detail::read_signals(top, project, ctx);
+    detail::read_alarms(top, project, ctx);
+    detail::read_doi(top, project, ctx);
+    detail::read_scene(top, project, ctx);
+    detail::read_groups(top, project, ctx);
+    detail::read_volume(top, project, ctx);
+    detail::read_sdof(top, project, ctx);
+    top.finish();
+    return project;
+}
+
+// FOVEA_CHECK_WRITER=1 (every test sets it): each project loaded is also written
+// (project_writer.h) and read back, and must come back equal, so that the writer is
+// checked on every project any test or command loads, not only on a list of its own.
+void check_round_trip(const Project& project, models::Diagnostics& diagnostics) {
+    const char* check = std::getenv("FOVEA_CHECK_WRITER");
+    if (!check || std::string_view(check) != "1") return;
+    const std::string text = write_project(project, project.dir);
+    toml::table root;
+    try {
+        root = toml::parse(text, project.file.string());
+    } catch (const toml::parse_error& e) {
+        diagnostics.error(project.file.string(), 0, 0,
+                          fmt::format("the project writer wrote TOML that does not parse ({}):\n{}",
+                                      e.description(), text));
+        return;
+    }
+    models::Diagnostics again;
+    const Project reread = parse_project(root, project.file, again);
+    if (again.has_errors() || !(reread == project))
+        diagnostics.error(project.file.string(), 0, 0,
+                          fmt::format("the project writer does not give this project back{}{}:\n{}",
+                                      again.has_errors() ? ": " : "", again.str(), text));
+}
+
+}  // namespace
+
 models::Expected<Project, models::Diagnostics> load_project(const std::filesystem::path& file) {
     models::Diagnostics diagnostics;
     const std::string shown = file.string();
@@ -100,24 +149,8 @@ models::Expected<Project, models::Diagnostics> load_project(const std::filesyste
                           std::string(e.description()));
         return models::unexpected(std::move(diagnostics));
     }
-
-    Project project;
-    project.file = file;
-    project.dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-    const detail::LoadContext ctx{shown, project.dir, diagnostics};
-    detail::TomlReader top(root, "the project file", shown, diagnostics);
-    detail::read_project(top, project, ctx);
-    detail::read_buses(top, project, ctx);
-    detail::read_record(top, project, ctx);
-    detail::read_devices(top, project, ctx);
-    detail::read_signals(top, project, ctx);
-    detail::read_alarms(top, project, ctx);
-    detail::read_doi(top, project, ctx);
-    detail::read_scene(top, project, ctx);
-    detail::read_groups(top, project, ctx);
-    detail::read_volume(top, project, ctx);
-    detail::read_sdof(top, project, ctx);
-    top.finish();
+    Project project = parse_project(root, file, diagnostics);
+    if (!diagnostics.has_errors()) check_round_trip(project, diagnostics);
     if (diagnostics.has_errors()) return models::unexpected(std::move(diagnostics));
     return project;
 }

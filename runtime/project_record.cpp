@@ -42,14 +42,14 @@ void read_record(TomlReader& top, Project& p, const LoadContext& ctx) {
     const toml::table* t = top.table("record");
     if (!t) return;
     TomlReader r(*t, "[record]", ctx.file, ctx.diagnostics);
-    RecordConfig& rec = p.record;
+    adapters::can::RecordSettings& rec = p.record;
     rec.where = r.where();
     if (auto d = r.string("dir")) rec.dir = ctx.resolve(*d);
     if (auto f = r.duration("flush")) {
         if (*f <= 0)
             r.error(*t->get("flush"), "'flush' in [record] must be longer than zero");
         else
-            rec.flush_ns = *f;
+            rec.recorder.flush_ns = *f;
     }
     if (const toml::node* size = t->get("rotate_size")) {
         if (size->is_integer()) {
@@ -57,7 +57,7 @@ void read_record(TomlReader& top, Project& p, const LoadContext& ctx) {
             if (bytes && *bytes < 4096)
                 r.error(*size, "'rotate_size' in [record] must be at least 4096 bytes");
             else if (bytes)
-                rec.rotate_bytes = static_cast<std::uint64_t>(*bytes);
+                rec.recorder.rotate_bytes = static_cast<std::uint64_t>(*bytes);
         } else if (auto text = r.string("rotate_size")) {
             const auto bytes = parse_size(*text);
             if (!bytes)
@@ -69,16 +69,16 @@ void read_record(TomlReader& top, Project& p, const LoadContext& ctx) {
             else if (*bytes < 4096)
                 r.error(*size, "'rotate_size' in [record] must be at least 4096 bytes");
             else
-                rec.rotate_bytes = *bytes;
+                rec.recorder.rotate_bytes = *bytes;
         }
     }
     if (auto every = r.duration("rotate_every")) {
         if (*every < 1'000'000'000)
             r.error(*t->get("rotate_every"), "'rotate_every' in [record] must be at least 1s");
         else
-            rec.rotate_ns = *every;
+            rec.recorder.rotate_ns = *every;
     }
-    rec.sync = r.boolean("sync").value_or(false);
+    rec.recorder.sync = r.boolean("sync").value_or(false);
     r.finish();
 }
 

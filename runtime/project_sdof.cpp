@@ -14,7 +14,7 @@ void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx) {
     const toml::table* t = top.table("sdof");
     if (!t) return;
     TomlReader r(*t, "[sdof]", ctx.file, ctx.diagnostics);
-    SdofConfig& s = p.sdof;
+    SdofSettings& s = p.sdof;
     s.where = r.where();
     s.present = true;
     s.enabled = r.boolean("enabled").value_or(s.enabled);
@@ -23,26 +23,26 @@ void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx) {
         if (*v < 0.0 || *v > 1.0)
             r.error(*t->get("threshold"), "'threshold' in [sdof] is a relevance, from 0 to 1");
         else
-            s.threshold = *v;
+            s.blur.threshold = static_cast<float>(*v);
     }
     if (auto v = r.number("step")) {
         if (*v < 0.0 || *v > 64.0)
             r.error(*t->get("step"), "'step' in [sdof] must be a blur of 0 to 64 pixels");
         else
-            s.step = *v;
+            s.blur.step = static_cast<float>(*v);
     }
     if (auto v = r.number("max_blur")) {
         if (*v <= 0.0 || *v > 256.0)
             r.error(*t->get("max_blur"),
                     "'max_blur' in [sdof] must be a blur of more than 0 and at most 256 pixels");
         else
-            s.max_blur = *v;
+            s.blur.max_blur = static_cast<float>(*v);
     }
-    if (s.max_blur < s.step) {
+    if (s.blur.max_blur < s.blur.step) {
         const toml::node* at = t->get("max_blur") ? t->get("max_blur") : t->get("step");
         r.error(at ? *at : *t,
                 fmt::format("'max_blur' in [sdof] ({} px) must be at least 'step' ({} px)",
-                            s.max_blur, s.step));
+                            s.blur.max_blur, s.blur.step));
     }
     if (auto d = r.duration("transition")) s.transition_ns = *d;
     s.auto_focus = r.boolean("auto_focus").value_or(s.auto_focus);
@@ -71,7 +71,7 @@ void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx) {
             r.error(*t->get("reduce_above"),
                     "'reduce_above' in [sdof] must be 0 (never) or a blur in pixels");
         else
-            s.reduce_above = *v;
+            s.reduce_above = static_cast<float>(*v);
     }
     r.finish();
 }

@@ -14,11 +14,8 @@ using models::Diagnostics;
 
 namespace {
 
-void error_at(Diagnostics& d, const Location& l, std::string message) {
-    d.error(l.file, l.line, l.column, std::move(message));
-}
-
-std::unique_ptr<adapters::Source> make_sim(const BusConfig& bus, const SessionOptions& options,
+std::unique_ptr<adapters::Source> make_sim(const adapters::can::BusConfig& bus,
+                                           const SessionOptions& options,
                                            models::SignalRegistry& registry,
                                            Diagnostics& diagnostics) {
     adapters::sim::SimConfig config;
@@ -43,8 +40,8 @@ std::unique_ptr<adapters::Source> make_sim(const BusConfig& bus, const SessionOp
         auto id = registry.add({std::string(s.name), std::string(s.unit), s.min, s.max, bus.name,
                                 s.period_ns, std::string(s.description)});
         if (!id) {
-            error_at(diagnostics, bus.where,
-                     fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
+            diagnostics.error(bus.where,
+                              fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
             return nullptr;
         }
         config.ids.push_back(*id);
@@ -62,7 +59,7 @@ void apply_signal_tables(const Project& p, models::SignalRegistry& registry,
         } else {
             auto added = registry.add({.name = s.name, .source = "project"});
             if (!added) {
-                error_at(diagnostics, s.where, added.error().message);
+                diagnostics.error(s.where, added.error().message);
                 continue;
             }
             info = &registry.mutable_info(*added);
@@ -77,12 +74,12 @@ void apply_signal_tables(const Project& p, models::SignalRegistry& registry,
 
 void check_references(const Project& p, const models::SignalRegistry& registry,
                       Diagnostics& diagnostics) {
-    auto check = [&](const std::string& signal, const Location& where, const std::string& owner) {
+    auto check = [&](const std::string& signal, const models::Location& where,
+                     const std::string& owner) {
         if (!registry.find(signal))
-            error_at(diagnostics, where,
-                     fmt::format("{} names signal '{}', which no bus, device or "
-                                 "[[signal]] defines",
-                                 owner, signal));
+            diagnostics.error(where, fmt::format("{} names signal '{}', which no bus, device or "
+                                                 "[[signal]] defines",
+                                                 owner, signal));
     };
     for (const auto& a : p.alarms)
         for (const auto& s : a.signals) check(s, a.where, fmt::format("[[alarm]] '{}'", a.name));
@@ -110,14 +107,14 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
     std::uint16_t can_bus_index = 0;  // CanFrame::bus of each live CAN bus
     for (const auto& bus : project.buses) {
         switch (bus.kind) {
-            case BusConfig::Kind::Sim:
+            case adapters::can::BusConfig::Kind::Sim:
                 any_sim = true;
                 // A replay keeps the simulator's signal catalog but takes the samples from logs.
                 if (auto source = make_sim(bus, options, session->registry_, diagnostics);
                     source && !options.sources_from_logs)
                     session->sources_.push_back(std::move(source));
                 break;
-            case BusConfig::Kind::SocketCan: {
+            case adapters::can::BusConfig::Kind::SocketCan: {
                 any_live = true;
                 const auto record_dir =
                     options.record_dir ? options.record_dir : project.record.dir;
@@ -132,13 +129,14 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
     for (auto& source : detail::make_modbus_sources(project, session->registry_, diagnostics))
         if (!options.sources_from_logs) session->sources_.push_back(std::move(source));
     if (any_sim && any_live)
-        error_at(
-            diagnostics, {project.file.string()},
+        diagnostics.error(
+            {project.file.string()},
             "a project cannot mix a simulated bus with live buses or devices: the simulator's data "
             "time starts at zero, live data time is wall-clock time");
     apply_signal_tables(project, session->registry_, diagnostics);
     check_references(project, session->registry_, diagnostics);
-    auto alarm_engine = alarms::AlarmEngine::create(project, session->registry_);
+    auto alarm_engine = alarms::AlarmEngine::create(project.alarms, project.alarm_settings,
+                                                    project.stale_factor, session->registry_);
     if (!alarm_engine)  // check_references() already named the unknown signals an alarm watches
         for (const auto& d : alarm_engine.error().items())
             if (std::none_of(diagnostics.items().begin(), diagnostics.items().end(),

@@ -21,11 +21,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "adapters/can/frame.h"
+#include "models/location.h"
 
 namespace fovea::adapters::can {
 
@@ -38,6 +40,19 @@ struct RecorderConfig {
     std::uint64_t rotate_bytes = 0;         // start a new file beyond this size (0: never)
     std::int64_t rotate_ns = 0;             // ... or after this much data time (0: never)
     bool sync = false;                      // fdatasync after every flush
+
+    bool operator==(const RecorderConfig&) const = default;
+};
+
+// [record]: recording of live CAN buses as candump logs. On when `dir` is set or
+// `fovea run --record DIR` asks (the command line wins). `recorder` is the file policy
+// (flush, rotation, sync); its dir, bus and interface are filled in per bus.
+struct RecordSettings {
+    models::Location where;
+    std::optional<std::filesystem::path> dir;
+    RecorderConfig recorder;
+
+    bool operator==(const RecordSettings&) const = default;
 };
 
 struct RecorderStats {

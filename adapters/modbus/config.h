@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "models/location.h"
 #include "models/sample.h"
 
 namespace fovea::adapters::modbus {
@@ -49,6 +50,8 @@ bool is_bit_table(Table t);  // coils and discrete inputs
 struct EnumLabel {
     std::int64_t value = 0;
     std::string label;
+
+    bool operator==(const EnumLabel&) const = default;
 };
 
 // One signal read from the device.
@@ -65,12 +68,16 @@ struct PointConfig {
     double offset = 0.0;
     std::vector<EnumLabel> labels;  // empty: not an enumeration
     bool writable = false;          // writes are refused unless this is set
+
+    bool operator==(const PointConfig&) const = default;
 };
 
 struct PollGroupConfig {
     std::string name;
     std::int64_t period_ns = 1'000'000'000;
     std::vector<PointConfig> points;
+
+    bool operator==(const PollGroupConfig&) const = default;
 };
 
 struct DeviceConfig {
@@ -87,14 +94,14 @@ struct DeviceConfig {
     int max_gap = 0;                  // unused registers a request may span to join two blocks
     std::filesystem::path write_log;  // where writes are journalled; empty: stderr
     std::vector<PollGroupConfig> polls;
+
+    bool operator==(const DeviceConfig&) const = default;
 };
 
 enum class Transport : std::uint8_t { Tcp, Rtu };
 
-// One connection (TCP) or one serial line (RTU) and the devices reached through it.
-// Each line is polled by its own thread with its own libmodbus context.
-struct LineConfig {
-    std::string name;  // shown in status and logs
+// How a line is reached: one TCP connection or one serial port.
+struct LinkConfig {
     Transport transport = Transport::Tcp;
     std::string host = "127.0.0.1";  // tcp
     int port = 502;
@@ -104,7 +111,52 @@ struct LineConfig {
     char parity = 'E';  // 'N', 'E', 'O'; even is the Modbus serial default (V1.02 §2.5.1)
     int data_bits = 8;
     int stop_bits = 1;
+
+    bool operator==(const LinkConfig&) const = default;
+};
+
+// One connection (TCP) or one serial line (RTU) and the devices reached through it.
+// Each line is polled by its own thread with its own libmodbus context.
+struct LineConfig : LinkConfig {
+    std::string name;  // shown in status and logs
     std::vector<DeviceConfig> devices;
+};
+
+// ---- the register map as a project writes it ([[device]], runtime/project_devices.cpp)
+
+// [[device.poll.register]]: one entry. With count > 1 it stands for `count` consecutive
+// points named signal0, signal1, ... (expand_device(), register_map.h).
+struct RegisterEntry {
+    models::Location where;
+    PointConfig point;  // signal (or the name prefix), table, address, type ...
+    int count = 1;
+    std::string unit;
+    std::string description;
+
+    bool operator==(const RegisterEntry&) const = default;
+};
+
+// [[device.poll]]: registers read together every `period` (also their expected period).
+struct PollEntry {
+    models::Location where;
+    std::string name;
+    std::int64_t period_ns = 1'000'000'000;
+    std::vector<RegisterEntry> registers;
+
+    bool operator==(const PollEntry&) const = default;
+};
+
+// [[device]]: a Modbus device and the link it is reached through. `device` holds its
+// name and settings (unit id, timeouts, quality thresholds, backoff, request limits,
+// write log); its poll groups are `polls`, expanded into `device.polls` by
+// expand_device().
+struct DeviceEntry {
+    models::Location where;
+    LinkConfig link;
+    DeviceConfig device;
+    std::vector<PollEntry> polls;
+
+    bool operator==(const DeviceEntry&) const = default;
 };
 
 }  // namespace fovea::adapters::modbus

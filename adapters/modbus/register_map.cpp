@@ -10,6 +10,35 @@
 
 namespace fovea::adapters::modbus {
 
+ExpandedDevice expand_device(const DeviceEntry& entry) {
+    ExpandedDevice out;
+    out.device = entry.device;
+    out.device.polls.clear();
+    for (const PollEntry& poll : entry.polls) {
+        PollGroupConfig group{.name = poll.name, .period_ns = poll.period_ns};
+        auto& origin = out.origin.emplace_back();
+        for (const RegisterEntry& reg : poll.registers) {
+            const int width = width_of(reg.point.type);
+            for (int k = 0; k < reg.count; ++k) {
+                PointConfig p = reg.point;
+                if (reg.count > 1) p.signal += std::to_string(k);
+                if (p.type == DataType::Bit) {
+                    const int bit = reg.point.bit + k;
+                    p.address = reg.point.address + bit / 16;
+                    p.bit = static_cast<std::uint8_t>(bit % 16);
+                } else {
+                    p.address =
+                        reg.point.address + k * width;  // past 65535: check_device() says so
+                }
+                group.points.push_back(std::move(p));
+                origin.push_back(&reg);
+            }
+        }
+        out.device.polls.push_back(std::move(group));
+    }
+    return out;
+}
+
 namespace {
 
 // MODBUS Application Protocol V1.1b3 §6.1-6.4: quantities per read request.

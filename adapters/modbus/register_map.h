@@ -20,6 +20,17 @@ struct MapProblem {
     std::string message;
 };
 
+// A device's register map as the poller reads it: the entry's poll groups with `count`
+// expanded. Point k of a register entry is named signal + k and sits k widths (for type
+// "bit": k bits) after the entry's address.
+struct ExpandedDevice {
+    DeviceConfig device;  // entry.device with its poll groups
+    // origin[poll][point]: the register entry each point came from (units, messages).
+    // Points into the entry.
+    std::vector<std::vector<const RegisterEntry*>> origin;
+};
+ExpandedDevice expand_device(const DeviceEntry& entry);
+
 // Every problem at once: limits (addresses, request sizes, unit id), types that do not
 // fit the table, registers claimed twice (in any poll group of the device), signal names
 // used twice, writes the protocol cannot do.

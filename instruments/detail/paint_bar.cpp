@@ -134,7 +134,7 @@ void bar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     } else if (!std::isnan(v)) {
         const double y = g.y(v, d.lo, d.hi);
         p.fillRect(QRectF(g.track.left(), y, g.track.width(), g.track.bottom() - y),
-                   d.collective.alarm == AlarmPriority::None ? style::kBarFill : color);
+                   d.collective.alarm == models::AlarmPriority::None ? style::kBarFill : color);
     }
     if (d.spec.options.scale && !std::isnan(v)) {
         draw_disc(p, QPointF(g.scale_x, g.y(v, d.lo, d.hi)), 3.4 * g.k + 0.5, color, style::kPanel,
@@ -227,14 +227,14 @@ void multibar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         const QRectF b = g.bar(i);
         const double y = g.y(s.value, d.lo, d.hi);
         p.setOpacity(s.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
-        p.fillRect(
-            QRectF(b.left(), y, b.width(), b.bottom() - y),
-            s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm));
+        p.fillRect(QRectF(b.left(), y, b.width(), b.bottom() - y),
+                   s.alarm == models::AlarmPriority::None ? style::source_color(i)
+                                                          : style::alarm_color(s.alarm));
         p.setOpacity(1.0);
         if (s.quality.is_bad()) paint_bad_hatch(p, b, 4 * g.k);
-        if (s.alarm != AlarmPriority::None)
-            paint_alarm_indicator(p, QPointF(b.center().x(), b.top() - 4 * g.k), 7 * g.k, s.alarm,
-                                  !s.unacknowledged || d.flash_on);
+        if (s.alarm != models::AlarmPriority::None)
+            style::paint_alarm_symbol(p, QPointF(b.center().x(), b.top() - 4 * g.k), 7 * g.k,
+                                      s.alarm, !s.unacknowledged || d.flash_on);
     }
     if (d.spec.options.scale) {
         for (std::size_t i = 0; i < n; ++i) {
@@ -254,8 +254,8 @@ void multibar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     for (std::size_t i = 0; i < n; ++i) {
         const SourceInput& s = d.sources[i];
         const QRectF box(g.displays.left(), centres[i] - box_h / 2, g.displays.width(), box_h);
-        const QColor edge =
-            s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
+        const QColor edge = s.alarm == models::AlarmPriority::None ? style::source_color(i)
+                                                                   : style::alarm_color(s.alarm);
         p.setPen(QPen(edge, 1));
         p.drawLine(QPointF(box.left() - 4 * g.k, wish[i]), QPointF(box.left(), box.center().y()));
         p.setBrush(style::kPanel);
@@ -263,7 +263,7 @@ void multibar_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         draw_readout(p, box, Qt::AlignCenter,
                      QString::fromStdString(
                          format_value(s.value, NumberBase::Decimal, d.spec.options.decimals)),
-                     f, s.alarm == AlarmPriority::None ? style::kValue : edge);
+                     f, s.alarm == models::AlarmPriority::None ? style::kValue : edge);
         if (d.display_rects) d.display_rects->push_back(box);
     }
 }

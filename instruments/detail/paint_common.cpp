@@ -20,7 +20,8 @@ Collective collect(std::span<const SourceInput> sources, const ValidRange& valid
         if (static_cast<int>(s.quality.severity) > static_cast<int>(c.quality.severity))
             c.quality = s.quality;
         if (static_cast<int>(s.alarm) > static_cast<int>(c.alarm)) c.alarm = s.alarm;
-        c.unacknowledged = c.unacknowledged || (s.unacknowledged && s.alarm != AlarmPriority::None);
+        c.unacknowledged =
+            c.unacknowledged || (s.unacknowledged && s.alarm != models::AlarmPriority::None);
         if (s.quality.is_bad() || std::isnan(s.value)) continue;
         sum += s.value;
         ++usable;

@@ -267,8 +267,8 @@ void multigauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         if (std::isnan(s.value)) continue;
         const double length =
             g.tip_r() * (1.0 - 0.55 * static_cast<double>(i) / static_cast<double>(n));
-        const QColor c =
-            s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
+        const QColor c = s.alarm == models::AlarmPriority::None ? style::source_color(i)
+                                                                : style::alarm_color(s.alarm);
         p.setOpacity(s.quality.severity == models::Severity::Uncertain ? 0.5 : 1.0);
         paint_needle(p, g, value_to_angle_deg(s.value, d.lo, d.hi), length, c, 2.2 * g.k,
                      s.quality.is_bad() ? Qt::DotLine : Qt::SolidLine);
@@ -286,15 +286,15 @@ void multigauge_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     const auto rects = gauge_display_rects(size, d.smoothed, d.lo, d.hi, box);
     for (std::size_t i = 0; i < n; ++i) {
         const SourceInput& s = d.sources[i];
-        const QColor edge =
-            s.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(s.alarm);
+        const QColor edge = s.alarm == models::AlarmPriority::None ? style::source_color(i)
+                                                                   : style::alarm_color(s.alarm);
         p.setPen(QPen(edge, 1));
         p.setBrush(style::kPanel);
         p.drawRect(rects[i].adjusted(0.5, 0.5, -0.5, -0.5));
         draw_readout(p, rects[i], Qt::AlignCenter,
                      QString::fromStdString(
                          format_value(s.value, NumberBase::Decimal, d.spec.options.decimals)),
-                     f, s.alarm == AlarmPriority::None ? style::kValue : edge);
+                     f, s.alarm == models::AlarmPriority::None ? style::kValue : edge);
         if (d.display_rects) d.display_rects->push_back(rects[i]);
     }
 }

@@ -13,52 +13,6 @@
 
 namespace fovea::instruments::detail {
 
-void paint_alarm_indicator(QPainter& p, QPointF c, double size, AlarmPriority priority,
-                           bool solid) {
-    if (priority == AlarmPriority::None) return;
-    p.save();
-    p.setRenderHint(QPainter::Antialiasing, true);
-    const double h = size / 2;
-    QPainterPath shape;
-    const char* number = "";
-    switch (priority) {
-        case AlarmPriority::Critical:  // diamond
-            shape.moveTo(c.x(), c.y() - h);
-            shape.lineTo(c.x() + h, c.y());
-            shape.lineTo(c.x(), c.y() + h);
-            shape.lineTo(c.x() - h, c.y());
-            shape.closeSubpath();
-            number = "1";
-            break;
-        case AlarmPriority::High:  // square
-            shape.addRect(QRectF(c.x() - h * 0.82, c.y() - h * 0.82, h * 1.64, h * 1.64));
-            number = "2";
-            break;
-        case AlarmPriority::Medium:  // triangle pointing down
-            shape.moveTo(c.x() - h, c.y() - h * 0.8);
-            shape.lineTo(c.x() + h, c.y() - h * 0.8);
-            shape.lineTo(c.x(), c.y() + h);
-            shape.closeSubpath();
-            number = "3";
-            break;
-        case AlarmPriority::Low:  // circle
-            shape.addEllipse(c, h * 0.9, h * 0.9);
-            number = "4";
-            break;
-        case AlarmPriority::None:
-            break;
-    }
-    const QColor color = style::alarm_color(priority);
-    p.setPen(QPen(solid ? QColor(0x10, 0x10, 0x10) : color, 1.2));
-    p.setBrush(solid ? QBrush(color) : QBrush(style::kPanel));
-    p.drawPath(shape);
-    const QFont& f = style::font(std::max(7, static_cast<int>(size * 0.62)), true);
-    const double dy = priority == AlarmPriority::Medium ? -h * 0.22 : 0.0;
-    draw_text(p, QRectF(c.x() - h, c.y() - h + dy, size, size), Qt::AlignCenter, number, f,
-              solid ? QColor(0x10, 0x10, 0x10) : color);
-    p.restore();
-}
-
 void paint_quality_symbol(QPainter& p, QPointF c, double size, models::Quality q) {
     if (q.is_good()) return;
     p.save();
@@ -117,8 +71,8 @@ void paint_overlays(QPainter& p, QSizeF size, const Dynamic& d, const std::strin
                                    : QPointF(2 + s / 2, 2 + s / 2);
     paint_quality_symbol(p, quality_at, led ? std::min(s, size.height() - 8) : s, c.quality);
     if (!led)
-        paint_alarm_indicator(p, QPointF(size.width() - 2 - s / 2, 2 + s / 2), s, c.alarm,
-                              !c.unacknowledged || d.flash_on);
+        style::paint_alarm_symbol(p, QPointF(size.width() - 2 - s / 2, 2 + s / 2), s, c.alarm,
+                                  !c.unacknowledged || d.flash_on);
     if (range_text.empty()) return;
     // Valid-range warning: a sign, and the message along the bottom where there is room.
     auto sign = [&](QPointF at) {
@@ -171,3 +125,54 @@ void paint_overlays(QPainter& p, QSizeF size, const Dynamic& d, const std::strin
 }
 
 }  // namespace fovea::instruments::detail
+
+namespace fovea::instruments {
+
+// Here rather than in style.cpp: it draws its number with the glyph cache.
+void style::paint_alarm_symbol(QPainter& p, QPointF c, double size, models::AlarmPriority priority,
+                               bool solid) {
+    if (priority == models::AlarmPriority::None) return;
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    const double h = size / 2;
+    QPainterPath shape;
+    const char* number = "";
+    switch (priority) {
+        case models::AlarmPriority::Critical:  // diamond
+            shape.moveTo(c.x(), c.y() - h);
+            shape.lineTo(c.x() + h, c.y());
+            shape.lineTo(c.x(), c.y() + h);
+            shape.lineTo(c.x() - h, c.y());
+            shape.closeSubpath();
+            number = "1";
+            break;
+        case models::AlarmPriority::High:  // square
+            shape.addRect(QRectF(c.x() - h * 0.82, c.y() - h * 0.82, h * 1.64, h * 1.64));
+            number = "2";
+            break;
+        case models::AlarmPriority::Medium:  // triangle pointing down
+            shape.moveTo(c.x() - h, c.y() - h * 0.8);
+            shape.lineTo(c.x() + h, c.y() - h * 0.8);
+            shape.lineTo(c.x(), c.y() + h);
+            shape.closeSubpath();
+            number = "3";
+            break;
+        case models::AlarmPriority::Low:  // circle
+            shape.addEllipse(c, h * 0.9, h * 0.9);
+            number = "4";
+            break;
+        case models::AlarmPriority::None:
+            break;
+    }
+    const QColor color = style::alarm_color(priority);
+    p.setPen(QPen(solid ? QColor(0x10, 0x10, 0x10) : color, 1.2));
+    p.setBrush(solid ? QBrush(color) : QBrush(style::kPanel));
+    p.drawPath(shape);
+    const QFont& f = style::font(std::max(7, static_cast<int>(size * 0.62)), true);
+    const double dy = priority == models::AlarmPriority::Medium ? -h * 0.22 : 0.0;
+    detail::draw_text(p, QRectF(c.x() - h, c.y() - h + dy, size, size), Qt::AlignCenter, number, f,
+                      solid ? QColor(0x10, 0x10, 0x10) : color);
+    p.restore();
+}
+
+}  // namespace fovea::instruments

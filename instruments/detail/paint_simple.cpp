@@ -75,7 +75,7 @@ void led_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         const QColor rim = on ? style::value_color(c.alarm) : style::kScale;
         draw_disc(p, disc.center(), disc.width() / 2 - 1, on ? rim : style::kPanel, rim, 1.6 * k);
         state = on ? "ON" : "OFF";
-    } else if (std::isnan(c.value) && c.alarm == AlarmPriority::None) {
+    } else if (std::isnan(c.value) && c.alarm == models::AlarmPriority::None) {
         draw_disc(p, disc.center(), disc.width() / 2 - 1, style::kPanel, style::kScale, 1.2);
         state = "--";
         state_color = style::kDimText;
@@ -83,7 +83,8 @@ void led_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
         const bool ok = c.ok();
         const QColor fill =
             ok ? style::kTrack
-               : (c.alarm != AlarmPriority::None ? style::alarm_color(c.alarm) : style::kValue);
+               : (c.alarm != models::AlarmPriority::None ? style::alarm_color(c.alarm)
+                                                         : style::kValue);
         draw_disc(p, disc.center(), disc.width() / 2 - 1, fill, ok ? style::kScale : fill, 1.2);
         const QRectF m = disc.adjusted(disc.width() * 0.27, disc.height() * 0.27,
                                        -disc.width() * 0.27, -disc.height() * 0.27);
@@ -209,8 +210,8 @@ void paint_icon(QPainter& p, const QRectF& box, Icon icon) {
             p.setBrush(QColor(0x1c, 0x1d, 0x1f));
             p.drawRoundedRect(housing, w * 0.25, w * 0.25);
             const double r = w * 0.33;
-            const QColor lit[3] = {style::alarm_color(AlarmPriority::High),
-                                   style::alarm_color(AlarmPriority::Medium),
+            const QColor lit[3] = {style::alarm_color(models::AlarmPriority::High),
+                                   style::alarm_color(models::AlarmPriority::Medium),
                                    QColor(0x4c, 0xb8, 0x6c)};
             const int on = icon == Icon::TrafficRed     ? 0
                            : icon == Icon::TrafficAmber ? 1

@@ -107,8 +107,8 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
             if (line.size() > 1) p.drawPolyline(line);
             line.clear();
         };
-        const QColor c =
-            in.alarm == AlarmPriority::None ? style::source_color(i) : style::alarm_color(in.alarm);
+        const QColor c = in.alarm == models::AlarmPriority::None ? style::source_color(i)
+                                                                 : style::alarm_color(in.alarm);
         p.setPen(QPen(c, 1.4 * g.k, line_style(i), Qt::FlatCap, Qt::RoundJoin));
         struct Column {
             long index = -1;
@@ -152,7 +152,7 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d) {
     for (std::size_t i = 0; i < d.sources.size() && i < d.spec.sources.size(); ++i) {
         const QRectF cell(g.legend.left() + cell_w * static_cast<double>(i % 2),
                           g.legend.top() + row_h * static_cast<double>(i / 2), cell_w, row_h);
-        const QColor c = d.sources[i].alarm == AlarmPriority::None
+        const QColor c = d.sources[i].alarm == models::AlarmPriority::None
                              ? style::source_color(i)
                              : style::alarm_color(d.sources[i].alarm);
         p.setPen(QPen(c, 1.4 * g.k, line_style(i), Qt::FlatCap));

@@ -25,13 +25,15 @@ namespace fovea::instruments::detail {
 struct Collective {
     double value = 0.0;       // mean of the usable (not Bad) values; NaN when none
     models::Quality quality;  // the worst
-    AlarmPriority alarm = AlarmPriority::None;  // the highest
+    models::AlarmPriority alarm = models::AlarmPriority::None;  // the highest
     bool unacknowledged = false;
     bool in_valid_range = true;  // every usable value inside
     // No alarm, every usable value inside, and no source Bad. An uncertain or stale value
     // keeps the state it shows (the quality symbol marks it): a data problem is not a
     // process fault, and a stale but normal reading must not read FAULT.
-    bool ok() const { return !quality.is_bad() && alarm == AlarmPriority::None && in_valid_range; }
+    bool ok() const {
+        return !quality.is_bad() && alarm == models::AlarmPriority::None && in_valid_range;
+    }
 };
 Collective collect(std::span<const SourceInput> sources, const ValidRange& valid);
 
@@ -86,8 +88,6 @@ void trace_dynamic(QPainter& p, QSizeF size, const Dynamic& d);
 // priority with its number, flashing while unacknowledged), quality symbol (clock for
 // stale, "?" for other uncertain, a crossed box and hatching for bad), valid-range
 // warning sign with its message.
-void paint_alarm_indicator(QPainter& p, QPointF centre, double size, AlarmPriority priority,
-                           bool solid);
 void paint_quality_symbol(QPainter& p, QPointF centre, double size, models::Quality q);
 void paint_bad_hatch(QPainter& p, const QRectF& area, double spacing);
 void paint_icon(QPainter& p, const QRectF& box, Icon icon);

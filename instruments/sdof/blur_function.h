@@ -9,13 +9,16 @@
 
 #include <span>
 
+#include "models/display/sdof_settings.h"
+
 namespace fovea::instruments::sdof {
 
-// The defaults are those of a project's [sdof] section (runtime::SdofConfig).
+// The defaults are those of a project's [sdof] section.
 struct BlurFunction {
-    float threshold = 0.5f;  // t: r >= t is sharp
-    float step = 2.0f;       // h, pixels: the blur just below t
-    float max_blur = 8.0f;   // b_max, pixels: the blur at r = 0 (never exceeded)
+    float threshold = models::display::BlurParameters{}.threshold;  // t: r >= t is sharp
+    float step = models::display::BlurParameters{}.step;  // h, pixels: the blur just below t
+    // b_max, pixels: the blur at r = 0 (never exceeded)
+    float max_blur = models::display::BlurParameters{}.max_blur;
     // g, pixels per unit of relevance. 0: derived, (b_max - h) / t, so that r = 0 gets
     // exactly b_max. adapt() sets it steeper when the calibration asks for it.
     float slope = 0.0f;

@@ -57,13 +57,13 @@ CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> 
     return draw_instruments(board, layers, b, compositor);
 }
 
-BoardBlur::BoardBlur(const SdofSettings& settings, const Calibration& calibration)
+BoardBlur::BoardBlur(const models::display::SdofSettings& settings, const Calibration& calibration)
     : settings_(settings),
       calibration_(calibration),
       dof_(depth_of_field_config(settings, calibration)),
       compositor_(std::make_unique<Compositor>(compositor_config(settings))) {}
 
-void BoardBlur::set_settings(const SdofSettings& settings) {
+void BoardBlur::set_settings(const models::display::SdofSettings& settings) {
     const CompositorConfig old = compositor_config(settings_), now = compositor_config(settings);
     if (old.threads != now.threads || old.passes != now.passes ||
         old.reduce_above != now.reduce_above)
@@ -87,7 +87,7 @@ CompositeStats BoardBlur::draw(QImage& board, std::span<const InstrumentLayer> l
 CompositeStats BoardBlur::draw_still(QImage& board, std::span<const InstrumentLayer> layers) {
     if (!settings_.board)
         return draw_instruments(board, layers, std::span<const float>{}, *compositor_);
-    return draw_instruments(board, layers, settings_.blur, calibration_, *compositor_);
+    return draw_instruments(board, layers, blur_function(settings_), calibration_, *compositor_);
 }
 
 }  // namespace fovea::instruments::sdof

@@ -47,11 +47,12 @@ CompositeStats draw_instruments(QImage& board, std::span<const InstrumentLayer> 
 // layer is drawn sharp, as the board would draw it without SDOF).
 class BoardBlur {
   public:
-    explicit BoardBlur(const SdofSettings& settings, const Calibration& calibration = {});
+    explicit BoardBlur(const models::display::SdofSettings& settings,
+                       const Calibration& calibration = {});
 
-    void set_settings(const SdofSettings& settings);
+    void set_settings(const models::display::SdofSettings& settings);
     void set_calibration(const Calibration& calibration);
-    const SdofSettings& settings() const { return settings_; }
+    const models::display::SdofSettings& settings() const { return settings_; }
     void note_activity(std::int64_t display_now_ns) { dof_.note_activity(display_now_ns); }
 
     // One display tick: each layer blurred by its DOI, animated at `display_now_ns`.
@@ -63,7 +64,7 @@ class BoardBlur {
     bool animating() const { return settings_.board && dof_.animating(); }
 
   private:
-    SdofSettings settings_;
+    models::display::SdofSettings settings_;
     Calibration calibration_;
     DepthOfField dof_;
     std::unique_ptr<Compositor> compositor_;  // remade when threads or passes change

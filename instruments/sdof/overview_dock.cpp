@@ -9,7 +9,8 @@
 
 namespace fovea::instruments::sdof {
 
-OverviewDock::OverviewDock(const models::ProcessModel& model, const SdofSettings& settings,
+OverviewDock::OverviewDock(const models::ProcessModel& model,
+                           const models::display::SdofSettings& settings,
                            const Calibration& calibration, QWidget* parent)
     : QWidget(parent), overview_(model, settings, calibration), panel_(new OverviewPanel(this)) {
     setObjectName("sdof_overview");

@@ -22,14 +22,16 @@ class OverviewPanel;
 class OverviewDock : public QWidget {
     Q_OBJECT
   public:
-    OverviewDock(const models::ProcessModel& model, const SdofSettings& settings,
+    OverviewDock(const models::ProcessModel& model, const models::display::SdofSettings& settings,
                  const Calibration& calibration = {}, QWidget* parent = nullptr);
 
     // One display tick: `doi[id]` is signal id's DOI (missing entries are sharp).
     // Renders at the panel's size; does nothing while the dock is hidden.
     void tick(std::span<const float> doi, std::int64_t data_now_ns, std::int64_t display_now_ns);
 
-    void set_settings(const SdofSettings& settings) { overview_.set_settings(settings); }
+    void set_settings(const models::display::SdofSettings& settings) {
+        overview_.set_settings(settings);
+    }
     void set_calibration(const Calibration& calibration) { overview_.set_calibration(calibration); }
     Calibration calibration() const { return overview_.calibration(); }
     // True while a blur is moving: keep ticking even when no data arrives.

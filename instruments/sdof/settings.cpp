@@ -4,16 +4,21 @@
 
 namespace fovea::instruments::sdof {
 
-DepthOfFieldConfig depth_of_field_config(const SdofSettings& s, const Calibration& calibration) {
-    return {.blur = s.blur,
+BlurFunction blur_function(const models::display::SdofSettings& s) {
+    return {.threshold = s.blur.threshold, .step = s.blur.step, .max_blur = s.blur.max_blur};
+}
+
+DepthOfFieldConfig depth_of_field_config(const models::display::SdofSettings& s,
+                                         const Calibration& calibration) {
+    return {.blur = blur_function(s),
             .calibration = calibration,
             .transition_ns = s.transition_ns,
             .auto_focus = s.auto_focus,
             .auto_focus_after_ns = s.auto_focus_after_ns};
 }
 
-CompositorConfig compositor_config(const SdofSettings& s) {
-    return {.threads = std::max(1, s.threads),
+CompositorConfig compositor_config(const models::display::SdofSettings& s) {
+    return {.threads = kThreads,
             .passes = std::clamp(s.passes, 1, 3),
             .reduce_above = std::max(0.0f, s.reduce_above)};
 }

@@ -12,7 +12,8 @@ namespace {
 constexpr std::size_t kCompactAfter = 4096;
 }  // namespace
 
-SignalOverview::SignalOverview(const models::ProcessModel& model, const SdofSettings& settings,
+SignalOverview::SignalOverview(const models::ProcessModel& model,
+                               const models::display::SdofSettings& settings,
                                const Calibration& calibration)
     : model_(model),
       settings_(settings),
@@ -20,7 +21,7 @@ SignalOverview::SignalOverview(const models::ProcessModel& model, const SdofSett
       dof_(depth_of_field_config(settings, calibration)),
       renderer_(std::make_unique<OverviewRenderer>(compositor_config(settings))) {}
 
-void SignalOverview::set_settings(const SdofSettings& settings) {
+void SignalOverview::set_settings(const models::display::SdofSettings& settings) {
     const CompositorConfig old = compositor_config(settings_), now = compositor_config(settings);
     if (old.threads != now.threads || old.passes != now.passes ||
         old.reduce_above != now.reduce_above)
@@ -113,7 +114,7 @@ QImage SignalOverview::update(std::span<const float> doi, std::int64_t data_now_
     }
     if (size.isEmpty()) return {};
     OverviewOptions o = options(data_now_ns, size);
-    o.repaint_budget = settings_.repaint_per_tick;
+    o.repaint_budget = repaint_per_tick_;
     return renderer_->render(tiles_, blur_, o);
 }
 
@@ -123,7 +124,7 @@ QImage SignalOverview::render_still(std::span<const float> doi, std::int64_t dat
     make_tiles(doi);
     blur_.assign(tiles_.size(), 0.0f);
     if (settings_.enabled) {
-        const Adapted adapted = adapt(settings_.blur, calibration_, relevance_);
+        const Adapted adapted = adapt(blur_function(settings_), calibration_, relevance_);
         for (std::size_t i = 0; i < tiles_.size(); ++i) blur_[i] = adapted.blur(relevance_[i]);
     }
     if (size.isEmpty()) return {};
@@ -137,7 +138,8 @@ std::optional<models::SignalId> SignalOverview::signal_at(QPoint p) const {
 }
 
 QImage render_overview(const models::ProcessModel& model, std::span<const float> doi,
-                       std::int64_t data_now_ns, QSize size, const SdofSettings& settings,
+                       std::int64_t data_now_ns, QSize size,
+                       const models::display::SdofSettings& settings,
                        const Calibration& calibration) {
     SignalOverview overview(model, settings, calibration);
     return overview.render_still(doi, data_now_ns, size);

@@ -34,13 +34,16 @@ namespace fovea::instruments::sdof {
 
 class SignalOverview {
   public:
-    SignalOverview(const models::ProcessModel& model, const SdofSettings& settings,
+    SignalOverview(const models::ProcessModel& model, const models::display::SdofSettings& settings,
                    const Calibration& calibration = {});
 
     // Both take effect at the next update, blur changes animated.
-    void set_settings(const SdofSettings& settings);
+    void set_settings(const models::display::SdofSettings& settings);
     void set_calibration(const Calibration& calibration);
-    const SdofSettings& settings() const { return settings_; }
+    const models::display::SdofSettings& settings() const { return settings_; }
+    // Changed tiles painted per live tick at most (OverviewOptions::repaint_budget):
+    // focus first, context catches up over the next ticks. 0: all, every tick.
+    void set_repaint_per_tick(std::size_t tiles) { repaint_per_tick_ = tiles; }
     const Calibration& calibration() const { return calibration_; }
 
     // The operator did something (pointer, keys): restarts auto-focus's idle time.
@@ -77,7 +80,8 @@ class SignalOverview {
     OverviewOptions options(std::int64_t data_now_ns, QSize size) const;
 
     const models::ProcessModel& model_;
-    SdofSettings settings_;
+    models::display::SdofSettings settings_;
+    std::size_t repaint_per_tick_ = 32;
     Calibration calibration_;
     DepthOfField dof_;
     std::unique_ptr<OverviewRenderer> renderer_;  // remade when threads or passes change
@@ -93,7 +97,8 @@ class SignalOverview {
 // `fovea render --panel sdof`: the overview of `model` at data time `data_now_ns`, as
 // a still picture of `size` pixels (Format_RGBA8888_Premultiplied).
 QImage render_overview(const models::ProcessModel& model, std::span<const float> doi,
-                       std::int64_t data_now_ns, QSize size, const SdofSettings& settings,
+                       std::int64_t data_now_ns, QSize size,
+                       const models::display::SdofSettings& settings,
                        const Calibration& calibration = {});
 
 }  // namespace fovea::instruments::sdof

@@ -11,11 +11,16 @@
 
 #include <glm/vec3.hpp>
 
+#include "models/location.h"
+
 namespace fovea::models::scene {
 
 struct Anchor {
     std::string name;
     glm::vec3 position{0.0f};
+    Location where;  // the [[anchor]] table that defines it, when it comes from a project
+
+    bool operator==(const Anchor&) const = default;
 };
 
 // Linear search: projects have tens of anchors, looked up once when groups are bound.

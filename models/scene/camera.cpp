@@ -106,4 +106,16 @@ ScreenPoint Projector::project(const glm::vec3& world) const {
     return p;
 }
 
+OrbitCamera opening_camera(const CameraSettings& settings, const Bounds& bounds, float aspect) {
+    OrbitCamera camera;
+    camera.azimuth_deg = settings.azimuth_deg;
+    camera.elevation_deg = settings.elevation_deg;
+    camera.fov_y_deg = settings.fov_y_deg;
+    camera.projection = settings.projection;
+    camera.frame(bounds, aspect, 0.95f);
+    if (settings.target) camera.target = *settings.target;
+    if (settings.distance) camera.distance = *settings.distance;
+    return camera;
+}
+
 }  // namespace fovea::models::scene

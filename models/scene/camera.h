@@ -6,10 +6,13 @@
 // y pointing down, as the painter uses them.
 // Thread contract: a value type; the GUI thread owns the one it edits, copies are free.
 
+#include <optional>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "models/location.h"
 #include "models/scene/mesh.h"
 
 namespace fovea::models::scene {
@@ -69,5 +72,23 @@ class Projector {
     float near_ = 0.0f;
     float far_ = 0.0f;
 };
+
+// [camera]: the view a board opens with. Without `distance` or `target` the camera
+// frames the model (and the anchors) instead.
+struct CameraSettings {
+    Location where;
+    float azimuth_deg = 35.0f;    // about z, from +x
+    float elevation_deg = 25.0f;  // above the x-y plane
+    float fov_y_deg = 35.0f;
+    Projection projection = Projection::Perspective;
+    std::optional<float> distance;
+    std::optional<glm::vec3> target;
+
+    bool operator==(const CameraSettings&) const = default;
+};
+
+// The camera `settings` describe, aimed at `bounds` for what they leave open (an empty
+// `bounds` keeps the default target and distance).
+OrbitCamera opening_camera(const CameraSettings& settings, const Bounds& bounds, float aspect);
 
 }  // namespace fovea::models::scene

@@ -17,12 +17,13 @@ using models::Sample;
 using models::SignalId;
 
 models::Expected<std::unique_ptr<AlarmEngine>, models::Diagnostics> AlarmEngine::create(
-    const runtime::Project& project, const models::SignalRegistry& registry, Options options) {
-    auto rules = compile_rules(project.alarms, registry);
+    const std::vector<AlarmConfig>& alarms, const AlarmSettings& settings, double stale_factor,
+    const models::SignalRegistry& registry, Options options) {
+    auto rules = compile_rules(alarms, registry);
     if (!rules) return models::unexpected(std::move(rules).error());
     std::vector<ShelvedRecord> restored;
-    if (project.alarm_settings.shelving_file) {
-        auto loaded = load_shelving(*project.alarm_settings.shelving_file);
+    if (settings.shelving_file) {
+        auto loaded = load_shelving(*settings.shelving_file);
         if (!loaded) return models::unexpected(std::move(loaded).error());
         models::Diagnostics unknown;
         for (auto& r : *loaded) {
@@ -32,7 +33,7 @@ models::Expected<std::unique_ptr<AlarmEngine>, models::Diagnostics> AlarmEngine:
                 restored.push_back(std::move(r));
             else
                 unknown.error(
-                    project.alarm_settings.shelving_file->string(), 0, 0,
+                    settings.shelving_file->string(), 0, 0,
                     fmt::format(
                         "shelved alarm '{}' is not in the project any more; remove its line "
                         "or the file",
@@ -42,16 +43,16 @@ models::Expected<std::unique_ptr<AlarmEngine>, models::Diagnostics> AlarmEngine:
     }
     // A stale alarm also covers a signal that never arrives at all.
     for (auto& rule : *rules)
-        if (rule.kind == AlarmKind::Stale && !rule.signals.empty())
-            if (const auto period = registry.info(rule.signals.front()).expected_period_ns;
+        if (rule.kind == AlarmKind::Stale && !rule.signal_ids.empty())
+            if (const auto period = registry.info(rule.signal_ids.front()).expected_period_ns;
                 period > 0)
                 rule.silent_after_ns = static_cast<std::int64_t>(
-                    std::llround(project.stale_factor * static_cast<double>(period)));
-    return std::make_unique<AlarmEngine>(std::move(*rules), project.alarm_settings, registry.size(),
+                    std::llround(stale_factor * static_cast<double>(period)));
+    return std::make_unique<AlarmEngine>(std::move(*rules), settings, registry.size(),
                                          std::move(restored), options);
 }
 
-AlarmEngine::AlarmEngine(std::vector<Rule> rules, const runtime::AlarmSettings& settings,
+AlarmEngine::AlarmEngine(std::vector<Rule> rules, const AlarmSettings& settings,
                          std::size_t signal_count, std::vector<ShelvedRecord> restored,
                          Options options)
     : rules_(std::move(rules)),
@@ -66,17 +67,18 @@ AlarmEngine::AlarmEngine(std::vector<Rule> rules, const runtime::AlarmSettings& 
       restored_(std::move(restored)) {
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
         const Rule& rule = rules_[r];
-        for (SignalId id : rule.signals) {
+        for (SignalId id : rule.signal_ids) {
             auto& list = by_signal_[id];
             if (std::find(list.begin(), list.end(), r) == list.end()) list.push_back(r);
         }
-        for (const auto& c : rule.suppress_when) {
+        for (const auto& c : rule.suppressors) {
             auto& list = suppress_by_signal_[c.signal];
             if (std::find(list.begin(), list.end(), r) == list.end()) list.push_back(r);
         }
-        if (!rule.suppress_when.empty()) suppressible_.push_back(r);
+        if (!rule.suppressors.empty()) suppressible_.push_back(r);
         if (rule.kind == AlarmKind::RateOfChange) states_[r].rate.emplace(rule.rate_window_ns);
-        views_[r].signal = rule.signals.empty() ? models::kInvalidSignal : rule.signals.front();
+        views_[r].signal =
+            rule.signal_ids.empty() ? models::kInvalidSignal : rule.signal_ids.front();
     }
     publish();
 }
@@ -106,7 +108,7 @@ void AlarmEngine::sample(const Sample& s) {
     const bool usable = !s.quality.is_bad() && !std::isnan(s.value);
     auto visit = [&](std::uint32_t r) {
         RuleState& st = states_[r];
-        if (st.rate && usable && rules_[r].signals.front() == s.signal)
+        if (st.rate && usable && rules_[r].signal_ids.front() == s.signal)
             st.rate->push(s.t_ns, s.value);
         evaluate(r, s.t_ns);
     };
@@ -139,7 +141,7 @@ void AlarmEngine::start(std::int64_t t_ns) {
     now_ = t_ns;
     kpi_.observe(t_ns);
     for (std::uint32_t r = 0; r < rules_.size(); ++r)
-        if (rules_[r].starts_out_of_service)
+        if (rules_[r].out_of_service)
             fire(r, AlarmEvent::RemoveFromService, t_ns, "out_of_service in the project file");
     restore_shelving(t_ns);
     for (std::uint32_t r = 0; r < rules_.size(); ++r)
@@ -207,7 +209,7 @@ void AlarmEngine::on_timer(const Timer& timer) {
                 fire(r, AlarmEvent::ShelveExpired, timer.deadline, "shelving time over");
             break;
         case NeverHeard:
-            if (auto& in = signals_[rules_[r].signals.front()]; !in.seen) {
+            if (auto& in = signals_[rules_[r].signal_ids.front()]; !in.seen) {
                 in.never_heard = true;
                 evaluate(r, timer.deadline);
             }
@@ -270,12 +272,12 @@ void AlarmEngine::evaluate_suppression(std::uint32_t r, std::int64_t t_ns) {
     const Rule& rule = rules_[r];
     RuleState& st = states_[r];
     bool holds = false;
-    for (const auto& c : rule.suppress_when) {
+    for (const auto& c : rule.suppressors) {
         const detail::SignalState& in = signals_[c.signal];
         if (!in.seen) continue;
         // A Bad input says nothing about the design condition: keep what we had.
         if (in.quality.is_bad() || std::isnan(in.value)) return;
-        holds = holds || c.holds(in.value);
+        holds = holds || c.condition.holds(in.value);
     }
     st.suppress_condition = holds;
     if (holds) {

@@ -44,7 +44,6 @@
 #include "runtime/alarms/shelving_store.h"
 #include "runtime/alarms/snapshot.h"
 #include "runtime/engine.h"
-#include "runtime/project.h"
 
 namespace fovea::runtime::alarms {
 
@@ -58,14 +57,15 @@ class AlarmEngine final : public runtime::EngineObserver {
   public:
     using Options = AlarmEngineOptions;
 
-    // Compiles the project's rules against the registry and loads the shelving file.
+    // Compiles a project's rules against the registry and loads the shelving file.
+    // `stale_factor` is [project] stale_factor: a stale alarm also covers a signal that
+    // never arrives, after this many expected periods.
     static models::Expected<std::unique_ptr<AlarmEngine>, models::Diagnostics> create(
-        const runtime::Project& project, const models::SignalRegistry& registry,
-        Options options = {});
+        const std::vector<AlarmConfig>& alarms, const AlarmSettings& settings, double stale_factor,
+        const models::SignalRegistry& registry, Options options = {});
 
-    AlarmEngine(std::vector<Rule> rules, const runtime::AlarmSettings& settings,
-                std::size_t signal_count, std::vector<ShelvedRecord> restored,
-                Options options = {});
+    AlarmEngine(std::vector<Rule> rules, const AlarmSettings& settings, std::size_t signal_count,
+                std::vector<ShelvedRecord> restored, Options options = {});
     AlarmEngine(const AlarmEngine&) = delete;
     AlarmEngine& operator=(const AlarmEngine&) = delete;
 
@@ -147,7 +147,7 @@ class AlarmEngine final : public runtime::EngineObserver {
     void persist_shelving();
 
     std::vector<Rule> rules_;
-    runtime::AlarmSettings settings_;
+    AlarmSettings settings_;
     Options options_;
     std::vector<RuleState> states_;
     std::vector<AlarmView> views_;

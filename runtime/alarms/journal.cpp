@@ -51,7 +51,7 @@ void JournalCsvWriter::format_row(fmt::memory_buffer& out, const JournalEntry& e
     } else {
         fmt::format_to(std::back_inserter(out), ",{},{},{},{},{},", to_string(e.from),
                        to_string(e.to), e.value, models::format_quality(e.quality),
-                       runtime::to_string(e.priority));
+                       models::to_string(e.priority));
     }
     out.append(to_string(e.event));
     out.push_back(',');

@@ -60,7 +60,7 @@ struct JournalEntry {
     JournalEvent event = JournalEvent::Activate;
     double value = 0.0;  // flood rows: alarms in the KPI window
     models::Quality quality;
-    AlarmPriority priority = AlarmPriority::Medium;
+    models::AlarmPriority priority = models::AlarmPriority::Medium;
     std::string note;  // operator and reason, "hidden", "first-out of the flood at 12.5 s" ...
 };
 

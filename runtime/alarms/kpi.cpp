@@ -4,7 +4,7 @@
 
 namespace fovea::runtime::alarms {
 
-KpiTracker::KpiTracker(const runtime::AlarmSettings& settings, std::size_t rules)
+KpiTracker::KpiTracker(const AlarmSettings& settings, std::size_t rules)
     : settings_(settings),
       chatter_count_(rules, 0),
       chattering_(rules, 0),

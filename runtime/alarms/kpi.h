@@ -18,8 +18,8 @@
 #include <limits>
 #include <vector>
 
+#include "runtime/alarms/alarm_config.h"
 #include "runtime/alarms/rule.h"
-#include "runtime/project.h"
 
 namespace fovea::runtime::alarms {
 
@@ -48,7 +48,7 @@ struct KpiView {
 
 class KpiTracker {
   public:
-    KpiTracker(const runtime::AlarmSettings& settings, std::size_t rules);
+    KpiTracker(const AlarmSettings& settings, std::size_t rules);
 
     static constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 
@@ -70,7 +70,7 @@ class KpiTracker {
         std::int64_t t_ns;
         std::uint32_t rule;
     };
-    runtime::AlarmSettings settings_;
+    AlarmSettings settings_;
     std::deque<Entry> window_;   // annunciations in the KPI window
     std::deque<Entry> chatter_;  // annunciations in the chatter window
     std::vector<std::uint32_t> chatter_count_;

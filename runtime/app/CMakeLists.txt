@@ -14,7 +14,7 @@ add_library(fovea_alarm_ui STATIC
 )
 set_target_properties(fovea_alarm_ui PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_alarm_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fovea_alarm_ui PUBLIC fovea::engine Qt6::Widgets)
+target_link_libraries(fovea_alarm_ui PUBLIC fovea::engine fovea::instruments Qt6::Widgets)
 target_compile_definitions(fovea_alarm_ui PUBLIC QT_NO_KEYWORDS)
 fovea_target_defaults(fovea_alarm_ui)
 

@@ -200,7 +200,7 @@ void print_alarm_summary(runtime::Session& session) {
         const double age =
             v.activated_ns >= 0 ? static_cast<double>(s->t_ns - v.activated_ns) * 1e-9 : 0.0;
         fmt::print(stderr, "fovea: alarm '{}' ({}): {}{}{}{}\n", rules[r].name,
-                   runtime::to_string(rules[r].priority), alarms::to_string(v.state),
+                   models::to_string(rules[r].priority), alarms::to_string(v.state),
                    v.active ? fmt::format(", active for {:.1f} s", age) : "",
                    v.questionable ? ", questionable" : "", v.first_out ? ", first-out" : "");
     }

@@ -206,9 +206,9 @@ int cmd_render(std::span<char* const> args, char** argv) {
         const auto doi = session.doi().snapshot();
         const std::span<const float> relevance =
             doi ? std::span<const float>(doi->signals) : std::span<const float>();
-        QImage image = instruments::sdof::render_overview(
-            session.engine().model(), relevance, session.engine().data_time(), *size * dpr,
-            instruments::sdof::settings_from_project(session.project().sdof));
+        QImage image = instruments::sdof::render_overview(session.engine().model(), relevance,
+                                                          session.engine().data_time(), *size * dpr,
+                                                          session.project().sdof);
         image.setDevicePixelRatio(dpr);
         if (!image.save(QString::fromStdString(*out), "PNG")) {
             fmt::print(stderr, "fovea render: cannot write '{}'\n", *out);

@@ -182,7 +182,7 @@ int cmd_run(std::span<char* const> args) {
     }
     if (options.record_dir &&
         std::none_of(project->buses.begin(), project->buses.end(), [](const auto& b) {
-            return b.kind == runtime::BusConfig::Kind::SocketCan && b.record;
+            return b.kind == adapters::can::BusConfig::Kind::SocketCan && b.record;
         }))
         fmt::print(stderr, "fovea run: --record: '{}' has no live CAN bus to record\n",
                    cl->positional[0]);

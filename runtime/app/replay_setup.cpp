@@ -26,7 +26,7 @@ std::optional<adapters::can::LogSourceConfig> can_replay(const runtime::Project&
     for (const auto& bus : project.buses) {
         can::LogBus log_bus;
         log_bus.options.j1939 = bus.j1939;
-        if (bus.kind == runtime::BusConfig::Kind::Sim) {
+        if (bus.kind == adapters::can::BusConfig::Kind::Sim) {
             log_bus.interface = "*";
             auto db = adapters::sim::load_sim_dbc(
                 bus.dbc.empty() ? std::filesystem::path{} : bus.dbc.front(), diagnostics);

@@ -8,7 +8,7 @@
 namespace fovea::runtime::app {
 
 instruments::volume::ObjectStyle to_style(const instruments::volume::RenderVolume& rv, int object,
-                                          const runtime::VolumeStyleConfig& c) {
+                                          const models::volume::VolumeStyleConfig& c) {
     const auto mode = instruments::volume::parse_local_mode(c.mode);
     instruments::volume::ObjectStyle s = instruments::volume::default_style(
         rv, object, mode.value_or(instruments::volume::LocalMode::Dvr));
@@ -32,7 +32,7 @@ instruments::volume::ObjectStyle to_style(const instruments::volume::RenderVolum
     return s;
 }
 
-models::Expected<VolumeSetup, std::string> setup_volume(const runtime::VolumeConfig& config,
+models::Expected<VolumeSetup, std::string> setup_volume(const models::volume::VolumeConfig& config,
                                                         int threads) {
     instruments::volume::VolumeSource source;
     source.volume = config.file ? config.file->string() : fmt::format("phantom:{}", config.phantom);
@@ -55,7 +55,7 @@ models::Expected<VolumeSetup, std::string> setup_volume(const runtime::VolumeCon
         base.push_back(instruments::volume::default_style(vol, static_cast<int>(o),
                                                           instruments::volume::LocalMode::Dvr));
     setup.focus_context = std::make_unique<instruments::volume::FocusContext>(std::move(base));
-    for (const runtime::VolumeObjectConfig& o : config.objects) {
+    for (const models::volume::VolumeObjectConfig& o : config.objects) {
         const int index = vol.find_object(o.object);
         if (index < 0)
             return models::unexpected(

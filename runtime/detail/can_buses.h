@@ -18,7 +18,7 @@ namespace fovea::runtime::detail {
 // `record_dir`: where to record (the command line's --record, else [record] dir; none:
 // no recording). Errors (a DBC that does not load, a name taken) go to `diagnostics`.
 std::unique_ptr<adapters::Source> make_socketcan_source(
-    const BusConfig& bus, std::uint16_t bus_index, const Project& project,
+    const adapters::can::BusConfig& bus, std::uint16_t bus_index, const Project& project,
     const std::optional<std::filesystem::path>& record_dir, models::SignalRegistry& registry,
     models::Diagnostics& diagnostics);
 

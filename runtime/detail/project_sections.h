@@ -15,6 +15,24 @@
 
 namespace fovea::runtime::detail {
 
+// The settings types the sections fill, by their short names (loader-private).
+using adapters::can::BusConfig;
+using adapters::modbus::DeviceEntry;
+using adapters::modbus::PollEntry;
+using adapters::modbus::RegisterEntry;
+using alarms::AlarmConfig;
+using alarms::AlarmKind;
+using alarms::AlarmSettings;
+using alarms::SignalCondition;
+using doi::DoiSettings;
+using models::Location;
+using models::SignalConfig;
+using models::display::GroupConfig;
+using models::display::SdofSettings;
+using models::volume::VolumeConfig;
+using models::volume::VolumeObjectConfig;
+using models::volume::VolumeStyleConfig;
+
 struct LoadContext {
     std::string file;
     std::filesystem::path dir;
@@ -22,7 +40,9 @@ struct LoadContext {
 
     // Paths in a project are relative to the project file's folder.
     std::filesystem::path resolve(const std::string& path) const;
-    void error(const Location& at, std::string message) const;
+    void error(const Location& at, std::string message) const {
+        diagnostics.error(at, std::move(message));
+    }
 };
 
 // Names must be unique within their kind; the second one is the error, pointing back

@@ -36,7 +36,7 @@ std::string_view type_name(const toml::node& node) {
 
 }  // namespace
 
-Location location_of(const toml::source_region& region, const std::string& file) {
+models::Location location_of(const toml::source_region& region, const std::string& file) {
     return {file, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
 }
 
@@ -45,12 +45,12 @@ TomlReader::TomlReader(const toml::table& table, std::string what, const std::st
     : table_(table), what_(std::move(what)), file_(file), diagnostics_(diagnostics) {}
 
 void TomlReader::error(const toml::node& at, std::string message) {
-    const Location l = location_of(at.source(), file_);
+    const models::Location l = location_of(at.source(), file_);
     diagnostics_.error(l.file, l.line, l.column, std::move(message));
 }
 
 void TomlReader::error_here(std::string message) {
-    const Location l = where();
+    const models::Location l = where();
     diagnostics_.error(l.file, l.line, l.column, std::move(message));
 }
 
@@ -207,7 +207,7 @@ void TomlReader::finish() {
     for (auto&& [key, node] : table_) {
         if (used_.contains(key.str())) continue;
         std::vector<std::string_view> known(used_.begin(), used_.end());
-        const Location l = location_of(key.source(), file_);
+        const models::Location l = location_of(key.source(), file_);
         diagnostics_.error(l.file, l.line, l.column,
                            fmt::format("unknown key '{}' in {} (known keys: {})", key.str(), what_,
                                        fmt::join(known, ", ")));

@@ -17,7 +17,7 @@
 
 namespace fovea::runtime::detail {
 
-Location location_of(const toml::source_region& region, const std::string& file);
+models::Location location_of(const toml::source_region& region, const std::string& file);
 
 class TomlReader {
   public:
@@ -54,7 +54,7 @@ class TomlReader {
 
     void error(const toml::node& at, std::string message);
     void error_here(std::string message);  // at the table itself
-    Location where() const { return location_of(table_.source(), file_); }
+    models::Location where() const { return location_of(table_.source(), file_); }
     const std::string& what() const { return what_; }
     void rename(std::string what) { what_ = std::move(what); }
 

@@ -5,31 +5,33 @@
 
 namespace fovea::runtime::doi {
 
-layouts::FocusArea magic_lens(glm::vec2 pointer, const runtime::DoiSettings& settings) {
+layouts::FocusArea magic_lens(glm::vec2 pointer, const DoiSettings& settings) {
     return {pointer, static_cast<float>(settings.lens_inner_px),
             static_cast<float>(settings.lens_radius_px)};
 }
 
 using alarms::AlarmState;
-using runtime::AlarmPriority;
+using models::AlarmPriority;
 
 namespace {
 
-double priority_weight(AlarmPriority p) {
+double priority_weight(models::AlarmPriority p) {
     switch (p) {
-        case AlarmPriority::Critical:
+        case models::AlarmPriority::Critical:
             return 1.0;
-        case AlarmPriority::High:
+        case models::AlarmPriority::High:
             return 0.9;
-        case AlarmPriority::Medium:
+        case models::AlarmPriority::Medium:
             return 0.8;
-        case AlarmPriority::Low:
+        case models::AlarmPriority::Low:
             return 0.7;
+        case models::AlarmPriority::None:
+            return 0.0;
     }
     return 0.7;
 }
 
-double state_level(AlarmState s, const runtime::DoiSettings& d) {
+double state_level(AlarmState s, const DoiSettings& d) {
     switch (s) {
         case AlarmState::Unacknowledged:
             return d.unacknowledged;
@@ -44,7 +46,7 @@ double state_level(AlarmState s, const runtime::DoiSettings& d) {
 
 }  // namespace
 
-DoiEngine::DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_count,
+DoiEngine::DoiEngine(const DoiSettings& settings, std::size_t signal_count,
                      std::vector<GroupInfo> groups, const std::vector<alarms::Rule>& rules)
     : settings_(settings),
       groups_(std::move(groups)),
@@ -57,7 +59,7 @@ DoiEngine::DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_co
       signal_doi_(signal_count, 0.0f),
       group_doi_(groups_.size(), 0.0f) {
     for (const auto& r : rules) {
-        rule_signals_.push_back(r.signals);
+        rule_signals_.push_back(r.signal_ids);
         rule_priority_.push_back(r.priority);
     }
     for (std::uint32_t g = 0; g < groups_.size(); ++g)
@@ -65,8 +67,8 @@ DoiEngine::DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_co
             if (s < signal_count) groups_of_signal_[s].push_back(g);
 }
 
-float DoiEngine::alarm_interest(const alarms::AlarmView& v, AlarmPriority priority,
-                                std::int64_t t_ns, bool flood, const runtime::DoiSettings& d) {
+float DoiEngine::alarm_interest(const alarms::AlarmView& v, models::AlarmPriority priority,
+                                std::int64_t t_ns, bool flood, const DoiSettings& d) {
     double level = state_level(v.state, d);
     if (v.state == AlarmState::Normal && d.fade_ns > 0) {
         // Fading after return to normal, from the level the alarm had before.
@@ -98,9 +100,9 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
     // (region_weight at its centre).
     const layouts::FocusArea lens = magic_lens({focus.pointer_x, focus.pointer_y}, settings_);
     const bool has_region =
-        settings_.region != runtime::DoiSettings::Region::None && focus.viewport_width > 0;
+        settings_.region != DoiSettings::Region::None && focus.viewport_width > 0;
     const layouts::FocusArea region{
-        layouts::focus_point(settings_.region == runtime::DoiSettings::Region::Centre
+        layouts::focus_point(settings_.region == DoiSettings::Region::Centre
                                  ? layouts::FocusPlace::Centre
                                  : layouts::FocusPlace::GoldenCut,
                              {focus.viewport_width, focus.viewport_height}),

@@ -35,7 +35,7 @@
 #include "models/sample.h"
 #include "runtime/alarms/rule.h"
 #include "runtime/alarms/snapshot.h"
-#include "runtime/project.h"
+#include "runtime/doi/doi_settings.h"
 
 namespace fovea::runtime::doi {
 
@@ -58,7 +58,7 @@ struct FocusInput {
 };
 
 // The project's magic lens ([doi] lens_inner, lens_radius) around a pointer position.
-layouts::FocusArea magic_lens(glm::vec2 pointer, const runtime::DoiSettings& settings);
+layouts::FocusArea magic_lens(glm::vec2 pointer, const DoiSettings& settings);
 
 struct DoiSnapshot {
     std::int64_t t_ns = 0;
@@ -69,8 +69,8 @@ struct DoiSnapshot {
 
 class DoiEngine {
   public:
-    DoiEngine(const runtime::DoiSettings& settings, std::size_t signal_count,
-              std::vector<GroupInfo> groups, const std::vector<alarms::Rule>& rules);
+    DoiEngine(const DoiSettings& settings, std::size_t signal_count, std::vector<GroupInfo> groups,
+              const std::vector<alarms::Rule>& rules);
 
     // Targets from the inputs at data time t, then one smoothing step from the last call.
     void step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarms, bool flood,
@@ -84,17 +84,16 @@ class DoiEngine {
     std::shared_ptr<const DoiSnapshot> make_snapshot() const;
 
     // The sources, exposed for tests and for the GUI's legends.
-    static float alarm_interest(const alarms::AlarmView& view, runtime::AlarmPriority priority,
-                                std::int64_t t_ns, bool flood,
-                                const runtime::DoiSettings& settings);
+    static float alarm_interest(const alarms::AlarmView& view, models::AlarmPriority priority,
+                                std::int64_t t_ns, bool flood, const DoiSettings& settings);
 
   private:
     void smooth(std::vector<float>& value, const std::vector<float>& target, double dt_s) const;
 
-    runtime::DoiSettings settings_;
+    DoiSettings settings_;
     std::vector<GroupInfo> groups_;
     std::vector<std::vector<models::SignalId>> rule_signals_;
-    std::vector<runtime::AlarmPriority> rule_priority_;
+    std::vector<models::AlarmPriority> rule_priority_;
     std::vector<std::vector<std::uint32_t>> groups_of_signal_;
     std::vector<float> alarm_, pin_, spatial_;  // scratch: per signal, per signal, per group
     std::vector<float> signal_target_, group_target_, signal_doi_, group_doi_;

@@ -45,18 +45,18 @@ const Demo& demo() {
 }
 
 // The demo's rules plus, when `scaled`, a hi and a lo alarm on every signal.
-std::vector<runtime::AlarmConfig> rules_for(bool scaled) {
+std::vector<runtime::alarms::AlarmConfig> rules_for(bool scaled) {
     auto rules = demo().project.alarms;
     if (!scaled) return rules;
     for (const auto& info : demo().registry.all()) {
-        for (auto kind : {runtime::AlarmKind::Hi, runtime::AlarmKind::Lo}) {
-            runtime::AlarmConfig a;
-            a.name = info.name + (kind == runtime::AlarmKind::Hi ? ".hi" : ".lo");
+        for (auto kind : {runtime::alarms::AlarmKind::Hi, runtime::alarms::AlarmKind::Lo}) {
+            runtime::alarms::AlarmConfig a;
+            a.name = info.name + (kind == runtime::alarms::AlarmKind::Hi ? ".hi" : ".lo");
             a.kind = kind;
             a.signals = {info.name};
             const double span = std::isfinite(info.max - info.min) ? info.max - info.min : 100.0;
-            a.limit =
-                kind == runtime::AlarmKind::Hi ? info.max - 0.05 * span : info.min + 0.05 * span;
+            a.limit = kind == runtime::alarms::AlarmKind::Hi ? info.max - 0.05 * span
+                                                             : info.min + 0.05 * span;
             a.deadband = 0.01 * span;
             a.on_delay_ns = 500'000'000;
             rules.push_back(std::move(a));
@@ -71,7 +71,7 @@ struct Count final : runtime::alarms::JournalListener {
 };
 
 // Feeds the cycle as the engine would: batches of samples, a time callback per tick.
-std::uint64_t run_once(const std::vector<runtime::AlarmConfig>& configs, bool indexed) {
+std::uint64_t run_once(const std::vector<runtime::alarms::AlarmConfig>& configs, bool indexed) {
     const Demo& d = demo();
     auto rules = runtime::alarms::compile_rules(configs, d.registry);
     runtime::alarms::AlarmEngine engine(std::move(*rules), d.project.alarm_settings,

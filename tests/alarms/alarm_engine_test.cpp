@@ -7,15 +7,16 @@
 
 #include <thread>
 
+#include "runtime/project.h"
 #include "tests/alarms/harness.h"
 
 namespace fovea::runtime::alarms {
 namespace {
 
 using namespace fovea::runtime::alarms::testing;
+using alarms::AlarmKind;
 using models::Quality;
 using models::QualityReason;
-using runtime::AlarmKind;
 using Action = OperatorCommand::Action;
 
 // ---- delays ---------------------------------------------------------------------
@@ -138,11 +139,11 @@ TEST(RateOfChange, RaisesOnAFastRiseOverTheWindowAndIgnoresTheOtherDirection) {
     Harness h;
     const auto t = h.signal("temp");
     auto& up = h.rule("RisingFast", AlarmKind::RateOfChange, {"temp"}, 1.0);
-    up.direction = runtime::AlarmConfig::Direction::Rising;
+    up.direction = alarms::AlarmConfig::Direction::Rising;
     up.rate_window_ns = 1 * kS;
     up.deadband = 0.3;
     auto& down = h.rule("FallingFast", AlarmKind::RateOfChange, {"temp"}, 1.0);
-    down.direction = runtime::AlarmConfig::Direction::Falling;
+    down.direction = alarms::AlarmConfig::Direction::Falling;
     h.build();
     // Flat 0-5 s, rising 2/s 5-10 s, flat after.
     for (std::int64_t ms = 0; ms <= 15'000; ms += 100) {
@@ -222,12 +223,13 @@ TEST(Stale, ASignalThatNeverArrivesIsLostCommunicationAfterTheStaleTime) {
     (void)registry.add({.name = "clock", .expected_period_ns = 10 * kMs});
     (void)registry.add({.name = "oil", .expected_period_ns = 50 * kMs});
     runtime::Project project;  // stale_factor 3
-    runtime::AlarmConfig a;
+    alarms::AlarmConfig a;
     a.name = "OilSilent";
     a.kind = AlarmKind::Stale;
     a.signals = {"oil"};
     project.alarms.push_back(a);
-    auto created = AlarmEngine::create(project, registry);
+    auto created =
+        AlarmEngine::create(project.alarms, project.alarm_settings, project.stale_factor, registry);
     ASSERT_TRUE(created);
     AlarmEngine& engine = **created;
     Rows rows;
@@ -377,7 +379,7 @@ TEST(Suppression, ADesignConditionOnAnotherSignalHidesTheAlarmWithAHoldTime) {
     const auto oil = h.signal("oil_pressure");
     const auto rpm = h.signal("engine_speed");
     auto& a = h.rule("OilLow", AlarmKind::Lo, {"oil_pressure"}, 100.0);
-    a.suppress_when.push_back(when("engine_speed", runtime::SignalCondition::Op::Less, 400));
+    a.suppress_when.push_back(when("engine_speed", alarms::SignalCondition::Op::Less, 400));
     a.suppress_hold_ns = 3 * kS;
     h.build();
     h.feed(rpm, 0, 0);         // engine off: suppressed

@@ -79,7 +79,8 @@ DemoRun run_demo(std::int64_t batch_ns, AlarmEngineOptions options = {}, const A
     for (const auto& s : adapters::sim::demo_signals())
         ids.push_back(*registry.add(
             {std::string(s.name), std::string(s.unit), s.min, s.max, "vehicle", s.period_ns}));
-    auto created = AlarmEngine::create(*project, registry, options);
+    auto created = AlarmEngine::create(project->alarms, project->alarm_settings,
+                                       project->stale_factor, registry, options);
     EXPECT_TRUE(created) << created.error().str();
     AlarmEngine& alarms = **created;
     runtime::doi::DoiStage doi(*project, registry, alarms);

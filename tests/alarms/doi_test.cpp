@@ -7,7 +7,7 @@
 namespace fovea::runtime::doi {
 namespace {
 
-using runtime::AlarmPriority;
+using models::AlarmPriority;
 using runtime::alarms::AlarmState;
 using runtime::alarms::AlarmView;
 constexpr std::int64_t kS = 1'000'000'000;
@@ -22,9 +22,9 @@ AlarmView in_state(AlarmState s, AlarmState previous = AlarmState::Normal, std::
 }
 
 TEST(DoiAlarm, UnacknowledgedAboveReturnedAboveAcknowledgedAndHiddenIsNothing) {
-    const runtime::DoiSettings d;
+    const doi::DoiSettings d;
     auto doi = [&](AlarmState s) {
-        return DoiEngine::alarm_interest(in_state(s), AlarmPriority::Critical, 0, false, d);
+        return DoiEngine::alarm_interest(in_state(s), models::AlarmPriority::Critical, 0, false, d);
     };
     EXPECT_FLOAT_EQ(doi(AlarmState::Unacknowledged), 1.0f);
     EXPECT_FLOAT_EQ(doi(AlarmState::ReturnedUnacknowledged), 0.85f);
@@ -34,18 +34,18 @@ TEST(DoiAlarm, UnacknowledgedAboveReturnedAboveAcknowledgedAndHiddenIsNothing) {
     EXPECT_EQ(doi(AlarmState::SuppressedByDesign), 0.0f);
     EXPECT_EQ(doi(AlarmState::OutOfService), 0.0f);
     const AlarmView unack = in_state(AlarmState::Unacknowledged);
-    EXPECT_GT(DoiEngine::alarm_interest(unack, AlarmPriority::High, 0, false, d),
-              DoiEngine::alarm_interest(unack, AlarmPriority::Medium, 0, false, d));
-    EXPECT_GT(DoiEngine::alarm_interest(unack, AlarmPriority::Medium, 0, false, d),
-              DoiEngine::alarm_interest(unack, AlarmPriority::Low, 0, false, d));
+    EXPECT_GT(DoiEngine::alarm_interest(unack, models::AlarmPriority::High, 0, false, d),
+              DoiEngine::alarm_interest(unack, models::AlarmPriority::Medium, 0, false, d));
+    EXPECT_GT(DoiEngine::alarm_interest(unack, models::AlarmPriority::Medium, 0, false, d),
+              DoiEngine::alarm_interest(unack, models::AlarmPriority::Low, 0, false, d));
 }
 
 TEST(DoiAlarm, FadesLinearlyAfterReturnToNormal) {
-    runtime::DoiSettings d;
+    doi::DoiSettings d;
     d.fade_ns = 10 * kS;
     const AlarmView v = in_state(AlarmState::Normal, AlarmState::Acknowledged, 100 * kS);
     auto at = [&](std::int64_t t) {
-        return DoiEngine::alarm_interest(v, AlarmPriority::Critical, t, false, d);
+        return DoiEngine::alarm_interest(v, models::AlarmPriority::Critical, t, false, d);
     };
     EXPECT_FLOAT_EQ(at(100 * kS), 0.6f);
     EXPECT_FLOAT_EQ(at(105 * kS), 0.3f);
@@ -54,16 +54,17 @@ TEST(DoiAlarm, FadesLinearlyAfterReturnToNormal) {
 }
 
 TEST(DoiAlarm, DuringAFloodTheFirstOutStandsOut) {
-    const runtime::DoiSettings d;
+    const doi::DoiSettings d;
     AlarmView first = in_state(AlarmState::Acknowledged);
     first.first_out = true;
     const AlarmView other = in_state(AlarmState::Unacknowledged);
-    EXPECT_EQ(DoiEngine::alarm_interest(first, AlarmPriority::Low, 0, true, d), 1.0f);
-    EXPECT_FLOAT_EQ(DoiEngine::alarm_interest(other, AlarmPriority::Critical, 0, true, d), 0.7f);
+    EXPECT_EQ(DoiEngine::alarm_interest(first, models::AlarmPriority::Low, 0, true, d), 1.0f);
+    EXPECT_FLOAT_EQ(DoiEngine::alarm_interest(other, models::AlarmPriority::Critical, 0, true, d),
+                    0.7f);
 }
 
 TEST(DoiLens, FullInsideTheInnerRadiusNothingBeyondTheOuterSmoothBetween) {
-    const runtime::DoiSettings d;  // inner 48 px, radius 240 px
+    const doi::DoiSettings d;  // inner 48 px, radius 240 px
     const layouts::FocusArea lens = magic_lens({1000, 500}, d);
     auto at = [&](float distance) {
         return layouts::interest(lens, glm::vec2(1000 + distance, 500));
@@ -89,12 +90,12 @@ struct Board {
     Board() {
         runtime::alarms::Rule r;
         r.name = "CoolantHigh";
-        r.signals = {0};
-        r.priority = AlarmPriority::High;
+        r.signal_ids = {0};
+        r.priority = models::AlarmPriority::High;
         rules.push_back(r);
         groups = {{"engine", {0, 1}}, {"drive", {2, 3}}, {"gearbox", {3}}};
     }
-    DoiEngine engine(const runtime::DoiSettings& d = {}) const {
+    DoiEngine engine(const doi::DoiSettings& d = {}) const {
         return DoiEngine(d, 4, groups, rules);
     }
     std::vector<runtime::alarms::Rule> rules;
@@ -110,7 +111,7 @@ FocusInput screen() {
 
 TEST(DoiEngine, SourcesCombineWithMaxPerSignalAndPerGroup) {
     const Board board;
-    runtime::DoiSettings d;
+    doi::DoiSettings d;
     d.rise_ns = 0;  // no smoothing: the targets themselves
     d.max_rate = 1e9;
     DoiEngine e = board.engine(d);
@@ -134,8 +135,8 @@ TEST(DoiEngine, SourcesCombineWithMaxPerSignalAndPerGroup) {
 
 TEST(DoiEngine, TheFocusRegionFavoursGroupsNearTheGoldenSectionPoint) {
     const Board board;
-    runtime::DoiSettings d;
-    d.region = runtime::DoiSettings::Region::Golden;  // (382, 229) on 1000 x 600
+    doi::DoiSettings d;
+    d.region = doi::DoiSettings::Region::Golden;  // (382, 229) on 1000 x 600
     d.region_radius_px = 400;
     d.rise_ns = 0;
     d.max_rate = 1e9;

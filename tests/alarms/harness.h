@@ -19,9 +19,9 @@ constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;
 
 // "signal op value", as [[alarm]] suppress_when writes it.
-inline runtime::SignalCondition when(std::string signal, runtime::SignalCondition::Op op,
-                                     double value) {
-    runtime::SignalCondition c;
+inline alarms::SignalCondition when(std::string signal, alarms::SignalCondition::Op op,
+                                    double value) {
+    alarms::SignalCondition c;
     c.signal = std::move(signal);
     c.op = op;
     c.value = value;
@@ -38,9 +38,9 @@ class Harness {
     models::SignalId signal(const std::string& name, std::int64_t period_ns = 0) {
         return *registry.add({.name = name, .expected_period_ns = period_ns});
     }
-    runtime::AlarmConfig& rule(const std::string& name, runtime::AlarmKind kind,
-                               std::vector<std::string> signals, double limit = 0.0) {
-        runtime::AlarmConfig a;
+    alarms::AlarmConfig& rule(const std::string& name, alarms::AlarmKind kind,
+                              std::vector<std::string> signals, double limit = 0.0) {
+        alarms::AlarmConfig a;
         a.name = name;
         a.kind = kind;
         a.signals = std::move(signals);
@@ -48,8 +48,8 @@ class Harness {
         configs.push_back(std::move(a));
         return configs.back();
     }
-    void build(const runtime::AlarmSettings& settings = {},
-               std::vector<ShelvedRecord> restored = {}, AlarmEngineOptions options = {}) {
+    void build(const alarms::AlarmSettings& settings = {}, std::vector<ShelvedRecord> restored = {},
+               AlarmEngineOptions options = {}) {
         auto rules = compile_rules(configs, registry);
         ASSERT_TRUE(rules) << rules.error().str();
         engine = std::make_unique<AlarmEngine>(std::move(*rules), settings, registry.size(),
@@ -103,7 +103,7 @@ class Harness {
     }
 
     models::SignalRegistry registry;
-    std::vector<runtime::AlarmConfig> configs;
+    std::vector<alarms::AlarmConfig> configs;
     std::unique_ptr<AlarmEngine> engine;
     Rows journal;
 };

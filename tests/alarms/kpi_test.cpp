@@ -15,7 +15,7 @@ TEST(Kpi, AFloodBeginsAboveTenInTenMinutesEndsBelowFiveAndMarksTheFirstOut) {
     Harness h;
     for (int i = 0; i < 12; ++i) {
         h.signal(fmt::format("s{}", i));
-        h.rule(fmt::format("A{}", i), runtime::AlarmKind::Hi, {fmt::format("s{}", i)}, 1.0);
+        h.rule(fmt::format("A{}", i), alarms::AlarmKind::Hi, {fmt::format("s{}", i)}, 1.0);
     }
     h.build();
     for (int i = 0; i < 12; ++i)
@@ -55,7 +55,7 @@ TEST(Kpi, AFloodBeginsAboveTenInTenMinutesEndsBelowFiveAndMarksTheFirstOut) {
 TEST(Kpi, ChatteringIsThreeAnnunciationsWithinAMinuteAndEndsExactly) {
     Harness h;
     const auto id = h.signal("level");
-    h.rule("Chatty", runtime::AlarmKind::Hi, {"level"}, 1.0);
+    h.rule("Chatty", alarms::AlarmKind::Hi, {"level"}, 1.0);
     h.build();
     for (int k = 0; k < 3; ++k) {
         h.feed(id, k * 10 * kS, 2.0);
@@ -72,8 +72,8 @@ TEST(Kpi, ChatteringIsThreeAnnunciationsWithinAMinuteAndEndsExactly) {
 TEST(Kpi, StandingAlarmsAndTheirAgeInTheSnapshot) {
     Harness h;
     const auto id = h.signal("level");
-    h.rule("Stuck", runtime::AlarmKind::Hi, {"level"}, 1.0);
-    h.build(runtime::AlarmSettings{.standing_after_ns = 30 * kS});
+    h.rule("Stuck", alarms::AlarmKind::Hi, {"level"}, 1.0);
+    h.build(alarms::AlarmSettings{.standing_after_ns = 30 * kS});
     h.feed(id, 5 * kS, 2.0);
     h.tick(20 * kS);
     h.engine->publish();
@@ -87,7 +87,7 @@ TEST(Kpi, StandingAlarmsAndTheirAgeInTheSnapshot) {
 }
 
 TEST(Kpi, TheAverageRateIsPerWindowOfObservedTime) {
-    runtime::AlarmSettings settings;
+    alarms::AlarmSettings settings;
     KpiTracker k(settings, 1);
     std::vector<KpiEvent> events;
     k.observe(0);

@@ -92,19 +92,19 @@ signal = "oil_pressure"
     EXPECT_EQ(r->alarm_settings.flood_start, 20);
     EXPECT_EQ(r->alarm_settings.chatter_window_ns, 30'000'000'000);
     EXPECT_EQ(r->alarm_settings.kpi_window_ns, 300'000'000'000);
-    EXPECT_EQ(r->doi.region, DoiSettings::Region::Golden);
+    EXPECT_EQ(r->doi.region, doi::DoiSettings::Region::Golden);
     EXPECT_EQ(r->doi.fade_ns, 10'000'000'000);
     EXPECT_EQ(r->doi.max_rate, 4.0);
     ASSERT_EQ(r->alarms.size(), 3u);
-    EXPECT_EQ(r->alarms[0].direction, AlarmConfig::Direction::Rising);
+    EXPECT_EQ(r->alarms[0].direction, alarms::AlarmConfig::Direction::Rising);
     EXPECT_EQ(r->alarms[0].rate_window_ns, 5'000'000'000);
     EXPECT_EQ(r->alarms[1].bit, 1);
     ASSERT_EQ(r->alarms[1].suppress_when.size(), 2u);
     EXPECT_EQ(r->alarms[1].suppress_when[1].signal, "engine_speed");
-    EXPECT_EQ(r->alarms[1].suppress_when[1].op, SignalCondition::Op::LessEqual);
+    EXPECT_EQ(r->alarms[1].suppress_when[1].op, alarms::SignalCondition::Op::LessEqual);
     EXPECT_EQ(r->alarms[1].suppress_when[1].value, 400.0);
     EXPECT_TRUE(r->alarms[1].out_of_service);
-    EXPECT_EQ(r->alarms[2].kind, AlarmKind::BadQuality);
+    EXPECT_EQ(r->alarms[2].kind, alarms::AlarmKind::BadQuality);
     // The session resolves the suppression signals and builds the alarm engine.
     auto session = Session::create(*r, {});
     ASSERT_TRUE(session) << session.error().str();

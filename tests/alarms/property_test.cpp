@@ -25,8 +25,8 @@ TEST(NoActivationLost, EvenWhileShelvedSuppressedOrOutOfService) {
         Harness h;
         const auto x = h.signal("x");
         const auto gate = h.signal("gate");
-        auto& rule = h.rule("X", runtime::AlarmKind::Hi, {"x"}, 0.5);
-        rule.suppress_when.push_back(when("gate", runtime::SignalCondition::Op::Greater, 0.8));
+        auto& rule = h.rule("X", alarms::AlarmKind::Hi, {"x"}, 0.5);
+        rule.suppress_when.push_back(when("gate", alarms::SignalCondition::Op::Greater, 0.8));
         h.build();
         std::mt19937 rng(seed);
         std::uniform_real_distribution<double> unit(0.0, 1.0);

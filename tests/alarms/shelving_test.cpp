@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "runtime/project.h"
 #include "tests/alarms/harness.h"
 
 namespace fovea::runtime::alarms {
@@ -36,10 +37,10 @@ class ShelvingFile : public ::testing::Test {
     // One engine "run": a signal, one rule, shelving persisted to `file`.
     void build(Harness& h) {
         h.signal("temp");
-        h.rule("High", runtime::AlarmKind::Hi, {"temp"}, 100.0);
+        h.rule("High", alarms::AlarmKind::Hi, {"temp"}, 100.0);
         auto restored = load_shelving(file);
         ASSERT_TRUE(restored) << restored.error().str();
-        h.build(runtime::AlarmSettings{.shelving_file = file}, std::move(*restored));
+        h.build(alarms::AlarmSettings{.shelving_file = file}, std::move(*restored));
     }
     fs::path dir, file;
 };
@@ -125,7 +126,7 @@ TEST_F(ShelvingFile, AFileNamingAnAlarmTheProjectNoLongerHasIsAnError) {
     runtime::Project p;
     p.alarm_settings.shelving_file = file;
     models::SignalRegistry registry;
-    const auto created = AlarmEngine::create(p, registry);
+    const auto created = AlarmEngine::create(p.alarms, p.alarm_settings, p.stale_factor, registry);
     ASSERT_FALSE(created);
     EXPECT_NE(created.error().str().find("shelved alarm 'Gone' is not in the project any more"),
               std::string::npos);

@@ -18,14 +18,15 @@ TEST(AlarmThreads, GuiRequestsAndSnapshotsRaceFreeWithTheEngineThread) {
     models::SignalRegistry registry;
     (void)registry.add({.name = "temp"});
     runtime::Project project;
-    runtime::AlarmConfig hi;
+    alarms::AlarmConfig hi;
     hi.name = "High";
-    hi.kind = runtime::AlarmKind::Hi;
+    hi.kind = alarms::AlarmKind::Hi;
     hi.signals = {"temp"};
     hi.limit = 100;
     project.alarms.push_back(hi);
     project.groups.push_back({{}, "engine", "Engine", {"temp"}, "", {}});
-    auto created = AlarmEngine::create(project, registry);
+    auto created =
+        AlarmEngine::create(project.alarms, project.alarm_settings, project.stale_factor, registry);
     ASSERT_TRUE(created);
     AlarmEngine& engine = **created;
     runtime::doi::DoiStage doi(project, registry, engine);

@@ -16,7 +16,7 @@
 namespace fovea::runtime::app::gui {
 namespace {
 
-using runtime::alarms::AlarmPriority;
+using models::AlarmPriority;
 using runtime::alarms::AlarmState;
 using namespace testing;
 

@@ -54,7 +54,8 @@ struct Inputs {
     std::vector<std::vector<models::Sample>> histories;
     std::int64_t now = kNow;
 
-    Inputs& add(double value, models::Quality q = {}, AlarmPriority alarm = AlarmPriority::None,
+    Inputs& add(double value, models::Quality q = {},
+                models::AlarmPriority alarm = models::AlarmPriority::None,
                 bool unacknowledged = false) {
         sources.push_back({value, q, alarm, unacknowledged, {}});
         histories.emplace_back();

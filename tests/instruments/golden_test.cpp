@@ -91,7 +91,7 @@ TEST(InstrumentKinds, LedHasTwoStatesThatDifferInShapeAndText) {
     Inputs ok;
     ok.add(50).add(51);
     Inputs fault;
-    fault.add(50).add(51, {}, AlarmPriority::High);
+    fault.add(50).add(51, {}, models::AlarmPriority::High);
     const QImage ok_img = draw(ok_led, ok);
     const QImage fault_img = draw(ok_led, fault);
     EXPECT_GOLDEN("kind_led_ok", ok_img);
@@ -183,7 +183,7 @@ TEST(MultiInstruments, MultiBarAndMultiGaugeShowADeviatingSensor) {
                                          source("RL", "km/h", 0, 160),
                                          source("RR", "km/h", 0, 160)};
     Inputs in;
-    in.add(82).add(83).add(58, {}, AlarmPriority::Medium).add(82.5);
+    in.add(82).add(83).add(58, {}, models::AlarmPriority::Medium).add(82.5);
     Instrument multibar(spec(Kind::MultiBar, "Wheel speeds", wheels));
     Instrument multigauge(spec(Kind::MultiGauge, "Wheel speeds", wheels));
     EXPECT_GOLDEN("multi_bar", draw(multibar, in));
@@ -247,9 +247,10 @@ TEST(QualityOverlay, OneBadSourceOfAMultiBarIsHatchedAlone) {
 }
 
 TEST(AlarmCue, EachPriorityHasItsColourAndShapeAndFlashesUntilAcknowledged) {
-    for (const auto& [name, priority] :
-         {std::pair{"critical", AlarmPriority::Critical}, std::pair{"high", AlarmPriority::High},
-          std::pair{"medium", AlarmPriority::Medium}, std::pair{"low", AlarmPriority::Low}}) {
+    for (const auto& [name, priority] : {std::pair{"critical", models::AlarmPriority::Critical},
+                                         std::pair{"high", models::AlarmPriority::High},
+                                         std::pair{"medium", models::AlarmPriority::Medium},
+                                         std::pair{"low", models::AlarmPriority::Low}}) {
         Instrument numeric(spec(Kind::Numeric, "Coolant", {source("c", "°C", 40, 130)}));
         Inputs in;
         in.add(118, {}, priority);
@@ -259,7 +260,7 @@ TEST(AlarmCue, EachPriorityHasItsColourAndShapeAndFlashesUntilAcknowledged) {
     }
     Instrument bar(spec(Kind::Bar, "Coolant", {source("c", "°C", 40, 130)}, no_history()));
     Inputs lit;
-    lit.add(118, {}, AlarmPriority::Critical, true);
+    lit.add(118, {}, models::AlarmPriority::Critical, true);
     Inputs dark = lit;
     dark.now = kNow + 500'000'000;  // the other half of the 1 Hz flash
     const QImage a = draw(bar, lit), b = draw(bar, dark);

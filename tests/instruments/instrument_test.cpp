@@ -58,14 +58,14 @@ TEST(DirtyTracking, OnlyAChangedInputNeedsARepaint) {
     in.sources[0].quality = Quality::uncertain(QualityReason::Stale);
     EXPECT_TRUE(numeric.needs_repaint(in.frame()));
     in.sources[0].quality = {};
-    in.sources[0].alarm = AlarmPriority::Low;
+    in.sources[0].alarm = models::AlarmPriority::Low;
     EXPECT_TRUE(numeric.needs_repaint(in.frame()));
 }
 
 TEST(DirtyTracking, AnUnacknowledgedAlarmRepaintsAtEachFlashPhase) {
     Instrument numeric(spec(Kind::Numeric, "Coolant", {source("c", "°C", 40, 130)}));
     Inputs in;
-    in.add(118, {}, AlarmPriority::High, true);
+    in.add(118, {}, models::AlarmPriority::High, true);
     (void)draw(numeric, in);
     in.now += 100'000'000;
     EXPECT_FALSE(numeric.needs_repaint(in.frame()));
@@ -128,13 +128,13 @@ TEST(HistorySampling, BadSamplesLeaveAHole) {
 TEST(Collective, MeanOfUsableSourcesWorstQualityHighestAlarm) {
     Inputs in;
     in.add(10)
-        .add(20, Quality::uncertain(QualityReason::Stale), AlarmPriority::Low)
+        .add(20, Quality::uncertain(QualityReason::Stale), models::AlarmPriority::Low)
         .add(999, Quality::bad(QualityReason::SensorFailure))
-        .add(30, {}, AlarmPriority::High, true);
+        .add(30, {}, models::AlarmPriority::High, true);
     const auto c = detail::collect(in.frame().sources, ValidRange{0, 25, ""});
     EXPECT_DOUBLE_EQ(c.value, 20.0);  // the bad 999 is left out
     EXPECT_TRUE(c.quality.is_bad());
-    EXPECT_EQ(c.alarm, AlarmPriority::High);
+    EXPECT_EQ(c.alarm, models::AlarmPriority::High);
     EXPECT_TRUE(c.unacknowledged);
     EXPECT_FALSE(c.in_valid_range);  // 30 is above 25
     EXPECT_FALSE(c.ok());
@@ -222,8 +222,8 @@ TEST(Robustness, EveryKindPaintsAnyInputAtAnySize) {
             for (const QSizeF& size : sizes)
                 for (double dpr : {1.0, 2.0}) {
                     Inputs in;
-                    in.add(v, Quality::bad(QualityReason::DeviceFailure), AlarmPriority::Critical,
-                           true)
+                    in.add(v, Quality::bad(QualityReason::DeviceFailure),
+                           models::AlarmPriority::Critical, true)
                         .add(v, Quality::uncertain(QualityReason::Stale))
                         .with_history(history_of([v](double ago) { return v * ago; }));
                     const QImage img = draw(inst, in, dpr, size);

@@ -23,7 +23,10 @@ GroupSpec wheel_group(std::vector<Level> levels = {}) {
 
 Inputs wheel_inputs(double rl = 58) {
     Inputs in;
-    in.add(82).add(83).add(rl, {}, rl < 70 ? AlarmPriority::Medium : AlarmPriority::None).add(82.5);
+    in.add(82)
+        .add(83)
+        .add(rl, {}, rl < 70 ? models::AlarmPriority::Medium : models::AlarmPriority::None)
+        .add(82.5);
     return in;
 }
 

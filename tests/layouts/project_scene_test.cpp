@@ -45,26 +45,26 @@ TEST_F(SceneProject, CameraAndLayoutTablesAreRead) {
         "projection = \"orthographic\"\ndistance = 7.5\ntarget = [0, 0.5, 1]\n"
         "[layout]\nfill = 0.3\nmin_distance = 10\nhysteresis = 0.1\ndoi_caps_level = false\n"));
     ASSERT_TRUE(r) << r.error().str();
-    EXPECT_DOUBLE_EQ(r->camera.azimuth_deg, 120.0);
-    EXPECT_DOUBLE_EQ(r->camera.elevation_deg, -10.0);
-    EXPECT_DOUBLE_EQ(r->camera.fov_deg, 50.0);
-    EXPECT_TRUE(r->camera.orthographic);
-    EXPECT_EQ(r->camera.distance, 7.5);
+    EXPECT_FLOAT_EQ(r->camera.azimuth_deg, 120.0f);
+    EXPECT_FLOAT_EQ(r->camera.elevation_deg, -10.0f);
+    EXPECT_FLOAT_EQ(r->camera.fov_y_deg, 50.0f);
+    EXPECT_EQ(r->camera.projection, models::scene::Projection::Orthographic);
+    EXPECT_EQ(r->camera.distance, 7.5f);
     ASSERT_TRUE(r->camera.target.has_value());
-    EXPECT_DOUBLE_EQ((*r->camera.target)[2], 1.0);
-    EXPECT_DOUBLE_EQ(r->layout.fill, 0.3);
-    EXPECT_DOUBLE_EQ(r->layout.min_distance_px, 10.0);
-    EXPECT_DOUBLE_EQ(r->layout.hysteresis, 0.1);
-    EXPECT_FALSE(r->layout.doi_caps_level);
+    EXPECT_FLOAT_EQ(r->camera.target->z, 1.0f);
+    EXPECT_FLOAT_EQ(r->layout.lod.fill, 0.3f);
+    EXPECT_FLOAT_EQ(r->layout.spring.min_distance, 10.0f);
+    EXPECT_FLOAT_EQ(r->layout.lod.hysteresis, 0.1f);
+    EXPECT_FALSE(r->layout.lod.cap_by_doi);
 }
 
 TEST_F(SceneProject, DefaultsWithoutTheTables) {
     const auto r = load_project(write("p.toml", "[project]\nname = \"x\"\n"));
     ASSERT_TRUE(r) << r.error().str();
-    EXPECT_DOUBLE_EQ(r->camera.azimuth_deg, 35.0);
-    EXPECT_FALSE(r->camera.orthographic);
+    EXPECT_FLOAT_EQ(r->camera.azimuth_deg, 35.0f);
+    EXPECT_EQ(r->camera.projection, models::scene::Projection::Perspective);
     EXPECT_FALSE(r->camera.distance.has_value());
-    EXPECT_DOUBLE_EQ(r->layout.fill, 0.4);
+    EXPECT_FLOAT_EQ(r->layout.lod.fill, 0.4f);
 }
 
 TEST_F(SceneProject, BadValuesNameTheirPlace) {

@@ -1,6 +1,8 @@
 fovea_add_test(runtime_tests
   SOURCES engine_test.cpp ingest_queue_test.cpp project_groups_test.cpp project_test.cpp sample_csv_test.cpp
+    project_writer_test.cpp
   LIBS fovea::engine)
+target_compile_definitions(runtime_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The engine's threads and queue under ThreadSanitizer.
 fovea_add_tsan_test(runtime_tsan_tests

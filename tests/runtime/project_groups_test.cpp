@@ -12,7 +12,7 @@ namespace fovea::runtime {
 namespace {
 
 namespace fs = std::filesystem;
-namespace in = fovea::instruments;
+namespace in = fovea::models::display;
 
 class GroupKeys : public ::testing::Test {
   protected:
@@ -56,7 +56,7 @@ valid_message = "wheel speed implausible"
 levels = ["led", { kind = "numeric", base = "hex", digits = 4, scale = true }, "multibar", "bars"]
 )");
     ASSERT_TRUE(r) << r.error().str();
-    const GroupConfig& g = r->groups.at(0);
+    const models::display::GroupConfig& g = r->groups.at(0);
     EXPECT_EQ(g.levels, (std::vector<std::string>{"led", "numeric", "multibar", "bars"}));
     ASSERT_EQ(g.lod.size(), 4u);
     EXPECT_EQ(g.lod[1].level.kind, in::Kind::Numeric);

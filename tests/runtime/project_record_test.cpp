@@ -50,10 +50,10 @@ TEST_F(RecordSection, DefaultsWhenAbsent) {
     const auto p = load_project(write(kBus));
     ASSERT_TRUE(p) << p.error().str();
     EXPECT_FALSE(p->record.dir);
-    EXPECT_EQ(p->record.flush_ns, 1'000'000'000);
-    EXPECT_EQ(p->record.rotate_bytes, 0u);
-    EXPECT_EQ(p->record.rotate_ns, 0);
-    EXPECT_FALSE(p->record.sync);
+    EXPECT_EQ(p->record.recorder.flush_ns, 1'000'000'000);
+    EXPECT_EQ(p->record.recorder.rotate_bytes, 0u);
+    EXPECT_EQ(p->record.recorder.rotate_ns, 0);
+    EXPECT_FALSE(p->record.recorder.sync);
     ASSERT_EQ(p->buses.size(), 1u);
     EXPECT_TRUE(p->buses[0].record);
 }
@@ -67,20 +67,20 @@ TEST_F(RecordSection, ReadsEveryKeyWithUnitsAndResolvesTheFolder) {
     ASSERT_TRUE(p) << p.error().str();
     ASSERT_TRUE(p->record.dir);
     EXPECT_EQ(*p->record.dir, dir_ / "rec");
-    EXPECT_EQ(p->record.flush_ns, 250'000'000);
-    EXPECT_EQ(p->record.rotate_bytes, 1572864u);
-    EXPECT_EQ(p->record.rotate_ns, 600'000'000'000);
-    EXPECT_TRUE(p->record.sync);
+    EXPECT_EQ(p->record.recorder.flush_ns, 250'000'000);
+    EXPECT_EQ(p->record.recorder.rotate_bytes, 1572864u);
+    EXPECT_EQ(p->record.recorder.rotate_ns, 600'000'000'000);
+    EXPECT_TRUE(p->record.recorder.sync);
     EXPECT_FALSE(p->buses[0].record);
 }
 
 TEST_F(RecordSection, SizeAsBytesOrDecimalUnits) {
     auto p = load_project(write(std::string(kBus) + "[record]\nrotate_size = 65536\n"));
     ASSERT_TRUE(p) << p.error().str();
-    EXPECT_EQ(p->record.rotate_bytes, 65536u);
+    EXPECT_EQ(p->record.recorder.rotate_bytes, 65536u);
     p = load_project(write(std::string(kBus) + "[record]\nrotate_size = \"64MB\"\n"));
     ASSERT_TRUE(p) << p.error().str();
-    EXPECT_EQ(p->record.rotate_bytes, 64'000'000u);
+    EXPECT_EQ(p->record.recorder.rotate_bytes, 64'000'000u);
 }
 
 TEST_F(RecordSection, BadValuesAreLocatedErrors) {

@@ -50,7 +50,7 @@ TEST_F(ProjectFile, LoadsAMinimalProject) {
     EXPECT_EQ(r->name, "x");
     EXPECT_EQ(r->history_ns, 60'000'000'000);
     ASSERT_EQ(r->buses.size(), 1u);
-    EXPECT_EQ(r->buses[0].kind, BusConfig::Kind::Sim);
+    EXPECT_EQ(r->buses[0].kind, adapters::can::BusConfig::Kind::Sim);
     EXPECT_EQ(r->buses[0].where.line, 4);
 }
 

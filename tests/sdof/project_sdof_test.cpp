@@ -43,18 +43,18 @@ passes = 2
 reduce_above = 0
 )"));
     ASSERT_TRUE(p) << p.error().str();
-    const SdofConfig& s = p->sdof;
+    const models::display::SdofSettings& s = p->sdof;
     EXPECT_TRUE(s.present);
     EXPECT_TRUE(s.board);
-    EXPECT_DOUBLE_EQ(s.threshold, 0.6);
-    EXPECT_DOUBLE_EQ(s.step, 3.0);
-    EXPECT_DOUBLE_EQ(s.max_blur, 14.5);
+    EXPECT_FLOAT_EQ(s.blur.threshold, 0.6f);
+    EXPECT_FLOAT_EQ(s.blur.step, 3.0f);
+    EXPECT_FLOAT_EQ(s.blur.max_blur, 14.5f);
     EXPECT_EQ(s.transition_ns, 250'000'000);
     EXPECT_FALSE(s.auto_focus);
     EXPECT_EQ(s.auto_focus_after_ns, 30'000'000'000);
     EXPECT_EQ(s.window_ns, 120'000'000'000);
     EXPECT_EQ(s.passes, 2);
-    EXPECT_DOUBLE_EQ(s.reduce_above, 0.0);
+    EXPECT_FLOAT_EQ(s.reduce_above, 0.0f);
     EXPECT_EQ(s.where.line, 1);
 }
 

@@ -25,6 +25,8 @@
 namespace fovea::instruments::sdof {
 namespace {
 
+using models::display::SdofSettings;
+
 constexpr std::int64_t kS = 1'000'000'000;
 constexpr std::int64_t kMs = 1'000'000;
 
@@ -78,21 +80,16 @@ std::vector<float> doi(std::size_t n) {
 
 const QSize kSize(800, 450);
 
-TEST(SdofSettings, CopiesEveryKeyOfTheProjectsSdofSection) {
-    // Defaults agree with the loader's, so a project without [sdof] looks the same.
-    const SdofSettings defaults = settings_from_project(runtime::SdofConfig{});
-    const SdofSettings mine;
-    EXPECT_EQ(defaults.enabled, mine.enabled);
-    EXPECT_EQ(defaults.board, mine.board);
-    EXPECT_EQ(defaults.blur.threshold, mine.blur.threshold);
-    EXPECT_EQ(defaults.blur.step, mine.blur.step);
-    EXPECT_EQ(defaults.blur.max_blur, mine.blur.max_blur);
-    EXPECT_EQ(defaults.transition_ns, mine.transition_ns);
-    EXPECT_EQ(defaults.auto_focus, mine.auto_focus);
-    EXPECT_EQ(defaults.auto_focus_after_ns, mine.auto_focus_after_ns);
-    EXPECT_EQ(defaults.window_ns, mine.window_ns);
-    EXPECT_EQ(defaults.passes, mine.passes);
-    EXPECT_EQ(defaults.reduce_above, mine.reduce_above);
+TEST(SdofSettings, TheModuleRunsOnTheProjectsSdofSection) {
+    // The blur function's defaults are the [sdof] ones, so a project without [sdof]
+    // looks the same as one that writes the defaults.
+    const BlurFunction defaults = blur_function(SdofSettings{});
+    const BlurFunction mine;
+    EXPECT_EQ(defaults.threshold, mine.threshold);
+    EXPECT_EQ(defaults.step, mine.step);
+    EXPECT_EQ(defaults.max_blur, mine.max_blur);
+    EXPECT_EQ(defaults.slope, mine.slope);
+    EXPECT_EQ(runtime::Project{}.sdof, SdofSettings{});
 
     const auto file = std::filesystem::temp_directory_path() / "fovea_sdof_settings_test.toml";
     std::ofstream(file)
@@ -101,13 +98,14 @@ TEST(SdofSettings, CopiesEveryKeyOfTheProjectsSdofSection) {
            "auto_focus_after = \"30s\"\nwindow = \"2min\"\npasses = 2\nreduce_above = 0\n";
     const auto p = runtime::load_project(file);
     ASSERT_TRUE(p) << p.error().str();
-    const SdofSettings s = settings_from_project(p->sdof);
+    const SdofSettings& s = p->sdof;
     EXPECT_FALSE(s.enabled);
     EXPECT_TRUE(s.board);
-    EXPECT_FLOAT_EQ(s.blur.threshold, 0.6f);
-    EXPECT_FLOAT_EQ(s.blur.step, 3.0f);
-    EXPECT_FLOAT_EQ(s.blur.max_blur, 14.5f);
-    EXPECT_EQ(s.blur.slope, 0.0f);  // derived
+    const BlurFunction blur = blur_function(s);
+    EXPECT_FLOAT_EQ(blur.threshold, 0.6f);
+    EXPECT_FLOAT_EQ(blur.step, 3.0f);
+    EXPECT_FLOAT_EQ(blur.max_blur, 14.5f);
+    EXPECT_EQ(blur.slope, 0.0f);  // derived
     EXPECT_EQ(s.transition_ns, 250 * kMs);
     EXPECT_FALSE(s.auto_focus);
     EXPECT_EQ(s.auto_focus_after_ns, 30 * kS);
@@ -151,7 +149,7 @@ TEST(SignalOverview, OneTilePerSignalInIdOrderFocusSharpContextBlurred) {
                          .relevance = d[id]});
     }
     OverviewRenderer renderer;
-    const QImage by_hand = renderer.render(tiles, settings().blur, {},
+    const QImage by_hand = renderer.render(tiles, blur_function(settings()), {},
                                            {.width = 800, .height = 450, .now_ns = 95 * kS});
     EXPECT_EQ(img, by_hand);
     EXPECT_SDOF_GOLDEN("model_overview", img);
@@ -225,13 +223,13 @@ TEST(SignalOverview, TicksAnimateBlurAndAutoFocusSharpensAfterIdleTime) {
     SignalOverview overview(plant.model(), settings());
     overview.update(d, 60 * kS, 0, kSize);
     EXPECT_FALSE(overview.animating());  // first tick: at the targets
-    EXPECT_FLOAT_EQ(overview.blur()[0], settings().blur(0.3f));
+    EXPECT_FLOAT_EQ(overview.blur()[0], blur_function(settings())(0.3f));
     d[0] = 1.0f;  // signal 0 comes into focus
     overview.update(d, 60 * kS, 100 * kMs, kSize);
     EXPECT_TRUE(overview.animating());
     overview.update(d, 60 * kS, 300 * kMs, kSize);
     EXPECT_GT(overview.blur()[0], 0.0f);
-    EXPECT_LT(overview.blur()[0], settings().blur(0.3f));
+    EXPECT_LT(overview.blur()[0], blur_function(settings())(0.3f));
     overview.update(d, 60 * kS, 500 * kMs, kSize);
     EXPECT_EQ(overview.blur()[0], 0.0f);
     EXPECT_FALSE(overview.animating());
@@ -249,10 +247,9 @@ TEST(SignalOverview, ALiveTickPaintsAtMostItsBudgetFocusFirstAndCatchesUp) {
     Plant plant;
     plant.run_until(60 * kS);
     auto d = doi(plant.size());
-    SdofSettings s = settings();
-    s.repaint_per_tick = 6;
     d.back() = 0.95f;  // in focus and last in id order: painted first all the same
-    SignalOverview overview(plant.model(), s);
+    SignalOverview overview(plant.model(), settings());
+    overview.set_repaint_per_tick(6);
     overview.update(d, 60 * kS, 0, kSize);
     EXPECT_EQ(overview.tiles_painted(), plant.size());  // tiles without a picture: all
     // Every tile changes (a second of new data); focus is painted first.
@@ -267,7 +264,8 @@ TEST(SignalOverview, ALiveTickPaintsAtMostItsBudgetFocusFirstAndCatchesUp) {
     for (; ticks < 20 && !overview.reused_frame(); ++ticks)
         last = overview.update(d, 61 * kS, (2 + ticks) * 16 * kMs, kSize);
     EXPECT_EQ(ticks, 1 + (plant.size() - 6 + 5) / 6);
-    SignalOverview fresh(plant.model(), s);
+    SignalOverview fresh(plant.model(), settings());
+    fresh.set_repaint_per_tick(6);
     const QImage all = fresh.update(d, 61 * kS, 0, kSize);
     EXPECT_EQ(last, all);
     EXPECT_EQ(first.copy(focus), all.copy(focus));  // focus was up to date at once

@@ -62,7 +62,7 @@ Detection detect_deviation(const Rule& rule, bool active, const std::vector<Sign
     // The redundant sets are small (a handful of sensors): a stack buffer and a sort.
     std::array<double, 16> buffer{};
     std::vector<double> heap;
-    const std::size_t n = rule.signals.size();
+    const std::size_t n = rule.signal_ids.size();
     double* values = buffer.data();
     if (n > buffer.size()) {
         heap.resize(n);
@@ -70,13 +70,13 @@ Detection detect_deviation(const Rule& rule, bool active, const std::vector<Sign
     }
     bool usable = true;
     for (std::size_t i = 0; i < n; ++i) {
-        const SignalState& in = signals[rule.signals[i]];
+        const SignalState& in = signals[rule.signal_ids[i]];
         d.quality = worse(d.quality, in.current());
         usable = usable && !unusable(in);
         values[i] = in.value;
     }
     d.questionable = !d.quality.is_good();
-    d.signal = rule.signals.front();
+    d.signal = rule.signal_ids.front();
     if (!usable) {
         d.verdict = Verdict::Hold;
         return d;
@@ -97,7 +97,7 @@ Detection detect_deviation(const Rule& rule, bool active, const std::vector<Sign
         const double deviation = std::abs(values[i] - median);
         if (deviation > worst) {
             worst = deviation;
-            d.signal = rule.signals[i];
+            d.signal = rule.signal_ids[i];
         }
     }
     d.value = worst;
@@ -111,7 +111,7 @@ Detection detect_deviation(const Rule& rule, bool active, const std::vector<Sign
 Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& signals,
                  const RateHistory* rate) {
     if (rule.kind == AlarmKind::Deviation) return detect_deviation(rule, active, signals);
-    const models::SignalId id = rule.signals.front();
+    const models::SignalId id = rule.signal_ids.front();
     const SignalState& in = signals[id];
     Detection d = from_input(in, id);
     auto verdict = [](bool on) { return on ? Verdict::Active : Verdict::Inactive; };
@@ -151,10 +151,10 @@ Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& 
             d.verdict = verdict(below(v, rule.limit, rule.deadband, active));
             break;
         case AlarmKind::State:
-            if (rule.bit >= 0) {
+            if (rule.bit) {
                 const auto bits =
                     static_cast<std::uint64_t>(static_cast<std::int64_t>(std::llround(v)));
-                d.verdict = verdict(((bits >> rule.bit) & 1u) != 0);
+                d.verdict = verdict(((bits >> *rule.bit) & 1u) != 0);
             } else {
                 d.verdict =
                     verdict(std::abs(v - rule.limit) <= 1e-9 * std::max(1.0, std::abs(rule.limit)));
@@ -167,10 +167,10 @@ Detection detect(const Rule& rule, bool active, const std::vector<SignalState>& 
                 break;
             }
             d.value = *r;
-            const double signed_rate =
-                rule.direction == runtime::AlarmConfig::Direction::Rising    ? *r
-                : rule.direction == runtime::AlarmConfig::Direction::Falling ? -*r
-                                                                             : std::abs(*r);
+            const double signed_rate = rule.direction == AlarmConfig::Direction::Rising ? *r
+                                       : rule.direction == AlarmConfig::Direction::Falling
+                                           ? -*r
+                                           : std::abs(*r);
             d.verdict = verdict(above(signed_rate, rule.limit, rule.deadband, active));
             break;
         }

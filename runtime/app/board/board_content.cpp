@@ -20,7 +20,7 @@ std::pair<double, double> scale_range(double min, double max) {
 
 }  // namespace
 
-instruments::GroupSpec group_spec(const runtime::GroupConfig& group,
+instruments::GroupSpec group_spec(const models::display::GroupConfig& group,
                                   const models::SignalRegistry& registry) {
     instruments::GroupSpec spec;
     spec.caption = group.caption.empty() ? group.name : group.caption;
@@ -38,7 +38,7 @@ instruments::GroupSpec group_spec(const runtime::GroupConfig& group,
         spec.sources.push_back(std::move(source));
     }
     for (const auto& level : group.lod) spec.levels.push_back(level.level);
-    if (spec.levels.empty()) spec.levels = instruments::default_levels(spec.sources.size());
+    if (spec.levels.empty()) spec.levels = models::display::default_levels(spec.sources.size());
     return spec;
 }
 
@@ -66,10 +66,7 @@ models::Expected<BoardContent, models::Diagnostics> build_board_content(
                                 name));
         }
         for (const auto& a : project.anchors)
-            if (a.name == g.anchor)
-                group.anchor =
-                    glm::vec3(static_cast<float>(a.position[0]), static_cast<float>(a.position[1]),
-                              static_cast<float>(a.position[2]));
+            if (a.name == g.anchor) group.anchor = a.position;
         auto spec = group_spec(g, registry);
         for (const auto& level : spec.levels)
             group.history_ns = std::max(group.history_ns, level.options.history_ns);

@@ -38,7 +38,7 @@ struct BoardContent {
 
 // The instrument description of a group: its keys, with the signal registry's unit
 // and range where the group names none.
-instruments::GroupSpec group_spec(const runtime::GroupConfig& group,
+instruments::GroupSpec group_spec(const models::display::GroupConfig& group,
                                   const models::SignalRegistry& registry);
 
 // Fails with located errors when the 3D model cannot be read or a group names an

@@ -5,20 +5,6 @@
 
 namespace fovea::runtime::app::board {
 
-instruments::AlarmPriority to_instrument_priority(runtime::AlarmPriority p) {
-    switch (p) {
-        case runtime::AlarmPriority::Critical:
-            return instruments::AlarmPriority::Critical;
-        case runtime::AlarmPriority::High:
-            return instruments::AlarmPriority::High;
-        case runtime::AlarmPriority::Medium:
-            return instruments::AlarmPriority::Medium;
-        case runtime::AlarmPriority::Low:
-            return instruments::AlarmPriority::Low;
-    }
-    return instruments::AlarmPriority::None;
-}
-
 BoardInputs::BoardInputs(const BoardContent& content) : content_(content) {
     sources_.resize(content.groups.size());
     histories_.resize(content.groups.size());
@@ -31,7 +17,7 @@ BoardInputs::BoardInputs(const BoardContent& content) : content_(content) {
 void BoardInputs::gather(const models::ProcessModel& model, const alarms::AlarmSnapshot* alarms,
                          std::span<const alarms::Rule> rules, std::int64_t now_ns) {
     now_ns_ = now_ns;
-    alarm_by_signal_.assign(model.size(), instruments::AlarmPriority::None);
+    alarm_by_signal_.assign(model.size(), models::AlarmPriority::None);
     unacknowledged_by_signal_.assign(model.size(), 0);
     if (alarms) {
         const std::size_t n = std::min(alarms->alarms.size(), rules.size());
@@ -41,15 +27,15 @@ void BoardInputs::gather(const models::ProcessModel& model, const alarms::AlarmS
                                state == alarms::AlarmState::Acknowledged ||
                                state == alarms::AlarmState::ReturnedUnacknowledged;
             if (!shown) continue;
-            const auto priority = to_instrument_priority(rules[a].priority);
+            const models::AlarmPriority priority = rules[a].priority;
             const bool unack = state != alarms::AlarmState::Acknowledged;
             // A deviation alarm is about the one sensor that left the others: mark that one.
             const models::SignalId deciding = alarms->alarms[a].signal;
             const bool only_deciding =
-                rules[a].kind == runtime::AlarmKind::Deviation && deciding < model.size();
+                rules[a].kind == alarms::AlarmKind::Deviation && deciding < model.size();
             const std::span<const models::SignalId> marked =
                 only_deciding ? std::span<const models::SignalId>(&deciding, 1)
-                              : std::span(rules[a].signals);
+                              : std::span(rules[a].signal_ids);
             for (models::SignalId s : marked) {
                 if (s >= model.size()) continue;
                 alarm_by_signal_[s] = std::max(alarm_by_signal_[s], priority);
@@ -81,8 +67,8 @@ instruments::FrameInput BoardInputs::frame(std::size_t group) const {
     return {now_ns_, sources_[group]};
 }
 
-instruments::AlarmPriority BoardInputs::group_alarm(std::size_t group) const {
-    auto worst = instruments::AlarmPriority::None;
+models::AlarmPriority BoardInputs::group_alarm(std::size_t group) const {
+    auto worst = models::AlarmPriority::None;
     for (const auto& s : sources_[group]) worst = std::max(worst, s.alarm);
     return worst;
 }

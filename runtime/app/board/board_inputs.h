@@ -28,17 +28,15 @@ class BoardInputs {
     instruments::FrameInput frame(std::size_t group) const;
     std::int64_t now_ns() const { return now_ns_; }
     // The most severe alarm shown on any signal of the group (for the board's cues).
-    instruments::AlarmPriority group_alarm(std::size_t group) const;
+    models::AlarmPriority group_alarm(std::size_t group) const;
 
   private:
     const BoardContent& content_;
     std::int64_t now_ns_ = 0;
     std::vector<std::vector<instruments::SourceInput>> sources_;       // per group, per source
     std::vector<std::vector<std::vector<models::Sample>>> histories_;  // per group, per source
-    std::vector<instruments::AlarmPriority> alarm_by_signal_;
+    std::vector<models::AlarmPriority> alarm_by_signal_;
     std::vector<char> unacknowledged_by_signal_;
 };
-
-instruments::AlarmPriority to_instrument_priority(runtime::AlarmPriority p);
 
 }  // namespace fovea::runtime::app::board

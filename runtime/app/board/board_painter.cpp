@@ -9,6 +9,7 @@
 
 #include <QPainterPath>
 
+#include "instruments/style.h"
 #include "runtime/app/gui/palette.h"
 
 namespace fovea::runtime::app::board {
@@ -16,21 +17,6 @@ namespace fovea::runtime::app::board {
 namespace {
 
 using gui::Colours;
-
-QColor alarm_colour(instruments::AlarmPriority p) {
-    switch (p) {
-        case instruments::AlarmPriority::Critical:
-        case instruments::AlarmPriority::High:
-            return Colours::critical();
-        case instruments::AlarmPriority::Medium:
-            return Colours::medium();
-        case instruments::AlarmPriority::Low:
-            return Colours::low();
-        case instruments::AlarmPriority::None:
-            break;
-    }
-    return Colours::context();
-}
 
 void paint_wireframe(QPainter& p, QSizeF size, const models::scene::Mesh& mesh,
                      const models::scene::OrbitCamera& camera) {
@@ -63,12 +49,13 @@ void paint_wireframe(QPainter& p, QSizeF size, const models::scene::Mesh& mesh,
 // The anchor dot: a circle, or a diamond when the group is in alarm (shape twin of
 // the colour), and the leader line to the instrument.
 void paint_anchor(QPainter& p, const layouts::PlacedInstrument& placed,
-                  instruments::AlarmPriority alarm) {
+                  models::AlarmPriority alarm) {
     if (!placed.anchored || !placed.anchor.on_screen) return;
-    const QColor colour =
-        alarm == instruments::AlarmPriority::None ? Colours::context() : alarm_colour(alarm);
+    const QColor colour = alarm == models::AlarmPriority::None
+                              ? Colours::context()
+                              : instruments::style::alarm_color(alarm);
     if (placed.leader.drawn) {
-        QPen pen(colour, alarm == instruments::AlarmPriority::None ? 1.0 : 1.6);
+        QPen pen(colour, alarm == models::AlarmPriority::None ? 1.0 : 1.6);
         pen.setCosmetic(true);
         p.setPen(pen);
         p.drawLine(QPointF(placed.leader.from.x, placed.leader.from.y),
@@ -77,7 +64,7 @@ void paint_anchor(QPainter& p, const layouts::PlacedInstrument& placed,
     const QPointF c(placed.anchor.pixel.x, placed.anchor.pixel.y);
     p.setPen(Qt::NoPen);
     p.setBrush(colour);
-    if (alarm == instruments::AlarmPriority::None) {
+    if (alarm == models::AlarmPriority::None) {
         p.drawEllipse(c, 3.0, 3.0);
     } else {
         QPainterPath diamond;

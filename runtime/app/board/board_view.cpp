@@ -9,20 +9,10 @@
 #include <QWheelEvent>
 
 #include "instruments/sdof/board_blur.h"
-#include "instruments/sdof/settings.h"
 
 namespace fovea::runtime::app::board {
 
 namespace {
-
-layouts::BoardConfig board_config(const runtime::LayoutConfig& c) {
-    layouts::BoardConfig config;
-    config.lod.fill = static_cast<float>(c.fill);
-    config.lod.hysteresis = static_cast<float>(c.hysteresis);
-    config.lod.cap_by_doi = c.doi_caps_level;
-    config.spring.min_distance = static_cast<float>(c.min_distance_px);
-    return config;
-}
 
 glm::vec2 to_vec(QSizeF s) {
     return {static_cast<float>(s.width()), static_cast<float>(s.height())};
@@ -41,7 +31,7 @@ BoardView::BoardView(const runtime::Project& project, BoardContent content, Boar
       content_(std::move(content)),
       feeds_(feeds),
       inputs_(content_),
-      layout_(board_config(project.layout)) {
+      layout_(project.layout) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
@@ -55,8 +45,7 @@ BoardView::BoardView(const runtime::Project& project, BoardContent content, Boar
     transitions_.assign(n, {});
     transition_start_ms_.assign(n, 0);
     clock_.start();
-    blur_ = std::make_unique<instruments::sdof::BoardBlur>(
-        instruments::sdof::settings_from_project(project.sdof));
+    blur_ = std::make_unique<instruments::sdof::BoardBlur>(project.sdof);
     reset_camera();
 }
 
@@ -74,21 +63,12 @@ bool BoardView::context_blur() const {
 }
 
 void BoardView::reset_camera() {
-    const auto& c = project_.camera;
-    camera_ = {};
-    camera_.azimuth_deg = static_cast<float>(c.azimuth_deg);
-    camera_.elevation_deg = static_cast<float>(c.elevation_deg);
-    camera_.fov_y_deg = static_cast<float>(c.fov_deg);
-    camera_.projection = c.orthographic ? models::scene::Projection::Orthographic
-                                        : models::scene::Projection::Perspective;
     models::scene::Bounds bounds = content_.mesh.bounds();
     for (const auto& g : content_.groups)
         if (g.anchor) bounds.add(*g.anchor);
     const float aspect =
         height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 16.0f / 9.0f;
-    if (!bounds.empty()) camera_.frame(bounds, aspect, 0.95f);
-    if (c.target) camera_.target = glm::vec3((*c.target)[0], (*c.target)[1], (*c.target)[2]);
-    if (c.distance) camera_.distance = static_cast<float>(*c.distance);
+    camera_ = models::scene::opening_camera(project_.camera, bounds, aspect);
 }
 
 void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {

@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "instruments/style.h"
 #include "runtime/app/gui/alarm_feed.h"
 #include "runtime/app/gui/alarm_style.h"
 #include "runtime/app/gui/palette.h"
@@ -45,7 +46,7 @@ bool draw_segment(QPainter& p, QRectF& room, const QString& text, const QFont& f
     return shown == text;
 }
 
-QString rate_text(const alarms::KpiView& k, const runtime::AlarmSettings& settings) {
+QString rate_text(const alarms::KpiView& k, const alarms::AlarmSettings& settings) {
     return QStringLiteral("%1 alarms / %2")
         .arg(k.in_window)
         .arg(QString::fromStdString(runtime::format_duration(settings.kpi_window_ns)));
@@ -193,8 +194,9 @@ void AlarmBanner::paint_alarm(QPainter& p, const QRectF& area) const {
     // The flashing cue: the accent bar and the shape are solid in the on phase and
     // empty in the off phase; an acknowledged alarm stays solid.
     if (solid) p.fillRect(QRectF(0, 0, kAccentWidth, height() - 1), colour);
-    paint_priority_shape(p, QPointF(kAccentWidth + 6 + kShapeSize / 2, height() / 2.0), kShapeSize,
-                         rule.priority, solid);
+    instruments::style::paint_alarm_symbol(
+        p, QPointF(kAccentWidth + 6 + kShapeSize / 2, height() / 2.0), kShapeSize, rule.priority,
+        solid);
     room.setLeft(kAccentWidth + 12 + kShapeSize + 10);
     draw_segment(p, room, state_text(v.state), banner_font(13, true), colour) &&
         draw_segment(p, room, QString::fromStdString(rule.name), banner_font(14, true),
@@ -270,9 +272,9 @@ void AlarmBanner::paint_counts(QPainter& p, QRectF& room) const {
                                          Qt::AlignVCenter | Qt::AlignRight, hidden);
                           }});
     }
-    static constexpr alarms::AlarmPriority kOrder[] = {
-        alarms::AlarmPriority::Low, alarms::AlarmPriority::Medium, alarms::AlarmPriority::High,
-        alarms::AlarmPriority::Critical};
+    static constexpr models::AlarmPriority kOrder[] = {
+        models::AlarmPriority::Low, models::AlarmPriority::Medium, models::AlarmPriority::High,
+        models::AlarmPriority::Critical};
     int importance = 2;
     for (auto priority : kOrder) {
         const auto& count = content_.counts[static_cast<std::size_t>(priority_rank(priority))];
@@ -286,8 +288,9 @@ void AlarmBanner::paint_counts(QPainter& p, QRectF& room) const {
                             text);
                  // None of this priority: the shape in the background.
                  p.setOpacity(count.shown ? 1.0 : 0.35);
-                 paint_priority_shape(p, QPointF(right - w - 4 - 8, cy), 16, priority,
-                                      count.unacknowledged == 0 || flash_on());
+                 instruments::style::paint_alarm_symbol(p, QPointF(right - w - 4 - 8, cy), 16,
+                                                        priority,
+                                                        count.unacknowledged == 0 || flash_on());
                  p.setOpacity(1.0);
              }});
     }

@@ -15,7 +15,7 @@ std::uint64_t processed(const alarms::AlarmSnapshot& s) {
 }  // namespace
 
 AlarmFeed::AlarmFeed(alarms::AlarmEngine& engine, const models::SignalRegistry& registry,
-                     const runtime::AlarmSettings& settings, QObject* parent)
+                     const alarms::AlarmSettings& settings, QObject* parent)
     : QObject(parent), engine_(engine), registry_(registry), settings_(settings) {
     const QString user = qEnvironmentVariable("USER");
     operator_ = user.isEmpty() ? QStringLiteral("operator") : user;

@@ -30,7 +30,7 @@ class AlarmFeed final : public QObject {
     Q_OBJECT
   public:
     AlarmFeed(alarms::AlarmEngine& engine, const models::SignalRegistry& registry,
-              const runtime::AlarmSettings& settings, QObject* parent = nullptr);
+              const alarms::AlarmSettings& settings, QObject* parent = nullptr);
 
     // The display tick: takes the newest snapshot. `data_time_ns` is the engine's data
     // time now (a snapshot is only published when something changed, so ages run on it).
@@ -39,7 +39,7 @@ class AlarmFeed final : public QObject {
     const alarms::AlarmSnapshot& snapshot() const { return *snapshot_; }
     const std::vector<alarms::Rule>& rules() const { return engine_.rules(); }
     const models::SignalRegistry& registry() const { return registry_; }
-    const runtime::AlarmSettings& settings() const { return settings_; }
+    const alarms::AlarmSettings& settings() const { return settings_; }
     std::int64_t now_ns() const { return now_ns_; }
     // True when the last update() brought a snapshot the widgets have not seen.
     bool changed() const { return changed_; }
@@ -71,7 +71,7 @@ class AlarmFeed final : public QObject {
 
     alarms::AlarmEngine& engine_;
     const models::SignalRegistry& registry_;
-    runtime::AlarmSettings settings_;
+    alarms::AlarmSettings settings_;
     std::shared_ptr<const alarms::AlarmSnapshot> snapshot_;
     std::int64_t now_ns_ = 0;
     bool changed_ = true;

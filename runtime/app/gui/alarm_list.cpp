@@ -111,9 +111,9 @@ QWidget* AlarmList::build_filters() {
     search_->setClearButtonEnabled(true);
     connect(search_, &QLineEdit::textChanged, &filter_, &AlarmFilter::set_text);
     h->addWidget(search_, 1);
-    static constexpr alarms::AlarmPriority kPriorities[] = {
-        alarms::AlarmPriority::Critical, alarms::AlarmPriority::High, alarms::AlarmPriority::Medium,
-        alarms::AlarmPriority::Low};
+    static constexpr models::AlarmPriority kPriorities[] = {
+        models::AlarmPriority::Critical, models::AlarmPriority::High, models::AlarmPriority::Medium,
+        models::AlarmPriority::Low};
     for (auto p : kPriorities) {
         auto* b = new QToolButton(row);
         QIcon icon;

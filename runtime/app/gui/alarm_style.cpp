@@ -7,29 +7,21 @@
 #include <array>
 #include <cmath>
 
+#include "instruments/style.h"
 #include "runtime/app/gui/palette.h"
 
 namespace fovea::runtime::app::gui {
 
-using alarms::AlarmPriority;
 using alarms::AlarmState;
+using models::AlarmPriority;
 
 QColor priority_colour(AlarmPriority p) {
-    switch (p) {
-        case AlarmPriority::Critical:
-        case AlarmPriority::High:
-            return Colours::critical();
-        case AlarmPriority::Medium:
-            return Colours::medium();
-        case AlarmPriority::Low:
-            return Colours::low();
-    }
-    return Colours::context();
+    return instruments::style::alarm_color(p);
 }
 
 int priority_rank(AlarmPriority p) {
-    return static_cast<int>(p);
-}  // Critical = 0 ... Low = 3
+    return models::priority_number(p) - 1;  // critical 0 ... low 3
+}
 
 QString priority_text(AlarmPriority p) {
     switch (p) {
@@ -41,53 +33,10 @@ QString priority_text(AlarmPriority p) {
             return QStringLiteral("3 Medium");
         case AlarmPriority::Low:
             return QStringLiteral("4 Low");
+        case AlarmPriority::None:
+            break;
     }
     return {};
-}
-
-void paint_priority_shape(QPainter& p, const QPointF& c, double size, AlarmPriority priority,
-                          bool solid) {
-    // The instruments' shapes (instruments/detail/paint_overlays.cpp), so an operator
-    // learns one code for the board, the banner and the list.
-    const double h = size / 2;
-    QPainterPath shape;
-    switch (priority) {
-        case AlarmPriority::Critical:  // diamond
-            shape.moveTo(c.x(), c.y() - h);
-            shape.lineTo(c.x() + h, c.y());
-            shape.lineTo(c.x(), c.y() + h);
-            shape.lineTo(c.x() - h, c.y());
-            shape.closeSubpath();
-            break;
-        case AlarmPriority::High:  // square
-            shape.addRect(QRectF(c.x() - h * 0.82, c.y() - h * 0.82, h * 1.64, h * 1.64));
-            break;
-        case AlarmPriority::Medium:  // triangle pointing down
-            shape.moveTo(c.x() - h, c.y() - h * 0.8);
-            shape.lineTo(c.x() + h, c.y() - h * 0.8);
-            shape.lineTo(c.x(), c.y() + h);
-            shape.closeSubpath();
-            break;
-        case AlarmPriority::Low:  // circle
-            shape.addEllipse(c, h * 0.9, h * 0.9);
-            break;
-    }
-    const QColor colour = priority_colour(priority);
-    const QColor ink(0x10, 0x10, 0x10);
-    p.save();
-    p.setRenderHint(QPainter::Antialiasing, true);
-    p.setPen(QPen(solid ? ink : colour, std::max(1.0, size / 12)));
-    p.setBrush(solid ? QBrush(colour) : QBrush(Colours::panel()));
-    p.drawPath(shape);
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPixelSize(std::max(7, static_cast<int>(size * 0.6)));
-    font.setBold(true);
-    p.setFont(font);
-    p.setPen(solid ? ink : colour);
-    const double dy = priority == AlarmPriority::Medium ? -h * 0.22 : 0.0;
-    p.drawText(QRectF(c.x() - h, c.y() - h + dy, size, size), Qt::AlignCenter,
-               QString::number(priority_rank(priority) + 1));
-    p.restore();
 }
 
 QPixmap priority_pixmap(AlarmPriority p, bool solid, int size) {
@@ -102,7 +51,8 @@ QPixmap priority_pixmap(AlarmPriority p, bool solid, int size) {
         e.pixmap = QPixmap(size, size);
         e.pixmap.fill(Qt::transparent);
         QPainter painter(&e.pixmap);
-        paint_priority_shape(painter, QPointF(size / 2.0, size / 2.0), size - 1.0, p, solid);
+        instruments::style::paint_alarm_symbol(painter, QPointF(size / 2.0, size / 2.0), size - 1.0,
+                                               p, solid);
         e.size = size;
     }
     return e.pixmap;
@@ -162,9 +112,9 @@ QString format_age(std::int64_t ns) {
 }
 
 QString alarm_unit(const alarms::Rule& rule, const models::SignalRegistry& registry) {
-    if (rule.signals.empty() || rule.signals.front() >= registry.size()) return {};
+    if (rule.signal_ids.empty() || rule.signal_ids.front() >= registry.size()) return {};
     if (rule.kind == alarms::AlarmKind::State) return {};
-    const QString unit = QString::fromStdString(registry.info(rule.signals.front()).unit);
+    const QString unit = QString::fromStdString(registry.info(rule.signal_ids.front()).unit);
     if (rule.kind == alarms::AlarmKind::RateOfChange)
         return unit.isEmpty() ? QStringLiteral("/s") : unit + "/s";
     return unit;

@@ -15,22 +15,16 @@
 #include "runtime/alarms/rule.h"
 #include "runtime/alarms/snapshot.h"
 
-class QPainter;
-class QPointF;
-
 namespace fovea::runtime::app::gui {
 
-QColor priority_colour(alarms::AlarmPriority p);
+QColor priority_colour(models::AlarmPriority p);
 // 0 for critical ... 3 for low: the sort order, most important first.
-int priority_rank(alarms::AlarmPriority p);
+int priority_rank(models::AlarmPriority p);
 // "1 Critical", "2 High", "3 Medium", "4 Low".
-QString priority_text(alarms::AlarmPriority p);
-// The priority's shape centred at `centre`, `size` pixels across, with its number;
-// filled when `solid`, outlined when not (the off phase of the flashing cue).
-void paint_priority_shape(QPainter& painter, const QPointF& centre, double size,
-                          alarms::AlarmPriority p, bool solid);
-// The same as a small cached pixmap (table cells, buttons).
-QPixmap priority_pixmap(alarms::AlarmPriority p, bool solid, int size = 14);
+QString priority_text(models::AlarmPriority p);
+// The priority's symbol (instruments::style::paint_alarm_symbol) as a small cached
+// pixmap (table cells, buttons).
+QPixmap priority_pixmap(models::AlarmPriority p, bool solid, int size = 14);
 
 // "UNACK", "ACK", "RTN UNACK", "NORMAL", "SHELVED", "SUPPRESSED", "OUT OF SERVICE".
 QString state_text(alarms::AlarmState s);

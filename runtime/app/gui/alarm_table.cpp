@@ -96,12 +96,11 @@ QVariant AlarmTableModel::data(const QModelIndex& index, int role) const {
             return {};
         case Qt::ToolTipRole: {
             QString signal_names;
-            for (auto id : rule.signals)
-                signal_names += (signal_names.isEmpty() ? "" : ", ") +
-                                QString::fromStdString(feed_.registry().info(id).name);
+            for (const auto& name : rule.signals)
+                signal_names += (signal_names.isEmpty() ? "" : ", ") + QString::fromStdString(name);
             return QStringLiteral("%1 (%2, limit %3) on %4; activations %5")
                 .arg(QString::fromStdString(rule.name),
-                     QString::fromUtf8(runtime::to_string(rule.kind).data()))
+                     QString::fromUtf8(alarms::to_string(rule.kind).data()))
                 .arg(rule.limit)
                 .arg(signal_names)
                 .arg(v.activations);
@@ -280,8 +279,8 @@ bool AlarmFilter::filterAcceptsRow(int source_row, const QModelIndex&) const {
         return QString::fromStdString(s).contains(text_, Qt::CaseInsensitive);
     };
     if (has(rule.name) || has(rule.message) || has(v.operator_note)) return true;
-    for (auto id : rule.signals)
-        if (id < feed_.registry().size() && has(feed_.registry().info(id).name)) return true;
+    for (const auto& name : rule.signals)
+        if (has(name)) return true;
     return false;
 }
 

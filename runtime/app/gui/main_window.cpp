@@ -83,7 +83,8 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
     column->addWidget(board_, 1);
     setCentralWidget(centre);
     for (const auto& bus : project.buses)
-        if (bus.kind == runtime::BusConfig::Kind::Sim && bus.speed > 0) set_data_speed(bus.speed);
+        if (bus.kind == adapters::can::BusConfig::Kind::Sim && bus.speed > 0)
+            set_data_speed(bus.speed);
     signals_ = new SignalBrowser(session_.engine().model(), this);
     signals_dock_ = add_panel(tr("Signals"), signals_, Qt::RightDockWidgetArea);
     alarm_list_ = new AlarmList(*alarm_feed_, this);

@@ -6,6 +6,8 @@
 #include <QColor>
 #include <QPalette>
 
+#include "instruments/style.h"
+
 namespace fovea::runtime::app::gui {
 
 struct Colours {
@@ -14,9 +16,14 @@ struct Colours {
     static QColor context() { return {0x8a, 0x8f, 0x96}; }  // normal values, lines
     static QColor text() { return {0xd6, 0xd8, 0xdb}; }
     static QColor dim_text() { return {0x8a, 0x8f, 0x96}; }
-    static QColor critical() { return {0xe5, 0x39, 0x35}; }  // critical and high
-    static QColor medium() { return {0xff, 0xa0, 0x00}; }    // amber
-    static QColor low() { return {0xfd, 0xd8, 0x35}; }       // yellow
+    // The alarm colours are the instruments' (one code on the board and in the lists).
+    static QColor critical() {  // critical and high
+        return instruments::style::alarm_color(models::AlarmPriority::Critical);
+    }
+    static QColor medium() {
+        return instruments::style::alarm_color(models::AlarmPriority::Medium);
+    }
+    static QColor low() { return instruments::style::alarm_color(models::AlarmPriority::Low); }
     static QColor questionable() {
         return {0xb3, 0x9d, 0xdb};
     }  // bad or stale input, with a symbol

@@ -68,9 +68,8 @@ void add_signal_overview(MainWindow& window, runtime::Session& session) {
     if (!problem.isEmpty())
         fmt::print(stderr, "fovea: blur calibration in {}: {}\n", settings.fileName().toStdString(),
                    problem.toStdString());
-    auto* dock = new instruments::sdof::OverviewDock(
-        session.engine().model(), instruments::sdof::settings_from_project(session.project().sdof),
-        calibration);
+    auto* dock = new instruments::sdof::OverviewDock(session.engine().model(),
+                                                     session.project().sdof, calibration);
     window.add_panel(QObject::tr("Signal overview"), dock, Qt::RightDockWidgetArea);
     QObject::connect(dock, &instruments::sdof::OverviewDock::calibrationChanged, dock, [dock] {
         QSettings store;

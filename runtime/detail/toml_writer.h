@@ -1,0 +1,61 @@
+#pragma once
+// Writes a TOML document as people lay one out: tables in the order they are opened,
+// keys in the order they are set, a blank line before each table. Values are formatted
+// so that TomlReader reads back exactly what was written: strings through toml++ (its
+// escaping), numbers in their shortest round-trip form, durations in the largest unit
+// that is exact, paths relative to the folder the file will live in.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fovea::runtime::detail {
+
+// One value, already written as TOML text.
+struct TomlValue {
+    std::string text;
+};
+
+TomlValue toml_string(std::string_view s);
+TomlValue toml_number(double v);  // shortest form that reads back as the same double
+TomlValue toml_number(float v);   // shortest form that reads back as the same float
+TomlValue toml_integer(std::int64_t v);
+TomlValue toml_bool(bool v);
+TomlValue toml_duration(std::int64_t ns);  // "150ms", "8h", "0s"
+TomlValue toml_array(const std::vector<TomlValue>& items);
+TomlValue toml_strings(const std::vector<std::string>& items);
+
+// { key = value, ... }: an inline table, keys in the order given.
+class TomlInline {
+  public:
+    TomlInline& set(std::string_view key, TomlValue value);
+    bool empty() const { return entries_.empty(); }
+    TomlValue value() const;
+
+  private:
+    std::vector<std::pair<std::string, TomlValue>> entries_;
+};
+
+class TomlWriter {
+  public:
+    // `dir`: the folder the document will be saved in; paths are written relative to it.
+    explicit TomlWriter(std::filesystem::path dir);
+
+    void comment(std::string_view text);      // "# text" lines, one per line of `text`
+    void table(std::string_view name);        // [name]
+    void array_table(std::string_view name);  // [[name]]
+    void set(std::string_view key, TomlValue value);
+    TomlValue path(const std::filesystem::path& p) const;
+
+    const std::string& text() const { return text_; }
+
+  private:
+    void header(std::string_view bracketed);
+
+    std::filesystem::path dir_;
+    std::string text_;
+};
+
+}  // namespace fovea::runtime::detail

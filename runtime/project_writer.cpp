@@ -1,0 +1,175 @@
+// write_project(): every section in the loader's order, each key only when it differs
+// from what the loader assumes without it (runtime/project_*.cpp is the schema).
+
+#include "runtime/project_writer.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "runtime/detail/project_writer_sections.h"
+
+namespace fovea::runtime {
+
+namespace detail {
+
+namespace {
+
+void write_project_table(TomlWriter& w, const Project& p) {
+    const Project defaults;
+    w.table("project");
+    if (!p.name.empty()) w.set("name", toml_string(p.name));
+    if (!p.description.empty()) w.set("description", toml_string(p.description));
+    if (p.history_ns != defaults.history_ns) w.set("history", toml_duration(p.history_ns));
+    if (p.stale_factor != defaults.stale_factor) w.set("stale_factor", toml_number(p.stale_factor));
+    if (p.model) w.set("model", w.path(*p.model));
+}
+
+void write_buses(TomlWriter& w, const Project& p) {
+    using Kind = adapters::can::BusConfig::Kind;
+    const adapters::can::BusConfig defaults;
+    for (const auto& bus : p.buses) {
+        w.array_table("bus");
+        w.set("name", toml_string(bus.name));
+        std::vector<TomlValue> dbc;
+        for (const auto& path : bus.dbc) dbc.push_back(w.path(path));
+        if (bus.kind == Kind::Sim) {
+            w.set("kind", toml_string("sim"));
+            if (bus.seed != defaults.seed)
+                w.set("seed", toml_integer(static_cast<std::int64_t>(bus.seed)));
+            if (!dbc.empty()) w.set("dbc", dbc.front());
+            if (bus.speed != defaults.speed) w.set("speed", toml_number(bus.speed));
+            continue;
+        }
+        w.set("kind", toml_string("socketcan"));
+        w.set("interface", toml_string(bus.interface));
+        if (!dbc.empty()) w.set("dbc", dbc.size() == 1 ? dbc.front() : toml_array(dbc));
+        if (bus.fd) w.set("fd", toml_bool(true));
+        if (bus.transmit) w.set("transmit", toml_bool(true));
+        if (bus.j1939) w.set("j1939", toml_bool(true));
+        if (!bus.record) w.set("record", toml_bool(false));
+    }
+}
+
+void write_record(TomlWriter& w, const Project& p) {
+    const adapters::can::RecordSettings& r = p.record;
+    const adapters::can::RecorderConfig defaults;
+    if (r == adapters::can::RecordSettings{}) return;
+    w.table("record");
+    if (r.dir) w.set("dir", w.path(*r.dir));
+    if (r.recorder.flush_ns != defaults.flush_ns)
+        w.set("flush", toml_duration(r.recorder.flush_ns));
+    if (r.recorder.rotate_bytes != defaults.rotate_bytes)
+        w.set("rotate_size", toml_integer(static_cast<std::int64_t>(r.recorder.rotate_bytes)));
+    if (r.recorder.rotate_ns != defaults.rotate_ns)
+        w.set("rotate_every", toml_duration(r.recorder.rotate_ns));
+    if (r.recorder.sync) w.set("sync", toml_bool(true));
+}
+
+void write_signals(TomlWriter& w, const Project& p) {
+    for (const auto& s : p.signals) {
+        w.array_table("signal");
+        w.set("name", toml_string(s.name));
+        if (s.unit) w.set("unit", toml_string(*s.unit));
+        if (s.min) w.set("min", toml_number(*s.min));
+        if (s.max) w.set("max", toml_number(*s.max));
+        if (s.period_ns) w.set("period", toml_duration(*s.period_ns));
+        if (s.description) w.set("description", toml_string(*s.description));
+    }
+}
+
+void write_doi(TomlWriter& w, const Project& p) {
+    const doi::DoiSettings& d = p.doi;
+    const doi::DoiSettings defaults;
+    if (d == defaults) return;
+    w.table("doi");
+    auto number = [&](std::string_view key, double value, double fallback) {
+        if (value != fallback) w.set(key, toml_number(value));
+    };
+    auto duration = [&](std::string_view key, std::int64_t value, std::int64_t fallback) {
+        if (value != fallback) w.set(key, toml_duration(value));
+    };
+    number("unacknowledged", d.unacknowledged, defaults.unacknowledged);
+    number("returned_unacknowledged", d.returned_unacknowledged, defaults.returned_unacknowledged);
+    number("acknowledged", d.acknowledged, defaults.acknowledged);
+    duration("fade", d.fade_ns, defaults.fade_ns);
+    number("lens_radius", d.lens_radius_px, defaults.lens_radius_px);
+    number("lens_inner", d.lens_inner_px, defaults.lens_inner_px);
+    if (d.region != defaults.region)
+        w.set("focus_region", toml_string(d.region == doi::DoiSettings::Region::Centre   ? "centre"
+                                          : d.region == doi::DoiSettings::Region::Golden ? "golden"
+                                                                                         : "none"));
+    number("region_radius", d.region_radius_px, defaults.region_radius_px);
+    number("region_weight", d.region_weight, defaults.region_weight);
+    number("flood_attenuation", d.flood_attenuation, defaults.flood_attenuation);
+    duration("rise", d.rise_ns, defaults.rise_ns);
+    duration("fall", d.fall_ns, defaults.fall_ns);
+    number("max_rate", d.max_rate, defaults.max_rate);
+}
+
+}  // namespace
+
+}  // namespace detail
+
+std::string write_project(const Project& project, const std::filesystem::path& dir) {
+    detail::TomlWriter w(dir);
+    detail::write_project_table(w, project);
+    detail::write_buses(w, project);
+    detail::write_record(w, project);
+    detail::write_devices(w, project);
+    detail::write_signals(w, project);
+    detail::write_alarms(w, project);
+    detail::write_doi(w, project);
+    detail::write_scene(w, project);
+    detail::write_groups(w, project);
+    detail::write_volume(w, project);
+    detail::write_sdof(w, project);
+    return w.text();
+}
+
+models::Expected<std::monostate, models::Diagnostic> save_project(
+    const Project& project, const std::filesystem::path& file) {
+    const std::filesystem::path dir =
+        file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    const std::string text = write_project(project, dir);
+    const std::filesystem::path temporary = file.string() + ".saving";
+    auto failed = [&](const char* what) {
+        const int error = errno;
+        ::unlink(temporary.c_str());
+        return models::unexpected(
+            models::Diagnostic{.file = file.string(),
+                               .message = fmt::format("cannot save the project: {} {}: {}", what,
+                                                      temporary.string(), std::strerror(error))});
+    };
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) return failed("creating");
+    for (std::size_t done = 0; done < text.size();) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            ::close(fd);
+            return failed("writing");
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    // Flushed before the rename, so that after a crash the name holds the old file or the
+    // whole new one, never a file whose blocks never reached the disk.
+    if (::fsync(fd) != 0) {
+        ::close(fd);
+        return failed("flushing");
+    }
+    if (::close(fd) != 0) return failed("closing");
+    if (::rename(temporary.c_str(), file.c_str()) != 0) return failed("renaming");
+    // The rename itself is durable once the folder is flushed.
+    if (const int d = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); d >= 0) {
+        ::fsync(d);
+        ::close(d);
+    }
+    return std::monostate{};
+}
+
+}  // namespace fovea::runtime

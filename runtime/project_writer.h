@@ -1,0 +1,28 @@
+#pragma once
+// Project -> TOML: the inverse of load_project() (project.h). What write_project()
+// writes, load_project() reads back to an equal Project (Project::operator==); keys at
+// their default values are left out, so a written file holds what a person would have
+// written. Paths are written relative to the folder the file is written to. Comments
+// and layout of an existing file are not kept: edits of a file people wrote go through
+// its text (docs/architecture.md, "Project files").
+
+#include <filesystem>
+#include <string>
+#include <variant>
+
+#include "models/diagnostic.h"
+#include "models/expected.h"
+#include "runtime/project.h"
+
+namespace fovea::runtime {
+
+// The TOML text of `project`, for a file in folder `dir`.
+std::string write_project(const Project& project, const std::filesystem::path& dir);
+
+// Writes `project` to `file` atomically: a temporary file beside it, flushed to disk,
+// then renamed over `file`, so a crash leaves either the old file or the new one.
+// Errors name the file and what failed.
+models::Expected<std::monostate, models::Diagnostic> save_project(
+    const Project& project, const std::filesystem::path& file);
+
+}  // namespace fovea::runtime
