@@ -10,11 +10,12 @@ PREFIX     ?= /usr/local
 # Everything `make demo` and `make test` need, including the real test peers
 # (vcan VM, can-utils, python-can, pymodbus, mbpoll, socat).
 DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
-        libmodbus-dev libglm-dev libtomlplusplus-dev libfmt-dev zlib1g-dev \
+        libmodbus-dev libglm-dev libtomlplusplus-dev libfmt-dev zlib1g-dev libpng-dev \
         libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev \
         qemu-system-x86 linux-image-amd64 busybox-static can-utils kmod cpio \
         python3-can python3-pymodbus python3-serial-asyncio mbpoll socat \
         fonts-dejavu-core clang-format
+# libpng-dev: PNG files of the volume renderer (instruments/volume/png.h).
 # clang-format: the format_check test (make format fixes what it finds).
 # fonts-dejavu-core: the instruments' one font (DejaVu Sans), so golden images match.
 # Peers that only `make bench` compares against.

@@ -1,6 +1,8 @@
 #pragma once
 // Expected<T, E>: a value or the reason there is none. C++23's std::expected is not
 // available with g++ 12 in C++20 mode, so this is the small subset Fovea uses.
+// Expected<void, E> is for operations that give nothing but can fail (writing a file):
+// `return {};` on success.
 
 #include <cassert>
 #include <utility>
@@ -57,6 +59,30 @@ class Expected {
 
   private:
     std::variant<T, E> state_;
+};
+
+template <class E>
+class Expected<void, E> {
+  public:
+    Expected() = default;
+    template <class G>
+    Expected(Unexpected<G> u) : error_(std::move(u.error)), failed_(true) {}
+
+    bool has_value() const { return !failed_; }
+    explicit operator bool() const { return has_value(); }
+
+    const E& error() const& {
+        assert(!has_value());
+        return error_;
+    }
+    E&& error() && {
+        assert(!has_value());
+        return std::move(error_);
+    }
+
+  private:
+    E error_{};
+    bool failed_ = false;
 };
 
 }  // namespace fovea::models

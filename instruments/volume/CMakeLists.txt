@@ -1,7 +1,7 @@
 # fovea_volume: the Qt-free two-level volume renderer (thesis chapters 2-3): prepared
 # volumes with gradients and bricks, per-object local modes, global compositing,
-# clipping, focus+context styles, PNG output. RGBA buffers in, RGBA buffers out.
-find_package(ZLIB REQUIRED)
+# clipping, focus+context styles, PNG files (libpng). RGBA buffers in, RGBA buffers out.
+find_package(PNG REQUIRED)
 add_library(fovea_volume STATIC
   focus_context.cpp
   volume_source.cpp
@@ -14,7 +14,7 @@ add_library(fovea_volume STATIC
 )
 add_library(fovea::volume ALIAS fovea_volume)
 target_include_directories(fovea_volume PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fovea_volume PUBLIC fovea::models glm::glm Threads::Threads PRIVATE ZLIB::ZLIB)
+target_link_libraries(fovea_volume PUBLIC fovea::models glm::glm Threads::Threads PRIVATE PNG::PNG)
 fovea_target_defaults(fovea_volume)
 # The ray caster reads neither errno nor floating-point exception flags, so GCC may keep
 # std::sqrt to one instruction and turn more float branches into selects (2% faster;

@@ -79,9 +79,10 @@ int render_volume_panel(runtime::Session& session, QSize size, const std::string
     instruments::volume::Image image;
     instruments::volume::render(*setup->volume, scene, size.width(), size.height(), image,
                                 {.threads = 2});
-    std::string error;
-    if (!instruments::volume::write_png(out, image.width, image.height, image.rgba, error)) {
-        fmt::print(stderr, "fovea render: {}\n", error);
+    if (const auto written =
+            instruments::volume::write_png(out, image.width, image.height, image.rgba);
+        !written) {
+        fmt::print(stderr, "fovea render: {}\n", written.error().str());
         return kInputError;
     }
     fmt::print(stderr, "fovea render: {} at {:.3f} s, the volume of {} objects\n", out,

@@ -185,9 +185,10 @@ int write_image(const instruments::volume::RenderVolume& rv,
     instruments::volume::Image image;
     const instruments::volume::RenderStats stats =
         instruments::volume::render(rv, scene, width, height, image, {.threads = threads});
-    std::string error;
-    if (!instruments::volume::write_png(out, image.width, image.height, image.rgba, error)) {
-        fmt::print(stderr, "fovea volume: {}\n", error);
+    if (const auto written =
+            instruments::volume::write_png(out, image.width, image.height, image.rgba);
+        !written) {
+        fmt::print(stderr, "fovea volume: {}\n", written.error().str());
         return kInputError;
     }
     fmt::print("{}: {}x{}x{} voxels, {} objects -> {} ({}x{}, {} samples, {} positions skipped)\n",

@@ -1,10 +1,11 @@
 # Volume model loaders, the two-level renderer (numeric checks and golden images of
 # the engine phantom) and focus+context styles.
 find_package(ZLIB REQUIRED)  # the NRRD tests write gzip data
+find_package(PNG REQUIRED)   # the PNG tests write a 16-bit file
 find_package(Qt6 REQUIRED COMPONENTS Test)
 fovea_add_test(volume_tests
-  SOURCES loaders_test.cpp renderer_test.cpp golden_test.cpp focus_context_test.cpp panel_test.cpp project_volume_test.cpp
-  LIBS fovea::volume fovea::volume_panel fovea::models fovea::engine ZLIB::ZLIB Qt6::Test)
+  SOURCES loaders_test.cpp png_test.cpp renderer_test.cpp golden_test.cpp focus_context_test.cpp panel_test.cpp project_volume_test.cpp
+  LIBS fovea::volume fovea::volume_panel fovea::models fovea::engine ZLIB::ZLIB PNG::PNG Qt6::Test)
 target_compile_definitions(volume_tests PRIVATE QT_NO_KEYWORDS)  # FocusContext::signals()
 
 # Benchmark (make bench): ours per mode against no skipping, and against VTK's CPU ray

@@ -124,17 +124,17 @@ TEST_P(Golden, MatchesTheReferenceImage) {
     Image img;
     render(phantom(), scene, 160, 160, img, {.threads = 2});
     const fs::path file = golden_dir() / (std::string(c.name) + ".png");
-    std::string error;
     if (std::getenv("FOVEA_UPDATE_GOLDEN")) {
         fs::create_directories(golden_dir());
-        ASSERT_TRUE(write_png(file, img.width, img.height, img.rgba, error)) << error;
+        const auto written = write_png(file, img.width, img.height, img.rgba);
+        ASSERT_TRUE(written) << written.error().str();
         GTEST_SKIP() << "wrote " << file;
     }
-    int w = 0, h = 0;
-    std::vector<std::uint8_t> ref;
-    ASSERT_TRUE(read_png(file, w, h, ref, error)) << error;
-    ASSERT_EQ(w, img.width);
-    ASSERT_EQ(h, img.height);
+    const auto golden = read_png(file);
+    ASSERT_TRUE(golden) << golden.error().str();
+    ASSERT_EQ(golden->width, img.width);
+    ASSERT_EQ(golden->height, img.height);
+    const std::vector<std::uint8_t>& ref = golden->rgba;
     // Tolerance for compiler and platform rounding: few pixels may differ noticeably,
     // and the average difference must stay small.
     std::size_t far = 0;
