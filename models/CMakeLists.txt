@@ -1,6 +1,8 @@
-# fovea::models — process model, scene model, volume model. Depends on std and GLM only.
+# fovea::models — process model, scene model, volume model, the thread pool. Depends on
+# std and GLM only.
 add_library(fovea_models STATIC
   diagnostic.cpp
+  parallel.cpp
   process_model.cpp
   quality.cpp
   signal_registry.cpp

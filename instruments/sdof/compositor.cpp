@@ -7,7 +7,7 @@
 #include "instruments/sdof/detail/box_kernels.h"
 #include "instruments/sdof/detail/composite_plan.h"
 #include "instruments/sdof/detail/pixel_ops.h"
-#include "instruments/sdof/detail/worker_pool.h"
+#include "models/parallel.h"
 
 namespace fovea::instruments::sdof {
 
@@ -23,9 +23,7 @@ inline constexpr int kWhole = -1;                          // Unit::start of suc
 class CompositorImpl {
   public:
     explicit CompositorImpl(const CompositorConfig& c)
-        : config(sanitised(c)),
-          pool(config.threads),
-          scratch(static_cast<std::size_t>(config.threads)) {}
+        : config(sanitised(c)), scratch(static_cast<std::size_t>(config.threads)) {}
 
     CompositeStats composite(std::span<const Layer> layers, RgbaView frame);
 
@@ -54,8 +52,7 @@ class CompositorImpl {
     void columns_pass(const Unit& u, WorkerScratch& s);
     void draw_band(int band, WorkerScratch& s);
 
-    WorkerPool pool;
-    std::vector<WorkerScratch> scratch;
+    std::vector<WorkerScratch> scratch;  // one per worker of a loop
     Plan plan;
     std::vector<std::uint8_t> arena;
     std::vector<Unit> row_units, column_units;
@@ -202,18 +199,19 @@ CompositeStats CompositorImpl::composite(std::span<const Layer> all, RgbaView ta
         for (int y = 0; y < b.height; y += kBandRows) row_units.push_back({i, y});
         for (int x = 0; x < b.width; x += kStripPixels) column_units.push_back({i, x});
     }
-    pool.run(row_units.size(), [&](std::size_t u, int w) {
+    const int threads = config.threads;
+    models::parallel_for(row_units.size(), threads, [&](std::size_t u, int w) {
         const Unit& unit = row_units[u];
         if (unit.start != kWhole) return rows_pass(unit, scratch[w]);
         const BlurBuffer& b = plan.buffers[unit.buffer];
         for (int y = 0; y < b.height; y += kBandRows) rows_pass({unit.buffer, y}, scratch[w]);
         for (int x = 0; x < b.width; x += kStripPixels) columns_pass({unit.buffer, x}, scratch[w]);
     });
-    pool.run(column_units.size(),
-             [&](std::size_t u, int w) { columns_pass(column_units[u], scratch[w]); });
+    models::parallel_for(column_units.size(), threads,
+                         [&](std::size_t u, int w) { columns_pass(column_units[u], scratch[w]); });
     const int bands = (frame.height + kFrameBandRows - 1) / kFrameBandRows;
-    pool.run(static_cast<std::size_t>(bands),
-             [&](std::size_t u, int w) { draw_band(static_cast<int>(u), scratch[w]); });
+    models::parallel_for(static_cast<std::size_t>(bands), threads,
+                         [&](std::size_t u, int w) { draw_band(static_cast<int>(u), scratch[w]); });
     layers = {};
     return plan.stats;
 }

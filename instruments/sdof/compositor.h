@@ -14,9 +14,10 @@
 // bilinearly while it is drawn.
 //
 // Work is split into row bands (rows pass), column strips (columns pass) and frame
-// bands (drawing), run on a pool of threads; the cost per pixel does not depend on b.
-// Thread contract: one thread calls composite() at a time (the pool's threads are the
-// compositor's own). Layers' pixels must not change, nor overlap the frame, during a
+// bands (drawing), run on at most `threads` threads of the shared pool
+// (models/parallel.h); the cost per pixel does not depend on b.
+// Thread contract: one thread calls composite() at a time (the compositor's scratch
+// buffers are its own). Layers' pixels must not change, nor overlap the frame, during a
 // call. After the first frames no memory is allocated unless the scene grows.
 
 #include <cstdint>
@@ -28,7 +29,7 @@
 namespace fovea::instruments::sdof {
 
 struct CompositorConfig {
-    int threads = 2;             // including the calling thread; at least 1
+    int threads = 2;             // at most, including the calling thread; at least 1
     int passes = 3;              // box passes: 1 box, 2 triangle, 3 close to a Gaussian
     float reduce_above = 10.0f;  // blur diameters above this use the reduced path; 0: never
 };

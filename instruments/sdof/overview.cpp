@@ -5,6 +5,7 @@
 
 #include "instruments/sdof/detail/qimage_view.h"
 #include "instruments/sdof/detail/tile_painter.h"
+#include "models/parallel.h"
 
 namespace fovea::instruments::sdof {
 
@@ -105,7 +106,7 @@ QImage OverviewRenderer::render(std::span<const SignalTile> tiles, std::span<con
         tile_keys_[i] = wanted_keys_[i];
         painted_at_[i] = renders_;
     }
-    painters_.run(to_paint_.size(), [&](std::size_t u, int) {
+    models::parallel_for(to_paint_.size(), painters_, [&](std::size_t u, int) {
         const std::size_t i = to_paint_[u];
         detail::paint_tile(tile_images_[i], tiles[i], options,
                            {.relevant = tile_keys_[i].relevant});

@@ -6,8 +6,8 @@
 // be included from here); the result is a QImage (Format_RGBA8888_Premultiplied).
 // Thread contract: an OverviewRenderer belongs to one thread (the GUI thread, or the
 // thread of a headless render), which must have created a QGuiApplication (fonts).
-// Tiles are painted on the renderer's own threads too (QPainter on separate QImages,
-// which Qt allows off the GUI thread).
+// Tiles are painted on the shared pool's threads too (models/parallel.h; QPainter on
+// separate QImages, which Qt allows off the GUI thread).
 
 #include <cstdint>
 #include <limits>
@@ -20,7 +20,6 @@
 
 #include "instruments/sdof/blur_function.h"
 #include "instruments/sdof/compositor.h"
-#include "instruments/sdof/detail/worker_pool.h"
 #include "models/quality.h"
 #include "models/sample.h"
 
@@ -95,7 +94,7 @@ class OverviewRenderer {
     static TileKey key_of(const SignalTile& tile, const OverviewOptions& options, bool relevant);
 
     Compositor compositor_;
-    detail::WorkerPool painters_;  // tiles are painted in parallel, each into its own image
+    int painters_;  // threads that paint tiles, each into its own image
     std::vector<QRect> rects_;
     std::vector<QImage> tile_images_;        // reused between frames of the same layout
     std::vector<TileKey> tile_keys_;         // what each tile image shows

@@ -4,28 +4,26 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
-#include <thread>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
 
+#include "models/parallel.h"
 #include "models/volume/volume.h"
 
 namespace fovea::instruments::volume {
 
 namespace {
 
-// Runs body(z0, z1) over [0, n) split into `threads` contiguous ranges.
+// Runs body(z0, z1) over [0, n) split into `threads` contiguous ranges, on at most
+// `threads` threads of the shared pool.
 template <class F>
 void parallel_slabs(int n, int threads, F&& body) {
     const int t = std::clamp(threads, 1, std::max(1, n));
-    if (t == 1) {
-        body(0, n);
-        return;
-    }
-    std::vector<std::thread> pool;
-    for (int i = 0; i < t; ++i) pool.emplace_back([&, i] { body(n * i / t, n * (i + 1) / t); });
-    for (auto& th : pool) th.join();
+    models::parallel_for(static_cast<std::size_t>(t), t, [&](std::size_t u, int) {
+        const int i = static_cast<int>(u);
+        body(n * i / t, n * (i + 1) / t);
+    });
 }
 
 glm::vec3 hue_colour(std::size_t i) {

@@ -3,14 +3,13 @@
 #include "instruments/volume/renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
 #include "instruments/volume/detail/frame.h"
+#include "models/parallel.h"
 
 namespace fovea::instruments::volume {
 
@@ -383,19 +382,13 @@ RenderStats render(const RenderVolume& volume, const Scene& scene, int width, in
     // Without skipping every brick is active, and the spans would only cost time.
     frame.use_spans = options.skip_empty;
     if (frame.use_spans) frame.ray_spans = detail::active_ray_spans(frame);
-    std::atomic<int> next{0};
     std::vector<RenderStats> stats(static_cast<std::size_t>(n_threads));
-    auto worker = [&](int w) {
-        for (int t = next++; t < n_tiles; t = next++) {
-            const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-            render_tile(frame, x0, y0, std::min(x0 + tile, width), std::min(y0 + tile, height), out,
-                        stats[static_cast<std::size_t>(w)]);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < n_threads; ++w) pool.emplace_back(worker, w);
-    worker(0);
-    for (auto& t : pool) t.join();
+    models::parallel_for(static_cast<std::size_t>(n_tiles), n_threads, [&](std::size_t u, int w) {
+        const int t = static_cast<int>(u);
+        const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
+        render_tile(frame, x0, y0, std::min(x0 + tile, width), std::min(y0 + tile, height), out,
+                    stats[static_cast<std::size_t>(w)]);
+    });
     RenderStats total;
     for (const RenderStats& s : stats) {
         total.steps += s.steps;

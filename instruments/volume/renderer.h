@@ -4,7 +4,8 @@
 // label changes, each segment gets a representative from its object's local mode, and
 // the representatives are merged by the global mode (DVR compositing or MIP of MIP).
 // Empty space is skipped per 8^3 brick given the current styles, DVR rays stop when
-// opaque, and image tiles are spread over `threads` std::threads.
+// opaque, and image tiles are spread over at most `threads` threads of the shared pool
+// (models/parallel.h).
 // Thread contract: render() may run on any thread, several at once on one
 // RenderVolume; each call writes only its own Image.
 
@@ -58,7 +59,7 @@ struct Image {
 };
 
 struct RenderOptions {
-    int threads = 2;
+    int threads = 2;  // at most, the calling thread included
     bool value_image = false;
     // Pixels per tile side. Large tiles keep a thread's rays on neighbouring voxels: 64
     // was 4-7% faster than 16 for MIP, shaded DVR and the mixed style (256^3 into

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+
+#include "models/parallel.h"
 
 namespace fovea::models::volume {
 
@@ -148,10 +149,10 @@ Phantom make_engine_phantom(int size, int threads) {
                     ph.labels.voxels[at] = static_cast<float>(label);
                 }
     };
-    std::vector<std::thread> pool;
-    const int n = std::min(threads, size);
-    for (int t = 0; t < n; ++t) pool.emplace_back(work, size * t / n, size * (t + 1) / n);
-    for (auto& t : pool) t.join();
+    // Every voxel is computed on its own, so slices may go to any thread.
+    models::parallel_for(static_cast<std::size_t>(size), threads, [&](std::size_t k, int) {
+        work(static_cast<int>(k), static_cast<int>(k) + 1);
+    });
 
     ph.table.add({kAir, "air", {0, 0, 0, 0}});
     ph.table.add({kBlock, "block", {150, 160, 175, 255}});

@@ -23,7 +23,8 @@ enum PhantomPart : int {
     kCoolantChannels = 4
 };
 
-// `size` voxels along each axis (at least 16); spacing 1 mm; `threads` >= 1.
+// `size` voxels along each axis (at least 16); spacing 1 mm; on at most `threads`
+// threads of the shared pool (models/parallel.h).
 Phantom make_engine_phantom(int size, int threads = 2);
 
 // A `size`^3 grid holding an axis-aligned cube of voxels [lo, hi] (inclusive, on every

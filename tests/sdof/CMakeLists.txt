@@ -24,9 +24,10 @@ else()
   message(STATUS "sdof_bench: OpenCV not found (apt-get install libopencv-dev), not built")
 endif()
 
-# The compositor's worker pool and phases under ThreadSanitizer (the core only; no
+# The compositor's phases on the thread pool under ThreadSanitizer (the core only; no
 # ifunc variants are built under TSan, see instruments/sdof/detail/simd.h).
 set(sdof_core_sources blur_function.cpp box_filter.cpp camera.cpp compositor.cpp depth_of_field.cpp
-  detail/box_kernels.cpp detail/composite_plan.cpp detail/pixel_ops.cpp detail/worker_pool.cpp)
+  detail/box_kernels.cpp detail/composite_plan.cpp detail/pixel_ops.cpp)
 list(TRANSFORM sdof_core_sources PREPEND ${PROJECT_SOURCE_DIR}/instruments/sdof/)
-fovea_add_tsan_test(sdof_tsan_tests SOURCES compositor_test.cpp box_filter_test.cpp ${sdof_core_sources})
+fovea_add_tsan_test(sdof_tsan_tests SOURCES compositor_test.cpp box_filter_test.cpp ${sdof_core_sources}
+  ${PROJECT_SOURCE_DIR}/models/parallel.cpp)
