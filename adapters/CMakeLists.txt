@@ -1,6 +1,6 @@
 # fovea::adapters — I/O only: read frames or registers, decode, push Samples to a sink.
 add_library(fovea_adapters STATIC
-  source.cpp
+  source_status.cpp
   sim/demo_vehicle.cpp
   sim/sim_source.cpp
   can/asc.cpp

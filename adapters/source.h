@@ -6,24 +6,12 @@
 
 #include <cstdint>
 #include <optional>
-#include <string>
 #include <string_view>
 
+#include "adapters/source_status.h"
 #include "models/sample_sink.h"
 
 namespace fovea::adapters {
-
-enum class LinkState : std::uint8_t { Stopped, Connecting, Up, Degraded, Down, Finished };
-std::string_view to_string(LinkState s);
-
-struct SourceStatus {
-    LinkState state = LinkState::Stopped;
-    std::uint64_t frames = 0;   // frames, polls or log lines read
-    std::uint64_t samples = 0;  // samples handed to the sink
-    std::uint64_t dropped = 0;  // samples the sink refused, plus what the source itself lost
-    std::uint64_t errors = 0;   // I/O errors, malformed input
-    std::string last_error;     // empty when none
-};
 
 class Source {
   public:
@@ -33,6 +21,8 @@ class Source {
     virtual void start(models::SampleSink& sink) = 0;
     // Stops and joins. Once it returns the source no longer touches the sink.
     virtual void stop() = 0;
+    // The shared counters (adapters/source_status.h); a source's own details are in its
+    // own stats().
     virtual SourceStatus status() const = 0;
     // True once a finite source (a log, a scenario of fixed length) has delivered everything.
     virtual bool finished() const { return false; }

@@ -20,7 +20,7 @@ LogSource::~LogSource() {
 void LogSource::start(models::SampleSink& sink) {
     if (thread_.joinable()) return;
     stop_requested_.store(false);
-    state_.store(static_cast<int>(LinkState::Up));
+    status_.set_state(LinkState::Up);
     thread_ = std::thread([this, &sink] { run(sink); });
 }
 
@@ -28,7 +28,7 @@ void LogSource::stop() {
     if (!thread_.joinable()) return;
     stop_requested_.store(true);
     thread_.join();
-    if (!finished_.load()) state_.store(static_cast<int>(LinkState::Stopped));
+    if (!finished_.load()) status_.set_state(LinkState::Stopped);
 }
 
 namespace {
@@ -63,13 +63,14 @@ int find_bus(const std::vector<LogBus>& buses, const std::string& name) {
 }  // namespace
 
 void LogSource::run(models::SampleSink& sink) {
+    std::string first_error;  // status().last_error: the first problem
     std::vector<Input> inputs;
     for (const auto& path : config_.logs) {
         auto reader = open_log(path);
         if (!reader) {
             std::lock_guard lock(mutex_);
             diagnostics_.add(reader.error());
-            if (last_error_.empty()) last_error_ = reader.error().str();
+            if (first_error.empty()) status_.set_last_error(first_error = reader.error().str());
             continue;
         }
         inputs.push_back({std::move(*reader)});
@@ -86,9 +87,9 @@ void LogSource::run(models::SampleSink& sink) {
     auto flush = [&] {
         if (batch.empty()) return;
         if (sink.push(batch))
-            samples_.fetch_add(batch.size(), std::memory_order_relaxed);
+            status_.add_samples(batch.size());
         else
-            dropped_.fetch_add(batch.size(), std::memory_order_relaxed);
+            status_.add_dropped(batch.size());
         batch.clear();
     };
     while (!stop_requested_.load(std::memory_order_relaxed)) {
@@ -107,7 +108,7 @@ void LogSource::run(models::SampleSink& sink) {
             if (!pacer_->wait_until_due(f.t_ns, stop_requested_, reached)) break;
         }
         ++next->pos;
-        frames_.fetch_add(1, std::memory_order_relaxed);
+        status_.add_frames();
         if (next->bus_of.size() <= f.bus) next->bus_of.resize(f.bus + 1u, -2);
         int& bus = next->bus_of[f.bus];
         if (bus == -2) bus = find_bus(config_.buses, next->reader->bus_names()[f.bus]);
@@ -133,16 +134,16 @@ void LogSource::run(models::SampleSink& sink) {
         std::lock_guard lock(mutex_);
         for (const auto& in : inputs) {
             diagnostics_.append(in.reader->diagnostics());
-            malformed_.fetch_add(in.reader->stats().malformed, std::memory_order_relaxed);
-            if (!in.reader->io_error().empty() && last_error_.empty())
-                last_error_ = in.reader->io_error();
+            status_.add_errors(in.reader->stats().malformed);
+            if (!in.reader->io_error().empty() && first_error.empty())
+                status_.set_last_error(first_error = in.reader->io_error());
         }
-        if (last_error_.empty() && !diagnostics_.items().empty())
-            last_error_ = diagnostics_.items().front().str();
+        if (first_error.empty() && !diagnostics_.items().empty())
+            status_.set_last_error(diagnostics_.items().front().str());
     }
     if (complete) {
         finished_.store(true);
-        state_.store(static_cast<int>(LinkState::Finished));
+        status_.set_state(LinkState::Finished);
     }
 }
 
@@ -154,19 +155,12 @@ std::optional<std::int64_t> LogSource::data_time_now() const {
 }
 
 SourceStatus LogSource::status() const {
-    SourceStatus s;
-    s.state = static_cast<LinkState>(state_.load());
-    s.frames = frames_.load(std::memory_order_relaxed);
-    s.samples = samples_.load(std::memory_order_relaxed);
-    s.dropped = dropped_.load(std::memory_order_relaxed);
-    s.errors = malformed_.load(std::memory_order_relaxed);
-    std::lock_guard lock(mutex_);
-    s.last_error = last_error_;
-    return s;
+    return status_.snapshot();
 }
 
 LogSourceStats LogSource::stats() const {
-    return {frames_.load(), samples_.load(), unknown_.load(), unmapped_.load(), malformed_.load()};
+    return {.unknown_frames = unknown_.load(std::memory_order_relaxed),
+            .unmapped_frames = unmapped_.load(std::memory_order_relaxed)};
 }
 
 models::Diagnostics LogSource::diagnostics() const {

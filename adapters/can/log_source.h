@@ -16,10 +16,11 @@
 //   c.speed = 1.0;                           // 0: as fast as possible
 //   LogSource source(std::move(c));
 //   source.start(sink); ... source.finished() ... source.stop();
-// Frames of buses no LogBus names, and frames no DBC knows, are counted (status()).
+// Frames of buses no LogBus names, and frames no DBC knows, are counted (stats()).
 // Sample times are the log's times (ns since the epoch for candump, since the start of
 // measurement for ASC) plus `time_offset_ns`.
-// Thread contract: start()/stop() from the owning thread; status() from any thread.
+// Thread contract: start()/stop() from the owning thread; status(), stats() and
+// diagnostics() from any thread.
 
 #include <atomic>
 #include <cstdint>
@@ -56,12 +57,11 @@ struct LogSourceConfig {
     std::shared_ptr<replay::ReplayPacer> pacer;
 };
 
+// What a replay counts beyond SourceStatus (where frames are the logs' frames, errors
+// their malformed lines).
 struct LogSourceStats {
-    std::uint64_t frames = 0;
-    std::uint64_t samples = 0;
     std::uint64_t unknown_frames = 0;   // no DBC of the bus has the ID
     std::uint64_t unmapped_frames = 0;  // on a bus no LogBus names
-    std::uint64_t malformed_lines = 0;
 };
 
 class LogSource final : public Source {
@@ -87,12 +87,10 @@ class LogSource final : public Source {
     std::thread thread_;
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> finished_{false};
-    std::atomic<int> state_{static_cast<int>(LinkState::Stopped)};
-    std::atomic<std::uint64_t> frames_{0}, samples_{0}, dropped_{0}, unknown_{0}, unmapped_{0},
-        malformed_{0};
-    mutable std::mutex mutex_;  // guards the two below
+    SourceCounters status_;
+    std::atomic<std::uint64_t> unknown_{0}, unmapped_{0};
+    mutable std::mutex mutex_;  // guards diagnostics_
     models::Diagnostics diagnostics_;
-    std::string last_error_;
 };
 
 }  // namespace fovea::adapters::can

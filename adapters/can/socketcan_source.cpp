@@ -85,7 +85,7 @@ class SocketCanSource::Worker {
             owner_.recorder_files_.clear();
             for (const auto& f : recorder_->files()) owner_.recorder_files_.push_back(f.string());
             if (!recorder_->stats().last_error.empty())
-                owner_.last_error_ = recorder_->stats().last_error;
+                owner_.status_.set_last_error(recorder_->stats().last_error);
         }
         boost::system::error_code ignored;
         socket_.close(ignored);
@@ -190,7 +190,7 @@ class SocketCanSource::Worker {
 
     void handle(const detail::ReceivedFrame& r) {
         if (r.malformed) {
-            owner_.errors_.fetch_add(1, std::memory_order_relaxed);
+            owner_.status_.add_errors();
             set_error("a frame of unexpected size on " + cfg_.interface);
             return;
         }
@@ -210,7 +210,7 @@ class SocketCanSource::Worker {
             owner_.frames_reordered_.fetch_add(1, std::memory_order_relaxed);
         }
         newest_t_ = f.t_ns;
-        owner_.frames_.fetch_add(1, std::memory_order_relaxed);
+        owner_.status_.add_frames();
         if (f.error()) {
             owner_.error_frames_.fetch_add(1, std::memory_order_relaxed);
             if (auto changed = tracker_.on_error_frame(f)) bus_health_changed(f.t_ns, *changed);
@@ -224,7 +224,7 @@ class SocketCanSource::Worker {
         const std::uint64_t lost = drops_.update(kernel_count);
         if (!lost) return;
         owner_.kernel_drops_.store(drops_.total(), std::memory_order_relaxed);
-        owner_.dropped_.fetch_add(lost, std::memory_order_relaxed);
+        owner_.status_.add_dropped(lost);
         if (recorder_)
             recorder_->note(t, "dropped " + std::to_string(lost) +
                                    " frames (kernel receive queue full; " +
@@ -267,7 +267,7 @@ class SocketCanSource::Worker {
         publish_state();
         if (!was_up && bad_pushed_) return;  // still down: a failed retry is not news
         bad_pushed_ = true;
-        owner_.errors_.fetch_add(1, std::memory_order_relaxed);
+        owner_.status_.add_errors();
         if (was_up) owner_.link_losses_.fetch_add(1, std::memory_order_relaxed);
         // Never older than a frame already delivered: the engine refuses samples that
         // go back in time.
@@ -302,8 +302,8 @@ class SocketCanSource::Worker {
     void deliver() {
         if (batch_.empty()) return;
         const std::size_t taken = sink_.offer(batch_);
-        owner_.samples_.fetch_add(taken, std::memory_order_relaxed);
-        owner_.dropped_.fetch_add(batch_.size() - taken, std::memory_order_relaxed);
+        owner_.status_.add_samples(taken);
+        owner_.status_.add_dropped(batch_.size() - taken);
         batch_.clear();
     }
 
@@ -313,7 +313,7 @@ class SocketCanSource::Worker {
             const BusState b = tracker_.health().state;
             s = b >= BusState::ErrorPassive ? LinkState::Degraded : LinkState::Up;
         }
-        owner_.state_.store(static_cast<int>(s));
+        owner_.status_.set_state(s);
     }
 
     void schedule_flush() {
@@ -336,16 +336,13 @@ class SocketCanSource::Worker {
         const std::size_t size = f.fd() ? CANFD_MTU : CAN_MTU;
         if (!socket_.is_open() ||
             ::write(socket_.native_handle(), &raw, size) != static_cast<ssize_t>(size)) {
-            owner_.errors_.fetch_add(1, std::memory_order_relaxed);
+            owner_.status_.add_errors();
             set_error("sending on " + cfg_.interface + ": " +
                       std::strerror(socket_.is_open() ? errno : ENOTCONN));
         }
     }
 
-    void set_error(std::string text) {
-        std::lock_guard lock(owner_.mutex_);
-        owner_.last_error_ = std::move(text);
-    }
+    void set_error(std::string text) { owner_.status_.set_last_error(std::move(text)); }
 
     SocketCanSource& owner_;
     const SocketCanConfig& cfg_;
@@ -377,7 +374,7 @@ SocketCanSource::~SocketCanSource() {
 
 void SocketCanSource::start(models::SampleSink& sink) {
     if (thread_.joinable()) return;
-    state_.store(static_cast<int>(LinkState::Connecting));
+    status_.set_state(LinkState::Connecting);
     {
         std::lock_guard lock(mutex_);
         worker_ = std::make_unique<Worker>(*this, sink);
@@ -391,19 +388,18 @@ void SocketCanSource::stop() {
     thread_.join();
     std::lock_guard lock(mutex_);
     worker_.reset();
-    state_.store(static_cast<int>(LinkState::Stopped));
+    status_.set_state(LinkState::Stopped);
 }
 
 SourceStatus SocketCanSource::status() const {
-    SourceStatus s;
-    s.state = static_cast<LinkState>(state_.load());
-    s.frames = frames_.load(std::memory_order_relaxed);
-    s.samples = samples_.load(std::memory_order_relaxed);
-    s.dropped = dropped_.load(std::memory_order_relaxed);
-    s.errors = errors_.load(std::memory_order_relaxed);
-    std::lock_guard lock(mutex_);
-    s.last_error = last_error_;
-    return s;
+    return status_.snapshot();
+}
+
+SocketCanStats SocketCanSource::stats() const {
+    return {.error_frames = error_frames_.load(std::memory_order_relaxed),
+            .kernel_drops = kernel_drops_.load(std::memory_order_relaxed),
+            .link_losses = link_losses_.load(std::memory_order_relaxed),
+            .frames_reordered = frames_reordered_.load(std::memory_order_relaxed)};
 }
 
 BusHealth SocketCanSource::health() const {

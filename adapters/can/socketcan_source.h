@@ -18,7 +18,7 @@
 //
 // Listen-only: the socket is only ever read. send() is the one write path and refuses
 // unless the project enabled `transmit` for this bus.
-// Thread contract: start()/stop() from the owning thread; status(), health(), send()
+// Thread contract: start()/stop() from the owning thread; status(), stats(), health(), send()
 // from any thread. `decode` runs on the bus's thread.
 
 #include <atomic>
@@ -68,6 +68,17 @@ struct SocketCanConfig {
     std::optional<RecorderConfig> record;  // none: no recording
 };
 
+// What a bus counts beyond SourceStatus (where frames are data and error frames, errors
+// are socket errors, and dropped holds the kernel's drops and the sink's refusals).
+struct SocketCanStats {
+    std::uint64_t error_frames = 0;
+    std::uint64_t kernel_drops = 0;  // frames the kernel dropped for the socket (SO_RXQ_OVFL)
+    std::uint64_t link_losses = 0;   // times the link was lost since start()
+    // Frames the kernel delivered with a time older than an earlier frame's (their
+    // samples carry the newer time; the recording keeps the kernel's).
+    std::uint64_t frames_reordered = 0;
+};
+
 class SocketCanSource final : public Source {
   public:
     explicit SocketCanSource(SocketCanConfig config);
@@ -79,15 +90,7 @@ class SocketCanSource final : public Source {
     SourceStatus status() const override;
 
     BusHealth health() const;
-    std::uint64_t kernel_drops() const { return kernel_drops_.load(std::memory_order_relaxed); }
-    std::uint64_t error_frames() const { return error_frames_.load(std::memory_order_relaxed); }
-    // Frames the kernel delivered with a time older than an earlier frame's (their
-    // samples carry the newer time; the recording keeps the kernel's).
-    std::uint64_t frames_reordered() const {
-        return frames_reordered_.load(std::memory_order_relaxed);
-    }
-    // Times the link was lost since start().
-    std::uint64_t link_losses() const { return link_losses_.load(std::memory_order_relaxed); }
+    SocketCanStats stats() const;
     // The recorder's counters and files, valid after stop().
     std::optional<RecorderStats> recorder_stats() const;
     std::vector<std::string> recorder_files() const;
@@ -103,15 +106,13 @@ class SocketCanSource final : public Source {
     std::unique_ptr<Worker> worker_;
     std::thread thread_;
 
-    // Published by the worker for status().
+    // Published by the worker for status() and stats().
     friend class Worker;
-    std::atomic<int> state_{static_cast<int>(LinkState::Stopped)};
-    std::atomic<std::uint64_t> frames_{0}, samples_{0}, dropped_{0}, errors_{0};
+    SourceCounters status_;
     std::atomic<std::uint64_t> kernel_drops_{0}, error_frames_{0}, link_losses_{0},
         frames_reordered_{0};
     std::atomic<std::uint32_t> health_word_{0};  // BusHealth packed: state, known, tx, rx
-    mutable std::mutex mutex_;                   // guards the strings below
-    std::string last_error_;
+    mutable std::mutex mutex_;                   // guards the recorder's results below
     std::optional<RecorderStats> recorder_stats_;
     std::vector<std::string> recorder_files_;
 };

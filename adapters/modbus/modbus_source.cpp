@@ -102,8 +102,8 @@ void ModbusSource::start(models::SampleSink& sink) {
     {
         std::lock_guard lock(mutex_);
         stop_requested_ = false;
-        state_ = LinkState::Connecting;
     }
+    status_.set_state(LinkState::Connecting);
     thread_ = std::thread([this, &sink] { run(sink); });
 }
 
@@ -115,31 +115,16 @@ void ModbusSource::stop() {
     }
     wake_.notify_all();
     thread_.join();
-    std::lock_guard lock(mutex_);
-    state_ = LinkState::Stopped;
+    status_.set_state(LinkState::Stopped);
 }
 
 SourceStatus ModbusSource::status() const {
-    std::lock_guard lock(mutex_);
-    SourceStatus s;
-    s.state = state_;
-    s.frames = stats_.polls;
-    s.samples = stats_.samples;
-    s.dropped = stats_.dropped;
-    s.errors = stats_.timeouts + stats_.exceptions + stats_.malformed + stats_.link_losses +
-               stats_.connect_failures;
-    s.last_error = last_error_;
-    return s;
+    return status_.snapshot();
 }
 
 ModbusStats ModbusSource::stats() const {
     std::lock_guard lock(mutex_);
     return stats_;
-}
-
-void ModbusSource::note_error(std::string message) {
-    std::lock_guard lock(mutex_);
-    last_error_ = std::move(message);
 }
 
 bool ModbusSource::wait_until(std::int64_t steady_deadline_ns) {
@@ -207,15 +192,16 @@ bool ModbusSource::reconnect(detail::Client& client, std::vector<models::Sample>
     std::string error;
     if (client.connect(error)) {
         link_backoff_->reset();
+        status_.set_state(LinkState::Up);
         std::lock_guard lock(mutex_);
         ++stats_.connects;
-        state_ = LinkState::Up;
         return true;
     }
     {
         std::lock_guard lock(mutex_);
         ++stats_.connect_failures;
     }
+    status_.add_errors();
     link_lost(client, error, batch);
     return false;
 }
@@ -227,9 +213,8 @@ void ModbusSource::link_lost(detail::Client& client, const std::string& why,
     for (auto& g : groups_)
         for (auto& r : g.requests) publish(g, r, {Outcome::LinkLost}, t, batch);
     reconnect_at_ = steady_ns() + link_backoff_->next();
-    note_error(why);
-    std::lock_guard lock(mutex_);
-    state_ = LinkState::Down;
+    status_.set_last_error(why);
+    status_.set_state(LinkState::Down);
 }
 
 void ModbusSource::poll_group(detail::Client& client, GroupState& g,
@@ -249,6 +234,8 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g,
                                               r.words, r.bits, error);
         const std::int64_t t = wall_ns();
         {
+            status_.add_frames();
+            if (result.outcome != Outcome::Ok) status_.add_errors();
             std::lock_guard lock(mutex_);
             ++stats_.polls;
             switch (result.outcome) {
@@ -277,14 +264,13 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g,
         publish(g, r, result, t, batch);
         if (result.outcome == Outcome::Ok) continue;
         all_ok = false;
-        note_error(fmt::format("{}: {} {} {}+{}: {}", g.config->name, to_string(result.outcome),
-                               to_string(r.request.table), r.request.address, r.request.count,
-                               error));
+        status_.set_last_error(fmt::format("{}: {} {} {}+{}: {}", g.config->name,
+                                           to_string(result.outcome), to_string(r.request.table),
+                                           r.request.address, r.request.count, error));
         if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed)
             client.recover();
     }
-    std::lock_guard lock(mutex_);
-    state_ = all_ok ? LinkState::Up : LinkState::Degraded;
+    status_.set_state(all_ok ? LinkState::Up : LinkState::Degraded);
 }
 
 void ModbusSource::publish(GroupState& g, RequestState& r, PollResult result, std::int64_t t_ns,
@@ -328,9 +314,8 @@ void ModbusSource::publish(GroupState& g, RequestState& r, PollResult result, st
 void ModbusSource::deliver(models::SampleSink& sink, std::vector<models::Sample>& batch) {
     if (batch.empty()) return;
     const std::size_t taken = sink.offer(batch);
-    std::lock_guard lock(mutex_);
-    stats_.samples += taken;
-    stats_.dropped += batch.size() - taken;
+    status_.add_samples(taken);
+    status_.add_dropped(batch.size() - taken);
     batch.clear();
 }
 

@@ -38,6 +38,9 @@ namespace detail {
 class Client;
 }
 
+// What a Modbus line counts beyond SourceStatus (where frames are the requests sent,
+// errors the failed requests and connects). The counters here are one consistent
+// snapshot: polls is the sum of the five outcomes.
 struct ModbusStats {
     std::uint64_t polls = 0;  // requests sent
     std::uint64_t ok = 0;     // well-formed replies with the requested count
@@ -49,8 +52,6 @@ struct ModbusStats {
     std::uint64_t connect_failures = 0;
     std::uint64_t skipped_cycles = 0;   // poll cycles missed because the line was too slow
     std::uint64_t bytes_discarded = 0;  // serial bytes drained after a timeout
-    std::uint64_t samples = 0;
-    std::uint64_t dropped = 0;          // samples the sink refused
     std::uint64_t out_of_range = 0;     // enumeration values outside their table
     std::uint64_t sensor_failures = 0;  // non-finite floats
     std::uint64_t writes = 0, writes_refused = 0, writes_failed = 0;
@@ -98,7 +99,6 @@ class ModbusSource final : public Source {
     void deliver(models::SampleSink& sink, std::vector<models::Sample>& batch);
     bool wait_until(std::int64_t steady_ns);  // false: stop requested
     bool stopping() const;
-    void note_error(std::string message);
     const PointConfig& point(const PointRef& r) const;
 
     const LineConfig config_;
@@ -111,9 +111,8 @@ class ModbusSource final : public Source {
     std::condition_variable wake_;
     bool stop_requested_ = false;
     std::deque<PendingWrite> pending_writes_;
-    std::string last_error_;
     ModbusStats stats_;
-    LinkState state_ = LinkState::Stopped;
+    SourceCounters status_;
     std::int64_t reconnect_at_ = 0;  // poller thread only
     std::unique_ptr<Backoff> link_backoff_;
 };

@@ -47,7 +47,7 @@ SimSource::~SimSource() {
 void SimSource::start(models::SampleSink& sink) {
     if (thread_.joinable()) return;
     stop_requested_.store(false);
-    state_.store(static_cast<int>(LinkState::Up));
+    status_.set_state(LinkState::Up);
     if (config_.speed <= 0.0) {
         thread_ = std::thread([this, &sink] { run_full_speed(sink); });
     } else {
@@ -62,7 +62,7 @@ void SimSource::stop() {
     if (timer_) asio::post(timer_->io, [this] { timer_->io.stop(); });
     thread_.join();
     timer_.reset();
-    if (!finished_.load()) state_.store(static_cast<int>(LinkState::Stopped));
+    if (!finished_.load()) status_.set_state(LinkState::Stopped);
 }
 
 void SimSource::deliver(models::SampleSink& sink, bool may_block) {
@@ -72,7 +72,7 @@ void SimSource::deliver(models::SampleSink& sink, bool may_block) {
         config_.can->encode(batch_, frames_);
         batch_.clear();
         config_.can->decode(frames_, config_.ids, batch_);
-        frames_sent_.fetch_add(frames_.size(), std::memory_order_relaxed);
+        status_.add_frames(frames_.size());
     }
     std::size_t taken = batch_.size();
     if (may_block) {
@@ -80,8 +80,9 @@ void SimSource::deliver(models::SampleSink& sink, bool may_block) {
     } else {
         taken = sink.offer(batch_);
     }
-    samples_.fetch_add(taken, std::memory_order_relaxed);
-    dropped_.fetch_add(batch_.size() - taken, std::memory_order_relaxed);
+    if (!config_.can) status_.add_frames(taken);  // without CAN a frame is a sample
+    status_.add_samples(taken);
+    status_.add_dropped(batch_.size() - taken);
     batch_.clear();
 }
 
@@ -95,7 +96,7 @@ void SimSource::run_full_speed(models::SampleSink& sink) {
         deliver(sink, /*may_block=*/true);
         if (reached_end(until, config_)) {
             finished_.store(true);
-            state_.store(static_cast<int>(LinkState::Finished));
+            status_.set_state(LinkState::Finished);
             return;
         }
     }
@@ -128,7 +129,7 @@ void SimSource::run_paced(models::SampleSink& sink) {
         deliver(sink, /*may_block=*/false);
         if (reached_end(until, config_)) {
             finished_.store(true);
-            state_.store(static_cast<int>(LinkState::Finished));
+            status_.set_state(LinkState::Finished);
             return;
         }
         timer_->timer.expires_after(kPacingTick);
@@ -141,13 +142,7 @@ void SimSource::run_paced(models::SampleSink& sink) {
 }
 
 SourceStatus SimSource::status() const {
-    SourceStatus s;
-    s.state = static_cast<LinkState>(state_.load());
-    s.frames = config_.can ? frames_sent_.load(std::memory_order_relaxed)
-                           : samples_.load(std::memory_order_relaxed);
-    s.samples = s.frames;
-    s.dropped = dropped_.load(std::memory_order_relaxed);
-    return s;
+    return status_.snapshot();
 }
 
 }  // namespace fovea::adapters::sim

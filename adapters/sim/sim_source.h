@@ -49,13 +49,10 @@ class SimSource final : public Source {
     DemoVehicle vehicle_;
     std::vector<models::Sample> batch_;
     std::vector<can::CanFrame> frames_;  // the batch as frames, when through CAN
-    std::atomic<std::uint64_t> frames_sent_{0};
     std::thread thread_;
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> finished_{false};
-    std::atomic<std::uint64_t> samples_{0};
-    std::atomic<std::uint64_t> dropped_{0};
-    std::atomic<int> state_{static_cast<int>(LinkState::Stopped)};
+    SourceCounters status_;  // frames: CAN frames sent when through CAN, else samples
     std::atomic<std::int64_t> paced_since_ns_{
         0};  // steady-clock start of a paced run; 0: not pacing
     struct Timer;

@@ -98,12 +98,13 @@ void print_can_summary(const runtime::Session& session) {
         const auto* can = dynamic_cast<const adapters::can::SocketCanSource*>(source.get());
         if (!can) continue;
         const auto h = can->health();
+        const auto st = can->stats();
         fmt::print(stderr,
                    "fovea: bus '{}': {} frames, {} error frames, bus state {}, kernel dropped {}, "
                    "link lost {} times, {} frames out of time order\n",
-                   can->name(), can->status().frames, can->error_frames(),
-                   adapters::can::to_string(h.state), can->kernel_drops(), can->link_losses(),
-                   can->frames_reordered());
+                   can->name(), can->status().frames, st.error_frames,
+                   adapters::can::to_string(h.state), st.kernel_drops, st.link_losses,
+                   st.frames_reordered);
         if (const auto rec = can->recorder_stats()) {
             fmt::print(stderr, "fovea: bus '{}': recorded {} frames in {} file(s){}{}\n",
                        can->name(), rec->frames, rec->files,

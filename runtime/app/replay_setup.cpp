@@ -112,15 +112,16 @@ std::string replay_summary(const Replay& replay, bool& clean) {
             st.samples, st.frames, st.errors, replay.session->registry().size(), stats.appended,
             stats.out_of_order);
     }
+    const auto status = replay.can->status();  // errors: malformed lines
     const auto st = replay.can->stats();
     const models::Diagnostics problems = replay.can->diagnostics();  // unreadable logs too
-    clean = st.malformed_lines == 0 && !problems.has_errors();
+    clean = status.errors == 0 && !problems.has_errors();
     std::string text = problems.str();
     text += fmt::format(
         "fovea: replayed {} frames into {} samples ({} unknown frames, {} on unmapped buses, {} "
         "malformed "
         "lines); engine appended {}, out of order {}\n",
-        st.frames, st.samples, st.unknown_frames, st.unmapped_frames, st.malformed_lines,
+        status.frames, status.samples, st.unknown_frames, st.unmapped_frames, status.errors,
         stats.appended, stats.out_of_order);
     return text;
 }

@@ -104,6 +104,7 @@ SampleLogSource::SampleLogSource(SampleLogConfig config, const models::SignalReg
              : config_.speed > 0 ? std::make_shared<adapters::replay::ReplayPacer>(config_.speed)
                                  : nullptr) {
     for (const auto& f : config_.files) read_file(f, registry);
+    if (!diagnostics_.empty()) status_.set_last_error(diagnostics_.items().back().str());
     std::stable_sort(
         samples_.begin(), samples_.end(),
         [](const models::Sample& a, const models::Sample& b) { return a.t_ns < b.t_ns; });
@@ -117,7 +118,7 @@ void SampleLogSource::read_file(const std::filesystem::path& file,
                                 const models::SignalRegistry& registry) {
     const std::string shown = file.string();
     auto error = [&](int line, int column, std::string message) {
-        ++errors_;
+        status_.add_errors();
         if (diagnostics_.items().size() < kMaxDiagnostics)
             diagnostics_.error(shown, line, column, std::move(message));
     };
@@ -143,7 +144,7 @@ void SampleLogSource::read_file(const std::filesystem::path& file,
             continue;
         }
         if (line.empty()) continue;
-        ++rows_;
+        status_.add_frames();
         if (!split_csv(line, fields, columns) || fields.size() != 5) {
             error(number, 1, "expected 5 comma-separated fields: time,signal,value,unit,quality");
             continue;
@@ -178,7 +179,7 @@ void SampleLogSource::read_file(const std::filesystem::path& file,
 void SampleLogSource::start(models::SampleSink& sink) {
     if (thread_.joinable()) return;
     stop_requested_.store(false);
-    state_.store(static_cast<int>(adapters::LinkState::Up));
+    status_.set_state(adapters::LinkState::Up);
     thread_ = std::thread([this, &sink] { run(sink); });
 }
 
@@ -205,13 +206,13 @@ void SampleLogSource::run(models::SampleSink& sink) {
             ++end;
         const std::span<const models::Sample> batch(samples_.data() + i, end - i);
         if (!sink.push(batch)) {
-            dropped_.fetch_add(samples_.size() - i);
+            status_.add_dropped(samples_.size() - i);
             break;
         }
-        pushed_.fetch_add(batch.size());
+        status_.add_samples(batch.size());
         i = end;
     }
-    state_.store(static_cast<int>(adapters::LinkState::Finished));
+    status_.set_state(adapters::LinkState::Finished);
     finished_.store(true);
 }
 
@@ -221,14 +222,7 @@ std::optional<std::int64_t> SampleLogSource::data_time_now() const {
 }
 
 adapters::SourceStatus SampleLogSource::status() const {
-    adapters::SourceStatus s;
-    s.state = static_cast<adapters::LinkState>(state_.load());
-    s.frames = rows_;
-    s.samples = pushed_.load();
-    s.dropped = dropped_.load();
-    s.errors = errors_;
-    if (!diagnostics_.empty()) s.last_error = diagnostics_.items().back().str();
-    return s;
+    return status_.snapshot();
 }
 
 models::Diagnostics SampleLogSource::diagnostics() const {

@@ -55,13 +55,11 @@ class SampleLogSource final : public adapters::Source {
     SampleLogConfig config_;
     std::shared_ptr<adapters::replay::ReplayPacer> pacer_;  // null: full speed
     std::vector<models::Sample> samples_;
-    std::uint64_t rows_ = 0, errors_ = 0;
-    models::Diagnostics diagnostics_;
+    models::Diagnostics diagnostics_;  // written only while constructed
+    adapters::SourceCounters status_;  // frames: the files' rows
     std::thread thread_;
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> finished_{false};
-    std::atomic<std::uint64_t> pushed_{0}, dropped_{0};
-    std::atomic<int> state_{static_cast<int>(adapters::LinkState::Stopped)};
 };
 
 }  // namespace fovea::runtime::app

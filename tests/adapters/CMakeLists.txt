@@ -1,2 +1,5 @@
 fovea_add_test(sim_tests SOURCES sim_test.cpp LIBS fovea::adapters)
 fovea_add_test(pacer_tests SOURCES pacer_test.cpp LIBS fovea::adapters)
+fovea_add_test(source_status_tests SOURCES source_status_test.cpp LIBS fovea::adapters)
+fovea_add_tsan_test(source_status_tsan_tests
+  SOURCES source_status_test.cpp ${PROJECT_SOURCE_DIR}/adapters/source_status.cpp)

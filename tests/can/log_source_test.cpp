@@ -139,7 +139,7 @@ TEST(LogSource, MergesLogsInTimeOrderAndCountsUnmappedBuses) {
     ASSERT_TRUE(source.finished());
     EXPECT_FALSE(sink.out_of_order) << "samples and marks in time order";
     EXPECT_FALSE(sink.marks.empty()) << "waiting for the pace, the source says how far it got";
-    EXPECT_EQ(source.stats().frames, 2 * frames.size());
+    EXPECT_EQ(source.status().frames, 2 * frames.size());
     EXPECT_EQ(source.stats().unmapped_frames, frames.size());
     EXPECT_EQ(source.stats().unknown_frames, 0u);
     EXPECT_EQ(source.status().samples, sink.got.size());

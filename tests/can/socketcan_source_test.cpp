@@ -140,7 +140,7 @@ TEST(SocketCanSource, MissingBusTurnsEverySignalBadOnceAndKeepsRetrying) {
     EXPECT_EQ(bad.size(), 7u);
     for (const auto& [id, n] : bad) EXPECT_EQ(n, 1) << "signal " << id;
     EXPECT_EQ(source.status().state, LinkState::Stopped);
-    EXPECT_EQ(source.link_losses(), 0u) << "it never was up";
+    EXPECT_EQ(source.stats().link_losses, 0u) << "it never was up";
 }
 
 }  // namespace

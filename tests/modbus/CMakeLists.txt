@@ -23,7 +23,7 @@ set(modbus_sources config.cpp decode.cpp health.cpp modbus_source.cpp register_m
   detail/client.cpp)
 list(TRANSFORM modbus_sources PREPEND ${PROJECT_SOURCE_DIR}/adapters/modbus/)
 fovea_add_tsan_test(modbus_tsan_tests
-  SOURCES poller_test.cpp fake_server.cpp ${modbus_sources} ${PROJECT_SOURCE_DIR}/adapters/source.cpp
+  SOURCES poller_test.cpp fake_server.cpp ${modbus_sources} ${PROJECT_SOURCE_DIR}/adapters/source_status.cpp
     ${PROJECT_SOURCE_DIR}/models/quality.cpp ${PROJECT_SOURCE_DIR}/models/diagnostic.cpp
   LIBS fmt::fmt PkgConfig::LIBMODBUS)
 
