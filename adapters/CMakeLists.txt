@@ -13,6 +13,9 @@ add_library(fovea_adapters STATIC
   can/bus_signals.cpp
   can/log_source.cpp
   replay/pacer.cpp
+  replay/sample_log_format.cpp
+  replay/sample_log_source.cpp
+  replay/sample_log_writer.cpp
   sim/demo_can.cpp
   can/detail/dbc_lexer.cpp
   can/detail/dbc_parser.cpp
@@ -25,8 +28,8 @@ add_library(fovea_adapters STATIC
 )
 add_library(fovea::adapters ALIAS fovea_adapters)
 target_link_libraries(fovea_adapters PUBLIC fovea::models Boost::headers Threads::Threads)
-# fmt: located messages of the DBC parser.
-target_link_libraries(fovea_adapters PRIVATE fmt::fmt)
+# fmt: located messages of the DBC parser; sample logs are written into fmt buffers.
+target_link_libraries(fovea_adapters PUBLIC fmt::fmt)
 fovea_target_defaults(fovea_adapters)
 add_subdirectory(modbus)
 

@@ -30,7 +30,6 @@ add_library(fovea_engine STATIC
   project_signals.cpp
   project_volume.cpp
   detail/toml_reader.cpp
-  sample_csv.cpp
   session.cpp
 )
 add_library(fovea::engine ALIAS fovea_engine)

@@ -1,6 +1,6 @@
 #include "runtime/alarms/journal.h"
 
-#include "runtime/sample_csv.h"
+#include "adapters/replay/sample_log_format.h"
 
 namespace fovea::runtime::alarms {
 
@@ -37,12 +37,12 @@ void JournalCsvWriter::format_row(fmt::memory_buffer& out, const JournalEntry& e
                                   const std::vector<Rule>& rules,
                                   const models::SignalRegistry& registry) {
     const bool flood = e.rule == kNoRule;
-    runtime::append_seconds(out, e.t_ns);
+    adapters::replay::append_seconds(out, e.t_ns);
     out.push_back(',');
     if (e.signal != models::kInvalidSignal)
-        runtime::append_csv_field(out, registry.info(e.signal).name);
+        adapters::replay::append_csv_field(out, registry.info(e.signal).name);
     out.push_back(',');
-    runtime::append_csv_field(
+    adapters::replay::append_csv_field(
         out, flood ? std::string_view("(flood)") : std::string_view(rules[e.rule].name));
     if (flood) {
         fmt::format_to(std::back_inserter(out), ",{},{},{},,,",
@@ -55,7 +55,7 @@ void JournalCsvWriter::format_row(fmt::memory_buffer& out, const JournalEntry& e
     }
     out.append(to_string(e.event));
     out.push_back(',');
-    runtime::append_csv_field(out, e.note);
+    adapters::replay::append_csv_field(out, e.note);
 }
 
 void JournalCsvWriter::on_journal(const JournalEntry& entry) {

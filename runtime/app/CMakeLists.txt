@@ -30,7 +30,6 @@ add_library(fovea_app STATIC
   cmd_sim.cpp
   cmd_volume.cpp
   replay_setup.cpp
-  sample_log_source.cpp
   volume_project.cpp
   board/board_content.cpp
   board/board_inputs.cpp

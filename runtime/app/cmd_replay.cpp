@@ -18,7 +18,7 @@
 #include "runtime/app/gui/window_app.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/project.h"
-#include "runtime/sample_csv.h"
+#include "runtime/sample_log_observer.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
@@ -138,7 +138,7 @@ int cmd_replay(std::span<char* const> args, char** argv) {
         return kInputError;
     }
     std::unique_ptr<std::FILE, Closer> samples_file;
-    std::unique_ptr<runtime::SampleCsvWriter> samples;
+    std::unique_ptr<runtime::SampleLogObserver> samples;
     if (auto path = cl->value("samples")) {
         samples_file.reset(*path == "-" ? stdout : std::fopen(path->c_str(), "wb"));
         if (!samples_file) {
@@ -147,7 +147,7 @@ int cmd_replay(std::span<char* const> args, char** argv) {
             return kInputError;
         }
         samples =
-            std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
+            std::make_unique<runtime::SampleLogObserver>(session.registry(), samples_file.get());
         session.engine().add_observer(*samples);
     }
 

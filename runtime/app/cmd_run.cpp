@@ -20,7 +20,7 @@
 #include "runtime/app/cli.h"
 #include "runtime/duration.h"
 #include "runtime/project.h"
-#include "runtime/sample_csv.h"
+#include "runtime/sample_log_observer.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
@@ -195,7 +195,7 @@ int cmd_run(std::span<char* const> args) {
     runtime::Session& session = **created;
 
     File samples_file;
-    std::unique_ptr<runtime::SampleCsvWriter> samples;
+    std::unique_ptr<runtime::SampleLogObserver> samples;
     if (auto path = cl->value("samples")) {
         samples_file.reset(*path == "-" ? stdout : std::fopen(path->c_str(), "wb"));
         if (!samples_file) {
@@ -203,7 +203,7 @@ int cmd_run(std::span<char* const> args) {
             return kInputError;
         }
         samples =
-            std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
+            std::make_unique<runtime::SampleLogObserver>(session.registry(), samples_file.get());
         session.engine().add_observer(*samples);
     }
     std::unique_ptr<JournalFile> journal;

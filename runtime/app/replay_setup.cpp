@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "adapters/can/log_source.h"
+#include "adapters/replay/sample_log_source.h"
 #include "adapters/sim/demo_can.h"
-#include "runtime/app/sample_log_source.h"
 
 namespace fovea::runtime::app {
 
@@ -83,8 +83,9 @@ models::Expected<Replay, models::Diagnostics> make_replay(
     replay.session = std::move(*created);
     runtime::Session& session = *replay.session;
     if (!logs.sample_logs.empty()) {
-        auto source = std::make_unique<SampleLogSource>(
-            SampleLogConfig{"replay", logs.sample_logs, 0.0, pacer}, session.registry());
+        auto source = std::make_unique<adapters::replay::SampleLogSource>(
+            adapters::replay::SampleLogConfig{"replay", logs.sample_logs, 0.0, pacer},
+            session.registry());
         replay.samples = source.get();
         replay.warnings = source->diagnostics();
         session.add_source(std::move(source));

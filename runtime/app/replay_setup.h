@@ -17,10 +17,11 @@
 namespace fovea::adapters::can {
 class LogSource;
 }
+namespace fovea::adapters::replay {
+class SampleLogSource;
+}
 
 namespace fovea::runtime::app {
-
-class SampleLogSource;
 
 struct ReplayLogs {
     std::vector<std::filesystem::path> can_logs;     // candump or Vector ASC
@@ -33,7 +34,7 @@ models::Expected<ReplayLogs, std::string> sort_logs(const std::vector<std::files
 struct Replay {
     std::unique_ptr<runtime::Session> session;  // not started
     // Exactly one of these is the session's source.
-    const SampleLogSource* samples = nullptr;
+    const adapters::replay::SampleLogSource* samples = nullptr;
     const adapters::can::LogSource* can = nullptr;
     models::Diagnostics warnings;  // the logs' malformed lines, the DBCs' warnings
 };

@@ -1,13 +1,12 @@
 #pragma once
-// Replays the sample logs Fovea itself writes (`--samples out.csv`: time,signal,value,
-// unit,quality) as a Source, so a recorded session replays into the same alarms. The
-// files are read whole, merged in time order (rows of equal time keep their file
-// order), and pushed with SampleSink::push() (it waits: nothing is dropped), paced at
-// `speed` data seconds per wall second (or by a pacer the timeline controls), or as fast
-// as the engine takes them.
-// Rows that are not samples, or name a signal the project does not have, are counted
-// and reported with their file:line:col; reading continues.
-// Thread contract: start()/stop() from the owning thread; status()/diagnostics() any.
+// Replays the sample logs Fovea itself writes (`--samples out.csv`, the format of
+// adapters/replay/sample_log_format.h, written by SampleLogWriter) as a Source, so a recorded
+// session replays into the same alarms. The files are read whole, merged in time order (rows of
+// equal time keep their file order), and pushed with SampleSink::push() (it waits: nothing is
+// dropped), paced at `speed` data seconds per wall second (or by a pacer the timeline controls), or
+// as fast as the engine takes them. Rows that are not samples, or name a signal the project does
+// not have, are counted and reported with their file:line:col; reading continues. Thread contract:
+// start()/stop() from the owning thread; status()/diagnostics() any.
 
 #include <atomic>
 #include <filesystem>
@@ -22,16 +21,16 @@
 #include "models/sample.h"
 #include "models/signal_registry.h"
 
-namespace fovea::runtime::app {
+namespace fovea::adapters::replay {
 
 struct SampleLogConfig {
     std::string name = "samples";
     std::vector<std::filesystem::path> files;
-    double speed = 0.0;                                    // 0: as fast as the sink takes them
-    std::shared_ptr<adapters::replay::ReplayPacer> pacer;  // when set, it replaces `speed`
+    double speed = 0.0;                  // 0: as fast as the sink takes them
+    std::shared_ptr<ReplayPacer> pacer;  // when set, it replaces `speed`
 };
 
-class SampleLogSource final : public adapters::Source {
+class SampleLogSource final : public Source {
   public:
     // Reads and checks every file now (the registry must be complete); problems are in
     // diagnostics() and counted in status().errors.
@@ -41,7 +40,7 @@ class SampleLogSource final : public adapters::Source {
     std::string_view name() const override { return config_.name; }
     void start(models::SampleSink& sink) override;
     void stop() override;
-    adapters::SourceStatus status() const override;
+    SourceStatus status() const override;
     bool finished() const override { return finished_.load(); }
     std::optional<std::int64_t> data_time_now() const override;
     models::Diagnostics diagnostics() const;
@@ -53,13 +52,13 @@ class SampleLogSource final : public adapters::Source {
     void run(models::SampleSink& sink);
 
     SampleLogConfig config_;
-    std::shared_ptr<adapters::replay::ReplayPacer> pacer_;  // null: full speed
+    std::shared_ptr<ReplayPacer> pacer_;  // null: full speed
     std::vector<models::Sample> samples_;
     models::Diagnostics diagnostics_;  // written only while constructed
-    adapters::SourceCounters status_;  // frames: the files' rows
+    SourceCounters status_;            // frames: the files' rows
     std::thread thread_;
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> finished_{false};
 };
 
-}  // namespace fovea::runtime::app
+}  // namespace fovea::adapters::replay
