@@ -31,7 +31,7 @@ class CandumpReader final : public LogReader {
   public:
     CandumpReader(std::unique_ptr<detail::LineReader> lines, std::string file);
     std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> lines = {}) override;
-    std::string io_error() const override { return lines_->io_error(); }
+    std::error_code io_error() const override { return lines_->io_error(); }
 
   private:
     Parsed parse_line(std::string_view line, CanFrame& f);

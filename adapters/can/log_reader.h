@@ -23,6 +23,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "adapters/can/frame.h"
@@ -58,8 +59,8 @@ class LogReader {
     // The located problems: the first kMaxDiagnostics of them (stats().malformed counts all).
     const models::Diagnostics& diagnostics() const { return diagnostics_; }
     const std::vector<std::string>& bus_names() const { return buses_; }
-    // Empty unless reading the file failed part way.
-    virtual std::string io_error() const = 0;
+    // Set when reading the file failed part way (the frames before were read).
+    virtual std::error_code io_error() const = 0;
 
     static constexpr std::size_t kMaxDiagnostics = 1000;
     static constexpr std::size_t kMaxBuses = 256;

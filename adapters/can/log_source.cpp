@@ -135,8 +135,8 @@ void LogSource::run(models::SampleSink& sink) {
         for (const auto& in : inputs) {
             diagnostics_.append(in.reader->diagnostics());
             status_.add_errors(in.reader->stats().malformed);
-            if (!in.reader->io_error().empty() && first_error.empty())
-                status_.set_last_error(first_error = in.reader->io_error());
+            if (const std::error_code ec = in.reader->io_error(); ec && first_error.empty())
+                status_.set_last_error(first_error = ec.message());
         }
         if (first_error.empty() && !diagnostics_.items().empty())
             status_.set_last_error(diagnostics_.items().front().str());

@@ -120,12 +120,9 @@ models::Quality value_quality(const PointConfig& p, double raw) {
     return Quality::good();
 }
 
-std::optional<std::vector<std::uint16_t>> encode(const PointConfig& p, double physical,
-                                                 std::string* why) {
-    auto fail = [&](std::string m) -> std::optional<std::vector<std::uint16_t>> {
-        if (why) *why = std::move(m);
-        return std::nullopt;
-    };
+models::Expected<std::vector<std::uint16_t>, std::string> encode(const PointConfig& p,
+                                                                 double physical) {
+    auto fail = [](std::string why) { return models::unexpected(std::move(why)); };
     if (!std::isfinite(physical)) return fail("the value is not a finite number");
     double raw = (physical - p.offset) / p.scale;
     const bool integer = p.type != DataType::Float32 && p.type != DataType::Float64;

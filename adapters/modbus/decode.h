@@ -4,11 +4,11 @@
 // Thread contract: pure functions; any thread.
 
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <string>
 
 #include "adapters/modbus/config.h"
+#include "models/expected.h"
 #include "models/quality.h"
 
 namespace fovea::adapters::modbus {
@@ -31,9 +31,9 @@ models::Quality value_quality(const PointConfig& p, double raw);
 const std::string* label_of(const PointConfig& p, std::int64_t raw);
 
 // For writes: the registers that hold `physical` (inverse of to_physical and
-// decode_raw), or nullopt with the reason in `why` when the value does not fit the
-// type. Bool points give one word, 0 or 1.
-std::optional<std::vector<std::uint16_t>> encode(const PointConfig& p, double physical,
-                                                 std::string* why);
+// decode_raw), or why not when the value does not fit the type. Bool points give one
+// word, 0 or 1.
+models::Expected<std::vector<std::uint16_t>, std::string> encode(const PointConfig& p,
+                                                                 double physical);
 
 }  // namespace fovea::adapters::modbus

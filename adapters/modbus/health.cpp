@@ -40,7 +40,8 @@ Quality quality_for_exception(int code) {
     }
 }
 
-std::optional<Quality> RequestHealth::on_result(PollResult result, const DeviceConfig& device) {
+std::optional<Quality> RequestHealth::on_result(const PollResult& result,
+                                                const DeviceConfig& device) {
     Quality q = published_;
     switch (result.outcome) {
         case Outcome::Ok:

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -25,7 +26,8 @@ std::string_view to_string(Outcome o);
 
 struct PollResult {
     Outcome outcome = Outcome::Ok;
-    int exception = 0;  // Outcome::Exception: the code (MODBUS Application Protocol §7)
+    int exception = 0;    // Outcome::Exception: the code (MODBUS Application Protocol §7)
+    std::string message;  // what went wrong, for the log (libmodbus' words or ours)
 };
 
 // §7 exception codes as data quality: the map does not match the device (1 illegal
@@ -43,7 +45,7 @@ models::Quality quality_for_exception(int code);
 //   a lost link: Bad/no_communication.
 class RequestHealth {
   public:
-    std::optional<models::Quality> on_result(PollResult result, const DeviceConfig& device);
+    std::optional<models::Quality> on_result(const PollResult& result, const DeviceConfig& device);
     int missed() const { return missed_; }
     // The quality the points last got (Good before anything happened).
     models::Quality quality() const { return published_; }

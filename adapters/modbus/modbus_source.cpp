@@ -189,8 +189,8 @@ void ModbusSource::run(models::SampleSink& sink) {
 }
 
 bool ModbusSource::reconnect(detail::Client& client, std::vector<models::Sample>& batch) {
-    std::string error;
-    if (client.connect(error)) {
+    auto connected = client.connect();
+    if (connected) {
         link_backoff_->reset();
         status_.set_state(LinkState::Up);
         std::lock_guard lock(mutex_);
@@ -202,7 +202,7 @@ bool ModbusSource::reconnect(detail::Client& client, std::vector<models::Sample>
         ++stats_.connect_failures;
     }
     status_.add_errors();
-    link_lost(client, error, batch);
+    link_lost(client, connected.error(), batch);
     return false;
 }
 
@@ -229,9 +229,8 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g,
             if (!reconnect(client, batch)) return;
             client.select_device(*g.config);
         }
-        std::string error;
-        const PollResult result = client.read(r.request.table, r.request.address, r.request.count,
-                                              r.words, r.bits, error);
+        const PollResult result =
+            client.read(r.request.table, r.request.address, r.request.count, r.words, r.bits);
         const std::int64_t t = wall_ns();
         {
             status_.add_frames();
@@ -258,7 +257,7 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g,
             }
         }
         if (result.outcome == Outcome::LinkLost) {
-            link_lost(client, fmt::format("{}: {}", g.config->name, error), batch);
+            link_lost(client, fmt::format("{}: {}", g.config->name, result.message), batch);
             return;
         }
         publish(g, r, result, t, batch);
@@ -266,15 +265,15 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g,
         all_ok = false;
         status_.set_last_error(fmt::format("{}: {} {} {}+{}: {}", g.config->name,
                                            to_string(result.outcome), to_string(r.request.table),
-                                           r.request.address, r.request.count, error));
+                                           r.request.address, r.request.count, result.message));
         if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed)
             client.recover();
     }
     status_.set_state(all_ok ? LinkState::Up : LinkState::Degraded);
 }
 
-void ModbusSource::publish(GroupState& g, RequestState& r, PollResult result, std::int64_t t_ns,
-                           std::vector<models::Sample>& batch) {
+void ModbusSource::publish(GroupState& g, RequestState& r, const PollResult& result,
+                           std::int64_t t_ns, std::vector<models::Sample>& batch) {
     const std::optional<models::Quality> q = r.health.on_result(result, *g.config);
     const auto& points = config_.devices[g.device].polls[g.group].points;
     std::uint64_t out_of_range = 0, sensor_failures = 0;
@@ -338,8 +337,10 @@ models::Expected<std::uint64_t, std::string> ModbusSource::request_write(std::st
         record.address = static_cast<std::uint16_t>(p.address);
         if (!p.writable) {
             record.detail = "the register is not marked writable in the project";
-        } else if (auto raw = encode(p, value, &record.detail)) {
+        } else if (auto raw = encode(p, value)) {
             record.raw = std::move(*raw);
+        } else {
+            record.detail = std::move(raw).error();
         }
     }
     const bool accepted = record.raw.size() > 0;
@@ -351,6 +352,7 @@ models::Expected<std::uint64_t, std::string> ModbusSource::request_write(std::st
             ++stats_.writes_refused;
         }
         log.append(std::move(record));
+        if (auto e = log.error()) status_.set_last_error(std::move(*e));
         return models::unexpected(detail);
     }
     std::uint64_t number;
@@ -373,26 +375,25 @@ void ModbusSource::run_writes(detail::Client& client) {
             pending_writes_.pop_front();
         }
         const DeviceConfig& device = config_.devices[w.where.device];
-        std::string error;
-        PollResult result{Outcome::LinkLost};
+        PollResult result{Outcome::LinkLost, 0, "not connected"};
         if (client.connected()) {
             client.select_device(device);
-            result = client.write(w.record.table, w.record.address, w.record.raw, error);
+            result = client.write(w.record.table, w.record.address, w.record.raw);
             if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed)
                 client.recover();
-        } else {
-            error = "not connected";
         }
         w.record.t_ns = wall_ns();
         w.record.result = result.outcome == Outcome::Ok ? WriteRecord::Result::Written
                                                         : WriteRecord::Result::Failed;
         if (result.outcome != Outcome::Ok)
-            w.record.detail = fmt::format("{}: {}", to_string(result.outcome), error);
+            w.record.detail = fmt::format("{}: {}", to_string(result.outcome), result.message);
         if (result.outcome != Outcome::Ok) {
             std::lock_guard lock(mutex_);
             ++stats_.writes_failed;
         }
-        write_logs_[w.where.device]->append(std::move(w.record));
+        WriteLog& log = *write_logs_[w.where.device];
+        log.append(std::move(w.record));
+        if (auto e = log.error()) status_.set_last_error(std::move(*e));
     }
 }
 

@@ -91,7 +91,7 @@ class ModbusSource final : public Source {
     void run(models::SampleSink& sink);
     bool reconnect(detail::Client& client, std::vector<models::Sample>& batch);
     void poll_group(detail::Client& client, GroupState& g, std::vector<models::Sample>& batch);
-    void publish(GroupState& g, RequestState& r, PollResult result, std::int64_t t_ns,
+    void publish(GroupState& g, RequestState& r, const PollResult& result, std::int64_t t_ns,
                  std::vector<models::Sample>& batch);
     void link_lost(detail::Client& client, const std::string& why,
                    std::vector<models::Sample>& batch);

@@ -51,7 +51,7 @@ WriteLog::~WriteLog() {
 void WriteLog::append(WriteRecord record) {
     const std::string line = format_write(record) + "\n";
     std::lock_guard lock(mutex_);
-    if (!file_ && !path_.empty() && error_.empty()) {
+    if (!file_ && !path_.empty() && !error_) {
         file_ = std::fopen(path_.c_str(), "a");
         if (!file_)
             error_ = fmt::format("cannot append to the write log '{}': {}", path_.string(),
@@ -63,7 +63,7 @@ void WriteLog::append(WriteRecord record) {
     records_.push_back(std::move(record));
 }
 
-std::string WriteLog::error() const {
+std::optional<std::string> WriteLog::error() const {
     std::lock_guard lock(mutex_);
     return error_;
 }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,14 +46,15 @@ class WriteLog {
 
     void append(WriteRecord record);
     std::vector<WriteRecord> records() const;
-    // Empty while the journal is writable; otherwise why not (records then go to stderr).
-    std::string error() const;
+    // Why the journal's file cannot be written (records then go to stderr); nullopt
+    // while it can.
+    std::optional<std::string> error() const;
 
   private:
     const std::filesystem::path path_;
     mutable std::mutex mutex_;
     std::FILE* file_ = nullptr;
-    std::string error_;
+    std::optional<std::string> error_;
     std::vector<WriteRecord> records_;
 };
 

@@ -97,9 +97,9 @@ bool report_reader(const can::LogReader& reader) {
     if (s.malformed > reader.diagnostics().items().size())
         fmt::print(stderr, "fovea decode: ... and {} more malformed lines\n",
                    s.malformed - reader.diagnostics().items().size());
-    if (!reader.io_error().empty())
-        fmt::print(stderr, "fovea decode: reading failed: {}\n", reader.io_error());
-    return s.malformed == 0 && reader.io_error().empty();
+    if (reader.io_error())
+        fmt::print(stderr, "fovea decode: reading failed: {}\n", reader.io_error().message());
+    return s.malformed == 0 && !reader.io_error();
 }
 
 bool decode_log(const std::string& log, can::Decoder* decoder, Output& out) {

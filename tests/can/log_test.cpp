@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 
 #include "adapters/can/asc.h"
 #include "adapters/can/candump.h"
+#include "adapters/can/detail/line_reader.h"
 #include "tests/can/test_util.h"
 
 namespace fovea::adapters::can {
@@ -164,6 +166,21 @@ TEST(LineReader, HandlesCrlfMissingLastNewlineAndOverlongLines) {
     EXPECT_EQ(reader->stats().malformed, 1u);
     EXPECT_EQ(reader->diagnostics().items().at(0).line, 2);
     std::filesystem::remove(path);
+}
+
+// A read that fails part way is an error_code (here: the descriptor is a directory).
+TEST(LineReader, AFailedReadIsAnErrorCode) {
+    detail::LineReader good("(1.000000) can0 123#11\n");
+    std::string_view line;
+    EXPECT_TRUE(good.next(line));
+    EXPECT_FALSE(good.next(line));
+    EXPECT_FALSE(good.io_error());
+    const int fd = ::open(::testing::TempDir().c_str(), O_RDONLY | O_DIRECTORY);
+    ASSERT_GE(fd, 0);
+    detail::LineReader dir(fd);
+    EXPECT_FALSE(dir.next(line));
+    EXPECT_EQ(dir.io_error(), std::errc::is_a_directory);
+    EXPECT_EQ(dir.io_error().message(), "Is a directory");
 }
 
 std::vector<CanFrame> varied_frames(std::size_t n) {

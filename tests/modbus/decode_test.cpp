@@ -116,9 +116,8 @@ TEST(ModbusDecode, EncodeIsTheInverseOfDecodeForEveryTypeAndOrder) {
         for (Order words : {Order::Big, Order::Little}) {
             for (Order bytes : {Order::Big, Order::Little}) {
                 PointConfig p = point(c.type, words, bytes);
-                std::string why;
-                const auto raw = encode(p, c.value, &why);
-                ASSERT_TRUE(raw) << to_string(c.type) << ": " << why;
+                const auto raw = encode(p, c.value);
+                ASSERT_TRUE(raw) << to_string(c.type) << ": " << raw.error();
                 ASSERT_EQ(static_cast<int>(raw->size()), width_of(c.type));
                 EXPECT_EQ(decode_raw(p, *raw), c.value) << to_string(c.type);
             }
@@ -129,21 +128,22 @@ TEST(ModbusDecode, EncodeIsTheInverseOfDecodeForEveryTypeAndOrder) {
 TEST(ModbusDecode, EncodeUndoesScaleAndRoundsToTheRegister) {
     PointConfig p = point(DataType::Int16);
     p.scale = 0.1;
-    const auto raw = encode(p, 12.34, nullptr);
+    const auto raw = encode(p, 12.34);
     ASSERT_TRUE(raw);
     EXPECT_EQ((*raw)[0], 123);
 }
 
 TEST(ModbusDecode, EncodeRefusesValuesTheTypeCannotHold) {
-    std::string why;
-    EXPECT_FALSE(encode(point(DataType::Int16), 40000, &why));
-    EXPECT_EQ(why, "40000 (raw 40000) does not fit int16 (-32768 .. 32767)");
-    EXPECT_FALSE(encode(point(DataType::UInt16), -1, &why));
-    EXPECT_FALSE(encode(point(DataType::Bool), 2, &why));
-    EXPECT_FALSE(encode(point(DataType::Float32), 1e39, &why));
-    EXPECT_FALSE(encode(point(DataType::Float64), std::numeric_limits<double>::quiet_NaN(), &why));
-    EXPECT_EQ(why, "the value is not a finite number");
-    EXPECT_FALSE(encode(point(DataType::UInt64), 18446744073709551616.0, &why));  // 2^64
+    const auto int16 = encode(point(DataType::Int16), 40000);
+    ASSERT_FALSE(int16);
+    EXPECT_EQ(int16.error(), "40000 (raw 40000) does not fit int16 (-32768 .. 32767)");
+    EXPECT_FALSE(encode(point(DataType::UInt16), -1));
+    EXPECT_FALSE(encode(point(DataType::Bool), 2));
+    EXPECT_FALSE(encode(point(DataType::Float32), 1e39));
+    const auto nan = encode(point(DataType::Float64), std::numeric_limits<double>::quiet_NaN());
+    ASSERT_FALSE(nan);
+    EXPECT_EQ(nan.error(), "the value is not a finite number");
+    EXPECT_FALSE(encode(point(DataType::UInt64), 18446744073709551616.0));  // 2^64
 }
 
 }  // namespace

@@ -130,8 +130,7 @@ double our_rate(int port, int count) {
 double our_median_us(int port, int count) {
     const LineConfig line = bench_line(port, count);
     fovea::adapters::modbus::detail::Client client(line);
-    std::string error;
-    if (!client.connect(error)) return 0;
+    if (!client.connect()) return 0;
     client.select_device(line.devices[0]);
     std::vector<std::uint16_t> words(count);
     std::vector<std::uint8_t> bits;
@@ -140,8 +139,7 @@ double our_median_us(int port, int count) {
     const auto end = Clock::now() + std::chrono::duration<double>(kSeconds);
     while (Clock::now() < end) {
         const auto t0 = Clock::now();
-        if (client.read(Table::Holding, 0, count, words, bits, error).outcome != Outcome::Ok)
-            return 0;
+        if (client.read(Table::Holding, 0, count, words, bits).outcome != Outcome::Ok) return 0;
         for (const auto& p : line.devices[0].polls[0].points)
             checksum += to_physical(p, decode_raw(p, std::span(words).subspan(p.address, 1)));
         latencies.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());

@@ -431,6 +431,24 @@ TEST(ModbusPoller, IsReadOnlyByDefaultAndJournalsRefusedWrites) {
     std::filesystem::remove(log);
 }
 
+// A write journal that cannot be written is said in status(), not only on stderr.
+TEST(ModbusPoller, AnUnwritableWriteLogIsTheLastError) {
+    FakeServer server;
+    auto line = tcp_line(server.port(), {point("a", kA, Table::Holding, 0)});
+    line.devices[0].write_log = "/nonexistent/fovea/writes.log";
+    ModbusSource source(line);
+    CollectingSink sink;
+    source.start(sink);
+    ASSERT_TRUE(sink.wait_for([](const auto& s) { return testing::count_good(s, kA) >= 1; }));
+    EXPECT_FALSE(source.request_write("a", 5, "test:journal"));
+    const std::string error = source.status().last_error;
+    source.stop();
+    EXPECT_EQ(error.rfind("cannot append to the write log '/nonexistent/fovea/writes.log': ", 0),
+              0u)
+        << error;
+    ASSERT_EQ(source.writes().size(), 1u) << "the record is kept in memory";
+}
+
 TEST(ModbusPoller, WritesAWritableRegisterOnlyWhenAskedAndJournalsIt) {
     FakeServer server;
     auto sp = point("sp", kA, Table::Holding, 20, DataType::Float32);

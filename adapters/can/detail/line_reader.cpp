@@ -33,7 +33,7 @@ bool LineReader::refill() {
             return true;
         }
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0) io_error_ = std::strerror(errno);
+        if (n < 0) io_error_ = std::error_code(errno, std::generic_category());
         eof_ = true;
         return false;
     }

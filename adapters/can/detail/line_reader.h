@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace fovea::adapters::can::detail {
@@ -28,8 +29,8 @@ class LineReader {
     bool truncated() const { return truncated_; }
     std::uint64_t line_number() const { return line_number_; }
     std::uint64_t bytes() const { return bytes_; }
-    // Empty unless reading the descriptor failed (the lines before the failure were read).
-    const std::string& io_error() const { return io_error_; }
+    // Set when reading the descriptor failed (the lines before the failure were read).
+    std::error_code io_error() const { return io_error_; }
 
     static constexpr std::size_t kBlock = 1 << 20;
     static constexpr std::size_t kMaxLine = 1 << 16;
@@ -46,7 +47,7 @@ class LineReader {
     bool skipping_rest_ = false;  // inside the tail of an over-long line
     std::uint64_t line_number_ = 0;
     std::uint64_t bytes_ = 0;
-    std::string io_error_;
+    std::error_code io_error_;
 };
 
 }  // namespace fovea::adapters::can::detail

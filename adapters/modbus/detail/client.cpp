@@ -41,24 +41,22 @@ std::string fd_guard_message(int fd) {
         fd, FD_SETSIZE);
 }
 
+models::Unexpected<std::string> failed(std::string why) {
+    return models::unexpected(std::move(why));
+}
+
 // Waits for a non-blocking connect() to finish.
-bool finish_connect(int s, std::int64_t timeout_ns, std::string& error) {
+models::Expected<void, std::string> finish_connect(int s, std::int64_t timeout_ns) {
     pollfd p{s, POLLOUT, 0};
     int rc;
     do rc = ::poll(&p, 1, to_ms(timeout_ns));
     while (rc < 0 && errno == EINTR);
-    if (rc == 0) {
-        error = "connection timed out";
-        return false;
-    }
+    if (rc == 0) return failed("connection timed out");
     int err = 0;
     socklen_t len = sizeof err;
     if (rc < 0 || ::getsockopt(s, SOL_SOCKET, SO_ERROR, &err, &len) < 0) err = errno;
-    if (err != 0) {
-        error = std::strerror(err);
-        return false;
-    }
-    return true;
+    if (err != 0) return failed(std::strerror(err));
+    return {};
 }
 
 }  // namespace
@@ -82,29 +80,26 @@ int Client::fd() const {
     return ctx_ ? modbus_get_socket(ctx_) : -1;
 }
 
-bool Client::connect(std::string& error) {
-    if (connected_) return true;
-    if (!ctx_) {
-        error =
-            fmt::format("libmodbus cannot make a context for this line: {}", std::strerror(errno));
-        return false;
-    }
-    connected_ = line_.transport == Transport::Tcp ? connect_tcp(error) : connect_rtu(error);
-    return connected_;
+models::Expected<void, std::string> Client::connect() {
+    if (connected_) return {};
+    if (!ctx_)
+        return failed(
+            fmt::format("libmodbus cannot make a context for this line: {}", std::strerror(errno)));
+    auto connected = line_.transport == Transport::Tcp ? connect_tcp() : connect_rtu();
+    connected_ = connected.has_value();
+    return connected;
 }
 
-bool Client::connect_tcp(std::string& error) {
+models::Expected<void, std::string> Client::connect_tcp() {
     addrinfo hints{};
     hints.ai_family = AF_UNSPEC;
     hints.ai_socktype = SOCK_STREAM;
     hints.ai_flags = AI_NUMERICSERV;
     addrinfo* found = nullptr;
     const std::string port = std::to_string(line_.port);
-    if (const int rc = ::getaddrinfo(line_.host.c_str(), port.c_str(), &hints, &found); rc != 0) {
-        error = fmt::format("{}:{}: {}", line_.host, line_.port, ::gai_strerror(rc));
-        return false;
-    }
-    error = fmt::format("{}:{}: no address", line_.host, line_.port);
+    if (const int rc = ::getaddrinfo(line_.host.c_str(), port.c_str(), &hints, &found); rc != 0)
+        return failed(fmt::format("{}:{}: {}", line_.host, line_.port, ::gai_strerror(rc)));
+    std::string error = fmt::format("{}:{}: no address", line_.host, line_.port);
     bool ok = false;
     for (addrinfo* a = found; a && !ok; a = a->ai_next) {
         const int s =
@@ -119,8 +114,12 @@ bool Client::connect_tcp(std::string& error) {
             break;  // every further socket would get a number as high
         }
         std::string why;
-        if (::connect(s, a->ai_addr, a->ai_addrlen) == 0 ||
-            (errno == EINPROGRESS && finish_connect(s, line_.connect_timeout_ns, why))) {
+        const auto finished = [&] {
+            auto done = finish_connect(s, line_.connect_timeout_ns);
+            if (!done) why = std::move(done).error();
+            return done.has_value();
+        };
+        if (::connect(s, a->ai_addr, a->ai_addrlen) == 0 || (errno == EINPROGRESS && finished())) {
             const int one = 1;
             ::setsockopt(s, IPPROTO_TCP, TCP_NODELAY, &one,
                          sizeof one);  // one request, one segment
@@ -133,20 +132,18 @@ bool Client::connect_tcp(std::string& error) {
         }
     }
     ::freeaddrinfo(found);
-    return ok;
+    if (!ok) return failed(std::move(error));
+    return {};
 }
 
-bool Client::connect_rtu(std::string& error) {
-    if (modbus_connect(ctx_) != 0) {
-        error = fmt::format("{}: {}", line_.serial, modbus_strerror(errno));
-        return false;
-    }
+models::Expected<void, std::string> Client::connect_rtu() {
+    if (modbus_connect(ctx_) != 0)
+        return failed(fmt::format("{}: {}", line_.serial, modbus_strerror(errno)));
     if (const int s = modbus_get_socket(ctx_); s >= FD_SETSIZE) {
-        error = fd_guard_message(s);
         modbus_close(ctx_);
-        return false;
+        return failed(fd_guard_message(s));
     }
-    return true;
+    return {};
 }
 
 void Client::close() {
@@ -166,47 +163,45 @@ void Client::select_device(const DeviceConfig& device) {
 // libmodbus reads as many bytes as the function code and byte count announce; anything
 // more the device sent is still queued. A reply with a tail is not trusted: its framing
 // (and so its values) may be off, and the tail would be taken for the next reply.
-bool Client::stray_bytes(std::string& error) const {
+std::optional<std::string> Client::stray_bytes() const {
     int pending = 0;
-    if (::ioctl(fd(), FIONREAD, &pending) != 0 || pending <= 0) return false;
-    error = fmt::format("{} unexpected bytes followed the reply", pending);
-    return true;
+    if (::ioctl(fd(), FIONREAD, &pending) != 0 || pending <= 0) return std::nullopt;
+    return fmt::format("{} unexpected bytes followed the reply", pending);
 }
 
 // The first reply after a recovery on a serial line might itself be a late answer (one
 // later than the drain waited for) of the same shape as the one expected. If so, the real
 // answer follows it: wait one response timeout for a second reply before trusting it.
-bool Client::second_reply(std::string& error) {
-    if (!suspect_) return false;
+std::optional<std::string> Client::second_reply() {
+    if (!suspect_) return std::nullopt;
     pollfd p{fd(), POLLIN, 0};
     int rc;
     do rc = ::poll(&p, 1, to_ms(response_timeout_ns_));
     while (rc < 0 && errno == EINTR);
     if (rc <= 0) {
         suspect_ = false;
-        return false;
+        return std::nullopt;
     }
-    error =
-        "a second reply followed the first after a timeout: the first was a late answer to an "
-        "earlier request";
-    return true;
+    return "a second reply followed the first after a timeout: the first was a late answer to "
+           "an earlier request";
 }
 
-PollResult Client::classify(int rc, int expected, std::string& error) {
-    if (rc == expected)
-        return stray_bytes(error) || second_reply(error) ? PollResult{Outcome::Malformed}
-                                                         : PollResult{Outcome::Ok};
-    if (rc >= 0) {
-        error = fmt::format("asked for {} values, the reply holds {}", expected, rc);
-        return {Outcome::Malformed};
+PollResult Client::classify(int rc, int expected) {
+    if (rc == expected) {
+        if (auto stray = stray_bytes()) return {Outcome::Malformed, 0, std::move(*stray)};
+        if (auto late = second_reply()) return {Outcome::Malformed, 0, std::move(*late)};
+        return {Outcome::Ok};
     }
+    if (rc >= 0)
+        return {Outcome::Malformed, 0,
+                fmt::format("asked for {} values, the reply holds {}", expected, rc)};
     const int e = errno;
-    error = modbus_strerror(e);
-    if (e == ETIMEDOUT) return {Outcome::Timeout};
+    std::string why = modbus_strerror(e);
+    if (e == ETIMEDOUT) return {Outcome::Timeout, 0, std::move(why)};
     if (e > MODBUS_ENOBASE && e < MODBUS_ENOBASE + MODBUS_EXCEPTION_MAX) {
-        if (stray_bytes(error)) return {Outcome::Malformed};
-        error = fmt::format("exception {}: {}", e - MODBUS_ENOBASE, error);
-        return {Outcome::Exception, e - MODBUS_ENOBASE};
+        if (auto stray = stray_bytes()) return {Outcome::Malformed, 0, std::move(*stray)};
+        const int code = e - MODBUS_ENOBASE;
+        return {Outcome::Exception, code, fmt::format("exception {}: {}", code, why)};
     }
     switch (e) {
         case EMBBADCRC:
@@ -215,14 +210,14 @@ PollResult Client::classify(int rc, int expected, std::string& error) {
         case EMBUNKEXC:
         case EMBMDATA:
         case EMBBADSLAVE:
-            return {Outcome::Malformed};
+            return {Outcome::Malformed, 0, std::move(why)};
         default:
-            return {Outcome::LinkLost};
+            return {Outcome::LinkLost, 0, std::move(why)};
     }
 }
 
 PollResult Client::read(Table table, int address, int count, std::span<std::uint16_t> words,
-                        std::span<std::uint8_t> bits, std::string& error) {
+                        std::span<std::uint8_t> bits) {
     int rc = -1;
     switch (table) {
         case Table::Coil:
@@ -242,11 +237,10 @@ PollResult Client::read(Table table, int address, int count, std::span<std::uint
             rc = modbus_read_input_registers(ctx_, address, count, words.data());
             break;
     }
-    return classify(rc, count, error);
+    return classify(rc, count);
 }
 
-PollResult Client::write(Table table, int address, std::span<const std::uint16_t> words,
-                         std::string& error) {
+PollResult Client::write(Table table, int address, std::span<const std::uint16_t> words) {
     int rc = -1, expected = 1;
     if (table == Table::Coil) {
         rc = modbus_write_bit(ctx_, address, words[0] != 0 ? 1 : 0);
@@ -256,7 +250,7 @@ PollResult Client::write(Table table, int address, std::span<const std::uint16_t
         expected = static_cast<int>(words.size());
         rc = modbus_write_registers(ctx_, address, expected, words.data());
     }
-    return classify(rc, expected, error);
+    return classify(rc, expected);
 }
 
 void Client::recover() {

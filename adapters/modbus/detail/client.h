@@ -7,11 +7,13 @@
 // Thread contract: one thread only (a libmodbus context is never shared).
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
 #include "adapters/modbus/config.h"
 #include "adapters/modbus/health.h"
+#include "models/expected.h"
 
 struct _modbus;  // libmodbus' modbus_t
 
@@ -24,8 +26,8 @@ class Client {
     Client(const Client&) = delete;
     Client& operator=(const Client&) = delete;
 
-    // Opens the connection or the serial port. On failure `error` says why.
-    bool connect(std::string& error);
+    // Opens the connection or the serial port; the error says why it could not.
+    models::Expected<void, std::string> connect();
     void close();
     bool connected() const { return connected_; }
     int fd() const;
@@ -36,13 +38,12 @@ class Client {
     // Reads `count` registers or bits of `table` from `address` into `words` (FC 3/4) or
     // `bits` (FC 1/2, one byte per bit); the buffer must hold exactly `count` entries.
     // The result is Ok only when the reply is well-formed, has the requested count and
-    // nothing follows it.
+    // nothing follows it; otherwise its message says what was wrong.
     PollResult read(Table table, int address, int count, std::span<std::uint16_t> words,
-                    std::span<std::uint8_t> bits, std::string& error);
+                    std::span<std::uint8_t> bits);
 
     // FC 5 (one coil), FC 6 (one register) or FC 16 (several registers).
-    PollResult write(Table table, int address, std::span<const std::uint16_t> words,
-                     std::string& error);
+    PollResult write(Table table, int address, std::span<const std::uint16_t> words);
 
     // After a timeout or a malformed reply: TCP closes the connection (the caller
     // reconnects: nothing late can arrive on a new one); RTU waits until the line has
@@ -52,11 +53,12 @@ class Client {
     std::uint64_t bytes_discarded() const { return discarded_; }
 
   private:
-    bool connect_tcp(std::string& error);
-    bool connect_rtu(std::string& error);
-    PollResult classify(int rc, int expected, std::string& error);
-    bool stray_bytes(std::string& error) const;
-    bool second_reply(std::string& error);
+    models::Expected<void, std::string> connect_tcp();
+    models::Expected<void, std::string> connect_rtu();
+    PollResult classify(int rc, int expected);
+    // What is wrong with a reply that looked complete; nullopt when nothing is.
+    std::optional<std::string> stray_bytes() const;
+    std::optional<std::string> second_reply();
     void drain_serial();
 
     const LineConfig& line_;
