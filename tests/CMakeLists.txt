@@ -59,6 +59,7 @@ endif()
 add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tests/format_check.sh)
 
 # One folder per module under test.
+add_subdirectory(support)
 add_subdirectory(models)
 add_subdirectory(runtime)
 add_subdirectory(adapters)

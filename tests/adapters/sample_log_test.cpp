@@ -2,8 +2,6 @@
 // and what the writer wrote replayed by SampleLogSource as the same samples.
 #include "adapters/replay/sample_log_format.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +15,7 @@
 
 #include "adapters/replay/sample_log_source.h"
 #include "adapters/replay/sample_log_writer.h"
+#include "tests/support/files.h"
 
 namespace fovea::adapters::replay {
 namespace {
@@ -102,7 +101,6 @@ class SampleLogFile : public ::testing::Test {
         (void)registry.add({.name = "speed", .unit = "km/h"});
         (void)registry.add({.name = "a,b", .unit = "\"bar\""});
     }
-    void TearDown() override { std::filesystem::remove(path); }
     std::vector<models::Sample> replay() {
         SampleLogSource source({.files = {path}}, registry);
         CollectingSink sink;
@@ -115,8 +113,8 @@ class SampleLogFile : public ::testing::Test {
         return sink.got;
     }
 
-    const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                       ("fovea_sample_log_" + std::to_string(::getpid()) + ".csv");
+    const fovea::testing::TempDir dir{"sample_log"};
+    const std::filesystem::path path = dir / "samples.csv";
     models::SignalRegistry registry;
     SourceStatus status;
     models::Diagnostics diagnostics;

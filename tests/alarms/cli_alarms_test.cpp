@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tests/support/command.h"
+#include "tests/support/files.h"
 
 namespace {
 
@@ -25,26 +26,12 @@ Result fovea(const std::string& args) {
     return fovea::testing::run_command(std::string(FOVEA_BIN) + " " + args);
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 const std::string kDemo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.toml";
 const fs::path kGolden = fs::path(FOVEA_SOURCE_DIR) / "tests/alarms/golden/demo_journal.csv";
 
 class AlarmCli : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() /
-              ("fovea_alarm_cli_" + std::to_string(::getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    fovea::testing::TempDir dir{"alarm_cli"};
 };
 
 TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
@@ -53,9 +40,10 @@ TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
     ASSERT_EQ(a.exit_code, 0) << a.output;
     const auto b = fovea(run + (dir / "b.csv").string());
     ASSERT_EQ(b.exit_code, 0) << b.output;
-    const std::string first = slurp(dir / "a.csv");
-    EXPECT_EQ(first, slurp(dir / "b.csv"));
-    EXPECT_EQ(first, slurp(kGolden)) << "fovea run and the in-process replay disagree";
+    const std::string first = fovea::testing::read_file(dir / "a.csv");
+    EXPECT_EQ(first, fovea::testing::read_file(dir / "b.csv"));
+    EXPECT_EQ(first, fovea::testing::read_file(kGolden))
+        << "fovea run and the in-process replay disagree";
     EXPECT_NE(a.output.find("fovea: alarm 'CoolantHigh' (high): rtn_unack"), std::string::npos)
         << a.output;
     EXPECT_NE(a.output.find("0 flood(s)"), std::string::npos) << a.output;
@@ -66,7 +54,7 @@ TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
     EXPECT_EQ(checked.exit_code, 0) << checked.output;
     EXPECT_NE(checked.output.find("fovea run: the alarms match"), std::string::npos)
         << checked.output;
-    std::string shorter = slurp(kGolden);
+    std::string shorter = fovea::testing::read_file(kGolden);
     shorter.erase(shorter.rfind('\n', shorter.size() - 2) + 1);  // the last event
     std::ofstream(dir / "shorter.csv") << shorter;
     const auto failed =
@@ -93,10 +81,10 @@ TEST_F(AlarmCli, ReplayOfTheDemoCanLogGivesTheGoldenJournalAtAnySpeed) {
     ASSERT_EQ(again.exit_code, 0) << again.output;
     const auto paced = fovea(replay + " --speed 120 --alarms " + (dir / "paced.csv").string());
     ASSERT_EQ(paced.exit_code, 0) << paced.output;
-    const std::string golden = slurp(kGolden);
-    EXPECT_EQ(slurp(dir / "max.csv"), golden);
-    EXPECT_EQ(slurp(dir / "again.csv"), golden);
-    EXPECT_EQ(slurp(dir / "paced.csv"), golden)
+    const std::string golden = fovea::testing::read_file(kGolden);
+    EXPECT_EQ(fovea::testing::read_file(dir / "max.csv"), golden);
+    EXPECT_EQ(fovea::testing::read_file(dir / "again.csv"), golden);
+    EXPECT_EQ(fovea::testing::read_file(dir / "paced.csv"), golden)
         << "2 s of wall time instead of 0.2 s, same journal";
 }
 
@@ -110,7 +98,9 @@ TEST_F(AlarmCli, AReplayOfTheRecordedSamplesGivesTheSameJournal) {
                              (dir / "samples.csv").string() + " --alarms " + (dir / name).string());
         ASSERT_EQ(r.exit_code, 0) << r.output;
         EXPECT_NE(r.output.find("errors) in 41 signals"), std::string::npos) << r.output;
-        EXPECT_EQ(slurp(dir / name), slurp(dir / "live.csv")) << name;
+        EXPECT_EQ(fovea::testing::read_file(dir / name),
+                  fovea::testing::read_file(dir / "live.csv"))
+            << name;
     }
 }
 
@@ -142,7 +132,7 @@ TEST_F(AlarmCli, ExpectAlarmsPassesOnTheGoldenJournalAndNamesEachDifference) {
     EXPECT_EQ(same.exit_code, 0) << same.output;
     EXPECT_NE(same.output.find("the alarms match"), std::string::npos) << same.output;
 
-    std::istringstream golden(slurp(kGolden));
+    std::istringstream golden(fovea::testing::read_file(kGolden));
     std::vector<std::string> rows;
     for (std::string line; std::getline(golden, line);) rows.push_back(line);
     ASSERT_GT(rows.size(), 8u);

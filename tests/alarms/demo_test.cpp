@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "adapters/sim/demo_can.h"
 #include "adapters/sim/demo_vehicle.h"
@@ -21,6 +20,7 @@
 #include "runtime/doi/doi_stage.h"
 #include "runtime/engine.h"
 #include "runtime/project.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime::alarms {
 namespace {
@@ -135,13 +135,6 @@ DemoRun run_demo(std::int64_t batch_ns, AlarmEngineOptions options = {}, const A
     return run;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 TEST(Demo, JournalMatchesTheGoldenFile) {
     const DemoRun run = run_demo(100'000'000);  // 100 ms batches, as the simulator pushes them
     if (std::getenv("FOVEA_UPDATE_GOLDEN")) {
@@ -150,7 +143,7 @@ TEST(Demo, JournalMatchesTheGoldenFile) {
         GTEST_SKIP() << "wrote " << kGolden;
     }
     ASSERT_TRUE(fs::exists(kGolden)) << kGolden;
-    EXPECT_EQ(run.journal, slurp(kGolden));
+    EXPECT_EQ(run.journal, fovea::testing::read_file(kGolden));
 }
 
 TEST(Demo, JournalIsTheSameWhateverTheBatchingAndWithoutTheSignalIndex) {

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <fstream>
 
 #include "runtime/session.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime {
 namespace {
@@ -17,13 +17,6 @@ namespace fs = std::filesystem;
 
 class AlarmKeys : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("fovea_alarm_keys_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
     fs::path write(const std::string& text) {
         const fs::path p = dir_ / "p.toml";
         std::ofstream(p) << kBus << text;
@@ -41,7 +34,7 @@ class AlarmKeys : public ::testing::Test {
     }
     static constexpr const char* kBus = "[[bus]]\nname = \"car\"\nkind = \"sim\"\n";
     static constexpr int kBusLines = 3;
-    fs::path dir_;
+    fovea::testing::TempDir dir_{"alarm_keys"};
 };
 
 TEST_F(AlarmKeys, EveryKindAndKeyLoads) {

@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
 #include "tests/alarms/harness.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime::alarms {
 namespace {
@@ -19,14 +19,7 @@ using Action = OperatorCommand::Action;
 
 class ShelvingFile : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() /
-              ("fovea_shelving_" + std::to_string(::getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir);
-        file = dir / "shelved.tsv";
-    }
-    void TearDown() override { fs::remove_all(dir); }
+    void SetUp() override { file = dir / "shelved.tsv"; }
     std::string text() const {
         std::ifstream in(file);
         std::stringstream s;
@@ -41,7 +34,8 @@ class ShelvingFile : public ::testing::Test {
         ASSERT_TRUE(restored) << restored.error().str();
         h.build(runtime::AlarmSettings{.shelving_file = file}, std::move(*restored));
     }
-    fs::path dir, file;
+    fovea::testing::TempDir dir{"shelving"};
+    fs::path file;
 };
 
 TEST_F(ShelvingFile, RoundTripsEveryFieldIncludingAwkwardReasons) {

@@ -129,7 +129,7 @@ TEST(AlarmBanner, ShowsTheMostImportantUnacknowledgedDemoAlarmAndCounts) {
     EXPECT_FALSE(banner.flash_on());
     const QImage off = banner.grab().toImage();
     save_for_looking(off, "banner_100s_flash_off");
-    EXPECT_GT(different_fraction(on, off), 0.001);
+    EXPECT_GT(differing_fraction(on, off), 0.001);
     banner.refresh_at(0);
     expect_matches_golden(banner.grab().toImage(), "banner_100s");
 }
@@ -186,7 +186,7 @@ TEST(AlarmBanner, AckClickAcknowledgesTheShownAlarmAndFlashingStopsOnceAllAreAck
     const QImage a = banner.grab().toImage();
     banner.refresh_at(AlarmBanner::kFlashPeriodMs / 2 + 10);
     EXPECT_TRUE(banner.flash_on());
-    EXPECT_EQ(different_fraction(a, banner.grab().toImage()), 0.0);
+    EXPECT_EQ(differing_fraction(a, banner.grab().toImage()), 0.0);
     expect_matches_golden(a, "banner_acknowledged");
 }
 

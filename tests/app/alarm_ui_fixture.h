@@ -29,6 +29,7 @@
 #include "runtime/app/gui/palette.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
+#include "tests/support/golden.h"
 #include "tests/support/qt_application.h"
 
 // gtest prints QStrings as text.
@@ -124,24 +125,9 @@ inline std::map<std::string, runtime::alarms::AlarmState> journal_states_at(std:
     return states;
 }
 
-// Golden images: pixels whose channels differ by more than 40 levels, as a fraction.
-inline double different_fraction(const QImage& a, const QImage& b) {
-    if (a.size() != b.size()) return 1.0;
-    const QImage x = a.convertToFormat(QImage::Format_ARGB32),
-                 y = b.convertToFormat(QImage::Format_ARGB32);
-    std::size_t differ = 0;
-    for (int row = 0; row < x.height(); ++row) {
-        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
-        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
-        for (int col = 0; col < x.width(); ++col) {
-            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])),
-                                    std::abs(qGreen(p[col]) - qGreen(q[col])),
-                                    std::abs(qBlue(p[col]) - qBlue(q[col]))});
-            if (d > 40) ++differ;
-        }
-    }
-    return static_cast<double>(differ) / static_cast<double>(x.width() * x.height());
-}
+// Pixels whose channels differ by more than 40 levels, as a fraction (1 when the sizes
+// differ).
+using ::fovea::testing::differing_fraction;
 
 // Saves a picture to <build>/tests/alarm_ui_out/, only to look at.
 inline void save_for_looking(const QImage& image, const std::string& name) {
@@ -151,12 +137,13 @@ inline void save_for_looking(const QImage& image, const std::string& name) {
 }
 
 // Saves the picture to <build>/tests/alarm_ui_out/ (to look at) and compares it with
-// tests/app/golden/NAME.png; FOVEA_UPDATE_GOLDEN=1 rewrites the golden file.
+// tests/app/golden/NAME.png by the policy of tests/support/golden_policy.h
+// (FOVEA_UPDATE_GOLDEN=1 rewrites the golden file).
 inline void expect_matches_golden(const QImage& image, const std::string& name) {
-    const fs::path golden = fs::path(FOVEA_SOURCE_DIR) / "tests/app/golden" / (name + ".png");
     const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/alarm_ui_out" / (name + ".png");
-    fs::create_directories(out.parent_path());
-    image.save(QString::fromStdString(out.string()));
+    EXPECT_GOLDEN_IMAGE(
+        image, {.golden = fs::path(FOVEA_SOURCE_DIR) / "tests/app/golden" / (name + ".png"),
+                .shown = out});
     if (std::getenv("FOVEA_ZOOM")) {  // 3x tiles of 400 px, for looking at the details
         for (int x = 0, i = 0; x < image.width(); x += 400, ++i)
             image.copy(x, 0, std::min(400, image.width() - x), std::min(240, image.height()))
@@ -164,16 +151,6 @@ inline void expect_matches_golden(const QImage& image, const std::string& name) 
                 .save(QString::fromStdString(
                     (out.parent_path() / (name + "_zoom" + std::to_string(i) + ".png")).string()));
     }
-    if (std::getenv("FOVEA_UPDATE_GOLDEN")) {
-        fs::create_directories(golden.parent_path());
-        ASSERT_TRUE(image.save(QString::fromStdString(golden.string())));
-        return;
-    }
-    const QImage expected(QString::fromStdString(golden.string()));
-    ASSERT_FALSE(expected.isNull())
-        << "missing golden " << golden << " (FOVEA_UPDATE_GOLDEN=1 makes it)";
-    EXPECT_LT(different_fraction(image, expected), 0.005)
-        << name << ": compare " << out << " with " << golden;
 }
 
 }  // namespace fovea::runtime::app::gui::testing

@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <QApplication>
 #include <QCheckBox>
 #include <QSignalSpy>
@@ -23,6 +21,7 @@
 #include "runtime/project.h"
 #include "runtime/session.h"
 #include "tests/support/command.h"
+#include "tests/support/files.h"
 #include "tests/support/qt_application.h"
 
 namespace fovea::runtime::app::gui {
@@ -63,13 +62,13 @@ std::vector<std::int64_t> golden_activations() {
 class ReplayWindow : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        dir_ = fs::temp_directory_path() / ("fovea_replay_window_" + std::to_string(::getpid()));
-        fs::create_directories(dir_);
+        temp_ = std::make_unique<fovea::testing::TempDir>("replay_window");
+        dir_ = temp_->path();
         const auto sim = testing::run_command(std::string(FOVEA_BIN) + " sim --out " +
                                               (dir_ / "demo.log").string());
         ASSERT_EQ(sim.exit_code, 0) << sim.output;
     }
-    static void TearDownTestSuite() { fs::remove_all(dir_); }
+    static void TearDownTestSuite() { temp_.reset(); }
 
     void SetUp() override {
         application();
@@ -104,10 +103,10 @@ class ReplayWindow : public ::testing::Test {
                                  : runtime::alarms::AlarmState::Normal;
     }
 
-    static fs::path dir_;
+    static inline std::unique_ptr<fovea::testing::TempDir> temp_;
+    static inline fs::path dir_;  // temp_'s
     std::unique_ptr<ReplayController> controller;
 };
-fs::path ReplayWindow::dir_;
 
 TEST_F(ReplayWindow, TheTimelineSpansTheLogAndMarksEveryAlarmOfTheJournal) {
     EXPECT_EQ(controller->log_start(), 0);

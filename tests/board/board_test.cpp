@@ -25,6 +25,7 @@
 #include "runtime/app/gui/window_app.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
+#include "tests/support/golden.h"
 #include "tests/support/qt_application.h"
 
 namespace fovea::runtime::app::board {
@@ -82,39 +83,12 @@ std::size_t group_index(const BoardView& view, std::string_view name) {
     return 0;
 }
 
-// Pixels whose channels differ by more than 48 levels, as a fraction of the image.
-double different_fraction(const QImage& a, const QImage& b) {
-    if (a.size() != b.size()) return 1.0;
-    const QImage x = a.convertToFormat(QImage::Format_ARGB32),
-                 y = b.convertToFormat(QImage::Format_ARGB32);
-    std::size_t differ = 0;
-    for (int row = 0; row < x.height(); ++row) {
-        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
-        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
-        for (int col = 0; col < x.width(); ++col) {
-            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])),
-                                    std::abs(qGreen(p[col]) - qGreen(q[col])),
-                                    std::abs(qBlue(p[col]) - qBlue(q[col]))});
-            if (d > 48) ++differ;
-        }
-    }
-    return static_cast<double>(differ) / static_cast<double>(x.width() * x.height());
-}
-
+// tests/board/golden/NAME.png, by the policy of tests/support/golden_policy.h; every
+// picture is also written to <build>/tests/board_out/ for looking at.
 void expect_matches_golden(const QImage& image, const std::string& name) {
-    const fs::path golden = fs::path(FOVEA_SOURCE_DIR) / "tests/board/golden" / (name + ".png");
-    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/board_out" / (name + ".png");
-    fs::create_directories(out.parent_path());
-    image.save(QString::fromStdString(out.string()));  // for looking at
-    if (std::getenv("FOVEA_UPDATE_GOLDEN")) {
-        ASSERT_TRUE(image.save(QString::fromStdString(golden.string())));
-        return;
-    }
-    const QImage expected(QString::fromStdString(golden.string()));
-    ASSERT_FALSE(expected.isNull())
-        << "missing golden " << golden << " (FOVEA_UPDATE_GOLDEN=1 makes it)";
-    EXPECT_LT(different_fraction(image, expected), 0.005)
-        << name << ": compare " << out << " with " << golden;
+    EXPECT_GOLDEN_IMAGE(
+        image, {.golden = fs::path(FOVEA_SOURCE_DIR) / "tests/board/golden" / (name + ".png"),
+                .shown = fs::path(FOVEA_BINARY_DIR) / "tests/board_out" / (name + ".png")});
 }
 
 void expect_sane_layout(const BoardView& view) {
@@ -129,20 +103,7 @@ void expect_sane_layout(const BoardView& view) {
     }
 }
 
-// The largest channel difference between two images inside `rect`.
-int max_difference(const QImage& a, const QImage& b, QRect rect) {
-    const QImage x = a.convertToFormat(QImage::Format_ARGB32),
-                 y = b.convertToFormat(QImage::Format_ARGB32);
-    int worst = 0;
-    rect &= x.rect();
-    for (int row = rect.top(); row <= rect.bottom(); ++row)
-        for (int col = rect.left(); col <= rect.right(); ++col) {
-            const QRgb p = x.pixel(col, row), q = y.pixel(col, row);
-            worst = std::max({worst, std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
-                              std::abs(qBlue(p) - qBlue(q))});
-        }
-    return worst;
-}
+using ::fovea::testing::max_channel_difference;
 
 // Semantic depth of field on the board: the instruments in focus are drawn as they are
 // without it, the context ones are blurred.
@@ -163,10 +124,10 @@ TEST(Board, ContextBlurBlursTheContextAndLeavesTheFocusSharp) {
                          static_cast<int>(r.w) - 2, static_cast<int>(r.h) - 2);
         const std::string name = view->content().groups[g].name;
         if (placed[g].doi >= 0.9f) {
-            EXPECT_LE(max_difference(sharp, blurred, rect), 3) << name << " is in focus";
+            EXPECT_LE(max_channel_difference(sharp, blurred, rect), 3) << name << " is in focus";
             ++focus;
         } else if (placed[g].doi < 0.3f) {
-            EXPECT_GT(max_difference(sharp, blurred, rect), 40) << name << " is context";
+            EXPECT_GT(max_channel_difference(sharp, blurred, rect), 40) << name << " is context";
             ++context;
         }
     }

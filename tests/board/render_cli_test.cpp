@@ -12,9 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "tests/support/command.h"
+#include "tests/support/files.h"
 
 namespace {
 
@@ -23,13 +23,6 @@ using fovea::testing::run_command;
 
 const std::string kFovea = FOVEA_BIN;
 const std::string kDemo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.toml";
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // "group": name, "level": n for every instrument of a --layout file, in file order.
 std::vector<std::pair<std::string, int>> levels(const std::string& json) {
@@ -44,15 +37,15 @@ std::vector<std::pair<std::string, int>> levels(const std::string& json) {
 class RenderCli : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        dir_ = fs::temp_directory_path() / ("fovea_render_cli_" + std::to_string(::getpid()));
-        fs::create_directories(dir_);
+        temp_ = std::make_unique<fovea::testing::TempDir>("render_cli");
+        dir_ = temp_->path();
         const auto sim = run_command(kFovea + " sim --out " + (dir_ / "demo.log").string());
         ASSERT_EQ(sim.exit_code, 0) << sim.output;
     }
-    static void TearDownTestSuite() { fs::remove_all(dir_); }
-    static fs::path dir_;
+    static void TearDownTestSuite() { temp_.reset(); }
+    static inline std::unique_ptr<fovea::testing::TempDir> temp_;
+    static inline fs::path dir_;  // temp_'s
 };
-fs::path RenderCli::dir_;
 
 TEST_F(RenderCli, ALogReplayedToADataTimeLaysOutLikeTheSimulatorAtThatTime) {
     const auto sim =
@@ -65,9 +58,9 @@ TEST_F(RenderCli, ALogReplayedToADataTimeLaysOutLikeTheSimulatorAtThatTime) {
                     " --layout " + (dir_ / "log.json").string());
     ASSERT_EQ(log.exit_code, 0) << log.output;
     EXPECT_NE(log.output.find("at 100.000 s"), std::string::npos) << log.output;
-    const auto from_sim = levels(slurp(dir_ / "sim.json"));
+    const auto from_sim = levels(fovea::testing::read_file(dir_ / "sim.json"));
     ASSERT_GE(from_sim.size(), 5u);
-    EXPECT_EQ(levels(slurp(dir_ / "log.json")), from_sim)
+    EXPECT_EQ(levels(fovea::testing::read_file(dir_ / "log.json")), from_sim)
         << "the alarms, so the DOI, so the levels agree";
     const QImage image(QString::fromStdString((dir_ / "log.png").string()));
     EXPECT_EQ(image.size(), QSize(1280, 720));

@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "tests/support/command.h"
+#include "tests/support/files.h"
 
 namespace {
 
@@ -25,13 +25,6 @@ Result fovea(const std::string& args, bool merge = false) {
                                        merge ? Stderr::Merged : Stderr::Dropped);
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 const std::string kData = std::string(FOVEA_SOURCE_DIR) + "/tests/data/can/";
 const std::string kDemoDbc = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.dbc";
 
@@ -44,7 +37,8 @@ TEST(CliDecode, FramesAreWhatPythonCanReads) {
          {"prettyj1939__candump.log", "pythoncan__logfile.asc", "canboat__candumpSample3.txt"}) {
         const auto r = fovea("decode --frames " + kData + "logs/" + log);
         EXPECT_EQ(r.exit_code, 0) << log;
-        EXPECT_EQ(r.output, slurp(kData + "expected/" + log + ".frames.csv")) << log;
+        EXPECT_EQ(r.output, fovea::testing::read_file(kData + "expected/" + log + ".frames.csv"))
+            << log;
     }
 }
 
@@ -92,7 +86,7 @@ TEST(CliSim, WritesALogThatDecodesBackWithTheDemoDbc) {
         fs::temp_directory_path() / ("fovea_sim_" + std::to_string(getpid()) + ".log");
     const auto sim = fovea("sim --for 10s --out " + log, true);
     ASSERT_EQ(sim.exit_code, 0) << sim.output;
-    const std::string text = slurp(log);
+    const std::string text = fovea::testing::read_file(log);
     EXPECT_TRUE(text.starts_with("(0000000000.000000) vcan0 100#")) << text.substr(0, 80);
     const std::size_t frames = lines(text);
     EXPECT_GT(frames, 15000u);  // 10 s of 41 sensors at 10 ms to 1 s
@@ -105,7 +99,7 @@ TEST(CliSim, WritesALogThatDecodesBackWithTheDemoDbc) {
     EXPECT_NE(summary.output.find(" 0 with unknown IDs, 0 shorter and 0 longer"), std::string::npos)
         << summary.output;
     EXPECT_EQ(sim.exit_code, fovea("sim --for 10s --out " + log + ".2").exit_code);
-    EXPECT_EQ(text, slurp(log + ".2"));  // deterministic
+    EXPECT_EQ(text, fovea::testing::read_file(log + ".2"));  // deterministic
     fs::remove(log);
     fs::remove(log + ".2");
 }

@@ -9,6 +9,7 @@
 
 #include "adapters/can/detail/dbc_parser.h"
 #include "tests/can/test_util.h"
+#include "tests/support/files.h"
 
 namespace fovea::adapters::can {
 namespace {
@@ -44,7 +45,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 // The frames of expected/decode_cases.csv decode to exactly the values listed there:
 // the values cantools' test suite asserts, and hand-derived ones (PROVENANCE.md).
 TEST(Decoder, DecodesWhatTheDbcAuthorsAssert) {
-    std::istringstream cases(test::read_text(data_path("expected/decode_cases.csv")));
+    std::istringstream cases(fovea::testing::read_file(data_path("expected/decode_cases.csv")));
     int rows = 0;
     for (std::string line; std::getline(cases, line);) {
         if (line.empty() || line[0] == '#') continue;

@@ -11,14 +11,15 @@
 #include "adapters/can/candump.h"
 #include "adapters/can/detail/line_reader.h"
 #include "tests/can/test_util.h"
+#include "tests/support/files.h"
 
 namespace fovea::adapters::can {
 namespace {
 
+using fovea::testing::read_file;
 using test::data_path;
 using test::frames_csv;
 using test::read_all;
-using test::read_text;
 
 std::unique_ptr<LogReader> open_or_fail(const std::string& path) {
     auto r = open_log(path);
@@ -36,7 +37,7 @@ TEST_P(RealLog, ReadsTheFramesPythonCanReads) {
     ASSERT_TRUE(reader);
     const auto frames = read_all(*reader);
     EXPECT_EQ(frames_csv(*reader, frames),
-              read_text(data_path("expected/" + name + ".frames.csv")));
+              read_file(data_path("expected/" + name + ".frames.csv")));
     EXPECT_EQ(reader->stats().malformed, 0u) << reader->diagnostics().str();
     EXPECT_EQ(reader->stats().frames, frames.size());
 }

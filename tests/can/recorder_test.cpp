@@ -15,6 +15,7 @@
 
 #include "adapters/can/candump.h"
 #include "adapters/can/log_reader.h"
+#include "tests/support/files.h"
 
 namespace fovea::adapters::can {
 namespace {
@@ -23,17 +24,7 @@ namespace fs = std::filesystem;
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kT0 = 1'714'557'600'000'000'000;  // 2024-05-01T10:00:00Z
 
-struct TempDir {
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "fovea-recorder-XXXXXX").string();
-        path = ::mkdtemp(pattern.data());
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    fs::path path;
-};
+using fovea::testing::TempDir;
 
 // Frame n of a deterministic mix: classic, extended, FD (with BRS), remote, error.
 CanFrame test_frame(int n, std::int64_t t_ns) {
@@ -82,13 +73,6 @@ std::vector<CanFrame> read_frames(const fs::path& file, LogStats* stats = nullpt
     return frames;
 }
 
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 // What a log line keeps of a frame: microseconds, as candump writes.
 void expect_same_frame(const CanFrame& got, const CanFrame& want, int n) {
     EXPECT_EQ(got.t_ns, want.t_ns / 1000 * 1000) << "frame " << n;
@@ -109,8 +93,8 @@ std::vector<fs::path> files_in(const fs::path& dir) {
 }
 
 TEST(Recorder, WritesEveryFrameAsACandumpLineWithNotesAsComments) {
-    TempDir dir;
-    RecorderConfig config{.dir = dir.path / "rec", .bus = "body", .interface = "vcan0"};
+    TempDir dir("recorder");
+    RecorderConfig config{.dir = dir.path() / "rec", .bus = "body", .interface = "vcan0"};
     std::vector<CanFrame> sent;
     {
         Recorder r(config);
@@ -138,7 +122,7 @@ TEST(Recorder, WritesEveryFrameAsACandumpLineWithNotesAsComments) {
     EXPECT_EQ(stats.malformed, 0u);
     EXPECT_EQ(stats.skipped, 3u);
     // canplayer (can-utils) replays only lines that start with '(' and skips the rest.
-    std::istringstream lines(read_text(files[0]));
+    std::istringstream lines(fovea::testing::read_file(files[0]));
     std::string line;
     int frames = 0, comments = 0;
     while (std::getline(lines, line)) {
@@ -153,13 +137,14 @@ TEST(Recorder, WritesEveryFrameAsACandumpLineWithNotesAsComments) {
     }
     EXPECT_EQ(frames, 50);
     EXPECT_EQ(comments, 3);
-    EXPECT_NE(read_text(files[0]).find("# (1714557600.020000) vcan0 dropped 3 frames"),
-              std::string::npos);
+    EXPECT_NE(
+        fovea::testing::read_file(files[0]).find("# (1714557600.020000) vcan0 dropped 3 frames"),
+        std::string::npos);
 }
 
 TEST(Recorder, HoldsLinesUntilHalfTheFlushPeriodHasPassed) {
-    TempDir dir;
-    Recorder r({.dir = dir.path, .bus = "b", .interface = "can0", .flush_ns = 1000 * kMs});
+    TempDir dir("recorder");
+    Recorder r({.dir = dir.path(), .bus = "b", .interface = "can0", .flush_ns = 1000 * kMs});
     EXPECT_EQ(r.poll_interval_ns(), 250 * kMs);
     r.frame(test_frame(0, kT0));
     r.frame(test_frame(1, kT0 + 100 * kMs));
@@ -180,16 +165,16 @@ TEST(Recorder, HoldsLinesUntilHalfTheFlushPeriodHasPassed) {
 }
 
 TEST(Recorder, WritesEarlierWhenTheBufferIsFull) {
-    TempDir dir;
-    Recorder r({.dir = dir.path, .bus = "b", .interface = "can0", .flush_bytes = 4096});
+    TempDir dir("recorder");
+    Recorder r({.dir = dir.path(), .bus = "b", .interface = "can0", .flush_bytes = 4096});
     for (int n = 0; n < 200; ++n) r.frame(test_frame(n, kT0 + n));
     EXPECT_GE(r.stats().flushes, 3u);
     EXPECT_GT(fs::file_size(r.files()[0]), 3u * 4096);
 }
 
 TEST(Recorder, RotatesBySizeWithoutSplittingLinesOrLosingFrames) {
-    TempDir dir;
-    Recorder r({.dir = dir.path,
+    TempDir dir("recorder");
+    Recorder r({.dir = dir.path(),
                 .bus = "b",
                 .interface = "can0",
                 .flush_bytes = 1000,
@@ -200,7 +185,7 @@ TEST(Recorder, RotatesBySizeWithoutSplittingLinesOrLosingFrames) {
         r.frame(sent.back());
     }
     r.close(kT0 + 1000 * kMs);
-    const auto files = files_in(dir.path);
+    const auto files = files_in(dir.path());
     EXPECT_EQ(files.size(), r.files().size());
     EXPECT_GT(files.size(), 5u);
     std::vector<CanFrame> got;
@@ -218,8 +203,8 @@ TEST(Recorder, RotatesBySizeWithoutSplittingLinesOrLosingFrames) {
 }
 
 TEST(Recorder, RotatesByDataTimeAndNamesFilesByTheirStart) {
-    TempDir dir;
-    Recorder r({.dir = dir.path, .bus = "b", .interface = "can0", .rotate_ns = 1000 * kMs});
+    TempDir dir("recorder");
+    Recorder r({.dir = dir.path(), .bus = "b", .interface = "can0", .rotate_ns = 1000 * kMs});
     for (int n = 0; n < 35; ++n) r.frame(test_frame(n, kT0 + n * 100 * kMs));  // 3.4 s of data
     r.close(kT0 + 3500 * kMs);
     ASSERT_EQ(r.files().size(), 4u);
@@ -231,13 +216,13 @@ TEST(Recorder, RotatesByDataTimeAndNamesFilesByTheirStart) {
 }
 
 TEST(Recorder, NeverAppendsToAnExistingFile) {
-    TempDir dir;
+    TempDir dir("recorder");
     for (int run = 0; run < 3; ++run) {
-        Recorder r({.dir = dir.path, .bus = "b", .interface = "can0"});
+        Recorder r({.dir = dir.path(), .bus = "b", .interface = "can0"});
         r.frame(test_frame(run, kT0));
         r.close(kT0);
     }
-    const auto files = files_in(dir.path);
+    const auto files = files_in(dir.path());
     ASSERT_EQ(files.size(), 3u);
     EXPECT_EQ(files[0].filename(), "b-20240501T100000Z-2.log");
     EXPECT_EQ(files[2].filename(), "b-20240501T100000Z.log");
@@ -245,8 +230,8 @@ TEST(Recorder, NeverAppendsToAnExistingFile) {
 }
 
 TEST(Recorder, CountsWhatItCannotWriteAndSaysWhy) {
-    TempDir dir;
-    const fs::path not_a_dir = dir.path / "file";
+    TempDir dir("recorder");
+    const fs::path not_a_dir = dir.path() / "file";
     std::ofstream(not_a_dir) << "x";
     Recorder r({.dir = not_a_dir / "rec", .bus = "b", .interface = "can0"});
     for (int n = 0; n < 10; ++n) r.frame(test_frame(n, kT0 + n));
@@ -263,14 +248,14 @@ TEST(Recorder, CountsWhatItCannotWriteAndSaysWhy) {
 // A recorder process killed with SIGKILL while recording: the file holds, in order and
 // with nothing torn before its last line, at least every frame it had reported flushed.
 TEST(Recorder, FileReadsCleanlyAfterKill9UpToTheLastFlushedLine) {
-    TempDir dir;
+    TempDir dir("recorder");
     int report[2];
     ASSERT_EQ(::pipe(report), 0);
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
         ::close(report[0]);
-        Recorder r({.dir = dir.path,
+        Recorder r({.dir = dir.path(),
                     .bus = "b",
                     .interface = "can0",
                     .flush_ns = 20 * kMs,
@@ -300,9 +285,9 @@ TEST(Recorder, FileReadsCleanlyAfterKill9UpToTheLastFlushedLine) {
     ::close(report[0]);
     ASSERT_GT(flushed, 0u);
 
-    const auto files = files_in(dir.path);
+    const auto files = files_in(dir.path());
     ASSERT_EQ(files.size(), 1u);
-    const std::string text = read_text(files[0]);
+    const std::string text = fovea::testing::read_file(files[0]);
     // A kill can land inside a write(2), tearing the line being written; everything up
     // to the last line break must be whole.
     const std::size_t whole = text.rfind('\n') + 1;

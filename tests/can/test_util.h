@@ -2,8 +2,6 @@
 // Helpers shared by the CAN tests: where the test data is, reading files, frames as CSV.
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,14 +16,6 @@ inline std::string data_path(const std::string& relative) {
     const char* root = std::getenv("FOVEA_TEST_DATA");
     EXPECT_NE(root, nullptr) << "FOVEA_TEST_DATA is not set (run through ctest)";
     return std::string(root ? root : "tests/data") + "/can/" + relative;
-}
-
-inline std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    EXPECT_TRUE(in) << "cannot read " << path;
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 inline std::vector<CanFrame> read_all(LogReader& reader,

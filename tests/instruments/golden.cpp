@@ -28,11 +28,6 @@ std::vector<Rendered>& rendered() {
     return r;
 }
 
-bool updating() {
-    const char* v = std::getenv("FOVEA_UPDATE_GOLDEN");
-    return v && std::string(v) == "1";
-}
-
 // Lays every render of this run out on sheets a person can look at in one go.
 void write_sheets() {
     const auto& all = rendered();
@@ -110,24 +105,6 @@ QImage render(int w, int h, double dpr, const std::function<void(QPainter&)>& dr
     return img;
 }
 
-double differing_fraction(const QImage& a, const QImage& b) {
-    if (a.size() != b.size()) return 1.0;
-    const QImage x = a.convertToFormat(QImage::Format_RGB32),
-                 y = b.convertToFormat(QImage::Format_RGB32);
-    std::size_t differing = 0;
-    for (int row = 0; row < x.height(); ++row) {
-        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
-        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
-        for (int col = 0; col < x.width(); ++col) {
-            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])),
-                                    std::abs(qGreen(p[col]) - qGreen(q[col])),
-                                    std::abs(qBlue(p[col]) - qBlue(q[col]))});
-            if (d > 40) ++differing;
-        }
-    }
-    return static_cast<double>(differing) / (static_cast<double>(x.width()) * x.height());
-}
-
 double saturated_fraction(const QImage& image) {
     const QImage x = image.convertToFormat(QImage::Format_RGB32);
     std::size_t saturated = 0;
@@ -142,31 +119,12 @@ double saturated_fraction(const QImage& image) {
     return static_cast<double>(saturated) / (static_cast<double>(x.width()) * x.height());
 }
 
-GoldenResult compare_golden(const std::string& name, const QImage& image) {
+::fovea::testing::GoldenResult compare_golden(const std::string& name, const QImage& image) {
     rendered().push_back({name, image});
-    const fs::path golden = fs::path(FOVEA_GOLDEN_DIR) / (name + ".png");
-    QImage stored = image;
-    stored.setDevicePixelRatio(1.0);  // store device pixels; the name says the ratio
-    if (updating()) {
-        fs::create_directories(golden.parent_path());
-        if (!stored.save(QString::fromStdString(golden.string())))
-            return {false, "cannot write " + golden.string()};
-        return {true, ""};
-    }
-    const QImage expected(QString::fromStdString(golden.string()));
-    if (expected.isNull())
-        return {false, "no golden image " + golden.string() +
-                           " (run the test with FOVEA_UPDATE_GOLDEN=1, then look at it)"};
-    const double diff = differing_fraction(stored, expected);
-    if (expected.size() == stored.size() && diff <= 0.005) return {true, ""};
-    fs::create_directories(FOVEA_GOLDEN_OUT);
-    const fs::path actual = fs::path(FOVEA_GOLDEN_OUT) / (name + ".actual.png");
-    stored.save(QString::fromStdString(actual.string()));
-    return {false, name + ": " + std::to_string(diff * 100) +
-                       "% of the pixels differ from the golden (size " +
-                       std::to_string(expected.width()) + "x" + std::to_string(expected.height()) +
-                       " vs " + std::to_string(stored.width()) + "x" +
-                       std::to_string(stored.height()) + "); actual image in " + actual.string()};
+    return ::fovea::testing::compare_golden(image,
+                                            {.golden = fs::path(FOVEA_GOLDEN_DIR) / (name + ".png"),
+                                             .shown = fs::path(FOVEA_GOLDEN_OUT) / (name + ".png"),
+                                             .when = ::fovea::testing::Shown::WhenDifferent});
 }
 
 }  // namespace fovea::instruments::test

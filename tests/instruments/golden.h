@@ -1,7 +1,8 @@
 #pragma once
-// Golden-image support for the instrument tests: a QGuiApplication for fonts (offscreen
+// Golden images of the instrument tests: a QGuiApplication for fonts (offscreen
 // platform, set by fovea_add_test), rendering into a QImage at a device pixel ratio,
-// and comparison against tests/instruments/golden/<name>.png with a tolerance.
+// and comparison against tests/instruments/golden/<name>.png (tests/support/golden.h;
+// a picture that differs is kept as instruments_out/<name>.actual.png).
 // FOVEA_UPDATE_GOLDEN=1 rewrites the goldens instead of comparing. Every render also
 // goes into a contact sheet in the build tree (instruments_out/sheet-*.png) for review.
 
@@ -11,21 +12,20 @@
 #include <QImage>
 #include <QPainter>
 
+#include "tests/support/golden.h"
+
 namespace fovea::instruments::test {
 
 // Renders `draw` into a w x h (logical) image at `dpr`, on the board's background.
 QImage render(int w, int h, double dpr, const std::function<void(QPainter&)>& draw);
 
-struct GoldenResult {
-    bool ok = false;
-    std::string message;
-};
-// Compares with the golden `name` (a pixel differs when a channel differs by more than
-// 40 of 255; at most 0.5% of the pixels may differ) or updates it.
-GoldenResult compare_golden(const std::string& name, const QImage& image);
+// Compares with the golden `name` by the policy of tests/support/golden_policy.h
+// (kGoldenTolerance) or updates it, and keeps the picture for the contact sheets.
+::fovea::testing::GoldenResult compare_golden(const std::string& name, const QImage& image);
 
-// Fraction of pixels whose channels differ by more than 40 (same size required).
-double differing_fraction(const QImage& a, const QImage& b);
+// Fraction of pixels whose channels differ by more than 40 (tests/support/golden.h).
+using ::fovea::testing::differing_fraction;
+
 // Fraction of pixels with a saturated colour (max - min channel above 80).
 double saturated_fraction(const QImage& image);
 

@@ -2,6 +2,7 @@
 // and the check of the [project] model.
 
 #include "runtime/project.h"
+#include "tests/support/files.h"
 
 #include <gtest/gtest.h>
 
@@ -15,13 +16,6 @@ namespace fs = std::filesystem;
 
 class SceneProject : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("fovea_scene_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
     fs::path write(const std::string& name, const std::string& text) {
         std::ofstream(dir_ / name) << text;
         return dir_ / name;
@@ -35,7 +29,7 @@ class SceneProject : public ::testing::Test {
         return fs::path(d.file).filename().string() + ":" + std::to_string(d.line) + ":" +
                std::to_string(d.column) + ": " + d.message;
     }
-    fs::path dir_;
+    fovea::testing::TempDir dir_{"scene_test"};
 };
 
 TEST_F(SceneProject, CameraAndLayoutTablesAreRead) {

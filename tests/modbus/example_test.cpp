@@ -39,7 +39,7 @@ struct Row {
 };
 
 std::vector<Row> read_csv(const fs::path& p, std::string& header) {
-    std::istringstream in(testing::read_text(p));
+    std::istringstream in(testing::read_file(p));
     std::getline(in, header);
     std::vector<Row> rows;
     for (std::string line; std::getline(in, line);) {
@@ -67,7 +67,7 @@ TEST(ModbusExample, RunHeadlessRecordsWhatAPymodbusServerServes) {
         // Something else holds 1502 on this machine: the same file with only the port changed.
         server = testing::PymodbusServer::tcp(0);
         ASSERT_TRUE(server);
-        std::string text = testing::read_text(project);
+        std::string text = testing::read_file(project);
         text.replace(text.find("port = 1502"), 11, "port = " + std::to_string(server->port()));
         project = testing::scratch_dir() / "modbus-loopback.toml";
         std::ofstream(project) << text;

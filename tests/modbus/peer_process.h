@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,30 +20,16 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/files.h"
+
 extern char** environ;
 
 namespace fovea::testing {
 
-inline std::string read_text(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 // This process's folder for logs, ready files and CSVs; removed when the tests exit.
 inline std::filesystem::path scratch_dir() {
-    struct Dir {
-        std::filesystem::path path =
-            std::filesystem::temp_directory_path() / ("fovea_modbus_" + std::to_string(getpid()));
-        Dir() { std::filesystem::create_directories(path); }
-        ~Dir() {
-            std::error_code ignored;
-            std::filesystem::remove_all(path, ignored);
-        }
-    };
-    static const Dir dir;
-    return dir.path;
+    static const TempDir dir("modbus");
+    return dir.path();
 }
 
 class Process {
@@ -120,7 +105,7 @@ class PymodbusServer {
         argv.insert(argv.end(), args.begin(), args.end());
         s->process_ = std::make_unique<Process>(argv, s->log_);
         if (!s->process_->running() || !wait_for_file(ready)) return nullptr;
-        std::istringstream in(read_text(ready));
+        std::istringstream in(read_file(ready));
         std::string word;
         in >> word >> s->port_;
         return s;
@@ -142,7 +127,8 @@ class PtyPair {
             log_);
         const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
         while (std::chrono::steady_clock::now() < give_up) {
-            const std::string text = read_text(log_);
+            // socat's child creates the log: it may not be there yet.
+            const std::string text = std::filesystem::exists(log_) ? read_file(log_) : "";
             if (text.find("starting data transfer loop") != std::string::npos) {
                 std::size_t at = 0;
                 for (std::string* end : {&a_, &b_}) {

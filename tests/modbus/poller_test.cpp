@@ -10,13 +10,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <thread>
 
 #include "tests/modbus/fake_server.h"
 #include "tests/modbus/test_support.h"
+#include "tests/support/files.h"
 
 namespace fovea::adapters::modbus {
 namespace {
@@ -394,13 +393,6 @@ TEST(ModbusPoller, RefusesSocketsAtOrAboveFdSetSize) {
     source.stop();
 }
 
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 TEST(ModbusPoller, IsReadOnlyByDefaultAndJournalsRefusedWrites) {
     FakeServer server;
     auto line = tcp_line(server.port(), {point("a", kA, Table::Holding, 0)});
@@ -423,7 +415,7 @@ TEST(ModbusPoller, IsReadOnlyByDefaultAndJournalsRefusedWrites) {
     const auto records = source.writes();
     ASSERT_EQ(records.size(), 2u);
     EXPECT_EQ(records[0].result, WriteRecord::Result::Refused);
-    const std::string text = slurp(log);
+    const std::string text = fovea::testing::read_file(log);
     EXPECT_NE(text.find("signal=a value=5 holding 0 raw=- origin=\"test:readonly\" result=refused"),
               std::string::npos)
         << text;
@@ -484,7 +476,7 @@ TEST(ModbusPoller, WritesAWritableRegisterOnlyWhenAskedAndJournalsIt) {
     ASSERT_EQ(records.size(), 2u);
     EXPECT_EQ(records[0].result, WriteRecord::Result::Written);
     EXPECT_GT(records[0].t_ns, 0);
-    const std::string text = slurp(log);
+    const std::string text = fovea::testing::read_file(log);
     EXPECT_NE(
         text.find(
             "device=plc signal=sp value=12.5 holding 20 raw=0x4148,0x0000 origin=\"test:operator\" "

@@ -9,6 +9,7 @@
 
 #include "adapters/modbus/modbus_source.h"
 #include "runtime/session.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime {
 namespace {
@@ -18,14 +19,6 @@ namespace modbus = adapters::modbus;
 
 class DeviceSection : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("fovea_devices_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     fs::path write(const std::string& text) {
         const fs::path p = dir_ / "p.toml";
         std::ofstream(p) << text;
@@ -44,7 +37,7 @@ class DeviceSection : public ::testing::Test {
         return out;
     }
 
-    fs::path dir_;
+    fovea::testing::TempDir dir_{"devices_test"};
 };
 
 constexpr const char* kDevice = R"([[device]]

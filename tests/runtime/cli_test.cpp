@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "tests/support/command.h"
+#include "tests/support/files.h"
 
 namespace {
 
@@ -18,13 +18,6 @@ using Result = fovea::testing::CommandResult;
 
 Result fovea(const std::string& args) {
     return fovea::testing::run_command(std::string(FOVEA_BIN) + " " + args);
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 const std::string kDemo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.toml";
@@ -84,8 +77,8 @@ TEST(Cli, RunWritesTheSameSamplesTwice) {
         fovea("run --headless " + kDemo + " --speed max --for 30s --samples " + b.string());
     ASSERT_EQ(ra.exit_code, 0) << ra.output;
     ASSERT_EQ(rb.exit_code, 0) << rb.output;
-    const std::string text = slurp(a);
-    EXPECT_EQ(text, slurp(b));
+    const std::string text = fovea::testing::read_file(a);
+    EXPECT_EQ(text, fovea::testing::read_file(b));
     EXPECT_TRUE(text.starts_with("time,signal,value,unit,quality\n0.000000,engine_speed,"))
         << text.substr(0, 200);
     // 30 s of 41 signals at their cycle times.

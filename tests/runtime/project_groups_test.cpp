@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "runtime/project.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime {
 namespace {
@@ -16,14 +17,6 @@ namespace in = fovea::instruments;
 
 class GroupKeys : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("fovea_groups_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     models::Expected<Project, models::Diagnostics> load(const std::string& text) {
         const fs::path p = dir_ / "p.toml";
         std::ofstream(p) << text;
@@ -40,7 +33,7 @@ class GroupKeys : public ::testing::Test {
         return out;
     }
 
-    fs::path dir_;
+    fovea::testing::TempDir dir_{"groups_test"};
 };
 
 TEST_F(GroupKeys, LevelsAreNamesOrTablesAndGroupOptionsApplyToEveryLevel) {

@@ -1,7 +1,6 @@
 // [record] and [[bus]] kind = "socketcan" as the project loader and the session read them.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include "adapters/can/socketcan_source.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime {
 namespace {
@@ -18,14 +18,6 @@ namespace fs = std::filesystem;
 
 class RecordSection : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("fovea_record_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     fs::path write(const std::string& text) {
         const fs::path p = dir_ / "p.toml";
         std::ofstream(p) << text;
@@ -40,7 +32,7 @@ class RecordSection : public ::testing::Test {
         return std::string(root ? root : "tests/data") + "/can/dbc/" + name;
     }
 
-    fs::path dir_;
+    fovea::testing::TempDir dir_{"record_test"};
 };
 
 constexpr const char* kBus =

@@ -6,6 +6,7 @@
 
 #include "runtime/duration.h"
 #include "runtime/session.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime {
 namespace {
@@ -14,14 +15,6 @@ namespace fs = std::filesystem;
 
 class ProjectFile : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("fovea_project_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     fs::path write(const std::string& text, const std::string& name = "p.toml") {
         const fs::path p = dir_ / name;
         std::ofstream(p) << text;
@@ -38,7 +31,7 @@ class ProjectFile : public ::testing::Test {
         return std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message;
     }
 
-    fs::path dir_;
+    fovea::testing::TempDir dir_{"project_test"};
 };
 
 constexpr const char* kSimBus = "[[bus]]\nname = \"car\"\nkind = \"sim\"\n";

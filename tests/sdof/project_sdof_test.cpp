@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "runtime/project.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime {
 namespace {
@@ -12,8 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path write(const std::string& name, const std::string& text) {
-    const fs::path dir = fs::temp_directory_path() / "fovea_sdof_project_test";
-    fs::create_directories(dir);
+    static const fovea::testing::TempDir dir("sdof_project_test");
     const fs::path file = dir / name;
     std::ofstream(file) << text;
     return file;

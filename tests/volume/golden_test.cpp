@@ -1,6 +1,7 @@
 // Golden images of every local mode, both global modes and clipping on the engine
 // phantom (tests/data/volume/golden/*.png, each looked at when it was made).
-// FOVEA_UPDATE_GOLDEN=1 rewrites them instead of comparing.
+// FOVEA_UPDATE_GOLDEN=1 rewrites them instead of comparing; compared by the policy of
+// tests/support/golden_policy.h.
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -10,6 +11,7 @@
 #include "instruments/volume/png.h"
 #include "instruments/volume/renderer.h"
 #include "models/volume/phantom.h"
+#include "tests/support/golden_policy.h"
 
 namespace fs = std::filesystem;
 using namespace fovea;
@@ -124,7 +126,7 @@ TEST_P(Golden, MatchesTheReferenceImage) {
     Image img;
     render(phantom(), scene, 160, 160, img, {.threads = 2});
     const fs::path file = golden_dir() / (std::string(c.name) + ".png");
-    if (std::getenv("FOVEA_UPDATE_GOLDEN")) {
+    if (fovea::testing::updating_goldens()) {
         fs::create_directories(golden_dir());
         const auto written = write_png(file, img.width, img.height, img.rgba);
         ASSERT_TRUE(written) << written.error().str();
@@ -135,18 +137,11 @@ TEST_P(Golden, MatchesTheReferenceImage) {
     ASSERT_EQ(golden->width, img.width);
     ASSERT_EQ(golden->height, img.height);
     const std::vector<std::uint8_t>& ref = golden->rgba;
-    // Tolerance for compiler and platform rounding: few pixels may differ noticeably,
-    // and the average difference must stay small.
-    std::size_t far = 0;
-    double total = 0;
-    for (std::size_t i = 0; i < ref.size(); ++i) {
-        const int d = std::abs(static_cast<int>(ref[i]) - static_cast<int>(img.rgba[i]));
-        total += d;
-        if (d > 24) ++far;
-    }
-    EXPECT_LE(far, ref.size() / 200)
-        << c.name << ": " << far << " channel values differ by more than 24";
-    EXPECT_LE(total / static_cast<double>(ref.size()), 1.0) << c.name;
+    // kVolumeTolerance (tests/support/golden_policy.h): few pixels may differ noticeably,
+    // and the mean difference must stay small.
+    const auto diff =
+        fovea::testing::diff_rgba8(ref, img.rgba, fovea::testing::kVolumeTolerance.channel);
+    EXPECT_TRUE(diff.within(fovea::testing::kVolumeTolerance)) << c.name << ": " << diff.str();
     // A picture that is all background is no test: the phantom must be visible.
     std::size_t lit = 0;
     for (std::size_t i = 0; i < ref.size(); i += 4) lit += ref[i] + ref[i + 1] + ref[i + 2] > 60;

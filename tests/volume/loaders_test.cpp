@@ -12,6 +12,7 @@
 #include <zlib.h>
 
 #include "models/volume/phantom.h"
+#include "tests/support/files.h"
 
 namespace fs = std::filesystem;
 using namespace fovea::models;
@@ -32,13 +33,6 @@ LoadedVolume load_ok(const fs::path& p) {
 
 double sum(const Volume& v) {
     return std::accumulate(v.voxels.begin(), v.voxels.end(), 0.0);
-}
-
-fs::path temp_dir() {
-    const fs::path d =
-        fs::temp_directory_path() / ("fovea_volume_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
 }
 
 void write(const fs::path& p, const std::string& header, const std::vector<std::uint8_t>& payload) {
@@ -165,7 +159,7 @@ TEST(NrrdLoader, RawGzipAsciiDetachedAndBigEndianAgreeWithMetaImage) {
     const LoadedVolume ref = load_ok(data("vtkdata__HeadMRVolume/HeadMRVolume.mhd"));
     const std::vector<std::uint8_t> raw =
         read_bytes(data("vtkdata__HeadMRVolume/HeadMRVolume.raw"));
-    const fs::path dir = temp_dir();
+    const fovea::testing::TempDir dir("volume_test");
     const std::string common =
         "type: unsigned char\ndimension: 3\nsizes: 48 62 42\nspacings: 4 4 4\n";
     write(dir / "raw.nrrd", "NRRD0004\n# a comment\n" + common + "encoding: raw\n\n", raw);
@@ -199,11 +193,10 @@ TEST(NrrdLoader, RawGzipAsciiDetachedAndBigEndianAgreeWithMetaImage) {
     EXPECT_DOUBLE_EQ(l.volume.index_to_world[0][1], 4.0);
     EXPECT_DOUBLE_EQ(l.volume.index_to_world[1][0], -4.0);
     EXPECT_DOUBLE_EQ(l.volume.index_to_world[3][2], 30.5);
-    fs::remove_all(dir);
 }
 
 TEST(VolumeLoaderErrors, NamesTheLineFieldOrByte) {
-    const fs::path dir = temp_dir();
+    const fovea::testing::TempDir dir("volume_test");
     write(dir / "bad_type.nrrd", "NRRD0004\ntype: complex\ndimension: 3\n\n", {});
     auto e = load_volume(dir / "bad_type.nrrd");
     ASSERT_FALSE(e.has_value());
@@ -264,7 +257,6 @@ TEST(VolumeLoaderErrors, NamesTheLineFieldOrByte) {
     EXPECT_NE(e.error().str().find("binary data from byte 209 need 314432 bytes"),
               std::string::npos)
         << e.error().str();
-    fs::remove_all(dir);
 }
 
 TEST(LabelJson, ErrorsGiveLineAndColumn) {

@@ -2,12 +2,10 @@
 // straight alpha, PNGs of other kinds read as 8-bit RGBA, and every failure (libpng's
 // own included) is a message naming the file, never a crash.
 #include "instruments/volume/png.h"
-
-#include <unistd.h>
+#include "tests/support/files.h"
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -46,14 +44,13 @@ TEST(Png, WhatIsWrittenReadsBackWithStraightAlpha) {
 }
 
 TEST(Png, FilesRoundTrip) {
-    const fs::path file =
-        fs::temp_directory_path() / ("fovea_png_test_" + std::to_string(::getpid()) + ".png");
+    const fovea::testing::TempDir dir("png_test");
+    const fs::path file = dir / "round_trip.png";
     const auto written = write_png(file, 3, 2, kPremultiplied);
     ASSERT_TRUE(written) << written.error().str();
     const auto image = read_png(file);
     ASSERT_TRUE(image) << image.error().str();
     EXPECT_EQ(image->rgba[4 * 4 + 3], 100);
-    fs::remove(file);
 }
 
 TEST(Png, SixteenBitGreyReadsAsEightBitRgba) {

@@ -12,6 +12,7 @@
 
 #include "instruments/volume/render_volume.h"
 #include "models/volume/phantom.h"
+#include "tests/support/golden_policy.h"
 
 using namespace fovea;
 using namespace fovea::instruments::volume;
@@ -55,10 +56,7 @@ Scene one_mode(const RenderVolume& rv, LocalMode mode) {
 // The largest difference of one channel value between two images of one size.
 int max_difference(const Image& a, const Image& b) {
     EXPECT_EQ(a.rgba.size(), b.rgba.size());
-    int worst = 0;
-    for (std::size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
-        worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
-    return worst;
+    return fovea::testing::diff_rgba8(a.rgba, b.rgba, 0).max_channel;
 }
 
 std::uint32_t hash(std::uint32_t x) {
