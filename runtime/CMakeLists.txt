@@ -34,7 +34,6 @@ add_library(fovea_engine STATIC
   project_writer_devices.cpp
   detail/toml_reader.cpp
   detail/toml_writer.cpp
-  sample_csv.cpp
   session.cpp
 )
 add_library(fovea::engine ALIAS fovea_engine)

@@ -102,8 +102,8 @@ void ModbusSource::start(models::SampleSink& sink) {
     {
         std::lock_guard lock(mutex_);
         stop_requested_ = false;
-        state_ = LinkState::Connecting;
     }
+    status_.set_state(LinkState::Connecting);
     thread_ = std::thread([this, &sink] { run(sink); });
 }
 
@@ -115,31 +115,16 @@ void ModbusSource::stop() {
     }
     wake_.notify_all();
     thread_.join();
-    std::lock_guard lock(mutex_);
-    state_ = LinkState::Stopped;
+    status_.set_state(LinkState::Stopped);
 }
 
 SourceStatus ModbusSource::status() const {
-    std::lock_guard lock(mutex_);
-    SourceStatus s;
-    s.state = state_;
-    s.frames = stats_.polls;
-    s.samples = stats_.samples;
-    s.dropped = stats_.dropped;
-    s.errors = stats_.timeouts + stats_.exceptions + stats_.malformed + stats_.link_losses +
-               stats_.connect_failures;
-    s.last_error = last_error_;
-    return s;
+    return status_.snapshot();
 }
 
 ModbusStats ModbusSource::stats() const {
     std::lock_guard lock(mutex_);
     return stats_;
-}
-
-void ModbusSource::note_error(std::string message) {
-    std::lock_guard lock(mutex_);
-    last_error_ = std::move(message);
 }
 
 bool ModbusSource::wait_until(std::int64_t steady_deadline_ns) {
@@ -204,19 +189,20 @@ void ModbusSource::run(models::SampleSink& sink) {
 }
 
 bool ModbusSource::reconnect(detail::Client& client, std::vector<models::Sample>& batch) {
-    std::string error;
-    if (client.connect(error)) {
+    auto connected = client.connect();
+    if (connected) {
         link_backoff_->reset();
+        status_.set_state(LinkState::Up);
         std::lock_guard lock(mutex_);
         ++stats_.connects;
-        state_ = LinkState::Up;
         return true;
     }
     {
         std::lock_guard lock(mutex_);
         ++stats_.connect_failures;
     }
-    link_lost(client, error, batch);
+    status_.add_errors();
+    link_lost(client, connected.error(), batch);
     return false;
 }
 
@@ -227,9 +213,8 @@ void ModbusSource::link_lost(detail::Client& client, const std::string& why,
     for (auto& g : groups_)
         for (auto& r : g.requests) publish(g, r, {Outcome::LinkLost}, t, batch);
     reconnect_at_ = steady_ns() + link_backoff_->next();
-    note_error(why);
-    std::lock_guard lock(mutex_);
-    state_ = LinkState::Down;
+    status_.set_last_error(why);
+    status_.set_state(LinkState::Down);
 }
 
 void ModbusSource::poll_group(detail::Client& client, GroupState& g,
@@ -244,11 +229,12 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g,
             if (!reconnect(client, batch)) return;
             client.select_device(*g.config);
         }
-        std::string error;
-        const PollResult result = client.read(r.request.table, r.request.address, r.request.count,
-                                              r.words, r.bits, error);
+        const PollResult result =
+            client.read(r.request.table, r.request.address, r.request.count, r.words, r.bits);
         const std::int64_t t = wall_ns();
         {
+            status_.add_frames();
+            if (result.outcome != Outcome::Ok) status_.add_errors();
             std::lock_guard lock(mutex_);
             ++stats_.polls;
             switch (result.outcome) {
@@ -271,24 +257,23 @@ void ModbusSource::poll_group(detail::Client& client, GroupState& g,
             }
         }
         if (result.outcome == Outcome::LinkLost) {
-            link_lost(client, fmt::format("{}: {}", g.config->name, error), batch);
+            link_lost(client, fmt::format("{}: {}", g.config->name, result.message), batch);
             return;
         }
         publish(g, r, result, t, batch);
         if (result.outcome == Outcome::Ok) continue;
         all_ok = false;
-        note_error(fmt::format("{}: {} {} {}+{}: {}", g.config->name, to_string(result.outcome),
-                               to_string(r.request.table), r.request.address, r.request.count,
-                               error));
+        status_.set_last_error(fmt::format("{}: {} {} {}+{}: {}", g.config->name,
+                                           to_string(result.outcome), to_string(r.request.table),
+                                           r.request.address, r.request.count, result.message));
         if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed)
             client.recover();
     }
-    std::lock_guard lock(mutex_);
-    state_ = all_ok ? LinkState::Up : LinkState::Degraded;
+    status_.set_state(all_ok ? LinkState::Up : LinkState::Degraded);
 }
 
-void ModbusSource::publish(GroupState& g, RequestState& r, PollResult result, std::int64_t t_ns,
-                           std::vector<models::Sample>& batch) {
+void ModbusSource::publish(GroupState& g, RequestState& r, const PollResult& result,
+                           std::int64_t t_ns, std::vector<models::Sample>& batch) {
     const std::optional<models::Quality> q = r.health.on_result(result, *g.config);
     const auto& points = config_.devices[g.device].polls[g.group].points;
     std::uint64_t out_of_range = 0, sensor_failures = 0;
@@ -328,9 +313,8 @@ void ModbusSource::publish(GroupState& g, RequestState& r, PollResult result, st
 void ModbusSource::deliver(models::SampleSink& sink, std::vector<models::Sample>& batch) {
     if (batch.empty()) return;
     const std::size_t taken = sink.offer(batch);
-    std::lock_guard lock(mutex_);
-    stats_.samples += taken;
-    stats_.dropped += batch.size() - taken;
+    status_.add_samples(taken);
+    status_.add_dropped(batch.size() - taken);
     batch.clear();
 }
 
@@ -353,8 +337,10 @@ models::Expected<std::uint64_t, std::string> ModbusSource::request_write(std::st
         record.address = static_cast<std::uint16_t>(p.address);
         if (!p.writable) {
             record.detail = "the register is not marked writable in the project";
-        } else if (auto raw = encode(p, value, &record.detail)) {
+        } else if (auto raw = encode(p, value)) {
             record.raw = std::move(*raw);
+        } else {
+            record.detail = std::move(raw).error();
         }
     }
     const bool accepted = record.raw.size() > 0;
@@ -366,6 +352,7 @@ models::Expected<std::uint64_t, std::string> ModbusSource::request_write(std::st
             ++stats_.writes_refused;
         }
         log.append(std::move(record));
+        if (auto e = log.error()) status_.set_last_error(std::move(*e));
         return models::unexpected(detail);
     }
     std::uint64_t number;
@@ -388,26 +375,25 @@ void ModbusSource::run_writes(detail::Client& client) {
             pending_writes_.pop_front();
         }
         const DeviceConfig& device = config_.devices[w.where.device];
-        std::string error;
-        PollResult result{Outcome::LinkLost};
+        PollResult result{Outcome::LinkLost, 0, "not connected"};
         if (client.connected()) {
             client.select_device(device);
-            result = client.write(w.record.table, w.record.address, w.record.raw, error);
+            result = client.write(w.record.table, w.record.address, w.record.raw);
             if (result.outcome == Outcome::Timeout || result.outcome == Outcome::Malformed)
                 client.recover();
-        } else {
-            error = "not connected";
         }
         w.record.t_ns = wall_ns();
         w.record.result = result.outcome == Outcome::Ok ? WriteRecord::Result::Written
                                                         : WriteRecord::Result::Failed;
         if (result.outcome != Outcome::Ok)
-            w.record.detail = fmt::format("{}: {}", to_string(result.outcome), error);
+            w.record.detail = fmt::format("{}: {}", to_string(result.outcome), result.message);
         if (result.outcome != Outcome::Ok) {
             std::lock_guard lock(mutex_);
             ++stats_.writes_failed;
         }
-        write_logs_[w.where.device]->append(std::move(w.record));
+        WriteLog& log = *write_logs_[w.where.device];
+        log.append(std::move(w.record));
+        if (auto e = log.error()) status_.set_last_error(std::move(*e));
     }
 }
 

@@ -20,7 +20,7 @@
 #include "runtime/app/cli.h"
 #include "runtime/duration.h"
 #include "runtime/project.h"
-#include "runtime/sample_csv.h"
+#include "runtime/sample_log_observer.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
@@ -98,12 +98,13 @@ void print_can_summary(const runtime::Session& session) {
         const auto* can = dynamic_cast<const adapters::can::SocketCanSource*>(source.get());
         if (!can) continue;
         const auto h = can->health();
+        const auto st = can->stats();
         fmt::print(stderr,
                    "fovea: bus '{}': {} frames, {} error frames, bus state {}, kernel dropped {}, "
                    "link lost {} times, {} frames out of time order\n",
-                   can->name(), can->status().frames, can->error_frames(),
-                   adapters::can::to_string(h.state), can->kernel_drops(), can->link_losses(),
-                   can->frames_reordered());
+                   can->name(), can->status().frames, st.error_frames,
+                   adapters::can::to_string(h.state), st.kernel_drops, st.link_losses,
+                   st.frames_reordered);
         if (const auto rec = can->recorder_stats()) {
             fmt::print(stderr, "fovea: bus '{}': recorded {} frames in {} file(s){}{}\n",
                        can->name(), rec->frames, rec->files,
@@ -194,7 +195,7 @@ int cmd_run(std::span<char* const> args) {
     runtime::Session& session = **created;
 
     File samples_file;
-    std::unique_ptr<runtime::SampleCsvWriter> samples;
+    std::unique_ptr<runtime::SampleLogObserver> samples;
     if (auto path = cl->value("samples")) {
         samples_file.reset(*path == "-" ? stdout : std::fopen(path->c_str(), "wb"));
         if (!samples_file) {
@@ -202,7 +203,7 @@ int cmd_run(std::span<char* const> args) {
             return kInputError;
         }
         samples =
-            std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
+            std::make_unique<runtime::SampleLogObserver>(session.registry(), samples_file.get());
         session.engine().add_observer(*samples);
     }
     std::unique_ptr<JournalFile> journal;

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "adapters/can/log_source.h"
+#include "adapters/replay/sample_log_source.h"
 #include "adapters/sim/demo_can.h"
-#include "runtime/app/sample_log_source.h"
 
 namespace fovea::runtime::app {
 
@@ -83,8 +83,9 @@ models::Expected<Replay, models::Diagnostics> make_replay(
     replay.session = std::move(*created);
     runtime::Session& session = *replay.session;
     if (!logs.sample_logs.empty()) {
-        auto source = std::make_unique<SampleLogSource>(
-            SampleLogConfig{"replay", logs.sample_logs, 0.0, pacer}, session.registry());
+        auto source = std::make_unique<adapters::replay::SampleLogSource>(
+            adapters::replay::SampleLogConfig{"replay", logs.sample_logs, 0.0, pacer},
+            session.registry());
         replay.samples = source.get();
         replay.warnings = source->diagnostics();
         session.add_source(std::move(source));
@@ -112,15 +113,16 @@ std::string replay_summary(const Replay& replay, bool& clean) {
             st.samples, st.frames, st.errors, replay.session->registry().size(), stats.appended,
             stats.out_of_order);
     }
+    const auto status = replay.can->status();  // errors: malformed lines
     const auto st = replay.can->stats();
     const models::Diagnostics problems = replay.can->diagnostics();  // unreadable logs too
-    clean = st.malformed_lines == 0 && !problems.has_errors();
+    clean = status.errors == 0 && !problems.has_errors();
     std::string text = problems.str();
     text += fmt::format(
         "fovea: replayed {} frames into {} samples ({} unknown frames, {} on unmapped buses, {} "
         "malformed "
         "lines); engine appended {}, out of order {}\n",
-        st.frames, st.samples, st.unknown_frames, st.unmapped_frames, st.malformed_lines,
+        status.frames, status.samples, st.unknown_frames, st.unmapped_frames, status.errors,
         stats.appended, stats.out_of_order);
     return text;
 }

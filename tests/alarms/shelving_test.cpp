@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
 #include "runtime/project.h"
 #include "tests/alarms/harness.h"
+#include "tests/support/files.h"
 
 namespace fovea::runtime::alarms {
 namespace {
@@ -20,14 +20,7 @@ using Action = OperatorCommand::Action;
 
 class ShelvingFile : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() /
-              ("fovea_shelving_" + std::to_string(::getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir);
-        file = dir / "shelved.tsv";
-    }
-    void TearDown() override { fs::remove_all(dir); }
+    void SetUp() override { file = dir / "shelved.tsv"; }
     std::string text() const {
         std::ifstream in(file);
         std::stringstream s;
@@ -42,7 +35,8 @@ class ShelvingFile : public ::testing::Test {
         ASSERT_TRUE(restored) << restored.error().str();
         h.build(alarms::AlarmSettings{.shelving_file = file}, std::move(*restored));
     }
-    fs::path dir, file;
+    fovea::testing::TempDir dir{"shelving"};
+    fs::path file;
 };
 
 TEST_F(ShelvingFile, RoundTripsEveryFieldIncludingAwkwardReasons) {

@@ -2,21 +2,24 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 
 #include "adapters/can/asc.h"
 #include "adapters/can/candump.h"
+#include "adapters/can/detail/line_reader.h"
 #include "tests/can/test_util.h"
+#include "tests/support/files.h"
 
 namespace fovea::adapters::can {
 namespace {
 
+using fovea::testing::read_file;
 using test::data_path;
 using test::frames_csv;
 using test::read_all;
-using test::read_text;
 
 std::unique_ptr<LogReader> open_or_fail(const std::string& path) {
     auto r = open_log(path);
@@ -34,7 +37,7 @@ TEST_P(RealLog, ReadsTheFramesPythonCanReads) {
     ASSERT_TRUE(reader);
     const auto frames = read_all(*reader);
     EXPECT_EQ(frames_csv(*reader, frames),
-              read_text(data_path("expected/" + name + ".frames.csv")));
+              read_file(data_path("expected/" + name + ".frames.csv")));
     EXPECT_EQ(reader->stats().malformed, 0u) << reader->diagnostics().str();
     EXPECT_EQ(reader->stats().frames, frames.size());
 }
@@ -164,6 +167,21 @@ TEST(LineReader, HandlesCrlfMissingLastNewlineAndOverlongLines) {
     EXPECT_EQ(reader->stats().malformed, 1u);
     EXPECT_EQ(reader->diagnostics().items().at(0).line, 2);
     std::filesystem::remove(path);
+}
+
+// A read that fails part way is an error_code (here: the descriptor is a directory).
+TEST(LineReader, AFailedReadIsAnErrorCode) {
+    detail::LineReader good("(1.000000) can0 123#11\n");
+    std::string_view line;
+    EXPECT_TRUE(good.next(line));
+    EXPECT_FALSE(good.next(line));
+    EXPECT_FALSE(good.io_error());
+    const int fd = ::open(::testing::TempDir().c_str(), O_RDONLY | O_DIRECTORY);
+    ASSERT_GE(fd, 0);
+    detail::LineReader dir(fd);
+    EXPECT_FALSE(dir.next(line));
+    EXPECT_EQ(dir.io_error(), std::errc::is_a_directory);
+    EXPECT_EQ(dir.io_error().message(), "Is a directory");
 }
 
 std::vector<CanFrame> varied_frames(std::size_t n) {

@@ -4,7 +4,7 @@
 # rewrites them); every run writes what it drew to <build>/tests/sdof_out/.
 find_package(Qt6 REQUIRED COMPONENTS Test)
 fovea_add_test(sdof_tests
-  SOURCES blur_model_test.cpp box_filter_test.cpp compositor_test.cpp golden.cpp overview_test.cpp panel_test.cpp
+  SOURCES blur_model_test.cpp box_filter_test.cpp compositor_test.cpp overview_test.cpp qt_environment.cpp panel_test.cpp
     project_sdof_test.cpp signal_overview_test.cpp
   LIBS fovea::sdof_panel fovea::engine Qt6::Test)
 target_compile_definitions(sdof_tests PRIVATE
@@ -24,9 +24,10 @@ else()
   message(STATUS "sdof_bench: OpenCV not found (apt-get install libopencv-dev), not built")
 endif()
 
-# The compositor's worker pool and phases under ThreadSanitizer (the core only; no
+# The compositor's phases on the thread pool under ThreadSanitizer (the core only; no
 # ifunc variants are built under TSan, see instruments/sdof/detail/simd.h).
 set(sdof_core_sources blur_function.cpp box_filter.cpp camera.cpp compositor.cpp depth_of_field.cpp
-  detail/box_kernels.cpp detail/composite_plan.cpp detail/pixel_ops.cpp detail/worker_pool.cpp)
+  detail/box_kernels.cpp detail/composite_plan.cpp detail/pixel_ops.cpp)
 list(TRANSFORM sdof_core_sources PREPEND ${PROJECT_SOURCE_DIR}/instruments/sdof/)
-fovea_add_tsan_test(sdof_tsan_tests SOURCES compositor_test.cpp box_filter_test.cpp ${sdof_core_sources})
+fovea_add_tsan_test(sdof_tsan_tests SOURCES compositor_test.cpp box_filter_test.cpp ${sdof_core_sources}
+  ${PROJECT_SOURCE_DIR}/models/parallel.cpp)
