@@ -5,6 +5,7 @@
 // any thread.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +41,20 @@ class Source {
     // time; a paced simulator or replay: its scaled clock), so the display can measure
     // its latency; nullopt when data time does not follow the wall (full speed).
     virtual std::optional<std::int64_t> data_time_now() const { return std::nullopt; }
+
+    // Owner, before start(): `callback` runs on the source's thread right after
+    // finished() turned true, so the owner can wait for the end without polling
+    // (Session::wait_finished). It must not block.
+    void on_finished(std::function<void()> callback) { on_finished_ = std::move(callback); }
+
+  protected:
+    // Source thread: call once finished() returns true.
+    void announce_finished() const {
+        if (on_finished_) on_finished_();
+    }
+
+  private:
+    std::function<void()> on_finished_;
 };
 
 }  // namespace fovea::adapters

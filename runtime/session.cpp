@@ -148,7 +148,8 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
 
     // A simulator is its own time base: data time advances with the data it produces.
     // A replay paces itself by the log's timestamps, so it too is data-driven.
-    if (any_live && !options.sources_from_logs)
+    session->live_ = any_live && !options.sources_from_logs;
+    if (session->live_)
         session->clock_ = std::make_unique<LiveClock>();
     else
         session->clock_ = std::make_unique<ReplayClock>(0, ReplayClock::kFullSpeed);
@@ -167,6 +168,13 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
     return session;
 }
 
+models::Expected<std::unique_ptr<Session>, Diagnostics> Session::open(
+    const std::filesystem::path& project_file, const SessionOptions& options) {
+    auto project = load_project(project_file);
+    if (!project) return models::unexpected(std::move(project).error());
+    return create(*project, options);
+}
+
 void Session::add_source(std::unique_ptr<adapters::Source> source) {
     if (!started_) sources_.push_back(std::move(source));
 }
@@ -175,7 +183,10 @@ void Session::start() {
     if (started_) return;
     started_ = true;
     engine_thread_->start();
-    for (auto& s : sources_) s->start(engine_->sink());
+    for (auto& s : sources_) {
+        s->on_finished([this] { wake(); });
+        s->start(engine_->sink());
+    }
 }
 
 void Session::stop() {
@@ -190,6 +201,24 @@ bool Session::finished() const {
     for (const auto& s : sources_)
         if (!s->finished()) return false;
     return true;
+}
+
+bool Session::wait_finished(std::chrono::steady_clock::time_point deadline,
+                            const std::function<bool()>& stop_waiting) {
+    // A source announces its end after finished() turned true, and wake() takes the
+    // mutex before it notifies: a check made under the mutex cannot miss either.
+    std::unique_lock lock(wake_mutex_);
+    const auto done = [&] { return finished() || (stop_waiting && stop_waiting()); };
+    if (deadline == std::chrono::steady_clock::time_point::max()) {
+        woken_.wait(lock, done);
+        return true;
+    }
+    return woken_.wait_until(lock, deadline, done);
+}
+
+void Session::wake() {
+    std::lock_guard lock(wake_mutex_);
+    woken_.notify_all();
 }
 
 }  // namespace fovea::runtime

@@ -3,7 +3,12 @@
 // sources themselves, the engine and its thread. What `fovea run` and the window share.
 // Thread contract: create/start/stop from one (the owning) thread.
 
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -37,6 +42,10 @@ class Session {
     // Nothing is started; a failed create() leaves nothing behind.
     static models::Expected<std::unique_ptr<Session>, models::Diagnostics> create(
         const Project& project, const SessionOptions& options);
+    // What every command that runs a project starts with: loads the project file, checks
+    // it, and creates its session (not started). The errors of both steps, located.
+    static models::Expected<std::unique_ptr<Session>, models::Diagnostics> open(
+        const std::filesystem::path& project_file, const SessionOptions& options);
     ~Session();
 
     const Project& project() const { return project_; }
@@ -56,6 +65,19 @@ class Session {
     void stop();
     // Every source is finite and has delivered everything.
     bool finished() const;
+    // Live buses or devices: data time is wall time, and the sources never finish.
+    bool live() const { return live_; }
+
+    // Owning thread, after start(): blocks until every source has finished, until
+    // `stop_waiting()` holds (checked at the start and after each wake()), or until
+    // `deadline`. True unless the deadline came first. Uses no CPU while it waits:
+    // finishing sources and wake() notify it.
+    bool wait_finished(std::chrono::steady_clock::time_point deadline =
+                           std::chrono::steady_clock::time_point::max(),
+                       const std::function<bool()>& stop_waiting = {});
+    // Any thread (not a signal handler): makes wait_finished() check again (an interrupt,
+    // a replay that reached its pause).
+    void wake();
 
   private:
     explicit Session(Project project);
@@ -69,6 +91,9 @@ class Session {
     std::unique_ptr<alarms::AlarmEngine> alarms_;
     std::unique_ptr<doi::DoiStage> doi_;
     bool started_ = false;
+    bool live_ = false;
+    std::mutex wake_mutex_;
+    std::condition_variable woken_;
 };
 
 }  // namespace fovea::runtime

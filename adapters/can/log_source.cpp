@@ -143,6 +143,7 @@ void LogSource::run(models::SampleSink& sink) {
     if (complete) {
         finished_.store(true);
         state_.store(static_cast<int>(LinkState::Finished));
+        announce_finished();
     }
 }
 

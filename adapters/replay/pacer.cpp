@@ -91,8 +91,25 @@ std::optional<std::int64_t> ReplayPacer::data_time_now() const {
     return data_at(clock::now());
 }
 
-bool ReplayPacer::due(std::int64_t t_ns) {
+void ReplayPacer::on_pause(std::function<void()> callback) {
     std::lock_guard lock(mutex_);
+    on_pause_ = std::move(callback);
+}
+
+bool ReplayPacer::due(std::int64_t t_ns) {
+    bool paused_now = false;
+    bool is_due = false;
+    std::function<void()> on_pause;
+    {
+        std::lock_guard lock(mutex_);
+        is_due = due_locked(t_ns, paused_now);
+        if (paused_now) on_pause = on_pause_;
+    }
+    if (on_pause) on_pause();
+    return is_due;
+}
+
+bool ReplayPacer::due_locked(std::int64_t t_ns, bool& paused_now) {
     if (!anchored_) {
         anchored_ = true;
         start_ = t_ns;
@@ -113,6 +130,7 @@ bool ReplayPacer::due(std::int64_t t_ns) {
         reanchor(std::max(pause_after_, last_due_));
         pause_after_ = std::numeric_limits<std::int64_t>::max();
         paused_ = true;
+        paused_now = true;
     }
     if (paused_) return false;
     if (speed_ == kFullSpeed || t_ns <= data_at(clock::now())) {

@@ -33,6 +33,10 @@ class ReplayPacer {
     void pause_at(std::int64_t data_ns);
     // The same, `offset_ns` after the first sample's data time ("75 s into the log").
     void pause_at_offset(std::int64_t offset_ns);
+    // Before the replay starts: `callback` runs on the source's thread, outside the
+    // pacer's lock, when a pause_at() point is reached, so a caller waiting for the
+    // pause (a headless render) is woken instead of polling paused(). Must not block.
+    void on_pause(std::function<void()> callback);
     // The data time of the first sample, once it was seen.
     std::optional<std::int64_t> start() const;
     // Wakes a waiting source so it can see its stop flag.
@@ -58,9 +62,12 @@ class ReplayPacer {
     using clock = std::chrono::steady_clock;
     std::int64_t data_at(clock::time_point wall) const;  // mutex held
     void reanchor(std::int64_t data_ns);                 // mutex held
+    // due() with the mutex held; `paused_now` tells that a pause_at() point was reached.
+    bool due_locked(std::int64_t t_ns, bool& paused_now);
 
     mutable std::mutex mutex_;
     std::condition_variable changed_;
+    std::function<void()> on_pause_;
     double speed_;
     bool paused_ = false;
     bool anchored_ = false;

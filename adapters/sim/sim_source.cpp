@@ -96,6 +96,7 @@ void SimSource::run_full_speed(models::SampleSink& sink) {
         if (reached_end(until, config_)) {
             finished_.store(true);
             state_.store(static_cast<int>(LinkState::Finished));
+            announce_finished();
             return;
         }
     }
@@ -129,6 +130,7 @@ void SimSource::run_paced(models::SampleSink& sink) {
         if (reached_end(until, config_)) {
             finished_.store(true);
             state_.store(static_cast<int>(LinkState::Finished));
+            announce_finished();
             return;
         }
         timer_->timer.expires_after(kPacingTick);

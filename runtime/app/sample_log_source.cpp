@@ -213,6 +213,7 @@ void SampleLogSource::run(models::SampleSink& sink) {
     }
     state_.store(static_cast<int>(adapters::LinkState::Finished));
     finished_.store(true);
+    announce_finished();
 }
 
 std::optional<std::int64_t> SampleLogSource::data_time_now() const {

@@ -1,5 +1,6 @@
 fovea_add_test(runtime_tests
   SOURCES engine_test.cpp ingest_queue_test.cpp project_groups_test.cpp project_test.cpp sample_csv_test.cpp
+    session_wait_test.cpp
   LIBS fovea::engine)
 
 # The engine's threads and queue under ThreadSanitizer.
