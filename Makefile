@@ -14,8 +14,9 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
         libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev \
         qemu-system-x86 linux-image-amd64 busybox-static can-utils kmod cpio \
         python3-can python3-pymodbus python3-serial-asyncio mbpoll socat \
-        fonts-dejavu-core clang-format
+        fonts-dejavu-core clang-format libcli11-dev
 # clang-format: the format_check test (make format fixes what it finds).
+# libcli11-dev: the command line (CLI11, header-only).
 # fonts-dejavu-core: the instruments' one font (DejaVu Sans), so golden images match.
 # Peers that only `make bench` compares against.
 # xvfb: VTK's render window needs an X server even off screen (the volume bench starts one).

@@ -1,6 +1,7 @@
 # The application: everything of `fovea` except main() lives in the fovea_app library,
 # so the GUI and command tests link the same code the executable runs.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)
+find_package(CLI11 CONFIG REQUIRED)  # Debian's libcli11-dev, header-only
 
 # The alarm banner and list need only the engine, Qt Widgets and the palette: a library
 # of their own, so that their tests (tests/app) link them without waiting for the rest.
@@ -21,14 +22,18 @@ fovea_target_defaults(fovea_alarm_ui)
 add_library(fovea_app STATIC
   alarm_cli.cpp
   cli.cpp
+  cli_values.cpp
   cmd_check.cpp
   cmd_decode.cpp
+  cmd_demo.cpp
   cmd_open.cpp
   cmd_render.cpp
   cmd_replay.cpp
   cmd_run.cpp
   cmd_sim.cpp
   cmd_volume.cpp
+  headless_run.cpp
+  interrupt_watch.cpp
   replay_setup.cpp
   sample_log_source.cpp
   volume_project.cpp
@@ -45,6 +50,7 @@ add_library(fovea_app STATIC
 set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_app PUBLIC fovea_alarm_ui fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
+target_link_libraries(fovea_app PRIVATE CLI11::CLI11)  # the command line (cli.cpp, cmd_*.cpp)
 target_link_libraries(fovea_app PUBLIC fovea::volume fovea::volume_panel)  # fovea volume, the volume dock
 target_link_libraries(fovea_app PUBLIC fovea::sdof_panel)  # the signal overview dock, render --panel sdof
 # QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here

@@ -13,22 +13,24 @@
 
 namespace fovea::runtime::app {
 
-std::unique_ptr<JournalFile> JournalFile::open(runtime::Session& session, const std::string& path,
-                                               std::string& error) {
+models::Expected<std::unique_ptr<JournalFile>, models::Diagnostic> JournalFile::open(
+    runtime::Session& session, const std::string& path) {
     std::unique_ptr<JournalFile> j(new JournalFile);
     j->file_ = path == "-" ? stdout : std::fopen(path.c_str(), "wb");
-    if (!j->file_) {
-        error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
-        return nullptr;
-    }
+    if (!j->file_)
+        return models::unexpected(models::Diagnostic{
+            .message = fmt::format("cannot write '{}': {}", path, std::strerror(errno))});
     j->attach(session);
     return j;
 }
 
-std::unique_ptr<JournalFile> JournalFile::in_memory(runtime::Session& session) {
+models::Expected<std::unique_ptr<JournalFile>, models::Diagnostic> JournalFile::in_memory(
+    runtime::Session& session) {
     std::unique_ptr<JournalFile> j(new JournalFile);
     j->file_ = open_memstream(&j->memory_, &j->memory_size_);
-    if (!j->file_) return nullptr;
+    if (!j->file_)
+        return models::unexpected(
+            models::Diagnostic{.message = "no memory for the journal to check"});
     j->attach(session);
     return j;
 }
@@ -71,34 +73,33 @@ std::vector<std::string> split_lines(const std::string& text) {
 
 }  // namespace
 
-std::optional<ExpectedJournal> ExpectedJournal::read(const std::filesystem::path& path,
-                                                     std::string& error) {
+models::Expected<ExpectedJournal, models::Diagnostic> ExpectedJournal::read(
+    const std::filesystem::path& path) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) {
-        error = fmt::format("cannot read the expected journal '{}': {}", path.string(),
-                            std::strerror(errno));
-        return std::nullopt;
-    }
+    if (!f)
+        return models::unexpected(
+            models::Diagnostic{.message = fmt::format("cannot read the expected journal '{}': {}",
+                                                      path.string(), std::strerror(errno))});
     std::string text;
     char buffer[65536];
     for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
     const bool failed = std::ferror(f);
     std::fclose(f);
-    if (failed) {
-        error = fmt::format("cannot read the expected journal '{}'", path.string());
-        return std::nullopt;
-    }
+    if (failed)
+        return models::unexpected(models::Diagnostic{
+            .message = fmt::format("cannot read the expected journal '{}'", path.string())});
     ExpectedJournal e{path, split_lines(text)};
     const std::string_view header = alarms::JournalCsvWriter::kHeader;
-    if (e.lines.empty() || e.lines[0] != header.substr(0, header.size() - 1)) {
-        error = fmt::format("{}:1: not an alarm journal: the first line must be '{}'",
-                            path.string(), header.substr(0, header.size() - 1));
-        return std::nullopt;
-    }
+    if (e.lines.empty() || e.lines[0] != header.substr(0, header.size() - 1))
+        return models::unexpected(models::Diagnostic{
+            .file = path.string(),
+            .line = 1,
+            .message = fmt::format("not an alarm journal: the first line must be '{}'",
+                                   header.substr(0, header.size() - 1))});
     return e;
 }
 
-std::string ExpectedJournal::differences(const std::string& journal) const {
+JournalDifferences ExpectedJournal::compare(const std::string& journal) const {
     const std::vector<std::string> got = split_lines(journal);
     // Lines in both, aligned as a diff does (longest common subsequence), so one missing
     // event shows as one line, not as every line after it. Common ends are trimmed
@@ -141,7 +142,8 @@ std::string ExpectedJournal::differences(const std::string& journal) const {
             if (k < m) ops.push_back(Op::Given);
         }
     }
-    std::string out;
+    JournalDifferences result;
+    std::string& out = result.report;
     // 0-based positions. What this run gave is placed at the first expected line of its
     // change, so a changed line shows as "expected" and "this run" at one line number.
     std::size_t differing = 0, line = head, given = head, change = head;
@@ -169,7 +171,8 @@ std::string ExpectedJournal::differences(const std::string& journal) const {
         out += fmt::format("{} {}; {} events expected, {} given\n", differing,
                            differing == 1 ? "line differs" : "lines differ", lines.size() - 1,
                            got.empty() ? 0 : got.size() - 1);
-    return out;
+    result.lines = differing;
+    return result;
 }
 
 int check_journal(std::string_view command, const ExpectedJournal& expected, JournalFile& checked) {
@@ -177,8 +180,9 @@ int check_journal(std::string_view command, const ExpectedJournal& expected, Jou
         fmt::print(stderr, "{}: no memory for the journal to check\n", command);
         return kInputError;
     }
-    if (const std::string diff = expected.differences(checked.text()); !diff.empty()) {
-        fmt::print(stderr, "{}: the alarms differ from the expected journal\n{}", command, diff);
+    if (const JournalDifferences diff = expected.compare(checked.text()); diff.lines > 0) {
+        fmt::print(stderr, "{}: the alarms differ from the expected journal\n{}", command,
+                   diff.report);
         return kCheckFailed;
     }
     fmt::print(stderr, "{}: the alarms match {} ({} events)\n", command, expected.path.string(),

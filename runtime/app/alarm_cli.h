@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "models/diagnostic.h"
+#include "models/expected.h"
 #include "runtime/alarms/journal.h"
 #include "runtime/session.h"
 
@@ -19,11 +21,12 @@ namespace fovea::runtime::app {
 // The journal CSV attached to the session's alarm engine. Open before start().
 class JournalFile {
   public:
-    // "-" writes to stdout. Returns nullptr and sets `error` when the file cannot be opened.
-    static std::unique_ptr<JournalFile> open(runtime::Session& session, const std::string& path,
-                                             std::string& error);
-    // The journal kept in memory, for text() (nullptr if memory cannot be had).
-    static std::unique_ptr<JournalFile> in_memory(runtime::Session& session);
+    // "-" writes to stdout.
+    static models::Expected<std::unique_ptr<JournalFile>, models::Diagnostic> open(
+        runtime::Session& session, const std::string& path);
+    // The journal kept in memory, for text().
+    static models::Expected<std::unique_ptr<JournalFile>, models::Diagnostic> in_memory(
+        runtime::Session& session);
     ~JournalFile();
     // Writes the rest; false after any write error.
     bool finish();
@@ -40,17 +43,22 @@ class JournalFile {
     std::unique_ptr<alarms::JournalCsvWriter> writer_;
 };
 
+// How a journal differs from the expected one: the differing lines with the expected
+// file's line numbers, for the user (no lines: they agree).
+struct JournalDifferences {
+    std::size_t lines = 0;
+    std::string report;
+};
+
 // The journal a run must give (--expect-alarms), read before it starts: a file that
 // `--alarms` wrote, e.g. from a reference replay.
 struct ExpectedJournal {
     std::filesystem::path path;
     std::vector<std::string> lines;  // without line breaks (CRLF tolerated)
-    // Returns nullopt and sets `error` when the file cannot be read or is no journal.
-    static std::optional<ExpectedJournal> read(const std::filesystem::path& path,
-                                               std::string& error);
-    // Empty when `journal` (CSV text) has exactly these lines; else what differs, with
-    // the expected file's line numbers, for the user.
-    std::string differences(const std::string& journal) const;
+    // Errors: the file cannot be read, or is no journal (located at its first line).
+    static models::Expected<ExpectedJournal, models::Diagnostic> read(
+        const std::filesystem::path& path);
+    JournalDifferences compare(const std::string& journal) const;
 };
 
 // After the session stopped: whether `checked` (an in-memory journal) has the expected

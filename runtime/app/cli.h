@@ -1,13 +1,12 @@
 #pragma once
-// The command line of `fovea`: a small parser and the commands it dispatches to.
+// The command line of `fovea`: every command is declared once through CLI11
+// (runtime/app/commands.h), and its help is generated from that declaration.
+// This header is the part the rest of the application needs: exit codes and messages.
 
-#include <map>
-#include <optional>
-#include <set>
-#include <span>
 #include <string>
 #include <string_view>
-#include <vector>
+
+#include "models/diagnostic.h"
 
 namespace fovea::runtime::app {
 
@@ -15,43 +14,17 @@ namespace fovea::runtime::app {
 // (--expect-alarms), so a regression check can tell that from broken input.
 enum Exit : int { kOk = 0, kInputError = 1, kUsageError = 2, kCheckFailed = 3 };
 
-struct CommandLine {
-    std::vector<std::string> positional;
-    std::map<std::string, std::vector<std::string>, std::less<>>
-        options;                               // --key value (repeatable)
-    std::set<std::string, std::less<>> flags;  // --flag
-
-    bool has(std::string_view flag) const { return flags.contains(flag); }
-    std::optional<std::string> value(std::string_view option) const;
-    std::vector<std::string> values(std::string_view option) const;
-};
-
-struct CommandSpec {
-    std::string_view name;
-    std::string_view usage;  // shown by --help and on usage errors
-    std::vector<std::string_view> value_options;
-    std::vector<std::string_view> flags;
-};
-
-// Parses `args` (after the command name). Prints a usage error and returns nullopt on
-// unknown options or missing values; --help is reported as the flag "help".
-std::optional<CommandLine> parse_command_line(std::span<char* const> args, const CommandSpec& spec);
-void print_usage_error(const CommandSpec& spec, std::string_view message);
+// Parses the command line, runs the command it names (the demo without one) and
+// returns the exit code. Usage errors (unknown option, missing or bad value) print a
+// message naming the option and give kUsageError.
+int run_command_line(int argc, char** argv);
 
 // Where the bundled demo project is: $FOVEA_DEMO_PROJECT, next to an installed binary
 // (../share/fovea/demo), or in the source tree this binary was built from.
-std::string demo_project_path(const char* argv0);
+std::string demo_project_path();
 
-int cmd_check(std::span<char* const> args);
-int cmd_decode(std::span<char* const> args);  // cmd_decode.cpp
-int cmd_sim(std::span<char* const> args);     // cmd_sim.cpp
-int cmd_run(std::span<char* const> args);
-int cmd_replay(std::span<char* const> args, char** argv);  // cmd_replay.cpp
-int cmd_volume(std::span<char* const> args);
-int cmd_demo(const char* argv0);
-// fovea open PROJECT: the window (needs a display or QT_QPA_PLATFORM).
-int cmd_open(std::span<char* const> args, int argc, char** argv);
-// fovea render PROJECT --out board.png: the board at a data time, headless.
-int cmd_render(std::span<char* const> args, char** argv);
+// An error about a command's own input or output (a file it was told to read or write,
+// not a project file, whose diagnostics print as they are): "fovea run: file:line: message".
+void print_error(std::string_view command, const models::Diagnostic& error);
 
 }  // namespace fovea::runtime::app

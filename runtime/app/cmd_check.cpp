@@ -1,25 +1,22 @@
 // fovea check FILE...: validate project files without starting anything.
 
 #include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "adapters/can/dbc.h"
 #include "runtime/app/cli.h"
-#include "runtime/project.h"
+#include "runtime/app/commands.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
 
 namespace {
-const CommandSpec kCheck{"check",
-                         "fovea check FILE...\n  Validates project files and DBC files (.dbc); "
-                         "prints every error as file:line:col.",
-                         {},
-                         {}};
-}
 
-namespace {
 // Prints the DBC's located errors and warnings; false when it has errors.
 bool check_dbc(const std::string& file) {
     models::Diagnostics diagnostics;
@@ -32,43 +29,37 @@ bool check_dbc(const std::string& file) {
                signals, diagnostics.items().size());
     return true;
 }
-}  // namespace
 
-int cmd_check(std::span<char* const> args) {
-    const auto cl = parse_command_line(args, kCheck);
-    if (!cl) return kUsageError;
-    if (cl->has("help")) {
-        fmt::print("usage: {}\n", kCheck.usage);
-        return kOk;
-    }
-    if (cl->positional.empty()) {
-        print_usage_error(kCheck, "no file given");
-        return kUsageError;
-    }
+int check(const std::vector<std::string>& files) {
     int result = kOk;
-    for (const auto& file : cl->positional) {
+    for (const auto& file : files) {
         if (file.ends_with(".dbc") || file.ends_with(".DBC")) {  // a CAN database on its own
             if (!check_dbc(file)) result = kInputError;
             continue;
         }
-        auto project = runtime::load_project(file);
-        if (!project) {
-            fmt::print(stderr, "{}", project.error().str());
-            result = kInputError;
-            continue;
-        }
-        // Building (not starting) a session checks what only the sources know: every
+        // Opening a session (not starting it) checks what only the sources know: every
         // signal a rule or group names must exist.
-        auto session = runtime::Session::create(*project, {});
+        auto session = runtime::Session::open(file, {});
         if (!session) {
             fmt::print(stderr, "{}", session.error().str());
             result = kInputError;
             continue;
         }
+        const auto& project = (*session)->project();
         fmt::print("{}: ok ({} signals, {} alarms, {} groups)\n", file,
-                   (*session)->registry().size(), project->alarms.size(), project->groups.size());
+                   (*session)->registry().size(), project.alarms.size(), project.groups.size());
     }
     return result;
+}
+
+}  // namespace
+
+Command declare_check(CLI::App& fovea) {
+    auto* command = fovea.add_subcommand("check", "validate project files and DBC files");
+    auto files = std::make_shared<std::vector<std::string>>();
+    command->add_option("FILE", *files, "a project (.toml) or a CAN database (.dbc)")->required();
+    command->footer("Prints every error as file:line:col.\n\n" + std::string(kExitCodes));
+    return {command, [files] { return check(*files); }};
 }
 
 }  // namespace fovea::runtime::app

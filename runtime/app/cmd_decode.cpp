@@ -8,11 +8,14 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "adapters/can/decoder.h"
 #include "adapters/can/frame_csv.h"
 #include "adapters/can/log_reader.h"
 #include "runtime/app/cli.h"
+#include "runtime/app/cli_values.h"
+#include "runtime/app/commands.h"
 
 namespace fovea::runtime::app {
 
@@ -20,17 +23,12 @@ namespace can = adapters::can;
 
 namespace {
 
-const CommandSpec kDecode{
-    "decode",
-    "fovea decode --dbc A.dbc [--dbc B.dbc] [--j1939] LOG...\n"
-    "       fovea decode --frames LOG...\n"
-    "  Decodes candump (-l, -L, -t) and Vector ASC logs (\"-\": standard input) to CSV on\n"
-    "  standard output: time,bus,id,message,signal,value,unit,label with --dbc, or the raw\n"
-    "  frames time,bus,id,ext,fd,brs,esi,rtr,err,dlc,data with --frames. --j1939 matches\n"
-    "  extended frames by J1939 PGN for every DBC. Malformed lines, unknown IDs and frames\n"
-    "  whose length differs from the DBC are counted and reported on standard error.",
-    {"dbc"},
-    {"frames", "j1939"}};
+struct DecodeOptions {
+    std::vector<std::string> dbcs;
+    bool frames = false;
+    bool j1939 = false;
+    std::vector<std::string> logs;
+};
 
 // Output through one large buffer: the CSV of a big log is written in blocks.
 class Output {
@@ -164,24 +162,8 @@ bool decode_log(const std::string& log, can::Decoder* decoder, Output& out) {
     return report_reader(reader);
 }
 
-}  // namespace
-
-int cmd_decode(std::span<char* const> args) {
-    const auto cl = parse_command_line(args, kDecode);
-    if (!cl) return kUsageError;
-    if (cl->has("help")) {
-        fmt::print("usage: {}\n", kDecode.usage);
-        return kOk;
-    }
-    const auto dbcs = cl->values("dbc");
-    if (cl->positional.empty()) {
-        print_usage_error(kDecode, "no log given");
-        return kUsageError;
-    }
-    if (cl->has("frames") == !dbcs.empty()) {
-        print_usage_error(kDecode, "give either --dbc FILE (one or more) or --frames");
-        return kUsageError;
-    }
+int decode(const DecodeOptions& o) {
+    const auto& dbcs = o.dbcs;
     bool ok = true;
     std::unique_ptr<can::Decoder> decoder;
     if (!dbcs.empty()) {
@@ -189,8 +171,8 @@ int cmd_decode(std::span<char* const> args) {
         std::vector<can::Database> databases;
         for (const auto& path : dbcs)
             if (auto db = can::load_dbc(path, diagnostics)) databases.push_back(std::move(*db));
-        decoder = std::make_unique<can::Decoder>(
-            std::move(databases), can::DecoderOptions{cl->has("j1939")}, &diagnostics);
+        decoder = std::make_unique<can::Decoder>(std::move(databases), can::DecoderOptions{o.j1939},
+                                                 &diagnostics);
         fmt::print(stderr, "{}", diagnostics.str());
         if (diagnostics.has_errors() || decoder->databases().size() != dbcs.size())
             return kInputError;
@@ -200,7 +182,7 @@ int cmd_decode(std::span<char* const> args) {
         out.text() += "time,bus,id,message,signal,value,unit,label\n";
     else
         out.text() += std::string(can::kFrameCsvHeader) + '\n';
-    for (const auto& log : cl->positional) ok = decode_log(log, decoder.get(), out) && ok;
+    for (const auto& log : o.logs) ok = decode_log(log, decoder.get(), out) && ok;
     if (!out.flush()) {
         fmt::print(stderr, "fovea decode: writing the output failed: {}\n", std::strerror(errno));
         return kInputError;
@@ -216,6 +198,32 @@ int cmd_decode(std::span<char* const> args) {
             s.signals_missing, s.ignored);
     }
     return ok ? kOk : kInputError;
+}
+
+}  // namespace
+
+Command declare_decode(CLI::App& fovea) {
+    auto* command = fovea.add_subcommand("decode", "decode CAN logs (candump, ASC) to CSV");
+    auto o = std::make_shared<DecodeOptions>();
+    command
+        ->add_option("LOG", o->logs, "candump (-l, -L, -t) or Vector ASC log; - for standard input")
+        ->required();
+    auto* input = command->add_option_group("input", "give either --dbc (one or more) or --frames");
+    repeatable(
+        input->add_option("--dbc", o->dbcs, "decode signals with this DBC (repeat for more)"))
+        ->type_name("DBC");
+    input->add_flag("--frames", o->frames, "write the raw frames instead");
+    input->require_option(1);
+    command->add_flag("--j1939", o->j1939, "match extended frames by J1939 PGN for every DBC");
+    command->footer(
+        "Writes CSV on standard output: time,bus,id,message,signal,value,unit,label with --dbc, "
+        "or the raw frames time,bus,id,ext,fd,brs,esi,rtr,err,dlc,data with --frames. Malformed "
+        "lines, unknown IDs and frames whose length differs from the DBC are counted and reported "
+        "on standard error.\n\n"
+        "examples: fovea decode --dbc car.dbc drive.log > decoded.csv\n"
+        "          fovea decode --frames drive.asc\n\n" +
+        std::string(kExitCodes));
+    return {command, [o] { return decode(*o); }};
 }
 
 }  // namespace fovea::runtime::app

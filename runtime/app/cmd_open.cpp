@@ -1,41 +1,34 @@
 // fovea open PROJECT: the project in the control-room window.
 
+#include <cstdio>
+#include <memory>
+#include <string>
+
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "runtime/app/cli.h"
+#include "runtime/app/commands.h"
 #include "runtime/app/gui/window_app.h"
 
 namespace fovea::runtime::app {
 
-namespace {
-const CommandSpec kOpen{"open",
-                        "fovea open PROJECT\n  Opens the project in the window (needs a display; "
-                        "QT_QPA_PLATFORM=offscreen works too).",
-                        {},
-                        {}};
-}
-
-int cmd_open(std::span<char* const> args, int argc, char** argv) {
-    const auto cl = parse_command_line(args, kOpen);
-    if (!cl) return kUsageError;
-    if (cl->has("help")) {
-        fmt::print("usage: {}\n", kOpen.usage);
-        return kOk;
-    }
-    if (cl->positional.size() != 1) {
-        print_usage_error(kOpen,
-                          cl->positional.empty() ? "no project given" : "give exactly one project");
-        return kUsageError;
-    }
-    if (!gui::display_available()) {
-        fmt::print(stderr,
-                   "fovea open: no display (set DISPLAY, or QT_QPA_PLATFORM=offscreen for a window "
-                   "nobody sees; `fovea run --headless` needs none)\n");
-        return kUsageError;
-    }
-    // Qt wants argv; give it only the program name so it does not parse our arguments.
-    (void)argc;
-    return gui::open_window(cl->positional[0], 1, argv);
+Command declare_open(CLI::App& fovea, char** argv) {
+    auto* command = fovea.add_subcommand("open", "open a project in the window");
+    auto project = std::make_shared<std::string>();
+    command->add_option("PROJECT", *project, "the project file (.toml)")->required();
+    command->footer("Needs a display; QT_QPA_PLATFORM=offscreen works too.\n\n" +
+                    std::string(kExitCodes));
+    return {command, [project, argv] {
+                if (!gui::display_available()) {
+                    fmt::print(stderr,
+                               "fovea open: no display (set DISPLAY, or QT_QPA_PLATFORM=offscreen "
+                               "for a window nobody sees; `fovea run --headless` needs none)\n");
+                    return static_cast<int>(kUsageError);
+                }
+                // Qt wants argv; give it only the program name so it does not parse ours.
+                return gui::open_window(*project, 1, argv);
+            }};
 }
 
 }  // namespace fovea::runtime::app

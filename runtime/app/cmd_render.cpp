@@ -4,10 +4,15 @@
 #include <QApplication>
 #include <QImage>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
-#include <thread>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "instruments/sdof/settings.h"
 #include "instruments/sdof/signal_overview.h"
@@ -16,43 +21,99 @@
 #include "layouts/layout_json.h"
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/cli.h"
+#include "runtime/app/cli_values.h"
+#include "runtime/app/commands.h"
 #include "runtime/app/gui/window_app.h"
+#include "runtime/app/headless_run.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/app/volume_project.h"
-#include "runtime/duration.h"
-#include "runtime/project.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
 
 namespace {
 
-const CommandSpec kRender{
-    "render",
-    "fovea render PROJECT [--log LOG...] [--at 75s] [--panel board|sdof|volume] [--size 1920x1080] "
-    "[--dpr "
-    "1]\n"
-    "                     --out board.png [--layout board.json]\n"
-    "  Runs the project's simulated buses at full speed up to data time --at (or replays the\n"
-    "  logs, as `fovea replay` would, up to --at after their start; to their end without --at),\n"
-    "  then renders the panel as the window would show it. --layout also writes every\n"
-    "  instrument's rectangle, level, DOI and anchor as JSON.",
-    {"at", "panel", "size", "dpr", "out", "layout", "log"},
-    {}};
+struct RenderOptions {
+    std::string project;
+    std::vector<std::string> logs;
+    std::int64_t at_ns = 0;  // 0: at once (without logs), at their end (with logs)
+    std::string panel = "board";
+    PixelSize size{1920, 1080};
+    double dpr = 1.0;
+    std::int64_t timeout_ns = 0;
+    std::string out, layout;
+};
 
-std::optional<QSize> parse_size(const std::string& text) {
-    int w = 0, h = 0;
-    char x = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X'))
+// The session to render, run up to --at: the project's own sources, or a replay.
+struct RenderedSession {
+    std::unique_ptr<runtime::Session> owned;
+    std::optional<Replay> replay;
+    bool log_clean = true;  // every log line read cleanly
+    runtime::Session& session() { return replay ? *replay->session : *owned; }
+};
+
+// Simulated buses at full speed up to data time --at; a live project for --at of wall
+// time, with what it delivered by then (issue #26). Nullopt when it failed (and said why).
+std::optional<RenderedSession> run_project(const RenderOptions& o) {
+    auto opened = runtime::Session::open(o.project, {.sim_speed = 0.0, .sim_duration_ns = o.at_ns});
+    if (!opened) {
+        fmt::print(stderr, "{}", opened.error().str());
         return std::nullopt;
-    if (w < 64 || h < 64 || w > 16384 || h > 16384) return std::nullopt;
-    return QSize(w, h);
+    }
+    RenderedSession rendered{.owned = std::move(*opened)};
+    runtime::Session& session = *rendered.owned;
+    if (o.at_ns == 0) return rendered;
+    const RunOutcome outcome =
+        run_session(session, {.wall_ns = session.live() ? o.at_ns : 0, .timeout_ns = o.timeout_ns});
+    if (outcome.end == RunEnd::TimedOut) {
+        print_timed_out("fovea render", outcome, o.timeout_ns);
+        return std::nullopt;
+    }
+    print_silent_sources("fovea render", outcome);
+    return rendered;
+}
+
+// The logs at full speed up to --at after their start, where the pacer holds them.
+std::optional<RenderedSession> run_replay(const RenderOptions& o, const ReplayLogs& logs) {
+    auto opened = runtime::Session::open(o.project, {.sources_from_logs = true});
+    if (!opened) {
+        fmt::print(stderr, "{}", opened.error().str());
+        return std::nullopt;
+    }
+    auto pacer =
+        std::make_shared<adapters::replay::ReplayPacer>(adapters::replay::ReplayPacer::kFullSpeed);
+    if (o.at_ns > 0) pacer->pause_at_offset(o.at_ns);
+    auto made = make_replay(std::move(*opened), logs, pacer);
+    if (!made) {
+        fmt::print(stderr, "{}", made.error().str());
+        return std::nullopt;
+    }
+    RenderedSession rendered{.replay = std::move(*made)};
+    Replay& replay = *rendered.replay;
+    fmt::print(stderr, "{}", replay.warnings.str());
+    runtime::Session& session = *replay.session;
+    pacer->on_pause([&session] { session.wake(); });
+    const RunOutcome outcome = run_session(
+        session, {.timeout_ns = o.timeout_ns, .reached = [&pacer] { return pacer->paused(); }});
+    const std::string summary =
+        replay_summary(replay, rendered.log_clean);  // the logs' located errors first
+    if (!rendered.log_clean || !pacer->start()) fmt::print(stderr, "{}", summary);
+    if (outcome.end == RunEnd::TimedOut) {
+        print_timed_out("fovea render", outcome, o.timeout_ns);
+        return std::nullopt;
+    }
+    if (!pacer->start()) {
+        fmt::print(stderr, "fovea render: the logs hold no frame to render\n");
+        return std::nullopt;
+    }
+    if (o.at_ns > 0 && !pacer->paused())
+        fmt::print(stderr, "fovea render: the logs end before --at; rendering their end\n");
+    return rendered;
 }
 
 // The project's [volume] as its dock shows it at this data time: each linked object in
 // its focus or context style by its signals' DOI, transitions settled.
-int render_volume_panel(runtime::Session& session, QSize size, const std::string& out,
-                        bool log_clean) {
+int render_volume_panel(runtime::Session& session, const RenderOptions& o, bool log_clean) {
     const auto& config = session.project().volume;
     if (!config) {
         fmt::print(stderr, "{}: error: --panel volume: the project has no [volume] section\n",
@@ -66,159 +127,49 @@ int render_volume_panel(runtime::Session& session, QSize size, const std::string
     }
     instruments::volume::FocusContext& styles = *setup->focus_context;
     if (const auto doi = session.doi().snapshot())
-        for (std::size_t o = 0; o < styles.size(); ++o)
-            for (const std::string& name : styles.signals(static_cast<int>(o)))
+        for (int object = 0; object < static_cast<int>(styles.size()); ++object)
+            for (const std::string& name : styles.signals(object))
                 if (auto id = session.registry().find(name); id && *id < doi->signals.size())
-                    styles.set_doi(static_cast<int>(o),
-                                   std::max(styles.doi(static_cast<int>(o)), doi->signals[*id]));
+                    styles.set_doi(object, std::max(styles.doi(object), doi->signals[*id]));
     styles.step(0);
     styles.step(10'000'000'000);
     instruments::volume::Scene scene;
     scene.looks = styles.looks();
     scene.global = setup->global;
     instruments::volume::Image image;
-    instruments::volume::render(*setup->volume, scene, size.width(), size.height(), image,
+    instruments::volume::render(*setup->volume, scene, o.size.width, o.size.height, image,
                                 {.threads = 2});
     std::string error;
-    if (!instruments::volume::write_png(out, image.width, image.height, image.rgba, error)) {
+    if (!instruments::volume::write_png(o.out, image.width, image.height, image.rgba, error)) {
         fmt::print(stderr, "fovea render: {}\n", error);
         return kInputError;
     }
-    fmt::print(stderr, "fovea render: {} at {:.3f} s, the volume of {} objects\n", out,
+    fmt::print(stderr, "fovea render: {} at {:.3f} s, the volume of {} objects\n", o.out,
                static_cast<double>(session.engine().data_time()) * 1e-9,
                setup->volume->objects().size());
     return log_clean ? kOk : kInputError;
 }
 
-}  // namespace
-
-int cmd_render(std::span<char* const> args, char** argv) {
-    const auto cl = parse_command_line(args, kRender);
-    if (!cl) return kUsageError;
-    if (cl->has("help")) {
-        fmt::print("usage: {}\n", kRender.usage);
-        return kOk;
-    }
-    if (cl->positional.size() != 1) {
-        print_usage_error(kRender,
-                          cl->positional.empty() ? "no project given" : "give exactly one project");
-        return kUsageError;
-    }
-    const auto out = cl->value("out");
-    if (!out) {
-        print_usage_error(kRender, "--out FILE.png is required");
-        return kUsageError;
-    }
-    const std::string panel = cl->value("panel").value_or("board");
-    if (panel != "board" && panel != "sdof" && panel != "volume") {
-        print_usage_error(
-            kRender,
-            fmt::format("--panel {}: choose board, sdof (the signal overview) or volume", panel));
-        return kUsageError;
-    }
-    std::vector<std::filesystem::path> logs;
-    for (const auto& l : cl->values("log")) logs.emplace_back(l);
-    const auto sorted = sort_logs(logs);
-    if (!sorted) {
-        print_usage_error(kRender, sorted.error());
-        return kUsageError;
-    }
-    const auto size = parse_size(cl->value("size").value_or("1920x1080"));
-    if (!size) {
-        print_usage_error(kRender, "--size must be WIDTHxHEIGHT, each 64..16384");
-        return kUsageError;
-    }
-    const double dpr = std::strtod(cl->value("dpr").value_or("1").c_str(), nullptr);
-    if (!(dpr >= 1.0 && dpr <= 4.0)) {
-        print_usage_error(kRender, "--dpr must be between 1 and 4");
-        return kUsageError;
-    }
-    std::int64_t at_ns = 0;
-    if (auto at = cl->value("at")) {
-        const auto ns = runtime::parse_duration(*at);
-        if (!ns) {
-            print_usage_error(kRender, fmt::format("--at \"{}\" is not a duration (try 75s)", *at));
-            return kUsageError;
-        }
-        at_ns = *ns;
-    }
-
-    auto project = runtime::load_project(cl->positional[0]);
-    if (!project) {
-        fmt::print(stderr, "{}", project.error().str());
+// The signal overview at this data time, every tile at its settled blur.
+int render_overview_panel(runtime::Session& session, const RenderOptions& o, bool log_clean) {
+    const auto doi = session.doi().snapshot();
+    const std::span<const float> relevance =
+        doi ? std::span<const float>(doi->signals) : std::span<const float>();
+    QImage image = instruments::sdof::render_overview(
+        session.engine().model(), relevance, session.engine().data_time(),
+        QSize(o.size.width, o.size.height) * o.dpr,
+        instruments::sdof::settings_from_project(session.project().sdof));
+    image.setDevicePixelRatio(o.dpr);
+    if (!image.save(QString::fromStdString(o.out), "PNG")) {
+        fmt::print(stderr, "fovea render: cannot write '{}'\n", o.out);
         return kInputError;
     }
-    std::unique_ptr<runtime::Session> owned;
-    std::optional<Replay> replay;
-    bool log_clean = true;
-    if (logs.empty()) {
-        runtime::SessionOptions options;
-        options.sim_speed = 0.0;
-        options.sim_duration_ns = at_ns;
-        auto created = runtime::Session::create(*project, options);
-        if (!created) {
-            fmt::print(stderr, "{}", created.error().str());
-            return kInputError;
-        }
-        owned = std::move(*created);
-        if (at_ns > 0) {
-            owned->start();
-            while (!owned->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-            owned->stop();  // the engine processes everything delivered before it returns
-        }
-    } else {
-        // The logs at full speed up to --at after their start, where the pacer holds them.
-        auto pacer = std::make_shared<adapters::replay::ReplayPacer>(
-            adapters::replay::ReplayPacer::kFullSpeed);
-        if (at_ns > 0) pacer->pause_at_offset(at_ns);
-        auto made = make_replay(*project, *sorted, pacer);
-        if (!made) {
-            fmt::print(stderr, "{}", made.error().str());
-            return kInputError;
-        }
-        replay = std::move(*made);
-        fmt::print(stderr, "{}", replay->warnings.str());
-        replay->session->start();
-        while (!replay->session->finished() && !pacer->paused())
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        replay->session->stop();
-        const std::string summary =
-            replay_summary(*replay, log_clean);  // the logs' located errors first
-        if (!log_clean || !pacer->start()) fmt::print(stderr, "{}", summary);
-        if (!pacer->start()) {
-            fmt::print(stderr, "fovea render: the logs hold no frame to render\n");
-            return kInputError;
-        }
-        if (at_ns > 0 && !pacer->paused())
-            fmt::print(stderr, "fovea render: the logs end before --at; rendering their end\n");
-    }
-    runtime::Session& session = replay ? *replay->session : *owned;
+    fmt::print(stderr, "fovea render: {} at {:.3f} s, the overview of {} signals\n", o.out,
+               static_cast<double>(session.engine().data_time()) * 1e-9, session.registry().size());
+    return log_clean ? kOk : kInputError;
+}
 
-    // Widgets need an application; without a display, render offscreen.
-    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
-        !std::getenv("QT_QPA_PLATFORM"))
-        setenv("QT_QPA_PLATFORM", "offscreen", 1);
-    int qt_argc = 1;
-    const auto app = gui::make_application(qt_argc, argv);
-    if (panel == "volume") return render_volume_panel(session, *size, *out, log_clean);
-    if (panel == "sdof") {
-        // The signal overview at this data time, every tile at its settled blur.
-        const auto doi = session.doi().snapshot();
-        const std::span<const float> relevance =
-            doi ? std::span<const float>(doi->signals) : std::span<const float>();
-        QImage image = instruments::sdof::render_overview(
-            session.engine().model(), relevance, session.engine().data_time(), *size * dpr,
-            instruments::sdof::settings_from_project(session.project().sdof));
-        image.setDevicePixelRatio(dpr);
-        if (!image.save(QString::fromStdString(*out), "PNG")) {
-            fmt::print(stderr, "fovea render: cannot write '{}'\n", *out);
-            return kInputError;
-        }
-        fmt::print(stderr, "fovea render: {} at {:.3f} s, the overview of {} signals\n", *out,
-                   static_cast<double>(session.engine().data_time()) * 1e-9,
-                   session.registry().size());
-        return log_clean ? kOk : kInputError;
-    }
+int render_board(runtime::Session& session, const RenderOptions& o, bool log_clean) {
     auto content = board::build_board_content(session.project(), session.registry());
     if (!content) {
         fmt::print(stderr, "{}", content.error().str());
@@ -226,24 +177,98 @@ int cmd_render(std::span<char* const> args, char** argv) {
     }
     board::BoardView view(session.project(), std::move(*content),
                           {&session.engine().model(), &session.alarms(), &session.doi()});
-    const QImage image = view.render_still(*size, dpr, session.engine().data_time());
-    if (!image.save(QString::fromStdString(*out), "PNG")) {
-        fmt::print(stderr, "fovea render: cannot write '{}'\n", *out);
+    const QImage image =
+        view.render_still(QSize(o.size.width, o.size.height), o.dpr, session.engine().data_time());
+    if (!image.save(QString::fromStdString(o.out), "PNG")) {
+        fmt::print(stderr, "fovea render: cannot write '{}'\n", o.out);
         return kInputError;
     }
-    if (auto layout = cl->value("layout")) {
-        std::ofstream json(*layout, std::ios::binary);
+    if (!o.layout.empty()) {
+        std::ofstream json(o.layout, std::ios::binary);
         json << layouts::layout_json(view.frame(), view.layout_groups()) << '\n';
         if (!json) {
-            fmt::print(stderr, "fovea render: cannot write '{}'\n", *layout);
+            fmt::print(stderr, "fovea render: cannot write '{}'\n", o.layout);
             return kInputError;
         }
     }
     const auto& frame = view.frame();
-    fmt::print(stderr, "fovea render: {} at {:.3f} s, {} instruments{}\n", *out,
+    fmt::print(stderr, "fovea render: {} at {:.3f} s, {} instruments{}\n", o.out,
                static_cast<double>(session.engine().data_time()) * 1e-9, frame.instruments.size(),
                frame.fits ? "" : " (they do not all fit: lower levels shown)");
     return log_clean ? kOk : kInputError;
+}
+
+int render(const CLI::App& command, const RenderOptions& o, char** argv) {
+    const auto sorted = sort_logs(std::vector<std::filesystem::path>(o.logs.begin(), o.logs.end()));
+    if (!sorted) return usage_error(command, sorted.error());
+    auto rendered = o.logs.empty() ? run_project(o) : run_replay(o, *sorted);
+    if (!rendered) return kInputError;
+    runtime::Session& session = rendered->session();
+
+    // Widgets need an application; without a display, render offscreen.
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
+        !std::getenv("QT_QPA_PLATFORM"))
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    int qt_argc = 1;
+    const auto app = gui::make_application(qt_argc, argv);
+    if (o.panel == "volume") return render_volume_panel(session, o, rendered->log_clean);
+    if (o.panel == "sdof") return render_overview_panel(session, o, rendered->log_clean);
+    return render_board(session, o, rendered->log_clean);
+}
+
+}  // namespace
+
+Command declare_render(CLI::App& fovea, char** argv) {
+    auto* command = fovea.add_subcommand("render", "render the board at a data time, headless");
+    auto o = std::make_shared<RenderOptions>();
+    command->add_option("PROJECT", o->project, "the project file (.toml)")->required();
+    command->add_option("--out", o->out, "the PNG to write")->type_name("board.png")->required();
+    command
+        ->add_option("--at", o->at_ns,
+                     "the data time to render: of the simulated buses (run at full speed), "
+                     "after the logs' start, or, on a live project, wall time from the start")
+        ->type_name("DURATION")
+        ->transform(duration_ns("75s", true));
+    repeatable(
+        command->add_option("--log", o->logs,
+                            "replay these logs, as `fovea replay` would, instead of running the "
+                            "project's buses (to their end without --at)"))
+        ->type_name("LOG");
+    command->add_option("--panel", o->panel, "board, sdof (the signal overview) or volume")
+        ->type_name("board|sdof|volume")
+        ->capture_default_str()
+        ->check(one_of({"board", "sdof", "volume"},
+                       "{}: choose board, sdof (the signal overview) or volume"));
+    command->add_option("--size", o->size, "the image, in device-independent pixels")
+        ->type_name("WxH")
+        ->default_str("1920x1080")
+        ->check(pixel_size(64, 16384, "each 64..16384"));
+    command->add_option("--dpr", o->dpr, "device pixel ratio")
+        ->type_name("X")
+        ->capture_default_str()
+        ->check(real_number(1, 4, false, "must be between 1 and 4"));
+    command
+        ->add_option("--timeout", o->timeout_ns,
+                     "give up when the render is not done after this much wall time: exit "
+                     "code 1, naming the sources still waiting")
+        ->type_name("DURATION")
+        ->transform(duration_ns("30s, 2min", false));
+    command
+        ->add_option("--layout", o->layout,
+                     "also write every instrument's rectangle, level, DOI and anchor as JSON")
+        ->type_name("board.json");
+    command->footer(
+        "Renders the panel as the window would show it. A live project (SocketCAN buses, Modbus "
+        "devices) never reaches a data time by itself: --at T there means T of wall time from "
+        "the start, after which the board is rendered with what arrived, and each source that "
+        "delivered nothing is named on standard error. Without --at the project is rendered at "
+        "once.\n\n"
+        "examples: fovea render PROJECT --at 75s --size 1920x1080 --out board.png --layout "
+        "board.json\n"
+        "          fovea render PROJECT --log drive.log --at 75s --panel sdof --out overview.png\n"
+        "          fovea render PLANT.toml --at 10s --timeout 30s --out plant.png\n\n" +
+        std::string(kExitCodes));
+    return {command, [command, o, argv] { return render(*command, *o, argv); }};
 }
 
 }  // namespace fovea::runtime::app

@@ -2,22 +2,26 @@
 // alarm engine as a live one. Data time comes from the log, so the journal is the same
 // at any speed and on every replay.
 
-#include <atomic>
-#include <chrono>
-#include <csignal>
-#include <cstdlib>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <memory>
 #include <optional>
-#include <thread>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "runtime/app/alarm_cli.h"
 #include "runtime/app/cli.h"
+#include "runtime/app/cli_values.h"
+#include "runtime/app/commands.h"
 #include "runtime/app/gui/replay_window.h"
 #include "runtime/app/gui/window_app.h"
+#include "runtime/app/headless_run.h"
 #include "runtime/app/replay_setup.h"
-#include "runtime/project.h"
 #include "runtime/sample_csv.h"
 #include "runtime/session.h"
 
@@ -25,28 +29,15 @@ namespace fovea::runtime::app {
 
 namespace {
 
-const CommandSpec kReplay{
-    "replay",
-    "fovea replay PROJECT --log LOG... [--headless] [--speed X|max] [--alarms out.csv]\n"
-    "             [--expect-alarms expected.csv] [--samples out.csv]\n"
-    "  Replays logs through the project's engine and alarms. LOG is a CAN log (candump or\n"
-    "  Vector ASC, e.g. from `fovea sim` or `candump -l`), decoded with each bus's DBC, or a\n"
-    "  sample log that `fovea run --samples` wrote (.csv); give --log several times for more.\n"
-    "  --speed: data seconds per wall second (default 1; max: as fast as possible);\n"
-    "  --alarms writes the alarm journal "
-    "(time,signal,rule,from,to,value,quality,priority,event,note);\n"
-    "  --expect-alarms compares the journal with one that --alarms wrote before (a regression\n"
-    "  check): it prints the lines that differ and exits with 3 when any do;\n"
-    "  --samples writes every replayed sample as CSV. Without --headless (and without\n"
-    "  --alarms, --expect-alarms or --samples) the replay opens in the window, with a timeline\n"
-    "  to play, pause, seek, change speed and jump from alarm to alarm.",
-    {"log", "speed", "alarms", "expect-alarms", "samples"},
-    {"headless"}};
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_replay_interrupt(int) {
-    g_stop.store(true);
-}
+struct ReplayOptions {
+    std::string project;
+    std::vector<std::string> logs;       // --log
+    std::vector<std::string> more_logs;  // the arguments after PROJECT
+    bool headless = false;
+    std::optional<double> speed;  // 0: as fast as possible
+    std::int64_t timeout_ns = 0;
+    std::string alarms, expect_alarms, samples;
+};
 
 struct Closer {
     void operator()(std::FILE* f) const {
@@ -54,68 +45,44 @@ struct Closer {
     }
 };
 
-}  // namespace
+// What a headless replay writes, attached to its session before it starts.
+struct ReplayOutputs {
+    std::unique_ptr<JournalFile> journal, checked;
+    std::unique_ptr<std::FILE, Closer> samples_file;
+    std::unique_ptr<runtime::SampleCsvWriter> samples;
+};
 
-int cmd_replay(std::span<char* const> args, char** argv) {
-    const auto cl = parse_command_line(args, kReplay);
-    if (!cl) return kUsageError;
-    if (cl->has("help")) {
-        fmt::print("usage: {}\n", kReplay.usage);
-        return kOk;
+models::Expected<ReplayOutputs, models::Diagnostic> attach_outputs(const ReplayOptions& o,
+                                                                   bool check,
+                                                                   runtime::Session& session) {
+    ReplayOutputs out;
+    if (!o.alarms.empty()) {
+        auto opened = JournalFile::open(session, o.alarms);
+        if (!opened) return models::unexpected(opened.error());
+        out.journal = std::move(*opened);
     }
-    if (cl->positional.empty()) {
-        print_usage_error(kReplay, "no project given");
-        return kUsageError;
+    if (check) {
+        auto kept = JournalFile::in_memory(session);
+        if (!kept) return models::unexpected(kept.error());
+        out.checked = std::move(*kept);
     }
-    std::vector<std::filesystem::path> logs;
-    for (const auto& l : cl->values("log")) logs.emplace_back(l);
-    for (std::size_t i = 1; i < cl->positional.size(); ++i) logs.emplace_back(cl->positional[i]);
-    if (logs.empty()) {
-        print_usage_error(kReplay, "no log given (--log LOG)");
-        return kUsageError;
+    if (!o.samples.empty()) {
+        out.samples_file.reset(o.samples == "-" ? stdout : std::fopen(o.samples.c_str(), "wb"));
+        if (!out.samples_file)
+            return models::unexpected(models::Diagnostic{
+                .message = fmt::format("cannot write '{}': {}", o.samples, std::strerror(errno))});
+        out.samples =
+            std::make_unique<runtime::SampleCsvWriter>(session.registry(), out.samples_file.get());
+        session.engine().add_observer(*out.samples);
     }
-    const auto sorted = sort_logs(logs);
-    if (!sorted) {
-        print_usage_error(kReplay, sorted.error());
-        return kUsageError;
-    }
-    double speed = 1.0;
-    if (auto s = cl->value("speed")) {
-        char* end = nullptr;
-        speed = *s == "max" ? 0.0 : std::strtod(s->c_str(), &end);
-        if (*s != "max" && (end == s->c_str() || *end != '\0' || speed <= 0 || speed > 1000)) {
-            print_usage_error(
-                kReplay, fmt::format("--speed \"{}\" must be a factor in (0, 1000] or max", *s));
-            return kUsageError;
-        }
-    }
-    const bool headless = cl->has("headless") || cl->value("alarms") ||
-                          cl->value("expect-alarms") || cl->value("samples");
-    if (!headless && !gui::display_available()) {
-        fmt::print(stderr, "fovea replay: no display (set DISPLAY or use --headless)\n");
-        return kUsageError;
-    }
+    return out;
+}
 
-    auto project = runtime::load_project(cl->positional[0]);
-    if (!project) {
-        fmt::print(stderr, "{}", project.error().str());
-        return kInputError;
-    }
-    std::string error;
-    std::optional<ExpectedJournal> expected;
-    if (auto path = cl->value("expect-alarms")) {
-        expected = ExpectedJournal::read(*path, error);
-        if (!expected) {
-            fmt::print(stderr, "fovea replay: {}\n", error);
-            return kInputError;
-        }
-    }
-    if (!headless) {
-        int qt_argc = 1;
-        return gui::open_replay_window(std::move(*project), *sorted, speed, qt_argc, argv);
-    }
+int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> opened,
+                    const ReplayLogs& logs, const std::optional<ExpectedJournal>& expected) {
+    const double speed = o.speed.value_or(1.0);
     auto made =
-        make_replay(*project, *sorted,
+        make_replay(std::move(opened), logs,
                     speed > 0 ? std::make_shared<adapters::replay::ReplayPacer>(speed) : nullptr);
     if (!made) {
         fmt::print(stderr, "{}", made.error().str());
@@ -124,57 +91,119 @@ int cmd_replay(std::span<char* const> args, char** argv) {
     Replay& replay = *made;
     fmt::print(stderr, "{}", replay.warnings.str());
     runtime::Session& session = *replay.session;
-
-    std::unique_ptr<JournalFile> journal, checked;
-    if (auto path = cl->value("alarms")) {
-        journal = JournalFile::open(session, *path, error);
-        if (!journal) {
-            fmt::print(stderr, "fovea replay: {}\n", error);
-            return kInputError;
-        }
-    }
-    if (expected && !(checked = JournalFile::in_memory(session))) {
-        fmt::print(stderr, "fovea replay: no memory for the journal to check\n");
+    auto outputs = attach_outputs(o, expected.has_value(), session);
+    if (!outputs) {
+        print_error("fovea replay", outputs.error());
         return kInputError;
     }
-    std::unique_ptr<std::FILE, Closer> samples_file;
-    std::unique_ptr<runtime::SampleCsvWriter> samples;
-    if (auto path = cl->value("samples")) {
-        samples_file.reset(*path == "-" ? stdout : std::fopen(path->c_str(), "wb"));
-        if (!samples_file) {
-            fmt::print(stderr, "fovea replay: cannot write '{}': {}\n", *path,
-                       std::strerror(errno));
-            return kInputError;
-        }
-        samples =
-            std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
-        session.engine().add_observer(*samples);
-    }
 
-    g_stop.store(false);
-    auto previous_int = std::signal(SIGINT, on_replay_interrupt);
-    auto previous_term = std::signal(SIGTERM, on_replay_interrupt);
-    session.start();
-    while (!g_stop.load() && !session.finished())
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    session.stop();
-    std::signal(SIGINT, previous_int);
-    std::signal(SIGTERM, previous_term);
-
+    const RunOutcome outcome =
+        run_session(session, {.timeout_ns = o.timeout_ns, .interruptible = true});
     bool ok = true;
     fmt::print(stderr, "{}", replay_summary(replay, ok));
     print_alarm_summary(session);
-    if (journal && !journal->finish()) {
+    if (outputs->journal && !outputs->journal->finish()) {
         fmt::print(stderr, "fovea replay: writing the alarm journal failed: {}\n",
                    std::strerror(errno));
         ok = false;
     }
-    if (samples && !samples->flush()) {
+    if (outputs->samples && !outputs->samples->flush()) {
         fmt::print(stderr, "fovea replay: writing the samples failed: {}\n", std::strerror(errno));
         ok = false;
     }
+    if (outcome.end == RunEnd::TimedOut) {
+        print_timed_out("fovea replay", outcome, o.timeout_ns);
+        ok = false;
+    }
     if (!ok) return kInputError;
-    return checked ? check_journal("fovea replay", *expected, *checked) : kOk;
+    return outputs->checked ? check_journal("fovea replay", *expected, *outputs->checked) : kOk;
+}
+
+int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
+    std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
+    logs.insert(logs.end(), o.more_logs.begin(), o.more_logs.end());
+    if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
+    const auto sorted = sort_logs(logs);
+    if (!sorted) return usage_error(command, sorted.error());
+    const bool headless =
+        o.headless || !o.alarms.empty() || !o.expect_alarms.empty() || !o.samples.empty();
+    if (!headless && !gui::display_available()) {
+        fmt::print(stderr, "fovea replay: no display (set DISPLAY or use --headless)\n");
+        return kUsageError;
+    }
+    // The logs are the sources: the project's buses and devices only define signals.
+    auto opened = runtime::Session::open(o.project, {.sources_from_logs = true});
+    if (!opened) {
+        fmt::print(stderr, "{}", opened.error().str());
+        return kInputError;
+    }
+    std::optional<ExpectedJournal> expected;
+    if (!o.expect_alarms.empty()) {
+        auto read = ExpectedJournal::read(o.expect_alarms);
+        if (!read) {
+            print_error("fovea replay", read.error());
+            return kInputError;
+        }
+        expected = std::move(*read);
+    }
+    if (headless) return replay_headless(o, std::move(*opened), *sorted, expected);
+    // The window builds a session of its own for every seek back.
+    runtime::Project project = (*opened)->project();
+    opened->reset();
+    int qt_argc = 1;
+    return gui::open_replay_window(std::move(project), *sorted, o.speed.value_or(1.0), qt_argc,
+                                   argv);
+}
+
+}  // namespace
+
+Command declare_replay(CLI::App& fovea, char** argv) {
+    auto* command =
+        fovea.add_subcommand("replay", "replay a recorded session (alarm journal with --alarms)");
+    auto o = std::make_shared<ReplayOptions>();
+    command->add_option("PROJECT", o->project, "the project file (.toml)")->required();
+    command->add_option("LOG", o->more_logs, "more logs, as with --log");
+    repeatable(command->add_option(
+                   "--log", o->logs,
+                   "a CAN log (candump or Vector ASC, e.g. from `fovea sim` or `candump -l`), "
+                   "decoded with each bus's DBC, or a sample log that `fovea run --samples` "
+                   "wrote (.csv); give --log several times for more"))
+        ->type_name("LOG");
+    command->add_flag("--headless", o->headless, "without the window");
+    command
+        ->add_option("--speed", o->speed,
+                     "data seconds per wall second (default 1; max: as fast as possible)")
+        ->type_name("X|max")
+        ->transform(speed_factor());
+    command
+        ->add_option("--timeout", o->timeout_ns,
+                     "headless: give up after this much wall time (exit code 1, naming the "
+                     "sources still waiting)")
+        ->type_name("DURATION")
+        ->transform(duration_ns("30s, 2min", false));
+    command
+        ->add_option("--alarms", o->alarms,
+                     "write the alarm journal "
+                     "(time,signal,rule,from,to,value,quality,priority,event,note)")
+        ->type_name("out.csv");
+    command
+        ->add_option("--expect-alarms", o->expect_alarms,
+                     "compare the journal with one that --alarms wrote before (a regression "
+                     "check): print the lines that differ, exit code 3 when any do")
+        ->type_name("expected.csv");
+    command->add_option("--samples", o->samples, "write every replayed sample as CSV")
+        ->type_name("out.csv");
+    command->footer(
+        "Without --headless (and without --alarms, --expect-alarms or --samples) the replay "
+        "opens in the window, with a timeline to play, pause, seek, change speed and jump from "
+        "alarm to alarm.\n\n"
+        "examples: fovea replay PROJECT --log drive.log --speed 10\n"
+        "          fovea replay PROJECT --log drive.log --headless --speed max --alarms "
+        "alarms.csv\n"
+        "          fovea replay PROJECT --log drive.log --speed max --expect-alarms "
+        "alarms.csv\n\n" +
+        std::string(kExitCodes));
+    return {command, [command, o, argv] { return replay(*command, *o, argv); }};
 }
 
 }  // namespace fovea::runtime::app

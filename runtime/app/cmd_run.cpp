@@ -1,25 +1,24 @@
-// fovea run --headless PROJECT ...: the whole pipeline without a window; and the
-// console form of the demo that `fovea` opens until the window exists.
+// fovea run --headless PROJECT ...: the whole pipeline without a window.
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <csignal>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <memory>
 #include <optional>
-#include <thread>
+#include <string>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "adapters/can/socketcan_source.h"
 #include "runtime/app/alarm_cli.h"
 #include "runtime/app/cli.h"
+#include "runtime/app/cli_values.h"
+#include "runtime/app/commands.h"
+#include "runtime/app/headless_run.h"
 #include "runtime/duration.h"
-#include "runtime/project.h"
 #include "runtime/sample_csv.h"
 #include "runtime/session.h"
 
@@ -27,25 +26,14 @@ namespace fovea::runtime::app {
 
 namespace {
 
-const CommandSpec kRun{
-    "run",
-    "fovea run --headless PROJECT [--for 10s] [--speed X|max] [--samples out.csv]\n"
-    "          [--alarms out.csv] [--expect-alarms expected.csv] [--record DIR]\n"
-    "  Runs the pipeline without a window. --for stops after that much data time;\n"
-    "  --speed scales simulated buses (max: as fast as possible);\n"
-    "  --samples writes every ingested sample as CSV (time,signal,value,unit,quality);\n"
-    "  --alarms writes the alarm journal "
-    "(time,signal,rule,from,to,value,quality,priority,event,note);\n"
-    "  --expect-alarms compares it with one --alarms wrote before (a regression check of a\n"
-    "  simulated run): it prints the lines that differ and exits with 3 when any do;\n"
-    "  --record DIR appends every frame of the live CAN buses to candump logs in DIR.",
-    {"for", "speed", "samples", "alarms", "expect-alarms", "record"},
-    {"headless"}};
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) {
-    g_interrupted.store(true);
-}
+struct RunOptions {
+    std::string project;
+    bool headless = false;
+    std::int64_t for_ns = 0;  // 0: until Ctrl-C (or the end of finite sources)
+    std::optional<double> speed;
+    std::int64_t timeout_ns = 0;
+    std::string samples, alarms, expect_alarms, record;
+};
 
 struct FileCloser {
     void operator()(std::FILE* f) const {
@@ -53,44 +41,6 @@ struct FileCloser {
     }
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
-
-void print_summary(runtime::Session& session) {
-    const auto stats = session.engine().stats();
-    fmt::print(stderr,
-               "fovea: {} samples in {} signals; queue dropped {}, out of order {}, unknown {}\n",
-               stats.appended, session.registry().size(), stats.ingest.dropped, stats.out_of_order,
-               stats.unknown_signal);
-    for (const auto& source : session.sources()) {
-        const auto s = source->status();
-        fmt::print(stderr, "fovea: source '{}': {}, {} samples, {} dropped, {} errors{}{}\n",
-                   source->name(), adapters::to_string(s.state), s.samples, s.dropped, s.errors,
-                   s.last_error.empty() ? "" : ", last error: ", s.last_error);
-    }
-}
-
-// Runs until the sources finish, `limit_ns` of wall time passes, or Ctrl-C.
-void run_until_done(runtime::Session& session, std::int64_t limit_ns,
-                    const std::function<void()>& every_second = {}) {
-    using namespace std::chrono;
-    g_interrupted.store(false);
-    auto previous = std::signal(SIGINT, on_interrupt);
-    auto previous_term = std::signal(SIGTERM, on_interrupt);
-    const auto start = steady_clock::now();
-    auto next_report = start + seconds(1);
-    session.start();
-    while (!g_interrupted.load() && !session.finished()) {
-        std::this_thread::sleep_for(milliseconds(20));
-        const auto now = steady_clock::now();
-        if (limit_ns > 0 && duration_cast<nanoseconds>(now - start).count() >= limit_ns) break;
-        if (every_second && now >= next_report) {
-            every_second();
-            next_report += seconds(1);
-        }
-    }
-    session.stop();
-    std::signal(SIGINT, previous);
-    std::signal(SIGTERM, previous_term);
-}
 
 // What each live CAN bus saw and recorded.
 void print_can_summary(const runtime::Session& session) {
@@ -115,116 +65,92 @@ void print_can_summary(const runtime::Session& session) {
     }
 }
 
-}  // namespace
-
-int cmd_run(std::span<char* const> args) {
-    const auto cl = parse_command_line(args, kRun);
-    if (!cl) return kUsageError;
-    if (cl->has("help")) {
-        fmt::print("usage: {}\n", kRun.usage);
-        return kOk;
-    }
-    if (cl->positional.size() != 1) {
-        print_usage_error(kRun,
-                          cl->positional.empty() ? "no project given" : "give exactly one project");
-        return kUsageError;
-    }
-    if (!cl->has("headless"))
-        fmt::print(stderr, "fovea run: this build has no window yet; running headless\n");
-
+models::Expected<runtime::SessionOptions, models::Diagnostic> session_options(const RunOptions& o) {
     runtime::SessionOptions options;
-    std::int64_t limit_ns = 0;
-    if (auto d = cl->value("for")) {
-        const auto ns = runtime::parse_duration(*d);
-        if (!ns || *ns == 0) {
-            print_usage_error(
-                kRun, fmt::format("--for \"{}\" is not a duration (try 10s, 500ms, 2min)", *d));
-            return kUsageError;
-        }
-        limit_ns = *ns;
-        options.sim_duration_ns = *ns;
-    }
-    if (auto s = cl->value("speed")) {
-        char* end = nullptr;
-        const double speed = *s == "max" ? 0.0 : std::strtod(s->c_str(), &end);
-        if (*s != "max" && (end == s->c_str() || *end != '\0' || speed <= 0 || speed > 1000)) {
-            print_usage_error(
-                kRun, fmt::format("--speed \"{}\" must be a factor in (0, 1000] or max", *s));
-            return kUsageError;
-        }
-        options.sim_speed = speed;
-    }
-
-    if (auto dir = cl->value("record")) {
+    options.sim_duration_ns = o.for_ns;
+    options.sim_speed = o.speed;
+    if (!o.record.empty()) {
         std::error_code ec;
-        std::filesystem::create_directories(*dir, ec);
-        if (ec || !std::filesystem::is_directory(*dir)) {
-            fmt::print(stderr, "fovea run: --record: cannot create the folder '{}': {}\n", *dir,
-                       ec ? ec.message() : "a file of that name exists");
-            return kInputError;
-        }
-        options.record_dir = *dir;
+        std::filesystem::create_directories(o.record, ec);
+        if (ec || !std::filesystem::is_directory(o.record))
+            return models::unexpected(models::Diagnostic{
+                .message = fmt::format("--record: cannot create the folder '{}': {}", o.record,
+                                       ec ? ec.message() : "a file of that name exists")});
+        options.record_dir = o.record;
     }
+    return options;
+}
 
-    std::optional<ExpectedJournal> expected;
-    if (auto path = cl->value("expect-alarms")) {
-        std::string error;
-        if (!(expected = ExpectedJournal::read(*path, error))) {
-            fmt::print(stderr, "fovea run: {}\n", error);
-            return kInputError;
-        }
-    }
-
-    auto project = runtime::load_project(cl->positional[0]);
-    if (!project) {
-        fmt::print(stderr, "{}", project.error().str());
+int run(const RunOptions& o) {
+    if (!o.headless)
+        fmt::print(stderr, "fovea run: this build has no window yet; running headless\n");
+    const auto options = session_options(o);
+    if (!options) {
+        print_error("fovea run", options.error());
         return kInputError;
     }
-    if (options.record_dir &&
-        std::none_of(project->buses.begin(), project->buses.end(), [](const auto& b) {
-            return b.kind == runtime::BusConfig::Kind::SocketCan && b.record;
-        }))
-        fmt::print(stderr, "fovea run: --record: '{}' has no live CAN bus to record\n",
-                   cl->positional[0]);
-    auto created = runtime::Session::create(*project, options);
+    std::optional<ExpectedJournal> expected;
+    if (!o.expect_alarms.empty()) {
+        auto read = ExpectedJournal::read(o.expect_alarms);
+        if (!read) {
+            print_error("fovea run", read.error());
+            return kInputError;
+        }
+        expected = std::move(*read);
+    }
+    auto created = runtime::Session::open(o.project, *options);
     if (!created) {
         fmt::print(stderr, "{}", created.error().str());
         return kInputError;
     }
     runtime::Session& session = **created;
+    const auto& buses = session.project().buses;
+    if (options->record_dir && std::none_of(buses.begin(), buses.end(), [](const auto& b) {
+            return b.kind == runtime::BusConfig::Kind::SocketCan && b.record;
+        }))
+        fmt::print(stderr, "fovea run: --record: '{}' has no live CAN bus to record\n", o.project);
 
     File samples_file;
     std::unique_ptr<runtime::SampleCsvWriter> samples;
-    if (auto path = cl->value("samples")) {
-        samples_file.reset(*path == "-" ? stdout : std::fopen(path->c_str(), "wb"));
+    if (!o.samples.empty()) {
+        samples_file.reset(o.samples == "-" ? stdout : std::fopen(o.samples.c_str(), "wb"));
         if (!samples_file) {
-            fmt::print(stderr, "fovea run: cannot write '{}': {}\n", *path, std::strerror(errno));
+            fmt::print(stderr, "fovea run: cannot write '{}': {}\n", o.samples,
+                       std::strerror(errno));
             return kInputError;
         }
         samples =
             std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
         session.engine().add_observer(*samples);
     }
-    std::unique_ptr<JournalFile> journal;
-    if (auto path = cl->value("alarms")) {
-        std::string error;
-        if (!(journal = JournalFile::open(session, *path, error))) {
-            fmt::print(stderr, "fovea run: {}\n", error);
+    std::unique_ptr<JournalFile> journal, checked;
+    if (!o.alarms.empty()) {
+        auto opened = JournalFile::open(session, o.alarms);
+        if (!opened) {
+            print_error("fovea run", opened.error());
             return kInputError;
         }
+        journal = std::move(*opened);
     }
-    std::unique_ptr<JournalFile> checked;
-    if (expected && !(checked = JournalFile::in_memory(session))) {
-        fmt::print(stderr, "fovea run: no memory for the journal to check\n");
-        return kInputError;
+    if (expected) {
+        auto kept = JournalFile::in_memory(session);
+        if (!kept) {
+            print_error("fovea run", kept.error());
+            return kInputError;
+        }
+        checked = std::move(*kept);
     }
 
-    // A simulator at full speed ends by itself; wall time limits only paced sources.
-    const bool paced = !(options.sim_speed && *options.sim_speed == 0.0);
-    run_until_done(session, paced ? limit_ns : 0);
-    print_summary(session);
+    // A simulator at full speed ends by itself; wall time limits paced and live sources.
+    const bool paced = session.live() || !(o.speed && *o.speed == 0.0);
+    const RunOutcome outcome = run_session(
+        session,
+        {.wall_ns = paced ? o.for_ns : 0, .timeout_ns = o.timeout_ns, .interruptible = true});
+    print_run_summary(session);
     print_can_summary(session);
     print_alarm_summary(session);
+    if (outcome.end != RunEnd::TimedOut)  // else the timeout's message names them
+        print_silent_sources("fovea run", outcome);
     if (journal && !journal->finish()) {
         fmt::print(stderr, "fovea run: writing the alarm journal failed: {}\n",
                    std::strerror(errno));
@@ -234,53 +160,64 @@ int cmd_run(std::span<char* const> args) {
         fmt::print(stderr, "fovea run: writing the samples failed: {}\n", std::strerror(errno));
         return kInputError;
     }
+    if (outcome.end == RunEnd::TimedOut) {
+        print_timed_out("fovea run", outcome, o.timeout_ns);
+        return kInputError;
+    }
     return checked ? check_journal("fovea run", *expected, *checked) : kOk;
 }
 
-int cmd_demo(const char* argv0) {
-    const std::string path = demo_project_path(argv0);
-    auto project = runtime::load_project(path);
-    if (!project) {
-        fmt::print(stderr, "{}", project.error().str());
-        return kInputError;
-    }
-    auto created = runtime::Session::create(*project, {});
-    if (!created) {
-        fmt::print(stderr, "{}", created.error().str());
-        return kInputError;
-    }
-    runtime::Session& session = **created;
-    const auto& model = session.engine().model();
-    const auto& registry = session.registry();
-    fmt::print(
-        "Fovea demo: {} ({} signals). This build has no window yet, so the board is printed here.\n"
-        "Press Ctrl-C to stop.\n\n",
-        project->name, registry.size());
-    auto value = [&](std::string_view name) {
-        const auto id = registry.find(name);
-        const auto s = id ? model.latest(*id) : std::nullopt;
-        return s ? s->value : 0.0;
-    };
-    run_until_done(session, 0, [&] {
-        std::string not_good;
-        for (models::SignalId id = 0; id < registry.size(); ++id) {
-            const auto q = model.current_quality(id);
-            if (!q.is_good() && model.latest(id))
-                not_good +=
-                    fmt::format(" {}={}", registry.info(id).name, models::format_quality(q));
-        }
-        const double t = static_cast<double>(session.engine().stats().data_time_ns) * 1e-9;
-        fmt::print(
-            "t={:6.1f}s  speed {:5.1f} km/h  engine {:4.0f} rpm  coolant {:5.1f} degC  "
-            "wheels {:5.1f} {:5.1f} {:5.1f} {:5.1f}  tyre RL {:3.0f} kPa{}{}\n",
-            t, value("vehicle_speed"), value("engine_speed"), value("coolant_temp"),
-            value("wheel_speed_fl"), value("wheel_speed_fr"), value("wheel_speed_rl"),
-            value("wheel_speed_rr"), value("tyre_pressure_rl"), not_good.empty() ? "" : "  |",
-            not_good);
-        std::fflush(stdout);
-    });
-    print_summary(session);
-    return kOk;
+}  // namespace
+
+Command declare_run(CLI::App& fovea) {
+    auto* command = fovea.add_subcommand("run", "run the pipeline without a window");
+    auto o = std::make_shared<RunOptions>();
+    command->add_option("PROJECT", o->project, "the project file (.toml)")->required();
+    command->add_flag("--headless", o->headless, "without a window (the only way this build runs)");
+    command
+        ->add_option("--for", o->for_ns,
+                     "stop after this much data time; on a live project (SocketCAN, Modbus), "
+                     "after this much wall time")
+        ->type_name("DURATION")
+        ->transform(duration_ns("10s, 500ms, 2min", false));
+    command->add_option("--speed", o->speed, "scale simulated buses; max: as fast as possible")
+        ->type_name("X|max")
+        ->transform(speed_factor());
+    command
+        ->add_option("--timeout", o->timeout_ns,
+                     "give up after this much wall time: exit code 1, naming the sources "
+                     "still waiting")
+        ->type_name("DURATION")
+        ->transform(duration_ns("30s, 2min", false));
+    command
+        ->add_option("--samples", o->samples,
+                     "write every ingested sample as CSV (time,signal,value,unit,quality); "
+                     "- for standard output")
+        ->type_name("out.csv");
+    command
+        ->add_option("--alarms", o->alarms,
+                     "write the alarm journal "
+                     "(time,signal,rule,from,to,value,quality,priority,event,note)")
+        ->type_name("out.csv");
+    command
+        ->add_option("--expect-alarms", o->expect_alarms,
+                     "compare the journal with one --alarms wrote before (a regression check "
+                     "of a simulated run): print the lines that differ, exit code 3 when any "
+                     "do")
+        ->type_name("expected.csv");
+    command
+        ->add_option("--record", o->record,
+                     "append every frame of the live CAN buses to candump logs in DIR")
+        ->type_name("DIR");
+    command->footer(
+        "On a live project the sources never finish: --for stops the run after that much wall "
+        "time, and each source that delivered nothing by then is named on standard error. "
+        "Without --for the run goes on until Ctrl-C (or --timeout).\n\n"
+        "examples: fovea run --headless PROJECT --for 10s --samples out.csv --alarms alarms.csv\n"
+        "          fovea run --headless PROJECT --speed max --for 240s --expect-alarms "
+        "alarms.csv\n\n" +
+        std::string(kExitCodes));
+    return {command, [o] { return run(*o); }};
 }
 
 }  // namespace fovea::runtime::app

@@ -79,9 +79,16 @@ models::Expected<Replay, models::Diagnostics> make_replay(
     options.sources_from_logs = true;
     auto created = runtime::Session::create(project, options);
     if (!created) return models::unexpected(std::move(created.error()));
+    return make_replay(std::move(*created), logs, std::move(pacer));
+}
+
+models::Expected<Replay, models::Diagnostics> make_replay(
+    std::unique_ptr<runtime::Session> session_from_logs, const ReplayLogs& logs,
+    std::shared_ptr<adapters::replay::ReplayPacer> pacer) {
     Replay replay;
-    replay.session = std::move(*created);
+    replay.session = std::move(session_from_logs);
     runtime::Session& session = *replay.session;
+    const runtime::Project& project = session.project();
     if (!logs.sample_logs.empty()) {
         auto source = std::make_unique<SampleLogSource>(
             SampleLogConfig{"replay", logs.sample_logs, 0.0, pacer}, session.registry());

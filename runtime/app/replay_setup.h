@@ -43,6 +43,11 @@ struct Replay {
 models::Expected<Replay, models::Diagnostics> make_replay(
     const runtime::Project& project, const ReplayLogs& logs,
     std::shared_ptr<adapters::replay::ReplayPacer> pacer);
+// The same on a session already opened with SessionOptions::sources_from_logs
+// (Session::open), which becomes the replay's.
+models::Expected<Replay, models::Diagnostics> make_replay(
+    std::unique_ptr<runtime::Session> session_from_logs, const ReplayLogs& logs,
+    std::shared_ptr<adapters::replay::ReplayPacer> pacer);
 
 // After the replay: the source's counts as one line ("replayed ..."), and whether it
 // read every line cleanly.

@@ -46,6 +46,70 @@ TEST(Cli, UsageErrorsExitTwo) {
     EXPECT_EQ(fovea("run --headless --bogus " + kDemo).exit_code, 2);
 }
 
+// Every command's help comes from its declaration: usage line, options, exit codes.
+TEST(Cli, EveryCommandHasHelpFromItsDeclaration) {
+    const auto top = fovea("--help");
+    for (const std::string command :
+         {"open", "check", "run", "decode", "sim", "volume", "render", "replay"}) {
+        EXPECT_NE(top.output.find("\n  " + command + " "), std::string::npos)
+            << command << " is listed:\n"
+            << top.output;
+        const auto help = fovea(command + " --help");
+        EXPECT_EQ(help.exit_code, 0) << command;
+        EXPECT_NE(help.output.find("usage: fovea " + command), std::string::npos) << help.output;
+        EXPECT_NE(help.output.find("2  usage errors"), std::string::npos) << help.output;
+    }
+    EXPECT_EQ(fovea("help").output, top.output);
+    const auto render = fovea("render --help");
+    EXPECT_NE(render.output.find("--timeout DURATION"), std::string::npos) << render.output;
+    EXPECT_NE(render.output.find("--size WxH=1920x1080"), std::string::npos) << render.output;
+    EXPECT_NE(render.output.find("T of wall time"), std::string::npos) << render.output;
+}
+
+// Usage errors name the option and say what it takes; all exit with 2.
+TEST(Cli, UsageErrorsNameTheOption) {
+    const std::string out = " --out " + (fs::temp_directory_path() / "never.png").string();
+    const std::pair<std::string, std::string> cases[] = {
+        {"render " + kDemo + " --size 10x10" + out,
+         "fovea render: --size must be WIDTHxHEIGHT, each 64..16384"},
+        {"render " + kDemo + " --at=soon" + out,
+         "fovea render: --at \"soon\" is not a duration (try 75s)"},
+        {"render " + kDemo + " --dpr 9" + out, "fovea render: --dpr must be between 1 and 4"},
+        {"render " + kDemo + " --timeout 0s" + out, "--timeout \"0s\" is not a duration"},
+        {"sim --for 0s" + out, "fovea sim: --for \"0s\" is not a duration (try 180s, 10min)"},
+        {"sim --seed -1" + out, "fovea sim: --seed \"-1\" is not a whole number"},
+        {"replay " + kDemo + " --log x.log --speed 0",
+         "--speed \"0\" must be a factor in (0, 1000]"},
+        {"volume phantom:16 --size 0x4" + out,
+         "fovea volume: --size must be WIDTHxHEIGHT, as in 512x512"},
+        {"volume phantom:16 --threads 0" + out, "--threads must be a number from 1 to 256"},
+        {"volume phantom:16 --threshold 1,warm" + out, "--threshold 'warm' is not a number"},
+        {"run --headless " + kDemo + " --for", "fovea run: --for needs a value"},
+        {"run --headless " + kDemo + " --bogus=1", "fovea run: unknown option --bogus=1"},
+        {"run --headless " + kDemo + " " + kDemo, "unexpected argument"},
+        {"frobnicate", "fovea: unknown command 'frobnicate'"},
+        {"open", "fovea open: PROJECT is required"},
+    };
+    for (const auto& [args, message] : cases) {
+        const auto r = fovea(args);
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find("usage: fovea"), std::string::npos) << r.output;
+    }
+}
+
+// --log takes one value each time: the project after it is the project, not a log.
+TEST(Cli, AListOptionTakesOneValuePerOccurrence) {
+    const fs::path log =
+        fs::temp_directory_path() / ("fovea_cli_" + std::to_string(getpid()) + ".log");
+    ASSERT_EQ(fovea("sim --for 2s --out " + log.string()).exit_code, 0);
+    const auto r = fovea("replay --log " + log.string() + " --log " + log.string() + " " + kDemo +
+                         " --headless --speed max");
+    fs::remove(log);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("fovea: replayed "), std::string::npos) << r.output;
+}
+
 TEST(Cli, CheckAcceptsTheDemoProject) {
     const auto r = fovea("check " + kDemo);
     EXPECT_EQ(r.exit_code, 0) << r.output;

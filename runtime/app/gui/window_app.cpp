@@ -130,12 +130,7 @@ std::unique_ptr<MainWindow> make_main_window(runtime::Session& session) {
 }
 
 int open_window(const std::string& project_path, int argc, char** argv) {
-    auto project = runtime::load_project(project_path);
-    if (!project) {
-        fmt::print(stderr, "{}", project.error().str());
-        return kInputError;
-    }
-    auto created = runtime::Session::create(*project, {});
+    auto created = runtime::Session::open(project_path, {});
     if (!created) {
         fmt::print(stderr, "{}", created.error().str());
         return kInputError;
