@@ -12,11 +12,14 @@ target_sources(can_tests PRIVATE bus_state_test.cpp recorder_test.cpp socketcan_
 # The vcan tests run inside a throwaway qemu VM booting Debian's kernel (the host's has no
 # CAN): run_vm_tests.sh packs fovea, the driver below and can-utils into an initramfs,
 # boots it once, runs every test in that boot and reads the result from the console.
-add_executable(can_vm_tests vm/vcan_frames_test.cpp vm/vcan_bus_test.cpp vm/vcan_decode_test.cpp vm/vm_util.cpp)
+add_executable(can_vm_tests vm/vcan_frames_test.cpp vm/vcan_bus_test.cpp vm/vcan_decode_test.cpp
+  vm/vcan_silent_test.cpp vm/vm_util.cpp)
 target_link_libraries(can_vm_tests PRIVATE fovea::adapters GTest::gtest GTest::gtest_main)
 target_include_directories(can_vm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 fovea_target_defaults(can_vm_tests)
 set_target_properties(can_vm_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+find_package(Qt6 REQUIRED COMPONENTS Core)  # where its platform plugins are, for the VM
+set(FOVEA_QT_PLUGINS ${QT6_INSTALL_PREFIX}/${QT6_INSTALL_PLUGINS})
 add_test(NAME can_vm_tests
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vm/run_vm_tests.sh --work ${CMAKE_CURRENT_BINARY_DIR}/vm
     --bin $<TARGET_FILE:fovea> --bin $<TARGET_FILE:can_vm_tests>
@@ -25,6 +28,9 @@ add_test(NAME can_vm_tests
     --data ${PROJECT_SOURCE_DIR}/tests/data/can/dbc/canboat__canboat.dbc
     --data ${PROJECT_SOURCE_DIR}/tests/data/can/logs/canboat__candumpSample3.txt
     --data ${PROJECT_SOURCE_DIR}/tests/data/can/dbc/cantools__foobar.dbc
+    # fovea render inside the VM (vcan_silent_test.cpp): Qt's offscreen platform and a font.
+    --host ${FOVEA_QT_PLUGINS}/platforms/libqoffscreen.so --host /etc/fonts
+    --host /usr/share/fonts/truetype/dejavu
     -- /fovea/bin/can_vm_tests --gtest_color=no)
 set_tests_properties(can_vm_tests PROPERTIES LABELS vm TIMEOUT 900)
 # The recorder against candump's own way of logging (make bench).

@@ -12,7 +12,7 @@ fovea_add_tsan_test(runtime_tsan_tests
     ${PROJECT_SOURCE_DIR}/models/quality.cpp ${PROJECT_SOURCE_DIR}/models/diagnostic.cpp
   LIBS fmt::fmt)
 
-fovea_add_test(cli_tests SOURCES cli_test.cpp)
+fovea_add_test(cli_tests SOURCES cli_test.cpp cli_live_test.cpp)
 target_compile_definitions(cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests fovea)
 

@@ -3,21 +3,25 @@
 # CAN), with vcan0/vcan1 up, and runs a command there: the vcan tests. Recipe and figures:
 # docs/architecture.md "vcan tests in a VM".
 #
-#   run_vm_tests.sh --work DIR [--bin FILE]... [--data PATH]... [--timeout SECONDS] -- COMMAND...
+#   run_vm_tests.sh --work DIR [--bin FILE]... [--data PATH]... [--host PATH]...
+#                   [--timeout SECONDS] -- COMMAND...
 #
 # --bin files land in /fovea/bin (with every shared library `ldd` lists), --data files
-# and folders in /fovea/data (SRC=DEST puts SRC at /fovea/data/DEST); COMMAND runs in /tmp of the VM with PATH=/fovea/bin:/bin:/usr/bin. The
+# and folders in /fovea/data (SRC=DEST puts SRC at /fovea/data/DEST), --host files and
+# folders at their own path (a Qt plugin with the libraries it loads, fonts, /etc/fonts);
+# COMMAND runs in /tmp of the VM with PATH=/fovea/bin:/bin:/usr/bin. The
 # result is read from the serial console: exit 0 only when the marker line says the
 # command exited 0. Anything else (no marker, a failed command, a qemu error) exits 1
 # and prints the whole console log.
 set -euo pipefail
 
-work=""; timeout_s=600; bins=(); data=()
+work=""; timeout_s=600; bins=(); data=(); hosted=()
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --work) work="$2"; shift 2 ;;
         --bin) bins+=("$2"); shift 2 ;;
         --data) data+=("$2"); shift 2 ;;
+        --host) hosted+=("$2"); shift 2 ;;
         --timeout) timeout_s="$2"; shift 2 ;;
         --) shift; break ;;
         *) echo "run_vm_tests.sh: unknown argument '$1'" >&2; exit 2 ;;
@@ -103,6 +107,12 @@ done
 for b in "${bins[@]}"; do
     [[ -x "$b" ]] || fail "--bin $b is not an executable"
     cp "$b" "$root/fovea/bin/"; copy_libs "$b"
+done
+for h in "${hosted[@]}"; do
+    [[ -e "$h" ]] || fail "--host $h does not exist"
+    mkdir -p "$root$(dirname "$h")"
+    cp -rL "$h" "$root$h"
+    while IFS= read -r -d '' f; do copy_libs "$f"; done < <(find "$h" -name '*.so*' -print0)
 done
 for d in "${data[@]}"; do
     src=${d%%=*}; dest=""
