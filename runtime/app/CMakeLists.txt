@@ -35,6 +35,7 @@ add_library(fovea_app STATIC
   headless_run.cpp
   interrupt_watch.cpp
   replay_setup.cpp
+  run_outputs.cpp
   sample_log_source.cpp
   volume_project.cpp
   board/board_content.cpp

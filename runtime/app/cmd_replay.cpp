@@ -22,7 +22,7 @@
 #include "runtime/app/gui/window_app.h"
 #include "runtime/app/headless_run.h"
 #include "runtime/app/replay_setup.h"
-#include "runtime/sample_csv.h"
+#include "runtime/app/run_outputs.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
@@ -39,45 +39,6 @@ struct ReplayOptions {
     std::string alarms, expect_alarms, samples;
 };
 
-struct Closer {
-    void operator()(std::FILE* f) const {
-        if (f && f != stdout) std::fclose(f);
-    }
-};
-
-// What a headless replay writes, attached to its session before it starts.
-struct ReplayOutputs {
-    std::unique_ptr<JournalFile> journal, checked;
-    std::unique_ptr<std::FILE, Closer> samples_file;
-    std::unique_ptr<runtime::SampleCsvWriter> samples;
-};
-
-models::Expected<ReplayOutputs, models::Diagnostic> attach_outputs(const ReplayOptions& o,
-                                                                   bool check,
-                                                                   runtime::Session& session) {
-    ReplayOutputs out;
-    if (!o.alarms.empty()) {
-        auto opened = JournalFile::open(session, o.alarms);
-        if (!opened) return models::unexpected(opened.error());
-        out.journal = std::move(*opened);
-    }
-    if (check) {
-        auto kept = JournalFile::in_memory(session);
-        if (!kept) return models::unexpected(kept.error());
-        out.checked = std::move(*kept);
-    }
-    if (!o.samples.empty()) {
-        out.samples_file.reset(o.samples == "-" ? stdout : std::fopen(o.samples.c_str(), "wb"));
-        if (!out.samples_file)
-            return models::unexpected(models::Diagnostic{
-                .message = fmt::format("cannot write '{}': {}", o.samples, std::strerror(errno))});
-        out.samples =
-            std::make_unique<runtime::SampleCsvWriter>(session.registry(), out.samples_file.get());
-        session.engine().add_observer(*out.samples);
-    }
-    return out;
-}
-
 int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> opened,
                     const ReplayLogs& logs, const std::optional<ExpectedJournal>& expected) {
     const double speed = o.speed.value_or(1.0);
@@ -91,7 +52,7 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
     Replay& replay = *made;
     fmt::print(stderr, "{}", replay.warnings.str());
     runtime::Session& session = *replay.session;
-    auto outputs = attach_outputs(o, expected.has_value(), session);
+    auto outputs = RunOutputs::attach(session, o.alarms, expected.has_value(), o.samples);
     if (!outputs) {
         print_error("fovea replay", outputs.error());
         return kInputError;
@@ -102,15 +63,7 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
     bool ok = true;
     fmt::print(stderr, "{}", replay_summary(replay, ok));
     print_alarm_summary(session);
-    if (outputs->journal && !outputs->journal->finish()) {
-        fmt::print(stderr, "fovea replay: writing the alarm journal failed: {}\n",
-                   std::strerror(errno));
-        ok = false;
-    }
-    if (outputs->samples && !outputs->samples->flush()) {
-        fmt::print(stderr, "fovea replay: writing the samples failed: {}\n", std::strerror(errno));
-        ok = false;
-    }
+    if (!outputs->finish("fovea replay")) ok = false;
     if (outcome.end == RunEnd::TimedOut) {
         print_timed_out("fovea replay", outcome, o.timeout_ns);
         ok = false;

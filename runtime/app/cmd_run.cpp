@@ -18,8 +18,8 @@
 #include "runtime/app/cli_values.h"
 #include "runtime/app/commands.h"
 #include "runtime/app/headless_run.h"
+#include "runtime/app/run_outputs.h"
 #include "runtime/duration.h"
-#include "runtime/sample_csv.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
@@ -34,13 +34,6 @@ struct RunOptions {
     std::int64_t timeout_ns = 0;
     std::string samples, alarms, expect_alarms, record;
 };
-
-struct FileCloser {
-    void operator()(std::FILE* f) const {
-        if (f && f != stdout) std::fclose(f);
-    }
-};
-using File = std::unique_ptr<std::FILE, FileCloser>;
 
 // What each live CAN bus saw and recorded.
 void print_can_summary(const runtime::Session& session) {
@@ -110,35 +103,10 @@ int run(const RunOptions& o) {
         }))
         fmt::print(stderr, "fovea run: --record: '{}' has no live CAN bus to record\n", o.project);
 
-    File samples_file;
-    std::unique_ptr<runtime::SampleCsvWriter> samples;
-    if (!o.samples.empty()) {
-        samples_file.reset(o.samples == "-" ? stdout : std::fopen(o.samples.c_str(), "wb"));
-        if (!samples_file) {
-            fmt::print(stderr, "fovea run: cannot write '{}': {}\n", o.samples,
-                       std::strerror(errno));
-            return kInputError;
-        }
-        samples =
-            std::make_unique<runtime::SampleCsvWriter>(session.registry(), samples_file.get());
-        session.engine().add_observer(*samples);
-    }
-    std::unique_ptr<JournalFile> journal, checked;
-    if (!o.alarms.empty()) {
-        auto opened = JournalFile::open(session, o.alarms);
-        if (!opened) {
-            print_error("fovea run", opened.error());
-            return kInputError;
-        }
-        journal = std::move(*opened);
-    }
-    if (expected) {
-        auto kept = JournalFile::in_memory(session);
-        if (!kept) {
-            print_error("fovea run", kept.error());
-            return kInputError;
-        }
-        checked = std::move(*kept);
+    auto outputs = RunOutputs::attach(session, o.alarms, expected.has_value(), o.samples);
+    if (!outputs) {
+        print_error("fovea run", outputs.error());
+        return kInputError;
     }
 
     // A simulator at full speed ends by itself; wall time limits paced and live sources.
@@ -151,20 +119,12 @@ int run(const RunOptions& o) {
     print_alarm_summary(session);
     if (outcome.end != RunEnd::TimedOut)  // else the timeout's message names them
         print_silent_sources("fovea run", outcome);
-    if (journal && !journal->finish()) {
-        fmt::print(stderr, "fovea run: writing the alarm journal failed: {}\n",
-                   std::strerror(errno));
-        return kInputError;
-    }
-    if (samples && !samples->flush()) {
-        fmt::print(stderr, "fovea run: writing the samples failed: {}\n", std::strerror(errno));
-        return kInputError;
-    }
+    if (!outputs->finish("fovea run")) return kInputError;
     if (outcome.end == RunEnd::TimedOut) {
         print_timed_out("fovea run", outcome, o.timeout_ns);
         return kInputError;
     }
-    return checked ? check_journal("fovea run", *expected, *checked) : kOk;
+    return outputs->checked ? check_journal("fovea run", *expected, *outputs->checked) : kOk;
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+#pragma once
+// What a headless run or replay writes as it goes: the --alarms journal, the journal kept
+// in memory for --expect-alarms, and the --samples CSV. Attached to the session before
+// it starts, finished after it stopped.
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "models/diagnostic.h"
+#include "models/expected.h"
+#include "runtime/app/alarm_cli.h"
+#include "runtime/sample_csv.h"
+#include "runtime/session.h"
+
+namespace fovea::runtime::app {
+
+struct RunOutputs {
+    struct FileCloser {
+        void operator()(std::FILE* f) const {
+            if (f && f != stdout) std::fclose(f);
+        }
+    };
+
+    std::unique_ptr<JournalFile> journal;  // --alarms
+    std::unique_ptr<JournalFile> checked;  // kept in memory for --expect-alarms
+    std::unique_ptr<std::FILE, FileCloser> samples_file;
+    std::unique_ptr<runtime::SampleCsvWriter> samples;  // --samples
+
+    // Empty paths attach nothing; "-" writes to stdout. Errors: a file that cannot be
+    // written, no memory for the kept journal.
+    static models::Expected<RunOutputs, models::Diagnostic> attach(runtime::Session& session,
+                                                                   const std::string& alarms,
+                                                                   bool keep_journal,
+                                                                   const std::string& samples);
+    // Writes the rest. False, after saying what failed (messages start with `command`),
+    // when a write failed.
+    bool finish(std::string_view command);
+};
+
+}  // namespace fovea::runtime::app
