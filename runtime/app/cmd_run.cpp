@@ -19,7 +19,6 @@
 #include "runtime/app/commands.h"
 #include "runtime/app/headless_run.h"
 #include "runtime/app/run_outputs.h"
-#include "runtime/duration.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {

@@ -15,7 +15,6 @@
 #include "runtime/app/cli.h"
 #include "runtime/app/cli_values.h"
 #include "runtime/app/commands.h"
-#include "runtime/duration.h"
 
 namespace fovea::runtime::app {
 
@@ -99,7 +98,7 @@ Command declare_sim(CLI::App& fovea) {
         ->required();
     command->add_option("--for", o->duration_ns, "how much data time to write")
         ->type_name("DURATION")
-        ->default_str(runtime::format_duration(o->duration_ns))
+        ->default_str(fmt::format("{}s", sim::kCycleSeconds))
         ->transform(duration_ns("180s, 10min", false));
     command->add_option("--seed", o->seed, "the scenario's random seed")
         ->type_name("N")
