@@ -144,6 +144,7 @@ void LogSource::run(models::SampleSink& sink) {
     if (complete) {
         finished_.store(true);
         status_.set_state(LinkState::Finished);
+        announce_finished();
     }
 }
 

@@ -137,6 +137,7 @@ void SampleLogSource::run(models::SampleSink& sink) {
     }
     status_.set_state(LinkState::Finished);
     finished_.store(true);
+    announce_finished();
 }
 
 std::optional<std::int64_t> SampleLogSource::data_time_now() const {

@@ -97,6 +97,7 @@ void SimSource::run_full_speed(models::SampleSink& sink) {
         if (reached_end(until, config_)) {
             finished_.store(true);
             status_.set_state(LinkState::Finished);
+            announce_finished();
             return;
         }
     }
@@ -130,6 +131,7 @@ void SimSource::run_paced(models::SampleSink& sink) {
         if (reached_end(until, config_)) {
             finished_.store(true);
             status_.set_state(LinkState::Finished);
+            announce_finished();
             return;
         }
         timer_->timer.expires_after(kPacingTick);
