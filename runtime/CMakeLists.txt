@@ -13,6 +13,7 @@ add_library(fovea_engine STATIC
   clock.cpp
   doi/doi_engine.cpp
   doi/doi_stage.cpp
+  doi/focus_interest.cpp
   duration.cpp
   engine.cpp
   engine_thread.cpp

@@ -37,7 +37,6 @@
 #include "models/signal_registry.h"
 #include "runtime/alarms/alarm_state.h"
 #include "runtime/alarms/detail/detector.h"
-#include "runtime/alarms/detail/snapshot_slot.h"
 #include "runtime/alarms/journal.h"
 #include "runtime/alarms/kpi.h"
 #include "runtime/alarms/rule.h"
@@ -45,6 +44,7 @@
 #include "runtime/alarms/snapshot.h"
 #include "runtime/engine.h"
 #include "runtime/project.h"
+#include "runtime/snapshot_slot.h"
 
 namespace fovea::runtime::alarms {
 
@@ -170,7 +170,7 @@ class AlarmEngine final : public runtime::EngineObserver {
     mutable std::mutex requests_mutex_;
     std::vector<OperatorCommand> requests_;  // guarded by requests_mutex_
     std::vector<OperatorCommand> draining_;  // engine thread's own
-    detail::SnapshotSlot<AlarmSnapshot> snapshot_;
+    runtime::SnapshotSlot<AlarmSnapshot> snapshot_;
 };
 
 }  // namespace fovea::runtime::alarms

@@ -5,11 +5,6 @@
 
 namespace fovea::runtime::doi {
 
-layouts::FocusArea magic_lens(glm::vec2 pointer, const runtime::DoiSettings& settings) {
-    return {pointer, static_cast<float>(settings.lens_inner_px),
-            static_cast<float>(settings.lens_radius_px)};
-}
-
 using alarms::AlarmState;
 using runtime::AlarmPriority;
 
@@ -96,7 +91,6 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
 
     // Spatial interest of each group: the lens around the pointer, the focus region
     // (region_weight at its centre).
-    const layouts::FocusArea lens = magic_lens({focus.pointer_x, focus.pointer_y}, settings_);
     const bool has_region =
         settings_.region != runtime::DoiSettings::Region::None && focus.viewport_width > 0;
     const layouts::FocusArea region{
@@ -106,14 +100,12 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
                              {focus.viewport_width, focus.viewport_height}),
         0.0f, static_cast<float>(settings_.region_radius_px)};
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-        float spatial = 0.0f;
-        if (g < focus.groups.size() && focus.groups[g].visible) {
+        float spatial = lens_interest(focus, settings_, g);
+        if (has_region && g < focus.groups.size() && focus.groups[g].visible) {
             const auto& r = focus.groups[g];
-            const layouts::Rect rect{r.x, r.y, r.width, r.height};
-            if (focus.pointer_inside) spatial = layouts::interest(lens, rect);
-            if (has_region)
-                spatial = std::max(spatial, static_cast<float>(settings_.region_weight) *
-                                                layouts::interest(region, rect));
+            spatial =
+                std::max(spatial, static_cast<float>(settings_.region_weight) *
+                                      layouts::interest(region, {r.x, r.y, r.width, r.height}));
         }
         spatial_[g] = spatial;
     }
@@ -125,8 +117,9 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
     }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
         float target = spatial_[g];
+        if (shows_pinned(groups_[g].signals, focus.pinned)) target = std::max(target, 1.0f);
         for (models::SignalId s : groups_[g].signals)
-            if (s < alarm_.size()) target = std::max({target, alarm_[s], pin_[s]});
+            if (s < alarm_.size()) target = std::max(target, alarm_[s]);
         group_target_[g] = target;
     }
 

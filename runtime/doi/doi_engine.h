@@ -16,6 +16,7 @@
 //  - region: region_weight at the region's centre, falling smoothly to 0 at
 //    region_radius;
 //  - pin: 1 for a pinned signal (and the groups that show it).
+// (Lens and pins are defined once, in focus_interest.h; ScreenDoi shows them at once.)
 // A signal takes its own alarm and pin interest and the spatial interest of every
 // group that shows it; a group takes its own spatial interest and the alarm and pin
 // interest of its signals. The result is smoothed in time (exponential approach,
@@ -31,41 +32,14 @@
 #include <string>
 #include <vector>
 
-#include "layouts/focus.h"
 #include "models/sample.h"
 #include "runtime/alarms/rule.h"
 #include "runtime/alarms/snapshot.h"
+#include "runtime/doi/focus_interest.h"
+#include "runtime/doi/snapshot.h"
 #include "runtime/project.h"
 
 namespace fovea::runtime::doi {
-
-struct GroupInfo {
-    std::string name;
-    std::vector<models::SignalId> signals;
-};
-
-// Screen state from the GUI: pixels, origin top left.
-struct FocusInput {
-    struct Rect {
-        float x = 0, y = 0, width = 0, height = 0;
-        bool visible = false;
-    };
-    float viewport_width = 0, viewport_height = 0;
-    bool pointer_inside = false;
-    float pointer_x = 0, pointer_y = 0;
-    std::vector<Rect> groups;  // by group index; missing or invisible: no spatial interest
-    std::vector<models::SignalId> pinned;
-};
-
-// The project's magic lens ([doi] lens_inner, lens_radius) around a pointer position.
-layouts::FocusArea magic_lens(glm::vec2 pointer, const runtime::DoiSettings& settings);
-
-struct DoiSnapshot {
-    std::int64_t t_ns = 0;
-    std::uint64_t sequence = 0;
-    std::vector<float> signals;  // by SignalId
-    std::vector<float> groups;   // by group index, in project order
-};
 
 class DoiEngine {
   public:

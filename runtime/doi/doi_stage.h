@@ -15,10 +15,10 @@
 
 #include "models/signal_registry.h"
 #include "runtime/alarms/alarm_engine.h"
-#include "runtime/alarms/detail/snapshot_slot.h"
 #include "runtime/doi/doi_engine.h"
 #include "runtime/engine.h"
 #include "runtime/project.h"
+#include "runtime/snapshot_slot.h"
 
 namespace fovea::runtime::doi {
 
@@ -42,8 +42,8 @@ class DoiStage final : public runtime::EngineObserver {
     const std::int64_t period_ns_;
     bool started_ = false;
     std::int64_t next_step_ = 0;
-    alarms::detail::SnapshotSlot<FocusInput> focus_;
-    alarms::detail::SnapshotSlot<DoiSnapshot> snapshot_;
+    runtime::SnapshotSlot<FocusInput> focus_;
+    runtime::SnapshotSlot<DoiSnapshot> snapshot_;
 };
 
 }  // namespace fovea::runtime::doi

@@ -24,6 +24,7 @@ list(TRANSFORM _alarm_sources PREPEND ${PROJECT_SOURCE_DIR}/runtime/alarms/)
 fovea_add_tsan_test(alarms_tsan_tests
   SOURCES threads_test.cpp ${_alarm_sources}
     ${PROJECT_SOURCE_DIR}/runtime/doi/doi_engine.cpp ${PROJECT_SOURCE_DIR}/runtime/doi/doi_stage.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/doi/focus_interest.cpp
     ${PROJECT_SOURCE_DIR}/runtime/duration.cpp ${PROJECT_SOURCE_DIR}/runtime/sample_csv.cpp
     ${PROJECT_SOURCE_DIR}/models/quality.cpp ${PROJECT_SOURCE_DIR}/models/diagnostic.cpp
     ${PROJECT_SOURCE_DIR}/models/signal_registry.cpp ${PROJECT_SOURCE_DIR}/layouts/focus.cpp

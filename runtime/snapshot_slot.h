@@ -1,16 +1,16 @@
 #pragma once
-// One immutable value handed from a writer thread to reader threads: store() swaps in a
-// new shared_ptr, load() copies the current one. The mutex is held only for the pointer
-// copy (never while the value is built or used), and the old value is released outside
-// it. (libstdc++ 12's std::atomic<std::shared_ptr> works, but ThreadSanitizer cannot see
-// its internal lock and reports races; this is as cheap and checkable.)
-// Thread contract: any thread.
+// One immutable value handed from a writer thread to reader threads (the alarm snapshot,
+// the DOI snapshot, the GUI's focus input): store() swaps in a new shared_ptr, load()
+// copies the current one. The mutex is held only for the pointer copy (never while the
+// value is built or used), and the old value is released outside it. (libstdc++ 12's
+// std::atomic<std::shared_ptr> works, but ThreadSanitizer cannot see its internal lock and reports
+// races; this is as cheap and checkable.) Thread contract: any thread.
 
 #include <memory>
 #include <mutex>
 #include <utility>
 
-namespace fovea::runtime::alarms::detail {
+namespace fovea::runtime {
 
 template <class T>
 class SnapshotSlot {
@@ -34,4 +34,4 @@ class SnapshotSlot {
     std::shared_ptr<const T> value_;
 };
 
-}  // namespace fovea::runtime::alarms::detail
+}  // namespace fovea::runtime

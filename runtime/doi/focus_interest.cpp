@@ -1,0 +1,28 @@
+#include "runtime/doi/focus_interest.h"
+
+#include <algorithm>
+
+namespace fovea::runtime::doi {
+
+layouts::FocusArea magic_lens(glm::vec2 pointer, const runtime::DoiSettings& settings) {
+    return {pointer, static_cast<float>(settings.lens_inner_px),
+            static_cast<float>(settings.lens_radius_px)};
+}
+
+float lens_interest(const FocusInput& focus, const runtime::DoiSettings& settings,
+                    std::size_t group) {
+    if (!focus.pointer_inside || group >= focus.groups.size() || !focus.groups[group].visible)
+        return 0.0f;
+    const auto& r = focus.groups[group];
+    return layouts::interest(magic_lens({focus.pointer_x, focus.pointer_y}, settings),
+                             layouts::Rect{r.x, r.y, r.width, r.height});
+}
+
+bool shows_pinned(std::span<const models::SignalId> group_signals,
+                  std::span<const models::SignalId> pinned) {
+    return std::any_of(group_signals.begin(), group_signals.end(), [&](models::SignalId s) {
+        return std::find(pinned.begin(), pinned.end(), s) != pinned.end();
+    });
+}
+
+}  // namespace fovea::runtime::doi

@@ -1,0 +1,34 @@
+#pragma once
+// What crosses threads around the DOI engine: the screen state the GUI posts
+// (FocusInput: viewport, pointer, where each group is drawn, pins) and the immutable
+// result the engine thread publishes (DoiSnapshot).
+// Plain values: any thread.
+
+#include <cstdint>
+#include <vector>
+
+#include "models/sample.h"
+
+namespace fovea::runtime::doi {
+
+// Screen state from the GUI: pixels, origin top left.
+struct FocusInput {
+    struct Rect {
+        float x = 0, y = 0, width = 0, height = 0;
+        bool visible = false;
+    };
+    float viewport_width = 0, viewport_height = 0;
+    bool pointer_inside = false;
+    float pointer_x = 0, pointer_y = 0;
+    std::vector<Rect> groups;  // by group index; missing or invisible: no spatial interest
+    std::vector<models::SignalId> pinned;
+};
+
+struct DoiSnapshot {
+    std::int64_t t_ns = 0;
+    std::uint64_t sequence = 0;
+    std::vector<float> signals;  // by SignalId
+    std::vector<float> groups;   // by group index, in project order
+};
+
+}  // namespace fovea::runtime::doi
