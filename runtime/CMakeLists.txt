@@ -14,6 +14,7 @@ add_library(fovea_engine STATIC
   doi/doi_engine.cpp
   doi/doi_stage.cpp
   doi/focus_interest.cpp
+  doi/screen_doi.cpp
   duration.cpp
   engine.cpp
   engine_thread.cpp

@@ -5,6 +5,12 @@
 // Thread contract: step() and add_observer() on the engine thread only (or before it
 // starts); sink(), model() readers and stats() from any thread.
 
+#ifdef FOVEA_SESSION_VIEW_ONLY
+// The window's sources are compiled with this: they read a session through
+// runtime/session_view.h, never the engine itself (issue #19).
+#error "widgets read a session through runtime/session_view.h, not through runtime/engine.h"
+#endif
+
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -15,6 +21,7 @@
 #include "models/process_model.h"
 #include "models/sample.h"
 #include "models/signal_registry.h"
+#include "runtime/engine_stats.h"
 #include "runtime/ingest_queue.h"
 
 namespace fovea::runtime {
@@ -41,15 +48,6 @@ class EngineObserver {
     }
     // Data time reached t_ns (a tick boundary, or `now` of a step).
     virtual void on_time(std::int64_t t_ns) { (void)t_ns; }
-};
-
-struct EngineStats {
-    IngestStats ingest;
-    std::uint64_t appended = 0;
-    std::uint64_t unknown_signal = 0;  // an adapter bug: the id is not registered
-    std::uint64_t out_of_order = 0;    // older than the signal's newest sample
-    std::uint64_t steps = 0;
-    std::int64_t data_time_ns = 0;
 };
 
 class Engine {

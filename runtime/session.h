@@ -1,7 +1,9 @@
 #pragma once
 // A running project: the signal registry built from its sources and declarations, the
-// sources themselves, the engine and its thread. What `fovea run` and the window share.
-// Thread contract: create/start/stop from one (the owning) thread.
+// sources themselves, the engine and its thread. What `fovea run` and the window share;
+// the window sees it only as a SessionView (runtime/session_view.h).
+// Thread contract: create/start/stop from one (the owning) thread; the SessionView
+// members from any thread.
 
 #include <memory>
 #include <optional>
@@ -17,6 +19,7 @@
 #include "runtime/engine.h"
 #include "runtime/engine_thread.h"
 #include "runtime/project.h"
+#include "runtime/session_view.h"
 
 namespace fovea::runtime {
 
@@ -31,22 +34,40 @@ struct SessionOptions {
     bool sources_from_logs = false;
 };
 
-class Session {
+class Session final : public SessionView {
   public:
     // Builds the registry and the sources and checks every signal the project names.
     // Nothing is started; a failed create() leaves nothing behind.
     static models::Expected<std::unique_ptr<Session>, models::Diagnostics> create(
         const Project& project, const SessionOptions& options);
-    ~Session();
+    ~Session() override;
 
-    const Project& project() const { return project_; }
-    const models::SignalRegistry& registry() const { return registry_; }
+    const Project& project() const override { return project_; }
+    const models::SignalRegistry& registry() const override { return registry_; }
     Engine& engine() { return *engine_; }
     const Clock& clock() const { return *clock_; }
     const std::vector<std::unique_ptr<adapters::Source>>& sources() const { return sources_; }
     // The alarm engine and the DOI stage, engine observers from create() on.
     alarms::AlarmEngine& alarms() { return *alarms_; }
     doi::DoiStage& doi() { return *doi_; }
+    // SessionView: what the window reads, and its commands (to the alarm engine and the
+    // DOI stage).
+    const std::vector<alarms::Rule>& alarm_rules() const override { return alarms_->rules(); }
+    std::size_t source_count() const override { return sources_.size(); }
+    const adapters::Source& source(std::size_t index) const override { return *sources_[index]; }
+    const models::ProcessModel& model() const override { return engine_->model(); }
+    std::shared_ptr<const alarms::AlarmSnapshot> alarm_snapshot() const override {
+        return alarms_->snapshot();
+    }
+    std::shared_ptr<const doi::DoiSnapshot> doi_snapshot() const override {
+        return doi_->snapshot();
+    }
+    EngineStats engine_stats() const override { return engine_->stats(); }
+    void request(alarms::OperatorCommand command) override { alarms_->request(std::move(command)); }
+    void set_focus(std::shared_ptr<const doi::FocusInput> focus) override {
+        doi_->set_focus(std::move(focus));
+    }
+
     // Before start() only (a replay's log sources).
     void add_source(std::unique_ptr<adapters::Source> source);
 

@@ -6,7 +6,7 @@
 // signal under the pointer (for the DOI's pointer focus) and clicks, notes operator
 // activity for auto-focus itself, and offers "Calibrate blur..." in its context menu
 // (the result is announced by calibrationChanged(); store it with save_calibration()).
-// GUI thread only; the model must outlive the dock.
+// GUI thread only; the model must outlive the dock (or its replacement by set_model()).
 
 #include <cstdint>
 #include <span>
@@ -29,6 +29,8 @@ class OverviewDock : public QWidget {
     // Renders at the panel's size; does nothing while the dock is hidden.
     void tick(std::span<const float> doi, std::int64_t data_now_ns, std::int64_t display_now_ns);
 
+    // Another model to show (the model must outlive the dock, or the next call).
+    void set_model(const models::ProcessModel& model) { overview_.set_model(model); }
     void set_settings(const SdofSettings& settings) { overview_.set_settings(settings); }
     void set_calibration(const Calibration& calibration) { overview_.set_calibration(calibration); }
     Calibration calibration() const { return overview_.calibration(); }

@@ -14,7 +14,7 @@ constexpr std::size_t kCompactAfter = 4096;
 
 SignalOverview::SignalOverview(const models::ProcessModel& model, const SdofSettings& settings,
                                const Calibration& calibration)
-    : model_(model),
+    : model_(&model),
       settings_(settings),
       calibration_(calibration),
       dof_(depth_of_field_config(settings, calibration)),
@@ -29,13 +29,18 @@ void SignalOverview::set_settings(const SdofSettings& settings) {
     dof_.set_config(depth_of_field_config(settings_, calibration_));
 }
 
+void SignalOverview::set_model(const models::ProcessModel& model) {
+    model_ = &model;
+    read_until_ns_.reset();  // the next update reads every window afresh
+}
+
 void SignalOverview::set_calibration(const Calibration& calibration) {
     calibration_ = calibration;
     dof_.set_config(depth_of_field_config(settings_, calibration_));
 }
 
 void SignalOverview::read_model(std::int64_t now) {
-    const std::size_t n = model_.size();
+    const std::size_t n = model_->size();
     const std::int64_t window = std::max<std::int64_t>(1, settings_.window_ns);
     const std::int64_t from = now - window;
     const bool reread = !read_until_ns_ || now < *read_until_ns_ || window != read_window_ns_ ||
@@ -43,7 +48,7 @@ void SignalOverview::read_model(std::int64_t now) {
     windows_.resize(n);
     for (models::SignalId id = 0; id < n; ++id) {
         Window& w = windows_[id];
-        const auto& history = model_.history(id);
+        const auto& history = model_->history(id);
         if (reread) {
             w.begin = 0;
             const auto got = history.read_window(from, now, w.samples);
@@ -73,7 +78,7 @@ void SignalOverview::read_model(std::int64_t now) {
 }
 
 void SignalOverview::make_tiles(std::span<const float> doi) {
-    const auto& registry = model_.registry();
+    const auto& registry = model_->registry();
     const std::size_t n = windows_.size();
     tiles_.resize(n);
     relevance_.resize(n);
@@ -89,7 +94,7 @@ void SignalOverview::make_tiles(std::span<const float> doi) {
                       .min = info.min,
                       .max = info.max,
                       .history = std::span(w.samples).subspan(w.begin),
-                      .quality = model_.current_quality(id),
+                      .quality = model_->current_quality(id),
                       .relevance = r};
     }
 }

@@ -37,6 +37,9 @@ class SignalOverview {
     SignalOverview(const models::ProcessModel& model, const SdofSettings& settings,
                    const Calibration& calibration = {});
 
+    // Reads `model` from the next update on (every window read afresh): a replay's new
+    // session behind the same window.
+    void set_model(const models::ProcessModel& model);
     // Both take effect at the next update, blur changes animated.
     void set_settings(const SdofSettings& settings);
     void set_calibration(const Calibration& calibration);
@@ -76,7 +79,7 @@ class SignalOverview {
     void make_tiles(std::span<const float> doi);
     OverviewOptions options(std::int64_t data_now_ns, QSize size) const;
 
-    const models::ProcessModel& model_;
+    const models::ProcessModel* model_;
     SdofSettings settings_;
     Calibration calibration_;
     DepthOfField dof_;

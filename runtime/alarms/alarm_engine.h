@@ -21,6 +21,13 @@
 //    a small queue under its own mutex; the engine drains it at its next tick, so the
 //    GUI never waits for the engine and the engine never waits for the GUI.
 
+#ifdef FOVEA_SESSION_VIEW_ONLY
+// The window's sources are compiled with this: they read a session through
+// runtime/session_view.h, never the alarm engine itself (issue #19).
+#error \
+    "widgets read a session through runtime/session_view.h, not through runtime/alarms/alarm_engine.h"
+#endif
+
 #include <array>
 #include <cstdint>
 #include <memory>

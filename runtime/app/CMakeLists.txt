@@ -16,6 +16,9 @@ set_target_properties(fovea_alarm_ui PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_alarm_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_alarm_ui PUBLIC fovea::engine Qt6::Widgets)
 target_compile_definitions(fovea_alarm_ui PUBLIC QT_NO_KEYWORDS)
+# Widgets see a session only through runtime/session_view.h: under this definition
+# runtime/engine.h and runtime/alarms/alarm_engine.h stop the build with an #error.
+target_compile_definitions(fovea_alarm_ui PRIVATE FOVEA_SESSION_VIEW_ONLY)
 fovea_target_defaults(fovea_alarm_ui)
 
 add_library(fovea_app STATIC
@@ -41,7 +44,21 @@ add_library(fovea_app STATIC
   gui/replay_window.cpp
   gui/signal_table.cpp
   gui/window_app.cpp
+  gui/window_setup.cpp
 )
+# The widgets and the window's set-up, as for fovea_alarm_ui. Not here: the places that
+# own sessions (gui/window_app.cpp's open_window(), gui/replay_window.cpp's controller,
+# the commands).
+set_source_files_properties(
+  board/board_content.cpp
+  board/board_inputs.cpp
+  board/board_painter.cpp
+  board/board_view.cpp
+  gui/main_window.cpp
+  gui/replay_timeline.cpp
+  gui/signal_table.cpp
+  gui/window_setup.cpp
+  PROPERTIES COMPILE_DEFINITIONS FOVEA_SESSION_VIEW_ONLY)
 set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_app PUBLIC fovea_alarm_ui fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)

@@ -224,8 +224,7 @@ int cmd_render(std::span<char* const> args, char** argv) {
         fmt::print(stderr, "{}", content.error().str());
         return kInputError;
     }
-    board::BoardView view(session.project(), std::move(*content),
-                          {&session.engine().model(), &session.alarms(), &session.doi()});
+    board::BoardView view(session, std::move(*content));
     const QImage image = view.render_still(*size, dpr, session.engine().data_time());
     if (!image.save(QString::fromStdString(*out), "PNG")) {
         fmt::print(stderr, "fovea render: cannot write '{}'\n", *out);

@@ -73,8 +73,7 @@ class DemoAlarms {
         session_->start();
         while (!session_->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
         session_->stop();  // everything delivered is processed; the engine is ours now
-        feed_ = std::make_unique<AlarmFeed>(session_->alarms(), session_->registry(),
-                                            session_->project().alarm_settings);
+        feed_ = std::make_unique<AlarmFeed>(*session_);
         feed_->set_operator_name("tester");
         feed_->update(data_time());
     }

@@ -1,7 +1,8 @@
 // The replay window on a log of the demo scenario (`fovea sim --out`): the timeline's
 // span and alarm marks are the golden journal's; pause holds data time; the next-alarm
-// jump shows that alarm; a seek back starts over in a new window whose alarms are those
-// of the earlier time; a looping replay starts over at its end.
+// jump shows that alarm; a seek back starts over in a new session, behind the same
+// window, whose alarms are those of the earlier time; a looping replay starts over at
+// its end.
 
 #include <gtest/gtest.h>
 
@@ -9,17 +10,22 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QDockWidget>
 #include <QSignalSpy>
 #include <QTest>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
+#include "runtime/app/board/board_view.h"
+#include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/palette.h"
 #include "runtime/app/gui/replay_timeline.h"
 #include "runtime/app/gui/replay_window.h"
+#include "runtime/app/gui/signal_table.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
 #include "tests/support/command.h"
@@ -104,6 +110,15 @@ class ReplayWindow : public ::testing::Test {
                                  : runtime::alarms::AlarmState::Normal;
     }
 
+    // The alarm list of the window shows the alarm (in the state group it opens with:
+    // those that need attention).
+    bool listed(const QString& alarm) {
+        const AlarmFilter& rows = controller->window().alarm_list().filter();
+        for (int row = 0; row < rows.rowCount(); ++row)
+            if (rows.index(row, AlarmTableModel::Alarm).data().toString() == alarm) return true;
+        return false;
+    }
+
     static fs::path dir_;
     std::unique_ptr<ReplayController> controller;
 };
@@ -151,16 +166,25 @@ TEST_F(ReplayWindow, NextAlarmJumpsToItAndShowsIt) {
         QString::fromStdString((out / "replay_window.png").string())));
 }
 
-TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
+TEST_F(ReplayWindow, SeekingBackSwapsTheSessionBehindTheSameWindowWithTheAlarmsOfThatTime) {
     controller->set_playing(false);
     controller->seek(100 * kS);
     ASSERT_TRUE(wait_until([&] { return controller->position() >= 100 * kS - kS / 10; }));
     EXPECT_EQ(state_of("CoolantHigh"), runtime::alarms::AlarmState::Unacknowledged);
+    QTest::qWait(100);  // display ticks
+    ASSERT_TRUE(listed("CoolantHigh"));
     const MainWindow* before = &controller->window();
-    QSignalSpy replaced(controller.get(), &ReplayController::window_replaced);
+    const board::BoardView* board_before = &controller->window().board();
+    const QList<QDockWidget*> docks_before = controller->window().findChildren<QDockWidget*>();
+    const runtime::Session* session_before = &controller->session();
+    QSignalSpy replaced(controller.get(), &ReplayController::session_replaced);
     controller->seek(60 * kS);
     ASSERT_TRUE(replaced.wait(10'000));
-    EXPECT_NE(&controller->window(), before);
+    EXPECT_EQ(&controller->window(), before) << "the same window";
+    EXPECT_EQ(&controller->window().board(), board_before);
+    EXPECT_EQ(controller->window().findChildren<QDockWidget*>(), docks_before);
+    EXPECT_NE(&controller->session(), session_before) << "a new session behind it";
+    EXPECT_EQ(&controller->window().session(), &controller->session());
     EXPECT_TRUE(controller->window().isVisible());
     ASSERT_TRUE(wait_until([&] { return controller->position() >= 60 * kS - kS / 10; }));
     EXPECT_LT(controller->position(), 61 * kS);
@@ -168,31 +192,49 @@ TEST_F(ReplayWindow, SeekingBackStartsOverInANewWindowWithTheAlarmsOfThatTime) {
         << "raised at 54 s";
     EXPECT_EQ(state_of("CoolantHigh"), runtime::alarms::AlarmState::Normal)
         << "not raised until 83.6 s";
-    EXPECT_TRUE(controller->timeline().isVisible()) << "the timeline moved to the new window";
+    EXPECT_TRUE(controller->timeline().isVisible()) << "the timeline stays under the board";
+    // The window shows the new session: its alarm list has the tyre, not the coolant.
+    QTest::qWait(100);  // display ticks
+    EXPECT_TRUE(listed("TyrePressureLowRL"));
+    EXPECT_FALSE(listed("CoolantHigh")) << "the list reads the new session";
 }
 
-TEST_F(ReplayWindow, ANewWindowAfterASeekBackKeepsPinsBlurAndTheOverlay) {
+TEST_F(ReplayWindow, ASeekBackKeepsPinsBlurOverlayAndCameraAndThePinsReachTheNewSession) {
     controller->set_playing(false);
     controller->seek(100 * kS);
     ASSERT_TRUE(wait_until([&] { return controller->position() >= 100 * kS - kS / 10; }));
-    MainWindow::OperatorState set;
-    set.pins = {models::SignalId{2}, models::SignalId{5}};
-    set.context_blur = true;
-    set.debug_overlay = true;
-    controller->window().take_over(set);
-    QSignalSpy replaced(controller.get(), &ReplayController::window_replaced);
+    MainWindow& window = controller->window();
+    window.signal_browser().table().set_pinned(models::SignalId{2}, true);
+    window.signal_browser().table().set_pinned(models::SignalId{5}, true);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    QTest::keyClick(&window, Qt::Key_F9);   // blur the context
+    QTest::keyClick(&window, Qt::Key_F12);  // the debug overlay
+    ASSERT_TRUE(window.board().context_blur());
+    ASSERT_TRUE(window.board().debug_overlay());
+    window.board().camera().orbit(20.0f, 10.0f);
+    const float azimuth = window.board().camera().azimuth_deg;
+    QSignalSpy replaced(controller.get(), &ReplayController::session_replaced);
     controller->seek(60 * kS);
     ASSERT_TRUE(replaced.wait(10'000));
-    const MainWindow::OperatorState kept = controller->window().operator_state();
-    EXPECT_EQ(kept.pins, set.pins);
-    EXPECT_TRUE(kept.context_blur);
-    EXPECT_TRUE(kept.debug_overlay);
-    EXPECT_FALSE(kept.control_room);
+    EXPECT_EQ(window.signal_browser().table().pins(),
+              (std::set<models::SignalId>{models::SignalId{2}, models::SignalId{5}}));
+    EXPECT_TRUE(window.board().context_blur());
+    EXPECT_TRUE(window.board().debug_overlay());
+    EXPECT_FALSE(window.control_room_mode());
+    EXPECT_FLOAT_EQ(window.board().camera().azimuth_deg, azimuth);
+    // The board posts its pins to the new session's DOI stage, which steps while the
+    // replay rushes to 60 s: the pinned signals are in full focus there.
+    ASSERT_TRUE(wait_until([&] { return controller->position() >= 60 * kS - kS / 10; }));
+    const auto doi = controller->session().doi_snapshot();
+    ASSERT_TRUE(doi);
+    ASSERT_GT(doi->signals.size(), 5u);
+    EXPECT_FLOAT_EQ(doi->signals[2], 1.0f);
+    EXPECT_FLOAT_EQ(doi->signals[5], 1.0f);
 }
 
 TEST_F(ReplayWindow, ALoopingReplayStartsOverAtItsEnd) {
     controller->timeline().findChild<QCheckBox*>()->setChecked(true);
-    QSignalSpy replaced(controller.get(), &ReplayController::window_replaced);
+    QSignalSpy replaced(controller.get(), &ReplayController::session_replaced);
     controller->set_speed(10.0);
     controller->seek(controller->log_end() - kS);  // a tenth of a second from the end
     ASSERT_TRUE(replaced.wait(20'000)) << "no restart at the end";

@@ -52,10 +52,7 @@ struct LiveDemo {
             for (std::size_t level = 0; level < g.tree->level_count(); ++level)
                 for (auto& instrument : g.tree->instruments(level))
                     instrument.set_static_cache(static_cache);
-        view = std::make_unique<runtime::app::board::BoardView>(
-            session->project(), std::move(content),
-            runtime::app::board::BoardFeeds{&session->engine().model(), &session->alarms(),
-                                            &session->doi()});
+        view = std::make_unique<runtime::app::board::BoardView>(*session, std::move(content));
         view->resize(kSize);
         session->start();
         // Into the scenario, so alarms put groups at their finer levels.

@@ -22,7 +22,7 @@
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/palette.h"
 #include "runtime/app/gui/signal_table.h"
-#include "runtime/app/gui/window_app.h"
+#include "runtime/app/gui/window_setup.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
 #include "tests/support/qt_application.h"
@@ -70,8 +70,7 @@ std::unique_ptr<BoardView> board_for(runtime::Session& s) {
     application();
     auto content = build_board_content(s.project(), s.registry());
     if (!content) throw std::runtime_error(content.error().str());
-    return std::make_unique<BoardView>(s.project(), std::move(*content),
-                                       BoardFeeds{&s.engine().model(), &s.alarms(), &s.doi()});
+    return std::make_unique<BoardView>(s, std::move(*content));
 }
 
 std::size_t group_index(const BoardView& view, std::string_view name) {

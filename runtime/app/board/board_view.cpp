@@ -24,6 +24,12 @@ layouts::BoardConfig board_config(const runtime::LayoutConfig& c) {
     return config;
 }
 
+std::vector<runtime::doi::GroupInfo> doi_groups(const BoardContent& content) {
+    std::vector<runtime::doi::GroupInfo> groups;
+    for (const auto& g : content.groups) groups.push_back({g.name, g.signals});
+    return groups;
+}
+
 glm::vec2 to_vec(QSizeF s) {
     return {static_cast<float>(s.width()), static_cast<float>(s.height())};
 }
@@ -34,14 +40,13 @@ constexpr float kZoomStep = 0.9f;
 
 }  // namespace
 
-BoardView::BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds,
-                     QWidget* parent)
+BoardView::BoardView(runtime::SessionView& session, BoardContent content, QWidget* parent)
     : QWidget(parent),
-      project_(project),
+      session_(&session),
       content_(std::move(content)),
-      feeds_(feeds),
       inputs_(content_),
-      layout_(board_config(project.layout)) {
+      screen_doi_(session.project().doi, doi_groups(content_)),
+      layout_(board_config(session.project().layout)) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
@@ -49,14 +54,13 @@ BoardView::BoardView(const runtime::Project& project, BoardContent content, Boar
     const std::size_t n = content_.groups.size();
     for (const auto& g : content_.groups)
         groups_.push_back({g.name, 0.0f, g.level_sizes, g.anchor});
-    doi_.assign(n, 0.0f);
     pinned_groups_.assign(n, 0);
     shown_level_.assign(n, -1);
     transitions_.assign(n, {});
     transition_start_ms_.assign(n, 0);
     clock_.start();
     blur_ = std::make_unique<instruments::sdof::BoardBlur>(
-        instruments::sdof::settings_from_project(project.sdof));
+        instruments::sdof::settings_from_project(session.project().sdof));
     reset_camera();
 }
 
@@ -74,7 +78,7 @@ bool BoardView::context_blur() const {
 }
 
 void BoardView::reset_camera() {
-    const auto& c = project_.camera;
+    const auto& c = session_->project().camera;
     camera_ = {};
     camera_.azimuth_deg = static_cast<float>(c.azimuth_deg);
     camera_.elevation_deg = static_cast<float>(c.elevation_deg);
@@ -92,50 +96,31 @@ void BoardView::reset_camera() {
 }
 
 void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
-    pinned_signals_ = pinned;
-    for (std::size_t g = 0; g < content_.groups.size(); ++g) {
-        const auto& s = content_.groups[g].signals;
-        pinned_groups_[g] =
-            std::any_of(s.begin(), s.end(), [&](auto id) { return pinned.contains(id); });
-    }
+    pinned_signals_.assign(pinned.begin(), pinned.end());
+    for (std::size_t g = 0; g < content_.groups.size(); ++g)
+        pinned_groups_[g] = runtime::doi::shows_pinned(content_.groups[g].signals, pinned_signals_);
 }
 
 std::optional<layouts::FocusArea> BoardView::lens() const {
     if (!pointer_) return std::nullopt;
-    return doi::magic_lens({static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
-                           project_.doi);
+    return runtime::doi::magic_lens(
+        {static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
+        session_->project().doi);
 }
 
-void BoardView::compute_doi() {
-    const auto stage = feeds_.doi ? feeds_.doi->snapshot() : nullptr;
-    const auto& previous = layout_.frame();
-    const auto area = lens();
-    for (std::size_t g = 0; g < groups_.size(); ++g) {
-        float d = stage && g < stage->groups.size() ? stage->groups[g] : 0.0f;
-        if (pinned_groups_[g]) d = 1.0f;
-        // The lens measured here too, against last frame's rectangle, so hovering
-        // raises interest at once even when the data (and so the DOI stage) stands still.
-        if (area && g < previous.instruments.size())
-            d = std::max(d, layouts::interest(*area, previous.instruments[g].rect));
-        doi_[g] = std::clamp(d, 0.0f, 1.0f);
-        groups_[g].doi = doi_[g];
-    }
-}
-
-void BoardView::post_focus(glm::vec2 screen) {
-    if (!feeds_.doi) return;
-    auto focus = std::make_shared<doi::FocusInput>();
-    focus->viewport_width = screen.x;
-    focus->viewport_height = screen.y;
-    focus->pointer_inside = pointer_.has_value();
+runtime::doi::FocusInput BoardView::focus_input(glm::vec2 screen) const {
+    runtime::doi::FocusInput focus;
+    focus.viewport_width = screen.x;
+    focus.viewport_height = screen.y;
+    focus.pointer_inside = pointer_.has_value();
     if (pointer_) {
-        focus->pointer_x = static_cast<float>(pointer_->x());
-        focus->pointer_y = static_cast<float>(pointer_->y());
+        focus.pointer_x = static_cast<float>(pointer_->x());
+        focus.pointer_y = static_cast<float>(pointer_->y());
     }
     for (const auto& placed : layout_.frame().instruments)
-        focus->groups.push_back({placed.rect.x, placed.rect.y, placed.rect.w, placed.rect.h, true});
-    focus->pinned.assign(pinned_signals_.begin(), pinned_signals_.end());
-    feeds_.doi->set_focus(std::move(focus));
+        focus.groups.push_back({placed.rect.x, placed.rect.y, placed.rect.w, placed.rect.h, true});
+    focus.pinned = pinned_signals_;
+    return focus;
 }
 
 void BoardView::update_transitions() {
@@ -168,17 +153,16 @@ void BoardView::tick(std::int64_t now_ns) {
         average(timing_.fps, 1000.0 / static_cast<double>(now_ms - last_tick_ms_));
     last_tick_ms_ = now_ms;
     const glm::vec2 screen = to_vec(size());
-    if (feeds_.model) {
-        const auto alarms = feeds_.alarms ? feeds_.alarms->snapshot() : nullptr;
-        const std::span<const alarms::Rule> rules =
-            feeds_.alarms ? std::span<const alarms::Rule>(feeds_.alarms->rules())
-                          : std::span<const alarms::Rule>();
-        inputs_.gather(*feeds_.model, alarms.get(), rules, now_ns);
-    }
-    compute_doi();
+    const auto alarms = session_->alarm_snapshot();
+    inputs_.gather(session_->model(), alarms.get(), session_->alarm_rules(), now_ns);
+    // The lens is measured against last frame's rectangles, so hovering raises interest
+    // at once even when the data (and so the DOI stage) stands still.
+    const auto stage = session_->doi_snapshot();
+    screen_doi_.update(stage.get(), focus_input(screen));
+    for (std::size_t g = 0; g < groups_.size(); ++g) groups_[g].doi = screen_doi_.group(g);
     layout_.update(groups_, camera_, screen);
     update_transitions();
-    post_focus(screen);
+    session_->set_focus(std::make_shared<const runtime::doi::FocusInput>(focus_input(screen)));
     average(timing_.tick_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     update();
 }

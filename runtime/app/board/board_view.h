@@ -1,10 +1,11 @@
 #pragma once
 // The board: the 3D model with its instruments placed by the focus+context layout.
-// Each display tick gathers the newest values, takes the degree of interest (alarms
-// from the DOI stage, combined with max with the pointer's magic lens and pins seen
-// here, so hovering works even while a replay is paused), lets BoardLayout choose
-// levels and positions, starts level transitions (300 ms), and schedules a repaint;
-// paintEvent only draws what tick() prepared.
+// Each display tick gathers the newest values from the session's view, takes the
+// degree of interest from ScreenDoi (the DOI stage's, raised at once by the pointer's
+// magic lens and the pins, so hovering works even while a replay is paused), posts the
+// screen state (pointer, rectangles, pins) back to the DOI stage as a command, lets
+// BoardLayout choose levels and positions, starts level transitions (300 ms), and
+// schedules a repaint; paintEvent only draws what tick() prepared.
 // Interaction: drag to orbit, wheel or +/- to zoom, arrow keys to orbit, P to switch
 // perspective/orthographic, Home to reset the view, click an instrument to pin it.
 // Thread contract: GUI thread only.
@@ -20,14 +21,13 @@
 
 #include "layouts/board_layout.h"
 #include "layouts/focus.h"
-#include "models/process_model.h"
 #include "models/scene/camera.h"
-#include "runtime/alarms/alarm_engine.h"
 #include "runtime/app/board/board_content.h"
 #include "runtime/app/board/board_inputs.h"
 #include "runtime/app/board/board_painter.h"
-#include "runtime/doi/doi_stage.h"
-#include "runtime/project.h"
+#include "runtime/doi/screen_doi.h"
+#include "runtime/doi/snapshot.h"
+#include "runtime/session_view.h"
 
 namespace fovea::instruments::sdof {
 class BoardBlur;
@@ -35,21 +35,18 @@ class BoardBlur;
 
 namespace fovea::runtime::app::board {
 
-// Where the board reads from. The alarm engine and DOI stage may be absent.
-struct BoardFeeds {
-    const models::ProcessModel* model = nullptr;
-    const alarms::AlarmEngine* alarms = nullptr;
-    doi::DoiStage* doi = nullptr;
-};
-
 class BoardView final : public QWidget {
     Q_OBJECT
   public:
     static constexpr int kTransitionMs = 300;
 
-    BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds,
-              QWidget* parent = nullptr);
+    // `content` is built from the session's project and registry.
+    BoardView(runtime::SessionView& session, BoardContent content, QWidget* parent = nullptr);
     ~BoardView() override;
+
+    // Reads and commands `session` from the next tick on: another session of the same
+    // project (a replay's seek back), so content, camera, layout and pins stay.
+    void set_session(runtime::SessionView& session) { session_ = &session; }
 
     // The display tick: inputs at data time `now_ns`, interest, layout, transitions.
     void tick(std::int64_t now_ns);
@@ -65,7 +62,7 @@ class BoardView final : public QWidget {
     const BoardContent& content() const { return content_; }
     // The groups as the layout saw them in the last tick (names, DOI, sizes, anchors).
     std::span<const layouts::BoardGroup> layout_groups() const { return groups_; }
-    float group_doi(std::size_t group) const { return group < doi_.size() ? doi_[group] : 0.0f; }
+    float group_doi(std::size_t group) const { return screen_doi_.group(group); }
     bool group_pinned(std::size_t group) const {
         return group < pinned_groups_.size() && pinned_groups_[group];
     }
@@ -105,28 +102,28 @@ class BoardView final : public QWidget {
     void leaveEvent(QEvent* event) override;
 
   private:
-    void compute_doi();
-    void post_focus(glm::vec2 screen);
+    // Pointer, pins and where each group is now: what the DOI takes from the screen.
+    doi::FocusInput focus_input(glm::vec2 screen) const;
     void update_transitions();
     std::optional<layouts::FocusArea> lens() const;  // the pointer's, when it is over the board
+    void paint_debug_overlay(QPainter& painter) const;
 
-    const runtime::Project& project_;
+    runtime::SessionView* session_;
     BoardContent content_;
-    BoardFeeds feeds_;
     BoardInputs inputs_;
+    doi::ScreenDoi screen_doi_;
     models::scene::OrbitCamera camera_;
     layouts::BoardLayout layout_;
     std::vector<layouts::BoardGroup> groups_;
-    std::vector<float> doi_;
     std::vector<char> pinned_groups_;
-    std::set<models::SignalId> pinned_signals_;
+    std::vector<models::SignalId> pinned_signals_;  // sorted
     std::vector<int> shown_level_;
     std::vector<LevelTransition> transitions_;
     std::vector<qint64> transition_start_ms_;
     QElapsedTimer clock_;  // presentation time for animations only, never data time
+
     std::unique_ptr<instruments::sdof::BoardBlur> blur_;
     QImage frame_image_;  // the frame, when instruments are blurred (composited in an image)
-    void paint_debug_overlay(QPainter& painter) const;
 
     Timing timing_;
     bool debug_overlay_ = false;

@@ -14,30 +14,43 @@ std::uint64_t processed(const alarms::AlarmSnapshot& s) {
 
 }  // namespace
 
-AlarmFeed::AlarmFeed(alarms::AlarmEngine& engine, const models::SignalRegistry& registry,
-                     const runtime::AlarmSettings& settings, QObject* parent)
-    : QObject(parent), engine_(engine), registry_(registry), settings_(settings) {
+AlarmFeed::AlarmFeed(runtime::SessionView& session, QObject* parent)
+    : QObject(parent), session_(&session) {
     const QString user = qEnvironmentVariable("USER");
     operator_ = user.isEmpty() ? QStringLiteral("operator") : user;
-    snapshot_ = engine_.snapshot();
+    take_first_snapshot();
+}
+
+void AlarmFeed::set_session(runtime::SessionView& session) {
+    session_ = &session;
+    pending_.clear();
+    take_first_snapshot();
+    new_session_ = true;  // the widgets redraw at the next update even if nothing changes
+}
+
+void AlarmFeed::take_first_snapshot() {
+    snapshot_ = session_->alarm_snapshot();
     if (!snapshot_) {  // the engine publishes when it is made; stay safe without one
         auto empty = std::make_shared<alarms::AlarmSnapshot>();
-        empty->alarms.resize(engine_.rules().size());
+        empty->alarms.resize(rules().size());
         snapshot_ = std::move(empty);
     }
+    // Tickets count from here: what this session processed before is not ours.
+    sent_at_start_ = sent_;
     processed_at_start_ = processed(*snapshot_);
     now_ns_ = snapshot_->t_ns;
 }
 
 void AlarmFeed::update(std::int64_t data_time_ns) {
-    auto latest = engine_.snapshot();
-    changed_ = latest && latest != snapshot_;
-    if (changed_) snapshot_ = std::move(latest);
+    auto latest = session_->alarm_snapshot();
+    changed_ = new_session_ || (latest && latest != snapshot_);
+    new_session_ = false;
+    if (latest) snapshot_ = std::move(latest);
     now_ns_ = std::max(data_time_ns, snapshot_->t_ns);
     const std::uint64_t done =
         processed(*snapshot_) - std::min(processed(*snapshot_), processed_at_start_);
     for (auto it = pending_.begin(); it != pending_.end();) {
-        if (it->second.ticket <= done) {
+        if (it->second.ticket - sent_at_start_ <= done) {
             it = pending_.erase(it);
             changed_ = true;
         } else {
@@ -59,7 +72,7 @@ QString AlarmFeed::send(std::uint32_t rule, Action action, const QString& reason
     c.duration_ns = duration_ns;
     c.user = operator_.toStdString();
     c.reason = reason.trimmed().toStdString();
-    engine_.request(std::move(c));
+    session_->request(std::move(c));
     pending_[rule] = {++sent_, QString::fromLatin1(pending_text)};
     Q_EMIT command_sent();
     return {};

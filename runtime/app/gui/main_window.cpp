@@ -61,10 +61,10 @@ QString shortcuts_html() {
 
 }  // namespace
 
-MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidget* parent)
-    : QMainWindow(parent), session_(session), board_(board) {
+MainWindow::MainWindow(runtime::SessionView& session, board::BoardView* board, QWidget* parent)
+    : QMainWindow(parent), session_(&session), board_(board) {
     setObjectName("FoveaMainWindow");
-    const auto& project = session_.project();
+    const auto& project = session_->project();
     setWindowTitle(
         QStringLiteral("Fovea - %1")
             .arg(QString::fromStdString(project.name.empty() ? project.file.filename().string()
@@ -72,8 +72,7 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
     // The alarm banner above the board; both alarm widgets read one snapshot per tick.
-    alarm_feed_ =
-        new AlarmFeed(session_.alarms(), session_.registry(), project.alarm_settings, this);
+    alarm_feed_ = new AlarmFeed(*session_, this);
     alarm_banner_ = new AlarmBanner(*alarm_feed_, this);
     auto* centre = new QWidget(this);
     auto* column = new QVBoxLayout(centre);
@@ -84,7 +83,7 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
     setCentralWidget(centre);
     for (const auto& bus : project.buses)
         if (bus.kind == runtime::BusConfig::Kind::Sim && bus.speed > 0) set_data_speed(bus.speed);
-    signals_ = new SignalBrowser(session_.engine().model(), this);
+    signals_ = new SignalBrowser(session_->model(), this);
     signals_dock_ = add_panel(tr("Signals"), signals_, Qt::RightDockWidgetArea);
     alarm_list_ = new AlarmList(*alarm_feed_, this);
     alarms_dock_ = add_panel(tr("Alarms"), alarm_list_, Qt::BottomDockWidgetArea);
@@ -113,6 +112,15 @@ MainWindow::MainWindow(runtime::Session& session, board::BoardView* board, QWidg
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::set_session(runtime::SessionView& session) {
+    session_ = &session;
+    board_->set_session(session);
+    alarm_feed_->set_session(session);
+    signals_->set_model(session.model());
+    build_source_status();
+    Q_EMIT session_replaced();
+}
 
 QDockWidget* MainWindow::add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
@@ -169,15 +177,24 @@ void MainWindow::build_menus() {
 }
 
 void MainWindow::build_status_bar() {
-    for (const auto& source : session_.sources()) {
+    build_source_status();
+    engine_status_ = new QLabel(this);
+    statusBar()->addPermanentWidget(engine_status_);
+}
+
+void MainWindow::build_source_status() {
+    for (const auto& view : source_status_) {
+        statusBar()->removeWidget(view.label);
+        delete view.label;
+    }
+    source_status_.clear();
+    for (std::size_t i = 0; i < session_->source_count(); ++i) {
+        const std::string_view name = session_->source(i).name();
         auto* label = new QLabel(this);
-        label->setToolTip(
-            QString::fromUtf8(source->name().data(), static_cast<int>(source->name().size())));
+        label->setToolTip(QString::fromUtf8(name.data(), static_cast<int>(name.size())));
         statusBar()->addWidget(label);
         source_status_.push_back({label});
     }
-    engine_status_ = new QLabel(this);
-    statusBar()->addPermanentWidget(engine_status_);
 }
 
 void MainWindow::set_control_room_mode(bool on) {
@@ -198,20 +215,8 @@ void MainWindow::set_control_room_mode(bool on) {
     }
 }
 
-MainWindow::OperatorState MainWindow::operator_state() const {
-    return {signals_->table().pins(), control_room_, board_->context_blur(),
-            board_->debug_overlay()};
-}
-
-void MainWindow::take_over(const OperatorState& state) {
-    for (const models::SignalId id : state.pins) signals_->table().set_pinned(id, true);
-    context_blur_action_->setChecked(state.context_blur);
-    debug_overlay_action_->setChecked(state.debug_overlay);
-    set_control_room_mode(state.control_room);
-}
-
 void MainWindow::tick() {
-    const std::int64_t data_time = session_.engine().stats().data_time_ns;
+    const std::int64_t data_time = session_->engine_stats().data_time_ns;
     board_->tick(data_time);
     board_->set_latency_ms(display_latency_ms(data_time));
     alarm_feed_->update(data_time);
@@ -226,8 +231,8 @@ double MainWindow::display_latency_ms(std::int64_t shown_data_time) const {
     // How far the newest data on screen lags what the sources are stamping now, in wall
     // time (a simulator at 10x stamps ten data seconds per second).
     double latency = -1.0;
-    for (const auto& source : session_.sources()) {
-        const auto now = source->data_time_now();
+    for (std::size_t i = 0; i < session_->source_count(); ++i) {
+        const auto now = session_->source(i).data_time_now();
         if (!now) continue;
         const double lag_ms = static_cast<double>(*now - shown_data_time) * 1e-6;
         latency = std::max(latency, lag_ms / session_speed_);
@@ -240,8 +245,8 @@ void MainWindow::update_status() {
     for (std::size_t i = 0; i < source_status_.size(); ++i) {
         auto& view = source_status_[i];
         if (now - view.last_ms < 1000 && view.last_ms != 0) continue;  // rates once a second
-        const auto& source = session_.sources()[i];
-        const auto s = source->status();
+        const adapters::Source& source = session_->source(i);
+        const auto s = source.status();
         const double rate = view.last_ms == 0
                                 ? 0.0
                                 : static_cast<double>(s.samples - view.last_samples) * 1000.0 /
@@ -249,8 +254,8 @@ void MainWindow::update_status() {
         view.last_samples = s.samples;
         view.last_ms = now;
         QString text = QStringLiteral("%1: %2, %3 samples/s, %4 dropped")
-                           .arg(QString::fromUtf8(source->name().data(),
-                                                  static_cast<int>(source->name().size())))
+                           .arg(QString::fromUtf8(source.name().data(),
+                                                  static_cast<int>(source.name().size())))
                            .arg(QString::fromUtf8(adapters::to_string(s.state).data()))
                            .arg(rate, 0, 'f', 0)
                            .arg(s.dropped);
@@ -258,7 +263,7 @@ void MainWindow::update_status() {
             text += QStringLiteral(", last error: ") + QString::fromStdString(s.last_error);
         view.label->setText(text);
     }
-    const auto stats = session_.engine().stats();
+    const auto stats = session_->engine_stats();
     engine_status_->setText(QStringLiteral("data time %1 s, queue dropped %2")
                                 .arg(static_cast<double>(stats.data_time_ns) * 1e-9, 0, 'f', 1)
                                 .arg(stats.ingest.dropped));
@@ -267,7 +272,7 @@ void MainWindow::update_status() {
 QString MainWindow::settings_group() const {
     // One group per project file, keyed by its absolute path.
     const QByteArray path =
-        QString::fromStdString(std::filesystem::absolute(session_.project().file).string())
+        QString::fromStdString(std::filesystem::absolute(session_->project().file).string())
             .toUtf8();
     return QStringLiteral("projects/") +
            QString::fromLatin1(
@@ -328,7 +333,7 @@ void MainWindow::restore_camera(const QSettings& settings) {
 void MainWindow::save_settings() {
     QSettings settings;
     settings.beginGroup(settings_group());
-    settings.setValue("project", QString::fromStdString(session_.project().file.string()));
+    settings.setValue("project", QString::fromStdString(session_->project().file.string()));
     settings.setValue("geometry", saveGeometry());
     settings.setValue("state", control_room_ ? state_before_control_room_ : saveState());
     save_camera(settings);

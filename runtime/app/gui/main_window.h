@@ -4,16 +4,16 @@
 // timeline when the source is a log. F11 toggles the full-screen control-room mode,
 // in which nothing ever pops up over the board (dialogs become inline dock pages).
 // Thread contract: GUI thread only. The session runs on its own threads; the window
-// reads its model and statistics lock-free at the display tick.
+// sees it only through a SessionView (snapshots and lock-free reads at the display
+// tick, operator actions as queued commands), so a replay can swap the session behind
+// the same window.
 
 #include <QMainWindow>
 #include <QString>
 #include <functional>
-#include <set>
 #include <vector>
 
-#include "adapters/source.h"
-#include "runtime/session.h"
+#include "runtime/session_view.h"
 
 class QAction;
 class QDockWidget;
@@ -38,9 +38,16 @@ namespace fovea::runtime::app::gui {
 class MainWindow final : public QMainWindow {
     Q_OBJECT
   public:
-    // `board` is the central widget (owned by the window from here on).
-    MainWindow(runtime::Session& session, board::BoardView* board, QWidget* parent = nullptr);
+    // `board` is the central widget (owned by the window from here on), made for the
+    // same session.
+    MainWindow(runtime::SessionView& session, board::BoardView* board, QWidget* parent = nullptr);
     ~MainWindow() override;
+
+    // Shows `session` from the next tick on: another session of the same project (a
+    // replay's seek back). Widgets, docks, camera, pins and modes stay as they are; the
+    // previous session may go once this returns.
+    void set_session(runtime::SessionView& session);
+    runtime::SessionView& session() const { return *session_; }
 
     bool control_room_mode() const { return control_room_; }
     void set_control_room_mode(bool on);
@@ -52,28 +59,17 @@ class MainWindow final : public QMainWindow {
     // Adds a dock (the volume and SDOF panels come from their own modules).
     QDockWidget* add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
     // Called at every display tick with the data time shown, after the board (panels
-    // that follow the process, e.g. the volume's linked objects).
+    // that follow the process, e.g. the volume's linked objects; they read session()).
     void on_tick(std::function<void(std::int64_t)> callback) {
         tick_callbacks_.push_back(std::move(callback));
     }
     // Data seconds per wall second of paced sources (a simulator at 10x: 10), for the
     // latency the debug overlay shows. Defaults to the project's simulator speed.
     void set_data_speed(double speed) { session_speed_ = speed > 0 ? speed : 1.0; }
-    // Saves geometry, docks and camera for this project (done on close; a replay's new
-    // window after a seek back takes them over this way).
-    void save_settings();
-    // What the operator set in this window that the settings do not keep: pins, the
-    // control-room mode, context blur and the debug overlay. A replay's new window after
-    // a seek back takes it over (both sessions come from one project, so a signal keeps
-    // its id).
-    struct OperatorState {
-        std::set<models::SignalId> pins;
-        bool control_room = false;
-        bool context_blur = false;
-        bool debug_overlay = false;
-    };
-    OperatorState operator_state() const;
-    void take_over(const OperatorState& state);
+
+  Q_SIGNALS:
+    // After set_session(): panels holding something of the old session take the new one.
+    void session_replaced();
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -82,16 +78,19 @@ class MainWindow final : public QMainWindow {
   private:
     void build_menus();
     void build_status_bar();
+    void build_source_status();  // one label per source of the session
     void tick();
     void update_status();
     double display_latency_ms(std::int64_t shown_data_time) const;
     QString settings_group() const;
     void restore_settings();
+    // Geometry, docks and camera for this project (on close; restored when first shown).
+    void save_settings();
 
     void save_camera(QSettings& settings) const;
     void restore_camera(const QSettings& settings);
 
-    runtime::Session& session_;
+    runtime::SessionView* session_;
     board::BoardView* board_ = nullptr;
     QTimer* display_timer_ = nullptr;
     SignalBrowser* signals_ = nullptr;

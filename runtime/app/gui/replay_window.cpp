@@ -13,6 +13,7 @@
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/replay_timeline.h"
 #include "runtime/app/gui/window_app.h"
+#include "runtime/app/gui/window_setup.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app::gui {
@@ -63,7 +64,6 @@ std::unique_ptr<ReplayController> ReplayController::create(runtime::Project proj
             &ReplayController::next_alarm);
     connect(c->timeline_, &ReplayTimeline::previous_alarm_requested, self,
             &ReplayController::previous_alarm);
-    // The keys live on the bar, so they move with it to every new window.
     auto key = [self](const QKeySequence& keys, auto slot) {
         auto* action = new QAction(self->bar_);
         action->setShortcut(keys);
@@ -165,13 +165,13 @@ void ReplayController::seek(std::int64_t data_ns) {
         return;
     }
     // Back (or after the end): the replay restarts from the start of the log and rushes
-    // to the target, outside the event that asked (its widget moves to the new window).
+    // to the target, outside the event that asked.
     if (replacing_) return;
     replacing_ = true;
-    QTimer::singleShot(0, this, [this, data_ns] { replace_window(data_ns); });
+    QTimer::singleShot(0, this, [this, data_ns] { replace_session(data_ns); });
 }
 
-void ReplayController::replace_window(std::int64_t data_ns) {
+void ReplayController::replace_session(std::int64_t data_ns) {
     auto previous_pacer = pacer_;
     Replay previous = std::move(replay_);
     if (!start_replay(data_ns)) {
@@ -180,27 +180,13 @@ void ReplayController::replace_window(std::int64_t data_ns) {
         replacing_ = false;
         return;
     }
-    auto next = make_main_window(*replay_.session);
-    if (!next) {  // cannot happen: the first window was made from the same project
-        replay_ = std::move(previous);
-        pacer_ = std::move(previous_pacer);
-        replacing_ = false;
-        return;
-    }
-    next->set_data_speed(speed_);
-    next->addToolBar(Qt::BottomToolBarArea, bar_);  // the timeline moves over
-    const MainWindow::OperatorState operator_state = window_->operator_state();
-    window_->save_settings();  // the new window restores this arrangement when shown
     replay_.session->start();
-    next->show();
-    next->take_over(operator_state);
-    window_->hide();
-    window_ = std::move(next);  // the previous window goes before its session
+    window_->set_session(*replay_.session);  // the window lets go of the previous one
     previous.session->stop();
     previous.session.reset();
     replacing_ = false;
     timeline_->set_position(data_ns);
-    Q_EMIT window_replaced();
+    Q_EMIT session_replaced();
 }
 
 void ReplayController::next_alarm() {

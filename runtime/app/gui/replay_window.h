@@ -3,10 +3,11 @@
 // with the timeline under the board. Playing, pausing and speed go to the replay's
 // pacer. Seeking ahead fast-forwards the running replay; seeking back starts a fresh
 // replay (a new session, so alarms, their states and the history are exactly what they
-// were at that time, as in a replay from the start) fast-forwarded to the target, in a
-// new main window that takes over the old one's place, docks, camera and mode. A
-// second replay of the whole log at full speed, in the background, finds the log's
-// span and every alarm activation for the marks and the jumps.
+// were at that time, as in a replay from the start) fast-forwarded to the target, and
+// swaps it in behind the same main window (MainWindow::set_session): docks, camera,
+// pins, blur and modes stay. A second replay of the whole log at full speed, in the
+// background, finds the log's span and every alarm activation for the marks and the
+// jumps.
 // Thread contract: GUI thread only (the background scan posts its result to it).
 
 #include <QObject>
@@ -57,12 +58,12 @@ class ReplayController final : public QObject {
 
   Q_SIGNALS:
     void scan_finished();
-    void window_replaced();  // after a backward seek or a loop
+    void session_replaced();  // after a backward seek or a loop
 
   private:
     ReplayController(runtime::Project project, ReplayLogs logs, double speed);
     bool start_replay(std::optional<std::int64_t> fast_forward_to);
-    void replace_window(std::int64_t data_ns);
+    void replace_session(std::int64_t data_ns);
     void start_scan();
     void poll();
 
@@ -73,7 +74,7 @@ class ReplayController final : public QObject {
     std::shared_ptr<adapters::replay::ReplayPacer> pacer_;
     Replay replay_;
     std::unique_ptr<MainWindow> window_;
-    QToolBar* bar_ = nullptr;  // holds the timeline; moves to each new window
+    QToolBar* bar_ = nullptr;  // holds the timeline
     ReplayTimeline* timeline_ = nullptr;
 
     std::thread scan_;

@@ -1,5 +1,7 @@
 #include "runtime/app/gui/signal_table.h"
 
+#include <cassert>
+
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QTableView>
@@ -27,10 +29,18 @@ QString format_quality_cue(models::Quality q) {
 }
 
 SignalTableModel::SignalTableModel(const models::ProcessModel& model, QObject* parent)
-    : QAbstractTableModel(parent), model_(model) {}
+    : QAbstractTableModel(parent), model_(&model) {}
+
+void SignalTableModel::set_model(const models::ProcessModel& model) {
+    // Another session of the same project: the same signals in the same rows, so the
+    // view keeps its selection, sorting and scroll position.
+    assert(model.size() == model_->size());
+    model_ = &model;
+    refresh();
+}
 
 int SignalTableModel::rowCount(const QModelIndex& parent) const {
-    return parent.isValid() ? 0 : static_cast<int>(model_.size());
+    return parent.isValid() ? 0 : static_cast<int>(model_->size());
 }
 
 int SignalTableModel::columnCount(const QModelIndex& parent) const {
@@ -52,12 +62,12 @@ Qt::ItemFlags SignalTableModel::flags(const QModelIndex& index) const {
 QVariant SignalTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid()) return {};
     const auto id = static_cast<models::SignalId>(index.row());
-    const auto& info = model_.registry().info(id);
+    const auto& info = model_->registry().info(id);
     if (index.column() == Pin && role == Qt::CheckStateRole)
         return pins_.contains(id) ? Qt::Checked : Qt::Unchecked;
     if (role == Qt::ToolTipRole) return QString::fromStdString(info.description);
-    const auto latest = model_.latest(id);
-    const auto quality = model_.current_quality(id);
+    const auto latest = model_->latest(id);
+    const auto quality = model_->current_quality(id);
     if (role == Qt::ForegroundRole && index.column() == Quality && !quality.is_good())
         return Colours::questionable();
     if (role == Qt::TextAlignmentRole && index.column() == Value)
@@ -94,7 +104,7 @@ void SignalTableModel::set_pinned(models::SignalId id, bool pinned) {
 }
 
 void SignalTableModel::refresh() {
-    if (model_.size() == 0) return;
+    if (model_->size() == 0) return;
     Q_EMIT dataChanged(index(0, Value), index(rowCount() - 1, Quality),
                        {Qt::DisplayRole, Qt::ForegroundRole});
 }

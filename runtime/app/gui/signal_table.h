@@ -32,6 +32,8 @@ class SignalTableModel final : public QAbstractTableModel {
 
     // Re-reads values and qualities (call at the display tick).
     void refresh();
+    // Reads `model` from now on: a session of the same project (a replay's seek back).
+    void set_model(const models::ProcessModel& model);
     const std::set<models::SignalId>& pins() const { return pins_; }
     void set_pinned(models::SignalId id, bool pinned);
 
@@ -39,7 +41,7 @@ class SignalTableModel final : public QAbstractTableModel {
     void pins_changed();
 
   private:
-    const models::ProcessModel& model_;
+    const models::ProcessModel* model_;
     std::set<models::SignalId> pins_;
 };
 
@@ -49,6 +51,7 @@ class SignalBrowser final : public QWidget {
     explicit SignalBrowser(const models::ProcessModel& model, QWidget* parent = nullptr);
     SignalTableModel& table() { return table_; }
     void refresh() { table_.refresh(); }
+    void set_model(const models::ProcessModel& model) { table_.set_model(model); }
     QLineEdit* search_field() const { return search_; }
     QTableView* view() const { return view_; }
 

@@ -1,15 +1,11 @@
 #pragma once
 // Opening a project in the window: the Qt application, the session and the main
-// window, run until the window closes.
+// window (window_setup.h), run until the window closes.
 
 #include <memory>
 #include <string>
 
 class QApplication;
-
-namespace fovea::runtime {
-class Session;
-}
 
 namespace fovea::runtime::app::gui {
 
@@ -17,19 +13,12 @@ namespace fovea::runtime::app::gui {
 // QT_QPA_PLATFORM such as offscreen).
 bool display_available();
 
-class MainWindow;
-
 // The Qt application Fovea's windows and headless renders run in: its names (where
 // the settings live), Fusion style, the control-room palette and font. On a machine
 // without XDG_RUNTIME_DIR (CI, a server) it first makes a private runtime directory,
 // as Qt would fall back to, so that Qt does not warn at every start. `argc` must
 // outlive the application.
 std::unique_ptr<QApplication> make_application(int& argc, char** argv);
-
-// The complete window for a session (board, docks, panels), not shown yet; nullptr
-// after printing the errors when the project's model or volume cannot be read. Needs
-// a QApplication.
-std::unique_ptr<MainWindow> make_main_window(runtime::Session& session);
 
 // Loads the project, starts its session and shows the window; returns the exit code.
 int open_window(const std::string& project_path, int argc, char** argv);

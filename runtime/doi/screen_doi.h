@@ -1,0 +1,37 @@
+#pragma once
+// The DOI the board shows per group: the DOI stage's (alarms, pins, lens and focus
+// region, combined by DoiEngine and smoothed on data time) raised at once by the
+// operator's own focus at this display tick (pins and the lens around the pointer,
+// focus_interest.h). The stage steps only when data time moves, so without this a
+// paused replay would not answer the pointer; the stage's value catches up as soon as
+// data time moves again. Both halves use the same definitions, so the screen never
+// shows an interest the engine would not give.
+// Pure: time and inputs passed in. Thread contract: one thread (the GUI's).
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "runtime/doi/focus_interest.h"
+#include "runtime/doi/snapshot.h"
+#include "runtime/project.h"
+
+namespace fovea::runtime::doi {
+
+class ScreenDoi {
+  public:
+    ScreenDoi(const runtime::DoiSettings& settings, std::vector<GroupInfo> groups);
+
+    // `stage` may be null (nothing published yet: only the operator's focus counts).
+    void update(const DoiSnapshot* stage, const FocusInput& focus);
+
+    std::span<const float> groups() const { return doi_; }
+    float group(std::size_t g) const { return g < doi_.size() ? doi_[g] : 0.0f; }
+
+  private:
+    runtime::DoiSettings settings_;
+    std::vector<GroupInfo> groups_;
+    std::vector<float> doi_;
+};
+
+}  // namespace fovea::runtime::doi
