@@ -1,8 +1,11 @@
-// The DOI engine: each source, their max combination, smoothing and rate limit.
+// The DOI engine: each source, their max combination, smoothing and rate limit; and the
+// screen's DOI, which raises the engine's at once by the operator's pins and lens.
 
 #include "runtime/doi/doi_engine.h"
 
 #include <gtest/gtest.h>
+
+#include "runtime/doi/screen_doi.h"
 
 namespace fovea::runtime::doi {
 namespace {
@@ -192,6 +195,55 @@ TEST(DoiEngine, DeterministicForTheSameInputs) {
     const auto snap = a.make_snapshot();
     EXPECT_EQ(snap->groups.size(), 3u);
     EXPECT_EQ(snap->t_ns, 199 * 20 * kMs);
+}
+
+// The stage's DOI raised at once: a pin to 1, the lens as it measures, nothing else
+// changed (the region and the alarms are the stage's, smoothed).
+TEST(ScreenDoi, RaisesTheStagesDoiAtOnceByPinsAndTheLens) {
+    const Board board;
+    ScreenDoi screen_doi(runtime::DoiSettings{}, board.groups);
+    DoiSnapshot stage;
+    stage.groups = {0.25f, 0.5f, 0.75f};
+    FocusInput f = screen();
+    screen_doi.update(&stage, f);
+    EXPECT_EQ(std::vector<float>(screen_doi.groups().begin(), screen_doi.groups().end()),
+              stage.groups)
+        << "no pointer, no pins: the stage's";
+    f.pinned = {3};  // gear: shown by drive and gearbox
+    f.pointer_inside = true;
+    f.pointer_x = 140, f.pointer_y = 120;  // on the engine group
+    screen_doi.update(&stage, f);
+    EXPECT_EQ(screen_doi.group(0), 1.0f) << "under the lens";
+    EXPECT_EQ(screen_doi.group(1), 1.0f) << "pinned";
+    EXPECT_EQ(screen_doi.group(2), 1.0f) << "pinned";
+    f.pinned.clear();
+    f.pointer_x = 180 + 144, f.pointer_y = 120;  // 144 px right of it: halfway through the lens
+    screen_doi.update(&stage, f);
+    EXPECT_NEAR(screen_doi.group(0), 0.5f, 1e-6f);
+    EXPECT_EQ(screen_doi.group(1), 0.5f);
+    f.pointer_inside = false;
+    screen_doi.update(nullptr, f);
+    EXPECT_EQ(screen_doi.group(0), 0.0f) << "no stage yet and no focus: nothing";
+}
+
+// One definition: what the screen shows at once is what the engine settles on for the
+// same pins and pointer (no alarms, no region).
+TEST(ScreenDoi, ShowsAtOnceWhatTheEngineSettlesOnForTheSameFocus) {
+    const Board board;
+    runtime::DoiSettings d;
+    d.region = runtime::DoiSettings::Region::None;
+    DoiEngine engine = board.engine(d);
+    ScreenDoi screen_doi(d, board.groups);
+    FocusInput f = screen();
+    f.pointer_inside = true;
+    f.pointer_x = 640, f.pointer_y = 440 + 144;  // halfway through the lens below drive
+    f.pinned = {0};
+    screen_doi.update(nullptr, f);
+    for (int k = 0; k < 500; ++k) engine.step(k * 20 * kMs, {}, false, f);
+    ASSERT_GT(screen_doi.group(1), 0.0f);
+    ASSERT_LT(screen_doi.group(1), 1.0f);
+    for (std::size_t g = 0; g < board.groups.size(); ++g)
+        EXPECT_FLOAT_EQ(screen_doi.group(g), engine.groups()[g]) << board.groups[g].name;
 }
 
 }  // namespace

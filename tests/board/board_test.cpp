@@ -25,6 +25,7 @@
 #include "runtime/app/gui/window_setup.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
+#include "tests/app/recording_view.h"
 #include "tests/support/qt_application.h"
 
 namespace fovea::runtime::app::board {
@@ -66,7 +67,7 @@ std::unique_ptr<runtime::Session> demo_at(std::int64_t at) {
     return std::move(*session);
 }
 
-std::unique_ptr<BoardView> board_for(runtime::Session& s) {
+std::unique_ptr<BoardView> board_for(runtime::SessionView& s) {
     application();
     auto content = build_board_content(s.project(), s.registry());
     if (!content) throw std::runtime_error(content.error().str());
@@ -243,6 +244,42 @@ TEST(Board, PinnedSignalsKeepTheirGroupInFocus) {
     EXPECT_FLOAT_EQ(view->group_doi(electrical), 1.0f);
     EXPECT_EQ(view->frame().instruments[electrical].level,
               static_cast<int>(view->content().groups[electrical].level_sizes.size()) - 1);
+}
+
+// The board sends the screen state to the session as a command at every tick: where
+// each group is drawn, the pointer and the pins (what the DOI stage takes).
+TEST(Board, PostsItsGroupsThePointerAndThePinsToTheSessionAsFocus) {
+    auto session = demo_at(30 * kS);
+    fovea::testing::RecordingView recording(*session);
+    auto view = board_for(recording);
+    view->render_still(kSize, 1.0, session->engine().data_time());
+    ASSERT_FALSE(recording.focus_posted.empty());
+    auto focus = recording.focus_posted.back();
+    EXPECT_EQ(focus->viewport_width, static_cast<float>(kSize.width()));
+    EXPECT_EQ(focus->viewport_height, static_cast<float>(kSize.height()));
+    ASSERT_EQ(focus->groups.size(), view->content().groups.size());
+    const auto& placed = view->frame().instruments;
+    for (std::size_t g = 0; g < placed.size(); ++g) {
+        EXPECT_TRUE(focus->groups[g].visible);
+        EXPECT_EQ(focus->groups[g].x, placed[g].rect.x) << view->content().groups[g].name;
+        EXPECT_EQ(focus->groups[g].width, placed[g].rect.w) << view->content().groups[g].name;
+    }
+    EXPECT_FALSE(focus->pointer_inside);
+    EXPECT_TRUE(focus->pinned.empty());
+
+    const models::SignalId battery = *session->registry().find("battery_voltage");
+    view->set_pinned_signals({battery});
+    const QPointF at(200, 150);
+    QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton, Qt::NoButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(view.get(), &move);
+    view->tick(session->engine().data_time());
+    focus = recording.focus_posted.back();
+    EXPECT_EQ(focus->pinned, std::vector<models::SignalId>{battery});
+    EXPECT_TRUE(focus->pointer_inside);
+    EXPECT_EQ(focus->pointer_x, 200.0f);
+    EXPECT_EQ(focus->pointer_y, 150.0f);
+    EXPECT_TRUE(recording.requests.empty()) << "no alarm command from the board";
 }
 
 TEST(MainWindow, PinningOnTheBoardPinsInTheSignalBrowserAndBack) {
