@@ -4,8 +4,9 @@
 // instruments blurred by their DOI and instruments in focus sharp and on top. The
 // blur of every layer comes either from a DepthOfField (animated, auto-focus) or
 // straight from a blur function (a still render).
-// Thread contract: the thread that owns the compositor and the DepthOfField (the GUI
-// thread); the images must not change during the call.
+// Thread contract: one thread at a time, the one that owns the compositor and the
+// DepthOfField (in the window the board's blur worker, in a still render the caller);
+// the images must not change during the call.
 
 #include <cstdint>
 #include <memory>

@@ -35,6 +35,7 @@ add_library(fovea_app STATIC
   replay_setup.cpp
   sample_log_source.cpp
   volume_project.cpp
+  board/blur_worker.cpp
   board/board_content.cpp
   board/board_inputs.cpp
   board/board_painter.cpp
@@ -50,6 +51,7 @@ add_library(fovea_app STATIC
 # own sessions (gui/window_app.cpp's open_window(), gui/replay_window.cpp's controller,
 # the commands).
 set_source_files_properties(
+  board/blur_worker.cpp
   board/board_content.cpp
   board/board_inputs.cpp
   board/board_painter.cpp

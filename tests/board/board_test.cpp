@@ -12,6 +12,7 @@
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -172,6 +173,120 @@ TEST(Board, ContextBlurBlursTheContextAndLeavesTheFocusSharp) {
     }
     EXPECT_GE(focus, 1u);
     EXPECT_GE(context, 1u);
+}
+
+// With the context blurred the window's frames are composited on the blur worker: tick()
+// hands them over, the finished image comes back queued, and paintEvent only draws it
+// (it composites nothing, and it does not wait while the worker is busy).
+class BoardBlurWorker : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        session = demo_at(100 * kS);
+        view = board_for(*session);
+        view->resize(kSize);
+        view->set_context_blur(true);
+    }
+    // Ticks until the worker's next frame reaches the board.
+    bool next_frame() {
+        QSignalSpy shown(view.get(), &BoardView::blurred_frame_shown);
+        for (int i = 0; i < 200 && shown.isEmpty(); ++i) {
+            view->tick(session->engine().data_time());
+            shown.wait(20);
+        }
+        return !shown.isEmpty();
+    }
+    // What paintEvent draws now.
+    QImage painted() {
+        QImage image(kSize, QImage::Format_ARGB32_Premultiplied);
+        image.fill(Qt::black);
+        view->render(&image);
+        return image;
+    }
+    std::unique_ptr<runtime::Session> session;
+    std::unique_ptr<BoardView> view;
+};
+
+TEST_F(BoardBlurWorker, TheWorkersImageReachesTheWidgetAndPaintOnlyDrawsIt) {
+    const std::thread::id gui = std::this_thread::get_id();
+    std::atomic<bool> on_gui_thread{false};
+    view->set_before_composite([&] { on_gui_thread = std::this_thread::get_id() == gui; });
+    ASSERT_TRUE(next_frame());
+    QTest::qWait(300);  // no more ticks: a frame still in flight arrives, then all is still
+    EXPECT_FALSE(on_gui_thread.load()) << "composited on the worker";
+    const QImage frame = view->blurred_frame();
+    ASSERT_FALSE(frame.isNull());
+    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/board_out/board_100s_blur_worker.png";
+    fs::create_directories(out.parent_path());
+    frame.save(QString::fromStdString(out.string()));  // for looking at
+    const std::uint64_t composited = view->frames_composited();
+    ASSERT_GE(composited, 1u);
+    QImage shown;
+    for (int i = 0; i < 5; ++i) shown = painted();
+    EXPECT_EQ(view->frames_composited(), composited) << "paintEvent composited nothing";
+    EXPECT_EQ(max_difference(shown, frame, frame.rect()), 0) << "it drew the worker's frame";
+    // And the frame is the blurred board: context instruments differ from the sharp one.
+    view->set_context_blur(false);
+    const QImage sharp = painted();
+    std::size_t blurred = 0;
+    for (const auto& placed : view->frame().instruments) {
+        const QRect rect(static_cast<int>(placed.rect.x) + 1, static_cast<int>(placed.rect.y) + 1,
+                         static_cast<int>(placed.rect.w) - 2, static_cast<int>(placed.rect.h) - 2);
+        if (placed.doi < 0.3f && max_difference(sharp, frame, rect) > 40) ++blurred;
+    }
+    EXPECT_GE(blurred, 1u);
+}
+
+TEST_F(BoardBlurWorker, WhileTheWorkerIsBusyPaintShowsTheLastFinishedFrame) {
+    ASSERT_TRUE(next_frame());
+    QTest::qWait(300);  // a frame still in flight arrives, then all is still
+    const QImage last = view->blurred_frame();
+    std::atomic<bool> busy{false}, release{false};
+    view->set_before_composite([&] {
+        busy = true;
+        for (int i = 0; i < 1000 && !release; ++i)  // at most 10 s
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    });
+    view->camera().orbit(30.0f, 0.0f);  // the next frame differs
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!busy && std::chrono::steady_clock::now() < deadline) {
+        view->tick(session->engine().data_time());
+        QTest::qWait(5);
+    }
+    ASSERT_TRUE(busy.load());
+    const std::uint64_t composited = view->frames_composited();
+    const auto start = std::chrono::steady_clock::now();
+    const QImage shown = painted();
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5))
+        << "paintEvent waited for the worker";
+    EXPECT_FALSE(release.load());
+    EXPECT_EQ(max_difference(shown, last, last.rect()), 0) << "the last finished frame";
+    release = true;
+    ASSERT_TRUE(next_frame());
+    EXPECT_GT(view->frames_composited(), composited);
+    EXPECT_GT(max_difference(view->blurred_frame(), last, last.rect()), 40)
+        << "the newer frame replaced it";
+}
+
+TEST_F(BoardBlurWorker, DestroyingTheBoardWithAFrameInFlightIsClean) {
+    std::atomic<bool> busy{false};
+    std::atomic<int> finished{0};
+    view->set_before_composite([&] {
+        busy = true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        ++finished;
+    });
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!busy && std::chrono::steady_clock::now() < deadline) {
+        view->tick(session->engine().data_time());
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_TRUE(busy.load());
+    view->tick(session->engine().data_time());  // and one more waiting behind it
+    view.reset();  // waits for the frame in flight, drops the waiting one
+    EXPECT_EQ(finished.load(), 1);
+    QApplication::processEvents();  // a frame posted on the way out goes nowhere
+    QTest::qWait(50);
+    EXPECT_EQ(finished.load(), 1) << "the waiting frame was not composited";
 }
 
 class BoardAt : public ::testing::TestWithParam<int> {};

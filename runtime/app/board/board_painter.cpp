@@ -1,13 +1,12 @@
 #include "runtime/app/board/board_painter.h"
 
-#include <cmath>
-
-#include "instruments/sdof/board_blur.h"
-
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include <QPainterPath>
+
+#include "instruments/sdof/board_blur.h"
 
 #include "runtime/app/gui/palette.h"
 
@@ -115,10 +114,6 @@ void paint_fit_warning(QPainter& p, QSizeF size) {
                QStringLiteral("! ") + text);
 }
 
-}  // namespace
-
-namespace {
-
 void paint_scene(QPainter& p, QSizeF size, const BoardPaintInput& in) {
     p.fillRect(QRectF(QPointF(0, 0), size), Colours::background());
     p.setRenderHint(QPainter::Antialiasing, true);
@@ -155,20 +150,73 @@ void paint_instrument(QPainter& p, const BoardPaintInput& in, std::size_t g, con
         tree.paint(p, rect, frame, level);
 }
 
-void paint_overlays(QPainter& p, QSizeF size, const BoardPaintInput& in) {
-    for (std::size_t g = 0; g < std::min(in.pinned.size(), in.frame.instruments.size()); ++g)
-        if (in.pinned[g]) paint_pin(p, instrument_rect(in, g));
-    if (in.lens) paint_lens(p, *in.lens);
-    if (!in.frame.fits || in.frame.fallbacks > 0 || in.frame.budget_scale < 1.0f)
-        paint_fit_warning(p, size);
+// Each instrument in a layer of its own with a margin its blur can spread into, low
+// interest first (the compositor draws the blurred ones first, the sharp ones over them).
+InstrumentLayers paint_layers(const BoardPaintInput& in, qreal dpr, int margin) {
+    InstrumentLayers out;
+    const std::vector<std::size_t> order = paint_order(in);
+    out.images.reserve(order.size());
+    for (std::size_t g : order) {
+        const QRectF rect = instrument_rect(in, g);
+        const QPoint origin(static_cast<int>(std::floor(rect.x() * dpr)) - margin,
+                            static_cast<int>(std::floor(rect.y() * dpr)) - margin);
+        const QSize pixels(static_cast<int>(std::ceil(rect.width() * dpr)) + 2 * margin + 1,
+                           static_cast<int>(std::ceil(rect.height() * dpr)) + 2 * margin + 1);
+        QImage& layer = out.images.emplace_back(pixels, QImage::Format_RGBA8888_Premultiplied);
+        layer.fill(Qt::transparent);
+        layer.setDevicePixelRatio(dpr);
+        {
+            QPainter p(&layer);
+            p.setRenderHint(QPainter::Antialiasing, true);
+            p.setRenderHint(QPainter::TextAntialiasing, true);
+            p.translate(-QPointF(origin) / dpr);
+            paint_instrument(p, in, g, rect);
+        }
+        out.origins.push_back(origin);
+        out.doi.push_back(in.frame.instruments[g].doi);
+    }
+    return out;
+}
+
+void draw_overlays(QImage& image, QSizeF size, const BoardOverlays& overlays) {
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    paint_overlays(p, size, overlays);
 }
 
 }  // namespace
 
+std::vector<instruments::sdof::InstrumentLayer> InstrumentLayers::views() const {
+    std::vector<instruments::sdof::InstrumentLayer> layers;
+    layers.reserve(images.size());
+    for (std::size_t i = 0; i < images.size(); ++i)
+        layers.push_back({&images[i], origins[i], doi[i]});
+    return layers;
+}
+
+BoardOverlays overlays_of(const BoardPaintInput& in) {
+    BoardOverlays o;
+    for (std::size_t g = 0; g < std::min(in.pinned.size(), in.frame.instruments.size()); ++g)
+        if (in.pinned[g]) o.pins.push_back(instrument_rect(in, g));
+    o.lens = in.lens;
+    o.fit_notice = !in.frame.fits || in.frame.fallbacks > 0 || in.frame.budget_scale < 1.0f;
+    return o;
+}
+
+void paint_overlays(QPainter& p, QSizeF size, const BoardOverlays& overlays) {
+    for (const QRectF& pinned : overlays.pins) paint_pin(p, pinned);
+    if (overlays.lens) paint_lens(p, *overlays.lens);
+    if (overlays.fit_notice) paint_fit_warning(p, size);
+}
+
+int layer_margin(const instruments::sdof::SdofSettings& settings) {
+    return static_cast<int>(std::ceil(settings.blur.max_blur * 3.0f));
+}
+
 void paint_board(QPainter& p, QSizeF size, const BoardPaintInput& in) {
     paint_scene(p, size, in);
     for (std::size_t g : paint_order(in)) paint_instrument(p, in, g, instrument_rect(in, g));
-    paint_overlays(p, size, in);
+    paint_overlays(p, size, overlays_of(in));
 }
 
 void paint_board(QImage& image, QSizeF size, const BoardPaintInput& in) {
@@ -181,39 +229,31 @@ void paint_board(QImage& image, QSizeF size, const BoardPaintInput& in) {
         QPainter p(&image);
         paint_scene(p, size, in);
     }
-    // Each instrument in a layer of its own with a margin its blur can spread into; the
-    // compositor draws the blurred ones first and the sharp ones over them.
-    const qreal dpr = image.devicePixelRatio();
-    const int margin = static_cast<int>(std::ceil(in.blur->settings().blur.max_blur * 3.0f));
-    const std::vector<std::size_t> order = paint_order(in);
-    std::vector<QImage> images;
-    images.reserve(order.size());
-    std::vector<instruments::sdof::InstrumentLayer> layers;
-    for (std::size_t g : order) {
-        const QRectF rect = instrument_rect(in, g);
-        const QPoint origin(static_cast<int>(std::floor(rect.x() * dpr)) - margin,
-                            static_cast<int>(std::floor(rect.y() * dpr)) - margin);
-        const QSize pixels(static_cast<int>(std::ceil(rect.width() * dpr)) + 2 * margin + 1,
-                           static_cast<int>(std::ceil(rect.height() * dpr)) + 2 * margin + 1);
-        QImage& layer = images.emplace_back(pixels, QImage::Format_RGBA8888_Premultiplied);
-        layer.fill(Qt::transparent);
-        layer.setDevicePixelRatio(dpr);
-        {
-            QPainter p(&layer);
-            p.setRenderHint(QPainter::Antialiasing, true);
-            p.setRenderHint(QPainter::TextAntialiasing, true);
-            p.translate(-QPointF(origin) / dpr);
-            paint_instrument(p, in, g, rect);
-        }
-        layers.push_back({&layer, origin, in.frame.instruments[g].doi});
+    const InstrumentLayers layers =
+        paint_layers(in, image.devicePixelRatio(), layer_margin(in.blur->settings()));
+    in.blur->draw_still(image, layers.views());
+    draw_overlays(image, size, overlays_of(in));
+}
+
+BlurredFrame prepare_blurred_frame(QSizeF size, qreal dpr, const BoardPaintInput& in,
+                                   const instruments::sdof::SdofSettings& settings) {
+    BlurredFrame frame;
+    frame.size = size;
+    frame.board = QImage((size * dpr).toSize(), QImage::Format_ARGB32_Premultiplied);
+    frame.board.setDevicePixelRatio(dpr);
+    {
+        QPainter p(&frame.board);
+        paint_scene(p, size, in);
     }
-    if (in.display_now_ns)
-        in.blur->draw(image, layers, *in.display_now_ns);
-    else
-        in.blur->draw_still(image, layers);
-    QPainter p(&image);
-    p.setRenderHint(QPainter::Antialiasing, true);
-    paint_overlays(p, size, in);
+    frame.layers = paint_layers(in, dpr, layer_margin(settings));
+    frame.overlays = overlays_of(in);
+    return frame;
+}
+
+void finish_blurred_frame(BlurredFrame& frame, instruments::sdof::BoardBlur& blur,
+                          std::int64_t display_now_ns) {
+    blur.draw(frame.board, frame.layers.views(), display_now_ns);
+    draw_overlays(frame.board, frame.size, frame.overlays);
 }
 
 }  // namespace fovea::runtime::app::board

@@ -10,6 +10,7 @@
 
 #include "instruments/sdof/board_blur.h"
 #include "instruments/sdof/settings.h"
+#include "runtime/app/board/blur_worker.h"
 
 namespace fovea::runtime::app::board {
 
@@ -46,7 +47,8 @@ BoardView::BoardView(runtime::SessionView& session, BoardContent content, QWidge
       content_(std::move(content)),
       inputs_(content_),
       screen_doi_(session.project().doi, doi_groups(content_)),
-      layout_(board_config(session.project().layout)) {
+      layout_(board_config(session.project().layout)),
+      blur_settings_(instruments::sdof::settings_from_project(session.project().sdof)) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
@@ -59,22 +61,18 @@ BoardView::BoardView(runtime::SessionView& session, BoardContent content, QWidge
     transitions_.assign(n, {});
     transition_start_ms_.assign(n, 0);
     clock_.start();
-    blur_ = std::make_unique<instruments::sdof::BoardBlur>(
-        instruments::sdof::settings_from_project(session.project().sdof));
     reset_camera();
 }
 
-BoardView::~BoardView() = default;
+BoardView::~BoardView() = default;  // the blur worker finishes a frame in flight, then stops
 
 void BoardView::set_context_blur(bool on) {
-    auto settings = blur_->settings();
-    settings.board = on;
-    blur_->set_settings(settings);
+    blur_settings_.board = on;
+    blur_settings_sent_ = false;
+    if (still_blur_) still_blur_->set_settings(blur_settings_);
+    ++blur_epoch_;  // a frame composited before this is not shown
+    blurred_frame_ = QImage();
     update();
-}
-
-bool BoardView::context_blur() const {
-    return blur_->settings().board;
 }
 
 void BoardView::reset_camera() {
@@ -145,13 +143,7 @@ void average(double& into, double sample) {
 }
 }  // namespace
 
-void BoardView::tick(std::int64_t now_ns) {
-    QElapsedTimer timer;
-    timer.start();
-    const qint64 now_ms = clock_.elapsed();
-    if (last_tick_ms_ >= 0 && now_ms > last_tick_ms_)
-        average(timing_.fps, 1000.0 / static_cast<double>(now_ms - last_tick_ms_));
-    last_tick_ms_ = now_ms;
+void BoardView::advance(std::int64_t now_ns) {
     const glm::vec2 screen = to_vec(size());
     const auto alarms = session_->alarm_snapshot();
     inputs_.gather(session_->model(), alarms.get(), session_->alarm_rules(), now_ns);
@@ -163,20 +155,77 @@ void BoardView::tick(std::int64_t now_ns) {
     layout_.update(groups_, camera_, screen);
     update_transitions();
     session_->set_focus(std::make_shared<const runtime::doi::FocusInput>(focus_input(screen)));
+}
+
+void BoardView::tick(std::int64_t now_ns) {
+    QElapsedTimer timer;
+    timer.start();
+    const qint64 now_ms = clock_.elapsed();
+    if (last_tick_ms_ >= 0 && now_ms > last_tick_ms_)
+        average(timing_.fps, 1000.0 / static_cast<double>(now_ms - last_tick_ms_));
+    last_tick_ms_ = now_ms;
+    advance(now_ns);
+    if (blur_settings_.board) submit_blurred_frame();
     average(timing_.tick_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     update();
+}
+
+BoardPaintInput BoardView::paint_input(instruments::sdof::BoardBlur* blur) {
+    return {content_,     inputs_,        layout_.frame(), camera_,
+            transitions_, pinned_groups_, lens(),          blur};
+}
+
+BlurWorker& BoardView::blur_worker() {
+    if (!blur_worker_) {
+        blur_worker_ = std::make_unique<BlurWorker>(blur_settings_);
+        blur_settings_sent_ = true;
+        connect(blur_worker_.get(), &BlurWorker::frame_ready, this, &BoardView::show_blurred_frame);
+    }
+    return *blur_worker_;
+}
+
+void BoardView::submit_blurred_frame() {
+    BlurWorker& worker = blur_worker();
+    // One frame waits already: painting another now would only replace it.
+    if (worker.waiting()) return;
+    BlurWorker::Job job;
+    job.frame =
+        prepare_blurred_frame(QSizeF(size()), devicePixelRatioF(), paint_input(), blur_settings_);
+    if (!blur_settings_sent_) job.settings = blur_settings_;
+    blur_settings_sent_ = true;
+    job.display_now_ns = clock_.nsecsElapsed();
+    job.epoch = blur_epoch_;
+    worker.submit(std::move(job));
+}
+
+void BoardView::show_blurred_frame(const QImage& frame, quint64 epoch, double composite_ms) {
+    if (epoch != blur_epoch_ || !blur_settings_.board) return;
+    blurred_frame_ = frame;
+    average(timing_.composite_ms, composite_ms);
+    update();
+    Q_EMIT blurred_frame_shown();
+}
+
+std::uint64_t BoardView::frames_composited() const {
+    return blur_worker_ ? blur_worker_->composited() : 0;
+}
+
+void BoardView::set_before_composite(std::function<void()> hook) {
+    blur_worker().set_before_composite(std::move(hook));
 }
 
 void BoardView::paint_debug_overlay(QPainter& p) const {
     const QString latency = timing_.latency_ms < 0
                                 ? QStringLiteral("n/a")
                                 : QStringLiteral("%1 ms").arg(timing_.latency_ms, 0, 'f', 1);
-    const QString text = QStringLiteral("frame %1 ms (tick %2 + paint %3)  %4 fps  latency %5")
-                             .arg(timing_.tick_ms + timing_.paint_ms, 0, 'f', 2)
-                             .arg(timing_.tick_ms, 0, 'f', 2)
-                             .arg(timing_.paint_ms, 0, 'f', 2)
-                             .arg(timing_.fps, 0, 'f', 0)
-                             .arg(latency);
+    QString text = QStringLiteral("frame %1 ms (tick %2 + paint %3)  %4 fps  latency %5")
+                       .arg(timing_.tick_ms + timing_.paint_ms, 0, 'f', 2)
+                       .arg(timing_.tick_ms, 0, 'f', 2)
+                       .arg(timing_.paint_ms, 0, 'f', 2)
+                       .arg(timing_.fps, 0, 'f', 0)
+                       .arg(latency);
+    if (blur_settings_.board)  // on the worker, beside the frame
+        text += QStringLiteral("  blur %1 ms").arg(timing_.composite_ms, 0, 'f', 2);
     const QRectF box(8, 8, p.fontMetrics().horizontalAdvance(text) + 16,
                      p.fontMetrics().height() + 8);
     p.setPen(Qt::NoPen);
@@ -192,22 +241,17 @@ QImage BoardView::render_still(QSize size, qreal device_pixel_ratio, std::int64_
     reset_camera();
     layout_.reset();
     for (int i = 0; i < max_frames; ++i) {
-        tick(now_ns);
+        advance(now_ns);
         if (layout_.frame().solve.stable) break;
     }
     for (auto& t : transitions_) t = {};  // a still shows every level settled
+    if (blur_settings_.board && !still_blur_)
+        still_blur_ = std::make_unique<instruments::sdof::BoardBlur>(blur_settings_);
     QImage image(size * device_pixel_ratio, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(device_pixel_ratio);
-    paint_board(image, QSizeF(size),
-                {content_,
-                 inputs_,
-                 layout_.frame(),
-                 camera_,
-                 transitions_,
-                 pinned_groups_,
-                 {},
-                 blur_.get(),
-                 {}});
+    BoardPaintInput in = paint_input(still_blur_.get());
+    in.lens.reset();  // a still shows no pointer
+    paint_board(image, QSizeF(size), in);
     return image;
 }
 
@@ -226,21 +270,12 @@ void BoardView::paintEvent(QPaintEvent*) {
     QElapsedTimer timer;
     timer.start();
     QPainter painter(this);
-    if (blur_->settings().board) {
-        // Blurred layers are composited in an image, then shown.
-        const QSize pixels = size() * devicePixelRatioF();
-        if (frame_image_.size() != pixels)
-            frame_image_ = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
-        frame_image_.setDevicePixelRatio(devicePixelRatioF());
-        paint_board(frame_image_, QSizeF(size()),
-                    {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_,
-                     lens(), blur_.get(), clock_.nsecsElapsed()});
-        painter.drawImage(QPointF(0, 0), frame_image_);  // tick() repaints every frame
-    } else {
-        paint_board(
-            painter, QSizeF(size()),
-            {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_, lens()});
-    }
+    // Blurred: the worker's last frame (tick() repaints every frame). Until the first
+    // one arrives, and without blur, the board is drawn sharp.
+    if (blur_settings_.board && !blurred_frame_.isNull())
+        painter.drawImage(QPointF(0, 0), blurred_frame_);
+    else
+        paint_board(painter, QSizeF(size()), paint_input());
     average(timing_.paint_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     if (debug_overlay_) paint_debug_overlay(painter);
 }

@@ -5,7 +5,9 @@
 // magic lens and the pins, so hovering works even while a replay is paused), posts the
 // screen state (pointer, rectangles, pins) back to the DOI stage as a command, lets
 // BoardLayout choose levels and positions, starts level transitions (300 ms), and
-// schedules a repaint; paintEvent only draws what tick() prepared.
+// schedules a repaint. With the context blurred, tick() also paints the instrument
+// layers and hands them to the blur worker (blur_worker.h); paintEvent only draws the
+// last frame the worker finished (or, without blur, the board itself), never a blur.
 // Interaction: drag to orbit, wheel or +/- to zoom, arrow keys to orbit, P to switch
 // perspective/orthographic, Home to reset the view, click an instrument to pin it.
 // Thread contract: GUI thread only.
@@ -14,11 +16,13 @@
 #include <QImage>
 #include <QWidget>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
 #include <vector>
 
+#include "instruments/sdof/settings.h"
 #include "layouts/board_layout.h"
 #include "layouts/focus.h"
 #include "models/scene/camera.h"
@@ -34,6 +38,8 @@ class BoardBlur;
 }
 
 namespace fovea::runtime::app::board {
+
+class BlurWorker;
 
 class BoardView final : public QWidget {
     Q_OBJECT
@@ -72,6 +78,7 @@ class BoardView final : public QWidget {
     struct Timing {
         double tick_ms = 0.0;
         double paint_ms = 0.0;
+        double composite_ms = 0.0;  // the blur worker's, per frame (context blur on)
         double fps = 0.0;
         double latency_ms = -1.0;  // < 0: unknown (full-speed replay)
     };
@@ -83,7 +90,13 @@ class BoardView final : public QWidget {
     // Semantic depth of field on the board: context instruments blurred by their DOI
     // (the project's [sdof] board key sets the default).
     void set_context_blur(bool on);
-    bool context_blur() const;
+    bool context_blur() const { return blur_settings_.board; }
+    // The last frame the blur worker finished (null while none, or with the blur off),
+    // and the worker's count of composited frames (0 before the blur was first on).
+    const QImage& blurred_frame() const { return blurred_frame_; }
+    std::uint64_t frames_composited() const;
+    // Tests: runs on the blur worker just before each composite (starts the worker).
+    void set_before_composite(std::function<void()> hook);
 
     // The group whose instrument is under `pos` (topmost), if any.
     std::optional<std::size_t> group_at(QPointF pos) const;
@@ -91,6 +104,8 @@ class BoardView final : public QWidget {
   Q_SIGNALS:
     // The operator clicked an instrument: pin (or unpin) the group's signals.
     void pin_requested(std::size_t group, bool pin);
+    // The blur worker's frame reached the board (it repaints with it).
+    void blurred_frame_shown();
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -102,10 +117,16 @@ class BoardView final : public QWidget {
     void leaveEvent(QEvent* event) override;
 
   private:
+    // One frame's inputs, interest, layout and transitions (tick() without the blur).
+    void advance(std::int64_t now_ns);
     // Pointer, pins and where each group is now: what the DOI takes from the screen.
     doi::FocusInput focus_input(glm::vec2 screen) const;
     void update_transitions();
     std::optional<layouts::FocusArea> lens() const;  // the pointer's, when it is over the board
+    BoardPaintInput paint_input(instruments::sdof::BoardBlur* blur = nullptr);
+    BlurWorker& blur_worker();
+    void submit_blurred_frame();
+    void show_blurred_frame(const QImage& frame, quint64 epoch, double composite_ms);
     void paint_debug_overlay(QPainter& painter) const;
 
     runtime::SessionView* session_;
@@ -122,8 +143,16 @@ class BoardView final : public QWidget {
     std::vector<qint64> transition_start_ms_;
     QElapsedTimer clock_;  // presentation time for animations only, never data time
 
-    std::unique_ptr<instruments::sdof::BoardBlur> blur_;
-    QImage frame_image_;  // the frame, when instruments are blurred (composited in an image)
+    // Semantic depth of field: the settings as the operator set them; a BoardBlur for
+    // still renders (made on the first render_still()) and the worker for the window's
+    // frames (started on the first blurred tick). Frames carry an epoch, so one begun
+    // before the blur was switched is never shown after.
+    instruments::sdof::SdofSettings blur_settings_;
+    bool blur_settings_sent_ = false;
+    std::unique_ptr<instruments::sdof::BoardBlur> still_blur_;
+    std::unique_ptr<BlurWorker> blur_worker_;
+    std::uint64_t blur_epoch_ = 0;
+    QImage blurred_frame_;
 
     Timing timing_;
     bool debug_overlay_ = false;
