@@ -21,6 +21,23 @@ target_compile_definitions(fovea_alarm_ui PUBLIC QT_NO_KEYWORDS)
 target_compile_definitions(fovea_alarm_ui PRIVATE FOVEA_SESSION_VIEW_ONLY)
 fovea_target_defaults(fovea_alarm_ui)
 
+# The widgets and the window's set-up see a session only through its SessionView, as
+# fovea_alarm_ui does. Not among them: the places that own sessions (gui/window_app.cpp's
+# open_window(), gui/replay_window.cpp's controller, the commands).
+set(fovea_widget_sources
+  board/blur_worker.cpp
+  board/board_content.cpp
+  board/board_inputs.cpp
+  board/board_painter.cpp
+  board/board_view.cpp
+  gui/main_window.cpp
+  gui/replay_timeline.cpp
+  gui/signal_table.cpp
+  gui/window_setup.cpp
+)
+set_source_files_properties(${fovea_widget_sources}
+  PROPERTIES COMPILE_DEFINITIONS FOVEA_SESSION_VIEW_ONLY)
+
 add_library(fovea_app STATIC
   alarm_cli.cpp
   cli.cpp
@@ -35,32 +52,10 @@ add_library(fovea_app STATIC
   replay_setup.cpp
   sample_log_source.cpp
   volume_project.cpp
-  board/blur_worker.cpp
-  board/board_content.cpp
-  board/board_inputs.cpp
-  board/board_painter.cpp
-  board/board_view.cpp
-  gui/main_window.cpp
-  gui/replay_timeline.cpp
   gui/replay_window.cpp
-  gui/signal_table.cpp
   gui/window_app.cpp
-  gui/window_setup.cpp
+  ${fovea_widget_sources}
 )
-# The widgets and the window's set-up, as for fovea_alarm_ui. Not here: the places that
-# own sessions (gui/window_app.cpp's open_window(), gui/replay_window.cpp's controller,
-# the commands).
-set_source_files_properties(
-  board/blur_worker.cpp
-  board/board_content.cpp
-  board/board_inputs.cpp
-  board/board_painter.cpp
-  board/board_view.cpp
-  gui/main_window.cpp
-  gui/replay_timeline.cpp
-  gui/signal_table.cpp
-  gui/window_setup.cpp
-  PROPERTIES COMPILE_DEFINITIONS FOVEA_SESSION_VIEW_ONLY)
 set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_app PUBLIC fovea_alarm_ui fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
