@@ -33,10 +33,6 @@
 #include "runtime/doi/snapshot.h"
 #include "runtime/session_view.h"
 
-namespace fovea::instruments::sdof {
-class BoardBlur;
-}
-
 namespace fovea::runtime::app::board {
 
 class BlurWorker;
@@ -144,11 +140,11 @@ class BoardView final : public QWidget {
     QElapsedTimer clock_;  // presentation time for animations only, never data time
 
     // Semantic depth of field: the settings as the operator set them; a BoardBlur for
-    // still renders (made on the first render_still()) and the worker for the window's
-    // frames (started on the first blurred tick). Frames carry an epoch, so one begun
-    // before the blur was switched is never shown after.
+    // still renders (made by the first blurred render_still()) and the worker for the
+    // window's frames (started on the first blurred tick). Frames carry an epoch, so one
+    // begun before the blur was switched is never shown after.
     instruments::sdof::SdofSettings blur_settings_;
-    bool blur_settings_sent_ = false;
+    bool blur_settings_sent_ = false;  // the worker has blur_settings_
     std::unique_ptr<instruments::sdof::BoardBlur> still_blur_;
     std::unique_ptr<BlurWorker> blur_worker_;
     std::uint64_t blur_epoch_ = 0;
