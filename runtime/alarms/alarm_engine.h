@@ -21,6 +21,13 @@
 //    a small queue under its own mutex; the engine drains it at its next tick, so the
 //    GUI never waits for the engine and the engine never waits for the GUI.
 
+#ifdef FOVEA_SESSION_VIEW_ONLY
+// The window's sources are compiled with this: they read a session through
+// runtime/session_view.h, never the alarm engine itself (issue #19).
+#error \
+    "widgets read a session through runtime/session_view.h, not through runtime/alarms/alarm_engine.h"
+#endif
+
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -37,13 +44,13 @@
 #include "models/signal_registry.h"
 #include "runtime/alarms/alarm_state.h"
 #include "runtime/alarms/detail/detector.h"
-#include "runtime/alarms/detail/snapshot_slot.h"
 #include "runtime/alarms/journal.h"
 #include "runtime/alarms/kpi.h"
 #include "runtime/alarms/rule.h"
 #include "runtime/alarms/shelving_store.h"
 #include "runtime/alarms/snapshot.h"
 #include "runtime/engine.h"
+#include "runtime/snapshot_slot.h"
 
 namespace fovea::runtime::alarms {
 
@@ -170,7 +177,7 @@ class AlarmEngine final : public runtime::EngineObserver {
     mutable std::mutex requests_mutex_;
     std::vector<OperatorCommand> requests_;  // guarded by requests_mutex_
     std::vector<OperatorCommand> draining_;  // engine thread's own
-    detail::SnapshotSlot<AlarmSnapshot> snapshot_;
+    runtime::SnapshotSlot<AlarmSnapshot> snapshot_;
 };
 
 }  // namespace fovea::runtime::alarms

@@ -17,7 +17,27 @@ set_target_properties(fovea_alarm_ui PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_alarm_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_alarm_ui PUBLIC fovea::engine fovea::instruments Qt6::Widgets)
 target_compile_definitions(fovea_alarm_ui PUBLIC QT_NO_KEYWORDS)
+# Widgets see a session only through runtime/session_view.h: under this definition
+# runtime/engine.h and runtime/alarms/alarm_engine.h stop the build with an #error.
+target_compile_definitions(fovea_alarm_ui PRIVATE FOVEA_SESSION_VIEW_ONLY)
 fovea_target_defaults(fovea_alarm_ui)
+
+# The widgets and the window's set-up see a session only through its SessionView, as
+# fovea_alarm_ui does. Not among them: the places that own sessions (gui/window_app.cpp's
+# open_window(), gui/replay_window.cpp's controller, the commands).
+set(fovea_widget_sources
+  board/blur_worker.cpp
+  board/board_content.cpp
+  board/board_inputs.cpp
+  board/board_painter.cpp
+  board/board_view.cpp
+  gui/main_window.cpp
+  gui/replay_timeline.cpp
+  gui/signal_table.cpp
+  gui/window_setup.cpp
+)
+set_source_files_properties(${fovea_widget_sources}
+  PROPERTIES COMPILE_DEFINITIONS FOVEA_SESSION_VIEW_ONLY)
 
 add_library(fovea_app STATIC
   alarm_cli.cpp
@@ -37,15 +57,9 @@ add_library(fovea_app STATIC
   replay_setup.cpp
   run_outputs.cpp
   volume_project.cpp
-  board/board_content.cpp
-  board/board_inputs.cpp
-  board/board_painter.cpp
-  board/board_view.cpp
-  gui/main_window.cpp
-  gui/replay_timeline.cpp
   gui/replay_window.cpp
-  gui/signal_table.cpp
   gui/window_app.cpp
+  ${fovea_widget_sources}
 )
 set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -175,8 +175,7 @@ int render_board(runtime::Session& session, const RenderOptions& o, bool log_cle
         fmt::print(stderr, "{}", content.error().str());
         return kInputError;
     }
-    board::BoardView view(session.project(), std::move(*content),
-                          {&session.engine().model(), &session.alarms(), &session.doi()});
+    board::BoardView view(session, std::move(*content));
     const QImage image =
         view.render_still(QSize(o.size.width, o.size.height), o.dpr, session.engine().data_time());
     if (!image.save(QString::fromStdString(o.out), "PNG")) {

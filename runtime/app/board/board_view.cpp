@@ -9,10 +9,17 @@
 #include <QWheelEvent>
 
 #include "instruments/sdof/board_blur.h"
+#include "runtime/app/board/blur_worker.h"
 
 namespace fovea::runtime::app::board {
 
 namespace {
+
+std::vector<runtime::doi::GroupInfo> doi_groups(const BoardContent& content) {
+    std::vector<runtime::doi::GroupInfo> groups;
+    for (const auto& g : content.groups) groups.push_back({g.name, g.signals});
+    return groups;
+}
 
 glm::vec2 to_vec(QSizeF s) {
     return {static_cast<float>(s.width()), static_cast<float>(s.height())};
@@ -24,14 +31,14 @@ constexpr float kZoomStep = 0.9f;
 
 }  // namespace
 
-BoardView::BoardView(const runtime::Project& project, BoardContent content, BoardFeeds feeds,
-                     QWidget* parent)
+BoardView::BoardView(runtime::SessionView& session, BoardContent content, QWidget* parent)
     : QWidget(parent),
-      project_(project),
+      session_(&session),
       content_(std::move(content)),
-      feeds_(feeds),
       inputs_(content_),
-      layout_(project.layout) {
+      screen_doi_(session.project().doi, doi_groups(content_)),
+      layout_(session.project().layout),
+      blur_settings_(session.project().sdof) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
@@ -39,27 +46,23 @@ BoardView::BoardView(const runtime::Project& project, BoardContent content, Boar
     const std::size_t n = content_.groups.size();
     for (const auto& g : content_.groups)
         groups_.push_back({g.name, 0.0f, g.level_sizes, g.anchor});
-    doi_.assign(n, 0.0f);
     pinned_groups_.assign(n, 0);
     shown_level_.assign(n, -1);
     transitions_.assign(n, {});
     transition_start_ms_.assign(n, 0);
     clock_.start();
-    blur_ = std::make_unique<instruments::sdof::BoardBlur>(project.sdof);
     reset_camera();
 }
 
-BoardView::~BoardView() = default;
+BoardView::~BoardView() = default;  // the blur worker finishes a frame in flight, then stops
 
 void BoardView::set_context_blur(bool on) {
-    auto settings = blur_->settings();
-    settings.board = on;
-    blur_->set_settings(settings);
+    blur_settings_.board = on;
+    blur_settings_sent_ = false;
+    if (still_blur_) still_blur_->set_settings(blur_settings_);
+    ++blur_epoch_;  // a frame composited before this is not shown
+    blurred_frame_ = QImage();
     update();
-}
-
-bool BoardView::context_blur() const {
-    return blur_->settings().board;
 }
 
 void BoardView::reset_camera() {
@@ -68,54 +71,35 @@ void BoardView::reset_camera() {
         if (g.anchor) bounds.add(*g.anchor);
     const float aspect =
         height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 16.0f / 9.0f;
-    camera_ = models::scene::opening_camera(project_.camera, bounds, aspect);
+    camera_ = models::scene::opening_camera(session_->project().camera, bounds, aspect);
 }
 
 void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
-    pinned_signals_ = pinned;
-    for (std::size_t g = 0; g < content_.groups.size(); ++g) {
-        const auto& s = content_.groups[g].signals;
-        pinned_groups_[g] =
-            std::any_of(s.begin(), s.end(), [&](auto id) { return pinned.contains(id); });
-    }
+    pinned_signals_.assign(pinned.begin(), pinned.end());
+    for (std::size_t g = 0; g < content_.groups.size(); ++g)
+        pinned_groups_[g] = runtime::doi::shows_pinned(content_.groups[g].signals, pinned_signals_);
 }
 
 std::optional<layouts::FocusArea> BoardView::lens() const {
     if (!pointer_) return std::nullopt;
-    return doi::magic_lens({static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
-                           project_.doi);
+    return runtime::doi::magic_lens(
+        {static_cast<float>(pointer_->x()), static_cast<float>(pointer_->y())},
+        session_->project().doi);
 }
 
-void BoardView::compute_doi() {
-    const auto stage = feeds_.doi ? feeds_.doi->snapshot() : nullptr;
-    const auto& previous = layout_.frame();
-    const auto area = lens();
-    for (std::size_t g = 0; g < groups_.size(); ++g) {
-        float d = stage && g < stage->groups.size() ? stage->groups[g] : 0.0f;
-        if (pinned_groups_[g]) d = 1.0f;
-        // The lens measured here too, against last frame's rectangle, so hovering
-        // raises interest at once even when the data (and so the DOI stage) stands still.
-        if (area && g < previous.instruments.size())
-            d = std::max(d, layouts::interest(*area, previous.instruments[g].rect));
-        doi_[g] = std::clamp(d, 0.0f, 1.0f);
-        groups_[g].doi = doi_[g];
-    }
-}
-
-void BoardView::post_focus(glm::vec2 screen) {
-    if (!feeds_.doi) return;
-    auto focus = std::make_shared<doi::FocusInput>();
-    focus->viewport_width = screen.x;
-    focus->viewport_height = screen.y;
-    focus->pointer_inside = pointer_.has_value();
+runtime::doi::FocusInput BoardView::focus_input(glm::vec2 screen) const {
+    runtime::doi::FocusInput focus;
+    focus.viewport_width = screen.x;
+    focus.viewport_height = screen.y;
+    focus.pointer_inside = pointer_.has_value();
     if (pointer_) {
-        focus->pointer_x = static_cast<float>(pointer_->x());
-        focus->pointer_y = static_cast<float>(pointer_->y());
+        focus.pointer_x = static_cast<float>(pointer_->x());
+        focus.pointer_y = static_cast<float>(pointer_->y());
     }
     for (const auto& placed : layout_.frame().instruments)
-        focus->groups.push_back({placed.rect.x, placed.rect.y, placed.rect.w, placed.rect.h, true});
-    focus->pinned.assign(pinned_signals_.begin(), pinned_signals_.end());
-    feeds_.doi->set_focus(std::move(focus));
+        focus.groups.push_back({placed.rect.x, placed.rect.y, placed.rect.w, placed.rect.h, true});
+    focus.pinned = pinned_signals_;
+    return focus;
 }
 
 void BoardView::update_transitions() {
@@ -140,6 +124,28 @@ void average(double& into, double sample) {
 }
 }  // namespace
 
+void BoardView::set_session(runtime::SessionView& session) {
+    session_ = &session;
+    // The new session's DOI stage starts from the screen as it is (pins, pointer,
+    // rectangles), not from nothing until the next tick.
+    session_->set_focus(
+        std::make_shared<const runtime::doi::FocusInput>(focus_input(to_vec(size()))));
+}
+
+void BoardView::advance(std::int64_t now_ns) {
+    const glm::vec2 screen = to_vec(size());
+    const auto alarms = session_->alarm_snapshot();
+    inputs_.gather(session_->model(), alarms.get(), session_->alarm_rules(), now_ns);
+    // The lens is measured against last frame's rectangles, so hovering raises interest
+    // at once even when the data (and so the DOI stage) stands still.
+    const auto stage = session_->doi_snapshot();
+    screen_doi_.update(stage.get(), focus_input(screen));
+    for (std::size_t g = 0; g < groups_.size(); ++g) groups_[g].doi = screen_doi_.group(g);
+    layout_.update(groups_, camera_, screen);
+    update_transitions();
+    session_->set_focus(std::make_shared<const runtime::doi::FocusInput>(focus_input(screen)));
+}
+
 void BoardView::tick(std::int64_t now_ns) {
     QElapsedTimer timer;
     timer.start();
@@ -147,32 +153,68 @@ void BoardView::tick(std::int64_t now_ns) {
     if (last_tick_ms_ >= 0 && now_ms > last_tick_ms_)
         average(timing_.fps, 1000.0 / static_cast<double>(now_ms - last_tick_ms_));
     last_tick_ms_ = now_ms;
-    const glm::vec2 screen = to_vec(size());
-    if (feeds_.model) {
-        const auto alarms = feeds_.alarms ? feeds_.alarms->snapshot() : nullptr;
-        const std::span<const alarms::Rule> rules =
-            feeds_.alarms ? std::span<const alarms::Rule>(feeds_.alarms->rules())
-                          : std::span<const alarms::Rule>();
-        inputs_.gather(*feeds_.model, alarms.get(), rules, now_ns);
-    }
-    compute_doi();
-    layout_.update(groups_, camera_, screen);
-    update_transitions();
-    post_focus(screen);
+    advance(now_ns);
+    if (blur_settings_.board) submit_blurred_frame();
     average(timing_.tick_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     update();
+}
+
+BoardPaintInput BoardView::paint_input(instruments::sdof::BoardBlur* blur) {
+    return {content_,     inputs_,        layout_.frame(), camera_,
+            transitions_, pinned_groups_, lens(),          blur};
+}
+
+BlurWorker& BoardView::blur_worker() {
+    if (!blur_worker_) {
+        blur_worker_ = std::make_unique<BlurWorker>(blur_settings_);
+        blur_settings_sent_ = true;
+        connect(blur_worker_.get(), &BlurWorker::frame_ready, this, &BoardView::show_blurred_frame);
+    }
+    return *blur_worker_;
+}
+
+void BoardView::submit_blurred_frame() {
+    BlurWorker& worker = blur_worker();
+    // One frame waits already: painting another now would only replace it.
+    if (worker.waiting()) return;
+    BlurWorker::Job job;
+    job.frame =
+        prepare_blurred_frame(QSizeF(size()), devicePixelRatioF(), paint_input(), blur_settings_);
+    if (!blur_settings_sent_) job.settings = blur_settings_;
+    blur_settings_sent_ = true;
+    job.display_now_ns = clock_.nsecsElapsed();
+    job.epoch = blur_epoch_;
+    worker.submit(std::move(job));
+}
+
+void BoardView::show_blurred_frame(const QImage& frame, quint64 epoch, double composite_ms) {
+    if (epoch != blur_epoch_ || !blur_settings_.board) return;
+    blurred_frame_ = frame;
+    average(timing_.composite_ms, composite_ms);
+    update();
+    Q_EMIT blurred_frame_shown();
+}
+
+std::uint64_t BoardView::frames_composited() const {
+    return blur_worker_ ? blur_worker_->composited() : 0;
+}
+
+void BoardView::set_before_composite(std::function<void()> hook) {
+    blur_worker().set_before_composite(std::move(hook));
 }
 
 void BoardView::paint_debug_overlay(QPainter& p) const {
     const QString latency = timing_.latency_ms < 0
                                 ? QStringLiteral("n/a")
                                 : QStringLiteral("%1 ms").arg(timing_.latency_ms, 0, 'f', 1);
-    const QString text = QStringLiteral("frame %1 ms (tick %2 + paint %3)  %4 fps  latency %5")
-                             .arg(timing_.tick_ms + timing_.paint_ms, 0, 'f', 2)
-                             .arg(timing_.tick_ms, 0, 'f', 2)
-                             .arg(timing_.paint_ms, 0, 'f', 2)
-                             .arg(timing_.fps, 0, 'f', 0)
-                             .arg(latency);
+    QString text = QStringLiteral("frame %1 ms (tick %2 + paint %3)  %4 fps  latency %5")
+                       .arg(timing_.tick_ms + timing_.paint_ms, 0, 'f', 2)
+                       .arg(timing_.tick_ms, 0, 'f', 2)
+                       .arg(timing_.paint_ms, 0, 'f', 2)
+                       .arg(timing_.fps, 0, 'f', 0)
+                       .arg(latency);
+    if (blur_settings_.board)  // on the worker, beside the frame
+        text += QStringLiteral("  blur %1 ms").arg(timing_.composite_ms, 0, 'f', 2);
     const QRectF box(8, 8, p.fontMetrics().horizontalAdvance(text) + 16,
                      p.fontMetrics().height() + 8);
     p.setPen(Qt::NoPen);
@@ -188,22 +230,17 @@ QImage BoardView::render_still(QSize size, qreal device_pixel_ratio, std::int64_
     reset_camera();
     layout_.reset();
     for (int i = 0; i < max_frames; ++i) {
-        tick(now_ns);
+        advance(now_ns);
         if (layout_.frame().solve.stable) break;
     }
     for (auto& t : transitions_) t = {};  // a still shows every level settled
+    if (blur_settings_.board && !still_blur_)
+        still_blur_ = std::make_unique<instruments::sdof::BoardBlur>(blur_settings_);
     QImage image(size * device_pixel_ratio, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(device_pixel_ratio);
-    paint_board(image, QSizeF(size),
-                {content_,
-                 inputs_,
-                 layout_.frame(),
-                 camera_,
-                 transitions_,
-                 pinned_groups_,
-                 {},
-                 blur_.get(),
-                 {}});
+    BoardPaintInput in = paint_input(still_blur_.get());
+    in.lens.reset();  // a still shows no pointer
+    paint_board(image, QSizeF(size), in);
     return image;
 }
 
@@ -222,21 +259,12 @@ void BoardView::paintEvent(QPaintEvent*) {
     QElapsedTimer timer;
     timer.start();
     QPainter painter(this);
-    if (blur_->settings().board) {
-        // Blurred layers are composited in an image, then shown.
-        const QSize pixels = size() * devicePixelRatioF();
-        if (frame_image_.size() != pixels)
-            frame_image_ = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
-        frame_image_.setDevicePixelRatio(devicePixelRatioF());
-        paint_board(frame_image_, QSizeF(size()),
-                    {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_,
-                     lens(), blur_.get(), clock_.nsecsElapsed()});
-        painter.drawImage(QPointF(0, 0), frame_image_);  // tick() repaints every frame
-    } else {
-        paint_board(
-            painter, QSizeF(size()),
-            {content_, inputs_, layout_.frame(), camera_, transitions_, pinned_groups_, lens()});
-    }
+    // Blurred: the worker's last frame (tick() repaints every frame). Until the first
+    // one arrives, and without blur, the board is drawn sharp.
+    if (blur_settings_.board && !blurred_frame_.isNull())
+        painter.drawImage(QPointF(0, 0), blurred_frame_);
+    else
+        paint_board(painter, QSizeF(size()), paint_input());
     average(timing_.paint_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     if (debug_overlay_) paint_debug_overlay(painter);
 }
