@@ -24,8 +24,8 @@ void write_project_table(TomlWriter& w, const Project& p) {
     w.table("project");
     if (!p.name.empty()) w.set("name", toml_string(p.name));
     if (!p.description.empty()) w.set("description", toml_string(p.description));
-    if (p.history_ns != defaults.history_ns) w.set("history", toml_duration(p.history_ns));
-    if (p.stale_factor != defaults.stale_factor) w.set("stale_factor", toml_number(p.stale_factor));
+    w.set_duration("history", p.history_ns, defaults.history_ns);
+    w.set_number("stale_factor", p.stale_factor, defaults.stale_factor);
     if (p.model) w.set("model", w.path(*p.model));
 }
 
@@ -42,7 +42,7 @@ void write_buses(TomlWriter& w, const Project& p) {
             if (bus.seed != defaults.seed)
                 w.set("seed", toml_integer(static_cast<std::int64_t>(bus.seed)));
             if (!dbc.empty()) w.set("dbc", dbc.front());
-            if (bus.speed != defaults.speed) w.set("speed", toml_number(bus.speed));
+            w.set_number("speed", bus.speed, defaults.speed);
             continue;
         }
         w.set("kind", toml_string("socketcan"));
@@ -61,12 +61,10 @@ void write_record(TomlWriter& w, const Project& p) {
     if (r == adapters::can::RecordSettings{}) return;
     w.table("record");
     if (r.dir) w.set("dir", w.path(*r.dir));
-    if (r.recorder.flush_ns != defaults.flush_ns)
-        w.set("flush", toml_duration(r.recorder.flush_ns));
+    w.set_duration("flush", r.recorder.flush_ns, defaults.flush_ns);
     if (r.recorder.rotate_bytes != defaults.rotate_bytes)
         w.set("rotate_size", toml_integer(static_cast<std::int64_t>(r.recorder.rotate_bytes)));
-    if (r.recorder.rotate_ns != defaults.rotate_ns)
-        w.set("rotate_every", toml_duration(r.recorder.rotate_ns));
+    w.set_duration("rotate_every", r.recorder.rotate_ns, defaults.rotate_ns);
     if (r.recorder.sync) w.set("sync", toml_bool(true));
 }
 
@@ -87,28 +85,23 @@ void write_doi(TomlWriter& w, const Project& p) {
     const doi::DoiSettings defaults;
     if (d == defaults) return;
     w.table("doi");
-    auto number = [&](std::string_view key, double value, double fallback) {
-        if (value != fallback) w.set(key, toml_number(value));
-    };
-    auto duration = [&](std::string_view key, std::int64_t value, std::int64_t fallback) {
-        if (value != fallback) w.set(key, toml_duration(value));
-    };
-    number("unacknowledged", d.unacknowledged, defaults.unacknowledged);
-    number("returned_unacknowledged", d.returned_unacknowledged, defaults.returned_unacknowledged);
-    number("acknowledged", d.acknowledged, defaults.acknowledged);
-    duration("fade", d.fade_ns, defaults.fade_ns);
-    number("lens_radius", d.lens_radius_px, defaults.lens_radius_px);
-    number("lens_inner", d.lens_inner_px, defaults.lens_inner_px);
+    w.set_number("unacknowledged", d.unacknowledged, defaults.unacknowledged);
+    w.set_number("returned_unacknowledged", d.returned_unacknowledged,
+                 defaults.returned_unacknowledged);
+    w.set_number("acknowledged", d.acknowledged, defaults.acknowledged);
+    w.set_duration("fade", d.fade_ns, defaults.fade_ns);
+    w.set_number("lens_radius", d.lens_radius_px, defaults.lens_radius_px);
+    w.set_number("lens_inner", d.lens_inner_px, defaults.lens_inner_px);
     if (d.region != defaults.region)
         w.set("focus_region", toml_string(d.region == doi::DoiSettings::Region::Centre   ? "centre"
                                           : d.region == doi::DoiSettings::Region::Golden ? "golden"
                                                                                          : "none"));
-    number("region_radius", d.region_radius_px, defaults.region_radius_px);
-    number("region_weight", d.region_weight, defaults.region_weight);
-    number("flood_attenuation", d.flood_attenuation, defaults.flood_attenuation);
-    duration("rise", d.rise_ns, defaults.rise_ns);
-    duration("fall", d.fall_ns, defaults.fall_ns);
-    number("max_rate", d.max_rate, defaults.max_rate);
+    w.set_number("region_radius", d.region_radius_px, defaults.region_radius_px);
+    w.set_number("region_weight", d.region_weight, defaults.region_weight);
+    w.set_number("flood_attenuation", d.flood_attenuation, defaults.flood_attenuation);
+    w.set_duration("rise", d.rise_ns, defaults.rise_ns);
+    w.set_duration("fall", d.fall_ns, defaults.fall_ns);
+    w.set_number("max_rate", d.max_rate, defaults.max_rate);
 }
 
 }  // namespace

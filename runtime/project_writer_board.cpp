@@ -82,8 +82,8 @@ void write_group(TomlWriter& w, const display::GroupConfig& g) {
     if (g.min) w.set("min", toml_number(*g.min));
     if (g.max) w.set("max", toml_number(*g.max));
     const display::ValidRange all;
-    if (g.valid.min != all.min) w.set("valid_min", toml_number(g.valid.min));
-    if (g.valid.max != all.max) w.set("valid_max", toml_number(g.valid.max));
+    w.set_number("valid_min", g.valid.min, all.min);
+    w.set_number("valid_max", g.valid.max, all.max);
     if (!g.valid.message.empty()) w.set("valid_message", toml_string(g.valid.message));
     write_options(w, g.options, display::Options{},
                   [&](std::string_view key, TomlValue value) { w.set(key, std::move(value)); });
@@ -144,10 +144,9 @@ void write_scene(TomlWriter& w, const Project& p) {
     if (p.camera != camera) {
         const auto& c = p.camera;
         w.table("camera");
-        if (c.azimuth_deg != camera.azimuth_deg) w.set("azimuth", toml_number(c.azimuth_deg));
-        if (c.elevation_deg != camera.elevation_deg)
-            w.set("elevation", toml_number(c.elevation_deg));
-        if (c.fov_y_deg != camera.fov_y_deg) w.set("fov", toml_number(c.fov_y_deg));
+        w.set_number("azimuth", c.azimuth_deg, camera.azimuth_deg);
+        w.set_number("elevation", c.elevation_deg, camera.elevation_deg);
+        w.set_number("fov", c.fov_y_deg, camera.fov_y_deg);
         if (c.projection != camera.projection)
             w.set("projection", toml_string(c.projection == models::scene::Projection::Orthographic
                                                 ? "orthographic"
@@ -159,13 +158,10 @@ void write_scene(TomlWriter& w, const Project& p) {
     if (p.layout != layout) {
         const auto& l = p.layout;
         w.table("layout");
-        if (l.lod.fill != layout.lod.fill) w.set("fill", toml_number(l.lod.fill));
-        if (l.spring.min_distance != layout.spring.min_distance)
-            w.set("min_distance", toml_number(l.spring.min_distance));
-        if (l.lod.hysteresis != layout.lod.hysteresis)
-            w.set("hysteresis", toml_number(l.lod.hysteresis));
-        if (l.lod.cap_by_doi != layout.lod.cap_by_doi)
-            w.set("doi_caps_level", toml_bool(l.lod.cap_by_doi));
+        w.set_number("fill", l.lod.fill, layout.lod.fill);
+        w.set_number("min_distance", l.spring.min_distance, layout.spring.min_distance);
+        w.set_number("hysteresis", l.lod.hysteresis, layout.lod.hysteresis);
+        w.set_bool("doi_caps_level", l.lod.cap_by_doi, layout.lod.cap_by_doi);
     }
 }
 
@@ -179,7 +175,7 @@ void write_volume(TomlWriter& w, const Project& p) {
     const models::volume::VolumeConfig defaults;
     w.table("volume");
     if (v.file) w.set("file", w.path(*v.file));
-    if (v.phantom != defaults.phantom) w.set("phantom", toml_integer(v.phantom));
+    w.set_integer("phantom", v.phantom, defaults.phantom);
     if (v.labels) w.set("labels", w.path(*v.labels));
     if (v.label_table) w.set("label_table", w.path(*v.label_table));
     if (!v.thresholds.empty()) {
@@ -197,20 +193,17 @@ void write_sdof(TomlWriter& w, const Project& p) {
     const display::SdofSettings defaults;
     if (!s.present && s == defaults) return;
     w.table("sdof");
-    if (s.enabled != defaults.enabled) w.set("enabled", toml_bool(s.enabled));
-    if (s.board != defaults.board) w.set("board", toml_bool(s.board));
-    if (s.blur.threshold != defaults.blur.threshold)
-        w.set("threshold", toml_number(s.blur.threshold));
-    if (s.blur.step != defaults.blur.step) w.set("step", toml_number(s.blur.step));
-    if (s.blur.max_blur != defaults.blur.max_blur) w.set("max_blur", toml_number(s.blur.max_blur));
-    if (s.transition_ns != defaults.transition_ns)
-        w.set("transition", toml_duration(s.transition_ns));
-    if (s.auto_focus != defaults.auto_focus) w.set("auto_focus", toml_bool(s.auto_focus));
-    if (s.auto_focus_after_ns != defaults.auto_focus_after_ns)
-        w.set("auto_focus_after", toml_duration(s.auto_focus_after_ns));
-    if (s.window_ns != defaults.window_ns) w.set("window", toml_duration(s.window_ns));
-    if (s.passes != defaults.passes) w.set("passes", toml_integer(s.passes));
-    if (s.reduce_above != defaults.reduce_above) w.set("reduce_above", toml_number(s.reduce_above));
+    w.set_bool("enabled", s.enabled, defaults.enabled);
+    w.set_bool("board", s.board, defaults.board);
+    w.set_number("threshold", s.blur.threshold, defaults.blur.threshold);
+    w.set_number("step", s.blur.step, defaults.blur.step);
+    w.set_number("max_blur", s.blur.max_blur, defaults.blur.max_blur);
+    w.set_duration("transition", s.transition_ns, defaults.transition_ns);
+    w.set_bool("auto_focus", s.auto_focus, defaults.auto_focus);
+    w.set_duration("auto_focus_after", s.auto_focus_after_ns, defaults.auto_focus_after_ns);
+    w.set_duration("window", s.window_ns, defaults.window_ns);
+    w.set_integer("passes", s.passes, defaults.passes);
+    w.set_number("reduce_above", s.reduce_above, defaults.reduce_above);
 }
 
 }  // namespace fovea::runtime::detail

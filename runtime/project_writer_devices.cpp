@@ -16,40 +16,33 @@ void write_link(TomlWriter& w, const modbus::LinkConfig& link) {
     if (link.transport == modbus::Transport::Tcp) {
         w.set("kind", toml_string("modbus-tcp"));
         w.set("host", toml_string(link.host));
-        if (link.port != defaults.port) w.set("port", toml_integer(link.port));
-        if (link.connect_timeout_ns != defaults.connect_timeout_ns)
-            w.set("connect_timeout", toml_duration(link.connect_timeout_ns));
+        w.set_integer("port", link.port, defaults.port);
+        w.set_duration("connect_timeout", link.connect_timeout_ns, defaults.connect_timeout_ns);
         return;
     }
     w.set("kind", toml_string("modbus-rtu"));
     w.set("serial", toml_string(link.serial));
-    if (link.baud != defaults.baud) w.set("baud", toml_integer(link.baud));
+    w.set_integer("baud", link.baud, defaults.baud);
     if (link.parity != defaults.parity)
         w.set("parity", toml_string(link.parity == 'N'   ? "none"
                                     : link.parity == 'O' ? "odd"
                                                          : "even"));
-    if (link.data_bits != defaults.data_bits) w.set("data_bits", toml_integer(link.data_bits));
-    if (link.stop_bits != defaults.stop_bits) w.set("stop_bits", toml_integer(link.stop_bits));
+    w.set_integer("data_bits", link.data_bits, defaults.data_bits);
+    w.set_integer("stop_bits", link.stop_bits, defaults.stop_bits);
 }
 
 void write_device_settings(TomlWriter& w, const modbus::DeviceConfig& d) {
     const modbus::DeviceConfig defaults;
-    auto integer = [&](std::string_view key, int value, int fallback) {
-        if (value != fallback) w.set(key, toml_integer(value));
-    };
-    auto duration = [&](std::string_view key, std::int64_t value, std::int64_t fallback) {
-        if (value != fallback) w.set(key, toml_duration(value));
-    };
-    integer("unit", d.unit_id, defaults.unit_id);
-    duration("response_timeout", d.response_timeout_ns, defaults.response_timeout_ns);
-    duration("byte_timeout", d.byte_timeout_ns, defaults.byte_timeout_ns);
-    integer("uncertain_after", d.uncertain_after, defaults.uncertain_after);
-    integer("bad_after", d.bad_after, defaults.bad_after);
-    duration("backoff_min", d.backoff_min_ns, defaults.backoff_min_ns);
-    duration("backoff_max", d.backoff_max_ns, defaults.backoff_max_ns);
-    integer("max_registers", d.max_registers, defaults.max_registers);
-    integer("max_bits", d.max_bits, defaults.max_bits);
-    integer("max_gap", d.max_gap, defaults.max_gap);
+    w.set_integer("unit", d.unit_id, defaults.unit_id);
+    w.set_duration("response_timeout", d.response_timeout_ns, defaults.response_timeout_ns);
+    w.set_duration("byte_timeout", d.byte_timeout_ns, defaults.byte_timeout_ns);
+    w.set_integer("uncertain_after", d.uncertain_after, defaults.uncertain_after);
+    w.set_integer("bad_after", d.bad_after, defaults.bad_after);
+    w.set_duration("backoff_min", d.backoff_min_ns, defaults.backoff_min_ns);
+    w.set_duration("backoff_max", d.backoff_max_ns, defaults.backoff_max_ns);
+    w.set_integer("max_registers", d.max_registers, defaults.max_registers);
+    w.set_integer("max_bits", d.max_bits, defaults.max_bits);
+    w.set_integer("max_gap", d.max_gap, defaults.max_gap);
     if (!d.write_log.empty()) w.set("write_log", w.path(d.write_log));
 }
 
@@ -64,11 +57,11 @@ void write_register(TomlWriter& w, const modbus::RegisterEntry& reg) {
     if (p.type != default_type) w.set("type", toml_string(modbus::to_string(p.type)));
     w.set("address", toml_integer(p.address));
     if (p.type == modbus::DataType::Bit && p.bit != defaults.bit) w.set("bit", toml_integer(p.bit));
-    if (reg.count != 1) w.set("count", toml_integer(reg.count));
+    w.set_integer("count", reg.count, 1);
     if (p.word_order != defaults.word_order) w.set("word_order", toml_string("little"));
     if (p.byte_order != defaults.byte_order) w.set("byte_order", toml_string("little"));
-    if (p.scale != defaults.scale) w.set("scale", toml_number(p.scale));
-    if (p.offset != defaults.offset) w.set("offset", toml_number(p.offset));
+    w.set_number("scale", p.scale, defaults.scale);
+    w.set_number("offset", p.offset, defaults.offset);
     if (!reg.unit.empty()) w.set("unit", toml_string(reg.unit));
     if (!reg.description.empty()) w.set("description", toml_string(reg.description));
     if (!p.labels.empty()) {
@@ -88,19 +81,13 @@ void write_alarm_settings(TomlWriter& w, const alarms::AlarmSettings& s) {
     if (s == defaults) return;
     w.table("alarms");
     if (s.shelving_file) w.set("shelving_file", w.path(*s.shelving_file));
-    auto duration = [&](std::string_view key, std::int64_t value, std::int64_t fallback) {
-        if (value != fallback) w.set(key, toml_duration(value));
-    };
-    auto count = [&](std::string_view key, int value, int fallback) {
-        if (value != fallback) w.set(key, toml_integer(value));
-    };
-    duration("max_shelve", s.max_shelve_ns, defaults.max_shelve_ns);
-    duration("kpi_window", s.kpi_window_ns, defaults.kpi_window_ns);
-    count("flood_start", s.flood_start, defaults.flood_start);
-    count("flood_end", s.flood_end, defaults.flood_end);
-    count("chatter_count", s.chatter_count, defaults.chatter_count);
-    duration("chatter_window", s.chatter_window_ns, defaults.chatter_window_ns);
-    duration("standing_after", s.standing_after_ns, defaults.standing_after_ns);
+    w.set_duration("max_shelve", s.max_shelve_ns, defaults.max_shelve_ns);
+    w.set_duration("kpi_window", s.kpi_window_ns, defaults.kpi_window_ns);
+    w.set_integer("flood_start", s.flood_start, defaults.flood_start);
+    w.set_integer("flood_end", s.flood_end, defaults.flood_end);
+    w.set_integer("chatter_count", s.chatter_count, defaults.chatter_count);
+    w.set_duration("chatter_window", s.chatter_window_ns, defaults.chatter_window_ns);
+    w.set_duration("standing_after", s.standing_after_ns, defaults.standing_after_ns);
 }
 
 void write_alarm(TomlWriter& w, const alarms::AlarmConfig& a) {
@@ -117,13 +104,12 @@ void write_alarm(TomlWriter& w, const alarms::AlarmConfig& a) {
                            a.kind == AlarmKind::RateOfChange || a.kind == AlarmKind::Deviation;
     if (has_limit) {
         w.set("limit", toml_number(a.limit));
-        if (a.deadband != defaults.deadband) w.set("deadband", toml_number(a.deadband));
+        w.set_number("deadband", a.deadband, defaults.deadband);
     }
     if (a.kind == AlarmKind::RateOfChange) {
         if (a.direction != defaults.direction)
             w.set("direction", toml_string(alarms::to_string(a.direction)));
-        if (a.rate_window_ns != defaults.rate_window_ns)
-            w.set("window", toml_duration(a.rate_window_ns));
+        w.set_duration("window", a.rate_window_ns, defaults.rate_window_ns);
     }
     if (a.kind == AlarmKind::State) {
         if (a.bit)
@@ -131,9 +117,9 @@ void write_alarm(TomlWriter& w, const alarms::AlarmConfig& a) {
         else
             w.set("limit", toml_number(a.limit));
     }
-    if (a.on_delay_ns != 0) w.set("on_delay", toml_duration(a.on_delay_ns));
-    if (a.off_delay_ns != 0) w.set("off_delay", toml_duration(a.off_delay_ns));
-    if (a.realarm_ns != 0) w.set("realarm", toml_duration(a.realarm_ns));
+    w.set_duration("on_delay", a.on_delay_ns, 0);
+    w.set_duration("off_delay", a.off_delay_ns, 0);
+    w.set_duration("realarm", a.realarm_ns, 0);
     if (a.priority != defaults.priority)
         w.set("priority", toml_string(models::to_string(a.priority)));
     if (!a.message.empty()) w.set("message", toml_string(a.message));
@@ -142,7 +128,7 @@ void write_alarm(TomlWriter& w, const alarms::AlarmConfig& a) {
         for (const auto& c : a.suppress_when) conditions.push_back(condition_text(c));
         w.set("suppress_when", toml_strings(conditions));
         // Read only beside suppress_when (project_alarms.cpp).
-        if (a.suppress_hold_ns != 0) w.set("suppress_hold", toml_duration(a.suppress_hold_ns));
+        w.set_duration("suppress_hold", a.suppress_hold_ns, 0);
     }
     if (a.out_of_service) w.set("out_of_service", toml_bool(true));
 }

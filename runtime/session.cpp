@@ -160,7 +160,8 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
     session->engine_thread_ = std::make_unique<EngineThread>(*session->engine_, *session->clock_);
     // The alarm engine sees every sample first; DOI then steps on the alarms of that tick.
     session->alarms_ = std::move(*alarm_engine);
-    session->doi_ = std::make_unique<doi::DoiStage>(project, session->registry_, *session->alarms_);
+    session->doi_ = std::make_unique<doi::DoiStage>(project.doi, project.groups, session->registry_,
+                                                    *session->alarms_);
     session->engine_->add_observer(*session->alarms_);
     session->engine_->add_observer(*session->doi_);
     return session;

@@ -22,8 +22,9 @@ struct VolumeSource {
     BuildOptions build;
 };
 
-// Errors are complete messages ("ct.nii.gz: error: byte 70 (datatype): ...").
-models::Expected<std::shared_ptr<const RenderVolume>, std::string> open_volume(
+// Errors name the file and, for headers, where in it ("ct.nii.gz: error: byte 70
+// (datatype): ...").
+models::Expected<std::shared_ptr<const RenderVolume>, models::Diagnostic> open_volume(
     const VolumeSource& source);
 
 }  // namespace fovea::instruments::volume

@@ -122,7 +122,7 @@ int render_volume_panel(runtime::Session& session, const RenderOptions& o, bool 
     }
     auto setup = setup_volume(*config, 2);
     if (!setup) {
-        fmt::print(stderr, "{}\n", setup.error());
+        fmt::print(stderr, "{}\n", setup.error().str());
         return kInputError;
     }
     instruments::volume::FocusContext& styles = *setup->focus_context;
@@ -199,7 +199,7 @@ int render_board(runtime::Session& session, const RenderOptions& o, bool log_cle
 
 int render(const CLI::App& command, const RenderOptions& o, char** argv) {
     const auto sorted = sort_logs(std::vector<std::filesystem::path>(o.logs.begin(), o.logs.end()));
-    if (!sorted) return usage_error(command, sorted.error());
+    if (!sorted) return usage_error(command, sorted.error().message);
     auto rendered = o.logs.empty() ? run_project(o) : run_replay(o, *sorted);
     if (!rendered) return kInputError;
     runtime::Session& session = rendered->session();

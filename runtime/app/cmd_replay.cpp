@@ -77,7 +77,7 @@ int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
     logs.insert(logs.end(), o.more_logs.begin(), o.more_logs.end());
     if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
     const auto sorted = sort_logs(logs);
-    if (!sorted) return usage_error(command, sorted.error());
+    if (!sorted) return usage_error(command, sorted.error().message);
     const bool headless =
         o.headless || !o.alarms.empty() || !o.expect_alarms.empty() || !o.samples.empty();
     if (!headless && !gui::display_available()) {

@@ -220,7 +220,7 @@ int render_project(const CLI::App& command, const VolumeOptions& o) {
     }
     auto setup = setup_volume(*config, o.threads);
     if (!setup) {
-        fmt::print(stderr, "{}\n", setup.error());
+        fmt::print(stderr, "{}\n", setup.error().str());
         return kInputError;
     }
     const volume::RenderVolume& rv = *setup->volume;
@@ -261,7 +261,7 @@ int render_volume(const CLI::App& command, const VolumeOptions& o) {
 
     auto vol = volume::open_volume(source);
     if (!vol) {
-        fmt::print(stderr, "{}\n", vol.error());
+        fmt::print(stderr, "{}\n", vol.error().str());
         return kInputError;
     }
     const volume::RenderVolume& rv = **vol;

@@ -61,14 +61,15 @@ std::optional<adapters::can::LogSourceConfig> can_replay(const runtime::Project&
 
 }  // namespace
 
-models::Expected<ReplayLogs, std::string> sort_logs(
+models::Expected<ReplayLogs, models::Diagnostic> sort_logs(
     const std::vector<std::filesystem::path>& logs) {
     ReplayLogs sorted;
     for (const auto& l : logs)
         (l.extension() == ".csv" ? sorted.sample_logs : sorted.can_logs).push_back(l);
     if (!sorted.sample_logs.empty() && !sorted.can_logs.empty())
-        return models::unexpected(std::string(
-            "give either CAN logs or sample logs (.csv), not both: their times would not agree"));
+        return models::unexpected(models::Diagnostic{
+            .message = "give either CAN logs or sample logs (.csv), not both: their times would "
+                       "not agree"});
     return sorted;
 }
 

@@ -29,7 +29,8 @@ struct ReplayLogs {
 };
 
 // Sorts logs by kind; an error when both kinds are given (their times would not agree).
-models::Expected<ReplayLogs, std::string> sort_logs(const std::vector<std::filesystem::path>& logs);
+models::Expected<ReplayLogs, models::Diagnostic> sort_logs(
+    const std::vector<std::filesystem::path>& logs);
 
 struct Replay {
     std::unique_ptr<runtime::Session> session;  // not started

@@ -32,8 +32,8 @@ instruments::volume::ObjectStyle to_style(const instruments::volume::RenderVolum
     return s;
 }
 
-models::Expected<VolumeSetup, std::string> setup_volume(const models::volume::VolumeConfig& config,
-                                                        int threads) {
+models::Expected<VolumeSetup, models::Diagnostic> setup_volume(
+    const models::volume::VolumeConfig& config, int threads) {
     instruments::volume::VolumeSource source;
     source.volume = config.file ? config.file->string() : fmt::format("phantom:{}", config.phantom);
     if (config.labels) source.labels = config.labels->string();
@@ -58,10 +58,13 @@ models::Expected<VolumeSetup, std::string> setup_volume(const models::volume::Vo
     for (const models::volume::VolumeObjectConfig& o : config.objects) {
         const int index = vol.find_object(o.object);
         if (index < 0)
-            return models::unexpected(
-                fmt::format("{}:{}:{}: error: [[volume.object]] '{}': the volume has no such "
-                            "label value or name",
-                            o.where.file, o.where.line, o.where.column, o.object));
+            return models::unexpected(models::Diagnostic{
+                .file = o.where.file,
+                .line = o.where.line,
+                .column = o.where.column,
+                .message = fmt::format(
+                    "[[volume.object]] '{}': the volume has no such label value or name",
+                    o.object)});
         if (o.style) setup.focus_context->set_style(index, to_style(vol, index, *o.style));
         if (o.focus && o.context)
             setup.focus_context->link(index, to_style(vol, index, *o.focus),

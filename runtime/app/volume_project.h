@@ -21,8 +21,8 @@ struct VolumeSetup {
 };
 
 // Errors name the file and line of the offending [[volume.object]].
-models::Expected<VolumeSetup, std::string> setup_volume(const models::volume::VolumeConfig& config,
-                                                        int threads);
+models::Expected<VolumeSetup, models::Diagnostic> setup_volume(
+    const models::volume::VolumeConfig& config, int threads);
 
 // A style from its project form, starting from the object's defaults.
 instruments::volume::ObjectStyle to_style(const instruments::volume::RenderVolume& rv, int object,

@@ -122,6 +122,26 @@ void TomlWriter::set(std::string_view key, TomlValue value) {
     text_ += toml_key(key) + " = " + value.text + '\n';
 }
 
+void TomlWriter::set_duration(std::string_view key, std::int64_t ns, std::int64_t fallback) {
+    if (ns != fallback) set(key, toml_duration(ns));
+}
+
+void TomlWriter::set_number(std::string_view key, double value, double fallback) {
+    if (value != fallback) set(key, toml_number(value));
+}
+
+void TomlWriter::set_number(std::string_view key, float value, float fallback) {
+    if (value != fallback) set(key, toml_number(value));
+}
+
+void TomlWriter::set_integer(std::string_view key, std::int64_t value, std::int64_t fallback) {
+    if (value != fallback) set(key, toml_integer(value));
+}
+
+void TomlWriter::set_bool(std::string_view key, bool value, bool fallback) {
+    if (value != fallback) set(key, toml_bool(value));
+}
+
 TomlValue TomlWriter::path(const std::filesystem::path& p) const {
     // Relative to the file's folder when the path lies anywhere on the same tree, as the
     // loader resolves it; the file then moves with its folder.

@@ -47,6 +47,12 @@ class TomlWriter {
     void table(std::string_view name);        // [name]
     void array_table(std::string_view name);  // [[name]]
     void set(std::string_view key, TomlValue value);
+    // The same, left out when the value is `fallback` (what the loader assumes without it).
+    void set_duration(std::string_view key, std::int64_t ns, std::int64_t fallback);
+    void set_number(std::string_view key, double value, double fallback);
+    void set_number(std::string_view key, float value, float fallback);
+    void set_integer(std::string_view key, std::int64_t value, std::int64_t fallback);
+    void set_bool(std::string_view key, bool value, bool fallback);
     TomlValue path(const std::filesystem::path& p) const;
 
     const std::string& text() const { return text_; }

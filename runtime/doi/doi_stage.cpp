@@ -4,10 +4,10 @@ namespace fovea::runtime::doi {
 
 namespace {
 
-std::vector<GroupInfo> groups_of(const runtime::Project& project,
+std::vector<GroupInfo> groups_of(const std::vector<models::display::GroupConfig>& configs,
                                  const models::SignalRegistry& registry) {
     std::vector<GroupInfo> groups;
-    for (const auto& g : project.groups) {
+    for (const auto& g : configs) {
         GroupInfo info{g.name, {}};
         for (const auto& name : g.signals)
             if (auto id = registry.find(name)) info.signals.push_back(*id);
@@ -18,10 +18,12 @@ std::vector<GroupInfo> groups_of(const runtime::Project& project,
 
 }  // namespace
 
-DoiStage::DoiStage(const runtime::Project& project, const models::SignalRegistry& registry,
-                   const alarms::AlarmEngine& alarms, std::int64_t period_ns)
+DoiStage::DoiStage(const DoiSettings& settings,
+                   const std::vector<models::display::GroupConfig>& groups,
+                   const models::SignalRegistry& registry, const alarms::AlarmEngine& alarms,
+                   std::int64_t period_ns)
     : alarms_(alarms),
-      engine_(project.doi, registry.size(), groups_of(project, registry), alarms.rules()),
+      engine_(settings, registry.size(), groups_of(groups, registry), alarms.rules()),
       period_ns_(period_ns > 0 ? period_ns : 20'000'000),
       focus_(std::make_shared<const FocusInput>()),
       snapshot_(engine_.make_snapshot()) {}

@@ -13,21 +13,23 @@
 #include <cstdint>
 #include <memory>
 
+#include "models/display/group_config.h"
 #include "models/signal_registry.h"
 #include "runtime/alarms/alarm_engine.h"
 #include "runtime/doi/doi_engine.h"
+#include "runtime/doi/doi_settings.h"
 #include "runtime/engine.h"
-#include "runtime/project.h"
 #include "runtime/snapshot_slot.h"
 
 namespace fovea::runtime::doi {
 
 class DoiStage final : public runtime::EngineObserver {
   public:
-    // Groups come from the project (their signals resolved by name; unknown names are
+    // The project's [doi] and [[group]]s (signals resolved by name; unknown names are
     // skipped, the session reports them); `period_ns` is a multiple of the engine tick.
-    DoiStage(const runtime::Project& project, const models::SignalRegistry& registry,
-             const alarms::AlarmEngine& alarms, std::int64_t period_ns = 20'000'000);
+    DoiStage(const DoiSettings& settings, const std::vector<models::display::GroupConfig>& groups,
+             const models::SignalRegistry& registry, const alarms::AlarmEngine& alarms,
+             std::int64_t period_ns = 20'000'000);
 
     void on_time(std::int64_t t_ns) override;
 

@@ -83,7 +83,7 @@ DemoRun run_demo(std::int64_t batch_ns, AlarmEngineOptions options = {}, const A
                                        project->stale_factor, registry, options);
     EXPECT_TRUE(created) << created.error().str();
     AlarmEngine& alarms = **created;
-    runtime::doi::DoiStage doi(*project, registry, alarms);
+    runtime::doi::DoiStage doi(project->doi, project->groups, registry, alarms);
     std::size_t coolant = 0;
     while (project->groups[coolant].name != "coolant") ++coolant;
     DoiTrace trace(doi, coolant);

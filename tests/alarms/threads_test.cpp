@@ -17,19 +17,18 @@ constexpr std::int64_t kMs = 1'000'000;
 TEST(AlarmThreads, GuiRequestsAndSnapshotsRaceFreeWithTheEngineThread) {
     models::SignalRegistry registry;
     (void)registry.add({.name = "temp"});
-    runtime::Project project;
     alarms::AlarmConfig hi;
     hi.name = "High";
     hi.kind = alarms::AlarmKind::Hi;
     hi.signals = {"temp"};
     hi.limit = 100;
-    project.alarms.push_back(hi);
-    project.groups.push_back({{}, "engine", "Engine", {"temp"}, "", {}});
-    auto created =
-        AlarmEngine::create(project.alarms, project.alarm_settings, project.stale_factor, registry);
+    models::display::GroupConfig group;
+    group.name = "engine";
+    group.signals = {"temp"};
+    auto created = AlarmEngine::create({hi}, {}, 3.0, registry);
     ASSERT_TRUE(created);
     AlarmEngine& engine = **created;
-    runtime::doi::DoiStage doi(project, registry, engine);
+    runtime::doi::DoiStage doi({}, {group}, registry, engine);
 
     std::atomic<bool> done{false};
     std::thread engine_thread([&] {

@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <fstream>
-#include <sstream>
+
+#include "tests/support/files.h"
 
 namespace fovea::runtime {
 namespace {
@@ -19,31 +18,22 @@ namespace fs = std::filesystem;
 class ProjectWriter : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("fovea_writer_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir_ / "project");
         fs::create_directories(dir_ / "elsewhere");
     }
-    void TearDown() override { fs::remove_all(dir_); }
 
     fs::path write(const fs::path& file, const std::string& text) {
         std::ofstream(file) << text;
         return file;
     }
-    static std::string read(const fs::path& file) {
-        std::ifstream in(file);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
+    static std::string read(const fs::path& file) { return fovea::testing::read_file(file); }
     Project load(const fs::path& file) {
         auto p = load_project(file);
         EXPECT_TRUE(p) << (p ? "" : p.error().str());
         return p ? std::move(*p) : Project{};
     }
 
-    fs::path dir_;
+    fovea::testing::TempDir dir_{"writer_test"};
 };
 
 // Every key the loader reads, each at a value other than its default.

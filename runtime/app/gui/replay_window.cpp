@@ -85,6 +85,10 @@ std::unique_ptr<ReplayController> ReplayController::create(runtime::Project proj
 
 ReplayController::~ReplayController() {
     scan_stop_ = true;
+    {
+        const std::lock_guard lock(scan_mutex_);
+        if (scan_session_) scan_session_->wake();
+    }
     if (scan_.joinable()) scan_.join();
     window_.reset();  // before its session
     if (replay_.session) replay_.session->stop();
@@ -114,8 +118,16 @@ void ReplayController::start_scan() {
         ActivationTimes activations;
         made->session->alarms().add_listener(activations);
         made->session->start();
-        while (!made->session->finished() && !scan_stop_)
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        {
+            const std::lock_guard lock(scan_mutex_);
+            scan_session_ = made->session.get();
+        }
+        made->session->wait_finished(std::chrono::steady_clock::time_point::max(),
+                                     [this] { return scan_stop_.load(); });
+        {
+            const std::lock_guard lock(scan_mutex_);
+            scan_session_ = nullptr;
+        }
         made->session->stop();
         if (scan_stop_) return;
         const std::int64_t start = pacer->start().value_or(0);

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -79,6 +80,8 @@ class ReplayController final : public QObject {
 
     std::thread scan_;
     std::atomic<bool> scan_stop_{false};
+    std::mutex scan_mutex_;
+    runtime::Session* scan_session_ = nullptr;  // while the scan waits (scan_mutex_)
     bool scan_done_ = false;
     std::vector<std::int64_t> marks_;
     std::int64_t start_ = 0, end_ = 0;

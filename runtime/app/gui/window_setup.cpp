@@ -28,7 +28,7 @@ bool add_volume_panel(MainWindow& window) {
     if (!config) return true;
     auto setup = setup_volume(*config, 2);
     if (!setup) {
-        fmt::print(stderr, "{}\n", setup.error());
+        fmt::print(stderr, "{}\n", setup.error().str());
         return false;
     }
     auto* panel = new instruments::volume::VolumePanel(
