@@ -62,8 +62,9 @@ struct LiveDemo {
     ~LiveDemo() { session->stop(); }
 };
 
-void run_frames(benchmark::State& state, bool static_cache) {
+void run_frames(benchmark::State& state, bool static_cache, bool context_blur = false) {
     LiveDemo demo(static_cache);
+    demo.view->set_context_blur(context_blur);
     QImage image(kSize, QImage::Format_ARGB32_Premultiplied);
     for (auto _ : state) {
         demo.view->tick(demo.session->engine().stats().data_time_ns);
@@ -78,7 +79,13 @@ void BM_BoardFrame(benchmark::State& state) {
 void BM_BoardFrameNaive(benchmark::State& state) {
     run_frames(state, false);
 }
+// With the context blurred by DOI (SDOF): what the GUI thread spends per frame (the
+// compositing itself runs on the board's blur worker).
+void BM_BoardFrameBlurred(benchmark::State& state) {
+    run_frames(state, true, true);
+}
 BENCHMARK(BM_BoardFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_BoardFrameBlurred)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_BoardFrameNaive)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 // 300 frames at 60 Hz: how old the newest data on screen is when the frame is done.
@@ -114,5 +121,8 @@ BENCHMARK(BM_DisplayLatency)->Iterations(300)->Unit(benchmark::kMillisecond)->Us
 FOVEA_BENCH_TIME("board frame at 1920x1080, demo at 10x (tick + paint)",
                  "BM_BoardFrame/min_time:2.000/real_time", "board without static caches",
                  "BM_BoardFrameNaive/min_time:2.000/real_time", "ms", 1e-6);
+FOVEA_BENCH_TIME("board frame with the context blurred, GUI thread (tick + paint)",
+                 "BM_BoardFrameBlurred/min_time:2.000/real_time", "the board sharp",
+                 "BM_BoardFrame/min_time:2.000/real_time", "ms", 1e-6);
 
 }  // namespace
