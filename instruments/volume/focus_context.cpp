@@ -34,6 +34,16 @@ void FocusContext::set_style(int object, ObjectStyle style) {
     objects_.at(static_cast<std::size_t>(object)).base = std::move(style);
 }
 
+void FocusContext::set_signal_doi(
+    const std::function<std::optional<float>(std::string_view)>& doi_of) {
+    for (std::size_t o = 0; o < objects_.size(); ++o) {
+        std::optional<float> highest;
+        for (const std::string& signal : objects_[o].signals)
+            if (const auto doi = doi_of(signal)) highest = std::max(highest.value_or(0.0f), *doi);
+        if (highest) set_doi(static_cast<int>(o), *highest);
+    }
+}
+
 void FocusContext::set_doi(int object, float doi) {
     Entry& e = objects_.at(static_cast<std::size_t>(object));
     e.doi = std::clamp(doi, 0.0f, 1.0f);

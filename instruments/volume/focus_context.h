@@ -8,7 +8,10 @@
 // returns plain data for the renderer.
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "instruments/volume/style.h"
@@ -38,6 +41,10 @@ class FocusContext {
     }
 
     void set_doi(int object, float doi);
+    // Every linked object takes the highest DOI of its signals (a fuzzy OR, as the DOI
+    // sources combine), whatever order they come in. `doi_of` gives a signal's DOI, or
+    // nullopt when it has none yet; an object none of whose signals has one keeps its DOI.
+    void set_signal_doi(const std::function<std::optional<float>(std::string_view)>& doi_of);
     float doi(int object) const { return objects_.at(static_cast<std::size_t>(object)).doi; }
     void select(int object, std::int64_t now_ns);
 

@@ -127,10 +127,11 @@ int render_volume_panel(runtime::Session& session, const RenderOptions& o, bool 
     }
     instruments::volume::FocusContext& styles = *setup->focus_context;
     if (const auto doi = session.doi().snapshot())
-        for (int object = 0; object < static_cast<int>(styles.size()); ++object)
-            for (const std::string& name : styles.signals(object))
-                if (auto id = session.registry().find(name); id && *id < doi->signals.size())
-                    styles.set_doi(object, std::max(styles.doi(object), doi->signals[*id]));
+        styles.set_signal_doi([&](std::string_view name) -> std::optional<float> {
+            const auto id = session.registry().find(std::string(name));
+            if (!id || *id >= doi->signals.size()) return std::nullopt;
+            return doi->signals[*id];
+        });
     styles.step(0);
     styles.step(10'000'000'000);
     instruments::volume::Scene scene;

@@ -3,7 +3,9 @@
 #include "instruments/volume/focus_context.h"
 
 #include <gtest/gtest.h>
+
 #include <glm/geometric.hpp>
+#include <map>
 
 #include "instruments/volume/renderer.h"
 #include "models/volume/phantom.h"
@@ -53,6 +55,26 @@ TEST(FocusContext, DoiPicksFocusWithASmoothTransition) {
     EXPECT_FLOAT_EQ(fc.focus_weight(1), 0.75f);
     EXPECT_EQ(fc.signals(1), std::vector<std::string>{"coolant_temp"});
     EXPECT_FALSE(fc.linked(0));
+}
+
+TEST(FocusContext, AnObjectLinkedToSeveralSignalsTakesTheHighestOfTheirDois) {
+    FocusContext fc({ObjectStyle{}, ObjectStyle{}, ObjectStyle{}});
+    fc.link(1, ObjectStyle{}, ObjectStyle{}, {"exhaust_temp", "coolant_temp"});
+    fc.link(2, ObjectStyle{}, ObjectStyle{}, {"oil_temp"});
+    const std::map<std::string, float, std::less<>> doi{{"exhaust_temp", 0.2f},
+                                                        {"coolant_temp", 0.9f}};
+    auto doi_of = [&](std::string_view name) -> std::optional<float> {
+        const auto it = doi.find(name);
+        if (it == doi.end()) return std::nullopt;
+        return it->second;
+    };
+    fc.set_signal_doi(doi_of);
+    EXPECT_FLOAT_EQ(fc.doi(1), 0.9f)
+        << "the coolant's interest wins, though the exhaust comes first";
+    EXPECT_FLOAT_EQ(fc.doi(2), 0.0f) << "no DOI for oil_temp: unchanged";
+    fc.set_doi(2, 0.7f);
+    fc.set_signal_doi(doi_of);
+    EXPECT_FLOAT_EQ(fc.doi(2), 0.7f);
 }
 
 TEST(FocusContext, SelectionIsHighlightedForAboutASecond) {

@@ -102,12 +102,21 @@ TEST(VolumePanel, StyleEditorChangesTheSelectedObject) {
     EXPECT_TRUE(panel->styles().animating()) << "selecting the object highlights it";
 }
 
+// The DOI of one signal, as the window's DOI snapshot gives them.
+auto only(std::string signal, float doi) {
+    return [signal = std::move(signal), doi](std::string_view name) -> std::optional<float> {
+        if (name == signal) return doi;
+        return std::nullopt;
+    };
+}
+
 TEST(VolumePanel, SignalDoiReachesTheLinkedObject) {
     auto panel = make_panel();
-    panel->set_signal_doi("coolant_temp", 0.9f);
+    panel->set_signal_doi(only("coolant_temp", 0.9f));
     EXPECT_FLOAT_EQ(panel->styles().doi(models::volume::kCoolantChannels), 0.9f);
     EXPECT_FLOAT_EQ(panel->styles().doi(models::volume::kBlock), 0.0f);
     EXPECT_TRUE(panel->styles().animating()) << "the transition to focus runs";
-    panel->set_signal_doi("oil_temp", 1.0f);  // linked to nothing: no change
+    panel->set_signal_doi(only("oil_temp", 1.0f));  // linked to nothing: no change
     EXPECT_FLOAT_EQ(panel->styles().doi(models::volume::kBlock), 0.0f);
+    EXPECT_FLOAT_EQ(panel->styles().doi(models::volume::kCoolantChannels), 0.9f);
 }

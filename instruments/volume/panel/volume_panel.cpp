@@ -201,12 +201,9 @@ void VolumePanel::set_object_doi(int object, float doi) {
     tick();
 }
 
-void VolumePanel::set_signal_doi(const std::string& signal, float doi) {
-    for (std::size_t o = 0; o < styles_->size(); ++o) {
-        const auto& sig = styles_->signals(static_cast<int>(o));
-        if (std::find(sig.begin(), sig.end(), signal) != sig.end())
-            styles_->set_doi(static_cast<int>(o), doi);
-    }
+void VolumePanel::set_signal_doi(
+    const std::function<std::optional<float>(std::string_view)>& doi_of) {
+    styles_->set_signal_doi(doi_of);
     tick();
 }
 

@@ -50,8 +50,8 @@ class VolumePanel : public QWidget {
     ~VolumePanel() override;
 
     void set_object_doi(int object, float doi);
-    // Every object linked to `signal` takes this DOI (max over its signals).
-    void set_signal_doi(const std::string& signal, float doi);
+    // Every linked object takes the highest DOI of its signals (FocusContext::set_signal_doi).
+    void set_signal_doi(const std::function<std::optional<float>(std::string_view)>& doi_of);
     void select_object(int object);
 
     Camera& camera() { return scene_.camera; }

@@ -34,18 +34,18 @@ bool add_volume_panel(MainWindow& window) {
     auto* panel = new instruments::volume::VolumePanel(
         setup->volume, std::move(setup->focus_context), setup->global);
     window.add_panel(QObject::tr("Volume"), panel, Qt::LeftDockWidgetArea);
-    std::vector<std::pair<std::string, models::SignalId>> linked;
-    for (const auto& object : config->objects)
-        for (const auto& name : object.signals)
-            if (auto id = session.registry().find(name)) linked.emplace_back(name, *id);
     auto last = std::make_shared<std::int64_t>(0);
-    window.on_tick([panel, linked, last, &window](std::int64_t data_time) {
+    window.on_tick([panel, last, &window](std::int64_t data_time) {
         if (data_time - *last < 100'000'000 && data_time >= *last) return;
         *last = data_time;
         const auto doi = window.session().doi_snapshot();
         if (!doi) return;
-        for (const auto& [name, id] : linked)
-            if (id < doi->signals.size()) panel->set_signal_doi(name, doi->signals[id]);
+        const models::SignalRegistry& registry = window.session().registry();
+        panel->set_signal_doi([&](std::string_view name) -> std::optional<float> {
+            const auto id = registry.find(std::string(name));
+            if (!id || *id >= doi->signals.size()) return std::nullopt;
+            return doi->signals[*id];
+        });
     });
     return true;
 }
