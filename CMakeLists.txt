@@ -4,6 +4,9 @@ project(fovea VERSION 0.1.0 DESCRIPTION "Focus+context process monitor" LANGUAGE
 option(FOVEA_BUILD_TESTS "Build the test executables" ON)
 option(FOVEA_BUILD_BENCH "Build the benchmarks (make bench)" ON)
 option(FOVEA_BUILD_FUZZ "Build libFuzzer harnesses (needs clang)" OFF)
+# make bench sets this: every benchmark peer (OpenCV, VTK) must be found, or the configure
+# fails saying which package to install, so no comparison is left out without a word.
+option(FOVEA_BENCH_PEERS "Fail when a benchmark's peer library is not found" OFF)
 set(FOVEA_SANITIZE "" CACHE STRING "Sanitizers for our own code: address,undefined or thread")
 
 set(CMAKE_CXX_STANDARD 20)

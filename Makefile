@@ -59,7 +59,11 @@ demo: deps build
 test: deps build
 	cd $(BUILD) && ctest -LE bench --output-on-failure -j $(JOBS) --timeout 900
 
-bench: bench-deps build
+# The peers are looked for again (a configure before bench-deps cached them as not found),
+# and a peer that cannot be found fails the configure.
+bench: bench-deps configure
+	cmake -S . -B $(BUILD) -DFOVEA_BENCH_PEERS=ON -UOpenCV_DIR -UVTK_DIR -UMPI_C_FOUND
+	cmake --build $(BUILD) -j $(JOBS)
 	@mkdir -p $(BUILD)/bench && rm -f $(BUILD)/bench/results.tsv
 	cd $(BUILD) && ctest -L bench --output-on-failure -j 1 --timeout 1800 > bench/ctest.log || (cat bench/ctest.log; exit 1)
 	@echo; column -t -s '	' $(BUILD)/bench/results.tsv
