@@ -4,8 +4,12 @@ add_library(fovea_adapters STATIC
   sim/demo_vehicle.cpp
   sim/sim_source.cpp
   can/asc.cpp
+  can/blf.cpp
   can/candump.cpp
+  can/log_format.cpp
   can/log_reader.cpp
+  can/mdf4.cpp
+  can/trc.cpp
   can/frame_csv.cpp
   can/dbc_resolve.cpp
   can/decoder.cpp
@@ -20,7 +24,12 @@ add_library(fovea_adapters STATIC
   can/detail/dbc_lexer.cpp
   can/detail/dbc_parser.cpp
   can/detail/dbc_statements.cpp
+  can/detail/byte_source.cpp
+  can/detail/inflate.cpp
   can/detail/line_reader.cpp
+  can/detail/mdf4_block.cpp
+  can/detail/mdf4_stream.cpp
+  can/detail/mdf4_structure.cpp
   can/bus_state.cpp
   can/recorder.cpp
   can/socketcan_source.cpp
@@ -30,6 +39,9 @@ add_library(fovea::adapters ALIAS fovea_adapters)
 target_link_libraries(fovea_adapters PUBLIC fovea::models Boost::headers Threads::Threads)
 # fmt: located messages of the DBC parser; sample logs are written into fmt buffers.
 target_link_libraries(fovea_adapters PUBLIC fmt::fmt)
+# zlib: BLF log containers and MDF4 DZ blocks are deflate streams.
+find_package(ZLIB REQUIRED)
+target_link_libraries(fovea_adapters PRIVATE ZLIB::ZLIB)
 fovea_target_defaults(fovea_adapters)
 add_subdirectory(modbus)
 

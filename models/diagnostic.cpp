@@ -8,7 +8,9 @@ std::string Diagnostic::str() const {
     std::string out;
     if (!file.empty()) {
         out += file;
-        if (line > 0) {
+        if (offset >= 0) {
+            out += ':' + std::to_string(offset);
+        } else if (line > 0) {
             out += ':' + std::to_string(line);
             if (column > 0) out += ':' + std::to_string(column);
         }
@@ -26,6 +28,18 @@ void Diagnostics::error(std::string file, int line, int column, std::string mess
 void Diagnostics::warning(std::string file, int line, int column, std::string message) {
     items_.push_back(
         {Diagnostic::Level::Warning, std::move(file), line, column, std::move(message)});
+}
+
+void Diagnostics::error_at_offset(std::string file, std::int64_t offset, std::string message) {
+    Diagnostic d{Diagnostic::Level::Error, std::move(file), 0, 0, std::move(message)};
+    d.offset = offset;
+    items_.push_back(std::move(d));
+}
+
+void Diagnostics::warning_at_offset(std::string file, std::int64_t offset, std::string message) {
+    Diagnostic d{Diagnostic::Level::Warning, std::move(file), 0, 0, std::move(message)};
+    d.offset = offset;
+    items_.push_back(std::move(d));
 }
 
 void Diagnostics::append(const Diagnostics& other) {

@@ -1,6 +1,7 @@
 #pragma once
 // A located message about user input (a project file, a DBC, a log line).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,11 @@ struct Diagnostic {
     int line = 0;      // 1-based; 0 when unknown
     int column = 0;    // 1-based; 0 when unknown
     std::string message;
+    // Byte offset in a binary input (BLF, MDF4), which has no lines; -1 when not set.
+    std::int64_t offset = -1;
 
-    // "file:line:col: error: message", the form compilers and editors understand.
+    // "file:line:col: error: message", the form compilers and editors understand, or
+    // "file:offset: error: message" for a binary input.
     std::string str() const;
 };
 
@@ -33,6 +37,9 @@ class Diagnostics {
     void warning(const Location& at, std::string message) {
         warning(at.file, at.line, at.column, std::move(message));
     }
+    // At a byte offset of a binary input.
+    void error_at_offset(std::string file, std::int64_t offset, std::string message);
+    void warning_at_offset(std::string file, std::int64_t offset, std::string message);
     void add(Diagnostic d) { items_.push_back(std::move(d)); }
     void append(const Diagnostics& other);
 

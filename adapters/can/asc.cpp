@@ -23,7 +23,7 @@ bool all_digits(std::string_view s) {
 }  // namespace
 
 AscReader::AscReader(std::unique_ptr<detail::LineReader> lines, std::string file)
-    : LogReader(std::move(file)), lines_(std::move(lines)) {}
+    : LogReader(std::move(file), LogFormat::Asc), lines_(std::move(lines)) {}
 
 AscReader::Parsed AscReader::fail(const char* where, const char* message) {
     error_message_ = message;
@@ -181,7 +181,11 @@ AscReader::Parsed AscReader::parse_line(std::string_view line, CanFrame& f) {
     Cursor c(line);
     const std::string_view first = c.token();
     if (first.empty()) return Parsed::Skip;
-    if (!is_digit(first[0])) return parse_header(first, c);
+    // A time before the first frame's (fovea convert writes frames a kernel delivered a
+    // few microseconds out of order that way) is negative.
+    const bool time =
+        is_digit(first[0]) || (first.size() > 1 && first[0] == '-' && is_digit(first[1]));
+    if (!time) return parse_header(first, c);
     std::int64_t t = 0;
     if (!detail::parse_seconds_ns(first, t))
         return fail(first.data(), "the timestamp must be seconds.fraction");

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "adapters/can/detail/civil_time.h"
 #include "adapters/can/detail/read_lines.h"
 
 namespace fovea::adapters::can {
@@ -11,19 +12,9 @@ using detail::hex_value;
 using detail::is_digit;
 
 CandumpReader::CandumpReader(std::unique_ptr<detail::LineReader> lines, std::string file)
-    : LogReader(std::move(file)), lines_(std::move(lines)) {}
+    : LogReader(std::move(file), LogFormat::Candump), lines_(std::move(lines)) {}
 
 namespace {
-
-// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's civil algorithm).
-std::int64_t days_from_civil(std::int64_t y, unsigned m, unsigned d) {
-    y -= m <= 2;
-    const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-    const auto yoe = static_cast<unsigned>(y - era * 400);
-    const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-    const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
-}
 
 bool fixed_digits(std::string_view s, std::size_t at, std::size_t n, unsigned& out) {
     if (at + n > s.size()) return false;
@@ -49,7 +40,7 @@ bool parse_calendar_time(std::string_view s, std::int64_t& out) {
         if (s[19] != '.' || !detail::parse_seconds_ns(s.substr(18), frac)) return false;
         frac -= static_cast<std::int64_t>(s[18] - '0') * 1'000'000'000;
     }
-    const std::int64_t days = days_from_civil(y, mo, d);
+    const std::int64_t days = detail::days_from_civil(y, mo, d);
     out = ((days * 24 + h) * 60 + mi) * 60'000'000'000LL + sec * 1'000'000'000LL + frac;
     return true;
 }

@@ -6,7 +6,11 @@
 #include <cstring>
 
 #include "adapters/can/asc.h"
+#include "adapters/can/blf.h"
 #include "adapters/can/candump.h"
+#include "adapters/can/detail/byte_source.h"
+#include "adapters/can/mdf4.h"
+#include "adapters/can/trc.h"
 
 namespace fovea::adapters::can {
 
@@ -21,6 +25,19 @@ void LogReader::warning(std::uint64_t line, int column, std::string_view message
         diagnostics_.warning(file_, static_cast<int>(line), column, std::string(message));
 }
 
+void LogReader::malformed_at(std::uint64_t offset, std::string_view message) {
+    ++stats_.malformed;
+    if (diagnostics_.items().size() < kMaxDiagnostics)
+        diagnostics_.error_at_offset(file_, static_cast<std::int64_t>(offset),
+                                     std::string(message));
+}
+
+void LogReader::warning_at(std::uint64_t offset, std::string_view message) {
+    if (diagnostics_.items().size() < kMaxDiagnostics)
+        diagnostics_.warning_at_offset(file_, static_cast<std::int64_t>(offset),
+                                       std::string(message));
+}
+
 int LogReader::bus_index(std::string_view name) {
     if (last_bus_ >= 0 && buses_[static_cast<std::size_t>(last_bus_)] == name) return last_bus_;
     for (std::size_t i = 0; i < buses_.size(); ++i)
@@ -30,24 +47,40 @@ int LogReader::bus_index(std::string_view name) {
     return last_bus_ = static_cast<int>(buses_.size() - 1);
 }
 
+int LogReader::numbered_bus(std::uint32_t number) {
+    for (const auto& [known, index] : numbered_)
+        if (known == number) return index;
+    const int index = bus_index(std::to_string(number));
+    if (index >= 0) numbered_.emplace_back(number, index);
+    return index;
+}
+
 namespace {
 
-std::unique_ptr<LogReader> make_reader(std::unique_ptr<detail::LineReader> lines, LogFormat format,
-                                       std::string name) {
+std::unique_ptr<LogReader> make_text_reader(std::unique_ptr<detail::LineReader> lines,
+                                            LogFormat format, std::string name) {
     if (format == LogFormat::Asc)
         return std::make_unique<AscReader>(std::move(lines), std::move(name));
+    if (format == LogFormat::Trc)
+        return std::make_unique<TrcReader>(std::move(lines), std::move(name));
     return std::make_unique<CandumpReader>(std::move(lines), std::move(name));
 }
 
-// ASC files start with "date ..." or "base ..." (after optional blank lines).
-bool looks_like_asc(int fd) {
-    char head[256];
+std::unique_ptr<LogReader> make_binary_reader(std::unique_ptr<detail::ByteSource> bytes,
+                                              LogFormat format, std::string name) {
+    if (format == LogFormat::Blf)
+        return std::make_unique<BlfReader>(std::move(bytes), std::move(name));
+    return std::make_unique<Mdf4Reader>(std::move(bytes), std::move(name));
+}
+
+models::Diagnostic open_error(const std::string& name, std::string message) {
+    return models::Diagnostic{models::Diagnostic::Level::Error, name, 0, 0, std::move(message)};
+}
+
+// The first bytes of an open file, for detect_log_format().
+std::string_view read_head(int fd, char (&head)[256]) {
     const ssize_t n = ::pread(fd, head, sizeof head, 0);
-    if (n <= 0) return false;
-    std::string_view s(head, static_cast<std::size_t>(n));
-    while (!s.empty() && (s[0] == ' ' || s[0] == '\t' || s[0] == '\r' || s[0] == '\n'))
-        s.remove_prefix(1);
-    return s.starts_with("date ") || s.starts_with("base ");
+    return {head, n > 0 ? static_cast<std::size_t>(n) : 0};
 }
 
 }  // namespace
@@ -55,32 +88,50 @@ bool looks_like_asc(int fd) {
 models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path,
                                                       LogFormat format) {
     const std::string name = path.string();
-    int fd = name == "-" ? ::dup(STDIN_FILENO) : ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
+    const bool standard_input = name == "-";
+    if (standard_input && is_binary(format))
+        return models::unexpected(
+            open_error(name, std::string("a ") + std::string(log_format_name(format)) +
+                                 " log cannot be read from standard input: give its file"));
+    const int fd =
+        standard_input ? ::dup(STDIN_FILENO) : ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
         return models::unexpected(
-            models::Diagnostic{models::Diagnostic::Level::Error, name, 0, 0,
-                               std::string("cannot open the log: ") + std::strerror(errno)});
-    return make_reader(std::make_unique<detail::LineReader>(fd), format, name);
+            open_error(name, std::string("cannot open the log: ") + std::strerror(errno)));
+    if (is_binary(format))
+        return make_binary_reader(std::make_unique<detail::ByteSource>(fd), format, name);
+    return make_text_reader(std::make_unique<detail::LineReader>(fd), format, name);
 }
 
 models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& ch : ext) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
-    if (ext == ".asc") return open_log(path, LogFormat::Asc);
-    if (path != "-") {
-        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd >= 0) {
-            const bool asc = looks_like_asc(fd);
-            ::close(fd);
-            if (asc) return open_log(path, LogFormat::Asc);
-        }
+    const std::string name = path.string();
+    if (name == "-") {
+        // A pipe cannot be read twice: the line reader's first block decides.
+        auto lines = std::make_unique<detail::LineReader>(::dup(STDIN_FILENO));
+        const LogFormat format = detect_log_format(lines->head());
+        if (is_binary(format))
+            return models::unexpected(open_error(name, std::string("standard input holds a ") +
+                                                           std::string(log_format_name(format)) +
+                                                           " log: give its file instead"));
+        return make_text_reader(std::move(lines), format, name);
     }
-    return open_log(path, LogFormat::Candump);
+    const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return models::unexpected(
+            open_error(name, std::string("cannot open the log: ") + std::strerror(errno)));
+    char head[256];
+    const LogFormat format = detect_log_format(read_head(fd, head));
+    if (is_binary(format))
+        return make_binary_reader(std::make_unique<detail::ByteSource>(fd), format, name);
+    return make_text_reader(std::make_unique<detail::LineReader>(fd), format, name);
 }
 
-std::unique_ptr<LogReader> read_log_memory(std::string_view text, LogFormat format,
+std::unique_ptr<LogReader> read_log_memory(std::string_view bytes, LogFormat format,
                                            std::string name) {
-    return make_reader(std::make_unique<detail::LineReader>(text), format, std::move(name));
+    if (is_binary(format))
+        return make_binary_reader(std::make_unique<detail::ByteSource>(bytes), format,
+                                  std::move(name));
+    return make_text_reader(std::make_unique<detail::LineReader>(bytes), format, std::move(name));
 }
 
 }  // namespace fovea::adapters::can

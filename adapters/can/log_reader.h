@@ -1,20 +1,25 @@
 #pragma once
-// Streaming readers of CAN logs (candump, Vector ASC): frames come out in file order,
-// a batch at a time, and every line that is not a frame is either skipped on purpose
-// (comments, headers, status and statistics events: counted as `skipped`) or reported
-// as malformed with its line and column (counted, located, and reading continues).
+// Streaming readers of CAN logs (candump, Vector ASC, PEAK TRC, Vector BLF, ASAM MDF4):
+// frames come out in file order (MDF4: in time order across its data groups), a batch
+// at a time, and every record that is not a frame is either skipped on purpose
+// (comments, headers, status and statistics events, objects and records of other
+// buses: counted as `skipped`) or reported as malformed with its location (counted,
+// located, and reading continues where the format allows it).
 //
 // Usage:
-//   auto reader = open_log("drive.log");          // by extension/content: .asc = ASC
+//   auto reader = open_log("drive.blf");          // the format found from the content
 //   if (!reader) { print(reader.error().str()); }
 //   std::array<CanFrame, 256> batch;
 //   while (std::size_t n = (*reader)->read(batch)) { ... }
 //   (*reader)->diagnostics();  (*reader)->stats();
 //
-// Frames carry `bus` = index into bus_names() (the candump interface or the ASC
-// channel, in order of first appearance). Times: candump gives the capture time
-// (ns since the epoch, or since the start for relative timestamps); ASC gives the time
-// since the start of measurement.
+// Frames carry `bus` = index into bus_names() (the candump interface; the ASC, TRC,
+// BLF or MDF4 channel number as the file spells it, "1", "2", ...; in order of first
+// appearance). Times: candump, BLF and MDF4 give the capture time (ns since the epoch:
+// BLF and MDF4 from the start time in their header, read as UTC; candump relative
+// timestamps since the start); ASC and TRC give the time since the start of measurement.
+// Locations: text formats by line and column, binary formats (BLF, MDF4) by byte offset
+// in the file (for an object inside a compressed BLF container, the container's offset).
 // Thread contract: a reader is used by one thread at a time.
 
 #include <cstdint>
@@ -27,6 +32,7 @@
 #include <vector>
 
 #include "adapters/can/frame.h"
+#include "adapters/can/log_format.h"
 #include "models/diagnostic.h"
 #include "models/expected.h"
 
@@ -37,24 +43,25 @@ class LineReader;
 }
 
 struct LogStats {
-    std::uint64_t lines = 0;      // lines read
+    std::uint64_t records = 0;    // lines of a text log, objects of a BLF, records of an MDF4
     std::uint64_t frames = 0;     // frames delivered
-    std::uint64_t skipped = 0;    // blank, comment, header, status and statistics lines
-    std::uint64_t malformed = 0;  // lines that are not frames although they should be
+    std::uint64_t skipped = 0;    // blank, comment, header, status and statistics lines;
+                                  // BLF objects and MDF4 records that are not CAN frames
+    std::uint64_t malformed = 0;  // records that are not frames although they should be
     std::uint64_t bytes = 0;      // bytes read from the file
 };
-
-enum class LogFormat { Candump, Asc };
 
 class LogReader {
   public:
     virtual ~LogReader() = default;
 
     // Fills `out` from the front with the next frames; returns how many (0: the end).
-    // When `lines` is not empty (it must then be as long as `out`), lines[i] is the
-    // 1-based line number out[i] was read from.
-    virtual std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> lines = {}) = 0;
+    // When `positions` is not empty (it must then be as long as `out`), positions[i] is
+    // where out[i] was read: its 1-based line (text formats) or its byte offset (BLF:
+    // of the object, or of the container holding it; MDF4: of the record).
+    virtual std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> positions = {}) = 0;
 
+    LogFormat format() const { return format_; }
     const LogStats& stats() const { return stats_; }
     // The located problems: the first kMaxDiagnostics of them (stats().malformed counts all).
     const models::Diagnostics& diagnostics() const { return diagnostics_; }
@@ -66,7 +73,7 @@ class LogReader {
     static constexpr std::size_t kMaxBuses = 256;
 
   protected:
-    explicit LogReader(std::string file) : file_(std::move(file)) {}
+    LogReader(std::string file, LogFormat format) : file_(std::move(file)), format_(format) {}
 
     // What a format's line parser makes of a line; a Malformed one leaves its column
     // and message in error_column_ and error_message_.
@@ -79,25 +86,33 @@ class LogReader {
 
     void malformed(std::uint64_t line, int column, std::string_view message);
     void warning(std::uint64_t line, int column, std::string_view message);
+    // The binary formats' forms: located by byte offset.
+    void malformed_at(std::uint64_t offset, std::string_view message);
+    void warning_at(std::uint64_t offset, std::string_view message);
     // Index of the bus called `name`, added on first sight; -1 when there are too many.
     int bus_index(std::string_view name);
+    // The same for a bus the file numbers (a BLF, TRC or MDF4 channel): named by its
+    // number in decimal, without building the name for every frame.
+    int numbered_bus(std::uint32_t number);
 
     std::string file_;
+    LogFormat format_;
     LogStats stats_;
     models::Diagnostics diagnostics_;
     std::vector<std::string> buses_;
     int last_bus_ = -1;
+    std::vector<std::pair<std::uint32_t, int>> numbered_;  // channel number, bus index
     int error_column_ = 0;
     const char* error_message_ = "";
 };
 
-// Opens `path` ("-" = standard input) with the reader its format needs: ASC for
-// ".asc" files or content that starts like ASC ("date", "base"), candump otherwise.
+// Opens `path` ("-" = standard input, text formats only) with the reader its content
+// needs (detect_log_format()).
 models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path);
 models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path,
                                                       LogFormat format);
 // Reads a log held in memory (which must outlive the reader); `name` labels messages.
-std::unique_ptr<LogReader> read_log_memory(std::string_view text, LogFormat format,
+std::unique_ptr<LogReader> read_log_memory(std::string_view bytes, LogFormat format,
                                            std::string name = "<memory>");
 
 }  // namespace fovea::adapters::can

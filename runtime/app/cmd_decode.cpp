@@ -1,4 +1,5 @@
-// fovea decode: CAN logs (candump, ASC) to CSV, decoded with DBC files or as raw frames.
+// fovea decode: CAN logs (candump, ASC, TRC, BLF, MDF4) to CSV, decoded with DBC files or as raw
+// frames.
 
 #include <cstdio>
 #include <cstring>
@@ -93,7 +94,7 @@ bool report_reader(const can::LogReader& reader) {
     for (const auto& d : reader.diagnostics().items()) fmt::print(stderr, "{}\n", d.str());
     const auto& s = reader.stats();
     if (s.malformed > reader.diagnostics().items().size())
-        fmt::print(stderr, "fovea decode: ... and {} more malformed lines\n",
+        fmt::print(stderr, "fovea decode: ... and {} more malformed records\n",
                    s.malformed - reader.diagnostics().items().size());
     if (reader.io_error())
         fmt::print(stderr, "fovea decode: reading failed: {}\n", reader.io_error().message());
@@ -203,10 +204,14 @@ int decode(const DecodeOptions& o) {
 }  // namespace
 
 Command declare_decode(CLI::App& fovea) {
-    auto* command = fovea.add_subcommand("decode", "decode CAN logs (candump, ASC) to CSV");
+    auto* command =
+        fovea.add_subcommand("decode", "decode CAN logs (candump, ASC, TRC, BLF, MDF4) to CSV");
     auto o = std::make_shared<DecodeOptions>();
     command
-        ->add_option("LOG", o->logs, "candump (-l, -L, -t) or Vector ASC log; - for standard input")
+        ->add_option("LOG", o->logs,
+                     "a candump (-l, -L, -t), Vector ASC, PEAK TRC, Vector BLF or ASAM MDF4 log, "
+                     "told by its "
+                     "content; - for standard input (text formats)")
         ->required();
     auto* input = command->add_option_group("input", "give either --dbc (one or more) or --frames");
     repeatable(
@@ -218,7 +223,8 @@ Command declare_decode(CLI::App& fovea) {
     command->footer(
         "Writes CSV on standard output: time,bus,id,message,signal,value,unit,label with --dbc, "
         "or the raw frames time,bus,id,ext,fd,brs,esi,rtr,err,dlc,data with --frames. Malformed "
-        "lines, unknown IDs and frames whose length differs from the DBC are counted and reported "
+        "lines (file:line:col) or records (file:offset, for BLF and MDF4), unknown IDs and frames "
+        "whose length differs from the DBC are counted and reported "
         "on standard error.\n\n"
         "examples: fovea decode --dbc car.dbc drive.log > decoded.csv\n"
         "          fovea decode --frames drive.asc\n\n" +

@@ -116,11 +116,13 @@ Command declare_replay(CLI::App& fovea, char** argv) {
     auto o = std::make_shared<ReplayOptions>();
     command->add_option("PROJECT", o->project, "the project file (.toml)")->required();
     command->add_option("LOG", o->more_logs, "more logs, as with --log");
-    repeatable(command->add_option(
-                   "--log", o->logs,
-                   "a CAN log (candump or Vector ASC, e.g. from `fovea sim` or `candump -l`), "
-                   "decoded with each bus's DBC, or a sample log that `fovea run --samples` "
-                   "wrote (.csv); give --log several times for more"))
+    repeatable(
+        command->add_option(
+            "--log", o->logs,
+            "a CAN log (candump, Vector ASC or BLF, PEAK TRC or ASAM MDF4, told by its content; "
+            "e.g. from `fovea sim` or `candump -l`), "
+            "decoded with each bus's DBC, or a sample log that `fovea run --samples` "
+            "wrote (.csv); give --log several times for more"))
         ->type_name("LOG");
     command->add_flag("--headless", o->headless, "without the window");
     command

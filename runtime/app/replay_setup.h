@@ -24,7 +24,7 @@ class SampleLogSource;
 namespace fovea::runtime::app {
 
 struct ReplayLogs {
-    std::vector<std::filesystem::path> can_logs;     // candump or Vector ASC
+    std::vector<std::filesystem::path> can_logs;     // candump, ASC, TRC, BLF, MDF4
     std::vector<std::filesystem::path> sample_logs;  // .csv from `fovea run --samples`
 };
 

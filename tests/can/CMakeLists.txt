@@ -1,7 +1,7 @@
 # CAN: DBC parser and decoder, candump and ASC logs, log replay (can-a); the SocketCAN
 # source, recorder and vcan VM tests (can-b) add their lines below theirs.
 fovea_add_test(can_tests
-  SOURCES log_test.cpp dbc_test.cpp decoder_test.cpp sim_can_test.cpp log_source_test.cpp
+  SOURCES log_test.cpp log_formats_test.cpp dbc_test.cpp decoder_test.cpp sim_can_test.cpp log_source_test.cpp
   LIBS fovea::adapters)
 target_include_directories(can_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
@@ -45,3 +45,7 @@ fovea_add_bench(can_bench SOURCES can_bench.cpp LIBS fovea::adapters)
 fovea_add_test(can_cli_tests SOURCES cli_can_test.cpp)
 target_compile_definitions(can_cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(can_cli_tests fovea)
+# The BLF, TRC and ASC logs in tests/data frame for frame against Debian's python3-can.
+add_test(NAME can_python_crosscheck
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_can_crosscheck.py $<TARGET_FILE:fovea>
+    ${PROJECT_SOURCE_DIR}/tests/data/can/logs)

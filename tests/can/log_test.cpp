@@ -56,7 +56,7 @@ TEST(CandumpReader, SkipsCommentsAndBlankLinesAndCountsThem) {
     const auto frames = read_all(*reader);
     EXPECT_EQ(frames.size(), 2368u);
     EXPECT_EQ(reader->stats().skipped, 10u);  // 9 comment lines and a blank one
-    EXPECT_EQ(reader->stats().lines, 2378u);
+    EXPECT_EQ(reader->stats().records, 2378u);
     ASSERT_EQ(reader->bus_names().size(), 1u);
     EXPECT_EQ(reader->bus_names()[0], "slcan0");
 }

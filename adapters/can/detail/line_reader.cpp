@@ -39,6 +39,11 @@ bool LineReader::refill() {
     }
 }
 
+std::string_view LineReader::head() {
+    if (begin_ == end_ && !eof_) refill();
+    return {begin_, static_cast<std::size_t>(end_ - begin_)};
+}
+
 static std::string_view without_cr(const char* b, const char* e) {
     if (e > b && e[-1] == '\r') --e;
     return {b, static_cast<std::size_t>(e - b)};

@@ -27,6 +27,9 @@ class LineReader {
     // the rest of it is skipped.
     bool next(std::string_view& line);
     bool truncated() const { return truncated_; }
+    // The bytes read ahead but not yet returned as lines (reading the first block when
+    // nothing is buffered yet): how the format of standard input is told.
+    std::string_view head();
     std::uint64_t line_number() const { return line_number_; }
     std::uint64_t bytes() const { return bytes_; }
     // Set when reading the descriptor failed (the lines before the failure were read).

@@ -1,5 +1,5 @@
 #pragma once
-// LogReader::read_lines(): the read loop of the line-based log formats (candump, ASC),
+// LogReader::read_lines(): the read loop of the line-based log formats (candump, ASC, TRC),
 // a template so that each format's line parser is inlined into it. Included by the
 // readers' sources only.
 
@@ -18,7 +18,7 @@ std::size_t LogReader::read_lines(detail::LineReader& lines, std::span<CanFrame>
     std::size_t n = 0;
     std::string_view line;
     while (n < out.size() && lines.next(line)) {
-        ++stats_.lines;
+        ++stats_.records;
         const std::uint64_t number = lines.line_number();
         if (lines.truncated()) {
             malformed(number, 1, "line longer than 65536 characters");

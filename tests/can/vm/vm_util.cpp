@@ -203,7 +203,7 @@ Log read_candump(const std::vector<std::string>& files) {
             log.frames.insert(log.frames.end(), batch.begin(),
                               batch.begin() + static_cast<std::ptrdiff_t>(n));
         const auto& s = (*reader)->stats();
-        log.stats.lines += s.lines;
+        log.stats.records += s.records;
         log.stats.frames += s.frames;
         log.stats.skipped += s.skipped;
         log.stats.malformed += s.malformed;

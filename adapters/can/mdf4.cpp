@@ -1,0 +1,450 @@
+#include "adapters/can/mdf4.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <queue>
+
+#include <fmt/format.h>
+
+#include "adapters/can/detail/le_bytes.h"
+#include "adapters/can/detail/mdf4_stream.h"
+#include "adapters/can/detail/mdf4_structure.h"
+#include "adapters/can/detail/text.h"
+
+namespace fovea::adapters::can {
+
+namespace mdf4 = detail::mdf4;
+using mdf4::GroupKind;
+
+namespace {
+
+// Record IDs index a table; bus logging writers number their groups below a few hundred.
+constexpr std::uint64_t kMaxRecordId = 65535;
+// A VLSD entry longer than this is no CAN payload (and would only be skipped).
+constexpr std::uint32_t kMaxVlsdEntry = 1u << 24;
+// Loggers that write one unsorted data group (CANedge) append each bus's frames in
+// blocks, so file order runs up to about a second behind time order; frames are put
+// back in time order within this window (later ones come out in file order).
+constexpr std::int64_t kReorderWindowNs = 10'000'000'000;
+
+struct PendingFrame {
+    CanFrame frame;
+    std::uint64_t position = 0;
+    std::uint64_t sequence = 0;  // file order, for frames of equal time
+    bool operator>(const PendingFrame& o) const {
+        return frame.t_ns != o.frame.t_ns ? frame.t_ns > o.frame.t_ns : sequence > o.sequence;
+    }
+};
+
+// How a data group's records are told apart: record ID to channel group.
+struct RecordLayout {
+    std::uint8_t id_size = 0;
+    std::vector<int> group_of_id;  // record ID -> index into DataGroup::groups, -1: none
+
+    int group(std::uint64_t id) const {
+        if (id_size == 0) return group_of_id.empty() ? -1 : 0;
+        return id < group_of_id.size() ? group_of_id[id] : -1;
+    }
+};
+
+std::uint64_t load_id(const std::uint8_t* p, std::uint8_t size) {
+    std::uint64_t id = 0;
+    std::memcpy(&id, p, size);
+    return id;
+}
+
+// Integer values of frame fields: a channel may convert to a double; anything that is
+// not a whole number in range is no valid field value.
+bool whole(double v, double limit, std::uint64_t& out) {
+    if (!(v >= 0) || v > limit || v != std::floor(v)) return false;
+    out = static_cast<std::uint64_t>(v);
+    return true;
+}
+
+// The data bytes of VLSD channels, found by their offset: in SD blocks (the offset
+// points at a 4-byte length and the bytes), or in the records of a VLSD channel group
+// of the same data group (the offset counts the 4 + length bytes of each such record,
+// ASAM MDF 4.1 section 5.14.3). Offsets normally grow, so each source reads forward
+// through its own stream and starts again only when an offset goes back.
+class VariableData {
+  public:
+    VariableData(mdf4::DataStream stream, const mdf4::DataGroup* group, const RecordLayout* layout,
+                 std::uint64_t record_id)
+        : stream_(std::move(stream)), group_(group), layout_(layout), record_id_(record_id) {}
+
+    // The entry at `offset` into `out` (at most 64 bytes kept); the reason when it
+    // cannot be found.
+    const char* fetch(std::uint64_t offset, std::vector<std::uint8_t>& out) {
+        if (!group_) return fetch_signal_data(offset, out);
+        if (offset < virtual_position_) {
+            stream_.seek(0);
+            virtual_position_ = 0;
+        }
+        std::uint8_t buffer[8];
+        while (true) {
+            if (stream_.read(buffer, layout_->id_size) != layout_->id_size)
+                return "its variable-length data is not in the file (cut off?)";
+            const std::uint64_t id = load_id(buffer, layout_->id_size);
+            const int g = layout_->group(id);
+            if (g < 0) return "its variable-length data is behind a record of unknown ID";
+            const auto& cg = group_->groups[static_cast<std::size_t>(g)];
+            if (cg.kind != GroupKind::VariableLength) {
+                if (!stream_.seek(stream_.position() + cg.record_size))
+                    return "its variable-length data is not in the file (cut off?)";
+                continue;
+            }
+            if (stream_.read(buffer, 4) != 4) return "its variable-length data is cut off";
+            const std::uint32_t length = detail::load_u32(buffer);
+            if (id == record_id_ && virtual_position_ == offset) {
+                virtual_position_ += 4 + std::uint64_t{length};
+                return take(length, out);
+            }
+            if (id == record_id_) virtual_position_ += 4 + std::uint64_t{length};
+            if (id == record_id_ && virtual_position_ > offset)
+                return "its variable-length data offset is inside another entry";
+            if (!stream_.seek(stream_.position() + length))
+                return "its variable-length data is cut off";
+        }
+    }
+
+  private:
+    const char* fetch_signal_data(std::uint64_t offset, std::vector<std::uint8_t>& out) {
+        std::uint8_t length_bytes[4];
+        if (!stream_.seek(offset) || stream_.read(length_bytes, 4) != 4)
+            return "its signal data offset is beyond the signal data";
+        return take(detail::load_u32(length_bytes), out);
+    }
+    const char* take(std::uint32_t length, std::vector<std::uint8_t>& out) {
+        if (length > kMaxVlsdEntry) return "its variable-length data entry is too long";
+        out.resize(std::min<std::uint32_t>(length, 64));
+        if (stream_.read(out.data(), out.size()) != out.size())
+            return "its variable-length data is cut off";
+        stream_.seek(stream_.position() + (length - out.size()));
+        return nullptr;
+    }
+
+    mdf4::DataStream stream_;
+    const mdf4::DataGroup* group_;  // null: signal data blocks
+    const RecordLayout* layout_;
+    std::uint64_t record_id_;
+    std::uint64_t virtual_position_ = 0;
+};
+
+}  // namespace
+
+// The reading state of one data group.
+struct Mdf4Reader::Cursor {
+    const mdf4::DataGroup* group = nullptr;
+    std::optional<mdf4::DataStream> stream;
+    RecordLayout layout;
+    std::vector<std::uint64_t> records_of;                // per channel group: records read so far
+    std::vector<std::unique_ptr<VariableData>> variable;  // per channel group, or null
+    std::vector<bool> reported;  // per channel group: its unreadable records reported
+    std::vector<std::uint8_t> record;
+    std::vector<std::uint8_t> bytes;  // a VLSD entry
+    CanFrame head;
+    std::uint64_t head_position = 0;
+    bool has_head = false;
+    bool done = false;  // no more records (frames may still be pending)
+    // Unsorted groups: frames read ahead, earliest first (kReorderWindowNs).
+    std::priority_queue<PendingFrame, std::vector<PendingFrame>, std::greater<>> pending;
+    std::int64_t newest_ns = std::numeric_limits<std::int64_t>::min();
+    std::uint64_t sequence = 0;
+};
+
+Mdf4Reader::Mdf4Reader(std::unique_ptr<detail::ByteSource> bytes, std::string file)
+    : LogReader(std::move(file), LogFormat::Mdf4), bytes_(std::move(bytes)) {
+    open();
+}
+
+Mdf4Reader::~Mdf4Reader() = default;
+
+std::int64_t Mdf4Reader::start_ns() const {
+    return structure_ ? structure_->start_ns : 0;
+}
+
+void Mdf4Reader::open() {
+    auto structure = mdf4::read_structure(*bytes_, file_);
+    if (!structure) {
+        ++stats_.records;
+        malformed_at(
+            static_cast<std::uint64_t>(std::max<std::int64_t>(structure.error().offset, 0)),
+            structure.error().message);
+        return;
+    }
+    structure_ = std::make_unique<mdf4::File>(std::move(*structure));
+    for (const auto& w : structure_->warnings.items())
+        warning_at(static_cast<std::uint64_t>(w.offset), w.message);
+    const bool grows = structure_->unfinalized_flags & mdf4::kUnfinishedLastDtLength;
+    // The block an unfinalized file grows: the data block at the highest offset.
+    std::uint64_t growing = 0;
+    for (const auto& dg : structure_->data_groups) {
+        auto probe = mdf4::DataStream::open(*bytes_, file_, dg.data, "DT");
+        if (probe) growing = std::max(growing, probe->last_block());
+    }
+    for (const auto& dg : structure_->data_groups) {
+        auto c = std::make_unique<Cursor>();
+        c->group = &dg;
+        c->layout.id_size = dg.record_id_size;
+        bool usable = true;
+        if (dg.record_id_size == 0 && dg.groups.size() > 1) {
+            stopped(*c, dg.offset, "a data group of several channel groups without record IDs");
+            usable = false;
+        }
+        for (std::size_t g = 0; g < dg.groups.size() && dg.record_id_size > 0; ++g) {
+            const std::uint64_t id = dg.groups[g].record_id;
+            if (id > kMaxRecordId) {
+                stopped(*c, dg.groups[g].offset,
+                        fmt::format("record ID {} (at most {})", id, kMaxRecordId));
+                usable = false;
+                break;
+            }
+            if (c->layout.group_of_id.size() <= id) c->layout.group_of_id.resize(id + 1, -1);
+            c->layout.group_of_id[id] = static_cast<int>(g);
+        }
+        if (dg.record_id_size == 0 && dg.groups.size() == 1) c->layout.group_of_id = {0};
+        const auto open_data = [&] {
+            bool to_end = false;
+            if (grows) {
+                auto probe = mdf4::DataStream::open(*bytes_, file_, dg.data, "DT");
+                to_end = probe && probe->last_block() == growing && growing != 0;
+            }
+            return mdf4::DataStream::open(*bytes_, file_, dg.data, "DT", to_end);
+        };
+        auto stream =
+            usable ? open_data()
+                   : models::Expected<mdf4::DataStream>(models::unexpected(models::Diagnostic{}));
+        if (usable && !stream) {
+            stopped(*c,
+                    static_cast<std::uint64_t>(std::max<std::int64_t>(stream.error().offset, 0)),
+                    stream.error().message);
+            usable = false;
+        }
+        c->done = !usable || dg.groups.empty();
+        if (usable) c->stream.emplace(std::move(*stream));
+        c->records_of.assign(dg.groups.size(), 0);
+        c->reported.assign(dg.groups.size(), false);
+        c->variable.resize(dg.groups.size());
+        for (std::size_t g = 0; usable && g < dg.groups.size(); ++g) {
+            const auto& v = dg.groups[g].frame.variable;
+            if (v.where == mdf4::VariableData::Where::None) continue;
+            auto data = v.where == mdf4::VariableData::Where::SignalData
+                            ? mdf4::DataStream::open(*bytes_, file_, v.link, "SD")
+                            : open_data();
+            if (!data) {
+                warning_at(
+                    static_cast<std::uint64_t>(std::max<std::int64_t>(data.error().offset, 0)),
+                    data.error().message);
+                continue;  // its frames are reported as malformed
+            }
+            c->variable[g] = std::make_unique<VariableData>(
+                std::move(*data),
+                v.where == mdf4::VariableData::Where::ChannelGroup ? &dg : nullptr, &c->layout,
+                v.record_id);
+        }
+        cursors_.push_back(std::move(c));
+    }
+}
+
+// Reading this data group ends here, for `message`.
+void Mdf4Reader::stopped(Cursor& c, std::uint64_t at, std::string message) {
+    ++stats_.records;
+    malformed_at(at, message);
+    c.done = true;
+}
+
+void Mdf4Reader::next_frame(Cursor& c) {
+    if (c.layout.id_size == 0) {
+        if (!c.done && next_record_frame(c, c.head, c.head_position)) c.has_head = true;
+        return;
+    }
+    while (!c.done &&
+           (c.pending.empty() || c.pending.top().frame.t_ns > c.newest_ns - kReorderWindowNs)) {
+        PendingFrame p;
+        if (!next_record_frame(c, p.frame, p.position)) break;
+        p.sequence = c.sequence++;
+        c.newest_ns = std::max(c.newest_ns, p.frame.t_ns);
+        c.pending.push(p);
+    }
+    if (c.pending.empty()) return;
+    c.head = c.pending.top().frame;
+    c.head_position = c.pending.top().position;
+    c.pending.pop();
+    c.has_head = true;
+}
+
+bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& position) {
+    auto& stream = *c.stream;
+    const auto end_of_data = [&](std::uint64_t at, std::size_t got, std::size_t wanted) {
+        if (auto problem = stream.take_problem()) {
+            ++stats_.records;
+            malformed_at(static_cast<std::uint64_t>(problem->offset), problem->message);
+        }
+        if (got > 0)
+            stopped(c, at,
+                    fmt::format("the data ends inside a record ({} of its {} bytes are "
+                                "there): the file is cut off here",
+                                got, wanted));
+        c.done = true;
+        return false;
+    };
+    std::uint8_t id_bytes[8];
+    while (true) {
+        const std::uint64_t at = stream.file_offset();
+        const std::uint8_t id_size = c.layout.id_size;
+        if (const std::size_t got = stream.read(id_bytes, id_size); got < id_size)
+            return end_of_data(at, got, id_size);
+        const std::uint64_t id = load_id(id_bytes, id_size);
+        const int g = c.layout.group(id);
+        if (g < 0) {
+            stopped(c, at,
+                    fmt::format("record ID {} belongs to no channel group of its data "
+                                "group: the rest of the group cannot be read",
+                                id));
+            return false;
+        }
+        const auto& group = c.group->groups[static_cast<std::size_t>(g)];
+        if (group.kind == GroupKind::VariableLength) {
+            std::uint8_t length[4];
+            if (const std::size_t got = stream.read(length, 4); got < 4)
+                return end_of_data(at, id_size + got, id_size + 4);
+            const std::uint32_t n = detail::load_u32(length);
+            if (!stream.seek(stream.position() + n))
+                return end_of_data(at, id_size + 4 + (stream.size() - stream.position()),
+                                   id_size + 4 + n);
+            continue;
+        }
+        c.record.resize(group.record_size);
+        if (const std::size_t got = stream.read(c.record.data(), group.record_size);
+            got < group.record_size) {
+            if (id_size == 0 && got == 0) return end_of_data(at, 0, group.record_size);
+            return end_of_data(at, id_size + got, id_size + group.record_size);
+        }
+        ++stats_.records;
+        const std::uint64_t index = c.records_of[static_cast<std::size_t>(g)]++;
+        if (group.kind == GroupKind::Other) {
+            ++stats_.skipped;
+            continue;
+        }
+        if (!group.error.empty()) {
+            if (!c.reported[static_cast<std::size_t>(g)]) {
+                c.reported[static_cast<std::size_t>(g)] = true;
+                malformed_at(at, fmt::format("a record of the CAN channel group '{}', which "
+                                             "cannot be read (and every other one of it)",
+                                             group.name));
+            } else {
+                ++stats_.malformed;
+            }
+            continue;
+        }
+        switch (make_frame(c, group, index, frame)) {
+            case Parsed::Frame:
+                position = at;
+                return true;
+            case Parsed::Skip:
+                ++stats_.skipped;
+                break;
+            case Parsed::Malformed:
+                malformed_at(at, error_message_);
+                break;
+        }
+    }
+}
+
+LogReader::Parsed Mdf4Reader::make_frame(Cursor& c, const mdf4::ChannelGroup& group,
+                                         std::uint64_t index, CanFrame& f) {
+    const mdf4::FrameLayout& l = group.frame;
+    const std::uint8_t* r = c.record.data() + 0;
+    const auto reject = [&](const char* message) {
+        error_message_ = message;
+        return Parsed::Malformed;
+    };
+    const double seconds = l.time.value(r, index);
+    if (!std::isfinite(seconds) || std::fabs(seconds) > 9e9)
+        return reject("its time is not a number of seconds");
+    f.t_ns = structure_->start_ns + std::llround(seconds * 1e9);
+    f.id = 0;
+    f.len = 0;
+    f.flags = 0;
+    std::memset(f.data.data(), 0, f.data.size());
+    std::uint64_t bus = 1;
+    if (l.bus.present && !whole(l.bus.value(r, index), 65535, bus))
+        return reject("its BusChannel is not a channel number");
+    const int bus_index = numbered_bus(static_cast<std::uint32_t>(bus));
+    if (bus_index < 0) return reject("too many buses (at most 256)");
+    f.bus = static_cast<std::uint16_t>(bus_index);
+    if (group.kind == GroupKind::CanError) {
+        f.flags = CanFrame::kError;
+        return Parsed::Frame;
+    }
+    std::uint64_t id = 0, ide = 0, dlc = 0, length = 0, flag = 0;
+    if (!whole(l.id.value(r, index), 4294967295.0, id))
+        return reject("its ID is not an identifier");
+    if (l.ide.present && !whole(l.ide.value(r, index), 1, ide))
+        return reject("its IDE is not 0 or 1");
+    // Bus logging puts the IDE flag into bit 31 of the ID as well, in some writers.
+    const bool extended = ide != 0 || (id & 0x80000000u);
+    f.id = static_cast<std::uint32_t>(id & 0x1FFFFFFFu);
+    if (extended)
+        f.flags |= CanFrame::kExtended;
+    else if (f.id > 0x7FF)
+        return reject("a standard (11-bit) identifier is at most 7FF");
+    const bool fd = l.edl.present && whole(l.edl.value(r, index), 1, flag) && flag == 1;
+    if (l.dlc.present && !whole(l.dlc.value(r, index), 15, dlc))
+        return reject("its DLC is not 0..15");
+    if (l.data_length.present) {
+        if (!whole(l.data_length.value(r, index), 64, length))
+            return reject("its DataLength is not 0..64");
+    } else {
+        length = fd ? detail::kDlcToLength[dlc] : std::min<std::uint64_t>(dlc, 8);
+    }
+    if (group.kind == GroupKind::CanRemote) {
+        f.flags |= CanFrame::kRemote;
+        f.len = static_cast<std::uint8_t>(std::min<std::uint64_t>(l.dlc.present ? dlc : length, 8));
+        return Parsed::Frame;
+    }
+    if (fd) {
+        f.flags |= CanFrame::kFd;
+        if (l.brs.present && whole(l.brs.value(r, index), 1, flag) && flag == 1)
+            f.flags |= CanFrame::kBrs;
+        if (l.esi.present && whole(l.esi.value(r, index), 1, flag) && flag == 1)
+            f.flags |= CanFrame::kEsi;
+    }
+    const std::uint64_t most = fd ? 64 : 8;
+    if (l.variable.where != mdf4::VariableData::Where::None) {
+        auto& source = c.variable[static_cast<std::size_t>(&group - c.group->groups.data())];
+        if (!source) return reject("its variable-length data cannot be opened");
+        if (const char* why = source->fetch(l.data_bytes.raw_bits(r), c.bytes)) return reject(why);
+        f.len = static_cast<std::uint8_t>(
+            std::min<std::uint64_t>({c.bytes.size(), most, l.data_length.present ? length : 64}));
+        std::memcpy(f.data.data(), c.bytes.data(), f.len);
+        return Parsed::Frame;
+    }
+    f.len = static_cast<std::uint8_t>(
+        std::min<std::uint64_t>({length, l.data_bytes.bit_count / 8, most}));
+    std::memcpy(f.data.data(), r + l.data_bytes.byte_offset, f.len);
+    return Parsed::Frame;
+}
+
+std::size_t Mdf4Reader::read(std::span<CanFrame> out, std::span<std::uint64_t> positions) {
+    std::size_t n = 0;
+    while (n < out.size()) {
+        Cursor* next = nullptr;  // the data group whose next frame is earliest
+        for (auto& c : cursors_) {
+            if (!c->has_head) next_frame(*c);
+            if (c->has_head && (!next || c->head.t_ns < next->head.t_ns)) next = c.get();
+        }
+        if (!next) break;
+        out[n] = next->head;
+        if (!positions.empty()) positions[n] = next->head_position;
+        next->has_head = false;
+        ++n;
+    }
+    stats_.frames += n;
+    stats_.bytes = bytes_->bytes_read();
+    return n;
+}
+
+}  // namespace fovea::adapters::can

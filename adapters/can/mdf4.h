@@ -1,0 +1,57 @@
+#pragma once
+// ASAM MDF 4.1 bus logging files (CANedge and other loggers, Vector, ...): the CAN
+// frames of their CAN_DataFrame, CAN_RemoteFrame and CAN_ErrorFrame channel groups
+// (ASAM MDF Bus Logging), classic and FD, read as a stream.
+//
+// Both sorted data groups (one channel group each; several are merged in time order)
+// and unsorted ones (record IDs, as CANedge writes them: their frames are put in time
+// order within a 10 s window, as such a logger appends each bus in blocks) are read; DataBytes
+// either fixed in the record or variable length (VLSD) in signal data blocks or in a VLSD channel
+// group; channels real or virtual (cn_type 6, the value implied by the group); data in DT blocks,
+// DL lists, HL headers and DZ blocks (zlib deflate, also with transposition). Unfinalized files
+// ("UnFinMF ") as loggers leave them are read too: the last DT block runs to the end of the file
+// when its length was never updated (id_unfin_flags bit 2), and a record cut off by the end of the
+// file ends the reading with the place it stopped. Records of other groups (LIN, signals) are
+// skipped. Frame time = hd_start_time_ns + the time master channel in seconds; buses are the
+// BusChannel values ("1", "2", ...); an error frame has id 0 and no data.
+// Problems are located by byte offset. Thread contract: one thread at a time.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "adapters/can/detail/byte_source.h"
+#include "adapters/can/log_reader.h"
+
+namespace fovea::adapters::can {
+
+namespace detail::mdf4 {
+struct File;
+struct ChannelGroup;
+}  // namespace detail::mdf4
+
+class Mdf4Reader final : public LogReader {
+  public:
+    Mdf4Reader(std::unique_ptr<detail::ByteSource> bytes, std::string file);
+    ~Mdf4Reader() override;
+    std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> positions = {}) override;
+    std::error_code io_error() const override { return bytes_->io_error(); }
+    // hd_start_time_ns: the start of measurement, ns since the epoch.
+    std::int64_t start_ns() const;
+
+  private:
+    struct Cursor;
+    void open();
+    void next_frame(Cursor& c);
+    bool next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& position);
+    Parsed make_frame(Cursor& c, const detail::mdf4::ChannelGroup& group, std::uint64_t index,
+                      CanFrame& f);
+    void stopped(Cursor& c, std::uint64_t at, std::string message);
+
+    std::unique_ptr<detail::ByteSource> bytes_;
+    std::unique_ptr<detail::mdf4::File> structure_;
+    std::vector<std::unique_ptr<Cursor>> cursors_;
+};
+
+}  // namespace fovea::adapters::can

@@ -1,0 +1,235 @@
+// The TRC, BLF and MDF4 readers against the documented content of real files (see
+// tests/data/can/PROVENANCE.md; python_can_crosscheck.py compares them with python-can),
+// detection by content, and files cut off or garbled.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+
+#include "adapters/can/log_format.h"
+#include "adapters/can/log_reader.h"
+#include "tests/can/test_util.h"
+#include "tests/support/files.h"
+
+namespace fovea::adapters::can {
+namespace {
+
+using fovea::testing::read_file;
+using test::data_path;
+using test::frames_csv;
+using test::read_all;
+
+struct Read {
+    std::unique_ptr<LogReader> reader;
+    std::vector<CanFrame> frames;
+    std::vector<std::uint64_t> positions;
+};
+
+Read read_path(const std::string& path) {
+    Read r;
+    auto opened = open_log(path);
+    EXPECT_TRUE(opened.has_value()) << (opened ? "" : opened.error().str());
+    if (!opened) return r;
+    r.reader = std::move(*opened);
+    r.frames = read_all(*r.reader, &r.positions);
+    return r;
+}
+
+Read read_bytes(const std::string& bytes, LogFormat format) {
+    Read r;
+    r.reader = read_log_memory(bytes, format, "cut");
+    r.frames = read_all(*r.reader, &r.positions);
+    return r;
+}
+
+std::map<std::string, std::size_t> frames_per_bus(const Read& r) {
+    std::map<std::string, std::size_t> n;
+    for (const auto& f : r.frames) ++n[r.reader->bus_names().at(f.bus)];
+    return n;
+}
+
+TEST(LogFormat, IsToldByContentNotByName) {
+    EXPECT_EQ(detect_log_format(read_file(data_path("logs/vectorblf__test_CanMessage.blf"))),
+              LogFormat::Blf);
+    EXPECT_EQ(detect_log_format(read_file(data_path("logs/csselectronics__00000005-60FEB5A8.MF4"))),
+              LogFormat::Mdf4);
+    EXPECT_EQ(detect_log_format(read_file(data_path("logs/csselectronics__00000001-60B621D9.MF4"))),
+              LogFormat::Mdf4);  // unfinalized: "UnFinMF "
+    EXPECT_EQ(detect_log_format(read_file(data_path("logs/pythoncan__test_CanMessage_V2_1.trc"))),
+              LogFormat::Trc);
+    EXPECT_EQ(detect_log_format(read_file(data_path("logs/pythoncan__logfile.asc"))),
+              LogFormat::Asc);
+    EXPECT_EQ(detect_log_format("(1.0) can0 123#00\n"), LogFormat::Candump);
+    // A BLF under a candump name is still read as BLF.
+    fovea::testing::TempDir dir("formats");
+    const auto renamed = dir.path() / "drive.log";
+    std::filesystem::copy_file(data_path("logs/vectorblf__test_CanMessage.blf"), renamed);
+    const Read r = read_path(renamed.string());
+    ASSERT_TRUE(r.reader);
+    EXPECT_EQ(r.reader->format(), LogFormat::Blf);
+    EXPECT_EQ(r.frames.size(), 2u);
+}
+
+// The same PCAN-Explorer trace saved as TRC 1.1 / 1.3 and 2.0 / 2.1 (python-can 4.1
+// reads 1.1 and 2.1 but not 1.3 and 2.0): the same frames.
+TEST(TrcReader, ReadsVersions13And20LikeTheirSiblings) {
+    const Read v11 = read_path(data_path("logs/pythoncan__test_CanMessage_V1_1.trc"));
+    const Read v13 = read_path(data_path("logs/pythoncan__test_CanMessage_V1_3.trc"));
+    const Read v20 = read_path(data_path("logs/pythoncan__test_CanMessage_V2_0_BUS1.trc"));
+    const Read v21 = read_path(data_path("logs/pythoncan__test_CanMessage_V2_1.trc"));
+    ASSERT_EQ(v11.frames.size(), 10u);
+    EXPECT_EQ(frames_csv(*v13.reader, v13.frames), frames_csv(*v11.reader, v11.frames));
+    EXPECT_EQ(frames_csv(*v20.reader, v20.frames), frames_csv(*v21.reader, v21.frames));
+    EXPECT_EQ(frames_csv(*v21.reader, v21.frames), frames_csv(*v11.reader, v11.frames));
+    for (const Read* r : {&v11, &v13, &v20, &v21})
+        EXPECT_EQ(r->reader->stats().malformed, 0u) << r->reader->diagnostics().str();
+}
+
+// mdf2peak's TRC 2.1: 164 frames on buses 1 and 2, 36 DT, 64 FD and 64 FB, IDs 123 and
+// 12345678, every DLC 0..15, data 12 34 56 78 90 AB CD EF repeated.
+TEST(TrcReader, ReadsTheDocumentedContentOfAnMdf2peakTrace) {
+    const Read r = read_path(data_path("logs/mdf4converters__multiple_CAN.trc"));
+    ASSERT_EQ(r.frames.size(), 164u);
+    EXPECT_EQ(r.reader->stats().malformed, 0u) << r.reader->diagnostics().str();
+    std::size_t classic = 0, fd = 0, brs = 0;
+    std::set<std::uint8_t> lengths;
+    static constexpr std::uint8_t kPattern[] = {0x12, 0x34, 0x56, 0x78, 0x90, 0xAB, 0xCD, 0xEF};
+    for (const auto& f : r.frames) {
+        if (!f.fd()) ++classic;
+        if (f.fd() && !(f.flags & CanFrame::kBrs)) ++fd;
+        if (f.fd() && (f.flags & CanFrame::kBrs)) ++brs;
+        lengths.insert(f.len);
+        EXPECT_TRUE((f.id == 0x123 && !f.extended()) || (f.id == 0x12345678 && f.extended()));
+        for (std::size_t i = 0; i < f.len; ++i) ASSERT_EQ(f.data[i], kPattern[i % 8]) << i;
+    }
+    EXPECT_EQ(classic, 36u);
+    EXPECT_EQ(fd, 64u);
+    EXPECT_EQ(brs, 64u);
+    // Every DLC 0..15: the lengths 0..8, 12, 16, 20, 24, 32, 48, 64.
+    EXPECT_EQ(lengths,
+              (std::set<std::uint8_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64}));
+    const auto buses = frames_per_bus(r);
+    EXPECT_EQ(buses.size(), 2u);
+    EXPECT_TRUE(buses.count("1") && buses.count("2"));
+}
+
+// CANedge recordings (PROVENANCE.md gives what each holds).
+TEST(Mdf4Reader, ReadsAnUnfinalizedCanedgeFileWithVlsdData) {
+    const Read r = read_path(data_path("logs/csselectronics__00000001-60B621D9.MF4"));
+    ASSERT_EQ(r.frames.size(), 1815u);
+    EXPECT_EQ(r.reader->stats().malformed, 0u) << r.reader->diagnostics().str();
+    EXPECT_EQ(frames_per_bus(r), (std::map<std::string, std::size_t>{{"1", 1403}, {"2", 412}}));
+    std::set<std::uint32_t> ids;
+    for (const auto& f : r.frames) {
+        EXPECT_TRUE(f.extended());
+        EXPECT_FALSE(f.fd());
+        ids.insert(f.id);
+    }
+    EXPECT_EQ(ids.size(), 16u);
+    // Started 2021-06-01 (UTC); frames from 1.1 s to 187.2 s after the start.
+    const std::int64_t day = 1622505600LL * 1'000'000'000;  // 2021-06-01T00:00:00Z
+    EXPECT_GE(r.frames.front().t_ns, day);
+    EXPECT_LT(r.frames.front().t_ns, day + 86'400'000'000'000LL);
+    const auto [first, last] =
+        std::minmax_element(r.frames.begin(), r.frames.end(),
+                            [](const CanFrame& a, const CanFrame& b) { return a.t_ns < b.t_ns; });
+    EXPECT_NEAR(static_cast<double>(last->t_ns - first->t_ns) / 1e9, 187.2 - 1.1, 0.1);
+    EXPECT_TRUE(
+        std::is_sorted(r.frames.begin(), r.frames.end(),
+                       [](const CanFrame& a, const CanFrame& b) { return a.t_ns < b.t_ns; }));
+}
+
+TEST(Mdf4Reader, ReadsAFinalizedSortedCanedgeFile) {
+    const Read r = read_path(data_path("logs/csselectronics__00000005-60FEB5A8.MF4"));
+    ASSERT_EQ(r.frames.size(), 5477u);
+    EXPECT_EQ(r.reader->stats().malformed, 0u) << r.reader->diagnostics().str();
+    EXPECT_EQ(frames_per_bus(r), (std::map<std::string, std::size_t>{{"1", 631}, {"2", 4846}}));
+    std::size_t obd = 0, proprietary = 0;
+    for (const auto& f : r.frames) {
+        if (r.reader->bus_names()[f.bus] != "1") {
+            EXPECT_TRUE(f.id >= 1 && f.id <= 9 && !f.extended()) << f.id;
+            continue;
+        }
+        if (f.id == 0x7E8 && !f.extended()) ++obd;
+        if (f.id == 0x17F00010 && f.extended()) ++proprietary;
+    }
+    EXPECT_EQ(obd, 541u);
+    EXPECT_EQ(proprietary, 90u);
+}
+
+TEST(Mdf4Reader, ReadsAnUnfinalizedFileWithVirtualChannelsAndManyGroups) {
+    const Read r = read_path(data_path("logs/csselectronics__00000001-63BEF5CD.MF4"));
+    ASSERT_EQ(r.frames.size(), 4024u);
+    EXPECT_EQ(r.reader->stats().malformed, 0u) << r.reader->diagnostics().str();
+    EXPECT_EQ(frames_per_bus(r), (std::map<std::string, std::size_t>{{"1", 1011}, {"2", 3013}}));
+    for (const auto& f : r.frames) EXPECT_FALSE(f.extended());
+    // Started 2023-01-11; 14.1 s to 184.7 s.
+    const std::int64_t day = 1673395200LL * 1'000'000'000;  // 2023-01-11T00:00:00Z
+    EXPECT_GE(r.frames.front().t_ns, day);
+    EXPECT_LT(r.frames.front().t_ns, day + 86'400'000'000'000LL);
+}
+
+// A file cut off part way reads the frames before the cut and says where it stopped.
+TEST(BinaryLogs, ACutBlfReadsUpToTheCutAndSaysWhere) {
+    const std::string whole = read_file(data_path("logs/pythoncan__issue_1905.blf"));
+    const Read full = read_bytes(whole, LogFormat::Blf);
+    ASSERT_EQ(full.frames.size(), 22u);
+    // Cut inside the (zlib) container: the objects the kept part inflates to are read.
+    const Read cut = read_bytes(whole.substr(0, whole.size() * 2 / 3), LogFormat::Blf);
+    EXPECT_GT(cut.frames.size(), 0u);
+    EXPECT_LT(cut.frames.size(), 22u);
+    EXPECT_EQ(frames_csv(*cut.reader, cut.frames),
+              frames_csv(*full.reader, std::vector<CanFrame>(
+                                           full.frames.begin(),
+                                           full.frames.begin() +
+                                               static_cast<std::ptrdiff_t>(cut.frames.size()))));
+    ASSERT_GE(cut.reader->diagnostics().items().size(), 1u);
+    const std::string message = cut.reader->diagnostics().items().back().str();
+    EXPECT_EQ(message.rfind("cut:144: error: ", 0), 0u) << message;
+    EXPECT_NE(message.find("ends inside"), std::string::npos) << message;
+}
+
+TEST(BinaryLogs, ACutMdf4ReadsUpToTheCutAndSaysWhere) {
+    const std::string whole = read_file(data_path("logs/csselectronics__00000001-60B621D9.MF4"));
+    const Read full = read_bytes(whole, LogFormat::Mdf4);
+    ASSERT_EQ(full.frames.size(), 1815u);
+    const Read cut = read_bytes(whole.substr(0, whole.size() - 5001), LogFormat::Mdf4);
+    EXPECT_GT(cut.frames.size(), 1000u);
+    EXPECT_LT(cut.frames.size(), 1815u);
+    ASSERT_GE(cut.reader->diagnostics().items().size(), 1u);
+    const auto& d = cut.reader->diagnostics().items().back();
+    EXPECT_GT(d.offset, 0) << d.str();
+    EXPECT_LE(d.offset, static_cast<std::int64_t>(whole.size() - 5001)) << d.str();
+    EXPECT_EQ(d.level, models::Diagnostic::Level::Error) << d.str();
+}
+
+TEST(BinaryLogs, GarbageAndMislabelledFilesAreLocatedErrors) {
+    // BLF signature, then garbage.
+    std::string garbage = "LOGG";
+    for (int i = 0; i < 4000; ++i) garbage += static_cast<char>((i * 7919) % 251);
+    const Read blf = read_bytes(garbage, LogFormat::Blf);
+    EXPECT_TRUE(blf.frames.empty());
+    ASSERT_FALSE(blf.reader->diagnostics().items().empty());
+    EXPECT_GE(blf.reader->diagnostics().items()[0].offset, 0);
+    // An ASC file read as MDF4.
+    const Read mdf =
+        read_bytes(read_file(data_path("logs/pythoncan__logfile.asc")), LogFormat::Mdf4);
+    EXPECT_TRUE(mdf.frames.empty());
+    ASSERT_FALSE(mdf.reader->diagnostics().items().empty());
+    EXPECT_EQ(mdf.reader->diagnostics().items()[0].str().rfind("cut:0: error: ", 0), 0u)
+        << mdf.reader->diagnostics().str();
+    // A TRC cut inside a data byte list: the line is located.
+    std::string trc = read_file(data_path("logs/pythoncan__test_CanMessage_V2_1.trc"));
+    trc.resize(trc.rfind(" 00 00") + 3);
+    const Read cut = read_bytes(trc, LogFormat::Trc);
+    EXPECT_EQ(cut.frames.size(), 9u);
+    ASSERT_EQ(cut.reader->stats().malformed, 1u);
+    EXPECT_EQ(cut.reader->diagnostics().items()[0].str().rfind("cut:", 0), 0u);
+    EXPECT_GT(cut.reader->diagnostics().items()[0].line, 0);
+}
+
+}  // namespace
+}  // namespace fovea::adapters::can
