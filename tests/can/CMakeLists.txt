@@ -4,6 +4,9 @@ fovea_add_test(can_tests
   SOURCES log_test.cpp log_formats_test.cpp dbc_test.cpp decoder_test.cpp sim_can_test.cpp log_source_test.cpp
   LIBS fovea::adapters)
 target_include_directories(can_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# zlib: log_formats_test.cpp writes DZ blocks.
+find_package(ZLIB REQUIRED)
+target_link_libraries(can_tests PRIVATE ZLIB::ZLIB)
 
 # ---- can-b: SocketCAN source, bus state, recorder (host unit tests in can_tests) and the
 # vcan tests in a throwaway VM (tests/can/vm, label "vm").
