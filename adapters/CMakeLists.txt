@@ -5,9 +5,11 @@ add_library(fovea_adapters STATIC
   sim/sim_source.cpp
   can/asc.cpp
   can/blf.cpp
+  can/blf_writer.cpp
   can/candump.cpp
   can/log_format.cpp
   can/log_reader.cpp
+  can/log_writer.cpp
   can/mdf4.cpp
   can/trc.cpp
   can/frame_csv.cpp

@@ -30,12 +30,13 @@ bool is_signature(const std::uint8_t* p) {
 }
 
 // SYSTEMTIME (year, month, day of week, day, hour, minute, second, milliseconds) as ns
-// since the epoch, read as UTC; 0 when it is not a valid date (python-can does the same).
+// since the epoch, read as UTC; 0 when it is not a valid date (python-can does the same)
+// or lies outside 1970..2200 (ns since the epoch in 64 bits end in 2262).
 std::int64_t systemtime_ns(const std::uint8_t* p) {
     std::uint16_t v[8];
     for (int i = 0; i < 8; ++i) v[i] = load_u16(p + 2 * i);
     const unsigned year = v[0], month = v[1], day = v[3];
-    if (year < 1 || year > 9999 || month < 1 || month > 12 || day < 1 ||
+    if (year < 1970 || year > 2200 || month < 1 || month > 12 || day < 1 ||
         day > detail::days_in_month(year, month) || v[4] > 23 || v[5] > 59 || v[6] > 59 ||
         v[7] > 999)
         return 0;

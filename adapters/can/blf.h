@@ -31,6 +31,7 @@ class BlfReader final : public LogReader {
     std::error_code io_error() const override { return bytes_->io_error(); }
     // The file header's start of measurement, ns since the epoch (0: none given).
     std::int64_t start_ns() const { return start_ns_; }
+    std::optional<std::int64_t> measurement_start_ns() const override { return start_ns_; }
 
   private:
     enum class Next { Object, NeedMore, Garbage };

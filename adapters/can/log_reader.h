@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -62,6 +63,10 @@ class LogReader {
     virtual std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> positions = {}) = 0;
 
     LogFormat format() const { return format_; }
+    // When the frames' times count from, ns since the epoch: the start of measurement in
+    // the header of a BLF or MDF4, 0 for ASC and TRC (their times count from it);
+    // nullopt for candump, whose lines carry the capture time.
+    virtual std::optional<std::int64_t> measurement_start_ns() const { return std::nullopt; }
     const LogStats& stats() const { return stats_; }
     // The located problems: the first kMaxDiagnostics of them (stats().malformed counts all).
     const models::Diagnostics& diagnostics() const { return diagnostics_; }

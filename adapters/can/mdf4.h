@@ -39,6 +39,7 @@ class Mdf4Reader final : public LogReader {
     std::error_code io_error() const override { return bytes_->io_error(); }
     // hd_start_time_ns: the start of measurement, ns since the epoch.
     std::int64_t start_ns() const;
+    std::optional<std::int64_t> measurement_start_ns() const override { return start_ns(); }
 
   private:
     struct Cursor;

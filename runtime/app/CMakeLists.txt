@@ -44,6 +44,7 @@ add_library(fovea_app STATIC
   cli.cpp
   cli_values.cpp
   cmd_check.cpp
+  cmd_convert.cpp
   cmd_decode.cpp
   cmd_demo.cpp
   cmd_open.cpp

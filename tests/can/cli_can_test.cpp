@@ -1,4 +1,5 @@
-// `fovea decode`, `fovea sim` and `fovea check FILE.dbc` as a user runs them.
+// `fovea decode`, `fovea convert`, `fovea sim` and `fovea check FILE.dbc` as a user runs
+// them.
 
 #include <gtest/gtest.h>
 
@@ -130,6 +131,38 @@ TEST(CliDecode, UsageErrorsExitTwo) {
     EXPECT_EQ(fovea("decode --frames").exit_code, 2);
     EXPECT_EQ(fovea("sim --for 10s").exit_code, 2);
     EXPECT_EQ(fovea("decode --frames /nonexistent/x.log").exit_code, 1);
+}
+
+TEST(CliConvert, AnMdf4LogConvertedToBlfDecodesToTheSameFrames) {
+    fovea::testing::TempDir dir("convert");
+    const std::string in = kData + "logs/csselectronics__00000001-63BEF5CD.MF4";
+    const std::string out = (dir / "trace.blf").string();
+    const auto r = fovea("convert " + in + " " + out, true);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(
+        r.output.find("fovea convert: 4024 frames from " + in + " (MDF4) to " + out + " (BLF)"),
+        std::string::npos)
+        << r.output;
+    EXPECT_EQ(fovea("decode --frames " + out).output, fovea("decode --frames " + in).output);
+    // BLF to candump on standard output, then back through a pipe into ASC.
+    const auto piped = fovea("convert " + out + " - | " + std::string(FOVEA_BIN) + " convert - " +
+                             (dir / "trace.asc").string());
+    EXPECT_EQ(piped.exit_code, 0);
+    EXPECT_EQ(lines(fovea("decode --frames " + (dir / "trace.asc").string()).output), 4025u);
+}
+
+TEST(CliConvert, ACutInputIsConvertedUpToTheCutAndLocated) {
+    fovea::testing::TempDir dir("convert_cut");
+    const std::string whole = fovea::testing::read_file(kData + "logs/pythoncan__issue_1905.blf");
+    const auto cut = dir / "cut.blf";
+    std::ofstream(cut, std::ios::binary) << whole.substr(0, whole.size() * 2 / 3);
+    const auto r = fovea("convert " + cut.string() + " " + (dir / "out.log").string(), true);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find(cut.string() + ":144: error: the file ends inside"), std::string::npos)
+        << r.output;
+    EXPECT_GT(lines(fovea::testing::read_file(dir / "out.log")), 0u);
+    EXPECT_EQ(fovea("convert " + cut.string() + " x --to mdf4").exit_code, 2);
+    EXPECT_EQ(fovea("convert " + cut.string() + " -  --to blf").exit_code, 1);
 }
 
 }  // namespace
