@@ -131,7 +131,8 @@ bool BlfReader::load_next_container() {
             continue;
         }
         const std::uint64_t at = next_object_;
-        next_object_ += object_size + object_size % 4;  // padding: BLF pads by size % 4
+        // Padding: BLF pads by size % 4 (in 64 bits: a size near 2^32 must not wrap to 0).
+        next_object_ += std::uint64_t{object_size} + object_size % 4;
         if (type != blf::kLogContainer) {
             ++stats_.records;
             ++stats_.skipped;

@@ -364,7 +364,9 @@ LogReader::Parsed Mdf4Reader::make_frame(Cursor& c, const mdf4::ChannelGroup& gr
     const double seconds = l.time.value(r, index);
     if (!std::isfinite(seconds) || std::fabs(seconds) > 9e9)
         return reject("its time is not a number of seconds");
-    f.t_ns = structure_->start_ns + std::llround(seconds * 1e9);
+    // Unsigned arithmetic: a corrupt start time wraps instead of overflowing.
+    f.t_ns = static_cast<std::int64_t>(static_cast<std::uint64_t>(structure_->start_ns) +
+                                       static_cast<std::uint64_t>(std::llround(seconds * 1e9)));
     f.id = 0;
     f.len = 0;
     f.flags = 0;

@@ -143,8 +143,8 @@ TrcReader::Parsed TrcReader::parse_v1(Cursor& c, CanFrame& f) {
         const std::string_view bus = c.token();
         if (!set_bus(bus, f))
             return fail(bus.empty() ? c.p : bus.data(), "expected the bus number");
-    } else {
-        f.bus = static_cast<std::uint16_t>(numbered_bus(1));
+    } else if (!set_bus("1", f)) {
+        return fail(c.p, "too many buses (at most 256)");
     }
     if (version_ >= 11) {
         const std::string_view type = c.token();
@@ -204,9 +204,9 @@ TrcReader::Parsed TrcReader::parse_v2(Cursor& c, std::string_view first, CanFram
                 if (kind == Kind::Remote) f.flags |= CanFrame::kRemote;
                 break;
             case 'B':
-                if (!set_bus(token, f) && kind != Kind::Error)
-                    return fail(where, "expected the bus number");
-                have_bus = true;
+                // An error frame's line may hold no bus number: it is then on bus 1.
+                have_bus = set_bus(token, f);
+                if (!have_bus && kind != Kind::Error) return fail(where, "expected the bus number");
                 break;
             case 'I':
                 if (!parse_id(token, f))
@@ -234,7 +234,7 @@ TrcReader::Parsed TrcReader::parse_v2(Cursor& c, std::string_view first, CanFram
     }
     if (!have_time) return fail(c.p, "the line ends before the time offset");
     if (kind == Kind::Unknown) return fail(c.p, "the line ends before the message type");
-    if (!have_bus) f.bus = static_cast<std::uint16_t>(numbered_bus(1));
+    if (!have_bus && !set_bus("1", f)) return fail(c.p, "too many buses (at most 256)");
     if (kind == Kind::Error) return Parsed::Frame;
     if (kind == Kind::Remote) {
         f.len = static_cast<std::uint8_t>(length);

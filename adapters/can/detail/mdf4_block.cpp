@@ -1,5 +1,6 @@
 #include "adapters/can/detail/mdf4_block.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -35,15 +36,18 @@ std::string block_id(ByteSource& bytes, std::uint64_t offset) {
 models::Expected<Block> read_block(ByteSource& bytes, const std::string& file, std::uint64_t offset,
                                    std::string_view expected, std::size_t max_data) {
     std::uint8_t head[kBlockHeaderSize];
+    // A target past the end is located at the end of the file, where reading stopped.
+    if (offset >= bytes.size() || bytes.read_at(offset, head) != kBlockHeaderSize)
+        return models::unexpected(error_at(
+            file, std::min(offset, bytes.size()),
+            fmt::format("a link points to {}, past the end of the file ({} bytes; cut off?)",
+                        offset, bytes.size())));
     if (offset % 8 != 0 || offset < 64)
         return models::unexpected(
             error_at(file, offset,
                      fmt::format("a link points to {} (blocks start at multiples of 8 "
                                  "after the ID block)",
                                  offset)));
-    if (bytes.read_at(offset, head) != kBlockHeaderSize)
-        return models::unexpected(
-            error_at(file, offset, "a link points past the end of the file (cut off?)"));
     if (head[0] != '#' || head[1] != '#')
         return models::unexpected(error_at(file, offset, "a link points to no block ('##..')"));
     Block b;

@@ -71,6 +71,13 @@ models::Expected<void> DataStream::add_data_block(std::uint64_t link, std::strin
 models::Expected<void> DataStream::add(std::uint64_t link, std::string_view kind, int depth) {
     if (fragments_.size() >= kMaxFragments)
         return models::unexpected(error_at(file_, link, "too many data blocks"));
+    // A target past the end is located at the end of the file, where reading stopped.
+    if (link >= bytes_->size())
+        return models::unexpected(error_at(
+            file_, bytes_->size(),
+            fmt::format("a data link points to {}, past the end of the file ({} bytes; cut "
+                        "off?)",
+                        link, bytes_->size())));
     const std::string id = block_id(*bytes_, link);
     if (id == kind) return add_data_block(link, kind);
     if (id == "DZ") {
