@@ -36,7 +36,8 @@ namespace {
 struct RenderOptions {
     std::string project;
     std::vector<std::string> logs;
-    std::int64_t at_ns = 0;  // 0: at once (without logs), at their end (with logs)
+    std::vector<std::string> buses;  // --bus LOGBUS=PROJECTBUS
+    std::int64_t at_ns = 0;          // 0: at once (without logs), at their end (with logs)
     std::string panel = "board";
     PixelSize size{1920, 1080};
     double dpr = 1.0;
@@ -198,7 +199,8 @@ int render_board(runtime::Session& session, const RenderOptions& o, bool log_cle
 }
 
 int render(const CLI::App& command, const RenderOptions& o, char** argv) {
-    const auto sorted = sort_logs(std::vector<std::filesystem::path>(o.logs.begin(), o.logs.end()));
+    const auto sorted =
+        sort_logs(std::vector<std::filesystem::path>(o.logs.begin(), o.logs.end()), o.buses);
     if (!sorted) return usage_error(command, sorted.error().message);
     auto rendered = o.logs.empty() ? run_project(o) : run_replay(o, *sorted);
     if (!rendered) return kInputError;
@@ -233,6 +235,10 @@ Command declare_render(CLI::App& fovea, char** argv) {
                             "replay these logs, as `fovea replay` would, instead of running the "
                             "project's buses (to their end without --at)"))
         ->type_name("LOG");
+    repeatable(command->add_option("--bus", o->buses,
+                                   "with --log: the logs' bus LOGBUS is the project's bus "
+                                   "PROJECTBUS, as in `fovea replay`"))
+        ->type_name("LOGBUS=PROJECTBUS");
     command->add_option("--panel", o->panel, "board, sdof (the signal overview) or volume")
         ->type_name("board|sdof|volume")
         ->capture_default_str()

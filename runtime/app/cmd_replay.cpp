@@ -33,6 +33,7 @@ struct ReplayOptions {
     std::string project;
     std::vector<std::string> logs;       // --log
     std::vector<std::string> more_logs;  // the arguments after PROJECT
+    std::vector<std::string> buses;      // --bus LOGBUS=PROJECTBUS
     bool headless = false;
     std::optional<double> speed;  // 0: as fast as possible
     std::int64_t timeout_ns = 0;
@@ -76,7 +77,7 @@ int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
     std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
     logs.insert(logs.end(), o.more_logs.begin(), o.more_logs.end());
     if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
-    const auto sorted = sort_logs(logs);
+    const auto sorted = sort_logs(logs, o.buses);
     if (!sorted) return usage_error(command, sorted.error().message);
     const bool headless =
         o.headless || !o.alarms.empty() || !o.expect_alarms.empty() || !o.samples.empty();
@@ -124,6 +125,10 @@ Command declare_replay(CLI::App& fovea, char** argv) {
             "decoded with each bus's DBC, or a sample log that `fovea run --samples` "
             "wrote (.csv); give --log several times for more"))
         ->type_name("LOG");
+    repeatable(command->add_option("--bus", o->buses,
+                                   "the logs' bus LOGBUS (a candump interface or a channel "
+                                   "number) is the project's bus PROJECTBUS; repeat for more"))
+        ->type_name("LOGBUS=PROJECTBUS");
     command->add_flag("--headless", o->headless, "without the window");
     command
         ->add_option("--speed", o->speed,

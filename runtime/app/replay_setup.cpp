@@ -1,5 +1,6 @@
 #include "runtime/app/replay_setup.h"
 
+#include <algorithm>
 #include <optional>
 
 #include <fmt/format.h>
@@ -18,11 +19,22 @@ namespace {
 // registered for the bus, found by name.
 std::optional<adapters::can::LogSourceConfig> can_replay(const runtime::Project& project,
                                                          const models::SignalRegistry& registry,
-                                                         std::vector<std::filesystem::path> logs,
+                                                         const ReplayLogs& logs,
                                                          models::Diagnostics& diagnostics) {
     namespace can = adapters::can;
     can::LogSourceConfig config;
-    config.logs = std::move(logs);
+    config.logs = logs.can_logs;
+    for (const auto& m : logs.bus_map)
+        if (std::none_of(project.buses.begin(), project.buses.end(),
+                         [&](const auto& bus) { return bus.name == m.project_bus; })) {
+            std::string names;
+            for (const auto& bus : project.buses) names += (names.empty() ? "" : ", ") + bus.name;
+            diagnostics.error("", 0, 0,
+                              "--bus " + m.log_bus + "=" + m.project_bus +
+                                  ": the project has no bus '" + m.project_bus +
+                                  "' (its buses: " + (names.empty() ? "none" : names) + ")");
+            return std::nullopt;
+        }
     for (const auto& bus : project.buses) {
         can::LogBus log_bus;
         log_bus.options.j1939 = bus.j1939;
@@ -54,7 +66,15 @@ std::optional<adapters::can::LogSourceConfig> can_replay(const runtime::Project&
                         id = found;
             log_bus.ids.push_back(id.value_or(models::kInvalidSignal));
         }
-        config.buses.push_back(std::move(log_bus));
+        // Mapped from the logs' buses: those instead of the bus's own interface(s).
+        std::vector<std::string> mapped;
+        for (const auto& m : logs.bus_map)
+            if (m.project_bus == bus.name) mapped.push_back(m.log_bus);
+        for (const std::string& log_name : mapped) {
+            config.buses.push_back(log_bus);
+            config.buses.back().interface = log_name;
+        }
+        if (mapped.empty()) config.buses.push_back(std::move(log_bus));
     }
     return config;
 }
@@ -62,8 +82,15 @@ std::optional<adapters::can::LogSourceConfig> can_replay(const runtime::Project&
 }  // namespace
 
 models::Expected<ReplayLogs, models::Diagnostic> sort_logs(
-    const std::vector<std::filesystem::path>& logs) {
+    const std::vector<std::filesystem::path>& logs, const std::vector<std::string>& buses) {
     ReplayLogs sorted;
+    for (const std::string& spec : buses) {
+        const auto equals = spec.find('=');
+        if (equals == std::string::npos || equals == 0 || equals + 1 == spec.size())
+            return models::unexpected(models::Diagnostic{
+                .message = "--bus " + spec + ": give LOGBUS=PROJECTBUS (e.g. --bus 1=powertrain)"});
+        sorted.bus_map.push_back({spec.substr(0, equals), spec.substr(equals + 1)});
+    }
     for (const auto& l : logs)
         (l.extension() == ".csv" ? sorted.sample_logs : sorted.can_logs).push_back(l);
     if (!sorted.sample_logs.empty() && !sorted.can_logs.empty())
@@ -100,7 +127,7 @@ models::Expected<Replay, models::Diagnostics> make_replay(
         return replay;
     }
     models::Diagnostics problems;
-    auto config = can_replay(project, session.registry(), logs.can_logs, problems);
+    auto config = can_replay(project, session.registry(), logs, problems);
     if (!config || problems.has_errors()) return models::unexpected(std::move(problems));
     config->pacer = std::move(pacer);
     auto source = std::make_unique<adapters::can::LogSource>(std::move(*config));

@@ -23,14 +23,24 @@ class SampleLogSource;
 
 namespace fovea::runtime::app {
 
+// `--bus LOGBUS=PROJECTBUS`: the frames of the CAN logs' bus LOGBUS (a candump interface,
+// an ASC, TRC, BLF or MDF4 channel number) are the project's bus PROJECTBUS, instead of
+// those of its own interface (a SocketCAN bus) or of every bus (a simulated one).
+struct BusMapping {
+    std::string log_bus;
+    std::string project_bus;
+};
+
 struct ReplayLogs {
     std::vector<std::filesystem::path> can_logs;     // candump, ASC, TRC, BLF, MDF4
     std::vector<std::filesystem::path> sample_logs;  // .csv from `fovea run --samples`
+    std::vector<BusMapping> bus_map;                 // for the CAN logs
 };
 
-// Sorts logs by kind; an error when both kinds are given (their times would not agree).
+// Sorts logs by kind and reads the `--bus` mappings; an error when both kinds are given
+// (their times would not agree), or a mapping is not LOGBUS=PROJECTBUS.
 models::Expected<ReplayLogs, models::Diagnostic> sort_logs(
-    const std::vector<std::filesystem::path>& logs);
+    const std::vector<std::filesystem::path>& logs, const std::vector<std::string>& buses = {});
 
 struct Replay {
     std::unique_ptr<runtime::Session> session;  // not started

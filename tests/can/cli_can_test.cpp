@@ -165,4 +165,44 @@ TEST(CliConvert, ACutInputIsConvertedUpToTheCutAndLocated) {
     EXPECT_EQ(fovea("convert " + cut.string() + " -  --to blf").exit_code, 1);
 }
 
+// --bus LOGBUS=PROJECTBUS: the demo scenario recorded as a BLF (channel 1) and replayed on
+// a copy of the demo project whose bus is a SocketCAN bus on another interface gives the
+// golden journal only when channel 1 is mapped to that bus.
+TEST(CliReplay, BusMappingPutsALogBusOnTheProjectsBus) {
+    fovea::testing::TempDir dir("bus_map");
+    const std::string demo_dir = std::string(FOVEA_SOURCE_DIR) + "/models/demo/";
+    std::string project = fovea::testing::read_file(demo_dir + "demo.toml");
+    const auto replace = [&](const std::string& from, const std::string& to) {
+        const auto at = project.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        project.replace(at, from.size(), to);
+    };
+    replace("model = \"car.obj\"", "model = \"" + demo_dir + "car.obj\"");
+    replace("kind = \"sim\"\nseed = 1\nspeed = 1.0\n",
+            "kind = \"socketcan\"\ninterface = \"can7\"\ndbc = \"" + kDemoDbc + "\"\n");
+    const auto toml = dir / "project.toml";
+    std::ofstream(toml) << project;
+    ASSERT_EQ(fovea("sim --out " + (dir / "demo.log").string()).exit_code, 0);
+    const auto blf = (dir / "demo.blf").string();
+    ASSERT_EQ(fovea("convert " + (dir / "demo.log").string() + " " + blf).exit_code, 0);
+    const std::string replay = "replay " + toml.string() + " --headless --speed max --log " + blf;
+    const auto mapped =
+        fovea(replay + " --bus 1=vehicle --alarms " + (dir / "mapped.csv").string(), true);
+    ASSERT_EQ(mapped.exit_code, 0) << mapped.output;
+    EXPECT_NE(mapped.output.find("0 on unmapped buses"), std::string::npos) << mapped.output;
+    EXPECT_EQ(fovea::testing::read_file(dir / "mapped.csv"),
+              fovea::testing::read_file(std::string(FOVEA_SOURCE_DIR) +
+                                        "/tests/alarms/golden/demo_journal.csv"));
+    const auto unmapped = fovea(replay + " --alarms " + (dir / "unmapped.csv").string(), true);
+    EXPECT_NE(unmapped.output.find("381480 on unmapped buses"), std::string::npos)
+        << unmapped.output;
+    const auto wrong = fovea(replay + " --bus 1=powertrain", true);
+    EXPECT_EQ(wrong.exit_code, 1);
+    EXPECT_NE(wrong.output.find("--bus 1=powertrain: the project has no bus 'powertrain' (its "
+                                "buses: vehicle)"),
+              std::string::npos)
+        << wrong.output;
+    EXPECT_EQ(fovea(replay + " --bus 1").exit_code, 2);
+}
+
 }  // namespace
