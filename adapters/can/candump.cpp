@@ -96,6 +96,7 @@ CandumpReader::Parsed CandumpReader::parse_compact(std::string_view token, CanFr
         const int fd_flags = hex_value(*p++);
         if (fd_flags & 1) f.flags |= CanFrame::kBrs;  // CANFD_BRS
         if (fd_flags & 2) f.flags |= CanFrame::kEsi;  // CANFD_ESI
+        if (fd_flags & 4) f.flags |= CanFrame::kFdf;  // CANFD_FDF
         max_len = 64;
     }
     std::size_t len = 0;
@@ -267,8 +268,10 @@ std::size_t format_candump_line(const CanFrame& f, std::string_view interface, c
         std::size_t len = f.len;
         if (f.fd()) {
             *p++ = '#';
+            // The flags byte as the kernel gave it (candump prints canfd_frame.flags).
             *p++ = kHexUpper[((f.flags & CanFrame::kBrs) ? 1 : 0) |
-                             ((f.flags & CanFrame::kEsi) ? 2 : 0)];
+                             ((f.flags & CanFrame::kEsi) ? 2 : 0) |
+                             ((f.flags & CanFrame::kFdf) ? 4 : 0)];
             len = len > 64 ? 64 : len;
         } else {
             len = len > 8 ? 8 : len;

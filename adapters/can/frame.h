@@ -15,6 +15,10 @@ struct CanFrame {
         kEsi = 1 << 3,       // FD error state indicator
         kRemote = 1 << 4,    // remote transmission request (classic CAN only)
         kError = 1 << 5,     // SocketCAN error frame: `id` holds the CAN_ERR_* class bits
+        // FD: the flags byte carried CANFD_FDF (0x04; linux/can.h: set in every CAN FD
+        // frame the kernel gives since CAN XL, 6.0), kept so that a recording writes
+        // candump's "##<flags>" digit as the kernel gave it ("##5", not "##1").
+        kFdf = 1 << 6,
     };
 
     std::int64_t t_ns = 0;  // capture time, ns since the Unix epoch (or log start)

@@ -276,7 +276,16 @@ TEST(CandumpWriter, WritesTheCanUtilsForm) {
     f.data[0] = 0xAB;
     f.data[1] = 0x0C;
     append_candump_line(s, f, "vcan1");
-    EXPECT_EQ(s, "(1543509533.000838) can0 1F334455#R4\n(0000000000.000000) vcan1 012##1AB0C\n");
+    f.flags |= CanFrame::kFdf | CanFrame::kEsi;  // the kernel's CANFD_FDF: "##7"
+    append_candump_line(s, f, "vcan1");
+    EXPECT_EQ(s,
+              "(1543509533.000838) can0 1F334455#R4\n(0000000000.000000) vcan1 012##1AB0C\n"
+              "(0000000000.000000) vcan1 012##7AB0C\n");
+    auto reader = read_log_memory(s, LogFormat::Candump);
+    const auto back = read_all(*reader);
+    ASSERT_EQ(back.size(), 3u);
+    EXPECT_EQ(back[1].flags, CanFrame::kFd | CanFrame::kBrs);
+    EXPECT_EQ(back[2].flags, CanFrame::kFd | CanFrame::kBrs | CanFrame::kEsi | CanFrame::kFdf);
 }
 
 // can-utils' own parser (log2asc uses lib.c's parse_canframe, as canplayer does) reads

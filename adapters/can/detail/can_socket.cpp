@@ -104,6 +104,7 @@ bool to_can_frame(const void* data, std::size_t bytes, CanFrame& out) {
         out.flags |= CanFrame::kFd;
         if (raw.flags & CANFD_BRS) out.flags |= CanFrame::kBrs;
         if (raw.flags & CANFD_ESI) out.flags |= CanFrame::kEsi;
+        if (raw.flags & CANFD_FDF) out.flags |= CanFrame::kFdf;
         out.len = raw.len > CANFD_MAX_DLEN ? CANFD_MAX_DLEN : raw.len;
     } else {
         if (raw.can_id & CAN_RTR_FLAG) out.flags |= CanFrame::kRemote;

@@ -48,7 +48,8 @@ TEST(Vcan, FloodIsRecordedFrameForFrameLikeCandump) {
 }
 
 // (c) CAN FD: 64-byte frames with bit-rate switch arrive whole and are recorded as
-// candump records them ("##1" + 128 hex digits).
+// candump records them: "##<flags>" with the flags byte as the kernel gave it (BRS, and
+// FDF on kernels that mark FD frames: "##5"), then 128 hex digits.
 TEST(Vcan, FdFramesOf64BytesArriveWhole) {
     const int n = 2000;
     FoveaRun fovea("fd", bus_toml("fd", "vcan0", true), {"vcan0"});
@@ -73,6 +74,19 @@ TEST(Vcan, FdFramesOf64BytesArriveWhole) {
     }
     EXPECT_EQ(rec.stats.malformed, 0u);
     expect_same_frames(rec, ref, sum_of(rec.comments, "dropped"));
+    // Byte for byte: the flags digit of every line is candump's.
+    const auto flag_digits = [](const std::string& text) {
+        std::string digits;
+        for (auto at = text.find("##"); at != std::string::npos; at = text.find("##", at + 2))
+            if (at + 2 < text.size()) digits += text[at + 2];
+        return digits;
+    };
+    std::string recorded;
+    for (const auto& file : fovea.recording("fd")) recorded += read_text(file);
+    const std::string reference_digits = flag_digits(read_text(fovea.dir() + "/candump-vcan0.log"));
+    ASSERT_FALSE(reference_digits.empty());
+    EXPECT_EQ(flag_digits(recorded), reference_digits);
+    std::fprintf(stderr, "vm: fd: candump and fovea both write \"##%c\"\n", reference_digits[0]);
 }
 
 // Item 5: fovea killed with SIGKILL while recording a busy bus. Its recording reads
