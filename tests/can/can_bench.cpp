@@ -1,23 +1,29 @@
 // CAN decode and log parsing throughput, side by side with baselines in the same run:
 //  - decode: the precomputed extraction against a bit-by-bit decoder (the per-bit loop
 //    the DBC format describes) on the real Toyota and Hyundai DBCs;
-//  - candump and ASC parse+decode against Debian's python3-can reading the same file
-//    (python-can only parses: it decodes nothing, which favours it).
+//  - candump, ASC and BLF parse+decode (what a replay does per frame) against Debian's
+//    python3-can reading the same file (python-can only parses: it decodes nothing,
+//    which favours it);
+//  - `fovea convert` (read + write) candump -> BLF and BLF -> candump in MB/s of input,
+//    against python-can's LogReader -> Logger on the same files.
 // The log: the demo vehicle's frames (fovea sim's data), candump written by Fovea, the
-// ASC made from it by can-utils' log2asc.
+// ASC made from it by can-utils' log2asc, the BLF by Fovea's BLF writer.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "adapters/can/candump.h"
 #include "adapters/can/decoder.h"
 #include "adapters/can/detail/dbc_parser.h"
 #include "adapters/can/log_reader.h"
+#include "adapters/can/log_writer.h"
 #include "adapters/sim/demo_can.h"
 #include "tests/bench/bench.h"
 
@@ -129,7 +135,7 @@ FOVEA_BENCH_RATE("CAN decode, real DBCs (toyota+hyundai)", "BM_DecodeRealDbcs",
 // ---- logs ---------------------------------------------------------------------------
 
 struct Logs {
-    std::string candump, asc;
+    std::string candump, asc, blf;
     std::uint64_t frames = 0;
 };
 
@@ -140,6 +146,9 @@ const Logs& logs() {
         std::filesystem::create_directories(dir);
         out.candump = (dir / "demo.log").string();
         out.asc = (dir / "demo.asc").string();
+        out.blf = (dir / "demo.blf").string();
+        auto blf = can::create_log_writer(out.blf, can::LogFormat::Blf, std::nullopt);
+        if (!blf) std::abort();
         fovea::models::Diagnostics d;
         auto link = sim::DemoCanLink::create(*sim::load_sim_dbc({}, d));
         std::vector<fovea::models::SignalId> ids(sim::demo_signals().size());
@@ -155,8 +164,12 @@ const Logs& logs() {
             frames.clear();
             vehicle.generate(1'700'000'000'000'000'000 + second * 1'000'000'000LL, samples);
             (*link)->encode(samples, frames);
-            for (const auto& fr : frames) writer.write(fr, "vcan0");
+            for (const auto& fr : frames) {
+                writer.write(fr, "vcan0");
+                (*blf)->write(fr, "vcan0");
+            }
         }
+        if (!(*blf)->finish()) std::abort();
         out.frames = writer.frames_written();
         std::fclose(f);
         const std::string cmd =
@@ -211,13 +224,16 @@ void BM_AscParseDecode(benchmark::State& state) {
     parse_and_decode(state, logs().asc);
 }
 BENCHMARK(BM_AscParseDecode)->Unit(benchmark::kMillisecond);
+void BM_BlfParseDecode(benchmark::State& state) {
+    parse_and_decode(state, logs().blf);
+}
+BENCHMARK(BM_BlfParseDecode)->Unit(benchmark::kMillisecond);
 
 // python-can reading the same file, timed inside Python (interpreter start excluded).
-double python_can_frames_per_second(const std::string& path, bool asc) {
+double python_can_frames_per_second(const std::string& path, const std::string& reader) {
     const std::string script =
         std::string("import can,time,sys;p=sys.argv[1];t=time.perf_counter();") +
-        "n=sum(1 for _ in can." + (asc ? "ASCReader" : "CanutilsLogReader") +
-        "(p));print(n/(time.perf_counter()-t))";
+        "n=sum(1 for _ in can." + reader + "(p));print(n/(time.perf_counter()-t))";
     const std::string cmd = "/usr/bin/python3 -c '" + script + "' " + path;
     std::FILE* p = popen(cmd.c_str(), "r");
     if (!p) return 0;
@@ -231,23 +247,84 @@ double python_can_frames_per_second(const std::string& path, bool asc) {
 void BM_CompareWithPythonCan(benchmark::State& state) {
     for (auto _ : state) {
         auto decoder = demo_decoder();
-        for (const bool asc : {false, true}) {
-            const std::string& path = asc ? logs().asc : logs().candump;
-            if (!std::filesystem::exists(path)) continue;
+        struct Row {
+            const std::string& path;
+            const char *metric, *reader, *counter;
+        };
+        for (const Row& row : {Row{logs().candump, "candump parse+decode (demo bus, 10 min)",
+                                   "CanutilsLogReader", "candump_ratio"},
+                               Row{logs().asc, "ASC parse+decode (log2asc of the demo log)",
+                                   "ASCReader", "asc_ratio"},
+                               Row{logs().blf, "BLF parse+decode (the demo log in zlib containers)",
+                                   "BLFReader", "blf_ratio"}}) {
+            if (!std::filesystem::exists(row.path)) continue;
             double ours = 0;
             for (int round = 0; round < 5; ++round)
-                ours = std::max(ours, parse_and_decode_once(decoder, path));
-            const double peer = python_can_frames_per_second(path, asc);
-            fovea::bench::report(asc ? "ASC parse+decode (log2asc of the demo log)"
-                                     : "candump parse+decode (demo bus, 10 min)",
-                                 ours * 1e-6,
-                                 asc ? "python-can ASCReader (parse only)"
-                                     : "python-can CanutilsLogReader (parse only)",
+                ours = std::max(ours, parse_and_decode_once(decoder, row.path));
+            const double peer = python_can_frames_per_second(row.path, row.reader);
+            fovea::bench::report(row.metric, ours * 1e-6,
+                                 std::string("python-can ") + row.reader + " (parse only)",
                                  peer * 1e-6, "Mframes/s", fovea::bench::Better::Higher);
-            state.counters[asc ? "asc_ratio" : "candump_ratio"] = peer > 0 ? ours / peer : 0;
+            state.counters[row.counter] = peer > 0 ? ours / peer : 0;
         }
     }
 }
 BENCHMARK(BM_CompareWithPythonCan)->Iterations(1)->Unit(benchmark::kSecond);
+
+// One conversion as `fovea convert` does it; returns MB of input per second.
+double convert_once(const std::string& in, const std::string& out, can::LogFormat format) {
+    const auto start = std::chrono::steady_clock::now();
+    auto reader = can::open_log(in);
+    if (!reader) std::abort();
+    auto writer = can::create_log_writer(out, format, (*reader)->measurement_start_ns());
+    if (!writer) std::abort();
+    std::vector<can::CanFrame> batch(4096);
+    while (const std::size_t n = (*reader)->read(batch))
+        for (std::size_t i = 0; i < n; ++i)
+            (*writer)->write(batch[i], (*reader)->bus_names()[batch[i].bus]);
+    if (!(*writer)->finish()) std::abort();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return static_cast<double>(std::filesystem::file_size(in)) * 1e-6 / s;
+}
+
+// python-can's LogReader -> Logger (what can.logconvert does), timed inside Python.
+double python_can_convert_mb_per_second(const std::string& in, const std::string& out) {
+    const std::string script =
+        "import can,os,time,sys;i,o=sys.argv[1],sys.argv[2];t=time.perf_counter();"
+        "w=can.Logger(o);[w.on_message_received(m) for m in can.LogReader(i)];w.stop();"
+        "print(os.path.getsize(i)/1e6/(time.perf_counter()-t))";
+    const std::string cmd = "/usr/bin/python3 -c '" + script + "' " + in + " " + out;
+    std::FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return 0;
+    double rate = 0;
+    if (std::fscanf(p, "%lf", &rate) != 1) rate = 0;
+    pclose(p);
+    return rate;
+}
+
+void BM_ConvertWithPythonCan(benchmark::State& state) {
+    const auto dir = std::filesystem::temp_directory_path() / "fovea_can_bench";
+    for (auto _ : state) {
+        struct Row {
+            const std::string& in;
+            std::string out;
+            can::LogFormat format;
+            const char* metric;
+        };
+        for (const Row& row : {Row{logs().candump, (dir / "converted.blf").string(),
+                                   can::LogFormat::Blf, "convert candump -> BLF"},
+                               Row{logs().blf, (dir / "converted.log").string(),
+                                   can::LogFormat::Candump, "convert BLF -> candump"}}) {
+            double ours = 0;
+            for (int round = 0; round < 3; ++round)
+                ours = std::max(ours, convert_once(row.in, row.out, row.format));
+            const double peer = python_can_convert_mb_per_second(row.in, row.out);
+            fovea::bench::report(row.metric, ours, "python-can LogReader -> Logger", peer, "MB/s",
+                                 fovea::bench::Better::Higher);
+        }
+    }
+}
+BENCHMARK(BM_ConvertWithPythonCan)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
