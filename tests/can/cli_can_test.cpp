@@ -1,4 +1,5 @@
-// `fovea decode`, `fovea sim` and `fovea check FILE.dbc` as a user runs them.
+// `fovea decode`, `fovea convert`, `fovea sim` and `fovea check FILE.dbc` as a user runs
+// them.
 
 #include <gtest/gtest.h>
 
@@ -130,6 +131,78 @@ TEST(CliDecode, UsageErrorsExitTwo) {
     EXPECT_EQ(fovea("decode --frames").exit_code, 2);
     EXPECT_EQ(fovea("sim --for 10s").exit_code, 2);
     EXPECT_EQ(fovea("decode --frames /nonexistent/x.log").exit_code, 1);
+}
+
+TEST(CliConvert, AnMdf4LogConvertedToBlfDecodesToTheSameFrames) {
+    fovea::testing::TempDir dir("convert");
+    const std::string in = kData + "logs/csselectronics__00000001-63BEF5CD.MF4";
+    const std::string out = (dir / "trace.blf").string();
+    const auto r = fovea("convert " + in + " " + out, true);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(
+        r.output.find("fovea convert: 4024 frames from " + in + " (MDF4) to " + out + " (BLF)"),
+        std::string::npos)
+        << r.output;
+    EXPECT_EQ(fovea("decode --frames " + out).output, fovea("decode --frames " + in).output);
+    // BLF to candump on standard output, then back through a pipe into ASC.
+    const auto piped = fovea("convert " + out + " - | " + std::string(FOVEA_BIN) + " convert - " +
+                             (dir / "trace.asc").string());
+    EXPECT_EQ(piped.exit_code, 0);
+    EXPECT_EQ(lines(fovea("decode --frames " + (dir / "trace.asc").string()).output), 4025u);
+}
+
+TEST(CliConvert, ACutInputIsConvertedUpToTheCutAndLocated) {
+    fovea::testing::TempDir dir("convert_cut");
+    const std::string whole = fovea::testing::read_file(kData + "logs/pythoncan__issue_1905.blf");
+    const auto cut = dir / "cut.blf";
+    std::ofstream(cut, std::ios::binary) << whole.substr(0, whole.size() * 2 / 3);
+    const auto r = fovea("convert " + cut.string() + " " + (dir / "out.log").string(), true);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find(cut.string() + ":144: error: the file ends inside"), std::string::npos)
+        << r.output;
+    EXPECT_GT(lines(fovea::testing::read_file(dir / "out.log")), 0u);
+    EXPECT_EQ(fovea("convert " + cut.string() + " x --to mdf4").exit_code, 2);
+    EXPECT_EQ(fovea("convert " + cut.string() + " -  --to blf").exit_code, 1);
+}
+
+// --bus LOGBUS=PROJECTBUS: the demo scenario recorded as a BLF (channel 1) and replayed on
+// a copy of the demo project whose bus is a SocketCAN bus on another interface gives the
+// golden journal only when channel 1 is mapped to that bus.
+TEST(CliReplay, BusMappingPutsALogBusOnTheProjectsBus) {
+    fovea::testing::TempDir dir("bus_map");
+    const std::string demo_dir = std::string(FOVEA_SOURCE_DIR) + "/models/demo/";
+    std::string project = fovea::testing::read_file(demo_dir + "demo.toml");
+    const auto replace = [&](const std::string& from, const std::string& to) {
+        const auto at = project.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        project.replace(at, from.size(), to);
+    };
+    replace("model = \"car.obj\"", "model = \"" + demo_dir + "car.obj\"");
+    replace("kind = \"sim\"\nseed = 1\nspeed = 1.0\n",
+            "kind = \"socketcan\"\ninterface = \"can7\"\ndbc = \"" + kDemoDbc + "\"\n");
+    const auto toml = dir / "project.toml";
+    std::ofstream(toml) << project;
+    ASSERT_EQ(fovea("sim --out " + (dir / "demo.log").string()).exit_code, 0);
+    const auto blf = (dir / "demo.blf").string();
+    ASSERT_EQ(fovea("convert " + (dir / "demo.log").string() + " " + blf).exit_code, 0);
+    const std::string replay = "replay " + toml.string() + " --headless --speed max --log " + blf;
+    const auto mapped =
+        fovea(replay + " --bus 1=vehicle --alarms " + (dir / "mapped.csv").string(), true);
+    ASSERT_EQ(mapped.exit_code, 0) << mapped.output;
+    EXPECT_NE(mapped.output.find("0 on unmapped buses"), std::string::npos) << mapped.output;
+    EXPECT_EQ(fovea::testing::read_file(dir / "mapped.csv"),
+              fovea::testing::read_file(std::string(FOVEA_SOURCE_DIR) +
+                                        "/tests/alarms/golden/demo_journal.csv"));
+    const auto unmapped = fovea(replay + " --alarms " + (dir / "unmapped.csv").string(), true);
+    EXPECT_NE(unmapped.output.find("381480 on unmapped buses"), std::string::npos)
+        << unmapped.output;
+    const auto wrong = fovea(replay + " --bus 1=powertrain", true);
+    EXPECT_EQ(wrong.exit_code, 1);
+    EXPECT_NE(wrong.output.find("--bus 1=powertrain: the project has no bus 'powertrain' (its "
+                                "buses: vehicle)"),
+              std::string::npos)
+        << wrong.output;
+    EXPECT_EQ(fovea(replay + " --bus 1").exit_code, 2);
 }
 
 }  // namespace
