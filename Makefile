@@ -14,10 +14,16 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
         libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev \
         qemu-system-x86 linux-image-amd64 busybox-static can-utils kmod cpio \
         python3-can python3-pymodbus python3-serial-asyncio mbpoll socat \
-        fonts-dejavu-core clang-format libcli11-dev
+        fonts-dejavu-core clang-format libcli11-dev \
+        libmosquitto-dev libprotobuf-dev protobuf-compiler nlohmann-json3-dev \
+        mosquitto mosquitto-clients python3-paho-mqtt python3-protobuf openssl
 # libpng-dev: PNG files of the volume renderer (instruments/volume/png.h).
 # clang-format: the format_check test (make format fixes what it finds).
 # libcli11-dev: the command line (CLI11, header-only).
+# libmosquitto-dev, libprotobuf-dev, protobuf-compiler, nlohmann-json3-dev: Sparkplug B
+# (the MQTT client, the payload codec, the STATE message); mosquitto, mosquitto-clients,
+# python3-paho-mqtt, python3-protobuf, openssl: its test peers (a broker on loopback,
+# independent clients, a self-made CA).
 # fonts-dejavu-core: the instruments' one font (DejaVu Sans), so golden images match.
 # Peers that only `make bench` compares against.
 # xvfb: VTK's render window needs an X server even off screen (the volume bench starts one).

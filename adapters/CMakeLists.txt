@@ -32,6 +32,7 @@ target_link_libraries(fovea_adapters PUBLIC fovea::models Boost::headers Threads
 target_link_libraries(fovea_adapters PUBLIC fmt::fmt)
 fovea_target_defaults(fovea_adapters)
 add_subdirectory(modbus)
+add_subdirectory(sparkplug)
 
 # The demo DBC, built into the library so the simulator needs no file at run time.
 set(FOVEA_DEMO_DBC ${PROJECT_SOURCE_DIR}/models/demo/demo.dbc)

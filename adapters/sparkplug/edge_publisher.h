@@ -1,0 +1,146 @@
+#pragma once
+// The edge's half of Sparkplug B (Eclipse Sparkplug 3.0.0, chapter 5 and 6): one edge
+// node that publishes every signal of a registry.
+// - NBIRTH on every (re)connect and on an NCMD "Node Control/Rebirth" (5.6): each signal
+//   a Double metric with its name, alias (the signal id), unit, range, expected period
+//   and description, plus "bdSeq" and "Node Control/Rebirth";
+// - NDATA: samples batched by alias, each with its time and quality (payload.h), at most
+//   `max_batch` per message and none waiting longer than `batch_ns`;
+// - NDEATH with the session's bdSeq as the MQTT will (5.3), and published before a clean
+//   stop;
+// - seq 0 on a birth, then +1 (mod 256) per message (7.2);
+// - the alarm journal's rows on alarm_topic(), QoS 1.
+// With a primary host (5.2), births and data wait until its STATE says online.
+// While the broker cannot be reached (or the host is offline), samples wait in memory (at most
+// `backlog_limit`, the oldest dropped beyond and counted); after the next birth they and the
+// samples published in the `resend_ns` before the loss (they may have died in the broker) are sent
+// again as historical (6.4.5 is_historical). The control room drops what it already has by time.
+// Thread contract: publish() and publish_alarm() from any thread (the engine's);
+// start()/stop() from the owner; stats() from any thread.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "adapters/sparkplug/connection.h"
+#include "adapters/sparkplug/mqtt_client.h"
+#include "models/expected.h"
+#include "models/sample.h"
+#include "models/signal_registry.h"
+
+namespace fovea::adapters::sparkplug {
+
+struct EdgeConfig {
+    ConnectionConfig connection;
+    std::string group;
+    std::string node;
+    // Publish only while this primary host's STATE says online (host_state.h); empty:
+    // whenever connected.
+    std::string primary_host;
+    std::int64_t batch_ns = 10'000'000;      // a sample waits at most this long for its NDATA
+    std::size_t max_batch = 1000;            // metrics per NDATA
+    std::size_t backlog_limit = 10'000'000;  // samples kept while the broker is away
+    std::int64_t resend_ns = 2'000'000'000;  // sent again after a loss of the connection
+};
+
+struct EdgeStats {
+    std::uint64_t births = 0;  // NBIRTH messages (first, reconnects, rebirths)
+    std::uint64_t rebirth_requests = 0;
+    std::uint64_t data_messages = 0;    // NDATA
+    std::uint64_t samples = 0;          // samples in NDATA (historical ones included)
+    std::uint64_t historical = 0;       // samples sent again or late, as historical
+    std::uint64_t backlog_dropped = 0;  // samples lost to a full backlog
+    std::uint64_t alarm_events = 0;
+    std::uint64_t connects = 0;
+    std::uint64_t connection_losses = 0;
+    std::uint64_t bad_commands = 0;  // NCMD payloads that do not parse
+    std::uint64_t host_offline = 0;  // times the primary host went offline
+    std::uint64_t bd_seq = 0;        // of the current session
+    std::string last_error;          // why the broker refused or dropped us, last time
+};
+
+class EdgePublisher {
+  public:
+    // `registry` must outlive the publisher; every signal in it is a metric.
+    static models::Expected<std::unique_ptr<EdgePublisher>, std::string> create(
+        EdgeConfig config, const models::SignalRegistry& registry);
+    ~EdgePublisher();
+
+    // Connects (in the background; an unreachable broker is retried) and starts the
+    // publishing thread.
+    models::Expected<void, std::string> start();
+    // Publishes what is pending, then NDEATH, and disconnects. Waits at most `drain_ns`
+    // for the broker.
+    void stop(std::int64_t drain_ns = 5'000'000'000);
+
+    // Queues samples for NDATA. While connected and `backlog_limit` samples wait, it
+    // blocks until the network has taken some (a replay at full speed slows to the
+    // broker's pace instead of losing samples).
+    void publish(std::span<const models::Sample> samples);
+    // One alarm journal row (CSV, no line break).
+    void publish_alarm(std::string row);
+
+    EdgeStats stats() const;
+    bool connected() const { return connected_.load(); }
+    // Owner: waits until the first birth went out (connected, and the primary host
+    // online), at most `limit_ns`. True when it did.
+    bool wait_born(std::int64_t limit_ns);
+
+  private:
+    EdgePublisher(EdgeConfig config, const models::SignalRegistry& registry);
+    struct Pending {
+        models::Sample sample;
+        bool historical = false;
+    };
+    struct Sent {
+        std::int64_t wall_ns;
+        models::Sample sample;
+    };
+
+    void run();
+    void on_connected();
+    void on_disconnected(std::string_view reason);
+    void on_message(std::string_view topic, std::span<const std::uint8_t> bytes);
+    void on_published(int mid);
+    void lose_readers();  // the connection or the primary host went away (mutex_ held)
+    bool can_send() const { return connected_.load() && host_online_; }
+    std::string death_payload() const;
+    // Publishing thread, with mutex_ held for the queues.
+    bool publish_birth(std::unique_lock<std::mutex>& lock);
+    bool publish_batch(std::unique_lock<std::mutex>& lock);
+    void requeue_after_loss();
+
+    const EdgeConfig config_;
+    const models::SignalRegistry& registry_;
+    std::unique_ptr<MqttClient> client_;
+    std::thread thread_;
+
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;     // the publishing thread
+    std::condition_variable drained_;  // publish() waiting for room, stop(), wait_born()
+    std::deque<Pending> pending_;
+    std::deque<Sent> sent_;  // the last resend_ns of NDATA samples
+    std::deque<std::string> alarms_;
+    bool stopping_ = false;
+    bool host_online_ = true;    // always, without a primary host
+    bool born_ = false;          // NBIRTH sent in this connection
+    bool birth_wanted_ = false;  // a connect or a rebirth request
+    bool loss_pending_ = false;  // the connection was lost: requeue sent_
+    std::uint8_t seq_ = 0;
+    std::uint64_t bd_seq_ = 0;
+    int in_flight_ = 0;  // NDATA written to the client but not yet to the socket
+    std::vector<std::optional<models::Sample>> last_;  // per signal, for births
+    std::int64_t oldest_pending_ns_ = 0;               // steady clock
+    EdgeStats stats_;
+    std::atomic<bool> connected_{false};
+};
+
+}  // namespace fovea::adapters::sparkplug
