@@ -37,6 +37,7 @@ add_library(fovea_engine STATIC
   detail/toml_reader.cpp
   detail/toml_writer.cpp
   session.cpp
+  sparkplug_buses.cpp
 )
 add_library(fovea::engine ALIAS fovea_engine)
 target_link_libraries(fovea_engine

@@ -14,6 +14,7 @@
 #include "adapters/can/bus_config.h"
 #include "adapters/can/recorder.h"
 #include "adapters/modbus/config.h"
+#include "adapters/sparkplug/bus_config.h"
 #include "layouts/board_layout.h"
 #include "models/diagnostic.h"
 #include "models/display/group_config.h"
@@ -38,7 +39,9 @@ struct Project {
     double stale_factor = 3.0;
     std::optional<std::filesystem::path> model;  // 3D model (OBJ)
 
-    std::vector<adapters::can::BusConfig> buses;         // [[bus]]
+    std::vector<adapters::can::BusConfig> buses;  // [[bus]] (CAN and simulated)
+    // [[bus]] kind = "sparkplug" (a control room's brokers)
+    std::vector<adapters::sparkplug::SparkplugBusConfig> sparkplug_buses;
     adapters::can::RecordSettings record;                // [record]
     std::vector<adapters::modbus::DeviceEntry> devices;  // [[device]]
     std::vector<models::SignalConfig> signals;           // [[signal]]

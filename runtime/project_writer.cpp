@@ -55,6 +55,28 @@ void write_buses(TomlWriter& w, const Project& p) {
     }
 }
 
+void write_sparkplug_buses(TomlWriter& w, const Project& p) {
+    const adapters::sparkplug::SparkplugBusConfig defaults;
+    for (const auto& bus : p.sparkplug_buses) {
+        w.array_table("bus");
+        w.set("name", toml_string(bus.name));
+        w.set("kind", toml_string("sparkplug"));
+        w.set("broker", toml_string(bus.connection.broker));
+        w.set("group", toml_string(bus.group));
+        if (!bus.nodes.empty()) w.set("nodes", toml_strings(bus.nodes));
+        if (!bus.connection.username.empty())
+            w.set("username", toml_string(bus.connection.username));
+        if (!bus.connection.password_file.empty())
+            w.set("password_file", w.path(bus.connection.password_file));
+        if (!bus.connection.ca_file.empty()) w.set("ca_file", w.path(bus.connection.ca_file));
+        if (!bus.host_id.empty()) w.set("host_id", toml_string(bus.host_id));
+        if (bus.time == adapters::sparkplug::SparkplugBusConfig::TimeBase::Data)
+            w.set("time", toml_string("data"));
+        w.set_duration("keepalive", bus.connection.keepalive_ns, defaults.connection.keepalive_ns);
+        w.set_duration("discovery", bus.discovery_ns, defaults.discovery_ns);
+    }
+}
+
 void write_record(TomlWriter& w, const Project& p) {
     const adapters::can::RecordSettings& r = p.record;
     const adapters::can::RecorderConfig defaults;
@@ -112,6 +134,7 @@ std::string write_project(const Project& project, const std::filesystem::path& d
     detail::TomlWriter w(dir);
     detail::write_project_table(w, project);
     detail::write_buses(w, project);
+    detail::write_sparkplug_buses(w, project);
     detail::write_record(w, project);
     detail::write_devices(w, project);
     detail::write_signals(w, project);

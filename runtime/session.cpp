@@ -7,6 +7,7 @@
 #include "adapters/sim/sim_source.h"
 #include "runtime/detail/can_buses.h"
 #include "runtime/detail/modbus_devices.h"
+#include "runtime/detail/sparkplug_buses.h"
 
 namespace fovea::runtime {
 
@@ -128,6 +129,20 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
     }
     for (auto& source : detail::make_modbus_sources(project, session->registry_, diagnostics))
         if (!options.sources_from_logs) session->sources_.push_back(std::move(source));
+    // A broker's signals are what its nodes' births say, so a replay (no broker) has
+    // none of them: a recorded control-room session replays against [[signal]] tables.
+    bool any_data_time = false;
+    if (!options.sources_from_logs)
+        for (const auto& bus : project.sparkplug_buses) {
+            const bool data = bus.time == adapters::sparkplug::SparkplugBusConfig::TimeBase::Data;
+            (data ? any_data_time : any_live) = true;
+            if (auto source = detail::make_sparkplug_source(bus, session->registry_, diagnostics))
+                session->sources_.push_back(std::move(source));
+        }
+    if (any_data_time && (any_sim || any_live))
+        diagnostics.error({project.file.string()},
+                          "a Sparkplug bus with time = \"data\" follows its edges' clocks: it "
+                          "cannot be mixed with simulated or live buses or devices");
     if (any_sim && any_live)
         diagnostics.error(
             {project.file.string()},

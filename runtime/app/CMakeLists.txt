@@ -46,6 +46,7 @@ add_library(fovea_app STATIC
   cmd_check.cpp
   cmd_decode.cpp
   cmd_demo.cpp
+  cmd_edge.cpp
   cmd_open.cpp
   cmd_render.cpp
   cmd_replay.cpp

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "adapters/can/socketcan_source.h"
+#include "adapters/sparkplug/broker_source.h"
 #include "runtime/app/alarm_cli.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/cli_values.h"
@@ -55,6 +56,24 @@ void print_can_summary(const runtime::Session& session) {
             for (const auto& file : can->recorder_files())
                 fmt::print(stderr, "fovea:   {}\n", file);
         }
+    }
+}
+
+// What each Sparkplug broker delivered, and every problem it counted.
+void print_sparkplug_summary(const runtime::Session& session) {
+    for (const auto& source : session.sources()) {
+        const auto* broker = dynamic_cast<const adapters::sparkplug::BrokerSource*>(source.get());
+        if (!broker) continue;
+        const auto s = broker->stats();
+        fmt::print(stderr,
+                   "fovea: sparkplug '{}': {} births, {} deaths, {} NDATA, {} samples ({} "
+                   "historical, {} already seen), {} bad payloads, {} unknown aliases, {} wrong "
+                   "datatypes, {} unknown metrics, {} messages of unknown nodes, {} seq gaps, {} "
+                   "rebirth requests, {} nodes online\n",
+                   broker->name(), s.births, s.deaths, s.data_messages, s.samples, s.historical,
+                   s.duplicates, s.bad_payloads, s.unknown_aliases, s.wrong_datatypes,
+                   s.unknown_metrics, s.unknown_nodes, s.seq_gaps, s.rebirth_requests,
+                   s.nodes_online);
     }
 }
 
@@ -116,6 +135,7 @@ int run(const RunOptions& o) {
         {.wall_ns = paced ? o.for_ns : 0, .timeout_ns = o.timeout_ns, .interruptible = true});
     print_run_summary(session);
     print_can_summary(session);
+    print_sparkplug_summary(session);
     print_alarm_summary(session);
     if (outcome.end != RunEnd::TimedOut)  // else the timeout's message names them
         print_silent_sources("fovea run", outcome);

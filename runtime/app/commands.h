@@ -22,6 +22,7 @@ Command declare_check(CLI::App& fovea);
 Command declare_decode(CLI::App& fovea);
 Command declare_sim(CLI::App& fovea);
 Command declare_run(CLI::App& fovea);
+Command declare_edge(CLI::App& fovea);
 Command declare_replay(CLI::App& fovea, char** argv);
 Command declare_volume(CLI::App& fovea);
 Command declare_open(CLI::App& fovea, char** argv);

@@ -20,6 +20,7 @@ using adapters::can::BusConfig;
 using adapters::modbus::DeviceEntry;
 using adapters::modbus::PollEntry;
 using adapters::modbus::RegisterEntry;
+using adapters::sparkplug::SparkplugBusConfig;
 using alarms::AlarmConfig;
 using alarms::AlarmKind;
 using alarms::AlarmSettings;

@@ -43,7 +43,7 @@ TEST(Cli, UsageErrorsExitTwo) {
 TEST(Cli, EveryCommandHasHelpFromItsDeclaration) {
     const auto top = fovea("--help");
     for (const std::string command :
-         {"open", "check", "run", "decode", "sim", "volume", "render", "replay"}) {
+         {"open", "check", "run", "decode", "sim", "volume", "render", "replay", "edge"}) {
         EXPECT_NE(top.output.find("\n  " + command + " "), std::string::npos)
             << command << " is listed:\n"
             << top.output;
@@ -82,6 +82,11 @@ TEST(Cli, UsageErrorsNameTheOption) {
         {"run --headless " + kDemo + " " + kDemo, "unexpected argument"},
         {"frobnicate", "fovea: unknown command 'frobnicate'"},
         {"open", "fovea open: PROJECT is required"},
+        {"edge " + kDemo + " --group g --node n", "fovea edge: --broker is required"},
+        {"edge " + kDemo + " --broker http://x --group g --node n",
+         "fovea edge: --broker: 'http://x' is not a broker URL"},
+        {"edge " + kDemo + " --broker mqtt://127.0.0.1:1 --group g --node n --keepalive 2s",
+         "fovea edge: --keepalive is whole seconds from 5s to 65535s"},
     };
     for (const auto& [args, message] : cases) {
         const auto r = fovea(args);

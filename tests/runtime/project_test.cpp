@@ -76,8 +76,9 @@ TEST_F(ProjectFile, MissingRequiredKeyPointsAtTheTable) {
 }
 
 TEST_F(ProjectFile, BadChoiceListsTheChoices) {
-    EXPECT_EQ(error_of("[[bus]]\nname = \"b\"\nkind = \"flexray\"\n"),
-              "3:8: 'kind' in [[bus]] 'b' must be one of sim, socketcan, not \"flexray\"");
+    EXPECT_EQ(
+        error_of("[[bus]]\nname = \"b\"\nkind = \"flexray\"\n"),
+        "3:8: 'kind' in [[bus]] 'b' must be one of sim, socketcan, sparkplug, not \"flexray\"");
 }
 
 TEST_F(ProjectFile, BadDurationExplainsTheForm) {

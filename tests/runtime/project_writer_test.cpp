@@ -61,6 +61,20 @@ transmit = true
 j1939 = true
 record = false
 
+[[bus]]
+name = "plant"
+kind = "sparkplug"
+broker = "mqtts://broker.plant:8883"
+group = "plant"
+nodes = ["line1", "line2"]
+username = "ctl"
+password_file = "ctl.pw"
+ca_file = "ca.crt"
+host_id = "ctl"
+time = "data"
+keepalive = "30s"
+discovery = "8s"
+
 [record]
 dir = "rec"
 flush = "250ms"
@@ -299,8 +313,8 @@ reduce_above = 0
 
 void make_referenced_files(const fs::path& dir) {
     std::ofstream(dir / "car.obj") << "v 0 0 0\nv 1 0 0\nl 1 2\n";
-    for (const char* name :
-         {"a.dbc", "b.dbc", "panel.png", "scan.nii", "labels.nii", "labels.json"})
+    for (const char* name : {"a.dbc", "b.dbc", "panel.png", "scan.nii", "labels.nii", "labels.json",
+                             "ctl.pw", "ca.crt"})
         std::ofstream(dir / name) << "";
 }
 
@@ -314,6 +328,10 @@ Project with_absolute_paths(Project p) {
     fix_opt(p.model);
     for (auto& bus : p.buses)
         for (auto& d : bus.dbc) fix(d);
+    for (auto& bus : p.sparkplug_buses) {
+        if (!bus.connection.password_file.empty()) fix(bus.connection.password_file);
+        if (!bus.connection.ca_file.empty()) fix(bus.connection.ca_file);
+    }
     fix_opt(p.record.dir);
     for (auto& dev : p.devices)
         if (!dev.device.write_log.empty()) fix(dev.device.write_log);
@@ -339,6 +357,7 @@ TEST_F(ProjectWriter, EveryKeyAtAValueOtherThanItsDefaultComesBack) {
     make_referenced_files(dir_ / "project");
     const Project original = load(write(dir_ / "project/every.toml", kEveryKey));
     ASSERT_EQ(original.devices.size(), 2u);  // the file was read in full
+    ASSERT_EQ(original.sparkplug_buses.size(), 1u);
     ASSERT_TRUE(original.volume);
     EXPECT_NE(original, Project{});
 

@@ -1,7 +1,19 @@
-# Sparkplug B: the codec, topics and the control room's group state without a broker.
+# Sparkplug B: the codec, topics and the control room's group state without a broker;
+# then the whole path through Debian's mosquitto with `fovea edge` processes and a
+# control room (sparkplug_broker_tests), and independent clients (mosquitto_pub,
+# python3-paho-mqtt with python3-protobuf).
 fovea_add_test(sparkplug_tests
-  SOURCES payload_test.cpp group_state_test.cpp
-  LIBS fovea::adapters)
+  SOURCES payload_test.cpp group_state_test.cpp project_bus_test.cpp
+  LIBS fovea::adapters fovea::engine)
+
+find_package(nlohmann_json 3 REQUIRED)
+fovea_add_test(sparkplug_broker_tests
+  SOURCES broker_test.cpp interop_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  TIMEOUT 900)
+target_compile_definitions(sparkplug_broker_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOVEA_BIN="$<TARGET_FILE:fovea>")
+add_dependencies(sparkplug_broker_tests fovea)
 
 # libFuzzer (clang, a separate build in the build folder) for a few seconds: payloads
 # into the control room's group state.

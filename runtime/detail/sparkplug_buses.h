@@ -1,0 +1,20 @@
+#pragma once
+// From a [[bus]] kind = "sparkplug" table to a BrokerSource whose nodes' births have
+// defined their signals NODE.metric in the registry (the source connects here, before
+// the engine is built, because the registry is fixed from then on).
+
+#include <memory>
+
+#include "adapters/sparkplug/broker_source.h"
+#include "models/diagnostic.h"
+#include "models/signal_registry.h"
+
+namespace fovea::runtime::detail {
+
+// Null after an error (an unreachable broker, a signal name taken), which goes to
+// `diagnostics` located at the [[bus]] table. Node events are printed on stderr.
+std::unique_ptr<adapters::sparkplug::BrokerSource> make_sparkplug_source(
+    const adapters::sparkplug::SparkplugBusConfig& bus, models::SignalRegistry& registry,
+    models::Diagnostics& diagnostics);
+
+}  // namespace fovea::runtime::detail
