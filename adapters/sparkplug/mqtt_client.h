@@ -1,7 +1,7 @@
 #pragma once
 // The one place that calls libmosquitto: a client connected to a broker, with its own
 // network thread (mosquitto_loop_start) that reconnects by itself with backoff
-// (0.5 s doubling to 10 s). What the edge and the broker source need of MQTT 3.1.1 and
+// (1 s doubling to 10 s). What the edge and the broker source need of MQTT 3.1.1 and
 // nothing more.
 // Thread contract: publish(), subscribe() and set_will() from any thread; the handlers
 // run on the client's network thread and must not call stop().
