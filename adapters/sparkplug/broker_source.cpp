@@ -108,11 +108,6 @@ GroupStats BrokerSource::stats() const {
     return state_.stats();
 }
 
-bool BrokerSource::connected() const {
-    std::lock_guard lock(mutex_);
-    return connected_;
-}
-
 void BrokerSource::on_connected() {
     const SparkplugBusConfig& c = state_.config();
     if (c.nodes.empty()) {

@@ -44,7 +44,6 @@ class BrokerSource final : public Source {
     void stop() override;
     SourceStatus status() const override { return counters_.snapshot(); }
     GroupStats stats() const;
-    bool connected() const;
 
   private:
     struct Early {

@@ -89,7 +89,6 @@ class EdgePublisher {
     void publish_alarm(std::string row);
 
     EdgeStats stats() const;
-    bool connected() const { return connected_.load(); }
     // Owner: waits until the first birth went out (connected, and the primary host
     // online), at most `limit_ns`. True when it did.
     bool wait_born(std::int64_t limit_ns);

@@ -194,46 +194,63 @@ void GroupState::on_data(Node& node, const Payload& p, std::int64_t wall_ns,
     }
     if (p.seq) node.next_seq = static_cast<std::uint8_t>(*p.seq + 1);
     for (const Metric& m : p.metrics) {
-        Slot slot{};
-        if (m.alias) {
-            const auto it = node.by_alias.find(*m.alias);
-            if (it == node.by_alias.end()) {
-                ++stats_.unknown_aliases;
-                continue;
-            }
-            slot = it->second;
-        } else {
-            const auto it = node.by_name.find(m.name);
-            const auto type = node.type_by_name.find(m.name);
-            if (it == node.by_name.end() || type == node.type_by_name.end()) {
-                ++stats_.unknown_aliases;
-                continue;
-            }
-            slot = {it->second, type->second};
-        }
-        if (m.datatype != DataType::Unknown && m.datatype != slot.type) {
-            ++stats_.wrong_datatypes;
-            continue;
-        }
+        const auto slot = slot_of(node, m, actions);
+        if (!slot) continue;
         const auto value =
-            m.is_null ? std::optional<double>(std::nan("")) : numeric_value(m.value, slot.type);
+            m.is_null ? std::optional<double>(std::nan("")) : numeric_value(m.value, slot->type);
         if (!value) {
-            ++stats_.wrong_datatypes;
+            if (stats_.wrong_datatypes++ == 0)
+                actions.log.push_back(fmt::format(
+                    "node '{}': a value that is not the {} its birth said (alias {}); "
+                    "counted, further ones are not named",
+                    node.name, to_string(slot->type), m.alias ? std::to_string(*m.alias) : m.name));
             continue;
         }
         const std::int64_t t = m.t_ns ? *m.t_ns : p.t_ns.value_or(wall_ns);
-        if (t <= newest_[slot.id]) {
+        if (t <= newest_[slot->id]) {
             ++stats_.duplicates;
             continue;
         }
         Quality q = m.quality;
         if (node.awaiting_rebirth) q = worse(q, Quality::uncertain(QualityReason::LastUsable));
         if (m.is_historical) ++stats_.historical;
-        newest_[slot.id] = t;
-        last_value_[slot.id] = *value;
+        newest_[slot->id] = t;
+        last_value_[slot->id] = *value;
         node.newest_t = std::max(node.newest_t, t);
-        emit(node, {t, *value, slot.id, q});
+        emit(node, {t, *value, slot->id, q});
     }
+}
+
+std::optional<GroupState::Slot> GroupState::slot_of(const Node& node, const Metric& m,
+                                                    GroupActions& actions) {
+    std::optional<Slot> slot;
+    if (m.alias) {
+        const auto it = node.by_alias.find(*m.alias);
+        if (it != node.by_alias.end()) slot = it->second;
+    } else {
+        const auto it = node.by_name.find(m.name);
+        const auto type = node.type_by_name.find(m.name);
+        if (it != node.by_name.end() && type != node.type_by_name.end())
+            slot = Slot{it->second, type->second};
+    }
+    const std::string which = m.alias ? "alias " + std::to_string(*m.alias) : "'" + m.name + "'";
+    if (!slot) {
+        if (stats_.unknown_aliases++ == 0)
+            actions.log.push_back(fmt::format(
+                "node '{}': NDATA names a metric ({}) its birth did not; counted, further ones "
+                "are not named",
+                node.name, which));
+        return std::nullopt;
+    }
+    if (m.datatype != DataType::Unknown && m.datatype != slot->type) {
+        if (stats_.wrong_datatypes++ == 0)
+            actions.log.push_back(fmt::format(
+                "node '{}': {} sent as {} where its birth said {}; counted, further ones are "
+                "not named",
+                node.name, which, to_string(m.datatype), to_string(slot->type)));
+        return std::nullopt;
+    }
+    return slot;
 }
 
 void GroupState::ask_rebirth(Node& node, std::int64_t wall_ns, GroupActions& actions) {

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <optional>
 #include <set>
 #include <span>
 #include <string>
@@ -110,6 +111,9 @@ class GroupState {
     void on_birth(Node& node, const Payload& p, std::int64_t wall_ns, GroupActions& actions);
     void on_death(Node& node, const Payload& p, std::int64_t wall_ns, GroupActions& actions);
     void on_data(Node& node, const Payload& p, std::int64_t wall_ns, GroupActions& actions);
+    // The signal and type an NDATA metric is for; nullopt (counted, the first of each kind
+    // logged) for a metric no birth named or of another datatype than its birth's.
+    std::optional<Slot> slot_of(const Node& node, const Metric& m, GroupActions& actions);
     void ask_rebirth(Node& node, std::int64_t wall_ns, GroupActions& actions);
     // One sample per signal of the node with quality `q` (value NaN when Bad).
     void mark_all(Node& node, models::Quality q, std::int64_t wall_ns);

@@ -39,16 +39,17 @@ struct EdgeOptions {
 void print_edge_summary(const adapters::sparkplug::EdgePublisher& edge,
                         const adapters::sparkplug::EdgeConfig& config) {
     const auto s = edge.stats();
-    fmt::print(stderr,
-               "fovea edge: node '{}/{}': {} births ({} asked for), {} NDATA with {} samples ({} "
-               "historical), {} alarm events, {} connects, {} connection losses, bdSeq {}{}{}{}\n",
-               config.group, config.node, s.births, s.rebirth_requests, s.data_messages, s.samples,
-               s.historical, s.alarm_events, s.connects, s.connection_losses, s.bd_seq,
-               s.backlog_dropped
-                   ? fmt::format(", {} samples LOST to a full backlog", s.backlog_dropped)
-                   : "",
-               s.bad_commands ? fmt::format(", {} bad commands", s.bad_commands) : "",
-               s.last_error.empty() ? "" : "; last error: " + s.last_error);
+    fmt::print(
+        stderr,
+        "fovea edge: node '{}/{}': {} births ({} asked for), {} NDATA with {} samples ({} "
+        "historical), {} alarm events, {} connects, {} connection losses, bdSeq {}{}{}{}{}\n",
+        config.group, config.node, s.births, s.rebirth_requests, s.data_messages, s.samples,
+        s.historical, s.alarm_events, s.connects, s.connection_losses, s.bd_seq,
+        s.backlog_dropped ? fmt::format(", {} samples LOST to a full backlog", s.backlog_dropped)
+                          : "",
+        s.bad_commands ? fmt::format(", {} bad commands", s.bad_commands) : "",
+        s.host_offline ? fmt::format(", primary host offline {} times", s.host_offline) : "",
+        s.last_error.empty() ? "" : "; last error: " + s.last_error);
 }
 
 // The session: the project's own sources, or the logs replayed through its buses.

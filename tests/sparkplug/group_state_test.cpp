@@ -158,6 +158,14 @@ TEST_F(GroupStateTest, BadPayloadsUnknownAliasesAndWrongTypesAreCountedAndSkippe
     send("a", MessageType::NData, p, actions);
     EXPECT_EQ(state->stats().unknown_aliases, 1u);
     EXPECT_EQ(state->stats().wrong_datatypes, 2u);
+    // The first of each kind is named; more are only counted.
+    ASSERT_EQ(actions.log.size(), 3u);
+    EXPECT_NE(actions.log[1].find("node 'a': NDATA names a metric (alias 42) its birth did not"),
+              std::string::npos)
+        << actions.log[1];
+    EXPECT_NE(actions.log[2].find("node 'a': a value that is not the Double its birth said"),
+              std::string::npos)
+        << actions.log[2];
     const auto out = ready();
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0].value, 7.0);
