@@ -130,6 +130,27 @@ int edge(const CLI::App& command, const EdgeOptions& o) {
     return kOk;
 }
 
+// How to reach the broker, beyond its URL: the options a connection has.
+void add_connection_options(CLI::App& command, adapters::sparkplug::ConnectionConfig& c) {
+    command.add_option("--username", c.username, "the broker's user name")->type_name("USER");
+    command
+        .add_option("--password-file", c.password_file, "a file whose first line is the password")
+        ->check(CLI::ExistingFile.description(""))
+        ->type_name("FILE");
+    command
+        .add_option("--ca-file", c.ca_file,
+                    "TLS (mqtts://): the CA the broker's certificate must chain to")
+        ->check(CLI::ExistingFile.description(""))
+        ->type_name("FILE");
+    command
+        .add_option("--keepalive", c.keepalive_ns,
+                    "MQTT keepalive (whole seconds, at least 5s); the broker declares the "
+                    "node dead after 1.5 times this")
+        ->type_name("DURATION")
+        ->default_str("10s")
+        ->transform(duration_ns("5s, 1min", false));
+}
+
 }  // namespace
 
 Command declare_edge(CLI::App& fovea) {
@@ -157,23 +178,7 @@ Command declare_edge(CLI::App& fovea) {
                      "replay or simulation speed (default 1; max: as fast as the broker takes it)")
         ->type_name("X|max")
         ->transform(speed_factor());
-    command->add_option("--username", c.username, "the broker's user name")->type_name("USER");
-    command
-        ->add_option("--password-file", c.password_file, "a file whose first line is the password")
-        ->check(CLI::ExistingFile.description(""))
-        ->type_name("FILE");
-    command
-        ->add_option("--ca-file", c.ca_file,
-                     "TLS (mqtts://): the CA the broker's certificate must chain to")
-        ->check(CLI::ExistingFile.description(""))
-        ->type_name("FILE");
-    command
-        ->add_option("--keepalive", c.keepalive_ns,
-                     "MQTT keepalive (whole seconds, at least 5s); the broker declares the "
-                     "node dead after 1.5 times this")
-        ->type_name("DURATION")
-        ->default_str("10s")
-        ->transform(duration_ns("5s, 1min", false));
+    add_connection_options(*command, c);
     command
         ->add_option("--primary-host", o->edge.primary_host,
                      "publish only while this host application's STATE is online (Sparkplug "
