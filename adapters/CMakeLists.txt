@@ -46,6 +46,7 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(fovea_adapters PRIVATE ZLIB::ZLIB)
 fovea_target_defaults(fovea_adapters)
 add_subdirectory(modbus)
+add_subdirectory(sparkplug)
 
 # The demo DBC, built into the library so the simulator needs no file at run time.
 set(FOVEA_DEMO_DBC ${PROJECT_SOURCE_DIR}/models/demo/demo.dbc)

@@ -47,6 +47,7 @@ add_library(fovea_app STATIC
   cmd_convert.cpp
   cmd_decode.cpp
   cmd_demo.cpp
+  cmd_edge.cpp
   cmd_open.cpp
   cmd_render.cpp
   cmd_replay.cpp
