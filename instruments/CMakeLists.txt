@@ -3,6 +3,7 @@
 # buffers in, RGBA buffers out) with thin Qt panels in fovea_instruments.
 add_subdirectory(volume)
 add_subdirectory(sdof)
+add_subdirectory(explore)
 # fovea_instruments (alias fovea::instruments): the instrument kinds, LOD trees and
 # their painting. spec.h and frame.h are Qt-free (the project loader includes spec.h).
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)

@@ -1,0 +1,61 @@
+#pragma once
+// The parts of PlotRenderer (plot_renderer.h explains the method): the row of each
+// item on an axis, binning a strip's segments by their end rows, drawing the bins
+// column by column, and the axis histograms. Any thread; callers give each thread its
+// own scratch.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "instruments/explore/axes.h"
+#include "instruments/explore/density.h"
+#include "instruments/explore/geometry.h"
+
+namespace fovea::instruments::explore::detail {
+
+inline constexpr std::uint16_t kNoRow = 0xFFFF;  // a NaN value: no segment
+
+// Row (0 = the plot's top row) of items 0, stride, 2 * stride, ... on an axis; heights
+// outside the axis are drawn at its end.
+void item_rows(std::span<const double> values, const AxisMap& map, int rows, std::size_t stride,
+               std::vector<std::uint16_t>& out);
+
+// One bin: a segment from row centre y0 at the left axis to y0 + dy at the right one
+// (rows), covering `half` rows either side of its centre in each column with `cover`
+// per row (the ink of a 1-pixel line of that slope).
+struct Line {
+    float y0, dy, half, cover;
+};
+
+struct StripLines {
+    std::vector<Line> context, focus;
+};
+
+// Dense bins of one strip (rows x rows per buffer), zero between uses.
+struct BinScratch {
+    std::vector<float> context, focus;
+};
+
+// Bins drawn item k (doi index k * stride) by its rows on the left and right axis, each
+// with weight `weight` (the items it stands for), then lists the non-empty bins as
+// lines for a strip `width_px` wide. `doi` empty: everything is context.
+void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_t> right,
+               std::span<const float> doi, std::size_t stride, float weight, int rows,
+               double width_px, BinScratch& scratch, StripLines& out);
+
+// Shades columns [c0, c1) of a strip whose axes stand at x_left and x_right into
+// `block` (rows x block_width RGBA, column 0 = pixel column block_x0). `column` is
+// scratch of 2 * (rows + 2) floats.
+void draw_columns(const StripLines& lines, int rows, double x_left, double x_right, int c0, int c1,
+                  bool antialiased, const DensityShade& shade, float* column, std::uint8_t* block,
+                  int block_x0, int block_width);
+
+struct Histogram {
+    std::vector<float> total, focus;  // per bin, bottom bin first
+};
+void histogram(std::span<const std::uint16_t> rows_of_items, std::span<const float> doi,
+               std::size_t stride, float weight, int rows, int bins, Histogram& out);
+
+}  // namespace fovea::instruments::explore::detail

@@ -1,0 +1,81 @@
+#pragma once
+// The parallel-coordinates rasteriser (thesis 5.4; issue #22 items 2 and 5). Every
+// item is a polyline across the axes, drawn with DOI-based opacity into float
+// accumulation buffers, one for context (weight 1 - doi) and one for focus (weight
+// doi), then shaded (density.h): focus opaque and in colour, context faint and grey,
+// overdraw reading as density. Histograms of all items and of the focus lie over each
+// axis (5.3.1).
+//
+// How it gets fast. Between two axes every segment runs from the left axis to the
+// right one, so a segment is its two end rows: the items of a strip are binned by
+// (left row, right row) and each bin is drawn once with the bins' summed weights (as
+// in Novotny and Hauser, "Outlier-preserving focus+context visualization in parallel
+// coordinates", IEEE TVCG 12(5), 2006). A bin is drawn column by column into a
+// column-sized buffer that stays in the L1 cache: a 1-pixel-wide line covers, in a
+// column, the rows between y - h/2 and y + h/2 with h = 1 + |slope|, which is added as
+// two fractional steps at its ends and turned into coverage by one prefix sum per
+// column (box-filtered: antialiased, whatever the slope). The preview (5.4
+// "progressive rendering") subsamples the items (each drawn with the weight of those
+// it stands for, so densities match) and adds whole-pixel runs, without antialiasing.
+// Strips are cached by what they depend on (5.4 "exploiting coherence"): after a flip,
+// scale or pan of one axis only the two strips beside it are drawn again. Strips are
+// binned and their column blocks drawn on the shared pool's threads.
+// Thread contract: one thread at a time per renderer (the panel's render thread).
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "instruments/explore/axes.h"
+#include "instruments/explore/geometry.h"
+#include "instruments/explore/image.h"
+#include "instruments/explore/item_table.h"
+
+namespace fovea::instruments::explore {
+
+enum class Quality { Preview, Full };
+
+struct PlotRequest {
+    const ItemTable* table = nullptr;
+    std::uint64_t table_version = 0;  // changes whenever *table does (strip cache)
+    std::span<const float> doi;       // per item; empty: no brush (all context)
+    std::uint64_t doi_version = 0;    // changes whenever doi does
+    std::vector<AxisView> axes;
+    Mapping mapping = Mapping::MinMax;
+    int width = 800, height = 450;
+    PlotMargins margins;
+    Quality quality = Quality::Full;
+    int histogram_bins = 24;               // 0: no histograms
+    std::size_t preview_items = 1u << 17;  // the preview draws at most about this many
+    int threads = 2;
+    PlotStyle style;
+};
+
+struct PlotStats {
+    std::size_t strips_drawn = 0, strips_reused = 0;
+    std::size_t lines = 0;  // bins drawn in the strips drawn
+    std::size_t items_drawn = 0;
+};
+
+class PlotRenderer {
+  public:
+    PlotRenderer();
+    ~PlotRenderer();
+    PlotRenderer(const PlotRenderer&) = delete;
+    PlotRenderer& operator=(const PlotRenderer&) = delete;
+
+    // Renders into `out` (resized to the request's size).
+    void render(const PlotRequest& request, Image& out);
+    const PlotStats& stats() const { return stats_; }
+    // Forgets cached strips (the next render draws every strip).
+    void clear_cache();
+
+  private:
+    struct State;
+    std::unique_ptr<State> state_;
+    PlotStats stats_;
+};
+
+}  // namespace fovea::instruments::explore

@@ -1,0 +1,12 @@
+# The explore panel's core (issue #22): the time grid and items, axes and mappings,
+# brush expressions (arithmetic against hand-computed items, located errors), focused
+# intervals and their jumps, and the rasteriser (golden images in tests/explore/golden/,
+# FOVEA_UPDATE_GOLDEN=1 rewrites them; every run writes what it drew to
+# <build>/tests/explore_out/).
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+fovea_add_test(explore_tests
+  SOURCES axes_test.cpp brush_test.cpp grid_test.cpp plot_renderer_test.cpp
+  LIBS fovea::explore Qt6::Gui)
+target_compile_definitions(explore_tests PRIVATE
+  FOVEA_EXPLORE_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  FOVEA_EXPLORE_OUT="${PROJECT_BINARY_DIR}/tests/explore_out")
