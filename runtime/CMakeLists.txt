@@ -21,6 +21,7 @@ add_library(fovea_engine STATIC
   ingest_queue.cpp
   modbus_devices.cpp
   project_alarms.cpp
+  project_brushes.cpp
   project_buses.cpp
   project_devices.cpp
   project_doi.cpp
@@ -41,7 +42,7 @@ add_library(fovea_engine STATIC
 add_library(fovea::engine ALIAS fovea_engine)
 target_link_libraries(fovea_engine
   PUBLIC fovea::models fovea::adapters fovea::layouts fmt::fmt
-  PRIVATE tomlplusplus::tomlplusplus)
+  PRIVATE fovea::explore tomlplusplus::tomlplusplus)
 fovea_target_defaults(fovea_engine)
 
 add_subdirectory(app)

@@ -16,6 +16,7 @@
 #include "adapters/modbus/config.h"
 #include "layouts/board_layout.h"
 #include "models/diagnostic.h"
+#include "models/display/brush_config.h"
 #include "models/display/group_config.h"
 #include "models/display/sdof_settings.h"
 #include "models/expected.h"
@@ -51,6 +52,7 @@ struct Project {
     std::vector<models::display::GroupConfig> groups;    // [[group]]
     std::optional<models::volume::VolumeConfig> volume;  // [volume]
     models::display::SdofSettings sdof;                  // [sdof]
+    std::vector<models::display::BrushConfig> brushes;   // [[brush]]
 
     // Equal when they say the same; where each value was written does not count
     // (models::Location), the file's own path does.

@@ -97,6 +97,7 @@ Project parse_project(const toml::table& root, const std::filesystem::path& file
     detail::read_groups(top, project, ctx);
     detail::read_volume(top, project, ctx);
     detail::read_sdof(top, project, ctx);
+    detail::read_brushes(top, project, ctx);
     top.finish();
     return project;
 }

@@ -1,6 +1,6 @@
-// The writer's board sections: [[anchor]], [camera], [layout], [[group]], [volume] and
-// [sdof]; the keys and defaults are those of project_scene.cpp, project_groups.cpp,
-// project_volume.cpp and project_sdof.cpp.
+// The writer's board sections: [[anchor]], [camera], [layout], [[group]], [volume],
+// [sdof] and [[brush]]; the keys and defaults are those of project_scene.cpp,
+// project_groups.cpp, project_volume.cpp, project_sdof.cpp and project_brushes.cpp.
 
 #include <cmath>
 #include <functional>
@@ -204,6 +204,14 @@ void write_sdof(TomlWriter& w, const Project& p) {
     w.set_duration("window", s.window_ns, defaults.window_ns);
     w.set_integer("passes", s.passes, defaults.passes);
     w.set_number("reduce_above", s.reduce_above, defaults.reduce_above);
+}
+
+void write_brushes(TomlWriter& w, const Project& p) {
+    for (const auto& b : p.brushes) {
+        w.array_table("brush");
+        w.set("name", toml_string(b.name));
+        w.set("expr", toml_string(b.expr));
+    }
 }
 
 }  // namespace fovea::runtime::detail

@@ -18,3 +18,12 @@ add_library(fovea::explore ALIAS fovea_explore)
 target_include_directories(fovea_explore PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_explore PUBLIC fovea::models Threads::Threads PRIVATE fmt::fmt)
 fovea_target_defaults(fovea_explore)
+
+# fovea_explore_panel: the Qt side of the explore panel (text and the cursor over the
+# rasterised plot).
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+add_library(fovea_explore_panel STATIC panel/plot_labels.cpp)
+add_library(fovea::explore_panel ALIAS fovea_explore_panel)
+target_link_libraries(fovea_explore_panel PUBLIC fovea::explore Qt6::Gui PRIVATE fmt::fmt)
+target_compile_definitions(fovea_explore_panel PUBLIC QT_NO_KEYWORDS)
+fovea_target_defaults(fovea_explore_panel)

@@ -58,6 +58,7 @@ void draw_histogram(const detail::Histogram& h, const PlotGeometry& g, std::size
     double room = g.width * 0.05;
     if (g.strips() > 0) room = 0.35 * (g.axis_x[1] - g.axis_x[0]);
     const int x0 = static_cast<int>(std::lround(g.axis_x[axis])) + 2;
+    room = std::min(room, static_cast<double>(g.width - 4 - x0));  // the last axis' margin
     for (int b = 0; b < bins; ++b) {
         const int y_top = g.top + (bins - 1 - b) * g.rows / bins;
         const int y_end = g.top + (bins - b) * g.rows / bins - 1;  // a gap row between bars

@@ -46,14 +46,17 @@ add_library(fovea_app STATIC
   cmd_check.cpp
   cmd_decode.cpp
   cmd_demo.cpp
+  cmd_explore.cpp
   cmd_open.cpp
   cmd_render.cpp
   cmd_replay.cpp
   cmd_run.cpp
   cmd_sim.cpp
   cmd_volume.cpp
+  explore_items.cpp
   headless_run.cpp
   interrupt_watch.cpp
+  render_explore.cpp
   replay_setup.cpp
   run_outputs.cpp
   volume_project.cpp
@@ -67,6 +70,7 @@ target_link_libraries(fovea_app PUBLIC fovea_alarm_ui fovea::engine fovea::instr
 target_link_libraries(fovea_app PRIVATE CLI11::CLI11)  # the command line (cli.cpp, cmd_*.cpp)
 target_link_libraries(fovea_app PUBLIC fovea::volume fovea::volume_panel)  # fovea volume, the volume dock
 target_link_libraries(fovea_app PUBLIC fovea::sdof_panel)  # the signal overview dock, render --panel sdof
+target_link_libraries(fovea_app PUBLIC fovea::explore fovea::explore_panel)  # fovea explore, render --panel explore
 # QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here
 # writes Q_SIGNALS and Q_EMIT.
 target_compile_definitions(fovea_app PUBLIC QT_NO_KEYWORDS PRIVATE

@@ -183,7 +183,7 @@ int run_command_line(int argc, char** argv) {
     const std::vector<Command> commands = {
         declare_open(fovea, argv),   declare_check(fovea),        declare_run(fovea),
         declare_decode(fovea),       declare_sim(fovea),          declare_volume(fovea),
-        declare_render(fovea, argv), declare_replay(fovea, argv),
+        declare_render(fovea, argv), declare_replay(fovea, argv), declare_explore(fovea),
     };
     CLI::App* help = fovea.add_subcommand("help", "this text")->group("");
     fovea.require_subcommand(0, 1);

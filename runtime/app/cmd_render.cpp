@@ -25,6 +25,7 @@
 #include "runtime/app/commands.h"
 #include "runtime/app/gui/window_app.h"
 #include "runtime/app/headless_run.h"
+#include "runtime/app/render_explore.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/app/volume_project.h"
 #include "runtime/session.h"
@@ -213,6 +214,12 @@ int render(const CLI::App& command, const RenderOptions& o, char** argv) {
     const auto app = gui::make_application(qt_argc, argv);
     if (o.panel == "volume") return render_volume_panel(session, o, rendered->log_clean);
     if (o.panel == "sdof") return render_overview_panel(session, o, rendered->log_clean);
+    if (o.panel == "explore") {
+        if (o.logs.empty()) return usage_error(command, "--panel explore needs --log LOG");
+        const int code = render_explore_panel(
+            {o.project, session.engine().data_time(), o.size, o.dpr, o.out}, *sorted);
+        return code == kOk && !rendered->log_clean ? kInputError : code;
+    }
     return render_board(session, o, rendered->log_clean);
 }
 
@@ -234,11 +241,15 @@ Command declare_render(CLI::App& fovea, char** argv) {
                             "replay these logs, as `fovea replay` would, instead of running the "
                             "project's buses (to their end without --at)"))
         ->type_name("LOG");
-    command->add_option("--panel", o->panel, "board, sdof (the signal overview) or volume")
-        ->type_name("board|sdof|volume")
+    command
+        ->add_option("--panel", o->panel,
+                     "board, sdof (the signal overview), volume, or explore (parallel "
+                     "coordinates of the signals the project's [[brush]] name, brushed; needs "
+                     "--log)")
+        ->type_name("board|sdof|volume|explore")
         ->capture_default_str()
-        ->check(one_of({"board", "sdof", "volume"},
-                       "{}: choose board, sdof (the signal overview) or volume"));
+        ->check(one_of({"board", "sdof", "volume", "explore"},
+                       "{}: choose board, sdof (the signal overview), volume or explore"));
     command->add_option("--size", o->size, "the image, in device-independent pixels")
         ->type_name("WxH")
         ->default_str("1920x1080")
@@ -266,6 +277,8 @@ Command declare_render(CLI::App& fovea, char** argv) {
         "examples: fovea render PROJECT --at 75s --size 1920x1080 --out board.png --layout "
         "board.json\n"
         "          fovea render PROJECT --log drive.log --at 75s --panel sdof --out overview.png\n"
+        "          fovea render PROJECT --log drive.log --at 75s --panel explore --out "
+        "explore.png\n"
         "          fovea render PLANT.toml --at 10s --timeout 30s --out plant.png\n\n" +
         std::string(kExitCodes));
     return {command, [command, o, argv] { return render(*command, *o, argv); }};

@@ -75,5 +75,7 @@ void read_groups(TomlReader& top, Project& p, const LoadContext& ctx);   // [[gr
 void read_volume(TomlReader& top, Project& p,
                  const LoadContext& ctx);  // [volume], project_volume.cpp
 void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx);  // [sdof], project_sdof.cpp
+void read_brushes(TomlReader& top, Project& p,
+                  const LoadContext& ctx);  // [[brush]], project_brushes.cpp
 
 }  // namespace fovea::runtime::detail

@@ -13,5 +13,6 @@ void write_scene(TomlWriter& w, const Project& p);    // [[anchor]], [camera], [
 void write_groups(TomlWriter& w, const Project& p);   // [[group]], project_writer_board.cpp
 void write_volume(TomlWriter& w, const Project& p);   // [volume], likewise
 void write_sdof(TomlWriter& w, const Project& p);     // [sdof], likewise
+void write_brushes(TomlWriter& w, const Project& p);  // [[brush]], likewise
 
 }  // namespace fovea::runtime::detail

@@ -5,8 +5,17 @@
 # <build>/tests/explore_out/).
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 fovea_add_test(explore_tests
-  SOURCES axes_test.cpp brush_test.cpp grid_test.cpp plot_renderer_test.cpp
-  LIBS fovea::explore Qt6::Gui)
+  SOURCES axes_test.cpp brush_test.cpp grid_test.cpp plot_renderer_test.cpp project_brush_test.cpp
+  LIBS fovea::explore fovea::engine Qt6::Gui)
 target_compile_definitions(explore_tests PRIVATE
   FOVEA_EXPLORE_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FOVEA_EXPLORE_OUT="${PROJECT_BINARY_DIR}/tests/explore_out")
+
+# `fovea explore` and `fovea render --panel explore` on a real NMEA 2000 log.
+if(TARGET fovea)
+  fovea_add_test(explore_cli_tests SOURCES cli_explore_test.cpp LIBS Qt6::Gui)
+  target_compile_definitions(explore_cli_tests PRIVATE
+    FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FOVEA_EXPLORE_OUT="${PROJECT_BINARY_DIR}/tests/explore_out")
+  add_dependencies(explore_cli_tests fovea)
+endif()

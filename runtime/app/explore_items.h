@@ -1,0 +1,32 @@
+#pragma once
+// The explore panel's items from logs (issue #22 item 1): the logs replayed through a
+// session of the project as fast as the engine takes them, the chosen signals
+// resampled on a grid of `period_ns` as they arrive (instruments/explore/grid.h), and
+// the items where every one of them has a value. `fovea explore` and `fovea render
+// --panel explore` share it. Main thread; the resampler runs on the engine thread.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "instruments/explore/item_table.h"
+#include "models/expected.h"
+#include "runtime/app/replay_setup.h"
+#include "runtime/session.h"
+
+namespace fovea::runtime::app {
+
+struct ExploreItems {
+    instruments::explore::ItemTable table;
+    std::string summary;  // the replay's counts ("replayed ..."), for standard error
+    bool clean = true;    // every line of the logs was read
+};
+
+// Errors: a signal the project does not have (by name, in order), a replay that cannot be
+// set up (its diagnostics).
+models::Expected<ExploreItems, std::string> replay_items(
+    std::unique_ptr<runtime::Session> session_from_logs, const ReplayLogs& logs,
+    const std::vector<std::string>& signals, std::int64_t period_ns);
+
+}  // namespace fovea::runtime::app
