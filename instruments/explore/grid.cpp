@@ -23,10 +23,10 @@ std::int64_t grid_at_or_after(std::int64_t t, std::int64_t period) {
 
 }  // namespace
 
-GridResampler::GridResampler(std::vector<Signal> signals, std::int64_t period_ns) {
+GridResampler::GridResampler(std::vector<Signal> columns, std::int64_t period_ns) {
     assert(period_ns > 0);
     data_.period_ns = period_ns;
-    for (auto& s : signals) data_.columns.push_back({std::move(s.name), std::move(s.unit), 0, {}});
+    for (auto& s : columns) data_.columns.push_back({std::move(s.name), std::move(s.unit), 0, {}});
     last_.assign(data_.columns.size(), std::numeric_limits<double>::quiet_NaN());
     seen_.assign(data_.columns.size(), 0);
 }

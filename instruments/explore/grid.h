@@ -49,7 +49,7 @@ class GridResampler {
         std::string name;
         std::string unit;
     };
-    GridResampler(std::vector<Signal> signals, std::int64_t period_ns);
+    GridResampler(std::vector<Signal> columns, std::int64_t period_ns);
 
     // A sample of signal `column` (index into the constructor's list).
     void add(std::size_t column, std::int64_t t_ns, double value);

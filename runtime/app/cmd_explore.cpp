@@ -64,7 +64,7 @@ CLI::Validator rate_hz() {
             text = fmt::format("{}", rate);
             return {};
         },
-        "RATE");
+        "");
 }
 
 // The brush: a [[brush]] of the project by name, or an expression.
@@ -175,7 +175,7 @@ Command declare_explore(CLI::App& fovea) {
         command->add_option("--signals", o->signals, "the axes: signal names, comma-separated"))
         ->required()
         ->delimiter(',')
-        ->type_name("A,B,...");
+        ->type_name("A,B");
     command
         ->add_option("--brush", o->brush,
                      "a brush expression, or the name of one of the project's [[brush]]: "
@@ -201,10 +201,10 @@ Command declare_explore(CLI::App& fovea) {
         "FALLOFF); angle() is 1 when the line from A to B, both normalised to [0, 1] by their "
         "range over the items and one unit apart, rises by DEG_LO to DEG_HI degrees; and, or, "
         "not are Lukasiewicz: max(0, x + y - 1), min(1, x + y), 1 - x. Times are data seconds.\n\n"
-        "examples: fovea explore PROJECT --log drive.log --signals coolant,rpm --brush "
-        "\"and(range(coolant, 95, 130, 5), range(rpm, 0, 1200))\" --intervals\n"
+        "examples: fovea explore PROJECT drive.log --signals coolant,rpm --brush 'hot and "
+        "slow' --intervals\n"
         "          fovea explore PROJECT --log drive.log --rate 50Hz --signals a,b --brush "
-        "\"angle(a, b, 10, 45)\" --items items.csv\n\n" +
+        "'angle(a, b, 10, 45)' --items items.csv\n\n" +
         std::string(kExitCodes));
     return {command, [command, o] { return run_explore(*command, *o); }};
 }

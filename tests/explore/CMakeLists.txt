@@ -19,3 +19,7 @@ if(TARGET fovea)
     FOVEA_EXPLORE_OUT="${PROJECT_BINARY_DIR}/tests/explore_out")
   add_dependencies(explore_cli_tests fovea)
 endif()
+
+# make bench: 10^6 items x 10 axes at 1600x900 on 2 threads against a naive QPainter
+# polyline renderer and a naive brush interpreter in the same run.
+fovea_add_bench(explore_bench SOURCES explore_bench.cpp LIBS fovea::explore Qt6::Gui)
