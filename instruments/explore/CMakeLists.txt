@@ -1,0 +1,29 @@
+# fovea_explore (alias fovea::explore): the Qt-free core of the explore panel (thesis
+# chapter 5, issue #22): signals on a time grid, items, axes and mappings, brush
+# expressions and their DOI per item, focused intervals, and the parallel-coordinates
+# rasteriser into float accumulation buffers. RGBA buffers out.
+add_library(fovea_explore STATIC
+  axes.cpp
+  brush.cpp
+  brush_eval.cpp
+  density.cpp
+  geometry.cpp
+  grid.cpp
+  intervals.cpp
+  item_table.cpp
+  plot_renderer.cpp
+  detail/strip_raster.cpp
+)
+add_library(fovea::explore ALIAS fovea_explore)
+target_include_directories(fovea_explore PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fovea_explore PUBLIC fovea::models Threads::Threads PRIVATE fmt::fmt)
+fovea_target_defaults(fovea_explore)
+
+# fovea_explore_panel: the Qt side of the explore panel (text and the cursor over the
+# rasterised plot).
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+add_library(fovea_explore_panel STATIC panel/plot_labels.cpp)
+add_library(fovea::explore_panel ALIAS fovea_explore_panel)
+target_link_libraries(fovea_explore_panel PUBLIC fovea::explore Qt6::Gui PRIVATE fmt::fmt)
+target_compile_definitions(fovea_explore_panel PUBLIC QT_NO_KEYWORDS)
+fovea_target_defaults(fovea_explore_panel)
