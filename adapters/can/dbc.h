@@ -28,6 +28,12 @@ namespace fovea::adapters::can {
 enum class ByteOrder : std::uint8_t { LittleEndian /* Intel, @1 */, BigEndian /* Motorola, @0 */ };
 enum class ValueType : std::uint8_t { Integer, Float32, Float64 };  // SIG_VALTYPE_ 0, 1, 2
 
+// What BA_DEF_ declares; values are kept as written (numbers as double, enums by label).
+struct DbcAttributeValue {
+    std::optional<double> number;
+    std::string text;  // STRING value or ENUM label
+};
+
 struct ValueLabel {
     std::int64_t value;  // raw value (as the signed or unsigned integer the DBC wrote)
     std::string label;
@@ -48,6 +54,8 @@ struct DbcSignal {
     std::vector<std::string> receivers;
     std::string comment;
     std::vector<ValueLabel> labels;  // sorted by value
+    // BA_ "name" SG_ values set on this signal (SigType, GenSigFuncType, SPN, ...).
+    std::map<std::string, DbcAttributeValue, std::less<>> attributes;
 
     // Multiplexing: `multiplexor` is true for a switch ("M", or "mNM" for a switch that
     // is itself multiplexed). A multiplexed signal is present when its switch (index into
@@ -75,12 +83,6 @@ struct DbcMessage {
     bool j1939 = false;              // VFrameFormat J1939PG
     int line = 0;
     int column = 0;
-};
-
-// What BA_DEF_ declares; values are kept as written (numbers as double, enums by label).
-struct DbcAttributeValue {
-    std::optional<double> number;
-    std::string text;  // STRING value or ENUM label
 };
 
 struct Database {

@@ -153,9 +153,12 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
             s.mux_ranges.clear();
         }
     }
-    for (auto& s : m.signals)
+    for (auto& s : m.signals) {
+        if (auto it = extra.signal_attributes.find(s.name); it != extra.signal_attributes.end())
+            s.attributes = std::move(it->second);
         if (auto it = extra.signal_long_names.find(s.name); it != extra.signal_long_names.end())
             s.name = it->second;
+    }
     check_layout(m);
 }
 

@@ -58,6 +58,9 @@ class DbcParser {
         std::map<std::string, DbcAttributeValue, std::less<>> attributes;
         std::vector<int> mux_value;  // per signal: the N of "mN", -1 if none
         std::map<std::string, std::string> signal_long_names;  // short -> long
+        // BA_ values on signals, by the signal's short name.
+        std::map<std::string, std::map<std::string, DbcAttributeValue, std::less<>>>
+            signal_attributes;
     };
 
     // statements

@@ -99,6 +99,9 @@ void DbcParser::attribute_value() {
         extra_[static_cast<std::size_t>(message)].attributes[*name] = std::move(*value);
     } else if (message >= 0 && *name == "SystemSignalLongSymbol" && !value->text.empty()) {
         extra_[static_cast<std::size_t>(message)].signal_long_names[signal_name] = value->text;
+    } else if (message >= 0) {
+        extra_[static_cast<std::size_t>(message)].signal_attributes[signal_name][*name] =
+            std::move(*value);
     } else if (!node_name.empty() && *name == "SystemNodeLongSymbol" && !value->text.empty()) {
         node_long_names_[node_name] = value->text;
     }
