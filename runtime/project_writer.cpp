@@ -108,8 +108,9 @@ void write_doi(TomlWriter& w, const Project& p) {
 
 }  // namespace detail
 
-std::string write_project(const Project& project, const std::filesystem::path& dir) {
-    detail::TomlWriter w(dir);
+std::string write_project(const Project& project, const std::filesystem::path& dir,
+                          const ProjectComments* comments) {
+    detail::TomlWriter w(dir, comments);
     detail::write_project_table(w, project);
     detail::write_buses(w, project);
     detail::write_record(w, project);
@@ -124,11 +125,12 @@ std::string write_project(const Project& project, const std::filesystem::path& d
     return w.text();
 }
 
-models::Expected<std::monostate, models::Diagnostic> save_project(
-    const Project& project, const std::filesystem::path& file) {
+models::Expected<std::monostate, models::Diagnostic> save_project(const Project& project,
+                                                                  const std::filesystem::path& file,
+                                                                  const ProjectComments* comments) {
     const std::filesystem::path dir =
         file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-    const std::string text = write_project(project, dir);
+    const std::string text = write_project(project, dir, comments);
     const std::filesystem::path temporary = file.string() + ".saving";
     auto failed = [&](const char* what) {
         const int error = errno;

@@ -3,8 +3,9 @@
 // writes, load_project() reads back to an equal Project (Project::operator==); keys at
 // their default values are left out, so a written file holds what a person would have
 // written. Paths are written relative to the folder the file is written to. Comments
-// and layout of an existing file are not kept: edits of a file people wrote go through
-// its text (docs/architecture.md, "Project files").
+// come from a ProjectComments (project_comments.h) when one is given; comments and
+// layout of an existing file are not kept: edits of a file people wrote go through its
+// text (docs/architecture.md, "Project files").
 
 #include <filesystem>
 #include <string>
@@ -13,16 +14,19 @@
 #include "models/diagnostic.h"
 #include "models/expected.h"
 #include "runtime/project.h"
+#include "runtime/project_comments.h"
 
 namespace fovea::runtime {
 
-// The TOML text of `project`, for a file in folder `dir`.
-std::string write_project(const Project& project, const std::filesystem::path& dir);
+// The TOML text of `project`, for a file in folder `dir`, with `comments` (may be null).
+std::string write_project(const Project& project, const std::filesystem::path& dir,
+                          const ProjectComments* comments = nullptr);
 
 // Writes `project` to `file` atomically: a temporary file beside it, flushed to disk,
 // then renamed over `file`, so a crash leaves either the old file or the new one.
 // Errors name the file and what failed.
 models::Expected<std::monostate, models::Diagnostic> save_project(
-    const Project& project, const std::filesystem::path& file);
+    const Project& project, const std::filesystem::path& file,
+    const ProjectComments* comments = nullptr);
 
 }  // namespace fovea::runtime

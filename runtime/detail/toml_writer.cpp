@@ -92,7 +92,10 @@ TomlValue TomlInline::value() const {
     return {text + " }"};
 }
 
-TomlWriter::TomlWriter(std::filesystem::path dir) : dir_(std::move(dir)) {}
+TomlWriter::TomlWriter(std::filesystem::path dir, const ProjectComments* comments)
+    : dir_(std::move(dir)), comments_(comments) {
+    if (comments_ && !comments_->header.empty()) comment(comments_->header);
+}
 
 void TomlWriter::comment(std::string_view text) {
     while (!text.empty()) {
@@ -104,18 +107,22 @@ void TomlWriter::comment(std::string_view text) {
     }
 }
 
-void TomlWriter::header(std::string_view bracketed) {
+void TomlWriter::header(std::string_view name, std::string_view bracketed) {
     if (!text_.empty()) text_ += '\n';
+    auto seen = tables_seen_.find(name);
+    if (seen == tables_seen_.end()) seen = tables_seen_.emplace(std::string(name), 0).first;
+    if (comments_)
+        if (const std::string* text = comments_->find(name, seen->second++)) comment(*text);
     text_ += bracketed;
     text_ += '\n';
 }
 
 void TomlWriter::table(std::string_view name) {
-    header(fmt::format("[{}]", name));
+    header(name, fmt::format("[{}]", name));
 }
 
 void TomlWriter::array_table(std::string_view name) {
-    header(fmt::format("[[{}]]", name));
+    header(name, fmt::format("[[{}]]", name));
 }
 
 void TomlWriter::set(std::string_view key, TomlValue value) {

@@ -7,9 +7,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "runtime/project_comments.h"
 
 namespace fovea::runtime::detail {
 
@@ -41,7 +44,9 @@ class TomlInline {
 class TomlWriter {
   public:
     // `dir`: the folder the document will be saved in; paths are written relative to it.
-    explicit TomlWriter(std::filesystem::path dir);
+    // `comments` (may be null; must outlive the writer): its header starts the document,
+    // and each table gets its comment above its header.
+    explicit TomlWriter(std::filesystem::path dir, const ProjectComments* comments = nullptr);
 
     void comment(std::string_view text);      // "# text" lines, one per line of `text`
     void table(std::string_view name);        // [name]
@@ -58,9 +63,11 @@ class TomlWriter {
     const std::string& text() const { return text_; }
 
   private:
-    void header(std::string_view bracketed);
+    void header(std::string_view name, std::string_view bracketed);
 
     std::filesystem::path dir_;
+    const ProjectComments* comments_;
+    std::map<std::string, std::size_t, std::less<>> tables_seen_;  // by name, for comments_
     std::string text_;
 };
 
