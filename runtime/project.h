@@ -57,6 +57,9 @@ struct Project {
     bool operator==(const Project&) const = default;
 };
 
+// A 2D board (anchors written [x, y], no model): pan and zoom instead of orbit.
+bool planar_board(const Project& project);
+
 // Parses and checks one project file on its own (syntax, keys, types, values, names
 // unique). Whether the signals it names exist is checked when a Session is built,
 // because sources define signals too.

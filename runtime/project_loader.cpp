@@ -1,5 +1,6 @@
 // load_project(): the file as a whole, and what its sections share.
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -126,6 +127,11 @@ void check_round_trip(const Project& project, models::Diagnostics& diagnostics) 
 }
 
 }  // namespace
+
+bool planar_board(const Project& project) {
+    return std::any_of(project.anchors.begin(), project.anchors.end(),
+                       [](const models::scene::Anchor& a) { return a.planar; });
+}
 
 models::Expected<Project, models::Diagnostics> load_project(const std::filesystem::path& file) {
     models::Diagnostics diagnostics;

@@ -11,20 +11,55 @@ namespace fovea::runtime::detail {
 
 namespace {
 
+// 'position' = [x, y, z] (a point of the 3D model) or [x, y] (a point of a 2D board, in
+// its pixels, y down). One board is one or the other: the [project] model decides,
+// else the first anchor does.
+void read_position(TomlReader& r, const Project& p, const models::scene::Anchor*& first,
+                   models::scene::Anchor& a) {
+    const toml::node* node = r.node("position");
+    if (!node) {
+        r.error_here(
+            fmt::format("{} needs 'position' = [x, y, z], or [x, y] on a 2D board", r.what()));
+        return;
+    }
+    const auto* array = node->as_array();
+    const std::size_t n = array ? array->size() : 0;
+    if (n != 2 && n != 3) {
+        r.error(*node, fmt::format("'position' in {} must be an array of 3 numbers (a point of "
+                                   "the 3D model) or 2 (pixels of a 2D board)",
+                                   r.what()));
+        return;
+    }
+    auto xyz = r.numbers("position", n);
+    if (!xyz) return;
+    a.planar = n == 2;
+    a.position = glm::vec3((*xyz)[0], (*xyz)[1], n == 3 ? (*xyz)[2] : 0.0);
+    if (a.planar && p.model)
+        r.error(*node, fmt::format("'position' in {} is [x, y], a point of a 2D board, but the "
+                                   "board shows the 3D model of [project]: write [x, y, z]",
+                                   r.what()));
+    else if (first && first->planar != a.planar)
+        r.error(*node,
+                fmt::format("'position' in {} has {} numbers, but the anchor at line {} has {}: "
+                            "one board is either 3D ([x, y, z]) or 2D ([x, y])",
+                            r.what(), n, first->where.line, first->planar ? 2 : 3));
+}
+
 void read_anchors(TomlReader& top, Project& p, const LoadContext& ctx) {
     UniqueNames names("anchor", ctx);
-    for (const toml::table* t : top.tables("anchor")) {
+    const auto tables = top.tables("anchor");
+    p.anchors.reserve(tables.size());  // `first` points into it
+    const models::scene::Anchor* first = nullptr;
+    for (const toml::table* t : tables) {
         TomlReader r(*t, "[[anchor]]", ctx.file, ctx.diagnostics);
         models::scene::Anchor a;
         a.where = r.where();
         a.name = read_name(r, "anchor");
-        if (auto xyz = r.numbers("position", 3))
-            a.position = glm::vec3((*xyz)[0], (*xyz)[1], (*xyz)[2]);
-        else if (!t->get("position"))
-            r.error_here(fmt::format("{} needs 'position' = [x, y, z]", r.what()));
+        read_position(r, p, first, a);
         if (!a.name.empty()) names.add(a.name, a.where);
         r.finish();
         p.anchors.push_back(std::move(a));
+        if (!first && t->get("position")) first = &p.anchors.back();
     }
 }
 
@@ -44,6 +79,13 @@ void read_camera(TomlReader& top, Project& p, const LoadContext& ctx) {
     const toml::table* t = top.table("camera");
     if (!t) return;
     TomlReader r(*t, "[camera]", ctx.file, ctx.diagnostics);
+    if (planar_board(p)) {
+        // A 2D board opens framed on its anchors and is panned and zoomed, never turned.
+        r.error_here(
+            "[camera] turns the 3D model; a 2D board (anchors written [x, y]) opens "
+            "framed and has no camera keys");
+        return;
+    }
     models::scene::CameraSettings& c = p.camera;
     c.where = r.where();
     if (auto a = r.number("azimuth")) c.azimuth_deg = static_cast<float>(*a);

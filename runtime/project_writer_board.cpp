@@ -138,7 +138,9 @@ void write_scene(TomlWriter& w, const Project& p) {
     for (const auto& a : p.anchors) {
         w.array_table("anchor");
         w.set("name", toml_string(a.name));
-        w.set("position", xyz(a.position));
+        w.set("position", a.planar
+                              ? toml_array({toml_number(a.position.x), toml_number(a.position.y)})
+                              : xyz(a.position));
     }
     const models::scene::CameraSettings camera;
     if (p.camera != camera) {

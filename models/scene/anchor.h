@@ -1,7 +1,8 @@
 #pragma once
 // Anchors: named points of the 3D model that instruments attach to (thesis 7.3.1,
 // "3D anchoring"), e.g. a wheel hub for the wheel-speed instrument. Model coordinates;
-// the demo uses metres, x forward, y left, z up.
+// the demo uses metres, x forward, y left, z up. On a 2D board (anchors written [x, y])
+// they are planar: the board's pixels, origin top left, y down, z = 0.
 // Plain data, read-only after the project is loaded (any thread).
 
 #include <optional>
@@ -18,7 +19,8 @@ namespace fovea::models::scene {
 struct Anchor {
     std::string name;
     glm::vec3 position{0.0f};
-    Location where;  // the [[anchor]] table that defines it, when it comes from a project
+    bool planar = false;  // a point of a 2D board, written [x, y]
+    Location where;       // the [[anchor]] table that defines it, when it comes from a project
 
     bool operator==(const Anchor&) const = default;
 };

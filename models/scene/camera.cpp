@@ -66,6 +66,17 @@ void OrbitCamera::zoom(float factor) {
     distance = std::clamp(distance * factor, kMinDistance, kMaxDistance);
 }
 
+void OrbitCamera::pan(glm::vec2 pixels, glm::vec2 screen_size) {
+    if (!(screen_size.y > 0.0f)) return;
+    const glm::vec3 ahead = forward();
+    const glm::vec3 right = glm::normalize(glm::cross(ahead, glm::vec3(0.0f, 0.0f, 1.0f)));
+    const glm::vec3 up = glm::cross(right, ahead);
+    // World units per pixel at the target: the view height there over the screen's.
+    const float half_fov = glm::radians(std::clamp(fov_y_deg, 1.0f, 170.0f)) * 0.5f;
+    const float per_pixel = 2.0f * distance * std::tan(half_fov) / screen_size.y;
+    target -= (right * pixels.x - up * pixels.y) * per_pixel;
+}
+
 void OrbitCamera::frame(const Bounds& bounds, float aspect, float fill) {
     if (bounds.empty()) return;
     target = bounds.centre();
@@ -115,6 +126,23 @@ OrbitCamera opening_camera(const CameraSettings& settings, const Bounds& bounds,
     camera.frame(bounds, aspect, 0.95f);
     if (settings.target) camera.target = *settings.target;
     if (settings.distance) camera.distance = *settings.distance;
+    return camera;
+}
+
+OrbitCamera plan_camera(const Bounds& bounds, float aspect, float fill) {
+    OrbitCamera camera;
+    camera.azimuth_deg = 270.0f;
+    camera.elevation_deg = -OrbitCamera::kMaxElevationDeg;
+    camera.projection = Projection::Orthographic;
+    if (bounds.empty()) return camera;
+    camera.target = bounds.centre();
+    const glm::vec3 size = bounds.max - bounds.min;
+    // The orthographic view is 2 * distance * tan(fov / 2) high (projection_matrix()).
+    const float half_height =
+        std::max({size.y * 0.5f, size.x * 0.5f / std::max(aspect, 1e-3f), kMinDistance}) /
+        std::clamp(fill, 0.05f, 1.0f);
+    const float half_fov = glm::radians(camera.fov_y_deg) * 0.5f;
+    camera.distance = std::clamp(half_height / std::tan(half_fov), kMinDistance, kMaxDistance);
     return camera;
 }
 

@@ -52,6 +52,9 @@ class OrbitCamera {
     void orbit(float d_azimuth_deg, float d_elevation_deg);
     // Multiplies the distance (factor < 1 comes closer); clamped to a sane range.
     void zoom(float factor);
+    // Moves the target in the view plane so that the picture follows a pointer dragged
+    // by `pixels` (at the target's depth): how a 2D board is moved instead of turned.
+    void pan(glm::vec2 pixels, glm::vec2 screen_size);
     // Aims at the centre of `bounds` from a distance at which the bounding sphere fills
     // `fill` of the smaller screen dimension.
     void frame(const Bounds& bounds, float aspect, float fill = 0.8f);
@@ -90,5 +93,13 @@ struct CameraSettings {
 // The camera `settings` describe, aimed at `bounds` for what they leave open (an empty
 // `bounds` keeps the default target and distance).
 OrbitCamera opening_camera(const CameraSettings& settings, const Bounds& bounds, float aspect);
+
+// A 2D board seen straight on: its x to the right and its y down, as a 2D board's
+// pixels are written (origin top left), orthographic, so one board pixel is the same size
+// everywhere; `bounds` (z = 0) centred and filling `fill` of the screen. The eye looks
+// up from below the plane (elevation -kMaxElevationDeg, azimuth 270): seen from above,
+// a y-down plane would be mirrored. The 1 degree the pole leaves tilts the plane by
+// less than 0.02 % of its height.
+OrbitCamera plan_camera(const Bounds& bounds, float aspect, float fill = 0.8f);
 
 }  // namespace fovea::models::scene

@@ -116,5 +116,37 @@ TEST(OrbitCamera, ProjectorMatchesTheCamera) {
     EXPECT_EQ(p.project(v).pixel, c.project(v, kScreen).pixel);
 }
 
+TEST(PlanCamera, ShowsA2DBoardUprightAndUnmirrored) {
+    Bounds b;
+    b.add({100.0f, 50.0f, 0.0f});
+    b.add({900.0f, 450.0f, 0.0f});
+    const OrbitCamera c = plan_camera(b, kScreen.x / kScreen.y, 0.8f);
+    const ScreenPoint top_left = c.project({100.0f, 50.0f, 0.0f}, kScreen);
+    const ScreenPoint bottom_right = c.project({900.0f, 450.0f, 0.0f}, kScreen);
+    // x to the right, y down, as a 2D board's anchors are written.
+    EXPECT_LT(top_left.pixel.x, bottom_right.pixel.x);
+    EXPECT_LT(top_left.pixel.y, bottom_right.pixel.y);
+    EXPECT_TRUE(top_left.on_screen);
+    EXPECT_TRUE(bottom_right.on_screen);
+    // 800 x 400 board pixels in 1000 x 600: the width binds, 80 % of it.
+    EXPECT_NEAR(bottom_right.pixel.x - top_left.pixel.x, 800.0f, 0.5f);
+    // One scale in both directions (orthographic, the tilt negligible).
+    EXPECT_NEAR(bottom_right.pixel.y - top_left.pixel.y, 400.0f, 0.5f);
+    EXPECT_NEAR((top_left.pixel.x + bottom_right.pixel.x) / 2.0f, 500.0f, 0.5f);
+}
+
+TEST(PlanCamera, PanFollowsThePointer) {
+    Bounds b;
+    b.add({0.0f, 0.0f, 0.0f});
+    b.add({1000.0f, 600.0f, 0.0f});
+    OrbitCamera c = plan_camera(b, kScreen.x / kScreen.y, 1.0f);
+    const glm::vec3 point(300.0f, 200.0f, 0.0f);
+    const glm::vec2 before = c.project(point, kScreen).pixel;
+    c.pan({40.0f, -25.0f}, kScreen);
+    const glm::vec2 after = c.project(point, kScreen).pixel;
+    EXPECT_NEAR(after.x - before.x, 40.0f, 0.05f);
+    EXPECT_NEAR(after.y - before.y, -25.0f, 0.05f);
+}
+
 }  // namespace
 }  // namespace fovea::models::scene

@@ -83,6 +83,40 @@ TEST_F(SceneProject, BrokenModelIsReportedWithItsOwnPosition) {
               "car.obj:3:5: vertex index 9 is out of range (the file defines 2 vertices)");
 }
 
+TEST_F(SceneProject, AnchorsWrittenXYMakeA2DBoard) {
+    const auto r = load_project(write("p.toml",
+                                      "[[anchor]]\nname = \"a\"\nposition = [95, 30]\n"
+                                      "[[anchor]]\nname = \"b\"\nposition = [285.5, 90]\n"));
+    ASSERT_TRUE(r) << r.error().str();
+    ASSERT_EQ(r->anchors.size(), 2u);
+    EXPECT_TRUE(r->anchors[0].planar);
+    EXPECT_EQ(r->anchors[1].position, glm::vec3(285.5f, 90.0f, 0.0f));
+    EXPECT_TRUE(planar_board(*r));
+    const auto demo = load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+    ASSERT_TRUE(demo);
+    EXPECT_FALSE(planar_board(*demo));
+}
+
+TEST_F(SceneProject, OneBoardIsEither2DOr3D) {
+    const std::string mixed = error_of(
+        "[[anchor]]\nname = \"a\"\nposition = [95, 30]\n"
+        "[[anchor]]\nname = \"b\"\nposition = [1, 2, 3]\n");
+    EXPECT_EQ(mixed.rfind("p.toml:6:", 0), 0u) << mixed;
+    EXPECT_NE(mixed.find("has 3 numbers, but the anchor at line 1 has 2"), std::string::npos)
+        << mixed;
+    write("car.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n");
+    const std::string on_model =
+        error_of("[project]\nmodel = \"car.obj\"\n[[anchor]]\nname = \"a\"\nposition = [1, 2]\n");
+    EXPECT_EQ(on_model.rfind("p.toml:5:", 0), 0u) << on_model;
+    EXPECT_NE(on_model.find("write [x, y, z]"), std::string::npos) << on_model;
+    const std::string four = error_of("[[anchor]]\nname = \"a\"\nposition = [1, 2, 3, 4]\n");
+    EXPECT_NE(four.find("must be an array of 3 numbers"), std::string::npos) << four;
+    const std::string camera =
+        error_of("[[anchor]]\nname = \"a\"\nposition = [1, 2]\n[camera]\nazimuth = 10\n");
+    EXPECT_EQ(camera.rfind("p.toml:4:", 0), 0u) << camera;
+    EXPECT_NE(camera.find("a 2D board"), std::string::npos) << camera;
+}
+
 TEST_F(SceneProject, BundledDemoHasTheCarAndACamera) {
     const auto r = load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
     ASSERT_TRUE(r) << r.error().str();

@@ -10,6 +10,7 @@
 
 #include "instruments/sdof/board_blur.h"
 #include "runtime/app/board/blur_worker.h"
+#include "runtime/project.h"
 
 namespace fovea::runtime::app::board {
 
@@ -28,6 +29,7 @@ glm::vec2 to_vec(QSizeF s) {
 constexpr float kOrbitDegPerPixel = 0.3f;
 constexpr float kOrbitStepDeg = 5.0f;
 constexpr float kZoomStep = 0.9f;
+constexpr float kPanStepPx = 40.0f;  // arrow keys on a 2D board
 
 }  // namespace
 
@@ -38,7 +40,8 @@ BoardView::BoardView(runtime::SessionView& session, BoardContent content, QWidge
       inputs_(content_),
       screen_doi_(session.project().doi, doi_groups(content_)),
       layout_(session.project().layout),
-      blur_settings_(session.project().sdof) {
+      blur_settings_(session.project().sdof),
+      planar_(runtime::planar_board(session.project())) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
@@ -71,7 +74,8 @@ void BoardView::reset_camera() {
         if (g.anchor) bounds.add(*g.anchor);
     const float aspect =
         height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 16.0f / 9.0f;
-    camera_ = models::scene::opening_camera(session_->project().camera, bounds, aspect);
+    camera_ = planar_ ? models::scene::plan_camera(bounds, aspect)
+                      : models::scene::opening_camera(session_->project().camera, bounds, aspect);
 }
 
 void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
@@ -282,8 +286,11 @@ void BoardView::mouseMoveEvent(QMouseEvent* event) {
         const QPointF d = event->position() - *drag_from_;
         if (dragged_ || std::hypot(d.x(), d.y()) > 3.0) {
             dragged_ = true;
-            camera_.orbit(static_cast<float>(-d.x()) * kOrbitDegPerPixel,
-                          static_cast<float>(d.y()) * kOrbitDegPerPixel);
+            if (planar_)
+                camera_.pan({static_cast<float>(d.x()), static_cast<float>(d.y())}, to_vec(size()));
+            else
+                camera_.orbit(static_cast<float>(-d.x()) * kOrbitDegPerPixel,
+                              static_cast<float>(d.y()) * kOrbitDegPerPixel);
             drag_from_ = event->position();
         }
     }
@@ -298,12 +305,24 @@ void BoardView::mouseReleaseEvent(QMouseEvent* event) {
     dragged_ = false;
 }
 
+bool BoardView::pan_key(int key) {
+    glm::vec2 step(0.0f);
+    if (key == Qt::Key_Left) step.x = kPanStepPx;
+    if (key == Qt::Key_Right) step.x = -kPanStepPx;
+    if (key == Qt::Key_Up) step.y = kPanStepPx;
+    if (key == Qt::Key_Down) step.y = -kPanStepPx;
+    if (step == glm::vec2(0.0f)) return false;
+    camera_.pan(step, to_vec(size()));
+    return true;
+}
+
 void BoardView::wheelEvent(QWheelEvent* event) {
     const double steps = event->angleDelta().y() / 120.0;
     camera_.zoom(static_cast<float>(std::pow(kZoomStep, steps)));
 }
 
 void BoardView::keyPressEvent(QKeyEvent* event) {
+    if (planar_ && pan_key(event->key())) return;
     switch (event->key()) {
         case Qt::Key_Left:
             camera_.orbit(kOrbitStepDeg, 0);
@@ -328,6 +347,7 @@ void BoardView::keyPressEvent(QKeyEvent* event) {
             reset_camera();
             break;
         case Qt::Key_P:
+            if (planar_) break;  // a 2D board is seen straight on
             camera_.projection = camera_.projection == models::scene::Projection::Perspective
                                      ? models::scene::Projection::Orthographic
                                      : models::scene::Projection::Perspective;

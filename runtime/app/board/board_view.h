@@ -9,7 +9,9 @@
 // layers and hands them to the blur worker (blur_worker.h); paintEvent only draws the
 // last frame the worker finished (or, without blur, the board itself), never a blur.
 // Interaction: drag to orbit, wheel or +/- to zoom, arrow keys to orbit, P to switch
-// perspective/orthographic, Home to reset the view, click an instrument to pin it.
+// perspective/orthographic, Home to reset the view, click an instrument to pin it. A 2D
+// board (runtime::planar_board) is seen straight on (models::scene::plan_camera): drag
+// and the arrow keys pan it instead of orbiting, and P does nothing.
 // Thread contract: GUI thread only.
 
 #include <QElapsedTimer>
@@ -118,6 +120,8 @@ class BoardView final : public QWidget {
     // Pointer, pins and where each group is now: what the DOI takes from the screen.
     doi::FocusInput focus_input(glm::vec2 screen) const;
     void update_transitions();
+    // Arrow keys on a 2D board move it (false: not an arrow key).
+    bool pan_key(int key);
     std::optional<layouts::FocusArea> lens() const;  // the pointer's, when it is over the board
     BoardPaintInput paint_input(instruments::sdof::BoardBlur* blur = nullptr);
     BlurWorker& blur_worker();
@@ -156,6 +160,7 @@ class BoardView final : public QWidget {
     std::optional<QPointF> pointer_;
     std::optional<QPointF> drag_from_;
     bool dragged_ = false;
+    bool planar_ = false;  // a 2D board: pan, not orbit
 };
 
 }  // namespace fovea::runtime::app::board
