@@ -9,6 +9,13 @@ add_library(fovea_engine STATIC
   alarms/names.cpp
   alarms/rule.cpp
   alarms/shelving_store.cpp
+  authoring/board_grid.cpp
+  authoring/board_placement.cpp
+  authoring/bookkeeping.cpp
+  authoring/dbc_project.cpp
+  authoring/detail/dbc_notes.cpp
+  authoring/instrument_choice.cpp
+  authoring/log_survey.cpp
   can_buses.cpp
   clock.cpp
   doi/doi_engine.cpp

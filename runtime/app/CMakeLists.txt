@@ -46,12 +46,14 @@ add_library(fovea_app STATIC
   cmd_check.cpp
   cmd_decode.cpp
   cmd_demo.cpp
+  cmd_new.cpp
   cmd_open.cpp
   cmd_render.cpp
   cmd_replay.cpp
   cmd_run.cpp
   cmd_sim.cpp
   cmd_volume.cpp
+  dbc_options.cpp
   headless_run.cpp
   interrupt_watch.cpp
   replay_setup.cpp

@@ -19,6 +19,7 @@ struct Command {
 
 // `argv` is the program's: Qt takes its name from argv[0].
 Command declare_check(CLI::App& fovea);
+Command declare_new(CLI::App& fovea);
 Command declare_decode(CLI::App& fovea);
 Command declare_sim(CLI::App& fovea);
 Command declare_run(CLI::App& fovea);

@@ -43,7 +43,7 @@ TEST(Cli, UsageErrorsExitTwo) {
 TEST(Cli, EveryCommandHasHelpFromItsDeclaration) {
     const auto top = fovea("--help");
     for (const std::string command :
-         {"open", "check", "run", "decode", "sim", "volume", "render", "replay"}) {
+         {"open", "new", "check", "run", "decode", "sim", "volume", "render", "replay"}) {
         EXPECT_NE(top.output.find("\n  " + command + " "), std::string::npos)
             << command << " is listed:\n"
             << top.output;

@@ -1,0 +1,39 @@
+#include "runtime/app/dbc_options.h"
+
+#include <CLI/CLI.hpp>
+
+#include "runtime/app/cli_values.h"
+
+namespace fovea::runtime::app {
+
+void declare_dbc_options(CLI::App& command, DbcOptions& o) {
+    repeatable(command.add_option("--dbc", o.dbc,
+                                  "a CAN database (Vector DBC) of the bus; give --dbc several "
+                                  "times for more"))
+        ->type_name("DBC");
+    command
+        .add_option("--interface", o.interface,
+                    "the bus's SocketCAN interface, also its name (default: the one the logs "
+                    "name, else can0)")
+        ->type_name("NAME");
+    command.add_flag("--fd", o.fd, "receive CAN FD frames (on anyway when a DBC has FD messages)");
+    command.add_flag("--j1939", o.j1939, "match extended frames by J1939 PGN");
+    command.add_option("--model", o.model, "a 3D model (Wavefront OBJ): anchors over its top")
+        ->type_name("M.obj");
+}
+
+models::Expected<authoring::GeneratedProject, models::Diagnostics> generate_project(
+    const DbcOptions& o, const std::vector<std::filesystem::path>& logs,
+    const std::filesystem::path& file) {
+    authoring::DbcProjectRequest request;
+    request.file = file;
+    request.dbc.assign(o.dbc.begin(), o.dbc.end());
+    request.interface = o.interface;
+    request.fd = o.fd;
+    request.j1939 = o.j1939;
+    request.logs = logs;
+    if (!o.model.empty()) request.model = o.model;
+    return authoring::project_from_dbc(request);
+}
+
+}  // namespace fovea::runtime::app

@@ -1,0 +1,12 @@
+# The project generator (runtime/authoring): its choices on their own, and `fovea new`
+# end to end on every DBC in tests/data (check, render --layout without overlaps).
+fovea_add_test(authoring_tests
+  SOURCES authoring_test.cpp
+  LIBS fovea::engine)
+target_compile_definitions(authoring_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+find_package(Qt6 REQUIRED COMPONENTS Core)
+fovea_add_test(new_cli_tests SOURCES new_cli_test.cpp LIBS Qt6::Core TIMEOUT 600)
+target_compile_definitions(new_cli_tests PRIVATE
+  FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
+add_dependencies(new_cli_tests fovea)
