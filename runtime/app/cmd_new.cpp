@@ -59,7 +59,7 @@ Command declare_new(CLI::App& fovea) {
         "new", "write a complete, commented project for a CAN bus from its DBC files");
     auto o = std::make_shared<NewOptions>();
     command->add_option("OUT", o->out, "the project file to write (.toml)")->required();
-    declare_dbc_options(*command, o->dbc);
+    declare_dbc_options(*command, o->dbc, true);
     command->get_option("--dbc")->required();
     repeatable(command->add_option(
                    "--log", o->logs,

@@ -9,6 +9,7 @@
 
 #include "runtime/app/cli.h"
 #include "runtime/app/commands.h"
+#include "runtime/app/dbc_options.h"
 #include "runtime/app/gui/window_app.h"
 
 namespace fovea::runtime::app {
@@ -16,18 +17,33 @@ namespace fovea::runtime::app {
 Command declare_open(CLI::App& fovea, char** argv) {
     auto* command = fovea.add_subcommand("open", "open a project in the window");
     auto project = std::make_shared<std::string>();
-    command->add_option("PROJECT", *project, "the project file (.toml)")->required();
-    command->footer("Needs a display; QT_QPA_PLATFORM=offscreen works too.\n\n" +
-                    std::string(kExitCodes));
-    return {command, [project, argv] {
+    auto dbc = std::make_shared<DbcOptions>();
+    command->add_option("PROJECT", *project, "the project file (.toml), unless --dbc");
+    declare_dbc_options(*command, *dbc, false);
+    command->footer(
+        "Needs a display; QT_QPA_PLATFORM=offscreen works too. With --dbc instead of a PROJECT "
+        "the window shows the project `fovea new` would write for the DBCs, made in memory; "
+        "File > Save project as... keeps it.\n\n"
+        "examples: fovea open car.toml\n"
+        "          fovea open --dbc car.dbc --interface can0\n\n" +
+        std::string(kExitCodes));
+    return {command, [command, project, dbc, argv] {
+                if (const std::string wrong = project_or_dbc(*project, *dbc); !wrong.empty())
+                    return usage_error(*command, wrong);
                 if (!gui::display_available()) {
                     fmt::print(stderr,
                                "fovea open: no display (set DISPLAY, or QT_QPA_PLATFORM=offscreen "
                                "for a window nobody sees; `fovea run --headless` needs none)\n");
                     return static_cast<int>(kUsageError);
                 }
+                runtime::ProjectComments comments;
+                auto opened = open_session(*project, *dbc, {}, {}, &comments);
+                if (!opened) {
+                    fmt::print(stderr, "{}", opened.error().str());
+                    return static_cast<int>(kInputError);
+                }
                 // Qt wants argv; give it only the program name so it does not parse ours.
-                return gui::open_window(*project, 1, argv);
+                return gui::open_window(std::move(*opened), std::move(comments), 1, argv);
             }};
 }
 

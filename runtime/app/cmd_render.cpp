@@ -23,6 +23,7 @@
 #include "runtime/app/cli.h"
 #include "runtime/app/cli_values.h"
 #include "runtime/app/commands.h"
+#include "runtime/app/dbc_options.h"
 #include "runtime/app/gui/window_app.h"
 #include "runtime/app/headless_run.h"
 #include "runtime/app/replay_setup.h"
@@ -35,6 +36,7 @@ namespace {
 
 struct RenderOptions {
     std::string project;
+    DbcOptions dbc;  // instead of the project: one made in memory (dbc_options.h)
     std::vector<std::string> logs;
     std::int64_t at_ns = 0;  // 0: at once (without logs), at their end (with logs)
     std::string panel = "board";
@@ -55,7 +57,8 @@ struct RenderedSession {
 // Simulated buses at full speed up to data time --at; a live project for --at of wall
 // time, with what it delivered by then (issue #26). Nullopt when it failed (and said why).
 std::optional<RenderedSession> run_project(const RenderOptions& o) {
-    auto opened = runtime::Session::open(o.project, {.sim_speed = 0.0, .sim_duration_ns = o.at_ns});
+    auto opened =
+        open_session(o.project, o.dbc, {}, {.sim_speed = 0.0, .sim_duration_ns = o.at_ns});
     if (!opened) {
         fmt::print(stderr, "{}", opened.error().str());
         return std::nullopt;
@@ -75,7 +78,8 @@ std::optional<RenderedSession> run_project(const RenderOptions& o) {
 
 // The logs at full speed up to --at after their start, where the pacer holds them.
 std::optional<RenderedSession> run_replay(const RenderOptions& o, const ReplayLogs& logs) {
-    auto opened = runtime::Session::open(o.project, {.sources_from_logs = true});
+    const std::vector<std::filesystem::path> paths(o.logs.begin(), o.logs.end());
+    auto opened = open_session(o.project, o.dbc, paths, {.sources_from_logs = true});
     if (!opened) {
         fmt::print(stderr, "{}", opened.error().str());
         return std::nullopt;
@@ -200,6 +204,8 @@ int render_board(runtime::Session& session, const RenderOptions& o, bool log_cle
 int render(const CLI::App& command, const RenderOptions& o, char** argv) {
     const auto sorted = sort_logs(std::vector<std::filesystem::path>(o.logs.begin(), o.logs.end()));
     if (!sorted) return usage_error(command, sorted.error().message);
+    if (const std::string wrong = project_or_dbc(o.project, o.dbc); !wrong.empty())
+        return usage_error(command, wrong);
     auto rendered = o.logs.empty() ? run_project(o) : run_replay(o, *sorted);
     if (!rendered) return kInputError;
     runtime::Session& session = rendered->session();
@@ -220,7 +226,8 @@ int render(const CLI::App& command, const RenderOptions& o, char** argv) {
 Command declare_render(CLI::App& fovea, char** argv) {
     auto* command = fovea.add_subcommand("render", "render the board at a data time, headless");
     auto o = std::make_shared<RenderOptions>();
-    command->add_option("PROJECT", o->project, "the project file (.toml)")->required();
+    command->add_option("PROJECT", o->project, "the project file (.toml), unless --dbc");
+    declare_dbc_options(*command, o->dbc, false);
     command->add_option("--out", o->out, "the PNG to write")->type_name("board.png")->required();
     command
         ->add_option("--at", o->at_ns,
@@ -265,7 +272,10 @@ Command declare_render(CLI::App& fovea, char** argv) {
         "examples: fovea render PROJECT --at 75s --size 1920x1080 --out board.png --layout "
         "board.json\n"
         "          fovea render PROJECT --log drive.log --at 75s --panel sdof --out overview.png\n"
-        "          fovea render PLANT.toml --at 10s --timeout 30s --out plant.png\n\n" +
+        "          fovea render PLANT.toml --at 10s --timeout 30s --out plant.png\n"
+        "          fovea render --dbc car.dbc --log drive.log --out board.png\n\n"
+        "With --dbc instead of a PROJECT the board is the project `fovea new` would write for "
+        "the DBCs and logs, made in memory.\n\n" +
         std::string(kExitCodes));
     return {command, [command, o, argv] { return render(*command, *o, argv); }};
 }

@@ -18,6 +18,7 @@
 #include "runtime/app/cli.h"
 #include "runtime/app/cli_values.h"
 #include "runtime/app/commands.h"
+#include "runtime/app/dbc_options.h"
 #include "runtime/app/gui/replay_window.h"
 #include "runtime/app/gui/window_app.h"
 #include "runtime/app/headless_run.h"
@@ -31,7 +32,8 @@ namespace {
 
 struct ReplayOptions {
     std::string project;
-    std::vector<std::string> logs;       // --log
+    DbcOptions dbc;                 // instead of the project: one made in memory (dbc_options.h)
+    std::vector<std::string> logs;  // --log
     std::vector<std::string> more_logs;  // the arguments after PROJECT
     bool headless = false;
     std::optional<double> speed;  // 0: as fast as possible
@@ -74,7 +76,11 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
 
 int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
     std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
+    // With --dbc there is no PROJECT: the first argument is a log.
+    if (o.dbc.given() && !o.project.empty()) logs.emplace_back(o.project);
     logs.insert(logs.end(), o.more_logs.begin(), o.more_logs.end());
+    if (!o.dbc.given() && o.project.empty())
+        return usage_error(command, project_or_dbc(o.project, o.dbc));
     if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
     const auto sorted = sort_logs(logs);
     if (!sorted) return usage_error(command, sorted.error().message);
@@ -85,7 +91,8 @@ int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
         return kUsageError;
     }
     // The logs are the sources: the project's buses and devices only define signals.
-    auto opened = runtime::Session::open(o.project, {.sources_from_logs = true});
+    auto opened =
+        open_session(o.dbc.given() ? "" : o.project, o.dbc, logs, {.sources_from_logs = true});
     if (!opened) {
         fmt::print(stderr, "{}", opened.error().str());
         return kInputError;
@@ -114,7 +121,8 @@ Command declare_replay(CLI::App& fovea, char** argv) {
     auto* command =
         fovea.add_subcommand("replay", "replay a recorded session (alarm journal with --alarms)");
     auto o = std::make_shared<ReplayOptions>();
-    command->add_option("PROJECT", o->project, "the project file (.toml)")->required();
+    command->add_option("PROJECT", o->project, "the project file (.toml), unless --dbc");
+    declare_dbc_options(*command, o->dbc, false);
     command->add_option("LOG", o->more_logs, "more logs, as with --log");
     repeatable(command->add_option(
                    "--log", o->logs,
@@ -154,7 +162,10 @@ Command declare_replay(CLI::App& fovea, char** argv) {
         "          fovea replay PROJECT --log drive.log --headless --speed max --alarms "
         "alarms.csv\n"
         "          fovea replay PROJECT --log drive.log --speed max --expect-alarms "
-        "alarms.csv\n\n" +
+        "alarms.csv\n"
+        "          fovea replay --dbc car.dbc --log drive.log\n\n"
+        "With --dbc instead of a PROJECT the replay runs the project `fovea new` would write "
+        "for the DBCs and logs, made in memory (File > Save project as... keeps it).\n\n" +
         std::string(kExitCodes));
     return {command, [command, o, argv] { return replay(*command, *o, argv); }};
 }

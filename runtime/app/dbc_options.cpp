@@ -6,7 +6,7 @@
 
 namespace fovea::runtime::app {
 
-void declare_dbc_options(CLI::App& command, DbcOptions& o) {
+void declare_dbc_options(CLI::App& command, DbcOptions& o, bool model_option) {
     repeatable(command.add_option("--dbc", o.dbc,
                                   "a CAN database (Vector DBC) of the bus; give --dbc several "
                                   "times for more"))
@@ -18,6 +18,7 @@ void declare_dbc_options(CLI::App& command, DbcOptions& o) {
         ->type_name("NAME");
     command.add_flag("--fd", o.fd, "receive CAN FD frames (on anyway when a DBC has FD messages)");
     command.add_flag("--j1939", o.j1939, "match extended frames by J1939 PGN");
+    if (!model_option) return;
     command.add_option("--model", o.model, "a 3D model (Wavefront OBJ): anchors over its top")
         ->type_name("M.obj");
 }
@@ -34,6 +35,28 @@ models::Expected<authoring::GeneratedProject, models::Diagnostics> generate_proj
     request.logs = logs;
     if (!o.model.empty()) request.model = o.model;
     return authoring::project_from_dbc(request);
+}
+
+std::string project_or_dbc(const std::string& project, const DbcOptions& dbc) {
+    if (project.empty() && !dbc.given())
+        return "PROJECT is required (or --dbc, for a project made in memory)";
+    if (!project.empty() && dbc.given())
+        return "give a PROJECT or --dbc (a project made in memory), not both";
+    return {};
+}
+
+models::Expected<std::unique_ptr<runtime::Session>, models::Diagnostics> open_session(
+    const std::string& project, const DbcOptions& dbc,
+    const std::vector<std::filesystem::path>& logs, const runtime::SessionOptions& options,
+    runtime::ProjectComments* comments) {
+    if (!dbc.given()) return runtime::Session::open(project, options);
+    const std::filesystem::path file =
+        std::filesystem::current_path() /
+        (std::filesystem::path(dbc.dbc.front()).stem().string() + ".toml");
+    auto generated = generate_project(dbc, logs, file);
+    if (!generated) return models::unexpected(std::move(generated).error());
+    if (comments) *comments = std::move(generated->comments);
+    return runtime::Session::create(std::move(generated->project), options);
 }
 
 }  // namespace fovea::runtime::app

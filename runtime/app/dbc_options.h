@@ -1,6 +1,8 @@
 #pragma once
-// The command line's options for a project made from DBC files (`fovea new OUT.toml
-// --dbc A.dbc ...`; runtime/authoring/dbc_project.h), and the project they ask for.
+// The command line's options for a project made from DBC files (runtime/authoring/
+// dbc_project.h): `fovea new OUT.toml --dbc A.dbc ...` writes it; `fovea open --dbc
+// A.dbc`, `fovea replay --dbc A.dbc --log LOG` and `fovea render --dbc ... --log ...`
+// build the same project in memory and start at once.
 
 #include <filesystem>
 #include <string>
@@ -9,6 +11,7 @@
 #include "models/diagnostic.h"
 #include "models/expected.h"
 #include "runtime/authoring/dbc_project.h"
+#include "runtime/session.h"
 
 namespace CLI {
 class App;
@@ -22,14 +25,30 @@ struct DbcOptions {
     bool fd = false;               // --fd
     bool j1939 = false;            // --j1939
     std::string model;             // --model
+
+    bool given() const { return !dbc.empty(); }
 };
 
-// Declares --dbc, --interface, --fd, --j1939 and --model on `command`.
-void declare_dbc_options(CLI::App& command, DbcOptions& options);
+// Declares --dbc, --interface, --fd and --j1939 on `command`, and --model when
+// `model_option` (fovea new).
+void declare_dbc_options(CLI::App& command, DbcOptions& options, bool model_option);
 
 // The project for `options` and `logs`, to live at `file`; errors located.
 models::Expected<authoring::GeneratedProject, models::Diagnostics> generate_project(
     const DbcOptions& options, const std::vector<std::filesystem::path>& logs,
     const std::filesystem::path& file);
+
+// The usage error of a command given both a PROJECT and --dbc, or neither; empty when
+// it was given one of them.
+std::string project_or_dbc(const std::string& project, const DbcOptions& dbc);
+
+// The session a command runs: of the project file `project`, or, with --dbc (then
+// `project` is empty), of the project generated for the DBCs and `logs`, kept in
+// memory as <first DBC's stem>.toml in the current folder (what Save project as...
+// suggests); its comments go to `comments` when given.
+models::Expected<std::unique_ptr<runtime::Session>, models::Diagnostics> open_session(
+    const std::string& project, const DbcOptions& dbc,
+    const std::vector<std::filesystem::path>& logs, const runtime::SessionOptions& options,
+    runtime::ProjectComments* comments = nullptr);
 
 }  // namespace fovea::runtime::app

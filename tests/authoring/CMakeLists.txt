@@ -10,3 +10,8 @@ fovea_add_test(new_cli_tests SOURCES new_cli_test.cpp LIBS Qt6::Core TIMEOUT 600
 target_compile_definitions(new_cli_tests PRIVATE
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
 add_dependencies(new_cli_tests fovea)
+
+# The window's File > Save project as... on a project made in memory (offscreen).
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
+fovea_add_test(project_in_memory_tests SOURCES project_in_memory_test.cpp LIBS fovea_app)
+target_compile_definitions(project_in_memory_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -187,6 +187,47 @@ TEST_F(NewCommand, AnExistingFileIsKeptWithoutForce) {
     EXPECT_NE(fovea::testing::read_file(out).find("[[group]]"), std::string::npos);
 }
 
+// No project at all: render and replay build the project of `fovea new` in memory.
+TEST_F(NewCommand, RenderAndReplayWithoutAProjectShowWhatNewWouldWrite) {
+    const fs::path dbc = kCan / "dbc/canboat__canboat.dbc";
+    const fs::path log = kCan / "logs/canboat__candumpSample3.txt";
+    const std::string source = " --dbc " + quoted(dbc) + " --j1939 --log " + quoted(log);
+    new_check_render("written", source, "--log " + quoted(log) + " --at 8s");
+    const fs::path json = dir_.path() / "memory.json";
+    const Result rendered = fovea("render" + source + " --at 8s --out " +
+                                  quoted(dir_.path() / "memory.png") + " --layout " + quoted(json));
+    ASSERT_EQ(rendered.exit_code, 0) << rendered.output;
+    EXPECT_EQ(fovea::testing::read_file(json),
+              fovea::testing::read_file(dir_.path() / "written.json"));
+    const Result replayed = fovea("replay" + source + " --headless --speed max");
+    EXPECT_EQ(replayed.exit_code, 0) << replayed.output;
+    EXPECT_NE(replayed.output.find("replayed 2368 frames"), std::string::npos) << replayed.output;
+    // The log may also come as the first argument, as after a PROJECT.
+    const Result positional = fovea("replay --dbc " + quoted(dbc) + " --j1939 " + quoted(log) +
+                                    " --headless --speed max");
+    EXPECT_EQ(positional.exit_code, 0) << positional.output;
+    // A PROJECT and --dbc, or neither: usage errors.
+    const Result both = fovea("render " + quoted(dir_.path() / "written.toml") + source +
+                              " --out " + quoted(dir_.path() / "x.png"));
+    EXPECT_EQ(both.exit_code, 2) << both.output;
+    EXPECT_NE(both.output.find("give a PROJECT or --dbc (a project made in memory), not both"),
+              std::string::npos)
+        << both.output;
+    const Result neither = fovea("replay --log " + quoted(log) + " --headless");
+    EXPECT_EQ(neither.exit_code, 2) << neither.output;
+    EXPECT_NE(neither.output.find("fovea replay: PROJECT is required (or --dbc"), std::string::npos)
+        << neither.output;
+    // Bad input is said as by `fovea new`.
+    const Result unmatched =
+        fovea("render --dbc " + quoted(kCan / "dbc/cantools__motohawk.dbc") + " --log " +
+              quoted(log) + " --out " + quoted(dir_.path() / "y.png"));
+    EXPECT_EQ(unmatched.exit_code, 1) << unmatched.output;
+    EXPECT_NE(unmatched.output.find("none of them a message of cantools__motohawk.dbc"),
+              std::string::npos)
+        << unmatched.output;
+    EXPECT_FALSE(fs::exists(dir_.path() / "y.png"));
+}
+
 // With a 3D model the anchors lie on its top, [x, y, z] in its coordinates.
 TEST_F(NewCommand, AModelGetsAnchorsOnItsTop) {
     const fs::path demo = fs::path(FOVEA_SOURCE_DIR) / "models/demo";

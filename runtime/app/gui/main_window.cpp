@@ -5,10 +5,12 @@
 #include <QCryptographicHash>
 #include <QDateTime>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
@@ -22,6 +24,7 @@
 #include "runtime/app/gui/alarm_feed.h"
 #include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/signal_table.h"
+#include "runtime/project_writer.h"
 
 namespace fovea::runtime::app::gui {
 
@@ -123,6 +126,12 @@ void MainWindow::set_session(runtime::SessionView& session) {
     Q_EMIT session_replaced();
 }
 
+models::Expected<std::monostate, models::Diagnostic> MainWindow::save_project_as(
+    const std::filesystem::path& file) const {
+    return runtime::save_project(session_->project(), file,
+                                 project_comments_.empty() ? nullptr : &project_comments_);
+}
+
 QDockWidget* MainWindow::add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName(title);  // stable names let saveState()/restoreState() find docks
@@ -133,6 +142,16 @@ QDockWidget* MainWindow::add_panel(const QString& title, QWidget* panel, Qt::Doc
 
 void MainWindow::build_menus() {
     auto* file = menuBar()->addMenu(tr("&File"));
+    auto* save_as = file->addAction(tr("Save project &as..."), this, [this] {
+        const QString suggested = QString::fromStdString(session_->project().file.string());
+        const QString chosen = QFileDialog::getSaveFileName(this, tr("Save project as"), suggested,
+                                                            tr("Fovea projects (*.toml)"));
+        if (chosen.isEmpty()) return;
+        if (auto saved = save_project_as(chosen.toStdString()); !saved)
+            QMessageBox::warning(this, tr("Save project as"),
+                                 QString::fromStdString(saved.error().str()));
+    });
+    save_as->setShortcut(QKeySequence::SaveAs);
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 

@@ -10,9 +10,14 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <filesystem>
 #include <functional>
+#include <variant>
 #include <vector>
 
+#include "models/diagnostic.h"
+#include "models/expected.h"
+#include "runtime/project_comments.h"
 #include "runtime/session_view.h"
 
 class QAction;
@@ -66,6 +71,14 @@ class MainWindow final : public QMainWindow {
     // Data seconds per wall second of paced sources (a simulator at 10x: 10), for the
     // latency the debug overlay shows. Defaults to the project's simulator speed.
     void set_data_speed(double speed) { session_speed_ = speed > 0 ? speed : 1.0; }
+    // File > Save project as...: the session's project written to `file` through the
+    // project writer (runtime/project_writer.h), with `comments` set here (a project
+    // that `open --dbc` built in memory explains itself as `fovea new` would).
+    models::Expected<std::monostate, models::Diagnostic> save_project_as(
+        const std::filesystem::path& file) const;
+    void set_project_comments(runtime::ProjectComments comments) {
+        project_comments_ = std::move(comments);
+    }
 
   Q_SIGNALS:
     // After set_session(): panels holding something of the old session take the new one.
@@ -91,6 +104,7 @@ class MainWindow final : public QMainWindow {
     void restore_camera(const QSettings& settings);
 
     runtime::SessionView* session_;
+    runtime::ProjectComments project_comments_;
     board::BoardView* board_ = nullptr;
     QTimer* display_timer_ = nullptr;
     SignalBrowser* signals_ = nullptr;

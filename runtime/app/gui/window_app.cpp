@@ -56,11 +56,16 @@ int open_window(const std::string& project_path, int argc, char** argv) {
         fmt::print(stderr, "{}", created.error().str());
         return kInputError;
     }
-    runtime::Session& session = **created;
+    return open_window(std::move(*created), {}, argc, argv);
+}
 
+int open_window(std::unique_ptr<runtime::Session> opened, runtime::ProjectComments comments,
+                int argc, char** argv) {
+    runtime::Session& session = *opened;
     const auto app = make_application(argc, argv);
     auto window = make_main_window(session);
     if (!window) return kInputError;
+    window->set_project_comments(std::move(comments));
     window->show();
     session.start();
     const int code = app->exec();

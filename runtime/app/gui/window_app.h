@@ -5,7 +5,13 @@
 #include <memory>
 #include <string>
 
+#include "runtime/project_comments.h"
+
 class QApplication;
+
+namespace fovea::runtime {
+class Session;
+}
 
 namespace fovea::runtime::app::gui {
 
@@ -22,5 +28,9 @@ std::unique_ptr<QApplication> make_application(int& argc, char** argv);
 
 // Loads the project, starts its session and shows the window; returns the exit code.
 int open_window(const std::string& project_path, int argc, char** argv);
+// Starts `session` (created, not started) and shows the window on it; `comments` are
+// what File > Save project as... writes with the project. Returns the exit code.
+int open_window(std::unique_ptr<runtime::Session> session, runtime::ProjectComments comments,
+                int argc, char** argv);
 
 }  // namespace fovea::runtime::app::gui

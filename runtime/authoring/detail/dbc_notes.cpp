@@ -166,9 +166,9 @@ void annotate(GeneratedProject& out, const std::vector<MessagePlan>& plans,
         if (g > 0 && plans[g].node == plans[g - 1].node) continue;
         std::size_t count = 0;
         for (std::size_t h = g; h < plans.size() && plans[h].node == plans[g].node; ++h) ++count;
-        const std::string block =
-            fmt::format("{}: {} groups",
-                        plans[g].node.empty() ? "no sending node" : "node " + plans[g].node, count);
+        const std::string block = fmt::format(
+            "{}: {} group{}", plans[g].node.empty() ? "no sending node" : "node " + plans[g].node,
+            count, count == 1 ? "" : "s");
         out.comments.set("anchor", g, g == 0 ? canvas_note(canvas) + "\n\n" + block : block);
     }
 }
