@@ -1,6 +1,7 @@
 #pragma once
 // A tidy grid of anchors for a generated board: the groups of one block (one sending
-// node on one bus, say) stay together as a near-square block of cells, blocks sit side
+// node on one bus, say) stay together as a near-square block of cells (a single block
+// takes the screen's aspect instead), blocks sit side
 // by side in shelves (rows of blocks, left to right, top to bottom, half a cell apart),
 // and the shelf width is chosen so that the whole grid has about the aspect ratio of
 // the screen it is framed on. Positions are in cell units: cell (0, 0) spans

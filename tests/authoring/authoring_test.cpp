@@ -114,6 +114,14 @@ class DbcProject : public ::testing::Test {
     fovea::testing::TempDir dir_{"authoring"};
 };
 
+TEST(BoardGrid, ASingleBlockTakesTheScreensAspect) {
+    const std::vector<std::size_t> one{23};
+    const GridLayout grid = grid_layout(one, 16.0f / 9.0f, 190.0f / 60.0f);
+    const float drawn = grid.extent.x * 190.0f / (grid.extent.y * 60.0f);
+    EXPECT_GT(drawn, 16.0f / 9.0f / 1.3f) << grid.extent.x << " x " << grid.extent.y;
+    EXPECT_LT(drawn, 16.0f / 9.0f * 1.3f) << grid.extent.x << " x " << grid.extent.y;
+}
+
 TEST_F(DbcProject, HondaCountersAndChecksumsAreDecodedButNotShown) {
     const GeneratedProject out =
         generate("opendbc__honda_civic_hatchback_ex_2017_can_generated.dbc");
