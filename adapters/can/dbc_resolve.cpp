@@ -101,7 +101,9 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
             return d->second.default_value;
         return std::nullopt;
     };
-    if (auto cycle = attribute("GenMsgCycleTime"); cycle && cycle->number && *cycle->number > 0)
+    // In ms; one beyond what int64 nanoseconds hold (292 years) is no cycle time either.
+    if (auto cycle = attribute("GenMsgCycleTime");
+        cycle && cycle->number && *cycle->number > 0 && *cycle->number < 9e12)
         m.cycle_time_ns = static_cast<std::int64_t>(*cycle->number * 1e6);
     if (auto format = attribute("VFrameFormat")) {
         m.fd = format->text.ends_with("_FD");

@@ -89,6 +89,17 @@ TEST(Dbc, UsesGenMsgCycleTimeAndVFrameFormat) {
     EXPECT_EQ(db.messages.at(1).cycle_time_ns, 100'000'000);  // the BA_DEF_DEF_ default
 }
 
+// A cycle time no int64 of nanoseconds holds (the fuzzer's 9e31 ms) is none at all.
+TEST(Dbc, ACycleTimeBeyondWhatNanosecondsHoldIsNone) {
+    models::Diagnostics d;
+    const std::string text =
+        "BO_ 100 Fast: 8 ECU\n SG_ A : 0|8@1+ (1,0) [0|0] \"\" X\n"
+        "BA_DEF_ BO_ \"GenMsgCycleTime\" FLOAT 0 1e40;\n"
+        "BA_ \"GenMsgCycleTime\" BO_ 100 9.01235e+31;\n";
+    const auto db = parse(text, d);
+    EXPECT_EQ(db.messages.at(0).cycle_time_ns, 0);
+}
+
 TEST(Dbc, J1939FromProtocolType) {
     models::Diagnostics d;
     EXPECT_TRUE(load_dbc(data_path("dbc/cantools__j1939.dbc"), d)->j1939);
