@@ -101,7 +101,9 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
             return d->second.default_value;
         return std::nullopt;
     };
-    if (auto cycle = attribute("GenMsgCycleTime"); cycle && cycle->number && *cycle->number > 0)
+    // In ms; one beyond what int64 nanoseconds hold (292 years) is no cycle time either.
+    if (auto cycle = attribute("GenMsgCycleTime");
+        cycle && cycle->number && *cycle->number > 0 && *cycle->number < 9e12)
         m.cycle_time_ns = static_cast<std::int64_t>(*cycle->number * 1e6);
     if (auto format = attribute("VFrameFormat")) {
         m.fd = format->text.ends_with("_FD");
@@ -153,9 +155,12 @@ void DbcParser::finish_message(DbcMessage& m, MessageExtra& extra, int index) {
             s.mux_ranges.clear();
         }
     }
-    for (auto& s : m.signals)
+    for (auto& s : m.signals) {
+        if (auto it = extra.signal_attributes.find(s.name); it != extra.signal_attributes.end())
+            s.attributes = std::move(it->second);
         if (auto it = extra.signal_long_names.find(s.name); it != extra.signal_long_names.end())
             s.name = it->second;
+    }
     check_layout(m);
 }
 

@@ -49,12 +49,14 @@ add_library(fovea_app STATIC
   cmd_demo.cpp
   cmd_edge.cpp
   cmd_explore.cpp
+  cmd_new.cpp
   cmd_open.cpp
   cmd_render.cpp
   cmd_replay.cpp
   cmd_run.cpp
   cmd_sim.cpp
   cmd_volume.cpp
+  dbc_options.cpp
   explore_items.cpp
   headless_run.cpp
   interrupt_watch.cpp

@@ -42,8 +42,8 @@ TEST(Cli, UsageErrorsExitTwo) {
 // Every command's help comes from its declaration: usage line, options, exit codes.
 TEST(Cli, EveryCommandHasHelpFromItsDeclaration) {
     const auto top = fovea("--help");
-    for (const std::string command :
-         {"open", "check", "run", "decode", "sim", "volume", "render", "replay", "edge"}) {
+    for (const std::string command : {"open", "new", "check", "run", "decode", "convert", "sim",
+                                      "volume", "render", "replay", "edge", "explore"}) {
         EXPECT_NE(top.output.find("\n  " + command + " "), std::string::npos)
             << command << " is listed:\n"
             << top.output;
