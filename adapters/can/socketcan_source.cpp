@@ -247,7 +247,9 @@ class SocketCanSource::Worker {
     }
 
     void link_up(std::int64_t t) {
-        up_.store(true);
+        // Frames flowing again and a link check whose timer had already expired (asio
+        // cannot cancel a handler once queued) can both find the link up: once is news.
+        if (up_.exchange(true)) return;
         retry_.cancel();
         backoff_.reset();
         tracker_.reset();  // a controller (re)starts error-active with zero counters

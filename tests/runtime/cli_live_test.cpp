@@ -6,6 +6,8 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -14,7 +16,9 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <thread>
 
 #include "tests/support/command.h"
 
@@ -57,6 +61,7 @@ class LocalPort {
     }
     ~LocalPort() { ::close(fd_); }
     int port() const { return port_; }
+    int fd() const { return fd_; }
 
   private:
     int fd_ = -1;
@@ -176,14 +181,32 @@ TEST_F(LiveCli, AGenerousTimeoutLetsTheRunFinish) {
 }
 
 TEST_F(LiveCli, CtrlCEndsALiveRunCleanly) {
-    const LocalPort refused(false);
-    // timeout(1) sends SIGINT after 1 s; --preserve-status passes on fovea's exit code.
+    // SIGINT goes once the run has started, which the test sees when fovea's Modbus client
+    // connects to the listening socket: the Ctrl-C handler is in place by then. (A fixed
+    // 1 s delay raced on a loaded machine: the signal came while fovea was still loading
+    // and killed it with 130.) --timeout keeps a run that never connects from hanging.
+    const LocalPort accepting(true);
+    const fs::path pid_file = dir_ / "fovea.pid";
+    std::thread interrupter([&] {
+        pollfd pending{accepting.fd(), POLLIN, 0};
+        if (::poll(&pending, 1, 30'000) != 1) return;  // the exit code below fails the test
+        for (int tries = 0; tries < 300; ++tries) {    // the shell writes "PID\n" at once
+            std::stringstream pid;
+            pid << std::ifstream(pid_file).rdbuf();
+            if (pid.str().ends_with('\n')) {
+                ::kill(std::stoi(pid.str()), SIGINT);
+                return;
+            }
+            std::this_thread::sleep_for(10ms);
+        }
+    });
     const auto start = Clock::now();
-    const auto r = fovea::testing::run_command("timeout --preserve-status -s INT 1s " +
-                                               std::string(FOVEA_BIN) + " run --headless " +
-                                               plc_project(refused.port()));
+    const auto r = fovea::testing::run_command(
+        "sh -c '" + std::string(FOVEA_BIN) + " run --headless --timeout 60s " +
+        plc_project(accepting.port()) + " & echo $! > " + pid_file.string() + "; wait $!'");
+    interrupter.join();
     EXPECT_EQ(r.exit_code, 0) << "interrupted, not killed: " << r.output;
-    EXPECT_LT(Clock::now() - start, 1s + 10s) << r.output;
+    EXPECT_LT(Clock::now() - start, 30s) << r.output;
     EXPECT_NE(r.output.find("fovea: source 'plc': "), std::string::npos)
         << "the summary is printed: " << r.output;
 }
