@@ -3,10 +3,7 @@
 // socat making a pty pair, mbpoll as an independent client. Each process is killed (and
 // reaped) when its handle goes away.
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -21,8 +18,7 @@
 #include <vector>
 
 #include "tests/support/files.h"
-
-extern char** environ;
+#include "tests/support/process.h"
 
 namespace fovea::testing {
 
@@ -31,37 +27,6 @@ inline std::filesystem::path scratch_dir() {
     static const TempDir dir("modbus");
     return dir.path();
 }
-
-class Process {
-  public:
-    // Runs `argv` with stdout and stderr appended to `log`.
-    Process(std::vector<std::string> argv, const std::filesystem::path& log) {
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND,
-                                         0644);
-        posix_spawn_file_actions_adddup2(&actions, 1, 2);
-        std::vector<char*> args;
-        for (auto& a : argv) args.push_back(a.data());
-        args.push_back(nullptr);
-        if (posix_spawnp(&pid_, args[0], &actions, nullptr, args.data(), environ) != 0) pid_ = -1;
-        posix_spawn_file_actions_destroy(&actions);
-    }
-    ~Process() { kill(); }
-    Process(const Process&) = delete;
-    Process& operator=(const Process&) = delete;
-
-    bool running() const { return pid_ > 0; }
-    void kill() {
-        if (pid_ <= 0) return;
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
-        pid_ = -1;
-    }
-
-  private:
-    pid_t pid_ = -1;
-};
 
 inline bool wait_for_file(const std::filesystem::path& p,
                           std::chrono::seconds limit = std::chrono::seconds(20)) {

@@ -4,13 +4,10 @@
 // rooms), mosquitto_pub and python3. Each process is ended by its own pid when its
 // handle goes away.
 
-#include <fcntl.h>
 #include <netinet/in.h>
 #include <pwd.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -21,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "tests/support/process.h"
 
 namespace fovea::testing {
 
@@ -35,75 +32,6 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline void write_text(const std::filesystem::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary) << text;
 }
-
-class Process {
-  public:
-    // Runs `argv` with stdout and stderr appended to `log`.
-    Process(std::vector<std::string> argv, const std::filesystem::path& log) : log_(log) {
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND,
-                                         0644);
-        posix_spawn_file_actions_adddup2(&actions, 1, 2);
-        std::vector<char*> args;
-        for (auto& a : argv) args.push_back(a.data());
-        args.push_back(nullptr);
-        if (posix_spawnp(&pid_, args[0], &actions, nullptr, args.data(), environ) != 0) pid_ = -1;
-        posix_spawn_file_actions_destroy(&actions);
-    }
-    ~Process() { kill(SIGKILL); }
-    Process(const Process&) = delete;
-    Process& operator=(const Process&) = delete;
-
-    pid_t pid() const { return pid_; }
-    // Sends `sig` and reaps the process; its exit code (-1: ended by a signal).
-    int kill(int sig) {
-        if (pid_ <= 0) return exit_code_;
-        ::kill(pid_, sig);
-        return wait();
-    }
-    int wait() {
-        if (pid_ <= 0) return exit_code_;
-        int status = 0;
-        ::waitpid(pid_, &status, 0);
-        pid_ = -1;
-        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        return exit_code_;
-    }
-    // Waits at most `limit` for the process to end; false when it still runs.
-    bool wait_for(std::chrono::milliseconds limit) {
-        const auto give_up = std::chrono::steady_clock::now() + limit;
-        while (std::chrono::steady_clock::now() < give_up) {
-            int status = 0;
-            const pid_t r = ::waitpid(pid_, &status, WNOHANG);
-            if (r == pid_) {
-                pid_ = -1;
-                exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-                return true;
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        }
-        return false;
-    }
-    int exit_code() const { return exit_code_; }
-    std::string output() const { return slurp(log_); }
-    // Waits until the output holds `text`; false after `limit`.
-    bool wait_output(const std::string& text,
-                     std::chrono::milliseconds limit = std::chrono::seconds(30)) const {
-        const auto give_up = std::chrono::steady_clock::now() + limit;
-        while (output().find(text) == std::string::npos) {
-            if (std::chrono::steady_clock::now() > give_up) return false;
-            std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        }
-        return true;
-    }
-
-  private:
-    std::filesystem::path log_;
-    pid_t pid_ = -1;
-    int exit_code_ = -1;
-};
 
 // A port nothing listens on now (the kernel's pick).
 inline int free_port() {
