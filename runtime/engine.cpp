@@ -10,6 +10,12 @@ namespace fovea::runtime {
 using models::Sample;
 using models::SignalId;
 
+namespace {
+// How much of a jump in data time is ticked through (advance_to): an hour of ticks is
+// well under a second of work, and no check the engine or its rules run waits longer.
+constexpr std::int64_t kMaxTickedGapNs = 3'600'000'000'000;
+}  // namespace
+
 Engine::Engine(const models::SignalRegistry& registry, const EngineConfig& config)
     : registry_(registry),
       config_(config),
@@ -105,12 +111,18 @@ void Engine::advance_to(std::int64_t t_ns) {
     }
     if (t_ns <= data_time_) return;
     // Run the checks at every tick boundary passed, so a late batch gives the same
-    // result as samples that trickled in one by one.
+    // result as samples that trickled in one by one. A jump longer than kMaxTickedGapNs
+    // (a source stamping samples years before the wall clock, a log paused for days) is
+    // ticked through for that long and then checked once at its end, where whatever fell
+    // due later is reported: ticking it all through took minutes to years.
+    const std::int64_t ticked_until = data_time_ + kMaxTickedGapNs;
     while (next_tick_ <= t_ns) {
         data_time_ = next_tick_;
         check_staleness(next_tick_);
         for (auto* o : observers_) o->on_time(next_tick_);
         next_tick_ += config_.tick_ns;
+        if (next_tick_ > ticked_until && next_tick_ <= t_ns)
+            next_tick_ = t_ns / config_.tick_ns * config_.tick_ns;  // the last boundary <= t_ns
     }
     data_time_ = t_ns;
 }

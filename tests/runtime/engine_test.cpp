@@ -88,6 +88,41 @@ TEST(Engine, StaleIsStampedWhenTheUpdateWasDueAndClearsOnTheNextSample) {
         1);
 }
 
+// A source stamping its samples years before the wall clock (a Sparkplug edge replaying
+// 2023 data into a live control room) once made the engine tick through every 10 ms of
+// the three years. An hour is ticked through; the rest is one check at the jump's end.
+TEST(Engine, AJumpOfYearsInDataTimeTicksAnHourAndThenOnceAtItsEnd) {
+    auto registry = two_signals();
+    Engine engine(registry, EngineConfig{});
+    struct Ticks : EngineObserver {
+        std::int64_t count = 0, last = 0;
+        std::vector<std::string> stale;
+        void on_samples(std::span<const Sample>) override {}
+        void on_staleness(SignalId id, std::int64_t t, bool is_stale) override {
+            if (is_stale) stale.push_back(fmt::format("{} @{}", id, t));
+        }
+        void on_time(std::int64_t t) override { ++count, last = t; }
+    } ticks;
+    engine.add_observer(ticks);
+    const std::vector<Sample> one = {{0, 1.0, 0, Quality::good()}, {0, 2.0, 1, Quality::good()}};
+    engine.sink().offer(one);
+    engine.step(kDataDriven);
+    constexpr std::int64_t kThreeYears = 3LL * 365 * 24 * 3600 * 1'000'000'000;
+    const std::int64_t wall_now = kThreeYears + 5 * kMs;
+    engine.step(wall_now);
+    EXPECT_EQ(engine.data_time(), wall_now);
+    const std::int64_t hour_of_ticks = 3600'000 / 10;
+    EXPECT_GE(ticks.count, hour_of_ticks);
+    EXPECT_LE(ticks.count, hour_of_ticks + 3) << "the rest of the jump is one check";
+    EXPECT_EQ(ticks.last, wall_now) << "the engine still reports the time it reached";
+    // Both signals went stale within the hour, stamped when their update was due.
+    EXPECT_EQ(ticks.stale, (std::vector<std::string>{"0 @30000000", "1 @300000000"}));
+    // And it keeps ticking normally afterwards.
+    const std::int64_t before = ticks.count;
+    engine.step(wall_now + 100 * kMs);
+    EXPECT_EQ(ticks.count - before, 11);
+}
+
 TEST(Engine, ModelHoldsEveryAcceptedSampleInOrder) {
     auto registry = two_signals();
     Engine engine(registry, EngineConfig{});
