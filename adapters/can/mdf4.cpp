@@ -306,6 +306,15 @@ bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& po
             return false;
         }
         const auto& group = c.group->groups[static_cast<std::size_t>(g)];
+        // Records of no bytes without a record ID never move the stream on (found by
+        // mdf4_fuzz: a record size of 0 made the reader loop forever).
+        if (group.kind != GroupKind::VariableLength && id_size + group.record_size == 0) {
+            stopped(c, at,
+                    fmt::format("the channel group '{}' has records of 0 bytes and no record "
+                                "ID: the rest of its data group cannot be read",
+                                group.name));
+            return false;
+        }
         if (group.kind == GroupKind::VariableLength) {
             std::uint8_t length[4];
             if (const std::size_t got = stream.read(length, 4); got < 4)

@@ -280,6 +280,17 @@ TEST(BinaryLogs, ACutMdf4ReadsUpToTheCutAndSaysWhere) {
     EXPECT_EQ(d.level, models::Diagnostic::Level::Error) << d.str();
 }
 
+// Found by mdf4_fuzz: one byte (a channel group's record size, 9 -> 0 at offset 5616)
+// made the reader loop forever on records that take no bytes.
+TEST(BinaryLogs, AnMdf4GroupOfZeroByteRecordsIsAnErrorNotAHang) {
+    std::string bytes = read_file(data_path("logs/csselectronics__00000005-60FEB5A8.MF4"));
+    ASSERT_EQ(bytes[5616], 9);
+    bytes[5616] = 0;
+    const Read r = read_bytes(bytes, LogFormat::Mdf4);
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("has records of 0 bytes and no record ID"), std::string::npos) << said;
+}
+
 TEST(BinaryLogs, GarbageAndMislabelledFilesAreLocatedErrors) {
     // BLF signature, then garbage.
     std::string garbage = "LOGG";
