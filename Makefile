@@ -31,7 +31,7 @@ BENCH_DEPS := libopencv-dev libvtk9-dev xvfb python3-can python3-pymodbus
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all build configure deps bench-deps demo test bench install clean format
+.PHONY: all build configure deps bench-deps demo test bench fuzz install clean format
 
 all: build
 
@@ -73,6 +73,15 @@ bench: bench-deps configure
 	@mkdir -p $(BUILD)/bench && rm -f $(BUILD)/bench/results.tsv
 	cd $(BUILD) && ctest -L bench --output-on-failure -j 1 --timeout 1800 > bench/ctest.log || (cat bench/ctest.log; exit 1)
 	@echo; column -t -s '	' $(BUILD)/bench/results.tsv
+
+# Every libFuzzer harness (tests/fuzz/targets.tsv) for at least FUZZ_RUNS executions,
+# at most FUZZ_SECONDS each; results in build/fuzz/results.tsv. Separate from `make test`,
+# which runs the same harnesses briefly.
+FUZZ_RUNS    ?= 1000000
+FUZZ_SECONDS ?= 600
+fuzz: deps
+	FUZZ_RUNS=$(FUZZ_RUNS) FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run_fuzz.sh full $(BUILD)/fuzz $(BUILD)/fuzz/results.tsv; \
+	  status=$$?; column -t -s '	' $(BUILD)/fuzz/results.tsv; exit $$status
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -75,3 +75,9 @@ add_subdirectory(explore)
 add_subdirectory(app)
 add_subdirectory(board)
 add_subdirectory(authoring)
+
+# Every parser of untrusted input under libFuzzer (clang, a separate build in the build
+# folder, tests/fuzz): a fixed number of executions per harness with a fixed seed, so the
+# run repeats; `make fuzz` runs them for at least 1 M executions each.
+add_test(NAME fuzz_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh quick ${PROJECT_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz_quick PROPERTIES LABELS fuzz TIMEOUT 900)

@@ -115,7 +115,11 @@ models::Quality value_quality(const PointConfig& p, double raw) {
     using models::Quality;
     using models::QualityReason;
     if (!std::isfinite(raw)) return Quality::bad(QualityReason::SensorFailure);
-    if (!p.labels.empty() && !label_of(p, static_cast<std::int64_t>(raw)))
+    // A raw value no table entry can name (a fraction, or a UInt64 beyond int64) is out of
+    // range too; it must not reach the conversion, which is undefined for it.
+    constexpr double kInt64End = 9223372036854775808.0;  // 2^63
+    const bool nameable = raw == std::trunc(raw) && raw >= -kInt64End && raw < kInt64End;
+    if (!p.labels.empty() && (!nameable || !label_of(p, static_cast<std::int64_t>(raw))))
         return Quality::uncertain(QualityReason::EngineeringUnitsExceeded);
     return Quality::good();
 }

@@ -183,6 +183,11 @@ Expected<LoadedVolume, Diagnostic> parse_nifti(std::span<const std::uint8_t> byt
     if (!(vox_offset_f >= static_cast<float>(kHeaderSize)))
         return fail(detail::str("byte 108 (vox_offset): ", vox_offset_f,
                                 " is before the end of the 348-byte header"));
+    // Checked as a float first: a corrupt offset beyond any file (even inf) must not reach
+    // the conversion, which is undefined for values a size_t cannot hold.
+    if (!(vox_offset_f <= static_cast<float>(bytes.size())))
+        return fail(detail::str("byte 108 (vox_offset): ", vox_offset_f,
+                                " is beyond the end of the file (", bytes.size(), " bytes)"));
     const auto vox_offset = static_cast<std::size_t>(vox_offset_f);
     const std::size_t need = vox_offset + v.size() * voxel_bytes(*type);
     if (bytes.size() < need)

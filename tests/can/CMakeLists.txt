@@ -39,10 +39,6 @@ set_tests_properties(can_vm_tests PROPERTIES LABELS vm TIMEOUT 900)
 # The recorder against candump's own way of logging (make bench).
 fovea_add_bench(recorder_bench SOURCES recorder_bench.cpp LIBS fovea::adapters)
 
-# ---- can-a: libFuzzer (clang, a separate build in the build folder) for a few seconds
-# per harness: the DBC parser, the candump reader, the ASC reader.
-add_test(NAME can_fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_BINARY_DIR}/can_fuzz 5)
-set_tests_properties(can_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
 fovea_add_bench(can_bench SOURCES can_bench.cpp LIBS fovea::adapters)
 # `fovea decode`, `fovea sim`, `fovea check FILE.dbc` through the executable.
 fovea_add_test(can_cli_tests SOURCES cli_can_test.cpp)

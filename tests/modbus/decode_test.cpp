@@ -88,6 +88,15 @@ TEST(ModbusDecode, EnumValuesOutsideTheirTableAreUncertain) {
     EXPECT_EQ(value_quality(p, 7),
               models::Quality::uncertain(models::QualityReason::EngineeringUnitsExceeded));
     EXPECT_EQ(label_of(p, 7), nullptr);
+
+    // A UInt64 register beyond int64 and a fraction cannot be in the table (found by
+    // modbus_fuzz: the first one's conversion to int64 was undefined).
+    p.type = DataType::UInt64;
+    const double beyond = decode_raw(p, Words{0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF});
+    EXPECT_EQ(value_quality(p, beyond),
+              models::Quality::uncertain(models::QualityReason::EngineeringUnitsExceeded));
+    EXPECT_EQ(value_quality(p, 0.5),
+              models::Quality::uncertain(models::QualityReason::EngineeringUnitsExceeded));
 }
 
 TEST(ModbusDecode, NonFiniteFloatsAreSensorFailures) {

@@ -14,8 +14,3 @@ fovea_add_test(sparkplug_broker_tests
 target_compile_definitions(sparkplug_broker_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOVEA_BIN="$<TARGET_FILE:fovea>")
 add_dependencies(sparkplug_broker_tests fovea)
-
-# libFuzzer (clang, a separate build in the build folder) for a few seconds: payloads
-# into the control room's group state.
-add_test(NAME sparkplug_fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_BINARY_DIR}/sparkplug_fuzz 5)
-set_tests_properties(sparkplug_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -228,6 +229,20 @@ TEST(VolumeLoaderErrors, NamesTheLineFieldOrByte) {
     EXPECT_NE(e.error().str().find("byte 70 (datatype): unsupported NIfTI datatype 128"),
               std::string::npos)
         << e.error().str();
+    // A vox_offset no size_t holds (found by nifti_fuzz: the conversion was undefined).
+    patched = nii;
+    const float huge = 1.78599e31f;
+    std::uint32_t bits;
+    std::memcpy(&bits, &huge, sizeof bits);
+    for (int b = 0; b < 4; ++b) patched[108 + b] = static_cast<std::uint8_t>(bits >> (24 - 8 * b));
+    write(dir / "far.nii", "", patched);
+    e = load_volume(dir / "far.nii");
+    ASSERT_FALSE(e.has_value());
+    EXPECT_NE(
+        e.error().str().find("byte 108 (vox_offset): 1.78599e+31 is beyond the end of the file"),
+        std::string::npos)
+        << e.error().str();
+
     nii.resize(5000);
     write(dir / "cut.nii", "", nii);
     e = load_volume(dir / "cut.nii");

@@ -1,5 +1,5 @@
 // libFuzzer harness of the trc reader (see log_fuzz.h for what it checks).
-#include "tests/can/fuzz/log_fuzz.h"
+#include "log_fuzz.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     return fuzz_log_reader(data, size, fovea::adapters::can::LogFormat::Trc);
