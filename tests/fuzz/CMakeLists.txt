@@ -1,5 +1,5 @@
 # libFuzzer harnesses, one per parser of untrusted input: the DBC parser, the candump, ASC,
-# TRC, BLF and MDF4 log readers, Sparkplug B payloads, the OBJ model reader, the NIfTI,
+# TRC, BLF and MDF4 log readers, Sparkplug B payloads, project files, the OBJ model reader, the NIfTI,
 # NRRD, MetaImage and legacy VTK volume readers, and the Modbus register map and decoding.
 # A project of its own, built with clang (-fsanitize=fuzzer,address,undefined) by
 # run_fuzz.sh; the main build never needs clang. targets.tsv lists the harnesses.
@@ -74,3 +74,22 @@ foreach(name obj nifti nrrd metaimage vtk)
 endforeach()
 fuzz_harness(modbus fuzz_modbus)
 fuzz_harness(sparkplug fuzz_sparkplug)
+
+# The project file: toml++ parses it, and Fovea's own checks (sections, keys, values,
+# names, register maps, alarms, brushes) and the writer run on what it gives.
+find_package(tomlplusplus REQUIRED)
+fuzz_library(fuzz_project
+  runtime/project_alarms.cpp runtime/project_brushes.cpp runtime/project_buses.cpp
+  runtime/project_devices.cpp runtime/project_doi.cpp runtime/project_groups.cpp
+  runtime/project_loader.cpp runtime/project_record.cpp runtime/project_scene.cpp
+  runtime/project_sdof.cpp runtime/project_signals.cpp runtime/project_volume.cpp
+  runtime/project_writer.cpp runtime/project_writer_board.cpp runtime/project_writer_devices.cpp
+  runtime/detail/toml_reader.cpp runtime/detail/toml_writer.cpp runtime/duration.cpp
+  runtime/alarms/names.cpp adapters/sparkplug/topic.cpp adapters/sparkplug/mqtt_client.cpp
+  instruments/explore/brush.cpp models/scene/camera.cpp)
+# mqtt_client.cpp holds the broker URL parser; libmosquitto is linked, never started.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MOSQUITTO REQUIRED IMPORTED_TARGET libmosquitto)
+target_link_libraries(fuzz_project PUBLIC fuzz_models fuzz_modbus tomlplusplus::tomlplusplus
+  PkgConfig::MOSQUITTO)
+fuzz_harness(project fuzz_project)

@@ -1,0 +1,52 @@
+// libFuzzer harness for project files: any text is either refused with diagnostics or
+// loaded; a loaded project must come back equal through the project writer (the loader
+// checks that itself under FOVEA_CHECK_WRITER=1 and says "the project writer ..." when
+// it does not), and every diagnostic names the file. The project's folder holds a small
+// DBC, model and register map, so references to them lead on into their checks.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include <unistd.h>
+
+#include "runtime/project.h"
+
+namespace {
+
+const std::filesystem::path& project_file() {
+    static const std::filesystem::path file = [] {
+        setenv("FOVEA_CHECK_WRITER", "1", 1);
+        const auto dir = std::filesystem::temp_directory_path() /
+                         ("fovea-project-fuzz-" + std::to_string(getpid()));
+        std::filesystem::create_directories(dir);
+        std::ofstream(dir / "a.dbc")
+            << "VERSION \"\"\nBU_: ECU\n"
+               "BO_ 256 Engine: 8 ECU\n"
+               " SG_ Speed : 0|16@1+ (0.1,0) [0|6553.5] \"rpm\" Vector__XXX\n"
+               " SG_ Hot : 16|1@1+ (1,0) [0|1] \"\" Vector__XXX\n";
+        std::ofstream(dir / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        return dir / "project.toml";
+    }();
+    return file;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const auto& file = project_file();
+    std::ofstream(file, std::ios::binary | std::ios::trunc)
+        .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+    const auto project = fovea::runtime::load_project(file);
+    if (project) return 0;
+    for (const auto& d : project.error().items()) {
+        if (d.file != file.string() && d.file.find(".dbc") == std::string::npos &&
+            d.file.find(".obj") == std::string::npos)
+            std::abort();
+        if (d.message.find("the project writer") != std::string::npos) std::abort();
+    }
+    return 0;
+}
