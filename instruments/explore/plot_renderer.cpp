@@ -13,7 +13,10 @@ namespace fovea::instruments::explore {
 
 namespace {
 
-constexpr int kColumnsPerUnit = 16;     // columns of one strip drawn by one pool unit
+constexpr int kColumnsPerUnit = 16;  // columns of one strip drawn by one pool unit
+// The preview bins items by rows this many pixels high: a strip's bins, and so the lines
+// drawn in each of its columns, are then at most (rows / 8)^2 whatever the item count.
+constexpr int kPreviewRowsPerBin = 8;
 constexpr double kMinReference = 32.0;  // lines: the least density drawn at full tone
 
 // What a strip's pixels depend on: when all of it is the same, the cached pixels are.
@@ -114,10 +117,13 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
         r.doi.size() == table.size() ? r.doi : std::span<const float>{};
     const int rows = std::min(g.rows, static_cast<int>(detail::kNoRow));
     const std::size_t n = table.size();
+    const bool preview = r.quality == Quality::Preview;
+    const int bin_rows = preview ? std::max(1, rows / kPreviewRowsPerBin) : rows;
+    const double row_scale = static_cast<double>(rows) / bin_rows;
 
     // The preview draws every stride-th item with the weight of the items it stands for.
     std::size_t stride = 1;
-    if (r.quality == Quality::Preview && r.preview_items > 0 && n > r.preview_items)
+    if (preview && r.preview_items > 0 && n > r.preview_items)
         stride = (n + r.preview_items - 1) / r.preview_items;
     const float weight = static_cast<float>(stride);
     // Tone references: a pixel crossed by four times the average line count per row is
@@ -160,7 +166,8 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
     for (std::size_t k : redraw) wanted[k] = wanted[k + 1] = 1;
     models::parallel_for(r.axes.size(), r.threads, [&](std::size_t a, int) {
         if (!wanted[a]) return;
-        detail::item_rows(table.column(r.axes[a].column), maps[a], rows, stride, s.axis_rows[a]);
+        detail::item_rows(table.column(r.axes[a].column), maps[a], bin_rows, stride,
+                          s.axis_rows[a]);
     });
 
     // Bin each strip's segments (a strip per unit), then draw their column blocks.
@@ -170,9 +177,9 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
     s.lines.resize(strip_count);
     models::parallel_for(redraw.size(), workers, [&](std::size_t u, int worker) {
         const std::size_t k = redraw[u];
-        detail::bin_strip(s.axis_rows[k], s.axis_rows[k + 1], doi, stride, weight, rows,
-                          g.axis_x[k + 1] - g.axis_x[k], s.bins[static_cast<std::size_t>(worker)],
-                          s.lines[k]);
+        detail::bin_strip(s.axis_rows[k], s.axis_rows[k + 1], doi, stride, weight, bin_rows,
+                          row_scale, g.axis_x[k + 1] - g.axis_x[k],
+                          s.bins[static_cast<std::size_t>(worker)], s.lines[k]);
     });
     struct Unit {
         std::size_t strip;
@@ -185,7 +192,7 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
         for (int c0 = c.x0; c0 < c.x0 + c.width; c0 += kColumnsPerUnit)
             units.push_back({k, c0, std::min(c.x0 + c.width, c0 + kColumnsPerUnit)});
     }
-    const bool antialiased = r.quality == Quality::Full;
+    const bool antialiased = !preview;
     models::parallel_for(units.size(), workers, [&](std::size_t u, int worker) {
         const Unit& unit = units[u];
         CachedStrip& c = s.strips[unit.strip];
@@ -205,9 +212,15 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
                         static_cast<std::size_t>(c.width) * 4);
     draw_axis_lines(g, r.style, out);
     if (r.histogram_bins > 0) {
+        // At pixel rows: the preview's coarse bin rows would leave some bars without a row.
+        std::vector<std::uint16_t> pixel_rows;
         for (std::size_t a = 0; a < r.axes.size(); ++a) {
+            if (bin_rows != rows)
+                detail::item_rows(table.column(r.axes[a].column), maps[a], rows, stride,
+                                  pixel_rows);
             detail::Histogram h;
-            detail::histogram(s.axis_rows[a], doi, stride, weight, rows, r.histogram_bins, h);
+            detail::histogram(bin_rows != rows ? pixel_rows : s.axis_rows[a], doi, stride, weight,
+                              rows, r.histogram_bins, h);
             draw_histogram(h, g, a, r.style, out);
         }
     }

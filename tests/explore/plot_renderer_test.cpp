@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -193,6 +194,15 @@ TEST(PlotRenderer, PreviewSubsamplesWithTheSameDensity) {
     EXPECT_EQ(renderer.stats().items_drawn, 20'000u);
     EXPECT_NEAR(mean_level(preview), mean_level(full), 2.0);
     EXPECT_NE(preview.rgba, full.rgba);
+    // The preview bins by rows 8 pixels high: at most (rows / 8)^2 lines per strip and
+    // buffer (context here), whatever the items.
+    const PlotGeometry g = plot_geometry(r.width, r.height, r.axes.size(), r.margins);
+    const std::size_t bins = static_cast<std::size_t>(g.rows / 8) * (g.rows / 8);
+    EXPECT_LE(renderer.stats().lines, 2 * bins);
+    std::filesystem::create_directories(FOVEA_EXPLORE_OUT);
+    to_qimage(full).save(QString::fromStdString(std::string(FOVEA_EXPLORE_OUT) + "/full.png"));
+    to_qimage(preview).save(
+        QString::fromStdString(std::string(FOVEA_EXPLORE_OUT) + "/preview.png"));
 }
 
 TEST(PlotRenderer, HistogramsShowWhereItemsAre) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace fovea::instruments::explore::detail {
 
@@ -25,7 +26,7 @@ void item_rows(std::span<const double> values, const AxisMap& map, int rows, std
 
 void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_t> right,
                std::span<const float> doi, std::size_t stride, float weight, int rows,
-               double width_px, BinScratch& scratch, StripLines& out) {
+               double row_scale, double width_px, BinScratch& scratch, StripLines& out) {
     const std::size_t cells = static_cast<std::size_t>(rows) * static_cast<std::size_t>(rows);
     if (scratch.context.size() < cells) {
         scratch.context.assign(cells, 0.0f);
@@ -50,11 +51,14 @@ void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_
     out.context.clear();
     out.focus.clear();
     const float inv_width = static_cast<float>(1.0 / std::max(1.0, width_px));
-    auto line = [inv_width](int a, int b, float w) {
-        const float dy = static_cast<float>(b - a);
-        const float slope = std::abs(dy) * inv_width;  // rows per column
-        const float h = 1.0f + slope;
-        return Line{static_cast<float>(a) + 0.5f, dy, 0.5f * h,
+    const float scale = static_cast<float>(row_scale);
+    // A band `scale` rows high (a 1-pixel line at scale 1) covers scale + |slope| rows of a
+    // column with the ink of a line of that slope spread evenly over them.
+    auto line = [inv_width, scale](int a, int b, float w) {
+        const float dy = static_cast<float>(b - a) * scale;
+        const float slope = std::abs(dy) * inv_width;  // pixel rows per column
+        const float h = scale + slope;
+        return Line{(static_cast<float>(a) + 0.5f) * scale, dy, 0.5f * h,
                     w * std::sqrt(1.0f + slope * slope) / h};
     };
     for (int a = 0; a < rows; ++a) {
@@ -105,18 +109,23 @@ void draw_columns(const StripLines& lines, int rows, double x_left, double x_rig
     float* ctx = column;
     float* foc = column + rows + 2;
     const double span = std::max(1e-9, x_right - x_left);
-    for (int c = c0; c < c1; ++c) {
+    // Without antialiasing (the preview) every other column is computed and shown twice:
+    // a line moves less than a row between two columns unless it is steep.
+    const int step = antialiased ? 1 : 2;
+    for (int c = c0; c < c1; c += step) {
         std::fill(column, column + 2 * (rows + 2), 0.0f);
-        const float t = static_cast<float>((c + 0.5 - x_left) / span);
+        const float t = static_cast<float>((c + 0.5 * step - x_left) / span);
         for (const Line& l : lines.context) add_span(ctx, rows, l.y0 + l.dy * t, l, antialiased);
         for (const Line& l : lines.focus) add_span(foc, rows, l.y0 + l.dy * t, l, antialiased);
         float sc = 0.0f, sf = 0.0f;
         std::uint8_t* px = block + static_cast<std::size_t>(c - block_x0) * 4;
         const std::size_t row_bytes = static_cast<std::size_t>(block_width) * 4;
+        const bool twice = step == 2 && c + 1 < c1;
         for (int r = 0; r < rows; ++r, px += row_bytes) {
             sc += ctx[r];
             sf += foc[r];
             shade.shade(sc, sf, px);
+            if (twice) std::memcpy(px + 4, px, 4);
         }
     }
 }

@@ -38,16 +38,19 @@ struct BinScratch {
     std::vector<float> context, focus;
 };
 
-// Bins drawn item k (doi index k * stride) by its rows on the left and right axis, each
-// with weight `weight` (the items it stands for), then lists the non-empty bins as
-// lines for a strip `width_px` wide. `doi` empty: everything is context.
+// Bins drawn item k (doi index k * stride) by its rows on the left and right axis (of
+// `bin_rows`), each with weight `weight` (the items it stands for), then lists the
+// non-empty bins as lines for a strip `width_px` wide, in pixel rows: a bin row is
+// `row_scale` pixel rows high, and a bin's line is a band that high (1 at full quality).
+// `doi` empty: everything is context.
 void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_t> right,
-               std::span<const float> doi, std::size_t stride, float weight, int rows,
-               double width_px, BinScratch& scratch, StripLines& out);
+               std::span<const float> doi, std::size_t stride, float weight, int bin_rows,
+               double row_scale, double width_px, BinScratch& scratch, StripLines& out);
 
 // Shades columns [c0, c1) of a strip whose axes stand at x_left and x_right into
-// `block` (rows x block_width RGBA, column 0 = pixel column block_x0). `column` is
-// scratch of 2 * (rows + 2) floats.
+// `block` (rows x block_width RGBA, column 0 = pixel column block_x0); without
+// antialiasing, columns in pairs (one computed, shown twice). `column` is scratch of
+// 2 * (rows + 2) floats.
 void draw_columns(const StripLines& lines, int rows, double x_left, double x_right, int c0, int c1,
                   bool antialiased, const DensityShade& shade, float* column, std::uint8_t* block,
                   int block_x0, int block_width);
