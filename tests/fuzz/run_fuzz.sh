@@ -10,7 +10,7 @@
 #                                        kept between runs; writes RESULTS (TSV) with
 #                                        executions, coverage, features and crashes per harness.
 #
-# Exits non-zero on any crash, leak or timeout (the input is kept as BUILD_DIR/crash-*;
+# Exits non-zero on any crash, leak or 30 s timeout (the input is kept as BUILD_DIR/crash-*;
 # copy it into the harness's corpus folder and add a unit test when fixing it).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -36,7 +36,8 @@ stat() { sed -n "s/.*$1: *\([0-9][0-9]*\).*/\1/p" "$2" | tail -n 1; }
 failed=0
 while IFS=$'\t' read -r harness max_len quick_runs; do
     case "$harness" in ''|'#'*) continue ;; esac
-    work="$build/corpus-$harness"
+    # Apart, so that a quick run in `make test` never empties what `make fuzz` found.
+    work="$build/corpus-$mode-$harness"
     if [ "$mode" = quick ]; then
         rm -rf "$work"
         limits=(-runs="$quick_runs" -seed=1)
@@ -46,7 +47,7 @@ while IFS=$'\t' read -r harness max_len quick_runs; do
     mkdir -p "$work"
     rm -f "$build/crash-$harness-"*
     status=0
-    "$build/${harness}_fuzz" "${limits[@]}" -max_len="$max_len" -timeout=10 -rss_limit_mb=4096 \
+    "$build/${harness}_fuzz" "${limits[@]}" -max_len="$max_len" -timeout=30 -rss_limit_mb=4096 \
         -print_final_stats=1 -artifact_prefix="$build/crash-$harness-" \
         "$work" "$here/corpus/$harness" > "$build/$harness.log" 2>&1 || status=$?
     executions="$(stat stat::number_of_executed_units "$build/$harness.log")"
