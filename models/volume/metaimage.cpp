@@ -143,11 +143,9 @@ Expected<LoadedVolume, Diagnostic> parse_metaimage(std::span<const std::uint8_t>
     } else {
         if (data_file == "LIST" || data_file.find('%') != std::string::npos)
             return fail(data_line, "multi-file data (LIST or a file pattern) is not supported");
-        const std::filesystem::path p = std::filesystem::path(data_file).is_absolute()
-                                            ? std::filesystem::path(data_file)
-                                            : dir / data_file;
+        std::filesystem::path p;
         std::string why;
-        if (!detail::read_file(p, detached, why))
+        if (!detail::read_detached(dir, data_file, p, detached, why))
             return fail(data_line, detail::str("ElementDataFile \"", p.string(), "\": ", why));
         payload = detached;
         data_name = p.string();

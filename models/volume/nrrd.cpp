@@ -226,11 +226,9 @@ Expected<LoadedVolume, Diagnostic> parse_nrrd(std::span<const std::uint8_t> byte
             return fail(
                 data_file_line,
                 "multi-file data (\"data file: LIST\" or a format string) is not supported");
-        const std::filesystem::path p = std::filesystem::path(h.data_file).is_absolute()
-                                            ? std::filesystem::path(h.data_file)
-                                            : dir / h.data_file;
+        std::filesystem::path p;
         std::string why;
-        if (!detail::read_file(p, detached, why))
+        if (!detail::read_detached(dir, h.data_file, p, detached, why))
             return fail(data_file_line, detail::str("data file \"", p.string(), "\": ", why));
         payload = detached;
         data_name = p.string();

@@ -274,6 +274,44 @@ TEST(VolumeLoaderErrors, NamesTheLineFieldOrByte) {
         << e.error().str();
 }
 
+// A volume from elsewhere names only files in its own folder (issue #24 item 4): an
+// absolute data file, one reached through "..", or through a symbolic link that leads
+// out, is refused before anything is read.
+TEST(VolumeLoaderErrors, DetachedDataStaysInTheHeadersFolder) {
+    const fovea::testing::TempDir dir("volume_test");
+    std::filesystem::create_directories(dir / "scan");
+    write(dir / "outside.raw", "", std::vector<std::uint8_t>(64, 7));
+    std::filesystem::create_symlink(dir / "outside.raw", dir / "scan" / "link.raw");
+    const std::string common = "type: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n";
+    for (const std::string& data :
+         std::vector<std::string>{"../outside.raw", (dir / "outside.raw").string(), "link.raw"}) {
+        write(dir / "scan" / "a.nhdr", "NRRD0004\n" + common + "data file: " + data + "\n", {});
+        auto e = load_volume(dir / "scan" / "a.nhdr");
+        ASSERT_FALSE(e.has_value()) << data;
+        EXPECT_EQ(e.error().line, 6) << data;
+        EXPECT_NE(e.error().str().find("a header names only files in its own folder"),
+                  std::string::npos)
+            << e.error().str();
+        write(
+            dir / "scan" / "a.mhd",
+            "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nElementDataFile = " + data + "\n",
+            {});
+        e = load_volume(dir / "scan" / "a.mhd");
+        ASSERT_FALSE(e.has_value()) << data;
+        EXPECT_EQ(e.error().line, 4) << data;
+        EXPECT_NE(e.error().str().find("a header names only files in its own folder"),
+                  std::string::npos)
+            << e.error().str();
+    }
+    // Beside the header, or below it, is fine.
+    std::filesystem::create_directories(dir / "scan" / "data");
+    write(dir / "scan" / "data" / "in.raw", "", std::vector<std::uint8_t>(64, 7));
+    write(dir / "scan" / "b.nhdr", "NRRD0004\n" + common + "data file: data/in.raw\n", {});
+    const auto ok = load_volume(dir / "scan" / "b.nhdr");
+    ASSERT_TRUE(ok.has_value()) << ok.error().str();
+    EXPECT_EQ(ok->volume.at(1, 2, 3), 7.0f);
+}
+
 TEST(LabelJson, ErrorsGiveLineAndColumn) {
     auto t = parse_label_json("{\n  \"I\": [0, 1],\n  \"labels\": [\"a\" \"b\"]\n}", "t.json");
     ASSERT_FALSE(t.has_value());
@@ -299,7 +337,8 @@ TEST(EnginePhantom, HasItsFourLabelledParts) {
     EXPECT_EQ(ph.labels.at(22, 38, 19), static_cast<float>(kBlock));
     EXPECT_EQ(ph.intensity.at(22, 38, 19), 200.0f);
     EXPECT_EQ(ph.intensity.range().first, 0.0f);
-    EXPECT_GT(ph.intensity.range().second, 200.0f);  // the manifold (240) is anti-aliased at 64^3
+    EXPECT_GT(ph.intensity.range().second,
+              200.0f);  // the manifold (240) is anti-aliased at 64^3
     EXPECT_LE(ph.intensity.range().second, 240.0f);
     // Deterministic: the same size gives the same voxels, whatever the thread count.
     EXPECT_EQ(make_engine_phantom(64, 1).intensity.voxels, ph.intensity.voxels);

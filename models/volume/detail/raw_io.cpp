@@ -1,5 +1,6 @@
 #include "models/volume/detail/raw_io.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 
@@ -23,6 +24,27 @@ bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out
         return false;
     }
     return true;
+}
+
+bool read_detached(const std::filesystem::path& dir, const std::string& name,
+                   std::filesystem::path& file, std::vector<std::uint8_t>& out, std::string& why) {
+    namespace fs = std::filesystem;
+    file = fs::path(name);
+    if (file.is_absolute()) {
+        why = "an absolute path; a header names only files in its own folder";
+        return false;
+    }
+    file = dir / file;
+    std::error_code ec;
+    const fs::path base = fs::weakly_canonical(dir.empty() ? fs::path(".") : dir, ec);
+    const fs::path target = fs::weakly_canonical(file, ec);
+    const auto [end, ignored] =
+        std::mismatch(base.begin(), base.end(), target.begin(), target.end());
+    if (ec || end != base.end()) {
+        why = "outside the header's folder; a header names only files in its own folder";
+        return false;
+    }
+    return read_file(file, out, why);
 }
 
 bool is_gzip(std::span<const std::uint8_t> bytes) {

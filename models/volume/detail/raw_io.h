@@ -15,6 +15,13 @@ namespace fovea::models::volume::detail {
 
 // The whole file; false with `why` set when it cannot be read.
 bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out, std::string& why);
+// A data file a header names (NRRD "data file", MetaImage ElementDataFile): `name` read
+// from the header's folder `dir`, and only from there or below. A volume from elsewhere
+// must not make Fovea read files its user never named, so an absolute name, or one that
+// leads out of `dir` (through "..", or a symbolic link), is refused with `why`. `file` is
+// set to the path tried, for messages.
+bool read_detached(const std::filesystem::path& dir, const std::string& name,
+                   std::filesystem::path& file, std::vector<std::uint8_t>& out, std::string& why);
 bool is_gzip(std::span<const std::uint8_t> bytes);
 // Inflates gzip (all members) or zlib data; false with `why` on corrupt or truncated input.
 bool inflate_all(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out,
