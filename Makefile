@@ -14,7 +14,7 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
         libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev \
         qemu-system-x86 linux-image-amd64 busybox-static can-utils kmod cpio \
         python3-can python3-pymodbus python3-serial-asyncio mbpoll socat \
-        fonts-dejavu-core clang-format libcli11-dev \
+        fonts-dejavu-core clang-format libcli11-dev chromium \
         libmosquitto-dev libprotobuf-dev protobuf-compiler nlohmann-json3-dev \
         mosquitto mosquitto-clients python3-paho-mqtt python3-protobuf openssl iproute2
 # libpng-dev: PNG files of the volume renderer (instruments/volume/png.h).
@@ -25,6 +25,7 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
 # python3-paho-mqtt, python3-protobuf, openssl: its test peers (a broker on loopback,
 # independent clients, a self-made CA).
 # iproute2: `ss`, which the security tests ask for listening sockets.
+# chromium: the replay report test loads the HTML in headless Chromium.
 # fonts-dejavu-core: the instruments' one font (DejaVu Sans), so golden images match.
 # Peers that only `make bench` compares against.
 # xvfb: VTK's render window needs an X server even off screen (the volume bench starts one).

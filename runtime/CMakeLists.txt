@@ -42,6 +42,9 @@ add_library(fovea_engine STATIC
   project_writer.cpp
   project_writer_board.cpp
   project_writer_devices.cpp
+  report/detail/svg.cpp
+  report/html_report.cpp
+  report/report_collector.cpp
   detail/toml_reader.cpp
   detail/toml_writer.cpp
   session.cpp

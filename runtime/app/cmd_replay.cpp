@@ -40,6 +40,7 @@ struct ReplayOptions {
     std::optional<double> speed;  // 0: as fast as possible
     std::int64_t timeout_ns = 0;
     std::string alarms, expect_alarms, samples;
+    std::string report;  // --report report.html
 };
 
 int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> opened,
@@ -60,6 +61,10 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
         print_error("fovea replay", outputs.error());
         return kInputError;
     }
+    if (auto attached = outputs->attach_report(session, o.report); !attached) {
+        print_error("fovea replay", attached.error());
+        return kInputError;
+    }
 
     const RunOutcome outcome =
         run_session(session, {.timeout_ns = o.timeout_ns, .interruptible = true});
@@ -67,6 +72,7 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
     fmt::print(stderr, "{}", replay_summary(replay, ok));
     print_alarm_summary(session);
     if (!outputs->finish("fovea replay")) ok = false;
+    if (!outputs->write_report(session, replay_counts(replay, logs), "fovea replay")) ok = false;
     if (outcome.end == RunEnd::TimedOut) {
         print_timed_out("fovea replay", outcome, o.timeout_ns);
         ok = false;
@@ -85,8 +91,8 @@ int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
     if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
     const auto sorted = sort_logs(logs, o.buses);
     if (!sorted) return usage_error(command, sorted.error().message);
-    const bool headless =
-        o.headless || !o.alarms.empty() || !o.expect_alarms.empty() || !o.samples.empty();
+    const bool headless = o.headless || !o.alarms.empty() || !o.expect_alarms.empty() ||
+                          !o.samples.empty() || !o.report.empty();
     if (!headless && !gui::display_available()) {
         fmt::print(stderr, "fovea replay: no display (set DISPLAY or use --headless)\n");
         return kUsageError;
@@ -161,15 +167,23 @@ Command declare_replay(CLI::App& fovea, char** argv) {
         ->type_name("expected.csv");
     command->add_option("--samples", o->samples, "write every replayed sample as CSV")
         ->type_name("out.csv");
+    command
+        ->add_option("--report", o->report,
+                     "write a batch report: one self-contained HTML file with the alarm "
+                     "timeline, the alarm KPIs, the most frequent, chattering and standing "
+                     "alarms, each activation's trace, data quality per signal and what the "
+                     "logs held that was not data")
+        ->type_name("report.html");
     command->footer(
-        "Without --headless (and without --alarms, --expect-alarms or --samples) the replay "
-        "opens in the window, with a timeline to play, pause, seek, change speed and jump from "
-        "alarm to alarm.\n\n"
+        "Without --headless (and without --alarms, --expect-alarms, --samples or --report) the "
+        "replay opens in the window, with a timeline to play, pause, seek, change speed and jump "
+        "from alarm to alarm.\n\n"
         "examples: fovea replay PROJECT --log drive.log --speed 10\n"
         "          fovea replay PROJECT --log drive.log --headless --speed max --alarms "
         "alarms.csv\n"
         "          fovea replay PROJECT --log drive.log --speed max --expect-alarms "
         "alarms.csv\n"
+        "          fovea replay PROJECT --log drive.log --speed max --report report.html\n"
         "          fovea replay --dbc car.dbc --log drive.log\n\n"
         "With --dbc instead of a PROJECT the replay runs the project `fovea new` would write "
         "for the DBCs and logs, made in memory (File > Save project as... keeps it).\n\n" +

@@ -137,6 +137,23 @@ models::Expected<Replay, models::Diagnostics> make_replay(
     return replay;
 }
 
+report::SourceCounts replay_counts(const Replay& replay, const ReplayLogs& logs) {
+    report::SourceCounts c;
+    for (const auto* list : {&logs.can_logs, &logs.sample_logs})
+        for (const auto& l : *list) c.logs.push_back(l.string());
+    c.out_of_order = replay.session->engine().stats().out_of_order;
+    if (replay.samples) {
+        const auto st = replay.samples->status();
+        c.frames = st.frames, c.samples = st.samples, c.malformed = st.errors;
+    } else {
+        const auto status = replay.can->status();
+        const auto st = replay.can->stats();
+        c.frames = status.frames, c.samples = status.samples, c.malformed = status.errors;
+        c.unknown_frames = st.unknown_frames, c.unmapped_frames = st.unmapped_frames;
+    }
+    return c;
+}
+
 std::string replay_summary(const Replay& replay, bool& clean) {
     const auto stats = replay.session->engine().stats();
     if (replay.samples) {

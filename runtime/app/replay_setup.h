@@ -12,6 +12,7 @@
 #include "models/diagnostic.h"
 #include "models/expected.h"
 #include "runtime/project.h"
+#include "runtime/report/html_report.h"
 #include "runtime/session.h"
 
 namespace fovea::adapters::can {
@@ -60,6 +61,9 @@ models::Expected<Replay, models::Diagnostics> make_replay(
 models::Expected<Replay, models::Diagnostics> make_replay(
     std::unique_ptr<runtime::Session> session_from_logs, const ReplayLogs& logs,
     std::shared_ptr<adapters::replay::ReplayPacer> pacer);
+
+// After the replay: what the source read, for the report (html_report.h).
+report::SourceCounts replay_counts(const Replay& replay, const ReplayLogs& logs);
 
 // After the replay: the source's counts as one line ("replayed ..."), and whether it
 // read every line cleanly.

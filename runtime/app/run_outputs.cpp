@@ -48,4 +48,42 @@ bool RunOutputs::finish(std::string_view command) {
     return ok;
 }
 
+models::Expected<void, models::Diagnostic> RunOutputs::attach_report(runtime::Session& session,
+                                                                     const std::string& path) {
+    if (path.empty()) return {};
+    report_file.reset(std::fopen(path.c_str(), "wb"));
+    if (!report_file)
+        return models::unexpected(models::Diagnostic{
+            .message = fmt::format("cannot write '{}': {}", path, std::strerror(errno))});
+    report =
+        std::make_unique<report::ReportCollector>(session.registry(), session.alarms().rules());
+    session.engine().add_observer(*report);
+    session.alarms().add_listener(*report);
+    return {};
+}
+
+bool RunOutputs::write_report(runtime::Session& session, report::SourceCounts source,
+                              std::string_view command) {
+    if (!report) return true;
+    // The engine thread has stopped: the alarm engine's state is ours to read.
+    auto& alarms = session.alarms();
+    alarms.publish();
+    const report::ReportData data = report->data();
+    report::ReportInput in{.project = session.project().name,
+                           .data = &data,
+                           .rules = &alarms.rules(),
+                           .registry = &session.registry(),
+                           .settings = session.project().alarm_settings,
+                           .kpis = alarms.snapshot()->kpis,
+                           .source = std::move(source)};
+    for (std::uint32_t r = 0; r < alarms.rules().size(); ++r)
+        in.annunciations.push_back(alarms.kpis().annunciations(r));
+    const std::string html = report::html_report(in);
+    const bool ok = std::fwrite(html.data(), 1, html.size(), report_file.get()) == html.size() &&
+                    std::fflush(report_file.get()) == 0;
+    if (!ok)
+        fmt::print(stderr, "{}: writing the report failed: {}\n", command, std::strerror(errno));
+    return ok;
+}
+
 }  // namespace fovea::runtime::app

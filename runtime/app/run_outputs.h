@@ -11,6 +11,8 @@
 #include "models/diagnostic.h"
 #include "models/expected.h"
 #include "runtime/app/alarm_cli.h"
+#include "runtime/report/html_report.h"
+#include "runtime/report/report_collector.h"
 #include "runtime/sample_log_observer.h"
 #include "runtime/session.h"
 
@@ -37,6 +39,17 @@ struct RunOutputs {
     // Writes the rest. False, after saying what failed (messages start with `command`),
     // when a write failed.
     bool finish(std::string_view command);
+
+    // --report (html_report.h): the collector, attached before the start; the file is
+    // opened at once, so a path that cannot be written fails before the replay.
+    std::unique_ptr<report::ReportCollector> report;
+    std::unique_ptr<std::FILE, FileCloser> report_file;
+    models::Expected<void, models::Diagnostic> attach_report(runtime::Session& session,
+                                                             const std::string& path);
+    // After the session stopped: writes the report (nothing without --report). False,
+    // after saying so, when the write failed.
+    bool write_report(runtime::Session& session, report::SourceCounts source,
+                      std::string_view command);
 };
 
 }  // namespace fovea::runtime::app

@@ -19,3 +19,8 @@ add_dependencies(cli_tests fovea)
 
 # can-b: [record] and SocketCAN buses in a session.
 target_sources(runtime_tests PRIVATE project_record_test.cpp)
+
+# fovea replay --report: the collector, and the HTML in Debian's headless Chromium.
+fovea_add_test(report_tests SOURCES report_test.cpp LIBS fovea::engine)
+target_compile_definitions(report_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(report_tests fovea)
