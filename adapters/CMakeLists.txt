@@ -8,6 +8,8 @@ add_library(fovea_adapters STATIC
   can/blf_writer.cpp
   can/candump.cpp
   can/log_format.cpp
+  can/log_index.cpp
+  can/log_index_file.cpp
   can/log_reader.cpp
   can/log_writer.cpp
   can/mdf4.cpp

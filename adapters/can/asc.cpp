@@ -203,6 +203,16 @@ AscReader::Parsed AscReader::parse_line(std::string_view line, CanFrame& f) {
     return Parsed::Skip;  // "Start of measurement", "CAN 1 Status:...", system variables
 }
 
+std::optional<ResumePoint> AscReader::resume_point() const {
+    if (relative_) return std::nullopt;  // the time of a line adds up those before it
+    return line_resume_point(*lines_);
+}
+
+models::Expected<void> AscReader::resume_at(ResumePoint point) {
+    return resume_lines(*lines_, point,
+                        [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });
+}
+
 std::size_t AscReader::read(std::span<CanFrame> out, std::span<std::uint64_t> lines) {
     return read_lines(*lines_, out, lines,
                       [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });

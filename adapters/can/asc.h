@@ -31,6 +31,8 @@ class AscReader final : public LogReader {
     AscReader(std::unique_ptr<detail::LineReader> lines, std::string file);
     std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> lines = {}) override;
     std::error_code io_error() const override { return lines_->io_error(); }
+    std::optional<ResumePoint> resume_point() const override;
+    models::Expected<void> resume_at(ResumePoint point) override;
     std::optional<std::int64_t> measurement_start_ns() const override { return 0; }
 
   private:

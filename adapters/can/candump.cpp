@@ -213,6 +213,15 @@ CandumpReader::Parsed CandumpReader::parse_line(std::string_view line, CanFrame&
     return parse_default_form(c, frame, f);
 }
 
+std::optional<ResumePoint> CandumpReader::resume_point() const {
+    return line_resume_point(*lines_);
+}
+
+models::Expected<void> CandumpReader::resume_at(ResumePoint point) {
+    return resume_lines(*lines_, point,
+                        [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });
+}
+
 std::size_t CandumpReader::read(std::span<CanFrame> out, std::span<std::uint64_t> lines) {
     return read_lines(*lines_, out, lines,
                       [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });

@@ -32,6 +32,8 @@ class CandumpReader final : public LogReader {
     CandumpReader(std::unique_ptr<detail::LineReader> lines, std::string file);
     std::size_t read(std::span<CanFrame> out, std::span<std::uint64_t> lines = {}) override;
     std::error_code io_error() const override { return lines_->io_error(); }
+    std::optional<ResumePoint> resume_point() const override;
+    models::Expected<void> resume_at(ResumePoint point) override;
 
   private:
     Parsed parse_line(std::string_view line, CanFrame& f);

@@ -9,6 +9,7 @@
 #include "adapters/can/blf.h"
 #include "adapters/can/candump.h"
 #include "adapters/can/detail/byte_source.h"
+#include "adapters/can/detail/line_reader.h"
 #include "adapters/can/mdf4.h"
 #include "adapters/can/trc.h"
 
@@ -36,6 +37,23 @@ void LogReader::warning_at(std::uint64_t offset, std::string_view message) {
     if (diagnostics_.items().size() < kMaxDiagnostics)
         diagnostics_.warning_at_offset(file_, static_cast<std::int64_t>(offset),
                                        std::string(message));
+}
+
+models::Expected<void> LogReader::resume_at(ResumePoint point) {
+    if (point == ResumePoint{} && stats_.records == 0) return {};  // the start: every format
+    return models::unexpected(cannot_resume("the reader cannot continue at a byte offset"));
+}
+
+std::optional<ResumePoint> LogReader::line_resume_point(const detail::LineReader& lines) {
+    const auto offset = lines.consumed();
+    if (!offset) return std::nullopt;
+    return ResumePoint{*offset, lines.line_number()};
+}
+
+models::Diagnostic LogReader::cannot_resume(std::string why) const {
+    return models::Diagnostic{
+        models::Diagnostic::Level::Error, file_, 0, 0,
+        "cannot resume this " + std::string(log_format_name(format_)) + " log: " + std::move(why)};
 }
 
 int LogReader::bus_index(std::string_view name) {

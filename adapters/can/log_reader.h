@@ -52,6 +52,15 @@ struct LogStats {
     std::uint64_t bytes = 0;      // bytes read from the file
 };
 
+// Where a reader can continue reading a file it has read before (adapters/can/log_index.h
+// keeps these): the byte offset of the next unread record and, for text formats, the
+// number of lines before it (so that messages after a resume name the right line).
+struct ResumePoint {
+    std::uint64_t offset = 0;
+    std::uint64_t line = 0;
+    bool operator==(const ResumePoint&) const = default;
+};
+
 class LogReader {
   public:
     virtual ~LogReader() = default;
@@ -67,6 +76,19 @@ class LogReader {
     // the header of a BLF or MDF4, 0 for ASC and TRC (their times count from it);
     // nullopt for candump, whose lines carry the capture time.
     virtual std::optional<std::int64_t> measurement_start_ns() const { return std::nullopt; }
+    // Where reading continues now, when this reader can later resume there (resume_at()):
+    // candump, TRC and ASC with absolute timestamps, between lines. nullopt for BLF and
+    // MDF4 (their readers keep decompression and data group state that a byte offset
+    // does not restore), for ASC with relative timestamps (a time is the sum of all the
+    // lines before) and inside an over-long line.
+    virtual std::optional<ResumePoint> resume_point() const { return std::nullopt; }
+    // On a reader that has read nothing yet: continues at `point`, which resume_point()
+    // gave while reading the same file. The header (the lines up to the first frame) is
+    // read first, so that its settings (ASC number base, TRC version and columns) are
+    // what they are when the file is read straight through. Bus indices then follow the
+    // order in which the buses appear from `point` on (bus_names() names them). Errors:
+    // a format that cannot resume, a file that cannot seek (standard input).
+    virtual models::Expected<void> resume_at(ResumePoint point);
     const LogStats& stats() const { return stats_; }
     // The located problems: the first kMaxDiagnostics of them (stats().malformed counts all).
     const models::Diagnostics& diagnostics() const { return diagnostics_; }
@@ -88,6 +110,13 @@ class LogReader {
     template <class ParseLine>
     std::size_t read_lines(detail::LineReader& lines, std::span<CanFrame> out,
                            std::span<std::uint64_t> numbers, ParseLine parse_line);
+    // The resume_at() of every line-based format (detail/read_lines.h).
+    template <class ParseLine>
+    models::Expected<void> resume_lines(detail::LineReader& lines, ResumePoint point,
+                                        ParseLine parse_line);
+    // A text reader's resume_point(): where `lines` continues.
+    static std::optional<ResumePoint> line_resume_point(const detail::LineReader& lines);
+    models::Diagnostic cannot_resume(std::string why) const;
 
     void malformed(std::uint64_t line, int column, std::string_view message);
     void warning(std::uint64_t line, int column, std::string_view message);

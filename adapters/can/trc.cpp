@@ -262,6 +262,15 @@ TrcReader::Parsed TrcReader::parse_line(std::string_view line, CanFrame& f) {
     return parse_v1(c, f);
 }
 
+std::optional<ResumePoint> TrcReader::resume_point() const {
+    return line_resume_point(*lines_);
+}
+
+models::Expected<void> TrcReader::resume_at(ResumePoint point) {
+    return resume_lines(*lines_, point,
+                        [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });
+}
+
 std::size_t TrcReader::read(std::span<CanFrame> out, std::span<std::uint64_t> lines) {
     return read_lines(*lines_, out, lines,
                       [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });

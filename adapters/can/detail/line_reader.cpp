@@ -7,7 +7,8 @@
 namespace fovea::adapters::can::detail {
 
 LineReader::LineReader(std::string_view memory)
-    : begin_(memory.data()),
+    : memory_(memory),
+      begin_(memory.data()),
       end_(memory.data() + memory.size()),
       eof_(true),
       bytes_(memory.size()) {}
@@ -37,6 +38,26 @@ bool LineReader::refill() {
         eof_ = true;
         return false;
     }
+}
+
+std::optional<std::uint64_t> LineReader::consumed() const {
+    if (skipping_rest_) return std::nullopt;
+    return bytes_ - static_cast<std::uint64_t>(end_ - begin_);
+}
+
+bool LineReader::seek(std::uint64_t offset, std::uint64_t lines_before) {
+    if (fd_ < 0) {
+        if (offset > memory_.size()) return false;
+        begin_ = memory_.data() + offset;
+    } else {
+        if (::lseek(fd_, static_cast<off_t>(offset), SEEK_SET) < 0) return false;
+        begin_ = end_ = buffer_.data();
+        bytes_ = offset;
+        eof_ = false;
+    }
+    truncated_ = skipping_rest_ = false;
+    line_number_ = lines_before;
+    return true;
 }
 
 std::string_view LineReader::head() {

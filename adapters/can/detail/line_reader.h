@@ -5,6 +5,7 @@
 // Thread contract: one thread at a time.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -32,6 +33,13 @@ class LineReader {
     std::string_view head();
     std::uint64_t line_number() const { return line_number_; }
     std::uint64_t bytes() const { return bytes_; }
+    // The byte offset of the first line next() has not returned yet (where reading can
+    // resume); nullopt inside the skipped tail of an over-long line.
+    std::optional<std::uint64_t> consumed() const;
+    // Continues at byte `offset` (the start of a line, as consumed() gave it) with
+    // `lines_before` lines counted before it. False when the descriptor cannot seek (a
+    // pipe) or `offset` lies beyond the end of the memory buffer.
+    bool seek(std::uint64_t offset, std::uint64_t lines_before);
     // Set when reading the descriptor failed (the lines before the failure were read).
     std::error_code io_error() const { return io_error_; }
 
@@ -42,6 +50,7 @@ class LineReader {
     bool refill();
 
     int fd_ = -1;
+    std::string_view memory_;  // the whole buffer when reading memory
     std::vector<char> buffer_;
     const char* begin_ = nullptr;  // unread part of the current block
     const char* end_ = nullptr;

@@ -4,6 +4,7 @@
 // readers' sources only.
 
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "adapters/can/detail/line_reader.h"
@@ -40,6 +41,24 @@ std::size_t LogReader::read_lines(detail::LineReader& lines, std::span<CanFrame>
     stats_.frames += n;
     stats_.bytes = lines.bytes();
     return n;
+}
+
+template <class ParseLine>
+models::Expected<void> LogReader::resume_lines(detail::LineReader& lines, ResumePoint point,
+                                               ParseLine parse_line) {
+    if (stats_.records != 0) return models::unexpected(cannot_resume("the reader has read lines"));
+    if (point.offset == 0) return {};  // the start: nothing to skip
+    // The header's settings, from the lines up to (and with) the first frame, which a
+    // point after it reads again: its frame and counts are dropped.
+    CanFrame first;
+    (void)read_lines(lines, std::span(&first, 1), {}, parse_line);
+    if (stats_.frames != 0 && !resume_point())
+        return models::unexpected(cannot_resume("its frames' times depend on the lines before"));
+    stats_ = {};
+    if (!lines.seek(point.offset, point.line))
+        return models::unexpected(
+            cannot_resume("cannot move to byte " + std::to_string(point.offset)));
+    return {};
 }
 
 }  // namespace fovea::adapters::can

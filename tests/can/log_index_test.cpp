@@ -1,0 +1,269 @@
+// The log index: built over real files of every indexed format, a reader resumed at any
+// entry gives exactly the frames a straight read gives from there, a seek never misses a
+// frame at or after its target, and the kept index is reused, rebuilt when stale or
+// damaged, and kept in the cache when the log's folder cannot take it.
+
+#include "adapters/can/log_index.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "adapters/can/log_index_file.h"
+#include "adapters/can/log_reader.h"
+#include "adapters/can/log_writer.h"
+#include "tests/can/test_util.h"
+#include "tests/support/files.h"
+
+namespace fovea::adapters::can {
+namespace {
+
+using test::data_path;
+using test::read_all;
+
+constexpr std::int64_t kStart = 1'700'000'000'000'000'000;
+
+// `count` frames 1 ms apart on two buses, with random IDs and payloads.
+std::vector<CanFrame> drive(std::size_t count) {
+    std::mt19937 rng(7);
+    std::vector<CanFrame> frames(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        CanFrame& f = frames[i];
+        f.t_ns = kStart + static_cast<std::int64_t>(i) * 1'000'000;
+        f.id = rng() % 0x7FF;
+        f.len = static_cast<std::uint8_t>(1 + rng() % 8);
+        for (std::size_t b = 0; b < f.len; ++b) f.data[b] = static_cast<std::uint8_t>(rng());
+        f.bus = static_cast<std::uint16_t>(i % 3 == 0);
+    }
+    return frames;
+}
+
+std::filesystem::path write_log(const std::filesystem::path& file, LogFormat format,
+                                const std::vector<CanFrame>& frames) {
+    auto writer = create_log_writer(file, format, kStart);
+    EXPECT_TRUE(writer.has_value()) << (writer ? "" : writer.error().str());
+    for (const CanFrame& f : frames) EXPECT_TRUE((*writer)->write(f, f.bus ? "can1" : "can0"));
+    EXPECT_TRUE((*writer)->finish());
+    return file;
+}
+
+// A TRC 2.1 log (PEAK's layout, as pythoncan__test_CanMessage_V2_1.trc has it).
+std::filesystem::path write_trc(const std::filesystem::path& file,
+                                const std::vector<CanFrame>& frames) {
+    std::ofstream out(file);
+    out << ";$FILEVERSION=2.1\n;$STARTTIME=44548.6028595139\n;$COLUMNS=N,O,T,B,I,d,R,L,D\n;\n";
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const CanFrame& f = frames[i];
+        out << fmt::format("{:>7} {:>13.3f} DT {} {:>9X} Rx - {:<2}  ", i + 1,
+                           static_cast<double>(f.t_ns - kStart) / 1e6, f.bus + 1, f.id, f.len);
+        for (std::size_t b = 0; b < f.len; ++b) out << fmt::format(" {:02X}", f.data[b]);
+        out << '\n';
+    }
+    return file;
+}
+
+std::vector<CanFrame> all_frames(const std::filesystem::path& log) {
+    auto reader = open_log(log);
+    EXPECT_TRUE(reader.has_value());
+    return reader ? read_all(**reader) : std::vector<CanFrame>{};
+}
+
+// The frames from entry `e` on, as a reader resumed there reads them; bus indices are
+// mapped back to names so that they compare with the straight read's.
+std::string frames_from(const std::filesystem::path& log, const LogIndex& index,
+                        std::int64_t t_ns) {
+    auto reader = open_log_at(log, index, t_ns);
+    EXPECT_TRUE(reader.has_value()) << (reader ? "" : reader.error().str());
+    if (!reader) return {};
+    std::vector<CanFrame> frames = read_all(**reader);
+    std::erase_if(frames, [&](const CanFrame& f) { return f.t_ns < t_ns; });
+    return test::frames_csv(**reader, frames);
+}
+
+std::string straight_from(const std::filesystem::path& log, std::int64_t t_ns) {
+    auto reader = open_log(log);
+    std::vector<CanFrame> frames = read_all(**reader);
+    std::erase_if(frames, [&](const CanFrame& f) { return f.t_ns < t_ns; });
+    return test::frames_csv(**reader, frames);
+}
+
+void expect_seeks_match(const std::filesystem::path& log, std::size_t frame_count) {
+    auto index = build_log_index(log);
+    ASSERT_TRUE(index.has_value()) << index.error().str();
+    EXPECT_EQ(index->frames, frame_count);
+    // One entry per kFramesPerEntry frames, the first at the start.
+    EXPECT_EQ(index->entries.size(), (frame_count + kFramesPerEntry - 1) / kFramesPerEntry);
+    ASSERT_FALSE(index->entries.empty());
+    EXPECT_EQ(index->entries.front().at.offset, 0u);
+    const std::vector<CanFrame> frames = all_frames(log);
+    // Each entry's time is that of frame k * kFramesPerEntry.
+    for (std::size_t k = 0; k < index->entries.size(); ++k)
+        EXPECT_EQ(index->entries[k].t_ns, frames[k * kFramesPerEntry].t_ns) << k;
+    // Seeks at, just after and between entries, and before the first frame.
+    std::vector<std::int64_t> targets = {index->first_t_ns - 1, index->last_t_ns};
+    for (const LogIndexEntry& e : index->entries)
+        targets.insert(targets.end(), {e.t_ns, e.t_ns + 1, e.t_ns + 1'234'567'890});
+    for (const std::int64_t t : targets) {
+        SCOPED_TRACE(fmt::format("seek to {}", t));
+        EXPECT_EQ(frames_from(log, *index, t), straight_from(log, t));
+    }
+}
+
+TEST(LogIndex, CandumpAscAndTrcResumeAtEveryEntryWithTheFramesOfAStraightRead) {
+    fovea::testing::TempDir dir("log_index");
+    const std::vector<CanFrame> frames = drive(3 * kFramesPerEntry + 100);
+    for (const auto& [name, format] :
+         {std::pair{"drive.log", LogFormat::Candump}, std::pair{"drive.asc", LogFormat::Asc}}) {
+        SCOPED_TRACE(name);
+        expect_seeks_match(write_log(dir / name, format, frames), frames.size());
+    }
+    SCOPED_TRACE("drive.trc");
+    expect_seeks_match(write_trc(dir / "drive.trc", frames), frames.size());
+}
+
+TEST(LogIndex, RealLogsOfEveryFormatIndexTheirFramesAndSeekInThem) {
+    for (const char* name :
+         {"canboat__candumpSample3.txt", "pythoncan__logfile.asc",
+          "mdf4converters__multiple_CAN.trc", "pythoncan__test_CanMessage_V1_1.trc",
+          "pythoncan__issue_1905.blf", "csselectronics__00000001-63BEF5CD.MF4"}) {
+        SCOPED_TRACE(name);
+        const std::string log = data_path(std::string("logs/") + name);
+        auto index = build_log_index(log);
+        ASSERT_TRUE(index.has_value()) << index.error().str();
+        const std::vector<CanFrame> frames = all_frames(log);
+        EXPECT_EQ(index->frames, frames.size());
+        ASSERT_FALSE(index->entries.empty());
+        const std::int64_t middle = frames[frames.size() / 2].t_ns;
+        EXPECT_EQ(frames_from(log, *index, middle), straight_from(log, middle));
+    }
+}
+
+TEST(LogIndex, BlfAndRelativeAscLogsHaveOnlyTheStartAsEntry) {
+    fovea::testing::TempDir dir("log_index");
+    const std::vector<CanFrame> frames = drive(2 * kFramesPerEntry + 1);
+    auto blf = build_log_index(write_log(dir / "drive.blf", LogFormat::Blf, frames));
+    ASSERT_TRUE(blf.has_value());
+    EXPECT_EQ(blf->frames, frames.size());
+    EXPECT_EQ(blf->entries.size(), 1u);
+    // An ASC log with relative timestamps: each time adds to the one before.
+    {
+        std::ofstream out(dir / "relative.asc");
+        out << "date Sam Sep 30 15:06:13.191 2017\nbase hex  timestamps relative\n";
+        for (std::size_t i = 0; i < frames.size(); ++i) out << "0.001000 1 100 Rx d 1 0" << '\n';
+    }
+    auto relative = build_log_index(dir / "relative.asc");
+    ASSERT_TRUE(relative.has_value());
+    EXPECT_EQ(relative->frames, frames.size());
+    EXPECT_EQ(relative->entries.size(), 1u);
+    auto reader = open_log(dir / "relative.asc");
+    EXPECT_FALSE((*reader)->resume_at({100, 2}).has_value());
+}
+
+TEST(LogIndex, ASeekInALogOutOfOrderStillFindsEveryFrameAtOrAfterItsTarget) {
+    fovea::testing::TempDir dir("log_index");
+    std::vector<CanFrame> frames = drive(3 * kFramesPerEntry);
+    // The first frame of the second batch comes late: no entry may start there.
+    std::swap(frames[kFramesPerEntry - 1].t_ns, frames[kFramesPerEntry + 10].t_ns);
+    const auto log = write_log(dir / "shuffled.log", LogFormat::Candump, frames);
+    auto index = build_log_index(log);
+    ASSERT_TRUE(index.has_value());
+    EXPECT_EQ(index->entries.size(), 2u);  // the start and the third batch
+    for (const std::int64_t t :
+         {frames[kFramesPerEntry + 5].t_ns, frames[2 * kFramesPerEntry].t_ns})
+        EXPECT_EQ(frames_from(log, *index, t), straight_from(log, t));
+}
+
+TEST(LogIndexFile, WrittenAndReadBackIsTheSameIndex) {
+    fovea::testing::TempDir dir("log_index");
+    const auto log = write_log(dir / "drive.log", LogFormat::Candump, drive(kFramesPerEntry * 2));
+    auto index = build_log_index(log);
+    ASSERT_TRUE(index.has_value());
+    const std::string text = format_log_index(*index);
+    auto back = parse_log_index(text, "drive.log.fovea-index");
+    ASSERT_TRUE(back.has_value()) << back.error().str();
+    EXPECT_EQ(*back, *index);
+}
+
+TEST(LogIndexFile, DamageAnywhereIsFoundAndLocated) {
+    LogIndex index;
+    index.log = {1000, 5};
+    index.frames = 9000;
+    index.entries = {{10, {0, 0}}, {20, {400, 4096}}, {30, {800, 8192}}};
+    const std::string text = format_log_index(index);
+    // A changed digit (the checksum finds it), a cut, a line too many, a foreign file.
+    std::string digit = text;
+    digit[digit.find("400")] = '5';
+    auto changed = parse_log_index(digit, "x.fovea-index");
+    ASSERT_FALSE(changed.has_value());
+    EXPECT_EQ(changed.error().str(), "x.fovea-index:8:1: error: the checksum does not match");
+    EXPECT_FALSE(parse_log_index(text.substr(0, text.size() - 10), "x").has_value());
+    EXPECT_FALSE(parse_log_index(text + "entry 1 2 3\n", "x").has_value());
+    auto foreign = parse_log_index("# candump\n", "x.fovea-index");
+    ASSERT_FALSE(foreign.has_value());
+    EXPECT_EQ(foreign.error().str(), "x.fovea-index:1:1: error: not a Fovea log index (version 1)");
+    // Entries that cannot belong to the log, with a checksum that matches them.
+    LogIndex beyond = index;
+    beyond.entries.back().at.offset = 2000;
+    EXPECT_FALSE(parse_log_index(format_log_index(beyond), "x").has_value());
+}
+
+TEST(LogIndexFile, KeptBesideTheLogReusedWhileItIsUnchangedAndRebuiltWhenItChanges) {
+    fovea::testing::TempDir dir("log_index");
+    const auto log = write_log(dir / "drive.log", LogFormat::Candump, drive(kFramesPerEntry + 1));
+    auto first = load_or_build_index(log);
+    ASSERT_TRUE(first.has_value()) << first.error().str();
+    EXPECT_EQ(first->origin, KeptIndex::Origin::Built);
+    EXPECT_EQ(first->file, index_beside(log));
+    auto again = load_or_build_index(log);
+    EXPECT_EQ(again->origin, KeptIndex::Origin::Reused);
+    EXPECT_EQ(again->index, first->index);
+    // More frames: the size changed.
+    { std::ofstream(log, std::ios::app) << "(1700000099.000000) can0 123#11\n"; }
+    auto grown = load_or_build_index(log);
+    EXPECT_EQ(grown->origin, KeptIndex::Origin::Rebuilt);
+    EXPECT_EQ(grown->index.frames, kFramesPerEntry + 2);
+    EXPECT_NE(grown->note.find("the log changed"), std::string::npos) << grown->note;
+    // The same size, another time: rebuilt too.
+    std::filesystem::last_write_time(log,
+                                     std::filesystem::last_write_time(log) - std::chrono::hours(1));
+    EXPECT_EQ(load_or_build_index(log)->origin, KeptIndex::Origin::Rebuilt);
+    // A damaged index file is rebuilt, never trusted.
+    { std::ofstream(index_beside(log), std::ios::app) << "entry 1 2 3\n"; }
+    auto repaired = load_or_build_index(log);
+    EXPECT_EQ(repaired->origin, KeptIndex::Origin::Rebuilt);
+    EXPECT_NE(repaired->note.find(index_beside(log).string() + ":"), std::string::npos);
+    EXPECT_EQ(load_or_build_index(log)->origin, KeptIndex::Origin::Reused);
+}
+
+TEST(LogIndexFile, KeptInTheCacheWhenTheLogsFolderCannotTakeIt) {
+    fovea::testing::TempDir dir("log_index");
+    fovea::testing::TempDir cache("log_index_cache");
+    const auto log = write_log(dir / "drive.log", LogFormat::Candump, drive(100));
+    // The tests run as root, whom a read-only folder does not stop: a folder where the
+    // index file would go does (a file cannot be renamed over a folder that holds one).
+    std::filesystem::create_directories(index_beside(log) / "occupied");
+    ::setenv("XDG_CACHE_HOME", cache.string().c_str(), 1);
+    auto kept = load_or_build_index(log);
+    ASSERT_TRUE(kept.has_value());
+    EXPECT_EQ(kept->file, index_in_cache(log));
+    EXPECT_EQ(kept->file.parent_path(), cache / "fovea");
+    EXPECT_EQ(load_or_build_index(log)->origin, KeptIndex::Origin::Reused);
+    ::unsetenv("XDG_CACHE_HOME");
+}
+
+TEST(LogIndexFile, AnUnreadableLogIsALocatedError) {
+    auto kept = load_or_build_index("/nonexistent/drive.log");
+    ASSERT_FALSE(kept.has_value());
+    EXPECT_EQ(kept.error().str(),
+              "/nonexistent/drive.log: error: cannot read the log: No such file or directory");
+}
+
+}  // namespace
+}  // namespace fovea::adapters::can
