@@ -85,9 +85,10 @@ class LogReader {
     // On a reader that has read nothing yet: continues at `point`, which resume_point()
     // gave while reading the same file. The header (the lines up to the first frame) is
     // read first, so that its settings (ASC number base, TRC version and columns) are
-    // what they are when the file is read straight through. Bus indices then follow the
-    // order in which the buses appear from `point` on (bus_names() names them). Errors:
-    // a format that cannot resume, a file that cannot seek (standard input).
+    // what they are when the file is read straight through; stats() and diagnostics()
+    // count from `point` on. Bus indices may differ from a straight read's (bus_names()
+    // names them). Errors: a format that cannot resume, a file that cannot seek
+    // (standard input).
     virtual models::Expected<void> resume_at(ResumePoint point);
     const LogStats& stats() const { return stats_; }
     // The located problems: the first kMaxDiagnostics of them (stats().malformed counts all).

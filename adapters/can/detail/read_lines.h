@@ -48,13 +48,15 @@ models::Expected<void> LogReader::resume_lines(detail::LineReader& lines, Resume
                                                ParseLine parse_line) {
     if (stats_.records != 0) return models::unexpected(cannot_resume("the reader has read lines"));
     if (point.offset == 0) return {};  // the start: nothing to skip
-    // The header's settings, from the lines up to (and with) the first frame, which a
-    // point after it reads again: its frame and counts are dropped.
+    // The header's settings, from the lines up to (and with) the first frame; that frame,
+    // the counts and the messages about those lines are dropped: a resumed reader
+    // reports what it reads from `point` on.
     CanFrame first;
     (void)read_lines(lines, std::span(&first, 1), {}, parse_line);
     if (stats_.frames != 0 && !resume_point())
         return models::unexpected(cannot_resume("its frames' times depend on the lines before"));
     stats_ = {};
+    diagnostics_ = {};
     if (!lines.seek(point.offset, point.line))
         return models::unexpected(
             cannot_resume("cannot move to byte " + std::to_string(point.offset)));
