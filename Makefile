@@ -16,7 +16,7 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
         python3-can python3-pymodbus python3-serial-asyncio mbpoll socat \
         fonts-dejavu-core clang-format libcli11-dev \
         libmosquitto-dev libprotobuf-dev protobuf-compiler nlohmann-json3-dev \
-        mosquitto mosquitto-clients python3-paho-mqtt python3-protobuf openssl
+        mosquitto mosquitto-clients python3-paho-mqtt python3-protobuf openssl bsdutils
 # libpng-dev: PNG files of the volume renderer (instruments/volume/png.h).
 # clang-format: the format_check test (make format fixes what it finds).
 # libcli11-dev: the command line (CLI11, header-only).
@@ -24,6 +24,7 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
 # (the MQTT client, the payload codec, the STATE message); mosquitto, mosquitto-clients,
 # python3-paho-mqtt, python3-protobuf, openssl: its test peers (a broker on loopback,
 # independent clients, a self-made CA).
+# bsdutils: script(1), a pseudo-terminal for the progress-line tests (fovea index, convert).
 # fonts-dejavu-core: the instruments' one font (DejaVu Sans), so golden images match.
 # Peers that only `make bench` compares against.
 # xvfb: VTK's render window needs an X server even off screen (the volume bench starts one).

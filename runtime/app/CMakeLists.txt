@@ -49,6 +49,8 @@ add_library(fovea_app STATIC
   cmd_demo.cpp
   cmd_edge.cpp
   cmd_explore.cpp
+  cmd_index.cpp
+  terminal_progress.cpp
   cmd_new.cpp
   cmd_open.cpp
   cmd_render.cpp

@@ -2,6 +2,7 @@
 // as candump, ASC or BLF.
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "adapters/can/log_writer.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/commands.h"
+#include "runtime/app/terminal_progress.h"
 
 namespace fovea::runtime::app {
 
@@ -60,10 +62,16 @@ int convert(const CLI::App& command, const ConvertOptions& o) {
     can::LogWriter& writer = **created;
     std::vector<can::CanFrame> batch(4096);
     std::optional<std::int64_t> first_failed;
-    while (const std::size_t n = reader.read(batch))
+    std::error_code no_size;  // standard input: no total, no percent
+    const std::uint64_t size = o.in == "-" ? 0 : std::filesystem::file_size(o.in, no_size);
+    TerminalProgress progress("fovea convert " + o.in, no_size ? 0 : size);
+    while (const std::size_t n = reader.read(batch)) {
         for (std::size_t i = 0; i < n; ++i)
             if (!writer.write(batch[i], reader.bus_names()[batch[i].bus]) && !first_failed)
                 first_failed = batch[i].t_ns;
+        progress.update(reader.stats().bytes);
+    }
+    progress.finish();
     const bool written = writer.finish();
     report_reader(reader);
     for (const auto& [bus, channel] : writer.channels())
@@ -105,7 +113,8 @@ Command declare_convert(CLI::App& fovea) {
         "nanosecond), bus, ID, flags, length and data. ASC and BLF number their channels: "
         "buses named by a number (as ASC, TRC, BLF and MDF4 name theirs) keep it, others get "
         "the next free number, printed on standard error. Malformed records of IN are "
-        "reported as file:line:col or file:offset and make the exit code 1.\n\n"
+        "reported as file:line:col or file:offset and make the exit code 1. On a terminal, a "
+        "progress line on standard error shows the percent read, MB/s and the time left.\n\n"
         "examples: fovea convert drive.blf drive.log\n"
         "          fovea convert 00000001.MF4 trace.asc\n"
         "          candump -L can0 | fovea convert - capture.blf\n\n" +

@@ -22,6 +22,7 @@ Command declare_check(CLI::App& fovea);
 Command declare_new(CLI::App& fovea);
 Command declare_decode(CLI::App& fovea);
 Command declare_convert(CLI::App& fovea);
+Command declare_index(CLI::App& fovea);
 Command declare_sim(CLI::App& fovea);
 Command declare_run(CLI::App& fovea);
 Command declare_edge(CLI::App& fovea);

@@ -165,6 +165,62 @@ TEST(CliConvert, ACutInputIsConvertedUpToTheCutAndLocated) {
     EXPECT_EQ(fovea("convert " + cut.string() + " -  --to blf").exit_code, 1);
 }
 
+// `fovea index LOG`: builds the index beside the log, finds it up to date the second
+// time, rebuilds it once the log changed; a log it cannot read is a located error.
+TEST(CliIndex, BuildsReusesAndRebuildsTheIndexBesideTheLog) {
+    fovea::testing::TempDir dir("cli_index");
+    const fs::path log = dir / "sample.log";
+    fs::copy_file(kData + "logs/canboat__candumpSample3.txt", log);
+    const auto built = fovea("index " + log.string(), true);
+    EXPECT_EQ(built.exit_code, 0) << built.output;
+    EXPECT_NE(built.output.find(log.string() + ": candump, 2368 frames, 1 entry; index built: " +
+                                log.string() + ".fovea-index"),
+              std::string::npos)
+        << built.output;
+    EXPECT_NE(fovea("index " + log.string()).output.find("index up to date"), std::string::npos);
+    // (The sample's last line has no line end.)
+    { std::ofstream(log, std::ios::app) << "\n(1700000099.000000) can0 123#11\n"; }
+    const auto rebuilt = fovea("index " + log.string(), true);
+    EXPECT_NE(rebuilt.output.find("the log changed since it was indexed"), std::string::npos)
+        << rebuilt.output;
+    EXPECT_NE(rebuilt.output.find("2369 frames, 1 entry; index rebuilt"), std::string::npos);
+    const auto missing = fovea("index " + (dir / "none.log").string(), true);
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.output.find((dir / "none.log").string() +
+                                  ": error: cannot read the log: No such file or directory"),
+              std::string::npos)
+        << missing.output;
+    EXPECT_EQ(fovea("index").exit_code, 2);
+}
+
+// On a terminal `fovea index` and `fovea convert` draw a progress line on standard error
+// (script(1) runs them on a pseudo-terminal); through a pipe they write none.
+TEST(CliIndex, IndexAndConvertShowProgressOnATerminalOnly) {
+    fovea::testing::TempDir dir("cli_progress");
+    const fs::path log = dir / "sample.log";
+    fs::copy_file(kData + "logs/canboat__candumpSample3.txt", log);
+    const auto on_terminal = [](const std::string& args) {
+        return fovea::testing::run_command("script -qec '" + std::string(FOVEA_BIN) + " " + args +
+                                           "' /dev/null")
+            .output;
+    };
+    const std::string index = on_terminal("index " + log.string());
+    EXPECT_NE(index.find("\rfovea index " + log.string() + "  100%  "), std::string::npos) << index;
+    EXPECT_NE(index.find(" MB/s\x1b[K"), std::string::npos) << index;
+    EXPECT_NE(index.find("index built"), std::string::npos);
+    const std::string convert =
+        on_terminal("convert " + log.string() + " " + (dir / "out.blf").string());
+    EXPECT_NE(convert.find("\rfovea convert " + log.string() + "  100%  "), std::string::npos)
+        << convert;
+    fs::remove(log.string() + ".fovea-index");
+    for (const std::string& piped :
+         {fovea("index " + log.string(), true).output,
+          fovea("convert " + log.string() + " " + (dir / "out2.blf").string(), true).output}) {
+        EXPECT_EQ(piped.find("MB/s"), std::string::npos) << piped;
+        EXPECT_EQ(piped.find('\r'), std::string::npos) << piped;
+    }
+}
+
 // --bus LOGBUS=PROJECTBUS: the demo scenario recorded as a BLF (channel 1) and replayed on
 // a copy of the demo project whose bus is a SocketCAN bus on another interface gives the
 // golden journal only when channel 1 is mapped to that bus.
