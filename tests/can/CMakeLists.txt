@@ -53,3 +53,9 @@ add_dependencies(can_cli_tests fovea)
 add_test(NAME can_python_crosscheck
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_can_crosscheck.py $<TARGET_FILE:fovea>
     ${PROJECT_SOURCE_DIR}/tests/data/can/logs)
+# The log index on a generated 1 GB log (written into build/bench): build MB/s against a
+# plain read, seek latency against reading from the start.
+fovea_add_bench(log_index_bench SOURCES log_index_bench.cpp LIBS fovea::adapters)
+if(TARGET log_index_bench)
+  target_compile_definitions(log_index_bench PRIVATE FOVEA_BENCH_DIR="${PROJECT_BINARY_DIR}/bench")
+endif()
