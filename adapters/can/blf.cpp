@@ -228,6 +228,28 @@ void BlfReader::finish() {
     ended_ = true;
 }
 
+// Past the objects that began in the container before (inner_ holds that tail first), a
+// place in the current container's objects is a place in the file: the container
+// inflates to the same bytes whenever it is read.
+std::optional<ResumePoint> BlfReader::resume_point() const {
+    if (ended_ || container_at_ == 0 || inner_pos_ < tail_size_) return std::nullopt;
+    return ResumePoint{.offset = container_at_, .inner = inner_pos_ - tail_size_};
+}
+
+models::Expected<void> BlfReader::resume_at(ResumePoint point) {
+    if (stats_.records != 0 || container_at_ != 0)
+        return models::unexpected(cannot_resume("the reader has read objects"));
+    if (point == ResumePoint{}) return {};
+    next_object_ = point.offset;
+    if (!load_next_container() || container_at_ != point.offset || point.inner > inner_.size())
+        return models::unexpected(cannot_resume(fmt::format(
+            "no log container with {} bytes of objects at byte {}", point.inner, point.offset)));
+    inner_pos_ = static_cast<std::size_t>(point.inner);
+    stats_ = {};
+    diagnostics_ = {};
+    return {};
+}
+
 std::size_t BlfReader::read(std::span<CanFrame> out, std::span<std::uint64_t> positions) {
     std::size_t n = 0;
     while (n < out.size() && !ended_) {

@@ -32,6 +32,8 @@ class BlfReader final : public LogReader {
     // The file header's start of measurement, ns since the epoch (0: none given).
     std::int64_t start_ns() const { return start_ns_; }
     std::optional<std::int64_t> measurement_start_ns() const override { return start_ns_; }
+    std::optional<ResumePoint> resume_point() const override;
+    models::Expected<void> resume_at(ResumePoint point) override;
 
   private:
     enum class Next { Object, NeedMore, Garbage };

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -61,9 +62,14 @@ bool entries_consistent(const LogIndex& index) {
     for (std::size_t i = 0; i < index.entries.size(); ++i) {
         const LogIndexEntry& e = index.entries[i];
         if (e.at.offset > index.log.size) return false;
-        if (i == 0 ? e.at.offset != 0
-                   : e.at.offset <= index.entries[i - 1].at.offset ||
-                         e.t_ns < index.entries[i - 1].t_ns)
+        if (i == 0) {
+            if (e.at != ResumePoint{}) return false;
+            continue;
+        }
+        const LogIndexEntry& before = index.entries[i - 1];
+        // In file order: by offset, then (entries in one BLF container) by the byte in it.
+        if (std::pair(e.at.offset, e.at.inner) <= std::pair(before.at.offset, before.at.inner) ||
+            e.t_ns < before.t_ns)
             return false;
     }
     return index.entries.size() <= index.frames;
@@ -140,7 +146,7 @@ std::string format_log_index(const LogIndex& index) {
         "{}\nformat {}\nlog {} {}\nframes {} {} {}\n", kMagic, log_format_name(index.format),
         index.log.size, index.log.mtime_ns, index.frames, index.first_t_ns, index.last_t_ns);
     for (const LogIndexEntry& e : index.entries)
-        text += fmt::format("entry {} {} {}\n", e.t_ns, e.at.offset, e.at.line);
+        text += fmt::format("entry {} {} {} {}\n", e.t_ns, e.at.offset, e.at.line, e.at.inner);
     text += fmt::format("end {} {:016x}\n", index.entries.size(), fnv1a(text));
     return text;
 }
@@ -172,7 +178,8 @@ models::Expected<LogIndex> parse_log_index(std::string_view text, const std::str
                  f.number(index.last_t_ns) && f.done();
         } else if (key == "entry") {
             LogIndexEntry e;
-            ok = f.number(e.t_ns) && f.number(e.at.offset) && f.number(e.at.line) && f.done();
+            ok = f.number(e.t_ns) && f.number(e.at.offset) && f.number(e.at.line) &&
+                 f.number(e.at.inner) && f.done();
             index.entries.push_back(e);
         } else if (key == "end") {
             std::size_t count = 0;

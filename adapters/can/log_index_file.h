@@ -14,7 +14,7 @@
 //   format candump
 //   log SIZE MTIME_NS
 //   frames COUNT FIRST_T_NS LAST_T_NS
-//   entry T_NS OFFSET LINE          (one per entry, in order)
+//   entry T_NS OFFSET LINE INNER    (one per entry, in order; ResumePoint's fields)
 //   end ENTRIES CHECKSUM            (FNV-1a 64 of every byte before this line, hex)
 // Thread contract: none; two processes indexing one log at once each write a whole file
 // (written to a temporary name, then renamed), and either result is a valid index.

@@ -53,11 +53,14 @@ struct LogStats {
 };
 
 // Where a reader can continue reading a file it has read before (adapters/can/log_index.h
-// keeps these): the byte offset of the next unread record and, for text formats, the
-// number of lines before it (so that messages after a resume name the right line).
+// keeps these). Text formats: the byte offset of the next unread line and the number of
+// lines before it (so that messages after a resume name the right line). BLF: the byte
+// offset of a log container and the byte in its inflated objects where the next object
+// starts.
 struct ResumePoint {
     std::uint64_t offset = 0;
     std::uint64_t line = 0;
+    std::uint64_t inner = 0;
     bool operator==(const ResumePoint&) const = default;
 };
 
@@ -77,8 +80,9 @@ class LogReader {
     // nullopt for candump, whose lines carry the capture time.
     virtual std::optional<std::int64_t> measurement_start_ns() const { return std::nullopt; }
     // Where reading continues now, when this reader can later resume there (resume_at()):
-    // candump, TRC and ASC with absolute timestamps, between lines. nullopt for BLF and
-    // MDF4 (their readers keep decompression and data group state that a byte offset
+    // candump, TRC and ASC with absolute timestamps, between lines; BLF between objects
+    // (not inside the part of an object that began in the container before). nullopt for
+    // MDF4 (its reader merges the data groups' record streams, state that a byte offset
     // does not restore), for ASC with relative timestamps (a time is the sum of all the
     // lines before) and inside an over-long line.
     virtual std::optional<ResumePoint> resume_point() const { return std::nullopt; }

@@ -72,9 +72,10 @@ Command declare_index(CLI::App& fovea) {
         "The index of LOG is kept beside it as LOG.fovea-index, or in $XDG_CACHE_HOME/fovea "
         "(~/.cache/fovea) when the log's folder cannot be written. It is reused while the "
         "log's size and modification time stay the same, and rebuilt when they change or the "
-        "index is damaged. candump, TRC and ASC logs with absolute timestamps are indexed "
-        "every 4096 frames; BLF, MDF4 and ASC logs with relative timestamps get an index "
-        "with their frame count and time span, and seeks in them read from the start.\n\n"
+        "index is damaged. candump, TRC and ASC logs with absolute timestamps (by line) and "
+        "BLF logs (by container and object) are indexed every 4096 frames; MDF4 and ASC "
+        "logs with relative timestamps get an index with their frame count and time span, "
+        "and seeks in them read from the start.\n\n"
         "On a terminal, a progress line on standard error shows the percent read, MB/s and "
         "the time left.\n\n"
         "example: fovea index drive.log\n\n" +

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -116,16 +117,56 @@ void expect_seeks_match(const std::filesystem::path& log, std::size_t frame_coun
     }
 }
 
-TEST(LogIndex, CandumpAscAndTrcResumeAtEveryEntryWithTheFramesOfAStraightRead) {
+TEST(LogIndex, CandumpAscTrcAndBlfResumeAtEveryEntryWithTheFramesOfAStraightRead) {
     fovea::testing::TempDir dir("log_index");
     const std::vector<CanFrame> frames = drive(3 * kFramesPerEntry + 100);
+    // The BLF writer's 128 KiB containers end inside objects: resuming where an object
+    // began in the container before is refused, so entries lie past those.
     for (const auto& [name, format] :
-         {std::pair{"drive.log", LogFormat::Candump}, std::pair{"drive.asc", LogFormat::Asc}}) {
+         {std::pair{"drive.log", LogFormat::Candump}, std::pair{"drive.asc", LogFormat::Asc},
+          std::pair{"drive.blf", LogFormat::Blf}}) {
         SCOPED_TRACE(name);
         expect_seeks_match(write_log(dir / name, format, frames), frames.size());
     }
     SCOPED_TRACE("drive.trc");
     expect_seeks_match(write_trc(dir / "drive.trc", frames), frames.size());
+}
+
+// A BLF reader can resume after every object, in the first container, across the cut of
+// an object between two containers, and in the last one; the next frames are the same.
+TEST(LogIndex, ABlfResumesAfterEveryObjectWithTheFramesThatFollowIt) {
+    fovea::testing::TempDir dir("log_index");
+    const auto log = write_log(dir / "drive.blf", LogFormat::Blf, drive(6000));
+    auto whole = open_log(log);
+    const std::vector<CanFrame> all = read_all(**whole);
+    ASSERT_EQ(all.size(), 6000u);
+    auto reader = open_log(log);
+    std::set<std::uint64_t> containers;
+    CanFrame f;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        if (k > 0) {
+            const auto point = (*reader)->resume_point();
+            ASSERT_TRUE(point.has_value()) << k;
+            containers.insert(point->offset);
+            auto resumed = open_log(log);
+            ASSERT_TRUE((*resumed)->resume_at(*point).has_value()) << k;
+            std::vector<CanFrame> next(std::min<std::size_t>(20, all.size() - k));
+            ASSERT_EQ((*resumed)->read(next), next.size()) << k;
+            for (std::size_t i = 0; i < next.size(); ++i) {
+                ASSERT_EQ(next[i].t_ns, all[k + i].t_ns) << k;
+                ASSERT_EQ(next[i].id, all[k + i].id) << k;
+                ASSERT_EQ(next[i].len, all[k + i].len) << k;
+                ASSERT_EQ(next[i].data, all[k + i].data) << k;
+                ASSERT_EQ((*resumed)->bus_names()[next[i].bus],
+                          (*whole)->bus_names()[all[k + i].bus]);
+            }
+        }
+        ASSERT_EQ((*reader)->read(std::span(&f, 1)), 1u);
+    }
+    EXPECT_GE(containers.size(), 2u);  // 6000 objects fill more than one 128 KiB container
+    // A point that is no container is refused.
+    auto wrong = open_log(log);
+    EXPECT_FALSE((*wrong)->resume_at({.offset = 7, .inner = 0}).has_value());
 }
 
 TEST(LogIndex, RealLogsOfEveryFormatIndexTheirFramesAndSeekInThem) {
@@ -145,13 +186,9 @@ TEST(LogIndex, RealLogsOfEveryFormatIndexTheirFramesAndSeekInThem) {
     }
 }
 
-TEST(LogIndex, BlfAndRelativeAscLogsHaveOnlyTheStartAsEntry) {
+TEST(LogIndex, RelativeAscLogsHaveOnlyTheStartAsEntry) {
     fovea::testing::TempDir dir("log_index");
     const std::vector<CanFrame> frames = drive(2 * kFramesPerEntry + 1);
-    auto blf = build_log_index(write_log(dir / "drive.blf", LogFormat::Blf, frames));
-    ASSERT_TRUE(blf.has_value());
-    EXPECT_EQ(blf->frames, frames.size());
-    EXPECT_EQ(blf->entries.size(), 1u);
     // An ASC log with relative timestamps: each time adds to the one before.
     {
         std::ofstream out(dir / "relative.asc");
