@@ -16,7 +16,7 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
         python3-can python3-pymodbus python3-serial-asyncio mbpoll socat \
         fonts-dejavu-core clang-format libcli11-dev chromium \
         libmosquitto-dev libprotobuf-dev protobuf-compiler nlohmann-json3-dev \
-        mosquitto mosquitto-clients python3-paho-mqtt python3-protobuf openssl iproute2
+        mosquitto mosquitto-clients python3-paho-mqtt python3-protobuf openssl iproute2 bsdutils
 # libpng-dev: PNG files of the volume renderer (instruments/volume/png.h).
 # clang-format: the format_check test (make format fixes what it finds).
 # libcli11-dev: the command line (CLI11, header-only).
@@ -26,6 +26,7 @@ DEPS := cmake ninja-build g++ pkg-config qt6-base-dev libgl-dev libboost-dev \
 # independent clients, a self-made CA).
 # iproute2: `ss`, which the security tests ask for listening sockets.
 # chromium: the replay report test loads the HTML in headless Chromium.
+# bsdutils: script(1), a pseudo-terminal for the progress-line tests (fovea index, convert).
 # fonts-dejavu-core: the instruments' one font (DejaVu Sans), so golden images match.
 # Peers that only `make bench` compares against.
 # xvfb: VTK's render window needs an X server even off screen (the volume bench starts one).
