@@ -47,12 +47,13 @@ void LodBudget::build_options(std::span<const LodGroup> groups, const LodConfig&
         const LodGroup& group = groups[g];
         const int levels = static_cast<int>(group.areas.size());
         const double doi = clean_doi(group.doi);
+        const int floor = levels == 0 ? 0 : std::clamp(group.floor, 0, levels - 1);
         const int cap = levels == 0 ? 0
                         : config.cap_by_doi
                             ? doi_level_cap(group.doi, levels, group.current, config.cap_hysteresis)
                             : levels - 1;
         const std::size_t first = options_.size();
-        for (int l = 0; l <= cap; ++l) {
+        for (int l = floor; l <= std::max(cap, floor); ++l) {
             const double area =
                 levels == 0 ? 0.0 : std::max(0.0, static_cast<double>(group.areas[l]));
             const double bonus =
@@ -238,6 +239,54 @@ void LodBudget::solve_core(double capacity_after_lp, double split_efficiency,
     out.proven_optimal = !exhausted_ && core_.size() == with_upgrades;
 }
 
+// The lowest level above the group's present one whose extra area fits; false when none.
+bool LodBudget::raise_one_level(std::size_t group, double& capacity, std::vector<int>& levels) {
+    const Option* step = nullptr;
+    for (std::size_t o = first_option_[group]; o < first_option_[group + 1]; ++o) {
+        const Option& option = options_[o];
+        if (option.level <= levels[group] || (step && option.level > step->level)) continue;
+        if (option.area - level_area_[group] <= capacity + kEps) step = &option;
+    }
+    if (!step) return false;
+    capacity -= step->area - level_area_[group];
+    level_area_[group] = step->area;
+    levels[group] = step->level;
+    return true;
+}
+
+void LodBudget::fill_by_doi_order(std::span<const LodGroup> groups, const LodConfig& config,
+                                  double capacity, LodResult& out) {
+    const std::size_t n = groups.size();
+    order_.clear();
+    priority_.assign(n, 0.0);
+    level_area_.assign(n, 0.0);
+    for (std::size_t g = 0; g < n; ++g) {
+        const double doi = clean_doi(groups[g].doi);
+        if (doi <= 0.0) continue;  // no interest, no detail (as in the knapsack)
+        const bool held = groups[g].current > base_level_[g];
+        priority_[g] = doi * (held ? 1.0 + static_cast<double>(config.hysteresis) : 1.0);
+        order_.push_back(g);
+    }
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](std::size_t a, std::size_t b) { return priority_[a] > priority_[b]; });
+    bool everyone_at_cap = true;
+    for (std::size_t start = 0, end = 0; start < order_.size(); start = end) {
+        while (end < order_.size() && priority_[order_[end]] == priority_[order_[start]]) ++end;
+        // Equal interest takes turns, one level each, until none of them can rise.
+        for (bool raised = true; raised;) {
+            raised = false;
+            for (std::size_t k = start; k < end; ++k)
+                raised = raise_one_level(order_[k], capacity, out.levels) || raised;
+        }
+        for (std::size_t k = start; k < end; ++k) {
+            const std::size_t g = order_[k];
+            for (std::size_t o = first_option_[g]; o < first_option_[g + 1]; ++o)
+                everyone_at_cap = everyone_at_cap && options_[o].level <= out.levels[g];
+        }
+    }
+    out.proven_optimal = everyone_at_cap;
+}
+
 double LodBudget::objective(std::span<const int> levels) const {
     double total = 0.0;
     for (std::size_t g = 0; g < levels.size(); ++g)
@@ -262,15 +311,19 @@ void LodBudget::assign(std::span<const LodGroup> groups, const LodConfig& config
         out.proven_optimal = true;
     } else {
         capacity = std::max(capacity, 0.0);
-        build_hulls();
-        double split_efficiency = 0.0;
-        const std::size_t split = greedy(capacity, out.levels, split_efficiency);
-        if (split == upgrades_.size()) {
-            out.proven_optimal = true;  // every group got its best level
+        if (config.keep_doi_order) {
+            fill_by_doi_order(groups, config, capacity, out);
         } else {
-            double after_lp = capacity;
-            for (std::size_t k = 0; k < split; ++k) after_lp -= upgrades_[k].area;
-            solve_core(after_lp, split_efficiency, config, out);
+            build_hulls();
+            double split_efficiency = 0.0;
+            const std::size_t split = greedy(capacity, out.levels, split_efficiency);
+            if (split == upgrades_.size()) {
+                out.proven_optimal = true;  // every group got its best level
+            } else {
+                double after_lp = capacity;
+                for (std::size_t k = 0; k < split; ++k) after_lp -= upgrades_[k].area;
+                solve_core(after_lp, split_efficiency, config, out);
+            }
         }
     }
     for (std::size_t g = 0; g < groups.size(); ++g) {

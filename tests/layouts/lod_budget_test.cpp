@@ -96,6 +96,7 @@ TEST(LodBudget, OptimalOnSmallCasesAgainstBruteForce) {
     for (int trial = 0; trial < 600; ++trial) {
         const Case c = random_case(rng, 1 + trial % 7, 4);
         LodConfig cfg = budget_between(c, rng);
+        cfg.keep_doi_order = false;  // the knapsack's own optimum
         cfg.cap_by_doi = trial % 2 == 0;
         cfg.hysteresis = trial % 3 == 0 ? 0.0f : 0.05f;
         const LodResult r = lod.assign(c.groups(), cfg);
@@ -122,6 +123,7 @@ TEST(LodBudget, FiveHundredGroupsAreWithinOneUpgradeOfTheBound) {
     std::mt19937 rng(11);
     const Case c = random_case(rng, 500, 4);
     LodConfig cfg = budget_between(c, rng);
+    cfg.keep_doi_order = false;  // the knapsack's own bound
     const LodResult r = LodBudget().assign(c.groups(), cfg);
     ASSERT_TRUE(r.fits);
     EXPECT_LE(r.area, r.budget + 1e-3);
@@ -252,6 +254,90 @@ TEST(LodBudget, CapHysteresisHoldsALevelNearItsThreshold) {
     };
     EXPECT_EQ(run(0.05f), 0);
     EXPECT_GT(run(0.0f), 50);
+}
+
+// The demo at 100 s (issue #20 item 7): one alarmed group whose top level is large, and
+// medium-interest groups with cheap upgrades. Most detail per pixel gives the pixels to
+// the cheap upgrades; DOI order gives them to the alarm (thesis 7.3.3).
+TEST(LodBudget, AnAlarmedGroupsTopLevelBeatsCheapUpgradesOfMediumInterest) {
+    const std::vector<float> alarmed{100, 1000}, medium{100, 250};
+    std::vector<LodGroup> groups{{0.9f, alarmed, -1}};
+    for (int i = 0; i < 5; ++i) groups.push_back({0.5f, medium, -1});
+    LodConfig cfg;
+    cfg.fill = 1.0f;
+    cfg.available_area = 600 + 900;  // the bases and the alarmed group's upgrade
+    EXPECT_EQ(LodBudget().assign(groups, cfg).levels, (std::vector<int>{1, 0, 0, 0, 0, 0}));
+    cfg.available_area = 600 + 900 + 300;  // room for two medium upgrades besides
+    EXPECT_EQ(LodBudget().assign(groups, cfg).levels, (std::vector<int>{1, 1, 1, 0, 0, 0}));
+    cfg.keep_doi_order = false;
+    cfg.available_area = 600 + 900;
+    EXPECT_EQ(LodBudget().assign(groups, cfg).levels, (std::vector<int>{0, 1, 1, 1, 1, 1}));
+}
+
+// The lens and pins give DOI 1 to what they touch; an alarm at 0.7 still keeps the
+// level its floor asks for, in both modes, and even when nothing else fits.
+TEST(LodBudget, AnAlarmFloorHoldsAgainstHigherInterest) {
+    const std::vector<float> areas{100, 400, 900};
+    for (const bool order : {true, false}) {
+        std::vector<LodGroup> groups{{0.7f, areas, -1, 1}, {1.0f, areas, -1}, {0.95f, areas, -1}};
+        LodConfig cfg;
+        cfg.keep_doi_order = order;
+        cfg.fill = 1.0f;
+        cfg.available_area = 600 + 800;  // the lensed groups could take all of it
+        EXPECT_EQ(LodBudget().assign(groups, cfg).levels, (std::vector<int>{1, 2, 0})) << order;
+        cfg.available_area = 100;  // not even the bases fit: the floor still holds
+        const LodResult r = LodBudget().assign(groups, cfg);
+        EXPECT_FALSE(r.fits);
+        EXPECT_EQ(r.levels, (std::vector<int>{1, 0, 0})) << order;
+        groups[0].doi = 0.0f;  // a floor above the DOI cap raises the cap to it
+        groups[0].floor = 2;
+        cfg.available_area = 1e6f;
+        EXPECT_EQ(LodBudget().assign(groups, cfg).levels[0], 2) << order;
+    }
+}
+
+// The property of DOI order on random trees: whenever a group shows a higher level than
+// a group of higher DOI, that group could not have risen above its own level even with
+// the lower group's upgrade handed back. Floors always hold.
+TEST(LodBudget, NoGroupOutranksAHigherInterestThatCouldTakeItsLevel) {
+    std::mt19937 rng(19);
+    int outranked = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        Case c = random_case(rng, 2 + trial % 9, 5);
+        std::fill(c.current.begin(), c.current.end(), -1);
+        LodConfig cfg = budget_between(c, rng);
+        cfg.cap_by_doi = trial % 2 == 0;
+        std::vector<LodGroup> groups = c.groups();
+        for (std::size_t i = 0; i < groups.size(); ++i)
+            if (trial % 3 == 0 && i % 4 == 0)
+                groups[i].floor = static_cast<int>(c.areas[i].size()) / 2;
+        const LodResult r = LodBudget().assign(groups, cfg);
+        if (!r.fits) continue;
+        ASSERT_LE(r.area, r.budget + 1e-3) << trial;
+        const double slack = r.budget - r.area;
+        const auto top = [&](std::size_t i) { return std::max(cap(c, cfg, i), groups[i].floor); };
+        for (std::size_t i = 0; i < groups.size(); ++i) {
+            EXPECT_GE(r.levels[i], groups[i].floor) << trial;
+            EXPECT_LE(r.levels[i], top(i)) << trial;
+        }
+        for (std::size_t i = 0; i < groups.size(); ++i)
+            for (std::size_t j = 0; j < groups.size(); ++j) {
+                if (!(c.doi[i] > c.doi[j]) || r.levels[j] <= r.levels[i]) continue;
+                ++outranked;
+                const auto& aj = c.areas[j];
+                double smallest_j = aj[static_cast<std::size_t>(groups[j].floor)];
+                for (int l = groups[j].floor; l <= top(j); ++l)
+                    smallest_j = std::min<double>(smallest_j, aj[static_cast<std::size_t>(l)]);
+                const double handed_back = aj[static_cast<std::size_t>(r.levels[j])] - smallest_j;
+                const auto& ai = c.areas[i];
+                for (int l = r.levels[i] + 1; l <= top(i); ++l)
+                    EXPECT_GT(
+                        ai[static_cast<std::size_t>(l)] - ai[static_cast<std::size_t>(r.levels[i])],
+                        slack + handed_back - 1e-3)
+                        << "trial " << trial << ": group " << i << " could take level " << l;
+            }
+    }
+    EXPECT_GT(outranked, 20);  // the property was put to the test
 }
 
 }  // namespace
