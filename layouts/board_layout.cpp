@@ -36,8 +36,14 @@ void BoardLayout::choose_levels(std::span<const BoardGroup> groups, glm::vec2 sc
     std::size_t offset = 0;
     for (std::size_t g = 0; g < groups.size(); ++g) {
         const std::size_t levels = groups[g].level_sizes.size();
+        // An alarm keeps the level its own DOI calls for (7.3.3's implicit interest),
+        // however the lens, focus region or pins share out the rest.
+        const int floor = groups[g].alarm_doi > 0.0f
+                              ? doi_level_cap(groups[g].alarm_doi, static_cast<int>(levels),
+                                              previous_levels_[g], config_.lod.cap_hysteresis)
+                              : 0;
         lod_groups_[g] = {groups[g].doi, std::span<const float>(areas_).subspan(offset, levels),
-                          previous_levels_[g]};
+                          previous_levels_[g], floor};
         offset += levels;
     }
     LodConfig lod = config_.lod;

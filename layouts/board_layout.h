@@ -37,6 +37,7 @@ struct BoardGroup {
     float doi = 0.0f;
     std::span<const glm::vec2> level_sizes;  // px per level, coarse to fine; non-empty
     std::optional<glm::vec3> anchor;         // model coordinates; none: parked at the right edge
+    float alarm_doi = 0.0f;  // the alarm part of doi: the level never falls below what it calls for
 };
 
 struct BoardConfig {

@@ -48,6 +48,7 @@ void read_doi(TomlReader& top, Project& p, const LoadContext& ctx) {
                                          : DoiSettings::Region::None;
     pixels("region_radius", d.region_radius_px);
     fraction("region_weight", d.region_weight);
+    fraction("out_of_valid_range", d.out_of_valid_range);
     fraction("flood_attenuation", d.flood_attenuation);
     duration("rise", d.rise_ns);
     duration("fall", d.fall_ns);

@@ -113,6 +113,7 @@ void read_layout(TomlReader& top, Project& p, const LoadContext& ctx) {
     read_bounded(r, *t, "min_distance", 0.0, 200.0, l.spring.min_distance);
     read_bounded(r, *t, "hysteresis", 0.0, 1.0, l.lod.hysteresis);
     if (auto b = r.boolean("doi_caps_level")) l.lod.cap_by_doi = *b;
+    if (auto b = r.boolean("doi_orders_levels")) l.lod.keep_doi_order = *b;
     r.finish();
 }
 

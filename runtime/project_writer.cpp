@@ -120,6 +120,7 @@ void write_doi(TomlWriter& w, const Project& p) {
                                                                                          : "none"));
     w.set_number("region_radius", d.region_radius_px, defaults.region_radius_px);
     w.set_number("region_weight", d.region_weight, defaults.region_weight);
+    w.set_number("out_of_valid_range", d.out_of_valid_range, defaults.out_of_valid_range);
     w.set_number("flood_attenuation", d.flood_attenuation, defaults.flood_attenuation);
     w.set_duration("rise", d.rise_ns, defaults.rise_ns);
     w.set_duration("fall", d.fall_ns, defaults.fall_ns);

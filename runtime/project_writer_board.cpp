@@ -164,6 +164,7 @@ void write_scene(TomlWriter& w, const Project& p) {
         w.set_number("min_distance", l.spring.min_distance, layout.spring.min_distance);
         w.set_number("hysteresis", l.lod.hysteresis, layout.lod.hysteresis);
         w.set_bool("doi_caps_level", l.lod.cap_by_doi, layout.lod.cap_by_doi);
+        w.set_bool("doi_orders_levels", l.lod.keep_doi_order, layout.lod.keep_doi_order);
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fovea::runtime::doi {
 
@@ -49,8 +50,10 @@ DoiEngine::DoiEngine(const DoiSettings& settings, std::size_t signal_count,
       alarm_(signal_count, 0.0f),
       pin_(signal_count, 0.0f),
       spatial_(groups_.size(), 0.0f),
+      latest_(signal_count, std::numeric_limits<double>::quiet_NaN()),
       signal_target_(signal_count, 0.0f),
       group_target_(groups_.size(), 0.0f),
+      group_alarm_(groups_.size(), 0.0f),
       signal_doi_(signal_count, 0.0f),
       group_doi_(groups_.size(), 0.0f) {
     for (const auto& r : rules) {
@@ -76,6 +79,11 @@ float DoiEngine::alarm_interest(const alarms::AlarmView& v, models::AlarmPriorit
                    ? 1.0f
                    : static_cast<float>(level * priority_weight(priority) * d.flood_attenuation);
     return static_cast<float>(level * priority_weight(priority));
+}
+
+void DoiEngine::observe(std::span<const models::Sample> samples) {
+    for (const models::Sample& s : samples)
+        if (s.signal < latest_.size()) latest_[s.signal] = s.value;
 }
 
 void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarms, bool flood,
@@ -118,10 +126,18 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
         signal_target_[s] = target;
     }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-        float target = spatial_[g];
+        float alarm = 0.0f;
+        const models::display::ValidRange& valid = groups_[g].valid;
+        for (models::SignalId s : groups_[g].signals) {
+            if (s >= alarm_.size()) continue;
+            alarm = std::max(alarm, alarm_[s]);
+            // NaN (no value yet) is outside no range.
+            if (valid.bounded() && (latest_[s] < valid.min || latest_[s] > valid.max))
+                alarm = std::max(alarm, static_cast<float>(settings_.out_of_valid_range));
+        }
+        float target = std::max(spatial_[g], alarm);
         if (shows_pinned(groups_[g].signals, focus.pinned)) target = std::max(target, 1.0f);
-        for (models::SignalId s : groups_[g].signals)
-            if (s < alarm_.size()) target = std::max(target, alarm_[s]);
+        group_alarm_[g] = alarm;
         group_target_[g] = target;
     }
 
@@ -160,6 +176,7 @@ std::shared_ptr<const DoiSnapshot> DoiEngine::make_snapshot() const {
     s->sequence = sequence_;
     s->signals = signal_doi_;
     s->groups = group_doi_;
+    s->group_alarms = group_alarm_;
     return s;
 }
 

@@ -15,6 +15,10 @@
 //    at lens_radius (layouts/focus.h);
 //  - region: region_weight at the region's centre, falling smoothly to 0 at
 //    region_radius;
+//  - valid range: out_of_valid_range for a group while the newest value of one of its
+//    signals lies outside the group's valid range (7.3.3: "if an unwanted state occurs,
+//    e.g., a value exceeds a predefined range, the instrument's degree of interest is
+//    increased automatically"; 7.4), without an [[alarm]] of its own;
 //  - pin: 1 for a pinned signal (and the groups that show it).
 // (Lens and pins are defined once, in focus_interest.h; ScreenDoi shows them at once.)
 // A signal takes its own alarm and pin interest and the spatial interest of every
@@ -46,6 +50,8 @@ class DoiEngine {
     DoiEngine(const DoiSettings& settings, std::size_t signal_count, std::vector<GroupInfo> groups,
               const std::vector<alarms::Rule>& rules);
 
+    // The newest value of each signal, for the groups' valid ranges.
+    void observe(std::span<const models::Sample> samples);
     // Targets from the inputs at data time t, then one smoothing step from the last call.
     void step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarms, bool flood,
               const FocusInput& focus);
@@ -54,6 +60,10 @@ class DoiEngine {
     std::span<const float> groups() const { return group_doi_; }
     std::span<const float> signal_targets() const { return signal_target_; }
     std::span<const float> group_targets() const { return group_target_; }
+    // The implicit part of each group's target (its alarms and its valid range,
+    // unsmoothed): the board never shows a group below the level this calls for,
+    // whatever the lens, focus region or pins do.
+    std::span<const float> group_alarms() const { return group_alarm_; }
     const std::vector<GroupInfo>& group_info() const { return groups_; }
     std::shared_ptr<const DoiSnapshot> make_snapshot() const;
 
@@ -70,7 +80,8 @@ class DoiEngine {
     std::vector<models::AlarmPriority> rule_priority_;
     std::vector<std::vector<std::uint32_t>> groups_of_signal_;
     std::vector<float> alarm_, pin_, spatial_;  // scratch: per signal, per signal, per group
-    std::vector<float> signal_target_, group_target_, signal_doi_, group_doi_;
+    std::vector<double> latest_;                // newest value per signal; NaN: none yet
+    std::vector<float> signal_target_, group_target_, group_alarm_, signal_doi_, group_doi_;
     bool stepped_ = false;
     std::int64_t last_t_ = 0;
     std::uint64_t sequence_ = 0;

@@ -22,6 +22,7 @@ struct DoiSettings {
     Region region = Region::None;           // a fixed focus area on screen
     double region_radius_px = 200;
     double region_weight = 0.5;
+    double out_of_valid_range = 0.8;     // a group whose value left its valid range (7.4)
     double flood_attenuation = 0.7;      // during a flood, alarms other than first-out
     std::int64_t rise_ns = 150'000'000;  // smoothing time constants
     std::int64_t fall_ns = 800'000'000;

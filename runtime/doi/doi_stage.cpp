@@ -8,7 +8,7 @@ std::vector<GroupInfo> groups_of(const std::vector<models::display::GroupConfig>
                                  const models::SignalRegistry& registry) {
     std::vector<GroupInfo> groups;
     for (const auto& g : configs) {
-        GroupInfo info{g.name, {}};
+        GroupInfo info{g.name, {}, g.valid};
         for (const auto& name : g.signals)
             if (auto id = registry.find(name)) info.signals.push_back(*id);
         groups.push_back(std::move(info));

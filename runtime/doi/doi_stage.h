@@ -31,6 +31,7 @@ class DoiStage final : public runtime::EngineObserver {
              const models::SignalRegistry& registry, const alarms::AlarmEngine& alarms,
              std::int64_t period_ns = 20'000'000);
 
+    void on_samples(std::span<const models::Sample> samples) override { engine_.observe(samples); }
     void on_time(std::int64_t t_ns) override;
 
     void set_focus(std::shared_ptr<const FocusInput> focus) { focus_.store(std::move(focus)); }

@@ -13,6 +13,7 @@
 #include <glm/vec2.hpp>
 
 #include "layouts/focus.h"
+#include "models/display/levels.h"
 #include "models/sample.h"
 #include "runtime/doi/doi_settings.h"
 #include "runtime/doi/snapshot.h"
@@ -22,6 +23,7 @@ namespace fovea::runtime::doi {
 struct GroupInfo {
     std::string name;
     std::vector<models::SignalId> signals;
+    models::display::ValidRange valid;  // the group's valid range (none: unbounded)
 };
 
 // The project's magic lens ([doi] lens_inner, lens_radius) around a pointer position.

@@ -27,11 +27,13 @@ class ScreenDoi {
 
     std::span<const float> groups() const { return doi_; }
     float group(std::size_t g) const { return g < doi_.size() ? doi_[g] : 0.0f; }
+    // The alarm part of the stage's DOI for group g (the board's level floor).
+    float alarm(std::size_t g) const { return g < alarm_.size() ? alarm_[g] : 0.0f; }
 
   private:
     DoiSettings settings_;
     std::vector<GroupInfo> groups_;
-    std::vector<float> doi_;
+    std::vector<float> doi_, alarm_;
 };
 
 }  // namespace fovea::runtime::doi

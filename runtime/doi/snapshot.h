@@ -27,8 +27,9 @@ struct FocusInput {
 struct DoiSnapshot {
     std::int64_t t_ns = 0;
     std::uint64_t sequence = 0;
-    std::vector<float> signals;  // by SignalId
-    std::vector<float> groups;   // by group index, in project order
+    std::vector<float> signals;       // by SignalId
+    std::vector<float> groups;        // by group index, in project order
+    std::vector<float> group_alarms;  // the alarm part of each group's DOI (DoiEngine)
 };
 
 }  // namespace fovea::runtime::doi

@@ -136,6 +136,36 @@ TEST(DoiEngine, SourcesCombineWithMaxPerSignalAndPerGroup) {
     EXPECT_EQ(g[2], 0.0f) << "gearbox shares a signal with 'drive' but is far from the pointer";
 }
 
+// Thesis 7.4: a value leaving the group's valid range raises the group's DOI with no
+// [[alarm]] of its own, as the implicit (level-holding) part; back inside, it is gone.
+TEST(DoiEngine, LeavingTheValidRangeRaisesTheGroupsDoi) {
+    Board board;
+    board.groups[1].valid.min = 0.0;  // "drive": signals 2 and 3
+    board.groups[1].valid.max = 100.0;
+    doi::DoiSettings d;
+    d.rise_ns = d.fall_ns = 0;
+    d.max_rate = 1e9;
+    DoiEngine e = board.engine(d);
+    const auto at = [&](std::int64_t t, double value) {
+        e.observe(std::vector<models::Sample>{{t, value, 2, {}}});
+        e.step(t, {}, false, screen());
+    };
+    at(0, 50.0);
+    EXPECT_EQ(e.groups()[1], 0.0f) << "inside its range";
+    EXPECT_EQ(e.group_alarms()[1], 0.0f);
+    at(10 * kMs, 120.0);
+    EXPECT_FLOAT_EQ(e.group_targets()[1], 0.8f) << "above valid_max";
+    EXPECT_FLOAT_EQ(e.group_alarms()[1], 0.8f) << "holds the level, as an alarm does";
+    EXPECT_FLOAT_EQ(e.groups()[1], 0.8f);
+    EXPECT_EQ(e.groups()[0], 0.0f) << "'engine' has no valid range";
+    EXPECT_EQ(e.groups()[2], 0.0f) << "'gearbox' shows signal 3 only";
+    at(20 * kMs, -1.0);
+    EXPECT_FLOAT_EQ(e.group_targets()[1], 0.8f) << "below valid_min";
+    at(30 * kMs, 100.0);
+    EXPECT_EQ(e.group_targets()[1], 0.0f) << "the bound itself is valid";
+    EXPECT_EQ(e.group_alarms()[1], 0.0f);
+}
+
 TEST(DoiEngine, TheFocusRegionFavoursGroupsNearTheGoldenSectionPoint) {
     const Board board;
     doi::DoiSettings d;

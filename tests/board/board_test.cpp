@@ -297,6 +297,38 @@ TEST(Board, HoveringAnInstrumentRaisesItsInterestAndDetail) {
     EXPECT_GT(view->frame().instruments[electrical].level, level_before);
 }
 
+// Issue #20 item 7, the demo at 100 s with the pointer's lens over the centre of the
+// board: the groups of unacknowledged alarms (tyres, wheels) keep at least the level
+// their alarm DOI calls for (thesis 7.3.3), however much the lens raises the others.
+// (Before, the most detail per pixel shrank them to numerics while unalarmed groups grew.)
+TEST(Board, TheLensOverTheCentreLeavesTheAlarmedGroupsTheirLevel) {
+    auto session = demo_at(100 * kS);
+    auto view = board_for(*session);
+    const std::int64_t t = session->engine().data_time();
+    view->render_still(kSize, 1.0, t);
+    const QPointF centre(kSize.width() / 2.0, kSize.height() / 2.0);
+    QMouseEvent move(QEvent::MouseMove, centre, view->mapToGlobal(centre), Qt::NoButton,
+                     Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view.get(), &move);
+    const QImage image = view->render_still(kSize, 1.0, t);
+    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/board_out/board_100s_lens_centre.png";
+    fs::create_directories(out.parent_path());
+    image.save(QString::fromStdString(out.string()));  // for looking at
+    std::size_t lensed = 0;
+    for (std::size_t g = 0; g < view->layout_groups().size(); ++g)
+        lensed += view->layout_groups()[g].alarm_doi == 0.0f && view->group_doi(g) > 0.5f;
+    EXPECT_GE(lensed, 2u) << "the lens raises unalarmed groups";
+    for (const char* name : {"tyres", "wheels"}) {
+        const std::size_t g = group_index(*view, name);
+        const layouts::BoardGroup& group = view->layout_groups()[g];
+        ASSERT_GT(group.alarm_doi, 0.5f) << name << " has an unacknowledged alarm";
+        const int called_for = layouts::doi_level_cap(
+            group.alarm_doi, static_cast<int>(group.level_sizes.size()), -1, 0.0f);
+        EXPECT_GE(called_for, 2) << name;
+        EXPECT_GE(view->frame().instruments[g].level, called_for) << name;
+    }
+}
+
 TEST(Board, ClickingAnInstrumentAsksToPinIt) {
     auto session = demo_at(30 * kS);
     auto view = board_for(*session);

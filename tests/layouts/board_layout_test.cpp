@@ -72,6 +72,25 @@ TEST(BoardLayout, DemoBoardFocusesTheAlarmingGroup) {
     }
 }
 
+// The demo at 100 s with the lens over the centre (issue #20 item 7): the tyres and
+// wheels have unacknowledged alarms (DOI 0.9), the lens gives every other group DOI 1
+// on a small screen. The alarmed groups keep the level their alarm calls for
+// (round(0.9 x 3) = 3); the lensed groups share what is left.
+TEST(BoardLayout, AlarmedGroupsKeepTheirLevelUnderTheLens) {
+    auto groups = demo_groups(1.0f, 1.0f);
+    for (std::size_t g : {2u, 3u}) groups[g].doi = groups[g].alarm_doi = 0.9f;
+    const glm::vec2 screen(960.0f, 540.0f);
+    BoardLayout board;
+    OrbitCamera camera = car_camera();
+    for (int frame = 0; frame < 30; ++frame) {
+        const BoardFrame& f = board.update(groups, camera, screen);
+        EXPECT_EQ(f.instruments[2].level, 3) << "wheels, frame " << frame;
+        EXPECT_EQ(f.instruments[3].level, 3) << "tyres, frame " << frame;
+        EXPECT_TRUE(f.fits) << frame;
+        camera.orbit(2.0f, 0.0f);
+    }
+}
+
 TEST(BoardLayout, OrbitingKeepsLevelsAndMovesInstrumentsSmoothly) {
     BoardLayout board;
     OrbitCamera camera = car_camera();

@@ -33,11 +33,12 @@ class SceneProject : public ::testing::Test {
 };
 
 TEST_F(SceneProject, CameraAndLayoutTablesAreRead) {
-    const auto r = load_project(write(
-        "p.toml",
-        "[camera]\nazimuth = 120\nelevation = -10\nfov = 50\n"
-        "projection = \"orthographic\"\ndistance = 7.5\ntarget = [0, 0.5, 1]\n"
-        "[layout]\nfill = 0.3\nmin_distance = 10\nhysteresis = 0.1\ndoi_caps_level = false\n"));
+    const auto r = load_project(
+        write("p.toml",
+              "[camera]\nazimuth = 120\nelevation = -10\nfov = 50\n"
+              "projection = \"orthographic\"\ndistance = 7.5\ntarget = [0, 0.5, 1]\n"
+              "[layout]\nfill = 0.3\nmin_distance = 10\nhysteresis = 0.1\ndoi_caps_level = false\n"
+              "doi_orders_levels = false\n"));
     ASSERT_TRUE(r) << r.error().str();
     EXPECT_FLOAT_EQ(r->camera.azimuth_deg, 120.0f);
     EXPECT_FLOAT_EQ(r->camera.elevation_deg, -10.0f);
@@ -50,6 +51,7 @@ TEST_F(SceneProject, CameraAndLayoutTablesAreRead) {
     EXPECT_FLOAT_EQ(r->layout.spring.min_distance, 10.0f);
     EXPECT_FLOAT_EQ(r->layout.lod.hysteresis, 0.1f);
     EXPECT_FALSE(r->layout.lod.cap_by_doi);
+    EXPECT_FALSE(r->layout.lod.keep_doi_order);
 }
 
 TEST_F(SceneProject, DefaultsWithoutTheTables) {

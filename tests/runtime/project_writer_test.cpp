@@ -211,6 +211,7 @@ lens_inner = 60
 focus_region = "golden"
 region_radius = 150
 region_weight = 0.25
+out_of_valid_range = 0.75
 flood_attenuation = 0.6
 rise = "100ms"
 fall = "1s"
@@ -233,6 +234,7 @@ fill = 0.3
 min_distance = 10
 hysteresis = 0.1
 doi_caps_level = false
+doi_orders_levels = false
 
 [[group]]
 name = "pump"

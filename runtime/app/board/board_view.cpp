@@ -144,7 +144,10 @@ void BoardView::advance(std::int64_t now_ns) {
     // at once even when the data (and so the DOI stage) stands still.
     const auto stage = session_->doi_snapshot();
     screen_doi_.update(stage.get(), focus_input(screen));
-    for (std::size_t g = 0; g < groups_.size(); ++g) groups_[g].doi = screen_doi_.group(g);
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+        groups_[g].doi = screen_doi_.group(g);
+        groups_[g].alarm_doi = screen_doi_.alarm(g);
+    }
     layout_.update(groups_, camera_, screen);
     update_transitions();
     session_->set_focus(std::make_shared<const runtime::doi::FocusInput>(focus_input(screen)));
