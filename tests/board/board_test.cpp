@@ -8,6 +8,7 @@
 #include <QDockWidget>
 #include <QHeaderView>
 #include <QImage>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTableView>
@@ -56,12 +57,14 @@ const runtime::Project& demo_project() {
     return project;
 }
 
-// The demo vehicle at full speed until data time `at`; everything processed.
-std::unique_ptr<runtime::Session> demo_at(std::int64_t at) {
+// The demo vehicle (or a variant of its project) at full speed until data time `at`;
+// everything processed.
+std::unique_ptr<runtime::Session> demo_at(std::int64_t at,
+                                          const runtime::Project& project = demo_project()) {
     runtime::SessionOptions options;
     options.sim_speed = 0.0;
     options.sim_duration_ns = at;
-    auto session = runtime::Session::create(demo_project(), options);
+    auto session = runtime::Session::create(project, options);
     if (!session) throw std::runtime_error(session.error().str());
     (*session)->start();
     while (!(*session)->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -227,6 +230,86 @@ TEST_F(BoardBlurWorker, WhileTheWorkerIsBusyPaintShowsTheLastFinishedFrame) {
     EXPECT_GT(view->frames_composited(), composited);
     EXPECT_GT(max_channel_difference(view->blurred_frame(), last, last.rect()), 40)
         << "the newer frame replaced it";
+}
+
+// The context instruments of `frame` that differ from the sharp board (blurred).
+std::size_t blurred_context(const BoardView& view, const QImage& sharp, const QImage& frame) {
+    std::size_t blurred = 0;
+    for (const auto& placed : view.frame().instruments) {
+        const QRect rect(static_cast<int>(placed.rect.x) + 1, static_cast<int>(placed.rect.y) + 1,
+                         static_cast<int>(placed.rect.w) - 2, static_cast<int>(placed.rect.h) - 2);
+        if (placed.doi < 0.3f && max_channel_difference(sharp, frame, rect) > 40) ++blurred;
+    }
+    return blurred;
+}
+
+// The board's blur takes the display's calibration as the signal overview does (thesis
+// 6.5.1): a display on which only a large blur looks unsharp gets a larger step.
+TEST(Board, TheDisplaysBlurCalibrationReachesTheBoard) {
+    auto session = demo_at(100 * kS);
+    auto view = board_for(*session);
+    view->set_context_blur(true);
+    const std::int64_t t = session->engine().data_time();
+    const QImage uncalibrated = view->render_still(kSize, 1.0, t);
+    view->set_blur_calibration({.min_visible_blur = 12.0f, .min_blur_difference = 4.0f});
+    const QImage calibrated = view->render_still(kSize, 1.0, t);
+    std::size_t changed = 0;
+    for (const auto& placed : view->frame().instruments) {
+        const QRect rect(static_cast<int>(placed.rect.x) + 1, static_cast<int>(placed.rect.y) + 1,
+                         static_cast<int>(placed.rect.w) - 2, static_cast<int>(placed.rect.h) - 2);
+        const int d = max_channel_difference(uncalibrated, calibrated, rect);
+        if (placed.doi >= 0.9f) {
+            EXPECT_LE(d, 3) << "in focus: sharp either way";
+        }
+        if (placed.doi < 0.3f && d > 10) ++changed;
+    }
+    EXPECT_GE(changed, 1u) << "the context is blurred more on this display";
+}
+
+// Auto focus (thesis 6.5: all sharp once the operator is idle) waits while the operator
+// works the board, as on the signal overview: keys pressed on the board for longer than
+// auto_focus_after keep the context blurred; once they stop, the context turns sharp.
+// (Before, the board's blur was never told of any activity and sharpened on schedule.)
+TEST(BoardBlurActivity, TheOperatorsInputHoldsTheContextBlurAndIdleSharpensIt) {
+    runtime::Project project = demo_project();
+    project.sdof.auto_focus_after_ns = 500'000'000;
+    project.sdof.transition_ns = 100'000'000;
+    auto session = demo_at(100 * kS, project);
+    auto view = board_for(*session);
+    view->resize(kSize);
+    const std::int64_t t = session->engine().data_time();
+    view->render_still(kSize, 1.0, t);  // laid out until the springs are still
+    view->set_context_blur(true);
+    // Ticks for `how_long` (pressing a key the board has no use for on every tick when
+    // `working`: activity, nothing moves), then the blurred context instruments of the
+    // worker's next frame, against the board painted sharp right after it.
+    const auto blurred_after = [&](std::chrono::milliseconds how_long, bool working) {
+        const auto end = std::chrono::steady_clock::now() + how_long;
+        while (std::chrono::steady_clock::now() < end) {
+            if (working) {
+                QKeyEvent key(QEvent::KeyPress, Qt::Key_Shift, Qt::ShiftModifier);
+                QApplication::sendEvent(view.get(), &key);
+            }
+            view->tick(t);
+            QTest::qWait(30);
+        }
+        QTest::qWait(300);  // the frame in flight arrives
+        QSignalSpy shown(view.get(), &BoardView::blurred_frame_shown);
+        for (int i = 0; i < 100 && shown.isEmpty(); ++i) {
+            view->tick(t);
+            shown.wait(20);
+        }
+        const QImage frame = view->blurred_frame();
+        view->set_context_blur(false);
+        QImage sharp(kSize, QImage::Format_ARGB32_Premultiplied);
+        view->render(&sharp);
+        view->set_context_blur(true);
+        EXPECT_FALSE(frame.isNull());
+        return frame.isNull() ? std::size_t{0} : blurred_context(*view, sharp, frame);
+    };
+    EXPECT_GE(blurred_after(std::chrono::milliseconds(1500), true), 1u)
+        << "still blurred while the operator works";
+    EXPECT_EQ(blurred_after(std::chrono::milliseconds(1500), false), 0u) << "all sharp once idle";
 }
 
 TEST_F(BoardBlurWorker, DestroyingTheBoardWithAFrameInFlightIsClean) {

@@ -4,8 +4,9 @@
 
 namespace fovea::runtime::app::board {
 
-BlurWorker::BlurWorker(const models::display::SdofSettings& settings)
-    : blur_(settings), thread_([this] { run(); }) {}
+BlurWorker::BlurWorker(const models::display::SdofSettings& settings,
+                       const instruments::sdof::Calibration& calibration)
+    : blur_(settings, calibration), thread_([this] { run(); }) {}
 
 BlurWorker::~BlurWorker() {
     {
@@ -22,6 +23,8 @@ void BlurWorker::submit(Job job) {
         std::lock_guard lock(mutex_);
         if (waiting_ && waiting_->settings && !job.settings)  // keep a change it replaces
             job.settings = std::move(waiting_->settings);
+        if (waiting_ && waiting_->calibration && !job.calibration)
+            job.calibration = waiting_->calibration;
         waiting_ = std::move(job);
     }
     wake_.notify_one();
@@ -53,6 +56,8 @@ void BlurWorker::run() {
         QElapsedTimer timer;
         timer.start();
         if (job.settings) blur_.set_settings(*job.settings);
+        if (job.calibration) blur_.set_calibration(*job.calibration);
+        if (job.activity_ns >= 0) blur_.note_activity(job.activity_ns);
         finish_blurred_frame(job.frame, blur_, job.display_now_ns);
         composited_.fetch_add(1, std::memory_order_relaxed);
         const double ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;

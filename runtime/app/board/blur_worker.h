@@ -6,7 +6,8 @@
 // back through a queued signal, as Qt's mandelbrot example and the volume panel do. So
 // paintEvent only draws the last finished frame and never waits for a blur.
 // The newest frame wins: at most one waits; a newer one replaces it. The blur's
-// animation runs on the display times the frames carry.
+// animation runs on the display times the frames carry, and its auto focus (all sharp
+// once the operator is idle, 6.5) on the operator's activity they carry.
 // Thread contract: construction, submit(), waiting() and destruction on the GUI thread;
 // composited() from any thread; frame_ready is emitted on the worker thread (connect
 // it with the default connection: it is queued to the receiver's thread). The
@@ -33,12 +34,15 @@ class BlurWorker final : public QObject {
   public:
     struct Job {
         BlurredFrame frame;
-        std::optional<models::display::SdofSettings> settings;  // when they changed
-        std::int64_t display_now_ns = 0;                        // the blur's animation clock
+        std::optional<models::display::SdofSettings> settings;      // when they changed
+        std::optional<instruments::sdof::Calibration> calibration;  // when it changed
+        std::int64_t activity_ns = -1;    // the operator's last input (display time); -1: none
+        std::int64_t display_now_ns = 0;  // the blur's animation clock
         std::uint64_t epoch = 0;  // handed back with the frame (the receiver drops old ones)
     };
 
-    explicit BlurWorker(const models::display::SdofSettings& settings);
+    BlurWorker(const models::display::SdofSettings& settings,
+               const instruments::sdof::Calibration& calibration);
     ~BlurWorker() override;
     BlurWorker(const BlurWorker&) = delete;
     BlurWorker& operator=(const BlurWorker&) = delete;

@@ -59,6 +59,12 @@ BoardView::BoardView(runtime::SessionView& session, BoardContent content, QWidge
 
 BoardView::~BoardView() = default;  // the blur worker finishes a frame in flight, then stops
 
+void BoardView::set_blur_calibration(const instruments::sdof::Calibration& calibration) {
+    blur_calibration_ = calibration;
+    blur_calibration_sent_ = false;
+    if (still_blur_) still_blur_->set_calibration(calibration);
+}
+
 void BoardView::set_context_blur(bool on) {
     blur_settings_.board = on;
     blur_settings_sent_ = false;
@@ -173,8 +179,9 @@ BoardPaintInput BoardView::paint_input(instruments::sdof::BoardBlur* blur) {
 
 BlurWorker& BoardView::blur_worker() {
     if (!blur_worker_) {
-        blur_worker_ = std::make_unique<BlurWorker>(blur_settings_);
+        blur_worker_ = std::make_unique<BlurWorker>(blur_settings_, blur_calibration_);
         blur_settings_sent_ = true;
+        blur_calibration_sent_ = true;
         connect(blur_worker_.get(), &BlurWorker::frame_ready, this, &BoardView::show_blurred_frame);
     }
     return *blur_worker_;
@@ -189,6 +196,9 @@ void BoardView::submit_blurred_frame() {
         prepare_blurred_frame(QSizeF(size()), devicePixelRatioF(), paint_input(), blur_settings_);
     if (!blur_settings_sent_) job.settings = blur_settings_;
     blur_settings_sent_ = true;
+    if (!blur_calibration_sent_) job.calibration = blur_calibration_;
+    blur_calibration_sent_ = true;
+    job.activity_ns = activity_ns_;
     job.display_now_ns = clock_.nsecsElapsed();
     job.epoch = blur_epoch_;
     worker.submit(std::move(job));
@@ -242,7 +252,8 @@ QImage BoardView::render_still(QSize size, qreal device_pixel_ratio, std::int64_
     }
     for (auto& t : transitions_) t = {};  // a still shows every level settled
     if (blur_settings_.board && !still_blur_)
-        still_blur_ = std::make_unique<instruments::sdof::BoardBlur>(blur_settings_);
+        still_blur_ =
+            std::make_unique<instruments::sdof::BoardBlur>(blur_settings_, blur_calibration_);
     QImage image(size * device_pixel_ratio, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(device_pixel_ratio);
     BoardPaintInput in = paint_input(still_blur_.get());
@@ -277,6 +288,7 @@ void BoardView::paintEvent(QPaintEvent*) {
 }
 
 void BoardView::mousePressEvent(QMouseEvent* event) {
+    note_activity();
     if (event->button() == Qt::LeftButton) {
         drag_from_ = event->position();
         dragged_ = false;
@@ -284,6 +296,7 @@ void BoardView::mousePressEvent(QMouseEvent* event) {
 }
 
 void BoardView::mouseMoveEvent(QMouseEvent* event) {
+    note_activity();
     pointer_ = event->position();
     if (drag_from_ && (event->buttons() & Qt::LeftButton)) {
         const QPointF d = event->position() - *drag_from_;
@@ -320,11 +333,13 @@ bool BoardView::pan_key(int key) {
 }
 
 void BoardView::wheelEvent(QWheelEvent* event) {
+    note_activity();
     const double steps = event->angleDelta().y() / 120.0;
     camera_.zoom(static_cast<float>(std::pow(kZoomStep, steps)));
 }
 
 void BoardView::keyPressEvent(QKeyEvent* event) {
+    note_activity();
     if (planar_ && pan_key(event->key())) return;
     switch (event->key()) {
         case Qt::Key_Left:

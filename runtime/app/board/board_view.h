@@ -24,6 +24,7 @@
 #include <set>
 #include <vector>
 
+#include "instruments/sdof/blur_function.h"
 #include "instruments/sdof/settings.h"
 #include "layouts/board_layout.h"
 #include "layouts/focus.h"
@@ -89,6 +90,9 @@ class BoardView final : public QWidget {
     // (the project's [sdof] board key sets the default).
     void set_context_blur(bool on);
     bool context_blur() const { return blur_settings_.board; }
+    // The display's blur calibration (the user's settings, as the signal overview's):
+    // the blur steps it asks for (instruments/sdof/blur_function.h, thesis 6.5.1).
+    void set_blur_calibration(const instruments::sdof::Calibration& calibration);
     // The last frame the blur worker finished (null while none, or with the blur off),
     // and the worker's count of composited frames (0 before the blur was first on).
     const QImage& blurred_frame() const { return blurred_frame_; }
@@ -128,6 +132,8 @@ class BoardView final : public QWidget {
     void submit_blurred_frame();
     void show_blurred_frame(const QImage& frame, quint64 epoch, double composite_ms);
     void paint_debug_overlay(QPainter& painter) const;
+    // The operator touched the board: auto focus (all sharp when idle) waits again.
+    void note_activity() { activity_ns_ = clock_.nsecsElapsed(); }
 
     runtime::SessionView* session_;
     BoardContent content_;
@@ -149,6 +155,9 @@ class BoardView final : public QWidget {
     // begun before the blur was switched is never shown after.
     models::display::SdofSettings blur_settings_;
     bool blur_settings_sent_ = false;  // the worker has blur_settings_
+    instruments::sdof::Calibration blur_calibration_;
+    bool blur_calibration_sent_ = true;  // the worker has blur_calibration_
+    std::int64_t activity_ns_ = -1;      // the operator's last input on clock_; -1: none yet
     std::unique_ptr<instruments::sdof::BoardBlur> still_blur_;
     std::unique_ptr<BlurWorker> blur_worker_;
     std::uint64_t blur_epoch_ = 0;

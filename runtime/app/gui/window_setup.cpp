@@ -51,8 +51,9 @@ bool add_volume_panel(MainWindow& window) {
 }
 
 // The signal overview: every signal as a sparkline tile, blurred by its DOI (semantic
-// depth of field), with the user's blur calibration from the settings.
-void add_signal_overview(MainWindow& window) {
+// depth of field), with the user's blur calibration from the settings; the board's
+// context blur uses the same calibration (it describes the display, not the panel).
+void add_signal_overview(MainWindow& window, board::BoardView& board) {
     const runtime::SessionView& session = window.session();
     QSettings settings;
     QString problem;
@@ -64,10 +65,13 @@ void add_signal_overview(MainWindow& window) {
     auto* dock =
         new instruments::sdof::OverviewDock(session.model(), session.project().sdof, calibration);
     window.add_panel(QObject::tr("Signal overview"), dock, Qt::RightDockWidgetArea);
-    QObject::connect(dock, &instruments::sdof::OverviewDock::calibrationChanged, dock, [dock] {
-        QSettings store;
-        instruments::sdof::save_calibration(store, dock->calibration());
-    });
+    board.set_blur_calibration(calibration);
+    QObject::connect(dock, &instruments::sdof::OverviewDock::calibrationChanged, &board,
+                     [dock, &board] {
+                         QSettings store;
+                         instruments::sdof::save_calibration(store, dock->calibration());
+                         board.set_blur_calibration(dock->calibration());
+                     });
     QObject::connect(&window, &MainWindow::session_replaced, dock,
                      [dock, &window] { dock->set_model(window.session().model()); });
     auto clock = std::make_shared<QElapsedTimer>();
@@ -91,7 +95,7 @@ std::unique_ptr<MainWindow> make_main_window(runtime::SessionView& session) {
     auto* view = new board::BoardView(session, std::move(*content));
     auto window = std::make_unique<MainWindow>(session, view);
     if (!add_volume_panel(*window)) return nullptr;
-    add_signal_overview(*window);
+    add_signal_overview(*window, *view);
     return window;
 }
 
