@@ -123,7 +123,8 @@ Groups lod_groups(std::size_t n) {
         fine += g.areas[i].back();
         g.groups.push_back({unit(rng), g.areas[i], -1});
     }
-    g.config.cap_by_doi = false;  // let every group compete for detail: the hard case
+    g.config.cap_by_doi = false;      // let every group compete for detail: the hard case
+    g.config.keep_doi_order = false;  // the knapsack; BM_LodDoiOrder500 the board's default
     g.config.fill = 1.0f;
     g.config.available_area = static_cast<float>(coarse + 0.2 * (fine - coarse));
     return g;
@@ -140,6 +141,20 @@ void BM_LodBudget500(benchmark::State& state) {
     if (r.area > r.budget) state.SkipWithError("over budget");
 }
 BENCHMARK(BM_LodBudget500)->Unit(benchmark::kMicrosecond);
+
+// The same groups handed their levels in DOI order (the board's default, thesis 7.3.3).
+void BM_LodDoiOrder500(benchmark::State& state) {
+    Groups g = lod_groups(500);
+    g.config.keep_doi_order = true;
+    LodBudget lod;
+    LodResult r;
+    for (auto _ : state) {
+        lod.assign(g.groups, g.config, r);
+        benchmark::DoNotOptimize(r.value);
+    }
+    if (r.area > r.budget) state.SkipWithError("over budget");
+}
+BENCHMARK(BM_LodDoiOrder500)->Unit(benchmark::kMicrosecond);
 
 // The textbook exact method: dynamic programming over the area budget in 4,096 steps
 // (areas rounded up, so the result always fits), O(groups * levels * steps).
@@ -188,5 +203,7 @@ FOVEA_BENCH_TIME("spring solver warm frame, 1000 instruments", "BM_SpringWarm/10
                  "naive O(n^2) pairs", "BM_SpringWarmNaive/1000", "ms", 1e-6);
 FOVEA_BENCH_TIME("LOD budget, 500 groups", "BM_LodBudget500", "DP over 4096 area steps",
                  "BM_LodDynamicProgramme500", "ms", 1e-6);
+FOVEA_BENCH_TIME("LOD budget in DOI order, 500 groups", "BM_LodDoiOrder500",
+                 "the knapsack (most detail per pixel)", "BM_LodBudget500", "ms", 1e-6);
 
 }  // namespace
