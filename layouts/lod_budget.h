@@ -1,8 +1,9 @@
 #pragma once
 // Level-of-detail assignment under a screen budget (thesis 7.2.3 and 7.3.3): every
 // instrument group has a tree of levels, coarse to fine, each with its screen area;
-// the board shows each group at one level. The budget picks the levels that maximise
-// the DOI-weighted detail
+// the board shows each group at one level. By default the levels follow DOI order (below);
+// with keep_doi_order = false the budget picks the levels that maximise the DOI-weighted
+// detail
 //     sum_i doi_i * detail_i(level_i),   detail_i(l) = l / (levels_i - 1)
 // subject to sum_i area_i(level_i) <= available area * fill.
 // That is a multiple-choice knapsack. It is solved by the greedy on each group's
