@@ -39,6 +39,10 @@ struct Project {
     std::int64_t history_ns = 600'000'000'000;
     double stale_factor = 3.0;
     std::optional<std::filesystem::path> model;  // 3D model (OBJ)
+    // A 2D board's picture (SVG, PNG or JPEG), exclusive with `model`: anchors are
+    // written [x, y] in its pixels. Where it was written, for the errors of its loading.
+    std::optional<std::filesystem::path> backdrop;
+    models::Location backdrop_where;
 
     std::vector<adapters::can::BusConfig> buses;  // [[bus]] (CAN and simulated)
     // [[bus]] kind = "sparkplug" (a control room's brokers)
@@ -62,7 +66,7 @@ struct Project {
     bool operator==(const Project&) const = default;
 };
 
-// A 2D board (anchors written [x, y], no model): pan and zoom instead of orbit.
+// A 2D board (a backdrop, or anchors written [x, y]): pan and zoom instead of orbit.
 bool planar_board(const Project& project);
 
 // Parses and checks one project file on its own (syntax, keys, types, values, names

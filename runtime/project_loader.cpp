@@ -72,6 +72,17 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
             r.error(*t->get("model"),
                     fmt::format("the 3D model '{}' does not exist", p.model->string()));
     }
+    if (auto b = r.string("backdrop")) {
+        const toml::node& node = *t->get("backdrop");
+        p.backdrop = ctx.resolve(*b);
+        p.backdrop_where = location_of(node.source(), ctx.file);
+        if (p.model)
+            r.error(node,
+                    "'model' and 'backdrop' in [project] exclude each other: a board shows "
+                    "either a 3D model or a 2D backdrop");
+        else if (!std::filesystem::exists(*p.backdrop))
+            r.error(node, fmt::format("the backdrop '{}' does not exist", p.backdrop->string()));
+    }
     r.finish();
 }
 
@@ -130,8 +141,8 @@ void check_round_trip(const Project& project, models::Diagnostics& diagnostics) 
 }  // namespace
 
 bool planar_board(const Project& project) {
-    return std::any_of(project.anchors.begin(), project.anchors.end(),
-                       [](const models::scene::Anchor& a) { return a.planar; });
+    return project.backdrop || std::any_of(project.anchors.begin(), project.anchors.end(),
+                                           [](const models::scene::Anchor& a) { return a.planar; });
 }
 
 models::Expected<Project, models::Diagnostics> load_project(const std::filesystem::path& file) {

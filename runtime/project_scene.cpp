@@ -38,6 +38,11 @@ void read_position(TomlReader& r, const Project& p, const models::scene::Anchor*
         r.error(*node, fmt::format("'position' in {} is [x, y], a point of a 2D board, but the "
                                    "board shows the 3D model of [project]: write [x, y, z]",
                                    r.what()));
+    else if (!a.planar && p.backdrop)
+        r.error(*node, fmt::format("'position' in {} is [x, y, z], a point of a 3D model, but the "
+                                   "board shows the 2D backdrop of [project]: write [x, y] in its "
+                                   "pixels",
+                                   r.what()));
     else if (first && first->planar != a.planar)
         r.error(*node,
                 fmt::format("'position' in {} has {} numbers, but the anchor at line {} has {}: "

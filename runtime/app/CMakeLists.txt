@@ -1,6 +1,6 @@
 # The application: everything of `fovea` except main() lives in the fovea_app library,
 # so the GUI and command tests link the same code the executable runs.
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Svg)  # Svg: 2D backdrops
 find_package(CLI11 CONFIG REQUIRED)  # Debian's libcli11-dev, header-only
 
 # The alarm banner and list need only the engine, Qt Widgets and the palette: a library
@@ -26,6 +26,7 @@ fovea_target_defaults(fovea_alarm_ui)
 # fovea_alarm_ui does. Not among them: the places that own sessions (gui/window_app.cpp's
 # open_window(), gui/replay_window.cpp's controller, the commands).
 set(fovea_widget_sources
+  board/backdrop.cpp
   board/blur_worker.cpp
   board/board_content.cpp
   board/board_inputs.cpp
@@ -70,7 +71,7 @@ add_library(fovea_app STATIC
 )
 set_target_properties(fovea_app PROPERTIES AUTOMOC ON)
 target_include_directories(fovea_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fovea_app PUBLIC fovea_alarm_ui fovea::engine fovea::instruments fovea::layouts Qt6::Widgets)
+target_link_libraries(fovea_app PUBLIC fovea_alarm_ui fovea::engine fovea::instruments fovea::layouts Qt6::Widgets Qt6::Svg)
 target_link_libraries(fovea_app PRIVATE CLI11::CLI11)  # the command line (cli.cpp, cmd_*.cpp)
 target_link_libraries(fovea_app PUBLIC fovea::volume fovea::volume_panel)  # fovea volume, the volume dock
 target_link_libraries(fovea_app PUBLIC fovea::sdof_panel)  # the signal overview dock, render --panel sdof

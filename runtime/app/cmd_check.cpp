@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "adapters/can/dbc.h"
+#include "runtime/app/board/backdrop.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/commands.h"
 #include "runtime/session.h"
@@ -46,6 +47,15 @@ int check(const std::vector<std::string>& files) {
             continue;
         }
         const auto& project = (*session)->project();
+        if (project.backdrop) {  // read by Qt, which the session does not use
+            auto backdrop =
+                board::load_backdrop_headless(*project.backdrop, project.backdrop_where);
+            if (!backdrop) {
+                fmt::print(stderr, "{}\n", backdrop.error().str());
+                result = kInputError;
+                continue;
+            }
+        }
         fmt::print("{}: ok ({} signals, {} alarms, {} groups)\n", file,
                    (*session)->registry().size(), project.alarms.size(), project.groups.size());
     }

@@ -72,10 +72,12 @@ Command declare_new(CLI::App& fovea) {
         "Writes one SocketCAN bus (listen-only) with the DBCs, one instrument group per "
         "message that has a signal worth showing (counters and checksums are left off), levels "
         "of detail chosen from what the signals are, and anchors on a grid by sending node: a "
-        "2D board of its own, or over the top of --model. Nothing is written when a DBC does "
-        "not parse, a log matches none of its messages or the model does not load.\n\n"
+        "2D board of its own, over the picture of --backdrop, or over the top of --model. "
+        "Nothing is written when a DBC does not parse, a log matches none of its messages or "
+        "the model or backdrop does not load.\n\n"
         "examples: fovea new car.toml --dbc car.dbc --log drive.log\n"
-        "          fovea new rig.toml --dbc rig.dbc --interface can1 --model rig.obj\n\n" +
+        "          fovea new rig.toml --dbc rig.dbc --interface can1 --model rig.obj\n"
+        "          fovea new plant.toml --dbc plant.dbc --backdrop plant.svg\n\n" +
         std::string(kExitCodes));
     return {command, [o] { return create(*o); }};
 }

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "runtime/app/board/backdrop.h"
 #include "runtime/app/cli_values.h"
 
 namespace fovea::runtime::app {
@@ -19,8 +20,14 @@ void declare_dbc_options(CLI::App& command, DbcOptions& o, bool model_option) {
     command.add_flag("--fd", o.fd, "receive CAN FD frames (on anyway when a DBC has FD messages)");
     command.add_flag("--j1939", o.j1939, "match extended frames by J1939 PGN");
     if (!model_option) return;
-    command.add_option("--model", o.model, "a 3D model (Wavefront OBJ): anchors over its top")
-        ->type_name("M.obj");
+    auto* model =
+        command.add_option("--model", o.model, "a 3D model (Wavefront OBJ): anchors over its top")
+            ->type_name("M.obj");
+    command
+        .add_option("--backdrop", o.backdrop,
+                    "a 2D backdrop (SVG, PNG or JPEG): anchors on a grid over the picture")
+        ->type_name("B.svg")
+        ->excludes(model);
 }
 
 models::Expected<authoring::GeneratedProject, models::Diagnostics> generate_project(
@@ -34,6 +41,19 @@ models::Expected<authoring::GeneratedProject, models::Diagnostics> generate_proj
     request.j1939 = o.j1939;
     request.logs = logs;
     if (!o.model.empty()) request.model = o.model;
+    if (!o.backdrop.empty()) {
+        // Measured here, where Qt reads it; a file given on the command line has no
+        // location of its own.
+        auto backdrop = board::load_backdrop_headless(o.backdrop, {});
+        if (!backdrop) {
+            models::Diagnostics errors;
+            errors.add(backdrop.error());
+            return models::unexpected(std::move(errors));
+        }
+        request.backdrop = o.backdrop;
+        request.backdrop_size = {static_cast<float>(backdrop->size.width()),
+                                 static_cast<float>(backdrop->size.height())};
+    }
     return authoring::project_from_dbc(request);
 }
 

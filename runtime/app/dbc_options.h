@@ -25,12 +25,13 @@ struct DbcOptions {
     bool fd = false;               // --fd
     bool j1939 = false;            // --j1939
     std::string model;             // --model
+    std::string backdrop;          // --backdrop
 
     bool given() const { return !dbc.empty(); }
 };
 
-// Declares --dbc, --interface, --fd and --j1939 on `command`, and --model when
-// `model_option` (fovea new).
+// Declares --dbc, --interface, --fd and --j1939 on `command`, and --model and
+// --backdrop (exclusive) when `model_option` (fovea new).
 void declare_dbc_options(CLI::App& command, DbcOptions& options, bool model_option);
 
 // The project for `options` and `logs`, to live at `file`; errors located.

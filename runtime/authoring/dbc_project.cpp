@@ -259,6 +259,10 @@ Canvas canvas_of(const DbcProjectRequest& request, Project& p, Diagnostics& erro
         }
         canvas.kind = Canvas::Kind::Model;
         canvas.model_bounds = obj->mesh.bounds();
+    } else if (request.backdrop) {
+        p.backdrop = fs::absolute(*request.backdrop).lexically_normal();
+        canvas.kind = Canvas::Kind::Backdrop;
+        canvas.backdrop_size = request.backdrop_size;
     }
     return canvas;
 }

@@ -10,8 +10,8 @@
 //     [[signal]] tables with the observed range where the DBC's is empty or degenerate
 //     and the observed period where the DBC has no cycle time, and a low-priority stale
 //     alarm per group whose period is known;
-//   - anchors on a grid by sending node (board_placement.h): a 2D board of its own, or
-//     over the top of the 3D model given;
+//   - anchors on a grid by sending node (board_placement.h): a 2D board of its own,
+//     over the 2D backdrop given, or over the top of the 3D model given;
 //   - a comment above each table saying where it came from.
 // Thread contract: one thread at a time (reads files; no shared state).
 
@@ -42,6 +42,10 @@ struct DbcProjectRequest {
     bool j1939 = false;  // match extended frames by PGN
     std::vector<std::filesystem::path> logs;
     std::optional<std::filesystem::path> model;  // 3D: anchors over its top
+    // 2D: anchors over the picture, whose size in pixels the caller measured (Qt reads
+    // it, runtime/app/board/backdrop.h). Exclusive with `model`.
+    std::optional<std::filesystem::path> backdrop;
+    glm::vec2 backdrop_size{0.0f};
 };
 
 struct GeneratedProject {

@@ -9,6 +9,7 @@
 #include <QJsonObject>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 
 #include "tests/support/command.h"
@@ -242,6 +243,56 @@ TEST_F(NewCommand, AModelGetsAnchorsOnItsTop) {
     EXPECT_EQ(missing.exit_code, 1) << missing.output;
     EXPECT_NE(missing.output.find("none.obj"), std::string::npos) << missing.output;
     EXPECT_FALSE(fs::exists(dir_.path() / "none.toml"));
+}
+
+// With a backdrop the anchors lie on a grid over the picture, [x, y] in its pixels.
+TEST_F(NewCommand, ABackdropGetsAnchorsOverThePicture) {
+    const fs::path svg = fs::path(FOVEA_SOURCE_DIR) / "tests/data/backdrop/plant.svg";
+    new_check_render("plant", "--dbc " + quoted(kCan / "dbc/cantools__motohawk.dbc") +
+                                  " --backdrop " + quoted(svg));
+    const std::string text = fovea::testing::read_file(dir_.path() / "plant.toml");
+    EXPECT_NE(text.find("backdrop = \""), std::string::npos) << text;
+    EXPECT_NE(text.find("in the backdrop's pixels"), std::string::npos) << text;
+    const std::regex position(R"(position = \[([-0-9.e]+), ([-0-9.e]+)\])");
+    int anchors = 0;
+    for (std::sregex_iterator m(text.begin(), text.end(), position), end; m != end; ++m) {
+        const double x = std::stod((*m)[1]), y = std::stod((*m)[2]);
+        EXPECT_TRUE(x > 0 && x < 640 && y > 0 && y < 400) << m->str();
+        ++anchors;
+    }
+    EXPECT_GT(anchors, 0) << text;
+}
+
+TEST_F(NewCommand, ABackdropThatDoesNotLoadWritesNothingAndSaysWhich) {
+    const fs::path broken = dir_.path() / "broken.svg";
+    std::ofstream(broken) << "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect";
+    const fs::path out = dir_.path() / "broken.toml";
+    const Result r =
+        fovea("new " + quoted(out) + " --dbc " + quoted(kCan / "dbc/cantools__motohawk.dbc") +
+              " --backdrop " + quoted(broken));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("the backdrop '" + broken.string() + "' does not load"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    const Result both =
+        fovea("new " + quoted(out) + " --dbc " + quoted(kCan / "dbc/cantools__motohawk.dbc") +
+              " --backdrop " + quoted(broken) + " --model " + quoted(broken));
+    EXPECT_NE(both.exit_code, 0) << both.output;
+    EXPECT_NE(both.output.find("excludes"), std::string::npos) << both.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+// `fovea check` loads the backdrop as the window would, and says where it was named.
+TEST_F(NewCommand, CheckReportsABackdropThatDoesNotLoadAtItsKey) {
+    std::ofstream(dir_.path() / "broken.svg") << "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect";
+    const fs::path project = dir_.path() / "p.toml";
+    std::ofstream(project) << "[project]\nname = \"p\"\nbackdrop = \"broken.svg\"\n";
+    const Result r = fovea("check " + quoted(project));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(project.string() + ":3:12: error: the backdrop '"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("broken.svg' does not load"), std::string::npos) << r.output;
 }
 
 TEST_F(NewCommand, OptionsReachTheBus) {

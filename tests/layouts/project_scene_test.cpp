@@ -117,6 +117,40 @@ TEST_F(SceneProject, OneBoardIsEither2DOr3D) {
     EXPECT_NE(camera.find("a 2D board"), std::string::npos) << camera;
 }
 
+TEST_F(SceneProject, ABackdropMakesA2DBoardWithItsPathRelativeToTheProject) {
+    fs::create_directories(dir_ / "pictures");
+    write("pictures/plant.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"/>\n");
+    const auto r = load_project(write("p.toml",
+                                      "[project]\nbackdrop = \"pictures/plant.svg\"\n"
+                                      "[[anchor]]\nname = \"tank\"\nposition = [130, 200]\n"));
+    ASSERT_TRUE(r) << r.error().str();
+    ASSERT_TRUE(r->backdrop.has_value());
+    EXPECT_EQ(*r->backdrop, dir_ / "pictures/plant.svg");
+    EXPECT_EQ(r->backdrop_where.line, 2);
+    EXPECT_EQ(r->backdrop_where.column, 12);
+    EXPECT_TRUE(planar_board(*r));
+    // A backdrop alone (no anchor yet) is a 2D board too.
+    const auto bare =
+        load_project(write("q.toml", "[project]\nbackdrop = \"pictures/plant.svg\"\n"));
+    ASSERT_TRUE(bare) << bare.error().str();
+    EXPECT_TRUE(planar_board(*bare));
+}
+
+TEST_F(SceneProject, ModelAndBackdropExcludeEachOther) {
+    write("car.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n");
+    write("plant.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"/>\n");
+    EXPECT_EQ(error_of("[project]\nmodel = \"car.obj\"\nbackdrop = \"plant.svg\"\n"),
+              "p.toml:3:12: 'model' and 'backdrop' in [project] exclude each other: a board "
+              "shows either a 3D model or a 2D backdrop");
+    const std::string xyz = error_of(
+        "[project]\nbackdrop = \"plant.svg\"\n[[anchor]]\nname = \"a\"\nposition = [1, 2, 3]\n");
+    EXPECT_EQ(xyz.rfind("p.toml:5:12: ", 0), 0u) << xyz;
+    EXPECT_NE(xyz.find("write [x, y] in its pixels"), std::string::npos) << xyz;
+    const std::string missing = error_of("[project]\nbackdrop = \"nowhere.svg\"\n");
+    EXPECT_EQ(missing.rfind("p.toml:2:12: the backdrop '", 0), 0u) << missing;
+    EXPECT_NE(missing.find("nowhere.svg' does not exist"), std::string::npos) << missing;
+}
+
 TEST_F(SceneProject, BundledDemoHasTheCarAndACamera) {
     const auto r = load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
     ASSERT_TRUE(r) << r.error().str();

@@ -53,6 +53,13 @@ models::Expected<BoardContent, models::Diagnostics> build_board_content(
         else
             diagnostics.append(obj.error());
     }
+    if (project.backdrop) {
+        auto backdrop = load_backdrop(*project.backdrop, project.backdrop_where);
+        if (backdrop)
+            content.backdrop = std::move(*backdrop);
+        else
+            diagnostics.add(backdrop.error());
+    }
     for (const auto& g : project.groups) {
         GroupContent group;
         group.name = g.name;

@@ -1,5 +1,6 @@
 #pragma once
-// What the board shows, built once from a project: the 3D model and, per [[group]],
+// What the board shows, built once from a project: the 3D model or the 2D backdrop and,
+// per [[group]],
 // its signals, its anchor and its level-of-detail tree with the size of each level.
 // Thread contract: built and then used on the GUI thread (LodTree caches images).
 
@@ -18,6 +19,7 @@
 #include "models/expected.h"
 #include "models/scene/mesh.h"
 #include "models/signal_registry.h"
+#include "runtime/app/board/backdrop.h"
 #include "runtime/project.h"
 
 namespace fovea::runtime::app::board {
@@ -33,7 +35,8 @@ struct GroupContent {
 
 struct BoardContent {
     std::vector<GroupContent> groups;
-    models::scene::Mesh mesh;  // empty without [project] model
+    models::scene::Mesh mesh;          // empty without [project] model
+    std::optional<Backdrop> backdrop;  // [project] backdrop
 };
 
 // The instrument description of a group: its keys, with the signal registry's unit
@@ -41,7 +44,7 @@ struct BoardContent {
 instruments::GroupSpec group_spec(const models::display::GroupConfig& group,
                                   const models::SignalRegistry& registry);
 
-// Fails with located errors when the 3D model cannot be read or a group names an
+// Fails with located errors when the 3D model or the backdrop cannot be read or a group names an
 // unknown signal (which Session::create has normally reported already).
 models::Expected<BoardContent, models::Diagnostics> build_board_content(
     const runtime::Project& project, const models::SignalRegistry& registry);

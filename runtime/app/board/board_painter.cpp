@@ -45,6 +45,23 @@ void paint_wireframe(QPainter& p, QSizeF size, const models::scene::Mesh& mesh,
     }
 }
 
+// The backdrop over its pixels as the camera shows them: a 2D board is seen straight on
+// (plan_camera), so its corners' projections span the picture.
+void paint_backdrop(QPainter& p, QSizeF size, const Backdrop& backdrop,
+                    const models::scene::OrbitCamera& camera) {
+    const glm::vec2 screen(static_cast<float>(size.width()), static_cast<float>(size.height()));
+    const models::scene::Projector projector(camera, screen);
+    const auto top_left = projector.project({0.0f, 0.0f, 0.0f});
+    const auto bottom_right = projector.project({static_cast<float>(backdrop.size.width()),
+                                                 static_cast<float>(backdrop.size.height()), 0.0f});
+    const QRectF target(QPointF(top_left.pixel.x, top_left.pixel.y),
+                        QPointF(bottom_right.pixel.x, bottom_right.pixel.y));
+    p.save();
+    p.setRenderHint(QPainter::SmoothPixmapTransform, true);
+    p.drawImage(target.normalized(), backdrop.muted);
+    p.restore();
+}
+
 // The anchor dot: a circle, or a diamond when the group is in alarm (shape twin of
 // the colour), and the leader line to the instrument.
 void paint_anchor(QPainter& p, const layouts::PlacedInstrument& placed,
@@ -105,6 +122,7 @@ void paint_scene(QPainter& p, QSizeF size, const BoardPaintInput& in) {
     p.fillRect(QRectF(QPointF(0, 0), size), Colours::background());
     p.setRenderHint(QPainter::Antialiasing, true);
     p.setRenderHint(QPainter::TextAntialiasing, true);
+    if (in.content.backdrop) paint_backdrop(p, size, *in.content.backdrop, in.camera);
     paint_wireframe(p, size, in.content.mesh, in.camera);
     const std::size_t n = std::min(in.content.groups.size(), in.frame.instruments.size());
     for (std::size_t g = 0; g < n; ++g)

@@ -1,11 +1,10 @@
 #pragma once
-// Paints one board frame: the wireframe model, anchor dots, leader lines and the
-// instruments at their level of detail (cross-fading while a level changes), with
-// the lens outline and pin marks. The window's paintEvent and `fovea render` both
-// call paint_board(), so a headless render is exactly what the window shows; with the
-// context blurred the window splits the same steps in two (prepare_blurred_frame() on
-// the GUI thread, finish_blurred_frame() on the blur worker).
-// Thread contract: GUI thread (instrument caches), except finish_blurred_frame().
+// Paints one board frame: the wireframe model or the muted backdrop, anchor dots, leader lines and
+// the instruments at their level of detail (cross-fading while a level changes), with the lens
+// outline and pin marks. The window's paintEvent and `fovea render` both call paint_board(), so a
+// headless render is exactly what the window shows; with the context blurred the window splits the
+// same steps in two (prepare_blurred_frame() on the GUI thread, finish_blurred_frame() on the blur
+// worker). Thread contract: GUI thread (instrument caches), except finish_blurred_frame().
 
 #include <cstdint>
 #include <optional>

@@ -72,6 +72,11 @@ void BoardView::reset_camera() {
     models::scene::Bounds bounds = content_.mesh.bounds();
     for (const auto& g : content_.groups)
         if (g.anchor) bounds.add(*g.anchor);
+    if (const auto& backdrop = content_.backdrop) {  // framed on the whole picture
+        bounds.add({0.0f, 0.0f, 0.0f});
+        bounds.add({static_cast<float>(backdrop->size.width()),
+                    static_cast<float>(backdrop->size.height()), 0.0f});
+    }
     const float aspect =
         height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 16.0f / 9.0f;
     camera_ = planar_ ? models::scene::plan_camera(bounds, aspect)

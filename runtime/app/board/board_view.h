@@ -10,8 +10,9 @@
 // last frame the worker finished (or, without blur, the board itself), never a blur.
 // Interaction: drag to orbit, wheel or +/- to zoom, arrow keys to orbit, P to switch
 // perspective/orthographic, Home to reset the view, click an instrument to pin it. A 2D
-// board (runtime::planar_board) is seen straight on (models::scene::plan_camera): drag
-// and the arrow keys pan it instead of orbiting, and P does nothing.
+// board (runtime::planar_board: a backdrop, or anchors written [x, y]) is seen straight
+// on (models::scene::plan_camera), framed on its anchors and its backdrop: drag and the
+// arrow keys pan it instead of orbiting, and P does nothing.
 // Thread contract: GUI thread only.
 
 #include <QElapsedTimer>

@@ -71,6 +71,10 @@ std::string canvas_note(Canvas::Kind canvas) {
         case Canvas::Kind::Model:
             return "Anchors [x, y, z] on the top of the 3D model's bounding box, one per group, "
                    "on a grid\nby sending node: move each onto the part it measures.";
+        case Canvas::Kind::Backdrop:
+            return "Anchors [x, y] in the backdrop's pixels (origin top left), one per group, on "
+                   "a grid\nby sending node over the whole picture: move each onto the part it "
+                   "measures.";
     }
     return {};
 }
