@@ -71,6 +71,9 @@ TEST(ModbusExample, RunHeadlessRecordsWhatAPymodbusServerServes) {
         text.replace(text.find("port = 1502"), 11, "port = " + std::to_string(server->port()));
         project = testing::scratch_dir() / "modbus-loopback.toml";
         std::ofstream(project) << text;
+        fs::copy_file(fs::path(FOVEA_SOURCE_DIR) / "docs/examples/modbus-plant.svg",
+                      testing::scratch_dir() / "modbus-plant.svg",
+                      fs::copy_options::overwrite_existing);  // its backdrop, beside it
     }
     ASSERT_TRUE(server) << "python3-pymodbus server did not start";
     const fs::path csv = testing::scratch_dir() / "out.csv";
