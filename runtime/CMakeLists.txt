@@ -14,6 +14,7 @@ add_library(fovea_engine STATIC
   authoring/bookkeeping.cpp
   authoring/dbc_project.cpp
   authoring/detail/dbc_notes.cpp
+  authoring/detail/message_groups.cpp
   authoring/instrument_choice.cpp
   authoring/log_survey.cpp
   can_buses.cpp
