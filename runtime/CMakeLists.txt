@@ -15,6 +15,8 @@ add_library(fovea_engine STATIC
   authoring/dbc_project.cpp
   authoring/detail/dbc_notes.cpp
   authoring/detail/message_groups.cpp
+  authoring/generated_board.cpp
+  authoring/sample_log_project.cpp
   authoring/instrument_choice.cpp
   authoring/log_survey.cpp
   can_buses.cpp

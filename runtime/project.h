@@ -56,6 +56,9 @@ struct Project {
     std::optional<models::volume::VolumeConfig> volume;  // [volume]
     models::display::SdofSettings sdof;                  // [sdof]
     std::vector<models::display::BrushConfig> brushes;   // [[brush]]
+    // Not in the file: the file has no [[group]] and the groups and their anchors were
+    // generated when it was opened (runtime/authoring/generated_board.h).
+    bool board_generated = false;
 
     // Equal when they say the same; where each value was written does not count
     // (models::Location), the file's own path does.

@@ -149,6 +149,17 @@ std::string write_project(const Project& project, const std::filesystem::path& d
     return w.text();
 }
 
+std::string write_board(const Project& project, const ProjectComments* comments) {
+    // Only the board's tables: the scene's [camera] and [layout] stay as the file has them.
+    Project board;
+    board.anchors = project.anchors;
+    board.groups = project.groups;
+    detail::TomlWriter w(".", comments);  // anchors and groups name no file
+    detail::write_scene(w, board);
+    detail::write_groups(w, board);
+    return w.text();
+}
+
 models::Expected<std::monostate, models::Diagnostic> save_project(const Project& project,
                                                                   const std::filesystem::path& file,
                                                                   const ProjectComments* comments) {

@@ -22,6 +22,10 @@ namespace fovea::runtime {
 std::string write_project(const Project& project, const std::filesystem::path& dir,
                           const ProjectComments* comments = nullptr);
 
+// The [[anchor]] and [[group]] tables of `project` alone, with `comments` (may be null):
+// what `fovea new --from` appends to a file people wrote, whose own text it keeps.
+std::string write_board(const Project& project, const ProjectComments* comments = nullptr);
+
 // Writes `project` to `file` atomically: a temporary file beside it, flushed to disk,
 // then renamed over `file`, so a crash leaves either the old file or the new one.
 // Errors name the file and what failed.

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "adapters/sim/sim_source.h"
+#include "runtime/authoring/generated_board.h"
 #include "runtime/detail/can_buses.h"
 #include "runtime/detail/modbus_devices.h"
 #include "runtime/detail/sparkplug_buses.h"
@@ -186,6 +187,9 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::open(
     const std::filesystem::path& project_file, const SessionOptions& options) {
     auto project = load_project(project_file);
     if (!project) return models::unexpected(std::move(project).error());
+    // A file without [[group]] opens on a generated board; one with groups as written.
+    if (auto board = authoring::complete_board(*project); !board)
+        return models::unexpected(std::move(board).error());
     return create(*project, options);
 }
 

@@ -50,6 +50,7 @@ add_library(fovea_app STATIC
   cmd_edge.cpp
   cmd_explore.cpp
   cmd_new.cpp
+  new_from.cpp
   cmd_open.cpp
   cmd_render.cpp
   cmd_replay.cpp

@@ -208,7 +208,9 @@ int render(const CLI::App& command, const RenderOptions& o, char** argv) {
     const auto sorted =
         sort_logs(std::vector<std::filesystem::path>(o.logs.begin(), o.logs.end()), o.buses);
     if (!sorted) return usage_error(command, sorted.error().message);
-    if (const std::string wrong = project_or_dbc(o.project, o.dbc); !wrong.empty())
+    if (const std::string wrong = project_or_dbc(
+            o.project, o.dbc, std::vector<std::filesystem::path>(o.logs.begin(), o.logs.end()));
+        !wrong.empty())
         return usage_error(command, wrong);
     auto rendered = o.logs.empty() ? run_project(o) : run_replay(o, *sorted);
     if (!rendered) return kInputError;
@@ -236,7 +238,8 @@ int render(const CLI::App& command, const RenderOptions& o, char** argv) {
 Command declare_render(CLI::App& fovea, char** argv) {
     auto* command = fovea.add_subcommand("render", "render the board at a data time, headless");
     auto o = std::make_shared<RenderOptions>();
-    command->add_option("PROJECT", o->project, "the project file (.toml), unless --dbc");
+    command->add_option("PROJECT", o->project,
+                        "the project file (.toml), unless --dbc or the logs are sample logs");
     declare_dbc_options(*command, o->dbc, false);
     command->add_option("--out", o->out, "the PNG to write")->type_name("board.png")->required();
     command
@@ -293,9 +296,12 @@ Command declare_render(CLI::App& fovea, char** argv) {
         "          fovea render PROJECT --log drive.log --at 75s --panel explore --out "
         "explore.png\n"
         "          fovea render PLANT.toml --at 10s --timeout 30s --out plant.png\n"
-        "          fovea render --dbc car.dbc --log drive.log --out board.png\n\n"
+        "          fovea render --dbc car.dbc --log drive.log --out board.png\n"
+        "          fovea render --log samples.csv --out board.png\n\n"
         "With --dbc instead of a PROJECT the board is the project `fovea new` would write for "
-        "the DBCs and logs, made in memory.\n\n" +
+        "the DBCs and logs, made in memory; sample logs (.csv) need no PROJECT (a board of "
+        "their signals, one group per name prefix). A PROJECT without [[group]] renders on its "
+        "generated board.\n\n" +
         std::string(kExitCodes));
     return {command, [command, o, argv] { return render(*command, *o, argv); }};
 }

@@ -77,11 +77,15 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
 
 int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
     std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
-    // With --dbc there is no PROJECT: the first argument is a log.
-    if (o.dbc.given() && !o.project.empty()) logs.emplace_back(o.project);
+    // With --dbc there is no PROJECT, nor with a sample log first: the first argument is
+    // a log.
+    const bool first_is_log =
+        o.dbc.given() || std::filesystem::path(o.project).extension() == ".csv";
+    const std::string project_file = first_is_log ? "" : o.project;
+    if (first_is_log && !o.project.empty()) logs.emplace_back(o.project);
     logs.insert(logs.end(), o.more_logs.begin(), o.more_logs.end());
-    if (!o.dbc.given() && o.project.empty())
-        return usage_error(command, project_or_dbc(o.project, o.dbc));
+    if (!o.dbc.given() && project_file.empty() && !sample_logs_only(logs))
+        return usage_error(command, project_or_dbc(project_file, o.dbc, logs));
     if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
     const auto sorted = sort_logs(logs, o.buses);
     if (!sorted) return usage_error(command, sorted.error().message);
@@ -92,8 +96,7 @@ int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
         return kUsageError;
     }
     // The logs are the sources: the project's buses and devices only define signals.
-    auto opened =
-        open_session(o.dbc.given() ? "" : o.project, o.dbc, logs, {.sources_from_logs = true});
+    auto opened = open_session(project_file, o.dbc, logs, {.sources_from_logs = true});
     if (!opened) {
         fmt::print(stderr, "{}", opened.error().str());
         return kInputError;
@@ -122,7 +125,8 @@ Command declare_replay(CLI::App& fovea, char** argv) {
     auto* command =
         fovea.add_subcommand("replay", "replay a recorded session (alarm journal with --alarms)");
     auto o = std::make_shared<ReplayOptions>();
-    command->add_option("PROJECT", o->project, "the project file (.toml), unless --dbc");
+    command->add_option("PROJECT", o->project,
+                        "the project file (.toml), unless --dbc or the logs are sample logs");
     declare_dbc_options(*command, o->dbc, false);
     command->add_option("LOG", o->more_logs, "more logs, as with --log");
     repeatable(
@@ -170,9 +174,13 @@ Command declare_replay(CLI::App& fovea, char** argv) {
         "alarms.csv\n"
         "          fovea replay PROJECT --log drive.log --speed max --expect-alarms "
         "alarms.csv\n"
-        "          fovea replay --dbc car.dbc --log drive.log\n\n"
+        "          fovea replay --dbc car.dbc --log drive.log\n"
+        "          fovea replay --log samples.csv\n\n"
         "With --dbc instead of a PROJECT the replay runs the project `fovea new` would write "
-        "for the DBCs and logs, made in memory (File > Save project as... keeps it).\n\n" +
+        "for the DBCs and logs, made in memory (File > Save project as... keeps it). Sample "
+        "logs (.csv) need no PROJECT: their signals are the ones they name, with the units "
+        "they give, on a generated board (one group per signal-name prefix). A PROJECT "
+        "without [[group]] replays on its generated board too.\n\n" +
         std::string(kExitCodes));
     return {command, [command, o, argv] { return replay(*command, *o, argv); }};
 }

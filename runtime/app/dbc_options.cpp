@@ -1,8 +1,11 @@
 #include "runtime/app/dbc_options.h"
 
+#include <algorithm>
+
 #include <CLI/CLI.hpp>
 
 #include "runtime/app/cli_values.h"
+#include "runtime/authoring/sample_log_project.h"
 
 namespace fovea::runtime::app {
 
@@ -37,9 +40,16 @@ models::Expected<authoring::GeneratedProject, models::Diagnostics> generate_proj
     return authoring::project_from_dbc(request);
 }
 
-std::string project_or_dbc(const std::string& project, const DbcOptions& dbc) {
-    if (project.empty() && !dbc.given())
-        return "PROJECT is required (or --dbc, for a project made in memory)";
+bool sample_logs_only(const std::vector<std::filesystem::path>& logs) {
+    return !logs.empty() && std::all_of(logs.begin(), logs.end(),
+                                        [](const auto& log) { return log.extension() == ".csv"; });
+}
+
+std::string project_or_dbc(const std::string& project, const DbcOptions& dbc,
+                           const std::vector<std::filesystem::path>& logs) {
+    if (project.empty() && !dbc.given() && !sample_logs_only(logs))
+        return "PROJECT is required (or --dbc, for a project made in memory; sample logs "
+               "(.csv) need neither)";
     if (!project.empty() && dbc.given())
         return "give a PROJECT or --dbc (a project made in memory), not both";
     return {};
@@ -49,6 +59,12 @@ models::Expected<std::unique_ptr<runtime::Session>, models::Diagnostics> open_se
     const std::string& project, const DbcOptions& dbc,
     const std::vector<std::filesystem::path>& logs, const runtime::SessionOptions& options,
     runtime::ProjectComments* comments) {
+    if (!dbc.given() && project.empty() && sample_logs_only(logs)) {
+        auto made = authoring::project_from_sample_logs(
+            logs, std::filesystem::current_path() / (logs.front().stem().string() + ".toml"));
+        if (!made) return models::unexpected(std::move(made).error());
+        return runtime::Session::create(std::move(*made), options);
+    }
     if (!dbc.given()) return runtime::Session::open(project, options);
     const std::filesystem::path file =
         std::filesystem::current_path() /

@@ -38,14 +38,21 @@ models::Expected<authoring::GeneratedProject, models::Diagnostics> generate_proj
     const DbcOptions& options, const std::vector<std::filesystem::path>& logs,
     const std::filesystem::path& file);
 
-// The usage error of a command given both a PROJECT and --dbc, or neither; empty when
-// it was given one of them.
-std::string project_or_dbc(const std::string& project, const DbcOptions& dbc);
+// Logs that are all sample logs (.csv, as replay_setup.h sorts them): they need no
+// project, since they name their signals (runtime/authoring/sample_log_project.h).
+bool sample_logs_only(const std::vector<std::filesystem::path>& logs);
 
-// The session a command runs: of the project file `project`, or, with --dbc (then
-// `project` is empty), of the project generated for the DBCs and `logs`, kept in
-// memory as <first DBC's stem>.toml in the current folder (what Save project as...
-// suggests); its comments go to `comments` when given.
+// The usage error of a command given both a PROJECT and --dbc, or neither (unless its
+// `logs` are sample logs only); empty when it was given what it needs.
+std::string project_or_dbc(const std::string& project, const DbcOptions& dbc,
+                           const std::vector<std::filesystem::path>& logs = {});
+
+// The session a command runs: of the project file `project` (on its generated board
+// when it has no [[group]], Session::open()), or, with --dbc (then `project` is empty),
+// of the project generated for the DBCs and `logs`, kept in memory as <first DBC's
+// stem>.toml in the current folder (what Save project as... suggests), or, with
+// neither, of the project of the sample logs `logs` (<first log's stem>.toml); the
+// comments of a project made from DBCs go to `comments` when given.
 models::Expected<std::unique_ptr<runtime::Session>, models::Diagnostics> open_session(
     const std::string& project, const DbcOptions& dbc,
     const std::vector<std::filesystem::path>& logs, const runtime::SessionOptions& options,

@@ -1,10 +1,12 @@
 // A project made in memory from a DBC (`fovea open --dbc`): the window's File > Save
 // project as... writes it through the project writer, with the comments `fovea new`
-// would write, and the file reads back as the project the window showed.
+// would write, and the file reads back as the project the window showed. A project
+// without [[group]] opens on a generated board, and the status bar says how to keep it.
 
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <filesystem>
@@ -60,6 +62,27 @@ TEST(ProjectInMemory, SaveProjectAsWritesWhatTheWindowShows) {
 
     const auto refused = window->save_project_as(dir.path() / "no/such/folder/civic.toml");
     EXPECT_FALSE(refused);
+}
+
+TEST(ProjectInMemory, AGeneratedBoardSaysSoInTheStatusBar) {
+    fovea::testing::qt_application("project_in_memory_test");
+    auto generated = runtime::Session::open(
+        fs::path(FOVEA_SOURCE_DIR) / "tests/data/projects/modbus-loopback.toml", {});
+    ASSERT_TRUE(generated) << generated.error().str();
+    ASSERT_TRUE((*generated)->project().board_generated);
+    auto window = gui::make_main_window(**generated);
+    ASSERT_TRUE(window);
+    const auto* note = window->findChild<QLabel*>("generated_board_note");
+    ASSERT_NE(note, nullptr);
+    EXPECT_TRUE(note->text().contains("File > Save project as..."));
+    EXPECT_TRUE(note->text().contains("fovea new OUT.toml --from modbus-loopback.toml"))
+        << note->text().toStdString();
+
+    auto own = runtime::Session::open(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml", {});
+    ASSERT_TRUE(own) << own.error().str();
+    auto demo = gui::make_main_window(**own);
+    ASSERT_TRUE(demo);
+    EXPECT_EQ(demo->findChild<QLabel*>("generated_board_note"), nullptr);
 }
 
 }  // namespace

@@ -200,6 +200,17 @@ void MainWindow::build_status_bar() {
     build_source_status();
     engine_status_ = new QLabel(this);
     statusBar()->addPermanentWidget(engine_status_);
+    if (const runtime::Project& project = session_->project(); project.board_generated) {
+        // The board is not in the file (runtime/authoring/generated_board.h): say so, and
+        // how to keep it, before someone edits a file that does not hold what they see.
+        auto* note = new QLabel(
+            tr("Board generated (the project has no [[group]]): File > Save project as... or "
+               "`fovea new OUT.toml --from %1` keeps it")
+                .arg(QString::fromStdString(project.file.filename().string())),
+            this);
+        note->setObjectName("generated_board_note");
+        statusBar()->addPermanentWidget(note);
+    }
 }
 
 void MainWindow::build_source_status() {
