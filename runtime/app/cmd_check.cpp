@@ -46,8 +46,9 @@ int check(const std::vector<std::string>& files) {
             continue;
         }
         const auto& project = (*session)->project();
-        fmt::print("{}: ok ({} signals, {} alarms, {} groups)\n", file,
-                   (*session)->registry().size(), project.alarms.size(), project.groups.size());
+        fmt::print("{}: ok ({} signals, {} alarms, {} groups{})\n", file,
+                   (*session)->registry().size(), project.alarms.size(), project.groups.size(),
+                   project.board_generated ? ", generated: the file has no [[group]]" : "");
     }
     return result;
 }

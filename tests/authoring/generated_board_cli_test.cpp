@@ -163,7 +163,14 @@ TEST_F(GeneratedBoardCli, NewFromKeepsTheTextAndAppendsTheBoard) {
     EXPECT_NE(appended.find("[[anchor]]"), std::string::npos);
     EXPECT_NE(appended.find("[[group]]"), std::string::npos);
     EXPECT_EQ(appended.find("[[bus]]"), std::string::npos);
-    EXPECT_EQ(fovea("check " + quoted(out)).exit_code, 0);
+    const Result generated_check = fovea("check " + quoted(project));
+    EXPECT_EQ(generated_check.exit_code, 0) << generated_check.output;
+    EXPECT_NE(generated_check.output.find("41 groups, generated: the file has no [[group]]"),
+              std::string::npos)
+        << generated_check.output;
+    const Result written_check = fovea("check " + quoted(out));
+    EXPECT_EQ(written_check.exit_code, 0) << written_check.output;
+    EXPECT_NE(written_check.output.find("41 groups)"), std::string::npos) << written_check.output;
     // The file opens on the board the project was generated: the same layout.
     const fs::path log = demo_log(20);
     const auto generated = render("generated", quoted(project) + " --log " + quoted(log));
