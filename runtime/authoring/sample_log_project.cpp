@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -34,6 +35,7 @@ struct Seen {
 
 void add_value(Seen& seen, double value, const std::string& unit) {
     if (seen.unit.empty()) seen.unit = unit;
+    if (!std::isfinite(value)) return;  // a Bad sample's NaN says nothing about the range
     seen.min = seen.values == 0 ? value : std::min(seen.min, value);
     seen.max = seen.values == 0 ? value : std::max(seen.max, value);
     seen.binary = seen.binary && (value == 0.0 || value == 1.0);

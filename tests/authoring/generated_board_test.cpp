@@ -231,6 +231,7 @@ TEST_F(GeneratedBoard, ASampleLogGivesItsSignalsAndAGroupPerPrefix) {
                                "time,signal,value,unit,quality\n"
                                "0.000000,wheel_speed_fl,12.5,km/h,good\n"
                                "0.000000,wheel_speed_fr,12.25,km/h,good\n"
+                               "0.005000,wheel_speed_fr,nan,km/h,bad/no_communication\n"
                                "0.010000,door_open,1,,good\n"
                                "0.020000,door_open,0,,uncertain/stale\n"
                                "0.020000,gear,3,,good\n"
@@ -245,7 +246,9 @@ TEST_F(GeneratedBoard, ASampleLogGivesItsSignalsAndAGroupPerPrefix) {
     ASSERT_EQ(p.signals.size(), 4u);
     EXPECT_EQ(p.signals[2].name, "wheel_speed_fl");
     EXPECT_EQ(p.signals[2].unit, "km/h");
-    ASSERT_EQ(p.groups.size(), 3u);  // door, wheel, and "signals" for the names without
+    EXPECT_EQ(p.signals[3].name, "wheel_speed_fr");
+    EXPECT_EQ(p.signals[3].max, 12.25);  // the NaN of a Bad sample is no value
+    ASSERT_EQ(p.groups.size(), 3u);      // door, wheel, and "signals" for the names without
     const auto* wheel = find_group(p, "wheel");
     ASSERT_NE(wheel, nullptr);
     EXPECT_EQ(wheel->labels, (Names{"speed_fl", "speed_fr"}));
