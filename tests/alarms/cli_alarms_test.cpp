@@ -169,7 +169,12 @@ TEST_F(AlarmCli, ExpectAlarmsPassesOnTheGoldenJournalAndNamesEachDifference) {
 
 TEST_F(AlarmCli, ReplayUsageErrors) {
     EXPECT_EQ(fovea("replay " + kDemo).exit_code, 2) << "no log";
-    EXPECT_EQ(fovea("replay --log x.csv").exit_code, 2) << "no project";
+    EXPECT_EQ(fovea("replay --log x.log").exit_code, 2) << "no project for a CAN log";
+    // A sample log needs no project (issue #25): one that is not there is an input error.
+    const auto absent_samples = fovea("replay --log x.csv --headless");
+    EXPECT_EQ(absent_samples.exit_code, 1) << absent_samples.output;
+    EXPECT_NE(absent_samples.output.find("x.csv: error: no such file"), std::string::npos)
+        << absent_samples.output;
     EXPECT_EQ(fovea("replay " + kDemo + " --log x.csv --speed fast").exit_code, 2);
     EXPECT_EQ(fovea("replay --help").exit_code, 0);
 }
