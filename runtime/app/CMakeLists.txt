@@ -53,6 +53,7 @@ add_library(fovea_app STATIC
   cmd_index.cpp
   terminal_progress.cpp
   cmd_new.cpp
+  new_from.cpp
   cmd_open.cpp
   cmd_render.cpp
   cmd_replay.cpp
