@@ -9,6 +9,7 @@ add_library(fovea_engine STATIC
   alarms/names.cpp
   alarms/rule.cpp
   alarms/shelving_store.cpp
+  atomic_file.cpp
   authoring/board_grid.cpp
   authoring/board_placement.cpp
   authoring/bookkeeping.cpp
@@ -32,6 +33,7 @@ add_library(fovea_engine STATIC
   project_buses.cpp
   project_devices.cpp
   project_doi.cpp
+  project_edit.cpp
   project_groups.cpp
   project_loader.cpp
   project_record.cpp
@@ -42,6 +44,7 @@ add_library(fovea_engine STATIC
   project_writer.cpp
   project_writer_board.cpp
   project_writer_devices.cpp
+  detail/table_regions.cpp
   detail/toml_reader.cpp
   detail/toml_writer.cpp
   session.cpp

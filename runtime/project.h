@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "adapters/can/bus_config.h"
@@ -69,5 +70,11 @@ bool planar_board(const Project& project);
 // unique). Whether the signals it names exist is checked when a Session is built,
 // because sources define signals too.
 models::Expected<Project, models::Diagnostics> load_project(const std::filesystem::path& file);
+
+// The same for the text of a project file that is not (or not yet) on disk: `file` names
+// it in messages and its folder resolves relative paths (saving in place checks the text
+// it is about to write this way, project_edit.h).
+models::Expected<Project, models::Diagnostics> load_project_text(std::string_view text,
+                                                                 const std::filesystem::path& file);
 
 }  // namespace fovea::runtime

@@ -136,17 +136,21 @@ bool planar_board(const Project& project) {
 
 models::Expected<Project, models::Diagnostics> load_project(const std::filesystem::path& file) {
     models::Diagnostics diagnostics;
-    const std::string shown = file.string();
     std::ifstream in(file, std::ios::binary);
     if (!in) {
-        diagnostics.error(shown, 0, 0,
+        diagnostics.error(file.string(), 0, 0,
                           std::filesystem::exists(file) ? "cannot read the file" : "no such file");
         return models::unexpected(std::move(diagnostics));
     }
     std::stringstream content;
     content << in.rdbuf();
-    const std::string text = content.str();
+    return load_project_text(content.str(), file);
+}
 
+models::Expected<Project, models::Diagnostics> load_project_text(
+    std::string_view text, const std::filesystem::path& file) {
+    models::Diagnostics diagnostics;
+    const std::string shown = file.string();
     toml::table root;
     try {
         root = toml::parse(text, shown);

@@ -3,14 +3,7 @@
 
 #include "runtime/project_writer.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-
-#include <fmt/format.h>
-
+#include "runtime/atomic_file.h"
 #include "runtime/detail/project_writer_sections.h"
 
 namespace fovea::runtime {
@@ -154,39 +147,11 @@ models::Expected<std::monostate, models::Diagnostic> save_project(const Project&
                                                                   const ProjectComments* comments) {
     const std::filesystem::path dir =
         file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-    const std::string text = write_project(project, dir, comments);
-    const std::filesystem::path temporary = file.string() + ".saving";
-    auto failed = [&](const char* what) {
-        const int error = errno;
-        ::unlink(temporary.c_str());
-        return models::unexpected(
-            models::Diagnostic{.file = file.string(),
-                               .message = fmt::format("cannot save the project: {} {}: {}", what,
-                                                      temporary.string(), std::strerror(error))});
-    };
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) return failed("creating");
-    for (std::size_t done = 0; done < text.size();) {
-        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            ::close(fd);
-            return failed("writing");
-        }
-        done += static_cast<std::size_t>(n);
-    }
-    // Flushed before the rename, so that after a crash the name holds the old file or the
-    // whole new one, never a file whose blocks never reached the disk.
-    if (::fsync(fd) != 0) {
-        ::close(fd);
-        return failed("flushing");
-    }
-    if (::close(fd) != 0) return failed("closing");
-    if (::rename(temporary.c_str(), file.c_str()) != 0) return failed("renaming");
-    // The rename itself is durable once the folder is flushed.
-    if (const int d = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); d >= 0) {
-        ::fsync(d);
-        ::close(d);
+    auto written = write_file_atomically(file, write_project(project, dir, comments));
+    if (!written) {
+        models::Diagnostic error = std::move(written).error();
+        error.message = "cannot save the project: " + error.message;
+        return models::unexpected(std::move(error));
     }
     return std::monostate{};
 }

@@ -1,6 +1,6 @@
 fovea_add_test(runtime_tests
   SOURCES engine_test.cpp ingest_queue_test.cpp project_groups_test.cpp project_test.cpp
-    project_writer_test.cpp session_wait_test.cpp
+    project_writer_test.cpp project_edit_test.cpp session_wait_test.cpp
   LIBS fovea::engine)
 target_compile_definitions(runtime_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -13,7 +13,8 @@ fovea_add_tsan_test(runtime_tsan_tests
     ${PROJECT_SOURCE_DIR}/models/quality.cpp ${PROJECT_SOURCE_DIR}/models/diagnostic.cpp
   LIBS fmt::fmt)
 
-fovea_add_test(cli_tests SOURCES cli_test.cpp cli_live_test.cpp)
+fovea_add_test(cli_tests SOURCES cli_test.cpp cli_live_test.cpp project_edit_cli_test.cpp
+  LIBS fovea::engine)
 target_compile_definitions(cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests fovea)
 
