@@ -40,6 +40,7 @@ struct Project {
     std::int64_t history_ns = 600'000'000'000;
     double stale_factor = 3.0;
     std::optional<std::filesystem::path> model;  // 3D model (OBJ)
+    bool editable = true;  // false: the window's edit mode is locked (a control room's board)
 
     std::vector<adapters::can::BusConfig> buses;  // [[bus]] (CAN and simulated)
     // [[bus]] kind = "sparkplug" (a control room's brokers)

@@ -72,6 +72,7 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
             r.error(*t->get("model"),
                     fmt::format("the 3D model '{}' does not exist", p.model->string()));
     }
+    if (auto e = r.boolean("editable")) p.editable = *e;
     r.finish();
 }
 

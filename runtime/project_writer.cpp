@@ -20,6 +20,7 @@ void write_project_table(TomlWriter& w, const Project& p) {
     w.set_duration("history", p.history_ns, defaults.history_ns);
     w.set_number("stale_factor", p.stale_factor, defaults.stale_factor);
     if (p.model) w.set("model", w.path(*p.model));
+    w.set_bool("editable", p.editable, defaults.editable);
 }
 
 void write_buses(TomlWriter& w, const Project& p) {

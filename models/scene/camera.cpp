@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
 namespace fovea::models::scene {
@@ -115,6 +116,17 @@ ScreenPoint Projector::project(const glm::vec3& world) const {
     p.on_screen = p.in_front && p.pixel.x >= 0.0f && p.pixel.x <= screen_size_.x &&
                   p.pixel.y >= 0.0f && p.pixel.y <= screen_size_.y;
     return p;
+}
+
+glm::vec3 Projector::at_pixel(glm::vec2 pixel, const glm::vec3& world) const {
+    // At one view depth clip z and w are fixed (perspective and orthographic alike), so
+    // the new clip point differs only in x and y.
+    const glm::vec4 clip = projection_ * (view_ * glm::vec4(world, 1.0f));
+    const glm::vec2 ndc(pixel.x / std::max(screen_size_.x, 1.0f) * 2.0f - 1.0f,
+                        1.0f - pixel.y / std::max(screen_size_.y, 1.0f) * 2.0f);
+    const glm::vec4 moved(ndc.x * clip.w, ndc.y * clip.w, clip.z, clip.w);
+    const glm::vec4 back = glm::inverse(projection_ * view_) * moved;
+    return glm::vec3(back) / back.w;
 }
 
 OrbitCamera opening_camera(const CameraSettings& settings, const Bounds& bounds, float aspect) {

@@ -67,6 +67,9 @@ class Projector {
   public:
     Projector(const OrbitCamera& camera, glm::vec2 screen_size);
     ScreenPoint project(const glm::vec3& world) const;
+    // The point at the depth of `world` (in the plane through it facing the camera)
+    // that projects to `pixel`: where a point dragged on screen goes.
+    glm::vec3 at_pixel(glm::vec2 pixel, const glm::vec3& world) const;
 
   private:
     glm::mat4 view_;

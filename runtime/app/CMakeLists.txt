@@ -26,12 +26,14 @@ fovea_target_defaults(fovea_alarm_ui)
 # fovea_alarm_ui does. Not among them: the places that own sessions (gui/window_app.cpp's
 # open_window(), gui/replay_window.cpp's controller, the commands).
 set(fovea_widget_sources
+  board/anchor_handles.cpp
   board/blur_worker.cpp
   board/board_content.cpp
   board/board_inputs.cpp
   board/board_painter.cpp
   board/board_view.cpp
   gui/main_window.cpp
+  gui/project_editor.cpp
   gui/replay_timeline.cpp
   gui/signal_table.cpp
   gui/window_setup.cpp

@@ -23,7 +23,10 @@ Command declare_open(CLI::App& fovea, char** argv) {
     command->footer(
         "Needs a display; QT_QPA_PLATFORM=offscreen works too. With --dbc instead of a PROJECT "
         "the window shows the project `fovea new` would write for the DBCs, made in memory; "
-        "File > Save project as... keeps it.\n\n"
+        "File > Save project as... keeps it. In the window Ctrl+E is edit mode (drag an anchor's "
+        "ring to move it; Ctrl+Z, Ctrl+Shift+Z undo and redo) and Ctrl+S saves the edits into "
+        "the project file, its comments kept and the previous version left as FILE.bak; "
+        "[project] editable = false locks edit mode.\n\n"
         "examples: fovea open car.toml\n"
         "          fovea open --dbc car.dbc --interface can0\n\n" +
         std::string(kExitCodes));

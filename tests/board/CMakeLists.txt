@@ -13,3 +13,8 @@ target_include_directories(render_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_cli_tests PRIVATE
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
 add_dependencies(render_cli_tests fovea)
+
+# Edit mode in the window (offscreen QTest): an anchor dragged, undo/redo, Ctrl+S in place.
+fovea_add_test(edit_mode_tests SOURCES edit_mode_test.cpp LIBS fovea_app Qt6::Test)
+target_compile_definitions(edit_mode_tests PRIVATE
+  FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}")

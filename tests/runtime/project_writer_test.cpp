@@ -43,6 +43,7 @@ description = "one of each"
 history = "15min"
 stale_factor = 4.5
 model = "car.obj"
+editable = false
 
 [[bus]]
 name = "sim"

@@ -67,6 +67,7 @@ models::Expected<BoardContent, models::Diagnostics> build_board_content(
         }
         for (const auto& a : project.anchors)
             if (a.name == g.anchor) group.anchor = a.position;
+        group.anchor_name = g.anchor;
         auto spec = group_spec(g, registry);
         for (const auto& level : spec.levels)
             group.history_ns = std::max(group.history_ns, level.options.history_ns);

@@ -26,6 +26,7 @@ struct GroupContent {
     std::string name;
     std::vector<models::SignalId> signals;  // in the group's order
     std::optional<glm::vec3> anchor;        // model coordinates
+    std::string anchor_name;                // [[group]] anchor: edit mode moves anchors by name
     std::unique_ptr<instruments::LodTree> tree;
     std::vector<glm::vec2> level_sizes;  // logical px, coarse to fine
     std::int64_t history_ns = 0;         // the longest history any level draws

@@ -9,6 +9,7 @@
 #include <QWheelEvent>
 
 #include "instruments/sdof/board_blur.h"
+#include "runtime/app/board/anchor_handles.h"
 #include "runtime/app/board/blur_worker.h"
 #include "runtime/project.h"
 
@@ -269,19 +270,53 @@ void BoardView::paintEvent(QPaintEvent*) {
         painter.drawImage(QPointF(0, 0), blurred_frame_);
     else
         paint_board(painter, QSizeF(size()), paint_input());
+    if (edit_mode_)
+        paint_anchor_handles(painter, content_, camera_, to_vec(size()),
+                             anchor_drag_ ? anchor_drag_->name : std::string());
     average(timing_.paint_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     if (debug_overlay_) paint_debug_overlay(painter);
 }
 
+void BoardView::set_edit_mode(bool on) {
+    edit_mode_ = on;
+    anchor_drag_.reset();
+    update();
+}
+
+void BoardView::move_anchor(const std::string& name, glm::vec3 position) {
+    for (std::size_t g = 0; g < content_.groups.size(); ++g)
+        if (content_.groups[g].anchor_name == name) {
+            content_.groups[g].anchor = position;
+            groups_[g].anchor = position;
+        }
+    update();
+}
+
 void BoardView::mousePressEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton) {
-        drag_from_ = event->position();
-        dragged_ = false;
+    if (event->button() != Qt::LeftButton) return;
+    drag_from_ = event->position();
+    dragged_ = false;
+    if (!edit_mode_) return;
+    if (auto name = anchor_at(content_, camera_, to_vec(size()), event->position())) {
+        for (const auto& g : content_.groups)
+            if (g.anchor_name == *name && g.anchor)
+                anchor_drag_ = AnchorDrag{*name, *g.anchor, *g.anchor};
     }
 }
 
 void BoardView::mouseMoveEvent(QMouseEvent* event) {
     pointer_ = event->position();
+    if (anchor_drag_ && (event->buttons() & Qt::LeftButton)) {
+        const glm::vec2 at(static_cast<float>(event->position().x()),
+                           static_cast<float>(event->position().y()));
+        glm::vec3 moved =
+            models::scene::Projector(camera_, to_vec(size())).at_pixel(at, anchor_drag_->from);
+        if (planar_) moved.z = 0.0f;  // a 2D board's anchors stay in its plane
+        anchor_drag_->at = moved;
+        dragged_ = true;
+        move_anchor(anchor_drag_->name, moved);
+        return;
+    }
     if (drag_from_ && (event->buttons() & Qt::LeftButton)) {
         const QPointF d = event->position() - *drag_from_;
         if (dragged_ || std::hypot(d.x(), d.y()) > 3.0) {
@@ -298,6 +333,18 @@ void BoardView::mouseMoveEvent(QMouseEvent* event) {
 
 void BoardView::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton) return;
+    if (anchor_drag_) {
+        const AnchorDrag drag = *anchor_drag_;
+        anchor_drag_.reset();
+        drag_from_.reset();
+        dragged_ = false;
+        if (drag.at != drag.from)
+            Q_EMIT anchor_dragged(QString::fromStdString(drag.name),
+                                  QVector3D(drag.from.x, drag.from.y, drag.from.z),
+                                  QVector3D(drag.at.x, drag.at.y, drag.at.z));
+        update();
+        return;
+    }
     if (!dragged_) {
         if (auto g = group_at(event->position())) Q_EMIT pin_requested(*g, !pinned_groups_[*g]);
     }

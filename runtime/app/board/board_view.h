@@ -11,11 +11,16 @@
 // Interaction: drag to orbit, wheel or +/- to zoom, arrow keys to orbit, P to switch
 // perspective/orthographic, Home to reset the view, click an instrument to pin it. A 2D
 // board (runtime::planar_board) is seen straight on (models::scene::plan_camera): drag
-// and the arrow keys pan it instead of orbiting, and P does nothing.
+// and the arrow keys pan it instead of orbiting, and P does nothing. In edit mode
+// (set_edit_mode) every anchor in use shows a handle; dragging one moves the anchor in
+// the plane through it facing the camera (on a 2D board: in the board's plane) and
+// reports the move as anchor_dragged() for the window's undo stack.
 // Thread contract: GUI thread only.
 
 #include <QElapsedTimer>
 #include <QImage>
+#include <QString>
+#include <QVector3D>
 #include <QWidget>
 #include <cstdint>
 #include <functional>
@@ -99,11 +104,20 @@ class BoardView final : public QWidget {
     // The group whose instrument is under `pos` (topmost), if any.
     std::optional<std::size_t> group_at(QPointF pos) const;
 
+    // Edit mode: anchor handles, and a drag on one moves its anchor instead of the view.
+    void set_edit_mode(bool on);
+    bool edit_mode() const { return edit_mode_; }
+    // Places every group at anchor `name` at `position` (model coordinates; an edit or
+    // its undo).
+    void move_anchor(const std::string& name, glm::vec3 position);
+
   Q_SIGNALS:
     // The operator clicked an instrument: pin (or unpin) the group's signals.
     void pin_requested(std::size_t group, bool pin);
     // The blur worker's frame reached the board (it repaints with it).
     void blurred_frame_shown();
+    // Edit mode: the operator dragged anchor `name` from `from` to `to` (already shown).
+    void anchor_dragged(const QString& name, const QVector3D& from, const QVector3D& to);
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -161,6 +175,13 @@ class BoardView final : public QWidget {
     std::optional<QPointF> drag_from_;
     bool dragged_ = false;
     bool planar_ = false;  // a 2D board: pan, not orbit
+    bool edit_mode_ = false;
+    struct AnchorDrag {
+        std::string name;
+        glm::vec3 from{0.0f};
+        glm::vec3 at{0.0f};
+    };
+    std::optional<AnchorDrag> anchor_drag_;
 };
 
 }  // namespace fovea::runtime::app::board

@@ -23,6 +23,7 @@
 #include "runtime/app/gui/alarm_banner.h"
 #include "runtime/app/gui/alarm_feed.h"
 #include "runtime/app/gui/alarm_list.h"
+#include "runtime/app/gui/project_editor.h"
 #include "runtime/app/gui/signal_table.h"
 #include "runtime/project_writer.h"
 
@@ -49,6 +50,9 @@ constexpr Shortcut kShortcuts[] = {
     {"A (alarm list)", "acknowledge the selected alarms"},
     {"Shift+A (alarm list)", "acknowledge every alarm listed"},
     {"S (alarm list)", "shelve the selected alarms: reason and duration in the dock"},
+    {"Ctrl+E", "edit mode: drag an anchor's ring to move it (unless the project is locked)"},
+    {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo an edit"},
+    {"Ctrl+S", "save the edits into the project file, comments kept (previous: .bak)"},
     {"Ctrl+Q", "quit"},
     {"F1", "show or hide this list"},
     {"F9", "blur the context instruments (semantic depth of field)"},
@@ -100,6 +104,12 @@ MainWindow::MainWindow(runtime::SessionView& session, board::BoardView* board, Q
     connect(&signals_->table(), &SignalTableModel::pins_changed, this,
             [this] { board_->set_pinned_signals(signals_->table().pins()); });
 
+    editor_ = new ProjectEditor(project, this);
+    connect(board_, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
+    editor_->on_anchor_moved([this](const std::string& name, QVector3D at) {
+        board_->move_anchor(name, {at.x(), at.y(), at.z()});
+    });
+
     auto* shortcuts = new QTextBrowser(this);
     shortcuts->setHtml(shortcuts_html());
     shortcuts_dock_ = add_panel(tr("Keyboard shortcuts"), shortcuts, Qt::RightDockWidgetArea);
@@ -128,8 +138,17 @@ void MainWindow::set_session(runtime::SessionView& session) {
 
 models::Expected<std::monostate, models::Diagnostic> MainWindow::save_project_as(
     const std::filesystem::path& file) const {
-    return runtime::save_project(session_->project(), file,
+    return runtime::save_project(editor_->project(), file,
                                  project_comments_.empty() ? nullptr : &project_comments_);
+}
+
+bool MainWindow::edit_mode() const {
+    return board_->edit_mode();
+}
+
+void MainWindow::set_edit_mode(bool on) {
+    if (on && !editor_->editable()) return;
+    edit_mode_action_->setChecked(on);
 }
 
 QDockWidget* MainWindow::add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area) {
@@ -152,8 +171,30 @@ void MainWindow::build_menus() {
                                  QString::fromStdString(saved.error().str()));
     });
     save_as->setShortcut(QKeySequence::SaveAs);
+    auto* save = file->addAction(tr("&Save project"), this, [this] {
+        if (auto saved = editor_->save(); !saved)
+            QMessageBox::warning(this, tr("Save project"),
+                                 QString::fromStdString(saved.error().str()));
+    });
+    save->setShortcut(QKeySequence::Save);
+    file->insertAction(save_as, save);
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+
+    auto* edit = menuBar()->addMenu(tr("&Edit"));
+    edit_mode_action_ = edit->addAction(tr("Edit mode"));
+    edit_mode_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    edit_mode_action_->setCheckable(true);
+    edit_mode_action_->setEnabled(editor_->editable());
+    if (!editor_->editable())
+        edit_mode_action_->setToolTip(tr("locked by [project] editable = false"));
+    connect(edit_mode_action_, &QAction::toggled, board_, &board::BoardView::set_edit_mode);
+    auto* undo = editor_->undo_stack().createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+    auto* redo = editor_->undo_stack().createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    edit->addAction(undo);
+    edit->addAction(redo);
 
     auto* view = menuBar()->addMenu(tr("&View"));
     control_room_action_ = view->addAction(tr("Control-room mode"));

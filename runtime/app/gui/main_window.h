@@ -29,6 +29,7 @@ class QTimer;
 namespace fovea::runtime::app::gui {
 
 class SignalBrowser;
+class ProjectEditor;
 class AlarmFeed;
 class AlarmBanner;
 class AlarmList;
@@ -79,6 +80,12 @@ class MainWindow final : public QMainWindow {
     void set_project_comments(runtime::ProjectComments comments) {
         project_comments_ = std::move(comments);
     }
+    // Edit mode (Ctrl+E; locked by [project] editable = false): anchor handles on the
+    // board, every edit on the editor's undo stack (Ctrl+Z, Ctrl+Shift+Z), Ctrl+S saves
+    // in place. Save as writes the edited project.
+    ProjectEditor& editor() { return *editor_; }
+    bool edit_mode() const;
+    void set_edit_mode(bool on);
 
   Q_SIGNALS:
     // After set_session(): panels holding something of the old session take the new one.
@@ -115,6 +122,8 @@ class MainWindow final : public QMainWindow {
     AlarmList* alarm_list_ = nullptr;
     QDockWidget* alarms_dock_ = nullptr;
     QAction* control_room_action_ = nullptr;
+    ProjectEditor* editor_ = nullptr;
+    QAction* edit_mode_action_ = nullptr;
     QAction* context_blur_action_ = nullptr;
     QAction* debug_overlay_action_ = nullptr;
     struct SourceStatusView {

@@ -1,0 +1,60 @@
+#pragma once
+// Edit mode's model (issue #20 item 5): the project as the window edits it, beside the
+// session's project it was opened as, every edit an undoable command on one QUndoStack,
+// and Ctrl+S saving the edits in place (runtime/project_edit.h) into the file's text as
+// it was read when the window opened. Edits change only the board's description (an
+// anchor's position), so the session, its data and its alarms run on untouched.
+// Thread contract: GUI thread only.
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <QVector3D>
+#include <functional>
+#include <string>
+
+#include "models/diagnostic.h"
+#include "models/expected.h"
+#include "runtime/project.h"
+
+namespace fovea::runtime::app::gui {
+
+class ProjectEditor final : public QObject {
+    Q_OBJECT
+  public:
+    // `opened`: the session's project. Its file (if any) is read now: the text that
+    // saving in place edits and checks the file against.
+    explicit ProjectEditor(const runtime::Project& opened, QObject* parent = nullptr);
+
+    // [project] editable is not false.
+    bool editable() const { return edited_.editable; }
+    // The project with every edit on the stack done.
+    const runtime::Project& project() const { return edited_; }
+    QUndoStack& undo_stack() { return undo_; }
+    // What shows an anchor's new place (the board's move_anchor()); called by each edit
+    // of an anchor, its undo and redo.
+    void on_anchor_moved(std::function<void(const std::string&, QVector3D)> show) {
+        show_anchor_ = std::move(show);
+    }
+
+    // Anchor `name` moved from `from` to `to`, as one undoable edit (the board shows `to`
+    // already). Not editable, or no such anchor: nothing.
+    void move_anchor(const QString& name, QVector3D from, QVector3D to);
+
+    // Ctrl+S: the edits saved in place; then the stack is clean. A project with no file
+    // (made in memory) has no place: the error says to use Save as.
+    models::Expected<void, models::Diagnostic> save();
+
+  private:
+    friend class MoveAnchorCommand;
+    void set_anchor(const std::string& name, QVector3D position);
+
+    runtime::Project saved_;   // what the file holds (as of opening or the last save)
+    runtime::Project edited_;  // saved_ with the stack's edits
+    std::string text_;         // the file's text saved_ was read from
+    bool text_read_ = false;
+    QUndoStack undo_;
+    std::function<void(const std::string&, QVector3D)> show_anchor_;
+};
+
+}  // namespace fovea::runtime::app::gui
