@@ -53,10 +53,9 @@ TEST_F(ProjectFile, SyntaxErrorNamesLineAndColumn) {
 }
 
 TEST_F(ProjectFile, UnknownKeyIsAnErrorAtTheKey) {
-    EXPECT_EQ(
-        error_of("[project]\nname = \"x\"\n  colour = \"red\"\n"),
-        "3:3: unknown key 'colour' in [project] (known keys: description, history, model, name, "
-        "stale_factor)");
+    EXPECT_EQ(error_of("[project]\nname = \"x\"\n  colour = \"red\"\n"),
+              "3:3: unknown key 'colour' in [project] (known keys: description, editable, history, "
+              "model, name, stale_factor)");
 }
 
 TEST_F(ProjectFile, UnknownTopLevelTableIsAnError) {
