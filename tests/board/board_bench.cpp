@@ -1,7 +1,9 @@
 // The board at display rate while the demo runs live at 10x: frame time (tick + paint
 // at 1920x1080) against the same board with every instrument's static cache off (the
 // naive repaint-everything baseline), and the latency from a sample's data time to the
-// frame that shows it, against the 60 Hz frame budget.
+// frame that shows it, against the 60 Hz frame budget. And a board of 500 groups in edit
+// mode (a handle at each of its 500 anchors) against the same board outside it, for the
+// 8 ms target of issue #20 item 10.
 
 #include <benchmark/benchmark.h>
 
@@ -62,6 +64,59 @@ struct LiveDemo {
     ~LiveDemo() { session->stop(); }
 };
 
+// The demo's groups copied to 500, each at an anchor of its own on a grid over the car.
+runtime::Project many_groups(const runtime::Project& demo) {
+    constexpr int kGroups = 500;
+    runtime::Project p = demo;
+    p.groups.clear();
+    p.anchors.clear();
+    for (int i = 0; i < kGroups; ++i) {
+        models::display::GroupConfig g =
+            demo.groups[static_cast<std::size_t>(i) % demo.groups.size()];
+        g.name += "_" + std::to_string(i);
+        g.anchor = "a" + std::to_string(i);
+        p.groups.push_back(g);
+        models::scene::Anchor a;
+        a.name = g.anchor;
+        a.position = {-2.0f + 4.0f * static_cast<float>(i % 25) / 24.0f,
+                      -0.9f + 1.8f * static_cast<float>((i / 25) % 5) / 4.0f,
+                      0.2f + 1.2f * static_cast<float>(i / 125) / 3.0f};
+        p.anchors.push_back(a);
+    }
+    return p;
+}
+
+void run_edit_frames(benchmark::State& state, bool edit_mode) {
+    application();
+    static const auto project = many_groups(
+        runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml").value());
+    runtime::SessionOptions options;
+    options.sim_speed = kSpeed;
+    auto session = runtime::Session::create(project, options).value();
+    auto content =
+        runtime::app::board::build_board_content(session->project(), session->registry()).value();
+    runtime::app::board::BoardView view(*session, std::move(content));
+    view.resize(kSize);
+    view.set_edit_mode(edit_mode);
+    session->start();
+    QImage image(kSize, QImage::Format_ARGB32_Premultiplied);
+    for (int i = 0; i < 30; ++i) view.tick(session->engine().stats().data_time_ns);  // settle
+    for (auto _ : state) {
+        view.tick(session->engine().stats().data_time_ns);
+        view.render(&image);
+        benchmark::DoNotOptimize(image.constBits());
+    }
+    session->stop();
+}
+void BM_BoardFrame500EditMode(benchmark::State& state) {
+    run_edit_frames(state, true);
+}
+void BM_BoardFrame500(benchmark::State& state) {
+    run_edit_frames(state, false);
+}
+BENCHMARK(BM_BoardFrame500EditMode)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_BoardFrame500)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 void run_frames(benchmark::State& state, bool static_cache, bool context_blur = false) {
     LiveDemo demo(static_cache);
     demo.view->set_context_blur(context_blur);
@@ -121,6 +176,10 @@ BENCHMARK(BM_DisplayLatency)->Iterations(300)->Unit(benchmark::kMillisecond)->Us
 FOVEA_BENCH_TIME("board frame at 1920x1080, demo at 10x (tick + paint)",
                  "BM_BoardFrame/min_time:2.000/real_time", "board without static caches",
                  "BM_BoardFrameNaive/min_time:2.000/real_time", "ms", 1e-6);
+FOVEA_BENCH_TIME("board frame of 500 groups in edit mode at 1920x1080 (tick + paint)",
+                 "BM_BoardFrame500EditMode/min_time:2.000/real_time",
+                 "the same board outside edit mode", "BM_BoardFrame500/min_time:2.000/real_time",
+                 "ms", 1e-6);
 FOVEA_BENCH_TIME("board frame with the context blurred, GUI thread (tick + paint)",
                  "BM_BoardFrameBlurred/min_time:2.000/real_time", "the board sharp",
                  "BM_BoardFrame/min_time:2.000/real_time", "ms", 1e-6);
