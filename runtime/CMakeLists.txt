@@ -9,6 +9,7 @@ add_library(fovea_engine STATIC
   alarms/names.cpp
   alarms/rule.cpp
   alarms/shelving_store.cpp
+  atomic_file.cpp
   authoring/board_grid.cpp
   authoring/board_placement.cpp
   authoring/bookkeeping.cpp
@@ -35,6 +36,7 @@ add_library(fovea_engine STATIC
   project_buses.cpp
   project_devices.cpp
   project_doi.cpp
+  project_edit.cpp
   project_groups.cpp
   project_loader.cpp
   project_record.cpp
@@ -48,6 +50,7 @@ add_library(fovea_engine STATIC
   report/detail/svg.cpp
   report/html_report.cpp
   report/report_collector.cpp
+  detail/table_regions.cpp
   detail/toml_reader.cpp
   detail/toml_writer.cpp
   session.cpp
