@@ -85,6 +85,7 @@ fuzz_library(fuzz_project
   runtime/project_sdof.cpp runtime/project_signals.cpp runtime/project_volume.cpp
   runtime/project_writer.cpp runtime/project_writer_board.cpp runtime/project_writer_devices.cpp
   runtime/detail/toml_reader.cpp runtime/detail/toml_writer.cpp runtime/duration.cpp
+  runtime/atomic_file.cpp
   runtime/alarms/names.cpp adapters/sparkplug/topic.cpp adapters/sparkplug/mqtt_client.cpp
   instruments/explore/brush.cpp models/scene/camera.cpp)
 # mqtt_client.cpp holds the broker URL parser; libmosquitto is linked, never started.
