@@ -33,7 +33,7 @@ struct EdgeOptions {
     std::int64_t for_ns = 0;
     std::int64_t timeout_ns = 0;
     std::int64_t wait_ns = 30'000'000'000;
-    std::string alarms, samples;
+    OutputOptions outputs;  // --alarms, --samples
 };
 
 void print_edge_summary(const adapters::sparkplug::EdgePublisher& edge,
@@ -96,7 +96,7 @@ int edge(const CLI::App& command, const EdgeOptions& o) {
     runtime::EdgeObserver observer(edge, session.alarms().rules(), session.registry());
     session.engine().add_observer(observer);
     session.alarms().add_listener(observer);
-    auto outputs = RunOutputs::attach(session, o.alarms, false, o.samples);
+    auto outputs = RunOutputs::attach(session, o.outputs, std::nullopt);
     if (!outputs) {
         print_error("fovea edge", outputs.error());
         return kInputError;
@@ -211,10 +211,7 @@ Command declare_edge(CLI::App& fovea) {
         ->add_option("--timeout", o->timeout_ns, "give up after this much wall time (exit code 1)")
         ->type_name("DURATION")
         ->transform(duration_ns("30s, 2min", false));
-    command->add_option("--alarms", o->alarms, "also write the alarm journal here")
-        ->type_name("out.csv");
-    command->add_option("--samples", o->samples, "also write every sample here")
-        ->type_name("out.csv");
+    declare_output_options(*command, o->outputs, {.samples = "also write every sample here"});
     command->footer(
         "Topics: spBv1.0/GROUP/NBIRTH|NDATA|NDEATH/NODE (NDEATH is the will), commands on "
         "spBv1.0/GROUP/NCMD/NODE (Node Control/Rebirth), the alarm journal's rows on "

@@ -39,8 +39,7 @@ struct ReplayOptions {
     bool headless = false;
     std::optional<double> speed;  // 0: as fast as possible
     std::int64_t timeout_ns = 0;
-    std::string alarms, expect_alarms, samples;
-    std::string report;  // --report report.html
+    OutputOptions outputs;
 };
 
 int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> opened,
@@ -56,13 +55,9 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
     Replay& replay = *made;
     fmt::print(stderr, "{}", replay.warnings.str());
     runtime::Session& session = *replay.session;
-    auto outputs = RunOutputs::attach(session, o.alarms, expected.has_value(), o.samples);
+    auto outputs = RunOutputs::attach(session, o.outputs, expected);
     if (!outputs) {
         print_error("fovea replay", outputs.error());
-        return kInputError;
-    }
-    if (auto attached = outputs->attach_report(session, o.report); !attached) {
-        print_error("fovea replay", attached.error());
         return kInputError;
     }
 
@@ -95,8 +90,7 @@ int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
     if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
     const auto sorted = sort_logs(logs, o.buses);
     if (!sorted) return usage_error(command, sorted.error().message);
-    const bool headless = o.headless || !o.alarms.empty() || !o.expect_alarms.empty() ||
-                          !o.samples.empty() || !o.report.empty();
+    const bool headless = o.headless || o.outputs.any();
     if (!headless && !gui::display_available()) {
         fmt::print(stderr, "fovea replay: no display (set DISPLAY or use --headless)\n");
         return kUsageError;
@@ -107,16 +101,12 @@ int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
         fmt::print(stderr, "{}", opened.error().str());
         return kInputError;
     }
-    std::optional<ExpectedJournal> expected;
-    if (!o.expect_alarms.empty()) {
-        auto read = ExpectedJournal::read(o.expect_alarms);
-        if (!read) {
-            print_error("fovea replay", read.error());
-            return kInputError;
-        }
-        expected = std::move(*read);
+    const auto expected = read_expected(o.outputs);
+    if (!expected) {
+        print_error("fovea replay", expected.error());
+        return kInputError;
     }
-    if (headless) return replay_headless(o, std::move(*opened), *sorted, expected);
+    if (headless) return replay_headless(o, std::move(*opened), *sorted, *expected);
     // The window builds a session of its own for every seek back.
     runtime::Project project = (*opened)->project();
     opened->reset();
@@ -159,25 +149,12 @@ Command declare_replay(CLI::App& fovea, char** argv) {
                      "sources still waiting)")
         ->type_name("DURATION")
         ->transform(duration_ns("30s, 2min", false));
-    command
-        ->add_option("--alarms", o->alarms,
-                     "write the alarm journal "
-                     "(time,signal,rule,from,to,value,quality,priority,event,note)")
-        ->type_name("out.csv");
-    command
-        ->add_option("--expect-alarms", o->expect_alarms,
-                     "compare the journal with one that --alarms wrote before (a regression "
-                     "check): print the lines that differ, exit code 3 when any do")
-        ->type_name("expected.csv");
-    command->add_option("--samples", o->samples, "write every replayed sample as CSV")
-        ->type_name("out.csv");
-    command
-        ->add_option("--report", o->report,
-                     "write a batch report: one self-contained HTML file with the alarm "
-                     "timeline, the alarm KPIs, the most frequent, chattering and standing "
-                     "alarms, each activation's trace, data quality per signal and what the "
-                     "logs held that was not data")
-        ->type_name("report.html");
+    declare_output_options(
+        *command, o->outputs,
+        {.samples = "write every replayed sample as CSV",
+         .expect_alarms = "compare the journal with one that --alarms wrote before (a regression "
+                          "check): print the lines that differ, exit code 3 when any do",
+         .report = true});
     command->footer(
         "Without --headless (and without --alarms, --expect-alarms, --samples or --report) the "
         "replay opens in the window, with a timeline to play, pause, seek, change speed and jump "

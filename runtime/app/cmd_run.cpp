@@ -32,7 +32,8 @@ struct RunOptions {
     std::int64_t for_ns = 0;  // 0: until Ctrl-C (or the end of finite sources)
     std::optional<double> speed;
     std::int64_t timeout_ns = 0;
-    std::string samples, alarms, expect_alarms, record;
+    OutputOptions outputs;
+    std::string record;
 };
 
 // What each live CAN bus saw and recorded.
@@ -101,14 +102,10 @@ int run(const RunOptions& o) {
         print_error("fovea run", options.error());
         return kInputError;
     }
-    std::optional<ExpectedJournal> expected;
-    if (!o.expect_alarms.empty()) {
-        auto read = ExpectedJournal::read(o.expect_alarms);
-        if (!read) {
-            print_error("fovea run", read.error());
-            return kInputError;
-        }
-        expected = std::move(*read);
+    const auto expected = read_expected(o.outputs);
+    if (!expected) {
+        print_error("fovea run", expected.error());
+        return kInputError;
     }
     auto created = runtime::Session::open(o.project, *options);
     if (!created) {
@@ -122,7 +119,7 @@ int run(const RunOptions& o) {
         }))
         fmt::print(stderr, "fovea run: --record: '{}' has no live CAN bus to record\n", o.project);
 
-    auto outputs = RunOutputs::attach(session, o.alarms, expected.has_value(), o.samples);
+    auto outputs = RunOutputs::attach(session, o.outputs, *expected);
     if (!outputs) {
         print_error("fovea run", outputs.error());
         return kInputError;
@@ -144,7 +141,7 @@ int run(const RunOptions& o) {
         print_timed_out("fovea run", outcome, o.timeout_ns);
         return kInputError;
     }
-    return outputs->checked ? check_journal("fovea run", *expected, *outputs->checked) : kOk;
+    return outputs->checked ? check_journal("fovea run", **expected, *outputs->checked) : kOk;
 }
 
 }  // namespace
@@ -169,22 +166,13 @@ Command declare_run(CLI::App& fovea) {
                      "still waiting")
         ->type_name("DURATION")
         ->transform(duration_ns("30s, 2min", false));
-    command
-        ->add_option("--samples", o->samples,
-                     "write every ingested sample as CSV (time,signal,value,unit,quality); "
-                     "- for standard output")
-        ->type_name("out.csv");
-    command
-        ->add_option("--alarms", o->alarms,
-                     "write the alarm journal "
-                     "(time,signal,rule,from,to,value,quality,priority,event,note)")
-        ->type_name("out.csv");
-    command
-        ->add_option("--expect-alarms", o->expect_alarms,
-                     "compare the journal with one --alarms wrote before (a regression check "
-                     "of a simulated run): print the lines that differ, exit code 3 when any "
-                     "do")
-        ->type_name("expected.csv");
+    declare_output_options(
+        *command, o->outputs,
+        {.samples = "write every ingested sample as CSV (time,signal,value,unit,quality); - "
+                    "for standard output",
+         .expect_alarms = "compare the journal with one --alarms wrote before (a regression "
+                          "check of a simulated run): print the lines that differ, exit code 3 "
+                          "when any do"});
     command
         ->add_option("--record", o->record,
                      "append every frame of the live CAN buses to candump logs in DIR")

@@ -7,10 +7,40 @@
 
 namespace fovea::runtime::app {
 
-models::Expected<RunOutputs, models::Diagnostic> RunOutputs::attach(runtime::Session& session,
-                                                                    const std::string& alarms,
-                                                                    bool keep_journal,
-                                                                    const std::string& samples) {
+void declare_output_options(CLI::App& command, OutputOptions& o, const OutputHelp& help) {
+    command.add_option("--samples", o.samples, std::string(help.samples))->type_name("out.csv");
+    command
+        .add_option("--alarms", o.alarms,
+                    "write the alarm journal "
+                    "(time,signal,rule,from,to,value,quality,priority,event,note)")
+        ->type_name("out.csv");
+    if (!help.expect_alarms.empty())
+        command.add_option("--expect-alarms", o.expect_alarms, std::string(help.expect_alarms))
+            ->type_name("expected.csv");
+    if (help.report)
+        command
+            .add_option("--report", o.report,
+                        "write a batch report: one self-contained HTML file with the alarm "
+                        "timeline, the alarm KPIs, the most frequent, chattering and standing "
+                        "alarms, each activation's trace, data quality per signal and what the "
+                        "logs held that was not data")
+            ->type_name("report.html");
+}
+
+models::Expected<std::optional<ExpectedJournal>, models::Diagnostic> read_expected(
+    const OutputOptions& o) {
+    if (o.expect_alarms.empty()) return std::optional<ExpectedJournal>();
+    auto read = ExpectedJournal::read(o.expect_alarms);
+    if (!read) return models::unexpected(std::move(read).error());
+    return std::optional<ExpectedJournal>(std::move(*read));
+}
+
+models::Expected<RunOutputs, models::Diagnostic> RunOutputs::attach(
+    runtime::Session& session, const OutputOptions& o,
+    const std::optional<ExpectedJournal>& expected) {
+    const std::string& samples = o.samples;
+    const std::string& alarms = o.alarms;
+    const bool keep_journal = expected.has_value();
     RunOutputs out;
     if (!samples.empty()) {
         out.samples_file.reset(samples == "-" ? stdout : std::fopen(samples.c_str(), "wb"));
@@ -31,6 +61,16 @@ models::Expected<RunOutputs, models::Diagnostic> RunOutputs::attach(runtime::Ses
         if (!kept) return models::unexpected(kept.error());
         out.checked = std::move(*kept);
     }
+    if (!o.report.empty()) {
+        out.report_file.reset(std::fopen(o.report.c_str(), "wb"));
+        if (!out.report_file)
+            return models::unexpected(models::Diagnostic{
+                .message = fmt::format("cannot write '{}': {}", o.report, std::strerror(errno))});
+        out.report =
+            std::make_unique<report::ReportCollector>(session.registry(), session.alarms().rules());
+        session.engine().add_observer(*out.report);
+        session.alarms().add_listener(*out.report);
+    }
     return out;
 }
 
@@ -46,20 +86,6 @@ bool RunOutputs::finish(std::string_view command) {
         ok = false;
     }
     return ok;
-}
-
-models::Expected<void, models::Diagnostic> RunOutputs::attach_report(runtime::Session& session,
-                                                                     const std::string& path) {
-    if (path.empty()) return {};
-    report_file.reset(std::fopen(path.c_str(), "wb"));
-    if (!report_file)
-        return models::unexpected(models::Diagnostic{
-            .message = fmt::format("cannot write '{}': {}", path, std::strerror(errno))});
-    report =
-        std::make_unique<report::ReportCollector>(session.registry(), session.alarms().rules());
-    session.engine().add_observer(*report);
-    session.alarms().add_listener(*report);
-    return {};
 }
 
 bool RunOutputs::write_report(runtime::Session& session, report::SourceCounts source,
