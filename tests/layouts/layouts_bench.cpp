@@ -130,8 +130,11 @@ Groups lod_groups(std::size_t n) {
     return g;
 }
 
-void BM_LodBudget500(benchmark::State& state) {
+// 500 groups through the budget: the knapsack, or in DOI order (the board's default,
+// thesis 7.3.3).
+void lod_budget_500(benchmark::State& state, bool doi_order) {
     Groups g = lod_groups(500);
+    g.config.keep_doi_order = doi_order;
     LodBudget lod;
     LodResult r;
     for (auto _ : state) {
@@ -140,19 +143,12 @@ void BM_LodBudget500(benchmark::State& state) {
     }
     if (r.area > r.budget) state.SkipWithError("over budget");
 }
+void BM_LodBudget500(benchmark::State& state) {
+    lod_budget_500(state, false);
+}
 BENCHMARK(BM_LodBudget500)->Unit(benchmark::kMicrosecond);
-
-// The same groups handed their levels in DOI order (the board's default, thesis 7.3.3).
 void BM_LodDoiOrder500(benchmark::State& state) {
-    Groups g = lod_groups(500);
-    g.config.keep_doi_order = true;
-    LodBudget lod;
-    LodResult r;
-    for (auto _ : state) {
-        lod.assign(g.groups, g.config, r);
-        benchmark::DoNotOptimize(r.value);
-    }
-    if (r.area > r.budget) state.SkipWithError("over budget");
+    lod_budget_500(state, true);
 }
 BENCHMARK(BM_LodDoiOrder500)->Unit(benchmark::kMicrosecond);
 
