@@ -17,6 +17,10 @@ constexpr int kColumnsPerUnit = 16;  // columns of one strip drawn by one pool u
 // The preview bins items by rows this many pixels high: a strip's bins, and so the lines
 // drawn in each of its columns, are then at most (rows / 8)^2 whatever the item count.
 constexpr int kPreviewRowsPerBin = 8;
+// At full quality a strip buffer of more than 2^14 lines groups its bins in cells 8 rows
+// high, and a cell of at least 8 lines is drawn as one band (plot_renderer.h): then a
+// strip draws at most 2^14 lines per buffer or, per cell, one band or 7 lines.
+constexpr detail::Bands kFullBands{.cell_rows = 8, .min_lines = 8, .exact_up_to = 1u << 14};
 constexpr double kMinReference = 32.0;  // lines: the least density drawn at full tone
 
 // What a strip's pixels depend on: when all of it is the same, the cached pixels are.
@@ -179,6 +183,7 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
         const std::size_t k = redraw[u];
         detail::bin_strip(s.axis_rows[k], s.axis_rows[k + 1], doi, stride, weight, bin_rows,
                           row_scale, g.axis_x[k + 1] - g.axis_x[k],
+                          preview ? detail::Bands{} : kFullBands,
                           s.bins[static_cast<std::size_t>(worker)], s.lines[k]);
     });
     struct Unit {

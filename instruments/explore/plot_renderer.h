@@ -14,7 +14,17 @@
 // column-sized buffer that stays in the L1 cache: a 1-pixel-wide line covers, in a
 // column, the rows between y - h/2 and y + h/2 with h = 1 + |slope|, which is added as
 // two fractional steps at its ends and turned into coverage by one prefix sum per
-// column (box-filtered: antialiased, whatever the slope). The preview (5.4
+// column (box-filtered: antialiased, whatever the slope). The cost is lines x columns,
+// so at full quality a strip buffer with more than 2^14 non-empty bins (10^6 items of
+// smooth signals fill ~650 k of a 850-row strip's 720 k) draws its dense regions as
+// bands, as Novotny and Hauser do: its bins are grouped in cells 8 x 8 bins; a cell
+// holding at least 8 lines becomes one band through their weighted mean rows, as high
+// at each axis as their rows spread there (so a bundle meeting at a point stays
+// pointed), with their summed ink; sparser cells (the outliers) keep their exact lines.
+// A strip then draws at most 2^14 lines per buffer or one band or 7 lines per cell:
+// 10^6 items x 10 axes at 1600 x 900 draw 212 k lines instead of 6.0 M; on 4 of those
+// axes at 800 x 450 the picture moves by half a level on average against exact lines
+// (0.4 % of pixels by more than 16 levels). The preview (5.4
 // "progressive rendering") subsamples the items (each drawn with the weight of those
 // it stands for, so densities match), bins them by rows 8 pixels high (each bin a band
 // that high, so a strip has at most (rows / 8)^2 lines whatever the data), and adds

@@ -24,9 +24,78 @@ void item_rows(std::span<const double> values, const AxisMap& map, int rows, std
     }
 }
 
+namespace {
+
+// A band centred on rows ya and yb, h_a rows high at the left axis and h_b at the right
+// one, covers its height + |slope| rows of a column with the ink of a 1-pixel line of
+// that slope (times its weight) spread evenly over them.
+Line band(float ya, float yb, float h_a, float h_b, float w, float inv_width) {
+    const float dy = yb - ya;
+    const float slope = std::abs(dy) * inv_width;  // pixel rows per column
+    return Line{ya, dy, 0.5f * (h_a + slope), 0.5f * (h_b - h_a),
+                w * std::sqrt(1.0f + slope * slope)};
+}
+
+// The non-empty bins (weight above min_w) of cell [a0, a1) x [b0, b1) of `w` (rows x
+// rows) as lines, or as one band when the cell holds at least bands.min_lines of them.
+void list_cell(const float* w, int rows, float min_w, int a0, int a1, int b0, int b1,
+               const Bands& bands, float scale, float inv_width, std::vector<Line>& out) {
+    if (bands.cell_rows > 1) {
+        int count = 0;
+        double sum = 0, sa = 0, sb = 0, saa = 0, sbb = 0;
+        for (int a = a0; a < a1; ++a)
+            for (int b = b0; b < b1; ++b) {
+                const double x = w[static_cast<std::size_t>(a) * rows + b];
+                if (!(x > min_w)) continue;
+                ++count, sum += x, sa += x * a, sb += x * b, saa += x * a * a, sbb += x * b * b;
+            }
+        if (count >= bands.min_lines) {
+            // Centred on the weighted mean rows, as high at each axis as the rows there
+            // spread: n rows evenly filled have variance (n^2 - 1) / 12.
+            const double ma = sa / sum, mb = sb / sum;
+            const double va = std::max(0.0, saa / sum - ma * ma),
+                         vb = std::max(0.0, sbb / sum - mb * mb);
+            out.push_back(band(static_cast<float>(ma + 0.5) * scale,
+                               static_cast<float>(mb + 0.5) * scale,
+                               static_cast<float>(std::sqrt(12.0 * va + 1.0)) * scale,
+                               static_cast<float>(std::sqrt(12.0 * vb + 1.0)) * scale,
+                               static_cast<float>(sum), inv_width));
+            return;
+        }
+    }
+    for (int a = a0; a < a1; ++a)
+        for (int b = b0; b < b1; ++b) {
+            const float x = w[static_cast<std::size_t>(a) * rows + b];
+            if (x > min_w)
+                out.push_back(band((static_cast<float>(a) + 0.5f) * scale,
+                                   (static_cast<float>(b) + 0.5f) * scale, scale, scale, x,
+                                   inv_width));
+        }
+}
+
+// Lists the bins of one buffer (rows x rows) as lines and zeroes it.
+void list_lines(float* w, int rows, float min_w, const Bands& bands, float scale, float inv_width,
+                std::vector<Line>& out) {
+    out.clear();
+    const std::size_t cells = static_cast<std::size_t>(rows) * static_cast<std::size_t>(rows);
+    // Bands only where exact lines would cost more than the budget.
+    const auto lines = static_cast<std::size_t>(
+        std::count_if(w, w + cells, [min_w](float x) { return x > min_w; }));
+    const Bands used = lines > bands.exact_up_to ? bands : Bands{};
+    const int cell = std::max(1, used.cell_rows);
+    for (int a0 = 0; a0 < rows; a0 += cell)
+        for (int b0 = 0; b0 < rows; b0 += cell)
+            list_cell(w, rows, min_w, a0, std::min(rows, a0 + cell), b0, std::min(rows, b0 + cell),
+                      used, scale, inv_width, out);
+    std::fill(w, w + cells, 0.0f);
+}
+
+}  // namespace
+
 void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_t> right,
                std::span<const float> doi, std::size_t stride, float weight, int rows,
-               double row_scale, double width_px, BinScratch& scratch, StripLines& out) {
+               double row_scale, double width_px, const Bands& bands, BinScratch& scratch,
+               StripLines& out) {
     const std::size_t cells = static_cast<std::size_t>(rows) * static_cast<std::size_t>(rows);
     if (scratch.context.size() < cells) {
         scratch.context.assign(cells, 0.0f);
@@ -48,29 +117,11 @@ void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_
             foc[cell] += d;
         }
     }
-    out.context.clear();
-    out.focus.clear();
     const float inv_width = static_cast<float>(1.0 / std::max(1.0, width_px));
     const float scale = static_cast<float>(row_scale);
-    // A band `scale` rows high (a 1-pixel line at scale 1) covers scale + |slope| rows of a
-    // column with the ink of a line of that slope spread evenly over them.
-    auto line = [inv_width, scale](int a, int b, float w) {
-        const float dy = static_cast<float>(b - a) * scale;
-        const float slope = std::abs(dy) * inv_width;  // pixel rows per column
-        const float h = scale + slope;
-        return Line{(static_cast<float>(a) + 0.5f) * scale, dy, 0.5f * h,
-                    w * std::sqrt(1.0f + slope * slope) / h};
-    };
-    for (int a = 0; a < rows; ++a) {
-        float* c = ctx + static_cast<std::size_t>(a) * rows;
-        float* f = foc + static_cast<std::size_t>(a) * rows;
-        for (int b = 0; b < rows; ++b) {
-            // Context weights of focus-only bins are rounding residue: not a line.
-            if (c[b] > 1e-4f * weight) out.context.push_back(line(a, b, c[b]));
-            if (f[b] > 0.0f) out.focus.push_back(line(a, b, f[b]));
-            c[b] = f[b] = 0.0f;
-        }
-    }
+    // Context weights of focus-only bins are rounding residue: not a line.
+    list_lines(ctx, rows, 1e-4f * weight, bands, scale, inv_width, out.context);
+    list_lines(foc, rows, 0.0f, bands, scale, inv_width, out.focus);
 }
 
 namespace {
@@ -78,25 +129,27 @@ namespace {
 // Adds one line's coverage in a column to the step buffer `steps` (rows + 2 entries;
 // its prefix sum is the coverage per row). Antialiased: the covered span [lo, hi] with
 // fractional ends; otherwise the whole rows whose centres it covers.
-inline void add_span(float* steps, int rows, float y, const Line& l, bool antialiased) {
-    float lo = y - l.half, hi = y + l.half;
+inline void add_span(float* steps, int rows, float t, const Line& l, bool antialiased) {
+    const float y = l.y0 + l.dy * t, half = l.half + l.dhalf * t;
+    const float cover = l.ink / (2.0f * half);
+    float lo = y - half, hi = y + half;
     if (hi <= 0.0f || lo >= static_cast<float>(rows)) return;
     if (antialiased) {
         lo = std::max(lo, 0.0f);
         hi = std::min(hi, static_cast<float>(rows));
         const int k0 = static_cast<int>(lo), k1 = static_cast<int>(hi);
         const float f0 = lo - static_cast<float>(k0), f1 = hi - static_cast<float>(k1);
-        steps[k0] += l.cover * (1.0f - f0);
-        steps[k0 + 1] += l.cover * f0;
-        steps[k1] -= l.cover * (1.0f - f1);
-        steps[k1 + 1] -= l.cover * f1;
+        steps[k0] += cover * (1.0f - f0);
+        steps[k0 + 1] += cover * f0;
+        steps[k1] -= cover * (1.0f - f1);
+        steps[k1 + 1] -= cover * f1;
         return;
     }
     int k0 = static_cast<int>(std::floor(lo + 0.5f)), k1 = static_cast<int>(std::floor(hi - 0.5f));
     k0 = std::clamp(k0, 0, rows - 1);
     k1 = std::clamp(std::max(k1, k0), 0, rows - 1);
     // The same ink over whole rows.
-    const float per_row = l.cover * (hi - lo) / static_cast<float>(k1 - k0 + 1);
+    const float per_row = cover * (hi - lo) / static_cast<float>(k1 - k0 + 1);
     steps[k0] += per_row;
     steps[k1 + 1] -= per_row;
 }
@@ -115,8 +168,8 @@ void draw_columns(const StripLines& lines, int rows, double x_left, double x_rig
     for (int c = c0; c < c1; c += step) {
         std::fill(column, column + 2 * (rows + 2), 0.0f);
         const float t = static_cast<float>((c + 0.5 * step - x_left) / span);
-        for (const Line& l : lines.context) add_span(ctx, rows, l.y0 + l.dy * t, l, antialiased);
-        for (const Line& l : lines.focus) add_span(foc, rows, l.y0 + l.dy * t, l, antialiased);
+        for (const Line& l : lines.context) add_span(ctx, rows, t, l, antialiased);
+        for (const Line& l : lines.focus) add_span(foc, rows, t, l, antialiased);
         float sc = 0.0f, sf = 0.0f;
         std::uint8_t* px = block + static_cast<std::size_t>(c - block_x0) * 4;
         const std::size_t row_bytes = static_cast<std::size_t>(block_width) * 4;

@@ -22,11 +22,12 @@ inline constexpr std::uint16_t kNoRow = 0xFFFF;  // a NaN value: no segment
 void item_rows(std::span<const double> values, const AxisMap& map, int rows, std::size_t stride,
                std::vector<std::uint16_t>& out);
 
-// One bin: a segment from row centre y0 at the left axis to y0 + dy at the right one
-// (rows), covering `half` rows either side of its centre in each column with `cover`
-// per row (the ink of a 1-pixel line of that slope).
+// One bin (or a band of bins): a segment from row centre y0 at the left axis to y0 + dy
+// at the right one (rows), covering half + dhalf * t rows either side of its centre at
+// t (0 at the left axis, 1 at the right one) with `ink` spread evenly over them (the
+// ink of a 1-pixel line of that slope times its weight).
 struct Line {
-    float y0, dy, half, cover;
+    float y0, dy, half, dhalf, ink;
 };
 
 struct StripLines {
@@ -38,6 +39,18 @@ struct BinScratch {
     std::vector<float> context, focus;
 };
 
+// Grouping of dense bins into bands (Novotny and Hauser 2006: dense regions drawn as
+// bands, outliers as lines). A buffer with more than exact_up_to non-empty bins is
+// grouped in cells of cell_rows x cell_rows bins; a cell with at least min_lines of them
+// is drawn as one band through their weighted mean rows, as high at each axis as their
+// rows spread there; the bins of sparser cells (the outliers) stay lines. cell_rows 1:
+// every bin is a line.
+struct Bands {
+    int cell_rows = 1;
+    int min_lines = 0;
+    std::size_t exact_up_to = 0;
+};
+
 // Bins drawn item k (doi index k * stride) by its rows on the left and right axis (of
 // `bin_rows`), each with weight `weight` (the items it stands for), then lists the
 // non-empty bins as lines for a strip `width_px` wide, in pixel rows: a bin row is
@@ -45,7 +58,8 @@ struct BinScratch {
 // `doi` empty: everything is context.
 void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_t> right,
                std::span<const float> doi, std::size_t stride, float weight, int bin_rows,
-               double row_scale, double width_px, BinScratch& scratch, StripLines& out);
+               double row_scale, double width_px, const Bands& bands, BinScratch& scratch,
+               StripLines& out);
 
 // Shades columns [c0, c1) of a strip whose axes stand at x_left and x_right into
 // `block` (rows x block_width RGBA, column 0 = pixel column block_x0); without
