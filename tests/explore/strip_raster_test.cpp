@@ -1,0 +1,110 @@
+// The full-quality frame's bands (detail/strip_raster.h, issue #22 item 5): a strip of
+// many items drawn with dense cells as bands against the same strip drawn with every
+// bin as its own line.
+#include "instruments/explore/detail/strip_raster.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace fovea::instruments::explore::detail {
+namespace {
+
+constexpr int kRows = 200, kWidth = 120;
+constexpr Bands kBands{.cell_rows = 8, .min_lines = 8, .exact_up_to = 0};
+
+// The left and right rows of 100 k items of two noisy waves (as the bench's signals).
+struct StripItems {
+    std::vector<std::uint16_t> left, right;
+};
+StripItems noisy_waves() {
+    StripItems s;
+    std::uint32_t seed = 99;
+    auto noise = [&seed] {
+        seed = seed * 1664525u + 1013904223u;
+        return static_cast<double>(seed >> 8) / static_cast<double>(1u << 24) - 0.5;
+    };
+    auto row = [](double h) {
+        return static_cast<std::uint16_t>(
+            std::clamp(std::floor((1.0 - h) * kRows), 0.0, static_cast<double>(kRows - 1)));
+    };
+    for (int i = 0; i < 100'000; ++i) {
+        const double t = i * 1e-4;
+        s.left.push_back(row(0.5 + 0.4 * std::sin(t) + 0.05 * noise()));
+        s.right.push_back(
+            row(0.5 + 0.3 * std::sin(1.7 * t + 1) + 0.1 * std::sin(13 * t) + 0.05 * noise()));
+    }
+    return s;
+}
+
+std::vector<std::uint8_t> draw(const StripLines& lines) {
+    const DensityShade shade(PlotStyle{}, 400.0f, 400.0f);
+    std::vector<float> column(2 * (kRows + 2));
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(kWidth) * kRows * 4);
+    draw_columns(lines, kRows, 0.0, kWidth, 0, kWidth, true, shade, column.data(), rgba.data(), 0,
+                 kWidth);
+    return rgba;
+}
+
+StripLines bin(const StripItems& s, const Bands& bands) {
+    BinScratch scratch;
+    StripLines lines;
+    bin_strip(s.left, s.right, {}, 1, 1.0f, kRows, 1.0, kWidth, bands, scratch, lines);
+    return lines;
+}
+
+TEST(StripBands, DenseCellsAreFewBandsWithThePictureOfTheirLines) {
+    const StripItems items = noisy_waves();
+    const StripLines exact = bin(items, Bands{}), banded = bin(items, kBands);
+    // Every dense cell is one band: far fewer lines than bins, never more than the
+    // cells hold (one band, or up to 7 outlier lines, per cell).
+    const std::size_t cells = (kRows / 8) * (kRows / 8);
+    EXPECT_GT(exact.context.size(), 8 * cells / 2);
+    EXPECT_LT(banded.context.size(), exact.context.size() / 4);
+    EXPECT_LE(banded.context.size(), 7 * cells);
+    // The same picture within the golden images' volume tolerance (24 levels on at most
+    // 0.5 % of the pixels, a mean difference of at most one level).
+    const std::vector<std::uint8_t> a = draw(exact), b = draw(banded);
+    std::size_t far = 0;
+    double sum = 0;
+    for (std::size_t p = 0; p < a.size(); p += 4) {
+        int most = 0;
+        for (int k = 0; k < 3; ++k) {
+            const int d = std::abs(a[p + k] - b[p + k]);
+            most = std::max(most, d);
+            sum += d;
+        }
+        far += most > 24;
+    }
+    const double pixels = static_cast<double>(a.size() / 4);
+    EXPECT_LE(static_cast<double>(far) / pixels, 0.005);
+    EXPECT_LE(sum / (3 * pixels), 1.0);
+}
+
+TEST(StripBands, ABundleFromOneRowStaysPointedAtItsAxis) {
+    // 64 lines from left row 100 to right rows 96..103: one cell, one band; at the left
+    // axis it is a line's height, not the cell's.
+    StripItems s;
+    for (int b = 0; b < 8; ++b)
+        for (int k = 0; k < 8; ++k) s.left.push_back(100), s.right.push_back(96 + b);
+    const StripLines lines = bin(s, kBands);
+    ASSERT_EQ(lines.context.size(), 1u);
+    const Line& band = lines.context[0];
+    EXPECT_NEAR(band.y0, 100.5f, 1e-4f);
+    EXPECT_NEAR(band.half, 0.5f, 0.05f);              // 1 row high (+ its slope) at the left
+    EXPECT_NEAR(band.half + band.dhalf, 4.0f, 0.1f);  // 8 rows at the right
+    EXPECT_NEAR(band.ink, 64.0f, 0.1f);
+}
+
+TEST(StripBands, SparseCellsKeepTheirOutlierLines) {
+    // Seven lines in one cell (fewer than min_lines): drawn as they are.
+    StripItems s;
+    for (int b = 0; b < 7; ++b) s.left.push_back(10), s.right.push_back(150 + b);
+    EXPECT_EQ(bin(s, kBands).context.size(), 7u);
+}
+
+}  // namespace
+}  // namespace fovea::instruments::explore::detail
