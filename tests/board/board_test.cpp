@@ -20,7 +20,6 @@
 #include <fstream>
 #include <thread>
 
-#include "runtime/app/board/backdrop.h"
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/main_window.h"
@@ -30,6 +29,7 @@
 #include "runtime/project.h"
 #include "runtime/session.h"
 #include "tests/app/recording_view.h"
+#include "tests/board/board_fixture.h"
 #include "tests/support/files.h"
 #include "tests/support/golden.h"
 #include "tests/support/qt_application.h"
@@ -38,81 +38,7 @@ namespace fovea::runtime::app::board {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::int64_t kS = 1'000'000'000;
-const QSize kSize(1280, 720);
-
-QApplication& application() {
-    static QApplication* app = [] {
-        QApplication* a = &fovea::testing::qt_application("board_tests");
-        a->setPalette(gui::control_room_palette());
-        a->setFont(QFont("DejaVu Sans", 10));
-        return a;
-    }();
-    return *app;
-}
-
-const runtime::Project& demo_project() {
-    static const runtime::Project project = [] {
-        auto p = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
-        if (!p) throw std::runtime_error(p.error().str());
-        return std::move(*p);
-    }();
-    return project;
-}
-
-// `project`'s simulated bus at full speed until data time `at`; everything processed.
-std::unique_ptr<runtime::Session> simulated_until(const runtime::Project& project,
-                                                  std::int64_t at) {
-    runtime::SessionOptions options;
-    options.sim_speed = 0.0;
-    options.sim_duration_ns = at;
-    auto session = runtime::Session::create(project, options);
-    if (!session) throw std::runtime_error(session.error().str());
-    (*session)->start();
-    while (!(*session)->finished()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    (*session)->stop();
-    return std::move(*session);
-}
-
-// The demo vehicle at full speed until data time `at`.
-std::unique_ptr<runtime::Session> demo_at(std::int64_t at) {
-    return simulated_until(demo_project(), at);
-}
-
-std::unique_ptr<BoardView> board_for(runtime::SessionView& s) {
-    application();
-    auto content = build_board_content(s.project(), s.registry());
-    if (!content) throw std::runtime_error(content.error().str());
-    return std::make_unique<BoardView>(s, std::move(*content));
-}
-
-std::size_t group_index(const BoardView& view, std::string_view name) {
-    const auto& groups = view.content().groups;
-    for (std::size_t g = 0; g < groups.size(); ++g)
-        if (groups[g].name == name) return g;
-    ADD_FAILURE() << "no group " << name;
-    return 0;
-}
-
-// tests/board/golden/NAME.png, by the policy of tests/support/golden_policy.h; every
-// picture is also written to <build>/tests/board_out/ for looking at.
-void expect_matches_golden(const QImage& image, const std::string& name) {
-    EXPECT_GOLDEN_IMAGE(
-        image, {.golden = fs::path(FOVEA_SOURCE_DIR) / "tests/board/golden" / (name + ".png"),
-                .shown = fs::path(FOVEA_BINARY_DIR) / "tests/board_out" / (name + ".png")});
-}
-
-void expect_sane_layout(const BoardView& view) {
-    const auto& placed = view.frame().instruments;
-    const layouts::Rect screen{0, 0, static_cast<float>(kSize.width()),
-                               static_cast<float>(kSize.height())};
-    for (std::size_t i = 0; i < placed.size(); ++i) {
-        EXPECT_TRUE(placed[i].rect.inside(screen, 0.5f)) << view.content().groups[i].name;
-        for (std::size_t j = i + 1; j < placed.size(); ++j)
-            EXPECT_EQ(layouts::overlap_area(placed[i].rect, placed[j].rect), 0.0f)
-                << view.content().groups[i].name << " overlaps " << view.content().groups[j].name;
-    }
-}
+using namespace board_fixture;
 
 using ::fovea::testing::max_channel_difference;
 
@@ -352,114 +278,6 @@ TEST_P(BoardAt, ScenarioTimeMatchesItsGoldenAndLaysOutCleanly) {
     expect_matches_golden(image, "board_" + std::to_string(seconds) + "s");
 }
 INSTANTIATE_TEST_SUITE_P(Demo, BoardAt, ::testing::Values(30, 100, 130));
-
-runtime::Project backdrop_project() {
-    auto p = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "tests/data/backdrop/plant.toml");
-    if (!p) throw std::runtime_error(p.error().str());
-    return std::move(*p);
-}
-
-// The screen rectangle the backdrop's pixels span under the board's camera.
-QRectF backdrop_on_screen(BoardView& view) {
-    const auto& size = view.content().backdrop->size;
-    const models::scene::Projector projector(
-        view.camera(), {static_cast<float>(view.width()), static_cast<float>(view.height())});
-    const auto a = projector.project({0.0f, 0.0f, 0.0f}).pixel;
-    const auto b =
-        projector
-            .project({static_cast<float>(size.width()), static_cast<float>(size.height()), 0.0f})
-            .pixel;
-    return {QPointF(a.x, a.y), QPointF(b.x, b.y)};
-}
-
-// A 2D board on a plant backdrop at 100 s: the tank's alarm (TankHot, high) raised its
-// group; the backdrop muted in greys under the instruments, framed on the screen.
-TEST(Board, ABackdropBoardMatchesItsGoldenWithAnchorsOnThePicturesPixels) {
-    const runtime::Project project = backdrop_project();
-    auto session = simulated_until(project, 100 * kS);
-    auto view = board_for(*session);
-    ASSERT_TRUE(view->content().backdrop.has_value());
-    EXPECT_EQ(view->content().backdrop->size, QSizeF(640, 400));
-    const QImage image = view->render_still(kSize, 1.0, session->engine().data_time());
-    expect_sane_layout(*view);
-    expect_matches_golden(image, "board_backdrop");
-
-    const QRectF picture = backdrop_on_screen(*view);
-    EXPECT_TRUE(QRectF(QPointF(0, 0), QSizeF(kSize)).contains(picture)) << "framed on screen";
-    EXPECT_NEAR(picture.width() / picture.height(), 640.0 / 400.0, 1e-3) << "not distorted";
-    const std::size_t tank = group_index(*view, "tank");
-    const auto& dot = view->frame().instruments[tank].anchor.pixel;
-    EXPECT_NEAR(dot.x, picture.left() + picture.width() * 130.0 / 640.0, 0.5);
-    EXPECT_NEAR(dot.y, picture.top() + picture.height() * 200.0 / 400.0, 0.5);
-    EXPECT_GE(view->frame().instruments[tank].level, 2) << "the alarm raised the tank";
-}
-
-TEST(Board, ABackdropIsPannedAndZoomedWithItsAnchors) {
-    auto session = simulated_until(backdrop_project(), 5 * kS);
-    auto view = board_for(*session);
-    view->render_still(kSize, 1.0, session->engine().data_time());
-    const QRectF before = backdrop_on_screen(*view);
-    // Dragging pans: the picture follows the pointer, pixel for pixel.
-    const QPointF from(600, 300), to(680, 340);
-    QTest::mousePress(view.get(), Qt::LeftButton, Qt::NoModifier, from.toPoint());
-    QMouseEvent move(QEvent::MouseMove, to, view->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
-                     Qt::NoModifier);
-    QApplication::sendEvent(view.get(), &move);
-    QTest::mouseRelease(view.get(), Qt::LeftButton, Qt::NoModifier, to.toPoint());
-    const QRectF panned = backdrop_on_screen(*view);
-    EXPECT_NEAR(panned.left() - before.left(), 80.0, 1.0);
-    EXPECT_NEAR(panned.top() - before.top(), 40.0, 1.0);
-    EXPECT_NEAR(panned.width(), before.width(), 0.5) << "panning does not zoom";
-    // + zooms in: the picture grows and the anchors stay on it.
-    QTest::keyClick(view.get(), Qt::Key_Plus);
-    const QRectF zoomed = backdrop_on_screen(*view);
-    EXPECT_GT(zoomed.width(), panned.width() * 1.05);
-    view->tick(session->engine().data_time());
-    const std::size_t pump = group_index(*view, "pump");
-    const auto& dot = view->frame().instruments[pump].anchor.pixel;
-    EXPECT_NEAR(dot.x, zoomed.left() + zoomed.width() * 500.0 / 640.0, 0.5);
-    EXPECT_NEAR(dot.y, zoomed.top() + zoomed.height() * 300.0 / 400.0, 0.5);
-}
-
-// ISA-101 muting: ink (darkness times opacity) becomes the opacity of the context grey,
-// at most kInkOpacity; colour is dropped.
-TEST(Backdrop, IsMutedToTheContextGreyByItsInk) {
-    QImage picture(4, 1, QImage::Format_ARGB32);
-    picture.setPixel(0, 0, qRgba(0, 0, 0, 255));        // a black line
-    picture.setPixel(1, 0, qRgba(255, 255, 255, 255));  // white paper
-    picture.setPixel(2, 0, qRgba(255, 0, 0, 255));      // a red pump
-    picture.setPixel(3, 0, qRgba(0, 0, 0, 0));          // transparent
-    const QImage muted = muted_backdrop(picture);
-    const QColor grey = gui::Colours::context();
-    for (int x = 0; x < 4; ++x) {
-        const QRgb c = muted.pixel(x, 0);
-        EXPECT_EQ(QColor(qRed(c), qGreen(c), qBlue(c)), grey) << x;
-    }
-    EXPECT_EQ(qAlpha(muted.pixel(0, 0)), 115);  // 255 * 0.45
-    EXPECT_EQ(qAlpha(muted.pixel(1, 0)), 0);
-    EXPECT_EQ(qAlpha(muted.pixel(2, 0)), 80);  // 255 * 0.45 * (1 - 0.299)
-    EXPECT_EQ(qAlpha(muted.pixel(3, 0)), 0);
-}
-
-TEST(Backdrop, APictureThatDoesNotLoadSaysWhichAndWhere) {
-    fovea::testing::TempDir dir("backdrop_test");
-    std::ofstream(dir.path() / "broken.svg") << "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect";
-    std::ofstream(dir.path() / "broken.png") << "not a png";
-    const models::Location where{"plant.toml", 7, 12};
-    for (const char* name : {"broken.svg", "broken.png", "missing.svg"}) {
-        const auto b = load_backdrop(dir.path() / name, where);
-        ASSERT_FALSE(b) << name;
-        EXPECT_EQ(b.error().str().rfind("plant.toml:7:12: error: the backdrop '", 0), 0u)
-            << b.error().str();
-        EXPECT_NE(b.error().message.find(name), std::string::npos) << b.error().str();
-    }
-    QImage png(30, 20, QImage::Format_RGB32);
-    png.fill(Qt::white);
-    ASSERT_TRUE(png.save(QString::fromStdString((dir.path() / "plant.png").string())));
-    const auto loaded = load_backdrop(dir.path() / "plant.png", where);
-    ASSERT_TRUE(loaded) << loaded.error().str();
-    EXPECT_EQ(loaded->size, QSizeF(30, 20));
-}
 
 TEST(Board, AnAlarmRaisesItsGroupsLevelOfDetailWithinTheFirstMinute) {
     auto before = demo_at(40 * kS);
