@@ -84,8 +84,11 @@ target_link_libraries(fovea_app PUBLIC fovea::explore fovea::explore_panel)  # f
 # QT_NO_KEYWORDS: our headers use `signals` and `emit` as plain names; Qt code here
 # writes Q_SIGNALS and Q_EMIT.
 target_compile_definitions(fovea_app PUBLIC QT_NO_KEYWORDS PRIVATE
-  FOVEA_VERSION="${PROJECT_VERSION}"
-  FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  FOVEA_VERSION="${PROJECT_VERSION}")
+# Only cli.cpp needs the source folder (the demo project of an uninstalled build); a
+# definition on the whole target would make ccache miss every file in another checkout.
+set_source_files_properties(cli.cpp PROPERTIES
+  COMPILE_DEFINITIONS FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fovea_target_defaults(fovea_app)
 
 add_executable(fovea main.cpp)
