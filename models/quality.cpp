@@ -36,6 +36,8 @@ std::string_view to_string(QualityReason r) {
             return "configuration_error";
         case QualityReason::DeviceFailure:
             return "device_failure";
+        case QualityReason::NotAvailable:
+            return "not_available";
     }
     return "invalid";
 }

@@ -20,6 +20,7 @@ enum class QualityReason : std::uint8_t {
     SensorFailure,             // Bad: the source reports a failed sensor
     ConfigurationError,        // Bad: the map or database does not match the device
     DeviceFailure,             // Bad: the device answered with garbage or an internal error
+    NotAvailable,  // Bad: the source says it has no value for it (J1939's "not available")
 };
 
 struct Quality {

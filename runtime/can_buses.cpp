@@ -81,7 +81,7 @@ bool add_decoder(const adapters::can::BusConfig& bus, models::SignalRegistry& re
         const std::size_t n = state->decoder->decode(f, state->values);
         for (std::size_t i = 0; i < n; ++i) {
             const can::DecodedValue& v = state->values[i];
-            out.push_back({f.t_ns, v.value, state->ids[v.signal], models::Quality::good()});
+            out.push_back({f.t_ns, v.value, state->ids[v.signal], v.quality});
         }
     };
     return true;

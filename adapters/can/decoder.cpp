@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <limits>
 #include <map>
 
 #include <fmt/format.h>
@@ -101,14 +102,42 @@ inline double physical(std::uint64_t raw, const Extractor& x, double factor, dou
     return static_cast<double>(raw) * factor + offset;
 }
 
+// SAE J1939-71 5.1.4 (transmitted signal ranges) and 5.1.5 (discrete parameters): a
+// parameter whose top byte is 0xFE carries an error indicator, 0xFF "not available"; a
+// 2- or 4-bit discrete parameter the same with its top bits (10/11, 1110/1111).
+// `bits` is 0 for signals the rule does not cover.
+inline models::Quality j1939_quality(std::uint64_t raw, std::uint8_t bits) {
+    using models::Quality;
+    using models::QualityReason;
+    const std::uint64_t all = (std::uint64_t{1} << bits) - 1;
+    if (bits <= 4) {
+        if (raw == all) return Quality::bad(QualityReason::NotAvailable);
+        if (raw == all - 1) return Quality::bad(QualityReason::SensorFailure);
+        return Quality::good();
+    }
+    const std::uint64_t top = raw >> (bits - 8);
+    if (top == 0xFF) return Quality::bad(QualityReason::NotAvailable);
+    if (top == 0xFE) return Quality::bad(QualityReason::SensorFailure);
+    return Quality::good();
+}
+
+// The width j1939_quality() judges a signal by, or 0 when it has no indicator.
+std::uint8_t j1939_indicator_bits(const DbcSignal& s) {
+    if (s.is_signed || s.type != ValueType::Integer) return 0;
+    if (s.length == 2 || s.length == 4 || (s.length % 8 == 0 && s.length <= 32))
+        return static_cast<std::uint8_t>(s.length);
+    return 0;
+}
+
 }  // namespace
 
 struct Decoder::Compiled {
     struct Signal {
         Extractor x;
         double factor, offset;
-        std::uint32_t id;          // global signal index
-        std::int16_t switch_slot;  // where this switch keeps its raw value; -1: not a switch
+        std::uint32_t id;             // global signal index
+        std::int16_t switch_slot;     // where this switch keeps its raw value; -1: not a switch
+        std::uint8_t indicator_bits;  // J1939 error / not-available check; 0: none
     };
     // The signals gated by one switch: segments of switch values, each selecting a
     // group (a run of `members`). Small switches get a dense value -> segment table.
@@ -193,7 +222,8 @@ Decoder::Decoder(std::vector<Database> databases, DecoderOptions options,
         const Database& db = databases_[d];
         for (const DbcMessage& m : db.messages) {
             const auto index = static_cast<std::uint32_t>(messages_.size());
-            const bool by_pgn = m.extended && (options.j1939 || db.j1939 || m.j1939);
+            const bool declared_j1939 = m.extended && (db.j1939 || m.j1939);
+            const bool by_pgn = declared_j1939 || (m.extended && options.j1939);
             // Keys: standard IDs as they are, extended with bit 31, PGNs with bit 30.
             const std::uint32_t key = !m.extended ? m.id
                                       : by_pgn    ? (j1939_pgn(m.id) | 0x40000000u)
@@ -228,7 +258,8 @@ Decoder::Decoder(std::vector<Database> databases, DecoderOptions options,
                 c.signals.push_back(
                     {compile_extractor(s), s.factor, s.offset, id,
                      static_cast<std::int16_t>(
-                         slot == slot_of.end() ? -1 : static_cast<int>(slot->second))});
+                         slot == slot_of.end() ? -1 : static_cast<int>(slot->second)),
+                     declared_j1939 ? j1939_indicator_bits(s) : std::uint8_t{0}});
                 if (s.mux_switch < 0) c.always.push_back(static_cast<std::uint16_t>(i));
             }
             // Order the muxes so that a switch is decoded before the signals it gates:
@@ -326,6 +357,11 @@ std::size_t Decoder::decode(const CanFrame& f, std::span<DecodedValue> out, Resu
         DecodedValue& v = out[n++];
         v.signal = s.id;
         v.value = physical(raw, s.x, s.factor, s.offset, v.raw);
+        v.quality = models::Quality::good();
+        if (s.indicator_bits) [[unlikely]] {
+            v.quality = j1939_quality(raw, s.indicator_bits);
+            if (!v.quality.is_good()) v.value = std::numeric_limits<double>::quiet_NaN();
+        }
         if (s.switch_slot >= 0) {
             switch_raw_[static_cast<std::size_t>(s.switch_slot)] = raw;
             switch_present_[static_cast<std::size_t>(s.switch_slot)] = 1;

@@ -8,6 +8,12 @@
 // to 64 bytes and signals up to 64 bits at any bit position. Multiplexed signals
 // (simple and extended, nested) are picked by one table lookup on the switch's value.
 // A frame shorter than its message decodes the signals that fit; the rest are counted.
+// In messages the DBC declares J1939 (ProtocolType "J1939" or VFrameFormat J1939PG), an
+// unsigned integer signal of 2, 4 or a multiple of 8 bits carrying SAE J1939-71's error
+// indicator or "not available" pattern decodes as NaN with a Bad quality (SensorFailure,
+// NotAvailable), so a missing engine speed is not read as 8031.875 rpm. Only the DBC's
+// declaration counts: the `j1939` option matches by PGN alone, because NMEA 2000 (also
+// PGN-matched) reserves other patterns (its rules are not applied).
 //
 // Usage:
 //   models::Diagnostics d;
@@ -28,13 +34,15 @@
 #include "adapters/can/dbc.h"
 #include "adapters/can/frame.h"
 #include "models/diagnostic.h"
+#include "models/quality.h"
 
 namespace fovea::adapters::can {
 
 struct DecodedValue {
     std::uint32_t signal = 0;  // index into Decoder::signal()
     std::int64_t raw = 0;      // the raw integer (sign-extended when signed; the bits of a float)
-    double value = 0.0;        // physical value: raw * factor + offset
+    double value = 0.0;        // physical value: raw * factor + offset; NaN when quality is Bad
+    models::Quality quality;   // Good unless a J1939 indicator says otherwise (above)
 };
 
 struct DecoderSignal {

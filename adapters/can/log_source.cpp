@@ -123,8 +123,8 @@ void LogSource::run(models::SampleSink& sink) {
         for (std::size_t k = 0; k < n; ++k) {
             const auto s = values[k].signal;
             if (s < ids.size() && ids[s] != models::kInvalidSignal)
-                batch.push_back({f.t_ns + config_.time_offset_ns, values[k].value, ids[s],
-                                 models::Quality::good()});
+                batch.push_back(
+                    {f.t_ns + config_.time_offset_ns, values[k].value, ids[s], values[k].quality});
         }
         if (batch.size() >= 4096) flush();
     }

@@ -96,7 +96,7 @@ std::optional<models::Quality> parse_quality(std::string_view s) {
     if (!found) return std::nullopt;
     q.reason = QualityReason::None;
     if (reason.empty()) return q;
-    for (int r = 1; r <= static_cast<int>(QualityReason::DeviceFailure); ++r)
+    for (int r = 1; r <= static_cast<int>(QualityReason::NotAvailable); ++r)
         if (models::to_string(static_cast<QualityReason>(r)) == reason) {
             q.reason = static_cast<QualityReason>(r);
             return q;

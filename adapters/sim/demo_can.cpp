@@ -80,7 +80,7 @@ void DemoCanLink::decode(std::span<const can::CanFrame> frames,
         const std::size_t n = decoder_.decode(f, values_);
         for (std::size_t k = 0; k < n; ++k) {
             const std::uint32_t i = catalog_of_signal_[values_[k].signal];
-            out.push_back({f.t_ns, values_[k].value, ids[i], models::Quality::good()});
+            out.push_back({f.t_ns, values_[k].value, ids[i], values_[k].quality});
         }
     }
 }

@@ -289,6 +289,8 @@ std::int32_t opc_quality(Quality q) {
                     return 0x10;
                 case QualityReason::NoCommunication:
                     return 0x18;  // comm failure
+                case QualityReason::NotAvailable:
+                    return 0x1C;  // out of service: the source provides no value
                 default:
                     return 0x00;
             }
@@ -321,6 +323,8 @@ Quality from_opc_quality(std::int64_t code) {
             return Quality::bad(QualityReason::DeviceFailure);
         case 0x10:
             return Quality::bad(QualityReason::SensorFailure);
+        case 0x1C:
+            return Quality::bad(QualityReason::NotAvailable);
         default:
             return {Severity::Bad, QualityReason::None};
     }

@@ -70,7 +70,8 @@ TEST(SampleLog, FieldsReadBackAsTheyWereWritten) {
     using models::QualityReason;
     for (Quality q :
          {Quality::good(), Quality::uncertain(QualityReason::Stale),
-          Quality::bad(QualityReason::DeviceFailure), Quality::bad(QualityReason::NoCommunication)})
+          Quality::bad(QualityReason::DeviceFailure), Quality::bad(QualityReason::NoCommunication),
+          Quality::bad(QualityReason::NotAvailable)})
         EXPECT_EQ(parse_quality(models::format_quality(q)), q) << models::format_quality(q);
     EXPECT_FALSE(parse_quality("fine"));
     EXPECT_FALSE(parse_quality("bad/unplugged"));

@@ -142,6 +142,80 @@ TEST(Decoder, J1939MatchesByPgnWhenAsked) {
     EXPECT_EQ(by_pgn.stats().decoded + by_pgn.stats().unknown, frames.size());
 }
 
+// SAE J1939-71 5.1.4: EEC1's engine speed (16 bits, 0.125 rpm) from the CSS Electronics
+// DBC, which declares its messages J1939PG by default.
+TEST(Decoder, J1939IndicatorsDecodeAsBadQuality) {
+    Decoder decoder({load("csselectronics__CSS-Electronics-SAE-J1939-DEMO.dbc")}, {});
+    std::vector<DecodedValue> v(decoder.max_signals());
+    auto engine_speed = [&](std::string_view hex) {
+        EXPECT_EQ(decoder.decode(frame(0x0CF004FE, true, hex), v), 1u);
+        return v[0];
+    };
+    const DecodedValue running = engine_speed("000000401F000000");  // raw 0x1F40
+    EXPECT_DOUBLE_EQ(running.value, 1000.0);
+    EXPECT_TRUE(running.quality.is_good());
+    const DecodedValue highest = engine_speed("000000FFFA000000");  // 0xFAFF: the top valid
+    EXPECT_DOUBLE_EQ(highest.value, 0xFAFF * 0.125);
+    EXPECT_TRUE(highest.quality.is_good());
+    const DecodedValue missing = engine_speed("000000FFFF000000");
+    EXPECT_TRUE(std::isnan(missing.value));
+    EXPECT_EQ(missing.raw, 0xFFFF);
+    EXPECT_EQ(missing.quality, models::Quality::bad(models::QualityReason::NotAvailable));
+    const DecodedValue failed = engine_speed("00000010FE000000");
+    EXPECT_TRUE(std::isnan(failed.value));
+    EXPECT_EQ(failed.quality, models::Quality::bad(models::QualityReason::SensorFailure));
+}
+
+// Discrete parameters (J1939-71 5.1.5) use their top patterns; signed, float and odd-width
+// signals have no indicator, and neither has a message the DBC does not declare J1939, even
+// when the bus matches it by PGN (NMEA 2000 reserves other patterns).
+TEST(Decoder, J1939IndicatorsOnlyWhereTheRuleApplies) {
+    auto signal = [](std::string name, std::uint32_t start, std::uint32_t length) {
+        DbcSignal s;
+        s.name = std::move(name);
+        s.start_bit = start;
+        s.length = length;
+        return s;
+    };
+    DbcMessage m;
+    m.id = 0x18FEF100;
+    m.extended = true;
+    m.size = 8;
+    m.signals = {signal("two", 0, 2), signal("four", 2, 4), signal("twelve", 8, 12),
+                 signal("signed16", 24, 16), signal("byte", 40, 8)};
+    m.signals[3].is_signed = true;
+    Database declared;
+    declared.j1939 = true;
+    declared.messages = {m};
+    Database plain;
+    plain.messages = {m};
+    const CanFrame all_ones = frame(0x18FEF100, true, "FFFFFFFFFFFFFFFF");
+    const CanFrame errors = frame(0x18FEF100, true, "BA00000000FE0000");  // 10, 1110, byte 0xFE
+    auto qualities = [](Decoder& d, const CanFrame& f) {
+        std::vector<DecodedValue> v(d.max_signals());
+        std::map<std::string, models::Quality> out;
+        const std::size_t n = d.decode(f, v);
+        for (std::size_t i = 0; i < n; ++i) out[d.signal(v[i].signal).def->name] = v[i].quality;
+        return out;
+    };
+    using models::Quality;
+    using models::QualityReason;
+    Decoder j1939({declared}, {});
+    auto q = qualities(j1939, all_ones);
+    EXPECT_EQ(q["two"], Quality::bad(QualityReason::NotAvailable));
+    EXPECT_EQ(q["four"], Quality::bad(QualityReason::NotAvailable));
+    EXPECT_EQ(q["byte"], Quality::bad(QualityReason::NotAvailable));
+    EXPECT_TRUE(q["twelve"].is_good());
+    EXPECT_TRUE(q["signed16"].is_good());
+    q = qualities(j1939, errors);
+    EXPECT_EQ(q["two"], Quality::bad(QualityReason::SensorFailure));
+    EXPECT_EQ(q["four"], Quality::bad(QualityReason::SensorFailure));
+    EXPECT_EQ(q["byte"], Quality::bad(QualityReason::SensorFailure));
+    Decoder by_pgn({plain}, {.j1939 = true});
+    for (const auto& [name, quality] : qualities(by_pgn, all_ones))
+        EXPECT_TRUE(quality.is_good()) << name;
+}
+
 // Bit by bit, the slow way the DBC format describes (dbc_parser.h's for_each_bit), as an
 // independent reference for the precomputed extraction at every position and length.
 std::uint64_t reference_raw(const DbcSignal& s, const std::array<std::uint8_t, 64>& data) {

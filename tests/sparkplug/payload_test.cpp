@@ -88,7 +88,7 @@ TEST(SparkplugPayload, OpcQualityCodesRoundTripEveryReasonTheyCanSay) {
           Quality::uncertain(QualityReason::Transient),
           Quality::bad(QualityReason::NoCommunication), Quality::bad(QualityReason::SensorFailure),
           Quality::bad(QualityReason::ConfigurationError),
-          Quality::bad(QualityReason::DeviceFailure)})
+          Quality::bad(QualityReason::DeviceFailure), Quality::bad(QualityReason::NotAvailable)})
         EXPECT_EQ(from_opc_quality(opc_quality(q)), q) << models::format_quality(q);
     EXPECT_EQ(opc_quality(Quality::good()), 192);
     EXPECT_EQ(from_opc_quality(0x08),
