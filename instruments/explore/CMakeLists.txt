@@ -9,6 +9,7 @@ add_library(fovea_explore STATIC
   density.cpp
   geometry.cpp
   grid.cpp
+  hit_test.cpp
   intervals.cpp
   item_table.cpp
   plot_renderer.cpp
@@ -19,11 +20,18 @@ target_include_directories(fovea_explore PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_explore PUBLIC fovea::models Threads::Threads PRIVATE fmt::fmt)
 fovea_target_defaults(fovea_explore)
 
-# fovea_explore_panel: the Qt side of the explore panel (text and the cursor over the
-# rasterised plot).
-find_package(Qt6 REQUIRED COMPONENTS Gui)
-add_library(fovea_explore_panel STATIC panel/plot_labels.cpp)
+# fovea_explore_panel: the Qt side of the explore panel: text and the cursor over the
+# rasterised plot, the render thread, and the interactive widget.
+find_package(Qt6 REQUIRED COMPONENTS Gui Widgets)
+add_library(fovea_explore_panel STATIC
+  panel/explore_view.cpp
+  panel/explore_view_input.cpp
+  panel/plot_labels.cpp
+  panel/render_worker.cpp
+)
 add_library(fovea::explore_panel ALIAS fovea_explore_panel)
-target_link_libraries(fovea_explore_panel PUBLIC fovea::explore Qt6::Gui PRIVATE fmt::fmt)
+set_target_properties(fovea_explore_panel PROPERTIES AUTOMOC ON)
+target_link_libraries(fovea_explore_panel PUBLIC fovea::explore Qt6::Gui Qt6::Widgets
+  PRIVATE fmt::fmt)
 target_compile_definitions(fovea_explore_panel PUBLIC QT_NO_KEYWORDS)
 fovea_target_defaults(fovea_explore_panel)

@@ -12,6 +12,13 @@ target_compile_definitions(explore_tests PRIVATE
   FOVEA_EXPLORE_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FOVEA_EXPLORE_OUT="${PROJECT_BINARY_DIR}/tests/explore_out")
 
+# The panel's hit tests and the interactive widget offscreen (gestures, render thread).
+find_package(Qt6 REQUIRED COMPONENTS Test)
+fovea_add_test(explore_panel_tests SOURCES hit_test_test.cpp explore_view_test.cpp
+  LIBS fovea::explore_panel Qt6::Test)
+target_compile_definitions(explore_panel_tests PRIVATE
+  FOVEA_EXPLORE_OUT="${PROJECT_BINARY_DIR}/tests/explore_out")
+
 # `fovea explore` and `fovea render --panel explore` on a real NMEA 2000 log.
 if(TARGET fovea)
   fovea_add_test(explore_cli_tests SOURCES cli_explore_test.cpp LIBS Qt6::Gui)
