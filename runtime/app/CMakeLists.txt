@@ -33,6 +33,7 @@ set(fovea_widget_sources
   board/board_inputs.cpp
   board/board_painter.cpp
   board/board_view.cpp
+  gui/explore_window.cpp
   gui/main_window.cpp
   gui/project_editor.cpp
   gui/replay_timeline.cpp

@@ -185,7 +185,7 @@ int run_command_line(int argc, char** argv) {
         declare_run(fovea),          declare_decode(fovea),       declare_convert(fovea),
         declare_index(fovea),        declare_sim(fovea),          declare_volume(fovea),
         declare_render(fovea, argv), declare_replay(fovea, argv), declare_edge(fovea),
-        declare_explore(fovea),
+        declare_explore(fovea, argv),
     };
     CLI::App* help = fovea.add_subcommand("help", "this text")->group("");
     fovea.require_subcommand(0, 1);

@@ -2,7 +2,9 @@
 // brush, headless (issue #22 item 6). The logs are replayed as fast as possible, the
 // signals resampled on a common grid (--rate), and every item's DOI written as
 // time,doi (--items), or the focused intervals printed as from,to,doi_max (--intervals).
+// With --window the same items open in the interactive panel (gui/explore_window.h).
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +26,8 @@
 #include "runtime/app/cli_values.h"
 #include "runtime/app/commands.h"
 #include "runtime/app/explore_items.h"
+#include "runtime/app/gui/explore_window.h"
+#include "runtime/app/gui/window_app.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/session.h"
 
@@ -41,6 +45,7 @@ struct ExploreOptions {
     std::string brush;
     std::string items;  // "-": standard output
     bool intervals = false;
+    bool window = false;
 };
 
 // "10Hz", "2.5 Hz" or "10": grid times per second, in (0, 1 MHz].
@@ -119,12 +124,68 @@ int write_items(const ExploreOptions& o, const explore::ItemTable& table,
     return kOk;
 }
 
-int run_explore(const CLI::App& command, const ExploreOptions& o) {
+// --window: the signals asked for and those the project's brushes name, so that every
+// [[brush]] has its axes.
+std::vector<std::string> window_signals(const runtime::Project& project,
+                                        std::vector<std::string> signals) {
+    for (const auto& b : project.brushes)
+        if (const auto node = explore::parse_brush(b.expr))
+            for (const std::string& s : explore::brush_signals(*node))
+                if (std::find(signals.begin(), signals.end(), s) == signals.end())
+                    signals.push_back(s);
+    return signals;
+}
+
+int run_explore_window(const ExploreOptions& o, const ReplayLogs& logs, char** argv) {
+    // The project as its file holds it: saving writes its [[brush]] tables back.
+    auto project = runtime::load_project(o.project);
+    if (!project) {
+        fmt::print(stderr, "{}", project.error().str());
+        return kInputError;
+    }
+    if (!o.brush.empty()) {
+        const std::string expr = brush_text(*project, o.brush);
+        if (const auto brush = explore::parse_brush(expr); !brush) {
+            fmt::print(stderr, "{}\n  {}\n", brush.error().str(), expr);
+            return kUsageError;
+        }
+        if (expr == o.brush) {  // an expression, not a [[brush]] of the project: listed too
+            models::display::BrushConfig given;
+            given.name = o.brush;
+            given.expr = expr;
+            project->brushes.push_back(std::move(given));
+        }
+    }
+    auto opened = runtime::Session::open(o.project, {.sources_from_logs = true});
+    if (!opened) {
+        fmt::print(stderr, "{}", opened.error().str());
+        return kInputError;
+    }
+    const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / o.rate_hz));
+    auto items = replay_items(std::move(*opened), logs, window_signals(*project, o.signals),
+                              std::max<std::int64_t>(1, period_ns));
+    if (!items) {
+        fmt::print(stderr, "fovea explore: {}\n", items.error());
+        return kInputError;
+    }
+    fmt::print(stderr, "{}", items->summary);
+    if (!gui::display_available()) {
+        fmt::print(stderr,
+                   "fovea explore: --window needs a display (DISPLAY or WAYLAND_DISPLAY)\n");
+        return kUsageError;
+    }
+    return gui::run_explore_window(
+        *project, std::make_shared<const explore::ItemTable>(std::move(items->table)), 1, argv);
+}
+
+int run_explore(const CLI::App& command, const ExploreOptions& o, char** argv) {
     std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
     logs.insert(logs.end(), o.more_logs.begin(), o.more_logs.end());
     if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
+    if (!o.window && o.brush.empty()) return usage_error(command, "no brush given (--brush EXPR)");
     const auto sorted = sort_logs(logs);
     if (!sorted) return usage_error(command, sorted.error().message);
+    if (o.window) return run_explore_window(o, *sorted, argv);
     auto opened = runtime::Session::open(o.project, {.sources_from_logs = true});
     if (!opened) {
         fmt::print(stderr, "{}", opened.error().str());
@@ -161,7 +222,7 @@ int run_explore(const CLI::App& command, const ExploreOptions& o) {
 
 }  // namespace
 
-Command declare_explore(CLI::App& fovea) {
+Command declare_explore(CLI::App& fovea, char** argv) {
     auto* command = fovea.add_subcommand(
         "explore", "brush a log's signals as the explore panel does, headless (DOI per time)");
     auto o = std::make_shared<ExploreOptions>();
@@ -180,8 +241,7 @@ Command declare_explore(CLI::App& fovea) {
         ->add_option("--brush", o->brush,
                      "a brush expression, or the name of one of the project's [[brush]]: "
                      "range(S, LO, HI), range(S, LO, HI, FALLOFF), angle(A, B, DEG_LO, DEG_HI), "
-                     "and(X, Y), or(X, Y), not(X)")
-        ->required()
+                     "and(X, Y), or(X, Y), not(X) (required unless --window)")
         ->type_name("EXPR");
     command->add_option("--rate", o->rate_hz, "grid times per second (default 10Hz)")
         ->type_name("RATE")
@@ -194,6 +254,9 @@ Command declare_explore(CLI::App& fovea) {
     command->add_flag("--intervals", o->intervals,
                       "print the focused intervals (runs of items with DOI > 0) as "
                       "from,to,doi_max");
+    command->add_flag("--window", o->window,
+                      "open the explore panel in a window: draw brushes with the mouse, "
+                      "File > Save brushes writes them to the project's [[brush]] tables");
     command->footer(
         "An item is a grid time (a multiple of 1/RATE) at which every signal has had a "
         "sample; its values are each signal's last sample at or before it. DOI is in [0, 1]: "
@@ -204,9 +267,15 @@ Command declare_explore(CLI::App& fovea) {
         "examples: fovea explore PROJECT drive.log --signals coolant,rpm --brush 'hot and "
         "slow' --intervals\n"
         "          fovea explore PROJECT --log drive.log --rate 50Hz --signals a,b --brush "
-        "'angle(a, b, 10, 45)' --items items.csv\n\n" +
+        "'angle(a, b, 10, 45)' --items items.csv\n"
+        "          fovea explore PROJECT drive.log --signals coolant,rpm,speed --window\n\n"
+        "In the window: drag along an axis for a range brush (Alt: smooth), across the gap "
+        "between two axes for an angular brush; Shift ors the new brush with the current one, "
+        "Ctrl ands them; drag an axis' name to move it, double-click it to flip, the wheel "
+        "zooms an axis (Shift+wheel pans); right-click for more. Ctrl+Shift+Left/Right jump "
+        "between the current brush's focused intervals.\n\n" +
         std::string(kExitCodes));
-    return {command, [command, o] { return run_explore(*command, *o); }};
+    return {command, [command, o, argv] { return run_explore(*command, *o, argv); }};
 }
 
 }  // namespace fovea::runtime::app

@@ -30,7 +30,7 @@ Command declare_replay(CLI::App& fovea, char** argv);
 Command declare_volume(CLI::App& fovea);
 Command declare_open(CLI::App& fovea, char** argv);
 Command declare_render(CLI::App& fovea, char** argv);
-Command declare_explore(CLI::App& fovea);
+Command declare_explore(CLI::App& fovea, char** argv);
 // `fovea` without a command: the bundled demo, in the window or, without a display,
 // printed on the console until Ctrl-C.
 int open_demo(char** argv);

@@ -26,3 +26,7 @@ foreach(_engine_header runtime/engine.h runtime/alarms/alarm_engine.h)
   set_tests_properties(widgets_cannot_include_${_name} PROPERTIES
     PASS_REGULAR_EXPRESSION "widgets read a session through runtime/session_view.h")
 endforeach()
+
+# `fovea explore --window` (offscreen): brushes listed, drawn, jumped between and saved.
+fovea_add_test(explore_window_tests SOURCES explore_window_test.cpp LIBS fovea_app Qt6::Test)
+target_include_directories(explore_window_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -85,6 +85,13 @@ TEST(CliExplore, UnknownSignalIsNamed) {
     EXPECT_NE(r.output.find("no signal 'nope' in"), std::string::npos) << r.output;
 }
 
+// Headless, a brush is needed (the window starts without one).
+TEST(CliExplore, NoBrushIsAUsageErrorWithoutTheWindow) {
+    const auto r = explore("--signals rate", Stderr::Merged);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("no brush given (--brush EXPR)"), std::string::npos) << r.output;
+}
+
 TEST(CliExplore, BadRateIsAUsageError) {
     const auto r =
         explore("--signals rate --rate fast --brush 'range(rate, 0, 1)'", Stderr::Merged);

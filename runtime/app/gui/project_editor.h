@@ -41,6 +41,12 @@ class ProjectEditor final : public QObject {
     // already). Not editable, or no such anchor: nothing.
     void move_anchor(const QString& name, QVector3D from, QVector3D to);
 
+    // The [[brush]] tables replaced (the explore window's brushes), not on the undo
+    // stack: the explore panel keeps its own list.
+    void replace_brushes(std::vector<models::display::BrushConfig> brushes) {
+        edited_.brushes = std::move(brushes);
+    }
+
     // Ctrl+S: the edits saved in place; then the stack is clean. A project with no file
     // (made in memory) has no place: the error says to use Save as.
     models::Expected<void, models::Diagnostic> save();
