@@ -13,6 +13,7 @@ add_library(fovea_explore STATIC
   intervals.cpp
   item_table.cpp
   plot_renderer.cpp
+  scatter.cpp
   detail/strip_raster.cpp
 )
 add_library(fovea::explore ALIAS fovea_explore)
@@ -28,6 +29,7 @@ add_library(fovea_explore_panel STATIC
   panel/explore_view_input.cpp
   panel/plot_labels.cpp
   panel/render_worker.cpp
+  panel/scatter_view.cpp
 )
 add_library(fovea::explore_panel ALIAS fovea_explore_panel)
 set_target_properties(fovea_explore_panel PROPERTIES AUTOMOC ON)

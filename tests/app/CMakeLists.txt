@@ -30,3 +30,5 @@ endforeach()
 # `fovea explore --window` (offscreen): brushes listed, drawn, jumped between and saved.
 fovea_add_test(explore_window_tests SOURCES explore_window_test.cpp LIBS fovea_app Qt6::Test)
 target_include_directories(explore_window_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(explore_window_tests PRIVATE
+  FOVEA_EXPLORE_OUT="${PROJECT_BINARY_DIR}/tests/explore_out")

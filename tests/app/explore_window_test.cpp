@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "instruments/explore/panel/explore_view.h"
+#include "instruments/explore/panel/scatter_view.h"
 #include "tests/explore/test_table.h"
 #include "tests/support/qt_application.h"
 
@@ -98,13 +99,29 @@ TEST_F(ExploreWindowTest, ListsDrawsJumpsAndSavesBrushes) {
     window.brush_list().setCurrentRow(0);
     EXPECT_EQ(view.current_brush(), 0);
 
+    // A rectangle on the linked scatterplot (up against wave) becomes the current brush.
+    explore::ScatterView& scatter = window.scatter();
+    const auto f = scatter.frame();
+    QTest::mousePress(&scatter, Qt::LeftButton, {},
+                      QPoint(static_cast<int>(f.px(100)), static_cast<int>(f.py(0.9))));
+    QTest::mouseMove(&scatter, QPoint(static_cast<int>(f.px(900)), static_cast<int>(f.py(0.2))));
+    QTest::mouseRelease(&scatter, Qt::LeftButton, {},
+                        QPoint(static_cast<int>(f.px(900)), static_cast<int>(f.py(0.2))));
+    ASSERT_EQ(window.brush_list().count(), 3);
+    EXPECT_EQ(view.current_brush(), 2);
+    EXPECT_EQ(view.brushes()[2].node.kind, explore::BrushNode::Kind::And);
+    EXPECT_FALSE(view.doi().empty());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return view.settled(); }, 5000));
+    fs::create_directories(FOVEA_EXPLORE_OUT);
+    EXPECT_TRUE(window.grab().save(FOVEA_EXPLORE_OUT "/explore_window.png"));
+
     ASSERT_TRUE(window.save_brushes()) << window.status_text().toStdString();
     const std::string saved = read_text(dir / "p.toml");
     EXPECT_EQ(saved.rfind(kProject, 0), 0u) << saved;  // everything before kept as it was
     EXPECT_NE(saved.find("name = \"" + view.brushes()[1].name + "\""), std::string::npos);
     auto again = runtime::load_project(dir / "p.toml");
     ASSERT_TRUE(again) << again.error().str();
-    ASSERT_EQ(again->brushes.size(), 2u);
+    ASSERT_EQ(again->brushes.size(), 3u);
     EXPECT_EQ(again->brushes[1].expr, explore::format_brush(view.brushes()[1].node));
     EXPECT_TRUE(fs::exists(dir / "p.toml.bak"));
 }

@@ -14,7 +14,7 @@ target_compile_definitions(explore_tests PRIVATE
 
 # The panel's hit tests and the interactive widget offscreen (gestures, render thread).
 find_package(Qt6 REQUIRED COMPONENTS Test)
-fovea_add_test(explore_panel_tests SOURCES hit_test_test.cpp explore_view_test.cpp
+fovea_add_test(explore_panel_tests SOURCES hit_test_test.cpp explore_view_test.cpp scatter_test.cpp
   LIBS fovea::explore_panel Qt6::Test)
 target_compile_definitions(explore_panel_tests PRIVATE
   FOVEA_EXPLORE_OUT="${PROJECT_BINARY_DIR}/tests/explore_out")

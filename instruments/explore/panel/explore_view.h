@@ -64,8 +64,12 @@ class ExploreView : public QWidget {
     void set_current_brush(int index);
     void remove_brush(int index);
     void negate_current_brush();
+    // A brush drawn elsewhere (the linked scatterplot), combined with the current one as
+    // the panel's own gestures are (Shift: or, Ctrl: and), then current.
+    void add_drawn_brush(BrushNode drawn, std::string name, Qt::KeyboardModifiers modifiers);
     // Per item, from the current brush (empty: no focus).
     std::span<const float> doi() const { return doi_ ? *doi_ : std::span<const float>(); }
+    std::shared_ptr<const std::vector<float>> shared_doi() const { return doi_; }
 
     void set_cursor_time(std::int64_t t_ns);
     std::optional<std::size_t> hovered_item() const { return hovered_; }
@@ -104,9 +108,10 @@ class ExploreView : public QWidget {
     void submit(Quality quality);
     void show_frame(std::uint64_t generation, Quality quality, QImage image);
     void evaluate_focus(const BrushNode* node);
-    std::optional<BrushNode> draft_brush(Qt::KeyboardModifiers modifiers) const;
+    std::optional<BrushNode> drawn_brush(Qt::KeyboardModifiers modifiers) const;
+    NamedBrush combined(BrushNode drawn, std::string name, Qt::KeyboardModifiers modifiers) const;
+    static std::string drawn_name(const BrushNode& node);
     void add_brush(BrushNode node, std::string name);
-    std::string draft_name(const BrushNode& node) const;
     void update_hover(QPointF at);
     void axis_menu(std::size_t axis, QPoint global);
     void paint_overlays(class QPainter& painter, const PlotGeometry& g,

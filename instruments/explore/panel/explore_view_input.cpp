@@ -44,8 +44,13 @@ void ExploreView::mouseMoveEvent(QMouseEvent* event) {
     if (!drag_->moved) return;
     if (drag_->hit.part != PlotHit::Part::AxisName) {
         // Live brushing: the focus follows the draft (2 ms per 10^6 items).
-        const auto draft = draft_brush(event->modifiers());
-        evaluate_focus(draft ? &*draft : nullptr);
+        auto drawn = drawn_brush(event->modifiers());
+        if (drawn) {
+            const NamedBrush draft = combined(std::move(*drawn), {}, event->modifiers());
+            evaluate_focus(&draft.node);
+        } else {
+            evaluate_focus(nullptr);
+        }
         changed();
     }
     update();
@@ -64,13 +69,14 @@ void ExploreView::mouseReleaseEvent(QMouseEvent* event) {
         set_axes(std::move(axes));
         return;
     }
-    auto node = draft_brush(event->modifiers());
-    std::string name = node ? draft_name(*node) : std::string();
+    auto drawn = drawn_brush(event->modifiers());
     drag_.reset();
-    if (node)
-        add_brush(std::move(*node), std::move(name));
-    else
+    if (drawn) {
+        std::string name = drawn_name(*drawn);
+        add_drawn_brush(std::move(*drawn), std::move(name), event->modifiers());
+    } else {
         set_current_brush(current_);  // back to the current brush's focus
+    }
 }
 
 void ExploreView::mouseDoubleClickEvent(QMouseEvent* event) {
@@ -116,41 +122,45 @@ void ExploreView::update_hover(QPointF at) {
     hovered_ = item;
 }
 
-// The brush the drag in progress draws, combined with the current one as the modifiers
-// say (Shift: or, Ctrl: and).
-std::optional<BrushNode> ExploreView::draft_brush(Qt::KeyboardModifiers modifiers) const {
+// The brush the drag in progress draws, alone.
+std::optional<BrushNode> ExploreView::drawn_brush(Qt::KeyboardModifiers modifiers) const {
     if (!drag_ || !table_) return std::nullopt;
     const PlotGeometry g = geometry_now();
     const auto maps = axis_maps(*table_, axes_, mapping_);
     const double h0 = g.height_at(drag_->from.y()), h1 = g.height_at(drag_->to.y());
-    std::optional<BrushNode> drawn;
-    if (drag_->hit.part == PlotHit::Part::Axis) {
-        drawn = drawn_range(*table_, axes_, maps, drag_->hit.axis, h0, h1,
-                            modifiers & Qt::AltModifier ? kSmoothFalloff : 0.0);
-    } else if (drag_->hit.part == PlotHit::Part::Strip) {
-        const std::size_t s = drag_->hit.axis;
-        const double width = g.axis_x[s + 1] - g.axis_x[s];
-        drawn = drawn_angle(*table_, axes_, maps, s, (drag_->from.x() - g.axis_x[s]) / width, h0,
-                            (drag_->to.x() - g.axis_x[s]) / width, h1);
-    }
-    if (!drawn || current_ < 0) return drawn;
-    const bool do_or = modifiers & Qt::ShiftModifier, do_and = modifiers & Qt::ControlModifier;
-    if (!do_or && !do_and) return drawn;
-    return BrushNode{.kind = do_and ? BrushNode::Kind::And : BrushNode::Kind::Or,
-                     .operands = {brushes_[static_cast<std::size_t>(current_)].node, *drawn}};
+    if (drag_->hit.part == PlotHit::Part::Axis)
+        return drawn_range(*table_, axes_, maps, drag_->hit.axis, h0, h1,
+                           modifiers & Qt::AltModifier ? kSmoothFalloff : 0.0);
+    if (drag_->hit.part != PlotHit::Part::Strip) return std::nullopt;
+    const std::size_t s = drag_->hit.axis;
+    const double width = g.axis_x[s + 1] - g.axis_x[s];
+    return drawn_angle(*table_, axes_, maps, s, (drag_->from.x() - g.axis_x[s]) / width, h0,
+                       (drag_->to.x() - g.axis_x[s]) / width, h1);
 }
 
-// "coolant 80..95", "speed/torque -10..0 deg", or the parts' names for a composite.
-std::string ExploreView::draft_name(const BrushNode& node) const {
-    auto leaf = [](const BrushNode& n) {
-        if (n.kind == BrushNode::Kind::Angle)
-            return fmt::format("{}/{} {}..{} deg", n.signal_names[0], n.signal_names[1],
-                               number(n.lo), number(n.hi));
-        return fmt::format("{} {}..{}", n.signal_names[0], number(n.lo), number(n.hi));
-    };
-    if (node.kind != BrushNode::Kind::And && node.kind != BrushNode::Kind::Or) return leaf(node);
-    return composite_name(
-        node.kind, {brushes_[static_cast<std::size_t>(current_)].name, leaf(node.operands[1])});
+// A drawn brush with the current one, as the modifiers say (Shift: or, Ctrl: and), and
+// its name: "coolant 80..95", "speed/torque -10..0 deg", or the parts' names.
+NamedBrush ExploreView::combined(BrushNode drawn, std::string name,
+                                 Qt::KeyboardModifiers modifiers) const {
+    const bool do_or = modifiers & Qt::ShiftModifier, do_and = modifiers & Qt::ControlModifier;
+    if (current_ < 0 || (!do_or && !do_and)) return {std::move(name), std::move(drawn)};
+    const NamedBrush& current = brushes_[static_cast<std::size_t>(current_)];
+    const auto kind = do_and ? BrushNode::Kind::And : BrushNode::Kind::Or;
+    return {composite_name(kind, {current.name, name}),
+            BrushNode{.kind = kind, .operands = {current.node, std::move(drawn)}}};
+}
+
+std::string ExploreView::drawn_name(const BrushNode& n) {
+    if (n.kind == BrushNode::Kind::Angle)
+        return fmt::format("{}/{} {}..{} deg", n.signal_names[0], n.signal_names[1], number(n.lo),
+                           number(n.hi));
+    return fmt::format("{} {}..{}", n.signal_names[0], number(n.lo), number(n.hi));
+}
+
+void ExploreView::add_drawn_brush(BrushNode drawn, std::string name,
+                                  Qt::KeyboardModifiers modifiers) {
+    NamedBrush b = combined(std::move(drawn), std::move(name), modifiers);
+    add_brush(std::move(b.node), std::move(b.name));
 }
 
 void ExploreView::add_brush(BrushNode node, std::string name) {

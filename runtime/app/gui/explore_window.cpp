@@ -1,14 +1,18 @@
 #include "runtime/app/gui/explore_window.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QGuiApplication>
+#include <QHBoxLayout>
 #include <QKeySequence>
+#include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QShortcut>
 #include <QStatusBar>
+#include <QVBoxLayout>
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -16,6 +20,7 @@
 #include "instruments/explore/brush.h"
 #include "instruments/explore/intervals.h"
 #include "instruments/explore/panel/explore_view.h"
+#include "instruments/explore/panel/scatter_view.h"
 #include "runtime/app/gui/project_editor.h"
 #include "runtime/app/gui/window_app.h"
 
@@ -46,6 +51,7 @@ ExploreWindow::ExploreWindow(const runtime::Project& project,
     dock->setObjectName("brushes");
     dock->setWidget(list_);
     addDockWidget(Qt::RightDockWidgetArea, dock);
+    add_scatter_dock();
 
     std::vector<explore::NamedBrush> brushes;
     for (const auto& b : project.brushes)
@@ -53,6 +59,7 @@ ExploreWindow::ExploreWindow(const runtime::Project& project,
             brushes.push_back({b.name, std::move(*node)});
     view_->set_table(items_);
     view_->set_brushes(std::move(brushes), project.brushes.empty() ? -1 : 0);
+    scatter_->set_doi(view_->shared_doi());
 
     connect(view_, &explore::ExploreView::brushes_changed, this, [this] { refresh_list(); });
     connect(view_, &explore::ExploreView::focus_changed, this, [this] {
@@ -91,6 +98,47 @@ ExploreWindow::ExploreWindow(const runtime::Project& project,
 }
 
 ExploreWindow::~ExploreWindow() = default;
+
+// The linked scatterplot: two columns chosen above it, the panel's focus in it, and a
+// rectangle dragged on it becoming the panel's brush.
+void ExploreWindow::add_scatter_dock() {
+    auto* box = new QWidget(this);
+    auto* layout = new QVBoxLayout(box);
+    auto* row = new QHBoxLayout;
+    x_choice_ = new QComboBox(box);
+    y_choice_ = new QComboBox(box);
+    for (std::size_t c = 0; items_ && c < items_->column_count(); ++c) {
+        x_choice_->addItem(QString::fromStdString(items_->name(c)));
+        y_choice_->addItem(QString::fromStdString(items_->name(c)));
+    }
+    row->addWidget(new QLabel(tr("x"), box));
+    row->addWidget(x_choice_, 1);
+    row->addWidget(new QLabel(tr("y"), box));
+    row->addWidget(y_choice_, 1);
+    layout->addLayout(row);
+    scatter_ = new explore::ScatterView(box);
+    layout->addWidget(scatter_, 1);
+    scatter_->set_table(items_);
+    x_choice_->setCurrentIndex(static_cast<int>(scatter_->x_column()));
+    y_choice_->setCurrentIndex(static_cast<int>(scatter_->y_column()));
+    auto choose = [this] {
+        scatter_->set_columns(static_cast<std::size_t>(std::max(0, x_choice_->currentIndex())),
+                              static_cast<std::size_t>(std::max(0, y_choice_->currentIndex())));
+    };
+    connect(x_choice_, &QComboBox::currentIndexChanged, this, choose);
+    connect(y_choice_, &QComboBox::currentIndexChanged, this, choose);
+    connect(view_, &explore::ExploreView::focus_changed, this,
+            [this] { scatter_->set_doi(view_->shared_doi()); });
+    connect(scatter_, &explore::ScatterView::brush_drawn, this,
+            [this](const explore::BrushNode& brush, const std::string& name,
+                   Qt::KeyboardModifiers modifiers) {
+                view_->add_drawn_brush(brush, name, modifiers);
+            });
+    auto* dock = new QDockWidget(tr("Scatterplot"), this);
+    dock->setObjectName("scatterplot");
+    dock->setWidget(box);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+}
 
 void ExploreWindow::refresh_list() {
     updating_list_ = true;

@@ -1,7 +1,8 @@
 #pragma once
 // `fovea explore ... --window`: the interactive explore panel (instruments/explore/panel)
 // on a log's items in a window of its own, with the list of brushes (the project's
-// [[brush]] tables first, then those drawn), the current brush's focused intervals in
+// [[brush]] tables first, then those drawn), the linked scatterplot of two columns chosen
+// above it (its rectangles become brushes), the current brush's focused intervals in
 // the status bar, and File > Save brushes (Ctrl+S) writing the list back to the project
 // in place (runtime/project_edit.h: only the [[brush]] tables change).
 // Thread contract: GUI thread only.
@@ -15,11 +16,13 @@
 #include "instruments/explore/item_table.h"
 #include "runtime/project.h"
 
+class QComboBox;
 class QListWidget;
 
 namespace fovea::instruments::explore {
 class ExploreView;
-}
+class ScatterView;
+}  // namespace fovea::instruments::explore
 
 namespace fovea::runtime::app::gui {
 
@@ -36,6 +39,7 @@ class ExploreWindow final : public QMainWindow {
 
     instruments::explore::ExploreView& view() { return *view_; }
     QListWidget& brush_list() { return *list_; }
+    instruments::explore::ScatterView& scatter() { return *scatter_; }
     // The brushes as [[brush]] tables: those unchanged keep their place in the file.
     std::vector<models::display::BrushConfig> brush_tables() const;
     // File > Save brushes; false (and a message box unless offscreen) on an error.
@@ -44,6 +48,7 @@ class ExploreWindow final : public QMainWindow {
     QString status_text() const;
 
   private:
+    void add_scatter_dock();
     void refresh_list();
     void refresh_status();
 
@@ -51,6 +56,8 @@ class ExploreWindow final : public QMainWindow {
     std::unique_ptr<ProjectEditor> editor_;
     instruments::explore::ExploreView* view_ = nullptr;
     QListWidget* list_ = nullptr;
+    instruments::explore::ScatterView* scatter_ = nullptr;
+    QComboBox *x_choice_ = nullptr, *y_choice_ = nullptr;
     bool updating_list_ = false;
     std::optional<std::int64_t> cursor_ns_;  // where the interval jumps went
 };
