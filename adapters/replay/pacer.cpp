@@ -46,6 +46,17 @@ void ReplayPacer::fast_forward_to(std::int64_t data_ns) {
     changed_.notify_all();
 }
 
+void ReplayPacer::fast_forward_to_offset(std::int64_t offset_ns) {
+    {
+        std::lock_guard lock(mutex_);
+        if (anchored_)
+            fast_until_ = start_ + offset_ns;
+        else
+            fast_offset_ = offset_ns;
+    }
+    changed_.notify_all();
+}
+
 void ReplayPacer::pause_at(std::int64_t data_ns) {
     {
         std::lock_guard lock(mutex_);
@@ -115,6 +126,7 @@ bool ReplayPacer::due_locked(std::int64_t t_ns, bool& paused_now) {
         start_ = t_ns;
         reanchor(t_ns);
         if (pause_offset_) pause_after_ = t_ns + *pause_offset_;
+        if (fast_offset_) fast_until_ = t_ns + *fast_offset_;
     }
     if (t_ns <= fast_until_) {
         last_due_ = std::max(last_due_, t_ns);

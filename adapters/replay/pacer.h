@@ -28,6 +28,9 @@ class ReplayPacer {
     // Deliver as fast as possible up to and including `data_ns`, then resume the pace
     // from there (paused stays paused): a replay at a time has shown what happened then.
     void fast_forward_to(std::int64_t data_ns);
+    // The same, `offset_ns` after the first sample's data time (a replay whose outputs
+    // start at --from: what comes before only builds up the state, at once).
+    void fast_forward_to_offset(std::int64_t offset_ns);
     // Deliver up to and including `data_ns`, then pause (a headless render at a data time,
     // a replay that stops at the end of a range).
     void pause_at(std::int64_t data_ns);
@@ -77,6 +80,7 @@ class ReplayPacer {
     std::int64_t fast_until_ = kNever;
     std::int64_t pause_after_ = std::numeric_limits<std::int64_t>::max();
     std::optional<std::int64_t> pause_offset_;  // pause_at_offset() before the first sample
+    std::optional<std::int64_t> fast_offset_;   // fast_forward_to_offset() before it
     std::int64_t start_ = 0;
     std::int64_t last_due_ = 0;  // data time of the last sample let through
 };

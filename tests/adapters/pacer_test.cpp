@@ -136,6 +136,18 @@ TEST(ReplayPacer, PauseAtAnOffsetCountsFromTheFirstSample) {
     EXPECT_EQ(pacer.data_time_now(), epoch + 5 * kSecond);
 }
 
+TEST(ReplayPacer, FastForwardToAnOffsetCountsFromTheFirstSample) {
+    // `fovea replay --from 100s` at speed 1: the first 100 s of the log go out at once,
+    // what follows at the pace, from the target on (not rushing to catch up).
+    ReplayPacer pacer(1.0);
+    pacer.fast_forward_to_offset(100 * kSecond);
+    const std::int64_t epoch = 1'700'000'000 * kSecond;
+    for (std::int64_t t = 0; t <= 100 * kSecond; t += 10 * kSecond)
+        ASSERT_TRUE(pacer.due(epoch + t)) << t;
+    EXPECT_FALSE(pacer.due(epoch + 105 * kSecond)) << "5 s after the target: at the pace";
+    EXPECT_FALSE(pacer.paused());
+}
+
 TEST(ReplayPacer, SpeedChangeKeepsDataTimeContinuous) {
     ReplayPacer pacer(10.0);
     ASSERT_TRUE(pacer.due(0));
