@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -13,32 +14,55 @@
 
 namespace fovea::runtime::app {
 
+namespace {
+
+// Hands on the rows whose time `keep` accepts.
+class KeptRows final : public alarms::JournalListener {
+  public:
+    KeptRows(JournalFile::KeepTime keep, alarms::JournalListener& to)
+        : keep_(std::move(keep)), to_(to) {}
+    void on_journal(const alarms::JournalEntry& entry) override {
+        if (keep_(entry.t_ns)) to_.on_journal(entry);
+    }
+
+  private:
+    JournalFile::KeepTime keep_;
+    alarms::JournalListener& to_;
+};
+
+}  // namespace
+
 models::Expected<std::unique_ptr<JournalFile>, models::Diagnostic> JournalFile::open(
-    runtime::Session& session, const std::string& path) {
+    runtime::Session& session, const std::string& path, KeepTime keep) {
     std::unique_ptr<JournalFile> j(new JournalFile);
     j->file_ = path == "-" ? stdout : std::fopen(path.c_str(), "wb");
     if (!j->file_)
         return models::unexpected(models::Diagnostic{
             .message = fmt::format("cannot write '{}': {}", path, std::strerror(errno))});
-    j->attach(session);
+    j->attach(session, std::move(keep));
     return j;
 }
 
 models::Expected<std::unique_ptr<JournalFile>, models::Diagnostic> JournalFile::in_memory(
-    runtime::Session& session) {
+    runtime::Session& session, KeepTime keep) {
     std::unique_ptr<JournalFile> j(new JournalFile);
     j->file_ = open_memstream(&j->memory_, &j->memory_size_);
     if (!j->file_)
         return models::unexpected(
             models::Diagnostic{.message = "no memory for the journal to check"});
-    j->attach(session);
+    j->attach(session, std::move(keep));
     return j;
 }
 
-void JournalFile::attach(runtime::Session& session) {
+void JournalFile::attach(runtime::Session& session, KeepTime keep) {
     writer_ = std::make_unique<alarms::JournalCsvWriter>(session.alarms().rules(),
                                                          session.registry(), file_);
-    session.alarms().add_listener(*writer_);
+    if (keep) {
+        kept_rows_ = std::make_unique<KeptRows>(std::move(keep), *writer_);
+        session.alarms().add_listener(*kept_rows_);
+    } else {
+        session.alarms().add_listener(*writer_);
+    }
 }
 
 JournalFile::~JournalFile() {

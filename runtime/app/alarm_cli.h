@@ -3,8 +3,10 @@
 // the --expect-alarms check against an expected journal, and the end-of-run alarm
 // report (states and EEMUA 191 KPIs) on stderr.
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -20,12 +22,15 @@ namespace fovea::runtime::app {
 // The journal CSV attached to the session's alarm engine. Open before start().
 class JournalFile {
   public:
+    // Which rows it writes, by their time (`fovea replay --from/--to`); empty: every row.
+    using KeepTime = std::function<bool(std::int64_t t_ns)>;
+
     // "-" writes to stdout.
     static models::Expected<std::unique_ptr<JournalFile>, models::Diagnostic> open(
-        runtime::Session& session, const std::string& path);
+        runtime::Session& session, const std::string& path, KeepTime keep = {});
     // The journal kept in memory, for text().
     static models::Expected<std::unique_ptr<JournalFile>, models::Diagnostic> in_memory(
-        runtime::Session& session);
+        runtime::Session& session, KeepTime keep = {});
     ~JournalFile();
     // Writes the rest; false after any write error.
     bool finish();
@@ -35,11 +40,12 @@ class JournalFile {
 
   private:
     JournalFile() = default;
-    void attach(runtime::Session& session);
+    void attach(runtime::Session& session, KeepTime keep);
     std::FILE* file_ = nullptr;
     char* memory_ = nullptr;  // open_memstream's buffer
     std::size_t memory_size_ = 0;
     std::unique_ptr<alarms::JournalCsvWriter> writer_;
+    std::unique_ptr<alarms::JournalListener> kept_rows_;  // between the engine and writer_
 };
 
 // How a journal differs from the expected one: the differing lines with the expected

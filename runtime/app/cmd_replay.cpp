@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,15 +40,48 @@ struct ReplayOptions {
     bool headless = false;
     std::optional<double> speed;  // 0: as fast as possible
     std::int64_t timeout_ns = 0;
+    // --from, --to: the span whose rows the outputs write, after the logs' first frame.
+    std::optional<std::int64_t> from_ns, to_ns;
     OutputOptions outputs;
+    bool ranged() const { return from_ns || to_ns; }
 };
+
+// Events are stamped with the time they were due, but staleness is only checked at the
+// engine's ticks: everything stamped up to --to is known once data time is one tick past.
+const std::int64_t kFoundWithinNs = runtime::EngineConfig{}.tick_ns;
+
+// The pace of a headless replay (null: as fast as the engine takes the samples). With
+// --from, what comes before it goes out at once: it only builds up the state (the model's
+// history, alarm states and timers, DOI) that the rows from --from on depend on. With
+// --to, the replay pauses one tick past it.
+std::shared_ptr<adapters::replay::ReplayPacer> headless_pacer(const ReplayOptions& o) {
+    const double speed = o.speed.value_or(1.0);
+    if (speed == 0 && !o.ranged()) return nullptr;
+    auto pacer = std::make_shared<adapters::replay::ReplayPacer>(speed);
+    if (o.from_ns) pacer->fast_forward_to_offset(*o.from_ns);
+    if (o.to_ns) pacer->pause_at_offset(*o.to_ns + kFoundWithinNs);
+    return pacer;
+}
+
+// --from/--to: whether a row at data time t_ns is in the range (the logs' first frame is
+// known before any sample reaches the engine, so before any row).
+JournalFile::KeepTime in_range(const ReplayOptions& o,
+                               std::shared_ptr<adapters::replay::ReplayPacer> pacer) {
+    if (!o.ranged()) return {};
+    return [pacer = std::move(pacer), from = o.from_ns.value_or(0),
+            to = o.to_ns.value_or(std::numeric_limits<std::int64_t>::max()),
+            start = std::optional<std::int64_t>{}](std::int64_t t_ns) mutable {
+        if (!start) start = pacer->start();
+        if (!start) return false;
+        const std::int64_t offset = t_ns - *start;
+        return offset >= from && offset <= to;
+    };
+}
 
 int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> opened,
                     const ReplayLogs& logs, const std::optional<ExpectedJournal>& expected) {
-    const double speed = o.speed.value_or(1.0);
-    auto made =
-        make_replay(std::move(opened), logs,
-                    speed > 0 ? std::make_shared<adapters::replay::ReplayPacer>(speed) : nullptr);
+    const auto pacer = headless_pacer(o);
+    auto made = make_replay(std::move(opened), logs, pacer);
     if (!made) {
         fmt::print(stderr, "{}", made.error().str());
         return kInputError;
@@ -55,14 +89,27 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
     Replay& replay = *made;
     fmt::print(stderr, "{}", replay.warnings.str());
     runtime::Session& session = *replay.session;
-    auto outputs = RunOutputs::attach(session, o.outputs, expected);
+    auto outputs = RunOutputs::attach(session, o.outputs, expected, in_range(o, pacer));
     if (!outputs) {
         print_error("fovea replay", outputs.error());
         return kInputError;
     }
 
-    const RunOutcome outcome =
-        run_session(session, {.timeout_ns = o.timeout_ns, .interruptible = true});
+    RunLimits limits{.timeout_ns = o.timeout_ns, .interruptible = true};
+    if (o.to_ns) {
+        pacer->on_pause([&session] { session.wake(); });
+        limits.reached = [&pacer] { return pacer->paused(); };
+    }
+    const RunOutcome outcome = run_session(session, limits);
+    if (outcome.end == RunEnd::Reached) {
+        // Paused past --to with every sample up to there delivered: the engine's data time
+        // is taken there too, wherever the last sample was (a gap in the log), as the
+        // next sample would have taken it in the full replay. The engine thread has
+        // stopped, so this thread steps the engine.
+        session.engine().step(*pacer->start() + *o.to_ns + kFoundWithinNs);
+    } else if (o.to_ns && outcome.end == RunEnd::Finished) {
+        fmt::print(stderr, "fovea replay: the logs end before --to\n");
+    }
     bool ok = true;
     fmt::print(stderr, "{}", replay_summary(replay, ok));
     print_alarm_summary(session);
@@ -88,6 +135,12 @@ int replay(const CLI::App& command, const ReplayOptions& o, char** argv) {
     if (!o.dbc.given() && project_file.empty() && !sample_logs_only(logs))
         return usage_error(command, project_or_dbc(project_file, o.dbc, logs));
     if (logs.empty()) return usage_error(command, "no log given (--log LOG)");
+    if (o.ranged() && !(o.headless || o.outputs.any()))
+        return usage_error(command, "--from and --to need --headless");
+    if (o.ranged() && !o.outputs.report.empty())
+        return usage_error(command, "--report covers a whole replay: not with --from or --to");
+    if (o.from_ns && o.to_ns && *o.to_ns < *o.from_ns)
+        return usage_error(command, "--to is before --from");
     const auto sorted = sort_logs(logs, o.buses);
     if (!sorted) return usage_error(command, sorted.error().message);
     const bool headless = o.headless || o.outputs.any();
@@ -149,6 +202,20 @@ Command declare_replay(CLI::App& fovea, char** argv) {
                      "sources still waiting)")
         ->type_name("DURATION")
         ->transform(duration_ns("30s, 2min", false));
+    command
+        ->add_option("--from", o->from_ns,
+                     "headless: write the rows (--alarms, --expect-alarms, --samples) from this "
+                     "data time on, in seconds after the logs' first frame; the replay still "
+                     "plays the logs from their start (at once up to here), so the alarm states, "
+                     "timers and history are those of the full replay")
+        ->type_name("DURATION")
+        ->transform(duration_ns("90s, 1.5min", true));
+    command
+        ->add_option("--to", o->to_ns,
+                     "headless: write the rows up to and including this data time (after the "
+                     "logs' first frame), then stop")
+        ->type_name("DURATION")
+        ->transform(duration_ns("150s", true));
     declare_output_options(
         *command, o->outputs,
         {.samples = "write every replayed sample as CSV",
@@ -165,13 +232,18 @@ Command declare_replay(CLI::App& fovea, char** argv) {
         "          fovea replay PROJECT --log drive.log --speed max --expect-alarms "
         "alarms.csv\n"
         "          fovea replay PROJECT --log drive.log --speed max --report report.html\n"
+        "          fovea replay PROJECT --log drive.log --headless --speed max --from 90s --to "
+        "150s --alarms alarms.csv\n"
         "          fovea replay --dbc car.dbc --log drive.log\n"
         "          fovea replay --log samples.csv\n\n"
         "With --dbc instead of a PROJECT the replay runs the project `fovea new` would write "
         "for the DBCs and logs, made in memory (File > Save project as... keeps it). Sample "
         "logs (.csv) need no PROJECT: their signals are the ones they name, with the units "
         "they give, on a generated board (one group per signal-name prefix). A PROJECT "
-        "without [[group]] replays on its generated board too.\n\n" +
+        "without [[group]] replays on its generated board too.\n\n"
+        "--from T1 --to T2 write the rows a full replay writes with times in [T1, T2], byte for "
+        "byte: the logs play from their start, at once up to T1 (no checkpoint is kept between "
+        "runs), then at --speed.\n\n" +
         std::string(kExitCodes));
     return {command, [command, o, argv] { return replay(*command, *o, argv); }};
 }

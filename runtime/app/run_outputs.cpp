@@ -37,7 +37,7 @@ models::Expected<std::optional<ExpectedJournal>, models::Diagnostic> read_expect
 
 models::Expected<RunOutputs, models::Diagnostic> RunOutputs::attach(
     runtime::Session& session, const OutputOptions& o,
-    const std::optional<ExpectedJournal>& expected) {
+    const std::optional<ExpectedJournal>& expected, const JournalFile::KeepTime& keep) {
     const std::string& samples = o.samples;
     const std::string& alarms = o.alarms;
     const bool keep_journal = expected.has_value();
@@ -48,16 +48,16 @@ models::Expected<RunOutputs, models::Diagnostic> RunOutputs::attach(
             return models::unexpected(models::Diagnostic{
                 .message = fmt::format("cannot write '{}': {}", samples, std::strerror(errno))});
         out.samples = std::make_unique<runtime::SampleLogObserver>(session.registry(),
-                                                                   out.samples_file.get());
+                                                                   out.samples_file.get(), keep);
         session.engine().add_observer(*out.samples);
     }
     if (!alarms.empty()) {
-        auto opened = JournalFile::open(session, alarms);
+        auto opened = JournalFile::open(session, alarms, keep);
         if (!opened) return models::unexpected(opened.error());
         out.journal = std::move(*opened);
     }
     if (keep_journal) {
-        auto kept = JournalFile::in_memory(session);
+        auto kept = JournalFile::in_memory(session, keep);
         if (!kept) return models::unexpected(kept.error());
         out.checked = std::move(*kept);
     }

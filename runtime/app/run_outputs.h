@@ -57,9 +57,11 @@ struct RunOutputs {
     // Empty paths attach nothing; "-" writes to stdout. The journal is kept in memory
     // when `expected` is given. Errors: a file that cannot be written, no memory for the
     // kept journal.
+    // With `keep` given, the journals and --samples hold only the rows whose time it
+    // accepts (`fovea replay --from/--to`).
     static models::Expected<RunOutputs, models::Diagnostic> attach(
         runtime::Session& session, const OutputOptions& o,
-        const std::optional<ExpectedJournal>& expected);
+        const std::optional<ExpectedJournal>& expected, const JournalFile::KeepTime& keep = {});
     // Writes the rest. False, after saying what failed (messages start with `command`),
     // when a write failed.
     bool finish(std::string_view command);

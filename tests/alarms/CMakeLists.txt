@@ -12,7 +12,7 @@ if(TARGET alarm_bench)
 endif()
 
 # The command line: `fovea run --alarms` against the golden journal, `fovea replay`.
-fovea_add_test(alarms_cli_tests SOURCES cli_alarms_test.cpp)
+fovea_add_test(alarms_cli_tests SOURCES cli_alarms_test.cpp cli_replay_range_test.cpp)
 target_compile_definitions(alarms_cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>"
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(alarms_cli_tests fovea)
