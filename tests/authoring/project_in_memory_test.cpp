@@ -13,6 +13,7 @@
 
 #include "runtime/app/dbc_options.h"
 #include "runtime/app/gui/main_window.h"
+#include "runtime/app/gui/project_editor.h"
 #include "runtime/app/gui/window_setup.h"
 #include "runtime/project_writer.h"
 #include "tests/support/files.h"
@@ -83,6 +84,31 @@ TEST(ProjectInMemory, AGeneratedBoardSaysSoInTheStatusBar) {
     auto demo = gui::make_main_window(**own);
     ASSERT_TRUE(demo);
     EXPECT_EQ(demo->findChild<QLabel*>("generated_board_note"), nullptr);
+}
+
+// Ctrl+S on a generated board keeps it: the file gets the board's [[anchor]] and [[group]]
+// tables after its own, which stay byte for byte, and opens on the same board as written.
+TEST(ProjectInMemory, SavingAGeneratedBoardInPlaceWritesIt) {
+    fovea::testing::qt_application("project_in_memory_test");
+    fovea::testing::TempDir dir("generated_save");
+    const fs::path file = dir.path() / "loopback.toml";
+    fs::copy_file(fs::path(FOVEA_SOURCE_DIR) / "tests/data/projects/modbus-loopback.toml", file);
+    const std::string before = fovea::testing::read_file(file);
+    auto session = runtime::Session::open(file, {});
+    ASSERT_TRUE(session) << session.error().str();
+    const runtime::Project& shown = (*session)->project();
+    ASSERT_TRUE(shown.board_generated);
+    gui::ProjectEditor editor(shown);
+    const auto saved = editor.save();
+    ASSERT_TRUE(saved) << saved.error().str();
+    const std::string after = fovea::testing::read_file(file);
+    EXPECT_EQ(after.rfind(before, 0), 0u);
+    EXPECT_NE(after.find("[[group]]"), std::string::npos);
+    auto again = runtime::Session::open(file, {});
+    ASSERT_TRUE(again) << again.error().str();
+    EXPECT_FALSE((*again)->project().board_generated);
+    EXPECT_EQ((*again)->project().groups, shown.groups);
+    EXPECT_EQ((*again)->project().anchors, shown.anchors);
 }
 
 }  // namespace

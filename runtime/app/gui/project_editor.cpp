@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "runtime/authoring/generated_board.h"
 #include "runtime/project_edit.h"
 
 namespace fovea::runtime::app::gui {
@@ -33,7 +34,17 @@ ProjectEditor::ProjectEditor(const runtime::Project& opened, QObject* parent)
     // Read after the session loaded it: a file changed in between does not load to the
     // opened project, and saving in place refuses.
     auto again = runtime::load_project_text(text.str(), opened.file);
-    if (!again || !(*again == opened)) return;
+    if (!again) return;
+    if (opened.board_generated) {
+        // The file has no board: saving in place adds the generated one, with its edits,
+        // as `fovea new --from` would (the file's own tables stay as they are).
+        runtime::Project completed = *again;
+        if (!authoring::complete_board(completed) || !(completed == opened)) return;
+        saved_ = std::move(*again);
+        edited_.board_generated = false;
+    } else if (!(*again == opened)) {
+        return;
+    }
     text_ = text.str();
     text_read_ = true;
 }

@@ -23,7 +23,8 @@ class ProjectEditor final : public QObject {
     Q_OBJECT
   public:
     // `opened`: the session's project. Its file (if any) is read now: the text that
-    // saving in place edits and checks the file against.
+    // saving in place edits and checks the file against. On a generated board (the file
+    // has no [[group]]) the first save writes the board into the file.
     explicit ProjectEditor(const runtime::Project& opened, QObject* parent = nullptr);
 
     // [project] editable is not false.
