@@ -5,10 +5,13 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
+#include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
 
+#include "adapters/replay/sample_log_format.h"
 #include "runtime/app/cli.h"
 #include "runtime/duration.h"
 
@@ -95,10 +98,51 @@ std::vector<std::string> split_lines(const std::string& text) {
     return lines;
 }
 
+// A row's time (its first field, seconds with up to nine decimals) and the rest.
+std::optional<std::pair<std::int64_t, std::string_view>> split_time(std::string_view row) {
+    const std::size_t comma = row.find(',');
+    if (comma == std::string_view::npos) return std::nullopt;
+    const auto t = adapters::replay::parse_seconds(row.substr(0, comma));
+    if (!t) return std::nullopt;
+    return std::pair{*t, row.substr(comma)};
+}
+
+// Whether expected row i and given row j are the same event (alarm_cli.h).
+class RowMatch {
+  public:
+    RowMatch(const std::vector<std::string>& expected, const std::vector<std::string>& given,
+             std::int64_t tolerance_ns)
+        : expected_(expected), given_(given), tolerance_ns_(tolerance_ns) {
+        if (tolerance_ns_ <= 0) return;
+        for (const auto& row : expected_) expected_times_.push_back(split_time(row));
+        for (const auto& row : given_) given_times_.push_back(split_time(row));
+        // Row 0 is the header; times count from each journal's first event.
+        if (expected_times_.size() > 1 && expected_times_[1])
+            expected_origin_ = expected_times_[1]->first;
+        if (given_times_.size() > 1 && given_times_[1]) given_origin_ = given_times_[1]->first;
+    }
+    bool operator()(std::size_t i, std::size_t j) const {
+        if (tolerance_ns_ <= 0 || i == 0 || j == 0) return expected_[i] == given_[j];
+        const auto& e = expected_times_[i];
+        const auto& g = given_times_[j];
+        if (!e || !g || e->second != g->second) return false;
+        const std::int64_t d = (g->first - given_origin_) - (e->first - expected_origin_);
+        return (d < 0 ? -d : d) <= tolerance_ns_;
+    }
+
+  private:
+    const std::vector<std::string>& expected_;
+    const std::vector<std::string>& given_;
+    std::int64_t tolerance_ns_;
+    std::vector<std::optional<std::pair<std::int64_t, std::string_view>>> expected_times_,
+        given_times_;
+    std::int64_t expected_origin_ = 0, given_origin_ = 0;
+};
+
 }  // namespace
 
 models::Expected<ExpectedJournal, models::Diagnostic> ExpectedJournal::read(
-    const std::filesystem::path& path) {
+    const std::filesystem::path& path, std::int64_t tolerance_ns) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f)
         return models::unexpected(
@@ -112,7 +156,7 @@ models::Expected<ExpectedJournal, models::Diagnostic> ExpectedJournal::read(
     if (failed)
         return models::unexpected(models::Diagnostic{
             .message = fmt::format("cannot read the expected journal '{}'", path.string())});
-    ExpectedJournal e{path, split_lines(text)};
+    ExpectedJournal e{path, split_lines(text), tolerance_ns};
     const std::string_view header = alarms::JournalCsvWriter::kHeader;
     if (e.lines.empty() || e.lines[0] != header.substr(0, header.size() - 1))
         return models::unexpected(models::Diagnostic{
@@ -120,18 +164,25 @@ models::Expected<ExpectedJournal, models::Diagnostic> ExpectedJournal::read(
             .line = 1,
             .message = fmt::format("not an alarm journal: the first line must be '{}'",
                                    header.substr(0, header.size() - 1))});
+    for (std::size_t i = 1; tolerance_ns > 0 && i < e.lines.size(); ++i)
+        if (!split_time(e.lines[i]))
+            return models::unexpected(models::Diagnostic{
+                .file = path.string(),
+                .line = static_cast<int>(i + 1),
+                .message = "with --tolerance every row must start with its time in seconds"});
     return e;
 }
 
 JournalDifferences ExpectedJournal::compare(const std::string& journal) const {
     const std::vector<std::string> got = split_lines(journal);
+    const RowMatch match(lines, got, tolerance_ns);
     // Lines in both, aligned as a diff does (longest common subsequence), so one missing
     // event shows as one line, not as every line after it. Common ends are trimmed
     // first; a middle too large for the table is compared line by line.
     std::size_t head = 0, tail = 0;
-    while (head < lines.size() && head < got.size() && lines[head] == got[head]) ++head;
+    while (head < lines.size() && head < got.size() && match(head, head)) ++head;
     while (tail < lines.size() - head && tail < got.size() - head &&
-           lines[lines.size() - 1 - tail] == got[got.size() - 1 - tail])
+           match(lines.size() - 1 - tail, got.size() - 1 - tail))
         ++tail;
     const std::size_t n = lines.size() - head - tail, m = got.size() - head - tail;
     enum class Op { Same, Expected, Given };
@@ -144,12 +195,12 @@ JournalDifferences ExpectedJournal::compare(const std::string& journal) const {
         };
         for (std::size_t i = n; i-- > 0;)
             for (std::size_t j = m; j-- > 0;)
-                at(i, j) = lines[head + i] == got[head + j]
+                at(i, j) = match(head + i, head + j)
                                ? static_cast<std::uint16_t>(at(i + 1, j + 1) + 1)
                                : std::max(at(i + 1, j), at(i, j + 1));
         std::size_t i = 0, j = 0;
         while (i < n || j < m) {
-            if (i < n && j < m && lines[head + i] == got[head + j])
+            if (i < n && j < m && match(head + i, head + j))
                 ops.push_back(Op::Same), ++i, ++j;
             else if (i < n && (j == m || at(i + 1, j) >= at(i, j + 1)))
                 ops.push_back(Op::Expected), ++i;  // of a changed line, the expected one first
@@ -158,7 +209,7 @@ JournalDifferences ExpectedJournal::compare(const std::string& journal) const {
         }
     } else {
         for (std::size_t k = 0; k < std::max(n, m); ++k) {
-            if (k < n && k < m && lines[head + k] == got[head + k]) {
+            if (k < n && k < m && match(head + k, head + k)) {
                 ops.push_back(Op::Same);
                 continue;
             }

@@ -57,12 +57,17 @@ struct JournalDifferences {
 
 // The journal a run must give (--expect-alarms), read before it starts: a file that
 // `--alarms` wrote, e.g. from a reference replay.
+// With a tolerance (--tolerance, for a log played onto a bus whose kernel stamps the
+// frames anew), rows are the same when they agree after the time and their times, each
+// taken relative to its own journal's first row, differ by at most the tolerance.
 struct ExpectedJournal {
     std::filesystem::path path;
     std::vector<std::string> lines;  // without line breaks (CRLF tolerated)
-    // Errors: the file cannot be read, or is no journal (located at its first line).
+    std::int64_t tolerance_ns = 0;   // 0: rows compared byte for byte
+    // Errors: the file cannot be read, or is no journal (located at its first line), or,
+    // with a tolerance, a row whose time is no time (located at it).
     static models::Expected<ExpectedJournal, models::Diagnostic> read(
-        const std::filesystem::path& path);
+        const std::filesystem::path& path, std::int64_t tolerance_ns = 0);
     JournalDifferences compare(const std::string& journal) const;
 };
 

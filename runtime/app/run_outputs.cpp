@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "runtime/app/cli_values.h"
+
 namespace fovea::runtime::app {
 
 void declare_output_options(CLI::App& command, OutputOptions& o, const OutputHelp& help) {
@@ -14,9 +16,17 @@ void declare_output_options(CLI::App& command, OutputOptions& o, const OutputHel
                     "write the alarm journal "
                     "(time,signal,rule,from,to,value,quality,priority,event,note)")
         ->type_name("out.csv");
-    if (!help.expect_alarms.empty())
+    if (!help.expect_alarms.empty()) {
         command.add_option("--expect-alarms", o.expect_alarms, std::string(help.expect_alarms))
             ->type_name("expected.csv");
+        command
+            .add_option("--tolerance", o.tolerance_ns,
+                        "with --expect-alarms: rows match when all but their times agree and "
+                        "their times, each from its journal's first row, differ by at most "
+                        "this (a log played onto a bus, whose kernel stamps frames anew)")
+            ->type_name("DURATION")
+            ->transform(duration_ns("50ms, 1s", false));
+    }
     if (help.report)
         command
             .add_option("--report", o.report,
@@ -29,8 +39,13 @@ void declare_output_options(CLI::App& command, OutputOptions& o, const OutputHel
 
 models::Expected<std::optional<ExpectedJournal>, models::Diagnostic> read_expected(
     const OutputOptions& o) {
-    if (o.expect_alarms.empty()) return std::optional<ExpectedJournal>();
-    auto read = ExpectedJournal::read(o.expect_alarms);
+    if (o.expect_alarms.empty()) {
+        if (o.tolerance_ns > 0)
+            return models::unexpected(models::Diagnostic{
+                .message = "--tolerance says how closely --expect-alarms must match: give both"});
+        return std::optional<ExpectedJournal>();
+    }
+    auto read = ExpectedJournal::read(o.expect_alarms, o.tolerance_ns);
     if (!read) return models::unexpected(std::move(read).error());
     return std::optional<ExpectedJournal>(std::move(*read));
 }

@@ -25,6 +25,7 @@ namespace fovea::runtime::app {
 // The output options as given; empty: not asked for.
 struct OutputOptions {
     std::string alarms, expect_alarms, samples, report;
+    std::int64_t tolerance_ns = 0;  // --tolerance, with --expect-alarms
     bool any() const {
         return !alarms.empty() || !expect_alarms.empty() || !samples.empty() || !report.empty();
     }

@@ -64,6 +64,48 @@ TEST_F(AlarmCli, RunWritesTheGoldenJournalTwiceIdentically) {
     EXPECT_NE(failed.output.find("1 line differs"), std::string::npos) << failed.output;
 }
 
+// A log played onto a bus is stamped anew by the kernel: with --tolerance the rows match
+// when their times, each from its journal's first row, differ by at most that much.
+TEST_F(AlarmCli, ToleranceMatchesShiftedTimesWithinItAndNamesARowBeyond) {
+    std::istringstream golden(fovea::testing::read_file(kGolden));
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(golden, line);) rows.push_back(line);
+    ASSERT_GT(rows.size(), 5u);
+    // Every time 1000 s later, row 3 (line 4) also `late` seconds later than the others.
+    auto shifted = [&](double late) {
+        const fs::path file = dir / ("shifted_" + std::to_string(late) + ".csv");
+        std::ofstream out(file);
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            if (i == 0) {
+                out << rows[i] << "\n";
+                continue;
+            }
+            const std::size_t comma = rows[i].find(',');
+            const double t = std::stod(rows[i].substr(0, comma)) + 1000.0 + (i == 3 ? late : 0);
+            std::array<char, 32> time{};
+            std::snprintf(time.data(), time.size(), "%.6f", t);
+            out << time.data() << rows[i].substr(comma) << "\n";
+        }
+        return file.string();
+    };
+    const std::string run = "run --headless " + kDemo + " --speed max --for 240s --expect-alarms ";
+    const auto within = fovea(run + shifted(0.03) + " --tolerance 50ms");
+    EXPECT_EQ(within.exit_code, 0) << within.output;
+    const auto beyond = fovea(run + shifted(0.08) + " --tolerance 50ms");
+    EXPECT_EQ(beyond.exit_code, 3) << beyond.output;
+    EXPECT_NE(beyond.output.find(shifted(0.08) + ":4: expected: "), std::string::npos)
+        << beyond.output;
+    EXPECT_NE(beyond.output.find("2 lines differ"), std::string::npos)  // expected and given
+        << beyond.output;
+    const auto exact = fovea(run + shifted(0.0));
+    EXPECT_EQ(exact.exit_code, 3) << exact.output;  // without --tolerance times must be equal
+    const auto alone = fovea("run --headless " + kDemo + " --for 1s --tolerance 50ms");
+    EXPECT_EQ(alone.exit_code, 1) << alone.output;
+    EXPECT_NE(alone.output.find("--tolerance says how closely --expect-alarms must match"),
+              std::string::npos)
+        << alone.output;
+}
+
 // The "done when": the demo scenario as a CAN log (fovea sim), replayed through
 // the demo DBC, gives the expected alarms at the expected times - at full speed and
 // paced, twice identically.
