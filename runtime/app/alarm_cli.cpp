@@ -98,13 +98,25 @@ std::vector<std::string> split_lines(const std::string& text) {
     return lines;
 }
 
-// A row's time (its first field, seconds with up to nine decimals) and the rest.
-std::optional<std::pair<std::int64_t, std::string_view>> split_time(std::string_view row) {
+// A row's time (its first field, seconds with up to nine decimals) and its event: every
+// field but the time and the value (journal.h's columns; quoted fields kept whole). A
+// delay or a staleness check that runs out stamps the row with the signal's latest value,
+// which on a live bus depends on which frame came first, so the value is left out too.
+std::optional<std::pair<std::int64_t, std::string>> split_time(std::string_view row) {
     const std::size_t comma = row.find(',');
     if (comma == std::string_view::npos) return std::nullopt;
     const auto t = adapters::replay::parse_seconds(row.substr(0, comma));
     if (!t) return std::nullopt;
-    return std::pair{*t, row.substr(comma)};
+    constexpr std::size_t kValueField = 5;
+    std::string event;
+    std::size_t field = 1;
+    bool quoted = false;
+    for (const char c : row.substr(comma + 1)) {
+        if (c == '"') quoted = !quoted;
+        if (c == ',' && !quoted) ++field;
+        if (field != kValueField) event += c;
+    }
+    return std::pair{*t, std::move(event)};
 }
 
 // Whether expected row i and given row j are the same event (alarm_cli.h).
@@ -134,8 +146,7 @@ class RowMatch {
     const std::vector<std::string>& expected_;
     const std::vector<std::string>& given_;
     std::int64_t tolerance_ns_;
-    std::vector<std::optional<std::pair<std::int64_t, std::string_view>>> expected_times_,
-        given_times_;
+    std::vector<std::optional<std::pair<std::int64_t, std::string>>> expected_times_, given_times_;
     std::int64_t expected_origin_ = 0, given_origin_ = 0;
 };
 

@@ -58,8 +58,10 @@ struct JournalDifferences {
 // The journal a run must give (--expect-alarms), read before it starts: a file that
 // `--alarms` wrote, e.g. from a reference replay.
 // With a tolerance (--tolerance, for a log played onto a bus whose kernel stamps the
-// frames anew), rows are the same when they agree after the time and their times, each
-// taken relative to its own journal's first row, differ by at most the tolerance.
+// frames anew), rows are the same event when they agree in every field but the time and
+// the value (the latest value when a delay ran out depends on the frames' timing) and
+// their times, each taken relative to its own journal's first row, differ by at most the
+// tolerance.
 struct ExpectedJournal {
     std::filesystem::path path;
     std::vector<std::string> lines;  // without line breaks (CRLF tolerated)

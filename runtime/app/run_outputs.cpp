@@ -21,9 +21,10 @@ void declare_output_options(CLI::App& command, OutputOptions& o, const OutputHel
             ->type_name("expected.csv");
         command
             .add_option("--tolerance", o.tolerance_ns,
-                        "with --expect-alarms: rows match when all but their times agree and "
-                        "their times, each from its journal's first row, differ by at most "
-                        "this (a log played onto a bus, whose kernel stamps frames anew)")
+                        "with --expect-alarms: rows match when all but their times and values "
+                        "agree and their times, each from its journal's first row, differ by "
+                        "at most this (a log played onto a bus, whose kernel stamps frames "
+                        "anew)")
             ->type_name("DURATION")
             ->transform(duration_ns("50ms, 1s", false));
     }

@@ -82,9 +82,14 @@ TEST_F(AlarmCli, ToleranceMatchesShiftedTimesWithinItAndNamesARowBeyond) {
             }
             const std::size_t comma = rows[i].find(',');
             const double t = std::stod(rows[i].substr(0, comma)) + 1000.0 + (i == 3 ? late : 0);
+            std::string rest = rows[i].substr(comma);
+            if (i == 4) {  // another value (the frame before the delay ran out): still a match
+                const std::size_t at = rest.find(",unack,") + 7;
+                rest.replace(at, rest.find(',', at) - at, "99.5");
+            }
             std::array<char, 32> time{};
             std::snprintf(time.data(), time.size(), "%.6f", t);
-            out << time.data() << rows[i].substr(comma) << "\n";
+            out << time.data() << rest << "\n";
         }
         return file.string();
     };

@@ -93,5 +93,34 @@ TEST(Vcan, ExampleProjectRecordsAndDecodesTheDemoVehicle) {
               std::string::npos);
 }
 
+// Issue #21 item 7: the alarms of a log played onto vcan0 by canplayer (the kernel
+// stamps every frame anew) match the journal of a replay of the same log, within
+// --tolerance. The demo vehicle's first 120 s, 8 times faster, bring the rear tyre's
+// low-pressure and the coolant alarms.
+TEST(Vcan, AlarmsOfALogPlayedOntoTheBusMatchItsReplayWithinTheTolerance) {
+    const std::string dir = "/tmp/tolerance-reference";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string demo = dir + "/demo.log", played = dir + "/played.log";
+    const std::string project = "/fovea/data/docs/examples/vcan.toml";
+    ASSERT_EQ(sh(fovea_bin() + " sim --for 120s --interface vcan0 --out " + demo), 0);
+    compress_log_time(demo, played, 8);
+    const std::string expected = dir + "/expected.csv";
+    ASSERT_EQ(sh(fovea_bin() + " replay " + project + " --headless --speed max --log " + played +
+                 " --alarms " + expected + " 2>" + dir + "/replay.err"),
+              0)
+        << read_text(dir + "/replay.err");
+    const std::string reference = read_text(expected);
+    ASSERT_NE(reference.find("TyrePressureLowRL"), std::string::npos) << reference;
+
+    FoveaRun fovea("tolerance", "@" + project, {"vcan0"},
+                   {"--expect-alarms", expected, "--tolerance", "150ms"});
+    ASSERT_TRUE(fovea.wait_ready());
+    auto player = peer(fovea.dir(), "canplayer", {"canplayer", "-I", played});
+    ASSERT_EQ(player->wait(120), 0) << read_text(fovea.dir() + "/canplayer.err");
+    EXPECT_EQ(fovea.stop(), 0) << fovea.err();
+    EXPECT_NE(fovea.err().find("the alarms match " + expected), std::string::npos) << fovea.err();
+}
+
 }  // namespace
 }  // namespace fovea::vmtest
