@@ -3,7 +3,7 @@
 # control room (sparkplug_broker_tests), and independent clients (mosquitto_pub,
 # python3-paho-mqtt with python3-protobuf).
 fovea_add_test(sparkplug_tests
-  SOURCES payload_test.cpp group_state_test.cpp project_bus_test.cpp
+  SOURCES payload_test.cpp group_state_test.cpp project_bus_test.cpp disk_buffer_test.cpp
   LIBS fovea::adapters fovea::engine)
 
 find_package(nlohmann_json 3 REQUIRED)
