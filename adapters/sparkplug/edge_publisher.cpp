@@ -1,7 +1,11 @@
 #include "adapters/sparkplug/edge_publisher.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
 
 #include "adapters/sparkplug/host_state.h"
 #include "adapters/sparkplug/payload.h"
@@ -16,6 +20,8 @@ constexpr const char* kBdSeq = "bdSeq";
 // NDATA handed to libmosquitto but not yet written out: beyond this the publishing
 // thread waits, so the client's queue stays short and a slow broker slows the edge.
 constexpr int kMaxInFlight = 32;
+// Buffered NDATA sent again and not yet acknowledged: the resend rate's window.
+constexpr std::size_t kMaxResendInFlight = 16;
 
 std::int64_t wall_ns() {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -52,6 +58,14 @@ models::Expected<std::unique_ptr<EdgePublisher>, std::string> EdgePublisher::cre
          .published = [self](int mid) { self->on_published(mid); }});
     if (!client) return models::unexpected(std::move(client).error());
     edge->client_ = std::move(*client);
+    if (!edge->config_.buffer_dir.empty()) {
+        if (!(edge->config_.resend_rate > 0))
+            return models::unexpected("the resend rate must be more than 0 messages a second");
+        auto buffer = DiskBuffer::open(
+            {.dir = edge->config_.buffer_dir, .capacity_bytes = edge->config_.buffer_bytes});
+        if (!buffer) return models::unexpected(std::move(buffer).error());
+        edge->buffer_ = std::move(*buffer);
+    }
     edge->host_online_ = edge->config_.primary_host.empty();
     edge->client_->set_will(
         {node_topic(edge->config_.group, MessageType::NDeath, edge->config_.node),
@@ -77,6 +91,10 @@ void EdgePublisher::stop(std::int64_t drain_ns) {
     if (!thread_.joinable()) return;
     {
         std::unique_lock lock(mutex_);
+        const std::int64_t now = steady_ns();
+        stop_by_ns_ = drain_ns > std::numeric_limits<std::int64_t>::max() - now
+                          ? std::numeric_limits<std::int64_t>::max()
+                          : now + drain_ns;
         stopping_ = true;
         wake_.notify_all();
         drained_.notify_all();
@@ -87,7 +105,9 @@ void EdgePublisher::stop(std::int64_t drain_ns) {
         auto mid = client_->publish(node_topic(config_.group, MessageType::NDeath, config_.node),
                                     death_payload(), 1);
         std::unique_lock lock(mutex_);
-        const auto until = std::chrono::steady_clock::now() + std::chrono::nanoseconds(drain_ns);
+        const auto until =
+            std::chrono::steady_clock::now() +
+            std::chrono::nanoseconds(std::min<std::int64_t>(drain_ns, 5'000'000'000));
         if (mid) ++in_flight_;
         drained_.wait_until(lock, until, [&] { return in_flight_ <= 0 || !connected_.load(); });
     }
@@ -129,6 +149,7 @@ EdgeStats EdgePublisher::stats() const {
     std::lock_guard lock(mutex_);
     EdgeStats s = stats_;
     s.bd_seq = bd_seq_;
+    if (buffer_) s.buffer = buffer_->stats();
     return s;
 }
 
@@ -198,8 +219,23 @@ void EdgePublisher::on_message(std::string_view topic, std::span<const std::uint
         }
 }
 
-void EdgePublisher::on_published(int) {
+void EdgePublisher::on_published(int mid) {
     std::lock_guard lock(mutex_);
+    const auto resent = std::find_if(resent_unacked_.begin(), resent_unacked_.end(),
+                                     [&](const Resent& r) { return r.mid == mid; });
+    if (resent != resent_unacked_.end()) {
+        buffer_->acknowledge(resent->record);
+        stats_.acknowledged_samples += resent->samples;
+        resent_unacked_.erase(resent);
+        wake_.notify_all();
+        return;
+    }
+    const auto live = std::find_if(live_unacked_.begin(), live_unacked_.end(),
+                                   [&](const Unacked& u) { return u.mid == mid; });
+    if (live != live_unacked_.end()) {
+        stats_.acknowledged_samples += live->samples;
+        live_unacked_.erase(live);
+    }
     if (in_flight_ > 0) --in_flight_;
     drained_.notify_all();
     wake_.notify_all();
@@ -263,17 +299,22 @@ bool EdgePublisher::publish_batch(std::unique_lock<std::mutex>& lock) {
     encode(data, bytes);
     const std::string topic = node_topic(config_.group, MessageType::NData, config_.node);
     ++in_flight_;
-    lock.unlock();
-    auto sent = client_->publish(topic, bytes, 0);
-    lock.lock();
+    // With a buffer: QoS 1, and mutex_ held, so the PUBACK's handler finds the message id
+    // (libmosquitto's threaded client only queues the packet here, no callback runs).
+    if (!buffer_) lock.unlock();
+    auto sent = client_->publish(topic, bytes, buffer_ ? 1 : 0);
+    if (!buffer_) lock.lock();
+    if (sent && buffer_) live_unacked_.push_back({*sent, bytes, static_cast<std::uint32_t>(n)});
     if (!sent) {
         --in_flight_;
         seq_ = static_cast<std::uint8_t>(seq_ - 1);
         return false;
     }
     const std::int64_t wall = steady_ns();
-    for (std::size_t i = 0; i < n; ++i)
-        sent_.push_back({wall, pending_.front().sample}), pending_.pop_front();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!buffer_) sent_.push_back({wall, pending_.front().sample});
+        pending_.pop_front();
+    }
     while (!sent_.empty() && (sent_.front().wall_ns < wall - config_.resend_ns ||
                               sent_.size() > config_.backlog_limit))
         sent_.pop_front();
@@ -286,6 +327,13 @@ bool EdgePublisher::publish_batch(std::unique_lock<std::mutex>& lock) {
 }
 
 void EdgePublisher::requeue_after_loss() {
+    if (buffer_) {
+        // What the broker acknowledged is delivered; the rest goes to the buffer.
+        spill_unacked();
+        resent_unacked_.clear();
+        buffer_->rewind();
+        return;
+    }
     // What went out just before the loss may never have reached a reader: send it again,
     // oldest first, ahead of what waited meanwhile.
     for (auto it = sent_.rbegin(); it != sent_.rend(); ++it)
@@ -319,12 +367,140 @@ void EdgePublisher::run() {
             lock.lock();
             if (sent) ++stats_.alarm_events;
         }
+        while (can_send() && born_ && !status_.empty()) {
+            const std::string row = std::move(status_.front());
+            status_.pop_front();
+            lock.unlock();
+            client_->publish(status_topic(config_.group, config_.node), row, 1);
+            lock.lock();
+        }
         while (can_send() && born_ && !pending_.empty() && in_flight_ < kMaxInFlight) {
             const bool full = pending_.size() >= config_.max_batch;
             if (!full && !stopping_ && steady_ns() - oldest_pending_ns_ < config_.batch_ns) break;
             if (!publish_batch(lock)) break;
         }
-        if (stopping_ && (!can_send() || (pending_.empty() && alarms_.empty()))) return;
+        if (buffer_ && !can_send()) spill_pending();
+        if (buffer_ && can_send() && born_) resend_due();
+        if (stopping_ && (!can_send() || (pending_.empty() && alarms_.empty() &&
+                                          (buffer_drained() || steady_ns() > stop_by_ns_)))) {
+            if (buffer_) {
+                spill_unacked();
+                spill_pending();
+                buffer_->sync();
+            }
+            return;
+        }
+    }
+}
+
+bool EdgePublisher::buffer_drained() const {
+    return !buffer_ || (buffer_->empty() && live_unacked_.empty());
+}
+
+void EdgePublisher::store(const Payload& payload) {
+    RecordSpan span{.samples = static_cast<std::uint32_t>(payload.metrics.size())};
+    for (const Metric& m : payload.metrics) {
+        const std::int64_t t = m.t_ns.value_or(0);
+        if (span.first_ns == 0 || t < span.first_ns) span.first_ns = t;
+        span.last_ns = std::max(span.last_ns, t);
+    }
+    std::string bytes;
+    encode(payload, bytes);
+    auto appended = buffer_->append(bytes, span);
+    if (!appended) {
+        // A full or broken disk: the samples are lost, and said so.
+        stats_.backlog_dropped += span.samples;
+        stats_.last_error = appended.error();
+        fmt::print(stderr, "fovea edge: {}; {} samples lost\n", appended.error(), span.samples);
+        return;
+    }
+    if (appended->messages == 0) return;
+    status_.push_back(fmt::format(
+        "buffer_overflow,{:.6f},{:.6f},{},{}", static_cast<double>(appended->first_ns) / 1e9,
+        static_cast<double>(appended->last_ns) / 1e9, appended->messages, appended->samples));
+    fmt::print(stderr,
+               "fovea edge: the buffer {} is full: dropped its oldest {} messages with {} "
+               "samples from {:.3f} s to {:.3f} s (data time)\n",
+               config_.buffer_dir.string(), appended->messages, appended->samples,
+               static_cast<double>(appended->first_ns) / 1e9,
+               static_cast<double>(appended->last_ns) / 1e9);
+}
+
+void EdgePublisher::spill_pending() {
+    while (!pending_.empty()) {
+        const bool full = pending_.size() >= config_.max_batch;
+        if (!full && !stopping_ && steady_ns() - oldest_pending_ns_ < config_.batch_ns) return;
+        // No seq: it gets one when it is sent (7.2); historical from the start (6.4.5).
+        Payload data{.t_ns = wall_ns()};
+        const std::size_t n = std::min(pending_.size(), config_.max_batch);
+        data.metrics.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const models::Sample& s = pending_.front().sample;
+            data.metrics.push_back({.alias = s.signal,
+                                    .t_ns = s.t_ns,
+                                    .value = s.value,
+                                    .is_historical = true,
+                                    .quality = s.quality});
+            pending_.pop_front();
+        }
+        store(data);
+        oldest_pending_ns_ = steady_ns();
+        drained_.notify_all();
+    }
+}
+
+void EdgePublisher::spill_unacked() {
+    for (const Unacked& u : live_unacked_) {
+        auto payload =
+            decode({reinterpret_cast<const std::uint8_t*>(u.payload.data()), u.payload.size()});
+        if (!payload) continue;  // our own encoding: cannot happen
+        payload->seq.reset();
+        for (Metric& m : payload->metrics) m.is_historical = true;
+        store(*payload);
+    }
+    live_unacked_.clear();
+    in_flight_ = 0;
+}
+
+void EdgePublisher::resend_due() {
+    const auto interval = static_cast<std::int64_t>(1e9 / config_.resend_rate);
+    const std::int64_t now = steady_ns();
+    // An idle buffer saves up no burst.
+    next_resend_ns_ = std::max(next_resend_ns_, now - interval);
+    const std::string topic = node_topic(config_.group, MessageType::NData, config_.node);
+    std::string bytes;
+    while (next_resend_ns_ <= now && resent_unacked_.size() < kMaxResendInFlight) {
+        auto record = buffer_->next();
+        if (!record) {
+            stats_.last_error = record.error();
+            return;
+        }
+        if (!*record) return;
+        auto payload = decode({reinterpret_cast<const std::uint8_t*>((*record)->payload.data()),
+                               (*record)->payload.size()});
+        if (!payload) {  // the CRC held, so not torn: a record of some other program
+            buffer_->acknowledge((*record)->id);
+            continue;
+        }
+        seq_ = static_cast<std::uint8_t>(seq_ + 1);
+        payload->seq = seq_;
+        payload->t_ns = wall_ns();
+        encode(*payload, bytes);
+        // mutex_ held, as in publish_batch(): the PUBACK must find the message id.
+        auto sent = client_->publish(topic, bytes, 1);
+        if (!sent) {
+            seq_ = static_cast<std::uint8_t>(seq_ - 1);
+            buffer_->rewind();  // again after the reconnect
+            return;
+        }
+        const std::uint32_t n = (*record)->span.samples;
+        resent_unacked_.push_back({*sent, (*record)->id, n});
+        ++stats_.resent_messages;
+        stats_.resent_samples += n;
+        ++stats_.data_messages;
+        stats_.samples += n;
+        stats_.historical += n;
+        next_resend_ns_ += interval;
     }
 }
 

@@ -9,12 +9,18 @@
 // - NDEATH with the session's bdSeq as the MQTT will (5.3), and published before a clean
 //   stop;
 // - seq 0 on a birth, then +1 (mod 256) per message (7.2);
-// - the alarm journal's rows on alarm_topic(), QoS 1.
+// - the alarm journal's rows on alarm_topic(), QoS 1; its own events (a buffer overflow)
+//   on status_topic(), QoS 1.
 // With a primary host (5.2), births and data wait until its STATE says online.
 // While the broker cannot be reached (or the host is offline), samples wait in memory (at most
 // `backlog_limit`, the oldest dropped beyond and counted); after the next birth they and the
 // samples published in the `resend_ns` before the loss (they may have died in the broker) are sent
 // again as historical (6.4.5 is_historical). The control room drops what it already has by time.
+// With a buffer folder (store and forward, disk_buffer.h) instead: NDATA goes at QoS 1 and
+// counts as delivered only with its PUBACK; while the broker is away (or the host offline)
+// batches are appended to the buffer, and so are NDATA sent but not acknowledged when the
+// connection went; after the next birth the buffer is sent oldest first as historical, at
+// most `resend_rate` messages a second, beside the live data. The buffer outlives the process.
 // Thread contract: publish() and publish_alarm() from any thread (the engine's);
 // start()/stop() from the owner; stats() from any thread.
 
@@ -22,6 +28,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -31,12 +38,15 @@
 #include <vector>
 
 #include "adapters/sparkplug/connection.h"
+#include "adapters/sparkplug/disk_buffer.h"
 #include "adapters/sparkplug/mqtt_client.h"
 #include "models/expected.h"
 #include "models/sample.h"
 #include "models/signal_registry.h"
 
 namespace fovea::adapters::sparkplug {
+
+struct Payload;
 
 struct EdgeConfig {
     ConnectionConfig connection;
@@ -49,6 +59,10 @@ struct EdgeConfig {
     std::size_t max_batch = 1000;            // metrics per NDATA
     std::size_t backlog_limit = 10'000'000;  // samples kept while the broker is away
     std::int64_t resend_ns = 2'000'000'000;  // sent again after a loss of the connection
+    // Store and forward: empty, the in-memory backlog above.
+    std::filesystem::path buffer_dir;
+    std::uint64_t buffer_bytes = 1ull << 30;
+    double resend_rate = 200;  // buffered NDATA messages a second
 };
 
 struct EdgeStats {
@@ -64,7 +78,12 @@ struct EdgeStats {
     std::uint64_t bad_commands = 0;  // NCMD payloads that do not parse
     std::uint64_t host_offline = 0;  // times the primary host went offline
     std::uint64_t bd_seq = 0;        // of the current session
-    std::string last_error;          // why the broker refused or dropped us, last time
+    // Store and forward (with a buffer folder).
+    std::uint64_t acknowledged_samples = 0;  // in NDATA the broker acknowledged (PUBACK)
+    std::uint64_t resent_messages = 0;       // NDATA sent from the buffer
+    std::uint64_t resent_samples = 0;
+    DiskBufferStats buffer;
+    std::string last_error;  // why the broker refused or dropped us, last time
 };
 
 class EdgePublisher {
@@ -78,7 +97,7 @@ class EdgePublisher {
     // publishing thread.
     models::Expected<void, std::string> start();
     // Publishes what is pending, then NDEATH, and disconnects. Waits at most `drain_ns`
-    // for the broker.
+    // for the broker (for the buffer's backlog too; what is left stays on disk).
     void stop(std::int64_t drain_ns = 5'000'000'000);
 
     // Queues samples for NDATA. While connected and `backlog_limit` samples wait, it
@@ -116,6 +135,24 @@ class EdgePublisher {
     bool publish_birth(std::unique_lock<std::mutex>& lock);
     bool publish_batch(std::unique_lock<std::mutex>& lock);
     void requeue_after_loss();
+    // Store and forward, with mutex_ held.
+    void store(const Payload& payload);
+    void spill_pending();  // pending_ (all of it when stopping) into the buffer
+    void spill_unacked();  // live NDATA the broker did not acknowledge into the buffer
+    void resend_due();     // from the buffer, as the rate allows
+    bool buffer_drained() const;
+
+    // Live NDATA at QoS 1 until its PUBACK, and buffered records sent again until theirs.
+    struct Unacked {
+        int mid;
+        std::string payload;
+        std::uint32_t samples;
+    };
+    struct Resent {
+        int mid;
+        RecordId record;
+        std::uint32_t samples;
+    };
 
     const EdgeConfig config_;
     const models::SignalRegistry& registry_;
@@ -128,6 +165,7 @@ class EdgePublisher {
     std::deque<Pending> pending_;
     std::deque<Sent> sent_;  // the last resend_ns of NDATA samples
     std::deque<std::string> alarms_;
+    std::deque<std::string> status_;  // rows for status_topic()
     bool stopping_ = false;
     bool host_online_ = true;    // always, without a primary host
     bool born_ = false;          // NBIRTH sent in this connection
@@ -140,6 +178,11 @@ class EdgePublisher {
     std::int64_t oldest_pending_ns_ = 0;               // steady clock
     EdgeStats stats_;
     std::atomic<bool> connected_{false};
+    std::unique_ptr<DiskBuffer> buffer_;
+    std::deque<Unacked> live_unacked_;
+    std::deque<Resent> resent_unacked_;
+    std::int64_t next_resend_ns_ = 0;  // steady clock
+    std::int64_t stop_by_ns_ = 0;      // steady clock: stop() sends the buffer until then
 };
 
 }  // namespace fovea::adapters::sparkplug

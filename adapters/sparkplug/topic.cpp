@@ -58,4 +58,8 @@ std::string alarm_topic(std::string_view group, std::string_view node) {
     return "fovea/alarms/" + std::string(group) + "/" + std::string(node);
 }
 
+std::string status_topic(std::string_view group, std::string_view node) {
+    return "fovea/status/" + std::string(group) + "/" + std::string(node);
+}
+
 }  // namespace fovea::adapters::sparkplug

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <istream>
 
 #include <fmt/format.h>
@@ -95,6 +96,33 @@ CLI::Validator whole_number(std::uint64_t min, std::uint64_t max, std::string me
             const auto n = parse_number<std::uint64_t>(text);
             if (!n || *n < min || *n > max) return std::nullopt;
             return std::to_string(*n);
+        },
+        std::move(message));
+}
+
+CLI::Validator byte_size(std::uint64_t min, std::string message) {
+    return converter(
+        [min](const std::string& text) -> std::optional<std::string> {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || !std::isfinite(value) || value < 0) return std::nullopt;
+            static const std::pair<std::string_view, double> kUnits[] = {
+                {"", 1},
+                {"B", 1},
+                {"kB", 1e3},
+                {"KB", 1e3},
+                {"MB", 1e6},
+                {"GB", 1e9},
+                {"KiB", 1024.0},
+                {"MiB", 1024.0 * 1024},
+                {"GiB", 1024.0 * 1024 * 1024}};
+            for (const auto& [unit, factor] : kUnits)
+                if (std::string_view(end) == unit) {
+                    const double bytes = value * factor;
+                    if (bytes > 1e18 || bytes < static_cast<double>(min)) return std::nullopt;
+                    return std::to_string(static_cast<std::uint64_t>(std::llround(bytes)));
+                }
+            return std::nullopt;
         },
         std::move(message));
 }

@@ -40,6 +40,10 @@ CLI::Validator pixel_size(int min, int max, std::string hint);
 // A whole number from `min` to `max`, handed on in plain decimal (no octal or hex).
 CLI::Validator whole_number(std::uint64_t min, std::uint64_t max, std::string message);
 
+// A size in bytes ("1GB", "64MiB", "500kB", "4096"; decimal and binary units as IEC
+// 80000-13, as [record] rotate_size reads them) from `min` bytes, handed on as bytes.
+CLI::Validator byte_size(std::uint64_t min, std::string message);
+
 // A finite number from `min` to `max`; `above_min` excludes `min` itself.
 CLI::Validator real_number(double min, double max, bool above_min, std::string message);
 

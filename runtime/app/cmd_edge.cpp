@@ -3,6 +3,7 @@
 // (adapters/sparkplug/edge_publisher.h), headless.
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,9 @@
 namespace fovea::runtime::app {
 
 namespace {
+
+// stop()'s wait when the buffer's backlog is all to be sent.
+constexpr std::int64_t kDrainAll = std::numeric_limits<std::int64_t>::max();
 
 struct EdgeOptions {
     std::string project;
@@ -50,6 +54,20 @@ void print_edge_summary(const adapters::sparkplug::EdgePublisher& edge,
         s.bad_commands ? fmt::format(", {} bad commands", s.bad_commands) : "",
         s.host_offline ? fmt::format(", primary host offline {} times", s.host_offline) : "",
         s.last_error.empty() ? "" : "; last error: " + s.last_error);
+    if (config.buffer_dir.empty()) return;
+    const auto& b = s.buffer;
+    fmt::print(stderr,
+               "fovea edge: buffer {}: {} samples acknowledged by the broker; {} NDATA with {} "
+               "samples stored, {} NDATA with {} samples sent from it, {} NDATA with {} samples "
+               "waiting, {} NDATA with {} samples found at the start, {} torn records cut ({} "
+               "bytes){}\n",
+               config.buffer_dir.string(), s.acknowledged_samples, b.appended_messages,
+               b.appended_samples, s.resent_messages, s.resent_samples, b.waiting_messages,
+               b.waiting_samples, b.recovered_messages, b.recovered_samples, b.torn_records,
+               b.torn_bytes,
+               b.overflow_messages ? fmt::format(", {} NDATA with {} samples LOST to a full buffer",
+                                                 b.overflow_messages, b.overflow_samples)
+                                   : "");
 }
 
 // The session: the project's own sources, or the logs replayed through its buses.
@@ -119,7 +137,9 @@ int edge(const CLI::App& command, const EdgeOptions& o) {
     const RunOutcome outcome = run_session(
         session,
         {.wall_ns = paced ? o.for_ns : 0, .timeout_ns = o.timeout_ns, .interruptible = true});
-    edge.stop();
+    // A replay that ended sends what its buffer holds before the NDEATH; an interrupt
+    // keeps it for the next start.
+    edge.stop(outcome.end == RunEnd::Finished ? kDrainAll : 5'000'000'000);
     print_run_summary(session);
     print_edge_summary(edge, o.edge);
     if (!outputs->finish("fovea edge")) return kInputError;
@@ -197,6 +217,25 @@ Command declare_edge(CLI::App& fovea) {
         ->type_name("N")
         ->default_str("10000000");
     command
+        ->add_option("--buffer", o->edge.buffer_dir,
+                     "store and forward: while the broker is away, NDATA goes to files in this "
+                     "folder (kept across restarts) and is sent as historical data after the "
+                     "next birth; NDATA at QoS 1, delivered when acknowledged")
+        ->type_name("DIR");
+    command
+        ->add_option("--buffer-size", o->edge.buffer_bytes,
+                     "the most the buffer holds on disk; when full, its oldest eighth is "
+                     "dropped (and counted)")
+        ->type_name("SIZE")
+        ->default_str("1GB")
+        ->transform(byte_size(64000, "must be a size of at least 64kB (1GB, 512MiB, 64000)"));
+    command
+        ->add_option("--resend-rate", o->edge.resend_rate,
+                     "NDATA messages a second sent from the buffer, beside the live data")
+        ->type_name("N")
+        ->default_str("200")
+        ->transform(real_number(0, 1e6, true, "must be a number of messages a second above 0"));
+    command
         ->add_option("--for", o->for_ns,
                      "stop after this much data time (simulation) or wall time (live, paced)")
         ->type_name("DURATION")
@@ -215,7 +254,9 @@ Command declare_edge(CLI::App& fovea) {
     command->footer(
         "Topics: spBv1.0/GROUP/NBIRTH|NDATA|NDEATH/NODE (NDEATH is the will), commands on "
         "spBv1.0/GROUP/NCMD/NODE (Node Control/Rebirth), the alarm journal's rows on "
-        "fovea/alarms/GROUP/NODE. A replay ends with an NDEATH. See docs/deployment.md.\n\n"
+        "fovea/alarms/GROUP/NODE, the edge's own events (a buffer overflow) on "
+        "fovea/status/GROUP/NODE. A replay ends with an NDEATH, after what its --buffer "
+        "holds. See docs/deployment.md.\n\n"
         "examples: fovea edge line1.toml --broker mqtt://broker:1883 --group plant --node line1\n"
         "          fovea edge car.toml --broker mqtts://broker:8883 --ca-file ca.crt --username "
         "car7 --password-file car7.pw --group fleet --node car7 --log drive.log --speed max\n\n" +
