@@ -14,3 +14,6 @@ fovea_add_test(sparkplug_broker_tests
 target_compile_definitions(sparkplug_broker_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOVEA_BIN="$<TARGET_FILE:fovea>")
 add_dependencies(sparkplug_broker_tests fovea)
+
+# Store and forward: the buffer's resend rate against the live rate of the same edge.
+fovea_add_bench(sparkplug_bench SOURCES buffer_bench.cpp LIBS fovea::adapters)
