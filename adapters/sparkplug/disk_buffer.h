@@ -18,7 +18,8 @@
 //
 // When a record does not fit in `capacity_bytes`, the oldest segments are dropped (with
 // what they held that was not yet acknowledged: the overflow, returned).
-// Thread contract: one owner thread (the edge's publishing thread).
+// Thread contract: one thread at a time (the edge publisher calls it under its mutex, from
+// its publishing thread and from libmosquitto's PUBACK handler).
 
 #include <cstdint>
 #include <deque>

@@ -218,5 +218,24 @@ TEST_F(BufferTest, ATinyBufferOverflowsAndSaysSo) {
     EXPECT_EQ(host_rows(s).size() + lost, direct_rows(log, d).size()) << out;
 }
 
+// What a user can get wrong is named, before anything is connected.
+TEST(BufferOptions, ASizeTooSmallOrAFolderThatCannotBeMadeIsAUsageError) {
+    const auto d = scratch() / "buffer-options";
+    std::filesystem::create_directories(d);
+    Process small(edge_command("mqtt://127.0.0.1:1", "a", {"--buffer-size", "10kB"}),
+                  d / "small.out");
+    EXPECT_EQ(small.wait(), 2);
+    EXPECT_NE(small.output().find("--buffer-size must be a size of at least 64kB"),
+              std::string::npos)
+        << small.output();
+    write_text(d / "file", "x");
+    Process folder(edge_command("mqtt://127.0.0.1:1", "a", {"--buffer", (d / "file/b").string()}),
+                   d / "folder.out");
+    EXPECT_EQ(folder.wait(), 2);
+    EXPECT_NE(folder.output().find("cannot create the buffer folder '" + (d / "file/b").string()),
+              std::string::npos)
+        << folder.output();
+}
+
 }  // namespace
 }  // namespace fovea::testing
