@@ -143,7 +143,9 @@ TEST_F(BufferTest, EdgeKilledWhileBufferingSendsItsBufferAfterARestart) {
                                   {"--log", log.string(), "--speed", "4", "--primary-host", "lst",
                                    "--buffer", buffer.string(), "--wait", "1s"}),
                      d / "edge1.out");
-        std::this_thread::sleep_for(4s);
+        // Its data starts once it gave up waiting for a birth; two seconds of it buffered.
+        ASSERT_TRUE(edge.wait_output("no birth within", 30s)) << edge.output();
+        std::this_thread::sleep_for(2s);
         edge.kill(SIGKILL);
     }
     // The crash inside a write: a record's header and the start of its payload.
