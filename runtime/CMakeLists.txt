@@ -26,6 +26,7 @@ add_library(fovea_engine STATIC
   doi/doi_stage.cpp
   doi/focus_interest.cpp
   doi/screen_doi.cpp
+  byte_size.cpp
   duration.cpp
   engine.cpp
   engine_thread.cpp

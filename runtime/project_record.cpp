@@ -1,42 +1,11 @@
 // [record]: recording live CAN buses as candump logs.
 
-#include <cmath>
-#include <cstdlib>
-
 #include <fmt/format.h>
 
+#include "runtime/byte_size.h"
 #include "runtime/detail/project_sections.h"
 
 namespace fovea::runtime::detail {
-
-namespace {
-
-// "64MB", "1.5GiB", "500kB", "4096" (bytes); decimal and binary units as IEC 80000-13.
-std::optional<std::uint64_t> parse_size(const std::string& text) {
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || !std::isfinite(value) || value < 0) return std::nullopt;
-    std::string unit(end);
-    while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
-    static const std::pair<const char*, double> kUnits[] = {{"", 1},
-                                                            {"B", 1},
-                                                            {"kB", 1e3},
-                                                            {"KB", 1e3},
-                                                            {"MB", 1e6},
-                                                            {"GB", 1e9},
-                                                            {"KiB", 1024.0},
-                                                            {"MiB", 1024.0 * 1024},
-                                                            {"GiB", 1024.0 * 1024 * 1024}};
-    for (const auto& [name, factor] : kUnits)
-        if (unit == name) {
-            const double bytes = value * factor;
-            if (bytes > 1e18) return std::nullopt;
-            return static_cast<std::uint64_t>(std::llround(bytes));
-        }
-    return std::nullopt;
-}
-
-}  // namespace
 
 void read_record(TomlReader& top, Project& p, const LoadContext& ctx) {
     const toml::table* t = top.table("record");
@@ -59,7 +28,7 @@ void read_record(TomlReader& top, Project& p, const LoadContext& ctx) {
             else if (bytes)
                 rec.recorder.rotate_bytes = static_cast<std::uint64_t>(*bytes);
         } else if (auto text = r.string("rotate_size")) {
-            const auto bytes = parse_size(*text);
+            const auto bytes = parse_byte_size(*text);
             if (!bytes)
                 r.error(
                     *size,

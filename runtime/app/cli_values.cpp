@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "runtime/byte_size.h"
 #include "runtime/duration.h"
 
 namespace fovea::runtime::app {
@@ -103,26 +104,9 @@ CLI::Validator whole_number(std::uint64_t min, std::uint64_t max, std::string me
 CLI::Validator byte_size(std::uint64_t min, std::string message) {
     return converter(
         [min](const std::string& text) -> std::optional<std::string> {
-            char* end = nullptr;
-            const double value = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || !std::isfinite(value) || value < 0) return std::nullopt;
-            static const std::pair<std::string_view, double> kUnits[] = {
-                {"", 1},
-                {"B", 1},
-                {"kB", 1e3},
-                {"KB", 1e3},
-                {"MB", 1e6},
-                {"GB", 1e9},
-                {"KiB", 1024.0},
-                {"MiB", 1024.0 * 1024},
-                {"GiB", 1024.0 * 1024 * 1024}};
-            for (const auto& [unit, factor] : kUnits)
-                if (std::string_view(end) == unit) {
-                    const double bytes = value * factor;
-                    if (bytes > 1e18 || bytes < static_cast<double>(min)) return std::nullopt;
-                    return std::to_string(static_cast<std::uint64_t>(std::llround(bytes)));
-                }
-            return std::nullopt;
+            const auto bytes = runtime::parse_byte_size(text);
+            if (!bytes || *bytes < min) return std::nullopt;
+            return std::to_string(*bytes);
         },
         std::move(message));
 }

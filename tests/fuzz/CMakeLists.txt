@@ -84,7 +84,7 @@ fuzz_library(fuzz_project
   runtime/project_loader.cpp runtime/project_record.cpp runtime/project_scene.cpp
   runtime/project_sdof.cpp runtime/project_signals.cpp runtime/project_volume.cpp
   runtime/project_writer.cpp runtime/project_writer_board.cpp runtime/project_writer_devices.cpp
-  runtime/detail/toml_reader.cpp runtime/detail/toml_writer.cpp runtime/duration.cpp
+  runtime/detail/toml_reader.cpp runtime/detail/toml_writer.cpp runtime/byte_size.cpp runtime/duration.cpp
   runtime/atomic_file.cpp
   runtime/alarms/names.cpp adapters/sparkplug/topic.cpp adapters/sparkplug/mqtt_client.cpp
   instruments/explore/brush.cpp models/scene/camera.cpp)
