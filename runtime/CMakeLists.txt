@@ -43,6 +43,7 @@ add_library(fovea_engine STATIC
   project_scene.cpp
   project_sdof.cpp
   project_signals.cpp
+  project_views.cpp
   project_volume.cpp
   project_writer.cpp
   project_writer_board.cpp
@@ -55,6 +56,7 @@ add_library(fovea_engine STATIC
   detail/toml_writer.cpp
   session.cpp
   sparkplug_buses.cpp
+  view_boards.cpp
 )
 add_library(fovea::engine ALIAS fovea_engine)
 target_link_libraries(fovea_engine

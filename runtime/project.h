@@ -24,6 +24,7 @@
 #include "models/expected.h"
 #include "models/scene/anchor.h"
 #include "models/scene/camera.h"
+#include "models/scene/view.h"
 #include "models/signal_config.h"
 #include "models/volume/volume_config.h"
 #include "runtime/alarms/alarm_config.h"
@@ -62,6 +63,8 @@ struct Project {
     std::optional<models::volume::VolumeConfig> volume;  // [volume]
     models::display::SdofSettings sdof;                  // [sdof]
     std::vector<models::display::BrushConfig> brushes;   // [[brush]]
+    // [[view]]: the window's tabs; none: one board of every group (runtime/project_views.h)
+    std::vector<models::scene::View> views;
     // Not in the file: the file has no [[group]] and the groups and their anchors were
     // generated when it was opened (runtime/authoring/generated_board.h).
     bool board_generated = false;
@@ -71,7 +74,8 @@ struct Project {
     bool operator==(const Project&) const = default;
 };
 
-// A 2D board (a backdrop, or anchors written [x, y]): pan and zoom instead of orbit.
+// A 2D board (a backdrop, or anchors written [x, y]): pan and zoom instead of orbit. A
+// project with [[view]] tables decides this per view (runtime/project_views.h).
 bool planar_board(const Project& project);
 
 // Parses and checks one project file on its own (syntax, keys, types, values, names

@@ -100,6 +100,7 @@ Project parse_project(const toml::table& root, const std::filesystem::path& file
     const detail::LoadContext ctx{shown, project.dir, diagnostics};
     detail::TomlReader top(root, "the project file", shown, diagnostics);
     detail::read_project(top, project, ctx);
+    detail::read_views(top, project, ctx);
     detail::read_buses(top, project, ctx);
     detail::read_record(top, project, ctx);
     detail::read_devices(top, project, ctx);
@@ -108,6 +109,7 @@ Project parse_project(const toml::table& root, const std::filesystem::path& file
     detail::read_doi(top, project, ctx);
     detail::read_scene(top, project, ctx);
     detail::read_groups(top, project, ctx);
+    detail::check_views(project, ctx);
     detail::read_volume(top, project, ctx);
     detail::read_sdof(top, project, ctx);
     detail::read_brushes(top, project, ctx);

@@ -34,6 +34,9 @@ void read_position(TomlReader& r, const Project& p, const models::scene::Anchor*
     if (!xyz) return;
     a.planar = n == 2;
     a.position = glm::vec3((*xyz)[0], (*xyz)[1], n == 3 ? (*xyz)[2] : 0.0);
+    // With [[view]] tables each view is one board, checked against its groups' anchors
+    // (project_views.cpp).
+    if (!p.views.empty()) return;
     if (a.planar && p.model)
         r.error(*node, fmt::format("'position' in {} is [x, y], a point of a 2D board, but the "
                                    "board shows the 3D model of [project]: write [x, y, z]",
@@ -84,28 +87,15 @@ void read_camera(TomlReader& top, Project& p, const LoadContext& ctx) {
     const toml::table* t = top.table("camera");
     if (!t) return;
     TomlReader r(*t, "[camera]", ctx.file, ctx.diagnostics);
-    if (planar_board(p)) {
+    if (p.views.empty() && planar_board(p)) {
         // A 2D board opens framed on its anchors and is panned and zoomed, never turned.
         r.error_here(
             "[camera] turns the 3D model; a 2D board (anchors written [x, y]) opens "
             "framed and has no camera keys");
         return;
     }
-    models::scene::CameraSettings& c = p.camera;
-    c.where = r.where();
-    if (auto a = r.number("azimuth")) c.azimuth_deg = static_cast<float>(*a);
-    read_bounded(r, *t, "elevation", -89.0, 89.0, c.elevation_deg);
-    read_bounded(r, *t, "fov", 1.0, 170.0, c.fov_y_deg);
-    if (auto kind = r.choice("projection", {"perspective", "orthographic"}))
-        c.projection = *kind == "orthographic" ? models::scene::Projection::Orthographic
-                                               : models::scene::Projection::Perspective;
-    if (auto d = r.number("distance")) {
-        if (*d <= 0.0)
-            r.error(*t->get("distance"), "'distance' in [camera] must be greater than zero");
-        else
-            c.distance = static_cast<float>(*d);
-    }
-    if (auto xyz = r.numbers("target", 3)) c.target = glm::vec3((*xyz)[0], (*xyz)[1], (*xyz)[2]);
+    p.camera.where = r.where();
+    read_camera_keys(r, *t, p.camera);
     r.finish();
 }
 
@@ -130,6 +120,23 @@ void check_model(const Project& p, const LoadContext& ctx) {
 }
 
 }  // namespace
+
+void read_camera_keys(TomlReader& r, const toml::table& t, models::scene::CameraSettings& c) {
+    if (auto a = r.number("azimuth")) c.azimuth_deg = static_cast<float>(*a);
+    read_bounded(r, t, "elevation", -89.0, 89.0, c.elevation_deg);
+    read_bounded(r, t, "fov", 1.0, 170.0, c.fov_y_deg);
+    if (auto kind = r.choice("projection", {"perspective", "orthographic"}))
+        c.projection = *kind == "orthographic" ? models::scene::Projection::Orthographic
+                                               : models::scene::Projection::Perspective;
+    if (auto d = r.number("distance")) {
+        if (*d <= 0.0)
+            r.error(*t.get("distance"),
+                    fmt::format("'distance' in {} must be greater than zero", r.what()));
+        else
+            c.distance = static_cast<float>(*d);
+    }
+    if (auto xyz = r.numbers("target", 3)) c.target = glm::vec3((*xyz)[0], (*xyz)[1], (*xyz)[2]);
+}
 
 void read_scene(TomlReader& top, Project& p, const LoadContext& ctx) {
     read_anchors(top, p, ctx);

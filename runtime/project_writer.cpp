@@ -139,6 +139,7 @@ std::string write_project(const Project& project, const std::filesystem::path& d
     detail::write_doi(w, project);
     detail::write_scene(w, project);
     detail::write_groups(w, project);
+    detail::write_views(w, project);
     detail::write_volume(w, project);
     detail::write_sdof(w, project);
     detail::write_brushes(w, project);

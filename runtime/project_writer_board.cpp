@@ -1,6 +1,7 @@
-// The writer's board sections: [[anchor]], [camera], [layout], [[group]], [volume],
-// [sdof] and [[brush]]; the keys and defaults are those of project_scene.cpp,
-// project_groups.cpp, project_volume.cpp, project_sdof.cpp and project_brushes.cpp.
+// The writer's board sections: [[anchor]], [camera], [layout], [[group]], [[view]],
+// [volume], [sdof] and [[brush]]; the keys and defaults are those of project_scene.cpp,
+// project_groups.cpp, project_views.cpp, project_volume.cpp, project_sdof.cpp and
+// project_brushes.cpp.
 
 #include <cmath>
 #include <functional>
@@ -170,6 +171,31 @@ void write_scene(TomlWriter& w, const Project& p) {
 
 void write_groups(TomlWriter& w, const Project& p) {
     for (const auto& g : p.groups) write_group(w, g);
+}
+
+void write_views(TomlWriter& w, const Project& p) {
+    const models::scene::CameraSettings camera;
+    for (const auto& v : p.views) {
+        w.array_table("view");
+        w.set("name", toml_string(v.name));
+        if (v.model) w.set("model", w.path(*v.model));
+        if (v.backdrop) w.set("backdrop", w.path(*v.backdrop));
+        if (v.camera) {
+            const auto& c = *v.camera;
+            TomlInline keys;
+            if (c.azimuth_deg != camera.azimuth_deg)
+                keys.set("azimuth", toml_number(c.azimuth_deg));
+            if (c.elevation_deg != camera.elevation_deg)
+                keys.set("elevation", toml_number(c.elevation_deg));
+            if (c.fov_y_deg != camera.fov_y_deg) keys.set("fov", toml_number(c.fov_y_deg));
+            if (c.projection != camera.projection)
+                keys.set("projection", toml_string("orthographic"));
+            if (c.distance) keys.set("distance", toml_number(*c.distance));
+            if (c.target) keys.set("target", xyz(*c.target));
+            w.set("camera", keys.value());
+        }
+        if (!v.groups.empty()) w.set("groups", toml_strings(v.groups));
+    }
 }
 
 void write_volume(TomlWriter& w, const Project& p) {

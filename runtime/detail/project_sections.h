@@ -78,5 +78,10 @@ void read_volume(TomlReader& top, Project& p,
 void read_sdof(TomlReader& top, Project& p, const LoadContext& ctx);  // [sdof], project_sdof.cpp
 void read_brushes(TomlReader& top, Project& p,
                   const LoadContext& ctx);  // [[brush]], project_brushes.cpp
+void read_views(TomlReader& top, Project& p, const LoadContext& ctx);  // [[view]]
+// What ties [[view]] to groups and anchors; after read_groups (project_views.cpp).
+void check_views(const Project& p, const LoadContext& ctx);
+// The keys of [camera], also a view's camera = { ... } (project_scene.cpp).
+void read_camera_keys(TomlReader& r, const toml::table& t, models::scene::CameraSettings& c);
 
 }  // namespace fovea::runtime::detail

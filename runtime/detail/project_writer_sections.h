@@ -14,5 +14,6 @@ void write_groups(TomlWriter& w, const Project& p);   // [[group]], project_writ
 void write_volume(TomlWriter& w, const Project& p);   // [volume], likewise
 void write_sdof(TomlWriter& w, const Project& p);     // [sdof], likewise
 void write_brushes(TomlWriter& w, const Project& p);  // [[brush]], likewise
+void write_views(TomlWriter& w, const Project& p);    // [[view]], likewise
 
 }  // namespace fovea::runtime::detail
