@@ -37,6 +37,8 @@ set(fovea_widget_sources
   gui/project_editor.cpp
   gui/replay_timeline.cpp
   gui/signal_table.cpp
+  gui/view_alarms.cpp
+  gui/view_tabs.cpp
   gui/window_setup.cpp
 )
 set_source_files_properties(${fovea_widget_sources}

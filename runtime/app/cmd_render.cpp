@@ -30,6 +30,7 @@
 #include "runtime/app/replay_setup.h"
 #include "runtime/app/volume_project.h"
 #include "runtime/session.h"
+#include "runtime/view_boards.h"
 
 namespace fovea::runtime::app {
 
@@ -42,6 +43,7 @@ struct RenderOptions {
     std::vector<std::string> buses;  // --bus LOGBUS=PROJECTBUS
     std::int64_t at_ns = 0;          // 0: at once (without logs), at their end (with logs)
     std::string panel = "board";
+    std::string view;  // --view: a [[view]] of the project; empty: the first
     PixelSize size{1920, 1080};
     double dpr = 1.0;
     std::int64_t timeout_ns = 0;
@@ -177,7 +179,21 @@ int render_overview_panel(runtime::Session& session, const RenderOptions& o, boo
 }
 
 int render_board(runtime::Session& session, const RenderOptions& o, bool log_clean) {
-    auto content = board::build_board_content(session.project(), session.registry());
+    const runtime::Project& project = session.project();
+    std::size_t shown = 0;
+    if (!o.view.empty()) {
+        const auto found = runtime::find_view(project, o.view);
+        if (!found) {
+            std::string names;
+            for (const auto& v : project.views) names += (names.empty() ? "" : ", ") + v.name;
+            fmt::print(stderr, "{}: error: --view {}: the project has {}\n", project.file.string(),
+                       o.view, names.empty() ? std::string("no [[view]]") : "the views " + names);
+            return kInputError;
+        }
+        shown = *found;
+    }
+    auto content = board::build_board_content(project, runtime::view_boards(project)[shown],
+                                              session.registry());
     if (!content) {
         fmt::print(stderr, "{}", content.error().str());
         return kInputError;
@@ -198,8 +214,11 @@ int render_board(runtime::Session& session, const RenderOptions& o, bool log_cle
         }
     }
     const auto& frame = view.frame();
-    fmt::print(stderr, "fovea render: {} at {:.3f} s, {} instruments{}\n", o.out,
-               static_cast<double>(session.engine().data_time()) * 1e-9, frame.instruments.size(),
+    const std::string& view_name = view.content().view;
+    fmt::print(stderr, "fovea render: {} at {:.3f} s, {}{} instruments{}\n", o.out,
+               static_cast<double>(session.engine().data_time()) * 1e-9,
+               view_name.empty() ? "" : fmt::format("view '{}', ", view_name),
+               frame.instruments.size(),
                frame.fits ? "" : " (they do not all fit: lower levels shown)");
     return log_clean ? kOk : kInputError;
 }
@@ -266,6 +285,11 @@ Command declare_render(CLI::App& fovea, char** argv) {
         ->capture_default_str()
         ->check(one_of({"board", "sdof", "volume", "explore"},
                        "{}: choose board, sdof (the signal overview), volume or explore"));
+    command
+        ->add_option("--view", o->view,
+                     "the [[view]] of the project to render (--panel board; default: the "
+                     "first view)")
+        ->type_name("NAME");
     command->add_option("--size", o->size, "the image, in device-independent pixels")
         ->type_name("WxH")
         ->default_str("1920x1080")
@@ -296,6 +320,7 @@ Command declare_render(CLI::App& fovea, char** argv) {
         "          fovea render PROJECT --log drive.log --at 75s --panel explore --out "
         "explore.png\n"
         "          fovea render PLANT.toml --at 10s --timeout 30s --out plant.png\n"
+        "          fovea render VIEWS.toml --view plant --at 5s --out plant.png\n"
         "          fovea render --dbc car.dbc --log drive.log --out board.png\n"
         "          fovea render --log samples.csv --out board.png\n\n"
         "With --dbc instead of a PROJECT the board is the project `fovea new` would write for "

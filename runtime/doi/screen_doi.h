@@ -20,7 +20,13 @@ namespace fovea::runtime::doi {
 
 class ScreenDoi {
   public:
+    // `groups` are the stage's own, in its order.
     ScreenDoi(const DoiSettings& settings, std::vector<GroupInfo> groups);
+    // A board of some of the stage's groups (a view): `stage_groups[g]` is the stage's
+    // index of group g, by which the stage's snapshot and the FocusInput's rectangles
+    // are read.
+    ScreenDoi(const DoiSettings& settings, std::vector<GroupInfo> groups,
+              std::vector<std::size_t> stage_groups);
 
     // `stage` may be null (nothing published yet: only the operator's focus counts).
     void update(const DoiSnapshot* stage, const FocusInput& focus);
@@ -33,6 +39,7 @@ class ScreenDoi {
   private:
     DoiSettings settings_;
     std::vector<GroupInfo> groups_;
+    std::vector<std::size_t> stage_groups_;
     std::vector<float> doi_, alarm_;
 };
 

@@ -131,6 +131,46 @@ TEST_F(RenderCli, TheVolumePanelShowsTheCoolantChannelsInFocusDuringTheCoolantAl
     EXPECT_EQ(coloured_pixels(at_30), 0) << "no alarm at 30 s: everything is grey context";
 }
 
+// docs/examples/views.toml: a 3D view "car" and a backdrop view "plant".
+TEST_F(RenderCli, AViewIsRenderedByItsNameAndCheckListsTheViews) {
+    const std::string views = std::string(FOVEA_SOURCE_DIR) + "/docs/examples/views.toml";
+    auto r = run_command(kFovea + " render " + views + " --view plant --at 5s --size 960x540 " +
+                         "--out " + (dir_ / "plant.png").string() + " --layout " +
+                         (dir_ / "plant.json").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("view 'plant', 3 instruments"), std::string::npos) << r.output;
+    const auto plant = levels(fovea::testing::read_file(dir_ / "plant.json"));
+    ASSERT_EQ(plant.size(), 3u);
+    EXPECT_EQ(plant[0].first, "coolant");
+    EXPECT_EQ(plant[2].first, "pump");
+    r = run_command(kFovea + " render " + views + " --at 5s --size 960x540 --out " +
+                    (dir_ / "car.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("view 'car', 4 instruments"), std::string::npos) << "the first view";
+    EXPECT_EQ(QImage(QString::fromStdString((dir_ / "car.png").string())).size(), QSize(960, 540));
+
+    r = run_command(kFovea + " render " + views + " --view boat --out " +
+                    (dir_ / "boat.png").string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("views.toml: error: --view boat: the project has the views car, "
+                            "plant"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "boat.png"));
+    r = run_command(kFovea + " render " + kDemo + " --view car --out " +
+                    (dir_ / "boat.png").string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("--view car: the project has no [[view]]"), std::string::npos)
+        << r.output;
+
+    r = run_command(kFovea + " check " + views);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("  view 'car': 3D model car.obj, 4 groups\n"
+                            "  view 'plant': backdrop modbus-plant.svg, 3 groups\n"),
+              std::string::npos)
+        << r.output;
+}
+
 TEST_F(RenderCli, BadArgumentsAndLogsAreClearErrors) {
     const std::string out = " --out " + (dir_ / "x.png").string();
     auto r = run_command(kFovea + " render " + kDemo + " --log a.log --log b.csv" + out);

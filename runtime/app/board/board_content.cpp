@@ -42,50 +42,70 @@ instruments::GroupSpec group_spec(const models::display::GroupConfig& group,
     return spec;
 }
 
+namespace {
+
+GroupContent group_content(const runtime::Project& project, std::size_t index,
+                           const models::SignalRegistry& registry,
+                           models::Diagnostics& diagnostics) {
+    const models::display::GroupConfig& g = project.groups[index];
+    GroupContent group;
+    group.name = g.name;
+    group.project_group = index;
+    for (const auto& name : g.signals) {
+        if (auto id = registry.find(name))
+            group.signals.push_back(*id);
+        else
+            diagnostics.error(g.where.file, g.where.line, g.where.column,
+                              fmt::format("[[group]] '{}' names signal '{}', which does not exist",
+                                          g.name, name));
+    }
+    for (const auto& a : project.anchors)
+        if (a.name == g.anchor) group.anchor = a.position;
+    group.anchor_name = g.anchor;
+    auto spec = group_spec(g, registry);
+    for (const auto& level : spec.levels)
+        group.history_ns = std::max(group.history_ns, level.options.history_ns);
+    group.tree = std::make_unique<instruments::LodTree>(std::move(spec));
+    for (const auto& size : group.tree->preferred_sizes())
+        group.level_sizes.emplace_back(static_cast<float>(size.width()),
+                                       static_cast<float>(size.height()));
+    return group;
+}
+
+}  // namespace
+
 models::Expected<BoardContent, models::Diagnostics> build_board_content(
-    const runtime::Project& project, const models::SignalRegistry& registry) {
+    const runtime::Project& project, const runtime::ViewBoard& view,
+    const models::SignalRegistry& registry) {
     models::Diagnostics diagnostics;
     BoardContent content;
-    if (project.model) {
-        auto obj = models::scene::load_obj(*project.model);
+    content.view = view.name;
+    content.camera = view.camera;
+    content.planar = view.planar;
+    content.project_groups = project.groups.size();
+    if (view.model) {
+        auto obj = models::scene::load_obj(*view.model);
         if (obj)
             content.mesh = std::move(obj->mesh);
         else
             diagnostics.append(obj.error());
     }
-    if (project.backdrop) {
-        auto backdrop = load_backdrop(*project.backdrop, project.backdrop_where);
+    if (view.backdrop) {
+        auto backdrop = load_backdrop(*view.backdrop, view.backdrop_where);
         if (backdrop)
             content.backdrop = std::move(*backdrop);
         else
             diagnostics.add(backdrop.error());
     }
-    for (const auto& g : project.groups) {
-        GroupContent group;
-        group.name = g.name;
-        for (const auto& name : g.signals) {
-            if (auto id = registry.find(name))
-                group.signals.push_back(*id);
-            else
-                diagnostics.error(
-                    g.where.file, g.where.line, g.where.column,
-                    fmt::format("[[group]] '{}' names signal '{}', which does not exist", g.name,
-                                name));
-        }
-        for (const auto& a : project.anchors)
-            if (a.name == g.anchor) group.anchor = a.position;
-        group.anchor_name = g.anchor;
-        auto spec = group_spec(g, registry);
-        for (const auto& level : spec.levels)
-            group.history_ns = std::max(group.history_ns, level.options.history_ns);
-        group.tree = std::make_unique<instruments::LodTree>(std::move(spec));
-        for (const auto& size : group.tree->preferred_sizes())
-            group.level_sizes.emplace_back(static_cast<float>(size.width()),
-                                           static_cast<float>(size.height()));
-        content.groups.push_back(std::move(group));
-    }
+    for (std::size_t g : view.groups)
+        content.groups.push_back(group_content(project, g, registry, diagnostics));
     if (diagnostics.has_errors()) return models::unexpected(std::move(diagnostics));
     return content;
+}
+
+models::Expected<BoardContent, models::Diagnostics> build_board_content(
+    const runtime::Project& project, const models::SignalRegistry& registry) {
+    return build_board_content(project, runtime::view_boards(project).front(), registry);
 }
 
 }  // namespace fovea::runtime::app::board

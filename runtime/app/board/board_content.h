@@ -1,7 +1,7 @@
 #pragma once
-// What the board shows, built once from a project: the 3D model or the 2D backdrop and,
-// per [[group]],
-// its signals, its anchor and its level-of-detail tree with the size of each level.
+// What one board shows, built once from a project's view (runtime/view_boards.h): the 3D
+// model or the 2D backdrop, the opening camera and, per [[group]] of the view, its
+// signals, its anchor and its level-of-detail tree with the size of each level.
 // Thread contract: built and then used on the GUI thread (LodTree caches images).
 
 #include <cstdint>
@@ -21,6 +21,7 @@
 #include "models/signal_registry.h"
 #include "runtime/app/board/backdrop.h"
 #include "runtime/project.h"
+#include "runtime/view_boards.h"
 
 namespace fovea::runtime::app::board {
 
@@ -32,12 +33,17 @@ struct GroupContent {
     std::unique_ptr<instruments::LodTree> tree;
     std::vector<glm::vec2> level_sizes;  // logical px, coarse to fine
     std::int64_t history_ns = 0;         // the longest history any level draws
+    std::size_t project_group = 0;       // index in Project::groups (and the DOI stage's)
 };
 
 struct BoardContent {
+    std::string view;  // the [[view]]'s name; empty for a project without views
     std::vector<GroupContent> groups;
-    models::scene::Mesh mesh;          // empty without [project] model
-    std::optional<Backdrop> backdrop;  // [project] backdrop
+    models::scene::Mesh mesh;              // empty without a model
+    std::optional<Backdrop> backdrop;      // the view's or [project] backdrop
+    models::scene::CameraSettings camera;  // the opening camera of a 3D board
+    bool planar = false;                   // a 2D board: pan and zoom (runtime::ViewBoard)
+    std::size_t project_groups = 0;        // how many groups the project has in all
 };
 
 // The instrument description of a group: its keys, with the signal registry's unit
@@ -45,8 +51,13 @@ struct BoardContent {
 instruments::GroupSpec group_spec(const models::display::GroupConfig& group,
                                   const models::SignalRegistry& registry);
 
-// Fails with located errors when the 3D model or the backdrop cannot be read or a group names an
-// unknown signal (which Session::create has normally reported already).
+// The board of `view` (one of runtime::view_boards(project)). Fails with located errors
+// when the 3D model or the backdrop cannot be read or a group names an unknown signal
+// (which Session::create has normally reported already).
+models::Expected<BoardContent, models::Diagnostics> build_board_content(
+    const runtime::Project& project, const runtime::ViewBoard& view,
+    const models::SignalRegistry& registry);
+// The board of the project's first view: the whole board of a project without views.
 models::Expected<BoardContent, models::Diagnostics> build_board_content(
     const runtime::Project& project, const models::SignalRegistry& registry);
 

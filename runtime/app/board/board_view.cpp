@@ -23,6 +23,12 @@ std::vector<runtime::doi::GroupInfo> doi_groups(const BoardContent& content) {
     return groups;
 }
 
+std::vector<std::size_t> stage_groups(const BoardContent& content) {
+    std::vector<std::size_t> indices;
+    for (const auto& g : content.groups) indices.push_back(g.project_group);
+    return indices;
+}
+
 glm::vec2 to_vec(QSizeF s) {
     return {static_cast<float>(s.width()), static_cast<float>(s.height())};
 }
@@ -39,10 +45,10 @@ BoardView::BoardView(runtime::SessionView& session, BoardContent content, QWidge
       session_(&session),
       content_(std::move(content)),
       inputs_(content_),
-      screen_doi_(session.project().doi, doi_groups(content_)),
+      screen_doi_(session.project().doi, doi_groups(content_), stage_groups(content_)),
       layout_(session.project().layout),
       blur_settings_(session.project().sdof),
-      planar_(runtime::planar_board(session.project())) {
+      planar_(content_.planar) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
@@ -87,7 +93,7 @@ void BoardView::reset_camera() {
     const float aspect =
         height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 16.0f / 9.0f;
     camera_ = planar_ ? models::scene::plan_camera(bounds, aspect)
-                      : models::scene::opening_camera(session_->project().camera, bounds, aspect);
+                      : models::scene::opening_camera(content_.camera, bounds, aspect);
 }
 
 void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
@@ -112,8 +118,14 @@ runtime::doi::FocusInput BoardView::focus_input(glm::vec2 screen) const {
         focus.pointer_x = static_cast<float>(pointer_->x());
         focus.pointer_y = static_cast<float>(pointer_->y());
     }
-    for (const auto& placed : layout_.frame().instruments)
-        focus.groups.push_back({placed.rect.x, placed.rect.y, placed.rect.w, placed.rect.h, true});
+    // By the stage's group index: a view shows some of the project's groups, the others
+    // are on no screen.
+    focus.groups.resize(std::max(content_.project_groups, content_.groups.size()));
+    const auto& placed = layout_.frame().instruments;
+    for (std::size_t g = 0; g < placed.size() && g < content_.groups.size(); ++g) {
+        const auto& r = placed[g].rect;
+        focus.groups[content_.groups[g].project_group] = {r.x, r.y, r.w, r.h, true};
+    }
     focus.pinned = pinned_signals_;
     return focus;
 }

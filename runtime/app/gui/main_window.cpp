@@ -25,6 +25,7 @@
 #include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/project_editor.h"
 #include "runtime/app/gui/signal_table.h"
+#include "runtime/app/gui/view_tabs.h"
 #include "runtime/project_writer.h"
 
 namespace fovea::runtime::app::gui {
@@ -47,6 +48,7 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+F", "search signals"},
     {"Ctrl+Return", "acknowledge the alarm in the banner (or click Ack)"},
     {"Ctrl+L", "show the alarm list and put the keyboard there"},
+    {"Ctrl+Tab", "views: go to the view of the most important unacknowledged alarm"},
     {"A (alarm list)", "acknowledge the selected alarms"},
     {"Shift+A (alarm list)", "acknowledge every alarm listed"},
     {"S (alarm list)", "shelve the selected alarms: reason and duration in the dock"},
@@ -69,7 +71,11 @@ QString shortcuts_html() {
 }  // namespace
 
 MainWindow::MainWindow(runtime::SessionView& session, board::BoardView* board, QWidget* parent)
-    : QMainWindow(parent), session_(&session), board_(board) {
+    : MainWindow(session, std::vector<board::BoardView*>{board}, parent) {}
+
+MainWindow::MainWindow(runtime::SessionView& session, std::vector<board::BoardView*> boards,
+                       QWidget* parent)
+    : QMainWindow(parent), session_(&session), boards_(std::move(boards)), board_(boards_.at(0)) {
     setObjectName("FoveaMainWindow");
     const auto& project = session_->project();
     setWindowTitle(
@@ -86,7 +92,10 @@ MainWindow::MainWindow(runtime::SessionView& session, board::BoardView* board, Q
     column->setContentsMargins(0, 0, 0, 0);
     column->setSpacing(0);
     column->addWidget(alarm_banner_);
-    column->addWidget(board_, 1);
+    if (boards_.size() > 1)
+        build_view_tabs(centre);
+    else
+        column->addWidget(board_, 1);
     setCentralWidget(centre);
     for (const auto& bus : project.buses)
         if (bus.kind == adapters::can::BusConfig::Kind::Sim && bus.speed > 0)
@@ -95,19 +104,14 @@ MainWindow::MainWindow(runtime::SessionView& session, board::BoardView* board, Q
     signals_dock_ = add_panel(tr("Signals"), signals_, Qt::RightDockWidgetArea);
     alarm_list_ = new AlarmList(*alarm_feed_, this);
     alarms_dock_ = add_panel(tr("Alarms"), alarm_list_, Qt::BottomDockWidgetArea);
-    // Pins go both ways: clicking an instrument pins its signals in the browser, and the
-    // browser's pins raise the interest of every group that shows them.
-    connect(board_, &board::BoardView::pin_requested, this, [this](std::size_t group, bool pin) {
-        for (auto id : board_->content().groups[group].signals)
-            signals_->table().set_pinned(id, pin);
-    });
-    connect(&signals_->table(), &SignalTableModel::pins_changed, this,
-            [this] { board_->set_pinned_signals(signals_->table().pins()); });
-
     editor_ = new ProjectEditor(project, this);
-    connect(board_, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
+    for (auto* board : boards_) connect_board(board);
+    connect(&signals_->table(), &SignalTableModel::pins_changed, this, [this] {
+        for (auto* board : boards_) board->set_pinned_signals(signals_->table().pins());
+    });
+    // An anchor is the project's: every view showing a group anchored to it follows.
     editor_->on_anchor_moved([this](const std::string& name, QVector3D at) {
-        board_->move_anchor(name, {at.x(), at.y(), at.z()});
+        for (auto* board : boards_) board->move_anchor(name, {at.x(), at.y(), at.z()});
     });
 
     auto* shortcuts = new QTextBrowser(this);
@@ -127,8 +131,40 @@ MainWindow::MainWindow(runtime::SessionView& session, board::BoardView* board, Q
 
 MainWindow::~MainWindow() = default;
 
+void MainWindow::connect_board(board::BoardView* board) {
+    // Pins go both ways: clicking an instrument pins its signals in the browser, and the
+    // browser's pins raise the interest of every group that shows them.
+    connect(board, &board::BoardView::pin_requested, this,
+            [this, board](std::size_t group, bool pin) {
+                for (auto id : board->content().groups[group].signals)
+                    signals_->table().set_pinned(id, pin);
+            });
+    connect(board, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
+}
+
+void MainWindow::build_view_tabs(QWidget* centre) {
+    std::vector<QString> names;
+    for (auto* board : boards_) names.push_back(QString::fromStdString(board->content().view));
+    view_tabs_ = new ViewTabs(boards_, names, centre);
+    centre->layout()->addWidget(view_tabs_);
+    static_cast<QVBoxLayout*>(centre->layout())->setStretchFactor(view_tabs_, 1);
+    // Only the board shown ticks and tells the DOI stage where its groups are on screen;
+    // the others keep their camera and layout for when they are shown again.
+    connect(view_tabs_, &QTabWidget::currentChanged, this, [this](int tab) {
+        if (tab >= 0) board_ = boards_[static_cast<std::size_t>(tab)];
+    });
+    auto* jump = new QAction(tr("Go to the view of the most important alarm"), this);
+    jump->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Tab));
+    jump->setShortcutContext(Qt::WindowShortcut);
+    connect(jump, &QAction::triggered, this, [this] { view_tabs_->show_most_important_alarm(); });
+    addAction(jump);
+}
+
 void MainWindow::set_session(runtime::SessionView& session) {
     session_ = &session;
+    // The board shown last, so that its screen state is what the new DOI stage starts from.
+    for (auto* board : boards_)
+        if (board != board_) board->set_session(session);
     board_->set_session(session);
     alarm_feed_->set_session(session);
     signals_->set_model(session.model());
@@ -188,7 +224,9 @@ void MainWindow::build_menus() {
     edit_mode_action_->setEnabled(editor_->editable());
     if (!editor_->editable())
         edit_mode_action_->setToolTip(tr("locked by [project] editable = false"));
-    connect(edit_mode_action_, &QAction::toggled, board_, &board::BoardView::set_edit_mode);
+    connect(edit_mode_action_, &QAction::toggled, this, [this](bool on) {
+        for (auto* board : boards_) board->set_edit_mode(on);
+    });
     auto* undo = editor_->undo_stack().createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
     auto* redo = editor_->undo_stack().createRedoAction(this, tr("&Redo"));
@@ -213,12 +251,15 @@ void MainWindow::build_menus() {
     context_blur_action_->setCheckable(true);
     context_blur_action_->setChecked(board_->context_blur());
     context_blur_action_->setShortcut(Qt::Key_F9);
-    connect(context_blur_action_, &QAction::toggled, board_, &board::BoardView::set_context_blur);
+    connect(context_blur_action_, &QAction::toggled, this, [this](bool on) {
+        for (auto* board : boards_) board->set_context_blur(on);
+    });
     debug_overlay_action_ = view->addAction(tr("Debug overlay"));
     debug_overlay_action_->setShortcut(Qt::Key_F12);
     debug_overlay_action_->setCheckable(true);
-    connect(debug_overlay_action_, &QAction::toggled, this,
-            [this](bool on) { board_->set_debug_overlay(on); });
+    connect(debug_overlay_action_, &QAction::toggled, this, [this](bool on) {
+        for (auto* board : boards_) board->set_debug_overlay(on);
+    });
     auto* search = view->addAction(tr("Search signals"));
     search->setShortcut(QKeySequence::Find);
     connect(search, &QAction::triggered, this, [this] {
@@ -291,6 +332,7 @@ void MainWindow::tick() {
     const std::int64_t data_time = session_->engine_stats().data_time_ns;
     board_->tick(data_time);
     board_->set_latency_ms(display_latency_ms(data_time));
+    if (view_tabs_) view_tabs_->refresh(session_->alarm_snapshot().get(), session_->alarm_rules());
     alarm_feed_->update(data_time);
     alarm_banner_->refresh();
     alarm_list_->refresh();
@@ -378,28 +420,43 @@ void MainWindow::restore_settings() {
     settings.endGroup();
 }
 
+namespace {
+// Each view keeps its own camera: "camera/..." for a project without views.
+QString camera_key(const board::BoardView& board, const char* key) {
+    const std::string& view = board.content().view;
+    return view.empty()
+               ? QStringLiteral("camera/%1").arg(key)
+               : QStringLiteral("views/%1/camera/%2").arg(QString::fromStdString(view), key);
+}
+}  // namespace
+
 void MainWindow::save_camera(QSettings& settings) const {
-    const auto& c = board_->camera();
-    settings.setValue("camera/azimuth", c.azimuth_deg);
-    settings.setValue("camera/elevation", c.elevation_deg);
-    settings.setValue("camera/distance", c.distance);
-    settings.setValue("camera/target", QList<QVariant>{c.target.x, c.target.y, c.target.z});
-    settings.setValue("camera/orthographic",
-                      c.projection == models::scene::Projection::Orthographic);
+    for (auto* board : boards_) {
+        const auto& c = board->camera();
+        settings.setValue(camera_key(*board, "azimuth"), c.azimuth_deg);
+        settings.setValue(camera_key(*board, "elevation"), c.elevation_deg);
+        settings.setValue(camera_key(*board, "distance"), c.distance);
+        settings.setValue(camera_key(*board, "target"),
+                          QList<QVariant>{c.target.x, c.target.y, c.target.z});
+        settings.setValue(camera_key(*board, "orthographic"),
+                          c.projection == models::scene::Projection::Orthographic);
+    }
 }
 
 void MainWindow::restore_camera(const QSettings& settings) {
-    if (!settings.contains("camera/distance")) return;
-    auto& c = board_->camera();
-    c.azimuth_deg = settings.value("camera/azimuth").toFloat();
-    c.elevation_deg = settings.value("camera/elevation").toFloat();
-    c.distance = settings.value("camera/distance").toFloat();
-    const auto target = settings.value("camera/target").toList();
-    if (target.size() == 3)
-        c.target = glm::vec3(target[0].toFloat(), target[1].toFloat(), target[2].toFloat());
-    c.projection = settings.value("camera/orthographic").toBool()
-                       ? models::scene::Projection::Orthographic
-                       : models::scene::Projection::Perspective;
+    for (auto* board : boards_) {
+        if (!settings.contains(camera_key(*board, "distance"))) continue;
+        auto& c = board->camera();
+        c.azimuth_deg = settings.value(camera_key(*board, "azimuth")).toFloat();
+        c.elevation_deg = settings.value(camera_key(*board, "elevation")).toFloat();
+        c.distance = settings.value(camera_key(*board, "distance")).toFloat();
+        const auto target = settings.value(camera_key(*board, "target")).toList();
+        if (target.size() == 3)
+            c.target = glm::vec3(target[0].toFloat(), target[1].toFloat(), target[2].toFloat());
+        c.projection = settings.value(camera_key(*board, "orthographic")).toBool()
+                           ? models::scene::Projection::Orthographic
+                           : models::scene::Projection::Perspective;
+    }
 }
 
 void MainWindow::save_settings() {

@@ -12,6 +12,7 @@
 #include <QString>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <variant>
 #include <vector>
 
@@ -33,6 +34,7 @@ class ProjectEditor;
 class AlarmFeed;
 class AlarmBanner;
 class AlarmList;
+class ViewTabs;
 }  // namespace fovea::runtime::app::gui
 
 namespace fovea::runtime::app::board {
@@ -47,6 +49,10 @@ class MainWindow final : public QMainWindow {
     // `board` is the central widget (owned by the window from here on), made for the
     // same session.
     MainWindow(runtime::SessionView& session, board::BoardView* board, QWidget* parent = nullptr);
+    // One board per view of the project (runtime/view_boards.h), in its order: with more
+    // than one they are tabs (view_tabs.h). The window owns them.
+    MainWindow(runtime::SessionView& session, std::vector<board::BoardView*> boards,
+               QWidget* parent = nullptr);
     ~MainWindow() override;
 
     // Shows `session` from the next tick on: another session of the same project (a
@@ -58,7 +64,10 @@ class MainWindow final : public QMainWindow {
     bool control_room_mode() const { return control_room_; }
     void set_control_room_mode(bool on);
     SignalBrowser& signal_browser() { return *signals_; }
+    // The board shown: the current tab's.
     board::BoardView& board() { return *board_; }
+    std::span<board::BoardView* const> boards() const { return boards_; }
+    ViewTabs* view_tabs() { return view_tabs_; }  // null for a project of one view
     // The alarm banner above the board and the alarm list dock (alarm_banner.h, alarm_list.h).
     AlarmBanner& alarm_banner() { return *alarm_banner_; }
     AlarmList& alarm_list() { return *alarm_list_; }
@@ -107,12 +116,17 @@ class MainWindow final : public QMainWindow {
     // Geometry, docks and camera for this project (on close; restored when first shown).
     void save_settings();
 
+    void connect_board(board::BoardView* board);
+    // Ctrl+Tab and the tabs' alarm marks; only with more than one view.
+    void build_view_tabs(QWidget* centre);
     void save_camera(QSettings& settings) const;
     void restore_camera(const QSettings& settings);
 
     runtime::SessionView* session_;
     runtime::ProjectComments project_comments_;
-    board::BoardView* board_ = nullptr;
+    std::vector<board::BoardView*> boards_;
+    board::BoardView* board_ = nullptr;  // the current one
+    ViewTabs* view_tabs_ = nullptr;
     QTimer* display_timer_ = nullptr;
     SignalBrowser* signals_ = nullptr;
     QDockWidget* signals_dock_ = nullptr;

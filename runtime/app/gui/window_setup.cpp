@@ -15,6 +15,7 @@
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/volume_project.h"
+#include "runtime/view_boards.h"
 
 namespace fovea::runtime::app::gui {
 
@@ -52,8 +53,9 @@ bool add_volume_panel(MainWindow& window) {
 
 // The signal overview: every signal as a sparkline tile, blurred by its DOI (semantic
 // depth of field), with the user's blur calibration from the settings; the board's
-// context blur uses the same calibration (it describes the display, not the panel).
-void add_signal_overview(MainWindow& window, board::BoardView& board) {
+// context blur uses the same calibration (it describes the display, not the panel), on
+// every view's board.
+void add_signal_overview(MainWindow& window) {
     const runtime::SessionView& session = window.session();
     QSettings settings;
     QString problem;
@@ -65,12 +67,13 @@ void add_signal_overview(MainWindow& window, board::BoardView& board) {
     auto* dock =
         new instruments::sdof::OverviewDock(session.model(), session.project().sdof, calibration);
     window.add_panel(QObject::tr("Signal overview"), dock, Qt::RightDockWidgetArea);
-    board.set_blur_calibration(calibration);
-    QObject::connect(dock, &instruments::sdof::OverviewDock::calibrationChanged, &board,
-                     [dock, &board] {
+    for (auto* board : window.boards()) board->set_blur_calibration(calibration);
+    QObject::connect(dock, &instruments::sdof::OverviewDock::calibrationChanged, &window,
+                     [dock, &window] {
                          QSettings store;
                          instruments::sdof::save_calibration(store, dock->calibration());
-                         board.set_blur_calibration(dock->calibration());
+                         for (auto* board : window.boards())
+                             board->set_blur_calibration(dock->calibration());
                      });
     QObject::connect(&window, &MainWindow::session_replaced, dock,
                      [dock, &window] { dock->set_model(window.session().model()); });
@@ -87,15 +90,19 @@ void add_signal_overview(MainWindow& window, board::BoardView& board) {
 }  // namespace
 
 std::unique_ptr<MainWindow> make_main_window(runtime::SessionView& session) {
-    auto content = board::build_board_content(session.project(), session.registry());
-    if (!content) {
-        fmt::print(stderr, "{}", content.error().str());
-        return nullptr;
+    std::vector<board::BoardView*> boards;
+    for (const auto& view : runtime::view_boards(session.project())) {
+        auto content = board::build_board_content(session.project(), view, session.registry());
+        if (!content) {
+            fmt::print(stderr, "{}", content.error().str());
+            for (auto* board : boards) delete board;
+            return nullptr;
+        }
+        boards.push_back(new board::BoardView(session, std::move(*content)));
     }
-    auto* view = new board::BoardView(session, std::move(*content));
-    auto window = std::make_unique<MainWindow>(session, view);
+    auto window = std::make_unique<MainWindow>(session, boards);
     if (!add_volume_panel(*window)) return nullptr;
-    add_signal_overview(*window, *view);
+    add_signal_overview(*window);
     return window;
 }
 
