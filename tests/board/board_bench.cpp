@@ -3,7 +3,9 @@
 // naive repaint-everything baseline), and the latency from a sample's data time to the
 // frame that shows it, against the 60 Hz frame budget. And a board of 500 groups in edit
 // mode (a handle at each of its 500 anchors) against the same board outside it, for the
-// 8 ms target of issue #20 item 10.
+// 8 ms target of issue #20 item 10; and the first frame after switching views (the same
+// 500 groups spread over 5 [[view]] tabs) against that single-view board, for the 16 ms
+// target of issue #20 item 4.
 
 #include <benchmark/benchmark.h>
 
@@ -15,8 +17,10 @@
 
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/gui/palette.h"
+#include "runtime/app/gui/view_tabs.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
+#include "runtime/view_boards.h"
 #include "tests/bench/bench.h"
 
 namespace {
@@ -117,6 +121,55 @@ void BM_BoardFrame500(benchmark::State& state) {
 BENCHMARK(BM_BoardFrame500EditMode)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_BoardFrame500)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The 500 groups over 5 views of 100 each (the [project] model in every view); each
+// iteration switches to the next tab and draws its board's first frame (tick + paint).
+void BM_ViewSwitch500(benchmark::State& state) {
+    application();
+    constexpr int kViews = 5;
+    static const auto project = [] {
+        runtime::Project p = many_groups(
+            runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml").value());
+        for (int v = 0; v < kViews; ++v) {
+            models::scene::View view;
+            view.name = "view" + std::to_string(v);
+            for (std::size_t g = 0; g < p.groups.size(); ++g)
+                if (static_cast<int>(g) % kViews == v) view.groups.push_back(p.groups[g].name);
+            p.views.push_back(view);
+        }
+        return p;
+    }();
+    runtime::SessionOptions options;
+    options.sim_speed = kSpeed;
+    auto session = runtime::Session::create(project, options).value();
+    std::vector<runtime::app::board::BoardView*> boards;
+    std::vector<QString> names;
+    for (const auto& view : runtime::view_boards(session->project())) {
+        boards.push_back(new runtime::app::board::BoardView(
+            *session,
+            runtime::app::board::build_board_content(session->project(), view, session->registry())
+                .value()));
+        boards.back()->resize(kSize);
+        names.push_back(QString::fromStdString(view.name));
+    }
+    runtime::app::gui::ViewTabs tabs(boards, names);
+    for (auto* board : boards) board->resize(kSize);  // the tabs are never shown
+    session->start();
+    QImage image(kSize, QImage::Format_ARGB32_Premultiplied);
+    for (auto* board : boards)  // every view laid out once, as after a first look at each
+        for (int i = 0; i < 30; ++i) board->tick(session->engine().stats().data_time_ns);
+    int tab = 0;
+    for (auto _ : state) {
+        tab = (tab + 1) % kViews;
+        tabs.setCurrentIndex(tab);
+        auto& board = tabs.current_board();
+        board.tick(session->engine().stats().data_time_ns);
+        board.render(&image);
+        benchmark::DoNotOptimize(image.constBits());
+    }
+    session->stop();
+}
+BENCHMARK(BM_ViewSwitch500)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 void run_frames(benchmark::State& state, bool static_cache, bool context_blur = false) {
     LiveDemo demo(static_cache);
     demo.view->set_context_blur(context_blur);
@@ -180,6 +233,9 @@ FOVEA_BENCH_TIME("board frame of 500 groups in edit mode at 1920x1080 (tick + pa
                  "BM_BoardFrame500EditMode/min_time:2.000/real_time",
                  "the same board outside edit mode", "BM_BoardFrame500/min_time:2.000/real_time",
                  "ms", 1e-6);
+FOVEA_BENCH_TIME("first frame after switching views, 500 groups over 5 views (tick + paint)",
+                 "BM_ViewSwitch500/min_time:2.000/real_time", "one view of the 500 groups",
+                 "BM_BoardFrame500/min_time:2.000/real_time", "ms", 1e-6);
 FOVEA_BENCH_TIME("board frame with the context blurred, GUI thread (tick + paint)",
                  "BM_BoardFrameBlurred/min_time:2.000/real_time", "the board sharp",
                  "BM_BoardFrame/min_time:2.000/real_time", "ms", 1e-6);
