@@ -70,6 +70,24 @@ TEST(Views, EachViewIsABoardOfItsGroupsOverItsOwnPicture) {
     EXPECT_EQ(boards[1]->camera().projection, models::scene::Projection::Orthographic);
 }
 
+// A view's board shows some of the stage's groups: it reads each group's DOI from the
+// stage at the group's index in the project (the plant's first group, coolant, is the
+// project's fifth), not at its place on the board.
+TEST(Views, AViewsBoardTakesTheStagesDoiAtItsGroupsProjectIndex) {
+    auto session = simulated_until(views_project(), 90 * kS);
+    const auto boards = boards_for(*session);
+    gui::ViewTabs tabs(boards, {"car", "plant"});
+    for (auto* board : boards) board->render_still(kSize, 1.0, session->engine().data_time());
+    const auto stage = session->doi_snapshot();
+    ASSERT_TRUE(stage);
+    ASSERT_EQ(stage->groups.size(), 7u);
+    EXPECT_GT(stage->groups[4], stage->groups[0] + 0.2f) << "the coolant alarm raised coolant";
+    EXPECT_FLOAT_EQ(boards[1]->group_doi(0), stage->groups[4]);
+    EXPECT_FLOAT_EQ(boards[1]->group_doi(2), stage->groups[6]);
+    EXPECT_FLOAT_EQ(boards[0]->group_doi(0), stage->groups[0]);
+    EXPECT_FLOAT_EQ(boards[0]->group_doi(1), stage->groups[1]);
+}
+
 // At 90 s the car's rear left tyre (TyrePressureLowRL, medium, since ~55 s) and the
 // plant's tank (CoolantHigh, high, since ~84 s) are in alarm, neither acknowledged.
 TEST(Views, TabsAreMarkedByTheirViewsAlarmsAndCtrlTabGoesToTheMostImportant) {
