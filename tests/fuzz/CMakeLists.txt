@@ -82,7 +82,8 @@ fuzz_library(fuzz_project
   runtime/project_alarms.cpp runtime/project_brushes.cpp runtime/project_buses.cpp
   runtime/project_devices.cpp runtime/project_doi.cpp runtime/project_groups.cpp
   runtime/project_loader.cpp runtime/project_record.cpp runtime/project_scene.cpp
-  runtime/project_sdof.cpp runtime/project_signals.cpp runtime/project_volume.cpp
+  runtime/project_sdof.cpp runtime/project_signals.cpp runtime/project_views.cpp
+  runtime/project_volume.cpp
   runtime/project_writer.cpp runtime/project_writer_board.cpp runtime/project_writer_devices.cpp
   runtime/detail/toml_reader.cpp runtime/detail/toml_writer.cpp runtime/duration.cpp
   runtime/atomic_file.cpp
