@@ -5,7 +5,9 @@ target_compile_definitions(board_tests PRIVATE
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 fovea_add_bench(board_bench SOURCES board_bench.cpp LIBS fovea_app)
-target_compile_definitions(board_bench PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET board_bench)  # not with -DFOVEA_BUILD_BENCH=OFF
+  target_compile_definitions(board_bench PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 # `fovea render` end to end (the executable, a log written by `fovea sim`).
 fovea_add_test(render_cli_tests SOURCES render_cli_test.cpp LIBS Qt6::Gui TIMEOUT 300)
