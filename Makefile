@@ -34,7 +34,8 @@ BENCH_DEPS := libopencv-dev libvtk9-dev xvfb python3-can python3-pymodbus
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all build configure deps bench-deps demo test bench fuzz install clean format
+.PHONY: all build configure deps bench-deps demo test bench fuzz soak \
+        install clean format
 
 all: build
 
@@ -85,6 +86,14 @@ FUZZ_SECONDS ?= 600
 fuzz: deps
 	FUZZ_RUNS=$(FUZZ_RUNS) FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run_fuzz.sh full $(BUILD)/fuzz $(BUILD)/fuzz/results.tsv; \
 	  status=$$?; column -t -s '	' $(BUILD)/fuzz/results.tsv; exit $$status
+
+# Long runs against faults and bad input (tests/soak/run_soak.sh), at most 45 minutes;
+# figures in build/soak/results.tsv. SOAK_PARTS picks parts, FOVEA_SOAK_SCALE=0.05 shortens.
+SOAK_PARTS ?=
+soak: deps configure
+	cmake --build $(BUILD) -j $(JOBS) --target fovea fovea_soak_driver
+	tests/soak/run_soak.sh $(BUILD) $(SOAK_PARTS); status=$$?; \
+	  column -t -s '	' $(BUILD)/soak/results.tsv; exit $$status
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -76,6 +76,7 @@ add_subdirectory(app)
 add_subdirectory(board)
 add_subdirectory(authoring)
 add_subdirectory(security)
+add_subdirectory(soak)
 
 # Every parser of untrusted input under libFuzzer (clang, a separate build in the build
 # folder, tests/fuzz): a fixed number of executions per harness with a fixed seed, so the

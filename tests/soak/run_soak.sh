@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# make soak: long runs against faults and bad input, separate from make test; every
+# figure goes to BUILD/soak/results.tsv (columns figure value goal unit pass).
+#   run_soak.sh BUILD [PART...]    PART: kill_save (default: all, in order)
+# FOVEA_SOAK_SCALE (default 1) scales every count and duration: 0.05 for a quick run.
+# Exit status: 0 when every row passes, 1 otherwise.
+set -uo pipefail
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
+build=$(cd "${1:?usage: run_soak.sh BUILD [PART...]}" && pwd)
+shift
+parts=("$@")
+[ ${#parts[@]} -eq 0 ] && parts=(kill_save)
+
+out=$build/soak
+mkdir -p "$out"
+export FOVEA_SOAK_RESULTS=$out/results.tsv
+printf 'figure\tvalue\tgoal\tunit\tpass\n' > "$FOVEA_SOAK_RESULTS"
+start=$(date +%s)
+for part in "${parts[@]}"; do
+    echo "soak: $part (scale ${FOVEA_SOAK_SCALE:-1})" >&2
+    part_start=$(date +%s)
+    case $part in
+        kill_save) "$source_dir/tests/soak/kill_save.sh" "$build/tests/fovea_soak_driver" \
+            "$source_dir" "$out/kill_save" ;;
+        *) echo "run_soak.sh: unknown part '$part' (kill_save)" >&2; exit 2 ;;
+    esac
+    printf '%s_seconds\t%s\t-\ts\t-\n' "$part" "$(($(date +%s) - part_start))" >> "$FOVEA_SOAK_RESULTS"
+done
+printf 'soak_seconds\t%s\t2700\ts\t%s\n' "$(($(date +%s) - start))" \
+    "$( [ $(($(date +%s) - start)) -le 2700 ] && echo yes || echo no)" >> "$FOVEA_SOAK_RESULTS"
+! cut -f5 "$FOVEA_SOAK_RESULTS" | grep -qx no
