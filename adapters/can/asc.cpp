@@ -82,6 +82,9 @@ AscReader::Parsed AscReader::parse_header(std::string_view first, Cursor& c) {
 
 AscReader::Parsed AscReader::parse_classic(Cursor& c, std::string_view channel, CanFrame& f) {
     const std::string_view what = c.token();
+    // Every ASC event names itself after the channel; nothing there is a line cut short
+    // (the end of a log copied while it was written), not an event to skip.
+    if (what.empty()) return fail(c.p, "a channel and no event after it (a line cut short?)");
     if (what == "ErrorFrame") {
         f.flags |= CanFrame::kError;
         return set_bus(channel, f) ? Parsed::Frame
@@ -198,6 +201,7 @@ AscReader::Parsed AscReader::parse_line(std::string_view line, CanFrame& f) {
     f.bus = 0;
     std::memset(f.data.data(), 0, f.data.size());
     const std::string_view second = c.token();
+    if (second.empty()) return fail(c.p, "a timestamp and no event after it (a line cut short?)");
     if (second == "CANFD") return parse_fd(c, f);
     if (all_digits(second)) return parse_classic(c, second, f);
     return Parsed::Skip;  // "Start of measurement", "CAN 1 Status:...", system variables

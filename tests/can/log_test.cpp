@@ -347,6 +347,26 @@ TEST(AscReader, ReadsDecimalBaseAndRelativeTimestamps) {
     EXPECT_EQ(reader->diagnostics().items().at(1).line, 9);
 }
 
+// A log copied while it was written ends in a line cut short: found by soak part b
+// (tests/soak/damaged_replay.sh), where such a line used to be skipped without a word.
+TEST(AscReader, ALineCutAfterItsTimestampOrChannelIsMalformed) {
+    const std::string text =
+        "base hex  timestamps absolute\n"
+        "   0.500000 1  123             Rx   d 1 01\n"
+        "   0.600000 1\n"
+        "   0.700000 1  \n"
+        "   0.800000\n"
+        "   0.900000 1  123             Rx   d 1 02\n";
+    auto reader = read_log_memory(text, LogFormat::Asc, "cut.asc");
+    const auto f = read_all(*reader);
+    EXPECT_EQ(f.size(), 2u);
+    EXPECT_EQ(reader->stats().malformed, 3u);
+    ASSERT_EQ(reader->diagnostics().items().size(), 3u);
+    EXPECT_EQ(reader->diagnostics().items().at(0).str(),
+              "cut.asc:3:14: error: a channel and no event after it (a line cut short?)");
+    EXPECT_EQ(reader->diagnostics().items().at(2).line, 5);
+}
+
 TEST(OpenLog, ReportsAMissingFile) {
     auto r = open_log("/nonexistent/fovea.log");
     ASSERT_FALSE(r);
