@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Soak part b: `fovea replay` of damaged CAN logs (candump, ASC, TRC; damage_log.py makes
+# them: bytes that are not hex where hex belongs, a cut in the middle of a frame, frame
+# lines shuffled). Every run must end without a crash (exit 0 or 1, no signal, no
+# sanitizer report) and count exactly the damage: the frames of the reference less the
+# damaged ones, and one malformed record per damaged one.
+#   damaged_replay.sh FOVEA SOURCE_DIR WORK   (FOVEA_SOAK_SCALE, FOVEA_SOAK_RESULTS: soak_lib.sh)
+set -uo pipefail
+fovea=$1 source_dir=$2 work=$3
+. "$source_dir/tests/soak/soak_lib.sh"
+seeds=$(soak_scaled 20)
+logs=$source_dir/tests/data/can/logs
+rm -rf "$work" && mkdir -p "$work"
+
+# counts LOG: "FRAMES MALFORMED STATUS" from fovea replay's summary line.
+counts() {
+    local out status
+    out=$("$fovea" replay --dbc "$dbc" --log "$1" --headless --speed max 2>&1)
+    status=$?
+    echo "$out" > "$work/last.out"
+    local line
+    line=$(grep -o 'replayed [0-9]* frames.*[0-9]* malformed' <<< "$out" | tail -1)
+    local frames=${line#replayed } malformed
+    frames=${frames%% *}
+    malformed=$(grep -o '[0-9]* malformed' <<< "$line" | cut -d' ' -f1)
+    echo "${frames:--} ${malformed:--} $status"
+}
+
+# damaged_logs.dbc names one message of each log: replay needs something to decode.
+dbc=$source_dir/tests/soak/damaged_logs.dbc
+for entry in candump:canboat__candumpSample3.txt asc:pythoncan__logfile.asc \
+             trc:mdf4converters__multiple_CAN.trc; do
+    format=${entry%%:*} clean=$logs/${entry#*:}
+    for mode in flip truncate shuffle; do
+        runs=0 exact=0 crashes=0 damaged=0 counted=0
+        for ((seed = 1; seed <= seeds; seed++)); do
+            damaged_log=$work/$format.$mode.$seed
+            expect=$(/usr/bin/python3 "$source_dir/tests/soak/damage_log.py" "$format" "$mode" \
+                "$clean" "$damaged_log" "$seed") || { echo "soak: damage_log.py failed" >&2; continue; }
+            reference=$(sed 's/.*reference=\([^ ]*\).*/\1/' <<< "$expect")
+            lost=$(sed 's/.*lost=\([0-9]*\).*/\1/' <<< "$expect")
+            more=$(sed 's/.*malformed=\([0-9]*\).*/\1/' <<< "$expect")
+            read -r ref_frames ref_malformed _ <<< "$(counts "$reference")"
+            read -r frames malformed status <<< "$(counts "$damaged_log")"
+            runs=$((runs + 1))
+            # 0: clean, 1: input errors; anything else (a signal, 2 usage, 3 timeout) is a crash.
+            if [ "$status" -gt 1 ]; then
+                crashes=$((crashes + 1))
+                echo "soak: $damaged_log: exit $status: $(tail -5 "$work/last.out")" >&2
+                continue
+            fi
+            damaged=$((damaged + more))
+            if [ "$malformed" = - ] || [ "$ref_malformed" = - ]; then
+                echo "soak: $damaged_log: no replay summary: $(tail -3 "$work/last.out")" >&2
+                continue
+            fi
+            counted=$((counted + malformed - ref_malformed))
+            if [ "$frames" = "$((ref_frames - lost))" ] && [ "$malformed" = "$((ref_malformed + more))" ]; then
+                exact=$((exact + 1))
+            else
+                echo "soak: $damaged_log: $frames frames, $malformed malformed; expected" \
+                     "$((ref_frames - lost)) and $((ref_malformed + more))" >&2
+            fi
+        done
+        soak_judge_equal "replay_${format}_${mode}_crashes" "$crashes" 0 runs
+        soak_judge_equal "replay_${format}_${mode}_damage_counted" "$counted" "$damaged" records
+        soak_judge_equal "replay_${format}_${mode}_exact" "$exact" "$runs" runs
+    done
+done
