@@ -2,7 +2,8 @@
 # make soak: long runs against faults and bad input, separate from make test; every
 # figure goes to BUILD/soak/results.tsv (columns figure value goal unit pass).
 #   run_soak.sh BUILD [PART...]    PART: kill_save damaged_replay (default: all, in order)
-# FOVEA_SOAK_SCALE (default 1) scales every count and duration: 0.05 for a quick run.
+# FOVEA_SOAK_SCALE (default 1) scales every count and duration: 0.05 for a quick run;
+# FOVEA_SOAK_OUT (default BUILD/soak) is where results.tsv and the parts' files go.
 # Exit status: 0 when every row passes, 1 otherwise.
 set -uo pipefail
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
@@ -11,7 +12,7 @@ shift
 parts=("$@")
 [ ${#parts[@]} -eq 0 ] && parts=(kill_save damaged_replay)
 
-out=$build/soak
+out=${FOVEA_SOAK_OUT:-$build/soak}
 mkdir -p "$out"
 export FOVEA_SOAK_RESULTS=$out/results.tsv
 printf 'figure\tvalue\tgoal\tunit\tpass\n' > "$FOVEA_SOAK_RESULTS"
