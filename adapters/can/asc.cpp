@@ -90,7 +90,15 @@ AscReader::Parsed AscReader::parse_classic(Cursor& c, std::string_view channel, 
         return set_bus(channel, f) ? Parsed::Frame
                                    : fail(channel.data(), "too many channels (at most 256)");
     }
-    if (!parse_id(what, f)) return Parsed::Skip;  // a non-frame event: Statistic:, J1939TP, ...
+    if (!parse_id(what, f)) {
+        // A number where the identifier goes is a frame with an identifier out of range
+        // (or one cut short: "18EB" of "18EBFF00x"), not one of the named events.
+        std::string_view digits = what;
+        if (digits.back() == 'x' || digits.back() == 'X') digits.remove_suffix(1);
+        if (std::uint32_t number = 0; parse_number(digits, number))
+            return fail(what.data(), "the identifier is out of range (11 bits, or 29 bits with x)");
+        return Parsed::Skip;  // a non-frame event: Statistic:, J1939TP, ...
+    }
     if (!set_bus(channel, f)) return fail(channel.data(), "too many channels (at most 256)");
     const std::string_view direction = c.token();
     if (direction != "Rx" && direction != "Tx")

@@ -356,15 +356,20 @@ TEST(AscReader, ALineCutAfterItsTimestampOrChannelIsMalformed) {
         "   0.600000 1\n"
         "   0.700000 1  \n"
         "   0.800000\n"
+        "   0.850000 1  18EB\n"  // "18EBFF00x" cut short: 0x18EB is no 11-bit identifier
+        "   0.860000 1  Statistic: D 0 R 0 XD 0 XR 0 E 0 O 0 B 0.00%\n"
         "   0.900000 1  123             Rx   d 1 02\n";
     auto reader = read_log_memory(text, LogFormat::Asc, "cut.asc");
     const auto f = read_all(*reader);
     EXPECT_EQ(f.size(), 2u);
-    EXPECT_EQ(reader->stats().malformed, 3u);
-    ASSERT_EQ(reader->diagnostics().items().size(), 3u);
+    EXPECT_EQ(reader->stats().malformed, 4u);
+    EXPECT_EQ(reader->stats().skipped, 2u);  // the header and the statistics event
+    ASSERT_EQ(reader->diagnostics().items().size(), 4u);
     EXPECT_EQ(reader->diagnostics().items().at(0).str(),
               "cut.asc:3:14: error: a channel and no event after it (a line cut short?)");
     EXPECT_EQ(reader->diagnostics().items().at(2).line, 5);
+    EXPECT_EQ(reader->diagnostics().items().at(3).str(),
+              "cut.asc:6:16: error: the identifier is out of range (11 bits, or 29 bits with x)");
 }
 
 TEST(OpenLog, ReportsAMissingFile) {
