@@ -34,6 +34,11 @@ function(fovea_target_defaults target)
   get_target_property(kind ${target} TYPE)
   if(FOVEA_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=${FOVEA_SANITIZE} -fno-omit-frame-pointer)
+    if(FOVEA_SANITIZE MATCHES "undefined")
+      # Undefined behaviour stops the test that meets it, as ASan's errors do, instead
+      # of a message that a passing run hides.
+      target_compile_options(${target} PRIVATE -fno-sanitize-recover=undefined)
+    endif()
     if(kind STREQUAL "EXECUTABLE")
       target_link_options(${target} PRIVATE -fsanitize=${FOVEA_SANITIZE})
     else()

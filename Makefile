@@ -34,7 +34,7 @@ BENCH_DEPS := libopencv-dev libvtk9-dev xvfb python3-can python3-pymodbus
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all build configure deps bench-deps demo test bench fuzz soak \
+.PHONY: all build configure deps bench-deps demo test bench fuzz sanitize sanitize-core soak \
         install clean format
 
 all: build
@@ -94,6 +94,25 @@ soak: deps configure
 	cmake --build $(BUILD) -j $(JOBS) --target fovea fovea_soak_driver
 	tests/soak/run_soak.sh $(BUILD) $(SOAK_PARTS); status=$$?; \
 	  column -t -s '	' $(BUILD)/soak/results.tsv; exit $$status
+
+# AddressSanitizer + UndefinedBehaviorSanitizer in their own build folder, at -O2 (at -O1
+# GCC leaves glm::min out of line in the x86-64-v3 ray caster, which its symbol check
+# refuses) with line tables for the reports. `make sanitize` runs the whole suite so;
+# `make sanitize-core` (CI) only the unit tests below the engine (ctest label core).
+SANITIZE_BUILD ?= build-asan
+SANITIZE_ARGS  := -DFOVEA_SANITIZE=address,undefined -DFOVEA_BUILD_BENCH=OFF \
+                  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+
+$(SANITIZE_BUILD)/build.ninja:
+	cmake -S . -B $(SANITIZE_BUILD) -G Ninja $(SANITIZE_ARGS) $(CMAKE_ARGS)
+
+sanitize: deps $(SANITIZE_BUILD)/build.ninja
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ctest -LE bench --output-on-failure -j $(JOBS) --timeout 1800
+
+sanitize-core: deps $(SANITIZE_BUILD)/build.ninja
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target core_tests
+	cd $(SANITIZE_BUILD) && ctest -L core --output-on-failure -j $(JOBS) --timeout 900
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

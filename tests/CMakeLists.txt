@@ -2,9 +2,33 @@
 # (ctest -LE bench); `make bench` runs the ones labelled bench.
 find_package(GTest REQUIRED)
 
+# The unit tests of the libraries below the engine (label "core", target core_tests):
+# the model and its rings, layouts and the scene, the CAN parsers (DBC, candump, ASC,
+# TRC, BLF, MDF4), decoding, the log index and recorder, sample logs, the sources' status.
+# CI (.ci/run) builds and runs these under AddressSanitizer + UndefinedBehaviorSanitizer
+# in build-asan; `make sanitize` runs the whole suite so. Everything on fovea::engine
+# (alarms, DOI, the project loader) and on Qt is left to `make sanitize`: with UBSan
+# every translation unit compiles several times slower, and the engine's 55 alone would
+# take CI past its budget on a fresh machine.
+set(FOVEA_CORE_TESTS models_tests layouts_tests can_tests sample_log_tests sim_tests
+  pacer_tests source_status_tests)
+add_custom_target(core_tests)
+
+# Sanitizer reports stop the test with a stack trace; leaks count as errors.
+set(FOVEA_SANITIZER_ENV "")
+if(FOVEA_SANITIZE MATCHES "address|undefined")
+  string(CONCAT FOVEA_SANITIZER_ENV
+    ";ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
+    ";UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
 # fovea_add_test(NAME SOURCES a.cpp ... LIBS fovea::x ... [LABELS l ...] [TIMEOUT s])
 function(fovea_add_test name)
   cmake_parse_arguments(arg "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(name IN_LIST FOVEA_CORE_TESTS)
+    list(APPEND arg_LABELS core)
+    add_dependencies(core_tests ${name})
+  endif()
   add_executable(${name} ${arg_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/, project headers
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gtest_main)
@@ -12,7 +36,7 @@ function(fovea_add_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "FOVEA_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;QT_QPA_PLATFORM=offscreen;FOVEA_CHECK_WRITER=1"
+    ENVIRONMENT "FOVEA_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;QT_QPA_PLATFORM=offscreen;FOVEA_CHECK_WRITER=1${FOVEA_SANITIZER_ENV}"
     TIMEOUT ${arg_TIMEOUT}$<$<NOT:$<BOOL:${arg_TIMEOUT}>>:300>)
   if(arg_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${arg_LABELS}")
