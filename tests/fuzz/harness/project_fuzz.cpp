@@ -46,7 +46,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (d.file != file.string() && d.file.find(".dbc") == std::string::npos &&
             d.file.find(".obj") == std::string::npos)
             std::abort();
-        if (d.message.find("the project writer") != std::string::npos) std::abort();
+        // The writer check's own messages (project_loader.cpp) start so; a name in the
+        // file may hold the same words, which a message then quotes further on.
+        if (d.message.starts_with("the project writer wrote TOML") ||
+            d.message.starts_with("the project writer does not give"))
+            std::abort();
     }
     return 0;
 }
