@@ -82,12 +82,23 @@ AscReader::Parsed AscReader::parse_header(std::string_view first, Cursor& c) {
 
 AscReader::Parsed AscReader::parse_classic(Cursor& c, std::string_view channel, CanFrame& f) {
     const std::string_view what = c.token();
+    // Every ASC event names itself after the channel; nothing there is a line cut short
+    // (the end of a log copied while it was written), not an event to skip.
+    if (what.empty()) return fail(c.p, "a channel and no event after it (a line cut short?)");
     if (what == "ErrorFrame") {
         f.flags |= CanFrame::kError;
         return set_bus(channel, f) ? Parsed::Frame
                                    : fail(channel.data(), "too many channels (at most 256)");
     }
-    if (!parse_id(what, f)) return Parsed::Skip;  // a non-frame event: Statistic:, J1939TP, ...
+    if (!parse_id(what, f)) {
+        // A number where the identifier goes is a frame with an identifier out of range
+        // (or one cut short: "18EB" of "18EBFF00x"), not one of the named events.
+        std::string_view digits = what;
+        if (digits.back() == 'x' || digits.back() == 'X') digits.remove_suffix(1);
+        if (std::uint32_t number = 0; parse_number(digits, number))
+            return fail(what.data(), "the identifier is out of range (11 bits, or 29 bits with x)");
+        return Parsed::Skip;  // a non-frame event: Statistic:, J1939TP, ...
+    }
     if (!set_bus(channel, f)) return fail(channel.data(), "too many channels (at most 256)");
     const std::string_view direction = c.token();
     if (direction != "Rx" && direction != "Tx")
@@ -198,6 +209,7 @@ AscReader::Parsed AscReader::parse_line(std::string_view line, CanFrame& f) {
     f.bus = 0;
     std::memset(f.data.data(), 0, f.data.size());
     const std::string_view second = c.token();
+    if (second.empty()) return fail(c.p, "a timestamp and no event after it (a line cut short?)");
     if (second == "CANFD") return parse_fd(c, f);
     if (all_digits(second)) return parse_classic(c, second, f);
     return Parsed::Skip;  // "Start of measurement", "CAN 1 Status:...", system variables
