@@ -95,24 +95,30 @@ soak: deps configure
 	tests/soak/run_soak.sh $(BUILD) $(SOAK_PARTS); status=$$?; \
 	  column -t -s '	' $(BUILD)/soak/results.tsv; exit $$status
 
-# AddressSanitizer + UndefinedBehaviorSanitizer in their own build folder, at -O2 (at -O1
-# GCC leaves glm::min out of line in the x86-64-v3 ray caster, which its symbol check
-# refuses) with line tables for the reports. `make sanitize` runs the whole suite so;
-# `make sanitize-core` (CI) only the unit tests below the engine (ctest label core).
-SANITIZE_BUILD ?= build-asan
-SANITIZE_ARGS  := -DFOVEA_SANITIZE=address,undefined -DFOVEA_BUILD_BENCH=OFF \
-                  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+# AddressSanitizer + UndefinedBehaviorSanitizer in their own build folders, with line
+# tables for the reports. `make sanitize` runs the whole suite so, at -O2 (at -O1 GCC
+# leaves glm::min out of line in the x86-64-v3 ray caster, which its symbol check
+# refuses); `make sanitize-core` (CI) only the unit tests below the engine (ctest label
+# core), which build no ray caster, at -O1: a third less compile time, which CI's cold
+# build needs.
+SANITIZE_BUILD      ?= build-asan
+SANITIZE_CORE_BUILD ?= build-asan-core
+SANITIZE_ARGS = -DFOVEA_SANITIZE=address,undefined -DFOVEA_BUILD_BENCH=OFF \
+                -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O$(1) -g1 -DNDEBUG"
 
 $(SANITIZE_BUILD)/build.ninja:
-	cmake -S . -B $(SANITIZE_BUILD) -G Ninja $(SANITIZE_ARGS) $(CMAKE_ARGS)
+	cmake -S . -B $(SANITIZE_BUILD) -G Ninja $(call SANITIZE_ARGS,2) $(CMAKE_ARGS)
+
+$(SANITIZE_CORE_BUILD)/build.ninja:
+	cmake -S . -B $(SANITIZE_CORE_BUILD) -G Ninja $(call SANITIZE_ARGS,1) $(CMAKE_ARGS)
 
 sanitize: deps $(SANITIZE_BUILD)/build.ninja
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ctest -LE bench --output-on-failure -j $(JOBS) --timeout 1800
 
-sanitize-core: deps $(SANITIZE_BUILD)/build.ninja
-	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target core_tests
-	cd $(SANITIZE_BUILD) && ctest -L core --output-on-failure -j $(JOBS) --timeout 900
+sanitize-core: deps $(SANITIZE_CORE_BUILD)/build.ninja
+	cmake --build $(SANITIZE_CORE_BUILD) -j $(JOBS) --target core_tests
+	cd $(SANITIZE_CORE_BUILD) && ctest -L core --output-on-failure -j $(JOBS) --timeout 900
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

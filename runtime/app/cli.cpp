@@ -181,10 +181,10 @@ int run_command_line(int argc, char** argv) {
     fovea.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     fovea.set_version_flag("--version", "fovea " FOVEA_VERSION);
     const std::vector<Command> commands = {
-        declare_open(fovea, argv),   declare_new(fovea),          declare_check(fovea),
-        declare_run(fovea),          declare_decode(fovea),       declare_convert(fovea),
-        declare_index(fovea),        declare_sim(fovea),          declare_volume(fovea),
-        declare_render(fovea, argv), declare_replay(fovea, argv), declare_edge(fovea),
+        declare_open(fovea, argv),    declare_new(fovea),          declare_check(fovea),
+        declare_run(fovea),           declare_decode(fovea),       declare_convert(fovea),
+        declare_index(fovea),         declare_sim(fovea),          declare_volume(fovea),
+        declare_render(fovea, argv),  declare_replay(fovea, argv), declare_edge(fovea),
         declare_explore(fovea, argv),
     };
     CLI::App* help = fovea.add_subcommand("help", "this text")->group("");
