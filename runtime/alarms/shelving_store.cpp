@@ -1,13 +1,12 @@
 #include "runtime/alarms/shelving_store.h"
 
-#include <cerrno>
 #include <charconv>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
+
+#include "runtime/atomic_file.h"
 
 namespace fovea::runtime::alarms {
 
@@ -129,17 +128,9 @@ std::string save_shelving(const std::filesystem::path& file,
     for (const auto& r : records)
         text += fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\n", r.alarm, to_string(r.kind), r.until_ns,
                             r.active ? 1 : 0, r.shelved_at_ns, escape(r.user), escape(r.reason));
-    std::filesystem::path temporary = file;
-    temporary += ".tmp";
-    std::FILE* out = std::fopen(temporary.c_str(), "wb");
-    if (!out) return fmt::format("cannot write '{}': {}", temporary.string(), std::strerror(errno));
-    const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size();
-    const bool closed = std::fclose(out) == 0;
-    if (!written || !closed)
-        return fmt::format("writing '{}' failed: {}", temporary.string(), std::strerror(errno));
-    std::error_code ec;
-    std::filesystem::rename(temporary, file, ec);
-    if (ec) return fmt::format("cannot replace '{}': {}", file.string(), ec.message());
+    // Flushed to disk before and after the rename (atomic_file.h): a power cut after a
+    // shelving leaves the old list or the new one, never an empty file.
+    if (auto written = write_file_atomically(file, text); !written) return written.error().str();
     return {};
 }
 

@@ -25,7 +25,8 @@ fovea_add_tsan_test(alarms_tsan_tests
   SOURCES threads_test.cpp ${_alarm_sources}
     ${PROJECT_SOURCE_DIR}/runtime/doi/doi_engine.cpp ${PROJECT_SOURCE_DIR}/runtime/doi/doi_stage.cpp
     ${PROJECT_SOURCE_DIR}/runtime/doi/focus_interest.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/duration.cpp ${PROJECT_SOURCE_DIR}/adapters/replay/sample_log_format.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/duration.cpp ${PROJECT_SOURCE_DIR}/runtime/atomic_file.cpp
+    ${PROJECT_SOURCE_DIR}/adapters/replay/sample_log_format.cpp
     ${PROJECT_SOURCE_DIR}/models/quality.cpp ${PROJECT_SOURCE_DIR}/models/diagnostic.cpp
     ${PROJECT_SOURCE_DIR}/models/signal_registry.cpp ${PROJECT_SOURCE_DIR}/layouts/focus.cpp
   LIBS fmt::fmt glm::glm)

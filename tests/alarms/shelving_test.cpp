@@ -52,7 +52,7 @@ TEST_F(ShelvingFile, RoundTripsEveryFieldIncludingAwkwardReasons) {
     EXPECT_EQ((*loaded)[0].until_ns, 5'000'000'000);
     EXPECT_EQ((*loaded)[1].kind, ShelveKind::OneShot);
     EXPECT_TRUE((*loaded)[1].active);
-    EXPECT_FALSE(fs::exists(dir / "shelved.tsv.tmp"))
+    EXPECT_FALSE(fs::exists(dir / "shelved.tsv.saving"))
         << "the temporary file was renamed into place";
 }
 

@@ -57,4 +57,4 @@ check_shelving() {
     [ -e "$shelving" ] || { echo none; return 0; }
     "$driver" check-shelving "$shelving"
 }
-kill_loop shelving_update "$shelving" prepare_shelving check_shelving save-shelving "$shelving.tmp"
+kill_loop shelving_update "$shelving" prepare_shelving check_shelving save-shelving "$shelving.saving"
