@@ -86,7 +86,19 @@ TEST_F(BrokerTest, ThreeEdgesThroughOneBrokerEqualDirectReplaysPerNode) {
     Process alarms_seen({"mosquitto_sub", "-h", "127.0.0.1", "-p", std::to_string(broker.port()),
                          "-q", "1", "-v", "-t", "fovea/alarms/fleet/#"},
                         d / "alarm_topic.txt");
-    std::this_thread::sleep_for(300ms);  // mosquitto_sub subscribed
+    // Subscribed once a message published now reaches it (a fixed wait lost the edges' first
+    // row, stamped at the replay's first frame, on a loaded machine).
+    bool subscribed = false;
+    for (int attempt = 0; attempt < 100 && !subscribed; ++attempt) {
+        Process probe({"mosquitto_pub", "-h", "127.0.0.1", "-p", std::to_string(broker.port()),
+                       "-q", "1", "-t", "fovea/alarms/fleet/probe", "-m", "subscribed"},
+                      d / "probe.out");
+        probe.wait_for(10s);
+        std::this_thread::sleep_for(100ms);
+        subscribed = slurp(d / "alarm_topic.txt").find("fovea/alarms/fleet/probe subscribed") !=
+                     std::string::npos;
+    }
+    ASSERT_TRUE(subscribed) << slurp(d / "alarm_topic.txt");
     std::vector<std::unique_ptr<Process>> edges;
     for (std::size_t i = 0; i < nodes.size(); ++i)
         edges.push_back(std::make_unique<Process>(
