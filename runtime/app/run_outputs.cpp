@@ -17,8 +17,9 @@ void declare_output_options(CLI::App& command, OutputOptions& o, const OutputHel
                     "(time,signal,rule,from,to,value,quality,priority,event,note)")
         ->type_name("out.csv");
     if (!help.expect_alarms.empty()) {
-        command.add_option("--expect-alarms", o.expect_alarms, std::string(help.expect_alarms))
-            ->type_name("expected.csv");
+        CLI::Option* expect =
+            command.add_option("--expect-alarms", o.expect_alarms, std::string(help.expect_alarms))
+                ->type_name("expected.csv");
         command
             .add_option("--tolerance", o.tolerance_ns,
                         "with --expect-alarms: rows match when all but their times and values "
@@ -26,7 +27,8 @@ void declare_output_options(CLI::App& command, OutputOptions& o, const OutputHel
                         "at most this (a log played onto a bus, whose kernel stamps frames "
                         "anew)")
             ->type_name("DURATION")
-            ->transform(duration_ns("50ms, 1s", false));
+            ->transform(duration_ns("50ms, 1s", false))
+            ->needs(expect);  // a usage error (exit 2) without it
     }
     if (help.report)
         command
@@ -40,12 +42,7 @@ void declare_output_options(CLI::App& command, OutputOptions& o, const OutputHel
 
 models::Expected<std::optional<ExpectedJournal>, models::Diagnostic> read_expected(
     const OutputOptions& o) {
-    if (o.expect_alarms.empty()) {
-        if (o.tolerance_ns > 0)
-            return models::unexpected(models::Diagnostic{
-                .message = "--tolerance says how closely --expect-alarms must match: give both"});
-        return std::optional<ExpectedJournal>();
-    }
+    if (o.expect_alarms.empty()) return std::optional<ExpectedJournal>();
     auto read = ExpectedJournal::read(o.expect_alarms, o.tolerance_ns);
     if (!read) return models::unexpected(std::move(read).error());
     return std::optional<ExpectedJournal>(std::move(*read));

@@ -105,9 +105,8 @@ TEST_F(AlarmCli, ToleranceMatchesShiftedTimesWithinItAndNamesARowBeyond) {
     const auto exact = fovea(run + shifted(0.0));
     EXPECT_EQ(exact.exit_code, 3) << exact.output;  // without --tolerance times must be equal
     const auto alone = fovea("run --headless " + kDemo + " --for 1s --tolerance 50ms");
-    EXPECT_EQ(alone.exit_code, 1) << alone.output;
-    EXPECT_NE(alone.output.find("--tolerance says how closely --expect-alarms must match"),
-              std::string::npos)
+    EXPECT_EQ(alone.exit_code, 2) << alone.output;  // a usage error
+    EXPECT_NE(alone.output.find("--tolerance requires --expect-alarms"), std::string::npos)
         << alone.output;
 }
 
