@@ -28,10 +28,6 @@ PlotMargins scaled(PlotMargins m, double dpr) {
     return {s(m.left), s(m.right), s(m.top), s(m.bottom)};
 }
 
-std::string number(double v) {
-    return fmt::format("{:.4g}", v);
-}
-
 }  // namespace
 
 ExploreView::ExploreView(QWidget* parent) : QWidget(parent), idle_(new QTimer(this)) {
@@ -234,7 +230,7 @@ void ExploreView::paint_overlays(QPainter& p, const PlotGeometry& g,
         for (std::size_t a = 0; a < axes_.size(); ++a) {
             const double v = table_->column(axes_[a].column)[*hovered_];
             line << QPointF(g.axis_x[a], g.y_of(std::clamp(maps[a].height(v), 0.0, 1.0)));
-            text += fmt::format("\n{} = {} {}", table_->name(axes_[a].column), number(v),
+            text += fmt::format("\n{} = {} {}", table_->name(axes_[a].column), value_text(v),
                                 table_->unit(axes_[a].column));
         }
         p.setPen(QPen(QColor(255, 255, 255), 1.0, Qt::DashLine));

@@ -10,20 +10,16 @@
 
 #include "instruments/explore/hit_test.h"
 #include "instruments/explore/panel/explore_view.h"
+#include "instruments/explore/panel/plot_labels.h"
 
 namespace fovea::instruments::explore {
 
 namespace {
 
-constexpr double kDragPx = 4;           // a press that moves less is a click
 constexpr double kHoverPx = 4;          // detail for a line this close to the pointer
 constexpr double kSmoothFalloff = 0.5;  // Alt: a smooth brush, falling off over half its range
 constexpr double kWheelZoom = 1.25;     // per wheel step
 constexpr double kWheelPan = 0.05;      // axis heights per Shift+wheel step
-
-std::string number(double v) {
-    return fmt::format("{:.4g}", v);
-}
 
 }  // namespace
 
@@ -40,7 +36,7 @@ void ExploreView::mouseMoveEvent(QMouseEvent* event) {
         return;
     }
     drag_->to = event->position();
-    drag_->moved = drag_->moved || QLineF(drag_->from, drag_->to).length() >= kDragPx;
+    drag_->moved = drag_->moved || QLineF(drag_->from, drag_->to).length() >= kClickPx;
     if (!drag_->moved) return;
     if (drag_->hit.part != PlotHit::Part::AxisName) {
         // Live brushing: the focus follows the draft (2 ms per 10^6 items).
@@ -152,9 +148,9 @@ NamedBrush ExploreView::combined(BrushNode drawn, std::string name,
 
 std::string ExploreView::drawn_name(const BrushNode& n) {
     if (n.kind == BrushNode::Kind::Angle)
-        return fmt::format("{}/{} {}..{} deg", n.signal_names[0], n.signal_names[1], number(n.lo),
-                           number(n.hi));
-    return fmt::format("{} {}..{}", n.signal_names[0], number(n.lo), number(n.hi));
+        return fmt::format("{}/{} {}..{} deg", n.signal_names[0], n.signal_names[1],
+                           value_text(n.lo), value_text(n.hi));
+    return fmt::format("{} {}..{}", n.signal_names[0], value_text(n.lo), value_text(n.hi));
 }
 
 void ExploreView::add_drawn_brush(BrushNode drawn, std::string name,

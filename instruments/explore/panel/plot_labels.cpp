@@ -18,12 +18,12 @@ QColor qcolor(Rgb c) {
 // alike without looking like an alarm (ISA-101 keeps colour for abnormal states).
 const QColor kCursor(255, 255, 255);
 
+}  // namespace
+
 std::string value_text(double v) {
     if (!std::isfinite(v)) return "-";
     return fmt::format("{:.4g}", v);
 }
-
-}  // namespace
 
 QImage to_qimage(const Image& image) {
     return QImage(image.rgba.data(), image.width, image.height, image.width * 4,

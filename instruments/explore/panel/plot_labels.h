@@ -25,6 +25,13 @@ struct PlotLabels {
     std::string caption;                      // e.g. the cursor's time, bottom right
 };
 
+// A press that moves less than this many pixels is a click, not a drag (the plot's axes and
+// brushes, the scatterplot's rectangle).
+inline constexpr double kClickPx = 4;
+
+// An axis value or brush bound as the panel shows it: 4 significant digits, "-" for NaN.
+std::string value_text(double v);
+
 // A deep copy of a rasterised plot.
 QImage to_qimage(const Image& image);
 

@@ -11,16 +11,6 @@
 
 namespace fovea::instruments::explore {
 
-namespace {
-
-constexpr double kDragPx = 4;  // a smaller rectangle is a click
-
-std::string number(double v) {
-    return std::isfinite(v) ? fmt::format("{:.4g}", v) : "-";
-}
-
-}  // namespace
-
 ScatterView::ScatterView(QWidget* parent) : QWidget(parent) {
     setMinimumSize(200, 200);
 }
@@ -99,11 +89,12 @@ void ScatterView::paintEvent(QPaintEvent*) {
     const ValueRange& ry = table_->range(y_);
     p.drawText(QRectF(f.left, f.top + f.height + 2, f.width, 14), Qt::AlignCenter, label(x_));
     p.drawText(QRectF(f.left, f.top + f.height + 2, f.width, 14), Qt::AlignLeft,
-               QString::fromStdString(number(rx.min)));
+               QString::fromStdString(value_text(rx.min)));
     p.drawText(QRectF(f.left, f.top + f.height + 2, f.width, 14), Qt::AlignRight,
-               QString::fromStdString(number(rx.max)));
-    p.drawText(QRectF(f.left, f.top - 16, f.width, 14), Qt::AlignLeft,
-               label(y_) + QString::fromStdString(" " + number(ry.min) + " .. " + number(ry.max)));
+               QString::fromStdString(value_text(rx.max)));
+    p.drawText(
+        QRectF(f.left, f.top - 16, f.width, 14), Qt::AlignLeft,
+        label(y_) + QString::fromStdString(" " + value_text(ry.min) + " .. " + value_text(ry.max)));
     if (press_ && pointer_) {
         p.setPen(QPen(QColor(168, 224, 255), 1.5, Qt::DashLine));
         p.drawRect(QRectF(*press_, *pointer_).normalized());
@@ -126,7 +117,7 @@ void ScatterView::mouseReleaseEvent(QMouseEvent* event) {
     press_.reset();
     pointer_.reset();
     update();
-    if (QLineF(a, b).length() < kDragPx || !table_) return;
+    if (QLineF(a, b).length() < kClickPx || !table_) return;
     const ScatterFrame f = frame();
     const double x0 = f.x_value(a.x()), x1 = f.x_value(b.x());
     const double y0 = f.y_value(a.y()), y1 = f.y_value(b.y());
@@ -141,10 +132,10 @@ void ScatterView::mouseReleaseEvent(QMouseEvent* event) {
         return n;
     };
     BrushNode x = range(table_->name(x_), x0, x1), y = range(table_->name(y_), y0, y1);
-    const std::string name =
-        composite_name(BrushNode::Kind::And,
-                       {fmt::format("{} {}..{}", x.signal_names[0], number(x.lo), number(x.hi)),
-                        fmt::format("{} {}..{}", y.signal_names[0], number(y.lo), number(y.hi))});
+    const std::string name = composite_name(
+        BrushNode::Kind::And,
+        {fmt::format("{} {}..{}", x.signal_names[0], value_text(x.lo), value_text(x.hi)),
+         fmt::format("{} {}..{}", y.signal_names[0], value_text(y.lo), value_text(y.hi))});
     BrushNode both;
     both.kind = BrushNode::Kind::And;
     both.operands = {std::move(x), std::move(y)};
