@@ -25,6 +25,9 @@ struct SignalInfo {
     std::string source;                   // bus or device that produces it
     std::int64_t expected_period_ns = 0;  // cycle time; 0 = event driven, never stale
     std::string description;
+    // What it arrives in: the CAN message, the Modbus device and poll, the Sparkplug node
+    // (empty when nothing groups it). The signal overview lists signals by it.
+    std::string group;
 };
 
 class SignalRegistry {

@@ -34,7 +34,8 @@ bool add_health_signals(const adapters::can::BusConfig& bus, models::SignalRegis
                                 .min = e.min,
                                 .max = e.max,
                                 .source = bus.name,
-                                .description = e.description});
+                                .description = e.description,
+                                .group = bus.name});
         if (!id) {
             diagnostics.error(bus.where,
                               fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));

@@ -24,7 +24,8 @@ void register_signals(const modbus::DeviceEntry& dev, modbus::ExpandedDevice& ma
                                     .unit = origin.unit,
                                     .source = dev.device.name,
                                     .expected_period_ns = group.period_ns,
-                                    .description = origin.description};
+                                    .description = origin.description,
+                                    .group = dev.device.name + "." + group.name};
             if (p.type == modbus::DataType::Bool || p.type == modbus::DataType::Bit)
                 info.min = 0, info.max = 1;
             auto id = registry.add(std::move(info));

@@ -23,6 +23,7 @@ models::Expected<std::vector<models::SignalId>> register_bus_signals(
         info.source = std::string(bus);
         info.expected_period_ns = m.cycle_time_ns;
         info.description = s.comment;
+        info.group = m.name;
         auto id = registry.add(std::move(info));
         if (!id) return models::unexpected(id.error());
         ids.push_back(*id);

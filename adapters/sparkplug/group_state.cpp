@@ -62,7 +62,8 @@ void GroupState::register_signals(models::SignalRegistry& registry,
                                     .unit = m.unit.value_or(""),
                                     .source = config_.name,
                                     .expected_period_ns = m.period_ns.value_or(0),
-                                    .description = m.description.value_or("")};
+                                    .description = m.description.value_or(""),
+                                    .group = name};
             if (m.low) info.min = *m.low;
             if (m.high) info.max = *m.high;
             if (m.datatype == DataType::Boolean) info.min = 0, info.max = 1;

@@ -28,6 +28,7 @@ add_library(fovea_sdof_panel STATIC
   overview_dock.cpp
   overview_panel.cpp
   signal_overview.cpp
+  detail/lens_layout.cpp
   detail/tile_painter.cpp
 )
 add_library(fovea::sdof_panel ALIAS fovea_sdof_panel)

@@ -20,6 +20,7 @@
 
 #include "instruments/sdof/blur_function.h"
 #include "instruments/sdof/compositor.h"
+#include "instruments/sdof/detail/lens_layout.h"
 #include "models/quality.h"
 #include "models/sample.h"
 
@@ -28,6 +29,8 @@ namespace fovea::instruments::sdof {
 struct SignalTile {
     std::string_view name;
     std::string_view unit;
+    std::string_view group;  // message, device poll or node (SignalInfo::group); empty:
+                             // the name before its last '.'
     double min = -std::numeric_limits<double>::infinity();  // declared range; when not
     double max = std::numeric_limits<double>::infinity();   // finite, the data's range
     std::span<const models::Sample> history;                // oldest first (Ring::read_window)
@@ -46,6 +49,9 @@ struct OverviewOptions {
     // in focus first, then those that have waited longest; the rest keep their last
     // picture until a later render. A still picture leaves it at 0.
     std::size_t repaint_budget = 0;
+    // With more signals than fit a legible grid, tiles of at least this relevance are the
+    // focus the lens layout draws large (the blur function's t, so focus is what is sharp).
+    float focus_threshold = models::display::BlurParameters{}.threshold;
 };
 
 class OverviewRenderer {
@@ -62,7 +68,8 @@ class OverviewRenderer {
     QImage render(std::span<const SignalTile> tiles, const BlurFunction& blur,
                   const Calibration& calibration, const OverviewOptions& options);
 
-    // Geometry of the last render: the tile under a point (-1: none) and tile rects.
+    // Geometry of the last render: the tile under a point (-1: none) and tile rects (an
+    // empty rect for a signal left out: in a collapsed group, or beyond what fits).
     int tile_at(QPoint p) const;
     const std::vector<QRect>& tile_rects() const { return rects_; }
     const CompositeStats& last_stats() const { return stats_; }
@@ -75,13 +82,19 @@ class OverviewRenderer {
     bool reused_frame() const { return reused_; }
 
   private:
-    void layout(std::size_t count, const OverviewOptions& options);
+    // Tiles on a grid while its cells stay legible, else detail::lens_layout (grouped by
+    // message, focus tiles large, context rows compressed around them).
+    void layout(std::span<const SignalTile> tiles, const OverviewOptions& options);
+    void grid_layout(std::size_t count, const OverviewOptions& options);
+    void paint_labels(QImage& frame) const;
 
     // What a tile's picture depends on; a tile whose key is unchanged is not painted
     // again (an animation of blur alone costs only the compositing).
     struct TileKey {
         const void* name = nullptr;
         const void* unit = nullptr;
+        const void* label =
+            nullptr;  // the shown name (grid: the whole name; lens: after its group)
         double min = 0.0, max = 0.0;
         std::size_t samples = 0;
         std::int64_t first_ns = 0, last_ns = 0;
@@ -94,12 +107,15 @@ class OverviewRenderer {
     static TileKey key_of(const SignalTile& tile, const OverviewOptions& options, bool relevant);
 
     Compositor compositor_;
-    int painters_;  // threads that paint tiles, each into its own image
-    std::vector<QRect> rects_;
-    std::vector<QImage> tile_images_;        // reused between frames of the same layout
-    std::vector<TileKey> tile_keys_;         // what each tile image shows
-    std::vector<TileKey> wanted_keys_;       // what this render asks for
-    std::vector<std::uint64_t> painted_at_;  // render count when each tile was painted
+    int painters_;              // threads that paint tiles, each into its own image
+    std::vector<QRect> rects_;  // empty for a signal the lens layout leaves out
+    std::vector<std::string_view> tile_labels_;  // the name as the tile shows it
+    std::vector<std::string_view> group_names_;  // of the lens layout, by group
+    std::vector<detail::LensLabel> labels_;      // the lens layout's headers and counts
+    std::vector<QImage> tile_images_;            // reused between frames of the same layout
+    std::vector<TileKey> tile_keys_;             // what each tile image shows
+    std::vector<TileKey> wanted_keys_;           // what this render asks for
+    std::vector<std::uint64_t> painted_at_;      // render count when each tile was painted
     std::uint64_t renders_ = 0;
     std::vector<float> blur_;
     std::vector<float> composited_blur_;  // of the last composite (to skip an unchanged frame)

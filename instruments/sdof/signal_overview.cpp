@@ -92,6 +92,7 @@ void SignalOverview::make_tiles(std::span<const float> doi) {
         const Window& w = windows_[id];
         tiles_[id] = {.name = info.name,
                       .unit = info.unit,
+                      .group = info.group,
                       .min = info.min,
                       .max = info.max,
                       .history = std::span(w.samples).subspan(w.begin),
@@ -104,7 +105,8 @@ OverviewOptions SignalOverview::options(std::int64_t data_now_ns, QSize size) co
     return {.width = size.width(),
             .height = size.height(),
             .now_ns = data_now_ns,
-            .window_ns = std::max<std::int64_t>(1, settings_.window_ns)};
+            .window_ns = std::max<std::int64_t>(1, settings_.window_ns),
+            .focus_threshold = settings_.blur.threshold};
 }
 
 QImage SignalOverview::update(std::span<const float> doi, std::int64_t data_now_ns,

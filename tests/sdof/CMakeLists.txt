@@ -4,7 +4,7 @@
 # rewrites them); every run writes what it drew to <build>/tests/sdof_out/.
 find_package(Qt6 REQUIRED COMPONENTS Test)
 fovea_add_test(sdof_tests
-  SOURCES blur_model_test.cpp box_filter_test.cpp compositor_test.cpp overview_test.cpp qt_environment.cpp panel_test.cpp
+  SOURCES blur_model_test.cpp box_filter_test.cpp compositor_test.cpp lens_layout_test.cpp overview_test.cpp qt_environment.cpp panel_test.cpp
     project_sdof_test.cpp signal_overview_test.cpp
   LIBS fovea::sdof_panel fovea::engine Qt6::Test)
 target_compile_definitions(sdof_tests PRIVATE

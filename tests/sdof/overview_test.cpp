@@ -167,6 +167,41 @@ TEST(Overview, HundredsOfSignalsAtOnce) {
     EXPECT_SDOF_GOLDEN("fleet_overview", img);
 }
 
+// The fleet in a dock: too many for a legible grid, so the lens layout lists them by car,
+// the focus tiles three rows high and sharp, the context one legible row each.
+TEST(Overview, HundredsOfSignalsInADockStayLegible) {
+    const Fleet fleet(7, 95 * kS);
+    const auto tiles = fleet.tiles();
+    OverviewRenderer renderer({.threads = 2});
+    const OverviewOptions options{.width = 600, .height = 900, .now_ns = fleet.now()};
+    const QImage sharp = renderer.render(tiles, std::vector<float>{}, options);
+    const QImage img = renderer.render(tiles, kBlur, {}, options);
+    const auto& rects = renderer.tile_rects();
+    ASSERT_EQ(rects.size(), tiles.size());
+    int focus = 0, context_height = 0;
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        if (rects[i].isEmpty()) {
+            EXPECT_LT(tiles[i].relevance, kBlur.threshold) << tiles[i].name;  // focus is shown
+            continue;
+        }
+        EXPECT_GE(rects[i].width(), detail::kLensMinColumn) << tiles[i].name;
+        EXPECT_GE(rects[i].height(), detail::kLensMinRow) << tiles[i].name;
+        if (tiles[i].relevance >= kBlur.threshold) {
+            ++focus;
+            EXPECT_TRUE(rect_identical(img, sharp, rects[i])) << tiles[i].name;
+        } else {
+            context_height = rects[i].height();
+            EXPECT_FALSE(rect_identical(img, sharp, rects[i])) << tiles[i].name;
+        }
+    }
+    EXPECT_EQ(focus, 21);  // the rest of each car folds into a row under its focus
+    for (std::size_t i = 0; i < tiles.size(); ++i)
+        if (tiles[i].relevance >= kBlur.threshold) {
+            EXPECT_GE(rects[i].height(), 3 * context_height) << tiles[i].name;
+        }
+    EXPECT_SDOF_GOLDEN("fleet_overview_dock", img);
+}
+
 TEST(Overview, UnchangedTilesAreNotPaintedAgain) {
     const Fleet fleet(1, 70 * kS);
     auto tiles = fleet.tiles();

@@ -146,8 +146,8 @@ struct Header {
 // Two rows: the name (the most important text: it gets the full width), then the
 // value with its unit, an out-of-range triangle before it and the quality symbol
 // at the right end.
-Header paint_header(QPainter& p, const SignalTile& tile, int w, int h, double last, bool above,
-                    bool below) {
+Header paint_header(QPainter& p, const SignalTile& tile, std::string_view label, int w, int h,
+                    double last, bool above, bool below) {
     const int text_px = std::clamp(h / 7, 8, 13);
     const int pad = std::max(2, text_px / 3);
     const QFont name_font = tile_font(text_px, false), value_font = tile_font(text_px, true);
@@ -155,7 +155,7 @@ Header paint_header(QPainter& p, const SignalTile& tile, int w, int h, double la
     const int line = std::max(name_metrics.height(), value_metrics.height());
 
     const QRect name_rect(pad, pad, w - 2 * pad, line);
-    const QString name = QString::fromUtf8(tile.name.data(), static_cast<int>(tile.name.size()));
+    const QString name = QString::fromUtf8(label.data(), static_cast<int>(label.size()));
     p.setFont(name_font);
     p.setPen(kText);
     p.drawText(name_rect, Qt::AlignLeft | Qt::AlignVCenter,
@@ -224,7 +224,8 @@ void paint_tile(QImage& image, const SignalTile& tile, const OverviewOptions& op
     const double last = tile.history.empty() ? NAN : tile.history.back().value;
     const bool above = std::isfinite(tile.max) && last > tile.max;
     const bool below = std::isfinite(tile.min) && last < tile.min;
-    const Header header = paint_header(p, tile, w, h, last, above, below);
+    const Header header = paint_header(p, tile, style.label.empty() ? tile.name : style.label, w, h,
+                                       last, above, below);
     const double pad = std::max(2, std::clamp(h / 7, 8, 13) / 3);
     const QRectF plot(pad, header.bottom, w - 2 * pad, h - header.bottom - pad);
     if (plot.height() >= 4 && plot.width() >= 8)

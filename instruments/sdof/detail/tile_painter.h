@@ -4,6 +4,8 @@
 // the abnormal, each colour cue with a shape twin, one font (DejaVu Sans).
 // Any thread, one image per thread.
 
+#include <string_view>
+
 #include <QImage>
 
 #include "instruments/sdof/overview.h"
@@ -11,7 +13,8 @@
 namespace fovea::instruments::sdof::detail {
 
 struct TileStyle {
-    bool relevant = false;  // r >= t: a lighter frame (focus is also shown by sharpness)
+    bool relevant = false;   // r >= t: a lighter frame (focus is also shown by sharpness)
+    std::string_view label;  // the name to show; empty: SignalTile::name
 };
 
 // `image` is Format_RGBA8888_Premultiplied; it is filled completely (opaque).
