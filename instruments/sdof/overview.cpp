@@ -225,9 +225,8 @@ void OverviewRenderer::paint_labels(QImage& frame) const {
             p.setPen(QPen(kTileFrame, 1.0));
             p.setBrush(kTileBackground);
             p.drawRect(QRectF(l.rect).adjusted(0.5, 0.5, -0.5, -0.5));
-            const QString count = l.kind == detail::LensLabel::Kind::Folded
-                                      ? QString()
-                                      : QString::number(l.count);
+            const QString count =
+                l.kind == detail::LensLabel::Kind::Folded ? QString() : QString::number(l.count);
             p.setFont(count_font);
             p.setPen(kHeaderText);
             p.drawText(text.adjusted(3, 0, -3, 0), Qt::AlignRight | Qt::AlignVCenter, count);
