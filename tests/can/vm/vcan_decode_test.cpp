@@ -96,7 +96,9 @@ TEST(Vcan, ExampleProjectRecordsAndDecodesTheDemoVehicle) {
 // Issue #21 item 7: the alarms of a log played onto vcan0 by canplayer (the kernel
 // stamps every frame anew) match the journal of a replay of the same log, within
 // --tolerance. The demo vehicle's first 120 s, 8 times faster, bring the rear tyre's
-// low-pressure and the coolant alarms.
+// low-pressure and the coolant alarms, about 2.8 s apart. The tolerance is 400 ms: in an
+// emulated VM on a loaded host canplayer falls behind its log at 12 k frames/s (seen: one
+// event more than 150 ms late), and 400 ms still tells a missing or reordered event.
 TEST(Vcan, AlarmsOfALogPlayedOntoTheBusMatchItsReplayWithinTheTolerance) {
     const std::string dir = "/tmp/tolerance-reference";
     fs::remove_all(dir);
@@ -114,7 +116,7 @@ TEST(Vcan, AlarmsOfALogPlayedOntoTheBusMatchItsReplayWithinTheTolerance) {
     ASSERT_NE(reference.find("TyrePressureLowRL"), std::string::npos) << reference;
 
     FoveaRun fovea("tolerance", "@" + project, {"vcan0"},
-                   {"--expect-alarms", expected, "--tolerance", "150ms"});
+                   {"--expect-alarms", expected, "--tolerance", "400ms"});
     ASSERT_TRUE(fovea.wait_ready());
     auto player = peer(fovea.dir(), "canplayer", {"canplayer", "-I", played});
     ASSERT_EQ(player->wait(120), 0) << read_text(fovea.dir() + "/canplayer.err");
