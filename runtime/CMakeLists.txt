@@ -35,6 +35,7 @@ add_library(fovea_engine STATIC
   project_alarms.cpp
   project_brushes.cpp
   project_buses.cpp
+  project_check.cpp
   project_devices.cpp
   project_doi.cpp
   project_edit.cpp

@@ -34,6 +34,7 @@ set(fovea_widget_sources
   board/board_painter.cpp
   board/board_view.cpp
   gui/explore_window.cpp
+  gui/group_inspector.cpp
   gui/main_window.cpp
   gui/project_editor.cpp
   gui/replay_timeline.cpp

@@ -1,13 +1,22 @@
 // Edit mode in the window (offscreen QTest) on a commented project a person wrote
 // (tests/data/edit/commented.toml) whose simulated car keeps driving meanwhile: Ctrl+E,
 // an anchor dragged on the board, undo and redo, Ctrl+S saving in place, and a project
-// that locks edit mode.
+// that locks edit mode; the inspector dock's edits of a clicked group, each checked as the
+// loader checks a file, undone, redone, saved in place and reloaded equal.
 
 #include <gtest/gtest.h>
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QImage>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QMouseEvent>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
 #include <QTest>
 #include <chrono>
 #include <cstdlib>
@@ -16,6 +25,7 @@
 #include <thread>
 
 #include "runtime/app/board/board_view.h"
+#include "runtime/app/gui/group_inspector.h"
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/project_editor.h"
 #include "runtime/project.h"
@@ -87,6 +97,20 @@ class EditMode : public ::testing::Test {
         for (int i = 1; i <= 5; ++i)
             send(QEvent::MouseMove, from + (to - from) * (i / 5.0), Qt::NoButton, Qt::LeftButton);
         send(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+    }
+    // A click (press and release on the spot) on the board.
+    void click(QPointF at) {
+        for (auto type : {QEvent::MouseButtonPress, QEvent::MouseButtonRelease}) {
+            QMouseEvent event(type, at, board_->mapToGlobal(at), Qt::LeftButton,
+                              type == QEvent::MouseButtonPress ? Qt::LeftButton : Qt::NoButton,
+                              Qt::NoModifier);
+            QApplication::sendEvent(board_, &event);
+        }
+    }
+    std::size_t board_group(const std::string& name) const {
+        for (std::size_t g = 0; g < board_->content().groups.size(); ++g)
+            if (board_->content().groups[g].name == name) return g;
+        return board_->content().groups.size();
     }
     void keys(int key, Qt::KeyboardModifiers modifiers) {
         QTest::keyClick(window_.get(), static_cast<Qt::Key>(key), modifiers);
@@ -165,6 +189,150 @@ TEST_F(EditMode, EditableFalseLocksEditMode) {
     window_->editor().move_anchor("wheel_rl", {before.x, before.y, before.z}, {0, 0, 0});
     EXPECT_EQ(window_->editor().undo_stack().count(), 0);
     EXPECT_EQ(anchor(window_->editor().project(), "wheel_rl"), before);
+}
+
+// The inspector's field `name`, typed into and confirmed with Return (editingFinished).
+template <typename Field>
+Field* field(gui::GroupInspector& inspector, const char* name) {
+    auto* f = inspector.findChild<Field*>(name);
+    EXPECT_NE(f, nullptr) << name;
+    return f;
+}
+
+void type_into(QLineEdit* field, const QString& text) {
+    field->setText(text);
+    QTest::keyClick(field, Qt::Key_Return);
+}
+
+std::vector<std::string> kinds(const models::display::GroupConfig& g) {
+    std::vector<std::string> out;
+    for (const auto& l : g.lod) out.emplace_back(models::display::level_name(l.level));
+    return out;
+}
+
+TEST_F(EditMode, InspectorEditsTheClickedGroupAsTheLoaderChecksThemUndoRedoAndSave) {
+    open();
+    keys(Qt::Key_E, Qt::ControlModifier);
+    ASSERT_TRUE(window_->edit_mode());
+    board_->tick(session_->engine().data_time());
+    const std::size_t tyres = board_group("tyres");
+    ASSERT_LT(tyres, board_->content().groups.size());
+    const std::size_t index = board_->content().groups[tyres].project_group;
+    // The instrument's centre, over its own anchor's ring: a click there is no drag.
+    const auto& r = board_->frame().instruments[tyres].rect;
+    click(QPointF(r.x + r.w / 2, r.y + r.h / 2));
+    EXPECT_EQ(window_->editor().undo_stack().count(), 0);
+    gui::GroupInspector& inspector = window_->inspector();
+    ASSERT_EQ(inspector.group(), index) << "a click in edit mode selects the group";
+    EXPECT_EQ(board_->selected_group(), tyres);
+    EXPECT_TRUE(window_->findChild<QDockWidget*>("Inspector")->isVisible());
+    EXPECT_EQ(field<QLineEdit>(inspector, "caption")->text(), "Tyre pressures");
+    const auto group = [&] { return window_->editor().project().groups[index]; };
+    const models::display::GroupConfig opened = group();
+    auto& stack = window_->editor().undo_stack();
+
+    type_into(field<QLineEdit>(inspector, "caption"), "Tyres");
+    EXPECT_EQ(group().caption, "Tyres");
+    EXPECT_TRUE(inspector.message().isEmpty()) << inspector.message().toStdString();
+    type_into(field<QLineEdit>(inspector, "unit"), "kPa");
+    EXPECT_EQ(group().unit, "kPa");
+    auto* labels = field<QTableWidget>(inspector, "labels");
+    labels->item(0, 1)->setText("front L");
+    EXPECT_EQ(group().labels, (std::vector<std::string>{"front L", "FR", "RL", "RR"}));
+    type_into(field<QLineEdit>(inspector, "max"), "400");
+    type_into(field<QLineEdit>(inspector, "valid_min"), "180");
+    type_into(field<QLineEdit>(inspector, "valid_message"), "tyre pressure out of range");
+    EXPECT_EQ(group().max, 400.0);
+    EXPECT_EQ(group().valid.min, 180.0);
+    EXPECT_EQ(group().valid.message, "tyre pressure out of range");
+    EXPECT_EQ(stack.count(), 6);
+
+    // Refused as the loader refuses a file: its message in the dock, nothing changed.
+    type_into(field<QLineEdit>(inspector, "min"), "500");
+    EXPECT_NE(inspector.message().indexOf("'max' (400) must be greater than 'min' (500)"), -1)
+        << inspector.message().toStdString();
+    EXPECT_FALSE(group().min.has_value());
+    EXPECT_EQ(stack.count(), 6);
+    type_into(field<QLineEdit>(inspector, "background"), "no_such_face.png");
+    EXPECT_NE(inspector.message().indexOf("does not exist"), -1)
+        << inspector.message().toStdString();
+    EXPECT_TRUE(group().options.background.empty());
+    QImage face(64, 32, QImage::Format_RGB32);
+    face.fill(QColor(40, 60, 80));
+    ASSERT_TRUE(face.save(QString::fromStdString((dir_ / "face.png").string())));
+    type_into(field<QLineEdit>(inspector, "background"), "face.png");
+    EXPECT_TRUE(inspector.message().isEmpty()) << inspector.message().toStdString();
+    EXPECT_EQ(fs::path(group().options.background).filename(), "face.png");
+    for (const auto& l : group().lod)
+        EXPECT_EQ(l.level.options.background, group().options.background) << "levels follow";
+
+    // The level-of-detail tree: remove, add, reorder; the board shows each at once.
+    auto* levels = field<QListWidget>(inspector, "levels");
+    auto press = [&](const char* name) { field<QPushButton>(inspector, name)->click(); };
+    levels->setCurrentRow(1);
+    press("remove_level");
+    EXPECT_EQ(kinds(group()), (std::vector<std::string>{"led", "multibar", "bars"}));
+    EXPECT_EQ(board_->content().groups[tyres].tree->level_count(), 3u);
+    levels->setCurrentRow(2);
+    field<QComboBox>(inspector, "new_kind")->setCurrentText("trace");
+    press("add_level");
+    EXPECT_EQ(kinds(group()), (std::vector<std::string>{"led", "multibar", "bars", "trace"}));
+    EXPECT_EQ(group().levels.back(), "trace") << "kept as the loader reads it back";
+    EXPECT_EQ(board_->content().groups[tyres].tree->level_count(), 4u);
+    EXPECT_EQ(levels->currentRow(), 3);
+    type_into(field<QLineEdit>(inspector, "level_history"), "0");
+    EXPECT_NE(inspector.message().indexOf("(trace) needs a 'history' longer than 0"), -1)
+        << inspector.message().toStdString();
+    type_into(field<QLineEdit>(inspector, "level_history"), "30s");
+    EXPECT_EQ(group().lod[3].level.options.history_ns, 30'000'000'000);
+    EXPECT_EQ(board_->content().groups[tyres].history_ns, 30'000'000'000);
+    levels->setCurrentRow(0);
+    press("level_down");
+    EXPECT_EQ(kinds(group()), (std::vector<std::string>{"multibar", "led", "bars", "trace"}));
+    EXPECT_EQ(levels->currentRow(), 1);
+    field<QSpinBox>(inspector, "level_decimals")->setValue(3);
+    EXPECT_EQ(group().lod[1].level.options.decimals, 3);
+    board_->tick(session_->engine().data_time());
+    const fs::path shot = fs::path(FOVEA_BINARY_DIR) / "tests/board_out/edit_inspector.png";
+    window_->grab().save(QString::fromStdString(shot.string()));  // to look at, not compared
+
+    // Every edit undone brings back the group as opened, and the board with it.
+    const models::display::GroupConfig edited = group();
+    const int edits = stack.count();
+    EXPECT_EQ(edits, 12);
+    for (int i = 0; i < edits; ++i) keys(Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(group(), opened);
+    EXPECT_EQ(field<QLineEdit>(inspector, "caption")->text(), "Tyre pressures");
+    EXPECT_EQ(board_->content().groups[tyres].tree->level_count(), 4u);
+    for (int i = 0; i < edits; ++i) keys(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    EXPECT_EQ(group(), edited);
+    EXPECT_EQ(field<QLineEdit>(inspector, "caption")->text(), "Tyres");
+
+    // Saved in place: only the tyres' table rewritten, and the file reloads equal.
+    keys(Qt::Key_S, Qt::ControlModifier);
+    EXPECT_TRUE(stack.isClean());
+    auto saved = runtime::load_project(file_);
+    ASSERT_TRUE(saved) << saved.error().str();
+    EXPECT_EQ(*saved, window_->editor().project());
+    const std::string text = fovea::testing::read_file(file_);
+    EXPECT_NE(text.find("# The battery sags below 11.8 V"), std::string::npos);
+    EXPECT_NE(text.find("# End of file: the comment after the last table stays too."),
+              std::string::npos);
+    EXPECT_NE(text.find("levels = [\"led\", \"numerics\", \"multibar\", \"bars\"]"),
+              std::string::npos)
+        << "the coolant group's table is untouched";
+    EXPECT_NE(text.find("caption = \"Tyres\""), std::string::npos);
+}
+
+TEST_F(EditMode, AClickOutsideEditModePinsAndSelectsNothing) {
+    open();
+    board_->tick(session_->engine().data_time());
+    const std::size_t tyres = board_group("tyres");
+    const auto& r = board_->frame().instruments[tyres].rect;
+    click(QPointF(r.x + r.w / 2, r.y + r.h / 2));
+    EXPECT_FALSE(window_->inspector().group().has_value());
+    EXPECT_FALSE(board_->selected_group().has_value());
+    EXPECT_FALSE(window_->findChild<QDockWidget*>("Inspector")->isVisible());
 }
 
 }  // namespace

@@ -42,8 +42,6 @@ instruments::GroupSpec group_spec(const models::display::GroupConfig& group,
     return spec;
 }
 
-namespace {
-
 GroupContent group_content(const runtime::Project& project, std::size_t index,
                            const models::SignalRegistry& registry,
                            models::Diagnostics& diagnostics) {
@@ -71,8 +69,6 @@ GroupContent group_content(const runtime::Project& project, std::size_t index,
                                        static_cast<float>(size.height()));
     return group;
 }
-
-}  // namespace
 
 models::Expected<BoardContent, models::Diagnostics> build_board_content(
     const runtime::Project& project, const runtime::ViewBoard& view,

@@ -51,6 +51,12 @@ struct BoardContent {
 instruments::GroupSpec group_spec(const models::display::GroupConfig& group,
                                   const models::SignalRegistry& registry);
 
+// Group `index` of `project` as a board shows it (a view's group, or an edited one);
+// an unknown signal is an error in `diagnostics` and left out.
+GroupContent group_content(const runtime::Project& project, std::size_t index,
+                           const models::SignalRegistry& registry,
+                           models::Diagnostics& diagnostics);
+
 // The board of `view` (one of runtime::view_boards(project)). Fails with located errors
 // when the 3D model or the backdrop cannot be read or a group names an unknown signal
 // (which Session::create has normally reported already).

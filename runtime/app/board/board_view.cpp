@@ -301,17 +301,48 @@ void BoardView::paintEvent(QPaintEvent*) {
         painter.drawImage(QPointF(0, 0), blurred_frame_);
     else
         paint_board(painter, QSizeF(size()), paint_input());
-    if (edit_mode_)
+    if (edit_mode_) {
         paint_anchor_handles(painter, content_, camera_, to_vec(size()),
                              anchor_drag_ ? anchor_drag_->name : std::string());
+        paint_selection(painter);
+    }
     average(timing_.paint_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     if (debug_overlay_) paint_debug_overlay(painter);
+}
+
+void BoardView::paint_selection(QPainter& painter) const {
+    const auto& placed = layout_.frame().instruments;
+    if (!selected_ || *selected_ >= placed.size()) return;
+    const auto& r = placed[*selected_].rect;
+    painter.save();
+    painter.setPen(QPen(QColor(0x2f, 0x7f, 0xd8), 2.0, Qt::DashLine));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(QRectF(r.x - 3.0, r.y - 3.0, r.w + 6.0, r.h + 6.0));
+    painter.restore();
 }
 
 void BoardView::set_edit_mode(bool on) {
     edit_mode_ = on;
     anchor_drag_.reset();
+    if (!on) selected_.reset();
     update();
+}
+
+void BoardView::replace_group(GroupContent group) {
+    for (std::size_t g = 0; g < content_.groups.size(); ++g) {
+        if (content_.groups[g].project_group != group.project_group) continue;
+        content_.groups[g] = std::move(group);
+        const GroupContent& shown = content_.groups[g];
+        groups_[g].name = shown.name;
+        groups_[g].level_sizes = shown.level_sizes;
+        groups_[g].anchor = shown.anchor;
+        // The old tree's levels are gone: no transition from one of them.
+        shown_level_[g] = -1;
+        transitions_[g] = {};
+        advance(inputs_.now_ns());
+        update();
+        return;
+    }
 }
 
 void BoardView::move_anchor(const std::string& name, glm::vec3 position) {
@@ -371,15 +402,26 @@ void BoardView::mouseReleaseEvent(QMouseEvent* event) {
         anchor_drag_.reset();
         drag_from_.reset();
         dragged_ = false;
-        if (drag.at != drag.from)
+        if (drag.at != drag.from) {
             Q_EMIT anchor_dragged(QString::fromStdString(drag.name),
                                   QVector3D(drag.from.x, drag.from.y, drag.from.z),
                                   QVector3D(drag.at.x, drag.at.y, drag.at.z));
-        update();
-        return;
+            update();
+            return;
+        }
+        // A ring clicked and not moved is a click on what is there (an instrument drawn
+        // over its own anchor).
     }
     if (!dragged_) {
-        if (auto g = group_at(event->position())) Q_EMIT pin_requested(*g, !pinned_groups_[*g]);
+        if (auto g = group_at(event->position())) {
+            if (edit_mode_) {
+                selected_ = *g;
+                update();
+                Q_EMIT group_selected(content_.groups[*g].project_group);
+            } else {
+                Q_EMIT pin_requested(*g, !pinned_groups_[*g]);
+            }
+        }
     }
     drag_from_.reset();
     dragged_ = false;

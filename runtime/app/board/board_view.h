@@ -15,7 +15,8 @@
 // arrow keys pan it instead of orbiting, and P does nothing. In edit mode
 // (set_edit_mode) every anchor in use shows a handle; dragging one moves the anchor in
 // the plane through it facing the camera (on a 2D board: in the board's plane) and
-// reports the move as anchor_dragged() for the window's undo stack.
+// reports the move as anchor_dragged() for the window's undo stack; clicking an
+// instrument selects its group (outlined) for the inspector instead of pinning it.
 // Thread contract: GUI thread only.
 
 #include <QElapsedTimer>
@@ -115,6 +116,11 @@ class BoardView final : public QWidget {
     // Places every group at anchor `name` at `position` (model coordinates; an edit or
     // its undo).
     void move_anchor(const std::string& name, glm::vec3 position);
+    // The group of project group `group.project_group` replaced (an edit of its keys, its
+    // undo or redo) and laid out again at once; a group this board does not show: nothing.
+    void replace_group(GroupContent group);
+    // The group selected in edit mode (an index into content().groups), if any.
+    std::optional<std::size_t> selected_group() const { return selected_; }
 
   Q_SIGNALS:
     // The operator clicked an instrument: pin (or unpin) the group's signals.
@@ -123,6 +129,8 @@ class BoardView final : public QWidget {
     void blurred_frame_shown();
     // Edit mode: the operator dragged anchor `name` from `from` to `to` (already shown).
     void anchor_dragged(const QString& name, const QVector3D& from, const QVector3D& to);
+    // Edit mode: the operator clicked project group `project_group`'s instrument.
+    void group_selected(std::size_t project_group);
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -147,6 +155,7 @@ class BoardView final : public QWidget {
     void submit_blurred_frame();
     void show_blurred_frame(const QImage& frame, quint64 epoch, double composite_ms);
     void paint_debug_overlay(QPainter& painter) const;
+    void paint_selection(QPainter& painter) const;  // edit mode: the selected group outlined
     // The operator touched the board: auto focus (all sharp when idle) waits again.
     void note_activity() { activity_ns_ = clock_.nsecsElapsed(); }
 
@@ -192,6 +201,7 @@ class BoardView final : public QWidget {
         glm::vec3 at{0.0f};
     };
     std::optional<AnchorDrag> anchor_drag_;
+    std::optional<std::size_t> selected_;  // edit mode: the group the inspector shows
 };
 
 }  // namespace fovea::runtime::app::board

@@ -23,6 +23,7 @@
 #include "runtime/app/gui/alarm_banner.h"
 #include "runtime/app/gui/alarm_feed.h"
 #include "runtime/app/gui/alarm_list.h"
+#include "runtime/app/gui/group_inspector.h"
 #include "runtime/app/gui/project_editor.h"
 #include "runtime/app/gui/signal_table.h"
 #include "runtime/app/gui/view_tabs.h"
@@ -53,6 +54,7 @@ constexpr Shortcut kShortcuts[] = {
     {"Shift+A (alarm list)", "acknowledge every alarm listed"},
     {"S (alarm list)", "shelve the selected alarms: reason and duration in the dock"},
     {"Ctrl+E", "edit mode: drag an anchor's ring to move it (unless the project is locked)"},
+    {"click an instrument (edit mode)", "inspect its group: caption, labels, ranges, levels"},
     {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo an edit"},
     {"Ctrl+S", "save the edits into the project file, comments kept (previous: .bak)"},
     {"Ctrl+Q", "quit"},
@@ -105,6 +107,7 @@ MainWindow::MainWindow(runtime::SessionView& session, std::vector<board::BoardVi
     alarm_list_ = new AlarmList(*alarm_feed_, this);
     alarms_dock_ = add_panel(tr("Alarms"), alarm_list_, Qt::BottomDockWidgetArea);
     editor_ = new ProjectEditor(project, this);
+    build_inspector();
     for (auto* board : boards_) connect_board(board);
     connect(&signals_->table(), &SignalTableModel::pins_changed, this, [this] {
         for (auto* board : boards_) board->set_pinned_signals(signals_->table().pins());
@@ -140,6 +143,24 @@ void MainWindow::connect_board(board::BoardView* board) {
                     signals_->table().set_pinned(id, pin);
             });
     connect(board, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
+    connect(board, &board::BoardView::group_selected, this, [this](std::size_t group) {
+        inspector_->show_group(group);
+        inspector_dock_->show();
+    });
+}
+
+void MainWindow::build_inspector() {
+    inspector_ = new GroupInspector(*editor_, this);
+    inspector_dock_ = add_panel(tr("Inspector"), inspector_, Qt::LeftDockWidgetArea);
+    inspector_dock_->hide();
+    // A group's keys belong to the project: every view showing the group redraws it.
+    editor_->on_group_changed([this](std::size_t group) {
+        for (auto* board : boards_) {
+            models::Diagnostics unknown;  // its signals were checked when the session began
+            board->replace_group(
+                board::group_content(editor_->project(), group, session_->registry(), unknown));
+        }
+    });
 }
 
 void MainWindow::build_view_tabs(QWidget* centre) {
@@ -226,6 +247,8 @@ void MainWindow::build_menus() {
         edit_mode_action_->setToolTip(tr("locked by [project] editable = false"));
     connect(edit_mode_action_, &QAction::toggled, this, [this](bool on) {
         for (auto* board : boards_) board->set_edit_mode(on);
+        inspector_dock_->setVisible(on);
+        if (!on) inspector_->show_group(std::nullopt);
     });
     auto* undo = editor_->undo_stack().createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));

@@ -31,6 +31,7 @@ namespace fovea::runtime::app::gui {
 
 class SignalBrowser;
 class ProjectEditor;
+class GroupInspector;
 class AlarmFeed;
 class AlarmBanner;
 class AlarmList;
@@ -93,6 +94,8 @@ class MainWindow final : public QMainWindow {
     // board, every edit on the editor's undo stack (Ctrl+Z, Ctrl+Shift+Z), Ctrl+S saves
     // in place. Save as writes the edited project.
     ProjectEditor& editor() { return *editor_; }
+    // Edit mode's dock for the group clicked on the board (group_inspector.h).
+    GroupInspector& inspector() { return *inspector_; }
     bool edit_mode() const;
     void set_edit_mode(bool on);
 
@@ -117,6 +120,8 @@ class MainWindow final : public QMainWindow {
     void save_settings();
 
     void connect_board(board::BoardView* board);
+    // The inspector dock, and every board showing the groups it edits.
+    void build_inspector();
     // Ctrl+Tab and the tabs' alarm marks; only with more than one view.
     void build_view_tabs(QWidget* centre);
     void save_camera(QSettings& settings) const;
@@ -137,6 +142,8 @@ class MainWindow final : public QMainWindow {
     QDockWidget* alarms_dock_ = nullptr;
     QAction* control_room_action_ = nullptr;
     ProjectEditor* editor_ = nullptr;
+    GroupInspector* inspector_ = nullptr;
+    QDockWidget* inspector_dock_ = nullptr;
     QAction* edit_mode_action_ = nullptr;
     QAction* context_blur_action_ = nullptr;
     QAction* debug_overlay_action_ = nullptr;

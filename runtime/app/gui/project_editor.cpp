@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "runtime/authoring/generated_board.h"
+#include "runtime/project_check.h"
 #include "runtime/project_edit.h"
 
 namespace fovea::runtime::app::gui {
@@ -22,6 +23,22 @@ class MoveAnchorCommand final : public QUndoCommand {
     ProjectEditor& editor_;
     std::string name_;
     QVector3D from_, to_;
+};
+
+class EditGroupCommand final : public QUndoCommand {
+  public:
+    EditGroupCommand(ProjectEditor& editor, std::size_t index, models::display::GroupConfig from,
+                     models::display::GroupConfig to, const QString& what)
+        : editor_(editor), index_(index), from_(std::move(from)), to_(std::move(to)) {
+        setText(QObject::tr("%1 of group %2").arg(what, QString::fromStdString(to_.name)));
+    }
+    void redo() override { editor_.set_group(index_, to_); }
+    void undo() override { editor_.set_group(index_, from_); }
+
+  private:
+    ProjectEditor& editor_;
+    std::size_t index_;
+    models::display::GroupConfig from_, to_;
 };
 
 ProjectEditor::ProjectEditor(const runtime::Project& opened, QObject* parent)
@@ -59,6 +76,29 @@ void ProjectEditor::move_anchor(const QString& name, QVector3D from, QVector3D t
     const std::string key = name.toStdString();
     if (!editable() || !models::scene::find_anchor(edited_.anchors, key)) return;
     undo_.push(new MoveAnchorCommand(*this, key, from, to));
+}
+
+void ProjectEditor::set_group(std::size_t index, const models::display::GroupConfig& group) {
+    edited_.groups.at(index) = group;
+    if (show_group_) show_group_(index);
+}
+
+models::Expected<void, models::Diagnostics> ProjectEditor::edit_group(
+    std::size_t index, models::display::GroupConfig group, const QString& what) {
+    models::Diagnostics refused;
+    if (!editable() || index >= edited_.groups.size()) {
+        refused.error("", 0, 0, "this project cannot be edited ([project] editable = false)");
+        return models::unexpected(std::move(refused));
+    }
+    runtime::Project candidate = edited_;
+    candidate.groups[index] = std::move(group);
+    auto checked = runtime::reread_project(candidate);
+    if (!checked) return models::unexpected(std::move(checked.error()));
+    models::display::GroupConfig after = std::move(checked->groups[index]);
+    after.where = edited_.groups[index].where;  // the user's file's, not the written text's
+    if (after == edited_.groups[index]) return {};
+    undo_.push(new EditGroupCommand(*this, index, edited_.groups[index], std::move(after), what));
+    return {};
 }
 
 models::Expected<void, models::Diagnostic> ProjectEditor::save() {

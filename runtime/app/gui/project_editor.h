@@ -3,7 +3,8 @@
 // session's project it was opened as, every edit an undoable command on one QUndoStack,
 // and Ctrl+S saving the edits in place (runtime/project_edit.h) into the file's text as
 // it was read when the window opened. Edits change only the board's description (an
-// anchor's position), so the session, its data and its alarms run on untouched.
+// anchor's position, a group's keys), so the session, its data and its alarms run on
+// untouched.
 // Thread contract: GUI thread only.
 
 #include <QObject>
@@ -38,9 +39,21 @@ class ProjectEditor final : public QObject {
         show_anchor_ = std::move(show);
     }
 
+    // What shows a group's new keys (the boards' replace_group()); called by each edit
+    // of a group, its undo and redo, with the group's index in project().groups.
+    void on_group_changed(std::function<void(std::size_t)> show) { show_group_ = std::move(show); }
+
     // Anchor `name` moved from `from` to `to`, as one undoable edit (the board shows `to`
     // already). Not editable, or no such anchor: nothing.
     void move_anchor(const QString& name, QVector3D from, QVector3D to);
+
+    // Group `index` of project() given the keys of `group` (the inspector's edit), as one
+    // undoable edit. Checked as the loader checks a file (project_check.h): on an error
+    // nothing changes and the loader's messages come back. The group is kept as the
+    // loader reads it back (e.g. its level names follow its levels).
+    models::Expected<void, models::Diagnostics> edit_group(std::size_t index,
+                                                           models::display::GroupConfig group,
+                                                           const QString& what);
 
     // The [[brush]] tables replaced (the explore window's brushes), not on the undo
     // stack: the explore panel keeps its own list.
@@ -54,7 +67,9 @@ class ProjectEditor final : public QObject {
 
   private:
     friend class MoveAnchorCommand;
+    friend class EditGroupCommand;
     void set_anchor(const std::string& name, QVector3D position);
+    void set_group(std::size_t index, const models::display::GroupConfig& group);
 
     runtime::Project saved_;   // what the file holds (as of opening or the last save)
     runtime::Project edited_;  // saved_ with the stack's edits
@@ -62,6 +77,7 @@ class ProjectEditor final : public QObject {
     bool text_read_ = false;
     QUndoStack undo_;
     std::function<void(const std::string&, QVector3D)> show_anchor_;
+    std::function<void(std::size_t)> show_group_;
 };
 
 }  // namespace fovea::runtime::app::gui
