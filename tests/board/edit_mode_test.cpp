@@ -2,32 +2,40 @@
 // (tests/data/edit/commented.toml) whose simulated car keeps driving meanwhile: Ctrl+E,
 // an anchor dragged on the board, undo and redo, Ctrl+S saving in place, and a project
 // that locks edit mode; the inspector dock's edits of a clicked group, each checked as the
-// loader checks a file, undone, redone, saved in place and reloaded equal.
+// loader checks a file, undone, redone, saved in place and reloaded equal; alarms added
+// from a signal's context menu (the signal browser's and an instrument's).
 
 #include <gtest/gtest.h>
 
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QContextMenuEvent>
 #include <QDockWidget>
 #include <QImage>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTest>
+#include <QTimer>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include "runtime/app/board/board_view.h"
+#include "runtime/app/gui/alarm_dialog.h"
 #include "runtime/app/gui/group_inspector.h"
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/project_editor.h"
+#include "runtime/app/gui/signal_table.h"
 #include "runtime/project.h"
 #include "runtime/project_edit.h"
 #include "runtime/session.h"
@@ -322,6 +330,120 @@ TEST_F(EditMode, InspectorEditsTheClickedGroupAsTheLoaderChecksThemUndoRedoAndSa
               std::string::npos)
         << "the coolant group's table is untouched";
     EXPECT_NE(text.find("caption = \"Tyres\""), std::string::npos);
+}
+
+// Chooses the first entry of the context menu that `ask` pops up.
+void choose_first_menu_entry(const std::function<void()>& ask) {
+    bool chosen = false;
+    QTimer::singleShot(0, [&] {
+        auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+        ASSERT_NE(menu, nullptr);
+        menu->actions().first()->trigger();
+        menu->close();
+        chosen = true;
+    });
+    ask();
+    EXPECT_TRUE(chosen);
+}
+
+// The one alarm dialog open, the loader's message of its last refusal.
+gui::AlarmDialog* alarm_dialog(QWidget& window) {
+    gui::AlarmDialog* open = nullptr;
+    for (auto* d : window.findChildren<gui::AlarmDialog*>())
+        if (d->isVisible()) open = d;
+    return open;
+}
+
+TEST_F(EditMode, AlarmsAddedFromContextMenusAreCheckedAsTheLoaderChecksThemAndSaved) {
+    open();
+    EXPECT_EQ(window_->open_alarm_dialog("oil_temp"), nullptr) << "only in edit mode";
+    keys(Qt::Key_E, Qt::ControlModifier);
+    ASSERT_TRUE(window_->edit_mode());
+    const std::size_t rules = session_->alarm_rules().size();
+    const std::size_t alarms = window_->editor().project().alarms.size();
+    auto& stack = window_->editor().undo_stack();
+
+    // The signal browser's row of oil_temp, right-clicked.
+    QTableView* view = window_->signal_browser().view();
+    QModelIndex row;
+    for (int r = 0; r < view->model()->rowCount(); ++r) {
+        const QModelIndex name = view->model()->index(r, gui::SignalTableModel::Name);
+        if (name.data().toString() == "oil_temp") row = name;
+    }
+    ASSERT_TRUE(row.isValid());
+    choose_first_menu_entry(
+        [&] { Q_EMIT view->customContextMenuRequested(view->visualRect(row).center()); });
+    gui::AlarmDialog* dialog = alarm_dialog(*window_);
+    ASSERT_NE(dialog, nullptr);
+    auto set = [&](const char* name, const QString& text) {
+        auto* f = dialog->findChild<QLineEdit*>(name);
+        ASSERT_NE(f, nullptr) << name;
+        f->setText(text);
+    };
+    dialog->findChild<QComboBox*>("kind")->setCurrentText("rate");
+    EXPECT_EQ(dialog->findChild<QLineEdit*>("name")->text(), "oil_temp_rate");
+    set("limit", "0");
+    dialog->accept();
+    EXPECT_NE(dialog->message().indexOf("'limit' of a \"rate\" alarm must be above zero"), -1)
+        << dialog->message().toStdString();
+    EXPECT_TRUE(dialog->isVisible()) << "a refused alarm keeps the dialog open";
+    EXPECT_EQ(stack.count(), 0);
+    set("limit", "2");
+    set("deadband", "0.5");
+    set("on_delay", "2s");
+    dialog->findChild<QComboBox*>("priority")->setCurrentText("high");
+    set("message", "Oil heating fast");
+    dialog->accept();
+    EXPECT_TRUE(dialog->message().isEmpty()) << dialog->message().toStdString();
+    ASSERT_EQ(window_->editor().project().alarms.size(), alarms + 1);
+    const alarms::AlarmConfig& rate = window_->editor().project().alarms.back();
+    EXPECT_EQ(rate.name, "oil_temp_rate");
+    EXPECT_EQ(rate.kind, alarms::AlarmKind::RateOfChange);
+    EXPECT_EQ(rate.signals, std::vector<std::string>{"oil_temp"});
+    EXPECT_EQ(rate.limit, 2.0);
+    EXPECT_EQ(rate.deadband, 0.5);
+    EXPECT_EQ(rate.on_delay_ns, 2'000'000'000);
+    EXPECT_EQ(rate.priority, models::AlarmPriority::High);
+    EXPECT_EQ(rate.message, "Oil heating fast");
+    EXPECT_EQ(stack.count(), 1);
+
+    // An instrument's context menu: one entry per signal of its group (coolant first).
+    board_->tick(session_->engine().data_time());
+    const auto& r = board_->frame().instruments[board_group("coolant")].rect;
+    const QPoint at(static_cast<int>(r.x + r.w / 2), static_cast<int>(r.y + r.h / 2));
+    choose_first_menu_entry([&] {
+        QContextMenuEvent event(QContextMenuEvent::Mouse, at, board_->mapToGlobal(at));
+        QApplication::sendEvent(board_, &event);
+    });
+    dialog = alarm_dialog(*window_);
+    ASSERT_NE(dialog, nullptr);
+    EXPECT_EQ(dialog->windowTitle(), "Add alarm on coolant_temp");
+    set("name", "CoolantHigh");  // taken: refused as a file with two of it is
+    set("limit", "100");
+    dialog->accept();
+    EXPECT_NE(dialog->message().indexOf("CoolantHigh"), -1) << dialog->message().toStdString();
+    dialog->findChild<QComboBox*>("kind")->setCurrentText("stale");
+    dialog->findChild<QComboBox*>("priority")->setCurrentText("low");
+    dialog->accept();
+    EXPECT_TRUE(dialog->message().isEmpty()) << dialog->message().toStdString();
+    EXPECT_EQ(window_->editor().project().alarms.back().name, "coolant_temp_stale");
+    EXPECT_EQ(window_->editor().project().alarms.back().kind, alarms::AlarmKind::Stale);
+    EXPECT_EQ(session_->alarm_rules().size(), rules) << "the running session's rules stay";
+    window_->activateWindow();  // the dialog had the keyboard
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get()));
+
+    keys(Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(window_->editor().project().alarms.size(), alarms + 1);
+    keys(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    EXPECT_EQ(window_->editor().project().alarms.size(), alarms + 2);
+    keys(Qt::Key_S, Qt::ControlModifier);
+    EXPECT_TRUE(stack.isClean());
+    auto saved = runtime::load_project(file_);
+    ASSERT_TRUE(saved) << saved.error().str();
+    EXPECT_EQ(*saved, window_->editor().project());
+    const std::string text = fovea::testing::read_file(file_);
+    EXPECT_NE(text.find("name = \"oil_temp_rate\""), std::string::npos);
+    EXPECT_NE(text.find("# (raised from 11.5 after the winter tests)"), std::string::npos);
 }
 
 TEST_F(EditMode, AClickOutsideEditModePinsAndSelectsNothing) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -425,6 +426,12 @@ void BoardView::mouseReleaseEvent(QMouseEvent* event) {
     }
     drag_from_.reset();
     dragged_ = false;
+}
+
+void BoardView::contextMenuEvent(QContextMenuEvent* event) {
+    if (!edit_mode_) return;
+    if (auto g = group_at(event->pos()))
+        Q_EMIT group_menu_requested(content_.groups[*g].project_group, event->globalPos());
 }
 
 bool BoardView::pan_key(int key) {

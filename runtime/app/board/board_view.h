@@ -131,6 +131,9 @@ class BoardView final : public QWidget {
     void anchor_dragged(const QString& name, const QVector3D& from, const QVector3D& to);
     // Edit mode: the operator clicked project group `project_group`'s instrument.
     void group_selected(std::size_t project_group);
+    // Edit mode: a context menu asked for on project group `project_group`'s instrument,
+    // at `global` (screen coordinates).
+    void group_menu_requested(std::size_t project_group, const QPoint& global);
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -140,6 +143,7 @@ class BoardView final : public QWidget {
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
 
   private:
     // One frame's inputs, interest, layout and transitions (tick() without the blur).

@@ -21,6 +21,7 @@
 
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/gui/alarm_banner.h"
+#include "runtime/app/gui/alarm_dialog.h"
 #include "runtime/app/gui/alarm_feed.h"
 #include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/group_inspector.h"
@@ -55,6 +56,7 @@ constexpr Shortcut kShortcuts[] = {
     {"S (alarm list)", "shelve the selected alarms: reason and duration in the dock"},
     {"Ctrl+E", "edit mode: drag an anchor's ring to move it (unless the project is locked)"},
     {"click an instrument (edit mode)", "inspect its group: caption, labels, ranges, levels"},
+    {"right-click a signal (edit mode)", "add a limit, rate or stale alarm (saved by Ctrl+S)"},
     {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo an edit"},
     {"Ctrl+S", "save the edits into the project file, comments kept (previous: .bak)"},
     {"Ctrl+Q", "quit"},
@@ -109,6 +111,7 @@ MainWindow::MainWindow(runtime::SessionView& session, std::vector<board::BoardVi
     editor_ = new ProjectEditor(project, this);
     build_inspector();
     for (auto* board : boards_) connect_board(board);
+    build_alarm_menus();
     connect(&signals_->table(), &SignalTableModel::pins_changed, this, [this] {
         for (auto* board : boards_) board->set_pinned_signals(signals_->table().pins());
     });
@@ -143,6 +146,16 @@ void MainWindow::connect_board(board::BoardView* board) {
                     signals_->table().set_pinned(id, pin);
             });
     connect(board, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
+    connect(board, &board::BoardView::group_menu_requested, this,
+            [this](std::size_t group, const QPoint& global) {
+                QMenu menu;
+                for (const auto& signal : editor_->project().groups.at(group).signals) {
+                    const QString name = QString::fromStdString(signal);
+                    menu.addAction(tr("Add alarm on %1...").arg(name), this,
+                                   [this, name] { open_alarm_dialog(name); });
+                }
+                menu.exec(global);
+            });
     connect(board, &board::BoardView::group_selected, this, [this](std::size_t group) {
         inspector_->show_group(group);
         inspector_dock_->show();
@@ -161,6 +174,29 @@ void MainWindow::build_inspector() {
                 board::group_content(editor_->project(), group, session_->registry(), unknown));
         }
     });
+}
+
+void MainWindow::build_alarm_menus() {
+    QTableView* view = signals_->view();
+    view->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(view, &QWidget::customContextMenuRequested, this, [this, view](const QPoint& at) {
+        const QModelIndex index = view->indexAt(at);
+        if (!index.isValid() || !edit_mode()) return;
+        const QString name = index.siblingAtColumn(SignalTableModel::Name).data().toString();
+        QMenu menu;
+        menu.addAction(tr("Add alarm on %1...").arg(name), this,
+                       [this, name] { open_alarm_dialog(name); });
+        menu.exec(view->viewport()->mapToGlobal(at));
+    });
+}
+
+AlarmDialog* MainWindow::open_alarm_dialog(const QString& signal) {
+    if (!edit_mode()) return nullptr;
+    auto* dialog = new AlarmDialog(
+        signal, [this](alarms::AlarmConfig a) { return editor_->add_alarm(std::move(a)); }, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
+    return dialog;
 }
 
 void MainWindow::build_view_tabs(QWidget* centre) {

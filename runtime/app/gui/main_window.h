@@ -32,6 +32,7 @@ namespace fovea::runtime::app::gui {
 class SignalBrowser;
 class ProjectEditor;
 class GroupInspector;
+class AlarmDialog;
 class AlarmFeed;
 class AlarmBanner;
 class AlarmList;
@@ -96,6 +97,9 @@ class MainWindow final : public QMainWindow {
     ProjectEditor& editor() { return *editor_; }
     // Edit mode's dock for the group clicked on the board (group_inspector.h).
     GroupInspector& inspector() { return *inspector_; }
+    // Edit mode: "Add alarm..." on `signal` (the signal browser's and an instrument's
+    // context menu), a dialog of the window's (alarm_dialog.h); null outside edit mode.
+    AlarmDialog* open_alarm_dialog(const QString& signal);
     bool edit_mode() const;
     void set_edit_mode(bool on);
 
@@ -122,6 +126,8 @@ class MainWindow final : public QMainWindow {
     void connect_board(board::BoardView* board);
     // The inspector dock, and every board showing the groups it edits.
     void build_inspector();
+    // "Add alarm..." in the signal browser's and the instruments' context menus.
+    void build_alarm_menus();
     // Ctrl+Tab and the tabs' alarm marks; only with more than one view.
     void build_view_tabs(QWidget* centre);
     void save_camera(QSettings& settings) const;

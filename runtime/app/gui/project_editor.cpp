@@ -41,6 +41,23 @@ class EditGroupCommand final : public QUndoCommand {
     models::display::GroupConfig from_, to_;
 };
 
+class AddAlarmCommand final : public QUndoCommand {
+  public:
+    AddAlarmCommand(ProjectEditor& editor, alarms::AlarmConfig alarm)
+        : editor_(editor), alarm_(std::move(alarm)) {
+        setText(QObject::tr("Add alarm %1").arg(QString::fromStdString(alarm_.name)));
+    }
+    void redo() override { editor_.edited_.alarms.push_back(alarm_); }
+    void undo() override {
+        auto& alarms = editor_.edited_.alarms;
+        std::erase_if(alarms, [&](const auto& a) { return a.name == alarm_.name; });
+    }
+
+  private:
+    ProjectEditor& editor_;
+    alarms::AlarmConfig alarm_;
+};
+
 ProjectEditor::ProjectEditor(const runtime::Project& opened, QObject* parent)
     : QObject(parent), saved_(opened), edited_(opened) {
     if (opened.file.empty()) return;
@@ -98,6 +115,20 @@ models::Expected<void, models::Diagnostics> ProjectEditor::edit_group(
     after.where = edited_.groups[index].where;  // the user's file's, not the written text's
     if (after == edited_.groups[index]) return {};
     undo_.push(new EditGroupCommand(*this, index, edited_.groups[index], std::move(after), what));
+    return {};
+}
+
+models::Expected<void, models::Diagnostics> ProjectEditor::add_alarm(alarms::AlarmConfig alarm) {
+    if (!editable()) {
+        models::Diagnostics refused;
+        refused.error("", 0, 0, "this project cannot be edited ([project] editable = false)");
+        return models::unexpected(std::move(refused));
+    }
+    runtime::Project candidate = edited_;
+    candidate.alarms.push_back(std::move(alarm));
+    auto checked = runtime::reread_project(candidate);
+    if (!checked) return models::unexpected(std::move(checked.error()));
+    undo_.push(new AddAlarmCommand(*this, std::move(checked->alarms.back())));
     return {};
 }
 

@@ -61,6 +61,11 @@ class ProjectEditor final : public QObject {
         edited_.brushes = std::move(brushes);
     }
 
+    // An [[alarm]] added (a signal's "Add alarm..."), as one undoable edit, checked as
+    // the loader checks a file; on an error nothing changes. The session's rules stay
+    // as they started (alarm_dialog.h): the alarm runs once the saved project is opened.
+    models::Expected<void, models::Diagnostics> add_alarm(alarms::AlarmConfig alarm);
+
     // Ctrl+S: the edits saved in place; then the stack is clean. A project with no file
     // (made in memory) has no place: the error says to use Save as.
     models::Expected<void, models::Diagnostic> save();
@@ -68,6 +73,7 @@ class ProjectEditor final : public QObject {
   private:
     friend class MoveAnchorCommand;
     friend class EditGroupCommand;
+    friend class AddAlarmCommand;
     void set_anchor(const std::string& name, QVector3D position);
     void set_group(std::size_t index, const models::display::GroupConfig& group);
 
