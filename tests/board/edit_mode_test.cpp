@@ -444,6 +444,10 @@ TEST_F(EditMode, AlarmsAddedFromContextMenusAreCheckedAsTheLoaderChecksThemAndSa
     const std::string text = fovea::testing::read_file(file_);
     EXPECT_NE(text.find("name = \"oil_temp_rate\""), std::string::npos);
     EXPECT_NE(text.find("# (raised from 11.5 after the winter tests)"), std::string::npos);
+
+    window_->set_control_room_mode(true);
+    EXPECT_EQ(window_->open_alarm_dialog("oil_temp"), nullptr) << "no pop-ups over the board";
+    window_->set_control_room_mode(false);
 }
 
 TEST_F(EditMode, AClickOutsideEditModePinsAndSelectsNothing) {

@@ -148,6 +148,7 @@ void MainWindow::connect_board(board::BoardView* board) {
     connect(board, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
     connect(board, &board::BoardView::group_menu_requested, this,
             [this](std::size_t group, const QPoint& global) {
+                if (control_room_) return;
                 QMenu menu;
                 for (const auto& signal : editor_->project().groups.at(group).signals) {
                     const QString name = QString::fromStdString(signal);
@@ -181,7 +182,7 @@ void MainWindow::build_alarm_menus() {
     view->setContextMenuPolicy(Qt::CustomContextMenu);
     connect(view, &QWidget::customContextMenuRequested, this, [this, view](const QPoint& at) {
         const QModelIndex index = view->indexAt(at);
-        if (!index.isValid() || !edit_mode()) return;
+        if (!index.isValid() || !edit_mode() || control_room_) return;
         const QString name = index.siblingAtColumn(SignalTableModel::Name).data().toString();
         QMenu menu;
         menu.addAction(tr("Add alarm on %1...").arg(name), this,
@@ -191,7 +192,8 @@ void MainWindow::build_alarm_menus() {
 }
 
 AlarmDialog* MainWindow::open_alarm_dialog(const QString& signal) {
-    if (!edit_mode()) return nullptr;
+    // Nothing pops up over the board in the control-room mode.
+    if (!edit_mode() || control_room_) return nullptr;
     auto* dialog = new AlarmDialog(
         signal, [this](alarms::AlarmConfig a) { return editor_->add_alarm(std::move(a)); }, this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
@@ -532,6 +534,7 @@ void MainWindow::showEvent(QShowEvent* event) {
     if (!settings_restored_) {
         settings_restored_ = true;
         restore_settings();
+        inspector_dock_->setVisible(edit_mode());  // a saved layout may hold it open
     }
     QMainWindow::showEvent(event);
 }

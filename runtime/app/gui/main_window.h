@@ -98,7 +98,8 @@ class MainWindow final : public QMainWindow {
     // Edit mode's dock for the group clicked on the board (group_inspector.h).
     GroupInspector& inspector() { return *inspector_; }
     // Edit mode: "Add alarm..." on `signal` (the signal browser's and an instrument's
-    // context menu), a dialog of the window's (alarm_dialog.h); null outside edit mode.
+    // context menu), a dialog of the window's (alarm_dialog.h); null outside edit mode
+    // and in the control-room mode (nothing pops up over the board there).
     AlarmDialog* open_alarm_dialog(const QString& signal);
     bool edit_mode() const;
     void set_edit_mode(bool on);
