@@ -21,8 +21,10 @@
 
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/gui/alarm_banner.h"
+#include "runtime/app/gui/alarm_dialog.h"
 #include "runtime/app/gui/alarm_feed.h"
 #include "runtime/app/gui/alarm_list.h"
+#include "runtime/app/gui/group_inspector.h"
 #include "runtime/app/gui/project_editor.h"
 #include "runtime/app/gui/signal_table.h"
 #include "runtime/app/gui/view_tabs.h"
@@ -53,6 +55,8 @@ constexpr Shortcut kShortcuts[] = {
     {"Shift+A (alarm list)", "acknowledge every alarm listed"},
     {"S (alarm list)", "shelve the selected alarms: reason and duration in the dock"},
     {"Ctrl+E", "edit mode: drag an anchor's ring to move it (unless the project is locked)"},
+    {"click an instrument (edit mode)", "inspect its group: caption, labels, ranges, levels"},
+    {"right-click a signal (edit mode)", "add a limit, rate or stale alarm (saved by Ctrl+S)"},
     {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo an edit"},
     {"Ctrl+S", "save the edits into the project file, comments kept (previous: .bak)"},
     {"Ctrl+Q", "quit"},
@@ -105,7 +109,9 @@ MainWindow::MainWindow(runtime::SessionView& session, std::vector<board::BoardVi
     alarm_list_ = new AlarmList(*alarm_feed_, this);
     alarms_dock_ = add_panel(tr("Alarms"), alarm_list_, Qt::BottomDockWidgetArea);
     editor_ = new ProjectEditor(project, this);
+    build_inspector();
     for (auto* board : boards_) connect_board(board);
+    build_alarm_menus();
     connect(&signals_->table(), &SignalTableModel::pins_changed, this, [this] {
         for (auto* board : boards_) board->set_pinned_signals(signals_->table().pins());
     });
@@ -140,6 +146,59 @@ void MainWindow::connect_board(board::BoardView* board) {
                     signals_->table().set_pinned(id, pin);
             });
     connect(board, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
+    connect(board, &board::BoardView::group_menu_requested, this,
+            [this](std::size_t group, const QPoint& global) {
+                if (control_room_) return;
+                QMenu menu;
+                for (const auto& signal : editor_->project().groups.at(group).signals) {
+                    const QString name = QString::fromStdString(signal);
+                    menu.addAction(tr("Add alarm on %1...").arg(name), this,
+                                   [this, name] { open_alarm_dialog(name); });
+                }
+                menu.exec(global);
+            });
+    connect(board, &board::BoardView::group_selected, this, [this](std::size_t group) {
+        inspector_->show_group(group);
+        inspector_dock_->show();
+    });
+}
+
+void MainWindow::build_inspector() {
+    inspector_ = new GroupInspector(*editor_, this);
+    inspector_dock_ = add_panel(tr("Inspector"), inspector_, Qt::LeftDockWidgetArea);
+    inspector_dock_->hide();
+    // A group's keys belong to the project: every view showing the group redraws it.
+    editor_->on_group_changed([this](std::size_t group) {
+        for (auto* board : boards_) {
+            models::Diagnostics unknown;  // its signals were checked when the session began
+            board->replace_group(
+                board::group_content(editor_->project(), group, session_->registry(), unknown));
+        }
+    });
+}
+
+void MainWindow::build_alarm_menus() {
+    QTableView* view = signals_->view();
+    view->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(view, &QWidget::customContextMenuRequested, this, [this, view](const QPoint& at) {
+        const QModelIndex index = view->indexAt(at);
+        if (!index.isValid() || !edit_mode() || control_room_) return;
+        const QString name = index.siblingAtColumn(SignalTableModel::Name).data().toString();
+        QMenu menu;
+        menu.addAction(tr("Add alarm on %1...").arg(name), this,
+                       [this, name] { open_alarm_dialog(name); });
+        menu.exec(view->viewport()->mapToGlobal(at));
+    });
+}
+
+AlarmDialog* MainWindow::open_alarm_dialog(const QString& signal) {
+    // Nothing pops up over the board in the control-room mode.
+    if (!edit_mode() || control_room_) return nullptr;
+    auto* dialog = new AlarmDialog(
+        signal, [this](alarms::AlarmConfig a) { return editor_->add_alarm(std::move(a)); }, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
+    return dialog;
 }
 
 void MainWindow::build_view_tabs(QWidget* centre) {
@@ -226,6 +285,8 @@ void MainWindow::build_menus() {
         edit_mode_action_->setToolTip(tr("locked by [project] editable = false"));
     connect(edit_mode_action_, &QAction::toggled, this, [this](bool on) {
         for (auto* board : boards_) board->set_edit_mode(on);
+        inspector_dock_->setVisible(on);
+        if (!on) inspector_->show_group(std::nullopt);
     });
     auto* undo = editor_->undo_stack().createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
@@ -473,6 +534,7 @@ void MainWindow::showEvent(QShowEvent* event) {
     if (!settings_restored_) {
         settings_restored_ = true;
         restore_settings();
+        inspector_dock_->setVisible(edit_mode());  // a saved layout may hold it open
     }
     QMainWindow::showEvent(event);
 }
