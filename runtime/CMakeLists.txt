@@ -2,6 +2,7 @@
 add_library(fovea_engine STATIC
   alarms/alarm_engine.cpp
   alarms/alarm_engine_commands.cpp
+  alarms/alarm_engine_state.cpp
   alarms/alarm_state.cpp
   alarms/detail/detector.cpp
   alarms/journal.cpp
@@ -21,6 +22,7 @@ add_library(fovea_engine STATIC
   authoring/instrument_choice.cpp
   authoring/log_survey.cpp
   can_buses.cpp
+  checkpoint.cpp
   clock.cpp
   doi/doi_engine.cpp
   doi/doi_stage.cpp

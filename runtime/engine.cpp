@@ -45,7 +45,6 @@ void Engine::step(std::int64_t now_ns, std::chrono::nanoseconds wait) {
 
 void Engine::process(std::span<const Sample> batch) {
     std::size_t run_begin = 0;  // samples [run_begin, i) are appended but not yet emitted
-    std::uint64_t appended = 0;
     for (std::size_t i = 0; i < batch.size(); ++i) {
         const Sample& s = batch[i];
         if (s.signal == models::kDataTimeMark) {
@@ -72,7 +71,10 @@ void Engine::process(std::span<const Sample> batch) {
         const auto result = model_.append(s);
         if (result == models::ProcessModel::Append::Ok) {
             newest_t_[s.signal] = s.t_ns;
-            ++appended;
+            // Counted as it goes, not once per batch: a checkpoint taken by an observer in
+            // the middle of the batch copies the count. One writer: a plain load and store.
+            appended_.store(appended_.load(std::memory_order_relaxed) + 1,
+                            std::memory_order_relaxed);
             continue;
         }
         // Refused: keep it out of the observers' view.
@@ -84,7 +86,6 @@ void Engine::process(std::span<const Sample> batch) {
             out_of_order_.fetch_add(1, std::memory_order_relaxed);
     }
     emit(batch.subspan(run_begin));
-    appended_.fetch_add(appended, std::memory_order_relaxed);
 }
 
 void Engine::reach(std::int64_t t_ns) {
@@ -138,6 +139,58 @@ void Engine::check_staleness(std::int64_t t_ns) {
         model_.set_stale(id, true);
         for (auto* o : observers_) o->on_staleness(id, newest + after, true);
     }
+}
+
+struct Engine::State {
+    std::vector<std::vector<Sample>> history;  // per signal, oldest first
+    std::vector<std::int64_t> newest_t;
+    std::vector<char> stale;
+    bool time_started;
+    std::int64_t data_time, next_tick, reported_time;
+    std::uint64_t appended, unknown_signal, out_of_order;
+};
+
+std::shared_ptr<const Engine::State> Engine::save_state(std::int64_t history_ns) const {
+    auto state = std::make_shared<State>();
+    state->history.resize(model_.size());
+    for (SignalId id = 0; id < model_.size(); ++id) {
+        auto& samples = state->history[id];
+        model_.history(id).read_window(data_time_ - history_ns, data_time_, samples);
+        // The newest sample always: it is the signal's value, and the model refuses samples
+        // older than it.
+        if (samples.empty())
+            if (const auto latest = model_.latest(id)) samples.push_back(*latest);
+    }
+    state->newest_t = newest_t_;
+    state->stale = stale_;
+    state->time_started = time_started_;
+    state->data_time = data_time_;
+    // Inside a tick's callbacks (advance_to) next_tick_ is still that tick; after it, the
+    // engine goes on from the next one.
+    state->next_tick =
+        time_started_ && data_time_ == next_tick_ ? next_tick_ + config_.tick_ns : next_tick_;
+    state->reported_time = reported_time_;
+    state->appended = appended_.load(std::memory_order_relaxed);
+    state->unknown_signal = unknown_signal_.load(std::memory_order_relaxed);
+    state->out_of_order = out_of_order_.load(std::memory_order_relaxed);
+    return state;
+}
+
+void Engine::restore_state(const State& state) {
+    for (SignalId id = 0; id < state.history.size() && id < model_.size(); ++id) {
+        for (const Sample& s : state.history[id]) (void)model_.append(s);
+        model_.set_stale(id, state.stale[id] != 0);
+    }
+    newest_t_ = state.newest_t;
+    stale_ = state.stale;
+    time_started_ = state.time_started;
+    data_time_ = state.data_time;
+    next_tick_ = state.next_tick;
+    reported_time_ = state.reported_time;
+    appended_.store(state.appended, std::memory_order_relaxed);
+    unknown_signal_.store(state.unknown_signal, std::memory_order_relaxed);
+    out_of_order_.store(state.out_of_order, std::memory_order_relaxed);
+    published_data_time_.store(data_time_, std::memory_order_relaxed);
 }
 
 EngineStats Engine::stats() const {

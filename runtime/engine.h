@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -70,6 +71,15 @@ class Engine {
     EngineStats stats() const;
     // Newest data time seen (engine thread; others read stats().data_time_ns).
     std::int64_t data_time() const { return data_time_; }
+
+    // A copy of what the engine's further output depends on: data time and the next tick,
+    // staleness, the counters, and each signal's samples within `history_ns` before data
+    // time (runtime/checkpoint.h). Engine thread: from an observer's on_time() at a tick
+    // boundary (the state is the one after that tick), or between steps.
+    struct State;  // defined in engine.cpp
+    std::shared_ptr<const State> save_state(std::int64_t history_ns) const;
+    // On a fresh engine of the same registry and config that has processed nothing.
+    void restore_state(const State& state);
 
   private:
     void process(std::span<const models::Sample> batch);

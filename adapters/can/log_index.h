@@ -61,6 +61,16 @@ struct LogIndex {
 
 inline constexpr std::uint64_t kFramesPerEntry = 4096;
 
+// Where a replay continues after an engine checkpoint at `t_ns` (sample time: the log's time
+// plus the replay's time offset; runtime/checkpoint.h): each log from its index entry before
+// that time, its frames before the first one at or after it dropped. A replay merging the
+// logs had consumed exactly those frames when its engine reached t_ns: the merge takes the
+// earliest head, so no log's head at or after t_ns goes while another's is before it.
+struct LogResume {
+    std::int64_t t_ns = 0;
+    std::vector<LogIndex> indexes;  // one per log, in the replay's order
+};
+
 // The size and modification time of `log`; an error when it cannot be read.
 models::Expected<LogIdentity> identify_log(const std::filesystem::path& log);
 

@@ -51,6 +51,15 @@ struct Input {
     }
 };
 
+// A resumed log: drops the frames from its index entry up to the first one at or after
+// t_ns, which a straight replay had consumed when its engine reached t_ns.
+void skip_before(Input& in, std::int64_t t_ns) {
+    while (const CanFrame* f = in.head()) {
+        if (f->t_ns >= t_ns) return;
+        ++in.pos;
+    }
+}
+
 int find_bus(const std::vector<LogBus>& buses, const std::string& name) {
     int any = -1;
     for (std::size_t i = 0; i < buses.size(); ++i) {
@@ -65,8 +74,12 @@ int find_bus(const std::vector<LogBus>& buses, const std::string& name) {
 void LogSource::run(models::SampleSink& sink) {
     std::string first_error;  // status().last_error: the first problem
     std::vector<Input> inputs;
-    for (const auto& path : config_.logs) {
-        auto reader = open_log(path);
+    for (std::size_t i = 0; i < config_.logs.size(); ++i) {
+        const auto& path = config_.logs[i];
+        auto reader = config_.resume && i < config_.resume->indexes.size()
+                          ? open_log_at(path, config_.resume->indexes[i],
+                                        config_.resume->t_ns - config_.time_offset_ns)
+                          : open_log(path);
         if (!reader) {
             std::lock_guard lock(mutex_);
             diagnostics_.add(reader.error());
@@ -74,6 +87,8 @@ void LogSource::run(models::SampleSink& sink) {
             continue;
         }
         inputs.push_back({std::move(*reader)});
+        if (config_.resume)
+            skip_before(inputs.back(), config_.resume->t_ns - config_.time_offset_ns);
     }
     std::vector<Decoder> decoders;
     std::size_t max_signals = 0;

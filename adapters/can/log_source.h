@@ -27,12 +27,14 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "adapters/can/dbc.h"
 #include "adapters/can/decoder.h"
+#include "adapters/can/log_index.h"
 #include "adapters/replay/pacer.h"
 #include "adapters/source.h"
 
@@ -55,6 +57,9 @@ struct LogSourceConfig {
     // A pace the caller controls while the replay runs (the window's timeline: pause,
     // speed, seek ahead); when set, it replaces `speed`.
     std::shared_ptr<replay::ReplayPacer> pacer;
+    // Continue where an engine checkpoint left the logs (runtime/checkpoint.h); see
+    // LogResume.
+    std::optional<LogResume> resume;
 };
 
 // What a replay counts beyond SourceStatus (where frames are the logs' frames, errors

@@ -94,6 +94,13 @@ class AlarmEngine final : public runtime::EngineObserver {
     const KpiTracker& kpis() const { return kpi_; }
     std::int64_t data_time() const { return now_; }
     void publish();
+    // A copy of every rule's state, the timer queue, rate histories, KPI tracker and the
+    // snapshot sequence (runtime/checkpoint.h); restore_state() on an engine of the same
+    // rules that has seen nothing, then publishes. Listeners and queued requests are not
+    // state: the restoring engine keeps its own.
+    struct State;  // defined in alarm_engine_state.cpp
+    std::shared_ptr<const State> save_state() const;
+    void restore_state(const State& state);
 
     // Any thread.
     void request(OperatorCommand command);

@@ -118,6 +118,11 @@ models::Expected<Replay, models::Diagnostics> make_replay(
     runtime::Session& session = *replay.session;
     const runtime::Project& project = session.project();
     if (!logs.sample_logs.empty()) {
+        if (logs.resume) {
+            models::Diagnostics problems;
+            problems.error("", 0, 0, "a replay of sample logs cannot resume at a checkpoint");
+            return models::unexpected(std::move(problems));
+        }
         auto source = std::make_unique<adapters::replay::SampleLogSource>(
             adapters::replay::SampleLogConfig{"replay", logs.sample_logs, 0.0, pacer},
             session.registry());
@@ -130,6 +135,7 @@ models::Expected<Replay, models::Diagnostics> make_replay(
     auto config = can_replay(project, session.registry(), logs, problems);
     if (!config || problems.has_errors()) return models::unexpected(std::move(problems));
     config->pacer = std::move(pacer);
+    config->resume = logs.resume;
     auto source = std::make_unique<adapters::can::LogSource>(std::move(*config));
     replay.can = source.get();
     replay.warnings = std::move(problems);

@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "adapters/can/log_index.h"
 #include "adapters/replay/pacer.h"
 #include "models/diagnostic.h"
 #include "models/expected.h"
@@ -36,6 +38,9 @@ struct ReplayLogs {
     std::vector<std::filesystem::path> can_logs;     // candump, ASC, TRC, BLF, MDF4
     std::vector<std::filesystem::path> sample_logs;  // .csv from `fovea run --samples`
     std::vector<BusMapping> bus_map;                 // for the CAN logs
+    // Continue after an engine checkpoint (runtime/checkpoint.h), which the caller restores
+    // into the session before it starts; CAN logs only (a sample log has no index).
+    std::optional<adapters::can::LogResume> resume;
 };
 
 // Sorts logs by kind and reads the `--bus` mappings; an error when both kinds are given

@@ -37,4 +37,22 @@ void DoiStage::on_time(std::int64_t t_ns) {
     snapshot_.store(engine_.make_snapshot());
 }
 
+struct DoiStage::State {
+    DoiEngine engine;  // the smoothed values, targets and newest values it steps from
+    bool started;
+    std::int64_t next_step;
+    std::shared_ptr<const DoiSnapshot> snapshot;
+};
+
+std::shared_ptr<const DoiStage::State> DoiStage::save_state() const {
+    return std::make_shared<const State>(State{engine_, started_, next_step_, snapshot_.load()});
+}
+
+void DoiStage::restore_state(const State& state) {
+    engine_ = state.engine;
+    started_ = state.started;
+    next_step_ = state.next_step;
+    snapshot_.store(state.snapshot);
+}
+
 }  // namespace fovea::runtime::doi

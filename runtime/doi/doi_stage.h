@@ -38,6 +38,12 @@ class DoiStage final : public runtime::EngineObserver {
     std::shared_ptr<const DoiSnapshot> snapshot() const { return snapshot_.load(); }
     const DoiEngine& engine() const { return engine_; }  // engine thread
     std::int64_t period_ns() const { return period_ns_; }
+    // The smoothing state and the next step's time (runtime/checkpoint.h), engine thread;
+    // restore_state() on a stage of the same groups that has not stepped, then publishes.
+    // The focus the GUI posted is not state: the restoring stage keeps its own.
+    struct State;  // defined in doi_stage.cpp
+    std::shared_ptr<const State> save_state() const;
+    void restore_state(const State& state);
 
   private:
     const alarms::AlarmEngine& alarms_;

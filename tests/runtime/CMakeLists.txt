@@ -25,3 +25,10 @@ target_sources(runtime_tests PRIVATE project_record_test.cpp)
 fovea_add_test(report_tests SOURCES report_test.cpp LIBS fovea::engine)
 target_compile_definitions(report_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(report_tests fovea)
+
+# Engine checkpoints: a replay restored at a checkpoint continues as the straight one.
+fovea_add_test(checkpoint_tests SOURCES checkpoint_test.cpp LIBS fovea_app TIMEOUT 300)
+target_include_directories(checkpoint_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(checkpoint_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOVEA_BIN="$<TARGET_FILE:fovea>")
+add_dependencies(checkpoint_tests fovea)

@@ -1,0 +1,79 @@
+#pragma once
+// Engine checkpoints (issue #21 item 2): the state of a session's engine, alarm engine and
+// DOI stage at a data time, taken while a replay plays and restored into a fresh session
+// of the same project, whose log source then continues from the logs' index
+// (adapters::can::LogSourceConfig::resume). From there on the restored session gives the
+// same journal rows, samples and snapshots as the replay that took the checkpoint.
+//
+// What a checkpoint holds: everything the further output depends on. The rules read
+// their own state (newest values, rate histories, timers; all in the alarm state), not
+// the rings; the rings keep `history_ns` before the checkpoint for what the window
+// shows (board traces, overview sparklines: history_window()), and each signal's
+// newest sample always.
+// Thread contract: take_checkpoint() on the engine thread (from an observer's
+// on_time() at a tick boundary) or while the session is stopped; restore_checkpoint()
+// before the restoring session starts; Checkpointer's at_or_before() from any thread.
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "runtime/engine.h"
+#include "runtime/session.h"
+
+namespace fovea::runtime {
+
+struct Checkpoint {
+    std::int64_t t_ns = 0;  // data time: every sample before it is in, none at or after
+    std::shared_ptr<const Engine::State> engine;
+    std::shared_ptr<const alarms::AlarmEngine::State> alarms;
+    std::shared_ptr<const doi::DoiStage::State> doi;
+};
+
+Checkpoint take_checkpoint(Session& session, std::int64_t history_ns);
+// On a session of the same project, not started, that has processed nothing.
+void restore_checkpoint(Session& session, const Checkpoint& checkpoint);
+
+// How much ring history a checkpoint of `project` keeps: the longest a board group's
+// trace or history ([[group]] and level history) or an overview sparkline ([sdof] window) looks
+// back.
+std::int64_t history_window(const Project& project);
+
+// Takes a checkpoint every `every_ns` of data time while a session plays, at the first
+// engine tick at or after each multiple. Add it to the engine after Session::create()
+// (so after the alarm engine and the DOI stage, whose tick it then sees done). Memory
+// stays bounded: beyond `max_count` checkpoints every other one goes and the spacing
+// doubles, so a long log is covered end to end, more coarsely.
+class Checkpointer final : public EngineObserver {
+  public:
+    struct Options {
+        std::int64_t every_ns = 10'000'000'000;
+        std::int64_t history_ns = 60'000'000'000;
+        std::size_t max_count = 64;
+    };
+    // `earlier`: checkpoints of another session of the same project and logs (a window's
+    // replay before a seek back), kept beside the new ones.
+    Checkpointer(Session& session, Options options, std::vector<Checkpoint> earlier = {});
+
+    void on_time(std::int64_t t_ns) override;  // engine thread
+
+    // Any thread: the latest checkpoint at or before t_ns; all of them, by time.
+    std::optional<Checkpoint> at_or_before(std::int64_t t_ns) const;
+    std::vector<Checkpoint> all() const;
+    std::size_t size() const;
+
+  private:
+    void thin_out();  // mutex_ held
+
+    Session& session_;
+    const Options options_;
+    const std::int64_t tick_ns_;
+    std::int64_t every_ns_;
+    std::int64_t next_;
+    mutable std::mutex mutex_;
+    std::vector<Checkpoint> taken_;  // by time, one per time; guarded by mutex_
+};
+
+}  // namespace fovea::runtime

@@ -1,0 +1,214 @@
+// Engine checkpoints (runtime/checkpoint.h, issue #21 item 2): replay A plays the demo
+// scenario's CAN log straight through, taking checkpoints; replay B, a fresh session of
+// the same project, restores one of them and continues from the log's index. From the
+// checkpoint on, B's journal rows, samples and staleness changes are A's, and at the
+// end both have the same alarm and DOI snapshots and ring windows.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "adapters/can/log_index.h"
+#include "runtime/alarms/journal.h"
+#include "runtime/app/replay_setup.h"
+#include "runtime/checkpoint.h"
+#include "tests/support/command.h"
+#include "tests/support/files.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace fovea;
+
+const fs::path kDemo = fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml";
+
+// Everything a session puts out, as text lines in order: journal rows, samples and
+// staleness changes.
+class Output final : public runtime::EngineObserver, public runtime::alarms::JournalListener {
+  public:
+    explicit Output(runtime::Session& session) : session_(session) {}
+    void on_samples(std::span<const models::Sample> samples) override {
+        for (const auto& s : samples)
+            lines.push_back(fmt::format("sample {} {} {} {}", s.t_ns, s.signal, s.value,
+                                        models::format_quality(s.quality)));
+    }
+    void on_staleness(models::SignalId signal, std::int64_t t_ns, bool stale) override {
+        lines.push_back(fmt::format("stale {} {} {}", t_ns, signal, stale));
+    }
+    void on_journal(const runtime::alarms::JournalEntry& entry) override {
+        fmt::memory_buffer row;
+        runtime::alarms::JournalCsvWriter::format_row(row, entry, session_.alarm_rules(),
+                                                      session_.registry());
+        lines.push_back("journal " + fmt::to_string(row));
+        ++journal_rows;
+    }
+    std::vector<std::string> lines;
+    std::size_t journal_rows = 0;
+
+  private:
+    runtime::Session& session_;
+};
+
+// Added after the checkpointer: how much output there was when each checkpoint was taken.
+class Marks final : public runtime::EngineObserver {
+  public:
+    Marks(const runtime::Checkpointer& checkpointer, const Output& output)
+        : checkpointer_(checkpointer), output_(output) {}
+    void on_time(std::int64_t) override {
+        while (at.size() < checkpointer_.size()) at.push_back(output_.lines.size());
+    }
+    std::vector<std::size_t> at;
+
+  private:
+    const runtime::Checkpointer& checkpointer_;
+    const Output& output_;
+};
+
+struct Played {
+    std::unique_ptr<runtime::Session> session;
+    std::unique_ptr<Output> output;
+};
+
+runtime::app::Replay open_replay(const runtime::app::ReplayLogs& logs) {
+    runtime::SessionOptions options;
+    options.sources_from_logs = true;
+    auto session = runtime::Session::open(kDemo, options);
+    EXPECT_TRUE(session) << (session ? "" : session.error().str());
+    auto replay = runtime::app::make_replay(std::move(*session), logs, nullptr);
+    EXPECT_TRUE(replay) << (replay ? "" : replay.error().str());
+    return std::move(*replay);
+}
+
+void play(runtime::Session& session) {
+    session.start();
+    session.wait_finished();
+    session.stop();
+}
+
+// Each signal's samples of the last minute, as text.
+std::string rings(const runtime::Session& session) {
+    std::string text;
+    std::vector<models::Sample> window;
+    const std::int64_t now = session.engine_stats().data_time_ns;
+    for (models::SignalId id = 0; id < session.registry().size(); ++id) {
+        session.model().history(id).read_window(now - 60'000'000'000, now, window);
+        for (const auto& s : window)
+            text += fmt::format("{} {} {} {}\n", id, s.t_ns, s.value,
+                                s.quality.severity == models::Severity::Good);
+        text += fmt::format("{} stale {}\n", id, session.model().is_stale(id));
+    }
+    return text;
+}
+
+std::string alarm_state(const runtime::Session& session) {
+    const auto snapshot = session.alarm_snapshot();
+    std::string text = fmt::format("t {} seq {} standing {} annunciated {} floods {}\n",
+                                   snapshot->t_ns, snapshot->sequence, snapshot->standing,
+                                   snapshot->kpis.annunciated, snapshot->kpis.floods);
+    for (const auto& v : snapshot->alarms)
+        text += fmt::format("{} {} {} {} {} {} {}\n", static_cast<int>(v.state), v.since_ns,
+                            v.active, v.value, v.activations, v.annunciations, v.chattering);
+    return text;
+}
+
+std::string doi_state(const runtime::Session& session) {
+    const auto snapshot = session.doi_snapshot();
+    std::string text = fmt::format("t {} seq {}\n", snapshot->t_ns, snapshot->sequence);
+    for (float v : snapshot->signals) text += fmt::format("{} ", v);
+    for (float v : snapshot->groups) text += fmt::format("{} ", v);
+    return text;
+}
+
+TEST(Checkpoint, RestoredReplayContinuesExactlyAsTheStraightOne) {
+    fovea::testing::TempDir dir("checkpoint");
+    const fs::path log = dir.path() / "demo.log";
+    const auto sim =
+        fovea::testing::run_command(std::string(FOVEA_BIN) + " sim --out " + log.string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+
+    runtime::app::ReplayLogs logs;
+    logs.can_logs = {log};
+    auto straight = open_replay(logs);
+    runtime::Session& a = *straight.session;
+    Output out_a(a);
+    runtime::Checkpointer checkpointer(
+        a, {.every_ns = 30'000'000'000, .history_ns = runtime::history_window(a.project())});
+    Marks marks(checkpointer, out_a);
+    a.engine().add_observer(out_a);
+    a.engine().add_observer(checkpointer);
+    a.engine().add_observer(marks);
+    a.alarms().add_listener(out_a);
+    play(a);
+    ASSERT_GE(checkpointer.size(), 7u) << "a checkpoint every 30 s of the 4-minute log";
+    ASSERT_EQ(marks.at.size(), checkpointer.size());
+
+    auto index = adapters::can::build_log_index(log);
+    ASSERT_TRUE(index) << index.error().str();
+    ASSERT_GT(index->entries.size(), 10u);
+    std::size_t checked = 0;
+    for (std::size_t k : {std::size_t{2}, std::size_t{4}, checkpointer.size() - 1}) {
+        const std::int64_t from_s = 30 * static_cast<std::int64_t>(k);
+        const auto checkpoint = checkpointer.at_or_before(from_s * 1'000'000'000 + 5'000'000);
+        ASSERT_TRUE(checkpoint);
+        SCOPED_TRACE("checkpoint at " + std::to_string(checkpoint->t_ns));
+        runtime::app::ReplayLogs resumed = logs;
+        resumed.resume = adapters::can::LogResume{checkpoint->t_ns, {*index}};
+        auto restored = open_replay(resumed);
+        runtime::Session& b = *restored.session;
+        runtime::restore_checkpoint(b, *checkpoint);
+        Output out_b(b);
+        b.engine().add_observer(out_b);
+        b.alarms().add_listener(out_b);
+        play(b);
+
+        const std::size_t mark = marks.at[k];
+        ASSERT_LE(mark, out_a.lines.size());
+        const std::vector<std::string> expected(out_a.lines.begin() + mark, out_a.lines.end());
+        ASSERT_EQ(out_b.lines.size(), expected.size());
+        EXPECT_EQ(out_b.lines, expected);
+        EXPECT_EQ(alarm_state(b), alarm_state(a));
+        EXPECT_EQ(doi_state(b), doi_state(a));
+        EXPECT_EQ(rings(b), rings(a));
+        EXPECT_EQ(b.engine_stats().appended, a.engine_stats().appended);
+        if (out_b.journal_rows > 0) ++checked;
+    }
+    EXPECT_GE(checked, 2u) << "alarms fire after the checkpoints";
+}
+
+TEST(Checkpoint, AtOrBeforeFindsTheLatestCheckpointNotAfterTheTime) {
+    fovea::testing::TempDir dir("checkpoint_find");
+    const fs::path log = dir.path() / "demo.log";
+    const auto sim = fovea::testing::run_command(std::string(FOVEA_BIN) + " sim --for 25s --out " +
+                                                 log.string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    runtime::app::ReplayLogs logs;
+    logs.can_logs = {log};
+    auto replay = open_replay(logs);
+    runtime::Checkpointer checkpointer(*replay.session, {.every_ns = 10'000'000'000});
+    replay.session->engine().add_observer(checkpointer);
+    play(*replay.session);
+    ASSERT_EQ(checkpointer.size(), 3u) << "the first tick, 10 s and 20 s";
+    EXPECT_EQ(checkpointer.at_or_before(9'999'999'999)->t_ns, 10'000'000);
+    EXPECT_EQ(checkpointer.at_or_before(10'000'000'000)->t_ns, 10'000'000'000);
+    EXPECT_EQ(checkpointer.at_or_before(60'000'000'000)->t_ns, 20'000'000'000);
+    EXPECT_FALSE(checkpointer.at_or_before(0));
+
+    // Bounded: beyond max_count every other one goes and the spacing doubles, so the
+    // whole log stays covered.
+    auto again = open_replay(logs);
+    runtime::Checkpointer thinned(*again.session, {.every_ns = 1'000'000'000, .max_count = 8});
+    again.session->engine().add_observer(thinned);
+    play(*again.session);
+    const auto all = thinned.all();
+    ASSERT_LE(all.size(), 8u);
+    ASSERT_GE(all.size(), 4u);
+    EXPECT_EQ(all.front().t_ns, 10'000'000);
+    EXPECT_GE(all.back().t_ns, 16'000'000'000);
+    for (std::size_t i = 1; i < all.size(); ++i) EXPECT_LT(all[i - 1].t_ns, all[i].t_ns);
+}
+
+}  // namespace
