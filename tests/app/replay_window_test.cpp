@@ -1,8 +1,8 @@
 // The replay window on a log of the demo scenario (`fovea sim --out`): the timeline's
 // span and alarm marks are the golden journal's; pause holds data time; the next-alarm
 // jump shows that alarm; a seek back starts over in a new session, behind the same
-// window, whose alarms are those of the earlier time; a looping replay starts over at
-// its end.
+// window, whose alarms are those of the earlier time, from an engine checkpoint, in the
+// state a straight play to that time has; a looping replay starts over at its end.
 
 #include <gtest/gtest.h>
 
@@ -17,6 +17,8 @@
 #include <set>
 #include <sstream>
 
+#include "layouts/layout_json.h"
+#include "runtime/app/board/board_content.h"
 #include "runtime/app/board/board_view.h"
 #include "runtime/app/gui/alarm_list.h"
 #include "runtime/app/gui/main_window.h"
@@ -26,6 +28,7 @@
 #include "runtime/app/gui/signal_table.h"
 #include "runtime/project.h"
 #include "runtime/session.h"
+#include "runtime/view_boards.h"
 #include "tests/support/command.h"
 #include "tests/support/files.h"
 #include "tests/support/qt_application.h"
@@ -229,6 +232,71 @@ TEST_F(ReplayWindow, ASeekBackKeepsPinsBlurOverlayAndCameraAndThePinsReachTheNew
     ASSERT_GT(doi->signals.size(), 5u);
     EXPECT_FLOAT_EQ(doi->signals[2], 1.0f);
     EXPECT_FLOAT_EQ(doi->signals[5], 1.0f);
+}
+
+// What a session shows at its data time, as text: alarm states and KPIs, DOI, each
+// signal's last minute of history, and the board laid out as `render --layout` writes it.
+std::string shown_state(runtime::Session& session) {
+    std::string text;
+    const auto alarms = session.alarm_snapshot();
+    text += "alarms at " + std::to_string(alarms->t_ns) + "\n";
+    for (const auto& v : alarms->alarms)
+        text += std::to_string(static_cast<int>(v.state)) + " " + std::to_string(v.since_ns) + " " +
+                std::to_string(v.value) + " " + std::to_string(v.annunciations) + "\n";
+    text += "annunciated " + std::to_string(alarms->kpis.annunciated) + "\n";
+    const auto doi = session.doi_snapshot();
+    text += "doi at " + std::to_string(doi->t_ns) + "\n";
+    for (float v : doi->signals) text += std::to_string(v) + " ";
+    for (float v : doi->groups) text += std::to_string(v) + " ";
+    const std::int64_t now = session.engine().data_time();
+    std::vector<models::Sample> window;
+    for (models::SignalId id = 0; id < session.registry().size(); ++id) {
+        session.model().history(id).read_window(now - 60 * kS, now, window);
+        text += "\n" + std::to_string(id) + ": " + std::to_string(window.size());
+        if (!window.empty())
+            text += " " + std::to_string(window.front().t_ns) + " " +
+                    std::to_string(window.back().value);
+    }
+    auto content = board::build_board_content(
+        session.project(), runtime::view_boards(session.project())[0], session.registry());
+    EXPECT_TRUE(content) << (content ? "" : content.error().str());
+    board::BoardView view(session, std::move(*content));
+    (void)view.render_still(QSize(1280, 720), 1.0, now);
+    return text + "\n" + layouts::layout_json(view.frame(), view.layout_groups());
+}
+
+TEST_F(ReplayWindow, ASeekBackRestoresACheckpointInTheStateOfAStraightPlay) {
+    controller->set_playing(false);
+    controller->seek(150 * kS);
+    ASSERT_TRUE(wait_until([&] { return controller->position() >= 150 * kS; }));
+    EXPECT_FALSE(controller->restored_from());
+    QSignalSpy replaced(controller.get(), &ReplayController::session_replaced);
+    controller->seek(100 * kS);
+    ASSERT_TRUE(replaced.wait(10'000));
+    ASSERT_TRUE(controller->restored_from()) << "from a checkpoint, not from the log's start";
+    EXPECT_EQ(*controller->restored_from(), 90 * kS)
+        << "the latest one taken at least the DOI's settling time (6.1 s) before";
+    ASSERT_TRUE(wait_until([&] { return controller->position() >= 100 * kS; }));
+    QTest::qWait(300);  // the paused replay's marks reach the engine
+    ASSERT_EQ(controller->position(), 100 * kS);
+
+    // The same project played straight to 100 s in a window of its own.
+    auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+    ASSERT_TRUE(project) << project.error().str();
+    auto straight =
+        ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+    ASSERT_TRUE(straight);
+    straight->window().resize(1280, 720);
+    straight->window().show();
+    straight->set_playing(false);
+    straight->seek(100 * kS);
+    ASSERT_TRUE(wait_until([&] { return straight->position() >= 100 * kS; }));
+    QTest::qWait(300);
+    ASSERT_EQ(straight->position(), 100 * kS);
+    EXPECT_FALSE(straight->restored_from());
+    const std::string restored = shown_state(controller->session());
+    EXPECT_NE(restored.find("\"instruments\""), std::string::npos) << restored;
+    EXPECT_EQ(restored, shown_state(straight->session()));
 }
 
 TEST_F(ReplayWindow, ALoopingReplayStartsOverAtItsEnd) {

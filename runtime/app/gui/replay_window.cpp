@@ -8,12 +8,14 @@
 
 #include <fmt/format.h>
 
+#include "adapters/can/log_index_file.h"
 #include "runtime/alarms/journal.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/replay_timeline.h"
 #include "runtime/app/gui/window_app.h"
 #include "runtime/app/gui/window_setup.h"
+#include "runtime/checkpoint.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app::gui {
@@ -35,6 +37,20 @@ class ActivationTimes final : public alarms::JournalListener {
 
 constexpr std::int64_t kSecond = 1'000'000'000;
 
+// How long before a seek's target the restored checkpoint lies at least. A checkpoint's DOI
+// was smoothed with the focus of its time (pins, pointer); from any start a DOI lands on
+// its target exactly (doi_engine.cpp: within 1/1000, at most max_rate per second) after a
+// full swing at max_rate and about ln(1000) ~ 7 of its slower time constant.
+std::int64_t doi_settle_ns(const doi::DoiSettings& doi) {
+    const double swing_s = doi.max_rate > 0 ? 1.0 / doi.max_rate : 0.0;
+    return static_cast<std::int64_t>(swing_s * 1e9) + 7 * std::max(doi.rise_ns, doi.fall_ns);
+}
+
+// A checkpoint every 10 s of data time, holding what the board and the overview draw.
+runtime::Checkpointer::Options checkpoint_options(const runtime::Project& project) {
+    return {.every_ns = 10 * kSecond, .history_ns = runtime::history_window(project)};
+}
+
 }  // namespace
 
 ReplayController::ReplayController(runtime::Project project, ReplayLogs logs, double speed)
@@ -44,7 +60,7 @@ std::unique_ptr<ReplayController> ReplayController::create(runtime::Project proj
                                                            ReplayLogs logs, double speed) {
     std::unique_ptr<ReplayController> c(
         new ReplayController(std::move(project), std::move(logs), speed));
-    if (!c->start_replay(std::nullopt)) return nullptr;
+    if (!c->start_replay(std::nullopt, {})) return nullptr;
     c->window_ = make_main_window(*c->replay_.session);
     if (!c->window_) return nullptr;
     c->window_->set_data_speed(speed);
@@ -94,17 +110,29 @@ ReplayController::~ReplayController() {
     if (replay_.session) replay_.session->stop();
 }
 
-bool ReplayController::start_replay(std::optional<std::int64_t> fast_forward_to) {
+bool ReplayController::start_replay(std::optional<std::int64_t> fast_forward_to,
+                                    std::vector<runtime::Checkpoint> earlier) {
     pacer_ = std::make_shared<ReplayPacer>(speed_);
     pacer_->set_paused(!playing_);
     if (fast_forward_to) pacer_->fast_forward_to(*fast_forward_to);
-    auto made = make_replay(project_, logs_, pacer_);
+    const runtime::Checkpoint* from = nullptr;
+    if (fast_forward_to && !indexes_.empty())
+        for (auto it = earlier.rbegin(); it != earlier.rend() && !from; ++it)
+            if (it->t_ns <= *fast_forward_to - doi_settle_ns(project_.doi)) from = &*it;
+    ReplayLogs logs = logs_;
+    if (from) logs.resume = adapters::can::LogResume{from->t_ns, indexes_};
+    auto made = make_replay(project_, logs, pacer_);
     if (!made) {
         fmt::print(stderr, "{}", made.error().str());
         return false;
     }
     replay_ = std::move(*made);
     if (!replay_.warnings.empty()) fmt::print(stderr, "{}", replay_.warnings.str());
+    if (from) runtime::restore_checkpoint(*replay_.session, *from);
+    restored_from_ = from ? std::optional(from->t_ns) : std::nullopt;
+    checkpointer_ = std::make_unique<runtime::Checkpointer>(
+        *replay_.session, checkpoint_options(project_), std::move(earlier));
+    replay_.session->engine().add_observer(*checkpointer_);
     return true;
 }
 
@@ -132,12 +160,25 @@ void ReplayController::start_scan() {
         if (scan_stop_) return;
         const std::int64_t start = pacer->start().value_or(0);
         const std::int64_t end = std::max(start, made->session->engine().data_time());
+        // The logs' index, for seeks from a checkpoint (none: they replay from the start).
+        std::vector<adapters::can::LogIndex> indexes;
+        for (const auto& log : logs_.can_logs) {
+            auto kept = adapters::can::load_or_build_index(log);
+            if (!kept || scan_stop_) {
+                indexes.clear();
+                break;
+            }
+            indexes.push_back(std::move(kept->index));
+        }
+        if (scan_stop_) return;
         QMetaObject::invokeMethod(
             this,
-            [this, start, end, times = std::move(activations.times)]() mutable {
+            [this, start, end, times = std::move(activations.times),
+             indexes = std::move(indexes)]() mutable {
                 start_ = start;
                 end_ = end;
                 marks_ = std::move(times);
+                indexes_ = std::move(indexes);
                 scan_done_ = true;
                 timeline_->set_range(start_, end_);
                 timeline_->set_alarm_marks(marks_);
@@ -186,9 +227,14 @@ void ReplayController::seek(std::int64_t data_ns) {
 void ReplayController::replace_session(std::int64_t data_ns) {
     auto previous_pacer = pacer_;
     Replay previous = std::move(replay_);
-    if (!start_replay(data_ns)) {
+    // Observes the previous session until it stops; its checkpoints serve the new one.
+    auto previous_checkpointer = std::move(checkpointer_);
+    const auto previous_restored_from = restored_from_;
+    if (!start_replay(data_ns, previous_checkpointer->all())) {
         replay_ = std::move(previous);
         pacer_ = std::move(previous_pacer);
+        checkpointer_ = std::move(previous_checkpointer);
+        restored_from_ = previous_restored_from;
         replacing_ = false;
         return;
     }

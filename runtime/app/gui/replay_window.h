@@ -5,9 +5,11 @@
 // replay (a new session, so alarms, their states and the history are exactly what they
 // were at that time, as in a replay from the start) fast-forwarded to the target, and
 // swaps it in behind the same main window (MainWindow::set_session): docks, camera,
-// pins, blur and modes stay. A second replay of the whole log at full speed, in the
-// background, finds the log's span and every alarm activation for the marks and the
-// jumps.
+// pins, blur and modes stay. The fresh replay starts from the latest engine checkpoint
+// (runtime/checkpoint.h) the replays took at least the DOI's settling time before the
+// target, its logs resumed from their index, instead of from the log's start. A second
+// replay of the whole log at full speed, in the background, finds the log's span and
+// every alarm activation for the marks and the jumps, and loads or builds the index.
 // Thread contract: GUI thread only (the background scan posts its result to it).
 
 #include <QObject>
@@ -24,6 +26,10 @@
 #include "runtime/project.h"
 
 class QToolBar;
+namespace fovea::runtime {
+class Checkpointer;
+struct Checkpoint;
+}  // namespace fovea::runtime
 
 namespace fovea::runtime::app::gui {
 
@@ -56,6 +62,8 @@ class ReplayController final : public QObject {
     std::int64_t log_end() const { return end_; }
     // The data time shown (the engine's).
     std::int64_t position();
+    // The checkpoint the session shown was restored from (nullopt: it played from the start).
+    std::optional<std::int64_t> restored_from() const { return restored_from_; }
 
   Q_SIGNALS:
     void scan_finished();
@@ -63,7 +71,8 @@ class ReplayController final : public QObject {
 
   private:
     ReplayController(runtime::Project project, ReplayLogs logs, double speed);
-    bool start_replay(std::optional<std::int64_t> fast_forward_to);
+    bool start_replay(std::optional<std::int64_t> fast_forward_to,
+                      std::vector<runtime::Checkpoint> earlier);
     void replace_session(std::int64_t data_ns);
     void start_scan();
     void poll();
@@ -86,6 +95,9 @@ class ReplayController final : public QObject {
     std::vector<std::int64_t> marks_;
     std::int64_t start_ = 0, end_ = 0;
     bool replacing_ = false;
+    std::unique_ptr<runtime::Checkpointer> checkpointer_;  // of replay_'s session
+    std::vector<adapters::can::LogIndex> indexes_;         // of logs_.can_logs, once scanned
+    std::optional<std::int64_t> restored_from_;
 };
 
 // Loads nothing itself: shows the controller's window and runs Qt until it closes.
