@@ -1,5 +1,4 @@
-// The log index on a generated 1 GB candump log (the demo vehicle's bus, repeated with
-// shifted times, written into build/bench once and reused while it is there):
+// The log index on a generated 1 GB candump log (tests/bench/big_candump_log.h):
 //  - index build MB/s against a plain read of the whole log by the same reader (the
 //    index costs what reading costs, plus an entry every 4096 frames);
 //  - a seek to a random time: the reader resumed at the index entry before it and read
@@ -21,54 +20,14 @@
 #include "adapters/can/log_reader.h"
 #include "adapters/sim/demo_can.h"
 #include "tests/bench/bench.h"
+#include "tests/bench/big_candump_log.h"
 
 namespace {
 
 namespace can = fovea::adapters::can;
-namespace sim = fovea::adapters::sim;
 
-constexpr std::int64_t kStart = 1'700'000'000'000'000'000;
-constexpr std::uint64_t kLogBytes = std::uint64_t{1} << 30;
-
-// Ten minutes of the demo bus, repeated with times shifted on until the log holds 1 GB.
 const std::string& big_log() {
-    static const std::string path = [] {
-        const std::filesystem::path file = std::filesystem::path(FOVEA_BENCH_DIR) / "seek_1g.log";
-        std::error_code ec;
-        if (const auto size = std::filesystem::file_size(file, ec); !ec && size >= kLogBytes)
-            return file.string();
-        std::filesystem::create_directories(file.parent_path());
-        fovea::models::Diagnostics d;
-        auto link = sim::DemoCanLink::create(*sim::load_sim_dbc({}, d));
-        std::vector<fovea::models::SignalId> ids(sim::demo_signals().size());
-        for (std::size_t i = 0; i < ids.size(); ++i)
-            ids[i] = static_cast<fovea::models::SignalId>(i);
-        sim::DemoVehicle vehicle(ids, 1, kStart);
-        std::vector<std::vector<can::CanFrame>> seconds;
-        std::vector<fovea::models::Sample> samples;
-        for (int second = 1; second <= 600; ++second) {
-            samples.clear();
-            seconds.emplace_back();
-            vehicle.generate(kStart + second * 1'000'000'000LL, samples);
-            (*link)->encode(samples, seconds.back());
-        }
-        std::FILE* f = std::fopen(file.c_str(), "wb");
-        if (!f) std::abort();
-        can::CandumpWriter writer(f);
-        std::uint64_t bytes = 0;
-        for (std::int64_t shift = 0; bytes < kLogBytes; shift += 600'000'000'000) {
-            for (const auto& second : seconds)
-                for (can::CanFrame fr : second) {
-                    fr.t_ns += shift;
-                    writer.write(fr, "vcan0");
-                }
-            writer.flush();
-            bytes = static_cast<std::uint64_t>(std::ftell(f));
-        }
-        std::fclose(f);
-        return file.string();
-    }();
-    return path;
+    return fovea::bench::big_candump_log();
 }
 
 const can::LogIndex& big_index() {

@@ -32,3 +32,10 @@ target_include_directories(checkpoint_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(checkpoint_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOVEA_BIN="$<TARGET_FILE:fovea>")
 add_dependencies(checkpoint_tests fovea)
+
+# A seek in a 1 GB log from engine checkpoints against playing from the start (make bench).
+fovea_add_bench(seek_bench SOURCES seek_bench.cpp LIBS fovea_app)
+if(TARGET seek_bench)
+  target_compile_definitions(seek_bench PRIVATE FOVEA_BENCH_DIR="${PROJECT_BINARY_DIR}/bench"
+    FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,148 @@
+// A seek in a 1 GB log with the state rebuilt (issue #21 items 2 and 10): the demo
+// project replays the generated 1 GB candump log (tests/bench/big_candump_log.h) once
+// straight through, taking an engine checkpoint every 10 s of data time
+// (runtime/checkpoint.h); then 100 seeks to random times each build a fresh session,
+// restore the latest checkpoint at or before the target, resume the log from its index
+// and play at full speed up to the target (the engine at the target: alarms, DOI and
+// rings as a straight replay has them). The peer is playing from the log's start to the
+// same targets, as the window did before checkpoints: the straight replay's wall time
+// when its engine reached each target. p50 and p99 of both.
+
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "adapters/can/log_index_file.h"
+#include "runtime/app/replay_setup.h"
+#include "runtime/authoring/generated_board.h"
+#include "runtime/checkpoint.h"
+#include "tests/bench/bench.h"
+#include "tests/bench/big_candump_log.h"
+
+namespace {
+
+using namespace fovea;
+using Clock = std::chrono::steady_clock;
+constexpr std::int64_t kSecond = 1'000'000'000;
+
+runtime::Project demo_project() {
+    auto project =
+        runtime::load_project(std::filesystem::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+    if (!project || !runtime::authoring::complete_board(*project)) std::abort();
+    return std::move(*project);
+}
+
+// Notes the wall time since the replay's start at each whole second of data time.
+class WallTimes final : public runtime::EngineObserver {
+  public:
+    void on_time(std::int64_t t_ns) override {
+        if (t_ns < next_) return;
+        at.emplace_back(t_ns,
+                        std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+        next_ = (t_ns / kSecond + 1) * kSecond;
+    }
+    // The wall time when data time first reached t_ns.
+    double ms_at(std::int64_t t_ns) const {
+        const auto it = std::lower_bound(at.begin(), at.end(), t_ns,
+                                         [](const auto& a, std::int64_t t) { return a.first < t; });
+        return it == at.end() ? at.back().second : it->second;
+    }
+    Clock::time_point start = Clock::now();
+    std::vector<std::pair<std::int64_t, double>> at;
+
+  private:
+    std::int64_t next_ = std::numeric_limits<std::int64_t>::min();
+};
+
+double percentile(std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+void BM_SeekWithCheckpoints(benchmark::State& state) {
+    const std::string& log = bench::big_candump_log();
+    const runtime::Project project = demo_project();
+    auto kept = adapters::can::load_or_build_index(log);
+    if (!kept) std::abort();
+    const adapters::can::LogIndex& index = kept->index;
+    runtime::app::ReplayLogs logs;
+    logs.can_logs = {log};
+
+    // The straight replay: checkpoints, and the wall time to every second of data.
+    auto straight = runtime::app::make_replay(project, logs, nullptr);
+    if (!straight) std::abort();
+    // The board's traces (the demo's [[group]] history, 10 s) in each checkpoint; the
+    // overview's minute of sparklines would take six times the memory.
+    runtime::Checkpointer checkpointer(
+        *straight->session,
+        {.every_ns = 10 * kSecond, .history_ns = 10 * kSecond, .max_count = 1 << 16});
+    WallTimes wall;
+    straight->session->engine().add_observer(checkpointer);
+    straight->session->engine().add_observer(wall);
+    wall.start = Clock::now();
+    straight->session->start();
+    straight->session->wait_finished();
+    straight->session->stop();
+
+    std::mt19937_64 rng(21);
+    std::vector<double> seek_ms, from_start_ms;
+    for (auto _ : state) {
+        for (int i = 0; i < 100; ++i) {
+            const std::int64_t target =
+                index.first_t_ns +
+                static_cast<std::int64_t>(
+                    rng() % static_cast<std::uint64_t>(index.last_t_ns - index.first_t_ns));
+            const auto began = Clock::now();
+            const auto checkpoint = checkpointer.at_or_before(target);
+            if (!checkpoint) continue;  // before the first tick: nothing to rebuild
+            runtime::app::ReplayLogs resumed = logs;
+            resumed.resume = adapters::can::LogResume{checkpoint->t_ns, {index}};
+            auto pacer = std::make_shared<adapters::replay::ReplayPacer>(
+                adapters::replay::ReplayPacer::kFullSpeed);
+            pacer->pause_at(target);
+            auto replay = runtime::app::make_replay(project, resumed, pacer);
+            if (!replay) std::abort();
+            runtime::Session& session = *replay->session;
+            runtime::restore_checkpoint(session, *checkpoint);
+            std::atomic<bool> paused{false};
+            pacer->on_pause([&] {
+                paused = true;
+                session.wake();
+            });
+            session.start();
+            session.wait_finished(Clock::time_point::max(), [&] { return paused.load(); });
+            while (session.engine_stats().data_time_ns < target) std::this_thread::yield();
+            seek_ms.push_back(
+                std::chrono::duration<double, std::milli>(Clock::now() - began).count());
+            from_start_ms.push_back(wall.ms_at(target));
+            session.stop();
+        }
+    }
+    const double p50 = percentile(seek_ms, 0.5), p99 = percentile(seek_ms, 0.99);
+    bench::report("replay seek p50, 1 GB candump (state from a checkpoint)", p50,
+                  "replay from the start to the target", percentile(from_start_ms, 0.5), "ms",
+                  bench::Better::Lower);
+    bench::report("replay seek p99, 1 GB candump (state from a checkpoint)", p99,
+                  "replay from the start to the target", percentile(from_start_ms, 0.99), "ms",
+                  bench::Better::Lower);
+    state.counters["p50_ms"] = p50;
+    state.counters["p99_ms"] = p99;
+    state.counters["checkpoints"] = static_cast<double>(checkpointer.size());
+    state.counters["straight_s"] = wall.at.back().second * 1e-3;
+    // What the checkpoints cost in memory, roughly: the process's peak, log pages aside.
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    state.counters["max_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+BENCHMARK(BM_SeekWithCheckpoints)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
