@@ -96,8 +96,9 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
         for (models::SignalId s : rule_signals_[r])
             if (s < alarm_.size()) alarm_[s] = std::max(alarm_[s], a);
     }
-    for (models::SignalId s : focus.pinned)
-        if (s < pin_.size()) pin_[s] = 1.0f;
+    for (std::size_t i = 0; i < focus.pinned.size(); ++i)
+        if (const models::SignalId s = focus.pinned[i]; s < pin_.size())
+            pin_[s] = std::max(pin_[s], pin_weight(focus, i));
 
     // Spatial interest of each group: the lens around the pointer, the focus region
     // (region_weight at its centre).
@@ -136,7 +137,7 @@ void DoiEngine::step(std::int64_t t_ns, std::span<const alarms::AlarmView> alarm
                 alarm = std::max(alarm, static_cast<float>(settings_.out_of_valid_range));
         }
         float target = std::max(spatial_[g], alarm);
-        if (shows_pinned(groups_[g].signals, focus.pinned)) target = std::max(target, 1.0f);
+        target = std::max(target, pinned_interest(groups_[g].signals, focus));
         group_alarm_[g] = alarm;
         group_target_[g] = target;
     }

@@ -24,4 +24,18 @@ bool shows_pinned(std::span<const models::SignalId> group_signals,
     });
 }
 
+float pin_weight(const FocusInput& focus, std::size_t index) {
+    return index < focus.pin_weights.size() ? std::clamp(focus.pin_weights[index], 0.0f, 1.0f)
+                                            : 1.0f;
+}
+
+float pinned_interest(std::span<const models::SignalId> group_signals, const FocusInput& focus) {
+    float interest = 0.0f;
+    for (std::size_t i = 0; i < focus.pinned.size(); ++i)
+        if (std::find(group_signals.begin(), group_signals.end(), focus.pinned[i]) !=
+            group_signals.end())
+            interest = std::max(interest, pin_weight(focus, i));
+    return interest;
+}
+
 }  // namespace fovea::runtime::doi

@@ -37,4 +37,9 @@ float lens_interest(const FocusInput& focus, const DoiSettings& settings, std::s
 bool shows_pinned(std::span<const models::SignalId> group_signals,
                   std::span<const models::SignalId> pinned);
 
+// The interest of pin `index` of `focus` (FocusInput::pin_weights; 1 past their end).
+float pin_weight(const FocusInput& focus, std::size_t index);
+// The highest interest of the pins of signals a group shows (0: none).
+float pinned_interest(std::span<const models::SignalId> group_signals, const FocusInput& focus);
+
 }  // namespace fovea::runtime::doi

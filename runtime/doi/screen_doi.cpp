@@ -28,7 +28,7 @@ void ScreenDoi::update(const DoiSnapshot* stage, const FocusInput& focus) {
     for (std::size_t g = 0; g < groups_.size(); ++g) {
         const std::size_t s = g < stage_groups_.size() ? stage_groups_[g] : g;
         float d = stage && s < stage->groups.size() ? stage->groups[s] : 0.0f;
-        if (shows_pinned(groups_[g].signals, focus.pinned)) d = 1.0f;
+        d = std::max(d, pinned_interest(groups_[g].signals, focus));
         d = std::max(d, lens_interest(focus, settings_, s));
         doi_[g] = std::clamp(d, 0.0f, 1.0f);
         alarm_[g] = stage && s < stage->group_alarms.size() ? stage->group_alarms[s] : 0.0f;

@@ -22,6 +22,10 @@ struct FocusInput {
     float pointer_x = 0, pointer_y = 0;
     std::vector<Rect> groups;  // by group index; missing or invisible: no spatial interest
     std::vector<models::SignalId> pinned;
+    // The interest each entry of `pinned` gives, by position; an entry past its end is an
+    // operator's pin (1). The explore panel's brush pins its signals with the brush's DOI
+    // at the replay cursor (issue #22 item 4), so it raises them as a pin does, scaled.
+    std::vector<float> pin_weights;
 };
 
 struct DoiSnapshot {

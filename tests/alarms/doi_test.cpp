@@ -136,6 +136,38 @@ TEST(DoiEngine, SourcesCombineWithMaxPerSignalAndPerGroup) {
     EXPECT_EQ(g[2], 0.0f) << "gearbox shares a signal with 'drive' but is far from the pointer";
 }
 
+// The explore brush pins its signals with its DOI at the replay cursor (issue #22 item 4):
+// a pin of weight w gives its signal and every group showing it w, the operator's pins
+// (no weight) still 1, in the engine and on the screen alike.
+TEST(DoiEngine, AWeightedPinGivesItsWeightAndAnOperatorsPinStaysWhole) {
+    const Board board;
+    doi::DoiSettings d;
+    d.rise_ns = 0;  // no smoothing: the targets themselves
+    d.max_rate = 1e9;
+    DoiEngine e = board.engine(d);
+    FocusInput f = screen();
+    f.pinned = {2, 3, 1};
+    f.pin_weights = {0.4f, 0.25f};  // signal 1 has none: the operator's
+    e.step(0, {}, false, f);
+    e.step(10 * kMs, {}, false, f);
+    EXPECT_FLOAT_EQ(e.signals()[2], 0.4f);
+    EXPECT_FLOAT_EQ(e.signals()[3], 0.25f);
+    EXPECT_EQ(e.signals()[1], 1.0f);
+    EXPECT_EQ(e.signals()[0], 0.0f);
+    EXPECT_EQ(e.groups()[0], 1.0f) << "engine shows the operator's pin";
+    EXPECT_FLOAT_EQ(e.groups()[1], 0.4f) << "drive: the higher of its weighted pins";
+    EXPECT_FLOAT_EQ(e.groups()[2], 0.25f) << "gearbox shows only gear";
+    ScreenDoi screen_doi(d, board.groups);
+    DoiSnapshot stage;
+    stage.groups = {0.0f, 0.1f, 0.5f};
+    screen_doi.update(&stage, f);
+    EXPECT_FLOAT_EQ(screen_doi.group(1), 0.4f);
+    EXPECT_FLOAT_EQ(screen_doi.group(2), 0.5f) << "the stage's, where it is higher";
+    f.pin_weights = {0.0f, 0.0f};
+    screen_doi.update(&stage, f);
+    EXPECT_FLOAT_EQ(screen_doi.group(1), 0.1f) << "a pin of weight 0 gives nothing";
+}
+
 // Thesis 7.4: a value leaving the group's valid range raises the group's DOI with no
 // [[alarm]] of its own, as the implicit (level-holding) part; back inside, it is gone.
 TEST(DoiEngine, LeavingTheValidRangeRaisesTheGroupsDoi) {

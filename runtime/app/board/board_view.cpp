@@ -102,6 +102,11 @@ void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
         pinned_groups_[g] = runtime::doi::shows_pinned(content_.groups[g].signals, pinned_signals_);
 }
 
+void BoardView::set_brushed_signals(std::vector<models::SignalId> signals, float weight) {
+    brushed_signals_ = std::move(signals);
+    brush_weight_ = std::clamp(weight, 0.0f, 1.0f);
+}
+
 std::optional<layouts::FocusArea> BoardView::lens() const {
     if (!pointer_) return std::nullopt;
     return runtime::doi::magic_lens(
@@ -127,6 +132,12 @@ runtime::doi::FocusInput BoardView::focus_input(glm::vec2 screen) const {
         focus.groups[content_.groups[g].project_group] = {r.x, r.y, r.w, r.h, true};
     }
     focus.pinned = pinned_signals_;
+    if (brush_weight_ > 0.0f && !brushed_signals_.empty()) {
+        // The operator's pins weigh 1, the brushed signals what the brush says now.
+        focus.pin_weights.assign(focus.pinned.size(), 1.0f);
+        focus.pinned.insert(focus.pinned.end(), brushed_signals_.begin(), brushed_signals_.end());
+        focus.pin_weights.resize(focus.pinned.size(), brush_weight_);
+    }
     return focus;
 }
 

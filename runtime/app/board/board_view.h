@@ -67,6 +67,9 @@ class BoardView final : public QWidget {
                         int max_frames = 60);
 
     void set_pinned_signals(const std::set<models::SignalId>& pinned);
+    // The explore brush's signals, pinned with `weight` (the brush's DOI at the replay
+    // cursor; 0 or none: no interest) beside the operator's pins, without a pin mark.
+    void set_brushed_signals(std::vector<models::SignalId> signals, float weight);
     models::scene::OrbitCamera& camera() { return camera_; }
     void reset_camera();
     const layouts::BoardFrame& frame() const { return layout_.frame(); }
@@ -159,6 +162,8 @@ class BoardView final : public QWidget {
     std::vector<layouts::BoardGroup> groups_;
     std::vector<char> pinned_groups_;
     std::vector<models::SignalId> pinned_signals_;  // sorted
+    std::vector<models::SignalId> brushed_signals_;
+    float brush_weight_ = 0.0f;
     std::vector<int> shown_level_;
     std::vector<LevelTransition> transitions_;
     std::vector<qint64> transition_start_ms_;
