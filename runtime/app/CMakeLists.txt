@@ -33,6 +33,7 @@ set(fovea_widget_sources
   board/board_inputs.cpp
   board/board_painter.cpp
   board/board_view.cpp
+  gui/explore_dock.cpp
   gui/explore_window.cpp
   gui/main_window.cpp
   gui/project_editor.cpp
@@ -68,11 +69,13 @@ add_library(fovea_app STATIC
   dbc_options.cpp
   explore_items.cpp
   headless_run.cpp
+  history_items.cpp
   interrupt_watch.cpp
   render_explore.cpp
   replay_setup.cpp
   run_outputs.cpp
   volume_project.cpp
+  gui/replay_explore.cpp
   gui/replay_window.cpp
   gui/window_app.cpp
   ${fovea_widget_sources}

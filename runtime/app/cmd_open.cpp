@@ -26,7 +26,8 @@ Command declare_open(CLI::App& fovea, char** argv) {
         "File > Save project as... keeps it. In the window Ctrl+E is edit mode (drag an anchor's "
         "ring to move it; Ctrl+Z, Ctrl+Shift+Z undo and redo) and Ctrl+S saves the edits into "
         "the project file, its comments kept and the previous version left as FILE.bak; "
-        "[project] editable = false locks edit mode.\n\n"
+        "[project] editable = false locks edit mode. View > Explore opens the explore panel on the "
+        "history the window keeps (Refresh takes it as it is then).\n\n"
         "examples: fovea open car.toml\n"
         "          fovea open --dbc car.dbc --interface can0\n\n" +
         std::string(kExitCodes));

@@ -225,7 +225,9 @@ Command declare_replay(CLI::App& fovea, char** argv) {
     command->footer(
         "Without --headless (and without --alarms, --expect-alarms, --samples or --report) the "
         "replay opens in the window, with a timeline to play, pause, seek, change speed and jump "
-        "from alarm to alarm.\n\n"
+        "from alarm to alarm; View > Explore opens the explore panel on the logs (its brush's "
+        "focused intervals shown on the timeline, Ctrl+Shift+Right/Left jumping between them, "
+        "the brushed signals' instruments raised on the board while the cursor is in one).\n\n"
         "examples: fovea replay PROJECT --log drive.log --speed 10\n"
         "          fovea replay PROJECT --log drive.log --headless --speed max --alarms "
         "alarms.csv\n"

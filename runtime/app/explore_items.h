@@ -2,8 +2,9 @@
 // The explore panel's items from logs (issue #22 item 1): the logs replayed through a
 // session of the project as fast as the engine takes them, the chosen signals
 // resampled on a grid of `period_ns` as they arrive (instruments/explore/grid.h), and
-// the items where every one of them has a value. `fovea explore` and `fovea render
-// --panel explore` share it. Main thread; the resampler runs on the engine thread.
+// the items where every one of them has a value. `fovea explore`, `fovea render
+// --panel explore` and the replay window's explore dock share it. The calling thread;
+// the resampler runs on the engine thread.
 
 #include <cstdint>
 #include <memory>
@@ -24,9 +25,10 @@ struct ExploreItems {
 };
 
 // Errors: a signal the project does not have (by name, in order), a replay that cannot be
-// set up (its diagnostics).
+// set up (its diagnostics). `interruptible`: Ctrl-C stops the replay (the commands; a
+// window's worker thread leaves the signals to the window).
 models::Expected<ExploreItems, std::string> replay_items(
     std::unique_ptr<runtime::Session> session_from_logs, const ReplayLogs& logs,
-    const std::vector<std::string>& signals, std::int64_t period_ns);
+    const std::vector<std::string>& signals, std::int64_t period_ns, bool interruptible = true);
 
 }  // namespace fovea::runtime::app

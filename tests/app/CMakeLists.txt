@@ -15,6 +15,14 @@ target_compile_definitions(replay_window_tests PRIVATE FOVEA_SOURCE_DIR="${PROJE
   FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
 add_dependencies(replay_window_tests fovea)
 
+# The replay window's Explore dock (offscreen) on canboat's NMEA 2000 log: the headless
+# items, the timeline's intervals and jumps, the board's DOI from the brush.
+fovea_add_test(replay_explore_tests SOURCES replay_explore_test.cpp LIBS fovea_app Qt6::Test TIMEOUT 300)
+target_include_directories(replay_explore_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(replay_explore_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
+add_dependencies(replay_explore_tests fovea)
+
 # The widgets cannot reach the engine: their sources are compiled with
 # FOVEA_SESSION_VIEW_ONLY (runtime/app/CMakeLists.txt), under which these headers stop
 # the build. Each test passes only when the compiler prints that very #error.

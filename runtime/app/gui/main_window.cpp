@@ -195,6 +195,14 @@ QDockWidget* MainWindow::add_panel(const QString& title, QWidget* panel, Qt::Doc
     return dock;
 }
 
+QDockWidget* MainWindow::add_view_panel(const QString& title, QWidget* panel,
+                                        Qt::DockWidgetArea area) {
+    QDockWidget* dock = add_panel(title, panel, area);
+    view_menu_->addAction(dock->toggleViewAction());
+    addAction(dock->toggleViewAction());
+    return dock;
+}
+
 void MainWindow::build_menus() {
     auto* file = menuBar()->addMenu(tr("&File"));
     auto* save_as = file->addAction(tr("Save project &as..."), this, [this] {
@@ -235,6 +243,7 @@ void MainWindow::build_menus() {
     edit->addAction(redo);
 
     auto* view = menuBar()->addMenu(tr("&View"));
+    view_menu_ = view;
     control_room_action_ = view->addAction(tr("Control-room mode"));
     control_room_action_->setShortcut(Qt::Key_F11);
     control_room_action_->setCheckable(true);

@@ -24,6 +24,7 @@
 class QAction;
 class QDockWidget;
 class QLabel;
+class QMenu;
 class QSettings;
 class QTimer;
 
@@ -73,6 +74,9 @@ class MainWindow final : public QMainWindow {
     AlarmList& alarm_list() { return *alarm_list_; }
     // Adds a dock (the volume and SDOF panels come from their own modules).
     QDockWidget* add_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
+    // The same, with its show/hide action in the View menu (and on the window, so its key
+    // works in control-room mode too).
+    QDockWidget* add_view_panel(const QString& title, QWidget* panel, Qt::DockWidgetArea area);
     // Called at every display tick with the data time shown, after the board (panels
     // that follow the process, e.g. the volume's linked objects; they read session()).
     void on_tick(std::function<void(std::int64_t)> callback) {
@@ -131,6 +135,7 @@ class MainWindow final : public QMainWindow {
     SignalBrowser* signals_ = nullptr;
     QDockWidget* signals_dock_ = nullptr;
     QDockWidget* shortcuts_dock_ = nullptr;
+    QMenu* view_menu_ = nullptr;
     AlarmFeed* alarm_feed_ = nullptr;
     AlarmBanner* alarm_banner_ = nullptr;
     AlarmList* alarm_list_ = nullptr;

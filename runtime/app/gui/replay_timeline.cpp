@@ -41,6 +41,11 @@ void TimelineTrack::set_marks(std::vector<std::int64_t> marks) {
     update();
 }
 
+void TimelineTrack::set_intervals(std::vector<Span> intervals) {
+    intervals_ = std::move(intervals);
+    update();
+}
+
 double TimelineTrack::x_of(std::int64_t ns) const {
     const double f = static_cast<double>(ns - start_) / static_cast<double>(end_ - start_);
     return 6.0 + f * (width() - 12.0);
@@ -57,6 +62,14 @@ void TimelineTrack::paintEvent(QPaintEvent*) {
     const double mid = height() / 2.0;
     p.setPen(QPen(Colours::context(), 3, Qt::SolidLine, Qt::RoundCap));
     p.drawLine(QPointF(6, mid), QPointF(width() - 6, mid));
+    // Focused intervals: a band under the alarm ticks, at least 2 px wide so a short one
+    // stays visible on a long log.
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(36, 122, 222));  // the explore panel's focus (PlotStyle::focus_sparse)
+    for (const Span& span : intervals_) {
+        const double from = x_of(span.from_ns), to = x_of(span.to_ns);
+        p.drawRect(QRectF(from, mid + 4, std::max(2.0, to - from), 5));
+    }
     p.setPen(QPen(Colours::medium(), 2));  // an alarm activation: a tick above and below the track
     for (std::int64_t m : marks_) {
         const double x = x_of(m);
@@ -142,6 +155,10 @@ void ReplayTimeline::set_position(std::int64_t ns) {
 
 void ReplayTimeline::set_alarm_marks(std::vector<std::int64_t> activations) {
     track_->set_marks(std::move(activations));
+}
+
+void ReplayTimeline::set_intervals(std::vector<TimelineTrack::Span> intervals) {
+    track_->set_intervals(std::move(intervals));
 }
 
 void ReplayTimeline::set_playing(bool playing) {

@@ -15,8 +15,9 @@ class QToolButton;
 
 namespace fovea::runtime::app::gui {
 
-// The track: the replay's span with a tick per alarm activation and the position;
-// dragging it seeks (on release), clicking jumps.
+// The track: the replay's span with a tick per alarm activation, a band under them for
+// each focused interval of the explore dock's brush, and the position; dragging it
+// seeks (on release), clicking jumps.
 class TimelineTrack final : public QWidget {
     Q_OBJECT
   public:
@@ -24,6 +25,12 @@ class TimelineTrack final : public QWidget {
     void set_range(std::int64_t start_ns, std::int64_t end_ns);
     void set_position(std::int64_t ns);  // ignored while the operator drags
     void set_marks(std::vector<std::int64_t> marks);
+    // Data-time spans [from, to] drawn as the band (issue #22 item 4).
+    struct Span {
+        std::int64_t from_ns = 0, to_ns = 0;
+    };
+    void set_intervals(std::vector<Span> intervals);
+    const std::vector<Span>& intervals() const { return intervals_; }
     std::int64_t position() const { return position_; }
     bool dragging() const { return dragging_; }
     QSize sizeHint() const override { return {400, 28}; }
@@ -44,6 +51,7 @@ class TimelineTrack final : public QWidget {
     std::int64_t start_ = 0, end_ = 1;
     std::int64_t position_ = 0;
     std::vector<std::int64_t> marks_;
+    std::vector<Span> intervals_;
     bool dragging_ = false;
 };
 
@@ -57,6 +65,7 @@ class ReplayTimeline final : public QWidget {
     void set_range(std::int64_t start_ns, std::int64_t end_ns);
     void set_position(std::int64_t ns);
     void set_alarm_marks(std::vector<std::int64_t> activations);
+    void set_intervals(std::vector<TimelineTrack::Span> intervals);
     void set_playing(bool playing);
     void set_speed(double speed);
     bool looping() const;

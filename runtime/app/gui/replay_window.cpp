@@ -74,6 +74,7 @@ std::unique_ptr<ReplayController> ReplayController::create(runtime::Project proj
     key(QKeySequence(Qt::Key_Space), [self] { self->set_playing(!self->playing_); });
     key(QKeySequence(Qt::CTRL | Qt::Key_Right), [self] { self->next_alarm(); });
     key(QKeySequence(Qt::CTRL | Qt::Key_Left), [self] { self->previous_alarm(); });
+    c->link_explore_dock();
 
     auto* timer = new QTimer(self);
     connect(timer, &QTimer::timeout, self, &ReplayController::poll);
@@ -90,7 +91,8 @@ ReplayController::~ReplayController() {
         if (scan_session_) scan_session_->wake();
     }
     if (scan_.joinable()) scan_.join();
-    window_.reset();  // before its session
+    explore_ = nullptr;  // the dock's signals while the window closes link nothing
+    window_.reset();     // before its session
     if (replay_.session) replay_.session->stop();
 }
 
@@ -154,6 +156,7 @@ std::int64_t ReplayController::position() {
 void ReplayController::poll() {
     if (replacing_) return;
     timeline_->set_position(position());
+    follow_explore(position());
     if (replay_.session->finished() && timeline_->looping() && scan_done_) seek(start_);
 }
 

@@ -27,6 +27,7 @@ class QToolBar;
 
 namespace fovea::runtime::app::gui {
 
+class ExploreDock;
 class MainWindow;
 class ReplayTimeline;
 
@@ -48,6 +49,10 @@ class ReplayController final : public QObject {
     void seek(std::int64_t data_ns);
     void next_alarm();
     void previous_alarm();
+    // The explore dock's focused intervals (replay_explore.cpp): Ctrl+Shift+Right/Left.
+    void next_interval();
+    void previous_interval();
+    ExploreDock& explore_dock() { return *explore_; }
 
     // What the background scan found, once it finished.
     bool scanned() const { return scan_done_; }
@@ -67,6 +72,10 @@ class ReplayController final : public QObject {
     void replace_session(std::int64_t data_ns);
     void start_scan();
     void poll();
+    // The Explore dock (View menu, hidden at first) on the replay's logs, linked to the
+    // timeline (its intervals, their jumps) and the board (DOI of the brushed signals).
+    void link_explore_dock();
+    void follow_explore(std::int64_t data_ns);  // each poll: cursor and board DOI
 
     runtime::Project project_;
     ReplayLogs logs_;
@@ -77,6 +86,7 @@ class ReplayController final : public QObject {
     std::unique_ptr<MainWindow> window_;
     QToolBar* bar_ = nullptr;  // holds the timeline
     ReplayTimeline* timeline_ = nullptr;
+    ExploreDock* explore_ = nullptr;
 
     std::thread scan_;
     std::atomic<bool> scan_stop_{false};

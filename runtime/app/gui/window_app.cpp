@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "runtime/app/cli.h"
+#include "runtime/app/gui/explore_dock.h"
 #include "runtime/app/gui/main_window.h"
 #include "runtime/app/gui/palette.h"
 #include "runtime/app/gui/window_setup.h"
@@ -66,6 +67,7 @@ int open_window(std::unique_ptr<runtime::Session> opened, runtime::ProjectCommen
     auto window = make_main_window(session);
     if (!window) return kInputError;
     window->set_project_comments(std::move(comments));
+    add_history_explore_dock(*window);
     window->show();
     session.start();
     const int code = app->exec();
