@@ -102,6 +102,18 @@ std::unique_ptr<adapters::Source> make_socketcan_source(
     if (!add_health_signals(bus, registry, diagnostics, config.health)) return nullptr;
     if (!bus.dbc.empty() && !add_decoder(bus, registry, diagnostics, config)) return nullptr;
     if (record_dir && bus.record) {
+        auto id = registry.add({.name = bus.name + ".recording",
+                                .min = 0,
+                                .max = 1,
+                                .source = bus.name,
+                                .description = "1 while recorded, 0 once recording stopped "
+                                               "(disk full)"});
+        if (!id) {
+            diagnostics.error(bus.where,
+                              fmt::format("[[bus]] '{}': {}", bus.name, id.error().message));
+            return nullptr;
+        }
+        config.health.recording = *id;
         adapters::can::RecorderConfig rec = project.record.recorder;
         rec.dir = *record_dir;
         rec.bus = bus.name;

@@ -107,9 +107,14 @@ bool Recorder::flush() {
         const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) {
-            // Whatever part of a line reached the file ends it: later lines go to a new
-            // file, so each file still reads cleanly up to its last complete line.
-            fail("writing", files_.back(), n < 0 ? errno : EIO);
+            const int err = n < 0 ? errno : EIO;
+            // What this flush wrote is cut off again (shrinking needs no space), so the
+            // file ends with its last whole line and every line of the buffer counts as
+            // lost; if that fails too, only the last line is cut (later lines go to a new
+            // file, or nowhere).
+            const bool cut = done > 0 && ::ftruncate(fd_, static_cast<off_t>(file_bytes_)) != 0;
+            fail("writing", files_.back(), err);
+            if (cut) stats_.last_error += " (its last line stays cut)";
             stats_.lost_lines += buffered_lines_;
             buffer_.clear();
             buffered_lines_ = buffered_frames_ = buffered_notes_ = 0;
@@ -136,6 +141,7 @@ void Recorder::close(std::int64_t now_ns) {
 }
 
 bool Recorder::open_file(std::int64_t t_ns) {
+    if (stats_.stopped) return false;
     // After a failed open, wait a flush period of data time before trying again, so
     // that a full disk costs one system call per second rather than one per frame.
     if (open_failed_ && t_ns - open_failed_at_ns_ < config_.flush_ns) return false;
@@ -190,6 +196,11 @@ void Recorder::close_file(std::int64_t t_ns, bool write_trailer) {
 void Recorder::fail(const std::string& what, const std::filesystem::path& path, int err) {
     ++stats_.write_errors;
     stats_.last_error = "recorder: " + what + " '" + path.string() + "': " + std::strerror(err);
+    if (err == ENOSPC || err == EDQUOT || err == EFBIG) {
+        // Retrying would leave a torn file per attempt on a full disk.
+        stats_.stopped = true;
+        stats_.last_error += "; recording stopped";
+    }
 }
 
 }  // namespace fovea::adapters::can

@@ -17,7 +17,11 @@
 // flush for power loss, at the cost of latency. Rotation starts a new file (never
 // appending to an old one) by size or by data time; files are named
 // <bus>-<UTC start time>.log, "-2", "-3" ... when the name is taken.
-// Thread contract: one thread (the bus's I/O thread); stats() from the same thread.
+// A full disk (ENOSPC, EDQUOT) or file size limit (EFBIG) stops the recording for good:
+// what the failed flush wrote is cut off again (ftruncate), so every file ends with a
+// whole line; its lines and all later ones count as lost; `stats().stopped` says so. Other write
+// errors start a new file a flush period later. Thread contract: one thread (the bus's I/O thread);
+// stats() from the same thread.
 
 #include <cstdint>
 #include <filesystem>
@@ -64,6 +68,7 @@ struct RecorderStats {
     std::uint64_t lost_lines = 0;  // lines a failed write or open could not keep
     std::uint64_t write_errors = 0;
     std::string last_error;  // empty when none
+    bool stopped = false;    // out of space: nothing more is written (see above)
 };
 
 class Recorder {

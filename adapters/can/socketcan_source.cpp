@@ -74,7 +74,11 @@ class SocketCanSource::Worker {
     void run() {
         auto keep_running = asio::make_work_guard(io_);
         asio::post(io_, [this] { connect(); });
-        if (recorder_) schedule_flush();
+        if (recorder_) {
+            push(cfg_.health.recording, wall_now(), 1, Quality::good());
+            deliver();
+            schedule_flush();
+        }
         io_.run();
         // Stopped: what was received is recorded and flushed before the thread ends.
         deliver();
@@ -171,7 +175,7 @@ class SocketCanSource::Worker {
             deliver();
             if (frames.size() < cfg_.batch_frames && !failure) break;
         }
-        if (recorder_) recorder_->poll(wall_now());
+        if (recorder_) poll_recorder();
         if (!failure) {
             wait_readable();
             return;
@@ -323,9 +327,21 @@ class SocketCanSource::Worker {
             std::max<std::int64_t>(recorder_->poll_interval_ns(), 1'000'000)));
         flush_timer_.async_wait([this](const boost::system::error_code& ec) {
             if (ec) return;
-            recorder_->poll(wall_now());
+            poll_recorder();
             schedule_flush();
         });
+    }
+
+    // Writes out what is due; the moment the recorder stops (a full disk), says so at
+    // once: `<bus>.recording` turns 0 and the reason is the source's last error.
+    void poll_recorder() {
+        recorder_->poll(wall_now());
+        if (!recorder_->stats().stopped || recording_stop_published_) return;
+        recording_stop_published_ = true;
+        owner_.status_.add_errors();
+        set_error(recorder_->stats().last_error);
+        push(cfg_.health.recording, std::max(wall_now(), newest_t_), 0, Quality::good());
+        deliver();
     }
 
     void write_frame(const CanFrame& f) {
@@ -365,6 +381,7 @@ class SocketCanSource::Worker {
     std::vector<Sample> batch_;
     std::atomic<bool> up_{false};
     bool bad_pushed_ = false;
+    bool recording_stop_published_ = false;
     std::int64_t newest_t_ = 0;
 };
 

@@ -9,6 +9,8 @@
 //   <bus>.bus_state       0 error-active, 1 error-warning, 2 error-passive, 3 bus-off
 //   <bus>.tx_errors, <bus>.rx_errors   the controller's error counters (when it sends them)
 //   <bus>.frames_dropped  frames the kernel dropped for this socket (SO_RXQ_OVFL), in total
+//   <bus>.recording       1 while the bus is recorded, 0 once the recorder stopped (a full
+//                         disk: Recorder), the reason in status().last_error at once
 //
 // Link loss (ENETDOWN, the interface removed or not there yet): every signal of the bus
 // gets a sample of quality Bad/no_communication (value NaN) stamped with the moment the
@@ -47,6 +49,7 @@ struct BusHealthSignals {
     models::SignalId tx_errors = models::kInvalidSignal;
     models::SignalId rx_errors = models::kInvalidSignal;
     models::SignalId frames_dropped = models::kInvalidSignal;
+    models::SignalId recording = models::kInvalidSignal;  // only when `record` is set
 };
 
 struct SocketCanConfig {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -243,6 +244,49 @@ TEST(Recorder, CountsWhatItCannotWriteAndSaysWhy) {
         << r.stats().last_error;
     EXPECT_NE(r.stats().last_error.find("Not a directory"), std::string::npos)
         << r.stats().last_error;
+}
+
+// A full disk, as the file size limit makes it (RLIMIT_FSIZE gives EFBIG where a full
+// filesystem gives ENOSPC; the VM soak fills a real tmpfs): recording stops for good with
+// the reason, one file only (no torn file per retry), and that file ends with a whole line.
+TEST(Recorder, StopsForGoodWhenTheDiskIsFullAndLeavesTheFileWhole) {
+    TempDir dir("recorder");
+    constexpr rlim_t kLimit = 8192;
+    rlimit before{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &before), 0);
+    rlimit limited = before;
+    limited.rlim_cur = kLimit;
+    // Past the limit write(2) fails with EFBIG instead of killing us with SIGXFSZ.
+    const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
+    Recorder r({.dir = dir.path(), .bus = "b", .interface = "can0", .flush_bytes = 1024});
+    constexpr int kFrames = 1000;
+    for (int n = 0; n < kFrames; ++n) {
+        const std::int64_t t = kT0 + n * 10 * kMs;  // 10 s in all: ten flush periods
+        r.frame(test_frame(n, t));
+        r.poll(t);
+    }
+    r.close(kT0 + kFrames * 10 * kMs);
+    setrlimit(RLIMIT_FSIZE, &before);
+    ::signal(SIGXFSZ, old_handler);
+
+    const RecorderStats& st = r.stats();
+    EXPECT_TRUE(st.stopped);
+    EXPECT_NE(st.last_error.find("File too large; recording stopped"), std::string::npos)
+        << st.last_error;
+    ASSERT_EQ(files_in(dir.path()).size(), 1u) << "no new file after the disk filled";
+    EXPECT_LE(fs::file_size(r.files()[0]), kLimit);
+    EXPECT_EQ(fs::file_size(r.files()[0]), st.bytes) << "what failed to fit is cut off again";
+    LogStats log;
+    const auto frames = read_frames(r.files()[0], &log);
+    EXPECT_EQ(log.malformed, 0u);
+    ASSERT_EQ(frames.size(), st.frames);
+    EXPECT_GT(st.frames, 10u);
+    for (std::size_t n = 0; n < frames.size(); ++n)
+        expect_same_frame(frames[n], test_frame(static_cast<int>(n), kT0 + n * 10 * kMs),
+                          static_cast<int>(n));
+    // Every line is in the file or counted lost: the frames and the header line.
+    EXPECT_EQ(st.frames + st.lost_lines + st.notes, kFrames + 1u);
 }
 
 // A recorder process killed with SIGKILL while recording: the file holds, in order and
