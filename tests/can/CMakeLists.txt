@@ -17,16 +17,18 @@ target_sources(can_tests PRIVATE bus_state_test.cpp recorder_test.cpp socketcan_
 # CAN): run_vm_tests.sh packs fovea, the driver below and can-utils into an initramfs,
 # boots it once, runs every test in that boot and reads the result from the console.
 add_executable(can_vm_tests vm/vcan_frames_test.cpp vm/vcan_bus_test.cpp vm/vcan_decode_test.cpp
-  vm/vcan_silent_test.cpp vm/vm_util.cpp)
+  vm/vcan_silent_test.cpp vm/vcan_disk_full_test.cpp vm/vcan_sockets_test.cpp vm/vm_util.cpp)
 target_link_libraries(can_vm_tests PRIVATE fovea::adapters GTest::gtest GTest::gtest_main)
 target_include_directories(can_vm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 fovea_target_defaults(can_vm_tests)
 set_target_properties(can_vm_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 find_package(Qt6 REQUIRED COMPONENTS Core)  # where its platform plugins are, for the VM
 set(FOVEA_QT_PLUGINS ${QT6_INSTALL_PREFIX}/${QT6_INSTALL_PLUGINS})
+# iproute2's ss, which vcan_sockets_test.cpp asks for fovea's listening sockets.
+find_program(FOVEA_SS ss REQUIRED)
 add_test(NAME can_vm_tests
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vm/run_vm_tests.sh --work ${CMAKE_CURRENT_BINARY_DIR}/vm
-    --bin $<TARGET_FILE:fovea> --bin $<TARGET_FILE:can_vm_tests>
+    --bin $<TARGET_FILE:fovea> --bin $<TARGET_FILE:can_vm_tests> --bin ${FOVEA_SS}
     --data ${PROJECT_SOURCE_DIR}/docs/examples/vcan.toml=docs/examples/vcan.toml
     --data ${PROJECT_SOURCE_DIR}/models/demo/demo.dbc=models/demo/demo.dbc
     --data ${PROJECT_SOURCE_DIR}/tests/data/can/dbc/canboat__canboat.dbc

@@ -122,6 +122,14 @@ class FoveaRun {
     std::unique_ptr<Process> process_;
 };
 
+// A figure for `make soak` (tests/soak/vm_parts.sh reads these lines off the console
+// into results.tsv): figure, value, goal, unit, pass.
+inline void soak_row(const std::string& figure, const std::string& value, const std::string& goal,
+                     const std::string& unit, bool pass) {
+    std::fprintf(stderr, "soak-row\t%s\t%s\t%s\t%s\t%s\n", figure.c_str(), value.c_str(),
+                 goal.c_str(), unit.c_str(), pass ? "yes" : "no");
+}
+
 // A peer process (can-utils) with its output in `dir`.
 inline std::unique_ptr<Process> peer(const std::string& dir, const std::string& name,
                                      std::vector<std::string> argv) {
@@ -248,7 +256,8 @@ inline void expect_live_equals_decoded(const std::vector<CsvSample>& samples,
     std::size_t live_rows = 0;
     for (const auto& s : samples) {
         if (s.signal == bus + ".bus_state" || s.signal == bus + ".tx_errors" ||
-            s.signal == bus + ".rx_errors" || s.signal == bus + ".frames_dropped")
+            s.signal == bus + ".rx_errors" || s.signal == bus + ".frames_dropped" ||
+            s.signal == bus + ".recording")
             continue;  // the bus's own health signals
         EXPECT_EQ(s.quality, "good") << s.signal;
         live[s.signal].push_back(s.value);
