@@ -91,7 +91,7 @@ fuzz: deps
 # figures in build/soak/results.tsv. SOAK_PARTS picks parts, FOVEA_SOAK_SCALE=0.05 shortens.
 SOAK_PARTS ?=
 soak: deps configure
-	cmake --build $(BUILD) -j $(JOBS) --target fovea fovea_soak_driver
+	cmake --build $(BUILD) -j $(JOBS) --target fovea fovea_soak_driver can_vm_tests
 	tests/soak/run_soak.sh $(BUILD) $(SOAK_PARTS); status=$$?; \
 	  column -t -s '	' $(BUILD)/soak/results.tsv; exit $$status
 

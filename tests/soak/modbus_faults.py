@@ -15,12 +15,14 @@ Two pymodbus servers (tests/modbus/peers/pymodbus_server.py) and one `fovea run
 A schedule of faults, one at a time with Good time between them, runs for SECONDS; then
 every fault is judged on the samples of its device's signal: the qualities the docs
 promise (docs/project-file.md, "Data quality of Modbus values") must appear in order
-within the fault, the first one within one poll period plus the response timeout, and a
+within the fault, the first one within one poll period (plus the response timeout when
+only a missed reply can show the fault), and a
 Good sample must follow within the recovery window, in the same Fovea process. A
 non-Good sample outside every fault window is unexpected.
 
-Prints the figures as TSV rows `figure value goal unit pass` on stdout; the details of
-every fault that was not detected or did not recover go to stderr.
+The schedule as it ran goes to WORK/faults.tsv. Prints the figures as TSV rows `figure
+value goal unit pass` on stdout; the details of every fault that was not detected or did
+not recover go to stderr.
 """
 
 import os
@@ -36,7 +38,10 @@ PERIOD = 0.5             # poll period of both devices
 RESPONSE_TIMEOUT = 0.2   # response_timeout of both devices
 FAULT_SECONDS = 3.0      # how long each fault lasts
 GAP_SECONDS = 3.0        # Good time after each fault: the recovery window
-LATENCY_GOAL = 1 + RESPONSE_TIMEOUT / PERIOD  # one poll period plus the response timeout
+# Detection latency, in poll periods from the fault's start to the first promised quality,
+# less the response timeout for a fault that only a missed reply can show: at most one
+# period (the next poll sees it), plus a tenth for scheduling on a shared machine.
+LATENCY_GOAL = 1.1
 
 MISSED = ["uncertain/last_usable", "bad/no_communication"]  # uncertain_after 1, bad_after 2
 # fault kind -> (device, the qualities the docs promise, in order)
@@ -248,7 +253,8 @@ def judge(faults, samples, log):
             if len(found) < len(promised) and q == promised[len(found)]:
                 found.append(q)
                 at.append(t)
-        latency = (at[0] - start) / PERIOD if at else None
+        waited = RESPONSE_TIMEOUT if promised == MISSED else 0.0
+        latency = (at[0] - start - waited) / PERIOD if at else None
         if found == promised and latency <= LATENCY_GOAL:
             detected += 1
             latency_max = max(latency_max, latency)
@@ -319,6 +325,9 @@ def main():
             server.kill()
     if status != 0:
         log(f"soak: fovea run exited {status}: see {work}/fovea.out")
+    with open(os.path.join(work, "faults.tsv"), "w") as f:  # the schedule as it ran
+        f.write("kind\tstart\tend\n")
+        f.writelines(f"{kind}\t{start:.6f}\t{end:.6f}\n" for kind, start, end in faults)
     rows = judge(faults, read_samples(samples_path), log)
     rows.append(("modbus_fovea_exit", status, 0, "status", status == 0))
     for figure, value, goal, unit, passed in rows:
