@@ -312,6 +312,27 @@ TEST(VolumeLoaderErrors, DetachedDataStaysInTheHeadersFolder) {
     EXPECT_EQ(ok->volume.at(1, 2, 3), 7.0f);
 }
 
+// make fuzz found it: a header whose data file is its own folder ("." or a name cut short
+// by a NUL) aborted on a 2^64-byte allocation, since a folder opens as a stream of size -1.
+TEST(VolumeLoaderErrors, ADataFileThatIsAFolderIsRefused) {
+    const fovea::testing::TempDir dir("volume_test");
+    std::filesystem::create_directories(dir / "scan" / "sub");
+    const std::string common = "type: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n";
+    for (const std::string data : {".", "sub"}) {
+        write(dir / "scan" / "a.nhdr", "NRRD0004\n" + common + "data file: " + data + "\n", {});
+        auto e = load_volume(dir / "scan" / "a.nhdr");
+        ASSERT_FALSE(e.has_value()) << data;
+        EXPECT_NE(e.error().str().find("not a regular file"), std::string::npos) << e.error().str();
+        write(
+            dir / "scan" / "a.mhd",
+            "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nElementDataFile = " + data + "\n",
+            {});
+        e = load_volume(dir / "scan" / "a.mhd");
+        ASSERT_FALSE(e.has_value()) << data;
+        EXPECT_NE(e.error().str().find("not a regular file"), std::string::npos) << e.error().str();
+    }
+}
+
 TEST(LabelJson, ErrorsGiveLineAndColumn) {
     auto t = parse_label_json("{\n  \"I\": [0, 1],\n  \"labels\": [\"a\" \"b\"]\n}", "t.json");
     ASSERT_FALSE(t.has_value());

@@ -10,12 +10,25 @@ namespace fovea::models::volume::detail {
 
 bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out,
                std::string& why) {
-    std::ifstream in(file, std::ios::binary | std::ios::ate);
-    if (!in) {
-        why = std::filesystem::exists(file) ? "cannot read the file" : "no such file";
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (!std::filesystem::exists(status)) {
+        why = "no such file";
         return false;
     }
-    const auto size = static_cast<std::size_t>(in.tellg());
+    // A folder opens as a stream on Linux, and its size reads as -1 (found by make fuzz:
+    // a header naming "data file: ." asked for 2^64 bytes).
+    if (!std::filesystem::is_regular_file(status)) {
+        why = "not a regular file";
+        return false;
+    }
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
+    const std::streamoff end = in ? static_cast<std::streamoff>(in.tellg()) : -1;
+    if (end < 0) {
+        why = "cannot read the file";
+        return false;
+    }
+    const auto size = static_cast<std::size_t>(end);
     out.resize(size);
     in.seekg(0);
     if (size > 0 &&
