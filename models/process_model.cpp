@@ -31,6 +31,13 @@ ProcessModel::Append ProcessModel::append(const Sample& sample) {
     return Append::Ok;
 }
 
+void ProcessModel::insert_history(SignalId id, std::span<const Sample> sorted,
+                                  std::vector<std::size_t>& inserted) {
+    if (id >= histories_.size() || sorted.empty()) return;
+    histories_[id]->merge(sorted, inserted);
+    newest_t_[id] = std::max(newest_t_[id], sorted.back().t_ns);
+}
+
 void ProcessModel::set_stale(SignalId id, bool stale) {
     stale_[id].store(stale, std::memory_order_release);
 }

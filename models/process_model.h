@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "models/ring.h"
@@ -37,6 +38,11 @@ class ProcessModel {
     // A sample older than the signal's newest one is refused (history stays sorted, so
     // windows can be found by binary search); the caller counts refusals.
     Append append(const Sample& sample);
+    // Samples that arrived late (models/late_sample.h), all of one signal and sorted by
+    // time: inserted into its history in time order in one merge (Ring::merge says which
+    // are left out); the positions in `sorted` of what went in are appended to `inserted`.
+    void insert_history(SignalId id, std::span<const Sample> sorted,
+                        std::vector<std::size_t>& inserted);
     void set_stale(SignalId id, bool stale);
 
     std::size_t size() const { return histories_.size(); }

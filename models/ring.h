@@ -15,6 +15,12 @@
 // overwritten mid-copy) is detected and the read retried. On x86 release stores and
 // acquire loads are plain moves, so this costs nothing over relaxed accesses; and
 // unlike fences, ThreadSanitizer understands it.
+//
+// merge() inserts entries into the past (samples that arrived late): it rewrites the
+// slots from the insertion point on. Readers see it through a second counter, odd
+// while a merge writes (`merging_`, stored before the slots like `claimed_`): a copy
+// that began before or overlapped a merge is retried. A merge moves entries to higher
+// indices, so readers that follow the ring by index compare merges() and re-read.
 
 #include <atomic>
 #include <bit>
@@ -25,6 +31,7 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -55,15 +62,55 @@ class Ring {
     void push(const T& entry) {
         const std::uint64_t index = next_++;
         claimed_.store(index + 1, std::memory_order_relaxed);
-        std::uint64_t raw[kWords];
-        std::memcpy(raw, &entry, sizeof(T));
-        std::uint64_t* slot = &words_[(index & mask_) * kWords];
-        for (std::size_t w = 0; w < kWords; ++w)
-            Word(slot[w]).store(raw[w], std::memory_order_release);
+        store(index, entry);
         published_.store(index + 1, std::memory_order_release);
     }
 
+    // Writer thread only. Inserts `entries` (sorted by t_ns) in time order. An entry at a
+    // time already held is left out (so is the second of two at one time), and so is one
+    // older than everything held once the ring has wrapped (its place is gone). The
+    // positions in `entries` of what went in are appended to `inserted`. One pass over
+    // the entries from the insertion point on: a batch costs its size plus the entries
+    // newer than its oldest, once.
+    void merge(std::span<const T> entries, std::vector<std::size_t>& inserted) {
+        if (entries.empty()) return;
+        const std::uint64_t end = next_;
+        const std::uint64_t oldest = end > capacity_ ? end - capacity_ : 0;
+        const std::uint64_t from = lower_bound(oldest, end, entries.front().t_ns);
+        copy(from, end, tail_);
+        merged_.clear();
+        std::size_t k = 0;
+        const std::size_t inserted_before = inserted.size();
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            const T& e = entries[i];
+            while (k < tail_.size() && tail_[k].t_ns < e.t_ns) merged_.push_back(tail_[k++]);
+            const bool held = (k < tail_.size() && tail_[k].t_ns == e.t_ns) ||
+                              (!merged_.empty() && merged_.back().t_ns == e.t_ns);
+            const bool place_gone = from == oldest && oldest > 0 && merged_.empty();
+            if (held || place_gone) continue;
+            merged_.push_back(e);
+            inserted.push_back(i);
+        }
+        const std::uint64_t added = inserted.size() - inserted_before;
+        if (added == 0) return;
+        merged_.insert(merged_.end(), tail_.begin() + static_cast<std::ptrdiff_t>(k), tail_.end());
+        const std::uint64_t new_end = end + added;
+        // Slots below the new oldest index are another entry's now: not written.
+        const std::uint64_t write_from =
+            std::max(from, new_end > capacity_ ? new_end - capacity_ : std::uint64_t{0});
+        const std::uint64_t seq = merging_.load(std::memory_order_relaxed);
+        merging_.store(seq + 1, std::memory_order_relaxed);
+        claimed_.store(new_end, std::memory_order_relaxed);
+        for (std::uint64_t index = write_from; index < new_end; ++index)
+            store(index, merged_[static_cast<std::size_t>(index - from)]);
+        next_ = new_end;
+        published_.store(new_end, std::memory_order_release);
+        merging_.store(seq + 2, std::memory_order_release);
+    }
+
     std::size_t capacity() const { return capacity_; }
+    // How many merges have rewritten the ring (an index may hold another entry since).
+    std::uint64_t merges() const { return merging_.load(std::memory_order_acquire) / 2; }
     // Entries pushed since construction; the index of the next entry.
     std::uint64_t written() const { return published_.load(std::memory_order_acquire); }
     // Entries lost to wrap-around.
@@ -74,11 +121,12 @@ class Ring {
 
     std::optional<T> latest() const {
         for (;;) {
+            const std::uint64_t seq = merging_.load(std::memory_order_acquire);
             const std::uint64_t end = published_.load(std::memory_order_acquire);
             if (end == 0) return std::nullopt;
             T entry;
             load(end - 1, entry);
-            if (still_valid(end - 1)) return entry;
+            if (still_valid(end - 1) && unmerged_since(seq)) return entry;
         }
     }
 
@@ -94,11 +142,16 @@ class Ring {
     // non-decreasing t_ns order.
     Window read_window(std::int64_t from_ns, std::int64_t to_ns, std::vector<T>& out) const {
         for (int attempt = 0;; ++attempt) {
+            const std::uint64_t seq = merging_.load(std::memory_order_acquire);
             const std::uint64_t end = published_.load(std::memory_order_acquire);
             const std::uint64_t oldest = end > capacity_ ? end - capacity_ : 0;
             const std::uint64_t first = lower_bound(oldest, end, from_ns);
             const std::uint64_t last = upper_bound(first, end, to_ns);
             copy(first, last, out);
+            if (!unmerged_since(seq)) {
+                --attempt;  // a merge is no lapping writer: it ends, try again
+                continue;
+            }
             const std::uint64_t valid_from = oldest_valid();
             // A slot overwritten during the search only moves the answers down, and only
             // if it lies at or above `first`; below that, nothing we return was touched.
@@ -120,16 +173,18 @@ class Ring {
     // Returns the index of out[0].
     std::uint64_t read(std::uint64_t first, std::size_t count, std::vector<T>& out) const {
         for (;;) {
+            const std::uint64_t seq = merging_.load(std::memory_order_acquire);
             const std::uint64_t end = published_.load(std::memory_order_acquire);
             const std::uint64_t oldest = end > capacity_ ? end - capacity_ : 0;
             const std::uint64_t from = std::max(first, oldest);
             const std::uint64_t to = std::min<std::uint64_t>(end, first + count);
             if (from >= to) {
                 out.clear();
-                return from;
+                if (unmerged_since(seq)) return from;
+                continue;
             }
             copy(from, to, out);
-            if (oldest_valid() <= from) return from;
+            if (oldest_valid() <= from && unmerged_since(seq)) return from;
         }
     }
 
@@ -144,6 +199,18 @@ class Ring {
         return claimed > capacity_ ? claimed - capacity_ : 0;
     }
     bool still_valid(std::uint64_t index) const { return oldest_valid() <= index; }
+    // No merge ran or began since merging_ read `seq` (loaded before the copy; the copy's
+    // acquire loads keep this load after them).
+    bool unmerged_since(std::uint64_t seq) const {
+        return seq % 2 == 0 && merging_.load(std::memory_order_relaxed) == seq;
+    }
+    void store(std::uint64_t index, const T& entry) {
+        std::uint64_t raw[kWords];
+        std::memcpy(raw, &entry, sizeof(T));
+        std::uint64_t* slot = &words_[(index & mask_) * kWords];
+        for (std::size_t w = 0; w < kWords; ++w)
+            Word(slot[w]).store(raw[w], std::memory_order_release);
+    }
 
     void load(std::uint64_t index, T& entry) const {
         std::uint64_t raw[kWords];
@@ -203,7 +270,9 @@ class Ring {
     const std::unique_ptr<std::uint64_t[]> words_;         // accessed only through Word
     alignas(64) std::atomic<std::uint64_t> published_{0};  // entries completely written
     alignas(64) std::atomic<std::uint64_t> claimed_{0};    // entries whose write has begun
+    std::atomic<std::uint64_t> merging_{0};                // 2 x merges, +1 while one writes
     std::uint64_t next_ = 0;                               // writer's own copy of claimed_
+    std::vector<T> tail_, merged_;                         // merge()'s scratch, writer's own
 };
 
 }  // namespace fovea::models
