@@ -55,6 +55,7 @@ add_library(fovea_engine STATIC
   detail/table_regions.cpp
   detail/toml_reader.cpp
   detail/toml_writer.cpp
+  late_data_journal.cpp
   session.cpp
   sparkplug_buses.cpp
   view_boards.cpp

@@ -1,8 +1,10 @@
 #include "runtime/engine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "models/late_sample.h"
 #include "runtime/clock.h"
 
 namespace fovea::runtime {
@@ -54,6 +56,15 @@ void Engine::process(std::span<const Sample> batch) {
             reach(s.t_ns);
             continue;
         }
+        if (models::is_late(s)) {
+            emit(batch.subspan(run_begin, i - run_begin));
+            std::size_t end = i + 1;
+            while (end < batch.size() && models::is_late(batch[end])) ++end;
+            insert_late(batch.subspan(i, end - i));
+            run_begin = end;
+            i = end - 1;
+            continue;
+        }
         if (!time_started_ || s.t_ns >= next_tick_ ||
             (s.signal < stale_.size() && stale_[s.signal])) {
             // Something time-driven may happen before this sample: report what came
@@ -85,6 +96,41 @@ void Engine::process(std::span<const Sample> batch) {
     }
     emit(batch.subspan(run_begin));
     appended_.fetch_add(appended, std::memory_order_relaxed);
+}
+
+void Engine::insert_late(std::span<const Sample> run) {
+    // Each signal's samples sorted by time, merged once; stable, so of two late samples
+    // at one time the first to arrive is kept.
+    late_order_.resize(run.size());
+    for (std::uint32_t i = 0; i < run.size(); ++i) late_order_[i] = i;
+    std::stable_sort(late_order_.begin(), late_order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return run[a].signal != run[b].signal ? run[a].signal < run[b].signal
+                                              : run[a].t_ns < run[b].t_ns;
+    });
+    late_sorted_.clear();
+    for (const std::uint32_t i : late_order_)
+        late_sorted_.push_back(models::without_late_bit(run[i]));
+    late_in_.assign(run.size(), 0);
+    for (std::size_t begin = 0; begin < late_sorted_.size();) {
+        const SignalId id = late_sorted_[begin].signal;
+        std::size_t end = begin + 1;
+        while (end < late_sorted_.size() && late_sorted_[end].signal == id) ++end;
+        if (id < model_.size()) {
+            late_taken_.clear();
+            model_.insert_history(
+                id, std::span<const Sample>(late_sorted_.data() + begin, end - begin), late_taken_);
+            for (const std::size_t k : late_taken_) late_in_[late_order_[begin + k]] = 1;
+        } else {
+            unknown_signal_.fetch_add(end - begin, std::memory_order_relaxed);
+        }
+        begin = end;
+    }
+    late_kept_.clear();
+    for (std::size_t i = 0; i < run.size(); ++i)
+        if (late_in_[i]) late_kept_.push_back(models::without_late_bit(run[i]));
+    late_count_.fetch_add(late_kept_.size(), std::memory_order_relaxed);
+    if (late_kept_.empty()) return;
+    for (auto* o : observers_) o->on_late_samples(late_kept_);
 }
 
 void Engine::reach(std::int64_t t_ns) {

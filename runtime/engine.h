@@ -2,6 +2,12 @@
 // The engine: the single writer of the process model. It drains the ingest queue in
 // order, appends to the rings, tracks data time and staleness, and tells its observers
 // (alarm engine, recorder, sample writer) about every sample, none skipped.
+// A sample that arrived late (models/late_sample.h: store and forward) is not live: it
+// goes into its ring's past in time order (one merge per signal per run of late samples
+// in a drained batch, so a backlog costs no memmove per sample), moves neither data time
+// nor staleness, and is reported through on_late_samples() only, in its place among the
+// live samples, which the alarm engine does not take: no alarm is raised, cleared or
+// timed in the past.
 // Thread contract: step() and add_observer() on the engine thread only (or before it
 // starts); sink(), model() readers and stats() from any thread.
 
@@ -48,6 +54,9 @@ class EngineObserver {
     }
     // Data time reached t_ns (a tick boundary, or `now` of a step).
     virtual void on_time(std::int64_t t_ns) { (void)t_ns; }
+    // Samples that arrived late, once they are in the histories (those a history already
+    // had left out), in the order they arrived, between the live samples they came with.
+    virtual void on_late_samples(std::span<const models::Sample> samples) { (void)samples; }
 };
 
 class Engine {
@@ -68,6 +77,8 @@ class Engine {
 
     const models::ProcessModel& model() const { return model_; }
     EngineStats stats() const;
+    // Late samples that went into the histories (any thread).
+    std::uint64_t late_samples() const { return late_count_.load(std::memory_order_relaxed); }
     // Newest data time seen (engine thread; others read stats().data_time_ns).
     std::int64_t data_time() const { return data_time_; }
 
@@ -79,6 +90,8 @@ class Engine {
     void reach(std::int64_t t_ns);
     void check_staleness(std::int64_t t_ns);
     void emit(std::span<const models::Sample> run);
+    // Inserts a run of late samples into the histories and reports them.
+    void insert_late(std::span<const models::Sample> run);
 
     const models::SignalRegistry& registry_;
     const EngineConfig config_;
@@ -86,6 +99,12 @@ class Engine {
     models::ProcessModel model_;
     std::vector<EngineObserver*> observers_;
     std::vector<models::Sample> batch_;
+    // insert_late()'s: arrival positions by (signal, time), the run in that order, what
+    // each merge took, which arrivals went in, and those.
+    std::vector<std::uint32_t> late_order_;
+    std::vector<models::Sample> late_sorted_, late_kept_;
+    std::vector<std::size_t> late_taken_;
+    std::vector<char> late_in_;
     // Per signal: how long without an update makes it stale (0: never), and the
     // engine's own copy of the stale flags.
     std::vector<std::int64_t> stale_after_ns_;
@@ -100,6 +119,7 @@ class Engine {
     std::atomic<std::uint64_t> appended_{0};
     std::atomic<std::uint64_t> unknown_signal_{0};
     std::atomic<std::uint64_t> out_of_order_{0};
+    std::atomic<std::uint64_t> late_count_{0};
     std::atomic<std::uint64_t> steps_{0};
     std::atomic<std::int64_t> published_data_time_{0};
 };

@@ -2,6 +2,10 @@
 // `--samples FILE`: every sample the engine appends goes into a sample log
 // (adapters/replay/sample_log_writer.h), which `fovea replay` can replay.
 // With `keep` given, only the samples whose time it accepts (`fovea replay --from/--to`).
+// Rows come in arrival order: samples that arrived late (store and forward) follow the
+// live ones they arrived with, older than those. The file is a stream (a row once
+// written stays), and the order tells a replay which rows came late: a row older than
+// its signal's previous row is inserted into the past there too (sample_log_source.h).
 // Thread contract: an EngineObserver, engine thread only.
 
 #include <cstdint>
@@ -22,6 +26,7 @@ class SampleLogObserver final : public EngineObserver {
 
     SampleLogObserver(const models::SignalRegistry& registry, std::FILE* out, KeepTime keep = {})
         : writer_(registry, out), keep_(std::move(keep)) {}
+    void on_late_samples(std::span<const models::Sample> samples) override { on_samples(samples); }
     void on_samples(std::span<const models::Sample> samples) override {
         if (!keep_) {
             writer_.write(samples);

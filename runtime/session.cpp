@@ -9,6 +9,7 @@
 #include "runtime/detail/can_buses.h"
 #include "runtime/detail/modbus_devices.h"
 #include "runtime/detail/sparkplug_buses.h"
+#include "runtime/late_data_journal.h"
 
 namespace fovea::runtime {
 
@@ -133,12 +134,15 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
     // A broker's signals are what its nodes' births say, so a replay (no broker) has
     // none of them: a recorded control-room session replays against [[signal]] tables.
     bool any_data_time = false;
+    std::vector<adapters::sparkplug::NodeSignals> edge_nodes;
     if (!options.sources_from_logs)
         for (const auto& bus : project.sparkplug_buses) {
             const bool data = bus.time == adapters::sparkplug::SparkplugBusConfig::TimeBase::Data;
             (data ? any_data_time : any_live) = true;
-            if (auto source = detail::make_sparkplug_source(bus, session->registry_, diagnostics))
+            if (auto source = detail::make_sparkplug_source(bus, session->registry_, diagnostics)) {
+                for (auto& node : source->node_signals()) edge_nodes.push_back(std::move(node));
                 session->sources_.push_back(std::move(source));
+            }
         }
     if (any_data_time && (any_sim || any_live))
         diagnostics.error({project.file.string()},
@@ -180,6 +184,11 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
                                                     *session->alarms_);
     session->engine_->add_observer(*session->alarms_);
     session->engine_->add_observer(*session->doi_);
+    if (!project.sparkplug_buses.empty() && !options.sources_from_logs) {
+        session->late_data_ = std::make_unique<LateDataJournal>(
+            std::move(edge_nodes), session->registry_.size(), *session->alarms_);
+        session->engine_->add_observer(*session->late_data_);
+    }
     return session;
 }
 
@@ -212,6 +221,7 @@ void Session::stop() {
     started_ = false;
     for (auto& s : sources_) s->stop();
     engine_thread_->stop();
+    if (late_data_) late_data_->finish();  // the engine thread is gone: this thread's turn
 }
 
 bool Session::finished() const {

@@ -28,6 +28,8 @@
 
 namespace fovea::runtime {
 
+class LateDataJournal;
+
 struct SessionOptions {
     std::optional<double> sim_speed;   // overrides every sim bus's speed (0: full speed)
     std::int64_t sim_duration_ns = 0;  // stop simulators after this much data time (0: never)
@@ -111,6 +113,7 @@ class Session final : public SessionView {
     std::unique_ptr<EngineThread> engine_thread_;
     std::unique_ptr<alarms::AlarmEngine> alarms_;
     std::unique_ptr<doi::DoiStage> doi_;
+    std::unique_ptr<LateDataJournal> late_data_;  // with Sparkplug buses
     bool started_ = false;
     bool live_ = false;
     std::mutex wake_mutex_;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "adapters/replay/sample_log_format.h"
+#include "models/late_sample.h"
 
 namespace fovea::adapters::replay {
 
@@ -43,6 +44,10 @@ void SampleLogSource::read_file(const std::filesystem::path& file,
     std::vector<std::string> fields;
     std::vector<int> columns;
     int number = 0;
+    // Per signal, the newest time of this file's rows so far: a row older than that
+    // arrived late in the recorded session (sample_log_observer.h writes in arrival
+    // order) and is replayed as late, into the past, as it was then.
+    std::vector<std::int64_t> newest(registry.size(), INT64_MIN);
     while (std::getline(in, line)) {
         ++number;
         if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -95,6 +100,11 @@ void SampleLogSource::read_file(const std::filesystem::path& file,
             continue;
         }
         s.quality = *quality;
+        if (s.t_ns < newest[s.signal]) {
+            samples_.push_back(models::as_late(s));
+            continue;
+        }
+        newest[s.signal] = s.t_ns;
         samples_.push_back(s);
     }
 }

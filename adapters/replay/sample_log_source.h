@@ -4,9 +4,11 @@
 // session replays into the same alarms. The files are read whole, merged in time order (rows of
 // equal time keep their file order), and pushed with SampleSink::push() (it waits: nothing is
 // dropped), paced at `speed` data seconds per wall second (or by a pacer the timeline controls), or
-// as fast as the engine takes them. Rows that are not samples, or name a signal the project does
-// not have, are counted and reported with their file:line:col; reading continues. Thread contract:
-// start()/stop() from the owning thread; status()/diagnostics() any.
+// as fast as the engine takes them. A row older than its signal's previous row in the file
+// arrived late in the recorded session: it is replayed as late (models/late_sample.h). Rows that
+// are not samples, or name a signal the project does not have, are counted and reported with their
+// file:line:col; reading continues. Thread contract: start()/stop() from the owning thread;
+// status()/diagnostics() any.
 
 #include <atomic>
 #include <filesystem>

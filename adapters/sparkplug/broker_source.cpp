@@ -108,6 +108,11 @@ GroupStats BrokerSource::stats() const {
     return state_.stats();
 }
 
+std::vector<NodeSignals> BrokerSource::node_signals() const {
+    std::lock_guard lock(mutex_);
+    return state_.node_signals();
+}
+
 void BrokerSource::on_connected() {
     const SparkplugBusConfig& c = state_.config();
     if (c.nodes.empty()) {

@@ -44,6 +44,8 @@ class BrokerSource final : public Source {
     void stop() override;
     SourceStatus status() const override { return counters_.snapshot(); }
     GroupStats stats() const;
+    // After discover(): each node's signals.
+    std::vector<NodeSignals> node_signals() const;
 
   private:
     struct Early {

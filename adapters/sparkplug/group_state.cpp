@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "adapters/sparkplug/topic.h"
+#include "models/late_sample.h"
 
 namespace fovea::adapters::sparkplug {
 
@@ -77,6 +78,16 @@ void GroupState::register_signals(models::SignalRegistry& registry,
     }
     newest_.assign(registry.size(), kNever);
     last_value_.assign(registry.size(), std::nan(""));
+}
+
+std::vector<NodeSignals> GroupState::node_signals() const {
+    std::vector<NodeSignals> out;
+    for (const auto& [name, node] : nodes_) {
+        NodeSignals& n = out.emplace_back(NodeSignals{name, {}});
+        for (const auto& [metric, id] : node.by_name) n.signals.push_back(id);
+        std::sort(n.signals.begin(), n.signals.end());
+    }
+    return out;
 }
 
 GroupState::Node* GroupState::node_for(const std::string& name) {
@@ -207,13 +218,19 @@ void GroupState::on_data(Node& node, const Payload& p, std::int64_t wall_ns,
             continue;
         }
         const std::int64_t t = m.t_ns ? *m.t_ns : p.t_ns.value_or(wall_ns);
+        Quality q = m.quality;
+        if (node.awaiting_rebirth) q = worse(q, Quality::uncertain(QualityReason::LastUsable));
+        if (m.is_historical) {
+            // Into the past, by the engine; the live order (newest times, marks) is untouched.
+            ++stats_.historical;
+            ++stats_.samples;
+            ready_.push_back(models::as_late({t, *value, slot->id, q}));
+            continue;
+        }
         if (t <= newest_[slot->id]) {
             ++stats_.duplicates;
             continue;
         }
-        Quality q = m.quality;
-        if (node.awaiting_rebirth) q = worse(q, Quality::uncertain(QualityReason::LastUsable));
-        if (m.is_historical) ++stats_.historical;
         newest_[slot->id] = t;
         last_value_[slot->id] = *value;
         node.newest_t = std::max(node.newest_t, t);

@@ -12,7 +12,10 @@
 //   Bad/no-communication sample; a seq gap (7.2) one Uncertain/last-usable sample, and
 //   the data stays Uncertain until the rebirth it asks for.
 // - Samples a signal already has (same or older time: an edge sending its last
-//   seconds again after a loss) are dropped and counted.
+//   seconds again after a loss) are dropped and counted, unless they are historical
+//   (6.4.5 is_historical: store and forward): those go out at once, marked late
+//   (models/late_sample.h), for the engine to insert into the past (it leaves out the times
+//   a history already holds); they move no node's newest time.
 // - TimeBase::Data: samples are held and released in time order across the nodes, up
 //   to the oldest "newest time" among the online nodes.
 // Thread contract: one thread at a time (the broker source's lock).
@@ -54,6 +57,12 @@ struct GroupStats {
     std::uint64_t nodes_online = 0;
 };
 
+// The signals one node's birth defined (register_signals()).
+struct NodeSignals {
+    std::string node;
+    std::vector<models::SignalId> signals;
+};
+
 // What the caller must do after feeding a message.
 struct GroupActions {
     std::vector<std::string> rebirth;  // nodes to send NCMD Node Control/Rebirth to
@@ -70,6 +79,8 @@ class GroupState {
     // Ends discovery: every born node's numeric metrics become signals NODE.metric
     // (source = the bus). Errors (a name taken) go to `diagnostics`.
     void register_signals(models::SignalRegistry& registry, models::Diagnostics& diagnostics);
+    // After register_signals(): each node's signals, by node name.
+    std::vector<NodeSignals> node_signals() const;
 
     void on_message(std::string_view topic, std::span<const std::uint8_t> bytes,
                     std::int64_t wall_ns, GroupActions& actions);

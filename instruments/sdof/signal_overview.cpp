@@ -50,7 +50,9 @@ void SignalOverview::read_model(std::int64_t now) {
     for (models::SignalId id = 0; id < n; ++id) {
         Window& w = windows_[id];
         const auto& history = model_->history(id);
-        if (reread) {
+        // A merge (late samples inserted into the past) moved entries to other indices.
+        if (reread || history.merges() != w.merges) {
+            w.merges = history.merges();
             w.begin = 0;
             const auto got = history.read_window(from, now, w.samples);
             w.next_index = got.first_index + w.samples.size();

@@ -77,6 +77,7 @@ class SignalOverview {
         std::vector<models::Sample> samples;  // sorted by time
         std::size_t begin = 0;                // samples before it fell out of the window
         std::uint64_t next_index = 0;         // ring index of the first sample not read
+        std::uint64_t merges = 0;             // the ring's merges() when it was read
     };
     void read_model(std::int64_t data_now_ns);
     void make_tiles(std::span<const float> doi);

@@ -83,6 +83,9 @@ class AlarmEngine final : public runtime::EngineObserver {
 
     // Engine thread.
     void add_listener(JournalListener& listener) { listeners_.push_back(&listener); }
+    // Hands a row to every listener, in processing order: the alarms' own, and rows of no
+    // alarm such as late data (runtime/late_data_journal.h).
+    void journal(const JournalEntry& entry);
     struct CommandResult {
         bool accepted = false;
         std::string message;  // why not, naming the alarm
@@ -146,7 +149,6 @@ class AlarmEngine final : public runtime::EngineObserver {
     void handle_kpi_events();
     void schedule(std::uint32_t rule, TimerKind kind, std::int64_t deadline);
     void cancel(std::uint32_t rule, TimerKind kind);
-    void journal(const JournalEntry& entry);
     void journal_marker(std::uint32_t rule, JournalEvent event, std::int64_t t_ns,
                         std::string note = {});
     void drain_requests();

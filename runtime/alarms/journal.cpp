@@ -17,6 +17,8 @@ std::string_view to_string(JournalEvent e) {
             return "flood_start";
         case JournalEvent::FloodEnd:
             return "flood_end";
+        case JournalEvent::LateData:
+            return "late_data";
         default:
             break;
     }
@@ -38,6 +40,12 @@ void JournalCsvWriter::format_row(fmt::memory_buffer& out, const JournalEntry& e
                                   const models::SignalRegistry& registry) {
     const bool flood = e.rule == kNoRule;
     adapters::replay::append_seconds(out, e.t_ns);
+    if (e.event == JournalEvent::LateData) {
+        // No signal, rule, states, quality or priority: the count and the note say it.
+        fmt::format_to(std::back_inserter(out), ",,,,,{},,,late_data,", e.value);
+        adapters::replay::append_csv_field(out, e.note);
+        return;
+    }
     out.push_back(',');
     if (e.signal != models::kInvalidSignal)
         adapters::replay::append_csv_field(out, registry.info(e.signal).name);

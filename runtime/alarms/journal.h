@@ -1,7 +1,7 @@
 #pragma once
 // The alarm journal: one entry per accepted event of every alarm (activations while
 // shelved or suppressed included, so nothing is ever lost), plus quality changes of
-// alarms that are not normal, first-out marks and flood start/end.
+// alarms that are not normal, first-out marks, flood start/end and late data.
 //
 // CSV columns: time,signal,rule,from,to,value,quality,priority,event,note
 // time in seconds (six decimals, exact), states and events by their stable names
@@ -45,6 +45,8 @@ enum class JournalEvent : std::uint8_t {
     FirstOut,      // this alarm was the first of a flood (EEMUA 191)
     FloodStart,    // rule = kNoRule
     FloodEnd,      // rule = kNoRule
+    LateData,      // rule = kNoRule: a node's data of a time range arrived late (store and
+                   // forward); value = samples, note = the node and the range
 };
 std::string_view to_string(JournalEvent e);
 inline JournalEvent journal_event(AlarmEvent e) {

@@ -168,8 +168,9 @@ Command declare_run(CLI::App& fovea) {
         ->transform(duration_ns("30s, 2min", false));
     declare_output_options(
         *command, o->outputs,
-        {.samples = "write every ingested sample as CSV (time,signal,value,unit,quality); - "
-                    "for standard output",
+        {.samples = "write every ingested sample as CSV (time,signal,value,unit,quality), in "
+                    "arrival order (a Sparkplug edge's historical data after the live rows it "
+                    "came with); - for standard output",
          .expect_alarms = "compare the journal with one --alarms wrote before (a regression "
                           "check of a simulated run): print the lines that differ, exit code 3 "
                           "when any do"});

@@ -15,6 +15,7 @@
 
 #include "adapters/replay/sample_log_source.h"
 #include "adapters/replay/sample_log_writer.h"
+#include "models/late_sample.h"
 #include "tests/support/files.h"
 
 namespace fovea::adapters::replay {
@@ -150,6 +151,24 @@ TEST_F(SampleLogFile, WhatTheWriterWritesReplaysAsTheSameSamples) {
     EXPECT_EQ(status.samples, 4u);
     EXPECT_EQ(status.errors, 0u);
     EXPECT_EQ(status.state, LinkState::Finished);
+}
+
+// A row older than its signal's previous row arrived late in the recorded session (the
+// writer writes in arrival order): it is replayed late again, at its place in time.
+TEST_F(SampleLogFile, ARowOlderThanItsSignalsPreviousRowIsReplayedLate) {
+    std::ofstream(path) << "time,signal,value,unit,quality\n"
+                           "1.0,speed,1,km/h,good\n"
+                           "3.0,speed,3,km/h,good\n"
+                           "2.0,\"a,b\",2,\"bar\",good\n"
+                           "2.0,speed,2,km/h,good\n"
+                           "4.0,speed,4,km/h,good\n";
+    const auto read = replay();
+    ASSERT_EQ(read.size(), 5u);
+    std::vector<std::pair<std::int64_t, bool>> got;
+    for (const auto& s : read) got.emplace_back(s.t_ns / 1'000'000'000, models::is_late(s));
+    EXPECT_EQ(got, (std::vector<std::pair<std::int64_t, bool>>{
+                       {1, false}, {2, false}, {2, true}, {3, false}, {4, false}}));
+    EXPECT_EQ(models::without_late_bit(read[2]).signal, 0u);
 }
 
 TEST_F(SampleLogFile, BadRowsAreLocatedAndSkipped) {

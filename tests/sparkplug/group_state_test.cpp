@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "adapters/sparkplug/topic.h"
+#include "models/late_sample.h"
 
 namespace fovea::adapters::sparkplug {
 namespace {
@@ -171,17 +173,41 @@ TEST_F(GroupStateTest, BadPayloadsUnknownAliasesAndWrongTypesAreCountedAndSkippe
     EXPECT_EQ(out[0].value, 7.0);
 }
 
-TEST_F(GroupStateTest, SamplesSentAgainAfterALossAreDroppedByTime) {
+TEST_F(GroupStateTest, LiveSamplesSentAgainAreDroppedByTime) {
     make(SparkplugBusConfig::TimeBase::Wall);
     send("a", MessageType::NData, data(1, {{0, 10}, {0, 20}}), actions);
-    Payload again = data(2, {{0, 10}, {0, 20}, {0, 30}});
-    for (auto& m : again.metrics) m.is_historical = true;
-    send("a", MessageType::NData, again, actions);
+    send("a", MessageType::NData, data(2, {{0, 20}, {0, 30}}), actions);
     const auto out = ready();
     ASSERT_EQ(out.size(), 3u);
     EXPECT_EQ(out[2].t_ns, 30);
-    EXPECT_EQ(state->stats().duplicates, 2u);
-    EXPECT_EQ(state->stats().historical, 1u);
+    EXPECT_EQ(state->stats().duplicates, 1u);
+}
+
+// Historical data (store and forward) goes on marked, older or not, and at once (not
+// held for the data time order): the engine puts it into the past and leaves out the
+// times it holds.
+TEST_F(GroupStateTest, HistoricalSamplesGoOnMarkedAndMoveNoNewestTime) {
+    {
+        make(SparkplugBusConfig::TimeBase::Data, {"a"});
+        send("a", MessageType::NData, data(1, {{0, 10}, {0, 40}}), actions);
+        Payload late = data(2, {{0, 10}, {0, 20}, {0, 30}, {0, 50}});
+        for (auto& m : late.metrics) m.is_historical = true;
+        send("a", MessageType::NData, late, actions);
+        send("a", MessageType::NData, data(3, {{0, 45}}), actions);
+        std::vector<Sample> out = ready();
+        std::vector<Sample> historical;
+        for (const Sample& s : out)
+            if (models::is_late(s)) historical.push_back(s);
+        ASSERT_EQ(historical.size(), 4u);
+        EXPECT_EQ(historical[0].t_ns, 10);
+        EXPECT_EQ(historical[3].t_ns, 50);
+        // 45 is live and newer than the live 40: not a duplicate, whatever came late.
+        EXPECT_EQ(state->stats().duplicates, 0u);
+        EXPECT_EQ(state->stats().historical, 4u);
+        EXPECT_TRUE(std::any_of(out.begin(), out.end(), [](const Sample& s) {
+            return s.t_ns == 45 && !models::is_late(s);
+        }));
+    }
 }
 
 TEST_F(GroupStateTest, DeathOfAnOlderSessionIsIgnored) {
