@@ -15,25 +15,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// `fovea replay` of the edge's project and log: what the control room must see.
-struct Direct {
-    std::vector<std::string> samples, journal;
-    double end_s = 0;  // the last sample's time
-};
-
-Direct direct_replay(const std::filesystem::path& log, const std::string& name) {
-    const auto dir = scratch() / ("direct-" + name);
-    std::filesystem::create_directories(dir);
-    Process replay(
-        {kFovea, "replay", kDemo.string(), "--log", log.string(), "--headless", "--speed", "max",
-         "--samples", (dir / "samples.csv").string(), "--alarms", (dir / "alarms.csv").string()},
-        dir / "out.txt");
-    EXPECT_EQ(replay.wait(), 0) << replay.output();
-    Direct d{csv_rows(dir / "samples.csv"), csv_rows(dir / "alarms.csv")};
-    if (!d.samples.empty()) d.end_s = std::stod(field(d.samples.back(), 0));
-    return d;
-}
-
 // A control room's rows of one node, checked against a direct replay: the same samples
 // in the same order, then one Bad/no-communication row per signal (the edge's NDEATH
 // when its replay ended); `skip_bad` leaves out Bad rows in between (a broker outage).

@@ -131,6 +131,25 @@ inline std::vector<std::string> node_journal(const std::vector<std::string>& row
     return out;
 }
 
+// `fovea replay` of the edge's project and log: what the control room must see.
+struct Direct {
+    std::vector<std::string> samples, journal;
+    double end_s = 0;  // the last sample's time
+};
+
+inline Direct direct_replay(const std::filesystem::path& log, const std::string& name) {
+    const auto dir = scratch() / ("direct-" + name);
+    std::filesystem::create_directories(dir);
+    Process replay(
+        {kFovea, "replay", kDemo.string(), "--log", log.string(), "--headless", "--speed", "max",
+         "--samples", (dir / "samples.csv").string(), "--alarms", (dir / "alarms.csv").string()},
+        dir / "out.txt");
+    EXPECT_EQ(replay.wait(), 0) << replay.output();
+    Direct d{csv_rows(dir / "samples.csv"), csv_rows(dir / "alarms.csv")};
+    if (!d.samples.empty()) d.end_s = std::stod(field(d.samples.back(), 0));
+    return d;
+}
+
 inline std::vector<std::string> edge_command(const std::string& url, const std::string& node,
                                              std::vector<std::string> more) {
     std::vector<std::string> argv = {kFovea,    "edge",  kDemo.string(), "--broker", url,
