@@ -10,3 +10,4 @@ fovea_target_defaults(fovea_bench_main)
 
 fovea_add_bench(ring_bench SOURCES ring_bench.cpp LIBS fovea::models Boost::headers)
 fovea_add_bench(engine_bench SOURCES engine_bench.cpp LIBS fovea::engine Boost::headers)
+fovea_add_bench(late_bench SOURCES late_bench.cpp LIBS fovea::engine)
