@@ -106,11 +106,11 @@ void BM_VectorInsertEach(benchmark::State& state) {
 }
 BENCHMARK(BM_VectorInsertEach)->UseRealTime()->Unit(benchmark::kMillisecond);
 
-FOVEA_BENCH_RATE("late samples into the past, runs of 64 per signal", "BM_EngineLateRuns",
-                 "the same engine, one late sample per step", "BM_EngineLateOneByOne", "Msamples/s",
-                 1e-6);
-FOVEA_BENCH_RATE("late samples into the past, runs of 64 per signal (vector)", "BM_EngineLateRuns",
-                 "sorted std::vector, one insert per sample", "BM_VectorInsertEach", "Msamples/s",
-                 1e-6);
+FOVEA_BENCH_RATE("late samples into the past, runs of 64 per signal", "BM_EngineLateRuns/real_time",
+                 "the same engine, one late sample per step", "BM_EngineLateOneByOne/real_time",
+                 "Msamples/s", 1e-6);
+FOVEA_BENCH_RATE("late samples into the past, runs of 64 per signal (vector)",
+                 "BM_EngineLateRuns/real_time", "sorted std::vector, one insert per sample",
+                 "BM_VectorInsertEach/real_time", "Msamples/s", 1e-6);
 
 }  // namespace
