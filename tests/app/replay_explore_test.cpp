@@ -103,7 +103,10 @@ class ReplayExplore : public ::testing::Test {
         std::ofstream(dir_->path() / "autopilot.toml") << project_text();
         auto project = runtime::load_project(dir_->path() / "autopilot.toml");
         ASSERT_TRUE(project) << project.error().str();
-        controller = ReplayController::create(std::move(*project), ReplayLogs{{kLog}, {}, {}}, 1.0);
+        // A copy: the window's scan keeps the log's index beside it, never in tests/data.
+        const auto log = dir_->path() / std::filesystem::path(kLog).filename();
+        std::filesystem::copy_file(kLog, log);
+        controller = ReplayController::create(std::move(*project), ReplayLogs{{log}, {}, {}}, 1.0);
         ASSERT_TRUE(controller);
         controller->set_playing(false);
         controller->window().resize(1400, 900);
