@@ -157,7 +157,11 @@ bool BlfReader::load_next_container() {
                                     method));
             continue;
         }
-        compressed_.resize(stored);
+        // Never more than the file still holds, nor more than deflate can expand that to
+        // (1032:1, RFC 1951's longest match per 2-bit code): a damaged size field must not
+        // cost a 64 MiB fill per container (make fuzz spent 122 s in one).
+        const std::uint64_t left = size > at + sizeof base ? size - (at + sizeof base) : 0;
+        compressed_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(stored, left)));
         const std::size_t read = bytes_->read_at(at + sizeof base, compressed_);
         // Keep what is left of the previous container's objects in front.
         inner_.erase(inner_.begin(), inner_.begin() + static_cast<std::ptrdiff_t>(inner_pos_));
@@ -170,9 +174,11 @@ bool BlfReader::load_next_container() {
             inner_.insert(inner_.end(), compressed_.begin(),
                           compressed_.begin() + static_cast<std::ptrdiff_t>(read));
         } else {
-            inner_.resize(old + uncompressed);
+            const std::size_t room = static_cast<std::size_t>(
+                std::min<std::uint64_t>(uncompressed, std::uint64_t{read} * 1032 + 64));
+            inner_.resize(old + room);
             const auto result = detail::inflate_zlib(std::span(compressed_.data(), read),
-                                                     std::span(inner_.data() + old, uncompressed));
+                                                     std::span(inner_.data() + old, room));
             inner_.resize(old + result.bytes);
             if (result.error)
                 problem(at, fmt::format("the container's zlib data is corrupt ({}) after {} of "
