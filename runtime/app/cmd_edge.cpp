@@ -137,8 +137,8 @@ int edge(const CLI::App& command, const EdgeOptions& o) {
     const RunOutcome outcome = run_session(
         session,
         {.wall_ns = paced ? o.for_ns : 0, .timeout_ns = o.timeout_ns, .interruptible = true});
-    // A replay that ended sends what its buffer holds before the NDEATH; an interrupt
-    // keeps it for the next start.
+    // A replay that ended sends what its buffer holds before the NDEATH while the broker is
+    // there (away, the backlog stays on disk); an interrupt keeps it for the next start.
     edge.stop(outcome.end == RunEnd::Finished ? kDrainAll : 5'000'000'000);
     print_run_summary(session);
     print_edge_summary(edge, o.edge);
