@@ -51,6 +51,8 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+Return", "acknowledge the alarm in the banner (or click Ack)"},
     {"Ctrl+L", "show the alarm list and put the keyboard there"},
     {"Ctrl+Tab", "views: go to the view of the most important unacknowledged alarm"},
+    {"Ctrl+Left / Ctrl+Right (replay)", "seek to the previous / next alarm"},
+    {"Ctrl+Shift+Left / Right (replay)", "seek to the previous / next Explore brush interval"},
     {"A (alarm list)", "acknowledge the selected alarms"},
     {"Shift+A (alarm list)", "acknowledge every alarm listed"},
     {"S (alarm list)", "shelve the selected alarms: reason and duration in the dock"},
