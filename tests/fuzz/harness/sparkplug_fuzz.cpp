@@ -9,6 +9,7 @@
 
 #include "adapters/sparkplug/group_state.h"
 #include "adapters/sparkplug/topic.h"
+#include "models/late_sample.h"
 
 namespace sp = fovea::adapters::sparkplug;
 
@@ -59,9 +60,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         at += 2 + length;
         out.clear();
         world.state.take_ready(out);
-        for (const auto& s : out) {
+        for (const auto& marked : out) {
+            const fovea::models::Sample s = fovea::models::without_late_bit(marked);
             if (s.signal >= world.registry.size()) std::abort();
-            if (s.t_ns < newest[s.signal]) std::abort();  // a signal's time went back
+            // Historical samples (store and forward) go into the past by design.
+            if (fovea::models::is_late(marked)) continue;
+            if (s.t_ns < newest[s.signal]) std::abort();  // a live signal's time went back
             newest[s.signal] = s.t_ns;
         }
     }
