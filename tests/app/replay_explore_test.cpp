@@ -246,10 +246,15 @@ TEST_F(ReplayExplore, TheBrushedGroupGainsDoiOnlyWhileTheCursorIsInAnInterval) {
     controller->set_speed(5.0);
     controller->set_playing(true);
     ASSERT_TRUE(wait_until([&] { return controller->position() >= after; }));
+    // Still playing, short of the next interval: on a loaded machine the DOI stage's data
+    // time lags the cursor (seen: 0.103 three seconds after pausing at `after`).
+    const std::int64_t before_next = intervals[1].from_ns - 500'000'000;
+    wait_until([&] {
+        return board.group_doi(turn) < turn_before + 0.1f || controller->position() >= before_next;
+    });
     controller->set_playing(false);
-    EXPECT_TRUE(wait_until([&] { return board.group_doi(turn) < turn_before + 0.1f; },
-                           std::chrono::seconds(3)))
-        << board.group_doi(turn) << " at " << controller->position();
+    EXPECT_LT(board.group_doi(turn), turn_before + 0.1f) << " at " << controller->position();
+    EXPECT_LT(controller->position(), intervals[1].from_ns);
     // With the dock hidden the brush leaves the board alone, inside an interval too.
     explore_dock_widget().toggleViewAction()->trigger();
     controller->seek(intervals[1].from_ns);
