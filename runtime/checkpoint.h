@@ -27,9 +27,9 @@ namespace fovea::runtime {
 
 struct Checkpoint {
     std::int64_t t_ns = 0;  // data time: every sample before it is in, none at or after
-    std::shared_ptr<const Engine::State> engine;
-    std::shared_ptr<const alarms::AlarmEngine::State> alarms;
-    std::shared_ptr<const doi::DoiStage::State> doi;
+    std::shared_ptr<const Engine::Saved> engine;
+    std::shared_ptr<const alarms::AlarmEngine::Saved> alarms;
+    std::shared_ptr<const doi::DoiStage::Saved> doi;
 };
 
 Checkpoint take_checkpoint(Session& session, std::int64_t history_ns);

@@ -28,6 +28,7 @@
 #include "models/process_model.h"
 #include "models/sample.h"
 #include "models/signal_registry.h"
+#include "runtime/detail/relaxed_counter.h"
 #include "runtime/engine_stats.h"
 #include "runtime/ingest_queue.h"
 
@@ -79,18 +80,33 @@ class Engine {
     const models::ProcessModel& model() const { return model_; }
     EngineStats stats() const;
     // Late samples that went into the histories (any thread).
-    std::uint64_t late_samples() const { return late_count_.load(std::memory_order_relaxed); }
+    std::uint64_t late_samples() const { return state_.late.get(); }
     // Newest data time seen (engine thread; others read stats().data_time_ns).
-    std::int64_t data_time() const { return data_time_; }
+    std::int64_t data_time() const { return state_.data_time; }
 
-    // A copy of what the engine's further output depends on: data time and the next tick,
-    // staleness, the counters, and each signal's samples within `history_ns` before data
-    // time (runtime/checkpoint.h). Engine thread: from an observer's on_time() at a tick
+    // What the engine's further output depends on besides the model's rings: data time and
+    // the next tick, staleness and the counters. The engine keeps it in one struct, so a
+    // checkpoint copies it whole and a member added later cannot be forgotten.
+    struct State {
+        std::vector<std::int64_t> newest_t;  // per signal; the lowest: never heard from
+        std::vector<char> stale;             // per signal, the engine's own copy of the flags
+        bool time_started = false;
+        std::int64_t data_time = 0;
+        std::int64_t next_tick = 0;
+        // The data time step() last told the observers about (none yet: the lowest).
+        std::int64_t reported_time = std::numeric_limits<std::int64_t>::min();
+        detail::RelaxedCounter appended, unknown_signal, out_of_order, late;
+    };
+    // A checkpoint's copy (runtime/checkpoint.h): the state, and each signal's samples within
+    // `history_ns` before data time. Engine thread: from an observer's on_time() at a tick
     // boundary (the state is the one after that tick), or between steps.
-    struct State;  // defined in engine.cpp
-    std::shared_ptr<const State> save_state(std::int64_t history_ns) const;
+    struct Saved {
+        State state;
+        std::vector<std::vector<models::Sample>> history;  // per signal, oldest first
+    };
+    std::shared_ptr<const Saved> save_state(std::int64_t history_ns) const;
     // On a fresh engine of the same registry and config that has processed nothing.
-    void restore_state(const State& state);
+    void restore_state(const Saved& saved);
 
   private:
     void process(std::span<const models::Sample> batch);
@@ -115,21 +131,10 @@ class Engine {
     std::vector<models::Sample> late_sorted_, late_kept_;
     std::vector<std::size_t> late_taken_;
     std::vector<char> late_in_;
-    // Per signal: how long without an update makes it stale (0: never), and the
-    // engine's own copy of the stale flags.
+    // Per signal: how long without an update makes it stale (0: never).
     std::vector<std::int64_t> stale_after_ns_;
-    std::vector<std::int64_t> newest_t_;
-    std::vector<char> stale_;
-    bool time_started_ = false;
-    std::int64_t data_time_ = 0;
-    std::int64_t next_tick_ = 0;
-    // The data time step() last told the observers about (none yet: the lowest).
-    std::int64_t reported_time_ = std::numeric_limits<std::int64_t>::min();
-
-    std::atomic<std::uint64_t> appended_{0};
-    std::atomic<std::uint64_t> unknown_signal_{0};
-    std::atomic<std::uint64_t> out_of_order_{0};
-    std::atomic<std::uint64_t> late_count_{0};
+    State state_;  // engine thread; its counters also from any thread
+    // Not state: how often step() ran, and data time as the other threads read it.
     std::atomic<std::uint64_t> steps_{0};
     std::atomic<std::int64_t> published_data_time_{0};
 };

@@ -58,13 +58,13 @@ AlarmEngine::AlarmEngine(std::vector<Rule> rules, const AlarmSettings& settings,
     : rules_(std::move(rules)),
       settings_(settings),
       options_(options),
-      states_(rules_.size()),
-      views_(rules_.size()),
-      signals_(signal_count),
       by_signal_(signal_count),
       suppress_by_signal_(signal_count),
-      kpi_(settings, rules_.size()),
-      restored_(std::move(restored)) {
+      state_{.states = std::vector<RuleState>(rules_.size()),
+             .views = std::vector<AlarmView>(rules_.size()),
+             .signals = std::vector<detail::SignalState>(signal_count),
+             .kpi = KpiTracker(settings, rules_.size()),
+             .restored = std::move(restored)} {
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
         const Rule& rule = rules_[r];
         for (SignalId id : rule.signal_ids) {
@@ -76,8 +76,9 @@ AlarmEngine::AlarmEngine(std::vector<Rule> rules, const AlarmSettings& settings,
             if (std::find(list.begin(), list.end(), r) == list.end()) list.push_back(r);
         }
         if (!rule.suppressors.empty()) suppressible_.push_back(r);
-        if (rule.kind == AlarmKind::RateOfChange) states_[r].rate.emplace(rule.rate_window_ns);
-        views_[r].signal =
+        if (rule.kind == AlarmKind::RateOfChange)
+            state_.states[r].rate.emplace(rule.rate_window_ns);
+        state_.views[r].signal =
             rule.signal_ids.empty() ? models::kInvalidSignal : rule.signal_ids.front();
     }
     publish();
@@ -96,10 +97,10 @@ void AlarmEngine::on_samples(std::span<const Sample> samples) {
 }
 
 void AlarmEngine::sample(const Sample& s) {
-    if (!started_) start(s.t_ns);
+    if (!state_.started) start(s.t_ns);
     advance_to(s.t_ns);
-    if (s.signal >= signals_.size()) return;  // the engine never emits these
-    detail::SignalState& in = signals_[s.signal];
+    if (s.signal >= state_.signals.size()) return;  // the engine never emits these
+    detail::SignalState& in = state_.signals[s.signal];
     in.value = s.value;
     in.quality = s.quality;
     in.t_ns = s.t_ns;
@@ -107,7 +108,7 @@ void AlarmEngine::sample(const Sample& s) {
     in.never_heard = false;
     const bool usable = !s.quality.is_bad() && !std::isnan(s.value);
     auto visit = [&](std::uint32_t r) {
-        RuleState& st = states_[r];
+        RuleState& st = state_.states[r];
         if (st.rate && usable && rules_[r].signal_ids.front() == s.signal)
             st.rate->push(s.t_ns, s.value);
         evaluate(r, s.t_ns);
@@ -122,24 +123,24 @@ void AlarmEngine::sample(const Sample& s) {
 }
 
 void AlarmEngine::on_staleness(SignalId signal, std::int64_t t_ns, bool stale) {
-    if (!started_) start(t_ns);
+    if (!state_.started) start(t_ns);
     advance_to(t_ns);
-    if (signal >= signals_.size()) return;
-    signals_[signal].stale = stale;
+    if (signal >= state_.signals.size()) return;
+    state_.signals[signal].stale = stale;
     for (std::uint32_t r : by_signal_[signal]) evaluate(r, t_ns);
 }
 
 void AlarmEngine::on_time(std::int64_t t_ns) {
-    if (!started_) start(t_ns);
+    if (!state_.started) start(t_ns);
     advance_to(t_ns);
     drain_requests();
-    if (dirty_) publish();
+    if (state_.dirty) publish();
 }
 
 void AlarmEngine::start(std::int64_t t_ns) {
-    started_ = true;
-    now_ = t_ns;
-    kpi_.observe(t_ns);
+    state_.started = true;
+    state_.now = t_ns;
+    state_.kpi.observe(t_ns);
     for (std::uint32_t r = 0; r < rules_.size(); ++r)
         if (rules_[r].out_of_service)
             fire(r, AlarmEvent::RemoveFromService, t_ns, "out_of_service in the project file");
@@ -153,36 +154,37 @@ void AlarmEngine::start(std::int64_t t_ns) {
 
 void AlarmEngine::advance_to(std::int64_t t_ns) {
     for (;;) {
-        const std::int64_t timer_t = timers_.empty() ? KpiTracker::kNever : timers_.top().deadline;
-        const std::int64_t kpi_t = kpi_.next_expiry();
+        const std::int64_t timer_t =
+            state_.timers.empty() ? KpiTracker::kNever : state_.timers.top().deadline;
+        const std::int64_t kpi_t = state_.kpi.next_expiry();
         const std::int64_t next = std::min(timer_t, kpi_t);
         if (next > t_ns) break;
-        now_ = std::max(now_, next);
+        state_.now = std::max(state_.now, next);
         if (kpi_t <= timer_t) {
-            kpi_.advance(kpi_t, kpi_events_);
+            state_.kpi.advance(kpi_t, kpi_events_);
             handle_kpi_events();
             continue;
         }
-        const Timer timer = timers_.top();
-        timers_.pop();
-        RuleState& st = states_[timer.rule];
+        const Timer timer = state_.timers.top();
+        state_.timers.pop();
+        RuleState& st = state_.states[timer.rule];
         if (!st.armed[timer.kind] || st.generation[timer.kind] != timer.generation)
             continue;  // cancelled
         st.armed[timer.kind] = false;
         on_timer(timer);
     }
-    now_ = std::max(now_, t_ns);
-    kpi_.observe(now_);
+    state_.now = std::max(state_.now, t_ns);
+    state_.kpi.observe(state_.now);
 }
 
 void AlarmEngine::schedule(std::uint32_t rule, TimerKind kind, std::int64_t deadline) {
-    RuleState& st = states_[rule];
+    RuleState& st = state_.states[rule];
     st.armed[kind] = true;
-    timers_.push({deadline, rule, kind, ++st.generation[kind]});
+    state_.timers.push({deadline, rule, kind, ++st.generation[kind]});
 }
 
 void AlarmEngine::cancel(std::uint32_t rule, TimerKind kind) {
-    RuleState& st = states_[rule];
+    RuleState& st = state_.states[rule];
     if (!st.armed[kind]) return;
     st.armed[kind] = false;
     ++st.generation[kind];  // the queued entry is skipped when it comes up
@@ -190,7 +192,7 @@ void AlarmEngine::cancel(std::uint32_t rule, TimerKind kind) {
 
 void AlarmEngine::on_timer(const Timer& timer) {
     const std::uint32_t r = timer.rule;
-    RuleState& st = states_[r];
+    RuleState& st = state_.states[r];
     switch (timer.kind) {
         case OnDelay:
             fire(r, AlarmEvent::Activate, timer.deadline);
@@ -209,7 +211,7 @@ void AlarmEngine::on_timer(const Timer& timer) {
                 fire(r, AlarmEvent::ShelveExpired, timer.deadline, "shelving time over");
             break;
         case NeverHeard:
-            if (auto& in = signals_[rules_[r].signal_ids.front()]; !in.seen) {
+            if (auto& in = state_.signals[rules_[r].signal_ids.front()]; !in.seen) {
                 in.never_heard = true;
                 evaluate(r, timer.deadline);
             }
@@ -229,16 +231,16 @@ void AlarmEngine::on_timer(const Timer& timer) {
 
 void AlarmEngine::evaluate(std::uint32_t r, std::int64_t t_ns) {
     const Rule& rule = rules_[r];
-    RuleState& st = states_[r];
-    AlarmView& view = views_[r];
+    RuleState& st = state_.states[r];
+    AlarmView& view = state_.views[r];
     const detail::Detection d =
-        detail::detect(rule, st.status.active, signals_, st.rate ? &*st.rate : nullptr);
+        detail::detect(rule, st.status.active, state_.signals, st.rate ? &*st.rate : nullptr);
     view.value = d.value;
     view.quality = d.quality;
     view.signal = d.signal;
     if (d.questionable != view.questionable) {
         view.questionable = d.questionable;
-        dirty_ = true;
+        state_.dirty = true;
         if (st.status.active || st.status.state() != AlarmState::Normal)
             journal_marker(
                 r, d.questionable ? JournalEvent::Questionable : JournalEvent::QualityGood, t_ns);
@@ -270,10 +272,10 @@ void AlarmEngine::evaluate(std::uint32_t r, std::int64_t t_ns) {
 
 void AlarmEngine::evaluate_suppression(std::uint32_t r, std::int64_t t_ns) {
     const Rule& rule = rules_[r];
-    RuleState& st = states_[r];
+    RuleState& st = state_.states[r];
     bool holds = false;
     for (const auto& c : rule.suppressors) {
-        const detail::SignalState& in = signals_[c.signal];
+        const detail::SignalState& in = state_.signals[c.signal];
         if (!in.seen) continue;
         // A Bad input says nothing about the design condition: keep what we had.
         if (in.quality.is_bad() || std::isnan(in.value)) return;
@@ -296,11 +298,11 @@ void AlarmEngine::evaluate_suppression(std::uint32_t r, std::int64_t t_ns) {
 
 Transition AlarmEngine::fire(std::uint32_t r, AlarmEvent event, std::int64_t t_ns,
                              std::string note) {
-    RuleState& st = states_[r];
+    RuleState& st = state_.states[r];
     const ShelveKind shelve_before = st.status.shelve;
     const Transition tr = alarms::apply(st.status, event);
     if (!tr.accepted) return tr;
-    AlarmView& view = views_[r];
+    AlarmView& view = state_.views[r];
     view.state = st.status.state();
     view.active = st.status.active;
     view.shelve = st.status.shelve;
@@ -335,7 +337,7 @@ Transition AlarmEngine::fire(std::uint32_t r, AlarmEvent event, std::int64_t t_n
         }
         persist_shelving();
     }
-    dirty_ = true;
+    state_.dirty = true;
     return tr;
 }
 
@@ -350,8 +352,8 @@ void AlarmEngine::after_transition(std::uint32_t r, const Transition& tr, AlarmE
         cancel(r, RealarmTimer);
     // An annunciation: the operator is asked to look (EEMUA 191 counts these).
     if (tr.to == AlarmState::Unacknowledged && tr.from != AlarmState::Unacknowledged) {
-        ++views_[r].annunciations;
-        kpi_.annunciated(r, t_ns, kpi_events_);
+        ++state_.views[r].annunciations;
+        state_.kpi.annunciated(r, t_ns, kpi_events_);
         handle_kpi_events();
     }
 }
@@ -374,31 +376,31 @@ void AlarmEngine::handle_kpi_events() {
                                : fmt::format("fewer than {} alarms in {}", settings_.flood_end,
                                              runtime::format_duration(settings_.kpi_window_ns));
                 journal(row);
-                const std::uint32_t first_out = kpi_.view(e.t_ns).first_out_rule;
+                const std::uint32_t first_out = state_.kpi.view(e.t_ns).first_out_rule;
                 if (e.kind == KpiEvent::Kind::FloodEnd && first_out != kNoRule)
-                    views_[first_out].first_out = false;
+                    state_.views[first_out].first_out = false;
                 break;
             }
             case KpiEvent::Kind::FirstOut:
-                views_[e.rule].first_out = true;
+                state_.views[e.rule].first_out = true;
                 journal_marker(e.rule, JournalEvent::FirstOut, e.t_ns,
                                fmt::format("first alarm of the flood ({} in the window)", e.count));
                 break;
             case KpiEvent::Kind::ChatterStart:
-                views_[e.rule].chattering = true;
+                state_.views[e.rule].chattering = true;
                 break;
             case KpiEvent::Kind::ChatterEnd:
-                views_[e.rule].chattering = false;
+                state_.views[e.rule].chattering = false;
                 break;
         }
-        dirty_ = true;
+        state_.dirty = true;
     }
     kpi_events_.clear();
 }
 
 void AlarmEngine::journal_marker(std::uint32_t r, JournalEvent event, std::int64_t t_ns,
                                  std::string note) {
-    const AlarmView& v = views_[r];
+    const AlarmView& v = state_.views[r];
     journal({t_ns, r, v.signal, v.state, v.state, event, v.value, v.quality, rules_[r].priority,
              std::move(note)});
 }

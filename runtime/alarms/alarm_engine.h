@@ -93,17 +93,18 @@ class AlarmEngine final : public runtime::EngineObserver {
     // Applies an operator command now, at data time t_ns (which must not be earlier than
     // the data time already processed). request() ends up here.
     CommandResult apply(const OperatorCommand& command, std::int64_t t_ns);
-    const std::vector<AlarmView>& views() const { return views_; }
-    const KpiTracker& kpis() const { return kpi_; }
-    std::int64_t data_time() const { return now_; }
+    const std::vector<AlarmView>& views() const { return state_.views; }
+    const KpiTracker& kpis() const { return state_.kpi; }
+    std::int64_t data_time() const { return state_.now; }
     void publish();
-    // A copy of every rule's state, the timer queue, rate histories, KPI tracker and the
-    // snapshot sequence (runtime/checkpoint.h); restore_state() on an engine of the same
-    // rules that has seen nothing, then publishes. Listeners and queued requests are not
-    // state: the restoring engine keeps its own.
-    struct State;  // defined in alarm_engine_state.cpp
-    std::shared_ptr<const State> save_state() const;
-    void restore_state(const State& state);
+    // Everything the further journal and snapshots depend on, kept in one struct (State,
+    // private) so a checkpoint (runtime/checkpoint.h) copies it whole and a member added later
+    // cannot be forgotten; with it the snapshot as published. restore_state() on an engine
+    // of the same rules that has seen nothing. Listeners and queued requests are not state:
+    // the restoring engine keeps its own.
+    struct Saved;
+    std::shared_ptr<const Saved> save_state() const;
+    void restore_state(const Saved& saved);
 
     // Any thread.
     void request(OperatorCommand command);
@@ -144,6 +145,22 @@ class AlarmEngine final : public runtime::EngineObserver {
         std::string shelve_user, shelve_reason;
     };
 
+    // The engine's mutable state, in one struct: a checkpoint copies it whole.
+    struct State {
+        std::vector<RuleState> states;  // ISA-18.2 status, armed timers, rate history, shelving
+        std::vector<AlarmView> views;
+        std::vector<detail::SignalState> signals;
+        std::priority_queue<Timer, std::vector<Timer>, std::greater<>> timers;
+        KpiTracker kpi;
+        std::vector<ShelvedRecord> restored;  // shelving from the file, applied at the start
+        bool started = false;
+        std::int64_t now = 0;
+        bool dirty = true;
+        std::uint64_t sequence = 0;
+        std::uint64_t commands_applied = 0, commands_rejected = 0, shelving_errors = 0;
+        std::string last_rejection, last_shelving_error;
+    };
+
     void start(std::int64_t t_ns);
     void advance_to(std::int64_t t_ns);
     void on_timer(const Timer& timer);
@@ -165,28 +182,23 @@ class AlarmEngine final : public runtime::EngineObserver {
     std::vector<Rule> rules_;
     AlarmSettings settings_;
     Options options_;
-    std::vector<RuleState> states_;
-    std::vector<AlarmView> views_;
-    std::vector<detail::SignalState> signals_;
     std::vector<std::vector<std::uint32_t>> by_signal_;           // rules that watch the signal
     std::vector<std::vector<std::uint32_t>> suppress_by_signal_;  // rules it can suppress
     std::vector<std::uint32_t> suppressible_;                     // rules with suppress_when
-    std::priority_queue<Timer, std::vector<Timer>, std::greater<>> timers_;
-    KpiTracker kpi_;
-    std::vector<KpiEvent> kpi_events_;
+    std::vector<KpiEvent> kpi_events_;  // scratch: what the KPI tracker reported, handled at once
     std::vector<JournalListener*> listeners_;
-    std::vector<ShelvedRecord> restored_;
-    bool started_ = false;
-    std::int64_t now_ = 0;
-    bool dirty_ = true;
-    std::uint64_t sequence_ = 0;
-    std::uint64_t commands_applied_ = 0, commands_rejected_ = 0, shelving_errors_ = 0;
-    std::string last_rejection_, last_shelving_error_;
+
+    State state_;  // engine thread
 
     mutable std::mutex requests_mutex_;
     std::vector<OperatorCommand> requests_;  // guarded by requests_mutex_
     std::vector<OperatorCommand> draining_;  // engine thread's own
     runtime::SnapshotSlot<AlarmSnapshot> snapshot_;
+};
+
+struct AlarmEngine::Saved {
+    State state;
+    std::shared_ptr<const AlarmSnapshot> snapshot;  // as published: the same sequence
 };
 
 }  // namespace fovea::runtime::alarms

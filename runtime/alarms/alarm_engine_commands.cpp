@@ -70,18 +70,18 @@ void AlarmEngine::drain_requests() {
         if (requests_.empty()) return;
         draining_.swap(requests_);
     }
-    for (const auto& c : draining_) apply(c, now_);
+    for (const auto& c : draining_) apply(c, state_.now);
     draining_.clear();
 }
 
 AlarmEngine::CommandResult AlarmEngine::apply(const OperatorCommand& c, std::int64_t t_ns) {
-    if (!started_) start(t_ns);
+    if (!state_.started) start(t_ns);
     advance_to(t_ns);
     auto reject = [&](std::string why) {
-        ++commands_rejected_;
-        last_rejection_ = fmt::format("{}: cannot {}: {}", c.alarm, verb(c.action), why);
-        dirty_ = true;
-        return CommandResult{false, last_rejection_};
+        ++state_.commands_rejected;
+        state_.last_rejection = fmt::format("{}: cannot {}: {}", c.alarm, verb(c.action), why);
+        state_.dirty = true;
+        return CommandResult{false, state_.last_rejection};
     };
     const auto r = find(c.alarm);
     if (!r) return reject("no alarm has this name");
@@ -95,30 +95,30 @@ AlarmEngine::CommandResult AlarmEngine::apply(const OperatorCommand& c, std::int
         return reject(
             fmt::format("the shelving time must be above zero and at most {} ([alarms] max_shelve)",
                         runtime::format_duration(settings_.max_shelve_ns)));
-    RuleState& st = states_[*r];
+    RuleState& st = state_.states[*r];
     const bool shelving = c.action == OperatorCommand::Action::ShelveOneShot ||
                           c.action == OperatorCommand::Action::ShelveTimed;
     const auto kept = std::make_tuple(st.shelved_at_ns, st.shelve_user, st.shelve_reason,
-                                      views_[*r].shelved_until_ns);
+                                      state_.views[*r].shelved_until_ns);
     if (shelving) {
         // Set before the transition, so the record persisted with it is complete.
-        st.shelved_at_ns = now_;
+        st.shelved_at_ns = state_.now;
         st.shelve_user = c.user;
         st.shelve_reason = c.reason;
-        views_[*r].shelved_until_ns =
-            c.action == OperatorCommand::Action::ShelveTimed ? now_ + c.duration_ns : 0;
+        state_.views[*r].shelved_until_ns =
+            c.action == OperatorCommand::Action::ShelveTimed ? state_.now + c.duration_ns : 0;
     }
-    const Transition tr = fire(*r, event_of(c.action), now_, note_of(c));
+    const Transition tr = fire(*r, event_of(c.action), state_.now, note_of(c));
     if (!tr.accepted) {
         if (shelving)
             std::tie(st.shelved_at_ns, st.shelve_user, st.shelve_reason,
-                     views_[*r].shelved_until_ns) = kept;
+                     state_.views[*r].shelved_until_ns) = kept;
         return reject(std::string(tr.rejection));
     }
     if (c.action == OperatorCommand::Action::ShelveTimed)
-        schedule(*r, ShelveExpiry, now_ + c.duration_ns);
-    if (needs_reason) views_[*r].operator_note = note_of(c);
-    ++commands_applied_;
+        schedule(*r, ShelveExpiry, state_.now + c.duration_ns);
+    if (needs_reason) state_.views[*r].operator_note = note_of(c);
+    ++state_.commands_applied;
     return {true, {}};
 }
 
@@ -126,26 +126,26 @@ AlarmEngine::CommandResult AlarmEngine::apply(const OperatorCommand& c, std::int
 
 void AlarmEngine::restore_shelving(std::int64_t t_ns) {
     std::vector<ShelvedRecord> restored;
-    restored.swap(restored_);
+    restored.swap(state_.restored);
     const std::string from =
         settings_.shelving_file ? settings_.shelving_file->filename().string() : "";
     for (const auto& rec : restored) {
         const auto r = find(rec.alarm);
         if (!r) continue;  // create() refused files naming unknown alarms
-        RuleState& st = states_[*r];
+        RuleState& st = state_.states[*r];
         st.shelved_at_ns = rec.shelved_at_ns;
         st.shelve_user = rec.user;
         st.shelve_reason = rec.reason;
         const std::string note =
             fmt::format("restored from {}: {}{}", from, rec.user.empty() ? "operator" : rec.user,
                         rec.reason.empty() ? "" : ": " + rec.reason);
-        views_[*r].operator_note = note;
+        state_.views[*r].operator_note = note;
         if (rec.kind == ShelveKind::OneShot) {
             fire(*r, AlarmEvent::ShelveOneShot, t_ns, note);
             st.restored_one_shot_active = rec.active;
             continue;
         }
-        views_[*r].shelved_until_ns = rec.until_ns;
+        state_.views[*r].shelved_until_ns = rec.until_ns;
         fire(*r, AlarmEvent::ShelveTimed, t_ns, note);
         if (rec.until_ns <= t_ns)
             fire(*r, AlarmEvent::ShelveExpired, t_ns,
@@ -159,16 +159,16 @@ void AlarmEngine::persist_shelving() {
     if (!settings_.shelving_file) return;
     std::vector<ShelvedRecord> records;
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
-        const RuleState& st = states_[r];
+        const RuleState& st = state_.states[r];
         if (st.status.shelve == ShelveKind::None) continue;
-        records.push_back({rules_[r].name, st.status.shelve, views_[r].shelved_until_ns,
+        records.push_back({rules_[r].name, st.status.shelve, state_.views[r].shelved_until_ns,
                            st.status.active, st.shelved_at_ns, st.shelve_user, st.shelve_reason});
     }
     auto error = save_shelving(*settings_.shelving_file, records);
     if (!error.empty()) {
-        ++shelving_errors_;
-        last_shelving_error_ = std::move(error);
-        dirty_ = true;
+        ++state_.shelving_errors;
+        state_.last_shelving_error = std::move(error);
+        state_.dirty = true;
     }
 }
 
@@ -176,23 +176,23 @@ void AlarmEngine::persist_shelving() {
 
 void AlarmEngine::publish() {
     auto s = std::make_shared<AlarmSnapshot>();
-    s->t_ns = now_;
-    s->sequence = ++sequence_;
-    s->alarms = views_;
-    s->kpis = kpi_.view(now_);
-    for (const auto& v : views_) {
+    s->t_ns = state_.now;
+    s->sequence = ++state_.sequence;
+    s->alarms = state_.views;
+    s->kpis = state_.kpi.view(state_.now);
+    for (const auto& v : state_.views) {
         if (v.state != AlarmState::Unacknowledged && v.state != AlarmState::Acknowledged) continue;
         ++s->standing;
-        if (v.activated_ns >= 0 && now_ - v.activated_ns >= settings_.standing_after_ns)
+        if (v.activated_ns >= 0 && state_.now - v.activated_ns >= settings_.standing_after_ns)
             ++s->long_standing;
     }
-    s->commands_applied = commands_applied_;
-    s->commands_rejected = commands_rejected_;
-    s->last_rejection = last_rejection_;
-    s->shelving_write_errors = shelving_errors_;
-    s->last_shelving_error = last_shelving_error_;
+    s->commands_applied = state_.commands_applied;
+    s->commands_rejected = state_.commands_rejected;
+    s->last_rejection = state_.last_rejection;
+    s->shelving_write_errors = state_.shelving_errors;
+    s->last_shelving_error = state_.last_shelving_error;
     snapshot_.store(std::move(s));
-    dirty_ = false;
+    state_.dirty = false;
 }
 
 }  // namespace fovea::runtime::alarms

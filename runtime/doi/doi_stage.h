@@ -31,28 +31,41 @@ class DoiStage final : public runtime::EngineObserver {
              const models::SignalRegistry& registry, const alarms::AlarmEngine& alarms,
              std::int64_t period_ns = 20'000'000);
 
-    void on_samples(std::span<const models::Sample> samples) override { engine_.observe(samples); }
+    void on_samples(std::span<const models::Sample> samples) override {
+        state_.engine.observe(samples);
+    }
     void on_time(std::int64_t t_ns) override;
 
     void set_focus(std::shared_ptr<const FocusInput> focus) { focus_.store(std::move(focus)); }
     std::shared_ptr<const DoiSnapshot> snapshot() const { return snapshot_.load(); }
-    const DoiEngine& engine() const { return engine_; }  // engine thread
+    const DoiEngine& engine() const { return state_.engine; }  // engine thread
     std::int64_t period_ns() const { return period_ns_; }
-    // The smoothing state and the next step's time (runtime/checkpoint.h), engine thread;
-    // restore_state() on a stage of the same groups that has not stepped, then publishes.
+    // The smoothing state and the next step's time, kept in one struct (State) so a
+    // checkpoint (runtime/checkpoint.h) copies it whole; with it the snapshot as published.
+    // Engine thread; restore_state() on a stage of the same groups that has not stepped.
     // The focus the GUI posted is not state: the restoring stage keeps its own.
-    struct State;  // defined in doi_stage.cpp
-    std::shared_ptr<const State> save_state() const;
-    void restore_state(const State& state);
+    struct Saved;
+    std::shared_ptr<const Saved> save_state() const;
+    void restore_state(const Saved& saved);
 
   private:
+    // The stage's mutable state, in one struct: a checkpoint copies it whole.
+    struct State {
+        DoiEngine engine;  // the smoothed values, targets and newest values it steps from
+        bool started = false;
+        std::int64_t next_step = 0;
+    };
+
     const alarms::AlarmEngine& alarms_;
-    DoiEngine engine_;
     const std::int64_t period_ns_;
-    bool started_ = false;
-    std::int64_t next_step_ = 0;
+    State state_;  // engine thread
     runtime::SnapshotSlot<FocusInput> focus_;
     runtime::SnapshotSlot<DoiSnapshot> snapshot_;
+};
+
+struct DoiStage::Saved {
+    State state;
+    std::shared_ptr<const DoiSnapshot> snapshot;  // as published
 };
 
 }  // namespace fovea::runtime::doi

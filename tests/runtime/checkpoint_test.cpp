@@ -13,9 +13,11 @@
 #include <fmt/format.h>
 
 #include "adapters/can/log_index.h"
+#include "models/late_sample.h"
 #include "runtime/alarms/journal.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/checkpoint.h"
+#include "runtime/clock.h"
 #include "tests/support/command.h"
 #include "tests/support/files.h"
 
@@ -177,6 +179,42 @@ TEST(Checkpoint, RestoredReplayContinuesExactlyAsTheStraightOne) {
         if (out_b.journal_rows > 0) ++checked;
     }
     EXPECT_GE(checked, 2u) << "alarms fire after the checkpoints";
+}
+
+// The engine keeps its state in one struct (runtime/engine.h), which a checkpoint copies
+// whole: a restored engine has every counter of the one it was saved from, the count of
+// late samples among them (the member-by-member copy before had left that one out), and
+// the staleness and data time it goes on from.
+TEST(Checkpoint, ARestoredEngineHasEveryCounterAndFlagOfTheSavedOne) {
+    constexpr std::int64_t kMs = 1'000'000;
+    models::SignalRegistry registry;
+    (void)registry.add({.name = "a", .expected_period_ns = 100 * kMs});
+    (void)registry.add({.name = "b", .expected_period_ns = 100 * kMs});
+    const auto sample = [](std::int64_t t_ms, models::SignalId id) {
+        return models::Sample{t_ms * kMs, 1.0, id, models::Quality::good()};
+    };
+    runtime::Engine saved_from(registry, runtime::EngineConfig{});
+    const std::vector<models::Sample> batch = {
+        sample(0, 0),   sample(0, 1), sample(100, 0), models::as_late(sample(50, 0)),
+        sample(90, 0),     // older than a's newest: out of order
+        sample(200, 9),    // no such signal
+        sample(1000, 0)};  // b, silent since 0 ms, is stale by now
+    ASSERT_TRUE(saved_from.sink().push(batch));
+    saved_from.step(runtime::kDataDriven);
+    const auto saved = saved_from.save_state(60'000 * kMs);
+
+    runtime::Engine restored(registry, runtime::EngineConfig{});
+    restored.restore_state(*saved);
+    const runtime::EngineStats before = saved_from.stats(), after = restored.stats();
+    EXPECT_EQ(after.appended, before.appended);
+    EXPECT_EQ(after.appended, 4u);
+    EXPECT_EQ(after.unknown_signal, 1u);
+    EXPECT_EQ(after.out_of_order, 1u);
+    EXPECT_EQ(after.data_time_ns, 1000 * kMs);
+    EXPECT_EQ(restored.late_samples(), 1u);
+    EXPECT_EQ(restored.data_time(), saved_from.data_time());
+    EXPECT_TRUE(restored.model().is_stale(1));
+    EXPECT_FALSE(restored.model().is_stale(0));
 }
 
 TEST(Checkpoint, AtOrBeforeFindsTheLatestCheckpointNotAfterTheTime) {
