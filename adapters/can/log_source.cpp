@@ -35,6 +35,7 @@ namespace {
 
 struct Input {
     std::unique_ptr<LogReader> reader;
+    std::atomic<std::uint64_t>* bytes_read;  // the source's, summed over its logs
     std::vector<CanFrame> frames = std::vector<CanFrame>(512);
     std::size_t pos = 0, count = 0;
     bool done = false;
@@ -43,9 +44,11 @@ struct Input {
 
     const CanFrame* head() {
         if (pos == count && !done) {
+            const std::uint64_t before = reader->stats().bytes;
             count = reader->read(frames);
             pos = 0;
             done = count == 0;
+            bytes_read->fetch_add(reader->stats().bytes - before, std::memory_order_relaxed);
         }
         return pos < count ? &frames[pos] : nullptr;
     }
@@ -86,7 +89,7 @@ void LogSource::run(models::SampleSink& sink) {
             if (first_error.empty()) status_.set_last_error(first_error = reader.error().str());
             continue;
         }
-        inputs.push_back({std::move(*reader)});
+        inputs.push_back({std::move(*reader), &bytes_read_});
         if (config_.resume)
             skip_before(inputs.back(), config_.resume->t_ns - config_.time_offset_ns);
     }
@@ -176,7 +179,8 @@ SourceStatus LogSource::status() const {
 
 LogSourceStats LogSource::stats() const {
     return {.unknown_frames = unknown_.load(std::memory_order_relaxed),
-            .unmapped_frames = unmapped_.load(std::memory_order_relaxed)};
+            .unmapped_frames = unmapped_.load(std::memory_order_relaxed),
+            .bytes_read = bytes_read_.load(std::memory_order_relaxed)};
 }
 
 models::Diagnostics LogSource::diagnostics() const {

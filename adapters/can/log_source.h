@@ -67,6 +67,9 @@ struct LogSourceConfig {
 struct LogSourceStats {
     std::uint64_t unknown_frames = 0;   // no DBC of the bus has the ID
     std::uint64_t unmapped_frames = 0;  // on a bus no LogBus names
+    // Read from the logs' files so far (a resumed log: from its index entry on), for a
+    // progress line against their sizes.
+    std::uint64_t bytes_read = 0;
 };
 
 class LogSource final : public Source {
@@ -93,7 +96,7 @@ class LogSource final : public Source {
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> finished_{false};
     SourceCounters status_;
-    std::atomic<std::uint64_t> unknown_{0}, unmapped_{0};
+    std::atomic<std::uint64_t> unknown_{0}, unmapped_{0}, bytes_read_{0};
     mutable std::mutex mutex_;  // guards diagnostics_
     models::Diagnostics diagnostics_;
 };

@@ -54,7 +54,7 @@ int run_console_demo(const std::string& path) {
         "Fovea demo: {} ({} signals). This build has no window yet, so the board is printed here.\n"
         "Press Ctrl-C to stop.\n\n",
         session.project().name, session.registry().size());
-    run_session(session, {.interruptible = true, .every_second = [&] { print_board(session); }});
+    run_session(session, {.interruptible = true, .periodically = [&] { print_board(session); }});
     print_run_summary(session);
     return kOk;
 }

@@ -3,6 +3,7 @@
 // at any speed and on every replay.
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "adapters/can/log_source.h"
 #include "runtime/app/alarm_cli.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/cli_values.h"
@@ -25,6 +27,7 @@
 #include "runtime/app/headless_run.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/app/run_outputs.h"
+#include "runtime/app/terminal_progress.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
@@ -78,6 +81,21 @@ JournalFile::KeepTime in_range(const ReplayOptions& o,
     };
 }
 
+// On a terminal, how far the replay has read through its CAN logs (terminal_progress.h);
+// a sample log's replay shows none.
+std::unique_ptr<TerminalProgress> replay_progress(const ReplayLogs& logs) {
+    if (logs.can_logs.empty()) return nullptr;
+    std::uint64_t total = 0;
+    for (const auto& log : logs.can_logs) {
+        std::error_code no_size;
+        const std::uint64_t size = std::filesystem::file_size(log, no_size);
+        if (!no_size) total += size;
+    }
+    std::string label = "fovea replay " + logs.can_logs.front().string();
+    if (logs.can_logs.size() > 1) label += fmt::format(" (+{} logs)", logs.can_logs.size() - 1);
+    return std::make_unique<TerminalProgress>(std::move(label), total);
+}
+
 int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> opened,
                     const ReplayLogs& logs, const std::optional<ExpectedJournal>& expected) {
     const auto pacer = headless_pacer(o);
@@ -100,7 +118,13 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
         pacer->on_pause([&session] { session.wake(); });
         limits.reached = [&pacer] { return pacer->paused(); };
     }
+    const auto progress = replay.can ? replay_progress(logs) : nullptr;
+    if (progress) {
+        limits.periodically = [&] { progress->update(replay.can->stats().bytes_read); };
+        limits.period = std::chrono::milliseconds(100);
+    }
     const RunOutcome outcome = run_session(session, limits);
+    if (progress) progress->finish();  // before the summary lines
     if (outcome.end == RunEnd::Reached) {
         // Paused past --to with every sample up to there delivered: the engine's data time
         // is taken there too, wherever the last sample was (a gap in the log), as the
@@ -245,7 +269,10 @@ Command declare_replay(CLI::App& fovea, char** argv) {
         "without [[group]] replays on its generated board too.\n\n"
         "--from T1 --to T2 write the rows a full replay writes with times in [T1, T2], byte for "
         "byte: the logs play from their start, at once up to T1 (no checkpoint is kept between "
-        "runs), then at --speed.\n\n" +
+        "runs), then at --speed.\n\n"
+        "On a terminal, a headless replay of CAN logs shows a progress line on standard error "
+        "(the percent of the logs read, MB/s, time left); none when standard error is not a "
+        "terminal. The window shows its index building in the status bar.\n\n" +
         std::string(kExitCodes));
     return {command, [command, o, argv] { return replay(*command, *o, argv); }};
 }

@@ -55,8 +55,7 @@ RunOutcome run_session(Session& session, const RunLimits& limits) {
     const auto start = clock::now();
     const auto wall_end = after(start, limits.wall_ns);
     const auto timeout_end = after(start, limits.timeout_ns);
-    auto next_report =
-        limits.every_second ? start + std::chrono::seconds(1) : clock::time_point::max();
+    auto next_report = limits.periodically ? start + limits.period : clock::time_point::max();
     session.start();
     RunOutcome outcome;
     for (;;) {
@@ -74,8 +73,8 @@ RunOutcome run_session(Session& session, const RunLimits& limits) {
             outcome.end = wall_end <= timeout_end ? RunEnd::WallTime : RunEnd::TimedOut;
         } else {
             if (now >= next_report) {
-                limits.every_second();
-                next_report += std::chrono::seconds(1);
+                limits.periodically();
+                next_report += limits.period;
             }
             continue;
         }

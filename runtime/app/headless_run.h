@@ -24,7 +24,10 @@ struct RunLimits {
     bool interruptible = false;   // Ctrl-C and SIGTERM stop the run
     // Stop once this holds; checked whenever the session is woken (Session::wake()).
     std::function<bool()> reached;
-    std::function<void()> every_second;  // the console demo's board
+    // Called every `period` of wall time while the run waits: the console demo's board
+    // (each second), a batch replay's progress line.
+    std::function<void()> periodically;
+    std::chrono::milliseconds period{1000};
 };
 
 enum class RunEnd { Finished, Reached, WallTime, Interrupted, TimedOut };

@@ -221,6 +221,30 @@ TEST(CliIndex, IndexAndConvertShowProgressOnATerminalOnly) {
     }
 }
 
+// A batch replay draws the same progress line, how far it has read through its CAN logs,
+// on a terminal only. At 100 times real time the demo scenario's 4 minutes take over two
+// seconds, so the line (drawn every 100 ms) shows whatever the machine's load.
+TEST(CliReplay, BatchReplayShowsProgressOnATerminalOnly) {
+    fovea::testing::TempDir dir("replay_progress");
+    const std::string log = (dir / "demo.log").string();
+    ASSERT_EQ(fovea("sim --out " + log).exit_code, 0);
+    const std::string replay = "replay " + std::string(FOVEA_SOURCE_DIR) +
+                               "/models/demo/demo.toml --headless --speed 100 --log " + log;
+    const std::string on_terminal =
+        fovea::testing::run_command("script -qec '" + std::string(FOVEA_BIN) + " " + replay +
+                                    "' /dev/null")
+            .output;
+    EXPECT_NE(on_terminal.find("\rfovea replay " + log + "  "), std::string::npos) << on_terminal;
+    EXPECT_NE(on_terminal.find(" MB/s"), std::string::npos) << on_terminal;
+    EXPECT_NE(on_terminal.find("\x1b[K"), std::string::npos) << on_terminal;
+    EXPECT_NE(on_terminal.find("replayed"), std::string::npos) << on_terminal;
+    const auto piped = fovea(replay, true);
+    EXPECT_EQ(piped.exit_code, 0) << piped.output;
+    EXPECT_NE(piped.output.find("replayed"), std::string::npos) << piped.output;
+    EXPECT_EQ(piped.output.find("MB/s"), std::string::npos) << piped.output;
+    EXPECT_EQ(piped.output.find('\r'), std::string::npos) << piped.output;
+}
+
 // --bus LOGBUS=PROJECTBUS: the demo scenario recorded as a BLF (channel 1) and replayed on
 // a copy of the demo project whose bus is a SocketCAN bus on another interface gives the
 // golden journal only when channel 1 is mapped to that bus.
