@@ -9,7 +9,9 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QDockWidget>
+#include <QProgressBar>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTest>
 #include <chrono>
 #include <filesystem>
@@ -307,6 +309,48 @@ TEST_F(ReplayWindow, ALoopingReplayStartsOverAtItsEnd) {
     ASSERT_TRUE(replaced.wait(20'000)) << "no restart at the end";
     QTest::qWait(300);
     EXPECT_LT(controller->position(), 60 * kS) << "the new replay plays from the start at 10x";
+}
+
+// A window on a log without an index builds one on the scan's thread, with a progress bar
+// in the status bar: the GUI thread takes its reports (queued to it) while the index
+// builds, and the bar goes once the scan is done. The suite's first window kept the
+// index beside the log; without it, this one builds it again.
+TEST_F(ReplayWindow, BuildingTheIndexShowsItsProgressInTheStatusBar) {
+    controller.reset();
+    ASSERT_TRUE(fs::remove(dir_ / "demo.log.fovea-index"));
+    auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+    ASSERT_TRUE(project) << project.error().str();
+    controller =
+        ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+    ASSERT_TRUE(controller);
+    controller->window().show();
+    QSignalSpy progress(controller.get(), &ReplayController::index_progress);
+    // For a person to look at: the window at the first report, its bar in the status bar.
+    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/replay_out";
+    fs::create_directories(out);
+    bool grabbed = false;
+    QObject::connect(controller.get(), &ReplayController::index_progress, [&] {
+        if (grabbed) return;
+        grabbed = controller->window().grab().save(
+            QString::fromStdString((out / "replay_window_indexing.png").string()));
+    });
+    QSignalSpy scanned(controller.get(), &ReplayController::scan_finished);
+    ASSERT_TRUE(scanned.wait(30'000)) << "the background scan did not finish";
+    ASSERT_GE(progress.count(), 1);
+    double before = 0;
+    for (const auto& report : progress) {
+        const double fraction = report.at(0).toDouble();
+        EXPECT_GE(fraction, before);
+        EXPECT_LE(fraction, 1.0);
+        before = fraction;
+    }
+    EXPECT_EQ(before, 1.0) << "the last report: the index is built";
+    EXPECT_TRUE(grabbed);
+    auto* bar = controller->window().statusBar()->findChild<QProgressBar*>("index progress");
+    ASSERT_TRUE(bar);
+    EXPECT_EQ(bar->value(), 1000);
+    EXPECT_FALSE(bar->isVisible()) << "gone once the scan is done";
+    EXPECT_TRUE(fs::exists(dir_ / "demo.log.fovea-index"));
 }
 
 }  // namespace

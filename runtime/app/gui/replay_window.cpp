@@ -2,9 +2,15 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QProgressBar>
+#include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <functional>
 
 #include <fmt/format.h>
 
@@ -36,6 +42,48 @@ class ActivationTimes final : public alarms::JournalListener {
 };
 
 constexpr std::int64_t kSecond = 1'000'000'000;
+
+// The scan's index building as the part of the logs' bytes read (a log's index is built,
+// and its reading reported, only when no valid one is kept): at most ten reports a second
+// while reading, and one at the end of every log whose index was built.
+class IndexProgress {
+  public:
+    IndexProgress(const std::vector<std::filesystem::path>& logs,
+                  std::function<void(double)> report)
+        : report_(std::move(report)) {
+        for (const auto& log : logs) {
+            std::error_code no_size;
+            const std::uint64_t size = std::filesystem::file_size(log, no_size);
+            sizes_.push_back(no_size ? 0 : size);
+            total_ += sizes_.back();
+        }
+    }
+    void read(std::uint64_t bytes) {  // in the current log
+        built_ = true;
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_ < std::chrono::milliseconds(100)) return;
+        last_ = now;
+        report_(fraction(done_ + bytes));
+    }
+    void next_log() {
+        if (current_ < sizes_.size()) done_ += sizes_[current_++];
+        if (built_) report_(fraction(done_));
+        built_ = false;
+    }
+
+  private:
+    double fraction(std::uint64_t bytes) const {
+        return total_ == 0
+                   ? 1.0
+                   : std::min(1.0, static_cast<double>(bytes) / static_cast<double>(total_));
+    }
+    std::function<void(double)> report_;
+    std::vector<std::uint64_t> sizes_;
+    std::uint64_t total_ = 0, done_ = 0;
+    std::size_t current_ = 0;
+    bool built_ = false;
+    std::chrono::steady_clock::time_point last_{};
+};
 
 // How long before a seek's target the restored checkpoint lies at least. A checkpoint's DOI
 // was smoothed with the focus of its time (pins, pointer); from any start a DOI lands on
@@ -164,13 +212,19 @@ void ReplayController::start_scan() {
         const std::int64_t end = std::max(start, made->session->engine().data_time());
         // The logs' index, for seeks from a checkpoint (none: they replay from the start).
         std::vector<adapters::can::LogIndex> indexes;
+        IndexProgress progress(logs_.can_logs, [this](double fraction) {
+            QMetaObject::invokeMethod(
+                this, [this, fraction] { show_index_progress(fraction); }, Qt::QueuedConnection);
+        });
         for (const auto& log : logs_.can_logs) {
-            auto kept = adapters::can::load_or_build_index(log);
+            auto kept = adapters::can::load_or_build_index(
+                log, [&progress](std::uint64_t bytes) { progress.read(bytes); });
             if (!kept || scan_stop_) {
                 indexes.clear();
                 break;
             }
             indexes.push_back(std::move(kept->index));
+            progress.next_log();
         }
         if (scan_stop_) return;
         QMetaObject::invokeMethod(
@@ -182,12 +236,28 @@ void ReplayController::start_scan() {
                 marks_ = std::move(times);
                 indexes_ = std::move(indexes);
                 scan_done_ = true;
+                if (index_bar_) index_bar_->hide();
                 timeline_->set_range(start_, end_);
                 timeline_->set_alarm_marks(marks_);
                 Q_EMIT scan_finished();
             },
             Qt::QueuedConnection);
     });
+}
+
+void ReplayController::show_index_progress(double fraction) {
+    if (scan_done_) return;
+    if (!index_bar_) {
+        index_bar_ = new QProgressBar(window_.get());
+        index_bar_->setObjectName(QStringLiteral("index progress"));
+        index_bar_->setRange(0, 1000);
+        index_bar_->setFormat(tr("indexing the log: %p%"));
+        index_bar_->setMaximumWidth(240);
+        window_->statusBar()->addPermanentWidget(index_bar_);
+    }
+    index_bar_->setValue(static_cast<int>(std::lround(fraction * 1000)));
+    index_bar_->show();
+    Q_EMIT index_progress(fraction);
 }
 
 std::int64_t ReplayController::position() {

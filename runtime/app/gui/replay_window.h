@@ -9,7 +9,8 @@
 // (runtime/checkpoint.h) the replays took at least the DOI's settling time before the
 // target, its logs resumed from their index, instead of from the log's start. A second
 // replay of the whole log at full speed, in the background, finds the log's span and
-// every alarm activation for the marks and the jumps, and loads or builds the index.
+// every alarm activation for the marks and the jumps, and loads or builds the index (a
+// progress bar in the status bar while it builds one).
 // Thread contract: GUI thread only (the background scan posts its result to it).
 
 #include <QObject>
@@ -25,6 +26,7 @@
 #include "runtime/app/replay_setup.h"
 #include "runtime/project.h"
 
+class QProgressBar;
 class QToolBar;
 namespace fovea::runtime {
 class Checkpointer;
@@ -72,6 +74,9 @@ class ReplayController final : public QObject {
 
   Q_SIGNALS:
     void scan_finished();
+    // While the background scan builds the logs' index: the part of their bytes read so
+    // far (0 to 1; 1 once it is built).
+    void index_progress(double fraction);
     void session_replaced();  // after a backward seek or a loop
 
   private:
@@ -80,6 +85,8 @@ class ReplayController final : public QObject {
                       std::vector<runtime::Checkpoint> earlier);
     void replace_session(std::int64_t data_ns);
     void start_scan();
+    // The scan's index building, posted to this thread: updates the status bar's bar.
+    void show_index_progress(double fraction);
     void poll();
     // The Explore dock (View menu, hidden at first) on the replay's logs, linked to the
     // timeline (its intervals, their jumps) and the board (DOI of the brushed signals).
@@ -96,6 +103,7 @@ class ReplayController final : public QObject {
     QToolBar* bar_ = nullptr;  // holds the timeline
     ReplayTimeline* timeline_ = nullptr;
     ExploreDock* explore_ = nullptr;
+    QProgressBar* index_bar_ = nullptr;  // in the status bar while the index builds
 
     std::thread scan_;
     std::atomic<bool> scan_stop_{false};
