@@ -17,3 +17,11 @@ add_dependencies(sparkplug_broker_tests fovea)
 
 # Store and forward: the buffer's resend rate against the live rate of the same edge.
 fovea_add_bench(sparkplug_bench SOURCES buffer_bench.cpp LIBS fovea::adapters)
+
+# Item 6: samples/s and latency end to end, edge -> mosquitto -> control room engine, beside
+# python3-paho-mqtt publishing the same samples as JSON through the same broker.
+fovea_add_bench(sparkplug_e2e_bench SOURCES e2e_bench.cpp
+  LIBS fovea::adapters fovea::engine nlohmann_json::nlohmann_json)
+if(TARGET sparkplug_e2e_bench)
+  target_compile_definitions(sparkplug_e2e_bench PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
