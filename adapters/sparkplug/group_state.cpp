@@ -251,13 +251,16 @@ std::optional<GroupState::Slot> GroupState::slot_of(const Node& node, const Metr
         if (it != node.by_name.end() && type != node.type_by_name.end())
             slot = Slot{it->second, type->second};
     }
-    const std::string which = m.alias ? "alias " + std::to_string(*m.alias) : "'" + m.name + "'";
+    // Named only in the log lines below: not built for every metric of every NDATA.
+    const auto which = [&m] {
+        return m.alias ? "alias " + std::to_string(*m.alias) : "'" + m.name + "'";
+    };
     if (!slot) {
         if (stats_.unknown_aliases++ == 0)
             actions.log.push_back(fmt::format(
                 "node '{}': NDATA names a metric ({}) its birth did not; counted, further ones "
                 "are not named",
-                node.name, which));
+                node.name, which()));
         return std::nullopt;
     }
     if (m.datatype != DataType::Unknown && m.datatype != slot->type) {
@@ -265,7 +268,7 @@ std::optional<GroupState::Slot> GroupState::slot_of(const Node& node, const Metr
             actions.log.push_back(fmt::format(
                 "node '{}': {} sent as {} where its birth said {}; counted, further ones are "
                 "not named",
-                node.name, which, to_string(m.datatype), to_string(slot->type)));
+                node.name, which(), to_string(m.datatype), to_string(slot->type)));
         return std::nullopt;
     }
     return slot;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <google/protobuf/arena.h>
+
 #include "sparkplug_b.pb.h"
 
 namespace fovea::adapters::sparkplug {
@@ -145,6 +147,16 @@ WireValue read_value(const pb::Payload_Metric& m) {
     }
 }
 
+// A payload's messages (one per metric, its properties and their keys) come from one
+// arena, freed at once: an NDATA of 1000 metrics was some 5000 heap allocations and
+// frees each way (the control room's ingest profile, docs/deployment.md).
+google::protobuf::ArenaOptions arena_options() {
+    google::protobuf::ArenaOptions o;
+    o.start_block_size = 64 * 1024;
+    o.max_block_size = 1024 * 1024;
+    return o;
+}
+
 // Milliseconds that fit Fovea's int64 nanoseconds (until the year 2262).
 constexpr std::uint64_t kMaxMs =
     static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max() / kNsPerMs - 1);
@@ -198,7 +210,8 @@ std::optional<double> numeric_value(const WireValue& v, DataType type) {
 }
 
 void encode(const Payload& payload, std::string& out) {
-    pb::Payload message;
+    google::protobuf::Arena arena(arena_options());
+    pb::Payload& message = *google::protobuf::Arena::CreateMessage<pb::Payload>(&arena);
     std::uint32_t unused_nanos = 0;
     if (payload.t_ns) message.set_timestamp(to_ms(*payload.t_ns, unused_nanos));
     if (payload.seq) message.set_seq(*payload.seq);
@@ -229,7 +242,8 @@ std::string encode(const Payload& payload) {
 models::Expected<Payload, std::string> decode(std::span<const std::uint8_t> bytes) {
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         return models::unexpected(std::string("payload larger than 2 GiB"));
-    pb::Payload message;
+    google::protobuf::Arena arena(arena_options());
+    pb::Payload& message = *google::protobuf::Arena::CreateMessage<pb::Payload>(&arena);
     if (!message.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())))
         return models::unexpected(
             "not a Sparkplug B payload (" + std::to_string(bytes.size()) +
