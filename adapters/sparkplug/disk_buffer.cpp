@@ -87,6 +87,7 @@ models::Expected<std::unique_ptr<DiskBuffer>, std::string> DiskBuffer::open(
 }
 
 DiskBuffer::~DiskBuffer() {
+    if (records_since_cursor_ > 0) write_cursor();
     if (tail_fd_ >= 0) {
         ::fdatasync(tail_fd_);
         ::close(tail_fd_);
@@ -260,6 +261,7 @@ models::Expected<BufferOverflow, std::string> DiskBuffer::append(std::string_vie
 }
 
 void DiskBuffer::sync() {
+    if (records_since_cursor_ > 0) write_cursor();
     if (tail_fd_ >= 0) ::fdatasync(tail_fd_);
     unsynced_bytes_ = 0;
     last_sync_ns_ = steady_ns();
@@ -315,9 +317,9 @@ void DiskBuffer::acknowledge(RecordId id) {
     r->acked = true;
     --stats_.waiting_messages;
     stats_.waiting_samples -= r->span.samples;
-    const RecordId before{segments_.front().number, segments_.front().first_index};
     settle_front();
-    if (!(RecordId{segments_.front().number, segments_.front().first_index} == before))
+    if (records_since_cursor_ >= config_.cursor_records ||
+        (records_since_cursor_ > 0 && steady_ns() - last_cursor_ns_ >= config_.sync_ns))
         write_cursor();
 }
 
@@ -327,6 +329,7 @@ void DiskBuffer::settle_front() {
         while (!front.records.empty() && front.records.front().acked) {
             front.records.pop_front();
             ++front.first_index;
+            ++records_since_cursor_;
         }
         if (!front.records.empty() || segments_.size() == 1) return;
         stats_.bytes -= front.bytes;
@@ -338,6 +341,8 @@ void DiskBuffer::settle_front() {
 void DiskBuffer::write_cursor() {
     const auto path = config_.dir / "cursor";
     const auto temporary = config_.dir / "cursor.new";
+    records_since_cursor_ = 0;
+    last_cursor_ns_ = steady_ns();
     {
         std::ofstream out(temporary, std::ios::trunc);
         out << segments_.front().number << ' ' << segments_.front().first_index << '\n';
@@ -345,6 +350,7 @@ void DiskBuffer::write_cursor() {
     }
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
+    if (!ec) ++stats_.cursor_writes;
 }
 
 void DiskBuffer::rewind() {

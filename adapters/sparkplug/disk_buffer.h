@@ -9,6 +9,9 @@
 // everything after itself. The file "cursor" says "SEGMENT RECORD" of the first record
 // not yet acknowledged; it is replaced by rename, so it is either old or new: an old one
 // sends a few records again (the control room keeps one sample per time), never fewer.
+// It is rewritten once it moved over `cursor_records` records, or on the next move once
+// `sync_ns` passed, and at close and sync(), not per PUBACK: a crash sends the records it
+// moved over since then again (as historical, which the control room's rings deduplicate by time).
 //
 // Crash safety: a record is one write(2); kill -9 keeps what the kernel has. A record cut
 // short (a power loss, or a process killed inside the write) fails its length or CRC:
@@ -72,6 +75,7 @@ struct DiskBufferStats {
     std::uint64_t torn_bytes = 0;
     std::uint64_t recovered_messages = 0;  // waiting when open() found them
     std::uint64_t recovered_samples = 0;
+    std::uint64_t cursor_writes = 0;  // times the cursor file was replaced
 };
 
 struct DiskBufferConfig {
@@ -79,6 +83,7 @@ struct DiskBufferConfig {
     std::uint64_t capacity_bytes = 1ull << 30;
     std::uint64_t sync_bytes = 1u << 20;
     std::int64_t sync_ns = 100'000'000;
+    std::uint32_t cursor_records = 64;
 };
 
 class DiskBuffer {
@@ -136,6 +141,8 @@ class DiskBuffer {
     RecordId read_;  // the next record next() hands out
     std::uint64_t unsynced_bytes_ = 0;
     std::int64_t last_sync_ns_ = 0;
+    std::uint64_t records_since_cursor_ = 0;  // acknowledged off the front since the cursor
+    std::int64_t last_cursor_ns_ = 0;
     DiskBufferStats stats_;
 };
 

@@ -162,6 +162,39 @@ TEST(DiskBuffer, AFullBufferDropsItsOldestSegmentAndCountsWhatWasLost) {
     EXPECT_EQ(samples + lost_samples, 2000u * 2001u / 2);
 }
 
+TEST(DiskBuffer, TheCursorIsWrittenInBatchesAndACrashSendsOnlyABoundedTailAgain) {
+    testing::TempDir dir("buffer");
+    std::filesystem::path at_crash = dir.path() / "cursor.at_crash";
+    {
+        // A long sync interval: only the record count moves the cursor file.
+        auto b = DiskBuffer::open(
+            {.dir = dir.path(), .sync_ns = 3'600'000'000'000, .cursor_records = 64});
+        ASSERT_TRUE(b) << b.error();
+        fill(**b, 0, 1000);
+        const auto all = take_all(**b);
+        ASSERT_EQ(all.size(), 1000u);
+        for (int i = 0; i < 900; ++i) (*b)->acknowledge(all[i].id);
+        // One write for the first PUBACK (none before), then one per 64.
+        EXPECT_LE((*b)->stats().cursor_writes, 1u + 900u / 64u);
+        EXPECT_GE((*b)->stats().cursor_writes, 900u / 64u);
+        // What a kill -9 now would leave on disk.
+        std::filesystem::copy_file(dir.path() / "cursor", at_crash);
+    }
+    // A clean close wrote the exact cursor: the 100 not acknowledged wait.
+    auto clean = open_buffer(dir.path());
+    EXPECT_EQ(clean->stats().recovered_messages, 100u);
+    clean.reset();
+    // After a crash, at most 64 acknowledged records more are sent again, never fewer.
+    std::filesystem::copy_file(at_crash, dir.path() / "cursor",
+                               std::filesystem::copy_options::overwrite_existing);
+    auto crashed = open_buffer(dir.path());
+    EXPECT_GE(crashed->stats().recovered_messages, 100u);
+    EXPECT_LE(crashed->stats().recovered_messages, 100u + 64u);
+    const auto left = take_all(*crashed);
+    ASSERT_FALSE(left.empty());
+    EXPECT_EQ(left.back().payload, payload_of(999));
+}
+
 TEST(DiskBuffer, AFolderThatCannotBeMadeIsAnError) {
     testing::TempDir dir("buffer");
     std::ofstream(dir.path() / "file") << "x";
