@@ -381,8 +381,12 @@ void EdgePublisher::run() {
         }
         if (buffer_ && !can_send()) spill_pending();
         if (buffer_ && can_send() && born_) resend_due();
-        if (stopping_ && (!can_send() || (pending_.empty() && alarms_.empty() &&
-                                          (buffer_drained() || steady_ns() > stop_by_ns_)))) {
+        // Stopping: everything sent and acknowledged, or the drain time is up (once up, live
+        // data still goes while connected; the buffer keeps the rest for the next start).
+        const bool sent_all = can_send() && pending_.empty() && alarms_.empty() && buffer_drained();
+        const bool time_up =
+            steady_ns() > stop_by_ns_ && (!can_send() || (pending_.empty() && alarms_.empty()));
+        if (stopping_ && (sent_all || time_up)) {
             if (buffer_) {
                 spill_unacked();
                 spill_pending();

@@ -97,7 +97,9 @@ class EdgePublisher {
     // publishing thread.
     models::Expected<void, std::string> start();
     // Publishes what is pending, then NDEATH, and disconnects. Waits at most `drain_ns`
-    // for the broker (for the buffer's backlog too; what is left stays on disk).
+    // for the broker (or the primary host) to be there and everything to be sent and, with
+    // a buffer, acknowledged; what is left then stays in the buffer (without one, the
+    // samples waiting in memory are lost).
     void stop(std::int64_t drain_ns = 5'000'000'000);
 
     // Queues samples for NDATA. While connected and `backlog_limit` samples wait, it

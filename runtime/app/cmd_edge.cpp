@@ -3,7 +3,6 @@
 // (adapters/sparkplug/edge_publisher.h), headless.
 
 #include <filesystem>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,9 +25,6 @@ namespace fovea::runtime::app {
 
 namespace {
 
-// stop()'s wait when the buffer's backlog is all to be sent.
-constexpr std::int64_t kDrainAll = std::numeric_limits<std::int64_t>::max();
-
 struct EdgeOptions {
     std::string project;
     adapters::sparkplug::EdgeConfig edge;
@@ -37,7 +33,8 @@ struct EdgeOptions {
     std::int64_t for_ns = 0;
     std::int64_t timeout_ns = 0;
     std::int64_t wait_ns = 30'000'000'000;
-    OutputOptions outputs;  // --alarms, --samples
+    std::int64_t drain_ns = 30'000'000'000;  // --drain-timeout
+    OutputOptions outputs;                   // --alarms, --samples
 };
 
 void print_edge_summary(const adapters::sparkplug::EdgePublisher& edge,
@@ -68,6 +65,20 @@ void print_edge_summary(const adapters::sparkplug::EdgePublisher& edge,
                b.overflow_messages ? fmt::format(", {} NDATA with {} samples LOST to a full buffer",
                                                  b.overflow_messages, b.overflow_samples)
                                    : "");
+}
+
+// The line that says a stop gave up on the backlog: how much stays in the buffer, and why.
+void print_left_in_buffer(const adapters::sparkplug::EdgePublisher& edge,
+                          const adapters::sparkplug::EdgeConfig& config, std::int64_t waited_ns) {
+    const auto s = edge.stats();
+    if (config.buffer_dir.empty() || s.buffer.waiting_messages == 0) return;
+    fmt::print(stderr,
+               "fovea edge: gave up after waiting {} s for the broker {} to take the backlog: {} "
+               "NDATA with {} samples stay in the buffer {}; the next start with this --buffer "
+               "sends them{}\n",
+               static_cast<double>(waited_ns) / 1e9, config.connection.broker,
+               s.buffer.waiting_messages, s.buffer.waiting_samples, config.buffer_dir.string(),
+               s.last_error.empty() ? "" : " (last error: " + s.last_error + ")");
 }
 
 // The session: the project's own sources, or the logs replayed through its buses.
@@ -137,11 +148,14 @@ int edge(const CLI::App& command, const EdgeOptions& o) {
     const RunOutcome outcome = run_session(
         session,
         {.wall_ns = paced ? o.for_ns : 0, .timeout_ns = o.timeout_ns, .interruptible = true});
-    // A replay that ended sends what its buffer holds before the NDEATH while the broker is
-    // there (away, the backlog stays on disk); an interrupt keeps it for the next start.
-    edge.stop(outcome.end == RunEnd::Finished ? kDrainAll : 5'000'000'000);
+    // A replay that ended waits up to --drain-timeout for the broker (and the primary host)
+    // and sends what its buffer holds before the NDEATH; what is left then stays on disk for
+    // the next start, as after an interrupt (which waits 5 s).
+    const std::int64_t drain_ns = outcome.end == RunEnd::Finished ? o.drain_ns : 5'000'000'000;
+    edge.stop(drain_ns);
     print_run_summary(session);
     print_edge_summary(edge, o.edge);
+    print_left_in_buffer(edge, o.edge, drain_ns);
     if (!outputs->finish("fovea edge")) return kInputError;
     if (outcome.end == RunEnd::TimedOut) {
         print_timed_out("fovea edge", outcome, o.timeout_ns);
@@ -236,6 +250,14 @@ Command declare_edge(CLI::App& fovea) {
         ->default_str("200")
         ->transform(real_number(0, 1e6, true, "must be a number of messages a second above 0"));
     command
+        ->add_option("--drain-timeout", o->drain_ns,
+                     "when a replay or --for run ends: wait at most this long for the broker "
+                     "(and the primary host) to take what is not yet sent and, with --buffer, "
+                     "the buffer's backlog; what is left then stays in the --buffer folder")
+        ->type_name("DURATION")
+        ->default_str("30s")
+        ->transform(duration_ns("30s, 5min", true));
+    command
         ->add_option("--for", o->for_ns,
                      "stop after this much data time (simulation) or wall time (live, paced)")
         ->type_name("DURATION")
@@ -256,7 +278,7 @@ Command declare_edge(CLI::App& fovea) {
         "spBv1.0/GROUP/NCMD/NODE (Node Control/Rebirth), the alarm journal's rows on "
         "fovea/alarms/GROUP/NODE, the edge's own events (a buffer overflow) on "
         "fovea/status/GROUP/NODE. A replay ends with an NDEATH, after what its --buffer "
-        "holds. See docs/deployment.md.\n\n"
+        "holds (within --drain-timeout). See docs/deployment.md.\n\n"
         "examples: fovea edge line1.toml --broker mqtt://broker:1883 --group plant --node line1\n"
         "          fovea edge car.toml --broker mqtts://broker:8883 --ca-file ca.crt --username "
         "car7 --password-file car7.pw --group fleet --node car7 --log drive.log --speed max\n\n" +

@@ -220,6 +220,67 @@ TEST_F(BufferTest, ATinyBufferOverflowsAndSaysSo) {
     EXPECT_EQ(host_rows(s).size() + lost, direct_rows(log, d).size()) << out;
 }
 
+// A replay that ends while the broker is away waits for it (--drain-timeout, 30 s by
+// default): the broker is down from the start, the replay at full speed goes into the
+// buffer and ends, the broker comes back, and every sample of the log arrives before the
+// edge exits.
+TEST_F(BufferTest, AReplayThatEndsWhileTheBrokerIsAwayWaitsForItAndSendsTheBacklog) {
+    const auto d = dir("drain");
+    Mosquitto broker(d / "broker");
+    broker.kill();
+    const auto log = demo_log(4, 60);
+    Process edge(
+        edge_command(broker.url(), "a",
+                     {"--log", log.string(), "--speed", "max", "--primary-host", "lst", "--buffer",
+                      (d / "buffer").string(), "--wait", "1s", "--resend-rate", "1000"}),
+        d / "edge.out");
+    ASSERT_TRUE(edge.wait_output("no birth within", 30s)) << edge.output();
+    std::this_thread::sleep_for(3s);  // the replay at full speed has ended meanwhile
+    ASSERT_FALSE(edge.wait_for(100ms)) << "the edge did not wait for the broker\n" << edge.output();
+    broker.start();
+    auto lst = host(d, broker);
+    ASSERT_TRUE(edge.wait_for(120s)) << edge.output();
+    ASSERT_EQ(edge.exit_code(), 0) << edge.output();
+    const auto s = summary(d, *lst);
+    const std::string out = edge.output();
+    EXPECT_EQ(out.find("gave up"), std::string::npos) << out;
+    EXPECT_EQ(reported(out, "samples waiting"), 0u) << out;
+    const auto want = direct_rows(log, d);
+    auto got = host_rows(s);
+    ASSERT_EQ(got.size(), want.size()) << out;
+    auto by_signal_and_time = [](const Row& a, const Row& b) {
+        return std::tie(a.signal, a.t_us) < std::tie(b.signal, b.t_us);
+    };
+    auto sorted_want = want;
+    std::stable_sort(got.begin(), got.end(), by_signal_and_time);
+    std::stable_sort(sorted_want.begin(), sorted_want.end(), by_signal_and_time);
+    expect_same(got, sorted_want, want.size());
+}
+
+// A broker that stays away past --drain-timeout: the edge exits and says how much its
+// buffer keeps for the next start.
+TEST_F(BufferTest, ABrokerAwayPastTheDrainTimeoutLeavesTheBacklogOnDiskAndSaysSo) {
+    const auto d = dir("drain-timeout");
+    Mosquitto broker(d / "broker");
+    broker.kill();
+    Process edge(edge_command(broker.url(), "a",
+                              {"--log", demo_log(4, 60).string(), "--speed", "max", "--buffer",
+                               (d / "buffer").string(), "--wait", "1s", "--drain-timeout", "2s"}),
+                 d / "edge.out");
+    ASSERT_TRUE(edge.wait_for(120s)) << edge.output();
+    EXPECT_EQ(edge.exit_code(), 0) << edge.output();
+    const std::string out = edge.output();
+    EXPECT_NE(out.find("gave up after waiting 2 s for the broker " + broker.url()),
+              std::string::npos)
+        << out;
+    const auto waiting = reported(out, "samples waiting");
+    EXPECT_GT(waiting, 1000u) << out;
+    EXPECT_NE(out.find("NDATA with " + std::to_string(waiting) + " samples stay in the buffer " +
+                       (d / "buffer").string()),
+              std::string::npos)
+        << out;
+}
+
 // What a user can get wrong is named, before anything is connected.
 TEST(BufferOptions, ASizeTooSmallOrAFolderThatCannotBeMadeIsAUsageError) {
     const auto d = scratch() / "buffer-options";
