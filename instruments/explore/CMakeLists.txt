@@ -20,6 +20,10 @@ add_library(fovea::explore ALIAS fovea_explore)
 target_include_directories(fovea_explore PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fovea_explore PUBLIC fovea::models Threads::Threads PRIVATE fmt::fmt)
 fovea_target_defaults(fovea_explore)
+# The strip raster's span loops compute every line's span and select 0 for lines outside
+# the column; GCC only turns such loops into vector code when float operations may not
+# trap. Values are unchanged (IEEE results of each operation; no fast-math reassociation).
+set_source_files_properties(detail/strip_raster.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 # fovea_explore_panel: the Qt side of the explore panel: text and the cursor over the
 # rasterised plot, the render thread, and the interactive widget.

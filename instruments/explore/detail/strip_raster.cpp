@@ -24,6 +24,15 @@ void item_rows(std::span<const double> values, const AxisMap& map, int rows, std
     }
 }
 
+void LineSet::clear() {
+    y0_.clear(), dy_.clear(), half_.clear(), dhalf_.clear(), ink_.clear();
+}
+
+void LineSet::push_back(const Line& l) {
+    y0_.push_back(l.y0), dy_.push_back(l.dy), half_.push_back(l.half);
+    dhalf_.push_back(l.dhalf), ink_.push_back(l.ink);
+}
+
 namespace {
 
 // A band centred on rows ya and yb, h_a rows high at the left axis and h_b at the right
@@ -37,10 +46,11 @@ Line band(float ya, float yb, float h_a, float h_b, float w, float inv_width) {
 }
 
 // The non-empty bins (weight above min_w) of cell [a0, a1) x [b0, b1) of `w` (rows x
-// rows) as lines, or as one band when the cell holds at least bands.min_lines of them.
-void list_cell(const float* w, int rows, float min_w, int a0, int a1, int b0, int b1,
-               const Bands& bands, float scale, float inv_width, std::vector<Line>& out) {
-    if (bands.cell_rows > 1) {
+// rows) as lines, or as one band when the cell holds at least bands.min_lines of them;
+// zeroes the cell.
+void list_cell(float* w, int rows, float min_w, int a0, int a1, int b0, int b1, const Bands& bands,
+               float scale, float inv_width, LineSet& out) {
+    {
         int count = 0;
         double sum = 0, sa = 0, sb = 0, saa = 0, sbb = 0;
         for (int a = a0; a < a1; ++a)
@@ -60,34 +70,50 @@ void list_cell(const float* w, int rows, float min_w, int a0, int a1, int b0, in
                                static_cast<float>(std::sqrt(12.0 * va + 1.0)) * scale,
                                static_cast<float>(std::sqrt(12.0 * vb + 1.0)) * scale,
                                static_cast<float>(sum), inv_width));
+            for (int a = a0; a < a1; ++a)
+                std::fill_n(w + static_cast<std::size_t>(a) * rows + b0, b1 - b0, 0.0f);
             return;
         }
     }
     for (int a = a0; a < a1; ++a)
         for (int b = b0; b < b1; ++b) {
-            const float x = w[static_cast<std::size_t>(a) * rows + b];
+            float& x = w[static_cast<std::size_t>(a) * rows + b];
             if (x > min_w)
                 out.push_back(band((static_cast<float>(a) + 0.5f) * scale,
                                    (static_cast<float>(b) + 0.5f) * scale, scale, scale, x,
                                    inv_width));
+            x = 0.0f;
         }
 }
 
-// Lists the bins of one buffer (rows x rows) as lines and zeroes it.
+// Lists the bins of one buffer (rows x rows) as lines and zeroes it, in one pass over
+// it where every bin is a line (a separate clearing pass cost as much as the listing).
 void list_lines(float* w, int rows, float min_w, const Bands& bands, float scale, float inv_width,
-                std::vector<Line>& out) {
+                LineSet& out) {
     out.clear();
     const std::size_t cells = static_cast<std::size_t>(rows) * static_cast<std::size_t>(rows);
     // Bands only where exact lines would cost more than the budget.
-    const auto lines = static_cast<std::size_t>(
-        std::count_if(w, w + cells, [min_w](float x) { return x > min_w; }));
-    const Bands used = lines > bands.exact_up_to ? bands : Bands{};
-    const int cell = std::max(1, used.cell_rows);
+    const bool banded = bands.cell_rows > 1 &&
+                        static_cast<std::size_t>(std::count_if(w, w + cells, [min_w](float x) {
+                            return x > min_w;
+                        })) > bands.exact_up_to;
+    if (!banded) {
+        for (int a = 0; a < rows; ++a)
+            for (int b = 0; b < rows; ++b) {
+                float& x = w[static_cast<std::size_t>(a) * rows + b];
+                if (x > min_w)
+                    out.push_back(band((static_cast<float>(a) + 0.5f) * scale,
+                                       (static_cast<float>(b) + 0.5f) * scale, scale, scale, x,
+                                       inv_width));
+                x = 0.0f;
+            }
+        return;
+    }
+    const int cell = bands.cell_rows;
     for (int a0 = 0; a0 < rows; a0 += cell)
         for (int b0 = 0; b0 < rows; b0 += cell)
             list_cell(w, rows, min_w, a0, std::min(rows, a0 + cell), b0, std::min(rows, b0 + cell),
-                      used, scale, inv_width, out);
-    std::fill(w, w + cells, 0.0f);
+                      bands, scale, inv_width, out);
 }
 
 }  // namespace
@@ -126,32 +152,92 @@ void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_
 
 namespace {
 
-// Adds one line's coverage in a column to the step buffer `steps` (rows + 2 entries;
-// its prefix sum is the coverage per row). Antialiased: the covered span [lo, hi] with
-// fractional ends; otherwise the whole rows whose centres it covers.
-inline void add_span(float* steps, int rows, float t, const Line& l, bool antialiased) {
-    const float y = l.y0 + l.dy * t, half = l.half + l.dhalf * t;
-    const float cover = l.ink / (2.0f * half);
-    float lo = y - half, hi = y + half;
-    if (hi <= 0.0f || lo >= static_cast<float>(rows)) return;
-    if (antialiased) {
-        lo = std::max(lo, 0.0f);
-        hi = std::min(hi, static_cast<float>(rows));
+// A column's spans are computed for kChunk lines at a time into this, then added to the
+// column's step buffer (rows + 2 entries; its prefix sum is the coverage per row): the
+// first loop has no stores to the buffer and so runs as vector code.
+constexpr std::size_t kChunk = 256;
+struct Spans {
+    int lo[kChunk], hi[kChunk];                                          // rows of the steps
+    float up[kChunk], up_next[kChunk], down[kChunk], down_next[kChunk];  // their sizes
+};
+
+// Antialiased: the covered span [lo, hi] with fractional ends, added as two steps up at
+// row lo (split between it and the next row by lo's fraction) and two down at hi. A
+// line outside the column's rows adds steps of 0 (clamped rows keep them in the buffer).
+void antialiased_spans(const LineSet& set, std::size_t begin, std::size_t n, float t, int rows,
+                       Spans& s) {
+    const float* __restrict y0 = set.y0() + begin;
+    const float* __restrict dy = set.dy() + begin;
+    const float* __restrict half0 = set.half() + begin;
+    const float* __restrict dhalf = set.dhalf() + begin;
+    const float* __restrict ink = set.ink() + begin;
+    const float end = static_cast<float>(rows);
+    for (std::size_t i = 0; i < n; ++i) {
+        const float y = y0[i] + dy[i] * t, half = half0[i] + dhalf[i] * t;
+        const float cover = ink[i] / (2.0f * half);
+        const float lo = std::min(std::max(y - half, 0.0f), end);
+        const float hi = std::min(std::max(y + half, 0.0f), end);
+        const bool inside = (y + half > 0.0f) & (y - half < end);
         const int k0 = static_cast<int>(lo), k1 = static_cast<int>(hi);
         const float f0 = lo - static_cast<float>(k0), f1 = hi - static_cast<float>(k1);
-        steps[k0] += cover * (1.0f - f0);
-        steps[k0 + 1] += cover * f0;
-        steps[k1] -= cover * (1.0f - f1);
-        steps[k1 + 1] -= cover * f1;
-        return;
+        const float c = inside ? cover : 0.0f;
+        s.lo[i] = k0, s.hi[i] = k1;
+        s.up[i] = c * (1.0f - f0), s.up_next[i] = c * f0;
+        s.down[i] = c * (1.0f - f1), s.down_next[i] = c * f1;
     }
-    int k0 = static_cast<int>(std::floor(lo + 0.5f)), k1 = static_cast<int>(std::floor(hi - 0.5f));
-    k0 = std::clamp(k0, 0, rows - 1);
-    k1 = std::clamp(std::max(k1, k0), 0, rows - 1);
-    // The same ink over whole rows.
-    const float per_row = cover * (hi - lo) / static_cast<float>(k1 - k0 + 1);
-    steps[k0] += per_row;
-    steps[k1 + 1] -= per_row;
+}
+
+// floor for the rows a line can reach (well inside int), without SSE4.1's round.
+inline int floor_int(float x) {
+    const int i = static_cast<int>(x);
+    return i - (static_cast<float>(i) > x ? 1 : 0);
+}
+
+// Without antialiasing: the same ink over the whole rows whose centres the span covers
+// (at least one row), as one step up and one down.
+void whole_row_spans(const LineSet& set, std::size_t begin, std::size_t n, float t, int rows,
+                     Spans& s) {
+    const float* __restrict y0 = set.y0() + begin;
+    const float* __restrict dy = set.dy() + begin;
+    const float* __restrict half0 = set.half() + begin;
+    const float* __restrict dhalf = set.dhalf() + begin;
+    const float* __restrict ink = set.ink() + begin;
+    const float end = static_cast<float>(rows);
+    for (std::size_t i = 0; i < n; ++i) {
+        const float y = y0[i] + dy[i] * t, half = half0[i] + dhalf[i] * t;
+        const float cover = ink[i] / (2.0f * half);
+        const float lo = y - half, hi = y + half;
+        const bool inside = (hi > 0.0f) & (lo < end);
+        // Clamped before the conversion so that a far line's rows stay in int range.
+        const int k0 = std::clamp(floor_int(std::clamp(lo, -1.0f, end) + 0.5f), 0, rows - 1);
+        const int k1 = std::clamp(std::max(floor_int(std::clamp(hi, -1.0f, end + 1.0f) - 0.5f), k0),
+                                  0, rows - 1);
+        const float per_row = cover * (hi - lo) / static_cast<float>(k1 - k0 + 1);
+        s.lo[i] = k0, s.hi[i] = k1 + 1;
+        s.up[i] = inside ? per_row : 0.0f;
+    }
+}
+
+// One column's coverage of every line of `set` into `steps`, in the lines' order.
+void add_spans(const LineSet& set, float t, int rows, bool antialiased, Spans& s, float* steps) {
+    for (std::size_t begin = 0; begin < set.size(); begin += kChunk) {
+        const std::size_t n = std::min(kChunk, set.size() - begin);
+        if (antialiased) {
+            antialiased_spans(set, begin, n, t, rows, s);
+            for (std::size_t i = 0; i < n; ++i) {
+                steps[s.lo[i]] += s.up[i];
+                steps[s.lo[i] + 1] += s.up_next[i];
+                steps[s.hi[i]] -= s.down[i];
+                steps[s.hi[i] + 1] -= s.down_next[i];
+            }
+        } else {
+            whole_row_spans(set, begin, n, t, rows, s);
+            for (std::size_t i = 0; i < n; ++i) {
+                steps[s.lo[i]] += s.up[i];
+                steps[s.hi[i]] -= s.up[i];
+            }
+        }
+    }
 }
 
 }  // namespace
@@ -162,14 +248,15 @@ void draw_columns(const StripLines& lines, int rows, double x_left, double x_rig
     float* ctx = column;
     float* foc = column + rows + 2;
     const double span = std::max(1e-9, x_right - x_left);
+    Spans spans;
     // Without antialiasing (the preview) every other column is computed and shown twice:
     // a line moves less than a row between two columns unless it is steep.
     const int step = antialiased ? 1 : 2;
     for (int c = c0; c < c1; c += step) {
         std::fill(column, column + 2 * (rows + 2), 0.0f);
         const float t = static_cast<float>((c + 0.5 * step - x_left) / span);
-        for (const Line& l : lines.context) add_span(ctx, rows, t, l, antialiased);
-        for (const Line& l : lines.focus) add_span(foc, rows, t, l, antialiased);
+        add_spans(lines.context, t, rows, antialiased, spans, ctx);
+        add_spans(lines.focus, t, rows, antialiased, spans, foc);
         float sc = 0.0f, sf = 0.0f;
         std::uint8_t* px = block + static_cast<std::size_t>(c - block_x0) * 4;
         const std::size_t row_bytes = static_cast<std::size_t>(block_width) * 4;
@@ -187,11 +274,16 @@ void histogram(std::span<const std::uint16_t> rows_of_items, std::span<const flo
                std::size_t stride, float weight, int rows, int bins, Histogram& out) {
     out.total.assign(static_cast<std::size_t>(bins), 0.0f);
     out.focus.assign(static_cast<std::size_t>(bins), 0.0f);
+    // The bin of each row, looked up (a division per item cost more than the counting).
+    // Row 0 is the top: the bottom bin first.
+    std::vector<int> bin_of(static_cast<std::size_t>(rows));
+    for (int r = 0; r < rows; ++r)
+        bin_of[static_cast<std::size_t>(r)] =
+            bins - 1 - static_cast<int>(static_cast<long>(r) * bins / rows);
     for (std::size_t k = 0; k < rows_of_items.size(); ++k) {
         const std::uint16_t r = rows_of_items[k];
         if (r == kNoRow) continue;
-        // Row 0 is the top: the bottom bin first.
-        const int bin = bins - 1 - static_cast<int>(static_cast<long>(r) * bins / rows);
+        const int bin = bin_of[r];
         out.total[static_cast<std::size_t>(bin)] += weight;
         if (!doi.empty()) out.focus[static_cast<std::size_t>(bin)] += doi[k * stride] * weight;
     }

@@ -30,8 +30,29 @@ struct Line {
     float y0, dy, half, dhalf, ink;
 };
 
+// Lines field by field, so that a column's spans are computed for many lines at once
+// (the compiler's vector loops) before they are added to the column.
+class LineSet {
+  public:
+    std::size_t size() const { return y0_.size(); }
+    bool empty() const { return y0_.empty(); }
+    Line operator[](std::size_t i) const {
+        return Line{y0_[i], dy_[i], half_[i], dhalf_[i], ink_[i]};
+    }
+    void clear();
+    void push_back(const Line& l);
+    const float* y0() const { return y0_.data(); }
+    const float* dy() const { return dy_.data(); }
+    const float* half() const { return half_.data(); }
+    const float* dhalf() const { return dhalf_.data(); }
+    const float* ink() const { return ink_.data(); }
+
+  private:
+    std::vector<float> y0_, dy_, half_, dhalf_, ink_;
+};
+
 struct StripLines {
-    std::vector<Line> context, focus;
+    LineSet context, focus;
 };
 
 // Dense bins of one strip (rows x rows per buffer), zero between uses.
