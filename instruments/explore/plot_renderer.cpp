@@ -93,17 +93,19 @@ void draw_axis_lines(const PlotGeometry& g, const PlotStyle& style, Image& out) 
 
 struct PlotRenderer::State {
     std::vector<CachedStrip> strips;
-    std::vector<std::vector<std::uint16_t>> axis_rows;  // item rows per axis, this render
-    std::vector<detail::BinScratch> bins;               // per worker
-    std::vector<std::vector<float>> columns;            // per worker
-    std::vector<detail::StripLines> lines;              // per strip of this render
+    std::vector<std::vector<std::uint16_t>> axis_rows;   // item bin rows per axis, this render
+    std::vector<std::vector<std::uint16_t>> pixel_rows;  // the preview's rows in pixels
+    std::vector<detail::BinScratch> bins;                // per worker
+    std::vector<std::vector<float>> columns;             // per worker
+    std::vector<detail::StripLines> lines;               // per strip of this render
 };
 
 PlotRenderer::PlotRenderer() : state_(std::make_unique<State>()) {}
 PlotRenderer::~PlotRenderer() = default;
 
 void PlotRenderer::clear_cache() {
-    state_->strips.clear();
+    // The pixels are forgotten, their memory kept for the next render.
+    for (CachedStrip& c : state_->strips) c.key.reset();
 }
 
 void PlotRenderer::render(const PlotRequest& r, Image& out) {
@@ -145,7 +147,8 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
     // Which strips must be drawn again.
     const std::size_t strip_count = g.strips();
     s.strips.resize(strip_count);
-    s.axis_rows.assign(r.axes.size(), {});
+    s.axis_rows.resize(r.axes.size());
+    s.pixel_rows.resize(r.axes.size());
     std::vector<std::size_t> redraw;
     for (std::size_t k = 0; k < strip_count; ++k) {
         const StripKey key{r.table_version, r.doi_version, r.axes[k].column, r.axes[k + 1].column,
@@ -170,8 +173,15 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
     for (std::size_t k : redraw) wanted[k] = wanted[k + 1] = 1;
     models::parallel_for(r.axes.size(), r.threads, [&](std::size_t a, int) {
         if (!wanted[a]) return;
-        detail::item_rows(table.column(r.axes[a].column), maps[a], bin_rows, stride,
-                          s.axis_rows[a]);
+        const std::span<const double> values = table.column(r.axes[a].column);
+        if (bin_rows == rows) {
+            detail::item_rows(values, maps[a], rows, stride, s.axis_rows[a]);
+            return;
+        }
+        // The preview's items are read once (at their stride every one is a cache line of
+        // its own): their pixel rows for the histograms, and the bins from those.
+        detail::item_rows(values, maps[a], rows, stride, s.pixel_rows[a]);
+        detail::coarse_rows(s.pixel_rows[a], rows, bin_rows, s.axis_rows[a]);
     });
 
     // Bin each strip's segments (a strip per unit), then draw their column blocks.
@@ -218,14 +228,10 @@ void PlotRenderer::render(const PlotRequest& r, Image& out) {
     draw_axis_lines(g, r.style, out);
     if (r.histogram_bins > 0) {
         // At pixel rows: the preview's coarse bin rows would leave some bars without a row.
-        std::vector<std::uint16_t> pixel_rows;
         for (std::size_t a = 0; a < r.axes.size(); ++a) {
-            if (bin_rows != rows)
-                detail::item_rows(table.column(r.axes[a].column), maps[a], rows, stride,
-                                  pixel_rows);
             detail::Histogram h;
-            detail::histogram(bin_rows != rows ? pixel_rows : s.axis_rows[a], doi, stride, weight,
-                              rows, r.histogram_bins, h);
+            detail::histogram(bin_rows != rows ? s.pixel_rows[a] : s.axis_rows[a], doi, stride,
+                              weight, rows, r.histogram_bins, h);
             draw_histogram(h, g, a, r.style, out);
         }
     }

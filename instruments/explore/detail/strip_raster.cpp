@@ -24,6 +24,16 @@ void item_rows(std::span<const double> values, const AxisMap& map, int rows, std
     }
 }
 
+void coarse_rows(std::span<const std::uint16_t> pixel_rows, int rows, int coarse,
+                 std::vector<std::uint16_t>& out) {
+    out.resize(pixel_rows.size());
+    for (std::size_t i = 0; i < pixel_rows.size(); ++i) {
+        const std::uint16_t r = pixel_rows[i];
+        out[i] =
+            r == kNoRow ? kNoRow : static_cast<std::uint16_t>(static_cast<int>(r) * coarse / rows);
+    }
+}
+
 void LineSet::clear() {
     y0_.clear(), dy_.clear(), half_.clear(), dhalf_.clear(), ink_.clear();
 }

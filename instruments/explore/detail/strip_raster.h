@@ -22,6 +22,11 @@ inline constexpr std::uint16_t kNoRow = 0xFFFF;  // a NaN value: no segment
 void item_rows(std::span<const double> values, const AxisMap& map, int rows, std::size_t stride,
                std::vector<std::uint16_t>& out);
 
+// The rows of `pixel_rows` (of `rows`) in rows of `coarse` (fewer) covering the same
+// height: row r becomes r * coarse / rows.
+void coarse_rows(std::span<const std::uint16_t> pixel_rows, int rows, int coarse,
+                 std::vector<std::uint16_t>& out);
+
 // One bin (or a band of bins): a segment from row centre y0 at the left axis to y0 + dy
 // at the right one (rows), covering half + dhalf * t rows either side of its centre at
 // t (0 at the left axis, 1 at the right one) with `ink` spread evenly over them (the
