@@ -6,7 +6,8 @@
 // colour and opacity: aliased and on the preview's items for the preview, antialiased on
 // every 8th item, its time counted 8 times, for the full frame), and a naive brush interpreter that
 // walks the expression tree item by item. Targets: preview <= 30 ms, full <= 150 ms, re-evaluation
-// <= 20 ms.
+// <= 20 ms (#22 item 8), written into the rows' metric names so that results.tsv shows
+// each target beside our figure and the peer's.
 
 #include <benchmark/benchmark.h>
 
@@ -211,10 +212,10 @@ BENCHMARK(BM_NaiveBrush)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NaiveQPainterPreview)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
 BENCHMARK(BM_NaiveQPainterFull)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
 
-FOVEA_BENCH_TIME("explore preview frame, 10^6 items x 10 axes at 1600x900",
+FOVEA_BENCH_TIME("explore preview frame, 10^6 items x 10 axes at 1600x900 (target <= 30 ms)",
                  "BM_ExplorePreview/real_time", "naive QPainter polylines (aliased, same items)",
                  "BM_NaiveQPainterPreview/iterations:1/manual_time", "ms", 1e-6);
-FOVEA_BENCH_TIME("explore full-quality frame, 10^6 items x 10 axes at 1600x900",
+FOVEA_BENCH_TIME("explore full-quality frame, 10^6 items x 10 axes at 1600x900 (target <= 150 ms)",
                  "BM_ExploreFull/real_time",
                  "naive QPainter polylines (antialiased; every 8th item, time x 8)",
                  "BM_NaiveQPainterFull/iterations:1/manual_time", "ms", 1e-6);
@@ -222,5 +223,6 @@ FOVEA_BENCH_TIME("explore full-quality frame after one axis changed",
                  "BM_ExploreFullOneAxisChanged/real_time",
                  "naive QPainter polylines (antialiased; every 8th item, time x 8)",
                  "BM_NaiveQPainterFull/iterations:1/manual_time", "ms", 1e-6);
-FOVEA_BENCH_TIME("explore brush re-evaluation, 10^6 items", "BM_ExploreBrush/real_time",
-                 "naive tree-walking interpreter", "BM_NaiveBrush/real_time", "ms", 1e-6);
+FOVEA_BENCH_TIME("explore brush re-evaluation, 10^6 items (target <= 20 ms)",
+                 "BM_ExploreBrush/real_time", "naive tree-walking interpreter",
+                 "BM_NaiveBrush/real_time", "ms", 1e-6);
