@@ -106,5 +106,43 @@ TEST(StripBands, SparseCellsKeepTheirOutlierLines) {
     EXPECT_EQ(bin(s, kBands).context.size(), 7u);
 }
 
+// The span loops run 256 lines at a time and give a line outside the column's rows steps
+// of 0 at clamped rows: more than a chunk of such lines above and below the plot leave
+// every pixel as the background, and the one line across row 50 shades that row alone.
+TEST(StripSpans, LinesOutsideTheRowsLeaveTheBackgroundAndALineInsideItsRow) {
+    StripLines lines;
+    for (int i = 0; i < 300; ++i) {
+        lines.context.push_back({-100.0f - static_cast<float>(i), 0.0f, 0.5f, 0.0f, 1.0f});
+        lines.context.push_back({kRows + 100.0f + static_cast<float>(i), 0.0f, 0.5f, 0.0f, 1.0f});
+    }
+    lines.context.push_back({50.5f, 0.0f, 0.5f, 0.0f, 1.0f});
+    const PlotStyle style;
+    const DensityShade shade(style, 400.0f, 400.0f);
+    for (const bool antialiased : {true, false}) {
+        std::vector<float> column(2 * (kRows + 2));
+        std::vector<std::uint8_t> rgba(static_cast<std::size_t>(kWidth) * kRows * 4);
+        draw_columns(lines, kRows, 0.0, kWidth, 0, kWidth, antialiased, shade, column.data(),
+                     rgba.data(), 0, kWidth);
+        for (int r = 0; r < kRows; ++r)
+            for (int c = 0; c < kWidth; ++c) {
+                const std::uint8_t* px =
+                    rgba.data() + (static_cast<std::size_t>(r) * kWidth + c) * 4;
+                const bool background = px[0] == style.background.r &&
+                                        px[1] == style.background.g && px[2] == style.background.b;
+                ASSERT_EQ(background, r != 50) << "row " << r << " column " << c
+                                               << (antialiased ? " antialiased" : " preview");
+            }
+    }
+}
+
+// The preview's bins from its pixel rows: row r of 826 is bin r * 103 / 826; no row stays
+// no row.
+TEST(CoarseRows, PixelRowsBecomeTheBinsOfTheSameHeight) {
+    const std::vector<std::uint16_t> pixel{0, 7, 9, 412, 825, kNoRow};
+    std::vector<std::uint16_t> bins;
+    coarse_rows(pixel, 826, 103, bins);
+    EXPECT_EQ(bins, (std::vector<std::uint16_t>{0, 0, 1, 51, 102, kNoRow}));
+}
+
 }  // namespace
 }  // namespace fovea::instruments::explore::detail
