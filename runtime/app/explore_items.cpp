@@ -44,7 +44,8 @@ class GridObserver final : public runtime::EngineObserver {
 
 models::Expected<ExploreItems, std::string> replay_items(
     std::unique_ptr<runtime::Session> session_from_logs, const ReplayLogs& logs,
-    const std::vector<std::string>& signals, std::int64_t period_ns, bool interruptible) {
+    const std::vector<std::string>& signals, std::int64_t period_ns, bool interruptible,
+    std::stop_token cancel) {
     const models::SignalRegistry& registry = session_from_logs->registry();
     std::vector<explore::GridResampler::Signal> columns;
     std::unordered_map<models::SignalId, std::size_t> ids;
@@ -62,7 +63,12 @@ models::Expected<ExploreItems, std::string> replay_items(
     if (!made) return models::unexpected(made.error().str());
     Replay& replay = *made;
     replay.session->engine().add_observer(observer);
-    run_session(*replay.session, {.interruptible = interruptible});
+    // A stop request wakes the run, which then ends as reached (and stops the session).
+    const std::stop_callback wake(cancel, [&replay] { replay.session->wake(); });
+    const RunOutcome outcome = run_session(
+        *replay.session,
+        {.interruptible = interruptible, .reached = [&cancel] { return cancel.stop_requested(); }});
+    if (outcome.end == RunEnd::Reached) return models::unexpected(std::string(kCancelled));
     ExploreItems out;
     out.summary = replay.warnings.str() + replay_summary(replay, out.clean);
     auto grid = std::make_shared<const explore::GridData>(observer.finish());

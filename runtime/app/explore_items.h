@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -25,10 +26,14 @@ struct ExploreItems {
 };
 
 // Errors: a signal the project does not have (by name, in order), a replay that cannot be
-// set up (its diagnostics). `interruptible`: Ctrl-C stops the replay (the commands; a
-// window's worker thread leaves the signals to the window).
+// set up (its diagnostics), a build stopped through `cancel` (kCancelled, without
+// resampling what was read). `interruptible`: Ctrl-C stops the replay (the commands; a
+// window's worker thread leaves the signals to the window, and stops the build through
+// `cancel` when it closes).
 models::Expected<ExploreItems, std::string> replay_items(
     std::unique_ptr<runtime::Session> session_from_logs, const ReplayLogs& logs,
-    const std::vector<std::string>& signals, std::int64_t period_ns, bool interruptible = true);
+    const std::vector<std::string>& signals, std::int64_t period_ns, bool interruptible = true,
+    std::stop_token cancel = {});
+inline constexpr const char* kCancelled = "the build of the items was cancelled";
 
 }  // namespace fovea::runtime::app

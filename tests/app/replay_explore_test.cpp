@@ -21,6 +21,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stop_token>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -317,6 +320,70 @@ TEST(HistoryExplore, TheLiveDocksItemsAreTheHistorysResampled) {
     same_items(*dock->items());
     window.reset();
     session.stop();
+}
+
+// The log 400 times over, each copy 20 s after the last (~950 k lines): a build of its
+// items takes a while, however fast the machine.
+fs::path long_log(const fs::path& dir) {
+    const fs::path out = dir / "long.log";
+    std::ifstream in(kLog);
+    std::vector<std::pair<double, std::string>> lines;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] != '(') continue;
+        const auto close = line.find(')');
+        lines.emplace_back(std::stod(line.substr(1, close - 1)), line.substr(close + 1));
+    }
+    std::ofstream log(out);
+    for (int copy = 0; copy < 400; ++copy)
+        for (const auto& [t, rest] : lines)
+            log << fmt::format("({:.6f}){}\n", t + 20.0 * copy, rest);
+    return out;
+}
+
+// A build stopped before it starts ends at once, cancelled, with no items.
+TEST(ExploreBuild, AStoppedBuildEndsCancelled) {
+    const fovea::testing::TempDir dir("explore_cancel");
+    std::ofstream(dir.path() / "autopilot.toml") << project_text();
+    auto project = runtime::load_project(dir.path() / "autopilot.toml");
+    ASSERT_TRUE(project) << project.error().str();
+    auto session = runtime::Session::create(*project, {.sources_from_logs = true});
+    ASSERT_TRUE(session);
+    std::stop_source stop;
+    stop.request_stop();
+    const auto items = replay_items(std::move(*session), ReplayLogs{{long_log(dir.path())}, {}, {}},
+                                    {"rate"}, 100'000'000, false, stop.get_token());
+    ASSERT_FALSE(items);
+    EXPECT_EQ(items.error(), kCancelled);
+}
+
+// Closing the replay window while the dock builds the items of a long log does not wait
+// for the build (a generous bound: the build alone takes longer on this log).
+TEST(ExploreBuild, ClosingTheWindowStopsTheBuild) {
+    application();
+    const fovea::testing::TempDir dir("explore_close");
+    std::ofstream(dir.path() / "autopilot.toml") << project_text();
+    auto project = runtime::load_project(dir.path() / "autopilot.toml");
+    ASSERT_TRUE(project) << project.error().str();
+    auto controller = ReplayController::create(std::move(*project),
+                                               ReplayLogs{{long_log(dir.path())}, {}, {}}, 1.0);
+    ASSERT_TRUE(controller);
+    controller->set_playing(false);
+    controller->window().show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&controller->window()));
+    if (!controller->scanned()) {  // the window's own scan of the log, joined on close
+        QSignalSpy scanned(controller.get(), &ReplayController::scan_finished);
+        ASSERT_TRUE(scanned.wait(60'000)) << "the background scan did not finish";
+    }
+    ExploreDock& dock = controller->explore_dock();
+    dock.set_chosen_signals({"rate", "roll"});
+    auto* dock_widget = qobject_cast<QDockWidget*>(dock.parentWidget());
+    ASSERT_TRUE(dock_widget);
+    dock_widget->toggleViewAction()->trigger();
+    QTest::qWait(100);
+    ASSERT_TRUE(dock.building()) << "the build of the long log ended in 100 ms";
+    const auto start = std::chrono::steady_clock::now();
+    controller.reset();
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
 }
 
 }  // namespace

@@ -100,7 +100,12 @@ void ExploreDock::showEvent(QShowEvent* event) {
 }
 
 ExploreDock::~ExploreDock() {
-    if (worker_.joinable()) worker_.join();  // its result is posted to a dock that is gone
+    // Closing never waits for a long build: it stops at its next check (its result
+    // would be posted to a dock that is gone).
+    if (worker_.joinable()) {
+        worker_.request_stop();
+        worker_.join();
+    }
 }
 
 void ExploreDock::fill_brushes(const runtime::Project& project) {
@@ -170,16 +175,17 @@ void ExploreDock::rebuild() {
     build_message_ = tr("building the items of %1 signals...").arg(signals.size());
     status_->setText(status_text());
     build_done_ = false;
-    worker_ = std::thread([this, builder = builder_, signals, period_ns, generation] {
-        auto built = builder(signals, period_ns);
-        build_done_ = true;
-        QMetaObject::invokeMethod(
-            this,
-            [this, generation, built = std::move(built)]() mutable {
-                finish_build(generation, std::move(built));
-            },
-            Qt::QueuedConnection);
-    });
+    worker_ = std::jthread(
+        [this, builder = builder_, signals, period_ns, generation](std::stop_token cancel) {
+            auto built = builder(signals, period_ns, cancel);
+            build_done_ = true;
+            QMetaObject::invokeMethod(
+                this,
+                [this, generation, built = std::move(built)]() mutable {
+                    finish_build(generation, std::move(built));
+                },
+                Qt::QueuedConnection);
+        });
 }
 
 void ExploreDock::finish_build(std::uint64_t generation,
@@ -258,9 +264,8 @@ ExploreDock* add_history_explore_dock(MainWindow& window) {
     // A live window keeps its session for its whole life (no seek swaps it).
     const runtime::SessionView& session = window.session();
     return add_explore_dock(
-        window, [&session](const std::vector<std::string>& signals, std::int64_t period_ns) {
-            return history_items(session, signals, period_ns);
-        });
+        window, [&session](const std::vector<std::string>& signals, std::int64_t period_ns,
+                           std::stop_token) { return history_items(session, signals, period_ns); });
 }
 
 }  // namespace fovea::runtime::app::gui

@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,9 +41,10 @@ namespace fovea::runtime::app::gui {
 class MainWindow;
 
 // Items of `signals` on a grid of `period_ns`. Called on the dock's worker thread; it
-// must not touch widgets.
+// must not touch widgets. `cancel` is asked to stop when the dock goes (the window
+// closes): a long build should then return soon, with any error.
 using ItemBuilder = std::function<models::Expected<instruments::explore::ItemTable, std::string>(
-    const std::vector<std::string>& signals, std::int64_t period_ns)>;
+    const std::vector<std::string>& signals, std::int64_t period_ns, std::stop_token cancel)>;
 
 class ExploreDock final : public QWidget {
     Q_OBJECT
@@ -114,7 +116,7 @@ class ExploreDock final : public QWidget {
     std::uint64_t generation_ = 0;  // of the newest build asked for
     bool rebuild_pending_ = false;  // asked while one ran
     std::atomic<bool> build_done_{true};
-    std::thread worker_;
+    std::jthread worker_;
 };
 
 // The dock in `window` (View > Explore, hidden until asked for; the window's settings

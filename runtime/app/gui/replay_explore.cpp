@@ -28,11 +28,11 @@ void ReplayController::link_explore_dock() {
     // disturb) the replay shown.
     ItemBuilder builder =
         [project = project_, logs = logs_](
-            const std::vector<std::string>& signals,
-            std::int64_t period_ns) -> models::Expected<explore::ItemTable, std::string> {
+            const std::vector<std::string>& signals, std::int64_t period_ns,
+            std::stop_token cancel) -> models::Expected<explore::ItemTable, std::string> {
         auto session = runtime::Session::create(project, {.sources_from_logs = true});
         if (!session) return models::unexpected(session.error().str());
-        auto items = replay_items(std::move(*session), logs, signals, period_ns, false);
+        auto items = replay_items(std::move(*session), logs, signals, period_ns, false, cancel);
         if (!items) return models::unexpected(std::move(items.error()));
         return std::move(items->table);
     };
