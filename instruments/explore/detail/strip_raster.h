@@ -22,6 +22,11 @@ inline constexpr std::uint16_t kNoRow = 0xFFFF;  // a NaN value: no segment
 void item_rows(std::span<const double> values, const AxisMap& map, int rows, std::size_t stride,
                std::vector<std::uint16_t>& out);
 
+// The rows of `pixel_rows` (of `rows`) in rows of `coarse` (fewer) covering the same
+// height: row r becomes r * coarse / rows.
+void coarse_rows(std::span<const std::uint16_t> pixel_rows, int rows, int coarse,
+                 std::vector<std::uint16_t>& out);
+
 // One bin (or a band of bins): a segment from row centre y0 at the left axis to y0 + dy
 // at the right one (rows), covering half + dhalf * t rows either side of its centre at
 // t (0 at the left axis, 1 at the right one) with `ink` spread evenly over them (the
@@ -30,8 +35,29 @@ struct Line {
     float y0, dy, half, dhalf, ink;
 };
 
+// Lines field by field, so that a column's spans are computed for many lines at once
+// (the compiler's vector loops) before they are added to the column.
+class LineSet {
+  public:
+    std::size_t size() const { return y0_.size(); }
+    bool empty() const { return y0_.empty(); }
+    Line operator[](std::size_t i) const {
+        return Line{y0_[i], dy_[i], half_[i], dhalf_[i], ink_[i]};
+    }
+    void clear();
+    void push_back(const Line& l);
+    const float* y0() const { return y0_.data(); }
+    const float* dy() const { return dy_.data(); }
+    const float* half() const { return half_.data(); }
+    const float* dhalf() const { return dhalf_.data(); }
+    const float* ink() const { return ink_.data(); }
+
+  private:
+    std::vector<float> y0_, dy_, half_, dhalf_, ink_;
+};
+
 struct StripLines {
-    std::vector<Line> context, focus;
+    LineSet context, focus;
 };
 
 // Dense bins of one strip (rows x rows per buffer), zero between uses.
