@@ -6,6 +6,7 @@ add_library(fovea_models STATIC
   process_model.cpp
   quality.cpp
   signal_registry.cpp
+  written_path.cpp
   scene/camera.cpp
   scene/mesh.cpp
   scene/obj_loader.cpp

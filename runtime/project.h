@@ -46,6 +46,8 @@ struct Project {
     std::optional<std::filesystem::path> backdrop;
     models::Location backdrop_where;
     bool editable = true;  // false: the window's edit mode is locked (a control room's board)
+    // Relative paths may lead out of the file's folder (docs/project-file.md "Paths").
+    bool allow_outside = false;
 
     std::vector<adapters::can::BusConfig> buses;  // [[bus]] (CAN and simulated)
     // [[bus]] kind = "sparkplug" (a control room's brokers)

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "models/written_path.h"
 #include "runtime/detail/project_sections.h"
 #include "runtime/project.h"
 #include "runtime/project_writer.h"
@@ -16,9 +17,15 @@ namespace fovea::runtime {
 
 namespace detail {
 
-std::filesystem::path LoadContext::resolve(const std::string& path) const {
-    std::filesystem::path p(path);
-    return p.is_absolute() ? p : (dir / p).lexically_normal();
+std::filesystem::path LoadContext::resolve(const toml::node& at, std::string_view key,
+                                           const std::string& written) const {
+    const models::WrittenPath path = models::resolve_written_path(dir, written);
+    if (path.escape != models::PathEscape::None && !allow_outside)
+        error(location_of(at.source(), file),
+              fmt::format("'{}' = \"{}\" leads out of the project's folder '{}' ({}): write the "
+                          "path absolute, or set allow_outside = true in [project]",
+                          key, written, dir.string(), models::escape_reason(path.escape)));
+    return path.path;
 }
 
 void UniqueNames::add(const std::string& name, const Location& where) {
@@ -67,14 +74,14 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
             p.stale_factor = *f;
     }
     if (auto m = r.string("model")) {
-        p.model = ctx.resolve(*m);
+        p.model = ctx.resolve(*t->get("model"), "model", *m);
         if (!std::filesystem::exists(*p.model))
             r.error(*t->get("model"),
                     fmt::format("the 3D model '{}' does not exist", p.model->string()));
     }
     if (auto b = r.string("backdrop")) {
         const toml::node& node = *t->get("backdrop");
-        p.backdrop = ctx.resolve(*b);
+        p.backdrop = ctx.resolve(node, "backdrop", *b);
         p.backdrop_where = location_of(node.source(), ctx.file);
         if (p.model)
             r.error(node,
@@ -84,6 +91,9 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
             r.error(node, fmt::format("the backdrop '{}' does not exist", p.backdrop->string()));
     }
     if (auto e = r.boolean("editable")) p.editable = *e;
+    // Read before any section (parse_project gives it to the context); here it is checked
+    // and kept, so that the writer writes it back.
+    if (auto a = r.boolean("allow_outside")) p.allow_outside = *a;
     r.finish();
 }
 
@@ -97,7 +107,11 @@ Project parse_project(const toml::table& root, const std::filesystem::path& file
     Project project;
     project.file = file;
     project.dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-    const detail::LoadContext ctx{shown, project.dir, diagnostics};
+    // [project] allow_outside decides how every path in the file resolves, so it is
+    // taken before any section; read_project() checks its type.
+    const toml::node_view allow = root["project"]["allow_outside"];
+    const detail::LoadContext ctx{shown, project.dir, diagnostics,
+                                  allow.is_boolean() && allow.value_or(false)};
     detail::TomlReader top(root, "the project file", shown, diagnostics);
     detail::read_project(top, project, ctx);
     detail::read_views(top, project, ctx);

@@ -21,7 +21,7 @@ namespace {
 void read_view_picture(TomlReader& r, const toml::table& t, models::scene::View& v,
                        const LoadContext& ctx) {
     if (auto m = r.string("model")) {
-        v.model = ctx.resolve(*m);
+        v.model = ctx.resolve(*t.get("model"), "model", *m);
         if (!std::filesystem::exists(*v.model))
             r.error(*t.get("model"), fmt::format("the 3D model '{}' of {} does not exist",
                                                  v.model->string(), r.what()));
@@ -36,7 +36,7 @@ void read_view_picture(TomlReader& r, const toml::table& t, models::scene::View&
                                       r.what()));
             return;
         }
-        v.backdrop = ctx.resolve(*b);
+        v.backdrop = ctx.resolve(node, "backdrop", *b);
         v.backdrop_where = location_of(node.source(), ctx.file);
         if (!std::filesystem::exists(*v.backdrop))
             r.error(node, fmt::format("the backdrop '{}' of {} does not exist",

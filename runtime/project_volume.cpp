@@ -132,7 +132,7 @@ void read_volume(TomlReader& top, Project& p, const LoadContext& ctx) {
     auto existing = [&](const char* key) -> std::optional<std::filesystem::path> {
         auto s = r.string(key);
         if (!s) return std::nullopt;
-        auto path = ctx.resolve(*s);
+        auto path = ctx.resolve(*t->get(key), key, *s);
         if (!std::filesystem::exists(path))
             r.error(*t->get(key),
                     fmt::format("'{}' in [volume]: '{}' does not exist", key, path.string()));

@@ -22,6 +22,7 @@ void write_project_table(TomlWriter& w, const Project& p) {
     if (p.model) w.set("model", w.path(*p.model));
     if (p.backdrop) w.set("backdrop", w.path(*p.backdrop));
     w.set_bool("editable", p.editable, defaults.editable);
+    w.set_bool("allow_outside", p.allow_outside, defaults.allow_outside);
 }
 
 void write_buses(TomlWriter& w, const Project& p) {
@@ -129,6 +130,7 @@ void write_doi(TomlWriter& w, const Project& p) {
 std::string write_project(const Project& project, const std::filesystem::path& dir,
                           const ProjectComments* comments) {
     detail::TomlWriter w(dir, comments);
+    w.allow_outside(project.allow_outside);
     detail::write_project_table(w, project);
     detail::write_buses(w, project);
     detail::write_sparkplug_buses(w, project);

@@ -38,9 +38,13 @@ struct LoadContext {
     std::string file;
     std::filesystem::path dir;
     models::Diagnostics& diagnostics;
+    bool allow_outside = false;  // [project] allow_outside
 
-    // Paths in a project are relative to the project file's folder.
-    std::filesystem::path resolve(const std::string& path) const;
+    // The path `written` for `key` at `at`, relative to the project file's folder. One
+    // that leads out of the folder (models/written_path.h) is an error at `at` unless it
+    // was written absolute or the project allows it (docs/project-file.md "Paths").
+    std::filesystem::path resolve(const toml::node& at, std::string_view key,
+                                  const std::string& written) const;
     void error(const Location& at, std::string message) const {
         diagnostics.error(at, std::move(message));
     }

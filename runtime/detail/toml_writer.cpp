@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "models/written_path.h"
+
 namespace fovea::runtime::detail {
 
 TomlValue toml_string(std::string_view s) {
@@ -150,14 +152,17 @@ void TomlWriter::set_bool(std::string_view key, bool value, bool fallback) {
 }
 
 TomlValue TomlWriter::path(const std::filesystem::path& p) const {
-    // Relative to the file's folder when the path lies anywhere on the same tree, as the
-    // loader resolves it; the file then moves with its folder.
+    // Relative to the file's folder, as the loader resolves it, so the file moves with its
+    // folder; absolute where the loader would refuse the relative form (a path out of the
+    // folder in a project that does not allow it, docs/project-file.md "Paths").
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::path target = fs::absolute(p, ec).lexically_normal();
     const fs::path base = fs::absolute(dir_.empty() ? fs::path(".") : dir_, ec).lexically_normal();
     fs::path relative = target.lexically_relative(base);
     if (ec || relative.empty()) relative = target;
+    const models::WrittenPath back = models::resolve_written_path(dir_, relative);
+    if (back.escape != models::PathEscape::None && !allow_outside_) relative = target;
     return toml_string(relative.generic_string());
 }
 

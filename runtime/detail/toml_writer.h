@@ -58,7 +58,10 @@ class TomlWriter {
     void set_number(std::string_view key, float value, float fallback);
     void set_integer(std::string_view key, std::int64_t value, std::int64_t fallback);
     void set_bool(std::string_view key, bool value, bool fallback);
+    // `p` relative to the folder when the loader would take it back so (the path rule of
+    // models/written_path.h, with `allow_outside` as the project's), else absolute.
     TomlValue path(const std::filesystem::path& p) const;
+    void allow_outside(bool allow) { allow_outside_ = allow; }
 
     const std::string& text() const { return text_; }
 
@@ -67,6 +70,7 @@ class TomlWriter {
 
     std::filesystem::path dir_;
     const ProjectComments* comments_;
+    bool allow_outside_ = false;
     std::map<std::string, std::size_t, std::less<>> tables_seen_;  // by name, for comments_
     std::string text_;
 };

@@ -1,6 +1,6 @@
 fovea_add_test(runtime_tests
   SOURCES engine_test.cpp engine_late_test.cpp ingest_queue_test.cpp project_groups_test.cpp
-    project_test.cpp
+    project_test.cpp project_paths_test.cpp
     project_writer_test.cpp project_edit_test.cpp project_views_test.cpp session_wait_test.cpp
   LIBS fovea::engine)
 target_compile_definitions(runtime_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -54,8 +54,8 @@ TEST_F(ProjectFile, SyntaxErrorNamesLineAndColumn) {
 
 TEST_F(ProjectFile, UnknownKeyIsAnErrorAtTheKey) {
     EXPECT_EQ(error_of("[project]\nname = \"x\"\n  colour = \"red\"\n"),
-              "3:3: unknown key 'colour' in [project] (known keys: backdrop, description, "
-              "editable, history, "
+              "3:3: unknown key 'colour' in [project] (known keys: allow_outside, backdrop, "
+              "description, editable, history, "
               "model, name, stale_factor)");
 }
 

@@ -44,6 +44,7 @@ history = "15min"
 stale_factor = 4.5
 model = "car.obj"
 editable = false
+allow_outside = true
 
 [[bus]]
 name = "sim"
@@ -373,9 +374,25 @@ TEST_F(ProjectWriter, EveryKeyAtAValueOtherThanItsDefaultComesBack) {
 
 TEST_F(ProjectWriter, PathsAreWrittenRelativeToTheFolderOfTheNewFile) {
     make_referenced_files(dir_ / "project");
-    const Project original = load(write(dir_ / "project/every.toml", kEveryKey));
+    Project original = load(write(dir_ / "project/every.toml", kEveryKey));
+    ASSERT_TRUE(original.allow_outside);
     const std::string text = write_project(original, dir_ / "elsewhere");
     EXPECT_NE(text.find("model = \"../project/car.obj\""), std::string::npos) << text;
+    const Project moved = load(write(dir_ / "elsewhere/moved.toml", text));
+    EXPECT_EQ(with_absolute_paths(moved), with_absolute_paths(original));
+}
+
+// Without allow_outside the loader refuses a relative path out of the file's folder
+// (docs/project-file.md "Paths"), so the writer writes such a path absolute.
+TEST_F(ProjectWriter, PathsOutOfTheNewFilesFolderAreWrittenAbsolute) {
+    make_referenced_files(dir_ / "project");
+    Project original = load(write(dir_ / "project/every.toml", kEveryKey));
+    original.allow_outside = false;
+    const std::string text = write_project(original, dir_ / "elsewhere");
+    EXPECT_NE(text.find("model = \"" + (dir_ / "project/car.obj").string() + "\""),
+              std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("../"), std::string::npos) << text;
     const Project moved = load(write(dir_ / "elsewhere/moved.toml", text));
     EXPECT_EQ(with_absolute_paths(moved), with_absolute_paths(original));
 }

@@ -6,6 +6,8 @@
 
 #include <zlib.h>
 
+#include "models/written_path.h"
+
 namespace fovea::models::volume::detail {
 
 bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out,
@@ -41,20 +43,15 @@ bool read_file(const std::filesystem::path& file, std::vector<std::uint8_t>& out
 
 bool read_detached(const std::filesystem::path& dir, const std::string& name,
                    std::filesystem::path& file, std::vector<std::uint8_t>& out, std::string& why) {
-    namespace fs = std::filesystem;
-    file = fs::path(name);
-    if (file.is_absolute()) {
+    const WrittenPath written = resolve_written_path(dir, name);
+    file = written.path;
+    if (written.absolute) {
         why = "an absolute path; a header names only files in its own folder";
         return false;
     }
-    file = dir / file;
-    std::error_code ec;
-    const fs::path base = fs::weakly_canonical(dir.empty() ? fs::path(".") : dir, ec);
-    const fs::path target = fs::weakly_canonical(file, ec);
-    const auto [end, ignored] =
-        std::mismatch(base.begin(), base.end(), target.begin(), target.end());
-    if (ec || end != base.end()) {
-        why = "outside the header's folder; a header names only files in its own folder";
+    if (written.escape != PathEscape::None) {
+        why = str("outside the header's folder (", escape_reason(written.escape),
+                  "); a header names only files in its own folder");
         return false;
     }
     return read_file(file, out, why);
