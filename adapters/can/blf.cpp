@@ -163,7 +163,20 @@ bool BlfReader::load_next_container() {
         const std::uint64_t left = size > at + sizeof base ? size - (at + sizeof base) : 0;
         compressed_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(stored, left)));
         const std::size_t read = bytes_->read_at(at + sizeof base, compressed_);
-        // Keep what is left of the previous container's objects in front.
+        // Keep what is left of the previous container's objects in front, unless its data
+        // broke off: then that stub is dropped and counted, not glued to this container's
+        // first object (soak part b found a damaged container costing the next one a frame).
+        if (cut_short_) {
+            const std::size_t stub = inner_.size() - inner_pos_;
+            if (std::any_of(inner_.begin() + static_cast<std::ptrdiff_t>(inner_pos_), inner_.end(),
+                            [](std::uint8_t b) { return b != 0; }))
+                problem(object_offset(inner_pos_),
+                        fmt::format("an object cut off where the container's data broke off "
+                                    "({} of its bytes are there); dropped",
+                                    stub));
+            inner_pos_ = inner_.size();
+            cut_short_ = false;
+        }
         inner_.erase(inner_.begin(), inner_.begin() + static_cast<std::ptrdiff_t>(inner_pos_));
         inner_pos_ = 0;
         tail_size_ = inner_.size();
@@ -180,6 +193,7 @@ bool BlfReader::load_next_container() {
             const auto result = detail::inflate_zlib(std::span(compressed_.data(), read),
                                                      std::span(inner_.data() + old, room));
             inner_.resize(old + result.bytes);
+            cut_short_ = result.error || (read == stored && result.bytes < uncompressed);
             if (result.error)
                 problem(at, fmt::format("the container's zlib data is corrupt ({}) after {} of "
                                         "{} bytes; the objects before are read",

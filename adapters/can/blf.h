@@ -60,6 +60,9 @@ class BlfReader final : public LogReader {
     std::size_t inner_pos_ = 0;
     std::size_t tail_size_ = 0;
     std::uint64_t container_at_ = 0, previous_container_at_ = 0;
+    // The current container's data broke off (corrupt or short zlib data): what is left
+    // of its objects at its end is cut where the damage began, and no container continues it.
+    bool cut_short_ = false;
     std::vector<std::uint8_t> compressed_;
     bool ended_ = false;
     bool warned_short_fd64_ = false;

@@ -14,6 +14,7 @@
 #include "adapters/can/detail/le_bytes.h"
 #include "adapters/can/log_format.h"
 #include "adapters/can/log_reader.h"
+#include "adapters/can/log_writer.h"
 #include "tests/can/test_util.h"
 #include "tests/support/files.h"
 
@@ -264,6 +265,62 @@ TEST(BinaryLogs, ACutBlfReadsUpToTheCutAndSaysWhere) {
     const std::string message = cut.reader->diagnostics().items().back().str();
     EXPECT_EQ(message.rfind("cut:144: error: ", 0), 0u) << message;
     EXPECT_NE(message.find("ends inside"), std::string::npos) << message;
+}
+
+// Found by soak part b (damaged BLF): a container whose zlib data broke off left the stub
+// of its last object, which the reader glued to the next container's first object, so a
+// whole container lost a frame (or could have given a wrong one). The stub is dropped and
+// counted now, and the next container reads whole.
+TEST(BinaryLogs, AContainerWhoseDataBreaksOffCostsTheNextOneNothing) {
+    const fovea::testing::TempDir dir("blf_broken_container");
+    {
+        auto writer = create_log_writer(dir / "two.blf", LogFormat::Blf, 0);
+        ASSERT_TRUE(writer.has_value());
+        for (std::uint32_t i = 0; i < 3000; ++i) {  // two containers: 2731 frames and 269
+            CanFrame f{};
+            f.t_ns = 1'000'000LL * (i + 1);
+            f.id = i % 0x800;
+            f.len = 8;
+            for (int b = 0; b < 8; ++b) f.data[b] = static_cast<std::uint8_t>(i * 31 + b);
+            ASSERT_TRUE((*writer)->write(f, "can0"));
+        }
+        ASSERT_TRUE((*writer)->finish());
+    }
+    const std::string whole = read_file(dir / "two.blf");
+    const Read clean = read_bytes(whole, LogFormat::Blf);
+    ASSERT_EQ(clean.frames.size(), 3000u);
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(whole.data());
+    const std::size_t first = detail::load_u32(bytes + 4);  // after the file header
+    const std::uint32_t first_size = detail::load_u32(bytes + first + 8);
+    const std::size_t second = first + first_size + first_size % 4;
+    ASSERT_EQ(whole.compare(second, 4, "LOBJ"), 0);
+    const auto in_second = static_cast<std::size_t>(
+        std::count(clean.positions.begin(), clean.positions.end(), std::uint64_t{second}));
+    ASSERT_GT(in_second, 0u);
+    // The first container keeps a third of its zlib data, its object shortened to match.
+    constexpr std::uint32_t kHeaders = 32;  // object header and container header
+    const std::uint32_t kept = kHeaders + (first_size - kHeaders) / 3;
+    std::string damaged = whole.substr(0, first + kept);
+    for (int b = 0; b < 4; ++b) damaged[first + 8 + b] = static_cast<char>(kept >> (8 * b));
+    damaged.append(kept % 4, '\0');
+    const std::size_t second_now = damaged.size();
+    damaged += whole.substr(second);
+
+    const Read r = read_bytes(damaged, LogFormat::Blf);
+    ASSERT_GE(r.frames.size(), in_second);
+    const std::size_t prefix = r.frames.size() - in_second;
+    EXPECT_LT(prefix, 3000u - in_second);
+    std::vector<CanFrame> expected(clean.frames.begin(),
+                                   clean.frames.begin() + static_cast<std::ptrdiff_t>(prefix));
+    expected.insert(expected.end(), clean.frames.end() - static_cast<std::ptrdiff_t>(in_second),
+                    clean.frames.end());
+    EXPECT_EQ(frames_csv(*r.reader, r.frames), frames_csv(*clean.reader, expected));
+    EXPECT_EQ(std::count(r.positions.begin(), r.positions.end(), std::uint64_t{second_now}),
+              static_cast<std::ptrdiff_t>(in_second));
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("cut:" + std::to_string(first) + ": error: an object cut off where"),
+              std::string::npos)
+        << said;
 }
 
 TEST(BinaryLogs, ACutMdf4ReadsUpToTheCutAndSaysWhere) {
