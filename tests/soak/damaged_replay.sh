@@ -3,7 +3,9 @@
 # them: bytes that are not hex where hex belongs, a cut in the middle of a frame, frame
 # lines shuffled). Every run must end without a crash (exit 0 or 1, no signal, no
 # sanitizer report) and count exactly the damage: the frames of the reference less the
-# damaged ones, and one malformed record per damaged one.
+# damaged ones, and one malformed record per damaged one. BLF (damage_blf.py, python-can
+# the second reader): a container's signature or zlib data damaged, the file cut inside
+# a container, containers shuffled; each damaged container reported at its byte offset.
 #   damaged_replay.sh FOVEA SOURCE_DIR WORK   (FOVEA_SOAK_SCALE, FOVEA_SOAK_RESULTS: soak_lib.sh)
 set -uo pipefail
 fovea=$1 source_dir=$2 work=$3
@@ -66,4 +68,64 @@ for entry in candump:canboat__candumpSample3.txt asc:pythoncan__logfile.asc \
         soak_judge_equal "replay_${format}_${mode}_damage_counted" "$counted" "$damaged" records
         soak_judge_equal "replay_${format}_${mode}_exact" "$exact" "$runs" runs
     done
+done
+
+# BLF: python-can writes the candump log above as a BLF file of 37 containers of 64 frames.
+blf_clean=$work/clean.blf
+/usr/bin/python3 "$source_dir/tests/soak/damage_blf.py" clean "$logs/canboat__candumpSample3.txt" \
+    "$blf_clean" || echo "soak: damage_blf.py clean failed" >&2
+read -r ref_frames ref_malformed _ <<< "$(counts "$blf_clean")"
+# field NAME TEXT: the number after NAME= in damage_blf.py's line.
+field() { sed "s/.*$1=\([-0-9]*\).*/\1/" <<< "$2"; }
+for mode in header zlib truncate shuffle; do
+    runs=0 met=0 crashes=0 damaged=0 counted=0 containers=0 reported=0
+    for ((seed = 1; seed <= seeds; seed++)); do
+        damaged_log=$work/blf.$mode.$seed.blf
+        expect=$(/usr/bin/python3 "$source_dir/tests/soak/damage_blf.py" "$mode" "$blf_clean" \
+            "$damaged_log" "$seed") || { echo "soak: damage_blf.py failed" >&2; continue; }
+        container=$(field container "$expect") lost_min=$(field lost_min "$expect")
+        lost_max=$(field lost_max "$expect") more=$(field malformed "$expect")
+        exact=$(field exact "$expect")
+        read -r frames malformed status <<< "$(counts "$damaged_log")"
+        runs=$((runs + 1))
+        if [ "$status" -gt 1 ]; then
+            crashes=$((crashes + 1))
+            echo "soak: $damaged_log: exit $status: $(tail -5 "$work/last.out")" >&2
+            continue
+        fi
+        if [ "$malformed" = - ] || [ "$ref_malformed" = - ]; then
+            echo "soak: $damaged_log: no replay summary: $(tail -3 "$work/last.out")" >&2
+            continue
+        fi
+        damaged=$((damaged + more))
+        counted=$((counted + malformed - ref_malformed))
+        if [ "$container" -ge 0 ]; then
+            containers=$((containers + 1))
+            grep -q -F "$damaged_log:$container: error:" "$work/last.out" &&
+                reported=$((reported + 1))
+        fi
+        frames_ok=no malformed_ok=no
+        [ "$frames" -ge $((ref_frames - lost_max)) ] && [ "$frames" -le $((ref_frames - lost_min)) ] &&
+            frames_ok=yes
+        if [ "$exact" = 1 ]; then
+            [ "$malformed" = "$((ref_malformed + more))" ] && malformed_ok=yes
+        else
+            [ "$malformed" -ge "$((ref_malformed + more))" ] && malformed_ok=yes
+        fi
+        if [ $frames_ok = yes ] && [ $malformed_ok = yes ]; then
+            met=$((met + 1))
+        else
+            echo "soak: $damaged_log: $frames frames, $malformed malformed; expected" \
+                 "$((ref_frames - lost_max))-$((ref_frames - lost_min)) and" \
+                 "$((ref_malformed + more))$([ "$exact" = 1 ] || echo ' or more')" >&2
+        fi
+    done
+    soak_judge_equal "replay_blf_${mode}_crashes" "$crashes" 0 runs
+    # Every damaged container is a malformed record at least (exactly, for header).
+    pass=no
+    [ "$counted" -ge "$damaged" ] && pass=yes
+    soak_row "replay_blf_${mode}_damage_counted" "$counted" ">=$damaged" records $pass
+    [ "$mode" = shuffle ] ||
+        soak_judge_equal "replay_blf_${mode}_reported_at_offset" "$reported" "$containers" containers
+    soak_judge_equal "replay_blf_${mode}_as_expected" "$met" "$runs" runs
 done
