@@ -37,7 +37,8 @@ target_link_libraries(fuzz_can PUBLIC ZLIB::ZLIB)
 fuzz_library(fuzz_models
   models/scene/mesh.cpp models/scene/obj_loader.cpp models/volume/volume.cpp
   models/volume/detail/raw_io.cpp models/volume/label_table.cpp models/volume/metaimage.cpp
-  models/volume/nifti.cpp models/volume/nrrd.cpp models/volume/vtk_legacy.cpp)
+  models/volume/nifti.cpp models/volume/nrrd.cpp models/volume/vtk_legacy.cpp
+  models/written_path.cpp)
 target_link_libraries(fuzz_models PUBLIC ZLIB::ZLIB glm::glm)
 
 fuzz_library(fuzz_modbus adapters/modbus/config.cpp adapters/modbus/decode.cpp
