@@ -9,6 +9,7 @@ add_library(fovea_models STATIC
   scene/camera.cpp
   scene/mesh.cpp
   scene/obj_loader.cpp
+  scene/triangle_bvh.cpp
   volume/volume.cpp
   volume/detail/raw_io.cpp
   volume/label_table.cpp

@@ -176,7 +176,11 @@ class ObjParser {
             refs_.push_back(v);
         }
         for (std::size_t i = 0; i + 1 < refs_.size(); ++i) edges_.add(refs_[i], refs_[i + 1]);
-        if (closed) edges_.add(refs_.back(), refs_.front());
+        if (closed) {
+            edges_.add(refs_.back(), refs_.front());
+            for (std::size_t i = 1; i + 1 < refs_.size(); ++i)
+                model_.triangles.push_back({refs_[0], refs_[i], refs_[i + 1]});
+        }
         ++(closed ? model_.stats.faces : model_.stats.polylines);
     }
 

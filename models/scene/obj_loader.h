@@ -1,18 +1,23 @@
 #pragma once
 // Wavefront OBJ as a wireframe: geometric vertices (`v`), polylines (`l`) and polygon
-// faces (`f`) become edges, each undirected edge kept once. Everything an OBJ can say
-// that a wireframe does not use (texture and normal vertices, groups, materials,
-// smoothing, free-form geometry) is counted, never silently dropped; anything
-// malformed or unknown is an error with its line and column.
+// faces (`f`) become edges, each undirected edge kept once. The faces are also kept as
+// triangles for the occlusion of anchors (models/scene/triangle_bvh.h): the wireframe
+// draws edges, but only faces hide. Everything an OBJ can say that a wireframe does not
+// use (texture and normal vertices, groups, materials, smoothing, free-form geometry)
+// is counted, never silently dropped; anything malformed or unknown is an error with
+// its line and column.
 // Reference: the Wavefront "Object Files (.obj)" appendix, sections "Vertex data",
 // "Elements" (polygonal geometry) and "General statement" (`\` continues a line;
 // negative indices count back from the latest vertex).
 // Thread contract: pure functions, any thread.
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "models/diagnostic.h"
 #include "models/expected.h"
@@ -31,6 +36,9 @@ struct ObjStats {
 
 struct ObjModel {
     Mesh mesh;
+    // Indices into mesh.vertices; a polygon of n vertices gives n - 2 triangles (fanned
+    // from its first vertex: exact for convex polygons, a concave one is approximated).
+    std::vector<std::array<std::uint32_t, 3>> triangles;
     ObjStats stats;
 };
 

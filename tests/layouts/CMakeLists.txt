@@ -8,6 +8,7 @@ fovea_add_test(layouts_tests
     lod_budget_test.cpp
     obj_loader_test.cpp
     spring_solver_test.cpp
+    triangle_bvh_test.cpp
   LIBS fovea::layouts)
 target_compile_definitions(layouts_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
