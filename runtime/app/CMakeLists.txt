@@ -26,6 +26,7 @@ fovea_target_defaults(fovea_alarm_ui)
 # fovea_alarm_ui does. Not among them: the places that own sessions (gui/window_app.cpp's
 # open_window(), gui/replay_window.cpp's controller, the commands).
 set(fovea_widget_sources
+  board/anchor_occlusion.cpp
   board/backdrop.cpp
   board/anchor_handles.cpp
   board/blur_worker.cpp

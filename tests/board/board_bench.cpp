@@ -5,7 +5,8 @@
 // mode (a handle at each of its 500 anchors) against the same board outside it, for the
 // 8 ms target of issue #20 item 10; and the first frame after switching views (the same
 // 500 groups spread over 5 [[view]] tabs) against that single-view board, for the 16 ms
-// target of issue #20 item 4.
+// target of issue #20 item 4. And the 500 groups while the camera turns, with the anchors
+// hidden by the model tested every frame, against the same without occlusion (item 7).
 
 #include <benchmark/benchmark.h>
 
@@ -90,7 +91,13 @@ runtime::Project many_groups(const runtime::Project& demo) {
     return p;
 }
 
-void run_edit_frames(benchmark::State& state, bool edit_mode) {
+struct Frames500 {
+    bool edit_mode = false;
+    bool orbiting = false;  // the camera turns by half a degree each frame
+    bool occlusion = true;  // false: the model hides no anchor (the cost without occlusion)
+};
+
+void run_500_frames(benchmark::State& state, Frames500 how) {
     application();
     static const auto project = many_groups(
         runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml").value());
@@ -99,18 +106,23 @@ void run_edit_frames(benchmark::State& state, bool edit_mode) {
     auto session = runtime::Session::create(project, options).value();
     auto content =
         runtime::app::board::build_board_content(session->project(), session->registry()).value();
+    if (!how.occlusion) content.occlusion = runtime::app::board::AnchorOcclusion();
     runtime::app::board::BoardView view(*session, std::move(content));
     view.resize(kSize);
-    view.set_edit_mode(edit_mode);
+    view.set_edit_mode(how.edit_mode);
     session->start();
     QImage image(kSize, QImage::Format_ARGB32_Premultiplied);
     for (int i = 0; i < 30; ++i) view.tick(session->engine().stats().data_time_ns);  // settle
     for (auto _ : state) {
+        if (how.orbiting) view.camera().orbit(0.5f, 0.0f);
         view.tick(session->engine().stats().data_time_ns);
         view.render(&image);
         benchmark::DoNotOptimize(image.constBits());
     }
     session->stop();
+}
+void run_edit_frames(benchmark::State& state, bool edit_mode) {
+    run_500_frames(state, {.edit_mode = edit_mode});
 }
 void BM_BoardFrame500EditMode(benchmark::State& state) {
     run_edit_frames(state, true);
@@ -120,6 +132,21 @@ void BM_BoardFrame500(benchmark::State& state) {
 }
 BENCHMARK(BM_BoardFrame500EditMode)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_BoardFrame500)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// The 500 groups while the operator turns the model: every frame the camera moved, so
+// every anchor is tested against the model's faces again (the cache cannot help), and
+// hidden ones are drawn dashed; against the same frames with no anchor hidden.
+void BM_BoardFrame500Orbiting(benchmark::State& state) {
+    run_500_frames(state, {.orbiting = true});
+}
+void BM_BoardFrame500OrbitingNoOcclusion(benchmark::State& state) {
+    run_500_frames(state, {.orbiting = true, .occlusion = false});
+}
+BENCHMARK(BM_BoardFrame500Orbiting)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_BoardFrame500OrbitingNoOcclusion)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // The 500 groups over 5 views of 100 each (the [project] model in every view); each
 // iteration switches to the next tab and draws its board's first frame (tick + paint).
@@ -233,6 +260,10 @@ FOVEA_BENCH_TIME("board frame of 500 groups in edit mode at 1920x1080 (tick + pa
                  "BM_BoardFrame500EditMode/min_time:2.000/real_time",
                  "the same board outside edit mode", "BM_BoardFrame500/min_time:2.000/real_time",
                  "ms", 1e-6);
+FOVEA_BENCH_TIME("board frame of 500 groups, camera turning (occlusion tested every frame)",
+                 "BM_BoardFrame500Orbiting/min_time:2.000/real_time",
+                 "the same frames without occlusion",
+                 "BM_BoardFrame500OrbitingNoOcclusion/min_time:2.000/real_time", "ms", 1e-6);
 FOVEA_BENCH_TIME("first frame after switching views, 500 groups over 5 views (tick + paint)",
                  "BM_ViewSwitch500/min_time:2.000/real_time", "one view of the 500 groups",
                  "BM_BoardFrame500/min_time:2.000/real_time", "ms", 1e-6);

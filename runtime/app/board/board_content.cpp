@@ -81,9 +81,11 @@ models::Expected<BoardContent, models::Diagnostics> build_board_content(
     content.project_groups = project.groups.size();
     if (view.model) {
         auto obj = models::scene::load_obj(*view.model);
-        if (obj)
+        if (obj) {
+            content.occlusion =
+                AnchorOcclusion(models::scene::TriangleBvh(obj->mesh.vertices, obj->triangles));
             content.mesh = std::move(obj->mesh);
-        else
+        } else
             diagnostics.append(obj.error());
     }
     if (view.backdrop) {

@@ -19,6 +19,7 @@
 #include "models/expected.h"
 #include "models/scene/mesh.h"
 #include "models/signal_registry.h"
+#include "runtime/app/board/anchor_occlusion.h"
 #include "runtime/app/board/backdrop.h"
 #include "runtime/project.h"
 #include "runtime/view_boards.h"
@@ -40,6 +41,7 @@ struct BoardContent {
     std::string view;  // the [[view]]'s name; empty for a project without views
     std::vector<GroupContent> groups;
     models::scene::Mesh mesh;              // empty without a model
+    AnchorOcclusion occlusion;             // the model's faces, which hide anchors behind them
     std::optional<Backdrop> backdrop;      // the view's or [project] backdrop
     models::scene::CameraSettings camera;  // the opening camera of a 3D board
     bool planar = false;                   // a 2D board: pan and zoom (runtime::ViewBoard)

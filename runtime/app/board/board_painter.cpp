@@ -63,23 +63,34 @@ void paint_backdrop(QPainter& p, QSizeF size, const Backdrop& backdrop,
 }
 
 // The anchor dot: a circle, or a diamond when the group is in alarm (shape twin of
-// the colour), and the leader line to the instrument.
-void paint_anchor(QPainter& p, const layouts::PlacedInstrument& placed,
-                  models::AlarmPriority alarm) {
+// the colour), and the leader line to the instrument. An anchor the model hides from the
+// camera keeps its colour and shape but is drawn hollow with a dashed leader: hidden is
+// said by form, not by a muted colour, since ISA-101 keeps colour for state and an
+// alarm behind the model must stay as salient as one in front of it.
+void paint_anchor(QPainter& p, const layouts::PlacedInstrument& placed, models::AlarmPriority alarm,
+                  bool hidden) {
     if (!placed.anchored || !placed.anchor.on_screen) return;
     const QColor colour = alarm == models::AlarmPriority::None
                               ? Colours::context()
                               : instruments::style::alarm_color(alarm);
     if (placed.leader.drawn) {
-        QPen pen(colour, alarm == models::AlarmPriority::None ? 1.0 : 1.6);
+        QPen pen(colour, alarm == models::AlarmPriority::None ? 1.0 : 1.6,
+                 hidden ? Qt::DashLine : Qt::SolidLine);
         pen.setCosmetic(true);
         p.setPen(pen);
         p.drawLine(QPointF(placed.leader.from.x, placed.leader.from.y),
                    QPointF(placed.leader.to.x, placed.leader.to.y));
     }
     const QPointF c(placed.anchor.pixel.x, placed.anchor.pixel.y);
-    p.setPen(Qt::NoPen);
-    p.setBrush(colour);
+    if (hidden) {
+        QPen outline(colour, 1.2);
+        outline.setCosmetic(true);
+        p.setPen(outline);
+        p.setBrush(Qt::NoBrush);
+    } else {
+        p.setPen(Qt::NoPen);
+        p.setBrush(colour);
+    }
     if (alarm == models::AlarmPriority::None) {
         p.drawEllipse(c, 3.0, 3.0);
     } else {
@@ -125,8 +136,11 @@ void paint_scene(QPainter& p, QSizeF size, const BoardPaintInput& in) {
     if (in.content.backdrop) paint_backdrop(p, size, *in.content.backdrop, in.camera);
     paint_wireframe(p, size, in.content.mesh, in.camera);
     const std::size_t n = std::min(in.content.groups.size(), in.frame.instruments.size());
+    std::vector<std::optional<glm::vec3>> anchors(n);
+    for (std::size_t g = 0; g < n; ++g) anchors[g] = in.content.groups[g].anchor;
+    const std::vector<char>& hidden = in.content.occlusion.hidden(in.camera, anchors);
     for (std::size_t g = 0; g < n; ++g)
-        paint_anchor(p, in.frame.instruments[g], in.inputs.group_alarm(g));
+        paint_anchor(p, in.frame.instruments[g], in.inputs.group_alarm(g), hidden[g] != 0);
 }
 
 // Low interest first, so the focus is drawn on top wherever two still touch.
