@@ -9,6 +9,7 @@
 //   FOVEA_BENCH_RATE("ring append", "BM_RingPush", "locked circular_buffer",
 //                    "BM_LockedPush", "Msamples/s", 1e-6);
 // Rates come from the benchmarks' items_per_second, times from real time per iteration.
+// FOVEA_BENCH_TIME_TARGET puts a fixed target in the peer's place.
 
 #include <string>
 #include <string_view>
@@ -24,7 +25,8 @@ void report(std::string_view metric, double ours, std::string_view peer, double 
 struct Comparison {
     std::string metric, ours_benchmark, peer, peer_benchmark, unit;
     enum class Kind { Rate, Time } kind;
-    double scale;  // Rate: multiplies items/s; Time: multiplies ns per iteration
+    double scale;       // Rate: multiplies items/s; Time: multiplies ns per iteration
+    double target = 0;  // peer_benchmark empty: the peer is this fixed target (in `unit`)
 };
 bool register_comparison(Comparison c);
 
@@ -36,6 +38,13 @@ bool register_comparison(Comparison c);
     static const bool FOVEA_BENCH_CONCAT(fovea_bench_cmp_, __LINE__) = \
         ::fovea::bench::register_comparison(                           \
             {metric, ours, peer, peer_bm, unit, ::fovea::bench::Comparison::Kind::Rate, scale})
+// A time against a fixed target rather than a peer benchmark (an issue's budget):
+//   FOVEA_BENCH_TIME_TARGET("edit-mode frame", "BM_Frame", "target of #20", 8.0, "ms", 1e-6);
+#define FOVEA_BENCH_TIME_TARGET(metric, ours, target_label, target_value, unit, scale)      \
+    static const bool FOVEA_BENCH_CONCAT(fovea_bench_cmp_, __LINE__) =                      \
+        ::fovea::bench::register_comparison({metric, ours, target_label, "", unit,          \
+                                             ::fovea::bench::Comparison::Kind::Time, scale, \
+                                             target_value})
 #define FOVEA_BENCH_TIME(metric, ours, peer, peer_bm, unit, scale)     \
     static const bool FOVEA_BENCH_CONCAT(fovea_bench_cmp_, __LINE__) = \
         ::fovea::bench::register_comparison(                           \

@@ -96,6 +96,11 @@ int main(int argc, char** argv) {
     int missing = 0;
     for (const auto& c : comparisons()) {
         const auto ours = reporter.runs.find(c.ours_benchmark);
+        if (c.peer_benchmark.empty() && ours != reporter.runs.end()) {  // against a target
+            report(c.metric, ours->second.ns_per_iteration * c.scale, c.peer, c.target, c.unit,
+                   Better::Lower);
+            continue;
+        }
         const auto peer = reporter.runs.find(c.peer_benchmark);
         if (ours == reporter.runs.end() || peer == reporter.runs.end()) {
             fmt::print(stderr, "bench: no result for '{}' or '{}'\n", c.ours_benchmark,

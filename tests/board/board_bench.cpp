@@ -260,6 +260,9 @@ FOVEA_BENCH_TIME("board frame of 500 groups in edit mode at 1920x1080 (tick + pa
                  "BM_BoardFrame500EditMode/min_time:2.000/real_time",
                  "the same board outside edit mode", "BM_BoardFrame500/min_time:2.000/real_time",
                  "ms", 1e-6);
+FOVEA_BENCH_TIME_TARGET("board frame of 500 groups in edit mode at 1920x1080, against its target",
+                        "BM_BoardFrame500EditMode/min_time:2.000/real_time",
+                        "target of issue #20 item 10", 8.0, "ms", 1e-6);
 FOVEA_BENCH_TIME("board frame of 500 groups, camera turning (occlusion tested every frame)",
                  "BM_BoardFrame500Orbiting/min_time:2.000/real_time",
                  "the same frames without occlusion",
