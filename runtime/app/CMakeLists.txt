@@ -36,6 +36,7 @@ set(fovea_widget_sources
   gui/alarm_dialog.cpp
   gui/explore_dock.cpp
   gui/explore_window.cpp
+  gui/form_fields.cpp
   gui/group_inspector.cpp
   gui/main_window.cpp
   gui/project_editor.cpp

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <tuple>
 
+#include "runtime/app/gui/form_fields.h"
 #include "runtime/duration.h"
 
 namespace fovea::runtime::app::gui {
@@ -25,13 +26,6 @@ QString word(std::string_view s) {
     return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
 }
 
-QLineEdit* line(QWidget* parent, const char* name, const QString& placeholder = {}) {
-    auto* field = new QLineEdit(parent);
-    field->setObjectName(name);
-    field->setPlaceholderText(placeholder);
-    return field;
-}
-
 }  // namespace
 
 AlarmDialog::AlarmDialog(const QString& signal, Add add, QWidget* parent)
@@ -39,20 +33,16 @@ AlarmDialog::AlarmDialog(const QString& signal, Add add, QWidget* parent)
     setWindowTitle(tr("Add alarm on %1").arg(signal));
     auto* column = new QVBoxLayout(this);
     auto* form = new QFormLayout;
-    name_ = line(this, "name");
-    form->addRow(tr("Name"), name_);
+    column->addLayout(form);  // first, so the rows' fields are the dialog's
+    name_ = add_line_row(*form, tr("Name"), "name");
     kind_ = new QComboBox(this);
     kind_->setObjectName("kind");
     for (AlarmKind k : kKinds) kind_->addItem(word(alarms::to_string(k)));
     form->addRow(tr("Kind"), kind_);
-    limit_ = line(this, "limit", tr("per second for a rate alarm"));
-    form->addRow(tr("Limit"), limit_);
-    deadband_ = line(this, "deadband", QStringLiteral("0"));
-    form->addRow(tr("Deadband"), deadband_);
-    on_delay_ = line(this, "on_delay", QStringLiteral("0s"));
-    form->addRow(tr("On delay"), on_delay_);
-    off_delay_ = line(this, "off_delay", QStringLiteral("0s"));
-    form->addRow(tr("Off delay"), off_delay_);
+    limit_ = add_line_row(*form, tr("Limit"), "limit", tr("per second for a rate alarm"));
+    deadband_ = add_line_row(*form, tr("Deadband"), "deadband", QStringLiteral("0"));
+    on_delay_ = add_line_row(*form, tr("On delay"), "on_delay", QStringLiteral("0s"));
+    off_delay_ = add_line_row(*form, tr("Off delay"), "off_delay", QStringLiteral("0s"));
     priority_ = new QComboBox(this);
     priority_->setObjectName("priority");
     for (auto p : {models::AlarmPriority::Critical, models::AlarmPriority::High,
@@ -60,19 +50,14 @@ AlarmDialog::AlarmDialog(const QString& signal, Add add, QWidget* parent)
         priority_->addItem(word(models::to_string(p)));
     priority_->setCurrentText(QStringLiteral("medium"));
     form->addRow(tr("Priority"), priority_);
-    text_ = line(this, "message", tr("what the operator reads"));
-    form->addRow(tr("Message"), text_);
-    column->addLayout(form);
+    text_ = add_line_row(*form, tr("Message"), "message", tr("what the operator reads"));
     auto* note = new QLabel(
         tr("Saved with the project (Ctrl+S); evaluated from the next time the project is "
            "opened - the running session keeps the alarms it started with."),
         this);
     note->setWordWrap(true);
     column->addWidget(note);
-    message_ = new QLabel(this);
-    message_->setObjectName("message_label");
-    message_->setWordWrap(true);
-    message_->setStyleSheet(QStringLiteral("color: #b3261e"));
+    message_ = message_label(this, "message_label");
     column->addWidget(message_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &AlarmDialog::accept);

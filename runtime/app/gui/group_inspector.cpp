@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "runtime/app/gui/form_fields.h"
 #include "runtime/app/gui/project_editor.h"
 #include "runtime/duration.h"
 
@@ -48,13 +49,6 @@ QString level_text(const display::Level& level, const display::Options& group) {
     return level.options == group ? text : text + QStringLiteral("  (own options)");
 }
 
-QLineEdit* line(QWidget* parent, const char* name, const QString& placeholder = {}) {
-    auto* field = new QLineEdit(parent);
-    field->setObjectName(name);
-    field->setPlaceholderText(placeholder);
-    return field;
-}
-
 }  // namespace
 
 GroupInspector::GroupInspector(ProjectEditor& editor, QWidget* parent)
@@ -66,10 +60,7 @@ GroupInspector::GroupInspector(ProjectEditor& editor, QWidget* parent)
     column->addWidget(title_);
     form_ = new QWidget(this);
     column->addWidget(form_, 1);
-    message_ = new QLabel(this);
-    message_->setObjectName("message");
-    message_->setWordWrap(true);
-    message_->setStyleSheet(QStringLiteral("color: #b3261e"));
+    message_ = message_label(this, "message");
     column->addWidget(message_);
     build_form();
     // Undo and redo change the group behind the fields.
@@ -80,8 +71,7 @@ GroupInspector::GroupInspector(ProjectEditor& editor, QWidget* parent)
 void GroupInspector::build_form() {
     auto* form = new QFormLayout(form_);
     form->setContentsMargins(0, 0, 0, 0);
-    caption_ = line(form_, "caption");
-    form->addRow(tr("Caption"), caption_);
+    caption_ = add_line_row(*form, tr("Caption"), "caption");
     connect(caption_, &QLineEdit::editingFinished, this,
             [this] { edit_text_key(caption_, tr("Caption")); });
     labels_ = new QTableWidget(0, 2, form_);
@@ -92,8 +82,7 @@ void GroupInspector::build_form() {
     labels_->setMaximumHeight(130);
     form->addRow(tr("Labels"), labels_);
     connect(labels_, &QTableWidget::itemChanged, this, [this] { edit_labels(); });
-    unit_ = line(form_, "unit", tr("the signals' unit"));
-    form->addRow(tr("Unit"), unit_);
+    unit_ = add_line_row(*form, tr("Unit"), "unit", tr("the signals' unit"));
     connect(unit_, &QLineEdit::editingFinished, this, [this] { edit_text_key(unit_, tr("Unit")); });
 
     auto pair = [&](QLineEdit*& low, const char* low_name, QLineEdit*& high, const char* high_name,
@@ -101,8 +90,8 @@ void GroupInspector::build_form() {
         auto* row = new QWidget(form_);
         auto* h = new QHBoxLayout(row);
         h->setContentsMargins(0, 0, 0, 0);
-        low = line(row, low_name, placeholder);
-        high = line(row, high_name, placeholder);
+        low = line_field(row, low_name, placeholder);
+        high = line_field(row, high_name, placeholder);
         h->addWidget(low);
         h->addWidget(new QLabel(QStringLiteral("to"), row));
         h->addWidget(high);
@@ -113,15 +102,15 @@ void GroupInspector::build_form() {
     };
     pair(min_, "min", max_, "max", tr("Scale range"), tr("the signals'"));
     pair(valid_min_, "valid_min", valid_max_, "valid_max", tr("Valid range"), tr("unbounded"));
-    valid_message_ = line(form_, "valid_message", tr("shown when a value leaves it"));
-    form->addRow(tr("Valid message"), valid_message_);
+    valid_message_ = add_line_row(*form, tr("Valid message"), "valid_message",
+                                  tr("shown when a value leaves it"));
     connect(valid_message_, &QLineEdit::editingFinished, this,
             [this] { edit_text_key(valid_message_, tr("Valid message")); });
 
     auto* picture = new QWidget(form_);
     auto* h = new QHBoxLayout(picture);
     h->setContentsMargins(0, 0, 0, 0);
-    background_ = line(picture, "background", tr("none"));
+    background_ = line_field(picture, "background", tr("none"));
     auto* choose = new QPushButton(tr("Choose..."), picture);
     h->addWidget(background_, 1);
     h->addWidget(choose);
@@ -173,7 +162,7 @@ void GroupInspector::build_levels(QWidget* box) {
     base_->setObjectName("level_base");
     base_->addItems({QStringLiteral("dec"), QStringLiteral("hex"), QStringLiteral("bin")});
     options->addRow(tr("Number base"), base_);
-    history_ = line(box, "level_history", tr("e.g. 10s, 0 for none"));
+    history_ = line_field(box, "level_history", tr("e.g. 10s, 0 for none"));
     options->addRow(tr("History"), history_);
     column->addLayout(options);
     connect(decimals_, &QSpinBox::valueChanged, this, [this] { edit_level_options(); });
