@@ -33,6 +33,7 @@ set(fovea_widget_sources
   board/board_inputs.cpp
   board/board_painter.cpp
   board/board_view.cpp
+  board/follow_groups.cpp
   gui/alarm_dialog.cpp
   gui/explore_dock.cpp
   gui/explore_window.cpp

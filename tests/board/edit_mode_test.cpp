@@ -225,13 +225,13 @@ TEST_F(EditMode, InspectorEditsTheClickedGroupAsTheLoaderChecksThemUndoRedoAndSa
     board_->tick(session_->engine().data_time());
     const std::size_t tyres = board_group("tyres");
     ASSERT_LT(tyres, board_->content().groups.size());
-    const std::size_t index = board_->content().groups[tyres].project_group;
+    const std::size_t index = *window_->editor().group_index("tyres");
     // The instrument's centre, over its own anchor's ring: a click there is no drag.
     const auto& r = board_->frame().instruments[tyres].rect;
     click(QPointF(r.x + r.w / 2, r.y + r.h / 2));
     EXPECT_EQ(window_->editor().undo_stack().count(), 0);
     gui::GroupInspector& inspector = window_->inspector();
-    ASSERT_EQ(inspector.group(), index) << "a click in edit mode selects the group";
+    ASSERT_EQ(inspector.group(), "tyres") << "a click in edit mode selects the group";
     EXPECT_EQ(board_->selected_group(), tyres);
     EXPECT_TRUE(window_->findChild<QDockWidget*>("Inspector")->isVisible());
     EXPECT_EQ(field<QLineEdit>(inspector, "caption")->text(), "Tyre pressures");

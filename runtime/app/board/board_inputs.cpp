@@ -6,17 +6,22 @@
 namespace fovea::runtime::app::board {
 
 BoardInputs::BoardInputs(const BoardContent& content) : content_(content) {
-    sources_.resize(content.groups.size());
-    histories_.resize(content.groups.size());
-    for (std::size_t g = 0; g < content.groups.size(); ++g) {
-        sources_[g].resize(content.groups[g].signals.size());
-        histories_[g].resize(content.groups[g].signals.size());
+    fit();
+}
+
+void BoardInputs::fit() {
+    sources_.resize(content_.groups.size());
+    histories_.resize(content_.groups.size());
+    for (std::size_t g = 0; g < content_.groups.size(); ++g) {
+        sources_[g].resize(content_.groups[g].signals.size());
+        histories_[g].resize(content_.groups[g].signals.size());
     }
 }
 
 void BoardInputs::gather(const models::ProcessModel& model, const alarms::AlarmSnapshot* alarms,
                          std::span<const alarms::Rule> rules, std::int64_t now_ns) {
     now_ns_ = now_ns;
+    fit();  // groups may have been added, removed or given other signals since
     alarm_by_signal_.assign(model.size(), models::AlarmPriority::None);
     unacknowledged_by_signal_.assign(model.size(), 0);
     if (alarms) {

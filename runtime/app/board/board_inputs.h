@@ -1,6 +1,8 @@
 #pragma once
 // The board's per-frame input: what each instrument group draws at one data time,
 // copied out of the process model (lock-free ring reads) and the alarm snapshot.
+// The groups are read from the content at each gather(), so the board may add and remove
+// groups between frames (edit mode).
 // Thread contract: GUI thread; buffers are reused from frame to frame.
 
 #include <cstdint>
@@ -31,6 +33,7 @@ class BoardInputs {
     models::AlarmPriority group_alarm(std::size_t group) const;
 
   private:
+    void fit();  // one buffer per group and source of content_ as it is now
     const BoardContent& content_;
     std::int64_t now_ns_ = 0;
     std::vector<std::vector<instruments::SourceInput>> sources_;       // per group, per source

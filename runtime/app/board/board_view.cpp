@@ -126,7 +126,9 @@ runtime::doi::FocusInput BoardView::focus_input(glm::vec2 screen) const {
     }
     // By the stage's group index: a view shows some of the project's groups, the others
     // are on no screen.
-    focus.groups.resize(std::max(content_.project_groups, content_.groups.size()));
+    std::size_t stage_count = std::max(content_.project_groups, content_.groups.size());
+    for (const auto& g : content_.groups) stage_count = std::max(stage_count, g.project_group + 1);
+    focus.groups.resize(stage_count);
     const auto& placed = layout_.frame().instruments;
     for (std::size_t g = 0; g < placed.size() && g < content_.groups.size(); ++g) {
         const auto& r = placed[g].rect;
@@ -342,7 +344,8 @@ void BoardView::set_edit_mode(bool on) {
 
 void BoardView::replace_group(GroupContent group) {
     for (std::size_t g = 0; g < content_.groups.size(); ++g) {
-        if (content_.groups[g].project_group != group.project_group) continue;
+        if (content_.groups[g].name != group.name) continue;
+        group.project_group = content_.groups[g].project_group;
         content_.groups[g] = std::move(group);
         const GroupContent& shown = content_.groups[g];
         groups_[g].name = shown.name;
@@ -355,6 +358,58 @@ void BoardView::replace_group(GroupContent group) {
         update();
         return;
     }
+}
+
+std::size_t BoardView::stage_index(const std::string& name) const {
+    const auto& session_groups = session_->project().groups;
+    for (std::size_t i = 0; i < session_groups.size(); ++i)
+        if (session_groups[i].name == name) return i;
+    // Past every index the stage has and the board uses: the stage ignores its rectangle.
+    std::size_t free = std::max(content_.project_groups, session_groups.size());
+    for (const auto& g : content_.groups) free = std::max(free, g.project_group + 1);
+    return free;
+}
+
+void BoardView::add_group(GroupContent group, std::size_t at) {
+    for (const auto& g : content_.groups)
+        if (g.name == group.name) return;
+    at = std::min(at, content_.groups.size());
+    group.project_group = stage_index(group.name);
+    const auto offset = static_cast<std::ptrdiff_t>(at);
+    content_.groups.insert(content_.groups.begin() + offset, std::move(group));
+    shown_level_.insert(shown_level_.begin() + offset, -1);
+    transitions_.insert(transitions_.begin() + offset, LevelTransition{});
+    transition_start_ms_.insert(transition_start_ms_.begin() + offset, 0);
+    if (selected_ && *selected_ >= at) ++*selected_;
+    groups_changed();
+}
+
+void BoardView::remove_group(const std::string& name) {
+    for (std::size_t g = 0; g < content_.groups.size(); ++g) {
+        if (content_.groups[g].name != name) continue;
+        const auto offset = static_cast<std::ptrdiff_t>(g);
+        content_.groups.erase(content_.groups.begin() + offset);
+        shown_level_.erase(shown_level_.begin() + offset);
+        transitions_.erase(transitions_.begin() + offset);
+        transition_start_ms_.erase(transition_start_ms_.begin() + offset);
+        if (selected_ && *selected_ == g) selected_.reset();
+        if (selected_ && *selected_ > g) --*selected_;
+        groups_changed();
+        return;
+    }
+}
+
+void BoardView::groups_changed() {
+    // The layout's groups view names and sizes inside content_.groups, which moved.
+    groups_.clear();
+    for (const auto& g : content_.groups)
+        groups_.push_back({g.name, 0.0f, g.level_sizes, g.anchor});
+    screen_doi_ =
+        doi::ScreenDoi(session_->project().doi, doi_groups(content_), stage_groups(content_));
+    pinned_groups_.assign(content_.groups.size(), 0);
+    set_pinned_signals(std::set<models::SignalId>(pinned_signals_.begin(), pinned_signals_.end()));
+    advance(inputs_.now_ns());
+    update();
 }
 
 void BoardView::move_anchor(const std::string& name, glm::vec3 position) {
@@ -429,7 +484,7 @@ void BoardView::mouseReleaseEvent(QMouseEvent* event) {
             if (edit_mode_) {
                 selected_ = *g;
                 update();
-                Q_EMIT group_selected(content_.groups[*g].project_group);
+                Q_EMIT group_selected(QString::fromStdString(content_.groups[*g].name));
             } else {
                 Q_EMIT pin_requested(*g, !pinned_groups_[*g]);
             }
@@ -442,7 +497,8 @@ void BoardView::mouseReleaseEvent(QMouseEvent* event) {
 void BoardView::contextMenuEvent(QContextMenuEvent* event) {
     if (!edit_mode_) return;
     if (auto g = group_at(event->pos()))
-        Q_EMIT group_menu_requested(content_.groups[*g].project_group, event->globalPos());
+        Q_EMIT group_menu_requested(QString::fromStdString(content_.groups[*g].name),
+                                    event->globalPos());
 }
 
 bool BoardView::pan_key(int key) {
@@ -465,6 +521,10 @@ void BoardView::wheelEvent(QWheelEvent* event) {
 void BoardView::keyPressEvent(QKeyEvent* event) {
     note_activity();
     if (planar_ && pan_key(event->key())) return;
+    if (edit_mode_ && selected_ && event->key() == Qt::Key_Delete) {
+        Q_EMIT delete_requested(QString::fromStdString(content_.groups[*selected_].name));
+        return;
+    }
     switch (event->key()) {
         case Qt::Key_Left:
             camera_.orbit(kOrbitStepDeg, 0);

@@ -16,7 +16,8 @@
 // (set_edit_mode) every anchor in use shows a handle; dragging one moves the anchor in
 // the plane through it facing the camera (on a 2D board: in the board's plane) and
 // reports the move as anchor_dragged() for the window's undo stack; clicking an
-// instrument selects its group (outlined) for the inspector instead of pinning it.
+// instrument selects its group (outlined) for the inspector instead of pinning it, and
+// Delete asks to delete the selected group (delete_requested()).
 // Thread contract: GUI thread only.
 
 #include <QElapsedTimer>
@@ -119,9 +120,19 @@ class BoardView final : public QWidget {
     // Places every group at anchor `name` at `position` (model coordinates; an edit or
     // its undo).
     void move_anchor(const std::string& name, glm::vec3 position);
-    // The group of project group `group.project_group` replaced (an edit of its keys, its
-    // undo or redo) and laid out again at once; a group this board does not show: nothing.
+    // The board's group named `group.name` replaced (an edit of its keys, its undo or
+    // redo) and laid out again at once; a group this board does not show: nothing. It
+    // keeps its DOI stage index.
     void replace_group(GroupContent group);
+    // Groups added and removed while the session runs on (edit mode): the board's
+    // per-group state follows its groups, keyed by name, and is laid out again at once.
+    // An added group is shown at position `at` of content().groups (clamped); it reads
+    // the session's signals as they are, and its DOI is the stage's for a group of that
+    // name in the session's project, else (a group the session was not opened with) the
+    // operator's pins and lens only. A group of a name already shown: nothing.
+    void add_group(GroupContent group, std::size_t at);
+    // The group named `name` taken off the board; none of that name: nothing.
+    void remove_group(const std::string& name);
     // The group selected in edit mode (an index into content().groups), if any.
     std::optional<std::size_t> selected_group() const { return selected_; }
 
@@ -132,11 +143,13 @@ class BoardView final : public QWidget {
     void blurred_frame_shown();
     // Edit mode: the operator dragged anchor `name` from `from` to `to` (already shown).
     void anchor_dragged(const QString& name, const QVector3D& from, const QVector3D& to);
-    // Edit mode: the operator clicked project group `project_group`'s instrument.
-    void group_selected(std::size_t project_group);
-    // Edit mode: a context menu asked for on project group `project_group`'s instrument,
+    // Edit mode: the operator clicked the instrument of the group named `group`.
+    void group_selected(const QString& group);
+    // Edit mode: a context menu asked for on the instrument of the group named `group`,
     // at `global` (screen coordinates).
-    void group_menu_requested(std::size_t project_group, const QPoint& global);
+    void group_menu_requested(const QString& group, const QPoint& global);
+    // Edit mode: Delete pressed with the group named `group` selected.
+    void delete_requested(const QString& group);
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -149,6 +162,12 @@ class BoardView final : public QWidget {
     void contextMenuEvent(QContextMenuEvent* event) override;
 
   private:
+    // After groups were added or removed: the DOI, the layout's view of the groups, pins,
+    // levels and transitions sized to content_.groups again, then one frame laid out.
+    void groups_changed();
+    // The DOI stage's index for a group named `name`: the session's, else one no group
+    // of the board or the stage has.
+    std::size_t stage_index(const std::string& name) const;
     // One frame's inputs, interest, layout and transitions (tick() without the blur).
     void advance(std::int64_t now_ns);
     // Pointer, pins and where each group is now: what the DOI takes from the screen.

@@ -175,12 +175,12 @@ QString GroupInspector::message() const {
 }
 
 const display::GroupConfig* GroupInspector::current() const {
-    const auto& groups = editor_.project().groups;
-    return group_ && *group_ < groups.size() ? &groups[*group_] : nullptr;
+    const auto index = group_ ? editor_.group_index(*group_) : std::nullopt;
+    return index ? &editor_.project().groups[*index] : nullptr;
 }
 
-void GroupInspector::show_group(std::optional<std::size_t> index) {
-    group_ = index;
+void GroupInspector::show_group(std::optional<std::string> name) {
+    group_ = std::move(name);
     message_->clear();
     refresh();
 }
@@ -250,8 +250,9 @@ void GroupInspector::refuse(const QString& message) {
 }
 
 void GroupInspector::apply(display::GroupConfig edited, const QString& what) {
-    if (!group_) return;
-    auto done = editor_.edit_group(*group_, std::move(edited), what);
+    const auto index = group_ ? editor_.group_index(*group_) : std::nullopt;
+    if (!index) return;
+    auto done = editor_.edit_group(*index, std::move(edited), what);
     if (!done) {
         // The loader's words; their line numbers are of the checked text, so left out.
         QStringList lines;

@@ -12,6 +12,7 @@
 #include <QWidget>
 #include <cstddef>
 #include <optional>
+#include <string>
 
 #include "models/display/group_config.h"
 
@@ -32,9 +33,11 @@ class GroupInspector final : public QWidget {
   public:
     explicit GroupInspector(ProjectEditor& editor, QWidget* parent = nullptr);
 
-    // Shows group `index` of the editor's project (none: a hint to select one).
-    void show_group(std::optional<std::size_t> index);
-    std::optional<std::size_t> group() const { return group_; }
+    // Shows the editor's group named `name` (none, or a group no longer in the project:
+    // a hint to select one). By name, so the fields follow the group when edits add or
+    // remove others.
+    void show_group(std::optional<std::string> name);
+    const std::optional<std::string>& group() const { return group_; }
     // The loader's message for the last refused edit; empty after an accepted one.
     QString message() const;
 
@@ -61,7 +64,7 @@ class GroupInspector final : public QWidget {
     void edit_level_options();
 
     ProjectEditor& editor_;
-    std::optional<std::size_t> group_;
+    std::optional<std::string> group_;
     bool refreshing_ = false;  // fields set from the project, not by the user
     QLabel* title_ = nullptr;
     QWidget* form_ = nullptr;

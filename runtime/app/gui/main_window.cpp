@@ -20,6 +20,7 @@
 #include <QVBoxLayout>
 
 #include "runtime/app/board/board_view.h"
+#include "runtime/app/board/follow_groups.h"
 #include "runtime/app/gui/alarm_banner.h"
 #include "runtime/app/gui/alarm_dialog.h"
 #include "runtime/app/gui/alarm_feed.h"
@@ -35,6 +36,7 @@ namespace fovea::runtime::app::gui {
 namespace {
 
 constexpr int kDisplayIntervalMs = 16;  // about 60 Hz
+constexpr int kEditMessageMs = 8000;    // a refused edit's message in the status bar
 
 struct Shortcut {
     const char* keys;
@@ -149,20 +151,25 @@ void MainWindow::connect_board(board::BoardView* board) {
             });
     connect(board, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
     connect(board, &board::BoardView::group_menu_requested, this,
-            [this](std::size_t group, const QPoint& global) {
-                if (control_room_) return;
+            [this](const QString& group, const QPoint& global) {
+                const auto index = editor_->group_index(group.toStdString());
+                if (control_room_ || !index) return;
                 QMenu menu;
-                for (const auto& signal : editor_->project().groups.at(group).signals) {
+                for (const auto& signal : editor_->project().groups[*index].signals) {
                     const QString name = QString::fromStdString(signal);
                     menu.addAction(tr("Add alarm on %1...").arg(name), this,
                                    [this, name] { open_alarm_dialog(name); });
                 }
+                menu.addSeparator();
+                menu.addAction(tr("Delete group %1").arg(group), this,
+                               [this, group] { delete_group(group); });
                 menu.exec(global);
             });
-    connect(board, &board::BoardView::group_selected, this, [this](std::size_t group) {
-        inspector_->show_group(group);
+    connect(board, &board::BoardView::group_selected, this, [this](const QString& group) {
+        inspector_->show_group(group.toStdString());
         inspector_dock_->show();
     });
+    connect(board, &board::BoardView::delete_requested, this, &MainWindow::delete_group);
 }
 
 void MainWindow::build_inspector() {
@@ -170,6 +177,10 @@ void MainWindow::build_inspector() {
     inspector_dock_ = add_panel(tr("Inspector"), inspector_, Qt::LeftDockWidgetArea);
     inspector_dock_->hide();
     // A group's keys belong to the project: every view showing the group redraws it.
+    editor_->on_groups_changed([this](const std::vector<std::string>& touched) {
+        for (auto* board : boards_)
+            board::follow_groups(*board, editor_->project(), session_->registry(), touched);
+    });
     editor_->on_group_changed([this](std::size_t group) {
         for (auto* board : boards_) {
             models::Diagnostics unknown;  // its signals were checked when the session began
@@ -191,6 +202,15 @@ void MainWindow::build_alarm_menus() {
                        [this, name] { open_alarm_dialog(name); });
         menu.exec(view->viewport()->mapToGlobal(at));
     });
+}
+
+void MainWindow::delete_group(const QString& group) {
+    if (!edit_mode() || control_room_) return;
+    if (auto deleted = editor_->remove_group(group.toStdString()); !deleted) {
+        QStringList lines;
+        for (const auto& d : deleted.error().items()) lines << QString::fromStdString(d.message);
+        statusBar()->showMessage(lines.join(QStringLiteral("; ")), kEditMessageMs);
+    }
 }
 
 AlarmDialog* MainWindow::open_alarm_dialog(const QString& signal) {

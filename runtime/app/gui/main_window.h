@@ -105,6 +105,10 @@ class MainWindow final : public QMainWindow {
     // context menu), a dialog of the window's (alarm_dialog.h); null outside edit mode
     // and in the control-room mode (nothing pops up over the board there).
     AlarmDialog* open_alarm_dialog(const QString& signal);
+    // Edit mode: the group named `group` deleted (Delete on the selected group, or the
+    // instrument's context menu), one edit on the undo stack; a refusal is shown in the
+    // status bar and changes nothing.
+    void delete_group(const QString& group);
     bool edit_mode() const;
     void set_edit_mode(bool on);
 

@@ -1,6 +1,7 @@
 #include "runtime/app/gui/project_editor.h"
 
 #include <QUndoCommand>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -57,6 +58,52 @@ class AddAlarmCommand final : public QUndoCommand {
     ProjectEditor& editor_;
     alarms::AlarmConfig alarm_;
 };
+
+// The tables an edit that adds or removes groups changes together: the groups, the
+// anchors only they use and the views that list them.
+struct BoardTables {
+    std::vector<models::display::GroupConfig> groups;
+    std::vector<models::scene::Anchor> anchors;
+    std::vector<models::scene::View> views;
+
+    static BoardTables of(const runtime::Project& p) { return {p.groups, p.anchors, p.views}; }
+    void into(runtime::Project& p) const {
+        p.groups = groups;
+        p.anchors = anchors;
+        p.views = views;
+    }
+};
+
+class BoardTablesCommand final : public QUndoCommand {
+  public:
+    BoardTablesCommand(ProjectEditor& editor, BoardTables before, BoardTables after,
+                       std::vector<std::string> touched, const QString& text)
+        : editor_(editor),
+          before_(std::move(before)),
+          after_(std::move(after)),
+          touched_(std::move(touched)) {
+        setText(text);
+    }
+    void redo() override { show(after_); }
+    void undo() override { show(before_); }
+
+  private:
+    void show(const BoardTables& tables) {
+        tables.into(editor_.edited_);
+        if (editor_.show_groups_) editor_.show_groups_(touched_);
+    }
+    ProjectEditor& editor_;
+    BoardTables before_, after_;
+    std::vector<std::string> touched_;
+};
+
+namespace {
+models::Diagnostics locked() {
+    models::Diagnostics refused;
+    refused.error("", 0, 0, "this project cannot be edited ([project] editable = false)");
+    return refused;
+}
+}  // namespace
 
 ProjectEditor::ProjectEditor(const runtime::Project& opened, QObject* parent)
     : QObject(parent), saved_(opened), edited_(opened) {
@@ -115,6 +162,36 @@ models::Expected<void, models::Diagnostics> ProjectEditor::edit_group(
     after.where = edited_.groups[index].where;  // the user's file's, not the written text's
     if (after == edited_.groups[index]) return {};
     undo_.push(new EditGroupCommand(*this, index, edited_.groups[index], std::move(after), what));
+    return {};
+}
+
+std::optional<std::size_t> ProjectEditor::group_index(const std::string& name) const {
+    for (std::size_t g = 0; g < edited_.groups.size(); ++g)
+        if (edited_.groups[g].name == name) return g;
+    return std::nullopt;
+}
+
+models::Expected<void, models::Diagnostics> ProjectEditor::remove_group(const std::string& name) {
+    if (!editable()) return models::unexpected(locked());
+    const auto index = group_index(name);
+    if (!index) {
+        models::Diagnostics refused;
+        refused.error("", 0, 0, "there is no group '" + name + "' to delete");
+        return models::unexpected(std::move(refused));
+    }
+    runtime::Project candidate = edited_;
+    const std::string anchor = candidate.groups[*index].anchor;
+    candidate.groups.erase(candidate.groups.begin() + static_cast<std::ptrdiff_t>(*index));
+    const bool anchor_used = std::any_of(candidate.groups.begin(), candidate.groups.end(),
+                                         [&](const auto& g) { return g.anchor == anchor; });
+    if (!anchor.empty() && !anchor_used)
+        std::erase_if(candidate.anchors, [&](const auto& a) { return a.name == anchor; });
+    for (auto& view : candidate.views) std::erase(view.groups, name);
+    if (auto checked = runtime::reread_project(candidate); !checked)
+        return models::unexpected(std::move(checked.error()));
+    undo_.push(new BoardTablesCommand(*this, BoardTables::of(edited_), BoardTables::of(candidate),
+                                      {name},
+                                      tr("Delete group %1").arg(QString::fromStdString(name))));
     return {};
 }
 

@@ -12,7 +12,9 @@
 #include <QUndoStack>
 #include <QVector3D>
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "models/diagnostic.h"
 #include "models/expected.h"
@@ -42,6 +44,21 @@ class ProjectEditor final : public QObject {
     // What shows a group's new keys (the boards' replace_group()); called by each edit
     // of a group, its undo and redo, with the group's index in project().groups.
     void on_group_changed(std::function<void(std::size_t)> show) { show_group_ = std::move(show); }
+
+    // What shows groups added or removed (the boards follow the project's groups by
+    // name); called by each such edit, its undo and redo, with the names of the groups
+    // it added, removed or changed.
+    void on_groups_changed(std::function<void(const std::vector<std::string>&)> show) {
+        show_groups_ = std::move(show);
+    }
+
+    // The index in project().groups of the group named `name`, if there is one.
+    std::optional<std::size_t> group_index(const std::string& name) const;
+
+    // The group named `name` deleted, as one undoable edit: with it its anchor (unless
+    // another group uses it) and its name in every [[view]]'s groups. Checked as the
+    // loader checks a file; not editable or no such group: an error, nothing changes.
+    models::Expected<void, models::Diagnostics> remove_group(const std::string& name);
 
     // Anchor `name` moved from `from` to `to`, as one undoable edit (the board shows `to`
     // already). Not editable, or no such anchor: nothing.
@@ -74,6 +91,7 @@ class ProjectEditor final : public QObject {
     friend class MoveAnchorCommand;
     friend class EditGroupCommand;
     friend class AddAlarmCommand;
+    friend class BoardTablesCommand;
     void set_anchor(const std::string& name, QVector3D position);
     void set_group(std::size_t index, const models::display::GroupConfig& group);
 
@@ -84,6 +102,7 @@ class ProjectEditor final : public QObject {
     QUndoStack undo_;
     std::function<void(const std::string&, QVector3D)> show_anchor_;
     std::function<void(std::size_t)> show_group_;
+    std::function<void(const std::vector<std::string>&)> show_groups_;
 };
 
 }  // namespace fovea::runtime::app::gui
