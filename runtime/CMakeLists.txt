@@ -19,6 +19,7 @@ add_library(fovea_engine STATIC
   authoring/detail/message_groups.cpp
   authoring/generated_board.cpp
   authoring/sample_log_project.cpp
+  authoring/signal_natures.cpp
   authoring/instrument_choice.cpp
   authoring/log_survey.cpp
   can_buses.cpp

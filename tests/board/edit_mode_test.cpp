@@ -462,6 +462,69 @@ TEST_F(EditMode, AClickOutsideEditModePinsAndSelectsNothing) {
     EXPECT_FALSE(window_->findChild<QDockWidget*>("Inspector")->isVisible());
 }
 
+TEST_F(EditMode, DragAGroupOntoAnotherMergesThemAsOneEditUndoRedoAndSave) {
+    open();
+    keys(Qt::Key_E, Qt::ControlModifier);
+    board_->tick(session_->engine().data_time());
+    const std::size_t groups = board_->content().groups.size();
+    const std::size_t electrical = board_group("electrical");
+    const std::size_t coolant = board_group("coolant");
+    ASSERT_LT(electrical, groups);
+    ASSERT_LT(coolant, groups);
+    // Carried by its instrument, away from its anchor's ring (a drag there moves the anchor).
+    const auto from = board_->frame().instruments[electrical].rect;
+    const QPointF ring = on_screen(board_anchor("electrical"));
+    QPointF grip;
+    for (QPointF corner :
+         {QPointF(from.x + 4, from.y + 4), QPointF(from.x + from.w - 4, from.y + 4),
+          QPointF(from.x + 4, from.y + from.h - 4),
+          QPointF(from.x + from.w - 4, from.y + from.h - 4)})
+        if (grip.isNull() || QLineF(corner, ring).length() > QLineF(grip, ring).length())
+            grip = corner;
+    const auto onto = board_->frame().instruments[coolant].rect;
+    const glm::vec3 camera_before = board_->camera().eye();
+    drag(grip, QPointF(onto.x + onto.w / 2, onto.y + onto.h / 2));
+
+    ASSERT_EQ(window_->editor().undo_stack().count(), 1) << "one edit";
+    EXPECT_EQ(board_->camera().eye(), camera_before) << "the view did not turn";
+    const runtime::Project& edited = window_->editor().project();
+    EXPECT_FALSE(window_->editor().group_index("electrical"));
+    EXPECT_FALSE(models::scene::find_anchor(edited.anchors, "battery"));
+    const auto& merged = edited.groups.at(*window_->editor().group_index("coolant"));
+    EXPECT_EQ(merged.signals, (std::vector<std::string>{"coolant_temp", "oil_temp",
+                                                        "battery_voltage", "alternator_current"}));
+    EXPECT_EQ(merged.labels, (std::vector<std::string>{"coolant", "oil", "battery", "alternator"}));
+    // Four numeric signals of three units: as `fovea new` shows them.
+    EXPECT_EQ(merged.levels, (std::vector<std::string>{"led", "numerics", "trace"}));
+    EXPECT_EQ(merged.anchor, "engine") << "the target keeps its anchor";
+    EXPECT_EQ(board_->content().groups.size(), groups - 1);
+    EXPECT_EQ(board_->content().groups[board_group("coolant")].signals.size(), 4u);
+    board_->tick(session_->engine().data_time());
+    const fs::path shot = fs::path(FOVEA_BINARY_DIR) / "tests/board_out/edit_mode_merged.png";
+    fs::create_directories(shot.parent_path());
+    board_->grab().save(QString::fromStdString(shot.string()));  // to look at, not compared
+
+    keys(Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(window_->editor().project(), session_->project());
+    EXPECT_EQ(board_group("electrical"), electrical);
+    EXPECT_EQ(board_->content().groups[board_group("coolant")].signals.size(), 2u);
+    keys(Qt::Key_S, Qt::ControlModifier);
+    EXPECT_EQ(fovea::testing::read_file(file_), original_) << "undone: the file as it was";
+
+    keys(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    keys(Qt::Key_S, Qt::ControlModifier);
+    auto saved = runtime::load_project(file_);
+    ASSERT_TRUE(saved) << saved.error().str();
+    EXPECT_EQ(*saved, window_->editor().project());
+    EXPECT_TRUE(runtime::Session::create(*saved, {})) << "fovea check accepts it";
+    const std::string text = fovea::testing::read_file(file_);
+    for (const char* kept : {"# Coolant: warn at 105, then the hard limit.",
+                             "# Tyres: the slow puncture shows here first.",
+                             "# End of file: the comment after the last table stays too."})
+        EXPECT_NE(text.find(kept), std::string::npos) << kept;
+    EXPECT_EQ(text.find("name = \"electrical\""), std::string::npos);
+}
+
 // `text` without the block that starts at `first` and ends at the next blank line (that
 // line too): a table with its comment above, as saving in place cuts it.
 std::string without_block(std::string text, const std::string& first) {

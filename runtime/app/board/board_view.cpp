@@ -338,6 +338,7 @@ void BoardView::paint_selection(QPainter& painter) const {
 void BoardView::set_edit_mode(bool on) {
     edit_mode_ = on;
     anchor_drag_.reset();
+    group_drag_.reset();
     if (!on) selected_.reset();
     update();
 }
@@ -432,6 +433,8 @@ void BoardView::mousePressEvent(QMouseEvent* event) {
             if (g.anchor_name == *name && g.anchor)
                 anchor_drag_ = AnchorDrag{*name, *g.anchor, *g.anchor};
     }
+    if (auto g = group_at(event->position()); g && !anchor_drag_)
+        group_drag_ = content_.groups[*g].name;
 }
 
 void BoardView::mouseMoveEvent(QMouseEvent* event) {
@@ -446,6 +449,14 @@ void BoardView::mouseMoveEvent(QMouseEvent* event) {
         anchor_drag_->at = moved;
         dragged_ = true;
         move_anchor(anchor_drag_->name, moved);
+        return;
+    }
+    if (group_drag_ && drag_from_ && (event->buttons() & Qt::LeftButton)) {
+        const QPointF d = event->position() - *drag_from_;
+        if (dragged_ || std::hypot(d.x(), d.y()) > 3.0) {
+            dragged_ = true;  // the instrument is carried, the view stays
+            setCursor(Qt::DragMoveCursor);
+        }
         return;
     }
     if (drag_from_ && (event->buttons() & Qt::LeftButton)) {
@@ -478,6 +489,19 @@ void BoardView::mouseReleaseEvent(QMouseEvent* event) {
         }
         // A ring clicked and not moved is a click on what is there (an instrument drawn
         // over its own anchor).
+    }
+    if (group_drag_) {
+        const std::string dragged = *group_drag_;
+        group_drag_.reset();
+        unsetCursor();
+        const auto target = group_at(event->position());
+        if (dragged_ && target && content_.groups[*target].name != dragged) {
+            drag_from_.reset();
+            dragged_ = false;
+            Q_EMIT merge_requested(QString::fromStdString(dragged),
+                                   QString::fromStdString(content_.groups[*target].name));
+            return;
+        }
     }
     if (!dragged_) {
         if (auto g = group_at(event->position())) {

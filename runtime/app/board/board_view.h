@@ -17,7 +17,8 @@
 // the plane through it facing the camera (on a 2D board: in the board's plane) and
 // reports the move as anchor_dragged() for the window's undo stack; clicking an
 // instrument selects its group (outlined) for the inspector instead of pinning it, and
-// Delete asks to delete the selected group (delete_requested()).
+// Delete asks to delete the selected group (delete_requested()); an instrument dragged
+// (not its anchor's ring) onto another asks to merge the two (merge_requested()).
 // Thread contract: GUI thread only.
 
 #include <QElapsedTimer>
@@ -150,6 +151,9 @@ class BoardView final : public QWidget {
     void group_menu_requested(const QString& group, const QPoint& global);
     // Edit mode: Delete pressed with the group named `group` selected.
     void delete_requested(const QString& group);
+    // Edit mode: the instrument of group `dragged` dragged onto the instrument of group
+    // `target` (merge them).
+    void merge_requested(const QString& dragged, const QString& target);
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -229,7 +233,8 @@ class BoardView final : public QWidget {
         glm::vec3 at{0.0f};
     };
     std::optional<AnchorDrag> anchor_drag_;
-    std::optional<std::size_t> selected_;  // edit mode: the group the inspector shows
+    std::optional<std::string> group_drag_;  // edit mode: the group whose instrument is dragged
+    std::optional<std::size_t> selected_;    // edit mode: the group the inspector shows
 };
 
 }  // namespace fovea::runtime::app::board

@@ -170,6 +170,13 @@ void MainWindow::connect_board(board::BoardView* board) {
         inspector_dock_->show();
     });
     connect(board, &board::BoardView::delete_requested, this, &MainWindow::delete_group);
+    connect(board, &board::BoardView::merge_requested, this,
+            [this](const QString& dragged, const QString& target) {
+                if (!edit_mode() || control_room_) return;
+                auto merged = editor_->merge_groups(dragged.toStdString(), target.toStdString(),
+                                                    session_->registry());
+                if (!merged) show_refusal(merged.error());
+            });
 }
 
 void MainWindow::build_inspector() {
@@ -206,11 +213,14 @@ void MainWindow::build_alarm_menus() {
 
 void MainWindow::delete_group(const QString& group) {
     if (!edit_mode() || control_room_) return;
-    if (auto deleted = editor_->remove_group(group.toStdString()); !deleted) {
-        QStringList lines;
-        for (const auto& d : deleted.error().items()) lines << QString::fromStdString(d.message);
-        statusBar()->showMessage(lines.join(QStringLiteral("; ")), kEditMessageMs);
-    }
+    if (auto deleted = editor_->remove_group(group.toStdString()); !deleted)
+        show_refusal(deleted.error());
+}
+
+void MainWindow::show_refusal(const models::Diagnostics& refused) {
+    QStringList lines;
+    for (const auto& d : refused.items()) lines << QString::fromStdString(d.message);
+    statusBar()->showMessage(lines.join(QStringLiteral("; ")), kEditMessageMs);
 }
 
 AlarmDialog* MainWindow::open_alarm_dialog(const QString& signal) {

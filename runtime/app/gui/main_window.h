@@ -137,6 +137,8 @@ class MainWindow final : public QMainWindow {
     void build_inspector();
     // "Add alarm..." in the signal browser's and the instruments' context menus.
     void build_alarm_menus();
+    // An edit refused: the loader's (or the editor's) words in the status bar.
+    void show_refusal(const models::Diagnostics& refused);
     // Ctrl+Tab and the tabs' alarm marks; only with more than one view.
     void build_view_tabs(QWidget* centre);
     void save_camera(QSettings& settings) const;

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "runtime/authoring/generated_board.h"
+#include "runtime/authoring/instrument_choice.h"
+#include "runtime/authoring/signal_natures.h"
 #include "runtime/project_check.h"
 #include "runtime/project_edit.h"
 
@@ -98,11 +100,58 @@ class BoardTablesCommand final : public QUndoCommand {
 };
 
 namespace {
+
 models::Diagnostics locked() {
     models::Diagnostics refused;
     refused.error("", 0, 0, "this project cannot be edited ([project] editable = false)");
     return refused;
 }
+
+models::Diagnostics no_group(const std::string& name, const char* to) {
+    models::Diagnostics refused;
+    refused.error("", 0, 0, "there is no group '" + name + "' to " + to);
+    return refused;
+}
+
+// Group `index` out of `p`: its anchor too unless another group uses it, and its name out
+// of every view's list.
+void erase_group(runtime::Project& p, std::size_t index) {
+    const std::string name = p.groups[index].name;
+    const std::string anchor = p.groups[index].anchor;
+    p.groups.erase(p.groups.begin() + static_cast<std::ptrdiff_t>(index));
+    const bool anchor_used = std::any_of(p.groups.begin(), p.groups.end(),
+                                         [&](const auto& g) { return g.anchor == anchor; });
+    if (!anchor.empty() && !anchor_used)
+        std::erase_if(p.anchors, [&](const auto& a) { return a.name == anchor; });
+    for (auto& view : p.views) std::erase(view.groups, name);
+}
+
+// `target` with the signals of `from` it lacks appended, their labels with them, and its
+// levels chosen for all of them as `fovea new` chooses them (instrument_choice.h).
+void absorb(models::display::GroupConfig& target, const models::display::GroupConfig& from,
+            const runtime::Project& project, const models::SignalRegistry& registry) {
+    auto labels_of = [](const models::display::GroupConfig& g) {
+        return g.labels.empty() ? g.signals : g.labels;
+    };
+    std::vector<std::string> labels = labels_of(target);
+    const std::vector<std::string> from_labels = labels_of(from);
+    for (std::size_t i = 0; i < from.signals.size(); ++i) {
+        if (std::find(target.signals.begin(), target.signals.end(), from.signals[i]) !=
+            target.signals.end())
+            continue;
+        target.signals.push_back(from.signals[i]);
+        labels.push_back(i < from_labels.size() ? from_labels[i] : from.signals[i]);
+    }
+    target.labels = labels == target.signals ? std::vector<std::string>() : labels;
+    target.levels.clear();
+    target.lod.clear();
+    for (auto& level :
+         authoring::choose_levels(authoring::signal_natures(project, registry, target.signals))) {
+        target.levels.emplace_back(models::display::level_name(level));
+        target.lod.push_back({target.where, std::move(level)});
+    }
+}
+
 }  // namespace
 
 ProjectEditor::ProjectEditor(const runtime::Project& opened, QObject* parent)
@@ -174,24 +223,38 @@ std::optional<std::size_t> ProjectEditor::group_index(const std::string& name) c
 models::Expected<void, models::Diagnostics> ProjectEditor::remove_group(const std::string& name) {
     if (!editable()) return models::unexpected(locked());
     const auto index = group_index(name);
-    if (!index) {
-        models::Diagnostics refused;
-        refused.error("", 0, 0, "there is no group '" + name + "' to delete");
-        return models::unexpected(std::move(refused));
-    }
+    if (!index) return models::unexpected(no_group(name, "delete"));
     runtime::Project candidate = edited_;
-    const std::string anchor = candidate.groups[*index].anchor;
-    candidate.groups.erase(candidate.groups.begin() + static_cast<std::ptrdiff_t>(*index));
-    const bool anchor_used = std::any_of(candidate.groups.begin(), candidate.groups.end(),
-                                         [&](const auto& g) { return g.anchor == anchor; });
-    if (!anchor.empty() && !anchor_used)
-        std::erase_if(candidate.anchors, [&](const auto& a) { return a.name == anchor; });
-    for (auto& view : candidate.views) std::erase(view.groups, name);
+    erase_group(candidate, *index);
     if (auto checked = runtime::reread_project(candidate); !checked)
         return models::unexpected(std::move(checked.error()));
     undo_.push(new BoardTablesCommand(*this, BoardTables::of(edited_), BoardTables::of(candidate),
                                       {name},
                                       tr("Delete group %1").arg(QString::fromStdString(name))));
+    return {};
+}
+
+models::Expected<void, models::Diagnostics> ProjectEditor::merge_groups(
+    const std::string& dragged, const std::string& target, const models::SignalRegistry& registry) {
+    if (!editable()) return models::unexpected(locked());
+    const auto from = group_index(dragged);
+    const auto into = group_index(target);
+    if (!from) return models::unexpected(no_group(dragged, "merge"));
+    if (!into) return models::unexpected(no_group(target, "merge into"));
+    if (*from == *into) return {};
+    runtime::Project candidate = edited_;
+    absorb(candidate.groups[*into], candidate.groups[*from], candidate, registry);
+    erase_group(candidate, *from);
+    auto checked = runtime::reread_project(candidate);
+    if (!checked) return models::unexpected(std::move(checked.error()));
+    // Kept as it loads back, at the user's file's location.
+    const std::size_t merged = *into - (*from < *into ? 1 : 0);
+    checked->groups[merged].where = candidate.groups[merged].where;
+    candidate.groups[merged] = checked->groups[merged];
+    undo_.push(new BoardTablesCommand(
+        *this, BoardTables::of(edited_), BoardTables::of(candidate), {dragged, target},
+        tr("Merge group %1 into %2")
+            .arg(QString::fromStdString(dragged), QString::fromStdString(target))));
     return {};
 }
 

@@ -18,6 +18,7 @@
 
 #include "models/diagnostic.h"
 #include "models/expected.h"
+#include "models/signal_registry.h"
 #include "runtime/project.h"
 
 namespace fovea::runtime::app::gui {
@@ -59,6 +60,16 @@ class ProjectEditor final : public QObject {
     // another group uses it) and its name in every [[view]]'s groups. Checked as the
     // loader checks a file; not editable or no such group: an error, nothing changes.
     models::Expected<void, models::Diagnostics> remove_group(const std::string& name);
+
+    // Group `dragged` merged into group `target` (a group dragged onto another), as one
+    // undoable edit: `target` takes the signals of `dragged` it lacks (with their labels,
+    // after its own) and its levels are chosen again for all its signals as `fovea new`
+    // chooses them (authoring/instrument_choice.h, the signals' natures from the DBCs:
+    // authoring/signal_natures.h); its other keys, anchor and views stay. `dragged` is
+    // deleted as remove_group() deletes it. Checked as the loader checks a file.
+    models::Expected<void, models::Diagnostics> merge_groups(
+        const std::string& dragged, const std::string& target,
+        const models::SignalRegistry& registry);
 
     // Anchor `name` moved from `from` to `to`, as one undoable edit (the board shows `to`
     // already). Not editable, or no such anchor: nothing.

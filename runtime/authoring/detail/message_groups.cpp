@@ -26,6 +26,8 @@ bool reachable(const can::Decoder& decoder, std::uint32_t index) {
     return decoder.find(frame) == static_cast<int>(index);
 }
 
+}  // namespace
+
 SignalNature nature_of(const can::DbcSignal& s) {
     SignalNature n;
     n.bits = s.type == can::ValueType::Integer ? static_cast<int>(s.length) : 0;
@@ -34,8 +36,6 @@ SignalNature nature_of(const can::DbcSignal& s) {
         n.labels.emplace_back(static_cast<double>(l.value) * s.factor + s.offset, l.label);
     return n;
 }
-
-}  // namespace
 
 std::vector<std::string> registry_names(const can::Decoder& decoder, const std::string& bus,
                                         const models::SignalRegistry& registry) {

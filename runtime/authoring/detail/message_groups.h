@@ -13,6 +13,7 @@
 #include "models/display/group_config.h"
 #include "models/signal_registry.h"
 #include "runtime/authoring/detail/dbc_notes.h"
+#include "runtime/authoring/instrument_choice.h"
 #include "runtime/authoring/log_survey.h"
 
 namespace fovea::runtime::authoring::detail {
@@ -22,6 +23,9 @@ namespace fovea::runtime::authoring::detail {
 std::vector<std::string> registry_names(const adapters::can::Decoder& decoder,
                                         const std::string& bus,
                                         const models::SignalRegistry& registry);
+
+// What a DBC signal is, for choose_levels(): its width, value table and unit.
+SignalNature nature_of(const adapters::can::DbcSignal& signal);
 
 // The messages that become groups, by sending node (named ones first), then by
 // identifier: counters, checksums and multiplexor switches are left off, and with a
