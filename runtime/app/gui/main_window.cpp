@@ -61,6 +61,8 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+E", "edit mode: drag an anchor's ring to move it (unless the project is locked)"},
     {"click an instrument (edit mode)", "inspect its group: caption, labels, ranges, levels"},
     {"right-click a signal (edit mode)", "add a limit, rate or stale alarm (saved by Ctrl+S)"},
+    {"drag an instrument onto another (edit mode)", "merge the two groups"},
+    {"Delete (edit mode)", "delete the selected group"},
     {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo an edit"},
     {"Ctrl+S", "save the edits into the project file, comments kept (previous: .bak)"},
     {"Ctrl+Q", "quit"},
