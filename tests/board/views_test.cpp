@@ -11,7 +11,9 @@
 #include <QTest>
 #include <filesystem>
 
+#include "runtime/app/board/follow_groups.h"
 #include "runtime/app/gui/main_window.h"
+#include "runtime/app/gui/project_editor.h"
 #include "runtime/app/gui/view_alarms.h"
 #include "runtime/app/gui/view_tabs.h"
 #include "runtime/app/gui/window_setup.h"
@@ -172,6 +174,75 @@ TEST(Views, TheMostImportantViewIsByPriorityThenAge) {
     EXPECT_EQ(held[1].priority, AlarmPriority::High) << "not the other sensor's";
     EXPECT_EQ(gui::most_important_view(held), 0u);
     EXPECT_FALSE(gui::most_important_view(gui::view_alarms(views, nullptr, rules)));
+}
+
+std::vector<std::string> names_on(const BoardView& board) {
+    std::vector<std::string> names;
+    for (const auto& g : board.content().groups) names.push_back(g.name);
+    return names;
+}
+
+const std::vector<std::string>& view_groups(const runtime::Project& p, const std::string& view) {
+    return p.views.at(*runtime::find_view(p, view)).groups;
+}
+
+// Edits that change the number of groups with [[view]] tables: a deleted group leaves
+// every view's list and its tab, a merged one keeps the target's views, and undo puts
+// every view back as it was; each tab's board follows.
+TEST(Views, DeletedAndMergedGroupsLeaveTheirViewsAndTheTabsFollow) {
+    auto session = simulated_until(views_project(), 5 * kS);
+    const auto boards = boards_for(*session);
+    gui::ViewTabs tabs(boards, {"car", "plant"});
+    gui::ProjectEditor editor(session->project());
+    editor.on_groups_changed([&](const std::vector<std::string>& touched) {
+        for (auto* board : boards)
+            follow_groups(*board, editor.project(), session->registry(), touched);
+    });
+    const runtime::Project& p = editor.project();
+
+    ASSERT_TRUE(editor.remove_group("tyres"));
+    EXPECT_EQ(view_groups(p, "car"), (std::vector<std::string>{"wheels", "drive", "transmission"}));
+    EXPECT_EQ(names_on(*boards[0]), view_groups(p, "car"));
+    EXPECT_EQ(names_on(*boards[1]), (std::vector<std::string>{"coolant", "oil", "pump"}));
+
+    // Across views: the car's drive into the plant's pump.
+    ASSERT_TRUE(editor.merge_groups("drive", "pump", session->registry()));
+    EXPECT_EQ(view_groups(p, "car"), (std::vector<std::string>{"wheels", "transmission"}));
+    EXPECT_EQ(view_groups(p, "plant"), (std::vector<std::string>{"coolant", "oil", "pump"}));
+    EXPECT_EQ(names_on(*boards[0]), view_groups(p, "car"));
+    EXPECT_EQ(names_on(*boards[1]), view_groups(p, "plant"));
+    const auto& pump = p.groups.at(*editor.group_index("pump"));
+    // The signal both show (engine_speed) once, the drive's other one after it.
+    EXPECT_EQ(pump.signals, (std::vector<std::string>{"engine_speed", "vehicle_speed"}));
+    EXPECT_EQ(boards[1]->content().groups[2].signals.size(), pump.signals.size());
+
+    editor.undo_stack().undo();
+    editor.undo_stack().undo();
+    EXPECT_EQ(p, session->project());
+    EXPECT_EQ(names_on(*boards[0]),
+              (std::vector<std::string>{"wheels", "tyres", "drive", "transmission"}));
+    EXPECT_EQ(names_on(*boards[1]), (std::vector<std::string>{"coolant", "oil", "pump"}));
+    EXPECT_EQ(boards[0]->content().groups[1].project_group, 1u) << "the stage's tyres again";
+}
+
+TEST(Views, ATabFollowsTheAlarmsOfTheGroupsItShowsAfterADelete) {
+    auto session = simulated_until(views_project(), 90 * kS);
+    const auto boards = boards_for(*session);
+    gui::ViewTabs tabs(boards, {"car", "plant"});
+    gui::ProjectEditor editor(session->project());
+    editor.on_groups_changed([&](const std::vector<std::string>& touched) {
+        for (auto* board : boards)
+            follow_groups(*board, editor.project(), session->registry(), touched);
+    });
+    const auto alarms = session->alarm_snapshot();
+    tabs.refresh(alarms.get(), session->alarm_rules());
+    ASSERT_EQ(tabs.tab_alarm(0).priority, AlarmPriority::Medium) << "the low tyre";
+    ASSERT_TRUE(editor.remove_group("tyres"));
+    tabs.refresh(alarms.get(), session->alarm_rules());
+    EXPECT_EQ(tabs.tab_alarm(0).priority, AlarmPriority::None) << "no group of the car shows it";
+    editor.undo_stack().undo();
+    tabs.refresh(alarms.get(), session->alarm_rules());
+    EXPECT_EQ(tabs.tab_alarm(0).priority, AlarmPriority::Medium);
 }
 
 }  // namespace

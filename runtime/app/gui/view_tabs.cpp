@@ -16,13 +16,8 @@ ViewTabs::ViewTabs(std::vector<board::BoardView*> boards, const std::vector<QStr
     setDocumentMode(true);
     // Ctrl+Tab belongs to the window's alarm jump, not to cycling the tabs.
     tabBar()->setFocusPolicy(Qt::NoFocus);
-    for (std::size_t v = 0; v < boards_.size(); ++v) {
-        addTab(boards_[v], names.at(v));
-        std::vector<models::SignalId> shown;
-        for (const auto& group : boards_[v]->content().groups)
-            shown.insert(shown.end(), group.signals.begin(), group.signals.end());
-        signals_.push_back(std::move(shown));
-    }
+    for (std::size_t v = 0; v < boards_.size(); ++v) addTab(boards_[v], names.at(v));
+    signals_.resize(boards_.size());
     held_.assign(boards_.size(), {});
     marked_.assign(boards_.size(), models::AlarmPriority::None);
 }
@@ -32,6 +27,12 @@ board::BoardView& ViewTabs::current_board() const {
 }
 
 void ViewTabs::refresh(const alarms::AlarmSnapshot* alarms, std::span<const alarms::Rule> rules) {
+    // Read from the boards each time: edit mode adds, removes and merges their groups.
+    for (std::size_t v = 0; v < boards_.size(); ++v) {
+        signals_[v].clear();
+        for (const auto& group : boards_[v]->content().groups)
+            signals_[v].insert(signals_[v].end(), group.signals.begin(), group.signals.end());
+    }
     held_ = view_alarms(signals_, alarms, rules);
     for (std::size_t v = 0; v < held_.size(); ++v) {
         const models::AlarmPriority priority = held_[v].priority;

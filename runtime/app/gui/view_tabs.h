@@ -44,7 +44,7 @@ class ViewTabs final : public QTabWidget {
 
   private:
     std::vector<board::BoardView*> boards_;
-    std::vector<std::vector<models::SignalId>> signals_;  // per view
+    std::vector<std::vector<models::SignalId>> signals_;  // per view, as of the last refresh
     std::vector<ViewAlarm> held_;
     std::vector<models::AlarmPriority> marked_;  // the symbol each tab shows now
 };
