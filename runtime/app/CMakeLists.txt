@@ -33,7 +33,9 @@ set(fovea_widget_sources
   board/board_inputs.cpp
   board/board_painter.cpp
   board/board_view.cpp
+  board/drop_point.cpp
   board/follow_groups.cpp
+  board/signal_drag.cpp
   gui/alarm_dialog.cpp
   gui/explore_dock.cpp
   gui/explore_window.cpp

@@ -4,6 +4,12 @@
 // undoable edit, saved in place with the comments kept, the undone edit saving the
 // original text byte for byte.
 
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <memory>
+
+#include "runtime/app/board/signal_drag.h"
 #include "tests/board/edit_mode_fixture.h"
 
 namespace fovea::runtime::app {
@@ -151,6 +157,83 @@ TEST_F(EditMode, DeletingFromTheInstrumentsMenuAndOutsideEditMode) {
     window_->delete_group("coolant");
     EXPECT_EQ(board_->content().groups.size(), groups - 1);
     EXPECT_EQ(board_group("coolant"), groups - 1);
+}
+
+// Signals dropped at `at` on the board, as the signal browser's drag carries them.
+void drop_on(board::BoardView* board, QPointF at, const QStringList& names) {
+    std::unique_ptr<QMimeData> data(board::signals_mime_data(names));
+    QDragEnterEvent enter(at.toPoint(), Qt::CopyAction, data.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(board, &enter);
+    QDropEvent drop(at, Qt::CopyAction, data.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(board, &drop);
+}
+
+TEST_F(EditMode, TwoSignalsDroppedOnTheModelMakeAGroupThereUndoRedoAndSave) {
+    open();
+    keys(Qt::Key_E, Qt::ControlModifier);
+    board_->tick(session_->engine().data_time());
+    const std::size_t groups = board_->content().groups.size();
+    // The browser's rows carry their names, once each, whichever cells are selected.
+    auto& table = window_->findChild<gui::SignalBrowser*>()->table();
+    const auto speed = *session_->registry().find("vehicle_speed");
+    const auto engine = *session_->registry().find("engine_speed");
+    const QModelIndexList cells{table.index(static_cast<int>(speed), 1),
+                                table.index(static_cast<int>(speed), 2),
+                                table.index(static_cast<int>(engine), 1)};
+    std::unique_ptr<QMimeData> carried(table.mimeData(cells));
+    const QStringList names = board::dragged_signals(*carried);
+    ASSERT_EQ(names.size(), 2) << names.join(',').toStdString();
+
+    // On the model: the corner of its wireframe nearest the board's centre.
+    const QPointF centre(board_->width() / 2.0, board_->height() / 2.0);
+    QPointF at(-1e9, -1e9);
+    for (const auto& v : board_->content().mesh.vertices)
+        if (QLineF(on_screen(v), centre).length() < QLineF(at, centre).length()) at = on_screen(v);
+    drop_on(board_, at, names);
+    ASSERT_EQ(window_->editor().undo_stack().count(), 1)
+        << window_->statusBar()->currentMessage().toStdString();
+    const runtime::Project& edited = window_->editor().project();
+    ASSERT_EQ(edited.groups.size(), groups + 1);
+    const auto& added = edited.groups.back();
+    EXPECT_EQ(added.signals.size(), 2u);
+    EXPECT_FALSE(added.lod.empty());
+    const auto placed = models::scene::find_anchor(edited.anchors, added.anchor);
+    ASSERT_TRUE(placed);
+    const QPointF landed = on_screen(*placed);
+    EXPECT_NEAR(landed.x(), at.x(), 1.0) << "anchored where it was dropped";
+    EXPECT_NEAR(landed.y(), at.y(), 1.0);
+    EXPECT_LT(board_group(added.name), board_->content().groups.size()) << "on the board";
+
+    keys(Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(window_->editor().project(), session_->project());
+    EXPECT_EQ(board_->content().groups.size(), groups);
+    keys(Qt::Key_S, Qt::ControlModifier);
+    EXPECT_EQ(fovea::testing::read_file(file_), original_);
+    keys(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    keys(Qt::Key_S, Qt::ControlModifier);
+    auto saved = runtime::load_project(file_);
+    ASSERT_TRUE(saved) << saved.error().str();
+    EXPECT_EQ(*saved, window_->editor().project());
+    auto checked = runtime::Session::create(*saved, {});
+    ASSERT_TRUE(checked) << "fovea check accepts it: " << checked.error().str();
+    auto content = board::build_board_content((*checked)->project(), (*checked)->registry());
+    ASSERT_TRUE(content) << content.error().str();
+    EXPECT_EQ(content->groups.back().name, added.name) << "it renders";
+    EXPECT_NE(fovea::testing::read_file(file_).find("# End of file"), std::string::npos);
+    board_->tick(session_->engine().data_time());
+    const fs::path shot = fs::path(FOVEA_BINARY_DIR) / "tests/board_out/edit_mode_dropped.png";
+    board_->grab().save(QString::fromStdString(shot.string()));  // to look at, not compared
+}
+
+TEST_F(EditMode, SignalsDroppedOffTheModelChangeNothingAndSaySo) {
+    open();
+    keys(Qt::Key_E, Qt::ControlModifier);
+    board_->tick(session_->engine().data_time());
+    drop_on(board_, QPointF(3, 3), {"vehicle_speed"});
+    EXPECT_EQ(window_->editor().undo_stack().count(), 0);
+    EXPECT_EQ(window_->editor().project(), session_->project());
+    EXPECT_NE(window_->statusBar()->currentMessage().indexOf("nothing was added"), -1)
+        << window_->statusBar()->currentMessage().toStdString();
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 #include <cmath>
 
 #include <QContextMenuEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QKeyEvent>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -12,6 +15,8 @@
 #include "instruments/sdof/board_blur.h"
 #include "runtime/app/board/anchor_handles.h"
 #include "runtime/app/board/blur_worker.h"
+#include "runtime/app/board/drop_point.h"
+#include "runtime/app/board/signal_drag.h"
 #include "runtime/project.h"
 
 namespace fovea::runtime::app::board {
@@ -53,6 +58,7 @@ BoardView::BoardView(runtime::SessionView& session, BoardContent content, QWidge
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
+    setAcceptDrops(true);  // signals from the signal browser, in edit mode
     setMinimumSize(320, 240);
     const std::size_t n = content_.groups.size();
     for (const auto& g : content_.groups)
@@ -523,6 +529,30 @@ void BoardView::contextMenuEvent(QContextMenuEvent* event) {
     if (auto g = group_at(event->pos()))
         Q_EMIT group_menu_requested(QString::fromStdString(content_.groups[*g].name),
                                     event->globalPos());
+}
+
+void BoardView::dragEnterEvent(QDragEnterEvent* event) {
+    if (edit_mode_ && event->mimeData()->hasFormat(kSignalsMimeType)) event->acceptProposedAction();
+}
+
+void BoardView::dragMoveEvent(QDragMoveEvent* event) {
+    if (edit_mode_ && event->mimeData()->hasFormat(kSignalsMimeType)) event->acceptProposedAction();
+}
+
+void BoardView::dropEvent(QDropEvent* event) {
+    const QStringList names = dragged_signals(*event->mimeData());
+    if (!edit_mode_ || names.isEmpty()) return;
+    const glm::vec2 at(static_cast<float>(event->position().x()),
+                       static_cast<float>(event->position().y()));
+    const auto point = drop_point(content_, camera_, to_vec(size()), at);
+    event->acceptProposedAction();
+    if (!point) {
+        Q_EMIT drop_refused(planar_ ? tr("Drop the signals on the backdrop: nothing was added")
+                                    : tr("Drop the signals on the model (nothing of it is under "
+                                         "the pointer): nothing was added"));
+        return;
+    }
+    Q_EMIT signals_dropped(names, QVector3D(point->x, point->y, point->z));
 }
 
 bool BoardView::pan_key(int key) {

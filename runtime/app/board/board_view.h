@@ -18,12 +18,15 @@
 // reports the move as anchor_dragged() for the window's undo stack; clicking an
 // instrument selects its group (outlined) for the inspector instead of pinning it, and
 // Delete asks to delete the selected group (delete_requested()); an instrument dragged
-// (not its anchor's ring) onto another asks to merge the two (merge_requested()).
+// (not its anchor's ring) onto another asks to merge the two (merge_requested()), and
+// signals dragged from the signal browser and dropped on the model or backdrop ask for a
+// new group there (signals_dropped()).
 // Thread contract: GUI thread only.
 
 #include <QElapsedTimer>
 #include <QImage>
 #include <QString>
+#include <QStringList>
 #include <QVector3D>
 #include <QWidget>
 #include <cstdint>
@@ -154,6 +157,11 @@ class BoardView final : public QWidget {
     // Edit mode: the instrument of group `dragged` dragged onto the instrument of group
     // `target` (merge them).
     void merge_requested(const QString& dragged, const QString& target);
+    // Edit mode: signals dragged from the signal browser dropped at `at` (model or
+    // backdrop coordinates, drop_point.h), or dropped where there is nothing of the model
+    // or backdrop (`message` says so; nothing is to change).
+    void signals_dropped(const QStringList& signal_names, const QVector3D& at);
+    void drop_refused(const QString& message);
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -164,6 +172,9 @@ class BoardView final : public QWidget {
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dragMoveEvent(QDragMoveEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
   private:
     // After groups were added or removed: the DOI, the layout's view of the groups, pins,

@@ -61,6 +61,7 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+E", "edit mode: drag an anchor's ring to move it (unless the project is locked)"},
     {"click an instrument (edit mode)", "inspect its group: caption, labels, ranges, levels"},
     {"right-click a signal (edit mode)", "add a limit, rate or stale alarm (saved by Ctrl+S)"},
+    {"drag signals onto the board (edit mode)", "a new group of them, anchored there"},
     {"drag an instrument onto another (edit mode)", "merge the two groups"},
     {"Delete (edit mode)", "delete the selected group"},
     {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo an edit"},
@@ -172,6 +173,17 @@ void MainWindow::connect_board(board::BoardView* board) {
         inspector_dock_->show();
     });
     connect(board, &board::BoardView::delete_requested, this, &MainWindow::delete_group);
+    connect(board, &board::BoardView::signals_dropped, this,
+            [this, board](const QStringList& dropped, const QVector3D& at) {
+                if (!edit_mode() || control_room_) return;
+                std::vector<std::string> names;
+                for (const auto& name : dropped) names.push_back(name.toStdString());
+                auto added =
+                    editor_->add_group(names, at, board->content().view, session_->registry());
+                if (!added) show_refusal(added.error());
+            });
+    connect(board, &board::BoardView::drop_refused, this,
+            [this](const QString& message) { statusBar()->showMessage(message, kEditMessageMs); });
     connect(board, &board::BoardView::merge_requested, this,
             [this](const QString& dragged, const QString& target) {
                 if (!edit_mode() || control_room_) return;

@@ -3,13 +3,16 @@
 #include <QUndoCommand>
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 
+#include "runtime/authoring/detail/message_groups.h"
 #include "runtime/authoring/generated_board.h"
 #include "runtime/authoring/instrument_choice.h"
 #include "runtime/authoring/signal_natures.h"
 #include "runtime/project_check.h"
 #include "runtime/project_edit.h"
+#include "runtime/view_boards.h"
 
 namespace fovea::runtime::app::gui {
 
@@ -231,6 +234,52 @@ models::Expected<void, models::Diagnostics> ProjectEditor::remove_group(const st
     undo_.push(new BoardTablesCommand(*this, BoardTables::of(edited_), BoardTables::of(candidate),
                                       {name},
                                       tr("Delete group %1").arg(QString::fromStdString(name))));
+    return {};
+}
+
+models::Expected<void, models::Diagnostics> ProjectEditor::add_group(
+    const std::vector<std::string>& signals, QVector3D at, const std::string& view,
+    const models::SignalRegistry& registry) {
+    if (!editable()) return models::unexpected(locked());
+    std::vector<std::string> names;
+    for (const auto& s : signals)
+        if (registry.find(s) && std::find(names.begin(), names.end(), s) == names.end())
+            names.push_back(s);
+    if (names.empty()) {
+        models::Diagnostics refused;
+        refused.error("", 0, 0, "nothing to add: the drop carried no signal of this project");
+        return models::unexpected(std::move(refused));
+    }
+    runtime::Project candidate = edited_;
+    std::set<std::string> taken;
+    for (const auto& g : candidate.groups) taken.insert(g.name);
+    for (const auto& a : candidate.anchors) taken.insert(a.name);
+    const std::string& message = registry.info(*registry.find(names.front())).group;
+    models::display::GroupConfig group;
+    group.caption = message.empty() ? names.front() : message;
+    group.name = authoring::detail::group_name(group.caption, taken);
+    group.signals = names;
+    group.anchor = group.name;  // groups and anchors share names, as `fovea new` writes them
+    for (auto& level :
+         authoring::choose_levels(authoring::signal_natures(candidate, registry, names))) {
+        group.levels.emplace_back(models::display::level_name(level));
+        group.lod.push_back({{}, std::move(level)});
+    }
+    // A point of a 2D board is written [x, y], as the view's other anchors.
+    bool planar = false;
+    for (const auto& board : runtime::view_boards(candidate))
+        if (board.name == view) planar = board.planar;
+    candidate.anchors.push_back({group.name, {at.x(), at.y(), at.z()}, planar, {}});
+    const std::string name = group.name;
+    candidate.groups.push_back(std::move(group));
+    if (const auto v = runtime::find_view(candidate, view))
+        candidate.views[*v].groups.push_back(name);
+    auto checked = runtime::reread_project(candidate);
+    if (!checked) return models::unexpected(std::move(checked.error()));
+    candidate.groups.back() = checked->groups.back();  // as the loader reads it back
+    undo_.push(new BoardTablesCommand(*this, BoardTables::of(edited_), BoardTables::of(candidate),
+                                      {name},
+                                      tr("Add group %1").arg(QString::fromStdString(name))));
     return {};
 }
 

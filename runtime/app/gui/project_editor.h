@@ -61,6 +61,16 @@ class ProjectEditor final : public QObject {
     // loader checks a file; not editable or no such group: an error, nothing changes.
     models::Expected<void, models::Diagnostics> remove_group(const std::string& name);
 
+    // A new group of `signals` (dropped on a board) anchored at `at` (model or backdrop
+    // coordinates), as one undoable edit: named and captioned after the first signal's
+    // message (the registry's group, else the signal), its levels chosen as `fovea new`
+    // chooses them (authoring/instrument_choice.h, authoring/signal_natures.h), a new
+    // [[anchor]] of its name, and in the groups of [[view]] `view` when the project has
+    // views. Checked as the loader checks a file; on an error nothing changes.
+    models::Expected<void, models::Diagnostics> add_group(const std::vector<std::string>& signals,
+                                                          QVector3D at, const std::string& view,
+                                                          const models::SignalRegistry& registry);
+
     // Group `dragged` merged into group `target` (a group dragged onto another), as one
     // undoable edit: `target` takes the signals of `dragged` it lacks (with their labels,
     // after its own) and its levels are chosen again for all its signals as `fovea new`

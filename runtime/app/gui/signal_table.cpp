@@ -6,7 +6,9 @@
 #include <QLineEdit>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <set>
 
+#include "runtime/app/board/signal_drag.h"
 #include "runtime/app/gui/palette.h"
 
 namespace fovea::runtime::app::gui {
@@ -56,7 +58,22 @@ QVariant SignalTableModel::headerData(int section, Qt::Orientation orientation, 
 Qt::ItemFlags SignalTableModel::flags(const QModelIndex& index) const {
     auto f = QAbstractTableModel::flags(index);
     if (index.column() == Pin) f |= Qt::ItemIsUserCheckable;
+    if (index.isValid()) f |= Qt::ItemIsDragEnabled;
     return f;
+}
+
+QStringList SignalTableModel::mimeTypes() const {
+    return {QString::fromLatin1(board::kSignalsMimeType)};
+}
+
+QMimeData* SignalTableModel::mimeData(const QModelIndexList& indexes) const {
+    // One name per row, in the rows' order, whichever cells of it are selected.
+    std::set<int> rows;
+    for (const auto& index : indexes)
+        if (index.isValid()) rows.insert(index.row());
+    QStringList names;
+    for (int row : rows) names << data(index(row, Name), Qt::DisplayRole).toString();
+    return board::signals_mime_data(names);
 }
 
 QVariant SignalTableModel::data(const QModelIndex& index, int role) const {
@@ -134,6 +151,8 @@ SignalBrowser::SignalBrowser(const models::ProcessModel& model, QWidget* parent)
     header->resizeSection(SignalTableModel::Quality, 120);
     view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 6);
     view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    view_->setDragEnabled(true);  // rows onto the board make a group there (edit mode)
+    view_->setDragDropMode(QAbstractItemView::DragOnly);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(search_);

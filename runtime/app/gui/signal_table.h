@@ -29,6 +29,9 @@ class SignalTableModel final : public QAbstractTableModel {
     QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
     Qt::ItemFlags flags(const QModelIndex& index) const override;
     bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+    // Rows dragged out (onto the board in edit mode): their signals' names, once each.
+    QStringList mimeTypes() const override;
+    QMimeData* mimeData(const QModelIndexList& indexes) const override;
 
     // Re-reads values and qualities (call at the display tick).
     void refresh();
