@@ -20,6 +20,7 @@
 #include <QVBoxLayout>
 
 #include "runtime/app/board/board_view.h"
+#include "runtime/app/board/follow_groups.h"
 #include "runtime/app/gui/alarm_banner.h"
 #include "runtime/app/gui/alarm_dialog.h"
 #include "runtime/app/gui/alarm_feed.h"
@@ -35,6 +36,7 @@ namespace fovea::runtime::app::gui {
 namespace {
 
 constexpr int kDisplayIntervalMs = 16;  // about 60 Hz
+constexpr int kEditMessageMs = 8000;    // a refused edit's message in the status bar
 
 struct Shortcut {
     const char* keys;
@@ -59,6 +61,9 @@ constexpr Shortcut kShortcuts[] = {
     {"Ctrl+E", "edit mode: drag an anchor's ring to move it (unless the project is locked)"},
     {"click an instrument (edit mode)", "inspect its group: caption, labels, ranges, levels"},
     {"right-click a signal (edit mode)", "add a limit, rate or stale alarm (saved by Ctrl+S)"},
+    {"drag signals onto the board (edit mode)", "a new group of them, anchored there"},
+    {"drag an instrument onto another (edit mode)", "merge the two groups"},
+    {"Delete (edit mode)", "delete the selected group"},
     {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo an edit"},
     {"Ctrl+S", "save the edits into the project file, comments kept (previous: .bak)"},
     {"Ctrl+Q", "quit"},
@@ -149,20 +154,43 @@ void MainWindow::connect_board(board::BoardView* board) {
             });
     connect(board, &board::BoardView::anchor_dragged, editor_, &ProjectEditor::move_anchor);
     connect(board, &board::BoardView::group_menu_requested, this,
-            [this](std::size_t group, const QPoint& global) {
-                if (control_room_) return;
+            [this](const QString& group, const QPoint& global) {
+                const auto index = editor_->group_index(group.toStdString());
+                if (control_room_ || !index) return;
                 QMenu menu;
-                for (const auto& signal : editor_->project().groups.at(group).signals) {
+                for (const auto& signal : editor_->project().groups[*index].signals) {
                     const QString name = QString::fromStdString(signal);
                     menu.addAction(tr("Add alarm on %1...").arg(name), this,
                                    [this, name] { open_alarm_dialog(name); });
                 }
+                menu.addSeparator();
+                menu.addAction(tr("Delete group %1").arg(group), this,
+                               [this, group] { delete_group(group); });
                 menu.exec(global);
             });
-    connect(board, &board::BoardView::group_selected, this, [this](std::size_t group) {
-        inspector_->show_group(group);
+    connect(board, &board::BoardView::group_selected, this, [this](const QString& group) {
+        inspector_->show_group(group.toStdString());
         inspector_dock_->show();
     });
+    connect(board, &board::BoardView::delete_requested, this, &MainWindow::delete_group);
+    connect(board, &board::BoardView::signals_dropped, this,
+            [this, board](const QStringList& dropped, const QVector3D& at) {
+                if (!edit_mode() || control_room_) return;
+                std::vector<std::string> names;
+                for (const auto& name : dropped) names.push_back(name.toStdString());
+                auto added =
+                    editor_->add_group(names, at, board->content().view, session_->registry());
+                if (!added) show_refusal(added.error());
+            });
+    connect(board, &board::BoardView::drop_refused, this,
+            [this](const QString& message) { statusBar()->showMessage(message, kEditMessageMs); });
+    connect(board, &board::BoardView::merge_requested, this,
+            [this](const QString& dragged, const QString& target) {
+                if (!edit_mode() || control_room_) return;
+                auto merged = editor_->merge_groups(dragged.toStdString(), target.toStdString(),
+                                                    session_->registry());
+                if (!merged) show_refusal(merged.error());
+            });
 }
 
 void MainWindow::build_inspector() {
@@ -170,6 +198,10 @@ void MainWindow::build_inspector() {
     inspector_dock_ = add_panel(tr("Inspector"), inspector_, Qt::LeftDockWidgetArea);
     inspector_dock_->hide();
     // A group's keys belong to the project: every view showing the group redraws it.
+    editor_->on_groups_changed([this](const std::vector<std::string>& touched) {
+        for (auto* board : boards_)
+            board::follow_groups(*board, editor_->project(), session_->registry(), touched);
+    });
     editor_->on_group_changed([this](std::size_t group) {
         for (auto* board : boards_) {
             models::Diagnostics unknown;  // its signals were checked when the session began
@@ -191,6 +223,18 @@ void MainWindow::build_alarm_menus() {
                        [this, name] { open_alarm_dialog(name); });
         menu.exec(view->viewport()->mapToGlobal(at));
     });
+}
+
+void MainWindow::delete_group(const QString& group) {
+    if (!edit_mode() || control_room_) return;
+    if (auto deleted = editor_->remove_group(group.toStdString()); !deleted)
+        show_refusal(deleted.error());
+}
+
+void MainWindow::show_refusal(const models::Diagnostics& refused) {
+    QStringList lines;
+    for (const auto& d : refused.items()) lines << QString::fromStdString(d.message);
+    statusBar()->showMessage(lines.join(QStringLiteral("; ")), kEditMessageMs);
 }
 
 AlarmDialog* MainWindow::open_alarm_dialog(const QString& signal) {
