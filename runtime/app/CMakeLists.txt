@@ -34,6 +34,7 @@ set(fovea_widget_sources
   board/board_inputs.cpp
   board/board_painter.cpp
   board/board_view.cpp
+  board/board_view_groups.cpp
   board/drop_point.cpp
   board/follow_groups.cpp
   board/signal_drag.cpp

@@ -177,6 +177,9 @@ class BoardView final : public QWidget {
     void dropEvent(QDropEvent* event) override;
 
   private:
+    // The screen DOI of `content`'s groups, each with its DOI stage index.
+    static doi::ScreenDoi screen_doi_for(const runtime::SessionView& session,
+                                         const BoardContent& content);
     // After groups were added or removed: the DOI, the layout's view of the groups, pins,
     // levels and transitions sized to content_.groups again, then one frame laid out.
     void groups_changed();
