@@ -44,6 +44,7 @@ set(fovea_widget_sources
   gui/form_fields.cpp
   gui/group_inspector.cpp
   gui/main_window.cpp
+  gui/main_window_settings.cpp
   gui/project_editor.cpp
   gui/replay_timeline.cpp
   gui/signal_table.cpp
