@@ -100,10 +100,7 @@ display::GroupConfig poll_group(const modbus::DeviceEntry& device,
         natures.push_back(nature_of(point, origin));
     }
     if (g.labels == g.signals) g.labels.clear();
-    for (auto& level : choose_levels(natures)) {
-        g.levels.emplace_back(display::level_name(level));
-        g.lod.push_back({{}, std::move(level)});
-    }
+    set_chosen_levels(g, natures);
     return g;
 }
 

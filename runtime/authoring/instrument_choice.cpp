@@ -79,4 +79,14 @@ std::vector<Level> choose_levels(std::span<const SignalNature> signals) {
     return {level(Kind::Led), level(Kind::Numeric, true), level(Kind::Trace)};
 }
 
+void set_chosen_levels(display::GroupConfig& group, std::span<const SignalNature> signals,
+                       models::Location where) {
+    group.levels.clear();
+    group.lod.clear();
+    for (auto& level : choose_levels(signals)) {
+        group.levels.emplace_back(display::level_name(level));
+        group.lod.push_back({where, std::move(level)});
+    }
+}
+
 }  // namespace fovea::runtime::authoring

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "models/display/group_config.h"
 #include "models/display/levels.h"
 
 namespace fovea::runtime::authoring {
@@ -38,6 +39,11 @@ struct SignalNature {
 // The level-of-detail tree, coarse to fine; never empty (an empty span gets the default
 // tree of one signal).
 std::vector<models::display::Level> choose_levels(std::span<const SignalNature> signals);
+
+// `group`'s tree (level names and LOD) replaced by choose_levels(signals), every level
+// located at `where` (the group's place in its file; none for a generated group).
+void set_chosen_levels(models::display::GroupConfig& group, std::span<const SignalNature> signals,
+                       models::Location where = {});
 
 // A text instrument's intervals for a value table: each value's text up to half way to
 // the next value, the last one open ended. Duplicate values keep their first text.

@@ -111,10 +111,7 @@ display::GroupConfig prefix_group(const std::string& prefix, const std::vector<s
         natures.push_back({.bits = seen.binary && seen.unit.empty() ? 1 : 0, .unit = seen.unit});
     }
     if (g.labels == g.signals) g.labels.clear();
-    for (auto& level : choose_levels(natures)) {
-        g.levels.emplace_back(display::level_name(level));
-        g.lod.push_back({{}, std::move(level)});
-    }
+    set_chosen_levels(g, natures);
     return g;
 }
 

@@ -146,13 +146,8 @@ void absorb(models::display::GroupConfig& target, const models::display::GroupCo
         labels.push_back(i < from_labels.size() ? from_labels[i] : from.signals[i]);
     }
     target.labels = labels == target.signals ? std::vector<std::string>() : labels;
-    target.levels.clear();
-    target.lod.clear();
-    for (auto& level :
-         authoring::choose_levels(authoring::signal_natures(project, registry, target.signals))) {
-        target.levels.emplace_back(models::display::level_name(level));
-        target.lod.push_back({target.where, std::move(level)});
-    }
+    authoring::set_chosen_levels(
+        target, authoring::signal_natures(project, registry, target.signals), target.where);
 }
 
 }  // namespace
@@ -260,11 +255,7 @@ models::Expected<void, models::Diagnostics> ProjectEditor::add_group(
     group.name = authoring::detail::group_name(group.caption, taken);
     group.signals = names;
     group.anchor = group.name;  // groups and anchors share names, as `fovea new` writes them
-    for (auto& level :
-         authoring::choose_levels(authoring::signal_natures(candidate, registry, names))) {
-        group.levels.emplace_back(models::display::level_name(level));
-        group.lod.push_back({{}, std::move(level)});
-    }
+    authoring::set_chosen_levels(group, authoring::signal_natures(candidate, registry, names));
     // A point of a 2D board is written [x, y], as the view's other anchors.
     bool planar = false;
     for (const auto& board : runtime::view_boards(candidate))

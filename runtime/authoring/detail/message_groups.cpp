@@ -111,10 +111,7 @@ display::GroupConfig make_group(const MessagePlan& plan, const can::Decoder& dec
         natures.push_back(nature_of(def));
     }
     if (g.labels == g.signals) g.labels.clear();
-    for (auto& level : choose_levels(natures)) {
-        g.levels.emplace_back(display::level_name(level));
-        g.lod.push_back({{}, std::move(level)});
-    }
+    set_chosen_levels(g, natures);
     return g;
 }
 
