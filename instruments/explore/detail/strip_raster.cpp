@@ -61,29 +61,39 @@ Line band(float ya, float yb, float h_a, float h_b, float w, float inv_width) {
 void list_cell(float* w, int rows, float min_w, int a0, int a1, int b0, int b1, const Bands& bands,
                float scale, float inv_width, LineSet& out) {
     {
+        // Rows relative to the cell's corner (0 to 7), so that float sums of their squares
+        // keep the variance's digits; summed without branches (a vector loop per row).
         int count = 0;
-        double sum = 0, sa = 0, sb = 0, saa = 0, sbb = 0;
-        for (int a = a0; a < a1; ++a)
+        float sum = 0, sa = 0, sb = 0, saa = 0, sbb = 0;
+        for (int a = a0; a < a1; ++a) {
+            const float* row = w + static_cast<std::size_t>(a) * rows;
+            const float fa = static_cast<float>(a - a0);
+            float row_sum = 0, row_sb = 0, row_sbb = 0;
             for (int b = b0; b < b1; ++b) {
-                const double x = w[static_cast<std::size_t>(a) * rows + b];
-                if (!(x > min_w)) continue;
-                ++count, sum += x, sa += x * a, sb += x * b, saa += x * a * a, sbb += x * b * b;
+                const float x = row[b] > min_w ? row[b] : 0.0f;
+                const float fb = static_cast<float>(b - b0);
+                count += row[b] > min_w ? 1 : 0;
+                row_sum += x, row_sb += x * fb, row_sbb += x * fb * fb;
             }
+            sum += row_sum, sa += row_sum * fa, saa += row_sum * fa * fa;
+            sb += row_sb, sbb += row_sbb;
+        }
         if (count >= bands.min_lines) {
             // Centred on the weighted mean rows, as high at each axis as the rows there
             // spread: n rows evenly filled have variance (n^2 - 1) / 12.
-            const double ma = sa / sum, mb = sb / sum;
-            const double va = std::max(0.0, saa / sum - ma * ma),
-                         vb = std::max(0.0, sbb / sum - mb * mb);
-            out.push_back(band(static_cast<float>(ma + 0.5) * scale,
-                               static_cast<float>(mb + 0.5) * scale,
-                               static_cast<float>(std::sqrt(12.0 * va + 1.0)) * scale,
-                               static_cast<float>(std::sqrt(12.0 * vb + 1.0)) * scale,
-                               static_cast<float>(sum), inv_width));
+            const float ma = sa / sum, mb = sb / sum;
+            const float va = std::max(0.0f, saa / sum - ma * ma),
+                        vb = std::max(0.0f, sbb / sum - mb * mb);
+            out.push_back(band((static_cast<float>(a0) + ma + 0.5f) * scale,
+                               (static_cast<float>(b0) + mb + 0.5f) * scale,
+                               std::sqrt(12.0f * va + 1.0f) * scale,
+                               std::sqrt(12.0f * vb + 1.0f) * scale, sum, inv_width));
             for (int a = a0; a < a1; ++a)
                 std::fill_n(w + static_cast<std::size_t>(a) * rows + b0, b1 - b0, 0.0f);
             return;
         }
+        // Weights are never negative: with min_w 0 an empty cell is all zeros already.
+        if (count == 0 && !(min_w > 0.0f)) return;
     }
     for (int a = a0; a < a1; ++a)
         for (int b = b0; b < b1; ++b) {
@@ -96,17 +106,14 @@ void list_cell(float* w, int rows, float min_w, int a0, int a1, int b0, int b1, 
         }
 }
 
-// Lists the bins of one buffer (rows x rows) as lines and zeroes it, in one pass over
-// it where every bin is a line (a separate clearing pass cost as much as the listing).
-void list_lines(float* w, int rows, float min_w, const Bands& bands, float scale, float inv_width,
-                LineSet& out) {
+// Lists the bins of one buffer (rows x rows), `non_empty` of them above min_w, as lines
+// and zeroes it, in one pass over it where every bin is a line (a separate clearing pass
+// cost as much as the listing).
+void list_lines(float* w, int rows, float min_w, std::size_t non_empty, const Bands& bands,
+                float scale, float inv_width, LineSet& out) {
     out.clear();
-    const std::size_t cells = static_cast<std::size_t>(rows) * static_cast<std::size_t>(rows);
     // Bands only where exact lines would cost more than the budget.
-    const bool banded = bands.cell_rows > 1 &&
-                        static_cast<std::size_t>(std::count_if(w, w + cells, [min_w](float x) {
-                            return x > min_w;
-                        })) > bands.exact_up_to;
+    const bool banded = bands.cell_rows > 1 && non_empty > bands.exact_up_to;
     if (!banded) {
         for (int a = 0; a < rows; ++a)
             for (int b = 0; b < rows; ++b) {
@@ -140,24 +147,33 @@ void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_
     float* ctx = scratch.context.data();
     float* foc = scratch.focus.data();
     const std::size_t n = std::min(left.size(), right.size());
+    // Bins above their listing threshold are counted as they cross it (weights only add,
+    // so each crosses once): the banding decision then needs no pass over the buffers.
+    const float ctx_min = 1e-4f * weight;  // context weights of focus-only bins: residue
+    std::size_t ctx_count = 0, foc_count = 0;
     if (doi.empty()) {
         for (std::size_t k = 0; k < n; ++k)
-            if (left[k] != kNoRow && right[k] != kNoRow)
-                ctx[static_cast<std::size_t>(left[k]) * rows + right[k]] += weight;
+            if (left[k] != kNoRow && right[k] != kNoRow) {
+                float& c = ctx[static_cast<std::size_t>(left[k]) * rows + right[k]];
+                ctx_count += c <= ctx_min ? 1 : 0;  // weight > ctx_min: this one crosses
+                c += weight;
+            }
     } else {
         for (std::size_t k = 0; k < n; ++k) {
             if (left[k] == kNoRow || right[k] == kNoRow) continue;
             const std::size_t cell = static_cast<std::size_t>(left[k]) * rows + right[k];
             const float d = doi[k * stride] * weight;
-            ctx[cell] += weight - d;
-            foc[cell] += d;
+            const float c0 = ctx[cell], f0 = foc[cell];
+            ctx[cell] = c0 + (weight - d);
+            foc[cell] = f0 + d;
+            ctx_count += (c0 <= ctx_min) & (ctx[cell] > ctx_min) ? 1 : 0;
+            foc_count += (f0 <= 0.0f) & (foc[cell] > 0.0f) ? 1 : 0;
         }
     }
     const float inv_width = static_cast<float>(1.0 / std::max(1.0, width_px));
     const float scale = static_cast<float>(row_scale);
-    // Context weights of focus-only bins are rounding residue: not a line.
-    list_lines(ctx, rows, 1e-4f * weight, bands, scale, inv_width, out.context);
-    list_lines(foc, rows, 0.0f, bands, scale, inv_width, out.focus);
+    list_lines(ctx, rows, ctx_min, ctx_count, bands, scale, inv_width, out.context);
+    list_lines(foc, rows, 0.0f, foc_count, bands, scale, inv_width, out.focus);
 }
 
 namespace {
