@@ -5,7 +5,8 @@ namespace fovea::instruments::explore {
 DensityShade::DensityShade(const PlotStyle& style, float context_ref, float focus_ref)
     : style_(style),
       context_scale_(1.0f / std::max(1.0f, context_ref)),
-      focus_scale_(1.0f / std::max(1.0f, focus_ref)) {
+      focus_scale_(1.0f / std::max(1.0f, focus_ref)),
+      focus_min_(std::clamp(style.focus_min_opacity, 0.0f, 1.0f)) {
     fill(context_table_, context_ref);
     fill(focus_table_, focus_ref);
     auto set = [](float* out, Rgb c) { out[0] = c.r, out[1] = c.g, out[2] = c.b; };

@@ -1,10 +1,15 @@
 #pragma once
 // Density to colour (the accumulation buffers' tone map), shared by the plot and the
-// scatterplot. Overdraw reads as density: context lines add up to grey whose opacity
-// grows with the logarithm of the line count through a pixel (a single line faint, the
-// densest about `context_opacity`); focus is opaque where one whole line of DOI 1
-// passes, lighter where many do. References scale with the data, so a thousand and a
-// million items both use the whole range. Any thread.
+// scatterplot. Overdraw reads as density (DOI-based opacity of semi-transparent lines
+// drawn over each other, thesis 1.4.1 and 5.2.2): context lines add up to grey whose
+// opacity grows with the logarithm of the line count through a pixel (a single line
+// faint, the densest about `context_opacity`). Focus is mapped the same way, from
+// `focus_min_opacity` for one whole line of DOI 1 (so that a single focused line among
+// few items stands out clearly) to opaque at the densest focus, and from the sparse to
+// the dense focus colour: a brush selecting a large share of 10^6 items keeps its
+// structure instead of covering the plot in one opaque blue. A line of lower DOI or
+// partial coverage is that much more transparent. References scale with the data, so
+// a thousand and a million items both use the whole range. Any thread.
 
 #include <algorithm>
 #include <array>
@@ -32,8 +37,8 @@ class DensityShade {
             for (int k = 0; k < 3; ++k) c[k] += (ctx_[k] - c[k]) * a;
         }
         if (focus > 0.0f) {
-            const float a = std::min(1.0f, focus);
             const float l = tone(focus_table_, focus * focus_scale_);
+            const float a = std::min(1.0f, focus) * (focus_min_ + (1.0f - focus_min_) * l);
             for (int k = 0; k < 3; ++k) {
                 const float f = sparse_[k] + (dense_[k] - sparse_[k]) * l;
                 c[k] += (f - c[k]) * a;
@@ -58,7 +63,7 @@ class DensityShade {
     }
     static void fill(Table& table, float ref);
     PlotStyle style_;
-    float context_scale_, focus_scale_;
+    float context_scale_, focus_scale_, focus_min_;
     Table context_table_{}, focus_table_{};
     float bg_[3], ctx_[3], sparse_[3], dense_[3];
 };

@@ -32,6 +32,7 @@ struct PlotStyle {
     Rgb focus_dense{168, 224, 255};  // ... and where many do
     Rgb axis{196, 198, 204};
     float context_opacity = 0.8f;     // the densest context
+    float focus_min_opacity = 0.5f;   // one whole focused line (the densest focus: 1)
     float histogram_opacity = 0.35f;  // the histograms' bars over the lines
     bool operator==(const PlotStyle&) const = default;
 };

@@ -5,8 +5,8 @@
 # <build>/tests/explore_out/).
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 fovea_add_test(explore_tests
-  SOURCES axes_test.cpp brush_test.cpp grid_test.cpp plot_renderer_test.cpp project_brush_test.cpp
-    strip_raster_test.cpp
+  SOURCES axes_test.cpp brush_test.cpp density_test.cpp grid_test.cpp plot_renderer_test.cpp
+    project_brush_test.cpp strip_raster_test.cpp
   LIBS fovea::explore fovea::engine Qt6::Gui)
 target_compile_definitions(explore_tests PRIVATE
   FOVEA_EXPLORE_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
