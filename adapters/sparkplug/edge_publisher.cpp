@@ -120,17 +120,29 @@ void EdgePublisher::publish(std::span<const models::Sample> samples) {
     const std::size_t room = std::min(config_.backlog_limit, config_.max_batch * kMaxInFlight * 4);
     drained_.wait(lock, [&] { return stopping_ || !can_send() || pending_.size() < room; });
     const bool late = !can_send();
-    if (pending_.empty()) oldest_pending_ns_ = steady_ns();
+    const std::int64_t now = steady_ns();
     for (const models::Sample& s : samples) {
         if (s.signal >= last_.size()) continue;  // a data-time mark, not a sample
         last_[s.signal] = s;
-        pending_.push_back({s, late});
+        pending_.push_back({s, late, now});
     }
     while (pending_.size() > config_.backlog_limit) {
         pending_.pop_front();
         ++stats_.backlog_dropped;
     }
-    if (pending_.size() >= config_.max_batch) wake_.notify_one();
+    if (pending_.size() < config_.max_batch) return;
+    // A full batch goes from this thread: waking the publishing thread for it cost a
+    // scheduling delay per batch, the largest part of the edge's share of the latency on a
+    // loaded machine (issue #23). Only while the publishing thread is not sending itself
+    // (the seq numbers must leave in order, 7.2) and has nothing to do first.
+    if (!sending_ && can_send() && born_ && !birth_wanted_ && !loss_pending_ && !stopping_) {
+        sending_ = true;
+        while (can_send() && born_ && in_flight_ < kMaxInFlight &&
+               pending_.size() >= config_.max_batch)
+            if (!publish_batch(lock)) break;
+        sending_ = false;
+    }
+    wake_.notify_one();
 }
 
 void EdgePublisher::publish_alarm(std::string row) {
@@ -321,7 +333,6 @@ bool EdgePublisher::publish_batch(std::unique_lock<std::mutex>& lock) {
     ++stats_.data_messages;
     stats_.samples += n;
     stats_.historical += historical;
-    oldest_pending_ns_ = wall;
     drained_.notify_all();
     return true;
 }
@@ -336,8 +347,9 @@ void EdgePublisher::requeue_after_loss() {
     }
     // What went out just before the loss may never have reached a reader: send it again,
     // oldest first, ahead of what waited meanwhile.
+    const std::int64_t now = steady_ns();
     for (auto it = sent_.rbegin(); it != sent_.rend(); ++it)
-        pending_.push_front({it->sample, true});
+        pending_.push_front({it->sample, true, now});
     sent_.clear();
     for (Pending& p : pending_) p.historical = true;
     while (pending_.size() > config_.backlog_limit) {
@@ -346,11 +358,33 @@ void EdgePublisher::requeue_after_loss() {
     }
 }
 
+bool EdgePublisher::batch_due(std::int64_t now) const {
+    return pending_.size() >= config_.max_batch || stopping_ ||
+           now - pending_.front().queued_ns >= config_.batch_ns;
+}
+
+std::int64_t EdgePublisher::next_wake_ns(std::int64_t now) const {
+    std::int64_t wake = now + config_.batch_ns;
+    // Only when the batch can go then (else a due batch would spin the thread): sent, or
+    // with a buffer spilled while the broker is away; on_published() and on_connected()
+    // wake the thread when that changes.
+    const bool can_take =
+        (can_send() && born_ && in_flight_ < kMaxInFlight) || (buffer_ && !can_send());
+    if (can_take && !pending_.empty())
+        wake = std::min(wake, pending_.front().queued_ns + config_.batch_ns);
+    return wake;
+}
+
 void EdgePublisher::run() {
     std::unique_lock lock(mutex_);
-    const auto batch = std::chrono::nanoseconds(config_.batch_ns);
     while (true) {
-        wake_.wait_for(lock, batch);
+        sending_ = false;  // publish() may send full batches while this thread sleeps
+        // Not a fixed tick: a tick that fell just before a batch's time would keep it
+        // waiting almost two batch intervals (issue #23, the latency's tail).
+        wake_.wait_until(lock, std::chrono::steady_clock::time_point(
+                                   std::chrono::nanoseconds(next_wake_ns(steady_ns()))));
+        wake_.wait(lock, [&] { return !sending_; });
+        sending_ = true;
         if (loss_pending_) {
             requeue_after_loss();
             loss_pending_ = false;
@@ -375,8 +409,7 @@ void EdgePublisher::run() {
             lock.lock();
         }
         while (can_send() && born_ && !pending_.empty() && in_flight_ < kMaxInFlight) {
-            const bool full = pending_.size() >= config_.max_batch;
-            if (!full && !stopping_ && steady_ns() - oldest_pending_ns_ < config_.batch_ns) break;
+            if (!batch_due(steady_ns())) break;
             if (!publish_batch(lock)) break;
         }
         if (buffer_ && !can_send()) spill_pending();
@@ -432,8 +465,7 @@ void EdgePublisher::store(const Payload& payload) {
 
 void EdgePublisher::spill_pending() {
     while (!pending_.empty()) {
-        const bool full = pending_.size() >= config_.max_batch;
-        if (!full && !stopping_ && steady_ns() - oldest_pending_ns_ < config_.batch_ns) return;
+        if (!batch_due(steady_ns())) return;
         // No seq: it gets one when it is sent (7.2); historical from the start (6.4.5).
         Payload data{.t_ns = wall_ns()};
         const std::size_t n = std::min(pending_.size(), config_.max_batch);
@@ -448,7 +480,6 @@ void EdgePublisher::spill_pending() {
             pending_.pop_front();
         }
         store(data);
-        oldest_pending_ns_ = steady_ns();
         drained_.notify_all();
     }
 }

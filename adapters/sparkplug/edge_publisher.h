@@ -5,7 +5,9 @@
 //   a Double metric with its name, alias (the signal id), unit, range, expected period
 //   and description, plus "bdSeq" and "Node Control/Rebirth";
 // - NDATA: samples batched by alias, each with its time and quality (payload.h), at most
-//   `max_batch` per message and none waiting longer than `batch_ns`;
+//   `max_batch` per message and none waiting longer than `batch_ns` (measured from when
+//   publish() took it); publish() sends a full batch itself, the publishing thread the
+//   rest when its oldest sample is due;
 // - NDEATH with the session's bdSeq as the MQTT will (5.3), and published before a clean
 //   stop;
 // - seq 0 on a birth, then +1 (mod 256) per message (7.2);
@@ -119,6 +121,7 @@ class EdgePublisher {
     struct Pending {
         models::Sample sample;
         bool historical = false;
+        std::int64_t queued_ns = 0;  // steady clock: when publish() took it
     };
     struct Sent {
         std::int64_t wall_ns;
@@ -136,6 +139,11 @@ class EdgePublisher {
     // Publishing thread, with mutex_ held for the queues.
     bool publish_birth(std::unique_lock<std::mutex>& lock);
     bool publish_batch(std::unique_lock<std::mutex>& lock);
+    // A batch goes when it is full, or when its oldest sample has waited batch_ns.
+    bool batch_due(std::int64_t now) const;
+    // When the publishing thread must look again: the oldest pending sample's batch_ns,
+    // at the latest batch_ns from `now` (the resend rate, the stop's drain time).
+    std::int64_t next_wake_ns(std::int64_t now) const;
     void requeue_after_loss();
     // Store and forward, with mutex_ held.
     void store(const Payload& payload);
@@ -169,6 +177,9 @@ class EdgePublisher {
     std::deque<std::string> alarms_;
     std::deque<std::string> status_;  // rows for status_topic()
     bool stopping_ = false;
+    // A thread is sending births or NDATA (mutex_ may be unlocked meanwhile): the publishing
+    // thread, or publish() with a full batch. One at a time, so seq leaves in order.
+    bool sending_ = false;
     bool host_online_ = true;    // always, without a primary host
     bool born_ = false;          // NBIRTH sent in this connection
     bool birth_wanted_ = false;  // a connect or a rebirth request
@@ -177,7 +188,6 @@ class EdgePublisher {
     std::uint64_t bd_seq_ = 0;
     int in_flight_ = 0;  // NDATA written to the client but not yet to the socket
     std::vector<std::optional<models::Sample>> last_;  // per signal, for births
-    std::int64_t oldest_pending_ns_ = 0;               // steady clock
     EdgeStats stats_;
     std::atomic<bool> connected_{false};
     std::unique_ptr<DiskBuffer> buffer_;

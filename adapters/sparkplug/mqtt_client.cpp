@@ -78,6 +78,9 @@ models::Expected<std::unique_ptr<MqttClient>, std::string> MqttClient::create(
     client->mosq_ = mosquitto_new(client_id.c_str(), true, client.get());
     if (!client->mosq_) return models::unexpected("mosquitto_new: " + error_text(MOSQ_ERR_ERRNO));
     mosquitto_int_option(client->mosq_, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
+    // Nagle's algorithm held an NDATA back until the broker acknowledged the one before
+    // (a delayed ACK away): batches are already as large as they should be.
+    mosquitto_int_option(client->mosq_, MOSQ_OPT_TCP_NODELAY, 1);
     mosquitto_connect_callback_set(client->mosq_, &MqttClient::on_connect);
     mosquitto_disconnect_callback_set(client->mosq_, &MqttClient::on_disconnect);
     mosquitto_message_callback_set(

@@ -2,7 +2,7 @@
 // loopback that the bench starts:
 // - ours: an EdgePublisher (what `fovea edge` runs, NDATA of up to 1000 metrics) into a
 //   control room's BrokerSource -> IngestQueue -> Engine (what a `kind = "sparkplug"` bus
-//   runs), the engine stepped on a thread of its own as a session does;
+//   runs), the engine stepped by an EngineThread as a session does;
 // - the peer: python3-paho-mqtt publishing the same samples as JSON arrays, 1000 to a
 //   message, to a python3-paho-mqtt subscriber that takes each message apart.
 // The control room's ingest is observed by an EngineObserver of the bench (the samples as
@@ -20,13 +20,18 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "adapters/sparkplug/broker_source.h"
 #include "adapters/sparkplug/edge_publisher.h"
+#include "adapters/sparkplug/mqtt_client.h"
+#include "adapters/sparkplug/payload.h"
+#include "runtime/clock.h"
 #include "runtime/engine.h"
+#include "runtime/engine_thread.h"
 #include "runtime/sample_log_observer.h"
 #include "tests/bench/bench.h"
 #include "tests/sparkplug/peers.h"
@@ -115,16 +120,15 @@ class Path {
             engine_->add_observer(*samples_);
         }
         engine_->add_observer(observer_);
-        stepping_ = std::thread([this] {
-            while (!stop_.load()) engine_->step(wall_ns(), 1ms);
-        });
+        // What a session runs (its 10 ms tick wait; a sample wakes it at once).
+        engine_thread_ = std::make_unique<fovea::runtime::EngineThread>(*engine_, clock_);
+        engine_thread_->start();
         source_->start(engine_->sink());
     }
     ~Path() {
         if (edge_) edge_->stop(1'000'000'000);
         if (source_) source_->stop();
-        stop_ = true;
-        if (stepping_.joinable()) stepping_.join();
+        if (engine_thread_) engine_thread_->stop();
     }
     bool ready() const { return engine_ != nullptr; }
     sp::EdgePublisher& edge() { return *edge_; }
@@ -136,8 +140,7 @@ class Path {
                 return false;
             else
                 std::this_thread::sleep_for(1ms);
-        stop_ = true;
-        stepping_.join();
+        engine_thread_->stop();
         return true;
     }
     IngestObserver& observer() { return observer_; }
@@ -153,8 +156,67 @@ class Path {
     std::unique_ptr<fovea::runtime::Engine> engine_;
     std::unique_ptr<fovea::runtime::SampleLogObserver> samples_;
     IngestObserver observer_;
-    std::atomic<bool> stop_{false};
-    std::thread stepping_;
+    fovea::runtime::LiveClock clock_;
+    std::unique_ptr<fovea::runtime::EngineThread> engine_thread_;
+};
+
+// The latency's pieces, seen by a second subscriber of the edge's NDATA beside the control
+// room (another client of the same broker, as the control room's message callback sees the
+// message): per sample, the NDATA's timestamp (the edge stamps it when it sends the batch,
+// whole milliseconds, 6.4.5) minus the sample's time is the wait in the edge's batch; the
+// arrival minus the NDATA's timestamp is the broker's leg; the arrival minus the sample's time
+// is what the python peer measures (on_message).
+class Tap {
+  public:
+    explicit Tap(const fovea::testing::Mosquitto& broker) {
+        sp::ConnectionConfig c;
+        c.broker = broker.url();
+        auto client = sp::MqttClient::create(
+            c, "fovea-bench-tap",
+            {.connected = [this] { connected_ = true; },
+             .message =
+                 [this](std::string_view, std::span<const std::uint8_t> bytes) {
+                     const std::int64_t now = wall_ns();
+                     auto payload = sp::decode(bytes);
+                     if (!payload || !payload->t_ns) return;
+                     std::lock_guard lock(mutex_);
+                     transport_.push_back(now - *payload->t_ns);
+                     for (const sp::Metric& m : payload->metrics)
+                         if (m.t_ns) {
+                             batch_wait_.push_back(*payload->t_ns - *m.t_ns);
+                             arrival_.push_back(now - *m.t_ns);
+                         }
+                 }});
+        if (!client) return;
+        client_ = std::move(*client);
+        (void)client_->start();
+        const auto give_up = std::chrono::steady_clock::now() + 10s;
+        while (!connected_.load() && std::chrono::steady_clock::now() < give_up)
+            std::this_thread::sleep_for(5ms);
+        (void)client_->subscribe("spBv1.0/bench/NDATA/n", 0);
+    }
+    ~Tap() {
+        if (client_) client_->stop();
+    }
+    // After the run: per sample and per message.
+    std::vector<std::int64_t> batch_wait() {
+        std::lock_guard lock(mutex_);
+        return batch_wait_;
+    }
+    std::vector<std::int64_t> transport() {
+        std::lock_guard lock(mutex_);
+        return transport_;
+    }
+    std::vector<std::int64_t> arrival() {
+        std::lock_guard lock(mutex_);
+        return arrival_;
+    }
+
+  private:
+    std::unique_ptr<sp::MqttClient> client_;
+    std::atomic<bool> connected_{false};
+    std::mutex mutex_;
+    std::vector<std::int64_t> batch_wait_, transport_, arrival_;
 };
 
 // `n` samples, kSignals at each time, the time of each tick from `stamp(tick)`.
@@ -280,8 +342,9 @@ void BM_LatencyAt100k(benchmark::State& state) {
     fovea::testing::TempDir dir("e2e_bench");
     fovea::testing::Mosquitto broker(dir.path() / "broker");
     for (auto _ : state) {
-        std::vector<std::int64_t> ours;
+        std::vector<std::int64_t> ours, batch_wait, transport, arrival;
         {
+            Tap tap(broker);
             Path path(broker, true);
             if (!path.ready()) return state.SkipWithError("no control room or edge");
             // One time of every signal each kSignals / kOfferedRate s (1 ms), stamped when made.
@@ -295,6 +358,9 @@ void BM_LatencyAt100k(benchmark::State& state) {
             if (!path.wait_ingested(kLatencySamples, 60s))
                 return state.SkipWithError("not all samples reached the control room");
             ours = std::move(path.observer().latencies());
+            batch_wait = tap.batch_wait();
+            transport = tap.transport();
+            arrival = tap.arrival();
         }
         auto peer = run_json_peer(broker, dir.path(), kLatencySamples, kOfferedRate);
         if (!peer.is_object() || peer.value("samples", 0u) < kLatencySamples)
@@ -306,6 +372,12 @@ void BM_LatencyAt100k(benchmark::State& state) {
                      peer_p99 = percentile(theirs, 0.99) * ms;
         state.counters["p50_ms"] = p50;
         state.counters["p99_ms"] = p99;
+        state.counters["batch_wait_p50_ms"] = percentile(batch_wait, 0.5) * ms;
+        state.counters["batch_wait_p99_ms"] = percentile(batch_wait, 0.99) * ms;
+        state.counters["broker_leg_p50_ms"] = percentile(transport, 0.5) * ms;
+        state.counters["broker_leg_p99_ms"] = percentile(transport, 0.99) * ms;
+        state.counters["callback_p50_ms"] = percentile(arrival, 0.5) * ms;
+        state.counters["callback_p99_ms"] = percentile(arrival, 0.99) * ms;
         state.counters["peer_p50_ms"] = peer_p50;
         state.counters["peer_p99_ms"] = peer_p99;
         const std::string paho = "python3-paho-mqtt JSON, same rate and batching";
