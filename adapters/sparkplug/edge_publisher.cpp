@@ -100,15 +100,22 @@ void EdgePublisher::stop(std::int64_t drain_ns) {
         drained_.notify_all();
     }
     thread_.join();
-    // A clean end (5.8): the NDEATH the will would have sent, then disconnect.
+    // A clean end (5.8): the NDEATH the will would have sent, then DISCONNECT, which makes
+    // the broker discard the will. Only once the broker has acknowledged the NDEATH (and what
+    // went before it): a reply that finds the socket closed makes the broker's side reset,
+    // and a broker that sees the reset before it reads the DISCONNECT publishes the will
+    // too, a second NDEATH.
     if (connected_.load()) {
-        auto mid = client_->publish(node_topic(config_.group, MessageType::NDeath, config_.node),
-                                    death_payload(), 1);
         std::unique_lock lock(mutex_);
+        // Counted before it is handed over (mutex_ held: the threaded client only queues
+        // it), so its PUBACK cannot come before.
+        ++in_flight_;
+        if (!client_->publish(node_topic(config_.group, MessageType::NDeath, config_.node),
+                              death_payload(), 1))
+            --in_flight_;
         const auto until =
             std::chrono::steady_clock::now() +
             std::chrono::nanoseconds(std::min<std::int64_t>(drain_ns, 5'000'000'000));
-        if (mid) ++in_flight_;
         drained_.wait_until(lock, until, [&] { return in_flight_ <= 0 || !connected_.load(); });
     }
     client_->stop();
@@ -280,10 +287,14 @@ bool EdgePublisher::publish_birth(std::unique_lock<std::mutex>& lock) {
     }
     const std::string bytes = encode(birth);
     const std::string topic = node_topic(config_.group, MessageType::NBirth, config_.node);
+    ++in_flight_;  // on_published() counts every message down, births too
     lock.unlock();
     auto sent = client_->publish(topic, bytes, 0);
     lock.lock();
-    if (!sent) return false;
+    if (!sent) {
+        --in_flight_;
+        return false;
+    }
     ++stats_.births;
     seq_ = 0;
     born_ = true;
@@ -396,17 +407,23 @@ void EdgePublisher::run() {
         while (can_send() && born_ && !alarms_.empty()) {
             const std::string row = std::move(alarms_.front());
             alarms_.pop_front();
+            ++in_flight_;  // until its PUBACK, so a stop waits for it
             lock.unlock();
             auto sent = client_->publish(alarm_topic(config_.group, config_.node), row, 1);
             lock.lock();
-            if (sent) ++stats_.alarm_events;
+            if (sent)
+                ++stats_.alarm_events;
+            else
+                --in_flight_;
         }
         while (can_send() && born_ && !status_.empty()) {
             const std::string row = std::move(status_.front());
             status_.pop_front();
+            ++in_flight_;
             lock.unlock();
-            client_->publish(status_topic(config_.group, config_.node), row, 1);
+            auto sent = client_->publish(status_topic(config_.group, config_.node), row, 1);
             lock.lock();
+            if (!sent) --in_flight_;
         }
         while (can_send() && born_ && !pending_.empty() && in_flight_ < kMaxInFlight) {
             if (!batch_due(steady_ns())) break;

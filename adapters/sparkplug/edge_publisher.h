@@ -186,7 +186,10 @@ class EdgePublisher {
     bool loss_pending_ = false;  // the connection was lost: requeue sent_
     std::uint8_t seq_ = 0;
     std::uint64_t bd_seq_ = 0;
-    int in_flight_ = 0;  // NDATA written to the client but not yet to the socket
+    // Messages handed to the client whose on_published() has not come: written to the socket
+    // (QoS 0: NDATA, births) or acknowledged (QoS 1: alarm and status rows, the NDEATH).
+    // Every one counts, or a stop would take another's acknowledgement for its NDEATH's.
+    int in_flight_ = 0;
     std::vector<std::optional<models::Sample>> last_;  // per signal, for births
     EdgeStats stats_;
     std::atomic<bool> connected_{false};

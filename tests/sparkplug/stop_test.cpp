@@ -1,0 +1,98 @@
+// A clean stop against a real mosquitto, many times over: each session ends with exactly
+// one NDEATH, the edge's own (Sparkplug 3.0.0, 5.8 and 6.4.x NDEATH: the edge publishes it
+// and then sends MQTT DISCONNECT, which makes the broker discard the will). Before issue
+// #23 a stop sometimes closed its socket before the broker had acknowledged that NDEATH:
+// the PUBACK of an alarm row counted for it. The broker's reply then met a closed socket
+// and the broker, reset, also published the will: two NDEATH for one session.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "adapters/sparkplug/edge_publisher.h"
+#include "adapters/sparkplug/mqtt_client.h"
+#include "tests/sparkplug/fixture.h"
+
+namespace fovea::testing {
+namespace {
+
+using namespace std::chrono_literals;
+namespace sp = adapters::sparkplug;
+
+constexpr int kSessions = 200;
+constexpr int kAlarmRows = 20;  // QoS 1 rows whose acknowledgements cross the NDEATH's
+
+// Counts the births and deaths of group "g" on the broker.
+class Watcher {
+  public:
+    explicit Watcher(const Mosquitto& broker) {
+        sp::ConnectionConfig c;
+        c.broker = broker.url();
+        auto client = sp::MqttClient::create(
+            c, "fovea-stop-test-watcher",
+            {.connected = [this] { connected_ = true; },
+             .message =
+                 [this](std::string_view topic, std::span<const std::uint8_t>) {
+                     if (topic.starts_with("spBv1.0/g/NDEATH/")) ++deaths_;
+                     if (topic.starts_with("spBv1.0/g/NBIRTH/")) ++births_;
+                 }});
+        if (!client) return;
+        client_ = std::move(*client);
+        (void)client_->start();
+        const auto give_up = std::chrono::steady_clock::now() + 10s;
+        while (!connected_.load() && std::chrono::steady_clock::now() < give_up)
+            std::this_thread::sleep_for(5ms);
+        (void)client_->subscribe("spBv1.0/g/#", 1);
+        std::this_thread::sleep_for(200ms);  // the SUBSCRIBE is through
+    }
+    ~Watcher() {
+        if (client_) client_->stop();
+    }
+    bool ready() const { return client_ && connected_.load(); }
+    int deaths() const { return deaths_.load(); }
+    int births() const { return births_.load(); }
+
+  private:
+    std::unique_ptr<sp::MqttClient> client_;
+    std::atomic<bool> connected_{false};
+    std::atomic<int> deaths_{0}, births_{0};
+};
+
+TEST(SparkplugStop, EveryCleanStopEndsItsSessionWithOneDeathAndNoWill) {
+    const auto d = scratch() / "stop";
+    Mosquitto broker(d / "broker");
+    Watcher watcher(broker);
+    ASSERT_TRUE(watcher.ready());
+    models::SignalRegistry registry;
+    for (int i = 0; i < 10; ++i) (void)registry.add({.name = "s" + std::to_string(i)});
+    for (int session = 0; session < kSessions; ++session) {
+        // A node of its own each time: a reused client id would make the broker take the
+        // old session over, which publishes its will for a reason of its own.
+        sp::EdgeConfig c{.group = "g", .node = "n" + std::to_string(session)};
+        c.connection.broker = broker.url();
+        auto edge = sp::EdgePublisher::create(c, registry);
+        ASSERT_TRUE(edge) << edge.error();
+        ASSERT_TRUE((*edge)->start());
+        ASSERT_TRUE((*edge)->wait_born(10'000'000'000));
+        std::vector<models::Sample> samples;
+        for (models::SignalId s = 0; s < registry.size(); ++s)
+            samples.push_back({1'000'000'000 + session, 1.0 * s, s, {}});
+        (*edge)->publish(samples);
+        for (int row = 0; row < kAlarmRows; ++row)
+            (*edge)->publish_alarm("raised,s1,high," + std::to_string(row));
+        (*edge)->stop();
+        EXPECT_EQ((*edge)->stats().alarm_events, static_cast<std::uint64_t>(kAlarmRows));
+    }
+    // The broker publishes a will as soon as it sees the socket go: a moment is enough.
+    const auto give_up = std::chrono::steady_clock::now() + 10s;
+    while ((watcher.deaths() < kSessions || watcher.births() < kSessions) &&
+           std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(10ms);
+    std::this_thread::sleep_for(500ms);
+    EXPECT_EQ(watcher.births(), kSessions);
+    EXPECT_EQ(watcher.deaths(), kSessions);
+}
+
+}  // namespace
+}  // namespace fovea::testing
