@@ -381,6 +381,8 @@ std::int64_t EdgePublisher::next_wake_ns(std::int64_t now) const {
     // wake the thread when that changes.
     const bool can_take =
         (can_send() && born_ && in_flight_ < kMaxInFlight) || (buffer_ && !can_send());
+    // A batch that publish() left full (this thread was sending) goes now.
+    if (can_take && pending_.size() >= config_.max_batch) return now;
     if (can_take && !pending_.empty())
         wake = std::min(wake, pending_.front().queued_ns + config_.batch_ns);
     return wake;
