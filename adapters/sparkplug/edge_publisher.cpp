@@ -100,15 +100,22 @@ void EdgePublisher::stop(std::int64_t drain_ns) {
         drained_.notify_all();
     }
     thread_.join();
-    // A clean end (5.8): the NDEATH the will would have sent, then disconnect.
+    // A clean end (5.8): the NDEATH the will would have sent, then DISCONNECT, which makes
+    // the broker discard the will. Only once the broker has acknowledged the NDEATH (and what
+    // went before it): a reply that finds the socket closed makes the broker's side reset,
+    // and a broker that sees the reset before it reads the DISCONNECT publishes the will
+    // too, a second NDEATH.
     if (connected_.load()) {
-        auto mid = client_->publish(node_topic(config_.group, MessageType::NDeath, config_.node),
-                                    death_payload(), 1);
         std::unique_lock lock(mutex_);
+        // Counted before it is handed over (mutex_ held: the threaded client only queues
+        // it), so its PUBACK cannot come before.
+        ++in_flight_;
+        if (!client_->publish(node_topic(config_.group, MessageType::NDeath, config_.node),
+                              death_payload(), 1))
+            --in_flight_;
         const auto until =
             std::chrono::steady_clock::now() +
             std::chrono::nanoseconds(std::min<std::int64_t>(drain_ns, 5'000'000'000));
-        if (mid) ++in_flight_;
         drained_.wait_until(lock, until, [&] { return in_flight_ <= 0 || !connected_.load(); });
     }
     client_->stop();
@@ -120,17 +127,29 @@ void EdgePublisher::publish(std::span<const models::Sample> samples) {
     const std::size_t room = std::min(config_.backlog_limit, config_.max_batch * kMaxInFlight * 4);
     drained_.wait(lock, [&] { return stopping_ || !can_send() || pending_.size() < room; });
     const bool late = !can_send();
-    if (pending_.empty()) oldest_pending_ns_ = steady_ns();
+    const std::int64_t now = steady_ns();
     for (const models::Sample& s : samples) {
         if (s.signal >= last_.size()) continue;  // a data-time mark, not a sample
         last_[s.signal] = s;
-        pending_.push_back({s, late});
+        pending_.push_back({s, late, now});
     }
     while (pending_.size() > config_.backlog_limit) {
         pending_.pop_front();
         ++stats_.backlog_dropped;
     }
-    if (pending_.size() >= config_.max_batch) wake_.notify_one();
+    if (pending_.size() < config_.max_batch) return;
+    // A full batch goes from this thread: waking the publishing thread for it cost a
+    // scheduling delay per batch, the largest part of the edge's share of the latency on a
+    // loaded machine (issue #23). Only while the publishing thread is not sending itself
+    // (the seq numbers must leave in order, 7.2) and has nothing to do first.
+    if (!sending_ && can_send() && born_ && !birth_wanted_ && !loss_pending_ && !stopping_) {
+        sending_ = true;
+        while (can_send() && born_ && in_flight_ < kMaxInFlight &&
+               pending_.size() >= config_.max_batch)
+            if (!publish_batch(lock)) break;
+        sending_ = false;
+    }
+    wake_.notify_one();
 }
 
 void EdgePublisher::publish_alarm(std::string row) {
@@ -268,10 +287,14 @@ bool EdgePublisher::publish_birth(std::unique_lock<std::mutex>& lock) {
     }
     const std::string bytes = encode(birth);
     const std::string topic = node_topic(config_.group, MessageType::NBirth, config_.node);
+    ++in_flight_;  // on_published() counts every message down, births too
     lock.unlock();
     auto sent = client_->publish(topic, bytes, 0);
     lock.lock();
-    if (!sent) return false;
+    if (!sent) {
+        --in_flight_;
+        return false;
+    }
     ++stats_.births;
     seq_ = 0;
     born_ = true;
@@ -321,7 +344,6 @@ bool EdgePublisher::publish_batch(std::unique_lock<std::mutex>& lock) {
     ++stats_.data_messages;
     stats_.samples += n;
     stats_.historical += historical;
-    oldest_pending_ns_ = wall;
     drained_.notify_all();
     return true;
 }
@@ -336,8 +358,9 @@ void EdgePublisher::requeue_after_loss() {
     }
     // What went out just before the loss may never have reached a reader: send it again,
     // oldest first, ahead of what waited meanwhile.
+    const std::int64_t now = steady_ns();
     for (auto it = sent_.rbegin(); it != sent_.rend(); ++it)
-        pending_.push_front({it->sample, true});
+        pending_.push_front({it->sample, true, now});
     sent_.clear();
     for (Pending& p : pending_) p.historical = true;
     while (pending_.size() > config_.backlog_limit) {
@@ -346,11 +369,35 @@ void EdgePublisher::requeue_after_loss() {
     }
 }
 
+bool EdgePublisher::batch_due(std::int64_t now) const {
+    return pending_.size() >= config_.max_batch || stopping_ ||
+           now - pending_.front().queued_ns >= config_.batch_ns;
+}
+
+std::int64_t EdgePublisher::next_wake_ns(std::int64_t now) const {
+    std::int64_t wake = now + config_.batch_ns;
+    // Only when the batch can go then (else a due batch would spin the thread): sent, or
+    // with a buffer spilled while the broker is away; on_published() and on_connected()
+    // wake the thread when that changes.
+    const bool can_take =
+        (can_send() && born_ && in_flight_ < kMaxInFlight) || (buffer_ && !can_send());
+    // A batch that publish() left full (this thread was sending) goes now.
+    if (can_take && pending_.size() >= config_.max_batch) return now;
+    if (can_take && !pending_.empty())
+        wake = std::min(wake, pending_.front().queued_ns + config_.batch_ns);
+    return wake;
+}
+
 void EdgePublisher::run() {
     std::unique_lock lock(mutex_);
-    const auto batch = std::chrono::nanoseconds(config_.batch_ns);
     while (true) {
-        wake_.wait_for(lock, batch);
+        sending_ = false;  // publish() may send full batches while this thread sleeps
+        // Not a fixed tick: a tick that fell just before a batch's time would keep it
+        // waiting almost two batch intervals (issue #23, the latency's tail).
+        wake_.wait_until(lock, std::chrono::steady_clock::time_point(
+                                   std::chrono::nanoseconds(next_wake_ns(steady_ns()))));
+        wake_.wait(lock, [&] { return !sending_; });
+        sending_ = true;
         if (loss_pending_) {
             requeue_after_loss();
             loss_pending_ = false;
@@ -362,21 +409,26 @@ void EdgePublisher::run() {
         while (can_send() && born_ && !alarms_.empty()) {
             const std::string row = std::move(alarms_.front());
             alarms_.pop_front();
+            ++in_flight_;  // until its PUBACK, so a stop waits for it
             lock.unlock();
             auto sent = client_->publish(alarm_topic(config_.group, config_.node), row, 1);
             lock.lock();
-            if (sent) ++stats_.alarm_events;
+            if (sent)
+                ++stats_.alarm_events;
+            else
+                --in_flight_;
         }
         while (can_send() && born_ && !status_.empty()) {
             const std::string row = std::move(status_.front());
             status_.pop_front();
+            ++in_flight_;
             lock.unlock();
-            client_->publish(status_topic(config_.group, config_.node), row, 1);
+            auto sent = client_->publish(status_topic(config_.group, config_.node), row, 1);
             lock.lock();
+            if (!sent) --in_flight_;
         }
         while (can_send() && born_ && !pending_.empty() && in_flight_ < kMaxInFlight) {
-            const bool full = pending_.size() >= config_.max_batch;
-            if (!full && !stopping_ && steady_ns() - oldest_pending_ns_ < config_.batch_ns) break;
+            if (!batch_due(steady_ns())) break;
             if (!publish_batch(lock)) break;
         }
         if (buffer_ && !can_send()) spill_pending();
@@ -432,8 +484,7 @@ void EdgePublisher::store(const Payload& payload) {
 
 void EdgePublisher::spill_pending() {
     while (!pending_.empty()) {
-        const bool full = pending_.size() >= config_.max_batch;
-        if (!full && !stopping_ && steady_ns() - oldest_pending_ns_ < config_.batch_ns) return;
+        if (!batch_due(steady_ns())) return;
         // No seq: it gets one when it is sent (7.2); historical from the start (6.4.5).
         Payload data{.t_ns = wall_ns()};
         const std::size_t n = std::min(pending_.size(), config_.max_batch);
@@ -448,7 +499,6 @@ void EdgePublisher::spill_pending() {
             pending_.pop_front();
         }
         store(data);
-        oldest_pending_ns_ = steady_ns();
         drained_.notify_all();
     }
 }
