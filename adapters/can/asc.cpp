@@ -216,13 +216,20 @@ AscReader::Parsed AscReader::parse_line(std::string_view line, CanFrame& f) {
 }
 
 std::optional<ResumePoint> AscReader::resume_point() const {
-    if (relative_) return std::nullopt;  // the time of a line adds up those before it
-    return line_resume_point(*lines_);
+    auto point = line_resume_point(*lines_);
+    // Relative timestamps: the next line's time adds up those of all the lines before,
+    // which the point carries as the last line's time.
+    if (point && relative_) point->time_ns = previous_ns_;
+    return point;
 }
 
 models::Expected<void> AscReader::resume_at(ResumePoint point) {
-    return resume_lines(*lines_, point,
-                        [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });
+    auto resumed = resume_lines(
+        *lines_, point, [this](std::string_view line, CanFrame& f) { return parse_line(line, f); });
+    // After the header's lines, which set their own times: the next line counts from the
+    // point's time.
+    if (resumed && relative_ && point.offset != 0) previous_ns_ = point.time_ns;
+    return resumed;
 }
 
 std::size_t AscReader::read(std::span<CanFrame> out, std::span<std::uint64_t> lines) {

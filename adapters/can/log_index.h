@@ -9,10 +9,10 @@
 //   // then read() and drop the frames before t
 //
 // Which formats get entries: those whose reader can resume at a byte offset
-// (LogReader::resume_point()): candump, TRC, and ASC with absolute timestamps, by line;
-// BLF by log container and object. An MDF4 or relative-time ASC log gets an index with
-// the start as its only entry (its frames are counted and its times spanned, and a seek
-// reads from the start).
+// (LogReader::resume_point()): candump, TRC and ASC by line (relative-time ASC with the
+// time its next line counts from); BLF by log container and object. An MDF4 log gets an
+// index with the start as its only entry (its frames are counted and its times spanned,
+// and a seek reads from the start).
 // The index is exact for a log whose frames are in time order (what loggers write); in
 // a log with frames out of order, an entry is added only where the time has not gone
 // back, so that a seek never starts after a frame at or after its target.

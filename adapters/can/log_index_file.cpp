@@ -17,7 +17,7 @@ namespace fovea::adapters::can {
 
 namespace {
 
-constexpr std::string_view kMagic = "fovea-log-index 1";
+constexpr std::string_view kMagic = "fovea-log-index 2";
 
 std::uint64_t fnv1a(std::string_view bytes) {
     std::uint64_t h = 0xcbf29ce484222325ull;
@@ -146,7 +146,8 @@ std::string format_log_index(const LogIndex& index) {
         "{}\nformat {}\nlog {} {}\nframes {} {} {}\n", kMagic, log_format_name(index.format),
         index.log.size, index.log.mtime_ns, index.frames, index.first_t_ns, index.last_t_ns);
     for (const LogIndexEntry& e : index.entries)
-        text += fmt::format("entry {} {} {} {}\n", e.t_ns, e.at.offset, e.at.line, e.at.inner);
+        text += fmt::format("entry {} {} {} {} {}\n", e.t_ns, e.at.offset, e.at.line, e.at.inner,
+                            e.at.time_ns);
     text += fmt::format("end {} {:016x}\n", index.entries.size(), fnv1a(text));
     return text;
 }
@@ -179,7 +180,7 @@ models::Expected<LogIndex> parse_log_index(std::string_view text, const std::str
         } else if (key == "entry") {
             LogIndexEntry e;
             ok = f.number(e.t_ns) && f.number(e.at.offset) && f.number(e.at.line) &&
-                 f.number(e.at.inner) && f.done();
+                 f.number(e.at.inner) && f.number(e.at.time_ns) && f.done();
             index.entries.push_back(e);
         } else if (key == "end") {
             std::size_t count = 0;
@@ -200,7 +201,7 @@ models::Expected<LogIndex> parse_log_index(std::string_view text, const std::str
         if (!ok)
             return models::unexpected(
                 damaged(file, line_number,
-                        line_number == 1 ? "not a Fovea log index (version 1)" : "a damaged line"));
+                        line_number == 1 ? "not a Fovea log index (version 2)" : "a damaged line"));
         start = newline + 1;
     }
     return models::unexpected(damaged(file, line_number, "the end line is missing"));

@@ -56,11 +56,13 @@ struct LogStats {
 // keeps these). Text formats: the byte offset of the next unread line and the number of
 // lines before it (so that messages after a resume name the right line). BLF: the byte
 // offset of a log container and the byte in its inflated objects where the next object
-// starts.
+// starts. ASC with relative timestamps: also the time the next line's timestamp counts
+// from (the time of the timestamped line before it, ns; 0 after a Begin or End line).
 struct ResumePoint {
     std::uint64_t offset = 0;
     std::uint64_t line = 0;
     std::uint64_t inner = 0;
+    std::int64_t time_ns = 0;
     bool operator==(const ResumePoint&) const = default;
 };
 
@@ -80,11 +82,10 @@ class LogReader {
     // nullopt for candump, whose lines carry the capture time.
     virtual std::optional<std::int64_t> measurement_start_ns() const { return std::nullopt; }
     // Where reading continues now, when this reader can later resume there (resume_at()):
-    // candump, TRC and ASC with absolute timestamps, between lines; BLF between objects
-    // (not inside the part of an object that began in the container before). nullopt for
-    // MDF4 (its reader merges the data groups' record streams, state that a byte offset
-    // does not restore), for ASC with relative timestamps (a time is the sum of all the
-    // lines before) and inside an over-long line.
+    // candump, TRC and ASC, between lines (relative-time ASC with the time its next line
+    // counts from); BLF between objects (not inside the part of an object that began in
+    // the container before). nullopt for MDF4 (its reader merges the data groups' record
+    // streams, state that a byte offset does not restore) and inside an over-long line.
     virtual std::optional<ResumePoint> resume_point() const { return std::nullopt; }
     // On a reader that has read nothing yet: continues at `point`, which resume_point()
     // gave while reading the same file. The header (the lines up to the first frame) is

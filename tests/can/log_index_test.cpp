@@ -7,11 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -186,21 +189,96 @@ TEST(LogIndex, RealLogsOfEveryFormatIndexTheirFramesAndSeekInThem) {
     }
 }
 
-TEST(LogIndex, RelativeAscLogsHaveOnlyTheStartAsEntry) {
-    fovea::testing::TempDir dir("log_index");
-    const std::vector<CanFrame> frames = drive(2 * kFramesPerEntry + 1);
-    // An ASC log with relative timestamps: each time adds to the one before.
-    {
-        std::ofstream out(dir / "relative.asc");
-        out << "date Sam Sep 30 15:06:13.191 2017\nbase hex  timestamps relative\n";
-        for (std::size_t i = 0; i < frames.size(); ++i) out << "0.001000 1 100 Rx d 1 0" << '\n';
+// `asc` with relative timestamps: each line's time minus that of the timestamped line
+// before it (0 after a Begin or End line, as the reader counts), to the microsecond.
+std::string to_relative_asc(const std::string& asc) {
+    std::istringstream in(asc);
+    std::string out, line;
+    std::int64_t previous_us = 0;
+    while (std::getline(in, line)) {
+        const std::size_t begin = line.find_first_not_of(' ');
+        const std::size_t end = line.find(' ', begin);
+        const std::string first = begin == std::string::npos ? "" : line.substr(begin, end - begin);
+        if (first == "Begin" || first == "End") previous_us = 0;
+        const std::size_t dot = first.find('.');
+        if (!first.empty() && (std::isdigit(first[0]) || first[0] == '-') &&
+            dot != std::string::npos && first.size() - dot == 7) {
+            const bool negative = first[0] == '-';
+            const std::int64_t magnitude =
+                std::stoll(first.substr(negative, dot - negative)) * 1'000'000 +
+                std::stoll(first.substr(dot + 1));
+            const std::int64_t us = negative ? -magnitude : magnitude;
+            const std::int64_t delta = us - previous_us;
+            previous_us = us;
+            const std::int64_t d = delta < 0 ? -delta : delta;
+            line = line.substr(0, begin) +
+                   fmt::format("{}{}.{:06}", delta < 0 ? "-" : "", d / 1'000'000, d % 1'000'000) +
+                   line.substr(end);
+        } else if (first == "base") {
+            line = "base hex  timestamps relative";
+        }
+        out += line + '\n';
     }
-    auto relative = build_log_index(dir / "relative.asc");
-    ASSERT_TRUE(relative.has_value());
-    EXPECT_EQ(relative->frames, frames.size());
-    EXPECT_EQ(relative->entries.size(), 1u);
-    auto reader = open_log(dir / "relative.asc");
-    EXPECT_FALSE((*reader)->resume_at({100, 2}).has_value());
+    return out;
+}
+
+// A real ASC log (status, statistic and error-frame lines between the frames, a Begin
+// Triggerblock) in relative form reads as the absolute one, and resumes after every
+// frame with the frames of a straight read: the resume point carries the time the next
+// line counts from.
+TEST(LogIndex, ARelativeAscLogResumesAfterEveryFrameWithTheTimesOfAStraightRead) {
+    fovea::testing::TempDir dir("log_index");
+    const std::string absolute = data_path("logs/pythoncan__logfile.asc");
+    const auto log = dir / "relative.asc";
+    {
+        std::ifstream in(absolute);
+        std::ofstream(log) << to_relative_asc(
+            std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    }
+    const std::vector<CanFrame> all = all_frames(log);
+    ASSERT_GT(all.size(), 10u);
+    EXPECT_EQ(straight_from(log, 0), straight_from(absolute, 0));
+    auto reader = open_log(log);
+    CanFrame f;
+    for (std::size_t k = 1; k < all.size(); ++k) {
+        ASSERT_EQ((*reader)->read(std::span(&f, 1)), 1u);
+        const auto point = (*reader)->resume_point();
+        ASSERT_TRUE(point.has_value()) << k;
+        auto resumed = open_log(log);
+        ASSERT_TRUE((*resumed)->resume_at(*point).has_value()) << k;
+        const std::vector<CanFrame> rest = read_all(**resumed);
+        ASSERT_EQ(rest.size(), all.size() - k) << k;
+        for (std::size_t i = 0; i < rest.size(); ++i) {
+            ASSERT_EQ(rest[i].t_ns, all[k + i].t_ns) << k << " " << i;
+            ASSERT_EQ(rest[i].id, all[k + i].id) << k << " " << i;
+        }
+    }
+}
+
+// A long relative-time ASC log gets an entry every kFramesPerEntry frames, kept in the
+// index file with its time, and seeks in it find the frames of a straight read.
+TEST(LogIndex, RelativeAscLogsGetAnEntryEveryBatchAndSeekInPlace) {
+    fovea::testing::TempDir dir("log_index");
+    std::vector<CanFrame> frames = drive(3 * kFramesPerEntry + 100);
+    // Uneven gaps, so that each time depends on all the lines before.
+    std::mt19937 rng(11);
+    for (std::size_t i = 1; i < frames.size(); ++i)
+        frames[i].t_ns = frames[i - 1].t_ns + 1000 * static_cast<std::int64_t>(1 + rng() % 5000);
+    const auto absolute = write_log(dir / "absolute.asc", LogFormat::Asc, frames);
+    const auto log = dir / "relative.asc";
+    {
+        std::ifstream in(absolute);
+        std::ofstream(log) << to_relative_asc(
+            std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    }
+    EXPECT_EQ(straight_from(log, 0), straight_from(absolute, 0));
+    expect_seeks_match(log, frames.size());
+    auto index = build_log_index(log);
+    ASSERT_TRUE(index.has_value());
+    EXPECT_NE(index->entries.back().at.time_ns, 0);
+    auto back = parse_log_index(format_log_index(*index), "relative.asc.fovea-index");
+    ASSERT_TRUE(back.has_value()) << back.error().str();
+    EXPECT_EQ(*back, *index);
 }
 
 TEST(LogIndex, ASeekInALogOutOfOrderStillFindsEveryFrameAtOrAfterItsTarget) {
@@ -244,7 +322,7 @@ TEST(LogIndexFile, DamageAnywhereIsFoundAndLocated) {
     EXPECT_FALSE(parse_log_index(text + "entry 1 2 3\n", "x").has_value());
     auto foreign = parse_log_index("# candump\n", "x.fovea-index");
     ASSERT_FALSE(foreign.has_value());
-    EXPECT_EQ(foreign.error().str(), "x.fovea-index:1:1: error: not a Fovea log index (version 1)");
+    EXPECT_EQ(foreign.error().str(), "x.fovea-index:1:1: error: not a Fovea log index (version 2)");
     // Entries that cannot belong to the log, with a checksum that matches them.
     LogIndex beyond = index;
     beyond.entries.back().at.offset = 2000;
