@@ -272,7 +272,8 @@ Command declare_replay(CLI::App& fovea, char** argv) {
         "runs), then at --speed.\n\n"
         "On a terminal, a headless replay of CAN logs shows a progress line on standard error "
         "(the percent of the logs read, MB/s, time left); none when standard error is not a "
-        "terminal. The window shows its index building in the status bar.\n\n" +
+        "terminal. The window shows its scan of the logs and its index building in the status "
+        "bar.\n\n" +
         std::string(kExitCodes));
     return {command, [command, o, argv] { return replay(*command, *o, argv); }};
 }

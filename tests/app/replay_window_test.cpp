@@ -353,5 +353,43 @@ TEST_F(ReplayWindow, BuildingTheIndexShowsItsProgressInTheStatusBar) {
     EXPECT_TRUE(fs::exists(dir_ / "demo.log.fovea-index"));
 }
 
+// The scan's full-speed replay of the log reports how far it is, queued to the GUI
+// thread, which takes the reports while the scan plays (its event loop runs meanwhile);
+// the status bar's bar shows them and goes once the scan is done.
+TEST_F(ReplayWindow, TheScansReplayShowsItsProgressInTheStatusBar) {
+    controller.reset();
+    auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+    ASSERT_TRUE(project) << project.error().str();
+    controller =
+        ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+    ASSERT_TRUE(controller);
+    controller->window().show();
+    QSignalSpy progress(controller.get(), &ReplayController::scan_progress);
+    const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/replay_out";
+    fs::create_directories(out);
+    bool grabbed = false;
+    QObject::connect(controller.get(), &ReplayController::scan_progress, [&](double fraction) {
+        if (grabbed || fraction >= 1.0) return;
+        grabbed = controller->window().grab().save(
+            QString::fromStdString((out / "replay_window_scanning.png").string()));
+    });
+    QSignalSpy scanned(controller.get(), &ReplayController::scan_finished);
+    ASSERT_TRUE(scanned.wait(30'000)) << "the background scan did not finish";
+    ASSERT_GE(progress.count(), 1);
+    double before = 0;
+    for (const auto& report : progress) {
+        const double fraction = report.at(0).toDouble();
+        EXPECT_GE(fraction, before);
+        EXPECT_LE(fraction, 1.0);
+        before = fraction;
+    }
+    EXPECT_EQ(before, 1.0) << "the last report: the logs are played";
+    auto* bar = controller->window().statusBar()->findChild<QProgressBar*>("scan progress");
+    ASSERT_TRUE(bar);
+    EXPECT_EQ(bar->value(), 1000);
+    EXPECT_EQ(bar->format(), "scanning the log: %p%");
+    EXPECT_FALSE(bar->isVisible()) << "gone once the scan is done";
+}
+
 }  // namespace
 }  // namespace fovea::runtime::app::gui

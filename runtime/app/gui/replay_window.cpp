@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QMainWindow>
 #include <QProgressBar>
 #include <QStatusBar>
 #include <QTimer>
@@ -15,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "adapters/can/log_index_file.h"
+#include "adapters/can/log_source.h"
 #include "runtime/alarms/journal.h"
 #include "runtime/app/cli.h"
 #include "runtime/app/gui/main_window.h"
@@ -84,6 +86,33 @@ class IndexProgress {
     bool built_ = false;
     std::chrono::steady_clock::time_point last_{};
 };
+
+// Waits until the scan's `session` has played its logs or `stop()` holds, reporting
+// every 100 ms the part of the CAN logs' `total` bytes that `can` has read, and 1 once
+// they are all played. No reports for a replay of sample logs (`can` null).
+void wait_reporting(runtime::Session& session, const adapters::can::LogSource* can,
+                    std::uint64_t total, const std::function<void(double)>& report,
+                    const std::function<bool()>& stop) {
+    const auto part = [total](std::uint64_t bytes) {
+        return total == 0 ? 1.0
+                          : std::min(1.0, static_cast<double>(bytes) / static_cast<double>(total));
+    };
+    while (!session.wait_finished(std::chrono::steady_clock::now() + std::chrono::milliseconds(100),
+                                  stop))
+        if (can) report(part(can->stats().bytes_read));
+    if (can && !stop()) report(1.0);
+}
+
+// A progress bar in `window`'s status bar, shown by its first report.
+QProgressBar* status_progress_bar(QMainWindow& window, const QString& name, const QString& format) {
+    auto* bar = new QProgressBar(&window);
+    bar->setObjectName(name);
+    bar->setRange(0, 1000);
+    bar->setFormat(format);
+    bar->setMaximumWidth(240);
+    window.statusBar()->addPermanentWidget(bar);
+    return bar;
+}
 
 // How long before a seek's target the restored checkpoint lies at least. A checkpoint's DOI
 // was smoothed with the focus of its time (pins, pointer); from any start a DOI lands on
@@ -200,8 +229,19 @@ void ReplayController::start_scan() {
             const std::lock_guard lock(scan_mutex_);
             scan_session_ = made->session.get();
         }
-        made->session->wait_finished(std::chrono::steady_clock::time_point::max(),
-                                     [this] { return scan_stop_.load(); });
+        std::uint64_t total = 0;
+        for (const auto& log : logs_.can_logs) {
+            std::error_code no_size;
+            const std::uint64_t size = std::filesystem::file_size(log, no_size);
+            if (!no_size) total += size;
+        }
+        wait_reporting(
+            *made->session, made->can, total,
+            [this](double fraction) {
+                QMetaObject::invokeMethod(
+                    this, [this, fraction] { show_scan_progress(fraction); }, Qt::QueuedConnection);
+            },
+            [this] { return scan_stop_.load(); });
         {
             const std::lock_guard lock(scan_mutex_);
             scan_session_ = nullptr;
@@ -236,6 +276,7 @@ void ReplayController::start_scan() {
                 marks_ = std::move(times);
                 indexes_ = std::move(indexes);
                 scan_done_ = true;
+                if (scan_bar_) scan_bar_->hide();
                 if (index_bar_) index_bar_->hide();
                 timeline_->set_range(start_, end_);
                 timeline_->set_alarm_marks(marks_);
@@ -245,16 +286,22 @@ void ReplayController::start_scan() {
     });
 }
 
+void ReplayController::show_scan_progress(double fraction) {
+    if (scan_done_) return;
+    if (!scan_bar_)
+        scan_bar_ = status_progress_bar(*window_, QStringLiteral("scan progress"),
+                                        tr("scanning the log: %p%"));
+    scan_bar_->setValue(static_cast<int>(std::lround(fraction * 1000)));
+    scan_bar_->show();
+    Q_EMIT scan_progress(fraction);
+}
+
 void ReplayController::show_index_progress(double fraction) {
     if (scan_done_) return;
-    if (!index_bar_) {
-        index_bar_ = new QProgressBar(window_.get());
-        index_bar_->setObjectName(QStringLiteral("index progress"));
-        index_bar_->setRange(0, 1000);
-        index_bar_->setFormat(tr("indexing the log: %p%"));
-        index_bar_->setMaximumWidth(240);
-        window_->statusBar()->addPermanentWidget(index_bar_);
-    }
+    if (scan_bar_) scan_bar_->hide();  // its replay is done: the index builds now
+    if (!index_bar_)
+        index_bar_ = status_progress_bar(*window_, QStringLiteral("index progress"),
+                                         tr("indexing the log: %p%"));
     index_bar_->setValue(static_cast<int>(std::lround(fraction * 1000)));
     index_bar_->show();
     Q_EMIT index_progress(fraction);

@@ -10,7 +10,7 @@
 // target, its logs resumed from their index, instead of from the log's start. A second
 // replay of the whole log at full speed, in the background, finds the log's span and
 // every alarm activation for the marks and the jumps, and loads or builds the index (a
-// progress bar in the status bar while it builds one).
+// progress bar in the status bar while it plays the logs, another while it builds an index).
 // Thread contract: GUI thread only (the background scan posts its result to it).
 
 #include <QObject>
@@ -74,6 +74,9 @@ class ReplayController final : public QObject {
 
   Q_SIGNALS:
     void scan_finished();
+    // While the background scan plays the CAN logs at full speed: the part of their bytes
+    // read so far (0 to 1; 1 once it has played them all). None for sample logs.
+    void scan_progress(double fraction);
     // While the background scan builds the logs' index: the part of their bytes read so
     // far (0 to 1; 1 once it is built).
     void index_progress(double fraction);
@@ -85,7 +88,9 @@ class ReplayController final : public QObject {
                       std::vector<runtime::Checkpoint> earlier);
     void replace_session(std::int64_t data_ns);
     void start_scan();
-    // The scan's index building, posted to this thread: updates the status bar's bar.
+    // The scan's replay and its index building, posted to this thread: update the status
+    // bar's bars.
+    void show_scan_progress(double fraction);
     void show_index_progress(double fraction);
     void poll();
     // The Explore dock (View menu, hidden at first) on the replay's logs, linked to the
@@ -103,6 +108,7 @@ class ReplayController final : public QObject {
     QToolBar* bar_ = nullptr;  // holds the timeline
     ReplayTimeline* timeline_ = nullptr;
     ExploreDock* explore_ = nullptr;
+    QProgressBar* scan_bar_ = nullptr;   // in the status bar while the scan plays the logs
     QProgressBar* index_bar_ = nullptr;  // in the status bar while the index builds
 
     std::thread scan_;
