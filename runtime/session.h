@@ -78,6 +78,9 @@ class Session final : public SessionView {
     void set_focus(std::shared_ptr<const doi::FocusInput> focus) override {
         doi_->set_focus(std::move(focus));
     }
+    void set_groups(std::vector<models::display::GroupConfig> groups) override {
+        doi_->set_groups(groups);
+    }
 
     // Before start() only (a replay's log sources).
     void add_source(std::unique_ptr<adapters::Source> source);

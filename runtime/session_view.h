@@ -53,6 +53,10 @@ class SessionView {
     // The newest screen state replaces the previous one; the DOI stage reads it at its
     // next step.
     virtual void set_focus(std::shared_ptr<const doi::FocusInput> focus) = 0;
+    // Edit mode's [[group]]s (issue #20): the DOI stage computes its group DOIs for these
+    // from its next step on, so a group index (DoiSnapshot::groups, FocusInput::groups)
+    // is then an index into `groups`. The project() above stays as the session began.
+    virtual void set_groups(std::vector<models::display::GroupConfig> groups) = 0;
 };
 
 }  // namespace fovea::runtime

@@ -22,15 +22,34 @@ DoiStage::DoiStage(const DoiSettings& settings,
                    const std::vector<models::display::GroupConfig>& groups,
                    const models::SignalRegistry& registry, const alarms::AlarmEngine& alarms,
                    std::int64_t period_ns)
-    : alarms_(alarms),
+    : settings_(settings),
+      registry_(registry),
+      alarms_(alarms),
       period_ns_(period_ns > 0 ? period_ns : 20'000'000),
       state_{.engine =
                  DoiEngine(settings, registry.size(), groups_of(groups, registry), alarms.rules())},
       focus_(std::make_shared<const FocusInput>()),
       snapshot_(state_.engine.make_snapshot()) {}
 
+void DoiStage::set_groups(const std::vector<models::display::GroupConfig>& groups) {
+    groups_.store(std::make_shared<const std::vector<GroupInfo>>(groups_of(groups, registry_)));
+}
+
+void DoiStage::follow_groups(std::int64_t t_ns) {
+    auto posted = groups_.load();
+    if (!posted || posted == state_.groups) return;
+    state_.engine = DoiEngine(settings_, registry_.size(), *posted, alarms_.rules());
+    state_.groups = std::move(posted);
+    // One step an hour of data time before `t_ns` (which smooths nothing), so the step at
+    // `t_ns` smooths over that hour and lands on the targets: the rebuilt groups show the
+    // DOI they have now, not a rise from zero.
+    constexpr std::int64_t kHourNs = 3'600'000'000'000;
+    state_.engine.step(t_ns - kHourNs, alarms_.views(), alarms_.kpis().flood(), *focus_.load());
+}
+
 void DoiStage::on_time(std::int64_t t_ns) {
     if (state_.started && t_ns < state_.next_step) return;
+    follow_groups(t_ns);
     state_.started = true;
     state_.next_step = (t_ns / period_ns_ + 1) * period_ns_;
     const auto focus = focus_.load();

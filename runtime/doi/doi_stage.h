@@ -7,8 +7,14 @@
 // Because it steps on data time, a replay gives the same DOI curve at any speed; while
 // a replay is paused no ticks arrive and the DOI holds still (a GUI that wants its lens
 // to follow the pointer then can step its own DoiEngine on wall time).
-// Thread contract: on_time() on the engine thread; set_focus() and snapshot() from any
-// thread (a pointer swap under a short lock; nothing is computed while it is held).
+// Edit mode changes the project's groups while the session runs (issue #20): set_groups()
+// posts the edited list, and the next step rebuilds the DOI engine on it, so a group
+// added, merged or edited has its alarm and valid-range DOI at once. The rebuilt engine
+// starts at its targets (no smoothing from zero: the board would dip on every edit),
+// and its valid ranges see each signal again from its next sample.
+// Thread contract: on_time() on the engine thread; set_focus(), set_groups() and
+// snapshot() from any thread (a pointer swap under a short lock; nothing is computed
+// while it is held).
 
 #include <cstdint>
 #include <memory>
@@ -37,6 +43,9 @@ class DoiStage final : public runtime::EngineObserver {
     void on_time(std::int64_t t_ns) override;
 
     void set_focus(std::shared_ptr<const FocusInput> focus) { focus_.store(std::move(focus)); }
+    // The groups the stage follows from its next step on, their signals resolved by name
+    // as the constructor resolves them.
+    void set_groups(const std::vector<models::display::GroupConfig>& groups);
     std::shared_ptr<const DoiSnapshot> snapshot() const { return snapshot_.load(); }
     const DoiEngine& engine() const { return state_.engine; }  // engine thread
     std::int64_t period_ns() const { return period_ns_; }
@@ -54,12 +63,20 @@ class DoiStage final : public runtime::EngineObserver {
         DoiEngine engine;  // the smoothed values, targets and newest values it steps from
         bool started = false;
         std::int64_t next_step = 0;
+        // The posted groups `engine` runs on (null: the project's, as constructed).
+        std::shared_ptr<const std::vector<GroupInfo>> groups;
     };
 
+    // Engine thread: `engine` rebuilt on the groups posted last, if they are new.
+    void follow_groups(std::int64_t t_ns);
+
+    const DoiSettings settings_;
+    const models::SignalRegistry& registry_;
     const alarms::AlarmEngine& alarms_;
     const std::int64_t period_ns_;
     State state_;  // engine thread
     runtime::SnapshotSlot<FocusInput> focus_;
+    runtime::SnapshotSlot<std::vector<GroupInfo>> groups_;  // posted by set_groups()
     runtime::SnapshotSlot<DoiSnapshot> snapshot_;
 };
 

@@ -2,7 +2,7 @@
 # golden journal (tests/alarms/golden/).
 fovea_add_test(alarms_tests
   SOURCES alarm_state_test.cpp alarm_engine_test.cpp kpi_test.cpp shelving_test.cpp property_test.cpp
-    project_alarms_test.cpp doi_test.cpp demo_test.cpp
+    project_alarms_test.cpp doi_test.cpp doi_stage_test.cpp demo_test.cpp
   LIBS fovea::engine)
 target_compile_definitions(alarms_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,5 +1,5 @@
 // The thread contract under ThreadSanitizer: the GUI thread requests commands, reads
-// alarm snapshots and posts focus input while the engine thread evaluates.
+// alarm snapshots and posts focus input and groups while the engine thread evaluates.
 
 #include <gtest/gtest.h>
 
@@ -52,7 +52,14 @@ TEST(AlarmThreads, GuiRequestsAndSnapshotsRaceFreeWithTheEngineThread) {
         auto focus = std::make_shared<runtime::doi::FocusInput>();
         focus->pinned = {0};
         doi.set_focus(std::move(focus));
-        EXPECT_LE(doi.snapshot()->groups.at(0), 1.0f);
+        // Edit mode's groups, posted while the engine thread steps on them.
+        if (seen % 2)
+            doi.set_groups({group});
+        else
+            doi.set_groups({group, group});
+        const auto groups = doi.snapshot()->groups;
+        EXPECT_TRUE(groups.size() == 1 || groups.size() == 2) << groups.size();
+        EXPECT_LE(groups.at(0), 1.0f);
         std::this_thread::yield();
     }
     engine_thread.join();

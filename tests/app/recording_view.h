@@ -41,6 +41,9 @@ class RecordingView final : public runtime::SessionView {
         focus_posted.push_back(focus);
         session_.set_focus(std::move(focus));
     }
+    void set_groups(std::vector<models::display::GroupConfig> groups) override {
+        session_.set_groups(std::move(groups));
+    }
 
     std::vector<runtime::alarms::OperatorCommand> requests;
     std::vector<std::shared_ptr<const runtime::doi::FocusInput>> focus_posted;

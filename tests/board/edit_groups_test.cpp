@@ -9,6 +9,7 @@
 #include <QMimeData>
 #include <memory>
 
+#include "layouts/lod_budget.h"
 #include "runtime/app/board/signal_drag.h"
 #include "tests/board/edit_mode_fixture.h"
 
@@ -168,6 +169,16 @@ void drop_on(board::BoardView* board, QPointF at, const QStringList& names) {
     QApplication::sendEvent(board, &drop);
 }
 
+// On the model: the corner of its wireframe nearest the board's centre.
+QPointF model_point_near_centre(const board::BoardView& board,
+                                const std::function<QPointF(glm::vec3)>& on_screen) {
+    const QPointF centre(board.width() / 2.0, board.height() / 2.0);
+    QPointF at(-1e9, -1e9);
+    for (const auto& v : board.content().mesh.vertices)
+        if (QLineF(on_screen(v), centre).length() < QLineF(at, centre).length()) at = on_screen(v);
+    return at;
+}
+
 TEST_F(EditMode, TwoSignalsDroppedOnTheModelMakeAGroupThereUndoRedoAndSave) {
     open();
     keys(Qt::Key_E, Qt::ControlModifier);
@@ -184,11 +195,8 @@ TEST_F(EditMode, TwoSignalsDroppedOnTheModelMakeAGroupThereUndoRedoAndSave) {
     const QStringList names = board::dragged_signals(*carried);
     ASSERT_EQ(names.size(), 2) << names.join(',').toStdString();
 
-    // On the model: the corner of its wireframe nearest the board's centre.
-    const QPointF centre(board_->width() / 2.0, board_->height() / 2.0);
-    QPointF at(-1e9, -1e9);
-    for (const auto& v : board_->content().mesh.vertices)
-        if (QLineF(on_screen(v), centre).length() < QLineF(at, centre).length()) at = on_screen(v);
+    const QPointF at =
+        model_point_near_centre(*board_, [this](glm::vec3 v) { return on_screen(v); });
     drop_on(board_, at, names);
     ASSERT_EQ(window_->editor().undo_stack().count(), 1)
         << window_->statusBar()->currentMessage().toStdString();
@@ -223,6 +231,60 @@ TEST_F(EditMode, TwoSignalsDroppedOnTheModelMakeAGroupThereUndoRedoAndSave) {
     board_->tick(session_->engine().data_time());
     const fs::path shot = fs::path(FOVEA_BINARY_DIR) / "tests/board_out/edit_mode_dropped.png";
     board_->grab().save(QString::fromStdString(shot.string()));  // to look at, not compared
+}
+
+TEST_F(EditMode, ADroppedGroupTakesItsSignalsAlarmDoiAndLevelAtOnce) {
+    // Ten times real time: the car's slow puncture raises TyrePressureLowRL (medium)
+    // after some 60 s of data.
+    open("", 10.0);
+    keys(Qt::Key_E, Qt::ControlModifier);
+    board_->tick(session_->engine().data_time());
+    const auto& rules = session_->alarm_rules();
+    std::size_t puncture = rules.size();
+    for (std::size_t r = 0; r < rules.size(); ++r)
+        if (rules[r].name == "TyrePressureLowRL") puncture = r;
+    ASSERT_LT(puncture, rules.size());
+
+    drop_on(board_, model_point_near_centre(*board_, [this](glm::vec3 v) { return on_screen(v); }),
+            {"tyre_pressure_rl"});
+    ASSERT_EQ(window_->editor().undo_stack().count(), 1)
+        << window_->statusBar()->currentMessage().toStdString();
+    const std::string added = window_->editor().project().groups.back().name;
+    const std::size_t stage = *window_->editor().group_index(added);
+    ASSERT_EQ(stage, session_->project().groups.size()) << "a group the session did not open with";
+
+    auto unacknowledged = [&] {
+        const auto shown = session_->alarm_snapshot();
+        return shown && puncture < shown->alarms.size() &&
+               shown->alarms[puncture].state == alarms::AlarmState::Unacknowledged;
+    };
+    float stage_doi = 0.0f;
+    for (int i = 0; i < 2400 && stage_doi < 0.5f; ++i) {  // 120 s at most, however loaded
+        QTest::qWait(50);
+        board_->tick(session_->engine().data_time());
+        const auto doi = session_->doi_snapshot();
+        if (unacknowledged() && doi && stage < doi->groups.size()) stage_doi = doi->groups[stage];
+    }
+    ASSERT_TRUE(unacknowledged()) << "the puncture's alarm, through the car's data";
+    EXPECT_GE(stage_doi, 0.5f) << "the DOI stage follows the edited project's groups";
+    const auto doi = session_->doi_snapshot();
+    ASSERT_EQ(doi->groups.size(), window_->editor().project().groups.size());
+    EXPECT_GE(doi->group_alarms[stage], 0.5f);
+    board_->tick(session_->engine().data_time());
+    const std::size_t g = board_group(added);
+    ASSERT_LT(g, board_->content().groups.size());
+    EXPECT_GE(board_->group_doi(g), 0.5f);
+    const auto& shown = board_->layout_groups()[g];
+    EXPECT_GE(shown.alarm_doi, 0.5f);
+    const int levels = static_cast<int>(shown.level_sizes.size());
+    EXPECT_GE(board_->frame().instruments[g].level,
+              layouts::doi_level_cap(shown.alarm_doi, levels, 0, 0.0f))
+        << "at least the level its alarm calls for";
+    EXPECT_EQ(board_->frame().instruments[g].level, levels - 1) << "a medium alarm: the top";
+    // The tyres group the session opened with keeps its own stage index and DOI.
+    const std::size_t tyres = *window_->editor().group_index("tyres");
+    EXPECT_GE(doi->groups[tyres], 0.5f);
+    EXPECT_EQ(board_->content().groups[board_group("tyres")].project_group, tyres);
 }
 
 TEST_F(EditMode, SignalsDroppedOffTheModelChangeNothingAndSaySo) {

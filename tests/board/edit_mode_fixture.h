@@ -47,8 +47,8 @@ namespace fs = std::filesystem;
 class EditMode : public ::testing::Test {
   protected:
     // The commented project in a folder of the test's own, `extra` put under [project];
-    // its session running in real time.
-    void open(const std::string& extra = "") {
+    // its session running at `speed` times real time.
+    void open(const std::string& extra = "", double speed = 1.0) {
         fovea::testing::qt_application("edit_mode_tests");
         std::string text = fovea::testing::read_file(fs::path(std::getenv("FOVEA_TEST_DATA")) /
                                                      "edit/commented.toml");
@@ -59,7 +59,7 @@ class EditMode : public ::testing::Test {
         auto project = runtime::load_project(file_);
         ASSERT_TRUE(project) << project.error().str();
         runtime::SessionOptions options;
-        options.sim_speed = 1.0;
+        options.sim_speed = speed;
         auto session = runtime::Session::create(*project, options);
         ASSERT_TRUE(session) << session.error().str();
         session_ = std::move(*session);

@@ -34,7 +34,7 @@ struct GroupContent {
     std::unique_ptr<instruments::LodTree> tree;
     std::vector<glm::vec2> level_sizes;  // logical px, coarse to fine
     std::int64_t history_ns = 0;         // the longest history any level draws
-    std::size_t project_group = 0;       // the DOI stage's index (the session's Project::groups)
+    std::size_t project_group = 0;       // the DOI stage's index (in the groups it follows)
 };
 
 struct BoardContent {

@@ -131,10 +131,14 @@ class BoardView final : public QWidget {
     // Groups added and removed while the session runs on (edit mode): the board's
     // per-group state follows its groups, keyed by name, and is laid out again at once.
     // An added group is shown at position `at` of content().groups (clamped); it reads
-    // the session's signals as they are, and its DOI is the stage's for a group of that
-    // name in the session's project, else (a group the session was not opened with) the
-    // operator's pins and lens only. A group of a name already shown: nothing.
+    // the session's signals as they are, and its DOI is the stage's at
+    // `group.project_group` (its index in the edited project, which the session's DOI
+    // stage follows: SessionView::set_groups). A group of a name already shown: nothing.
     void add_group(GroupContent group, std::size_t at);
+    // After an edit changed the project's groups: each group of the board takes its
+    // index in `groups` (the edited project's, as posted to the DOI stage) as its DOI
+    // stage index.
+    void follow_stage_groups(const std::vector<models::display::GroupConfig>& groups);
     // The group named `name` taken off the board; none of that name: nothing.
     void remove_group(const std::string& name);
     // The group selected in edit mode (an index into content().groups), if any.
@@ -183,9 +187,6 @@ class BoardView final : public QWidget {
     // After groups were added or removed: the DOI, the layout's view of the groups, pins,
     // levels and transitions sized to content_.groups again, then one frame laid out.
     void groups_changed();
-    // The DOI stage's index for a group named `name`: the session's, else one no group
-    // of the board or the stage has.
-    std::size_t stage_index(const std::string& name) const;
     // One frame's inputs, interest, layout and transitions (tick() without the blur).
     void advance(std::int64_t now_ns);
     // Pointer, pins and where each group is now: what the DOI takes from the screen.

@@ -36,21 +36,10 @@ void BoardView::replace_group(GroupContent group) {
     }
 }
 
-std::size_t BoardView::stage_index(const std::string& name) const {
-    const auto& session_groups = session_->project().groups;
-    for (std::size_t i = 0; i < session_groups.size(); ++i)
-        if (session_groups[i].name == name) return i;
-    // Past every index the stage has and the board uses: the stage ignores its rectangle.
-    std::size_t free = std::max(content_.project_groups, session_groups.size());
-    for (const auto& g : content_.groups) free = std::max(free, g.project_group + 1);
-    return free;
-}
-
 void BoardView::add_group(GroupContent group, std::size_t at) {
     for (const auto& g : content_.groups)
         if (g.name == group.name) return;
     at = std::min(at, content_.groups.size());
-    group.project_group = stage_index(group.name);
     const auto offset = static_cast<std::ptrdiff_t>(at);
     content_.groups.insert(content_.groups.begin() + offset, std::move(group));
     shown_level_.insert(shown_level_.begin() + offset, -1);
@@ -73,6 +62,14 @@ void BoardView::remove_group(const std::string& name) {
         groups_changed();
         return;
     }
+}
+
+void BoardView::follow_stage_groups(const std::vector<models::display::GroupConfig>& groups) {
+    for (auto& shown : content_.groups)
+        for (std::size_t i = 0; i < groups.size(); ++i)
+            if (groups[i].name == shown.name) shown.project_group = i;
+    content_.project_groups = groups.size();
+    screen_doi_ = screen_doi_for(*session_, content_);
 }
 
 void BoardView::groups_changed() {

@@ -8,6 +8,9 @@ namespace fovea::runtime::app::board {
 
 void follow_groups(BoardView& board, const runtime::Project& project,
                    const models::SignalRegistry& registry, std::span<const std::string> touched) {
+    // Groups after an added or removed one moved in the project's list, which the
+    // session's DOI stage follows: first, so the board's groups read their own DOI.
+    board.follow_stage_groups(project.groups);
     for (const auto& name : touched) board.remove_group(name);
     for (const auto& view : runtime::view_boards(project)) {
         if (view.name != board.content().view) continue;

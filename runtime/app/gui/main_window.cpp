@@ -197,10 +197,12 @@ void MainWindow::build_inspector() {
     inspector_dock_->hide();
     // A group's keys belong to the project: every view showing the group redraws it.
     editor_->on_groups_changed([this](const std::vector<std::string>& touched) {
+        session_->set_groups(editor_->project().groups);
         for (auto* board : boards_)
             board::follow_groups(*board, editor_->project(), session_->registry(), touched);
     });
     editor_->on_group_changed([this](std::size_t group) {
+        session_->set_groups(editor_->project().groups);  // its signals or valid range
         for (auto* board : boards_) {
             models::Diagnostics unknown;  // its signals were checked when the session began
             board->replace_group(
@@ -265,6 +267,9 @@ void MainWindow::build_view_tabs(QWidget* centre) {
 
 void MainWindow::set_session(runtime::SessionView& session) {
     session_ = &session;
+    // The new session's DOI stage starts on the project as opened: give it the edits.
+    if (editor_->project().groups != session.project().groups)
+        session.set_groups(editor_->project().groups);
     // The board shown last, so that its screen state is what the new DOI stage starts from.
     for (auto* board : boards_)
         if (board != board_) board->set_session(session);
