@@ -100,12 +100,21 @@ std::uint32_t TriangleBvh::build(std::vector<std::uint32_t>& order,
 }
 
 bool TriangleBvh::blocks(const glm::vec3& from, const glm::vec3& to, float end_margin) const {
-    if (nodes_.empty()) return false;
-    const glm::vec3 direction = to - from;
-    const float length = glm::length(direction);
+    const float length = glm::length(to - from);
     if (!(length > end_margin)) return false;  // nothing left of the segment to hit
-    const float t_max = 1.0f - end_margin / length;
+    return hit(from, to, 1.0f - end_margin / length, false).has_value();
+}
+
+std::optional<float> TriangleBvh::first_hit(const glm::vec3& from, const glm::vec3& to) const {
+    return hit(from, to, 1.0f, true);
+}
+
+std::optional<float> TriangleBvh::hit(const glm::vec3& from, const glm::vec3& to, float t_max,
+                                      bool nearest) const {
+    if (nodes_.empty()) return std::nullopt;
+    const glm::vec3 direction = to - from;
     const glm::vec3 inverse_direction = 1.0f / direction;
+    std::optional<float> found;
 
     std::array<std::uint32_t, kMaxDepth> stack{};
     int top = 0;
@@ -113,6 +122,7 @@ bool TriangleBvh::blocks(const glm::vec3& from, const glm::vec3& to, float end_m
     while (top > 0) {
         const std::uint32_t n = stack[--top];
         const Node& node = nodes_[n];
+        // Once a hit is found, boxes beyond it cannot hold a nearer one.
         if (!segment_touches(node.box, from, inverse_direction, t_max)) continue;
         if (node.count == 0) {
             stack[top++] = node.first;
@@ -132,11 +142,14 @@ bool TriangleBvh::blocks(const glm::vec3& from, const glm::vec3& to, float end_m
             const glm::vec3 q = glm::cross(s, t.edge1);
             const float v = glm::dot(direction, q) * inverse_det;
             if (v < 0.0f || u + v > 1.0f) continue;
-            const float hit = glm::dot(t.edge2, q) * inverse_det;
-            if (hit >= 0.0f && hit <= t_max) return true;
+            const float at = glm::dot(t.edge2, q) * inverse_det;
+            if (at < 0.0f || at > t_max) continue;
+            if (!nearest) return at;
+            found = at;
+            t_max = at;
         }
     }
-    return false;
+    return found;
 }
 
 }  // namespace fovea::models::scene

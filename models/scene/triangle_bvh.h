@@ -2,7 +2,8 @@
 // A bounding volume hierarchy over a model's triangles, built once when the model is
 // loaded, for one question: does anything of the model lie on the segment between two
 // points (the camera and an anchor)? Board anchors hidden behind the model are drawn as
-// hidden (thesis 7.3.1; issue #20 item 7).
+// hidden (thesis 7.3.1; issue #20 item 7). And where does a ray from the camera first
+// meet the model? Signals dropped on the board are anchored there (issue #20 item 5).
 //
 // Why a BVH rather than a uniform grid: OBJ models put their triangles very unevenly
 // (a detailed wheel beside a flat body panel), which a grid only handles with a
@@ -16,6 +17,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -40,6 +42,10 @@ class TriangleBvh {
     // `end_margin` world units, so a point lying on a face (an anchor picked on the
     // surface) is not hidden by that face. Hits at `from` itself count.
     bool blocks(const glm::vec3& from, const glm::vec3& to, float end_margin) const;
+    // Where the segment from `from` to `to` first meets a triangle, as the fraction of
+    // the way (0 at `from`, 1 at `to`); none: it meets none. What a drop on the model
+    // picks (the face nearest the camera under the pointer).
+    std::optional<float> first_hit(const glm::vec3& from, const glm::vec3& to) const;
 
   private:
     struct Triangle {
@@ -50,6 +56,10 @@ class TriangleBvh {
         std::uint32_t first = 0;  // leaf: first triangle; inner: the right child
         std::uint32_t count = 0;  // triangles in a leaf; 0 for an inner node
     };
+    // The segment's hit with the smallest fraction in [0, t_max] (`nearest`), or any
+    // hit in it (the first found).
+    std::optional<float> hit(const glm::vec3& from, const glm::vec3& to, float t_max,
+                             bool nearest) const;
     std::uint32_t build(std::vector<std::uint32_t>& order, std::vector<glm::vec3>& centroids,
                         std::uint32_t begin, std::uint32_t end, std::vector<Triangle>& source);
 

@@ -67,6 +67,29 @@ TEST_F(EditMode, DragAnAnchorUndoRedoAndSaveInPlaceWhileTheDataRuns) {
     EXPECT_EQ(&window_->session(), session_.get());
 }
 
+TEST_F(EditMode, ADraggedAnchorIsPickedAgainOnTheModelsFaceUnderThePointer) {
+    open();
+    keys(Qt::Key_E, Qt::ControlModifier);
+    board_->tick(session_->engine().data_time());
+    const glm::vec3 before = anchor(session_->project(), "wheel_rl");
+    const glm::vec3 eye = board_->camera().eye();
+    const auto& faces = board_->content().occlusion.model();
+    ASSERT_FALSE(faces.empty()) << "the car has faces";
+    // The middle of the board, which shows the car's body there.
+    const QPointF target(board_->width() / 2.0, board_->height() / 2.0);
+    drag(on_screen(before), target);
+    const glm::vec3 moved = anchor(window_->editor().project(), "wheel_rl");
+    const QPointF landed = on_screen(moved);
+    EXPECT_NEAR(landed.x(), target.x(), 1.0) << "under the pointer";
+    EXPECT_NEAR(landed.y(), target.y(), 1.0);
+    // On the surface: the ray from the eye through the anchor meets the model first there
+    // (half way along a ray twice as long), not in the plane through the old place.
+    const auto hit = faces.first_hit(eye, eye + 2.0f * (moved - eye));
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(*hit, 0.5f, 1e-3f);
+    EXPECT_EQ(board_anchor("tyres"), moved);
+}
+
 TEST_F(EditMode, EditableFalseLocksEditMode) {
     open("editable = false\n");
     ASSERT_FALSE(session_->project().editable);

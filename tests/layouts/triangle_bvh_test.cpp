@@ -128,6 +128,32 @@ TEST(TriangleBvh, TheTreeAnswersAsTestingEveryTriangle) {
     // Both answers occur, so the comparison means something.
     EXPECT_GT(blocked, 30);
     EXPECT_LT(blocked, 270);
+
+    // The nearest hit too: the smallest of the triangles' own.
+    int hits = 0;
+    for (int s = 0; s < 300; ++s) {
+        const glm::vec3 from(coordinate(random), coordinate(random), coordinate(random));
+        const glm::vec3 to(coordinate(random), coordinate(random), coordinate(random));
+        std::optional<float> nearest;
+        for (const TriangleBvh& one : alone)
+            if (const auto t = one.first_hit(from, to); t && (!nearest || *t < *nearest))
+                nearest = t;
+        EXPECT_EQ(tree.first_hit(from, to), nearest) << "segment " << s;
+        hits += nearest.has_value();
+    }
+    EXPECT_GT(hits, 30);
+}
+
+TEST(TriangleBvh, TheFirstHitIsTheFaceNearestTheStart) {
+    const auto t = cube_bvh().first_hit(kEye, -kEye);  // through the cube along -x
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(*t, 0.4f, 1e-6f) << "the +x face at x = 1, not the -x face behind it";
+    const auto back = cube_bvh().first_hit(-kEye, kEye);
+    ASSERT_TRUE(back);
+    EXPECT_NEAR(*back, 0.4f, 1e-6f);
+    EXPECT_FALSE(cube_bvh().first_hit(kEye, {3.0f, 0.0f, 0.0f})) << "short of the cube";
+    EXPECT_FALSE(cube_bvh().first_hit({5.0f, 3.0f, 0.0f}, {-5.0f, 3.0f, 0.0f})) << "beside it";
+    EXPECT_FALSE(TriangleBvh().first_hit(kEye, -kEye));
 }
 
 }  // namespace

@@ -358,9 +358,14 @@ void BoardView::mouseMoveEvent(QMouseEvent* event) {
     if (anchor_drag_ && (event->buttons() & Qt::LeftButton)) {
         const glm::vec2 at(static_cast<float>(event->position().x()),
                            static_cast<float>(event->position().y()));
+        // Re-picked on the model's surface under the pointer (drop_point.h); off the
+        // model, in the plane through the anchor facing the camera.
         glm::vec3 moved =
             models::scene::Projector(camera_, to_vec(size())).at_pixel(at, anchor_drag_->from);
-        if (planar_) moved.z = 0.0f;  // a 2D board's anchors stay in its plane
+        if (planar_)
+            moved.z = 0.0f;  // a 2D board's anchors stay in its plane
+        else if (const auto on_model = drop_point(content_, camera_, to_vec(size()), at))
+            moved = *on_model;
         anchor_drag_->at = moved;
         dragged_ = true;
         move_anchor(anchor_drag_->name, moved);

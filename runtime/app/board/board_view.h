@@ -13,8 +13,9 @@
 // board (runtime::planar_board: a backdrop, or anchors written [x, y]) is seen straight
 // on (models::scene::plan_camera), framed on its anchors and its backdrop: drag and the
 // arrow keys pan it instead of orbiting, and P does nothing. In edit mode
-// (set_edit_mode) every anchor in use shows a handle; dragging one moves the anchor in
-// the plane through it facing the camera (on a 2D board: in the board's plane) and
+// (set_edit_mode) every anchor in use shows a handle; dragging one moves the anchor onto
+// the model's surface under the pointer (drop_point.h), off the model in the plane
+// through it facing the camera (on a 2D board: in the board's plane), and
 // reports the move as anchor_dragged() for the window's undo stack; clicking an
 // instrument selects its group (outlined) for the inspector instead of pinning it, and
 // Delete asks to delete the selected group (delete_requested()); an instrument dragged

@@ -20,7 +20,26 @@ std::optional<glm::vec3> on_plane(const BoardContent& content, const models::sce
     return at;
 }
 
-std::optional<glm::vec3> on_model(const models::scene::Mesh& mesh,
+// The ray through `pixel` from the near plane (nothing nearer is drawn) to past the
+// far side of the faces' bounds, and its first face.
+std::optional<glm::vec3> on_faces(const models::scene::TriangleBvh& faces,
+                                  const models::scene::OrbitCamera& camera,
+                                  const models::scene::Projector& p, glm::vec2 pixel) {
+    const glm::vec3 eye = camera.eye();
+    const glm::vec3 forward = camera.forward();
+    const models::scene::Bounds& box = faces.bounds();
+    const float near_depth = 0.05f * camera.distance;  // OrbitCamera's near plane
+    const float far_depth =
+        glm::dot((box.min + box.max) * 0.5f - eye, forward) + glm::distance(box.min, box.max);
+    if (far_depth <= near_depth) return std::nullopt;  // the model is behind the camera
+    const glm::vec3 from = p.at_pixel(pixel, eye + near_depth * forward);
+    const glm::vec3 to = p.at_pixel(pixel, eye + far_depth * forward);
+    const auto t = faces.first_hit(from, to);
+    if (!t) return std::nullopt;
+    return from + *t * (to - from);
+}
+
+std::optional<glm::vec3> on_edges(const models::scene::Mesh& mesh,
                                   const models::scene::Projector& p, glm::vec2 pixel) {
     std::optional<glm::vec3> best;
     float best_depth = 0.0f;
@@ -49,7 +68,9 @@ std::optional<glm::vec3> drop_point(const BoardContent& content,
                                     glm::vec2 pixel) {
     const models::scene::Projector projector(camera, screen);
     if (content.planar) return on_plane(content, projector, pixel);
-    return on_model(content.mesh, projector, pixel);
+    if (const auto& faces = content.occlusion.model(); !faces.empty())
+        return on_faces(faces, camera, projector, pixel);
+    return on_edges(content.mesh, projector, pixel);
 }
 
 }  // namespace fovea::runtime::app::board

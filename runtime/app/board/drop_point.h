@@ -1,11 +1,14 @@
 #pragma once
 // Where signals dropped on the board are anchored (edit mode, issue #20 item 5): on a 2D
 // board the point of the board's plane under the pointer, inside the backdrop when there
-// is one; on a 3D board a point of the model under the pointer. The model is a wireframe
-// (models/scene/mesh.h has edges, no faces), so its surface is picked as its edges: of
-// the edges passing within kPickRadiusPx of the pointer on screen, the frontmost, at
-// its point nearest the pointer, moved into the plane facing the camera so it lies
-// exactly under the pointer. Nothing of the model or backdrop there: none.
+// is one; on a 3D board the point of the model's surface under the pointer: where the
+// ray from the camera through the pointer first meets one of the model's faces (the
+// nearest visible face; the faces' BVH, models/scene/triangle_bvh.h), so a drop on the
+// middle of a face lands on that face. A model of lines only (OBJ `l`, no faces) is
+// picked on its edges instead: of the edges passing within kPickRadiusPx of the
+// pointer on screen, the frontmost, at its point nearest the pointer, moved into the
+// plane facing the camera so it lies exactly under the pointer. Nothing of the model or
+// backdrop there: none.
 // Thread contract: pure, any thread.
 
 #include <optional>
