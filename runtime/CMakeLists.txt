@@ -18,6 +18,7 @@ add_library(fovea_engine STATIC
   authoring/detail/dbc_notes.cpp
   authoring/detail/message_groups.cpp
   authoring/generated_board.cpp
+  authoring/group_merge.cpp
   authoring/sample_log_project.cpp
   authoring/signal_natures.cpp
   authoring/instrument_choice.cpp

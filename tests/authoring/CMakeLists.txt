@@ -1,7 +1,7 @@
 # The project generator (runtime/authoring): its choices on their own, and `fovea new`
 # end to end on every DBC in tests/data (check, render --layout without overlaps).
 fovea_add_test(authoring_tests
-  SOURCES authoring_test.cpp
+  SOURCES authoring_test.cpp group_merge_test.cpp
   LIBS fovea::engine)
 target_compile_definitions(authoring_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

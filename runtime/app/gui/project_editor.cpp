@@ -8,6 +8,7 @@
 
 #include "runtime/authoring/detail/message_groups.h"
 #include "runtime/authoring/generated_board.h"
+#include "runtime/authoring/group_merge.h"
 #include "runtime/authoring/instrument_choice.h"
 #include "runtime/authoring/signal_natures.h"
 #include "runtime/project_check.h"
@@ -127,27 +128,6 @@ void erase_group(runtime::Project& p, std::size_t index) {
     if (!anchor.empty() && !anchor_used)
         std::erase_if(p.anchors, [&](const auto& a) { return a.name == anchor; });
     for (auto& view : p.views) std::erase(view.groups, name);
-}
-
-// `target` with the signals of `from` it lacks appended, their labels with them, and its
-// levels chosen for all of them as `fovea new` chooses them (instrument_choice.h).
-void absorb(models::display::GroupConfig& target, const models::display::GroupConfig& from,
-            const runtime::Project& project, const models::SignalRegistry& registry) {
-    auto labels_of = [](const models::display::GroupConfig& g) {
-        return g.labels.empty() ? g.signals : g.labels;
-    };
-    std::vector<std::string> labels = labels_of(target);
-    const std::vector<std::string> from_labels = labels_of(from);
-    for (std::size_t i = 0; i < from.signals.size(); ++i) {
-        if (std::find(target.signals.begin(), target.signals.end(), from.signals[i]) !=
-            target.signals.end())
-            continue;
-        target.signals.push_back(from.signals[i]);
-        labels.push_back(i < from_labels.size() ? from_labels[i] : from.signals[i]);
-    }
-    target.labels = labels == target.signals ? std::vector<std::string>() : labels;
-    authoring::set_chosen_levels(
-        target, authoring::signal_natures(project, registry, target.signals), target.where);
 }
 
 }  // namespace
@@ -283,7 +263,8 @@ models::Expected<void, models::Diagnostics> ProjectEditor::merge_groups(
     if (!into) return models::unexpected(no_group(target, "merge into"));
     if (*from == *into) return {};
     runtime::Project candidate = edited_;
-    absorb(candidate.groups[*into], candidate.groups[*from], candidate, registry);
+    authoring::merge_group_into(candidate.groups[*into], candidate.groups[*from], candidate,
+                                registry);
     erase_group(candidate, *from);
     auto checked = runtime::reread_project(candidate);
     if (!checked) return models::unexpected(std::move(checked.error()));

@@ -73,9 +73,9 @@ class ProjectEditor final : public QObject {
 
     // Group `dragged` merged into group `target` (a group dragged onto another), as one
     // undoable edit: `target` takes the signals of `dragged` it lacks (with their labels,
-    // after its own) and its levels are chosen again for all its signals as `fovea new`
-    // chooses them (authoring/instrument_choice.h, the signals' natures from the DBCs:
-    // authoring/signal_natures.h); its other keys, anchor and views stay. `dragged` is
+    // after its own, none repeated), its unit, scale and valid range cover them all and
+    // its levels are chosen again for all its signals as `fovea new` chooses them
+    // (authoring/group_merge.h); its other keys, anchor and views stay. `dragged` is
     // deleted as remove_group() deletes it. Checked as the loader checks a file.
     models::Expected<void, models::Diagnostics> merge_groups(
         const std::string& dragged, const std::string& target,
