@@ -17,7 +17,7 @@ target_sources(can_tests PRIVATE bus_state_test.cpp recorder_test.cpp socketcan_
 # CAN): run_vm_tests.sh packs fovea, the driver below and can-utils into an initramfs,
 # boots it once, runs every test in that boot and reads the result from the console.
 add_executable(can_vm_tests vm/vcan_frames_test.cpp vm/vcan_bus_test.cpp vm/vcan_decode_test.cpp
-  vm/vcan_silent_test.cpp vm/vcan_disk_full_test.cpp vm/vcan_sockets_test.cpp vm/vm_util.cpp)
+  vm/vcan_silent_test.cpp vm/vcan_disk_full_test.cpp vm/vcan_sockets_test.cpp vm/vcan_flood_test.cpp vm/vm_util.cpp)
 target_link_libraries(can_vm_tests PRIVATE fovea::adapters GTest::gtest GTest::gtest_main)
 target_include_directories(can_vm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 fovea_target_defaults(can_vm_tests)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # make soak: long runs against faults and bad input, separate from make test; every
 # figure goes to BUILD/soak/results.tsv (columns figure value goal unit pass).
-#   run_soak.sh BUILD [PART...]    PART: kill_save damaged_replay modbus_faults vm
+#   run_soak.sh BUILD [PART...]    PART: kill_save damaged_replay modbus_faults vm flood
 #                                  (default: all, in order)
-# vm boots the vcan VM once (vm_parts.sh): disk full while recording, no listening socket.
+# vm boots the vcan VM once (vm_parts.sh): disk full while recording, no listening socket;
+# flood boots it again for the 30-minute two-bus flood into a recording run.
 # FOVEA_SOAK_SCALE (default 1) scales every count and duration: 0.05 for a quick run;
 # FOVEA_SOAK_OUT (default BUILD/soak) is where results.tsv and the parts' files go.
 # Exit status: 0 when every row passes, 1 otherwise.
@@ -12,7 +13,7 @@ source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(cd "${1:?usage: run_soak.sh BUILD [PART...]}" && pwd)
 shift
 parts=("$@")
-[ ${#parts[@]} -eq 0 ] && parts=(kill_save damaged_replay modbus_faults vm)
+[ ${#parts[@]} -eq 0 ] && parts=(kill_save damaged_replay modbus_faults vm flood)
 
 out=${FOVEA_SOAK_OUT:-$build/soak}
 mkdir -p "$out"
@@ -31,7 +32,9 @@ for part in "${parts[@]}"; do
             "$source_dir" "$out/modbus_faults" ;;
         vm) "$source_dir/tests/soak/vm_parts.sh" "$build" "$source_dir" "$out/vm" \
             'VcanDiskFull.*:VcanSockets.*' ;;
-        *) echo "run_soak.sh: unknown part '$part' (kill_save, damaged_replay, modbus_faults, vm)" >&2; exit 2 ;;
+        flood) "$source_dir/tests/soak/vm_parts.sh" "$build" "$source_dir" "$out/flood" \
+            'VcanFlood.*' ;;
+        *) echo "run_soak.sh: unknown part '$part' (kill_save, damaged_replay, modbus_faults, vm, flood)" >&2; exit 2 ;;
     esac
     printf '%s_seconds\t%s\t-\ts\t-\n' "$part" "$(($(date +%s) - part_start))" >> "$FOVEA_SOAK_RESULTS"
 done

@@ -5,6 +5,8 @@
 # as "soak-row<TAB>figure<TAB>value<TAB>goal<TAB>unit<TAB>pass" lines (fovea_run.h
 # soak_row), which go to results.tsv as they are; each test's own verdict becomes a row
 # vm_<Suite.Test> (goal: passed).
+# The tests see FOVEA_SOAK_SCALE (default 1) and the VM's time limit grows with it (the
+# flood runs 30 minutes at scale 1).
 #   vm_parts.sh BUILD SOURCE_DIR WORK FILTER   (FOVEA_SOAK_RESULTS: soak_lib.sh)
 set -uo pipefail
 build=$1 source_dir=$2 work=$3 filter=$4
@@ -14,13 +16,15 @@ rm -rf "$work" && mkdir -p "$work"
 mapfile -d '' command < <(ctest --test-dir "$build" -R '^can_vm_tests$' --show-only=json-v1 |
     /usr/bin/python3 -c '
 import json, sys
-work, filt = sys.argv[1], sys.argv[2]
+work, filt, scale = sys.argv[1], sys.argv[2], sys.argv[3]
 args = json.load(sys.stdin)["tests"][0]["command"]
 args[args.index("--work") + 1] = work
 cut = args.index("--")
 driver = args[cut + 1]
-args = args[:cut + 1] + [driver, "--gtest_color=no", "--gtest_filter=" + filt]
-sys.stdout.write("\0".join(args) + "\0")' "$work" "$filter")
+timeout = str(int(600 + 1800 * 1.2 * float(scale)))
+args = (args[:cut] + ["--timeout", timeout, "--", "env", "FOVEA_SOAK_SCALE=" + scale, driver,
+        "--gtest_color=no", "--gtest_filter=" + filt])
+sys.stdout.write("\0".join(args) + "\0")' "$work" "$filter" "${FOVEA_SOAK_SCALE:-1}")
 [ ${#command[@]} -gt 0 ] || { soak_row vm_boot 0 1 runs no; exit 0; }
 "${command[@]}" > "$work/vm.out" 2>&1
 status=$?
