@@ -441,6 +441,24 @@ TEST(ModbusPoller, AnUnwritableWriteLogIsTheLastError) {
     ASSERT_EQ(source.writes().size(), 1u) << "the record is kept in memory";
 }
 
+// The journal opens at its first record, after the project was checked: a symbolic link
+// put at its path since then is refused with the reason, the file it names stays as it
+// was, and the record is kept (in memory and on stderr).
+TEST(ModbusWriteLog, ASymbolicLinkPutInItsPlaceAfterLoadingIsRefused) {
+    fovea::testing::TempDir dir("write_log_link");
+    const auto journal = dir / "writes.log", target = dir / "elsewhere.txt";
+    std::ofstream(target) << "keep\n";
+    WriteLog log(journal);
+    std::filesystem::create_symlink(target, journal);
+    log.append(WriteRecord{.device = "plc", .signal = "sp", .value = 1, .origin = "test"});
+    EXPECT_EQ(fovea::testing::read_file(target), "keep\n");
+    ASSERT_TRUE(log.error());
+    EXPECT_EQ(*log.error(), "cannot append to the write log '" + journal.string() +
+                                "': it is a symbolic link, which Fovea does not follow for "
+                                "its journal");
+    EXPECT_EQ(log.records().size(), 1u);
+}
+
 TEST(ModbusPoller, WritesAWritableRegisterOnlyWhenAskedAndJournalsIt) {
     FakeServer server;
     auto sp = point("sp", kA, Table::Holding, 20, DataType::Float32);
