@@ -23,7 +23,13 @@ models::Expected<void, models::Diagnostic> write_file_atomically(const std::file
                                .message = fmt::format("{} {}: {}; the file is unchanged", what,
                                                       temporary.string(), std::strerror(error))});
     };
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    // The temporary is made new, never reused: a name left by a killed save, or a
+    // symbolic link someone put there, is unlinked (the link itself, not what it names),
+    // and O_CREAT | O_EXCL | O_NOFOLLOW refuses whatever appears in its place before the
+    // open, so the text never goes through a link into another file (open(2)).
+    ::unlink(temporary.c_str());  // usually there is none; what cannot go, the open refuses
+    const int fd =
+        ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd < 0) return failed("creating");
     for (std::size_t done = 0; done < text.size();) {
         const ssize_t n = ::write(fd, text.data() + done, text.size() - done);

@@ -56,6 +56,25 @@ TEST_F(ShelvingFile, RoundTripsEveryFieldIncludingAwkwardReasons) {
         << "the temporary file was renamed into place";
 }
 
+// A symbolic link at the temporary's name (left there by someone who can write the
+// folder) is not written through: the file it names keeps its bytes, and the shelving
+// file is a regular file of its own afterwards.
+TEST_F(ShelvingFile, ALinkAtTheTemporarysNameIsNotWrittenThrough) {
+    fovea::testing::TempDir elsewhere{"shelving_target"};
+    const fs::path target = elsewhere / "precious.txt";
+    std::ofstream(target) << "precious\n";
+    fs::create_symlink(target, dir / "shelved.tsv.saving");
+    const std::vector<ShelvedRecord> records{
+        {"High", ShelveKind::OneShot, 0, true, 1'000'000'000, "anna", "pump"}};
+    ASSERT_EQ(save_shelving(file, records), "");
+    EXPECT_EQ(fovea::testing::read_file(target), "precious\n");
+    EXPECT_FALSE(fs::is_symlink(file));
+    const auto loaded = load_shelving(file);
+    ASSERT_TRUE(loaded) << loaded.error().str();
+    ASSERT_EQ(loaded->size(), 1u);
+    EXPECT_EQ((*loaded)[0].reason, "pump");
+}
+
 TEST_F(ShelvingFile, AMissingFileIsNoShelvingAndABadLineIsALocatedError) {
     auto none = load_shelving(file);
     ASSERT_TRUE(none);
