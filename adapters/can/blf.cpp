@@ -194,7 +194,9 @@ bool BlfReader::load_next_container() {
                                                      std::span(inner_.data() + old, room));
             inner_.resize(old + result.bytes);
             cut_short_ = result.error || (read == stored && result.bytes < uncompressed);
-            if (result.error)
+            if (result.checksum_failed)
+                drop_container_objects(at, old);
+            else if (result.error)
                 problem(at, fmt::format("the container's zlib data is corrupt ({}) after {} of "
                                         "{} bytes; the objects before are read",
                                         result.error, result.bytes, uncompressed));
@@ -212,6 +214,30 @@ bool BlfReader::load_next_container() {
         return true;
     }
     return false;
+}
+
+// A container whose zlib check fails inflated to bytes of which some are wrong, and
+// nothing says which: an object read from them could be a frame that never was on the
+// bus. So all of the container's objects (from `from` in inner_) are dropped, each
+// counted as a malformed record, and the container is reported at its offset; an object
+// begun in the container before is left a stub (cut_short_), dropped with the next load.
+void BlfReader::drop_container_objects(std::uint64_t at, std::size_t from) {
+    std::size_t objects = 0;
+    for (std::size_t i = from; i + blf::kBaseHeaderSize <= inner_.size();) {
+        if (!is_signature(&inner_[i])) {
+            ++i;
+            continue;
+        }
+        ++objects;
+        const std::uint32_t size = load_u32(&inner_[i + 8]);
+        i += std::max<std::size_t>(size, blf::kBaseHeaderSize);
+    }
+    inner_.resize(from);
+    problem(at, fmt::format("the container's zlib checksum fails (its data is damaged): its {} "
+                            "objects are dropped and counted as malformed",
+                            objects));
+    stats_.records += objects;
+    stats_.malformed += objects;
 }
 
 // Where the next object of inner_ starts (after up to 7 padding bytes, as python-can

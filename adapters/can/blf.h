@@ -48,6 +48,7 @@ class BlfReader final : public LogReader {
     Parsed reject(const char* message);
     // A problem that is no object of its own (a cut, garbage), counted as a record.
     void problem(std::uint64_t offset, std::string_view message);
+    void drop_container_objects(std::uint64_t at, std::size_t from);
     std::uint64_t object_offset(std::size_t at) const;
     void finish();
 

@@ -323,6 +323,53 @@ TEST(BinaryLogs, AContainerWhoseDataBreaksOffCostsTheNextOneNothing) {
         << said;
 }
 
+// A container whose zlib data inflates whole but fails its Adler-32 check (RFC 1950
+// 2.2) holds wrong bytes somewhere: none of its objects is delivered (a frame read from
+// them could be one that never was on the bus); each is counted as malformed, the
+// container is reported at its offset, and the next container reads whole.
+TEST(BinaryLogs, AContainerWhoseChecksumFailsDeliversNoneOfItsObjects) {
+    const fovea::testing::TempDir dir("blf_bad_checksum");
+    {
+        auto writer = create_log_writer(dir / "two.blf", LogFormat::Blf, 0);
+        ASSERT_TRUE(writer.has_value());
+        for (std::uint32_t i = 0; i < 3000; ++i) {  // two containers: 2731 frames and 269
+            CanFrame f{};
+            f.t_ns = 1'000'000LL * (i + 1);
+            f.id = i % 0x800;
+            f.len = 8;
+            for (int b = 0; b < 8; ++b) f.data[b] = static_cast<std::uint8_t>(i * 7 + b);
+            ASSERT_TRUE((*writer)->write(f, "can0"));
+        }
+        ASSERT_TRUE((*writer)->finish());
+    }
+    const std::string whole = read_file(dir / "two.blf");
+    const Read clean = read_bytes(whole, LogFormat::Blf);
+    ASSERT_EQ(clean.frames.size(), 3000u);
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(whole.data());
+    const std::size_t first = detail::load_u32(bytes + 4);
+    const std::uint32_t first_size = detail::load_u32(bytes + first + 8);
+    const std::size_t second = first + first_size + first_size % 4;
+    const auto in_second = static_cast<std::size_t>(
+        std::count(clean.positions.begin(), clean.positions.end(), std::uint64_t{second}));
+    ASSERT_GT(in_second, 0u);
+    // The stream's last byte is its Adler-32's lowest: every byte still inflates.
+    std::string damaged = whole;
+    damaged[first + first_size - 1] ^= 0x01;
+
+    const Read r = read_bytes(damaged, LogFormat::Blf);
+    std::vector<CanFrame> expected(clean.frames.end() - static_cast<std::ptrdiff_t>(in_second),
+                                   clean.frames.end());
+    EXPECT_EQ(frames_csv(*r.reader, r.frames), frames_csv(*clean.reader, expected));
+    EXPECT_EQ(r.reader->stats().malformed, 1 + (3000 - in_second));
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("cut:" + std::to_string(first) +
+                        ": error: the container's zlib checksum fails (its data is damaged): "
+                        "its " +
+                        std::to_string(3000 - in_second) + " objects are dropped"),
+              std::string::npos)
+        << said;
+}
+
 TEST(BinaryLogs, ACutMdf4ReadsUpToTheCutAndSaysWhere) {
     const std::string whole = read_file(data_path("logs/csselectronics__00000001-60B621D9.MF4"));
     const Read full = read_bytes(whole, LogFormat::Mdf4);

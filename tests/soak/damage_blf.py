@@ -19,9 +19,11 @@ damaged container (OFFSET -1: nothing to report).
   refused at its offset and its 64 frames are lost; the reader finds the next container.
   Exact: 64 lost, 1 malformed.
 - zlib: one bit of a container's deflate data is flipped: the container is reported at
-  its offset (inflate stops, or zlib's Adler-32 check fails at its end); the frames
-  before the damage are read. So 0 to 64 are lost, and at least 1 is malformed (garbled
-  objects it inflated may count too).
+  its offset. When inflate stops at the damage, the frames before it are read: 0 to 64
+  are lost. When the stream inflates to its end and zlib's Adler-32 check fails there
+  (Python's zlib says which, inflating as the reader does, at most the header's size),
+  nothing says which bytes are wrong, so all 64 are lost. At least 1 is malformed
+  (garbled objects, and the dropped ones, count too).
 - truncate: the file is cut inside one container, after its header: the containers
   before it are read whole, that one is reported at its offset, the rest is gone.
   lost: the frames from that container on, less what is read of the cut one; at least
@@ -33,6 +35,7 @@ damaged container (OFFSET -1: nothing to report).
 import io
 import random
 import sys
+import zlib
 
 import can
 import can.io.blf as blf
@@ -73,6 +76,24 @@ def frames_in(data, header_size, container):
     return sum(1 for _ in can.BLFReader(io.BytesIO(data[:header_size] + data[at : at + size])))
 
 
+def checksum_fails(data, at):
+    """Whether the container at `at` inflates to its end and fails its Adler-32 check."""
+    data_at = at + blf.OBJ_HEADER_BASE_STRUCT.size
+    _, uncompressed = blf.LOG_CONTAINER_STRUCT.unpack_from(data, data_at)
+    end = at + blf.OBJ_HEADER_BASE_STRUCT.unpack_from(data, at)[3]  # the object, no padding
+    stream = bytes(data[data_at + blf.LOG_CONTAINER_STRUCT.size : end])
+    inflate = zlib.decompressobj()
+    try:
+        inflate.decompress(stream, uncompressed)
+        # Python stops at the length; zlib's inflate() goes on to the check when the
+        # stream ends there (which a further call of no more than 1 byte reaches).
+        if not inflate.eof and inflate.unconsumed_tail:
+            inflate.decompress(inflate.unconsumed_tail, 1)
+    except zlib.error as e:
+        return "incorrect data check" in str(e)
+    return False
+
+
 def main():
     if sys.argv[1] == "clean":
         write_clean(sys.argv[2], sys.argv[3])
@@ -96,6 +117,8 @@ def main():
         # Past zlib's 2-byte header, so the stream starts as deflate and then breaks.
         data[rng.randrange(data_at + 2, at + size - size % 4)] ^= 1 << rng.randrange(8)
         lost_min, lost_max, malformed, exact = 0, counts[k], 1, 0
+        if checksum_fails(data, at):
+            lost_min = counts[k]
     elif mode == "truncate":
         cut = rng.randrange(data_at + 1, at + size - size % 4)
         data = data[:cut]

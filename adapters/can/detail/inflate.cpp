@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cstring>
 #include <limits>
 
 namespace fovea::adapters::can::detail {
@@ -28,6 +29,9 @@ InflateResult inflate_zlib(std::span<const std::uint8_t> in, std::span<std::uint
         result.complete = z.avail_out == 0;
     else if (rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_MEM_ERROR || rc == Z_STREAM_ERROR)
         result.error = z.msg ? z.msg : "invalid deflate data";
+    // zlib says a failed check only in its message (inflate.c, state CHECK).
+    result.checksum_failed =
+        rc == Z_DATA_ERROR && z.msg && std::strcmp(z.msg, "incorrect data check") == 0;
     inflateEnd(&z);
     return result;
 }

@@ -13,6 +13,9 @@ struct InflateResult {
     std::size_t bytes = 0;        // written to the front of `out`
     bool complete = false;        // the stream ended (Z_STREAM_END) and filled `out` exactly
     const char* error = nullptr;  // zlib's reason when the data is not a valid stream
+    // The stream inflated to its end, but its Adler-32 check (RFC 1950 section 2.2) does
+    // not match what came out: some of those bytes are wrong, and nothing says which.
+    bool checksum_failed = false;
 };
 
 // Inflates the zlib stream `in` into `out` (sized to the expected length, which bounds
