@@ -157,10 +157,14 @@ TEST(VcanFlood, TwoBusesAtFullRateAreRecordedWithoutLossOrGrowth) {
     // first recording buffers in place), "at end" just before the floods stop.
     RecordingTally tally;
     const double start = now_s(), warm = std::max(5.0, seconds / 10);
-    long long rss_start = -1, rss_end = -1;
-    while (now_s() - start < seconds) {
+    long long rss_start = -1, rss_middle = -1, rss_end = -1;
+    for (long long second = 1; now_s() - start < seconds; ++second) {
         sleep_s(1.0);
         if (rss_start < 0 && now_s() - start >= warm) rss_start = rss_kib(fovea.pid());
+        if (rss_middle < 0 && now_s() - start >= seconds / 2) rss_middle = rss_kib(fovea.pid());
+        // The curve, for telling a buffer that fills and levels off from a leak.
+        if (second % 60 == 0)
+            std::fprintf(stderr, "vm: flood: %lld s, RSS %lld KiB\n", second, rss_kib(fovea.pid()));
         tally.take(rec, buses, false);
         ASSERT_TRUE(fovea.running()) << read_text(dir + "/fovea.err");
     }
@@ -192,8 +196,11 @@ TEST(VcanFlood, TwoBusesAtFullRateAreRecordedWithoutLossOrGrowth) {
     std::snprintf(text, sizeof text, "%.0f", static_cast<double>(sent) / flooded);
     soak_row("flood_rate", text, "-", "frames/s", true);
     soak_row("flood_frames_sent", std::to_string(sent), "-", "frames", true);
-    soak_row("flood_frames_candump", std::to_string(seen), std::to_string(sent - candump_drops),
-             "frames", seen == sent - candump_drops);
+    // What the interfaces dropped (vcan's rx_dropped: netif_rx's backlog full) no socket
+    // sees; what candump's socket dropped, candump says.
+    soak_row("flood_frames_candump", std::to_string(seen),
+             std::to_string(sent - link - candump_drops), "frames",
+             seen == sent - link - candump_drops);
     // Every frame candump saw is in the recording, except those the kernel dropped for
     // fovea's socket and not for candump's (and the other way round).
     const long long expected = seen + candump_drops - tally.dropped;
@@ -207,13 +214,14 @@ TEST(VcanFlood, TwoBusesAtFullRateAreRecordedWithoutLossOrGrowth) {
     soak_row("flood_malformed_lines", std::to_string(tally.malformed), "0", "lines",
              tally.malformed == 0);
     soak_row("flood_rss_start", std::to_string(rss_start), "-", "KiB", true);
+    soak_row("flood_rss_middle", std::to_string(rss_middle), "-", "KiB", true);
     soak_row("flood_rss_end", std::to_string(rss_end), "-", "KiB", true);
     std::snprintf(text, sizeof text, "%.2f", growth);
     // Under a minute the warm-up is most of the run: the growth goal is for soak lengths.
     soak_row("flood_rss_growth", text, "<1", "%", growth < 1.0 || seconds < 60);
 
     EXPECT_GT(sent, 1000) << "the floods did not run";
-    EXPECT_EQ(seen, sent - candump_drops);
+    EXPECT_EQ(seen, sent - link - candump_drops);
     EXPECT_EQ(tally.frames, expected);
     EXPECT_EQ(tally.dropped, summary_drops);
     EXPECT_EQ(tally.malformed, 0);
