@@ -87,7 +87,7 @@ fuzz: deps
 	FUZZ_RUNS=$(FUZZ_RUNS) FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run_fuzz.sh full $(BUILD)/fuzz $(BUILD)/fuzz/results.tsv; \
 	  status=$$?; column -t -s '	' $(BUILD)/fuzz/results.tsv; exit $$status
 
-# Long runs against faults and bad input (tests/soak/run_soak.sh), at most 45 minutes;
+# Long runs against faults, load and bad input (tests/soak/run_soak.sh), about an hour;
 # figures in build/soak/results.tsv. SOAK_PARTS picks parts, FOVEA_SOAK_SCALE=0.05 shortens.
 SOAK_PARTS ?=
 soak: deps configure
