@@ -32,21 +32,32 @@ WrittenPath resolve_written_path(const std::filesystem::path& folder,
     }
     // Then on disk: every link on the way is followed (weakly_canonical), and what it
     // reaches must still lie under the folder, itself with its links followed.
+    // A path the file system cannot follow (a name too long, a loop of links, a folder
+    // it may not search) is refused too, since nothing says where it leads, but with
+    // the file system's reason: calling it a link out would send the user looking for
+    // a link that is not there.
     std::error_code ec;
     const fs::path real_base = fs::weakly_canonical(base, ec);
     const fs::path real_target = ec ? fs::path() : fs::weakly_canonical(out.path, ec);
-    if (ec || !starts_with(real_target, real_base)) out.escape = PathEscape::Link;
+    if (ec) {
+        out.escape = PathEscape::Unresolved;
+        out.error = ec.message();
+    } else if (!starts_with(real_target, real_base)) {
+        out.escape = PathEscape::Link;
+    }
     return out;
 }
 
-std::string_view escape_reason(PathEscape escape) {
-    switch (escape) {
+std::string escape_reason(const WrittenPath& path) {
+    switch (path.escape) {
         case PathEscape::None:
             return {};
         case PathEscape::Parent:
             return "through '..'";
         case PathEscape::Link:
             return "through a symbolic link";
+        case PathEscape::Unresolved:
+            return "which cannot be followed on disk: " + path.error;
     }
     return {};
 }

@@ -7,14 +7,15 @@
 // escape the caller refuses unless the user allowed it.
 
 #include <filesystem>
-#include <string_view>
+#include <string>
 
 namespace fovea::models {
 
 enum class PathEscape {
-    None,    // inside the folder, or written absolute
-    Parent,  // a ".." leads out of the folder
-    Link,    // a symbolic link on the way points out of the folder
+    None,        // inside the folder, or written absolute
+    Parent,      // a ".." leads out of the folder
+    Link,        // a symbolic link on the way points out of the folder
+    Unresolved,  // the file system cannot say where it leads (WrittenPath::error says why)
 };
 
 struct WrittenPath {
@@ -22,12 +23,14 @@ struct WrittenPath {
     std::filesystem::path path;
     bool absolute = false;  // written absolute: named by the user, nothing to confine
     PathEscape escape = PathEscape::None;
+    std::string error;  // Unresolved: the file system's reason ("File name too long")
 };
 
 WrittenPath resolve_written_path(const std::filesystem::path& folder,
                                  const std::filesystem::path& written);
 
-// "through '..'" or "through a symbolic link", for messages; empty for None.
-std::string_view escape_reason(PathEscape escape);
+// "through '..'", "through a symbolic link" or "which cannot be followed on disk:
+// <reason>", for messages; empty for None.
+std::string escape_reason(const WrittenPath& path);
 
 }  // namespace fovea::models

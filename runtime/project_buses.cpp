@@ -15,7 +15,7 @@ namespace {
 void read_dbc_paths(TomlReader& r, const toml::table& t, const LoadContext& ctx, BusConfig& bus) {
     for (const auto& d : r.one_or_more_strings("dbc").value_or(std::vector<std::string>{})) {
         bus.dbc.push_back(ctx.resolve(*t.get("dbc"), "dbc", d));
-        if (!std::filesystem::exists(bus.dbc.back()))
+        if (!path_exists(bus.dbc.back()))
             r.error(*t.get("dbc"), fmt::format("{}: DBC file '{}' does not exist", r.what(),
                                                bus.dbc.back().string()));
     }
@@ -26,7 +26,7 @@ std::filesystem::path read_file_path(TomlReader& r, const toml::table& t, const 
     const auto value = r.string(key);
     if (!value) return {};
     std::filesystem::path path = ctx.resolve(*t.get(key), key, *value);
-    if (!std::filesystem::is_regular_file(path))
+    if (!is_file(path))
         r.error(*t.get(key),
                 fmt::format("{}: '{}' names no file ('{}')", r.what(), key, path.string()));
     return path;

@@ -20,11 +20,14 @@ namespace detail {
 std::filesystem::path LoadContext::resolve(const toml::node& at, std::string_view key,
                                            const std::string& written) const {
     const models::WrittenPath path = models::resolve_written_path(dir, written);
+    const bool unresolved = path.escape == models::PathEscape::Unresolved;
     if (path.escape != models::PathEscape::None && !allow_outside)
-        error(location_of(at.source(), file),
-              fmt::format("'{}' = \"{}\" leads out of the project's folder '{}' ({}): write the "
-                          "path absolute, or set allow_outside = true in [project]",
-                          key, written, dir.string(), models::escape_reason(path.escape)));
+        error(
+            location_of(at.source(), file),
+            fmt::format("'{}' = \"{}\" {} the project's folder '{}' ({}): write the "
+                        "path absolute, or set allow_outside = true in [project]",
+                        key, written, unresolved ? "cannot be checked to stay in" : "leads out of",
+                        dir.string(), models::escape_reason(path)));
     return path.path;
 }
 
@@ -75,7 +78,7 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
     }
     if (auto m = r.string("model")) {
         p.model = ctx.resolve(*t->get("model"), "model", *m);
-        if (!std::filesystem::exists(*p.model))
+        if (!path_exists(*p.model))
             r.error(*t->get("model"),
                     fmt::format("the 3D model '{}' does not exist", p.model->string()));
     }
@@ -87,7 +90,7 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
             r.error(node,
                     "'model' and 'backdrop' in [project] exclude each other: a board shows "
                     "either a 3D model or a 2D backdrop");
-        else if (!std::filesystem::exists(*p.backdrop))
+        else if (!path_exists(*p.backdrop))
             r.error(node, fmt::format("the backdrop '{}' does not exist", p.backdrop->string()));
     }
     if (auto e = r.boolean("editable")) p.editable = *e;
@@ -167,7 +170,7 @@ models::Expected<Project, models::Diagnostics> load_project(const std::filesyste
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         diagnostics.error(file.string(), 0, 0,
-                          std::filesystem::exists(file) ? "cannot read the file" : "no such file");
+                          detail::path_exists(file) ? "cannot read the file" : "no such file");
         return models::unexpected(std::move(diagnostics));
     }
     std::stringstream content;

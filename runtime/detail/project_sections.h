@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <system_error>
 
 #include <toml++/toml.h>
 
@@ -33,6 +34,18 @@ using models::display::SdofSettings;
 using models::volume::VolumeConfig;
 using models::volume::VolumeObjectConfig;
 using models::volume::VolumeStyleConfig;
+
+// std::filesystem::exists() and is_regular_file() throw where the file system cannot
+// answer (a name over NAME_MAX, a loop of links); the loader asks without throwing, and
+// such a path has had its error from LoadContext::resolve() already.
+inline bool path_exists(const std::filesystem::path& path) {
+    std::error_code ec;
+    return std::filesystem::exists(path, ec);
+}
+inline bool is_file(const std::filesystem::path& path) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec);
+}
 
 struct LoadContext {
     std::string file;

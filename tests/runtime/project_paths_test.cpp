@@ -117,6 +117,31 @@ TEST_F(ProjectPaths, AnEscapeFromTheFolderIsRefusedWhereItWasWritten) {
     }
 }
 
+// A path the file system cannot follow (here a name longer than NAME_MAX) is refused as
+// well, since nothing says where it leads, with the file system's reason and not as a
+// symbolic link that is not there.
+TEST_F(ProjectPaths, APathTheFileSystemCannotFollowIsRefusedWithItsReason) {
+    for (const PathKey& key : path_keys()) {
+        const std::string path = std::string(300, 'n') + "/" + key.target;
+        SCOPED_TRACE(std::string(key.section) + key.key);
+        const auto p = load_project(write(key, path));
+        ASSERT_FALSE(p);
+        bool found = false;
+        for (const models::Diagnostic& d : p.error().items()) {
+            if (d.message.find("cannot be checked to stay in the project's folder") ==
+                std::string::npos)
+                continue;
+            found = true;
+            EXPECT_EQ(d.line, lines(key.section) + 1);
+            EXPECT_NE(d.message.find("(which cannot be followed on disk: File name too long)"),
+                      std::string::npos)
+                << d.message;
+            EXPECT_EQ(d.message.find("symbolic link"), std::string::npos) << d.message;
+        }
+        EXPECT_TRUE(found) << p.error().str();
+    }
+}
+
 // The same files named by an absolute path load: the user wrote where they are.
 TEST_F(ProjectPaths, AnAbsolutePathOutsideIsTakenAsWritten) {
     for (const PathKey& key : path_keys()) {

@@ -50,7 +50,7 @@ bool read_detached(const std::filesystem::path& dir, const std::string& name,
         return false;
     }
     if (written.escape != PathEscape::None) {
-        why = str("outside the header's folder (", escape_reason(written.escape),
+        why = str("outside the header's folder (", escape_reason(written),
                   "); a header names only files in its own folder");
         return false;
     }
