@@ -197,13 +197,19 @@ TEST(VcanFlood, TwoBusesAtFullRateAreRecordedWithoutLossOrGrowth) {
     soak_row("flood_rate", text, "-", "frames/s", true);
     soak_row("flood_frames_sent", std::to_string(sent), "-", "frames", true);
     // What the interfaces dropped (vcan's rx_dropped: netif_rx's backlog full) no socket
-    // sees; what candump's socket dropped, candump says.
+    // sees; what a socket's own queue dropped, its reader says. candump is the witness
+    // while it keeps up (it saw every frame the interfaces delivered). When its queue
+    // overflows, its DROPCOUNT lines fall short of the frames it missed (421 of 69,554
+    // in a quiet run at 16.5 k frames/s), so it only bounds the count from below, and
+    // the kernel's count of frames sent is the reference for the recording.
+    const long long delivered = sent - link;
+    const bool candump_kept_up = candump_drops == 0;
+    const bool candump_ok = candump_kept_up ? seen == delivered : seen <= delivered - candump_drops;
     soak_row("flood_frames_candump", std::to_string(seen),
-             std::to_string(sent - link - candump_drops), "frames",
-             seen == sent - link - candump_drops);
-    // Every frame candump saw is in the recording, except those the kernel dropped for
-    // fovea's socket and not for candump's (and the other way round).
-    const long long expected = seen + candump_drops - tally.dropped;
+             std::to_string(delivered - candump_drops), "frames", candump_ok);
+    // Every frame the interfaces delivered is in the recording, except those the kernel
+    // dropped for fovea's socket (which fovea's summary reports).
+    const long long expected = delivered - tally.dropped;
     soak_row("flood_frames_recorded", std::to_string(tally.frames), std::to_string(expected),
              "frames", tally.frames == expected);
     soak_row("flood_drops_fovea", std::to_string(tally.dropped), std::to_string(summary_drops),
@@ -221,7 +227,11 @@ TEST(VcanFlood, TwoBusesAtFullRateAreRecordedWithoutLossOrGrowth) {
     soak_row("flood_rss_growth", text, "<1", "%", growth < 1.0 || seconds < 60);
 
     EXPECT_GT(sent, 1000) << "the floods did not run";
-    EXPECT_EQ(seen, sent - link - candump_drops);
+    EXPECT_TRUE(candump_ok) << seen << " frames seen by candump, " << candump_drops
+                            << " dropped by its socket, " << delivered << " delivered";
+    if (candump_kept_up) {
+        EXPECT_EQ(tally.frames, seen);  // frames recorded = frames candump saw
+    }
     EXPECT_EQ(tally.frames, expected);
     EXPECT_EQ(tally.dropped, summary_drops);
     EXPECT_EQ(tally.malformed, 0);
