@@ -132,7 +132,8 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
     for (auto& source : detail::make_modbus_sources(project, session->registry_, diagnostics))
         if (!options.sources_from_logs) session->sources_.push_back(std::move(source));
     // A broker's signals are what its nodes' births say, so a replay (no broker) has
-    // none of them: a recorded control-room session replays against [[signal]] tables.
+    // none of them: a recorded control-room session replays against [[signal]] tables
+    // that declare them (NODE.metric).
     bool any_data_time = false;
     std::vector<adapters::sparkplug::NodeSignals> edge_nodes;
     if (!options.sources_from_logs)
@@ -184,7 +185,15 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
                                                     *session->alarms_);
     session->engine_->add_observer(*session->alarms_);
     session->engine_->add_observer(*session->doi_);
-    if (!project.sparkplug_buses.empty() && !options.sources_from_logs) {
+    // A replay of a recorded control-room session notes the gaps its late rows fill as the
+    // session did live (its rows say which came late: sample_log_format.h).
+    if (options.sources_from_logs)
+        for (const auto& bus : project.sparkplug_buses)
+            for (auto& node : detail::recorded_node_signals(bus, session->registry_))
+                if (std::none_of(edge_nodes.begin(), edge_nodes.end(),
+                                 [&](const auto& n) { return n.node == node.node; }))
+                    edge_nodes.push_back(std::move(node));
+    if (!project.sparkplug_buses.empty()) {
         session->late_data_ = std::make_unique<LateDataJournal>(
             std::move(edge_nodes), session->registry_.size(), *session->alarms_);
         session->engine_->add_observer(*session->late_data_);

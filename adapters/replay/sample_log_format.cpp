@@ -5,6 +5,12 @@
 
 namespace fovea::adapters::replay {
 
+std::optional<std::size_t> sample_log_fields(std::string_view header) {
+    if (header == kSampleLogHeader) return kSampleLogColumns;
+    if (header == kSampleLogArrivalHeader) return kSampleLogArrivalColumns;
+    return std::nullopt;
+}
+
 void append_seconds(fmt::memory_buffer& out, std::int64_t t_ns) {
     // Round to the microsecond, then split, so negative times print as "-0.000001".
     const std::int64_t us = (t_ns >= 0 ? t_ns + 500 : t_ns - 500) / 1000;

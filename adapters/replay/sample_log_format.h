@@ -5,9 +5,16 @@
 //   12.345678,engine_speed,812.5,rpm,good
 // time: data time in seconds with six decimals, exact (no floating point on the way);
 // value: shortest round-trip form; quality: as models::format_quality() writes it
-// ("uncertain/stale"). Fields are quoted (RFC 4180) only when they hold a comma, a
-// quote or a line break. Both directions of every field are here, so that the writer
-// and the reader cannot drift apart. Any thread.
+// ("uncertain/stale"). A session whose samples can arrive late (a Sparkplug bus: store
+// and forward) writes a sixth field, `arrival`, which says "late" on a sample that
+// arrived late and is empty on the others:
+//   time,signal,value,unit,quality,arrival
+//   12.345678,car7.engine_speed,812.5,rpm,good,
+//   3.000000,car7.engine_speed,790,rpm,good,late
+// Readers take both headers; every row has its header's number of fields. Fields are
+// quoted (RFC 4180) only when they hold a comma, a quote or a line break. Both
+// directions of every field are here, so that the writer and the reader cannot drift
+// apart. Any thread.
 
 #include <cstddef>
 #include <cstdint>
@@ -23,6 +30,9 @@
 namespace fovea::adapters::replay {
 
 inline constexpr std::string_view kSampleLogHeader = "time,signal,value,unit,quality";
+inline constexpr std::string_view kSampleLogArrivalHeader =
+    "time,signal,value,unit,quality,arrival";
+inline constexpr std::string_view kLateArrival = "late";
 // Field positions in a row.
 enum SampleLogColumn : std::size_t {
     kTimeColumn,
@@ -30,8 +40,15 @@ enum SampleLogColumn : std::size_t {
     kValueColumn,
     kUnitColumn,
     kQualityColumn,
-    kSampleLogColumns
+    kSampleLogColumns,  // without the arrival field
+    kArrivalColumn = kSampleLogColumns,
+    kSampleLogArrivalColumns
 };
+
+// Whether a log says how each sample arrived (its header's sixth field).
+enum class ArrivalColumn : bool { Without, With };
+// The number of fields a row has under `header`; nullopt: not a sample log's header.
+std::optional<std::size_t> sample_log_fields(std::string_view header);
 
 // "12.345678": t_ns in seconds, six decimals (rounded to the microsecond).
 void append_seconds(fmt::memory_buffer& out, std::int64_t t_ns);

@@ -4,11 +4,13 @@
 // session replays into the same alarms. The files are read whole, merged in time order (rows of
 // equal time keep their file order), and pushed with SampleSink::push() (it waits: nothing is
 // dropped), paced at `speed` data seconds per wall second (or by a pacer the timeline controls), or
-// as fast as the engine takes them. A row older than its signal's previous row in the file
-// arrived late in the recorded session: it is replayed as late (models/late_sample.h). Rows that
-// are not samples, or name a signal the project does not have, are counted and reported with their
-// file:line:col; reading continues. Thread contract: start()/stop() from the owning thread;
-// status()/diagnostics() any.
+// as fast as the engine takes them. A row that arrived late in the recorded session (its arrival
+// field says "late"; in a log without that field, a row older than its signal's previous row) is
+// replayed as late (models/late_sample.h), and where it arrived: right after the row before it in
+// its file, not at its own time, so the engine and the late-data journal see it among the live
+// rows they saw it among then. Rows that are not samples, or name a signal the project does not
+// have, are counted and reported with their file:line:col; reading continues. Thread contract:
+// start()/stop() from the owning thread; status()/diagnostics() any.
 
 #include <atomic>
 #include <filesystem>
@@ -50,7 +52,14 @@ class SampleLogSource final : public Source {
     static constexpr std::size_t kMaxDiagnostics = 100;
 
   private:
-    void read_file(const std::filesystem::path& file, const models::SignalRegistry& registry);
+    // A sample and where it goes in the replay: its time, or for a late one the place of
+    // the live row it arrived after.
+    struct Placed {
+        std::int64_t place_ns;
+        models::Sample sample;
+    };
+    void read_file(const std::filesystem::path& file, const models::SignalRegistry& registry,
+                   std::vector<Placed>& rows);
     void run(models::SampleSink& sink);
 
     SampleLogConfig config_;

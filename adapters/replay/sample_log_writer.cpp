@@ -6,9 +6,10 @@
 
 namespace fovea::adapters::replay {
 
-SampleLogWriter::SampleLogWriter(const models::SignalRegistry& registry, std::FILE* out)
-    : registry_(registry), out_(out) {
-    buffer_.append(kSampleLogHeader);
+SampleLogWriter::SampleLogWriter(const models::SignalRegistry& registry, std::FILE* out,
+                                 ArrivalColumn arrival)
+    : registry_(registry), out_(out), arrival_(arrival) {
+    buffer_.append(arrival == ArrivalColumn::With ? kSampleLogArrivalHeader : kSampleLogHeader);
     buffer_.push_back('\n');
 }
 
@@ -16,7 +17,7 @@ SampleLogWriter::~SampleLogWriter() {
     flush();
 }
 
-void SampleLogWriter::write(std::span<const models::Sample> samples) {
+void SampleLogWriter::write(std::span<const models::Sample> samples, bool late) {
     for (const auto& s : samples) {
         const auto& info = registry_.info(s.signal);
         append_seconds(buffer_, s.t_ns);
@@ -26,6 +27,10 @@ void SampleLogWriter::write(std::span<const models::Sample> samples) {
         append_csv_field(buffer_, info.unit);
         buffer_.push_back(',');
         buffer_.append(models::format_quality(s.quality));
+        if (arrival_ == ArrivalColumn::With) {
+            buffer_.push_back(',');
+            if (late) buffer_.append(kLateArrival);
+        }
         buffer_.push_back('\n');
     }
     rows_ += samples.size();

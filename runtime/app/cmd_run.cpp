@@ -170,7 +170,8 @@ Command declare_run(CLI::App& fovea) {
         *command, o->outputs,
         {.samples = "write every ingested sample as CSV (time,signal,value,unit,quality), in "
                     "arrival order (a Sparkplug edge's historical data after the live rows it "
-                    "came with); - for standard output",
+                    "came with; with a Sparkplug bus a sixth field, arrival, says late on "
+                    "those); - for standard output",
          .expect_alarms = "compare the journal with one --alarms wrote before (a regression "
                           "check of a simulated run): print the lines that differ, exit code 3 "
                           "when any do"});

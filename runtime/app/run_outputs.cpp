@@ -60,8 +60,13 @@ models::Expected<RunOutputs, models::Diagnostic> RunOutputs::attach(
         if (!out.samples_file)
             return models::unexpected(models::Diagnostic{
                 .message = fmt::format("cannot write '{}': {}", samples, std::strerror(errno))});
-        out.samples = std::make_unique<runtime::SampleLogObserver>(session.registry(),
-                                                                   out.samples_file.get(), keep);
+        // Only Sparkplug buses deliver late samples (store and forward): their logs say
+        // which, other logs keep the five fields.
+        const auto arrival = session.project().sparkplug_buses.empty()
+                                 ? adapters::replay::ArrivalColumn::Without
+                                 : adapters::replay::ArrivalColumn::With;
+        out.samples = std::make_unique<runtime::SampleLogObserver>(
+            session.registry(), out.samples_file.get(), arrival, keep);
         session.engine().add_observer(*out.samples);
     }
     if (!alarms.empty()) {

@@ -60,17 +60,22 @@ void survey(const fs::path& file, std::map<std::string, Seen>& signals, Diagnost
     std::string line;
     std::vector<std::string> fields;
     std::vector<int> columns;
+    std::size_t field_count = 0;
     for (int number = 1; std::getline(in, line); ++number) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (number == 1) {
-            if (line == replay::kSampleLogHeader) continue;
+            if (const auto count = replay::sample_log_fields(line)) {
+                field_count = *count;
+                continue;
+            }
             errors.error(file.string(), 1, 1,
-                         fmt::format("not a Fovea sample log: the first line must be \"{}\"",
-                                     replay::kSampleLogHeader));
+                         fmt::format("not a Fovea sample log: the first line must be \"{}\" or "
+                                     "\"{}\"",
+                                     replay::kSampleLogHeader, replay::kSampleLogArrivalHeader));
             return;
         }
-        if (!replay::split_csv(line, fields, columns) ||
-            fields.size() != replay::kSampleLogColumns || fields[replay::kSignalColumn].empty())
+        if (!replay::split_csv(line, fields, columns) || fields.size() != field_count ||
+            fields[replay::kSignalColumn].empty())
             continue;
         const std::string& v = fields[replay::kValueColumn];
         double value = 0.0;

@@ -4,6 +4,7 @@
 // the engine is built, because the registry is fixed from then on).
 
 #include <memory>
+#include <vector>
 
 #include "adapters/sparkplug/broker_source.h"
 #include "models/diagnostic.h"
@@ -16,5 +17,12 @@ namespace fovea::runtime::detail {
 std::unique_ptr<adapters::sparkplug::BrokerSource> make_sparkplug_source(
     const adapters::sparkplug::SparkplugBusConfig& bus, models::SignalRegistry& registry,
     models::Diagnostics& diagnostics);
+
+// A replay of a recorded control-room session has no broker, so no births: the bus's nodes
+// are read off the names of the signals [[signal]] tables declare (source "project"), as
+// the births named them, NODE.metric, NODE one of the bus's `nodes` (the longest that
+// fits) or, without `nodes`, the name up to its first '.'. For the late-data journal.
+std::vector<adapters::sparkplug::NodeSignals> recorded_node_signals(
+    const adapters::sparkplug::SparkplugBusConfig& bus, const models::SignalRegistry& registry);
 
 }  // namespace fovea::runtime::detail

@@ -153,8 +153,9 @@ TEST_F(SampleLogFile, WhatTheWriterWritesReplaysAsTheSameSamples) {
     EXPECT_EQ(status.state, LinkState::Finished);
 }
 
-// A row older than its signal's previous row arrived late in the recorded session (the
-// writer writes in arrival order): it is replayed late again, at its place in time.
+// In a log without the arrival field, a row older than its signal's previous row arrived
+// late in the recorded session (the writer writes in arrival order): it is replayed late
+// again, right after the row it arrived after (here the "a,b" row of 2 s).
 TEST_F(SampleLogFile, ARowOlderThanItsSignalsPreviousRowIsReplayedLate) {
     std::ofstream(path) << "time,signal,value,unit,quality\n"
                            "1.0,speed,1,km/h,good\n"
@@ -169,6 +170,86 @@ TEST_F(SampleLogFile, ARowOlderThanItsSignalsPreviousRowIsReplayedLate) {
     EXPECT_EQ(got, (std::vector<std::pair<std::int64_t, bool>>{
                        {1, false}, {2, false}, {2, true}, {3, false}, {4, false}}));
     EXPECT_EQ(models::without_late_bit(read[2]).signal, 0u);
+}
+
+TEST(SampleLog, TheArrivalFieldSaysLateOnTheSamplesThatArrivedLate) {
+    models::SignalRegistry reg;
+    (void)reg.add({.name = "v", .unit = "km/h"});
+    char* text = nullptr;
+    std::size_t size = 0;
+    std::FILE* f = open_memstream(&text, &size);
+    {
+        SampleLogWriter w(reg, f, ArrivalColumn::With);
+        const std::vector<models::Sample> live{{3'000'000, 3, 0, {}}};
+        const std::vector<models::Sample> late{{1'000'000, 1, 0, {}}};
+        w.write(live);
+        w.write_late(late);
+        EXPECT_TRUE(w.flush());
+        EXPECT_EQ(w.rows(), 2u);
+    }
+    std::fclose(f);
+    EXPECT_EQ(std::string(text, size),
+              "time,signal,value,unit,quality,arrival\n"
+              "0.003000,v,3,km/h,good,\n"
+              "0.001000,v,1,km/h,good,late\n");
+    std::free(text);
+}
+
+// With the arrival field, "late" decides (also on a row newer than its signal's others:
+// a backlog that came before the live data resumed), and a late row goes where it
+// arrived, after the row before it, not to its own time: the engine and the late-data
+// journal get it among the live rows they got it among in the recorded session.
+TEST_F(SampleLogFile, LateRowsAreReplayedLateWhereTheyArrived) {
+    std::ofstream(path) << "time,signal,value,unit,quality,arrival\n"
+                           "1.0,speed,1,km/h,good,\n"
+                           "5.0,speed,5,km/h,good,\n"
+                           "2.0,speed,2,km/h,good,late\n"
+                           "3.0,speed,3,km/h,good,late\n"
+                           "6.0,\"a,b\",6,\"bar\",good,\n"
+                           "7.0,\"a,b\",7,\"bar\",good,late\n"
+                           "8.0,speed,8,km/h,good,\n";
+    const auto read = replay();
+    EXPECT_TRUE(diagnostics.empty()) << diagnostics.str();
+    std::vector<std::pair<std::int64_t, bool>> got;
+    for (const auto& s : read) got.emplace_back(s.t_ns / 1'000'000'000, models::is_late(s));
+    EXPECT_EQ(
+        got, (std::vector<std::pair<std::int64_t, bool>>{
+                 {1, false}, {5, false}, {2, true}, {3, true}, {6, false}, {7, true}, {8, false}}));
+    ASSERT_EQ(read.size(), 7u);
+    EXPECT_EQ(models::without_late_bit(read[5]).signal, 1u);
+}
+
+// A row has its header's fields: five without the arrival field, six with it.
+TEST_F(SampleLogFile, ARowWithoutItsHeadersFieldsOrWithAnUnknownArrivalIsLocated) {
+    std::ofstream(path) << "time,signal,value,unit,quality,arrival\n"
+                           "1.0,speed,1,km/h,good,\n"
+                           "2.0,speed,2,km/h,good\n"
+                           "3.0,speed,3,km/h,good,soon\n"
+                           "4.0,speed,4,km/h,good,late,x\n";
+    EXPECT_EQ(replay().size(), 1u);
+    EXPECT_EQ(status.errors, 3u);
+    const std::string text = diagnostics.str();
+    for (const char* expected :
+         {":3:1: error: expected 6 comma-separated fields: time,signal,value,unit,quality,arrival",
+          ":4:23: error: \"soon\" is not an arrival (\"late\", or empty for a live sample)",
+          ":5:1: error: expected 6 comma-separated fields"})
+        EXPECT_NE(text.find(path.string() + expected), std::string::npos) << expected << "\n"
+                                                                          << text;
+    std::ofstream(path) << "time,signal,value,unit,quality\n"
+                           "1.0,speed,1,km/h,good,late\n";
+    EXPECT_TRUE(replay().empty());
+    EXPECT_NE(diagnostics.str().find(
+                  ":2:1: error: expected 5 comma-separated fields: time,signal,value,unit,quality"),
+              std::string::npos)
+        << diagnostics.str();
+    std::ofstream(path) << "time,signal,value\n";
+    EXPECT_TRUE(replay().empty());
+    EXPECT_NE(
+        diagnostics.str().find(
+            ":1:1: error: not a Fovea sample log: the first line must be "
+            "\"time,signal,value,unit,quality\" or \"time,signal,value,unit,quality,arrival\""),
+        std::string::npos)
+        << diagnostics.str();
 }
 
 TEST_F(SampleLogFile, BadRowsAreLocatedAndSkipped) {

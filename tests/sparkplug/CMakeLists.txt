@@ -9,6 +9,7 @@ fovea_add_test(sparkplug_tests
 find_package(nlohmann_json 3 REQUIRED)
 fovea_add_test(sparkplug_broker_tests
   SOURCES broker_test.cpp interop_test.cpp buffer_test.cpp outage_test.cpp stop_test.cpp
+    replay_late_test.cpp
   LIBS fovea::adapters nlohmann_json::nlohmann_json
   TIMEOUT 900)
 target_compile_definitions(sparkplug_broker_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

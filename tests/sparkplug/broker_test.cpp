@@ -95,7 +95,7 @@ TEST_F(BrokerTest, ThreeEdgesThroughOneBrokerEqualDirectReplaysPerNode) {
     }
     EXPECT_EQ(ctl->kill(SIGINT), 0) << ctl->output();
     alarms_seen.kill(SIGTERM);
-    const auto control = csv_rows(d / "ctl.csv");
+    const auto control = sample_rows(d / "ctl.csv");
     const auto journal = csv_rows(d / "ctl_alarms.csv");
     const std::string alarm_topic = slurp(d / "alarm_topic.txt");
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -137,7 +137,7 @@ TEST_F(BrokerTest, BrokerKilledAndRestartedMidRunLosesNoSample) {
     EXPECT_EQ(ctl->kill(SIGINT), 0) << ctl->output();
     EXPECT_NE(edge.output().find("1 connection losses"), std::string::npos) << edge.output();
 
-    const auto rows = node_samples(csv_rows(d / "ctl.csv"), "a");
+    const auto rows = node_samples(sample_rows(d / "ctl.csv"), "a");
     const Direct direct = direct_replay(demo_log(4, 60), "restart");
     expect_same_samples(rows, direct, true);
     // Bad for every signal once, at the loss, then Good again with the data sent late.
@@ -172,7 +172,7 @@ TEST_F(BrokerTest, EdgeKilledIsBadWithinOneAndAHalfKeepalives) {
     // checks keepalives about once a second.
     EXPECT_LT(took, 7500ms + 1500ms);
     EXPECT_EQ(ctl->kill(SIGINT), 0) << ctl->output();
-    const auto rows = node_samples(csv_rows(d / "ctl.csv"), "a");
+    const auto rows = node_samples(sample_rows(d / "ctl.csv"), "a");
     ASSERT_GE(rows.size(), 41u);
     for (std::size_t i = rows.size() - 41; i < rows.size(); ++i)
         EXPECT_EQ(field(rows[i], 4), "bad/no_communication") << rows[i];
@@ -229,7 +229,7 @@ TEST_F(BrokerTest, SequenceGapMakesTheNodeUncertainAndRebornAtOnce) {
     EXPECT_NE(edge.output().find("2 births (1 asked for)"), std::string::npos) << edge.output();
     EXPECT_NE(ctl->output().find("1 seq gaps"), std::string::npos) << ctl->output();
     // Uncertain from the gap until the rebirth, Good after it.
-    const auto rows = node_samples(csv_rows(d / "ctl.csv"), "a");
+    const auto rows = node_samples(sample_rows(d / "ctl.csv"), "a");
     std::size_t first_uncertain = rows.size(), good_after = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         if (field(rows[i], 4) == "uncertain/last_usable" && first_uncertain == rows.size())

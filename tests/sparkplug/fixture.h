@@ -99,6 +99,19 @@ inline std::string field(const std::string& row, std::size_t index) {
     return row.substr(begin, row.find(',', begin) - begin);
 }
 
+// The rows of a control room's sample log without their arrival field (a session with a
+// Sparkplug bus writes it: adapters/replay/sample_log_format.h), as a direct replay writes
+// them. Names no quoted field: the demo's rows have none.
+inline std::vector<std::string> sample_rows(const std::filesystem::path& file) {
+    std::string header;
+    std::getline(std::ifstream(file), header);
+    std::vector<std::string> rows = csv_rows(file);
+    const bool arrival = header == "time,signal,value,unit,quality,arrival";
+    if (arrival)
+        for (auto& row : rows) row.erase(row.rfind(','));
+    return rows;
+}
+
 // The rows of node `node` in a control room's samples, "NODE." taken off the signal.
 inline std::vector<std::string> node_samples(const std::vector<std::string>& rows,
                                              const std::string& node) {

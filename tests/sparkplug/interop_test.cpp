@@ -141,7 +141,7 @@ metrics { alias: 1 timestamp: 1700000002000 double_value: 3.5 }
     const std::string out = ctl->output();
     EXPECT_NE(out.find("2 bad payloads, 1 unknown aliases, 1 wrong datatypes"), std::string::npos)
         << out;
-    const auto rows = csv_rows(d / "ctl.csv");
+    const auto rows = sample_rows(d / "ctl.csv");
     std::vector<std::string> expected = {"1700000001.000000,hand.pressure,2.5,bar,good",
                                          "1700000001.000000,hand.level,-1,,good",
                                          "1700000002.000000,hand.pressure,3.5,bar,good"};
@@ -218,7 +218,7 @@ TEST(SparkplugInterop, TlsPasswordsAndAnAclKeepEachEdgeToItsOwnTopics) {
     // said before the run is under way and has its Ctrl-C handler.
     std::this_thread::sleep_for(1s);
     EXPECT_EQ(ctl->kill(SIGINT), 0) << ctl->output();
-    const auto rows = csv_rows(d / "ctl.csv");
+    const auto rows = sample_rows(d / "ctl.csv");
     EXPECT_GT(node_samples(rows, "a").size(), 1000u);
     EXPECT_TRUE(node_samples(rows, "b").empty());
     EXPECT_EQ(ctl->output().find("node 'b' online"), std::string::npos) << ctl->output();

@@ -78,7 +78,7 @@ TEST(ThreeEdgesOutage, BrokerKilledMidRunLosesNothingAndRaisesNoAlarmInThePast) 
             << ctl.output();
     }
     EXPECT_EQ(ctl.kill(SIGINT), 0) << ctl.output();
-    const auto control = csv_rows(d / "ctl.csv");
+    const auto control = sample_rows(d / "ctl.csv");
     const auto journal = csv_rows(d / "ctl_alarms.csv");
 
     std::size_t nodes_cut_mid_run = 0, gap_alarms_left_out = 0;
