@@ -9,7 +9,7 @@ fovea_add_test(sparkplug_tests
 find_package(nlohmann_json 3 REQUIRED)
 fovea_add_test(sparkplug_broker_tests
   SOURCES broker_test.cpp interop_test.cpp buffer_test.cpp outage_test.cpp stop_test.cpp
-    replay_late_test.cpp
+    replay_late_test.cpp subscriber.cpp
   LIBS fovea::adapters nlohmann_json::nlohmann_json
   TIMEOUT 900)
 target_compile_definitions(sparkplug_broker_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -21,7 +21,7 @@ fovea_add_bench(sparkplug_bench SOURCES buffer_bench.cpp LIBS fovea::adapters)
 
 # Item 6: samples/s and latency end to end, edge -> mosquitto -> control room engine, beside
 # python3-paho-mqtt publishing the same samples as JSON through the same broker.
-fovea_add_bench(sparkplug_e2e_bench SOURCES e2e_bench.cpp
+fovea_add_bench(sparkplug_e2e_bench SOURCES e2e_bench.cpp subscriber.cpp
   LIBS fovea::adapters fovea::engine nlohmann_json::nlohmann_json)
 if(TARGET sparkplug_e2e_bench)
   target_compile_definitions(sparkplug_e2e_bench PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

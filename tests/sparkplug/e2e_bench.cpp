@@ -27,7 +27,6 @@
 
 #include "adapters/sparkplug/broker_source.h"
 #include "adapters/sparkplug/edge_publisher.h"
-#include "adapters/sparkplug/mqtt_client.h"
 #include "adapters/sparkplug/payload.h"
 #include "runtime/clock.h"
 #include "runtime/engine.h"
@@ -35,6 +34,7 @@
 #include "runtime/sample_log_observer.h"
 #include "tests/bench/bench.h"
 #include "tests/sparkplug/peers.h"
+#include "tests/sparkplug/subscriber.h"
 #include "tests/support/files.h"
 
 namespace {
@@ -168,36 +168,20 @@ class Path {
 // is what the python peer measures (on_message).
 class Tap {
   public:
-    explicit Tap(const fovea::testing::Mosquitto& broker) {
-        sp::ConnectionConfig c;
-        c.broker = broker.url();
-        auto client = sp::MqttClient::create(
-            c, "fovea-bench-tap",
-            {.connected = [this] { connected_ = true; },
-             .message =
-                 [this](std::string_view, std::span<const std::uint8_t> bytes) {
-                     const std::int64_t now = wall_ns();
-                     auto payload = sp::decode(bytes);
-                     if (!payload || !payload->t_ns) return;
-                     std::lock_guard lock(mutex_);
-                     transport_.push_back(now - *payload->t_ns);
-                     for (const sp::Metric& m : payload->metrics)
-                         if (m.t_ns) {
-                             batch_wait_.push_back(*payload->t_ns - *m.t_ns);
-                             arrival_.push_back(now - *m.t_ns);
-                         }
-                 }});
-        if (!client) return;
-        client_ = std::move(*client);
-        (void)client_->start();
-        const auto give_up = std::chrono::steady_clock::now() + 10s;
-        while (!connected_.load() && std::chrono::steady_clock::now() < give_up)
-            std::this_thread::sleep_for(5ms);
-        (void)client_->subscribe("spBv1.0/bench/NDATA/n", 0);
-    }
-    ~Tap() {
-        if (client_) client_->stop();
-    }
+    explicit Tap(const fovea::testing::Mosquitto& broker)
+        : subscriber_(broker.url(), "fovea-bench-tap", "spBv1.0/bench/NDATA/n", 0,
+                      [this](std::string_view, std::span<const std::uint8_t> bytes) {
+                          const std::int64_t now = wall_ns();
+                          auto payload = sp::decode(bytes);
+                          if (!payload || !payload->t_ns) return;
+                          std::lock_guard lock(mutex_);
+                          transport_.push_back(now - *payload->t_ns);
+                          for (const sp::Metric& m : payload->metrics)
+                              if (m.t_ns) {
+                                  batch_wait_.push_back(*payload->t_ns - *m.t_ns);
+                                  arrival_.push_back(now - *m.t_ns);
+                              }
+                      }) {}
     // After the run: per sample and per message.
     std::vector<std::int64_t> batch_wait() {
         std::lock_guard lock(mutex_);
@@ -213,10 +197,9 @@ class Tap {
     }
 
   private:
-    std::unique_ptr<sp::MqttClient> client_;
-    std::atomic<bool> connected_{false};
     std::mutex mutex_;
     std::vector<std::int64_t> batch_wait_, transport_, arrival_;
+    fovea::testing::Subscriber subscriber_;  // last: its handler fills the members above
 };
 
 // `n` samples, kSignals at each time, the time of each tick from `stamp(tick)`.

@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "adapters/sparkplug/edge_publisher.h"
-#include "adapters/sparkplug/mqtt_client.h"
 #include "tests/sparkplug/fixture.h"
+#include "tests/sparkplug/subscriber.h"
 
 namespace fovea::testing {
 namespace {
@@ -26,37 +26,19 @@ constexpr int kAlarmRows = 20;  // QoS 1 rows whose acknowledgements cross the N
 // Counts the births and deaths of group "g" on the broker.
 class Watcher {
   public:
-    explicit Watcher(const Mosquitto& broker) {
-        sp::ConnectionConfig c;
-        c.broker = broker.url();
-        auto client = sp::MqttClient::create(
-            c, "fovea-stop-test-watcher",
-            {.connected = [this] { connected_ = true; },
-             .message =
-                 [this](std::string_view topic, std::span<const std::uint8_t>) {
-                     if (topic.starts_with("spBv1.0/g/NDEATH/")) ++deaths_;
-                     if (topic.starts_with("spBv1.0/g/NBIRTH/")) ++births_;
-                 }});
-        if (!client) return;
-        client_ = std::move(*client);
-        (void)client_->start();
-        const auto give_up = std::chrono::steady_clock::now() + 10s;
-        while (!connected_.load() && std::chrono::steady_clock::now() < give_up)
-            std::this_thread::sleep_for(5ms);
-        (void)client_->subscribe("spBv1.0/g/#", 1);
-        std::this_thread::sleep_for(200ms);  // the SUBSCRIBE is through
-    }
-    ~Watcher() {
-        if (client_) client_->stop();
-    }
-    bool ready() const { return client_ && connected_.load(); }
+    explicit Watcher(const Mosquitto& broker)
+        : subscriber_(broker.url(), "fovea-stop-test-watcher", "spBv1.0/g/#", 1,
+                      [this](std::string_view topic, std::span<const std::uint8_t>) {
+                          if (topic.starts_with("spBv1.0/g/NDEATH/")) ++deaths_;
+                          if (topic.starts_with("spBv1.0/g/NBIRTH/")) ++births_;
+                      }) {}
+    bool ready() const { return subscriber_.ready(); }
     int deaths() const { return deaths_.load(); }
     int births() const { return births_.load(); }
 
   private:
-    std::unique_ptr<sp::MqttClient> client_;
-    std::atomic<bool> connected_{false};
     std::atomic<int> deaths_{0}, births_{0};
+    Subscriber subscriber_;  // last: its handler counts into the members above
 };
 
 TEST(SparkplugStop, EveryCleanStopEndsItsSessionWithOneDeathAndNoWill) {
