@@ -107,16 +107,15 @@ void EdgePublisher::stop(std::int64_t drain_ns) {
     // too, a second NDEATH.
     if (connected_.load()) {
         std::unique_lock lock(mutex_);
-        // Counted before it is handed over (mutex_ held: the threaded client only queues
-        // it), so its PUBACK cannot come before.
-        ++in_flight_;
-        if (!client_->publish(node_topic(config_.group, MessageType::NDeath, config_.node),
-                              death_payload(), 1))
-            --in_flight_;
+        // Counted with mutex_ held (the threaded client only queues it), so its PUBACK's
+        // handler, which takes mutex_, finds it.
+        if (auto sent = client_->publish(
+                node_topic(config_.group, MessageType::NDeath, config_.node), death_payload(), 1))
+            qos1_in_flight_.push_back(*sent);
         const auto until =
             std::chrono::steady_clock::now() +
             std::chrono::nanoseconds(std::min<std::int64_t>(drain_ns, 5'000'000'000));
-        drained_.wait_until(lock, until, [&] { return in_flight_ <= 0 || !connected_.load(); });
+        drained_.wait_until(lock, until, [&] { return in_flight() <= 0 || !connected_.load(); });
     }
     client_->stop();
 }
@@ -144,7 +143,7 @@ void EdgePublisher::publish(std::span<const models::Sample> samples) {
     // (the seq numbers must leave in order, 7.2) and has nothing to do first.
     if (!sending_ && can_send() && born_ && !birth_wanted_ && !loss_pending_ && !stopping_) {
         sending_ = true;
-        while (can_send() && born_ && in_flight_ < kMaxInFlight &&
+        while (can_send() && born_ && in_flight() < kMaxInFlight &&
                pending_.size() >= config_.max_batch)
             if (!publish_batch(lock)) break;
         sending_ = false;
@@ -189,6 +188,9 @@ void EdgePublisher::on_disconnected(std::string_view reason) {
     // A failed retry is not another loss, nor is the disconnect of a clean stop.
     if (!was || stopping_) return;
     ++stats_.connection_losses;
+    // libmosquitto drops the QoS 0 packets still queued when it reconnects, with no callback
+    // (lib/connect.c, mosquitto__reconnect(): packet__cleanup_all()); QoS 1 ones it keeps.
+    qos0_in_flight_ = 0;
     lose_readers();
     // 5.3: the next session gets the next bdSeq, and its will says so.
     bd_seq_ = (bd_seq_ + 1) % 256;
@@ -202,7 +204,6 @@ void EdgePublisher::on_disconnected(std::string_view reason) {
 void EdgePublisher::lose_readers() {
     born_ = false;
     loss_pending_ = true;
-    in_flight_ = 0;  // libmosquitto drops unsent QoS 0 messages with the connection
 }
 
 void EdgePublisher::on_message(std::string_view topic, std::span<const std::uint8_t> bytes) {
@@ -255,7 +256,16 @@ void EdgePublisher::on_published(int mid) {
         stats_.acknowledged_samples += live->samples;
         live_unacked_.erase(live);
     }
-    if (in_flight_ > 0) --in_flight_;
+    const auto forgotten = std::find(forgotten_resends_.begin(), forgotten_resends_.end(), mid);
+    if (forgotten != forgotten_resends_.end()) {
+        forgotten_resends_.erase(forgotten);  // rewound at the loss: it goes again anyway
+        return;
+    }
+    const auto qos1 = std::find(qos1_in_flight_.begin(), qos1_in_flight_.end(), mid);
+    if (qos1 != qos1_in_flight_.end())
+        qos1_in_flight_.erase(qos1);
+    else if (qos0_in_flight_ > 0)
+        --qos0_in_flight_;
     drained_.notify_all();
     wake_.notify_all();
 }
@@ -287,12 +297,12 @@ bool EdgePublisher::publish_birth(std::unique_lock<std::mutex>& lock) {
     }
     const std::string bytes = encode(birth);
     const std::string topic = node_topic(config_.group, MessageType::NBirth, config_.node);
-    ++in_flight_;  // on_published() counts every message down, births too
+    ++qos0_in_flight_;  // before it is handed over: on_published() counts it down
     lock.unlock();
     auto sent = client_->publish(topic, bytes, 0);
     lock.lock();
     if (!sent) {
-        --in_flight_;
+        if (qos0_in_flight_ > 0) --qos0_in_flight_;
         return false;
     }
     ++stats_.births;
@@ -321,15 +331,20 @@ bool EdgePublisher::publish_batch(std::unique_lock<std::mutex>& lock) {
     std::string bytes;
     encode(data, bytes);
     const std::string topic = node_topic(config_.group, MessageType::NData, config_.node);
-    ++in_flight_;
     // With a buffer: QoS 1, and mutex_ held, so the PUBACK's handler finds the message id
     // (libmosquitto's threaded client only queues the packet here, no callback runs).
-    if (!buffer_) lock.unlock();
+    if (!buffer_) {
+        ++qos0_in_flight_;
+        lock.unlock();
+    }
     auto sent = client_->publish(topic, bytes, buffer_ ? 1 : 0);
     if (!buffer_) lock.lock();
-    if (sent && buffer_) live_unacked_.push_back({*sent, bytes, static_cast<std::uint32_t>(n)});
+    if (sent && buffer_) {
+        live_unacked_.push_back({*sent, bytes, static_cast<std::uint32_t>(n)});
+        qos1_in_flight_.push_back(*sent);
+    }
     if (!sent) {
-        --in_flight_;
+        if (!buffer_ && qos0_in_flight_ > 0) --qos0_in_flight_;
         seq_ = static_cast<std::uint8_t>(seq_ - 1);
         return false;
     }
@@ -352,6 +367,7 @@ void EdgePublisher::requeue_after_loss() {
     if (buffer_) {
         // What the broker acknowledged is delivered; the rest goes to the buffer.
         spill_unacked();
+        for (const Resent& r : resent_unacked_) forgotten_resends_.push_back(r.mid);
         resent_unacked_.clear();
         buffer_->rewind();
         return;
@@ -380,7 +396,7 @@ std::int64_t EdgePublisher::next_wake_ns(std::int64_t now) const {
     // with a buffer spilled while the broker is away; on_published() and on_connected()
     // wake the thread when that changes.
     const bool can_take =
-        (can_send() && born_ && in_flight_ < kMaxInFlight) || (buffer_ && !can_send());
+        (can_send() && born_ && in_flight() < kMaxInFlight) || (buffer_ && !can_send());
     // A batch that publish() left full (this thread was sending) goes now.
     if (can_take && pending_.size() >= config_.max_batch) return now;
     if (can_take && !pending_.empty())
@@ -409,25 +425,20 @@ void EdgePublisher::run() {
         while (can_send() && born_ && !alarms_.empty()) {
             const std::string row = std::move(alarms_.front());
             alarms_.pop_front();
-            ++in_flight_;  // until its PUBACK, so a stop waits for it
-            lock.unlock();
+            // mutex_ held, as for the NDEATH: counted until its PUBACK, so a stop waits for it.
             auto sent = client_->publish(alarm_topic(config_.group, config_.node), row, 1);
-            lock.lock();
-            if (sent)
+            if (sent) {
                 ++stats_.alarm_events;
-            else
-                --in_flight_;
+                qos1_in_flight_.push_back(*sent);
+            }
         }
         while (can_send() && born_ && !status_.empty()) {
             const std::string row = std::move(status_.front());
             status_.pop_front();
-            ++in_flight_;
-            lock.unlock();
             auto sent = client_->publish(status_topic(config_.group, config_.node), row, 1);
-            lock.lock();
-            if (!sent) --in_flight_;
+            if (sent) qos1_in_flight_.push_back(*sent);
         }
-        while (can_send() && born_ && !pending_.empty() && in_flight_ < kMaxInFlight) {
+        while (can_send() && born_ && !pending_.empty() && in_flight() < kMaxInFlight) {
             if (!batch_due(steady_ns())) break;
             if (!publish_batch(lock)) break;
         }
@@ -512,8 +523,7 @@ void EdgePublisher::spill_unacked() {
         for (Metric& m : payload->metrics) m.is_historical = true;
         store(*payload);
     }
-    live_unacked_.clear();
-    in_flight_ = 0;
+    live_unacked_.clear();  // their ids stay in qos1_in_flight_: libmosquitto sends them again
 }
 
 void EdgePublisher::resend_due() {

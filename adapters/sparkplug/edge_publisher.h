@@ -186,10 +186,19 @@ class EdgePublisher {
     bool loss_pending_ = false;  // the connection was lost: requeue sent_
     std::uint8_t seq_ = 0;
     std::uint64_t bd_seq_ = 0;
-    // Messages handed to the client whose on_published() has not come: written to the socket
-    // (QoS 0: NDATA, births) or acknowledged (QoS 1: alarm and status rows, the NDEATH).
-    // Every one counts, or a stop would take another's acknowledgement for its NDEATH's.
-    int in_flight_ = 0;
+    // Messages handed to the client whose on_published() has not come, every one, or a stop
+    // would take another's acknowledgement for its NDEATH's. QoS 0 (births, NDATA without a
+    // buffer) until written to the socket: libmosquitto drops the unwritten ones with the
+    // connection, with no callback, so a loss forgets them. QoS 1 (alarm and status rows,
+    // NDATA with a buffer, the NDEATH) by message id until their PUBACK: libmosquitto keeps
+    // them over a reconnect and sends them again after the CONNACK (lib/messages_mosq.c,
+    // message__reconnect_reset() and message__retry_check()), so a PUBACK can come after a
+    // loss, and must not count for a QoS 0 message. Records resent from the buffer count in
+    // resent_unacked_, and those a loss forgot in forgotten_resends_.
+    int in_flight() const { return qos0_in_flight_ + static_cast<int>(qos1_in_flight_.size()); }
+    int qos0_in_flight_ = 0;
+    std::vector<int> qos1_in_flight_;
+    std::vector<int> forgotten_resends_;
     std::vector<std::optional<models::Sample>> last_;  // per signal, for births
     EdgeStats stats_;
     std::atomic<bool> connected_{false};

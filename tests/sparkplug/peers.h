@@ -87,6 +87,8 @@ class Mosquitto {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     void kill() { process_->kill(SIGKILL); }
+    // SIGSTOP: the broker keeps its sockets but reads and answers nothing (kill() ends it).
+    void pause() { ::kill(process_->pid(), SIGSTOP); }
     int port() const { return port_; }
     std::string url(bool tls = false) const {
         return std::string(tls ? "mqtts" : "mqtt") + "://127.0.0.1:" + std::to_string(port_);

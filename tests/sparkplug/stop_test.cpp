@@ -22,6 +22,16 @@ namespace sp = adapters::sparkplug;
 
 constexpr int kSessions = 200;
 constexpr int kAlarmRows = 20;  // QoS 1 rows whose acknowledgements cross the NDEATH's
+// Rows the broker has not acknowledged at a loss: past libmosquitto's 20 in flight, so
+// after the reconnect their PUBACKs keep coming for a while and the NDEATH queues behind.
+constexpr int kUnacknowledgedRows = 2000;
+
+template <class Done>
+bool wait_until(Done done, std::chrono::seconds limit) {
+    const auto give_up = std::chrono::steady_clock::now() + limit;
+    while (!done() && std::chrono::steady_clock::now() < give_up) std::this_thread::sleep_for(5ms);
+    return done();
+}
 
 // Counts the births and deaths of group "g" on the broker.
 class Watcher {
@@ -74,6 +84,48 @@ TEST(SparkplugStop, EveryCleanStopEndsItsSessionWithOneDeathAndNoWill) {
     std::this_thread::sleep_for(500ms);
     EXPECT_EQ(watcher.births(), kSessions);
     EXPECT_EQ(watcher.deaths(), kSessions);
+}
+
+// libmosquitto keeps the QoS 1 messages the broker had not acknowledged over a reconnect
+// and sends them again after the CONNACK (lib/messages_mosq.c, message__reconnect_reset(),
+// message__retry_check()), at most 20 at a time: their PUBACKs come in the new connection
+// and must not stand in for a stop's NDEATH. Before the mend a loss set the count to 0, one
+// such PUBACK ended the stop's wait, and DISCONNECT went with the rest of the rows and the
+// NDEATH still queued behind them: the rows were lost, and the death came from the will.
+TEST(SparkplugStop, AStopAfterAReconnectWaitsForTheRowsSentAgainBeforeItsDeath) {
+    const auto d = scratch() / "stop-reconnect";
+    Mosquitto broker(d / "broker");
+    models::SignalRegistry registry;
+    (void)registry.add({.name = "s0"});
+    sp::EdgeConfig c{.group = "g", .node = "n"};
+    c.connection.broker = broker.url();
+    auto created = sp::EdgePublisher::create(c, registry);
+    ASSERT_TRUE(created) << created.error();
+    sp::EdgePublisher& edge = **created;
+    ASSERT_TRUE(edge.start());
+    ASSERT_TRUE(edge.wait_born(10'000'000'000));
+    broker.pause();  // what goes now stays unacknowledged
+    for (int row = 0; row < kUnacknowledgedRows; ++row)
+        edge.publish_alarm("raised,s0,high," + std::to_string(row));
+    ASSERT_TRUE(wait_until(
+        [&] { return edge.stats().alarm_events == std::uint64_t{kUnacknowledgedRows}; }, 10s));
+    broker.kill();
+    ASSERT_TRUE(wait_until([&] { return edge.stats().connection_losses == 1; }, 10s));
+    broker.start();
+    Watcher watcher(broker);
+    std::atomic<int> rows{0};
+    Subscriber alarms(broker.url(), "fovea-stop-test-alarms", "fovea/alarms/#", 1,
+                      [&](std::string_view, std::span<const std::uint8_t>) { ++rows; });
+    ASSERT_TRUE(watcher.ready() && alarms.ready());
+    // Reconnected and born again (libmosquitto's backoff: 1 s): stop at once, while the rows
+    // sent again are still being acknowledged.
+    ASSERT_TRUE(wait_until([&] { return edge.stats().births == 2; }, 20s));
+    edge.stop();
+    EXPECT_TRUE(wait_until([&] { return rows.load() >= kUnacknowledgedRows; }, 10s))
+        << rows.load() << " of " << kUnacknowledgedRows << " rows reached the broker";
+    EXPECT_TRUE(wait_until([&] { return watcher.deaths() >= 1; }, 10s));
+    std::this_thread::sleep_for(500ms);  // a will would come now
+    EXPECT_EQ(watcher.deaths(), 1);
 }
 
 }  // namespace
