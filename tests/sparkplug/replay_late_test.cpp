@@ -91,5 +91,37 @@ TEST(RecordedControlRoom, AReplayOfItsSamplesGivesTheLateDataRowsAndAlarmsItGave
         << "the replay's samples differ from the recording: " << (d / "replay.csv");
 }
 
+// Where a late row is replayed decides the late_data rows: the edge sends its last seconds
+// before a loss again as historical, older than the node's Bad mark, and live they came
+// after it, in the gap the mark opened. Replayed at their own time they would land before
+// the mark, which would close a gap of their own: two rows where the control room wrote one.
+TEST(RecordedControlRoom, LateRowsOlderThanTheLossFillTheGapTheyArrivedIn) {
+    const auto d = scratch() / "replay-late-order";
+    std::filesystem::create_directories(d);
+    write_text(d / "room.toml",
+               "[project]\nname = \"room\"\n\n[[bus]]\nname = \"plant\"\nkind = "
+               "\"sparkplug\"\nbroker = \"mqtt://127.0.0.1:1\"\ngroup = \"fleet\"\n"
+               "nodes = [\"a\"]\ntime = \"data\"\n\n[[signal]]\nname = \"a.x\"\n");
+    write_text(d / "room.csv",
+               "time,signal,value,unit,quality,arrival\n"
+               "1.000000,a.x,1,,good,\n"
+               "2.000000,a.x,nan,,bad/no_communication,\n"  // the broker is lost
+               "5.000000,a.x,5,,good,\n"                    // back, live
+               "1.500000,a.x,1.5,,good,late\n"              // sent again: older than the loss
+               "3.000000,a.x,3,,good,late\n"
+               "4.000000,a.x,4,,good,late\n"
+               "6.000000,a.x,nan,,bad/no_communication,\n");  // the NDEATH
+    Process replay({kFovea, "replay", (d / "room.toml").string(), "--log",
+                    (d / "room.csv").string(), "--headless", "--speed", "max", "--alarms",
+                    (d / "alarms.csv").string(), "--samples", (d / "again.csv").string()},
+                   d / "replay.out");
+    ASSERT_EQ(replay.wait(), 0) << replay.output();
+    EXPECT_EQ(rows_of_event(csv_rows(d / "alarms.csv"), "late_data"),
+              std::vector<std::string>{"6.000000,,,,,3,,,late_data,node 'a': data from 1.500000 s "
+                                       "to 4.000000 s arrived late (3 samples)"})
+        << slurp(d / "alarms.csv");
+    EXPECT_EQ(slurp(d / "again.csv"), slurp(d / "room.csv"));
+}
+
 }  // namespace
 }  // namespace fovea::testing
