@@ -28,7 +28,8 @@
 // "progressive rendering") subsamples the items (each drawn with the weight of those
 // it stands for, so densities match), bins them by rows 8 pixels high (each bin a band
 // that high, so a strip has at most (rows / 8)^2 lines whatever the data), and adds
-// whole-pixel runs in every other column (each shown twice), without antialiasing.
+// whole-pixel runs in one column of four (shown four times, each run as high as the
+// line's rise over the four), without antialiasing.
 // Strips are cached by what they depend on (5.4 "exploiting coherence"): after a flip,
 // scale or pan of one axis only the two strips beside it are drawn again. Strips are
 // binned and their column blocks drawn on the shared pool's threads.

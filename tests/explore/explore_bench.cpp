@@ -7,7 +7,9 @@
 // every 8th item, its time counted 8 times, for the full frame), and a naive brush interpreter that
 // walks the expression tree item by item. Targets: preview <= 30 ms, full <= 150 ms, re-evaluation
 // <= 20 ms (#22 item 8), written into the rows' metric names so that results.tsv shows
-// each target beside our figure and the peer's.
+// each target beside our figure and the peer's. The frames' CPU column is the process'
+// CPU time per frame (all threads: MeasureProcessCPUTime), which a loaded machine
+// spoils less than the wall time.
 
 #include <benchmark/benchmark.h>
 
@@ -204,23 +206,27 @@ void BM_NaiveQPainterFull(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ExplorePreview)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ExploreFull)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ExploreFullOneAxisChanged)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ExplorePreview)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_ExploreFull)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_ExploreFullOneAxisChanged)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 BENCHMARK(BM_ExploreBrush)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NaiveBrush)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NaiveQPainterPreview)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
 BENCHMARK(BM_NaiveQPainterFull)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
 
 FOVEA_BENCH_TIME("explore preview frame, 10^6 items x 10 axes at 1600x900 (target <= 30 ms)",
-                 "BM_ExplorePreview/real_time", "naive QPainter polylines (aliased, same items)",
+                 "BM_ExplorePreview/process_time/real_time",
+                 "naive QPainter polylines (aliased, same items)",
                  "BM_NaiveQPainterPreview/iterations:1/manual_time", "ms", 1e-6);
 FOVEA_BENCH_TIME("explore full-quality frame, 10^6 items x 10 axes at 1600x900 (target <= 150 ms)",
-                 "BM_ExploreFull/real_time",
+                 "BM_ExploreFull/process_time/real_time",
                  "naive QPainter polylines (antialiased; every 8th item, time x 8)",
                  "BM_NaiveQPainterFull/iterations:1/manual_time", "ms", 1e-6);
 FOVEA_BENCH_TIME("explore full-quality frame after one axis changed",
-                 "BM_ExploreFullOneAxisChanged/real_time",
+                 "BM_ExploreFullOneAxisChanged/process_time/real_time",
                  "naive QPainter polylines (antialiased; every 8th item, time x 8)",
                  "BM_NaiveQPainterFull/iterations:1/manual_time", "ms", 1e-6);
 FOVEA_BENCH_TIME("explore brush re-evaluation, 10^6 items (target <= 20 ms)",

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -132,6 +133,44 @@ TEST(StripSpans, LinesOutsideTheRowsLeaveTheBackgroundAndALineInsideItsRow) {
                 ASSERT_EQ(background, r != 50) << "row " << r << " column " << c
                                                << (antialiased ? " antialiased" : " preview");
             }
+    }
+}
+
+// The preview shows one computed column for several (strip_raster.cpp:
+// kPreviewColumnStep): a steep line (4 rows per column) covers, in each, the rows it
+// crosses over the whole run, so it stays one unbroken stroke from column to column.
+TEST(StripSpans, APreviewsSteepLineStaysUnbroken) {
+    constexpr float slope = 4.0f;
+    StripLines lines;
+    lines.context.push_back(
+        {0.0f, slope * kWidth, 0.5f * (1.0f + slope), 0.0f, std::sqrt(1.0f + slope * slope)});
+    const PlotStyle style;
+    const DensityShade shade(style, 1.0f, 1.0f);
+    std::vector<float> column(2 * (kRows + 2));
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(kWidth) * kRows * 4);
+    draw_columns(lines, kRows, 0.0, kWidth, 0, kWidth, false, shade, column.data(), rgba.data(), 0,
+                 kWidth);
+    // The rows shaded in column c: first and last (contiguous between them).
+    auto shaded = [&](int c) {
+        int first = -1, last = -1;
+        for (int r = 0; r < kRows; ++r) {
+            const std::uint8_t* px = rgba.data() + (static_cast<std::size_t>(r) * kWidth + c) * 4;
+            if (px[0] == style.background.r && px[1] == style.background.g &&
+                px[2] == style.background.b)
+                continue;
+            EXPECT_TRUE(first < 0 || last == r - 1) << "a gap in column " << c << " at row " << r;
+            if (first < 0) first = r;
+            last = r;
+        }
+        return std::pair{first, last};
+    };
+    // Columns the line crosses inside the rows (it leaves them at column 50).
+    for (int c = 0; c + 1 < 46; ++c) {
+        const auto [first, last] = shaded(c);
+        const auto [next_first, next_last] = shaded(c + 1);
+        ASSERT_GE(first, 0) << "column " << c << " is empty";
+        EXPECT_LE(next_first, last + 1) << "a break between columns " << c << " and " << c + 1;
+        EXPECT_GE(next_last, last) << c;
     }
 }
 

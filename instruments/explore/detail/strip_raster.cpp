@@ -182,6 +182,9 @@ namespace {
 // column's step buffer (rows + 2 entries; its prefix sum is the coverage per row): the
 // first loop has no stores to the buffer and so runs as vector code.
 constexpr std::size_t kChunk = 256;
+// The preview computes one column in this many (draw_columns()): 4 took 35 % less CPU
+// per preview frame than 2 in explore_bench, 3 took 17 % less.
+constexpr int kPreviewColumnStep = 4;
 struct Spans {
     int lo[kChunk], hi[kChunk];                                          // rows of the steps
     float up[kChunk], up_next[kChunk], down[kChunk], down_next[kChunk];  // their sizes
@@ -220,9 +223,11 @@ inline int floor_int(float x) {
 }
 
 // Without antialiasing: the same ink over the whole rows whose centres the span covers
-// (at least one row), as one step up and one down.
+// (at least one row), as one step up and one down. The span is widened by `widen` rows
+// per row of the line's rise across the strip: a column shown for several covers the
+// rows the line crosses in all of them, so a steep line stays unbroken.
 void whole_row_spans(const LineSet& set, std::size_t begin, std::size_t n, float t, int rows,
-                     Spans& s) {
+                     float widen, Spans& s) {
     const float* __restrict y0 = set.y0() + begin;
     const float* __restrict dy = set.dy() + begin;
     const float* __restrict half0 = set.half() + begin;
@@ -230,7 +235,8 @@ void whole_row_spans(const LineSet& set, std::size_t begin, std::size_t n, float
     const float* __restrict ink = set.ink() + begin;
     const float end = static_cast<float>(rows);
     for (std::size_t i = 0; i < n; ++i) {
-        const float y = y0[i] + dy[i] * t, half = half0[i] + dhalf[i] * t;
+        const float y = y0[i] + dy[i] * t;
+        const float half = half0[i] + dhalf[i] * t + std::abs(dy[i]) * widen;
         const float cover = ink[i] / (2.0f * half);
         const float lo = y - half, hi = y + half;
         const bool inside = (hi > 0.0f) & (lo < end);
@@ -244,8 +250,10 @@ void whole_row_spans(const LineSet& set, std::size_t begin, std::size_t n, float
     }
 }
 
-// One column's coverage of every line of `set` into `steps`, in the lines' order.
-void add_spans(const LineSet& set, float t, int rows, bool antialiased, Spans& s, float* steps) {
+// One column's coverage of every line of `set` into `steps`, in the lines' order
+// (`widen`: whole_row_spans()).
+void add_spans(const LineSet& set, float t, int rows, bool antialiased, float widen, Spans& s,
+               float* steps) {
     for (std::size_t begin = 0; begin < set.size(); begin += kChunk) {
         const std::size_t n = std::min(kChunk, set.size() - begin);
         if (antialiased) {
@@ -257,7 +265,7 @@ void add_spans(const LineSet& set, float t, int rows, bool antialiased, Spans& s
                 steps[s.hi[i] + 1] -= s.down_next[i];
             }
         } else {
-            whole_row_spans(set, begin, n, t, rows, s);
+            whole_row_spans(set, begin, n, t, rows, widen, s);
             for (std::size_t i = 0; i < n; ++i) {
                 steps[s.lo[i]] += s.up[i];
                 steps[s.hi[i]] -= s.up[i];
@@ -275,23 +283,27 @@ void draw_columns(const StripLines& lines, int rows, double x_left, double x_rig
     float* foc = column + rows + 2;
     const double span = std::max(1e-9, x_right - x_left);
     Spans spans;
-    // Without antialiasing (the preview) every other column is computed and shown twice:
-    // a line moves less than a row between two columns unless it is steep.
-    const int step = antialiased ? 1 : 2;
+    // Without antialiasing (the preview) one column in kPreviewColumnStep is computed, at
+    // the middle of its run, and shown for the whole run; its spans cover the rows the
+    // line crosses over the run (so a line's ink per column is the same, spread over its
+    // rise there: a box filter across the run, and a steep line stays unbroken). The span
+    // work is the preview's largest part (issue #22 item 8).
+    const int step = antialiased ? 1 : kPreviewColumnStep;
+    const float widen = static_cast<float>(0.5 * (step - 1) / span);
     for (int c = c0; c < c1; c += step) {
         std::fill(column, column + 2 * (rows + 2), 0.0f);
         const float t = static_cast<float>((c + 0.5 * step - x_left) / span);
-        add_spans(lines.context, t, rows, antialiased, spans, ctx);
-        add_spans(lines.focus, t, rows, antialiased, spans, foc);
+        add_spans(lines.context, t, rows, antialiased, widen, spans, ctx);
+        add_spans(lines.focus, t, rows, antialiased, widen, spans, foc);
         float sc = 0.0f, sf = 0.0f;
         std::uint8_t* px = block + static_cast<std::size_t>(c - block_x0) * 4;
         const std::size_t row_bytes = static_cast<std::size_t>(block_width) * 4;
-        const bool twice = step == 2 && c + 1 < c1;
+        const int copies = std::min(step, c1 - c) - 1;  // the run's other columns
         for (int r = 0; r < rows; ++r, px += row_bytes) {
             sc += ctx[r];
             sf += foc[r];
             shade.shade(sc, sf, px);
-            if (twice) std::memcpy(px + 4, px, 4);
+            for (int k = 1; k <= copies; ++k) std::memcpy(px + 4 * k, px, 4);
         }
     }
 }

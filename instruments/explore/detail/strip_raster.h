@@ -89,7 +89,8 @@ void bin_strip(std::span<const std::uint16_t> left, std::span<const std::uint16_
 
 // Shades columns [c0, c1) of a strip whose axes stand at x_left and x_right into
 // `block` (rows x block_width RGBA, column 0 = pixel column block_x0); without
-// antialiasing, columns in pairs (one computed, shown twice). `column` is scratch of
+// antialiasing, columns in runs of four (one computed, its spans covering the rows a
+// line crosses over the run, shown four times). `column` is scratch of
 // 2 * (rows + 2) floats.
 void draw_columns(const StripLines& lines, int rows, double x_left, double x_right, int c0, int c1,
                   bool antialiased, const DensityShade& shade, float* column, std::uint8_t* block,
