@@ -266,6 +266,63 @@ TEST_F(ReplayExplore, TheBrushedGroupGainsDoiOnlyWhileTheCursorIsInAnInterval) {
     EXPECT_LT(board.group_doi(turn), 0.9f);
 }
 
+// Paused, the DOI stage takes no step after a seek's rush: the rush must step it with the
+// brush as it is at the seek's target. Out of an interval (ahead in place, or back by a
+// new session) the brushed group's DOI, the stage's and its level are what they are at
+// that time without the brush; into one they are raised, the stage's too.
+TEST_F(ReplayExplore, APausedSeekOutOfAnIntervalDropsTheBrushedGroupAndOneIntoItRaisesIt) {
+    board::BoardView& board = controller->window().board();
+    const std::size_t turn = group_index("turn");
+    const std::size_t stage_turn = board.content().groups[turn].project_group;
+    const auto stage_doi = [&] {
+        const auto snapshot = controller->session().doi_snapshot();
+        return snapshot && stage_turn < snapshot->groups.size() ? snapshot->groups[stage_turn]
+                                                                : -1.0f;
+    };
+    const auto level = [&] { return board.frame().instruments[turn].level; };
+    const auto seek_to = [&](std::int64_t t) {
+        controller->seek(t);
+        const bool reached = wait_until([&] { return controller->position() == t; });
+        QTest::qWait(300);  // display ticks: the board's layout follows its DOI
+        return reached;
+    };
+    // 4.3 s after the first interval's end, 1.1 s before the second's start.
+    const std::int64_t outside = 1'502'984'876'000'000'000;
+    // Without the brush (the dock not shown yet).
+    ASSERT_TRUE(seek_to(outside)) << controller->position();
+    const float screen_alone = board.group_doi(turn), stage_alone = stage_doi();
+    const int level_alone = level();
+    ASSERT_GE(stage_alone, 0.0f);
+
+    explore_rate({"rate"});
+    const auto intervals = controller->explore_dock().intervals();
+    ASSERT_EQ(intervals.size(), 3u);
+    ASSERT_GT(outside, intervals[0].to_ns);
+    ASSERT_LT(outside, intervals[1].from_ns);
+    const auto expect_alone = [&](const char* how) {
+        EXPECT_NEAR(stage_doi(), stage_alone, 0.01f) << how;
+        EXPECT_NEAR(board.group_doi(turn), screen_alone, 0.01f) << how;
+        EXPECT_EQ(level(), level_alone) << how;
+    };
+    // Into the first interval, back by a new session.
+    ASSERT_TRUE(seek_to(intervals[0].from_ns)) << controller->position();
+    EXPECT_GT(stage_doi(), 0.99f);
+    EXPECT_GT(board.group_doi(turn), 0.99f);
+    const int level_brushed = level();
+    EXPECT_GT(level_brushed, level_alone);
+    // Out of it ahead, in place.
+    ASSERT_TRUE(seek_to(outside)) << controller->position();
+    expect_alone("ahead out of an interval");
+    // Into the second interval ahead, in place.
+    ASSERT_TRUE(seek_to(intervals[1].from_ns)) << controller->position();
+    EXPECT_GT(stage_doi(), 0.99f) << "ahead into an interval";
+    EXPECT_GT(board.group_doi(turn), 0.99f);
+    EXPECT_EQ(level(), level_brushed);
+    // Out of it back, by a new session.
+    ASSERT_TRUE(seek_to(outside)) << controller->position();
+    expect_alone("back out of an interval");
+}
+
 // The live source: the same log pushed through a session at full speed, its rings then
 // hold what a live bus would have left; the items read from them are the log's.
 TEST(HistoryExplore, TheLiveDocksItemsAreTheHistorysResampled) {

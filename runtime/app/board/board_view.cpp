@@ -98,8 +98,15 @@ void BoardView::set_pinned_signals(const std::set<models::SignalId>& pinned) {
 }
 
 void BoardView::set_brushed_signals(std::vector<models::SignalId> signals, float weight) {
+    weight = std::clamp(weight, 0.0f, 1.0f);
+    if (signals == brushed_signals_ && weight == brush_weight_) return;
     brushed_signals_ = std::move(signals);
-    brush_weight_ = std::clamp(weight, 0.0f, 1.0f);
+    brush_weight_ = weight;
+    // Posted at once rather than at the next tick: a seek's rush, which may start in the
+    // same event, then steps the DOI stage with the brush as it is at the seek's target
+    // (a paused replay's stage takes no other step).
+    session_->set_focus(
+        std::make_shared<const runtime::doi::FocusInput>(focus_input(to_vec(size()))));
 }
 
 std::optional<layouts::FocusArea> BoardView::lens() const {

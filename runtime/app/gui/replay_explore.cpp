@@ -3,6 +3,10 @@
 // the current brush's focused intervals and jumps between their starts, and while the
 // replay cursor is inside one the board's instruments for the brushed signals take the
 // brush's DOI there as a pin of that weight (runtime/doi: FocusInput::pin_weights).
+// A seek sets them as at its target before the replay rushes there (the board posts
+// them to the DOI stage at once, and the links follow the target until the replay
+// reaches it): a paused replay's stage takes no step after the rush, so what it shows
+// is the DOI the rush gave, which is then the brush's at the target.
 // Part of ReplayController (replay_window.h); GUI thread.
 
 #include <QAction>
@@ -43,10 +47,10 @@ void ReplayController::link_explore_dock() {
         std::vector<TimelineTrack::Span> spans;
         for (const auto& i : explore_->intervals()) spans.push_back({i.from_ns, i.to_ns});
         timeline_->set_intervals(std::move(spans));
-        follow_explore(position());
+        follow_explore(explore_time());
     });
     connect(dock, &QDockWidget::visibilityChanged, this,
-            [this](bool) { follow_explore(position()); });
+            [this](bool) { follow_explore(explore_time()); });
     // The alarm jumps' keys with Shift (Ctrl+Left/Right stay the alarms').
     auto key = [this](const QKeySequence& keys, auto slot) {
         auto* action = new QAction(bar_);
@@ -71,6 +75,12 @@ void ReplayController::follow_explore(std::int64_t data_ns) {
             if (const auto id = replay_.session->registry().find(name)) ids.push_back(*id);
     for (board::BoardView* board : window_->boards()) board->set_brushed_signals(ids, weight);
     if (linked) explore_->set_cursor_time(data_ns);
+}
+
+std::int64_t ReplayController::explore_time() {
+    const std::int64_t now = position();
+    if (seek_target_ && now >= *seek_target_) seek_target_.reset();
+    return seek_target_.value_or(now);
 }
 
 // A grid period of grace either way: the replay stops at the data time reached, which may

@@ -314,7 +314,7 @@ std::int64_t ReplayController::position() {
 void ReplayController::poll() {
     if (replacing_) return;
     timeline_->set_position(position());
-    follow_explore(position());
+    follow_explore(explore_time());
     if (replay_.session->finished() && timeline_->looping() && scan_done_) seek(start_);
 }
 
@@ -334,6 +334,10 @@ void ReplayController::set_speed(double speed) {
 void ReplayController::seek(std::int64_t data_ns) {
     if (scan_done_) data_ns = std::clamp(data_ns, start_, end_);
     if (data_ns > position() && !replay_.session->finished()) {
+        // The board's brushed signals as at the target first: the rush steps the DOI
+        // stage with them (paused, it takes no later step).
+        seek_target_ = data_ns;
+        follow_explore(data_ns);
         pacer_->fast_forward_to(data_ns);  // ahead: the running replay rushes there
         return;
     }
@@ -358,8 +362,10 @@ void ReplayController::replace_session(std::int64_t data_ns) {
         replacing_ = false;
         return;
     }
-    // The window first, so the new session starts from its pins and pointer; it lets go
-    // of the previous one.
+    // The brushed signals as at the target, then the window, so the new session starts
+    // from its pins, pointer and brush; it lets go of the previous one.
+    seek_target_ = data_ns;
+    follow_explore(data_ns);
     window_->set_session(*replay_.session);
     replay_.session->start();
     previous.session->stop();

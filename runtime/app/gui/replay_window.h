@@ -97,6 +97,10 @@ class ReplayController final : public QObject {
     // timeline (its intervals, their jumps) and the board (DOI of the brushed signals).
     void link_explore_dock();
     void follow_explore(std::int64_t data_ns);  // each poll: cursor and board DOI
+    // The data time the explore links follow: a seek's target from the seek until the
+    // replay reaches it, else the position, so that a seek's rush steps the DOI stage
+    // with the brush as it is at the target, not at the times it rushes past.
+    std::int64_t explore_time();
 
     runtime::Project project_;
     ReplayLogs logs_;
@@ -122,6 +126,7 @@ class ReplayController final : public QObject {
     std::unique_ptr<runtime::Checkpointer> checkpointer_;  // of replay_'s session
     std::vector<adapters::can::LogIndex> indexes_;         // of logs_.can_logs, once scanned
     std::optional<std::int64_t> restored_from_;
+    std::optional<std::int64_t> seek_target_;  // until the replay reaches it (explore_time())
 };
 
 // Loads nothing itself: shows the controller's window and runs Qt until it closes.
