@@ -79,7 +79,8 @@ void ReplayController::follow_explore(std::int64_t data_ns) {
 
 std::int64_t ReplayController::explore_time() {
     const std::int64_t now = position();
-    if (seek_target_ && now >= *seek_target_) seek_target_.reset();
+    // A target past the log's end (a seek before the scan found the end) is never reached.
+    if (seek_target_ && (now >= *seek_target_ || replay_.session->finished())) seek_target_.reset();
     return seek_target_.value_or(now);
 }
 
