@@ -96,6 +96,12 @@ class Engine {
         // The data time step() last told the observers about (none yet: the lowest).
         std::int64_t reported_time = std::numeric_limits<std::int64_t>::min();
         detail::RelaxedCounter appended, unknown_signal, out_of_order, late;
+        // A checkpoint file's (runtime/checkpoint_file.cpp): every member, in this order.
+        template <class Archive>
+        void serialize(Archive& ar, unsigned) {
+            ar& newest_t& stale& time_started& data_time& next_tick& reported_time& appended&
+                unknown_signal& out_of_order& late;
+        }
     };
     // A checkpoint's copy (runtime/checkpoint.h): the state, and each signal's samples within
     // `history_ns` before data time. Engine thread: from an observer's on_time() at a tick

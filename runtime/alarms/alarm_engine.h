@@ -132,6 +132,11 @@ class AlarmEngine final : public runtime::EngineObserver {
             if (rule != o.rule) return rule > o.rule;
             return kind > o.kind;
         }
+        // Boost.Serialization (runtime/checkpoint_file.cpp), every member.
+        template <class Archive>
+        void serialize(Archive& ar, unsigned) {
+            ar& deadline& rule& kind& generation;
+        }
     };
     // Engine-side state of one alarm beyond what AlarmView shows.
     struct RuleState {
@@ -143,6 +148,11 @@ class AlarmEngine final : public runtime::EngineObserver {
         bool restored_one_shot_active = false;
         std::int64_t shelved_at_ns = 0;
         std::string shelve_user, shelve_reason;
+        template <class Archive>
+        void serialize(Archive& ar, unsigned) {
+            ar& status& generation& armed& rate& suppress_condition& restored_one_shot_active&
+                shelved_at_ns& shelve_user& shelve_reason;
+        }
     };
 
     // The engine's mutable state, in one struct: a checkpoint copies it whole.
@@ -159,6 +169,13 @@ class AlarmEngine final : public runtime::EngineObserver {
         std::uint64_t sequence = 0;
         std::uint64_t commands_applied = 0, commands_rejected = 0, shelving_errors = 0;
         std::string last_rejection, last_shelving_error;
+        // A checkpoint file's (runtime/checkpoint_file.cpp): every member, in this order.
+        template <class Archive>
+        void serialize(Archive& ar, unsigned) {
+            ar& states& views& signals& timers& kpi& restored& started& now& dirty& sequence&
+                commands_applied& commands_rejected& shelving_errors& last_rejection&
+                    last_shelving_error;
+        }
     };
 
     void start(std::int64_t t_ns);

@@ -65,10 +65,23 @@ class KpiTracker {
     std::uint64_t annunciations(std::uint32_t rule) const { return per_rule_[rule]; }
     KpiView view(std::int64_t now_ns) const;
 
+    // A checkpoint file's (runtime/checkpoint_file.cpp): every member but the settings,
+    // read into a tracker built from the same settings.
+    template <class Archive>
+    void serialize(Archive& ar, unsigned) {
+        ar& window_& chatter_& chatter_count_& chattering_& chattered_& per_rule_& annunciated_&
+            peak_& chattering_now_& chattered_total_& flood_& flood_since_& first_out_& floods_&
+                closed_flood_ns_& started_& first_t_& last_t_;
+    }
+
   private:
     struct Entry {
         std::int64_t t_ns;
         std::uint32_t rule;
+        template <class Archive>
+        void serialize(Archive& ar, unsigned) {
+            ar& t_ns& rule;
+        }
     };
     AlarmSettings settings_;
     std::deque<Entry> window_;   // annunciations in the KPI window

@@ -67,6 +67,14 @@ class DoiEngine {
     const std::vector<GroupInfo>& group_info() const { return groups_; }
     std::shared_ptr<const DoiSnapshot> make_snapshot() const;
 
+    // A checkpoint file's (runtime/checkpoint_file.cpp): what step() and observe() change,
+    // read into an engine built from the same settings, groups and rules (the rest).
+    template <class Archive>
+    void serialize(Archive& ar, unsigned) {
+        ar& latest_& signal_target_& group_target_& group_alarm_& signal_doi_& group_doi_& stepped_&
+            last_t_& sequence_;
+    }
+
     // The sources, exposed for tests and for the GUI's legends.
     static float alarm_interest(const alarms::AlarmView& view, models::AlarmPriority priority,
                                 std::int64_t t_ns, bool flood, const DoiSettings& settings);

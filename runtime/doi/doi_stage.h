@@ -65,6 +65,12 @@ class DoiStage final : public runtime::EngineObserver {
         std::int64_t next_step = 0;
         // The posted groups `engine` runs on (null: the project's, as constructed).
         std::shared_ptr<const std::vector<GroupInfo>> groups;
+        // A checkpoint file's (runtime/checkpoint_file.cpp): the engine's state and the next
+        // step; a file keeps only states on the project's own groups (`groups` null).
+        template <class Archive>
+        void serialize(Archive& ar, unsigned) {
+            ar& engine& started& next_step;
+        }
     };
 
     // Engine thread: `engine` rebuilt on the groups posted last, if they are new.

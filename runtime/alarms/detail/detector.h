@@ -51,6 +51,11 @@ class RateHistory {
     // Change per second between the newest sample and the newest one at least a window
     // older; nullopt until the history spans a window.
     std::optional<double> rate() const;
+    // A checkpoint file's (runtime/checkpoint_file.cpp): every member.
+    template <class Archive>
+    void serialize(Archive& ar, unsigned) {
+        ar& window_ns_& samples_;
+    }
 
   private:
     std::int64_t window_ns_;
