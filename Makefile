@@ -10,6 +10,7 @@ PREFIX     ?= /usr/local
 # Everything `make demo` and `make test` need, including the real test peers
 # (vcan VM, can-utils, python-can, pymodbus, mbpoll, socat).
 DEPS := cmake ninja-build g++ pkg-config qt6-base-dev qt6-svg-dev libgl-dev libboost-dev \
+        libboost-serialization-dev \
         libmodbus-dev libglm-dev libtomlplusplus-dev libfmt-dev zlib1g-dev libpng-dev \
         libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev \
         qemu-system-x86 linux-image-amd64 busybox-static can-utils kmod cpio \

@@ -25,6 +25,7 @@ add_library(fovea_engine STATIC
   authoring/log_survey.cpp
   can_buses.cpp
   checkpoint.cpp
+  checkpoint_file.cpp
   clock.cpp
   doi/doi_engine.cpp
   doi/doi_stage.cpp
@@ -66,9 +67,11 @@ add_library(fovea_engine STATIC
   view_boards.cpp
 )
 add_library(fovea::engine ALIAS fovea_engine)
+# Boost.Serialization: checkpoint files (checkpoint_file.cpp).
+find_package(Boost 1.74 REQUIRED COMPONENTS serialization)
 target_link_libraries(fovea_engine
   PUBLIC fovea::models fovea::adapters fovea::layouts fmt::fmt
-  PRIVATE fovea::explore tomlplusplus::tomlplusplus)
+  PRIVATE fovea::explore tomlplusplus::tomlplusplus Boost::serialization)
 fovea_target_defaults(fovea_engine)
 
 add_subdirectory(app)

@@ -5,8 +5,16 @@
 
 namespace fovea::runtime {
 
+namespace {
+
+bool earlier(const Checkpoint& c, std::int64_t t_ns) {
+    return c.t_ns < t_ns;
+}
+
+}  // namespace
+
 Checkpoint take_checkpoint(Session& session, std::int64_t history_ns) {
-    return {session.engine().data_time(), session.engine().save_state(history_ns),
+    return {session.engine().data_time(), history_ns, session.engine().save_state(history_ns),
             session.alarms().save_state(), session.doi().save_state()};
 }
 
@@ -40,23 +48,47 @@ void Checkpointer::on_time(std::int64_t t_ns) {
     // A mark on a boundary comes after the tick's own call, which has moved next_ on.
     if (t_ns < next_ || t_ns % tick_ns_ != 0) return;
     next_ = (t_ns / every_ns_ + 1) * every_ns_;
-    const auto later = [](const Checkpoint& c, std::int64_t t) { return c.t_ns < t; };
+    const std::int64_t history =
+        options_.rings_from_ns == std::numeric_limits<std::int64_t>::min()
+            ? options_.history_ns
+            : std::clamp(t_ns - options_.rings_from_ns, std::int64_t{0}, options_.history_ns);
     {
         std::lock_guard lock(mutex_);
-        const auto at = std::lower_bound(taken_.begin(), taken_.end(), t_ns, later);
-        if (at != taken_.end() && at->t_ns == t_ns) return;  // an earlier session took it
+        const auto at = std::lower_bound(taken_.begin(), taken_.end(), t_ns, earlier);
+        if (at != taken_.end() && at->t_ns == t_ns && at->history_ns >= history)
+            return;  // an earlier session took it
     }
-    Checkpoint checkpoint = take_checkpoint(session_, options_.history_ns);
+    Checkpoint checkpoint = take_checkpoint(session_, history);
     std::lock_guard lock(mutex_);
-    taken_.insert(std::lower_bound(taken_.begin(), taken_.end(), t_ns, later),
-                  std::move(checkpoint));
-    if (taken_.size() > options_.max_count) thin_out();
+    insert(std::move(checkpoint));
+    if (own_count() > options_.max_count) thin_out();
+}
+
+void Checkpointer::add(std::vector<Checkpoint> more) {
+    std::lock_guard lock(mutex_);
+    for (Checkpoint& c : more) insert(std::move(c));
+}
+
+std::size_t Checkpointer::own_count() const {
+    return static_cast<std::size_t>(
+        std::count_if(taken_.begin(), taken_.end(),
+                      [this](const Checkpoint& c) { return c.history_ns >= options_.history_ns; }));
+}
+
+void Checkpointer::insert(Checkpoint checkpoint) {
+    const auto at = std::lower_bound(taken_.begin(), taken_.end(), checkpoint.t_ns, earlier);
+    if (at == taken_.end() || at->t_ns != checkpoint.t_ns)
+        taken_.insert(at, std::move(checkpoint));
+    else if (at->history_ns < checkpoint.history_ns)
+        *at = std::move(checkpoint);
 }
 
 void Checkpointer::thin_out() {
     every_ns_ *= 2;
     std::vector<Checkpoint> kept;
-    for (std::size_t i = 0; i < taken_.size(); i += 2) kept.push_back(std::move(taken_[i]));
+    std::size_t own = 0;
+    for (Checkpoint& c : taken_)
+        if (c.history_ns < options_.history_ns || own++ % 2 == 0) kept.push_back(std::move(c));
     taken_ = std::move(kept);
 }
 

@@ -2,7 +2,8 @@
 // scenario's CAN log straight through, taking checkpoints; replay B, a fresh session of
 // the same project, restores one of them and continues from the log's index. From the
 // checkpoint on, B's journal rows, samples and staleness changes are A's, and at the
-// end both have the same alarm and DOI snapshots and ring windows.
+// end both have the same alarm and DOI snapshots and ring windows. The same for
+// checkpoints written to a checkpoint file and read back (runtime/checkpoint_file.h).
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 #include "runtime/alarms/journal.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/checkpoint.h"
+#include "runtime/checkpoint_file.h"
 #include "runtime/clock.h"
 #include "tests/support/command.h"
 #include "tests/support/files.h"
@@ -247,6 +249,133 @@ TEST(Checkpoint, AtOrBeforeFindsTheLatestCheckpointNotAfterTheTime) {
     EXPECT_EQ(all.front().t_ns, 10'000'000);
     EXPECT_GE(all.back().t_ns, 16'000'000'000);
     for (std::size_t i = 1; i < all.size(); ++i) EXPECT_LT(all[i - 1].t_ns, all[i].t_ns);
+}
+
+// Everything a session's checkpoint file holds for its state now: compared whole, two
+// sessions in the same state give the same bytes.
+std::string state_bytes(runtime::Session& session, const runtime::CheckpointKey& key) {
+    return runtime::format_checkpoints(key, {0, {runtime::take_checkpoint(session, 0)}});
+}
+
+// Checkpoints written to bytes and read back into a fresh session of the project restore
+// the state exactly: from there B gives A's rows, samples and staleness changes, and at the
+// end A and B are in the same state, byte for byte, with the same snapshots. A member the
+// file left out would differ by then (the alarms' KPI windows, timers, rate histories and
+// DOI smoothing all act on the rows or the snapshots of the 4-minute scenario).
+TEST(CheckpointFile, ReadBackCheckpointsRestoreTheStateExactly) {
+    fovea::testing::TempDir dir("checkpoint_file");
+    const fs::path log = dir.path() / "demo.log";
+    const auto sim =
+        fovea::testing::run_command(std::string(FOVEA_BIN) + " sim --out " + log.string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    runtime::app::ReplayLogs logs;
+    logs.can_logs = {log};
+    auto straight = open_replay(logs);
+    runtime::Session& a = *straight.session;
+    Output out_a(a);
+    runtime::Checkpointer checkpointer(a, runtime::kept_checkpoint_options());
+    Marks marks(checkpointer, out_a);
+    a.engine().add_observer(out_a);
+    a.engine().add_observer(checkpointer);
+    a.engine().add_observer(marks);
+    a.alarms().add_listener(out_a);
+    play(a);
+    const auto taken = checkpointer.all();
+    ASSERT_GE(taken.size(), 23u) << "every 10 s of the 4-minute log";
+
+    const auto key = runtime::checkpoint_key(a.project(), {log}, {});
+    ASSERT_TRUE(key) << key.error().str();
+    const std::string bytes = runtime::format_checkpoints(*key, {7, taken});
+    auto index = adapters::can::build_log_index(log);
+    ASSERT_TRUE(index) << index.error().str();
+    std::size_t checked = 0;
+    for (std::size_t k : {std::size_t{5}, std::size_t{12}, taken.size() - 3}) {
+        SCOPED_TRACE("checkpoint at " + std::to_string(taken[k].t_ns));
+        runtime::app::ReplayLogs resumed = logs;
+        resumed.resume = adapters::can::LogResume{taken[k].t_ns, {*index}};
+        auto restored = open_replay(resumed);
+        runtime::Session& b = *restored.session;
+        auto read = runtime::parse_checkpoints(bytes, *key, b);
+        ASSERT_TRUE(read) << read.error();
+        EXPECT_EQ(read->start_ns, 7);
+        ASSERT_EQ(read->checkpoints.size(), taken.size());
+        // What is read writes the same bytes again.
+        EXPECT_EQ(runtime::format_checkpoints(*key, *read), bytes);
+        const runtime::Checkpoint& checkpoint = read->checkpoints[k];
+        ASSERT_EQ(checkpoint.t_ns, taken[k].t_ns);
+        runtime::restore_checkpoint(b, checkpoint);
+        Output out_b(b);
+        b.engine().add_observer(out_b);
+        b.alarms().add_listener(out_b);
+        play(b);
+
+        const std::vector<std::string> expected(out_a.lines.begin() + marks.at[k],
+                                                out_a.lines.end());
+        ASSERT_EQ(out_b.lines.size(), expected.size());
+        EXPECT_EQ(out_b.lines, expected);
+        EXPECT_EQ(alarm_state(b), alarm_state(a));
+        EXPECT_EQ(doi_state(b), doi_state(a));
+        EXPECT_EQ(state_bytes(b, *key), state_bytes(a, *key));
+        EXPECT_EQ(b.engine_stats().appended, a.engine_stats().appended);
+        if (out_b.journal_rows > 0) ++checked;
+    }
+    EXPECT_GE(checked, 2u) << "alarms fire after the checkpoints";
+}
+
+// A file is used only for the replay it was made by, and only whole: another project or
+// changed logs, a damaged byte, a cut-off file or another format version are refused with
+// the reason; read_checkpoints() finds the file keep_checkpoints() wrote beside the log.
+TEST(CheckpointFile, FilesOfAnotherReplayOrDamagedOnesAreRefused) {
+    fovea::testing::TempDir dir("checkpoint_refused");
+    const fs::path log = dir.path() / "demo.log";
+    const auto sim = fovea::testing::run_command(std::string(FOVEA_BIN) + " sim --for 25s --out " +
+                                                 log.string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    runtime::app::ReplayLogs logs;
+    logs.can_logs = {log};
+    auto replay = open_replay(logs);
+    runtime::Checkpointer checkpointer(*replay.session, runtime::kept_checkpoint_options());
+    replay.session->engine().add_observer(checkpointer);
+    play(*replay.session);
+    const auto key = runtime::checkpoint_key(replay.session->project(), {log}, {});
+    ASSERT_TRUE(key) << key.error().str();
+    const runtime::KeptCheckpoints kept{0, checkpointer.all()};
+    const std::string bytes = runtime::format_checkpoints(*key, kept);
+
+    auto fresh = open_replay(logs);
+    const auto refused = [&](std::string_view text, const runtime::CheckpointKey& k) {
+        auto read = runtime::parse_checkpoints(text, k, *fresh.session);
+        return read ? std::string("accepted") : read.error();
+    };
+    EXPECT_EQ(refused(bytes, *key), "accepted");
+    runtime::CheckpointKey other_project = *key;
+    ++other_project.project;
+    EXPECT_NE(refused(bytes, other_project).find("another project"), std::string::npos);
+    runtime::CheckpointKey touched = *key;
+    ++touched.logs[0].mtime_ns;
+    EXPECT_NE(refused(bytes, touched).find("the logs changed"), std::string::npos);
+    std::string damaged = bytes;
+    damaged[damaged.size() / 2] ^= 0x10;
+    EXPECT_NE(refused(damaged, *key).find("damaged"), std::string::npos);
+    EXPECT_NE(refused(std::string_view(bytes).substr(0, bytes.size() - 9), *key).find("damaged"),
+              std::string::npos);
+    std::string newer = bytes;
+    newer.replace(newer.find(" 1 "), 3, " 9 ");
+    EXPECT_NE(refused(newer, *key).find("another version"), std::string::npos);
+    EXPECT_NE(refused("garbage", *key).find("not a checkpoint file"), std::string::npos);
+
+    const auto file = runtime::keep_checkpoints(log, *key, kept);
+    ASSERT_TRUE(file) << file.error().str();
+    EXPECT_EQ(*file, runtime::checkpoints_beside(log));
+    const auto read = runtime::read_checkpoints(log, *key, *fresh.session);
+    ASSERT_TRUE(read.kept) << read.refused;
+    EXPECT_EQ(read.kept->checkpoints.size(), kept.checkpoints.size());
+    EXPECT_EQ(read.file, *file);
+    const auto not_ours = runtime::read_checkpoints(log, other_project, *fresh.session);
+    EXPECT_FALSE(not_ours.kept);
+    EXPECT_NE(not_ours.refused.find(file->string() + ": made for another project"),
+              std::string::npos)
+        << not_ours.refused;
 }
 
 }  // namespace
