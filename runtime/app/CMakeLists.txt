@@ -81,6 +81,7 @@ add_library(fovea_app STATIC
   history_items.cpp
   interrupt_watch.cpp
   render_explore.cpp
+  replay_checkpoints.cpp
   replay_setup.cpp
   run_outputs.cpp
   volume_project.cpp

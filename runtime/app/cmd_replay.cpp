@@ -25,9 +25,11 @@
 #include "runtime/app/gui/replay_window.h"
 #include "runtime/app/gui/window_app.h"
 #include "runtime/app/headless_run.h"
+#include "runtime/app/replay_checkpoints.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/app/run_outputs.h"
 #include "runtime/app/terminal_progress.h"
+#include "runtime/checkpoint.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app {
@@ -56,29 +58,54 @@ const std::int64_t kFoundWithinNs = runtime::EngineConfig{}.tick_ns;
 // The pace of a headless replay (null: as fast as the engine takes the samples). With
 // --from, what comes before it goes out at once: it only builds up the state (the model's
 // history, alarm states and timers, DOI) that the rows from --from on depend on. With
-// --to, the replay pauses one tick past it.
-std::shared_ptr<adapters::replay::ReplayPacer> headless_pacer(const ReplayOptions& o) {
+// --to, the replay pauses one tick past it. `start`: the logs' first data time when it is
+// known before the replay (a replay from a kept checkpoint, whose first sample is later).
+std::shared_ptr<adapters::replay::ReplayPacer> headless_pacer(const ReplayOptions& o,
+                                                              std::optional<std::int64_t> start) {
     const double speed = o.speed.value_or(1.0);
     if (speed == 0 && !o.ranged()) return nullptr;
     auto pacer = std::make_shared<adapters::replay::ReplayPacer>(speed);
-    if (o.from_ns) pacer->fast_forward_to_offset(*o.from_ns);
-    if (o.to_ns) pacer->pause_at_offset(*o.to_ns + kFoundWithinNs);
+    if (o.from_ns && start) pacer->fast_forward_to(*start + *o.from_ns);
+    if (o.from_ns && !start) pacer->fast_forward_to_offset(*o.from_ns);
+    if (o.to_ns && start) pacer->pause_at(*start + *o.to_ns + kFoundWithinNs);
+    if (o.to_ns && !start) pacer->pause_at_offset(*o.to_ns + kFoundWithinNs);
     return pacer;
 }
 
 // --from/--to: whether a row at data time t_ns is in the range (the logs' first frame is
 // known before any sample reaches the engine, so before any row).
 JournalFile::KeepTime in_range(const ReplayOptions& o,
-                               std::shared_ptr<adapters::replay::ReplayPacer> pacer) {
+                               std::shared_ptr<adapters::replay::ReplayPacer> pacer,
+                               std::optional<std::int64_t> known_start) {
     if (!o.ranged()) return {};
     return [pacer = std::move(pacer), from = o.from_ns.value_or(0),
             to = o.to_ns.value_or(std::numeric_limits<std::int64_t>::max()),
-            start = std::optional<std::int64_t>{}](std::int64_t t_ns) mutable {
+            start = known_start](std::int64_t t_ns) mutable {
         if (!start) start = pacer->start();
         if (!start) return false;
         const std::int64_t offset = t_ns - *start;
         return offset >= from && offset <= to;
     };
+}
+
+// --from on CAN logs: the latest kept checkpoint before it (`fovea index --project`, the
+// replay window), restored into the replay's session, whose logs then resume from their
+// index; a file that cannot be used is said on stderr, and the replay plays from the start.
+std::optional<KeptStart> kept_start_for(const ReplayOptions& o, runtime::Session& fresh,
+                                        const ReplayLogs& logs) {
+    if (!o.from_ns || logs.can_logs.empty()) return std::nullopt;
+    KeptLookup lookup = kept_start(fresh, logs, *o.from_ns);
+    if (!lookup.refused.empty())
+        fmt::print(stderr,
+                   "fovea replay: {}; playing the logs from the start (`fovea index --project` "
+                   "keeps new checkpoints)\n",
+                   lookup.refused);
+    if (lookup.start)
+        fmt::print(
+            stderr, "fovea replay: from the kept checkpoint at {:.3f} s ({})\n",
+            static_cast<double>(lookup.start->checkpoint.t_ns - lookup.start->start_ns) / 1e9,
+            lookup.start->file.string());
+    return std::move(lookup.start);
 }
 
 // On a terminal, how far the replay has read through its CAN logs (terminal_progress.h);
@@ -97,8 +124,13 @@ std::unique_ptr<TerminalProgress> replay_progress(const ReplayLogs& logs) {
 }
 
 int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> opened,
-                    const ReplayLogs& logs, const std::optional<ExpectedJournal>& expected) {
-    const auto pacer = headless_pacer(o);
+                    const ReplayLogs& sorted, const std::optional<ExpectedJournal>& expected) {
+    const std::optional<KeptStart> kept = kept_start_for(o, *opened, sorted);
+    ReplayLogs logs = sorted;
+    if (kept) logs.resume = kept->resume;
+    const std::optional<std::int64_t> known_start =
+        kept ? std::optional(kept->start_ns) : std::nullopt;
+    const auto pacer = headless_pacer(o, known_start);
     auto made = make_replay(std::move(opened), logs, pacer);
     if (!made) {
         fmt::print(stderr, "{}", made.error().str());
@@ -107,7 +139,9 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
     Replay& replay = *made;
     fmt::print(stderr, "{}", replay.warnings.str());
     runtime::Session& session = *replay.session;
-    auto outputs = RunOutputs::attach(session, o.outputs, expected, in_range(o, pacer));
+    if (kept) runtime::restore_checkpoint(session, kept->checkpoint);
+    auto outputs =
+        RunOutputs::attach(session, o.outputs, expected, in_range(o, pacer, known_start));
     if (!outputs) {
         print_error("fovea replay", outputs.error());
         return kInputError;
@@ -130,7 +164,8 @@ int replay_headless(const ReplayOptions& o, std::unique_ptr<runtime::Session> op
         // is taken there too, wherever the last sample was (a gap in the log), as the
         // next sample would have taken it in the full replay. The engine thread has
         // stopped, so this thread steps the engine.
-        session.engine().step(*pacer->start() + *o.to_ns + kFoundWithinNs);
+        session.engine().step(known_start.value_or(pacer->start().value_or(0)) + *o.to_ns +
+                              kFoundWithinNs);
     } else if (o.to_ns && outcome.end == RunEnd::Finished) {
         fmt::print(stderr, "fovea replay: the logs end before --to\n");
     }
@@ -229,9 +264,10 @@ Command declare_replay(CLI::App& fovea, char** argv) {
     command
         ->add_option("--from", o->from_ns,
                      "headless: write the rows (--alarms, --expect-alarms, --samples) from this "
-                     "data time on, in seconds after the logs' first frame; the replay still "
-                     "plays the logs from their start (at once up to here), so the alarm states, "
-                     "timers and history are those of the full replay")
+                     "data time on, in seconds after the logs' first frame; the replay plays "
+                     "the logs at once up to here, from their start or from a kept checkpoint "
+                     "(`fovea index --project`), so the alarm states and timers are those of "
+                     "the full replay")
         ->type_name("DURATION")
         ->transform(duration_ns("90s, 1.5min", true));
     command
@@ -268,8 +304,9 @@ Command declare_replay(CLI::App& fovea, char** argv) {
         "they give, on a generated board (one group per signal-name prefix). A PROJECT "
         "without [[group]] replays on its generated board too.\n\n"
         "--from T1 --to T2 write the rows a full replay writes with times in [T1, T2], byte for "
-        "byte: the logs play from their start, at once up to T1 (no checkpoint is kept between "
-        "runs), then at --speed.\n\n"
+        "byte: the logs play at once up to T1, then at --speed. They play from the latest "
+        "checkpoint before T1 that `fovea index --project PROJECT LOG` or the replay window "
+        "kept (it says so on standard error), else from their start.\n\n"
         "On a terminal, a headless replay of CAN logs shows a progress line on standard error "
         "(the percent of the logs read, MB/s, time left); none when standard error is not a "
         "terminal. The window shows its scan of the logs and its index building in the status "
