@@ -2,7 +2,9 @@
 // span and alarm marks are the golden journal's; pause holds data time; the next-alarm
 // jump shows that alarm; a seek back starts over in a new session, behind the same
 // window, whose alarms are those of the earlier time, from an engine checkpoint, in the
-// state a straight play to that time has; a looping replay starts over at its end.
+// state a straight play to that time has; a looping replay starts over at its end. The
+// background scan keeps its checkpoints beside the log, and a new window's first seek starts
+// from them.
 
 #include <gtest/gtest.h>
 
@@ -83,6 +85,9 @@ class ReplayWindow : public ::testing::Test {
 
     void SetUp() override {
         application();
+        // Each test's window starts without the checkpoints an earlier window's scan kept
+        // (KeptCheckpointsServeTheFirstSeekOfANewWindow uses them on purpose).
+        fs::remove(dir_ / "demo.log.fovea-checkpoints");
         auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
         ASSERT_TRUE(project) << project.error().str();
         controller =
@@ -282,7 +287,9 @@ TEST_F(ReplayWindow, ASeekBackRestoresACheckpointInTheStateOfAStraightPlay) {
     QTest::qWait(300);  // the paused replay's marks reach the engine
     ASSERT_EQ(controller->position(), 100 * kS);
 
-    // The same project played straight to 100 s in a window of its own.
+    // The same project played straight to 100 s in a window of its own (without the
+    // checkpoints this window's scan kept, which its seek ahead would restore).
+    fs::remove(dir_ / "demo.log.fovea-checkpoints");
     auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
     ASSERT_TRUE(project) << project.error().str();
     auto straight =
@@ -389,6 +396,43 @@ TEST_F(ReplayWindow, TheScansReplayShowsItsProgressInTheStatusBar) {
     EXPECT_EQ(bar->value(), 1000);
     EXPECT_EQ(bar->format(), "scanning the log: %p%");
     EXPECT_FALSE(bar->isVisible()) << "gone once the scan is done";
+}
+
+// The scan of the first window kept its checkpoints beside the log; a second window loads
+// them before its own scan plays, and its first seek, far ahead, restores the latest one at
+// least the history window before the target instead of playing up to it: in the state a
+// straight play to that time has.
+TEST_F(ReplayWindow, KeptCheckpointsServeTheFirstSeekOfANewWindow) {
+    ASSERT_TRUE(fs::exists(dir_ / "demo.log.fovea-checkpoints")) << "the scan keeps them";
+    controller->set_playing(false);
+    controller->seek(200 * kS);
+    ASSERT_TRUE(wait_until([&] { return controller->position() >= 200 * kS; }));
+    EXPECT_FALSE(controller->restored_from()) << "this window had none ahead: it played there";
+
+    auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+    ASSERT_TRUE(project) << project.error().str();
+    auto second =
+        ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+    ASSERT_TRUE(second);
+    QSignalSpy loaded(second.get(), &ReplayController::kept_checkpoints_loaded);
+    second->window().resize(1280, 720);
+    second->window().show();
+    second->set_playing(false);
+    ASSERT_TRUE(loaded.wait(20'000)) << "the kept checkpoints were not loaded";
+    EXPECT_GE(loaded.front().front().toInt(), 23) << "every 10 s of the 4-minute log";
+    QSignalSpy replaced(second.get(), &ReplayController::session_replaced);
+    second->seek(200 * kS);
+    ASSERT_TRUE(replaced.wait(10'000)) << "a seek ahead past kept checkpoints restores one";
+    ASSERT_TRUE(second->restored_from());
+    EXPECT_EQ(*second->restored_from(), 140 * kS)
+        << "the latest one at least the history window (60 s) before the target";
+    ASSERT_TRUE(wait_until([&] { return second->position() >= 200 * kS; }));
+    QTest::qWait(300);  // the paused replays' marks reach their engines
+    ASSERT_EQ(second->position(), 200 * kS);
+    ASSERT_EQ(controller->position(), 200 * kS);
+    const std::string restored = shown_state(second->session());
+    EXPECT_NE(restored.find("\"instruments\""), std::string::npos) << restored;
+    EXPECT_EQ(restored, shown_state(controller->session()));
 }
 
 }  // namespace

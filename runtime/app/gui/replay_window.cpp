@@ -23,7 +23,9 @@
 #include "runtime/app/gui/replay_timeline.h"
 #include "runtime/app/gui/window_app.h"
 #include "runtime/app/gui/window_setup.h"
+#include "runtime/app/replay_checkpoints.h"
 #include "runtime/checkpoint.h"
+#include "runtime/checkpoint_file.h"
 #include "runtime/session.h"
 
 namespace fovea::runtime::app::gui {
@@ -128,6 +130,18 @@ runtime::Checkpointer::Options checkpoint_options(const runtime::Project& projec
     return {.every_ns = 10 * kSecond, .history_ns = runtime::history_window(project)};
 }
 
+// The latest of `all` that a seek to `target` can restore: at least the DOI's settling time
+// before it, and far enough before it that the rings hold the history window at the target
+// (a kept checkpoint has no history of its own).
+const runtime::Checkpoint* restorable(const std::vector<runtime::Checkpoint>& all,
+                                      std::int64_t target, const runtime::Project& project) {
+    const std::int64_t window = runtime::history_window(project);
+    for (auto it = all.rbegin(); it != all.rend(); ++it)
+        if (it->t_ns <= target - std::max(doi_settle_ns(project.doi), window - it->history_ns))
+            return &*it;
+    return nullptr;
+}
+
 }  // namespace
 
 ReplayController::ReplayController(runtime::Project project, ReplayLogs logs, double speed)
@@ -194,10 +208,9 @@ bool ReplayController::start_replay(std::optional<std::int64_t> fast_forward_to,
     pacer_ = std::make_shared<ReplayPacer>(speed_);
     pacer_->set_paused(!playing_);
     if (fast_forward_to) pacer_->fast_forward_to(*fast_forward_to);
-    const runtime::Checkpoint* from = nullptr;
-    if (fast_forward_to && !indexes_.empty())
-        for (auto it = earlier.rbegin(); it != earlier.rend() && !from; ++it)
-            if (it->t_ns <= *fast_forward_to - doi_settle_ns(project_.doi)) from = &*it;
+    const runtime::Checkpoint* from = fast_forward_to && !indexes_.empty()
+                                          ? restorable(earlier, *fast_forward_to, project_)
+                                          : nullptr;
     ReplayLogs logs = logs_;
     if (from) logs.resume = adapters::can::LogResume{from->t_ns, indexes_};
     auto made = make_replay(project_, logs, pacer_);
@@ -209,8 +222,11 @@ bool ReplayController::start_replay(std::optional<std::int64_t> fast_forward_to,
     if (!replay_.warnings.empty()) fmt::print(stderr, "{}", replay_.warnings.str());
     if (from) runtime::restore_checkpoint(*replay_.session, *from);
     restored_from_ = from ? std::optional(from->t_ns) : std::nullopt;
-    checkpointer_ = std::make_unique<runtime::Checkpointer>(
-        *replay_.session, checkpoint_options(project_), std::move(earlier));
+    // Before `earlier`, which holds `from`, moves.
+    runtime::Checkpointer::Options options = checkpoint_options(project_);
+    if (from) options.rings_from_ns = from->t_ns - from->history_ns;
+    checkpointer_ =
+        std::make_unique<runtime::Checkpointer>(*replay_.session, options, std::move(earlier));
     replay_.session->engine().add_observer(*checkpointer_);
     return true;
 }
@@ -222,6 +238,13 @@ void ReplayController::start_scan() {
         auto pacer = std::make_shared<ReplayPacer>(ReplayPacer::kFullSpeed);
         auto made = make_replay(project_, logs_, pacer);
         if (!made) return;
+        // Sample logs have no index, so no checkpoints to keep either.
+        std::optional<runtime::CheckpointKey> key;
+        if (!logs_.can_logs.empty())
+            if (auto made_key = replay_key(project_, logs_)) key = std::move(*made_key);
+        const bool kept_current = key && load_kept(*made->session, *key);
+        runtime::Checkpointer taking(*made->session, runtime::kept_checkpoint_options());
+        if (key && !kept_current) made->session->engine().add_observer(taking);
         ActivationTimes activations;
         made->session->alarms().add_listener(activations);
         made->session->start();
@@ -267,6 +290,11 @@ void ReplayController::start_scan() {
             progress.next_log();
         }
         if (scan_stop_) return;
+        if (key && !kept_current && !indexes.empty())
+            if (auto file =
+                    runtime::keep_checkpoints(logs_.can_logs.front(), *key, {start, taking.all()});
+                !file)
+                fmt::print(stderr, "fovea replay: {}\n", file.error().str());
         QMetaObject::invokeMethod(
             this,
             [this, start, end, times = std::move(activations.times),
@@ -284,6 +312,35 @@ void ReplayController::start_scan() {
             },
             Qt::QueuedConnection);
     });
+}
+
+bool ReplayController::load_kept(runtime::Session& fresh, const runtime::CheckpointKey& key) {
+    auto read = runtime::read_checkpoints(logs_.can_logs.front(), key, fresh);
+    if (!read.refused.empty())
+        fmt::print(stderr, "fovea replay: {}; the scan keeps new ones\n", read.refused);
+    if (!read.kept) return false;
+    // Kept indexes only: one to build waits for the scan, which shows its progress.
+    std::vector<adapters::can::LogIndex> indexes;
+    for (const auto& log : logs_.can_logs) {
+        std::error_code no_file;
+        if (!std::filesystem::exists(adapters::can::index_beside(log), no_file) &&
+            !std::filesystem::exists(adapters::can::index_in_cache(log), no_file))
+            return false;
+        auto index = adapters::can::load_or_build_index(log);
+        if (!index) return false;
+        indexes.push_back(std::move(index->index));
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, indexes = std::move(indexes),
+         checkpoints = std::move(read.kept->checkpoints)]() mutable {
+            if (indexes_.empty()) indexes_ = std::move(indexes);
+            const auto count = static_cast<int>(checkpoints.size());
+            checkpointer_->add(std::move(checkpoints));
+            Q_EMIT kept_checkpoints_loaded(count);
+        },
+        Qt::QueuedConnection);
+    return true;
 }
 
 void ReplayController::show_scan_progress(double fraction) {
@@ -333,15 +390,23 @@ void ReplayController::set_speed(double speed) {
 
 void ReplayController::seek(std::int64_t data_ns) {
     if (scan_done_) data_ns = std::clamp(data_ns, start_, end_);
-    if (data_ns > position() && !replay_.session->finished()) {
+    if (data_ns > position() && !replay_.session->finished() && !restores_ahead(data_ns)) {
         pacer_->fast_forward_to(data_ns);  // ahead: the running replay rushes there
         return;
     }
-    // Back (or after the end): the replay restarts from the start of the log and rushes
-    // to the target, outside the event that asked.
+    // Back (or after the end, or ahead past a checkpoint): a fresh replay from the latest
+    // checkpoint before the target (else from the start of the log) rushes to the target,
+    // outside the event that asked.
     if (replacing_) return;
     replacing_ = true;
     QTimer::singleShot(0, this, [this, data_ns] { replace_session(data_ns); });
+}
+
+bool ReplayController::restores_ahead(std::int64_t data_ns) {
+    if (indexes_.empty()) return false;
+    const std::vector<runtime::Checkpoint> all = checkpointer_->all();  // `from` points into it
+    const runtime::Checkpoint* from = restorable(all, data_ns, project_);
+    return from && from->t_ns > position();
 }
 
 void ReplayController::replace_session(std::int64_t data_ns) {

@@ -7,10 +7,15 @@
 // swaps it in behind the same main window (MainWindow::set_session): docks, camera,
 // pins, blur and modes stay. The fresh replay starts from the latest engine checkpoint
 // (runtime/checkpoint.h) the replays took at least the DOI's settling time before the
-// target, its logs resumed from their index, instead of from the log's start. A second
-// replay of the whole log at full speed, in the background, finds the log's span and
-// every alarm activation for the marks and the jumps, and loads or builds the index (a
-// progress bar in the status bar while it plays the logs, another while it builds an index).
+// target (and, for a kept one without ring history, the history window), its logs resumed
+// from their index, instead of from the log's start. A second replay of the whole log at
+// full speed, in the background, finds the log's span and every alarm activation for the
+// marks and the jumps, and loads or builds the index (a progress bar in the status bar
+// while it plays the logs, another while it builds an index). Kept checkpoints
+// (runtime/checkpoint_file.h): before it plays, the scan loads the ones `fovea index
+// --project` or an earlier window kept for these logs and project, so the first seek
+// starts near its target (a seek ahead too, when a checkpoint lies between the replay and
+// the target); without a usable file it takes them while it plays and keeps them.
 // Thread contract: GUI thread only (the background scan posts its result to it).
 
 #include <QObject>
@@ -31,6 +36,7 @@ class QToolBar;
 namespace fovea::runtime {
 class Checkpointer;
 struct Checkpoint;
+struct CheckpointKey;
 }  // namespace fovea::runtime
 
 namespace fovea::runtime::app::gui {
@@ -80,7 +86,9 @@ class ReplayController final : public QObject {
     // While the background scan builds the logs' index: the part of their bytes read so
     // far (0 to 1; 1 once it is built).
     void index_progress(double fraction);
-    void session_replaced();  // after a backward seek or a loop
+    void session_replaced();  // after a backward seek, a loop, or a seek ahead from a checkpoint
+    // Before the scan plays: the checkpoints kept for these logs and project, now in use.
+    void kept_checkpoints_loaded(int count);
 
   private:
     ReplayController(runtime::Project project, ReplayLogs logs, double speed);
@@ -88,6 +96,11 @@ class ReplayController final : public QObject {
                       std::vector<runtime::Checkpoint> earlier);
     void replace_session(std::int64_t data_ns);
     void start_scan();
+    // Scan thread, before its replay starts (`fresh` its session): reads the kept checkpoints
+    // and the logs' indexes and posts them to this thread; false without a usable file.
+    bool load_kept(runtime::Session& fresh, const runtime::CheckpointKey& key);
+    // A checkpoint between the data time shown and `data_ns` that a seek there can restore.
+    bool restores_ahead(std::int64_t data_ns);
     // The scan's replay and its index building, posted to this thread: update the status
     // bar's bars.
     void show_scan_progress(double fraction);
