@@ -29,6 +29,12 @@
 // version_type, so they live in its namespace.
 namespace boost::serialization {
 
+// ar & m1 & m2 & ...: one call that formatting lays out as a list.
+template <class Archive, class... Members>
+void members(Archive& ar, Members&... m) {
+    (ar & ... & m);
+}
+
 // A member added to one of these structs changes its size (on the amd64 builds Fovea is made
 // for): then serialize it below too, and raise kCheckpointFileVersion.
 #define FOVEA_SERIALIZED_SIZE(type, size) \
@@ -86,53 +92,54 @@ void serialize(Archive& ar, fovea::runtime::detail::RelaxedCounter& counter, uns
 
 template <class Archive>
 void serialize(Archive& ar, fovea::models::Quality& q, unsigned) {
-    ar& q.severity& q.reason;
+    members(ar, q.severity, q.reason);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::models::Sample& s, unsigned) {
-    ar& s.t_ns& s.value& s.signal& s.quality;
+    members(ar, s.t_ns, s.value, s.signal, s.quality);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::runtime::alarms::AlarmStatus& s, unsigned) {
-    ar& s.active& s.acknowledgement& s.shelve& s.suppressed& s.out_of_service;
+    members(ar, s.active, s.acknowledgement, s.shelve, s.suppressed, s.out_of_service);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::runtime::alarms::detail::SignalState& s, unsigned) {
-    ar& s.value& s.quality& s.t_ns& s.seen& s.stale& s.never_heard;
+    members(ar, s.value, s.quality, s.t_ns, s.seen, s.stale, s.never_heard);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::runtime::alarms::ShelvedRecord& r, unsigned) {
-    ar& r.alarm& r.kind& r.until_ns& r.active& r.shelved_at_ns& r.user& r.reason;
+    members(ar, r.alarm, r.kind, r.until_ns, r.active, r.shelved_at_ns, r.user, r.reason);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::runtime::alarms::AlarmView& v, unsigned) {
-    ar& v.state& v.previous_state& v.since_ns& v.active& v.questionable& v.first_out& v
-        .chattering& v.shelve& v.shelved_until_ns& v.suppressed& v.out_of_service& v.value& v
-        .quality& v.signal& v.activated_ns& v.cleared_ns& v.activations& v.annunciations& v
-        .operator_note;
+    members(ar, v.state, v.previous_state, v.since_ns, v.active, v.questionable, v.first_out,
+            v.chattering, v.shelve, v.shelved_until_ns, v.suppressed, v.out_of_service, v.value,
+            v.quality, v.signal, v.activated_ns, v.cleared_ns, v.activations, v.annunciations,
+            v.operator_note);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::runtime::alarms::KpiView& k, unsigned) {
-    ar& k.annunciated& k.in_window& k.peak_in_window& k.average_per_window& k.observed_ns& k
-        .flood& k.flood_since_ns& k.first_out_rule& k.floods& k.time_in_flood_ns& k
-        .chattering_now& k.chattered;
+    members(ar, k.annunciated, k.in_window, k.peak_in_window, k.average_per_window, k.observed_ns,
+            k.flood, k.flood_since_ns, k.first_out_rule, k.floods, k.time_in_flood_ns,
+            k.chattering_now, k.chattered);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::runtime::alarms::AlarmSnapshot& s, unsigned) {
-    ar& s.t_ns& s.sequence& s.alarms& s.kpis& s.standing& s.long_standing& s.commands_applied& s
-        .commands_rejected& s.last_rejection& s.shelving_write_errors& s.last_shelving_error;
+    members(ar, s.t_ns, s.sequence, s.alarms, s.kpis, s.standing, s.long_standing,
+            s.commands_applied, s.commands_rejected, s.last_rejection, s.shelving_write_errors,
+            s.last_shelving_error);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::runtime::doi::DoiSnapshot& s, unsigned) {
-    ar& s.t_ns& s.sequence& s.signals& s.groups& s.group_alarms;
+    members(ar, s.t_ns, s.sequence, s.signals, s.groups, s.group_alarms);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::adapters::can::LogIdentity& id, unsigned) {
-    ar& id.size& id.mtime_ns;
+    members(ar, id.size, id.mtime_ns);
 }
 template <class Archive>
 void serialize(Archive& ar, fovea::runtime::CheckpointKey& key, unsigned) {
-    ar& key.project& key.logs;
+    members(ar, key.project, key.logs);
 }
 
 }  // namespace boost::serialization
