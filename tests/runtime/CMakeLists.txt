@@ -38,5 +38,7 @@ add_dependencies(checkpoint_tests fovea)
 fovea_add_bench(seek_bench SOURCES seek_bench.cpp LIBS fovea_app)
 if(TARGET seek_bench)
   target_compile_definitions(seek_bench PRIVATE FOVEA_BENCH_DIR="${PROJECT_BINARY_DIR}/bench"
-    FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BIN="$<TARGET_FILE:fovea>")
+  target_include_directories(seek_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(seek_bench fovea)
 endif()

@@ -7,6 +7,9 @@
 // rings as a straight replay has them). The peer is playing from the log's start to the
 // same targets, as the window did before checkpoints: the straight replay's wall time
 // when its engine reached each target. p50 and p99 of both.
+// Then `fovea replay --from T --to T+10s` near the end of the same log as a user runs it,
+// with the checkpoints `fovea index --project` kept (runtime/checkpoint_file.h) and without
+// them (the peer: the full fast-forward from the start); both write the same rows.
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -16,17 +19,23 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "adapters/can/log_index_file.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/authoring/generated_board.h"
 #include "runtime/checkpoint.h"
+#include "runtime/checkpoint_file.h"
 #include "tests/bench/bench.h"
 #include "tests/bench/big_candump_log.h"
+#include "tests/support/command.h"
 
 namespace {
 
@@ -144,5 +153,58 @@ void BM_SeekWithCheckpoints(benchmark::State& state) {
     state.counters["max_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 BENCHMARK(BM_SeekWithCheckpoints)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+double wall_ms(const std::string& command, std::string& output) {
+    const auto began = Clock::now();
+    const auto result = fovea::testing::run_command(command);
+    output = result.output;
+    if (result.exit_code != 0) {
+        std::fprintf(stderr, "%s\n%s\n", command.c_str(), result.output.c_str());
+        std::abort();
+    }
+    return std::chrono::duration<double, std::milli>(Clock::now() - began).count();
+}
+
+void BM_ReplayFromKeptCheckpoint(benchmark::State& state) {
+    const std::string& log = bench::big_candump_log();
+    auto kept = adapters::can::load_or_build_index(log);
+    if (!kept) std::abort();
+    const std::string fovea = FOVEA_BIN;
+    const std::string demo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.toml";
+    std::string output;
+    const double index_ms = wall_ms(fovea + " index --project " + demo + " " + log, output);
+    const std::int64_t from_s = (kept->index.last_t_ns - kept->index.first_t_ns) / kSecond - 60;
+    const std::filesystem::path dir = std::filesystem::path(FOVEA_BENCH_DIR) / "replay_from";
+    std::filesystem::create_directories(dir);
+    const auto replay = [&](const std::string& csv) {
+        return fmt::format(
+            "{} replay {} --log {} --headless --speed max --from {}s --to {}s "
+            "--alarms {}",
+            fovea, demo, log, from_s, from_s + 10, (dir / csv).string());
+    };
+    double with_ms = 0, without_ms = 0;
+    for (auto _ : state) {
+        with_ms = wall_ms(replay("kept.csv"), output);
+        if (output.find("from the kept checkpoint") == std::string::npos) std::abort();
+        const auto file = runtime::checkpoints_beside(log);
+        std::filesystem::rename(file, file.string() + ".aside");
+        without_ms = wall_ms(replay("full.csv"), output);
+        std::filesystem::rename(file.string() + ".aside", file);
+    }
+    const auto text = [&](const char* csv) {
+        std::ifstream in(dir / csv);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    if (text("kept.csv") != text("full.csv")) std::abort();  // the same rows either way
+    bench::report("replay --from near the end, 1 GB candump (from a kept checkpoint)", with_ms,
+                  "replay --from fast-forwarding from the start", without_ms, "ms",
+                  bench::Better::Lower);
+    state.counters["with_ms"] = with_ms;
+    state.counters["without_ms"] = without_ms;
+    state.counters["index_project_s"] = index_ms * 1e-3;
+    state.counters["file_mb"] =
+        static_cast<double>(std::filesystem::file_size(runtime::checkpoints_beside(log))) / 1e6;
+}
+BENCHMARK(BM_ReplayFromKeptCheckpoint)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
