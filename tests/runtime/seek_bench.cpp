@@ -9,7 +9,8 @@
 // when its engine reached each target. p50 and p99 of both.
 // Then `fovea replay --from T --to T+10s` near the end of the same log as a user runs it,
 // with the checkpoints `fovea index --project` kept (runtime/checkpoint_file.h) and without
-// them (the peer: the full fast-forward from the start); both write the same rows.
+// them (the peer: the full fast-forward from the start); both write the same rows. And
+// the window's seek from that file, against the 100 ms.
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -29,6 +30,7 @@
 #include <fmt/format.h>
 
 #include "adapters/can/log_index_file.h"
+#include "runtime/app/replay_checkpoints.h"
 #include "runtime/app/replay_setup.h"
 #include "runtime/authoring/generated_board.h"
 #include "runtime/checkpoint.h"
@@ -206,5 +208,80 @@ void BM_ReplayFromKeptCheckpoint(benchmark::State& state) {
         static_cast<double>(std::filesystem::file_size(runtime::checkpoints_beside(log))) / 1e6;
 }
 BENCHMARK(BM_ReplayFromKeptCheckpoint)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// A window's seek from the kept file (the one `fovea index --project` wrote above): 100
+// random targets, each a fresh session restored from the latest kept checkpoint at least
+// the history window (the demo's minute of sparklines) before it, since a kept checkpoint
+// holds no ring history, then played to the target; against the 100 ms.
+void BM_SeekFromKeptCheckpoints(benchmark::State& state) {
+    const std::string& log = bench::big_candump_log();
+    auto kept = adapters::can::load_or_build_index(log);
+    if (!kept) std::abort();
+    const adapters::can::LogIndex& index = kept->index;
+    auto opened =
+        runtime::Session::open(std::filesystem::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml",
+                               {.sources_from_logs = true});
+    if (!opened) std::abort();
+    const runtime::Project project = (*opened)->project();
+    runtime::app::ReplayLogs logs;
+    logs.can_logs = {log};
+    const auto key = runtime::app::replay_key(project, logs);
+    auto fresh = runtime::app::make_replay(project, logs, nullptr);
+    if (!key || !fresh) std::abort();
+    const auto read_began = Clock::now();
+    const auto read = runtime::read_checkpoints(log, *key, *fresh->session);
+    const double read_ms =
+        std::chrono::duration<double, std::milli>(Clock::now() - read_began).count();
+    if (!read.kept) std::abort();  // BM_ReplayFromKeptCheckpoint keeps them first
+    const auto& all = read.kept->checkpoints;
+    const std::int64_t before = runtime::history_window(project);
+
+    std::mt19937_64 rng(21);
+    std::vector<double> seek_ms;
+    for (auto _ : state) {
+        for (int i = 0; i < 100; ++i) {
+            const std::int64_t target =
+                index.first_t_ns + before +
+                static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(
+                                                      index.last_t_ns - index.first_t_ns - before));
+            const auto began = Clock::now();
+            const auto after = std::upper_bound(
+                all.begin(), all.end(), target - before,
+                [](std::int64_t t, const runtime::Checkpoint& c) { return t < c.t_ns; });
+            if (after == all.begin()) continue;
+            const runtime::Checkpoint& checkpoint = *std::prev(after);
+            runtime::app::ReplayLogs resumed = logs;
+            resumed.resume = adapters::can::LogResume{checkpoint.t_ns, {index}};
+            auto pacer = std::make_shared<adapters::replay::ReplayPacer>(
+                adapters::replay::ReplayPacer::kFullSpeed);
+            pacer->pause_at(target);
+            auto replay = runtime::app::make_replay(project, resumed, pacer);
+            if (!replay) std::abort();
+            runtime::Session& session = *replay->session;
+            runtime::restore_checkpoint(session, checkpoint);
+            std::atomic<bool> paused{false};
+            pacer->on_pause([&] {
+                paused = true;
+                session.wake();
+            });
+            session.start();
+            session.wait_finished(Clock::time_point::max(), [&] { return paused.load(); });
+            while (session.engine_stats().data_time_ns < target) std::this_thread::yield();
+            seek_ms.push_back(
+                std::chrono::duration<double, std::milli>(Clock::now() - began).count());
+            session.stop();
+        }
+    }
+    const double p50 = percentile(seek_ms, 0.5), p99 = percentile(seek_ms, 0.99);
+    bench::report("replay seek p50, 1 GB candump (state from the kept checkpoint file)", p50,
+                  "the issue's goal", 100, "ms", bench::Better::Lower);
+    bench::report("replay seek p99, 1 GB candump (state from the kept checkpoint file)", p99,
+                  "the issue's goal", 100, "ms", bench::Better::Lower);
+    state.counters["p50_ms"] = p50;
+    state.counters["p99_ms"] = p99;
+    state.counters["read_file_ms"] = read_ms;
+    state.counters["checkpoints"] = static_cast<double>(all.size());
+}
+BENCHMARK(BM_SeekFromKeptCheckpoints)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
