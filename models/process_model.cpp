@@ -17,7 +17,8 @@ ProcessModel::ProcessModel(const SignalRegistry& registry, const HistoryPolicy& 
       newest_t_(registry.size(), std::numeric_limits<std::int64_t>::min()) {
     histories_.reserve(registry.size());
     for (std::size_t id = 0; id < registry.size(); ++id) {
-        histories_.push_back(std::make_unique<History>(policy.capacity_for(registry.all()[id])));
+        histories_.push_back(
+            std::make_unique<History>(policy.capacity_for(registry.all()[id]), policy.resident));
         stale_[id].store(false, std::memory_order_relaxed);
     }
 }

@@ -24,6 +24,15 @@ struct HistoryPolicy {
     std::size_t min_capacity = 1024;
     std::size_t max_capacity = std::size_t{1} << 20;
     std::size_t event_capacity = std::size_t{1} << 14;
+    // Every ring's memory in use from the start (Ring's `resident`): a live session's
+    // histories fill within `duration` anyway, so it holds from its first second the
+    // memory it will hold after ten minutes, and a machine short of it says so at start.
+    // Left to fill lazily, the pages a ring touches as it fills make the process grow
+    // for as long as the slowest signal takes to fill its ring (hours when a signal
+    // arrives less often than expected), and with transparent huge pages ("always", the
+    // Debian kernel's default) khugepaged rounds each partly used 2 MiB of them up to a
+    // whole one in the background: 59 MB of growth in 4.5 minutes of the vcan flood.
+    bool resident = false;
 
     std::size_t capacity_for(const SignalInfo& info) const;
 };

@@ -48,13 +48,16 @@ concept RingEntry = std::is_trivially_copyable_v<T> && std::is_standard_layout_v
 template <RingEntry T>
 class Ring {
   public:
-    // Capacity is rounded up to a power of two, at least 2.
-    explicit Ring(std::size_t min_capacity)
+    // Capacity is rounded up to a power of two, at least 2. No slot is read before it is
+    // written, so the storage may stay uninitialised: its untouched pages then cost no
+    // memory until the ring fills (a replay of a short log). `resident` zeroes it now
+    // instead, so all of it is in use from the start and the process's memory does not
+    // grow while it runs (HistoryPolicy::resident says why that matters).
+    explicit Ring(std::size_t min_capacity, bool resident = false)
         : capacity_(std::bit_ceil(min_capacity < 2 ? std::size_t{2} : min_capacity)),
           mask_(capacity_ - 1),
-          // Left uninitialised on purpose: no slot is read before it is written, and
-          // untouched pages of a long history cost no memory until the ring fills.
-          words_(new std::uint64_t[capacity_ * kWords]) {}
+          words_(resident ? new std::uint64_t[capacity_ * kWords]()
+                          : new std::uint64_t[capacity_ * kWords]) {}
     Ring(const Ring&) = delete;
     Ring& operator=(const Ring&) = delete;
 

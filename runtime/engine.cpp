@@ -21,7 +21,7 @@ constexpr std::int64_t kMaxTickedGapNs = 3'600'000'000'000;
 Engine::Engine(const models::SignalRegistry& registry, const EngineConfig& config)
     : registry_(registry),
       config_(config),
-      queue_(config.queue_capacity),
+      queue_(config.queue_capacity, config.history.resident),
       model_(registry, config.history),
       stale_after_ns_(registry.size(), 0) {
     state_.newest_t.assign(registry.size(), std::numeric_limits<std::int64_t>::min());
@@ -32,6 +32,9 @@ Engine::Engine(const models::SignalRegistry& registry, const EngineConfig& confi
             stale_after_ns_[id] = static_cast<std::int64_t>(
                 std::llround(config.stale_factor * static_cast<double>(period)));
     }
+    // The drained batch is the queue's other buffer (drain() swaps them): resident too.
+    if (config.history.resident) batch_.resize(config.queue_capacity);
+    batch_.clear();
     batch_.reserve(config.queue_capacity);
 }
 

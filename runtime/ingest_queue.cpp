@@ -4,8 +4,13 @@
 
 namespace fovea::runtime {
 
-IngestQueue::IngestQueue(std::size_t capacity) : capacity_(capacity) {
-    pending_.reserve(capacity_);
+IngestQueue::IngestQueue(std::size_t capacity, bool resident) : capacity_(capacity) {
+    if (resident) {
+        pending_.resize(capacity_);  // written once, so that the pages are in use
+        pending_.clear();
+    } else {
+        pending_.reserve(capacity_);
+    }
 }
 
 std::size_t IngestQueue::offer(std::span<const models::Sample> batch) {

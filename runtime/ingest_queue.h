@@ -25,7 +25,10 @@ struct IngestStats {
 
 class IngestQueue final : public models::SampleSink {
   public:
-    explicit IngestQueue(std::size_t capacity);
+    // `resident`: both of its buffers (the pending one and the one the engine drains
+    // into and hands back) are zeroed to capacity now, so their memory is in use from
+    // the start (models::HistoryPolicy::resident says why).
+    explicit IngestQueue(std::size_t capacity, bool resident = false);
 
     std::size_t offer(std::span<const models::Sample> batch) override;
     bool push(std::span<const models::Sample> batch) override;

@@ -176,6 +176,10 @@ models::Expected<std::unique_ptr<Session>, Diagnostics> Session::create(
     engine_config.stale_factor = project.stale_factor;
     engine_config.queue_capacity = options.queue_capacity;
     engine_config.history.duration_ns = project.history_ns;
+    // A live session runs for hours: its memory is all in use from the start, and does
+    // not grow (HistoryPolicy::resident). A replay or simulation of a short log keeps
+    // the histories lazy, using only as much as its data fills.
+    engine_config.history.resident = session->live_;
     session->engine_ = std::make_unique<Engine>(session->registry_, engine_config);
     session->engine_thread_ = std::make_unique<EngineThread>(*session->engine_, *session->clock_);
     // The alarm engine sees every sample first; DOI then steps on the alarms of that tick.

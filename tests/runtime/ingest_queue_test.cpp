@@ -4,6 +4,8 @@
 
 #include <thread>
 
+#include "tests/support/resident_memory.h"
+
 namespace fovea::runtime {
 namespace {
 
@@ -15,6 +17,28 @@ std::vector<Sample> samples(std::size_t n, std::int64_t t0 = 0) {
     for (std::size_t i = 0; i < n; ++i)
         v.push_back({t0 + static_cast<std::int64_t>(i), 0.0, 0, {}});
     return v;
+}
+
+// A live session's queue holds its memory from the start (models::HistoryPolicy::resident):
+// a batch as large as the queue then costs no more; a lazy queue grows with it.
+TEST(IngestQueue, AResidentQueueHoldsItsBufferFromTheStart) {
+    constexpr std::size_t kCapacity = std::size_t{1} << 18;
+    constexpr long long kBytes = kCapacity * sizeof(Sample);
+    const auto big = samples(kCapacity);
+    for (const bool resident : {true, false}) {
+        const long long before = testing::resident_bytes();
+        IngestQueue q(kCapacity, resident);
+        const long long built = testing::resident_bytes();
+        EXPECT_EQ(q.offer(big), kCapacity);
+        const long long filled = testing::resident_bytes();
+        if (resident) {
+            EXPECT_GE(built - before, kBytes * 9 / 10);
+            EXPECT_LT(filled - built, kBytes / 100);
+        } else {
+            EXPECT_LT(built - before, kBytes / 10);
+            EXPECT_GE(filled - built, kBytes * 9 / 10);
+        }
+    }
 }
 
 TEST(IngestQueue, OfferCountsOverflowAsDropped) {
