@@ -17,6 +17,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <set>
 #include <thread>
 
@@ -43,6 +45,16 @@ long long rss_kib(int pid) {
     return -1;
 }
 
+// A field of /proc/PID/smaps_rollup in KiB (AnonHugePages: the part of RSS in transparent
+// huge pages, which the kernel's khugepaged makes of 2 MiB regions with a page in use).
+long long smaps_kib(int pid, const std::string& field) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/smaps_rollup");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind(field + ":", 0) == 0) return std::atoll(line.c_str() + field.size() + 1);
+    return -1;
+}
+
 // The kernel's own drop counters of an interface (what `ip -s link` prints).
 long long link_drops(const std::string& interface) {
     const std::string base = "/sys/class/net/" + interface + "/statistics/";
@@ -50,8 +62,9 @@ long long link_drops(const std::string& interface) {
            std::atoll(read_text(base + "tx_dropped").c_str());
 }
 
-// candump -L -d on one interface into a pipe: frames and the drops it reports
-// ("DROPCOUNT: dropped N CAN frames ..."), counted as they arrive.
+// candump -L -d on one interface into a pipe: frames, the drops it reports ("DROPCOUNT:
+// dropped N CAN frames ...") and the frames whose kernel time is older than one before
+// them (as fovea's summary counts "frames out of time order"), counted as they arrive.
 class CountingCandump {
   public:
     CountingCandump(const std::string& dir, const std::string& interface)
@@ -78,27 +91,40 @@ class CountingCandump {
     }
     long long frames() const { return frames_; }
     long long drops() const { return drops_; }
+    long long reordered() const { return reordered_; }
 
   private:
     void count() {
         std::ifstream in(fifo_);
         std::string line;
         while (std::getline(in, line)) {
-            if (!line.empty() && line[0] == '(') ++frames_;
+            if (!line.empty() && line[0] == '(') {
+                ++frames_;
+                long long sec = 0, usec = 0;
+                if (std::sscanf(line.c_str(), "(%lld.%lld)", &sec, &usec) == 2) {
+                    const long long t = sec * 1'000'000 + usec;
+                    if (t < newest_us_) ++reordered_;
+                    newest_us_ = std::max(newest_us_, t);
+                }
+            }
             long long n = 0;
             if (std::sscanf(line.c_str(), "DROPCOUNT: dropped %lld", &n) == 1) drops_ += n;
         }
     }
     std::string fifo_;
-    std::atomic<long long> frames_{0}, drops_{0};
+    std::atomic<long long> frames_{0}, drops_{0}, reordered_{0};
+    long long newest_us_ = 0;
     std::thread reader_;
     std::unique_ptr<Process> process_;
 };
 
 // Reads back and deletes every recording file rotation has closed (all but the newest
-// of each bus); `all` takes the open ones too, after fovea exited.
+// of each bus); `all` takes the open ones too, after fovea exited. The recorder writes
+// frames in the order the socket delivered them, with the kernel's time: `reordered`
+// counts those older than one before them on their bus.
 struct RecordingTally {
-    long long frames = 0, malformed = 0, dropped = 0, files = 0;
+    long long frames = 0, malformed = 0, dropped = 0, files = 0, reordered = 0;
+    std::map<std::string, std::int64_t> newest;
     void take(const std::string& dir, const std::vector<std::string>& buses, bool all) {
         for (const auto& bus : buses) {
             std::vector<std::string> mine;
@@ -108,6 +134,11 @@ struct RecordingTally {
             for (const auto& f : mine) {
                 const Log log = read_candump({f});
                 frames += static_cast<long long>(log.frames.size());
+                std::int64_t& last = newest.try_emplace(bus, INT64_MIN).first->second;
+                for (const auto& frame : log.frames) {
+                    if (frame.t_ns < last) ++reordered;
+                    last = std::max(last, frame.t_ns);
+                }
                 malformed += static_cast<long long>(log.stats.malformed);
                 dropped += static_cast<long long>(sum_of(log.comments, "dropped"));
                 ++files;
@@ -116,6 +147,13 @@ struct RecordingTally {
         }
     }
 };
+
+// Fovea's summary of one bus: "..., N frames out of time order".
+long long summary_reordered(const std::string& err, const std::string& bus) {
+    const std::regex pattern("bus '" + bus + "': .* ([0-9]+) frames out of time order");
+    std::smatch m;
+    return std::regex_search(err, m, pattern) ? std::stoll(m[1]) : -1;
+}
 
 std::string flood_project(const std::string& record_dir) {
     const std::string dbc = "dbc = [\"/fovea/data/models/demo/demo.dbc\"]\n";
@@ -158,13 +196,15 @@ TEST(VcanFlood, TwoBusesAtFullRateAreRecordedWithoutLossOrGrowth) {
     RecordingTally tally;
     const double start = now_s(), warm = std::max(5.0, seconds / 10);
     long long rss_start = -1, rss_middle = -1, rss_end = -1;
-    for (long long second = 1; now_s() - start < seconds; ++second) {
+    for (long long minute = 1; now_s() - start < seconds;) {
         sleep_s(1.0);
         if (rss_start < 0 && now_s() - start >= warm) rss_start = rss_kib(fovea.pid());
         if (rss_middle < 0 && now_s() - start >= seconds / 2) rss_middle = rss_kib(fovea.pid());
         // The curve, for telling a buffer that fills and levels off from a leak.
-        if (second % 60 == 0)
-            std::fprintf(stderr, "vm: flood: %lld s, RSS %lld KiB\n", second, rss_kib(fovea.pid()));
+        if (now_s() - start >= 60.0 * static_cast<double>(minute))
+            std::fprintf(stderr, "vm: flood: %lld s, RSS %lld KiB, %lld KiB in huge pages\n",
+                         60 * minute++, rss_kib(fovea.pid()),
+                         smaps_kib(fovea.pid(), "AnonHugePages"));
         tally.take(rec, buses, false);
         ASSERT_TRUE(fovea.running()) << read_text(dir + "/fovea.err");
     }
@@ -216,6 +256,19 @@ TEST(VcanFlood, TwoBusesAtFullRateAreRecordedWithoutLossOrGrowth) {
              "frames", tally.dropped == summary_drops);
     soak_row("flood_drops_candump", std::to_string(candump_drops), "-", "frames", true);
     soak_row("flood_drops_link", std::to_string(link), "-", "frames", true);
+    // Out of time order: the socket delivered a frame stamped before one it delivered
+    // earlier. Fovea counts them per bus on its socket, candump on its own, and the
+    // recording keeps fovea's socket's order with the kernel's times: when all three
+    // agree the order is the kernel's delivery order (vcan stamps a frame as it queues it
+    // to the sending CPU's backlog; a sender moved to the other CPU can have its next
+    // frames delivered first), not fovea's live path reordering anything.
+    const long long reordered_fovea =
+        summary_reordered(err, "classic") + summary_reordered(err, "flex");
+    soak_row("flood_reordered_fovea", std::to_string(reordered_fovea), "-", "frames", true);
+    soak_row("flood_reordered_recording", std::to_string(tally.reordered),
+             std::to_string(reordered_fovea), "frames", tally.reordered == reordered_fovea);
+    soak_row("flood_reordered_candump", std::to_string(dump0.reordered() + dump1.reordered()), "-",
+             "frames", true);
     soak_row("flood_recording_files", std::to_string(tally.files), "-", "files", true);
     soak_row("flood_malformed_lines", std::to_string(tally.malformed), "0", "lines",
              tally.malformed == 0);
@@ -235,6 +288,7 @@ TEST(VcanFlood, TwoBusesAtFullRateAreRecordedWithoutLossOrGrowth) {
     EXPECT_EQ(tally.frames, expected);
     EXPECT_EQ(tally.dropped, summary_drops);
     EXPECT_EQ(tally.malformed, 0);
+    EXPECT_EQ(tally.reordered, reordered_fovea);
     EXPECT_NE(err.find("queue dropped 0"), std::string::npos);
     if (seconds >= 60) {
         EXPECT_LT(growth, 1.0);
