@@ -87,7 +87,8 @@ fuzz: deps
 	FUZZ_RUNS=$(FUZZ_RUNS) FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run_fuzz.sh full $(BUILD)/fuzz $(BUILD)/fuzz/results.tsv; \
 	  status=$$?; column -t -s '	' $(BUILD)/fuzz/results.tsv; exit $$status
 
-# Long runs against faults, load and bad input (tests/soak/run_soak.sh), about an hour;
+# Long runs against faults, load and bad input (tests/soak/run_soak.sh), about 35 minutes
+# (the 30-minute flood runs beside the parts that need no VM);
 # figures in build/soak/results.tsv. SOAK_PARTS picks parts, FOVEA_SOAK_SCALE=0.05 shortens.
 SOAK_PARTS ?=
 soak: deps configure
