@@ -24,6 +24,18 @@ void BoardLayout::reset() {
     frames_without_overlap_ = 0;
 }
 
+void BoardLayout::insert_group(std::size_t at) {
+    if (at > previous_levels_.size()) return;
+    previous_levels_.insert(previous_levels_.begin() + static_cast<std::ptrdiff_t>(at), -1);
+    solver_.insert(at);
+}
+
+void BoardLayout::erase_group(std::size_t at) {
+    if (at >= previous_levels_.size()) return;
+    previous_levels_.erase(previous_levels_.begin() + static_cast<std::ptrdiff_t>(at));
+    solver_.erase(at);
+}
+
 void BoardLayout::choose_levels(std::span<const BoardGroup> groups, glm::vec2 screen) {
     const float gap = config_.spring.min_distance;
     areas_.clear();

@@ -79,6 +79,11 @@ class BoardLayout {
     const BoardFrame& frame() const { return frame_; }
     // Forget last frame: the next update lays out from scratch.
     void reset();
+    // A group added at index `at` of the next update()'s groups (later ones move up), or
+    // the group at `at` removed: the others keep their levels' history and positions
+    // (SpringSolver::insert/erase) instead of the whole board being laid out anew.
+    void insert_group(std::size_t at);
+    void erase_group(std::size_t at);
 
   private:
     void choose_levels(std::span<const BoardGroup> groups, glm::vec2 screen);

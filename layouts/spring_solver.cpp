@@ -21,22 +21,74 @@ constexpr int kStuckPasses = 6;
 bool instruments_fit(std::span<const SpringInstrument> instruments, const SpringConfig& config) {
     const float usable_w = config.screen.x - 2.0f * config.margin;
     const float usable_h = config.screen.y - 2.0f * config.margin;
-    double area = 0.0;
-    for (const SpringInstrument& s : instruments) {
+    for (const SpringInstrument& s : instruments)
         if (s.size.x > usable_w || s.size.y > usable_h) return false;
-        area += static_cast<double>(s.size.x) * s.size.y;
-    }
-    return area <= static_cast<double>(std::max(usable_w, 0.0f)) * std::max(usable_h, 0.0f);
+    return area_fits(instruments, config);
+}
+
+bool area_fits(std::span<const SpringInstrument> instruments, const SpringConfig& config) {
+    const float usable_w = std::max(config.screen.x - 2.0f * config.margin, 0.0f);
+    const float usable_h = std::max(config.screen.y - 2.0f * config.margin, 0.0f);
+    double area = 0.0;
+    for (const SpringInstrument& s : instruments)
+        area += static_cast<double>(std::max(s.size.x, 0.0f)) * std::max(s.size.y, 0.0f);
+    return area <= static_cast<double>(usable_w) * usable_h;
 }
 
 SpringSolver::SpringSolver(const SpringConfig& config) : config_(config) {}
 
 void SpringSolver::set_config(const SpringConfig& config) {
+    if (!(config == config_)) settled_ = false;  // a new screen or tuning lays out again
     config_ = config;
 }
 
 void SpringSolver::reset() {
     from_scratch_ = true;
+    settled_ = false;
+    fresh_.clear();
+}
+
+namespace {
+
+// Per-instrument state vectors of the old count `n` get the slot; others (empty, or
+// rebuilt by update() anyway) are left alone.
+template <typename T>
+void insert_slot(std::vector<T>& v, std::size_t n, std::size_t at, T value) {
+    if (v.size() == n) v.insert(v.begin() + static_cast<std::ptrdiff_t>(at), value);
+}
+template <typename T>
+void erase_slot(std::vector<T>& v, std::size_t n, std::size_t at) {
+    if (v.size() == n) v.erase(v.begin() + static_cast<std::ptrdiff_t>(at));
+}
+
+}  // namespace
+
+void SpringSolver::insert(std::size_t at) {
+    const std::size_t n = centres_.size();
+    if (from_scratch_ || at > n) return;  // laid out anew anyway
+    fresh_.resize(n, 0);
+    insert_slot(fresh_, n, at, std::uint8_t{1});
+    insert_slot(centres_, n, at, glm::vec2(0.0f));
+    insert_slot(sizes_, n, at, glm::vec2(0.0f));
+    insert_slot(targets_, n, at, glm::vec2(0.0f));
+    insert_slot(gain_, n, at, 1.0f);
+    insert_slot(last_move_, n, at, glm::vec2(0.0f));
+    insert_slot(touched_, n, at, std::uint8_t{0});
+    settled_ = false;
+}
+
+void SpringSolver::erase(std::size_t at) {
+    const std::size_t n = centres_.size();
+    if (from_scratch_ || at >= n) return;
+    fresh_.resize(n, 0);
+    erase_slot(fresh_, n, at);
+    erase_slot(centres_, n, at);
+    erase_slot(sizes_, n, at);
+    erase_slot(targets_, n, at);
+    erase_slot(gain_, n, at);
+    erase_slot(last_move_, n, at);
+    erase_slot(touched_, n, at);
+    settled_ = false;
 }
 
 glm::vec2 SpringSolver::clamp_centre(glm::vec2 centre, glm::vec2 size) const {
@@ -50,7 +102,21 @@ glm::vec2 SpringSolver::clamp_centre(glm::vec2 centre, glm::vec2 size) const {
     return {axis(centre.x, config_.screen.x, size.x), axis(centre.y, config_.screen.y, size.y)};
 }
 
+bool SpringSolver::same_inputs(std::span<const SpringInstrument> instruments) const {
+    if (from_scratch_ || instruments.size() != centres_.size()) return false;
+    for (std::size_t i = 0; i < instruments.size(); ++i) {
+        const glm::vec2 size = glm::max(instruments[i].size, glm::vec2(0.0f));
+        if (size != sizes_[i] || clamp_centre(instruments[i].target, size) != targets_[i])
+            return false;
+    }
+    return true;
+}
+
 void SpringSolver::update(std::span<const SpringInstrument> instruments) {
+    // At rest (settled last time) with nothing changed: iterating again could only
+    // shuffle a crowd that the annealing had frozen, so the layout stays exactly as shown.
+    at_rest_ = settled_ && same_inputs(instruments);
+    if (at_rest_) return;
     const std::size_t n = instruments.size();
     bool reheat = from_scratch_ || n != centres_.size();
     const std::size_t kept = from_scratch_ ? 0 : std::min(n, centres_.size());
@@ -66,7 +132,7 @@ void SpringSolver::update(std::span<const SpringInstrument> instruments) {
     for (std::size_t i = 0; i < n; ++i) {
         const glm::vec2 size = glm::max(instruments[i].size, glm::vec2(0.0f));
         const glm::vec2 target = clamp_centre(instruments[i].target, size);
-        if (i >= kept) {
+        if (i >= kept || (i < fresh_.size() && fresh_[i])) {
             centres_[i] = target;
         } else {
             if (size != sizes_[i] || glm::length(target - targets_[i]) > jump) reheat = true;
@@ -80,6 +146,7 @@ void SpringSolver::update(std::span<const SpringInstrument> instruments) {
         lo_[i] = clamp_centre(glm::vec2(-1e30f), size);
         hi_[i] = clamp_centre(glm::vec2(1e30f), size);
     }
+    fresh_.clear();
     if (reheat) {
         stiffness_ = config_.stiffness_start;
         gain_.assign(n, 1.0f);
@@ -93,12 +160,14 @@ void SpringSolver::update(std::span<const SpringInstrument> instruments) {
     shown_ = centres_;
     status_ = SolveStatus{};
     status_.fits = instruments_fit(instruments, config_);
+    area_fits_ = area_fits(instruments, config_);
     status_.stiffness = stiffness_;
 }
 
 SolveStatus SpringSolver::solve(int max_iterations) {
     status_.iterations = 0;
     status_.separation_passes = 0;
+    if (at_rest_) return status_;  // what is shown is what was shown, status included
     bool settled = centres_.empty();
     for (int it = 0; it < max_iterations && !settled; ++it) {
         status_.max_move = iterate(stiffness_);
@@ -109,6 +178,11 @@ SolveStatus SpringSolver::solve(int max_iterations) {
         settled = status_.max_move < config_.tolerance && stiffness_ >= config_.stiffness_max;
     }
     separate();
+    // At rest only when iterating again cannot improve what is shown: nothing overlaps,
+    // or more area than the screen. A converged model whose separation left overlaps
+    // keeps iterating from frame to frame (its crowd still shifts and may clear them)
+    // while the board's fallback lowers the levels.
+    settled_ = settled && (status_.overlaps == 0 || !area_fits_);
     status_.stable = settled && status_.overlaps == 0;
     status_.stiffness = stiffness_;
     return status_;
@@ -241,6 +315,15 @@ void SpringSolver::separate() {
     // neighbour, so what is shown has no overlap.
     const std::size_t n = centres_.size();
     shown_ = centres_;
+    if (!area_fits_) {
+        // More area than screen: no pushing can clear every overlap, and 128 passes of
+        // trying only reshuffle the heap frame by frame. The model is shown as it is
+        // (its repulsion already spreads the crowd as far as the springs let it). One
+        // instrument too large for the screen on its own is not such a case: the others
+        // still need (and can get) their overlaps cleared.
+        status_.overlaps = count_overlaps();
+        return;
+    }
     if (!pairs_valid_ || config_.brute_force || moved_from_list(shown_)) collect_pairs(shown_);
     pairs_valid_ = true;
     stuck_passes_.assign(n, 0);

@@ -26,7 +26,12 @@
 // (springs released), so the drawing never overlaps when it can be helped; the model
 // keeps its own positions for the next frame (warm start): instruments glide after
 // their anchors as the model rotates instead of being laid out anew. Changing an
-// instrument's size or moving its target far re-anneals from the weak springs.
+// instrument's size or moving its target far re-anneals from the weak springs. A layout
+// at rest (the last solve() settled) whose inputs do not change is not iterated again:
+// solve() keeps every position and the status as they were, so a still board does not
+// shuffle and costs nothing. When the instruments' total area exceeds the screen's
+// (area_fits() false), no separation can help and the model is shown as is; one
+// instrument larger than the screen alone does not stop the others' separation.
 //
 // Neighbours come from a uniform grid (cells as large as the largest instrument plus
 // three times the minimum distance) collected into a list of close pairs, which passes and
@@ -105,6 +110,12 @@ class SpringSolver {
     void update(std::span<const SpringInstrument> instruments);
     // The next update() lays out from scratch (everything starts at its target).
     void reset();
+    // An instrument added at index `at` (later ones move up by one) or the one at `at`
+    // removed, every other keeping its position (warm start across a change of the
+    // instrument count, where update() alone would lay out anew): the next update()
+    // starts an added one at its target and re-anneals only if a size changed.
+    void insert(std::size_t at);
+    void erase(std::size_t at);
 
     // Iterates the spring model until stable or `max_iterations` are spent, then
     // derives the shown positions.
@@ -125,6 +136,8 @@ class SpringSolver {
   private:
     enum class Push { Axis, Centres, OverlapsOnly, OverlapsOtherAxis };
 
+    // Whether `instruments` are this layout's own (same count, sizes and targets).
+    bool same_inputs(std::span<const SpringInstrument> instruments) const;
     float iterate(float stiffness);
     void damp_moves();
     void separate();
@@ -162,6 +175,10 @@ class SpringSolver {
     float temperature_ = 1.0f;
     int annealed_iterations_ = 0;
     bool from_scratch_ = true;
+    bool settled_ = false;   // the last solve() ended at rest
+    bool at_rest_ = false;   // settled_ and update() brought nothing new: solve() keeps all
+    bool area_fits_ = true;  // area_fits() of the last update()
+    std::vector<std::uint8_t> fresh_;  // inserted since the last update(): start at the target
     SolveStatus status_;
     detail::NeighbourGrid grid_;
     std::vector<std::uint32_t> candidates_, pushed_pairs_;
@@ -169,7 +186,9 @@ class SpringSolver {
     bool pairs_valid_ = false;
 };
 
-// Total area of the instruments against the usable screen (inside the margin).
+// Each instrument fits the usable screen (inside the margin) and so does their total area.
 bool instruments_fit(std::span<const SpringInstrument> instruments, const SpringConfig& config);
+// The instruments' total area is at most the usable screen's (sizes alone not checked).
+bool area_fits(std::span<const SpringInstrument> instruments, const SpringConfig& config);
 
 }  // namespace fovea::layouts

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <random>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -173,6 +174,107 @@ TEST(BoardLayout, TooSmallAScreenFallsBackToLowerLevels) {
     EXPECT_FALSE(hopeless.fits);
     EXPECT_FALSE(hopeless.lod.fits);
     for (const auto& p : hopeless.instruments) EXPECT_EQ(p.level, 0);
+}
+
+// 500 groups on anchors spread over the car (25 x 5 x 4, as the board bench's), DOI
+// varied so the budget hands out every level: no overlap once settled, the settled board
+// unchanged to the bit over many frames with the same inputs, and the same inputs giving
+// the same board.
+std::vector<BoardGroup> five_hundred_groups() {
+    std::vector<BoardGroup> groups;
+    for (int i = 0; i < 500; ++i)
+        groups.push_back({"g", static_cast<float>(i % 17) / 16.0f,
+                          i % 3 == 0 ? kThreeLevels : kFourLevels,
+                          glm::vec3(-2.0f + 4.0f * static_cast<float>(i % 25) / 24.0f,
+                                    -0.9f + 1.8f * static_cast<float>((i / 25) % 5) / 4.0f,
+                                    0.2f + 1.2f * static_cast<float>(i / 125) / 3.0f)});
+    return groups;
+}
+
+bool same(const Rect& a, const Rect& b) {
+    return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h;
+}
+
+std::vector<Rect> settle(BoardLayout& board, const std::vector<BoardGroup>& groups) {
+    const glm::vec2 screen(1920.0f, 1080.0f);
+    const OrbitCamera camera = car_camera();
+    for (int frame = 0; frame < 20 && !board.update(groups, camera, screen).solve.stable; ++frame) {
+    }
+    std::vector<Rect> rects;
+    for (const auto& p : board.frame().instruments) rects.push_back(p.rect);
+    return rects;
+}
+
+TEST(BoardLayout, FiveHundredGroupsSettleWithoutOverlapAndStayAtRest) {
+    const auto groups = five_hundred_groups();
+    BoardLayout board;
+    const std::vector<Rect> settled = settle(board, groups);
+    ASSERT_TRUE(board.frame().solve.stable);
+    expect_sound(board.frame(), "500 groups");
+    EXPECT_GT(*std::max_element(board.frame().lod.levels.begin(), board.frame().lod.levels.end()),
+              0);
+    for (int frame = 0; frame < 60; ++frame) {
+        const BoardFrame& f = board.update(groups, car_camera(), {1920.0f, 1080.0f});
+        EXPECT_EQ(f.solve.iterations, 0) << "frame " << frame;
+        for (std::size_t g = 0; g < groups.size(); ++g)
+            ASSERT_TRUE(same(f.instruments[g].rect, settled[g]))
+                << "group " << g << ", frame " << frame;
+    }
+    BoardLayout again;
+    const std::vector<Rect> twice = settle(again, groups);
+    for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_TRUE(same(twice[g], settled[g])) << g;
+}
+
+// The largest and the mean distance the groups of `before` moved to `after`, where
+// group g of `before` is group g + (g >= skip_at ? 1 : 0) of `after` when after has one
+// more (an added group at skip_at), or the other way round when it has one less.
+std::pair<float, float> moves(const std::vector<Rect>& before, const std::vector<Rect>& after,
+                              std::size_t skip_at) {
+    float largest = 0.0f, sum = 0.0f;
+    const bool grew = after.size() > before.size();
+    const std::size_t n = std::min(before.size(), after.size());
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t b = !grew && k >= skip_at ? k + 1 : k;
+        const std::size_t a = grew && k >= skip_at ? k + 1 : k;
+        const float d = glm::length(after[a].centre() - before[b].centre());
+        largest = std::max(largest, d);
+        sum += d;
+    }
+    return {largest, sum / static_cast<float>(n)};
+}
+
+// Edit mode adds and deletes groups while the board is shown (issue #20): the others
+// keep their places (warm start) instead of the board being laid out anew, where every
+// instrument would jump. A group added amid 100 others pushes its neighbours aside and
+// no further; deleting it again leaves them about where they were.
+TEST(BoardLayout, AGroupAddedOrRemovedLeavesTheOthersWhereTheyWere) {
+    std::vector<BoardGroup> groups;
+    const auto all = five_hundred_groups();
+    for (std::size_t i = 0; i < all.size(); i += 5) groups.push_back(all[i]);
+    BoardLayout board;
+    const std::vector<Rect> before = settle(board, groups);
+    expect_sound(board.frame(), "100 groups");
+    constexpr std::size_t kAt = 30;
+    auto grown = groups;
+    grown.insert(grown.begin() + kAt, {"new", 0.5f, kThreeLevels, glm::vec3(0.1f, 0.05f, 0.8f)});
+    board.insert_group(kAt);
+    const std::vector<Rect> added = settle(board, grown);
+    expect_sound(board.frame(), "one added");
+    BoardLayout cold;
+    const std::vector<Rect> cold_added = settle(cold, grown);
+    const auto [warm_max, warm_mean] = moves(before, added, kAt);
+    const auto [cold_max, cold_mean] = moves(before, cold_added, kAt);
+    // Measured: warm at most 81 px (the new group's neighbours), 10 px on average;
+    // laid out anew, up to 790 px and 88 px on average.
+    EXPECT_LT(warm_max, 150.0f);
+    EXPECT_LT(warm_mean, 20.0f);
+    EXPECT_GT(cold_mean, 3.0f * warm_mean) << "cold max " << cold_max;
+    board.erase_group(kAt);
+    const std::vector<Rect> removed = settle(board, groups);
+    expect_sound(board.frame(), "removed again");
+    const auto [back_max, back_mean] = moves(before, removed, groups.size());
+    EXPECT_LT(back_max, 150.0f);  // measured 92 px
+    EXPECT_LT(back_mean, 30.0f);  // measured 16 px
 }
 
 TEST(BoardLayout, UnanchoredGroupsQueueAtTheRightEdge) {

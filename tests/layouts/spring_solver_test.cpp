@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -150,6 +151,28 @@ TEST(SpringSolver, TooMuchAreaIsReportedNotHidden) {
     EXPECT_EQ(st.overlaps, shown_overlaps(solver));
 }
 
+// One instrument wider than the screen makes the board not fit (fits false), but the
+// area is not exhausted: the rest must still be separated from each other for display
+// (skipping separation for any unfit board drew overlapping instruments).
+TEST(SpringSolver, OneOversizedInstrumentDoesNotStopTheOthersSeparation) {
+    auto in = random_instruments(120, 0.3f, 5, kScreen);
+    in.push_back({{kScreen.x + 200.0f, 60.0f}, {960.0f, 1040.0f}});
+    SpringSolver solver(config());
+    solver.update(in);
+    const SolveStatus st = solver.solve(1000);
+    EXPECT_FALSE(st.fits);
+    EXPECT_TRUE(area_fits(in, config()));
+    std::size_t others = 0;
+    for (std::size_t i = 0; i + 1 < in.size(); ++i)
+        for (std::size_t j = i + 1; j + 1 < in.size(); ++j) {
+            const Rect a = solver.rect(i), b = solver.rect(j);
+            const float w = std::min(a.right(), b.right()) - std::max(a.x, b.x);
+            const float h = std::min(a.bottom(), b.bottom()) - std::max(a.y, b.y);
+            if (w > 1e-3f && h > 1e-3f) ++others;
+        }
+    EXPECT_EQ(others, 0u);
+}
+
 TEST(SpringSolver, WarmStartNeedsFewIterations) {
     auto in = random_instruments(500, 0.35f, 8, kScreen);
     SpringSolver solver(config());
@@ -177,6 +200,34 @@ TEST(SpringSolver, StiffnessAnnealsUpwardAndReheatsOnResize) {
     in[7].size *= 2.0f;  // a level change
     solver.update(in);
     EXPECT_FLOAT_EQ(solver.status().stiffness, c.stiffness_start);
+}
+
+// At rest, nothing changing, the layout is not iterated again: positions stay the same
+// to the bit frame after frame (no jitter), whether the instruments fit or, crowded
+// beyond the screen's area, cannot; a moved anchor wakes it up again.
+TEST(SpringSolver, RestIsExactlyStableUntilAnInputChanges) {
+    for (const float fill : {0.35f, 1.3f}) {
+        const std::string what = "fill " + std::to_string(fill);
+        auto in = random_instruments(500, fill, 9, kScreen);
+        SpringSolver solver(config());
+        solver.update(in);
+        SolveStatus st = solver.solve(1000);
+        EXPECT_EQ(st.fits, fill < 1.0f) << what;
+        EXPECT_EQ(st.stable, fill < 1.0f) << what;
+        EXPECT_EQ(st.overlaps, shown_overlaps(solver)) << what;
+        const std::vector<glm::vec2> settled(solver.centres().begin(), solver.centres().end());
+        for (int frame = 0; frame < 30; ++frame) {
+            solver.update(in);
+            EXPECT_EQ(solver.solve(1000).iterations, 0) << what;
+            ASSERT_EQ(std::memcmp(settled.data(), solver.centres().data(),
+                                  settled.size() * sizeof(glm::vec2)),
+                      0)
+                << what << ", frame " << frame;
+        }
+        in[42].target += glm::vec2(20.0f, 0.0f);
+        solver.update(in);
+        EXPECT_GT(solver.solve(1000).iterations, 0) << what;
+    }
 }
 
 TEST(SpringSolver, IterationBudgetIsRespected) {

@@ -45,6 +45,7 @@ void BoardView::add_group(GroupContent group, std::size_t at) {
     shown_level_.insert(shown_level_.begin() + offset, -1);
     transitions_.insert(transitions_.begin() + offset, LevelTransition{});
     transition_start_ms_.insert(transition_start_ms_.begin() + offset, 0);
+    layout_.insert_group(at);  // the others stay where they are (warm start)
     if (selected_ && *selected_ >= at) ++*selected_;
     groups_changed();
 }
@@ -57,6 +58,7 @@ void BoardView::remove_group(const std::string& name) {
         shown_level_.erase(shown_level_.begin() + offset);
         transitions_.erase(transitions_.begin() + offset);
         transition_start_ms_.erase(transition_start_ms_.begin() + offset);
+        layout_.erase_group(g);
         if (selected_ && *selected_ == g) selected_.reset();
         if (selected_ && *selected_ > g) --*selected_;
         groups_changed();
