@@ -43,6 +43,7 @@ set(fovea_widget_sources
   gui/explore_window.cpp
   gui/form_fields.cpp
   gui/group_inspector.cpp
+  gui/level_options_form.cpp
   gui/main_window.cpp
   gui/main_window_settings.cpp
   gui/project_editor.cpp

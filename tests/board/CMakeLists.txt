@@ -17,6 +17,6 @@ target_compile_definitions(render_cli_tests PRIVATE
 add_dependencies(render_cli_tests fovea)
 
 # Edit mode in the window (offscreen QTest): an anchor dragged, undo/redo, Ctrl+S in place.
-fovea_add_test(edit_mode_tests SOURCES edit_mode_test.cpp edit_groups_test.cpp LIBS fovea_app Qt6::Test)
+fovea_add_test(edit_mode_tests SOURCES edit_mode_test.cpp edit_groups_test.cpp level_options_test.cpp LIBS fovea_app Qt6::Test)
 target_compile_definitions(edit_mode_tests PRIVATE
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -10,7 +10,6 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalBlocker>
-#include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -18,8 +17,8 @@
 #include <limits>
 
 #include "runtime/app/gui/form_fields.h"
+#include "runtime/app/gui/level_options_form.h"
 #include "runtime/app/gui/project_editor.h"
-#include "runtime/duration.h"
 
 namespace fovea::runtime::app::gui {
 
@@ -153,21 +152,12 @@ void GroupInspector::build_levels(QWidget* box) {
     button("level_down", tr("Down"), [this] { move_level(+1); });
     column->addLayout(buttons);
     // The selected level's own options (the keys of its inline table in the file).
-    auto* options = new QFormLayout;
-    decimals_ = new QSpinBox(box);
-    decimals_->setObjectName("level_decimals");
-    decimals_->setRange(0, 9);
-    options->addRow(tr("Decimals"), decimals_);
-    base_ = new QComboBox(box);
-    base_->setObjectName("level_base");
-    base_->addItems({QStringLiteral("dec"), QStringLiteral("hex"), QStringLiteral("bin")});
-    options->addRow(tr("Number base"), base_);
-    history_ = line_field(box, "level_history", tr("e.g. 10s, 0 for none"));
-    options->addRow(tr("History"), history_);
-    column->addLayout(options);
-    connect(decimals_, &QSpinBox::valueChanged, this, [this] { edit_level_options(); });
-    connect(base_, &QComboBox::currentIndexChanged, this, [this] { edit_level_options(); });
-    connect(history_, &QLineEdit::editingFinished, this, [this] { edit_level_options(); });
+    level_options_ = new LevelOptionsForm(box);
+    column->addWidget(level_options_);
+    connect(level_options_, &LevelOptionsForm::edited, this,
+            [this](const display::Options& options) { edit_level_options(options); });
+    connect(level_options_, &LevelOptionsForm::refused, this,
+            [this](const QString& message) { refuse(message); });
 }
 
 QString GroupInspector::message() const {
@@ -226,16 +216,7 @@ void GroupInspector::refresh() {
 void GroupInspector::refresh_level_options() {
     const display::GroupConfig* g = current();
     const auto level = selected_level();
-    refreshing_ = true;
-    for (QWidget* w : std::initializer_list<QWidget*>{decimals_, base_, history_})
-        w->setEnabled(g && level);
-    if (g && level) {
-        const display::Options& o = g->lod[*level].level.options;
-        decimals_->setValue(o.decimals);
-        base_->setCurrentIndex(static_cast<int>(o.base));
-        history_->setText(QString::fromStdString(runtime::format_duration(o.history_ns)));
-    }
-    refreshing_ = false;
+    level_options_->show_level(g && level ? &g->lod[*level].level : nullptr);
 }
 
 std::optional<std::size_t> GroupInspector::selected_level() const {
@@ -328,8 +309,18 @@ void GroupInspector::add_level() {
     if (!kind) return;
     display::GroupConfig edited = *g;
     const std::size_t at = selected_level() ? *selected_level() + 1 : edited.lod.size();
+    display::Level level{kind->kind, kind->per_source, g->options};
+    // Icons and texts need intervals (the loader refuses them without): one to start
+    // from, the whole range, which the level's options then divide.
+    const bool needs_intervals =
+        kind->kind == display::Kind::Icon || kind->kind == display::Kind::Text;
+    if (needs_intervals && level.options.intervals.empty())
+        level.options.intervals.push_back(
+            kind->kind == display::Kind::Icon
+                ? display::Interval{kInfinity, "", display::Icon::Circle}
+                : display::Interval{kInfinity, g->caption, display::Icon::None});
     edited.lod.insert(edited.lod.begin() + static_cast<std::ptrdiff_t>(at),
-                      {g->where, display::Level{kind->kind, kind->per_source, g->options}});
+                      {g->where, std::move(level)});
     apply(std::move(edited), tr("Add level"));
     if (message_->text().isEmpty()) levels_->setCurrentRow(static_cast<int>(at));
 }
@@ -355,20 +346,12 @@ void GroupInspector::move_level(int step) {
     if (message_->text().isEmpty()) levels_->setCurrentRow(static_cast<int>(to));
 }
 
-void GroupInspector::edit_level_options() {
+void GroupInspector::edit_level_options(const display::Options& options) {
     const display::GroupConfig* g = current();
     const auto level = selected_level();
     if (refreshing_ || !g || !level) return;
-    const auto history = runtime::parse_duration(history_->text().trimmed().toStdString());
-    if (!history)
-        return refuse(
-            tr("'history' is not a duration; write it like \"250ms\", \"1.5s\" or "
-               "\"2min\" (0 for none)"));
     display::GroupConfig edited = *g;
-    display::Options& o = edited.lod[*level].level.options;
-    o.decimals = decimals_->value();
-    o.base = static_cast<display::NumberBase>(base_->currentIndex());
-    o.history_ns = *history;
+    edited.lod[*level].level.options = options;
     apply(std::move(edited), tr("Level options"));
 }
 

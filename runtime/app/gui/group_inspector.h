@@ -2,7 +2,7 @@
 // The inspector dock of edit mode (issue #20 item 5): the keys of the group selected on
 // the board (a click on its instrument) as the project file has them - caption, labels,
 // unit, scale range, valid range and message, background image and the level-of-detail
-// tree (add, remove and reorder kinds; a level's decimals, number base and history).
+// tree (add, remove and reorder kinds; the selected level's options, level_options_form.h).
 // Each change is one edit on the editor's undo stack (ProjectEditor::edit_group), checked
 // as the loader checks a file: a refused one shows the loader's message here and changes
 // nothing. The dock follows undo and redo.
@@ -21,11 +21,11 @@ class QLabel;
 class QLineEdit;
 class QListWidget;
 class QPushButton;
-class QSpinBox;
 class QTableWidget;
 
 namespace fovea::runtime::app::gui {
 
+class LevelOptionsForm;
 class ProjectEditor;
 
 class GroupInspector final : public QWidget {
@@ -61,7 +61,7 @@ class GroupInspector final : public QWidget {
     void add_level();
     void remove_level();
     void move_level(int step);
-    void edit_level_options();
+    void edit_level_options(const models::display::Options& options);
 
     ProjectEditor& editor_;
     std::optional<std::string> group_;
@@ -79,9 +79,7 @@ class GroupInspector final : public QWidget {
     QLineEdit* background_ = nullptr;
     QListWidget* levels_ = nullptr;
     QComboBox* new_kind_ = nullptr;
-    QSpinBox* decimals_ = nullptr;
-    QComboBox* base_ = nullptr;
-    QLineEdit* history_ = nullptr;
+    LevelOptionsForm* level_options_ = nullptr;
     QLabel* message_ = nullptr;
 };
 
