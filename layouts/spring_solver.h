@@ -27,9 +27,10 @@
 // keeps its own positions for the next frame (warm start): instruments glide after
 // their anchors as the model rotates instead of being laid out anew. Changing an
 // instrument's size or moving its target far re-anneals from the weak springs. A layout
-// at rest (the last solve() settled) whose inputs do not change is not iterated again:
-// solve() keeps every position and the status as they were, so a still board does not
-// shuffle and costs nothing. When the instruments' total area exceeds the screen's
+// at rest (the last solve() settled with nothing shown overlapping, or with more area
+// than the screen) whose inputs do not change is not iterated again: solve() keeps
+// every position and the status as they were, so a still board does not shuffle and
+// costs nothing. When the instruments' total area exceeds the screen's
 // (area_fits() false), no separation can help and the model is shown as is; one
 // instrument larger than the screen alone does not stop the others' separation.
 //
