@@ -1,6 +1,6 @@
 # The board and the main window (offscreen Qt), on the demo scenario.
 find_package(Qt6 REQUIRED COMPONENTS Gui Test)
-fovea_add_test(board_tests SOURCES anchor_occlusion_test.cpp board_test.cpp backdrop_test.cpp views_test.cpp board_groups_test.cpp drop_point_test.cpp LIBS fovea_app Qt6::Test TIMEOUT 600)
+fovea_add_test(board_tests SOURCES anchor_occlusion_test.cpp board_inputs_test.cpp board_test.cpp backdrop_test.cpp views_test.cpp board_groups_test.cpp drop_point_test.cpp LIBS fovea_app Qt6::Test TIMEOUT 600)
 target_compile_definitions(board_tests PRIVATE
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOVEA_BINARY_DIR="${PROJECT_BINARY_DIR}")
 

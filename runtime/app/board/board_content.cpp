@@ -61,13 +61,29 @@ GroupContent group_content(const runtime::Project& project, std::size_t index,
         if (a.name == g.anchor) group.anchor = a.position;
     group.anchor_name = g.anchor;
     auto spec = group_spec(g, registry);
-    for (const auto& level : spec.levels)
-        group.history_ns = std::max(group.history_ns, level.options.history_ns);
+    for (const auto& level : spec.levels) {
+        using models::display::Kind;
+        const Kind k = level.kind;
+        const bool draws_history = k == Kind::Bar || k == Kind::Gauge || k == Kind::MultiBar ||
+                                   k == Kind::MultiGauge || k == Kind::Trace;
+        group.level_history_ns.push_back(draws_history ? level.options.history_ns : 0);
+        group.history_ns = std::max(group.history_ns, group.level_history_ns.back());
+    }
     group.tree = std::make_unique<instruments::LodTree>(std::move(spec));
     for (const auto& size : group.tree->preferred_sizes())
         group.level_sizes.emplace_back(static_cast<float>(size.width()),
                                        static_cast<float>(size.height()));
     return group;
+}
+
+std::int64_t history_drawn(const GroupContent& g, int level, int from) {
+    const auto at = [&](int l) {
+        return l >= 0 && static_cast<std::size_t>(l) < g.level_history_ns.size()
+                   ? g.level_history_ns[static_cast<std::size_t>(l)]
+                   : std::int64_t{0};
+    };
+    if (level < 0) return g.history_ns;
+    return std::max(at(level), at(from));
 }
 
 models::Expected<BoardContent, models::Diagnostics> build_board_content(

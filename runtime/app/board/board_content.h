@@ -32,9 +32,10 @@ struct GroupContent {
     std::optional<glm::vec3> anchor;        // model coordinates
     std::string anchor_name;                // [[group]] anchor: edit mode moves anchors by name
     std::unique_ptr<instruments::LodTree> tree;
-    std::vector<glm::vec2> level_sizes;  // logical px, coarse to fine
-    std::int64_t history_ns = 0;         // the longest history any level draws
-    std::size_t project_group = 0;       // the DOI stage's index (in the groups it follows)
+    std::vector<glm::vec2> level_sizes;          // logical px, coarse to fine
+    std::int64_t history_ns = 0;                 // the longest history any level draws
+    std::vector<std::int64_t> level_history_ns;  // per level: the history it draws (0: none)
+    std::size_t project_group = 0;               // the DOI stage's index (in the groups it follows)
 };
 
 struct BoardContent {
@@ -52,6 +53,11 @@ struct BoardContent {
 // and range where the group names none.
 instruments::GroupSpec group_spec(const models::display::GroupConfig& group,
                                   const models::SignalRegistry& registry);
+
+// The history window group `g` draws at `level` while a transition leaves `from` (< 0:
+// none): bars, gauges, their multi-instruments and traces draw one, LEDs, numerics,
+// icons and texts none. A level < 0 (none chosen yet): the longest of any level.
+std::int64_t history_drawn(const GroupContent& g, int level, int from);
 
 // Group `index` of `project` as a board shows it (a view's group, or an edited one);
 // an unknown signal is an error in `diagnostics` and left out.

@@ -19,7 +19,8 @@ void BoardInputs::fit() {
 }
 
 void BoardInputs::gather(const models::ProcessModel& model, const alarms::AlarmSnapshot* alarms,
-                         std::span<const alarms::Rule> rules, std::int64_t now_ns) {
+                         std::span<const alarms::Rule> rules, std::int64_t now_ns,
+                         std::span<const std::int64_t> history_ns) {
     now_ns_ = now_ns;
     fit();  // groups may have been added, removed or given other signals since
     alarm_by_signal_.assign(model.size(), models::AlarmPriority::None);
@@ -48,24 +49,42 @@ void BoardInputs::gather(const models::ProcessModel& model, const alarms::AlarmS
             }
         }
     }
+    history_read_ns_.resize(content_.groups.size());
     for (std::size_t g = 0; g < content_.groups.size(); ++g) {
         const auto& group = content_.groups[g];
         for (std::size_t i = 0; i < group.signals.size(); ++i) {
             const models::SignalId id = group.signals[i];
             auto& in = sources_[g][i];
-            auto& history = histories_[g][i];
             const auto latest = model.latest(id);
             in.value = latest ? latest->value : std::numeric_limits<double>::quiet_NaN();
             in.quality = model.current_quality(id);
             in.alarm = alarm_by_signal_[id];
             in.unacknowledged = unacknowledged_by_signal_[id] != 0;
-            if (group.history_ns > 0)
-                model.history(id).read_window(now_ns - group.history_ns, now_ns, history);
-            else
-                history.clear();
-            in.history = history;
         }
+        // A window that no level on screen draws is not copied: most groups of a large
+        // board show LEDs and numerics, whose histories were copied for nothing.
+        read_history(model, g, g < history_ns.size() ? history_ns[g] : group.history_ns);
     }
+}
+
+void BoardInputs::widen_history(const models::ProcessModel& model, std::size_t group,
+                                std::int64_t history_ns) {
+    if (group < history_read_ns_.size() && history_ns > history_read_ns_[group])
+        read_history(model, group, history_ns);
+}
+
+void BoardInputs::read_history(const models::ProcessModel& model, std::size_t g,
+                               std::int64_t history_ns) {
+    const auto& group = content_.groups[g];
+    for (std::size_t i = 0; i < group.signals.size(); ++i) {
+        auto& history = histories_[g][i];
+        if (history_ns > 0)
+            model.history(group.signals[i]).read_window(now_ns_ - history_ns, now_ns_, history);
+        else
+            history.clear();
+        sources_[g][i].history = history;
+    }
+    history_read_ns_[g] = history_ns;
 }
 
 instruments::FrameInput BoardInputs::frame(std::size_t group) const {

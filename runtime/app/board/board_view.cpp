@@ -171,7 +171,17 @@ void BoardView::set_session(runtime::SessionView& session) {
 void BoardView::advance(std::int64_t now_ns) {
     const glm::vec2 screen = to_vec(size());
     const auto alarms = session_->alarm_snapshot();
-    inputs_.gather(session_->model(), alarms.get(), session_->alarm_rules(), now_ns);
+    // History for the levels shown last frame (and those transitions leave); a level the
+    // layout picks now that draws more is read again below, before anything paints.
+    const auto window = [this](std::size_t g) {
+        return history_drawn(
+            content_.groups[g], g < shown_level_.size() ? shown_level_[g] : -1,
+            g < transitions_.size() && transitions_[g].t < 1.0 ? transitions_[g].from : -1);
+    };
+    history_windows_.resize(content_.groups.size());
+    for (std::size_t g = 0; g < content_.groups.size(); ++g) history_windows_[g] = window(g);
+    inputs_.gather(session_->model(), alarms.get(), session_->alarm_rules(), now_ns,
+                   history_windows_);
     // The lens is measured against last frame's rectangles, so hovering raises interest
     // at once even when the data (and so the DOI stage) stands still.
     const auto stage = session_->doi_snapshot();
@@ -182,6 +192,8 @@ void BoardView::advance(std::int64_t now_ns) {
     }
     layout_.update(groups_, camera_, screen);
     update_transitions();
+    for (std::size_t g = 0; g < content_.groups.size(); ++g)
+        inputs_.widen_history(session_->model(), g, window(g));
     session_->set_focus(std::make_shared<const runtime::doi::FocusInput>(focus_input(screen)));
 }
 

@@ -219,6 +219,7 @@ class BoardView final : public QWidget {
     std::vector<int> shown_level_;
     std::vector<LevelTransition> transitions_;
     std::vector<qint64> transition_start_ms_;
+    std::vector<std::int64_t> history_windows_;  // per group: what this frame's levels draw
     QElapsedTimer clock_;  // presentation time for animations only, never data time
 
     // Semantic depth of field: the settings as the operator set them; a BoardBlur for
