@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QContextMenuEvent>
+#include <QMenu>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
 #include <cmath>
 #include <filesystem>
 
@@ -50,6 +54,40 @@ class ExploreViewTest : public ::testing::Test {
         QTest::mouseMove(&view, (from + to) / 2);
         QTest::mouseMove(&view, to);
         QTest::mouseRelease(&view, Qt::LeftButton, modifiers, to);
+    }
+    // Opens the context menu at `at` and triggers its action `path` ("Add axis", "wave":
+    // an entry of a submenu); false when the menu or the action is not there.
+    bool pick_from_menu(QPoint at, QStringList path) {
+        bool picked = false;
+        QTimer poll;  // the menu runs its own event loop: find it from there
+        QObject::connect(&poll, &QTimer::timeout, [&] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            poll.stop();
+            QAction* action = nullptr;
+            QMenu* in = menu;
+            for (const QString& text : path) {
+                action = nullptr;
+                for (QAction* a : in ? in->actions() : QList<QAction*>{})
+                    if (a->text() == text) action = a;
+                if (!action) break;
+                in = action->menu();
+            }
+            if (action && action->isEnabled() && !action->menu()) {
+                action->trigger();
+                picked = true;
+            }
+            menu->close();
+        });
+        poll.start(10);
+        QContextMenuEvent event(QContextMenuEvent::Mouse, at, view.mapToGlobal(at));
+        QApplication::sendEvent(&view, &event);
+        return picked;
+    }
+    std::vector<std::size_t> columns() const {
+        std::vector<std::size_t> c;
+        for (const AxisView& a : view.axes()) c.push_back(a.column);
+        return c;
     }
     QApplication& app = fovea::testing::qt_application("explore_panel_tests");  // first
     ExploreView view;
@@ -148,6 +186,46 @@ TEST_F(ExploreViewTest, AxesReorderFlipAndZoomWithTheMouse) {
                       Qt::NoButton, {}, Qt::NoScrollPhase, false);
     QApplication::sendEvent(&view, &wheel);
     EXPECT_NEAR(view.axes()[0].scale, 1.25, 1e-12);
+}
+
+TEST_F(ExploreViewTest, AnAxisMenuDuplicatesRemovesAndAddsAxes) {
+    ASSERT_TRUE(pick_from_menu(name_of(1), {"Duplicate"}));
+    EXPECT_EQ(columns(), (std::vector<std::size_t>{0, 1, 1, 2}));
+    ASSERT_TRUE(pick_from_menu(name_of(0), {"Remove"}));
+    EXPECT_EQ(columns(), (std::vector<std::size_t>{1, 1, 2}));
+    ASSERT_TRUE(pick_from_menu(name_of(2), {"Add axis", "up"}));
+    EXPECT_EQ(columns(), (std::vector<std::size_t>{1, 1, 2, 0}));
+    ASSERT_TRUE(pick_from_menu(name_of(3), {"Flip"}));
+    EXPECT_TRUE(view.axes()[3].flipped);
+    EXPECT_TRUE(QTest::qWaitFor([&] { return view.settled(); }, 5000));
+    // The last axis cannot go: the menu offers Remove disabled.
+    while (view.axes().size() > 1) ASSERT_TRUE(pick_from_menu(name_of(0), {"Remove"}));
+    EXPECT_FALSE(pick_from_menu(name_of(0), {"Remove"}));
+    EXPECT_EQ(view.axes().size(), 1u);
+}
+
+TEST_F(ExploreViewTest, TheReplayCursorsItemIsDrawnOverThePlot) {
+    // Item 500 (50 s) runs from up = 500 to down = 1499; three quarters of the way along
+    // the strip (past the histogram's bars) it is at height 0.625, where no other item
+    // passes (item i is at (1499.25 - 0.5 i) / 1999 there), so that pixel is the cursor's
+    // white only with it (the 2 px pen is white on one of the pixels around the line).
+    const PlotGeometry g = view.geometry_now();
+    const double x = g.axis_x[0] + (g.axis_x[1] - g.axis_x[0]) * 3 / 4;
+    const double h = (0.25 * 500 + 0.75 * 1499) / 1999;
+    const QPoint at(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(g.y_of(h))));
+    auto white = [&] {
+        const QImage image = view.grab().toImage();
+        for (int dy = -1; dy <= 1; ++dy) {
+            const QColor c = image.pixelColor(at + QPoint(0, dy));
+            if (c.red() > 240 && c.green() > 240 && c.blue() > 240) return true;
+        }
+        return false;
+    };
+    EXPECT_FALSE(white());
+    view.set_cursor_time(50'000'000'000);
+    EXPECT_TRUE(QTest::qWaitFor(white, 2000));
+    view.set_cursor_time(150'000'000'000);  // item 1500 elsewhere
+    EXPECT_TRUE(QTest::qWaitFor([&] { return !white(); }, 2000));
 }
 
 TEST_F(ExploreViewTest, HoveringALineGivesItsItem) {
