@@ -155,7 +155,7 @@ void read_settings(TomlReader& top, Project& p, const LoadContext& ctx) {
     TomlReader r(*t, "[alarms]", ctx.file, ctx.diagnostics);
     AlarmSettings& s = p.alarm_settings;
     if (auto f = r.string("shelving_file"))
-        s.shelving_file = ctx.resolve(*t->get("shelving_file"), "shelving_file", *f);
+        s.shelving_file = ctx.resolve(*t->get("shelving_file"), "shelving_file", *f).value_or("");
     auto positive_duration = [&](std::string_view key, std::int64_t& out) {
         if (auto d = r.duration(key)) {
             if (*d <= 0)

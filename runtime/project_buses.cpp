@@ -14,7 +14,9 @@ namespace {
 // `dbc`: one path or an array of them, relative to the project file; each must exist.
 void read_dbc_paths(TomlReader& r, const toml::table& t, const LoadContext& ctx, BusConfig& bus) {
     for (const auto& d : r.one_or_more_strings("dbc").value_or(std::vector<std::string>{})) {
-        bus.dbc.push_back(ctx.resolve(*t.get("dbc"), "dbc", d));
+        const auto path = ctx.resolve(*t.get("dbc"), "dbc", d);
+        if (!path) continue;
+        bus.dbc.push_back(*path);
         if (!path_exists(bus.dbc.back()))
             r.error(*t.get("dbc"), fmt::format("{}: DBC file '{}' does not exist", r.what(),
                                                bus.dbc.back().string()));
@@ -25,11 +27,12 @@ std::filesystem::path read_file_path(TomlReader& r, const toml::table& t, const 
                                      std::string_view key) {
     const auto value = r.string(key);
     if (!value) return {};
-    std::filesystem::path path = ctx.resolve(*t.get(key), key, *value);
-    if (!is_file(path))
+    const auto path = ctx.resolve(*t.get(key), key, *value);
+    if (!path) return {};
+    if (!is_file(*path))
         r.error(*t.get(key),
-                fmt::format("{}: '{}' names no file ('{}')", r.what(), key, path.string()));
-    return path;
+                fmt::format("{}: '{}' names no file ('{}')", r.what(), key, path->string()));
+    return *path;
 }
 
 // kind = "sparkplug": a control room's subscription to one Sparkplug B group.

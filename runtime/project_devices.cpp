@@ -161,7 +161,7 @@ void read_settings(TomlReader& r, const toml::table& t, const LoadContext& ctx,
     if (auto n = bounded(r, t, "max_bits", 1, 2000)) s.max_bits = static_cast<int>(*n);
     if (auto n = bounded(r, t, "max_gap", 0, 124)) s.max_gap = static_cast<int>(*n);
     if (auto path = r.string("write_log"))
-        s.write_log = ctx.resolve(*t.get("write_log"), "write_log", *path);
+        s.write_log = ctx.resolve(*t.get("write_log"), "write_log", *path).value_or("");
 }
 
 // The register map's own rules (adapters/modbus/register_map.h), located.

@@ -82,11 +82,13 @@ void read_options(TomlReader& r, const toml::table& t, in::Options& o, const Loa
     if (auto v = r.boolean("scale")) o.scale = *v;
     if (auto v = r.boolean("actual_value")) o.actual_value = *v;
     if (auto v = r.string("background")) {
-        const auto path = ctx.resolve(*t.get("background"), "background", *v);
-        if (!path_exists(path))
-            r.error(*t.get("background"), fmt::format("{}: background image '{}' does not exist",
-                                                      r.what(), path.string()));
-        o.background = path.string();
+        if (const auto path = ctx.resolve(*t.get("background"), "background", *v)) {
+            if (!path_exists(*path))
+                r.error(*t.get("background"),
+                        fmt::format("{}: background image '{}' does not exist", r.what(),
+                                    path->string()));
+            o.background = path->string();
+        }
     }
     if (auto v = r.choice("base", {"dec", "hex", "bin"}))
         o.base = *v == "hex"   ? in::NumberBase::Hexadecimal

@@ -17,17 +17,20 @@ namespace fovea::runtime {
 
 namespace detail {
 
-std::filesystem::path LoadContext::resolve(const toml::node& at, std::string_view key,
-                                           const std::string& written) const {
+std::optional<std::filesystem::path> LoadContext::resolve(const toml::node& at,
+                                                          std::string_view key,
+                                                          const std::string& written) const {
     const models::WrittenPath path = models::resolve_written_path(dir, written);
     const bool unresolved = path.escape == models::PathEscape::Unresolved;
-    if (path.escape != models::PathEscape::None && !allow_outside)
+    if (path.escape != models::PathEscape::None && !allow_outside) {
         error(
             location_of(at.source(), file),
             fmt::format("'{}' = \"{}\" {} the project's folder '{}' ({}): write the "
                         "path absolute, or set allow_outside = true in [project]",
                         key, written, unresolved ? "cannot be checked to stay in" : "leads out of",
                         dir.string(), models::escape_reason(path)));
+        return std::nullopt;
+    }
     return path.path;
 }
 
@@ -78,7 +81,7 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
     }
     if (auto m = r.string("model")) {
         p.model = ctx.resolve(*t->get("model"), "model", *m);
-        if (!path_exists(*p.model))
+        if (p.model && !path_exists(*p.model))
             r.error(*t->get("model"),
                     fmt::format("the 3D model '{}' does not exist", p.model->string()));
     }
@@ -90,7 +93,7 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
             r.error(node,
                     "'model' and 'backdrop' in [project] exclude each other: a board shows "
                     "either a 3D model or a 2D backdrop");
-        else if (!path_exists(*p.backdrop))
+        else if (p.backdrop && !path_exists(*p.backdrop))
             r.error(node, fmt::format("the backdrop '{}' does not exist", p.backdrop->string()));
     }
     if (auto e = r.boolean("editable")) p.editable = *e;

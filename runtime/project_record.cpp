@@ -13,7 +13,7 @@ void read_record(TomlReader& top, Project& p, const LoadContext& ctx) {
     TomlReader r(*t, "[record]", ctx.file, ctx.diagnostics);
     adapters::can::RecordSettings& rec = p.record;
     rec.where = r.where();
-    if (auto d = r.string("dir")) rec.dir = ctx.resolve(*t->get("dir"), "dir", *d);
+    if (auto d = r.string("dir")) rec.dir = ctx.resolve(*t->get("dir"), "dir", *d).value_or("");
     if (auto f = r.duration("flush")) {
         if (*f <= 0)
             r.error(*t->get("flush"), "'flush' in [record] must be longer than zero");

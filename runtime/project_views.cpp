@@ -22,11 +22,13 @@ void read_view_picture(TomlReader& r, const toml::table& t, models::scene::View&
                        const LoadContext& ctx) {
     if (auto m = r.string("model")) {
         v.model = ctx.resolve(*t.get("model"), "model", *m);
-        if (!path_exists(*v.model))
+        if (v.model && !path_exists(*v.model))
             r.error(*t.get("model"), fmt::format("the 3D model '{}' of {} does not exist",
                                                  v.model->string(), r.what()));
-        else if (auto obj = models::scene::load_obj(*v.model); !obj)
-            ctx.diagnostics.append(obj.error());
+        else if (v.model) {
+            if (auto obj = models::scene::load_obj(*v.model); !obj)
+                ctx.diagnostics.append(obj.error());
+        }
     }
     if (auto b = r.string("backdrop")) {
         const toml::node& node = *t.get("backdrop");
@@ -38,7 +40,7 @@ void read_view_picture(TomlReader& r, const toml::table& t, models::scene::View&
         }
         v.backdrop = ctx.resolve(node, "backdrop", *b);
         v.backdrop_where = location_of(node.source(), ctx.file);
-        if (!path_exists(*v.backdrop))
+        if (v.backdrop && !path_exists(*v.backdrop))
             r.error(node, fmt::format("the backdrop '{}' of {} does not exist",
                                       v.backdrop->string(), r.what()));
     }

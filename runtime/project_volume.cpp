@@ -133,9 +133,9 @@ void read_volume(TomlReader& top, Project& p, const LoadContext& ctx) {
         auto s = r.string(key);
         if (!s) return std::nullopt;
         auto path = ctx.resolve(*t->get(key), key, *s);
-        if (!path_exists(path))
+        if (path && !path_exists(*path))
             r.error(*t->get(key),
-                    fmt::format("'{}' in [volume]: '{}' does not exist", key, path.string()));
+                    fmt::format("'{}' in [volume]: '{}' does not exist", key, path->string()));
         return path;
     };
     v.file = existing("file");

@@ -37,7 +37,7 @@ using models::volume::VolumeStyleConfig;
 
 // std::filesystem::exists() and is_regular_file() throw where the file system cannot
 // answer (a name over NAME_MAX, a loop of links); the loader asks without throwing, and
-// such a path has had its error from LoadContext::resolve() already.
+// such a path is refused by LoadContext::resolve() before it is asked about.
 inline bool path_exists(const std::filesystem::path& path) {
     std::error_code ec;
     return std::filesystem::exists(path, ec);
@@ -55,9 +55,11 @@ struct LoadContext {
 
     // The path `written` for `key` at `at`, relative to the project file's folder. One
     // that leads out of the folder (models/written_path.h) is an error at `at` unless it
-    // was written absolute or the project allows it (docs/project-file.md "Paths").
-    std::filesystem::path resolve(const toml::node& at, std::string_view key,
-                                  const std::string& written) const;
+    // was written absolute or the project allows it (docs/project-file.md "Paths"):
+    // nullopt then, its error given, so that the caller adds no second one ("does not
+    // exist") for the same value.
+    std::optional<std::filesystem::path> resolve(const toml::node& at, std::string_view key,
+                                                 const std::string& written) const;
     void error(const Location& at, std::string message) const {
         diagnostics.error(at, std::move(message));
     }

@@ -88,19 +88,42 @@ class ReplayWindow : public ::testing::Test {
         // Each test's window starts without the checkpoints an earlier window's scan kept
         // (KeptCheckpointsServeTheFirstSeekOfANewWindow uses them on purpose).
         fs::remove(dir_ / "demo.log.fovea-checkpoints");
-        auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
-        ASSERT_TRUE(project) << project.error().str();
-        controller =
-            ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+        controller = demo_window();
         ASSERT_TRUE(controller);
-        controller->window().resize(1280, 720);
-        controller->window().show();
         if (!controller->scanned()) {
             QSignalSpy scanned(controller.get(), &ReplayController::scan_finished);
             ASSERT_TRUE(scanned.wait(30'000)) << "the background scan did not finish";
         }
     }
     void TearDown() override { controller.reset(); }
+
+    // A window replaying the demo log with the demo project, 1280 x 720, shown; null (and a
+    // failure) when it cannot be made.
+    static std::unique_ptr<ReplayController> demo_window() {
+        auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
+        EXPECT_TRUE(project) << project.error().str();
+        if (!project) return nullptr;
+        auto window =
+            ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+        EXPECT_TRUE(window);
+        if (!window) return nullptr;
+        window->window().resize(1280, 720);
+        window->window().show();
+        return window;
+    }
+
+    // A progress signal's reports: none falling, none above 1, the last 1 (the work done).
+    static void expect_progress_to_the_end(const QSignalSpy& progress) {
+        ASSERT_GE(progress.count(), 1);
+        double before = 0;
+        for (const auto& report : progress) {
+            const double fraction = report.at(0).toDouble();
+            EXPECT_GE(fraction, before);
+            EXPECT_LE(fraction, 1.0);
+            before = fraction;
+        }
+        EXPECT_EQ(before, 1.0) << "the last report: the work is done";
+    }
 
     // Processes events until `done` or the timeout; returns done().
     template <class F>
@@ -290,13 +313,8 @@ TEST_F(ReplayWindow, ASeekBackRestoresACheckpointInTheStateOfAStraightPlay) {
     // The same project played straight to 100 s in a window of its own (without the
     // checkpoints this window's scan kept, which its seek ahead would restore).
     fs::remove(dir_ / "demo.log.fovea-checkpoints");
-    auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
-    ASSERT_TRUE(project) << project.error().str();
-    auto straight =
-        ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+    auto straight = demo_window();
     ASSERT_TRUE(straight);
-    straight->window().resize(1280, 720);
-    straight->window().show();
     straight->set_playing(false);
     straight->seek(100 * kS);
     ASSERT_TRUE(wait_until([&] { return straight->position() >= 100 * kS; }));
@@ -325,12 +343,8 @@ TEST_F(ReplayWindow, ALoopingReplayStartsOverAtItsEnd) {
 TEST_F(ReplayWindow, BuildingTheIndexShowsItsProgressInTheStatusBar) {
     controller.reset();
     ASSERT_TRUE(fs::remove(dir_ / "demo.log.fovea-index"));
-    auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
-    ASSERT_TRUE(project) << project.error().str();
-    controller =
-        ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+    controller = demo_window();
     ASSERT_TRUE(controller);
-    controller->window().show();
     QSignalSpy progress(controller.get(), &ReplayController::index_progress);
     // For a person to look at: the window at the first report, its bar in the status bar.
     const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/replay_out";
@@ -343,15 +357,7 @@ TEST_F(ReplayWindow, BuildingTheIndexShowsItsProgressInTheStatusBar) {
     });
     QSignalSpy scanned(controller.get(), &ReplayController::scan_finished);
     ASSERT_TRUE(scanned.wait(30'000)) << "the background scan did not finish";
-    ASSERT_GE(progress.count(), 1);
-    double before = 0;
-    for (const auto& report : progress) {
-        const double fraction = report.at(0).toDouble();
-        EXPECT_GE(fraction, before);
-        EXPECT_LE(fraction, 1.0);
-        before = fraction;
-    }
-    EXPECT_EQ(before, 1.0) << "the last report: the index is built";
+    expect_progress_to_the_end(progress);
     EXPECT_TRUE(grabbed);
     auto* bar = controller->window().statusBar()->findChild<QProgressBar*>("index progress");
     ASSERT_TRUE(bar);
@@ -365,12 +371,8 @@ TEST_F(ReplayWindow, BuildingTheIndexShowsItsProgressInTheStatusBar) {
 // the status bar's bar shows them and goes once the scan is done.
 TEST_F(ReplayWindow, TheScansReplayShowsItsProgressInTheStatusBar) {
     controller.reset();
-    auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
-    ASSERT_TRUE(project) << project.error().str();
-    controller =
-        ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+    controller = demo_window();
     ASSERT_TRUE(controller);
-    controller->window().show();
     QSignalSpy progress(controller.get(), &ReplayController::scan_progress);
     const fs::path out = fs::path(FOVEA_BINARY_DIR) / "tests/replay_out";
     fs::create_directories(out);
@@ -382,15 +384,7 @@ TEST_F(ReplayWindow, TheScansReplayShowsItsProgressInTheStatusBar) {
     });
     QSignalSpy scanned(controller.get(), &ReplayController::scan_finished);
     ASSERT_TRUE(scanned.wait(30'000)) << "the background scan did not finish";
-    ASSERT_GE(progress.count(), 1);
-    double before = 0;
-    for (const auto& report : progress) {
-        const double fraction = report.at(0).toDouble();
-        EXPECT_GE(fraction, before);
-        EXPECT_LE(fraction, 1.0);
-        before = fraction;
-    }
-    EXPECT_EQ(before, 1.0) << "the last report: the logs are played";
+    expect_progress_to_the_end(progress);
     auto* bar = controller->window().statusBar()->findChild<QProgressBar*>("scan progress");
     ASSERT_TRUE(bar);
     EXPECT_EQ(bar->value(), 1000);
@@ -409,14 +403,9 @@ TEST_F(ReplayWindow, KeptCheckpointsServeTheFirstSeekOfANewWindow) {
     ASSERT_TRUE(wait_until([&] { return controller->position() >= 200 * kS; }));
     EXPECT_FALSE(controller->restored_from()) << "this window had none ahead: it played there";
 
-    auto project = runtime::load_project(fs::path(FOVEA_SOURCE_DIR) / "models/demo/demo.toml");
-    ASSERT_TRUE(project) << project.error().str();
-    auto second =
-        ReplayController::create(std::move(*project), ReplayLogs{{dir_ / "demo.log"}, {}}, 1.0);
+    auto second = demo_window();
     ASSERT_TRUE(second);
     QSignalSpy loaded(second.get(), &ReplayController::kept_checkpoints_loaded);
-    second->window().resize(1280, 720);
-    second->window().show();
     second->set_playing(false);
     ASSERT_TRUE(loaded.wait(20'000)) << "the kept checkpoints were not loaded";
     EXPECT_GE(loaded.front().front().toInt(), 23) << "every 10 s of the 4-minute log";

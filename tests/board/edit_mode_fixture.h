@@ -50,8 +50,8 @@ class EditMode : public ::testing::Test {
     // its session running at `speed` times real time.
     void open(const std::string& extra = "", double speed = 1.0) {
         fovea::testing::qt_application("edit_mode_tests");
-        std::string text = fovea::testing::read_file(fs::path(std::getenv("FOVEA_TEST_DATA")) /
-                                                     "edit/commented.toml");
+        std::string text =
+            fovea::testing::read_file(fovea::testing::test_data() / "edit/commented.toml");
         text.insert(text.find("[project]\n") + 10, extra);
         std::ofstream(file_, std::ios::binary) << text;
         fs::copy_file(fs::path(FOVEA_SOURCE_DIR) / "models/demo/car.obj", dir_ / "car.obj");

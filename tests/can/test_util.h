@@ -9,13 +9,12 @@
 
 #include "adapters/can/frame_csv.h"
 #include "adapters/can/log_reader.h"
+#include "tests/support/files.h"
 
 namespace fovea::adapters::can::test {
 
 inline std::string data_path(const std::string& relative) {
-    const char* root = std::getenv("FOVEA_TEST_DATA");
-    EXPECT_NE(root, nullptr) << "FOVEA_TEST_DATA is not set (run through ctest)";
-    return std::string(root ? root : "tests/data") + "/can/" + relative;
+    return (fovea::testing::test_data() / "can" / relative).string();
 }
 
 inline std::vector<CanFrame> read_all(LogReader& reader,

@@ -22,14 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// ctest sets FOVEA_TEST_DATA; run by hand the program reads the source tree's copy (a
-// null getenv() here crashed the program before main).
-fs::path test_data() {
-    const char* root = std::getenv("FOVEA_TEST_DATA");
-    return root ? fs::path(root) : fs::path(FOVEA_SOURCE_DIR) / "tests/data";
-}
-
-const fs::path kData = test_data() / "edit";
+const fs::path kData = fovea::testing::test_data() / "edit";
 
 class ProjectEdit : public ::testing::Test {
   protected:

@@ -119,7 +119,7 @@ TEST_F(ProjectPaths, AnEscapeFromTheFolderIsRefusedWhereItWasWritten) {
 
 // A path the file system cannot follow (here a name longer than NAME_MAX) is refused as
 // well, since nothing says where it leads, with the file system's reason and not as a
-// symbolic link that is not there.
+// symbolic link that is not there. It is the value's only error: no "does not exist" after it.
 TEST_F(ProjectPaths, APathTheFileSystemCannotFollowIsRefusedWithItsReason) {
     for (const PathKey& key : path_keys()) {
         const std::string path = std::string(300, 'n') + "/" + key.target;
@@ -127,6 +127,10 @@ TEST_F(ProjectPaths, APathTheFileSystemCannotFollowIsRefusedWithItsReason) {
         const auto p = load_project(write(key, path));
         ASSERT_FALSE(p);
         bool found = false;
+        const auto on_its_line = std::count_if(
+            p.error().items().begin(), p.error().items().end(),
+            [&](const models::Diagnostic& d) { return d.line == lines(key.section) + 1; });
+        EXPECT_EQ(on_its_line, 1) << p.error().str();
         for (const models::Diagnostic& d : p.error().items()) {
             if (d.message.find("cannot be checked to stay in the project's folder") ==
                 std::string::npos)

@@ -28,8 +28,7 @@ class RecordSection : public ::testing::Test {
         return r ? "no error" : r.error().str();
     }
     static std::string test_dbc(const std::string& name) {
-        const char* root = std::getenv("FOVEA_TEST_DATA");
-        return std::string(root ? root : "tests/data") + "/can/dbc/" + name;
+        return (fovea::testing::test_data() / "can/dbc" / name).string();
     }
 
     fovea::testing::TempDir dir_{"record_test"};

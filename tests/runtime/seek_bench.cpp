@@ -79,6 +79,34 @@ double percentile(std::vector<double> v, double p) {
     return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
+// One seek as the window makes it: a fresh session of `project` on `logs`, `checkpoint`
+// restored, the logs resumed from their index there and played at full speed up to
+// `target`; the milliseconds from `began` until its engine is at the target.
+double seek(const runtime::Project& project, const runtime::app::ReplayLogs& logs,
+            const adapters::can::LogIndex& index, const runtime::Checkpoint& checkpoint,
+            std::int64_t target, Clock::time_point began) {
+    runtime::app::ReplayLogs resumed = logs;
+    resumed.resume = adapters::can::LogResume{checkpoint.t_ns, {index}};
+    auto pacer =
+        std::make_shared<adapters::replay::ReplayPacer>(adapters::replay::ReplayPacer::kFullSpeed);
+    pacer->pause_at(target);
+    auto replay = runtime::app::make_replay(project, resumed, pacer);
+    if (!replay) std::abort();
+    runtime::Session& session = *replay->session;
+    runtime::restore_checkpoint(session, checkpoint);
+    std::atomic<bool> paused{false};
+    pacer->on_pause([&] {
+        paused = true;
+        session.wake();
+    });
+    session.start();
+    session.wait_finished(Clock::time_point::max(), [&] { return paused.load(); });
+    while (session.engine_stats().data_time_ns < target) std::this_thread::yield();
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - began).count();
+    session.stop();
+    return ms;
+}
+
 void BM_SeekWithCheckpoints(benchmark::State& state) {
     const std::string& log = bench::big_candump_log();
     const runtime::Project project = demo_project();
@@ -115,27 +143,8 @@ void BM_SeekWithCheckpoints(benchmark::State& state) {
             const auto began = Clock::now();
             const auto checkpoint = checkpointer.at_or_before(target);
             if (!checkpoint) continue;  // before the first tick: nothing to rebuild
-            runtime::app::ReplayLogs resumed = logs;
-            resumed.resume = adapters::can::LogResume{checkpoint->t_ns, {index}};
-            auto pacer = std::make_shared<adapters::replay::ReplayPacer>(
-                adapters::replay::ReplayPacer::kFullSpeed);
-            pacer->pause_at(target);
-            auto replay = runtime::app::make_replay(project, resumed, pacer);
-            if (!replay) std::abort();
-            runtime::Session& session = *replay->session;
-            runtime::restore_checkpoint(session, *checkpoint);
-            std::atomic<bool> paused{false};
-            pacer->on_pause([&] {
-                paused = true;
-                session.wake();
-            });
-            session.start();
-            session.wait_finished(Clock::time_point::max(), [&] { return paused.load(); });
-            while (session.engine_stats().data_time_ns < target) std::this_thread::yield();
-            seek_ms.push_back(
-                std::chrono::duration<double, std::milli>(Clock::now() - began).count());
+            seek_ms.push_back(seek(project, logs, index, *checkpoint, target, began));
             from_start_ms.push_back(wall.ms_at(target));
-            session.stop();
         }
     }
     const double p50 = percentile(seek_ms, 0.5), p99 = percentile(seek_ms, 0.99);
@@ -250,26 +259,7 @@ void BM_SeekFromKeptCheckpoints(benchmark::State& state) {
                 [](std::int64_t t, const runtime::Checkpoint& c) { return t < c.t_ns; });
             if (after == all.begin()) continue;
             const runtime::Checkpoint& checkpoint = *std::prev(after);
-            runtime::app::ReplayLogs resumed = logs;
-            resumed.resume = adapters::can::LogResume{checkpoint.t_ns, {index}};
-            auto pacer = std::make_shared<adapters::replay::ReplayPacer>(
-                adapters::replay::ReplayPacer::kFullSpeed);
-            pacer->pause_at(target);
-            auto replay = runtime::app::make_replay(project, resumed, pacer);
-            if (!replay) std::abort();
-            runtime::Session& session = *replay->session;
-            runtime::restore_checkpoint(session, checkpoint);
-            std::atomic<bool> paused{false};
-            pacer->on_pause([&] {
-                paused = true;
-                session.wake();
-            });
-            session.start();
-            session.wait_finished(Clock::time_point::max(), [&] { return paused.load(); });
-            while (session.engine_stats().data_time_ns < target) std::this_thread::yield();
-            seek_ms.push_back(
-                std::chrono::duration<double, std::milli>(Clock::now() - began).count());
-            session.stop();
+            seek_ms.push_back(seek(project, logs, index, checkpoint, target, began));
         }
     }
     const double p50 = percentile(seek_ms, 0.5), p99 = percentile(seek_ms, 0.99);

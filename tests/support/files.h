@@ -1,10 +1,11 @@
 #pragma once
-// Files for tests: a file's whole text, and a fresh folder of the test's own that is
-// removed with everything in it when the TempDir goes.
+// Files for tests: the test data folder, a file's whole text, and a fresh folder of the
+// test's own that is removed with everything in it when the TempDir goes.
 
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +16,18 @@
 #include <gtest/gtest.h>
 
 namespace fovea::testing {
+
+// tests/data: where ctest's FOVEA_TEST_DATA says; in a test binary run by hand, the source
+// tree's copy (FOVEA_SOURCE_DIR where the test defines it, else relative to the working
+// folder). Never a null getenv(), which crashed such a run before main.
+inline std::filesystem::path test_data() {
+    if (const char* root = std::getenv("FOVEA_TEST_DATA")) return root;
+#ifdef FOVEA_SOURCE_DIR
+    return std::filesystem::path(FOVEA_SOURCE_DIR) / "tests/data";
+#else
+    return "tests/data";
+#endif
+}
 
 // The bytes of `file`; empty, and a test failure, when it cannot be read.
 inline std::string read_file(const std::filesystem::path& file) {

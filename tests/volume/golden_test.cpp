@@ -11,6 +11,7 @@
 #include "instruments/volume/png.h"
 #include "instruments/volume/renderer.h"
 #include "models/volume/phantom.h"
+#include "tests/support/files.h"
 #include "tests/support/golden_policy.h"
 
 namespace fs = std::filesystem;
@@ -20,8 +21,7 @@ using namespace fovea::instruments::volume;
 namespace {
 
 fs::path golden_dir() {
-    const char* root = std::getenv("FOVEA_TEST_DATA");
-    return fs::path(root ? root : "tests/data") / "volume" / "golden";
+    return fovea::testing::test_data() / "volume" / "golden";
 }
 
 const RenderVolume& phantom() {

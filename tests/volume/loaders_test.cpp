@@ -22,8 +22,7 @@ using namespace fovea::models::volume;
 namespace {
 
 fs::path data(const std::string& name) {
-    const char* root = std::getenv("FOVEA_TEST_DATA");
-    return fs::path(root ? root : "tests/data") / "volume" / name;
+    return fovea::testing::test_data() / "volume" / name;
 }
 
 LoadedVolume load_ok(const fs::path& p) {

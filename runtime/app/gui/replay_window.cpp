@@ -105,15 +105,19 @@ void wait_reporting(runtime::Session& session, const adapters::can::LogSource* c
     if (can && !stop()) report(1.0);
 }
 
-// A progress bar in `window`'s status bar, shown by its first report.
-QProgressBar* status_progress_bar(QMainWindow& window, const QString& name, const QString& format) {
-    auto* bar = new QProgressBar(&window);
-    bar->setObjectName(name);
-    bar->setRange(0, 1000);
-    bar->setFormat(format);
-    bar->setMaximumWidth(240);
-    window.statusBar()->addPermanentWidget(bar);
-    return bar;
+// `bar` in `window`'s status bar at `fraction`; made by its first report.
+void show_status_progress(QMainWindow& window, QProgressBar*& bar, const QString& name,
+                          const QString& format, double fraction) {
+    if (!bar) {
+        bar = new QProgressBar(&window);
+        bar->setObjectName(name);
+        bar->setRange(0, 1000);
+        bar->setFormat(format);
+        bar->setMaximumWidth(240);
+        window.statusBar()->addPermanentWidget(bar);
+    }
+    bar->setValue(static_cast<int>(std::lround(fraction * 1000)));
+    bar->show();
 }
 
 // How long before a seek's target the restored checkpoint lies at least. A checkpoint's DOI
@@ -345,22 +349,16 @@ bool ReplayController::load_kept(runtime::Session& fresh, const runtime::Checkpo
 
 void ReplayController::show_scan_progress(double fraction) {
     if (scan_done_) return;
-    if (!scan_bar_)
-        scan_bar_ = status_progress_bar(*window_, QStringLiteral("scan progress"),
-                                        tr("scanning the log: %p%"));
-    scan_bar_->setValue(static_cast<int>(std::lround(fraction * 1000)));
-    scan_bar_->show();
+    show_status_progress(*window_, scan_bar_, QStringLiteral("scan progress"),
+                         tr("scanning the log: %p%"), fraction);
     Q_EMIT scan_progress(fraction);
 }
 
 void ReplayController::show_index_progress(double fraction) {
     if (scan_done_) return;
     if (scan_bar_) scan_bar_->hide();  // its replay is done: the index builds now
-    if (!index_bar_)
-        index_bar_ = status_progress_bar(*window_, QStringLiteral("index progress"),
-                                         tr("indexing the log: %p%"));
-    index_bar_->setValue(static_cast<int>(std::lround(fraction * 1000)));
-    index_bar_->show();
+    show_status_progress(*window_, index_bar_, QStringLiteral("index progress"),
+                         tr("indexing the log: %p%"), fraction);
     Q_EMIT index_progress(fraction);
 }
 
