@@ -72,11 +72,6 @@ class Marks final : public runtime::EngineObserver {
     const Output& output_;
 };
 
-struct Played {
-    std::unique_ptr<runtime::Session> session;
-    std::unique_ptr<Output> output;
-};
-
 runtime::app::Replay open_replay(const runtime::app::ReplayLogs& logs) {
     runtime::SessionOptions options;
     options.sources_from_logs = true;
@@ -91,6 +86,57 @@ void play(runtime::Session& session) {
     session.start();
     session.wait_finished();
     session.stop();
+}
+
+// The demo scenario's CAN log, `fovea sim` with `args` ("--for 25s"), in `dir`.
+runtime::app::ReplayLogs simulated_log(const fovea::testing::TempDir& dir,
+                                       const std::string& args = "") {
+    const fs::path log = dir.path() / "demo.log";
+    const auto sim = fovea::testing::run_command(std::string(FOVEA_BIN) + " sim " + args +
+                                                 " --out " + log.string());
+    EXPECT_EQ(sim.exit_code, 0) << sim.output;
+    runtime::app::ReplayLogs logs;
+    logs.can_logs = {log};
+    return logs;
+}
+
+// Replay A: played straight through, all it put out kept, checkpoints taken as
+// `options(project)` says, and the length of the output at each checkpoint.
+struct Straight {
+    runtime::app::Replay replay;
+    std::unique_ptr<Output> output;
+    std::unique_ptr<runtime::Checkpointer> checkpointer;
+    std::unique_ptr<Marks> marks;
+};
+template <class Options>
+Straight play_straight(const runtime::app::ReplayLogs& logs, Options options) {
+    Straight a{open_replay(logs)};
+    runtime::Session& session = *a.replay.session;
+    a.output = std::make_unique<Output>(session);
+    a.checkpointer = std::make_unique<runtime::Checkpointer>(session, options(session.project()));
+    a.marks = std::make_unique<Marks>(*a.checkpointer, *a.output);
+    session.engine().add_observer(*a.output);
+    session.engine().add_observer(*a.checkpointer);
+    session.engine().add_observer(*a.marks);
+    session.alarms().add_listener(*a.output);
+    play(session);
+    return a;
+}
+
+// Replay B: a fresh replay of `logs` that resumes them from `index` at `t_ns`; the caller
+// restores the checkpoint into its session, then plays it with play_recorded().
+runtime::app::Replay resumed_replay(const runtime::app::ReplayLogs& logs,
+                                    const adapters::can::LogIndex& index, std::int64_t t_ns) {
+    runtime::app::ReplayLogs resumed = logs;
+    resumed.resume = adapters::can::LogResume{t_ns, {index}};
+    return open_replay(resumed);
+}
+std::unique_ptr<Output> play_recorded(runtime::Session& session) {
+    auto output = std::make_unique<Output>(session);
+    session.engine().add_observer(*output);
+    session.alarms().add_listener(*output);
+    play(session);
+    return output;
 }
 
 // Each signal's samples of the last minute, as text.
@@ -127,30 +173,37 @@ std::string doi_state(const runtime::Session& session) {
     return text;
 }
 
+// B, restored from A's checkpoint `k`, put out what A did from there on and ends in A's
+// alarm and DOI state; true when B had journal rows.
+bool expect_continues_as(const Straight& a, std::size_t k, runtime::Session& b,
+                         const Output& out_b) {
+    const runtime::Session& session_a = *a.replay.session;
+    const std::size_t mark = a.marks->at[k];
+    EXPECT_LE(mark, a.output->lines.size());
+    const std::vector<std::string> expected(
+        a.output->lines.begin() +
+            static_cast<std::ptrdiff_t>(std::min(mark, a.output->lines.size())),
+        a.output->lines.end());
+    EXPECT_EQ(out_b.lines.size(), expected.size());
+    EXPECT_EQ(out_b.lines, expected);
+    EXPECT_EQ(alarm_state(b), alarm_state(session_a));
+    EXPECT_EQ(doi_state(b), doi_state(session_a));
+    EXPECT_EQ(b.engine_stats().appended, session_a.engine_stats().appended);
+    return out_b.journal_rows > 0;
+}
+
 TEST(Checkpoint, RestoredReplayContinuesExactlyAsTheStraightOne) {
     fovea::testing::TempDir dir("checkpoint");
-    const fs::path log = dir.path() / "demo.log";
-    const auto sim =
-        fovea::testing::run_command(std::string(FOVEA_BIN) + " sim --out " + log.string());
-    ASSERT_EQ(sim.exit_code, 0) << sim.output;
-
-    runtime::app::ReplayLogs logs;
-    logs.can_logs = {log};
-    auto straight = open_replay(logs);
-    runtime::Session& a = *straight.session;
-    Output out_a(a);
-    runtime::Checkpointer checkpointer(
-        a, {.every_ns = 30'000'000'000, .history_ns = runtime::history_window(a.project())});
-    Marks marks(checkpointer, out_a);
-    a.engine().add_observer(out_a);
-    a.engine().add_observer(checkpointer);
-    a.engine().add_observer(marks);
-    a.alarms().add_listener(out_a);
-    play(a);
+    const runtime::app::ReplayLogs logs = simulated_log(dir);
+    const Straight a = play_straight(logs, [](const runtime::Project& project) {
+        return runtime::Checkpointer::Options{.every_ns = 30'000'000'000,
+                                              .history_ns = runtime::history_window(project)};
+    });
+    const runtime::Checkpointer& checkpointer = *a.checkpointer;
     ASSERT_GE(checkpointer.size(), 7u) << "a checkpoint every 30 s of the 4-minute log";
-    ASSERT_EQ(marks.at.size(), checkpointer.size());
+    ASSERT_EQ(a.marks->at.size(), checkpointer.size());
 
-    auto index = adapters::can::build_log_index(log);
+    auto index = adapters::can::build_log_index(logs.can_logs[0]);
     ASSERT_TRUE(index) << index.error().str();
     ASSERT_GT(index->entries.size(), 10u);
     std::size_t checked = 0;
@@ -159,26 +212,12 @@ TEST(Checkpoint, RestoredReplayContinuesExactlyAsTheStraightOne) {
         const auto checkpoint = checkpointer.at_or_before(from_s * 1'000'000'000 + 5'000'000);
         ASSERT_TRUE(checkpoint);
         SCOPED_TRACE("checkpoint at " + std::to_string(checkpoint->t_ns));
-        runtime::app::ReplayLogs resumed = logs;
-        resumed.resume = adapters::can::LogResume{checkpoint->t_ns, {*index}};
-        auto restored = open_replay(resumed);
+        auto restored = resumed_replay(logs, *index, checkpoint->t_ns);
         runtime::Session& b = *restored.session;
         runtime::restore_checkpoint(b, *checkpoint);
-        Output out_b(b);
-        b.engine().add_observer(out_b);
-        b.alarms().add_listener(out_b);
-        play(b);
-
-        const std::size_t mark = marks.at[k];
-        ASSERT_LE(mark, out_a.lines.size());
-        const std::vector<std::string> expected(out_a.lines.begin() + mark, out_a.lines.end());
-        ASSERT_EQ(out_b.lines.size(), expected.size());
-        EXPECT_EQ(out_b.lines, expected);
-        EXPECT_EQ(alarm_state(b), alarm_state(a));
-        EXPECT_EQ(doi_state(b), doi_state(a));
-        EXPECT_EQ(rings(b), rings(a));
-        EXPECT_EQ(b.engine_stats().appended, a.engine_stats().appended);
-        if (out_b.journal_rows > 0) ++checked;
+        const auto out_b = play_recorded(b);
+        if (expect_continues_as(a, k, b, *out_b)) ++checked;
+        EXPECT_EQ(rings(b), rings(*a.replay.session));
     }
     EXPECT_GE(checked, 2u) << "alarms fire after the checkpoints";
 }
@@ -221,12 +260,7 @@ TEST(Checkpoint, ARestoredEngineHasEveryCounterAndFlagOfTheSavedOne) {
 
 TEST(Checkpoint, AtOrBeforeFindsTheLatestCheckpointNotAfterTheTime) {
     fovea::testing::TempDir dir("checkpoint_find");
-    const fs::path log = dir.path() / "demo.log";
-    const auto sim = fovea::testing::run_command(std::string(FOVEA_BIN) + " sim --for 25s --out " +
-                                                 log.string());
-    ASSERT_EQ(sim.exit_code, 0) << sim.output;
-    runtime::app::ReplayLogs logs;
-    logs.can_logs = {log};
+    const runtime::app::ReplayLogs logs = simulated_log(dir, "--for 25s");
     auto replay = open_replay(logs);
     runtime::Checkpointer checkpointer(*replay.session, {.every_ns = 10'000'000'000});
     replay.session->engine().add_observer(checkpointer);
@@ -264,36 +298,22 @@ std::string state_bytes(runtime::Session& session, const runtime::CheckpointKey&
 // DOI smoothing all act on the rows or the snapshots of the 4-minute scenario).
 TEST(CheckpointFile, ReadBackCheckpointsRestoreTheStateExactly) {
     fovea::testing::TempDir dir("checkpoint_file");
-    const fs::path log = dir.path() / "demo.log";
-    const auto sim =
-        fovea::testing::run_command(std::string(FOVEA_BIN) + " sim --out " + log.string());
-    ASSERT_EQ(sim.exit_code, 0) << sim.output;
-    runtime::app::ReplayLogs logs;
-    logs.can_logs = {log};
-    auto straight = open_replay(logs);
-    runtime::Session& a = *straight.session;
-    Output out_a(a);
-    runtime::Checkpointer checkpointer(a, runtime::kept_checkpoint_options());
-    Marks marks(checkpointer, out_a);
-    a.engine().add_observer(out_a);
-    a.engine().add_observer(checkpointer);
-    a.engine().add_observer(marks);
-    a.alarms().add_listener(out_a);
-    play(a);
-    const auto taken = checkpointer.all();
+    const runtime::app::ReplayLogs logs = simulated_log(dir);
+    const Straight a = play_straight(
+        logs, [](const runtime::Project&) { return runtime::kept_checkpoint_options(); });
+    runtime::Session& session_a = *a.replay.session;
+    const auto taken = a.checkpointer->all();
     ASSERT_GE(taken.size(), 23u) << "every 10 s of the 4-minute log";
 
-    const auto key = runtime::checkpoint_key(a.project(), {log}, {});
+    const auto key = runtime::checkpoint_key(session_a.project(), logs.can_logs, {});
     ASSERT_TRUE(key) << key.error().str();
     const std::string bytes = runtime::format_checkpoints(*key, {7, taken});
-    auto index = adapters::can::build_log_index(log);
+    auto index = adapters::can::build_log_index(logs.can_logs[0]);
     ASSERT_TRUE(index) << index.error().str();
     std::size_t checked = 0;
     for (std::size_t k : {std::size_t{5}, std::size_t{12}, taken.size() - 3}) {
         SCOPED_TRACE("checkpoint at " + std::to_string(taken[k].t_ns));
-        runtime::app::ReplayLogs resumed = logs;
-        resumed.resume = adapters::can::LogResume{taken[k].t_ns, {*index}};
-        auto restored = open_replay(resumed);
+        auto restored = resumed_replay(logs, *index, taken[k].t_ns);
         runtime::Session& b = *restored.session;
         auto read = runtime::parse_checkpoints(bytes, *key, b);
         ASSERT_TRUE(read) << read.error();
@@ -304,20 +324,9 @@ TEST(CheckpointFile, ReadBackCheckpointsRestoreTheStateExactly) {
         const runtime::Checkpoint& checkpoint = read->checkpoints[k];
         ASSERT_EQ(checkpoint.t_ns, taken[k].t_ns);
         runtime::restore_checkpoint(b, checkpoint);
-        Output out_b(b);
-        b.engine().add_observer(out_b);
-        b.alarms().add_listener(out_b);
-        play(b);
-
-        const std::vector<std::string> expected(out_a.lines.begin() + marks.at[k],
-                                                out_a.lines.end());
-        ASSERT_EQ(out_b.lines.size(), expected.size());
-        EXPECT_EQ(out_b.lines, expected);
-        EXPECT_EQ(alarm_state(b), alarm_state(a));
-        EXPECT_EQ(doi_state(b), doi_state(a));
-        EXPECT_EQ(state_bytes(b, *key), state_bytes(a, *key));
-        EXPECT_EQ(b.engine_stats().appended, a.engine_stats().appended);
-        if (out_b.journal_rows > 0) ++checked;
+        const auto out_b = play_recorded(b);
+        if (expect_continues_as(a, k, b, *out_b)) ++checked;
+        EXPECT_EQ(state_bytes(b, *key), state_bytes(session_a, *key));
     }
     EXPECT_GE(checked, 2u) << "alarms fire after the checkpoints";
 }
@@ -327,12 +336,8 @@ TEST(CheckpointFile, ReadBackCheckpointsRestoreTheStateExactly) {
 // the reason; read_checkpoints() finds the file keep_checkpoints() wrote beside the log.
 TEST(CheckpointFile, FilesOfAnotherReplayOrDamagedOnesAreRefused) {
     fovea::testing::TempDir dir("checkpoint_refused");
-    const fs::path log = dir.path() / "demo.log";
-    const auto sim = fovea::testing::run_command(std::string(FOVEA_BIN) + " sim --for 25s --out " +
-                                                 log.string());
-    ASSERT_EQ(sim.exit_code, 0) << sim.output;
-    runtime::app::ReplayLogs logs;
-    logs.can_logs = {log};
+    const runtime::app::ReplayLogs logs = simulated_log(dir, "--for 25s");
+    const fs::path log = logs.can_logs[0];
     auto replay = open_replay(logs);
     runtime::Checkpointer checkpointer(*replay.session, runtime::kept_checkpoint_options());
     replay.session->engine().add_observer(checkpointer);
