@@ -10,9 +10,10 @@
 //
 // Which formats get entries: those whose reader can resume at a byte offset
 // (LogReader::resume_point()): candump, TRC and ASC by line (relative-time ASC with the
-// time its next line counts from); BLF by log container and object. An MDF4 log gets an
-// index with the start as its only entry (its frames are counted and its times spanned,
-// and a seek reads from the start).
+// time its next line counts from); BLF by log container and object; MDF4 by each data
+// group's record stream position and reorder state (mdf4.h: a seek reads at most one
+// reorder window of records again, and no entry is made where a frame comes more than that
+// window out of order).
 // The index is exact for a log whose frames are in time order (what loggers write); in
 // a log with frames out of order, an entry is added only where the time has not gone
 // back, so that a seek never starts after a frame at or after its target.

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace fovea::adapters::can {
 
 namespace {
 
-constexpr std::string_view kMagic = "fovea-log-index 2";
+constexpr std::string_view kMagic = "fovea-log-index 3";
 
 std::uint64_t fnv1a(std::string_view bytes) {
     std::uint64_t h = 0xcbf29ce484222325ull;
@@ -56,6 +57,39 @@ models::Diagnostic damaged(const std::string& file, std::size_t line, std::strin
                               std::move(message)};
 }
 
+// An MDF4 entry's data group (ResumeCursor), on the line after its entry:
+//   cursor RESTART REACHED NEWEST_NS DELIVERED_NS DELIVERED_AT DONE GROUPS
+//          then per channel group: RECORDS VLSD_POSITION VLSD_OFFSET REPORTED
+std::string format_cursor(const ResumeCursor& c) {
+    std::string line =
+        fmt::format("cursor {} {} {} {} {} {} {}", c.restart, c.reached, c.newest_ns,
+                    c.delivered_ns, c.delivered_at, c.done ? 1 : 0, c.records_of.size());
+    for (std::size_t g = 0; g < c.records_of.size(); ++g)
+        line += fmt::format(" {} {} {} {}", c.records_of[g], c.variable[2 * g],
+                            c.variable[2 * g + 1], c.reported[g]);
+    return line + "\n";
+}
+
+bool parse_cursor(Fields& f, std::vector<ResumeCursor>& cursors) {
+    ResumeCursor c;
+    int done = 0;
+    std::size_t groups = 0;
+    if (!f.number(c.restart) || !f.number(c.reached) || !f.number(c.newest_ns) ||
+        !f.number(c.delivered_ns) || !f.number(c.delivered_at) || !f.number(done) || done < 0 ||
+        done > 1 || !f.number(groups) || groups > 65536)
+        return false;
+    c.done = done == 1;
+    c.records_of.resize(groups);
+    c.variable.resize(2 * groups);
+    c.reported.resize(groups);
+    for (std::size_t g = 0; g < groups; ++g)
+        if (!f.number(c.records_of[g]) || !f.number(c.variable[2 * g]) ||
+            !f.number(c.variable[2 * g + 1]) || !f.number(c.reported[g]) || c.reported[g] > 1)
+            return false;
+    cursors.push_back(std::move(c));
+    return f.done();
+}
+
 // The entries as log_index.h promises them: from the start, offsets increasing within
 // the log, times non-decreasing.
 bool entries_consistent(const LogIndex& index) {
@@ -67,8 +101,10 @@ bool entries_consistent(const LogIndex& index) {
             continue;
         }
         const LogIndexEntry& before = index.entries[i - 1];
-        // In file order: by offset, then (entries in one BLF container) by the byte in it.
-        if (std::pair(e.at.offset, e.at.inner) <= std::pair(before.at.offset, before.at.inner) ||
+        // In file order: by offset, then (entries in one BLF container) by the byte in it,
+        // then (MDF4, whose points all have offset 0) by the frames before it.
+        if (std::tuple(e.at.offset, e.at.inner, e.at.line) <=
+                std::tuple(before.at.offset, before.at.inner, before.at.line) ||
             e.t_ns < before.t_ns)
             return false;
     }
@@ -145,9 +181,11 @@ std::string format_log_index(const LogIndex& index) {
     std::string text = fmt::format(
         "{}\nformat {}\nlog {} {}\nframes {} {} {}\n", kMagic, log_format_name(index.format),
         index.log.size, index.log.mtime_ns, index.frames, index.first_t_ns, index.last_t_ns);
-    for (const LogIndexEntry& e : index.entries)
+    for (const LogIndexEntry& e : index.entries) {
         text += fmt::format("entry {} {} {} {} {}\n", e.t_ns, e.at.offset, e.at.line, e.at.inner,
                             e.at.time_ns);
+        for (const ResumeCursor& c : e.at.cursors) text += format_cursor(c);
+    }
     text += fmt::format("end {} {:016x}\n", index.entries.size(), fnv1a(text));
     return text;
 }
@@ -182,6 +220,8 @@ models::Expected<LogIndex> parse_log_index(std::string_view text, const std::str
             ok = f.number(e.t_ns) && f.number(e.at.offset) && f.number(e.at.line) &&
                  f.number(e.at.inner) && f.number(e.at.time_ns) && f.done();
             index.entries.push_back(e);
+        } else if (key == "cursor") {
+            ok = !index.entries.empty() && parse_cursor(f, index.entries.back().at.cursors);
         } else if (key == "end") {
             std::size_t count = 0;
             std::uint64_t checksum = 0;
@@ -201,7 +241,7 @@ models::Expected<LogIndex> parse_log_index(std::string_view text, const std::str
         if (!ok)
             return models::unexpected(
                 damaged(file, line_number,
-                        line_number == 1 ? "not a Fovea log index (version 2)" : "a damaged line"));
+                        line_number == 1 ? "not a Fovea log index (version 3)" : "a damaged line"));
         start = newline + 1;
     }
     return models::unexpected(damaged(file, line_number, "the end line is missing"));

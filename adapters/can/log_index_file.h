@@ -10,11 +10,14 @@
 //   if (kept) open_log_at("drive.log", kept->index, t);
 //
 // The file is text, one record a line (what each means: log_index.h):
-//   fovea-log-index 2               (version 1, without TIME_NS, is rebuilt)
+//   fovea-log-index 3               (older versions are rebuilt: 1 without TIME_NS, 2
+//                                    without MDF4 cursors)
 //   format candump
 //   log SIZE MTIME_NS
 //   frames COUNT FIRST_T_NS LAST_T_NS
 //   entry T_NS OFFSET LINE INNER TIME_NS  (one per entry, in order; ResumePoint's fields)
+//   cursor RESTART REACHED ...      (MDF4: after its entry, one per data group; ResumeCursor's
+//                                    fields, then per channel group its four)
 //   end ENTRIES CHECKSUM            (FNV-1a 64 of every byte before this line, hex)
 // Thread contract: none; two processes indexing one log at once each write a whole file
 // (written to a temporary name, then renamed), and either result is a valid index.

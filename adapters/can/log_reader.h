@@ -52,17 +52,43 @@ struct LogStats {
     std::uint64_t bytes = 0;      // bytes read from the file
 };
 
+// Where one MDF4 data group's reading continues (Mdf4Reader; adapters/can/mdf4.h says how it
+// is used). Positions count bytes in the data group's record stream (its DT/DZ blocks joined).
+struct ResumeCursor {
+    // The earliest record whose frame was read but not delivered (the reorder queue's and
+    // the merge's read-ahead); `reached` where reading had got to. The records between the
+    // two are read again without counting them, so that the frames not delivered yet come
+    // out again and the delivered ones do not.
+    std::uint64_t restart = 0;
+    std::uint64_t reached = 0;
+    // Unsorted groups: the latest frame time read, and the latest delivered frame (time,
+    // record position): frames between restart and reached up to it were delivered.
+    std::int64_t newest_ns = 0;
+    std::int64_t delivered_ns = 0;
+    std::uint64_t delivered_at = 0;
+    bool done = false;  // the group's records ended (or reading them stopped) at `reached`
+    // Per channel group: records read before `reached`; the VLSD source's stream position
+    // and entry offset to fetch from (2 numbers each); unreadable records reported (0/1).
+    std::vector<std::uint64_t> records_of;
+    std::vector<std::uint64_t> variable;
+    std::vector<std::uint8_t> reported;
+    bool operator==(const ResumeCursor&) const = default;
+};
+
 // Where a reader can continue reading a file it has read before (adapters/can/log_index.h
 // keeps these). Text formats: the byte offset of the next unread line and the number of
 // lines before it (so that messages after a resume name the right line). BLF: the byte
 // offset of a log container and the byte in its inflated objects where the next object
 // starts. ASC with relative timestamps: also the time the next line's timestamp counts
 // from (the time of the timestamped line before it, ns; 0 after a Begin or End line).
+// MDF4: offset 0, `line` the frames delivered before it, and one ResumeCursor per data
+// group (the others leave `cursors` empty).
 struct ResumePoint {
     std::uint64_t offset = 0;
     std::uint64_t line = 0;
     std::uint64_t inner = 0;
     std::int64_t time_ns = 0;
+    std::vector<ResumeCursor> cursors;
     bool operator==(const ResumePoint&) const = default;
 };
 
@@ -84,8 +110,9 @@ class LogReader {
     // Where reading continues now, when this reader can later resume there (resume_at()):
     // candump, TRC and ASC, between lines (relative-time ASC with the time its next line
     // counts from); BLF between objects (not inside the part of an object that began in
-    // the container before). nullopt for MDF4 (its reader merges the data groups' record
-    // streams, state that a byte offset does not restore) and inside an over-long line.
+    // the container before); MDF4 between frames, per data group (ResumeCursor), except
+    // where its reorder window cannot be restored exactly (mdf4.h). nullopt inside an
+    // over-long line.
     virtual std::optional<ResumePoint> resume_point() const { return std::nullopt; }
     // On a reader that has read nothing yet: continues at `point`, which resume_point()
     // gave while reading the same file. The header (the lines up to the first frame) is

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <queue>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -15,8 +15,32 @@
 
 namespace fovea::adapters::can {
 
+namespace detail::mdf4 {
+
+// Where a VLSD source reads on from: its stream position and the entry offset there.
+struct VlsdState {
+    std::uint64_t position = 0;
+    std::uint64_t offset = 0;
+};
+
+// A frame read from a data group's records and not delivered yet.
+struct PendingFrame {
+    CanFrame frame;
+    std::uint64_t position = 0;   // the record's file offset (read()'s positions)
+    std::uint64_t stream_at = 0;  // the record's stream position: file order
+    std::uint32_t group = 0;      // its channel group
+    VlsdState vlsd;               // its group's VLSD source before its entry was fetched
+    // Time order; file order for frames of equal time.
+    std::pair<std::int64_t, std::uint64_t> key() const { return {frame.t_ns, stream_at}; }
+    bool operator>(const PendingFrame& o) const { return key() > o.key(); }
+};
+
+}  // namespace detail::mdf4
+
 namespace mdf4 = detail::mdf4;
 using mdf4::GroupKind;
+using mdf4::PendingFrame;
+using mdf4::VlsdState;
 
 namespace {
 
@@ -28,15 +52,6 @@ constexpr std::uint32_t kMaxVlsdEntry = 1u << 24;
 // blocks, so file order runs up to about a second behind time order; frames are put
 // back in time order within this window (later ones come out in file order).
 constexpr std::int64_t kReorderWindowNs = 10'000'000'000;
-
-struct PendingFrame {
-    CanFrame frame;
-    std::uint64_t position = 0;
-    std::uint64_t sequence = 0;  // file order, for frames of equal time
-    bool operator>(const PendingFrame& o) const {
-        return frame.t_ns != o.frame.t_ns ? frame.t_ns > o.frame.t_ns : sequence > o.sequence;
-    }
-};
 
 // How a data group's records are told apart: record ID to channel group.
 struct RecordLayout {
@@ -76,6 +91,12 @@ class VariableData {
 
     // The entry at `offset` into `out` (at most 64 bytes kept); the reason when it
     // cannot be found.
+    VlsdState state() const { return {stream_.position(), virtual_position_}; }
+    void restore(VlsdState state) {
+        stream_.seek(state.position);
+        virtual_position_ = state.offset;
+    }
+
     const char* fetch(std::uint64_t offset, std::vector<std::uint8_t>& out) {
         if (!group_) return fetch_signal_data(offset, out);
         if (offset < virtual_position_) {
@@ -144,14 +165,20 @@ struct Mdf4Reader::Cursor {
     std::vector<bool> reported;  // per channel group: its unreadable records reported
     std::vector<std::uint8_t> record;
     std::vector<std::uint8_t> bytes;  // a VLSD entry
-    CanFrame head;
-    std::uint64_t head_position = 0;
+    std::uint64_t record_at = 0;      // the stream position of the record being read
+    VlsdState fetched_from;           // the VLSD source's state before the record's entry
+    PendingFrame head;                // the merge's read-ahead
     bool has_head = false;
     bool done = false;  // no more records (frames may still be pending)
-    // Unsorted groups: frames read ahead, earliest first (kReorderWindowNs).
-    std::priority_queue<PendingFrame, std::vector<PendingFrame>, std::greater<>> pending;
+    // Unsorted groups: frames read ahead, a heap with the earliest in front (kReorderWindowNs).
+    std::vector<PendingFrame> pending;
     std::int64_t newest_ns = std::numeric_limits<std::int64_t>::min();
-    std::uint64_t sequence = 0;
+    // The latest delivered frame's key (PendingFrame::key()), for resume_point().
+    std::pair<std::int64_t, std::uint64_t> delivered{std::numeric_limits<std::int64_t>::min(), 0};
+    // While resume_at() reads records again: up to which stream position, and (unsorted
+    // groups) the key up to which their frames were delivered before.
+    std::optional<std::uint64_t> replay_until;
+    std::optional<std::pair<std::int64_t, std::uint64_t>> drop_up_to;
 };
 
 Mdf4Reader::Mdf4Reader(std::unique_ptr<detail::ByteSource> bytes, std::string file)
@@ -255,27 +282,31 @@ void Mdf4Reader::stopped(Cursor& c, std::uint64_t at, std::string message) {
     c.done = true;
 }
 
+void Mdf4Reader::push_pending(Cursor& c, const PendingFrame& p) {
+    c.newest_ns = std::max(c.newest_ns, p.frame.t_ns);
+    c.pending.push_back(p);
+    std::push_heap(c.pending.begin(), c.pending.end(), std::greater<>{});
+}
+
 void Mdf4Reader::next_frame(Cursor& c) {
     if (c.layout.id_size == 0) {
-        if (!c.done && next_record_frame(c, c.head, c.head_position)) c.has_head = true;
+        if (!c.done && next_record_frame(c, c.head)) c.has_head = true;
         return;
     }
     while (!c.done &&
-           (c.pending.empty() || c.pending.top().frame.t_ns > c.newest_ns - kReorderWindowNs)) {
+           (c.pending.empty() || c.pending.front().frame.t_ns > c.newest_ns - kReorderWindowNs)) {
         PendingFrame p;
-        if (!next_record_frame(c, p.frame, p.position)) break;
-        p.sequence = c.sequence++;
-        c.newest_ns = std::max(c.newest_ns, p.frame.t_ns);
-        c.pending.push(p);
+        if (!next_record_frame(c, p)) break;
+        push_pending(c, p);
     }
     if (c.pending.empty()) return;
-    c.head = c.pending.top().frame;
-    c.head_position = c.pending.top().position;
-    c.pending.pop();
+    std::pop_heap(c.pending.begin(), c.pending.end(), std::greater<>{});
+    c.head = c.pending.back();
+    c.pending.pop_back();
     c.has_head = true;
 }
 
-bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& position) {
+bool Mdf4Reader::next_record_frame(Cursor& c, PendingFrame& frame) {
     auto& stream = *c.stream;
     const auto end_of_data = [&](std::uint64_t at, std::size_t got, std::size_t wanted) {
         if (auto problem = stream.take_problem()) {
@@ -292,7 +323,10 @@ bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& po
     };
     std::uint8_t id_bytes[8];
     while (true) {
+        if (c.replay_until && stream.position() >= *c.replay_until) return false;
         const std::uint64_t at = stream.file_offset();
+        c.record_at = stream.position();
+        c.fetched_from = {};
         const std::uint8_t id_size = c.layout.id_size;
         if (const std::size_t got = stream.read(id_bytes, id_size); got < id_size)
             return end_of_data(at, got, id_size);
@@ -348,9 +382,12 @@ bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& po
             }
             continue;
         }
-        switch (make_frame(c, group, index, frame)) {
+        switch (make_frame(c, group, index, frame.frame)) {
             case Parsed::Frame:
-                position = at;
+                frame.position = at;
+                frame.stream_at = c.record_at;
+                frame.group = static_cast<std::uint32_t>(g);
+                frame.vlsd = c.fetched_from;
                 return true;
             case Parsed::Skip:
                 ++stats_.skipped;
@@ -376,6 +413,9 @@ LogReader::Parsed Mdf4Reader::make_frame(Cursor& c, const mdf4::ChannelGroup& gr
     // Unsigned arithmetic: a corrupt start time wraps instead of overflowing.
     f.t_ns = static_cast<std::int64_t>(static_cast<std::uint64_t>(structure_->start_ns) +
                                        static_cast<std::uint64_t>(std::llround(seconds * 1e9)));
+    // Read again by resume_at() and delivered before: dropped without fetching its VLSD
+    // entry (which lies behind the source's restored state).
+    if (c.drop_up_to && std::pair(f.t_ns, c.record_at) <= *c.drop_up_to) return Parsed::Skip;
     f.id = 0;
     f.len = 0;
     f.flags = 0;
@@ -427,6 +467,7 @@ LogReader::Parsed Mdf4Reader::make_frame(Cursor& c, const mdf4::ChannelGroup& gr
     if (l.variable.where != mdf4::VariableData::Where::None) {
         auto& source = c.variable[static_cast<std::size_t>(&group - c.group->groups.data())];
         if (!source) return reject("its variable-length data cannot be opened");
+        c.fetched_from = source->state();
         if (const char* why = source->fetch(l.data_bytes.raw_bits(r), c.bytes)) return reject(why);
         f.len = static_cast<std::uint8_t>(
             std::min<std::uint64_t>({c.bytes.size(), most, l.data_length.present ? length : 64}));
@@ -445,17 +486,161 @@ std::size_t Mdf4Reader::read(std::span<CanFrame> out, std::span<std::uint64_t> p
         Cursor* next = nullptr;  // the data group whose next frame is earliest
         for (auto& c : cursors_) {
             if (!c->has_head) next_frame(*c);
-            if (c->has_head && (!next || c->head.t_ns < next->head.t_ns)) next = c.get();
+            if (c->has_head && (!next || c->head.frame.t_ns < next->head.frame.t_ns))
+                next = c.get();
         }
         if (!next) break;
-        out[n] = next->head;
-        if (!positions.empty()) positions[n] = next->head_position;
+        out[n] = next->head.frame;
+        if (!positions.empty()) positions[n] = next->head.position;
+        next->delivered = std::max(next->delivered, next->head.key());
         next->has_head = false;
         ++n;
     }
     stats_.frames += n;
     stats_.bytes = bytes_->bytes_read();
     return n;
+}
+
+// Resuming (mdf4.h). A data group's part: everything it read but did not deliver is read
+// again from the earliest such record, without counting it (stats and diagnostics count from
+// the resume on), and of those records the frames delivered before are dropped.
+
+std::optional<ResumeCursor> Mdf4Reader::cursor_point(const Cursor& c) const {
+    ResumeCursor part;
+    part.reached = part.restart = c.stream ? c.stream->position() : 0;
+    part.newest_ns = c.newest_ns;
+    part.delivered_ns = c.delivered.first;
+    part.delivered_at = c.delivered.second;
+    part.done = c.done;
+    part.records_of = c.records_of;
+    part.reported.assign(c.reported.begin(), c.reported.end());
+    const std::size_t groups = c.records_of.size();
+    std::vector<VlsdState> from(groups);
+    std::vector<std::uint64_t> earliest(groups, std::numeric_limits<std::uint64_t>::max());
+    for (std::size_t g = 0; g < groups; ++g)
+        if (c.variable[g]) from[g] = c.variable[g]->state();
+    bool exact = true;
+    const auto not_delivered = [&](const PendingFrame& p) {
+        part.restart = std::min(part.restart, p.stream_at);
+        // Its group's first frame read again fetches the first VLSD entry.
+        if (p.group < groups && p.stream_at < earliest[p.group]) {
+            earliest[p.group] = p.stream_at;
+            from[p.group] = p.vlsd;
+        }
+        // Read again, a frame is told from a delivered one by its key alone: that needs every
+        // frame not delivered to come after every delivered one, which only frames more than
+        // kReorderWindowNs out of order break (an unsorted group's queue).
+        if (c.layout.id_size > 0 && p.key() <= c.delivered) exact = false;
+    };
+    if (c.has_head) not_delivered(c.head);
+    for (const PendingFrame& p : c.pending) not_delivered(p);
+    if (!exact) return std::nullopt;
+    for (const VlsdState& v : from) {
+        part.variable.push_back(v.position);
+        part.variable.push_back(v.offset);
+    }
+    return part;
+}
+
+std::optional<ResumePoint> Mdf4Reader::resume_point() const {
+    if (!structure_) return ResumePoint{};  // nothing to read: the start is where it ends
+    ResumePoint point{.line = frames_before_ + stats_.frames};
+    for (const auto& c : cursors_) {
+        auto part = cursor_point(*c);
+        if (!part) return std::nullopt;
+        point.cursors.push_back(std::move(*part));
+    }
+    return point;
+}
+
+std::vector<std::uint64_t> Mdf4Reader::count_records(Cursor& c, std::uint64_t from,
+                                                     std::uint64_t until) {
+    std::vector<std::uint64_t> counts(c.records_of.size(), 0);
+    auto& stream = *c.stream;
+    const std::uint8_t id_size = c.layout.id_size;
+    std::uint8_t bytes[8];
+    stream.seek(from);
+    while (stream.position() < until) {
+        if (stream.read(bytes, id_size) != id_size) break;
+        const int g = c.layout.group(load_id(bytes, id_size));
+        if (g < 0) break;
+        const auto& group = c.group->groups[static_cast<std::size_t>(g)];
+        if (group.kind == GroupKind::VariableLength) {
+            if (stream.read(bytes, 4) != 4 ||
+                !stream.seek(stream.position() + detail::load_u32(bytes)))
+                break;
+            continue;
+        }
+        // A record counts once it is whole (next_record_frame()).
+        if (id_size + group.record_size == 0 || stream.position() + group.record_size > until)
+            break;
+        stream.seek(stream.position() + group.record_size);
+        ++counts[static_cast<std::size_t>(g)];
+    }
+    return counts;
+}
+
+void Mdf4Reader::replay(Cursor& c, const ResumeCursor& part) {
+    c.reported.assign(part.reported.begin(), part.reported.end());
+    c.delivered = {part.delivered_ns, part.delivered_at};
+    c.newest_ns = part.newest_ns;
+    if (!c.stream || (part.done && part.restart == part.reached)) {
+        c.records_of = part.records_of;
+        c.done = true;
+        return;
+    }
+    // The records' indices (virtual channels' values) as they were at `restart`.
+    const std::vector<std::uint64_t> later = count_records(c, part.restart, part.reached);
+    for (std::size_t g = 0; g < later.size(); ++g)
+        c.records_of[g] = part.records_of[g] - std::min(part.records_of[g], later[g]);
+    for (std::size_t g = 0; g < c.variable.size(); ++g)
+        if (c.variable[g]) c.variable[g]->restore({part.variable[2 * g], part.variable[2 * g + 1]});
+    c.stream->seek(part.restart);
+    c.replay_until = part.reached;
+    if (c.layout.id_size > 0) c.drop_up_to = c.delivered;
+    while (!c.done) {
+        PendingFrame p;
+        if (!next_record_frame(c, p)) break;
+        if (c.layout.id_size == 0) {
+            c.head = p;
+            c.has_head = true;
+        } else {
+            push_pending(c, p);
+        }
+    }
+    c.replay_until.reset();
+    c.drop_up_to.reset();
+    c.newest_ns = part.newest_ns;
+    c.records_of = part.records_of;
+    if (part.done) c.done = true;
+}
+
+models::Expected<void> Mdf4Reader::resume_at(ResumePoint point) {
+    if (point == ResumePoint{} && stats_.frames == 0) return {};  // the start
+    if (!structure_) return models::unexpected(cannot_resume("its structure cannot be read"));
+    if (point.offset != 0 || point.cursors.size() != cursors_.size())
+        return models::unexpected(
+            cannot_resume(fmt::format("the resume point holds {} data groups, the file {}",
+                                      point.cursors.size(), cursors_.size())));
+    for (std::size_t i = 0; i < cursors_.size(); ++i) {
+        const Cursor& c = *cursors_[i];
+        const ResumeCursor& part = point.cursors[i];
+        const std::size_t groups = c.records_of.size();
+        const std::uint64_t size = c.stream ? c.stream->size() : 0;
+        if (part.records_of.size() != groups || part.variable.size() != 2 * groups ||
+            part.reported.size() != groups || part.restart > part.reached || part.reached > size)
+            return models::unexpected(cannot_resume(fmt::format(
+                "the resume point does not fit data group {} (at offset {})", i, c.group->offset)));
+    }
+    // Read again without counting: the reader counts from `point` on.
+    const LogStats counted = stats_;
+    models::Diagnostics reported = std::move(diagnostics_);
+    diagnostics_ = {};
+    for (std::size_t i = 0; i < cursors_.size(); ++i) replay(*cursors_[i], point.cursors[i]);
+    stats_ = counted;
+    diagnostics_ = std::move(reported);
+    frames_before_ = point.line;
+    return {};
 }
 
 }  // namespace fovea::adapters::can

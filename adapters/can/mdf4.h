@@ -14,7 +14,20 @@
 // file ends the reading with the place it stopped. Records of other groups (LIN, signals) are
 // skipped. Frame time = hd_start_time_ns + the time master channel in seconds; buses are the
 // BusChannel values ("1", "2", ...); an error frame has id 0 and no data.
-// Problems are located by byte offset. Thread contract: one thread at a time.
+// Problems are located by byte offset.
+//
+// Resuming (LogReader::resume_point(), resume_at()): a point holds, per data group, the
+// record stream position of the earliest record read but not delivered yet (the reorder
+// queue's frames and the merge's read-ahead), where reading had got to, and the small state
+// that reading needs there (record counts per channel group for virtual channels, where the
+// VLSD source continues, the reorder window's latest time and the latest delivered frame).
+// resume_at() reads the records between the two positions again without counting them, and
+// drops their frames delivered before; so a resume reads at most one reorder window again
+// (a seek into a DZ block inflates that block). Exact except for a frame that comes more than
+// the 10 s window after a later one in an unsorted group: until it is delivered a frame read
+// again cannot be told from delivered ones, and resume_point() gives nullopt (the index
+// leaves those points out).
+// Thread contract: one thread at a time.
 
 #include <cstdint>
 #include <memory>
@@ -29,6 +42,7 @@ namespace fovea::adapters::can {
 namespace detail::mdf4 {
 struct File;
 struct ChannelGroup;
+struct PendingFrame;
 }  // namespace detail::mdf4
 
 class Mdf4Reader final : public LogReader {
@@ -40,19 +54,27 @@ class Mdf4Reader final : public LogReader {
     // hd_start_time_ns: the start of measurement, ns since the epoch.
     std::int64_t start_ns() const;
     std::optional<std::int64_t> measurement_start_ns() const override { return start_ns(); }
+    std::optional<ResumePoint> resume_point() const override;
+    models::Expected<void> resume_at(ResumePoint point) override;
 
   private:
     struct Cursor;
     void open();
     void next_frame(Cursor& c);
-    bool next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& position);
+    void push_pending(Cursor& c, const detail::mdf4::PendingFrame& p);
+    bool next_record_frame(Cursor& c, detail::mdf4::PendingFrame& frame);
     Parsed make_frame(Cursor& c, const detail::mdf4::ChannelGroup& group, std::uint64_t index,
                       CanFrame& f);
     void stopped(Cursor& c, std::uint64_t at, std::string message);
+    std::optional<ResumeCursor> cursor_point(const Cursor& c) const;
+    // Records per channel group between two stream positions (their IDs and sizes only).
+    std::vector<std::uint64_t> count_records(Cursor& c, std::uint64_t from, std::uint64_t until);
+    void replay(Cursor& c, const ResumeCursor& part);
 
     std::unique_ptr<detail::ByteSource> bytes_;
     std::unique_ptr<detail::mdf4::File> structure_;
     std::vector<std::unique_ptr<Cursor>> cursors_;
+    std::uint64_t frames_before_ = 0;  // delivered before the point resumed at
 };
 
 }  // namespace fovea::adapters::can

@@ -2,7 +2,7 @@
 # source, recorder and vcan VM tests (can-b) add their lines below theirs.
 fovea_add_test(can_tests
   SOURCES log_test.cpp log_formats_test.cpp log_writer_test.cpp dbc_test.cpp decoder_test.cpp sim_can_test.cpp log_source_test.cpp
-    log_index_test.cpp
+    log_index_test.cpp log_index_mdf4_test.cpp
   LIBS fovea::adapters)
 target_include_directories(can_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # zlib: log_formats_test.cpp writes DZ blocks.

@@ -322,7 +322,7 @@ TEST(LogIndexFile, DamageAnywhereIsFoundAndLocated) {
     EXPECT_FALSE(parse_log_index(text + "entry 1 2 3\n", "x").has_value());
     auto foreign = parse_log_index("# candump\n", "x.fovea-index");
     ASSERT_FALSE(foreign.has_value());
-    EXPECT_EQ(foreign.error().str(), "x.fovea-index:1:1: error: not a Fovea log index (version 2)");
+    EXPECT_EQ(foreign.error().str(), "x.fovea-index:1:1: error: not a Fovea log index (version 3)");
     // Entries that cannot belong to the log, with a checksum that matches them.
     LogIndex beyond = index;
     beyond.entries.back().at.offset = 2000;

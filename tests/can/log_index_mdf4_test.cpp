@@ -1,0 +1,221 @@
+// MDF4 seek points (adapters/can/mdf4.h, "Resuming"): on the real CANedge files (finalized
+// and unfinalized, sorted and unsorted data groups) a reader resumed at any point a read
+// gives reads exactly the frames, positions and problems of the straight read from there
+// on; the points survive the index file, and a seek finds the frames at or after its target.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "adapters/can/log_index.h"
+#include "adapters/can/log_index_file.h"
+#include "adapters/can/log_reader.h"
+#include "tests/can/test_util.h"
+#include "tests/support/files.h"
+
+namespace fovea::adapters::can {
+namespace {
+
+using test::data_path;
+
+constexpr const char* kMdf4Logs[] = {
+    "csselectronics__00000001-60B621D9.MF4",
+    "csselectronics__00000001-63BEF5CD.MF4",
+    "csselectronics__00000005-60FEB5A8.MF4",
+};
+
+// Everything a read gives from where a reader stands: frames with their bus names and
+// positions, then the problems reported on the way (the reader's own from `first_problem`).
+struct Rest {
+    std::string frames;
+    std::vector<std::string> problems;
+    std::uint64_t count = 0;
+};
+
+Rest read_rest(LogReader& reader, std::size_t first_problem = 0) {
+    std::vector<std::uint64_t> positions;
+    const std::vector<CanFrame> frames = test::read_all(reader, &positions);
+    Rest rest;
+    rest.count = frames.size();
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        std::string line;
+        append_frame_csv(line, frames[i], reader.bus_names().at(frames[i].bus));
+        rest.frames += fmt::format("{} @{}", line, positions[i]);
+    }
+    const auto& items = reader.diagnostics().items();
+    for (std::size_t i = first_problem; i < items.size(); ++i)
+        rest.problems.push_back(items[i].str());
+    return rest;
+}
+
+std::unique_ptr<LogReader> open_or_fail(const std::filesystem::path& log) {
+    auto reader = open_log(log);
+    EXPECT_TRUE(reader.has_value()) << (reader ? "" : reader.error().str());
+    return reader ? std::move(*reader) : nullptr;
+}
+
+// Reads `log` in batches of `batch` frames; after every batch a reader resumed at the point
+// the straight one gives must read what the straight one reads from there. Returns the
+// number of points checked.
+std::size_t expect_every_point_resumes(const std::filesystem::path& log, std::size_t batch) {
+    auto opened = open_or_fail(log);
+    if (!opened) return 0;
+    // Problems of the structure, found on opening, are a resumed reader's too.
+    const std::size_t at_open = opened->diagnostics().items().size();
+    auto straight = open_or_fail(log);
+    const Rest whole = read_rest(*straight);
+    auto reader = open_or_fail(log);
+    std::vector<CanFrame> frames(batch);
+    std::vector<std::uint64_t> positions(batch);
+    std::uint64_t read = 0;
+    std::size_t points = 0;
+    std::string delivered;
+    while (true) {
+        const auto point = reader->resume_point();
+        EXPECT_TRUE(point.has_value()) << "after " << read << " frames";
+        if (!point) return points;
+        auto resumed = open_or_fail(log);
+        const auto ok = resumed->resume_at(*point);
+        EXPECT_TRUE(ok.has_value()) << (ok ? "" : ok.error().str());
+        const Rest rest = read_rest(*resumed, at_open);
+        const std::size_t problems_before = reader->diagnostics().items().size();
+        EXPECT_EQ(rest.count, whole.count - read) << "after " << read << " frames";
+        EXPECT_EQ(delivered + rest.frames, whole.frames) << "after " << read << " frames";
+        EXPECT_EQ(rest.problems,
+                  std::vector<std::string>(
+                      whole.problems.begin() + static_cast<std::ptrdiff_t>(problems_before),
+                      whole.problems.end()))
+            << "after " << read << " frames";
+        EXPECT_EQ(resumed->stats().frames, whole.count - read);
+        if (::testing::Test::HasFailure()) return points;
+        ++points;
+        const std::size_t n = reader->read(frames, positions);
+        if (n == 0) return points;
+        for (std::size_t i = 0; i < n; ++i) {
+            std::string line;
+            append_frame_csv(line, frames[i], reader->bus_names().at(frames[i].bus));
+            delivered += fmt::format("{} @{}", line, positions[i]);
+        }
+        read += n;
+    }
+}
+
+TEST(Mdf4Seek, EveryPointOfTheRealMdf4LogsResumesWithTheFramesOfAStraightRead) {
+    for (const char* name : kMdf4Logs) {
+        SCOPED_TRACE(name);
+        const std::string log = data_path(std::string("logs/") + name);
+        auto reader = open_or_fail(log);
+        const std::uint64_t frames = read_rest(*reader).count;
+        ASSERT_GT(frames, 1000u);
+        // Batches of a prime size land everywhere in the reorder queue and the DZ blocks.
+        EXPECT_GE(expect_every_point_resumes(log, 97), frames / 97);
+    }
+}
+
+// A file cut inside its data still stops at the same offset, with the same message, when
+// the reader resumed before the cut.
+TEST(Mdf4Seek, ACutFileStopsAtTheSameOffsetAfterAResume) {
+    fovea::testing::TempDir dir("mdf4_seek");
+    for (const char* name : kMdf4Logs) {
+        SCOPED_TRACE(name);
+        std::ifstream in(data_path(std::string("logs/") + name), std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const auto cut = dir / name;
+        // Cuts through the data (a finalized file keeps some of its structure after it:
+        // cuts there leave no frames to resume among).
+        std::size_t cuts = 0;
+        for (const double part : {0.95, 0.8, 0.67, 0.5, 0.3}) {
+            std::ofstream(cut, std::ios::binary | std::ios::trunc)
+                << bytes.substr(0, static_cast<std::size_t>(bytes.size() * part) + 5);
+            auto straight = open_or_fail(cut);
+            const Rest whole = read_rest(*straight);
+            if (whole.count < 100 || whole.problems.empty()) continue;
+            SCOPED_TRACE(fmt::format("cut at {}: {}", part, whole.problems.back()));
+            ++cuts;
+            expect_every_point_resumes(cut, 499);
+        }
+        EXPECT_GE(cuts, 2u);
+    }
+}
+
+// An index with a point every few frames, through the index file and back, seeks in each
+// log to the frames of a straight read from the first frame at or after the target.
+TEST(Mdf4Seek, PointsKeptInTheIndexFileSeekToTheFramesOfAStraightRead) {
+    fovea::testing::TempDir dir("mdf4_seek");
+    for (const char* name : kMdf4Logs) {
+        SCOPED_TRACE(name);
+        const std::filesystem::path original = data_path(std::string("logs/") + name);
+        const auto log = dir / name;
+        std::filesystem::copy_file(original, log);
+        auto built = build_log_index(log);
+        ASSERT_TRUE(built.has_value()) << built.error().str();
+        // The real files hold fewer than kFramesPerEntry frames: add entries every 300.
+        LogIndex index = *built;
+        index.entries.resize(1);
+        auto reader = open_or_fail(log);
+        std::vector<CanFrame> batch(300);
+        std::vector<CanFrame> all;
+        std::int64_t newest = std::numeric_limits<std::int64_t>::min();
+        while (true) {
+            const auto point = reader->resume_point();
+            ASSERT_TRUE(point.has_value());
+            const std::size_t n = reader->read(batch);
+            if (n == 0) break;
+            if (!all.empty() && batch[0].t_ns >= newest)
+                index.entries.push_back({batch[0].t_ns, *point});
+            all.insert(all.end(), batch.begin(), batch.begin() + static_cast<std::ptrdiff_t>(n));
+            for (std::size_t i = 0; i < n; ++i) newest = std::max(newest, batch[i].t_ns);
+        }
+        ASSERT_GE(index.entries.size(), 5u);
+        auto back = parse_log_index(format_log_index(index), "x.fovea-index");
+        ASSERT_TRUE(back.has_value()) << back.error().str();
+        ASSERT_EQ(*back, index);
+        std::mt19937 rng(5);
+        std::vector<std::int64_t> targets = {index.first_t_ns - 1, index.last_t_ns};
+        for (int i = 0; i < 40; ++i) targets.push_back(all[rng() % all.size()].t_ns + i % 3);
+        for (const LogIndexEntry& e : index.entries) targets.push_back(e.t_ns);
+        for (const std::int64_t t : targets) {
+            SCOPED_TRACE(fmt::format("seek to {}", t));
+            auto at = open_log_at(log, *back, t);
+            ASSERT_TRUE(at.has_value()) << at.error().str();
+            std::vector<CanFrame> got = test::read_all(**at);
+            std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
+            std::vector<CanFrame> want = all;
+            std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
+            EXPECT_EQ(test::frames_csv(**at, got), test::frames_csv(*reader, want));
+        }
+        // The index kept beside the log is this version's: an older one is rebuilt.
+        std::ofstream(index_beside(log)) << "fovea-log-index 2\n";
+        auto kept = load_or_build_index(log);
+        ASSERT_TRUE(kept.has_value());
+        EXPECT_EQ(kept->origin, KeptIndex::Origin::Rebuilt);
+        EXPECT_EQ(kept->index, *built);
+    }
+}
+
+// A point that does not fit the file's data groups is refused, not misread.
+TEST(Mdf4Seek, APointThatDoesNotFitTheFileIsRefused) {
+    auto a = open_or_fail(data_path(std::string("logs/") + kMdf4Logs[0]));
+    std::vector<CanFrame> batch(50);
+    a->read(batch);
+    auto point = a->resume_point();
+    ASSERT_TRUE(point.has_value());
+    point->cursors.push_back(point->cursors.front());
+    auto b = open_or_fail(data_path(std::string("logs/") + kMdf4Logs[0]));
+    const auto refused = b->resume_at(*point);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_NE(refused.error().str().find("cannot resume this"), std::string::npos)
+        << refused.error().str();
+}
+
+}  // namespace
+}  // namespace fovea::adapters::can
