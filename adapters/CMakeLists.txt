@@ -13,6 +13,7 @@ add_library(fovea_adapters STATIC
   can/log_reader.cpp
   can/log_writer.cpp
   can/mdf4.cpp
+  can/mdf4_resume.cpp
   can/trc.cpp
   can/frame_csv.cpp
   can/dbc_resolve.cpp

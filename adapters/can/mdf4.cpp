@@ -9,66 +9,26 @@
 #include <fmt/format.h>
 
 #include "adapters/can/detail/le_bytes.h"
-#include "adapters/can/detail/mdf4_stream.h"
-#include "adapters/can/detail/mdf4_structure.h"
+#include "adapters/can/detail/mdf4_cursor.h"
 #include "adapters/can/detail/text.h"
 
 namespace fovea::adapters::can {
 
-namespace detail::mdf4 {
-
-// Where a VLSD source reads on from: its stream position and the entry offset there.
-struct VlsdState {
-    std::uint64_t position = 0;
-    std::uint64_t offset = 0;
-};
-
-// A frame read from a data group's records and not delivered yet.
-struct PendingFrame {
-    CanFrame frame;
-    std::uint64_t position = 0;   // the record's file offset (read()'s positions)
-    std::uint64_t stream_at = 0;  // the record's stream position: file order
-    std::uint32_t group = 0;      // its channel group
-    VlsdState vlsd;               // its group's VLSD source before its entry was fetched
-    // Time order; file order for frames of equal time.
-    std::pair<std::int64_t, std::uint64_t> key() const { return {frame.t_ns, stream_at}; }
-    bool operator>(const PendingFrame& o) const { return key() > o.key(); }
-};
-
-}  // namespace detail::mdf4
-
 namespace mdf4 = detail::mdf4;
 using mdf4::GroupKind;
+using mdf4::load_id;
 using mdf4::PendingFrame;
+using mdf4::VlsdSource;
 using mdf4::VlsdState;
 
 namespace {
 
 // Record IDs index a table; bus logging writers number their groups below a few hundred.
 constexpr std::uint64_t kMaxRecordId = 65535;
-// A VLSD entry longer than this is no CAN payload (and would only be skipped).
-constexpr std::uint32_t kMaxVlsdEntry = 1u << 24;
 // Loggers that write one unsorted data group (CANedge) append each bus's frames in
 // blocks, so file order runs up to about a second behind time order; frames are put
 // back in time order within this window (later ones come out in file order).
 constexpr std::int64_t kReorderWindowNs = 10'000'000'000;
-
-// How a data group's records are told apart: record ID to channel group.
-struct RecordLayout {
-    std::uint8_t id_size = 0;
-    std::vector<int> group_of_id;  // record ID -> index into DataGroup::groups, -1: none
-
-    int group(std::uint64_t id) const {
-        if (id_size == 0) return group_of_id.empty() ? -1 : 0;
-        return id < group_of_id.size() ? group_of_id[id] : -1;
-    }
-};
-
-std::uint64_t load_id(const std::uint8_t* p, std::uint8_t size) {
-    std::uint64_t id = 0;
-    std::memcpy(&id, p, size);
-    return id;
-}
 
 // Integer values of frame fields: a channel may convert to a double; anything that is
 // not a whole number in range is no valid field value.
@@ -78,108 +38,7 @@ bool whole(double v, double limit, std::uint64_t& out) {
     return true;
 }
 
-// The data bytes of VLSD channels, found by their offset: in SD blocks (the offset
-// points at a 4-byte length and the bytes), or in the records of a VLSD channel group
-// of the same data group (the offset counts the 4 + length bytes of each such record,
-// ASAM MDF 4.1 section 5.14.3). Offsets normally grow, so each source reads forward
-// through its own stream and starts again only when an offset goes back.
-class VariableData {
-  public:
-    VariableData(mdf4::DataStream stream, const mdf4::DataGroup* group, const RecordLayout* layout,
-                 std::uint64_t record_id)
-        : stream_(std::move(stream)), group_(group), layout_(layout), record_id_(record_id) {}
-
-    // The entry at `offset` into `out` (at most 64 bytes kept); the reason when it
-    // cannot be found.
-    VlsdState state() const { return {stream_.position(), virtual_position_}; }
-    void restore(VlsdState state) {
-        stream_.seek(state.position);
-        virtual_position_ = state.offset;
-    }
-
-    const char* fetch(std::uint64_t offset, std::vector<std::uint8_t>& out) {
-        if (!group_) return fetch_signal_data(offset, out);
-        if (offset < virtual_position_) {
-            stream_.seek(0);
-            virtual_position_ = 0;
-        }
-        std::uint8_t buffer[8];
-        while (true) {
-            if (stream_.read(buffer, layout_->id_size) != layout_->id_size)
-                return "its variable-length data is not in the file (cut off?)";
-            const std::uint64_t id = load_id(buffer, layout_->id_size);
-            const int g = layout_->group(id);
-            if (g < 0) return "its variable-length data is behind a record of unknown ID";
-            const auto& cg = group_->groups[static_cast<std::size_t>(g)];
-            if (cg.kind != GroupKind::VariableLength) {
-                if (!stream_.seek(stream_.position() + cg.record_size))
-                    return "its variable-length data is not in the file (cut off?)";
-                continue;
-            }
-            if (stream_.read(buffer, 4) != 4) return "its variable-length data is cut off";
-            const std::uint32_t length = detail::load_u32(buffer);
-            if (id == record_id_ && virtual_position_ == offset) {
-                virtual_position_ += 4 + std::uint64_t{length};
-                return take(length, out);
-            }
-            if (id == record_id_) virtual_position_ += 4 + std::uint64_t{length};
-            if (id == record_id_ && virtual_position_ > offset)
-                return "its variable-length data offset is inside another entry";
-            if (!stream_.seek(stream_.position() + length))
-                return "its variable-length data is cut off";
-        }
-    }
-
-  private:
-    const char* fetch_signal_data(std::uint64_t offset, std::vector<std::uint8_t>& out) {
-        std::uint8_t length_bytes[4];
-        if (!stream_.seek(offset) || stream_.read(length_bytes, 4) != 4)
-            return "its signal data offset is beyond the signal data";
-        return take(detail::load_u32(length_bytes), out);
-    }
-    const char* take(std::uint32_t length, std::vector<std::uint8_t>& out) {
-        if (length > kMaxVlsdEntry) return "its variable-length data entry is too long";
-        out.resize(std::min<std::uint32_t>(length, 64));
-        if (stream_.read(out.data(), out.size()) != out.size())
-            return "its variable-length data is cut off";
-        stream_.seek(stream_.position() + (length - out.size()));
-        return nullptr;
-    }
-
-    mdf4::DataStream stream_;
-    const mdf4::DataGroup* group_;  // null: signal data blocks
-    const RecordLayout* layout_;
-    std::uint64_t record_id_;
-    std::uint64_t virtual_position_ = 0;
-};
-
 }  // namespace
-
-// The reading state of one data group.
-struct Mdf4Reader::Cursor {
-    const mdf4::DataGroup* group = nullptr;
-    std::optional<mdf4::DataStream> stream;
-    RecordLayout layout;
-    std::vector<std::uint64_t> records_of;                // per channel group: records read so far
-    std::vector<std::unique_ptr<VariableData>> variable;  // per channel group, or null
-    std::vector<bool> reported;  // per channel group: its unreadable records reported
-    std::vector<std::uint8_t> record;
-    std::vector<std::uint8_t> bytes;  // a VLSD entry
-    std::uint64_t record_at = 0;      // the stream position of the record being read
-    VlsdState fetched_from;           // the VLSD source's state before the record's entry
-    PendingFrame head;                // the merge's read-ahead
-    bool has_head = false;
-    bool done = false;  // no more records (frames may still be pending)
-    // Unsorted groups: frames read ahead, a heap with the earliest in front (kReorderWindowNs).
-    std::vector<PendingFrame> pending;
-    std::int64_t newest_ns = std::numeric_limits<std::int64_t>::min();
-    // The latest delivered frame's key (PendingFrame::key()), for resume_point().
-    std::pair<std::int64_t, std::uint64_t> delivered{std::numeric_limits<std::int64_t>::min(), 0};
-    // While resume_at() reads records again: up to which stream position, and (unsorted
-    // groups) the key up to which their frames were delivered before.
-    std::optional<std::uint64_t> replay_until;
-    std::optional<std::pair<std::int64_t, std::uint64_t>> drop_up_to;
-};
 
 Mdf4Reader::Mdf4Reader(std::unique_ptr<detail::ByteSource> bytes, std::string file)
     : LogReader(std::move(file), LogFormat::Mdf4), bytes_(std::move(bytes)) {
@@ -266,7 +125,7 @@ void Mdf4Reader::open() {
                     data.error().message);
                 continue;  // its frames are reported as malformed
             }
-            c->variable[g] = std::make_unique<VariableData>(
+            c->variable[g] = std::make_unique<VlsdSource>(
                 std::move(*data),
                 v.where == mdf4::VariableData::Where::ChannelGroup ? &dg : nullptr, &c->layout,
                 v.record_id);
@@ -499,148 +358,6 @@ std::size_t Mdf4Reader::read(std::span<CanFrame> out, std::span<std::uint64_t> p
     stats_.frames += n;
     stats_.bytes = bytes_->bytes_read();
     return n;
-}
-
-// Resuming (mdf4.h). A data group's part: everything it read but did not deliver is read
-// again from the earliest such record, without counting it (stats and diagnostics count from
-// the resume on), and of those records the frames delivered before are dropped.
-
-std::optional<ResumeCursor> Mdf4Reader::cursor_point(const Cursor& c) const {
-    ResumeCursor part;
-    part.reached = part.restart = c.stream ? c.stream->position() : 0;
-    part.newest_ns = c.newest_ns;
-    part.delivered_ns = c.delivered.first;
-    part.delivered_at = c.delivered.second;
-    part.done = c.done;
-    part.records_of = c.records_of;
-    part.reported.assign(c.reported.begin(), c.reported.end());
-    const std::size_t groups = c.records_of.size();
-    std::vector<VlsdState> from(groups);
-    std::vector<std::uint64_t> earliest(groups, std::numeric_limits<std::uint64_t>::max());
-    for (std::size_t g = 0; g < groups; ++g)
-        if (c.variable[g]) from[g] = c.variable[g]->state();
-    bool exact = true;
-    const auto not_delivered = [&](const PendingFrame& p) {
-        part.restart = std::min(part.restart, p.stream_at);
-        // Its group's first frame read again fetches the first VLSD entry.
-        if (p.group < groups && p.stream_at < earliest[p.group]) {
-            earliest[p.group] = p.stream_at;
-            from[p.group] = p.vlsd;
-        }
-        // Read again, a frame is told from a delivered one by its key alone: that needs every
-        // frame not delivered to come after every delivered one, which only frames more than
-        // kReorderWindowNs out of order break (an unsorted group's queue).
-        if (c.layout.id_size > 0 && p.key() <= c.delivered) exact = false;
-    };
-    if (c.has_head) not_delivered(c.head);
-    for (const PendingFrame& p : c.pending) not_delivered(p);
-    if (!exact) return std::nullopt;
-    for (const VlsdState& v : from) {
-        part.variable.push_back(v.position);
-        part.variable.push_back(v.offset);
-    }
-    return part;
-}
-
-std::optional<ResumePoint> Mdf4Reader::resume_point() const {
-    if (!structure_) return ResumePoint{};  // nothing to read: the start is where it ends
-    ResumePoint point{.line = frames_before_ + stats_.frames};
-    for (const auto& c : cursors_) {
-        auto part = cursor_point(*c);
-        if (!part) return std::nullopt;
-        point.cursors.push_back(std::move(*part));
-    }
-    return point;
-}
-
-std::vector<std::uint64_t> Mdf4Reader::count_records(Cursor& c, std::uint64_t from,
-                                                     std::uint64_t until) {
-    std::vector<std::uint64_t> counts(c.records_of.size(), 0);
-    auto& stream = *c.stream;
-    const std::uint8_t id_size = c.layout.id_size;
-    std::uint8_t bytes[8];
-    stream.seek(from);
-    while (stream.position() < until) {
-        if (stream.read(bytes, id_size) != id_size) break;
-        const int g = c.layout.group(load_id(bytes, id_size));
-        if (g < 0) break;
-        const auto& group = c.group->groups[static_cast<std::size_t>(g)];
-        if (group.kind == GroupKind::VariableLength) {
-            if (stream.read(bytes, 4) != 4 ||
-                !stream.seek(stream.position() + detail::load_u32(bytes)))
-                break;
-            continue;
-        }
-        // A record counts once it is whole (next_record_frame()).
-        if (id_size + group.record_size == 0 || stream.position() + group.record_size > until)
-            break;
-        stream.seek(stream.position() + group.record_size);
-        ++counts[static_cast<std::size_t>(g)];
-    }
-    return counts;
-}
-
-void Mdf4Reader::replay(Cursor& c, const ResumeCursor& part) {
-    c.reported.assign(part.reported.begin(), part.reported.end());
-    c.delivered = {part.delivered_ns, part.delivered_at};
-    c.newest_ns = part.newest_ns;
-    if (!c.stream || (part.done && part.restart == part.reached)) {
-        c.records_of = part.records_of;
-        c.done = true;
-        return;
-    }
-    // The records' indices (virtual channels' values) as they were at `restart`.
-    const std::vector<std::uint64_t> later = count_records(c, part.restart, part.reached);
-    for (std::size_t g = 0; g < later.size(); ++g)
-        c.records_of[g] = part.records_of[g] - std::min(part.records_of[g], later[g]);
-    for (std::size_t g = 0; g < c.variable.size(); ++g)
-        if (c.variable[g]) c.variable[g]->restore({part.variable[2 * g], part.variable[2 * g + 1]});
-    c.stream->seek(part.restart);
-    c.replay_until = part.reached;
-    if (c.layout.id_size > 0) c.drop_up_to = c.delivered;
-    while (!c.done) {
-        PendingFrame p;
-        if (!next_record_frame(c, p)) break;
-        if (c.layout.id_size == 0) {
-            c.head = p;
-            c.has_head = true;
-        } else {
-            push_pending(c, p);
-        }
-    }
-    c.replay_until.reset();
-    c.drop_up_to.reset();
-    c.newest_ns = part.newest_ns;
-    c.records_of = part.records_of;
-    if (part.done) c.done = true;
-}
-
-models::Expected<void> Mdf4Reader::resume_at(ResumePoint point) {
-    if (point == ResumePoint{} && stats_.frames == 0) return {};  // the start
-    if (!structure_) return models::unexpected(cannot_resume("its structure cannot be read"));
-    if (point.offset != 0 || point.cursors.size() != cursors_.size())
-        return models::unexpected(
-            cannot_resume(fmt::format("the resume point holds {} data groups, the file {}",
-                                      point.cursors.size(), cursors_.size())));
-    for (std::size_t i = 0; i < cursors_.size(); ++i) {
-        const Cursor& c = *cursors_[i];
-        const ResumeCursor& part = point.cursors[i];
-        const std::size_t groups = c.records_of.size();
-        const std::uint64_t size = c.stream ? c.stream->size() : 0;
-        if (part.records_of.size() != groups || part.variable.size() != 2 * groups ||
-            part.reported.size() != groups || part.restart > part.reached || part.reached > size)
-            return models::unexpected(cannot_resume(fmt::format(
-                "the resume point does not fit data group {} (at offset {})", i, c.group->offset)));
-    }
-    // Read again without counting: the reader counts from `point` on.
-    const LogStats counted = stats_;
-    models::Diagnostics reported = std::move(diagnostics_);
-    diagnostics_ = {};
-    for (std::size_t i = 0; i < cursors_.size(); ++i) replay(*cursors_[i], point.cursors[i]);
-    stats_ = counted;
-    diagnostics_ = std::move(reported);
-    frames_before_ = point.line;
-    return {};
 }
 
 }  // namespace fovea::adapters::can
