@@ -19,6 +19,7 @@
 #include "adapters/can/log_index.h"
 #include "adapters/can/log_index_file.h"
 #include "adapters/can/log_reader.h"
+#include "tests/can/deflated_mdf4.h"
 #include "tests/can/test_util.h"
 #include "tests/support/files.h"
 
@@ -118,6 +119,24 @@ TEST(Mdf4Seek, EveryPointOfTheRealMdf4LogsResumesWithTheFramesOfAStraightRead) {
         ASSERT_GT(frames, 1000u);
         // Batches of a prime size land everywhere in the reorder queue and the DZ blocks.
         EXPECT_GE(expect_every_point_resumes(log, 97), frames / 97);
+    }
+}
+
+// The same with every DT and SD block deflated into a DZ block: a point inside a DZ block
+// resumes there (the block inflated again).
+TEST(Mdf4Seek, EveryPointResumesInsideDzBlocks) {
+    fovea::testing::TempDir dir("mdf4_seek");
+    for (const char* name : kMdf4Logs) {
+        SCOPED_TRACE(name);
+        const test::DeflatedMdf4 deflated(
+            fovea::testing::read_file(data_path(std::string("logs/") + name)));
+        ASSERT_GE(deflated.deflated(), 1);
+        const auto log = dir / name;
+        std::ofstream(log, std::ios::binary) << deflated.bytes();
+        auto reader = open_or_fail(log);
+        const Rest whole = read_rest(*reader);
+        EXPECT_TRUE(whole.problems.empty()) << whole.problems.front();
+        EXPECT_GE(expect_every_point_resumes(log, 97), whole.count / 97);
     }
 }
 
