@@ -12,8 +12,8 @@
 // (LogReader::resume_point()): candump, TRC and ASC by line (relative-time ASC with the
 // time its next line counts from); BLF by log container and object; MDF4 by each data
 // group's record stream position and reorder state (mdf4.h: a seek reads at most one
-// reorder window of records again, and no entry is made where a frame comes more than that
-// window out of order).
+// reorder window of records again; no entry where a frame more than that window out of
+// order waits in the merge).
 // The index is exact for a log whose frames are in time order (what loggers write); in
 // a log with frames out of order, an entry is added only where the time has not gone
 // back, so that a seek never starts after a frame at or after its target.

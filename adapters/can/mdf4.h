@@ -23,10 +23,11 @@
 // VLSD source continues, the reorder window's latest time and the latest delivered frame).
 // resume_at() reads the records between the two positions again without counting them, and
 // drops their frames delivered before; so a resume reads at most one reorder window again
-// (a seek into a DZ block inflates that block). Exact except for a frame that comes more than
-// the 10 s window after a later one in an unsorted group: until it is delivered a frame read
-// again cannot be told from delivered ones, and resume_point() gives nullopt (the index
-// leaves those points out).
+// (a seek into a DZ block inflates that block). Frames read again are told from delivered
+// ones by (time, record position): every frame still queued comes after every delivered one
+// (the queue hands a frame more than the window late on at once). The one exception is such
+// a late frame taken from the queue and held by the merge behind another data group's
+// earlier frame: resume_point() gives nullopt there (the index leaves that point out).
 // Thread contract: one thread at a time.
 
 #include <cstdint>

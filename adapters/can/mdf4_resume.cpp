@@ -41,9 +41,9 @@ std::optional<ResumeCursor> Mdf4Reader::cursor_point(const Cursor& c) const {
             earliest[p.group] = p.stream_at;
             from[p.group] = p.vlsd;
         }
-        // Read again, a frame is told from a delivered one by its key alone: that needs every
-        // frame not delivered to come after every delivered one, which only frames more than
-        // kReorderWindowNs out of order break (an unsorted group's queue).
+        // Read again, a frame is told from a delivered one by its key alone (mdf4.h): that
+        // fails only for an unsorted group's frame more than kReorderWindowNs late that the
+        // merge holds behind another group's earlier frame.
         if (c.layout.id_size > 0 && p.key() <= c.delivered) exact = false;
     };
     if (c.has_head) not_delivered(c.head);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -16,6 +17,8 @@
 
 #include <fmt/format.h>
 
+#include "adapters/can/detail/byte_source.h"
+#include "adapters/can/detail/mdf4_structure.h"
 #include "adapters/can/log_index.h"
 #include "adapters/can/log_index_file.h"
 #include "adapters/can/log_reader.h"
@@ -87,8 +90,8 @@ std::size_t expect_every_point_resumes(const std::filesystem::path& log, std::si
         auto resumed = open_or_fail(log);
         const auto ok = resumed->resume_at(*point);
         EXPECT_TRUE(ok.has_value()) << (ok ? "" : ok.error().str());
-        const Rest rest = read_rest(*resumed, at_open);
         const std::size_t problems_before = reader->diagnostics().items().size();
+        const Rest rest = read_rest(*resumed, at_open);
         EXPECT_EQ(rest.count, whole.count - read) << "after " << read << " frames";
         EXPECT_EQ(delivered + rest.frames, whole.frames) << "after " << read << " frames";
         EXPECT_EQ(rest.problems,
@@ -138,6 +141,73 @@ TEST(Mdf4Seek, EveryPointResumesInsideDzBlocks) {
         EXPECT_TRUE(whole.problems.empty()) << whole.problems.front();
         EXPECT_GE(expect_every_point_resumes(log, 97), whole.count / 97);
     }
+}
+
+// The unfinalized CANedge file (one unsorted data group, plain DT blocks) with one frame's
+// time moved 30 s back, beyond the reorder window: it comes out late, in file order, and
+// every point still resumes exactly (the queue hands such a frame on at once, so it never
+// waits behind delivered ones; only another data group's earlier frame can hold it, and then
+// resume_point() gives no point).
+TEST(Mdf4Seek, AFrameMoreThanTheReorderWindowOutOfOrderStillResumesExactly) {
+    std::string bytes = fovea::testing::read_file(data_path(std::string("logs/") + kMdf4Logs[0]));
+    detail::ByteSource source(bytes);
+    auto file = detail::mdf4::read_structure(source, "x");
+    ASSERT_TRUE(file.has_value());
+    const detail::mdf4::DataGroup* data_group = nullptr;
+    const detail::mdf4::ChannelGroup* can_group = nullptr;
+    for (const auto& dg : file->data_groups)
+        for (const auto& g : dg.groups)
+            if (dg.record_id_size > 0 && g.kind == detail::mdf4::GroupKind::CanData) {
+                data_group = &dg;
+                can_group = &g;
+            }
+    ASSERT_NE(can_group, nullptr);
+    const detail::mdf4::Field& time = can_group->frame.time;
+    ASSERT_FALSE(time.is_virtual);
+    ASSERT_EQ(time.bit_offset, 0u);
+    ASSERT_TRUE(time.conversion.kind == detail::mdf4::Conversion::Kind::Identity ||
+                time.conversion.kind == detail::mdf4::Conversion::Kind::Linear);
+    // The record of the frame in the middle (positions: record offsets in plain DT blocks).
+    std::vector<std::uint64_t> positions;
+    auto reader = read_log_memory(bytes, LogFormat::Mdf4);
+    const std::vector<CanFrame> frames = test::read_all(*reader, &positions);
+    std::size_t k = frames.size() / 2;
+    const auto record_id = [&](std::size_t i) {
+        std::uint64_t id = 0;
+        std::memcpy(&id, bytes.data() + positions[i], data_group->record_id_size);
+        return id;
+    };
+    while (k < frames.size() && record_id(k) != can_group->record_id) ++k;
+    ASSERT_LT(k, frames.size());
+    char* field = bytes.data() + positions[k] + data_group->record_id_size + time.byte_offset;
+    const double a1 =
+        time.conversion.kind == detail::mdf4::Conversion::Kind::Linear ? time.conversion.a1 : 1.0;
+    if (time.data_type == 4 && time.bit_count == 64) {
+        double raw;
+        std::memcpy(&raw, field, 8);
+        raw -= 30 / a1;
+        std::memcpy(field, &raw, 8);
+    } else {
+        ASSERT_EQ(time.data_type, 0) << "an unsigned or double time channel";
+        std::uint64_t raw = 0;
+        std::memcpy(&raw, field, time.bit_count / 8);
+        raw -= static_cast<std::uint64_t>(30 / a1);
+        std::memcpy(field, &raw, time.bit_count / 8);
+    }
+    fovea::testing::TempDir dir("mdf4_seek");
+    const auto log = dir / "late.MF4";
+    std::ofstream(log, std::ios::binary) << bytes;
+    EXPECT_GE(expect_every_point_resumes(log, 13), frames.size() / 13);
+    // It does come out late: after frames more than 15 s after it (the queue trails by 10 s).
+    auto late = open_or_fail(log);
+    const std::vector<CanFrame> read = test::read_all(*late);
+    ASSERT_EQ(read.size(), frames.size());
+    const auto moved = std::find_if(read.begin(), read.end(), [&](const CanFrame& f) {
+        return f.t_ns == frames[k].t_ns - 30'000'000'000;
+    });
+    ASSERT_NE(moved, read.end());
+    ASSERT_NE(moved, read.begin());
+    EXPECT_GT(std::prev(moved)->t_ns, moved->t_ns + 15'000'000'000);
 }
 
 // A file cut inside its data still stops at the same offset, with the same message, when
