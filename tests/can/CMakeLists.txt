@@ -55,5 +55,6 @@ add_test(NAME can_python_crosscheck
 # plain read, seek latency against reading from the start.
 fovea_add_bench(log_index_bench SOURCES log_index_bench.cpp LIBS fovea::adapters)
 if(TARGET log_index_bench)
-  target_compile_definitions(log_index_bench PRIVATE FOVEA_BENCH_DIR="${PROJECT_BINARY_DIR}/bench")
+  target_compile_definitions(log_index_bench PRIVATE FOVEA_BENCH_DIR="${PROJECT_BINARY_DIR}/bench"
+    FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

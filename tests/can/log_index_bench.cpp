@@ -4,6 +4,11 @@
 //  - a seek to a random time: the reader resumed at the index entry before it and read
 //    up to the target, p50 and p99 over 100 random targets, against reading from the
 //    start up to the target (3 targets: each reads half the log on average).
+//  - the same seek in the largest real MDF4 log (CANedge, 5477 frames, two index entries):
+//    the reader resumed at its entry (each data group's record position and reorder
+//    state restored) against reading from the start, p50 and p99 over 200 random targets
+//    after its second entry (33 s of 45; before it both read from the start), each way.
+//    No gigabyte MDF4 exists yet (a generator is under way).
 
 #include <benchmark/benchmark.h>
 
@@ -115,5 +120,43 @@ void BM_SeekLatency(benchmark::State& state) {
     state.counters["p99_ms"] = ms[98];
 }
 BENCHMARK(BM_SeekLatency)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_Mdf4SeekLatency(benchmark::State& state) {
+    const std::string log = std::string(FOVEA_SOURCE_DIR) +
+                            "/tests/data/can/logs/csselectronics__00000005-60FEB5A8.MF4";
+    auto built = can::build_log_index(log);
+    if (!built || built->entries.size() < 2) std::abort();
+    const can::LogIndex& index = *built;
+    std::mt19937_64 rng(3);
+    std::vector<double> seek_ms, start_ms;
+    for (auto _ : state) {
+        for (int i = 0; i < 200; ++i) {
+            const std::int64_t t =
+                index.entries[1].t_ns +
+                static_cast<std::int64_t>(
+                    rng() % static_cast<std::uint64_t>(index.last_t_ns - index.entries[1].t_ns));
+            // Alternately, so that both see the same machine.
+            auto start = std::chrono::steady_clock::now();
+            auto reader = can::open_log_at(log, index, t);
+            if (!reader) std::abort();
+            seek_ms.push_back(read_up_to(**reader, t, start));
+            start = std::chrono::steady_clock::now();
+            auto plain = can::open_log(log);
+            start_ms.push_back(read_up_to(**plain, t, start));
+        }
+    }
+    std::sort(seek_ms.begin(), seek_ms.end());
+    std::sort(start_ms.begin(), start_ms.end());
+    const std::size_t p50 = seek_ms.size() / 2, p99 = seek_ms.size() * 99 / 100;
+    fovea::bench::report("log seek p50, 200 KB CANedge MDF4, last 12 s (reader at target)",
+                         seek_ms[p50], "read from the start (p50)", start_ms[p50], "ms",
+                         fovea::bench::Better::Lower);
+    fovea::bench::report("log seek p99, 200 KB CANedge MDF4, last 12 s (reader at target)",
+                         seek_ms[p99], "read from the start (p99)", start_ms[p99], "ms",
+                         fovea::bench::Better::Lower);
+    state.counters["p50_ms"] = seek_ms[p50];
+    state.counters["p99_ms"] = seek_ms[p99];
+}
+BENCHMARK(BM_Mdf4SeekLatency)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
