@@ -132,7 +132,9 @@ void Mdf4Reader::replay(Cursor& c, const ResumeCursor& part) {
 models::Expected<void> Mdf4Reader::resume_at(ResumePoint point) {
     if (point == ResumePoint{} && stats_.frames == 0) return {};  // the start
     if (!structure_) return models::unexpected(cannot_resume("its structure cannot be read"));
-    if (point.offset != 0 || point.cursors.size() != cursors_.size())
+    if (point.offset != 0)
+        return models::unexpected(cannot_resume("an MDF4 resume point has no byte offset"));
+    if (point.cursors.size() != cursors_.size())
         return models::unexpected(
             cannot_resume(fmt::format("the resume point holds {} data groups, the file {}",
                                       point.cursors.size(), cursors_.size())));

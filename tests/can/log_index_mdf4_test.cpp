@@ -302,8 +302,14 @@ TEST(Mdf4Seek, APointThatDoesNotFitTheFileIsRefused) {
     auto b = open_or_fail(data_path(std::string("logs/") + kMdf4Logs[0]));
     const auto refused = b->resume_at(*point);
     ASSERT_FALSE(refused.has_value());
-    EXPECT_NE(refused.error().str().find("cannot resume this"), std::string::npos)
-        << refused.error().str();
+    const std::size_t groups = point->cursors.size() - 1;
+    EXPECT_EQ(refused.error().str(),
+              fmt::format("{}: error: cannot resume this MDF4 log: the resume point holds {} "
+                          "data groups, the file {}",
+                          data_path(std::string("logs/") + kMdf4Logs[0]), groups + 1, groups));
+    // A byte offset is another format's point.
+    auto c = open_or_fail(data_path(std::string("logs/") + kMdf4Logs[0]));
+    EXPECT_FALSE(c->resume_at({.offset = 100, .line = 7}).has_value());
 }
 
 }  // namespace
