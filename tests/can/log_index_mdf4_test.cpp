@@ -291,6 +291,27 @@ TEST(Mdf4Seek, PointsKeptInTheIndexFileSeekToTheFramesOfAStraightRead) {
     }
 }
 
+// A resume near the end reads the file from its data groups' restart positions on, and its
+// VLSD source from its entry: less than half the file (reading from the VLSD data's start
+// instead reads the whole file again, and the first frame of a fresh reader more than that).
+TEST(Mdf4Seek, AResumeNearTheEndReadsLittleOfTheFile) {
+    for (const char* name : {kMdf4Logs[0], kMdf4Logs[2]}) {
+        SCOPED_TRACE(name);
+        const std::string log = data_path(std::string("logs/") + name);
+        auto straight = open_or_fail(log);
+        std::vector<CanFrame> batch(read_rest(*straight).count * 9 / 10);
+        auto reader = open_or_fail(log);
+        ASSERT_EQ(reader->read(batch), batch.size());
+        const auto point = reader->resume_point();
+        ASSERT_TRUE(point.has_value());
+        auto resumed = open_or_fail(log);
+        ASSERT_TRUE(resumed->resume_at(*point).has_value());
+        std::vector<CanFrame> ten(10);
+        ASSERT_EQ(resumed->read(ten), 10u);
+        EXPECT_LT(resumed->stats().bytes, std::filesystem::file_size(log) / 2);
+    }
+}
+
 // A point that does not fit the file's data groups is refused, not misread.
 TEST(Mdf4Seek, APointThatDoesNotFitTheFileIsRefused) {
     auto a = open_or_fail(data_path(std::string("logs/") + kMdf4Logs[0]));
