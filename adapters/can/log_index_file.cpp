@@ -96,6 +96,8 @@ bool entries_consistent(const LogIndex& index) {
     for (std::size_t i = 0; i < index.entries.size(); ++i) {
         const LogIndexEntry& e = index.entries[i];
         if (e.at.offset > index.log.size) return false;
+        // Data group parts belong to MDF4 entries (one per data group) and only to them.
+        if (e.at.cursors.empty() == (index.format == LogFormat::Mdf4 && i > 0)) return false;
         if (i == 0) {
             if (e.at != ResumePoint{}) return false;
             continue;

@@ -327,6 +327,16 @@ TEST(LogIndexFile, DamageAnywhereIsFoundAndLocated) {
     LogIndex beyond = index;
     beyond.entries.back().at.offset = 2000;
     EXPECT_FALSE(parse_log_index(format_log_index(beyond), "x").has_value());
+    // An MDF4 data group's part on a candump entry, and an MDF4 entry without them.
+    LogIndex foreign_part = index;
+    foreign_part.entries.back().at.cursors.push_back(
+        {.records_of = {1}, .variable = {0, 0}, .reported = {0}});
+    EXPECT_TRUE(parse_log_index(format_log_index(index), "x").has_value());
+    EXPECT_FALSE(parse_log_index(format_log_index(foreign_part), "x").has_value());
+    LogIndex bare_mdf4 = index;
+    bare_mdf4.format = LogFormat::Mdf4;
+    for (LogIndexEntry& e : bare_mdf4.entries) e.at.offset = 0;
+    EXPECT_FALSE(parse_log_index(format_log_index(bare_mdf4), "x").has_value());
 }
 
 TEST(LogIndexFile, KeptBesideTheLogReusedWhileItIsUnchangedAndRebuiltWhenItChanges) {
