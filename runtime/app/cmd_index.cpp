@@ -59,7 +59,7 @@ int index_logs(const std::vector<std::string>& logs) {
         fmt::print(
             "{}: {}, {} frames, {} {}{}; index {}: {}\n", log, can::log_format_name(index.format),
             index.frames, index.entries.size(), index.entries.size() == 1 ? "entry" : "entries",
-            start_only ? " (this log cannot resume at an offset: seeks read from the start)" : "",
+            start_only ? " (no place to resume at after the start: seeks read from the start)" : "",
             origin_word(kept->origin), kept->file.empty() ? "not kept" : kept->file.string());
         if (kept->file.empty()) status = kInputError;
     }
