@@ -4,56 +4,31 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <queue>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "adapters/can/detail/le_bytes.h"
-#include "adapters/can/detail/mdf4_stream.h"
-#include "adapters/can/detail/mdf4_structure.h"
+#include "adapters/can/detail/mdf4_cursor.h"
 #include "adapters/can/detail/text.h"
 
 namespace fovea::adapters::can {
 
 namespace mdf4 = detail::mdf4;
 using mdf4::GroupKind;
+using mdf4::load_id;
+using mdf4::PendingFrame;
+using mdf4::VlsdSource;
+using mdf4::VlsdState;
 
 namespace {
 
 // Record IDs index a table; bus logging writers number their groups below a few hundred.
 constexpr std::uint64_t kMaxRecordId = 65535;
-// A VLSD entry longer than this is no CAN payload (and would only be skipped).
-constexpr std::uint32_t kMaxVlsdEntry = 1u << 24;
 // Loggers that write one unsorted data group (CANedge) append each bus's frames in
 // blocks, so file order runs up to about a second behind time order; frames are put
 // back in time order within this window (later ones come out in file order).
 constexpr std::int64_t kReorderWindowNs = 10'000'000'000;
-
-struct PendingFrame {
-    CanFrame frame;
-    std::uint64_t position = 0;
-    std::uint64_t sequence = 0;  // file order, for frames of equal time
-    bool operator>(const PendingFrame& o) const {
-        return frame.t_ns != o.frame.t_ns ? frame.t_ns > o.frame.t_ns : sequence > o.sequence;
-    }
-};
-
-// How a data group's records are told apart: record ID to channel group.
-struct RecordLayout {
-    std::uint8_t id_size = 0;
-    std::vector<int> group_of_id;  // record ID -> index into DataGroup::groups, -1: none
-
-    int group(std::uint64_t id) const {
-        if (id_size == 0) return group_of_id.empty() ? -1 : 0;
-        return id < group_of_id.size() ? group_of_id[id] : -1;
-    }
-};
-
-std::uint64_t load_id(const std::uint8_t* p, std::uint8_t size) {
-    std::uint64_t id = 0;
-    std::memcpy(&id, p, size);
-    return id;
-}
 
 // Integer values of frame fields: a channel may convert to a double; anything that is
 // not a whole number in range is no valid field value.
@@ -63,96 +38,7 @@ bool whole(double v, double limit, std::uint64_t& out) {
     return true;
 }
 
-// The data bytes of VLSD channels, found by their offset: in SD blocks (the offset
-// points at a 4-byte length and the bytes), or in the records of a VLSD channel group
-// of the same data group (the offset counts the 4 + length bytes of each such record,
-// ASAM MDF 4.1 section 5.14.3). Offsets normally grow, so each source reads forward
-// through its own stream and starts again only when an offset goes back.
-class VariableData {
-  public:
-    VariableData(mdf4::DataStream stream, const mdf4::DataGroup* group, const RecordLayout* layout,
-                 std::uint64_t record_id)
-        : stream_(std::move(stream)), group_(group), layout_(layout), record_id_(record_id) {}
-
-    // The entry at `offset` into `out` (at most 64 bytes kept); the reason when it
-    // cannot be found.
-    const char* fetch(std::uint64_t offset, std::vector<std::uint8_t>& out) {
-        if (!group_) return fetch_signal_data(offset, out);
-        if (offset < virtual_position_) {
-            stream_.seek(0);
-            virtual_position_ = 0;
-        }
-        std::uint8_t buffer[8];
-        while (true) {
-            if (stream_.read(buffer, layout_->id_size) != layout_->id_size)
-                return "its variable-length data is not in the file (cut off?)";
-            const std::uint64_t id = load_id(buffer, layout_->id_size);
-            const int g = layout_->group(id);
-            if (g < 0) return "its variable-length data is behind a record of unknown ID";
-            const auto& cg = group_->groups[static_cast<std::size_t>(g)];
-            if (cg.kind != GroupKind::VariableLength) {
-                if (!stream_.seek(stream_.position() + cg.record_size))
-                    return "its variable-length data is not in the file (cut off?)";
-                continue;
-            }
-            if (stream_.read(buffer, 4) != 4) return "its variable-length data is cut off";
-            const std::uint32_t length = detail::load_u32(buffer);
-            if (id == record_id_ && virtual_position_ == offset) {
-                virtual_position_ += 4 + std::uint64_t{length};
-                return take(length, out);
-            }
-            if (id == record_id_) virtual_position_ += 4 + std::uint64_t{length};
-            if (id == record_id_ && virtual_position_ > offset)
-                return "its variable-length data offset is inside another entry";
-            if (!stream_.seek(stream_.position() + length))
-                return "its variable-length data is cut off";
-        }
-    }
-
-  private:
-    const char* fetch_signal_data(std::uint64_t offset, std::vector<std::uint8_t>& out) {
-        std::uint8_t length_bytes[4];
-        if (!stream_.seek(offset) || stream_.read(length_bytes, 4) != 4)
-            return "its signal data offset is beyond the signal data";
-        return take(detail::load_u32(length_bytes), out);
-    }
-    const char* take(std::uint32_t length, std::vector<std::uint8_t>& out) {
-        if (length > kMaxVlsdEntry) return "its variable-length data entry is too long";
-        out.resize(std::min<std::uint32_t>(length, 64));
-        if (stream_.read(out.data(), out.size()) != out.size())
-            return "its variable-length data is cut off";
-        stream_.seek(stream_.position() + (length - out.size()));
-        return nullptr;
-    }
-
-    mdf4::DataStream stream_;
-    const mdf4::DataGroup* group_;  // null: signal data blocks
-    const RecordLayout* layout_;
-    std::uint64_t record_id_;
-    std::uint64_t virtual_position_ = 0;
-};
-
 }  // namespace
-
-// The reading state of one data group.
-struct Mdf4Reader::Cursor {
-    const mdf4::DataGroup* group = nullptr;
-    std::optional<mdf4::DataStream> stream;
-    RecordLayout layout;
-    std::vector<std::uint64_t> records_of;                // per channel group: records read so far
-    std::vector<std::unique_ptr<VariableData>> variable;  // per channel group, or null
-    std::vector<bool> reported;  // per channel group: its unreadable records reported
-    std::vector<std::uint8_t> record;
-    std::vector<std::uint8_t> bytes;  // a VLSD entry
-    CanFrame head;
-    std::uint64_t head_position = 0;
-    bool has_head = false;
-    bool done = false;  // no more records (frames may still be pending)
-    // Unsorted groups: frames read ahead, earliest first (kReorderWindowNs).
-    std::priority_queue<PendingFrame, std::vector<PendingFrame>, std::greater<>> pending;
-    std::int64_t newest_ns = std::numeric_limits<std::int64_t>::min();
-    std::uint64_t sequence = 0;
-};
 
 Mdf4Reader::Mdf4Reader(std::unique_ptr<detail::ByteSource> bytes, std::string file)
     : LogReader(std::move(file), LogFormat::Mdf4), bytes_(std::move(bytes)) {
@@ -239,7 +125,7 @@ void Mdf4Reader::open() {
                     data.error().message);
                 continue;  // its frames are reported as malformed
             }
-            c->variable[g] = std::make_unique<VariableData>(
+            c->variable[g] = std::make_unique<VlsdSource>(
                 std::move(*data),
                 v.where == mdf4::VariableData::Where::ChannelGroup ? &dg : nullptr, &c->layout,
                 v.record_id);
@@ -255,27 +141,31 @@ void Mdf4Reader::stopped(Cursor& c, std::uint64_t at, std::string message) {
     c.done = true;
 }
 
+void Mdf4Reader::push_pending(Cursor& c, const PendingFrame& p) {
+    c.newest_ns = std::max(c.newest_ns, p.frame.t_ns);
+    c.pending.push_back(p);
+    std::push_heap(c.pending.begin(), c.pending.end(), std::greater<>{});
+}
+
 void Mdf4Reader::next_frame(Cursor& c) {
     if (c.layout.id_size == 0) {
-        if (!c.done && next_record_frame(c, c.head, c.head_position)) c.has_head = true;
+        if (!c.done && next_record_frame(c, c.head)) c.has_head = true;
         return;
     }
     while (!c.done &&
-           (c.pending.empty() || c.pending.top().frame.t_ns > c.newest_ns - kReorderWindowNs)) {
+           (c.pending.empty() || c.pending.front().frame.t_ns > c.newest_ns - kReorderWindowNs)) {
         PendingFrame p;
-        if (!next_record_frame(c, p.frame, p.position)) break;
-        p.sequence = c.sequence++;
-        c.newest_ns = std::max(c.newest_ns, p.frame.t_ns);
-        c.pending.push(p);
+        if (!next_record_frame(c, p)) break;
+        push_pending(c, p);
     }
     if (c.pending.empty()) return;
-    c.head = c.pending.top().frame;
-    c.head_position = c.pending.top().position;
-    c.pending.pop();
+    std::pop_heap(c.pending.begin(), c.pending.end(), std::greater<>{});
+    c.head = c.pending.back();
+    c.pending.pop_back();
     c.has_head = true;
 }
 
-bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& position) {
+bool Mdf4Reader::next_record_frame(Cursor& c, PendingFrame& frame) {
     auto& stream = *c.stream;
     const auto end_of_data = [&](std::uint64_t at, std::size_t got, std::size_t wanted) {
         if (auto problem = stream.take_problem()) {
@@ -292,7 +182,10 @@ bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& po
     };
     std::uint8_t id_bytes[8];
     while (true) {
+        if (c.replay_until && stream.position() >= *c.replay_until) return false;
         const std::uint64_t at = stream.file_offset();
+        c.record_at = stream.position();
+        c.fetched_from = {};
         const std::uint8_t id_size = c.layout.id_size;
         if (const std::size_t got = stream.read(id_bytes, id_size); got < id_size)
             return end_of_data(at, got, id_size);
@@ -348,9 +241,12 @@ bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& po
             }
             continue;
         }
-        switch (make_frame(c, group, index, frame)) {
+        switch (make_frame(c, group, index, frame.frame)) {
             case Parsed::Frame:
-                position = at;
+                frame.position = at;
+                frame.stream_at = c.record_at;
+                frame.group = static_cast<std::uint32_t>(g);
+                frame.vlsd = c.fetched_from;
                 return true;
             case Parsed::Skip:
                 ++stats_.skipped;
@@ -376,6 +272,9 @@ LogReader::Parsed Mdf4Reader::make_frame(Cursor& c, const mdf4::ChannelGroup& gr
     // Unsigned arithmetic: a corrupt start time wraps instead of overflowing.
     f.t_ns = static_cast<std::int64_t>(static_cast<std::uint64_t>(structure_->start_ns) +
                                        static_cast<std::uint64_t>(std::llround(seconds * 1e9)));
+    // Read again by resume_at() and delivered before: dropped without fetching its VLSD
+    // entry (which lies behind the source's restored state).
+    if (c.drop_up_to && std::pair(f.t_ns, c.record_at) <= *c.drop_up_to) return Parsed::Skip;
     f.id = 0;
     f.len = 0;
     f.flags = 0;
@@ -427,6 +326,7 @@ LogReader::Parsed Mdf4Reader::make_frame(Cursor& c, const mdf4::ChannelGroup& gr
     if (l.variable.where != mdf4::VariableData::Where::None) {
         auto& source = c.variable[static_cast<std::size_t>(&group - c.group->groups.data())];
         if (!source) return reject("its variable-length data cannot be opened");
+        c.fetched_from = source->state();
         if (const char* why = source->fetch(l.data_bytes.raw_bits(r), c.bytes)) return reject(why);
         f.len = static_cast<std::uint8_t>(
             std::min<std::uint64_t>({c.bytes.size(), most, l.data_length.present ? length : 64}));
@@ -445,11 +345,13 @@ std::size_t Mdf4Reader::read(std::span<CanFrame> out, std::span<std::uint64_t> p
         Cursor* next = nullptr;  // the data group whose next frame is earliest
         for (auto& c : cursors_) {
             if (!c->has_head) next_frame(*c);
-            if (c->has_head && (!next || c->head.t_ns < next->head.t_ns)) next = c.get();
+            if (c->has_head && (!next || c->head.frame.t_ns < next->head.frame.t_ns))
+                next = c.get();
         }
         if (!next) break;
-        out[n] = next->head;
-        if (!positions.empty()) positions[n] = next->head_position;
+        out[n] = next->head.frame;
+        if (!positions.empty()) positions[n] = next->head.position;
+        next->delivered = std::max(next->delivered, next->head.key());
         next->has_head = false;
         ++n;
     }

@@ -59,7 +59,7 @@ int index_logs(const std::vector<std::string>& logs) {
         fmt::print(
             "{}: {}, {} frames, {} {}{}; index {}: {}\n", log, can::log_format_name(index.format),
             index.frames, index.entries.size(), index.entries.size() == 1 ? "entry" : "entries",
-            start_only ? " (this log cannot resume at an offset: seeks read from the start)" : "",
+            start_only ? " (no place to resume at after the start: seeks read from the start)" : "",
             origin_word(kept->origin), kept->file.empty() ? "not kept" : kept->file.string());
         if (kept->file.empty()) status = kInputError;
     }
@@ -125,9 +125,9 @@ Command declare_index(CLI::App& fovea) {
         "(~/.cache/fovea) when the log's folder cannot be written. It is reused while the "
         "log's size and modification time stay the same, and rebuilt when they change or the "
         "index is damaged. candump, TRC and ASC logs (by line; with relative timestamps the "
-        "time a line counts from too) and BLF logs (by container and object) are indexed "
-        "every 4096 frames; MDF4 logs get an index with their frame count and time span, "
-        "and seeks in them read from the start.\n\n"
+        "time a line counts from too), BLF logs (by container and object) and MDF4 logs (by "
+        "each data group's record position and reorder window) are indexed every 4096 "
+        "frames.\n\n"
         "With --project, the logs are then replayed once in PROJECT at full speed, and the "
         "state of its engine, alarms and DOI is kept every 10 s of data time (up to 1024 "
         "checkpoints; further apart on longer logs) in LOG.fovea-checkpoints beside the first "

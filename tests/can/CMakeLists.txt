@@ -2,7 +2,7 @@
 # source, recorder and vcan VM tests (can-b) add their lines below theirs.
 fovea_add_test(can_tests
   SOURCES log_test.cpp log_formats_test.cpp log_writer_test.cpp dbc_test.cpp decoder_test.cpp sim_can_test.cpp log_source_test.cpp
-    log_index_test.cpp
+    log_index_test.cpp log_index_mdf4_test.cpp
   LIBS fovea::adapters)
 target_include_directories(can_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # zlib: log_formats_test.cpp writes DZ blocks.
@@ -44,7 +44,7 @@ fovea_add_bench(recorder_bench SOURCES recorder_bench.cpp LIBS fovea::adapters)
 
 fovea_add_bench(can_bench SOURCES can_bench.cpp LIBS fovea::adapters)
 # `fovea decode`, `fovea sim`, `fovea check FILE.dbc` through the executable.
-fovea_add_test(can_cli_tests SOURCES cli_can_test.cpp)
+fovea_add_test(can_cli_tests SOURCES cli_can_test.cpp log_index_cli_test.cpp)
 target_compile_definitions(can_cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(can_cli_tests fovea)
 # The BLF, TRC and ASC logs in tests/data frame for frame against Debian's python3-can.
@@ -55,5 +55,6 @@ add_test(NAME can_python_crosscheck
 # plain read, seek latency against reading from the start.
 fovea_add_bench(log_index_bench SOURCES log_index_bench.cpp LIBS fovea::adapters)
 if(TARGET log_index_bench)
-  target_compile_definitions(log_index_bench PRIVATE FOVEA_BENCH_DIR="${PROJECT_BINARY_DIR}/bench")
+  target_compile_definitions(log_index_bench PRIVATE FOVEA_BENCH_DIR="${PROJECT_BINARY_DIR}/bench"
+    FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -322,11 +322,21 @@ TEST(LogIndexFile, DamageAnywhereIsFoundAndLocated) {
     EXPECT_FALSE(parse_log_index(text + "entry 1 2 3\n", "x").has_value());
     auto foreign = parse_log_index("# candump\n", "x.fovea-index");
     ASSERT_FALSE(foreign.has_value());
-    EXPECT_EQ(foreign.error().str(), "x.fovea-index:1:1: error: not a Fovea log index (version 2)");
+    EXPECT_EQ(foreign.error().str(), "x.fovea-index:1:1: error: not a Fovea log index (version 3)");
     // Entries that cannot belong to the log, with a checksum that matches them.
     LogIndex beyond = index;
     beyond.entries.back().at.offset = 2000;
     EXPECT_FALSE(parse_log_index(format_log_index(beyond), "x").has_value());
+    // An MDF4 data group's part on a candump entry, and an MDF4 entry without them.
+    LogIndex foreign_part = index;
+    foreign_part.entries.back().at.cursors.push_back(
+        {.records_of = {1}, .variable = {0, 0}, .reported = {0}});
+    EXPECT_TRUE(parse_log_index(format_log_index(index), "x").has_value());
+    EXPECT_FALSE(parse_log_index(format_log_index(foreign_part), "x").has_value());
+    LogIndex bare_mdf4 = index;
+    bare_mdf4.format = LogFormat::Mdf4;
+    for (LogIndexEntry& e : bare_mdf4.entries) e.at.offset = 0;
+    EXPECT_FALSE(parse_log_index(format_log_index(bare_mdf4), "x").has_value());
 }
 
 TEST(LogIndexFile, KeptBesideTheLogReusedWhileItIsUnchangedAndRebuiltWhenItChanges) {
