@@ -7,4 +7,4 @@ fovea_add_test(test_support_tests SOURCES support_test.cpp LIBS Qt6::Gui)
 add_test(NAME mdf4_writer_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mdf4_writer_test.py $<TARGET_FILE:fovea>
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mdf4_writer_out)
-set_tests_properties(mdf4_writer_test PROPERTIES LABELS core TIMEOUT 300)
+set_tests_properties(mdf4_writer_test PROPERTIES TIMEOUT 300)  # unlabelled, as can_python_crosscheck
