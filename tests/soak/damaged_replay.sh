@@ -6,6 +6,9 @@
 # damaged ones, and one malformed record per damaged one. BLF (damage_blf.py, python-can
 # the second reader): a container's signature or zlib data damaged, the file cut inside
 # a container, containers shuffled; each damaged container reported at its byte offset.
+# MDF4 (damage_mdf4.py, the writer tests/support/mdf4_writer.py knows where each block
+# and record is): a data block's id or deflate data damaged, the file cut inside a
+# record (finalized and unfinalized), a record ID unknown, DataLength impossible.
 #   damaged_replay.sh FOVEA SOURCE_DIR WORK   (FOVEA_SOAK_SCALE, FOVEA_SOAK_RESULTS: soak_lib.sh)
 set -uo pipefail
 fovea=$1 source_dir=$2 work=$3
@@ -128,4 +131,74 @@ for mode in header zlib truncate shuffle; do
     [ "$mode" = shuffle ] ||
         soak_judge_equal "replay_blf_${mode}_reported_at_offset" "$reported" "$containers" containers
     soak_judge_equal "replay_blf_${mode}_as_expected" "$met" "$runs" runs
+done
+
+# MDF4 (damage_mdf4.py; the writer tests/support/mdf4_writer.py is the second reader: it
+# says where each block and record went). Counted through `fovea convert`, the same
+# reader as replay's: replay prints nothing but "no CAN frame" when a damaged block
+# costs every frame (block_id: the reader gives up the data group), convert still lists
+# each malformed record at its offset. convert_counts FILE: "FRAMES MALFORMED STATUS".
+convert_counts() {
+    local out status frames more
+    out=$("$fovea" convert "$1" "$work/converted.log" 2>&1)
+    status=$?
+    echo "$out" > "$work/last.out"
+    frames=$(sed -n 's/^fovea convert: \([0-9]*\) frames from .*/\1/p' <<< "$out" | tail -1)
+    more=$(sed -n 's/.*and \([0-9]*\) more malformed records.*/\1/p' <<< "$out" | tail -1)
+    echo "${frames:--} $(($(grep -c ': error: ' <<< "$out") + ${more:-0})) $status"
+}
+candump_log=$logs/canboat__candumpSample3.txt
+for mode in block_id deflate truncate cut_unfinalized record_id length; do
+    mdf4_clean=$work/mdf4.$mode.clean.MF4
+    /usr/bin/python3 "$source_dir/tests/soak/damage_mdf4.py" clean "$mode" "$candump_log" \
+        "$mdf4_clean" || echo "soak: damage_mdf4.py clean failed" >&2
+    read -r ref_frames ref_malformed _ <<< "$(convert_counts "$mdf4_clean")"
+    runs=0 met=0 crashes=0 damaged=0 counted=0 containers=0 reported=0 written=-
+    for ((seed = 1; seed <= seeds; seed++)); do
+        damaged_log=$work/mdf4.$mode.$seed.MF4
+        expect=$(/usr/bin/python3 "$source_dir/tests/soak/damage_mdf4.py" "$mode" "$candump_log" \
+            "$damaged_log" "$seed") || { echo "soak: damage_mdf4.py failed" >&2; continue; }
+        container=$(field container "$expect") lost_min=$(field lost_min "$expect")
+        lost_max=$(field lost_max "$expect") more=$(field malformed "$expect")
+        exact=$(field exact "$expect") written=$(field written "$expect")
+        read -r frames malformed status <<< "$(convert_counts "$damaged_log")"
+        runs=$((runs + 1))
+        if [ "$status" -gt 1 ]; then
+            crashes=$((crashes + 1))
+            echo "soak: $damaged_log: exit $status: $(tail -5 "$work/last.out")" >&2
+            continue
+        fi
+        if [ "$frames" = - ]; then
+            echo "soak: $damaged_log: no convert summary: $(tail -3 "$work/last.out")" >&2
+            continue
+        fi
+        damaged=$((damaged + more))
+        counted=$((counted + malformed - ref_malformed))
+        containers=$((containers + 1))
+        grep -q -F "$damaged_log:$container: error:" "$work/last.out" && reported=$((reported + 1))
+        frames_ok=no malformed_ok=no
+        [ "$frames" -ge $((ref_frames - lost_max)) ] && [ "$frames" -le $((ref_frames - lost_min)) ] &&
+            frames_ok=yes
+        if [ "$exact" = 1 ]; then
+            [ "$malformed" = "$((ref_malformed + more))" ] && malformed_ok=yes
+        else
+            [ "$malformed" -ge "$((ref_malformed + more))" ] && malformed_ok=yes
+        fi
+        if [ $frames_ok = yes ] && [ $malformed_ok = yes ]; then
+            met=$((met + 1))
+        else
+            echo "soak: $damaged_log: $frames frames, $malformed malformed; expected" \
+                 "$((ref_frames - lost_max))-$((ref_frames - lost_min)) and" \
+                 "$((ref_malformed + more))$([ "$exact" = 1 ] || echo ' or more')" >&2
+        fi
+    done
+    # The clean file reads whole: every frame the writer wrote, nothing malformed.
+    soak_judge_equal "convert_mdf4_${mode}_clean_frames" "$ref_frames/$ref_malformed" "$written/0" \
+        frames/malformed
+    soak_judge_equal "convert_mdf4_${mode}_crashes" "$crashes" 0 runs
+    pass=no
+    [ "$counted" -ge "$damaged" ] && pass=yes
+    soak_row "convert_mdf4_${mode}_damage_counted" "$counted" ">=$damaged" records $pass
+    soak_judge_equal "convert_mdf4_${mode}_reported_at_offset" "$reported" "$containers" files
+    soak_judge_equal "convert_mdf4_${mode}_as_expected" "$met" "$runs" runs
 done
