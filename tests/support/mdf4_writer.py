@@ -19,7 +19,9 @@ path separator '.', CN flag bus event), the files written here differ in:
 - the time channel is a float64 of seconds without conversion (CANedge: a float64 with
   a linear CC of factor 1e-9 ... here variant `time-ns` writes uint64 ns with such a CC);
 - no MD comments, no Dir / ErrorType semantics beyond a plain field, cycle counters real;
-- remote and error frames get their own CGs (CANedge logs only data frames and LIN).
+- CG names: CAN_DataFrame / CAN_RemoteFrame / CAN_ErrorFrame as in 00000001-60B621D9
+  (unsorted, data frames and LIN only) and 00000005-60FEB5A8 (sorted, finalized, one DG
+  per CG); 00000001-63BEF5CD names its 66 CGs by bus and direction (CAN9_Rx, ...).
 
 write(frames, **options) returns the file's bytes and a Layout that says where every
 data block and record went, so damage can be put where a test wants it.
