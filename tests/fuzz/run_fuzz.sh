@@ -27,7 +27,7 @@ esac
 command -v clang++ >/dev/null || { echo "run_fuzz.sh: clang++ is missing (make deps installs clang)"; exit 1; }
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
-cmake --build "$build" -j 2
+cmake --build "$build" -j 2 ${FUZZ_ONLY:+--target "${FUZZ_ONLY}_fuzz"}
 [ "$mode" = full ] && printf 'target\texecutions\tgoal\tcoverage\tfeatures\tcrashes\tpass\n' > "$results"
 
 # The number after "name:" in libFuzzer's final report.
@@ -36,6 +36,7 @@ stat() { sed -n "s/.*$1: *\([0-9][0-9]*\).*/\1/p" "$2" | tail -n 1; }
 failed=0
 while IFS=$'\t' read -r harness max_len quick_runs; do
     case "$harness" in ''|'#'*) continue ;; esac
+    [ -z "${FUZZ_ONLY:-}" ] || [ "$harness" = "$FUZZ_ONLY" ] || continue  # FUZZ_ONLY=mdf4: one harness
     # Apart, so that a quick run in `make test` never empties what `make fuzz` found.
     work="$build/corpus-$mode-$harness"
     if [ "$mode" = quick ]; then
