@@ -395,6 +395,18 @@ TEST(BinaryLogs, AnMdf4GroupOfZeroByteRecordsIsAnErrorNotAHang) {
     EXPECT_NE(said.find("has records of 0 bytes and no record ID"), std::string::npos) << said;
 }
 
+// Found by mdf4_fuzz from the small seeds: a TX block of no text (its length 24, the
+// header only) passed memchr a null pointer (undefined behaviour; UBSan stops there).
+TEST(BinaryLogs, AnEmptyMdf4TextBlockIsAnEmptyName) {
+    std::string bytes = read_file(data_path("logs/csselectronics__00000001-60B621D9.MF4"));
+    ASSERT_EQ(bytes.substr(168, 4), "##TX");  // the time channel's name, "Timestamp"
+    ASSERT_EQ(bytes[176], 34);
+    bytes[176] = 24;
+    const Read r = read_bytes(bytes, LogFormat::Mdf4);
+    // The time channel is found by its type, not its name: every frame is still read.
+    EXPECT_EQ(r.frames.size(), 1815u) << r.reader->diagnostics().str();
+}
+
 TEST(BinaryLogs, GarbageAndMislabelledFilesAreLocatedErrors) {
     // BLF signature, then garbage.
     std::string garbage = "LOGG";

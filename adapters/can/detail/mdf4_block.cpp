@@ -92,6 +92,8 @@ std::string read_text(ByteSource& bytes, const std::string& file, std::uint64_t 
     auto block = read_block(bytes, file, link, "", 1 << 16);
     if (!block || !(block->is("TX") || block->is("MD"))) return {};
     const auto& d = block->data;
+    // A block of no data (found by mdf4_fuzz): memchr must not get its null data().
+    if (d.empty()) return {};
     const auto* end = static_cast<const std::uint8_t*>(std::memchr(d.data(), 0, d.size()));
     return std::string(d.begin(), end ? d.begin() + (end - d.data()) : d.end());
 }
