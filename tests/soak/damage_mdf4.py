@@ -10,7 +10,7 @@ candump log's frames (read by python-can) and says where every data block and re
 went, so the damage lands where this script says and the frames it costs are known.
 Blocks of 64 frames, as the BLF part's containers.
 
-Prints `container=OFFSET lost_min=L lost_max=K malformed=M exact=0|1 written=N` (as
+Prints `container=OFFSET lost_min=L lost_max=K malformed=M exact=0|1 written=N checksum=0|1` (as
 damage_blf.py): a reader must read from OUT the frames it reads from the clean file
 (N frames written) less L to K,
 count M malformed records more than in FILE (at least M when exact=0), and report one at
@@ -90,7 +90,8 @@ def inflate_fails(data, block):
 
 
 def damage(mode, data, layout, total, rng):
-    """Damages `data` in place; returns (offset, lost_min, lost_max, malformed, exact)."""
+    """Damages `data` in place; returns (offset, lost_min, lost_max, malformed, exact[,
+    checksum: 1 when only the Adler-32 check can tell])."""
     blocks = layout.data_blocks
     if mode == "block_id":
         k = rng.randrange(len(blocks) - 1)  # a whole block, not the last
@@ -105,7 +106,7 @@ def damage(mode, data, layout, total, rng):
         after = sum(len(x.frames) for x in blocks[k:])
         how = inflate_fails(data, b)
         lost_min = len(b.frames) if how == "checksum" else 0
-        return b.offset, lost_min, after, 1, 0
+        return b.offset, lost_min, after, 1, 0, int(how == "checksum")
     every = records(layout)
     if mode in ("truncate", "cut_unfinalized"):
         r = rng.randrange(len(every))
@@ -141,12 +142,12 @@ def main():
     if mode not in VARIANT:
         sys.exit(f"damage_mdf4.py: unknown mode {mode}")
     data, layout, total = write(mode, candump)
-    at, lost_min, lost_max, malformed, exact = damage(mode, data, layout, total,
-                                                      random.Random(int(seed)))
+    at, lost_min, lost_max, malformed, exact, *checksum = damage(mode, data, layout, total,
+                                                                 random.Random(int(seed)))
     with open(out, "wb") as f:
         f.write(data)
     print(f"container={at} lost_min={lost_min} lost_max={lost_max} "
-          f"malformed={malformed} exact={exact} written={total}")
+          f"malformed={malformed} exact={exact} written={total} checksum={checksum[0] if checksum else 0}")
 
 
 if __name__ == "__main__":
