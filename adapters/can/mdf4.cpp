@@ -325,6 +325,11 @@ bool Mdf4Reader::next_record_frame(Cursor& c, CanFrame& frame, std::uint64_t& po
                                    id_size + 4 + n);
             continue;
         }
+        // A record longer than the data left ends the data here, before its buffer is
+        // allocated (found by mdf4_fuzz: a 3 KB file whose record size of 4 GB made the
+        // reader allocate 4 GB).
+        if (const std::uint64_t left = stream.size() - stream.position(); group.record_size > left)
+            return end_of_data(at, id_size + left, id_size + group.record_size);
         c.record.resize(group.record_size);
         if (const std::size_t got = stream.read(c.record.data(), group.record_size);
             got < group.record_size) {

@@ -407,6 +407,23 @@ TEST(BinaryLogs, AnEmptyMdf4TextBlockIsAnEmptyName) {
     EXPECT_EQ(r.frames.size(), 1815u) << r.reader->diagnostics().str();
 }
 
+// Found by mdf4_fuzz from the small seeds: a channel group's record size of about 4 GB
+// (cg_data_bytes 0xFFFFFA00) in a 3 KB file made the reader allocate a 4 GB record (out
+// of memory under the fuzzer, 8 s and 4 GB for `fovea decode`). A record longer than the
+// data left is a cut record now, found before anything is allocated.
+TEST(BinaryLogs, AnMdf4RecordLongerThanTheDataIsACutNotAnAllocation) {
+    std::string bytes = read_file(data_path("logs/csselectronics__00000005-60FEB5A8.MF4"));
+    const std::size_t data_bytes = 5416 + 24 + 6 * 8 + 24;  // the CAN_DataFrame CG's
+    ASSERT_EQ(bytes.substr(5416, 4), "##CG");
+    ASSERT_EQ(bytes[data_bytes], 22);
+    const char huge[4] = {'\x00', '\xFA', '\xFF', '\xFF'};
+    bytes.replace(data_bytes, 4, huge, 4);
+    const Read r = read_bytes(bytes, LogFormat::Mdf4);
+    EXPECT_TRUE(r.frames.empty());
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("of its 4294965760 bytes are there"), std::string::npos) << said;
+}
+
 TEST(BinaryLogs, GarbageAndMislabelledFilesAreLocatedErrors) {
     // BLF signature, then garbage.
     std::string garbage = "LOGG";
