@@ -435,7 +435,8 @@ LogReader::Parsed Mdf4Reader::make_frame(Cursor& c, const mdf4::ChannelGroup& gr
         if (const char* why = source->fetch(l.data_bytes.raw_bits(r), c.bytes)) return reject(why);
         f.len = static_cast<std::uint8_t>(
             std::min<std::uint64_t>({c.bytes.size(), most, l.data_length.present ? length : 64}));
-        std::memcpy(f.data.data(), c.bytes.data(), f.len);
+        // An empty entry may have no buffer at all (found by mdf4_fuzz: memcpy from null).
+        if (f.len > 0) std::memcpy(f.data.data(), c.bytes.data(), f.len);
         return Parsed::Frame;
     }
     f.len = static_cast<std::uint8_t>(

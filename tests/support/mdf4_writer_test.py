@@ -38,6 +38,13 @@ MIXED = """\
 (1700000001.500000) can1 0AB#0011223344556677
 """.format("".join(f"{i:02X}" for i in range(64)))
 
+# A first frame of no data: its VLSD entry is empty before any other (found by mdf4_fuzz:
+# the reader passed memcpy a null pointer; the sanitizer build of `make test` reports it).
+EMPTY_FIRST = """\
+(1700000000.000000) can0 000#
+(1700000000.000100) can0 123#01
+"""
+
 
 def expected(frames):
     """The rows `fovea decode --frames` must print for the writer's frames."""
@@ -75,7 +82,7 @@ def check_variants(fovea, logs, work):
             problem = None
             if got is None:
                 problem = f"no frames table: {errors.strip()[:300]}"
-            elif ": error: " in errors or ": warning: " in errors:
+            elif ": error: " in errors or ": warning: " in errors or "runtime error" in errors:
                 problem = f"Fovea reports: {errors.strip()[:300]}"
             elif got != want:
                 first = next((i for i, (a, b) in enumerate(zip(got, want)) if a != b),
@@ -169,9 +176,12 @@ def main():
     mixed = os.path.join(work, "mixed.log")
     with open(mixed, "w", encoding="ascii") as f:
         f.write(MIXED)
+    empty_first = os.path.join(work, "empty_first.log")
+    with open(empty_first, "w", encoding="ascii") as f:
+        f.write(EMPTY_FIRST)
     logs = os.path.join(source, "tests/data/can/logs")
-    failures = check_variants(fovea, [os.path.join(logs, "canboat__candumpSample3.txt"), mixed],
-                              work)
+    failures = check_variants(
+        fovea, [os.path.join(logs, "canboat__candumpSample3.txt"), mixed, empty_first], work)
     # The CLI, as the soak scripts use it.
     cli = os.path.join(work, "cli.MF4")
     subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__), "mdf4_writer.py"),
