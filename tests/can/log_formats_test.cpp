@@ -424,6 +424,21 @@ TEST(BinaryLogs, AnMdf4RecordLongerThanTheDataIsACutNotAnAllocation) {
     EXPECT_NE(said.find("of its 4294965760 bytes are there"), std::string::npos) << said;
 }
 
+// Found by mdf4_fuzz from the small seeds: cg_data_bytes 0xFFFFFFF0 and cg_inval_bytes
+// 0x20 summed to 16 in 32 bits, so fields checked against the data bytes read past a
+// 16-byte record (a heap overflow under ASan, garbage frames without it).
+TEST(BinaryLogs, AnMdf4RecordSizeThatWrapsIsNoShortRecord) {
+    std::string bytes = read_file(data_path("logs/csselectronics__00000005-60FEB5A8.MF4"));
+    const std::size_t data_bytes = 5416 + 24 + 6 * 8 + 24;  // the CAN_DataFrame CG's
+    ASSERT_EQ(bytes.substr(5416, 4), "##CG");
+    const char sizes[8] = {'\xF0', '\xFF', '\xFF', '\xFF', '\x20', 0, 0, 0};
+    bytes.replace(data_bytes, 8, sizes, 8);
+    const Read r = read_bytes(bytes, LogFormat::Mdf4);
+    EXPECT_TRUE(r.frames.empty());
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("of its 4294967295 bytes are there"), std::string::npos) << said;
+}
+
 TEST(BinaryLogs, GarbageAndMislabelledFilesAreLocatedErrors) {
     // BLF signature, then garbage.
     std::string garbage = "LOGG";

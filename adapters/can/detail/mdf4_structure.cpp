@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <unordered_set>
 
 #include <fmt/format.h>
@@ -199,7 +200,12 @@ void StructureReader::read_channel_group(const Block& cg, std::uint8_t record_id
             out.error = "a VLSD channel group in a data group without record IDs";
         return;
     }
-    out.record_size = cg.get<std::uint32_t>(24) + cg.get<std::uint32_t>(28);
+    // Summed in 64 bits and held at the 32-bit maximum (found by mdf4_fuzz: a sum that
+    // wrapped to 12 bytes left fields checked against cg_data_bytes reading past the
+    // record); a record that long is then more than any data and ends the group as cut.
+    out.record_size = static_cast<std::uint32_t>(std::min<std::uint64_t>(
+        std::uint64_t{cg.get<std::uint32_t>(24)} + cg.get<std::uint32_t>(28),
+        std::numeric_limits<std::uint32_t>::max()));
     const std::string error = read_fields(cg, out);
     // A group that is not CAN is skipped whatever its channels are.
     if (!error.empty() && out.kind != GroupKind::Other)
