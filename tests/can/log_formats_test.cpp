@@ -11,7 +11,9 @@
 
 #include <zlib.h>
 
+#include "adapters/can/detail/byte_source.h"
 #include "adapters/can/detail/le_bytes.h"
+#include "adapters/can/detail/mdf4_stream.h"
 #include "adapters/can/log_format.h"
 #include "adapters/can/log_reader.h"
 #include "adapters/can/log_writer.h"
@@ -437,6 +439,27 @@ TEST(BinaryLogs, AnMdf4RecordSizeThatWrapsIsNoShortRecord) {
     EXPECT_TRUE(r.frames.empty());
     const std::string said = r.reader->diagnostics().str();
     EXPECT_NE(said.find("of its 4294967295 bytes are there"), std::string::npos) << said;
+}
+
+// Found by mdf4_fuzz from the small seeds: a DT block's length of 2^64 - 140 wrapped the
+// end-of-file check (data + length), so the block seemed whole and the stream endless
+// (a VLSD search seeking through it never ended). It is a cut block now.
+TEST(BinaryLogs, AnMdf4DataBlockLengthNear2To64IsACutBlock) {
+    std::string file(256, '\0');  // data at 280: 280 + 2^64 - 164 wraps to 116
+    file += "##DT";
+    file.append(4, '\0');
+    const char length[8] = {'\x74', '\xFF', '\xFF', '\xFF', '\xFF', '\xFF', '\xFF', '\xFF'};
+    file.append(length, 8);
+    file.append(8, '\0');   // no links
+    file.append(100, 'x');  // the data there is
+    detail::ByteSource bytes(file);
+    auto stream = detail::mdf4::DataStream::open(bytes, "cut", 256, "DT");
+    ASSERT_TRUE(stream);
+    EXPECT_EQ(stream->size(), 100u);
+    const auto problem = stream->take_problem();
+    ASSERT_TRUE(problem);
+    EXPECT_NE(problem->message.find("but the file ends after 100 of them"), std::string::npos)
+        << problem->message;
 }
 
 TEST(BinaryLogs, GarbageAndMislabelledFilesAreLocatedErrors) {

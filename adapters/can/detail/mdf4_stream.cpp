@@ -55,7 +55,10 @@ models::Expected<void> DataStream::add_data_block(std::uint64_t link, std::strin
     f.block = link;
     f.data = link + kBlockHeaderSize;
     f.stored = f.size = length - kBlockHeaderSize;
-    if (f.data + f.stored > bytes_->size()) {
+    // Compared without adding, which wraps for a length near 2^64 (found by mdf4_fuzz:
+    // the block then seemed whole, a stream of 2^64 bytes, and a VLSD search seeking
+    // through it record by record never ended).
+    if (f.data > bytes_->size() || f.stored > bytes_->size() - f.data) {
         const std::uint64_t there = bytes_->size() > f.data ? bytes_->size() - f.data : 0;
         if (!problem_)
             problem_ = error_at(file_, link,
