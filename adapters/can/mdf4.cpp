@@ -218,6 +218,11 @@ bool Mdf4Reader::next_record_frame(Cursor& c, PendingFrame& frame) {
                                    id_size + 4 + n);
             continue;
         }
+        // A record longer than the data left ends the data here, before its buffer is
+        // allocated (found by mdf4_fuzz: a 3 KB file whose record size of 4 GB made the
+        // reader allocate 4 GB).
+        if (const std::uint64_t left = stream.size() - stream.position(); group.record_size > left)
+            return end_of_data(at, id_size + left, id_size + group.record_size);
         c.record.resize(group.record_size);
         if (const std::size_t got = stream.read(c.record.data(), group.record_size);
             got < group.record_size) {
@@ -330,7 +335,8 @@ LogReader::Parsed Mdf4Reader::make_frame(Cursor& c, const mdf4::ChannelGroup& gr
         if (const char* why = source->fetch(l.data_bytes.raw_bits(r), c.bytes)) return reject(why);
         f.len = static_cast<std::uint8_t>(
             std::min<std::uint64_t>({c.bytes.size(), most, l.data_length.present ? length : 64}));
-        std::memcpy(f.data.data(), c.bytes.data(), f.len);
+        // An empty entry may have no buffer at all (found by mdf4_fuzz: memcpy from null).
+        if (f.len > 0) std::memcpy(f.data.data(), c.bytes.data(), f.len);
         return Parsed::Frame;
     }
     f.len = static_cast<std::uint8_t>(

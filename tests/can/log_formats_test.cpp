@@ -11,7 +11,9 @@
 
 #include <zlib.h>
 
+#include "adapters/can/detail/byte_source.h"
 #include "adapters/can/detail/le_bytes.h"
+#include "adapters/can/detail/mdf4_stream.h"
 #include "adapters/can/log_format.h"
 #include "adapters/can/log_reader.h"
 #include "adapters/can/log_writer.h"
@@ -335,6 +337,71 @@ TEST(BinaryLogs, AnMdf4GroupOfZeroByteRecordsIsAnErrorNotAHang) {
     const Read r = read_bytes(bytes, LogFormat::Mdf4);
     const std::string said = r.reader->diagnostics().str();
     EXPECT_NE(said.find("has records of 0 bytes and no record ID"), std::string::npos) << said;
+}
+
+// Found by mdf4_fuzz from the small seeds: a TX block of no text (its length 24, the
+// header only) passed memchr a null pointer (undefined behaviour; UBSan stops there).
+TEST(BinaryLogs, AnEmptyMdf4TextBlockIsAnEmptyName) {
+    std::string bytes = read_file(data_path("logs/csselectronics__00000001-60B621D9.MF4"));
+    ASSERT_EQ(bytes.substr(168, 4), "##TX");  // the time channel's name, "Timestamp"
+    ASSERT_EQ(bytes[176], 34);
+    bytes[176] = 24;
+    const Read r = read_bytes(bytes, LogFormat::Mdf4);
+    // The time channel is found by its type, not its name: every frame is still read.
+    EXPECT_EQ(r.frames.size(), 1815u) << r.reader->diagnostics().str();
+}
+
+// Found by mdf4_fuzz from the small seeds: a channel group's record size of about 4 GB
+// (cg_data_bytes 0xFFFFFA00) in a 3 KB file made the reader allocate a 4 GB record (out
+// of memory under the fuzzer, 8 s and 4 GB for `fovea decode`). A record longer than the
+// data left is a cut record now, found before anything is allocated.
+TEST(BinaryLogs, AnMdf4RecordLongerThanTheDataIsACutNotAnAllocation) {
+    std::string bytes = read_file(data_path("logs/csselectronics__00000005-60FEB5A8.MF4"));
+    const std::size_t data_bytes = 5416 + 24 + 6 * 8 + 24;  // the CAN_DataFrame CG's
+    ASSERT_EQ(bytes.substr(5416, 4), "##CG");
+    ASSERT_EQ(bytes[data_bytes], 22);
+    const char huge[4] = {'\x00', '\xFA', '\xFF', '\xFF'};
+    bytes.replace(data_bytes, 4, huge, 4);
+    const Read r = read_bytes(bytes, LogFormat::Mdf4);
+    EXPECT_TRUE(r.frames.empty());
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("of its 4294965760 bytes are there"), std::string::npos) << said;
+}
+
+// Found by mdf4_fuzz from the small seeds: cg_data_bytes 0xFFFFFFF0 and cg_inval_bytes
+// 0x20 summed to 16 in 32 bits, so fields checked against the data bytes read past a
+// 16-byte record (a heap overflow under ASan, garbage frames without it).
+TEST(BinaryLogs, AnMdf4RecordSizeThatWrapsIsNoShortRecord) {
+    std::string bytes = read_file(data_path("logs/csselectronics__00000005-60FEB5A8.MF4"));
+    const std::size_t data_bytes = 5416 + 24 + 6 * 8 + 24;  // the CAN_DataFrame CG's
+    ASSERT_EQ(bytes.substr(5416, 4), "##CG");
+    const char sizes[8] = {'\xF0', '\xFF', '\xFF', '\xFF', '\x20', 0, 0, 0};
+    bytes.replace(data_bytes, 8, sizes, 8);
+    const Read r = read_bytes(bytes, LogFormat::Mdf4);
+    EXPECT_TRUE(r.frames.empty());
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("of its 4294967295 bytes are there"), std::string::npos) << said;
+}
+
+// Found by mdf4_fuzz from the small seeds: a DT block's length of 2^64 - 140 wrapped the
+// end-of-file check (data + length), so the block seemed whole and the stream endless
+// (a VLSD search seeking through it never ended). It is a cut block now.
+TEST(BinaryLogs, AnMdf4DataBlockLengthNear2To64IsACutBlock) {
+    std::string file(256, '\0');  // data at 280: 280 + 2^64 - 164 wraps to 116
+    file += "##DT";
+    file.append(4, '\0');
+    const char length[8] = {'\x74', '\xFF', '\xFF', '\xFF', '\xFF', '\xFF', '\xFF', '\xFF'};
+    file.append(length, 8);
+    file.append(8, '\0');   // no links
+    file.append(100, 'x');  // the data there is
+    detail::ByteSource bytes(file);
+    auto stream = detail::mdf4::DataStream::open(bytes, "cut", 256, "DT");
+    ASSERT_TRUE(stream);
+    EXPECT_EQ(stream->size(), 100u);
+    const auto problem = stream->take_problem();
+    ASSERT_TRUE(problem);
+    EXPECT_NE(problem->message.find("but the file ends after 100 of them"), std::string::npos)
+        << problem->message;
 }
 
 TEST(BinaryLogs, GarbageAndMislabelledFilesAreLocatedErrors) {
