@@ -4,11 +4,14 @@
 # finds goes to the build folder).
 #
 #   run_fuzz.sh quick BUILD_DIR          `make test`: quick_runs executions per harness with a
-#                                        fixed seed from the seeds alone, so a run repeats.
-#   run_fuzz.sh full BUILD_DIR RESULTS   `make fuzz`: at least FUZZ_RUNS (1 M) executions per
-#                                        harness, at most FUZZ_SECONDS (600) each, the corpus
-#                                        kept between runs; writes RESULTS (TSV) with
-#                                        executions, coverage, features and crashes per harness.
+#                                        fixed seed from the seeds alone, so a run repeats;
+#                                        one harness after the other, stopping at a crash.
+#   run_fuzz.sh full BUILD_DIR RESULTS   `make fuzz`: each harness until FUZZ_RUNS (1 M)
+#                                        executions, at most FUZZ_SECONDS (600) each, FUZZ_JOBS
+#                                        (default: the number of cores) harnesses at once, each
+#                                        its own process and BUILD_DIR/<harness>.log; the corpus
+#                                        kept between runs; writes RESULTS (TSV, in targets.tsv
+#                                        order) with executions, coverage, features and crashes.
 #
 # Exits non-zero on any crash, leak or 30 s timeout (the input is kept as BUILD_DIR/crash-*;
 # copy it into the harness's corpus folder and add a unit test when fixing it).
@@ -19,25 +22,28 @@ build="$2"
 results="${3:-}"
 runs="${FUZZ_RUNS:-1000000}"
 seconds="${FUZZ_SECONDS:-600}"
+jobs="${FUZZ_JOBS:-$(nproc)}"
 case "$mode" in
     quick) ;;
     full) [ -n "$results" ] || { echo "run_fuzz.sh: full needs a results file"; exit 2; } ;;
     *) echo "usage: run_fuzz.sh quick|full BUILD_DIR [RESULTS]"; exit 2 ;;
 esac
+[ "$jobs" -ge 1 ] 2>/dev/null || { echo "run_fuzz.sh: FUZZ_JOBS must be a whole number >= 1, not '$jobs'"; exit 2; }
 command -v clang++ >/dev/null || { echo "run_fuzz.sh: clang++ is missing (make deps installs clang)"; exit 1; }
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build "$build" -j 2
-[ "$mode" = full ] && printf 'target\texecutions\tgoal\tcoverage\tfeatures\tcrashes\tpass\n' > "$results"
 
 # The number after "name:" in libFuzzer's final report.
 stat() { sed -n "s/.*$1: *\([0-9][0-9]*\).*/\1/p" "$2" | tail -n 1; }
 
-failed=0
-while IFS=$'\t' read -r harness max_len quick_runs; do
-    case "$harness" in ''|'#'*) continue ;; esac
+# Runs one harness (name, max_len, quick_runs, options) to its end: its output in
+# BUILD_DIR/<harness>.log, its exit status in BUILD_DIR/<harness>.status (read by report()
+# once the harness has ended, so that harnesses run side by side keep apart).
+run_harness() {
+    local harness="$1" max_len="$2" quick_runs="$3" options="$4" limits status=0
     # Apart, so that a quick run in `make test` never empties what `make fuzz` found.
-    work="$build/corpus-$mode-$harness"
+    local work="$build/corpus-$mode-$harness"
     if [ "$mode" = quick ]; then
         rm -rf "$work"
         limits=(-runs="$quick_runs" -seed=1)
@@ -45,28 +51,56 @@ while IFS=$'\t' read -r harness max_len quick_runs; do
         limits=(-runs="$runs" -max_total_time="$seconds")
     fi
     mkdir -p "$work"
-    rm -f "$build/crash-$harness-"*
-    status=0
+    rm -f "$build/crash-$harness-"* "$build/$harness.status"
+    # The harness's own options (targets.tsv's fourth column), e.g. -len_control=0.
+    # shellcheck disable=SC2086
     "$build/${harness}_fuzz" "${limits[@]}" -max_len="$max_len" -timeout=30 -rss_limit_mb=4096 \
-        -print_final_stats=1 -artifact_prefix="$build/crash-$harness-" \
+        -print_final_stats=1 -artifact_prefix="$build/crash-$harness-" $options \
         "$work" "$here/corpus/$harness" > "$build/$harness.log" 2>&1 || status=$?
+    echo "$status" > "$build/$harness.status"
+}
+
+# What one harness's run gave; returns non-zero when it failed.
+report() {
+    local harness="$1" status executions crashes pass=yes
+    status="$(cat "$build/$harness.status" 2>/dev/null || echo 1)"
     executions="$(stat stat::number_of_executed_units "$build/$harness.log")"
     crashes="$(find "$build" -maxdepth 1 -name "crash-$harness-*" | wc -l)"
     echo "== $harness: ${executions:-0} executions, exit $status, $crashes crash input(s)"
-    if [ "$status" -ne 0 ]; then
-        tail -n 30 "$build/$harness.log"
-        echo "run_fuzz.sh: $harness failed (see $build/$harness.log)"
-        failed=1
-    fi
     if [ "$mode" = full ]; then
-        pass=yes
         { [ "$status" -eq 0 ] && [ "${executions:-0}" -ge "$runs" ]; } || pass=no
         printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$harness" "${executions:-0}" "$runs" \
             "$(stat cov "$build/$harness.log")" "$(stat ft "$build/$harness.log")" \
             "$crashes" "$pass" >> "$results"
     fi
-    # In quick mode a crash ends the run: the rest are not worth the wait in `make test`.
-    [ "$mode" = quick ] && [ "$failed" -ne 0 ] && exit 1
+    [ "$status" -eq 0 ] && return 0
+    tail -n 30 "$build/$harness.log"
+    echo "run_fuzz.sh: $harness failed (see $build/$harness.log)"
+    return 1
+}
+
+harnesses=()
+failed=0
+while IFS=$'\t' read -r harness max_len quick_runs options; do
+    case "$harness" in ''|'#'*) continue ;; esac
+    options="${options:-}"
+    harnesses+=("$harness")
+    if [ "$mode" = quick ]; then
+        # A crash ends the run: the rest are not worth the wait in `make test`.
+        run_harness "$harness" "$max_len" "$quick_runs" "$options"
+        report "$harness" || exit 1
+        continue
+    fi
+    # At most `jobs` harnesses at once: wait for one to end before starting the next.
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    echo "-- $harness started"
+    run_harness "$harness" "$max_len" "$quick_runs" "$options" < /dev/null &
 done < "$here/targets.tsv"
+
+if [ "$mode" = full ]; then
+    wait
+    printf 'target\texecutions\tgoal\tcoverage\tfeatures\tcrashes\tpass\n' > "$results"
+    for harness in "${harnesses[@]}"; do report "$harness" || failed=1; done
+fi
 [ "$failed" -eq 0 ] || exit 1
 echo "run_fuzz.sh: no crash"
