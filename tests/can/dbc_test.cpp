@@ -100,6 +100,23 @@ TEST(Dbc, ACycleTimeBeyondWhatNanosecondsHoldIsNone) {
     EXPECT_EQ(db.messages.at(0).cycle_time_ns, 0);
 }
 
+// Found by the dbc fuzz harness (tests/fuzz/corpus/dbc/regression_enum_index_huge): an
+// ENUM attribute's index beyond size_t was converted before it was compared (UB).
+TEST(Dbc, AnEnumIndexBeyondItsNamesKeepsTheNumber) {
+    models::Diagnostics d;
+    const std::string text =
+        "BO_ 100 Fast: 8 ECU\n SG_ A : 0|8@1+ (1,0) [0|0] \"\" X\n"
+        "BA_DEF_ BO_ \"VFrameFormat\" ENUM \"StandardCAN\",\"J1939PG\";\n"
+        "BA_ \"VFrameFormat\" BO_ 100 7.89012e+28;\n"
+        "BA_ \"VFrameFormat\" BO_ 100 1;\n";
+    const auto db = parse(text, d);
+    EXPECT_TRUE(db.messages.at(0).j1939);  // the valid index, given last, names J1939PG
+    models::Diagnostics huge;
+    const auto only_huge = parse(text.substr(0, text.rfind("BA_ ")), huge);
+    EXPECT_FALSE(only_huge.messages.at(0).j1939);
+    EXPECT_FALSE(huge.has_errors()) << huge.str();
+}
+
 TEST(Dbc, J1939FromProtocolType) {
     models::Diagnostics d;
     EXPECT_TRUE(load_dbc(data_path("dbc/cantools__j1939.dbc"), d)->j1939);

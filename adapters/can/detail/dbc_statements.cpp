@@ -89,9 +89,11 @@ void DbcParser::attribute_value() {
     if (def == attribute_defs_.end()) {
         warning(at, fmt::format("attribute '{}' is not defined by a BA_DEF_", *name));
     } else if (def->second.type == "ENUM" && value->number) {
-        const auto i = static_cast<std::size_t>(*value->number);
-        if (*value->number >= 0 && i < def->second.enum_values.size())
-            value->text = def->second.enum_values[i];
+        // Compared as a double first: converting one beyond size_t (1e28) is undefined.
+        const double n = *value->number;
+        const auto& names = def->second.enum_values;
+        if (n >= 0 && n < static_cast<double>(names.size()))
+            value->text = names[static_cast<std::size_t>(n)];
     }
     if (on_database) {
         db_.attributes[*name] = std::move(*value);
