@@ -5,6 +5,7 @@
 // DBC, model and register map, so references to them lead on into their checks.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -43,14 +44,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto project = fovea::runtime::load_project(file);
     if (project) return 0;
     for (const auto& d : project.error().items()) {
-        if (d.file != file.string() && d.file.find(".dbc") == std::string::npos &&
-            d.file.find(".obj") == std::string::npos)
-            std::abort();
         // The writer check's own messages (project_loader.cpp) start so; a name in the
         // file may hold the same words, which a message then quotes further on.
-        if (d.message.starts_with("the project writer wrote TOML") ||
-            d.message.starts_with("the project writer does not give"))
+        const bool unnamed = d.file != file.string() && d.file.find(".dbc") == std::string::npos &&
+                             d.file.find(".obj") == std::string::npos;
+        if (unnamed || d.message.starts_with("the project writer wrote TOML") ||
+            d.message.starts_with("the project writer does not give")) {
+            std::fprintf(stderr, "project_fuzz: unexpected diagnostic: %s\n", d.str().c_str());
             std::abort();
+        }
     }
     return 0;
 }
