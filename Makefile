@@ -79,13 +79,16 @@ bench: bench-deps configure
 	cd $(BUILD) && ctest -L bench --output-on-failure -j 1 --timeout 1800 > bench/ctest.log || (cat bench/ctest.log; exit 1)
 	@echo; column -t -s '	' $(BUILD)/bench/results.tsv
 
-# Every libFuzzer harness (tests/fuzz/targets.tsv) for at least FUZZ_RUNS executions,
-# at most FUZZ_SECONDS each; results in build/fuzz/results.tsv. Separate from `make test`,
-# which runs the same harnesses briefly.
+# Every libFuzzer harness (tests/fuzz/targets.tsv) until FUZZ_RUNS executions, at most
+# FUZZ_SECONDS each, FUZZ_JOBS harnesses at once (default: one per core; each its own
+# process and build/fuzz/<harness>.log); results in build/fuzz/results.tsv, in targets.tsv
+# order (14 harnesses on 2 cores: at most 7 x FUZZ_SECONDS, 70 minutes). Separate from
+# `make test`, which runs the same harnesses briefly.
 FUZZ_RUNS    ?= 1000000
 FUZZ_SECONDS ?= 600
+FUZZ_JOBS    ?= $(shell nproc)
 fuzz: deps
-	FUZZ_RUNS=$(FUZZ_RUNS) FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run_fuzz.sh full $(BUILD)/fuzz $(BUILD)/fuzz/results.tsv; \
+	FUZZ_RUNS=$(FUZZ_RUNS) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_JOBS=$(FUZZ_JOBS) tests/fuzz/run_fuzz.sh full $(BUILD)/fuzz $(BUILD)/fuzz/results.tsv; \
 	  status=$$?; column -t -s '	' $(BUILD)/fuzz/results.tsv; exit $$status
 
 # Long runs against faults, load and bad input (tests/soak/run_soak.sh), about 35 minutes
