@@ -30,6 +30,7 @@ const std::filesystem::path& project_file() {
                " SG_ Speed : 0|16@1+ (0.1,0) [0|6553.5] \"rpm\" Vector__XXX\n"
                " SG_ Hot : 16|1@1+ (1,0) [0|1] \"\" Vector__XXX\n";
         std::ofstream(dir / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        std::ofstream(dir / "project.toml");  // there, though each input is given from memory
         return dir / "project.toml";
     }();
     return file;
@@ -38,10 +39,13 @@ const std::filesystem::path& project_file() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    // The text goes to the loader as it is, not through a file: rewriting project.toml for
+    // each input cost a disk write (ext4's truncate-and-rewrite flush) that held the harness
+    // at 754 executions/s against 2,857 from memory (docs/reliability.md, "Fuzzing").
+    // load_project() is that read plus load_project_text().
     const auto& file = project_file();
-    std::ofstream(file, std::ios::binary | std::ios::trunc)
-        .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-    const auto project = fovea::runtime::load_project(file);
+    const auto project = fovea::runtime::load_project_text(
+        std::string_view(reinterpret_cast<const char*>(data), size), file);
     if (project) return 0;
     for (const auto& d : project.error().items()) {
         // The writer check's own messages (project_loader.cpp) start so; a name in the
