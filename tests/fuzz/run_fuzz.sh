@@ -37,11 +37,11 @@ cmake --build "$build" -j 2
 # The number after "name:" in libFuzzer's final report.
 stat() { sed -n "s/.*$1: *\([0-9][0-9]*\).*/\1/p" "$2" | tail -n 1; }
 
-# Runs one harness (name, max_len, quick_runs, options) to its end: its output in
+# Runs one harness (name, max_len, quick_runs) to its end: its output in
 # BUILD_DIR/<harness>.log, its exit status in BUILD_DIR/<harness>.status (read by report()
 # once the harness has ended, so that harnesses run side by side keep apart).
 run_harness() {
-    local harness="$1" max_len="$2" quick_runs="$3" options="$4" limits status=0
+    local harness="$1" max_len="$2" quick_runs="$3" limits status=0
     # Apart, so that a quick run in `make test` never empties what `make fuzz` found.
     local work="$build/corpus-$mode-$harness"
     if [ "$mode" = quick ]; then
@@ -52,10 +52,8 @@ run_harness() {
     fi
     mkdir -p "$work"
     rm -f "$build/crash-$harness-"* "$build/$harness.status"
-    # The harness's own options (targets.tsv's fourth column), e.g. -len_control=0.
-    # shellcheck disable=SC2086
     "$build/${harness}_fuzz" "${limits[@]}" -max_len="$max_len" -timeout=30 -rss_limit_mb=4096 \
-        -print_final_stats=1 -artifact_prefix="$build/crash-$harness-" $options \
+        -print_final_stats=1 -artifact_prefix="$build/crash-$harness-" \
         "$work" "$here/corpus/$harness" > "$build/$harness.log" 2>&1 || status=$?
     echo "$status" > "$build/$harness.status"
 }
@@ -81,20 +79,19 @@ report() {
 
 harnesses=()
 failed=0
-while IFS=$'\t' read -r harness max_len quick_runs options; do
+while IFS=$'\t' read -r harness max_len quick_runs; do
     case "$harness" in ''|'#'*) continue ;; esac
-    options="${options:-}"
     harnesses+=("$harness")
     if [ "$mode" = quick ]; then
         # A crash ends the run: the rest are not worth the wait in `make test`.
-        run_harness "$harness" "$max_len" "$quick_runs" "$options"
+        run_harness "$harness" "$max_len" "$quick_runs"
         report "$harness" || exit 1
         continue
     fi
     # At most `jobs` harnesses at once: wait for one to end before starting the next.
     while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
     echo "-- $harness started"
-    run_harness "$harness" "$max_len" "$quick_runs" "$options" < /dev/null &
+    run_harness "$harness" "$max_len" "$quick_runs" < /dev/null &
 done < "$here/targets.tsv"
 
 if [ "$mode" = full ]; then
