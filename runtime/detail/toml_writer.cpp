@@ -155,7 +155,11 @@ TomlValue TomlWriter::path(const std::filesystem::path& p) const {
     // Relative to the file's folder, as the loader resolves it, so the file moves with its
     // folder; absolute where the loader would refuse the relative form (a path out of the
     // folder in a project that does not allow it, docs/project-file.md "Paths").
+    // An absolute path with '.' or '..' in it is written as held: the loader takes an
+    // absolute path as written, and normalising it could name another file where a link
+    // is on the way ("/a/b/../p" is not "/a/p" when b is a link).
     namespace fs = std::filesystem;
+    if (p.is_absolute() && p != p.lexically_normal()) return toml_string(p.generic_string());
     std::error_code ec;
     const fs::path target = fs::absolute(p, ec).lexically_normal();
     const fs::path base = fs::absolute(dir_.empty() ? fs::path(".") : dir_, ec).lexically_normal();

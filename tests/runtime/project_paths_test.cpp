@@ -193,6 +193,21 @@ TEST_F(ProjectPaths, TheWriterWritesAPathOutOfTheFolderAbsolute) {
     EXPECT_NE(allowed.find("allow_outside = true"), std::string::npos) << allowed;
 }
 
+// An absolute path is taken as written, '..' and all, and the writer gives it back so:
+// normalised, "/x/link/../a.dbc" would name another file when link leads elsewhere (found
+// by the project fuzz harness: the writer did not give the project back).
+TEST_F(ProjectPaths, TheWriterGivesBackAnAbsolutePathWithDotDotAsWritten) {
+    const PathKey& dbc = path_keys()[4];
+    fs::create_directories(dir_ / "elsewhere" / "deeper");
+    fs::copy_file(dir_ / "outside" / "a.dbc", dir_ / "elsewhere" / "a.dbc");
+    fs::create_directory_symlink(dir_ / "elsewhere" / "deeper", dir_ / "outside" / "link");
+    const std::string written = (dir_ / "outside" / "link" / ".." / "a.dbc").generic_string();
+    auto p = load_project(write(dbc, written));
+    ASSERT_TRUE(p) << p.error().str();
+    const std::string text = write_project(*p, dir_ / "project");
+    EXPECT_NE(text.find("dbc = \"" + written + "\""), std::string::npos) << text;
+}
+
 // allow_outside must be a boolean, like every switch of [project].
 TEST_F(ProjectPaths, AllowOutsideIsABoolean) {
     const fs::path file = dir_ / "project" / "p.toml";
