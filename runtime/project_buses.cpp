@@ -17,9 +17,9 @@ void read_dbc_paths(TomlReader& r, const toml::table& t, const LoadContext& ctx,
         const auto path = ctx.resolve(*t.get("dbc"), "dbc", d);
         if (!path) continue;
         bus.dbc.push_back(*path);
-        if (!path_exists(bus.dbc.back()))
-            r.error(*t.get("dbc"), fmt::format("{}: DBC file '{}' does not exist", r.what(),
-                                               bus.dbc.back().string()));
+        if (const std::string why = file_problem(bus.dbc.back()); !why.empty())
+            r.error(*t.get("dbc"),
+                    fmt::format("{}: DBC file '{}' {}", r.what(), bus.dbc.back().string(), why));
     }
 }
 // A path that must name an existing file.

@@ -83,10 +83,9 @@ void read_options(TomlReader& r, const toml::table& t, in::Options& o, const Loa
     if (auto v = r.boolean("actual_value")) o.actual_value = *v;
     if (auto v = r.string("background")) {
         if (const auto path = ctx.resolve(*t.get("background"), "background", *v)) {
-            if (!path_exists(*path))
+            if (const std::string why = file_problem(*path); !why.empty())
                 r.error(*t.get("background"),
-                        fmt::format("{}: background image '{}' does not exist", r.what(),
-                                    path->string()));
+                        fmt::format("{}: background image '{}' {}", r.what(), path->string(), why));
             o.background = path->string();
         }
     }

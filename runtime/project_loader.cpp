@@ -81,9 +81,8 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
     }
     if (auto m = r.string("model")) {
         p.model = ctx.resolve(*t->get("model"), "model", *m);
-        if (p.model && !path_exists(*p.model))
-            r.error(*t->get("model"),
-                    fmt::format("the 3D model '{}' does not exist", p.model->string()));
+        if (const std::string why = p.model ? file_problem(*p.model) : ""; !why.empty())
+            r.error(*t->get("model"), fmt::format("the 3D model '{}' {}", p.model->string(), why));
     }
     if (auto b = r.string("backdrop")) {
         const toml::node& node = *t->get("backdrop");
@@ -93,8 +92,8 @@ void read_project(TomlReader& top, Project& p, const LoadContext& ctx) {
             r.error(node,
                     "'model' and 'backdrop' in [project] exclude each other: a board shows "
                     "either a 3D model or a 2D backdrop");
-        else if (p.backdrop && !path_exists(*p.backdrop))
-            r.error(node, fmt::format("the backdrop '{}' does not exist", p.backdrop->string()));
+        else if (const std::string why = p.backdrop ? file_problem(*p.backdrop) : ""; !why.empty())
+            r.error(node, fmt::format("the backdrop '{}' {}", p.backdrop->string(), why));
     }
     if (auto e = r.boolean("editable")) p.editable = *e;
     // Read before any section (parse_project gives it to the context); here it is checked
@@ -170,6 +169,11 @@ bool planar_board(const Project& project) {
 
 models::Expected<Project, models::Diagnostics> load_project(const std::filesystem::path& file) {
     models::Diagnostics diagnostics;
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec)) {  // opens, and reads as an empty project
+        diagnostics.error(file.string(), 0, 0, "is a folder, not a project file");
+        return models::unexpected(std::move(diagnostics));
+    }
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         diagnostics.error(file.string(), 0, 0,

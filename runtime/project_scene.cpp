@@ -114,7 +114,7 @@ void read_layout(TomlReader& top, Project& p, const LoadContext& ctx) {
 
 // A broken model is reported by `fovea check` with the OBJ's own line and column.
 void check_model(const Project& p, const LoadContext& ctx) {
-    if (!p.model || !path_exists(*p.model)) return;  // [project] reported it
+    if (!p.model || !is_file(*p.model)) return;  // [project] reported it
     auto obj = models::scene::load_obj(*p.model);
     if (!obj) ctx.diagnostics.append(obj.error());
 }

@@ -22,9 +22,9 @@ void read_view_picture(TomlReader& r, const toml::table& t, models::scene::View&
                        const LoadContext& ctx) {
     if (auto m = r.string("model")) {
         v.model = ctx.resolve(*t.get("model"), "model", *m);
-        if (v.model && !path_exists(*v.model))
-            r.error(*t.get("model"), fmt::format("the 3D model '{}' of {} does not exist",
-                                                 v.model->string(), r.what()));
+        if (const std::string why = v.model ? file_problem(*v.model) : ""; !why.empty())
+            r.error(*t.get("model"),
+                    fmt::format("the 3D model '{}' of {} {}", v.model->string(), r.what(), why));
         else if (v.model) {
             if (auto obj = models::scene::load_obj(*v.model); !obj)
                 ctx.diagnostics.append(obj.error());
@@ -40,9 +40,9 @@ void read_view_picture(TomlReader& r, const toml::table& t, models::scene::View&
         }
         v.backdrop = ctx.resolve(node, "backdrop", *b);
         v.backdrop_where = location_of(node.source(), ctx.file);
-        if (v.backdrop && !path_exists(*v.backdrop))
-            r.error(node, fmt::format("the backdrop '{}' of {} does not exist",
-                                      v.backdrop->string(), r.what()));
+        if (const std::string why = v.backdrop ? file_problem(*v.backdrop) : ""; !why.empty())
+            r.error(node,
+                    fmt::format("the backdrop '{}' of {} {}", v.backdrop->string(), r.what(), why));
     }
 }
 

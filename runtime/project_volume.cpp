@@ -133,9 +133,9 @@ void read_volume(TomlReader& top, Project& p, const LoadContext& ctx) {
         auto s = r.string(key);
         if (!s) return std::nullopt;
         auto path = ctx.resolve(*t->get(key), key, *s);
-        if (path && !path_exists(*path))
+        if (const std::string why = path ? file_problem(*path) : ""; !why.empty())
             r.error(*t->get(key),
-                    fmt::format("'{}' in [volume]: '{}' does not exist", key, path->string()));
+                    fmt::format("'{}' in [volume]: '{}' {}", key, path->string(), why));
         return path;
     };
     v.file = existing("file");

@@ -29,6 +29,12 @@ Database parse_dbc(std::string_view text, const std::string& file,
 
 std::optional<Database> load_dbc(const std::filesystem::path& path,
                                  models::Diagnostics& diagnostics) {
+    // A folder opens as a stream and reads as an empty DBC: refused by name.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        diagnostics.error(path.string(), 0, 0, "is a folder, not a DBC file");
+        return std::nullopt;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         diagnostics.error(path.string(), 0, 0,

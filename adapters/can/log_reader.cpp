@@ -1,6 +1,7 @@
 #include "adapters/can/log_reader.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <cerrno>
 #include <cstring>
@@ -101,6 +102,23 @@ std::string_view read_head(int fd, char (&head)[256]) {
     return {head, n > 0 ? static_cast<std::size_t>(n) : 0};
 }
 
+// The log `name` opened for reading; -1 with `why` set when it cannot be. A folder opens,
+// and then reads as an empty log: refused here (pipes and devices are taken).
+int open_log_file(const std::string& name, std::string& why) {
+    const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        why = std::string("cannot open the log: ") + std::strerror(errno);
+        return -1;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+        ::close(fd);
+        why = "is a folder, not a log";
+        return -1;
+    }
+    return fd;
+}
+
 }  // namespace
 
 models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::path& path,
@@ -111,11 +129,9 @@ models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::pat
         return models::unexpected(
             open_error(name, std::string("a ") + std::string(log_format_name(format)) +
                                  " log cannot be read from standard input: give its file"));
-    const int fd =
-        standard_input ? ::dup(STDIN_FILENO) : ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
-        return models::unexpected(
-            open_error(name, std::string("cannot open the log: ") + std::strerror(errno)));
+    std::string why = "cannot open standard input";
+    const int fd = standard_input ? ::dup(STDIN_FILENO) : open_log_file(name, why);
+    if (fd < 0) return models::unexpected(open_error(name, why));
     if (is_binary(format))
         return make_binary_reader(std::make_unique<detail::ByteSource>(fd), format, name);
     return make_text_reader(std::make_unique<detail::LineReader>(fd), format, name);
@@ -133,10 +149,9 @@ models::Expected<std::unique_ptr<LogReader>> open_log(const std::filesystem::pat
                                                            " log: give its file instead"));
         return make_text_reader(std::move(lines), format, name);
     }
-    const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
-        return models::unexpected(
-            open_error(name, std::string("cannot open the log: ") + std::strerror(errno)));
+    std::string why;
+    const int fd = open_log_file(name, why);
+    if (fd < 0) return models::unexpected(open_error(name, why));
     char head[256];
     const LogFormat format = detect_log_format(read_head(fd, head));
     if (is_binary(format))

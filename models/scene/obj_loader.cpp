@@ -281,6 +281,13 @@ Expected<ObjModel, Diagnostics> parse_obj(std::string_view text, const std::stri
 }
 
 Expected<ObjModel, Diagnostics> load_obj(const std::filesystem::path& path) {
+    // A folder opens as a stream on Linux, and reading it throws (EISDIR).
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        Diagnostics d;
+        d.error(path.string(), 0, 0, "is a folder, not a 3D model file");
+        return unexpected(std::move(d));
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         Diagnostics d;

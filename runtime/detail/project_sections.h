@@ -46,6 +46,16 @@ inline bool is_file(const std::filesystem::path& path) {
     std::error_code ec;
     return std::filesystem::is_regular_file(path, ec);
 }
+// What keeps `path` from being a file to read, as the end of a sentence ("does not exist",
+// "is a folder, not a file"); empty when it is one. `model = ""` names the project's folder:
+// read as a file, a folder threw from the stream and ended the program.
+inline std::string file_problem(const std::filesystem::path& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::is_regular_file(status)) return {};
+    if (std::filesystem::is_directory(status)) return "is a folder, not a file";
+    return std::filesystem::exists(status) ? "is not a regular file" : "does not exist";
+}
 
 struct LoadContext {
     std::string file;

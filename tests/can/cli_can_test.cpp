@@ -126,6 +126,41 @@ TEST(CliCheck, ValidatesDbcFiles) {
     fs::remove(bad);
 }
 
+// A folder where a file belongs opens and reads as an empty file: fovea check called it a
+// fine empty project, decode took an empty DBC, replay an empty log, and `model = ""` (the
+// project's own folder) threw from the stream and aborted. Each is an error naming it now.
+TEST(CliCheck, AFolderWhereAFileBelongsIsAnErrorNamingIt) {
+    fovea::testing::TempDir dir("cli_folder");
+    const std::string folder = dir.path().string();
+    const std::string log = kData + "logs/canboat__candumpSample3.txt";
+    const auto project = fovea("check " + folder, true);
+    EXPECT_EQ(project.exit_code, 1);
+    EXPECT_NE(project.output.find(folder + ": error: is a folder, not a project file"),
+              std::string::npos)
+        << project.output;
+    const auto dbc = fovea("decode --dbc " + folder + " " + log, true);
+    EXPECT_EQ(dbc.exit_code, 1);
+    EXPECT_NE(dbc.output.find("is a folder, not a DBC file"), std::string::npos) << dbc.output;
+    const std::string demo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.toml";
+    const auto replay = fovea("replay " + demo + " --log " + folder + " --headless", true);
+    EXPECT_EQ(replay.exit_code, 1);
+    EXPECT_NE(replay.output.find("is a folder, not a log"), std::string::npos) << replay.output;
+    const std::pair<const char*, const char*> files[] = {
+        {"[project]\nmodel = \"\"\n", "p.toml:2:"},
+        {"[project]\nbackdrop = \".\"\n", "p.toml:2:"},
+        {"[[bus]]\nname = \"a\"\nkind = \"sim\"\ndbc = \"\"\n", "p.toml:4:"},
+        {"[volume]\nfile = \".\"\n", "p.toml:2:"}};
+    for (const auto& [text, where] : files) {
+        SCOPED_TRACE(text);
+        std::ofstream(dir.path() / "p.toml") << text;
+        const auto checked = fovea("check " + (dir.path() / "p.toml").string(), true);
+        EXPECT_EQ(checked.exit_code, 1) << checked.output;
+        EXPECT_NE(checked.output.find(where), std::string::npos) << checked.output;
+        EXPECT_NE(checked.output.find("is a folder, not a file"), std::string::npos)
+            << checked.output;
+    }
+}
+
 TEST(CliDecode, UsageErrorsExitTwo) {
     EXPECT_EQ(fovea("decode " + kData + "logs/prettyj1939__candump.log").exit_code, 2);
     EXPECT_EQ(fovea("decode --frames").exit_code, 2);
