@@ -26,6 +26,7 @@ endfunction()
 fuzz_library(fuzz_can
   adapters/can/asc.cpp adapters/can/blf.cpp adapters/can/candump.cpp
   adapters/can/log_format.cpp adapters/can/log_reader.cpp adapters/can/mdf4.cpp
+  adapters/can/mdf4_resume.cpp
   adapters/can/trc.cpp adapters/can/dbc_resolve.cpp adapters/can/decoder.cpp
   adapters/can/detail/dbc_lexer.cpp adapters/can/detail/dbc_parser.cpp
   adapters/can/detail/dbc_statements.cpp adapters/can/detail/byte_source.cpp
