@@ -88,7 +88,11 @@ void check_decode(const mb::PointConfig& p, Input& in) {
     (void)mb::value_quality(p, raw);
     if (p.scale != 1.0 || !p.labels.empty() || !round_trips(p.type) || !std::isfinite(raw)) return;
     const auto back = mb::encode(p, physical);
-    if (!back || *back != words) std::abort();
+    if (!back) std::abort();
+    // -0.0 reads as the number 0 (the offset's addition, -0 + 0, gives +0) and is written
+    // back as +0: the same number in other registers.
+    const bool signed_zero = raw == 0 && physical == 0;
+    if (*back != words && !signed_zero) std::abort();
 }
 
 }  // namespace
