@@ -14,6 +14,7 @@
 #include <string>
 
 #include "tests/support/command.h"
+#include "tests/support/csv_rows.h"
 #include "tests/support/files.h"
 
 namespace {
@@ -26,19 +27,7 @@ fovea::testing::CommandResult fovea(const std::string& args) {
 
 const std::string kDemo = std::string(FOVEA_SOURCE_DIR) + "/models/demo/demo.toml";
 
-// The header and the rows of a journal or sample CSV whose time (the first column, in
-// seconds; the demo log starts at 0) lies in [from_s, to_s].
-std::string rows_between(const std::string& csv, double from_s, double to_s) {
-    std::istringstream in(csv);
-    std::string line, kept;
-    std::getline(in, line);
-    kept = line + "\n";
-    while (std::getline(in, line)) {
-        const double t = std::stod(line.substr(0, line.find(',')));
-        if (t >= from_s && t <= to_s) kept += line + "\n";
-    }
-    return kept;
-}
+using fovea::testing::rows_between;  // the demo log starts at 0
 
 std::size_t lines(const std::string& text) {
     return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));

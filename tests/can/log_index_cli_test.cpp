@@ -12,6 +12,7 @@
 #include <string>
 
 #include "tests/support/command.h"
+#include "tests/support/csv_rows.h"
 #include "tests/support/files.h"
 
 namespace {
@@ -69,18 +70,9 @@ priority = "low"
 message = "b7 high"
 )";
 
-// The header and the rows whose time (the first column, UTC seconds) lies `from_s` to
-// `to_s` after the log's first frame.
+// The journal rows `from_s` to `to_s` after the log's first frame (the CSV has UTC seconds).
 std::string rows_between(const std::string& csv, double from_s, double to_s) {
-    std::istringstream in(csv);
-    std::string line, kept;
-    std::getline(in, line);
-    kept = line + "\n";
-    while (std::getline(in, line)) {
-        const double t = std::stod(line.substr(0, line.find(','))) - kFirstFrame;
-        if (t >= from_s - 1e-6 && t <= to_s + 1e-6) kept += line + "\n";
-    }
-    return kept;
+    return fovea::testing::rows_between(csv, from_s, to_s, kFirstFrame);
 }
 
 TEST(Mdf4SeekCli, IndexGivesEntriesAndARangedReplayFromACheckpointHasTheFullReplaysRows) {
