@@ -141,6 +141,28 @@ void Mdf4Reader::stopped(Cursor& c, std::uint64_t at, std::string message) {
     c.done = true;
 }
 
+// A data block that is there but cannot be trusted (mdf4_stream.h): one malformed record,
+// at the block, and reading goes on after it. Sorted records (one channel group, no record
+// ID) go on at the first record that starts after the gap, and are counted for the
+// record index (virtual channels) as if read; unsorted ones right after it, as writers
+// end a block with a whole record.
+bool Mdf4Reader::passed_gap(Cursor& c) {
+    auto gap = c.stream->pass_gap();
+    if (!gap) return false;
+    ++stats_.records;
+    std::string message = std::move(gap->problem.message);
+    if (c.layout.id_size == 0) {
+        const std::uint64_t size = c.group->groups.front().record_size;
+        const std::uint64_t next = std::min((gap->end + size - 1) / size * size, c.stream->size());
+        const std::uint64_t lost = (next - c.record_at + size - 1) / size;
+        c.records_of.front() += lost;
+        c.stream->seek(next);
+        message += fmt::format(" ({} records)", lost);
+    }
+    malformed_at(static_cast<std::uint64_t>(gap->problem.offset), message);
+    return true;
+}
+
 void Mdf4Reader::push_pending(Cursor& c, const PendingFrame& p) {
     c.newest_ns = std::max(c.newest_ns, p.frame.t_ns);
     c.pending.push_back(p);
@@ -187,8 +209,10 @@ bool Mdf4Reader::next_record_frame(Cursor& c, PendingFrame& frame) {
         c.record_at = stream.position();
         c.fetched_from = {};
         const std::uint8_t id_size = c.layout.id_size;
-        if (const std::size_t got = stream.read(id_bytes, id_size); got < id_size)
+        if (const std::size_t got = stream.read(id_bytes, id_size); got < id_size) {
+            if (passed_gap(c)) continue;
             return end_of_data(at, got, id_size);
+        }
         const std::uint64_t id = load_id(id_bytes, id_size);
         const int g = c.layout.group(id);
         if (g < 0) {
@@ -210,8 +234,10 @@ bool Mdf4Reader::next_record_frame(Cursor& c, PendingFrame& frame) {
         }
         if (group.kind == GroupKind::VariableLength) {
             std::uint8_t length[4];
-            if (const std::size_t got = stream.read(length, 4); got < 4)
+            if (const std::size_t got = stream.read(length, 4); got < 4) {
+                if (passed_gap(c)) continue;
                 return end_of_data(at, id_size + got, id_size + 4);
+            }
             const std::uint32_t n = detail::load_u32(length);
             if (!stream.seek(stream.position() + n))
                 return end_of_data(at, id_size + 4 + (stream.size() - stream.position()),
@@ -226,6 +252,7 @@ bool Mdf4Reader::next_record_frame(Cursor& c, PendingFrame& frame) {
         c.record.resize(group.record_size);
         if (const std::size_t got = stream.read(c.record.data(), group.record_size);
             got < group.record_size) {
+            if (passed_gap(c)) continue;
             if (id_size == 0 && got == 0) return end_of_data(at, 0, group.record_size);
             return end_of_data(at, id_size + got, id_size + group.record_size);
         }

@@ -67,6 +67,7 @@ class Mdf4Reader final : public LogReader {
     Parsed make_frame(Cursor& c, const detail::mdf4::ChannelGroup& group, std::uint64_t index,
                       CanFrame& f);
     void stopped(Cursor& c, std::uint64_t at, std::string message);
+    bool passed_gap(Cursor& c);
     std::optional<ResumeCursor> cursor_point(const Cursor& c) const;
     // Records per channel group between two stream positions (their IDs and sizes only).
     std::vector<std::uint64_t> count_records(Cursor& c, std::uint64_t from, std::uint64_t until);

@@ -75,7 +75,11 @@ std::vector<std::uint64_t> Mdf4Reader::count_records(Cursor& c, std::uint64_t fr
     std::uint8_t bytes[8];
     stream.seek(from);
     while (stream.position() < until) {
-        if (stream.read(bytes, id_size) != id_size) break;
+        if (stream.read(bytes, id_size) != id_size) {
+            // Lost bytes (mdf4_stream.h): counted as the reader counted them.
+            if (stream.pass_gap()) continue;
+            break;
+        }
         const int g = c.layout.group(mdf4::load_id(bytes, id_size));
         if (g < 0) break;
         const auto& group = c.group->groups[static_cast<std::size_t>(g)];

@@ -71,6 +71,36 @@ models::Expected<void> DataStream::add_data_block(std::uint64_t link, std::strin
     return {};
 }
 
+// A DL list holds DT (SD) and DZ blocks only (section 5.21). One whose block id is
+// damaged but whose header is whole costs its own bytes, not the list: it becomes a gap
+// of the length its header gives, and the blocks after it are read.
+models::Expected<void> DataStream::add_list_member(std::uint64_t link, std::string_view kind) {
+    if (link >= bytes_->size()) return add(link, kind, 2);  // says the file is cut off
+    const std::string id = block_id(*bytes_, link);
+    if (id == kind || id == "DZ") return add(link, kind, 2);
+    const std::string found = id.empty() ? "no block" : "##" + id;
+    std::uint8_t head[kBlockHeaderSize];
+    const bool whole_header =
+        bytes_->read_at(link, head) == sizeof head && head[0] == '#' && head[1] == '#';
+    const std::uint64_t length = whole_header ? load_u64(head + 8) : 0;
+    if (fragments_.size() >= kMaxFragments || length < kBlockHeaderSize ||
+        length > bytes_->size() - link)
+        return models::unexpected(error_at(
+            file_, link,
+            fmt::format("expected a ##{} or ##DZ block of the data list at offset {}, found {}",
+                        kind, link, found)));
+    Fragment f;
+    f.block = link;
+    f.data = link + kBlockHeaderSize;
+    f.stored = f.size = length - kBlockHeaderSize;
+    f.lost = fmt::format(
+        "expected a ##{} or ##DZ block of the data list at offset {}, found {}: "
+        "its {} bytes of data are lost",
+        kind, link, found, f.size);
+    fragments_.push_back(std::move(f));
+    return {};
+}
+
 models::Expected<void> DataStream::add(std::uint64_t link, std::string_view kind, int depth) {
     if (fragments_.size() >= kMaxFragments)
         return models::unexpected(error_at(file_, link, "too many data blocks"));
@@ -130,7 +160,7 @@ models::Expected<void> DataStream::add(std::uint64_t link, std::string_view kind
             if (!dl) return models::unexpected(std::move(dl.error()));
             for (std::size_t i = 1; i < dl->links.size(); ++i)
                 if (dl->links[i] != 0)
-                    if (auto ok = add(dl->links[i], kind, 2); !ok) return ok;
+                    if (auto ok = add_list_member(dl->links[i], kind); !ok) return ok;
             next = dl->link(0);
         }
         return {};
@@ -168,12 +198,27 @@ std::optional<models::Diagnostic> DataStream::take_problem() {
     return problem_;
 }
 
-bool DataStream::load_window() {
-    auto it = std::upper_bound(fragments_.begin(), fragments_.end(), position_,
+const DataStream::Fragment* DataStream::fragment_at(std::uint64_t position) const {
+    auto it = std::upper_bound(fragments_.begin(), fragments_.end(), position,
                                [](std::uint64_t p, const Fragment& f) { return p < f.begin; });
-    if (it == fragments_.begin()) return false;
-    const std::size_t index = static_cast<std::size_t>(it - fragments_.begin()) - 1;
-    const Fragment& f = fragments_[index];
+    if (it == fragments_.begin()) return nullptr;
+    return &*(it - 1);
+}
+
+std::optional<DataStream::Gap> DataStream::pass_gap() {
+    if (position_ >= size_) return std::nullopt;
+    const Fragment* f = fragment_at(position_);
+    if (!f || f->lost.empty()) return std::nullopt;
+    Gap gap{error_at(file_, f->block, f->lost), std::min(f->begin + f->size, size_)};
+    position_ = gap.end;
+    return gap;
+}
+
+bool DataStream::load_window() {
+    const Fragment* found = fragment_at(position_);
+    if (!found || !found->lost.empty()) return false;
+    const std::size_t index = static_cast<std::size_t>(found - fragments_.data());
+    Fragment& f = fragments_[index];
     window_fragment_ = index;
     if (!f.deflated) {
         const std::uint64_t within = position_ - f.begin;
@@ -192,6 +237,16 @@ bool DataStream::load_window() {
     std::vector<std::uint8_t> inflated(f.size);
     const auto result = inflate_zlib(std::span(deflated.data(), got), inflated);
     inflated.resize(result.bytes);
+    if (result.checksum_failed) {
+        // Inflated whole, but some bytes are wrong and nothing says which (RFC 1950
+        // section 2.2): none of the block's records can be trusted, as a BLF container's.
+        f.lost = fmt::format(
+            "the DZ block's data inflates to {} bytes but fails its Adler-32 "
+            "check: they are lost",
+            result.bytes);
+        window_.clear();
+        return false;
+    }
     if (f.columns > 0 && result.bytes < f.size) {
         // A transposed block is of no use in part: the stream ends before it.
         end_at(f.begin, f.block,

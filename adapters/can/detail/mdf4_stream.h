@@ -5,7 +5,10 @@
 // HL block over such a list. Read in order with a window of at most 1 MiB (a DZ block
 // is inflated whole), or from any position (seek). A block cut off by the end of the
 // file, or deflate data that breaks off, ends the stream where the data ends, and the
-// stream says so once (take_problem()).
+// stream says so once (take_problem()). A block whose bytes are there but cannot be
+// trusted (a member of a DL list that is no DT/DZ block, a DZ block that fails its
+// Adler-32 check) is a gap: its bytes keep their stream positions, read() stops at it,
+// and pass_gap() says why and moves past it, so the blocks after it are read.
 // Thread contract: one thread at a time.
 
 #include <cstdint>
@@ -43,6 +46,14 @@ class DataStream {
     // A cut or corrupt block met so far, once.
     std::optional<models::Diagnostic> take_problem();
 
+    // Data that is lost: the block it was in and why (error_at() of the block's offset).
+    struct Gap {
+        models::Diagnostic problem;
+        std::uint64_t end = 0;  // the stream position after the lost bytes
+    };
+    // When position() is inside a gap: moves to its end and says what was lost there.
+    std::optional<Gap> pass_gap();
+
   private:
     struct Fragment {
         std::uint64_t block = 0;   // file offset of the DT/SD/DZ block
@@ -52,10 +63,13 @@ class DataStream {
         std::uint64_t size = 0;    // its bytes in the stream (DZ: dz_org_data_length)
         bool deflated = false;
         std::uint32_t columns = 0;  // transposed DZ: dz_zip_parameter; 0 when not
+        std::string lost;           // why its bytes cannot be read (a gap); empty when they can
     };
     DataStream(ByteSource& bytes, std::string file) : bytes_(&bytes), file_(std::move(file)) {}
     models::Expected<void> add(std::uint64_t link, std::string_view kind, int depth);
     models::Expected<void> add_data_block(std::uint64_t link, std::string_view kind);
+    models::Expected<void> add_list_member(std::uint64_t link, std::string_view kind);
+    const Fragment* fragment_at(std::uint64_t position) const;
     bool load_window();
     void end_at(std::uint64_t position, std::uint64_t offset, std::string message);
 
