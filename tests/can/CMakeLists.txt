@@ -8,6 +8,8 @@ target_include_directories(can_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # zlib: log_formats_test.cpp writes DZ blocks.
 find_package(ZLIB REQUIRED)
 target_link_libraries(can_tests PRIVATE ZLIB::ZLIB)
+# generated_mdf4.h runs the test-only MDF4 writer (tests/support/mdf4_writer.py).
+target_compile_definitions(can_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- can-b: SocketCAN source, bus state, recorder (host unit tests in can_tests) and the
 # vcan tests in a throwaway VM (tests/can/vm, label "vm").

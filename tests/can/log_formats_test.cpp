@@ -18,6 +18,7 @@
 #include "adapters/can/log_reader.h"
 #include "adapters/can/log_writer.h"
 #include "tests/can/deflated_mdf4.h"
+#include "tests/can/generated_mdf4.h"
 #include "tests/can/test_util.h"
 #include "tests/support/files.h"
 
@@ -326,6 +327,90 @@ TEST(BinaryLogs, ACutMdf4ReadsUpToTheCutAndSaysWhere) {
     EXPECT_GT(d.offset, 0) << d.str();
     EXPECT_LE(d.offset, static_cast<std::int64_t>(whole.size() - 5001)) << d.str();
     EXPECT_EQ(d.level, models::Diagnostic::Level::Error) << d.str();
+}
+
+// The frames of `r` but the `n` from `first` on (the records of one lost block).
+std::vector<CanFrame> without(const Read& r, std::size_t first, std::size_t n) {
+    std::vector<CanFrame> kept = r.frames;
+    kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(first),
+               kept.begin() + static_cast<std::ptrdiff_t>(first + n));
+    return kept;
+}
+
+// A DZ block whose deflate data inflates whole but fails its Adler-32 check (RFC 1950
+// section 2.2: the check is the last 4 bytes of the zlib stream) holds bytes that cannot
+// be trusted: its records are lost, one malformed record at the block, and the DZ blocks
+// after it in the list are read (found by the damaged_replay soak: they were read as right).
+TEST(BinaryLogs, AnMdf4DzBlockFailingItsChecksumLosesOnlyItsRecords) {
+    const std::string clean_bytes =
+        test::written_mdf4("sorted-dz", data_path("logs/canboat__candumpSample3.txt"));
+    const Read clean = read_bytes(clean_bytes, LogFormat::Mdf4);
+    ASSERT_EQ(clean.frames.size(), 2368u);
+    const auto dz = test::blocks_of(clean_bytes, "##DZ");
+    ASSERT_EQ(dz.size(), 37u);  // 2368 records, 64 a block
+    std::string damaged = clean_bytes;
+    const std::uint64_t length =
+        detail::load_u64(reinterpret_cast<const std::uint8_t*>(damaged.data() + dz[5] + 8));
+    damaged[dz[5] + length - 1] ^= 0x40;  // in the Adler-32 check only
+
+    const Read r = read_bytes(damaged, LogFormat::Mdf4);
+    EXPECT_EQ(frames_csv(*r.reader, r.frames),
+              frames_csv(*clean.reader, without(clean, 5 * 64, 64)));
+    EXPECT_EQ(r.reader->stats().malformed, 1u);
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("cut:" + std::to_string(dz[5]) +
+                        ": error: the DZ block's data inflates to 1472 bytes but fails its "
+                        "Adler-32 check: they are lost (64 records)"),
+              std::string::npos)
+        << said;
+}
+
+// One DT block of a DL list whose block id is damaged costs its own records, reported at
+// its offset, not the whole data group (which said "a data list inside a data list").
+TEST(BinaryLogs, AnMdf4DataListMemberWithADamagedIdLosesOnlyItsRecords) {
+    const std::string clean_bytes =
+        test::written_mdf4("sorted-dl", data_path("logs/canboat__candumpSample3.txt"));
+    const Read clean = read_bytes(clean_bytes, LogFormat::Mdf4);
+    ASSERT_EQ(clean.frames.size(), 2368u);
+    const auto dt = test::blocks_of(clean_bytes, "##DT");
+    ASSERT_EQ(dt.size(), 37u);
+    std::string damaged = clean_bytes;
+    damaged[dt[7] + 3] = 'H';  // ##DH: no block a data list may hold
+
+    const Read r = read_bytes(damaged, LogFormat::Mdf4);
+    EXPECT_EQ(frames_csv(*r.reader, r.frames),
+              frames_csv(*clean.reader, without(clean, 7 * 64, 64)));
+    EXPECT_EQ(r.reader->stats().malformed, 1u);
+    const std::string said = r.reader->diagnostics().str();
+    EXPECT_NE(said.find("cut:" + std::to_string(dt[7]) +
+                        ": error: expected a ##DT or ##DZ block of the data list at offset " +
+                        std::to_string(dt[7]) +
+                        ", found ##DH: its 1472 bytes of data are lost "
+                        "(64 records)"),
+              std::string::npos)
+        << said;
+}
+
+// The same in an unsorted data group (record IDs, DataBytes in SD blocks): the records
+// after the lost block are read from the block after it.
+TEST(BinaryLogs, AnUnsortedMdf4DataListMemberWithADamagedIdLosesOnlyItsRecords) {
+    const std::string clean_bytes =
+        test::written_mdf4("unsorted-sd-dl", data_path("logs/canboat__candumpSample3.txt"));
+    const Read clean = read_bytes(clean_bytes, LogFormat::Mdf4);
+    ASSERT_EQ(clean.frames.size(), 2368u);
+    const auto dt = test::blocks_of(clean_bytes, "##DT");
+    ASSERT_GE(dt.size(), 10u);
+    std::string damaged = clean_bytes;
+    damaged[dt[3] + 3] = 'H';
+
+    const Read r = read_bytes(damaged, LogFormat::Mdf4);
+    EXPECT_EQ(frames_csv(*r.reader, r.frames),
+              frames_csv(*clean.reader, without(clean, 3 * 64, 64)));
+    EXPECT_EQ(r.reader->stats().malformed, 1u);
+    EXPECT_NE(r.reader->diagnostics().str().find("cut:" + std::to_string(dt[3]) +
+                                                 ": error: expected a ##DT"),
+              std::string::npos)
+        << r.reader->diagnostics().str();
 }
 
 // Found by mdf4_fuzz: one byte (a channel group's record size, 9 -> 0 at offset 5616)
