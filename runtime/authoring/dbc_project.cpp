@@ -176,8 +176,13 @@ models::Expected<GeneratedProject, Diagnostics> project_from_dbc(const DbcProjec
         survey = std::move(*read);
         out.log_frames = survey->frames;
         out.log_matched = survey->matched;
-        if (survey->matched == 0)
-            return models::unexpected(detail::no_match(request, *survey, *databases));
+        if (survey->matched == 0) {
+            // What the readers located (malformed records, damaged blocks) says why, when
+            // damage cost every frame: printed before the summary, not dropped with it.
+            Diagnostics why = std::move(out.warnings);
+            why.append(detail::no_match(request, *survey, *databases));
+            return models::unexpected(std::move(why));
+        }
     }
     bool interface_from_logs = false;
     const std::string interface =

@@ -46,7 +46,7 @@ fovea_add_bench(recorder_bench SOURCES recorder_bench.cpp LIBS fovea::adapters)
 
 fovea_add_bench(can_bench SOURCES can_bench.cpp LIBS fovea::adapters)
 # `fovea decode`, `fovea sim`, `fovea check FILE.dbc` through the executable.
-fovea_add_test(can_cli_tests SOURCES cli_can_test.cpp log_index_cli_test.cpp)
+fovea_add_test(can_cli_tests SOURCES cli_can_test.cpp log_index_cli_test.cpp replay_diagnostics_cli_test.cpp)
 target_compile_definitions(can_cli_tests PRIVATE FOVEA_BIN="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(can_cli_tests fovea)
 # The BLF, TRC and ASC logs in tests/data frame for frame against Debian's python3-can.
