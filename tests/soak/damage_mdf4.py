@@ -17,14 +17,15 @@ count M malformed records more than in FILE (at least M when exact=0), and repor
 byte OFFSET (-1: nothing to report).
 
 - block_id (sorted, DL of DT blocks): one DT block's id gets a wrong letter ("##DH"): it
-  is reported at its offset and its frames are lost; at most (lost_max) the reader gives
-  up the whole data group there. 1 malformed.
+  is reported at its offset, its frames are lost and the blocks after it are read.
+  Exact: 1 malformed.
 - deflate (sorted, HL + DL of DZ blocks, deflate): one bit of a DZ block's deflate data
   flipped: reported at the DZ block's offset. When inflate stops at the damage the
   records before it are read (0 lost at best); the records from there to the end of the
-  data group at worst (the stream ends there). When the data inflates whole and only
-  the Adler-32 check fails (Python's zlib says so), nothing says which bytes are wrong:
-  the block's frames are lost (at least). At least 1 malformed.
+  data group at worst (the stream ends there); at least 1 malformed. When the data
+  inflates whole and only the Adler-32 check fails (Python's zlib says so), nothing says
+  which bytes are wrong: exactly the block's frames are lost, the blocks after it are
+  read, 1 malformed (exact).
 - truncate (sorted, one DT block, finalized): the file cut inside a record: every record
   before it read, the cut reported at that record's offset; at least 1 malformed (the
   DT block's length is longer than the file, and the part record).
@@ -96,17 +97,16 @@ def damage(mode, data, layout, total, rng):
     if mode == "block_id":
         k = rng.randrange(len(blocks) - 1)  # a whole block, not the last
         data[blocks[k].offset + 3] ^= 0x1C  # "##DT" -> "##DH": an id no data list may hold
-        return blocks[k].offset, len(blocks[k].frames), total, 1, 1
+        return blocks[k].offset, len(blocks[k].frames), len(blocks[k].frames), 1, 1
     if mode == "deflate":
         k = rng.randrange(len(blocks) - 1)
         b = blocks[k]
         # Past the DZ header and zlib's 2-byte header, so the damage is in the deflate data.
         start, end = b.offset + 48 + 2, b.offset + b.length
         data[rng.randrange(start, end)] ^= 1 << rng.randrange(8)
-        after = sum(len(x.frames) for x in blocks[k:])
-        how = inflate_fails(data, b)
-        lost_min = len(b.frames) if how == "checksum" else 0
-        return b.offset, lost_min, after, 1, 0, int(how == "checksum")
+        if inflate_fails(data, b) == "checksum":
+            return b.offset, len(b.frames), len(b.frames), 1, 1, 1
+        return b.offset, 0, sum(len(x.frames) for x in blocks[k:]), 1, 0, 0
     every = records(layout)
     if mode in ("truncate", "cut_unfinalized"):
         r = rng.randrange(len(every))

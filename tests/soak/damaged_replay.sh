@@ -135,9 +135,8 @@ done
 
 # MDF4 (damage_mdf4.py; the writer tests/support/mdf4_writer.py is the second reader: it
 # says where each block and record went). Counted through `fovea convert`, the same
-# reader as replay's: replay prints nothing but "no CAN frame" when a damaged block
-# costs every frame (block_id: the reader gives up the data group), convert still lists
-# each malformed record at its offset. convert_counts FILE: "FRAMES MALFORMED STATUS".
+# reader as replay's, which lists each malformed record at its offset.
+# convert_counts FILE: "FRAMES MALFORMED STATUS".
 convert_counts() {
     local out status frames more
     out=$("$fovea" convert "$1" "$work/converted.log" 2>&1)
@@ -154,7 +153,6 @@ for mode in block_id deflate truncate cut_unfinalized record_id length; do
         "$mdf4_clean" || echo "soak: damage_mdf4.py clean failed" >&2
     read -r ref_frames ref_malformed _ <<< "$(convert_counts "$mdf4_clean")"
     runs=0 met=0 crashes=0 damaged=0 counted=0 containers=0 reported=0 written=-
-    checksum_only=0 checksum_reported=0
     for ((seed = 1; seed <= seeds; seed++)); do
         damaged_log=$work/mdf4.$mode.$seed.MF4
         expect=$(/usr/bin/python3 "$source_dir/tests/soak/damage_mdf4.py" "$mode" "$candump_log" \
@@ -171,16 +169,6 @@ for mode in block_id deflate truncate cut_unfinalized record_id length; do
         fi
         if [ "$frames" = - ]; then
             echo "soak: $damaged_log: no convert summary: $(tail -3 "$work/last.out")" >&2
-            continue
-        fi
-        # Known reader bug (2026-12-24): a DZ block whose data inflates whole but fails its
-        # Adler-32 check is read as if it were right, silently. Those seeds are counted
-        # apart, for information, until the reader checks it (then judge them as the rest).
-        if [ "$(field checksum "$expect")" = 1 ]; then
-            checksum_only=$((checksum_only + 1))
-            grep -q -F "$damaged_log:$container: error:" "$work/last.out" &&
-                checksum_reported=$((checksum_reported + 1))
-            runs=$((runs - 1))
             continue
         fi
         damaged=$((damaged + more))
@@ -212,6 +200,4 @@ for mode in block_id deflate truncate cut_unfinalized record_id length; do
     soak_row "convert_mdf4_${mode}_damage_counted" "$counted" ">=$damaged" records $pass
     soak_judge_equal "convert_mdf4_${mode}_reported_at_offset" "$reported" "$containers" files
     soak_judge_equal "convert_mdf4_${mode}_as_expected" "$met" "$runs" runs
-    [ "$mode" = deflate ] && soak_row "convert_mdf4_deflate_checksum_only_reported" \
-        "$checksum_reported/$checksum_only" "$checksum_only/$checksum_only" files -
 done
