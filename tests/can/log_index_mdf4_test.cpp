@@ -23,6 +23,7 @@
 #include "adapters/can/log_index_file.h"
 #include "adapters/can/log_reader.h"
 #include "tests/can/deflated_mdf4.h"
+#include "tests/can/generated_mdf4.h"
 #include "tests/can/test_util.h"
 #include "tests/support/files.h"
 
@@ -309,6 +310,87 @@ TEST(Mdf4Seek, AResumeNearTheEndReadsLittleOfTheFile) {
         std::vector<CanFrame> ten(10);
         ASSERT_EQ(resumed->read(ten), 10u);
         EXPECT_LT(resumed->stats().bytes, std::filesystem::file_size(log) / 2);
+    }
+}
+
+// A candump log of 52,096 frames for the large generated MDF4 files: the 2,368 frames of
+// canboat__candumpSample3.txt (17.4 s) 22 times, copy k shifted by k * 20 s; frame i on
+// can0 or can1 by i % 2 (two buses), every 7th an FD frame of its bytes padded to 12, and
+// every 10th a remote frame (the writer's sorted layout puts those in a data group of their
+// own: two data groups merged by time).
+std::string large_candump() {
+    std::ifstream in(data_path("logs/canboat__candumpSample3.txt"));
+    std::vector<std::pair<std::int64_t, std::string>> frames;  // µs, ID#DATA
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] != '(') continue;
+        const auto close = line.find(')'), dot = line.find('.');
+        const auto rest = line.find(' ', line.find(' ') + 1);
+        frames.emplace_back(std::stoll(line.substr(1, dot - 1)) * 1'000'000 +
+                                std::stoll(line.substr(dot + 1, close - dot - 1)),
+                            line.substr(rest + 1));
+    }
+    std::string out;
+    std::size_t i = 0;
+    for (int copy = 0; copy < 22; ++copy)
+        for (const auto& [us, frame] : frames) {
+            const auto hash = frame.find('#');
+            std::string body = frame;
+            if (i % 10 == 5) {
+                body = frame.substr(0, hash) + "#R";
+            } else if (i % 7 == 3) {
+                std::string data = frame.substr(hash + 1);
+                data.resize(24, '0');
+                body = frame.substr(0, hash) + "##1" + data;
+            }
+            const std::int64_t t = us + copy * 20'000'000;
+            out += fmt::format("({}.{:06}) can{} {}\n", t / 1'000'000, t % 1'000'000, i % 2, body);
+            ++i;
+        }
+    return out;
+}
+
+// Large generated MDF4 files (the seek tests' real files hold at most 5,477 frames): many
+// index entries, hundreds of DZ blocks, several data groups, an unsorted group of two buses.
+// For each: a resume every 997 frames reads the straight read's frames; the index has at
+// least 10 entries; a seek to 60 random times gives the frames from the first at or after it.
+TEST(Mdf4Seek, LargeGeneratedLogsResumeAndSeekExactly) {
+    fovea::testing::TempDir dir("mdf4_large");
+    const auto candump = dir / "large.log";
+    std::ofstream(candump) << large_candump();
+    // sorted-dz: HL + DL of DZ blocks, one data group of data frames (classic and FD) and
+    // one of remote frames; unsorted-vlsdcg-dz: one data group with record IDs, both buses,
+    // DataBytes in a VLSD channel group, DZ blocks.
+    for (const char* variant : {"sorted-dz", "unsorted-vlsdcg-dz"}) {
+        SCOPED_TRACE(variant);
+        const auto log = dir / (std::string(variant) + ".MF4");
+        const std::string bytes = test::written_mdf4(variant, candump.string(), 512);
+        std::ofstream(log, std::ios::binary) << bytes;
+        EXPECT_GE(test::blocks_of(bytes, "##DZ").size(), 90u);
+        EXPECT_EQ(test::blocks_of(bytes, "##DG").size(),
+                  std::string(variant) == "sorted-dz" ? 2u : 1u);
+        auto straight = open_or_fail(log);
+        ASSERT_TRUE(straight);
+        const std::vector<CanFrame> all = test::read_all(*straight);
+        ASSERT_EQ(all.size(), 52'096u);
+        EXPECT_TRUE(straight->diagnostics().items().empty()) << straight->diagnostics().str();
+        EXPECT_EQ(straight->bus_names().size(), 2u);
+        EXPECT_GE(expect_every_point_resumes(log, 997), all.size() / 997);
+
+        auto built = build_log_index(log);
+        ASSERT_TRUE(built.has_value()) << built.error().str();
+        EXPECT_GE(built->entries.size(), 10u);
+        std::mt19937 rng(11);
+        for (int i = 0; i < 60; ++i) {
+            const std::int64_t t = all[rng() % all.size()].t_ns + i % 3;
+            SCOPED_TRACE(fmt::format("seek to {}", t));
+            auto at = open_log_at(log, *built, t);
+            ASSERT_TRUE(at.has_value()) << at.error().str();
+            std::vector<CanFrame> got = test::read_all(**at);
+            std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
+            std::vector<CanFrame> want = all;
+            std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
+            ASSERT_EQ(test::frames_csv(**at, got), test::frames_csv(*straight, want));
+        }
     }
 }
 
