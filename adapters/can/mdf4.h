@@ -14,8 +14,9 @@
 // file ends the reading with the place it stopped. A data block that is there but cannot be
 // trusted (a DL member whose block id is damaged, a DZ block failing its Adler-32 check)
 // costs its own records only: one malformed record at the block, and the next block is read.
-// Records of other groups (LIN, signals) are skipped. Frame time = hd_start_time_ns + the time master channel in seconds; buses are the
-// BusChannel values ("1", "2", ...); an error frame has id 0 and no data.
+// Records of other groups (LIN, signals) are skipped. Frame time = hd_start_time_ns + the time
+// master channel in seconds; buses are the BusChannel values ("1", "2", ...); an error frame has
+// id 0 and no data.
 // Problems are located by byte offset.
 //
 // Resuming (LogReader::resume_point(), resume_at()): a point holds, per data group, the
