@@ -394,6 +394,36 @@ TEST(Mdf4Seek, LargeGeneratedLogsResumeAndSeekExactly) {
     }
 }
 
+// A lost data block (a DL member whose id is damaged, a DZ block failing its Adler-32
+// check: mdf4_stream.h) is passed the same way after a resume: every point before, inside
+// and after it reads the straight read's frames and its one error.
+TEST(Mdf4Seek, EveryPointResumesAroundALostDataBlock) {
+    fovea::testing::TempDir dir("mdf4_lost_block");
+    const std::string candump = data_path("logs/canboat__candumpSample3.txt");
+    for (const char* variant : {"sorted-dl", "unsorted-sd-dl", "sorted-dz"}) {
+        SCOPED_TRACE(variant);
+        std::string bytes = test::written_mdf4(variant, candump);
+        if (std::string(variant) == "sorted-dz") {
+            const auto dz = test::blocks_of(bytes, "##DZ");
+            ASSERT_GE(dz.size(), 10u);
+            std::uint64_t length = 0;
+            std::memcpy(&length, bytes.data() + dz[6] + 8, 8);
+            bytes[dz[6] + length - 1] ^= 0x40;  // the Adler-32 check
+        } else {
+            const auto dt = test::blocks_of(bytes, "##DT");
+            ASSERT_GE(dt.size(), 10u);
+            bytes[dt[6] + 3] = 'H';
+        }
+        const auto log = dir / (std::string(variant) + ".MF4");
+        std::ofstream(log, std::ios::binary) << bytes;
+        auto straight = open_or_fail(log);
+        const Rest whole = read_rest(*straight);
+        EXPECT_EQ(whole.count, 2368u - 64u);
+        EXPECT_EQ(whole.problems.size(), 1u);
+        EXPECT_GE(expect_every_point_resumes(log, 29), whole.count / 29);
+    }
+}
+
 // A point that does not fit the file's data groups is refused, not misread.
 TEST(Mdf4Seek, APointThatDoesNotFitTheFileIsRefused) {
     auto a = open_or_fail(data_path(std::string("logs/") + kMdf4Logs[0]));
