@@ -16,15 +16,15 @@
 namespace fovea::adapters::can::test {
 
 // The bytes of `variant` (mdf4_writer.py --list) of the frames of `candump`, in blocks
-// of `records_per_block` records.
+// of `records_per_block` records, with the writer's further `options`.
 inline std::string written_mdf4(const std::string& variant, const std::string& candump,
-                                int records_per_block = 64) {
+                                int records_per_block = 64, const std::string& options = "") {
     fovea::testing::TempDir dir("mdf4_writer");
     const std::filesystem::path out = dir.path() / (variant + ".MF4");
     const auto r = fovea::testing::run_command(
         "/usr/bin/python3 " FOVEA_SOURCE_DIR "/tests/support/mdf4_writer.py --variant " + variant +
-        " --records-per-block " + std::to_string(records_per_block) + " --frames-from '" + candump +
-        "' '" + out.string() + "'");
+        " --records-per-block " + std::to_string(records_per_block) + " " + options +
+        " --frames-from '" + candump + "' '" + out.string() + "'");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return r.exit_code == 0 ? fovea::testing::read_file(out) : std::string();
 }

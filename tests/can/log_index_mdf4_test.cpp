@@ -424,6 +424,86 @@ TEST(Mdf4Seek, EveryPointResumesAroundALostDataBlock) {
     }
 }
 
+// Frames more than the reorder window late in two data groups: build_log_index leaves out
+// the entry whose first frame is earlier than a frame before it, and seeks stay exact. The
+// file: canboat__candumpSample3.txt 3 times (copy k shifted by k * 20 s, 7,104 frames),
+// every 10th a remote frame; unsorted, one data group per kind (data, remote: record IDs
+// both); the data frame at file index 5107 moved 30 s back and the remote frame after it
+// 40 s back: the remote one is the 4,097th frame read, the first of the index's second
+// batch. (The other case that leaves an entry out, resume_point() giving no point while
+// the merge holds a late frame behind another group's, was not reached by any of 600
+// placements of the two frames around 5,100 and stays covered by the reasoning in mdf4.h.)
+TEST(Mdf4Seek, LateFramesInTwoDataGroupsLeaveTheirIndexEntryOut) {
+    std::ifstream in(data_path("logs/canboat__candumpSample3.txt"));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] == '(') lines.push_back(line);
+    struct Line {
+        std::int64_t us;
+        std::string rest;
+        bool remote;
+    };
+    std::vector<Line> frames;
+    for (int copy = 0; copy < 3; ++copy)
+        for (const auto& line : lines) {
+            const auto close = line.find(')'), dot = line.find('.');
+            std::string rest = line.substr(close + 2);
+            const bool remote = frames.size() % 10 == 5;
+            if (remote) rest = rest.substr(0, rest.find('#')) + "#R";
+            frames.push_back({std::stoll(line.substr(1, dot - 1)) * 1'000'000 +
+                                  std::stoll(line.substr(dot + 1, close - dot - 1)) +
+                                  copy * 20'000'000,
+                              rest, remote});
+        }
+    std::size_t late = 5107;
+    while (frames[late].remote) ++late;
+    std::size_t later = late + 1;
+    while (!frames[later].remote) ++later;
+    frames[late].us -= 30'000'000;
+    frames[later].us -= 40'000'000;
+    fovea::testing::TempDir dir("mdf4_held");
+    const auto candump = dir / "held.log";
+    {
+        std::ofstream out(candump);
+        for (const auto& f : frames)
+            out << fmt::format("({}.{:06}) {}\n", f.us / 1'000'000, f.us % 1'000'000, f.rest);
+    }
+    const auto log = dir / "held.MF4";
+    const std::string bytes =
+        test::written_mdf4("unsorted-dt", candump.string(), 64, "--group-per-kind");
+    ASSERT_EQ(test::blocks_of(bytes, "##DG").size(), 2u);
+    std::ofstream(log, std::ios::binary) << bytes;
+
+    auto straight = open_or_fail(log);
+    const std::vector<CanFrame> all = test::read_all(*straight);
+    ASSERT_EQ(all.size(), frames.size());
+    auto reader = open_or_fail(log);
+    std::vector<CanFrame> batch(kFramesPerEntry);
+    ASSERT_EQ(reader->read(batch), batch.size());
+    std::int64_t newest = std::numeric_limits<std::int64_t>::min();
+    for (const auto& f : batch) newest = std::max(newest, f.t_ns);
+    std::vector<CanFrame> next(1);
+    ASSERT_EQ(reader->read(next), 1u);
+    EXPECT_EQ(next[0].t_ns, frames[later].us * 1000);
+    EXPECT_LT(next[0].t_ns, newest);
+
+    auto built = build_log_index(log);
+    ASSERT_TRUE(built.has_value()) << built.error().str();
+    EXPECT_EQ(built->entries.size(), 1u);  // the start only
+    std::mt19937 rng(3);
+    for (int i = 0; i < 20; ++i) {
+        const std::int64_t t = all[rng() % all.size()].t_ns;
+        SCOPED_TRACE(fmt::format("seek to {}", t));
+        auto at = open_log_at(log, *built, t);
+        ASSERT_TRUE(at.has_value()) << at.error().str();
+        std::vector<CanFrame> got = test::read_all(**at);
+        std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
+        std::vector<CanFrame> want = all;
+        std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
+        ASSERT_EQ(test::frames_csv(**at, got), test::frames_csv(*straight, want));
+    }
+}
+
 // A point that does not fit the file's data groups is refused, not misread.
 TEST(Mdf4Seek, APointThatDoesNotFitTheFileIsRefused) {
     auto a = open_or_fail(data_path(std::string("logs/") + kMdf4Logs[0]));

@@ -2,6 +2,7 @@
 """A test-only writer of small ASAM MDF 4.1 bus-logging files (CAN), standard library only.
 
     mdf4_writer.py --variant NAME --frames-from CANDUMP_LOG OUT.MF4 [--records-per-block N]
+                   [--first N] [--group-per-kind]
     mdf4_writer.py --list                       the variant names, one a line
 
 It exists because no Debian package writes MDF4 (asammdf is not in Debian 12, python-can
@@ -297,7 +298,7 @@ def vlsd_group(record_id, total):
 
 
 def write(frames, layout="sorted", databytes="fixed", blocks="dt", finalized=True,
-          time_ns=False, records_per_block=64):
+          time_ns=False, records_per_block=64, group_per_kind=False):
     """The MDF4 file of `frames` (in file order) and its Layout."""
     if databytes == "vlsdcg" and layout != "unsorted":
         raise ValueError("a VLSD channel group needs record IDs (an unsorted data group)")
@@ -305,7 +306,9 @@ def write(frames, layout="sorted", databytes="fixed", blocks="dt", finalized=Tru
     width = 64 if any(len(f.data) > 8 for f in frames) else 8
     kinds = sorted({kind_of(f) for f in frames}) or [0]
     # Sorted: one DG per kind; unsorted: one DG of every kind, record IDs 1, 2, 3 (+ VLSD 4).
-    plan = [[k] for k in kinds] if layout == "sorted" else [kinds]
+    # group_per_kind: unsorted groups (record IDs) one DG per kind too, so that a test has
+    # several data groups with reorder queues (the seek tests' late frames).
+    plan = [[k] for k in kinds] if layout == "sorted" or group_per_kind else [kinds]
     id_size = 0 if layout == "sorted" else 1
     structure, data_tail, sd_tail, dgs = [], [], [], []
     out = Layout(record_id_size=id_size)
@@ -465,6 +468,8 @@ def main():
     p.add_argument("--frames-from", metavar="CANDUMP_LOG")
     p.add_argument("--first", type=int, default=0, help="only the first N frames")
     p.add_argument("--records-per-block", type=int, default=64)
+    p.add_argument("--group-per-kind", action="store_true",
+                   help="one data group per frame kind (data, remote, error) also when unsorted")
     p.add_argument("--list", action="store_true", help="print the variant names")
     p.add_argument("out", nargs="?")
     a = p.parse_args()
@@ -476,7 +481,8 @@ def main():
     frames, _ = frames_from_candump(a.frames_from)
     if a.first:
         frames = frames[:a.first]
-    data, _ = write(frames, records_per_block=a.records_per_block, **VARIANTS[a.variant])
+    data, _ = write(frames, records_per_block=a.records_per_block,
+                    group_per_kind=a.group_per_kind, **VARIANTS[a.variant])
     with open(a.out, "wb") as f:
         f.write(data)
     return 0
