@@ -11,9 +11,12 @@
 // DL lists, HL headers and DZ blocks (zlib deflate, also with transposition). Unfinalized files
 // ("UnFinMF ") as loggers leave them are read too: the last DT block runs to the end of the file
 // when its length was never updated (id_unfin_flags bit 2), and a record cut off by the end of the
-// file ends the reading with the place it stopped. Records of other groups (LIN, signals) are
-// skipped. Frame time = hd_start_time_ns + the time master channel in seconds; buses are the
-// BusChannel values ("1", "2", ...); an error frame has id 0 and no data.
+// file ends the reading with the place it stopped. A data block that is there but cannot be
+// trusted (a DL member whose block id is damaged, a DZ block failing its Adler-32 check)
+// costs its own records only: one malformed record at the block, and the next block is read.
+// Records of other groups (LIN, signals) are skipped. Frame time = hd_start_time_ns + the time
+// master channel in seconds; buses are the BusChannel values ("1", "2", ...); an error frame has
+// id 0 and no data.
 // Problems are located by byte offset.
 //
 // Resuming (LogReader::resume_point(), resume_at()): a point holds, per data group, the
@@ -67,6 +70,7 @@ class Mdf4Reader final : public LogReader {
     Parsed make_frame(Cursor& c, const detail::mdf4::ChannelGroup& group, std::uint64_t index,
                       CanFrame& f);
     void stopped(Cursor& c, std::uint64_t at, std::string message);
+    bool passed_gap(Cursor& c);
     std::optional<ResumeCursor> cursor_point(const Cursor& c) const;
     // Records per channel group between two stream positions (their IDs and sizes only).
     std::vector<std::uint64_t> count_records(Cursor& c, std::uint64_t from, std::uint64_t until);

@@ -23,6 +23,7 @@
 #include "adapters/can/log_index_file.h"
 #include "adapters/can/log_reader.h"
 #include "tests/can/deflated_mdf4.h"
+#include "tests/can/generated_mdf4.h"
 #include "tests/can/test_util.h"
 #include "tests/support/files.h"
 
@@ -309,6 +310,197 @@ TEST(Mdf4Seek, AResumeNearTheEndReadsLittleOfTheFile) {
         std::vector<CanFrame> ten(10);
         ASSERT_EQ(resumed->read(ten), 10u);
         EXPECT_LT(resumed->stats().bytes, std::filesystem::file_size(log) / 2);
+    }
+}
+
+// A candump log of 52,096 frames for the large generated MDF4 files: the 2,368 frames of
+// canboat__candumpSample3.txt (17.4 s) 22 times, copy k shifted by k * 20 s; frame i on
+// can0 or can1 by i % 2 (two buses), every 7th an FD frame of its bytes padded to 12, and
+// every 10th a remote frame (the writer's sorted layout puts those in a data group of their
+// own: two data groups merged by time).
+std::string large_candump() {
+    std::ifstream in(data_path("logs/canboat__candumpSample3.txt"));
+    std::vector<std::pair<std::int64_t, std::string>> frames;  // µs, ID#DATA
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] != '(') continue;
+        const auto close = line.find(')'), dot = line.find('.');
+        const auto rest = line.find(' ', line.find(' ') + 1);
+        frames.emplace_back(std::stoll(line.substr(1, dot - 1)) * 1'000'000 +
+                                std::stoll(line.substr(dot + 1, close - dot - 1)),
+                            line.substr(rest + 1));
+    }
+    std::string out;
+    std::size_t i = 0;
+    for (int copy = 0; copy < 22; ++copy)
+        for (const auto& [us, frame] : frames) {
+            const auto hash = frame.find('#');
+            std::string body = frame;
+            if (i % 10 == 5) {
+                body = frame.substr(0, hash) + "#R";
+            } else if (i % 7 == 3) {
+                std::string data = frame.substr(hash + 1);
+                data.resize(24, '0');
+                body = frame.substr(0, hash) + "##1" + data;
+            }
+            const std::int64_t t = us + copy * 20'000'000;
+            out += fmt::format("({}.{:06}) can{} {}\n", t / 1'000'000, t % 1'000'000, i % 2, body);
+            ++i;
+        }
+    return out;
+}
+
+// Large generated MDF4 files (the seek tests' real files hold at most 5,477 frames): many
+// index entries, hundreds of DZ blocks, several data groups, an unsorted group of two buses.
+// For each: a resume every 997 frames reads the straight read's frames; the index has at
+// least 10 entries; a seek to 60 random times gives the frames from the first at or after it.
+TEST(Mdf4Seek, LargeGeneratedLogsResumeAndSeekExactly) {
+    fovea::testing::TempDir dir("mdf4_large");
+    const auto candump = dir / "large.log";
+    std::ofstream(candump) << large_candump();
+    // sorted-dz: HL + DL of DZ blocks, one data group of data frames (classic and FD) and
+    // one of remote frames; unsorted-vlsdcg-dz: one data group with record IDs, both buses,
+    // DataBytes in a VLSD channel group, DZ blocks.
+    for (const char* variant : {"sorted-dz", "unsorted-vlsdcg-dz"}) {
+        SCOPED_TRACE(variant);
+        const auto log = dir / (std::string(variant) + ".MF4");
+        const std::string bytes = test::written_mdf4(variant, candump.string(), 512);
+        std::ofstream(log, std::ios::binary) << bytes;
+        EXPECT_GE(test::blocks_of(bytes, "##DZ").size(), 90u);
+        EXPECT_EQ(test::blocks_of(bytes, "##DG").size(),
+                  std::string(variant) == "sorted-dz" ? 2u : 1u);
+        auto straight = open_or_fail(log);
+        ASSERT_TRUE(straight);
+        const std::vector<CanFrame> all = test::read_all(*straight);
+        ASSERT_EQ(all.size(), 52'096u);
+        EXPECT_TRUE(straight->diagnostics().items().empty()) << straight->diagnostics().str();
+        EXPECT_EQ(straight->bus_names().size(), 2u);
+        EXPECT_GE(expect_every_point_resumes(log, 997), all.size() / 997);
+
+        auto built = build_log_index(log);
+        ASSERT_TRUE(built.has_value()) << built.error().str();
+        EXPECT_GE(built->entries.size(), 10u);
+        std::mt19937 rng(11);
+        for (int i = 0; i < 60; ++i) {
+            const std::int64_t t = all[rng() % all.size()].t_ns + i % 3;
+            SCOPED_TRACE(fmt::format("seek to {}", t));
+            auto at = open_log_at(log, *built, t);
+            ASSERT_TRUE(at.has_value()) << at.error().str();
+            std::vector<CanFrame> got = test::read_all(**at);
+            std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
+            std::vector<CanFrame> want = all;
+            std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
+            ASSERT_EQ(test::frames_csv(**at, got), test::frames_csv(*straight, want));
+        }
+    }
+}
+
+// A lost data block (a DL member whose id is damaged, a DZ block failing its Adler-32
+// check: mdf4_stream.h) is passed the same way after a resume: every point before, inside
+// and after it reads the straight read's frames and its one error.
+TEST(Mdf4Seek, EveryPointResumesAroundALostDataBlock) {
+    fovea::testing::TempDir dir("mdf4_lost_block");
+    const std::string candump = data_path("logs/canboat__candumpSample3.txt");
+    for (const char* variant : {"sorted-dl", "unsorted-sd-dl", "sorted-dz"}) {
+        SCOPED_TRACE(variant);
+        std::string bytes = test::written_mdf4(variant, candump);
+        if (std::string(variant) == "sorted-dz") {
+            const auto dz = test::blocks_of(bytes, "##DZ");
+            ASSERT_GE(dz.size(), 10u);
+            std::uint64_t length = 0;
+            std::memcpy(&length, bytes.data() + dz[6] + 8, 8);
+            bytes[dz[6] + length - 1] ^= 0x40;  // the Adler-32 check
+        } else {
+            const auto dt = test::blocks_of(bytes, "##DT");
+            ASSERT_GE(dt.size(), 10u);
+            bytes[dt[6] + 3] = 'H';
+        }
+        const auto log = dir / (std::string(variant) + ".MF4");
+        std::ofstream(log, std::ios::binary) << bytes;
+        auto straight = open_or_fail(log);
+        const Rest whole = read_rest(*straight);
+        EXPECT_EQ(whole.count, 2368u - 64u);
+        EXPECT_EQ(whole.problems.size(), 1u);
+        EXPECT_GE(expect_every_point_resumes(log, 29), whole.count / 29);
+    }
+}
+
+// Frames more than the reorder window late in two data groups: build_log_index leaves out
+// the entry whose first frame is earlier than a frame before it, and seeks stay exact. The
+// file: canboat__candumpSample3.txt 3 times (copy k shifted by k * 20 s, 7,104 frames),
+// every 10th a remote frame; unsorted, one data group per kind (data, remote: record IDs
+// both); the data frame at file index 5107 moved 30 s back and the remote frame after it
+// 40 s back: the remote one is the 4,097th frame read, the first of the index's second
+// batch. (The other case that leaves an entry out, resume_point() giving no point while
+// the merge holds a late frame behind another group's, was not reached by any of 600
+// placements of the two frames around 5,100 and stays covered by the reasoning in mdf4.h.)
+TEST(Mdf4Seek, LateFramesInTwoDataGroupsLeaveTheirIndexEntryOut) {
+    std::ifstream in(data_path("logs/canboat__candumpSample3.txt"));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] == '(') lines.push_back(line);
+    struct Line {
+        std::int64_t us;
+        std::string rest;
+        bool remote;
+    };
+    std::vector<Line> frames;
+    for (int copy = 0; copy < 3; ++copy)
+        for (const auto& line : lines) {
+            const auto close = line.find(')'), dot = line.find('.');
+            std::string rest = line.substr(close + 2);
+            const bool remote = frames.size() % 10 == 5;
+            if (remote) rest = rest.substr(0, rest.find('#')) + "#R";
+            frames.push_back({std::stoll(line.substr(1, dot - 1)) * 1'000'000 +
+                                  std::stoll(line.substr(dot + 1, close - dot - 1)) +
+                                  copy * 20'000'000,
+                              rest, remote});
+        }
+    std::size_t late = 5107;
+    while (frames[late].remote) ++late;
+    std::size_t later = late + 1;
+    while (!frames[later].remote) ++later;
+    frames[late].us -= 30'000'000;
+    frames[later].us -= 40'000'000;
+    fovea::testing::TempDir dir("mdf4_held");
+    const auto candump = dir / "held.log";
+    {
+        std::ofstream out(candump);
+        for (const auto& f : frames)
+            out << fmt::format("({}.{:06}) {}\n", f.us / 1'000'000, f.us % 1'000'000, f.rest);
+    }
+    const auto log = dir / "held.MF4";
+    const std::string bytes =
+        test::written_mdf4("unsorted-dt", candump.string(), 64, "--group-per-kind");
+    ASSERT_EQ(test::blocks_of(bytes, "##DG").size(), 2u);
+    std::ofstream(log, std::ios::binary) << bytes;
+
+    auto straight = open_or_fail(log);
+    const std::vector<CanFrame> all = test::read_all(*straight);
+    ASSERT_EQ(all.size(), frames.size());
+    auto reader = open_or_fail(log);
+    std::vector<CanFrame> batch(kFramesPerEntry);
+    ASSERT_EQ(reader->read(batch), batch.size());
+    std::int64_t newest = std::numeric_limits<std::int64_t>::min();
+    for (const auto& f : batch) newest = std::max(newest, f.t_ns);
+    std::vector<CanFrame> next(1);
+    ASSERT_EQ(reader->read(next), 1u);
+    EXPECT_EQ(next[0].t_ns, frames[later].us * 1000);
+    EXPECT_LT(next[0].t_ns, newest);
+
+    auto built = build_log_index(log);
+    ASSERT_TRUE(built.has_value()) << built.error().str();
+    EXPECT_EQ(built->entries.size(), 1u);  // the start only
+    std::mt19937 rng(3);
+    for (int i = 0; i < 20; ++i) {
+        const std::int64_t t = all[rng() % all.size()].t_ns;
+        SCOPED_TRACE(fmt::format("seek to {}", t));
+        auto at = open_log_at(log, *built, t);
+        ASSERT_TRUE(at.has_value()) << at.error().str();
+        std::vector<CanFrame> got = test::read_all(**at);
+        std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
+        std::vector<CanFrame> want = all;
+        std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
+        ASSERT_EQ(test::frames_csv(**at, got), test::frames_csv(*straight, want));
     }
 }
 
