@@ -151,8 +151,8 @@ bool Mdf4Reader::passed_gap(Cursor& c) {
     if (!gap) return false;
     ++stats_.records;
     std::string message = std::move(gap->problem.message);
-    if (c.layout.id_size == 0) {
-        const std::uint64_t size = c.group->groups.front().record_size;
+    const std::uint64_t size = c.group->groups.front().record_size;
+    if (c.layout.id_size == 0 && size > 0) {  // a record size of 0: nothing to step over
         const std::uint64_t next = std::min((gap->end + size - 1) / size * size, c.stream->size());
         const std::uint64_t lost = (next - c.record_at + size - 1) / size;
         c.records_of.front() += lost;
