@@ -12,7 +12,8 @@
 # COMMAND runs in /tmp of the VM with PATH=/fovea/bin:/bin:/usr/bin. The
 # result is read from the serial console: exit 0 only when the marker line says the
 # command exited 0. Anything else (no marker, a failed command, a qemu error) exits 1
-# and prints the whole console log.
+# and prints the whole console log. It boots with KVM where /dev/kvm is writable and falls
+# back to TCG when the kernel does not come up under KVM; FOVEA_VM_ACCEL=kvm|tcg forces one.
 set -euo pipefail
 
 work=""; timeout_s=600; bins=(); data=(); hosted=()
@@ -123,9 +124,11 @@ for d in "${data[@]}"; do
 done
 
 marker="FOVEA_VM_RESULT"
+booted="fovea vm: booted"  # init's first line: the kernel came up
 {
     echo '#!/bin/sh'
     echo '/bin/busybox --install -s /bin 2>/dev/null'
+    echo "echo $booted"
     echo 'export PATH=/fovea/bin:/bin:/usr/bin'
     echo 'mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev'
     echo 'mount -t tmpfs -o size=512m tmp /tmp'
@@ -143,16 +146,41 @@ chmod +x "$root/init"
 
 (cd "$root" && find . | cpio -o -H newc --quiet | gzip -1) > "$work/initrd.gz"
 
-accel=tcg
-[[ -w /dev/kvm ]] && accel=kvm
 log="$work/console.log"
-echo "run_vm_tests.sh: booting $kernel ($accel) with $(du -h "$work/initrd.gz" | cut -f1) initramfs; console: $log"
+# One boot with `accel` for at most `seconds`; qemu_rc is its exit status. With kvm, a boot
+# whose init has not spoken within kvm_boot_s is given up (qemu_rc 125): some hosts offer a
+# /dev/kvm on which the guest kernel hangs after the BIOS (seen on a nested host without
+# SSE3 in KVM's CPUID), and TCG then boots in its place.
+kvm_boot_s=60
+boot() {
+    local accel="$1" seconds="$2" pid waited=0
+    echo "run_vm_tests.sh: booting $kernel ($accel) with $(du -h "$work/initrd.gz" | cut -f1) initramfs; console: $log"
+    timeout "$seconds" qemu-system-x86_64 -accel "$accel" -nographic -no-reboot -m 1536 -smp 2 \
+        -kernel "$kernel" -initrd "$work/initrd.gz" \
+        -append "console=ttyS0 quiet loglevel=3 panic=-1" < /dev/null > "$log" 2>&1 &
+    pid=$!
+    if [[ "$accel" == kvm ]]; then
+        while kill -0 "$pid" 2>/dev/null && ! grep -aqF "$booted" "$log"; do
+            if (( waited >= kvm_boot_s )); then
+                kill "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+                echo "run_vm_tests.sh: the kernel did not come up under kvm within ${kvm_boot_s} s"
+                qemu_rc=125
+                return
+            fi
+            sleep 1; waited=$((waited + 1))
+        done
+    fi
+    wait "$pid"; qemu_rc=$?
+}
+accel="${FOVEA_VM_ACCEL:-}"
+[[ -z "$accel" ]] && { [[ -w /dev/kvm ]] && accel=kvm || accel=tcg; }
 start=$(date +%s)
 set +e
-timeout "$timeout_s" qemu-system-x86_64 -accel "$accel" -nographic -no-reboot -m 1536 -smp 2 \
-    -kernel "$kernel" -initrd "$work/initrd.gz" \
-    -append "console=ttyS0 quiet loglevel=3 panic=-1" < /dev/null > "$log" 2>&1
-qemu_rc=$?
+boot "$accel" "$timeout_s"
+if [[ $qemu_rc -eq 125 && -z "${FOVEA_VM_ACCEL:-}" ]]; then
+    start=$(date +%s)
+    boot tcg "$timeout_s"
+fi
 set -e
 echo "run_vm_tests.sh: VM ran $(( $(date +%s) - start )) s (qemu exit $qemu_rc)"
 
