@@ -78,17 +78,41 @@ blf_clean=$work/clean.blf
 /usr/bin/python3 "$source_dir/tests/soak/damage_blf.py" clean "$logs/canboat__candumpSample3.txt" \
     "$blf_clean" || echo "soak: damage_blf.py clean failed" >&2
 read -r ref_frames ref_malformed _ <<< "$(counts "$blf_clean")"
-# field NAME TEXT: the number after NAME= in damage_blf.py's line.
+# field NAME TEXT: the number after NAME= in damage_blf.py's (or damage_mdf4.py's) line.
 field() { sed "s/.*$1=\([-0-9]*\).*/\1/" <<< "$2"; }
+# read_expectation LINE: what the damage script says the damaged file holds: the container
+# (block) reported, frames lost (lost_min..lost_max), malformed records added (more), and
+# whether that count is exact.
+read_expectation() {
+    container=$(field container "$1") lost_min=$(field lost_min "$1")
+    lost_max=$(field lost_max "$1") more=$(field malformed "$1") exact=$(field exact "$1")
+}
+# judge_expected LOG FRAMES MALFORMED: a damaged file's counts against its expectation
+# (read_expectation) and the clean file's (ref_frames, ref_malformed); counts `met`.
+judge_expected() {
+    local frames_ok=no malformed_ok=no
+    [ "$2" -ge $((ref_frames - lost_max)) ] && [ "$2" -le $((ref_frames - lost_min)) ] &&
+        frames_ok=yes
+    if [ "$exact" = 1 ]; then
+        [ "$3" = "$((ref_malformed + more))" ] && malformed_ok=yes
+    else
+        [ "$3" -ge "$((ref_malformed + more))" ] && malformed_ok=yes
+    fi
+    if [ $frames_ok = yes ] && [ $malformed_ok = yes ]; then
+        met=$((met + 1))
+    else
+        echo "soak: $1: $2 frames, $3 malformed; expected" \
+             "$((ref_frames - lost_max))-$((ref_frames - lost_min)) and" \
+             "$((ref_malformed + more))$([ "$exact" = 1 ] || echo ' or more')" >&2
+    fi
+}
 for mode in header zlib truncate shuffle; do
     runs=0 met=0 crashes=0 damaged=0 counted=0 containers=0 reported=0
     for ((seed = 1; seed <= seeds; seed++)); do
         damaged_log=$work/blf.$mode.$seed.blf
         expect=$(/usr/bin/python3 "$source_dir/tests/soak/damage_blf.py" "$mode" "$blf_clean" \
             "$damaged_log" "$seed") || { echo "soak: damage_blf.py failed" >&2; continue; }
-        container=$(field container "$expect") lost_min=$(field lost_min "$expect")
-        lost_max=$(field lost_max "$expect") more=$(field malformed "$expect")
-        exact=$(field exact "$expect")
+        read_expectation "$expect"
         read -r frames malformed status <<< "$(counts "$damaged_log")"
         runs=$((runs + 1))
         if [ "$status" -gt 1 ]; then
@@ -107,21 +131,7 @@ for mode in header zlib truncate shuffle; do
             grep -q -F "$damaged_log:$container: error:" "$work/last.out" &&
                 reported=$((reported + 1))
         fi
-        frames_ok=no malformed_ok=no
-        [ "$frames" -ge $((ref_frames - lost_max)) ] && [ "$frames" -le $((ref_frames - lost_min)) ] &&
-            frames_ok=yes
-        if [ "$exact" = 1 ]; then
-            [ "$malformed" = "$((ref_malformed + more))" ] && malformed_ok=yes
-        else
-            [ "$malformed" -ge "$((ref_malformed + more))" ] && malformed_ok=yes
-        fi
-        if [ $frames_ok = yes ] && [ $malformed_ok = yes ]; then
-            met=$((met + 1))
-        else
-            echo "soak: $damaged_log: $frames frames, $malformed malformed; expected" \
-                 "$((ref_frames - lost_max))-$((ref_frames - lost_min)) and" \
-                 "$((ref_malformed + more))$([ "$exact" = 1 ] || echo ' or more')" >&2
-        fi
+        judge_expected "$damaged_log" "$frames" "$malformed"
     done
     soak_judge_equal "replay_blf_${mode}_crashes" "$crashes" 0 runs
     # Every damaged container is a malformed record at least (exactly, for header).
@@ -157,9 +167,8 @@ for mode in block_id deflate truncate cut_unfinalized record_id length; do
         damaged_log=$work/mdf4.$mode.$seed.MF4
         expect=$(/usr/bin/python3 "$source_dir/tests/soak/damage_mdf4.py" "$mode" "$candump_log" \
             "$damaged_log" "$seed") || { echo "soak: damage_mdf4.py failed" >&2; continue; }
-        container=$(field container "$expect") lost_min=$(field lost_min "$expect")
-        lost_max=$(field lost_max "$expect") more=$(field malformed "$expect")
-        exact=$(field exact "$expect") written=$(field written "$expect")
+        read_expectation "$expect"
+        written=$(field written "$expect")
         read -r frames malformed status <<< "$(convert_counts "$damaged_log")"
         runs=$((runs + 1))
         if [ "$status" -gt 1 ]; then
@@ -175,21 +184,7 @@ for mode in block_id deflate truncate cut_unfinalized record_id length; do
         counted=$((counted + malformed - ref_malformed))
         containers=$((containers + 1))
         grep -q -F "$damaged_log:$container: error:" "$work/last.out" && reported=$((reported + 1))
-        frames_ok=no malformed_ok=no
-        [ "$frames" -ge $((ref_frames - lost_max)) ] && [ "$frames" -le $((ref_frames - lost_min)) ] &&
-            frames_ok=yes
-        if [ "$exact" = 1 ]; then
-            [ "$malformed" = "$((ref_malformed + more))" ] && malformed_ok=yes
-        else
-            [ "$malformed" -ge "$((ref_malformed + more))" ] && malformed_ok=yes
-        fi
-        if [ $frames_ok = yes ] && [ $malformed_ok = yes ]; then
-            met=$((met + 1))
-        else
-            echo "soak: $damaged_log: $frames frames, $malformed malformed; expected" \
-                 "$((ref_frames - lost_max))-$((ref_frames - lost_min)) and" \
-                 "$((ref_malformed + more))$([ "$exact" = 1 ] || echo ' or more')" >&2
-        fi
+        judge_expected "$damaged_log" "$frames" "$malformed"
     done
     # The clean file reads whole: every frame the writer wrote, nothing malformed.
     soak_judge_equal "convert_mdf4_${mode}_clean_frames" "$ref_frames/$ref_malformed" "$written/0" \
