@@ -329,12 +329,19 @@ TEST(BinaryLogs, ACutMdf4ReadsUpToTheCutAndSaysWhere) {
     EXPECT_EQ(d.level, models::Diagnostic::Level::Error) << d.str();
 }
 
-// The frames of `r` but the `n` from `first` on (the records of one lost block).
-std::vector<CanFrame> without(const Read& r, std::size_t first, std::size_t n) {
-    std::vector<CanFrame> kept = r.frames;
-    kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(first),
-               kept.begin() + static_cast<std::ptrdiff_t>(first + n));
-    return kept;
+// `damaged`, the writer's `clean` file with data block `block` damaged (64 records a block),
+// reads as `clean` but that block's records, with one malformed record, whose message
+// (located "cut:OFFSET: error: ...") is `said`.
+void expect_only_block_lost(const Read& clean, const std::string& damaged, std::size_t block,
+                            const std::string& said) {
+    std::vector<CanFrame> kept = clean.frames;
+    kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(block * 64),
+               kept.begin() + static_cast<std::ptrdiff_t>(block * 64 + 64));
+    const Read r = read_bytes(damaged, LogFormat::Mdf4);
+    EXPECT_EQ(frames_csv(*r.reader, r.frames), frames_csv(*clean.reader, kept));
+    EXPECT_EQ(r.reader->stats().malformed, 1u);
+    EXPECT_NE(r.reader->diagnostics().str().find(said), std::string::npos)
+        << r.reader->diagnostics().str();
 }
 
 // A DZ block whose deflate data inflates whole but fails its Adler-32 check (RFC 1950
@@ -353,16 +360,10 @@ TEST(BinaryLogs, AnMdf4DzBlockFailingItsChecksumLosesOnlyItsRecords) {
         detail::load_u64(reinterpret_cast<const std::uint8_t*>(damaged.data() + dz[5] + 8));
     damaged[dz[5] + length - 1] ^= 0x40;  // in the Adler-32 check only
 
-    const Read r = read_bytes(damaged, LogFormat::Mdf4);
-    EXPECT_EQ(frames_csv(*r.reader, r.frames),
-              frames_csv(*clean.reader, without(clean, 5 * 64, 64)));
-    EXPECT_EQ(r.reader->stats().malformed, 1u);
-    const std::string said = r.reader->diagnostics().str();
-    EXPECT_NE(said.find("cut:" + std::to_string(dz[5]) +
-                        ": error: the DZ block's data inflates to 1472 bytes but fails its "
-                        "Adler-32 check: they are lost (64 records)"),
-              std::string::npos)
-        << said;
+    expect_only_block_lost(clean, damaged, 5,
+                           "cut:" + std::to_string(dz[5]) +
+                               ": error: the DZ block's data inflates to 1472 bytes but fails "
+                               "its Adler-32 check: they are lost (64 records)");
 }
 
 // One DT block of a DL list whose block id is damaged costs its own records, reported at
@@ -377,18 +378,12 @@ TEST(BinaryLogs, AnMdf4DataListMemberWithADamagedIdLosesOnlyItsRecords) {
     std::string damaged = clean_bytes;
     damaged[dt[7] + 3] = 'H';  // ##DH: no block a data list may hold
 
-    const Read r = read_bytes(damaged, LogFormat::Mdf4);
-    EXPECT_EQ(frames_csv(*r.reader, r.frames),
-              frames_csv(*clean.reader, without(clean, 7 * 64, 64)));
-    EXPECT_EQ(r.reader->stats().malformed, 1u);
-    const std::string said = r.reader->diagnostics().str();
-    EXPECT_NE(said.find("cut:" + std::to_string(dt[7]) +
-                        ": error: expected a ##DT or ##DZ block of the data list at offset " +
-                        std::to_string(dt[7]) +
-                        ", found ##DH: its 1472 bytes of data are lost "
-                        "(64 records)"),
-              std::string::npos)
-        << said;
+    expect_only_block_lost(clean, damaged, 7,
+                           "cut:" + std::to_string(dt[7]) +
+                               ": error: expected a ##DT or ##DZ block of the data list at "
+                               "offset " +
+                               std::to_string(dt[7]) +
+                               ", found ##DH: its 1472 bytes of data are lost (64 records)");
 }
 
 // The same in an unsorted data group (record IDs, DataBytes in SD blocks): the records
@@ -402,15 +397,8 @@ TEST(BinaryLogs, AnUnsortedMdf4DataListMemberWithADamagedIdLosesOnlyItsRecords) 
     ASSERT_GE(dt.size(), 10u);
     std::string damaged = clean_bytes;
     damaged[dt[3] + 3] = 'H';
-
-    const Read r = read_bytes(damaged, LogFormat::Mdf4);
-    EXPECT_EQ(frames_csv(*r.reader, r.frames),
-              frames_csv(*clean.reader, without(clean, 3 * 64, 64)));
-    EXPECT_EQ(r.reader->stats().malformed, 1u);
-    EXPECT_NE(r.reader->diagnostics().str().find("cut:" + std::to_string(dt[3]) +
-                                                 ": error: expected a ##DT"),
-              std::string::npos)
-        << r.reader->diagnostics().str();
+    expect_only_block_lost(clean, damaged, 3,
+                           "cut:" + std::to_string(dt[3]) + ": error: expected a ##DT");
 }
 
 // Found by mdf4_fuzz: one byte (a channel group's record size, 9 -> 0 at offset 5616)

@@ -68,6 +68,26 @@ std::unique_ptr<LogReader> open_or_fail(const std::filesystem::path& log) {
     return reader ? std::move(*reader) : nullptr;
 }
 
+// A reader of `log` from `index` at `t`, its frames before `t` dropped, reads what the
+// straight read (`all`, by `straight`) holds from the first frame at or after `t`.
+::testing::AssertionResult seeks_as_straight(const std::filesystem::path& log,
+                                             const LogIndex& index, std::int64_t t,
+                                             const std::vector<CanFrame>& all,
+                                             const LogReader& straight) {
+    auto at = open_log_at(log, index, t);
+    if (!at) return ::testing::AssertionFailure() << at.error().str();
+    std::vector<CanFrame> got = test::read_all(**at);
+    std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
+    std::vector<CanFrame> want = all;
+    std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
+    const std::string read = test::frames_csv(**at, got),
+                      expected = test::frames_csv(straight, want);
+    if (read == expected) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "seek to " << t << " read\n"
+                                         << read << "expected\n"
+                                         << expected;
+}
+
 // Reads `log` in batches of `batch` frames; after every batch a reader resumed at the point
 // the straight one gives must read what the straight one reads from there. Returns the
 // number of points checked.
@@ -273,16 +293,8 @@ TEST(Mdf4Seek, PointsKeptInTheIndexFileSeekToTheFramesOfAStraightRead) {
         std::vector<std::int64_t> targets = {index.first_t_ns - 1, index.last_t_ns};
         for (int i = 0; i < 40; ++i) targets.push_back(all[rng() % all.size()].t_ns + i % 3);
         for (const LogIndexEntry& e : index.entries) targets.push_back(e.t_ns);
-        for (const std::int64_t t : targets) {
-            SCOPED_TRACE(fmt::format("seek to {}", t));
-            auto at = open_log_at(log, *back, t);
-            ASSERT_TRUE(at.has_value()) << at.error().str();
-            std::vector<CanFrame> got = test::read_all(**at);
-            std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
-            std::vector<CanFrame> want = all;
-            std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
-            EXPECT_EQ(test::frames_csv(**at, got), test::frames_csv(*reader, want));
-        }
+        for (const std::int64_t t : targets)
+            EXPECT_TRUE(seeks_as_straight(log, *back, t, all, *reader));
         // The index kept beside the log is this version's: an older one is rebuilt.
         std::ofstream(index_beside(log)) << "fovea-log-index 2\n";
         auto kept = load_or_build_index(log);
@@ -382,14 +394,7 @@ TEST(Mdf4Seek, LargeGeneratedLogsResumeAndSeekExactly) {
         std::mt19937 rng(11);
         for (int i = 0; i < 60; ++i) {
             const std::int64_t t = all[rng() % all.size()].t_ns + i % 3;
-            SCOPED_TRACE(fmt::format("seek to {}", t));
-            auto at = open_log_at(log, *built, t);
-            ASSERT_TRUE(at.has_value()) << at.error().str();
-            std::vector<CanFrame> got = test::read_all(**at);
-            std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
-            std::vector<CanFrame> want = all;
-            std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
-            ASSERT_EQ(test::frames_csv(**at, got), test::frames_csv(*straight, want));
+            ASSERT_TRUE(seeks_as_straight(log, *built, t, all, *straight));
         }
     }
 }
@@ -493,14 +498,7 @@ TEST(Mdf4Seek, LateFramesInTwoDataGroupsLeaveTheirIndexEntryOut) {
     std::mt19937 rng(3);
     for (int i = 0; i < 20; ++i) {
         const std::int64_t t = all[rng() % all.size()].t_ns;
-        SCOPED_TRACE(fmt::format("seek to {}", t));
-        auto at = open_log_at(log, *built, t);
-        ASSERT_TRUE(at.has_value()) << at.error().str();
-        std::vector<CanFrame> got = test::read_all(**at);
-        std::erase_if(got, [&](const CanFrame& f) { return f.t_ns < t; });
-        std::vector<CanFrame> want = all;
-        std::erase_if(want, [&](const CanFrame& f) { return f.t_ns < t; });
-        ASSERT_EQ(test::frames_csv(**at, got), test::frames_csv(*straight, want));
+        ASSERT_TRUE(seeks_as_straight(log, *built, t, all, *straight));
     }
 }
 

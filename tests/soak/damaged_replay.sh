@@ -17,6 +17,14 @@ seeds=$(soak_scaled 20)
 logs=$source_dir/tests/data/can/logs
 rm -rf "$work" && mkdir -p "$work"
 
+# crashed LOG STATUS: true (and counted in `crashes`) when fovea's exit status is a crash:
+# 0 is clean, 1 input errors; anything else (a signal, 2 usage, 3 timeout) is one.
+crashed() {
+    [ "$2" -gt 1 ] || return 1
+    crashes=$((crashes + 1))
+    echo "soak: $1: exit $2: $(tail -5 "$work/last.out")" >&2
+}
+
 # counts LOG: "FRAMES MALFORMED STATUS" from fovea replay's summary line.
 counts() {
     local out status
@@ -48,12 +56,7 @@ for entry in candump:canboat__candumpSample3.txt asc:pythoncan__logfile.asc \
             read -r ref_frames ref_malformed _ <<< "$(counts "$reference")"
             read -r frames malformed status <<< "$(counts "$damaged_log")"
             runs=$((runs + 1))
-            # 0: clean, 1: input errors; anything else (a signal, 2 usage, 3 timeout) is a crash.
-            if [ "$status" -gt 1 ]; then
-                crashes=$((crashes + 1))
-                echo "soak: $damaged_log: exit $status: $(tail -5 "$work/last.out")" >&2
-                continue
-            fi
+            crashed "$damaged_log" "$status" && continue
             damaged=$((damaged + more))
             if [ "$malformed" = - ] || [ "$ref_malformed" = - ]; then
                 echo "soak: $damaged_log: no replay summary: $(tail -3 "$work/last.out")" >&2
@@ -115,11 +118,7 @@ for mode in header zlib truncate shuffle; do
         read_expectation "$expect"
         read -r frames malformed status <<< "$(counts "$damaged_log")"
         runs=$((runs + 1))
-        if [ "$status" -gt 1 ]; then
-            crashes=$((crashes + 1))
-            echo "soak: $damaged_log: exit $status: $(tail -5 "$work/last.out")" >&2
-            continue
-        fi
+        crashed "$damaged_log" "$status" && continue
         if [ "$malformed" = - ] || [ "$ref_malformed" = - ]; then
             echo "soak: $damaged_log: no replay summary: $(tail -3 "$work/last.out")" >&2
             continue
@@ -171,11 +170,7 @@ for mode in block_id deflate truncate cut_unfinalized record_id length; do
         written=$(field written "$expect")
         read -r frames malformed status <<< "$(convert_counts "$damaged_log")"
         runs=$((runs + 1))
-        if [ "$status" -gt 1 ]; then
-            crashes=$((crashes + 1))
-            echo "soak: $damaged_log: exit $status: $(tail -5 "$work/last.out")" >&2
-            continue
-        fi
+        crashed "$damaged_log" "$status" && continue
         if [ "$frames" = - ]; then
             echo "soak: $damaged_log: no convert summary: $(tail -3 "$work/last.out")" >&2
             continue

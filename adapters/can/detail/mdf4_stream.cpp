@@ -83,20 +83,16 @@ models::Expected<void> DataStream::add_list_member(std::uint64_t link, std::stri
     const bool whole_header =
         bytes_->read_at(link, head) == sizeof head && head[0] == '#' && head[1] == '#';
     const std::uint64_t length = whole_header ? load_u64(head + 8) : 0;
+    const std::string expected = fmt::format(
+        "expected a ##{} or ##DZ block of the data list at offset {}, found {}", kind, link, found);
     if (fragments_.size() >= kMaxFragments || length < kBlockHeaderSize ||
         length > bytes_->size() - link)
-        return models::unexpected(error_at(
-            file_, link,
-            fmt::format("expected a ##{} or ##DZ block of the data list at offset {}, found {}",
-                        kind, link, found)));
+        return models::unexpected(error_at(file_, link, expected));
     Fragment f;
     f.block = link;
     f.data = link + kBlockHeaderSize;
     f.stored = f.size = length - kBlockHeaderSize;
-    f.lost = fmt::format(
-        "expected a ##{} or ##DZ block of the data list at offset {}, found {}: "
-        "its {} bytes of data are lost",
-        kind, link, found, f.size);
+    f.lost = fmt::format("{}: its {} bytes of data are lost", expected, f.size);
     fragments_.push_back(std::move(f));
     return {};
 }
